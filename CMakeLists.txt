@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.22)
+project(rotviz VERSION 0.1.0 DESCRIPTION "Pictures of 3D rotations" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ROTVIZ_BUILD_TESTS "Build the test suite" ON)
+option(ROTVIZ_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
+option(ROTVIZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ROTVIZ_WERROR "Treat warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# One place for warnings; every target links it PRIVATE.
+add_library(rotviz_warnings INTERFACE)
+target_compile_options(rotviz_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                 -Wno-sign-conversion)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports false -Wrestrict positives inside libstdc++'s string concatenation at -O3.
+  # Eigen's SVD trips its -Wmaybe-uninitialized heuristics the same way.
+  target_compile_options(rotviz_warnings INTERFACE -Wno-restrict -Wno-maybe-uninitialized)
+endif()
+if(ROTVIZ_WERROR)
+  target_compile_options(rotviz_warnings INTERFACE -Werror)
+endif()
+
+if(ROTVIZ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+include(GNUInstallDirs)
+
+add_subdirectory(src/core)
+add_subdirectory(src/scene)
+add_subdirectory(src/cli)
+
+if(ROTVIZ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ROTVIZ_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Installed CMake package: find_package(rotviz) gives rotviz::core and rotviz::scene.
+include(CMakePackageConfigHelpers)
+install(EXPORT rotvizTargets NAMESPACE rotviz:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotviz)
+configure_package_config_file(cmake/rotvizConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/rotvizConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotviz)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rotvizConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotvizConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/rotvizConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotviz)

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# clang-format (the repo's .clang-format) and clang-tidy (.clang-tidy) over the project's
+# sources. Needs a configured build tree for compile_commands.json (scripts/test.sh makes one).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+if ! command -v clang-format >/dev/null || ! command -v clang-tidy >/dev/null; then
+  export DEBIAN_FRONTEND=noninteractive
+  sudo=(); [ "$(id -u)" -ne 0 ] && sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq && "${sudo[@]}" apt-get install -y -qq clang-format clang-tidy
+fi
+mapfile -t sources < <(git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp')
+echo "== clang-format: ${#sources[@]} files =="
+clang-format --dry-run --Werror "${sources[@]}"
+[ -f build/release/compile_commands.json ] || cmake --preset release >/dev/null
+mapfile -t units < <(git ls-files --cached --others --exclude-standard 'src/*.cpp')
+echo "== clang-tidy: ${#units[@]} translation units =="
+log="$(mktemp)"
+if ! clang-tidy -p build/release --quiet "${units[@]}" >"$log" 2>&1; then
+  grep -v -E '^[0-9]+ warnings? (and [0-9]+ errors? )?generated' "$log" || true
+  rm -f "$log"
+  echo "clang-tidy found problems" >&2
+  exit 1
+fi
+rm -f "$log"
+echo "style checks passed"

@@ -1,0 +1,36 @@
+// A small JSON writer for the CLI's reports: keys in the order written, numbers with 17
+// significant digits so that every double round-trips, and never NaN or Inf (asserted; a
+// non-finite value would be a bug upstream, and is written as null rather than as invalid JSON).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+
+namespace rotviz::cli {
+
+class JsonWriter {
+ public:
+  JsonWriter& beginObject();
+  JsonWriter& endObject();
+  JsonWriter& beginArray();
+  JsonWriter& endArray();
+  JsonWriter& key(std::string_view name);
+  JsonWriter& number(double value);
+  JsonWriter& integer(long long value);
+  JsonWriter& boolean(bool value);
+  JsonWriter& null();
+  JsonWriter& string(std::string_view value);
+  JsonWriter& vector(const Eigen::VectorXd& values);
+  // Rows of a matrix, as an array of arrays.
+  JsonWriter& matrixRows(const Eigen::MatrixXd& matrix);
+
+  [[nodiscard]] const std::string& str() const { return out_; }
+
+ private:
+  void separate();
+  std::string out_;
+  bool needComma_ = false;
+};
+
+}  // namespace rotviz::cli

@@ -1,0 +1,53 @@
+// Euler angles in all twelve sequences, intrinsic and extrinsic, named explicitly.
+//
+// The naming is SciPy's: a sequence is three axis letters; upper case ("ZYX") is intrinsic,
+// each rotation about an axis of the frame the previous ones moved, so ZYX(a, b, c) =
+// Rz(a)·Ry(b)·Rx(c); lower case ("xyz") is extrinsic, about the fixed axes in the order given,
+// so xyz(a, b, c) = Rz(c)·Ry(b)·Rx(a). Consecutive axes must differ: six Tait–Bryan
+// sequences (three distinct axes) and six proper Euler ones (first = last), in each case.
+//
+// Angle ranges returned: first and third in (−π, π]; the middle one in [−π/2, π/2]
+// (Tait–Bryan) or [0, π] (proper Euler).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <string_view>
+
+#include "rotviz/core/orthogonal.hpp"
+#include "rotviz/core/result.hpp"
+
+namespace rotviz {
+
+struct EulerSequence {
+  std::array<int, 3> axes;  // 0 = x, 1 = y, 2 = z, in the order the name gives them
+  bool intrinsic;
+
+  // "ZYX", "xyz", …: the name it parses from.
+  [[nodiscard]] std::string name() const;
+};
+
+// "ZYX" → intrinsic z, y, x. Mixed case, other letters or equal consecutive axes are errors.
+Result<EulerSequence> parseEulerSequence(std::string_view name);
+
+// The rotation matrix of the angles (radians) in the sequence.
+Eigen::Matrix3d eulerToMatrix(const EulerSequence& sequence, const Eigen::Vector3d& anglesRad);
+
+// The proper rotation given by the angles.
+Orthogonal fromEuler(const EulerSequence& sequence, const Eigen::Vector3d& anglesRad);
+
+struct EulerAngles {
+  Eigen::Vector3d anglesRad;
+  // The middle angle is within 1e-7 of the value where the first and last axes line up
+  // (±π/2 for Tait–Bryan, 0 or π for proper Euler). Only their sum (or difference) is then
+  // determined by the matrix; at exact lock the first angle carries it and the third is 0 to
+  // rounding. The angles always reproduce the matrix.
+  bool gimbalLock;
+};
+
+// Angles of a proper rotation in the sequence. An improper transformation has none:
+// the caller must check σ (asserted).
+EulerAngles toEuler(const Orthogonal& rotation, const EulerSequence& sequence);
+
+}  // namespace rotviz

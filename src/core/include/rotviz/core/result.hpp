@@ -1,0 +1,54 @@
+// rotviz::Result — the value of an operation that can fail on bad input.
+//
+// Recoverable failures (a non-orthogonal matrix, a zero vector, a malformed number) come back
+// as an Error carrying one readable line; programmer errors are assertions instead. The
+// message says what is wrong; the caller that knows where the input came from (a flag, a
+// JSON path, a file) prefixes it, so the final line names the input.
+#pragma once
+
+#include <cassert>
+#include <string>
+#include <utility>
+#include <variant>
+
+namespace rotviz {
+
+struct Error {
+  std::string message;
+};
+
+template <typename T>
+class [[nodiscard]] Result {
+ public:
+  Result(T value) : state_(std::move(value)) {}      // NOLINT(google-explicit-constructor)
+  Result(Error error) : state_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
+
+  [[nodiscard]] bool ok() const { return std::holds_alternative<T>(state_); }
+  explicit operator bool() const { return ok(); }
+
+  [[nodiscard]] const T& value() const& {
+    assert(ok() && "Result::value() called on an error");
+    return std::get<T>(state_);
+  }
+  [[nodiscard]] T&& value() && {
+    assert(ok() && "Result::value() called on an error");
+    return std::get<T>(std::move(state_));
+  }
+  [[nodiscard]] const Error& error() const {
+    assert(!ok() && "Result::error() called on a value");
+    return std::get<Error>(state_);
+  }
+
+  const T& operator*() const& { return value(); }
+  const T* operator->() const { return &value(); }
+
+ private:
+  std::variant<T, Error> state_;
+};
+
+// Prefixes an error message with where the input came from: "--matrix: " + message.
+inline Error withContext(const std::string& context, const Error& error) {
+  return Error{context + ": " + error.message};
+}
+
+}  // namespace rotviz

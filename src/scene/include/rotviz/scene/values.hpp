@@ -1,0 +1,33 @@
+// Parsing of the scalar and vector values that rotation specs, flags and scene files share:
+// finite numbers, comma-separated lists, and angles with units.
+//
+// Every function takes the whole text: trailing characters, NaN and infinities are errors.
+// Messages say what was expected and quote what was given; the caller prefixes where the text
+// came from (a flag, a key of a --rotation spec, a JSON path).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rotviz/core/result.hpp"
+
+namespace rotviz {
+
+// A finite decimal number ("1", "-2.5e-3").
+Result<double> parseNumber(std::string_view text);
+
+// Exactly `count` comma-separated finite numbers.
+Result<std::vector<double>> parseNumberList(std::string_view text, std::size_t count);
+
+// "X,Y,Z".
+Result<Eigen::Vector3d> parseVector3(std::string_view text);
+
+// An angle in radians from "30deg", "0.5rad" or a bare number, which is in degrees.
+Result<double> parseAngleRad(std::string_view text);
+
+// The text in double quotes, for messages.
+std::string quoted(std::string_view text);
+
+}  // namespace rotviz

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests of the core (Eigen only).
+add_executable(core_tests
+  core/orthogonal_test.cpp
+  core/identities_test.cpp
+  core/properties_test.cpp
+  core/euler_test.cpp
+  core/reference_cases_test.cpp)
+target_link_libraries(core_tests PRIVATE rotviz::core GTest::gtest_main nlohmann_json::nlohmann_json
+                                         rotviz_warnings)
+target_compile_definitions(core_tests PRIVATE
+  ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(core_tests TEST_PREFIX "core." PROPERTIES LABELS "core" DISCOVERY_TIMEOUT 60)
+
+# Rotation specs and value parsing.
+add_executable(scene_tests scene/rotation_spec_test.cpp)
+target_link_libraries(scene_tests PRIVATE rotviz::scene GTest::gtest_main rotviz_warnings)
+gtest_discover_tests(scene_tests TEST_PREFIX "scene." PROPERTIES LABELS "scene" DISCOVERY_TIMEOUT 60)
+
+# The command line, run as a user runs it.
+add_executable(cli_tests cli/solve_cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
+                                        Eigen3::Eigen rotviz_warnings)
+target_compile_definitions(cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:rotviz>"
+                                             ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(cli_tests rotviz)
+gtest_discover_tests(cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
