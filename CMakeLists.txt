@@ -39,8 +39,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 include(GNUInstallDirs)
 
+add_subdirectory(src/image)
 add_subdirectory(src/core)
 add_subdirectory(src/scene)
+add_subdirectory(src/render)
 add_subdirectory(src/cli)
 
 if(ROTVIZ_BUILD_TESTS)

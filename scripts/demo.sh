@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# README's first command: install what is missing, build (release), run the main job.
+# README's first command: install what is missing, build (release), and render the default
+# figure to rotviz.png in the current folder (extra arguments go to `rotviz render`).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$root"
-scripts/setup.sh
-cmake --preset release >/dev/null
-cmake --build --preset release
-echo
-build/release/src/cli/rotviz solve "$@"
+(
+  cd "$root"
+  scripts/setup.sh
+  cmake --preset release >/dev/null
+  cmake --build --preset release
+)
+"$root/build/release/src/cli/rotviz" render "$@"
+if [ "$#" -eq 0 ]; then
+  echo "rotviz: wrote ${PWD}/rotviz.png, the v_i -> v_f figure (\`rotviz solve\` prints its numbers)"
+fi

@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libcli11-dev nlohmann-json3-dev
+  libosmesa6-dev libassimp-dev libstb-dev libdeflate-dev
   libgtest-dev libbenchmark-dev
 )
 

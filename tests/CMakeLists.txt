@@ -27,3 +27,19 @@ target_compile_definitions(cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:rotviz>"
                                              ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(cli_tests rotviz)
 gtest_discover_tests(cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
+
+# The renderer on a real OSMesa context.
+add_executable(render_tests render/render_test.cpp render/golden_test.cpp)
+target_link_libraries(render_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
+target_compile_definitions(render_tests PRIVATE
+  ROTVIZ_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  ROTVIZ_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+gtest_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
+
+add_executable(render_cli_tests cli/render_cli_test.cpp)
+target_link_libraries(render_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
+                                               rotviz_warnings)
+target_compile_definitions(render_cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:rotviz>")
+add_dependencies(render_cli_tests rotviz)
+gtest_discover_tests(render_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "gl;cli"
+                     DISCOVERY_TIMEOUT 60)

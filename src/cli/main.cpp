@@ -1,15 +1,48 @@
 // rotviz: pictures of 3D rotations. Subcommands parse their flags, call the libraries, and map
 // errors to exit codes: 0 success, 1 "different" (diff only), 2 bad input or failure, with
 // one line on stderr naming the input and what is wrong.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <iostream>
+#include <string>
 #include <vector>
 
+#include "render_command.hpp"
 #include "solve_command.hpp"
 
 namespace {
+
+// Rendering touches tens of megabytes of fresh memory (llvmpipe's multisampled buffers), and on
+// these machines each 4 KiB page costs about 9.5 µs on first touch: half the run time of a
+// default figure. glibc backs large allocations with transparent huge pages when its
+// `glibc.malloc.hugetlb=1` tunable is set, which must happen before the process starts, so the
+// renderer's subcommands re-execute themselves once with it (measured: 0.54 s → 0.25 s at
+// 1920x1080). ROTVIZ_NO_HUGEPAGES=1 turns this off; under valgrind it is skipped.
+void reexecWithHugePages(char** argv) {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (std::getenv("ROTVIZ_NO_HUGEPAGES") != nullptr ||
+      (tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr)) {
+    return;
+  }
+  const char* preload = std::getenv("LD_PRELOAD");
+  if (preload != nullptr && std::strstr(preload, "vgpreload") != nullptr) {
+    return;
+  }
+  std::string value = "glibc.malloc.hugetlb=1";
+  if (tunables != nullptr && *tunables != '\0') {
+    value = std::string(tunables) + ":" + value;
+  }
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) {
+    return;
+  }
+  execv("/proc/self/exe", argv);
+  unsetenv("GLIBC_TUNABLES");  // exec failed: carry on without huge pages
+}
 
 int run(int argc, char** argv) {
   CLI::App app{"rotviz: pictures of 3D rotations (see README.md)", "rotviz"};
@@ -17,6 +50,7 @@ int run(int argc, char** argv) {
   app.set_version_flag("--version", "rotviz 0.1.0");
   std::vector<std::function<int()>> commands;
   commands.push_back(rotviz::cli::addSolveCommand(app));
+  commands.push_back(rotviz::cli::addRenderCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -44,6 +78,9 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && (std::strcmp(argv[1], "render") == 0 || std::strcmp(argv[1], "animate") == 0)) {
+    reexecWithHugePages(argv);
+  }
   // Libraries report bad input as results; an exception here is a failure (out of memory, a
   // stream error), still reported as one line and exit 2.
   try {

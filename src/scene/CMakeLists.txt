@@ -1,11 +1,16 @@
-# rotviz::scene — what is drawn: rotation specs (flags, --rotation strings), and later the
-# figure model, scene files and meshes. Depends on the core only (and, later, assimp).
-add_library(rotviz_scene values.cpp rotation_spec.cpp)
+# rotviz::scene — what is drawn: rotation specs (flags, --rotation strings), the figure model
+# and the default rotation figure, meshes loaded with assimp into plain CPU data. Only this
+# library sees assimp.
+find_package(assimp REQUIRED)
+include(${PROJECT_SOURCE_DIR}/cmake/RotvizEmbed.cmake)
+add_library(rotviz_scene values.cpp rotation_spec.cpp mesh.cpp rotation_figure.cpp)
 add_library(rotviz::scene ALIAS rotviz_scene)
+rotviz_embed(rotviz_scene rotviz::embedded wedgeObj=${PROJECT_SOURCE_DIR}/assets/wedge.obj)
 set_target_properties(rotviz_scene PROPERTIES EXPORT_NAME scene OUTPUT_NAME rotviz_scene)
 target_include_directories(rotviz_scene PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(rotviz_scene PUBLIC rotviz::core PRIVATE $<BUILD_INTERFACE:rotviz_warnings>)
+target_link_libraries(rotviz_scene PUBLIC rotviz::core PRIVATE assimp::assimp
+                                                               $<BUILD_INTERFACE:rotviz_warnings>)
 install(TARGETS rotviz_scene EXPORT rotvizTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,56 @@
+// rotviz::image — RGBA8 images and their PNG files. Depends on nothing else in rotviz.
+//
+// Pixels are rows top-down, each pixel R, G, B, A with straight (not premultiplied) alpha.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rotviz::image {
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;  // width · height · 4 bytes
+
+  Image() = default;
+  Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 0) {}
+
+  [[nodiscard]] std::uint8_t* pixel(int x, int y) {
+    return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4;
+  }
+  [[nodiscard]] const std::uint8_t* pixel(int x, int y) const {
+    return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4;
+  }
+};
+
+// The outcome of an I/O operation: empty message on success, else one line naming the file.
+struct Status {
+  std::string error;
+  [[nodiscard]] bool ok() const { return error.empty(); }
+  explicit operator bool() const { return ok(); }
+};
+
+enum class PngCompression {
+  Fast,   // libdeflate level 2, one filter for the whole image: for animations
+  Small,  // libdeflate level 9, one filter chosen for the whole image from a sample of rows
+};
+
+// Encodes to PNG bytes (stb_image_write, with libdeflate as its deflate).
+std::vector<std::uint8_t> encodePng(const Image& image, PngCompression compression);
+
+// Writes a PNG to `path` atomically: the bytes go to a temporary file in the same folder,
+// which is renamed over `path` only when complete, so a reader never sees a partial file.
+Status writePng(const Image& image, const std::string& path,
+                PngCompression compression = PngCompression::Small);
+
+// Writes bytes to `path` the same way (temporary file in the folder, then rename).
+Status writeFileAtomically(const std::string& path, const void* data, std::size_t size);
+
+// Reads any PNG stb_image reads (8/16-bit, grey, grey+alpha, RGB, RGBA, palette) as RGBA8.
+// Images whose header declares more than `maxPixels` pixels are refused before decoding.
+inline constexpr long long kDefaultMaxPixels = 16384LL * 16384LL;
+Status readPng(const std::string& path, Image* out, long long maxPixels = kDefaultMaxPixels);
+
+}  // namespace rotviz::image

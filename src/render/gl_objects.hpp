@@ -1,0 +1,100 @@
+// Move-only owners of GL objects: each buffer, vertex array, texture, renderbuffer, framebuffer
+// and program has exactly one owner, which deletes it; a moved-from owner is empty (id 0).
+// Private to rotviz::render.
+#pragma once
+
+#include <utility>
+
+#include "gl.hpp"
+
+namespace rotviz::render {
+
+template <void (*Delete)(GLuint)>
+class GlObject {
+ public:
+  GlObject() = default;
+  explicit GlObject(GLuint id) : id_(id) {}
+  GlObject(const GlObject&) = delete;
+  GlObject& operator=(const GlObject&) = delete;
+  GlObject(GlObject&& other) noexcept : id_(std::exchange(other.id_, 0)) {}
+  GlObject& operator=(GlObject&& other) noexcept {
+    if (this != &other) {
+      reset();
+      id_ = std::exchange(other.id_, 0);
+    }
+    return *this;
+  }
+  ~GlObject() { reset(); }
+
+  [[nodiscard]] GLuint id() const { return id_; }
+  explicit operator bool() const { return id_ != 0; }
+  void reset() {
+    if (id_ != 0) {
+      Delete(id_);
+      id_ = 0;
+    }
+  }
+
+ private:
+  GLuint id_ = 0;
+};
+
+namespace detail {
+inline void deleteBuffer(GLuint id) {
+  glDeleteBuffers(1, &id);
+}
+inline void deleteVertexArray(GLuint id) {
+  glDeleteVertexArrays(1, &id);
+}
+inline void deleteTexture(GLuint id) {
+  glDeleteTextures(1, &id);
+}
+inline void deleteRenderbuffer(GLuint id) {
+  glDeleteRenderbuffers(1, &id);
+}
+inline void deleteFramebuffer(GLuint id) {
+  glDeleteFramebuffers(1, &id);
+}
+inline void deleteProgram(GLuint id) {
+  glDeleteProgram(id);
+}
+inline void deleteShader(GLuint id) {
+  glDeleteShader(id);
+}
+}  // namespace detail
+
+using Buffer = GlObject<detail::deleteBuffer>;
+using VertexArray = GlObject<detail::deleteVertexArray>;
+using Texture = GlObject<detail::deleteTexture>;
+using Renderbuffer = GlObject<detail::deleteRenderbuffer>;
+using Framebuffer = GlObject<detail::deleteFramebuffer>;
+using Program = GlObject<detail::deleteProgram>;
+using Shader = GlObject<detail::deleteShader>;
+
+inline Buffer makeBuffer() {
+  GLuint id = 0;
+  glGenBuffers(1, &id);
+  return Buffer(id);
+}
+inline VertexArray makeVertexArray() {
+  GLuint id = 0;
+  glGenVertexArrays(1, &id);
+  return VertexArray(id);
+}
+inline Texture makeTexture() {
+  GLuint id = 0;
+  glGenTextures(1, &id);
+  return Texture(id);
+}
+inline Renderbuffer makeRenderbuffer() {
+  GLuint id = 0;
+  glGenRenderbuffers(1, &id);
+  return Renderbuffer(id);
+}
+inline Framebuffer makeFramebuffer() {
+  GLuint id = 0;
+  glGenFramebuffers(1, &id);
+  return Framebuffer(id);
+}
+
+}  // namespace rotviz::render

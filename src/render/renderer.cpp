@@ -1,0 +1,871 @@
+#include "rotviz/render/renderer.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "geometry.hpp"
+#include "gl_objects.hpp"
+#include "rotviz_render_embedded.hpp"
+#include "shader.hpp"
+#include "text.hpp"
+
+namespace rotviz::render {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+// Label glyphs are this fraction of the image height at fontScale 1.
+constexpr double kFontFraction = 0.034;
+// Feature edges: faces meeting at more than this angle get an outline.
+constexpr double kCreaseDeg = 30.0;
+constexpr Color kOutline{0.12f, 0.12f, 0.14f, 1.0f};
+
+// GL takes offsets into a bound buffer as pointers.
+const void* bufferOffset(std::size_t bytes) {
+  return reinterpret_cast<const void*>(bytes);  // NOLINT(performance-no-int-to-ptr)
+}
+
+Eigen::Matrix4f toFloat(const Eigen::Matrix4d& m) {
+  return m.cast<float>();
+}
+
+Eigen::Matrix4d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                       const Eigen::Vector3d& up) {
+  const Eigen::Vector3d f = (target - eye).normalized();
+  const Eigen::Vector3d s = f.cross(up).normalized();
+  const Eigen::Vector3d u = s.cross(f);
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+  view.block<1, 3>(0, 0) = s.transpose();
+  view.block<1, 3>(1, 0) = u.transpose();
+  view.block<1, 3>(2, 0) = -f.transpose();
+  view(0, 3) = -s.dot(eye);
+  view(1, 3) = -u.dot(eye);
+  view(2, 3) = f.dot(eye);
+  return view;
+}
+
+Eigen::Matrix4d perspective(double fovYRad, double aspect, double near, double far) {
+  const double f = 1.0 / std::tan(0.5 * fovYRad);
+  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+  p(0, 0) = f / aspect;
+  p(1, 1) = f;
+  p(2, 2) = (far + near) / (near - far);
+  p(2, 3) = 2.0 * far * near / (near - far);
+  p(3, 2) = -1.0;
+  return p;
+}
+
+Eigen::Matrix4d orthographic(double halfWidth, double halfHeight, double near, double far) {
+  Eigen::Matrix4d p = Eigen::Matrix4d::Identity();
+  p(0, 0) = 1.0 / halfWidth;
+  p(1, 1) = 1.0 / halfHeight;
+  p(2, 2) = -2.0 / (far - near);
+  p(2, 3) = -(far + near) / (far - near);
+  return p;
+}
+
+// The rotation taking +z to the unit vector d.
+Eigen::Matrix3d alignZ(const Eigen::Vector3d& d) {
+  const Result<VectorRotation> r = Orthogonal::fromVectors(Eigen::Vector3d::UnitZ(), d);
+  return r.ok() ? r->rotation.matrix() : Eigen::Matrix3d::Identity();
+}
+
+Eigen::Matrix4d placed(const Eigen::Vector3d& origin, const Eigen::Matrix3d& linear) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<3, 3>(0, 0) = linear;
+  m.block<3, 1>(0, 3) = origin;
+  return m;
+}
+
+struct HeadSize {
+  double length;
+  double radius;
+};
+
+// Arrow heads scale with the shaft, within limits set by the arrow's length.
+HeadSize headFor(double shaftRadius, double length) {
+  const double headLength = std::clamp(9.0 * shaftRadius, 0.06 * length, 0.3 * length);
+  return HeadSize{headLength, std::max(3.0 * shaftRadius, 0.28 * headLength)};
+}
+
+struct GpuMesh {
+  VertexArray vao;
+  Buffer vertices;
+  Buffer indices;
+  GLsizei indexCount = 0;
+  VertexArray edgeVao;
+  Buffer edgeIndices;
+  GLsizei edgeCount = 0;
+};
+
+GpuMesh upload(const std::vector<float>& interleaved, const std::vector<std::uint32_t>& indices,
+               const std::vector<std::uint32_t>& edges) {
+  GpuMesh mesh;
+  mesh.vao = makeVertexArray();
+  mesh.vertices = makeBuffer();
+  mesh.indices = makeBuffer();
+  glBindVertexArray(mesh.vao.id());
+  glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.id());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
+               interleaved.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        bufferOffset(3 * sizeof(float)));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.id());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+               GL_STATIC_DRAW);
+  mesh.indexCount = static_cast<GLsizei>(indices.size());
+  if (!edges.empty()) {
+    mesh.edgeVao = makeVertexArray();
+    mesh.edgeIndices = makeBuffer();
+    glBindVertexArray(mesh.edgeVao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.id());
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.edgeIndices.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(edges.size() * sizeof(std::uint32_t)), edges.data(),
+                 GL_STATIC_DRAW);
+    mesh.edgeCount = static_cast<GLsizei>(edges.size());
+  }
+  glBindVertexArray(0);
+  return mesh;
+}
+
+GpuMesh upload(const SurfaceMesh& mesh) {
+  return upload(mesh.vertices, mesh.indices, {});
+}
+
+GpuMesh upload(const MeshData& data) {
+  std::vector<float> interleaved;
+  interleaved.reserve(data.positions.size() * 6);
+  for (std::size_t i = 0; i < data.positions.size(); ++i) {
+    const Eigen::Vector3f& p = data.positions[i];
+    const Eigen::Vector3f& n = data.normals[i];
+    interleaved.insert(interleaved.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
+  }
+  return upload(interleaved, data.indices, featureEdges(data, kCreaseDeg));
+}
+
+struct MeshProgram {
+  Program program;
+  GLint modelView = -1;
+  GLint projection = -1;
+  GLint normalMatrix = -1;
+  GLint color = -1;
+  GLint specular = -1;
+};
+struct EdgeProgram {
+  Program program;
+  GLint modelView = -1;
+  GLint projection = -1;
+  GLint viewport = -1;
+  GLint width = -1;
+  GLint color = -1;
+};
+struct TextProgram {
+  Program program;
+  GLint viewport = -1;
+  GLint atlas = -1;
+  GLint color = -1;
+};
+
+void setColor(GLint location, const Color& c) {
+  glUniform4f(location, c.r, c.g, c.b, c.a);
+}
+
+// One surface to draw.
+struct DrawItem {
+  const GpuMesh* mesh;
+  Eigen::Matrix4d model;
+  Color color;
+  float specular;
+  bool outline;
+  bool xray = false;   // hidden parts are shown faintly (vectors, arcs: what the figure is about)
+  double depth = 0.0;  // view-space distance of its centre, for sorting translucent items
+};
+
+struct PlacedLabel {
+  const Label* label;
+  LaidOutLabel layout;
+  Eigen::Vector2d origin;  // pixel position of the baseline's left end
+  Eigen::Vector4d box;     // x, y, w, h
+};
+
+}  // namespace
+
+struct Renderer::State {
+  GlContext& context;
+  MeshProgram mesh;
+  EdgeProgram edge;
+  TextProgram text;
+  GpuMesh cylinder;
+  GpuMesh cone;
+  GpuMesh disc;
+  std::map<const MeshData*, std::pair<std::shared_ptr<const MeshData>, GpuMesh>> meshes;
+  // Framebuffers, kept while the size and sample count stay the same.
+  int fboWidth = 0;
+  int fboHeight = 0;
+  int fboSamples = 0;
+  Framebuffer msaa;
+  Renderbuffer msaaColor;
+  Renderbuffer msaaDepth;
+  Framebuffer resolved;
+  Renderbuffer resolvedColor;
+  Texture atlas;
+  VertexArray textVao;
+  Buffer textVertices;
+  std::vector<std::uint8_t> readback;  // reused: fresh pages are slow to touch
+
+  explicit State(GlContext& c) : context(c) {}
+
+  const GpuMesh& gpuMesh(const std::shared_ptr<const MeshData>& data) {
+    auto it = meshes.find(data.get());
+    if (it == meshes.end()) {
+      it = meshes.emplace(data.get(), std::make_pair(data, upload(*data))).first;
+    }
+    return it->second.second;
+  }
+
+  void ensureFramebuffers(int width, int height, int samples) {
+    if (width == fboWidth && height == fboHeight && samples == fboSamples) {
+      return;
+    }
+    msaa = makeFramebuffer();
+    msaaColor = makeRenderbuffer();
+    msaaDepth = makeRenderbuffer();
+    glBindRenderbuffer(GL_RENDERBUFFER, msaaColor.id());
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaaDepth.id());
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              msaaColor.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaaDepth.id());
+    resolved = makeFramebuffer();
+    resolvedColor = makeRenderbuffer();
+    glBindRenderbuffer(GL_RENDERBUFFER, resolvedColor.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolved.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              resolvedColor.id());
+    fboWidth = width;
+    fboHeight = height;
+    fboSamples = samples;
+  }
+};
+
+Renderer::Renderer(std::unique_ptr<State> state) : state_(std::move(state)) {}
+Renderer::~Renderer() = default;
+
+Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context) {
+  auto state = std::make_unique<State>(context);
+  const auto source = [](const char* file, std::string_view text) {
+    return ShaderSource{file, text};
+  };
+  Result<Program> mesh = buildProgram(source("shaders/mesh.vert", embedded::meshVert()), {},
+                                      source("shaders/mesh.frag", embedded::meshFrag()));
+  if (!mesh) {
+    return mesh.error();
+  }
+  Result<Program> edge = buildProgram(source("shaders/edge.vert", embedded::edgeVert()),
+                                      source("shaders/edge.geom", embedded::edgeGeom()),
+                                      source("shaders/edge.frag", embedded::edgeFrag()));
+  if (!edge) {
+    return edge.error();
+  }
+  Result<Program> text = buildProgram(source("shaders/text.vert", embedded::textVert()), {},
+                                      source("shaders/text.frag", embedded::textFrag()));
+  if (!text) {
+    return text.error();
+  }
+  State& s = *state;
+  s.mesh.program = std::move(mesh).value();
+  const GLuint m = s.mesh.program.id();
+  s.mesh.modelView = glGetUniformLocation(m, "uModelView");
+  s.mesh.projection = glGetUniformLocation(m, "uProjection");
+  s.mesh.normalMatrix = glGetUniformLocation(m, "uNormalMatrix");
+  s.mesh.color = glGetUniformLocation(m, "uColor");
+  s.mesh.specular = glGetUniformLocation(m, "uSpecular");
+  s.edge.program = std::move(edge).value();
+  const GLuint e = s.edge.program.id();
+  s.edge.modelView = glGetUniformLocation(e, "uModelView");
+  s.edge.projection = glGetUniformLocation(e, "uProjection");
+  s.edge.viewport = glGetUniformLocation(e, "uViewportPx");
+  s.edge.width = glGetUniformLocation(e, "uWidthPx");
+  s.edge.color = glGetUniformLocation(e, "uColor");
+  s.text.program = std::move(text).value();
+  const GLuint t = s.text.program.id();
+  s.text.viewport = glGetUniformLocation(t, "uViewportPx");
+  s.text.atlas = glGetUniformLocation(t, "uAtlas");
+  s.text.color = glGetUniformLocation(t, "uColor");
+  s.cylinder = upload(unitCylinder(40));
+  s.cone = upload(unitCone(40));
+  s.disc = upload(unitDisc(96));
+  s.textVao = makeVertexArray();
+  s.textVertices = makeBuffer();
+  glBindVertexArray(s.textVao.id());
+  glBindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
+                        bufferOffset(2 * sizeof(float)));
+  glBindVertexArray(0);
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR) {
+    return Error{"OpenGL error " + std::to_string(error) + " while setting up the renderer"};
+  }
+  return std::unique_ptr<Renderer>(new Renderer(std::move(state)));
+}
+
+namespace {
+
+// Where a label goes: beside its anchor, on the side away from `awayFrom`, kept inside the image.
+PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
+                       const Eigen::Vector2d& anchor, const Eigen::Vector2d& away, double fontPx,
+                       double width, double height, double extraGap = 0.0, double turnRad = 0.0) {
+  Eigen::Vector2d u = anchor - away;
+  u = u.norm() < 1.0 ? Eigen::Vector2d(1.0, -1.0).normalized() : Eigen::Vector2d(u.normalized());
+  u = Eigen::Rotation2Dd(turnRad) * u;
+  const double w = layout.right - layout.left;
+  const double h = layout.bottom - layout.top;
+  const double gap = 0.35 * fontPx + extraGap;
+  const Eigen::Vector2d center =
+      anchor + u * (gap + 0.5 * (std::abs(u.x()) * w + std::abs(u.y()) * h));
+  double x0 = center.x() - 0.5 * w;
+  double y0 = center.y() - 0.5 * h;
+  const double pad = 0.25 * fontPx;
+  x0 = std::clamp(x0, pad, std::max(pad, width - pad - w));
+  y0 = std::clamp(y0, pad, std::max(pad, height - pad - h));
+  PlacedLabel placed{&label, layout, Eigen::Vector2d(x0 - layout.left, y0 - layout.top),
+                     Eigen::Vector4d(x0, y0, w, h)};
+  return placed;
+}
+
+struct Framing {
+  Eigen::Matrix4d view;
+  Eigen::Matrix4d projection;
+};
+
+Eigen::Vector3d projectNdc(const Framing& f, const Eigen::Vector3d& p, double* w = nullptr) {
+  const Eigen::Vector4d clip = f.projection * f.view * p.homogeneous();
+  if (w != nullptr) {
+    *w = clip.w();
+  }
+  return clip.head<3>() / clip.w();
+}
+
+Eigen::Vector2d toPixel(const Eigen::Vector3d& ndc, int width, int height) {
+  return Eigen::Vector2d((ndc.x() + 1.0) * 0.5 * width, (1.0 - ndc.y()) * 0.5 * height);
+}
+
+}  // namespace
+
+Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions& options) {
+  State& s = *state_;
+  const int maxSize = s.context.maxImageSize();
+  if (options.width < 1 || options.height < 1 || options.width > maxSize ||
+      options.height > maxSize) {
+    return Error{"image size " + std::to_string(options.width) + "x" +
+                 std::to_string(options.height) + " is outside 1.." + std::to_string(maxSize) +
+                 " per side (the " + s.context.backend() + " context's limit)"};
+  }
+  if (static_cast<long long>(options.width) * options.height > kMaxImagePixels) {
+    return Error{"image size " + std::to_string(options.width) + "x" +
+                 std::to_string(options.height) + " exceeds the limit of " +
+                 std::to_string(kMaxImagePixels) + " pixels"};
+  }
+  if (options.samples < 1 || options.samples > kMaxSamples) {
+    return Error{"samples must be between 1 and " + std::to_string(kMaxSamples) + ", got " +
+                 std::to_string(options.samples)};
+  }
+  const int width = options.width;
+  const int height = options.height;
+  const double aspect = static_cast<double>(width) / height;
+  // MSAA up to what the context has; supersampling on top for more samples.
+  const int msaa = std::min(options.samples, s.context.maxSamples());
+  int supersample = 1;
+  while (supersample * supersample * msaa < options.samples &&
+         (supersample + 1) * std::max(width, height) <= maxSize &&
+         static_cast<long long>(width) * height * (supersample + 1) * (supersample + 1) <=
+             kMaxImagePixels) {
+    ++supersample;
+  }
+
+  // Labels: glyphs and their boxes in output pixels.
+  const double fontPx = kFontFraction * height * options.fontScale;
+  std::vector<std::string> texts;
+  for (const Label& label : figure.labels) {
+    texts.push_back(label.text);
+  }
+  Result<TextAtlas> atlas = TextAtlas::build(texts, static_cast<float>(fontPx * supersample));
+  if (!atlas) {
+    return atlas.error();
+  }
+  std::vector<LaidOutLabel> layouts;
+  for (const Label& label : figure.labels) {
+    LaidOutLabel layout = atlas->layout(label.text);
+    // Glyphs were packed at the supersampled size; boxes are kept in output pixels.
+    const auto scale = static_cast<float>(1.0 / supersample);
+    layout.left *= scale;
+    layout.right *= scale;
+    layout.top *= scale;
+    layout.bottom *= scale;
+    for (GlyphQuad& q : layout.quads) {
+      q.x0 *= scale;
+      q.x1 *= scale;
+      q.y0 *= scale;
+      q.y1 *= scale;
+    }
+    layouts.push_back(std::move(layout));
+  }
+
+  // Everything the framing must keep in view.
+  std::vector<Eigen::Vector3d> points;
+  for (const Arrow& a : figure.arrows) {
+    points.push_back(a.from);
+    points.push_back(a.to);
+  }
+  for (const Arc& arc : figure.arcs) {
+    for (int k = 0; k <= 16; ++k) {
+      points.emplace_back(arc.center + rodrigues(1, arc.axis, arc.angleRad * k / 16.0) *
+                                           (arc.start - arc.center));
+    }
+  }
+  for (const MeshInstance& m : figure.meshes) {
+    const Eigen::AlignedBox3f box = m.mesh->bounds();
+    for (int corner = 0; corner < 8; ++corner) {
+      points.push_back(
+          m.transform *
+          box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner)).cast<double>());
+    }
+  }
+  for (const Disc& d : figure.discs) {
+    const Eigen::Matrix3d frame = alignZ(d.normal);
+    for (int k = 0; k < 16; ++k) {
+      const double a = 2.0 * kPi * k / 16.0;
+      points.emplace_back(d.center +
+                          d.radius * (frame * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0)));
+    }
+  }
+  for (const Label& l : figure.labels) {
+    points.push_back(l.anchor);
+  }
+  if (points.empty()) {
+    points.emplace_back(Eigen::Vector3d::Zero());
+  }
+  Eigen::AlignedBox3d bounds;
+  for (const Eigen::Vector3d& p : points) {
+    bounds.extend(p);
+  }
+  double radius = 1e-9;
+  for (const Eigen::Vector3d& p : points) {
+    radius = std::max(radius, (p - bounds.center()).norm());
+  }
+
+  // The camera: direction from azimuth and elevation, z up; distance (or orthographic size)
+  // and target adjusted until the projected figure and its labels fill the image less the
+  // margin, centred.
+  const double az = options.camera.azimuthDeg * kPi / 180.0;
+  const double el = std::clamp(options.camera.elevationDeg, -89.9, 89.9) * kPi / 180.0;
+  const Eigen::Vector3d direction(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                  std::sin(el));
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const double fovY = options.camera.fovYDeg * kPi / 180.0;
+  const double tanHalf = std::tan(0.5 * fovY);
+  Eigen::Vector3d target = bounds.center();
+  double distance = 1.3 * radius / std::sin(0.5 * fovY) / std::min(1.0, aspect);
+  double halfHeight = 1.1 * radius / std::min(1.0, aspect);
+  const auto frame = [&]() {
+    Framing f;
+    f.view = lookAt(target + distance * direction, target, up);
+    double nearest = INFINITY;
+    double farthest = 0.0;
+    for (const Eigen::Vector3d& p : points) {
+      const double depth = -(f.view * p.homogeneous()).z();
+      nearest = std::min(nearest, depth);
+      farthest = std::max(farthest, depth);
+    }
+    const double near = std::max(1e-3 * distance, 0.5 * nearest);
+    const double far = std::max(farthest * 1.5, near * 2.0) + radius;
+    f.projection = options.camera.orthographic
+                       ? orthographic(halfHeight * aspect, halfHeight, near, far)
+                       : perspective(fovY, aspect, near, far);
+    return f;
+  };
+  // Labels in order; one that would overlap an earlier one moves further out along its own
+  // direction, a step at a time.
+  const auto placeAll = [&](const Framing& f) {
+    std::vector<PlacedLabel> placed;
+    const auto overlaps = [&](const Eigen::Vector4d& box) {
+      for (const PlacedLabel& other : placed) {
+        const Eigen::Vector4d& o = other.box;
+        const double pad = 0.3 * fontPx;  // keep neighbouring labels visibly apart
+        if (box[0] < o[0] + o[2] + pad && o[0] < box[0] + box[2] + pad &&
+            box[1] < o[1] + o[3] + pad && o[1] < box[1] + box[3] + pad) {
+          return true;
+        }
+      }
+      return false;
+    };
+    for (std::size_t i = 0; i < figure.labels.size(); ++i) {
+      const Label& label = figure.labels[i];
+      const Eigen::Vector2d anchor = toPixel(projectNdc(f, label.anchor), width, height);
+      const Eigen::Vector2d away = toPixel(projectNdc(f, label.awayFrom), width, height);
+      // Its own direction first, further out step by step; then directions turned away from it.
+      PlacedLabel candidate = placeLabel(label, layouts[i], anchor, away, fontPx, width, height);
+      const PlacedLabel preferred = candidate;
+      bool found = !overlaps(candidate.box);
+      for (const double turnDeg : {0.0, 35.0, -35.0, 70.0, -70.0, 110.0, -110.0, 180.0}) {
+        for (int step = 0; step <= 6 && !found; ++step) {
+          candidate = placeLabel(label, layouts[i], anchor, away, fontPx, width, height,
+                                 0.35 * fontPx * step, turnDeg * kPi / 180.0);
+          found = !overlaps(candidate.box);
+        }
+      }
+      if (!found) {
+        candidate = preferred;
+      }
+      placed.push_back(candidate);
+    }
+    return placed;
+  };
+  const double fill = 1.0 - options.margin;
+  Framing framing = frame();
+  for (int iteration = 0; iteration < 40; ++iteration) {
+    Eigen::AlignedBox2d ndc;
+    for (const Eigen::Vector3d& p : points) {
+      ndc.extend(projectNdc(framing, p).head<2>());
+    }
+    // Labels unclamped, so that the framing makes room for them.
+    for (std::size_t i = 0; i < figure.labels.size(); ++i) {
+      const Label& label = figure.labels[i];
+      const PlacedLabel placed =
+          placeLabel(label, layouts[i], toPixel(projectNdc(framing, label.anchor), width, height),
+                     toPixel(projectNdc(framing, label.awayFrom), width, height), fontPx, 1e9, 1e9);
+      Eigen::Vector2d a = toPixel(projectNdc(framing, label.anchor), width, height);
+      Eigen::Vector2d u = a - toPixel(projectNdc(framing, label.awayFrom), width, height);
+      u = u.norm() < 1.0 ? Eigen::Vector2d(1.0, -1.0).normalized()
+                         : Eigen::Vector2d(u.normalized());
+      const double w = placed.box[2];
+      const double h = placed.box[3];
+      const Eigen::Vector2d c =
+          a + u * (0.35 * fontPx + 0.5 * (std::abs(u.x()) * w + std::abs(u.y()) * h));
+      for (const double sx : {-0.5, 0.5}) {
+        for (const double sy : {-0.5, 0.5}) {
+          const Eigen::Vector2d corner = c + Eigen::Vector2d(sx * w, sy * h);
+          ndc.extend(
+              Eigen::Vector2d(2.0 * corner.x() / width - 1.0, 1.0 - 2.0 * corner.y() / height));
+        }
+      }
+    }
+    const Eigen::Vector2d center = ndc.center();
+    const double need = std::max(ndc.sizes().x(), ndc.sizes().y()) * 0.5 / fill;
+    if (center.norm() < 1e-5 && std::abs(need - 1.0) < 1e-5) {
+      break;
+    }
+    const Eigen::Matrix3d axes = framing.view.block<3, 3>(0, 0);
+    const double halfH = options.camera.orthographic ? halfHeight : distance * tanHalf;
+    target += axes.row(0).transpose() * center.x() * halfH * aspect +
+              axes.row(1).transpose() * center.y() * halfH;
+    if (options.camera.orthographic) {
+      halfHeight *= need;
+    } else {
+      distance = std::max(distance * need, 1.05 * radius + 1e-9);
+    }
+    framing = frame();
+  }
+  const std::vector<PlacedLabel> labels = placeAll(framing);
+
+  // What to draw.
+  std::vector<DrawItem> items;
+  std::vector<GpuMesh> arcMeshes;
+  arcMeshes.reserve(figure.arcs.size());
+  const auto addArrow = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to, double r,
+                            bool head, const Color& color) {
+    const Eigen::Vector3d d = to - from;
+    const double length = d.norm();
+    if (length <= 0.0) {
+      return;
+    }
+    const Eigen::Matrix3d rotation = alignZ(d / length);
+    const HeadSize size = headFor(r, length);
+    const double shaft = head ? length - 0.9 * size.length : length;
+    items.push_back({&s.cylinder,
+                     placed(from, rotation * Eigen::Vector3d(r, r, shaft).asDiagonal()), color,
+                     0.25f, false, true});
+    if (head) {
+      items.push_back(
+          {&s.cone,
+           placed(from + d / length * (length - size.length),
+                  rotation * Eigen::Vector3d(size.radius, size.radius, size.length).asDiagonal()),
+           color, 0.25f, false, true});
+    }
+  };
+  for (const Arrow& a : figure.arrows) {
+    addArrow(a.from, a.to, a.shaftRadius, a.head, a.color);
+  }
+  for (const Arc& arc : figure.arcs) {
+    const double arcRadius = (arc.start - arc.center).norm();
+    const HeadSize size = headFor(arc.tubeRadius, arc.angleRad * arcRadius);
+    const double stopAngle = arc.head ? arc.angleRad - size.length / arcRadius : arc.angleRad;
+    const int samples = std::max(8, static_cast<int>(std::ceil(stopAngle / kPi * 128.0)));
+    std::vector<Eigen::Vector3d> path;
+    for (int k = 0; k <= samples; ++k) {
+      path.emplace_back(arc.center +
+                        rodrigues(1, arc.axis, stopAngle * k / samples) * (arc.start - arc.center));
+    }
+    arcMeshes.push_back(upload(tube(path, arc.tubeRadius, 16)));
+    items.push_back({&arcMeshes.back(), Eigen::Matrix4d::Identity(), arc.color, 0.2f, false, true});
+    if (arc.head) {
+      const Eigen::Vector3d end =
+          arc.center + rodrigues(1, arc.axis, arc.angleRad) * (arc.start - arc.center);
+      const Eigen::Vector3d base = path.back();
+      const Eigen::Vector3d d = (end - base).normalized();
+      items.push_back(
+          {&s.cone,
+           placed(base,
+                  alignZ(d) *
+                      Eigen::Vector3d(size.radius, size.radius, (end - base).norm()).asDiagonal()),
+           arc.color, 0.2f, false, true});
+    }
+  }
+  for (const MeshInstance& m : figure.meshes) {
+    items.push_back({&s.gpuMesh(m.mesh), m.transform.matrix(), m.color, 0.35f, m.outline});
+  }
+  for (const Disc& d : figure.discs) {
+    items.push_back({&s.disc, placed(d.center, alignZ(d.normal) * d.radius), d.color, 0.0f, false});
+  }
+  for (DrawItem& item : items) {
+    item.depth = -(framing.view * item.model.col(3)).z();
+  }
+
+  // Draw.
+  const int fboWidth = width * supersample;
+  const int fboHeight = height * supersample;
+  s.ensureFramebuffers(fboWidth, fboHeight, msaa);
+  glBindFramebuffer(GL_FRAMEBUFFER, s.msaa.id());
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    return Error{"the " + s.context.backend() + " context cannot make a " +
+                 std::to_string(fboWidth) + "x" + std::to_string(fboHeight) + " framebuffer with " +
+                 std::to_string(msaa) + " samples"};
+  }
+  glViewport(0, 0, fboWidth, fboHeight);
+  const Color& bg = options.background;
+  glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);  // premultiplied
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_MULTISAMPLE);
+  glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+  const Eigen::Matrix4f projection = toFloat(framing.projection);
+  const auto drawSurface = [&](const DrawItem& item) {
+    const Eigen::Matrix4d modelView = framing.view * item.model;
+    const Eigen::Matrix3f normalMatrix =
+        modelView.block<3, 3>(0, 0).inverse().transpose().cast<float>();
+    const Eigen::Matrix4f mv = toFloat(modelView);
+    glUniformMatrix4fv(s.mesh.modelView, 1, GL_FALSE, mv.data());
+    glUniformMatrix3fv(s.mesh.normalMatrix, 1, GL_FALSE, normalMatrix.data());
+    setColor(s.mesh.color, item.color);
+    glUniform1f(s.mesh.specular, item.specular);
+    // A mirrored model matrix reverses the winding: keep front faces front.
+    glFrontFace(item.model.block<3, 3>(0, 0).determinant() < 0.0 ? GL_CW : GL_CCW);
+    glBindVertexArray(item.mesh->vao.id());
+    glDrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+  };
+  const auto drawEdges = [&](const DrawItem& item) {
+    if (!item.outline || item.mesh->edgeCount == 0) {
+      return;
+    }
+    const Eigen::Matrix4f mv = toFloat(framing.view * item.model);
+    glUniformMatrix4fv(s.edge.modelView, 1, GL_FALSE, mv.data());
+    Color ink = kOutline;
+    ink.a = item.color.a < 1.0f ? 0.45f : 1.0f;
+    setColor(s.edge.color, ink);
+    glBindVertexArray(item.mesh->edgeVao.id());
+    glDrawElements(GL_LINES, item.mesh->edgeCount, GL_UNSIGNED_INT, nullptr);
+  };
+  std::vector<const DrawItem*> opaque;
+  std::vector<const DrawItem*> translucent;
+  for (const DrawItem& item : items) {
+    (item.color.a < 1.0f ? translucent : opaque).push_back(&item);
+  }
+  std::stable_sort(translucent.begin(), translucent.end(),
+                   [](const DrawItem* a, const DrawItem* b) { return a->depth > b->depth; });
+  const auto useEdgeProgram = [&]() {
+    glUseProgram(s.edge.program.id());
+    glUniformMatrix4fv(s.edge.projection, 1, GL_FALSE, projection.data());
+    glUniform2f(s.edge.viewport, static_cast<float>(fboWidth), static_cast<float>(fboHeight));
+    glUniform1f(s.edge.width,
+                static_cast<float>(options.outlinePx * height / 1200.0 * supersample));
+  };
+
+  // Pass 1: opaque surfaces, pushed back a little so that outlines on them win the depth test.
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.0f, 1.0f);
+  glUseProgram(s.mesh.program.id());
+  glUniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
+  for (const DrawItem* item : opaque) {
+    drawSurface(*item);
+  }
+  // Pass 2: outlines of opaque meshes.
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  useEdgeProgram();
+  for (const DrawItem* item : opaque) {
+    drawEdges(*item);
+  }
+  // Pass 2b: the parts of vectors and arcs hidden behind opaque bodies, faint (a technical
+  // illustration's hidden lines): drawn where something nearer already is.
+  glEnable(GL_BLEND);
+  glDepthMask(GL_FALSE);
+  glDepthFunc(GL_GREATER);
+  glUseProgram(s.mesh.program.id());
+  glUniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
+  for (const DrawItem* item : opaque) {
+    if (item->xray) {
+      DrawItem ghost = *item;
+      ghost.color.a = 0.28f;
+      ghost.specular = 0.0f;
+      drawSurface(ghost);
+    }
+  }
+  glDepthFunc(GL_LEQUAL);
+  // Pass 3: translucent surfaces back to front, without writing depth; each body's back
+  // faces before its front faces.
+  glEnable(GL_BLEND);
+  glDepthMask(GL_FALSE);
+  glUseProgram(s.mesh.program.id());
+  glUniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
+  glEnable(GL_CULL_FACE);
+  for (const DrawItem* item : translucent) {
+    glCullFace(GL_FRONT);
+    drawSurface(*item);
+    glCullFace(GL_BACK);
+    drawSurface(*item);
+  }
+  glDisable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
+  useEdgeProgram();
+  for (const DrawItem* item : translucent) {
+    drawEdges(*item);
+  }
+  // Pass 4: labels on top, facing the camera.
+  glDisable(GL_DEPTH_TEST);
+  if (!labels.empty()) {
+    if (!s.atlas) {
+      s.atlas = makeTexture();
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, s.atlas.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas->width(), atlas->height(), 0, GL_RED,
+                 GL_UNSIGNED_BYTE, atlas->pixels().data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glUseProgram(s.text.program.id());
+    glUniform2f(s.text.viewport, static_cast<float>(fboWidth), static_cast<float>(fboHeight));
+    glUniform1i(s.text.atlas, 0);
+    glBindVertexArray(s.textVao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
+    for (const PlacedLabel& placedLabel : labels) {
+      std::vector<float> vertices;
+      const auto ss = static_cast<float>(supersample);
+      // Snap the origin to the pixel grid of the supersampled buffer: crisp, repeatable glyphs.
+      const float ox = std::round(static_cast<float>(placedLabel.origin.x()) * ss);
+      const float oy = std::round(static_cast<float>(placedLabel.origin.y()) * ss);
+      for (const GlyphQuad& q : placedLabel.layout.quads) {
+        const float x0 = ox + q.x0 * ss;
+        const float x1 = ox + q.x1 * ss;
+        const float y0 = oy + q.y0 * ss;
+        const float y1 = oy + q.y1 * ss;
+        vertices.insert(vertices.end(),
+                        {x0, y0, q.s0, q.t0, x1, y0, q.s1, q.t0, x1, y1, q.s1, q.t1,
+                         x0, y0, q.s0, q.t0, x1, y1, q.s1, q.t1, x0, y1, q.s0, q.t1});
+      }
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                   vertices.data(), GL_STREAM_DRAW);
+      setColor(s.text.color, placedLabel.label->color);
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / 4));
+    }
+  }
+  glBindVertexArray(0);
+
+  // Resolve the samples and read back.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolved.id());
+  glBlitFramebuffer(0, 0, fboWidth, fboHeight, 0, 0, fboWidth, fboHeight, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  s.readback.resize(static_cast<std::size_t>(fboWidth) * fboHeight * 4);
+  glReadPixels(0, 0, fboWidth, fboHeight, GL_RGBA, GL_UNSIGNED_BYTE, s.readback.data());
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR) {
+    return Error{"OpenGL error " + std::to_string(error) + " while rendering"};
+  }
+
+  // Rows top-down, supersamples averaged (premultiplied, so edges blend right), then straight
+  // alpha: colour divided by coverage, so a transparent background has no dark fringe.
+  RenderedImage out;
+  out.image = image::Image(width, height);
+  const int ss = supersample;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      unsigned sum[4] = {0, 0, 0, 0};
+      for (int dy = 0; dy < ss; ++dy) {
+        const std::size_t row = static_cast<std::size_t>(fboHeight - 1 - (y * ss + dy));
+        const std::uint8_t* p =
+            s.readback.data() + (row * fboWidth + static_cast<std::size_t>(x * ss)) * 4;
+        for (int dx = 0; dx < ss; ++dx) {
+          for (int c = 0; c < 4; ++c) {
+            sum[c] += p[dx * 4 + c];
+          }
+        }
+      }
+      const unsigned n = static_cast<unsigned>(ss * ss);
+      const unsigned alpha = (sum[3] + n / 2) / n;
+      std::uint8_t* q = out.image.pixel(x, y);
+      q[3] = static_cast<std::uint8_t>(alpha);
+      for (int c = 0; c < 3; ++c) {
+        const unsigned value = sum[3] == 0 ? 0 : (sum[c] * 255 + sum[3] / 2) / sum[3];
+        q[c] = static_cast<std::uint8_t>(std::min(255u, value));
+      }
+    }
+  }
+
+  out.view = framing.view;
+  out.projection = framing.projection;
+  const auto anchorAt = [&](const Eigen::Vector3d& world) {
+    double w = 0.0;
+    const Eigen::Vector3d ndc = projectNdc(framing, world, &w);
+    const Eigen::Vector2d pixel = toPixel(ndc, width, height);
+    const bool visible = w > 0.0 && pixel.x() >= 0.0 && pixel.x() <= width && pixel.y() >= 0.0 &&
+                         pixel.y() <= height;
+    return Anchor{world, pixel, visible, std::nullopt};
+  };
+  for (const auto& [name, world] : figure.anchors) {
+    out.anchors[name] = anchorAt(world);
+  }
+  for (const PlacedLabel& placedLabel : labels) {
+    Anchor anchor = anchorAt(placedLabel.label->anchor);
+    anchor.textBox = placedLabel.box;
+    out.anchors[placedLabel.label->name] = anchor;
+  }
+  return out;
+}
+
+}  // namespace rotviz::render

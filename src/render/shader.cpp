@@ -1,0 +1,81 @@
+#include "shader.hpp"
+
+#include <vector>
+
+namespace rotviz::render {
+namespace {
+
+std::string infoLog(GLuint object, bool isProgram) {
+  GLint length = 0;
+  if (isProgram) {
+    glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+  } else {
+    glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  }
+  std::vector<char> log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+  if (isProgram) {
+    glGetProgramInfoLog(object, length, nullptr, log.data());
+  } else {
+    glGetShaderInfoLog(object, length, nullptr, log.data());
+  }
+  std::string text(log.data());
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) {
+    text.pop_back();
+  }
+  for (char& c : text) {
+    c = c == '\n' ? ' ' : c;  // one line
+  }
+  return text;
+}
+
+Result<Shader> compile(GLenum stage, const ShaderSource& source) {
+  Shader shader(glCreateShader(stage));
+  const GLchar* text = source.text.data();
+  const auto length = static_cast<GLint>(source.text.size());
+  glShaderSource(shader.id(), 1, &text, &length);
+  glCompileShader(shader.id());
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    return Error{std::string(source.file) + ": compile error: " + infoLog(shader.id(), false)};
+  }
+  return shader;
+}
+
+}  // namespace
+
+Result<Program> buildProgram(const ShaderSource& vertex, const ShaderSource& geometry,
+                             const ShaderSource& fragment) {
+  Result<Shader> vs = compile(GL_VERTEX_SHADER, vertex);
+  if (!vs) {
+    return vs.error();
+  }
+  Shader gs;
+  if (!geometry.text.empty()) {
+    Result<Shader> compiled = compile(GL_GEOMETRY_SHADER, geometry);
+    if (!compiled) {
+      return compiled.error();
+    }
+    gs = std::move(compiled).value();
+  }
+  Result<Shader> fs = compile(GL_FRAGMENT_SHADER, fragment);
+  if (!fs) {
+    return fs.error();
+  }
+  Program program(glCreateProgram());
+  glAttachShader(program.id(), vs->id());
+  if (gs) {
+    glAttachShader(program.id(), gs.id());
+  }
+  glAttachShader(program.id(), fs->id());
+  glLinkProgram(program.id());
+  GLint ok = GL_FALSE;
+  glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    return Error{std::string(vertex.file) + " + " + std::string(fragment.file) +
+                 ": link error: " + infoLog(program.id(), true)};
+  }
+  return program;
+}
+
+}  // namespace rotviz::render

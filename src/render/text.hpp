@@ -1,0 +1,64 @@
+// Label text with stb_truetype: a small markup (subscripts, superscripts, Greek letters), a
+// glyph atlas packed for the labels at hand, and the layout of each label in pixels. Private
+// to rotviz::render.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rotviz/core/result.hpp"
+
+namespace rotviz::render {
+
+// One glyph quad in pixels relative to the label's origin (the left end of its baseline; y
+// grows downwards), with its atlas texture coordinates.
+struct GlyphQuad {
+  float x0, y0, x1, y1;
+  float s0, t0, s1, t1;
+};
+
+struct LaidOutLabel {
+  std::vector<GlyphQuad> quads;
+  // The box the label occupies, relative to its origin: from the font's ascent to its descent
+  // (so labels of one size have one height), and from 0 to the advance.
+  float left = 0, top = 0, right = 0, bottom = 0;
+};
+
+// A character of parsed markup.
+struct StyledChar {
+  std::uint32_t codepoint;
+  bool italic;
+  int level;  // 0 baseline, −1 subscript, +1 superscript
+};
+
+// `v_i`, `v_{ab}`, `x^2`, `\theta`, `\deg`, … (see rotviz::Label). Single letters (Latin or
+// Greek) are italic, as variables; words, digits and signs upright.
+std::vector<StyledChar> parseMarkup(const std::string& text);
+
+class TextAtlas {
+ public:
+  // Packs the glyphs the given label texts need at `pixelHeight` (and 0.7× for scripts).
+  static Result<TextAtlas> build(const std::vector<std::string>& texts, float pixelHeight);
+
+  [[nodiscard]] LaidOutLabel layout(const std::string& text) const;
+  [[nodiscard]] const std::vector<std::uint8_t>& pixels() const { return pixels_; }
+  [[nodiscard]] int width() const { return width_; }
+  [[nodiscard]] int height() const { return height_; }
+
+ private:
+  struct Face;  // one font at one size, with its packed glyphs
+  std::vector<Face> faces_;
+  std::vector<std::uint8_t> pixels_;
+  int width_ = 0;
+  int height_ = 0;
+  float pixelHeight_ = 0;
+
+ public:
+  TextAtlas();
+  ~TextAtlas();
+  TextAtlas(TextAtlas&&) noexcept;
+  TextAtlas& operator=(TextAtlas&&) noexcept;
+};
+
+}  // namespace rotviz::render

@@ -1,0 +1,109 @@
+// rotviz::Figure — what a picture of a rotation shows, as a plain value: arrows, arcs, meshes,
+// discs and labels in world coordinates (z up), plus the named anchors the manifest reports.
+// Built from a rotation by buildRotationFigure (or in code); drawn by rotviz::render. It can be
+// built, inspected and tested without a GL context.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rotviz/core/result.hpp"
+#include "rotviz/scene/mesh.hpp"
+#include "rotviz/scene/rotation_spec.hpp"
+
+namespace rotviz {
+
+// Straight (not premultiplied) RGBA, each in [0, 1].
+struct Color {
+  float r = 0.0f;
+  float g = 0.0f;
+  float b = 0.0f;
+  float a = 1.0f;
+};
+
+// "#RRGGBB", "#RRGGBBAA", or a name (white, black, red, green, blue, gray, orange, …).
+Result<Color> parseColor(std::string_view text);
+
+// An arrow from `from` to `to`: a cylindrical shaft and a cone head. Radii are in world units.
+struct Arrow {
+  Eigen::Vector3d from = Eigen::Vector3d::Zero();
+  Eigen::Vector3d to = Eigen::Vector3d::UnitX();
+  Color color;
+  double shaftRadius = 0.012;
+  bool head = true;
+};
+
+// The arc of a point's path about an axis: from `start` (a point) by angleRad about the unit
+// `axis` through `center`, as a tube, with an arrowhead at the end.
+struct Arc {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d start = Eigen::Vector3d::UnitX();
+  double angleRad = 0.0;
+  Color color;
+  double tubeRadius = 0.008;
+  bool head = true;
+};
+
+struct MeshInstance {
+  std::shared_ptr<const MeshData> mesh;
+  Eigen::Affine3d transform = Eigen::Affine3d::Identity();  // may be improper
+  Color color;
+  bool outline = true;  // dark feature edges, technical-illustration style
+};
+
+// A flat disc (the mirror plane of an improper transformation).
+struct Disc {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double radius = 1.0;
+  Color color;
+};
+
+// A text label by a 3D anchor. The text uses a small markup: `v_i` or `v_{ab}` subscripts,
+// `x^2` superscripts, `\theta`, `\sigma`, `\lambda`, `\pi` and `\deg` (°); single Latin letters
+// and Greek ones are set in italic, as mathematical variables.
+struct Label {
+  std::string name;  // the anchor name in the manifest ("label:v_i")
+  std::string text;
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
+  // The label is placed beside the anchor, on the side away from this point (the arrow's tail,
+  // the arc's centre) as seen on screen, so that it does not cover what it names.
+  Eigen::Vector3d awayFrom = Eigen::Vector3d::Zero();
+  Color color{0.1f, 0.1f, 0.1f, 1.0f};
+};
+
+struct Figure {
+  std::vector<Arrow> arrows;
+  std::vector<Arc> arcs;
+  std::vector<MeshInstance> meshes;
+  std::vector<Disc> discs;
+  std::vector<Label> labels;
+  // World positions the manifest reports: origin, vi_tip, vf_tip, axis_tip, …
+  std::map<std::string, Eigen::Vector3d> anchors;
+};
+
+struct FigureOptions {
+  std::optional<Eigen::Vector3d> vector;  // v_i when the rotation is not from/to
+  std::shared_ptr<const MeshData> mesh;   // the body; null with `showMesh` = no body
+  bool showMesh = true;
+  bool showLabels = true;
+};
+
+// The figure of DESIGN.md for a rotation (a composition draws its result, each factor's axis
+// faint): coordinate axes, v_i and v_f = T v_i, the axis n (p), the swept arc with its angle
+// label, the body before (translucent) and after (solid); for σ = −1 the mirror plane and a
+// frame triad on the body, whose handedness shows the mirror.
+Figure buildRotationFigure(const Composition& rotation, const FigureOptions& options);
+
+// v_i for a rotation not given by --from/--to: `requested`, else (1, −1, 1)/√3, or a unit
+// vector perpendicular to the axis when that one lies within 10° of it.
+Eigen::Vector3d figureVector(const Composition& rotation,
+                             const std::optional<Eigen::Vector3d>& requested);
+
+}  // namespace rotviz

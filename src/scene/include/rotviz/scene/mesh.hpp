@@ -1,0 +1,45 @@
+// Meshes as plain CPU data, loaded with assimp from any format it reads (OBJ, PLY, STL, glTF,
+// …). Only the scene library sees assimp; the renderer takes MeshData.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rotviz/core/result.hpp"
+
+namespace rotviz {
+
+// Limits checked before the mesh is used (and the file size before it is read).
+inline constexpr std::size_t kMaxMeshTriangles = 5'000'000;
+inline constexpr std::uintmax_t kMaxMeshFileBytes = 512ull << 20;
+
+struct MeshData {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Eigen::Vector3f> normals;  // per vertex; smooth below a 30° crease, else split
+  std::vector<std::uint32_t> indices;    // triangles, counter-clockwise seen from outside
+  std::string source;                    // the file it came from, for messages
+
+  [[nodiscard]] std::size_t triangleCount() const { return indices.size() / 3; }
+  // The axis-aligned box of the positions.
+  [[nodiscard]] Eigen::AlignedBox3f bounds() const;
+};
+
+// Loads every mesh of the file into one MeshData. Errors name the file and give assimp's
+// message: missing, unreadable, not a mesh, empty, non-finite vertices, over the limits.
+Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path);
+
+// The same from bytes in memory; `formatHint` is the file extension ("obj").
+Result<std::shared_ptr<const MeshData>> loadMeshFromMemory(std::string_view bytes,
+                                                           const std::string& formatHint,
+                                                           const std::string& name);
+
+// The wedge of the default figure (assets/wedge.obj, embedded, read with assimp): half of the
+// unit cube [0,1]×[−1,0]×[0,1] below the plane z = x; its slanted face's diagonal is
+// (0,0,0)→(1,−1,1).
+std::shared_ptr<const MeshData> wedgeMesh();
+
+}  // namespace rotviz

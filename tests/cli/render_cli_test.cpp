@@ -1,0 +1,211 @@
+// `rotviz render` run as a user runs it (CTest label `gl`): the default figure from any folder,
+// the manifest contract, and bad input (exit 2, one line naming the input, nothing written).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct ProcessResult {
+  int exitCode;
+  std::string out;
+  std::string err;
+};
+
+std::string readFile(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+std::string shellQuoted(const std::string& arg) {
+  std::string out = "'";
+  for (const char c : arg) {
+    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  }
+  return out + "'";
+}
+
+// Runs rotviz in `folder` (a fresh working directory, away from the source tree).
+ProcessResult rotvizIn(const fs::path& folder, const std::vector<std::string>& args) {
+  std::string command = "cd " + shellQuoted(folder.string()) + " && " + shellQuoted(ROTVIZ_EXE);
+  for (const std::string& arg : args) {
+    command += " " + shellQuoted(arg);
+  }
+  const fs::path out = folder / ".stdout";
+  const fs::path err = folder / ".stderr";
+  command += " >" + shellQuoted(out.string()) + " 2>" + shellQuoted(err.string()) + " </dev/null";
+  const int status = std::system(command.c_str());
+  ProcessResult result{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(out), readFile(err)};
+  fs::remove(out);
+  fs::remove(err);
+  return result;
+}
+
+class RenderCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::path(::testing::TempDir()) /
+              ("rotviz_render_" + std::to_string(getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  // The files in the folder, apart from the ones the test put there.
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(folder_)) {
+      names.push_back(entry.path().filename().string());
+    }
+    return names;
+  }
+
+  fs::path folder_;
+};
+
+std::pair<int, int> pngSize(const std::string& bytes) {
+  // The IHDR chunk: width and height big-endian at offsets 16 and 20.
+  const auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(bytes[at]) << 24) |
+           (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) |
+           static_cast<unsigned char>(bytes[at + 3]);
+  };
+  if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0) {
+    return {0, 0};
+  }
+  return {be32(16), be32(20)};
+}
+
+TEST_F(RenderCli, DefaultFigureFromAnyFolder) {
+  const ProcessResult run = rotvizIn(folder_, {"render"});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_TRUE(run.out.empty());
+  const std::string png = readFile(folder_ / "rotviz.png");
+  EXPECT_EQ(pngSize(png), std::make_pair(1600, 1200));
+  EXPECT_EQ(files(), std::vector<std::string>{"rotviz.png"});  // no temporary left behind
+}
+
+TEST_F(RenderCli, VerbosePrintsTheBackend) {
+  const ProcessResult run = rotvizIn(folder_, {"render", "--verbose", "--size", "64x48"});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.err.find("OSMesa"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("GL_RENDERER"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("GL_VERSION"), std::string::npos) << run.err;
+}
+
+TEST_F(RenderCli, ManifestContract) {
+  const ProcessResult run =
+      rotvizIn(folder_, {"render", "--size", "400x300", "-o", "fig.png", "--manifest", "fig.json"});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const json m = json::parse(readFile(folder_ / "fig.json"));
+  EXPECT_EQ(m["width"], 400);
+  EXPECT_EQ(m["height"], 300);
+  ASSERT_EQ(m["view"].size(), 4u);
+  ASSERT_EQ(m["projection"].size(), 4u);
+  ASSERT_EQ(m["projection"][0].size(), 4u);
+  for (const char* name : {"origin", "vi_tip", "vf_tip", "axis_tip", "label:v_i", "label:v_f",
+                           "label:axis", "label:theta"}) {
+    ASSERT_TRUE(m["anchors"].contains(name)) << name;
+    const json& a = m["anchors"][name];
+    EXPECT_EQ(a["world"].size(), 3u);
+    EXPECT_EQ(a["pixel"].size(), 2u);
+    EXPECT_TRUE(a["visible"].is_boolean());
+    // pixel = ((ndc.x + 1)/2 · width, (1 − ndc.y)/2 · height) of projection · view · world.
+    double clip[4] = {0, 0, 0, 0};
+    for (int row = 0; row < 4; ++row) {
+      for (int k = 0; k < 4; ++k) {
+        double viewed = 0.0;
+        for (int j = 0; j < 4; ++j) {
+          const double w = j < 3 ? a["world"][j].get<double>() : 1.0;
+          viewed += m["view"][k][j].get<double>() * w;
+        }
+        clip[row] += m["projection"][row][k].get<double>() * viewed;
+      }
+    }
+    const double px = (clip[0] / clip[3] + 1.0) / 2.0 * 400.0;
+    const double py = (1.0 - clip[1] / clip[3]) / 2.0 * 300.0;
+    EXPECT_NEAR(a["pixel"][0].get<double>(), px, 1e-6) << name;
+    EXPECT_NEAR(a["pixel"][1].get<double>(), py, 1e-6) << name;
+  }
+  EXPECT_NEAR(m["anchors"]["vf_tip"]["world"][2].get<double>(), -1.0, 1e-15);
+}
+
+struct BadRender {
+  std::vector<std::string> args;
+  std::string mustSay;
+};
+
+TEST_F(RenderCli, BadInputWritesNothing) {
+  std::ofstream(folder_ / "garbage.obj", std::ios::binary)
+      << std::string("\x01\x02\xff\xfe garbage \x7f", 14);
+  std::ofstream(folder_ / "empty.stl");
+  {
+    // A binary STL with one triangle whose vertex is NaN (assimp's OBJ parser reads "nan" as 0).
+    std::ofstream stl(folder_ / "nan.stl", std::ios::binary);
+    stl << std::string(80, ' ');
+    const std::uint32_t count = 1;
+    stl.write(reinterpret_cast<const char*>(&count), 4);
+    const float values[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, std::nanf(""), 1, 0};
+    stl.write(reinterpret_cast<const char*>(values), sizeof values);
+    const std::uint16_t attributes = 0;
+    stl.write(reinterpret_cast<const char*>(&attributes), 2);
+  }
+  std::ofstream(folder_ / "points.obj") << "v 0 0 0\nv 1 0 0\n";
+  const std::vector<BadRender> cases = {
+      {{"--size", "0x10"}, "--size"},
+      {{"--size", "abc"}, "--size"},
+      {{"--size", "-5x10"}, "--size"},
+      {{"--size", "20000x100"}, "16384"},
+      {{"--background", "blu"}, "--background"},
+      {{"--samples", "0"}, "--samples"},
+      {{"--view", "30"}, "--view"},
+      {{"--vector", "0,0,0"}, "--vector"},
+      {{"--mesh", "missing.obj"}, "missing.obj"},
+      {{"--mesh", "garbage.obj"}, "garbage.obj"},
+      {{"--mesh", "empty.stl"}, "empty.stl"},
+      {{"--mesh", "nan.stl"}, "non-finite"},
+      {{"--mesh", "points.obj"}, "points.obj"},
+      {{"-o", "no/such/folder/fig.png"}, "no/such/folder"},
+      {{"--manifest", "no/such/folder/fig.json"}, "no/such/folder"},
+      {{"--axis", "0,0,1"}, "--axis"},
+  };
+  const auto before = files();
+  for (const BadRender& bad : cases) {
+    std::vector<std::string> args = {"render"};
+    args.insert(args.end(), bad.args.begin(), bad.args.end());
+    for (const auto& [flag, value] : {std::pair<std::string, std::string>{"--size", "64x48"},
+                                      std::pair<std::string, std::string>{"-o", "out.png"}}) {
+      if (std::find(bad.args.begin(), bad.args.end(), flag) == bad.args.end()) {
+        args.push_back(flag);
+        args.push_back(value);
+      }
+    }
+    const ProcessResult run = rotvizIn(folder_, args);
+    const std::string what = bad.args[0] + " " + (bad.args.size() > 1 ? bad.args[1] : "");
+    EXPECT_EQ(run.exitCode, 2) << what << ": " << run.err;
+    EXPECT_TRUE(run.out.empty()) << what;
+    ASSERT_FALSE(run.err.empty()) << what;
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << what << ": " << run.err;
+    EXPECT_NE(run.err.find(bad.mustSay), std::string::npos) << what << ": " << run.err;
+    EXPECT_EQ(files(), before) << what << ": something was written";
+  }
+}
+
+}  // namespace

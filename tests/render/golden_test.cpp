@@ -1,0 +1,178 @@
+// Golden images of the renderer. Each case renders a figure and compares it with
+// tests/golden/<case>.png: a pixel differs when a channel (alpha included) is off by more than
+// kPixelTolerance, and the case fails when more than kImageTolerance of the pixels differ.
+// On failure the actual image and a diff image (differing pixels red on a faded copy) are
+// written into the build tree and their paths printed. ROTVIZ_UPDATE_GOLDENS=1 rewrites the
+// goldens instead (do it only after a change that is meant to change the pictures, and look at
+// them before committing). A negative control checks that a figure turned by one degree fails.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "rotviz/image/image.hpp"
+#include "rotviz/render/renderer.hpp"
+#include "rotviz/scene/figure.hpp"
+
+namespace rotviz::render {
+namespace {
+
+// Another Mesa version or CPU may move anti-aliased edge pixels and shading by a few levels;
+// 40/255 per channel ignores that and still sees any misplaced or recoloured object.
+constexpr int kPixelTolerance = 40;
+// At 480x360 the figure covers ~25% of the image; 0.25% of the pixels is ~430, a fraction of
+// one arrow's outline. The one-degree negative control differs in over 1%.
+constexpr double kImageTolerance = 0.0025;
+
+struct Comparison {
+  long long differing = 0;
+  double ratio = 0.0;
+  image::Image diff;
+};
+
+Comparison compare(const image::Image& actual, const image::Image& golden) {
+  Comparison c;
+  c.diff = image::Image(actual.width, actual.height);
+  for (int y = 0; y < actual.height; ++y) {
+    for (int x = 0; x < actual.width; ++x) {
+      const std::uint8_t* a = actual.pixel(x, y);
+      const std::uint8_t* g = golden.pixel(x, y);
+      int delta = 0;
+      for (int k = 0; k < 4; ++k) {
+        delta = std::max(delta, std::abs(a[k] - g[k]));
+      }
+      std::uint8_t* d = c.diff.pixel(x, y);
+      if (delta > kPixelTolerance) {
+        ++c.differing;
+        d[0] = 230;
+        d[1] = 20;
+        d[2] = 20;
+      } else {
+        const auto grey = static_cast<std::uint8_t>(200 + (a[0] + a[1] + a[2]) / 3 * 55 / 255);
+        d[0] = d[1] = d[2] = grey;
+      }
+      d[3] = 255;
+    }
+  }
+  c.ratio = static_cast<double>(c.differing) / (static_cast<double>(actual.width) * actual.height);
+  return c;
+}
+
+class GoldenTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    Result<std::unique_ptr<GlContext>> created = createContext();
+    ASSERT_TRUE(created.ok()) << created.error().message;
+    context_ = std::move(created).value().release();
+    renderer_ = Renderer::create(*context_).value().release();
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    delete context_;
+  }
+
+  static image::Image render(const std::vector<std::string>& specs,
+                             const FigureOptions& figureOptions, RenderOptions options) {
+    std::vector<RotationSpec> parsed;
+    for (const std::string& text : specs) {
+      parsed.push_back(*parseRotationSpec(text, "golden"));
+    }
+    if (parsed.empty()) {
+      parsed.push_back(defaultExampleSpec());
+    }
+    const Figure figure = buildRotationFigure(*resolveComposition(parsed), figureOptions);
+    Result<RenderedImage> rendered = renderer_->render(figure, options);
+    EXPECT_TRUE(rendered.ok()) << rendered.error().message;
+    return rendered->image;
+  }
+
+  static RenderOptions goldenSize() {
+    RenderOptions options;
+    options.width = 480;
+    options.height = 360;
+    return options;
+  }
+
+  // Compares with the golden (or rewrites it); returns the comparison for negative controls.
+  static Comparison check(const std::string& name, const image::Image& actual,
+                          bool expectEqual = true) {
+    const std::string golden = std::string(ROTVIZ_GOLDEN_DIR) + "/" + name + ".png";
+    if (expectEqual && std::getenv("ROTVIZ_UPDATE_GOLDENS") != nullptr) {
+      EXPECT_TRUE(image::writePng(actual, golden).ok());
+      return {};
+    }
+    image::Image expected;
+    const image::Status read = image::readPng(golden, &expected);
+    EXPECT_TRUE(read.ok()) << read.error << " (run with ROTVIZ_UPDATE_GOLDENS=1 to create it)";
+    if (!read.ok()) {
+      return {};
+    }
+    EXPECT_EQ(actual.width, expected.width);
+    EXPECT_EQ(actual.height, expected.height);
+    if (actual.width != expected.width || actual.height != expected.height) {
+      return {};
+    }
+    Comparison c = compare(actual, expected);
+    if (expectEqual && c.ratio > kImageTolerance) {
+      std::filesystem::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
+      const std::string base = std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/" + name;
+      (void)image::writePng(actual, base + ".actual.png");
+      (void)image::writePng(c.diff, base + ".diff.png");
+      ADD_FAILURE() << name << ": " << c.differing << " pixels (" << c.ratio * 100
+                    << "%) differ by more than " << kPixelTolerance << " from " << golden
+                    << "; actual: " << base << ".actual.png, diff: " << base << ".diff.png";
+    }
+    return c;
+  }
+
+  static GlContext* context_;
+  static Renderer* renderer_;
+};
+GlContext* GoldenTest::context_ = nullptr;
+Renderer* GoldenTest::renderer_ = nullptr;
+
+TEST_F(GoldenTest, DefaultFigure) {
+  check("default", render({}, {}, goldenSize()));
+}
+
+TEST_F(GoldenTest, ImproperRotation) {
+  check("improper", render({"axis=1,2,3;angle=140;improper"}, {}, goldenSize()));
+}
+
+TEST_F(GoldenTest, Composition) {
+  check("composition", render({"axis=0,0,1;angle=90", "axis=1,0,0;angle=60"}, {}, goldenSize()));
+}
+
+TEST_F(GoldenTest, TransparentBackground) {
+  RenderOptions options = goldenSize();
+  options.background = Color{1, 1, 1, 0};
+  check("transparent", render({}, {}, options));
+}
+
+TEST_F(GoldenTest, OrthographicView) {
+  RenderOptions options = goldenSize();
+  options.camera.orthographic = true;
+  options.camera.azimuthDeg = -60.0;
+  options.camera.elevationDeg = 30.0;
+  check("ortho", render({}, {}, options));
+}
+
+// The negative control: Tseng's rotation with its angle off by one degree must not pass.
+TEST_F(GoldenTest, OneDegreeOffFails) {
+  const double theta = std::acos(-1.0 / std::sqrt(3.0)) * 180.0 / 3.141592653589793 + 1.0;
+  FigureOptions options;
+  options.vector = Eigen::Vector3d(1, -1, 1) / std::sqrt(3.0);
+  const image::Image turned =
+      render({"axis=1,1,0;angle=" + std::to_string(theta) + "deg"}, options, goldenSize());
+  if (std::getenv("ROTVIZ_UPDATE_GOLDENS") != nullptr) {
+    GTEST_SKIP() << "goldens being rewritten";
+  }
+  const Comparison c = check("default", turned, false);
+  EXPECT_GT(c.ratio, kImageTolerance)
+      << "a one-degree change went unnoticed: " << c.differing << " differing pixels";
+  RecordProperty("negative_control_ratio", std::to_string(c.ratio));
+}
+
+}  // namespace
+}  // namespace rotviz::render

@@ -1,0 +1,299 @@
+// The renderer on a real OSMesa context (CTest label `gl`): manifest anchors against the core's
+// vectors, pixel colours at the arrows, background, determinism, transparency without fringes,
+// resolution-independent framing, orthographic views, meshes from OBJ and PLY files, improper
+// rotations and compositions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "rotviz/render/renderer.hpp"
+#include "rotviz/scene/figure.hpp"
+
+namespace rotviz::render {
+namespace {
+
+class RenderTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    Result<std::unique_ptr<GlContext>> created = createContext();
+    ASSERT_TRUE(created.ok()) << created.error().message;
+    context_ = std::move(created).value().release();
+    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*context_);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    renderer_ = std::move(renderer).value().release();
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    delete context_;
+    renderer_ = nullptr;
+    context_ = nullptr;
+  }
+
+  static Composition rotationOf(const std::vector<std::string>& specs) {
+    std::vector<RotationSpec> parsed;
+    for (const std::string& text : specs) {
+      parsed.push_back(*parseRotationSpec(text, "test"));
+    }
+    if (parsed.empty()) {
+      parsed.push_back(defaultExampleSpec());
+    }
+    return *resolveComposition(parsed);
+  }
+
+  static RenderedImage draw(const Figure& figure, const RenderOptions& options) {
+    Result<RenderedImage> rendered = renderer_->render(figure, options);
+    EXPECT_TRUE(rendered.ok()) << rendered.error().message;
+    return std::move(rendered).value();
+  }
+
+  static RenderOptions small() {
+    RenderOptions options;
+    options.width = 640;
+    options.height = 480;
+    return options;
+  }
+
+  static GlContext* context_;
+  static Renderer* renderer_;
+};
+GlContext* RenderTest::context_ = nullptr;
+Renderer* RenderTest::renderer_ = nullptr;
+
+Eigen::Vector2d project(const RenderedImage& r, const Eigen::Vector3d& world) {
+  const Eigen::Vector4d clip = r.projection * r.view * world.homogeneous();
+  const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
+  return Eigen::Vector2d((ndc.x() + 1.0) / 2.0 * r.image.width,
+                         (1.0 - ndc.y()) / 2.0 * r.image.height);
+}
+
+// The pixel nearest to the projection of a world point, as floats in [0, 1].
+Eigen::Vector4d colorAt(const RenderedImage& r, const Eigen::Vector3d& world) {
+  const Eigen::Vector2d p = project(r, world);
+  const int x = std::clamp(static_cast<int>(p.x()), 0, r.image.width - 1);
+  const int y = std::clamp(static_cast<int>(p.y()), 0, r.image.height - 1);
+  const std::uint8_t* q = r.image.pixel(x, y);
+  return Eigen::Vector4d(q[0], q[1], q[2], q[3]) / 255.0;
+}
+
+TEST_F(RenderTest, ContextReportsItself) {
+  EXPECT_EQ(context_->backend(), "OSMesa");
+  EXPECT_FALSE(context_->renderer().empty());
+  EXPECT_NE(context_->version().find("4."), std::string::npos) << context_->version();
+  EXPECT_GE(context_->maxSamples(), 4);
+  EXPECT_GE(context_->maxImageSize(), 4096);
+}
+
+// vi_tip = v_i, vf_tip = T v_i, axis_tip along n, and every anchor's pixel is the projection
+// of its world position with the reported matrices.
+TEST_F(RenderTest, ManifestAnchorsMatchTheCore) {
+  const Composition rotation = rotationOf({});
+  const Figure figure = buildRotationFigure(rotation, FigureOptions{});
+  const RenderedImage r = draw(figure, small());
+  const Eigen::Vector3d vi = Eigen::Vector3d(1, -1, 1) / std::sqrt(3.0);
+  EXPECT_LT((r.anchors.at("vi_tip").world - vi).norm(), 1e-15);
+  EXPECT_LT((r.anchors.at("vf_tip").world - Eigen::Vector3d(0, 0, -1)).norm(), 1e-15);
+  const Eigen::Vector3d axisTip = r.anchors.at("axis_tip").world;
+  EXPECT_LT((axisTip.normalized() - Eigen::Vector3d(1, 1, 0).normalized()).norm(), 1e-15);
+  EXPECT_LT(r.anchors.at("origin").world.norm(), 1e-300 + 0.0);
+  for (const char* name : {"origin", "vi_tip", "vf_tip", "axis_tip", "label:v_i", "label:v_f",
+                           "label:axis", "label:theta", "label:x", "label:y", "label:z"}) {
+    ASSERT_TRUE(r.anchors.count(name)) << name;
+    const Anchor& a = r.anchors.at(name);
+    EXPECT_LT((a.pixel - project(r, a.world)).norm(), 1e-9) << name;
+    EXPECT_TRUE(a.visible) << name;
+  }
+  // Labels stay inside the image.
+  for (const auto& [name, anchor] : r.anchors) {
+    if (anchor.textBox) {
+      const Eigen::Vector4d& box = *anchor.textBox;
+      EXPECT_GE(box[0], 0.0) << name;
+      EXPECT_GE(box[1], 0.0) << name;
+      EXPECT_LE(box[0] + box[2], r.image.width) << name;
+      EXPECT_LE(box[1] + box[3], r.image.height) << name;
+    }
+  }
+}
+
+// The picture is the proof: v_f points straight down on screen (z up), and the pixels along
+// each arrow carry its colour.
+TEST_F(RenderTest, ArrowsCarryTheirColours) {
+  const Figure figure = buildRotationFigure(rotationOf({}), FigureOptions{});
+  const RenderedImage r = draw(figure, small());
+  const Eigen::Vector3d vi = Eigen::Vector3d(1, -1, 1) / std::sqrt(3.0);
+  // Just behind the tips, on the shafts: blue v_i, orange v_f, red axis.
+  const Eigen::Vector4d blue = colorAt(r, 0.8 * vi);
+  EXPECT_GT(blue[2], blue[0] + 0.2) << blue.transpose();
+  const Eigen::Vector4d orange = colorAt(r, Eigen::Vector3d(0, 0, -0.8));
+  EXPECT_GT(orange[0], orange[2] + 0.4) << orange.transpose();
+  EXPECT_GT(orange[0], orange[1] + 0.2) << orange.transpose();
+  const Eigen::Vector4d red = colorAt(r, 0.8 * r.anchors.at("axis_tip").world);
+  EXPECT_GT(red[0], red[1] + 0.35) << red.transpose();
+  EXPECT_GT(red[0], red[2] + 0.3) << red.transpose();
+  // v_f straight down: its tip is below the origin on screen, at the same x within a pixel or so
+  // of perspective.
+  const Eigen::Vector2d origin = r.anchors.at("origin").pixel;
+  const Eigen::Vector2d down = r.anchors.at("vf_tip").pixel;
+  EXPECT_GT(down.y(), origin.y() + 100.0);
+  EXPECT_LT(std::abs(down.x() - origin.x()), 0.05 * (down.y() - origin.y()));
+  // Background where nothing is drawn.
+  for (const auto& [x, y] :
+       {std::pair{0, 0}, std::pair{639, 0}, std::pair{0, 479}, std::pair{639, 479}}) {
+    const std::uint8_t* p = r.image.pixel(x, y);
+    EXPECT_EQ(p[0], 255);
+    EXPECT_EQ(p[1], 255);
+    EXPECT_EQ(p[2], 255);
+    EXPECT_EQ(p[3], 255);
+  }
+}
+
+TEST_F(RenderTest, SameInputSameBytes) {
+  const Figure figure = buildRotationFigure(rotationOf({}), FigureOptions{});
+  const RenderedImage a = draw(figure, small());
+  RenderOptions other = small();
+  other.width = 320;  // a different size in between must not leave state behind
+  (void)draw(figure, other);
+  const RenderedImage b = draw(figure, small());
+  EXPECT_EQ(a.image.rgba, b.image.rgba);
+}
+
+// Straight alpha: the transparent render composited over white equals the white render, to
+// rounding, so there are no dark or white fringes at anti-aliased or translucent edges.
+TEST_F(RenderTest, TransparentBackgroundHasCleanEdges) {
+  const Figure figure = buildRotationFigure(rotationOf({}), FigureOptions{});
+  const RenderedImage white = draw(figure, small());
+  RenderOptions options = small();
+  options.background = Color{1, 1, 1, 0};
+  const RenderedImage clear = draw(figure, options);
+  EXPECT_EQ(clear.image.pixel(0, 0)[3], 0);
+  EXPECT_EQ(clear.image.pixel(639, 479)[3], 0);
+  int partial = 0;
+  int worst = 0;
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 640; ++x) {
+      const std::uint8_t* c = clear.image.pixel(x, y);
+      const std::uint8_t* w = white.image.pixel(x, y);
+      partial += c[3] > 0 && c[3] < 255 ? 1 : 0;
+      for (int k = 0; k < 3; ++k) {
+        const double over = (c[k] * c[3] + 255.0 * (255 - c[3])) / 255.0;
+        worst = std::max(worst, static_cast<int>(std::lround(std::abs(over - w[k]))));
+      }
+    }
+  }
+  EXPECT_GT(partial, 1000);  // anti-aliased edges and the translucent wedge
+  // 8-bit straight alpha loses up to ~1/alpha of precision on faint pixels: 4 levels.
+  EXPECT_LE(worst, 4);
+}
+
+// Labels and margins scale with the image: the same framing at 640x480 and 2560x1920.
+TEST_F(RenderTest, FramingIsResolutionIndependent) {
+  const Figure figure = buildRotationFigure(rotationOf({}), FigureOptions{});
+  const RenderedImage low = draw(figure, small());
+  RenderOptions big = small();
+  big.width = 2560;
+  big.height = 1920;
+  const RenderedImage high = draw(figure, big);
+  for (const char* name : {"vi_tip", "vf_tip", "axis_tip", "origin"}) {
+    const Eigen::Vector2d scaled = low.anchors.at(name).pixel * 4.0;
+    // Text metrics round to the glyph grid, which moves the framing by a fraction of a pixel.
+    EXPECT_LT((high.anchors.at(name).pixel - scaled).norm(), 1.0) << name;
+  }
+}
+
+TEST_F(RenderTest, OrthographicProjection) {
+  const Figure figure = buildRotationFigure(rotationOf({}), FigureOptions{});
+  RenderOptions options = small();
+  options.camera.orthographic = true;
+  const RenderedImage r = draw(figure, options);
+  EXPECT_EQ(r.projection.row(3), Eigen::RowVector4d(0, 0, 0, 1));
+  // Parallel lines stay parallel: v_i and 2·v_i project along one line through the origin at
+  // twice the distance.
+  const Eigen::Vector2d o = project(r, Eigen::Vector3d::Zero());
+  const Eigen::Vector3d vi = r.anchors.at("vi_tip").world;
+  EXPECT_LT(((project(r, 2.0 * vi) - o) - 2.0 * (project(r, vi) - o)).norm(), 1e-9);
+}
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+TEST_F(RenderTest, MeshesFromObjAndPly) {
+  const std::string folder = ::testing::TempDir();
+  const std::string obj = folder + "/rotviz_box.obj";
+  writeFile(obj,
+            "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nv 0 0 1\nv 2 0 1\nv 2 1 1\nv 0 1 1\n"
+            "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
+            "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n");
+  const std::string ply = folder + "/rotviz_tetra.ply";
+  writeFile(ply,
+            "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+            "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  const Figure wedge = buildRotationFigure(rotationOf({}), FigureOptions{});
+  const RenderedImage reference = draw(wedge, small());
+  for (const std::string& path : {obj, ply}) {
+    Result<std::shared_ptr<const MeshData>> mesh = loadMesh(path);
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    EXPECT_EQ((*mesh)->triangleCount(), path == obj ? 12u : 4u);
+    FigureOptions options;
+    options.mesh = *mesh;
+    const Figure figure = buildRotationFigure(rotationOf({}), options);
+    ASSERT_EQ(figure.meshes.size(), 2u);
+    EXPECT_EQ(figure.meshes[0].mesh.get(), mesh->get());
+    const RenderedImage r = draw(figure, small());
+    EXPECT_NE(r.image.rgba, reference.image.rgba) << path;
+  }
+  std::filesystem::remove(obj);
+  std::filesystem::remove(ply);
+}
+
+TEST_F(RenderTest, ImproperRotationShowsMirrorAndTriad) {
+  const Composition rotation = rotationOf({"axis=1,2,3;angle=140;improper"});
+  const Figure figure = buildRotationFigure(rotation, FigureOptions{});
+  EXPECT_EQ(figure.discs.size(), 1u);
+  // The frame triad, before and after: the one after is left-handed.
+  int triadArrows = 0;
+  for (const Arrow& a : figure.arrows) {
+    triadArrows += a.shaftRadius < 0.007 && a.color.a == 1.0f &&
+                           a.color.r + a.color.g + a.color.b < 1.3f && (a.from.norm() > 1e-9)
+                       ? 1
+                       : 0;
+  }
+  EXPECT_GE(triadArrows, 6);
+  const RenderedImage r = draw(figure, small());
+  EXPECT_LT(
+      (r.anchors.at("vf_tip").world - rotation.result.apply(r.anchors.at("vi_tip").world)).norm(),
+      1e-15);
+}
+
+TEST_F(RenderTest, CompositionDrawsResultAndFaintFactorAxes) {
+  const Composition rotation = rotationOf({"axis=0,0,1;angle=90", "axis=1,0,0;angle=60"});
+  const Figure figure = buildRotationFigure(rotation, FigureOptions{});
+  int faint = 0;
+  for (const Arrow& a : figure.arrows) {
+    faint += a.color.a < 0.5f ? 1 : 0;
+  }
+  EXPECT_EQ(faint, 2);
+  const RenderedImage r = draw(figure, small());
+  EXPECT_LT(
+      (r.anchors.at("vf_tip").world - rotation.result.apply(r.anchors.at("vi_tip").world)).norm(),
+      1e-15);
+}
+
+TEST_F(RenderTest, RejectsBadSizes) {
+  const Figure figure = buildRotationFigure(rotationOf({}), FigureOptions{});
+  RenderOptions options = small();
+  options.width = 0;
+  EXPECT_FALSE(renderer_->render(figure, options).ok());
+  options.width = context_->maxImageSize() + 1;
+  const Result<RenderedImage> huge = renderer_->render(figure, options);
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.error().message.find(std::to_string(context_->maxImageSize())), std::string::npos);
+  options = small();
+  options.samples = 0;
+  EXPECT_FALSE(renderer_->render(figure, options).ok());
+}
+
+}  // namespace
+}  // namespace rotviz::render
