@@ -43,3 +43,7 @@ target_compile_definitions(render_cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:ro
 add_dependencies(render_cli_tests rotviz)
 gtest_discover_tests(render_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "gl;cli"
                      DISCOVERY_TIMEOUT 60)
+
+add_executable(image_tests image/png_test.cpp)
+target_link_libraries(image_tests PRIVATE rotviz::image GTest::gtest_main rotviz_warnings)
+gtest_discover_tests(image_tests TEST_PREFIX "image." PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,6 @@
 #include "render_command.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -29,6 +30,7 @@ struct RenderFlags {
   std::string vector;
   std::string manifest;
   double fontScale = 1.0;
+  std::string compression = "default";
   bool verbose = false;
   CLI::Option* meshOption = nullptr;
   CLI::Option* vectorOption = nullptr;
@@ -140,6 +142,16 @@ int runRender(const RenderFlags& flags) {
   }
   options.fontScale = flags.fontScale;
 
+  image::PngCompression compression = image::PngCompression::Default;
+  if (flags.compression == "fast") {
+    compression = image::PngCompression::Fast;
+  } else if (flags.compression == "small") {
+    compression = image::PngCompression::Small;
+  } else if (flags.compression != "default") {
+    return fail("--compression: expected fast, default or small, got " +
+                rotviz::quoted(flags.compression));
+  }
+
   FigureOptions figureOptions;
   figureOptions.showMesh = !flags.noMesh;
   figureOptions.showLabels = !flags.noLabels;
@@ -176,8 +188,20 @@ int runRender(const RenderFlags& flags) {
     }
   }
 
+  const auto start = std::chrono::steady_clock::now();
+  auto lap = start;
+  std::string timings;
+  const auto stage = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    timings +=
+        std::string(timings.empty() ? "" : ", ") + name + " " +
+        std::to_string(std::chrono::duration<double, std::milli>(now - lap).count()).substr(0, 5) +
+        " ms";
+    lap = now;
+  };
   const Figure figure = buildRotationFigure(rotation->composition, figureOptions);
   Result<std::unique_ptr<render::GlContext>> context = render::createContext();
+  stage("context");
   if (!context) {
     return fail(context.error().message);
   }
@@ -190,13 +214,17 @@ int runRender(const RenderFlags& flags) {
   if (!renderer) {
     return fail(renderer.error().message);
   }
+  stage("shaders");
   Result<render::RenderedImage> rendered = (*renderer)->render(figure, options);
   if (!rendered) {
     return fail(rendered.error().message);
   }
-  if (const image::Status status = image::writePng(rendered->image, flags.output); !status) {
+  stage("render");
+  if (const image::Status status = image::writePng(rendered->image, flags.output, compression);
+      !status) {
     return fail("-o: " + status.error);
   }
+  stage("png");
   if (flags.manifestOption->count() > 0) {
     const std::string json = manifestJson(*rendered, flags.output);
     if (const image::Status status =
@@ -207,7 +235,7 @@ int runRender(const RenderFlags& flags) {
   }
   if (flags.verbose) {
     std::cerr << "rotviz: wrote " << flags.output << " (" << options.width << "x" << options.height
-              << ")\n";
+              << "): " << timings << "\n";
   }
   return 0;
 }
@@ -260,6 +288,10 @@ std::function<int()> addRenderCommand(CLI::App& app) {
           ->type_name("FILE.json");
   render->add_option("--font-scale", flags->fontScale, "label size factor (default 1)")
       ->type_name("F");
+  render
+      ->add_option("--compression", flags->compression,
+                   "PNG deflate effort: fast, default or small (same pixels, other sizes)")
+      ->type_name("MODE");
   render->add_flag("--verbose", flags->verbose, "print the GL backend, renderer and version");
   return [flags, render]() -> int {
     if (!render->parsed()) {

@@ -121,7 +121,9 @@ std::string errnoText() {
 std::vector<std::uint8_t> encodePng(const Image& image, PngCompression compression) {
   const int filter = chooseFilter(image);
   const std::lock_guard<std::mutex> lock(kEncodeMutex);
-  gDeflateLevel = compression == PngCompression::Fast ? 2 : 9;
+  gDeflateLevel = compression == PngCompression::Fast      ? 2
+                  : compression == PngCompression::Default ? 6
+                                                           : 12;
   stbi_write_force_png_filter = filter;
   int length = 0;
   unsigned char* bytes = stbi_write_png_to_mem(image.rgba.data(), image.width * 4, image.width,

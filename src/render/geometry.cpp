@@ -14,6 +14,20 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 }  // namespace
 
+// The unit disc at z = 0 facing −z: the closed base of a cylinder or cone.
+void addBaseCap(SurfaceMesh& mesh, int segments) {
+  const std::uint32_t center = mesh.vertexCount();
+  mesh.add(Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ());
+  for (int i = 0; i <= segments; ++i) {
+    const double a = kTwoPi * i / segments;
+    mesh.add(Eigen::Vector3d(std::cos(a), std::sin(a), 0.0), -Eigen::Vector3d::UnitZ());
+  }
+  for (int i = 0; i < segments; ++i) {
+    const auto k = center + 1 + static_cast<std::uint32_t>(i);
+    mesh.indices.insert(mesh.indices.end(), {center, k + 1, k});
+  }
+}
+
 void SurfaceMesh::add(const Eigen::Vector3d& position, const Eigen::Vector3d& normal) {
   for (int i = 0; i < 3; ++i) {
     vertices.push_back(static_cast<float>(position[i]));
@@ -35,16 +49,7 @@ SurfaceMesh unitCylinder(int segments) {
     const auto k = static_cast<std::uint32_t>(2 * i);
     mesh.indices.insert(mesh.indices.end(), {k, k + 2, k + 1, k + 1, k + 2, k + 3});
   }
-  const std::uint32_t center = mesh.vertexCount();
-  mesh.add(Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ());
-  for (int i = 0; i <= segments; ++i) {
-    const double a = kTwoPi * i / segments;
-    mesh.add(Eigen::Vector3d(std::cos(a), std::sin(a), 0.0), -Eigen::Vector3d::UnitZ());
-  }
-  for (int i = 0; i < segments; ++i) {
-    const auto k = center + 1 + static_cast<std::uint32_t>(i);
-    mesh.indices.insert(mesh.indices.end(), {center, k + 1, k});
-  }
+  addBaseCap(mesh, segments);
   return mesh;
 }
 
@@ -65,16 +70,7 @@ SurfaceMesh unitCone(int segments) {
     const auto k = static_cast<std::uint32_t>(2 * i);
     mesh.indices.insert(mesh.indices.end(), {k, k + 2, k + 1});
   }
-  const std::uint32_t center = mesh.vertexCount();
-  mesh.add(Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ());
-  for (int i = 0; i <= segments; ++i) {
-    const double a = kTwoPi * i / segments;
-    mesh.add(Eigen::Vector3d(std::cos(a), std::sin(a), 0.0), -Eigen::Vector3d::UnitZ());
-  }
-  for (int i = 0; i < segments; ++i) {
-    const auto k = center + 1 + static_cast<std::uint32_t>(i);
-    mesh.indices.insert(mesh.indices.end(), {center, k + 1, k});
-  }
+  addBaseCap(mesh, segments);
   return mesh;
 }
 

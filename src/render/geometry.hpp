@@ -21,6 +21,8 @@ struct SurfaceMesh {
   }
 };
 
+// Appends the unit disc at z = 0 facing −z (the base of a cylinder or cone).
+void addBaseCap(SurfaceMesh& mesh, int segments);
 // Radius 1, from z = 0 to z = 1, with a cap at z = 0.
 SurfaceMesh unitCylinder(int segments);
 // Base radius 1 at z = 0 (capped), apex at z = 1.

@@ -41,25 +41,25 @@ class GlObject {
 
 namespace detail {
 inline void deleteBuffer(GLuint id) {
-  glDeleteBuffers(1, &id);
+  gl::DeleteBuffers(1, &id);
 }
 inline void deleteVertexArray(GLuint id) {
-  glDeleteVertexArrays(1, &id);
+  gl::DeleteVertexArrays(1, &id);
 }
 inline void deleteTexture(GLuint id) {
-  glDeleteTextures(1, &id);
+  gl::DeleteTextures(1, &id);
 }
 inline void deleteRenderbuffer(GLuint id) {
-  glDeleteRenderbuffers(1, &id);
+  gl::DeleteRenderbuffers(1, &id);
 }
 inline void deleteFramebuffer(GLuint id) {
-  glDeleteFramebuffers(1, &id);
+  gl::DeleteFramebuffers(1, &id);
 }
 inline void deleteProgram(GLuint id) {
-  glDeleteProgram(id);
+  gl::DeleteProgram(id);
 }
 inline void deleteShader(GLuint id) {
-  glDeleteShader(id);
+  gl::DeleteShader(id);
 }
 }  // namespace detail
 
@@ -73,27 +73,27 @@ using Shader = GlObject<detail::deleteShader>;
 
 inline Buffer makeBuffer() {
   GLuint id = 0;
-  glGenBuffers(1, &id);
+  gl::GenBuffers(1, &id);
   return Buffer(id);
 }
 inline VertexArray makeVertexArray() {
   GLuint id = 0;
-  glGenVertexArrays(1, &id);
+  gl::GenVertexArrays(1, &id);
   return VertexArray(id);
 }
 inline Texture makeTexture() {
   GLuint id = 0;
-  glGenTextures(1, &id);
+  gl::GenTextures(1, &id);
   return Texture(id);
 }
 inline Renderbuffer makeRenderbuffer() {
   GLuint id = 0;
-  glGenRenderbuffers(1, &id);
+  gl::GenRenderbuffers(1, &id);
   return Renderbuffer(id);
 }
 inline Framebuffer makeFramebuffer() {
   GLuint id = 0;
-  glGenFramebuffers(1, &id);
+  gl::GenFramebuffers(1, &id);
   return Framebuffer(id);
 }
 

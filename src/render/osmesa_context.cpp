@@ -1,28 +1,84 @@
-// The OSMesa backend. This file includes OSMesa's header (and so <GL/gl.h>); the rest of the
-// renderer uses the core-profile header gl.hpp, which must not meet it in one translation unit.
-#include <GL/osmesa.h>
+// The OSMesa backend. libOSMesa is opened with dlopen on first use rather than linked: it
+// pulls in LLVM (llvmpipe), whose loading and relocation costs ~40 ms per process, which the
+// subcommands that draw nothing (solve, --help, the first process of a re-exec) should not pay.
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <array>
 #include <vector>
 
+#include "gl.hpp"
 #include "rotviz/render/context.hpp"
 
 namespace rotviz::render {
 namespace {
+
+// From <GL/osmesa.h>, which cannot be included beside the core-profile header.
+using OSMesaContext = struct osmesa_context*;
+constexpr int kOsmesaFormat = 0x22;
+constexpr int kOsmesaRgba = 0x1908;  // GL_RGBA
+constexpr int kOsmesaDepthBits = 0x30;
+constexpr int kOsmesaStencilBits = 0x31;
+constexpr int kOsmesaProfile = 0x33;
+constexpr int kOsmesaCoreProfile = 0x34;
+constexpr int kOsmesaContextMajorVersion = 0x36;
+constexpr int kOsmesaContextMinorVersion = 0x37;
+
+struct OsmesaLibrary {
+  void* handle = nullptr;
+  OSMesaContext (*createContextAttribs)(const int*, OSMesaContext) = nullptr;
+  GLboolean (*makeCurrent)(OSMesaContext, void*, GLenum, GLsizei, GLsizei) = nullptr;
+  void (*destroyContext)(OSMesaContext) = nullptr;
+  void* (*getProcAddress)(const char*) = nullptr;
+  std::string error;
+};
+
+// Opened once per process and kept: the library cannot be unloaded while LLVM's state lives.
+const OsmesaLibrary& osmesa() {
+  static const OsmesaLibrary library = [] {
+    OsmesaLibrary lib;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}) {
+      lib.handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+      if (lib.handle != nullptr) {
+        break;
+      }
+    }
+    if (lib.handle == nullptr) {
+      lib.error = std::string("OSMesa: cannot load libOSMesa.so.8 (apt-get install libosmesa6): ") +
+                  dlerror();
+      return lib;
+    }
+    const auto symbol = [&](const char* name) {
+      void* address = dlsym(lib.handle, name);
+      if (address == nullptr && lib.error.empty()) {
+        lib.error = std::string("OSMesa: libOSMesa has no ") + name;
+      }
+      return address;
+    };
+    lib.createContextAttribs =
+        reinterpret_cast<decltype(lib.createContextAttribs)>(symbol("OSMesaCreateContextAttribs"));
+    lib.makeCurrent = reinterpret_cast<decltype(lib.makeCurrent)>(symbol("OSMesaMakeCurrent"));
+    lib.destroyContext =
+        reinterpret_cast<decltype(lib.destroyContext)>(symbol("OSMesaDestroyContext"));
+    lib.getProcAddress =
+        reinterpret_cast<decltype(lib.getProcAddress)>(symbol("OSMesaGetProcAddress"));
+    return lib;
+  }();
+  return library;
+}
 
 class OsmesaContext final : public GlContext {
  public:
   explicit OsmesaContext(OSMesaContext context) : context_(context), pixel_(4, 0) {}
   ~OsmesaContext() override {
     // Unbind first: Mesa frees the window-system buffer only when it is no longer current.
-    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-    OSMesaDestroyContext(context_);
+    osmesa().makeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    osmesa().destroyContext(context_);
   }
 
   bool makeCurrent() {
     // Rendering goes to framebuffer objects; the window-system buffer is a single pixel.
-    return OSMesaMakeCurrent(context_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
+    return osmesa().makeCurrent(context_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
   }
   void capabilities() { readCapabilities(); }
   [[nodiscard]] std::string backend() const override { return "OSMesa"; }
@@ -33,9 +89,13 @@ class OsmesaContext final : public GlContext {
 };
 
 std::string glString(GLenum name) {
-  const GLubyte* text = glGetString(name);
+  const GLubyte* text = gl::GetString(name);
   return text == nullptr ? std::string("unknown")
                          : std::string(reinterpret_cast<const char*>(text));
+}
+
+void* osmesaProcAddress(const char* name) {
+  return osmesa().getProcAddress(name);
 }
 
 }  // namespace
@@ -44,46 +104,53 @@ void GlContext::readCapabilities() {
   renderer_ = glString(GL_RENDERER);
   version_ = glString(GL_VERSION);
   GLint samples = 1;
-  glGetIntegerv(GL_MAX_SAMPLES, &samples);
+  gl::GetIntegerv(GL_MAX_SAMPLES, &samples);
   maxSamples_ = samples > 0 ? samples : 1;
   GLint renderbuffer = 0;
   GLint texture = 0;
   std::array<GLint, 2> viewport{};
-  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
-  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
-  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport.data());
+  gl::GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+  gl::GetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
+  gl::GetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport.data());
   maxImageSize_ = std::min({renderbuffer, texture, viewport[0], viewport[1]});
 }
 
 Result<std::unique_ptr<GlContext>> createOsmesaContext() {
+  const OsmesaLibrary& lib = osmesa();
+  if (!lib.error.empty()) {
+    return Error{lib.error};
+  }
   OSMesaContext context = nullptr;
   for (const auto& [major, minor] : {std::pair{4, 5}, std::pair{3, 3}}) {
-    const int attributes[] = {OSMESA_FORMAT,
-                              OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS,
+    const int attributes[] = {kOsmesaFormat,
+                              kOsmesaRgba,
+                              kOsmesaDepthBits,
                               0,
-                              OSMESA_STENCIL_BITS,
+                              kOsmesaStencilBits,
                               0,
-                              OSMESA_PROFILE,
-                              OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              kOsmesaProfile,
+                              kOsmesaCoreProfile,
+                              kOsmesaContextMajorVersion,
                               major,
-                              OSMESA_CONTEXT_MINOR_VERSION,
+                              kOsmesaContextMinorVersion,
                               minor,
                               0};
-    context = OSMesaCreateContextAttribs(attributes, nullptr);
+    context = lib.createContextAttribs(attributes, nullptr);
     if (context != nullptr) {
       break;
     }
   }
   if (context == nullptr) {
     return Error{
-        "OSMesa: cannot create an OpenGL 3.3+ core-profile context (is libosmesa6 installed, "
-        "and does its Mesa driver support the core profile?)"};
+        "OSMesa: cannot create an OpenGL 3.3+ core-profile context (does its Mesa driver "
+        "support the core profile?)"};
   }
   auto owned = std::make_unique<OsmesaContext>(context);
   if (!owned->makeCurrent()) {
     return Error{"OSMesa: cannot make the context current"};
+  }
+  if (const std::string missing = gl::load(&osmesaProcAddress); !missing.empty()) {
+    return Error{"OSMesa: the OpenGL function " + missing + " is not available"};
   }
   owned->capabilities();
   return std::unique_ptr<GlContext>(std::move(owned));

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -106,34 +107,34 @@ GpuMesh upload(const std::vector<float>& interleaved, const std::vector<std::uin
   mesh.vao = makeVertexArray();
   mesh.vertices = makeBuffer();
   mesh.indices = makeBuffer();
-  glBindVertexArray(mesh.vao.id());
-  glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.id());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
-               interleaved.data(), GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                        bufferOffset(3 * sizeof(float)));
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.id());
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
-               GL_STATIC_DRAW);
+  gl::BindVertexArray(mesh.vao.id());
+  gl::BindBuffer(GL_ARRAY_BUFFER, mesh.vertices.id());
+  gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
+                 interleaved.data(), GL_STATIC_DRAW);
+  gl::EnableVertexAttribArray(0);
+  gl::VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  gl::EnableVertexAttribArray(1);
+  gl::VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          bufferOffset(3 * sizeof(float)));
+  gl::BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.id());
+  gl::BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                 GL_STATIC_DRAW);
   mesh.indexCount = static_cast<GLsizei>(indices.size());
   if (!edges.empty()) {
     mesh.edgeVao = makeVertexArray();
     mesh.edgeIndices = makeBuffer();
-    glBindVertexArray(mesh.edgeVao.id());
-    glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.id());
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.edgeIndices.id());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 static_cast<GLsizeiptr>(edges.size() * sizeof(std::uint32_t)), edges.data(),
-                 GL_STATIC_DRAW);
+    gl::BindVertexArray(mesh.edgeVao.id());
+    gl::BindBuffer(GL_ARRAY_BUFFER, mesh.vertices.id());
+    gl::EnableVertexAttribArray(0);
+    gl::VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    gl::BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.edgeIndices.id());
+    gl::BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                   static_cast<GLsizeiptr>(edges.size() * sizeof(std::uint32_t)), edges.data(),
+                   GL_STATIC_DRAW);
     mesh.edgeCount = static_cast<GLsizei>(edges.size());
   }
-  glBindVertexArray(0);
+  gl::BindVertexArray(0);
   return mesh;
 }
 
@@ -176,7 +177,7 @@ struct TextProgram {
 };
 
 void setColor(GLint location, const Color& c) {
-  glUniform4f(location, c.r, c.g, c.b, c.a);
+  gl::Uniform4f(location, c.r, c.g, c.b, c.a);
 }
 
 // One surface to draw.
@@ -239,21 +240,23 @@ struct Renderer::State {
     msaa = makeFramebuffer();
     msaaColor = makeRenderbuffer();
     msaaDepth = makeRenderbuffer();
-    glBindRenderbuffer(GL_RENDERBUFFER, msaaColor.id());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaaDepth.id());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              msaaColor.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaaDepth.id());
+    gl::BindRenderbuffer(GL_RENDERBUFFER, msaaColor.id());
+    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    gl::BindRenderbuffer(GL_RENDERBUFFER, msaaDepth.id());
+    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width,
+                                       height);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, msaa.id());
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                msaaColor.id());
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                msaaDepth.id());
     resolved = makeFramebuffer();
     resolvedColor = makeRenderbuffer();
-    glBindRenderbuffer(GL_RENDERBUFFER, resolvedColor.id());
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, resolved.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              resolvedColor.id());
+    gl::BindRenderbuffer(GL_RENDERBUFFER, resolvedColor.id());
+    gl::RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, resolved.id());
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                resolvedColor.id());
     fboWidth = width;
     fboHeight = height;
     fboSamples = samples;
@@ -287,37 +290,37 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context) {
   State& s = *state;
   s.mesh.program = std::move(mesh).value();
   const GLuint m = s.mesh.program.id();
-  s.mesh.modelView = glGetUniformLocation(m, "uModelView");
-  s.mesh.projection = glGetUniformLocation(m, "uProjection");
-  s.mesh.normalMatrix = glGetUniformLocation(m, "uNormalMatrix");
-  s.mesh.color = glGetUniformLocation(m, "uColor");
-  s.mesh.specular = glGetUniformLocation(m, "uSpecular");
+  s.mesh.modelView = gl::GetUniformLocation(m, "uModelView");
+  s.mesh.projection = gl::GetUniformLocation(m, "uProjection");
+  s.mesh.normalMatrix = gl::GetUniformLocation(m, "uNormalMatrix");
+  s.mesh.color = gl::GetUniformLocation(m, "uColor");
+  s.mesh.specular = gl::GetUniformLocation(m, "uSpecular");
   s.edge.program = std::move(edge).value();
   const GLuint e = s.edge.program.id();
-  s.edge.modelView = glGetUniformLocation(e, "uModelView");
-  s.edge.projection = glGetUniformLocation(e, "uProjection");
-  s.edge.viewport = glGetUniformLocation(e, "uViewportPx");
-  s.edge.width = glGetUniformLocation(e, "uWidthPx");
-  s.edge.color = glGetUniformLocation(e, "uColor");
+  s.edge.modelView = gl::GetUniformLocation(e, "uModelView");
+  s.edge.projection = gl::GetUniformLocation(e, "uProjection");
+  s.edge.viewport = gl::GetUniformLocation(e, "uViewportPx");
+  s.edge.width = gl::GetUniformLocation(e, "uWidthPx");
+  s.edge.color = gl::GetUniformLocation(e, "uColor");
   s.text.program = std::move(text).value();
   const GLuint t = s.text.program.id();
-  s.text.viewport = glGetUniformLocation(t, "uViewportPx");
-  s.text.atlas = glGetUniformLocation(t, "uAtlas");
-  s.text.color = glGetUniformLocation(t, "uColor");
+  s.text.viewport = gl::GetUniformLocation(t, "uViewportPx");
+  s.text.atlas = gl::GetUniformLocation(t, "uAtlas");
+  s.text.color = gl::GetUniformLocation(t, "uColor");
   s.cylinder = upload(unitCylinder(40));
   s.cone = upload(unitCone(40));
   s.disc = upload(unitDisc(96));
   s.textVao = makeVertexArray();
   s.textVertices = makeBuffer();
-  glBindVertexArray(s.textVao.id());
-  glBindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
-                        bufferOffset(2 * sizeof(float)));
-  glBindVertexArray(0);
-  const GLenum error = glGetError();
+  gl::BindVertexArray(s.textVao.id());
+  gl::BindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
+  gl::EnableVertexAttribArray(0);
+  gl::VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
+  gl::EnableVertexAttribArray(1);
+  gl::VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
+                          bufferOffset(2 * sizeof(float)));
+  gl::BindVertexArray(0);
+  const GLenum error = gl::GetError();
   if (error != GL_NO_ERROR) {
     return Error{"OpenGL error " + std::to_string(error) + " while setting up the renderer"};
   }
@@ -501,12 +504,36 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
   };
   // Labels in order; one that would overlap an earlier one moves further out along its own
   // direction, a step at a time.
+  // Labels in order. Each takes, among its own direction and directions turned away from it,
+  // each further out step by step, the first place that overlaps no earlier label and covers
+  // the fewest points of the drawn lines (arrows, arcs); ties go to the earliest candidate.
   const auto placeAll = [&](const Framing& f) {
+    std::vector<Eigen::Vector2d> ink;  // points along every arrow and arc, every ~4 px
+    const auto addSegment = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+      const Eigen::Vector2d pa = toPixel(projectNdc(f, a), width, height);
+      const Eigen::Vector2d pb = toPixel(projectNdc(f, b), width, height);
+      const int steps = std::clamp(static_cast<int>((pb - pa).norm() / 4.0), 1, 2000);
+      for (int k = 0; k <= steps; ++k) {
+        ink.push_back(pa + (pb - pa) * (static_cast<double>(k) / steps));
+      }
+    };
+    for (const Arrow& a : figure.arrows) {
+      addSegment(a.from, a.to);
+    }
+    for (const Arc& arc : figure.arcs) {
+      Eigen::Vector3d previous = arc.start;
+      for (int k = 1; k <= 32; ++k) {
+        const Eigen::Vector3d next =
+            arc.center + rodrigues(1, arc.axis, arc.angleRad * k / 32.0) * (arc.start - arc.center);
+        addSegment(previous, next);
+        previous = next;
+      }
+    }
     std::vector<PlacedLabel> placed;
+    const double pad = 0.3 * fontPx;  // keep neighbouring labels visibly apart
     const auto overlaps = [&](const Eigen::Vector4d& box) {
       for (const PlacedLabel& other : placed) {
         const Eigen::Vector4d& o = other.box;
-        const double pad = 0.3 * fontPx;  // keep neighbouring labels visibly apart
         if (box[0] < o[0] + o[2] + pad && o[0] < box[0] + box[2] + pad &&
             box[1] < o[1] + o[3] + pad && o[1] < box[1] + box[3] + pad) {
           return true;
@@ -514,25 +541,40 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
       }
       return false;
     };
+    const auto covered = [&](const Eigen::Vector4d& box) {
+      int count = 0;
+      const double margin = 0.15 * fontPx;
+      for (const Eigen::Vector2d& p : ink) {
+        count += p.x() > box[0] - margin && p.x() < box[0] + box[2] + margin &&
+                         p.y() > box[1] - margin && p.y() < box[1] + box[3] + margin
+                     ? 1
+                     : 0;
+      }
+      return count;
+    };
     for (std::size_t i = 0; i < figure.labels.size(); ++i) {
       const Label& label = figure.labels[i];
       const Eigen::Vector2d anchor = toPixel(projectNdc(f, label.anchor), width, height);
       const Eigen::Vector2d away = toPixel(projectNdc(f, label.awayFrom), width, height);
-      // Its own direction first, further out step by step; then directions turned away from it.
-      PlacedLabel candidate = placeLabel(label, layouts[i], anchor, away, fontPx, width, height);
-      const PlacedLabel preferred = candidate;
-      bool found = !overlaps(candidate.box);
+      PlacedLabel best = placeLabel(label, layouts[i], anchor, away, fontPx, width, height);
+      long long bestScore = std::numeric_limits<long long>::max();
       for (const double turnDeg : {0.0, 35.0, -35.0, 70.0, -70.0, 110.0, -110.0, 180.0}) {
-        for (int step = 0; step <= 6 && !found; ++step) {
-          candidate = placeLabel(label, layouts[i], anchor, away, fontPx, width, height,
-                                 0.35 * fontPx * step, turnDeg * kPi / 180.0);
-          found = !overlaps(candidate.box);
+        for (int step = 0; step <= 6; ++step) {
+          const PlacedLabel candidate =
+              placeLabel(label, layouts[i], anchor, away, fontPx, width, height,
+                         0.35 * fontPx * step, turnDeg * kPi / 180.0);
+          // Overlapping a label is worst; then each covered point; then distance from the
+          // preferred place (a covered point outweighs every move).
+          const long long score = (overlaps(candidate.box) ? 1'000'000'000LL : 0) +
+                                  1000LL * covered(candidate.box) + step +
+                                  static_cast<long long>(std::abs(turnDeg) / 10.0);
+          if (score < bestScore) {
+            bestScore = score;
+            best = candidate;
+          }
         }
       }
-      if (!found) {
-        candidate = preferred;
-      }
-      placed.push_back(candidate);
+      placed.push_back(best);
     }
     return placed;
   };
@@ -650,20 +692,20 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
   const int fboWidth = width * supersample;
   const int fboHeight = height * supersample;
   s.ensureFramebuffers(fboWidth, fboHeight, msaa);
-  glBindFramebuffer(GL_FRAMEBUFFER, s.msaa.id());
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+  gl::BindFramebuffer(GL_FRAMEBUFFER, s.msaa.id());
+  if (gl::CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     return Error{"the " + s.context.backend() + " context cannot make a " +
                  std::to_string(fboWidth) + "x" + std::to_string(fboHeight) + " framebuffer with " +
                  std::to_string(msaa) + " samples"};
   }
-  glViewport(0, 0, fboWidth, fboHeight);
+  gl::Viewport(0, 0, fboWidth, fboHeight);
   const Color& bg = options.background;
-  glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);  // premultiplied
-  glClearDepth(1.0);
-  glDepthMask(GL_TRUE);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_MULTISAMPLE);
-  glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  gl::ClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);  // premultiplied
+  gl::ClearDepth(1.0);
+  gl::DepthMask(GL_TRUE);
+  gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl::Enable(GL_MULTISAMPLE);
+  gl::BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
   const Eigen::Matrix4f projection = toFloat(framing.projection);
   const auto drawSurface = [&](const DrawItem& item) {
@@ -671,26 +713,26 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
     const Eigen::Matrix3f normalMatrix =
         modelView.block<3, 3>(0, 0).inverse().transpose().cast<float>();
     const Eigen::Matrix4f mv = toFloat(modelView);
-    glUniformMatrix4fv(s.mesh.modelView, 1, GL_FALSE, mv.data());
-    glUniformMatrix3fv(s.mesh.normalMatrix, 1, GL_FALSE, normalMatrix.data());
+    gl::UniformMatrix4fv(s.mesh.modelView, 1, GL_FALSE, mv.data());
+    gl::UniformMatrix3fv(s.mesh.normalMatrix, 1, GL_FALSE, normalMatrix.data());
     setColor(s.mesh.color, item.color);
-    glUniform1f(s.mesh.specular, item.specular);
+    gl::Uniform1f(s.mesh.specular, item.specular);
     // A mirrored model matrix reverses the winding: keep front faces front.
-    glFrontFace(item.model.block<3, 3>(0, 0).determinant() < 0.0 ? GL_CW : GL_CCW);
-    glBindVertexArray(item.mesh->vao.id());
-    glDrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+    gl::FrontFace(item.model.block<3, 3>(0, 0).determinant() < 0.0 ? GL_CW : GL_CCW);
+    gl::BindVertexArray(item.mesh->vao.id());
+    gl::DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
   };
   const auto drawEdges = [&](const DrawItem& item) {
     if (!item.outline || item.mesh->edgeCount == 0) {
       return;
     }
     const Eigen::Matrix4f mv = toFloat(framing.view * item.model);
-    glUniformMatrix4fv(s.edge.modelView, 1, GL_FALSE, mv.data());
+    gl::UniformMatrix4fv(s.edge.modelView, 1, GL_FALSE, mv.data());
     Color ink = kOutline;
     ink.a = item.color.a < 1.0f ? 0.45f : 1.0f;
     setColor(s.edge.color, ink);
-    glBindVertexArray(item.mesh->edgeVao.id());
-    glDrawElements(GL_LINES, item.mesh->edgeCount, GL_UNSIGNED_INT, nullptr);
+    gl::BindVertexArray(item.mesh->edgeVao.id());
+    gl::DrawElements(GL_LINES, item.mesh->edgeCount, GL_UNSIGNED_INT, nullptr);
   };
   std::vector<const DrawItem*> opaque;
   std::vector<const DrawItem*> translucent;
@@ -700,39 +742,39 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
   std::stable_sort(translucent.begin(), translucent.end(),
                    [](const DrawItem* a, const DrawItem* b) { return a->depth > b->depth; });
   const auto useEdgeProgram = [&]() {
-    glUseProgram(s.edge.program.id());
-    glUniformMatrix4fv(s.edge.projection, 1, GL_FALSE, projection.data());
-    glUniform2f(s.edge.viewport, static_cast<float>(fboWidth), static_cast<float>(fboHeight));
-    glUniform1f(s.edge.width,
-                static_cast<float>(options.outlinePx * height / 1200.0 * supersample));
+    gl::UseProgram(s.edge.program.id());
+    gl::UniformMatrix4fv(s.edge.projection, 1, GL_FALSE, projection.data());
+    gl::Uniform2f(s.edge.viewport, static_cast<float>(fboWidth), static_cast<float>(fboHeight));
+    gl::Uniform1f(s.edge.width,
+                  static_cast<float>(options.outlinePx * height / 1200.0 * supersample));
   };
 
   // Pass 1: opaque surfaces, pushed back a little so that outlines on them win the depth test.
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
-  glDisable(GL_CULL_FACE);
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(1.0f, 1.0f);
-  glUseProgram(s.mesh.program.id());
-  glUniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
+  gl::Enable(GL_DEPTH_TEST);
+  gl::DepthFunc(GL_LEQUAL);
+  gl::DepthMask(GL_TRUE);
+  gl::Disable(GL_BLEND);
+  gl::Disable(GL_CULL_FACE);
+  gl::Enable(GL_POLYGON_OFFSET_FILL);
+  gl::PolygonOffset(1.0f, 1.0f);
+  gl::UseProgram(s.mesh.program.id());
+  gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
   for (const DrawItem* item : opaque) {
     drawSurface(*item);
   }
   // Pass 2: outlines of opaque meshes.
-  glDisable(GL_POLYGON_OFFSET_FILL);
+  gl::Disable(GL_POLYGON_OFFSET_FILL);
   useEdgeProgram();
   for (const DrawItem* item : opaque) {
     drawEdges(*item);
   }
   // Pass 2b: the parts of vectors and arcs hidden behind opaque bodies, faint (a technical
   // illustration's hidden lines): drawn where something nearer already is.
-  glEnable(GL_BLEND);
-  glDepthMask(GL_FALSE);
-  glDepthFunc(GL_GREATER);
-  glUseProgram(s.mesh.program.id());
-  glUniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
+  gl::Enable(GL_BLEND);
+  gl::DepthMask(GL_FALSE);
+  gl::DepthFunc(GL_GREATER);
+  gl::UseProgram(s.mesh.program.id());
+  gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
   for (const DrawItem* item : opaque) {
     if (item->xray) {
       DrawItem ghost = *item;
@@ -741,46 +783,46 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
       drawSurface(ghost);
     }
   }
-  glDepthFunc(GL_LEQUAL);
+  gl::DepthFunc(GL_LEQUAL);
   // Pass 3: translucent surfaces back to front, without writing depth; each body's back
   // faces before its front faces.
-  glEnable(GL_BLEND);
-  glDepthMask(GL_FALSE);
-  glUseProgram(s.mesh.program.id());
-  glUniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
-  glEnable(GL_CULL_FACE);
+  gl::Enable(GL_BLEND);
+  gl::DepthMask(GL_FALSE);
+  gl::UseProgram(s.mesh.program.id());
+  gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
+  gl::Enable(GL_CULL_FACE);
   for (const DrawItem* item : translucent) {
-    glCullFace(GL_FRONT);
+    gl::CullFace(GL_FRONT);
     drawSurface(*item);
-    glCullFace(GL_BACK);
+    gl::CullFace(GL_BACK);
     drawSurface(*item);
   }
-  glDisable(GL_CULL_FACE);
-  glFrontFace(GL_CCW);
+  gl::Disable(GL_CULL_FACE);
+  gl::FrontFace(GL_CCW);
   useEdgeProgram();
   for (const DrawItem* item : translucent) {
     drawEdges(*item);
   }
   // Pass 4: labels on top, facing the camera.
-  glDisable(GL_DEPTH_TEST);
+  gl::Disable(GL_DEPTH_TEST);
   if (!labels.empty()) {
     if (!s.atlas) {
       s.atlas = makeTexture();
     }
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, s.atlas.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas->width(), atlas->height(), 0, GL_RED,
-                 GL_UNSIGNED_BYTE, atlas->pixels().data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glUseProgram(s.text.program.id());
-    glUniform2f(s.text.viewport, static_cast<float>(fboWidth), static_cast<float>(fboHeight));
-    glUniform1i(s.text.atlas, 0);
-    glBindVertexArray(s.textVao.id());
-    glBindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
+    gl::ActiveTexture(GL_TEXTURE0);
+    gl::BindTexture(GL_TEXTURE_2D, s.atlas.id());
+    gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas->width(), atlas->height(), 0, GL_RED,
+                   GL_UNSIGNED_BYTE, atlas->pixels().data());
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl::UseProgram(s.text.program.id());
+    gl::Uniform2f(s.text.viewport, static_cast<float>(fboWidth), static_cast<float>(fboHeight));
+    gl::Uniform1i(s.text.atlas, 0);
+    gl::BindVertexArray(s.textVao.id());
+    gl::BindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
     for (const PlacedLabel& placedLabel : labels) {
       std::vector<float> vertices;
       const auto ss = static_cast<float>(supersample);
@@ -796,24 +838,24 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
                         {x0, y0, q.s0, q.t0, x1, y0, q.s1, q.t0, x1, y1, q.s1, q.t1,
                          x0, y0, q.s0, q.t0, x1, y1, q.s1, q.t1, x0, y1, q.s0, q.t1});
       }
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
-                   vertices.data(), GL_STREAM_DRAW);
+      gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                     vertices.data(), GL_STREAM_DRAW);
       setColor(s.text.color, placedLabel.label->color);
-      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / 4));
+      gl::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / 4));
     }
   }
-  glBindVertexArray(0);
+  gl::BindVertexArray(0);
 
   // Resolve the samples and read back.
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa.id());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolved.id());
-  glBlitFramebuffer(0, 0, fboWidth, fboHeight, 0, 0, fboWidth, fboHeight, GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved.id());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa.id());
+  gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolved.id());
+  gl::BlitFramebuffer(0, 0, fboWidth, fboHeight, 0, 0, fboWidth, fboHeight, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved.id());
+  gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
   s.readback.resize(static_cast<std::size_t>(fboWidth) * fboHeight * 4);
-  glReadPixels(0, 0, fboWidth, fboHeight, GL_RGBA, GL_UNSIGNED_BYTE, s.readback.data());
-  const GLenum error = glGetError();
+  gl::ReadPixels(0, 0, fboWidth, fboHeight, GL_RGBA, GL_UNSIGNED_BYTE, s.readback.data());
+  const GLenum error = gl::GetError();
   if (error != GL_NO_ERROR) {
     return Error{"OpenGL error " + std::to_string(error) + " while rendering"};
   }

@@ -8,15 +8,15 @@ namespace {
 std::string infoLog(GLuint object, bool isProgram) {
   GLint length = 0;
   if (isProgram) {
-    glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+    gl::GetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
   } else {
-    glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+    gl::GetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
   }
   std::vector<char> log(static_cast<std::size_t>(std::max(length, 1)), '\0');
   if (isProgram) {
-    glGetProgramInfoLog(object, length, nullptr, log.data());
+    gl::GetProgramInfoLog(object, length, nullptr, log.data());
   } else {
-    glGetShaderInfoLog(object, length, nullptr, log.data());
+    gl::GetShaderInfoLog(object, length, nullptr, log.data());
   }
   std::string text(log.data());
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) {
@@ -29,13 +29,13 @@ std::string infoLog(GLuint object, bool isProgram) {
 }
 
 Result<Shader> compile(GLenum stage, const ShaderSource& source) {
-  Shader shader(glCreateShader(stage));
+  Shader shader(gl::CreateShader(stage));
   const GLchar* text = source.text.data();
   const auto length = static_cast<GLint>(source.text.size());
-  glShaderSource(shader.id(), 1, &text, &length);
-  glCompileShader(shader.id());
+  gl::ShaderSource(shader.id(), 1, &text, &length);
+  gl::CompileShader(shader.id());
   GLint ok = GL_FALSE;
-  glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+  gl::GetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
   if (ok != GL_TRUE) {
     return Error{std::string(source.file) + ": compile error: " + infoLog(shader.id(), false)};
   }
@@ -62,15 +62,15 @@ Result<Program> buildProgram(const ShaderSource& vertex, const ShaderSource& geo
   if (!fs) {
     return fs.error();
   }
-  Program program(glCreateProgram());
-  glAttachShader(program.id(), vs->id());
+  Program program(gl::CreateProgram());
+  gl::AttachShader(program.id(), vs->id());
   if (gs) {
-    glAttachShader(program.id(), gs.id());
+    gl::AttachShader(program.id(), gs.id());
   }
-  glAttachShader(program.id(), fs->id());
-  glLinkProgram(program.id());
+  gl::AttachShader(program.id(), fs->id());
+  gl::LinkProgram(program.id());
   GLint ok = GL_FALSE;
-  glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
+  gl::GetProgramiv(program.id(), GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
     return Error{std::string(vertex.file) + " + " + std::string(fragment.file) +
                  ": link error: " + infoLog(program.id(), true)};

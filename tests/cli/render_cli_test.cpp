@@ -1,7 +1,6 @@
 // `rotviz render` run as a user runs it (CTest label `gl`): the default figure from any folder,
 // the manifest contract, and bad input (exit 2, one line naming the input, nothing written).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,46 +13,19 @@
 #include <string>
 #include <vector>
 
+#include "../support/process.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct ProcessResult {
-  int exitCode;
-  std::string out;
-  std::string err;
-};
-
-std::string readFile(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-std::string shellQuoted(const std::string& arg) {
-  std::string out = "'";
-  for (const char c : arg) {
-    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  }
-  return out + "'";
-}
+using rotviz::test::ProcessResult;
+using rotviz::test::readFile;
 
 // Runs rotviz in `folder` (a fresh working directory, away from the source tree).
 ProcessResult rotvizIn(const fs::path& folder, const std::vector<std::string>& args) {
-  std::string command = "cd " + shellQuoted(folder.string()) + " && " + shellQuoted(ROTVIZ_EXE);
-  for (const std::string& arg : args) {
-    command += " " + shellQuoted(arg);
-  }
-  const fs::path out = folder / ".stdout";
-  const fs::path err = folder / ".stderr";
-  command += " >" + shellQuoted(out.string()) + " 2>" + shellQuoted(err.string()) + " </dev/null";
-  const int status = std::system(command.c_str());
-  ProcessResult result{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(out), readFile(err)};
-  fs::remove(out);
-  fs::remove(err);
-  return result;
+  return rotviz::test::runIn(folder, ROTVIZ_EXE, args);
 }
 
 class RenderCli : public ::testing::Test {

@@ -1,12 +1,11 @@
 // `rotviz solve` run as a user runs it: the JSON contract, the default example, and each class
 // of bad input (exit 2, one line on stderr naming the option, nothing on stdout).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -14,46 +13,16 @@
 #include <string>
 #include <vector>
 
+#include "../support/process.hpp"
+
 namespace {
 
 using nlohmann::json;
 
-struct ProcessResult {
-  int exitCode;
-  std::string out;
-  std::string err;
-};
-
-std::string readFile(const std::string& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-std::string shellQuoted(const std::string& arg) {
-  std::string out = "'";
-  for (const char c : arg) {
-    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  }
-  return out + "'";
-}
+using rotviz::test::ProcessResult;
 
 ProcessResult rotviz(const std::vector<std::string>& args) {
-  static int counter = 0;
-  const std::string base = ::testing::TempDir() + "rotviz_cli_" + std::to_string(getpid()) + "_" +
-                           std::to_string(counter++);
-  std::string command = shellQuoted(ROTVIZ_EXE);
-  for (const std::string& arg : args) {
-    command += " " + shellQuoted(arg);
-  }
-  command += " >" + base + ".out 2>" + base + ".err </dev/null";
-  const int status = std::system(command.c_str());
-  ProcessResult run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(base + ".out"),
-                    readFile(base + ".err")};
-  std::remove((base + ".out").c_str());
-  std::remove((base + ".err").c_str());
-  return run;
+  return rotviz::test::runIn(std::filesystem::current_path(), ROTVIZ_EXE, args);
 }
 
 const std::set<std::string> kContractKeys = {"matrix",     "det",       "sigma",

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "gl_environment.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/figure.hpp"
@@ -61,28 +62,12 @@ Comparison compare(const image::Image& actual, const image::Image& golden) {
 
 class GoldenTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    Result<std::unique_ptr<GlContext>> created = createContext();
-    ASSERT_TRUE(created.ok()) << created.error().message;
-    context_ = std::move(created).value().release();
-    renderer_ = Renderer::create(*context_).value().release();
-  }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete context_;
-  }
+  void SetUp() override { ASSERT_TRUE(test::glEnvironment().renderer) << "no GL context"; }
 
   static image::Image render(const std::vector<std::string>& specs,
-                             const FigureOptions& figureOptions, RenderOptions options) {
-    std::vector<RotationSpec> parsed;
-    for (const std::string& text : specs) {
-      parsed.push_back(*parseRotationSpec(text, "golden"));
-    }
-    if (parsed.empty()) {
-      parsed.push_back(defaultExampleSpec());
-    }
-    const Figure figure = buildRotationFigure(*resolveComposition(parsed), figureOptions);
-    Result<RenderedImage> rendered = renderer_->render(figure, options);
+                             const FigureOptions& figureOptions, const RenderOptions& options) {
+    const Figure figure = buildRotationFigure(test::rotationOf(specs), figureOptions);
+    Result<RenderedImage> rendered = test::glEnvironment().renderer->render(figure, options);
     EXPECT_TRUE(rendered.ok()) << rendered.error().message;
     return rendered->image;
   }
@@ -125,12 +110,7 @@ class GoldenTest : public ::testing::Test {
     }
     return c;
   }
-
-  static GlContext* context_;
-  static Renderer* renderer_;
 };
-GlContext* GoldenTest::context_ = nullptr;
-Renderer* GoldenTest::renderer_ = nullptr;
 
 TEST_F(GoldenTest, DefaultFigure) {
   check("default", render({}, {}, goldenSize()));

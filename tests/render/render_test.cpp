@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "gl_environment.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/figure.hpp"
 
@@ -16,33 +17,17 @@ namespace {
 
 class RenderTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    Result<std::unique_ptr<GlContext>> created = createContext();
-    ASSERT_TRUE(created.ok()) << created.error().message;
-    context_ = std::move(created).value().release();
-    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*context_);
-    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
-    renderer_ = std::move(renderer).value().release();
-  }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete context_;
-    renderer_ = nullptr;
-    context_ = nullptr;
+  void SetUp() override {
+    ASSERT_TRUE(test::glEnvironment().renderer) << "no GL context";
+    context_ = test::glEnvironment().context.get();
+    renderer_ = test::glEnvironment().renderer.get();
   }
 
   static Composition rotationOf(const std::vector<std::string>& specs) {
-    std::vector<RotationSpec> parsed;
-    for (const std::string& text : specs) {
-      parsed.push_back(*parseRotationSpec(text, "test"));
-    }
-    if (parsed.empty()) {
-      parsed.push_back(defaultExampleSpec());
-    }
-    return *resolveComposition(parsed);
+    return test::rotationOf(specs);
   }
 
-  static RenderedImage draw(const Figure& figure, const RenderOptions& options) {
+  RenderedImage draw(const Figure& figure, const RenderOptions& options) {
     Result<RenderedImage> rendered = renderer_->render(figure, options);
     EXPECT_TRUE(rendered.ok()) << rendered.error().message;
     return std::move(rendered).value();
@@ -55,11 +40,9 @@ class RenderTest : public ::testing::Test {
     return options;
   }
 
-  static GlContext* context_;
-  static Renderer* renderer_;
+  GlContext* context_ = nullptr;
+  Renderer* renderer_ = nullptr;
 };
-GlContext* RenderTest::context_ = nullptr;
-Renderer* RenderTest::renderer_ = nullptr;
 
 Eigen::Vector2d project(const RenderedImage& r, const Eigen::Vector3d& world) {
   const Eigen::Vector4d clip = r.projection * r.view * world.homogeneous();

@@ -32,9 +32,12 @@ struct Status {
   explicit operator bool() const { return ok(); }
 };
 
+// The filter is chosen once per image from a sample of rows (stb's own search tries five on
+// every row); the level is libdeflate's. The decoded pixels are the same in every mode.
 enum class PngCompression {
-  Fast,   // libdeflate level 2, one filter for the whole image: for animations
-  Small,  // libdeflate level 9, one filter chosen for the whole image from a sample of rows
+  Fast,     // level 2: for animations, where encoding competes with rendering
+  Default,  // level 6: single figures
+  Small,    // level 12, libdeflate's best
 };
 
 // Encodes to PNG bytes (stb_image_write, with libdeflate as its deflate).
@@ -43,7 +46,7 @@ std::vector<std::uint8_t> encodePng(const Image& image, PngCompression compressi
 // Writes a PNG to `path` atomically: the bytes go to a temporary file in the same folder,
 // which is renamed over `path` only when complete, so a reader never sees a partial file.
 Status writePng(const Image& image, const std::string& path,
-                PngCompression compression = PngCompression::Small);
+                PngCompression compression = PngCompression::Default);
 
 // Writes bytes to `path` the same way (temporary file in the folder, then rename).
 Status writeFileAtomically(const std::string& path, const void* data, std::size_t size);

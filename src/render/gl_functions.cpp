@@ -1,0 +1,21 @@
+#include "gl.hpp"
+
+namespace rotviz::render::gl {
+
+#define ROTVIZ_GL_DEFINE(name, upper) PFNGL##upper##PROC name = nullptr;
+ROTVIZ_GL_FUNCTIONS(ROTVIZ_GL_DEFINE)
+#undef ROTVIZ_GL_DEFINE
+
+std::string load(void* (*lookup)(const char* name)) {
+  std::string missing;
+#define ROTVIZ_GL_LOAD(name, upper)                                \
+  name = reinterpret_cast<PFNGL##upper##PROC>(lookup("gl" #name)); \
+  if (name == nullptr && missing.empty()) {                        \
+    missing = "gl" #name;                                          \
+  }
+  ROTVIZ_GL_FUNCTIONS(ROTVIZ_GL_LOAD)
+#undef ROTVIZ_GL_LOAD
+  return missing;
+}
+
+}  // namespace rotviz::render::gl
