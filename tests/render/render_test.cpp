@@ -264,6 +264,52 @@ TEST_F(RenderTest, CompositionDrawsResultAndFaintFactorAxes) {
       1e-15);
 }
 
+// More samples than the context's MSAA: supersampled on top, the same framing, smoother edges.
+TEST_F(RenderTest, SupersamplingBeyondMsaa) {
+  const Figure figure = buildRotationFigure(rotationOf({}), FigureOptions{});
+  const RenderedImage four = draw(figure, small());
+  RenderOptions options = small();
+  options.samples = 16;
+  const RenderedImage sixteen = draw(figure, options);
+  EXPECT_NE(four.image.rgba, sixteen.image.rgba);
+  // Glyph metrics at the supersampled size round differently: a fraction of a pixel.
+  EXPECT_LT((four.anchors.at("vf_tip").pixel - sixteen.anchors.at("vf_tip").pixel).norm(), 0.5);
+  // Edge pixels: more intermediate values with more samples.
+  const auto intermediate = [](const RenderedImage& r) {
+    int count = 0;
+    for (std::size_t i = 0; i < r.image.rgba.size(); i += 4) {
+      const int grey = r.image.rgba[i + 1];
+      count += grey > 30 && grey < 225 ? 1 : 0;
+    }
+    return count;
+  };
+  EXPECT_GE(intermediate(sixteen), intermediate(four) * 9 / 10);
+}
+
+TEST_F(RenderTest, LabelsDoNotOverlap) {
+  for (const auto& specs : std::vector<std::vector<std::string>>{
+           {}, {"axis=1,2,3;angle=140;improper"}, {"axis=0,0,1;angle=90", "axis=1,0,0;angle=60"}}) {
+    const Figure figure = buildRotationFigure(rotationOf(specs), FigureOptions{});
+    const RenderedImage r = draw(figure, small());
+    std::vector<std::pair<std::string, Eigen::Vector4d>> boxes;
+    for (const auto& [name, anchor] : r.anchors) {
+      if (anchor.textBox) {
+        boxes.emplace_back(name, *anchor.textBox);
+      }
+    }
+    EXPECT_EQ(boxes.size(), figure.labels.size());
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+        const Eigen::Vector4d& a = boxes[i].second;
+        const Eigen::Vector4d& b = boxes[j].second;
+        const bool overlap =
+            a[0] < b[0] + b[2] && b[0] < a[0] + a[2] && a[1] < b[1] + b[3] && b[1] < a[1] + a[3];
+        EXPECT_FALSE(overlap) << boxes[i].first << " and " << boxes[j].first;
+      }
+    }
+  }
+}
+
 TEST_F(RenderTest, RejectsBadSizes) {
   const Figure figure = buildRotationFigure(rotationOf({}), FigureOptions{});
   RenderOptions options = small();
