@@ -13,7 +13,9 @@ mapfile -t sources < <(git ls-files --cached --others --exclude-standard '*.cpp'
 echo "== clang-format: ${#sources[@]} files =="
 clang-format --dry-run --Werror "${sources[@]}"
 [ -f build/release/compile_commands.json ] || cmake --preset release >/dev/null
-mapfile -t units < <(git ls-files --cached --others --exclude-standard 'src/*.cpp')
+# stb_backend.cpp is stb's own implementation compiled in one translation unit: not ours to lint.
+mapfile -t units < <(git ls-files --cached --others --exclude-standard 'src/*.cpp' |
+                     grep -v '^src/image/stb_backend.cpp$')
 echo "== clang-tidy: ${#units[@]} translation units =="
 log="$(mktemp)"
 if ! clang-tidy -p build/release --quiet "${units[@]}" >"$log" 2>&1; then

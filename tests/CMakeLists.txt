@@ -44,6 +44,13 @@ add_dependencies(render_cli_tests rotviz)
 gtest_discover_tests(render_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "gl;cli"
                      DISCOVERY_TIMEOUT 60)
 
-add_executable(image_tests image/png_test.cpp)
+add_executable(image_tests image/png_test.cpp image/diff_test.cpp)
 target_link_libraries(image_tests PRIVATE rotviz::image GTest::gtest_main rotviz_warnings)
 gtest_discover_tests(image_tests TEST_PREFIX "image." PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
+
+add_executable(diff_cli_tests cli/diff_cli_test.cpp)
+target_link_libraries(diff_cli_tests PRIVATE rotviz::image GTest::gtest_main
+                                             nlohmann_json::nlohmann_json rotviz_warnings)
+target_compile_definitions(diff_cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:rotviz>")
+add_dependencies(diff_cli_tests rotviz)
+gtest_discover_tests(diff_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,8 @@
 #include "render_command.hpp"
 
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -100,6 +102,45 @@ std::string manifestJson(const render::RenderedImage& rendered, const std::strin
   json.endObject();
   json.endObject();
   return json.str() + "\n";
+}
+
+// FNV-1a, 64 bits: a stable hash of the inputs for the PNG's fingerprint (not for security).
+std::string inputsHash(const std::string& text) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const unsigned char c : text) {
+    hash = (hash ^ c) * 1099511628211ull;
+  }
+  char buffer[20];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
+  return buffer;
+}
+
+// Everything that decides the picture, written canonically (17 digits), for inputsHash.
+std::string describeInputs(const Orthogonal& t, const Eigen::Vector3d& vi,
+                           const render::RenderOptions& o, const FigureOptions& f) {
+  std::string text;
+  char buffer[64];
+  const auto add = [&](double v) {
+    std::snprintf(buffer, sizeof buffer, "%.17g,", v);
+    text += buffer;
+  };
+  for (int k = 0; k < 9; ++k) {
+    add(t.matrix()(k / 3, k % 3));
+  }
+  for (int k = 0; k < 3; ++k) {
+    add(vi[k]);
+  }
+  for (const double v :
+       {double(o.width), double(o.height), double(o.samples), double(o.background.r),
+        double(o.background.g), double(o.background.b), double(o.background.a), o.camera.azimuthDeg,
+        o.camera.elevationDeg, double(o.camera.orthographic), o.fontScale, double(f.showMesh),
+        double(f.showLabels)}) {
+    add(v);
+  }
+  if (f.mesh) {
+    text += f.mesh->source + "," + std::to_string(f.mesh->triangleCount());
+  }
+  return text;
 }
 
 int fail(const std::string& message) {
@@ -220,13 +261,24 @@ int runRender(const RenderFlags& flags) {
     return fail(rendered.error().message);
   }
   stage("render");
-  if (const image::Status status = image::writePng(rendered->image, flags.output, compression);
+  render::RenderedImage result = std::move(rendered).value();
+  // The stack fingerprint, so that a diff against a golden can tell a changed scene from a
+  // changed Mesa (DESIGN.md, determinism).
+  result.image.text = {
+      {"Software", "rotviz 0.1.0"},
+      {"rotviz-stack",
+       (*context)->backend() + "; " + (*context)->renderer() + "; " + (*context)->version()},
+      {"rotviz-inputs",
+       inputsHash(describeInputs(rotation->composition.result,
+                                 figureVector(rotation->composition, figureOptions.vector), options,
+                                 figureOptions))}};
+  if (const image::Status status = image::writePng(result.image, flags.output, compression);
       !status) {
     return fail("-o: " + status.error);
   }
   stage("png");
   if (flags.manifestOption->count() > 0) {
-    const std::string json = manifestJson(*rendered, flags.output);
+    const std::string json = manifestJson(result, flags.output);
     if (const image::Status status =
             image::writeFileAtomically(flags.manifest, json.data(), json.size());
         !status) {

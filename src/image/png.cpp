@@ -1,76 +1,23 @@
-// The one translation unit holding the stb_image and stb_image_write implementations. stb's
-// own deflate is replaced by libdeflate (STBIW_ZLIB_COMPRESS) and its per-row filter search by
-// one filter chosen per image.
+// PNG files: encoding through stb_image_write (stb_backend.cpp) with libdeflate as its deflate
+// and one filter chosen per image, rotviz's tEXt chunks, atomic writes, and reading.
 #include <fcntl.h>
 #include <libdeflate.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <mutex>
 
 #include "rotviz/image/image.hpp"
-
-namespace {
-
-// The libdeflate level used by the next stbi_write_png_to_mem call (set under kEncodeMutex).
-int gDeflateLevel = 9;
-
-unsigned char* deflateWithLibdeflate(unsigned char* data, int length, int* outLength,
-                                     int /*stbQuality*/) {
-  libdeflate_compressor* compressor = libdeflate_alloc_compressor(gDeflateLevel);
-  if (compressor == nullptr) {
-    return nullptr;
-  }
-  const std::size_t bound = libdeflate_zlib_compress_bound(compressor, length);
-  auto* out = static_cast<unsigned char*>(std::malloc(bound));
-  std::size_t written = 0;
-  if (out != nullptr) {
-    written = libdeflate_zlib_compress(compressor, data, length, out, bound);
-  }
-  libdeflate_free_compressor(compressor);
-  if (written == 0 || written > INT_MAX) {
-    std::free(out);
-    return nullptr;
-  }
-  *outLength = static_cast<int>(written);
-  return out;
-}
-
-}  // namespace
-
-#define STBIW_ZLIB_COMPRESS deflateWithLibdeflate
-#define STB_IMAGE_WRITE_STATIC
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#define STBI_NO_STDIO_WRITE
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wdouble-promotion"
-#endif
-#include <stb/stb_image.h>
-#include <stb/stb_image_write.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+#include "stb_backend.hpp"
 
 namespace rotviz::image {
 namespace {
-
-// stb_image_write keeps its deflate level and forced filter in globals; one encode at a time.
-std::mutex kEncodeMutex;
 
 int paeth(int a, int b, int c) {
   const int p = a + b - c;
@@ -116,23 +63,80 @@ std::string errnoText() {
   return std::strerror(errno);
 }
 
+void putBigEndian32(std::vector<std::uint8_t>& out, std::uint32_t value) {
+  for (int shift = 24; shift >= 0; shift -= 8) {
+    out.push_back(static_cast<std::uint8_t>(value >> shift));
+  }
+}
+
+std::uint32_t bigEndian32(const std::uint8_t* p) {
+  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
+         std::uint32_t(p[3]);
+}
+
+// A tEXt chunk: length, type, key NUL value, CRC-32 of type and data.
+std::vector<std::uint8_t> textChunk(const std::string& key, const std::string& value) {
+  std::vector<std::uint8_t> data = {'t', 'E', 'X', 't'};
+  data.insert(data.end(), key.begin(), key.end());
+  data.push_back(0);
+  data.insert(data.end(), value.begin(), value.end());
+  std::vector<std::uint8_t> chunk;
+  putBigEndian32(chunk, static_cast<std::uint32_t>(data.size() - 4));
+  chunk.insert(chunk.end(), data.begin(), data.end());
+  putBigEndian32(chunk, libdeflate_crc32(0, data.data(), data.size()));
+  return chunk;
+}
+
+// The tEXt chunks of a PNG file's bytes (the pixels are stb_image's business).
+std::vector<std::pair<std::string, std::string>> textChunks(const std::vector<std::uint8_t>& png) {
+  std::vector<std::pair<std::string, std::string>> text;
+  std::size_t at = 8;  // after the signature
+  while (at + 12 <= png.size()) {
+    const std::uint32_t length = bigEndian32(png.data() + at);
+    if (length > png.size() - at - 12) {
+      break;
+    }
+    const std::string type(reinterpret_cast<const char*>(png.data() + at + 4), 4);
+    if (type == "tEXt") {
+      const std::uint8_t* begin = png.data() + at + 8;
+      const std::uint8_t* end = begin + length;
+      const std::uint8_t* nul = std::find(begin, end, std::uint8_t{0});
+      if (nul != end) {
+        text.emplace_back(std::string(begin, nul), std::string(nul + 1, end));
+      }
+    } else if (type == "IDAT" || type == "IEND") {
+      break;  // rotviz writes its text before the pixels
+    }
+    at += 12 + length;
+  }
+  return text;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encodePng(const Image& image, PngCompression compression) {
   const int filter = chooseFilter(image);
-  const std::lock_guard<std::mutex> lock(kEncodeMutex);
-  gDeflateLevel = compression == PngCompression::Fast      ? 2
-                  : compression == PngCompression::Default ? 6
-                                                           : 12;
-  stbi_write_force_png_filter = filter;
+  const int level = compression == PngCompression::Fast      ? 2
+                    : compression == PngCompression::Default ? 6
+                                                             : 12;
   int length = 0;
-  unsigned char* bytes = stbi_write_png_to_mem(image.rgba.data(), image.width * 4, image.width,
-                                               image.height, 4, &length);
+  unsigned char* bytes =
+      stb::writePngToMemory(image.rgba.data(), image.width, image.height, level, filter, &length);
   std::vector<std::uint8_t> png;
-  if (bytes != nullptr) {
-    png.assign(bytes, bytes + length);
-    STBIW_FREE(bytes);
+  if (bytes == nullptr) {
+    return png;
   }
+  // Signature (8) and IHDR (25) first, then the text, then the rest.
+  constexpr int kAfterHeader = 33;
+  png.assign(bytes, bytes + std::min(length, kAfterHeader));
+  for (const auto& [key, value] : image.text) {
+    const std::vector<std::uint8_t> chunk = textChunk(key, value);
+    png.insert(png.end(), chunk.begin(), chunk.end());
+  }
+  if (length > kAfterHeader) {
+    png.insert(png.end(), bytes + kAfterHeader, bytes + length);
+  }
+  stb::release(bytes);
   return png;
 }
 
@@ -194,28 +198,40 @@ Status readPng(const std::string& path, Image* out, long long maxPixels) {
   if (file == nullptr) {
     return Status{path + ": cannot open: " + errnoText()};
   }
+  std::vector<std::uint8_t> bytes;
+  std::uint8_t buffer[1 << 16];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) {
+    bytes.insert(bytes.end(), buffer, buffer + n);
+  }
+  const bool readError = std::ferror(file) != 0;
+  std::fclose(file);
+  if (readError) {
+    return Status{path + ": read failed"};
+  }
+  if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {
+    return Status{path + ": too large for a PNG rotviz reads"};
+  }
+  const auto size = static_cast<int>(bytes.size());
   int width = 0;
   int height = 0;
-  int channels = 0;
   // The header first: refuse absurd dimensions before any pixel memory is allocated.
-  if (stbi_info_from_file(file, &width, &height, &channels) == 0) {
-    std::fclose(file);
-    return Status{path + ": not a readable PNG: " + stbi_failure_reason()};
+  if (stb::info(bytes.data(), size, &width, &height) == 0) {
+    return Status{path + ": not a readable PNG: " + stb::failureReason()};
   }
   if (width <= 0 || height <= 0 || static_cast<long long>(width) * height > maxPixels) {
-    std::fclose(file);
     return Status{path + ": PNG declares " + std::to_string(width) + "x" + std::to_string(height) +
                   " pixels, more than the limit of " + std::to_string(maxPixels)};
   }
-  unsigned char* pixels = stbi_load_from_file(file, &width, &height, &channels, 4);
-  std::fclose(file);
+  unsigned char* pixels = stb::loadRgba(bytes.data(), size, &width, &height);
   if (pixels == nullptr) {
-    return Status{path + ": cannot decode PNG: " + stbi_failure_reason()};
+    return Status{path + ": cannot decode PNG: " + stb::failureReason()};
   }
   out->width = width;
   out->height = height;
   out->rgba.assign(pixels, pixels + static_cast<std::size_t>(width) * height * 4);
-  stbi_image_free(pixels);
+  stb::release(pixels);
+  out->text = textChunks(bytes);
   return Status{};
 }
 

@@ -19,7 +19,7 @@ set_target_properties(rotviz_render PROPERTIES EXPORT_NAME render OUTPUT_NAME ro
 target_include_directories(rotviz_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(rotviz_render PRIVATE ${ROTVIZ_GL_INCLUDE} ${ROTVIZ_STB_INCLUDE})
+target_include_directories(rotviz_render SYSTEM PRIVATE ${ROTVIZ_GL_INCLUDE} ${ROTVIZ_STB_INCLUDE})
 target_link_libraries(rotviz_render PUBLIC rotviz::scene rotviz::image
                                     PRIVATE ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:rotviz_warnings>)
 install(TARGETS rotviz_render EXPORT rotvizTargets)

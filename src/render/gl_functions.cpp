@@ -8,6 +8,8 @@ ROTVIZ_GL_FUNCTIONS(ROTVIZ_GL_DEFINE)
 
 std::string load(void* (*lookup)(const char* name)) {
   std::string missing;
+  // `name` is an identifier pasted into declarations: it cannot take parentheses.
+  // NOLINTBEGIN(bugprone-macro-parentheses)
 #define ROTVIZ_GL_LOAD(name, upper)                                \
   name = reinterpret_cast<PFNGL##upper##PROC>(lookup("gl" #name)); \
   if (name == nullptr && missing.empty()) {                        \
@@ -15,6 +17,7 @@ std::string load(void* (*lookup)(const char* name)) {
   }
   ROTVIZ_GL_FUNCTIONS(ROTVIZ_GL_LOAD)
 #undef ROTVIZ_GL_LOAD
+  // NOLINTEND(bugprone-macro-parentheses)
   return missing;
 }
 

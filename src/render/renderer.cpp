@@ -237,13 +237,16 @@ struct Renderer::State {
     if (width == fboWidth && height == fboHeight && samples == fboSamples) {
       return;
     }
+    // One sample means none: GL may round a request for 1 up to the smallest MSAA count (4 on
+    // llvmpipe), while 0 gives plain single-sampled storage.
+    const int storageSamples = samples <= 1 ? 0 : samples;
     msaa = makeFramebuffer();
     msaaColor = makeRenderbuffer();
     msaaDepth = makeRenderbuffer();
     gl::BindRenderbuffer(GL_RENDERBUFFER, msaaColor.id());
-    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, storageSamples, GL_RGBA8, width, height);
     gl::BindRenderbuffer(GL_RENDERBUFFER, msaaDepth.id());
-    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width,
+    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, storageSamples, GL_DEPTH_COMPONENT24, width,
                                        height);
     gl::BindFramebuffer(GL_FRAMEBUFFER, msaa.id());
     gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
@@ -514,7 +517,7 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
       const Eigen::Vector2d pb = toPixel(projectNdc(f, b), width, height);
       const int steps = std::clamp(static_cast<int>((pb - pa).norm() / 4.0), 1, 2000);
       for (int k = 0; k <= steps; ++k) {
-        ink.push_back(pa + (pb - pa) * (static_cast<double>(k) / steps));
+        ink.emplace_back(pa + (pb - pa) * (static_cast<double>(k) / steps));
       }
     };
     for (const Arrow& a : figure.arrows) {

@@ -74,6 +74,23 @@ TEST_F(RenderCli, DefaultFigureFromAnyFolder) {
   EXPECT_EQ(files(), std::vector<std::string>{"rotviz.png"});  // no temporary left behind
 }
 
+// Every PNG carries the stack fingerprint; the same inputs give the same bytes, other inputs
+// another inputs hash, and rotviz diff tells which changed.
+TEST_F(RenderCli, FingerprintInTextChunks) {
+  ASSERT_EQ(rotvizIn(folder_, {"render", "--size", "96x72", "-o", "a.png"}).exitCode, 0);
+  ASSERT_EQ(rotvizIn(folder_, {"render", "--size", "96x72", "-o", "b.png"}).exitCode, 0);
+  ASSERT_EQ(
+      rotvizIn(folder_, {"render", "--size", "96x72", "--view", "-100,25", "-o", "c.png"}).exitCode,
+      0);
+  const std::string a = readFile(folder_ / "a.png");
+  EXPECT_EQ(a, readFile(folder_ / "b.png"));
+  EXPECT_NE(a.find("tEXtrotviz-stack"), std::string::npos);
+  EXPECT_NE(a.find("OSMesa"), std::string::npos);
+  const ProcessResult diff = rotvizIn(folder_, {"diff", "a.png", "c.png"});
+  EXPECT_EQ(diff.exitCode, 1);
+  EXPECT_NE(diff.out.find("the inputs differ"), std::string::npos) << diff.out;
+}
+
 TEST_F(RenderCli, VerbosePrintsTheBackend) {
   const ProcessResult run = rotvizIn(folder_, {"render", "--verbose", "--size", "64x48"});
   ASSERT_EQ(run.exitCode, 0) << run.err;

@@ -1,6 +1,6 @@
 // Golden images of the renderer. Each case renders a figure and compares it with
-// tests/golden/<case>.png: a pixel differs when a channel (alpha included) is off by more than
-// kPixelTolerance, and the case fails when more than kImageTolerance of the pixels differ.
+// tests/golden/<case>.png: a pixel differs at kPixelThreshold (rotviz diff's test), and the case
+// fails when more than kImageTolerance of the pixels differ.
 // On failure the actual image and a diff image (differing pixels red on a faded copy) are
 // written into the build tree and their paths printed. ROTVIZ_UPDATE_GOLDENS=1 rewrites the
 // goldens instead (do it only after a change that is meant to change the pictures, and look at
@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "gl_environment.hpp"
+#include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/figure.hpp"
@@ -19,11 +20,13 @@
 namespace rotviz::render {
 namespace {
 
-// Another Mesa version or CPU may move anti-aliased edge pixels and shading by a few levels;
-// 40/255 per channel ignores that and still sees any misplaced or recoloured object.
-constexpr int kPixelTolerance = 40;
+// The comparison is rotviz diff's (pixelmatch's test): a pixel differs when its YIQ colour
+// distance exceeds the threshold and it is not anti-aliasing. Another Mesa version or CPU moves
+// edge pixels (judged anti-aliased) and shading by a few levels; 0.1, pixelmatch's default,
+// ignores that and still sees any misplaced or recoloured object.
+constexpr double kPixelThreshold = 0.1;
 // At 480x360 the figure covers ~25% of the image; 0.25% of the pixels is ~430, a fraction of
-// one arrow's outline. The one-degree negative control differs in over 1%.
+// one arrow's outline. The one-degree negative control differs in about 1%.
 constexpr double kImageTolerance = 0.0025;
 
 struct Comparison {
@@ -33,31 +36,11 @@ struct Comparison {
 };
 
 Comparison compare(const image::Image& actual, const image::Image& golden) {
-  Comparison c;
-  c.diff = image::Image(actual.width, actual.height);
-  for (int y = 0; y < actual.height; ++y) {
-    for (int x = 0; x < actual.width; ++x) {
-      const std::uint8_t* a = actual.pixel(x, y);
-      const std::uint8_t* g = golden.pixel(x, y);
-      int delta = 0;
-      for (int k = 0; k < 4; ++k) {
-        delta = std::max(delta, std::abs(a[k] - g[k]));
-      }
-      std::uint8_t* d = c.diff.pixel(x, y);
-      if (delta > kPixelTolerance) {
-        ++c.differing;
-        d[0] = 230;
-        d[1] = 20;
-        d[2] = 20;
-      } else {
-        const auto grey = static_cast<std::uint8_t>(200 + (a[0] + a[1] + a[2]) / 3 * 55 / 255);
-        d[0] = d[1] = d[2] = grey;
-      }
-      d[3] = 255;
-    }
-  }
-  c.ratio = static_cast<double>(c.differing) / (static_cast<double>(actual.width) * actual.height);
-  return c;
+  image::DiffOptions options;
+  options.threshold = kPixelThreshold;
+  options.makeDiffImage = true;
+  image::DiffReport report = image::compareImages(golden, actual, options);
+  return Comparison{report.diffPixels, report.diffRatio, std::move(report.diffImage)};
 }
 
 class GoldenTest : public ::testing::Test {
@@ -105,7 +88,7 @@ class GoldenTest : public ::testing::Test {
       (void)image::writePng(actual, base + ".actual.png");
       (void)image::writePng(c.diff, base + ".diff.png");
       ADD_FAILURE() << name << ": " << c.differing << " pixels (" << c.ratio * 100
-                    << "%) differ by more than " << kPixelTolerance << " from " << golden
+                    << "%) differ at threshold " << kPixelThreshold << " from " << golden
                     << "; actual: " << base << ".actual.png, diff: " << base << ".diff.png";
     }
     return c;

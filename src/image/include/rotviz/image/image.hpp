@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rotviz::image {
@@ -13,6 +14,10 @@ struct Image {
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> rgba;  // width · height · 4 bytes
+
+  // PNG tEXt chunks (key, value): rotviz writes its fingerprint there (Software, the GL
+  // stack, a hash of the inputs), so that a diff can tell a changed scene from a changed stack.
+  std::vector<std::pair<std::string, std::string>> text;
 
   Image() = default;
   Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 0) {}
@@ -40,7 +45,8 @@ enum class PngCompression {
   Small,    // level 12, libdeflate's best
 };
 
-// Encodes to PNG bytes (stb_image_write, with libdeflate as its deflate).
+// Encodes to PNG bytes (stb_image_write, with libdeflate as its deflate), with the image's
+// text as tEXt chunks after the header (keys 1–79 Latin-1 characters, no NUL in values).
 std::vector<std::uint8_t> encodePng(const Image& image, PngCompression compression);
 
 // Writes a PNG to `path` atomically: the bytes go to a temporary file in the same folder,
@@ -51,7 +57,8 @@ Status writePng(const Image& image, const std::string& path,
 // Writes bytes to `path` the same way (temporary file in the folder, then rename).
 Status writeFileAtomically(const std::string& path, const void* data, std::size_t size);
 
-// Reads any PNG stb_image reads (8/16-bit, grey, grey+alpha, RGB, RGBA, palette) as RGBA8.
+// Reads any PNG stb_image reads (8/16-bit, grey, grey+alpha, RGB, RGBA, palette) as RGBA8,
+// and its tEXt chunks into `text`.
 // Images whose header declares more than `maxPixels` pixels are refused before decoding.
 inline constexpr long long kDefaultMaxPixels = 16384LL * 16384LL;
 Status readPng(const std::string& path, Image* out, long long maxPixels = kDefaultMaxPixels);

@@ -1,0 +1,125 @@
+// `rotviz diff` as a script uses it: exit 0 equal, 1 different (size mismatch too), 2 error with
+// one line naming the file; the JSON report; folders with missing and extra files.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "../support/process.hpp"
+#include "rotviz/image/image.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using rotviz::image::Image;
+
+Image solid(int w, int h, std::uint8_t grey) {
+  Image image(w, h);
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    image.rgba[i] = image.rgba[i + 1] = image.rgba[i + 2] = grey;
+    image.rgba[i + 3] = 255;
+  }
+  return image;
+}
+
+class DiffCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::path(::testing::TempDir()) /
+              ("rotviz_diff_" + std::to_string(getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  std::string write(const std::string& name, const Image& image) {
+    const fs::path path = folder_ / name;
+    fs::create_directories(path.parent_path());
+    EXPECT_TRUE(rotviz::image::writePng(image, path.string()).ok());
+    return path.string();
+  }
+  rotviz::test::ProcessResult diff(const std::vector<std::string>& args) {
+    std::vector<std::string> all = {"diff"};
+    all.insert(all.end(), args.begin(), args.end());
+    return rotviz::test::runIn(folder_, ROTVIZ_EXE, all);
+  }
+
+  fs::path folder_;
+};
+
+TEST_F(DiffCli, ExitCodesAndJson) {
+  const std::string a = write("a.png", solid(10, 8, 200));
+  Image changed = solid(10, 8, 200);
+  changed.pixel(3, 3)[0] = 0;
+  const std::string b = write("b.png", changed);
+  EXPECT_EQ(diff({a, a}).exitCode, 0);
+  const auto different = diff({a, b, "--json", "--diff-out", "d.png"});
+  EXPECT_EQ(different.exitCode, 1);
+  const json report = json::parse(different.out);
+  std::set<std::string> keys;
+  for (const auto& [key, value] : report.items()) {
+    keys.insert(key);
+  }
+  for (const char* key : {"equal", "width", "height", "diff_pixels", "diff_ratio", "aa_pixels",
+                          "max_delta", "mae", "rmse", "psnr", "fingerprints"}) {
+    EXPECT_TRUE(keys.count(key)) << key;
+  }
+  EXPECT_EQ(report["equal"], false);
+  EXPECT_EQ(report["diff_pixels"], 1);
+  EXPECT_EQ(report["max_delta"], 200);
+  EXPECT_TRUE(fs::exists(folder_ / "d.png"));
+  // Tolerances make it pass.
+  EXPECT_EQ(diff({a, b, "--max-diff-pixels", "1"}).exitCode, 0);
+  EXPECT_EQ(diff({a, b, "--max-diff-ratio", "0.02"}).exitCode, 0);
+  EXPECT_EQ(diff({a, b, "--ignore", "3,3,1,1"}).exitCode, 0);
+  // SSIM on request.
+  EXPECT_TRUE(json::parse(diff({a, b, "--json", "--ssim"}).out).contains("ssim"));
+}
+
+TEST_F(DiffCli, SizeMismatchIsDifferent) {
+  const auto run = diff({write("a.png", solid(10, 8, 1)), write("b.png", solid(8, 10, 1))});
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_NE(run.out.find("sizes differ"), std::string::npos) << run.out;
+}
+
+TEST_F(DiffCli, ErrorsNameTheFile) {
+  const std::string a = write("a.png", solid(10, 8, 1));
+  std::ofstream(folder_ / "text.png") << "not a png";
+  const std::string bytes = rotviz::test::readFile(a);
+  std::ofstream(folder_ / "cut.png", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  for (const std::string bad : {"missing.png", "text.png", "cut.png"}) {
+    const auto run = diff({a, bad});
+    EXPECT_EQ(run.exitCode, 2) << bad;
+    EXPECT_TRUE(run.out.empty()) << bad;
+    EXPECT_NE(run.err.find(bad), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << run.err;
+  }
+  EXPECT_EQ(diff({a, a, "--threshold", "2"}).exitCode, 2);
+  EXPECT_EQ(diff({a, a, "--ignore", "1,2"}).exitCode, 2);
+}
+
+TEST_F(DiffCli, Folders) {
+  write("golden/one.png", solid(4, 4, 10));
+  write("golden/sub/two.png", solid(4, 4, 20));
+  write("golden/gone.png", solid(4, 4, 30));
+  write("actual/one.png", solid(4, 4, 10));
+  write("actual/sub/two.png", solid(4, 4, 20));
+  write("actual/new.png", solid(4, 4, 40));
+  const auto run = diff({"golden", "actual", "--json"});
+  EXPECT_EQ(run.exitCode, 1) << run.err;
+  const json report = json::parse(run.out);
+  EXPECT_EQ(report["equal"], false);
+  EXPECT_EQ(report["files"].size(), 2u);
+  EXPECT_EQ(report["missing"], json::array({"gone.png"}));
+  EXPECT_EQ(report["extra"], json::array({"new.png"}));
+  fs::remove(folder_ / "golden/gone.png");
+  fs::remove(folder_ / "actual/new.png");
+  EXPECT_EQ(diff({"golden", "actual"}).exitCode, 0);
+}
+
+}  // namespace
