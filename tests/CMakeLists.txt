@@ -33,6 +33,7 @@ add_executable(render_tests render/render_test.cpp render/golden_test.cpp)
 target_link_libraries(render_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
 target_compile_definitions(render_tests PRIVATE
   ROTVIZ_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ROTVIZ_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 gtest_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
 
@@ -46,6 +47,7 @@ gtest_discover_tests(render_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "gl;c
 
 add_executable(image_tests image/png_test.cpp image/diff_test.cpp)
 target_link_libraries(image_tests PRIVATE rotviz::image GTest::gtest_main rotviz_warnings)
+target_compile_definitions(image_tests PRIVATE ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(image_tests TEST_PREFIX "image." PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
 
 add_executable(diff_cli_tests cli/diff_cli_test.cpp)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -86,6 +87,80 @@ TEST_F(PngTest, RefusesBadFiles) {
   const Status big = readPng(good, &out, 64 * 63);
   ASSERT_FALSE(big.ok());
   EXPECT_NE(big.error.find("64x64"), std::string::npos) << big.error;
+}
+
+struct ExpectedPng {
+  const char* file;
+  std::vector<std::array<int, 4>> pixels;  // row by row, RGBA8
+};
+
+// Every colour type and depth a user's golden may have, read as RGBA8.
+TEST(PngInput, AllColourTypes) {
+  const std::vector<ExpectedPng> cases = {
+      {"grey8.png",
+       {{0, 0, 0, 255},
+        {100, 100, 100, 255},
+        {255, 255, 255, 255},
+        {50, 50, 50, 255},
+        {150, 150, 150, 255},
+        {200, 200, 200, 255}}},
+      {"grey16.png",
+       {{0, 0, 0, 255},
+        {100, 100, 100, 255},
+        {255, 255, 255, 255},
+        {50, 50, 50, 255},
+        {150, 150, 150, 255},
+        {200, 200, 200, 255}}},
+      {"greyalpha8.png",
+       {{0, 0, 0, 255},
+        {100, 100, 100, 128},
+        {255, 255, 255, 0},
+        {50, 50, 50, 10},
+        {150, 150, 150, 20},
+        {200, 200, 200, 30}}},
+      {"rgb16.png",
+       {{255, 0, 0, 255},
+        {0, 255, 0, 255},
+        {0, 0, 255, 255},
+        {10, 20, 30, 255},
+        {40, 50, 60, 255},
+        {70, 80, 90, 255}}},
+      {"rgba16.png",
+       {{255, 0, 0, 255},
+        {0, 255, 0, 128},
+        {0, 0, 255, 0},
+        {1, 2, 3, 4},
+        {5, 6, 7, 8},
+        {9, 10, 11, 12}}},
+      {"palette8.png",
+       {{255, 0, 0, 255},
+        {0, 255, 0, 255},
+        {0, 0, 255, 0x40},
+        {0, 0, 255, 0x40},
+        {0, 255, 0, 255},
+        {255, 0, 0, 255}}},
+      {"palette2.png",
+       {{255, 0, 0, 255},
+        {0, 255, 0, 255},
+        {0, 0, 255, 0x40},
+        {0, 0, 255, 0x40},
+        {0, 255, 0, 255},
+        {255, 0, 0, 255}}},
+  };
+  for (const ExpectedPng& c : cases) {
+    Image image;
+    const Status status = readPng(std::string(ROTVIZ_TEST_DATA_DIR) + "/png/" + c.file, &image);
+    ASSERT_TRUE(status.ok()) << status.error;
+    ASSERT_EQ(image.width, 3) << c.file;
+    ASSERT_EQ(image.height, 2) << c.file;
+    for (int i = 0; i < 6; ++i) {
+      const std::uint8_t* p = image.pixel(i % 3, i / 3);
+      for (int k = 0; k < 4; ++k) {
+        EXPECT_EQ(p[k], c.pixels[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)])
+            << c.file << " pixel " << i << " channel " << k;
+      }
+    }
+  }
 }
 
 }  // namespace

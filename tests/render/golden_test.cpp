@@ -121,6 +121,15 @@ TEST_F(GoldenTest, OrthographicView) {
   check("ortho", render({}, {}, options));
 }
 
+TEST_F(GoldenTest, CustomMesh) {
+  Result<std::shared_ptr<const MeshData>> mesh =
+      loadMesh(std::string(ROTVIZ_TEST_DATA_DIR) + "/meshes/box.obj");
+  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+  FigureOptions options;
+  options.mesh = *mesh;
+  check("custom_mesh", render({}, options, goldenSize()));
+}
+
 // The negative control: Tseng's rotation with its angle off by one degree must not pass.
 TEST_F(GoldenTest, OneDegreeOffFails) {
   const double theta = std::acos(-1.0 / std::sqrt(3.0)) * 180.0 / 3.141592653589793 + 1.0;
