@@ -29,20 +29,28 @@ add_dependencies(cli_tests rotviz)
 gtest_discover_tests(cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
 
 # The renderer on a real OSMesa context.
-add_executable(render_tests render/render_test.cpp render/golden_test.cpp)
+add_executable(render_tests render/render_test.cpp)
 target_link_libraries(render_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
-target_compile_definitions(render_tests PRIVATE
+gtest_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
+
+# Golden images: `ROTVIZ_UPDATE_GOLDENS=1 ctest --preset release -L golden` rewrites them.
+# One label per test, read as a regular expression by ctest: "gl-golden" matches -L gl,
+# -L golden and -LE gl alike (a list of labels does not survive gtest_discover_tests).
+add_executable(golden_tests render/golden_test.cpp)
+target_link_libraries(golden_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
+target_compile_definitions(golden_tests PRIVATE
   ROTVIZ_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ROTVIZ_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
-gtest_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(golden_tests TEST_PREFIX "golden." PROPERTIES LABELS "gl-golden"
+                     DISCOVERY_TIMEOUT 60)
 
 add_executable(render_cli_tests cli/render_cli_test.cpp)
 target_link_libraries(render_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
                                                rotviz_warnings)
 target_compile_definitions(render_cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:rotviz>")
 add_dependencies(render_cli_tests rotviz)
-gtest_discover_tests(render_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "gl;cli"
+gtest_discover_tests(render_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "gl-cli"
                      DISCOVERY_TIMEOUT 60)
 
 add_executable(image_tests image/png_test.cpp image/diff_test.cpp)
