@@ -333,9 +333,11 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context) {
 namespace {
 
 // Where a label goes: beside its anchor, on the side away from `awayFrom`, kept inside the image.
-PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
-                       const Eigen::Vector2d& anchor, const Eigen::Vector2d& away, double fontPx,
-                       double width, double height, double extraGap = 0.0, double turnRad = 0.0) {
+// The box (x, y, w, h) beside the anchor on the side away from `away` (turned by turnRad),
+// before it is kept inside the image.
+Eigen::Vector4d labelBox(const LaidOutLabel& layout, const Eigen::Vector2d& anchor,
+                         const Eigen::Vector2d& away, double fontPx, double extraGap = 0.0,
+                         double turnRad = 0.0) {
   Eigen::Vector2d u = anchor - away;
   u = u.norm() < 1.0 ? Eigen::Vector2d(1.0, -1.0).normalized() : Eigen::Vector2d(u.normalized());
   u = Eigen::Rotation2Dd(turnRad) * u;
@@ -344,14 +346,18 @@ PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
   const double gap = 0.35 * fontPx + extraGap;
   const Eigen::Vector2d center =
       anchor + u * (gap + 0.5 * (std::abs(u.x()) * w + std::abs(u.y()) * h));
-  double x0 = center.x() - 0.5 * w;
-  double y0 = center.y() - 0.5 * h;
+  return Eigen::Vector4d(center.x() - 0.5 * w, center.y() - 0.5 * h, w, h);
+}
+
+PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
+                       const Eigen::Vector2d& anchor, const Eigen::Vector2d& away, double fontPx,
+                       double width, double height, double extraGap = 0.0, double turnRad = 0.0) {
+  Eigen::Vector4d box = labelBox(layout, anchor, away, fontPx, extraGap, turnRad);
   const double pad = 0.25 * fontPx;
-  x0 = std::clamp(x0, pad, std::max(pad, width - pad - w));
-  y0 = std::clamp(y0, pad, std::max(pad, height - pad - h));
-  PlacedLabel placed{&label, layout, Eigen::Vector2d(x0 - layout.left, y0 - layout.top),
-                     Eigen::Vector4d(x0, y0, w, h)};
-  return placed;
+  box[0] = std::clamp(box[0], pad, std::max(pad, width - pad - box[2]));
+  box[1] = std::clamp(box[1], pad, std::max(pad, height - pad - box[3]));
+  return PlacedLabel{&label, layout, Eigen::Vector2d(box[0] - layout.left, box[1] - layout.top),
+                     box};
 }
 
 struct Framing {
@@ -591,22 +597,12 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
     // Labels unclamped, so that the framing makes room for them.
     for (std::size_t i = 0; i < figure.labels.size(); ++i) {
       const Label& label = figure.labels[i];
-      const PlacedLabel placed =
-          placeLabel(label, layouts[i], toPixel(projectNdc(framing, label.anchor), width, height),
-                     toPixel(projectNdc(framing, label.awayFrom), width, height), fontPx, 1e9, 1e9);
-      Eigen::Vector2d a = toPixel(projectNdc(framing, label.anchor), width, height);
-      Eigen::Vector2d u = a - toPixel(projectNdc(framing, label.awayFrom), width, height);
-      u = u.norm() < 1.0 ? Eigen::Vector2d(1.0, -1.0).normalized()
-                         : Eigen::Vector2d(u.normalized());
-      const double w = placed.box[2];
-      const double h = placed.box[3];
-      const Eigen::Vector2d c =
-          a + u * (0.35 * fontPx + 0.5 * (std::abs(u.x()) * w + std::abs(u.y()) * h));
-      for (const double sx : {-0.5, 0.5}) {
-        for (const double sy : {-0.5, 0.5}) {
-          const Eigen::Vector2d corner = c + Eigen::Vector2d(sx * w, sy * h);
-          ndc.extend(
-              Eigen::Vector2d(2.0 * corner.x() / width - 1.0, 1.0 - 2.0 * corner.y() / height));
+      const Eigen::Vector4d box =
+          labelBox(layouts[i], toPixel(projectNdc(framing, label.anchor), width, height),
+                   toPixel(projectNdc(framing, label.awayFrom), width, height), fontPx);
+      for (const double x : {box[0], box[0] + box[2]}) {
+        for (const double y : {box[1], box[1] + box[3]}) {
+          ndc.extend(Eigen::Vector2d(2.0 * x / width - 1.0, 1.0 - 2.0 * y / height));
         }
       }
     }
