@@ -2,9 +2,14 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
+#include <set>
+#include <tuple>
 #include <vector>
 
 #include "geometry.hpp"
@@ -188,7 +193,9 @@ struct DrawItem {
   float specular;
   bool outline;
   bool xray = false;   // hidden parts are shown faintly (vectors, arcs: what the figure is about)
-  double depth = 0.0;  // view-space distance of its centre, for sorting translucent items
+  bool moves = false;  // drawn every frame (else in the static layer, when opaque)
+  const Arc* arc = nullptr;  // the arc whose tube `mesh` is (made afresh for each frame)
+  double depth = 0.0;        // view-space distance of its centre, for sorting translucent items
 };
 
 struct PlacedLabel {
@@ -218,7 +225,12 @@ struct Renderer::State {
   Renderbuffer msaaDepth;
   Framebuffer resolved;
   Renderbuffer resolvedColor;
+  Framebuffer staticLayer;  // what does not move, drawn once per sequence (see renderFrame)
+  Renderbuffer staticColor;
+  Renderbuffer staticDepth;
+  std::vector<double> staticKey;  // what the static layer holds
   Texture atlas;
+  std::shared_ptr<const TextAtlas> uploadedAtlas;
   VertexArray textVao;
   Buffer textVertices;
   std::vector<std::uint8_t> readback;  // reused: fresh pages are slow to touch
@@ -253,6 +265,20 @@ struct Renderer::State {
                                 msaaColor.id());
     gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                                 msaaDepth.id());
+    staticLayer = makeFramebuffer();
+    staticColor = makeRenderbuffer();
+    staticDepth = makeRenderbuffer();
+    gl::BindRenderbuffer(GL_RENDERBUFFER, staticColor.id());
+    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, storageSamples, GL_RGBA8, width, height);
+    gl::BindRenderbuffer(GL_RENDERBUFFER, staticDepth.id());
+    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, storageSamples, GL_DEPTH_COMPONENT24, width,
+                                       height);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, staticLayer.id());
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                staticColor.id());
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                staticDepth.id());
+    staticKey.clear();
     resolved = makeFramebuffer();
     resolvedColor = makeRenderbuffer();
     gl::BindRenderbuffer(GL_RENDERBUFFER, resolvedColor.id());
@@ -360,11 +386,6 @@ PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
                      box};
 }
 
-struct Framing {
-  Eigen::Matrix4d view;
-  Eigen::Matrix4d projection;
-};
-
 Eigen::Vector3d projectNdc(const Framing& f, const Eigen::Vector3d& p, double* w = nullptr) {
   const Eigen::Vector4d clip = f.projection * f.view * p.homogeneous();
   if (w != nullptr) {
@@ -377,69 +398,15 @@ Eigen::Vector2d toPixel(const Eigen::Vector3d& ndc, int width, int height) {
   return Eigen::Vector2d((ndc.x() + 1.0) * 0.5 * width, (1.0 - ndc.y()) * 0.5 * height);
 }
 
-}  // namespace
+// A label as the framing sees it: where it is anchored and the size of its box.
+struct LabelExtent {
+  Eigen::Vector3d anchor;
+  Eigen::Vector3d awayFrom;
+  const LaidOutLabel* layout;
+};
 
-Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions& options) {
-  State& s = *state_;
-  const int maxSize = s.context.maxImageSize();
-  if (options.width < 1 || options.height < 1 || options.width > maxSize ||
-      options.height > maxSize) {
-    return Error{"image size " + std::to_string(options.width) + "x" +
-                 std::to_string(options.height) + " is outside 1.." + std::to_string(maxSize) +
-                 " per side (the " + s.context.backend() + " context's limit)"};
-  }
-  if (static_cast<long long>(options.width) * options.height > kMaxImagePixels) {
-    return Error{"image size " + std::to_string(options.width) + "x" +
-                 std::to_string(options.height) + " exceeds the limit of " +
-                 std::to_string(kMaxImagePixels) + " pixels"};
-  }
-  if (options.samples < 1 || options.samples > kMaxSamples) {
-    return Error{"samples must be between 1 and " + std::to_string(kMaxSamples) + ", got " +
-                 std::to_string(options.samples)};
-  }
-  const int width = options.width;
-  const int height = options.height;
-  const double aspect = static_cast<double>(width) / height;
-  // MSAA up to what the context has; supersampling on top for more samples.
-  const int msaa = std::min(options.samples, s.context.maxSamples());
-  int supersample = 1;
-  while (supersample * supersample * msaa < options.samples &&
-         (supersample + 1) * std::max(width, height) <= maxSize &&
-         static_cast<long long>(width) * height * (supersample + 1) * (supersample + 1) <=
-             kMaxImagePixels) {
-    ++supersample;
-  }
-
-  // Labels: glyphs and their boxes in output pixels.
-  const double fontPx = kFontFraction * height * options.fontScale;
-  std::vector<std::string> texts;
-  for (const Label& label : figure.labels) {
-    texts.push_back(label.text);
-  }
-  Result<TextAtlas> atlas = TextAtlas::build(texts, static_cast<float>(fontPx * supersample));
-  if (!atlas) {
-    return atlas.error();
-  }
-  std::vector<LaidOutLabel> layouts;
-  for (const Label& label : figure.labels) {
-    LaidOutLabel layout = atlas->layout(label.text);
-    // Glyphs were packed at the supersampled size; boxes are kept in output pixels.
-    const auto scale = static_cast<float>(1.0 / supersample);
-    layout.left *= scale;
-    layout.right *= scale;
-    layout.top *= scale;
-    layout.bottom *= scale;
-    for (GlyphQuad& q : layout.quads) {
-      q.x0 *= scale;
-      q.x1 *= scale;
-      q.y0 *= scale;
-      q.y1 *= scale;
-    }
-    layouts.push_back(std::move(layout));
-  }
-
-  // Everything the framing must keep in view.
-  std::vector<Eigen::Vector3d> points;
+// Everything the framing must keep in view, but the labels' boxes.
+void collectPoints(const Figure& figure, std::vector<Eigen::Vector3d>& points) {
   for (const Arrow& a : figure.arrows) {
     points.push_back(a.from);
     points.push_back(a.to);
@@ -469,6 +436,30 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
   for (const Label& l : figure.labels) {
     points.push_back(l.anchor);
   }
+}
+
+// The camera's place: the target it looks at, its distance (perspective) or the half height
+// of the view (orthographic).
+struct CameraFit {
+  Eigen::Vector3d target;
+  double distance;
+  double halfHeight;
+};
+
+Eigen::Vector3d viewDirection(const Camera& camera) {
+  const double az = camera.azimuthDeg * kPi / 180.0;
+  const double el = std::clamp(camera.elevationDeg, -89.9, 89.9) * kPi / 180.0;
+  return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+}
+
+struct Scene3d {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<LabelExtent> labels;
+  Eigen::Vector3d center;
+  double radius;
+};
+
+Scene3d sceneBounds(std::vector<Eigen::Vector3d> points, std::vector<LabelExtent> labels) {
   if (points.empty()) {
     points.emplace_back(Eigen::Vector3d::Zero());
   }
@@ -480,125 +471,53 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
   for (const Eigen::Vector3d& p : points) {
     radius = std::max(radius, (p - bounds.center()).norm());
   }
+  return Scene3d{std::move(points), std::move(labels), bounds.center(), radius};
+}
 
-  // The camera: direction from azimuth and elevation, z up; distance (or orthographic size)
-  // and target adjusted until the projected figure and its labels fill the image less the
-  // margin, centred.
-  const double az = options.camera.azimuthDeg * kPi / 180.0;
-  const double el = std::clamp(options.camera.elevationDeg, -89.9, 89.9) * kPi / 180.0;
-  const Eigen::Vector3d direction(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
-                                  std::sin(el));
-  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  const double fovY = options.camera.fovYDeg * kPi / 180.0;
+Framing framingFor(const CameraFit& fit, const Scene3d& scene, const RenderOptions& options,
+                   const Camera& camera) {
+  const double aspect = static_cast<double>(options.width) / options.height;
+  Framing f;
+  f.view = lookAt(fit.target + fit.distance * viewDirection(camera), fit.target,
+                  Eigen::Vector3d::UnitZ());
+  double nearest = INFINITY;
+  double farthest = 0.0;
+  for (const Eigen::Vector3d& p : scene.points) {
+    const double depth = -(f.view * p.homogeneous()).z();
+    nearest = std::min(nearest, depth);
+    farthest = std::max(farthest, depth);
+  }
+  const double near = std::max(1e-3 * fit.distance, 0.5 * nearest);
+  const double far = std::max(farthest * 1.5, near * 2.0) + scene.radius;
+  f.projection = camera.orthographic
+                     ? orthographic(fit.halfHeight * aspect, fit.halfHeight, near, far)
+                     : perspective(camera.fovYDeg * kPi / 180.0, aspect, near, far);
+  return f;
+}
+
+// The camera from azimuth and elevation, z up; distance (or orthographic size) and target
+// adjusted until the projected points and the labels' boxes fill the image less the margin,
+// centred.
+CameraFit fitCamera(const Scene3d& scene, const RenderOptions& options, const Camera& camera,
+                    double fontPx) {
+  const int width = options.width;
+  const int height = options.height;
+  const double aspect = static_cast<double>(width) / height;
+  const double fovY = camera.fovYDeg * kPi / 180.0;
   const double tanHalf = std::tan(0.5 * fovY);
-  Eigen::Vector3d target = bounds.center();
-  double distance = 1.3 * radius / std::sin(0.5 * fovY) / std::min(1.0, aspect);
-  double halfHeight = 1.1 * radius / std::min(1.0, aspect);
-  const auto frame = [&]() {
-    Framing f;
-    f.view = lookAt(target + distance * direction, target, up);
-    double nearest = INFINITY;
-    double farthest = 0.0;
-    for (const Eigen::Vector3d& p : points) {
-      const double depth = -(f.view * p.homogeneous()).z();
-      nearest = std::min(nearest, depth);
-      farthest = std::max(farthest, depth);
-    }
-    const double near = std::max(1e-3 * distance, 0.5 * nearest);
-    const double far = std::max(farthest * 1.5, near * 2.0) + radius;
-    f.projection = options.camera.orthographic
-                       ? orthographic(halfHeight * aspect, halfHeight, near, far)
-                       : perspective(fovY, aspect, near, far);
-    return f;
-  };
-  // Labels in order; one that would overlap an earlier one moves further out along its own
-  // direction, a step at a time.
-  // Labels in order. Each takes, among its own direction and directions turned away from it,
-  // each further out step by step, the first place that overlaps no earlier label and covers
-  // the fewest points of the drawn lines (arrows, arcs); ties go to the earliest candidate.
-  const auto placeAll = [&](const Framing& f) {
-    std::vector<Eigen::Vector2d> ink;  // points along every arrow and arc, every ~4 px
-    const auto addSegment = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-      const Eigen::Vector2d pa = toPixel(projectNdc(f, a), width, height);
-      const Eigen::Vector2d pb = toPixel(projectNdc(f, b), width, height);
-      const int steps = std::clamp(static_cast<int>((pb - pa).norm() / 4.0), 1, 2000);
-      for (int k = 0; k <= steps; ++k) {
-        ink.emplace_back(pa + (pb - pa) * (static_cast<double>(k) / steps));
-      }
-    };
-    for (const Arrow& a : figure.arrows) {
-      addSegment(a.from, a.to);
-    }
-    for (const Arc& arc : figure.arcs) {
-      Eigen::Vector3d previous = arc.start;
-      for (int k = 1; k <= 32; ++k) {
-        const Eigen::Vector3d next =
-            arc.center + rodrigues(1, arc.axis, arc.angleRad * k / 32.0) * (arc.start - arc.center);
-        addSegment(previous, next);
-        previous = next;
-      }
-    }
-    std::vector<PlacedLabel> placed;
-    const double pad = 0.3 * fontPx;  // keep neighbouring labels visibly apart
-    const auto overlaps = [&](const Eigen::Vector4d& box) {
-      for (const PlacedLabel& other : placed) {
-        const Eigen::Vector4d& o = other.box;
-        if (box[0] < o[0] + o[2] + pad && o[0] < box[0] + box[2] + pad &&
-            box[1] < o[1] + o[3] + pad && o[1] < box[1] + box[3] + pad) {
-          return true;
-        }
-      }
-      return false;
-    };
-    const auto covered = [&](const Eigen::Vector4d& box) {
-      int count = 0;
-      const double margin = 0.15 * fontPx;
-      for (const Eigen::Vector2d& p : ink) {
-        count += p.x() > box[0] - margin && p.x() < box[0] + box[2] + margin &&
-                         p.y() > box[1] - margin && p.y() < box[1] + box[3] + margin
-                     ? 1
-                     : 0;
-      }
-      return count;
-    };
-    for (std::size_t i = 0; i < figure.labels.size(); ++i) {
-      const Label& label = figure.labels[i];
-      const Eigen::Vector2d anchor = toPixel(projectNdc(f, label.anchor), width, height);
-      const Eigen::Vector2d away = toPixel(projectNdc(f, label.awayFrom), width, height);
-      PlacedLabel best = placeLabel(label, layouts[i], anchor, away, fontPx, width, height);
-      long long bestScore = std::numeric_limits<long long>::max();
-      for (const double turnDeg : {0.0, 35.0, -35.0, 70.0, -70.0, 110.0, -110.0, 180.0}) {
-        for (int step = 0; step <= 6; ++step) {
-          const PlacedLabel candidate =
-              placeLabel(label, layouts[i], anchor, away, fontPx, width, height,
-                         0.35 * fontPx * step, turnDeg * kPi / 180.0);
-          // Overlapping a label is worst; then each covered point; then distance from the
-          // preferred place (a covered point outweighs every move).
-          const long long score = (overlaps(candidate.box) ? 1'000'000'000LL : 0) +
-                                  1000LL * covered(candidate.box) + step +
-                                  static_cast<long long>(std::abs(turnDeg) / 10.0);
-          if (score < bestScore) {
-            bestScore = score;
-            best = candidate;
-          }
-        }
-      }
-      placed.push_back(best);
-    }
-    return placed;
-  };
+  CameraFit fit{scene.center, 1.3 * scene.radius / std::sin(0.5 * fovY) / std::min(1.0, aspect),
+                1.1 * scene.radius / std::min(1.0, aspect)};
   const double fill = 1.0 - options.margin;
-  Framing framing = frame();
+  Framing framing = framingFor(fit, scene, options, camera);
   for (int iteration = 0; iteration < 40; ++iteration) {
     Eigen::AlignedBox2d ndc;
-    for (const Eigen::Vector3d& p : points) {
+    for (const Eigen::Vector3d& p : scene.points) {
       ndc.extend(projectNdc(framing, p).head<2>());
     }
     // Labels unclamped, so that the framing makes room for them.
-    for (std::size_t i = 0; i < figure.labels.size(); ++i) {
-      const Label& label = figure.labels[i];
+    for (const LabelExtent& label : scene.labels) {
       const Eigen::Vector4d box =
-          labelBox(layouts[i], toPixel(projectNdc(framing, label.anchor), width, height),
+          labelBox(*label.layout, toPixel(projectNdc(framing, label.anchor), width, height),
                    toPixel(projectNdc(framing, label.awayFrom), width, height), fontPx);
       for (const double x : {box[0], box[0] + box[2]}) {
         for (const double y : {box[1], box[1] + box[3]}) {
@@ -612,24 +531,277 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
       break;
     }
     const Eigen::Matrix3d axes = framing.view.block<3, 3>(0, 0);
-    const double halfH = options.camera.orthographic ? halfHeight : distance * tanHalf;
-    target += axes.row(0).transpose() * center.x() * halfH * aspect +
-              axes.row(1).transpose() * center.y() * halfH;
-    if (options.camera.orthographic) {
-      halfHeight *= need;
+    const double halfH = camera.orthographic ? fit.halfHeight : fit.distance * tanHalf;
+    fit.target += axes.row(0).transpose() * center.x() * halfH * aspect +
+                  axes.row(1).transpose() * center.y() * halfH;
+    if (camera.orthographic) {
+      fit.halfHeight *= need;
     } else {
-      distance = std::max(distance * need, 1.05 * radius + 1e-9);
+      fit.distance = std::max(fit.distance * need, 1.05 * scene.radius + 1e-9);
     }
-    framing = frame();
+    framing = framingFor(fit, scene, options, camera);
   }
-  const std::vector<PlacedLabel> labels = placeAll(framing);
+  return fit;
+}
 
+// Labels in order. Each takes, among its own direction and directions turned away from it,
+// each further out step by step, the first place that overlaps no earlier label and covers
+// the fewest points of the drawn lines (arrows, arcs); ties go to the earliest candidate.
+std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<LaidOutLabel>& layouts,
+                                     const Framing& f, double fontPx, int width, int height) {
+  std::vector<Eigen::Vector2d> ink;  // points along every arrow and arc, every ~4 px
+  const auto addSegment = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const Eigen::Vector2d pa = toPixel(projectNdc(f, a), width, height);
+    const Eigen::Vector2d pb = toPixel(projectNdc(f, b), width, height);
+    const int steps = std::clamp(static_cast<int>((pb - pa).norm() / 4.0), 1, 2000);
+    for (int k = 0; k <= steps; ++k) {
+      ink.emplace_back(pa + (pb - pa) * (static_cast<double>(k) / steps));
+    }
+  };
+  for (const Arrow& a : figure.arrows) {
+    addSegment(a.from, a.to);
+  }
+  for (const Arc& arc : figure.arcs) {
+    Eigen::Vector3d previous = arc.start;
+    for (int k = 1; k <= 32; ++k) {
+      const Eigen::Vector3d next =
+          arc.center + rodrigues(1, arc.axis, arc.angleRad * k / 32.0) * (arc.start - arc.center);
+      addSegment(previous, next);
+      previous = next;
+    }
+  }
+  std::vector<PlacedLabel> placed;
+  const double pad = 0.3 * fontPx;  // keep neighbouring labels visibly apart
+  const auto overlaps = [&](const Eigen::Vector4d& box) {
+    for (const PlacedLabel& other : placed) {
+      const Eigen::Vector4d& o = other.box;
+      if (box[0] < o[0] + o[2] + pad && o[0] < box[0] + box[2] + pad &&
+          box[1] < o[1] + o[3] + pad && o[1] < box[1] + box[3] + pad) {
+        return true;
+      }
+    }
+    return false;
+  };
+  const auto covered = [&](const Eigen::Vector4d& box) {
+    int count = 0;
+    const double margin = 0.15 * fontPx;
+    for (const Eigen::Vector2d& p : ink) {
+      count += p.x() > box[0] - margin && p.x() < box[0] + box[2] + margin &&
+                       p.y() > box[1] - margin && p.y() < box[1] + box[3] + margin
+                   ? 1
+                   : 0;
+    }
+    return count;
+  };
+  for (std::size_t i = 0; i < figure.labels.size(); ++i) {
+    const Label& label = figure.labels[i];
+    const Eigen::Vector2d anchor = toPixel(projectNdc(f, label.anchor), width, height);
+    const Eigen::Vector2d away = toPixel(projectNdc(f, label.awayFrom), width, height);
+    PlacedLabel best = placeLabel(label, layouts[i], anchor, away, fontPx, width, height);
+    long long bestScore = std::numeric_limits<long long>::max();
+    for (const double turnDeg : {0.0, 35.0, -35.0, 70.0, -70.0, 110.0, -110.0, 180.0}) {
+      for (int step = 0; step <= 6; ++step) {
+        const PlacedLabel candidate =
+            placeLabel(label, layouts[i], anchor, away, fontPx, width, height, 0.35 * fontPx * step,
+                       turnDeg * kPi / 180.0);
+        // Overlapping a label is worst; then each covered point; then distance from the
+        // preferred place (a covered point outweighs every move).
+        const long long score = (overlaps(candidate.box) ? 1'000'000'000LL : 0) +
+                                1000LL * covered(candidate.box) + step +
+                                static_cast<long long>(std::abs(turnDeg) / 10.0);
+        if (score < bestScore) {
+          bestScore = score;
+          best = candidate;
+        }
+      }
+    }
+    placed.push_back(best);
+  }
+  return placed;
+}
+
+// A label's glyphs and box in output pixels (the atlas was packed at the supersampled size).
+LaidOutLabel layoutInPixels(const TextAtlas& atlas, const std::string& text, int supersample) {
+  LaidOutLabel layout = atlas.layout(text);
+  const auto scale = static_cast<float>(1.0 / supersample);
+  layout.left *= scale;
+  layout.right *= scale;
+  layout.top *= scale;
+  layout.bottom *= scale;
+  for (GlyphQuad& q : layout.quads) {
+    q.x0 *= scale;
+    q.x1 *= scale;
+    q.y0 *= scale;
+    q.y1 *= scale;
+  }
+  return layout;
+}
+
+double labelPixels(const RenderOptions& options) {
+  return kFontFraction * options.height * options.fontScale;
+}
+
+bool sameCamera(const Camera& a, const Camera& b) {
+  return a.azimuthDeg == b.azimuthDeg && a.elevationDeg == b.elevationDeg &&
+         a.orthographic == b.orthographic && a.fovYDeg == b.fovYDeg;
+}
+
+}  // namespace
+
+const Framing& SequencePlan::framing(int index) const {
+  return framings.size() == 1 ? framings.front() : framings.at(static_cast<std::size_t>(index));
+}
+
+Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(int)>& figureAt,
+                                    const std::function<Camera(int)>& cameraAt,
+                                    const RenderOptions& options) {
+  State& s = *state_;
+  const int maxSize = s.context.maxImageSize();
+  if (options.width < 1 || options.height < 1 || options.width > maxSize ||
+      options.height > maxSize) {
+    return Error{"image size " + std::to_string(options.width) + "x" +
+                 std::to_string(options.height) + " is outside 1.." + std::to_string(maxSize) +
+                 " per side (the " + s.context.backend() + " context's limit)"};
+  }
+  if (static_cast<long long>(options.width) * options.height > kMaxImagePixels) {
+    return Error{"image size " + std::to_string(options.width) + "x" +
+                 std::to_string(options.height) + " exceeds the limit of " +
+                 std::to_string(kMaxImagePixels) + " pixels"};
+  }
+  if (options.samples < 1 || options.samples > kMaxSamples) {
+    return Error{"samples must be between 1 and " + std::to_string(kMaxSamples) + ", got " +
+                 std::to_string(options.samples)};
+  }
+  if (frameCount < 1) {
+    return Error{"a sequence needs at least one frame"};
+  }
+  SequencePlan plan;
+  plan.options = options;
+  const int width = options.width;
+  const int height = options.height;
+  // MSAA up to what the context has; supersampling on top for more samples.
+  plan.msaa = std::min(options.samples, s.context.maxSamples());
+  plan.supersample = 1;
+  while (plan.supersample * plan.supersample * plan.msaa < options.samples &&
+         (plan.supersample + 1) * std::max(width, height) <= maxSize &&
+         static_cast<long long>(width) * height * (plan.supersample + 1) * (plan.supersample + 1) <=
+             kMaxImagePixels) {
+    ++plan.supersample;
+  }
+
+  // Every frame's points and labels, each once: what stays is the same in every frame.
+  std::vector<Eigen::Vector3d> points;
+  std::set<std::string> texts;
+  struct LabelKey {
+    std::string text;
+    std::array<double, 6> where;
+    bool operator<(const LabelKey& o) const {
+      return std::tie(text, where) < std::tie(o.text, o.where);
+    }
+  };
+  std::set<LabelKey> labels;
+  for (int k = 0; k < frameCount; ++k) {
+    const Figure figure = figureAt(k);
+    collectPoints(figure, points);
+    for (const Label& l : figure.labels) {
+      texts.insert(l.text);
+      labels.insert(LabelKey{l.text,
+                             {l.anchor.x(), l.anchor.y(), l.anchor.z(), l.awayFrom.x(),
+                              l.awayFrom.y(), l.awayFrom.z()}});
+    }
+    if (points.size() > 4096) {
+      const auto less = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+        return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+      };
+      std::sort(points.begin(), points.end(), less);
+      points.erase(std::unique(points.begin(), points.end()), points.end());
+    }
+  }
+  // One atlas for the labels of all frames.
+  Result<TextAtlas> atlas =
+      TextAtlas::build(std::vector<std::string>(texts.begin(), texts.end()),
+                       static_cast<float>(labelPixels(options) * plan.supersample));
+  if (!atlas) {
+    return atlas.error();
+  }
+  plan.atlas = std::make_shared<const TextAtlas>(std::move(atlas).value());
+  std::map<std::string, LaidOutLabel> layouts;
+  for (const std::string& text : texts) {
+    layouts.emplace(text, layoutInPixels(*plan.atlas, text, plan.supersample));
+  }
+  std::vector<LabelExtent> extents;
+  for (const LabelKey& key : labels) {
+    extents.push_back(LabelExtent{Eigen::Vector3d(key.where[0], key.where[1], key.where[2]),
+                                  Eigen::Vector3d(key.where[3], key.where[4], key.where[5]),
+                                  &layouts.at(key.text)});
+  }
+  const Scene3d scene = sceneBounds(std::move(points), std::move(extents));
+
+  // One camera fit for a fixed camera; for a moving one (an orbit) a fit per frame, all at the
+  // largest distance, so that the figure keeps its size.
+  const double fontPx = labelPixels(options);
+  const Camera first = cameraAt(0);
+  bool fixed = true;
+  for (int k = 1; k < frameCount && fixed; ++k) {
+    fixed = sameCamera(cameraAt(k), first);
+  }
+  if (fixed) {
+    plan.framings.push_back(
+        framingFor(fitCamera(scene, options, first, fontPx), scene, options, first));
+    return plan;
+  }
+  std::vector<CameraFit> fits;
+  double distance = 0.0;
+  double halfHeight = 0.0;
+  for (int k = 0; k < frameCount; ++k) {
+    fits.push_back(fitCamera(scene, options, cameraAt(k), fontPx));
+    distance = std::max(distance, fits.back().distance);
+    halfHeight = std::max(halfHeight, fits.back().halfHeight);
+  }
+  for (int k = 0; k < frameCount; ++k) {
+    CameraFit fit = fits[static_cast<std::size_t>(k)];
+    fit.distance = distance;
+    fit.halfHeight = halfHeight;
+    plan.framings.push_back(framingFor(fit, scene, options, cameraAt(k)));
+  }
+  return plan;
+}
+
+Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions& options) {
+  Result<SequencePlan> single = plan(
+      1, [&](int) { return figure; }, [&](int) { return options.camera; }, options);
+  if (!single) {
+    return single.error();
+  }
+  RenderedImage out;
+  if (Result<bool> drawn = renderFrame(*single, 0, figure, out); !drawn) {
+    return drawn.error();
+  }
+  return out;
+}
+
+Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Figure& figure,
+                                   RenderedImage& out) {
+  State& s = *state_;
+  const RenderOptions& options = plan.options;
+  const int width = options.width;
+  const int height = options.height;
+  const int supersample = plan.supersample;
+  const int msaa = plan.msaa;
+  const double fontPx = labelPixels(options);
+  const Framing& framing = plan.framing(index);
+  std::vector<LaidOutLabel> layouts;
+  for (const Label& label : figure.labels) {
+    layouts.push_back(layoutInPixels(*plan.atlas, label.text, supersample));
+  }
+  const std::vector<PlacedLabel> labels =
+      placeLabels(figure, layouts, framing, fontPx, width, height);
   // What to draw.
   std::vector<DrawItem> items;
   std::vector<GpuMesh> arcMeshes;
   arcMeshes.reserve(figure.arcs.size());
   const auto addArrow = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to, double r,
-                            bool head, const Color& color) {
+                            bool head, const Color& color, bool moves) {
     const Eigen::Vector3d d = to - from;
     const double length = d.norm();
     if (length <= 0.0) {
@@ -640,17 +812,17 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
     const double shaft = head ? length - 0.9 * size.length : length;
     items.push_back({&s.cylinder,
                      placed(from, rotation * Eigen::Vector3d(r, r, shaft).asDiagonal()), color,
-                     0.25f, false, true});
+                     0.25f, false, true, moves});
     if (head) {
       items.push_back(
           {&s.cone,
            placed(from + d / length * (length - size.length),
                   rotation * Eigen::Vector3d(size.radius, size.radius, size.length).asDiagonal()),
-           color, 0.25f, false, true});
+           color, 0.25f, false, true, moves});
     }
   };
   for (const Arrow& a : figure.arrows) {
-    addArrow(a.from, a.to, a.shaftRadius, a.head, a.color);
+    addArrow(a.from, a.to, a.shaftRadius, a.head, a.color, a.moves);
   }
   for (const Arc& arc : figure.arcs) {
     const double arcRadius = (arc.start - arc.center).norm();
@@ -663,7 +835,8 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
                         rodrigues(1, arc.axis, stopAngle * k / samples) * (arc.start - arc.center));
     }
     arcMeshes.push_back(upload(tube(path, arc.tubeRadius, 16)));
-    items.push_back({&arcMeshes.back(), Eigen::Matrix4d::Identity(), arc.color, 0.2f, false, true});
+    items.push_back({&arcMeshes.back(), Eigen::Matrix4d::Identity(), arc.color, 0.2f, false, true,
+                     arc.moves, &arc});
     if (arc.head) {
       const Eigen::Vector3d end =
           arc.center + rodrigues(1, arc.axis, arc.angleRad) * (arc.start - arc.center);
@@ -674,14 +847,16 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
            placed(base,
                   alignZ(d) *
                       Eigen::Vector3d(size.radius, size.radius, (end - base).norm()).asDiagonal()),
-           arc.color, 0.2f, false, true});
+           arc.color, 0.2f, false, true, arc.moves});
     }
   }
   for (const MeshInstance& m : figure.meshes) {
-    items.push_back({&s.gpuMesh(m.mesh), m.transform.matrix(), m.color, 0.35f, m.outline});
+    items.push_back(
+        {&s.gpuMesh(m.mesh), m.transform.matrix(), m.color, 0.35f, m.outline, false, m.moves});
   }
   for (const Disc& d : figure.discs) {
-    items.push_back({&s.disc, placed(d.center, alignZ(d.normal) * d.radius), d.color, 0.0f, false});
+    items.push_back({&s.disc, placed(d.center, alignZ(d.normal) * d.radius), d.color, 0.0f, false,
+                     false, d.moves});
   }
   for (DrawItem& item : items) {
     item.depth = -(framing.view * item.model.col(3)).z();
@@ -698,19 +873,21 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
                  std::to_string(msaa) + " samples"};
   }
   gl::Viewport(0, 0, fboWidth, fboHeight);
-  const Color& bg = options.background;
-  gl::ClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);  // premultiplied
-  gl::ClearDepth(1.0);
-  gl::DepthMask(GL_TRUE);
-  gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl::Enable(GL_MULTISAMPLE);
   gl::BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
   const Eigen::Matrix4f projection = toFloat(framing.projection);
   const auto drawSurface = [&](const DrawItem& item) {
     const Eigen::Matrix4d modelView = framing.view * item.model;
-    const Eigen::Matrix3f normalMatrix =
-        modelView.block<3, 3>(0, 0).inverse().transpose().cast<float>();
+    // The cofactor matrix: the inverse transpose times the determinant, which the shader's
+    // normalisation divides out; defined also for the singular pose half-way along a mirror
+    // path, where the body is flat.
+    const Eigen::Matrix3d linear = modelView.block<3, 3>(0, 0);
+    Eigen::Matrix3d cofactor;
+    cofactor.col(0) = linear.col(1).cross(linear.col(2));
+    cofactor.col(1) = linear.col(2).cross(linear.col(0));
+    cofactor.col(2) = linear.col(0).cross(linear.col(1));
+    const Eigen::Matrix3f normalMatrix = cofactor.cast<float>();
     const Eigen::Matrix4f mv = toFloat(modelView);
     gl::UniformMatrix4fv(s.mesh.modelView, 1, GL_FALSE, mv.data());
     gl::UniformMatrix3fv(s.mesh.normalMatrix, 1, GL_FALSE, normalMatrix.data());
@@ -748,25 +925,71 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
                   static_cast<float>(options.outlinePx * height / 1200.0 * supersample));
   };
 
-  // Pass 1: opaque surfaces, pushed back a little so that outlines on them win the depth test.
-  gl::Enable(GL_DEPTH_TEST);
-  gl::DepthFunc(GL_LEQUAL);
-  gl::DepthMask(GL_TRUE);
-  gl::Disable(GL_BLEND);
-  gl::Disable(GL_CULL_FACE);
-  gl::Enable(GL_POLYGON_OFFSET_FILL);
-  gl::PolygonOffset(1.0f, 1.0f);
-  gl::UseProgram(s.mesh.program.id());
-  gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
+  // Passes 1 and 2: opaque surfaces, pushed back a little so that outlines on them win the
+  // depth test, then the outlines.
+  const auto drawOpaque = [&](bool moving) {
+    gl::Enable(GL_DEPTH_TEST);
+    gl::DepthFunc(GL_LEQUAL);
+    gl::DepthMask(GL_TRUE);
+    gl::Disable(GL_BLEND);
+    gl::Disable(GL_CULL_FACE);
+    gl::Enable(GL_POLYGON_OFFSET_FILL);
+    gl::PolygonOffset(1.0f, 1.0f);
+    gl::UseProgram(s.mesh.program.id());
+    gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
+    for (const DrawItem* item : opaque) {
+      if (item->moves == moving) {
+        drawSurface(*item);
+      }
+    }
+    gl::Disable(GL_POLYGON_OFFSET_FILL);
+    useEdgeProgram();
+    for (const DrawItem* item : opaque) {
+      if (item->moves == moving) {
+        drawEdges(*item);
+      }
+    }
+  };
+  // What does not move is drawn once into the static layer (colour and depth) and copied at
+  // the start of every frame that has the same static part and camera. Every frame takes this
+  // path, whether the layer was already there or not, so a frame's pixels do not depend on
+  // the frames drawn before it.
+  std::vector<double> staticKey = {double(fboWidth),     double(fboHeight),    double(msaa),
+                                   options.background.r, options.background.g, options.background.b,
+                                   options.background.a, options.outlinePx};
+  staticKey.insert(staticKey.end(), framing.view.data(), framing.view.data() + 16);
+  staticKey.insert(staticKey.end(), framing.projection.data(), framing.projection.data() + 16);
   for (const DrawItem* item : opaque) {
-    drawSurface(*item);
+    if (!item->moves) {
+      if (item->arc != nullptr) {
+        const Arc& a = *item->arc;
+        staticKey.insert(staticKey.end(), {a.center.x(), a.center.y(), a.center.z(), a.axis.x(),
+                                           a.axis.y(), a.axis.z(), a.start.x(), a.start.y(),
+                                           a.start.z(), a.angleRad, a.tubeRadius, double(a.head)});
+      } else {
+        staticKey.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(item->mesh)));
+      }
+      staticKey.insert(staticKey.end(), item->model.data(), item->model.data() + 16);
+      staticKey.insert(staticKey.end(), {item->color.r, item->color.g, item->color.b, item->color.a,
+                                         item->specular, double(item->outline)});
+    }
   }
-  // Pass 2: outlines of opaque meshes.
-  gl::Disable(GL_POLYGON_OFFSET_FILL);
-  useEdgeProgram();
-  for (const DrawItem* item : opaque) {
-    drawEdges(*item);
+  if (staticKey != s.staticKey) {
+    gl::BindFramebuffer(GL_FRAMEBUFFER, s.staticLayer.id());
+    const Color& bg = options.background;
+    gl::ClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);  // premultiplied
+    gl::ClearDepth(1.0);
+    gl::DepthMask(GL_TRUE);
+    gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    drawOpaque(false);
+    s.staticKey = std::move(staticKey);
   }
+  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.staticLayer.id());
+  gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s.msaa.id());
+  gl::BlitFramebuffer(0, 0, fboWidth, fboHeight, 0, 0, fboWidth, fboHeight,
+                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, s.msaa.id());
+  drawOpaque(true);
   // Pass 2b: the parts of vectors and arcs hidden behind opaque bodies, faint (a technical
   // illustration's hidden lines): drawn where something nearer already is.
   gl::Enable(GL_BLEND);
@@ -810,9 +1033,13 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
     }
     gl::ActiveTexture(GL_TEXTURE0);
     gl::BindTexture(GL_TEXTURE_2D, s.atlas.id());
-    gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas->width(), atlas->height(), 0, GL_RED,
-                   GL_UNSIGNED_BYTE, atlas->pixels().data());
+    if (s.uploadedAtlas != plan.atlas) {
+      const TextAtlas& atlas = *plan.atlas;
+      gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas.width(), atlas.height(), 0, GL_RED,
+                     GL_UNSIGNED_BYTE, atlas.pixels().data());
+      s.uploadedAtlas = plan.atlas;
+    }
     gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -861,10 +1088,31 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
 
   // Rows top-down, supersamples averaged (premultiplied, so edges blend right), then straight
   // alpha: colour divided by coverage, so a transparent background has no dark fringe.
-  RenderedImage out;
-  out.image = image::Image(width, height);
+  // The caller's image is reused when it has the size (fresh pages are slow to touch).
+  if (out.image.width != width || out.image.height != height ||
+      out.image.rgba.size() != static_cast<std::size_t>(width) * height * 4) {
+    out.image = image::Image(width, height);
+  }
   const int ss = supersample;
-  for (int y = 0; y < height; ++y) {
+  for (int y = 0; y < height && ss == 1; ++y) {
+    // One sample per pixel: a row copy, and the division only where coverage is partial.
+    const std::uint8_t* from =
+        s.readback.data() + static_cast<std::size_t>(fboHeight - 1 - y) * fboWidth * 4;
+    std::uint8_t* to = out.image.pixel(0, y);
+    std::memcpy(to, from, static_cast<std::size_t>(width) * 4);
+    for (int x = 0; x < width; ++x) {
+      std::uint8_t* q = to + static_cast<std::size_t>(x) * 4;
+      const unsigned alpha = q[3];
+      if (alpha == 255) {
+        continue;
+      }
+      for (int c = 0; c < 3; ++c) {
+        const unsigned value = alpha == 0 ? 0 : (q[c] * 255u + alpha / 2) / alpha;
+        q[c] = static_cast<std::uint8_t>(std::min(255u, value));
+      }
+    }
+  }
+  for (int y = 0; y < height && ss > 1; ++y) {
     for (int x = 0; x < width; ++x) {
       unsigned sum[4] = {0, 0, 0, 0};
       for (int dy = 0; dy < ss; ++dy) {
@@ -890,6 +1138,7 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
 
   out.view = framing.view;
   out.projection = framing.projection;
+  out.anchors.clear();
   const auto anchorAt = [&](const Eigen::Vector3d& world) {
     double w = 0.0;
     const Eigen::Vector3d ndc = projectNdc(framing, world, &w);
@@ -906,7 +1155,7 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
     anchor.textBox = placedLabel.box;
     out.anchors[placedLabel.label->name] = anchor;
   }
-  return out;
+  return true;
 }
 
 }  // namespace rotviz::render

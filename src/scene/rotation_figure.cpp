@@ -2,54 +2,21 @@
 #include <cstdio>
 #include <numbers>
 
+#include "figure_parts.hpp"
 #include "rotviz/scene/figure.hpp"
 
 namespace rotviz {
 namespace {
 
+using namespace figure_parts;  // NOLINT(google-build-using-namespace)
+
 constexpr double kPi = std::numbers::pi;
-
-// The palette of the default figure: v_i and the body before it in cool tones, v_f and the body
-// after in warm ones, so that the eye reads before → after; the axis red as in Tseng's figure.
-constexpr Color kAxisGray{0.45f, 0.45f, 0.47f, 1.0f};
-constexpr Color kViBlue{0.12f, 0.31f, 0.61f, 1.0f};
-constexpr Color kVfOrange{0.90f, 0.38f, 0.0f, 1.0f};
-constexpr Color kAxisRed{0.78f, 0.06f, 0.18f, 1.0f};
-constexpr Color kFaintRed{0.78f, 0.06f, 0.18f, 0.35f};
-constexpr Color kArcInk{0.22f, 0.22f, 0.25f, 1.0f};
-constexpr Color kBodyBefore{0.62f, 0.72f, 0.86f, 0.42f};
-constexpr Color kBodyAfter{0.99f, 0.79f, 0.50f, 1.0f};
-constexpr Color kMirror{0.55f, 0.52f, 0.78f, 0.22f};
-constexpr Color kTriad[3] = {
-    {0.85f, 0.1f, 0.1f, 1.0f}, {0.1f, 0.6f, 0.15f, 1.0f}, {0.1f, 0.25f, 0.85f, 1.0f}};
-
-std::string formatAngle(double radians) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "\\theta = %.2f\\deg", radians * 180.0 / kPi);
-  return buffer;
-}
 
 // A unit vector perpendicular to n: n × e_k with e_k the basis vector least aligned with n.
 Eigen::Vector3d perpendicularTo(const Eigen::Vector3d& n) {
   int k = 0;
   n.cwiseAbs().minCoeff(&k);
   return n.cross(Eigen::Vector3d::Unit(k)).normalized();
-}
-
-// Places a mesh as the wedge is placed: its box normalised onto the unit cube
-// [0,1]×[−1,0]×[0,1] (the wedge's own), then turned so that the cube's diagonal (1,−1,1)
-// lies along v and scaled to |v|.
-Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v) {
-  const Eigen::AlignedBox3f box = mesh.bounds();
-  const double extent = box.sizes().maxCoeff();
-  Eigen::Affine3d normalise = Eigen::Affine3d::Identity();
-  normalise.scale(1.0 / extent);
-  normalise.translate(-Eigen::Vector3d(box.min().x(), box.max().y(), box.min().z()));
-  const Eigen::Vector3d diagonal(1.0, -1.0, 1.0);
-  const Orthogonal align = Orthogonal::fromVectors(diagonal, v)->rotation;
-  Eigen::Affine3d placement = Eigen::Affine3d::Identity();
-  placement.linear() = align.matrix() * (v.norm() / std::sqrt(3.0));
-  return placement * normalise;
 }
 
 }  // namespace
@@ -80,20 +47,10 @@ Figure buildRotationFigure(const Composition& rotation, const FigureOptions& opt
   const auto label = [&](const std::string& name, const std::string& text,
                          const Eigen::Vector3d& anchor, const Eigen::Vector3d& awayFrom,
                          Color color) {
-    if (options.showLabels) {
-      figure.labels.push_back(Label{"label:" + name, text, anchor, awayFrom, color});
-    }
+    addLabel(figure, options, name, text, anchor, awayFrom, color);
   };
 
-  // Coordinate axes through the origin, thin and neutral.
-  const double axisLength = 1.3 * length;
-  const char* axisNames[3] = {"x", "y", "z"};
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
-    figure.arrows.push_back(
-        Arrow{-0.3 * axisLength * e, axisLength * e, kAxisGray, 0.004 * length});
-    label(axisNames[k], axisNames[k], axisLength * e, Eigen::Vector3d::Zero(), kAxisGray);
-  }
+  addCoordinateAxes(figure, options, length);
 
   figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vi, kViBlue, 0.012 * length});
   figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vf, kVfOrange, 0.012 * length});
@@ -154,16 +111,10 @@ Figure buildRotationFigure(const Composition& rotation, const FigureOptions& opt
     figure.meshes.push_back(MeshInstance{body, placement, kBodyBefore, true});
     figure.meshes.push_back(MeshInstance{body, moved * placement, kBodyAfter, true});
   }
-  // A right-handed frame on the body: under an improper T it comes out left-handed, which a
-  // wedge alone (mirror-symmetric) cannot show.
+  // A right-handed frame on the body: under an improper T it comes out left-handed.
   if (!t.isProper()) {
-    const Eigen::Vector3d corner = placement * Eigen::Vector3d(0.5, -0.5, 0.0);
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d tip =
-          corner + 0.3 * length * (placement.linear() * Eigen::Vector3d::Unit(k)).normalized();
-      figure.arrows.push_back(Arrow{corner, tip, kTriad[k], 0.006 * length});
-      figure.arrows.push_back(Arrow{t.apply(corner), t.apply(tip), kTriad[k], 0.006 * length});
-    }
+    addBodyTriad(figure, placement, Eigen::Matrix3d::Identity(), length, false);
+    addBodyTriad(figure, placement, t.matrix(), length, false);
   }
   return figure;
 }

@@ -9,10 +9,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rotviz/core/result.hpp"
 #include "rotviz/image/image.hpp"
@@ -61,6 +63,28 @@ struct RenderedImage {
   std::map<std::string, Anchor> anchors;
 };
 
+// The camera of a frame: clip = projection · view · [x, y, z, 1] (OpenGL conventions).
+struct Framing {
+  Eigen::Matrix4d view;
+  Eigen::Matrix4d projection;
+};
+
+class TextAtlas;
+
+// What the frames of one sequence share, made by Renderer::plan: the camera of each frame,
+// fitted to all the frames at once so that nothing jumps, and one glyph atlas for the labels of
+// every frame, so that a frame's pixels depend only on its index and the inputs, not on which
+// frames were drawn before it (shards of a sequence put together equal one full run).
+struct SequencePlan {
+  RenderOptions options;
+  std::vector<Framing> framings;  // one for all frames (a fixed camera) or one per frame
+  int msaa = 1;                   // samples per pixel of the multisampled buffer
+  int supersample = 1;            // on top of MSAA, per side
+  std::shared_ptr<const TextAtlas> atlas;
+
+  [[nodiscard]] const Framing& framing(int index) const;
+};
+
 class Renderer {
  public:
   // Compiles the shaders and uploads the fixed geometry; the context must be current.
@@ -70,7 +94,19 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
   ~Renderer();
 
+  // One figure, framed on its own.
   Result<RenderedImage> render(const Figure& figure, const RenderOptions& options);
+
+  // A sequence of `frameCount` frames: figureAt(k) is frame k's figure, cameraAt(k) its camera
+  // direction (an orbit turns it; the framing fits all frames' figures from every direction).
+  Result<SequencePlan> plan(int frameCount, const std::function<Figure(int)>& figureAt,
+                            const std::function<Camera(int)>& cameraAt,
+                            const RenderOptions& options);
+  // Draws frame `index` of a plan (its figure is figureAt(index)) into `out`, reusing out's
+  // pixel buffer when it has the size. What is not marked `moves` is drawn once for all the
+  // frames that share a camera.
+  Result<bool> renderFrame(const SequencePlan& plan, int index, const Figure& figure,
+                           RenderedImage& out);
 
  private:
   struct State;

@@ -36,6 +36,7 @@ struct Arrow {
   Color color;
   double shaftRadius = 0.012;
   bool head = true;
+  bool moves = false;  // see Figure: false for what stays the same in every frame
 };
 
 // The arc of a point's path about an axis: from `start` (a point) by angleRad about the unit
@@ -48,6 +49,7 @@ struct Arc {
   Color color;
   double tubeRadius = 0.008;
   bool head = true;
+  bool moves = false;
 };
 
 struct MeshInstance {
@@ -55,6 +57,7 @@ struct MeshInstance {
   Eigen::Affine3d transform = Eigen::Affine3d::Identity();  // may be improper
   Color color;
   bool outline = true;  // dark feature edges, technical-illustration style
+  bool moves = false;
 };
 
 // A flat disc (the mirror plane of an improper transformation).
@@ -63,6 +66,7 @@ struct Disc {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double radius = 1.0;
   Color color;
+  bool moves = false;
 };
 
 // A text label by a 3D anchor. The text uses a small markup: `v_i` or `v_{ab}` subscripts,
@@ -78,6 +82,10 @@ struct Label {
   Color color{0.1f, 0.1f, 0.1f, 1.0f};
 };
 
+// The frames of an animation are figures too. What is marked `moves` differs from frame to
+// frame; the rest (the coordinate axes, v_i, the axis, the body before) is the same in every
+// frame of a sequence, and a renderer may draw it once for all of them. Labels are always drawn
+// afresh.
 struct Figure {
   std::vector<Arrow> arrows;
   std::vector<Arc> arcs;

@@ -1,0 +1,60 @@
+#include "figure_parts.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace rotviz::figure_parts {
+
+std::string formatAngle(double radians, const std::string& name) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, " = %.2f\\deg", radians * 180.0 / std::numbers::pi);
+  return name + buffer;
+}
+
+Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v) {
+  const Eigen::AlignedBox3f box = mesh.bounds();
+  const double extent = box.sizes().maxCoeff();
+  Eigen::Affine3d normalise = Eigen::Affine3d::Identity();
+  normalise.scale(1.0 / extent);
+  normalise.translate(-Eigen::Vector3d(box.min().x(), box.max().y(), box.min().z()));
+  const Eigen::Vector3d diagonal(1.0, -1.0, 1.0);
+  const Orthogonal align = Orthogonal::fromVectors(diagonal, v)->rotation;
+  Eigen::Affine3d placement = Eigen::Affine3d::Identity();
+  placement.linear() = align.matrix() * (v.norm() / std::sqrt(3.0));
+  return placement * normalise;
+}
+
+void addLabel(Figure& figure, const FigureOptions& options, const std::string& name,
+              const std::string& text, const Eigen::Vector3d& anchor,
+              const Eigen::Vector3d& awayFrom, Color color) {
+  if (options.showLabels) {
+    figure.labels.push_back(Label{"label:" + name, text, anchor, awayFrom, color});
+  }
+}
+
+void addCoordinateAxes(Figure& figure, const FigureOptions& options, double length) {
+  const double axisLength = 1.3 * length;
+  const char* names[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
+    figure.arrows.push_back(
+        Arrow{-0.3 * axisLength * e, axisLength * e, kAxisGray, 0.004 * length});
+    addLabel(figure, options, names[k], names[k], axisLength * e, Eigen::Vector3d::Zero(),
+             kAxisGray);
+  }
+}
+
+void addBodyTriad(Figure& figure, const Eigen::Affine3d& placement, const Eigen::Matrix3d& pose,
+                  double length, bool moves) {
+  const Eigen::Vector3d corner = placement * Eigen::Vector3d(0.5, -0.5, 0.0);
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d tip =
+        corner + 0.3 * length * (placement.linear() * Eigen::Vector3d::Unit(k)).normalized();
+    Arrow arrow{pose * corner, pose * tip, kTriad[k], 0.006 * length};
+    arrow.moves = moves;
+    figure.arrows.push_back(arrow);
+  }
+}
+
+}  // namespace rotviz::figure_parts
