@@ -7,8 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "rotviz/image/image.hpp"
+#include "stb_backend.hpp"  // private to rotviz::image: the filters are checked one by one
 
 namespace rotviz::image {
 namespace {
@@ -52,6 +55,60 @@ TEST_F(PngTest, EveryCompressionDecodesToTheSamePixels) {
     EXPECT_EQ(back.width, 301);
     EXPECT_EQ(back.height, 97);
     EXPECT_EQ(back.rgba, image.rgba);
+  }
+}
+
+// Each PNG filter, applied by the deflate callback rather than by stb, decodes to the pixels.
+TEST(PngFilters, EachFilterDecodesToTheSamePixels) {
+  const Image image = testImage(67, 41);
+  for (int filter = 0; filter <= 4; ++filter) {
+    int length = 0;
+    unsigned char* png =
+        stb::writePngToMemory(image.rgba.data(), image.width, image.height, 6, filter, &length);
+    ASSERT_NE(png, nullptr) << "filter " << filter;
+    int width = 0;
+    int height = 0;
+    unsigned char* pixels = stb::loadRgba(png, length, &width, &height);
+    ASSERT_NE(pixels, nullptr) << "filter " << filter;
+    ASSERT_EQ(width, 67);
+    ASSERT_EQ(height, 41);
+    EXPECT_TRUE(std::equal(image.rgba.begin(), image.rgba.end(), pixels)) << "filter " << filter;
+    stb::release(pixels);
+    stb::release(png);
+  }
+}
+
+// Encodes on several threads at once (animations encode frames in parallel) give each thread
+// its own image back: no shared state between them.
+TEST(PngFilters, ConcurrentEncodesDoNotInterfere) {
+  std::vector<Image> images;
+  for (int k = 0; k < 4; ++k) {
+    images.push_back(testImage(120 + 17 * k, 60 + 5 * k));
+  }
+  std::vector<int> failures(images.size(), 0);
+  std::vector<std::thread> threads;
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    threads.emplace_back([&, k] {
+      for (int round = 0; round < 20; ++round) {
+        const auto mode = static_cast<PngCompression>(round % 3);
+        const std::vector<std::uint8_t> png = encodePng(images[k], mode);
+        int width = 0;
+        int height = 0;
+        unsigned char* pixels =
+            stb::loadRgba(png.data(), static_cast<int>(png.size()), &width, &height);
+        if (pixels == nullptr || width != images[k].width || height != images[k].height ||
+            !std::equal(images[k].rgba.begin(), images[k].rgba.end(), pixels)) {
+          ++failures[k];
+        }
+        stb::release(pixels);
+      }
+    });
+  }
+  for (std::thread& t : threads) {
+    t.join();
+  }
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    EXPECT_EQ(failures[k], 0) << "thread " << k;
   }
 }
 
