@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "animate_command.hpp"
 #include "diff_command.hpp"
 #include "render_command.hpp"
 #include "solve_command.hpp"
@@ -52,6 +53,7 @@ int run(int argc, char** argv) {
   std::vector<std::function<int()>> commands;
   commands.push_back(rotviz::cli::addSolveCommand(app));
   commands.push_back(rotviz::cli::addRenderCommand(app));
+  commands.push_back(rotviz::cli::addAnimateCommand(app));
   commands.push_back(rotviz::cli::addDiffCommand(app));
   try {
     app.parse(argc, argv);

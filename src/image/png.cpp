@@ -29,8 +29,8 @@ int paeth(int a, int b, int c) {
 
 // The PNG filter (0 none, 1 sub, 2 up, 3 average, 4 Paeth) with the smallest sum of absolute
 // residuals over a sample of rows: the usual heuristic, applied once per image rather than on
-// every row as stb does.
-int chooseFilter(const Image& image) {
+// every row as stb does. `filters` of them are tried (the first two, three, ...).
+int chooseFilter(const Image& image, int filters) {
   const int stride = image.width * 4;
   std::array<long long, 5> cost{};
   const int step = std::max(1, image.height / 64);
@@ -46,12 +46,14 @@ int chooseFilter(const Image& image) {
       cost[0] += residual(x);
       cost[1] += residual(x - a);
       cost[2] += residual(x - b);
-      cost[3] += residual(x - (a + b) / 2);
-      cost[4] += residual(x - paeth(a, b, c));
+      if (filters > 3) {
+        cost[3] += residual(x - (a + b) / 2);
+        cost[4] += residual(x - paeth(a, b, c));
+      }
     }
   }
   int best = 0;
-  for (int f = 1; f < 5; ++f) {
+  for (int f = 1; f < filters; ++f) {
     if (cost[f] < cost[best]) {
       best = f;
     }
@@ -115,7 +117,9 @@ std::vector<std::pair<std::string, std::string>> textChunks(const std::vector<st
 }  // namespace
 
 std::vector<std::uint8_t> encodePng(const Image& image, PngCompression compression) {
-  const int filter = chooseFilter(image);
+  // Fast leaves out the average and Paeth filters, which cost more to apply than the bytes
+  // they save are worth when encoding competes with rendering.
+  const int filter = chooseFilter(image, compression == PngCompression::Fast ? 3 : 5);
   const int level = compression == PngCompression::Fast      ? 2
                     : compression == PngCompression::Default ? 6
                                                              : 12;

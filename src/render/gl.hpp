@@ -25,6 +25,7 @@
   X(ClearColor, CLEARCOLOR)                                         \
   X(ClearDepth, CLEARDEPTH)                                         \
   X(CompileShader, COMPILESHADER)                                   \
+  X(CopyImageSubData, COPYIMAGESUBDATA)                             \
   X(CreateProgram, CREATEPROGRAM)                                   \
   X(CreateShader, CREATESHADER)                                     \
   X(CullFace, CULLFACE)                                             \
@@ -42,6 +43,7 @@
   X(DrawElements, DRAWELEMENTS)                                     \
   X(Enable, ENABLE)                                                 \
   X(EnableVertexAttribArray, ENABLEVERTEXATTRIBARRAY)               \
+  X(Finish, FINISH)                                                 \
   X(FramebufferRenderbuffer, FRAMEBUFFERRENDERBUFFER)               \
   X(FrontFace, FRONTFACE)                                           \
   X(GenBuffers, GENBUFFERS)                                         \

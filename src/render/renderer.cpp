@@ -104,11 +104,16 @@ struct GpuMesh {
   VertexArray edgeVao;
   Buffer edgeIndices;
   GLsizei edgeCount = 0;
+  Eigen::AlignedBox3d bounds;  // of the vertices, in the mesh's own coordinates
 };
 
 GpuMesh upload(const std::vector<float>& interleaved, const std::vector<std::uint32_t>& indices,
                const std::vector<std::uint32_t>& edges) {
   GpuMesh mesh;
+  for (std::size_t i = 0; i + 2 < interleaved.size(); i += 6) {
+    mesh.bounds.extend(
+        Eigen::Vector3f(interleaved[i], interleaved[i + 1], interleaved[i + 2]).cast<double>());
+  }
   mesh.vao = makeVertexArray();
   mesh.vertices = makeBuffer();
   mesh.indices = makeBuffer();
@@ -229,6 +234,7 @@ struct Renderer::State {
   Renderbuffer staticColor;
   Renderbuffer staticDepth;
   std::vector<double> staticKey;  // what the static layer holds
+  image::Image reference;         // the static layer's frame without labels, read back (or empty)
   Texture atlas;
   std::shared_ptr<const TextAtlas> uploadedAtlas;
   VertexArray textVao;
@@ -637,6 +643,110 @@ LaidOutLabel layoutInPixels(const TextAtlas& atlas, const std::string& text, int
   return layout;
 }
 
+// Rows of a read-back rectangle (GL order: bottom-up, `ss`×`ss` samples per output pixel,
+// premultiplied) into `target` at (x, y), top-down, supersamples averaged (premultiplied, so edges
+// blend right), then straight alpha: colour divided by coverage, so a transparent background has no
+// dark fringe.
+void toStraightAlpha(const std::uint8_t* readback, int gw, int gh, int ss, image::Image& target,
+                     int x0, int y0) {
+  const int w = gw / ss;
+  const int h = gh / ss;
+  for (int y = 0; y < h && ss == 1; ++y) {
+    // One sample per pixel: a row copy, and the division only where coverage is partial.
+    const std::uint8_t* from = readback + static_cast<std::size_t>(gh - 1 - y) * gw * 4;
+    std::uint8_t* to = target.pixel(x0, y0 + y);
+    std::memcpy(to, from, static_cast<std::size_t>(w) * 4);
+    for (int x = 0; x < w; ++x) {
+      std::uint8_t* q = to + static_cast<std::size_t>(x) * 4;
+      const unsigned alpha = q[3];
+      if (alpha == 255) {
+        continue;
+      }
+      for (int c = 0; c < 3; ++c) {
+        const unsigned value = alpha == 0 ? 0 : (q[c] * 255u + alpha / 2) / alpha;
+        q[c] = static_cast<std::uint8_t>(std::min(255u, value));
+      }
+    }
+  }
+  for (int y = 0; y < h && ss > 1; ++y) {
+    for (int x = 0; x < w; ++x) {
+      unsigned sum[4] = {0, 0, 0, 0};
+      for (int dy = 0; dy < ss; ++dy) {
+        const std::size_t row = static_cast<std::size_t>(gh - 1 - (y * ss + dy));
+        const std::uint8_t* p = readback + (row * gw + static_cast<std::size_t>(x * ss)) * 4;
+        for (int dx = 0; dx < ss; ++dx) {
+          for (int c = 0; c < 4; ++c) {
+            sum[c] += p[dx * 4 + c];
+          }
+        }
+      }
+      const unsigned n = static_cast<unsigned>(ss * ss);
+      const unsigned alpha = (sum[3] + n / 2) / n;
+      std::uint8_t* q = target.pixel(x0 + x, y0 + y);
+      q[3] = static_cast<std::uint8_t>(alpha);
+      for (int c = 0; c < 3; ++c) {
+        const unsigned value = sum[3] == 0 ? 0 : (sum[c] * 255 + sum[3] / 2) / sum[3];
+        q[c] = static_cast<std::uint8_t>(std::min(255u, value));
+      }
+    }
+  }
+}
+
+// The pixels (x right, y down) an item can touch: its projected bounding box, grown by
+// `margin`; everything when part of it is behind the camera.
+Eigen::AlignedBox2d pixelBox(const DrawItem& item, const Framing& framing, int width, int height,
+                             double margin) {
+  Eigen::AlignedBox2d box;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d local =
+        item.mesh->bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
+    const Eigen::Vector4d clip =
+        framing.projection * framing.view * item.model * local.homogeneous();
+    if (clip.w() <= 0.0) {
+      return {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(width, height)};
+    }
+    box.extend(toPixel(clip.head<3>() / clip.w(), width, height));
+  }
+  return {box.min() - Eigen::Vector2d::Constant(margin),
+          box.max() + Eigen::Vector2d::Constant(margin)};
+}
+
+// Whole-pixel rectangles inside the image covering the boxes, overlapping ones merged (fewer,
+// larger reads).
+std::vector<Eigen::AlignedBox2i> mergeRects(const std::vector<Eigen::AlignedBox2d>& boxes,
+                                            int width, int height) {
+  std::vector<Eigen::AlignedBox2i> rects;
+  const Eigen::AlignedBox2i image(Eigen::Vector2i(0, 0), Eigen::Vector2i(width, height));
+  for (const Eigen::AlignedBox2d& b : boxes) {
+    if (b.isEmpty()) {
+      continue;
+    }
+    const auto clampTo = [](double v, int hi) {
+      return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(hi)));
+    };
+    Eigen::AlignedBox2i r(Eigen::Vector2i(clampTo(std::floor(b.min().x()), width),
+                                          clampTo(std::floor(b.min().y()), height)),
+                          Eigen::Vector2i(clampTo(std::ceil(b.max().x()), width),
+                                          clampTo(std::ceil(b.max().y()), height)));
+    if (r.sizes().x() > 0 && r.sizes().y() > 0) {
+      rects.push_back(r.intersection(image));
+    }
+  }
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < rects.size() && !merged; ++i) {
+      for (std::size_t j = i + 1; j < rects.size() && !merged; ++j) {
+        if (rects[i].intersects(rects[j])) {
+          rects[i].extend(rects[j]);
+          rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(j));
+          merged = true;
+        }
+      }
+    }
+  }
+  return rects;
+}
+
 double labelPixels(const RenderOptions& options) {
   return kFontFraction * options.height * options.fontScale;
 }
@@ -950,29 +1060,81 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
       }
     }
   };
+  // Pass 4: labels on top, facing the camera.
+  const auto drawLabels = [&]() {
+    gl::Disable(GL_DEPTH_TEST);
+    if (!labels.empty()) {
+      if (!s.atlas) {
+        s.atlas = makeTexture();
+      }
+      gl::ActiveTexture(GL_TEXTURE0);
+      gl::BindTexture(GL_TEXTURE_2D, s.atlas.id());
+      if (s.uploadedAtlas != plan.atlas) {
+        const TextAtlas& atlas = *plan.atlas;
+        gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas.width(), atlas.height(), 0, GL_RED,
+                       GL_UNSIGNED_BYTE, atlas.pixels().data());
+        s.uploadedAtlas = plan.atlas;
+      }
+      gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      gl::UseProgram(s.text.program.id());
+      gl::Uniform2f(s.text.viewport, static_cast<float>(fboWidth), static_cast<float>(fboHeight));
+      gl::Uniform1i(s.text.atlas, 0);
+      gl::BindVertexArray(s.textVao.id());
+      gl::BindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
+      for (const PlacedLabel& placedLabel : labels) {
+        std::vector<float> vertices;
+        const auto ss = static_cast<float>(supersample);
+        // Snap the origin to the pixel grid of the supersampled buffer: crisp, repeatable glyphs.
+        const float ox = std::round(static_cast<float>(placedLabel.origin.x()) * ss);
+        const float oy = std::round(static_cast<float>(placedLabel.origin.y()) * ss);
+        for (const GlyphQuad& q : placedLabel.layout.quads) {
+          const float x0 = ox + q.x0 * ss;
+          const float x1 = ox + q.x1 * ss;
+          const float y0 = oy + q.y0 * ss;
+          const float y1 = oy + q.y1 * ss;
+          vertices.insert(vertices.end(),
+                          {x0, y0, q.s0, q.t0, x1, y0, q.s1, q.t0, x1, y1, q.s1, q.t1,
+                           x0, y0, q.s0, q.t0, x1, y1, q.s1, q.t1, x0, y1, q.s0, q.t1});
+        }
+        gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                       vertices.data(), GL_STREAM_DRAW);
+        setColor(s.text.color, placedLabel.label->color);
+        gl::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / 4));
+      }
+    }
+  };
   // What does not move is drawn once into the static layer (colour and depth) and copied at
-  // the start of every frame that has the same static part and camera. Every frame takes this
-  // path, whether the layer was already there or not, so a frame's pixels do not depend on
-  // the frames drawn before it.
+  // the start of every frame that has the same static part and camera. With the layer comes
+  // the reference image: the static part with its hidden lines and translucent surfaces, but
+  // no labels, resolved and read back once; a frame then resolves and reads back only the
+  // rectangles that its moving items and its labels touch, and takes the rest from the
+  // reference. Both give the same bytes as drawing and reading everything (the passes below
+  // affect a pixel only where something covers it), and every frame takes the same path, so a
+  // frame's pixels do not depend on the frames drawn before it.
   std::vector<double> staticKey = {double(fboWidth),     double(fboHeight),    double(msaa),
                                    options.background.r, options.background.g, options.background.b,
                                    options.background.a, options.outlinePx};
   staticKey.insert(staticKey.end(), framing.view.data(), framing.view.data() + 16);
   staticKey.insert(staticKey.end(), framing.projection.data(), framing.projection.data() + 16);
-  for (const DrawItem* item : opaque) {
-    if (!item->moves) {
-      if (item->arc != nullptr) {
-        const Arc& a = *item->arc;
-        staticKey.insert(staticKey.end(), {a.center.x(), a.center.y(), a.center.z(), a.axis.x(),
-                                           a.axis.y(), a.axis.z(), a.start.x(), a.start.y(),
-                                           a.start.z(), a.angleRad, a.tubeRadius, double(a.head)});
-      } else {
-        staticKey.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(item->mesh)));
-      }
-      staticKey.insert(staticKey.end(), item->model.data(), item->model.data() + 16);
-      staticKey.insert(staticKey.end(), {item->color.r, item->color.g, item->color.b, item->color.a,
-                                         item->specular, double(item->outline)});
+  for (const DrawItem& item : items) {
+    if (item.moves) {
+      continue;
     }
+    if (item.arc != nullptr) {
+      const Arc& a = *item.arc;
+      staticKey.insert(staticKey.end(), {a.center.x(), a.center.y(), a.center.z(), a.axis.x(),
+                                         a.axis.y(), a.axis.z(), a.start.x(), a.start.y(),
+                                         a.start.z(), a.angleRad, a.tubeRadius, double(a.head)});
+    } else {
+      staticKey.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(item.mesh)));
+    }
+    staticKey.insert(staticKey.end(), item.model.data(), item.model.data() + 16);
+    staticKey.insert(staticKey.end(), {item.color.r, item.color.g, item.color.b, item.color.a,
+                                       item.specular, double(item.outline), double(item.xray)});
   }
   if (staticKey != s.staticKey) {
     gl::BindFramebuffer(GL_FRAMEBUFFER, s.staticLayer.id());
@@ -983,157 +1145,127 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     drawOpaque(false);
     s.staticKey = std::move(staticKey);
+    s.reference = image::Image();
   }
-  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.staticLayer.id());
-  gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s.msaa.id());
-  gl::BlitFramebuffer(0, 0, fboWidth, fboHeight, 0, 0, fboWidth, fboHeight,
-                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-  gl::BindFramebuffer(GL_FRAMEBUFFER, s.msaa.id());
-  drawOpaque(true);
-  // Pass 2b: the parts of vectors and arcs hidden behind opaque bodies, faint (a technical
-  // illustration's hidden lines): drawn where something nearer already is.
-  gl::Enable(GL_BLEND);
-  gl::DepthMask(GL_FALSE);
-  gl::DepthFunc(GL_GREATER);
-  gl::UseProgram(s.mesh.program.id());
-  gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
-  for (const DrawItem* item : opaque) {
-    if (item->xray) {
-      DrawItem ghost = *item;
-      ghost.color.a = 0.28f;
-      ghost.specular = 0.0f;
-      drawSurface(ghost);
+
+  // The passes after the static layer; without `moving`, only what does not move and no labels.
+  const auto drawPasses = [&](bool moving) {
+    gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.staticLayer.id());
+    gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s.msaa.id());
+    gl::BlitFramebuffer(0, 0, fboWidth, fboHeight, 0, 0, fboWidth, fboHeight,
+                        GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, s.msaa.id());
+    if (moving) {
+      drawOpaque(true);
     }
-  }
-  gl::DepthFunc(GL_LEQUAL);
-  // Pass 3: translucent surfaces back to front, without writing depth; each body's back
-  // faces before its front faces.
-  gl::Enable(GL_BLEND);
-  gl::DepthMask(GL_FALSE);
-  gl::UseProgram(s.mesh.program.id());
-  gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
-  gl::Enable(GL_CULL_FACE);
-  for (const DrawItem* item : translucent) {
-    gl::CullFace(GL_FRONT);
-    drawSurface(*item);
-    gl::CullFace(GL_BACK);
-    drawSurface(*item);
-  }
-  gl::Disable(GL_CULL_FACE);
-  gl::FrontFace(GL_CCW);
-  useEdgeProgram();
-  for (const DrawItem* item : translucent) {
-    drawEdges(*item);
-  }
-  // Pass 4: labels on top, facing the camera.
-  gl::Disable(GL_DEPTH_TEST);
-  if (!labels.empty()) {
-    if (!s.atlas) {
-      s.atlas = makeTexture();
-    }
-    gl::ActiveTexture(GL_TEXTURE0);
-    gl::BindTexture(GL_TEXTURE_2D, s.atlas.id());
-    if (s.uploadedAtlas != plan.atlas) {
-      const TextAtlas& atlas = *plan.atlas;
-      gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-      gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas.width(), atlas.height(), 0, GL_RED,
-                     GL_UNSIGNED_BYTE, atlas.pixels().data());
-      s.uploadedAtlas = plan.atlas;
-    }
-    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl::UseProgram(s.text.program.id());
-    gl::Uniform2f(s.text.viewport, static_cast<float>(fboWidth), static_cast<float>(fboHeight));
-    gl::Uniform1i(s.text.atlas, 0);
-    gl::BindVertexArray(s.textVao.id());
-    gl::BindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
-    for (const PlacedLabel& placedLabel : labels) {
-      std::vector<float> vertices;
-      const auto ss = static_cast<float>(supersample);
-      // Snap the origin to the pixel grid of the supersampled buffer: crisp, repeatable glyphs.
-      const float ox = std::round(static_cast<float>(placedLabel.origin.x()) * ss);
-      const float oy = std::round(static_cast<float>(placedLabel.origin.y()) * ss);
-      for (const GlyphQuad& q : placedLabel.layout.quads) {
-        const float x0 = ox + q.x0 * ss;
-        const float x1 = ox + q.x1 * ss;
-        const float y0 = oy + q.y0 * ss;
-        const float y1 = oy + q.y1 * ss;
-        vertices.insert(vertices.end(),
-                        {x0, y0, q.s0, q.t0, x1, y0, q.s1, q.t0, x1, y1, q.s1, q.t1,
-                         x0, y0, q.s0, q.t0, x1, y1, q.s1, q.t1, x0, y1, q.s0, q.t1});
+    // Pass 2b: the parts of vectors and arcs hidden behind opaque bodies, faint (a technical
+    // illustration's hidden lines): drawn where something nearer already is.
+    gl::Enable(GL_BLEND);
+    gl::DepthMask(GL_FALSE);
+    gl::DepthFunc(GL_GREATER);
+    gl::UseProgram(s.mesh.program.id());
+    gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
+    for (const DrawItem* item : opaque) {
+      if (item->xray && (moving || !item->moves)) {
+        DrawItem ghost = *item;
+        ghost.color.a = 0.28f;
+        ghost.specular = 0.0f;
+        drawSurface(ghost);
       }
-      gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
-                     vertices.data(), GL_STREAM_DRAW);
-      setColor(s.text.color, placedLabel.label->color);
-      gl::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / 4));
     }
-  }
-  gl::BindVertexArray(0);
+    gl::DepthFunc(GL_LEQUAL);
+    // Pass 3: translucent surfaces back to front, without writing depth; each body's back
+    // faces before its front faces.
+    gl::UseProgram(s.mesh.program.id());
+    gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
+    gl::Enable(GL_CULL_FACE);
+    for (const DrawItem* item : translucent) {
+      if (moving || !item->moves) {
+        gl::CullFace(GL_FRONT);
+        drawSurface(*item);
+        gl::CullFace(GL_BACK);
+        drawSurface(*item);
+      }
+    }
+    gl::Disable(GL_CULL_FACE);
+    gl::FrontFace(GL_CCW);
+    useEdgeProgram();
+    for (const DrawItem* item : translucent) {
+      if (moving || !item->moves) {
+        drawEdges(*item);
+      }
+    }
+    if (moving) {
+      drawLabels();
+    }
+    gl::BindVertexArray(0);
+  };
 
-  // Resolve the samples and read back.
-  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa.id());
-  gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolved.id());
-  gl::BlitFramebuffer(0, 0, fboWidth, fboHeight, 0, 0, fboWidth, fboHeight, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved.id());
-  gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
-  s.readback.resize(static_cast<std::size_t>(fboWidth) * fboHeight * 4);
-  gl::ReadPixels(0, 0, fboWidth, fboHeight, GL_RGBA, GL_UNSIGNED_BYTE, s.readback.data());
-  const GLenum error = gl::GetError();
-  if (error != GL_NO_ERROR) {
-    return Error{"OpenGL error " + std::to_string(error) + " while rendering"};
-  }
+  // Resolves the rectangle (x, y, w, h in output pixels, y down) and reads it into `target`.
+  const auto resolveInto = [&](const Eigen::AlignedBox2i& rect, image::Image& target) {
+    const int x = rect.min().x();
+    const int y = rect.min().y();
+    const int w = rect.sizes().x();
+    const int h = rect.sizes().y();
+    const int gx = x * supersample;
+    const int gy = (height - y - h) * supersample;  // GL rows go up
+    const int gw = w * supersample;
+    const int gh = h * supersample;
+    gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa.id());
+    gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolved.id());
+    gl::BlitFramebuffer(gx, gy, gx + gw, gy + gh, gx, gy, gx + gw, gy + gh, GL_COLOR_BUFFER_BIT,
+                        GL_NEAREST);
+    gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved.id());
+    gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
+    s.readback.resize(static_cast<std::size_t>(gw) * gh * 4);
+    gl::ReadPixels(gx, gy, gw, gh, GL_RGBA, GL_UNSIGNED_BYTE, s.readback.data());
+    toStraightAlpha(s.readback.data(), gw, gh, supersample, target, x, y);
+  };
 
-  // Rows top-down, supersamples averaged (premultiplied, so edges blend right), then straight
-  // alpha: colour divided by coverage, so a transparent background has no dark fringe.
+  const bool partial = options.reuseStaticLayer;
+  const Eigen::AlignedBox2i whole(Eigen::Vector2i(0, 0), Eigen::Vector2i(width, height));
+  if (partial && s.reference.width != width) {
+    drawPasses(false);
+    s.reference = image::Image(width, height);
+    resolveInto(whole, s.reference);
+  }
+  drawPasses(true);
+
   // The caller's image is reused when it has the size (fresh pages are slow to touch).
   if (out.image.width != width || out.image.height != height ||
       out.image.rgba.size() != static_cast<std::size_t>(width) * height * 4) {
     out.image = image::Image(width, height);
   }
-  const int ss = supersample;
-  for (int y = 0; y < height && ss == 1; ++y) {
-    // One sample per pixel: a row copy, and the division only where coverage is partial.
-    const std::uint8_t* from =
-        s.readback.data() + static_cast<std::size_t>(fboHeight - 1 - y) * fboWidth * 4;
-    std::uint8_t* to = out.image.pixel(0, y);
-    std::memcpy(to, from, static_cast<std::size_t>(width) * 4);
-    for (int x = 0; x < width; ++x) {
-      std::uint8_t* q = to + static_cast<std::size_t>(x) * 4;
-      const unsigned alpha = q[3];
-      if (alpha == 255) {
-        continue;
-      }
-      for (int c = 0; c < 3; ++c) {
-        const unsigned value = alpha == 0 ? 0 : (q[c] * 255u + alpha / 2) / alpha;
-        q[c] = static_cast<std::uint8_t>(std::min(255u, value));
+  if (partial) {
+    std::memcpy(out.image.rgba.data(), s.reference.rgba.data(), s.reference.rgba.size());
+    // What can differ from the reference: the moving items' boxes (their outlines, hidden
+    // lines and anti-aliasing within a margin) and the labels' boxes.
+    std::vector<Eigen::AlignedBox2d> dirty;
+    const double margin = 3.0 + options.outlinePx * height / 1200.0;
+    for (const DrawItem& item : items) {
+      if (item.moves) {
+        dirty.push_back(pixelBox(item, framing, width, height, margin));
       }
     }
+    for (const PlacedLabel& placedLabel : labels) {
+      Eigen::AlignedBox2d box(placedLabel.box.head<2>(),
+                              placedLabel.box.head<2>() + placedLabel.box.tail<2>());
+      for (const GlyphQuad& q : placedLabel.layout.quads) {
+        box.extend(placedLabel.origin + Eigen::Vector2d(q.x0, q.y0));
+        box.extend(placedLabel.origin + Eigen::Vector2d(q.x1, q.y1));
+      }
+      dirty.emplace_back(box.min() - Eigen::Vector2d::Constant(3.0),
+                         box.max() + Eigen::Vector2d::Constant(3.0));
+    }
+    for (const Eigen::AlignedBox2i& rect : mergeRects(dirty, width, height)) {
+      resolveInto(rect, out.image);
+    }
+  } else {
+    resolveInto(whole, out.image);
   }
-  for (int y = 0; y < height && ss > 1; ++y) {
-    for (int x = 0; x < width; ++x) {
-      unsigned sum[4] = {0, 0, 0, 0};
-      for (int dy = 0; dy < ss; ++dy) {
-        const std::size_t row = static_cast<std::size_t>(fboHeight - 1 - (y * ss + dy));
-        const std::uint8_t* p =
-            s.readback.data() + (row * fboWidth + static_cast<std::size_t>(x * ss)) * 4;
-        for (int dx = 0; dx < ss; ++dx) {
-          for (int c = 0; c < 4; ++c) {
-            sum[c] += p[dx * 4 + c];
-          }
-        }
-      }
-      const unsigned n = static_cast<unsigned>(ss * ss);
-      const unsigned alpha = (sum[3] + n / 2) / n;
-      std::uint8_t* q = out.image.pixel(x, y);
-      q[3] = static_cast<std::uint8_t>(alpha);
-      for (int c = 0; c < 3; ++c) {
-        const unsigned value = sum[3] == 0 ? 0 : (sum[c] * 255 + sum[3] / 2) / sum[3];
-        q[c] = static_cast<std::uint8_t>(std::min(255u, value));
-      }
-    }
+  const GLenum error = gl::GetError();
+  if (error != GL_NO_ERROR) {
+    return Error{"OpenGL error " + std::to_string(error) + " while rendering"};
   }
 
   out.view = framing.view;

@@ -45,6 +45,8 @@ struct RenderOptions {
   double margin = 0.05;    // of the half-extent of the image, on each side
   double fontScale = 1.0;  // labels are 3.4% of the image height at 1
   double outlinePx = 1.6;  // outline width at 1200 px image height (scaled with the height)
+  // Read back only what differs from the static part (same bytes; off to check that it is).
+  bool reuseStaticLayer = true;
 };
 
 struct Anchor {

@@ -1,0 +1,533 @@
+#include "animate_command.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "figure_flags.hpp"
+#include "frame_names.hpp"
+#include "json_writer.hpp"
+#include "rotviz/image/image.hpp"
+#include "rotviz/render/renderer.hpp"
+#include "rotviz/scene/animation.hpp"
+
+extern char** environ;  // NOLINT(readability-redundant-declaration): POSIX, for posix_spawn
+
+namespace rotviz::cli {
+namespace {
+
+struct AnimateFlags {
+  FigureFlags figure;
+  std::string output;
+  int frames = 60;
+  double fps = 30.0;
+  int holdStart = 0;
+  int holdEnd = 0;
+  std::string easing = "linear";
+  bool loop = false;
+  double orbitDeg = 0.0;
+  std::string range;
+  std::string shard;
+  std::string video;
+  bool quiet = false;
+};
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Frames rendered on this thread are encoded and written on worker threads while the next one
+// renders. Image buffers go round between the two (fresh pages are slow to touch): at most
+// `buffers` frames are in flight. The first write error stops the run.
+class FrameWriter {
+ public:
+  FrameWriter(int workers, int buffers, image::PngCompression compression)
+      : compression_(compression) {
+    for (int k = 0; k < buffers; ++k) {
+      free_.push_back(std::make_unique<render::RenderedImage>());
+    }
+    for (int k = 0; k < workers; ++k) {
+      threads_.emplace_back([this] { work(); });
+    }
+  }
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+  ~FrameWriter() { finish(); }
+
+  // A buffer to render into; waits while all are in flight.
+  std::unique_ptr<render::RenderedImage> take() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return !free_.empty(); });
+    std::unique_ptr<render::RenderedImage> buffer = std::move(free_.back());
+    free_.pop_back();
+    return buffer;
+  }
+
+  void write(std::unique_ptr<render::RenderedImage> frame, std::string path) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      jobs_.push_back(Job{std::move(frame), std::move(path)});
+    }
+    changed_.notify_all();
+  }
+
+  // Waits for the frames queued so far to be written, then stops the workers.
+  void finish() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    changed_.notify_all();
+    for (std::thread& t : threads_) {
+      if (t.joinable()) {
+        t.join();
+      }
+    }
+  }
+
+  [[nodiscard]] int written() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return written_;
+  }
+  [[nodiscard]] std::string error() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return error_;
+  }
+
+ private:
+  struct Job {
+    std::unique_ptr<render::RenderedImage> frame;
+    std::string path;
+  };
+
+  void work() {
+    for (;;) {
+      Job job;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        changed_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
+        if (jobs_.empty()) {
+          return;
+        }
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+        if (!error_.empty()) {
+          free_.push_back(std::move(job.frame));  // after a failure, nothing more is written
+          changed_.notify_all();
+          continue;
+        }
+      }
+      const image::Status status = image::writePng(job.frame->image, job.path, compression_);
+      {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        if (!status && error_.empty()) {
+          error_ = status.error;
+        } else if (status) {
+          ++written_;
+        }
+        free_.push_back(std::move(job.frame));
+      }
+      changed_.notify_all();
+    }
+  }
+
+  image::PngCompression compression_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<std::unique_ptr<render::RenderedImage>> free_;
+  std::deque<Job> jobs_;
+  std::vector<std::thread> threads_;
+  bool stopping_ = false;
+  int written_ = 0;
+  std::string error_;
+};
+
+// The progress line on a terminal: frames done/total, frames per second, time left.
+class Progress {
+ public:
+  Progress(bool enabled, int total) : enabled_(enabled), total_(total), start_(Clock::now()) {}
+
+  void update(int done) {
+    if (!enabled_) {
+      return;
+    }
+    const auto now = Clock::now();
+    if (done < total_ && now - last_ < std::chrono::milliseconds(100)) {
+      return;
+    }
+    last_ = now;
+    const double elapsed = secondsSince(start_);
+    const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
+    const double left = rate > 0.0 ? (total_ - done) / rate : 0.0;
+    std::fprintf(stderr, "\rrotviz: frame %d/%d  %.1f frames/s  %.1f s left   ", done, total_, rate,
+                 left);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void end() {
+    if (shown_) {
+      std::fputc('\n', stderr);
+    }
+  }
+
+ private:
+  bool enabled_;
+  int total_;
+  Clock::time_point start_;
+  Clock::time_point last_{};
+  bool shown_ = false;
+};
+
+// The ffmpeg executable on PATH, or empty.
+std::string findOnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::string list = path != nullptr ? path : "/usr/bin:/bin";
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t colon = std::min(list.find(':', start), list.size());
+    const std::string folder = list.substr(start, colon - start);
+    const std::string candidate = (folder.empty() ? "." : folder) + "/" + program;
+    if (::access(candidate.c_str(), X_OK) == 0) {
+      return candidate;
+    }
+    start = colon + 1;
+  }
+  return {};
+}
+
+struct VideoFormat {
+  std::string muxer;
+  std::vector<std::string> codec;
+};
+
+Result<VideoFormat> videoFormat(const std::string& file) {
+  const std::string ext = std::filesystem::path(file).extension().string();
+  // yuv420p (what ordinary players open) needs even sides: pad by one pixel when odd.
+  const std::string even = "pad=ceil(iw/2)*2:ceil(ih/2)*2";
+  if (ext == ".mp4") {
+    return VideoFormat{"mp4",
+                       {"-vf", even, "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "18",
+                        "-movflags", "+faststart"}};
+  }
+  if (ext == ".webm") {
+    return VideoFormat{
+        "webm",
+        {"-vf", even, "-c:v", "libvpx-vp9", "-pix_fmt", "yuv420p", "-b:v", "0", "-crf", "30"}};
+  }
+  if (ext == ".gif") {
+    return VideoFormat{"gif", {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse"}};
+  }
+  return Error{"--video: " + file + ": expected a .mp4, .webm or .gif file"};
+}
+
+// Runs ffmpeg on the written frames into a temporary file beside `file`, renamed when complete.
+Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& pattern, double fps,
+                           const std::string& file) {
+  Result<VideoFormat> format = videoFormat(file);
+  if (!format) {
+    return format.error();
+  }
+  const std::string temporary = file + ".tmp-" + std::to_string(::getpid());
+  char fpsText[32];
+  std::snprintf(fpsText, sizeof fpsText, "%.17g", fps);
+  std::vector<std::string> args = {
+      ffmpeg,       "-hide_banner", "-loglevel",     "error", "-nostdin", "-y",
+      "-framerate", fpsText,        "-start_number", "0",     "-i",       pattern.ffmpegPattern()};
+  args.insert(args.end(), format->codec.begin(), format->codec.end());
+  args.insert(args.end(), {"-f", format->muxer, temporary});
+  std::vector<char*> argv;
+  for (std::string& a : args) {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, ffmpeg.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
+    return Error{"--video: cannot run " + ffmpeg};
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::filesystem::remove(temporary);
+    return Error{"--video: " + file + ": ffmpeg failed (its message is above)"};
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, file, error);
+  if (error) {
+    std::filesystem::remove(temporary);
+    return Error{"--video: " + file +
+                 ": cannot rename the finished file into place: " + error.message()};
+  }
+  return true;
+}
+
+struct ManifestFrame {
+  int index;
+  double t;
+  std::string file;
+  Eigen::Matrix4d view;
+  Eigen::Matrix4d projection;
+  std::map<std::string, render::Anchor> anchors;
+};
+
+std::string manifestJson(const AnimateFlags& flags, const FigureFlags::Resolved& in,
+                         const Timeline& timeline, const std::vector<ManifestFrame>& frames) {
+  JsonWriter json;
+  json.beginObject();
+  json.key("pattern").string(flags.output);
+  json.key("width").integer(in.render.width);
+  json.key("height").integer(in.render.height);
+  json.key("fps").number(flags.fps);
+  json.key("frame_count").integer(timeline.totalFrames());
+  json.key("motion_frames").integer(timeline.motionFrames);
+  json.key("hold_start").integer(timeline.holdStart);
+  json.key("hold_end").integer(timeline.holdEnd);
+  json.key("easing").string(flags.easing);
+  json.key("loop").boolean(timeline.loop);
+  json.key("orbit_deg").number(flags.orbitDeg);
+  // The first frame's camera (every frame's, unless the camera orbits).
+  json.key("view").matrixRows(frames.front().view);
+  json.key("projection").matrixRows(frames.front().projection);
+  json.key("frames").beginArray();
+  for (const ManifestFrame& f : frames) {
+    json.beginObject();
+    json.key("index").integer(f.index);
+    json.key("t").number(f.t);
+    json.key("file").string(f.file);
+    json.key("view").matrixRows(f.view);
+    json.key("projection").matrixRows(f.projection);
+    json.key("anchors");
+    writeAnchors(json, f.anchors);
+    json.endObject();
+  }
+  json.endArray();
+  json.endObject();
+  return json.str() + "\n";
+}
+
+const char* getEnvironment(const char* name) {
+  return std::getenv(name);
+}
+
+int runAnimate(const AnimateFlags& flags) {
+  const auto start = Clock::now();
+  Timeline timeline;
+  timeline.motionFrames = flags.frames;
+  timeline.holdStart = flags.holdStart;
+  timeline.holdEnd = flags.holdEnd;
+  timeline.loop = flags.loop;
+  if (flags.frames < 1) {
+    return fail("--frames: must be at least 1, got " + std::to_string(flags.frames));
+  }
+  if (flags.holdStart < 0 || flags.holdEnd < 0) {
+    return fail(std::string(flags.holdStart < 0 ? "--hold-start" : "--hold-end") +
+                ": must not be negative");
+  }
+  if (Result<bool> ok = timeline.validate(); !ok) {
+    return fail("--frames: " + ok.error().message);
+  }
+  Result<Easing> easing = parseEasing(flags.easing);
+  if (!easing) {
+    return fail("--easing: " + easing.error().message);
+  }
+  timeline.easing = *easing;
+  if (!(flags.fps > 0.0 && flags.fps <= 1000.0)) {
+    return fail("--fps: must be in (0, 1000], got " + std::to_string(flags.fps));
+  }
+  if (!std::isfinite(flags.orbitDeg) || std::abs(flags.orbitDeg) > 36000.0) {
+    return fail("--orbit: must be a number of degrees within +-36000");
+  }
+  Result<FigureFlags::Resolved> resolved = flags.figure.resolve();
+  if (!resolved) {
+    return fail(resolved.error().message);
+  }
+  FigureFlags::Resolved in = std::move(resolved).value();
+  if (!flags.figure.compressionGiven()) {
+    in.compression = image::PngCompression::Fast;  // encoding competes with rendering
+  }
+  const int total = timeline.totalFrames();
+  Result<FramePattern> pattern = FramePattern::parse(flags.output, total);
+  if (!pattern) {
+    return fail("-o: " + pattern.error().message);
+  }
+  if (Result<bool> ok = checkOutputFolder("-o", pattern->name(0)); !ok) {
+    return fail(ok.error().message);
+  }
+  Result<FrameSelection> selection = selectFrames(total, flags.range, flags.shard, getEnvironment);
+  if (!selection) {
+    return fail(selection.error().message);
+  }
+  std::string ffmpeg;
+  if (!flags.video.empty()) {
+    if (!selection->whole) {
+      return fail("--video: needs the whole sequence; assemble the shards' frames afterwards");
+    }
+    if (Result<VideoFormat> format = videoFormat(flags.video); !format) {
+      return fail(format.error().message);
+    }
+    if (Result<bool> ok = checkOutputFolder("--video", flags.video); !ok) {
+      return fail(ok.error().message);
+    }
+    ffmpeg = findOnPath("ffmpeg");
+  }
+
+  // The frames' figures and cameras: each depends only on its index and the inputs.
+  const Composition& composition = in.rotation.composition;
+  const auto figureAt = [&](int k) {
+    return buildAnimationFrame(composition, in.figure, timeline.parameter(k));
+  };
+  const auto cameraAt = [&](int k) {
+    render::Camera camera = in.render.camera;
+    camera.azimuthDeg += flags.orbitDeg * timeline.progress(k);
+    return camera;
+  };
+
+  Result<std::unique_ptr<render::GlContext>> context = render::createContext();
+  if (!context) {
+    return fail(context.error().message);
+  }
+  Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(**context);
+  if (!renderer) {
+    return fail(renderer.error().message);
+  }
+  Result<render::SequencePlan> plan = (*renderer)->plan(total, figureAt, cameraAt, in.render);
+  if (!plan) {
+    return fail(plan.error().message);
+  }
+  const double planned = secondsSince(start);
+
+  const int count = static_cast<int>(selection->frames.size());
+  const int workers =
+      std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, std::min(8, count));
+  FrameWriter writer(workers, workers + 2, in.compression);
+  Progress progress(!flags.quiet && ::isatty(STDERR_FILENO) != 0, count);
+  std::vector<ManifestFrame> manifest;
+  std::string error;
+  for (const int k : selection->frames) {
+    if (std::string failed = writer.error(); !failed.empty()) {
+      break;
+    }
+    std::unique_ptr<render::RenderedImage> frame = writer.take();
+    const double t = timeline.parameter(k);
+    if (Result<bool> drawn = (*renderer)->renderFrame(*plan, k, figureAt(k), *frame); !drawn) {
+      error = "frame " + std::to_string(k) + ": " + drawn.error().message;
+      break;
+    }
+    char extra[160];
+    std::snprintf(extra, sizeof extra, "frame %d of %d, t %.17g, orbit %.17g", k, total, t,
+                  flags.orbitDeg);
+    frame->image.text = stackFingerprint(**context, in, extra);
+    if (!in.manifest.empty()) {
+      manifest.push_back(
+          ManifestFrame{k, t, pattern->name(k), frame->view, frame->projection, frame->anchors});
+    }
+    writer.write(std::move(frame), pattern->name(k));
+    progress.update(writer.written());
+  }
+  writer.finish();
+  progress.update(writer.written());
+  progress.end();
+  if (error.empty()) {
+    error = writer.error();
+  }
+  if (!error.empty()) {
+    return fail("-o: " + error + " (" + std::to_string(writer.written()) +
+                " frames written before it are complete)");
+  }
+  if (!in.manifest.empty()) {
+    const std::string json = manifestJson(flags, in, timeline, manifest);
+    if (const image::Status status =
+            image::writeFileAtomically(in.manifest, json.data(), json.size());
+        !status) {
+      return fail("--manifest: " + status.error);
+    }
+  }
+  const double seconds = secondsSince(start);
+  if (!flags.quiet) {
+    std::fprintf(stderr, "rotviz: wrote %d frame%s (%dx%d) to %s in %.2f s (%.1f frames/s)\n",
+                 count, count == 1 ? "" : "s", in.render.width, in.render.height,
+                 flags.output.c_str(), seconds, count / std::max(seconds - planned, 1e-9));
+  }
+  if (flags.figure.verbose) {
+    std::fprintf(stderr, "rotviz: context, shaders and plan %.1f ms, frames %.1f ms\n",
+                 planned * 1e3, (seconds - planned) * 1e3);
+  }
+  if (!flags.video.empty()) {
+    if (ffmpeg.empty()) {
+      return fail("--video: ffmpeg is not on PATH, so " + flags.video +
+                  " was not made (the PNG frames were written); install it, e.g. "
+                  "`sudo apt-get install ffmpeg` on Debian, and run again");
+    }
+    if (Result<bool> ok = assembleVideo(ffmpeg, *pattern, flags.fps, flags.video); !ok) {
+      return fail(ok.error().message);
+    }
+    if (!flags.quiet) {
+      std::fprintf(stderr, "rotviz: wrote %s\n", flags.video.c_str());
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> addAnimateCommand(CLI::App& app) {
+  auto flags = std::make_shared<AnimateFlags>();
+  CLI::App* animate = app.add_subcommand(
+      "animate",
+      "Write the motion from the identity to the rotation as a PNG sequence (and a video)");
+  animate
+      ->add_option("-o,--output", flags->output,
+                   "frame file pattern: %04d (printf) or #### (Blender) for the frame number")
+      ->type_name("PATTERN")
+      ->required();
+  animate->add_option("--frames", flags->frames, "frames of the motion (default 60)")
+      ->type_name("N");
+  animate
+      ->add_option("--fps", flags->fps,
+                   "frames per second, for the manifest and --video (default 30)")
+      ->type_name("FPS");
+  animate->add_option("--hold-start", flags->holdStart, "extra frames of the identity pose first")
+      ->type_name("K");
+  animate->add_option("--hold-end", flags->holdEnd, "extra frames of the final pose last")
+      ->type_name("K");
+  animate->add_option("--easing", flags->easing, "linear (default) or smooth")->type_name("E");
+  animate->add_flag("--loop", flags->loop,
+                    "leave out the last pose, which repeats the first in a full turn");
+  animate->add_option("--orbit", flags->orbitDeg, "the camera turns by DEG over the sequence")
+      ->type_name("DEG");
+  animate->add_option("--range", flags->range, "render only frames A..B-1")->type_name("A:B");
+  animate
+      ->add_option("--shard", flags->shard,
+                   "render only every N-th frame from I; auto: from SLURM_ARRAY_TASK_ID and "
+                   "SLURM_ARRAY_TASK_COUNT")
+      ->type_name("I/N|auto");
+  animate->add_option("--video", flags->video, "also assemble the frames with ffmpeg")
+      ->type_name("FILE.mp4|.webm|.gif");
+  animate->add_flag("--quiet", flags->quiet, "no progress and no summary on stderr");
+  flags->figure.addTo(*animate, "1280x720");
+  return [flags, animate]() -> int {
+    if (!animate->parsed()) {
+      return -1;
+    }
+    return runAnimate(*flags);
+  };
+}
+
+}  // namespace rotviz::cli

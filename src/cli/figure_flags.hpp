@@ -1,0 +1,78 @@
+// The flags `render` and `animate` share (DESIGN.md): the rotation, the image (size, samples,
+// background, compression), the camera (view, projection), what is drawn (mesh, labels, the
+// vector) and the manifest; and what both do with them: the stack fingerprint of the PNGs, the
+// anchors of the manifest, the checks on output folders.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "json_writer.hpp"
+#include "rotation_options.hpp"
+#include "rotviz/image/image.hpp"
+#include "rotviz/render/context.hpp"
+#include "rotviz/render/renderer.hpp"
+#include "rotviz/scene/figure.hpp"
+
+namespace rotviz::cli {
+
+class FigureFlags {
+ public:
+  // Registers the flags; `defaultSize` is the --size default ("1600x1200" for render).
+  void addTo(CLI::App& app, const std::string& defaultSize);
+
+  struct Resolved {
+    RotationOptions::Resolved rotation;
+    render::RenderOptions render;
+    FigureOptions figure;
+    image::PngCompression compression = image::PngCompression::Default;
+    std::string manifest;  // empty: none
+  };
+  // Every value checked; the error names the flag.
+  [[nodiscard]] Result<Resolved> resolve() const;
+
+  bool verbose = false;
+
+ private:
+  RotationOptions rotation_;
+  std::string size_;
+  int samples_ = 4;
+  std::string background_ = "white";
+  std::string view_;
+  bool ortho_ = false;
+  std::string mesh_;
+  bool noMesh_ = false;
+  bool noLabels_ = false;
+  std::string vector_;
+  std::string manifest_;
+  double fontScale_ = 1.0;
+  std::string compression_ = "default";
+  CLI::Option* meshOption_ = nullptr;
+  CLI::Option* vectorOption_ = nullptr;
+  CLI::Option* viewOption_ = nullptr;
+  CLI::Option* manifestOption_ = nullptr;
+  CLI::Option* compressionOption_ = nullptr;
+
+ public:
+  // Whether --compression was given (animate defaults to fast).
+  [[nodiscard]] bool compressionGiven() const { return compressionOption_->count() > 0; }
+};
+
+// The folder of an output path must exist, and the path must not be a folder, before any work
+// is done. `flag` names the option in the message.
+Result<bool> checkOutputFolder(const std::string& flag, const std::string& path);
+
+// The PNG tEXt fingerprint (DESIGN.md, determinism): the rotviz version, the GL stack and a
+// hash of everything that decides the picture, so that a diff against a golden can tell a
+// changed scene from a changed Mesa.
+std::vector<std::pair<std::string, std::string>> stackFingerprint(
+    const render::GlContext& context, const FigureFlags::Resolved& inputs,
+    const std::string& extra = "");
+
+// The manifest's anchors object: name → {world, pixel, visible[, text_box]}.
+void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>& anchors);
+
+// "rotviz: MESSAGE" on stderr; returns exit status 2.
+int fail(const std::string& message);
+
+}  // namespace rotviz::cli
