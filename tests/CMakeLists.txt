@@ -15,7 +15,7 @@ target_compile_definitions(core_tests PRIVATE
 gtest_discover_tests(core_tests TEST_PREFIX "core." PROPERTIES LABELS "core" DISCOVERY_TIMEOUT 60)
 
 # Rotation specs and value parsing.
-add_executable(scene_tests scene/rotation_spec_test.cpp)
+add_executable(scene_tests scene/rotation_spec_test.cpp scene/animation_test.cpp)
 target_link_libraries(scene_tests PRIVATE rotviz::scene GTest::gtest_main rotviz_warnings)
 gtest_discover_tests(scene_tests TEST_PREFIX "scene." PROPERTIES LABELS "scene" DISCOVERY_TIMEOUT 60)
 
@@ -45,9 +45,9 @@ target_compile_definitions(golden_tests PRIVATE
 gtest_discover_tests(golden_tests TEST_PREFIX "golden." PROPERTIES LABELS "gl-golden"
                      DISCOVERY_TIMEOUT 60)
 
-add_executable(render_cli_tests cli/render_cli_test.cpp)
+add_executable(render_cli_tests cli/render_cli_test.cpp cli/animate_cli_test.cpp)
 target_link_libraries(render_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
-                                               rotviz_warnings)
+                                               Eigen3::Eigen rotviz_warnings)
 target_compile_definitions(render_cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:rotviz>")
 add_dependencies(render_cli_tests rotviz)
 gtest_discover_tests(render_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "gl-cli"

@@ -15,6 +15,7 @@
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/renderer.hpp"
+#include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/figure.hpp"
 
 namespace rotviz::render {
@@ -63,6 +64,7 @@ class GoldenTest : public ::testing::Test {
   }
 
   // Compares with the golden (or rewrites it); returns the comparison for negative controls.
+ public:
   static Comparison check(const std::string& name, const image::Image& actual,
                           bool expectEqual = true) {
     const std::string golden = std::string(ROTVIZ_GOLDEN_DIR) + "/" + name + ".png";
@@ -128,6 +130,39 @@ TEST_F(GoldenTest, CustomMesh) {
   FigureOptions options;
   options.mesh = *mesh;
   check("custom_mesh", render({}, options, goldenSize()));
+}
+
+// Frames of animations, rendered as `rotviz animate` renders them (one plan for the sequence,
+// so one framing), each compared with its golden at the same tolerance as the stills: the
+// default example at t = 0, ¼, ½, ¾, 1, and the improper one's mirror path at t = 0, ½ (flat), 1.
+void checkSequence(const std::string& name, const std::vector<std::string>& specs, int frames) {
+  const Composition rotation = test::rotationOf(specs);
+  Timeline timeline;
+  timeline.motionFrames = frames;
+  RenderOptions options;
+  options.width = 480;
+  options.height = 360;
+  const auto figureAt = [&](int k) {
+    return buildAnimationFrame(rotation, FigureOptions{}, timeline.parameter(k));
+  };
+  Renderer& renderer = *test::glEnvironment().renderer;
+  Result<SequencePlan> plan = renderer.plan(
+      frames, figureAt, [&](int) { return options.camera; }, options);
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  for (int k = 0; k < frames; ++k) {
+    RenderedImage frame;
+    Result<bool> drawn = renderer.renderFrame(*plan, k, figureAt(k), frame);
+    ASSERT_TRUE(drawn.ok()) << drawn.error().message;
+    GoldenTest::check(name + "_" + std::to_string(k), frame.image);
+  }
+}
+
+TEST_F(GoldenTest, AnimationFrames) {
+  checkSequence("animation", {}, 5);
+}
+
+TEST_F(GoldenTest, ImproperAnimationFrames) {
+  checkSequence("animation_improper", {"axis=1,2,3;angle=140;improper"}, 3);
 }
 
 // The negative control: Tseng's rotation with its angle off by one degree must not pass.

@@ -1,0 +1,261 @@
+// `rotviz animate` run as a user runs it (CTest label `gl-cli`): the motion's ends and its
+// mirror path through the manifest, file names (printf and Blender patterns, --range, --loop,
+// holds), shards that put together equal one full run byte for byte, Slurm's variables, ffmpeg,
+// and bad input (exit 2, one line naming the input, nothing written).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "../support/process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+using rotviz::test::ProcessResult;
+using rotviz::test::readFile;
+
+ProcessResult rotvizIn(const fs::path& folder, const std::vector<std::string>& args) {
+  return rotviz::test::runIn(folder, ROTVIZ_EXE, args);
+}
+
+// Small frames: what is tested here does not need pixels.
+const std::vector<std::string> kSmall = {"animate", "--size", "160x120", "--quiet"};
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+class AnimateCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::path(::testing::TempDir()) /
+              ("rotviz_animate_" + std::to_string(getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  std::vector<std::string> files(const fs::path& sub = {}) const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(folder_ / sub)) {
+      names.push_back(entry.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path folder_;
+};
+
+Eigen::Vector3d world(const json& anchor) {
+  return {anchor["world"][0].get<double>(), anchor["world"][1].get<double>(),
+          anchor["world"][2].get<double>()};
+}
+
+TEST_F(AnimateCli, FromTheIdentityToT) {
+  const ProcessResult run = rotvizIn(
+      folder_, with(kSmall, {"-o", "f_%02d.png", "--frames", "5", "--manifest", "m.json"}));
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_TRUE(run.out.empty());
+  EXPECT_EQ(files(), (std::vector<std::string>{"f_00.png", "f_01.png", "f_02.png", "f_03.png",
+                                               "f_04.png", "m.json"}));
+  const json m = json::parse(readFile(folder_ / "m.json"));
+  ASSERT_EQ(m["frames"].size(), 5u);
+  EXPECT_EQ(m["frame_count"], 5);
+  EXPECT_EQ(m["width"], 160);
+  const Eigen::Vector3d vi = Eigen::Vector3d(1, -1, 1) / std::sqrt(3.0);
+  const json& first = m["frames"][0];
+  const json& last = m["frames"][4];
+  EXPECT_EQ(first["index"], 0);
+  EXPECT_EQ(first["t"], 0.0);
+  EXPECT_EQ(first["file"], "f_00.png");
+  EXPECT_LT((world(first["anchors"]["v_tip"]) - vi).norm(), 1e-15);
+  EXPECT_EQ(last["t"], 1.0);
+  // T v_i = (0, 0, −1) for the default example.
+  EXPECT_LT((world(last["anchors"]["v_tip"]) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-15);
+  EXPECT_EQ(m["frames"][2]["t"], 0.5);
+  // The framing is fixed: every frame has the first one's camera.
+  for (const json& f : m["frames"]) {
+    EXPECT_EQ(f["view"], m["view"]);
+    EXPECT_EQ(f["projection"], m["projection"]);
+  }
+}
+
+TEST_F(AnimateCli, ImproperPassesThroughTheMirrorPlaneHalfWay) {
+  const ProcessResult run =
+      rotvizIn(folder_, with(kSmall, {"--axis", "0,0,1", "--angle", "90", "--improper", "-o",
+                                      "f_#.png", "--frames", "3", "--manifest", "m.json"}));
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const json m = json::parse(readFile(folder_ / "m.json"));
+  ASSERT_EQ(m["frames"].size(), 3u);
+  EXPECT_EQ(m["frames"][1]["t"], 0.5);
+  // Half-way along the mirror path the moving vector lies in the mirror plane z = 0.
+  EXPECT_LT(std::abs(world(m["frames"][1]["anchors"]["v_tip"]).z()), 1e-15);
+  // …and ends as the mirror image: T v_i = R(z, 90°)(I − 2 e_z e_zᵀ) v_i.
+  const Eigen::Vector3d end = world(m["frames"][2]["anchors"]["v_tip"]);
+  const double s = 1.0 / std::sqrt(3.0);
+  EXPECT_LT((end - Eigen::Vector3d(s, s, -s)).norm(), 1e-15);
+  EXPECT_EQ(files(), (std::vector<std::string>{"f_0.png", "f_1.png", "f_2.png", "m.json"}));
+}
+
+TEST_F(AnimateCli, ShardsPutTogetherEqualTheFullRunByteForByte) {
+  fs::create_directories(folder_ / "full");
+  fs::create_directories(folder_ / "shards");
+  const std::vector<std::string> args = with(kSmall, {"--frames", "7", "--orbit", "40"});
+  ASSERT_EQ(rotvizIn(folder_, with(args, {"-o", "full/f_%03d.png"})).exitCode, 0);
+  for (const char* shard : {"0/3", "1/3", "2/3"}) {
+    const ProcessResult run =
+        rotvizIn(folder_, with(args, {"-o", "shards/f_%03d.png", "--shard", shard}));
+    ASSERT_EQ(run.exitCode, 0) << shard << ": " << run.err;
+  }
+  const std::vector<std::string> names = files("full");
+  ASSERT_EQ(names.size(), 7u);
+  EXPECT_EQ(files("shards"), names);
+  for (const std::string& name : names) {
+    EXPECT_EQ(readFile(folder_ / "full" / name), readFile(folder_ / "shards" / name)) << name;
+  }
+}
+
+TEST_F(AnimateCli, RangeLoopAndHoldsNameTheRightFrames) {
+  ASSERT_EQ(rotvizIn(folder_, with(kSmall, {"--frames", "8", "--range", "2:5", "-o", "r_####.png"}))
+                .exitCode,
+            0);
+  EXPECT_EQ(files(), (std::vector<std::string>{"r_0002.png", "r_0003.png", "r_0004.png"}));
+  fs::remove_all(folder_);
+  fs::create_directories(folder_);
+  ASSERT_EQ(rotvizIn(folder_, with(kSmall, {"--frames", "4", "--loop", "--axis", "0,0,1", "--angle",
+                                            "360", "-o", "l%d.png", "--manifest", "m.json"}))
+                .exitCode,
+            0);
+  const json loop = json::parse(readFile(folder_ / "m.json"));
+  ASSERT_EQ(loop["frames"].size(), 4u);  // no repeat of the first pose at the end
+  EXPECT_EQ(loop["frames"][3]["t"], 0.75);
+  EXPECT_EQ(loop["frames"][3]["file"], "l3.png");
+  fs::remove_all(folder_);
+  fs::create_directories(folder_);
+  ASSERT_EQ(rotvizIn(folder_, with(kSmall, {"--frames", "3", "--hold-start", "2", "--hold-end", "1",
+                                            "-o", "h%02d.png", "--manifest", "m.json"}))
+                .exitCode,
+            0);
+  const json holds = json::parse(readFile(folder_ / "m.json"));
+  ASSERT_EQ(holds["frames"].size(), 6u);
+  const double expected[] = {0.0, 0.0, 0.0, 0.5, 1.0, 1.0};
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(holds["frames"][k]["t"], expected[k]) << k;
+  }
+}
+
+TEST_F(AnimateCli, SlurmArrayShards) {
+  // --array=1-2: task IDs 1 and 2, counted from SLURM_ARRAY_TASK_MIN.
+  for (const char* id : {"1", "2"}) {
+    const ProcessResult run = rotviz::test::runIn(
+        folder_, "env",
+        with({std::string("SLURM_ARRAY_TASK_ID=") + id, "SLURM_ARRAY_TASK_COUNT=2",
+              "SLURM_ARRAY_TASK_MIN=1", ROTVIZ_EXE},
+             with(kSmall, {"--frames", "5", "--shard", "auto", "-o", "s_%d.png"})));
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+  }
+  EXPECT_EQ(files(),
+            (std::vector<std::string>{"s_0.png", "s_1.png", "s_2.png", "s_3.png", "s_4.png"}));
+  const ProcessResult missing = rotviz::test::runIn(
+      folder_, "env",
+      with({"-u", "SLURM_ARRAY_TASK_ID", ROTVIZ_EXE},
+           with(kSmall, {"--frames", "5", "--shard", "auto", "-o", "t_%d.png"})));
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_NE(missing.err.find("SLURM_ARRAY_TASK_ID"), std::string::npos) << missing.err;
+}
+
+TEST_F(AnimateCli, SummaryLineWhenNotATerminal) {
+  const ProcessResult run =
+      rotvizIn(folder_, {"animate", "--size", "64x48", "--frames", "2", "-o", "f%d.png"});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.err.find("wrote 2 frames"), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_EQ(run.err.find('\r'), std::string::npos) << "no progress bar off a terminal";
+}
+
+TEST_F(AnimateCli, VideoWithFfmpegOrAClearMessage) {
+  const bool haveFfmpeg = std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
+  const ProcessResult run =
+      rotvizIn(folder_, with(kSmall, {"--frames", "4", "-o", "f%d.png", "--video", "a.mp4"}));
+  if (haveFfmpeg) {
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_GT(fs::file_size(folder_ / "a.mp4"), 0u);
+  } else {
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.err.find("apt-get install ffmpeg"), std::string::npos) << run.err;
+  }
+  // The frames are there either way.
+  for (const char* name : {"f0.png", "f1.png", "f2.png", "f3.png"}) {
+    EXPECT_TRUE(fs::exists(folder_ / name)) << name;
+  }
+}
+
+struct BadAnimate {
+  std::vector<std::string> args;
+  std::string mention;  // what the message must name
+};
+
+TEST_F(AnimateCli, BadInputExitsTwoNamingItAndWritesNothing) {
+  const std::vector<BadAnimate> cases = {
+      {{"--frames", "0", "-o", "f%d.png"}, "--frames"},
+      {{"--frames", "-3", "-o", "f%d.png"}, "--frames"},
+      {{"--frames", "3", "-o", "same.png"}, "overwrite"},
+      {{"--frames", "3", "-o", "f%d_%d.png"}, "more than one"},
+      {{"--frames", "3", "-o", "f%5d.png"}, "%04d"},
+      {{"--frames", "3", "-o", "f%d.png", "--range", "2:9"}, "--range"},
+      {{"--frames", "3", "-o", "f%d.png", "--range", "2:2"}, "--range"},
+      {{"--frames", "3", "-o", "f%d.png", "--range", "a:b"}, "--range"},
+      {{"--frames", "3", "-o", "f%d.png", "--shard", "3/3"}, "--shard"},
+      {{"--frames", "3", "-o", "f%d.png", "--shard", "1"}, "--shard"},
+      {{"--frames", "3", "-o", "missing/f%d.png"}, "does not exist"},
+      {{"--frames", "3", "-o", "f%d.png", "--easing", "bouncy"}, "--easing"},
+      {{"--frames", "3", "-o", "f%d.png", "--hold-end", "-1"}, "--hold-end"},
+      {{"--frames", "3", "-o", "f%d.png", "--fps", "0"}, "--fps"},
+      {{"--frames", "3", "-o", "f%d.png", "--video", "a.avi"}, ".mp4"},
+      {{"--frames", "3", "-o", "f%d.png", "--video", "a.mp4", "--shard", "0/2"}, "whole sequence"},
+      {{"--frames", "200000", "-o", "f%d.png"}, "limit"},
+      {{"--frames", "3", "-o", "f%d.png", "--size", "0x10"}, "--size"},
+      {{"--frames", "3", "-o", "f%d.png", "--axis", "0,0,0", "--angle", "3"}, "axis"},
+  };
+  for (const BadAnimate& c : cases) {
+    const ProcessResult run = rotvizIn(folder_, with({"animate", "--quiet"}, c.args));
+    std::string joined;
+    for (const std::string& a : c.args) {
+      joined += a + " ";
+    }
+    EXPECT_EQ(run.exitCode, 2) << joined << run.err;
+    EXPECT_TRUE(run.out.empty()) << joined;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << joined << run.err;
+    EXPECT_NE(run.err.find(c.mention), std::string::npos) << joined << run.err;
+    EXPECT_TRUE(files().empty()) << joined;
+  }
+}
+
+// A folder that cannot be written: exit 2 naming the frame, no temporary left behind.
+TEST_F(AnimateCli, UnwritableFolder) {
+  if (::geteuid() == 0) {
+    GTEST_SKIP() << "root writes into read-only folders";
+  }
+  fs::create_directories(folder_ / "ro");
+  fs::permissions(folder_ / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+  const ProcessResult run = rotvizIn(folder_, with(kSmall, {"--frames", "3", "-o", "ro/f%d.png"}));
+  fs::permissions(folder_ / "ro", fs::perms::owner_all);
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_NE(run.err.find("ro/f0.png"), std::string::npos) << run.err;
+  EXPECT_TRUE(files("ro").empty());
+}
+
+}  // namespace
