@@ -10,6 +10,7 @@
 
 #include "gl_environment.hpp"
 #include "rotviz/render/renderer.hpp"
+#include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/figure.hpp"
 
 namespace rotviz::render {
@@ -306,6 +307,53 @@ TEST_F(RenderTest, LabelsDoNotOverlap) {
             a[0] < b[0] + b[2] && b[0] < a[0] + a[2] && a[1] < b[1] + b[3] && b[1] < a[1] + a[3];
         EXPECT_FALSE(overlap) << boxes[i].first << " and " << boxes[j].first;
       }
+    }
+  }
+}
+
+// A sequence drawn with the static layer and partial read-back gives the same bytes as drawing
+// and reading everything, frame by frame, in any order (also supersampled, also transparent):
+// what does not move is drawn once without changing a pixel.
+TEST_F(RenderTest, StaticLayerChangesNoPixel) {
+  const Composition rotation = rotationOf({"axis=1,2,3;angle=140;improper"});
+  for (const int samples : {4, 9}) {
+    RenderOptions options;
+    options.width = 320;
+    options.height = 240;
+    options.samples = samples;
+    options.background = Color{1, 1, 1, samples == 9 ? 0.0f : 1.0f};
+    const auto figureAt = [&](int k) {
+      return buildAnimationFrame(rotation, FigureOptions{}, k / 4.0);
+    };
+    // The same frames with everything marked as moving: nothing in the static layer.
+    const auto allMoving = [&](int k) {
+      Figure f = figureAt(k);
+      for (Arrow& a : f.arrows) {
+        a.moves = true;
+      }
+      for (Arc& a : f.arcs) {
+        a.moves = true;
+      }
+      for (MeshInstance& m : f.meshes) {
+        m.moves = true;
+      }
+      for (Disc& d : f.discs) {
+        d.moves = true;
+      }
+      return f;
+    };
+    const auto camera = [&](int) { return options.camera; };
+    RenderOptions full = options;
+    full.reuseStaticLayer = false;
+    Result<SequencePlan> reuse = renderer_->plan(5, figureAt, camera, options);
+    Result<SequencePlan> redraw = renderer_->plan(5, allMoving, camera, full);
+    ASSERT_TRUE(reuse.ok() && redraw.ok());
+    for (const int k : {3, 0, 4, 1, 2}) {
+      RenderedImage a;
+      RenderedImage b;
+      ASSERT_TRUE(renderer_->renderFrame(*reuse, k, figureAt(k), a).ok());
+      ASSERT_TRUE(renderer_->renderFrame(*redraw, k, allMoving(k), b).ok());
+      EXPECT_EQ(a.image.rgba, b.image.rgba) << "frame " << k << ", samples " << samples;
     }
   }
 }
