@@ -5,3 +5,6 @@ add_executable(png_bench png_bench.cpp)
 target_link_libraries(png_bench PRIVATE rotviz::image benchmark::benchmark rotviz_warnings)
 target_compile_definitions(png_bench PRIVATE
   ROTVIZ_DEFAULT_BENCH_PNG="${PROJECT_SOURCE_DIR}/tests/golden/default.png")
+add_executable(redraw_everything redraw_everything.cpp)
+target_link_libraries(redraw_everything PRIVATE rotviz::render rotviz::scene rotviz::image
+                                                rotviz_warnings)
