@@ -46,8 +46,9 @@ gtest_discover_tests(golden_tests TEST_PREFIX "golden." PROPERTIES LABELS "gl-go
                      DISCOVERY_TIMEOUT 60)
 
 add_executable(render_cli_tests cli/render_cli_test.cpp cli/animate_cli_test.cpp)
-target_link_libraries(render_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
-                                               Eigen3::Eigen rotviz_warnings)
+target_link_libraries(render_cli_tests PRIVATE rotviz::image GTest::gtest_main
+                                               nlohmann_json::nlohmann_json Eigen3::Eigen
+                                               rotviz_warnings)
 target_compile_definitions(render_cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:rotviz>")
 add_dependencies(render_cli_tests rotviz)
 gtest_discover_tests(render_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "gl-cli"

@@ -80,10 +80,10 @@ class FrameWriter {
     return buffer;
   }
 
-  void write(std::unique_ptr<render::RenderedImage> frame, std::string path) {
+  void write(int index, std::unique_ptr<render::RenderedImage> frame, std::string path) {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
-      jobs_.push_back(Job{std::move(frame), std::move(path)});
+      jobs_.push_back(Job{index, std::move(frame), std::move(path)});
     }
     changed_.notify_all();
   }
@@ -113,6 +113,7 @@ class FrameWriter {
 
  private:
   struct Job {
+    int index = 0;
     std::unique_ptr<render::RenderedImage> frame;
     std::string path;
   };
@@ -138,7 +139,7 @@ class FrameWriter {
       {
         const std::lock_guard<std::mutex> lock(mutex_);
         if (!status && error_.empty()) {
-          error_ = status.error;
+          error_ = "frame " + std::to_string(job.index) + ": " + status.error;
         } else if (status) {
           ++written_;
         }
@@ -438,7 +439,7 @@ int runAnimate(const AnimateFlags& flags) {
       manifest.push_back(
           ManifestFrame{k, t, pattern->name(k), frame->view, frame->projection, frame->anchors});
     }
-    writer.write(std::move(frame), pattern->name(k));
+    writer.write(k, std::move(frame), pattern->name(k));
     progress.update(writer.written());
   }
   writer.finish();
@@ -448,8 +449,11 @@ int runAnimate(const AnimateFlags& flags) {
     error = writer.error();
   }
   if (!error.empty()) {
-    return fail("-o: " + error + " (" + std::to_string(writer.written()) +
-                " frames written before it are complete)");
+    const int written = writer.written();
+    return fail("-o: " + error +
+                (written == 0 ? std::string(" (no frame was written)")
+                              : " (the " + std::to_string(written) +
+                                    " frames written before it are complete)"));
   }
   if (!in.manifest.empty()) {
     const std::string json = manifestJson(flags, in, timeline, manifest);

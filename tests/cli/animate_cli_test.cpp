@@ -3,18 +3,24 @@
 // holds), shards that put together equal one full run byte for byte, Slurm's variables, ffmpeg,
 // and bad input (exit 2, one line naming the input, nothing written).
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "../support/process.hpp"
+#include "rotviz/image/image.hpp"
 
 namespace {
 
@@ -256,6 +262,66 @@ TEST_F(AnimateCli, UnwritableFolder) {
   EXPECT_EQ(run.exitCode, 2);
   EXPECT_NE(run.err.find("ro/f0.png"), std::string::npos) << run.err;
   EXPECT_TRUE(files("ro").empty());
+}
+
+// A full disk: the file size limit (RLIMIT_FSIZE, with SIGXFSZ ignored so that write fails
+// with EFBIG as on a full disk) makes every frame's write fail. Exit 2 naming the frame, no
+// temporary left behind, and the frames an earlier run wrote stay intact.
+TEST_F(AnimateCli, WriteFailureNamesTheFrameAndKeepsEarlierFrames) {
+  const std::vector<std::string> args = {"animate",  "--size", "320x240", "--quiet",
+                                         "--frames", "5",      "-o",      "f%d.png"};
+  ASSERT_EQ(rotvizIn(folder_, with(args, {"--range", "0:2"})).exitCode, 0);
+  const std::string before = readFile(folder_ / "f0.png");
+  const ProcessResult run =
+      rotviz::test::runIn(folder_, "sh",
+                          with({"-c", "trap '' XFSZ; ulimit -f 4; exec \"$0\" \"$@\"", ROTVIZ_EXE},
+                               with(args, {"--range", "2:5"})));
+  EXPECT_EQ(run.exitCode, 2) << run.err;
+  EXPECT_NE(run.err.find("f2.png"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("File too large"), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_EQ(files(), (std::vector<std::string>{"f0.png", "f1.png"}));
+  EXPECT_EQ(readFile(folder_ / "f0.png"), before);
+}
+
+// Killed at any moment (SIGKILL: no handler runs), a run leaves only complete PNGs under their
+// final names: each one decodes in full.
+TEST_F(AnimateCli, KilledRunsLeaveOnlyCompletePngs) {
+  std::mt19937 random(12345);
+  std::uniform_int_distribution<int> delayMs(30, 600);
+  int complete = 0;
+  for (int round = 0; round < 6; ++round) {
+    const fs::path sub = folder_ / std::to_string(round);
+    fs::create_directories(sub);
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      if (chdir(sub.c_str()) != 0) {
+        _exit(127);
+      }
+      execl(ROTVIZ_EXE, ROTVIZ_EXE, "animate", "--size", "320x240", "--quiet", "--frames", "200",
+            "-o", "f%03d.png", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(delayMs(random)));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    for (const auto& entry : fs::directory_iterator(sub)) {
+      const std::string name = entry.path().filename().string();
+      if (entry.path().extension() != ".png") {
+        EXPECT_NE(name.find(".tmp-"), std::string::npos)
+            << "only temporaries besides PNGs: " << name;
+        continue;
+      }
+      rotviz::image::Image image;
+      const rotviz::image::Status read = rotviz::image::readPng(entry.path().string(), &image);
+      EXPECT_TRUE(read.ok()) << read.error;
+      EXPECT_EQ(image.width, 320) << name;
+      ++complete;
+    }
+  }
+  RecordProperty("complete_frames_seen", std::to_string(complete));
 }
 
 }  // namespace
