@@ -44,6 +44,7 @@ add_subdirectory(src/core)
 add_subdirectory(src/scene)
 add_subdirectory(src/render)
 add_subdirectory(src/cli)
+include(cmake/RotvizImageTest.cmake)
 
 if(ROTVIZ_BUILD_TESTS)
   enable_testing()
@@ -53,7 +54,8 @@ if(ROTVIZ_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Installed CMake package: find_package(rotviz) gives rotviz::core and rotviz::scene.
+# Installed CMake package: find_package(rotviz) gives rotviz::core, ::scene, ::image, ::render,
+# the rotviz::rotviz executable and rotviz_add_image_test().
 include(CMakePackageConfigHelpers)
 install(EXPORT rotvizTargets NAMESPACE rotviz:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotviz)
 configure_package_config_file(cmake/rotvizConfig.cmake.in
@@ -63,4 +65,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rotvizConfigVersion
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotvizConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/rotvizConfigVersion.cmake
+              cmake/RotvizImageTest.cmake cmake/RotvizImageTestRun.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotviz)

@@ -66,3 +66,30 @@ target_link_libraries(diff_cli_tests PRIVATE rotviz::image GTest::gtest_main
 target_compile_definitions(diff_cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:rotviz>")
 add_dependencies(diff_cli_tests rotviz)
 gtest_discover_tests(diff_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
+
+# rotviz_add_image_test, the CMake function users get with find_package(rotviz): the CLI's
+# default figure against the renderer's golden (0.25% of 480x360 = 432 pixels, as the
+# renderer's goldens), and a figure of another rotation, which must fail.
+rotviz_add_image_test(NAME golden.cli_default
+                      COMMAND rotviz::rotviz render --size 480x360 -o cli_default.png
+                      OUTPUT output/cli_default.png GOLDEN golden/default.png
+                      MAX_DIFF_PIXELS 432 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+rotviz_add_image_test(NAME golden.cli_wrong_golden_fails
+                      COMMAND rotviz::rotviz render --size 480x360 --axis 1,2,3 --angle 140
+                              --improper -o cli_wrong.png
+                      OUTPUT output/cli_wrong.png GOLDEN golden/default.png
+                      MAX_DIFF_PIXELS 432 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+set_tests_properties(golden.cli_default golden.cli_wrong_golden_fails PROPERTIES LABELS gl-golden)
+# It must fail for the right reason: the comparison, with the diff image's path printed.
+set_tests_properties(golden.cli_wrong_golden_fails PROPERTIES
+                     PASS_REGULAR_EXPRESSION "diff: +[^ ]*cli_wrong.png.diff.png")
+
+# The example project, built against the installed package (not under sanitizers: the installed
+# libraries would carry them into a project that does not link their runtimes).
+if(NOT ROTVIZ_SANITIZE)
+  add_test(NAME install.example_project
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/example_test.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install.example_project PROPERTIES LABELS gl-install TIMEOUT 300)
+endif()
