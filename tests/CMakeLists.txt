@@ -45,11 +45,13 @@ target_compile_definitions(golden_tests PRIVATE
 gtest_discover_tests(golden_tests TEST_PREFIX "golden." PROPERTIES LABELS "gl-golden"
                      DISCOVERY_TIMEOUT 60)
 
-add_executable(render_cli_tests cli/render_cli_test.cpp cli/animate_cli_test.cpp)
+add_executable(render_cli_tests cli/render_cli_test.cpp cli/animate_cli_test.cpp
+                                cli/bad_inputs_test.cpp)
 target_link_libraries(render_cli_tests PRIVATE rotviz::image GTest::gtest_main
                                                nlohmann_json::nlohmann_json Eigen3::Eigen
                                                rotviz_warnings)
-target_compile_definitions(render_cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:rotviz>")
+target_compile_definitions(render_cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:rotviz>"
+                           ROTVIZ_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad-inputs")
 add_dependencies(render_cli_tests rotviz)
 gtest_discover_tests(render_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "gl-cli"
                      DISCOVERY_TIMEOUT 60)

@@ -204,7 +204,7 @@ std::string findOnPath(const std::string& program) {
   while (start <= list.size()) {
     const std::size_t colon = std::min(list.find(':', start), list.size());
     const std::string folder = list.substr(start, colon - start);
-    const std::string candidate = (folder.empty() ? "." : folder) + "/" + program;
+    std::string candidate = (folder.empty() ? "." : folder) + "/" + program;
     if (::access(candidate.c_str(), X_OK) == 0) {
       return candidate;
     }
@@ -254,6 +254,7 @@ Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
   args.insert(args.end(), format->codec.begin(), format->codec.end());
   args.insert(args.end(), {"-f", format->muxer, temporary});
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) {
     argv.push_back(a.data());
   }

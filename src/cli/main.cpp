@@ -55,6 +55,17 @@ int run(int argc, char** argv) {
   commands.push_back(rotviz::cli::addRenderCommand(app));
   commands.push_back(rotviz::cli::addAnimateCommand(app));
   commands.push_back(rotviz::cli::addDiffCommand(app));
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+    }
+    if (!known) {
+      std::cerr << "rotviz: unknown command \"" << argv[1]
+                << "\" (expected solve, render, animate or diff; rotviz --help lists them)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -114,6 +114,35 @@ std::vector<std::pair<std::string, std::string>> textChunks(const std::vector<st
   return text;
 }
 
+// Walks the chunks and checks each one's CRC-32 (stb_image does not): a corrupt file is refused
+// rather than decoded into wrong pixels. Empty when sound.
+std::string checkChunks(const std::vector<std::uint8_t>& png) {
+  static constexpr std::uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
+  if (png.size() < 8 || !std::equal(kSignature, kSignature + 8, png.begin())) {
+    return "not a PNG (no PNG signature)";
+  }
+  std::size_t at = 8;
+  while (true) {
+    if (png.size() - at < 12) {
+      return "truncated: the file ends inside a chunk, before IEND";
+    }
+    const std::uint32_t length = bigEndian32(png.data() + at);
+    if (length > png.size() - at - 12) {
+      return "truncated: a chunk runs past the end of the file";
+    }
+    const std::string type(reinterpret_cast<const char*>(png.data() + at + 4), 4);
+    const std::uint32_t stored = bigEndian32(png.data() + at + 8 + length);
+    const std::uint32_t computed = libdeflate_crc32(0, png.data() + at + 4, length + 4);
+    if (stored != computed) {
+      return "corrupt: the " + type + " chunk's CRC does not match its data";
+    }
+    at += 12 + length;
+    if (type == "IEND") {
+      return {};
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encodePng(const Image& image, PngCompression compression) {
@@ -215,6 +244,9 @@ Status readPng(const std::string& path, Image* out, long long maxPixels) {
   }
   if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {
     return Status{path + ": too large for a PNG rotviz reads"};
+  }
+  if (const std::string problem = checkChunks(bytes); !problem.empty()) {
+    return Status{path + ": " + problem};
   }
   const auto size = static_cast<int>(bytes.size());
   int width = 0;

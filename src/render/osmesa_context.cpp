@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "gl.hpp"
@@ -116,6 +118,16 @@ void GlContext::readCapabilities() {
 }
 
 Result<std::unique_ptr<GlContext>> createOsmesaContext() {
+  // Mesa 22.3's OSMesa crashes inside OSMesaCreateContextAttribs when GALLIUM_DRIVER names a
+  // driver it has no software screen for (swrast, zink, a typo): check the variable first.
+  if (const char* driver = std::getenv("GALLIUM_DRIVER"); driver != nullptr && *driver != '\0') {
+    const std::string name = driver;
+    if (name != "llvmpipe" && name != "softpipe") {
+      return Error{"GALLIUM_DRIVER=" + name +
+                   ": OSMesa renders with llvmpipe or softpipe only; unset GALLIUM_DRIVER or set "
+                   "it to one of those"};
+    }
+  }
   const OsmesaLibrary& lib = osmesa();
   if (!lib.error.empty()) {
     return Error{lib.error};

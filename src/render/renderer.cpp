@@ -840,6 +840,7 @@ Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(i
     layouts.emplace(text, layoutInPixels(*plan.atlas, text, plan.supersample));
   }
   std::vector<LabelExtent> extents;
+  extents.reserve(labels.size());
   for (const LabelKey& key : labels) {
     extents.push_back(LabelExtent{Eigen::Vector3d(key.where[0], key.where[1], key.where[2]),
                                   Eigen::Vector3d(key.where[3], key.where[4], key.where[5]),

@@ -1,0 +1,66 @@
+// The bad-input corpus (tests/bad-inputs/): every case exits 2 with one line naming the input,
+// prints nothing on stdout, leaves no file behind and finishes within a few seconds.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "../support/process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::set<std::string> listing(const fs::path& folder) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+    names.insert(fs::relative(entry.path(), folder).string());
+  }
+  return names;
+}
+
+TEST(BadInputs, EveryCaseFailsCleanly) {
+  const fs::path corpus = ROTVIZ_BAD_INPUTS_DIR;
+  const json cases = json::parse(rotviz::test::readFile(corpus / "cases.json"));
+  ASSERT_GE(cases.size(), 60u);
+  const fs::path folder =
+      fs::path(::testing::TempDir()) / ("rotviz_bad_inputs_" + std::to_string(getpid()));
+  for (const json& c : cases) {
+    const std::string name = c["name"];
+    fs::remove_all(folder);
+    fs::create_directories(folder);
+    fs::copy(corpus / "files", folder, fs::copy_options::recursive);
+    const std::set<std::string> before = listing(folder);
+    std::vector<std::string> args = {"-u", "SLURM_ARRAY_TASK_ID", "-u", "SLURM_ARRAY_TASK_COUNT"};
+    if (c.contains("env")) {
+      for (const auto& [key, value] : c["env"].items()) {
+        args.push_back(key + "=" + value.get<std::string>());
+      }
+    }
+    args.emplace_back(ROTVIZ_EXE);
+    for (const json& a : c["args"]) {
+      args.push_back(a.get<std::string>());
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const rotviz::test::ProcessResult run = rotviz::test::runIn(folder, "env", args);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(run.exitCode, 2) << name << ": " << run.err;
+    EXPECT_TRUE(run.out.empty()) << name << ": stdout " << run.out;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << name << ": " << run.err;
+    EXPECT_NE(run.err.find(c["mention"].get<std::string>()), std::string::npos)
+        << name << ": the message does not name " << c["mention"] << ": " << run.err;
+    EXPECT_EQ(listing(folder), before) << name << ": a file was left behind";
+    EXPECT_LT(seconds, 5.0) << name;
+  }
+  fs::remove_all(folder);
+}
+
+}  // namespace
