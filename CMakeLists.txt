@@ -10,6 +10,7 @@ option(ROTVIZ_BUILD_TESTS "Build the test suite" ON)
 option(ROTVIZ_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(ROTVIZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROTVIZ_WERROR "Treat warnings as errors" OFF)
+option(ROTVIZ_FUZZ "Build the libFuzzer targets in fuzz/ (clang; ASan + UBSan)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -33,6 +34,15 @@ if(ROTVIZ_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(ROTVIZ_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ROTVIZ_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -52,6 +62,9 @@ if(ROTVIZ_BUILD_TESTS)
 endif()
 if(ROTVIZ_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(ROTVIZ_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # Installed CMake package: find_package(rotviz) gives rotviz::core, ::scene, ::image, ::render,

@@ -15,7 +15,8 @@ target_compile_definitions(core_tests PRIVATE
 gtest_discover_tests(core_tests TEST_PREFIX "core." PROPERTIES LABELS "core" DISCOVERY_TIMEOUT 60)
 
 # Rotation specs and value parsing.
-add_executable(scene_tests scene/rotation_spec_test.cpp scene/animation_test.cpp)
+add_executable(scene_tests scene/rotation_spec_test.cpp scene/animation_test.cpp
+                           scene/mesh_test.cpp)
 target_link_libraries(scene_tests PRIVATE rotviz::scene GTest::gtest_main rotviz_warnings)
 gtest_discover_tests(scene_tests TEST_PREFIX "scene." PROPERTIES LABELS "scene" DISCOVERY_TIMEOUT 60)
 

@@ -242,6 +242,11 @@ Status readPng(const std::string& path, Image* out, long long maxPixels) {
   if (readError) {
     return Status{path + ": read failed"};
   }
+  return decodePng(bytes, path, out, maxPixels);
+}
+
+Status decodePng(const std::vector<std::uint8_t>& bytes, const std::string& path, Image* out,
+                 long long maxPixels) {
   if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {
     return Status{path + ": too large for a PNG rotviz reads"};
   }

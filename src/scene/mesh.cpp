@@ -16,7 +16,7 @@ namespace {
 
 // Read as the file has it (only triangulated), so that the vertices can be checked before
 // later steps merge or drop the non-finite ones; then the rest of the processing.
-constexpr unsigned kReadFlags = aiProcess_Triangulate;
+constexpr unsigned kReadFlags = aiProcess_ValidateDataStructure | aiProcess_Triangulate;
 constexpr unsigned kProcessFlags = aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
                                    aiProcess_SortByPType | aiProcess_PreTransformVertices;
 
@@ -61,7 +61,8 @@ void configure(Assimp::Importer& importer) {
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
 }
 
-Result<std::shared_ptr<const MeshData>> convert(const aiScene* scene, const std::string& name) {
+Result<std::shared_ptr<const MeshData>> convert(const aiScene* scene, const std::string& name,
+                                                const MeshLimits& limits) {
   if (scene == nullptr || scene->mNumMeshes == 0) {
     return Error{name + ": contains no mesh"};
   }
@@ -71,9 +72,9 @@ Result<std::shared_ptr<const MeshData>> convert(const aiScene* scene, const std:
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     triangles += scene->mMeshes[m]->mNumFaces;
   }
-  if (triangles > kMaxMeshTriangles) {
+  if (triangles > limits.maxTriangles) {
     return Error{name + ": has " + std::to_string(triangles) +
-                 " triangles, more than the limit of " + std::to_string(kMaxMeshTriangles)};
+                 " triangles, more than the limit of " + std::to_string(limits.maxTriangles)};
   }
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* part = scene->mMeshes[m];
@@ -134,7 +135,8 @@ Eigen::AlignedBox3f MeshData::bounds() const {
   return box;
 }
 
-Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path) {
+Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path,
+                                                 const MeshLimits& limits) {
   std::error_code error;
   const auto status = std::filesystem::status(path, error);
   if (error || !std::filesystem::exists(status)) {
@@ -150,9 +152,9 @@ Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path) {
   if (size == 0) {
     return Error{path + ": the file is empty"};
   }
-  if (size > kMaxMeshFileBytes) {
+  if (size > limits.maxFileBytes) {
     return Error{path + ": " + std::to_string(size) + " bytes, more than the mesh file limit of " +
-                 std::to_string(kMaxMeshFileBytes)};
+                 std::to_string(limits.maxFileBytes)};
   }
   Assimp::Importer importer;
   configure(importer);
@@ -161,12 +163,20 @@ Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path) {
   if (scene == nullptr) {
     return Error{failure};
   }
-  return convert(scene, path);
+  return convert(scene, path, limits);
 }
 
 Result<std::shared_ptr<const MeshData>> loadMeshFromMemory(std::string_view bytes,
                                                            const std::string& formatHint,
-                                                           const std::string& name) {
+                                                           const std::string& name,
+                                                           const MeshLimits& limits) {
+  if (bytes.empty()) {
+    return Error{name + ": the file is empty"};
+  }
+  if (bytes.size() > limits.maxFileBytes) {
+    return Error{name + ": " + std::to_string(bytes.size()) +
+                 " bytes, more than the mesh file limit of " + std::to_string(limits.maxFileBytes)};
+  }
   Assimp::Importer importer;
   configure(importer);
   std::string error;
@@ -177,7 +187,7 @@ Result<std::shared_ptr<const MeshData>> loadMeshFromMemory(std::string_view byte
   if (scene == nullptr) {
     return Error{error};
   }
-  return convert(scene, name);
+  return convert(scene, name, limits);
 }
 
 std::shared_ptr<const MeshData> wedgeMesh() {

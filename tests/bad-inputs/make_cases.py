@@ -59,6 +59,7 @@ cases = [
  ("mesh: points without faces", ["render","--mesh","points-only.obj","-o","out.png"], "points-only.obj"),
  ("mesh: truncated OBJ", ["render","--mesh","truncated.obj","-o","out.png"], "truncated.obj"),
  ("mesh: degenerate triangle only", ["render","--mesh","degenerate.obj","-o","out.png"], "degenerate.obj"),
+ ("mesh: malformed OFF (fuzzer find: assimp asserted in triangulation)", ["render","--mesh","bad-primitive-types.off","-o","out.png"], "bad-primitive-types.off"),
  ("mesh: a folder", ["render","--mesh","a-folder","-o","out.png"], "a-folder"),
  # animate
  ("animate: zero frames", ["animate","--frames","0","-o","f%d.png"], "--frames"),

@@ -48,3 +48,6 @@ write("points-only.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\n")
 write("truncated.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2")
 write("inf-vertex.obj", b"v 0 0 0\nv 1e400 0 0\nv 0 1 0\nf 1 2 3\n")
 write("degenerate.obj", b"v 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\n")
+# Found by fuzz/mesh_fuzz: assimp 5.2 aborts (ai_assert in TriangulateProcess) unless the
+# scene is validated first.
+write("bad-primitive-types.off", b"OFF\n3 1 0\n0 0 0\n1 0 0\x020 1 0\n3 0 1 2\n")

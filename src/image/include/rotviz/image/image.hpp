@@ -63,4 +63,8 @@ Status writeFileAtomically(const std::string& path, const void* data, std::size_
 inline constexpr long long kDefaultMaxPixels = 16384LL * 16384LL;
 Status readPng(const std::string& path, Image* out, long long maxPixels = kDefaultMaxPixels);
 
+// The same from the bytes of a PNG file; `name` names it in messages.
+Status decodePng(const std::vector<std::uint8_t>& bytes, const std::string& name, Image* out,
+                 long long maxPixels = kDefaultMaxPixels);
+
 }  // namespace rotviz::image

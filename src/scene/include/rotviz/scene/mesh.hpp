@@ -17,6 +17,11 @@ namespace rotviz {
 inline constexpr std::size_t kMaxMeshTriangles = 5'000'000;
 inline constexpr std::uintmax_t kMaxMeshFileBytes = 512ull << 20;
 
+struct MeshLimits {
+  std::size_t maxTriangles = kMaxMeshTriangles;
+  std::uintmax_t maxFileBytes = kMaxMeshFileBytes;
+};
+
 struct MeshData {
   std::vector<Eigen::Vector3f> positions;
   std::vector<Eigen::Vector3f> normals;  // per vertex; smooth below a 30° crease, else split
@@ -30,12 +35,14 @@ struct MeshData {
 
 // Loads every mesh of the file into one MeshData. Errors name the file and give assimp's
 // message: missing, unreadable, not a mesh, empty, non-finite vertices, over the limits.
-Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path);
+Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path,
+                                                 const MeshLimits& limits = {});
 
 // The same from bytes in memory; `formatHint` is the file extension ("obj").
 Result<std::shared_ptr<const MeshData>> loadMeshFromMemory(std::string_view bytes,
                                                            const std::string& formatHint,
-                                                           const std::string& name);
+                                                           const std::string& name,
+                                                           const MeshLimits& limits = {});
 
 // The wedge of the default figure (assets/wedge.obj, embedded, read with assimp): half of the
 // unit cube [0,1]×[−1,0]×[0,1] below the plane z = x; its slanted face's diagonal is

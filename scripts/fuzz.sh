@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (preset `fuzz`: clang, ASan + UBSan) and runs them over the seed
+# corpora in tests/fuzz/corpus/. Usage:
+#   scripts/fuzz.sh ci                 each target for a short, fixed number of runs (CI)
+#   scripts/fuzz.sh long [TARGET...]   10 million runs or 30 minutes per target, new inputs
+#                                      kept in build/fuzz/work/<target>/
+# A crash leaves its reproducer as build/fuzz/crash-* (or ./crash-*); add it to the corpus and
+# a regression test with the fix.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+mode="${1:-ci}"
+shift || true
+if ! command -v clang++ >/dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1; then
+  export DEBIAN_FRONTEND=noninteractive
+  sudo=(); [ "$(id -u)" -ne 0 ] && sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq && "${sudo[@]}" apt-get install -y -qq clang libclang-rt-14-dev
+fi
+cmake --preset fuzz >/dev/null
+targets=("$@")
+[ "${#targets[@]}" -gt 0 ] || targets=(rotation_spec png mesh)
+cmake --build build/fuzz --target "${targets[@]/%/_fuzz}" >/dev/null
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+for target in "${targets[@]}"; do
+  exe="build/fuzz/fuzz/${target}_fuzz"
+  seeds="tests/fuzz/corpus/$target"
+  if [ "$mode" = ci ]; then
+    # The seeds, then 20000 mutations of them, without writing anything back.
+    scratch="$(mktemp -d)"
+    cp -r "$seeds"/. "$scratch"/
+    "$exe" -runs=20000 -seed=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+           -artifact_prefix=build/fuzz/ "$scratch" 2>&1 | tail -1
+    rm -rf "$scratch"
+  else
+    work="build/fuzz/work/$target"
+    mkdir -p "$work"
+    "$exe" -runs=10000000 -max_total_time=1800 -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+           -print_final_stats=1 -artifact_prefix=build/fuzz/ "$work" "$seeds" 2>&1 | tail -15
+  fi
+done
