@@ -814,6 +814,10 @@ Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(i
     const Figure figure = figureAt(k);
     collectPoints(figure, points);
     for (const Label& l : figure.labels) {
+      if (l.text.size() > kMaxLabelLength) {
+        return Error{"the label " + l.name + " is " + std::to_string(l.text.size()) +
+                     " characters long, more than the limit of " + std::to_string(kMaxLabelLength)};
+      }
       texts.insert(l.text);
       labels.insert(LabelKey{l.text,
                              {l.anchor.x(), l.anchor.y(), l.anchor.z(), l.awayFrom.x(),

@@ -358,6 +358,19 @@ TEST_F(RenderTest, StaticLayerChangesNoPixel) {
   }
 }
 
+TEST_F(RenderTest, RejectsOverlongLabels) {
+  Figure figure;
+  figure.labels.push_back(Label{"label:long", std::string(kMaxLabelLength + 1, 'x')});
+  const Result<RenderedImage> rendered = renderer_->render(figure, small());
+  ASSERT_FALSE(rendered.ok());
+  EXPECT_NE(rendered.error().message.find("label:long is 201 characters long, more than the "
+                                          "limit of 200"),
+            std::string::npos)
+      << rendered.error().message;
+  figure.labels.front().text.resize(kMaxLabelLength);
+  EXPECT_TRUE(renderer_->render(figure, small()).ok());
+}
+
 TEST_F(RenderTest, RejectsBadSizes) {
   const Figure figure = buildRotationFigure(rotationOf({}), FigureOptions{});
   RenderOptions options = small();

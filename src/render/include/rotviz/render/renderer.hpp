@@ -26,6 +26,7 @@ namespace rotviz::render {
 // Limits checked before any buffer is allocated.
 inline constexpr long long kMaxImagePixels = 64LL << 20;  // 64 Mpixel (8192×8192)
 inline constexpr int kMaxSamples = 64;
+inline constexpr std::size_t kMaxLabelLength = 200;  // characters of a label's markup
 
 struct Camera {
   // The default view shows Tseng's example best: v_i and v_f nearly full length, the slanted
