@@ -18,7 +18,7 @@ if ! command -v clang++ >/dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux
 fi
 cmake --preset fuzz >/dev/null
 targets=("$@")
-[ "${#targets[@]}" -gt 0 ] || targets=(rotation_spec png mesh)
+[ "${#targets[@]}" -gt 0 ] || targets=(rotation_spec scene png mesh)
 cmake --build build/fuzz --target "${targets[@]/%/_fuzz}" >/dev/null
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"

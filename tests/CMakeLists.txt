@@ -16,8 +16,11 @@ gtest_discover_tests(core_tests TEST_PREFIX "core." PROPERTIES LABELS "core" DIS
 
 # Rotation specs and value parsing.
 add_executable(scene_tests scene/rotation_spec_test.cpp scene/animation_test.cpp
-                           scene/mesh_test.cpp)
-target_link_libraries(scene_tests PRIVATE rotviz::scene GTest::gtest_main rotviz_warnings)
+                           scene/mesh_test.cpp scene/scene_file_test.cpp
+                           scene/scene_schema_test.cpp)
+target_link_libraries(scene_tests PRIVATE rotviz::scene GTest::gtest_main
+                                          nlohmann_json::nlohmann_json rotviz_warnings)
+target_compile_definitions(scene_tests PRIVATE ROTVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scene_tests TEST_PREFIX "scene." PROPERTIES LABELS "scene" DISCOVERY_TIMEOUT 60)
 
 # The command line, run as a user runs it.
@@ -47,7 +50,7 @@ gtest_discover_tests(golden_tests TEST_PREFIX "golden." PROPERTIES LABELS "gl-go
                      DISCOVERY_TIMEOUT 60)
 
 add_executable(render_cli_tests cli/render_cli_test.cpp cli/animate_cli_test.cpp
-                                cli/bad_inputs_test.cpp)
+                                cli/bad_inputs_test.cpp cli/scene_cli_test.cpp)
 target_link_libraries(render_cli_tests PRIVATE rotviz::image GTest::gtest_main
                                                nlohmann_json::nlohmann_json Eigen3::Eigen
                                                rotviz_warnings)

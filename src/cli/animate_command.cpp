@@ -45,6 +45,20 @@ struct AnimateFlags {
   std::string shard;
   std::string video;
   bool quiet = false;
+  CLI::Option* framesOption = nullptr;
+  CLI::Option* fpsOption = nullptr;
+  CLI::Option* holdStartOption = nullptr;
+  CLI::Option* holdEndOption = nullptr;
+  CLI::Option* easingOption = nullptr;
+  CLI::Option* loopOption = nullptr;
+  CLI::Option* orbitOption = nullptr;
+};
+
+// The animation's values: a flag given, else the scene file's, else the default.
+struct AnimationValues {
+  Timeline timeline;
+  double fps = 30.0;
+  double orbitDeg = 0.0;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -129,7 +143,7 @@ class FrameWriter {
         }
         job = std::move(jobs_.front());
         jobs_.pop_front();
-        if (!error_.empty()) {
+        if (!error_.empty() && job.index > errorIndex_) {
           free_.push_back(std::move(job.frame));  // after a failure, nothing more is written
           changed_.notify_all();
           continue;
@@ -138,8 +152,10 @@ class FrameWriter {
       const image::Status status = image::writePng(job.frame->image, job.path, compression_);
       {
         const std::lock_guard<std::mutex> lock(mutex_);
-        if (!status && error_.empty()) {
+        // The first frame in order that failed (workers finish out of order).
+        if (!status && (error_.empty() || job.index < errorIndex_)) {
           error_ = "frame " + std::to_string(job.index) + ": " + status.error;
+          errorIndex_ = job.index;
         } else if (status) {
           ++written_;
         }
@@ -158,6 +174,7 @@ class FrameWriter {
   bool stopping_ = false;
   int written_ = 0;
   std::string error_;
+  int errorIndex_ = 0;
 };
 
 // The progress line on a terminal: frames done/total, frames per second, time left.
@@ -290,20 +307,21 @@ struct ManifestFrame {
 };
 
 std::string manifestJson(const AnimateFlags& flags, const FigureFlags::Resolved& in,
-                         const Timeline& timeline, const std::vector<ManifestFrame>& frames) {
+                         const AnimationValues& values, const std::vector<ManifestFrame>& frames) {
+  const Timeline& timeline = values.timeline;
   JsonWriter json;
   json.beginObject();
   json.key("pattern").string(flags.output);
   json.key("width").integer(in.render.width);
   json.key("height").integer(in.render.height);
-  json.key("fps").number(flags.fps);
+  json.key("fps").number(values.fps);
   json.key("frame_count").integer(timeline.totalFrames());
   json.key("motion_frames").integer(timeline.motionFrames);
   json.key("hold_start").integer(timeline.holdStart);
   json.key("hold_end").integer(timeline.holdEnd);
-  json.key("easing").string(flags.easing);
+  json.key("easing").string(timeline.easing == Easing::Smooth ? "smooth" : "linear");
   json.key("loop").boolean(timeline.loop);
-  json.key("orbit_deg").number(flags.orbitDeg);
+  json.key("orbit_deg").number(values.orbitDeg);
   // The first frame's camera (every frame's, unless the camera orbits).
   json.key("view").matrixRows(frames.front().view);
   json.key("projection").matrixRows(frames.front().projection);
@@ -330,39 +348,67 @@ const char* getEnvironment(const char* name) {
 
 int runAnimate(const AnimateFlags& flags) {
   const auto start = Clock::now();
-  Timeline timeline;
-  timeline.motionFrames = flags.frames;
-  timeline.holdStart = flags.holdStart;
-  timeline.holdEnd = flags.holdEnd;
-  timeline.loop = flags.loop;
-  if (flags.frames < 1) {
-    return fail("--frames: must be at least 1, got " + std::to_string(flags.frames));
-  }
-  if (flags.holdStart < 0 || flags.holdEnd < 0) {
-    return fail(std::string(flags.holdStart < 0 ? "--hold-start" : "--hold-end") +
-                ": must not be negative");
-  }
-  if (Result<bool> ok = timeline.validate(); !ok) {
-    return fail("--frames: " + ok.error().message);
-  }
-  Result<Easing> easing = parseEasing(flags.easing);
-  if (!easing) {
-    return fail("--easing: " + easing.error().message);
-  }
-  timeline.easing = *easing;
-  if (!(flags.fps > 0.0 && flags.fps <= 1000.0)) {
-    return fail("--fps: must be in (0, 1000], got " + std::to_string(flags.fps));
-  }
-  if (!std::isfinite(flags.orbitDeg) || std::abs(flags.orbitDeg) > 36000.0) {
-    return fail("--orbit: must be a number of degrees within +-36000");
-  }
   Result<FigureFlags::Resolved> resolved = flags.figure.resolve();
   if (!resolved) {
     return fail(resolved.error().message);
   }
   FigureFlags::Resolved in = std::move(resolved).value();
-  if (!flags.figure.compressionGiven()) {
+  if (!in.compressionGiven) {
     in.compression = image::PngCompression::Fast;  // encoding competes with rendering
+  }
+  const SceneFile::Animation fromFile = in.scene ? in.scene->animation : SceneFile::Animation{};
+  const auto given = [](const CLI::Option* option) { return option->count() > 0; };
+  AnimationValues values;
+  Timeline& timeline = values.timeline;
+  timeline.motionFrames =
+      given(flags.framesOption) ? flags.frames : fromFile.frames.value_or(flags.frames);
+  timeline.holdStart =
+      given(flags.holdStartOption) ? flags.holdStart : fromFile.holdStart.value_or(flags.holdStart);
+  timeline.holdEnd =
+      given(flags.holdEndOption) ? flags.holdEnd : fromFile.holdEnd.value_or(flags.holdEnd);
+  timeline.loop = given(flags.loopOption) ? flags.loop : fromFile.loop.value_or(flags.loop);
+  values.fps = given(flags.fpsOption) ? flags.fps : fromFile.fps.value_or(flags.fps);
+  values.orbitDeg =
+      given(flags.orbitOption) ? flags.orbitDeg : fromFile.orbitDeg.value_or(flags.orbitDeg);
+  if (timeline.motionFrames < 1) {
+    return fail("--frames: must be at least 1, got " + std::to_string(timeline.motionFrames));
+  }
+  if (timeline.holdStart < 0 || timeline.holdEnd < 0) {
+    return fail(std::string(timeline.holdStart < 0 ? "--hold-start" : "--hold-end") +
+                ": must not be negative");
+  }
+  if (Result<bool> ok = timeline.validate(); !ok) {
+    return fail("--frames: " + ok.error().message);
+  }
+  if (given(flags.easingOption) || !fromFile.easing) {
+    Result<Easing> easing = parseEasing(flags.easing);
+    if (!easing) {
+      return fail("--easing: " + easing.error().message);
+    }
+    timeline.easing = *easing;
+  } else {
+    timeline.easing = *fromFile.easing;
+  }
+  if (!(values.fps > 0.0 && values.fps <= 1000.0)) {
+    return fail("--fps: must be in (0, 1000], got " + std::to_string(values.fps));
+  }
+  if (!std::isfinite(values.orbitDeg) || std::abs(values.orbitDeg) > 36000.0) {
+    return fail("--orbit: must be a number of degrees within +-36000");
+  }
+  if (flags.figure.printScene) {
+    SceneFile::Animation printed;
+    printed.frames = timeline.motionFrames;
+    printed.fps = values.fps;
+    printed.holdStart = timeline.holdStart;
+    printed.holdEnd = timeline.holdEnd;
+    printed.easing = timeline.easing;
+    printed.loop = timeline.loop;
+    printed.orbitDeg = values.orbitDeg;
+    std::cout << resolvedSceneJson(in, printed);
+    return 0;
+  }
+  if (flags.output.empty()) {
+    return fail("-o: a frame file pattern is required, e.g. -o 'out/frame_%04d.png'");
   }
   const int total = timeline.totalFrames();
   Result<FramePattern> pattern = FramePattern::parse(flags.output, total);
@@ -397,7 +443,7 @@ int runAnimate(const AnimateFlags& flags) {
   };
   const auto cameraAt = [&](int k) {
     render::Camera camera = in.render.camera;
-    camera.azimuthDeg += flags.orbitDeg * timeline.progress(k);
+    camera.azimuthDeg += values.orbitDeg * timeline.progress(k);
     return camera;
   };
 
@@ -434,7 +480,7 @@ int runAnimate(const AnimateFlags& flags) {
     }
     char extra[160];
     std::snprintf(extra, sizeof extra, "frame %d of %d, t %.17g, orbit %.17g", k, total, t,
-                  flags.orbitDeg);
+                  values.orbitDeg);
     frame->image.text = stackFingerprint(**context, in, extra);
     if (!in.manifest.empty()) {
       manifest.push_back(
@@ -457,7 +503,7 @@ int runAnimate(const AnimateFlags& flags) {
                                     " frames written before it are complete)"));
   }
   if (!in.manifest.empty()) {
-    const std::string json = manifestJson(flags, in, timeline, manifest);
+    const std::string json = manifestJson(flags, in, values, manifest);
     if (const image::Status status =
             image::writeFileAtomically(in.manifest, json.data(), json.size());
         !status) {
@@ -480,7 +526,7 @@ int runAnimate(const AnimateFlags& flags) {
                   " was not made (the PNG frames were written); install it, e.g. "
                   "`sudo apt-get install ffmpeg` on Debian, and run again");
     }
-    if (Result<bool> ok = assembleVideo(ffmpeg, *pattern, flags.fps, flags.video); !ok) {
+    if (Result<bool> ok = assembleVideo(ffmpeg, *pattern, values.fps, flags.video); !ok) {
       return fail(ok.error().message);
     }
     if (!flags.quiet) {
@@ -500,23 +546,29 @@ std::function<int()> addAnimateCommand(CLI::App& app) {
   animate
       ->add_option("-o,--output", flags->output,
                    "frame file pattern: %04d (printf) or #### (Blender) for the frame number")
-      ->type_name("PATTERN")
-      ->required();
-  animate->add_option("--frames", flags->frames, "frames of the motion (default 60)")
-      ->type_name("N");
-  animate
-      ->add_option("--fps", flags->fps,
-                   "frames per second, for the manifest and --video (default 30)")
-      ->type_name("FPS");
-  animate->add_option("--hold-start", flags->holdStart, "extra frames of the identity pose first")
-      ->type_name("K");
-  animate->add_option("--hold-end", flags->holdEnd, "extra frames of the final pose last")
-      ->type_name("K");
-  animate->add_option("--easing", flags->easing, "linear (default) or smooth")->type_name("E");
-  animate->add_flag("--loop", flags->loop,
-                    "leave out the last pose, which repeats the first in a full turn");
-  animate->add_option("--orbit", flags->orbitDeg, "the camera turns by DEG over the sequence")
-      ->type_name("DEG");
+      ->type_name("PATTERN");
+  flags->framesOption =
+      animate->add_option("--frames", flags->frames, "frames of the motion (default 60)")
+          ->type_name("N");
+  flags->fpsOption =
+      animate
+          ->add_option("--fps", flags->fps,
+                       "frames per second, for the manifest and --video (default 30)")
+          ->type_name("FPS");
+  flags->holdStartOption =
+      animate
+          ->add_option("--hold-start", flags->holdStart, "extra frames of the identity pose first")
+          ->type_name("K");
+  flags->holdEndOption =
+      animate->add_option("--hold-end", flags->holdEnd, "extra frames of the final pose last")
+          ->type_name("K");
+  flags->easingOption =
+      animate->add_option("--easing", flags->easing, "linear (default) or smooth")->type_name("E");
+  flags->loopOption = animate->add_flag(
+      "--loop", flags->loop, "leave out the last pose, which repeats the first in a full turn");
+  flags->orbitOption =
+      animate->add_option("--orbit", flags->orbitDeg, "the camera turns by DEG over the sequence")
+          ->type_name("DEG");
   animate->add_option("--range", flags->range, "render only frames A..B-1")->type_name("A:B");
   animate
       ->add_option("--shard", flags->shard,

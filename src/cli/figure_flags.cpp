@@ -84,23 +84,37 @@ std::string describeInputs(const FigureFlags::Resolved& in) {
 void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
   size_ = defaultSize;
   rotation_.addTo(app);
-  app.add_option("--size", size_, "image size (default " + defaultSize + ")")->type_name("WxH");
-  app.add_option("--samples", samples_,
-                 "anti-aliasing samples per pixel (default 4: 4x MSAA; more supersamples)")
-      ->type_name("N");
-  app.add_option("--background", background_,
-                 "white (default), transparent, a colour name or #RRGGBB")
-      ->type_name("COLOUR");
+  sceneOption_ = app.add_option("--scene", scene_,
+                                "a scene file (JSON, docs/scene-format.md); flags given beside it "
+                                "override its values")
+                     ->type_name("FILE.json");
+  app.add_flag("--print-scene", printScene,
+               "print the scene as resolved (defaults filled, rotations decomposed) as JSON, "
+               "and render nothing");
+  sizeOption_ =
+      app.add_option("--size", size_, "image size (default " + defaultSize + ")")->type_name("WxH");
+  samplesOption_ =
+      app.add_option("--samples", samples_,
+                     "anti-aliasing samples per pixel (default 4: 4x MSAA; more supersamples)")
+          ->type_name("N");
+  backgroundOption_ =
+      app.add_option("--background", background_,
+                     "the theme's (white by default), transparent, a colour name or #RRGGBB")
+          ->type_name("COLOUR");
+  themeOption_ =
+      app.add_option("--theme", theme_,
+                     "colours: document (default, on white), dark, print (greyscale-safe)")
+          ->type_name("THEME");
   viewOption_ =
       app.add_option("--view", view_, "camera azimuth,elevation in degrees (default -120,25)")
           ->type_name("AZ,EL");
-  app.add_flag("--ortho", ortho_, "orthographic projection (default perspective)");
+  orthoOption_ = app.add_flag("--ortho", ortho_, "orthographic projection (default perspective)");
   meshOption_ = app.add_option("--mesh", mesh_,
                                "the body to draw before and after (any format assimp reads; "
                                "default the wedge)")
                     ->type_name("FILE");
-  app.add_flag("--no-mesh", noMesh_, "draw no body");
-  app.add_flag("--no-labels", noLabels_, "draw no labels");
+  noMeshOption_ = app.add_flag("--no-mesh", noMesh_, "draw no body");
+  noLabelsOption_ = app.add_flag("--no-labels", noLabels_, "draw no labels");
   vectorOption_ =
       app.add_option(
              "--vector", vector_,
@@ -111,7 +125,8 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                                    "also write a JSON manifest: view and projection matrices and "
                                    "the world and pixel positions of the anchors")
                         ->type_name("FILE.json");
-  app.add_option("--font-scale", fontScale_, "label size factor (default 1)")->type_name("F");
+  fontScaleOption_ =
+      app.add_option("--font-scale", fontScale_, "label size factor (default 1)")->type_name("F");
   compressionOption_ =
       app.add_option("--compression", compression_,
                      "PNG deflate effort: fast, default or small (same pixels, other sizes)")
@@ -121,23 +136,54 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
 
 Result<FigureFlags::Resolved> FigureFlags::resolve() const {
   Resolved out;
+  if (sceneOption_->count() > 0) {
+    Result<SceneFile> scene = loadSceneFile(scene_);
+    if (!scene) {
+      return Error{"--scene: " + scene.error().message};
+    }
+    out.scene = std::move(scene).value();
+  }
+  const SceneFile empty;
+  const SceneFile& file = out.scene ? *out.scene : empty;
+  const auto given = [](const CLI::Option* option) { return option->count() > 0; };
+
   render::RenderOptions& options = out.render;
-  Result<std::pair<int, int>> size = parseSize(size_);
-  if (!size) {
-    return Error{"--size: " + size.error().message};
+  if (given(sizeOption_) || !file.image.width) {
+    Result<std::pair<int, int>> size = parseSize(size_);
+    if (!size) {
+      return Error{"--size: " + size.error().message};
+    }
+    options.width = size->first;
+    options.height = size->second;
+  } else {
+    options.width = *file.image.width;
+    options.height = *file.image.height;
   }
-  options.width = size->first;
-  options.height = size->second;
-  if (samples_ < 1 || samples_ > render::kMaxSamples) {
+  const int samples = given(samplesOption_) ? samples_ : file.image.samples.value_or(samples_);
+  if (samples < 1 || samples > render::kMaxSamples) {
     return Error{"--samples: must be between 1 and " + std::to_string(render::kMaxSamples) +
-                 ", got " + std::to_string(samples_)};
+                 ", got " + std::to_string(samples)};
   }
-  options.samples = samples_;
-  Result<Color> background = parseBackground(background_);
-  if (!background) {
-    return Error{"--background: " + background.error().message + " (or transparent)"};
+  options.samples = samples;
+  out.figure.theme = file.style.theme.value_or(Theme::Document);
+  if (given(themeOption_)) {
+    Result<Theme> theme = parseTheme(theme_);
+    if (!theme) {
+      return Error{"--theme: " + theme.error().message};
+    }
+    out.figure.theme = *theme;
   }
-  options.background = *background;
+  options.background = paletteFor(out.figure.theme).background;
+  if (given(backgroundOption_)) {
+    Result<Color> background = parseBackground(background_);
+    if (!background) {
+      return Error{"--background: " + background.error().message + " (or transparent)"};
+    }
+    options.background = *background;
+    out.backgroundText = background_;
+  } else if (file.image.background) {
+    options.background = *file.image.background;
+  }
   if (viewOption_->count() > 0) {
     Result<std::vector<double>> view = parseNumberList(view_, 2);
     if (!view) {
@@ -148,22 +194,33 @@ Result<FigureFlags::Resolved> FigureFlags::resolve() const {
     }
     options.camera.azimuthDeg = (*view)[0];
     options.camera.elevationDeg = (*view)[1];
+  } else if (file.camera.azimuthDeg) {
+    options.camera.azimuthDeg = *file.camera.azimuthDeg;
+    options.camera.elevationDeg = *file.camera.elevationDeg;
   }
-  options.camera.orthographic = ortho_;
-  if (!(fontScale_ > 0.0 && fontScale_ <= 10.0)) {
-    return Error{"--font-scale: must be in (0, 10], got " + std::to_string(fontScale_)};
+  options.camera.orthographic =
+      given(orthoOption_) ? ortho_ : file.camera.orthographic.value_or(false);
+  options.margin = file.camera.margin.value_or(options.margin);
+  options.camera.fovYDeg = file.camera.fovDeg.value_or(options.camera.fovYDeg);
+  const double fontScale =
+      given(fontScaleOption_) ? fontScale_ : file.style.fontScale.value_or(fontScale_);
+  if (!(fontScale > 0.0 && fontScale <= 10.0)) {
+    return Error{"--font-scale: must be in (0, 10], got " + std::to_string(fontScale)};
   }
-  options.fontScale = fontScale_;
-  if (compression_ == "fast") {
+  options.fontScale = fontScale;
+  const std::string compression =
+      given(compressionOption_) ? compression_ : file.image.compression.value_or(compression_);
+  out.compressionGiven = given(compressionOption_) || file.image.compression.has_value();
+  if (compression == "fast") {
     out.compression = image::PngCompression::Fast;
-  } else if (compression_ == "small") {
+  } else if (compression == "small") {
     out.compression = image::PngCompression::Small;
-  } else if (compression_ != "default") {
+  } else if (compression != "default") {
     return Error{"--compression: expected fast, default or small, got " +
-                 rotviz::quoted(compression_)};
+                 rotviz::quoted(compression)};
   }
-  out.figure.showMesh = !noMesh_;
-  out.figure.showLabels = !noLabels_;
+  out.figure.showMesh = given(noMeshOption_) ? !noMesh_ : file.showMesh.value_or(true);
+  out.figure.showLabels = given(noLabelsOption_) ? !noLabels_ : file.showLabels.value_or(true);
   if (vectorOption_->count() > 0) {
     Result<Eigen::Vector3d> v = parseVector3(vector_);
     if (!v) {
@@ -173,18 +230,23 @@ Result<FigureFlags::Resolved> FigureFlags::resolve() const {
       return Error{"--vector: the zero vector cannot be drawn as v_i"};
     }
     out.figure.vector = *v;
+  } else if (file.vector) {
+    out.figure.vector = file.vector;
   }
-  if (meshOption_->count() > 0) {
-    if (noMesh_) {
-      return Error{"--mesh: conflicts with --no-mesh"};
-    }
-    Result<std::shared_ptr<const MeshData>> mesh = loadMesh(mesh_);
+  const bool meshFlag = meshOption_->count() > 0;
+  if (meshFlag && given(noMeshOption_) && noMesh_) {
+    return Error{"--mesh: conflicts with --no-mesh"};
+  }
+  if (out.figure.showMesh && (meshFlag || file.meshFile)) {
+    const std::string path = meshFlag ? mesh_ : *file.meshFile;
+    Result<std::shared_ptr<const MeshData>> mesh = loadMesh(path);
     if (!mesh) {
-      return Error{"--mesh: " + mesh.error().message};
+      return Error{(meshFlag ? "--mesh: " : "--scene: " + file.name + ": mesh: ") +
+                   mesh.error().message};
     }
     out.figure.mesh = *mesh;
   }
-  Result<RotationOptions::Resolved> rotation = rotation_.resolve();
+  Result<RotationOptions::Resolved> rotation = rotation_.resolve(file.rotations);
   if (!rotation) {
     return rotation.error();
   }
@@ -196,6 +258,73 @@ Result<FigureFlags::Resolved> FigureFlags::resolve() const {
     out.manifest = manifest_;
   }
   return out;
+}
+
+std::string resolvedSceneJson(const FigureFlags::Resolved& in,
+                              const SceneFile::Animation& animation) {
+  JsonWriter json;
+  json.beginObject();
+  json.key("rotation").beginArray();
+  for (const ResolvedRotation& step : in.rotation.composition.steps) {
+    const Orthogonal& t = step.transform;
+    json.beginObject();
+    if (t.axis()) {
+      json.key("axis").vector(*t.axis());
+      char angle[64];
+      std::snprintf(angle, sizeof angle, "%.17grad", t.angleRad());
+      json.key("angle").string(angle);
+      json.key("sigma").integer(t.sigma());
+    } else {
+      Eigen::VectorXd flat(9);
+      for (int k = 0; k < 9; ++k) {
+        flat[k] = t.matrix()(k / 3, k % 3);
+      }
+      json.key("matrix").vector(flat);
+    }
+    json.endObject();
+  }
+  json.endArray();
+  json.key("vector").vector(figureVector(in.rotation.composition, in.figure.vector));
+  if (in.figure.showMesh && in.figure.mesh) {
+    json.key("mesh").string(std::filesystem::absolute(in.figure.mesh->source).string());
+  } else if (!in.figure.showMesh) {
+    json.key("mesh").boolean(false);
+  }
+  json.key("labels").boolean(in.figure.showLabels);
+  json.key("image").beginObject();
+  json.key("size").string(std::to_string(in.render.width) + "x" + std::to_string(in.render.height));
+  json.key("samples").integer(in.render.samples);
+  const Color& bg = in.render.background;
+  json.key("background")
+      .vector(Eigen::Vector4d(double(bg.r), double(bg.g), double(bg.b), double(bg.a)));
+  json.key("compression")
+      .string(in.compression == image::PngCompression::Fast    ? "fast"
+              : in.compression == image::PngCompression::Small ? "small"
+                                                               : "default");
+  json.endObject();
+  json.key("camera").beginObject();
+  json.key("view").vector(
+      Eigen::Vector2d(in.render.camera.azimuthDeg, in.render.camera.elevationDeg));
+  json.key("projection").string(in.render.camera.orthographic ? "orthographic" : "perspective");
+  json.key("margin").number(in.render.margin);
+  json.key("fov").number(in.render.camera.fovYDeg);
+  json.endObject();
+  json.key("style").beginObject();
+  json.key("theme").string(themeName(in.figure.theme));
+  json.key("font_scale").number(in.render.fontScale);
+  json.endObject();
+  json.key("animation").beginObject();
+  json.key("frames").integer(animation.frames.value_or(60));
+  json.key("fps").number(animation.fps.value_or(30.0));
+  json.key("hold_start").integer(animation.holdStart.value_or(0));
+  json.key("hold_end").integer(animation.holdEnd.value_or(0));
+  json.key("easing").string(animation.easing.value_or(Easing::Linear) == Easing::Smooth ? "smooth"
+                                                                                        : "linear");
+  json.key("loop").boolean(animation.loop.value_or(false));
+  json.key("orbit").number(animation.orbitDeg.value_or(0.0));
+  json.endObject();
+  json.endObject();
+  return json.str() + "\n";
 }
 
 Result<bool> checkOutputFolder(const std::string& flag, const std::string& path) {

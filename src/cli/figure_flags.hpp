@@ -13,6 +13,7 @@
 #include "rotviz/render/context.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/figure.hpp"
+#include "rotviz/scene/scene_file.hpp"
 
 namespace rotviz::cli {
 
@@ -26,12 +27,16 @@ class FigureFlags {
     render::RenderOptions render;
     FigureOptions figure;
     image::PngCompression compression = image::PngCompression::Default;
-    std::string manifest;  // empty: none
+    bool compressionGiven = false;   // by a flag or the scene
+    std::string manifest;            // empty: none
+    std::optional<SceneFile> scene;  // --scene, validated
+    std::string backgroundText;      // as given, for --print-scene
   };
   // Every value checked; the error names the flag.
   [[nodiscard]] Result<Resolved> resolve() const;
 
   bool verbose = false;
+  bool printScene = false;
 
  private:
   RotationOptions rotation_;
@@ -47,16 +52,28 @@ class FigureFlags {
   std::string manifest_;
   double fontScale_ = 1.0;
   std::string compression_ = "default";
+  std::string scene_;
+  std::string theme_;
   CLI::Option* meshOption_ = nullptr;
   CLI::Option* vectorOption_ = nullptr;
   CLI::Option* viewOption_ = nullptr;
   CLI::Option* manifestOption_ = nullptr;
   CLI::Option* compressionOption_ = nullptr;
-
- public:
-  // Whether --compression was given (animate defaults to fast).
-  [[nodiscard]] bool compressionGiven() const { return compressionOption_->count() > 0; }
+  CLI::Option* sizeOption_ = nullptr;
+  CLI::Option* samplesOption_ = nullptr;
+  CLI::Option* backgroundOption_ = nullptr;
+  CLI::Option* orthoOption_ = nullptr;
+  CLI::Option* noMeshOption_ = nullptr;
+  CLI::Option* noLabelsOption_ = nullptr;
+  CLI::Option* fontScaleOption_ = nullptr;
+  CLI::Option* sceneOption_ = nullptr;
+  CLI::Option* themeOption_ = nullptr;
 };
+
+// The scene as resolved (defaults filled, rotations decomposed to axis and angle) as JSON that
+// loads again to the same picture; `animation` holds the animation's values.
+std::string resolvedSceneJson(const FigureFlags::Resolved& in,
+                              const SceneFile::Animation& animation);
 
 // The folder of an output path must exist, and the path must not be a folder, before any work
 // is done. `flag` names the option in the message.

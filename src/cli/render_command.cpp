@@ -38,10 +38,14 @@ int runRender(const RenderFlags& flags) {
   if (!resolved) {
     return fail(resolved.error().message);
   }
+  const FigureFlags::Resolved& in = *resolved;
+  if (flags.figure.printScene) {
+    std::cout << resolvedSceneJson(in, in.scene ? in.scene->animation : SceneFile::Animation{});
+    return 0;
+  }
   if (Result<bool> ok = checkOutputFolder("-o", flags.output); !ok) {
     return fail(ok.error().message);
   }
-  const FigureFlags::Resolved& in = *resolved;
 
   const auto start = std::chrono::steady_clock::now();
   auto lap = start;

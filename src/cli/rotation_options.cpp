@@ -113,7 +113,8 @@ Result<std::vector<RotationSpec>> RotationOptions::specs() const {
   return result;
 }
 
-Result<RotationOptions::Resolved> RotationOptions::resolve() const {
+Result<RotationOptions::Resolved> RotationOptions::resolve(
+    const std::vector<RotationSpec>& fallback) const {
   MatrixOptions matrixOptions;
   matrixOptions.orthonormalize = orthonormalize_;
   if (tolOption_->count() > 0) {
@@ -132,11 +133,15 @@ Result<RotationOptions::Resolved> RotationOptions::resolve() const {
   }
   Resolved resolved;
   std::vector<RotationSpec> list = *given;
+  resolved.isComposition = !rotations_.empty();
+  if (list.empty() && !fallback.empty()) {
+    list = fallback;
+    resolved.isComposition = fallback.size() > 1;
+  }
   if (list.empty()) {
     list.push_back(defaultExampleSpec());
     resolved.isDefaultExample = true;
   }
-  resolved.isComposition = !rotations_.empty();
   Result<Composition> composition = resolveComposition(list, matrixOptions);
   if (!composition) {
     return composition.error();

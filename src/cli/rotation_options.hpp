@@ -21,7 +21,9 @@ class RotationOptions {
     bool isDefaultExample = false;
     bool isComposition = false;  // given with --rotation
   };
-  Result<Resolved> resolve() const;
+  // `fallback` (a scene file's rotations) is used when no rotation flag was given; the default
+  // example when neither is.
+  Result<Resolved> resolve(const std::vector<RotationSpec>& fallback = {}) const;
 
  private:
   Result<std::vector<RotationSpec>> specs() const;

@@ -94,6 +94,7 @@ Pose poseAt(const Composition& rotation, double t) {
 
 Figure buildAnimationFrame(const Composition& rotation, const FigureOptions& options, double t) {
   Figure figure;
+  const Palette& palette = paletteOf(options);
   const Orthogonal& result = rotation.result;
   const Eigen::Vector3d vi = figureVector(rotation, options.vector);
   const double length = vi.norm();
@@ -107,17 +108,17 @@ Figure buildAnimationFrame(const Composition& rotation, const FigureOptions& opt
 
   // What stays.
   addCoordinateAxes(figure, options, length);
-  figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vi, kViBlue, 0.012 * length});
-  label("v_i", "v_i", vi, Eigen::Vector3d::Zero(), kViBlue);
+  figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vi, palette.vi, 0.012 * length});
+  label("v_i", "v_i", vi, Eigen::Vector3d::Zero(), palette.vi);
   figure.anchors["origin"] = Eigen::Vector3d::Zero();
   figure.anchors["vi_tip"] = vi;
   figure.anchors["vf_tip"] = result.apply(vi);
   figure.anchors["axis_tip"] = Eigen::Vector3d::Zero();
   if (result.axis()) {
     const Eigen::Vector3d tip = 1.25 * length * *result.axis();
-    figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), tip, kAxisRed, 0.014 * length});
+    figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), tip, palette.axis, 0.014 * length});
     figure.anchors["axis_tip"] = tip;
-    label("axis", result.isProper() ? "p" : "n", tip, Eigen::Vector3d::Zero(), kAxisRed);
+    label("axis", result.isProper() ? "p" : "n", tip, Eigen::Vector3d::Zero(), palette.axis);
   }
   for (std::size_t i = 0; i < rotation.steps.size(); ++i) {
     const Orthogonal& step = rotation.steps[i].transform;
@@ -126,24 +127,26 @@ Figure buildAnimationFrame(const Composition& rotation, const FigureOptions& opt
     }
     if (composite) {
       const Eigen::Vector3d tip = 1.1 * length * *step.axis();
-      figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), tip, kFaintRed, 0.006 * length});
+      figure.arrows.push_back(
+          Arrow{Eigen::Vector3d::Zero(), tip, palette.faintAxis, 0.006 * length});
       label("n_" + std::to_string(i + 1), "n_" + std::to_string(i + 1), tip,
-            Eigen::Vector3d::Zero(), kFaintRed);
+            Eigen::Vector3d::Zero(), palette.faintAxis);
     }
     if (!step.isProper()) {
-      figure.discs.push_back(Disc{Eigen::Vector3d::Zero(), *step.axis(), 1.15 * length, kMirror});
+      figure.discs.push_back(
+          Disc{Eigen::Vector3d::Zero(), *step.axis(), 1.15 * length, palette.mirror});
     }
   }
   const std::shared_ptr<const MeshData> body =
       options.showMesh ? (options.mesh ? options.mesh : wedgeMesh()) : nullptr;
   const Eigen::Affine3d placement = bodyPlacement(body ? *body : *wedgeMesh(), vi);
   if (body) {
-    figure.meshes.push_back(MeshInstance{body, placement, kBodyBefore, true});
+    figure.meshes.push_back(MeshInstance{body, placement, palette.bodyBefore, true});
   }
   const bool improper = std::any_of(rotation.steps.begin(), rotation.steps.end(),
                                     [](const auto& s) { return !s.transform.isProper(); });
   if (improper) {
-    addBodyTriad(figure, placement, Eigen::Matrix3d::Identity(), length, false);
+    addBodyTriad(figure, palette, placement, Eigen::Matrix3d::Identity(), length, false);
   }
 
   // What moves: each factor's arc so far (the path of its rotation part, from where the last
@@ -158,7 +161,7 @@ Figure buildAnimationFrame(const Composition& rotation, const FigureOptions& opt
       const Eigen::Vector3d center = start.dot(n) * n;
       const double radius = (start - center).norm();
       if (radius > 1e-6 * length && swept > 1e-9) {
-        Arc arc{center, n, start, swept, kArcInk, 0.006 * length};
+        Arc arc{center, n, start, swept, palette.arc, 0.006 * length};
         arc.moves = true;
         figure.arcs.push_back(arc);
         const Eigen::Vector3d middle = center + rodrigues(1, n, 0.5 * swept) * (start - center);
@@ -167,13 +170,13 @@ Figure buildAnimationFrame(const Composition& rotation, const FigureOptions& opt
         }
         const std::string name = composite ? "theta_" + std::to_string(i + 1) : "theta";
         label(name, formatAngle(swept, composite ? "\\theta_" + std::to_string(i + 1) : "\\theta"),
-              middle, center, kArcInk);
+              middle, center, palette.arc);
       }
       if (!step.isProper()) {
         const Eigen::Vector3d turned = rodrigues(1, n, swept) * start;
         const Eigen::Vector3d now = stepMotion(step, fraction) * start;
         if ((turned - now).norm() > 1e-6 * length) {
-          Arrow drop{turned, now, kArcInk, 0.004 * length};
+          Arrow drop{turned, now, palette.arc, 0.004 * length};
           drop.moves = true;
           figure.arrows.push_back(drop);
         }
@@ -182,20 +185,20 @@ Figure buildAnimationFrame(const Composition& rotation, const FigureOptions& opt
     start = step.apply(start);
   }
   const Eigen::Vector3d v = pose.matrix * vi;
-  Arrow moving{Eigen::Vector3d::Zero(), v, kVfOrange, 0.012 * length};
+  Arrow moving{Eigen::Vector3d::Zero(), v, palette.vf, 0.012 * length};
   moving.moves = true;
   figure.arrows.push_back(moving);
-  label("v", t >= 1.0 ? "v_f" : "v", v, Eigen::Vector3d::Zero(), kVfOrange);
+  label("v", t >= 1.0 ? "v_f" : "v", v, Eigen::Vector3d::Zero(), palette.vf);
   figure.anchors["v_tip"] = v;
   if (body) {
     Eigen::Affine3d moved = Eigen::Affine3d::Identity();
     moved.linear() = pose.matrix;
-    MeshInstance after{body, moved * placement, kBodyAfter, true};
+    MeshInstance after{body, moved * placement, palette.bodyAfter, true};
     after.moves = true;
     figure.meshes.push_back(after);
   }
   if (improper) {
-    addBodyTriad(figure, placement, pose.matrix, length, true);
+    addBodyTriad(figure, palette, placement, pose.matrix, length, true);
   }
   return figure;
 }

@@ -38,20 +38,19 @@ void addCoordinateAxes(Figure& figure, const FigureOptions& options, double leng
   const char* names[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
-    figure.arrows.push_back(
-        Arrow{-0.3 * axisLength * e, axisLength * e, kAxisGray, 0.004 * length});
-    addLabel(figure, options, names[k], names[k], axisLength * e, Eigen::Vector3d::Zero(),
-             kAxisGray);
+    const Color& gray = paletteOf(options).coordinateAxes;
+    figure.arrows.push_back(Arrow{-0.3 * axisLength * e, axisLength * e, gray, 0.004 * length});
+    addLabel(figure, options, names[k], names[k], axisLength * e, Eigen::Vector3d::Zero(), gray);
   }
 }
 
-void addBodyTriad(Figure& figure, const Eigen::Affine3d& placement, const Eigen::Matrix3d& pose,
-                  double length, bool moves) {
+void addBodyTriad(Figure& figure, const Palette& palette, const Eigen::Affine3d& placement,
+                  const Eigen::Matrix3d& pose, double length, bool moves) {
   const Eigen::Vector3d corner = placement * Eigen::Vector3d(0.5, -0.5, 0.0);
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d tip =
         corner + 0.3 * length * (placement.linear() * Eigen::Vector3d::Unit(k)).normalized();
-    Arrow arrow{pose * corner, pose * tip, kTriad[k], 0.006 * length};
+    Arrow arrow{pose * corner, pose * tip, palette.triad[k], 0.006 * length};
     arrow.moves = moves;
     figure.arrows.push_back(arrow);
   }

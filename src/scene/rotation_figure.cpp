@@ -40,6 +40,7 @@ Eigen::Vector3d figureVector(const Composition& rotation,
 
 Figure buildRotationFigure(const Composition& rotation, const FigureOptions& options) {
   Figure figure;
+  const Palette& palette = paletteOf(options);
   const Orthogonal& t = rotation.result;
   const Eigen::Vector3d vi = figureVector(rotation, options.vector);
   const Eigen::Vector3d vf = t.apply(vi);
@@ -52,10 +53,10 @@ Figure buildRotationFigure(const Composition& rotation, const FigureOptions& opt
 
   addCoordinateAxes(figure, options, length);
 
-  figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vi, kViBlue, 0.012 * length});
-  figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vf, kVfOrange, 0.012 * length});
-  label("v_i", "v_i", vi, Eigen::Vector3d::Zero(), kViBlue);
-  label("v_f", "v_f", vf, Eigen::Vector3d::Zero(), kVfOrange);
+  figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vi, palette.vi, 0.012 * length});
+  figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vf, palette.vf, 0.012 * length});
+  label("v_i", "v_i", vi, Eigen::Vector3d::Zero(), palette.vi);
+  label("v_f", "v_f", vf, Eigen::Vector3d::Zero(), palette.vf);
 
   // Each factor's axis of a composition, faint.
   if (rotation.steps.size() > 1) {
@@ -63,9 +64,10 @@ Figure buildRotationFigure(const Composition& rotation, const FigureOptions& opt
       const auto& axis = rotation.steps[i].transform.axis();
       if (axis) {
         const Eigen::Vector3d tip = 1.1 * length * *axis;
-        figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), tip, kFaintRed, 0.006 * length});
+        figure.arrows.push_back(
+            Arrow{Eigen::Vector3d::Zero(), tip, palette.faintAxis, 0.006 * length});
         label("n_" + std::to_string(i + 1), "n_" + std::to_string(i + 1), tip,
-              Eigen::Vector3d::Zero(), kFaintRed);
+              Eigen::Vector3d::Zero(), palette.faintAxis);
       }
     }
   }
@@ -77,27 +79,27 @@ Figure buildRotationFigure(const Composition& rotation, const FigureOptions& opt
   if (t.axis()) {
     const Eigen::Vector3d& n = *t.axis();
     const Eigen::Vector3d tip = 1.25 * length * n;
-    figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), tip, kAxisRed, 0.014 * length});
+    figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), tip, palette.axis, 0.014 * length});
     figure.anchors["axis_tip"] = tip;
     // Tseng calls the unit axial rotational vector p; Dubeau's improper T(σ, n, θ) uses n.
-    label("axis", t.isProper() ? "p" : "n", tip, Eigen::Vector3d::Zero(), kAxisRed);
+    label("axis", t.isProper() ? "p" : "n", tip, Eigen::Vector3d::Zero(), palette.axis);
 
     // The path of v_i's tip about the axis: the arc of the rotation part R(n, θ).
     const Eigen::Vector3d center = vi.dot(n) * n;
     const double radius = (vi - center).norm();
     if (radius > 1e-6 * length && t.angleRad() > 1e-9) {
-      figure.arcs.push_back(Arc{center, n, vi, t.angleRad(), kArcInk, 0.006 * length});
+      figure.arcs.push_back(Arc{center, n, vi, t.angleRad(), palette.arc, 0.006 * length});
       const Eigen::Vector3d middle = center + rodrigues(1, n, 0.5 * t.angleRad()) * (vi - center);
       figure.anchors["arc_mid"] = middle;
-      label("theta", formatAngle(t.angleRad()), middle, center, kArcInk);
+      label("theta", formatAngle(t.angleRad()), middle, center, palette.arc);
     }
     if (!t.isProper()) {
       // The mirror half of T: from R v_i straight through the plane ⟂ n to T v_i.
       const Eigen::Vector3d turned = rodrigues(1, n, t.angleRad()) * vi;
       if ((turned - vf).norm() > 1e-6 * length) {
-        figure.arrows.push_back(Arrow{turned, vf, kArcInk, 0.004 * length});
+        figure.arrows.push_back(Arrow{turned, vf, palette.arc, 0.004 * length});
       }
-      figure.discs.push_back(Disc{Eigen::Vector3d::Zero(), n, 1.15 * length, kMirror});
+      figure.discs.push_back(Disc{Eigen::Vector3d::Zero(), n, 1.15 * length, palette.mirror});
     }
   }
 
@@ -108,15 +110,86 @@ Figure buildRotationFigure(const Composition& rotation, const FigureOptions& opt
   Eigen::Affine3d moved = Eigen::Affine3d::Identity();
   moved.linear() = t.matrix();
   if (body) {
-    figure.meshes.push_back(MeshInstance{body, placement, kBodyBefore, true});
-    figure.meshes.push_back(MeshInstance{body, moved * placement, kBodyAfter, true});
+    figure.meshes.push_back(MeshInstance{body, placement, palette.bodyBefore, true});
+    figure.meshes.push_back(MeshInstance{body, moved * placement, palette.bodyAfter, true});
   }
   // A right-handed frame on the body: under an improper T it comes out left-handed.
   if (!t.isProper()) {
-    addBodyTriad(figure, placement, Eigen::Matrix3d::Identity(), length, false);
-    addBodyTriad(figure, placement, t.matrix(), length, false);
+    addBodyTriad(figure, palette, placement, Eigen::Matrix3d::Identity(), length, false);
+    addBodyTriad(figure, palette, placement, t.matrix(), length, false);
   }
   return figure;
+}
+
+Result<Theme> parseTheme(std::string_view text) {
+  for (const Theme theme : {Theme::Document, Theme::Dark, Theme::Print}) {
+    if (text == themeName(theme)) {
+      return theme;
+    }
+  }
+  return Error{"expected document, dark or print, got \"" + std::string(text) + "\""};
+}
+
+const char* themeName(Theme theme) {
+  switch (theme) {
+    case Theme::Dark:
+      return "dark";
+    case Theme::Print:
+      return "print";
+    default:
+      return "document";
+  }
+}
+
+const Palette& paletteFor(Theme theme) {
+  // Document: v_i and the body before it in cool tones, v_f and the body after in warm ones,
+  // so that the eye reads before → after; the axis red as in Tseng's figure.
+  static const Palette document{
+      {1.0f, 1.0f, 1.0f, 1.0f},
+      {0.45f, 0.45f, 0.47f, 1.0f},
+      {0.12f, 0.31f, 0.61f, 1.0f},
+      {0.90f, 0.38f, 0.0f, 1.0f},
+      {0.78f, 0.06f, 0.18f, 1.0f},
+      {0.78f, 0.06f, 0.18f, 0.35f},
+      {0.22f, 0.22f, 0.25f, 1.0f},
+      {0.62f, 0.72f, 0.86f, 0.42f},
+      {0.99f, 0.79f, 0.50f, 1.0f},
+      {0.55f, 0.52f, 0.78f, 0.22f},
+      {{0.85f, 0.1f, 0.1f, 1.0f}, {0.1f, 0.6f, 0.15f, 1.0f}, {0.1f, 0.25f, 0.85f, 1.0f}}};
+  // Dark: the same hues, lighter, on a near-black slate.
+  static const Palette dark{
+      {0.11f, 0.12f, 0.14f, 1.0f},
+      {0.62f, 0.63f, 0.66f, 1.0f},
+      {0.40f, 0.62f, 0.95f, 1.0f},
+      {1.0f, 0.60f, 0.22f, 1.0f},
+      {1.0f, 0.33f, 0.40f, 1.0f},
+      {1.0f, 0.33f, 0.40f, 0.40f},
+      {0.85f, 0.85f, 0.88f, 1.0f},
+      {0.45f, 0.60f, 0.85f, 0.40f},
+      {0.98f, 0.72f, 0.40f, 1.0f},
+      {0.60f, 0.56f, 0.90f, 0.25f},
+      {{1.0f, 0.35f, 0.35f, 1.0f}, {0.35f, 0.85f, 0.40f, 1.0f}, {0.45f, 0.60f, 1.0f, 1.0f}}};
+  // Print: what must stay apart differs in lightness (v_i dark, v_f light, the axis black).
+  static const Palette print{
+      {1.0f, 1.0f, 1.0f, 1.0f},
+      {0.50f, 0.50f, 0.50f, 1.0f},
+      {0.10f, 0.20f, 0.45f, 1.0f},
+      {0.95f, 0.55f, 0.10f, 1.0f},
+      {0.05f, 0.05f, 0.05f, 1.0f},
+      {0.30f, 0.30f, 0.30f, 0.40f},
+      {0.25f, 0.25f, 0.25f, 1.0f},
+      {0.80f, 0.84f, 0.90f, 0.45f},
+      {0.99f, 0.88f, 0.65f, 1.0f},
+      {0.70f, 0.70f, 0.70f, 0.25f},
+      {{0.15f, 0.15f, 0.15f, 1.0f}, {0.45f, 0.45f, 0.45f, 1.0f}, {0.75f, 0.75f, 0.75f, 1.0f}}};
+  switch (theme) {
+    case Theme::Dark:
+      return dark;
+    case Theme::Print:
+      return print;
+    default:
+      return document;
+  }
 }
 
 Result<Color> parseColor(std::string_view text) {

@@ -15,34 +15,8 @@ bool isFlagKey(const std::string& key) {
   return key == "improper";
 }
 
-// Levenshtein distance, for "did you mean" suggestions.
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) {
-    row[j] = j;
-  }
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string suggestion(const std::string& key) {
-  std::string best;
-  std::size_t bestDistance = 3;  // suggest only near misses
-  for (const std::string& known : rotationSpecKeys()) {
-    const std::size_t distance = editDistance(key, known);
-    if (distance < bestDistance) {
-      bestDistance = distance;
-      best = known;
-    }
-  }
+  const std::string best = closestMatch(key, rotationSpecKeys());
   return best.empty() ? std::string() : " (did you mean " + best + "?)";
 }
 

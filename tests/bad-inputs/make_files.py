@@ -51,3 +51,14 @@ write("degenerate.obj", b"v 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\n")
 # Found by fuzz/mesh_fuzz: assimp 5.2 aborts (ai_assert in TriangulateProcess) unless the
 # scene is validated first.
 write("bad-primitive-types.off", b"OFF\n3 1 0\n0 0 0\n1 0 0\x020 1 0\n3 0 1 2\n")
+
+# Scene files.
+write("scene-bad-colour.json", b'{"image": {"background": "blu"}}\n')
+write("scene-unknown-key.json", b'{"camera": {"veiw": [10, 20]}}\n')
+write("scene-not-json.json", b'{"image": {"size": [3, }\n')
+write("scene-array.json", b'[1, 2, 3]\n')
+write("scene-deep.json", b'{"camera": ' + b'[' * 40 + b']' * 40 + b'}\n')
+write("scene-bad-rotation.json", b'{"rotation": [{"axis": [0, 0, 0], "angle": 30}]}\n')
+write("scene-bad-mesh.json", b'{"mesh": "garbage.ply"}\n')
+write("scene-zero-frames.json", b'{"animation": {"frames": 0}}\n')
+write("scene-binary.json", bytes(range(256)))

@@ -96,7 +96,30 @@ struct Figure {
   std::map<std::string, Eigen::Vector3d> anchors;
 };
 
+// The colours of a figure. `document` on white (the default), `dark` for slides on a dark
+// background, `print` in tones that stay apart in greyscale.
+enum class Theme { Document, Dark, Print };
+
+Result<Theme> parseTheme(std::string_view text);
+const char* themeName(Theme theme);
+
+struct Palette {
+  Color background;
+  Color coordinateAxes;
+  Color vi;         // v_i and the body before it: cool
+  Color vf;         // v_f and the body after it: warm
+  Color axis;       // the rotation axis (red, as in Tseng's figure)
+  Color faintAxis;  // each factor's axis of a composition
+  Color arc;        // the swept arc, its angle, the mirror drop
+  Color bodyBefore;
+  Color bodyAfter;
+  Color mirror;
+  Color triad[3];
+};
+const Palette& paletteFor(Theme theme);
+
 struct FigureOptions {
+  Theme theme = Theme::Document;
   std::optional<Eigen::Vector3d> vector;  // v_i when the rotation is not from/to
   std::shared_ptr<const MeshData> mesh;   // the body; null with `showMesh` = no body
   bool showMesh = true;

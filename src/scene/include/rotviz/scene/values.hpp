@@ -27,6 +27,10 @@ Result<Eigen::Vector3d> parseVector3(std::string_view text);
 // An angle in radians from "30deg", "0.5rad" or a bare number, which is in degrees.
 Result<double> parseAngleRad(std::string_view text);
 
+// The candidate nearest to `word` within two edits (Levenshtein), for "did you mean"
+// suggestions; empty when none is that near.
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
+
 // The text in double quotes, for messages.
 std::string quoted(std::string_view text);
 

@@ -1,0 +1,577 @@
+#include "rotviz/scene/scene_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <tuple>
+
+#include "rotviz/scene/values.hpp"
+
+namespace rotviz {
+namespace {
+
+using nlohmann::json;
+
+// A JSON value with its path ("camera.view", "rotation[1].axis") for messages.
+struct Node {
+  const json& value;
+  std::string path;
+};
+
+std::string describe(const json& value) {
+  std::string text = value.dump();
+  if (text.size() > 60) {
+    text = text.substr(0, 57) + "...";
+  }
+  return text;
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string name) : name_(std::move(name)) {}
+
+  [[nodiscard]] Error error(const Node& node, const std::string& what) const {
+    return Error{name_ + ": " + (node.path.empty() ? "the scene" : node.path) + ": " + what};
+  }
+  [[nodiscard]] Error expected(const Node& node, const std::string& what) const {
+    return error(node, "expected " + what + ", got " + describe(node.value));
+  }
+
+  // Every key of the object must be one of `keys`.
+  [[nodiscard]] Result<bool> keysOf(const Node& node, const std::vector<std::string>& keys) const {
+    if (!node.value.is_object()) {
+      return expected(node, "an object");
+    }
+    for (const auto& [key, value] : node.value.items()) {
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+        const std::string near = closestMatch(key, keys);
+        return error(
+            child(node, key),
+            "unknown key" + (near.empty() ? std::string() : " (did you mean \"" + near + "\"?)"));
+      }
+    }
+    return true;
+  }
+
+  [[nodiscard]] static Node child(const Node& node, const std::string& key) {
+    return Node{node.value.at(key), node.path.empty() ? key : node.path + "." + key};
+  }
+  [[nodiscard]] static Node item(const Node& node, std::size_t index) {
+    return Node{node.value.at(index), node.path + "[" + std::to_string(index) + "]"};
+  }
+
+  [[nodiscard]] Result<double> number(const Node& node) const {
+    if (!node.value.is_number() || !std::isfinite(node.value.get<double>())) {
+      return expected(node, "a number");
+    }
+    return node.value.get<double>();
+  }
+  [[nodiscard]] Result<double> numberIn(const Node& node, double low, double high) const {
+    Result<double> v = number(node);
+    if (v && (*v < low || *v > high)) {
+      return expected(node, "a number within " + text(low) + ".." + text(high));
+    }
+    return v;
+  }
+  [[nodiscard]] Result<int> integerIn(const Node& node, long long low, long long high) const {
+    if (!node.value.is_number_integer() || node.value.get<long long>() < low ||
+        node.value.get<long long>() > high) {
+      return expected(node,
+                      "a whole number within " + std::to_string(low) + ".." + std::to_string(high));
+    }
+    return static_cast<int>(node.value.get<long long>());
+  }
+  [[nodiscard]] Result<bool> boolean(const Node& node) const {
+    if (!node.value.is_boolean()) {
+      return expected(node, "true or false");
+    }
+    return node.value.get<bool>();
+  }
+  [[nodiscard]] Result<std::string> string(const Node& node) const {
+    if (!node.value.is_string()) {
+      return expected(node, "a string");
+    }
+    return node.value.get<std::string>();
+  }
+  // [x, y, z] or "x,y,z", as text for the spec parser.
+  [[nodiscard]] Result<std::string> numbersText(const Node& node, std::size_t count) const {
+    if (node.value.is_string()) {
+      return node.value.get<std::string>();
+    }
+    if (!node.value.is_array() || node.value.size() != count) {
+      return expected(node, std::to_string(count) + " numbers");
+    }
+    std::string out;
+    for (std::size_t i = 0; i < count; ++i) {
+      Result<double> v = number(item(node, i));
+      if (!v) {
+        return v.error();
+      }
+      out += (i ? "," : "") + text(*v);
+    }
+    return out;
+  }
+  [[nodiscard]] Result<Eigen::Vector3d> vector3(const Node& node) const {
+    Result<std::string> t = numbersText(node, 3);
+    if (!t) {
+      return t.error();
+    }
+    Result<Eigen::Vector3d> v = parseVector3(*t);
+    if (!v) {
+      return error(node, v.error().message);
+    }
+    return v;
+  }
+
+  static std::string text(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return buffer;
+  }
+
+  [[nodiscard]] const std::string& name() const { return name_; }
+
+ private:
+  std::string name_;
+};
+
+const std::vector<std::string> kTopKeys = {"rotation", "vector", "mesh",  "labels",
+                                           "image",    "camera", "style", "animation"};
+const std::vector<std::string> kRotationKeys = {"axis", "angle", "sigma",          "improper",
+                                                "from", "to",    "half_turn_axis", "matrix",
+                                                "quat", "euler"};
+const std::vector<std::string> kImageKeys = {"size", "samples", "background", "compression"};
+const std::vector<std::string> kCameraKeys = {"view", "projection", "margin", "fov"};
+const std::vector<std::string> kStyleKeys = {"theme", "font_scale"};
+const std::vector<std::string> kAnimationKeys = {"frames", "fps",  "hold_start", "hold_end",
+                                                 "easing", "loop", "orbit"};
+
+Result<RotationSpec> rotationSpec(const Reader& r, const Node& node) {
+  if (node.value.is_string()) {
+    Result<RotationSpec> spec = parseRotationSpec(node.value.get<std::string>(), node.path);
+    if (!spec) {
+      return Error{r.name() + ": " + spec.error().message};
+    }
+    return spec;
+  }
+  if (Result<bool> ok = r.keysOf(node, kRotationKeys); !ok) {
+    return ok.error();
+  }
+  std::vector<SpecField> fields;
+  for (const auto& [key, value] : node.value.items()) {
+    const Node field = Reader::child(node, key);
+    const std::string label = r.name() + ": " + field.path;
+    std::string text;
+    if (key == "improper") {
+      Result<bool> b = r.boolean(field);
+      if (!b) {
+        return b.error();
+      }
+      if (*b) {
+        fields.push_back(SpecField{"improper", "", label});
+      }
+      continue;
+    }
+    if (key == "angle") {
+      if (value.is_number()) {
+        Result<double> v = r.number(field);
+        if (!v) {
+          return v.error();
+        }
+        text = Reader::text(*v);  // degrees, as on the command line
+      } else {
+        Result<std::string> s = r.string(field);
+        if (!s) {
+          return r.expected(field, "an angle: a number of degrees or a string such as \"0.5rad\"");
+        }
+        text = *s;
+      }
+    } else if (key == "sigma") {
+      Result<int> v = r.integerIn(field, -1, 1);
+      if (!v || *v == 0) {
+        return r.expected(field, "1 or -1");
+      }
+      text = std::to_string(*v);
+    } else if (key == "euler") {
+      Result<std::string> s = r.string(field);
+      if (!s) {
+        return r.expected(field, "a string such as \"ZYX:30,20,10\"");
+      }
+      text = *s;
+    } else if (key == "matrix") {
+      // Nine numbers, row-major, or three rows of three.
+      json rows = value;
+      if (value.is_array() && value.size() == 3 && value[0].is_array()) {
+        rows = json::array();
+        for (std::size_t i = 0; i < 3; ++i) {
+          const Node row = Reader::item(field, i);
+          if (!row.value.is_array() || row.value.size() != 3) {
+            return r.expected(row, "a row of 3 numbers");
+          }
+          for (const json& x : row.value) {
+            rows.push_back(x);
+          }
+        }
+      }
+      Result<std::string> t = r.numbersText(Node{rows, field.path}, 9);
+      if (!t) {
+        return r.expected(field, "9 numbers (row-major) or 3 rows of 3");
+      }
+      text = *t;
+    } else {
+      const std::size_t count = key == "quat" ? 4 : 3;
+      Result<std::string> t = r.numbersText(field, count);
+      if (!t) {
+        return t.error();
+      }
+      text = *t;
+    }
+    fields.push_back(SpecField{key == "half_turn_axis" ? "half-turn-axis" : key, text, label});
+  }
+  Result<RotationSpec> spec = specFromFields(fields, r.name() + ": " + node.path);
+  return spec;
+}
+
+Result<SceneFile> readScene(const json& root, const std::string& name, const std::string& folder) {
+  const Reader r(name);
+  const Node top{root, ""};
+  if (Result<bool> ok = r.keysOf(top, kTopKeys); !ok) {
+    return ok.error();
+  }
+  SceneFile scene;
+  scene.name = name;
+  const auto has = [](const Node& node, const char* key) { return node.value.contains(key); };
+  if (has(top, "rotation")) {
+    const Node rotation = Reader::child(top, "rotation");
+    if (rotation.value.is_array()) {
+      if (rotation.value.empty()) {
+        return r.expected(rotation, "at least one rotation");
+      }
+      for (std::size_t i = 0; i < rotation.value.size(); ++i) {
+        Result<RotationSpec> spec = rotationSpec(r, Reader::item(rotation, i));
+        if (!spec) {
+          return spec.error();
+        }
+        scene.rotations.push_back(std::move(spec).value());
+      }
+    } else {
+      Result<RotationSpec> spec = rotationSpec(r, rotation);
+      if (!spec) {
+        return spec.error();
+      }
+      scene.rotations.push_back(std::move(spec).value());
+    }
+  }
+  if (has(top, "vector")) {
+    Result<Eigen::Vector3d> v = r.vector3(Reader::child(top, "vector"));
+    if (!v) {
+      return v.error();
+    }
+    if (v->cwiseAbs().maxCoeff() == 0.0) {
+      return r.error(Reader::child(top, "vector"), "the zero vector cannot be drawn as v_i");
+    }
+    scene.vector = *v;
+  }
+  if (has(top, "mesh")) {
+    const Node mesh = Reader::child(top, "mesh");
+    if (mesh.value.is_boolean() && !mesh.value.get<bool>()) {
+      scene.showMesh = false;
+    } else if (mesh.value.is_string() && !mesh.value.get<std::string>().empty()) {
+      const std::filesystem::path file = mesh.value.get<std::string>();
+      scene.meshFile =
+          file.is_absolute() || folder.empty() ? file.string() : (folder / file).string();
+    } else {
+      return r.expected(mesh, "a mesh file name, or false for no body");
+    }
+  }
+  if (has(top, "labels")) {
+    Result<bool> b = r.boolean(Reader::child(top, "labels"));
+    if (!b) {
+      return b.error();
+    }
+    scene.showLabels = *b;
+  }
+  if (has(top, "image")) {
+    const Node image = Reader::child(top, "image");
+    if (Result<bool> ok = r.keysOf(image, kImageKeys); !ok) {
+      return ok.error();
+    }
+    if (has(image, "size")) {
+      const Node size = Reader::child(image, "size");
+      int w = 0;
+      int h = 0;
+      if (size.value.is_string()) {
+        char x = 0;
+        char rest = 0;
+        if (std::sscanf(size.value.get<std::string>().c_str(), "%d%c%d%c", &w, &x, &h, &rest) !=
+                3 ||
+            (x != 'x' && x != 'X')) {
+          return r.expected(size, "\"WxH\" or [W, H]");
+        }
+      } else if (size.value.is_array() && size.value.size() == 2) {
+        Result<int> rw = r.integerIn(Reader::item(size, 0), 1, 16384);
+        Result<int> rh = r.integerIn(Reader::item(size, 1), 1, 16384);
+        if (!rw || !rh) {
+          return rw ? rh.error() : rw.error();
+        }
+        w = *rw;
+        h = *rh;
+      } else {
+        return r.expected(size, "\"WxH\" or [W, H]");
+      }
+      if (w < 1 || h < 1 || w > 16384 || h > 16384) {
+        return r.expected(size, "a width and height within 1..16384");
+      }
+      scene.image.width = w;
+      scene.image.height = h;
+    }
+    if (has(image, "samples")) {
+      Result<int> v = r.integerIn(Reader::child(image, "samples"), 1, 64);
+      if (!v) {
+        return v.error();
+      }
+      scene.image.samples = *v;
+    }
+    if (has(image, "background")) {
+      const Node node = Reader::child(image, "background");
+      if (node.value.is_array() && (node.value.size() == 3 || node.value.size() == 4)) {
+        // [r, g, b(, a)] in 0..1: what --print-scene writes, exactly.
+        float channels[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        for (std::size_t i = 0; i < node.value.size(); ++i) {
+          Result<double> v = r.numberIn(Reader::item(node, i), 0.0, 1.0);
+          if (!v) {
+            return v.error();
+          }
+          channels[i] = static_cast<float>(*v);
+        }
+        scene.image.background = Color{channels[0], channels[1], channels[2], channels[3]};
+      } else if (Result<std::string> s = r.string(node); !s) {
+        return r.expected(node, "a colour name, \"#RRGGBB\", \"transparent\" or [r, g, b, a]");
+      } else if (*s == "transparent") {
+        scene.image.background = Color{1.0f, 1.0f, 1.0f, 0.0f};
+      } else {
+        Result<Color> c = parseColor(*s);
+        if (!c) {
+          return r.expected(node, "a colour name or \"#RRGGBB\" (or \"transparent\")");
+        }
+        scene.image.background = *c;
+      }
+    }
+    if (has(image, "compression")) {
+      const Node node = Reader::child(image, "compression");
+      Result<std::string> s = r.string(node);
+      if (!s || (*s != "fast" && *s != "default" && *s != "small")) {
+        return r.expected(node, "\"fast\", \"default\" or \"small\"");
+      }
+      scene.image.compression = *s;
+    }
+  }
+  if (has(top, "camera")) {
+    const Node camera = Reader::child(top, "camera");
+    if (Result<bool> ok = r.keysOf(camera, kCameraKeys); !ok) {
+      return ok.error();
+    }
+    if (has(camera, "view")) {
+      const Node view = Reader::child(camera, "view");
+      if (!view.value.is_array() || view.value.size() != 2) {
+        return r.expected(view, "[azimuth, elevation] in degrees");
+      }
+      Result<double> az = r.number(Reader::item(view, 0));
+      Result<double> el = r.numberIn(Reader::item(view, 1), -90.0, 90.0);
+      if (!az || !el) {
+        return az ? el.error() : az.error();
+      }
+      scene.camera.azimuthDeg = *az;
+      scene.camera.elevationDeg = *el;
+    }
+    if (has(camera, "projection")) {
+      const Node node = Reader::child(camera, "projection");
+      Result<std::string> s = r.string(node);
+      if (!s || (*s != "perspective" && *s != "orthographic")) {
+        return r.expected(node, "\"perspective\" or \"orthographic\"");
+      }
+      scene.camera.orthographic = *s == "orthographic";
+    }
+    if (has(camera, "margin")) {
+      Result<double> v = r.numberIn(Reader::child(camera, "margin"), 0.0, 0.45);
+      if (!v) {
+        return v.error();
+      }
+      scene.camera.margin = *v;
+    }
+    if (has(camera, "fov")) {
+      Result<double> v = r.numberIn(Reader::child(camera, "fov"), 5.0, 120.0);
+      if (!v) {
+        return v.error();
+      }
+      scene.camera.fovDeg = *v;
+    }
+  }
+  if (has(top, "style")) {
+    const Node style = Reader::child(top, "style");
+    if (Result<bool> ok = r.keysOf(style, kStyleKeys); !ok) {
+      return ok.error();
+    }
+    if (has(style, "theme")) {
+      const Node node = Reader::child(style, "theme");
+      Result<std::string> s = r.string(node);
+      Result<Theme> theme = s ? parseTheme(*s) : Result<Theme>(Error{""});
+      if (!theme) {
+        return r.expected(node, "\"document\", \"dark\" or \"print\"");
+      }
+      scene.style.theme = *theme;
+    }
+    if (has(style, "font_scale")) {
+      Result<double> v = r.numberIn(Reader::child(style, "font_scale"), 0.05, 10.0);
+      if (!v) {
+        return v.error();
+      }
+      scene.style.fontScale = *v;
+    }
+  }
+  if (has(top, "animation")) {
+    const Node animation = Reader::child(top, "animation");
+    if (Result<bool> ok = r.keysOf(animation, kAnimationKeys); !ok) {
+      return ok.error();
+    }
+    const auto count = [&](const char* key, long long low,
+                           std::optional<int>& out) -> Result<bool> {
+      if (has(animation, key)) {
+        Result<int> v = r.integerIn(Reader::child(animation, key), low, kMaxFrames);
+        if (!v) {
+          return v.error();
+        }
+        out = *v;
+      }
+      return true;
+    };
+    for (const auto& [key, low, field] : {std::tuple<const char*, long long, std::optional<int>*>{
+                                              "frames", 1, &scene.animation.frames},
+                                          {"hold_start", 0, &scene.animation.holdStart},
+                                          {"hold_end", 0, &scene.animation.holdEnd}}) {
+      if (Result<bool> ok = count(key, low, *field); !ok) {
+        return ok.error();
+      }
+    }
+    if (has(animation, "fps")) {
+      Result<double> v = r.numberIn(Reader::child(animation, "fps"), 0.001, 1000.0);
+      if (!v) {
+        return v.error();
+      }
+      scene.animation.fps = *v;
+    }
+    if (has(animation, "easing")) {
+      const Node node = Reader::child(animation, "easing");
+      Result<std::string> s = r.string(node);
+      Result<Easing> e = s ? parseEasing(*s) : Result<Easing>(Error{""});
+      if (!e) {
+        return r.expected(node, "\"linear\" or \"smooth\"");
+      }
+      scene.animation.easing = *e;
+    }
+    if (has(animation, "loop")) {
+      Result<bool> b = r.boolean(Reader::child(animation, "loop"));
+      if (!b) {
+        return b.error();
+      }
+      scene.animation.loop = *b;
+    }
+    if (has(animation, "orbit")) {
+      Result<double> v = r.numberIn(Reader::child(animation, "orbit"), -36000.0, 36000.0);
+      if (!v) {
+        return v.error();
+      }
+      scene.animation.orbitDeg = *v;
+    }
+  }
+  return scene;
+}
+
+}  // namespace
+
+Result<SceneFile> parseScene(std::string_view text, const std::string& name,
+                             const std::string& folder) {
+  if (text.size() > kMaxSceneFileBytes) {
+    return Error{name + ": " + std::to_string(text.size()) +
+                 " bytes, more than the scene file limit of " + std::to_string(kMaxSceneFileBytes)};
+  }
+  bool tooDeep = false;
+  const json::parser_callback_t limitDepth = [&](int depth, json::parse_event_t, json&) {
+    tooDeep = tooDeep || depth > kMaxSceneDepth;
+    return !tooDeep;
+  };
+  json root;
+  try {
+    root = json::parse(text.begin(), text.end(), limitDepth);
+  } catch (const json::parse_error& e) {
+    if (tooDeep) {
+      return Error{name + ": nested more than " + std::to_string(kMaxSceneDepth) +
+                   " levels deep, the limit"};
+    }
+    // The line and column of the byte where parsing stopped.
+    const std::size_t at = std::min(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    std::size_t line = 1;
+    std::size_t column = 1;
+    for (std::size_t i = 0; i < at; ++i) {
+      column = text[i] == '\n' ? 1 : column + 1;
+      line += text[i] == '\n' ? 1 : 0;
+    }
+    std::string what = e.what();
+    const std::size_t colon = what.rfind(": ");
+    what = colon == std::string::npos ? what : what.substr(colon + 2);
+    return Error{name + ": line " + std::to_string(line) + ", column " + std::to_string(column) +
+                 ": not valid JSON: " + what};
+  }
+  if (tooDeep) {
+    return Error{name + ": nested more than " + std::to_string(kMaxSceneDepth) +
+                 " levels deep, the limit"};
+  }
+  return readScene(root, name, folder);
+}
+
+Result<SceneFile> loadSceneFile(const std::string& path) {
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (error || !std::filesystem::exists(status)) {
+    return Error{path + ": no such file"};
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    return Error{path + ": not a regular file"};
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxSceneFileBytes) {
+    return Error{path + ": " + std::to_string(size) + " bytes, more than the scene file limit of " +
+                 std::to_string(kMaxSceneFileBytes)};
+  }
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    return Error{path + ": cannot open"};
+  }
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parseScene(text.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+const std::vector<std::string>& sceneKeys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> out = kTopKeys;
+    const auto add = [&](const std::string& prefix, const std::vector<std::string>& sub) {
+      for (const std::string& k : sub) {
+        out.push_back(prefix + "." + k);
+      }
+    };
+    add("rotation", kRotationKeys);
+    add("image", kImageKeys);
+    add("camera", kCameraKeys);
+    add("style", kStyleKeys);
+    add("animation", kAnimationKeys);
+    return out;
+  }();
+  return keys;
+}
+
+}  // namespace rotviz

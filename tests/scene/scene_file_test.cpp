@@ -1,0 +1,121 @@
+// Scene files: every key read into its value, and every class of error naming the file, the
+// JSON path and what was expected (with a suggestion for a misspelt key); the limits.
+#include "rotviz/scene/scene_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace rotviz {
+namespace {
+
+Result<SceneFile> parse(const std::string& text) {
+  return parseScene(text, "fig.json", "/scenes");
+}
+
+std::string errorOf(const std::string& text) {
+  const Result<SceneFile> scene = parse(text);
+  EXPECT_FALSE(scene.ok()) << text;
+  return scene.ok() ? std::string() : scene.error().message;
+}
+
+TEST(SceneFile, EveryKey) {
+  const Result<SceneFile> scene = parse(R"({
+    "rotation": [{"axis": [0, 0, 1], "angle": 90}, "axis=1,0,0;angle=0.5rad",
+                 {"matrix": [[1, 0, 0], [0, 0, -1], [0, 1, 0]]}],
+    "vector": "1,0,0", "mesh": "bunny.ply", "labels": false,
+    "image": {"size": "640x480", "samples": 9, "background": "#102030", "compression": "small"},
+    "camera": {"view": [-60, 30], "projection": "orthographic", "margin": 0.1, "fov": 35},
+    "style": {"theme": "print", "font_scale": 1.5},
+    "animation": {"frames": 12, "fps": 24, "hold_start": 2, "hold_end": 3, "easing": "smooth",
+                  "loop": true, "orbit": 45}
+  })");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_EQ(scene->rotations.size(), 3u);
+  const Result<Composition> c = resolveComposition(scene->rotations);
+  ASSERT_TRUE(c.ok());
+  EXPECT_NEAR(c->steps[0].transform.angleRad(), std::numbers::pi / 2, 1e-15);
+  EXPECT_NEAR(c->steps[1].transform.angleRad(), 0.5, 1e-15);
+  EXPECT_NEAR(c->steps[2].transform.angleRad(), std::numbers::pi / 2, 1e-15);
+  EXPECT_EQ(*scene->vector, Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(*scene->meshFile, "/scenes/bunny.ply");  // relative to the scene's folder
+  EXPECT_FALSE(*scene->showLabels);
+  EXPECT_EQ(*scene->image.width, 640);
+  EXPECT_EQ(*scene->image.height, 480);
+  EXPECT_EQ(*scene->image.samples, 9);
+  EXPECT_NEAR(scene->image.background->g, 0x20 / 255.0, 1e-6);
+  EXPECT_EQ(*scene->image.compression, "small");
+  EXPECT_EQ(*scene->camera.azimuthDeg, -60.0);
+  EXPECT_EQ(*scene->camera.elevationDeg, 30.0);
+  EXPECT_TRUE(*scene->camera.orthographic);
+  EXPECT_EQ(*scene->camera.margin, 0.1);
+  EXPECT_EQ(*scene->camera.fovDeg, 35.0);
+  EXPECT_EQ(*scene->style.theme, Theme::Print);
+  EXPECT_EQ(*scene->style.fontScale, 1.5);
+  EXPECT_EQ(*scene->animation.frames, 12);
+  EXPECT_EQ(*scene->animation.fps, 24.0);
+  EXPECT_EQ(*scene->animation.holdStart, 2);
+  EXPECT_EQ(*scene->animation.holdEnd, 3);
+  EXPECT_EQ(*scene->animation.easing, Easing::Smooth);
+  EXPECT_TRUE(*scene->animation.loop);
+  EXPECT_EQ(*scene->animation.orbitDeg, 45.0);
+}
+
+TEST(SceneFile, EmptyObjectMeansDefaults) {
+  const Result<SceneFile> scene = parse("{}");
+  ASSERT_TRUE(scene.ok());
+  EXPECT_TRUE(scene->rotations.empty());
+  EXPECT_FALSE(scene->image.width.has_value());
+}
+
+TEST(SceneFile, ErrorsNameFilePathAndExpectation) {
+  EXPECT_EQ(errorOf(R"({"image": {"background": "blu"}})"),
+            "fig.json: image.background: expected a colour name or \"#RRGGBB\" (or "
+            "\"transparent\"), got \"blu\"");
+  EXPECT_EQ(errorOf(R"({"camera": {"veiw": [1, 2]}})"),
+            "fig.json: camera.veiw: unknown key (did you mean \"view\"?)");
+  EXPECT_EQ(errorOf(R"({"rotaton": "axis=1,0,0;angle=3"})"),
+            "fig.json: rotaton: unknown key (did you mean \"rotation\"?)");
+  EXPECT_EQ(errorOf(R"({"camera": {"view": [0, 95]}})"),
+            "fig.json: camera.view[1]: expected a number within -90..90, got 95");
+  EXPECT_EQ(errorOf(R"({"animation": {"frames": 0}})"),
+            "fig.json: animation.frames: expected a whole number within 1..100000, got 0");
+  EXPECT_EQ(errorOf(R"({"image": {"size": "wide"}})"),
+            "fig.json: image.size: expected \"WxH\" or [W, H], got \"wide\"");
+  EXPECT_EQ(errorOf(R"([1, 2])"), "fig.json: the scene: expected an object, got [1,2]");
+  const std::string rotation = errorOf(R"({"rotation": [{"axis": [0, 0, 0], "angle": 3}]})");
+  EXPECT_NE(rotation.find("fig.json: rotation[0].axis"), std::string::npos) << rotation;
+  const std::string unknown = errorOf(R"({"rotation": {"axsi": [1, 0, 0], "angle": 3}})");
+  EXPECT_EQ(unknown, "fig.json: rotation.axsi: unknown key (did you mean \"axis\"?)");
+  const std::string syntax = errorOf("{\n  \"image\": {\"size\": [3, }\n}");
+  EXPECT_NE(syntax.find("fig.json: line 2, column"), std::string::npos) << syntax;
+  EXPECT_NE(errorOf(R"({"style": {"theme": "neon"}})").find("\"document\", \"dark\" or"),
+            std::string::npos);
+}
+
+TEST(SceneFile, Limits) {
+  std::string deep;
+  for (int i = 0; i < kMaxSceneDepth + 2; ++i) {
+    deep += "[";
+  }
+  const std::string nested = errorOf("{\"camera\": " + deep + "}");
+  EXPECT_NE(nested.find("nested more than 32 levels deep"), std::string::npos) << nested;
+  const std::string big(kMaxSceneFileBytes + 1, ' ');
+  const std::string size = errorOf(big);
+  EXPECT_NE(size.find("more than the scene file limit of " + std::to_string(kMaxSceneFileBytes)),
+            std::string::npos)
+      << size;
+}
+
+TEST(SceneFile, KeysListEveryLevel) {
+  const std::vector<std::string>& keys = sceneKeys();
+  for (const char* key : {"rotation", "rotation.axis", "image.size", "camera.view", "style.theme",
+                          "animation.orbit"}) {
+    EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
+  }
+}
+
+}  // namespace
+}  // namespace rotviz
