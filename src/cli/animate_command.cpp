@@ -437,10 +437,7 @@ int runAnimate(const AnimateFlags& flags) {
   }
 
   // The frames' figures and cameras: each depends only on its index and the inputs.
-  const Composition& composition = in.rotation.composition;
-  const auto figureAt = [&](int k) {
-    return buildAnimationFrame(composition, in.figure, timeline.parameter(k));
-  };
+  const auto figureAt = [&](int k) { return sceneFrame(in, timeline.parameter(k)); };
   const auto cameraAt = [&](int k) {
     render::Camera camera = in.render.camera;
     camera.azimuthDeg += values.orbitDeg * timeline.progress(k);

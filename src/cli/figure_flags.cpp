@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/values.hpp"
 
 namespace rotviz::cli {
@@ -260,6 +261,37 @@ Result<FigureFlags::Resolved> FigureFlags::resolve() const {
   return out;
 }
 
+namespace {
+
+double figureUnit(const FigureFlags::Resolved& in) {
+  const bool rotationFigure = !in.scene || in.scene->rotationFigure;
+  return rotationFigure ? figureVector(in.rotation.composition, in.figure.vector).norm() : 1.0;
+}
+
+}  // namespace
+
+Figure sceneFigure(const FigureFlags::Resolved& in) {
+  const bool rotationFigure = !in.scene || in.scene->rotationFigure;
+  Figure figure =
+      rotationFigure ? buildRotationFigure(in.rotation.composition, in.figure) : Figure{};
+  if (in.scene) {
+    addSceneObjects(figure, in.scene->objects, in.rotation.composition.result.matrix(), in.figure,
+                    figureUnit(in), false);
+  }
+  return figure;
+}
+
+Figure sceneFrame(const FigureFlags::Resolved& in, double t) {
+  const bool rotationFigure = !in.scene || in.scene->rotationFigure;
+  Figure figure =
+      rotationFigure ? buildAnimationFrame(in.rotation.composition, in.figure, t) : Figure{};
+  if (in.scene) {
+    addSceneObjects(figure, in.scene->objects, poseAt(in.rotation.composition, t).matrix, in.figure,
+                    figureUnit(in), true);
+  }
+  return figure;
+}
+
 std::string resolvedSceneJson(const FigureFlags::Resolved& in,
                               const SceneFile::Animation& animation) {
   JsonWriter json;
@@ -291,6 +323,54 @@ std::string resolvedSceneJson(const FigureFlags::Resolved& in,
     json.key("mesh").boolean(false);
   }
   json.key("labels").boolean(in.figure.showLabels);
+  json.key("figure").string(!in.scene || in.scene->rotationFigure ? "rotation" : "none");
+  json.key("objects").beginArray();
+  for (const SceneObject& o : in.scene ? in.scene->objects : std::vector<SceneObject>{}) {
+    static const char* const kinds[] = {"vector", "point", "label", "disc", "arc", "triad", "mesh"};
+    const auto kind = static_cast<int>(o.kind);
+    json.beginObject();
+    json.key("type").string(kinds[kind]);
+    switch (o.kind) {
+      case SceneObject::Kind::Vector:
+        json.key("from").vector(o.from);
+        json.key("to").vector(o.to);
+        break;
+      case SceneObject::Kind::Arc: {
+        json.key("at").vector(o.at);
+        json.key("normal").vector(o.normal);
+        json.key("start").vector(o.start);
+        char angle[64];
+        std::snprintf(angle, sizeof angle, "%.17grad", o.angleRad);
+        json.key("angle").string(angle);
+        break;
+      }
+      case SceneObject::Kind::Disc:
+        json.key("at").vector(o.at);
+        json.key("normal").vector(o.normal);
+        break;
+      case SceneObject::Kind::Mesh:
+        json.key("file").string(std::filesystem::absolute(o.mesh->source).string());
+        json.key("opacity").number(o.opacity);
+        json.key("scale").number(o.scale);
+        break;
+      default:
+        json.key("at").vector(o.at);
+        break;
+    }
+    if (o.size > 0.0) {
+      json.key("size").number(o.size);
+    }
+    if (o.color) {
+      json.key("color").vector(Eigen::Vector4d(double(o.color->r), double(o.color->g),
+                                               double(o.color->b), double(o.color->a)));
+    }
+    if (!o.label.empty()) {
+      json.key("label").string(o.label);
+    }
+    json.key("transform").string(o.transformed ? "T" : "none");
+    json.endObject();
+  }
+  json.endArray();
   json.key("image").beginObject();
   json.key("size").string(std::to_string(in.render.width) + "x" + std::to_string(in.render.height));
   json.key("samples").integer(in.render.samples);

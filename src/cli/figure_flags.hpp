@@ -70,6 +70,12 @@ class FigureFlags {
   CLI::Option* themeOption_ = nullptr;
 };
 
+// The still figure: the rotation's (unless the scene says "figure": "none") with the scene's
+// objects, those with "transform": "T" carried by T.
+Figure sceneFigure(const FigureFlags::Resolved& in);
+// Frame t of the animation: the rotation's frame and the objects, "T" ones at the pose P(t).
+Figure sceneFrame(const FigureFlags::Resolved& in, double t);
+
 // The scene as resolved (defaults filled, rotations decomposed to axis and angle) as JSON that
 // loads again to the same picture; `animation` holds the animation's values.
 std::string resolvedSceneJson(const FigureFlags::Resolved& in,

@@ -58,7 +58,7 @@ int runRender(const RenderFlags& flags) {
         " ms";
     lap = now;
   };
-  const Figure figure = buildRotationFigure(in.rotation.composition, in.figure);
+  const Figure figure = sceneFigure(in);
   Result<std::unique_ptr<render::GlContext>> context = render::createContext();
   stage("context");
   if (!context) {

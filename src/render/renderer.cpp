@@ -220,6 +220,7 @@ struct Renderer::State {
   GpuMesh cylinder;
   GpuMesh cone;
   GpuMesh disc;
+  GpuMesh sphere;
   std::map<const MeshData*, std::pair<std::shared_ptr<const MeshData>, GpuMesh>> meshes;
   // Framebuffers, kept while the size and sample count stay the same.
   int fboWidth = 0;
@@ -345,6 +346,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context) {
   s.cylinder = upload(unitCylinder(40));
   s.cone = upload(unitCone(40));
   s.disc = upload(unitDisc(96));
+  s.sphere = upload(unitSphere(16, 32));
   s.textVao = makeVertexArray();
   s.textVertices = makeBuffer();
   gl::BindVertexArray(s.textVao.id());
@@ -438,6 +440,9 @@ void collectPoints(const Figure& figure, std::vector<Eigen::Vector3d>& points) {
       points.emplace_back(d.center +
                           d.radius * (frame * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0)));
     }
+  }
+  for (const Point& p : figure.points) {
+    points.push_back(p.center);
   }
   for (const Label& l : figure.labels) {
     points.push_back(l.anchor);
@@ -968,6 +973,10 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
   for (const MeshInstance& m : figure.meshes) {
     items.push_back(
         {&s.gpuMesh(m.mesh), m.transform.matrix(), m.color, 0.35f, m.outline, false, m.moves});
+  }
+  for (const Point& p : figure.points) {
+    items.push_back({&s.sphere, placed(p.center, Eigen::Matrix3d::Identity() * p.radius), p.color,
+                     0.3f, false, false, p.moves});
   }
   for (const Disc& d : figure.discs) {
     items.push_back({&s.disc, placed(d.center, alignZ(d.normal) * d.radius), d.color, 0.0f, false,

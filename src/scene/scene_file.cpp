@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 #include <tuple>
 
@@ -139,8 +140,41 @@ class Reader {
   std::string name_;
 };
 
-const std::vector<std::string> kTopKeys = {"rotation", "vector", "mesh",  "labels",
-                                           "image",    "camera", "style", "animation"};
+// A colour: a name, "#RRGGBB[AA]", or [r, g, b(, a)] in 0..1 (what --print-scene writes,
+// exactly); "transparent" too where `transparent` allows it.
+Result<Color> colour(const Reader& r, const Node& node, bool transparent) {
+  if (node.value.is_array() && (node.value.size() == 3 || node.value.size() == 4)) {
+    float channels[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    for (std::size_t i = 0; i < node.value.size(); ++i) {
+      Result<double> v = r.numberIn(Reader::item(node, i), 0.0, 1.0);
+      if (!v) {
+        return v.error();
+      }
+      channels[i] = static_cast<float>(*v);
+    }
+    return Color{channels[0], channels[1], channels[2], channels[3]};
+  }
+  const std::string what = transparent ? "a colour name or \"#RRGGBB\" (or \"transparent\")"
+                                       : "a colour name or \"#RRGGBB\"";
+  if (!node.value.is_string()) {
+    return r.expected(node, what);
+  }
+  const std::string text = node.value.get<std::string>();
+  if (transparent && text == "transparent") {
+    return Color{1.0f, 1.0f, 1.0f, 0.0f};
+  }
+  Result<Color> c = parseColor(text);
+  if (!c) {
+    return r.expected(node, what);
+  }
+  return c;
+}
+
+const std::vector<std::string> kTopKeys = {"rotation", "vector", "mesh",   "labels", "figure",
+                                           "objects",  "image",  "camera", "style",  "animation"};
+const std::vector<std::string> kObjectKeys = {"type",      "from",  "to",      "at",    "normal",
+                                              "start",     "angle", "size",    "color", "label",
+                                              "transform", "file",  "opacity", "scale"};
 const std::vector<std::string> kRotationKeys = {"axis", "angle", "sigma",          "improper",
                                                 "from", "to",    "half_turn_axis", "matrix",
                                                 "quat", "euler"};
@@ -236,6 +270,149 @@ Result<RotationSpec> rotationSpec(const Reader& r, const Node& node) {
   return spec;
 }
 
+std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) {
+    out += (out.empty() ? "" : ", ") + w;
+  }
+  return out;
+}
+
+Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::string& folder) {
+  if (Result<bool> ok = r.keysOf(node, kObjectKeys); !ok) {
+    return ok.error();
+  }
+  if (!node.value.contains("type")) {
+    return r.error(node, "needs a \"type\": vector, point, label, disc, arc, triad or mesh");
+  }
+  const Node typeNode = Reader::child(node, "type");
+  Result<std::string> type = r.string(typeNode);
+  struct Kind {
+    const char* name;
+    SceneObject::Kind kind;
+    std::vector<std::string> keys;  // besides type, color, transform
+  };
+  static const std::vector<Kind> kinds = {
+      {"vector", SceneObject::Kind::Vector, {"from", "to", "label"}},
+      {"point", SceneObject::Kind::Point, {"at", "size", "label"}},
+      {"label", SceneObject::Kind::Label, {"at", "label"}},
+      {"disc", SceneObject::Kind::Disc, {"at", "normal", "size"}},
+      {"arc", SceneObject::Kind::Arc, {"at", "normal", "start", "angle", "label"}},
+      {"triad", SceneObject::Kind::Triad, {"at", "size", "label"}},
+      {"mesh", SceneObject::Kind::Mesh, {"file", "opacity", "scale"}},
+  };
+  const auto kind = std::find_if(kinds.begin(), kinds.end(),
+                                 [&](const Kind& k) { return type && *type == k.name; });
+  if (kind == kinds.end()) {
+    return r.expected(typeNode, "vector, point, label, disc, arc, triad or mesh");
+  }
+  SceneObject object;
+  object.kind = kind->kind;
+  for (const auto& [key, value] : node.value.items()) {
+    const Node field = Reader::child(node, key);
+    if (key == "type") {
+      continue;
+    }
+    if (key != "color" && key != "transform" &&
+        std::find(kind->keys.begin(), kind->keys.end(), key) == kind->keys.end()) {
+      return r.error(field, std::string("not a key of a ") + kind->name + " (it takes " +
+                                joined(kind->keys) + ", color, transform)");
+    }
+    if (key == "from" || key == "to" || key == "at" || key == "normal" || key == "start") {
+      Result<Eigen::Vector3d> v = r.vector3(field);
+      if (!v) {
+        return v.error();
+      }
+      if (key == "normal" && v->norm() == 0.0) {
+        return r.error(field, "the zero vector has no direction");
+      }
+      Eigen::Vector3d& target = key == "from"     ? object.from
+                                : key == "to"     ? object.to
+                                : key == "at"     ? object.at
+                                : key == "normal" ? object.normal
+                                                  : object.start;
+      target = *v;
+    } else if (key == "angle") {
+      if (value.is_number()) {
+        Result<double> v = r.number(field);
+        if (!v) {
+          return v.error();
+        }
+        object.angleRad = *v * std::numbers::pi / 180.0;
+      } else {
+        Result<std::string> t = r.string(field);
+        Result<double> a = t ? parseAngleRad(*t) : Result<double>(Error{""});
+        if (!a) {
+          return r.expected(field, "an angle: a number of degrees or a string such as \"0.5rad\"");
+        }
+        object.angleRad = *a;
+      }
+    } else if (key == "size") {
+      Result<double> v = r.numberIn(field, 1e-6, 1e6);
+      if (!v) {
+        return v.error();
+      }
+      object.size = *v;
+    } else if (key == "color") {
+      Result<Color> c = colour(r, field, false);
+      if (!c) {
+        return c.error();
+      }
+      object.color = *c;
+    } else if (key == "label") {
+      Result<std::string> t = r.string(field);
+      if (!t) {
+        return t.error();
+      }
+      if (t->size() > 200) {
+        return r.error(field, "longer than the limit of 200 characters");
+      }
+      object.label = *t;
+    } else if (key == "transform") {
+      Result<std::string> t = r.string(field);
+      if (!t || (*t != "none" && *t != "T")) {
+        return r.expected(field, "\"none\" or \"T\" (drawn as the scene's rotation carries it)");
+      }
+      object.transformed = *t == "T";
+    } else if (key == "file") {
+      Result<std::string> t = r.string(field);
+      if (!t || t->empty()) {
+        return r.expected(field, "a mesh file name");
+      }
+      const std::filesystem::path file = *t;
+      const std::string path =
+          file.is_absolute() || folder.empty() ? file.string() : (folder / file).string();
+      Result<std::shared_ptr<const MeshData>> mesh = loadMesh(path);
+      if (!mesh) {
+        return r.error(field, mesh.error().message);
+      }
+      object.mesh = *mesh;
+    } else if (key == "opacity") {
+      Result<double> v = r.numberIn(field, 0.0, 1.0);
+      if (!v) {
+        return v.error();
+      }
+      object.opacity = *v;
+    } else if (key == "scale") {
+      Result<double> v = r.numberIn(field, 1e-6, 1e6);
+      if (!v) {
+        return v.error();
+      }
+      object.scale = *v;
+    }
+  }
+  if (object.kind == SceneObject::Kind::Vector && (object.to - object.from).norm() == 0.0) {
+    return r.error(node, "a vector needs \"to\" away from \"from\"");
+  }
+  if (object.kind == SceneObject::Kind::Label && object.label.empty()) {
+    return r.error(node, "a label needs \"label\": its text");
+  }
+  if (object.kind == SceneObject::Kind::Mesh && !object.mesh) {
+    return r.error(node, "a mesh needs \"file\"");
+  }
+  return object;
+}
+
 Result<SceneFile> readScene(const json& root, const std::string& name, const std::string& folder) {
   const Reader r(name);
   const Node top{root, ""};
@@ -288,6 +465,27 @@ Result<SceneFile> readScene(const json& root, const std::string& name, const std
       return r.expected(mesh, "a mesh file name, or false for no body");
     }
   }
+  if (has(top, "figure")) {
+    const Node node = Reader::child(top, "figure");
+    Result<std::string> f = r.string(node);
+    if (!f || (*f != "rotation" && *f != "none")) {
+      return r.expected(node, "\"rotation\" (the rotation's figure) or \"none\" (objects only)");
+    }
+    scene.rotationFigure = *f == "rotation";
+  }
+  if (has(top, "objects")) {
+    const Node objects = Reader::child(top, "objects");
+    if (!objects.value.is_array()) {
+      return r.expected(objects, "an array of objects");
+    }
+    for (std::size_t i = 0; i < objects.value.size(); ++i) {
+      Result<SceneObject> object = sceneObject(r, Reader::item(objects, i), folder);
+      if (!object) {
+        return object.error();
+      }
+      scene.objects.push_back(std::move(object).value());
+    }
+  }
   if (has(top, "labels")) {
     Result<bool> b = r.boolean(Reader::child(top, "labels"));
     if (!b) {
@@ -337,29 +535,11 @@ Result<SceneFile> readScene(const json& root, const std::string& name, const std
       scene.image.samples = *v;
     }
     if (has(image, "background")) {
-      const Node node = Reader::child(image, "background");
-      if (node.value.is_array() && (node.value.size() == 3 || node.value.size() == 4)) {
-        // [r, g, b(, a)] in 0..1: what --print-scene writes, exactly.
-        float channels[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-        for (std::size_t i = 0; i < node.value.size(); ++i) {
-          Result<double> v = r.numberIn(Reader::item(node, i), 0.0, 1.0);
-          if (!v) {
-            return v.error();
-          }
-          channels[i] = static_cast<float>(*v);
-        }
-        scene.image.background = Color{channels[0], channels[1], channels[2], channels[3]};
-      } else if (Result<std::string> s = r.string(node); !s) {
-        return r.expected(node, "a colour name, \"#RRGGBB\", \"transparent\" or [r, g, b, a]");
-      } else if (*s == "transparent") {
-        scene.image.background = Color{1.0f, 1.0f, 1.0f, 0.0f};
-      } else {
-        Result<Color> c = parseColor(*s);
-        if (!c) {
-          return r.expected(node, "a colour name or \"#RRGGBB\" (or \"transparent\")");
-        }
-        scene.image.background = *c;
+      Result<Color> c = colour(r, Reader::child(image, "background"), true);
+      if (!c) {
+        return c.error();
       }
+      scene.image.background = *c;
     }
     if (has(image, "compression")) {
       const Node node = Reader::child(image, "compression");
@@ -565,6 +745,7 @@ const std::vector<std::string>& sceneKeys() {
       }
     };
     add("rotation", kRotationKeys);
+    add("objects", kObjectKeys);
     add("image", kImageKeys);
     add("camera", kCameraKeys);
     add("style", kStyleKeys);

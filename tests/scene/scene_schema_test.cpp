@@ -43,7 +43,8 @@ const json& resolve(const json& node) {
 }
 
 // The subset of JSON Schema the file uses: type, enum, properties, additionalProperties,
-// items, minItems/maxItems, minimum/maximum, minLength, pattern, anyOf, $ref.
+// required, items, minItems/maxItems, minimum/maximum, minLength/maxLength, pattern, anyOf,
+// $ref.
 bool valid(const json& value, const json& rule) {
   const json& r = resolve(rule);
   if (r.contains("anyOf")) {
@@ -97,6 +98,17 @@ bool valid(const json& value, const json& rule) {
         }
       }
     }
+  }
+  if (value.is_object() && r.contains("required")) {
+    for (const json& key : r["required"]) {
+      if (!value.contains(key.get<std::string>())) {
+        return false;
+      }
+    }
+  }
+  if (value.is_string() && r.contains("maxLength") &&
+      value.get<std::string>().size() > r["maxLength"].get<std::size_t>()) {
+    return false;
   }
   if (value.is_object() && r.contains("properties")) {
     for (const auto& [key, item] : value.items()) {
@@ -190,7 +202,9 @@ TEST(SceneSchema, WhatTheLoaderRefusesTheSchemaRefuses) {
   for (const char* bad : {R"({"camera": {"veiw": [1, 2]}})", R"({"image": {"samples": 0}})",
                           R"({"style": {"theme": "neon"}})", R"({"animation": {"frames": 0}})",
                           R"({"rotation": {"axsi": [1, 0, 0]}})", R"({"image": {"size": "wide"}})",
-                          R"({"labels": "yes"})", R"({"mesh": true})", R"({"rotation": []})"}) {
+                          R"({"labels": "yes"})", R"({"mesh": true})", R"({"rotation": []})",
+                          R"({"objects": [{"to": [1, 0, 0]}]})",
+                          R"({"objects": [{"type": "arrow"}]})", R"({"figure": "all"})"}) {
     EXPECT_FALSE(parseScene(bad, "bad.json", "").ok()) << bad;
     EXPECT_FALSE(valid(json::parse(bad), schema())) << bad;
   }

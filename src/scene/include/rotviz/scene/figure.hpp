@@ -69,6 +69,14 @@ struct Disc {
   bool moves = false;
 };
 
+// A point, drawn as a small sphere.
+struct Point {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius = 0.02;
+  Color color;
+  bool moves = false;
+};
+
 // A text label by a 3D anchor. The text uses a small markup: `v_i` or `v_{ab}` subscripts,
 // `x^2` superscripts, `\theta`, `\sigma`, `\lambda`, `\pi` and `\deg` (°); single Latin letters
 // and Greek ones are set in italic, as mathematical variables.
@@ -91,6 +99,7 @@ struct Figure {
   std::vector<Arc> arcs;
   std::vector<MeshInstance> meshes;
   std::vector<Disc> discs;
+  std::vector<Point> points;
   std::vector<Label> labels;
   // World positions the manifest reports: origin, vi_tip, vf_tip, axis_tip, …
   std::map<std::string, Eigen::Vector3d> anchors;

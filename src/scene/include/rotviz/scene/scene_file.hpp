@@ -25,9 +25,31 @@ namespace rotviz {
 inline constexpr std::size_t kMaxSceneFileBytes = 4u << 20;
 inline constexpr int kMaxSceneDepth = 32;
 
+// An object a scene adds to its figure. With `transformed`, it is drawn as T (the scene's
+// rotation) carries it; in an animation it moves with the pose.
+struct SceneObject {
+  enum class Kind { Vector, Point, Label, Disc, Arc, Triad, Mesh };
+  Kind kind = Kind::Vector;
+  Eigen::Vector3d from = Eigen::Vector3d::Zero();     // vector: tail
+  Eigen::Vector3d to = Eigen::Vector3d::UnitX();      // vector: tip
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();       // point, label, disc centre, triad origin
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // disc normal, arc axis
+  Eigen::Vector3d start = Eigen::Vector3d::UnitX();   // arc: the point it starts from
+  double size = 0.0;      // point radius, disc radius, triad arrow length (0: the default)
+  double angleRad = 0.0;  // arc
+  std::optional<Color> color;
+  std::string label;  // vector, arc, triad: a label; label: its text
+  bool transformed = false;
+  std::shared_ptr<const MeshData> mesh;  // mesh
+  double opacity = 1.0;                  // mesh
+  double scale = 1.0;                    // mesh
+};
+
 struct SceneFile {
   std::string name;  // the file, as given: messages start with it
 
+  bool rotationFigure = true;  // "figure": "rotation" (the default figure) or "none"
+  std::vector<SceneObject> objects;
   std::vector<RotationSpec> rotations;  // empty: not given (the default example)
   std::optional<Eigen::Vector3d> vector;
   std::optional<std::string> meshFile;  // relative paths taken from the scene file's folder
@@ -69,6 +91,13 @@ Result<SceneFile> loadSceneFile(const std::string& path);
 // The same from text; `name` starts messages, `folder` resolves relative mesh paths.
 Result<SceneFile> parseScene(std::string_view text, const std::string& name,
                              const std::string& folder);
+
+// Adds a scene's objects to a figure. `pose` is what `"transform": "T"` objects are carried by
+// (T for a still, P(t) in an animation, where they are then marked as moving); `unit` sets the
+// thickness of what is drawn (the length of v_i in the rotation figure, 1 without it).
+void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
+                     const Eigen::Matrix3d& pose, const FigureOptions& options, double unit,
+                     bool poseMoves);
 
 // The keys of the format, as "image.size", "camera.view", …: what docs and schema must name.
 const std::vector<std::string>& sceneKeys();
