@@ -353,6 +353,10 @@ int runAnimate(const AnimateFlags& flags) {
     return fail(resolved.error().message);
   }
   FigureFlags::Resolved in = std::move(resolved).value();
+  if (in.scene && !in.scene->panels.empty()) {
+    return fail("--scene: " + in.scene->name +
+                " has panels: multi-panel figures are stills (rotviz render)");
+  }
   if (!in.compressionGiven) {
     in.compression = image::PngCompression::Fast;  // encoding competes with rendering
   }

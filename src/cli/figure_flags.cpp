@@ -135,9 +135,11 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
   app.add_flag("--verbose", verbose, "print the GL backend, renderer and version, and timings");
 }
 
-Result<FigureFlags::Resolved> FigureFlags::resolve() const {
+Result<FigureFlags::Resolved> FigureFlags::resolve(const SceneFile* preloaded) const {
   Resolved out;
-  if (sceneOption_->count() > 0) {
+  if (preloaded != nullptr) {
+    out.scene = *preloaded;
+  } else if (sceneOption_->count() > 0) {
     Result<SceneFile> scene = loadSceneFile(scene_);
     if (!scene) {
       return Error{"--scene: " + scene.error().message};

@@ -33,7 +33,8 @@ class FigureFlags {
     std::string backgroundText;      // as given, for --print-scene
   };
   // Every value checked; the error names the flag.
-  [[nodiscard]] Result<Resolved> resolve() const;
+  // `preloaded` stands for --scene (a panel of a scene, an entry of a batch).
+  [[nodiscard]] Result<Resolved> resolve(const SceneFile* preloaded = nullptr) const;
 
   bool verbose = false;
   bool printScene = false;

@@ -1,6 +1,9 @@
 #include "render_command.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -33,6 +36,110 @@ std::string manifestJson(const render::RenderedImage& rendered, const std::strin
   return json.str() + "\n";
 }
 
+// A scene with panels: each panel rendered into its cell of the grid (its own rotation, objects,
+// camera and title; the image and style are the figure's), the cells evenly spaced.
+Result<image::Image> renderPanels(const FigureFlags::Resolved& in, render::Renderer& renderer,
+                                  std::string* manifest, const std::string& file) {
+  const SceneFile& scene = *in.scene;
+  const int count = static_cast<int>(scene.panels.size());
+  const int columns = scene.columns > 0 ? std::min(scene.columns, count) : count;
+  const int rows = (count + columns - 1) / columns;
+  const int width = in.render.width;
+  const int height = in.render.height;
+  const double spacing = scene.spacingPx;
+  const int cellW = static_cast<int>((width - (columns + 1) * spacing) / columns);
+  const int cellH = static_cast<int>((height - (rows + 1) * spacing) / rows);
+  if (cellW < 32 || cellH < 32) {
+    return Error{"--scene: " + scene.name + ": " + std::to_string(count) + " panels in " +
+                 std::to_string(columns) + " columns do not fit " + std::to_string(width) + "x" +
+                 std::to_string(height) + " (each needs at least 32x32 pixels)"};
+  }
+  const bool titled = std::any_of(scene.panels.begin(), scene.panels.end(),
+                                  [](const SceneFile& p) { return !p.title.empty(); });
+  const int titleH = titled ? std::max(12, static_cast<int>(std::lround(0.1 * cellH))) : 0;
+  image::Image out(width, height);
+  const Color& bg = in.render.background;
+  for (std::size_t k = 0; k < out.rgba.size(); k += 4) {
+    const float channels[4] = {bg.r, bg.g, bg.b, bg.a};
+    for (int c = 0; c < 4; ++c) {
+      out.rgba[k + c] = static_cast<std::uint8_t>(std::lround(channels[c] * 255.0f));
+    }
+  }
+  const auto paste = [&](const image::Image& part, int x0, int y0) {
+    for (int y = 0; y < part.height; ++y) {
+      std::memcpy(out.pixel(x0, y0 + y), part.pixel(0, y),
+                  static_cast<std::size_t>(part.width) * 4);
+    }
+  };
+  JsonWriter json;
+  json.beginObject();
+  json.key("file").string(file);
+  json.key("width").integer(width);
+  json.key("height").integer(height);
+  json.key("panels").beginArray();
+  for (int i = 0; i < count; ++i) {
+    const SceneFile& panel = scene.panels[static_cast<std::size_t>(i)];
+    const std::string where = "--scene: " + scene.name + ": panels[" + std::to_string(i) + "]: ";
+    CLI::App app;
+    FigureFlags flags;
+    flags.addTo(app, "64x64");
+    app.parse(std::vector<std::string>{});
+    Result<FigureFlags::Resolved> resolved = flags.resolve(&panel);
+    if (!resolved) {
+      return Error{where + resolved.error().message};
+    }
+    FigureFlags::Resolved p = std::move(resolved).value();
+    p.render.width = cellW;
+    p.render.height = cellH - titleH;
+    p.render.samples = in.render.samples;
+    p.render.background = in.render.background;
+    if (!panel.style.theme) {
+      p.figure.theme = in.figure.theme;
+    }
+    if (!panel.style.fontScale) {
+      p.render.fontScale = in.render.fontScale;
+    }
+    Result<render::RenderedImage> rendered = renderer.render(sceneFigure(p), p.render);
+    if (!rendered) {
+      return Error{where + rendered.error().message};
+    }
+    const int x0 = static_cast<int>(spacing + (i % columns) * (cellW + spacing));
+    const int y0 = static_cast<int>(spacing + (i / columns) * (cellH + spacing));
+    paste(rendered->image, x0, y0 + titleH);
+    if (!panel.title.empty()) {
+      Result<image::Image> title =
+          renderer.renderText(panel.title, cellW, titleH, 0.6 * titleH,
+                              paletteFor(p.figure.theme).arc, in.render.background);
+      if (!title) {
+        return Error{where + "title: " + title.error().message};
+      }
+      paste(*title, x0, y0);
+    }
+    json.beginObject();
+    json.key("index").integer(i);
+    json.key("title").string(panel.title);
+    json.key("box").vector(Eigen::Vector4d(x0, y0 + titleH, cellW, cellH - titleH));
+    json.key("view").matrixRows(rendered->view);
+    json.key("projection").matrixRows(rendered->projection);
+    // Pixels in the whole figure's grid.
+    std::map<std::string, render::Anchor> anchors = rendered->anchors;
+    for (auto& [name, anchor] : anchors) {
+      anchor.pixel += Eigen::Vector2d(x0, y0 + titleH);
+      if (anchor.textBox) {
+        (*anchor.textBox)[0] += x0;
+        (*anchor.textBox)[1] += y0 + titleH;
+      }
+    }
+    json.key("anchors");
+    writeAnchors(json, anchors);
+    json.endObject();
+  }
+  json.endArray();
+  json.endObject();
+  *manifest = json.str() + "\n";
+  return out;
+}
+
 int runRender(const RenderFlags& flags) {
   Result<FigureFlags::Resolved> resolved = flags.figure.resolve();
   if (!resolved) {
@@ -40,6 +147,10 @@ int runRender(const RenderFlags& flags) {
   }
   const FigureFlags::Resolved& in = *resolved;
   if (flags.figure.printScene) {
+    if (in.scene && !in.scene->panels.empty()) {
+      return fail("--print-scene: " + in.scene->name +
+                  " has panels; printing multi-panel scenes is not supported yet");
+    }
     std::cout << resolvedSceneJson(in, in.scene ? in.scene->animation : SceneFile::Animation{});
     return 0;
   }
@@ -74,6 +185,27 @@ int runRender(const RenderFlags& flags) {
     return fail(renderer.error().message);
   }
   stage("shaders");
+  if (in.scene && !in.scene->panels.empty()) {
+    std::string manifest;
+    Result<image::Image> panels = renderPanels(in, **renderer, &manifest, flags.output);
+    if (!panels) {
+      return fail(panels.error().message);
+    }
+    image::Image composed = std::move(panels).value();
+    composed.text = stackFingerprint(**context, in, "panels");
+    if (const image::Status status = image::writePng(composed, flags.output, in.compression);
+        !status) {
+      return fail("-o: " + status.error);
+    }
+    if (!in.manifest.empty()) {
+      if (const image::Status status =
+              image::writeFileAtomically(in.manifest, manifest.data(), manifest.size());
+          !status) {
+        return fail("--manifest: " + status.error);
+      }
+    }
+    return 0;
+  }
   Result<render::RenderedImage> rendered = (*renderer)->render(figure, in.render);
   if (!rendered) {
     return fail(rendered.error().message);

@@ -887,6 +887,90 @@ Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(i
   return plan;
 }
 
+Result<image::Image> Renderer::renderText(const std::string& text, int width, int height,
+                                          double fontPx, const Color& color,
+                                          const Color& background) {
+  State& s = *state_;
+  if (width < 1 || height < 1 || width > s.context.maxImageSize() ||
+      height > s.context.maxImageSize()) {
+    return Error{"text image size " + std::to_string(width) + "x" + std::to_string(height) +
+                 " is out of range"};
+  }
+  if (text.size() > kMaxLabelLength) {
+    return Error{"the title is " + std::to_string(text.size()) +
+                 " characters long, more than the limit of " + std::to_string(kMaxLabelLength)};
+  }
+  Result<TextAtlas> atlas = TextAtlas::build({text}, static_cast<float>(fontPx));
+  if (!atlas) {
+    return atlas.error();
+  }
+  const LaidOutLabel layout = atlas->layout(text);
+  const int msaa = std::min(4, s.context.maxSamples());
+  s.ensureFramebuffers(width, height, msaa);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, s.msaa.id());
+  gl::Viewport(0, 0, width, height);
+  gl::ClearColor(background.r * background.a, background.g * background.a,
+                 background.b * background.a, background.a);
+  gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl::Disable(GL_DEPTH_TEST);
+  gl::Disable(GL_CULL_FACE);
+  gl::Enable(GL_BLEND);
+  gl::BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  if (!s.atlas) {
+    s.atlas = makeTexture();
+  }
+  gl::ActiveTexture(GL_TEXTURE0);
+  gl::BindTexture(GL_TEXTURE_2D, s.atlas.id());
+  gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas->width(), atlas->height(), 0, GL_RED,
+                 GL_UNSIGNED_BYTE, atlas->pixels().data());
+  s.uploadedAtlas.reset();  // the texture no longer holds a plan's atlas
+  gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl::UseProgram(s.text.program.id());
+  gl::Uniform2f(s.text.viewport, static_cast<float>(width), static_cast<float>(height));
+  gl::Uniform1i(s.text.atlas, 0);
+  gl::BindVertexArray(s.textVao.id());
+  gl::BindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
+  // Centred on the pixel grid: the box's middle at the image's.
+  const float ox =
+      std::round(0.5f * (static_cast<float>(width) - (layout.right - layout.left)) - layout.left);
+  const float oy =
+      std::round(0.5f * (static_cast<float>(height) - (layout.bottom - layout.top)) - layout.top);
+  std::vector<float> vertices;
+  for (const GlyphQuad& q : layout.quads) {
+    const float x0 = ox + q.x0;
+    const float x1 = ox + q.x1;
+    const float y0 = oy + q.y0;
+    const float y1 = oy + q.y1;
+    vertices.insert(vertices.end(), {x0, y0, q.s0, q.t0, x1, y0, q.s1, q.t0, x1, y1, q.s1, q.t1,
+                                     x0, y0, q.s0, q.t0, x1, y1, q.s1, q.t1, x0, y1, q.s0, q.t1});
+  }
+  gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                 vertices.data(), GL_STREAM_DRAW);
+  setColor(s.text.color, color);
+  gl::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / 4));
+  gl::BindVertexArray(0);
+  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa.id());
+  gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolved.id());
+  gl::BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved.id());
+  gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
+  s.readback.resize(static_cast<std::size_t>(width) * height * 4);
+  gl::ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, s.readback.data());
+  s.staticKey.clear();  // the shared buffers were drawn over
+  s.reference = image::Image();
+  const GLenum error = gl::GetError();
+  if (error != GL_NO_ERROR) {
+    return Error{"OpenGL error " + std::to_string(error) + " while drawing text"};
+  }
+  image::Image out(width, height);
+  toStraightAlpha(s.readback.data(), width, height, 1, out, 0, 0);
+  return out;
+}
+
 Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions& options) {
   Result<SequencePlan> single = plan(
       1, [&](int) { return figure; }, [&](int) { return options.camera; }, options);

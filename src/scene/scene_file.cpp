@@ -170,8 +170,13 @@ Result<Color> colour(const Reader& r, const Node& node, bool transparent) {
   return c;
 }
 
-const std::vector<std::string> kTopKeys = {"rotation", "vector", "mesh",   "labels", "figure",
-                                           "objects",  "image",  "camera", "style",  "animation"};
+const std::vector<std::string> kTopKeys = {"rotation", "vector",    "mesh",   "labels",
+                                           "figure",   "objects",   "image",  "camera",
+                                           "style",    "animation", "panels", "layout"};
+// A panel takes what a figure takes, but the image, the animation and panels of its own.
+const std::vector<std::string> kPanelKeys = {"rotation", "vector", "mesh",  "labels", "figure",
+                                             "objects",  "camera", "style", "title"};
+const std::vector<std::string> kLayoutKeys = {"columns", "spacing"};
 const std::vector<std::string> kObjectKeys = {"type",      "from",  "to",      "at",    "normal",
                                               "start",     "angle", "size",    "color", "label",
                                               "transform", "file",  "opacity", "scale"};
@@ -413,10 +418,17 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
   return object;
 }
 
+Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& name,
+                           const std::string& folder, bool panel);
+
 Result<SceneFile> readScene(const json& root, const std::string& name, const std::string& folder) {
   const Reader r(name);
-  const Node top{root, ""};
-  if (Result<bool> ok = r.keysOf(top, kTopKeys); !ok) {
+  return readNode(r, Node{root, ""}, name, folder, false);
+}
+
+Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& name,
+                           const std::string& folder, bool panel) {
+  if (Result<bool> ok = r.keysOf(top, panel ? kPanelKeys : kTopKeys); !ok) {
     return ok.error();
   }
   SceneFile scene;
@@ -463,6 +475,49 @@ Result<SceneFile> readScene(const json& root, const std::string& name, const std
           file.is_absolute() || folder.empty() ? file.string() : (folder / file).string();
     } else {
       return r.expected(mesh, "a mesh file name, or false for no body");
+    }
+  }
+  if (has(top, "title")) {
+    Result<std::string> t = r.string(Reader::child(top, "title"));
+    if (!t) {
+      return t.error();
+    }
+    if (t->size() > 200) {
+      return r.error(Reader::child(top, "title"), "longer than the limit of 200 characters");
+    }
+    scene.title = *t;
+  }
+  if (has(top, "panels")) {
+    const Node panels = Reader::child(top, "panels");
+    if (!panels.value.is_array() || panels.value.empty() || panels.value.size() > 64) {
+      return r.expected(panels, "an array of 1 to 64 panels");
+    }
+    for (std::size_t i = 0; i < panels.value.size(); ++i) {
+      Result<SceneFile> p = readNode(r, Reader::item(panels, i), name, folder, true);
+      if (!p) {
+        return p.error();
+      }
+      scene.panels.push_back(std::move(p).value());
+    }
+  }
+  if (has(top, "layout")) {
+    const Node layout = Reader::child(top, "layout");
+    if (Result<bool> ok = r.keysOf(layout, kLayoutKeys); !ok) {
+      return ok.error();
+    }
+    if (has(layout, "columns")) {
+      Result<int> c = r.integerIn(Reader::child(layout, "columns"), 1, 64);
+      if (!c) {
+        return c.error();
+      }
+      scene.columns = *c;
+    }
+    if (has(layout, "spacing")) {
+      Result<double> v = r.numberIn(Reader::child(layout, "spacing"), 0.0, 1000.0);
+      if (!v) {
+        return v.error();
+      }
+      scene.spacingPx = *v;
     }
   }
   if (has(top, "figure")) {
@@ -746,6 +801,8 @@ const std::vector<std::string>& sceneKeys() {
     };
     add("rotation", kRotationKeys);
     add("objects", kObjectKeys);
+    add("panels", kPanelKeys);
+    add("layout", kLayoutKeys);
     add("image", kImageKeys);
     add("camera", kCameraKeys);
     add("style", kStyleKeys);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -84,6 +85,51 @@ TEST_F(SceneCli, AnimateTakesTheScenesAnimation) {
   const ProcessResult shorter =
       rotvizIn(folder_, {"animate", "--scene", "fig.json", "--frames", "2", "--print-scene"});
   EXPECT_EQ(json::parse(shorter.out)["animation"]["frames"], 2);
+}
+
+// Dubeau 6.3.1 as two panels: the same body under T_2T_1 and under T_1T_2 ends in different
+// poses (the panels' final v_f differ, and so do their pixels); titles sit above the panels.
+TEST_F(SceneCli, PanelsShowNonCommutativity) {
+  std::ofstream(folder_ / "panels.json") << R"({
+    "image": {"size": [640, 300]},
+    "panels": [
+      {"rotation": [{"axis": [1, 0, 0], "angle": 90}, {"axis": [0, 0, 1], "angle": 90}],
+       "vector": [1, -1, 1], "title": "T_2T_1"},
+      {"rotation": [{"axis": [0, 0, 1], "angle": 90}, {"axis": [1, 0, 0], "angle": 90}],
+       "vector": [1, -1, 1], "title": "T_1T_2"}
+    ],
+    "layout": {"columns": 2, "spacing": 10}
+  })";
+  const ProcessResult run = rotvizIn(
+      folder_, {"render", "--scene", "panels.json", "-o", "p.png", "--manifest", "p.json"});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const json m = json::parse(readFile(folder_ / "p.json"));
+  ASSERT_EQ(m["panels"].size(), 2u);
+  const json& a = m["panels"][0];
+  const json& b = m["panels"][1];
+  // Even spacing: 10 px around and between two cells of (640 - 30) / 2 = 305 px.
+  EXPECT_EQ(a["box"][0], 10);
+  EXPECT_EQ(b["box"][0], 325);
+  EXPECT_EQ(a["box"][2], 305);
+  EXPECT_EQ(b["box"][2], 305);
+  EXPECT_GT(a["box"][1].get<double>(), 10.0);  // below the title band
+  // T_2T_1 v_i ≠ T_1T_2 v_i: the two panels' final vectors differ.
+  const auto tip = [](const json& panel) {
+    return Eigen::Vector3d(panel["anchors"]["vf_tip"]["world"][0].get<double>(),
+                           panel["anchors"]["vf_tip"]["world"][1].get<double>(),
+                           panel["anchors"]["vf_tip"]["world"][2].get<double>());
+  };
+  EXPECT_GT((tip(a) - tip(b)).norm(), 0.5);
+  // The second panel's anchors are in the whole image's pixels, inside its box.
+  const double x = b["anchors"]["vf_tip"]["pixel"][0].get<double>();
+  EXPECT_GT(x, 325.0);
+  EXPECT_LT(x, 630.0);
+  std::ofstream(folder_ / "tight.json")
+      << R"({"image": {"size": [100, 100]}, "panels": [{}, {}, {}, {}]})";
+  const ProcessResult tight = rotvizIn(folder_, {"render", "--scene", "tight.json", "-o", "t.png"});
+  EXPECT_EQ(tight.exitCode, 2);
+  EXPECT_NE(tight.err.find("do not fit"), std::string::npos) << tight.err;
+  EXPECT_FALSE(fs::exists(folder_ / "t.png"));
 }
 
 }  // namespace

@@ -97,6 +97,10 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
   ~Renderer();
 
+  // One line of text (label markup) centred in a width×height image: a panel's title.
+  Result<image::Image> renderText(const std::string& text, int width, int height, double fontPx,
+                                  const Color& color, const Color& background);
+
   // One figure, framed on its own.
   Result<RenderedImage> render(const Figure& figure, const RenderOptions& options);
 

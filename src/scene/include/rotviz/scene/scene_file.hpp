@@ -74,6 +74,13 @@ struct SceneFile {
     std::optional<Theme> theme;
     std::optional<double> fontScale;
   } style;
+  // A multi-panel figure: panels side by side or in a grid, each with its own rotation,
+  // objects, camera and title; image and style are the whole figure's.
+  std::vector<SceneFile> panels;
+  std::string title;        // a panel's
+  int columns = 0;          // layout.columns; 0: all panels in one row
+  double spacingPx = 16.0;  // layout.spacing, between panels and around them
+
   struct Animation {
     std::optional<int> frames;
     std::optional<double> fps;
