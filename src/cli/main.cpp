@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "animate_command.hpp"
+#include "batch_command.hpp"
 #include "diff_command.hpp"
 #include "render_command.hpp"
 #include "solve_command.hpp"
@@ -54,6 +55,7 @@ int run(int argc, char** argv) {
   commands.push_back(rotviz::cli::addSolveCommand(app));
   commands.push_back(rotviz::cli::addRenderCommand(app));
   commands.push_back(rotviz::cli::addAnimateCommand(app));
+  commands.push_back(rotviz::cli::addBatchCommand(app));
   commands.push_back(rotviz::cli::addDiffCommand(app));
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
@@ -61,8 +63,9 @@ int run(int argc, char** argv) {
       known = known || sub->get_name() == argv[1];
     }
     if (!known) {
-      std::cerr << "rotviz: unknown command \"" << argv[1]
-                << "\" (expected solve, render, animate or diff; rotviz --help lists them)\n";
+      std::cerr
+          << "rotviz: unknown command \"" << argv[1]
+          << "\" (expected solve, render, animate, batch or diff; rotviz --help lists them)\n";
       return 2;
     }
   }
@@ -93,7 +96,8 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && (std::strcmp(argv[1], "render") == 0 || std::strcmp(argv[1], "animate") == 0)) {
+  if (argc > 1 && (std::strcmp(argv[1], "render") == 0 || std::strcmp(argv[1], "animate") == 0 ||
+                   std::strcmp(argv[1], "batch") == 0)) {
     reexecWithHugePages(argv);
   }
   // Libraries report bad input as results; an exception here is a failure (out of memory, a

@@ -169,7 +169,6 @@ int runRender(const RenderFlags& flags) {
         " ms";
     lap = now;
   };
-  const Figure figure = sceneFigure(in);
   Result<std::unique_ptr<render::GlContext>> context = render::createContext();
   stage("context");
   if (!context) {
@@ -185,43 +184,19 @@ int runRender(const RenderFlags& flags) {
     return fail(renderer.error().message);
   }
   stage("shaders");
-  if (in.scene && !in.scene->panels.empty()) {
-    std::string manifest;
-    Result<image::Image> panels = renderPanels(in, **renderer, &manifest, flags.output);
-    if (!panels) {
-      return fail(panels.error().message);
-    }
-    image::Image composed = std::move(panels).value();
-    composed.text = stackFingerprint(**context, in, "panels");
-    if (const image::Status status = image::writePng(composed, flags.output, in.compression);
-        !status) {
-      return fail("-o: " + status.error);
-    }
-    if (!in.manifest.empty()) {
-      if (const image::Status status =
-              image::writeFileAtomically(in.manifest, manifest.data(), manifest.size());
-          !status) {
-        return fail("--manifest: " + status.error);
-      }
-    }
-    return 0;
-  }
-  Result<render::RenderedImage> rendered = (*renderer)->render(figure, in.render);
-  if (!rendered) {
-    return fail(rendered.error().message);
+  std::string manifest;
+  Result<image::Image> image = renderScene(in, **renderer, **context, flags.output, &manifest);
+  if (!image) {
+    return fail(image.error().message);
   }
   stage("render");
-  render::RenderedImage result = std::move(rendered).value();
-  result.image.text = stackFingerprint(**context, in);
-  if (const image::Status status = image::writePng(result.image, flags.output, in.compression);
-      !status) {
+  if (const image::Status status = image::writePng(*image, flags.output, in.compression); !status) {
     return fail("-o: " + status.error);
   }
   stage("png");
   if (!in.manifest.empty()) {
-    const std::string json = manifestJson(result, flags.output);
     if (const image::Status status =
-            image::writeFileAtomically(in.manifest, json.data(), json.size());
+            image::writeFileAtomically(in.manifest, manifest.data(), manifest.size());
         !status) {
       return fail("--manifest: " + status.error);
     }
@@ -234,6 +209,30 @@ int runRender(const RenderFlags& flags) {
 }
 
 }  // namespace
+
+Result<image::Image> renderScene(const FigureFlags::Resolved& in, render::Renderer& renderer,
+                                 const render::GlContext& context, const std::string& file,
+                                 std::string* manifest) {
+  if (in.scene && !in.scene->panels.empty()) {
+    Result<image::Image> panels = renderPanels(in, renderer, manifest, file);
+    if (!panels) {
+      return panels.error();
+    }
+    image::Image composed = std::move(panels).value();
+    composed.text = stackFingerprint(context, in, "panels");
+    return composed;
+  }
+  Result<render::RenderedImage> rendered = renderer.render(sceneFigure(in), in.render);
+  if (!rendered) {
+    return rendered.error();
+  }
+  if (manifest != nullptr) {
+    *manifest = manifestJson(*rendered, file);
+  }
+  image::Image out = std::move(rendered->image);
+  out.text = stackFingerprint(context, in);
+  return out;
+}
 
 std::function<int()> addRenderCommand(CLI::App& app) {
   auto flags = std::make_shared<RenderFlags>();

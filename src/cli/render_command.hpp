@@ -3,9 +3,18 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+
+#include "figure_flags.hpp"
 
 namespace rotviz::cli {
 
 std::function<int()> addRenderCommand(CLI::App& app);
+
+// The still of a resolved scene (its panels, if it has them) with its PNG fingerprint, and the
+// manifest's JSON for `file` when `manifest` is given. Used by render and batch.
+Result<image::Image> renderScene(const FigureFlags::Resolved& in, render::Renderer& renderer,
+                                 const render::GlContext& context, const std::string& file,
+                                 std::string* manifest);
 
 }  // namespace rotviz::cli

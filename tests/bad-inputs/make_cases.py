@@ -87,6 +87,10 @@ cases = [
  ("scene: binary garbage", ["render","--scene","scene-binary.json","-o","out.png"], "scene-binary.json"),
  ("scene: a folder", ["render","--scene","a-folder","-o","out.png"], "a-folder"),
  ("render: unknown theme", ["render","--theme","neon","-o","out.png"], "--theme"),
+ # batch
+ ("batch: missing list", ["batch","missing.jsonl"], "missing.jsonl"),
+ ("batch: empty folder", ["batch","a-folder"], "a-folder"),
+ ("batch: out-dir missing", ["batch","--out-dir","missing","a-folder"], "--out-dir"),
  # diff and PNGs
  ("diff: missing file", ["diff","missing.png","ok.png"], "missing.png"),
  ("diff: truncated PNG", ["diff","truncated.png","ok.png"], "truncated.png"),

@@ -132,4 +132,34 @@ TEST_F(SceneCli, PanelsShowNonCommutativity) {
   EXPECT_FALSE(fs::exists(folder_ / "t.png"));
 }
 
+// rotviz batch: every good entry rendered (the same bytes as rotviz render of that scene), a bad
+// one reported with its line while the others still render, exit 2; a folder of scenes too.
+TEST_F(SceneCli, BatchRendersEveryGoodEntry) {
+  std::ofstream(folder_ / "list.jsonl")
+      << R"({"scene": "fig.json", "output": "one.png"})"
+         "\n"
+      << R"({"scene": {"image": {"background": "blu"}}, "output": "bad.png"})"
+         "\n"
+      << "\n"
+      << R"({"scene": {"rotation": "axis=0,0,1;angle=30", "image": {"size": "120x90"}}, "output": "two.png"})"
+      << "\n";
+  const ProcessResult run = rotvizIn(folder_, {"batch", "list.jsonl"});
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_NE(run.err.find("list.jsonl:2: scene: image.background"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("2 of 3 figures rendered"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(folder_ / "bad.png"));
+  ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "fig.json", "-o", "ref.png"}).exitCode, 0);
+  EXPECT_EQ(readFile(folder_ / "one.png"), readFile(folder_ / "ref.png"));
+  EXPECT_TRUE(fs::exists(folder_ / "two.png"));
+  fs::create_directories(folder_ / "scenes");
+  fs::copy_file(folder_ / "fig.json", folder_ / "scenes" / "a.json");
+  std::ofstream(folder_ / "scenes" / "b.json")
+      << R"({"style": {"theme": "dark"}, "image": {"size": [100, 80]}})";
+  const ProcessResult folder = rotvizIn(folder_, {"batch", "scenes", "--quiet"});
+  EXPECT_EQ(folder.exitCode, 0) << folder.err;
+  EXPECT_TRUE(folder.err.empty()) << folder.err;
+  EXPECT_EQ(readFile(folder_ / "scenes" / "a.png"), readFile(folder_ / "ref.png"));
+  EXPECT_TRUE(fs::exists(folder_ / "scenes" / "b.png"));
+}
+
 }  // namespace
