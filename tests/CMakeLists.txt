@@ -99,3 +99,28 @@ if(NOT ROTVIZ_SANITIZE)
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(install.example_project PROPERTIES LABELS gl-install TIMEOUT 300)
 endif()
+
+# The gallery (examples/gallery/): every scene rendered at 480x360 — an animation's middle
+# frame — and compared with its golden through rotviz_add_image_test, at the renderer goldens'
+# tolerance (0.25% = 432 pixels).
+file(GLOB gallery_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/gallery/*.json)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output/gallery)
+foreach(scene IN LISTS gallery_scenes)
+  get_filename_component(name ${scene} NAME_WE)
+  if(name MATCHES "^animation_")
+    rotviz_add_image_test(NAME gallery.${name}
+                          COMMAND rotviz::rotviz animate --scene ${scene} --size 480x360
+                                  --range 15:16 --quiet -o ${name}_%d.png
+                          OUTPUT output/gallery/${name}_15.png GOLDEN golden/gallery/${name}.png
+                          MAX_DIFF_PIXELS 432
+                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output/gallery)
+  else()
+    rotviz_add_image_test(NAME gallery.${name}
+                          COMMAND rotviz::rotviz render --scene ${scene} --size 480x360
+                                  -o ${name}.png
+                          OUTPUT output/gallery/${name}.png GOLDEN golden/gallery/${name}.png
+                          MAX_DIFF_PIXELS 432
+                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output/gallery)
+  endif()
+  set_tests_properties(gallery.${name} PROPERTIES LABELS gl-golden)
+endforeach()

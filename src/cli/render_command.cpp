@@ -213,6 +213,17 @@ int runRender(const RenderFlags& flags) {
 Result<image::Image> renderScene(const FigureFlags::Resolved& in, render::Renderer& renderer,
                                  const render::GlContext& context, const std::string& file,
                                  std::string* manifest) {
+  if (in.scene && in.scene->panels.empty() && !in.scene->title.empty()) {
+    // A titled figure is a figure of one panel, filling the image.
+    FigureFlags::Resolved single = in;
+    SceneFile& scene = *single.scene;
+    SceneFile panel = scene;
+    panel.title = scene.title;
+    scene.panels = {panel};
+    scene.columns = 1;
+    scene.spacingPx = 0.0;
+    return renderScene(single, renderer, context, file, manifest);
+  }
   if (in.scene && !in.scene->panels.empty()) {
     Result<image::Image> panels = renderPanels(in, renderer, manifest, file);
     if (!panels) {

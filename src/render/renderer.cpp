@@ -904,7 +904,17 @@ Result<image::Image> Renderer::renderText(const std::string& text, int width, in
   if (!atlas) {
     return atlas.error();
   }
-  const LaidOutLabel layout = atlas->layout(text);
+  LaidOutLabel layout = atlas->layout(text);
+  // Too wide for the image: set smaller, to fit within 94% of the width.
+  const double textWidth = layout.right - layout.left;
+  if (textWidth > 0.94 * width) {
+    const double fitted = fontPx * 0.94 * width / textWidth;
+    atlas = TextAtlas::build({text}, static_cast<float>(fitted));
+    if (!atlas) {
+      return atlas.error();
+    }
+    layout = atlas->layout(text);
+  }
   const int msaa = std::min(4, s.context.maxSamples());
   s.ensureFramebuffers(width, height, msaa);
   gl::BindFramebuffer(GL_FRAMEBUFFER, s.msaa.id());

@@ -36,9 +36,9 @@ constexpr float kSuperscriptRise = 0.42f;  // of the main size, above the baseli
 
 std::uint32_t commandCodepoint(const std::string& name) {
   static const std::map<std::string, std::uint32_t> commands = {
-      {"theta", 0x3B8}, {"sigma", 0x3C3}, {"lambda", 0x3BB}, {"pi", 0x3C0},    {"alpha", 0x3B1},
-      {"beta", 0x3B2},  {"gamma", 0x3B3}, {"phi", 0x3C6},    {"psi", 0x3C8},   {"omega", 0x3C9},
-      {"deg", 0xB0},    {"cdot", 0xB7},   {"times", 0xD7},   {"minus", 0x2212}};
+      {"theta", 0x3B8}, {"sigma", 0x3C3}, {"lambda", 0x3BB}, {"pi", 0x3C0},     {"alpha", 0x3B1},
+      {"beta", 0x3B2},  {"gamma", 0x3B3}, {"phi", 0x3C6},    {"psi", 0x3C8},    {"omega", 0x3C9},
+      {"deg", 0xB0},    {"cdot", 0xB7},   {"times", 0xD7},   {"minus", 0x2212}, {"sqrt", 0x221A}};
   const auto it = commands.find(name);
   return it == commands.end() ? 0 : it->second;
 }

@@ -170,9 +170,9 @@ Result<Color> colour(const Reader& r, const Node& node, bool transparent) {
   return c;
 }
 
-const std::vector<std::string> kTopKeys = {"rotation", "vector",    "mesh",   "labels",
-                                           "figure",   "objects",   "image",  "camera",
-                                           "style",    "animation", "panels", "layout"};
+const std::vector<std::string> kTopKeys = {"rotation", "vector", "mesh",   "labels", "figure",
+                                           "objects",  "image",  "camera", "style",  "animation",
+                                           "panels",   "layout", "title"};
 // A panel takes what a figure takes, but the image, the animation and panels of its own.
 const std::vector<std::string> kPanelKeys = {"rotation", "vector", "mesh",  "labels", "figure",
                                              "objects",  "camera", "style", "title"};
