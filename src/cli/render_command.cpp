@@ -104,7 +104,8 @@ Result<image::Image> renderPanels(const FigureFlags::Resolved& in, render::Rende
       return Error{where + rendered.error().message};
     }
     const int x0 = static_cast<int>(spacing + (i % columns) * (cellW + spacing));
-    const int y0 = static_cast<int>(spacing + (i / columns) * (cellH + spacing));
+    const int row = i / columns;
+    const int y0 = static_cast<int>(spacing + row * (cellH + spacing));
     paste(rendered->image, x0, y0 + titleH);
     if (!panel.title.empty()) {
       Result<image::Image> title =
@@ -240,9 +241,9 @@ Result<image::Image> renderScene(const FigureFlags::Resolved& in, render::Render
   if (manifest != nullptr) {
     *manifest = manifestJson(*rendered, file);
   }
-  image::Image out = std::move(rendered->image);
-  out.text = stackFingerprint(context, in);
-  return out;
+  render::RenderedImage result = std::move(rendered).value();
+  result.image.text = stackFingerprint(context, in);
+  return std::move(result.image);
 }
 
 std::function<int()> addRenderCommand(CLI::App& app) {

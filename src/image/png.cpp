@@ -114,6 +114,43 @@ std::vector<std::pair<std::string, std::string>> textChunks(const std::vector<st
   return text;
 }
 
+// Copies the PNG without its zero-length IDAT chunks into `out`; false (and nothing copied)
+// when it has none. Chunks are assumed well-formed up to the end (checkChunks says whether).
+bool withoutEmptyIdat(const std::vector<std::uint8_t>& png, std::vector<std::uint8_t>& out) {
+  bool found = false;
+  for (std::size_t at = 8; at + 12 <= png.size();) {
+    const std::uint32_t length = bigEndian32(png.data() + at);
+    if (length > png.size() - at - 12) {
+      break;
+    }
+    found = found ||
+            (length == 0 && std::equal(png.begin() + static_cast<std::ptrdiff_t>(at) + 4,
+                                       png.begin() + static_cast<std::ptrdiff_t>(at) + 8, "IDAT"));
+    at += 12 + length;
+  }
+  if (!found || png.size() < 8) {
+    return false;
+  }
+  out.assign(png.begin(), png.begin() + 8);
+  std::size_t at = 8;
+  for (; at + 12 <= png.size();) {
+    const std::uint32_t length = bigEndian32(png.data() + at);
+    if (length > png.size() - at - 12) {
+      break;
+    }
+    const bool emptyIdat =
+        length == 0 && std::equal(png.begin() + static_cast<std::ptrdiff_t>(at) + 4,
+                                  png.begin() + static_cast<std::ptrdiff_t>(at) + 8, "IDAT");
+    if (!emptyIdat) {
+      out.insert(out.end(), png.begin() + static_cast<std::ptrdiff_t>(at),
+                 png.begin() + static_cast<std::ptrdiff_t>(at + 12 + length));
+    }
+    at += 12 + length;
+  }
+  out.insert(out.end(), png.begin() + static_cast<std::ptrdiff_t>(at), png.end());
+  return true;
+}
+
 // Walks the chunks and checks each one's CRC-32 (stb_image does not): a corrupt file is refused
 // rather than decoded into wrong pixels. Empty when sound.
 std::string checkChunks(const std::vector<std::uint8_t>& png) {
@@ -245,8 +282,12 @@ Status readPng(const std::string& path, Image* out, long long maxPixels) {
   return decodePng(bytes, path, out, maxPixels);
 }
 
-Status decodePng(const std::vector<std::uint8_t>& bytes, const std::string& path, Image* out,
+Status decodePng(const std::vector<std::uint8_t>& input, const std::string& path, Image* out,
                  long long maxPixels) {
+  // Empty IDAT chunks are legal, but stb_image copies a first empty one to a null buffer
+  // (undefined behaviour, found by fuzz/png_fuzz): leave them out, they hold no data.
+  std::vector<std::uint8_t> stripped;
+  const std::vector<std::uint8_t>& bytes = withoutEmptyIdat(input, stripped) ? stripped : input;
   if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {
     return Status{path + ": too large for a PNG rotviz reads"};
   }

@@ -112,6 +112,25 @@ TEST(PngFilters, ConcurrentEncodesDoNotInterfere) {
   }
 }
 
+// fuzz/png_fuzz found stb_image copying a first, empty IDAT chunk to a null buffer (undefined
+// behaviour): empty IDAT chunks are left out before decoding, and the pixels come out right.
+TEST(PngFuzzRegressions, EmptyIdatChunkDecodes) {
+  const Image image = testImage(9, 7);
+  std::vector<std::uint8_t> png = encodePng(image, PngCompression::Default);
+  // Before the first IDAT: length 0, "IDAT", the CRC of "IDAT".
+  const std::uint8_t emptyIdat[12] = {0, 0, 0, 0, 'I', 'D', 'A', 'T', 0x35, 0xAF, 0x06, 0x1E};
+  std::size_t at = 8;
+  while (std::string(png.begin() + static_cast<std::ptrdiff_t>(at) + 4,
+                     png.begin() + static_cast<std::ptrdiff_t>(at) + 8) != "IDAT") {
+    at += 12 + ((png[at] << 24) | (png[at + 1] << 16) | (png[at + 2] << 8) | png[at + 3]);
+  }
+  png.insert(png.begin() + static_cast<std::ptrdiff_t>(at), emptyIdat, emptyIdat + 12);
+  Image back;
+  const Status status = decodePng(png, "empty-idat.png", &back);
+  ASSERT_TRUE(status.ok()) << status.error;
+  EXPECT_EQ(back.rgba, image.rgba);
+}
+
 TEST_F(PngTest, WritesAtomicallyAndLeavesNoTemporary) {
   const std::string path = (folder_ / "a.png").string();
   ASSERT_TRUE(writePng(testImage(20, 10), path).ok());
