@@ -21,6 +21,7 @@ targets=("$@")
 [ "${#targets[@]}" -gt 0 ] || targets=(rotation_spec scene png mesh)
 cmake --build build/fuzz --target "${targets[@]/%/_fuzz}" >/dev/null
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1"
+export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan-fuzz.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 for target in "${targets[@]}"; do
   exe="build/fuzz/fuzz/${target}_fuzz"

@@ -79,7 +79,7 @@ Result<std::vector<Entry>> readEntries(const BatchFlags& flags) {
     nlohmann::json value;
     try {
       value = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::parse_error&) {
+    } catch (const nlohmann::json::exception&) {
       entry.scene = Error{where + ": not a JSON object"};
       entries.push_back(std::move(entry));
       continue;

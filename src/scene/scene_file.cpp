@@ -760,6 +760,12 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
     what = colon == std::string::npos ? what : what.substr(colon + 2);
     return Error{name + ": line " + std::to_string(line) + ", column " + std::to_string(column) +
                  ": not valid JSON: " + what};
+  } catch (const json::exception& e) {
+    // A number beyond the range of double (found by fuzz/scene_fuzz), and the like.
+    std::string what = e.what();
+    const std::size_t bracket = what.find("] ");
+    what = bracket == std::string::npos ? what : what.substr(bracket + 2);
+    return Error{name + ": not valid JSON: " + what};
   }
   if (tooDeep) {
     return Error{name + ": nested more than " + std::to_string(kMaxSceneDepth) +

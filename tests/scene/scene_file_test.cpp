@@ -95,6 +95,14 @@ TEST(SceneFile, ErrorsNameFilePathAndExpectation) {
             std::string::npos);
 }
 
+// fuzz/scene_fuzz found that a number beyond the range of double made the JSON parser throw an
+// exception other than a parse error, which went uncaught.
+TEST(SceneFuzzRegressions, HugeNumberIsAnError) {
+  const std::string message = errorOf("3333333e33888");
+  EXPECT_NE(message.find("fig.json: not valid JSON"), std::string::npos) << message;
+  EXPECT_NE(errorOf(R"({"camera": {"fov": 1e999}})").find("fig.json"), std::string::npos);
+}
+
 TEST(SceneFile, Limits) {
   std::string deep;
   for (int i = 0; i < kMaxSceneDepth + 2; ++i) {
