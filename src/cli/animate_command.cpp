@@ -15,6 +15,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <numbers>
 #include <string>
 #include <thread>
 #include <vector>
@@ -444,7 +445,15 @@ int runAnimate(const AnimateFlags& flags) {
   const auto figureAt = [&](int k) { return sceneFrame(in, timeline.parameter(k)); };
   const auto cameraAt = [&](int k) {
     render::Camera camera = in.render.camera;
-    camera.azimuthDeg += values.orbitDeg * timeline.progress(k);
+    const double orbit = values.orbitDeg * timeline.progress(k);
+    camera.azimuthDeg += orbit;
+    if (camera.eye) {
+      // An explicit camera orbits about the vertical through its target.
+      const Eigen::Vector3d offset = *camera.eye - camera.target;
+      camera.eye =
+          camera.target +
+          Eigen::AngleAxisd(orbit * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()) * offset;
+    }
     return camera;
   };
 

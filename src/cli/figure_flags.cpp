@@ -204,6 +204,13 @@ Result<FigureFlags::Resolved> FigureFlags::resolve(const SceneFile* preloaded) c
   options.camera.orthographic =
       given(orthoOption_) ? ortho_ : file.camera.orthographic.value_or(false);
   options.margin = file.camera.margin.value_or(options.margin);
+  if (file.camera.eye && viewOption_->count() == 0) {
+    options.camera.eye = file.camera.eye;
+    options.camera.target = file.camera.target.value_or(Eigen::Vector3d::Zero());
+    options.camera.up = file.camera.up.value_or(Eigen::Vector3d::UnitZ());
+  }
+  out.lineWidth = file.style.lineWidth.value_or(1.0);
+  options.outlinePx *= out.lineWidth;
   options.camera.fovYDeg = file.camera.fovDeg.value_or(options.camera.fovYDeg);
   const double fontScale =
       given(fontScaleOption_) ? fontScale_ : file.style.fontScale.value_or(fontScale_);
@@ -272,6 +279,23 @@ double figureUnit(const FigureFlags::Resolved& in) {
 
 }  // namespace
 
+namespace {
+
+// Every line's thickness times style.line_width.
+void scaleLines(Figure& figure, double factor) {
+  if (factor == 1.0) {
+    return;
+  }
+  for (Arrow& a : figure.arrows) {
+    a.shaftRadius *= factor;
+  }
+  for (Arc& a : figure.arcs) {
+    a.tubeRadius *= factor;
+  }
+}
+
+}  // namespace
+
 Figure sceneFigure(const FigureFlags::Resolved& in) {
   const bool rotationFigure = !in.scene || in.scene->rotationFigure;
   Figure figure =
@@ -280,6 +304,7 @@ Figure sceneFigure(const FigureFlags::Resolved& in) {
     addSceneObjects(figure, in.scene->objects, in.rotation.composition.result.matrix(), in.figure,
                     figureUnit(in), false);
   }
+  scaleLines(figure, in.lineWidth);
   return figure;
 }
 
@@ -291,6 +316,7 @@ Figure sceneFrame(const FigureFlags::Resolved& in, double t) {
     addSceneObjects(figure, in.scene->objects, poseAt(in.rotation.composition, t).matrix, in.figure,
                     figureUnit(in), true);
   }
+  scaleLines(figure, in.lineWidth);
   return figure;
 }
 
@@ -385,8 +411,14 @@ std::string resolvedSceneJson(const FigureFlags::Resolved& in,
                                                                : "default");
   json.endObject();
   json.key("camera").beginObject();
-  json.key("view").vector(
-      Eigen::Vector2d(in.render.camera.azimuthDeg, in.render.camera.elevationDeg));
+  if (in.render.camera.eye) {
+    json.key("eye").vector(*in.render.camera.eye);
+    json.key("target").vector(in.render.camera.target);
+    json.key("up").vector(in.render.camera.up);
+  } else {
+    json.key("view").vector(
+        Eigen::Vector2d(in.render.camera.azimuthDeg, in.render.camera.elevationDeg));
+  }
   json.key("projection").string(in.render.camera.orthographic ? "orthographic" : "perspective");
   json.key("margin").number(in.render.margin);
   json.key("fov").number(in.render.camera.fovYDeg);
@@ -394,6 +426,7 @@ std::string resolvedSceneJson(const FigureFlags::Resolved& in,
   json.key("style").beginObject();
   json.key("theme").string(themeName(in.figure.theme));
   json.key("font_scale").number(in.render.fontScale);
+  json.key("line_width").number(in.lineWidth);
   json.endObject();
   json.key("animation").beginObject();
   json.key("frames").integer(animation.frames.value_or(60));

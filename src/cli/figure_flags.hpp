@@ -31,6 +31,7 @@ class FigureFlags {
     std::string manifest;            // empty: none
     std::optional<SceneFile> scene;  // --scene, validated
     std::string backgroundText;      // as given, for --print-scene
+    double lineWidth = 1.0;          // style.line_width
   };
   // Every value checked; the error names the flag.
   // `preloaded` stands for --scene (a panel of a scene, an entry of a batch).

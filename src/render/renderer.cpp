@@ -758,7 +758,31 @@ double labelPixels(const RenderOptions& options) {
 
 bool sameCamera(const Camera& a, const Camera& b) {
   return a.azimuthDeg == b.azimuthDeg && a.elevationDeg == b.elevationDeg &&
-         a.orthographic == b.orthographic && a.fovYDeg == b.fovYDeg;
+         a.orthographic == b.orthographic && a.fovYDeg == b.fovYDeg && a.eye == b.eye &&
+         a.target == b.target && a.up == b.up;
+}
+
+// The framing of an explicit camera (eye, target, up): as given, only the depth range taken
+// from the figure.
+Framing explicitFraming(const Scene3d& scene, const RenderOptions& options, const Camera& camera) {
+  const double aspect = static_cast<double>(options.width) / options.height;
+  Framing f;
+  f.view = lookAt(*camera.eye, camera.target, camera.up);
+  const double distance = (*camera.eye - camera.target).norm();
+  double nearest = INFINITY;
+  double farthest = 0.0;
+  for (const Eigen::Vector3d& p : scene.points) {
+    const double depth = -(f.view * p.homogeneous()).z();
+    nearest = std::min(nearest, depth);
+    farthest = std::max(farthest, depth);
+  }
+  const double near = std::max(1e-3 * distance, nearest > 0.0 ? 0.5 * nearest : 1e-3 * distance);
+  const double far = std::max(farthest * 1.5, near * 2.0) + scene.radius;
+  const double fovY = camera.fovYDeg * kPi / 180.0;
+  const double halfHeight = distance * std::tan(0.5 * fovY);
+  f.projection = camera.orthographic ? orthographic(halfHeight * aspect, halfHeight, near, far)
+                                     : perspective(fovY, aspect, near, far);
+  return f;
 }
 
 }  // namespace
@@ -867,7 +891,14 @@ Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(i
   }
   if (fixed) {
     plan.framings.push_back(
-        framingFor(fitCamera(scene, options, first, fontPx), scene, options, first));
+        first.eye ? explicitFraming(scene, options, first)
+                  : framingFor(fitCamera(scene, options, first, fontPx), scene, options, first));
+    return plan;
+  }
+  if (first.eye) {
+    for (int k = 0; k < frameCount; ++k) {
+      plan.framings.push_back(explicitFraming(scene, options, cameraAt(k)));
+    }
     return plan;
   }
   std::vector<CameraFit> fits;

@@ -184,8 +184,9 @@ const std::vector<std::string> kRotationKeys = {"axis", "angle", "sigma",       
                                                 "from", "to",    "half_turn_axis", "matrix",
                                                 "quat", "euler"};
 const std::vector<std::string> kImageKeys = {"size", "samples", "background", "compression"};
-const std::vector<std::string> kCameraKeys = {"view", "projection", "margin", "fov"};
-const std::vector<std::string> kStyleKeys = {"theme", "font_scale"};
+const std::vector<std::string> kCameraKeys = {"view", "projection", "margin", "fov",
+                                              "eye",  "target",     "up"};
+const std::vector<std::string> kStyleKeys = {"theme", "font_scale", "line_width"};
 const std::vector<std::string> kAnimationKeys = {"frames", "fps",  "hold_start", "hold_end",
                                                  "easing", "loop", "orbit"};
 
@@ -638,6 +639,35 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       }
       scene.camera.margin = *v;
     }
+    for (const auto& [key, field] :
+         {std::pair<const char*, std::optional<Eigen::Vector3d>*>{"eye", &scene.camera.eye},
+          {"target", &scene.camera.target},
+          {"up", &scene.camera.up}}) {
+      if (has(camera, key)) {
+        Result<Eigen::Vector3d> v = r.vector3(Reader::child(camera, key));
+        if (!v) {
+          return v.error();
+        }
+        *field = *v;
+      }
+    }
+    if ((scene.camera.target || scene.camera.up) && !scene.camera.eye) {
+      return r.error(camera, "target and up go with eye (an explicit camera)");
+    }
+    if (scene.camera.eye) {
+      const Eigen::Vector3d target = scene.camera.target.value_or(Eigen::Vector3d::Zero());
+      const Eigen::Vector3d up = scene.camera.up.value_or(Eigen::Vector3d::UnitZ());
+      const Eigen::Vector3d look = target - *scene.camera.eye;
+      if (look.norm() == 0.0) {
+        return r.error(Reader::child(camera, "eye"), "the eye is at the target");
+      }
+      if (look.normalized().cross(up).norm() < 1e-6) {
+        return r.error(camera, "up is along the line of sight");
+      }
+      if (has(camera, "view")) {
+        return r.error(Reader::child(camera, "view"), "conflicts with eye: give one of them");
+      }
+    }
     if (has(camera, "fov")) {
       Result<double> v = r.numberIn(Reader::child(camera, "fov"), 5.0, 120.0);
       if (!v) {
@@ -659,6 +689,13 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
         return r.expected(node, "\"document\", \"dark\" or \"print\"");
       }
       scene.style.theme = *theme;
+    }
+    if (has(style, "line_width")) {
+      Result<double> v = r.numberIn(Reader::child(style, "line_width"), 0.1, 10.0);
+      if (!v) {
+        return v.error();
+      }
+      scene.style.lineWidth = *v;
     }
     if (has(style, "font_scale")) {
       Result<double> v = r.numberIn(Reader::child(style, "font_scale"), 0.05, 10.0);

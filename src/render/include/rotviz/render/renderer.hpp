@@ -34,7 +34,12 @@ struct Camera {
   double azimuthDeg = -120.0;  // about z, from +x towards +y
   double elevationDeg = 25.0;  // above the x–y plane
   bool orthographic = false;
-  double fovYDeg = 28.0;  // perspective only
+  double fovYDeg = 28.0;  // perspective; orthographic with `eye`: the view's extent at target
+  // An explicit camera instead of azimuth and elevation: it looks from `eye` at `target` with
+  // `up` up, and the framing is not fitted to the figure.
+  std::optional<Eigen::Vector3d> eye;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
 };
 
 struct RenderOptions {

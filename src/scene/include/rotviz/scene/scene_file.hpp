@@ -67,12 +67,16 @@ struct SceneFile {
     std::optional<double> azimuthDeg;
     std::optional<double> elevationDeg;
     std::optional<bool> orthographic;
-    std::optional<double> margin;  // of the half-extent, each side
-    std::optional<double> fovDeg;  // perspective
+    std::optional<double> margin;        // of the half-extent, each side
+    std::optional<double> fovDeg;        // perspective
+    std::optional<Eigen::Vector3d> eye;  // an explicit camera, with target and up
+    std::optional<Eigen::Vector3d> target;
+    std::optional<Eigen::Vector3d> up;
   } camera;
   struct Style {
     std::optional<Theme> theme;
     std::optional<double> fontScale;
+    std::optional<double> lineWidth;  // a factor on every line's thickness
   } style;
   // A multi-panel figure: panels side by side or in a grid, each with its own rotation,
   // objects, camera and title; image and style are the whole figure's.
