@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -160,6 +161,31 @@ TEST_F(SceneCli, BatchRendersEveryGoodEntry) {
   EXPECT_TRUE(folder.err.empty()) << folder.err;
   EXPECT_EQ(readFile(folder_ / "scenes" / "a.png"), readFile(folder_ / "ref.png"));
   EXPECT_TRUE(fs::exists(folder_ / "scenes" / "b.png"));
+}
+
+// An explicit camera is used as given: the manifest's view matrix takes the eye to the origin
+// and the target onto the view axis (−z).
+TEST_F(SceneCli, ExplicitCameraIsUsedAsGiven) {
+  std::ofstream(folder_ / "eye.json")
+      << R"({"camera": {"eye": [3, -4, 2], "target": [0, 0, 0.5]}, "image": {"size": [200, 150]}})";
+  const ProcessResult run =
+      rotvizIn(folder_, {"render", "--scene", "eye.json", "-o", "e.png", "--manifest", "e.json"});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const json m = json::parse(readFile(folder_ / "e.json"));
+  const auto apply = [&](const Eigen::Vector3d& p) {
+    Eigen::Vector3d out;
+    for (int r = 0; r < 3; ++r) {
+      out[r] = m["view"][r][3].get<double>();
+      for (int c = 0; c < 3; ++c) {
+        out[r] += m["view"][r][c].get<double>() * p[c];
+      }
+    }
+    return out;
+  };
+  EXPECT_LT(apply(Eigen::Vector3d(3, -4, 2)).norm(), 1e-12);
+  const Eigen::Vector3d target = apply(Eigen::Vector3d(0, 0, 0.5));
+  EXPECT_LT(std::hypot(target.x(), target.y()), 1e-12);
+  EXPECT_LT(target.z(), 0.0);
 }
 
 }  // namespace

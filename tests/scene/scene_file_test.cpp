@@ -63,6 +63,24 @@ TEST(SceneFile, EveryKey) {
   EXPECT_EQ(*scene->animation.orbitDeg, 45.0);
 }
 
+TEST(SceneFile, ExplicitCameraAndLineWidth) {
+  const Result<SceneFile> scene = parse(
+      R"({"camera": {"eye": [3, -4, 2], "target": "0,0,0.5", "up": [0, 0, 1]},
+          "style": {"line_width": 2.5}})");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(*scene->camera.eye, Eigen::Vector3d(3, -4, 2));
+  EXPECT_EQ(*scene->camera.target, Eigen::Vector3d(0, 0, 0.5));
+  EXPECT_EQ(*scene->style.lineWidth, 2.5);
+  EXPECT_EQ(errorOf(R"({"camera": {"target": [0, 0, 0]}})"),
+            "fig.json: camera: target and up go with eye (an explicit camera)");
+  EXPECT_EQ(errorOf(R"({"camera": {"eye": [1, 1, 1], "target": [1, 1, 1]}})"),
+            "fig.json: camera.eye: the eye is at the target");
+  EXPECT_EQ(errorOf(R"({"camera": {"eye": [0, 0, 5], "up": [0, 0, 1]}})"),
+            "fig.json: camera: up is along the line of sight");
+  EXPECT_EQ(errorOf(R"({"camera": {"eye": [3, 3, 3], "view": [0, 10]}})"),
+            "fig.json: camera.view: conflicts with eye: give one of them");
+}
+
 TEST(SceneFile, EmptyObjectMeansDefaults) {
   const Result<SceneFile> scene = parse("{}");
   ASSERT_TRUE(scene.ok());
