@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (preset `fuzz`: clang, ASan + UBSan) and runs them over the seed
 # corpora in tests/fuzz/corpus/. Usage:
-#   scripts/fuzz.sh ci                 each target for a short, fixed number of runs (CI)
+#   scripts/fuzz.sh ci                 each target for a short, fixed number of runs (CI: 20000,
+#                                      400 for mesh)
 #   scripts/fuzz.sh long [TARGET...]   10 million runs or 30 minutes per target, new inputs
 #                                      kept in build/fuzz/work/<target>/
 # A crash leaves its reproducer as build/fuzz/crash-* (or ./crash-*); add it to the corpus and
@@ -27,10 +28,13 @@ for target in "${targets[@]}"; do
   exe="build/fuzz/fuzz/${target}_fuzz"
   seeds="tests/fuzz/corpus/$target"
   if [ "$mode" = ci ]; then
-    # The seeds, then 20000 mutations of them, without writing anything back.
+    # The seeds, then a fixed number of mutations of them, without writing anything back
+    # (mesh: fewer, assimp imports run at ~30 per second under ASan).
+    runs=20000
+    [ "$target" = mesh ] && runs=400
     scratch="$(mktemp -d)"
     cp -r "$seeds"/. "$scratch"/
-    "$exe" -runs=20000 -seed=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+    "$exe" -runs="$runs" -seed=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
            -artifact_prefix=build/fuzz/ "$scratch" 2>&1 | tail -1
     rm -rf "$scratch"
   else
