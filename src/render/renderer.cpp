@@ -252,6 +252,22 @@ struct Renderer::State {
     return it->second.second;
   }
 
+  // A framebuffer with RGBA8 colour and 24-bit depth renderbuffers, `samples` each (0: none).
+  static void colorDepthTarget(Framebuffer& target, Renderbuffer& color, Renderbuffer& depth,
+                               int width, int height, int samples) {
+    target = makeFramebuffer();
+    color = makeRenderbuffer();
+    depth = makeRenderbuffer();
+    gl::BindRenderbuffer(GL_RENDERBUFFER, color.id());
+    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    gl::BindRenderbuffer(GL_RENDERBUFFER, depth.id());
+    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width,
+                                       height);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, target.id());
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.id());
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.id());
+  }
+
   void ensureFramebuffers(int width, int height, int samples) {
     if (width == fboWidth && height == fboHeight && samples == fboSamples) {
       return;
@@ -259,32 +275,8 @@ struct Renderer::State {
     // One sample means none: GL may round a request for 1 up to the smallest MSAA count (4 on
     // llvmpipe), while 0 gives plain single-sampled storage.
     const int storageSamples = samples <= 1 ? 0 : samples;
-    msaa = makeFramebuffer();
-    msaaColor = makeRenderbuffer();
-    msaaDepth = makeRenderbuffer();
-    gl::BindRenderbuffer(GL_RENDERBUFFER, msaaColor.id());
-    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, storageSamples, GL_RGBA8, width, height);
-    gl::BindRenderbuffer(GL_RENDERBUFFER, msaaDepth.id());
-    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, storageSamples, GL_DEPTH_COMPONENT24, width,
-                                       height);
-    gl::BindFramebuffer(GL_FRAMEBUFFER, msaa.id());
-    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                msaaColor.id());
-    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                                msaaDepth.id());
-    staticLayer = makeFramebuffer();
-    staticColor = makeRenderbuffer();
-    staticDepth = makeRenderbuffer();
-    gl::BindRenderbuffer(GL_RENDERBUFFER, staticColor.id());
-    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, storageSamples, GL_RGBA8, width, height);
-    gl::BindRenderbuffer(GL_RENDERBUFFER, staticDepth.id());
-    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, storageSamples, GL_DEPTH_COMPONENT24, width,
-                                       height);
-    gl::BindFramebuffer(GL_FRAMEBUFFER, staticLayer.id());
-    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                staticColor.id());
-    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                                staticDepth.id());
+    colorDepthTarget(msaa, msaaColor, msaaDepth, width, height, storageSamples);
+    colorDepthTarget(staticLayer, staticColor, staticDepth, width, height, storageSamples);
     staticKey.clear();
     resolved = makeFramebuffer();
     resolvedColor = makeRenderbuffer();
