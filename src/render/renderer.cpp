@@ -190,6 +190,26 @@ void setColor(GLint location, const Color& c) {
   gl::Uniform4f(location, c.r, c.g, c.b, c.a);
 }
 
+// Draws a laid-out label with the text program (bound, with its atlas and text buffer): its
+// quads scaled by `scale` from the origin (ox, oy), in `color`.
+void drawGlyphs(const LaidOutLabel& layout, float ox, float oy, float scale, const Color& color,
+                GLint colorLocation) {
+  std::vector<float> vertices;
+  vertices.reserve(layout.quads.size() * 24);
+  for (const GlyphQuad& q : layout.quads) {
+    const float x0 = ox + q.x0 * scale;
+    const float x1 = ox + q.x1 * scale;
+    const float y0 = oy + q.y0 * scale;
+    const float y1 = oy + q.y1 * scale;
+    vertices.insert(vertices.end(), {x0, y0, q.s0, q.t0, x1, y0, q.s1, q.t0, x1, y1, q.s1, q.t1,
+                                     x0, y0, q.s0, q.t0, x1, y1, q.s1, q.t1, x0, y1, q.s0, q.t1});
+  }
+  gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                 vertices.data(), GL_STREAM_DRAW);
+  setColor(colorLocation, color);
+  gl::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / 4));
+}
+
 // One surface to draw.
 struct DrawItem {
   const GpuMesh* mesh;
@@ -972,19 +992,7 @@ Result<image::Image> Renderer::renderText(const std::string& text, int width, in
       std::round(0.5f * (static_cast<float>(width) - (layout.right - layout.left)) - layout.left);
   const float oy =
       std::round(0.5f * (static_cast<float>(height) - (layout.bottom - layout.top)) - layout.top);
-  std::vector<float> vertices;
-  for (const GlyphQuad& q : layout.quads) {
-    const float x0 = ox + q.x0;
-    const float x1 = ox + q.x1;
-    const float y0 = oy + q.y0;
-    const float y1 = oy + q.y1;
-    vertices.insert(vertices.end(), {x0, y0, q.s0, q.t0, x1, y0, q.s1, q.t0, x1, y1, q.s1, q.t1,
-                                     x0, y0, q.s0, q.t0, x1, y1, q.s1, q.t1, x0, y1, q.s0, q.t1});
-  }
-  gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
-                 vertices.data(), GL_STREAM_DRAW);
-  setColor(s.text.color, color);
-  gl::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / 4));
+  drawGlyphs(layout, ox, oy, 1.0f, color, s.text.color);
   gl::BindVertexArray(0);
   gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa.id());
   gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolved.id());
@@ -1217,24 +1225,11 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
       gl::BindVertexArray(s.textVao.id());
       gl::BindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
       for (const PlacedLabel& placedLabel : labels) {
-        std::vector<float> vertices;
         const auto ss = static_cast<float>(supersample);
         // Snap the origin to the pixel grid of the supersampled buffer: crisp, repeatable glyphs.
         const float ox = std::round(static_cast<float>(placedLabel.origin.x()) * ss);
         const float oy = std::round(static_cast<float>(placedLabel.origin.y()) * ss);
-        for (const GlyphQuad& q : placedLabel.layout.quads) {
-          const float x0 = ox + q.x0 * ss;
-          const float x1 = ox + q.x1 * ss;
-          const float y0 = oy + q.y0 * ss;
-          const float y1 = oy + q.y1 * ss;
-          vertices.insert(vertices.end(),
-                          {x0, y0, q.s0, q.t0, x1, y0, q.s1, q.t0, x1, y1, q.s1, q.t1,
-                           x0, y0, q.s0, q.t0, x1, y1, q.s1, q.t1, x0, y1, q.s0, q.t1});
-        }
-        gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
-                       vertices.data(), GL_STREAM_DRAW);
-        setColor(s.text.color, placedLabel.label->color);
-        gl::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / 4));
+        drawGlyphs(placedLabel.layout, ox, oy, ss, placedLabel.label->color, s.text.color);
       }
     }
   };
