@@ -2,11 +2,18 @@
 # Builds the libFuzzer targets (preset `fuzz`: clang, ASan + UBSan) and runs them over the seed
 # corpora in tests/fuzz/corpus/. Usage:
 #   scripts/fuzz.sh ci                 each target for a short, fixed number of runs (CI: 20000,
-#                                      400 for mesh)
+#                                      400 for mesh), and the assimp crashes replayed
 #   scripts/fuzz.sh long [TARGET...]   10 million runs or 30 minutes per target, new inputs
 #                                      kept in build/fuzz/work/<target>/
 # A crash leaves its reproducer as build/fuzz/crash-* (or ./crash-*); add it to the corpus and
 # a regression test with the fix.
+#
+# The mesh target runs assimp in-process for coverage; rotviz runs it in a child process. A
+# crash inside assimp cannot be fixed here, only contained: `long mesh` keeps fuzzing past
+# crashes (libFuzzer's -fork=1 -ignore_crashes=1), leaves them in build/fuzz/mesh-crashes/ and
+# replays each through the child process, where it must end as an error. Such reproducers go to
+# tests/fuzz/assimp-crashes/ (not the corpus, which must not crash in-process), which the test
+# MeshFuzzRegressions.AssimpCrashesAreContained and `ci` replay.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -19,7 +26,7 @@ if ! command -v clang++ >/dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux
 fi
 cmake --preset fuzz >/dev/null
 targets=("$@")
-[ "${#targets[@]}" -gt 0 ] || targets=(rotation_spec scene png mesh)
+[ "${#targets[@]}" -gt 0 ] || targets=(rotation_spec scene png mesh mesh_reply)
 cmake --build build/fuzz --target "${targets[@]/%/_fuzz}" >/dev/null
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan-fuzz.supp:print_suppressions=0"
@@ -37,6 +44,27 @@ for target in "${targets[@]}"; do
     "$exe" -runs="$runs" -seed=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
            -artifact_prefix=build/fuzz/ "$scratch" 2>&1 | tail -1
     rm -rf "$scratch"
+    if [ "$target" = mesh ]; then
+      # Contained, not fixed: through the child process (from a file and from memory).
+      for memory in "" 1; do
+        ROTVIZ_FUZZ_MESH_ISOLATED=1 ROTVIZ_FUZZ_MESH_MEMORY="$memory" "$exe" \
+          tests/fuzz/assimp-crashes/* 2>&1 | grep -c '^Executed' |
+          sed 's/$/ assimp crash(es) replayed through the child process: contained/'
+      done
+    fi
+  elif [ "$target" = mesh ]; then
+    work="build/fuzz/work/$target"
+    crashes="build/fuzz/mesh-crashes"
+    mkdir -p "$work" "$crashes"
+    "$exe" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -runs=10000000 \
+           -max_total_time=1800 -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+           -artifact_prefix="$crashes/" "$work" "$seeds" 2>&1 | grep -E '^#[0-9]+:' | tail -3
+    found=("$crashes"/*)
+    if [ -e "${found[0]}" ]; then
+      echo "mesh: ${#found[@]} crash(es) in-process, replayed through the child process:"
+      ROTVIZ_FUZZ_MESH_ISOLATED=1 "$exe" "${found[@]}" 2>&1 | grep -c '^Executed' |
+        sed 's/$/ replayed: contained/'
+    fi
   else
     work="build/fuzz/work/$target"
     mkdir -p "$work"

@@ -6,9 +6,13 @@
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <deque>
 #include <filesystem>
+#include <mutex>
 #include <system_error>
+#include <utility>
 
+#include "rotviz/scene/mesh_import.hpp"
 #include "rotviz_scene_embedded.hpp"
 
 namespace rotviz {
@@ -61,8 +65,7 @@ void configure(Assimp::Importer& importer) {
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
 }
 
-Result<std::shared_ptr<const MeshData>> convert(const aiScene* scene, const std::string& name,
-                                                const MeshLimits& limits) {
+MeshResult convert(const aiScene* scene, const std::string& name, const MeshLimits& limits) {
   if (scene == nullptr || scene->mNumMeshes == 0) {
     return Error{name + ": contains no mesh"};
   }
@@ -80,6 +83,11 @@ Result<std::shared_ptr<const MeshData>> convert(const aiScene* scene, const std:
     const aiMesh* part = scene->mMeshes[m];
     if ((part->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) {
       continue;
+    }
+    // Joined vertices are at most three per triangle; more means unused ones in bulk.
+    if (mesh->positions.size() + part->mNumVertices > 3 * limits.maxTriangles) {
+      return Error{name + ": has more than " + std::to_string(3 * limits.maxTriangles) +
+                   " vertices, three times the triangle limit"};
     }
     const auto base = static_cast<std::uint32_t>(mesh->positions.size());
     for (unsigned v = 0; v < part->mNumVertices; ++v) {
@@ -125,6 +133,56 @@ Result<std::shared_ptr<const MeshData>> convert(const aiScene* scene, const std:
   return std::shared_ptr<const MeshData>(std::move(mesh));
 }
 
+MeshResult runImport(const std::function<MeshResult()>& import, const std::string& name,
+                     const MeshLimits& limits) {
+  return limits.import == MeshImport::InProcess ? import()
+                                                : importInChildProcess(import, name, limits);
+}
+
+// Meshes this process has loaded from files, so that a batch naming one mesh in every entry
+// reads it once: a child-process import of an OBJ costs tens of milliseconds (assimp's 16 MiB
+// read buffer is faulted in afresh each time). Keyed by the path, the file's size and time of
+// modification, and the triangle limit; the last kKept are kept. (A change to a file the mesh
+// refers to, an OBJ's .mtl say, is not seen; those carry no geometry rotviz uses.)
+class LoadedMeshes {
+ public:
+  struct Key {
+    std::string path;
+    std::uintmax_t size = 0;
+    std::filesystem::file_time_type modified;
+    std::size_t maxTriangles = 0;
+    bool operator==(const Key&) const = default;
+  };
+
+  std::shared_ptr<const MeshData> find(const Key& key) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [entryKey, mesh] : entries_) {
+      if (entryKey == key) {
+        return mesh;
+      }
+    }
+    return nullptr;
+  }
+
+  void add(Key key, std::shared_ptr<const MeshData> mesh) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (entries_.size() == kKept) {
+      entries_.pop_front();
+    }
+    entries_.emplace_back(std::move(key), std::move(mesh));
+  }
+
+ private:
+  static constexpr std::size_t kKept = 8;
+  std::mutex mutex_;
+  std::deque<std::pair<Key, std::shared_ptr<const MeshData>>> entries_;
+};
+
+LoadedMeshes& loadedMeshes() {
+  static LoadedMeshes meshes;
+  return meshes;
+}
+
 }  // namespace
 
 Eigen::AlignedBox3f MeshData::bounds() const {
@@ -156,14 +214,27 @@ Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path,
     return Error{path + ": " + std::to_string(size) + " bytes, more than the mesh file limit of " +
                  std::to_string(limits.maxFileBytes)};
   }
-  Assimp::Importer importer;
-  configure(importer);
-  std::string failure;
-  const aiScene* scene = process(importer, importer.ReadFile(path, kReadFlags), path, &failure);
-  if (scene == nullptr) {
-    return Error{failure};
+  LoadedMeshes::Key key{path, size, std::filesystem::last_write_time(path, error),
+                        limits.maxTriangles};
+  if (!error) {
+    if (std::shared_ptr<const MeshData> loaded = loadedMeshes().find(key)) {
+      return loaded;
+    }
   }
-  return convert(scene, path, limits);
+  MeshResult mesh = runImport(
+      [&path, &limits] {
+        Assimp::Importer importer;
+        configure(importer);
+        std::string failure;
+        const aiScene* scene =
+            process(importer, importer.ReadFile(path, kReadFlags), path, &failure);
+        return scene == nullptr ? MeshResult(Error{failure}) : convert(scene, path, limits);
+      },
+      path, limits);
+  if (mesh.ok() && !error) {
+    loadedMeshes().add(std::move(key), *mesh);
+  }
+  return mesh;
 }
 
 Result<std::shared_ptr<const MeshData>> loadMeshFromMemory(std::string_view bytes,
@@ -177,23 +248,27 @@ Result<std::shared_ptr<const MeshData>> loadMeshFromMemory(std::string_view byte
     return Error{name + ": " + std::to_string(bytes.size()) +
                  " bytes, more than the mesh file limit of " + std::to_string(limits.maxFileBytes)};
   }
-  Assimp::Importer importer;
-  configure(importer);
-  std::string error;
-  const aiScene* scene = process(
-      importer,
-      importer.ReadFileFromMemory(bytes.data(), bytes.size(), kReadFlags, formatHint.c_str()), name,
-      &error);
-  if (scene == nullptr) {
-    return Error{error};
-  }
-  return convert(scene, name, limits);
+  return runImport(
+      [bytes, &formatHint, &name, &limits] {
+        Assimp::Importer importer;
+        configure(importer);
+        std::string failure;
+        const aiScene* scene = process(
+            importer,
+            importer.ReadFileFromMemory(bytes.data(), bytes.size(), kReadFlags, formatHint.c_str()),
+            name, &failure);
+        return scene == nullptr ? MeshResult(Error{failure}) : convert(scene, name, limits);
+      },
+      name, limits);
 }
 
 std::shared_ptr<const MeshData> wedgeMesh() {
   static const std::shared_ptr<const MeshData> wedge = [] {
+    // Embedded and known good: no child process needed.
+    MeshLimits limits;
+    limits.import = MeshImport::InProcess;
     Result<std::shared_ptr<const MeshData>> mesh =
-        loadMeshFromMemory(embedded::wedgeObj(), "obj", "assets/wedge.obj");
+        loadMeshFromMemory(embedded::wedgeObj(), "obj", "assets/wedge.obj", limits);
     assert(mesh.ok() && "the embedded wedge must load");
     return *mesh;
   }();

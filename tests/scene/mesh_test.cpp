@@ -1,10 +1,23 @@
-// Mesh loading through the project's assimp wrapper: its limits (each with its message) and
-// the regression of the fuzzer's find.
+// Mesh loading through the project's assimp wrapper: its limits (each with its message), the
+// child process assimp runs in (each way it can end, the reply it sends back) and the
+// regressions of the fuzzer's finds.
 #include "rotviz/scene/mesh.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
+
+#include "rotviz/scene/mesh_import.hpp"
 
 namespace rotviz {
 namespace {
@@ -44,6 +57,210 @@ TEST(MeshFuzzRegressions, MalformedOffIsRefusedNotFatal) {
   const Result<std::shared_ptr<const MeshData>> mesh = loadMeshFromMemory(off, "off", "bad.off");
   ASSERT_FALSE(mesh.ok());
   EXPECT_NE(mesh.error().message.find("bad.off"), std::string::npos) << mesh.error().message;
+}
+
+// Every crash the fuzzer found inside assimp (tests/fuzz/assimp-crashes/, the first byte picks
+// the format as in fuzz/mesh_fuzz.cpp) ends as an error naming the input, because assimp runs
+// in a child process. Under ASan the child reports the bad read and exits 1; in a release
+// build it may survive and refuse the file itself, or die of a signal.
+TEST(MeshFuzzRegressions, AssimpCrashesAreContained) {
+  static const char* const kFormats[] = {"obj", "ply", "stl", "off", "gltf", "glb"};
+  const std::filesystem::path folder =
+      std::filesystem::path(ROTVIZ_SOURCE_DIR) / "tests/fuzz/assimp-crashes";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    ASSERT_FALSE(bytes.empty()) << entry.path();
+    const std::string format = kFormats[static_cast<unsigned char>(bytes[0]) % std::size(kFormats)];
+    const std::string name = entry.path().filename().string();
+    const MeshResult mesh = loadMeshFromMemory(bytes.substr(1), format, name);
+    ASSERT_FALSE(mesh.ok()) << name;
+    EXPECT_EQ(mesh.error().message.rfind(name + ": ", 0), 0u) << mesh.error().message;
+    ++files;
+  }
+  EXPECT_GE(files, 3);
+}
+
+MeshData twoTriangles() {
+  MeshData mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  mesh.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  mesh.indices = {0, 1, 2, 1, 3, 2};
+  return mesh;
+}
+
+MeshResult shared(MeshData mesh) {
+  return std::shared_ptr<const MeshData>(std::make_shared<MeshData>(std::move(mesh)));
+}
+
+void expectSameMesh(const MeshData& expected, const MeshData& actual) {
+  EXPECT_EQ(expected.positions, actual.positions);
+  EXPECT_EQ(expected.normals, actual.normals);
+  EXPECT_EQ(expected.indices, actual.indices);
+}
+
+TEST(MeshImport, ChildProcessGivesTheSameMeshAsInProcess) {
+  MeshLimits inProcess;
+  inProcess.import = MeshImport::InProcess;
+  const MeshResult direct = loadMeshFromMemory(kTwoTriangles, "obj", "two.obj", inProcess);
+  const MeshResult child = loadMeshFromMemory(kTwoTriangles, "obj", "two.obj");
+  ASSERT_TRUE(direct.ok()) << direct.error().message;
+  ASSERT_TRUE(child.ok()) << child.error().message;
+  expectSameMesh(**direct, **child);
+  EXPECT_EQ((*child)->source, "two.obj");
+  EXPECT_EQ((*child)->triangleCount(), 2u);
+  // A refusal comes back word for word.
+  MeshLimits one;
+  one.maxTriangles = 1;
+  const MeshResult refused = loadMeshFromMemory(kTwoTriangles, "obj", "two.obj", one);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().message, "two.obj: has 2 triangles, more than the limit of 1");
+}
+
+TEST(MeshImport, CrashInTheChildIsAnError) {
+  const MeshResult aborted =
+      importInChildProcess([]() -> MeshResult { std::abort(); }, "crash.obj", {});
+  ASSERT_FALSE(aborted.ok());
+  EXPECT_EQ(aborted.error().message,
+            "crash.obj: the mesh importer (assimp) crashed on this file (Aborted): it is "
+            "malformed or uses a feature assimp cannot read");
+  const MeshResult segv = importInChildProcess(
+      []() -> MeshResult {
+        volatile int* nowhere = nullptr;
+        *nowhere = 1;  // NOLINT(clang-analyzer-core.NullDereference): the crash under test
+        return Error{"unreachable"};
+      },
+      "segv.obj", {});
+  ASSERT_FALSE(segv.ok());
+  // A signal in a release build; ASan catches the SEGV, reports it and exits 1.
+  EXPECT_EQ(segv.error().message.rfind("segv.obj: the mesh importer (assimp) ", 0), 0u)
+      << segv.error().message;
+}
+
+TEST(MeshImport, ExceptionInTheChildIsAnError) {
+  const MeshResult thrown = importInChildProcess(
+      []() -> MeshResult { throw std::runtime_error("boom"); }, "throw.obj", {});
+  ASSERT_FALSE(thrown.ok());
+  EXPECT_EQ(thrown.error().message, "throw.obj: the mesh importer failed: boom");
+}
+
+TEST(MeshImport, HangIsStoppedAtTheTimeLimit) {
+  MeshLimits limits;
+  limits.maxImportSeconds = 0.25;
+  const auto start = std::chrono::steady_clock::now();
+  const MeshResult hung = importInChildProcess(
+      []() -> MeshResult {
+        std::this_thread::sleep_for(std::chrono::seconds(60));
+        return Error{"woke up"};
+      },
+      "slow.obj", limits);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_FALSE(hung.ok());
+  EXPECT_EQ(hung.error().message,
+            "slow.obj: reading the mesh took longer than the limit of 0.25 s; stopped");
+  EXPECT_LT(seconds, 10.0);
+  EXPECT_EQ(kMaxMeshImportSeconds, 120.0);
+}
+
+TEST(MeshImport, RunawayAllocationIsStoppedAtTheMemoryLimit) {
+  EXPECT_EQ(kMaxMeshImportMemoryBytes, 8ull << 30);
+  if (!meshImportMemoryLimitApplies()) {
+    GTEST_SKIP() << "no address-space limit under AddressSanitizer";
+  }
+  MeshLimits limits;
+  limits.maxImportMemoryBytes = 64ull << 20;
+  const MeshResult greedy = importInChildProcess(
+      []() -> MeshResult {
+        std::vector<char> block(std::size_t{1} << 30, 'x');
+        return Error{std::string(1, block.back())};
+      },
+      "greedy.obj", limits);
+  ASSERT_FALSE(greedy.ok());
+  EXPECT_EQ(greedy.error().message,
+            "greedy.obj: reading the mesh needs more memory than the limit of 64 MiB");
+}
+
+TEST(MeshImport, ChildWithoutReplyIsAnError) {
+  const MeshResult silent =
+      importInChildProcess([]() -> MeshResult { ::_exit(0); }, "silent.obj", {});
+  ASSERT_FALSE(silent.ok());
+  EXPECT_EQ(silent.error().message,
+            "silent.obj: the mesh importer's reply is corrupt: it does not start with the reply "
+            "header");
+  const MeshResult failed =
+      importInChildProcess([]() -> MeshResult { ::_exit(7); }, "failed.obj", {});
+  ASSERT_FALSE(failed.ok());
+  EXPECT_NE(failed.error().message.find("(exit status 7)"), std::string::npos)
+      << failed.error().message;
+}
+
+// A file loaded again, unchanged, is the same mesh (not read again); changed, it is read again.
+TEST(MeshImport, FileLoadedTwiceIsReadOnce) {
+  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) /
+                                     ("twice-" + std::to_string(::getpid()) + ".obj");
+  { std::ofstream(path) << kTwoTriangles; }
+  const MeshResult first = loadMesh(path.string());
+  const MeshResult second = loadMesh(path.string());
+  ASSERT_TRUE(first.ok()) << first.error().message;
+  ASSERT_TRUE(second.ok()) << second.error().message;
+  EXPECT_EQ(first->get(), second->get());
+  { std::ofstream(path) << kTwoTriangles << "v 2 2 0\nf 2 5 4\n"; }
+  const MeshResult changed = loadMesh(path.string());
+  ASSERT_TRUE(changed.ok()) << changed.error().message;
+  EXPECT_EQ((*changed)->triangleCount(), 3u);
+  MeshLimits two;
+  two.maxTriangles = 2;
+  EXPECT_FALSE(loadMesh(path.string(), two).ok());
+  std::filesystem::remove(path);
+}
+
+TEST(MeshReply, RoundTrips) {
+  const MeshResult mesh = shared(twoTriangles());
+  const MeshResult decoded = decodeMeshReply(encodeMeshReply(mesh), "two.obj", {});
+  ASSERT_TRUE(decoded.ok()) << decoded.error().message;
+  expectSameMesh(**mesh, **decoded);
+  EXPECT_EQ((*decoded)->source, "two.obj");
+  const MeshResult error = decodeMeshReply(encodeMeshReply(Error{"x.obj: bad"}), "x.obj", {});
+  ASSERT_FALSE(error.ok());
+  EXPECT_EQ(error.error().message, "x.obj: bad");
+  EXPECT_GE(maxMeshReplyBytes({}), encodeMeshReply(mesh).size());
+}
+
+TEST(MeshReply, EveryTruncationIsRefused) {
+  const std::string reply = encodeMeshReply(shared(twoTriangles()));
+  for (std::size_t size = 0; size < reply.size(); ++size) {
+    const MeshResult decoded = decodeMeshReply(reply.substr(0, size), "cut.obj", {});
+    ASSERT_FALSE(decoded.ok()) << size;
+    EXPECT_EQ(decoded.error().message.rfind("cut.obj: the mesh importer's reply is corrupt: ", 0),
+              0u)
+        << decoded.error().message;
+  }
+  EXPECT_FALSE(decodeMeshReply(reply + "x", "long.obj", {}).ok());
+}
+
+TEST(MeshReply, BrokenPromisesAreRefused) {
+  MeshData badIndex = twoTriangles();
+  badIndex.indices[4] = 4;
+  EXPECT_FALSE(decodeMeshReply(encodeMeshReply(shared(badIndex)), "i.obj", {}).ok());
+  MeshData nan = twoTriangles();
+  nan.positions[1].x() = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FALSE(decodeMeshReply(encodeMeshReply(shared(nan)), "n.obj", {}).ok());
+  MeshData badNormal = twoTriangles();
+  badNormal.normals[2].z() = std::numeric_limits<float>::infinity();
+  EXPECT_FALSE(decodeMeshReply(encodeMeshReply(shared(badNormal)), "n.obj", {}).ok());
+  MeshData notTriangles = twoTriangles();
+  notTriangles.indices.pop_back();
+  EXPECT_FALSE(decodeMeshReply(encodeMeshReply(shared(notTriangles)), "t.obj", {}).ok());
+  MeshLimits one;
+  one.maxTriangles = 1;
+  const MeshResult many = decodeMeshReply(encodeMeshReply(shared(twoTriangles())), "m.obj", one);
+  ASSERT_FALSE(many.ok());
+  EXPECT_EQ(many.error().message, "m.obj: has 2 triangles, more than the limit of 1");
+  std::string wrongMagic = encodeMeshReply(shared(twoTriangles()));
+  wrongMagic[0] = 'X';
+  EXPECT_FALSE(decodeMeshReply(wrongMagic, "w.obj", {}).ok());
 }
 
 }  // namespace

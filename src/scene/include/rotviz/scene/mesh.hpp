@@ -16,11 +16,28 @@ namespace rotviz {
 // Limits checked before the mesh is used (and the file size before it is read).
 inline constexpr std::size_t kMaxMeshTriangles = 5'000'000;
 inline constexpr std::uintmax_t kMaxMeshFileBytes = 512ull << 20;
+// Limits of the importer's child process: wall-clock time, and address space beyond what
+// rotviz had mapped when it started the import.
+inline constexpr double kMaxMeshImportSeconds = 120.0;
+inline constexpr std::uint64_t kMaxMeshImportMemoryBytes = 8ull << 30;
+
+// Where assimp runs. Assimp 5.2 reads out of bounds on some malformed files (fuzzing found
+// such crashes), so by default it runs in a forked child process that sends the mesh back
+// through a pipe: a crash, a hang or a runaway allocation there becomes an error naming the
+// file. InProcess is for trusted, embedded data and for the fuzzer, which needs coverage.
+enum class MeshImport { ChildProcess, InProcess };
 
 struct MeshLimits {
   std::size_t maxTriangles = kMaxMeshTriangles;
   std::uintmax_t maxFileBytes = kMaxMeshFileBytes;
+  double maxImportSeconds = kMaxMeshImportSeconds;
+  std::uint64_t maxImportMemoryBytes = kMaxMeshImportMemoryBytes;
+  MeshImport import = MeshImport::ChildProcess;
 };
+
+// Whether maxImportMemoryBytes is enforced (RLIMIT_AS in the child): not in AddressSanitizer
+// builds, whose shadow memory needs terabytes of address space.
+bool meshImportMemoryLimitApplies();
 
 struct MeshData {
   std::vector<Eigen::Vector3f> positions;
@@ -34,7 +51,8 @@ struct MeshData {
 };
 
 // Loads every mesh of the file into one MeshData. Errors name the file and give assimp's
-// message: missing, unreadable, not a mesh, empty, non-finite vertices, over the limits.
+// message: missing, unreadable, not a mesh, empty, non-finite vertices, over the limits, the
+// importer crashed or ran out of time or memory.
 Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path,
                                                  const MeshLimits& limits = {});
 
