@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "rotviz/scene/mesh_import.hpp"
+#include "rotviz/scene/values.hpp"
 #include "rotviz_scene_embedded.hpp"
 
 namespace rotviz {
@@ -195,26 +196,15 @@ Eigen::AlignedBox3f MeshData::bounds() const {
 
 Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path,
                                                  const MeshLimits& limits) {
-  std::error_code error;
-  const auto status = std::filesystem::status(path, error);
-  if (error || !std::filesystem::exists(status)) {
-    return Error{path + ": no such file"};
+  const Result<std::uintmax_t> size = checkInputFile(path, limits.maxFileBytes, "mesh file");
+  if (!size) {
+    return size.error();
   }
-  if (!std::filesystem::is_regular_file(status)) {
-    return Error{path + ": not a regular file"};
-  }
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (error) {
-    return Error{path + ": cannot read: " + error.message()};
-  }
-  if (size == 0) {
+  if (*size == 0) {
     return Error{path + ": the file is empty"};
   }
-  if (size > limits.maxFileBytes) {
-    return Error{path + ": " + std::to_string(size) + " bytes, more than the mesh file limit of " +
-                 std::to_string(limits.maxFileBytes)};
-  }
-  LoadedMeshes::Key key{path, size, std::filesystem::last_write_time(path, error),
+  std::error_code error;
+  LoadedMeshes::Key key{path, *size, std::filesystem::last_write_time(path, error),
                         limits.maxTriangles};
   if (!error) {
     if (std::shared_ptr<const MeshData> loaded = loadedMeshes().find(key)) {

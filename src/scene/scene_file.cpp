@@ -812,18 +812,8 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
 }
 
 Result<SceneFile> loadSceneFile(const std::string& path) {
-  std::error_code error;
-  const auto status = std::filesystem::status(path, error);
-  if (error || !std::filesystem::exists(status)) {
-    return Error{path + ": no such file"};
-  }
-  if (!std::filesystem::is_regular_file(status)) {
-    return Error{path + ": not a regular file"};
-  }
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (!error && size > kMaxSceneFileBytes) {
-    return Error{path + ": " + std::to_string(size) + " bytes, more than the scene file limit of " +
-                 std::to_string(kMaxSceneFileBytes)};
+  if (Result<std::uintmax_t> size = checkInputFile(path, kMaxSceneFileBytes, "scene file"); !size) {
+    return size.error();
   }
   std::ifstream file(path, std::ios::binary);
   if (!file) {

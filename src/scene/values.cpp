@@ -4,7 +4,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
+#include <system_error>
 
 namespace rotviz {
 namespace {
@@ -135,6 +137,27 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
     }
   }
   return best;
+}
+
+Result<std::uintmax_t> checkInputFile(const std::string& path, std::uintmax_t maxBytes,
+                                      const std::string& kind) {
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (error || !std::filesystem::exists(status)) {
+    return Error{path + ": no such file"};
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    return Error{path + ": not a regular file"};
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error) {
+    return Error{path + ": cannot read: " + error.message()};
+  }
+  if (size > maxBytes) {
+    return Error{path + ": " + std::to_string(size) + " bytes, more than the " + kind +
+                 " limit of " + std::to_string(maxBytes)};
+  }
+  return size;
 }
 
 }  // namespace rotviz

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,5 +34,10 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
 
 // The text in double quotes, for messages.
 std::string quoted(std::string_view text);
+
+// The size of the file at `path`, once it is known to be a regular file of at most `maxBytes`;
+// errors name the file, and the limit as the limit of a `kind` ("mesh file", "scene file").
+Result<std::uintmax_t> checkInputFile(const std::string& path, std::uintmax_t maxBytes,
+                                      const std::string& kind);
 
 }  // namespace rotviz
