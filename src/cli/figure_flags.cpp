@@ -395,6 +395,9 @@ std::string resolvedSceneJson(const FigureFlags::Resolved& in,
     if (!o.label.empty()) {
       json.key("label").string(o.label);
     }
+    if (o.lineWidth != 1.0) {
+      json.key("line_width").number(o.lineWidth);
+    }
     json.key("transform").string(o.transformed ? "T" : "none");
     json.endObject();
   }

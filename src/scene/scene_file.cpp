@@ -1,6 +1,7 @@
 #include "rotviz/scene/scene_file.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -128,10 +129,11 @@ class Reader {
     return v;
   }
 
+  // The shortest text that reads back as v ("0.1", not "0.10000000000000001").
   static std::string text(double v) {
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", v);
-    return buffer;
+    const std::to_chars_result end = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, end.ptr);
   }
 
   [[nodiscard]] const std::string& name() const { return name_; }
@@ -177,9 +179,9 @@ const std::vector<std::string> kTopKeys = {"rotation", "vector", "mesh",   "labe
 const std::vector<std::string> kPanelKeys = {"rotation", "vector", "mesh",  "labels", "figure",
                                              "objects",  "camera", "style", "title"};
 const std::vector<std::string> kLayoutKeys = {"columns", "spacing"};
-const std::vector<std::string> kObjectKeys = {"type",      "from",  "to",      "at",    "normal",
-                                              "start",     "angle", "size",    "color", "label",
-                                              "transform", "file",  "opacity", "scale"};
+const std::vector<std::string> kObjectKeys = {
+    "type",  "from",  "to",        "at",   "normal",  "start", "angle",     "size",
+    "color", "label", "transform", "file", "opacity", "scale", "line_width"};
 const std::vector<std::string> kRotationKeys = {"axis", "angle", "sigma",          "improper",
                                                 "from", "to",    "half_turn_axis", "matrix",
                                                 "quat", "euler"};
@@ -299,12 +301,12 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
     std::vector<std::string> keys;  // besides type, color, transform
   };
   static const std::vector<Kind> kinds = {
-      {"vector", SceneObject::Kind::Vector, {"from", "to", "label"}},
+      {"vector", SceneObject::Kind::Vector, {"from", "to", "label", "line_width"}},
       {"point", SceneObject::Kind::Point, {"at", "size", "label"}},
       {"label", SceneObject::Kind::Label, {"at", "label"}},
       {"disc", SceneObject::Kind::Disc, {"at", "normal", "size"}},
-      {"arc", SceneObject::Kind::Arc, {"at", "normal", "start", "angle", "label"}},
-      {"triad", SceneObject::Kind::Triad, {"at", "size", "label"}},
+      {"arc", SceneObject::Kind::Arc, {"at", "normal", "start", "angle", "label", "line_width"}},
+      {"triad", SceneObject::Kind::Triad, {"at", "size", "label", "line_width"}},
       {"mesh", SceneObject::Kind::Mesh, {"file", "opacity", "scale"}},
   };
   const auto kind = std::find_if(kinds.begin(), kinds.end(),
@@ -405,6 +407,12 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
         return v.error();
       }
       object.scale = *v;
+    } else if (key == "line_width") {
+      Result<double> v = r.numberIn(field, 0.1, 10.0);
+      if (!v) {
+        return v.error();
+      }
+      object.lineWidth = *v;
     }
   }
   if (object.kind == SceneObject::Kind::Vector && (object.to - object.from).norm() == 0.0) {

@@ -26,7 +26,7 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
     switch (o.kind) {
       case SceneObject::Kind::Vector: {
         const Color color = o.color.value_or(o.transformed ? palette.vf : palette.vi);
-        Arrow arrow{m * o.from, m * o.to, color, 0.012 * unit};
+        Arrow arrow{m * o.from, m * o.to, color, 0.012 * unit * o.lineWidth};
         arrow.moves = moves;
         figure.arrows.push_back(arrow);
         label(o.label, m * o.to, m * o.from, color);
@@ -55,7 +55,8 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
         // image axis.
         const Eigen::Vector3d axis = (det < 0.0 ? -1.0 : 1.0) * (m * o.normal).normalized();
         const Color color = o.color.value_or(palette.arc);
-        Arc arc{m * o.at, axis, m * o.start, std::abs(o.angleRad), color, 0.006 * unit};
+        Arc arc{
+            m * o.at, axis, m * o.start, std::abs(o.angleRad), color, 0.006 * unit * o.lineWidth};
         if (o.angleRad < 0.0) {
           arc.axis = -arc.axis;
         }
@@ -70,7 +71,7 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
         const double length = o.size > 0.0 ? o.size : 0.3 * unit;
         for (int k = 0; k < 3; ++k) {
           Arrow arrow{m * o.at, m * (o.at + length * Eigen::Vector3d::Unit(k)), palette.triad[k],
-                      0.006 * unit};
+                      0.006 * unit * o.lineWidth};
           if (o.color) {
             arrow.color = *o.color;
           }

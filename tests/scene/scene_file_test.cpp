@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iterator>
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace rotviz {
 namespace {
@@ -79,6 +81,53 @@ TEST(SceneFile, ExplicitCameraAndLineWidth) {
             "fig.json: camera: up is along the line of sight");
   EXPECT_EQ(errorOf(R"({"camera": {"eye": [3, 3, 3], "view": [0, 10]}})"),
             "fig.json: camera.view: conflicts with eye: give one of them");
+}
+
+// Objects of each kind with their keys; a key another kind takes is refused, naming the kind.
+TEST(SceneFile, ObjectsAndTheirLineWidths) {
+  const Result<SceneFile> scene = parse(R"({"objects": [
+      {"type": "vector", "to": [0, 1, 0], "label": "a", "line_width": 2},
+      {"type": "arc", "start": [1, 0, 0], "angle": 90, "line_width": 0.5, "transform": "T"},
+      {"type": "triad", "at": [1, 1, 1], "size": 0.5, "line_width": 3, "color": "#ff0000"},
+      {"type": "point", "at": [0, 0, 1]}]})");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_EQ(scene->objects.size(), 4u);
+  EXPECT_EQ(scene->objects[0].kind, SceneObject::Kind::Vector);
+  EXPECT_EQ(scene->objects[0].to, Eigen::Vector3d(0, 1, 0));
+  EXPECT_EQ(scene->objects[0].label, "a");
+  EXPECT_EQ(scene->objects[0].lineWidth, 2.0);
+  EXPECT_NEAR(scene->objects[1].angleRad, std::numbers::pi / 2, 1e-15);
+  EXPECT_TRUE(scene->objects[1].transformed);
+  EXPECT_EQ(scene->objects[1].lineWidth, 0.5);
+  EXPECT_EQ(scene->objects[2].lineWidth, 3.0);
+  EXPECT_EQ(scene->objects[2].size, 0.5);
+  EXPECT_EQ(scene->objects[3].lineWidth, 1.0);
+
+  // Each line is as thick as the object says: the vector's shaft twice the default, the
+  // triad's arrows three times, the arc's tube half.
+  Figure plain;
+  Figure styled;
+  const SceneObject defaults[] = {scene->objects[0], scene->objects[1], scene->objects[2]};
+  std::vector<SceneObject> unstyled(std::begin(defaults), std::end(defaults));
+  for (SceneObject& o : unstyled) {
+    o.lineWidth = 1.0;
+  }
+  addSceneObjects(plain, unstyled, Eigen::Matrix3d::Identity(), {}, 1.0, false);
+  addSceneObjects(styled, scene->objects, Eigen::Matrix3d::Identity(), {}, 1.0, false);
+  ASSERT_EQ(plain.arrows.size(), 4u);  // the vector and the triad's three
+  ASSERT_EQ(styled.arrows.size(), 4u);
+  EXPECT_DOUBLE_EQ(styled.arrows[0].shaftRadius, 2.0 * plain.arrows[0].shaftRadius);
+  for (int k = 1; k < 4; ++k) {
+    EXPECT_DOUBLE_EQ(styled.arrows[k].shaftRadius, 3.0 * plain.arrows[k].shaftRadius);
+  }
+  ASSERT_EQ(styled.arcs.size(), 1u);
+  EXPECT_DOUBLE_EQ(styled.arcs[0].tubeRadius, 0.5 * plain.arcs[0].tubeRadius);
+
+  EXPECT_EQ(errorOf(R"({"objects": [{"type": "point", "line_width": 2}]})"),
+            "fig.json: objects[0].line_width: not a key of a point (it takes at, size, label, "
+            "color, transform)");
+  EXPECT_EQ(errorOf(R"({"objects": [{"type": "vector", "to": [1, 0, 0], "line_width": 20}]})"),
+            "fig.json: objects[0].line_width: expected a number within 0.1..10, got 20");
 }
 
 TEST(SceneFile, EmptyObjectMeansDefaults) {

@@ -43,6 +43,7 @@ struct SceneObject {
   std::shared_ptr<const MeshData> mesh;  // mesh
   double opacity = 1.0;                  // mesh
   double scale = 1.0;                    // mesh
+  double lineWidth = 1.0;                // vector, arc, triad: a factor on the line's thickness
 };
 
 struct SceneFile {
