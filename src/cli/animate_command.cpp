@@ -409,7 +409,11 @@ int runAnimate(const AnimateFlags& flags) {
     printed.easing = timeline.easing;
     printed.loop = timeline.loop;
     printed.orbitDeg = values.orbitDeg;
-    std::cout << resolvedSceneJson(in, printed);
+    Result<std::string> text = resolvedSceneJson(in, printed);
+    if (!text) {
+      return fail(text.error().message);
+    }
+    std::cout << *text;
     return 0;
   }
   if (flags.output.empty()) {

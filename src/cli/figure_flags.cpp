@@ -320,10 +320,11 @@ Figure sceneFrame(const FigureFlags::Resolved& in, double t) {
   return figure;
 }
 
-std::string resolvedSceneJson(const FigureFlags::Resolved& in,
-                              const SceneFile::Animation& animation) {
-  JsonWriter json;
-  json.beginObject();
+namespace {
+
+// What a figure or a panel is drawn from: the rotation, v_i, the body, labels, the figure and
+// the objects.
+void writeFigureKeys(JsonWriter& json, const FigureFlags::Resolved& in) {
   json.key("rotation").beginArray();
   for (const ResolvedRotation& step : in.rotation.composition.steps) {
     const Orthogonal& t = step.transform;
@@ -402,6 +403,9 @@ std::string resolvedSceneJson(const FigureFlags::Resolved& in,
     json.endObject();
   }
   json.endArray();
+}
+
+void writeImage(JsonWriter& json, const FigureFlags::Resolved& in) {
   json.key("image").beginObject();
   json.key("size").string(std::to_string(in.render.width) + "x" + std::to_string(in.render.height));
   json.key("samples").integer(in.render.samples);
@@ -413,6 +417,9 @@ std::string resolvedSceneJson(const FigureFlags::Resolved& in,
               : in.compression == image::PngCompression::Small ? "small"
                                                                : "default");
   json.endObject();
+}
+
+void writeCamera(JsonWriter& json, const FigureFlags::Resolved& in) {
   json.key("camera").beginObject();
   if (in.render.camera.eye) {
     json.key("eye").vector(*in.render.camera.eye);
@@ -426,11 +433,17 @@ std::string resolvedSceneJson(const FigureFlags::Resolved& in,
   json.key("margin").number(in.render.margin);
   json.key("fov").number(in.render.camera.fovYDeg);
   json.endObject();
+}
+
+void writeStyle(JsonWriter& json, const FigureFlags::Resolved& in) {
   json.key("style").beginObject();
   json.key("theme").string(themeName(in.figure.theme));
   json.key("font_scale").number(in.render.fontScale);
   json.key("line_width").number(in.lineWidth);
   json.endObject();
+}
+
+void writeAnimation(JsonWriter& json, const SceneFile::Animation& animation) {
   json.key("animation").beginObject();
   json.key("frames").integer(animation.frames.value_or(60));
   json.key("fps").number(animation.fps.value_or(30.0));
@@ -441,8 +454,82 @@ std::string resolvedSceneJson(const FigureFlags::Resolved& in,
   json.key("loop").boolean(animation.loop.value_or(false));
   json.key("orbit").number(animation.orbitDeg.value_or(0.0));
   json.endObject();
+}
+
+}  // namespace
+
+Result<std::string> resolvedSceneJson(const FigureFlags::Resolved& in,
+                                      const SceneFile::Animation& animation) {
+  JsonWriter json;
+  json.beginObject();
+  if (in.scene && !in.scene->panels.empty()) {
+    const SceneFile& scene = *in.scene;
+    if (!scene.title.empty()) {
+      json.key("title").string(scene.title);
+    }
+    writeImage(json, in);
+    writeStyle(json, in);
+    json.key("layout").beginObject();
+    json.key("columns").integer(scene.columns > 0 ? scene.columns
+                                                  : static_cast<int>(scene.panels.size()));
+    json.key("spacing").number(scene.spacingPx);
+    json.endObject();
+    json.key("panels").beginArray();
+    for (std::size_t i = 0; i < scene.panels.size(); ++i) {
+      Result<FigureFlags::Resolved> panel = resolvePanel(in, i);
+      if (!panel) {
+        return panel.error();
+      }
+      json.beginObject();
+      writeFigureKeys(json, *panel);
+      writeCamera(json, *panel);
+      writeStyle(json, *panel);
+      if (!scene.panels[i].title.empty()) {
+        json.key("title").string(scene.panels[i].title);
+      }
+      json.endObject();
+    }
+    json.endArray();
+    json.endObject();
+    return json.str() + "\n";
+  }
+  writeFigureKeys(json, in);
+  if (in.scene && !in.scene->title.empty()) {
+    json.key("title").string(in.scene->title);
+  }
+  writeImage(json, in);
+  writeCamera(json, in);
+  writeStyle(json, in);
+  writeAnimation(json, animation);
   json.endObject();
   return json.str() + "\n";
+}
+
+Result<FigureFlags::Resolved> resolvePanel(const FigureFlags::Resolved& in, std::size_t index) {
+  const SceneFile& scene = *in.scene;
+  const SceneFile& own = scene.panels[index];
+  const SceneFile panel = panelScene(scene, index);
+  CLI::App app;
+  FigureFlags flags;
+  flags.addTo(app, "64x64");
+  app.parse(std::vector<std::string>{});
+  Result<FigureFlags::Resolved> resolved = flags.resolve(&panel);
+  if (!resolved) {
+    return Error{"--scene: " + scene.name + ": panels[" + std::to_string(index) +
+                 "]: " + resolved.error().message};
+  }
+  FigureFlags::Resolved p = std::move(resolved).value();
+  p.render.samples = in.render.samples;
+  p.render.background = in.render.background;
+  // The whole figure's theme and font size (a flag's, else the top level's) unless the panel
+  // gives its own.
+  if (!own.style.theme) {
+    p.figure.theme = in.figure.theme;
+  }
+  if (!own.style.fontScale) {
+    p.render.fontScale = in.render.fontScale;
+  }
+  return p;
 }
 
 Result<bool> checkOutputFolder(const std::string& flag, const std::string& path) {

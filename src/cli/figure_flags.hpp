@@ -79,9 +79,14 @@ Figure sceneFigure(const FigureFlags::Resolved& in);
 Figure sceneFrame(const FigureFlags::Resolved& in, double t);
 
 // The scene as resolved (defaults filled, rotations decomposed to axis and angle) as JSON that
-// loads again to the same picture; `animation` holds the animation's values.
-std::string resolvedSceneJson(const FigureFlags::Resolved& in,
-                              const SceneFile::Animation& animation);
+// loads again to the same picture; `animation` holds the animation's values. A multi-panel
+// scene prints each panel resolved (with what it takes from the top level).
+Result<std::string> resolvedSceneJson(const FigureFlags::Resolved& in,
+                                      const SceneFile::Animation& animation);
+
+// Panel `index` of in.scene as it is drawn: panelScene's keys, the whole figure's samples and
+// background, its theme and font scale unless the panel gives its own. Errors name the panel.
+Result<FigureFlags::Resolved> resolvePanel(const FigureFlags::Resolved& in, std::size_t index);
 
 // The folder of an output path must exist, and the path must not be a folder, before any work
 // is done. `flag` names the option in the message.

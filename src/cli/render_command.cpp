@@ -37,7 +37,8 @@ std::string manifestJson(const render::RenderedImage& rendered, const std::strin
 }
 
 // A scene with panels: each panel rendered into its cell of the grid (its own rotation, objects,
-// camera and title; the image and style are the figure's), the cells evenly spaced.
+// camera and title; the image and style are the figure's), the cells evenly spaced, under the
+// scene's title when it has one.
 Result<image::Image> renderPanels(const FigureFlags::Resolved& in, render::Renderer& renderer,
                                   std::string* manifest, const std::string& file) {
   const SceneFile& scene = *in.scene;
@@ -47,16 +48,30 @@ Result<image::Image> renderPanels(const FigureFlags::Resolved& in, render::Rende
   const int width = in.render.width;
   const int height = in.render.height;
   const double spacing = scene.spacingPx;
+  const bool titled = std::any_of(scene.panels.begin(), scene.panels.end(),
+                                  [](const SceneFile& p) { return !p.title.empty(); });
+  // Panel titles take a tenth of their cell; the figure's title, above the grid, a band a third
+  // taller than they are (7% of the height when the panels have none).
+  const auto cellHeight = [&](int head) {
+    return static_cast<int>((height - head - (rows + 1) * spacing) / rows);
+  };
+  const auto panelTitleHeight = [&](int cell) {
+    return titled ? std::max(12, static_cast<int>(std::lround(0.1 * cell))) : 0;
+  };
+  const int headH =
+      scene.title.empty()
+          ? 0
+          : std::max(16,
+                     static_cast<int>(std::lround(
+                         titled ? 4.0 / 3.0 * panelTitleHeight(cellHeight(0)) : 0.07 * height)));
   const int cellW = static_cast<int>((width - (columns + 1) * spacing) / columns);
-  const int cellH = static_cast<int>((height - (rows + 1) * spacing) / rows);
+  const int cellH = cellHeight(headH);
   if (cellW < 32 || cellH < 32) {
     return Error{"--scene: " + scene.name + ": " + std::to_string(count) + " panels in " +
                  std::to_string(columns) + " columns do not fit " + std::to_string(width) + "x" +
                  std::to_string(height) + " (each needs at least 32x32 pixels)"};
   }
-  const bool titled = std::any_of(scene.panels.begin(), scene.panels.end(),
-                                  [](const SceneFile& p) { return !p.title.empty(); });
-  const int titleH = titled ? std::max(12, static_cast<int>(std::lround(0.1 * cellH))) : 0;
+  const int titleH = panelTitleHeight(cellH);
   image::Image out(width, height);
   const Color& bg = in.render.background;
   for (std::size_t k = 0; k < out.rgba.size(); k += 4) {
@@ -76,36 +91,36 @@ Result<image::Image> renderPanels(const FigureFlags::Resolved& in, render::Rende
   json.key("file").string(file);
   json.key("width").integer(width);
   json.key("height").integer(height);
+  if (headH > 0) {
+    const int headY = static_cast<int>(std::lround(0.5 * spacing));
+    Result<image::Image> head =
+        renderer.renderText(scene.title, width, headH, 0.6 * headH, paletteFor(in.figure.theme).arc,
+                            in.render.background);
+    if (!head) {
+      return Error{"--scene: " + scene.name + ": title: " + head.error().message};
+    }
+    paste(*head, 0, headY);
+    json.key("title").string(scene.title);
+    json.key("title_box").vector(Eigen::Vector4d(0, headY, width, headH));
+  }
   json.key("panels").beginArray();
   for (int i = 0; i < count; ++i) {
     const SceneFile& panel = scene.panels[static_cast<std::size_t>(i)];
     const std::string where = "--scene: " + scene.name + ": panels[" + std::to_string(i) + "]: ";
-    CLI::App app;
-    FigureFlags flags;
-    flags.addTo(app, "64x64");
-    app.parse(std::vector<std::string>{});
-    Result<FigureFlags::Resolved> resolved = flags.resolve(&panel);
+    Result<FigureFlags::Resolved> resolved = resolvePanel(in, static_cast<std::size_t>(i));
     if (!resolved) {
-      return Error{where + resolved.error().message};
+      return resolved.error();
     }
     FigureFlags::Resolved p = std::move(resolved).value();
     p.render.width = cellW;
     p.render.height = cellH - titleH;
-    p.render.samples = in.render.samples;
-    p.render.background = in.render.background;
-    if (!panel.style.theme) {
-      p.figure.theme = in.figure.theme;
-    }
-    if (!panel.style.fontScale) {
-      p.render.fontScale = in.render.fontScale;
-    }
     Result<render::RenderedImage> rendered = renderer.render(sceneFigure(p), p.render);
     if (!rendered) {
       return Error{where + rendered.error().message};
     }
     const int x0 = static_cast<int>(spacing + (i % columns) * (cellW + spacing));
     const int row = i / columns;
-    const int y0 = static_cast<int>(spacing + row * (cellH + spacing));
+    const int y0 = headH + static_cast<int>(spacing + row * (cellH + spacing));
     paste(rendered->image, x0, y0 + titleH);
     if (!panel.title.empty()) {
       Result<image::Image> title =
@@ -148,11 +163,12 @@ int runRender(const RenderFlags& flags) {
   }
   const FigureFlags::Resolved& in = *resolved;
   if (flags.figure.printScene) {
-    if (in.scene && !in.scene->panels.empty()) {
-      return fail("--print-scene: " + in.scene->name +
-                  " has panels; printing multi-panel scenes is not supported yet");
+    Result<std::string> printed =
+        resolvedSceneJson(in, in.scene ? in.scene->animation : SceneFile::Animation{});
+    if (!printed) {
+      return fail(printed.error().message);
     }
-    std::cout << resolvedSceneJson(in, in.scene ? in.scene->animation : SceneFile::Animation{});
+    std::cout << *printed;
     return 0;
   }
   if (Result<bool> ok = checkOutputFolder("-o", flags.output); !ok) {
@@ -220,6 +236,7 @@ Result<image::Image> renderScene(const FigureFlags::Resolved& in, render::Render
     SceneFile& scene = *single.scene;
     SceneFile panel = scene;
     panel.title = scene.title;
+    scene.title.clear();  // drawn as the panel's
     scene.panels = {panel};
     scene.columns = 1;
     scene.spacingPx = 0.0;

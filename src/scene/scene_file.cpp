@@ -832,6 +832,45 @@ Result<SceneFile> loadSceneFile(const std::string& path) {
   return parseScene(text.str(), path, std::filesystem::path(path).parent_path().string());
 }
 
+namespace {
+
+bool anyCameraKey(const SceneFile::Camera& c) {
+  return c.azimuthDeg || c.elevationDeg || c.orthographic || c.margin || c.fovDeg || c.eye ||
+         c.target || c.up;
+}
+
+}  // namespace
+
+SceneFile panelScene(const SceneFile& scene, std::size_t index) {
+  SceneFile panel = scene.panels.at(index);
+  if (panel.rotations.empty()) {
+    panel.rotations = scene.rotations;
+  }
+  if (!panel.vector) {
+    panel.vector = scene.vector;
+  }
+  if (!panel.meshFile && !panel.showMesh) {
+    panel.meshFile = scene.meshFile;
+    panel.showMesh = scene.showMesh;
+  }
+  if (!panel.showLabels) {
+    panel.showLabels = scene.showLabels;
+  }
+  if (!anyCameraKey(panel.camera)) {
+    panel.camera = scene.camera;
+  }
+  if (!panel.style.theme) {
+    panel.style.theme = scene.style.theme;
+  }
+  if (!panel.style.fontScale) {
+    panel.style.fontScale = scene.style.fontScale;
+  }
+  if (!panel.style.lineWidth) {
+    panel.style.lineWidth = scene.style.lineWidth;
+  }
+  return panel;
+}
+
 const std::vector<std::string>& sceneKeys() {
   static const std::vector<std::string> keys = [] {
     std::vector<std::string> out = kTopKeys;

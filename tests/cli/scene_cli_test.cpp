@@ -133,6 +133,70 @@ TEST_F(SceneCli, PanelsShowNonCommutativity) {
   EXPECT_FALSE(fs::exists(folder_ / "t.png"));
 }
 
+// A panel takes from the top level what it does not give (the vector, the style); the figure's
+// title is drawn above the grid; --print-scene prints every panel resolved, and what it prints
+// renders to the same bytes and prints the same again.
+TEST_F(SceneCli, PanelsInheritPrintAndReload) {
+  std::ofstream(folder_ / "grid.json") << R"({
+    "title": "T_2T_1 \u2260 T_1T_2",
+    "image": {"size": [480, 260]}, "vector": [1, -1, 1], "style": {"theme": "print"},
+    "panels": [
+      {"rotation": [{"axis": [1, 0, 0], "angle": 90}, {"axis": [0, 0, 1], "angle": 90}],
+       "title": "T_2T_1"},
+      {"rotation": [{"axis": [0, 0, 1], "angle": 90}, {"axis": [1, 0, 0], "angle": 90}],
+       "vector": [0, 1, 0], "style": {"theme": "document"}, "camera": {"view": [-60, 30]}}
+    ],
+    "layout": {"spacing": 8}
+  })";
+  const ProcessResult run =
+      rotvizIn(folder_, {"render", "--scene", "grid.json", "-o", "g.png", "--manifest", "g.json"});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const json m = json::parse(readFile(folder_ / "g.json"));
+  EXPECT_EQ(m["title"], "T_2T_1 \u2260 T_1T_2");
+  ASSERT_EQ(m["title_box"].size(), 4u);
+  const double headBottom = m["title_box"][1].get<double>() + m["title_box"][3].get<double>();
+  // Both panels below the figure's title; the first also below its own.
+  EXPECT_GT(m["panels"][0]["box"][1].get<double>(), headBottom);
+  EXPECT_GT(m["panels"][1]["box"][1].get<double>(), headBottom);
+
+  const ProcessResult printed =
+      rotvizIn(folder_, {"render", "--scene", "grid.json", "--print-scene"});
+  ASSERT_EQ(printed.exitCode, 0) << printed.err;
+  const json resolved = json::parse(printed.out);
+  EXPECT_EQ(resolved["title"], "T_2T_1 \u2260 T_1T_2");
+  ASSERT_EQ(resolved["panels"].size(), 2u);
+  const json& first = resolved["panels"][0];
+  const json& second = resolved["panels"][1];
+  EXPECT_EQ(first["vector"], json::parse("[1, -1, 1]"));  // the top level's
+  EXPECT_EQ(first["style"]["theme"], "print");
+  EXPECT_EQ(first["camera"]["view"], json::parse("[-120, 25]"));
+  EXPECT_EQ(first["title"], "T_2T_1");
+  EXPECT_EQ(second["vector"], json::parse("[0, 1, 0]"));  // its own
+  EXPECT_EQ(second["style"]["theme"], "document");
+  EXPECT_EQ(second["camera"]["view"], json::parse("[-60, 30]"));
+  EXPECT_FALSE(second.contains("title"));
+  std::ofstream(folder_ / "printed.json") << printed.out;
+  ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "printed.json", "-o", "h.png"}).exitCode, 0);
+  EXPECT_EQ(readFile(folder_ / "g.png"), readFile(folder_ / "h.png"));
+  EXPECT_EQ(rotvizIn(folder_, {"render", "--scene", "printed.json", "--print-scene"}).out,
+            printed.out);
+}
+
+// A titled single figure prints its title, and the printed scene draws it the same.
+TEST_F(SceneCli, TitledFigurePrintsItsTitle) {
+  std::ofstream(folder_ / "titled.json")
+      << R"({"title": "A quarter turn", "rotation": "axis=0,0,1;angle=90",
+             "image": {"size": [240, 180]}})";
+  ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "titled.json", "-o", "a.png"}).exitCode, 0);
+  const ProcessResult printed =
+      rotvizIn(folder_, {"render", "--scene", "titled.json", "--print-scene"});
+  ASSERT_EQ(printed.exitCode, 0) << printed.err;
+  EXPECT_EQ(json::parse(printed.out)["title"], "A quarter turn");
+  std::ofstream(folder_ / "printed.json") << printed.out;
+  ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "printed.json", "-o", "b.png"}).exitCode, 0);
+  EXPECT_EQ(readFile(folder_ / "a.png"), readFile(folder_ / "b.png"));
+}
+
 // rotviz batch: every good entry rendered (the same bytes as rotviz render of that scene), a bad
 // one reported with its line while the others still render, exit 2; a folder of scenes too.
 TEST_F(SceneCli, BatchRendersEveryGoodEntry) {

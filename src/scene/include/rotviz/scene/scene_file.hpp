@@ -104,6 +104,12 @@ Result<SceneFile> loadSceneFile(const std::string& path);
 Result<SceneFile> parseScene(std::string_view text, const std::string& name,
                              const std::string& folder);
 
+// Panel `index` of a multi-panel scene as it is drawn: what the panel does not give comes from
+// the scene's top level — the rotation, the vector, the mesh, labels, the camera (as a whole:
+// a panel with any camera key has only its own) and each style key. Its objects, its title
+// and "figure" are its own.
+SceneFile panelScene(const SceneFile& scene, std::size_t index);
+
 // Adds a scene's objects to a figure. `pose` is what `"transform": "T"` objects are carried by
 // (T for a still, P(t) in an animation, where they are then marked as moving); `unit` sets the
 // thickness of what is drawn (the length of v_i in the rotation figure, 1 without it).
