@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <deque>
 #include <filesystem>
 #include <iostream>
@@ -23,6 +24,7 @@
 #include "figure_flags.hpp"
 #include "frame_names.hpp"
 #include "json_writer.hpp"
+#include "render_command.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/animation.hpp"
@@ -307,8 +309,39 @@ struct ManifestFrame {
   std::map<std::string, render::Anchor> anchors;
 };
 
+// A titled scene's frames: the title in a band across the top (as `rotviz render` draws it),
+// the figure below it.
+struct TitleBand {
+  int height = 0;  // 0: no title
+  image::Image text;
+};
+
+// `frame` = the title band over `figure`, with the figure's camera and its anchors moved into
+// the whole frame's pixels.
+void putUnderTitle(const TitleBand& title, const render::RenderedImage& figure,
+                   render::RenderedImage& frame) {
+  const int width = figure.image.width;
+  const int height = title.height + figure.image.height;
+  if (frame.image.width != width || frame.image.height != height) {
+    frame.image = image::Image(width, height);
+  }
+  const std::size_t band = title.text.rgba.size();
+  std::memcpy(frame.image.rgba.data(), title.text.rgba.data(), band);
+  std::memcpy(frame.image.rgba.data() + band, figure.image.rgba.data(), figure.image.rgba.size());
+  frame.view = figure.view;
+  frame.projection = figure.projection;
+  frame.anchors = figure.anchors;
+  for (auto& [name, anchor] : frame.anchors) {
+    anchor.pixel.y() += title.height;
+    if (anchor.textBox) {
+      (*anchor.textBox)[1] += title.height;
+    }
+  }
+}
+
 std::string manifestJson(const AnimateFlags& flags, const FigureFlags::Resolved& in,
-                         const AnimationValues& values, const std::vector<ManifestFrame>& frames) {
+                         const AnimationValues& values, const TitleBand& title,
+                         const std::vector<ManifestFrame>& frames) {
   const Timeline& timeline = values.timeline;
   JsonWriter json;
   json.beginObject();
@@ -323,6 +356,13 @@ std::string manifestJson(const AnimateFlags& flags, const FigureFlags::Resolved&
   json.key("easing").string(timeline.easing == Easing::Smooth ? "smooth" : "linear");
   json.key("loop").boolean(timeline.loop);
   json.key("orbit_deg").number(values.orbitDeg);
+  if (title.height > 0) {
+    // view and projection map onto the figure's box; anchors are in the whole frame's pixels.
+    json.key("title").string(in.scene->title);
+    json.key("title_box").vector(Eigen::Vector4d(0, 0, in.render.width, title.height));
+    json.key("figure_box")
+        .vector(Eigen::Vector4d(0, title.height, in.render.width, in.render.height - title.height));
+  }
   // The first frame's camera (every frame's, unless the camera orbits).
   json.key("view").matrixRows(frames.front().view);
   json.key("projection").matrixRows(frames.front().projection);
@@ -469,7 +509,25 @@ int runAnimate(const AnimateFlags& flags) {
   if (!renderer) {
     return fail(renderer.error().message);
   }
-  Result<render::SequencePlan> plan = (*renderer)->plan(total, figureAt, cameraAt, in.render);
+  TitleBand title;
+  render::RenderOptions figureOptions = in.render;
+  if (in.scene && !in.scene->title.empty()) {
+    title.height = titleBandHeight(in.render.height);
+    figureOptions.height -= title.height;
+    if (figureOptions.height < 32) {
+      return fail("--size: " + std::to_string(in.render.width) + "x" +
+                  std::to_string(in.render.height) + " leaves no room for the figure under its " +
+                  "title (it needs at least " + std::to_string(title.height + 32) + " rows)");
+    }
+    Result<image::Image> text =
+        (*renderer)->renderText(in.scene->title, in.render.width, title.height, 0.6 * title.height,
+                                paletteFor(in.figure.theme).arc, in.render.background);
+    if (!text) {
+      return fail("--scene: " + in.scene->name + ": title: " + text.error().message);
+    }
+    title.text = std::move(text).value();
+  }
+  Result<render::SequencePlan> plan = (*renderer)->plan(total, figureAt, cameraAt, figureOptions);
   if (!plan) {
     return fail(plan.error().message);
   }
@@ -482,15 +540,20 @@ int runAnimate(const AnimateFlags& flags) {
   Progress progress(!flags.quiet && ::isatty(STDERR_FILENO) != 0, count);
   std::vector<ManifestFrame> manifest;
   std::string error;
+  render::RenderedImage below;  // a titled frame's figure, before it goes under the title
   for (const int k : selection->frames) {
     if (std::string failed = writer.error(); !failed.empty()) {
       break;
     }
     std::unique_ptr<render::RenderedImage> frame = writer.take();
     const double t = timeline.parameter(k);
-    if (Result<bool> drawn = (*renderer)->renderFrame(*plan, k, figureAt(k), *frame); !drawn) {
+    render::RenderedImage& target = title.height > 0 ? below : *frame;
+    if (Result<bool> drawn = (*renderer)->renderFrame(*plan, k, figureAt(k), target); !drawn) {
       error = "frame " + std::to_string(k) + ": " + drawn.error().message;
       break;
+    }
+    if (title.height > 0) {
+      putUnderTitle(title, below, *frame);
     }
     char extra[160];
     std::snprintf(extra, sizeof extra, "frame %d of %d, t %.17g, orbit %.17g", k, total, t,
@@ -517,7 +580,7 @@ int runAnimate(const AnimateFlags& flags) {
                                     " frames written before it are complete)"));
   }
   if (!in.manifest.empty()) {
-    const std::string json = manifestJson(flags, in, values, manifest);
+    const std::string json = manifestJson(flags, in, values, title, manifest);
     if (const image::Status status =
             image::writeFileAtomically(in.manifest, json.data(), json.size());
         !status) {

@@ -55,9 +55,7 @@ Result<image::Image> renderPanels(const FigureFlags::Resolved& in, render::Rende
   const auto cellHeight = [&](int head) {
     return static_cast<int>((height - head - (rows + 1) * spacing) / rows);
   };
-  const auto panelTitleHeight = [&](int cell) {
-    return titled ? std::max(12, static_cast<int>(std::lround(0.1 * cell))) : 0;
-  };
+  const auto panelTitleHeight = [&](int cell) { return titled ? titleBandHeight(cell) : 0; };
   const int headH =
       scene.title.empty()
           ? 0
@@ -226,6 +224,10 @@ int runRender(const RenderFlags& flags) {
 }
 
 }  // namespace
+
+int titleBandHeight(int cellHeight) {
+  return std::max(12, static_cast<int>(std::lround(0.1 * cellHeight)));
+}
 
 Result<image::Image> renderScene(const FigureFlags::Resolved& in, render::Renderer& renderer,
                                  const render::GlContext& context, const std::string& file,

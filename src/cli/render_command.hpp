@@ -17,4 +17,8 @@ Result<image::Image> renderScene(const FigureFlags::Resolved& in, render::Render
                                  const render::GlContext& context, const std::string& file,
                                  std::string* manifest);
 
+// The height of a title band over a figure or panel `cellHeight` pixels tall: a tenth of it,
+// at least 12 pixels. The title's text is 0.6 of the band.
+int titleBandHeight(int cellHeight);
+
 }  // namespace rotviz::cli

@@ -8,10 +8,12 @@
 #include <unistd.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
@@ -97,6 +99,53 @@ TEST_F(AnimateCli, FromTheIdentityToT) {
     EXPECT_EQ(f["view"], m["view"]);
     EXPECT_EQ(f["projection"], m["projection"]);
   }
+}
+
+// A titled scene: every frame has the title band `rotviz render` draws over the still (the same
+// pixels), the figure below it; the manifest's anchors are in the whole frame's pixels, the
+// camera maps onto the figure's box.
+TEST_F(AnimateCli, TitledSceneDrawsItsTitleOverEveryFrame) {
+  std::ofstream(folder_ / "t.json") << R"({"title": "A quarter turn", "rotation":
+      "axis=0,0,1;angle=90", "image": {"size": [320, 240]}, "animation": {"frames": 3}})";
+  const ProcessResult run = rotvizIn(folder_, {"animate", "--scene", "t.json", "-o", "f%d.png",
+                                               "--manifest", "m.json", "--quiet"});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "t.json", "-o", "still.png"}).exitCode, 0);
+  const json m = json::parse(readFile(folder_ / "m.json"));
+  EXPECT_EQ(m["title"], "A quarter turn");
+  EXPECT_EQ(m["title_box"], json::parse("[0, 0, 320, 24]"));  // a tenth of the height
+  EXPECT_EQ(m["figure_box"], json::parse("[0, 24, 320, 216]"));
+  rotviz::image::Image still;
+  ASSERT_TRUE(rotviz::image::readPng((folder_ / "still.png").string(), &still).ok());
+  const std::size_t band = 320u * 24u * 4u;
+  std::vector<rotviz::image::Image> frames(3);
+  for (int k = 0; k < 3; ++k) {
+    const std::string name = "f" + std::to_string(k) + ".png";
+    ASSERT_TRUE(rotviz::image::readPng((folder_ / name).string(), &frames[k]).ok()) << name;
+    ASSERT_EQ(frames[k].width, 320);
+    ASSERT_EQ(frames[k].height, 240);
+    EXPECT_TRUE(
+        std::equal(frames[k].rgba.begin(), frames[k].rgba.begin() + band, still.rgba.begin()))
+        << name << ": the title band differs from the still's";
+  }
+  EXPECT_FALSE(std::equal(frames[0].rgba.begin() + band, frames[0].rgba.end(),
+                          frames[2].rgba.begin() + band));  // the figure moves below it
+  // pixel = figure box origin + ((ndc.x + 1)/2 · w, (1 − ndc.y)/2 · h).
+  const json& last = m["frames"][2];
+  const Eigen::Vector3d tip = world(last["anchors"]["v_tip"]);
+  Eigen::Matrix4d view;
+  Eigen::Matrix4d projection;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      view(r, c) = last["view"][r][c].get<double>();
+      projection(r, c) = last["projection"][r][c].get<double>();
+    }
+  }
+  const Eigen::Vector4d clip = projection * view * tip.homogeneous();
+  const double x = (clip.x() / clip.w() + 1.0) / 2.0 * 320.0;
+  const double y = 24.0 + (1.0 - clip.y() / clip.w()) / 2.0 * 216.0;
+  EXPECT_NEAR(last["anchors"]["v_tip"]["pixel"][0].get<double>(), x, 1e-6);
+  EXPECT_NEAR(last["anchors"]["v_tip"]["pixel"][1].get<double>(), y, 1e-6);
 }
 
 TEST_F(AnimateCli, ImproperPassesThroughTheMirrorPlaneHalfWay) {
