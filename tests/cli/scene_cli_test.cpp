@@ -24,6 +24,28 @@ ProcessResult rotvizIn(const fs::path& folder, const std::vector<std::string>& a
   return rotviz::test::runIn(folder, ROTVIZ_EXE, args);
 }
 
+// Renders `scene` in `folder` and prints it resolved; the printed scene must render to the same
+// bytes and print the same again. Returns what was printed (null when a step failed).
+json printedSceneRoundTrips(const fs::path& folder, const std::string& scene) {
+  const ProcessResult still = rotvizIn(folder, {"render", "--scene", scene, "-o", "first.png"});
+  EXPECT_EQ(still.exitCode, 0) << still.err;
+  const ProcessResult printed = rotvizIn(folder, {"render", "--scene", scene, "--print-scene"});
+  EXPECT_EQ(printed.exitCode, 0) << printed.err;
+  if (still.exitCode != 0 || printed.exitCode != 0) {
+    return nullptr;
+  }
+  std::ofstream(folder / "printed.json") << printed.out;
+  const ProcessResult again =
+      rotvizIn(folder, {"render", "--scene", "printed.json", "-o", "again.png"});
+  EXPECT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_EQ(readFile(folder / "first.png"), readFile(folder / "again.png"))
+      << scene << ": the printed scene draws another picture";
+  EXPECT_EQ(rotvizIn(folder, {"render", "--scene", "printed.json", "--print-scene"}).out,
+            printed.out)
+      << scene << ": printing the printed scene gives another text";
+  return json::parse(printed.out);
+}
+
 class SceneCli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -45,21 +67,12 @@ class SceneCli : public ::testing::Test {
 };
 
 TEST_F(SceneCli, PrintedSceneRendersTheSameBytes) {
-  ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "fig.json", "-o", "a.png"}).exitCode, 0);
-  const ProcessResult printed =
-      rotvizIn(folder_, {"render", "--scene", "fig.json", "--print-scene"});
-  ASSERT_EQ(printed.exitCode, 0) << printed.err;
-  const json resolved = json::parse(printed.out);
+  const json resolved = printedSceneRoundTrips(folder_, "fig.json");
+  ASSERT_FALSE(resolved.is_null());
   EXPECT_EQ(resolved["image"]["size"], "240x180");
   EXPECT_EQ(resolved["style"]["theme"], "print");
   EXPECT_EQ(resolved["rotation"].size(), 2u);
   EXPECT_EQ(resolved["rotation"][0]["sigma"], -1);
-  std::ofstream(folder_ / "printed.json") << printed.out;
-  ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "printed.json", "-o", "b.png"}).exitCode, 0);
-  EXPECT_EQ(readFile(folder_ / "a.png"), readFile(folder_ / "b.png"));
-  // Printing the printed scene gives it back.
-  EXPECT_EQ(rotvizIn(folder_, {"render", "--scene", "printed.json", "--print-scene"}).out,
-            printed.out);
 }
 
 TEST_F(SceneCli, FlagsBesideTheSceneWin) {
@@ -159,10 +172,8 @@ TEST_F(SceneCli, PanelsInheritPrintAndReload) {
   EXPECT_GT(m["panels"][0]["box"][1].get<double>(), headBottom);
   EXPECT_GT(m["panels"][1]["box"][1].get<double>(), headBottom);
 
-  const ProcessResult printed =
-      rotvizIn(folder_, {"render", "--scene", "grid.json", "--print-scene"});
-  ASSERT_EQ(printed.exitCode, 0) << printed.err;
-  const json resolved = json::parse(printed.out);
+  const json resolved = printedSceneRoundTrips(folder_, "grid.json");
+  ASSERT_FALSE(resolved.is_null());
   EXPECT_EQ(resolved["title"], "T_2T_1 \u2260 T_1T_2");
   ASSERT_EQ(resolved["panels"].size(), 2u);
   const json& first = resolved["panels"][0];
@@ -175,11 +186,6 @@ TEST_F(SceneCli, PanelsInheritPrintAndReload) {
   EXPECT_EQ(second["style"]["theme"], "document");
   EXPECT_EQ(second["camera"]["view"], json::parse("[-60, 30]"));
   EXPECT_FALSE(second.contains("title"));
-  std::ofstream(folder_ / "printed.json") << printed.out;
-  ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "printed.json", "-o", "h.png"}).exitCode, 0);
-  EXPECT_EQ(readFile(folder_ / "g.png"), readFile(folder_ / "h.png"));
-  EXPECT_EQ(rotvizIn(folder_, {"render", "--scene", "printed.json", "--print-scene"}).out,
-            printed.out);
 }
 
 // A titled single figure prints its title, and the printed scene draws it the same.
@@ -187,14 +193,9 @@ TEST_F(SceneCli, TitledFigurePrintsItsTitle) {
   std::ofstream(folder_ / "titled.json")
       << R"({"title": "A quarter turn", "rotation": "axis=0,0,1;angle=90",
              "image": {"size": [240, 180]}})";
-  ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "titled.json", "-o", "a.png"}).exitCode, 0);
-  const ProcessResult printed =
-      rotvizIn(folder_, {"render", "--scene", "titled.json", "--print-scene"});
-  ASSERT_EQ(printed.exitCode, 0) << printed.err;
-  EXPECT_EQ(json::parse(printed.out)["title"], "A quarter turn");
-  std::ofstream(folder_ / "printed.json") << printed.out;
-  ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "printed.json", "-o", "b.png"}).exitCode, 0);
-  EXPECT_EQ(readFile(folder_ / "a.png"), readFile(folder_ / "b.png"));
+  const json resolved = printedSceneRoundTrips(folder_, "titled.json");
+  ASSERT_FALSE(resolved.is_null());
+  EXPECT_EQ(resolved["title"], "A quarter turn");
 }
 
 // rotviz batch: every good entry rendered (the same bytes as rotviz render of that scene), a bad
