@@ -10,6 +10,7 @@
 
 #include "figure_flags.hpp"
 #include "json_writer.hpp"
+#include "panel_grid.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/figure.hpp"
@@ -41,117 +42,49 @@ std::string manifestJson(const render::RenderedImage& rendered, const std::strin
 // scene's title when it has one.
 Result<image::Image> renderPanels(const FigureFlags::Resolved& in, render::Renderer& renderer,
                                   std::string* manifest, const std::string& file) {
-  const SceneFile& scene = *in.scene;
-  const int count = static_cast<int>(scene.panels.size());
-  const int columns = scene.columns > 0 ? std::min(scene.columns, count) : count;
-  const int rows = (count + columns - 1) / columns;
-  const int width = in.render.width;
-  const int height = in.render.height;
-  const double spacing = scene.spacingPx;
-  const bool titled = std::any_of(scene.panels.begin(), scene.panels.end(),
-                                  [](const SceneFile& p) { return !p.title.empty(); });
-  // Panel titles take a tenth of their cell; the figure's title, above the grid, a band a third
-  // taller than they are (7% of the height when the panels have none).
-  const auto cellHeight = [&](int head) {
-    return static_cast<int>((height - head - (rows + 1) * spacing) / rows);
-  };
-  const auto panelTitleHeight = [&](int cell) { return titled ? titleBandHeight(cell) : 0; };
-  const int headH =
-      scene.title.empty()
-          ? 0
-          : std::max(16,
-                     static_cast<int>(std::lround(
-                         titled ? 4.0 / 3.0 * panelTitleHeight(cellHeight(0)) : 0.07 * height)));
-  const int cellW = static_cast<int>((width - (columns + 1) * spacing) / columns);
-  const int cellH = cellHeight(headH);
-  if (cellW < 32 || cellH < 32) {
-    return Error{"--scene: " + scene.name + ": " + std::to_string(count) + " panels in " +
-                 std::to_string(columns) + " columns do not fit " + std::to_string(width) + "x" +
-                 std::to_string(height) + " (each needs at least 32x32 pixels)"};
+  Result<PanelGrid> grid = panelGrid(in);
+  if (!grid) {
+    return grid.error();
   }
-  const int titleH = panelTitleHeight(cellH);
-  image::Image out(width, height);
-  const Color& bg = in.render.background;
-  for (std::size_t k = 0; k < out.rgba.size(); k += 4) {
-    const float channels[4] = {bg.r, bg.g, bg.b, bg.a};
-    for (int c = 0; c < 4; ++c) {
-      out.rgba[k + c] = static_cast<std::uint8_t>(std::lround(channels[c] * 255.0f));
-    }
+  Result<std::vector<FigureFlags::Resolved>> panels = resolvePanels(in, *grid);
+  if (!panels) {
+    return panels.error();
   }
-  const auto paste = [&](const image::Image& part, int x0, int y0) {
-    for (int y = 0; y < part.height; ++y) {
-      std::memcpy(out.pixel(x0, y0 + y), part.pixel(0, y),
-                  static_cast<std::size_t>(part.width) * 4);
-    }
-  };
+  Result<image::Image> out = panelBackdrop(in, *grid, *panels, renderer);
+  if (!out) {
+    return out.error();
+  }
+  image::Image image = std::move(out).value();
   JsonWriter json;
   json.beginObject();
   json.key("file").string(file);
-  json.key("width").integer(width);
-  json.key("height").integer(height);
-  if (headH > 0) {
-    const int headY = static_cast<int>(std::lround(0.5 * spacing));
-    Result<image::Image> head =
-        renderer.renderText(scene.title, width, headH, 0.6 * headH, paletteFor(in.figure.theme).arc,
-                            in.render.background);
-    if (!head) {
-      return Error{"--scene: " + scene.name + ": title: " + head.error().message};
-    }
-    paste(*head, 0, headY);
-    json.key("title").string(scene.title);
-    json.key("title_box").vector(Eigen::Vector4d(0, headY, width, headH));
-  }
+  json.key("width").integer(grid->width);
+  json.key("height").integer(grid->height);
+  writeGridTitle(json, in, *grid);
   json.key("panels").beginArray();
-  for (int i = 0; i < count; ++i) {
-    const SceneFile& panel = scene.panels[static_cast<std::size_t>(i)];
-    const std::string where = "--scene: " + scene.name + ": panels[" + std::to_string(i) + "]: ";
-    Result<FigureFlags::Resolved> resolved = resolvePanel(in, static_cast<std::size_t>(i));
-    if (!resolved) {
-      return resolved.error();
-    }
-    FigureFlags::Resolved p = std::move(resolved).value();
-    p.render.width = cellW;
-    p.render.height = cellH - titleH;
+  for (std::size_t i = 0; i < panels->size(); ++i) {
+    const FigureFlags::Resolved& p = (*panels)[i];
     Result<render::RenderedImage> rendered = renderer.render(sceneFigure(p), p.render);
     if (!rendered) {
-      return Error{where + rendered.error().message};
+      return Error{"--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
+                   "]: " + rendered.error().message};
     }
-    const int x0 = static_cast<int>(spacing + (i % columns) * (cellW + spacing));
-    const int row = i / columns;
-    const int y0 = headH + static_cast<int>(spacing + row * (cellH + spacing));
-    paste(rendered->image, x0, y0 + titleH);
-    if (!panel.title.empty()) {
-      Result<image::Image> title =
-          renderer.renderText(panel.title, cellW, titleH, 0.6 * titleH,
-                              paletteFor(p.figure.theme).arc, in.render.background);
-      if (!title) {
-        return Error{where + "title: " + title.error().message};
-      }
-      paste(*title, x0, y0);
-    }
+    const Eigen::Vector4i box = grid->figureBox(static_cast<int>(i));
+    paste(image, rendered->image, box[0], box[1]);
     json.beginObject();
-    json.key("index").integer(i);
-    json.key("title").string(panel.title);
-    json.key("box").vector(Eigen::Vector4d(x0, y0 + titleH, cellW, cellH - titleH));
+    json.key("index").integer(static_cast<long long>(i));
+    json.key("title").string(in.scene->panels[i].title);
+    json.key("box").vector(box.cast<double>());
     json.key("view").matrixRows(rendered->view);
     json.key("projection").matrixRows(rendered->projection);
-    // Pixels in the whole figure's grid.
-    std::map<std::string, render::Anchor> anchors = rendered->anchors;
-    for (auto& [name, anchor] : anchors) {
-      anchor.pixel += Eigen::Vector2d(x0, y0 + titleH);
-      if (anchor.textBox) {
-        (*anchor.textBox)[0] += x0;
-        (*anchor.textBox)[1] += y0 + titleH;
-      }
-    }
     json.key("anchors");
-    writeAnchors(json, anchors);
+    writeAnchors(json, movedAnchors(rendered->anchors, box[0], box[1]));
     json.endObject();
   }
   json.endArray();
   json.endObject();
   *manifest = json.str() + "\n";
-  return out;
+  return image;
 }
 
 int runRender(const RenderFlags& flags) {

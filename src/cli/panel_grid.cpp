@@ -1,0 +1,140 @@
+#include "panel_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <utility>
+
+#include "render_command.hpp"
+
+namespace rotviz::cli {
+
+Eigen::Vector2i PanelGrid::cell(int i) const {
+  const int x = static_cast<int>(spacing + (i % columns) * (cellW + spacing));
+  const int y = headH + static_cast<int>(spacing + (i / columns) * (cellH + spacing));
+  return {x, y};
+}
+
+Eigen::Vector4i PanelGrid::figureBox(int i) const {
+  const Eigen::Vector2i corner = cell(i);
+  return {corner.x(), corner.y() + titleH, cellW, cellH - titleH};
+}
+
+Result<PanelGrid> panelGrid(const FigureFlags::Resolved& in) {
+  const SceneFile& scene = *in.scene;
+  const int count = static_cast<int>(scene.panels.size());
+  PanelGrid grid;
+  grid.width = in.render.width;
+  grid.height = in.render.height;
+  grid.columns = scene.columns > 0 ? std::min(scene.columns, count) : count;
+  grid.rows = (count + grid.columns - 1) / grid.columns;
+  grid.spacing = scene.spacingPx;
+  const bool titled = std::any_of(scene.panels.begin(), scene.panels.end(),
+                                  [](const SceneFile& p) { return !p.title.empty(); });
+  // Panel titles take a tenth of their cell; the figure's title, above the grid, a band a third
+  // taller than they are (7% of the height when the panels have none).
+  const auto cellHeight = [&](int head) {
+    return static_cast<int>((grid.height - head - (grid.rows + 1) * grid.spacing) / grid.rows);
+  };
+  const auto panelTitleHeight = [&](int cell) { return titled ? titleBandHeight(cell) : 0; };
+  if (!scene.title.empty()) {
+    grid.headH = std::max(
+        16, static_cast<int>(std::lround(titled ? 4.0 / 3.0 * panelTitleHeight(cellHeight(0))
+                                                : 0.07 * grid.height)));
+    grid.headY = static_cast<int>(std::lround(0.5 * grid.spacing));
+  }
+  grid.cellW = static_cast<int>((grid.width - (grid.columns + 1) * grid.spacing) / grid.columns);
+  grid.cellH = cellHeight(grid.headH);
+  if (grid.cellW < 32 || grid.cellH < 32) {
+    return Error{"--scene: " + scene.name + ": " + std::to_string(count) + " panels in " +
+                 std::to_string(grid.columns) + " columns do not fit " +
+                 std::to_string(grid.width) + "x" + std::to_string(grid.height) +
+                 " (each needs at least 32x32 pixels)"};
+  }
+  grid.titleH = panelTitleHeight(grid.cellH);
+  return grid;
+}
+
+Result<std::vector<FigureFlags::Resolved>> resolvePanels(const FigureFlags::Resolved& in,
+                                                         const PanelGrid& grid) {
+  std::vector<FigureFlags::Resolved> panels;
+  for (std::size_t i = 0; i < in.scene->panels.size(); ++i) {
+    Result<FigureFlags::Resolved> panel = resolvePanel(in, i);
+    if (!panel) {
+      return panel.error();
+    }
+    FigureFlags::Resolved p = std::move(panel).value();
+    const Eigen::Vector4i box = grid.figureBox(static_cast<int>(i));
+    p.render.width = box[2];
+    p.render.height = box[3];
+    panels.push_back(std::move(p));
+  }
+  return panels;
+}
+
+void paste(image::Image& out, const image::Image& part, int x0, int y0) {
+  for (int y = 0; y < part.height; ++y) {
+    std::memcpy(out.pixel(x0, y0 + y), part.pixel(0, y), static_cast<std::size_t>(part.width) * 4);
+  }
+}
+
+Result<image::Image> panelBackdrop(const FigureFlags::Resolved& in, const PanelGrid& grid,
+                                   const std::vector<FigureFlags::Resolved>& panels,
+                                   render::Renderer& renderer) {
+  const SceneFile& scene = *in.scene;
+  image::Image out(grid.width, grid.height);
+  const Color& bg = in.render.background;
+  const float channels[4] = {bg.r, bg.g, bg.b, bg.a};
+  for (std::size_t k = 0; k < out.rgba.size(); k += 4) {
+    for (int c = 0; c < 4; ++c) {
+      out.rgba[k + c] = static_cast<std::uint8_t>(std::lround(channels[c] * 255.0f));
+    }
+  }
+  if (grid.headH > 0) {
+    Result<image::Image> head =
+        renderer.renderText(scene.title, grid.width, grid.headH, 0.6 * grid.headH,
+                            paletteFor(in.figure.theme).arc, in.render.background);
+    if (!head) {
+      return Error{"--scene: " + scene.name + ": title: " + head.error().message};
+    }
+    paste(out, *head, 0, grid.headY);
+  }
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const std::string& text = scene.panels[i].title;
+    if (text.empty()) {
+      continue;
+    }
+    Result<image::Image> title =
+        renderer.renderText(text, grid.cellW, grid.titleH, 0.6 * grid.titleH,
+                            paletteFor(panels[i].figure.theme).arc, in.render.background);
+    if (!title) {
+      return Error{"--scene: " + scene.name + ": panels[" + std::to_string(i) +
+                   "]: title: " + title.error().message};
+    }
+    const Eigen::Vector2i corner = grid.cell(static_cast<int>(i));
+    paste(out, *title, corner.x(), corner.y());
+  }
+  return out;
+}
+
+std::map<std::string, render::Anchor> movedAnchors(std::map<std::string, render::Anchor> anchors,
+                                                   int dx, int dy) {
+  for (auto& [name, anchor] : anchors) {
+    anchor.pixel += Eigen::Vector2d(dx, dy);
+    if (anchor.textBox) {
+      (*anchor.textBox)[0] += dx;
+      (*anchor.textBox)[1] += dy;
+    }
+  }
+  return anchors;
+}
+
+void writeGridTitle(JsonWriter& json, const FigureFlags::Resolved& in, const PanelGrid& grid) {
+  if (grid.headH > 0) {
+    json.key("title").string(in.scene->title);
+    json.key("title_box").vector(Eigen::Vector4d(0, grid.headY, grid.width, grid.headH));
+  }
+}
+
+}  // namespace rotviz::cli

@@ -1,0 +1,59 @@
+// The grid of a multi-panel figure, shared by `render` (a still) and `animate` (every frame):
+// where each panel's figure and title go and where the figure's title goes, the backdrop that
+// holds the titles, and pasting a panel's picture into it.
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "figure_flags.hpp"
+#include "rotviz/image/image.hpp"
+#include "rotviz/render/renderer.hpp"
+
+namespace rotviz::cli {
+
+struct PanelGrid {
+  int width = 0;  // the whole image
+  int height = 0;
+  int columns = 1;
+  int rows = 1;
+  double spacing = 0.0;  // between the cells and around them
+  int cellW = 0;         // a panel's cell: its title band over its figure
+  int cellH = 0;
+  int titleH = 0;  // a panel's title band (0 when no panel has a title)
+  int headH = 0;   // the figure's title band above the grid (0: no title)
+  int headY = 0;
+
+  // The top left corner of panel i's cell.
+  [[nodiscard]] Eigen::Vector2i cell(int i) const;
+  // Where panel i's figure goes: [x, y, w, h].
+  [[nodiscard]] Eigen::Vector4i figureBox(int i) const;
+};
+
+// The grid of in.scene's panels in the image's size; an error when the cells would be smaller
+// than 32x32 pixels.
+Result<PanelGrid> panelGrid(const FigureFlags::Resolved& in);
+
+// Every panel resolved (resolvePanel), sized to its figure box.
+Result<std::vector<FigureFlags::Resolved>> resolvePanels(const FigureFlags::Resolved& in,
+                                                         const PanelGrid& grid);
+
+// The whole image before the panels' figures go in: the background, the figure's title and
+// each panel's title (in its theme's colour).
+Result<image::Image> panelBackdrop(const FigureFlags::Resolved& in, const PanelGrid& grid,
+                                   const std::vector<FigureFlags::Resolved>& panels,
+                                   render::Renderer& renderer);
+
+// Copies `part` into `out` with its top left corner at (x0, y0); it must fit.
+void paste(image::Image& out, const image::Image& part, int x0, int y0);
+
+// Anchors moved by (dx, dy) pixels: a panel's anchors in the whole image's pixels.
+std::map<std::string, render::Anchor> movedAnchors(std::map<std::string, render::Anchor> anchors,
+                                                   int dx, int dy);
+
+// The grid's part of a manifest: "title" and "title_box" when the figure has a title.
+void writeGridTitle(JsonWriter& json, const FigureFlags::Resolved& in, const PanelGrid& grid);
+
+}  // namespace rotviz::cli
