@@ -33,8 +33,10 @@ add_dependencies(cli_tests rotviz)
 gtest_discover_tests(cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
 
 # The renderer on a real OSMesa context.
-add_executable(render_tests render/render_test.cpp)
+add_executable(render_tests render/render_test.cpp render/text_test.cpp)
 target_link_libraries(render_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
+# text_test reads the renderer's private markup parser.
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 gtest_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
 
 # Golden images: `ROTVIZ_UPDATE_GOLDENS=1 ctest --preset release -L golden` rewrites them.
@@ -87,9 +89,12 @@ rotviz_add_image_test(NAME golden.cli_wrong_golden_fails
                       MAX_DIFF_PIXELS 432 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 set_tests_properties(golden.cli_default golden.cli_wrong_golden_fails PROPERTIES LABELS gl-golden)
-# It must fail for the right reason: the comparison, with the diff image's path printed.
+# It must fail for the right reason: the comparison, with the diff image's path printed; and it
+# must never rewrite the golden it is compared with (ROTVIZ_UPDATE_GOLDENS=1 ctest once copied
+# this wrong figure over golden/default.png).
 set_tests_properties(golden.cli_wrong_golden_fails PROPERTIES
-                     PASS_REGULAR_EXPRESSION "diff: +[^ ]*cli_wrong.png.diff.png")
+                     PASS_REGULAR_EXPRESSION "diff: +[^ ]*cli_wrong.png.diff.png"
+                     ENVIRONMENT "ROTVIZ_UPDATE_GOLDENS=0")
 
 # The example project, built against the installed package (not under sanitizers: the installed
 # libraries would carry them into a project that does not link their runtimes).

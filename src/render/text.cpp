@@ -128,6 +128,17 @@ std::vector<StyledChar> parseMarkup(const std::string& text) {
     const bool letterAfter = k + 1 < chars.size() && chars[k + 1].level == chars[k].level &&
                              isLetter(chars[k + 1].codepoint);
     chars[k].italic = !letterBefore && !letterAfter;
+    // The one-letter words of English prose, "a", "A" and "I", stay upright when a word of two
+    // or more letters follows them: "a composition", "A quarter turn" (titles), not "a × b".
+    const std::uint32_t c = chars[k].codepoint;
+    const auto letterAt = [&](std::size_t j) {
+      return j < chars.size() && chars[j].level == 0 && isLetter(chars[j].codepoint);
+    };
+    if (chars[k].italic && chars[k].level == 0 && (c == 'a' || c == 'A' || c == 'I') &&
+        k + 1 < chars.size() && chars[k + 1].codepoint == ' ' && letterAt(k + 2) &&
+        letterAt(k + 3)) {
+      chars[k].italic = false;
+    }
   }
   return chars;
 }

@@ -33,7 +33,8 @@ struct StyledChar {
 };
 
 // `v_i`, `v_{ab}`, `x^2`, `\theta`, `\deg`, … (see rotviz::Label). Single letters (Latin or
-// Greek) are italic, as variables; words, digits and signs upright.
+// Greek) are italic, as variables; words, digits and signs upright, and so are "a", "A" and "I"
+// before a word (prose).
 std::vector<StyledChar> parseMarkup(const std::string& text);
 
 class TextAtlas {
