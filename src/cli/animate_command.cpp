@@ -17,6 +17,7 @@
 #include <memory>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -24,6 +25,7 @@
 #include "figure_flags.hpp"
 #include "frame_names.hpp"
 #include "json_writer.hpp"
+#include "panel_grid.hpp"
 #include "render_command.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/renderer.hpp"
@@ -300,47 +302,39 @@ Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
   return true;
 }
 
+// One figure of a frame: the whole frame, or a panel of a multi-panel scene.
+struct FramePart {
+  FigureFlags::Resolved in;  // sized to `box`
+  Eigen::Vector4i box;       // where it goes in the frame: x, y, w, h
+  std::optional<render::SequencePlan> plan;
+};
+
+// How the frames are put together: one part filling the frame (drawn straight into it), or
+// parts pasted into a backdrop that holds the background and the titles (a titled scene: the
+// title's band over the figure, as `rotviz render` draws it; a multi-panel scene: its grid).
+struct FrameLayout {
+  std::vector<FramePart> parts;
+  image::Image backdrop;  // empty: one part fills the frame
+  bool panels = false;
+  int titleHeight = 0;            // a titled single figure's band
+  std::optional<PanelGrid> grid;  // panels
+};
+
+struct ManifestPart {
+  Eigen::Matrix4d view;
+  Eigen::Matrix4d projection;
+  std::map<std::string, render::Anchor> anchors;  // in the whole frame's pixels
+};
+
 struct ManifestFrame {
   int index;
   double t;
   std::string file;
-  Eigen::Matrix4d view;
-  Eigen::Matrix4d projection;
-  std::map<std::string, render::Anchor> anchors;
+  std::vector<ManifestPart> parts;
 };
-
-// A titled scene's frames: the title in a band across the top (as `rotviz render` draws it),
-// the figure below it.
-struct TitleBand {
-  int height = 0;  // 0: no title
-  image::Image text;
-};
-
-// `frame` = the title band over `figure`, with the figure's camera and its anchors moved into
-// the whole frame's pixels.
-void putUnderTitle(const TitleBand& title, const render::RenderedImage& figure,
-                   render::RenderedImage& frame) {
-  const int width = figure.image.width;
-  const int height = title.height + figure.image.height;
-  if (frame.image.width != width || frame.image.height != height) {
-    frame.image = image::Image(width, height);
-  }
-  const std::size_t band = title.text.rgba.size();
-  std::memcpy(frame.image.rgba.data(), title.text.rgba.data(), band);
-  std::memcpy(frame.image.rgba.data() + band, figure.image.rgba.data(), figure.image.rgba.size());
-  frame.view = figure.view;
-  frame.projection = figure.projection;
-  frame.anchors = figure.anchors;
-  for (auto& [name, anchor] : frame.anchors) {
-    anchor.pixel.y() += title.height;
-    if (anchor.textBox) {
-      (*anchor.textBox)[1] += title.height;
-    }
-  }
-}
 
 std::string manifestJson(const AnimateFlags& flags, const FigureFlags::Resolved& in,
-                         const AnimationValues& values, const TitleBand& title,
+                         const AnimationValues& values, const FrameLayout& layout,
                          const std::vector<ManifestFrame>& frames) {
   const Timeline& timeline = values.timeline;
   JsonWriter json;
@@ -356,31 +350,109 @@ std::string manifestJson(const AnimateFlags& flags, const FigureFlags::Resolved&
   json.key("easing").string(timeline.easing == Easing::Smooth ? "smooth" : "linear");
   json.key("loop").boolean(timeline.loop);
   json.key("orbit_deg").number(values.orbitDeg);
-  if (title.height > 0) {
-    // view and projection map onto the figure's box; anchors are in the whole frame's pixels.
-    json.key("title").string(in.scene->title);
-    json.key("title_box").vector(Eigen::Vector4d(0, 0, in.render.width, title.height));
-    json.key("figure_box")
-        .vector(Eigen::Vector4d(0, title.height, in.render.width, in.render.height - title.height));
+  if (layout.panels) {
+    writeGridTitle(json, in, *layout.grid);
+    json.key("panels").beginArray();
+    for (std::size_t i = 0; i < layout.parts.size(); ++i) {
+      json.beginObject();
+      json.key("index").integer(static_cast<long long>(i));
+      json.key("title").string(in.scene->panels[i].title);
+      json.key("box").vector(layout.parts[i].box.cast<double>());
+      json.endObject();
+    }
+    json.endArray();
+  } else {
+    if (layout.titleHeight > 0) {
+      // view and projection map onto the figure's box; anchors are in the whole frame's pixels.
+      json.key("title").string(in.scene->title);
+      json.key("title_box").vector(Eigen::Vector4d(0, 0, in.render.width, layout.titleHeight));
+      json.key("figure_box").vector(layout.parts.front().box.cast<double>());
+    }
+    // The first frame's camera (every frame's, unless the camera orbits).
+    json.key("view").matrixRows(frames.front().parts.front().view);
+    json.key("projection").matrixRows(frames.front().parts.front().projection);
   }
-  // The first frame's camera (every frame's, unless the camera orbits).
-  json.key("view").matrixRows(frames.front().view);
-  json.key("projection").matrixRows(frames.front().projection);
   json.key("frames").beginArray();
   for (const ManifestFrame& f : frames) {
     json.beginObject();
     json.key("index").integer(f.index);
     json.key("t").number(f.t);
     json.key("file").string(f.file);
-    json.key("view").matrixRows(f.view);
-    json.key("projection").matrixRows(f.projection);
-    json.key("anchors");
-    writeAnchors(json, f.anchors);
+    const auto writePart = [&json](const ManifestPart& part) {
+      json.key("view").matrixRows(part.view);
+      json.key("projection").matrixRows(part.projection);
+      json.key("anchors");
+      writeAnchors(json, part.anchors);
+    };
+    if (layout.panels) {
+      json.key("panels").beginArray();
+      for (std::size_t i = 0; i < f.parts.size(); ++i) {
+        json.beginObject();
+        json.key("index").integer(static_cast<long long>(i));
+        writePart(f.parts[i]);
+        json.endObject();
+      }
+      json.endArray();
+    } else {
+      writePart(f.parts.front());
+    }
     json.endObject();
   }
   json.endArray();
   json.endObject();
   return json.str() + "\n";
+}
+
+// The parts of the frames and the backdrop they go into (see FrameLayout).
+Result<FrameLayout> frameLayout(const FigureFlags::Resolved& in, render::Renderer& renderer) {
+  FrameLayout layout;
+  const int width = in.render.width;
+  const int height = in.render.height;
+  if (in.scene && !in.scene->panels.empty()) {
+    Result<PanelGrid> grid = panelGrid(in);
+    if (!grid) {
+      return grid.error();
+    }
+    Result<std::vector<FigureFlags::Resolved>> panels = resolvePanels(in, *grid);
+    if (!panels) {
+      return panels.error();
+    }
+    Result<image::Image> backdrop = panelBackdrop(in, *grid, *panels, renderer);
+    if (!backdrop) {
+      return backdrop.error();
+    }
+    for (std::size_t i = 0; i < panels->size(); ++i) {
+      layout.parts.push_back(
+          FramePart{std::move((*panels)[i]), grid->figureBox(static_cast<int>(i)), {}});
+    }
+    layout.backdrop = std::move(backdrop).value();
+    layout.panels = true;
+    layout.grid = *grid;
+    return layout;
+  }
+  FramePart whole{in, {0, 0, width, height}, {}};
+  if (in.scene && !in.scene->title.empty()) {
+    const int band = titleBandHeight(height);
+    if (height - band < 32) {
+      return Error{"--size: " + std::to_string(width) + "x" + std::to_string(height) +
+                   " leaves no room for the figure under its title (it needs at least " +
+                   std::to_string(band + 32) + " rows)"};
+    }
+    Result<image::Image> text =
+        renderer.renderText(in.scene->title, width, band, 0.6 * band,
+                            paletteFor(in.figure.theme).arc, in.render.background);
+    if (!text) {
+      return Error{"--scene: " + in.scene->name + ": title: " + text.error().message};
+    }
+    // The band over the figure's box; the box is drawn over in every frame.
+    layout.backdrop = image::Image(width, height);
+    paste(layout.backdrop, *text, 0, 0);
+    layout.titleHeight = band;
+    whole.box = {0, band, width, height - band};
+    whole.in.render.height = height - band;
+  }
+  layout.parts.push_back(std::move(whole));
+  return layout;
 }
 
 const char* getEnvironment(const char* name) {
@@ -394,10 +466,6 @@ int runAnimate(const AnimateFlags& flags) {
     return fail(resolved.error().message);
   }
   FigureFlags::Resolved in = std::move(resolved).value();
-  if (in.scene && !in.scene->panels.empty()) {
-    return fail("--scene: " + in.scene->name +
-                " has panels: multi-panel figures are stills (rotviz render)");
-  }
   if (!in.compressionGiven) {
     in.compression = image::PngCompression::Fast;  // encoding competes with rendering
   }
@@ -485,10 +553,26 @@ int runAnimate(const AnimateFlags& flags) {
     ffmpeg = findOnPath("ffmpeg");
   }
 
-  // The frames' figures and cameras: each depends only on its index and the inputs.
-  const auto figureAt = [&](int k) { return sceneFrame(in, timeline.parameter(k)); };
-  const auto cameraAt = [&](int k) {
-    render::Camera camera = in.render.camera;
+  Result<std::unique_ptr<render::GlContext>> context = render::createContext();
+  if (!context) {
+    return fail(context.error().message);
+  }
+  Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(**context);
+  if (!renderer) {
+    return fail(renderer.error().message);
+  }
+  Result<FrameLayout> framed = frameLayout(in, **renderer);
+  if (!framed) {
+    return fail(framed.error().message);
+  }
+  FrameLayout layout = std::move(framed).value();
+
+  // Each part's figures and cameras: each depends only on the frame's index and the inputs.
+  const auto figureAt = [&](const FramePart& part, int k) {
+    return sceneFrame(part.in, timeline.parameter(k));
+  };
+  const auto cameraAt = [&](const FramePart& part, int k) {
+    render::Camera camera = part.in.render.camera;
     const double orbit = values.orbitDeg * timeline.progress(k);
     camera.azimuthDeg += orbit;
     if (camera.eye) {
@@ -500,36 +584,17 @@ int runAnimate(const AnimateFlags& flags) {
     }
     return camera;
   };
-
-  Result<std::unique_ptr<render::GlContext>> context = render::createContext();
-  if (!context) {
-    return fail(context.error().message);
-  }
-  Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(**context);
-  if (!renderer) {
-    return fail(renderer.error().message);
-  }
-  TitleBand title;
-  render::RenderOptions figureOptions = in.render;
-  if (in.scene && !in.scene->title.empty()) {
-    title.height = titleBandHeight(in.render.height);
-    figureOptions.height -= title.height;
-    if (figureOptions.height < 32) {
-      return fail("--size: " + std::to_string(in.render.width) + "x" +
-                  std::to_string(in.render.height) + " leaves no room for the figure under its " +
-                  "title (it needs at least " + std::to_string(title.height + 32) + " rows)");
+  for (std::size_t i = 0; i < layout.parts.size(); ++i) {
+    FramePart& part = layout.parts[i];
+    Result<render::SequencePlan> plan = (*renderer)->plan(
+        total, [&](int k) { return figureAt(part, k); }, [&](int k) { return cameraAt(part, k); },
+        part.in.render);
+    if (!plan) {
+      return fail(layout.panels ? "--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
+                                      "]: " + plan.error().message
+                                : plan.error().message);
     }
-    Result<image::Image> text =
-        (*renderer)->renderText(in.scene->title, in.render.width, title.height, 0.6 * title.height,
-                                paletteFor(in.figure.theme).arc, in.render.background);
-    if (!text) {
-      return fail("--scene: " + in.scene->name + ": title: " + text.error().message);
-    }
-    title.text = std::move(text).value();
-  }
-  Result<render::SequencePlan> plan = (*renderer)->plan(total, figureAt, cameraAt, figureOptions);
-  if (!plan) {
-    return fail(plan.error().message);
+    part.plan = std::move(plan).value();
   }
   const double planned = secondsSince(start);
 
@@ -540,28 +605,46 @@ int runAnimate(const AnimateFlags& flags) {
   Progress progress(!flags.quiet && ::isatty(STDERR_FILENO) != 0, count);
   std::vector<ManifestFrame> manifest;
   std::string error;
-  render::RenderedImage below;  // a titled frame's figure, before it goes under the title
+  render::RenderedImage drawn;  // a part's picture, before it is pasted into the frame
   for (const int k : selection->frames) {
     if (std::string failed = writer.error(); !failed.empty()) {
       break;
     }
     std::unique_ptr<render::RenderedImage> frame = writer.take();
     const double t = timeline.parameter(k);
-    render::RenderedImage& target = title.height > 0 ? below : *frame;
-    if (Result<bool> drawn = (*renderer)->renderFrame(*plan, k, figureAt(k), target); !drawn) {
-      error = "frame " + std::to_string(k) + ": " + drawn.error().message;
-      break;
+    ManifestFrame entry{k, t, pattern->name(k), {}};
+    if (!layout.backdrop.rgba.empty()) {
+      frame->image.width = layout.backdrop.width;
+      frame->image.height = layout.backdrop.height;
+      frame->image.rgba = layout.backdrop.rgba;  // reuses the buffer's memory once it is sized
     }
-    if (title.height > 0) {
-      putUnderTitle(title, below, *frame);
+    for (std::size_t i = 0; i < layout.parts.size() && error.empty(); ++i) {
+      const FramePart& part = layout.parts[i];
+      render::RenderedImage& target = layout.backdrop.rgba.empty() ? *frame : drawn;
+      if (Result<bool> ok = (*renderer)->renderFrame(*part.plan, k, figureAt(part, k), target);
+          !ok) {
+        error = "frame " + std::to_string(k) +
+                (layout.panels ? ", panel " + std::to_string(i) : std::string()) + ": " +
+                ok.error().message;
+        break;
+      }
+      if (&target == &drawn) {
+        paste(frame->image, drawn.image, part.box[0], part.box[1]);
+      }
+      if (!in.manifest.empty()) {
+        entry.parts.push_back(ManifestPart{target.view, target.projection,
+                                           movedAnchors(target.anchors, part.box[0], part.box[1])});
+      }
+    }
+    if (!error.empty()) {
+      break;
     }
     char extra[160];
     std::snprintf(extra, sizeof extra, "frame %d of %d, t %.17g, orbit %.17g", k, total, t,
                   values.orbitDeg);
     frame->image.text = stackFingerprint(**context, in, extra);
     if (!in.manifest.empty()) {
-      manifest.push_back(
-          ManifestFrame{k, t, pattern->name(k), frame->view, frame->projection, frame->anchors});
+      manifest.push_back(std::move(entry));
     }
     writer.write(k, std::move(frame), pattern->name(k));
     progress.update(writer.written());
@@ -580,7 +663,7 @@ int runAnimate(const AnimateFlags& flags) {
                                     " frames written before it are complete)"));
   }
   if (!in.manifest.empty()) {
-    const std::string json = manifestJson(flags, in, values, title, manifest);
+    const std::string json = manifestJson(flags, in, values, layout, manifest);
     if (const image::Status status =
             image::writeFileAtomically(in.manifest, json.data(), json.size());
         !status) {

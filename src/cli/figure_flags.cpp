@@ -490,6 +490,7 @@ Result<std::string> resolvedSceneJson(const FigureFlags::Resolved& in,
       json.endObject();
     }
     json.endArray();
+    writeAnimation(json, animation);
     json.endObject();
     return json.str() + "\n";
   }

@@ -148,6 +148,63 @@ TEST_F(AnimateCli, TitledSceneDrawsItsTitleOverEveryFrame) {
   EXPECT_NEAR(last["anchors"]["v_tip"]["pixel"][1].get<double>(), y, 1e-6);
 }
 
+// A multi-panel scene animates every panel at once, in the grid `rotviz render` draws: the
+// titles as in the still, each panel's vector going from v_i to its own T v_i, the anchors in
+// the whole frame's pixels inside the panel's box; a shard's frames equal the full run's.
+TEST_F(AnimateCli, PanelsAnimateSideBySide) {
+  std::ofstream(folder_ / "p.json") << R"({"title": "Two orders", "image": {"size": [480, 240]},
+      "vector": [1, -1, 1],
+      "panels": [
+        {"rotation": [{"axis": [1, 0, 0], "angle": 90}, {"axis": [0, 0, 1], "angle": 90}],
+         "title": "T_2T_1"},
+        {"rotation": [{"axis": [0, 0, 1], "angle": 90}, {"axis": [1, 0, 0], "angle": 90}],
+         "title": "T_1T_2"}],
+      "layout": {"spacing": 8}, "animation": {"frames": 4}})";
+  const ProcessResult run = rotvizIn(folder_, {"animate", "--scene", "p.json", "-o", "f%d.png",
+                                               "--manifest", "m.json", "--quiet"});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const json m = json::parse(readFile(folder_ / "m.json"));
+  EXPECT_EQ(m["title"], "Two orders");
+  ASSERT_EQ(m["panels"].size(), 2u);
+  ASSERT_EQ(m["frames"].size(), 4u);
+  const Eigen::Vector3d vi(1, -1, 1);
+  // T_2T_1 v_i and T_1T_2 v_i for quarter turns T_1 about x and T_2 about z (v_i happens to be
+  // fixed by T_1T_2, a turn of 120° about it).
+  const Eigen::Vector3d ends[2] = {Eigen::Vector3d(1, 1, -1), Eigen::Vector3d(1, -1, 1)};
+  for (int i = 0; i < 2; ++i) {
+    const json& box = m["panels"][i]["box"];
+    const json& first = m["frames"][0]["panels"][i];
+    const json& last = m["frames"][3]["panels"][i];
+    EXPECT_LT((world(first["anchors"]["v_tip"]) - vi).norm(), 1e-12) << i;
+    EXPECT_LT((world(last["anchors"]["v_tip"]) - ends[i]).norm(), 1e-12) << i;
+    const double x = last["anchors"]["v_tip"]["pixel"][0].get<double>();
+    const double y = last["anchors"]["v_tip"]["pixel"][1].get<double>();
+    EXPECT_GE(x, box[0].get<double>()) << i;
+    EXPECT_LE(x, box[0].get<double>() + box[2].get<double>()) << i;
+    EXPECT_GE(y, box[1].get<double>()) << i;
+    EXPECT_LE(y, box[1].get<double>() + box[3].get<double>()) << i;
+  }
+  // The titles are the still's, pixel for pixel: every row above the panels' boxes.
+  ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "p.json", "-o", "still.png"}).exitCode, 0);
+  rotviz::image::Image still;
+  rotviz::image::Image frame;
+  ASSERT_TRUE(rotviz::image::readPng((folder_ / "still.png").string(), &still).ok());
+  ASSERT_TRUE(rotviz::image::readPng((folder_ / "f3.png").string(), &frame).ok());
+  const auto titleRows = static_cast<std::size_t>(m["panels"][0]["box"][1].get<int>());
+  ASSERT_GT(titleRows, 0u);
+  EXPECT_TRUE(
+      std::equal(frame.rgba.begin(), frame.rgba.begin() + titleRows * 480 * 4, still.rgba.begin()));
+  // A shard draws its frames as the full run does.
+  fs::create_directories(folder_ / "shard");
+  ASSERT_EQ(rotvizIn(folder_, {"animate", "--scene", "p.json", "-o", "shard/f%d.png", "--shard",
+                               "1/2", "--quiet"})
+                .exitCode,
+            0);
+  for (const std::string name : {"f1.png", "f3.png"}) {
+    EXPECT_EQ(readFile(folder_ / "shard" / name), readFile(folder_ / name)) << name;
+  }
+}
+
 TEST_F(AnimateCli, ImproperPassesThroughTheMirrorPlaneHalfWay) {
   const ProcessResult run =
       rotvizIn(folder_, with(kSmall, {"--axis", "0,0,1", "--angle", "90", "--improper", "-o",
