@@ -28,7 +28,8 @@ cmake --preset fuzz >/dev/null
 targets=("$@")
 [ "${#targets[@]}" -gt 0 ] || targets=(rotation_spec scene png mesh mesh_reply)
 cmake --build build/fuzz --target "${targets[@]/%/_fuzz}" >/dev/null
-export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1"
+# intercept_tls_get_addr=0: see tests/sanitizers/lsan.supp.
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:intercept_tls_get_addr=0"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan-fuzz.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 for target in "${targets[@]}"; do
