@@ -421,9 +421,10 @@ Result<FrameLayout> frameLayout(const FigureFlags::Resolved& in, render::Rendere
     if (!backdrop) {
       return backdrop.error();
     }
-    for (std::size_t i = 0; i < panels->size(); ++i) {
+    std::vector<FigureFlags::Resolved> resolved = std::move(panels).value();
+    for (std::size_t i = 0; i < resolved.size(); ++i) {
       layout.parts.push_back(
-          FramePart{std::move((*panels)[i]), grid->figureBox(static_cast<int>(i)), {}});
+          FramePart{std::move(resolved[i]), grid->figureBox(static_cast<int>(i)), {}});
     }
     layout.backdrop = std::move(backdrop).value();
     layout.panels = true;

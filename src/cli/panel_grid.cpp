@@ -11,8 +11,10 @@
 namespace rotviz::cli {
 
 Eigen::Vector2i PanelGrid::cell(int i) const {
-  const int x = static_cast<int>(spacing + (i % columns) * (cellW + spacing));
-  const int y = headH + static_cast<int>(spacing + (i / columns) * (cellH + spacing));
+  const int column = i % columns;
+  const int row = i / columns;  // whole rows above
+  const int x = static_cast<int>(spacing + column * (cellW + spacing));
+  const int y = headH + static_cast<int>(spacing + row * (cellH + spacing));
   return {x, y};
 }
 
