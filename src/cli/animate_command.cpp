@@ -409,26 +409,18 @@ Result<FrameLayout> frameLayout(const FigureFlags::Resolved& in, render::Rendere
   const int width = in.render.width;
   const int height = in.render.height;
   if (in.scene && !in.scene->panels.empty()) {
-    Result<PanelGrid> grid = panelGrid(in);
-    if (!grid) {
-      return grid.error();
+    Result<PanelFigure> prepared = preparePanels(in, renderer);
+    if (!prepared) {
+      return prepared.error();
     }
-    Result<std::vector<FigureFlags::Resolved>> panels = resolvePanels(in, *grid);
-    if (!panels) {
-      return panels.error();
-    }
-    Result<image::Image> backdrop = panelBackdrop(in, *grid, *panels, renderer);
-    if (!backdrop) {
-      return backdrop.error();
-    }
-    std::vector<FigureFlags::Resolved> resolved = std::move(panels).value();
-    for (std::size_t i = 0; i < resolved.size(); ++i) {
+    PanelFigure figure = std::move(prepared).value();
+    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
       layout.parts.push_back(
-          FramePart{std::move(resolved[i]), grid->figureBox(static_cast<int>(i)), {}});
+          FramePart{std::move(figure.panels[i]), figure.grid.figureBox(static_cast<int>(i)), {}});
     }
-    layout.backdrop = std::move(backdrop).value();
+    layout.backdrop = std::move(figure.backdrop);
     layout.panels = true;
-    layout.grid = *grid;
+    layout.grid = figure.grid;
     return layout;
   }
   FramePart whole{in, {0, 0, width, height}, {}};
@@ -554,15 +546,13 @@ int runAnimate(const AnimateFlags& flags) {
     ffmpeg = findOnPath("ffmpeg");
   }
 
-  Result<std::unique_ptr<render::GlContext>> context = render::createContext();
-  if (!context) {
-    return fail(context.error().message);
+  Result<GlStack> gl = createGlStack();
+  if (!gl) {
+    return fail(gl.error().message);
   }
-  Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(**context);
-  if (!renderer) {
-    return fail(renderer.error().message);
-  }
-  Result<FrameLayout> framed = frameLayout(in, **renderer);
+  render::GlContext& context = *gl->context;
+  render::Renderer& renderer = *gl->renderer;
+  Result<FrameLayout> framed = frameLayout(in, renderer);
   if (!framed) {
     return fail(framed.error().message);
   }
@@ -587,7 +577,7 @@ int runAnimate(const AnimateFlags& flags) {
   };
   for (std::size_t i = 0; i < layout.parts.size(); ++i) {
     FramePart& part = layout.parts[i];
-    Result<render::SequencePlan> plan = (*renderer)->plan(
+    Result<render::SequencePlan> plan = renderer.plan(
         total, [&](int k) { return figureAt(part, k); }, [&](int k) { return cameraAt(part, k); },
         part.in.render);
     if (!plan) {
@@ -622,8 +612,7 @@ int runAnimate(const AnimateFlags& flags) {
     for (std::size_t i = 0; i < layout.parts.size() && error.empty(); ++i) {
       const FramePart& part = layout.parts[i];
       render::RenderedImage& target = layout.backdrop.rgba.empty() ? *frame : drawn;
-      if (Result<bool> ok = (*renderer)->renderFrame(*part.plan, k, figureAt(part, k), target);
-          !ok) {
+      if (Result<bool> ok = renderer.renderFrame(*part.plan, k, figureAt(part, k), target); !ok) {
         error = "frame " + std::to_string(k) +
                 (layout.panels ? ", panel " + std::to_string(i) : std::string()) + ": " +
                 ok.error().message;
@@ -643,7 +632,7 @@ int runAnimate(const AnimateFlags& flags) {
     char extra[160];
     std::snprintf(extra, sizeof extra, "frame %d of %d, t %.17g, orbit %.17g", k, total, t,
                   values.orbitDeg);
-    frame->image.text = stackFingerprint(**context, in, extra);
+    frame->image.text = stackFingerprint(context, in, extra);
     if (!in.manifest.empty()) {
       manifest.push_back(std::move(entry));
     }

@@ -119,13 +119,9 @@ int runBatch(const BatchFlags& flags) {
   if (!entries) {
     return fail(entries.error().message);
   }
-  Result<std::unique_ptr<render::GlContext>> context = render::createContext();
-  if (!context) {
-    return fail(context.error().message);
-  }
-  Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(**context);
-  if (!renderer) {
-    return fail(renderer.error().message);
+  Result<GlStack> gl = createGlStack();
+  if (!gl) {
+    return fail(gl.error().message);
   }
   int failed = 0;
   for (const Entry& entry : *entries) {
@@ -151,7 +147,7 @@ int runBatch(const BatchFlags& flags) {
       continue;
     }
     Result<image::Image> image =
-        renderScene(*resolved, **renderer, **context, entry.output, nullptr);
+        renderScene(*resolved, *gl->renderer, *gl->context, entry.output, nullptr);
     if (!image) {
       problem(entry.where + ": " + image.error().message);
       continue;

@@ -533,6 +533,18 @@ Result<FigureFlags::Resolved> resolvePanel(const FigureFlags::Resolved& in, std:
   return p;
 }
 
+Result<GlStack> createGlStack() {
+  Result<std::unique_ptr<render::GlContext>> context = render::createContext();
+  if (!context) {
+    return context.error();
+  }
+  Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(**context);
+  if (!renderer) {
+    return renderer.error();
+  }
+  return GlStack{std::move(context).value(), std::move(renderer).value()};
+}
+
 Result<bool> checkOutputFolder(const std::string& flag, const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   const std::filesystem::path folder = parent.empty() ? std::filesystem::path(".") : parent;

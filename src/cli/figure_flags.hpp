@@ -72,6 +72,13 @@ class FigureFlags {
   CLI::Option* themeOption_ = nullptr;
 };
 
+// The GL context and a renderer on it (the renderer is destroyed first).
+struct GlStack {
+  std::unique_ptr<render::GlContext> context;
+  std::unique_ptr<render::Renderer> renderer;
+};
+Result<GlStack> createGlStack();
+
 // The still figure: the rotation's (unless the scene says "figure": "none") with the scene's
 // objects, those with "transform": "T" carried by T.
 Figure sceneFigure(const FigureFlags::Resolved& in);

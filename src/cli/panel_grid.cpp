@@ -75,6 +75,22 @@ Result<std::vector<FigureFlags::Resolved>> resolvePanels(const FigureFlags::Reso
   return panels;
 }
 
+Result<PanelFigure> preparePanels(const FigureFlags::Resolved& in, render::Renderer& renderer) {
+  Result<PanelGrid> grid = panelGrid(in);
+  if (!grid) {
+    return grid.error();
+  }
+  Result<std::vector<FigureFlags::Resolved>> panels = resolvePanels(in, *grid);
+  if (!panels) {
+    return panels.error();
+  }
+  Result<image::Image> backdrop = panelBackdrop(in, *grid, *panels, renderer);
+  if (!backdrop) {
+    return backdrop.error();
+  }
+  return PanelFigure{*grid, std::move(panels).value(), std::move(backdrop).value()};
+}
+
 void paste(image::Image& out, const image::Image& part, int x0, int y0) {
   for (int y = 0; y < part.height; ++y) {
     std::memcpy(out.pixel(x0, y0 + y), part.pixel(0, y), static_cast<std::size_t>(part.width) * 4);

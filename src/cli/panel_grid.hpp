@@ -46,6 +46,15 @@ Result<image::Image> panelBackdrop(const FigureFlags::Resolved& in, const PanelG
                                    const std::vector<FigureFlags::Resolved>& panels,
                                    render::Renderer& renderer);
 
+// What a multi-panel figure is drawn from: its grid, its panels resolved and sized, and the
+// backdrop with the titles.
+struct PanelFigure {
+  PanelGrid grid;
+  std::vector<FigureFlags::Resolved> panels;
+  image::Image backdrop;
+};
+Result<PanelFigure> preparePanels(const FigureFlags::Resolved& in, render::Renderer& renderer);
+
 // Copies `part` into `out` with its top left corner at (x0, y0); it must fit.
 void paste(image::Image& out, const image::Image& part, int x0, int y0);
 

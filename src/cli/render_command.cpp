@@ -42,34 +42,28 @@ std::string manifestJson(const render::RenderedImage& rendered, const std::strin
 // scene's title when it has one.
 Result<image::Image> renderPanels(const FigureFlags::Resolved& in, render::Renderer& renderer,
                                   std::string* manifest, const std::string& file) {
-  Result<PanelGrid> grid = panelGrid(in);
-  if (!grid) {
-    return grid.error();
+  Result<PanelFigure> prepared = preparePanels(in, renderer);
+  if (!prepared) {
+    return prepared.error();
   }
-  Result<std::vector<FigureFlags::Resolved>> panels = resolvePanels(in, *grid);
-  if (!panels) {
-    return panels.error();
-  }
-  Result<image::Image> out = panelBackdrop(in, *grid, *panels, renderer);
-  if (!out) {
-    return out.error();
-  }
-  image::Image image = std::move(out).value();
+  const PanelGrid& grid = prepared->grid;
+  const std::vector<FigureFlags::Resolved>& panels = prepared->panels;
+  image::Image image = prepared->backdrop;
   JsonWriter json;
   json.beginObject();
   json.key("file").string(file);
-  json.key("width").integer(grid->width);
-  json.key("height").integer(grid->height);
-  writeGridTitle(json, in, *grid);
+  json.key("width").integer(grid.width);
+  json.key("height").integer(grid.height);
+  writeGridTitle(json, in, grid);
   json.key("panels").beginArray();
-  for (std::size_t i = 0; i < panels->size(); ++i) {
-    const FigureFlags::Resolved& p = (*panels)[i];
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const FigureFlags::Resolved& p = panels[i];
     Result<render::RenderedImage> rendered = renderer.render(sceneFigure(p), p.render);
     if (!rendered) {
       return Error{"--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
                    "]: " + rendered.error().message};
     }
-    const Eigen::Vector4i box = grid->figureBox(static_cast<int>(i));
+    const Eigen::Vector4i box = grid.figureBox(static_cast<int>(i));
     paste(image, rendered->image, box[0], box[1]);
     json.beginObject();
     json.key("index").integer(static_cast<long long>(i));
