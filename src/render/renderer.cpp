@@ -251,11 +251,19 @@ struct Renderer::State {
   Renderbuffer msaaDepth;
   Framebuffer resolved;
   Renderbuffer resolvedColor;
-  Framebuffer staticLayer;  // what does not move, drawn once per sequence (see renderFrame)
-  Renderbuffer staticColor;
-  Renderbuffer staticDepth;
-  std::vector<double> staticKey;  // what the static layer holds
-  image::Image reference;         // the static layer's frame without labels, read back (or empty)
+  // What does not move, drawn once per sequence (see renderFrame): colour and depth, with the
+  // reference image read back from it. Several are kept, so that sequences drawn in turn (the
+  // panels of an animation) each keep theirs, as long as they fit kStaticLayerBytes together.
+  struct StaticLayer {
+    Framebuffer framebuffer;
+    Renderbuffer color;
+    Renderbuffer depth;
+    std::vector<double> key;  // what it holds
+    image::Image reference;   // its frame without labels, read back (or empty)
+    std::size_t bytes = 0;
+  };
+  static constexpr std::size_t kStaticLayerBytes = std::size_t{256} << 20;
+  std::vector<StaticLayer> staticLayers;
   Texture atlas;
   std::shared_ptr<const TextAtlas> uploadedAtlas;
   VertexArray textVao;
@@ -288,16 +296,43 @@ struct Renderer::State {
     gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.id());
   }
 
+  // One sample means none: GL may round a request for 1 up to the smallest MSAA count (4 on
+  // llvmpipe), while 0 gives plain single-sampled storage.
+  static int storageSamples(int samples) { return samples <= 1 ? 0 : samples; }
+
+  // The static layer that holds `key` (*drawn true), or a new one for it (*drawn false, to be
+  // drawn): kept beside the others while they fit the budget together, else in place of them.
+  StaticLayer& staticLayerFor(const std::vector<double>& key, int width, int height, int samples,
+                              bool* drawn) {
+    for (StaticLayer& layer : staticLayers) {
+      if (layer.key == key) {
+        *drawn = true;
+        return layer;
+      }
+    }
+    *drawn = false;
+    const std::size_t bytes = static_cast<std::size_t>(width) * height *
+                              std::max(1, storageSamples(samples)) * 8;  // RGBA8 + depth
+    std::size_t kept = 0;
+    for (const StaticLayer& layer : staticLayers) {
+      kept += layer.bytes;
+    }
+    if (kept + bytes > kStaticLayerBytes) {
+      staticLayers.clear();
+    }
+    StaticLayer& layer = staticLayers.emplace_back();
+    colorDepthTarget(layer.framebuffer, layer.color, layer.depth, width, height,
+                     storageSamples(samples));
+    layer.key = key;
+    layer.bytes = bytes;
+    return layer;
+  }
+
   void ensureFramebuffers(int width, int height, int samples) {
     if (width == fboWidth && height == fboHeight && samples == fboSamples) {
       return;
     }
-    // One sample means none: GL may round a request for 1 up to the smallest MSAA count (4 on
-    // llvmpipe), while 0 gives plain single-sampled storage.
-    const int storageSamples = samples <= 1 ? 0 : samples;
-    colorDepthTarget(msaa, msaaColor, msaaDepth, width, height, storageSamples);
-    colorDepthTarget(staticLayer, staticColor, staticDepth, width, height, storageSamples);
-    staticKey.clear();
+    colorDepthTarget(msaa, msaaColor, msaaDepth, width, height, storageSamples(samples));
     resolved = makeFramebuffer();
     resolvedColor = makeRenderbuffer();
     gl::BindRenderbuffer(GL_RENDERBUFFER, resolvedColor.id());
@@ -1001,8 +1036,6 @@ Result<image::Image> Renderer::renderText(const std::string& text, int width, in
   gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
   s.readback.resize(static_cast<std::size_t>(width) * height * 4);
   gl::ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, s.readback.data());
-  s.staticKey.clear();  // the shared buffers were drawn over
-  s.reference = image::Image();
   const GLenum error = gl::GetError();
   if (error != GL_NO_ERROR) {
     return Error{"OpenGL error " + std::to_string(error) + " while drawing text"};
@@ -1262,21 +1295,21 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     staticKey.insert(staticKey.end(), {item.color.r, item.color.g, item.color.b, item.color.a,
                                        item.specular, double(item.outline), double(item.xray)});
   }
-  if (staticKey != s.staticKey) {
-    gl::BindFramebuffer(GL_FRAMEBUFFER, s.staticLayer.id());
+  bool layerDrawn = false;
+  State::StaticLayer& layer = s.staticLayerFor(staticKey, fboWidth, fboHeight, msaa, &layerDrawn);
+  if (!layerDrawn) {
+    gl::BindFramebuffer(GL_FRAMEBUFFER, layer.framebuffer.id());
     const Color& bg = options.background;
     gl::ClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);  // premultiplied
     gl::ClearDepth(1.0);
     gl::DepthMask(GL_TRUE);
     gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     drawOpaque(false);
-    s.staticKey = std::move(staticKey);
-    s.reference = image::Image();
   }
 
   // The passes after the static layer; without `moving`, only what does not move and no labels.
   const auto drawPasses = [&](bool moving) {
-    gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.staticLayer.id());
+    gl::BindFramebuffer(GL_READ_FRAMEBUFFER, layer.framebuffer.id());
     gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s.msaa.id());
     gl::BlitFramebuffer(0, 0, fboWidth, fboHeight, 0, 0, fboWidth, fboHeight,
                         GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
@@ -1350,10 +1383,10 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
 
   const bool partial = options.reuseStaticLayer;
   const Eigen::AlignedBox2i whole(Eigen::Vector2i(0, 0), Eigen::Vector2i(width, height));
-  if (partial && s.reference.width != width) {
+  if (partial && layer.reference.width != width) {
     drawPasses(false);
-    s.reference = image::Image(width, height);
-    resolveInto(whole, s.reference);
+    layer.reference = image::Image(width, height);
+    resolveInto(whole, layer.reference);
   }
   drawPasses(true);
 
@@ -1363,7 +1396,7 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     out.image = image::Image(width, height);
   }
   if (partial) {
-    std::memcpy(out.image.rgba.data(), s.reference.rgba.data(), s.reference.rgba.size());
+    std::memcpy(out.image.rgba.data(), layer.reference.rgba.data(), layer.reference.rgba.size());
     // What can differ from the reference: the moving items' boxes (their outlines, hidden
     // lines and anti-aliasing within a margin) and the labels' boxes.
     std::vector<Eigen::AlignedBox2d> dirty;

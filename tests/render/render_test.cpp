@@ -358,6 +358,41 @@ TEST_F(RenderTest, StaticLayerChangesNoPixel) {
   }
 }
 
+// Sequences drawn in turn (the panels of an animation) each keep their static layer, and give
+// the bytes each gives alone; so they do when their layers do not fit the budget together
+// (2048x2048 with 4 samples: 128 MiB each, over 256 MiB for two) and are drawn again.
+TEST_F(RenderTest, SequencesDrawnInTurnGiveTheirOwnFrames) {
+  const Composition first = rotationOf({"axis=1,0,0;angle=90", "axis=0,0,1;angle=90"});
+  const Composition second = rotationOf({"axis=0,0,1;angle=90", "axis=1,0,0;angle=90"});
+  for (const int side : {320, 2048}) {
+    RenderOptions options;
+    options.width = side;
+    options.height = side;
+    const auto framesOf = [](const Composition& c) {
+      return [&c](int k) { return buildAnimationFrame(c, FigureOptions{}, k / 2.0); };
+    };
+    const auto camera = [&](int) { return options.camera; };
+    Result<SequencePlan> a = renderer_->plan(3, framesOf(first), camera, options);
+    Result<SequencePlan> b = renderer_->plan(3, framesOf(second), camera, options);
+    ASSERT_TRUE(a.ok() && b.ok());
+    std::vector<std::vector<std::uint8_t>> alone;
+    for (const int k : {0, 2}) {
+      RenderedImage frame;
+      ASSERT_TRUE(renderer_->renderFrame(*a, k, framesOf(first)(k), frame).ok());
+      alone.push_back(frame.image.rgba);
+    }
+    std::size_t index = 0;
+    for (const int k : {0, 2}) {
+      RenderedImage frame;
+      RenderedImage other;
+      ASSERT_TRUE(renderer_->renderFrame(*a, k, framesOf(first)(k), frame).ok());
+      ASSERT_TRUE(renderer_->renderFrame(*b, k, framesOf(second)(k), other).ok());
+      EXPECT_EQ(frame.image.rgba, alone[index++]) << "frame " << k << " at " << side;
+      EXPECT_NE(frame.image.rgba, other.image.rgba);
+    }
+  }
+}
+
 TEST_F(RenderTest, RejectsOverlongLabels) {
   Figure figure;
   figure.labels.push_back(Label{"label:long", std::string(kMaxLabelLength + 1, 'x')});
