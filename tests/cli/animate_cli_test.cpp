@@ -21,7 +21,7 @@
 #include <thread>
 #include <vector>
 
-#include "../support/process.hpp"
+#include "../support/cli_fixture.hpp"
 #include "rotviz/image/image.hpp"
 
 namespace {
@@ -31,10 +31,7 @@ using nlohmann::json;
 
 using rotviz::test::ProcessResult;
 using rotviz::test::readFile;
-
-ProcessResult rotvizIn(const fs::path& folder, const std::vector<std::string>& args) {
-  return rotviz::test::runIn(folder, ROTVIZ_EXE, args);
-}
+using rotviz::test::rotvizIn;
 
 // Small frames: what is tested here does not need pixels.
 const std::vector<std::string> kSmall = {"animate", "--size", "160x120", "--quiet"};
@@ -44,28 +41,7 @@ std::vector<std::string> with(std::vector<std::string> args, const std::vector<s
   return args;
 }
 
-class AnimateCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    folder_ = fs::path(::testing::TempDir()) /
-              ("rotviz_animate_" + std::to_string(getpid()) + "_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-
-  std::vector<std::string> files(const fs::path& sub = {}) const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(folder_ / sub)) {
-      names.push_back(entry.path().filename().string());
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
-  fs::path folder_;
-};
+using AnimateCli = rotviz::test::CliTest;
 
 Eigen::Vector3d world(const json& anchor) {
   return {anchor["world"][0].get<double>(), anchor["world"][1].get<double>(),

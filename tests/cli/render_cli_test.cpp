@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "../support/process.hpp"
+#include "../support/cli_fixture.hpp"
 
 namespace {
 
@@ -22,34 +22,9 @@ using nlohmann::json;
 
 using rotviz::test::ProcessResult;
 using rotviz::test::readFile;
+using rotviz::test::rotvizIn;
 
-// Runs rotviz in `folder` (a fresh working directory, away from the source tree).
-ProcessResult rotvizIn(const fs::path& folder, const std::vector<std::string>& args) {
-  return rotviz::test::runIn(folder, ROTVIZ_EXE, args);
-}
-
-class RenderCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    folder_ = fs::path(::testing::TempDir()) /
-              ("rotviz_render_" + std::to_string(getpid()) + "_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-
-  // The files in the folder, apart from the ones the test put there.
-  std::vector<std::string> files() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(folder_)) {
-      names.push_back(entry.path().filename().string());
-    }
-    return names;
-  }
-
-  fs::path folder_;
-};
+using RenderCli = rotviz::test::CliTest;
 
 std::pair<int, int> pngSize(const std::string& bytes) {
   // The IHDR chunk: width and height big-endian at offsets 16 and 20.

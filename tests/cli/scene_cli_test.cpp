@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "../support/process.hpp"
+#include "../support/cli_fixture.hpp"
 
 namespace {
 
@@ -19,10 +19,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using rotviz::test::ProcessResult;
 using rotviz::test::readFile;
-
-ProcessResult rotvizIn(const fs::path& folder, const std::vector<std::string>& args) {
-  return rotviz::test::runIn(folder, ROTVIZ_EXE, args);
-}
+using rotviz::test::rotvizIn;
 
 // Renders `scene` in `folder` and prints it resolved; the printed scene must render to the same
 // bytes and print the same again. Returns what was printed (null when a step failed).
@@ -46,14 +43,10 @@ json printedSceneRoundTrips(const fs::path& folder, const std::string& scene) {
   return json::parse(printed.out);
 }
 
-class SceneCli : public ::testing::Test {
+class SceneCli : public rotviz::test::CliTest {
  protected:
   void SetUp() override {
-    folder_ = fs::path(::testing::TempDir()) /
-              ("rotviz_scene_" + std::to_string(getpid()) + "_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
+    CliTest::SetUp();
     std::ofstream(folder_ / "fig.json") << R"({
       "rotation": [{"axis": [1, 2, 3], "angle": 140, "improper": true}, "axis=0,0,1;angle=40"],
       "image": {"size": [240, 180], "background": "#f4f0e8"},
@@ -62,8 +55,6 @@ class SceneCli : public ::testing::Test {
       "animation": {"frames": 4, "hold_end": 1, "easing": "smooth"}
     })";
   }
-  void TearDown() override { fs::remove_all(folder_); }
-  fs::path folder_;
 };
 
 TEST_F(SceneCli, PrintedSceneRendersTheSameBytes) {
