@@ -328,6 +328,33 @@ struct Renderer::State {
     return layer;
   }
 
+  // Binds the label atlas on texture unit 0 and the text program for a width×height viewport.
+  // `glyphs` are uploaded unless they are `shared`, the atlas uploaded last (a plan's, kept for
+  // its frames); a title's own (`shared` null) every time.
+  void useTextAtlas(const TextAtlas& glyphs, const std::shared_ptr<const TextAtlas>& shared,
+                    int width, int height) {
+    if (!atlas) {
+      atlas = makeTexture();
+    }
+    gl::ActiveTexture(GL_TEXTURE0);
+    gl::BindTexture(GL_TEXTURE_2D, atlas.id());
+    if (shared == nullptr || uploadedAtlas != shared) {
+      gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R8, glyphs.width(), glyphs.height(), 0, GL_RED,
+                     GL_UNSIGNED_BYTE, glyphs.pixels().data());
+      uploadedAtlas = shared;
+    }
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl::UseProgram(text.program.id());
+    gl::Uniform2f(text.viewport, static_cast<float>(width), static_cast<float>(height));
+    gl::Uniform1i(text.atlas, 0);
+    gl::BindVertexArray(textVao.id());
+    gl::BindBuffer(GL_ARRAY_BUFFER, textVertices.id());
+  }
+
   void ensureFramebuffers(int width, int height, int samples) {
     if (width == fboWidth && height == fboHeight && samples == fboSamples) {
       return;
@@ -532,19 +559,26 @@ Scene3d sceneBounds(std::vector<Eigen::Vector3d> points, std::vector<LabelExtent
   return Scene3d{std::move(points), std::move(labels), bounds.center(), radius};
 }
 
+// The nearest and farthest depth of `points` in front of the camera of `view` (∞ and 0 for none).
+std::pair<double, double> depthRange(const Eigen::Matrix4d& view,
+                                     const std::vector<Eigen::Vector3d>& points) {
+  double nearest = INFINITY;
+  double farthest = 0.0;
+  for (const Eigen::Vector3d& p : points) {
+    const double depth = -(view * p.homogeneous()).z();
+    nearest = std::min(nearest, depth);
+    farthest = std::max(farthest, depth);
+  }
+  return {nearest, farthest};
+}
+
 Framing framingFor(const CameraFit& fit, const Scene3d& scene, const RenderOptions& options,
                    const Camera& camera) {
   const double aspect = static_cast<double>(options.width) / options.height;
   Framing f;
   f.view = lookAt(fit.target + fit.distance * viewDirection(camera), fit.target,
                   Eigen::Vector3d::UnitZ());
-  double nearest = INFINITY;
-  double farthest = 0.0;
-  for (const Eigen::Vector3d& p : scene.points) {
-    const double depth = -(f.view * p.homogeneous()).z();
-    nearest = std::min(nearest, depth);
-    farthest = std::max(farthest, depth);
-  }
+  const auto [nearest, farthest] = depthRange(f.view, scene.points);
   const double near = std::max(1e-3 * fit.distance, 0.5 * nearest);
   const double far = std::max(farthest * 1.5, near * 2.0) + scene.radius;
   f.projection = camera.orthographic
@@ -816,13 +850,7 @@ Framing explicitFraming(const Scene3d& scene, const RenderOptions& options, cons
   Framing f;
   f.view = lookAt(*camera.eye, camera.target, camera.up);
   const double distance = (*camera.eye - camera.target).norm();
-  double nearest = INFINITY;
-  double farthest = 0.0;
-  for (const Eigen::Vector3d& p : scene.points) {
-    const double depth = -(f.view * p.homogeneous()).z();
-    nearest = std::min(nearest, depth);
-    farthest = std::max(farthest, depth);
-  }
+  const auto [nearest, farthest] = depthRange(f.view, scene.points);
   const double near = std::max(1e-3 * distance, nearest > 0.0 ? 0.5 * nearest : 1e-3 * distance);
   const double far = std::max(farthest * 1.5, near * 2.0) + scene.radius;
   const double fovY = camera.fovYDeg * kPi / 180.0;
@@ -1004,24 +1032,7 @@ Result<image::Image> Renderer::renderText(const std::string& text, int width, in
   gl::Disable(GL_CULL_FACE);
   gl::Enable(GL_BLEND);
   gl::BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  if (!s.atlas) {
-    s.atlas = makeTexture();
-  }
-  gl::ActiveTexture(GL_TEXTURE0);
-  gl::BindTexture(GL_TEXTURE_2D, s.atlas.id());
-  gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas->width(), atlas->height(), 0, GL_RED,
-                 GL_UNSIGNED_BYTE, atlas->pixels().data());
-  s.uploadedAtlas.reset();  // the texture no longer holds a plan's atlas
-  gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  gl::UseProgram(s.text.program.id());
-  gl::Uniform2f(s.text.viewport, static_cast<float>(width), static_cast<float>(height));
-  gl::Uniform1i(s.text.atlas, 0);
-  gl::BindVertexArray(s.textVao.id());
-  gl::BindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
+  s.useTextAtlas(*atlas, nullptr, width, height);
   // Centred on the pixel grid: the box's middle at the image's.
   const float ox =
       std::round(0.5f * (static_cast<float>(width) - (layout.right - layout.left)) - layout.left);
@@ -1236,27 +1247,7 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
   const auto drawLabels = [&]() {
     gl::Disable(GL_DEPTH_TEST);
     if (!labels.empty()) {
-      if (!s.atlas) {
-        s.atlas = makeTexture();
-      }
-      gl::ActiveTexture(GL_TEXTURE0);
-      gl::BindTexture(GL_TEXTURE_2D, s.atlas.id());
-      if (s.uploadedAtlas != plan.atlas) {
-        const TextAtlas& atlas = *plan.atlas;
-        gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas.width(), atlas.height(), 0, GL_RED,
-                       GL_UNSIGNED_BYTE, atlas.pixels().data());
-        s.uploadedAtlas = plan.atlas;
-      }
-      gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-      gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      gl::UseProgram(s.text.program.id());
-      gl::Uniform2f(s.text.viewport, static_cast<float>(fboWidth), static_cast<float>(fboHeight));
-      gl::Uniform1i(s.text.atlas, 0);
-      gl::BindVertexArray(s.textVao.id());
-      gl::BindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
+      s.useTextAtlas(*plan.atlas, plan.atlas, fboWidth, fboHeight);
       for (const PlacedLabel& placedLabel : labels) {
         const auto ss = static_cast<float>(supersample);
         // Snap the origin to the pixel grid of the supersampled buffer: crisp, repeatable glyphs.
