@@ -314,10 +314,9 @@ struct FramePart {
 // title's band over the figure, as `rotviz render` draws it; a multi-panel scene: its grid).
 struct FrameLayout {
   std::vector<FramePart> parts;
-  image::Image backdrop;  // empty: one part fills the frame
-  bool panels = false;
+  image::Image backdrop;          // empty: one part fills the frame
   int titleHeight = 0;            // a titled single figure's band
-  std::optional<PanelGrid> grid;  // panels
+  std::optional<PanelGrid> grid;  // a multi-panel scene's (none for one figure)
 };
 
 struct ManifestPart {
@@ -350,7 +349,7 @@ std::string manifestJson(const AnimateFlags& flags, const FigureFlags::Resolved&
   json.key("easing").string(timeline.easing == Easing::Smooth ? "smooth" : "linear");
   json.key("loop").boolean(timeline.loop);
   json.key("orbit_deg").number(values.orbitDeg);
-  if (layout.panels) {
+  if (layout.grid) {
     writeGridTitle(json, in, *layout.grid);
     json.key("panels").beginArray();
     for (std::size_t i = 0; i < layout.parts.size(); ++i) {
@@ -384,7 +383,7 @@ std::string manifestJson(const AnimateFlags& flags, const FigureFlags::Resolved&
       json.key("anchors");
       writeAnchors(json, part.anchors);
     };
-    if (layout.panels) {
+    if (layout.grid) {
       json.key("panels").beginArray();
       for (std::size_t i = 0; i < f.parts.size(); ++i) {
         json.beginObject();
@@ -419,7 +418,6 @@ Result<FrameLayout> frameLayout(const FigureFlags::Resolved& in, render::Rendere
           FramePart{std::move(figure.panels[i]), figure.grid.figureBox(static_cast<int>(i)), {}});
     }
     layout.backdrop = std::move(figure.backdrop);
-    layout.panels = true;
     layout.grid = figure.grid;
     return layout;
   }
@@ -581,9 +579,9 @@ int runAnimate(const AnimateFlags& flags) {
         total, [&](int k) { return figureAt(part, k); }, [&](int k) { return cameraAt(part, k); },
         part.in.render);
     if (!plan) {
-      return fail(layout.panels ? "--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
-                                      "]: " + plan.error().message
-                                : plan.error().message);
+      return fail(layout.grid ? "--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
+                                    "]: " + plan.error().message
+                              : plan.error().message);
     }
     part.plan = std::move(plan).value();
   }
@@ -609,12 +607,12 @@ int runAnimate(const AnimateFlags& flags) {
       frame->image.height = layout.backdrop.height;
       frame->image.rgba = layout.backdrop.rgba;  // reuses the buffer's memory once it is sized
     }
-    for (std::size_t i = 0; i < layout.parts.size() && error.empty(); ++i) {
+    for (std::size_t i = 0; i < layout.parts.size(); ++i) {
       const FramePart& part = layout.parts[i];
       render::RenderedImage& target = layout.backdrop.rgba.empty() ? *frame : drawn;
       if (Result<bool> ok = renderer.renderFrame(*part.plan, k, figureAt(part, k), target); !ok) {
         error = "frame " + std::to_string(k) +
-                (layout.panels ? ", panel " + std::to_string(i) : std::string()) + ": " +
+                (layout.grid ? ", panel " + std::to_string(i) : std::string()) + ": " +
                 ok.error().message;
         break;
       }
