@@ -57,7 +57,8 @@ target_link_libraries(render_cli_tests PRIVATE rotviz::image GTest::gtest_main
                                                nlohmann_json::nlohmann_json Eigen3::Eigen
                                                rotviz_warnings)
 target_compile_definitions(render_cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:rotviz>"
-                           ROTVIZ_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad-inputs")
+                           ROTVIZ_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad-inputs"
+                           ROTVIZ_GALLERY_DIR="${PROJECT_SOURCE_DIR}/examples/gallery")
 add_dependencies(render_cli_tests rotviz)
 gtest_discover_tests(render_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "gl-cli"
                      DISCOVERY_TIMEOUT 60)

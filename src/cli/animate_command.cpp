@@ -523,7 +523,7 @@ int runAnimate(const AnimateFlags& flags) {
   if (!pattern) {
     return fail("-o: " + pattern.error().message);
   }
-  if (Result<bool> ok = checkOutputFolder("-o", pattern->name(0)); !ok) {
+  if (Result<bool> ok = checkImageOutput("-o", pattern->name(0)); !ok) {
     return fail(ok.error().message);
   }
   Result<FrameSelection> selection = selectFrames(total, flags.range, flags.shard, getEnvironment);

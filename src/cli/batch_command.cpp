@@ -112,12 +112,23 @@ Result<std::vector<Entry>> readEntries(const BatchFlags& flags) {
 
 int runBatch(const BatchFlags& flags) {
   const auto start = std::chrono::steady_clock::now();
-  if (!flags.outDir.empty() && !fs::is_directory(flags.outDir)) {
-    return fail("--out-dir: " + flags.outDir + ": the folder does not exist");
+  std::error_code ignored;
+  if (!flags.outDir.empty() && fs::exists(flags.outDir, ignored) &&
+      !fs::is_directory(flags.outDir, ignored)) {
+    return fail("--out-dir: " + flags.outDir + ": not a folder");
   }
   Result<std::vector<Entry>> entries = readEntries(flags);
   if (!entries) {
     return fail(entries.error().message);
+  }
+  if (!flags.outDir.empty()) {
+    // Made when missing, as other tools make their output folders; after the input was read,
+    // so that a wrong input leaves no empty folder behind.
+    std::error_code error;
+    fs::create_directories(flags.outDir, error);
+    if (!fs::is_directory(flags.outDir)) {
+      return fail("--out-dir: " + flags.outDir + ": cannot make the folder: " + error.message());
+    }
   }
   Result<GlStack> gl = createGlStack();
   if (!gl) {
@@ -133,7 +144,7 @@ int runBatch(const BatchFlags& flags) {
       problem(entry.scene.error().message);
       continue;
     }
-    if (Result<bool> ok = checkOutputFolder(entry.where + ": output", entry.output); !ok) {
+    if (Result<bool> ok = checkImageOutput(entry.where + ": output", entry.output); !ok) {
       problem(ok.error().message);
       continue;
     }
@@ -146,13 +157,14 @@ int runBatch(const BatchFlags& flags) {
       problem(entry.where + ": " + resolved.error().message);
       continue;
     }
-    Result<image::Image> image =
-        renderScene(*resolved, *gl->renderer, *gl->context, entry.output, nullptr);
-    if (!image) {
-      problem(entry.where + ": " + image.error().message);
+    Result<RenderedScene> rendered =
+        renderScene(*resolved, *gl->renderer, *gl->context, entry.output);
+    if (!rendered) {
+      problem(entry.where + ": " + rendered.error().message);
       continue;
     }
-    if (const image::Status status = image::writePng(*image, entry.output, resolved->compression);
+    if (const image::Status status =
+            image::writePng(rendered->image, entry.output, resolved->compression);
         !status) {
       problem(entry.where + ": " + status.error);
     }
@@ -181,8 +193,8 @@ std::function<int()> addBatchCommand(CLI::App& app) {
       ->type_name("FILE.jsonl|FOLDER");
   batch
       ->add_option("--out-dir", flags->outDir,
-                   "where the PNGs go (default: as given, or beside "
-                   "the scenes of a folder)")
+                   "where the PNGs go, made if missing (default: as given, or "
+                   "beside the scenes of a folder)")
       ->type_name("DIR");
   batch->add_flag("--quiet", flags->quiet, "no summary line unless something failed");
   return [flags, batch]() -> int {

@@ -245,6 +245,11 @@ int runDiff(const DiffFlags& flags) {
                 " is a folder and the other is not: compare two files or two folders");
   }
   if (!folderA) {
+    if (!flags.diffOut.empty()) {
+      if (const image::Status name = image::checkImageFileName(flags.diffOut); !name) {
+        return fail("--diff-out: " + name.error);
+      }
+    }
     FileOutcome outcome;
     if (const auto failure =
             compareFiles(flags.a, flags.b, options, flags, flags.diffOut, &outcome)) {

@@ -558,6 +558,13 @@ Result<bool> checkOutputFolder(const std::string& flag, const std::string& path)
   return true;
 }
 
+Result<bool> checkImageOutput(const std::string& flag, const std::string& path) {
+  if (const image::Status name = image::checkImageFileName(path); !name) {
+    return Error{flag + ": " + name.error};
+  }
+  return checkOutputFolder(flag, path);
+}
+
 std::vector<std::pair<std::string, std::string>> stackFingerprint(
     const render::GlContext& context, const FigureFlags::Resolved& inputs,
     const std::string& extra) {

@@ -98,6 +98,9 @@ Result<FigureFlags::Resolved> resolvePanel(const FigureFlags::Resolved& in, std:
 // The folder of an output path must exist, and the path must not be a folder, before any work
 // is done. `flag` names the option in the message.
 Result<bool> checkOutputFolder(const std::string& flag, const std::string& path);
+// The same for an image: also its name must be of a format rotviz writes (image::
+// checkImageFileName), so that nothing is rendered for a file that cannot be written.
+Result<bool> checkImageOutput(const std::string& flag, const std::string& path);
 
 // The PNG tEXt fingerprint (DESIGN.md, determinism): the rotviz version, the GL stack and a
 // hash of everything that decides the picture, so that a diff against a golden can tell a

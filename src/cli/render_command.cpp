@@ -40,8 +40,8 @@ std::string manifestJson(const render::RenderedImage& rendered, const std::strin
 // A scene with panels: each panel rendered into its cell of the grid (its own rotation, objects,
 // camera and title; the image and style are the figure's), the cells evenly spaced, under the
 // scene's title when it has one.
-Result<image::Image> renderPanels(const FigureFlags::Resolved& in, render::Renderer& renderer,
-                                  std::string* manifest, const std::string& file) {
+Result<RenderedScene> renderPanels(const FigureFlags::Resolved& in, render::Renderer& renderer,
+                                   const std::string& file) {
   Result<PanelFigure> prepared = preparePanels(in, renderer);
   if (!prepared) {
     return prepared.error();
@@ -77,8 +77,7 @@ Result<image::Image> renderPanels(const FigureFlags::Resolved& in, render::Rende
   }
   json.endArray();
   json.endObject();
-  *manifest = json.str() + "\n";
-  return image;
+  return RenderedScene{std::move(image), json.str() + "\n"};
 }
 
 int runRender(const RenderFlags& flags) {
@@ -96,7 +95,7 @@ int runRender(const RenderFlags& flags) {
     std::cout << *printed;
     return 0;
   }
-  if (Result<bool> ok = checkOutputFolder("-o", flags.output); !ok) {
+  if (Result<bool> ok = checkImageOutput("-o", flags.output); !ok) {
     return fail(ok.error().message);
   }
 
@@ -126,19 +125,19 @@ int runRender(const RenderFlags& flags) {
     return fail(renderer.error().message);
   }
   stage("shaders");
-  std::string manifest;
-  Result<image::Image> image = renderScene(in, **renderer, **context, flags.output, &manifest);
-  if (!image) {
-    return fail(image.error().message);
+  Result<RenderedScene> rendered = renderScene(in, **renderer, **context, flags.output);
+  if (!rendered) {
+    return fail(rendered.error().message);
   }
   stage("render");
-  if (const image::Status status = image::writePng(*image, flags.output, in.compression); !status) {
+  if (const image::Status status = image::writePng(rendered->image, flags.output, in.compression);
+      !status) {
     return fail("-o: " + status.error);
   }
   stage("png");
   if (!in.manifest.empty()) {
-    if (const image::Status status =
-            image::writeFileAtomically(in.manifest, manifest.data(), manifest.size());
+    if (const image::Status status = image::writeFileAtomically(
+            in.manifest, rendered->manifest.data(), rendered->manifest.size());
         !status) {
       return fail("--manifest: " + status.error);
     }
@@ -156,9 +155,8 @@ int titleBandHeight(int cellHeight) {
   return std::max(12, static_cast<int>(std::lround(0.1 * cellHeight)));
 }
 
-Result<image::Image> renderScene(const FigureFlags::Resolved& in, render::Renderer& renderer,
-                                 const render::GlContext& context, const std::string& file,
-                                 std::string* manifest) {
+Result<RenderedScene> renderScene(const FigureFlags::Resolved& in, render::Renderer& renderer,
+                                  const render::GlContext& context, const std::string& file) {
   if (in.scene && in.scene->panels.empty() && !in.scene->title.empty()) {
     // A titled figure is a figure of one panel, filling the image.
     FigureFlags::Resolved single = in;
@@ -169,27 +167,25 @@ Result<image::Image> renderScene(const FigureFlags::Resolved& in, render::Render
     scene.panels = {panel};
     scene.columns = 1;
     scene.spacingPx = 0.0;
-    return renderScene(single, renderer, context, file, manifest);
+    return renderScene(single, renderer, context, file);
   }
   if (in.scene && !in.scene->panels.empty()) {
-    Result<image::Image> panels = renderPanels(in, renderer, manifest, file);
+    Result<RenderedScene> panels = renderPanels(in, renderer, file);
     if (!panels) {
       return panels.error();
     }
-    image::Image composed = std::move(panels).value();
-    composed.text = stackFingerprint(context, in, "panels");
+    RenderedScene composed = std::move(panels).value();
+    composed.image.text = stackFingerprint(context, in, "panels");
     return composed;
   }
   Result<render::RenderedImage> rendered = renderer.render(sceneFigure(in), in.render);
   if (!rendered) {
     return rendered.error();
   }
-  if (manifest != nullptr) {
-    *manifest = manifestJson(*rendered, file);
-  }
+  std::string manifest = manifestJson(*rendered, file);
   render::RenderedImage result = std::move(rendered).value();
   result.image.text = stackFingerprint(context, in);
-  return std::move(result.image);
+  return RenderedScene{std::move(result.image), std::move(manifest)};
 }
 
 std::function<int()> addRenderCommand(CLI::App& app) {

@@ -12,10 +12,13 @@ namespace rotviz::cli {
 std::function<int()> addRenderCommand(CLI::App& app);
 
 // The still of a resolved scene (its panels, if it has them) with its PNG fingerprint, and the
-// manifest's JSON for `file` when `manifest` is given. Used by render and batch.
-Result<image::Image> renderScene(const FigureFlags::Resolved& in, render::Renderer& renderer,
-                                 const render::GlContext& context, const std::string& file,
-                                 std::string* manifest);
+// manifest's JSON naming `file`. Used by render and batch.
+struct RenderedScene {
+  image::Image image;
+  std::string manifest;
+};
+Result<RenderedScene> renderScene(const FigureFlags::Resolved& in, render::Renderer& renderer,
+                                  const render::GlContext& context, const std::string& file);
 
 // The height of a title band over a figure or panel `cellHeight` pixels tall: a tenth of it,
 // at least 12 pixels. The title's text is 0.6 of the band.

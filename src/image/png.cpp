@@ -7,11 +7,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 
 #include "rotviz/image/image.hpp"
 #include "stb_backend.hpp"
@@ -251,7 +253,25 @@ Status writeFileAtomically(const std::string& path, const void* data, std::size_
   return Status{};
 }
 
+Status checkImageFileName(const std::string& path) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  const std::size_t dot = name.rfind('.');
+  std::string extension = dot == std::string::npos || dot == 0 ? "" : name.substr(dot);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == ".png") {
+    return Status{};
+  }
+  const std::string what = extension.empty()
+                               ? "has no extension"
+                               : "is a " + extension + " file, a format rotviz does not write";
+  return Status{path + ": " + what + " (it writes .png images)"};
+}
+
 Status writePng(const Image& image, const std::string& path, PngCompression compression) {
+  if (Status name = checkImageFileName(path); !name) {
+    return name;
+  }
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
     return Status{path + ": cannot write an empty or inconsistent image"};

@@ -61,6 +61,13 @@ cases = [
  ("mesh: degenerate triangle only", ["render","--mesh","degenerate.obj","-o","out.png"], "degenerate.obj"),
  ("mesh: malformed OFF (fuzzer find: assimp asserted in triangulation)", ["render","--mesh","bad-primitive-types.off","-o","out.png"], "bad-primitive-types.off"),
  ("mesh: a folder", ["render","--mesh","a-folder","-o","out.png"], "a-folder"),
+ # output names of a format rotviz does not write (issue 12.2): never PNG bytes under them
+ ("render: PDF output", ["render","-o","fig.pdf"], "-o: fig.pdf: is a .pdf file"),
+ ("render: SVG output, upper case", ["render","-o","FIG.SVG"], ".svg"),
+ ("render: JPEG output", ["render","-o","fig.jpg"], ".jpg"),
+ ("render: output without extension", ["render","-o","figure"], "figure: has no extension"),
+ ("animate: frames of SVG", ["animate","--frames","2","-o","f%d.svg"], ".svg"),
+ ("diff: JPEG diff image", ["diff","ok.png","ok-other.png","--diff-out","d.jpg"], "--diff-out: d.jpg"),
  # animate
  ("animate: zero frames", ["animate","--frames","0","-o","f%d.png"], "--frames"),
  ("animate: no frame number", ["animate","--frames","3","-o","same.png"], "same.png"),
@@ -90,7 +97,7 @@ cases = [
  # batch
  ("batch: missing list", ["batch","missing.jsonl"], "missing.jsonl"),
  ("batch: empty folder", ["batch","a-folder"], "a-folder"),
- ("batch: out-dir missing", ["batch","--out-dir","missing","a-folder"], "--out-dir"),
+ ("batch: out-dir is a file", ["batch","--out-dir","ok.png","a-folder"], "--out-dir: ok.png"),
  # diff and PNGs
  ("diff: missing file", ["diff","missing.png","ok.png"], "missing.png"),
  ("diff: truncated PNG", ["diff","truncated.png","ok.png"], "truncated.png"),

@@ -219,6 +219,53 @@ TEST_F(SceneCli, BatchRendersEveryGoodEntry) {
   EXPECT_TRUE(fs::exists(folder_ / "scenes" / "b.png"));
 }
 
+// Regression (issue 12.1): batch crashed (exit 139) on any scene with a title or panels, and
+// refused an --out-dir that did not exist yet. Every gallery scene (titles, panels, animations'
+// stills) through one batch gives the bytes `render --scene` gives for it; the folder is made.
+TEST_F(SceneCli, BatchOfTheGalleryEqualsRenderOfEachScene) {
+  const fs::path gallery = ROTVIZ_GALLERY_DIR;
+  const ProcessResult run =
+      rotvizIn(folder_, {"batch", gallery.string(), "--out-dir", "made/here", "--quiet"});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(gallery)) {
+    if (entry.path().extension() != ".json") {
+      continue;
+    }
+    const std::string name = entry.path().stem().string();
+    ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", entry.path().string(), "-o", name + ".png"})
+                  .exitCode,
+              0)
+        << name;
+    const std::string batched = readFile(folder_ / "made" / "here" / (name + ".png"));
+    EXPECT_FALSE(batched.empty()) << name;
+    EXPECT_TRUE(batched == readFile(folder_ / (name + ".png"))) << name << ": batch differs";
+    ++compared;
+  }
+  EXPECT_GE(compared, 10);
+  std::ofstream(folder_ / "titled.jsonl") << R"({"scene": {"title": "hi"}, "output": "t.png"})"
+                                          << "\n";
+  const ProcessResult titled = rotvizIn(folder_, {"batch", "titled.jsonl", "--quiet"});
+  EXPECT_EQ(titled.exitCode, 0) << titled.err;
+  EXPECT_TRUE(fs::exists(folder_ / "t.png"));
+}
+
+// Regression (issue 12.2): an output of a format rotviz does not write is refused by line, the
+// other entries still render, and nothing is written under the foreign name.
+TEST_F(SceneCli, BatchRefusesOutputsOfOtherFormats) {
+  std::ofstream(folder_ / "list.jsonl")
+      << R"({"scene": {"image": {"size": [64, 48]}}, "output": "fig.pdf"})"
+         "\n"
+      << R"({"scene": {"image": {"size": [64, 48]}}, "output": "fig.png"})"
+         "\n";
+  const ProcessResult run = rotvizIn(folder_, {"batch", "list.jsonl"});
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_NE(run.err.find("list.jsonl:1: output: fig.pdf: is a .pdf file"), std::string::npos)
+      << run.err;
+  EXPECT_FALSE(fs::exists(folder_ / "fig.pdf"));
+  EXPECT_TRUE(fs::exists(folder_ / "fig.png"));
+}
+
 // An explicit camera is used as given: the manifest's view matrix takes the eye to the origin
 // and the target onto the view axis (−z).
 TEST_F(SceneCli, ExplicitCameraIsUsedAsGiven) {

@@ -144,6 +144,21 @@ TEST_F(PngTest, WritesAtomicallyAndLeavesNoTemporary) {
   EXPECT_NE(missing.error.find("no/such/dir/b.png"), std::string::npos) << missing.error;
 }
 
+// Regression (issue 12.2): PNG bytes were written under any name ("fig.pdf"). Only .png names
+// (any case) are written; others are refused with the extension named, and nothing is left.
+TEST_F(PngTest, WritesOnlyUnderPngNames) {
+  for (const char* name : {"a.png", "B.PNG", "c.d.Png"}) {
+    EXPECT_TRUE(checkImageFileName(name).ok()) << name;
+  }
+  for (const char* name : {"fig.pdf", "fig.svg", "fig.jpg", "figure", ".png", "dir.png/x"}) {
+    const Status status = writePng(testImage(4, 4), (folder_ / name).string());
+    ASSERT_FALSE(status.ok()) << name;
+    EXPECT_NE(status.error.find("it writes .png"), std::string::npos) << status.error;
+  }
+  EXPECT_NE(checkImageFileName("fig.pdf").error.find(".pdf"), std::string::npos);
+  EXPECT_TRUE(fs::is_empty(folder_));
+}
+
 TEST_F(PngTest, RefusesBadFiles) {
   const std::string good = (folder_ / "good.png").string();
   ASSERT_TRUE(writePng(testImage(64, 64), good).ok());

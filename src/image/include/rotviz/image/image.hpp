@@ -49,8 +49,14 @@ enum class PngCompression {
 // text as tEXt chunks after the header (keys 1–79 Latin-1 characters, no NUL in values).
 std::vector<std::uint8_t> encodePng(const Image& image, PngCompression compression);
 
+// The image formats rotviz writes, each chosen by a file name's extension (any case): today
+// only ".png". A name with another extension or none is refused, so that PNG bytes never land
+// under a foreign name ("fig.pdf"). The error names the extension and the formats written.
+Status checkImageFileName(const std::string& path);
+
 // Writes a PNG to `path` atomically: the bytes go to a temporary file in the same folder,
 // which is renamed over `path` only when complete, so a reader never sees a partial file.
+// `path` must pass checkImageFileName.
 Status writePng(const Image& image, const std::string& path,
                 PngCompression compression = PngCompression::Default);
 
