@@ -544,6 +544,10 @@ int runAnimate(const AnimateFlags& flags) {
     ffmpeg = findOnPath("ffmpeg");
   }
 
+  Result<std::string> inputs = inputsHash(in);
+  if (!inputs) {
+    return fail(inputs.error().message);
+  }
   Result<GlStack> gl = createGlStack();
   if (!gl) {
     return fail(gl.error().message);
@@ -630,7 +634,7 @@ int runAnimate(const AnimateFlags& flags) {
     char extra[160];
     std::snprintf(extra, sizeof extra, "frame %d of %d, t %.17g, orbit %.17g", k, total, t,
                   values.orbitDeg);
-    frame->image.text = stackFingerprint(context, in, extra);
+    frame->image.text = stackFingerprint(context, *inputs, extra);
     if (!in.manifest.empty()) {
       manifest.push_back(std::move(entry));
     }

@@ -39,45 +39,26 @@ Result<Color> parseBackground(const std::string& text) {
 }
 
 // FNV-1a, 64 bits: a stable hash of the inputs for the PNG's fingerprint (not for security).
-std::string inputsHash(const std::string& text) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (const unsigned char c : text) {
-    hash = (hash ^ c) * 1099511628211ull;
+std::uint64_t fnv1a(const void* data, std::size_t size,
+                    std::uint64_t hash = 14695981039346656037ull) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < size; ++k) {
+    hash = (hash ^ bytes[k]) * 1099511628211ull;
   }
+  return hash;
+}
+
+std::string hex(std::uint64_t hash) {
   char buffer[20];
   std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
   return buffer;
 }
 
-// Everything that decides the picture, written canonically (17 digits), for inputsHash.
-std::string describeInputs(const FigureFlags::Resolved& in) {
-  const Orthogonal& t = in.rotation.composition.result;
-  const Eigen::Vector3d vi = figureVector(in.rotation.composition, in.figure.vector);
-  const render::RenderOptions& o = in.render;
-  const FigureOptions& f = in.figure;
-  std::string text;
-  char buffer[64];
-  const auto add = [&](double v) {
-    std::snprintf(buffer, sizeof buffer, "%.17g,", v);
-    text += buffer;
-  };
-  for (int k = 0; k < 9; ++k) {
-    add(t.matrix()(k / 3, k % 3));
-  }
-  for (int k = 0; k < 3; ++k) {
-    add(vi[k]);
-  }
-  for (const double v :
-       {double(o.width), double(o.height), double(o.samples), double(o.background.r),
-        double(o.background.g), double(o.background.b), double(o.background.a), o.camera.azimuthDeg,
-        o.camera.elevationDeg, double(o.camera.orthographic), o.fontScale, double(f.showMesh),
-        double(f.showLabels)}) {
-    add(v);
-  }
-  if (f.mesh) {
-    text += f.mesh->source + "," + std::to_string(f.mesh->triangleCount());
-  }
-  return text;
+// A mesh as the fingerprint names it: by what is drawn, not by where the file lies.
+std::string meshContent(const MeshData& mesh) {
+  std::uint64_t hash = fnv1a(mesh.positions.data(), mesh.positions.size() * sizeof(float) * 3);
+  hash = fnv1a(mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t), hash);
+  return "mesh " + hex(hash) + ", " + std::to_string(mesh.triangleCount()) + " triangles";
 }
 
 }  // namespace
@@ -324,7 +305,11 @@ namespace {
 
 // What a figure or a panel is drawn from: the rotation, v_i, the body, labels, the figure and
 // the objects.
-void writeFigureKeys(JsonWriter& json, const FigureFlags::Resolved& in) {
+void writeFigureKeys(JsonWriter& json, const FigureFlags::Resolved& in, MeshNames meshNames) {
+  const auto meshName = [meshNames](const MeshData& mesh) {
+    return meshNames == MeshNames::Content ? meshContent(mesh)
+                                           : std::filesystem::absolute(mesh.source).string();
+  };
   json.key("rotation").beginArray();
   for (const ResolvedRotation& step : in.rotation.composition.steps) {
     const Orthogonal& t = step.transform;
@@ -347,7 +332,7 @@ void writeFigureKeys(JsonWriter& json, const FigureFlags::Resolved& in) {
   json.endArray();
   json.key("vector").vector(figureVector(in.rotation.composition, in.figure.vector));
   if (in.figure.showMesh && in.figure.mesh) {
-    json.key("mesh").string(std::filesystem::absolute(in.figure.mesh->source).string());
+    json.key("mesh").string(meshName(*in.figure.mesh));
   } else if (!in.figure.showMesh) {
     json.key("mesh").boolean(false);
   }
@@ -378,7 +363,7 @@ void writeFigureKeys(JsonWriter& json, const FigureFlags::Resolved& in) {
         json.key("normal").vector(o.normal);
         break;
       case SceneObject::Kind::Mesh:
-        json.key("file").string(std::filesystem::absolute(o.mesh->source).string());
+        json.key("file").string(meshName(*o.mesh));
         json.key("opacity").number(o.opacity);
         json.key("scale").number(o.scale);
         break;
@@ -459,7 +444,7 @@ void writeAnimation(JsonWriter& json, const SceneFile::Animation& animation) {
 }  // namespace
 
 Result<std::string> resolvedSceneJson(const FigureFlags::Resolved& in,
-                                      const SceneFile::Animation& animation) {
+                                      const SceneFile::Animation& animation, MeshNames meshNames) {
   JsonWriter json;
   json.beginObject();
   if (in.scene && !in.scene->panels.empty()) {
@@ -481,7 +466,7 @@ Result<std::string> resolvedSceneJson(const FigureFlags::Resolved& in,
         return panel.error();
       }
       json.beginObject();
-      writeFigureKeys(json, *panel);
+      writeFigureKeys(json, *panel, meshNames);
       writeCamera(json, *panel);
       writeStyle(json, *panel);
       if (!scene.panels[i].title.empty()) {
@@ -494,7 +479,7 @@ Result<std::string> resolvedSceneJson(const FigureFlags::Resolved& in,
     json.endObject();
     return json.str() + "\n";
   }
-  writeFigureKeys(json, in);
+  writeFigureKeys(json, in, meshNames);
   if (in.scene && !in.scene->title.empty()) {
     json.key("title").string(in.scene->title);
   }
@@ -565,13 +550,22 @@ Result<bool> checkImageOutput(const std::string& flag, const std::string& path) 
   return checkOutputFolder(flag, path);
 }
 
-std::vector<std::pair<std::string, std::string>> stackFingerprint(
-    const render::GlContext& context, const FigureFlags::Resolved& inputs,
-    const std::string& extra) {
+Result<std::string> inputsHash(const FigureFlags::Resolved& in) {
+  Result<std::string> printed = resolvedSceneJson(in, SceneFile::Animation{}, MeshNames::Content);
+  if (!printed) {
+    return printed.error();
+  }
+  return hex(fnv1a(printed->data(), printed->size()));
+}
+
+std::vector<std::pair<std::string, std::string>> stackFingerprint(const render::GlContext& context,
+                                                                  const std::string& inputs,
+                                                                  const std::string& extra) {
   return {
       {"Software", "rotviz 0.1.0"},
       {"rotviz-stack", context.backend() + "; " + context.renderer() + "; " + context.version()},
-      {"rotviz-inputs", inputsHash(describeInputs(inputs) + extra)}};
+      {"rotviz-inputs",
+       extra.empty() ? inputs : hex(fnv1a((inputs + extra).data(), inputs.size() + extra.size()))}};
 }
 
 void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>& anchors) {

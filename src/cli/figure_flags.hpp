@@ -85,11 +85,22 @@ Figure sceneFigure(const FigureFlags::Resolved& in);
 // Frame t of the animation: the rotation's frame and the objects, "T" ones at the pose P(t).
 Figure sceneFrame(const FigureFlags::Resolved& in, double t);
 
+// How a printed scene names its meshes: by absolute path (--print-scene: a file that loads
+// again), or by a hash of their vertices and triangles (the inputs fingerprint: the same
+// picture gets the same hash wherever its files are).
+enum class MeshNames { Path, Content };
+
 // The scene as resolved (defaults filled, rotations decomposed to axis and angle) as JSON that
 // loads again to the same picture; `animation` holds the animation's values. A multi-panel
 // scene prints each panel resolved (with what it takes from the top level).
 Result<std::string> resolvedSceneJson(const FigureFlags::Resolved& in,
-                                      const SceneFile::Animation& animation);
+                                      const SceneFile::Animation& animation,
+                                      MeshNames meshNames = MeshNames::Path);
+
+// The hash of the PNG fingerprint's rotviz-inputs: of the scene printed by resolvedSceneJson
+// (meshes by content, animation values at their defaults: a frame adds its own), so that
+// every value that decides the picture is in it by construction. Computed once per run.
+Result<std::string> inputsHash(const FigureFlags::Resolved& in);
 
 // Panel `index` of in.scene as it is drawn: panelScene's keys, the whole figure's samples and
 // background, its theme and font scale unless the panel gives its own. Errors name the panel.
@@ -102,12 +113,12 @@ Result<bool> checkOutputFolder(const std::string& flag, const std::string& path)
 // checkImageFileName), so that nothing is rendered for a file that cannot be written.
 Result<bool> checkImageOutput(const std::string& flag, const std::string& path);
 
-// The PNG tEXt fingerprint (DESIGN.md, determinism): the rotviz version, the GL stack and a
-// hash of everything that decides the picture, so that a diff against a golden can tell a
-// changed scene from a changed Mesa.
-std::vector<std::pair<std::string, std::string>> stackFingerprint(
-    const render::GlContext& context, const FigureFlags::Resolved& inputs,
-    const std::string& extra = "");
+// The PNG tEXt fingerprint (DESIGN.md, determinism): the rotviz version, the GL stack and
+// `inputs` (inputsHash; for a frame, hashed again with `extra`, what only the frame decides),
+// so that a diff against a golden can tell a changed scene from a changed Mesa.
+std::vector<std::pair<std::string, std::string>> stackFingerprint(const render::GlContext& context,
+                                                                  const std::string& inputs,
+                                                                  const std::string& extra = "");
 
 // The manifest's anchors object: name → {world, pixel, visible[, text_box]}.
 void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>& anchors);

@@ -174,9 +174,17 @@ Result<RenderedScene> renderScene(const FigureFlags::Resolved& in, render::Rende
     if (!panels) {
       return panels.error();
     }
+    Result<std::string> inputs = inputsHash(in);
+    if (!inputs) {
+      return inputs.error();
+    }
     RenderedScene composed = std::move(panels).value();
-    composed.image.text = stackFingerprint(context, in, "panels");
+    composed.image.text = stackFingerprint(context, *inputs);
     return composed;
+  }
+  Result<std::string> inputs = inputsHash(in);
+  if (!inputs) {
+    return inputs.error();
   }
   Result<render::RenderedImage> rendered = renderer.render(sceneFigure(in), in.render);
   if (!rendered) {
@@ -184,7 +192,7 @@ Result<RenderedScene> renderScene(const FigureFlags::Resolved& in, render::Rende
   }
   std::string manifest = manifestJson(*rendered, file);
   render::RenderedImage result = std::move(rendered).value();
-  result.image.text = stackFingerprint(context, in);
+  result.image.text = stackFingerprint(context, *inputs);
   return RenderedScene{std::move(result.image), std::move(manifest)};
 }
 

@@ -8,12 +8,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "../support/cli_fixture.hpp"
+#include "rotviz/image/image.hpp"
 
 namespace {
 
@@ -64,6 +66,94 @@ TEST_F(RenderCli, FingerprintInTextChunks) {
   const ProcessResult diff = rotvizIn(folder_, {"diff", "a.png", "c.png"});
   EXPECT_EQ(diff.exitCode, 1);
   EXPECT_NE(diff.out.find("the inputs differ"), std::string::npos) << diff.out;
+}
+
+// The rotviz-inputs value of a PNG written by rotviz ("" when it has none).
+std::string inputsOf(const fs::path& png) {
+  rotviz::image::Image image;
+  if (!rotviz::image::readPng(png.string(), &image).ok()) {
+    return "";
+  }
+  for (const auto& [key, value] : image.text) {
+    if (key == "rotviz-inputs") {
+      return value;
+    }
+  }
+  return "";
+}
+
+// Regression (issue 12.3): the hash left out the theme, objects, line widths, the camera's eye,
+// fov and margin, the panels and more, so images from other inputs were "same inputs". It is
+// now the hash of the printed scene: each key changed in turn gives a new hash, and the same
+// scene from another folder (its mesh copied along) the same one.
+TEST_F(RenderCli, InputsHashChangesWithEveryKey) {
+  const std::string base = R"("image": {"size": [160, 120]})";
+  const std::vector<std::string> variants = {
+      "",
+      R"("style": {"theme": "print"})",
+      R"("style": {"theme": "dark"})",
+      R"("style": {"line_width": 2})",
+      R"("style": {"font_scale": 1.5})",
+      R"("objects": [{"type": "vector", "to": [1, 0, 0.3]}])",
+      R"("objects": [{"type": "vector", "to": [1, 0, 0.3], "label": "a"}])",
+      R"("objects": [{"type": "vector", "to": [1, 0, 0.3], "line_width": 2}])",
+      R"("objects": [{"type": "vector", "to": [1, 0, 0.3], "transform": "T"}])",
+      R"("objects": [{"type": "point", "at": [1, 0, 0.3], "color": "red"}])",
+      R"("camera": {"eye": [3, -4, 2]})",
+      R"("camera": {"fov": 40})",
+      R"("camera": {"margin": 0.2})",
+      R"("camera": {"view": [-100, 25]})",
+      R"("camera": {"projection": "orthographic"})",
+      R"("panels": [{}, {}])",
+      R"("panels": [{}, {"rotation": "axis=0,0,1;angle=90"}])",
+      R"("panels": [{"title": "one"}, {}])",
+      R"("title": "A title")",
+      R"("labels": false)",
+      R"("mesh": false)",
+      R"("mesh": "box.obj")",
+      R"("rotation": "axis=0,0,1;angle=90", "vector": [1, 0, 0.5])",
+      R"("figure": "none")",
+      R"("rotation": "axis=0,0,1;angle=90")",
+      R"("rotation": {"axis": [0, 0, 1], "angle": 90, "improper": true})",
+      R"("image": {"size": [160, 120], "background": "#eeeeee"}, "x": 0)",
+      R"("image": {"size": [160, 120], "samples": 2}, "x": 0)",
+      R"("image": {"size": [162, 120]}, "x": 0)",
+  };
+  std::ofstream(folder_ / "box.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                                        "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  std::map<std::string, std::string> seen;  // hash -> variant
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    std::string body = variants[i];
+    // The three image variants replace the base's image key ("x" is dropped again below).
+    const bool ownImage = body.find("\"image\"") != std::string::npos;
+    if (ownImage) {
+      body = body.substr(0, body.find(", \"x\": 0"));
+    }
+    const std::string scene =
+        "{" + (ownImage ? body : base + (body.empty() ? "" : ", " + body)) + "}";
+    const std::string name = "v" + std::to_string(i);
+    std::ofstream(folder_ / (name + ".json")) << scene;
+    const ProcessResult run =
+        rotvizIn(folder_, {"render", "--scene", name + ".json", "-o", name + ".png"});
+    ASSERT_EQ(run.exitCode, 0) << scene << ": " << run.err;
+    const std::string hash = inputsOf(folder_ / (name + ".png"));
+    ASSERT_EQ(hash.size(), 16u) << scene;
+    EXPECT_EQ(seen.count(hash), 0u) << scene << " has the hash of " << seen[hash];
+    seen[hash] = scene;
+  }
+  // Flags are inputs too: --theme print beside the default.
+  ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "v0.json", "--theme", "print", "-o", "t.png"})
+                .exitCode,
+            0);
+  EXPECT_EQ(inputsOf(folder_ / "t.png"), inputsOf(folder_ / "v1.png"));
+  // The same scene and mesh in another folder: the same inputs.
+  fs::create_directories(folder_ / "elsewhere");
+  fs::copy_file(folder_ / "box.obj", folder_ / "elsewhere" / "box.obj");
+  fs::copy_file(folder_ / "v21.json", folder_ / "elsewhere" / "v21.json");
+  ASSERT_EQ(
+      rotvizIn(folder_ / "elsewhere", {"render", "--scene", "v21.json", "-o", "m.png"}).exitCode,
+      0);
+  EXPECT_EQ(inputsOf(folder_ / "elsewhere" / "m.png"), inputsOf(folder_ / "v21.png"));
 }
 
 TEST_F(RenderCli, VerbosePrintsTheBackend) {
