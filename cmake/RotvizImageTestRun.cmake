@@ -10,7 +10,9 @@ endif()
 if(NOT EXISTS "${ROTVIZ_OUTPUT}")
   message(FATAL_ERROR "the render command did not write ${ROTVIZ_OUTPUT}")
 endif()
-if("$ENV{ROTVIZ_UPDATE_GOLDENS}")
+# Only the value 1 rewrites goldens (as in rotviz's own golden tests): 0 or another word runs
+# the comparison.
+if("$ENV{ROTVIZ_UPDATE_GOLDENS}" STREQUAL "1")
   get_filename_component(folder "${ROTVIZ_GOLDEN}" DIRECTORY)
   file(MAKE_DIRECTORY "${folder}")
   file(COPY_FILE "${ROTVIZ_OUTPUT}" "${ROTVIZ_GOLDEN}")

@@ -6,8 +6,9 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libcli11-dev nlohmann-json3-dev
-  libosmesa6-dev libassimp-dev libstb-dev libdeflate-dev
+  libosmesa6-dev libassimp-dev libstb-dev libdeflate-dev zlib1g-dev
   libgtest-dev libbenchmark-dev
+  python3-jsonschema
 )
 
 missing=()

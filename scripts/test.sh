@@ -9,5 +9,7 @@ for preset in release asan; do
   echo "== rotviz tests: $preset =="
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset"
-  ctest --preset "$preset"
+  # The suite runs in parallel, a test per core: tests share no files or folders (each CLI
+  # test works in a folder of its own), so none needs a lock.
+  ctest --preset "$preset" --parallel "$(nproc)"
 done

@@ -22,6 +22,12 @@ target_link_libraries(scene_tests PRIVATE rotviz::scene GTest::gtest_main
                                           nlohmann_json::nlohmann_json rotviz_warnings)
 target_compile_definitions(scene_tests PRIVATE ROTVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scene_tests TEST_PREFIX "scene." PROPERTIES LABELS "scene" DISCOVERY_TIMEOUT 60)
+# The scene schema through a real JSON Schema validator (Debian's python3-jsonschema, which
+# scripts/setup.sh installs; Debian's own interpreter, not whichever python3 is first on PATH).
+add_test(NAME scene.schema_validates
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene/check_schema.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(scene.schema_validates PROPERTIES LABELS scene)
 
 # The command line, run as a user runs it.
 add_executable(cli_tests cli/solve_cli_test.cpp)

@@ -367,11 +367,20 @@ TEST_F(AnimateCli, WriteFailureNamesTheFrameAndKeepsEarlierFrames) {
 }
 
 // Killed at any moment (SIGKILL: no handler runs), a run leaves only complete PNGs under their
-// final names: each one decodes in full.
+// final names: each one decodes in full. Each round is killed after its first frame appears
+// (plus a random delay) and before its last, so every round checks some complete frames and
+// a run cut short (issue 12.11: the test once passed with no frame written at all).
 TEST_F(AnimateCli, KilledRunsLeaveOnlyCompletePngs) {
+  constexpr int kFrames = 400;
   std::mt19937 random(12345);
-  std::uniform_int_distribution<int> delayMs(30, 600);
-  int complete = 0;
+  std::uniform_int_distribution<int> delayMs(0, 150);
+  const auto pngsIn = [](const fs::path& folder) {
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      count += entry.path().extension() == ".png" ? 1 : 0;
+    }
+    return count;
+  };
   for (int round = 0; round < 6; ++round) {
     const fs::path sub = folder_ / std::to_string(round);
     fs::create_directories(sub);
@@ -381,14 +390,21 @@ TEST_F(AnimateCli, KilledRunsLeaveOnlyCompletePngs) {
       if (chdir(sub.c_str()) != 0) {
         _exit(127);
       }
-      execl(ROTVIZ_EXE, ROTVIZ_EXE, "animate", "--size", "320x240", "--quiet", "--frames", "200",
-            "-o", "f%03d.png", static_cast<char*>(nullptr));
+      execl(ROTVIZ_EXE, ROTVIZ_EXE, "animate", "--size", "320x240", "--quiet", "--frames",
+            std::to_string(kFrames).c_str(), "-o", "f%03d.png", static_cast<char*>(nullptr));
       _exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (pngsIn(sub) == 0 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(delayMs(random)));
     kill(pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+        << "round " << round << ": the run ended before it was killed (status " << status << ")";
+    int complete = 0;
     for (const auto& entry : fs::directory_iterator(sub)) {
       const std::string name = entry.path().filename().string();
       if (entry.path().extension() != ".png") {
@@ -400,10 +416,11 @@ TEST_F(AnimateCli, KilledRunsLeaveOnlyCompletePngs) {
       const rotviz::image::Status read = rotviz::image::readPng(entry.path().string(), &image);
       EXPECT_TRUE(read.ok()) << read.error;
       EXPECT_EQ(image.width, 320) << name;
-      ++complete;
+      complete += read.ok() && image.width == 320 ? 1 : 0;
     }
+    EXPECT_GE(complete, 1) << "round " << round << ": no complete frame to check";
+    EXPECT_LT(complete, kFrames) << "round " << round << ": not cut short";
   }
-  RecordProperty("complete_frames_seen", std::to_string(complete));
 }
 
 }  // namespace

@@ -80,9 +80,20 @@ TEST(Properties, ComposeEqualsProduct) {
     const int s2 = (i / 2) % 2 == 0 ? 1 : -1;
     const Orthogonal t1 = Orthogonal::fromTrustedMatrix(random.haarOrthogonal(s1));
     const Orthogonal t2 = Orthogonal::fromTrustedMatrix(random.haarOrthogonal(s2));
-    const Eigen::Matrix3d product = t2.matrix() * t1.matrix();
-    EXPECT_LT(maxAbs(t1.then(t2).matrix(), product), 1e-300 + 0.0);  // it is the product
-    EXPECT_LT(maxAbs(composeClosedForm(t1, t2).matrix(), product), 1e-14);
+    // What "t1, then t2" means, independently of how then() computes it: each basis vector
+    // carried by t1, then by t2, is a column of the result (issue 12.11: the test once compared
+    // then() with the very product it computes, so it could not fail).
+    Eigen::Matrix3d applied;
+    for (int k = 0; k < 3; ++k) {
+      applied.col(k) = t2.apply(t1.apply(Eigen::Vector3d::Unit(k)));
+    }
+    const Orthogonal composed = t1.then(t2);
+    EXPECT_LT(maxAbs(composed.matrix(), applied), kReconstructionTol);
+    EXPECT_EQ(composed.sigma(), s1 * s2);
+    // The order matters: the other order is another transformation (Haar-random factors do
+    // not commute).
+    EXPECT_GT(maxAbs(t2.then(t1).matrix(), applied), 1e-6);
+    EXPECT_LT(maxAbs(composeClosedForm(t1, t2).matrix(), applied), 1e-14);
   }
 }
 

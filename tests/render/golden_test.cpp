@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "gl_environment.hpp"
 #include "rotviz/image/diff.hpp"
@@ -20,6 +21,23 @@
 
 namespace rotviz::render {
 namespace {
+
+// Whether the goldens are to be rewritten: ROTVIZ_UPDATE_GOLDENS=1 and nothing else, the rule
+// cmake/RotvizImageTestRun.cmake keeps too ("0" used to rewrite them here, as any value did).
+bool updateGoldensAsked(const char* value) {
+  return value != nullptr && std::string(value) == "1";
+}
+bool updateGoldens() {
+  return updateGoldensAsked(std::getenv("ROTVIZ_UPDATE_GOLDENS"));
+}
+
+TEST(GoldenUpdate, OnlyTheValue1RewritesGoldens) {
+  EXPECT_TRUE(updateGoldensAsked("1"));
+  for (const char* value : {"0", "", "no", "false", "OFF"}) {
+    EXPECT_FALSE(updateGoldensAsked(value)) << value;
+  }
+  EXPECT_FALSE(updateGoldensAsked(nullptr));
+}
 
 // The comparison is rotviz diff's (pixelmatch's test): a pixel differs when its YIQ colour
 // distance exceeds the threshold and it is not anti-aliasing. Another Mesa version or CPU moves
@@ -68,7 +86,7 @@ class GoldenTest : public ::testing::Test {
   static Comparison check(const std::string& name, const image::Image& actual,
                           bool expectEqual = true) {
     const std::string golden = std::string(ROTVIZ_GOLDEN_DIR) + "/" + name + ".png";
-    if (expectEqual && std::getenv("ROTVIZ_UPDATE_GOLDENS") != nullptr) {
+    if (expectEqual && updateGoldens()) {
       EXPECT_TRUE(image::writePng(actual, golden).ok());
       return {};
     }
@@ -172,7 +190,7 @@ TEST_F(GoldenTest, OneDegreeOffFails) {
   options.vector = Eigen::Vector3d(1, -1, 1) / std::sqrt(3.0);
   const image::Image turned =
       render({"axis=1,1,0;angle=" + std::to_string(theta) + "deg"}, options, goldenSize());
-  if (std::getenv("ROTVIZ_UPDATE_GOLDENS") != nullptr) {
+  if (updateGoldens()) {
     GTEST_SKIP() << "goldens being rewritten";
   }
   const Comparison c = check("default", turned, false);

@@ -1,7 +1,10 @@
 // The scene format's three descriptions agree: the loader's keys (sceneKeys), the JSON Schema
 // (schemas/scene.schema.json) and the documentation (docs/scene-format.md) name the same keys;
-// every example scene (examples/scenes/, and the examples in the documentation) validates
-// against the schema and loads; documents the loader refuses are refused by the schema too.
+// every example scene (examples/scenes/, examples/gallery/ and the examples in the
+// documentation) loads; the loader refuses every document of tests/scene/schema_cases.json.
+// That the schema accepts the same examples and refuses the same documents is checked with a
+// real JSON Schema validator (python3-jsonschema) by check_schema.py, the ctest
+// scene.schema_validates.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -40,90 +43,6 @@ const json& resolve(const json& node) {
     return schema()["$defs"][ref.substr(ref.rfind('/') + 1)];
   }
   return node;
-}
-
-// The subset of JSON Schema the file uses: type, enum, properties, additionalProperties,
-// required, items, minItems/maxItems, minimum/maximum, minLength/maxLength, pattern, anyOf,
-// $ref.
-bool valid(const json& value, const json& rule) {
-  const json& r = resolve(rule);
-  if (r.contains("anyOf")) {
-    return std::any_of(r["anyOf"].begin(), r["anyOf"].end(),
-                       [&](const json& option) { return valid(value, option); });
-  }
-  if (r.contains("enum") &&
-      std::find(r["enum"].begin(), r["enum"].end(), value) == r["enum"].end()) {
-    return false;
-  }
-  if (r.contains("type")) {
-    const std::string type = r["type"];
-    const bool ok =
-        (type == "object" && value.is_object()) || (type == "array" && value.is_array()) ||
-        (type == "string" && value.is_string()) || (type == "number" && value.is_number()) ||
-        (type == "integer" && value.is_number_integer()) ||
-        (type == "boolean" && value.is_boolean());
-    if (!ok) {
-      return false;
-    }
-  }
-  if (value.is_number()) {
-    if (r.contains("minimum") && value.get<double>() < r["minimum"].get<double>()) {
-      return false;
-    }
-    if (r.contains("maximum") && value.get<double>() > r["maximum"].get<double>()) {
-      return false;
-    }
-  }
-  if (value.is_string()) {
-    if (r.contains("minLength") &&
-        value.get<std::string>().size() < r["minLength"].get<std::size_t>()) {
-      return false;
-    }
-    if (r.contains("pattern") &&
-        !std::regex_search(value.get<std::string>(), std::regex(r["pattern"].get<std::string>()))) {
-      return false;
-    }
-  }
-  if (value.is_array()) {
-    if (r.contains("minItems") && value.size() < r["minItems"].get<std::size_t>()) {
-      return false;
-    }
-    if (r.contains("maxItems") && value.size() > r["maxItems"].get<std::size_t>()) {
-      return false;
-    }
-    if (r.contains("items")) {
-      for (const json& item : value) {
-        if (!valid(item, r["items"])) {
-          return false;
-        }
-      }
-    }
-  }
-  if (value.is_object() && r.contains("required")) {
-    for (const json& key : r["required"]) {
-      if (!value.contains(key.get<std::string>())) {
-        return false;
-      }
-    }
-  }
-  if (value.is_string() && r.contains("maxLength") &&
-      value.get<std::string>().size() > r["maxLength"].get<std::size_t>()) {
-    return false;
-  }
-  if (value.is_object() && r.contains("properties")) {
-    for (const auto& [key, item] : value.items()) {
-      if (!r["properties"].contains(key)) {
-        if (r.value("additionalProperties", true) == false) {
-          return false;
-        }
-        continue;
-      }
-      if (!valid(item, r["properties"][key])) {
-        return false;
-      }
-    }
-  }
-  return true;
 }
 
 // The dotted keys the schema names: top-level properties, and the properties of the objects
@@ -172,9 +91,12 @@ TEST(SceneSchema, LoaderSchemaAndDocsNameTheSameKeys) {
 
 std::vector<std::pair<std::string, std::string>> exampleScenes() {
   std::vector<std::pair<std::string, std::string>> scenes;
-  for (const auto& entry :
-       fs::directory_iterator(fs::path(ROTVIZ_SOURCE_DIR) / "examples/scenes")) {
-    scenes.emplace_back(entry.path().string(), readText(entry.path()));
+  for (const char* folder : {"examples/scenes", "examples/gallery"}) {
+    for (const auto& entry : fs::directory_iterator(fs::path(ROTVIZ_SOURCE_DIR) / folder)) {
+      if (entry.path().extension() == ".json") {
+        scenes.emplace_back(entry.path().string(), readText(entry.path()));
+      }
+    }
   }
   // The documentation's own examples (```json blocks).
   const std::string doc = readText(fs::path(ROTVIZ_SOURCE_DIR) / "docs/scene-format.md");
@@ -188,25 +110,21 @@ std::vector<std::pair<std::string, std::string>> exampleScenes() {
   return scenes;
 }
 
-TEST(SceneSchema, ExamplesValidateAndLoad) {
+TEST(SceneSchema, ExamplesLoad) {
   const auto scenes = exampleScenes();
   ASSERT_GE(scenes.size(), 6u);
   for (const auto& [name, text] : scenes) {
-    EXPECT_TRUE(valid(json::parse(text), schema())) << name;
-    const Result<SceneFile> scene = parseScene(text, name, "");
+    const Result<SceneFile> scene = parseScene(text, name, fs::path(name).parent_path().string());
     EXPECT_TRUE(scene.ok()) << name << ": " << (scene.ok() ? "" : scene.error().message);
   }
 }
 
-TEST(SceneSchema, WhatTheLoaderRefusesTheSchemaRefuses) {
-  for (const char* bad : {R"({"camera": {"veiw": [1, 2]}})", R"({"image": {"samples": 0}})",
-                          R"({"style": {"theme": "neon"}})", R"({"animation": {"frames": 0}})",
-                          R"({"rotation": {"axsi": [1, 0, 0]}})", R"({"image": {"size": "wide"}})",
-                          R"({"labels": "yes"})", R"({"mesh": true})", R"({"rotation": []})",
-                          R"({"objects": [{"to": [1, 0, 0]}]})",
-                          R"({"objects": [{"type": "arrow"}]})", R"({"figure": "all"})"}) {
-    EXPECT_FALSE(parseScene(bad, "bad.json", "").ok()) << bad;
-    EXPECT_FALSE(valid(json::parse(bad), schema())) << bad;
+TEST(SceneSchema, LoaderRefusesWhatTheSchemaRefuses) {
+  const json cases =
+      json::parse(readText(fs::path(ROTVIZ_SOURCE_DIR) / "tests/scene/schema_cases.json"));
+  ASSERT_GE(cases["invalid"].size(), 20u);
+  for (const json& bad : cases["invalid"]) {
+    EXPECT_FALSE(parseScene(bad.dump(), "bad.json", "").ok()) << bad.dump();
   }
 }
 
