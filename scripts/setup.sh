@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages rotviz builds on, if any is missing. Runs apt-get as root,
+# Installs the Debian packages rotviz builds and tests on, if any is missing. Runs apt-get as root,
 # or through sudo when not root.
 set -euo pipefail
 
@@ -10,6 +10,12 @@ packages=(
   libgtest-dev libbenchmark-dev
   python3-jsonschema
 )
+
+# --list: print the packages, one a line, and install nothing (scripts/check-deps.sh reads them).
+if [ "${1:-}" = "--list" ]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
 
 missing=()
 for package in "${packages[@]}"; do
