@@ -42,7 +42,8 @@ std::string tuple(const Eigen::VectorXd& v) {
   return out + ")";
 }
 
-void writeTransformJson(JsonWriter& json, const Orthogonal& t, double lambda) {
+void writeTransformJson(JsonWriter& json, const Orthogonal& t, double lambda,
+                        const std::optional<EulerSequence>& euler) {
   json.key("matrix").matrixRows(t.matrix());
   json.key("det").number(t.det());
   json.key("sigma").integer(t.sigma());
@@ -62,6 +63,22 @@ void writeTransformJson(JsonWriter& json, const Orthogonal& t, double lambda) {
   }
   json.key("scale").number(lambda);
   json.key("orthogonality_error").number(t.orthogonalityError());
+  if (euler) {
+    // With --euler-out: the angles in that sequence (null for an improper transformation,
+    // which has none), at 17 digits like every number here.
+    json.key("euler");
+    if (t.isProper()) {
+      const EulerAngles angles = toEuler(t, *euler);
+      json.beginObject();
+      json.key("sequence").string(euler->name());
+      json.key("angles_deg").vector(angles.anglesRad * kDegPerRad);
+      json.key("angles_rad").vector(angles.anglesRad);
+      json.key("gimbal_lock").boolean(angles.gimbalLock);
+      json.endObject();
+    } else {
+      json.null();
+    }
+  }
 }
 
 void writeTransformText(std::ostream& out, const Orthogonal& t, double lambda,
@@ -154,12 +171,12 @@ int runSolve(const SolveOptions& options) {
   if (options.json) {
     JsonWriter json;
     json.beginObject();
-    writeTransformJson(json, composition.result, composition.lambda);
+    writeTransformJson(json, composition.result, composition.lambda, euler);
     if (resolved->isComposition) {
       json.key("steps").beginArray();
       for (const ResolvedRotation& step : composition.steps) {
         json.beginObject();
-        writeTransformJson(json, step.transform, step.lambda);
+        writeTransformJson(json, step.transform, step.lambda, euler);
         json.endObject();
       }
       json.endArray();
@@ -217,7 +234,8 @@ std::function<int()> addSolveCommand(CLI::App& app) {
   options->rotation.addTo(*solve);
   solve->add_flag("--json", options->json,
                   "print one JSON object: matrix, det, sigma, axis, angle_rad, angle_deg, "
-                  "quaternion, scale, orthogonality_error (and steps for --rotation)");
+                  "quaternion, scale, orthogonality_error (and steps for --rotation; euler with "
+                  "--euler-out)");
   options->eulerOutOption =
       solve
           ->add_option("--euler-out", options->eulerOut,

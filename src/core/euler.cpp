@@ -12,8 +12,10 @@ constexpr double kGimbalLockReport = 1e-7;
 // Below this the first and third axes coincide to rounding: the entries the first angle is
 // read from are noise, so it is read from the locked form (third angle 0) instead. Either
 // way the error in the matrix is about eps: the general form errs by eps/h in the angle,
-// which moves the matrix by (eps/h)·h; the locked form by the third angle times h.
-constexpr double kGimbalLockExact = 1e-16;
+// which moves the matrix by (eps/h)·h; the locked form by the third angle times h, at most
+// π·h ≈ 1.3e-15. Four eps, so that a middle angle of exactly π/2 or π, whose sine or cosine
+// rounds to 6e-17 or 1.2e-16, is at lock.
+constexpr double kGimbalLockExact = 4.0 * 2.220446049250313e-16;
 
 // The rotation by `angleRad` about basis axis `axis`, written out so its entries are exact
 // sines and cosines.
@@ -36,8 +38,11 @@ int parity(int i, int j) {
   return (j - i + 3) % 3 == 1 ? 1 : -1;
 }
 
+// Which outer angle is 0 at exact gimbal lock, the other carrying the sum (or difference).
+enum class LockedZero { Third, First };
+
 // The intrinsic angles (a, b, c) with R = R_i(a)·R_j(b)·R_k(c).
-EulerAngles intrinsicAngles(const Eigen::Matrix3d& r, int i, int j, int k) {
+EulerAngles intrinsicAngles(const Eigen::Matrix3d& r, int i, int j, int k, LockedZero zero) {
   const bool taitBryan = i != k;
   const int l = 3 - i - j;  // the axis that is neither i nor j
   const int s = parity(i, j);
@@ -56,7 +61,10 @@ EulerAngles intrinsicAngles(const Eigen::Matrix3d& r, int i, int j, int k) {
     a = std::atan2(r(j, i), -s * r(l, i));
   }
   const bool exactLock = offAxis < kGimbalLockExact;
-  if (exactLock) {
+  if (exactLock && zero == LockedZero::First) {
+    // The third angle, read from what is left below, carries the lock.
+    a = 0.0;
+  } else if (exactLock) {
     // With c = 0, column j of R is R_i(a)·e_j = cos a·e_j + sin a·(e_i × e_j).
     a = std::atan2(s * r(l, j), r(j, j));
   }
@@ -127,10 +135,13 @@ EulerAngles toEuler(const Orthogonal& rotation, const EulerSequence& sequence) {
   assert(rotation.isProper() && "toEuler: an improper transformation has no Euler angles");
   const auto& axes = sequence.axes;
   if (sequence.intrinsic) {
-    return intrinsicAngles(rotation.matrix(), axes[0], axes[1], axes[2]);
+    return intrinsicAngles(rotation.matrix(), axes[0], axes[1], axes[2], LockedZero::Third);
   }
-  // Extrinsic xyz(a, b, c) = Rz(c)·Ry(b)·Rx(a) = intrinsic ZYX(c, b, a).
-  EulerAngles reversed = intrinsicAngles(rotation.matrix(), axes[2], axes[1], axes[0]);
+  // Extrinsic xyz(a, b, c) = Rz(c)·Ry(b)·Rx(a) = intrinsic ZYX(c, b, a). At exact lock the
+  // extrinsic third angle c is the one set to 0, as SciPy does for both kinds: that is the
+  // reversed sequence's first.
+  EulerAngles reversed =
+      intrinsicAngles(rotation.matrix(), axes[2], axes[1], axes[0], LockedZero::First);
   std::swap(reversed.anglesRad[0], reversed.anglesRad[2]);
   return reversed;
 }

@@ -47,6 +47,48 @@ TEST(SolveCli, DefaultExampleForAPerson) {
   }
 }
 
+// Regression (issue 12.8): --euler-out was silently ignored with --json. Now `euler` holds the
+// sequence, the angles in degrees and radians (17 digits) and the gimbal-lock flag, for the
+// result and each step; null for an improper transformation. At lock the third angle is 0 for
+// intrinsic and extrinsic sequences alike; the expected angles are SciPy 1.10.1's
+// (Rotation.from_euler(seq, a, degrees=True).as_euler(seq, degrees=True)).
+TEST(SolveCli, JsonEulerAngles) {
+  struct Case {
+    const char* euler;
+    const char* sequence;
+    double deg[3];
+    bool lock;
+  };
+  for (const Case& c : {Case{"ZYX:30,20,10", "ZYX", {30, 20, 10}, false},
+                        Case{"xyz:30,20,10", "xyz", {30, 20, 10}, false},
+                        Case{"xyz:30,90,20", "xyz", {10, 90, 0}, true},
+                        Case{"XYZ:30,90,20", "XYZ", {50, 90, 0}, true},
+                        Case{"zxz:30,0,20", "zxz", {50, 0, 0}, true},
+                        Case{"ZXZ:30,0,20", "ZXZ", {50, 0, 0}, true}}) {
+    const ProcessResult run =
+        rotviz({"solve", "--json", "--euler", c.euler, "--euler-out", c.sequence});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const json euler = json::parse(run.out)["euler"];
+    ASSERT_TRUE(euler.is_object()) << c.euler << ": " << run.out;
+    EXPECT_EQ(euler["sequence"], c.sequence);
+    EXPECT_EQ(euler["gimbal_lock"], c.lock) << c.euler;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(euler["angles_deg"][k].get<double>(), c.deg[k], 1e-12) << c.euler << " " << k;
+      EXPECT_NEAR(euler["angles_rad"][k].get<double>(), c.deg[k] * std::acos(-1.0) / 180.0, 1e-14)
+          << c.euler << " " << k;
+    }
+  }
+  const ProcessResult steps =
+      rotviz({"solve", "--json", "--euler-out", "ZYX", "--rotation", "axis=0,0,1;angle=90",
+              "--rotation", "axis=1,0,0;angle=60;improper"});
+  ASSERT_EQ(steps.exitCode, 0) << steps.err;
+  const json j = json::parse(steps.out);
+  EXPECT_TRUE(j["euler"].is_null());  // the result is improper
+  EXPECT_NEAR(j["steps"][0]["euler"]["angles_deg"][0].get<double>(), 90.0, 1e-12);
+  EXPECT_TRUE(j["steps"][1]["euler"].is_null());
+  EXPECT_FALSE(json::parse(rotviz({"solve", "--json"}).out).contains("euler"));
+}
+
 TEST(SolveCli, JsonContract) {
   const ProcessResult run = rotviz({"solve", "--json"});
   ASSERT_EQ(run.exitCode, 0) << run.err;

@@ -123,6 +123,16 @@ TEST(Euler, GimbalLockIsReportedAndExact) {
             << name << " offset " << offset;
       }
     }
+    // At exact lock the third angle is the one set to 0, intrinsic or extrinsic (SciPy's
+    // convention; issue 12.8: extrinsic sequences zeroed the first).
+    for (const double lockAngle :
+         taitBryan ? std::vector<double>{kPi / 2, -kPi / 2} : std::vector<double>{0.0, kPi}) {
+      const Eigen::Matrix3d m = eulerToMatrix(sequence, Eigen::Vector3d(0.7, lockAngle, -0.3));
+      const EulerAngles back = toEuler(Orthogonal::fromTrustedMatrix(m), sequence);
+      EXPECT_LT(std::abs(back.anglesRad[2]), 1e-15) << name << " at " << lockAngle;
+      EXPECT_GT(std::abs(back.anglesRad[0]), 0.1) << name << " at " << lockAngle;
+      EXPECT_LT(maxAbs(eulerToMatrix(sequence, back.anglesRad), m), kRoundTripTol) << name;
+    }
     const EulerAngles clear =
         toEuler(fromEuler(sequence, degrees(10, taitBryan ? 45 : 60, 20)), sequence);
     EXPECT_FALSE(clear.gimbalLock) << name;

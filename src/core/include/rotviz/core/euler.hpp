@@ -41,8 +41,11 @@ struct EulerAngles {
   Eigen::Vector3d anglesRad;
   // The middle angle is within 1e-7 of the value where the first and last axes line up
   // (±π/2 for Tait–Bryan, 0 or π for proper Euler). Only their sum (or difference) is then
-  // determined by the matrix; at exact lock the first angle carries it and the third is 0 to
-  // rounding. The angles always reproduce the matrix.
+  // determined by the matrix. At exact lock (the middle angle's off-axis term below 4 eps,
+  // as for a middle angle of exactly π/2 or π) the
+  // third angle is 0 and the first carries it, for intrinsic and extrinsic sequences alike
+  // (SciPy's rule). Within 1e-7 of lock both outer angles are kept as computed, where SciPy
+  // zeroes the third: the angles always reproduce the matrix to a few ulp.
   bool gimbalLock;
 };
 
