@@ -53,6 +53,33 @@ double angleFromSinCos(double s, double c) {
   return c >= 0.0 ? std::atan(s / c) : kPi - std::atan(s / -c);
 }
 
+// What the decomposition reads off T first (MATH.md steps 3–4): a = axial((T − Tᵀ)/2) = sinθ·n
+// and c = (trace T − σ)/2 = cosθ.
+struct AxialParts {
+  Eigen::Vector3d a;
+  double c;
+};
+
+AxialParts axialParts(const Eigen::Matrix3d& t, int sigma) {
+  return {Eigen::Vector3d(0.5 * (t(2, 1) - t(1, 2)), 0.5 * (t(0, 2) - t(2, 0)),
+                          0.5 * (t(1, 0) - t(0, 1))),
+          0.5 * (t.trace() - sigma)};
+}
+
+// Whether the axis is read from the symmetric part (θ near π for σ = +1, near 0 for σ = −1;
+// MATH.md step 6), where |a| is small.
+bool usesSymmetricPart(const AxialParts& parts, int sigma) {
+  return parts.a.norm() < 1.0 - sigma * parts.c;
+}
+
+// The one test of "the sign of the axis is free" for every path that makes an Orthogonal
+// (issue 12.7: axis-angle input tested π − θ and θ == 0 while matrices tested a, so a result
+// did not survive a round trip through its own printed matrix in the last-ulp band): on the
+// symmetric-part branch, a = sinθ·n is rounding noise along the unit axis n.
+bool axisSignIsFree(const AxialParts& parts, int sigma, const Eigen::Vector3d& unitAxis) {
+  return usesSymmetricPart(parts, sigma) && std::abs(unitAxis.dot(parts.a)) <= kRoundingLevel;
+}
+
 }  // namespace
 
 Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& n) {
@@ -129,12 +156,18 @@ Orthogonal Orthogonal::fromCanonicalizedAxisAngle(int sigma, const Eigen::Vector
     return Orthogonal();
   }
   // A half-turn (σ = +1, θ = π) or a pure reflection (σ = −1, θ = 0) is the same for ±n: use
-  // the sign rule, as the decomposition of its matrix would. θ within rounding of π counts,
-  // since its sinθ is below what the matrix entries can carry.
-  if ((sigma == 1 && kPi - theta <= kRoundingLevel) || (sigma == -1 && theta == 0.0)) {
-    n = withCanonicalSign(n);
+  // the sign rule, as the decomposition of its matrix would. The test is the decomposition's
+  // own, on the matrix that is returned, so the two agree in the last-ulp band too: the matrix
+  // about −n differs from the one about n by 2 sinθ N, rounding noise there.
+  Eigen::Matrix3d m = rodrigues(sigma, n, theta);
+  if (axisSignIsFree(axialParts(m, sigma), sigma, n)) {
+    const Eigen::Vector3d canonical = withCanonicalSign(n);
+    if (canonical != n) {
+      n = canonical;
+      m = rodrigues(sigma, n, theta);
+    }
   }
-  return Orthogonal(rodrigues(sigma, n, theta), sigma, n, theta);
+  return Orthogonal(m, sigma, n, theta);
 }
 
 Result<Orthogonal> Orthogonal::fromAxisAngle(const Eigen::Vector3d& axis, double angleRad,
@@ -160,9 +193,9 @@ Orthogonal Orthogonal::fromTrustedMatrix(const Eigen::Matrix3d& t) {
   assert(t.allFinite() && "Orthogonal::fromTrustedMatrix: matrix must be finite");
   const int sigma = signOfDet(t);
   // a = axial((T − Tᵀ)/2) = sinθ·n and c = (trace T − σ)/2 = cosθ (trace T = σ + 2cosθ).
-  const Eigen::Vector3d a(0.5 * (t(2, 1) - t(1, 2)), 0.5 * (t(0, 2) - t(2, 0)),
-                          0.5 * (t(1, 0) - t(0, 1)));
-  const double c = 0.5 * (t.trace() - sigma);
+  const AxialParts parts = axialParts(t, sigma);
+  const Eigen::Vector3d& a = parts.a;
+  const double c = parts.c;
   const double sinTheta = a.norm();
   const double theta = angleFromSinCos(sinTheta, c);
 
@@ -173,7 +206,7 @@ Orthogonal Orthogonal::fromTrustedMatrix(const Eigen::Matrix3d& t) {
   }
 
   Eigen::Vector3d n;
-  if (sinTheta >= 1.0 - sigma * c) {
+  if (!usesSymmetricPart(parts, sigma)) {
     // The antisymmetric part is the larger one (θ ≤ π/2 for σ = +1, θ ≥ π/2 for σ = −1): its
     // direction is the axis to full relative precision.
     n = a / sinTheta;
@@ -191,10 +224,9 @@ Orthogonal Orthogonal::fromTrustedMatrix(const Eigen::Matrix3d& t) {
     n = p / p.norm();
     // P fixes n only up to sign; a = sinθ·n fixes the sign unless it is rounding noise
     // (exact half-turn or reflection), where the sign rule decides.
-    const double alongA = n.dot(a);
-    if (std::abs(alongA) <= kRoundingLevel) {
+    if (axisSignIsFree(parts, sigma, n)) {
       n = withCanonicalSign(n);
-    } else if (alongA < 0.0) {
+    } else if (n.dot(a) < 0.0) {
       n = -n;
     }
   }

@@ -89,6 +89,39 @@ TEST(SolveCli, JsonEulerAngles) {
   EXPECT_FALSE(json::parse(rotviz({"solve", "--json"}).out).contains("euler"));
 }
 
+// Regression (issue 12.7), the two cases reported: the axis printed is the axis that the
+// printed matrix, given back with --matrix, decomposes to.
+TEST(SolveCli, AxisSurvivesItsPrintedMatrix) {
+  const std::vector<std::vector<std::string>> cases = {
+      {"--axis", "0,0,-1", "--angle", "3.1415926535897922rad"},
+      {"--axis", "0,0,-1", "--angle", "5e-16rad", "--improper"}};
+  for (const std::vector<std::string>& given : cases) {
+    std::vector<std::string> args = {"solve", "--json"};
+    args.insert(args.end(), given.begin(), given.end());
+    const ProcessResult first = rotviz(args);
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    const json a = json::parse(first.out);
+    std::string matrix;
+    for (const json& row : a["matrix"]) {
+      for (const json& entry : row) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.17g", entry.get<double>());
+        matrix += (matrix.empty() ? "" : ",") + std::string(text);
+      }
+    }
+    const ProcessResult second = rotviz({"solve", "--json", "--matrix", matrix});
+    ASSERT_EQ(second.exitCode, 0) << second.err;
+    const json b = json::parse(second.out);
+    EXPECT_EQ(b["matrix"], a["matrix"]) << given[3];
+    EXPECT_EQ(b["axis"], a["axis"]) << given[3] << ": " << a["axis"] << " vs " << b["axis"];
+  }
+  // sinθ = 1.0e-15 is above rounding: the axis given (−z) is kept.
+  EXPECT_EQ(json::parse(
+                rotviz({"solve", "--json", "--axis", "0,0,-1", "--angle", "3.1415926535897922rad"})
+                    .out)["axis"][2],
+            -1);
+}
+
 TEST(SolveCli, JsonContract) {
   const ProcessResult run = rotviz({"solve", "--json"});
   ASSERT_EQ(run.exitCode, 0) << run.err;

@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -73,6 +76,61 @@ TEST(Orthogonal, NearPiAxisSign) {
   ASSERT_TRUE(near.ok());
   const Orthogonal nearAgain = decomposed(near->matrix());
   EXPECT_LT((*nearAgain.axis() - Eigen::Vector3d(-0.6, -0.8, 0.0)).norm(), 1e-9);
+}
+
+// Regression (issue 12.7): axis-angle input and matrix input decided "the sign is free" by
+// different tests in the last-ulp band, so --axis 0,0,-1 --angle 3.1415926535897922rad gave
+// +z (with the matrix about +z) although its sinθ = 1.0e-15 fixes −z, and a result did not
+// survive a round trip through its own printed matrix. Over θ = π − k ulp and k·1e-16, both σ,
+// basis and random axes of both signs: the axis of T(σ, n, θ) is the axis the decomposition of
+// its matrix, printed at 17 digits and read back, gives; and where the sign is not free it is
+// the sign given.
+TEST(Orthogonal, AxisSignSurvivesItsPrintedMatrix) {
+  test::RandomInputs random(77);
+  std::vector<Eigen::Vector3d> axes = {Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ(),
+                                       -Eigen::Vector3d::UnitX(), Eigen::Vector3d(-1, -1, 0)};
+  for (int i = 0; i < 8; ++i) {
+    axes.push_back(random.unitVector());
+  }
+  std::vector<double> angles;
+  double nearPi = kPi;
+  for (int k = 0; k <= 40; ++k) {
+    angles.push_back(nearPi);
+    nearPi = std::nextafter(nearPi, 0.0);
+    angles.push_back(k * 1e-16);
+  }
+  int freeSigns = 0;
+  for (const int sigma : {1, -1}) {
+    for (const Eigen::Vector3d& given : axes) {
+      const Eigen::Vector3d n = given.normalized();
+      for (const double theta : angles) {
+        const Result<Orthogonal> t = Orthogonal::fromAxisAngle(n, theta, sigma);
+        ASSERT_TRUE(t.ok());
+        Eigen::Matrix3d printed;
+        for (int k = 0; k < 9; ++k) {
+          char text[32];
+          std::snprintf(text, sizeof text, "%.17g", t->matrix()(k / 3, k % 3));
+          printed(k / 3, k % 3) = std::strtod(text, nullptr);
+        }
+        ASSERT_EQ(printed, t->matrix());
+        const Orthogonal back = decomposed(printed);
+        ASSERT_EQ(back.axis().has_value(), t->axis().has_value()) << sigma << " " << theta;
+        if (!t->axis()) {
+          continue;
+        }
+        EXPECT_GT(back.axis()->dot(*t->axis()), 1.0 - 1e-12)
+            << "sigma " << sigma << " theta " << theta << " axis " << n.transpose();
+        // The sign given is kept unless sinθ is rounding noise on the symmetric branch.
+        const bool free = std::abs(std::sin(theta)) < 1e-15 &&
+                          ((sigma == 1 && theta > 1.0) || (sigma == -1 && theta < 1.0));
+        freeSigns += free ? 1 : 0;
+        if (!free && theta != 0.0) {
+          EXPECT_GT(t->axis()->dot(n), 0.0) << "sigma " << sigma << " theta " << theta;
+        }
+      }
+    }
+  }
+  EXPECT_GT(freeSigns, 0);
 }
 
 TEST(Orthogonal, PureReflectionIsImproperWithAngleZero) {
