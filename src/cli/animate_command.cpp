@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -688,6 +689,32 @@ int runAnimate(const AnimateFlags& flags) {
   return 0;
 }
 
+// --video without -o: the frames go to a private folder beside nothing of the user's (under
+// TMPDIR), removed once the video is made or the run fails; without ffmpeg nothing is rendered.
+int runAnimateOrVideo(const AnimateFlags& flags) {
+  if (!flags.output.empty() || flags.video.empty() || flags.figure.printScene) {
+    return runAnimate(flags);
+  }
+  if (findOnPath("ffmpeg").empty()) {
+    return fail("--video: ffmpeg is not on PATH, so " + flags.video +
+                " cannot be made; install it, e.g. `sudo apt-get install ffmpeg` on Debian (or "
+                "give -o to write the PNG frames alone)");
+  }
+  const char* tmp = std::getenv("TMPDIR");
+  std::string folder =
+      std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/rotviz-frames-XXXXXX";
+  if (::mkdtemp(folder.data()) == nullptr) {
+    return fail("--video: cannot make a temporary folder for the frames in " +
+                std::filesystem::path(folder).parent_path().string() + ": " + std::strerror(errno));
+  }
+  AnimateFlags withFrames = flags;
+  withFrames.output = folder + "/frame_%06d.png";
+  const int status = runAnimate(withFrames);
+  std::error_code ignored;
+  std::filesystem::remove_all(folder, ignored);
+  return status;
+}
+
 }  // namespace
 
 std::function<int()> addAnimateCommand(CLI::App& app) {
@@ -697,7 +724,8 @@ std::function<int()> addAnimateCommand(CLI::App& app) {
       "Write the motion from the identity to the rotation as a PNG sequence (and a video)");
   animate
       ->add_option("-o,--output", flags->output,
-                   "frame file pattern: %04d (printf) or #### (Blender) for the frame number")
+                   "frame file pattern: %04d (printf) or #### (Blender) for the frame number "
+                   "(without it, --video alone makes the video from frames in a temporary folder)")
       ->type_name("PATTERN");
   flags->framesOption =
       animate->add_option("--frames", flags->frames, "frames of the motion (default 60)")
@@ -735,7 +763,7 @@ std::function<int()> addAnimateCommand(CLI::App& app) {
     if (!animate->parsed()) {
       return -1;
     }
-    return runAnimate(*flags);
+    return runAnimateOrVideo(*flags);
   };
 }
 

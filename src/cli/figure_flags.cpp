@@ -12,6 +12,10 @@
 namespace rotviz::cli {
 namespace {
 
+// The largest side any backend draws (OSMesa's and llvmpipe's limit); a context may report
+// less, which the renderer checks.
+constexpr int kMaxSide = 16384;
+
 Result<std::pair<int, int>> parseSize(const std::string& text) {
   const std::size_t x = text.find_first_of("xX");
   if (x == std::string::npos) {
@@ -25,8 +29,14 @@ Result<std::pair<int, int>> parseSize(const std::string& text) {
   if (*w < 1 || *h < 1) {
     return Error{"width and height must be at least 1, got " + rotviz::quoted(text)};
   }
-  if (*w > 1e6 || *h > 1e6) {
-    return Error{rotviz::quoted(text) + " is far beyond any supported image size"};
+  if (*w > kMaxSide || *h > kMaxSide) {
+    return Error{rotviz::quoted(text) + ": each side may be at most " + std::to_string(kMaxSide) +
+                 " pixels"};
+  }
+  if (*w * *h > static_cast<double>(render::kMaxImagePixels)) {
+    return Error{rotviz::quoted(text) + " is " + std::to_string(static_cast<long long>(*w * *h)) +
+                 " pixels, more than the limit of " + std::to_string(render::kMaxImagePixels) +
+                 " (64 Mpixel, such as 8192x8192)"};
   }
   return std::make_pair(static_cast<int>(*w), static_cast<int>(*h));
 }
@@ -73,8 +83,11 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
   app.add_flag("--print-scene", printScene,
                "print the scene as resolved (defaults filled, rotations decomposed) as JSON, "
                "and render nothing");
-  sizeOption_ =
-      app.add_option("--size", size_, "image size (default " + defaultSize + ")")->type_name("WxH");
+  sizeOption_ = app.add_option("--size", size_,
+                               "image size (default " + defaultSize + "; each side at most " +
+                                   std::to_string(kMaxSide) + ", at most " +
+                                   std::to_string(render::kMaxImagePixels) + " pixels = 64 Mpixel)")
+                    ->type_name("WxH");
   samplesOption_ =
       app.add_option("--samples", samples_,
                      "anti-aliasing samples per pixel (default 4: 4x MSAA; more supersamples)")
@@ -142,6 +155,11 @@ Result<FigureFlags::Resolved> FigureFlags::resolve(const SceneFile* preloaded) c
   } else {
     options.width = *file.image.width;
     options.height = *file.image.height;
+    if (static_cast<long long>(options.width) * options.height > render::kMaxImagePixels) {
+      return Error{"--scene: " + file.name + ": image.size: " + std::to_string(options.width) +
+                   "x" + std::to_string(options.height) + " is more than the limit of " +
+                   std::to_string(render::kMaxImagePixels) + " pixels (64 Mpixel)"};
+    }
   }
   const int samples = given(samplesOption_) ? samples_ : file.image.samples.value_or(samples_);
   if (samples < 1 || samples > render::kMaxSamples) {

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -16,6 +18,8 @@
 #include "batch_command.hpp"
 #include "diff_command.hpp"
 #include "render_command.hpp"
+#include "rotviz/scene/rotation_spec.hpp"
+#include "rotviz/scene/values.hpp"
 #include "solve_command.hpp"
 
 namespace {
@@ -47,6 +51,53 @@ void reexecWithHugePages(char** argv) {
   unsetenv("GLIBC_TUNABLES");  // exec failed: carry on without huge pages
 }
 
+bool isOptionName(const std::string& word) {
+  // "-1,0,0" or "-30deg" is a value, not an option.
+  return word.size() > 1 && word[0] == '-' &&
+         std::isdigit(static_cast<unsigned char>(word[1])) == 0 && word[1] != '.';
+}
+
+// One line for what a command did not expect (CLI11's own message lists the leftovers in
+// reverse with no hint): an unknown option with the nearest known one, a --rotation spec that
+// the shell split at ';', or a stray value.
+std::string unexpectedArguments(const CLI::App& command, const std::vector<std::string>& extras,
+                                const std::vector<std::string>& args) {
+  const std::string where = command.get_name() + ": ";
+  for (const std::string& extra : extras) {
+    if (!isOptionName(extra)) {
+      continue;
+    }
+    const std::string name = extra.substr(0, extra.find('='));
+    std::vector<std::string> known = {"--help"};
+    for (const CLI::Option* option : command.get_options()) {
+      for (const std::string& n : option->get_lnames()) {
+        known.push_back("--" + n);
+      }
+      for (const std::string& n : option->get_snames()) {
+        known.push_back("-" + n);
+      }
+    }
+    const std::string near = rotviz::closestMatch(name, known);
+    return where + "unknown option " + name +
+           (near.empty() ? " (rotviz " + command.get_name() + " --help lists the options)"
+                         : " (did you mean " + near + "?)");
+  }
+  const std::string& stray = extras.front();
+  const auto at = std::find(args.begin(), args.end(), stray);
+  const std::string key = stray.substr(0, stray.find('='));
+  const auto& specKeys = rotviz::rotationSpecKeys();
+  if (stray.find('=') != std::string::npos &&
+      std::find(specKeys.begin(), specKeys.end(), key) != specKeys.end() && at != args.begin() &&
+      at != args.end() && at - args.begin() >= 2 && *(at - 2) == "--rotation") {
+    return where + "--rotation: \"" + stray +
+           "\" is left over: the shell split the spec at ';'; quote the whole spec, as in "
+           "--rotation '" +
+           *(at - 1) + ";" + stray + "'";
+  }
+  return where + "unexpected argument \"" + stray +
+         "\" (each option takes one value: quote a value with spaces or ';')";
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"rotviz: pictures of 3D rotations (see README.md)", "rotviz"};
   app.require_subcommand(1);
@@ -57,6 +108,9 @@ int run(int argc, char** argv) {
   commands.push_back(rotviz::cli::addAnimateCommand(app));
   commands.push_back(rotviz::cli::addBatchCommand(app));
   commands.push_back(rotviz::cli::addDiffCommand(app));
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    sub->allow_extras();  // reported below, with a suggestion
+  }
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
@@ -83,6 +137,14 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     std::cerr << "rotviz: " << error.what() << "\n";
     return 2;
+  }
+  for (const CLI::App* sub : app.get_subcommands()) {
+    if (const std::vector<std::string> extras = sub->remaining(); !extras.empty()) {
+      std::cerr << "rotviz: "
+                << unexpectedArguments(*sub, extras, std::vector<std::string>(argv, argv + argc))
+                << "\n";
+      return 2;
+    }
   }
   for (const auto& command : commands) {
     const int code = command();

@@ -10,7 +10,7 @@
 namespace rotviz {
 namespace {
 
-// Keys that stand for themselves, with no value.
+// Keys that stand for themselves ("improper"), or take true or false as in scene files.
 bool isFlagKey(const std::string& key) {
   return key == "improper";
 }
@@ -134,10 +134,13 @@ Result<RotationSpec> specFromFields(const std::vector<SpecField>& fields,
     return Error{field("half-turn-axis").label + ": applies only to from and to"};
   }
   for (const auto& [key, entry] : byKey) {
-    if (isFlagKey(key) && !entry->value.empty()) {
-      return Error{entry->label + ": takes no value, got " + quoted(entry->value)};
+    if (isFlagKey(key) && !entry->value.empty() && entry->value != "true" &&
+        entry->value != "false") {
+      return Error{entry->label + ": expected no value, true or false, got " +
+                   quoted(entry->value)};
     }
   }
+  const bool improper = has("improper") && field("improper").value != "false";
 
   RotationSpec spec{MatrixForm{Eigen::Matrix3d::Identity()}, label};
   if (form == "axis") {
@@ -154,7 +157,7 @@ Result<RotationSpec> specFromFields(const std::vector<SpecField>& fields,
     if (!angle) {
       return angle.error();
     }
-    int sigma = has("improper") ? -1 : 1;
+    int sigma = improper ? -1 : 1;
     if (has("sigma")) {
       Result<double> value = labelled(field("sigma"), parseNumber(field("sigma").value));
       if (!value) {
@@ -164,7 +167,7 @@ Result<RotationSpec> specFromFields(const std::vector<SpecField>& fields,
         return Error{field("sigma").label + ": sigma must be 1 or -1, got " +
                      quoted(field("sigma").value)};
       }
-      if (has("improper") && *value != -1.0) {
+      if (improper && *value != -1.0) {
         return Error{field("sigma").label + ": sigma=" + field("sigma").value +
                      " contradicts improper"};
       }

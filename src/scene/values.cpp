@@ -86,28 +86,75 @@ Result<Eigen::Vector3d> parseVector3(std::string_view text) {
 
 Result<double> parseAngleRad(std::string_view text) {
   const std::string_view body = trimmed(text);
-  // The unit is the trailing run of letters (the exponent of 1e3 is followed by digits, so it
-  // is never trailing).
-  std::size_t unitStart = body.size();
-  while (unitStart > 0 && std::isalpha(static_cast<unsigned char>(body[unitStart - 1])) != 0) {
-    --unitStart;
+  const std::string shown = quoted(body);
+  const auto expected = [&]() {
+    return Error{"expected an angle such as 30, 30deg, 90°, 0.5rad, pi/2 or 2pi/3, got " + shown};
+  };
+  // The grammar (docs/math.md): [number] [pi | π] [/ N] [deg | ° | rad]. The unit is the
+  // trailing run; an exponent (1e3) is followed by digits, so it never ends the text.
+  std::string_view rest = body;
+  std::string_view unit;
+  for (const std::string_view u :
+       {std::string_view("deg"), std::string_view("\u00b0"), std::string_view("rad")}) {
+    if (rest.size() >= u.size() && rest.substr(rest.size() - u.size()) == u) {
+      unit = u;
+      rest = trimmed(rest.substr(0, rest.size() - u.size()));
+      break;
+    }
   }
-  const std::string_view unit = body.substr(unitStart);
-  const std::string_view number = body.substr(0, unitStart);
-  const bool radians = unit == "rad";
-  if (number.empty()) {
-    return Error{"expected an angle such as 30deg or 0.5rad, got " + quoted(body)};
+  if (!rest.empty() && std::isalpha(static_cast<unsigned char>(rest.back())) != 0 &&
+      !(rest.size() >= 2 && rest.substr(rest.size() - 2) == "pi")) {
+    std::size_t start = rest.size();
+    while (start > 0 && std::isalpha(static_cast<unsigned char>(rest[start - 1])) != 0) {
+      --start;
+    }
+    if (start == 0) {
+      return expected();  // a word, not a number with a unit
+    }
+    return Error{"unknown angle unit " + quoted(rest.substr(start)) + " in " + shown +
+                 " (use deg, ° or rad; a bare number is in degrees)"};
   }
-  if (!radians && !unit.empty() && unit != "deg") {
-    return Error{"unknown angle unit " + quoted(unit) + " in " + quoted(body) +
-                 " (use deg or rad; a bare number is in degrees)"};
+  double divisor = 1.0;
+  if (const std::size_t slash = rest.rfind('/'); slash != std::string_view::npos) {
+    const std::string_view digits = trimmed(rest.substr(slash + 1));
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string_view::npos ||
+        digits.size() > 9 || std::stod(std::string(digits)) == 0.0) {
+      return Error{"angle " + shown + ": the divisor after / must be a whole number above 0"};
+    }
+    divisor = std::stod(std::string(digits));
+    rest = trimmed(rest.substr(0, slash));
   }
-  Result<double> value = parseNumber(number);
-  if (!value) {
-    return Error{"angle " + quoted(body) + ": " + value.error().message};
+  bool pi = false;
+  for (const std::string_view p : {std::string_view("pi"), std::string_view("\u03c0")}) {
+    if (rest.size() >= p.size() && rest.substr(rest.size() - p.size()) == p) {
+      pi = true;
+      rest = trimmed(rest.substr(0, rest.size() - p.size()));
+      break;
+    }
+  }
+  if (pi && (unit == "deg" || unit == "\u00b0")) {
+    return Error{"angle " + shown + ": a multiple of π is in radians, not degrees"};
+  }
+  double factor = 1.0;
+  if (pi && (rest.empty() || rest == "-" || rest == "+")) {
+    factor = rest == "-" ? -1.0 : 1.0;
+  } else if (rest.empty()) {
+    return expected();
+  } else {
+    Result<double> value = parseNumber(rest);
+    if (!value) {
+      return Error{"angle " + shown + ": " + value.error().message};
+    }
+    factor = *value;
+  }
+  if (pi) {
+    return factor * std::numbers::pi / divisor;
+  }
+  if (unit == "rad") {
+    return factor / divisor;
   }
   // Degrees as (d/180)·π: exact for 180, 90, 45, …, so "180deg" is exactly the double π.
-  return radians ? *value : (*value / 180.0) * std::numbers::pi;
+  return (factor / divisor / 180.0) * std::numbers::pi;
 }
 
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {

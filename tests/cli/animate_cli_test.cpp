@@ -291,6 +291,46 @@ TEST_F(AnimateCli, VideoWithFfmpegOrAClearMessage) {
   }
 }
 
+// Regression (issue 12.9): --video without -o had no frames to assemble. The frames now go to
+// a temporary folder (under TMPDIR) that is removed once the video is made; without ffmpeg
+// nothing is rendered. A stand-in ffmpeg on PATH checks the frames and writes the video.
+TEST_F(AnimateCli, VideoAloneUsesATemporaryFolder) {
+  fs::create_directories(folder_ / "bin");
+  fs::create_directories(folder_ / "tmp");
+  const fs::path fake = folder_ / "bin" / "ffmpeg";
+  std::ofstream(fake) << "#!/bin/sh\n"
+                         "for a; do last=$a; done\n"
+                         "while [ $# -gt 0 ]; do [ \"$1\" = -i ] && pattern=$2; shift; done\n"
+                         "dir=$(dirname \"$pattern\")\n"
+                         "ls \"$dir\" > \"$PWD/frames.txt\"\n"
+                         "echo \"$dir\" > \"$PWD/folder.txt\"\n"
+                         "echo video > \"$last\"\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  const std::string tmp = "TMPDIR=" + (folder_ / "tmp").string();
+  std::vector<std::string> args = {"PATH=" + (folder_ / "bin").string() + ":/usr/bin:/bin", tmp,
+                                   ROTVIZ_EXE};
+  args = with(args, with(kSmall, {"--frames", "3", "--video", "v.mp4", "--quiet"}));
+  const ProcessResult run = rotviz::test::runIn(folder_, "env", args);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_EQ(readFile(folder_ / "v.mp4"), "video\n");
+  EXPECT_EQ(readFile(folder_ / "frames.txt"),
+            "frame_000000.png\nframe_000001.png\nframe_000002.png\n");
+  std::string folder = readFile(folder_ / "folder.txt");
+  folder.pop_back();
+  EXPECT_EQ(fs::path(folder).parent_path(), folder_ / "tmp");
+  EXPECT_FALSE(fs::exists(folder)) << "the frames' folder was left behind";
+  EXPECT_TRUE(fs::is_empty(folder_ / "tmp"));
+  // No ffmpeg: exit 2 before anything is rendered, no folder made.
+  fs::remove(fake);
+  fs::remove(folder_ / "v.mp4");
+  args[0] = "PATH=" + (folder_ / "bin").string();
+  const ProcessResult none = rotviz::test::runIn(folder_, "env", args);
+  EXPECT_EQ(none.exitCode, 2);
+  EXPECT_NE(none.err.find("ffmpeg is not on PATH"), std::string::npos) << none.err;
+  EXPECT_FALSE(fs::exists(folder_ / "v.mp4"));
+  EXPECT_TRUE(fs::is_empty(folder_ / "tmp"));
+}
+
 struct BadAnimate {
   std::vector<std::string> args;
   std::string mention;  // what the message must name

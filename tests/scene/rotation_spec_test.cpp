@@ -52,6 +52,27 @@ TEST(Values, AnglesWithUnits) {
   EXPECT_FALSE(parseAngleRad("1e400rad").ok());
 }
 
+// Regression (issue 12.9): what mathematicians type. The grammar: [number] [pi | π] [/N]
+// [deg | ° | rad]; a multiple of π is in radians, a bare number in degrees.
+TEST(Values, AnglesAsMathematiciansWriteThem) {
+  EXPECT_EQ(*parseAngleRad("90\u00b0"), kPi / 2);
+  EXPECT_EQ(*parseAngleRad("pi/2"), kPi / 2);
+  EXPECT_EQ(*parseAngleRad("\u03c0/2"), kPi / 2);
+  EXPECT_EQ(*parseAngleRad("2pi/3"), 2 * kPi / 3);
+  EXPECT_EQ(*parseAngleRad("-\u03c0/4"), -kPi / 4);
+  EXPECT_EQ(*parseAngleRad("pi"), kPi);
+  EXPECT_EQ(*parseAngleRad("-pi"), -kPi);
+  EXPECT_EQ(*parseAngleRad("1.5pi rad"), 1.5 * kPi);
+  EXPECT_EQ(*parseAngleRad("2 pi"), 2 * kPi);
+  EXPECT_NEAR(*parseAngleRad("360/7deg"), 2 * kPi / 7, 1e-15);
+  EXPECT_EQ(*parseAngleRad("1/4rad"), 0.25);
+  for (const char* bad :
+       {"pi/0", "pi/", "pi/2deg", "90\u00b0\u00b0", "pi/x", "pie", "2pi/-3", "/2", "pi/1.5"}) {
+    EXPECT_FALSE(parseAngleRad(bad).ok()) << bad;
+  }
+  EXPECT_TRUE(contains(parseAngleRad("pi/2deg").error().message, "radians")) << "pi/2deg";
+}
+
 TEST(RotationSpec, ParsesEachForm) {
   const auto resolved = [](const char* text) {
     const Result<RotationSpec> spec = parseRotationSpec(text, "spec");
@@ -65,6 +86,10 @@ TEST(RotationSpec, ParsesEachForm) {
   EXPECT_EQ(*axisAngle.transform.axis(), Eigen::Vector3d::UnitZ());
   EXPECT_EQ(resolved("axis=0,0,1;angle=0.3rad;improper").transform.sigma(), -1);
   EXPECT_EQ(resolved("axis=0,0,1;angle=0.3rad;sigma=-1").transform.sigma(), -1);
+  // improper=true / false, as in scene files (issue 12.9).
+  EXPECT_EQ(resolved("axis=0,0,1;angle=0.3rad;improper=true").transform.sigma(), -1);
+  EXPECT_EQ(resolved("axis=0,0,1;angle=0.3rad;improper=false").transform.sigma(), 1);
+  EXPECT_EQ(resolved("axis=0,0,1;angle=pi/3;improper=false;sigma=-1").transform.sigma(), -1);
   const ResolvedRotation fromTo = resolved("from=1,0,0;to=0,2,0");
   EXPECT_NEAR(fromTo.lambda, 2.0, 1e-15);
   EXPECT_LT((fromTo.transform.apply(Eigen::Vector3d::UnitX()) - Eigen::Vector3d::UnitY()).norm(),
@@ -107,6 +132,8 @@ TEST(RotationSpec, BadSpecsNameTheKey) {
       {"euler=30,20,10", "SEQ:A,B,C"},
       {"improper", "no rotation given"},
       {"from=1,0,0;to=0,1,0;improper", "applies only to an axis and angle"},
+      {"axis=0,0,1;angle=30;improper=yes", "expected no value, true or false"},
+      {"axis=0,0,1;angle=30;improper=true;sigma=1", "contradicts improper"},
       {"", "empty"},
   };
   for (const Bad& bad : cases) {

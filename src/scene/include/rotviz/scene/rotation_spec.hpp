@@ -3,7 +3,7 @@
 // The same grammar serves the command-line flags (--axis 0,0,1 --angle 30deg) and the
 // `--rotation` specs of compositions ("axis=0,0,1;angle=30deg"): a set of named fields, each
 // remembering where it came from, so that every message names the input. Keys:
-//   axis=X,Y,Z angle=A [improper] [sigma=±1]   T(σ, n, θ); A is 30deg, 0.5rad, or degrees
+//   axis=X,Y,Z angle=A [improper[=true|false]] [sigma=±1]   T(σ, n, θ); A as parseAngleRad
 //   from=X,Y,Z to=X,Y,Z [half-turn-axis=X,Y,Z] the rotation taking one direction to the other
 //   matrix=a11,a12,…,a33                       row-major, validated against the tolerance
 //   quat=W,X,Y,Z                               normalised; zero is an error

@@ -25,7 +25,9 @@ Result<std::vector<double>> parseNumberList(std::string_view text, std::size_t c
 // "X,Y,Z".
 Result<Eigen::Vector3d> parseVector3(std::string_view text);
 
-// An angle in radians from "30deg", "0.5rad" or a bare number, which is in degrees.
+// An angle in radians: [number] [pi | π] [/N] [deg | ° | rad]. A bare number is in degrees
+// ("30", "30deg", "90°", "360/7deg"); "0.5rad" is in radians, and so is a multiple of π
+// ("pi/2", "2pi/3", "-π/4", "1.5pi rad"; with deg it is an error). N is a whole number above 0.
 Result<double> parseAngleRad(std::string_view text);
 
 // The candidate nearest to `word` within two edits (Levenshtein), for "did you mean"
