@@ -22,6 +22,13 @@ target_link_libraries(scene_tests PRIVATE rotviz::scene GTest::gtest_main
                                           nlohmann_json::nlohmann_json rotviz_warnings)
 target_compile_definitions(scene_tests PRIVATE ROTVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scene_tests TEST_PREFIX "scene." PROPERTIES LABELS "scene" DISCOVERY_TIMEOUT 60)
+# The project documents itself: README and docs/ never point outside the repository (a clone
+# has no design folder beside it).
+add_test(NAME docs.self_contained
+         COMMAND sh -c "! grep -nE '\\.\\./shared|shared/(MATH|DESIGN|STYLE)' README.md docs/*.md"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.self_contained PROPERTIES LABELS docs)
+
 # The scene schema through a real JSON Schema validator (Debian's python3-jsonschema, which
 # scripts/setup.sh installs; Debian's own interpreter, not whichever python3 is first on PATH).
 add_test(NAME scene.schema_validates
