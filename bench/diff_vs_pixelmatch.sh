@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # rotviz diff against the reference tool, pixelmatch (npm), on pairs of rendered figures that
 # differ by a degree of rotation, a colour, the size of the labels, or anti-aliasing only:
-# the differing-pixel counts must agree within 1% of the count on every pair (exit 1 if not).
+# the differing-pixel counts must be equal on every pair (exit 1 if not): rotviz diff follows
+# pixelmatch 7.2.0, the version its docs cite, whose checkerboard makes bg-clear differ.
 # Then the speed on a 1920x1080 pair, whole process, median of 5, beside pixelmatch's CLI and
 # ImageMagick's `compare -metric AE` when it is installed. Needs node/npm (the npm registry) and
 # a release build (scripts/demo.sh). Usage: bench/diff_vs_pixelmatch.sh
@@ -12,7 +13,7 @@ scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 cd "$scratch"
 npm init -y >/dev/null 2>&1
-npm install --silent pixelmatch@5 pngjs@7 >/dev/null 2>&1
+npm install --silent pixelmatch@7.2.0 >/dev/null 2>&1
 pixelmatch="node $scratch/node_modules/.bin/pixelmatch"
 
 vi=0.57735026918962573,-0.57735026918962573,0.57735026918962573
@@ -55,7 +56,7 @@ for name in $(printf '%s\n' "${!variants[@]}" | sort); do
   ours=$("$rotviz" diff "$reference" "$name.png" --json | sed -E 's/.*"diff_pixels": ([0-9]+).*/\1/') || true
   theirs=$($pixelmatch "$reference" "$name.png" "diff-$name.png" 0.1 | sed -nE 's/different pixels: ([0-9]+)/\1/p') || true  # exits non-zero when different
   off=$(awk -v a="$ours" -v b="$theirs" 'BEGIN { d = a - b; if (d < 0) d = -d; printf "%.2f%%", b ? 100 * d / b : (d ? 100 : 0) }')
-  ok=$(awk -v a="$ours" -v b="$theirs" 'BEGIN { d = a - b; if (d < 0) d = -d; print (d <= 0.01 * b) ? 1 : 0 }')
+  ok=$([ -n "$ours" ] && [ "$ours" = "$theirs" ] && echo 1 || echo 0)
   printf '%-14s %10s %10s %8s\n' "$name" "$ours" "$theirs" "$off"
   [ "$ok" = 1 ] || fail=1
 done

@@ -76,7 +76,7 @@ add_dependencies(render_cli_tests rotviz)
 gtest_discover_tests(render_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "gl-cli"
                      DISCOVERY_TIMEOUT 60)
 
-add_executable(image_tests image/png_test.cpp image/diff_test.cpp)
+add_executable(image_tests image/png_test.cpp image/diff_test.cpp image/pixelmatch_test.cpp)
 target_link_libraries(image_tests PRIVATE rotviz::image GTest::gtest_main rotviz_warnings)
 target_include_directories(image_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/image)
 target_compile_definitions(image_tests PRIVATE ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -33,6 +33,8 @@ struct DiffFlags {
   std::string mask;
   std::vector<std::string> ignore;
   bool ssim = false;
+  std::string blend = "checkerboard";
+  bool diffMask = false;
   CLI::Option* maxPixelsOption = nullptr;
   CLI::Option* maxRatioOption = nullptr;
 };
@@ -217,6 +219,12 @@ int runDiff(const DiffFlags& flags) {
   options.threshold = flags.threshold;
   options.includeAntialiased = flags.includeAa;
   options.computeSsim = flags.ssim;
+  options.diffMask = flags.diffMask;
+  if (flags.blend == "white") {
+    options.blend = image::Blend::White;
+  } else if (flags.blend != "checkerboard") {
+    return fail("--blend: expected checkerboard or white, got " + rotviz::quoted(flags.blend));
+  }
   for (const std::string& text : flags.ignore) {
     Result<std::vector<double>> values = parseNumberList(text, 4);
     if (!values) {
@@ -349,8 +357,18 @@ std::function<int()> addDiffCommand(CLI::App& app) {
                    "write the diff image (a folder of them for folders): the first image in grey, "
                    "differing pixels red, anti-aliased ones yellow")
       ->type_name("FILE.png");
+  diff->add_flag("--diff-mask", flags->diffMask,
+                 "with --diff-out: draw only the differing pixels, on transparent (pixelmatch's "
+                 "diffMask)");
+  diff->add_option("--blend", flags->blend,
+                   "what semi-transparent pixels are blended over before they are compared: "
+                   "checkerboard (pixelmatch 7, the default: an alpha change counts) or white "
+                   "(pixelmatch 6)")
+      ->type_name("checkerboard|white");
   diff->add_flag("--json", flags->json, "print the report as one JSON object");
-  diff->add_option("--mask", flags->mask, "leave out the pixels where this PNG is not black")
+  diff->add_option("--mask", flags->mask,
+                   "leave out the pixels where this PNG is not transparent and not black "
+                   "(alpha above 0 and any colour); beyond its size, pixels are compared")
       ->type_name("FILE.png");
   diff->add_option("--ignore", flags->ignore, "leave out a region, repeatable")
       ->type_name("X,Y,W,H")

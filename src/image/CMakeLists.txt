@@ -5,6 +5,9 @@ find_path(ROTVIZ_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
 find_path(ROTVIZ_STB_INCLUDE stb/stb_image_write.h REQUIRED)
 add_library(rotviz_image png.cpp diff.cpp stb_backend.cpp)
 add_library(rotviz::image ALIAS rotviz_image)
+# The comparison repeats pixelmatch's arithmetic operation by operation (its counts are the
+# contract): no fused multiply-adds, which would round differently.
+set_source_files_properties(diff.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(rotviz_image PROPERTIES EXPORT_NAME image OUTPUT_NAME rotviz_image)
 target_include_directories(rotviz_image PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

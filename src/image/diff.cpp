@@ -12,10 +12,8 @@ namespace {
 // its square root, so a pixel differs when delta > 35215 · t².
 constexpr double kMaxYiqDelta = 35215.0;
 
-// A channel blended over white with alpha a in [0, 1].
-double overWhite(double channel, double alpha) {
-  return 255.0 + (channel - 255.0) * alpha;
-}
+// pixelmatch 7.2.0 (index.js, ISC licence), written again: every expression in the order it
+// evaluates them, so that its doubles, and so its counts, come out the same.
 
 double luma(double r, double g, double b) {
   return r * 0.29889531 + g * 0.58662247 + b * 0.11448223;
@@ -27,40 +25,57 @@ double quadrature(double r, double g, double b) {
   return r * 0.21147017 - g * 0.52261711 + b * 0.31114694;
 }
 
-struct Blended {
-  double r, g, b;
-};
-
-Blended blended(const std::uint8_t* p) {
-  if (p[3] == 255) {
-    return {double(p[0]), double(p[1]), double(p[2])};
-  }
-  const double a = p[3] / 255.0;
-  return {overWhite(p[0], a), overWhite(p[1], a), overWhite(p[2], a)};
-}
-
 bool samePixel(const std::uint8_t* p, const std::uint8_t* q) {
   return std::memcmp(p, q, 4) == 0;
 }
 
-// The squared YIQ distance of two pixels, negative when the first is brighter (pixelmatch's
-// sign convention); with lumaOnly, the signed luma difference instead.
-double colorDelta(const std::uint8_t* p, const std::uint8_t* q, bool lumaOnly) {
-  if (samePixel(p, q)) {
+// The per-channel differences of two pixels, blended over the background where either is not
+// opaque: (c1·a1 − c2·a2 − bg·Δa)/255, zero when both blend to the same colour. The
+// checkerboard is pixelmatch's, keyed by the byte offset `k` of the (centre) pixel.
+struct ChannelDelta {
+  double r, g, b;
+};
+
+ChannelDelta channelDelta(const std::uint8_t* p, const std::uint8_t* q, long long k, Blend blend) {
+  const int da = int(p[3]) - int(q[3]);
+  if (p[3] == 255 && q[3] == 255) {
+    return {double(int(p[0]) - int(q[0])), double(int(p[1]) - int(q[1])),
+            double(int(p[2]) - int(q[2]))};
+  }
+  double rb = 255.0;
+  double gb = 255.0;
+  double bb = 255.0;
+  if (blend == Blend::Checkerboard) {
+    const double kd = static_cast<double>(k);
+    rb = 48.0 + 159.0 * double(k % 2);
+    gb = 48.0 + 159.0 * double(static_cast<long long>(kd / 1.618033988749895) % 2);
+    bb = 48.0 + 159.0 * double(static_cast<long long>(kd / 2.618033988749895) % 2);
+  }
+  const auto channel = [&](int c, double background) {
+    return (double(int(p[c]) * int(p[3]) - int(q[c]) * int(q[3])) - background * da) / 255.0;
+  };
+  return {channel(0, rb), channel(1, gb), channel(2, bb)};
+}
+
+// The squared YIQ distance of two different pixels, negative when the first is the brighter
+// (the second the darker: pixelmatch's sign, which picks diffColorAlt).
+double colorDelta(const std::uint8_t* p, const std::uint8_t* q, long long k, Blend blend) {
+  const ChannelDelta d = channelDelta(p, q, k, blend);
+  const double y = luma(d.r, d.g, d.b);
+  const double i = inPhase(d.r, d.g, d.b);
+  const double qd = quadrature(d.r, d.g, d.b);
+  const double delta = 0.5053 * y * y + 0.299 * i * i + 0.1957 * qd * qd;
+  return y > 0 ? -delta : delta;
+}
+
+// The signed brightness difference of the centre pixel and a neighbour, for the detector.
+double brightnessDelta(const std::uint8_t* center, const std::uint8_t* neighbour, long long k,
+                       Blend blend) {
+  if (samePixel(center, neighbour)) {
     return 0.0;
   }
-  const Blended c1 = blended(p);
-  const Blended c2 = blended(q);
-  const double y1 = luma(c1.r, c1.g, c1.b);
-  const double y2 = luma(c2.r, c2.g, c2.b);
-  const double y = y1 - y2;
-  if (lumaOnly) {
-    return y;
-  }
-  const double i = inPhase(c1.r, c1.g, c1.b) - inPhase(c2.r, c2.g, c2.b);
-  const double q2 = quadrature(c1.r, c1.g, c1.b) - quadrature(c2.r, c2.g, c2.b);
-  const double delta = 0.5053 * y * y + 0.299 * i * i + 0.1957 * q2 * q2;
-  return y1 > y2 ? -delta : delta;
+  const ChannelDelta d = channelDelta(center, neighbour, k, blend);
+  return luma(d.r, d.g, d.b);
 }
 
 // True when at least 3 of the pixel's neighbours equal it exactly (edge pixels count the
@@ -89,11 +104,12 @@ bool hasManySiblings(const Image& image, int x1, int y1) {
 // pixelmatch's anti-aliasing detector (after Vysniauskas, "Anti-aliased pixel and intensity
 // slope detector", 2009): the pixel lies between a darker and a brighter neighbour, and one of
 // those sits in a flat area of both images.
-bool antialiased(const Image& image, int x1, int y1, const Image& other) {
+bool antialiased(const Image& image, int x1, int y1, const Image& other, Blend blend) {
   const int x0 = std::max(x1 - 1, 0);
   const int y0 = std::max(y1 - 1, 0);
   const int x2 = std::min(x1 + 1, image.width - 1);
   const int y2 = std::min(y1 + 1, image.height - 1);
+  const long long k = (static_cast<long long>(y1) * image.width + x1) * 4;
   int zeroes = x1 == x0 || x1 == x2 || y1 == y0 || y1 == y2 ? 1 : 0;
   double darkest = 0.0;
   double brightest = 0.0;
@@ -107,7 +123,7 @@ bool antialiased(const Image& image, int x1, int y1, const Image& other) {
       if (x == x1 && y == y1) {
         continue;
       }
-      const double delta = colorDelta(center, image.pixel(x, y), true);
+      const double delta = brightnessDelta(center, image.pixel(x, y), k, blend);
       if (delta == 0.0) {
         ++zeroes;
         if (zeroes > 2) {
@@ -131,6 +147,13 @@ bool antialiased(const Image& image, int x1, int y1, const Image& other) {
          (hasManySiblings(image, maxX, maxY) && hasManySiblings(other, maxX, maxY));
 }
 
+// pixelmatch's faded grey of a pixel of the first image (drawGrayPixel), stored as its
+// Uint8Array stores a number: truncated.
+std::uint8_t fadedGrey(const std::uint8_t* p, double alpha) {
+  const double value = 255.0 + (luma(p[0], p[1], p[2]) - 255.0) * alpha * double(p[3]) / 255.0;
+  return static_cast<std::uint8_t>(std::clamp(value, 0.0, 255.0));
+}
+
 bool ignored(const DiffOptions& options, int x, int y) {
   for (const Region& r : options.ignore) {
     if (x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height) {
@@ -144,13 +167,16 @@ bool ignored(const DiffOptions& options, int x, int y) {
   return false;
 }
 
+// The luminance of each pixel blended over white, for SSIM.
 std::vector<float> lumaPlane(const Image& image) {
   std::vector<float> plane(static_cast<std::size_t>(image.width) * image.height);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
-      const Blended c = blended(image.pixel(x, y));
+      const std::uint8_t* p = image.pixel(x, y);
+      const double a = p[3] / 255.0;
+      const auto over = [a](double c) { return 255.0 + (c - 255.0) * a; };
       plane[static_cast<std::size_t>(y) * image.width + x] =
-          static_cast<float>(luma(c.r, c.g, c.b));
+          static_cast<float>(luma(over(p[0]), over(p[1]), over(p[2])));
     }
   }
   return plane;
@@ -215,8 +241,9 @@ DiffReport compareImages(const Image& a, const Image& b, const DiffOptions& opti
   }
   const double maxDelta = kMaxYiqDelta * options.threshold * options.threshold;
   if (options.makeDiffImage) {
-    report.diffImage = Image(a.width, a.height);
+    report.diffImage = Image(a.width, a.height);  // transparent black: diffMask's background
   }
+  const Rgb alt = options.diffColorAlt.value_or(options.diffColor);
   double absolute = 0.0;
   double squared = 0.0;
   for (int y = 0; y < a.height; ++y) {
@@ -224,43 +251,46 @@ DiffReport compareImages(const Image& a, const Image& b, const DiffOptions& opti
       const std::uint8_t* p = a.pixel(x, y);
       const std::uint8_t* q = b.pixel(x, y);
       std::uint8_t* out = options.makeDiffImage ? report.diffImage.pixel(x, y) : nullptr;
-      const auto paint = [&](std::uint8_t r, std::uint8_t g, std::uint8_t bl) {
+      const auto paint = [&](Rgb colour) {
         if (out != nullptr) {
-          out[0] = r;
-          out[1] = g;
-          out[2] = bl;
+          out[0] = colour.r;
+          out[1] = colour.g;
+          out[2] = colour.b;
           out[3] = 255;
         }
       };
       if (ignored(options, x, y)) {
-        paint(235, 235, 245);  // left out: a pale tint
+        if (!options.diffMask) {
+          paint(Rgb{235, 235, 245});  // left out: a pale tint
+        }
         continue;
       }
       ++report.comparedPixels;
       const bool same = samePixel(p, q);
       if (!same) {
-        for (int k = 0; k < 4; ++k) {
-          const int d = std::abs(int(p[k]) - int(q[k]));
+        for (int c = 0; c < 4; ++c) {
+          const int d = std::abs(int(p[c]) - int(q[c]));
           report.maxDelta = std::max(report.maxDelta, d);
           absolute += d;
           squared += double(d) * d;
         }
       }
-      const double delta = same ? 0.0 : colorDelta(p, q, false);
+      const long long k = (static_cast<long long>(y) * a.width + x) * 4;
+      const double delta = same ? 0.0 : colorDelta(p, q, k, options.blend);
       if (std::abs(delta) > maxDelta) {
-        if (!options.includeAntialiased && (antialiased(a, x, y, b) || antialiased(b, x, y, a))) {
+        if (!options.includeAntialiased &&
+            (antialiased(a, x, y, b, options.blend) || antialiased(b, x, y, a, options.blend))) {
           ++report.aaPixels;
-          paint(255, 255, 0);
+          if (!options.diffMask) {
+            paint(options.aaColor);  // not part of a mask, as in pixelmatch
+          }
         } else {
           ++report.diffPixels;
-          paint(255, 0, 0);
+          paint(delta < 0 ? alt : options.diffColor);
         }
-      } else if (out != nullptr) {
-        // The first image faded to grey (pixelmatch's alpha 0.1).
-        const Blended c = blended(p);
-        const auto grey =
-            static_cast<std::uint8_t>(std::lround(overWhite(luma(c.r, c.g, c.b), 0.1)));
-        paint(grey, grey, grey);
+      } else if (out != nullptr && !options.diffMask) {
+        const std::uint8_t grey = fadedGrey(p, options.alpha);
+        paint(Rgb{grey, grey, grey});
       }
     }
   }

@@ -52,6 +52,36 @@ class DiffCli : public ::testing::Test {
   fs::path folder_;
 };
 
+// Regression (issue 12.4): a render with --background transparent passed a golden test against
+// the opaque white one. Blended over pixelmatch 7's checkerboard it differs; --blend white
+// keeps pixelmatch 6's rule. --diff-mask draws only the differing pixels, on transparent.
+TEST_F(DiffCli, TransparentDiffersFromWhiteUnlessBlendWhite) {
+  Image transparent = solid(6, 4, 255);
+  for (std::size_t i = 3; i < transparent.rgba.size(); i += 4) {
+    transparent.rgba[i] = 0;
+  }
+  const std::string white = write("white.png", solid(6, 4, 255));
+  const std::string clear = write("clear.png", transparent);
+  const auto checker = diff({white, clear, "--json"});
+  EXPECT_EQ(checker.exitCode, 1) << checker.out;
+  EXPECT_EQ(json::parse(checker.out)["diff_pixels"], 24);
+  EXPECT_EQ(diff({white, clear, "--blend", "white"}).exitCode, 0);
+  EXPECT_EQ(diff({white, clear, "--blend", "grey"}).exitCode, 2);
+
+  Image changed = solid(6, 4, 255);
+  changed.pixel(2, 1)[0] = 0;
+  const std::string one = write("one.png", changed);
+  ASSERT_EQ(diff({white, one, "--diff-out", "mask.png", "--diff-mask"}).exitCode, 1);
+  Image mask;
+  ASSERT_TRUE(rotviz::image::readPng((folder_ / "mask.png").string(), &mask).ok());
+  int drawn = 0;
+  for (std::size_t i = 0; i < mask.rgba.size(); i += 4) {
+    drawn += mask.rgba[i + 3] != 0 ? 1 : 0;
+  }
+  EXPECT_EQ(drawn, 1);
+  EXPECT_EQ(mask.pixel(2, 1)[3], 255);
+}
+
 TEST_F(DiffCli, ExitCodesAndJson) {
   const std::string a = write("a.png", solid(10, 8, 200));
   Image changed = solid(10, 8, 200);

@@ -74,9 +74,16 @@ TEST(Diff, ThresholdOnThePixelmatchScale) {
   EXPECT_EQ(compareImages(a, filled(8, 8, 101, 100, 100), exact).diffPixels, 64);
 }
 
-// Alpha is blended over white before comparing: transparent black is white.
-TEST(Diff, AlphaOverWhite) {
-  const DiffReport r = compareImages(filled(4, 4, 0, 0, 0, 0), filled(4, 4, 255, 255, 255), {});
+// By default semi-transparent pixels are blended over pixelmatch 7's checkerboard, so that
+// transparent is not white (issue 12.4); Blend::White is pixelmatch 6's rule, under which
+// transparent black is white.
+TEST(Diff, AlphaOverCheckerboardOrWhite) {
+  const Image transparent = filled(4, 4, 0, 0, 0, 0);
+  const Image white = filled(4, 4, 255, 255, 255);
+  EXPECT_EQ(compareImages(transparent, white, {}).diffPixels, 16);
+  DiffOptions old;
+  old.blend = Blend::White;
+  const DiffReport r = compareImages(transparent, white, old);
   EXPECT_EQ(r.diffPixels, 0);
   EXPECT_EQ(r.maxDelta, 255);  // the raw channels still differ
 }
@@ -114,6 +121,28 @@ TEST(Diff, IgnoredRegionsAndMask) {
   const DiffReport r = compareImages(a, b, options);
   EXPECT_EQ(r.diffPixels, 0);
   EXPECT_EQ(r.comparedPixels, 100 - 25 - 1);
+}
+
+// What a mask pixel means (DiffOptions::mask), at each corner of its colour cube: only an
+// opaque (alpha above 0) pixel that is not black leaves its pixel out. Transparent white,
+// transparent black and opaque black leave it in.
+TEST(Diff, MaskCornerColours) {
+  const Image a = filled(1, 1, 255, 255, 255);
+  const Image b = filled(1, 1, 0, 0, 0);
+  struct Corner {
+    std::uint8_t r, g, b, alpha;
+    bool leftOut;
+  };
+  for (const Corner c :
+       {Corner{255, 255, 255, 255, true}, Corner{0, 0, 0, 255, false},
+        Corner{255, 255, 255, 0, false}, Corner{0, 0, 0, 0, false}, Corner{0, 0, 255, 128, true}}) {
+    const Image mask = filled(1, 1, c.r, c.g, c.b, c.alpha);
+    DiffOptions options;
+    options.mask = &mask;
+    const DiffReport r = compareImages(a, b, options);
+    EXPECT_EQ(r.comparedPixels, c.leftOut ? 0 : 1) << int(c.r) << " " << int(c.alpha);
+    EXPECT_EQ(r.diffPixels, c.leftOut ? 0 : 1) << int(c.r) << " " << int(c.alpha);
+  }
 }
 
 TEST(Diff, SizeMismatchIsReported) {
