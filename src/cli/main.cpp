@@ -29,7 +29,9 @@ namespace {
 // default figure. glibc backs large allocations with transparent huge pages when its
 // `glibc.malloc.hugetlb=1` tunable is set, which must happen before the process starts, so the
 // renderer's subcommands re-execute themselves once with it (measured: 0.54 s → 0.25 s at
-// 1920x1080). ROTVIZ_NO_HUGEPAGES=1 turns this off; under valgrind it is skipped.
+// 1920x1080), and so does diff, whose two decoded images and their inflated data are 33 MB of
+// fresh memory at 1920x1080 (0.157 s → 0.079 s). ROTVIZ_NO_HUGEPAGES=1 turns this off; under
+// valgrind it is skipped.
 void reexecWithHugePages(char** argv) {
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (std::getenv("ROTVIZ_NO_HUGEPAGES") != nullptr ||
@@ -159,7 +161,7 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && (std::strcmp(argv[1], "render") == 0 || std::strcmp(argv[1], "animate") == 0 ||
-                   std::strcmp(argv[1], "batch") == 0)) {
+                   std::strcmp(argv[1], "batch") == 0 || std::strcmp(argv[1], "diff") == 0)) {
     reexecWithHugePages(argv);
   }
   // Libraries report bad input as results; an exception here is a failure (out of memory, a

@@ -244,12 +244,18 @@ DiffReport compareImages(const Image& a, const Image& b, const DiffOptions& opti
     report.diffImage = Image(a.width, a.height);  // transparent black: diffMask's background
   }
   const Rgb alt = options.diffColorAlt.value_or(options.diffColor);
+  const bool leavesOut = !options.ignore.empty() || options.mask != nullptr;
   double absolute = 0.0;
   double squared = 0.0;
   for (int y = 0; y < a.height; ++y) {
     for (int x = 0; x < a.width; ++x) {
       const std::uint8_t* p = a.pixel(x, y);
       const std::uint8_t* q = b.pixel(x, y);
+      // Most pixels of a golden test are equal: nothing to do for them without a diff image.
+      if (!options.makeDiffImage && !leavesOut && samePixel(p, q)) {
+        ++report.comparedPixels;
+        continue;
+      }
       std::uint8_t* out = options.makeDiffImage ? report.diffImage.pixel(x, y) : nullptr;
       const auto paint = [&](Rgb colour) {
         if (out != nullptr) {
@@ -259,7 +265,7 @@ DiffReport compareImages(const Image& a, const Image& b, const DiffOptions& opti
           out[3] = 255;
         }
       };
-      if (ignored(options, x, y)) {
+      if (leavesOut && ignored(options, x, y)) {
         if (!options.diffMask) {
           paint(Rgb{235, 235, 245});  // left out: a pale tint
         }

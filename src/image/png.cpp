@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "png_decode.hpp"
 #include "rotviz/image/image.hpp"
 #include "stb_backend.hpp"
 
@@ -313,6 +314,16 @@ Status decodePng(const std::vector<std::uint8_t>& input, const std::string& path
   }
   if (const std::string problem = checkChunks(bytes); !problem.empty()) {
     return Status{path + ": " + problem};
+  }
+  std::string problem;
+  switch (decodeCommonPng(bytes, maxPixels, out, &problem)) {
+    case FastDecode::Decoded:
+      out->text = textChunks(bytes);
+      return Status{};
+    case FastDecode::TooLarge:
+      return Status{path + ": " + problem};
+    case FastDecode::NotHandled:
+      break;
   }
   const auto size = static_cast<int>(bytes.size());
   int width = 0;

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "png_decode.hpp"  // private to rotviz::image: the fast path against stb_image
 #include "rotviz/image/image.hpp"
 #include "stb_backend.hpp"  // private to rotviz::image: the filters are checked one by one
 
@@ -252,6 +253,89 @@ TEST(PngInput, AllColourTypes) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace rotviz::image
+
+namespace rotviz::image {
+namespace {
+
+// Reads `bytes` through stb_image alone, the reference for the fast path.
+std::vector<std::uint8_t> stbPixels(const std::vector<std::uint8_t>& bytes, int* w, int* h) {
+  unsigned char* pixels = stb::loadRgba(bytes.data(), static_cast<int>(bytes.size()), w, h);
+  EXPECT_NE(pixels, nullptr) << stb::failureReason();
+  if (pixels == nullptr) {
+    return {};
+  }
+  std::vector<std::uint8_t> out(pixels, pixels + static_cast<std::size_t>(*w) * *h * 4);
+  stb::release(pixels);
+  return out;
+}
+
+std::vector<std::uint8_t> fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The fast path (libdeflate + rotviz's unfiltering, png_decode.cpp) reads every filter of every
+// colour type it takes exactly as stb_image does; the PNGs it leaves alone (palette, 16-bit)
+// still read through stb_image.
+TEST(PngFastPath, SameAsStbImage) {
+  const std::string dir = std::string(ROTVIZ_TEST_DATA_DIR) + "/";
+  int fast = 0;
+  for (const char* name :
+       {"png/filtered-grey.png", "png/filtered-grey-alpha.png", "png/filtered-rgb.png",
+        "png/filtered-rgba.png", "pixelmatch/1a.png", "pixelmatch/4a.png", "pixelmatch/7a.png",
+        "pixelmatch/2a.png", "png/palette8.png", "png/rgb16.png"}) {
+    const std::vector<std::uint8_t> bytes = fileBytes(dir + name);
+    ASSERT_FALSE(bytes.empty()) << name;
+    int w = 0;
+    int h = 0;
+    const std::vector<std::uint8_t> reference = stbPixels(bytes, &w, &h);
+    Image image;
+    std::string problem;
+    const FastDecode how = decodeCommonPng(bytes, kDefaultMaxPixels, &image, &problem);
+    fast += how == FastDecode::Decoded ? 1 : 0;
+    if (how == FastDecode::Decoded) {
+      EXPECT_EQ(image.width, w) << name;
+      EXPECT_EQ(image.height, h) << name;
+      EXPECT_TRUE(image.rgba == reference) << name << ": the fast path reads other pixels";
+    }
+    Image read;
+    ASSERT_TRUE(decodePng(bytes, name, &read).ok()) << name;
+    EXPECT_TRUE(read.rgba == reference) << name;
+  }
+  EXPECT_EQ(fast, 6);  // all but the palette (2a, 7a, palette8) and 16-bit files
+  // rotviz's own encoder with each of its filters.
+  std::mt19937 random(7);
+  Image noise(53, 17);
+  for (std::uint8_t& byte : noise.rgba) {
+    byte = static_cast<std::uint8_t>(random());
+  }
+  for (int filter = 0; filter <= 4; ++filter) {
+    int length = 0;
+    unsigned char* png =
+        stb::writePngToMemory(noise.rgba.data(), noise.width, noise.height, 6, filter, &length);
+    ASSERT_NE(png, nullptr);
+    const std::vector<std::uint8_t> bytes(png, png + length);
+    stb::release(png);
+    Image image;
+    std::string problem;
+    ASSERT_EQ(decodeCommonPng(bytes, kDefaultMaxPixels, &image, &problem), FastDecode::Decoded);
+    EXPECT_TRUE(image.rgba == noise.rgba) << "filter " << filter;
+  }
+}
+
+// Regression: a header beyond the pixel limit is refused before any pixel memory is taken,
+// on the fast path as before.
+TEST(PngFastPath, RefusesTooManyPixels) {
+  const std::vector<std::uint8_t> bytes =
+      fileBytes(std::string(ROTVIZ_TEST_DATA_DIR) + "/png/filtered-rgba.png");
+  Image image;
+  std::string problem;
+  EXPECT_EQ(decodeCommonPng(bytes, 100, &image, &problem), FastDecode::TooLarge);
+  EXPECT_NE(problem.find("37x23"), std::string::npos) << problem;
 }
 
 }  // namespace

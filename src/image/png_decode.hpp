@@ -1,0 +1,28 @@
+// The fast path of PNG reading, for the PNGs rotviz and most tools write: 8-bit grey,
+// grey+alpha, RGB or RGBA, not interlaced, without a palette or a colour key. The image data is
+// inflated by libdeflate (checked against its Adler-32) and unfiltered here, straight into
+// RGBA8 rows: stb_image's per-byte unfiltering was three quarters of `rotviz diff`'s time on a
+// 1920x1080 pair. Everything else (palette, 16-bit, interlaced, tRNS, a stream libdeflate
+// refuses) is left to stb_image, so what reads and what is refused stays as it was. Private to
+// rotviz::image.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rotviz/image/image.hpp"
+
+namespace rotviz::image {
+
+enum class FastDecode {
+  Decoded,     // `out` holds the pixels
+  NotHandled,  // not a PNG of the kind above, or its data did not inflate: use stb_image
+  TooLarge,    // the header declares more than maxPixels pixels: `problem` says so
+};
+
+// `png` has passed checkChunks (signature, chunk lengths and CRCs, IEND).
+FastDecode decodeCommonPng(const std::vector<std::uint8_t>& png, long long maxPixels, Image* out,
+                           std::string* problem);
+
+}  // namespace rotviz::image
