@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libcli11-dev nlohmann-json3-dev
   libosmesa6-dev libassimp-dev libstb-dev libdeflate-dev zlib1g-dev
   libgtest-dev libbenchmark-dev
-  python3-jsonschema
+  python3-jsonschema valgrind
 )
 
 # --list: print the packages, one a line, and install nothing (scripts/check-deps.sh reads them).

@@ -79,8 +79,19 @@ gtest_discover_tests(render_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "gl-c
 add_executable(image_tests image/png_test.cpp image/diff_test.cpp image/pixelmatch_test.cpp)
 target_link_libraries(image_tests PRIVATE rotviz::image GTest::gtest_main rotviz_warnings)
 target_include_directories(image_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/image)
-target_compile_definitions(image_tests PRIVATE ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(image_tests PRIVATE ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                               ROTVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(image_tests TEST_PREFIX "image." PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
+# The PNG reader under valgrind's memcheck (issue 17.4: stb_image once read a palette it never
+# wrote, which ASan cannot see): the PNG tests, the fuzz corpus among them. Not in sanitizer
+# builds, whose runtime valgrind cannot host.
+find_program(ROTVIZ_VALGRIND valgrind)
+if(ROTVIZ_VALGRIND AND NOT ROTVIZ_SANITIZE)
+  add_test(NAME image.png_under_valgrind
+           COMMAND ${ROTVIZ_VALGRIND} -q --error-exitcode=9 $<TARGET_FILE:image_tests>
+                   --gtest_filter=Png*)
+  set_tests_properties(image.png_under_valgrind PROPERTIES LABELS image TIMEOUT 300)
+endif()
 
 add_executable(diff_cli_tests cli/diff_cli_test.cpp)
 target_link_libraries(diff_cli_tests PRIVATE rotviz::image GTest::gtest_main

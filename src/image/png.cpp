@@ -316,27 +316,29 @@ Status decodePng(const std::vector<std::uint8_t>& input, const std::string& path
     return Status{path + ": " + problem};
   }
   std::string problem;
-  switch (decodeCommonPng(bytes, maxPixels, out, &problem)) {
+  std::vector<std::uint8_t> safePalette;
+  switch (decodeCommonPng(bytes, maxPixels, out, &problem, &safePalette)) {
     case FastDecode::Decoded:
       out->text = textChunks(bytes);
       return Status{};
-    case FastDecode::TooLarge:
+    case FastDecode::Refused:
       return Status{path + ": " + problem};
     case FastDecode::NotHandled:
       break;
   }
-  const auto size = static_cast<int>(bytes.size());
+  const std::vector<std::uint8_t>& forStb = safePalette.empty() ? bytes : safePalette;
+  const auto size = static_cast<int>(forStb.size());
   int width = 0;
   int height = 0;
   // The header first: refuse absurd dimensions before any pixel memory is allocated.
-  if (stb::info(bytes.data(), size, &width, &height) == 0) {
+  if (stb::info(forStb.data(), size, &width, &height) == 0) {
     return Status{path + ": not a readable PNG: " + stb::failureReason()};
   }
   if (width <= 0 || height <= 0 || static_cast<long long>(width) * height > maxPixels) {
     return Status{path + ": PNG declares " + std::to_string(width) + "x" + std::to_string(height) +
                   " pixels, more than the limit of " + std::to_string(maxPixels)};
   }
-  unsigned char* pixels = stb::loadRgba(bytes.data(), size, &width, &height);
+  unsigned char* pixels = stb::loadRgba(forStb.data(), size, &width, &height);
   if (pixels == nullptr) {
     return Status{path + ": cannot decode PNG: " + stb::failureReason()};
   }

@@ -160,10 +160,53 @@ struct DecompressorDeleter {
   void operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
 };
 
+// The bytes of the image data once inflated, as the header implies: a filter byte and the packed
+// samples of each row, for each of Adam7's seven passes when interlaced.
+std::size_t rawSize(std::uint32_t width, std::uint32_t height, int bitsPerPixel, bool interlaced) {
+  const auto rows = [&](std::size_t w, std::size_t h) {
+    return w == 0 || h == 0 ? 0 : h * (1 + (w * bitsPerPixel + 7) / 8);
+  };
+  if (!interlaced) {
+    return rows(width, height);
+  }
+  static constexpr int kStart[7][2] = {{0, 0}, {4, 0}, {0, 4}, {2, 0}, {0, 2}, {1, 0}, {0, 1}};
+  static constexpr int kStep[7][2] = {{8, 8}, {8, 8}, {4, 8}, {4, 4}, {2, 4}, {2, 2}, {1, 2}};
+  std::size_t total = 0;
+  for (int p = 0; p < 7; ++p) {
+    const std::size_t w = width > std::uint32_t(kStart[p][0])
+                              ? (width - kStart[p][0] + kStep[p][0] - 1) / kStep[p][0]
+                              : 0;
+    const std::size_t h = height > std::uint32_t(kStart[p][1])
+                              ? (height - kStart[p][1] + kStep[p][1] - 1) / kStep[p][1]
+                              : 0;
+    total += rows(w, h);
+  }
+  return total;
+}
+
+// The PNG with its PLTE chunk padded to 256 entries of black, CRC recomputed.
+std::vector<std::uint8_t> withFullPalette(const std::vector<std::uint8_t>& png, std::size_t at) {
+  const std::uint32_t length = bigEndian32(png.data() + at);
+  std::vector<std::uint8_t> out(png.begin(), png.begin() + static_cast<std::ptrdiff_t>(at));
+  std::vector<std::uint8_t> chunk(png.begin() + static_cast<std::ptrdiff_t>(at) + 4,
+                                  png.begin() + static_cast<std::ptrdiff_t>(at + 8 + length));
+  chunk.resize(4 + 256 * 3, 0);
+  for (int shift = 24; shift >= 0; shift -= 8) {
+    out.push_back(static_cast<std::uint8_t>((chunk.size() - 4) >> shift));
+  }
+  out.insert(out.end(), chunk.begin(), chunk.end());
+  const std::uint32_t crc = libdeflate_crc32(0, chunk.data(), chunk.size());
+  for (int shift = 24; shift >= 0; shift -= 8) {
+    out.push_back(static_cast<std::uint8_t>(crc >> shift));
+  }
+  out.insert(out.end(), png.begin() + static_cast<std::ptrdiff_t>(at + 12 + length), png.end());
+  return out;
+}
+
 }  // namespace
 
 FastDecode decodeCommonPng(const std::vector<std::uint8_t>& png, long long maxPixels, Image* out,
-                           std::string* problem) {
+                           std::string* problem, std::vector<std::uint8_t>* stbInput) {
   // IHDR comes first (checkChunks has checked the chunk structure).
   if (png.size() < 33 || std::memcmp(png.data() + 12, "IHDR", 4) != 0 ||
       bigEndian32(png.data() + 8) != 13) {
@@ -174,26 +217,36 @@ FastDecode decodeCommonPng(const std::vector<std::uint8_t>& png, long long maxPi
   const std::uint32_t height = bigEndian32(header + 4);
   const int depth = header[8];
   const int colour = header[9];
+  const bool interlaced = header[12] == 1;
   if (width == 0 || height == 0 || width > (1u << 24) || height > (1u << 24)) {
     return FastDecode::NotHandled;
   }
   if (static_cast<long long>(width) * height > maxPixels) {
     *problem = "PNG declares " + std::to_string(width) + "x" + std::to_string(height) +
                " pixels, more than the limit of " + std::to_string(maxPixels);
-    return FastDecode::TooLarge;
+    return FastDecode::Refused;
   }
-  const int bpp = colour == 0 ? 1 : colour == 4 ? 2 : colour == 2 ? 3 : colour == 6 ? 4 : 0;
-  if (depth != 8 || bpp == 0 || header[10] != 0 || header[11] != 0 || header[12] != 0) {
-    return FastDecode::NotHandled;
+  const int channels = colour == 0   ? 1
+                       : colour == 2 ? 3
+                       : colour == 3 ? 1
+                       : colour == 4 ? 2
+                       : colour == 6 ? 4
+                                     : 0;
+  if (channels == 0 || (depth != 1 && depth != 2 && depth != 4 && depth != 8 && depth != 16)) {
+    return FastDecode::NotHandled;  // stb_image names what is wrong
   }
-  // The image data: every IDAT chunk's bytes, in order. A colour key (tRNS) or a palette goes
-  // to stb_image.
+  const bool fast = depth == 8 && colour != 3 && !interlaced && header[10] == 0 && header[11] == 0;
+  // The image data: every IDAT chunk's bytes, in order. A colour key (tRNS) goes to stb_image;
+  // so does a palette, made safe to index first.
   std::vector<std::uint8_t> compressed;
+  std::size_t palette = 0;
+  bool colourKey = false;
   for (std::size_t at = 8; at + 12 <= png.size();) {
     const std::uint32_t length = bigEndian32(png.data() + at);
     const std::uint8_t* type = png.data() + at + 4;
-    if (std::memcmp(type, "tRNS", 4) == 0 || std::memcmp(type, "PLTE", 4) == 0) {
-      return FastDecode::NotHandled;
+    colourKey = colourKey || std::memcmp(type, "tRNS", 4) == 0;
+    if (std::memcmp(type, "PLTE", 4) == 0 && length < 256 * 3) {
+      palette = at;
     }
     if (std::memcmp(type, "IDAT", 4) == 0) {
       compressed.insert(compressed.end(), type + 4, type + 4 + length);
@@ -203,21 +256,33 @@ FastDecode decodeCommonPng(const std::vector<std::uint8_t>& png, long long maxPi
     }
     at += 12 + static_cast<std::size_t>(length);
   }
-  const std::size_t rowBytes = static_cast<std::size_t>(width) * bpp + 1;
-  const std::size_t expected = rowBytes * height;
+  const std::size_t expected = rawSize(width, height, channels * depth, interlaced);
   std::unique_ptr<libdeflate_decompressor, DecompressorDeleter> decompressor(
       libdeflate_alloc_decompressor());
   if (!decompressor || compressed.empty()) {
     return FastDecode::NotHandled;
   }
-  // Uninitialised on purpose (8 MB at 1920x1080): libdeflate fills all of it or fails.
-  std::unique_ptr<std::uint8_t[]> data(new std::uint8_t[expected]);
+  // Uninitialised on purpose (8 MB at 1920x1080): libdeflate fills all of it or fails. One
+  // byte more than the header implies, so that a longer stream is seen and refused there
+  // instead of being inflated to its end.
+  std::unique_ptr<std::uint8_t[]> data(new std::uint8_t[expected + 1]);
   std::size_t actual = 0;
-  if (libdeflate_zlib_decompress(decompressor.get(), compressed.data(), compressed.size(),
-                                 data.get(), expected, &actual) != LIBDEFLATE_SUCCESS ||
-      actual != expected) {
+  const libdeflate_result result = libdeflate_zlib_decompress(
+      decompressor.get(), compressed.data(), compressed.size(), data.get(), expected + 1, &actual);
+  if (result == LIBDEFLATE_INSUFFICIENT_SPACE ||
+      (result == LIBDEFLATE_SUCCESS && actual > expected)) {
+    *problem = "corrupt: the image data inflates to more than the " + std::to_string(expected) +
+               " bytes its " + std::to_string(width) + "x" + std::to_string(height) +
+               " header implies";
+    return FastDecode::Refused;
+  }
+  if (!fast || colourKey || result != LIBDEFLATE_SUCCESS || actual != expected) {
+    if (stbInput != nullptr && palette != 0) {
+      *stbInput = withFullPalette(png, palette);
+    }
     return FastDecode::NotHandled;
   }
+  const int bpp = channels;
   Image image(static_cast<int>(width), static_cast<int>(height));
   const int w = static_cast<int>(width);
   const int h = static_cast<int>(height);

@@ -18,11 +18,17 @@ namespace rotviz::image {
 enum class FastDecode {
   Decoded,     // `out` holds the pixels
   NotHandled,  // not a PNG of the kind above, or its data did not inflate: use stb_image
-  TooLarge,    // the header declares more than maxPixels pixels: `problem` says so
+  Refused,     // `problem` says why: more than maxPixels pixels in the header, or image data
+               // that inflates to more than the header's size needs (a decompression bomb)
 };
 
-// `png` has passed checkChunks (signature, chunk lengths and CRCs, IEND).
+// `png` has passed checkChunks (signature, chunk lengths and CRCs, IEND). For every PNG, also
+// those it leaves to stb_image, the image data is inflated at most to the size the header
+// implies (so a bomb stops there); for those, `stbInput` may receive a copy of the bytes with
+// the palette padded to 256 entries (opaque black beyond the file's, as libpng reads an index
+// past the palette), so that no index reads memory stb_image never wrote. Empty when the
+// bytes can go to stb_image as they are.
 FastDecode decodeCommonPng(const std::vector<std::uint8_t>& png, long long maxPixels, Image* out,
-                           std::string* problem);
+                           std::string* problem, std::vector<std::uint8_t>* stbInput = nullptr);
 
 }  // namespace rotviz::image

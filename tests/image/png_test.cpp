@@ -334,8 +334,92 @@ TEST(PngFastPath, RefusesTooManyPixels) {
       fileBytes(std::string(ROTVIZ_TEST_DATA_DIR) + "/png/filtered-rgba.png");
   Image image;
   std::string problem;
-  EXPECT_EQ(decodeCommonPng(bytes, 100, &image, &problem), FastDecode::TooLarge);
+  EXPECT_EQ(decodeCommonPng(bytes, 100, &image, &problem), FastDecode::Refused);
   EXPECT_NE(problem.find("37x23"), std::string::npos) << problem;
+}
+
+}  // namespace
+}  // namespace rotviz::image
+
+namespace rotviz::image {
+namespace {
+
+std::string pngCase(const char* name) {
+  return std::string(ROTVIZ_TEST_DATA_DIR) + "/png/" + name;
+}
+
+// Regression (issue 17.4): a palette index past the palette made stb_image read memory it never
+// wrote (valgrind: 1,849 errors), and those bytes reached --diff-out and the metrics. Such an
+// index is now defined as libpng reads it, opaque black, plain and interlaced alike.
+TEST(PngSecurity, PaletteIndexPastTheEndIsOpaqueBlack) {
+  const std::array<std::uint8_t, 4> red = {255, 0, 0, 128};
+  const std::array<std::uint8_t, 4> black = {0, 0, 0, 255};
+  const auto pixelIs = [](const Image& image, int x, int y, const std::array<std::uint8_t, 4>& c) {
+    const std::uint8_t* p = image.pixel(x, y);
+    return p[0] == c[0] && p[1] == c[1] && p[2] == c[2] && p[3] == c[3];
+  };
+  Image plain;
+  ASSERT_TRUE(readPng(pngCase("palette-index-past-end.png"), &plain).ok());
+  ASSERT_EQ(plain.width, 2);
+  EXPECT_TRUE(pixelIs(plain, 0, 0, red));
+  EXPECT_TRUE(pixelIs(plain, 1, 0, black));
+  Image interlaced;
+  ASSERT_TRUE(readPng(pngCase("palette-index-past-end-interlaced.png"), &interlaced).ok());
+  ASSERT_EQ(interlaced.width, 3);
+  const char* expected[3] = {"rbb", "rbr", "rbb"};
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 3; ++x) {
+      EXPECT_TRUE(pixelIs(interlaced, x, y, expected[y][x] == 'r' ? red : black)) << x << "," << y;
+    }
+  }
+}
+
+// Regression (issue 17.6): data that inflates far past what the header needs (an 8x8 image whose
+// stream holds 16 MiB) was inflated in full. It is refused once it passes the header's size,
+// for the fast path's kinds and stb_image's alike.
+TEST(PngSecurity, DecompressionBombIsRefused) {
+  for (const char* name : {"bomb-rgba.png", "bomb-palette.png"}) {
+    Image image;
+    const Status status = readPng(pngCase(name), &image);
+    ASSERT_FALSE(status.ok()) << name;
+    EXPECT_NE(status.error.find("inflates to more than"), std::string::npos) << status.error;
+    EXPECT_NE(status.error.find(name), std::string::npos) << status.error;
+  }
+}
+
+}  // namespace
+}  // namespace rotviz::image
+
+namespace rotviz::image {
+namespace {
+
+// Every PNG of the fuzz corpus and of the input cases decodes or is refused with a message, and
+// two reads give the same pixels. Run under valgrind (the ctest image.png_under_valgrind), this
+// replays the corpus with a check for uninitialised memory, which the fuzzer's ASan does not
+// make.
+TEST(PngSecurity, CorpusDecodesTheSameTwice) {
+  int files = 0;
+  for (const char* folder :
+       {ROTVIZ_SOURCE_DIR "/tests/fuzz/corpus/png", ROTVIZ_TEST_DATA_DIR "/png"}) {
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      if (entry.path().extension() != ".png" &&
+          std::string(folder).find("corpus") == std::string::npos) {
+        continue;
+      }
+      Image first;
+      Image second;
+      const Status a = readPng(entry.path().string(), &first);
+      const Status b = readPng(entry.path().string(), &second);
+      EXPECT_EQ(a.ok(), b.ok()) << entry.path();
+      if (a.ok()) {
+        EXPECT_TRUE(first.rgba == second.rgba) << entry.path();
+      } else {
+        EXPECT_NE(a.error.find(entry.path().string()), std::string::npos) << a.error;
+      }
+      ++files;
+    }
+  }
+  EXPECT_GE(files, 25);
 }
 
 }  // namespace

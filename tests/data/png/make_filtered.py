@@ -40,3 +40,25 @@ write("filtered-grey.png", 0, 1)
 write("filtered-grey-alpha.png", 4, 2)
 write("filtered-rgb.png", 2, 3)
 write("filtered-rgba.png", 6, 4)
+
+# Security cases (issue 17): palette indices past the palette, plain and interlaced (2x1 and
+# 3x3, one red entry with alpha 128 from tRNS; every other index is out of range), and a
+# decompression bomb: an 8x8 RGBA header whose data inflates to 16 MiB.
+def write_raw(name, width, height, depth, colour, raw, interlace=0, extra=b""):
+    header = struct.pack(">IIBBBBB", width, height, depth, colour, 0, 0, interlace)
+    png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + extra
+    png += chunk(b"IDAT", zlib.compress(bytes(raw), 9)) + chunk(b"IEND", b"")
+    open(name, "wb").write(png)
+
+palette = chunk(b"PLTE", bytes([255, 0, 0])) + chunk(b"tRNS", bytes([128]))
+write_raw("palette-index-past-end.png", 2, 1, 8, 3, [0, 0, 7], extra=palette)
+# Adam7 on 3x3: pass 1 has pixel (0,0); pass 6 has (1,0); pass 7 has row 1 (three pixels);
+# passes 4 and 5 give (2,0) and (0,2),(2,2)... written here as each pass's rows of indices.
+passes = [[[0]], [], [], [[9]], [[0, 9]], [[9], [9]], [[0, 9, 0]]]
+raw = []
+for rows in passes:
+    for row in rows:
+        raw += [0] + row
+write_raw("palette-index-past-end-interlaced.png", 3, 3, 8, 3, raw, interlace=1, extra=palette)
+write_raw("bomb-rgba.png", 8, 8, 8, 6, bytes(16 << 20))
+write_raw("bomb-palette.png", 8, 8, 8, 3, bytes(16 << 20), extra=palette)
