@@ -285,6 +285,18 @@ Status writePng(const Image& image, const std::string& path, PngCompression comp
 }
 
 Status readPng(const std::string& path, Image* out, long long maxPixels) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) {
+    return Status{path + ": cannot open: " + errnoText()};
+  }
+  if (!S_ISREG(info.st_mode)) {
+    return Status{path + ": not a regular file" +
+                  (S_ISDIR(info.st_mode) ? std::string(" (a folder)") : std::string())};
+  }
+  if (info.st_size > kMaxPngFileBytes) {
+    return Status{path + ": " + std::to_string(info.st_size) +
+                  " bytes, more than the PNG file limit of " + std::to_string(kMaxPngFileBytes)};
+  }
   FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) {
     return Status{path + ": cannot open: " + errnoText()};

@@ -108,6 +108,10 @@ cases = [
  ("batch: out-dir is a file", ["batch","--out-dir","ok.png","a-folder"], "--out-dir: ok.png"),
  # diff and PNGs
  ("diff: missing file", ["diff","missing.png","ok.png"], "missing.png"),
+ # untrusted inputs (issue 17.5): devices are refused before they are read
+ ("diff: the zero device", ["diff","/dev/zero","ok.png"], "/dev/zero: not a regular file"),
+ ("diff: a device as mask", ["diff","ok.png","ok.png","--mask","/dev/null"], "--mask: /dev/null: not a regular file"),
+ ("diff: a PNG inflating past its header", ["diff","bomb.png","ok.png"], "inflates to more than"),
  ("diff: truncated PNG", ["diff","truncated.png","ok.png"], "truncated.png"),
  ("diff: wrong CRC", ["diff","bad-crc.png","ok.png"], "bad-crc.png"),
  ("diff: absurd dimensions", ["diff","huge-dimensions.png","ok.png"], "huge-dimensions.png"),

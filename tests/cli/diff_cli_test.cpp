@@ -1,6 +1,7 @@
 // `rotviz diff` as a script uses it: exit 0 equal, 1 different (size mismatch too), 2 error with
 // one line naming the file; the JSON report; folders with missing and extra files.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -80,6 +81,22 @@ TEST_F(DiffCli, TransparentDiffersFromWhiteUnlessBlendWhite) {
   }
   EXPECT_EQ(drawn, 1);
   EXPECT_EQ(mask.pixel(2, 1)[3], 255);
+}
+
+// Regression (issue 17.5): a FIFO blocked diff forever and a 3 GiB sparse file took a minute and
+// 4 GB. Both are refused at once, naming the file.
+TEST_F(DiffCli, FifoAndHugeFilesAreRefusedAtOnce) {
+  const std::string a = write("a.png", solid(4, 4, 9));
+  const fs::path fifo = folder_ / "pipe.png";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const fs::path sparse = folder_ / "sparse.png";
+  std::ofstream(sparse).close();
+  fs::resize_file(sparse, 3ull << 30);
+  for (const fs::path& bad : {fifo, sparse}) {
+    const auto run = diff({bad.string(), a});
+    EXPECT_EQ(run.exitCode, 2) << bad;
+    EXPECT_NE(run.err.find(bad.string()), std::string::npos) << run.err;
+  }
 }
 
 TEST_F(DiffCli, ExitCodesAndJson) {

@@ -65,8 +65,11 @@ Status writeFileAtomically(const std::string& path, const void* data, std::size_
 
 // Reads any PNG stb_image reads (8/16-bit, grey, grey+alpha, RGB, RGBA, palette) as RGBA8,
 // and its tEXt chunks into `text`.
-// Images whose header declares more than `maxPixels` pixels are refused before decoding.
+// Images whose header declares more than `maxPixels` pixels are refused before decoding. The
+// path must name a regular file (not a device, a FIFO or a folder) of at most kMaxPngFileBytes,
+// checked before it is opened, so that /dev/zero or a huge sparse file is refused at once.
 inline constexpr long long kDefaultMaxPixels = 16384LL * 16384LL;
+inline constexpr long long kMaxPngFileBytes = 1LL << 30;
 Status readPng(const std::string& path, Image* out, long long maxPixels = kDefaultMaxPixels);
 
 // The same from the bytes of a PNG file; `name` names it in messages.
