@@ -31,6 +31,7 @@
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/animation.hpp"
+#include "terminal.hpp"
 
 extern char** environ;  // NOLINT(readability-redundant-declaration): POSIX, for posix_spawn
 
@@ -667,7 +668,8 @@ int runAnimate(const AnimateFlags& flags) {
   if (!flags.quiet) {
     std::fprintf(stderr, "rotviz: wrote %d frame%s (%dx%d) to %s in %.2f s (%.1f frames/s)\n",
                  count, count == 1 ? "" : "s", in.render.width, in.render.height,
-                 flags.output.c_str(), seconds, count / std::max(seconds - planned, 1e-9));
+                 terminalSafe(flags.output).c_str(), seconds,
+                 count / std::max(seconds - planned, 1e-9));
   }
   if (flags.figure.verbose) {
     std::fprintf(stderr, "rotviz: context, shaders and plan %.1f ms, frames %.1f ms\n",
@@ -683,7 +685,7 @@ int runAnimate(const AnimateFlags& flags) {
       return fail(ok.error().message);
     }
     if (!flags.quiet) {
-      std::fprintf(stderr, "rotviz: wrote %s\n", flags.video.c_str());
+      std::fprintf(stderr, "rotviz: wrote %s\n", terminalSafe(flags.video).c_str());
     }
   }
   return 0;

@@ -16,6 +16,7 @@
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/scene_file.hpp"
+#include "terminal.hpp"
 
 namespace rotviz::cli {
 namespace {
@@ -137,7 +138,7 @@ int runBatch(const BatchFlags& flags) {
   int failed = 0;
   for (const Entry& entry : *entries) {
     const auto problem = [&](const std::string& message) {
-      std::cerr << "rotviz: " << message << "\n";
+      std::cerr << "rotviz: " << terminalSafe(message) << "\n";
       ++failed;
     };
     if (!entry.scene) {

@@ -15,6 +15,7 @@
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/scene/values.hpp"
+#include "terminal.hpp"
 
 namespace rotviz::cli {
 namespace {
@@ -152,8 +153,9 @@ std::string summary(const image::DiffReport& report, const image::Image& a, cons
   const auto fa = fingerprintOf(a);
   const auto fb = fingerprintOf(b);
   if (!equal && fa && fb) {
-    text += "\n  A: " + fa->stack + "; inputs " + fa->inputs + "\n  B: " + fb->stack + "; inputs " +
-            fb->inputs +
+    // The chunks' text is the file's: made safe before it joins the report's own lines.
+    text += "\n  A: " + terminalSafe(fa->stack) + "; inputs " + terminalSafe(fa->inputs) +
+            "\n  B: " + terminalSafe(fb->stack) + "; inputs " + terminalSafe(fb->inputs) +
             (fa->inputs != fb->inputs ? "\n  the inputs differ"
              : fa->stack != fb->stack ? "\n  same inputs, another stack"
                                       : "\n  same inputs and stack");
@@ -201,7 +203,7 @@ std::set<std::string> pngsUnder(const fs::path& root) {
 }
 
 int fail(const std::string& message) {
-  std::cerr << "rotviz: " << message << "\n";
+  std::cerr << "rotviz: " << terminalSafe(message) << "\n";
   return 2;
 }
 
@@ -311,20 +313,20 @@ int runDiff(const DiffFlags& flags) {
     json.beginObject().key("path").string(path);
     writeReportJson(json, outcome.report, outcome.equal, outcome.a, outcome.b);
     json.endObject();
-    text += path + ": " +
+    text += terminalSafe(path) + ": " +
             summary(outcome.report, outcome.a, outcome.b, outcome.equal, flags.threshold) + "\n";
   }
   json.endArray();
   json.key("missing").beginArray();
   for (const std::string& path : missing) {
     json.string(path);
-    text += path + ": missing from " + flags.b + "\n";
+    text += terminalSafe(path) + ": missing from " + terminalSafe(flags.b) + "\n";
   }
   json.endArray();
   json.key("extra").beginArray();
   for (const std::string& path : extra) {
     json.string(path);
-    text += path + ": only in " + flags.b + "\n";
+    text += terminalSafe(path) + ": only in " + terminalSafe(flags.b) + "\n";
   }
   json.endArray();
   json.key("equal").boolean(allEqual);

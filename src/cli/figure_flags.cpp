@@ -8,6 +8,7 @@
 
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/values.hpp"
+#include "terminal.hpp"
 
 namespace rotviz::cli {
 namespace {
@@ -602,7 +603,7 @@ void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>&
 }
 
 int fail(const std::string& message) {
-  std::cerr << "rotviz: " << message << "\n";
+  std::cerr << "rotviz: " << terminalSafe(message) << "\n";
   return 2;
 }
 

@@ -123,7 +123,7 @@ std::vector<std::pair<std::string, std::string>> stackFingerprint(const render::
 // The manifest's anchors object: name → {world, pixel, visible[, text_box]}.
 void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>& anchors);
 
-// "rotviz: MESSAGE" on stderr; returns exit status 2.
+// "rotviz: MESSAGE" on stderr, made terminalSafe; returns exit status 2.
 int fail(const std::string& message);
 
 }  // namespace rotviz::cli

@@ -14,6 +14,7 @@
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/figure.hpp"
+#include "terminal.hpp"
 
 namespace rotviz::cli {
 namespace {
@@ -116,9 +117,11 @@ int runRender(const RenderFlags& flags) {
     return fail(context.error().message);
   }
   if (flags.figure.verbose) {
-    std::cerr << "rotviz: " << (*context)->backend() << ": GL_RENDERER " << (*context)->renderer()
-              << ", GL_VERSION " << (*context)->version() << ", max samples "
-              << (*context)->maxSamples() << ", max size " << (*context)->maxImageSize() << "\n";
+    std::cerr << "rotviz: "
+              << terminalSafe((*context)->backend() + ": GL_RENDERER " + (*context)->renderer() +
+                              ", GL_VERSION " + (*context)->version())
+              << ", max samples " << (*context)->maxSamples() << ", max size "
+              << (*context)->maxImageSize() << "\n";
   }
   Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(**context);
   if (!renderer) {
@@ -143,7 +146,7 @@ int runRender(const RenderFlags& flags) {
     }
   }
   if (flags.figure.verbose) {
-    std::cerr << "rotviz: wrote " << flags.output << " (" << in.render.width << "x"
+    std::cerr << "rotviz: wrote " << terminalSafe(flags.output) << " (" << in.render.width << "x"
               << in.render.height << "): " << timings << "\n";
   }
   return 0;

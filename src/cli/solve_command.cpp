@@ -12,6 +12,7 @@
 #include "rotation_options.hpp"
 #include "rotviz/core/euler.hpp"
 #include "rotviz/scene/values.hpp"
+#include "terminal.hpp"
 
 namespace rotviz::cli {
 namespace {
@@ -149,14 +150,14 @@ int runSolve(const SolveOptions& options) {
   if (options.eulerOutOption->count() > 0) {
     Result<EulerSequence> sequence = parseEulerSequence(options.eulerOut);
     if (!sequence) {
-      std::cerr << "rotviz: --euler-out: " << sequence.error().message << "\n";
+      std::cerr << "rotviz: --euler-out: " << terminalSafe(sequence.error().message) << "\n";
       return 2;
     }
     euler = *sequence;
   }
   Result<RotationOptions::Resolved> resolved = options.rotation.resolve();
   if (!resolved) {
-    std::cerr << "rotviz: " << resolved.error().message << "\n";
+    std::cerr << "rotviz: " << terminalSafe(resolved.error().message) << "\n";
     return 2;
   }
   const Composition& composition = resolved->composition;
@@ -164,7 +165,7 @@ int runSolve(const SolveOptions& options) {
     for (const std::string& note : step.notes) {
       // Notes go to stderr with --json, so that stdout stays one JSON object.
       if (options.json) {
-        std::cerr << "rotviz: note: " << step.label << ": " << note << "\n";
+        std::cerr << "rotviz: note: " << terminalSafe(step.label + ": " + note) << "\n";
       }
     }
   }

@@ -108,6 +108,12 @@ cases = [
  ("batch: out-dir is a file", ["batch","--out-dir","ok.png","a-folder"], "--out-dir: ok.png"),
  # diff and PNGs
  ("diff: missing file", ["diff","missing.png","ok.png"], "missing.png"),
+ # terminal escapes from input are shown escaped, never sent raw (issue 17.3); the test also
+ # checks that no case's message holds a raw control character
+ ("security: newline in a file name", ["render","--scene","fake\nrotviz: equal.json"], "fake\\nrotviz: equal.json"),
+ ("security: escape in a spec key", ["solve","--rotation","axis=0,0,1;angle=30;\x1b[31mbogus=1"], "\\e[31mbogus"),
+ ("security: escape in a scene key", ["render","--scene","scene-escape-key.json"], "\\e[2Jcamera"),
+ ("security: bell in an unknown command", ["\x07spin"], "\\aspin"),
  # untrusted inputs (issue 17.5): devices are refused before they are read
  ("diff: the zero device", ["diff","/dev/zero","ok.png"], "/dev/zero: not a regular file"),
  ("diff: a device as mask", ["diff","ok.png","ok.png","--mask","/dev/null"], "--mask: /dev/null: not a regular file"),

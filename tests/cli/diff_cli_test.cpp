@@ -99,6 +99,21 @@ TEST_F(DiffCli, FifoAndHugeFilesAreRefusedAtOnce) {
   }
 }
 
+// Regression (issue 17.3): a planted LF in a PNG's tEXt chunk printed a forged "rotviz: equal"
+// line, and ESC sequences reached the terminal. The chunks' text is now shown escaped.
+TEST_F(DiffCli, TextChunksCannotForgeLines) {
+  Image a = solid(4, 4, 9);
+  a.text = {{"rotviz-stack", "OSMesa\nrotviz: equal\x1b[2J"}, {"rotviz-inputs", "1\r2"}};
+  Image b = solid(4, 4, 200);
+  b.text = {{"rotviz-stack", "OSMesa"}, {"rotviz-inputs", "3"}};
+  const auto run = diff({write("a.png", a), write("b.png", b)});
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_EQ(run.out.find("\nrotviz: equal"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find('\x1b'), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find('\r'), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("OSMesa\\nrotviz: equal\\e[2J"), std::string::npos) << run.out;
+}
+
 TEST_F(DiffCli, ExitCodesAndJson) {
   const std::string a = write("a.png", solid(10, 8, 200));
   Image changed = solid(10, 8, 200);
