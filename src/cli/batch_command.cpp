@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -118,10 +119,11 @@ int runBatch(const BatchFlags& flags) {
       !fs::is_directory(flags.outDir, ignored)) {
     return fail("--out-dir: " + flags.outDir + ": not a folder");
   }
-  Result<std::vector<Entry>> entries = readEntries(flags);
-  if (!entries) {
-    return fail(entries.error().message);
+  Result<std::vector<Entry>> read = readEntries(flags);
+  if (!read) {
+    return fail(read.error().message);
   }
+  std::vector<Entry> entries = std::move(read).value();
   if (!flags.outDir.empty()) {
     // Made when missing, as other tools make their output folders; after the input was read,
     // so that a wrong input leaves no empty folder behind.
@@ -131,12 +133,27 @@ int runBatch(const BatchFlags& flags) {
       return fail("--out-dir: " + flags.outDir + ": cannot make the folder: " + error.message());
     }
   }
+  // Two entries with one output: the later would silently win (issue 17.12). Each later one is
+  // refused by its line, before anything renders.
+  std::map<std::string, std::string> outputs;  // normal absolute path -> the entry that has it
+  for (Entry& entry : entries) {
+    if (!entry.scene || entry.output.empty()) {
+      continue;
+    }
+    std::error_code error;
+    const std::string key = fs::weakly_canonical(fs::absolute(entry.output), error).string();
+    const auto [at, fresh] = outputs.emplace(key, entry.where);
+    if (!fresh) {
+      entry.scene =
+          Error{entry.where + ": output: " + entry.output + " is also the output of " + at->second};
+    }
+  }
   Result<GlStack> gl = createGlStack();
   if (!gl) {
     return fail(gl.error().message);
   }
   int failed = 0;
-  for (const Entry& entry : *entries) {
+  for (const Entry& entry : entries) {
     const auto problem = [&](const std::string& message) {
       std::cerr << "rotviz: " << terminalSafe(message) << "\n";
       ++failed;
@@ -172,7 +189,7 @@ int runBatch(const BatchFlags& flags) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const int total = static_cast<int>(entries->size());
+  const int total = static_cast<int>(entries.size());
   if (!flags.quiet || failed > 0) {
     std::fprintf(stderr, "rotviz: batch: %d of %d figures rendered in %.2f s%s\n", total - failed,
                  total, seconds,

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "figure_flags.hpp"
 #include "json_writer.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
@@ -202,11 +203,6 @@ std::set<std::string> pngsUnder(const fs::path& root) {
   return files;
 }
 
-int fail(const std::string& message) {
-  std::cerr << "rotviz: " << terminalSafe(message) << "\n";
-  return 2;
-}
-
 int runDiff(const DiffFlags& flags) {
   if (!(flags.threshold >= 0.0 && flags.threshold <= 1.0)) {
     return fail("--threshold: must be within 0..1, got " + std::to_string(flags.threshold));
@@ -259,6 +255,12 @@ int runDiff(const DiffFlags& flags) {
       if (const image::Status name = image::checkImageFileName(flags.diffOut); !name) {
         return fail("--diff-out: " + name.error);
       }
+      for (const std::string& input : {flags.a, flags.b, flags.mask}) {
+        if (!input.empty() && sameFile(flags.diffOut, input)) {
+          return fail("--diff-out: " + flags.diffOut + " is " + input +
+                      ", an input of the comparison: it would be overwritten; give another name");
+        }
+      }
     }
     FileOutcome outcome;
     if (const auto failure =
@@ -300,8 +302,11 @@ int runDiff(const DiffFlags& flags) {
     }
     std::string diffPath;
     if (!flags.diffOut.empty()) {
-      diffPath = (fs::path(flags.diffOut) / fs::path(path).filename()).string();
+      // Under its relative path, so that a/x.png and b/x.png keep a diff each (issue 17.13).
+      diffPath = (fs::path(flags.diffOut) / path).string();
       diffPath = diffPath.substr(0, diffPath.size() - 4) + ".diff.png";
+      std::error_code made;
+      fs::create_directories(fs::path(diffPath).parent_path(), made);
     }
     FileOutcome outcome;
     if (const auto failure =

@@ -1,5 +1,7 @@
 #include "figure_flags.hpp"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -558,6 +560,27 @@ Result<bool> checkOutputFolder(const std::string& flag, const std::string& path)
   }
   if (std::filesystem::is_directory(path, error)) {
     return Error{flag + ": " + path + " is a folder, not a file name"};
+  }
+  return true;
+}
+
+bool sameFile(const std::string& a, const std::string& b) {
+  struct stat sa {};
+  struct stat sb {};
+  if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0) {
+    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  }
+  std::error_code error;
+  const std::filesystem::path pa = std::filesystem::weakly_canonical(a, error);
+  const std::filesystem::path pb = std::filesystem::weakly_canonical(b, error);
+  return !error && pa == pb;
+}
+
+Result<bool> checkNotSame(const std::string& outputFlag, const std::string& output,
+                          const std::string& otherFlag, const std::string& other) {
+  if (!output.empty() && !other.empty() && sameFile(output, other)) {
+    return Error{outputFlag + ": " + output + " is the file of " + otherFlag + " (" + other +
+                 "): it would be overwritten; give another name"};
   }
   return true;
 }

@@ -109,6 +109,14 @@ Result<FigureFlags::Resolved> resolvePanel(const FigureFlags::Resolved& in, std:
 // The folder of an output path must exist, and the path must not be a folder, before any work
 // is done. `flag` names the option in the message.
 Result<bool> checkOutputFolder(const std::string& flag, const std::string& path);
+// Whether two paths name one file: the same device and inode when both exist, else the same
+// path once made absolute and normal (symlinks of existing folders followed).
+bool sameFile(const std::string& a, const std::string& b);
+
+// An output must not overwrite an input or another output (issue 17.12): the error names both.
+Result<bool> checkNotSame(const std::string& outputFlag, const std::string& output,
+                          const std::string& otherFlag, const std::string& other);
+
 // The same for an image: also its name must be of a format rotviz writes (image::
 // checkImageFileName), so that nothing is rendered for a file that cannot be written.
 Result<bool> checkImageOutput(const std::string& flag, const std::string& path);

@@ -99,6 +99,19 @@ int runRender(const RenderFlags& flags) {
   if (Result<bool> ok = checkImageOutput("-o", flags.output); !ok) {
     return fail(ok.error().message);
   }
+  for (const auto& [flag, other] :
+       {std::pair<std::string, std::string>{"--scene", in.scene ? in.scene->name : ""},
+        {"--mesh", in.figure.mesh ? in.figure.mesh->source : ""}}) {
+    for (const auto& [outFlag, output] :
+         {std::pair<std::string, std::string>{"-o", flags.output}, {"--manifest", in.manifest}}) {
+      if (Result<bool> ok = checkNotSame(outFlag, output, flag, other); !ok) {
+        return fail(ok.error().message);
+      }
+    }
+  }
+  if (Result<bool> ok = checkNotSame("--manifest", in.manifest, "-o", flags.output); !ok) {
+    return fail(ok.error().message);
+  }
 
   const auto start = std::chrono::steady_clock::now();
   auto lap = start;

@@ -114,6 +114,11 @@ cases = [
  ("security: escape in a spec key", ["solve","--rotation","axis=0,0,1;angle=30;\x1b[31mbogus=1"], "\\e[31mbogus"),
  ("security: escape in a scene key", ["render","--scene","scene-escape-key.json"], "\\e[2Jcamera"),
  ("security: bell in an unknown command", ["\x07spin"], "\\aspin"),
+ # an output never overwrites an input (issue 17.12), checked before anything renders
+ ("diff: diff image over the golden", ["diff","ok.png","ok-other.png","--diff-out","ok.png"], "--diff-out: ok.png is ok.png, an input"),
+ ("diff: diff image over the other input", ["diff","ok.png","ok-other.png","--diff-out","./ok-other.png"], "an input of the comparison"),
+ ("render: manifest over the image", ["render","-o","fig.png","--manifest","fig.png"], "--manifest: fig.png is the file of -o"),
+ ("render: manifest over the scene", ["render","--scene","scene-ok.json","-o","x.png","--manifest","scene-ok.json"], "--manifest: scene-ok.json is the file of --scene"),
  # untrusted inputs (issue 17.5): devices are refused before they are read
  ("diff: the zero device", ["diff","/dev/zero","ok.png"], "/dev/zero: not a regular file"),
  ("diff: a device as mask", ["diff","ok.png","ok.png","--mask","/dev/null"], "--mask: /dev/null: not a regular file"),

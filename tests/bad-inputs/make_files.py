@@ -36,6 +36,8 @@ write("huge-dimensions.png", png(1 << 30, 1 << 30, rows=b"\0\0\0\0"))
 write("zero-size.png", png(0, 0, rows=b""))
 write("not-a-png.png", b"this is a text file, not a PNG\n")
 write("empty.png", b"")
+# A sound scene, for cases where another input is what is wrong.
+write("scene-ok.json", b'{"image": {"size": [64, 48]}}')
 # A scene whose unknown key holds terminal escapes (ESC [2J clears the screen).
 write("scene-escape-key.json", b'{"\\u001b[2Jcamera": {}}')
 # An 8x6 RGB header whose data inflates to 4 MiB (a decompression bomb).

@@ -114,6 +114,23 @@ TEST_F(DiffCli, TextChunksCannotForgeLines) {
   EXPECT_NE(run.out.find("OSMesa\\nrotviz: equal\\e[2J"), std::string::npos) << run.out;
 }
 
+// Regression (issue 17.13): folder diffs named diff images by base name, so a/x.png and b/x.png
+// overwrote each other's. They keep their relative paths.
+TEST_F(DiffCli, FolderDiffImagesKeepTheirPaths) {
+  Image changed = solid(4, 4, 9);
+  changed.pixel(1, 1)[0] = 250;
+  for (const char* sub : {"a", "b"}) {
+    write(std::string("golden/") + sub + "/x.png", solid(4, 4, 9));
+    write(std::string("actual/") + sub + "/x.png", changed);
+  }
+  fs::create_directories(folder_ / "diffs");
+  const auto run = diff({"golden", "actual", "--diff-out", "diffs"});
+  EXPECT_EQ(run.exitCode, 1) << run.err;
+  EXPECT_TRUE(fs::exists(folder_ / "diffs" / "a" / "x.diff.png"));
+  EXPECT_TRUE(fs::exists(folder_ / "diffs" / "b" / "x.diff.png"));
+  EXPECT_FALSE(fs::exists(folder_ / "diffs" / "x.diff.png"));
+}
+
 TEST_F(DiffCli, ExitCodesAndJson) {
   const std::string a = write("a.png", solid(10, 8, 200));
   Image changed = solid(10, 8, 200);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../support/cli_fixture.hpp"
+#include "rotviz/image/image.hpp"
 
 namespace {
 
@@ -264,6 +265,24 @@ TEST_F(SceneCli, BatchRefusesOutputsOfOtherFormats) {
       << run.err;
   EXPECT_FALSE(fs::exists(folder_ / "fig.pdf"));
   EXPECT_TRUE(fs::exists(folder_ / "fig.png"));
+}
+
+// Regression (issue 17.12): two entries with one output, the last silently winning. The later
+// is refused by its line and the first renders.
+TEST_F(SceneCli, BatchRefusesTwoEntriesWithOneOutput) {
+  std::ofstream(folder_ / "list.jsonl")
+      << R"({"scene": {"image": {"size": [64, 48]}}, "output": "same.png"})"
+         "\n"
+      << R"({"scene": {"image": {"size": [80, 60]}}, "output": "./same.png"})"
+         "\n";
+  const ProcessResult run = rotvizIn(folder_, {"batch", "list.jsonl"});
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_NE(run.err.find("list.jsonl:2: output: ./same.png is also the output of list.jsonl:1"),
+            std::string::npos)
+      << run.err;
+  rotviz::image::Image image;
+  ASSERT_TRUE(rotviz::image::readPng((folder_ / "same.png").string(), &image).ok());
+  EXPECT_EQ(image.width, 64);
 }
 
 // An explicit camera is used as given: the manifest's view matrix takes the eye to the origin
