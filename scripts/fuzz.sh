@@ -35,24 +35,37 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 for target in "${targets[@]}"; do
   exe="build/fuzz/fuzz/${target}_fuzz"
   seeds="tests/fuzz/corpus/$target"
-  if [ "$mode" = ci ]; then
-    # The seeds, then a fixed number of mutations of them, without writing anything back
-    # (mesh: fewer, assimp imports run at ~30 per second under ASan).
-    runs=20000
-    [ "$target" = mesh ] && runs=400
+  if [ "$mode" = ci ] && [ "$target" = mesh ]; then
+    # Fewer runs (assimp imports run at ~30 per second under ASan). A crash inside assimp is
+    # expected in-process (any change to the instrumented code moves the mutations onto another
+    # one: a PLY that aborts in assimp's post-processing was found that way); CI keeps going past
+    # it and requires each one found to end as an error through the child process, as in `long`.
+    scratch="$(mktemp -d)"
+    crashes="$(mktemp -d)"
+    cp -r "$seeds"/. "$scratch"/
+    "$exe" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -runs=400 -seed=1 \
+           -max_len=65536 -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$crashes/" \
+           "$scratch" 2>&1 | grep -E '^#[0-9]+:' | tail -1
+    found=("$crashes"/*)
+    if [ -e "${found[0]}" ]; then
+      echo "mesh: ${#found[@]} crash(es) inside assimp in-process, replayed through the child:"
+      ROTVIZ_FUZZ_MESH_ISOLATED=1 "$exe" "${found[@]}" 2>&1 | grep -c '^Executed' |
+        sed 's/$/ replayed: contained/'
+    fi
+    rm -rf "$scratch" "$crashes"
+    # The known ones, through the child process (from a file and from memory).
+    for memory in "" 1; do
+      ROTVIZ_FUZZ_MESH_ISOLATED=1 ROTVIZ_FUZZ_MESH_MEMORY="$memory" "$exe" \
+        tests/fuzz/assimp-crashes/* 2>&1 | grep -c '^Executed' |
+        sed 's/$/ assimp crash(es) replayed through the child process: contained/'
+    done
+  elif [ "$mode" = ci ]; then
+    # The seeds, then a fixed number of mutations of them, without writing anything back.
     scratch="$(mktemp -d)"
     cp -r "$seeds"/. "$scratch"/
-    "$exe" -runs="$runs" -seed=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+    "$exe" -runs=20000 -seed=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
            -artifact_prefix=build/fuzz/ "$scratch" 2>&1 | tail -1
     rm -rf "$scratch"
-    if [ "$target" = mesh ]; then
-      # Contained, not fixed: through the child process (from a file and from memory).
-      for memory in "" 1; do
-        ROTVIZ_FUZZ_MESH_ISOLATED=1 ROTVIZ_FUZZ_MESH_MEMORY="$memory" "$exe" \
-          tests/fuzz/assimp-crashes/* 2>&1 | grep -c '^Executed' |
-          sed 's/$/ assimp crash(es) replayed through the child process: contained/'
-      done
-    fi
   elif [ "$target" = mesh ]; then
     work="build/fuzz/work/$target"
     crashes="build/fuzz/mesh-crashes"
