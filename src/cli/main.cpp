@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -101,6 +103,17 @@ std::string unexpectedArguments(const CLI::App& command, const std::vector<std::
          "\" (each option takes one value: quote a value with spaces or ';')";
 }
 
+// What a command printed on stdout (solve, --print-scene, diff's report) must have reached it:
+// a full disk or a closed stdout is an error (exit 2), not a silent success (issue 17.11).
+int finishOutput(int code) {
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
+    std::cerr << "rotviz: cannot write to standard output: " << std::strerror(errno) << "\n";
+    return 2;
+  }
+  return code;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"rotviz: pictures of 3D rotations (see README.md)", "rotviz"};
   app.require_subcommand(1);
@@ -153,7 +166,7 @@ int run(int argc, char** argv) {
   for (const auto& command : commands) {
     const int code = command();
     if (code >= 0) {
-      return code;
+      return finishOutput(code);
     }
   }
   return 2;

@@ -122,6 +122,18 @@ TEST(SolveCli, AxisSurvivesItsPrintedMatrix) {
             -1);
 }
 
+// Regression (issue 17.11): output that does not reach stdout (a full device, a closed stdout)
+// was a silent exit 0.
+TEST(SolveCli, UnwritableStdoutIsAnError) {
+  for (const char* redirect : {">/dev/full", ">&-"}) {
+    const ProcessResult run = rotviz::test::runIn(
+        std::filesystem::current_path(), "sh",
+        {"-c", std::string("exec \"$0\" solve --json ") + redirect, ROTVIZ_EXE});
+    EXPECT_EQ(run.exitCode, 2) << redirect;
+    EXPECT_NE(run.err.find("cannot write to standard output"), std::string::npos) << run.err;
+  }
+}
+
 TEST(SolveCli, JsonContract) {
   const ProcessResult run = rotviz({"solve", "--json"});
   ASSERT_EQ(run.exitCode, 0) << run.err;
