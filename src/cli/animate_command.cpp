@@ -583,7 +583,7 @@ int runAnimate(const AnimateFlags& flags) {
     FramePart& part = layout.parts[i];
     Result<render::SequencePlan> plan = renderer.plan(
         total, [&](int k) { return figureAt(part, k); }, [&](int k) { return cameraAt(part, k); },
-        part.in.render);
+        part.in.render, selection->frames);
     if (!plan) {
       return fail(layout.grid ? "--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
                                     "]: " + plan.error().message

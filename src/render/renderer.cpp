@@ -8,12 +8,16 @@
 #include <cstring>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <set>
+#include <stdexcept>
 #include <tuple>
+#include <unordered_set>
 #include <vector>
 
 #include "geometry.hpp"
 #include "gl_objects.hpp"
+#include "rotviz/scene/values.hpp"
 #include "rotviz_render_embedded.hpp"
 #include "shader.hpp"
 #include "text.hpp"
@@ -468,6 +472,13 @@ PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
                      box};
 }
 
+// clipFromWorld = projection · view, made once for many points (the same arithmetic as
+// projection * view * p, which Eigen evaluates as (projection · view) · p).
+Eigen::Vector3d projectNdc(const Eigen::Matrix4d& clipFromWorld, const Eigen::Vector3d& p) {
+  const Eigen::Vector4d clip = clipFromWorld * p.homogeneous();
+  return clip.head<3>() / clip.w();
+}
+
 Eigen::Vector3d projectNdc(const Framing& f, const Eigen::Vector3d& p, double* w = nullptr) {
   const Eigen::Vector4d clip = f.projection * f.view * p.homogeneous();
   if (w != nullptr) {
@@ -603,14 +614,15 @@ CameraFit fitCamera(const Scene3d& scene, const RenderOptions& options, const Ca
   Framing framing = framingFor(fit, scene, options, camera);
   for (int iteration = 0; iteration < 40; ++iteration) {
     Eigen::AlignedBox2d ndc;
+    const Eigen::Matrix4d clipFromWorld = framing.projection * framing.view;
     for (const Eigen::Vector3d& p : scene.points) {
-      ndc.extend(projectNdc(framing, p).head<2>());
+      ndc.extend(projectNdc(clipFromWorld, p).head<2>());
     }
     // Labels unclamped, so that the framing makes room for them.
     for (const LabelExtent& label : scene.labels) {
       const Eigen::Vector4d box =
-          labelBox(*label.layout, toPixel(projectNdc(framing, label.anchor), width, height),
-                   toPixel(projectNdc(framing, label.awayFrom), width, height), fontPx);
+          labelBox(*label.layout, toPixel(projectNdc(clipFromWorld, label.anchor), width, height),
+                   toPixel(projectNdc(clipFromWorld, label.awayFrom), width, height), fontPx);
       for (const double x : {box[0], box[0] + box[2]}) {
         for (const double y : {box[1], box[1] + box[3]}) {
           ndc.extend(Eigen::Vector2d(2.0 * x / width - 1.0, 1.0 - 2.0 * y / height));
@@ -863,12 +875,73 @@ Framing explicitFraming(const Scene3d& scene, const RenderOptions& options, cons
 }  // namespace
 
 const Framing& SequencePlan::framing(int index) const {
-  return framings.size() == 1 ? framings.front() : framings.at(static_cast<std::size_t>(index));
+  if (frames.empty()) {
+    return framings.front();
+  }
+  const auto at = std::lower_bound(frames.begin(), frames.end(), index);
+  if (at == frames.end() || *at != index) {
+    throw std::out_of_range("frame " + std::to_string(index) + " was not planned");
+  }
+  return framings[static_cast<std::size_t>(at - frames.begin())];
 }
+
+std::vector<int> framingSamples(int frameCount) {
+  if (frameCount <= kFramingSamples) {
+    std::vector<int> all(static_cast<std::size_t>(std::max(frameCount, 0)));
+    std::iota(all.begin(), all.end(), 0);
+    return all;
+  }
+  std::vector<int> samples;
+  samples.reserve(kFramingSamples);
+  for (int j = 0; j < kFramingSamples; ++j) {
+    samples.push_back(
+        static_cast<int>(static_cast<long long>(j) * (frameCount - 1) / (kFramingSamples - 1)));
+  }
+  return samples;
+}
+
+namespace {
+
+// Points kept once each, in the order first seen, in time linear in what is added.
+class PointSet {
+ public:
+  void add(const std::vector<Eigen::Vector3d>& points) {
+    for (const Eigen::Vector3d& p : points) {
+      if (seen_.insert(Key{p.x(), p.y(), p.z()}).second) {
+        points_.push_back(p);
+      }
+    }
+  }
+  std::vector<Eigen::Vector3d> take() { return std::move(points_); }
+
+ private:
+  struct Key {
+    double x, y, z;
+    bool operator==(const Key&) const = default;
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const noexcept {
+      std::size_t h = 0xcbf29ce484222325ULL;
+      for (const double v : {k.x, k.y, k.z}) {
+        h = (h ^ std::hash<double>{}(v)) * 0x100000001b3ULL;
+      }
+      return h;
+    }
+  };
+  std::unordered_set<Key, Hash> seen_;
+  std::vector<Eigen::Vector3d> points_;
+};
+
+Error labelTooLong(const std::string& name, const std::string& text) {
+  return Error{"the label " + name + " is " + std::to_string(characterCount(text)) +
+               " characters long, more than the limit of " + std::to_string(kMaxLabelLength)};
+}
+
+}  // namespace
 
 Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(int)>& figureAt,
                                     const std::function<Camera(int)>& cameraAt,
-                                    const RenderOptions& options) {
+                                    const RenderOptions& options, std::vector<int> drawn) {
   State& s = *state_;
   const int maxSize = s.context.maxImageSize();
   if (options.width < 1 || options.height < 1 || options.width > maxSize ||
@@ -889,6 +962,16 @@ Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(i
   if (frameCount < 1) {
     return Error{"a sequence needs at least one frame"};
   }
+  if (drawn.empty()) {
+    drawn.resize(static_cast<std::size_t>(frameCount));
+    std::iota(drawn.begin(), drawn.end(), 0);
+  }
+  std::sort(drawn.begin(), drawn.end());
+  drawn.erase(std::unique(drawn.begin(), drawn.end()), drawn.end());
+  if (drawn.front() < 0 || drawn.back() >= frameCount) {
+    return Error{"frame " + std::to_string(drawn.front() < 0 ? drawn.front() : drawn.back()) +
+                 " is outside the sequence of " + std::to_string(frameCount) + " frames"};
+  }
   SequencePlan plan;
   plan.options = options;
   const int width = options.width;
@@ -903,8 +986,11 @@ Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(i
     ++plan.supersample;
   }
 
-  // Every frame's points and labels, each once: what stays is the same in every frame.
-  std::vector<Eigen::Vector3d> points;
+  // The framing sees the points and labels of the sample frames (every frame of a sequence of
+  // up to kFramingSamples), each once; the atlas has the texts of every frame.
+  const std::vector<int> samples = framingSamples(frameCount);
+  PointSet points;
+  std::vector<Eigen::Vector3d> framePoints;
   std::set<std::string> texts;
   struct LabelKey {
     std::string text;
@@ -914,25 +1000,26 @@ Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(i
     }
   };
   std::set<LabelKey> labels;
+  std::size_t nextSample = 0;
   for (int k = 0; k < frameCount; ++k) {
     const Figure figure = figureAt(k);
-    collectPoints(figure, points);
+    const bool sampled = nextSample < samples.size() && samples[nextSample] == k;
+    nextSample += sampled ? 1 : 0;
     for (const Label& l : figure.labels) {
-      if (l.text.size() > kMaxLabelLength) {
-        return Error{"the label " + l.name + " is " + std::to_string(l.text.size()) +
-                     " characters long, more than the limit of " + std::to_string(kMaxLabelLength)};
+      if (characterCount(l.text) > kMaxLabelLength) {
+        return labelTooLong(l.name, l.text);
       }
       texts.insert(l.text);
-      labels.insert(LabelKey{l.text,
-                             {l.anchor.x(), l.anchor.y(), l.anchor.z(), l.awayFrom.x(),
-                              l.awayFrom.y(), l.awayFrom.z()}});
+      if (sampled) {
+        labels.insert(LabelKey{l.text,
+                               {l.anchor.x(), l.anchor.y(), l.anchor.z(), l.awayFrom.x(),
+                                l.awayFrom.y(), l.awayFrom.z()}});
+      }
     }
-    if (points.size() > 4096) {
-      const auto less = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-        return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
-      };
-      std::sort(points.begin(), points.end(), less);
-      points.erase(std::unique(points.begin(), points.end()), points.end());
+    if (sampled) {
+      framePoints.clear();
+      collectPoints(figure, framePoints);
+      points.add(framePoints);
     }
   }
   // One atlas for the labels of all frames.
@@ -944,8 +1031,10 @@ Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(i
   }
   plan.atlas = std::make_shared<const TextAtlas>(std::move(atlas).value());
   std::map<std::string, LaidOutLabel> layouts;
-  for (const std::string& text : texts) {
-    layouts.emplace(text, layoutInPixels(*plan.atlas, text, plan.supersample));
+  for (const LabelKey& key : labels) {
+    if (!layouts.contains(key.text)) {
+      layouts.emplace(key.text, layoutInPixels(*plan.atlas, key.text, plan.supersample));
+    }
   }
   std::vector<LabelExtent> extents;
   extents.reserve(labels.size());
@@ -954,10 +1043,10 @@ Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(i
                                   Eigen::Vector3d(key.where[3], key.where[4], key.where[5]),
                                   &layouts.at(key.text)});
   }
-  const Scene3d scene = sceneBounds(std::move(points), std::move(extents));
+  const Scene3d scene = sceneBounds(points.take(), std::move(extents));
 
-  // One camera fit for a fixed camera; for a moving one (an orbit) a fit per frame, all at the
-  // largest distance, so that the figure keeps its size.
+  // One camera fit for a fixed camera; for a moving one (an orbit) a fit per sample frame, all
+  // at the largest distance, so that the figure keeps its size.
   const double fontPx = labelPixels(options);
   const Camera first = cameraAt(0);
   bool fixed = true;
@@ -970,22 +1059,34 @@ Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(i
                   : framingFor(fitCamera(scene, options, first, fontPx), scene, options, first));
     return plan;
   }
+  plan.frames = drawn;
+  plan.framings.reserve(drawn.size());
   if (first.eye) {
-    for (int k = 0; k < frameCount; ++k) {
+    for (const int k : drawn) {
       plan.framings.push_back(explicitFraming(scene, options, cameraAt(k)));
     }
     return plan;
   }
   std::vector<CameraFit> fits;
+  fits.reserve(samples.size());
   double distance = 0.0;
   double halfHeight = 0.0;
-  for (int k = 0; k < frameCount; ++k) {
+  for (const int k : samples) {
     fits.push_back(fitCamera(scene, options, cameraAt(k), fontPx));
     distance = std::max(distance, fits.back().distance);
     halfHeight = std::max(halfHeight, fits.back().halfHeight);
   }
-  for (int k = 0; k < frameCount; ++k) {
-    CameraFit fit = fits[static_cast<std::size_t>(k)];
+  for (const int k : drawn) {
+    // A sample frame's own fit; between two sample frames the target moves on a straight line.
+    const std::size_t after = static_cast<std::size_t>(
+        std::lower_bound(samples.begin(), samples.end(), k) - samples.begin());
+    CameraFit fit = fits[after];
+    if (samples[after] != k) {
+      const CameraFit& before = fits[after - 1];
+      const double w = static_cast<double>(k - samples[after - 1]) /
+                       static_cast<double>(samples[after] - samples[after - 1]);
+      fit.target = (1.0 - w) * before.target + w * fit.target;
+    }
     fit.distance = distance;
     fit.halfHeight = halfHeight;
     plan.framings.push_back(framingFor(fit, scene, options, cameraAt(k)));
@@ -1002,8 +1103,8 @@ Result<image::Image> Renderer::renderText(const std::string& text, int width, in
     return Error{"text image size " + std::to_string(width) + "x" + std::to_string(height) +
                  " is out of range"};
   }
-  if (text.size() > kMaxLabelLength) {
-    return Error{"the title is " + std::to_string(text.size()) +
+  if (characterCount(text) > kMaxLabelLength) {
+    return Error{"the title is " + std::to_string(characterCount(text)) +
                  " characters long, more than the limit of " + std::to_string(kMaxLabelLength)};
   }
   Result<TextAtlas> atlas = TextAtlas::build({text}, static_cast<float>(fontPx));

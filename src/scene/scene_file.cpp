@@ -372,8 +372,9 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
       if (!t) {
         return t.error();
       }
-      if (t->size() > 200) {
-        return r.error(field, "longer than the limit of 200 characters");
+      if (characterCount(*t) > kMaxLabelLength) {
+        return r.error(
+            field, "longer than the limit of " + std::to_string(kMaxLabelLength) + " characters");
       }
       object.label = *t;
     } else if (key == "transform") {
@@ -491,8 +492,9 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
     if (!t) {
       return t.error();
     }
-    if (t->size() > 200) {
-      return r.error(Reader::child(top, "title"), "longer than the limit of 200 characters");
+    if (characterCount(*t) > kMaxLabelLength) {
+      return r.error(Reader::child(top, "title"),
+                     "longer than the limit of " + std::to_string(kMaxLabelLength) + " characters");
     }
     scene.title = *t;
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "gl_environment.hpp"
 #include "rotviz/render/renderer.hpp"
@@ -404,6 +405,85 @@ TEST_F(RenderTest, RejectsOverlongLabels) {
       << rendered.error().message;
   figure.labels.front().text.resize(kMaxLabelLength);
   EXPECT_TRUE(renderer_->render(figure, small()).ok());
+  // Characters, not bytes: 200 × é (400 bytes) is within the limit, 201 is not.
+  std::string accents;
+  for (std::size_t i = 0; i < kMaxLabelLength; ++i) {
+    accents += "\u00e9";
+  }
+  figure.labels.front().text = accents;
+  EXPECT_TRUE(renderer_->render(figure, small()).ok());
+  figure.labels.front().text += "\u00e9";
+  const Result<RenderedImage> accented = renderer_->render(figure, small());
+  ASSERT_FALSE(accented.ok());
+  EXPECT_NE(accented.error().message.find("is 201 characters long"), std::string::npos)
+      << accented.error().message;
+}
+
+// Planning a long sequence: the framing sees at most kFramingSamples frames spread evenly (the
+// first and the last among them), a frame's framing does not depend on which frames a run
+// draws, and every point of every frame stays inside the image although only samples were seen.
+TEST_F(RenderTest, LongSequencesAreFramedFromEvenlySpreadSamples) {
+  EXPECT_EQ(framingSamples(7), (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(framingSamples(kFramingSamples).size(), static_cast<std::size_t>(kFramingSamples));
+  const std::vector<int> samples = framingSamples(100000);
+  ASSERT_EQ(samples.size(), static_cast<std::size_t>(kFramingSamples));
+  EXPECT_EQ(samples.front(), 0);
+  EXPECT_EQ(samples.back(), 99999);
+  for (std::size_t j = 1; j < samples.size(); ++j) {
+    EXPECT_GT(samples[j], samples[j - 1]);
+    EXPECT_LE(samples[j] - samples[j - 1], 99999 / (kFramingSamples - 1) + 1);
+  }
+
+  const int frames = 5 * kFramingSamples + 3;
+  const Composition rotation = rotationOf({"axis=0,0,1;angle=170", "axis=1,0,0;angle=120"});
+  const auto figureAt = [&](int k) {
+    return buildAnimationFrame(rotation, FigureOptions{}, k / (frames - 1.0));
+  };
+  RenderOptions options;
+  options.width = 320;
+  options.height = 240;
+  const auto orbit = [&](int k) {
+    Camera camera = options.camera;
+    camera.azimuthDeg += 360.0 * k / frames;
+    return camera;
+  };
+  Result<SequencePlan> all = renderer_->plan(frames, figureAt, orbit, options);
+  Result<SequencePlan> shard = renderer_->plan(frames, figureAt, orbit, options, {frames - 1, 7});
+  ASSERT_TRUE(all.ok() && shard.ok());
+  for (const int k : {7, frames - 1}) {
+    EXPECT_EQ(all->framing(k).view, shard->framing(k).view) << "frame " << k;
+    EXPECT_EQ(all->framing(k).projection, shard->framing(k).projection) << "frame " << k;
+  }
+  EXPECT_THROW((void)shard->framing(8), std::out_of_range);
+
+  for (const bool moving : {false, true}) {
+    Result<SequencePlan> plan =
+        moving ? std::move(all)
+               : renderer_->plan(
+                     frames, figureAt, [&](int) { return options.camera; }, options);
+    ASSERT_TRUE(plan.ok());
+    double extreme = 0.0;
+    for (int k = 0; k < frames; ++k) {
+      const Framing& f = plan->framing(k);
+      const Figure figure = figureAt(k);
+      std::vector<Eigen::Vector3d> points;
+      for (const Arrow& a : figure.arrows) {
+        points.push_back(a.to);
+      }
+      for (const Arc& arc : figure.arcs) {
+        for (int i = 0; i <= 64; ++i) {
+          points.emplace_back(arc.center + Eigen::AngleAxisd(arc.angleRad * i / 64.0, arc.axis) *
+                                               (arc.start - arc.center));
+        }
+      }
+      for (const Eigen::Vector3d& p : points) {
+        const Eigen::Vector4d clip = f.projection * f.view * p.homogeneous();
+        extreme = std::max({extreme, std::abs(clip.x() / clip.w()), std::abs(clip.y() / clip.w())});
+      }
+    }
+    // Inside the image and inside its margin (points fill at most 1 − margin of the half size).
+    EXPECT_LT(extreme, 1.0 - 0.5 * options.margin) << (moving ? "orbit" : "fixed camera");
+  }
 }
 
 TEST_F(RenderTest, RejectsBadSizes) {

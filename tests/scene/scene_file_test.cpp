@@ -182,6 +182,14 @@ TEST(SceneFile, Limits) {
   EXPECT_NE(size.find("more than the scene file limit of " + std::to_string(kMaxSceneFileBytes)),
             std::string::npos)
       << size;
+  // Titles count characters, not bytes: 200 × é (400 bytes) is within the limit.
+  std::string accents;
+  for (std::size_t i = 0; i < kMaxLabelLength; ++i) {
+    accents += "\u00e9";
+  }
+  EXPECT_TRUE(parse("{\"title\": \"" + accents + "\"}").ok());
+  const std::string title = errorOf("{\"title\": \"" + accents + "e\"}");
+  EXPECT_NE(title.find("longer than the limit of 200 characters"), std::string::npos) << title;
 }
 
 TEST(SceneFile, KeysListEveryLevel) {

@@ -26,7 +26,6 @@ namespace rotviz::render {
 // Limits checked before any buffer is allocated.
 inline constexpr long long kMaxImagePixels = 64LL << 20;  // 64 Mpixel (8192×8192)
 inline constexpr int kMaxSamples = 64;
-inline constexpr std::size_t kMaxLabelLength = 200;  // characters of a label's markup
 
 struct Camera {
   // The default view shows Tseng's example best: v_i and v_f nearly full length, the slanted
@@ -85,13 +84,22 @@ class TextAtlas;
 // frames were drawn before it (shards of a sequence put together equal one full run).
 struct SequencePlan {
   RenderOptions options;
-  std::vector<Framing> framings;  // one for all frames (a fixed camera) or one per frame
+  std::vector<Framing> framings;  // one for all frames (a fixed camera) or one per planned frame
+  std::vector<int> frames;        // the planned frames, ascending (empty: a fixed camera)
   int msaa = 1;                   // samples per pixel of the multisampled buffer
   int supersample = 1;            // on top of MSAA, per side
   std::shared_ptr<const TextAtlas> atlas;
 
+  // Throws std::out_of_range for a frame that was not planned.
   [[nodiscard]] const Framing& framing(int index) const;
 };
+
+// A sequence's framing is fitted to the figures of at most this many frames spread evenly over
+// it (all of them in a shorter one): between two of them anything moves by at most 1/1023 of
+// its motion, far inside the margin, and planning costs the same for a shard as for a full run.
+inline constexpr int kFramingSamples = 1024;
+// The frames whose figures the framing of a `frameCount`-frame sequence sees, ascending.
+std::vector<int> framingSamples(int frameCount);
 
 class Renderer {
  public:
@@ -110,10 +118,13 @@ class Renderer {
   Result<RenderedImage> render(const Figure& figure, const RenderOptions& options);
 
   // A sequence of `frameCount` frames: figureAt(k) is frame k's figure, cameraAt(k) its camera
-  // direction (an orbit turns it; the framing fits all frames' figures from every direction).
+  // direction (an orbit turns it; the framing fits the figures of framingSamples() from every
+  // direction). `drawn` lists the frames renderFrame will be asked for (empty: all); a frame's
+  // framing depends only on its index and the inputs, not on which frames are drawn. Time and
+  // memory are linear in frameCount (the atlas needs every frame's label texts).
   Result<SequencePlan> plan(int frameCount, const std::function<Figure(int)>& figureAt,
                             const std::function<Camera(int)>& cameraAt,
-                            const RenderOptions& options);
+                            const RenderOptions& options, std::vector<int> drawn = {});
   // Draws frame `index` of a plan (its figure is figureAt(index)) into `out`, reusing out's
   // pixel buffer when it has the size. What is not marked `moves` is drawn once for all the
   // frames that share a camera.

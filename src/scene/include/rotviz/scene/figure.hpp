@@ -77,6 +77,9 @@ struct Point {
   bool moves = false;
 };
 
+// The most characters (UTF-8 code points) of a label's or a title's markup.
+inline constexpr std::size_t kMaxLabelLength = 200;
+
 // A text label by a 3D anchor. The text uses a small markup: `v_i` or `v_{ab}` subscripts,
 // `x^2` superscripts, `\theta`, `\sigma`, `\lambda`, `\pi` and `\deg` (°); single Latin letters
 // and Greek ones are set in italic, as mathematical variables.

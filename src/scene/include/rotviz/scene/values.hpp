@@ -34,6 +34,9 @@ Result<double> parseAngleRad(std::string_view text);
 // suggestions; empty when none is that near.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
 
+// The number of characters (UTF-8 code points; continuation bytes are not counted) of `text`.
+std::size_t characterCount(std::string_view text);
+
 // The text in double quotes, for messages.
 std::string quoted(std::string_view text);
 
