@@ -648,6 +648,41 @@ CameraFit fitCamera(const Scene3d& scene, const RenderOptions& options, const Ca
   return fit;
 }
 
+// Square cells over a width×height image; what lies outside it falls into the border cells.
+class CellGrid {
+ public:
+  CellGrid(int width, int height, double cell)
+      : cell_(cell),
+        columns_(std::max(1, static_cast<int>(std::ceil(width / cell)))),
+        rows_(std::max(1, static_cast<int>(std::ceil(height / cell)))) {}
+
+  [[nodiscard]] std::size_t cells() const { return static_cast<std::size_t>(columns_) * rows_; }
+  // The cell of a finite point.
+  [[nodiscard]] std::size_t cellOf(double x, double y) const {
+    return static_cast<std::size_t>(row(y)) * columns_ + column(x);
+  }
+  // Calls visit(cell) once for each cell that [x0, x1] × [y0, y1] (finite) touches.
+  template <typename Visit>
+  void forCells(double x0, double y0, double x1, double y1, Visit&& visit) const {
+    for (int r = row(y0); r <= row(y1); ++r) {
+      for (int c = column(x0); c <= column(x1); ++c) {
+        visit(static_cast<std::size_t>(r) * columns_ + c);
+      }
+    }
+  }
+
+ private:
+  [[nodiscard]] int column(double x) const {
+    return static_cast<int>(std::clamp(std::floor(x / cell_), 0.0, columns_ - 1.0));
+  }
+  [[nodiscard]] int row(double y) const {
+    return static_cast<int>(std::clamp(std::floor(y / cell_), 0.0, rows_ - 1.0));
+  }
+  double cell_;
+  int columns_;
+  int rows_;
+};
+
 // Labels in order. Each takes, among its own direction and directions turned away from it,
 // each further out step by step, the first place that overlaps no earlier label and covers
 // the fewest points of the drawn lines (arrows, arcs); ties go to the earliest candidate.
@@ -676,26 +711,54 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
   }
   std::vector<PlacedLabel> placed;
   const double pad = 0.3 * fontPx;  // keep neighbouring labels visibly apart
-  const auto overlaps = [&](const Eigen::Vector4d& box) {
-    for (const PlacedLabel& other : placed) {
-      const Eigen::Vector4d& o = other.box;
-      if (box[0] < o[0] + o[2] + pad && o[0] < box[0] + box[2] + pad &&
-          box[1] < o[1] + o[3] + pad && o[1] < box[1] + box[3] + pad) {
-        return true;
-      }
+  // The placed boxes and the ink in cells of a grid over the image, so that a candidate looks
+  // only at what is near it (the answers are those of looking at everything).
+  const CellGrid grid(width, height, std::max(8.0, 2.0 * fontPx));
+  std::vector<std::vector<std::size_t>> boxesIn(grid.cells());
+  std::vector<std::vector<Eigen::Vector2d>> inkIn(grid.cells());
+  for (const Eigen::Vector2d& p : ink) {
+    if (std::isfinite(p.x()) && std::isfinite(p.y())) {
+      inkIn[grid.cellOf(p.x(), p.y())].push_back(p);
     }
-    return false;
+  }
+  const auto overlaps = [&](const Eigen::Vector4d& box) {
+    if (!box.allFinite()) {
+      return false;  // a NaN compares false: it overlaps nothing
+    }
+    bool found = false;
+    grid.forCells(box[0], box[1], box[0] + box[2], box[1] + box[3], [&](std::size_t cell) {
+      for (const std::size_t index : boxesIn[cell]) {
+        const Eigen::Vector4d& o = placed[index].box;
+        found = found || (box[0] < o[0] + o[2] + pad && o[0] < box[0] + box[2] + pad &&
+                          box[1] < o[1] + o[3] + pad && o[1] < box[1] + box[3] + pad);
+      }
+    });
+    return found;
   };
   const auto covered = [&](const Eigen::Vector4d& box) {
     int count = 0;
-    const double margin = 0.15 * fontPx;
-    for (const Eigen::Vector2d& p : ink) {
-      count += p.x() > box[0] - margin && p.x() < box[0] + box[2] + margin &&
-                       p.y() > box[1] - margin && p.y() < box[1] + box[3] + margin
-                   ? 1
-                   : 0;
+    if (!box.allFinite()) {
+      return count;
     }
+    const double margin = 0.15 * fontPx;
+    grid.forCells(box[0] - margin, box[1] - margin, box[0] + box[2] + margin,
+                  box[1] + box[3] + margin, [&](std::size_t cell) {
+                    for (const Eigen::Vector2d& p : inkIn[cell]) {
+                      count += p.x() > box[0] - margin && p.x() < box[0] + box[2] + margin &&
+                                       p.y() > box[1] - margin && p.y() < box[1] + box[3] + margin
+                                   ? 1
+                                   : 0;
+                    }
+                  });
     return count;
+  };
+  const auto keep = [&](const PlacedLabel& label) {
+    placed.push_back(label);
+    const Eigen::Vector4d& o = label.box;
+    if (o.allFinite()) {
+      grid.forCells(o[0] - pad, o[1] - pad, o[0] + o[2] + pad, o[1] + o[3] + pad,
+                    [&](std::size_t cell) { boxesIn[cell].push_back(placed.size() - 1); });
+    }
   };
   for (std::size_t i = 0; i < figure.labels.size(); ++i) {
     const Label& label = figure.labels[i];
@@ -719,7 +782,7 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
         }
       }
     }
-    placed.push_back(best);
+    keep(best);
   }
   return placed;
 }
@@ -932,6 +995,24 @@ class PointSet {
   std::vector<Eigen::Vector3d> points_;
 };
 
+// The limits on what one figure may draw, checked before anything is built for it.
+Result<bool> checkFigureLimits(const Figure& figure) {
+  if (figure.labels.size() > kMaxFigureLabels) {
+    return Error{"the figure has " + std::to_string(figure.labels.size()) +
+                 " labels, more than the limit of " + std::to_string(kMaxFigureLabels)};
+  }
+  std::size_t triangles = 0;
+  for (const MeshInstance& m : figure.meshes) {
+    triangles += m.mesh ? m.mesh->triangleCount() : 0;
+  }
+  if (triangles > kMaxFigureTriangles) {
+    return Error{"the figure draws " + std::to_string(triangles) + " mesh triangles (" +
+                 std::to_string(figure.meshes.size()) +
+                 " mesh instances), more than the limit of " + std::to_string(kMaxFigureTriangles)};
+  }
+  return true;
+}
+
 Error labelTooLong(const std::string& name, const std::string& text) {
   return Error{"the label " + name + " is " + std::to_string(characterCount(text)) +
                " characters long, more than the limit of " + std::to_string(kMaxLabelLength)};
@@ -1005,6 +1086,9 @@ Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(i
     const Figure figure = figureAt(k);
     const bool sampled = nextSample < samples.size() && samples[nextSample] == k;
     nextSample += sampled ? 1 : 0;
+    if (Result<bool> ok = checkFigureLimits(figure); !ok) {
+      return ok.error();
+    }
     for (const Label& l : figure.labels) {
       if (characterCount(l.text) > kMaxLabelLength) {
         return labelTooLong(l.name, l.text);

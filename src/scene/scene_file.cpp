@@ -433,6 +433,22 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
 
 Result<SceneFile> readScene(const json& root, const std::string& name, const std::string& folder) {
   const Reader r(name);
+  // The objects of the scene and of all its panels, counted before any is read.
+  const auto objectsOf = [](const json& node) -> std::size_t {
+    const auto at = node.is_object() ? node.find("objects") : node.end();
+    return at != node.end() && at->is_array() ? at->size() : 0;
+  };
+  std::size_t objects = objectsOf(root);
+  if (root.is_object() && root.contains("panels") && root["panels"].is_array()) {
+    for (const json& panel : root["panels"]) {
+      objects += objectsOf(panel);
+    }
+  }
+  if (objects > kMaxSceneObjects) {
+    return r.error(Node{root, ""}, std::to_string(objects) +
+                                       " objects (panels included), more than the limit of " +
+                                       std::to_string(kMaxSceneObjects));
+  }
   return readNode(r, Node{root, ""}, name, folder, false);
 }
 

@@ -486,6 +486,32 @@ TEST_F(RenderTest, LongSequencesAreFramedFromEvenlySpreadSamples) {
   }
 }
 
+TEST_F(RenderTest, RejectsFiguresBeyondTheirLimits) {
+  Figure labelled;
+  labelled.labels.resize(kMaxFigureLabels + 1, Label{"label:x", "x"});
+  const Result<RenderedImage> labels = renderer_->render(labelled, small());
+  ASSERT_FALSE(labels.ok());
+  EXPECT_NE(labels.error().message.find("10001 labels, more than the limit of 10000"),
+            std::string::npos)
+      << labels.error().message;
+
+  auto mesh = std::make_shared<MeshData>();
+  mesh->positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  mesh->normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  for (int i = 0; i < 1000; ++i) {
+    mesh->indices.insert(mesh->indices.end(), {0, 1, 2});
+  }
+  Figure meshes;
+  const std::size_t fits = kMaxFigureTriangles / 1000;
+  meshes.meshes.resize(fits + 1, MeshInstance{mesh, Eigen::Affine3d::Identity(), Color{}});
+  const Result<RenderedImage> many = renderer_->render(meshes, small());
+  ASSERT_FALSE(many.ok());
+  EXPECT_NE(many.error().message.find("draws 10001000 mesh triangles (10001 mesh instances), more "
+                                      "than the limit of 10000000"),
+            std::string::npos)
+      << many.error().message;
+}
+
 TEST_F(RenderTest, RejectsBadSizes) {
   const Figure figure = buildRotationFigure(rotationOf({}), FigureOptions{});
   RenderOptions options = small();

@@ -182,6 +182,18 @@ TEST(SceneFile, Limits) {
   EXPECT_NE(size.find("more than the scene file limit of " + std::to_string(kMaxSceneFileBytes)),
             std::string::npos)
       << size;
+  // Objects are counted over the top level and every panel, before any is read.
+  std::string points;
+  for (std::size_t i = 0; i < kMaxSceneObjects / 2 + 1; ++i) {
+    points += std::string(i == 0 ? "" : ",") + "{\"type\": \"point\"}";
+  }
+  const std::string half = "\"objects\": [" + points + "]";
+  EXPECT_TRUE(parse("{" + half + "}").ok());
+  const std::string many = errorOf("{" + half + ", \"panels\": [{" + half + "}]}");
+  EXPECT_NE(many.find("fig.json: the scene: " + std::to_string(2 * (kMaxSceneObjects / 2 + 1)) +
+                      " objects (panels included), more than the limit of 10000"),
+            std::string::npos)
+      << many;
   // Titles count characters, not bytes: 200 × é (400 bytes) is within the limit.
   std::string accents;
   for (std::size_t i = 0; i < kMaxLabelLength; ++i) {

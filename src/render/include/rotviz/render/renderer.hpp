@@ -26,6 +26,10 @@ namespace rotviz::render {
 // Limits checked before any buffer is allocated.
 inline constexpr long long kMaxImagePixels = 64LL << 20;  // 64 Mpixel (8192×8192)
 inline constexpr int kMaxSamples = 64;
+// The most labels a figure may carry, and the most mesh triangles it may draw (all its mesh
+// instances together: the largest mesh before and after its rotation).
+inline constexpr std::size_t kMaxFigureLabels = 10000;
+inline constexpr std::size_t kMaxFigureTriangles = 2 * kMaxMeshTriangles;
 
 struct Camera {
   // The default view shows Tseng's example best: v_i and v_f nearly full length, the slanted

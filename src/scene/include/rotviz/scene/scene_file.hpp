@@ -24,6 +24,8 @@ namespace rotviz {
 // Limits checked before the file is parsed (size) and while it is (nesting).
 inline constexpr std::size_t kMaxSceneFileBytes = 4u << 20;
 inline constexpr int kMaxSceneDepth = 32;
+// The most objects a scene may add, over the top level and all its panels.
+inline constexpr std::size_t kMaxSceneObjects = 10000;
 
 // An object a scene adds to its figure. With `transformed`, it is drawn as T (the scene's
 // rotation) carries it; in an animation it moves with the pose.
