@@ -8,6 +8,8 @@
 #include <cmath>
 #include <deque>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <mutex>
 #include <system_error>
 #include <utility>
@@ -25,6 +27,54 @@ constexpr unsigned kReadFlags = aiProcess_ValidateDataStructure | aiProcess_Tria
 constexpr unsigned kProcessFlags = aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
                                    aiProcess_SortByPType | aiProcess_PreTransformVertices;
 
+// How much of a file importerMessage compares against.
+constexpr std::size_t kMessageCheckBytes = 64u << 20;
+
+std::string fileHead(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes(kMessageCheckBytes, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return bytes;
+}
+
+}  // namespace
+
+std::string importerMessage(std::string_view message, std::string_view file) {
+  message = message.substr(0, message.find_first_of("\r\n"));
+  std::string out;
+  std::size_t at = 0;
+  while (at < message.size()) {
+    if (message[at] == ' ') {
+      out += ' ';
+      ++at;
+      continue;
+    }
+    const std::size_t end = std::min(message.find(' ', at), message.size());
+    std::string_view word = message.substr(at, end - at);
+    at = end;
+    // The word without the quotes and punctuation a message puts around what it quotes.
+    constexpr std::string_view kAround = "'\"`,.;:()[]{}<>";
+    const std::size_t first = word.find_first_not_of(kAround);
+    if (first == std::string_view::npos) {
+      out += word;
+      continue;
+    }
+    const std::size_t last = word.find_last_not_of(kAround);
+    const std::string_view core = word.substr(first, last - first + 1);
+    const bool fromFile = core.size() >= 3 && file.find(core) != std::string_view::npos;
+    out += word.substr(0, first);
+    out += fromFile ? std::string_view("\u2026") : core;
+    out += word.substr(last + 1);
+  }
+  if (characterCount(out) > kMaxImporterMessage) {
+    out = std::string(leadingCharacters(out, kMaxImporterMessage)) + "\u2026";
+  }
+  return out;
+}
+
+namespace {
+
 // Error when a vertex of the file as read is NaN or infinite.
 Result<bool> checkFinite(const aiScene* scene, const std::string& name) {
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -39,11 +89,12 @@ Result<bool> checkFinite(const aiScene* scene, const std::string& name) {
   return true;
 }
 
-// Reads with kReadFlags, checks, then applies kProcessFlags.
+// Reads with kReadFlags, checks, then applies kProcessFlags. `file` gives the bytes the importer
+// read, for importerMessage.
 const aiScene* process(Assimp::Importer& importer, const aiScene* scene, const std::string& name,
-                       std::string* error) {
+                       const std::function<std::string()>& file, std::string* error) {
   if (scene == nullptr) {
-    *error = name + ": cannot load mesh: " + importer.GetErrorString();
+    *error = name + ": cannot load mesh: " + importerMessage(importer.GetErrorString(), file());
     return nullptr;
   }
   if (Result<bool> finite = checkFinite(scene, name); !finite) {
@@ -52,7 +103,7 @@ const aiScene* process(Assimp::Importer& importer, const aiScene* scene, const s
   }
   const aiScene* processed = importer.ApplyPostProcessing(kProcessFlags);
   if (processed == nullptr) {
-    *error = name + ": cannot process mesh: " + importer.GetErrorString();
+    *error = name + ": cannot process mesh: " + importerMessage(importer.GetErrorString(), file());
   }
   return processed;
 }
@@ -216,8 +267,9 @@ Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path,
         Assimp::Importer importer;
         configure(importer);
         std::string failure;
-        const aiScene* scene =
-            process(importer, importer.ReadFile(path, kReadFlags), path, &failure);
+        const aiScene* scene = process(
+            importer, importer.ReadFile(path, kReadFlags), path, [&path] { return fileHead(path); },
+            &failure);
         return scene == nullptr ? MeshResult(Error{failure}) : convert(scene, path, limits);
       },
       path, limits);
@@ -246,7 +298,7 @@ Result<std::shared_ptr<const MeshData>> loadMeshFromMemory(std::string_view byte
         const aiScene* scene = process(
             importer,
             importer.ReadFileFromMemory(bytes.data(), bytes.size(), kReadFlags, formatHint.c_str()),
-            name, &failure);
+            name, [bytes] { return std::string(bytes.substr(0, kMessageCheckBytes)); }, &failure);
         return scene == nullptr ? MeshResult(Error{failure}) : convert(scene, name, limits);
       },
       name, limits);

@@ -24,12 +24,9 @@ struct Node {
   std::string path;
 };
 
+// A value as a message quotes it: JSON text, a short excerpt.
 std::string describe(const json& value) {
-  std::string text = value.dump();
-  if (text.size() > 60) {
-    text = text.substr(0, 57) + "...";
-  }
-  return text;
+  return excerpt(value.dump());
 }
 
 class Reader {
@@ -818,7 +815,10 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
       column = text[i] == '\n' ? 1 : column + 1;
       line += text[i] == '\n' ? 1 : 0;
     }
+    // What the parser says, without what it last read: a file that is not JSON (one a scene
+    // from elsewhere named, say) is never quoted.
     std::string what = e.what();
+    what = what.substr(0, what.find("; last read"));
     const std::size_t colon = what.rfind(": ");
     what = colon == std::string::npos ? what : what.substr(colon + 2);
     return Error{name + ": line " + std::to_string(line) + ", column " + std::to_string(column) +

@@ -28,8 +28,31 @@ std::size_t characterCount(std::string_view text) {
   }));
 }
 
+std::string excerpt(std::string_view text) {
+  const std::size_t characters = characterCount(text);
+  if (characters <= kMaxQuotedCharacters) {
+    return std::string(text);
+  }
+  return std::string(leadingCharacters(text, kMaxQuotedCharacters - 4)) + "\u2026 (" +
+         std::to_string(characters) + " characters)";
+}
+
+std::string_view leadingCharacters(std::string_view text, std::size_t count) {
+  const auto continuation = [&](std::size_t i) {
+    return (static_cast<unsigned char>(text[i]) & 0xC0U) == 0x80U;
+  };
+  std::size_t cut = 0;
+  for (std::size_t kept = 0; cut < text.size() && kept < count; ++cut) {
+    kept += continuation(cut) ? 0 : 1;
+  }
+  while (cut < text.size() && continuation(cut)) {
+    ++cut;
+  }
+  return text.substr(0, cut);
+}
+
 std::string quoted(std::string_view text) {
-  return "\"" + std::string(text) + "\"";
+  return "\"" + excerpt(text) + "\"";
 }
 
 Result<double> parseNumber(std::string_view text) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "rotviz/scene/mesh_import.hpp"
+#include "rotviz/scene/values.hpp"
 
 namespace rotviz {
 namespace {
@@ -214,6 +215,32 @@ TEST(MeshImport, FileLoadedTwiceIsReadOnce) {
   two.maxTriangles = 2;
   EXPECT_FALSE(loadMesh(path.string(), two).ok());
   std::filesystem::remove(path);
+}
+
+// assimp's readers quote what they read; a mesh error never passes on what came from the file
+// (17.2: a symlink body.q3o to a secret printed 8 bytes of it).
+TEST(MeshImport, ErrorsDoNotQuoteTheFile) {
+  const std::string secret = "root:x:0:0:sk-FAKE-0123:/root:/bin/bash\n";
+  const std::string said = importerMessage(
+      "Not a Quick3D file. Signature string is: root:x:0\nsecond line: sk-FAKE", secret);
+  EXPECT_EQ(said, "Not a Quick3D file. Signature string is: \u2026");
+  EXPECT_EQ(importerMessage("Invalid .ply file: Incorrect magic number (expected 'ply')", secret),
+            "Invalid .ply file: Incorrect magic number (expected 'ply')");
+  EXPECT_EQ(importerMessage("unexpected token 'sk-FAKE-0123', at", secret),
+            "unexpected token '\u2026', at");
+  EXPECT_LE(characterCount(importerMessage(std::string(1000, 'x'), "")), kMaxImporterMessage + 1);
+
+  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) /
+                                     ("secret-" + std::to_string(::getpid()) + ".q3o");
+  { std::ofstream(path) << secret; }
+  const MeshResult loaded = loadMesh(path.string());
+  std::filesystem::remove(path);
+  ASSERT_FALSE(loaded.ok());
+  const std::string& message = loaded.error().message;
+  EXPECT_NE(message.find("cannot load mesh"), std::string::npos) << message;
+  for (const char* part : {"root", "sk-FAKE", "bash"}) {
+    EXPECT_EQ(message.find(part), std::string::npos) << message;
+  }
 }
 
 TEST(MeshReply, RoundTrips) {

@@ -162,6 +162,20 @@ TEST(SceneFile, ErrorsNameFilePathAndExpectation) {
             std::string::npos);
 }
 
+// A file that is not JSON is never quoted, and values are quoted as short excerpts (17.2).
+TEST(SceneFile, MessagesQuoteNoFileContent) {
+  const std::string notJson = errorOf("root:x:0:0:sk-FAKE");
+  EXPECT_NE(notJson.find("fig.json: line 1, column 1: not valid JSON"), std::string::npos)
+      << notJson;
+  EXPECT_EQ(notJson.find("'r'"), std::string::npos) << notJson;
+  EXPECT_EQ(notJson.find("root"), std::string::npos) << notJson;
+  const std::string value = errorOf(R"({"image": {"background": "sk-FAKE-api-key-0123456789"}})");
+  EXPECT_NE(value.find("got \"sk-FAKE-api-key\u2026 (28 characters)"), std::string::npos) << value;
+  EXPECT_EQ(value.find("0123456789"), std::string::npos) << value;
+  EXPECT_NE(errorOf(R"({"image": {"background": "reed"}})").find("got \"reed\""),
+            std::string::npos);
+}
+
 // fuzz/scene_fuzz found that a number beyond the range of double made the JSON parser throw an
 // exception other than a parse error, which went uncaught.
 TEST(SceneFuzzRegressions, HugeNumberIsAnError) {

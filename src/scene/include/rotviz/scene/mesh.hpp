@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rotviz/core/result.hpp"
@@ -53,6 +54,15 @@ struct MeshData {
 // Loads every mesh of the file into one MeshData. Errors name the file and give assimp's
 // message: missing, unreadable, not a mesh, empty, non-finite vertices, over the limits, the
 // importer crashed or ran out of time or memory.
+// The most characters of the importer's message that a mesh error quotes.
+inline constexpr std::size_t kMaxImporterMessage = 160;
+// assimp's message as a mesh error quotes it: its first line, at most kMaxImporterMessage
+// characters, and every word (3 or more characters, without the quotes and punctuation around
+// it) that occurs in `file`, the bytes the importer read, replaced by "…". assimp's readers quote
+// what they read (Quick3D: "Signature string is: root:x:0"), and a file that a scene from
+// elsewhere names must not reach the terminal through them.
+std::string importerMessage(std::string_view message, std::string_view file);
+
 Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path,
                                                  const MeshLimits& limits = {});
 

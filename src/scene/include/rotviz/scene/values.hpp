@@ -37,7 +37,18 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
 // The number of characters (UTF-8 code points; continuation bytes are not counted) of `text`.
 std::size_t characterCount(std::string_view text);
 
-// The text in double quotes, for messages.
+// The most characters of a value that a message quotes: a scene's strings may hold what was
+// not meant for a terminal or a CI log (a scene from elsewhere can name any file).
+inline constexpr std::size_t kMaxQuotedCharacters = 20;
+
+// The first `count` characters of `text` (all of it when it has fewer).
+std::string_view leadingCharacters(std::string_view text, std::size_t count);
+
+// `text` when it has at most kMaxQuotedCharacters characters, else its start (cut at a
+// character boundary) and "… (N characters)".
+std::string excerpt(std::string_view text);
+
+// The excerpt of the text in double quotes, for messages.
 std::string quoted(std::string_view text);
 
 // The size of the file at `path`, once it is known to be a regular file of at most `maxBytes`;
