@@ -1,10 +1,13 @@
 #include "figure_flags.hpp"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -83,6 +86,11 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                                 "a scene file (JSON, docs/scene-format.md); flags given beside it "
                                 "override its values")
                      ->type_name("FILE.json");
+  app.add_option("--confine", confine_,
+                 "the scene file and every file it names must lie inside DIR (symbolic links "
+                 "followed): for scenes from elsewhere")
+      ->type_name("DIR")
+      ->needs(sceneOption_);
   app.add_flag("--print-scene", printScene,
                "print the scene as resolved (defaults filled, rotations decomposed) as JSON, "
                "and render nothing");
@@ -137,7 +145,10 @@ Result<FigureFlags::Resolved> FigureFlags::resolve(const SceneFile* preloaded) c
   if (preloaded != nullptr) {
     out.scene = *preloaded;
   } else if (sceneOption_->count() > 0) {
-    Result<SceneFile> scene = loadSceneFile(scene_);
+    if (!confine_.empty() && !std::filesystem::is_directory(confine_)) {
+      return Error{"--confine: " + confine_ + ": not a folder"};
+    }
+    Result<SceneFile> scene = loadSceneFile(scene_, confine_);
     if (!scene) {
       return Error{"--scene: " + scene.error().message};
     }
@@ -560,6 +571,11 @@ Result<bool> checkOutputFolder(const std::string& flag, const std::string& path)
   }
   if (std::filesystem::is_directory(path, error)) {
     return Error{flag + ": " + path + " is a folder, not a file name"};
+  }
+  // Found before anything renders (a batch rendered every figure, then failed each).
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    return Error{flag + ": " + path + ": the folder " + folder.string() +
+                 " is not writable: " + std::strerror(errno)};
   }
   return true;
 }

@@ -55,6 +55,7 @@ class FigureFlags {
   double fontScale_ = 1.0;
   std::string compression_ = "default";
   std::string scene_;
+  std::string confine_;  // --confine: where the scene's files must lie
   std::string theme_;
   CLI::Option* meshOption_ = nullptr;
   CLI::Option* vectorOption_ = nullptr;

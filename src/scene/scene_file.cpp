@@ -31,7 +31,22 @@ std::string describe(const json& value) {
 
 class Reader {
  public:
-  explicit Reader(std::string name) : name_(std::move(name)) {}
+  Reader(std::string name, std::string confine)
+      : name_(std::move(name)), confine_(std::move(confine)) {}
+
+  // The file a scene names at `node`: relative to the scene's folder, and inside the folder
+  // the scene is confined to, if any.
+  [[nodiscard]] Result<std::string> file(const Node& node, const std::string& folder) const {
+    const std::filesystem::path file = node.value.get<std::string>();
+    const std::string path =
+        file.is_absolute() || folder.empty() ? file.string() : (folder / file).string();
+    if (!confine_.empty()) {
+      if (Result<bool> inside = checkInside(path, confine_); !inside) {
+        return error(node, inside.error().message);
+      }
+    }
+    return path;
+  }
 
   [[nodiscard]] Error error(const Node& node, const std::string& what) const {
     return Error{name_ + ": " + (node.path.empty() ? "the scene" : node.path) + ": " + what};
@@ -137,6 +152,7 @@ class Reader {
 
  private:
   std::string name_;
+  std::string confine_;
 };
 
 // A colour: a name, "#RRGGBB[AA]", or [r, g, b(, a)] in 0..1 (what --print-scene writes,
@@ -385,10 +401,11 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
       if (!t || t->empty()) {
         return r.expected(field, "a mesh file name");
       }
-      const std::filesystem::path file = *t;
-      const std::string path =
-          file.is_absolute() || folder.empty() ? file.string() : (folder / file).string();
-      Result<std::shared_ptr<const MeshData>> mesh = loadMesh(path);
+      Result<std::string> path = r.file(field, folder);
+      if (!path) {
+        return path.error();
+      }
+      Result<std::shared_ptr<const MeshData>> mesh = loadMesh(*path);
       if (!mesh) {
         return r.error(field, mesh.error().message);
       }
@@ -428,8 +445,9 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
 Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& name,
                            const std::string& folder, bool panel);
 
-Result<SceneFile> readScene(const json& root, const std::string& name, const std::string& folder) {
-  const Reader r(name);
+Result<SceneFile> readScene(const json& root, const std::string& name, const std::string& folder,
+                            const std::string& confine) {
+  const Reader r(name, confine);
   // The objects of the scene and of all its panels, counted before any is read.
   const auto objectsOf = [](const json& node) -> std::size_t {
     const auto at = node.is_object() ? node.find("objects") : node.end();
@@ -493,9 +511,11 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
     if (mesh.value.is_boolean() && !mesh.value.get<bool>()) {
       scene.showMesh = false;
     } else if (mesh.value.is_string() && !mesh.value.get<std::string>().empty()) {
-      const std::filesystem::path file = mesh.value.get<std::string>();
-      scene.meshFile =
-          file.is_absolute() || folder.empty() ? file.string() : (folder / file).string();
+      Result<std::string> path = r.file(mesh, folder);
+      if (!path) {
+        return path.error();
+      }
+      scene.meshFile = *path;
     } else {
       return r.expected(mesh, "a mesh file name, or false for no body");
     }
@@ -789,7 +809,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
 }  // namespace
 
 Result<SceneFile> parseScene(std::string_view text, const std::string& name,
-                             const std::string& folder) {
+                             const std::string& folder, const std::string& confine) {
   if (text.size() > kMaxSceneFileBytes) {
     return Error{name + ": " + std::to_string(text.size()) +
                  " bytes, more than the scene file limit of " + std::to_string(kMaxSceneFileBytes)};
@@ -834,10 +854,15 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
     return Error{name + ": nested more than " + std::to_string(kMaxSceneDepth) +
                  " levels deep, the limit"};
   }
-  return readScene(root, name, folder);
+  return readScene(root, name, folder, confine);
 }
 
-Result<SceneFile> loadSceneFile(const std::string& path) {
+Result<SceneFile> loadSceneFile(const std::string& path, const std::string& confine) {
+  if (!confine.empty()) {
+    if (Result<bool> inside = checkInside(path, confine); !inside) {
+      return inside.error();
+    }
+  }
   if (Result<std::uintmax_t> size = checkInputFile(path, kMaxSceneFileBytes, "scene file"); !size) {
     return size.error();
   }
@@ -847,7 +872,7 @@ Result<SceneFile> loadSceneFile(const std::string& path) {
   }
   std::ostringstream text;
   text << file.rdbuf();
-  return parseScene(text.str(), path, std::filesystem::path(path).parent_path().string());
+  return parseScene(text.str(), path, std::filesystem::path(path).parent_path().string(), confine);
 }
 
 namespace {

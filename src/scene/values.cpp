@@ -215,10 +215,42 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
   return best;
 }
 
+Result<bool> checkInside(const std::string& path, const std::string& root) {
+  namespace fs = std::filesystem;
+  const auto resolved = [](const std::string& p) -> Result<fs::path> {
+    std::error_code error;
+    fs::path out = fs::absolute(p, error);
+    if (!error) {
+      out = fs::weakly_canonical(out, error);
+    }
+    if (error) {
+      return Error{p + ": cannot resolve: " + error.message()};
+    }
+    return out.has_filename() || !out.has_parent_path() ? out : out.parent_path();
+  };
+  const Result<fs::path> base = resolved(root);
+  if (!base) {
+    return base.error();
+  }
+  const Result<fs::path> target = resolved(path);
+  if (!target) {
+    return target.error();
+  }
+  const auto [inBase, inTarget] =
+      std::mismatch(base->begin(), base->end(), target->begin(), target->end());
+  if (inBase != base->end()) {
+    return Error{path + ": outside the folder " + root + " (symbolic links followed)"};
+  }
+  return true;
+}
+
 Result<std::uintmax_t> checkInputFile(const std::string& path, std::uintmax_t maxBytes,
                                       const std::string& kind) {
   std::error_code error;
   const auto status = std::filesystem::status(path, error);
+  if (error == std::errc::too_many_symbolic_link_levels) {
+    return Error{path + ": a loop of symbolic links"};
+  }
   if (error || !std::filesystem::exists(status)) {
     return Error{path + ": no such file"};
   }

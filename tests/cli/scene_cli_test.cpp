@@ -285,6 +285,61 @@ TEST_F(SceneCli, BatchRefusesTwoEntriesWithOneOutput) {
   EXPECT_EQ(image.width, 64);
 }
 
+// Issue 17.1/17.2: a list from elsewhere writes only .png files inside --out-dir (or its own
+// folder), reads scenes only from its folder and meshes only from each scene's folder; each
+// attempt is refused by its line before anything renders, and nothing is written outside.
+TEST_F(SceneCli, BatchListsStayInsideTheirFolders) {
+  const fs::path list = folder_ / "list";
+  const fs::path out = folder_ / "out";
+  const fs::path elsewhere = folder_ / "elsewhere";
+  for (const fs::path& f : {list, out, elsewhere}) {
+    fs::create_directories(f);
+  }
+  fs::create_directory_symlink(elsewhere, out / "link");
+  std::ofstream(elsewhere / "secret.json") << R"({"image": {"size": [64, 48]}})";
+  std::ofstream(elsewhere / "body.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  fs::create_symlink(elsewhere / "body.obj", list / "body.obj");
+  std::ofstream(list / "ok.json") << R"({"image": {"size": [64, 48]}})";
+  std::ofstream(list / "linked.json") << R"({"mesh": "body.obj", "image": {"size": [64, 48]}})";
+  const std::string lines = R"({"scene": "ok.json", "output": "../list.jsonl"}
+{"scene": "ok.json", "output": "/tmp/rotviz-absolute.png"}
+{"scene": "ok.json", "output": "../up.png"}
+{"scene": "ok.json", "output": "link/through.png"}
+{"scene": "../elsewhere/secret.json", "output": "s.png"}
+{"scene": "linked.json", "output": "m.png"}
+{"scene": {"mesh": "../elsewhere/body.obj"}, "output": "i.png"}
+{"scene": "ok.json", "output": "fine.png"}
+)";
+  std::ofstream(list / "list.jsonl") << lines;
+  const ProcessResult run = rotvizIn(folder_, {"batch", "list/list.jsonl", "--out-dir", "out"});
+  EXPECT_EQ(run.exitCode, 2);
+  for (const char* said :
+       {"list.jsonl:1: output: ../list.jsonl: is a .jsonl file",
+        "list.jsonl:2: output: /tmp/rotviz-absolute.png is an absolute path",
+        "list.jsonl:3: output: ../up.png goes up with \"..\"",
+        "list.jsonl:4: output: out/link/through.png: outside the folder out",
+        "list.jsonl:5: list/../elsewhere/secret.json: outside the folder list",
+        "list.jsonl:6: list/linked.json: mesh: list/body.obj: outside the folder list",
+        "list.jsonl:7: scene: mesh: list/../elsewhere/body.obj: outside the folder list",
+        "7 failed"}) {
+    EXPECT_NE(run.err.find(said), std::string::npos) << said << "\n" << run.err;
+  }
+  EXPECT_EQ(readFile(list / "list.jsonl"), lines);
+  EXPECT_FALSE(fs::exists("/tmp/rotviz-absolute.png"));
+  EXPECT_FALSE(fs::exists(folder_ / "up.png"));
+  EXPECT_FALSE(fs::exists(elsewhere / "through.png"));
+  EXPECT_TRUE(fs::exists(out / "fine.png"));
+
+  // Outputs are relative to the list's folder without --out-dir; --allow-outside lifts the rule
+  // for outputs, --confine widens where scenes and meshes may be.
+  std::ofstream(list / "wide.jsonl") << R"({"scene": "linked.json", "output": "../up.png"})"
+                                     << "\n";
+  const ProcessResult wide =
+      rotvizIn(folder_, {"batch", "list/wide.jsonl", "--allow-outside", "--confine", "."});
+  EXPECT_EQ(wide.exitCode, 0) << wide.err;
+  EXPECT_TRUE(fs::exists(folder_ / "up.png"));
+}
+
 // An explicit camera is used as given: the manifest's view matrix takes the eye to the origin
 // and the target onto the view axis (−z).
 TEST_F(SceneCli, ExplicitCameraIsUsedAsGiven) {

@@ -3,12 +3,17 @@
 #include "rotviz/scene/scene_file.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <numbers>
 #include <string>
 #include <vector>
+
+#include "rotviz/scene/values.hpp"
 
 namespace rotviz {
 namespace {
@@ -160,6 +165,50 @@ TEST(SceneFile, ErrorsNameFilePathAndExpectation) {
   EXPECT_NE(syntax.find("fig.json: line 2, column"), std::string::npos) << syntax;
   EXPECT_NE(errorOf(R"({"style": {"theme": "neon"}})").find("\"document\", \"dark\" or"),
             std::string::npos);
+}
+
+// checkInside follows symbolic links as far as the path exists; `..` and links that leave the
+// folder are outside, a loop is named as one (17.2, 17.16).
+TEST(SceneFile, ConfinementFollowsLinks) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(::testing::TempDir()) / ("confine-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root / "scenes" / "sub");
+  fs::create_directories(root / "private");
+  std::ofstream(root / "private" / "key.obj") << "v 0 0 0\n";
+  fs::create_symlink(root / "private" / "key.obj", root / "scenes" / "key.obj");
+  fs::create_symlink(root / "scenes" / "loop-b", root / "scenes" / "loop-a");
+  fs::create_symlink(root / "scenes" / "loop-a", root / "scenes" / "loop-b");
+  const std::string scenes = (root / "scenes").string();
+  EXPECT_TRUE(checkInside(scenes + "/sub/not-yet.obj", scenes).ok());
+  EXPECT_TRUE(checkInside(scenes + "/sub/../x.obj", scenes).ok());
+  for (const std::string& outside :
+       {scenes + "/../private/key.obj", scenes + "/key.obj", std::string("/etc/passwd")}) {
+    const Result<bool> inside = checkInside(outside, scenes);
+    ASSERT_FALSE(inside.ok()) << outside;
+    EXPECT_NE(inside.error().message.find(": outside the folder " + scenes), std::string::npos)
+        << inside.error().message;
+  }
+  EXPECT_FALSE(checkInside(scenes + "/loop-a", scenes).ok());
+  const Result<std::uintmax_t> loop = checkInputFile(scenes + "/loop-a", 100, "mesh file");
+  ASSERT_FALSE(loop.ok());
+  EXPECT_NE(loop.error().message.find("a loop of symbolic links"), std::string::npos)
+      << loop.error().message;
+
+  // A confined scene names no file outside, by path or by link; unconfined, it may.
+  const auto confined = [&](const std::string& text) {
+    return parseScene(text, "fig.json", scenes, scenes);
+  };
+  for (const char* text : {R"({"mesh": "../private/key.obj"})", R"({"mesh": "key.obj"})",
+                           R"({"objects": [{"type": "mesh", "file": "/etc/passwd"}]})"}) {
+    const Result<SceneFile> scene = confined(text);
+    ASSERT_FALSE(scene.ok()) << text;
+    EXPECT_NE(scene.error().message.find("outside the folder"), std::string::npos)
+        << scene.error().message;
+  }
+  EXPECT_TRUE(confined(R"({"mesh": "sub/later.obj"})").ok());
+  EXPECT_TRUE(parseScene(R"({"mesh": "../private/key.obj"})", "fig.json", scenes).ok());
+  fs::remove_all(root);
 }
 
 // A file that is not JSON is never quoted, and values are quoted as short excerpts (17.2).
