@@ -114,6 +114,12 @@ cases = [
  ("security: escape in a spec key", ["solve","--rotation","axis=0,0,1;angle=30;\x1b[31mbogus=1"], "\\e[31mbogus"),
  ("security: escape in a scene key", ["render","--scene","scene-escape-key.json"], "\\e[2Jcamera"),
  ("security: bell in an unknown command", ["\x07spin"], "\\aspin"),
+ # scenes from elsewhere read nothing outside where they are confined, and no message quotes a
+ # file that is not JSON or more than 20 characters of a value (issue 17.2)
+ ("security: confined scene names a mesh outside", ["render","--scene","scene-mesh-outside.json","--confine",".","-o","out.png"], "outside the folder ."),
+ ("security: a file that is not JSON is not quoted", ["render","--scene","secret.json","-o","out.png"], "not valid JSON"),
+ ("security: assimp quotes nothing of the file", ["render","--mesh","secret.q3o","-o","out.png"], "secret.q3o: cannot load mesh"),
+ ("security: a long value is quoted in part", ["render","--scene","scene-long-value.json","-o","out.png"], "(28 characters)"),
  # an output never overwrites an input (issue 17.12), checked before anything renders
  ("diff: diff image over the golden", ["diff","ok.png","ok-other.png","--diff-out","ok.png"], "--diff-out: ok.png is ok.png, an input"),
  ("diff: diff image over the other input", ["diff","ok.png","ok-other.png","--diff-out","./ok-other.png"], "an input of the comparison"),
@@ -136,6 +142,10 @@ cases = [
  ("diff: diff image folder missing", ["diff","--diff-out","missing/d.png","ok.png","ok-other.png"], "missing"),
 ]
 out = [{"name": n, "args": a, "mention": m} for n, a, m in cases]
+# What no message may hold: the secret's parts.
+for c in out:
+    if c["name"].startswith("security: ") and ("secret" in " ".join(c["args"]) or "long-value" in " ".join(c["args"])):
+        c["absent"] = ["root", "sk-FAKE-0123", "0123456789", "bash"]
 out.append({"name": "render: GALLIUM_DRIVER names a driver OSMesa lacks", "env": {"GALLIUM_DRIVER": "zink"},
             "args": ["render", "-o", "out.png"], "mention": "GALLIUM_DRIVER=zink"})
 out.append({"name": "animate: GALLIUM_DRIVER misspelt", "env": {"GALLIUM_DRIVER": "llvmpip"},

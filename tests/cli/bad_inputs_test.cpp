@@ -65,6 +65,10 @@ TEST(BadInputs, EveryCaseFailsCleanly) {
         << name << ": a raw control character in " << run.err;
     EXPECT_NE(run.err.find(c["mention"].get<std::string>()), std::string::npos)
         << name << ": the message does not name " << c["mention"] << ": " << run.err;
+    for (const json& absent : c.value("absent", json::array())) {
+      EXPECT_EQ(run.err.find(absent.get<std::string>()), std::string::npos)
+          << name << ": the message quotes " << absent << ": " << run.err;
+    }
     EXPECT_EQ(listing(folder), before) << name << ": a file was left behind";
     EXPECT_LT(seconds, 5.0) << name;
   }
