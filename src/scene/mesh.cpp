@@ -245,15 +245,24 @@ Eigen::AlignedBox3f MeshData::bounds() const {
   return box;
 }
 
-Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path,
-                                                 const MeshLimits& limits) {
-  const Result<std::uintmax_t> size = checkInputFile(path, limits.maxFileBytes, "mesh file");
+std::uint64_t importMemoryFor(std::uintmax_t fileBytes, const MeshLimits& limits) {
+  const std::uint64_t perByte =
+      fileBytes > (UINT64_MAX - kMeshImportBaseBytes) / kMeshImportBytesPerFileByte
+          ? UINT64_MAX
+          : kMeshImportBaseBytes + kMeshImportBytesPerFileByte * fileBytes;
+  return std::min(limits.maxImportMemoryBytes, perByte);
+}
+
+Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path, const MeshLimits& given) {
+  const Result<std::uintmax_t> size = checkInputFile(path, given.maxFileBytes, "mesh file");
   if (!size) {
     return size.error();
   }
   if (*size == 0) {
     return Error{path + ": the file is empty"};
   }
+  MeshLimits limits = given;
+  limits.maxImportMemoryBytes = importMemoryFor(*size, given);
   std::error_code error;
   LoadedMeshes::Key key{path, *size, std::filesystem::last_write_time(path, error),
                         limits.maxTriangles};
@@ -282,7 +291,9 @@ Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path,
 Result<std::shared_ptr<const MeshData>> loadMeshFromMemory(std::string_view bytes,
                                                            const std::string& formatHint,
                                                            const std::string& name,
-                                                           const MeshLimits& limits) {
+                                                           const MeshLimits& given) {
+  MeshLimits limits = given;
+  limits.maxImportMemoryBytes = importMemoryFor(bytes.size(), given);
   if (bytes.empty()) {
     return Error{name + ": the file is empty"};
   }

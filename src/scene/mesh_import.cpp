@@ -5,7 +5,9 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +15,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -42,6 +45,7 @@ constexpr std::size_t kBytesPerVertex = 6 * sizeof(float);
 // Exit statuses of the child besides 0 (a reply was sent).
 constexpr int kExitOutOfMemory = 3;
 constexpr int kExitWriteFailed = 4;
+constexpr int kExitOrphaned = 5;
 
 std::string megabytes(std::uint64_t bytes) {
   return std::to_string(bytes >> 20) + " MiB";
@@ -107,7 +111,15 @@ void limitAddressSpace(std::uint64_t extraBytes) {
 // The child: quiet, limited, runs the import, sends the reply, and leaves with _exit so that
 // nothing of the parent's (atexit handlers, static destructors, stdio buffers) runs twice.
 [[noreturn]] void runChild(int replyFd, const std::function<MeshResult()>& import,
-                           const std::string& name, const MeshLimits& limits) {
+                           const std::string& name, const MeshLimits& limits, pid_t parent) {
+  // Dies with the parent (a killed rotviz, or `timeout`, leaves no import running on), also
+  // when the parent died before this was set; and keeps to the time limit on its own.
+  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) {
+    ::_exit(kExitOrphaned);
+  }
+  const auto cpuSeconds = static_cast<rlim_t>(std::ceil(limits.maxImportSeconds));
+  const rlimit cpu{cpuSeconds, cpuSeconds + 1};  // SIGXCPU, then SIGKILL a second later
+  ::setrlimit(RLIMIT_CPU, &cpu);
   if (std::getenv("ROTVIZ_MESH_IMPORT_STDERR") == nullptr) {
     const int devNull = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
     if (devNull >= 0) {
@@ -303,6 +315,7 @@ MeshResult importInChildProcess(const std::function<MeshResult()>& import, const
   }
   // Flush stdio first so that the child, which leaves with _exit, cannot lose or repeat it.
   std::fflush(nullptr);
+  const pid_t parent = ::getpid();
   const pid_t child = ::fork();
   if (child < 0) {
     const int error = errno;
@@ -312,7 +325,7 @@ MeshResult importInChildProcess(const std::function<MeshResult()>& import, const
   }
   if (child == 0) {
     ::close(fds[0]);
-    runChild(fds[1], import, name, limits);
+    runChild(fds[1], import, name, limits, parent);
   }
   ::close(fds[1]);
   ChildEnd end = readReply(fds[0], limits);
@@ -321,12 +334,20 @@ MeshResult importInChildProcess(const std::function<MeshResult()>& import, const
     ::kill(child, SIGKILL);
   }
   int status = 0;
-  while (::waitpid(child, &status, 0) < 0) {
+  rusage usage{};
+  while (::wait4(child, &status, 0, &usage) < 0) {
     if (errno != EINTR) {
       return Error{name + ": lost the mesh importer: " + std::strerror(errno)};
     }
   }
-  if (end.timedOut) {
+  // The child's own time limit (RLIMIT_CPU): SIGXCPU, or the SIGKILL that follows it.
+  const double cpuUsed =
+      static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+      1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  const bool cpuLimit =
+      WIFSIGNALED(status) && (WTERMSIG(status) == SIGXCPU ||
+                              (WTERMSIG(status) == SIGKILL && cpuUsed >= limits.maxImportSeconds));
+  if (end.timedOut || cpuLimit) {
     return Error{name + ": reading the mesh took longer than the limit of " +
                  seconds(limits.maxImportSeconds) + "; stopped"};
   }

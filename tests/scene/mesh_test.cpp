@@ -4,9 +4,13 @@
 #include "rotviz/scene/mesh.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -163,6 +167,86 @@ TEST(MeshImport, HangIsStoppedAtTheTimeLimit) {
             "slow.obj: reading the mesh took longer than the limit of 0.25 s; stopped");
   EXPECT_LT(seconds, 10.0);
   EXPECT_EQ(kMaxMeshImportSeconds, 120.0);
+}
+
+// Issue 17.9: the child keeps to the time limit on its own (RLIMIT_CPU) and is killed when its
+// parent dies (PR_SET_PDEATHSIG), so a killed rotviz leaves no import running.
+TEST(MeshImport, ChildKeepsItsOwnTimeLimitAndDiesWithItsParent) {
+  MeshLimits limits;
+  limits.maxImportSeconds = 2.5;
+  const MeshResult seen = importInChildProcess(
+      []() -> MeshResult {
+        rlimit cpu{};
+        ::getrlimit(RLIMIT_CPU, &cpu);
+        int signal = 0;
+        ::prctl(PR_GET_PDEATHSIG, &signal);
+        return Error{"cpu " + std::to_string(cpu.rlim_cur) + "/" + std::to_string(cpu.rlim_max) +
+                     ", parent death " + std::to_string(signal)};
+      },
+      "limits.obj", limits);
+  ASSERT_FALSE(seen.ok());
+  EXPECT_EQ(seen.error().message, "cpu 3/4, parent death " + std::to_string(SIGKILL));
+
+  const std::filesystem::path pidFile =
+      std::filesystem::path(::testing::TempDir()) / ("import-pid-" + std::to_string(::getpid()));
+  std::filesystem::remove(pidFile);
+  std::fflush(nullptr);
+  const pid_t middle = ::fork();
+  ASSERT_GE(middle, 0);
+  if (middle == 0) {  // a rotviz that is killed while its import runs
+    MeshLimits patient;
+    patient.maxImportSeconds = 100.0;
+    (void)importInChildProcess(
+        [&pidFile]() -> MeshResult {
+          { std::ofstream(pidFile.string() + ".tmp") << ::getpid(); }
+          std::filesystem::rename(pidFile.string() + ".tmp", pidFile);
+          for (;;) {
+            ::pause();
+          }
+        },
+        "slow.obj", patient);
+    ::_exit(0);
+  }
+  pid_t importer = 0;
+  for (int i = 0; i < 500 && importer == 0; ++i) {
+    std::ifstream(pidFile) >> importer;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_GT(importer, 0) << "the import never started";
+  ::kill(middle, SIGTERM);
+  int status = 0;
+  ::waitpid(middle, &status, 0);
+  const auto gone = [importer] {
+    std::ifstream stat("/proc/" + std::to_string(importer) + "/stat");
+    std::string pid;
+    std::string command;
+    char state = 'X';
+    stat >> pid >> command >> state;
+    return !stat || state == 'Z' || state == 'X';
+  };
+  bool dead = gone();
+  for (int i = 0; i < 500 && !dead; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    dead = gone();
+  }
+  if (!dead) {
+    ::kill(importer, SIGKILL);
+  }
+  std::filesystem::remove(pidFile);
+  EXPECT_TRUE(dead) << "the import child outlived its parent";
+}
+
+// Issue 17.9: the file's size bounds the import's memory (a small file that expands in assimp
+// is stopped early), up to the overall limit.
+TEST(MeshImport, MemoryLimitFollowsTheFileSize) {
+  const MeshLimits limits;
+  EXPECT_EQ(importMemoryFor(1u << 20, limits), (256ull + 48) << 20);
+  EXPECT_EQ(importMemoryFor(95'030'181, limits), (256ull << 20) + 48ull * 95'030'181);
+  EXPECT_EQ(importMemoryFor(kMaxMeshFileBytes, limits), kMaxMeshImportMemoryBytes);
+  EXPECT_EQ(importMemoryFor(UINT64_MAX, limits), kMaxMeshImportMemoryBytes);
+  MeshLimits tight;
+  tight.maxImportMemoryBytes = 100u << 20;
+  EXPECT_EQ(importMemoryFor(1u << 20, tight), 100u << 20);
 }
 
 TEST(MeshImport, RunawayAllocationIsStoppedAtTheMemoryLimit) {

@@ -17,10 +17,15 @@ namespace rotviz {
 // Limits checked before the mesh is used (and the file size before it is read).
 inline constexpr std::size_t kMaxMeshTriangles = 5'000'000;
 inline constexpr std::uintmax_t kMaxMeshFileBytes = 512ull << 20;
-// Limits of the importer's child process: wall-clock time, and address space beyond what
-// rotviz had mapped when it started the import.
+// Limits of the importer's child process: time (wall clock, watched by rotviz, and CPU, by the
+// child itself), and address space beyond what rotviz had mapped when it started the import:
+// kMeshImportBaseBytes plus kMeshImportBytesPerFileByte per byte of the file, at most
+// kMaxMeshImportMemoryBytes. So the file's size bounds the memory too: a 5,000,000-triangle
+// binary PLY of 95 MB peaks at 1.9 GB resident and may use 4.8 GB; a 1 MB file, 304 MiB.
 inline constexpr double kMaxMeshImportSeconds = 120.0;
 inline constexpr std::uint64_t kMaxMeshImportMemoryBytes = 8ull << 30;
+inline constexpr std::uint64_t kMeshImportBaseBytes = 256ull << 20;
+inline constexpr std::uint64_t kMeshImportBytesPerFileByte = 48;
 
 // Where assimp runs. Assimp 5.2 reads out of bounds on some malformed files (fuzzing found
 // such crashes), so by default it runs in a forked child process that sends the mesh back
@@ -35,6 +40,10 @@ struct MeshLimits {
   std::uint64_t maxImportMemoryBytes = kMaxMeshImportMemoryBytes;
   MeshImport import = MeshImport::ChildProcess;
 };
+
+// The import's address-space limit for a file of `fileBytes`: as above, at most
+// limits.maxImportMemoryBytes.
+std::uint64_t importMemoryFor(std::uintmax_t fileBytes, const MeshLimits& limits);
 
 // Whether maxImportMemoryBytes is enforced (RLIMIT_AS in the child): not in AddressSanitizer
 // builds, whose shadow memory needs terabytes of address space.
