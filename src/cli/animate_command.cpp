@@ -1,5 +1,6 @@
 #include "animate_command.hpp"
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -31,12 +32,17 @@
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/animation.hpp"
+#include "rotviz/scene/values.hpp"
 #include "terminal.hpp"
 
 extern char** environ;  // NOLINT(readability-redundant-declaration): POSIX, for posix_spawn
 
 namespace rotviz::cli {
 namespace {
+
+// Frames per second: what ffmpeg can assemble (its time base fails below a thousandth).
+constexpr double kMinFps = 0.001;
+constexpr double kMaxFps = 1000.0;
 
 struct AnimateFlags {
   FigureFlags figure;
@@ -283,16 +289,56 @@ Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
     argv.push_back(a.data());
   }
   argv.push_back(nullptr);
+  // ffmpeg's messages come through a pipe: at -loglevel error any message is an error (a full
+  // disk is reported, yet ffmpeg may exit 0 and leave a broken file).
+  int pipeFds[2];
+  if (::pipe2(pipeFds, O_CLOEXEC) != 0) {
+    return Error{"--video: cannot run " + ffmpeg + ": " + std::strerror(errno)};
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipeFds[1], STDERR_FILENO);
   pid_t pid = 0;
-  if (posix_spawn(&pid, ffmpeg.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
+  const int spawned = posix_spawn(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(pipeFds[1]);
+  if (spawned != 0) {
+    ::close(pipeFds[0]);
     return Error{"--video: cannot run " + ffmpeg};
   }
+  std::string said;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t got = ::read(pipeFds[0], buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR) {
+      continue;
+    }
+    if (got <= 0) {
+      break;
+    }
+    if (said.size() < 65536) {
+      said.append(buffer, static_cast<std::size_t>(got));
+    }
+  }
+  ::close(pipeFds[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::filesystem::remove(temporary);
-    return Error{"--video: " + file + ": ffmpeg failed (its message is above)"};
+  std::error_code sized;
+  const bool written = std::filesystem::file_size(temporary, sized) > 0 && !sized;
+  const bool exited = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (!exited || !said.empty() || !written) {
+    std::filesystem::remove(temporary, sized);
+    const std::string first = said.substr(0, said.find('\n'));
+    const std::string why =
+        !first.empty() ? "ffmpeg: " + std::string(leadingCharacters(first, 200))
+        : !exited
+            ? "ffmpeg failed (" +
+                  (WIFSIGNALED(status) ? std::string(strsignal(WTERMSIG(status)))
+                                       : "exit status " + std::to_string(WEXITSTATUS(status))) +
+                  ")"
+            : "ffmpeg wrote no video";
+    return Error{"--video: " + file + ": " + why + "; no video was written"};
   }
   std::error_code error;
   std::filesystem::rename(temporary, file, error);
@@ -495,8 +541,10 @@ int runAnimate(const AnimateFlags& flags) {
   } else {
     timeline.easing = *fromFile.easing;
   }
-  if (!(values.fps > 0.0 && values.fps <= 1000.0)) {
-    return fail("--fps: must be in (0, 1000], got " + std::to_string(values.fps));
+  if (!(values.fps >= kMinFps && values.fps <= kMaxFps)) {
+    char got[32];
+    std::snprintf(got, sizeof got, "%g", values.fps);
+    return fail("--fps: must be between 0.001 and 1000, got " + std::string(got));
   }
   if (!std::isfinite(values.orbitDeg) || std::abs(values.orbitDeg) > 36000.0) {
     return fail("--orbit: must be a number of degrees within +-36000");

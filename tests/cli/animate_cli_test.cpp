@@ -331,6 +331,38 @@ TEST_F(AnimateCli, VideoAloneUsesATemporaryFolder) {
   EXPECT_TRUE(fs::is_empty(folder_ / "tmp"));
 }
 
+// Issue 17.10: on a full disk ffmpeg said "No space left on device", exited 0, and rotviz
+// renamed the broken video into place. Any message from ffmpeg (at -loglevel error), a failed
+// exit or an empty file is an error naming the video, and no file is left.
+TEST_F(AnimateCli, VideoThatFfmpegCouldNotWriteIsAnError) {
+  fs::create_directories(folder_ / "bin");
+  const fs::path fake = folder_ / "bin" / "ffmpeg";
+  const std::vector<std::pair<std::string, std::string>> ffmpegs = {
+      {"for a; do last=$a; done\nprintf 'partial' > \"$last\"\n"
+       "echo 'v.mp4: No space left on device' >&2\nexit 0\n",
+       "--video: v.mp4: ffmpeg: v.mp4: No space left on device; no video was written"},
+      {"exit 0\n", "--video: v.mp4: ffmpeg wrote no video; no video was written"},
+      {"for a; do last=$a; done\nprintf 'partial' > \"$last\"\nexit 3\n",
+       "--video: v.mp4: ffmpeg failed (exit status 3); no video was written"},
+  };
+  for (const auto& [script, said] : ffmpegs) {
+    std::ofstream(fake) << "#!/bin/sh\n" << script;
+    fs::permissions(fake, fs::perms::owner_all);
+    std::vector<std::string> args = {"PATH=" + (folder_ / "bin").string() + ":/usr/bin:/bin",
+                                     ROTVIZ_EXE};
+    args =
+        with(args, with(kSmall, {"--frames", "3", "-o", "f%d.png", "--video", "v.mp4", "--quiet"}));
+    const ProcessResult run = rotviz::test::runIn(folder_, "env", args);
+    EXPECT_EQ(run.exitCode, 2) << run.err;
+    EXPECT_NE(run.err.find(said), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(folder_ / "v.mp4"));
+    for (const auto& item : fs::directory_iterator(folder_)) {
+      EXPECT_EQ(item.path().filename().string().find(".tmp"), std::string::npos)
+          << item.path() << " was left behind";
+    }
+  }
+}
+
 struct BadAnimate {
   std::vector<std::string> args;
   std::string mention;  // what the message must name
@@ -352,6 +384,8 @@ TEST_F(AnimateCli, BadInputExitsTwoNamingItAndWritesNothing) {
       {{"--frames", "3", "-o", "f%d.png", "--easing", "bouncy"}, "--easing"},
       {{"--frames", "3", "-o", "f%d.png", "--hold-end", "-1"}, "--hold-end"},
       {{"--frames", "3", "-o", "f%d.png", "--fps", "0"}, "--fps"},
+      {{"--frames", "3", "-o", "f%d.png", "--fps", "1e-9"}, "--fps: must be between 0.001"},
+      {{"--frames", "3", "-o", "f%d.png", "--fps", "1e300"}, "got 1e+300"},
       {{"--frames", "3", "-o", "f%d.png", "--video", "a.avi"}, ".mp4"},
       {{"--frames", "3", "-o", "f%d.png", "--video", "a.mp4", "--shard", "0/2"}, "whole sequence"},
       {{"--frames", "200000", "-o", "f%d.png"}, "limit"},
