@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -30,6 +31,7 @@
 #include "panel_grid.hpp"
 #include "render_command.hpp"
 #include "rotviz/image/image.hpp"
+#include "rotviz/image/temporaries.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/values.hpp"
@@ -298,14 +300,26 @@ Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, pipeFds[1], STDERR_FILENO);
+  // ffmpeg gets the signals rotviz's threads block (its signal thread takes them).
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+  image::addTemporary(temporary);
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  const int spawned =
+      posix_spawn(&pid, ffmpeg.c_str(), &actions, &attributes, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
   ::close(pipeFds[1]);
   if (spawned != 0) {
     ::close(pipeFds[0]);
+    image::dropTemporary(temporary);
     return Error{"--video: cannot run " + ffmpeg};
   }
+  image::addChild(pid);
   std::string said;
   char buffer[4096];
   for (;;) {
@@ -324,11 +338,13 @@ Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  image::dropChild(pid);
   std::error_code sized;
   const bool written = std::filesystem::file_size(temporary, sized) > 0 && !sized;
   const bool exited = WIFEXITED(status) && WEXITSTATUS(status) == 0;
   if (!exited || !said.empty() || !written) {
     std::filesystem::remove(temporary, sized);
+    image::dropTemporary(temporary);
     const std::string first = said.substr(0, said.find('\n'));
     const std::string why =
         !first.empty() ? "ffmpeg: " + std::string(leadingCharacters(first, 200))
@@ -343,7 +359,10 @@ Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
   std::error_code error;
   std::filesystem::rename(temporary, file, error);
   if (error) {
-    std::filesystem::remove(temporary);
+    std::filesystem::remove(temporary, sized);
+  }
+  image::dropTemporary(temporary);
+  if (error) {
     return Error{"--video: " + file +
                  ": cannot rename the finished file into place: " + error.message()};
   }
@@ -757,11 +776,13 @@ int runAnimateOrVideo(const AnimateFlags& flags) {
     return fail("--video: cannot make a temporary folder for the frames in " +
                 std::filesystem::path(folder).parent_path().string() + ": " + std::strerror(errno));
   }
+  image::addTemporary(folder);  // removed on SIGTERM and SIGINT too
   AnimateFlags withFrames = flags;
   withFrames.output = folder + "/frame_%06d.png";
   const int status = runAnimate(withFrames);
   std::error_code ignored;
   std::filesystem::remove_all(folder, ignored);
+  image::dropTemporary(folder);
   return status;
 }
 

@@ -1,12 +1,14 @@
 // rotviz: pictures of 3D rotations. Subcommands parse their flags, call the libraries, and map
 // errors to exit codes: 0 success, 1 "different" (diff only), 2 bad input or failure, with
 // one line on stderr naming the input and what is wrong.
+#include <pthread.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -14,12 +16,14 @@
 #include <functional>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "animate_command.hpp"
 #include "batch_command.hpp"
 #include "diff_command.hpp"
 #include "render_command.hpp"
+#include "rotviz/image/temporaries.hpp"
 #include "rotviz/scene/rotation_spec.hpp"
 #include "rotviz/scene/values.hpp"
 #include "solve_command.hpp"
@@ -54,6 +58,33 @@ void reexecWithHugePages(char** argv) {
   }
   execv("/proc/self/exe", argv);
   unsetenv("GLIBC_TUNABLES");  // exec failed: carry on without huge pages
+}
+
+// SIGTERM (what `timeout` and schedulers send), SIGINT (Ctrl-C) and SIGHUP are taken by one
+// thread, which removes the temporaries of the files being written and then dies of the same
+// signal (so the exit status says what happened). Blocked in every other thread, and in the
+// processes they start until those unblock them (the mesh importer, ffmpeg).
+void removeTemporariesOnSignals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  for (const int s : {SIGTERM, SIGINT, SIGHUP}) {
+    sigaddset(&signals, s);
+  }
+  if (pthread_sigmask(SIG_BLOCK, &signals, nullptr) != 0) {
+    return;
+  }
+  std::thread([signals] {
+    int caught = 0;
+    while (sigwait(&signals, &caught) != 0) {
+    }
+    rotviz::image::removeTemporaries();
+    std::signal(caught, SIG_DFL);
+    sigset_t only;
+    sigemptyset(&only);
+    sigaddset(&only, caught);
+    pthread_sigmask(SIG_UNBLOCK, &only, nullptr);
+    std::raise(caught);
+  }).detach();
 }
 
 bool isOptionName(const std::string& word) {
@@ -179,6 +210,7 @@ int main(int argc, char** argv) {
                    std::strcmp(argv[1], "batch") == 0 || std::strcmp(argv[1], "diff") == 0)) {
     reexecWithHugePages(argv);
   }
+  removeTemporariesOnSignals();
   // Libraries report bad input as results; an exception here is a failure (out of memory, a
   // stream error), still reported as one line and exit 2.
   try {

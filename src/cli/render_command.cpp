@@ -146,18 +146,18 @@ int runRender(const RenderFlags& flags) {
     return fail(rendered.error().message);
   }
   stage("render");
-  if (const image::Status status = image::writePng(rendered->image, flags.output, in.compression);
+  // The PNG and the manifest: both or neither.
+  const image::FileBytes manifest{in.manifest,
+                                  reinterpret_cast<const std::uint8_t*>(rendered->manifest.data()),
+                                  rendered->manifest.size()};
+  if (const image::Status status = image::writePngAndFile(
+          rendered->image, flags.output, in.compression, in.manifest.empty() ? nullptr : &manifest);
       !status) {
-    return fail("-o: " + status.error);
+    const bool manifestFailed = !in.manifest.empty() && status.error.rfind(in.manifest, 0) == 0;
+    return fail((manifestFailed ? "--manifest: " : "-o: ") + status.error +
+                (in.manifest.empty() ? "" : " (neither file was written)"));
   }
   stage("png");
-  if (!in.manifest.empty()) {
-    if (const image::Status status = image::writeFileAtomically(
-            in.manifest, rendered->manifest.data(), rendered->manifest.size());
-        !status) {
-      return fail("--manifest: " + status.error);
-    }
-  }
   if (flags.figure.verbose) {
     std::cerr << "rotviz: wrote " << terminalSafe(flags.output) << " (" << in.render.width << "x"
               << in.render.height << "): " << timings << "\n";

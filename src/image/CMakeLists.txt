@@ -3,7 +3,7 @@
 find_library(ROTVIZ_LIBDEFLATE deflate REQUIRED)
 find_path(ROTVIZ_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
 find_path(ROTVIZ_STB_INCLUDE stb/stb_image_write.h REQUIRED)
-add_library(rotviz_image png.cpp png_decode.cpp diff.cpp stb_backend.cpp)
+add_library(rotviz_image png.cpp png_decode.cpp diff.cpp stb_backend.cpp temporaries.cpp)
 add_library(rotviz::image ALIAS rotviz_image)
 # The comparison repeats pixelmatch's arithmetic operation by operation (its counts are the
 # contract): no fused multiply-adds, which would round differently.

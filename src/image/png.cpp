@@ -17,6 +17,7 @@
 
 #include "png_decode.hpp"
 #include "rotviz/image/image.hpp"
+#include "rotviz/image/temporaries.hpp"
 #include "stb_backend.hpp"
 
 namespace rotviz::image {
@@ -213,27 +214,34 @@ std::vector<std::uint8_t> encodePng(const Image& image, PngCompression compressi
   return png;
 }
 
-Status writeFileAtomically(const std::string& path, const void* data, std::size_t size) {
+namespace {
+
+// Writes `bytes` to a new temporary beside `path`; its name, or an error (nothing left).
+Status writeTemporary(const FileBytes& file, std::string* temporary) {
+  const std::string& path = file.path;
   const std::size_t slash = path.find_last_of('/');
   const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash);
-  std::string temporary = path + ".tmp-XXXXXX";
+  *temporary = path + ".tmp-XXXXXX";
   // mkstemp creates the temporary in the target folder, so the rename cannot cross devices.
-  const int fd = mkstemp(temporary.data());
+  const int fd = createTemporary(*temporary);
   if (fd < 0) {
     return Status{path + ": cannot create a file in " + folder + ": " + errnoText()};
   }
-  const auto* bytes = static_cast<const std::uint8_t*>(data);
+  const auto fail = [&](const std::string& reason) {
+    ::unlink(temporary->c_str());
+    dropTemporary(*temporary);
+    return Status{path + ": write failed: " + reason};
+  };
   std::size_t done = 0;
-  while (done < size) {
-    const ssize_t n = ::write(fd, bytes + done, size - done);
+  while (done < file.size) {
+    const ssize_t n = ::write(fd, file.data + done, file.size - done);
     if (n < 0) {
       if (errno == EINTR) {
         continue;
       }
       const std::string reason = errnoText();
       ::close(fd);
-      ::unlink(temporary.c_str());
-      return Status{path + ": write failed: " + reason};
+      return fail(reason);
     }
     done += static_cast<std::size_t>(n);
   }
@@ -242,16 +250,46 @@ Status writeFileAtomically(const std::string& path, const void* data, std::size_
   ::umask(mask);
   ::fchmod(fd, 0666 & ~mask);
   if (::close(fd) != 0) {
-    const std::string reason = errnoText();
-    ::unlink(temporary.c_str());
-    return Status{path + ": write failed: " + reason};
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = errnoText();
-    ::unlink(temporary.c_str());
-    return Status{path + ": cannot rename the finished file into place: " + reason};
+    return fail(errnoText());
   }
   return Status{};
+}
+
+}  // namespace
+
+Status writeFilesAtomically(const std::vector<FileBytes>& files) {
+  std::vector<std::string> temporaries;
+  const auto removeAll = [&] {
+    for (const std::string& t : temporaries) {
+      ::unlink(t.c_str());
+      dropTemporary(t);
+    }
+  };
+  for (const FileBytes& file : files) {
+    std::string temporary;
+    if (Status written = writeTemporary(file, &temporary); !written) {
+      removeAll();
+      return written;
+    }
+    temporaries.push_back(temporary);
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (std::rename(temporaries[i].c_str(), files[i].path.c_str()) != 0) {
+      const std::string reason = errnoText();
+      for (std::size_t j = 0; j < i; ++j) {
+        ::unlink(files[j].path.c_str());  // neither: the files renamed before go too
+      }
+      temporaries.erase(temporaries.begin(), temporaries.begin() + static_cast<long>(i));
+      removeAll();
+      return Status{files[i].path + ": cannot rename the finished file into place: " + reason};
+    }
+    dropTemporary(temporaries[i]);
+  }
+  return Status{};
+}
+
+Status writeFileAtomically(const std::string& path, const void* data, std::size_t size) {
+  return writeFilesAtomically({FileBytes{path, static_cast<const std::uint8_t*>(data), size}});
 }
 
 Status checkImageFileName(const std::string& path) {
@@ -270,6 +308,11 @@ Status checkImageFileName(const std::string& path) {
 }
 
 Status writePng(const Image& image, const std::string& path, PngCompression compression) {
+  return writePngAndFile(image, path, compression, nullptr);
+}
+
+Status writePngAndFile(const Image& image, const std::string& path, PngCompression compression,
+                       const FileBytes* also) {
   if (Status name = checkImageFileName(path); !name) {
     return name;
   }
@@ -281,7 +324,11 @@ Status writePng(const Image& image, const std::string& path, PngCompression comp
   if (png.empty()) {
     return Status{path + ": PNG encoding failed"};
   }
-  return writeFileAtomically(path, png.data(), png.size());
+  std::vector<FileBytes> files = {FileBytes{path, png.data(), png.size()}};
+  if (also != nullptr) {
+    files.push_back(*also);
+  }
+  return writeFilesAtomically(files);
 }
 
 Status readPng(const std::string& path, Image* out, long long maxPixels) {

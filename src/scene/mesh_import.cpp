@@ -117,6 +117,9 @@ void limitAddressSpace(std::uint64_t extraBytes) {
   if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) {
     ::_exit(kExitOrphaned);
   }
+  sigset_t none;  // the signals rotviz's threads block (its signal thread takes them)
+  sigemptyset(&none);
+  ::sigprocmask(SIG_SETMASK, &none, nullptr);
   const auto cpuSeconds = static_cast<rlim_t>(std::ceil(limits.maxImportSeconds));
   const rlimit cpu{cpuSeconds, cpuSeconds + 1};  // SIGXCPU, then SIGKILL a second later
   ::setrlimit(RLIMIT_CPU, &cpu);

@@ -497,4 +497,93 @@ TEST_F(AnimateCli, KilledRunsLeaveOnlyCompletePngs) {
   }
 }
 
+// Issue 17.14: SIGTERM (what `timeout` sends) and SIGINT (Ctrl-C) left *.tmp-XXXXXX files; now
+// the run removes its temporaries and dies of the signal, leaving only complete PNGs.
+TEST_F(AnimateCli, StoppedRunsLeaveNoTemporaries) {
+  for (const int signal : {SIGTERM, SIGINT, SIGTERM, SIGINT}) {
+    const fs::path sub =
+        folder_ / ("stopped-" + std::to_string(signal) + "-" + std::to_string(std::rand()));
+    fs::create_directories(sub);
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      if (chdir(sub.c_str()) != 0) {
+        _exit(127);
+      }
+      execl(ROTVIZ_EXE, ROTVIZ_EXE, "animate", "--size", "320x240", "--quiet", "--frames", "400",
+            "-o", "f%03d.png", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    bool started = false;
+    while (!started && std::chrono::steady_clock::now() < deadline) {
+      for (const auto& entry : fs::directory_iterator(sub)) {
+        started = started || entry.path().extension() == ".png";
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    kill(pid, signal);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal)
+        << "the run did not die of signal " << signal << " (status " << status << ")";
+    int frames = 0;
+    for (const auto& entry : fs::directory_iterator(sub)) {
+      const std::string name = entry.path().filename().string();
+      EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name << " was left behind";
+      rotviz::image::Image image;
+      EXPECT_TRUE(rotviz::image::readPng(entry.path().string(), &image).ok()) << name;
+      ++frames;
+    }
+    EXPECT_GE(frames, 1);
+    EXPECT_LT(frames, 400) << "not cut short";
+  }
+}
+
+// The frames' folder of --video without -o, the video being written and ffmpeg itself go too.
+TEST_F(AnimateCli, StoppedVideoLeavesNothing) {
+  fs::create_directories(folder_ / "bin");
+  fs::create_directories(folder_ / "tmp");
+  const fs::path fake = folder_ / "bin" / "ffmpeg";
+  std::ofstream(fake) << "#!/bin/sh\n"
+                         "for a; do last=$a; done\n"
+                         "echo partial > \"$last\"\n"
+                         "echo $$ > \"$PWD/ffmpeg.pid\"\n"
+                         "exec sleep 60\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (chdir(folder_.c_str()) != 0) {
+      _exit(127);
+    }
+    const std::string path = "PATH=" + (folder_ / "bin").string() + ":/usr/bin:/bin";
+    const std::string tmp = "TMPDIR=" + (folder_ / "tmp").string();
+    execl("/usr/bin/env", "env", path.c_str(), tmp.c_str(), ROTVIZ_EXE, "animate", "--size",
+          "64x48", "--frames", "3", "--video", "v.mp4", "--quiet", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(folder_ / "ffmpeg.pid") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  pid_t ffmpeg = 0;
+  std::ifstream(folder_ / "ffmpeg.pid") >> ffmpeg;
+  ASSERT_GT(ffmpeg, 0) << "ffmpeg never started";
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+  EXPECT_TRUE(fs::is_empty(folder_ / "tmp")) << "the frames' folder was left behind";
+  for (const auto& entry : fs::directory_iterator(folder_)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_EQ(name.find("v.mp4"), std::string::npos) << name << " was left behind";
+  }
+  EXPECT_NE(::kill(ffmpeg, 0), 0) << "ffmpeg outlived the run";
+  if (::kill(ffmpeg, 0) == 0) {
+    ::kill(ffmpeg, SIGKILL);
+  }
+}
+
 }  // namespace

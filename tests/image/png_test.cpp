@@ -1,9 +1,11 @@
 // PNG writing and reading: every compression mode decodes to the same pixels, writes are
 // atomic, and bad files are refused with a message naming them.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <array>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -143,6 +145,38 @@ TEST_F(PngTest, WritesAtomicallyAndLeavesNoTemporary) {
   const Status missing = writePng(testImage(4, 4), (folder_ / "no/such/dir/b.png").string());
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error.find("no/such/dir/b.png"), std::string::npos) << missing.error;
+}
+
+// Issue 17.15: a manifest that could not be written left the PNG in place. Files written
+// together are all renamed into place or none: here the second outgrows RLIMIT_FSIZE (as a full
+// disk would stop it), and the first keeps its old content, with no temporary left.
+TEST_F(PngTest, FilesWrittenTogetherLandAllOrNone) {
+  const std::string png = (folder_ / "fig.png").string();
+  const std::string json = (folder_ / "fig.json").string();
+  ASSERT_TRUE(writePng(testImage(4, 4), png).ok());
+  std::ifstream before(png, std::ios::binary);
+  const std::string old((std::istreambuf_iterator<char>(before)), {});
+  const std::vector<std::uint8_t> big(64 * 1024, 'x');
+  const FileBytes manifest{json, big.data(), big.size()};
+  rlimit saved{};
+  ::getrlimit(RLIMIT_FSIZE, &saved);
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+  const rlimit small{16 * 1024, saved.rlim_max};
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  const Status both = writePngAndFile(testImage(8, 8), png, PngCompression::Default, &manifest);
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous);
+  ASSERT_FALSE(both.ok());
+  EXPECT_NE(both.error.find("fig.json: write failed"), std::string::npos) << both.error;
+  std::ifstream after(png, std::ios::binary);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after)), {}), old);
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder_)) {
+    names.push_back(entry.path().filename().string());
+  }
+  EXPECT_EQ(names, std::vector<std::string>{"fig.png"});
+  ASSERT_TRUE(writePngAndFile(testImage(8, 8), png, PngCompression::Default, &manifest).ok());
+  EXPECT_EQ(fs::file_size(json), big.size());
 }
 
 // Regression (issue 12.2): PNG bytes were written under any name ("fig.pdf"). Only .png names

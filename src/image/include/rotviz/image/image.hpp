@@ -63,6 +63,19 @@ Status writePng(const Image& image, const std::string& path,
 // Writes bytes to `path` the same way (temporary file in the folder, then rename).
 Status writeFileAtomically(const std::string& path, const void* data, std::size_t size);
 
+// Bytes to write to a file.
+struct FileBytes {
+  std::string path;
+  const std::uint8_t* data = nullptr;
+  std::size_t size = 0;
+};
+// Writes every file to a temporary beside it, and renames them into place only once all are
+// written: all or none (a manifest that cannot be written leaves no PNG either).
+Status writeFilesAtomically(const std::vector<FileBytes>& files);
+// writePng, and `also` (when not null) with it, all or none.
+Status writePngAndFile(const Image& image, const std::string& path, PngCompression compression,
+                       const FileBytes* also);
+
 // Reads any PNG stb_image reads (8/16-bit, grey, grey+alpha, RGB, RGBA, palette) as RGBA8,
 // and its tEXt chunks into `text`.
 // Images whose header declares more than `maxPixels` pixels are refused before decoding. The

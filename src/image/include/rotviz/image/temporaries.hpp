@@ -1,0 +1,27 @@
+// The files and folders a run is writing, so that a run stopped by SIGTERM or SIGINT removes
+// them before it dies (the CLI's signal thread calls removeTemporaries). After SIGKILL nothing
+// runs: `rotviz animate` removes the stale temporaries of its own frames when it starts again.
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+
+namespace rotviz::image {
+
+// mkstemp on `pattern` (ending in XXXXXX, replaced by the name made), the file registered in
+// the same step; the descriptor, or -1 with errno set.
+int createTemporary(std::string& pattern);
+// Registers a file or folder that is not made by createTemporary (a folder of frames, a video
+// that ffmpeg writes), and a child process to kill (SIGKILL) before the files are removed.
+void addTemporary(const std::string& path);
+void addChild(pid_t child);
+// No longer to remove (renamed into place, removed, or the child reaped).
+void dropTemporary(const std::string& path);
+void dropChild(pid_t child);
+
+// Kills the registered children, then removes every registered path (a folder with what it
+// holds). A createTemporary that comes later fails (ECANCELED): the run is being stopped.
+void removeTemporaries();
+
+}  // namespace rotviz::image

@@ -1,0 +1,88 @@
+#include "rotviz/image/temporaries.hpp"
+
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <set>
+
+namespace rotviz::image {
+namespace {
+
+struct Registry {
+  std::mutex mutex;
+  std::set<std::string> paths;
+  std::set<pid_t> children;
+  bool closed = false;  // removeTemporaries ran: the process is about to die
+};
+
+Registry& registry() {
+  static Registry* r = new Registry;  // never destroyed: threads may use it until the end
+  return *r;
+}
+
+}  // namespace
+
+int createTemporary(std::string& pattern) {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  if (r.closed) {
+    errno = ECANCELED;  // the run is being stopped
+    return -1;
+  }
+  const int fd = ::mkstemp(pattern.data());
+  if (fd >= 0) {
+    r.paths.insert(pattern);
+  }
+  return fd;
+}
+
+void addTemporary(const std::string& path) {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  if (!r.closed) {
+    r.paths.insert(path);
+  }
+}
+
+void addChild(pid_t child) {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  if (!r.closed) {
+    r.children.insert(child);
+  }
+}
+
+void dropTemporary(const std::string& path) {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  r.paths.erase(path);
+}
+
+void dropChild(pid_t child) {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  r.children.erase(child);
+}
+
+void removeTemporaries() {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  r.closed = true;
+  for (const pid_t child : r.children) {
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+  }
+  r.children.clear();
+  for (const std::string& path : r.paths) {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+  r.paths.clear();
+}
+
+}  // namespace rotviz::image
