@@ -60,6 +60,7 @@ struct AnimateFlags {
   std::string shard;
   std::string video;
   bool quiet = false;
+  bool resume = false;
   CLI::Option* framesOption = nullptr;
   CLI::Option* fpsOption = nullptr;
   CLI::Option* holdStartOption = nullptr;
@@ -613,6 +614,18 @@ int runAnimate(const AnimateFlags& flags) {
     ffmpeg = findOnPath("ffmpeg");
   }
 
+  if (flags.resume && !in.manifest.empty()) {
+    return fail(
+        "--resume: not with --manifest, which needs every frame drawn; make the "
+        "manifest with a run of its own");
+  }
+  // One run at a time writes these frames; what a killed run left half-written goes first.
+  Result<PatternLock> lock = PatternLock::take(*pattern, *selection);
+  if (!lock) {
+    return fail(lock.error().message);
+  }
+  removeStaleTemporaries(*pattern, *selection);
+
   Result<std::string> inputs = inputsHash(in);
   if (!inputs) {
     return fail(inputs.error().message);
@@ -628,6 +641,23 @@ int runAnimate(const AnimateFlags& flags) {
     return fail(framed.error().message);
   }
   FrameLayout layout = std::move(framed).value();
+  // What a frame's PNG says of how it was made: the stack, the inputs, the frame.
+  const auto fingerprintOf = [&](int k) {
+    char extra[160];
+    std::snprintf(extra, sizeof extra, "frame %d of %d, t %.17g, orbit %.17g", k, total,
+                  timeline.parameter(k), values.orbitDeg);
+    return stackFingerprint(context, *inputs, extra);
+  };
+  std::vector<int> frames = selection->frames;
+  if (flags.resume) {
+    const int width = layout.backdrop.rgba.empty() ? in.render.width : layout.backdrop.width;
+    const int height = layout.backdrop.rgba.empty() ? in.render.height : layout.backdrop.height;
+    std::erase_if(frames, [&](int k) {
+      image::Image done;
+      return image::readPng(pattern->name(k), &done).ok() && done.width == width &&
+             done.height == height && done.text == fingerprintOf(k);
+    });
+  }
 
   // Each part's figures and cameras: each depends only on the frame's index and the inputs.
   const auto figureAt = [&](const FramePart& part, int k) {
@@ -650,7 +680,7 @@ int runAnimate(const AnimateFlags& flags) {
     FramePart& part = layout.parts[i];
     Result<render::SequencePlan> plan = renderer.plan(
         total, [&](int k) { return figureAt(part, k); }, [&](int k) { return cameraAt(part, k); },
-        part.in.render, selection->frames);
+        part.in.render, frames.empty() ? selection->frames : frames);
     if (!plan) {
       return fail(layout.grid ? "--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
                                     "]: " + plan.error().message
@@ -660,15 +690,15 @@ int runAnimate(const AnimateFlags& flags) {
   }
   const double planned = secondsSince(start);
 
-  const int count = static_cast<int>(selection->frames.size());
-  const int workers =
-      std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, std::min(8, count));
+  const int count = static_cast<int>(frames.size());
+  const int workers = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1,
+                                 std::max(1, std::min(8, count)));
   FrameWriter writer(workers, workers + 2, in.compression);
   Progress progress(!flags.quiet && ::isatty(STDERR_FILENO) != 0, count);
   std::vector<ManifestFrame> manifest;
   std::string error;
   render::RenderedImage drawn;  // a part's picture, before it is pasted into the frame
-  for (const int k : selection->frames) {
+  for (const int k : frames) {
     if (std::string failed = writer.error(); !failed.empty()) {
       break;
     }
@@ -700,10 +730,7 @@ int runAnimate(const AnimateFlags& flags) {
     if (!error.empty()) {
       break;
     }
-    char extra[160];
-    std::snprintf(extra, sizeof extra, "frame %d of %d, t %.17g, orbit %.17g", k, total, t,
-                  values.orbitDeg);
-    frame->image.text = stackFingerprint(context, *inputs, extra);
+    frame->image.text = fingerprintOf(k);
     if (!in.manifest.empty()) {
       manifest.push_back(std::move(entry));
     }
@@ -733,10 +760,12 @@ int runAnimate(const AnimateFlags& flags) {
   }
   const double seconds = secondsSince(start);
   if (!flags.quiet) {
-    std::fprintf(stderr, "rotviz: wrote %d frame%s (%dx%d) to %s in %.2f s (%.1f frames/s)\n",
+    const int kept = static_cast<int>(selection->frames.size()) - count;
+    std::fprintf(stderr, "rotviz: wrote %d frame%s (%dx%d) to %s in %.2f s (%.1f frames/s)%s\n",
                  count, count == 1 ? "" : "s", in.render.width, in.render.height,
                  terminalSafe(flags.output).c_str(), seconds,
-                 count / std::max(seconds - planned, 1e-9));
+                 count / std::max(seconds - planned, 1e-9),
+                 kept > 0 ? (", " + std::to_string(kept) + " already written").c_str() : "");
   }
   if (flags.figure.verbose) {
     std::fprintf(stderr, "rotviz: context, shaders and plan %.1f ms, frames %.1f ms\n",
@@ -829,6 +858,9 @@ std::function<int()> addAnimateCommand(CLI::App& app) {
   animate->add_option("--video", flags->video, "also assemble the frames with ffmpeg")
       ->type_name("FILE.mp4|.webm|.gif");
   animate->add_flag("--quiet", flags->quiet, "no progress and no summary on stderr");
+  animate->add_flag("--resume", flags->resume,
+                    "skip the frames already written by a run of the same inputs (each must "
+                    "decode and carry this run's fingerprint): a stopped run goes on");
   flags->figure.addTo(*animate, "1280x720");
   return [flags, animate]() -> int {
     if (!animate->parsed()) {

@@ -1,7 +1,17 @@
 #include "frame_names.hpp"
 
-#include <cstdio>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <set>
+#include <string_view>
+
+#include "rotviz/image/temporaries.hpp"
 #include "rotviz/scene/values.hpp"
 
 namespace rotviz::cli {
@@ -185,7 +195,130 @@ Result<FrameSelection> selectFrames(int total, const std::string& range, const s
     return Error{"--shard " + shard + (range.empty() ? "" : " --range " + range) +
                  ": selects no frame of the sequence's " + std::to_string(total)};
   }
+  out.begin = static_cast<int>(begin);
+  out.end = static_cast<int>(end);
+  out.shardIndex = static_cast<int>(index);
+  out.shardCount = static_cast<int>(count);
   return out;
+}
+
+namespace {
+
+// Byte offsets of the lock file: frames at their index; a shard I/N's own byte beyond them.
+constexpr off_t kShardBytes = off_t{1} << 40;
+
+bool lockBytes(int fd, short type, off_t start, off_t length) {
+  struct flock range {};
+  range.l_type = type;
+  range.l_whence = SEEK_SET;
+  range.l_start = start;
+  range.l_len = length;
+  return ::fcntl(fd, F_OFD_SETLK, &range) == 0;
+}
+
+std::string folderOf(const std::string& path) {
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  return folder.empty() ? "." : folder;
+}
+
+}  // namespace
+
+Result<PatternLock> PatternLock::take(const FramePattern& pattern,
+                                      const FrameSelection& selection) {
+  const std::filesystem::path folder = std::filesystem::path(pattern.name(0)).parent_path();
+  const std::string path =
+      (folder / ("." + std::filesystem::path(pattern.text()).filename().string() + ".rotviz-lock"))
+          .string();
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) {
+      return Error{"-o: " + pattern.text() + ": cannot make the lock file " + path + ": " +
+                   std::strerror(errno)};
+    }
+    const off_t begin = selection.begin;
+    const off_t length = selection.end - selection.begin;
+    const bool sharded = selection.shardCount > 1;
+    // A whole run or a range holds its frames alone; a shard shares them with the other shards
+    // of its count and holds its own byte alone.
+    const bool locked =
+        lockBytes(fd, sharded ? F_RDLCK : F_WRLCK, begin, length) &&
+        (!sharded || lockBytes(fd, F_WRLCK,
+                               kShardBytes + off_t{selection.shardCount} * (off_t{1} << 20) +
+                                   selection.shardIndex,
+                               1));
+    if (!locked) {
+      const int error = errno;
+      ::close(fd);
+      if (error == EAGAIN || error == EACCES) {
+        return Error{"-o: " + pattern.text() +
+                     ": another rotviz animate is writing these frames now (" + path +
+                     " is locked); wait for it to finish, or give another pattern"};
+      }
+      return Error{"-o: " + pattern.text() + ": cannot lock " + path + ": " + std::strerror(error)};
+    }
+    // The last holder of the file before us may have removed it meanwhile: then lock anew.
+    struct stat held {};
+    struct stat named {};
+    if (::fstat(fd, &held) == 0 && ::stat(path.c_str(), &named) == 0 &&
+        held.st_ino == named.st_ino && held.st_dev == named.st_dev) {
+      return PatternLock(fd, path);
+    }
+    ::close(fd);
+  }
+  return Error{"-o: " + pattern.text() + ": cannot hold the lock file " + path};
+}
+
+namespace {
+
+// The last run holding the file removes it: no other holds any byte of it.
+void release(int fd, const std::string& path) {
+  if (lockBytes(fd, F_WRLCK, 0, 0)) {
+    ::unlink(path.c_str());
+  }
+  ::close(fd);
+}
+
+}  // namespace
+
+PatternLock::PatternLock(int fd, std::string path)
+    : fd_(fd),
+      path_(std::move(path)),
+      cleanup_(image::addCleanup([fd, p = path_] { release(fd, p); })) {}
+
+PatternLock::PatternLock(PatternLock&& other) noexcept
+    : fd_(std::exchange(other.fd_, -1)),
+      path_(std::move(other.path_)),
+      cleanup_(std::exchange(other.cleanup_, 0)) {}
+
+PatternLock::~PatternLock() {
+  if (fd_ < 0) {
+    return;
+  }
+  image::dropCleanup(cleanup_);
+  release(fd_, path_);
+}
+
+int removeStaleTemporaries(const FramePattern& pattern, const FrameSelection& selection) {
+  std::set<std::string> ours;
+  for (const int k : selection.frames) {
+    ours.insert(std::filesystem::path(pattern.name(k)).filename().string());
+  }
+  constexpr std::string_view kTemporary = ".tmp-";
+  constexpr std::size_t kSuffix = 6;  // mkstemp's XXXXXX
+  int removed = 0;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(folderOf(pattern.name(0)), error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() <= kTemporary.size() + kSuffix) {
+      continue;
+    }
+    const std::size_t at = name.size() - kSuffix - kTemporary.size();
+    if (name.compare(at, kTemporary.size(), kTemporary) == 0 && ours.contains(name.substr(0, at)) &&
+        entry.is_regular_file(error)) {
+      removed += std::filesystem::remove(entry.path(), error) ? 1 : 0;
+    }
+  }
+  return removed;
 }
 
 }  // namespace rotviz::cli

@@ -2,7 +2,9 @@
 // `####` patterns, `--range A:B`, `--shard I/N` and `--shard auto` (Slurm job arrays).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rotviz/core/result.hpp"
@@ -32,7 +34,35 @@ class FramePattern {
 struct FrameSelection {
   std::vector<int> frames;
   bool whole = true;  // every frame of the sequence
+  int begin = 0;      // --range A:B (the whole sequence without it)
+  int end = 0;
+  int shardIndex = 0;  // --shard I/N
+  int shardCount = 1;
 };
+
+// Held while a run writes a pattern's frames: two runs that would write the same frames
+// (the same pattern, overlapping ranges, not two shards I/N of one count) cannot both hold
+// it. An OFD lock on a hidden file beside the frames (".NAME.rotviz-lock"), released when the
+// process ends however it ends, and the file removed by the last run that holds it.
+class PatternLock {
+ public:
+  static Result<PatternLock> take(const FramePattern& pattern, const FrameSelection& selection);
+  PatternLock(PatternLock&& other) noexcept;
+  PatternLock& operator=(PatternLock&&) = delete;
+  PatternLock(const PatternLock&) = delete;
+  PatternLock& operator=(const PatternLock&) = delete;
+  ~PatternLock();
+
+ private:
+  PatternLock(int fd, std::string path);
+  int fd_ = -1;
+  std::string path_;
+  std::uint64_t cleanup_ = 0;  // the same release when a signal stops the run
+};
+
+// Removes the temporaries ("NAME.tmp-XXXXXX") that a run killed with SIGKILL left for the
+// frames of `selection`; the number removed. Call while holding the PatternLock.
+int removeStaleTemporaries(const FramePattern& pattern, const FrameSelection& selection);
 
 // `range` "A:B" (empty: all), `shard` "I/N", "auto" or empty; `environment` looks a variable up
 // (getenv in the program, a map in tests).

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <set>
 
@@ -16,6 +17,8 @@ struct Registry {
   std::mutex mutex;
   std::set<std::string> paths;
   std::set<pid_t> children;
+  std::map<std::uint64_t, std::function<void()>> cleanups;
+  std::uint64_t nextCleanup = 1;
   bool closed = false;  // removeTemporaries ran: the process is about to die
 };
 
@@ -68,6 +71,20 @@ void dropChild(pid_t child) {
   r.children.erase(child);
 }
 
+std::uint64_t addCleanup(std::function<void()> cleanup) {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  const std::uint64_t id = r.nextCleanup++;
+  r.cleanups.emplace(id, std::move(cleanup));
+  return id;
+}
+
+void dropCleanup(std::uint64_t id) {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  r.cleanups.erase(id);
+}
+
 void removeTemporaries() {
   Registry& r = registry();
   const std::lock_guard<std::mutex> lock(r.mutex);
@@ -83,6 +100,10 @@ void removeTemporaries() {
     std::filesystem::remove_all(path, ignored);
   }
   r.paths.clear();
+  for (const auto& [id, cleanup] : r.cleanups) {
+    cleanup();
+  }
+  r.cleanups.clear();
 }
 
 }  // namespace rotviz::image

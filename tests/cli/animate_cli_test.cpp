@@ -482,7 +482,8 @@ TEST_F(AnimateCli, KilledRunsLeaveOnlyCompletePngs) {
     for (const auto& entry : fs::directory_iterator(sub)) {
       const std::string name = entry.path().filename().string();
       if (entry.path().extension() != ".png") {
-        EXPECT_NE(name.find(".tmp-"), std::string::npos)
+        // After SIGKILL: temporaries, and the pattern's lock file (the next run removes both).
+        EXPECT_TRUE(name.find(".tmp-") != std::string::npos || name == ".f%03d.png.rotviz-lock")
             << "only temporaries besides PNGs: " << name;
         continue;
       }
@@ -584,6 +585,86 @@ TEST_F(AnimateCli, StoppedVideoLeavesNothing) {
   if (::kill(ffmpeg, 0) == 0) {
     ::kill(ffmpeg, SIGKILL);
   }
+}
+
+// Starts `rotviz animate ARGS` in `folder` and returns once its first frame is there.
+pid_t startAnimate(const fs::path& folder, const std::vector<std::string>& args,
+                   const std::string& firstFrame) {
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(folder.c_str()) != 0) {
+      _exit(127);
+    }
+    std::vector<std::string> all = {ROTVIZ_EXE, "animate"};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : all) {
+      argv.push_back(a.data());
+    }
+    argv.push_back(nullptr);
+    execv(ROTVIZ_EXE, argv.data());
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(folder / firstFrame) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return pid;
+}
+
+// Issue 17.17: two runs writing one pattern's frames mixed them silently. A second run whose
+// frames overlap is refused while the first runs; the shards of one count run side by side;
+// after a SIGKILL, --resume removes the dead run's temporaries and renders only what is missing.
+TEST_F(AnimateCli, OneRunAtATimeWritesAPatternsFrames) {
+  const std::vector<std::string> many = {"--size", "320x240", "--quiet",  "--frames",
+                                         "400",    "-o",      "f%03d.png"};
+  const pid_t first = startAnimate(folder_, many, "f000.png");
+  ASSERT_GT(first, 0);
+  const ProcessResult second =
+      rotvizIn(folder_, with(kSmall, {"--frames", "400", "--range", "390:400", "-o", "f%03d.png"}));
+  EXPECT_EQ(second.exitCode, 2);
+  EXPECT_NE(second.err.find("-o: f%03d.png: another rotviz animate is writing these frames now"),
+            std::string::npos)
+      << second.err;
+  EXPECT_EQ(rotvizIn(folder_, with(kSmall, {"--frames", "3", "-o", "g%d.png"})).exitCode, 0);
+  kill(first, SIGKILL);
+  int status = 0;
+  waitpid(first, &status, 0);
+  std::ofstream(folder_ / "f399.png.tmp-AbCdEf") << "half a frame";
+  std::ofstream(folder_ / "g9.png.tmp-AbCdEf") << "not ours";
+
+  const ProcessResult resumed = rotvizIn(
+      folder_, {"animate", "--size", "320x240", "--frames", "400", "-o", "f%03d.png", "--resume"});
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("already written"), std::string::npos) << resumed.err;
+  int frames = 0;
+  for (const auto& entry : fs::directory_iterator(folder_)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with("f")) {
+      EXPECT_EQ(entry.path().extension(), ".png") << name << " was left behind";
+      frames += 1;
+    }
+  }
+  EXPECT_EQ(frames, 400);
+  EXPECT_TRUE(fs::exists(folder_ / "g9.png.tmp-AbCdEf")) << "another pattern's file went";
+  EXPECT_FALSE(fs::exists(folder_ / ".f%03d.png.rotviz-lock"));
+  const ProcessResult again = rotvizIn(
+      folder_, {"animate", "--size", "320x240", "--frames", "400", "-o", "f%03d.png", "--resume"});
+  EXPECT_NE(again.err.find("wrote 0 frames"), std::string::npos) << again.err;
+
+  // Shards of one count side by side; the same shard twice is refused.
+  const std::vector<std::string> shard0 = {"--size", "320x240",   "--quiet", "--frames", "400",
+                                           "-o",     "s%03d.png", "--shard", "0/2"};
+  const pid_t even = startAnimate(folder_, shard0, "s000.png");
+  const ProcessResult odd = rotvizIn(folder_, with(kSmall, {"--frames", "400", "-o", "s%03d.png",
+                                                            "--shard", "1/2", "--range", "0:20"}));
+  EXPECT_EQ(odd.exitCode, 0) << odd.err;
+  const ProcessResult twice =
+      rotvizIn(folder_, with(kSmall, {"--frames", "400", "-o", "s%03d.png", "--shard", "0/2"}));
+  EXPECT_EQ(twice.exitCode, 2) << twice.err;
+  kill(even, SIGKILL);
+  waitpid(even, &status, 0);
 }
 
 }  // namespace

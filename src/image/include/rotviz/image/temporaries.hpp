@@ -5,6 +5,8 @@
 
 #include <sys/types.h>
 
+#include <cstdint>
+#include <functional>
 #include <string>
 
 namespace rotviz::image {
@@ -19,6 +21,11 @@ void addChild(pid_t child);
 // No longer to remove (renamed into place, removed, or the child reaped).
 void dropTemporary(const std::string& path);
 void dropChild(pid_t child);
+
+// Something else to do then (after the files are removed): release a lock and remove its
+// file. The id is for dropCleanup.
+std::uint64_t addCleanup(std::function<void()> cleanup);
+void dropCleanup(std::uint64_t id);
 
 // Kills the registered children, then removes every registered path (a folder with what it
 // holds). A createTemporary that comes later fails (ECANCELED): the run is being stopped.
