@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "gl.hpp"
 #include "rotviz/render/context.hpp"
+#include "rotviz/scene/values.hpp"
 
 namespace rotviz::render {
 namespace {
@@ -117,16 +119,58 @@ void GlContext::readCapabilities() {
   maxImageSize_ = std::min({renderbuffer, texture, viewport[0], viewport[1]});
 }
 
+namespace {
+
+// Mesa's debugging overrides that take from the OpenGL rotviz needs (3.3 core: extensions
+// removed, a lower GL or GLSL version) make Mesa 22.3 crash inside context creation or at the
+// first draw (-GL_ARB_uniform_buffer_object, MESA_GLSL_VERSION_OVERRIDE=110): refused first.
+Result<bool> checkMesaOverrides() {
+  if (const char* list = std::getenv("MESA_EXTENSION_OVERRIDE"); list != nullptr) {
+    std::istringstream words(list);
+    for (std::string word; words >> word;) {
+      if (word.starts_with("-")) {
+        return Error{"MESA_EXTENSION_OVERRIDE: " + excerpt(word) +
+                     ": removing OpenGL extensions makes Mesa crash; unset "
+                     "MESA_EXTENSION_OVERRIDE (or only add extensions with +)"};
+      }
+    }
+  }
+  const auto below = [](const char* name, double least) -> Result<bool> {
+    const char* value = std::getenv(name);
+    if (value == nullptr || *value == '\0') {
+      return true;
+    }
+    char* end = nullptr;
+    const double version = std::strtod(value, &end);
+    if (end == value || version < least) {
+      return Error{std::string(name) + "=" + excerpt(value) +
+                   ": rotviz needs OpenGL 3.3 and GLSL 330, and Mesa crashes when told less; "
+                   "unset " +
+                   name};
+    }
+    return true;
+  };
+  if (Result<bool> ok = below("MESA_GL_VERSION_OVERRIDE", 3.3); !ok) {
+    return ok;
+  }
+  return below("MESA_GLSL_VERSION_OVERRIDE", 330.0);
+}
+
+}  // namespace
+
 Result<std::unique_ptr<GlContext>> createOsmesaContext() {
   // Mesa 22.3's OSMesa crashes inside OSMesaCreateContextAttribs when GALLIUM_DRIVER names a
   // driver it has no software screen for (swrast, zink, a typo): check the variable first.
   if (const char* driver = std::getenv("GALLIUM_DRIVER"); driver != nullptr && *driver != '\0') {
     const std::string name = driver;
     if (name != "llvmpipe" && name != "softpipe") {
-      return Error{"GALLIUM_DRIVER=" + name +
+      return Error{"GALLIUM_DRIVER=" + excerpt(name) +
                    ": OSMesa renders with llvmpipe or softpipe only; unset GALLIUM_DRIVER or set "
                    "it to one of those"};
     }
+  }
+  if (Result<bool> ok = checkMesaOverrides(); !ok) {
+    return ok.error();
   }
   const OsmesaLibrary& lib = osmesa();
   if (!lib.error.empty()) {

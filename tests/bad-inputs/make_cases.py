@@ -150,6 +150,14 @@ out.append({"name": "render: GALLIUM_DRIVER names a driver OSMesa lacks", "env":
             "args": ["render", "-o", "out.png"], "mention": "GALLIUM_DRIVER=zink"})
 out.append({"name": "animate: GALLIUM_DRIVER misspelt", "env": {"GALLIUM_DRIVER": "llvmpip"},
             "args": ["animate", "--frames", "3", "-o", "f%d.png"], "mention": "GALLIUM_DRIVER=llvmpip"})
+# Mesa's debugging overrides that take from what rotviz needs crash Mesa: refused first, and
+# the value is quoted in part (issue 17.16)
+out.append({"name": "render: MESA_EXTENSION_OVERRIDE removes an extension", "env": {"MESA_EXTENSION_OVERRIDE": "-GL_ARB_uniform_buffer_object"},
+            "args": ["render", "-o", "out.png"], "mention": "MESA_EXTENSION_OVERRIDE"})
+out.append({"name": "render: MESA_GLSL_VERSION_OVERRIDE below 330", "env": {"MESA_GLSL_VERSION_OVERRIDE": "110"},
+            "args": ["render", "-o", "out.png"], "mention": "MESA_GLSL_VERSION_OVERRIDE=110"})
+out.append({"name": "security: a long GALLIUM_DRIVER is quoted in part", "env": {"GALLIUM_DRIVER": "zink" + "-secret-0123456789" * 5},
+            "args": ["render", "-o", "out.png"], "mention": "GALLIUM_DRIVER=zink", "absent": ["0123456789"]})
 print(len(out))
 import os
 json.dump(out, open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "cases.json"), "w"), indent=1)
