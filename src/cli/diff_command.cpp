@@ -1,6 +1,9 @@
 #include "diff_command.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -181,6 +184,15 @@ std::optional<Failure> compareFiles(const std::string& pathA, const std::string&
   if (const image::Status s = image::readPng(pathB, &out->b); !s) {
     return Failure{s.error};
   }
+  // A mask is made for the images it masks: another size is a mistake, not a partial mask.
+  if (const image::Image* mask = options.mask;
+      mask != nullptr && out->a.width == out->b.width && out->a.height == out->b.height &&
+      (mask->width != out->a.width || mask->height != out->a.height)) {
+    return Failure{"--mask: " + flags.mask + " is " + std::to_string(mask->width) + "x" +
+                   std::to_string(mask->height) + ", the images are " +
+                   std::to_string(out->a.width) + "x" + std::to_string(out->a.height) +
+                   ": a mask must have the images' size"};
+  }
   image::DiffOptions withImage = options;
   withImage.makeDiffImage = !diffOut.empty();
   out->report = image::compareImages(out->a, out->b, withImage);
@@ -193,12 +205,37 @@ std::optional<Failure> compareFiles(const std::string& pathA, const std::string&
   return std::nullopt;
 }
 
-std::set<std::string> pngsUnder(const fs::path& root) {
+// The PNGs under `root` by relative path. Symbolic links into the folder are followed, links
+// out of it are not (a folder from elsewhere must not compare /etc's files); a subfolder that
+// cannot be read is an error naming it.
+Result<std::set<std::string>> pngsUnder(const fs::path& root) {
   std::set<std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(root)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".png") {
-      files.insert(fs::relative(entry.path(), root).generic_string());
+  std::error_code error;
+  fs::recursive_directory_iterator it(root, error);
+  const auto cannotRead = [&](const fs::path& folder) {
+    return Error{folder.string() + ": cannot read the folder: " + error.message()};
+  };
+  if (error) {
+    return cannotRead(root);
+  }
+  for (; it != fs::recursive_directory_iterator(); it.increment(error)) {
+    const fs::directory_entry& entry = *it;
+    if (entry.is_directory(error) && ::access(entry.path().c_str(), R_OK | X_OK) != 0) {
+      error = std::error_code(errno, std::generic_category());
+      return cannotRead(entry.path());
     }
+    if (entry.is_symlink(error) && !checkInside(entry.path().string(), root.string())) {
+      if (entry.is_directory(error)) {
+        it.disable_recursion_pending();
+      }
+      continue;
+    }
+    if (entry.is_regular_file(error) && entry.path().extension() == ".png") {
+      files.insert(entry.path().lexically_relative(root).generic_string());
+    }
+  }
+  if (error) {
+    return cannotRead(root);
   }
   return files;
 }
@@ -281,8 +318,16 @@ int runDiff(const DiffFlags& flags) {
   }
 
   // Two folders, file by file by relative path.
-  const std::set<std::string> inA = pngsUnder(flags.a);
-  const std::set<std::string> inB = pngsUnder(flags.b);
+  Result<std::set<std::string>> listedA = pngsUnder(flags.a);
+  if (!listedA) {
+    return fail(listedA.error().message);
+  }
+  Result<std::set<std::string>> listedB = pngsUnder(flags.b);
+  if (!listedB) {
+    return fail(listedB.error().message);
+  }
+  const std::set<std::string>& inA = *listedA;
+  const std::set<std::string>& inB = *listedB;
   std::vector<std::string> missing;
   std::vector<std::string> extra;
   std::set_difference(inA.begin(), inA.end(), inB.begin(), inB.end(), std::back_inserter(missing));
@@ -374,8 +419,8 @@ std::function<int()> addDiffCommand(CLI::App& app) {
       ->type_name("checkerboard|white");
   diff->add_flag("--json", flags->json, "print the report as one JSON object");
   diff->add_option("--mask", flags->mask,
-                   "leave out the pixels where this PNG is not transparent and not black "
-                   "(alpha above 0 and any colour); beyond its size, pixels are compared")
+                   "leave out the pixels where this PNG (of the images' size) is not "
+                   "transparent and not black (alpha above 0 and any colour)")
       ->type_name("FILE.png");
   diff->add_option("--ignore", flags->ignore, "leave out a region, repeatable")
       ->type_name("X,Y,W,H")

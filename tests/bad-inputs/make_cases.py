@@ -137,6 +137,7 @@ cases = [
  ("diff: empty file", ["diff","ok.png","empty.png"], "empty.png"),
  ("diff: threshold beyond 1", ["diff","--threshold","2","ok.png","ok-other.png"], "--threshold"),
  ("diff: mask missing", ["diff","--mask","missing.png","ok.png","ok-other.png"], "missing.png"),
+ ("diff: mask of another size", ["diff","--mask","small-mask.png","ok.png","ok-other.png"], "--mask: small-mask.png is 4x3, the images are 8x6"),
  ("diff: ignore with three numbers", ["diff","--ignore","1,2,3","ok.png","ok-other.png"], "--ignore"),
  ("diff: folder against file", ["diff","a-folder","ok.png"], "a-folder"),
  ("diff: diff image folder missing", ["diff","--diff-out","missing/d.png","ok.png","ok-other.png"], "missing"),

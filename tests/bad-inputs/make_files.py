@@ -75,3 +75,5 @@ write("secret.json", secret)
 write("secret.q3o", secret)
 write("scene-long-value.json", b'{"image": {"background": "sk-FAKE-api-key-0123456789"}}\n')
 write("scene-mesh-outside.json", b'{"mesh": "../outside/body.obj"}\n')
+# A mask smaller than the images it masks (issue 17.16).
+write("small-mask.png", png(4, 3))

@@ -201,4 +201,24 @@ TEST_F(DiffCli, Folders) {
   EXPECT_EQ(diff({"golden", "actual"}).exitCode, 0);
 }
 
+// Issue 17.16: folder diff followed symbolic links out of both folders. Links inside a folder
+// are followed; links out of it (to a file or a folder) are not compared.
+TEST_F(DiffCli, FoldersDoNotFollowLinksOutOfThem) {
+  write("golden/one.png", solid(4, 4, 10));
+  write("actual/one.png", solid(4, 4, 10));
+  write("outside/secret.png", solid(4, 4, 99));
+  write("outside/deep/more.png", solid(4, 4, 98));
+  fs::create_symlink(folder_ / "outside" / "secret.png", folder_ / "golden" / "secret.png");
+  fs::create_symlink(folder_ / "outside" / "secret.png", folder_ / "actual" / "secret.png");
+  fs::create_directory_symlink(folder_ / "outside" / "deep", folder_ / "actual" / "deep");
+  fs::create_symlink(folder_ / "golden" / "one.png", folder_ / "golden" / "alias.png");
+  write("actual/alias.png", solid(4, 4, 10));
+  const auto run = diff({"golden", "actual", "--json"});
+  EXPECT_EQ(run.exitCode, 0) << run.err << run.out;
+  const json report = json::parse(run.out);
+  EXPECT_EQ(report["files"].size(), 2u) << run.out;  // one.png and alias.png
+  EXPECT_EQ(run.out.find("secret"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("more.png"), std::string::npos) << run.out;
+}
+
 }  // namespace
