@@ -278,7 +278,13 @@ Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
   if (!format) {
     return format.error();
   }
-  const std::string temporary = file + ".tmp-" + std::to_string(::getpid());
+  // Beside the video, its name cut short where it would pass the 255-byte limit of a name.
+  const std::filesystem::path target = file;
+  const std::string suffix = ".tmp-" + std::to_string(::getpid());
+  const std::string name = target.filename().string();
+  const std::string temporary =
+      (target.parent_path() / (name.substr(0, std::min(name.size(), 255 - suffix.size())) + suffix))
+          .string();
   char fpsText[32];
   std::snprintf(fpsText, sizeof fpsText, "%.17g", fps);
   std::vector<std::string> args = {

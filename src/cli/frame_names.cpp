@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -226,9 +227,10 @@ std::string folderOf(const std::string& path) {
 Result<PatternLock> PatternLock::take(const FramePattern& pattern,
                                       const FrameSelection& selection) {
   const std::filesystem::path folder = std::filesystem::path(pattern.name(0)).parent_path();
+  const std::string name = std::filesystem::path(pattern.text()).filename().string();
+  constexpr std::size_t kRoom = 255 - std::string_view(". .rotviz-lock").size() + 1;
   const std::string path =
-      (folder / ("." + std::filesystem::path(pattern.text()).filename().string() + ".rotviz-lock"))
-          .string();
+      (folder / ("." + name.substr(0, std::min(name.size(), kRoom)) + ".rotviz-lock")).string();
   for (int attempt = 0; attempt < 100; ++attempt) {
     const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
     if (fd < 0) {

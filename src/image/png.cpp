@@ -221,7 +221,14 @@ Status writeTemporary(const FileBytes& file, std::string* temporary) {
   const std::string& path = file.path;
   const std::size_t slash = path.find_last_of('/');
   const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash);
-  *temporary = path + ".tmp-XXXXXX";
+  // NAME.tmp-XXXXXX, with NAME cut short where the whole would pass the 255-byte limit of a
+  // file name (a legal 254-byte name must still be writable).
+  constexpr std::size_t kMaxName = 255;
+  constexpr std::string_view kSuffix = ".tmp-XXXXXX";
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::string kept = name.substr(0, std::min(name.size(), kMaxName - kSuffix.size()));
+  *temporary =
+      (slash == std::string::npos ? "" : path.substr(0, slash + 1)) + kept + std::string(kSuffix);
   // mkstemp creates the temporary in the target folder, so the rename cannot cross devices.
   const int fd = createTemporary(*temporary);
   if (fd < 0) {

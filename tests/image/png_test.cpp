@@ -147,6 +147,19 @@ TEST_F(PngTest, WritesAtomicallyAndLeavesNoTemporary) {
   EXPECT_NE(missing.error.find("no/such/dir/b.png"), std::string::npos) << missing.error;
 }
 
+// Issue 17.16: a legal 254-byte name failed, its temporary's name passing 255 bytes.
+TEST_F(PngTest, WritesUnderTheLongestNames) {
+  const std::string name = std::string(250, 'n') + ".png";
+  ASSERT_EQ(name.size(), 254u);
+  const Status written = writePng(testImage(4, 4), (folder_ / name).string());
+  ASSERT_TRUE(written.ok()) << written.error;
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder_)) {
+    names.push_back(entry.path().filename().string());
+  }
+  EXPECT_EQ(names, std::vector<std::string>{name});
+}
+
 // Issue 17.15: a manifest that could not be written left the PNG in place. Files written
 // together are all renamed into place or none: here the second outgrows RLIMIT_FSIZE (as a full
 // disk would stop it), and the first keeps its old content, with no temporary left.
