@@ -695,6 +695,14 @@ int runAnimate(const AnimateFlags& flags) {
     part.plan = std::move(plan).value();
   }
   const double planned = secondsSince(start);
+  for (const FramePart& part : layout.parts) {
+    if (const std::string warning = samplesWarning(part.in.render.samples, part.plan->samples(),
+                                                   part.in.render.width, part.in.render.height);
+        !warning.empty()) {
+      std::cerr << warning << "\n";
+      break;
+    }
+  }
 
   const int count = static_cast<int>(frames.size());
   const int workers = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1,

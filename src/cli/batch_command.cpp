@@ -251,6 +251,11 @@ int runBatch(const BatchFlags& flags) {
       problem(entry.where + ": " + rendered.error().message);
       continue;
     }
+    if (const std::string warning = samplesWarning(resolved->render.samples, rendered->samples,
+                                                   resolved->render.width, resolved->render.height);
+        !warning.empty()) {
+      std::cerr << terminalSafe(entry.where) << ": " << warning << "\n";
+    }
     if (const image::Status status =
             image::writePng(rendered->image, entry.output, resolved->compression);
         !status) {

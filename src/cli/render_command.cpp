@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -50,6 +51,7 @@ Result<RenderedScene> renderPanels(const FigureFlags::Resolved& in, render::Rend
   const PanelGrid& grid = prepared->grid;
   const std::vector<FigureFlags::Resolved>& panels = prepared->panels;
   image::Image image = prepared->backdrop;
+  int samples = std::numeric_limits<int>::max();
   JsonWriter json;
   json.beginObject();
   json.key("file").string(file);
@@ -65,6 +67,7 @@ Result<RenderedScene> renderPanels(const FigureFlags::Resolved& in, render::Rend
                    "]: " + rendered.error().message};
     }
     const Eigen::Vector4i box = grid.figureBox(static_cast<int>(i));
+    samples = std::min(samples, rendered->samples);
     paste(image, rendered->image, box[0], box[1]);
     json.beginObject();
     json.key("index").integer(static_cast<long long>(i));
@@ -78,7 +81,7 @@ Result<RenderedScene> renderPanels(const FigureFlags::Resolved& in, render::Rend
   }
   json.endArray();
   json.endObject();
-  return RenderedScene{std::move(image), json.str() + "\n"};
+  return RenderedScene{std::move(image), json.str() + "\n", samples};
 }
 
 int runRender(const RenderFlags& flags) {
@@ -146,6 +149,11 @@ int runRender(const RenderFlags& flags) {
     return fail(rendered.error().message);
   }
   stage("render");
+  if (const std::string warning =
+          samplesWarning(in.render.samples, rendered->samples, in.render.width, in.render.height);
+      !warning.empty()) {
+    std::cerr << warning << "\n";
+  }
   // The PNG and the manifest: both or neither.
   const image::FileBytes manifest{in.manifest,
                                   reinterpret_cast<const std::uint8_t*>(rendered->manifest.data()),
@@ -209,7 +217,18 @@ Result<RenderedScene> renderScene(const FigureFlags::Resolved& in, render::Rende
   std::string manifest = manifestJson(*rendered, file);
   render::RenderedImage result = std::move(rendered).value();
   result.image.text = stackFingerprint(context, *inputs);
-  return RenderedScene{std::move(result.image), std::move(manifest)};
+  return RenderedScene{std::move(result.image), std::move(manifest), result.samples};
+}
+
+std::string samplesWarning(int asked, int drawn, int width, int height) {
+  if (drawn >= asked) {
+    return {};
+  }
+  return "rotviz: warning: --samples " + std::to_string(asked) + ": drawn with " +
+         std::to_string(drawn) + " samples per pixel, the most this context gives at " +
+         std::to_string(width) + "x" + std::to_string(height) +
+         " (its multisampling, then supersampling within the " +
+         std::to_string(render::kMaxImagePixels >> 20) + "-Mpixel limit)";
 }
 
 std::function<int()> addRenderCommand(CLI::App& app) {

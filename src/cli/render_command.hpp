@@ -16,7 +16,12 @@ std::function<int()> addRenderCommand(CLI::App& app);
 struct RenderedScene {
   image::Image image;
   std::string manifest;
+  int samples = 1;  // samples per pixel as drawn (the fewest of the panels)
 };
+
+// A warning when fewer samples per pixel were drawn than asked (the context's MSAA and the
+// pixel limit on supersampling cap them); empty when as asked.
+std::string samplesWarning(int asked, int drawn, int width, int height);
 Result<RenderedScene> renderScene(const FigureFlags::Resolved& in, render::Renderer& renderer,
                                   const render::GlContext& context, const std::string& file);
 

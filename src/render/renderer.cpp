@@ -1264,6 +1264,7 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
   const int msaa = plan.msaa;
   const double fontPx = labelPixels(options);
   const Framing& framing = plan.framing(index);
+  out.samples = plan.samples();
   std::vector<LaidOutLabel> layouts;
   for (const Label& label : figure.labels) {
     layouts.push_back(layoutInPixels(*plan.atlas, label.text, supersample));

@@ -486,6 +486,29 @@ TEST_F(RenderTest, LongSequencesAreFramedFromEvenlySpreadSamples) {
   }
 }
 
+// Issue 17.16: --samples beyond what the context and the pixel limit allow was capped silently.
+// The plan says how many samples it draws, and a rendered image carries that number.
+TEST_F(RenderTest, SamplesAsDrawnAreKnown) {
+  const Figure figure = buildRotationFigure(rotationOf({}), FigureOptions{});
+  RenderOptions options = small();
+  options.samples = 4;
+  const auto camera = [&](int) { return options.camera; };
+  Result<SequencePlan> four = renderer_->plan(
+      1, [&](int) { return figure; }, camera, options);
+  ASSERT_TRUE(four.ok());
+  EXPECT_GE(four->samples(), 4);
+  EXPECT_EQ(draw(figure, options).samples, four->samples());
+  options.width = 4000;
+  options.height = 3000;
+  options.samples = kMaxSamples;
+  Result<SequencePlan> capped = renderer_->plan(
+      1, [&](int) { return figure; }, camera, options);
+  ASSERT_TRUE(capped.ok());
+  EXPECT_EQ(capped->samples(), capped->msaa * capped->supersample * capped->supersample);
+  EXPECT_LT(capped->samples(), kMaxSamples) << "4000x3000 cannot be supersampled 4x4 in 64 Mpixel";
+  EXPECT_LE(4000LL * 3000 * capped->supersample * capped->supersample, kMaxImagePixels);
+}
+
 TEST_F(RenderTest, RejectsFiguresBeyondTheirLimits) {
   Figure labelled;
   labelled.labels.resize(kMaxFigureLabels + 1, Label{"label:x", "x"});

@@ -72,6 +72,7 @@ struct RenderedImage {
   Eigen::Matrix4d view;
   Eigen::Matrix4d projection;
   std::map<std::string, Anchor> anchors;
+  int samples = 1;  // drawn with this many samples per pixel (MSAA × supersamples)
 };
 
 // The camera of a frame: clip = projection · view · [x, y, z, 1] (OpenGL conventions).
@@ -96,6 +97,9 @@ struct SequencePlan {
 
   // Throws std::out_of_range for a frame that was not planned.
   [[nodiscard]] const Framing& framing(int index) const;
+  // Samples per pixel as drawn: options.samples, or fewer where the context's MSAA and the
+  // pixel limit on supersampling allow no more.
+  [[nodiscard]] int samples() const { return msaa * supersample * supersample; }
 };
 
 // A sequence's framing is fitted to the figures of at most this many frames spread evenly over
