@@ -606,6 +606,34 @@ int runAnimate(const AnimateFlags& flags) {
   if (!selection) {
     return fail(selection.error().message);
   }
+  // Outputs never overwrite inputs or frames (17.12): the manifest and the video are neither a
+  // frame of the sequence, nor the scene or the mesh, nor each other.
+  const auto normal = [](const std::string& path) {
+    return std::filesystem::absolute(path).lexically_normal();
+  };
+  for (const auto& [flag, output] :
+       {std::pair<std::string, std::string>{"--manifest", in.manifest}, {"--video", flags.video}}) {
+    if (output.empty()) {
+      continue;
+    }
+    const std::filesystem::path target = normal(output);
+    for (int k = 0; k < total; ++k) {
+      if (normal(pattern->name(k)) == target || sameFile(output, pattern->name(k))) {
+        return fail(flag + ": " + output + " is frame " + std::to_string(k) +
+                    " of -o: it would be overwritten; give another name");
+      }
+    }
+    for (const auto& [inFlag, input] :
+         {std::pair<std::string, std::string>{"--scene", in.scene ? in.scene->name : ""},
+          {"--mesh", in.figure.mesh ? in.figure.mesh->source : ""}}) {
+      if (Result<bool> ok = checkNotSame(flag, output, inFlag, input); !ok) {
+        return fail(ok.error().message);
+      }
+    }
+  }
+  if (Result<bool> ok = checkNotSame("--video", flags.video, "--manifest", in.manifest); !ok) {
+    return fail(ok.error().message);
+  }
   std::string ffmpeg;
   if (!flags.video.empty()) {
     if (!selection->whole) {

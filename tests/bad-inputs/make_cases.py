@@ -124,6 +124,8 @@ cases = [
  ("diff: diff image over the golden", ["diff","ok.png","ok-other.png","--diff-out","ok.png"], "--diff-out: ok.png is ok.png, an input"),
  ("diff: diff image over the other input", ["diff","ok.png","ok-other.png","--diff-out","./ok-other.png"], "an input of the comparison"),
  ("render: manifest over the image", ["render","-o","fig.png","--manifest","fig.png"], "--manifest: fig.png is the file of -o"),
+ ("animate: manifest over a frame", ["animate","--frames","3","-o","f%d.png","--manifest","./f1.png"], "--manifest: ./f1.png is frame 1 of -o"),
+ ("animate: manifest over the scene", ["animate","--frames","3","-o","f%d.png","--scene","scene-ok.json","--manifest","scene-ok.json"], "--manifest: scene-ok.json is the file of --scene"),
  ("render: manifest over the scene", ["render","--scene","scene-ok.json","-o","x.png","--manifest","scene-ok.json"], "--manifest: scene-ok.json is the file of --scene"),
  # untrusted inputs (issue 17.5): devices are refused before they are read
  ("diff: the zero device", ["diff","/dev/zero","ok.png"], "/dev/zero: not a regular file"),
