@@ -52,6 +52,17 @@ target_link_libraries(render_tests PRIVATE rotviz::render GTest::gtest_main rotv
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 gtest_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
 
+# Framing and label layout, GL-free: no context needed.
+add_executable(layout_tests render/layout_test.cpp)
+target_link_libraries(layout_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
+target_include_directories(layout_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
+gtest_discover_tests(layout_tests TEST_PREFIX "layout." PROPERTIES LABELS "layout"
+                     DISCOVERY_TIMEOUT 60)
+
+# The layers of docs/architecture.md, on the includes.
+add_test(NAME layers.includes COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
+set_tests_properties(layers.includes PROPERTIES LABELS docs)
+
 # Golden images: `ROTVIZ_UPDATE_GOLDENS=1 ctest --preset release -L golden` rewrites them.
 # One label per test, read as a regular expression by ctest: "gl-golden" matches -L gl,
 # -L golden and -LE gl alike (a list of labels does not survive gtest_discover_tests).

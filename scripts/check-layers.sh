@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The layers of docs/architecture.md, checked on the includes: each folder of src/ includes only
+# what its layer may (core: Eigen and the standard library; image: nothing of the project; scene:
+# core; render: core, scene, image, and GL only in the units that draw; cli: everything). Prints
+# each include that breaks a rule and exits 1 if any does. Usage: scripts/check-layers.sh
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root/src"
+status=0
+# folder, then an extended regex of the includes it must not have.
+check() {
+  local files="$1" forbidden="$2" why="$3"
+  local hits
+  # shellcheck disable=SC2086
+  hits=$(grep -HnE "^#include [<\"]($forbidden)" $files 2>/dev/null || true)
+  if [[ -n "$hits" ]]; then
+    echo "$hits" | sed "s|\$|   <- $why|"
+    status=1
+  fi
+}
+project='rotviz/(core|image|scene|render)/'
+check "$(find core -name '*.[ch]pp')" "rotviz/(image|scene|render)/|GL/|EGL/|assimp/|nlohmann/|stb/|CLI/" \
+  "core includes only Eigen and the standard library"
+check "$(find image -name '*.[ch]pp')" "rotviz/(core|scene|render)/|GL/|EGL/|assimp/|CLI/" \
+  "image depends on nothing else of the project"
+check "$(find scene -name '*.[ch]pp')" "rotviz/(image|render)/|GL/|EGL/|gl\.hpp|CLI/" \
+  "scene includes core only, and no GL"
+check "$(find render -name '*.[ch]pp')" "CLI/|[a-z_]+_command\.hpp|figure_flags\.hpp" \
+  "render never includes the CLI"
+# The units that decide where things go are GL-free (testable without a context).
+check "render/framing.cpp render/framing.hpp render/label_layout.cpp render/label_layout.hpp" \
+  "gl\.hpp|gl_objects\.hpp|shader\.hpp|GL/|EGL/|rotviz/render/context\.hpp" \
+  "framing and label layout are GL-free"
+unset project
+exit "$status"

@@ -1,0 +1,201 @@
+#include "label_layout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "rotviz/core/orthogonal.hpp"
+
+namespace rotviz::render {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Square cells over a width×height image; what lies outside it falls into the border cells.
+class CellGrid {
+ public:
+  CellGrid(int width, int height, double cell)
+      : cell_(cell),
+        columns_(std::max(1, static_cast<int>(std::ceil(width / cell)))),
+        rows_(std::max(1, static_cast<int>(std::ceil(height / cell)))) {}
+
+  [[nodiscard]] std::size_t cells() const { return static_cast<std::size_t>(columns_) * rows_; }
+  // The cell of a finite point.
+  [[nodiscard]] std::size_t cellOf(double x, double y) const {
+    return static_cast<std::size_t>(row(y)) * columns_ + column(x);
+  }
+  // Calls visit(cell) once for each cell that [x0, x1] × [y0, y1] (finite) touches.
+  template <typename Visit>
+  void forCells(double x0, double y0, double x1, double y1, Visit&& visit) const {
+    for (int r = row(y0); r <= row(y1); ++r) {
+      for (int c = column(x0); c <= column(x1); ++c) {
+        visit(static_cast<std::size_t>(r) * columns_ + c);
+      }
+    }
+  }
+
+ private:
+  [[nodiscard]] int column(double x) const {
+    return static_cast<int>(std::clamp(std::floor(x / cell_), 0.0, columns_ - 1.0));
+  }
+  [[nodiscard]] int row(double y) const {
+    return static_cast<int>(std::clamp(std::floor(y / cell_), 0.0, rows_ - 1.0));
+  }
+  double cell_;
+  int columns_;
+  int rows_;
+};
+
+}  // namespace
+
+// Where a label goes: beside its anchor, on the side away from `awayFrom`, kept inside the image.
+// The box (x, y, w, h) beside the anchor on the side away from `away` (turned by turnRad),
+// before it is kept inside the image.
+Eigen::Vector4d labelBox(const LaidOutLabel& layout, const Eigen::Vector2d& anchor,
+                         const Eigen::Vector2d& away, double fontPx, double extraGap,
+                         double turnRad) {
+  Eigen::Vector2d u = anchor - away;
+  u = u.norm() < 1.0 ? Eigen::Vector2d(1.0, -1.0).normalized() : Eigen::Vector2d(u.normalized());
+  u = Eigen::Rotation2Dd(turnRad) * u;
+  const double w = layout.right - layout.left;
+  const double h = layout.bottom - layout.top;
+  const double gap = 0.35 * fontPx + extraGap;
+  const Eigen::Vector2d center =
+      anchor + u * (gap + 0.5 * (std::abs(u.x()) * w + std::abs(u.y()) * h));
+  return Eigen::Vector4d(center.x() - 0.5 * w, center.y() - 0.5 * h, w, h);
+}
+
+PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
+                       const Eigen::Vector2d& anchor, const Eigen::Vector2d& away, double fontPx,
+                       double width, double height, double extraGap, double turnRad) {
+  Eigen::Vector4d box = labelBox(layout, anchor, away, fontPx, extraGap, turnRad);
+  const double pad = 0.25 * fontPx;
+  box[0] = std::clamp(box[0], pad, std::max(pad, width - pad - box[2]));
+  box[1] = std::clamp(box[1], pad, std::max(pad, height - pad - box[3]));
+  return PlacedLabel{&label, layout, Eigen::Vector2d(box[0] - layout.left, box[1] - layout.top),
+                     box};
+}
+
+// Labels in order. Each takes, among its own direction and directions turned away from it,
+// each further out step by step, the first place that overlaps no earlier label and covers
+// the fewest points of the drawn lines (arrows, arcs); ties go to the earliest candidate.
+std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<LaidOutLabel>& layouts,
+                                     const Framing& f, double fontPx, int width, int height) {
+  std::vector<Eigen::Vector2d> ink;  // points along every arrow and arc, every ~4 px
+  const auto addSegment = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const Eigen::Vector2d pa = toPixel(projectNdc(f, a), width, height);
+    const Eigen::Vector2d pb = toPixel(projectNdc(f, b), width, height);
+    const int steps = std::clamp(static_cast<int>((pb - pa).norm() / 4.0), 1, 2000);
+    for (int k = 0; k <= steps; ++k) {
+      ink.emplace_back(pa + (pb - pa) * (static_cast<double>(k) / steps));
+    }
+  };
+  for (const Arrow& a : figure.arrows) {
+    addSegment(a.from, a.to);
+  }
+  for (const Arc& arc : figure.arcs) {
+    Eigen::Vector3d previous = arc.start;
+    for (int k = 1; k <= 32; ++k) {
+      const Eigen::Vector3d next =
+          arc.center + rodrigues(1, arc.axis, arc.angleRad * k / 32.0) * (arc.start - arc.center);
+      addSegment(previous, next);
+      previous = next;
+    }
+  }
+  std::vector<PlacedLabel> placed;
+  const double pad = 0.3 * fontPx;  // keep neighbouring labels visibly apart
+  // The placed boxes and the ink in cells of a grid over the image, so that a candidate looks
+  // only at what is near it (the answers are those of looking at everything).
+  const CellGrid grid(width, height, std::max(8.0, 2.0 * fontPx));
+  std::vector<std::vector<std::size_t>> boxesIn(grid.cells());
+  std::vector<std::vector<Eigen::Vector2d>> inkIn(grid.cells());
+  for (const Eigen::Vector2d& p : ink) {
+    if (std::isfinite(p.x()) && std::isfinite(p.y())) {
+      inkIn[grid.cellOf(p.x(), p.y())].push_back(p);
+    }
+  }
+  const auto overlaps = [&](const Eigen::Vector4d& box) {
+    if (!box.allFinite()) {
+      return false;  // a NaN compares false: it overlaps nothing
+    }
+    bool found = false;
+    grid.forCells(box[0], box[1], box[0] + box[2], box[1] + box[3], [&](std::size_t cell) {
+      for (const std::size_t index : boxesIn[cell]) {
+        const Eigen::Vector4d& o = placed[index].box;
+        found = found || (box[0] < o[0] + o[2] + pad && o[0] < box[0] + box[2] + pad &&
+                          box[1] < o[1] + o[3] + pad && o[1] < box[1] + box[3] + pad);
+      }
+    });
+    return found;
+  };
+  const auto covered = [&](const Eigen::Vector4d& box) {
+    int count = 0;
+    if (!box.allFinite()) {
+      return count;
+    }
+    const double margin = 0.15 * fontPx;
+    grid.forCells(box[0] - margin, box[1] - margin, box[0] + box[2] + margin,
+                  box[1] + box[3] + margin, [&](std::size_t cell) {
+                    for (const Eigen::Vector2d& p : inkIn[cell]) {
+                      count += p.x() > box[0] - margin && p.x() < box[0] + box[2] + margin &&
+                                       p.y() > box[1] - margin && p.y() < box[1] + box[3] + margin
+                                   ? 1
+                                   : 0;
+                    }
+                  });
+    return count;
+  };
+  const auto keep = [&](const PlacedLabel& label) {
+    placed.push_back(label);
+    const Eigen::Vector4d& o = label.box;
+    if (o.allFinite()) {
+      grid.forCells(o[0] - pad, o[1] - pad, o[0] + o[2] + pad, o[1] + o[3] + pad,
+                    [&](std::size_t cell) { boxesIn[cell].push_back(placed.size() - 1); });
+    }
+  };
+  for (std::size_t i = 0; i < figure.labels.size(); ++i) {
+    const Label& label = figure.labels[i];
+    const Eigen::Vector2d anchor = toPixel(projectNdc(f, label.anchor), width, height);
+    const Eigen::Vector2d away = toPixel(projectNdc(f, label.awayFrom), width, height);
+    PlacedLabel best = placeLabel(label, layouts[i], anchor, away, fontPx, width, height);
+    long long bestScore = std::numeric_limits<long long>::max();
+    for (const double turnDeg : {0.0, 35.0, -35.0, 70.0, -70.0, 110.0, -110.0, 180.0}) {
+      for (int step = 0; step <= 6; ++step) {
+        const PlacedLabel candidate =
+            placeLabel(label, layouts[i], anchor, away, fontPx, width, height, 0.35 * fontPx * step,
+                       turnDeg * kPi / 180.0);
+        // Overlapping a label is worst; then each covered point; then distance from the
+        // preferred place (a covered point outweighs every move).
+        const long long score = (overlaps(candidate.box) ? 1'000'000'000LL : 0) +
+                                1000LL * covered(candidate.box) + step +
+                                static_cast<long long>(std::abs(turnDeg) / 10.0);
+        if (score < bestScore) {
+          bestScore = score;
+          best = candidate;
+        }
+      }
+    }
+    keep(best);
+  }
+  return placed;
+}
+
+// A label's glyphs and box in output pixels (the atlas was packed at the supersampled size).
+LaidOutLabel layoutInPixels(const TextAtlas& atlas, const std::string& text, int supersample) {
+  LaidOutLabel layout = atlas.layout(text);
+  const auto scale = static_cast<float>(1.0 / supersample);
+  layout.left *= scale;
+  layout.right *= scale;
+  layout.top *= scale;
+  layout.bottom *= scale;
+  for (GlyphQuad& q : layout.quads) {
+    q.x0 *= scale;
+    q.x1 *= scale;
+    q.y0 *= scale;
+    q.y1 *= scale;
+  }
+  return layout;
+}
+
+}  // namespace rotviz::render

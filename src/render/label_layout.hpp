@@ -1,0 +1,39 @@
+// Where labels go (private to rotviz::render): each beside its anchor, away from what it
+// labels, clear of the other labels and of the drawn lines. GL-free.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "framing.hpp"
+#include "rotviz/scene/figure.hpp"
+#include "text.hpp"
+
+namespace rotviz::render {
+
+struct PlacedLabel {
+  const Label* label;
+  LaidOutLabel layout;
+  Eigen::Vector2d origin;  // pixel position of the baseline's left end
+  Eigen::Vector4d box;     // x, y, w, h
+};
+
+// The box (x, y, w, h) beside the anchor on the side away from `away` (turned by turnRad),
+// before it is kept inside the image.
+Eigen::Vector4d labelBox(const LaidOutLabel& layout, const Eigen::Vector2d& anchor,
+                         const Eigen::Vector2d& away, double fontPx, double extraGap = 0.0,
+                         double turnRad = 0.0);
+// The label's box and origin there, kept inside the image.
+PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
+                       const Eigen::Vector2d& anchor, const Eigen::Vector2d& away, double fontPx,
+                       double width, double height, double extraGap = 0.0, double turnRad = 0.0);
+// Labels in order. Each takes, among its own direction and directions turned away from it,
+// each further out step by step, the first place that overlaps no earlier label and covers
+// the fewest points of the drawn lines (arrows, arcs); ties go to the earliest candidate.
+std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<LaidOutLabel>& layouts,
+                                     const Framing& f, double fontPx, int width, int height);
+// A label's glyphs and box in output pixels (the atlas was packed at the supersampled size).
+LaidOutLabel layoutInPixels(const TextAtlas& atlas, const std::string& text, int supersample);
+
+}  // namespace rotviz::render
