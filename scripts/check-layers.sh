@@ -28,8 +28,8 @@ check "$(find scene -name '*.[ch]pp')" "rotviz/(image|render)/|GL/|EGL/|gl\.hpp|
 check "$(find render -name '*.[ch]pp')" "CLI/|[a-z_]+_command\.hpp|figure_flags\.hpp" \
   "render never includes the CLI"
 # The units that decide where things go are GL-free (testable without a context).
-check "render/framing.cpp render/framing.hpp render/label_layout.cpp render/label_layout.hpp" \
+check "$(ls render/{framing,label_layout,plan,readback}.[ch]pp)" \
   "gl\.hpp|gl_objects\.hpp|shader\.hpp|GL/|EGL/|rotviz/render/context\.hpp" \
-  "framing and label layout are GL-free"
+  "framing, label layout, planning and read-back arithmetic are GL-free"
 unset project
 exit "$status"

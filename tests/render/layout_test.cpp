@@ -9,8 +9,10 @@
 
 #include "framing.hpp"       // private to rotviz::render
 #include "label_layout.hpp"  // private to rotviz::render
+#include "plan.hpp"          // private to rotviz::render
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/figure.hpp"
+#include "rotviz/scene/rotation_spec.hpp"
 
 namespace rotviz::render {
 namespace {
@@ -105,6 +107,33 @@ TEST(LabelLayout, CrowdedLabelsStayApartAndInside) {
       EXPECT_TRUE(apart) << "labels " << j << " and " << i << " overlap";
     }
   }
+}
+
+// Planning needs no context, only its limits: samples beyond its MSAA are supersampled within
+// the pixel limit, and a size beyond its side limit is refused naming the backend.
+TEST(Plan, FollowsTheContextsLimitsWithoutAContext) {
+  const Composition rotation = *resolveComposition({defaultExampleSpec()});
+  const auto figureAt = [&](int k) {
+    return buildAnimationFrame(rotation, FigureOptions{}, k / 9.0);
+  };
+  RenderOptions options;
+  options.width = 640;
+  options.height = 480;
+  options.samples = 16;
+  const auto camera = [&](int) { return options.camera; };
+  const ContextLimits limits{4096, 4, "test"};
+  Result<SequencePlan> plan = planSequence(limits, 10, figureAt, camera, options, {});
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  EXPECT_EQ(plan->msaa, 4);
+  EXPECT_EQ(plan->supersample, 2);
+  EXPECT_EQ(plan->samples(), 16);
+  EXPECT_EQ(plan->framings.size(), 1u);  // a fixed camera: one framing for all frames
+  options.width = 5000;
+  const Result<SequencePlan> wide = planSequence(limits, 10, figureAt, camera, options, {});
+  ASSERT_FALSE(wide.ok());
+  EXPECT_NE(wide.error().message.find("outside 1..4096 per side (the test context's limit)"),
+            std::string::npos)
+      << wide.error().message;
 }
 
 }  // namespace
