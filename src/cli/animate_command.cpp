@@ -34,6 +34,7 @@
 #include "rotviz/image/temporaries.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/animation.hpp"
+#include "rotviz/scene/options.hpp"
 #include "rotviz/scene/values.hpp"
 #include "terminal.hpp"
 
@@ -41,10 +42,6 @@ extern char** environ;  // NOLINT(readability-redundant-declaration): POSIX, for
 
 namespace rotviz::cli {
 namespace {
-
-// Frames per second: what ffmpeg can assemble (its time base fails below a thousandth).
-constexpr double kMinFps = 0.001;
-constexpr double kMaxFps = 1000.0;
 
 struct AnimateFlags {
   FigureFlags figure;
@@ -548,12 +545,12 @@ int runAnimate(const AnimateFlags& flags) {
   values.fps = given(flags.fpsOption) ? flags.fps : fromFile.fps.value_or(flags.fps);
   values.orbitDeg =
       given(flags.orbitOption) ? flags.orbitDeg : fromFile.orbitDeg.value_or(flags.orbitDeg);
-  if (timeline.motionFrames < 1) {
-    return fail("--frames: must be at least 1, got " + std::to_string(timeline.motionFrames));
-  }
-  if (timeline.holdStart < 0 || timeline.holdEnd < 0) {
-    return fail(std::string(timeline.holdStart < 0 ? "--hold-start" : "--hold-end") +
-                ": must not be negative");
+  for (const auto& [option, value] : {std::pair{option::kFrames, timeline.motionFrames},
+                                      std::pair{option::kHoldStart, timeline.holdStart},
+                                      std::pair{option::kHoldEnd, timeline.holdEnd}}) {
+    if (Result<double> ok = checkRange(option, value); !ok) {
+      return fail(std::string(option.flag) + ": " + ok.error().message);
+    }
   }
   if (Result<bool> ok = timeline.validate(); !ok) {
     return fail("--frames: " + ok.error().message);
@@ -567,13 +564,11 @@ int runAnimate(const AnimateFlags& flags) {
   } else {
     timeline.easing = *fromFile.easing;
   }
-  if (!(values.fps >= kMinFps && values.fps <= kMaxFps)) {
-    char got[32];
-    std::snprintf(got, sizeof got, "%g", values.fps);
-    return fail("--fps: must be between 0.001 and 1000, got " + std::string(got));
-  }
-  if (!std::isfinite(values.orbitDeg) || std::abs(values.orbitDeg) > 36000.0) {
-    return fail("--orbit: must be a number of degrees within +-36000");
+  for (const auto& [option, value] :
+       {std::pair{option::kFps, values.fps}, std::pair{option::kOrbit, values.orbitDeg}}) {
+    if (Result<double> ok = checkRange(option, value); !ok) {
+      return fail(std::string(option.flag) + ": " + ok.error().message);
+    }
   }
   if (flags.figure.printScene) {
     SceneFile::Animation printed;

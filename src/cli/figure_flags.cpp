@@ -12,10 +12,13 @@
 #include <iostream>
 
 #include "rotviz/scene/animation.hpp"
+#include "rotviz/scene/options.hpp"
 #include "rotviz/scene/values.hpp"
 #include "terminal.hpp"
 
 namespace rotviz::cli {
+
+static_assert(option::kSamples.high == render::kMaxSamples);
 namespace {
 
 // The largest side any backend draws (OSMesa's and llvmpipe's limit); a context may report
@@ -176,9 +179,8 @@ Result<FigureFlags::Resolved> FigureFlags::resolve(const SceneFile* preloaded) c
     }
   }
   const int samples = given(samplesOption_) ? samples_ : file.image.samples.value_or(samples_);
-  if (samples < 1 || samples > render::kMaxSamples) {
-    return Error{"--samples: must be between 1 and " + std::to_string(render::kMaxSamples) +
-                 ", got " + std::to_string(samples)};
+  if (Result<double> ok = checkRange(option::kSamples, samples); !ok) {
+    return Error{"--samples: " + ok.error().message};
   }
   options.samples = samples;
   out.figure.theme = file.style.theme.value_or(Theme::Document);
@@ -227,8 +229,8 @@ Result<FigureFlags::Resolved> FigureFlags::resolve(const SceneFile* preloaded) c
   options.camera.fovYDeg = file.camera.fovDeg.value_or(options.camera.fovYDeg);
   const double fontScale =
       given(fontScaleOption_) ? fontScale_ : file.style.fontScale.value_or(fontScale_);
-  if (!(fontScale > 0.0 && fontScale <= 10.0)) {
-    return Error{"--font-scale: must be in (0, 10], got " + std::to_string(fontScale)};
+  if (Result<double> ok = checkRange(option::kFontScale, fontScale); !ok) {
+    return Error{"--font-scale: " + ok.error().message};
   }
   options.fontScale = fontScale;
   const std::string compression =

@@ -3,7 +3,7 @@
 # library sees assimp.
 find_package(assimp REQUIRED)
 include(${PROJECT_SOURCE_DIR}/cmake/RotvizEmbed.cmake)
-add_library(rotviz_scene values.cpp rotation_spec.cpp mesh.cpp mesh_import.cpp figure_parts.cpp rotation_figure.cpp
+add_library(rotviz_scene values.cpp options.cpp rotation_spec.cpp mesh.cpp mesh_import.cpp figure_parts.cpp rotation_figure.cpp
                          animation.cpp scene_file.cpp scene_objects.cpp)
 add_library(rotviz::scene ALIAS rotviz_scene)
 rotviz_embed(rotviz_scene rotviz::embedded wedgeObj=${PROJECT_SOURCE_DIR}/assets/wedge.obj)

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "rotviz/scene/options.hpp"
 #include "rotviz/scene/values.hpp"
 
 namespace rotviz {
@@ -83,6 +84,12 @@ class Reader {
       return expected(node, "a number");
     }
     return node.value.get<double>();
+  }
+  [[nodiscard]] Result<double> numberIn(const Node& node, const NumericOption& option) const {
+    return numberIn(node, option.low, option.high);
+  }
+  [[nodiscard]] Result<int> integerIn(const Node& node, const NumericOption& option) const {
+    return integerIn(node, static_cast<long long>(option.low), static_cast<long long>(option.high));
   }
   [[nodiscard]] Result<double> numberIn(const Node& node, double low, double high) const {
     Result<double> v = number(node);
@@ -550,14 +557,14 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       return ok.error();
     }
     if (has(layout, "columns")) {
-      Result<int> c = r.integerIn(Reader::child(layout, "columns"), 1, 64);
+      Result<int> c = r.integerIn(Reader::child(layout, "columns"), option::kColumns);
       if (!c) {
         return c.error();
       }
       scene.columns = *c;
     }
     if (has(layout, "spacing")) {
-      Result<double> v = r.numberIn(Reader::child(layout, "spacing"), 0.0, 1000.0);
+      Result<double> v = r.numberIn(Reader::child(layout, "spacing"), option::kSpacing);
       if (!v) {
         return v.error();
       }
@@ -627,7 +634,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       scene.image.height = h;
     }
     if (has(image, "samples")) {
-      Result<int> v = r.integerIn(Reader::child(image, "samples"), 1, 64);
+      Result<int> v = r.integerIn(Reader::child(image, "samples"), option::kSamples);
       if (!v) {
         return v.error();
       }
@@ -676,7 +683,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       scene.camera.orthographic = *s == "orthographic";
     }
     if (has(camera, "margin")) {
-      Result<double> v = r.numberIn(Reader::child(camera, "margin"), 0.0, 0.45);
+      Result<double> v = r.numberIn(Reader::child(camera, "margin"), option::kMargin);
       if (!v) {
         return v.error();
       }
@@ -712,7 +719,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       }
     }
     if (has(camera, "fov")) {
-      Result<double> v = r.numberIn(Reader::child(camera, "fov"), 5.0, 120.0);
+      Result<double> v = r.numberIn(Reader::child(camera, "fov"), option::kFov);
       if (!v) {
         return v.error();
       }
@@ -734,14 +741,14 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       scene.style.theme = *theme;
     }
     if (has(style, "line_width")) {
-      Result<double> v = r.numberIn(Reader::child(style, "line_width"), 0.1, 10.0);
+      Result<double> v = r.numberIn(Reader::child(style, "line_width"), option::kLineWidth);
       if (!v) {
         return v.error();
       }
       scene.style.lineWidth = *v;
     }
     if (has(style, "font_scale")) {
-      Result<double> v = r.numberIn(Reader::child(style, "font_scale"), 0.05, 10.0);
+      Result<double> v = r.numberIn(Reader::child(style, "font_scale"), option::kFontScale);
       if (!v) {
         return v.error();
       }
@@ -753,10 +760,10 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
     if (Result<bool> ok = r.keysOf(animation, kAnimationKeys); !ok) {
       return ok.error();
     }
-    const auto count = [&](const char* key, long long low,
+    const auto count = [&](const char* key, const NumericOption& option,
                            std::optional<int>& out) -> Result<bool> {
       if (has(animation, key)) {
-        Result<int> v = r.integerIn(Reader::child(animation, key), low, kMaxFrames);
+        Result<int> v = r.integerIn(Reader::child(animation, key), option);
         if (!v) {
           return v.error();
         }
@@ -764,16 +771,17 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       }
       return true;
     };
-    for (const auto& [key, low, field] : {std::tuple<const char*, long long, std::optional<int>*>{
-                                              "frames", 1, &scene.animation.frames},
-                                          {"hold_start", 0, &scene.animation.holdStart},
-                                          {"hold_end", 0, &scene.animation.holdEnd}}) {
-      if (Result<bool> ok = count(key, low, *field); !ok) {
+    for (const auto& [key, option, field] :
+         {std::tuple<const char*, NumericOption, std::optional<int>*>{"frames", option::kFrames,
+                                                                      &scene.animation.frames},
+          {"hold_start", option::kHoldStart, &scene.animation.holdStart},
+          {"hold_end", option::kHoldEnd, &scene.animation.holdEnd}}) {
+      if (Result<bool> ok = count(key, option, *field); !ok) {
         return ok.error();
       }
     }
     if (has(animation, "fps")) {
-      Result<double> v = r.numberIn(Reader::child(animation, "fps"), 0.001, 1000.0);
+      Result<double> v = r.numberIn(Reader::child(animation, "fps"), option::kFps);
       if (!v) {
         return v.error();
       }
@@ -796,7 +804,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       scene.animation.loop = *b;
     }
     if (has(animation, "orbit")) {
-      Result<double> v = r.numberIn(Reader::child(animation, "orbit"), -36000.0, 36000.0);
+      Result<double> v = r.numberIn(Reader::child(animation, "orbit"), option::kOrbit);
       if (!v) {
         return v.error();
       }

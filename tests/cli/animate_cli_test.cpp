@@ -388,7 +388,8 @@ TEST_F(AnimateCli, BadInputExitsTwoNamingItAndWritesNothing) {
       {{"--frames", "3", "-o", "f%d.png", "--fps", "1e300"}, "got 1e+300"},
       {{"--frames", "3", "-o", "f%d.png", "--video", "a.avi"}, ".mp4"},
       {{"--frames", "3", "-o", "f%d.png", "--video", "a.mp4", "--shard", "0/2"}, "whole sequence"},
-      {{"--frames", "200000", "-o", "f%d.png"}, "limit"},
+      {{"--frames", "200000", "-o", "f%d.png"},
+       "--frames: must be a whole number between 1 and 100000"},
       {{"--frames", "3", "-o", "f%d.png", "--size", "0x10"}, "--size"},
       {{"--frames", "3", "-o", "f%d.png", "--axis", "0,0,0", "--angle", "3"}, "axis"},
   };

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include <sstream>
 #include <string>
 
+#include "rotviz/scene/options.hpp"
 #include "rotviz/scene/scene_file.hpp"
 
 namespace rotviz {
@@ -108,6 +110,43 @@ std::vector<std::pair<std::string, std::string>> exampleScenes() {
     at = end + 3;
   }
   return scenes;
+}
+
+// Each numeric option's range is the schema's (the table in options.hpp is what the reader
+// and the flags check against), and the reader takes the ends and refuses just beyond them.
+TEST(SceneSchema, NumericRangesAreTheSchemas) {
+  const json& root = schema();
+  for (const NumericOption& option : numericOptions()) {
+    const std::string key(option.key);
+    const json* node = &root;
+    for (std::size_t at = 0; at != std::string::npos;) {
+      const std::size_t dot = key.find('.', at);
+      node = &node->at("properties")
+                  .at(key.substr(at, dot == std::string::npos ? std::string::npos : dot - at));
+      at = dot == std::string::npos ? dot : dot + 1;
+    }
+    ASSERT_TRUE(node->contains("minimum") && node->contains("maximum")) << key;
+    EXPECT_EQ(node->at("minimum").get<double>(), option.low) << key;
+    EXPECT_EQ(node->at("maximum").get<double>(), option.high) << key;
+    EXPECT_EQ(node->at("type"), option.integer ? "integer" : "number") << key;
+    const std::string section = key.substr(0, key.find('.'));
+    const std::string leaf = key.substr(key.find('.') + 1);
+    const auto sceneWith = [&](double value) {
+      json scene = json::object();
+      scene[section][leaf] = value;
+      if (option.integer) {
+        scene[section][leaf] = static_cast<long long>(value);
+      }
+      return parseScene(scene.dump(), "fig.json", "");
+    };
+    EXPECT_TRUE(sceneWith(option.low).ok()) << key;
+    EXPECT_TRUE(sceneWith(option.high).ok()) << key;
+    const double step = option.integer ? 1.0 : 1e-6 * std::max(1.0, std::abs(option.high));
+    EXPECT_FALSE(sceneWith(option.high + step).ok()) << key;
+    EXPECT_FALSE(sceneWith(option.low - step).ok()) << key;
+    EXPECT_FALSE(checkRange(option, option.high + step).ok()) << key;
+    EXPECT_TRUE(checkRange(option, option.low).ok()) << key;
+  }
 }
 
 TEST(SceneSchema, ExamplesLoad) {
