@@ -17,19 +17,14 @@ frames="${2:-120}"
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 
-median() {
-  sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
-}
-time_runs() {  # folder command...: each run into an emptied folder
+# shellcheck source=bench/timing.sh
+source "$root/bench/timing.sh"
+time_runs_in() {  # folder command...: each run into an emptied folder
   local folder="$1"
   shift
   for _ in $(seq "$runs"); do
     rm -rf "$folder" && mkdir -p "$folder"
-    local start end
-    start=$(date +%s.%N)
-    "$@" >/dev/null 2>&1
-    end=$(date +%s.%N)
-    echo "$end - $start" | bc -l
+    seconds_of "$@"
   done | median
 }
 report() {  # name seconds
@@ -38,20 +33,20 @@ report() {  # name seconds
 
 cd "$scratch"
 "$rotviz" animate --frames 4 --size 1280x720 -o warm_%d.png --quiet  # page cache, not measured
-rotviz_s=$(time_runs r "$rotviz" animate --frames "$frames" --size 1280x720 --samples 4 -o r/f_%04d.png --quiet)
+rotviz_s=$(time_runs_in r "$rotviz" animate --frames "$frames" --size 1280x720 --samples 4 -o r/f_%04d.png --quiet)
 report "rotviz animate" "$rotviz_s"
-redraw_s=$(time_runs e "$redraw" "$frames" 1280x720 e/f_%04d.png)
+redraw_s=$(time_runs_in e "$redraw" "$frames" 1280x720 e/f_%04d.png)
 report "redraw everything (rotviz renderer)" "$redraw_s"
 printf '  ratio redraw / rotviz: %.2f\n' "$(echo "$redraw_s / $rotviz_s" | bc -l)"
 if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
-  mpl_s=$(time_runs m /usr/bin/python3 "$root/bench/peers/animate_matplotlib.py" "$frames" m/f_%04d.png)
+  mpl_s=$(time_runs_in m /usr/bin/python3 "$root/bench/peers/animate_matplotlib.py" "$frames" m/f_%04d.png)
   report "matplotlib" "$mpl_s"
   printf '  ratio matplotlib / rotviz: %.2f\n' "$(echo "$mpl_s / $rotviz_s" | bc -l)"
 else
   echo "matplotlib skipped: apt-get install python3-matplotlib"
 fi
 if /usr/bin/python3 -c 'import vtk' 2>/dev/null && command -v xvfb-run >/dev/null; then
-  vtk_s=$(time_runs v xvfb-run -a -s "-screen 0 1280x720x24" /usr/bin/python3 "$root/bench/peers/animate_vtk.py" "$frames" v/f_%04d.png)
+  vtk_s=$(time_runs_in v xvfb-run -a -s "-screen 0 1280x720x24" /usr/bin/python3 "$root/bench/peers/animate_vtk.py" "$frames" v/f_%04d.png)
   report "VTK offscreen (xvfb-run)" "$vtk_s"
   printf '  ratio VTK / rotviz: %.2f\n' "$(echo "$vtk_s / $rotviz_s" | bc -l)"
 else

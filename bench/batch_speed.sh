@@ -10,9 +10,8 @@ figures="${2:-100}"
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 cd "$scratch"
-median() {
-  sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
-}
+# shellcheck source=bench/timing.sh
+source "$root/bench/timing.sh"
 for i in $(seq 0 $((figures - 1))); do
   printf '{"scene": {"rotation": {"axis": [1, 2, 3], "angle": %d}, "image": {"size": [1280, 720]}}, "output": "b%d.png"}\n' $((10 + 3 * i)) "$i"
 done > list.jsonl

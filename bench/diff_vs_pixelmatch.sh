@@ -61,15 +61,11 @@ for name in $(printf '%s\n' "${!variants[@]}" | sort); do
   [ "$ok" = 1 ] || fail=1
 done
 
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+# shellcheck source=bench/timing.sh
+source "$root/bench/timing.sh"
 time5() {
-  for _ in 1 2 3 4 5; do
-    local start end
-    start=$(date +%s.%N)
-    "$@" >/dev/null 2>&1 || true
-    end=$(date +%s.%N)
-    echo "$end - $start" | bc -l
-  done | median
+  local runs=5
+  time_runs "$@"
 }
 "$rotviz" render --size 1920x1080 -o A.png
 "$rotviz" render --size 1920x1080 --view -118,25 -o B.png

@@ -12,18 +12,8 @@ scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 cd "$scratch"
 
-median() {
-  sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
-}
-time_runs() {
-  for _ in $(seq "$runs"); do
-    local start end
-    start=$(date +%s.%N)
-    "$@" >/dev/null 2>&1
-    end=$(date +%s.%N)
-    echo "$end - $start" | bc -l
-  done | median
-}
+# shellcheck source=bench/timing.sh
+source "$root/bench/timing.sh"
 
 "$rotviz" animate --frames 4 -o warm_%d.png --quiet  # page cache, not measured
 for frames in 1000 10000 100000; do

@@ -10,18 +10,8 @@ runs="${1:-5}"
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 
-median() {  # seconds of each run on stdin, one per line
-  sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
-}
-time_runs() {  # command...
-  for _ in $(seq "$runs"); do
-    local start end
-    start=$(date +%s.%N)
-    "$@" >/dev/null 2>&1
-    end=$(date +%s.%N)
-    echo "$end - $start" | bc -l
-  done | median
-}
+# shellcheck source=bench/timing.sh
+source "$root/bench/timing.sh"
 
 cd "$scratch"
 "$rotviz" render --size 1920x1080 -o warm.png  # page cache, not measured
