@@ -441,6 +441,48 @@ TEST_F(AnimateCli, WriteFailureNamesTheFrameAndKeepsEarlierFrames) {
   EXPECT_EQ(readFile(folder_ / "f0.png"), before);
 }
 
+// Starts `rotviz animate ARGS` in `folder` and returns its pid once `firstFrame` is there (once
+// any PNG is, for an empty name), or after a minute.
+pid_t startAnimate(const fs::path& folder, const std::vector<std::string>& args,
+                   const std::string& firstFrame) {
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(folder.c_str()) != 0) {
+      _exit(127);
+    }
+    std::vector<std::string> all = {ROTVIZ_EXE, "animate"};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : all) {
+      argv.push_back(a.data());
+    }
+    argv.push_back(nullptr);
+    execv(ROTVIZ_EXE, argv.data());
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto there = [&] {
+    if (!firstFrame.empty()) {
+      return fs::exists(folder / firstFrame);
+    }
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      if (entry.path().extension() == ".png") {
+        return true;
+      }
+    }
+    return false;
+  };
+  while (!there() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return pid;
+}
+
+// A run of 320x240 frames named f%03d.png; the frame count goes last.
+const std::vector<std::string> kFrameRun = {"--size", "320x240",   "--quiet",
+                                            "-o",     "f%03d.png", "--frames"};
+
 // Killed at any moment (SIGKILL: no handler runs), a run leaves only complete PNGs under their
 // final names: each one decodes in full. Each round is killed after its first frame appears
 // (plus a random delay) and before its last, so every round checks some complete frames and
@@ -449,30 +491,11 @@ TEST_F(AnimateCli, KilledRunsLeaveOnlyCompletePngs) {
   constexpr int kFrames = 400;
   std::mt19937 random(12345);
   std::uniform_int_distribution<int> delayMs(0, 150);
-  const auto pngsIn = [](const fs::path& folder) {
-    int count = 0;
-    for (const auto& entry : fs::directory_iterator(folder)) {
-      count += entry.path().extension() == ".png" ? 1 : 0;
-    }
-    return count;
-  };
   for (int round = 0; round < 6; ++round) {
     const fs::path sub = folder_ / std::to_string(round);
     fs::create_directories(sub);
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      if (chdir(sub.c_str()) != 0) {
-        _exit(127);
-      }
-      execl(ROTVIZ_EXE, ROTVIZ_EXE, "animate", "--size", "320x240", "--quiet", "--frames",
-            std::to_string(kFrames).c_str(), "-o", "f%03d.png", static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (pngsIn(sub) == 0 && std::chrono::steady_clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
+    const pid_t pid = startAnimate(sub, with(kFrameRun, {std::to_string(kFrames)}), "");
+    ASSERT_GT(pid, 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(delayMs(random)));
     kill(pid, SIGKILL);
     int status = 0;
@@ -506,24 +529,8 @@ TEST_F(AnimateCli, StoppedRunsLeaveNoTemporaries) {
     const fs::path sub =
         folder_ / ("stopped-" + std::to_string(signal) + "-" + std::to_string(std::rand()));
     fs::create_directories(sub);
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      if (chdir(sub.c_str()) != 0) {
-        _exit(127);
-      }
-      execl(ROTVIZ_EXE, ROTVIZ_EXE, "animate", "--size", "320x240", "--quiet", "--frames", "400",
-            "-o", "f%03d.png", static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    bool started = false;
-    while (!started && std::chrono::steady_clock::now() < deadline) {
-      for (const auto& entry : fs::directory_iterator(sub)) {
-        started = started || entry.path().extension() == ".png";
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
+    const pid_t pid = startAnimate(sub, with(kFrameRun, {"400"}), "");
+    ASSERT_GT(pid, 0);
     kill(pid, signal);
     int status = 0;
     waitpid(pid, &status, 0);
@@ -586,32 +593,6 @@ TEST_F(AnimateCli, StoppedVideoLeavesNothing) {
   if (::kill(ffmpeg, 0) == 0) {
     ::kill(ffmpeg, SIGKILL);
   }
-}
-
-// Starts `rotviz animate ARGS` in `folder` and returns once its first frame is there.
-pid_t startAnimate(const fs::path& folder, const std::vector<std::string>& args,
-                   const std::string& firstFrame) {
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (chdir(folder.c_str()) != 0) {
-      _exit(127);
-    }
-    std::vector<std::string> all = {ROTVIZ_EXE, "animate"};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& a : all) {
-      argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
-    execv(ROTVIZ_EXE, argv.data());
-    _exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!fs::exists(folder / firstFrame) && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return pid;
 }
 
 // Issue 17.17: two runs writing one pattern's frames mixed them silently. A second run whose
