@@ -55,14 +55,11 @@ Eigen::Matrix4d orthographic(double halfWidth, double halfHeight, double near, d
   return p;
 }
 
-// The rotation taking +z to the unit vector d.
 Eigen::Matrix3d alignZ(const Eigen::Vector3d& d) {
   const Result<VectorRotation> r = Orthogonal::fromVectors(Eigen::Vector3d::UnitZ(), d);
   return r.ok() ? r->rotation.matrix() : Eigen::Matrix3d::Identity();
 }
 
-// clipFromWorld = projection · view, made once for many points (the same arithmetic as
-// projection * view * p, which Eigen evaluates as (projection · view) · p).
 Eigen::Vector3d projectNdc(const Eigen::Matrix4d& clipFromWorld, const Eigen::Vector3d& p) {
   const Eigen::Vector4d clip = clipFromWorld * p.homogeneous();
   return clip.head<3>() / clip.w();
@@ -80,7 +77,6 @@ Eigen::Vector2d toPixel(const Eigen::Vector3d& ndc, int width, int height) {
   return Eigen::Vector2d((ndc.x() + 1.0) * 0.5 * width, (1.0 - ndc.y()) * 0.5 * height);
 }
 
-// Everything the framing must keep in view, but the labels' boxes.
 void collectPoints(const Figure& figure, std::vector<Eigen::Vector3d>& points) {
   for (const Arrow& a : figure.arrows) {
     points.push_back(a.from);
@@ -137,7 +133,6 @@ Scene3d sceneBounds(std::vector<Eigen::Vector3d> points, std::vector<LabelExtent
   return Scene3d{std::move(points), std::move(labels), bounds.center(), radius};
 }
 
-// The nearest and farthest depth of `points` in front of the camera of `view` (∞ and 0 for none).
 std::pair<double, double> depthRange(const Eigen::Matrix4d& view,
                                      const std::vector<Eigen::Vector3d>& points) {
   double nearest = INFINITY;
@@ -165,9 +160,6 @@ Framing framingFor(const CameraFit& fit, const Scene3d& scene, const RenderOptio
   return f;
 }
 
-// The camera from azimuth and elevation, z up; distance (or orthographic size) and target
-// adjusted until the projected points and the labels' boxes fill the image less the margin,
-// centred.
 CameraFit fitCamera(const Scene3d& scene, const RenderOptions& options, const Camera& camera,
                     double fontPx) {
   const int width = options.width;
@@ -225,8 +217,6 @@ bool sameCamera(const Camera& a, const Camera& b) {
          a.target == b.target && a.up == b.up;
 }
 
-// The framing of an explicit camera (eye, target, up): as given, only the depth range taken
-// from the figure.
 Framing explicitFraming(const Scene3d& scene, const RenderOptions& options, const Camera& camera) {
   const double aspect = static_cast<double>(options.width) / options.height;
   Framing f;

@@ -49,9 +49,6 @@ class CellGrid {
 
 }  // namespace
 
-// Where a label goes: beside its anchor, on the side away from `awayFrom`, kept inside the image.
-// The box (x, y, w, h) beside the anchor on the side away from `away` (turned by turnRad),
-// before it is kept inside the image.
 Eigen::Vector4d labelBox(const LaidOutLabel& layout, const Eigen::Vector2d& anchor,
                          const Eigen::Vector2d& away, double fontPx, double extraGap,
                          double turnRad) {
@@ -77,9 +74,6 @@ PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
                      box};
 }
 
-// Labels in order. Each takes, among its own direction and directions turned away from it,
-// each further out step by step, the first place that overlaps no earlier label and covers
-// the fewest points of the drawn lines (arrows, arcs); ties go to the earliest candidate.
 std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<LaidOutLabel>& layouts,
                                      const Framing& f, double fontPx, int width, int height) {
   std::vector<Eigen::Vector2d> ink;  // points along every arrow and arc, every ~4 px
@@ -181,7 +175,6 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
   return placed;
 }
 
-// A label's glyphs and box in output pixels (the atlas was packed at the supersampled size).
 LaidOutLabel layoutInPixels(const TextAtlas& atlas, const std::string& text, int supersample) {
   LaidOutLabel layout = atlas.layout(text);
   const auto scale = static_cast<float>(1.0 / supersample);
