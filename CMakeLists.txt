@@ -53,6 +53,7 @@ add_subdirectory(src/image)
 add_subdirectory(src/core)
 add_subdirectory(src/scene)
 add_subdirectory(src/render)
+add_subdirectory(src/pipeline)
 add_subdirectory(src/cli)
 include(cmake/RotvizImageTest.cmake)
 

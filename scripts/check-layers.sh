@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The layers of docs/architecture.md, checked on the includes: each folder of src/ includes only
 # what its layer may (core: Eigen and the standard library; image: nothing of the project; scene:
-# core; render: core, scene, image, and GL only in the units that draw; cli: everything). Prints
+# core; render: core, scene, image, and GL only in the units that draw; pipeline: the libraries'
+# public headers, no GL and no CLI; cli: everything). Prints
 # each include that breaks a rule and exits 1 if any does. Usage: scripts/check-layers.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,14 +20,17 @@ check() {
   fi
 }
 project='rotviz/(core|image|scene|render)/'
-check "$(find core -name '*.[ch]pp')" "rotviz/(image|scene|render)/|GL/|EGL/|assimp/|nlohmann/|stb/|CLI/" \
+check "$(find core -name '*.[ch]pp')" "rotviz/(image|scene|render|pipeline)/|GL/|EGL/|assimp/|nlohmann/|stb/|CLI/" \
   "core includes only Eigen and the standard library"
-check "$(find image -name '*.[ch]pp')" "rotviz/(core|scene|render)/|GL/|EGL/|assimp/|CLI/" \
+check "$(find image -name '*.[ch]pp')" "rotviz/(core|scene|render|pipeline)/|GL/|EGL/|assimp/|CLI/" \
   "image depends on nothing else of the project"
-check "$(find scene -name '*.[ch]pp')" "rotviz/(image|render)/|GL/|EGL/|gl\.hpp|CLI/" \
+check "$(find scene -name '*.[ch]pp')" "rotviz/(image|render|pipeline)/|GL/|EGL/|gl\.hpp|CLI/" \
   "scene includes core only, and no GL"
-check "$(find render -name '*.[ch]pp')" "CLI/|[a-z_]+_command\.hpp|figure_flags\.hpp" \
+check "$(find render -name '*.[ch]pp')" "rotviz/pipeline/|CLI/|[a-z_]+_command\.hpp|figure_flags\.hpp" \
   "render never includes the CLI"
+check "$(find pipeline -name '*.[ch]pp')" \
+  "CLI/|GL/|EGL/|[a-z_]+_command\.hpp|figure_flags\.hpp|(gl|gl_objects|shader|text|geometry)\.hpp" \
+  "pipeline sees the libraries' public headers only: no GL, no CLI"
 # The units that decide where things go are GL-free (testable without a context).
 check "$(ls render/{framing,label_layout,plan,readback}.[ch]pp)" \
   "gl\.hpp|gl_objects\.hpp|shader\.hpp|GL/|EGL/|rotviz/render/context\.hpp" \

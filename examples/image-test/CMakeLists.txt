@@ -25,3 +25,14 @@ add_test(NAME api_compare
                  ${CMAKE_CURRENT_BINARY_DIR}/quarter_turn.png
                  ${CMAKE_CURRENT_BINARY_DIR}/api_diff.png)
 set_tests_properties(api_compare PROPERTIES DEPENDS quarter_turn)
+
+# A scene file rendered through the library (rotviz::pipeline) by a program of one's own, and
+# the same scene through the rotviz executable: the two images are the same, pixel for pixel.
+add_executable(render_scene render_scene.cpp)
+target_link_libraries(render_scene PRIVATE rotviz::pipeline)
+set(scene ${CMAKE_CURRENT_SOURCE_DIR}/../scenes/tseng.json)
+add_test(NAME api_render_scene COMMAND render_scene ${scene} api_scene.png 480x360)
+add_test(NAME cli_render_scene
+         COMMAND rotviz::rotviz render --scene ${scene} --size 480x360 -o cli_scene.png)
+add_test(NAME api_equals_cli COMMAND rotviz::rotviz diff cli_scene.png api_scene.png)
+set_tests_properties(api_equals_cli PROPERTIES DEPENDS "api_render_scene;cli_render_scene")

@@ -26,12 +26,12 @@
 #include <vector>
 
 #include "figure_flags.hpp"
-#include "frame_names.hpp"
-#include "json_writer.hpp"
-#include "panel_grid.hpp"
 #include "render_command.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/image/temporaries.hpp"
+#include "rotviz/pipeline/frames.hpp"
+#include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/pipeline/panels.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/options.hpp"
@@ -375,8 +375,8 @@ Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
 
 // One figure of a frame: the whole frame, or a panel of a multi-panel scene.
 struct FramePart {
-  FigureFlags::Resolved in;  // sized to `box`
-  Eigen::Vector4i box;       // where it goes in the frame: x, y, w, h
+  ResolvedScene in;     // sized to `box`
+  Eigen::Vector4i box;  // where it goes in the frame: x, y, w, h
   std::optional<render::SequencePlan> plan;
 };
 
@@ -403,7 +403,7 @@ struct ManifestFrame {
   std::vector<ManifestPart> parts;
 };
 
-std::string manifestJson(const AnimateFlags& flags, const FigureFlags::Resolved& in,
+std::string manifestJson(const AnimateFlags& flags, const ResolvedScene& in,
                          const AnimationValues& values, const FrameLayout& layout,
                          const std::vector<ManifestFrame>& frames) {
   const Timeline& timeline = values.timeline;
@@ -474,7 +474,7 @@ std::string manifestJson(const AnimateFlags& flags, const FigureFlags::Resolved&
 }
 
 // The parts of the frames and the backdrop they go into (see FrameLayout).
-Result<FrameLayout> frameLayout(const FigureFlags::Resolved& in, render::Renderer& renderer) {
+Result<FrameLayout> frameLayout(const ResolvedScene& in, render::Renderer& renderer) {
   FrameLayout layout;
   const int width = in.render.width;
   const int height = in.render.height;
@@ -523,11 +523,11 @@ const char* getEnvironment(const char* name) {
 
 int runAnimate(const AnimateFlags& flags) {
   const auto start = Clock::now();
-  Result<FigureFlags::Resolved> resolved = flags.figure.resolve();
+  Result<ResolvedScene> resolved = flags.figure.resolve();
   if (!resolved) {
     return fail(resolved.error().message);
   }
-  FigureFlags::Resolved in = std::move(resolved).value();
+  ResolvedScene in = std::move(resolved).value();
   if (!in.compressionGiven) {
     in.compression = image::PngCompression::Fast;  // encoding competes with rendering
   }
@@ -579,7 +579,7 @@ int runAnimate(const AnimateFlags& flags) {
     printed.easing = timeline.easing;
     printed.loop = timeline.loop;
     printed.orbitDeg = values.orbitDeg;
-    Result<std::string> text = resolvedSceneJson(in, printed);
+    Result<std::string> text = printScene(in, printed);
     if (!text) {
       return fail(text.error().message);
     }

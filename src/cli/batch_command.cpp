@@ -240,7 +240,7 @@ int runBatch(const BatchFlags& flags) {
     FigureFlags figureFlags;
     figureFlags.addTo(app, "1600x1200");
     app.parse(std::vector<std::string>{});
-    Result<FigureFlags::Resolved> resolved = figureFlags.resolve(&*entry.scene);
+    Result<ResolvedScene> resolved = figureFlags.resolve(&*entry.scene);
     if (!resolved) {
       problem(entry.where + ": " + resolved.error().message);
       continue;

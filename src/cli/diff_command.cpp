@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "figure_flags.hpp"
-#include "json_writer.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/json_writer.hpp"
 #include "rotviz/scene/values.hpp"
 #include "terminal.hpp"
 

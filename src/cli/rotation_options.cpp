@@ -113,10 +113,9 @@ Result<std::vector<RotationSpec>> RotationOptions::specs() const {
   return result;
 }
 
-Result<RotationOptions::Resolved> RotationOptions::resolve(
-    const std::vector<RotationSpec>& fallback) const {
-  MatrixOptions matrixOptions;
-  matrixOptions.orthonormalize = orthonormalize_;
+Result<RotationOverrides> RotationOptions::overrides() const {
+  RotationOverrides out;
+  out.matrix.orthonormalize = orthonormalize_;
   if (tolOption_->count() > 0) {
     Result<double> tol = parseNumber(tol_);
     if (!tol) {
@@ -125,29 +124,23 @@ Result<RotationOptions::Resolved> RotationOptions::resolve(
     if (*tol < 0.0) {
       return Error{"--tol: must not be negative, got " + rotviz::quoted(tol_)};
     }
-    matrixOptions.tol = *tol;
+    out.matrix.tol = *tol;
   }
   Result<std::vector<RotationSpec>> given = specs();
   if (!given) {
     return given.error();
   }
-  Resolved resolved;
-  std::vector<RotationSpec> list = *given;
-  resolved.isComposition = !rotations_.empty();
-  if (list.empty() && !fallback.empty()) {
-    list = fallback;
-    resolved.isComposition = fallback.size() > 1;
+  out.specs = std::move(given).value();
+  out.composition = !rotations_.empty();
+  return out;
+}
+
+Result<RotationChoice> RotationOptions::resolve(const std::vector<RotationSpec>& fallback) const {
+  Result<RotationOverrides> given = overrides();
+  if (!given) {
+    return given.error();
   }
-  if (list.empty()) {
-    list.push_back(defaultExampleSpec());
-    resolved.isDefaultExample = true;
-  }
-  Result<Composition> composition = resolveComposition(list, matrixOptions);
-  if (!composition) {
-    return composition.error();
-  }
-  resolved.composition = std::move(composition).value();
-  return resolved;
+  return resolveRotation(*given, fallback);
 }
 
 }  // namespace rotviz::cli

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/scene/rotation_spec.hpp"
+#include "rotviz/pipeline/resolved_scene.hpp"
 
 namespace rotviz::cli {
 
@@ -16,14 +16,12 @@ class RotationOptions {
   // Registers the flags on a subcommand; values are read back by resolve() after parsing.
   void addTo(CLI::App& app);
 
-  struct Resolved {
-    Composition composition;
-    bool isDefaultExample = false;
-    bool isComposition = false;  // given with --rotation
-  };
+  // The flags as specs (none: no rotation flag given) and matrix options.
+  [[nodiscard]] Result<RotationOverrides> overrides() const;
   // `fallback` (a scene file's rotations) is used when no rotation flag was given; the default
   // example when neither is.
-  Result<Resolved> resolve(const std::vector<RotationSpec>& fallback = {}) const;
+  [[nodiscard]] Result<RotationChoice> resolve(
+      const std::vector<RotationSpec>& fallback = {}) const;
 
  private:
   Result<std::vector<RotationSpec>> specs() const;

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <string>
 
-#include "json_writer.hpp"
 #include "rotation_options.hpp"
 #include "rotviz/core/euler.hpp"
+#include "rotviz/pipeline/json_writer.hpp"
 #include "rotviz/scene/values.hpp"
 #include "terminal.hpp"
 
@@ -155,7 +155,7 @@ int runSolve(const SolveOptions& options) {
     }
     euler = *sequence;
   }
-  Result<RotationOptions::Resolved> resolved = options.rotation.resolve();
+  Result<RotationChoice> resolved = options.rotation.resolve();
   if (!resolved) {
     std::cerr << "rotviz: " << terminalSafe(resolved.error().message) << "\n";
     return 2;

@@ -1,4 +1,4 @@
-#include "panel_grid.hpp"
+#include "rotviz/pipeline/panels.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,11 @@
 #include <cstring>
 #include <utility>
 
-#include "render_command.hpp"
+namespace rotviz {
 
-namespace rotviz::cli {
+int titleBandHeight(int cellHeight) {
+  return std::max(12, static_cast<int>(std::lround(0.1 * cellHeight)));
+}
 
 Eigen::Vector2i PanelGrid::cell(int i) const {
   const int column = i % columns;
@@ -23,7 +25,7 @@ Eigen::Vector4i PanelGrid::figureBox(int i) const {
   return {corner.x(), corner.y() + titleH, cellW, cellH - titleH};
 }
 
-Result<PanelGrid> panelGrid(const FigureFlags::Resolved& in) {
+Result<PanelGrid> panelGrid(const ResolvedScene& in) {
   const SceneFile& scene = *in.scene;
   const int count = static_cast<int>(scene.panels.size());
   PanelGrid grid;
@@ -58,15 +60,14 @@ Result<PanelGrid> panelGrid(const FigureFlags::Resolved& in) {
   return grid;
 }
 
-Result<std::vector<FigureFlags::Resolved>> resolvePanels(const FigureFlags::Resolved& in,
-                                                         const PanelGrid& grid) {
-  std::vector<FigureFlags::Resolved> panels;
+Result<std::vector<ResolvedScene>> resolvePanels(const ResolvedScene& in, const PanelGrid& grid) {
+  std::vector<ResolvedScene> panels;
   for (std::size_t i = 0; i < in.scene->panels.size(); ++i) {
-    Result<FigureFlags::Resolved> panel = resolvePanel(in, i);
+    Result<ResolvedScene> panel = resolvePanel(in, i);
     if (!panel) {
       return panel.error();
     }
-    FigureFlags::Resolved p = std::move(panel).value();
+    ResolvedScene p = std::move(panel).value();
     const Eigen::Vector4i box = grid.figureBox(static_cast<int>(i));
     p.render.width = box[2];
     p.render.height = box[3];
@@ -75,12 +76,12 @@ Result<std::vector<FigureFlags::Resolved>> resolvePanels(const FigureFlags::Reso
   return panels;
 }
 
-Result<PanelFigure> preparePanels(const FigureFlags::Resolved& in, render::Renderer& renderer) {
+Result<PanelFigure> preparePanels(const ResolvedScene& in, render::Renderer& renderer) {
   Result<PanelGrid> grid = panelGrid(in);
   if (!grid) {
     return grid.error();
   }
-  Result<std::vector<FigureFlags::Resolved>> panels = resolvePanels(in, *grid);
+  Result<std::vector<ResolvedScene>> panels = resolvePanels(in, *grid);
   if (!panels) {
     return panels.error();
   }
@@ -97,8 +98,8 @@ void paste(image::Image& out, const image::Image& part, int x0, int y0) {
   }
 }
 
-Result<image::Image> panelBackdrop(const FigureFlags::Resolved& in, const PanelGrid& grid,
-                                   const std::vector<FigureFlags::Resolved>& panels,
+Result<image::Image> panelBackdrop(const ResolvedScene& in, const PanelGrid& grid,
+                                   const std::vector<ResolvedScene>& panels,
                                    render::Renderer& renderer) {
   const SceneFile& scene = *in.scene;
   image::Image out(grid.width, grid.height);
@@ -148,11 +149,11 @@ std::map<std::string, render::Anchor> movedAnchors(std::map<std::string, render:
   return anchors;
 }
 
-void writeGridTitle(JsonWriter& json, const FigureFlags::Resolved& in, const PanelGrid& grid) {
+void writeGridTitle(JsonWriter& json, const ResolvedScene& in, const PanelGrid& grid) {
   if (grid.headH > 0) {
     json.key("title").string(in.scene->title);
     json.key("title_box").vector(Eigen::Vector4d(0, grid.headY, grid.width, grid.headH));
   }
 }
 
-}  // namespace rotviz::cli
+}  // namespace rotviz

@@ -1,10 +1,10 @@
-#include "json_writer.hpp"
+#include "rotviz/pipeline/json_writer.hpp"
 
 #include <cassert>
 #include <cmath>
 #include <cstdio>
 
-namespace rotviz::cli {
+namespace rotviz {
 
 void JsonWriter::separate() {
   if (needComma_) {
@@ -113,4 +113,4 @@ JsonWriter& JsonWriter::matrixRows(const Eigen::MatrixXd& matrix) {
   return endArray();
 }
 
-}  // namespace rotviz::cli
+}  // namespace rotviz

@@ -9,7 +9,7 @@
 
 #include "rotviz/core/result.hpp"
 
-namespace rotviz::cli {
+namespace rotviz {
 
 // A file name pattern with at most one frame-number placeholder.
 class FramePattern {
@@ -69,4 +69,4 @@ int removeStaleTemporaries(const FramePattern& pattern, const FrameSelection& se
 Result<FrameSelection> selectFrames(int total, const std::string& range, const std::string& shard,
                                     const char* (*environment)(const char*));
 
-}  // namespace rotviz::cli
+}  // namespace rotviz

@@ -8,11 +8,16 @@
 #include <string>
 #include <vector>
 
-#include "figure_flags.hpp"
 #include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/pipeline/resolved_scene.hpp"
 #include "rotviz/render/renderer.hpp"
 
-namespace rotviz::cli {
+namespace rotviz {
+
+// The height of a title band over a figure or panel `cellHeight` pixels tall: a tenth of it,
+// at least 12 pixels. The title's text is 0.6 of the band.
+int titleBandHeight(int cellHeight);
 
 struct PanelGrid {
   int width = 0;  // the whole image
@@ -34,26 +39,25 @@ struct PanelGrid {
 
 // The grid of in.scene's panels in the image's size; an error when the cells would be smaller
 // than 32x32 pixels.
-Result<PanelGrid> panelGrid(const FigureFlags::Resolved& in);
+Result<PanelGrid> panelGrid(const ResolvedScene& in);
 
 // Every panel resolved (resolvePanel), sized to its figure box.
-Result<std::vector<FigureFlags::Resolved>> resolvePanels(const FigureFlags::Resolved& in,
-                                                         const PanelGrid& grid);
+Result<std::vector<ResolvedScene>> resolvePanels(const ResolvedScene& in, const PanelGrid& grid);
 
 // The whole image before the panels' figures go in: the background, the figure's title and
 // each panel's title (in its theme's colour).
-Result<image::Image> panelBackdrop(const FigureFlags::Resolved& in, const PanelGrid& grid,
-                                   const std::vector<FigureFlags::Resolved>& panels,
+Result<image::Image> panelBackdrop(const ResolvedScene& in, const PanelGrid& grid,
+                                   const std::vector<ResolvedScene>& panels,
                                    render::Renderer& renderer);
 
 // What a multi-panel figure is drawn from: its grid, its panels resolved and sized, and the
 // backdrop with the titles.
 struct PanelFigure {
   PanelGrid grid;
-  std::vector<FigureFlags::Resolved> panels;
+  std::vector<ResolvedScene> panels;
   image::Image backdrop;
 };
-Result<PanelFigure> preparePanels(const FigureFlags::Resolved& in, render::Renderer& renderer);
+Result<PanelFigure> preparePanels(const ResolvedScene& in, render::Renderer& renderer);
 
 // Copies `part` into `out` with its top left corner at (x0, y0); it must fit.
 void paste(image::Image& out, const image::Image& part, int x0, int y0);
@@ -63,6 +67,6 @@ std::map<std::string, render::Anchor> movedAnchors(std::map<std::string, render:
                                                    int dx, int dy);
 
 // The grid's part of a manifest: "title" and "title_box" when the figure has a title.
-void writeGridTitle(JsonWriter& json, const FigureFlags::Resolved& in, const PanelGrid& grid);
+void writeGridTitle(JsonWriter& json, const ResolvedScene& in, const PanelGrid& grid);
 
-}  // namespace rotviz::cli
+}  // namespace rotviz

@@ -1,4 +1,4 @@
-#include "frame_names.hpp"
+#include "rotviz/pipeline/frames.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -15,7 +15,7 @@
 #include "rotviz/image/temporaries.hpp"
 #include "rotviz/scene/values.hpp"
 
-namespace rotviz::cli {
+namespace rotviz {
 namespace {
 
 // A whole number, all digits, no sign: what a frame index or count must be.
@@ -323,4 +323,4 @@ int removeStaleTemporaries(const FramePattern& pattern, const FrameSelection& se
   return removed;
 }
 
-}  // namespace rotviz::cli
+}  // namespace rotviz

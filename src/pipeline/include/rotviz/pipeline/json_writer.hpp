@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace rotviz::cli {
+namespace rotviz {
 
 class JsonWriter {
  public:
@@ -33,4 +33,4 @@ class JsonWriter {
   bool needComma_ = false;
 };
 
-}  // namespace rotviz::cli
+}  // namespace rotviz

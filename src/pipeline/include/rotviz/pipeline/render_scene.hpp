@@ -1,0 +1,57 @@
+// The library's entry point: a resolved scene (or a scene file with overrides) drawn into an
+// image with its PNG fingerprint and its manifest. The CLI's render and batch, and any program
+// that links rotviz::pipeline, draw through it.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/pipeline/resolved_scene.hpp"
+#include "rotviz/render/context.hpp"
+#include "rotviz/render/renderer.hpp"
+
+namespace rotviz {
+
+// The GL context and a renderer on it (the renderer is destroyed first).
+struct GlStack {
+  std::unique_ptr<render::GlContext> context;
+  std::unique_ptr<render::Renderer> renderer;
+};
+Result<GlStack> createGlStack();
+
+// The still of a scene (its panels, if it has them), with its PNG fingerprint, and the
+// manifest's JSON naming `file` (the name the image will be written under).
+struct RenderedScene {
+  image::Image image;
+  std::string manifest;
+  int samples = 1;  // samples per pixel as drawn (the fewest of the panels)
+};
+Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& renderer,
+                                  const render::GlContext& context, const std::string& file);
+
+// The same from a scene file, read (its files confined to `confine` when not empty) and
+// resolved with `overrides`.
+Result<RenderedScene> renderSceneFile(const std::string& path, const Overrides& overrides,
+                                      GlStack& gl, const std::string& file,
+                                      const std::string& confine = "");
+
+// A warning when fewer samples per pixel were drawn than asked (the context's MSAA and the
+// pixel limit on supersampling cap them); empty when as asked.
+std::string samplesWarning(int asked, int drawn, int width, int height);
+
+// The PNG tEXt fingerprint (DESIGN.md, determinism): the rotviz version, the GL stack and
+// `inputs` (inputsHash; for a frame, hashed again with `extra`, what only the frame decides),
+// so that a diff against a golden can tell a changed scene from a changed Mesa.
+std::vector<std::pair<std::string, std::string>> stackFingerprint(const render::GlContext& context,
+                                                                  const std::string& inputs,
+                                                                  const std::string& extra = "");
+
+// The manifest's anchors object: name → {world, pixel, visible[, text_box]}.
+void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>& anchors);
+
+}  // namespace rotviz

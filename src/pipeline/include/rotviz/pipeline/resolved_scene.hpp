@@ -1,0 +1,119 @@
+// A scene as it is drawn: a scene file (or none) with the caller's overrides (the command
+// line's flags) merged over it, every default filled and every panel's inheritance done. The
+// one place where what was read and what was given come together; the CLI only turns its flags
+// into an Overrides value, a library user fills one directly.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rotviz/core/result.hpp"
+#include "rotviz/image/image.hpp"
+#include "rotviz/render/renderer.hpp"
+#include "rotviz/scene/figure.hpp"
+#include "rotviz/scene/rotation_spec.hpp"
+#include "rotviz/scene/scene_file.hpp"
+
+namespace rotviz {
+
+// The largest side any backend draws (OSMesa's and llvmpipe's limit); a context may report
+// less, which the renderer checks.
+inline constexpr int kMaxImageSide = 16384;
+
+// The rotation as given from outside the scene: specs (empty: none given, the scene's or the
+// default example is used) and how matrices are checked.
+struct RotationOverrides {
+  std::vector<RotationSpec> specs;
+  bool composition = false;  // given as a list of factors (--rotation), even of one
+  MatrixOptions matrix;
+};
+
+// The rotation a figure draws.
+struct RotationChoice {
+  Composition composition;
+  bool isDefaultExample = false;
+  bool isComposition = false;  // given as factors, or a scene's list of more than one
+};
+
+// `given` when it has specs, else `fallback` (a scene's rotations), else the default example.
+Result<RotationChoice> resolveRotation(const RotationOverrides& given,
+                                       const std::vector<RotationSpec>& fallback = {});
+
+// What the caller sets over a scene file: each value given wins over the file's, each one not
+// given leaves the file's or the default. Values are already parsed and checked (parseImageSize
+// and the others below give the messages for text).
+struct Overrides {
+  RotationOverrides rotation;
+  std::optional<std::pair<int, int>> size;
+  std::pair<int, int> defaultSize{1600, 1200};  // when neither gives one
+  std::optional<int> samples;
+  std::optional<Theme> theme;
+  std::optional<Color> background;
+  std::string backgroundText;           // as given, for printing
+  std::optional<Eigen::Vector2d> view;  // azimuth, elevation in degrees
+  std::optional<bool> orthographic;
+  std::optional<std::string> mesh;  // a file to load
+  std::optional<bool> showMesh;
+  std::optional<bool> showLabels;
+  std::optional<Eigen::Vector3d> vector;
+  std::optional<double> fontScale;
+  std::optional<image::PngCompression> compression;
+  std::string manifest;  // where to write the manifest; empty: none
+};
+
+struct ResolvedScene {
+  RotationChoice rotation;
+  render::RenderOptions render;
+  FigureOptions figure;
+  image::PngCompression compression = image::PngCompression::Default;
+  bool compressionGiven = false;   // by an override or the scene
+  std::string manifest;            // empty: none
+  std::optional<SceneFile> scene;  // the file it was read from, if any
+  std::string backgroundText;      // as given, for printing
+  double lineWidth = 1.0;          // style.line_width
+};
+
+// The scene (`file` may be null: the default figure) with `overrides` over it. Errors name the
+// override's flag (--mesh, --size) or the file and its key.
+Result<ResolvedScene> resolveScene(const SceneFile* file, const Overrides& overrides);
+
+// Panel `index` of in.scene as it is drawn: panelScene's keys, the whole figure's samples and
+// background, its theme and font scale unless the panel gives its own. Errors name the panel.
+Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index);
+
+// The still figure: the rotation's (unless the scene says "figure": "none") with the scene's
+// objects, those with "transform": "T" carried by T.
+Figure sceneFigure(const ResolvedScene& in);
+// Frame t of the animation: the rotation's frame and the objects, "T" ones at the pose P(t).
+Figure sceneFrame(const ResolvedScene& in, double t);
+
+// How a printed scene names its meshes: by absolute path (a file that loads again), or by a
+// hash of their vertices and triangles (the inputs fingerprint: the same picture gets the same
+// hash wherever its files are).
+enum class MeshNames { Path, Content };
+
+// The scene as resolved (defaults filled, rotations decomposed to axis and angle) as JSON that
+// loads again to the same picture; `animation` holds the animation's values. A multi-panel
+// scene prints each panel resolved (with what it takes from the top level).
+Result<std::string> printScene(const ResolvedScene& in, const SceneFile::Animation& animation,
+                               MeshNames meshNames = MeshNames::Path);
+
+// The hash of the PNG fingerprint's rotviz-inputs: of the scene printed by printScene (meshes
+// by content, animation values at their defaults: a frame adds its own), so that every value
+// that decides the picture is in it by construction.
+Result<std::string> inputsHash(const ResolvedScene& in);
+
+// FNV-1a, 64 bits, as 16 hex digits: a stable hash for fingerprints (not for security).
+std::string fingerprintHash(const std::string& text);
+
+// Text as flags and other callers give it, parsed and checked; the message names no input
+// (the caller prefixes it).
+Result<std::pair<int, int>> parseImageSize(const std::string& text);      // "WxH"
+Result<Color> parseBackground(const std::string& text);                   // or "transparent"
+Result<image::PngCompression> parseCompression(const std::string& text);  // fast|default|small
+Result<Eigen::Vector2d> parseView(const std::string& text);               // "AZ,EL"
+
+}  // namespace rotviz

@@ -1,0 +1,60 @@
+#include "rotviz/pipeline/outputs.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "rotviz/image/image.hpp"
+
+namespace rotviz {
+
+Result<bool> checkOutputFolder(const std::string& flag, const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::filesystem::path folder = parent.empty() ? std::filesystem::path(".") : parent;
+  std::error_code error;
+  if (!std::filesystem::is_directory(folder, error)) {
+    return Error{flag + ": " + path + ": the folder " + folder.string() + " does not exist"};
+  }
+  if (std::filesystem::is_directory(path, error)) {
+    return Error{flag + ": " + path + " is a folder, not a file name"};
+  }
+  // Found before anything renders (a batch rendered every figure, then failed each).
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    return Error{flag + ": " + path + ": the folder " + folder.string() +
+                 " is not writable: " + std::strerror(errno)};
+  }
+  return true;
+}
+
+bool sameFile(const std::string& a, const std::string& b) {
+  struct stat sa {};
+  struct stat sb {};
+  if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0) {
+    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  }
+  std::error_code error;
+  const std::filesystem::path pa = std::filesystem::weakly_canonical(a, error);
+  const std::filesystem::path pb = std::filesystem::weakly_canonical(b, error);
+  return !error && pa == pb;
+}
+
+Result<bool> checkNotSame(const std::string& outputFlag, const std::string& output,
+                          const std::string& otherFlag, const std::string& other) {
+  if (!output.empty() && !other.empty() && sameFile(output, other)) {
+    return Error{outputFlag + ": " + output + " is the file of " + otherFlag + " (" + other +
+                 "): it would be overwritten; give another name"};
+  }
+  return true;
+}
+
+Result<bool> checkImageOutput(const std::string& flag, const std::string& path) {
+  if (const image::Status name = image::checkImageFileName(path); !name) {
+    return Error{flag + ": " + name.error};
+  }
+  return checkOutputFolder(flag, path);
+}
+
+}  // namespace rotviz

@@ -1,0 +1,175 @@
+#include "rotviz/pipeline/render_scene.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "rotviz/pipeline/panels.hpp"
+#include "rotviz/scene/figure.hpp"
+
+namespace rotviz {
+namespace {
+
+std::string manifestJson(const render::RenderedImage& rendered, const std::string& file) {
+  JsonWriter json;
+  json.beginObject();
+  json.key("file").string(file);
+  json.key("width").integer(rendered.image.width);
+  json.key("height").integer(rendered.image.height);
+  json.key("view").matrixRows(rendered.view);
+  json.key("projection").matrixRows(rendered.projection);
+  json.key("anchors");
+  writeAnchors(json, rendered.anchors);
+  json.endObject();
+  return json.str() + "\n";
+}
+
+// A scene with panels: each panel rendered into its cell of the grid (its own rotation, objects,
+// camera and title; the image and style are the figure's), the cells evenly spaced, under the
+// scene's title when it has one.
+Result<RenderedScene> renderPanels(const ResolvedScene& in, render::Renderer& renderer,
+                                   const std::string& file) {
+  Result<PanelFigure> prepared = preparePanels(in, renderer);
+  if (!prepared) {
+    return prepared.error();
+  }
+  const PanelGrid& grid = prepared->grid;
+  const std::vector<ResolvedScene>& panels = prepared->panels;
+  image::Image image = prepared->backdrop;
+  int samples = std::numeric_limits<int>::max();
+  JsonWriter json;
+  json.beginObject();
+  json.key("file").string(file);
+  json.key("width").integer(grid.width);
+  json.key("height").integer(grid.height);
+  writeGridTitle(json, in, grid);
+  json.key("panels").beginArray();
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const ResolvedScene& p = panels[i];
+    Result<render::RenderedImage> rendered = renderer.render(sceneFigure(p), p.render);
+    if (!rendered) {
+      return Error{"--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
+                   "]: " + rendered.error().message};
+    }
+    const Eigen::Vector4i box = grid.figureBox(static_cast<int>(i));
+    samples = std::min(samples, rendered->samples);
+    paste(image, rendered->image, box[0], box[1]);
+    json.beginObject();
+    json.key("index").integer(static_cast<long long>(i));
+    json.key("title").string(in.scene->panels[i].title);
+    json.key("box").vector(box.cast<double>());
+    json.key("view").matrixRows(rendered->view);
+    json.key("projection").matrixRows(rendered->projection);
+    json.key("anchors");
+    writeAnchors(json, movedAnchors(rendered->anchors, box[0], box[1]));
+    json.endObject();
+  }
+  json.endArray();
+  json.endObject();
+  return RenderedScene{std::move(image), json.str() + "\n", samples};
+}
+
+}  // namespace
+
+Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& renderer,
+                                  const render::GlContext& context, const std::string& file) {
+  if (in.scene && in.scene->panels.empty() && !in.scene->title.empty()) {
+    // A titled figure is a figure of one panel, filling the image.
+    ResolvedScene single = in;
+    SceneFile& scene = *single.scene;
+    SceneFile panel = scene;
+    panel.title = scene.title;
+    scene.title.clear();  // drawn as the panel's
+    scene.panels = {panel};
+    scene.columns = 1;
+    scene.spacingPx = 0.0;
+    return renderScene(single, renderer, context, file);
+  }
+  if (in.scene && !in.scene->panels.empty()) {
+    Result<RenderedScene> panels = renderPanels(in, renderer, file);
+    if (!panels) {
+      return panels.error();
+    }
+    Result<std::string> inputs = inputsHash(in);
+    if (!inputs) {
+      return inputs.error();
+    }
+    RenderedScene composed = std::move(panels).value();
+    composed.image.text = stackFingerprint(context, *inputs);
+    return composed;
+  }
+  Result<std::string> inputs = inputsHash(in);
+  if (!inputs) {
+    return inputs.error();
+  }
+  Result<render::RenderedImage> rendered = renderer.render(sceneFigure(in), in.render);
+  if (!rendered) {
+    return rendered.error();
+  }
+  std::string manifest = manifestJson(*rendered, file);
+  render::RenderedImage result = std::move(rendered).value();
+  result.image.text = stackFingerprint(context, *inputs);
+  return RenderedScene{std::move(result.image), std::move(manifest), result.samples};
+}
+
+std::string samplesWarning(int asked, int drawn, int width, int height) {
+  if (drawn >= asked) {
+    return {};
+  }
+  return "rotviz: warning: --samples " + std::to_string(asked) + ": drawn with " +
+         std::to_string(drawn) + " samples per pixel, the most this context gives at " +
+         std::to_string(width) + "x" + std::to_string(height) +
+         " (its multisampling, then supersampling within the " +
+         std::to_string(render::kMaxImagePixels >> 20) + "-Mpixel limit)";
+}
+
+Result<GlStack> createGlStack() {
+  Result<std::unique_ptr<render::GlContext>> context = render::createContext();
+  if (!context) {
+    return context.error();
+  }
+  Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(**context);
+  if (!renderer) {
+    return renderer.error();
+  }
+  return GlStack{std::move(context).value(), std::move(renderer).value()};
+}
+
+std::vector<std::pair<std::string, std::string>> stackFingerprint(const render::GlContext& context,
+                                                                  const std::string& inputs,
+                                                                  const std::string& extra) {
+  return {
+      {"Software", "rotviz 0.1.0"},
+      {"rotviz-stack", context.backend() + "; " + context.renderer() + "; " + context.version()},
+      {"rotviz-inputs", extra.empty() ? inputs : fingerprintHash(inputs + extra)}};
+}
+
+void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>& anchors) {
+  json.beginObject();
+  for (const auto& [name, anchor] : anchors) {
+    json.key(name).beginObject();
+    json.key("world").vector(anchor.world);
+    json.key("pixel").vector(anchor.pixel);
+    json.key("visible").boolean(anchor.visible);
+    if (anchor.textBox) {
+      json.key("text_box").vector(*anchor.textBox);
+    }
+    json.endObject();
+  }
+  json.endObject();
+}
+
+Result<RenderedScene> renderSceneFile(const std::string& path, const Overrides& overrides,
+                                      GlStack& gl, const std::string& file,
+                                      const std::string& confine) {
+  Result<SceneFile> scene = loadSceneFile(path, confine);
+  if (!scene) {
+    return scene.error();
+  }
+  Result<ResolvedScene> resolved = resolveScene(&*scene, overrides);
+  if (!resolved) {
+    return resolved.error();
+  }
+  return renderScene(*resolved, *gl.renderer, *gl.context, file);
+}
+
+}  // namespace rotviz

@@ -1,0 +1,483 @@
+#include "rotviz/pipeline/resolved_scene.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+
+#include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/scene/animation.hpp"
+#include "rotviz/scene/options.hpp"
+#include "rotviz/scene/values.hpp"
+
+namespace rotviz {
+
+static_assert(option::kSamples.high == render::kMaxSamples);
+namespace {
+
+// FNV-1a, 64 bits.
+std::uint64_t fnv1a(const void* data, std::size_t size,
+                    std::uint64_t hash = 14695981039346656037ull) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < size; ++k) {
+    hash = (hash ^ bytes[k]) * 1099511628211ull;
+  }
+  return hash;
+}
+
+std::string hex(std::uint64_t hash) {
+  char buffer[20];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
+  return buffer;
+}
+
+// A mesh as the fingerprint names it: by what is drawn, not by where the file lies.
+std::string meshContent(const MeshData& mesh) {
+  std::uint64_t hash = fnv1a(mesh.positions.data(), mesh.positions.size() * sizeof(float) * 3);
+  hash = fnv1a(mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t), hash);
+  return "mesh " + hex(hash) + ", " + std::to_string(mesh.triangleCount()) + " triangles";
+}
+
+}  // namespace
+
+std::string fingerprintHash(const std::string& text) {
+  return hex(fnv1a(text.data(), text.size()));
+}
+
+Result<std::pair<int, int>> parseImageSize(const std::string& text) {
+  const std::size_t x = text.find_first_of("xX");
+  if (x == std::string::npos) {
+    return Error{"expected WxH such as 1600x1200, got " + rotviz::quoted(text)};
+  }
+  Result<double> w = parseNumber(text.substr(0, x));
+  Result<double> h = parseNumber(text.substr(x + 1));
+  if (!w || !h || *w != std::floor(*w) || *h != std::floor(*h)) {
+    return Error{"expected WxH with whole numbers such as 1600x1200, got " + rotviz::quoted(text)};
+  }
+  if (*w < 1 || *h < 1) {
+    return Error{"width and height must be at least 1, got " + rotviz::quoted(text)};
+  }
+  if (*w > kMaxImageSide || *h > kMaxImageSide) {
+    return Error{rotviz::quoted(text) + ": each side may be at most " +
+                 std::to_string(kMaxImageSide) + " pixels"};
+  }
+  if (*w * *h > static_cast<double>(render::kMaxImagePixels)) {
+    return Error{rotviz::quoted(text) + " is " + std::to_string(static_cast<long long>(*w * *h)) +
+                 " pixels, more than the limit of " + std::to_string(render::kMaxImagePixels) +
+                 " (64 Mpixel, such as 8192x8192)"};
+  }
+  return std::make_pair(static_cast<int>(*w), static_cast<int>(*h));
+}
+
+Result<Color> parseBackground(const std::string& text) {
+  if (text == "transparent") {
+    return Color{1.0f, 1.0f, 1.0f, 0.0f};
+  }
+  Result<Color> color = parseColor(text);
+  if (!color) {
+    return Error{color.error().message + " (or transparent)"};
+  }
+  return color;
+}
+
+Result<image::PngCompression> parseCompression(const std::string& text) {
+  if (text == "fast") {
+    return image::PngCompression::Fast;
+  }
+  if (text == "small") {
+    return image::PngCompression::Small;
+  }
+  if (text != "default") {
+    return Error{"expected fast, default or small, got " + rotviz::quoted(text)};
+  }
+  return image::PngCompression::Default;
+}
+
+Result<Eigen::Vector2d> parseView(const std::string& text) {
+  Result<std::vector<double>> view = parseNumberList(text, 2);
+  if (!view) {
+    return Error{view.error().message + " (azimuth,elevation in degrees)"};
+  }
+  if (std::abs((*view)[1]) > 90.0) {
+    return Error{"elevation must be within -90..90 degrees, got " + text};
+  }
+  return Eigen::Vector2d((*view)[0], (*view)[1]);
+}
+
+Result<RotationChoice> resolveRotation(const RotationOverrides& given,
+                                       const std::vector<RotationSpec>& fallback) {
+  RotationChoice resolved;
+  std::vector<RotationSpec> list = given.specs;
+  resolved.isComposition = given.composition;
+  if (list.empty() && !fallback.empty()) {
+    list = fallback;
+    resolved.isComposition = fallback.size() > 1;
+  }
+  if (list.empty()) {
+    list.push_back(defaultExampleSpec());
+    resolved.isDefaultExample = true;
+  }
+  Result<Composition> composition = resolveComposition(list, given.matrix);
+  if (!composition) {
+    return composition.error();
+  }
+  resolved.composition = std::move(composition).value();
+  return resolved;
+}
+
+Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& overrides) {
+  ResolvedScene out;
+  if (given != nullptr) {
+    out.scene = *given;
+  }
+  const SceneFile empty;
+  const SceneFile& file = out.scene ? *out.scene : empty;
+
+  render::RenderOptions& options = out.render;
+  if (overrides.size || !file.image.width) {
+    std::tie(options.width, options.height) = overrides.size.value_or(overrides.defaultSize);
+  } else {
+    options.width = *file.image.width;
+    options.height = *file.image.height;
+    if (static_cast<long long>(options.width) * options.height > render::kMaxImagePixels) {
+      return Error{"--scene: " + file.name + ": image.size: " + std::to_string(options.width) +
+                   "x" + std::to_string(options.height) + " is more than the limit of " +
+                   std::to_string(render::kMaxImagePixels) + " pixels (64 Mpixel)"};
+    }
+  }
+  options.samples = overrides.samples.value_or(file.image.samples.value_or(4));
+  out.figure.theme = overrides.theme.value_or(file.style.theme.value_or(Theme::Document));
+  options.background = paletteFor(out.figure.theme).background;
+  if (overrides.background) {
+    options.background = *overrides.background;
+    out.backgroundText = overrides.backgroundText;
+  } else if (file.image.background) {
+    options.background = *file.image.background;
+  }
+  if (overrides.view) {
+    options.camera.azimuthDeg = overrides.view->x();
+    options.camera.elevationDeg = overrides.view->y();
+  } else if (file.camera.azimuthDeg) {
+    options.camera.azimuthDeg = *file.camera.azimuthDeg;
+    options.camera.elevationDeg = *file.camera.elevationDeg;
+  }
+  options.camera.orthographic =
+      overrides.orthographic.value_or(file.camera.orthographic.value_or(false));
+  options.margin = file.camera.margin.value_or(options.margin);
+  if (file.camera.eye && !overrides.view) {
+    options.camera.eye = file.camera.eye;
+    options.camera.target = file.camera.target.value_or(Eigen::Vector3d::Zero());
+    options.camera.up = file.camera.up.value_or(Eigen::Vector3d::UnitZ());
+  }
+  out.lineWidth = file.style.lineWidth.value_or(1.0);
+  options.outlinePx *= out.lineWidth;
+  options.camera.fovYDeg = file.camera.fovDeg.value_or(options.camera.fovYDeg);
+  options.fontScale = overrides.fontScale.value_or(file.style.fontScale.value_or(1.0));
+  if (overrides.compression) {
+    out.compression = *overrides.compression;
+  } else if (file.image.compression) {
+    Result<image::PngCompression> compression = parseCompression(*file.image.compression);
+    if (!compression) {
+      return Error{"--scene: " + file.name + ": image.compression: " + compression.error().message};
+    }
+    out.compression = *compression;
+  }
+  out.compressionGiven = overrides.compression.has_value() || file.image.compression.has_value();
+  out.figure.showMesh = overrides.showMesh.value_or(file.showMesh.value_or(true));
+  out.figure.showLabels = overrides.showLabels.value_or(file.showLabels.value_or(true));
+  if (overrides.vector) {
+    out.figure.vector = overrides.vector;
+  } else if (file.vector) {
+    out.figure.vector = file.vector;
+  }
+  if (overrides.mesh && overrides.showMesh == false) {
+    return Error{"--mesh: conflicts with --no-mesh"};
+  }
+  if (out.figure.showMesh && (overrides.mesh || file.meshFile)) {
+    const std::string path = overrides.mesh ? *overrides.mesh : *file.meshFile;
+    Result<std::shared_ptr<const MeshData>> mesh = loadMesh(path);
+    if (!mesh) {
+      return Error{(overrides.mesh ? "--mesh: " : "--scene: " + file.name + ": mesh: ") +
+                   mesh.error().message};
+    }
+    out.figure.mesh = *mesh;
+  }
+  Result<RotationChoice> rotation = resolveRotation(overrides.rotation, file.rotations);
+  if (!rotation) {
+    return rotation.error();
+  }
+  out.rotation = std::move(rotation).value();
+  out.manifest = overrides.manifest;
+  return out;
+}
+
+Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index) {
+  const SceneFile& scene = *in.scene;
+  const SceneFile& own = scene.panels[index];
+  const SceneFile panel = panelScene(scene, index);
+  Overrides none;
+  none.defaultSize = {64, 64};  // each panel is sized to its cell
+  Result<ResolvedScene> resolved = resolveScene(&panel, none);
+  if (!resolved) {
+    return Error{"--scene: " + scene.name + ": panels[" + std::to_string(index) +
+                 "]: " + resolved.error().message};
+  }
+  ResolvedScene p = std::move(resolved).value();
+  p.render.samples = in.render.samples;
+  p.render.background = in.render.background;
+  // The whole figure's theme and font size (an override's, else the top level's) unless the
+  // panel gives its own.
+  if (!own.style.theme) {
+    p.figure.theme = in.figure.theme;
+  }
+  if (!own.style.fontScale) {
+    p.render.fontScale = in.render.fontScale;
+  }
+  return p;
+}
+
+namespace {
+
+double figureUnit(const ResolvedScene& in) {
+  const bool rotationFigure = !in.scene || in.scene->rotationFigure;
+  return rotationFigure ? figureVector(in.rotation.composition, in.figure.vector).norm() : 1.0;
+}
+
+// Every line's thickness times style.line_width.
+void scaleLines(Figure& figure, double factor) {
+  if (factor == 1.0) {
+    return;
+  }
+  for (Arrow& a : figure.arrows) {
+    a.shaftRadius *= factor;
+  }
+  for (Arc& a : figure.arcs) {
+    a.tubeRadius *= factor;
+  }
+}
+
+}  // namespace
+
+Figure sceneFigure(const ResolvedScene& in) {
+  const bool rotationFigure = !in.scene || in.scene->rotationFigure;
+  Figure figure =
+      rotationFigure ? buildRotationFigure(in.rotation.composition, in.figure) : Figure{};
+  if (in.scene) {
+    addSceneObjects(figure, in.scene->objects, in.rotation.composition.result.matrix(), in.figure,
+                    figureUnit(in), false);
+  }
+  scaleLines(figure, in.lineWidth);
+  return figure;
+}
+
+Figure sceneFrame(const ResolvedScene& in, double t) {
+  const bool rotationFigure = !in.scene || in.scene->rotationFigure;
+  Figure figure =
+      rotationFigure ? buildAnimationFrame(in.rotation.composition, in.figure, t) : Figure{};
+  if (in.scene) {
+    addSceneObjects(figure, in.scene->objects, poseAt(in.rotation.composition, t).matrix, in.figure,
+                    figureUnit(in), true);
+  }
+  scaleLines(figure, in.lineWidth);
+  return figure;
+}
+
+namespace {
+
+// What a figure or a panel is drawn from: the rotation, v_i, the body, labels, the figure and
+// the objects.
+void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNames) {
+  const auto meshName = [meshNames](const MeshData& mesh) {
+    return meshNames == MeshNames::Content ? meshContent(mesh)
+                                           : std::filesystem::absolute(mesh.source).string();
+  };
+  json.key("rotation").beginArray();
+  for (const ResolvedRotation& step : in.rotation.composition.steps) {
+    const Orthogonal& t = step.transform;
+    json.beginObject();
+    if (t.axis()) {
+      json.key("axis").vector(*t.axis());
+      char angle[64];
+      std::snprintf(angle, sizeof angle, "%.17grad", t.angleRad());
+      json.key("angle").string(angle);
+      json.key("sigma").integer(t.sigma());
+    } else {
+      Eigen::VectorXd flat(9);
+      for (int k = 0; k < 9; ++k) {
+        flat[k] = t.matrix()(k / 3, k % 3);
+      }
+      json.key("matrix").vector(flat);
+    }
+    json.endObject();
+  }
+  json.endArray();
+  json.key("vector").vector(figureVector(in.rotation.composition, in.figure.vector));
+  if (in.figure.showMesh && in.figure.mesh) {
+    json.key("mesh").string(meshName(*in.figure.mesh));
+  } else if (!in.figure.showMesh) {
+    json.key("mesh").boolean(false);
+  }
+  json.key("labels").boolean(in.figure.showLabels);
+  json.key("figure").string(!in.scene || in.scene->rotationFigure ? "rotation" : "none");
+  json.key("objects").beginArray();
+  for (const SceneObject& o : in.scene ? in.scene->objects : std::vector<SceneObject>{}) {
+    static const char* const kinds[] = {"vector", "point", "label", "disc", "arc", "triad", "mesh"};
+    const auto kind = static_cast<int>(o.kind);
+    json.beginObject();
+    json.key("type").string(kinds[kind]);
+    switch (o.kind) {
+      case SceneObject::Kind::Vector:
+        json.key("from").vector(o.from);
+        json.key("to").vector(o.to);
+        break;
+      case SceneObject::Kind::Arc: {
+        json.key("at").vector(o.at);
+        json.key("normal").vector(o.normal);
+        json.key("start").vector(o.start);
+        char angle[64];
+        std::snprintf(angle, sizeof angle, "%.17grad", o.angleRad);
+        json.key("angle").string(angle);
+        break;
+      }
+      case SceneObject::Kind::Disc:
+        json.key("at").vector(o.at);
+        json.key("normal").vector(o.normal);
+        break;
+      case SceneObject::Kind::Mesh:
+        json.key("file").string(meshName(*o.mesh));
+        json.key("opacity").number(o.opacity);
+        json.key("scale").number(o.scale);
+        break;
+      default:
+        json.key("at").vector(o.at);
+        break;
+    }
+    if (o.size > 0.0) {
+      json.key("size").number(o.size);
+    }
+    if (o.color) {
+      json.key("color").vector(Eigen::Vector4d(double(o.color->r), double(o.color->g),
+                                               double(o.color->b), double(o.color->a)));
+    }
+    if (!o.label.empty()) {
+      json.key("label").string(o.label);
+    }
+    if (o.lineWidth != 1.0) {
+      json.key("line_width").number(o.lineWidth);
+    }
+    json.key("transform").string(o.transformed ? "T" : "none");
+    json.endObject();
+  }
+  json.endArray();
+}
+
+void writeImage(JsonWriter& json, const ResolvedScene& in) {
+  json.key("image").beginObject();
+  json.key("size").string(std::to_string(in.render.width) + "x" + std::to_string(in.render.height));
+  json.key("samples").integer(in.render.samples);
+  const Color& bg = in.render.background;
+  json.key("background")
+      .vector(Eigen::Vector4d(double(bg.r), double(bg.g), double(bg.b), double(bg.a)));
+  json.key("compression")
+      .string(in.compression == image::PngCompression::Fast    ? "fast"
+              : in.compression == image::PngCompression::Small ? "small"
+                                                               : "default");
+  json.endObject();
+}
+
+void writeCamera(JsonWriter& json, const ResolvedScene& in) {
+  json.key("camera").beginObject();
+  if (in.render.camera.eye) {
+    json.key("eye").vector(*in.render.camera.eye);
+    json.key("target").vector(in.render.camera.target);
+    json.key("up").vector(in.render.camera.up);
+  } else {
+    json.key("view").vector(
+        Eigen::Vector2d(in.render.camera.azimuthDeg, in.render.camera.elevationDeg));
+  }
+  json.key("projection").string(in.render.camera.orthographic ? "orthographic" : "perspective");
+  json.key("margin").number(in.render.margin);
+  json.key("fov").number(in.render.camera.fovYDeg);
+  json.endObject();
+}
+
+void writeStyle(JsonWriter& json, const ResolvedScene& in) {
+  json.key("style").beginObject();
+  json.key("theme").string(themeName(in.figure.theme));
+  json.key("font_scale").number(in.render.fontScale);
+  json.key("line_width").number(in.lineWidth);
+  json.endObject();
+}
+
+void writeAnimation(JsonWriter& json, const SceneFile::Animation& animation) {
+  json.key("animation").beginObject();
+  json.key("frames").integer(animation.frames.value_or(60));
+  json.key("fps").number(animation.fps.value_or(30.0));
+  json.key("hold_start").integer(animation.holdStart.value_or(0));
+  json.key("hold_end").integer(animation.holdEnd.value_or(0));
+  json.key("easing").string(animation.easing.value_or(Easing::Linear) == Easing::Smooth ? "smooth"
+                                                                                        : "linear");
+  json.key("loop").boolean(animation.loop.value_or(false));
+  json.key("orbit").number(animation.orbitDeg.value_or(0.0));
+  json.endObject();
+}
+
+}  // namespace
+
+Result<std::string> printScene(const ResolvedScene& in, const SceneFile::Animation& animation,
+                               MeshNames meshNames) {
+  JsonWriter json;
+  json.beginObject();
+  if (in.scene && !in.scene->panels.empty()) {
+    const SceneFile& scene = *in.scene;
+    if (!scene.title.empty()) {
+      json.key("title").string(scene.title);
+    }
+    writeImage(json, in);
+    writeStyle(json, in);
+    json.key("layout").beginObject();
+    json.key("columns").integer(scene.columns > 0 ? scene.columns
+                                                  : static_cast<int>(scene.panels.size()));
+    json.key("spacing").number(scene.spacingPx);
+    json.endObject();
+    json.key("panels").beginArray();
+    for (std::size_t i = 0; i < scene.panels.size(); ++i) {
+      Result<ResolvedScene> panel = resolvePanel(in, i);
+      if (!panel) {
+        return panel.error();
+      }
+      json.beginObject();
+      writeFigureKeys(json, *panel, meshNames);
+      writeCamera(json, *panel);
+      writeStyle(json, *panel);
+      if (!scene.panels[i].title.empty()) {
+        json.key("title").string(scene.panels[i].title);
+      }
+      json.endObject();
+    }
+    json.endArray();
+    writeAnimation(json, animation);
+    json.endObject();
+    return json.str() + "\n";
+  }
+  writeFigureKeys(json, in, meshNames);
+  if (in.scene && !in.scene->title.empty()) {
+    json.key("title").string(in.scene->title);
+  }
+  writeImage(json, in);
+  writeCamera(json, in);
+  writeStyle(json, in);
+  writeAnimation(json, animation);
+  json.endObject();
+  return json.str() + "\n";
+}
+
+Result<std::string> inputsHash(const ResolvedScene& in) {
+  Result<std::string> printed = printScene(in, SceneFile::Animation{}, MeshNames::Content);
+  if (!printed) {
+    return printed.error();
+  }
+  return hex(fnv1a(printed->data(), printed->size()));
+}
+
+}  // namespace rotviz
