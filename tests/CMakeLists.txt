@@ -59,6 +59,22 @@ target_include_directories(layout_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render
 gtest_discover_tests(layout_tests TEST_PREFIX "layout." PROPERTIES LABELS "layout"
                      DISCOVERY_TIMEOUT 60)
 
+# The pipeline without a context: resolving scenes and overrides, panels, printing, fingerprints,
+# frame names, output checks.
+add_executable(pipeline_tests pipeline/resolve_test.cpp)
+target_link_libraries(pipeline_tests PRIVATE rotviz::pipeline GTest::gtest_main
+                                             nlohmann_json::nlohmann_json rotviz_warnings)
+target_compile_definitions(pipeline_tests PRIVATE
+  ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(pipeline_tests TEST_PREFIX "pipeline." PROPERTIES LABELS "pipeline"
+                     DISCOVERY_TIMEOUT 60)
+# And renderScene on a real context.
+add_executable(pipeline_gl_tests pipeline/render_scene_test.cpp)
+target_link_libraries(pipeline_gl_tests PRIVATE rotviz::pipeline GTest::gtest_main
+                                                nlohmann_json::nlohmann_json rotviz_warnings)
+gtest_discover_tests(pipeline_gl_tests TEST_PREFIX "pipeline." PROPERTIES LABELS "gl"
+                     DISCOVERY_TIMEOUT 60)
+
 # The layers of docs/architecture.md, on the includes.
 add_test(NAME layers.includes COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
 set_tests_properties(layers.includes PROPERTIES LABELS docs)

@@ -296,7 +296,8 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
     const Orthogonal& t = step.transform;
     json.beginObject();
     if (t.axis()) {
-      json.key("axis").vector(*t.axis());
+      // Normalised as a read axis is, so that the printed scene prints the same again.
+      json.key("axis").vector(t.axis()->normalized());
       char angle[64];
       std::snprintf(angle, sizeof angle, "%.17grad", t.angleRad());
       json.key("angle").string(angle);

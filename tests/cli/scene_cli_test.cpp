@@ -93,101 +93,15 @@ TEST_F(SceneCli, AnimateTakesTheScenesAnimation) {
   EXPECT_EQ(json::parse(shorter.out)["animation"]["frames"], 2);
 }
 
-// Dubeau 6.3.1 as two panels: the same body under T_2T_1 and under T_1T_2 ends in different
-// poses (the panels' final v_f differ, and so do their pixels); titles sit above the panels.
-TEST_F(SceneCli, PanelsShowNonCommutativity) {
-  std::ofstream(folder_ / "panels.json") << R"({
-    "image": {"size": [640, 300]},
-    "panels": [
-      {"rotation": [{"axis": [1, 0, 0], "angle": 90}, {"axis": [0, 0, 1], "angle": 90}],
-       "vector": [1, -1, 1], "title": "T_2T_1"},
-      {"rotation": [{"axis": [0, 0, 1], "angle": 90}, {"axis": [1, 0, 0], "angle": 90}],
-       "vector": [1, -1, 1], "title": "T_1T_2"}
-    ],
-    "layout": {"columns": 2, "spacing": 10}
-  })";
-  const ProcessResult run = rotvizIn(
-      folder_, {"render", "--scene", "panels.json", "-o", "p.png", "--manifest", "p.json"});
-  ASSERT_EQ(run.exitCode, 0) << run.err;
-  const json m = json::parse(readFile(folder_ / "p.json"));
-  ASSERT_EQ(m["panels"].size(), 2u);
-  const json& a = m["panels"][0];
-  const json& b = m["panels"][1];
-  // Even spacing: 10 px around and between two cells of (640 - 30) / 2 = 305 px.
-  EXPECT_EQ(a["box"][0], 10);
-  EXPECT_EQ(b["box"][0], 325);
-  EXPECT_EQ(a["box"][2], 305);
-  EXPECT_EQ(b["box"][2], 305);
-  EXPECT_GT(a["box"][1].get<double>(), 10.0);  // below the title band
-  // T_2T_1 v_i ≠ T_1T_2 v_i: the two panels' final vectors differ.
-  const auto tip = [](const json& panel) {
-    return Eigen::Vector3d(panel["anchors"]["vf_tip"]["world"][0].get<double>(),
-                           panel["anchors"]["vf_tip"]["world"][1].get<double>(),
-                           panel["anchors"]["vf_tip"]["world"][2].get<double>());
-  };
-  EXPECT_GT((tip(a) - tip(b)).norm(), 0.5);
-  // The second panel's anchors are in the whole image's pixels, inside its box.
-  const double x = b["anchors"]["vf_tip"]["pixel"][0].get<double>();
-  EXPECT_GT(x, 325.0);
-  EXPECT_LT(x, 630.0);
+// Panels are laid out and drawn in the library (tests/pipeline); here, what only the process
+// shows: a grid that does not fit is exit 2 with nothing written.
+TEST_F(SceneCli, PanelsThatDoNotFitWriteNothing) {
   std::ofstream(folder_ / "tight.json")
       << R"({"image": {"size": [100, 100]}, "panels": [{}, {}, {}, {}]})";
   const ProcessResult tight = rotvizIn(folder_, {"render", "--scene", "tight.json", "-o", "t.png"});
   EXPECT_EQ(tight.exitCode, 2);
   EXPECT_NE(tight.err.find("do not fit"), std::string::npos) << tight.err;
   EXPECT_FALSE(fs::exists(folder_ / "t.png"));
-}
-
-// A panel takes from the top level what it does not give (the vector, the style); the figure's
-// title is drawn above the grid; --print-scene prints every panel resolved, and what it prints
-// renders to the same bytes and prints the same again.
-TEST_F(SceneCli, PanelsInheritPrintAndReload) {
-  std::ofstream(folder_ / "grid.json") << R"({
-    "title": "T_2T_1 \u2260 T_1T_2",
-    "image": {"size": [480, 260]}, "vector": [1, -1, 1], "style": {"theme": "print"},
-    "panels": [
-      {"rotation": [{"axis": [1, 0, 0], "angle": 90}, {"axis": [0, 0, 1], "angle": 90}],
-       "title": "T_2T_1"},
-      {"rotation": [{"axis": [0, 0, 1], "angle": 90}, {"axis": [1, 0, 0], "angle": 90}],
-       "vector": [0, 1, 0], "style": {"theme": "document"}, "camera": {"view": [-60, 30]}}
-    ],
-    "layout": {"spacing": 8}
-  })";
-  const ProcessResult run =
-      rotvizIn(folder_, {"render", "--scene", "grid.json", "-o", "g.png", "--manifest", "g.json"});
-  ASSERT_EQ(run.exitCode, 0) << run.err;
-  const json m = json::parse(readFile(folder_ / "g.json"));
-  EXPECT_EQ(m["title"], "T_2T_1 \u2260 T_1T_2");
-  ASSERT_EQ(m["title_box"].size(), 4u);
-  const double headBottom = m["title_box"][1].get<double>() + m["title_box"][3].get<double>();
-  // Both panels below the figure's title; the first also below its own.
-  EXPECT_GT(m["panels"][0]["box"][1].get<double>(), headBottom);
-  EXPECT_GT(m["panels"][1]["box"][1].get<double>(), headBottom);
-
-  const json resolved = printedSceneRoundTrips(folder_, "grid.json");
-  ASSERT_FALSE(resolved.is_null());
-  EXPECT_EQ(resolved["title"], "T_2T_1 \u2260 T_1T_2");
-  ASSERT_EQ(resolved["panels"].size(), 2u);
-  const json& first = resolved["panels"][0];
-  const json& second = resolved["panels"][1];
-  EXPECT_EQ(first["vector"], json::parse("[1, -1, 1]"));  // the top level's
-  EXPECT_EQ(first["style"]["theme"], "print");
-  EXPECT_EQ(first["camera"]["view"], json::parse("[-120, 25]"));
-  EXPECT_EQ(first["title"], "T_2T_1");
-  EXPECT_EQ(second["vector"], json::parse("[0, 1, 0]"));  // its own
-  EXPECT_EQ(second["style"]["theme"], "document");
-  EXPECT_EQ(second["camera"]["view"], json::parse("[-60, 30]"));
-  EXPECT_FALSE(second.contains("title"));
-}
-
-// A titled single figure prints its title, and the printed scene draws it the same.
-TEST_F(SceneCli, TitledFigurePrintsItsTitle) {
-  std::ofstream(folder_ / "titled.json")
-      << R"({"title": "A quarter turn", "rotation": "axis=0,0,1;angle=90",
-             "image": {"size": [240, 180]}})";
-  const json resolved = printedSceneRoundTrips(folder_, "titled.json");
-  ASSERT_FALSE(resolved.is_null());
-  EXPECT_EQ(resolved["title"], "A quarter turn");
 }
 
 // rotviz batch: every good entry rendered (the same bytes as rotviz render of that scene), a bad

@@ -1,0 +1,122 @@
+// renderScene on a real OSMesa context: a multi-panel figure laid out in its grid (each panel's
+// manifest in the whole image's pixels, its own rotation drawn), a printed scene drawing the same
+// pixels, a titled figure drawn under its title band.
+#include "rotviz/pipeline/render_scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "../render/gl_environment.hpp"
+
+namespace rotviz {
+namespace {
+
+using nlohmann::json;
+using render::test::glEnvironment;
+
+ResolvedScene resolvedText(const std::string& text) {
+  Result<SceneFile> file = parseScene(text, "fig.json", "/scenes");
+  EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message);
+  Result<ResolvedScene> scene = resolveScene(file.ok() ? &*file : nullptr, Overrides{});
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+  return scene.ok() ? std::move(scene).value() : ResolvedScene{};
+}
+
+Result<RenderedScene> draw(const ResolvedScene& scene) {
+  render::test::GlEnvironment& gl = glEnvironment();
+  return renderScene(scene, *gl.renderer, *gl.context, "fig.png");
+}
+
+Eigen::Vector3d worldOf(const json& anchor) {
+  return {anchor["world"][0].get<double>(), anchor["world"][1].get<double>(),
+          anchor["world"][2].get<double>()};
+}
+
+// Dubeau 6.3.1 as two panels: the same body under T_2T_1 and under T_1T_2 ends in different
+// poses; each panel's anchors are in the whole image's pixels, inside its box.
+TEST(RenderScene, PanelsShowNonCommutativity) {
+  const ResolvedScene scene = resolvedText(R"({
+    "image": {"size": [640, 300]},
+    "panels": [
+      {"rotation": [{"axis": [1, 0, 0], "angle": 90}, {"axis": [0, 0, 1], "angle": 90}],
+       "vector": [1, -1, 1], "title": "T_2T_1"},
+      {"rotation": [{"axis": [0, 0, 1], "angle": 90}, {"axis": [1, 0, 0], "angle": 90}],
+       "vector": [1, -1, 1], "title": "T_1T_2"}
+    ],
+    "layout": {"columns": 2, "spacing": 10}
+  })");
+  const Result<RenderedScene> rendered = draw(scene);
+  ASSERT_TRUE(rendered.ok()) << rendered.error().message;
+  EXPECT_EQ(rendered->image.width, 640);
+  EXPECT_EQ(rendered->image.height, 300);
+  const json m = json::parse(rendered->manifest);
+  EXPECT_EQ(m["file"], "fig.png");
+  ASSERT_EQ(m["panels"].size(), 2u);
+  const json& a = m["panels"][0];
+  const json& b = m["panels"][1];
+  EXPECT_EQ(a["box"][0], 10);
+  EXPECT_EQ(b["box"][0], 325);
+  // T_2T_1 v_i = (1, 1, -1)... and T_1T_2 v_i differ: the two panels' final vectors differ.
+  const Eigen::Vector3d tipA = worldOf(a["anchors"]["vf_tip"]);
+  const Eigen::Vector3d tipB = worldOf(b["anchors"]["vf_tip"]);
+  const Eigen::Vector3d v(1, -1, 1);
+  const Eigen::Matrix3d rx = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).matrix();
+  const Eigen::Matrix3d rz = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).matrix();
+  EXPECT_LT((tipA - rz * rx * v).norm(), 1e-9);
+  EXPECT_LT((tipB - rx * rz * v).norm(), 1e-9);
+  for (const json& panel : {a, b}) {
+    const double x = panel["anchors"]["vf_tip"]["pixel"][0].get<double>();
+    const double left = panel["box"][0].get<double>();
+    EXPECT_GT(x, left);
+    EXPECT_LT(x, left + panel["box"][2].get<double>());
+  }
+  // The fingerprint names the inputs' hash.
+  bool hasInputs = false;
+  for (const auto& [key, value] : rendered->image.text) {
+    hasInputs = hasInputs || (key == "rotviz-inputs" && value == inputsHash(scene).value());
+  }
+  EXPECT_TRUE(hasInputs);
+}
+
+// The printed scene, read and drawn again, gives the same pixels and the same fingerprint.
+TEST(RenderScene, PrintedSceneDrawsTheSamePixels) {
+  const ResolvedScene scene = resolvedText(R"({
+    "title": "T_2T_1", "image": {"size": [240, 180], "background": "#f4f0e8"},
+    "rotation": [{"axis": [1, 2, 3], "angle": 140, "improper": true}, "axis=0,0,1;angle=40"],
+    "camera": {"view": [-100, 20]}, "style": {"theme": "print", "font_scale": 1.2}})");
+  const Result<RenderedScene> first = draw(scene);
+  ASSERT_TRUE(first.ok()) << first.error().message;
+  const ResolvedScene again = resolvedText(printScene(scene, {}).value());
+  const Result<RenderedScene> second = draw(again);
+  ASSERT_TRUE(second.ok()) << second.error().message;
+  EXPECT_TRUE(first->image.rgba == second->image.rgba);
+  EXPECT_EQ(first->image.text, second->image.text);
+  EXPECT_EQ(first->manifest, second->manifest);
+}
+
+// A titled figure is drawn under its title: the band's rows hold ink, and the manifest places it.
+TEST(RenderScene, TitledFigureDrawsItsTitleBand) {
+  const ResolvedScene scene = resolvedText(
+      R"({"title": "A quarter turn", "rotation": "axis=0,0,1;angle=90",
+          "image": {"size": [240, 180]}})");
+  const Result<RenderedScene> rendered = draw(scene);
+  ASSERT_TRUE(rendered.ok()) << rendered.error().message;
+  const json m = json::parse(rendered->manifest);
+  ASSERT_EQ(m["panels"].size(), 1u);
+  EXPECT_EQ(m["panels"][0]["title"], "A quarter turn");
+  const int band = m["panels"][0]["box"][1].get<int>();
+  ASSERT_GT(band, 0);
+  int ink = 0;
+  for (int y = 0; y < band; ++y) {
+    for (int x = 0; x < rendered->image.width; ++x) {
+      ink += rendered->image.pixel(x, y)[0] < 128 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(ink, 20) << "no title drawn in the top " << band << " rows";
+}
+
+}  // namespace
+}  // namespace rotviz

@@ -1,0 +1,271 @@
+// The pipeline without a GL context: a scene file resolved with overrides (what wins, what
+// panels inherit), the printed scene loading again to the same resolved scene, the inputs
+// fingerprint, panel grids, frame names and selections, and the checks on outputs.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "rotviz/pipeline/frames.hpp"
+#include "rotviz/pipeline/outputs.hpp"
+#include "rotviz/pipeline/panels.hpp"
+#include "rotviz/pipeline/resolved_scene.hpp"
+
+namespace rotviz {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+SceneFile sceneOf(const std::string& text, const std::string& folder = "/scenes") {
+  Result<SceneFile> scene = parseScene(text, "fig.json", folder);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+  return scene.ok() ? std::move(scene).value() : SceneFile{};
+}
+
+ResolvedScene resolved(const SceneFile& file, const Overrides& overrides = {}) {
+  Result<ResolvedScene> scene = resolveScene(&file, overrides);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+  return scene.ok() ? std::move(scene).value() : ResolvedScene{};
+}
+
+const char* const kFigure = R"({
+  "rotation": [{"axis": [1, 2, 3], "angle": 140, "improper": true}, "axis=0,0,1;angle=40"],
+  "image": {"size": [240, 180], "background": "#f4f0e8", "samples": 9},
+  "camera": {"view": [-100, 20]},
+  "style": {"theme": "print", "font_scale": 1.2},
+  "animation": {"frames": 4, "hold_end": 1, "easing": "smooth"}
+})";
+
+const char* const kGrid = R"({
+  "title": "T_2T_1 \u2260 T_1T_2",
+  "image": {"size": [480, 260], "samples": 2, "background": "#102030"},
+  "vector": [1, -1, 1], "style": {"theme": "print"},
+  "panels": [
+    {"rotation": [{"axis": [1, 0, 0], "angle": 90}, {"axis": [0, 0, 1], "angle": 90}],
+     "title": "T_2T_1"},
+    {"rotation": [{"axis": [0, 0, 1], "angle": 90}, {"axis": [1, 0, 0], "angle": 90}],
+     "vector": [0, 1, 0], "style": {"theme": "document"}, "camera": {"view": [-60, 30]}}
+  ],
+  "layout": {"spacing": 8}
+})";
+
+TEST(Resolve, NoFileIsTheDefaultExample) {
+  const Result<ResolvedScene> scene = resolveScene(nullptr, Overrides{});
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_TRUE(scene->rotation.isDefaultExample);
+  EXPECT_EQ(scene->render.width, 1600);
+  EXPECT_EQ(scene->render.height, 1200);
+  EXPECT_EQ(scene->render.samples, 4);
+  EXPECT_EQ(scene->figure.theme, Theme::Document);
+  // Tseng's example: θ = 125.26°.
+  EXPECT_NEAR(scene->rotation.composition.result.angleRad() * 180.0 / M_PI, 125.26, 0.005);
+}
+
+TEST(Resolve, OverridesWinAndTheRestComesFromTheFile) {
+  const SceneFile file = sceneOf(kFigure);
+  const ResolvedScene plain = resolved(file);
+  EXPECT_EQ(plain.render.width, 240);
+  EXPECT_EQ(plain.render.samples, 9);
+  EXPECT_EQ(plain.figure.theme, Theme::Print);
+  EXPECT_EQ(plain.render.camera.azimuthDeg, -100.0);
+  EXPECT_EQ(plain.rotation.composition.steps.size(), 2u);
+  EXPECT_TRUE(plain.rotation.isComposition);
+
+  Overrides overrides;
+  overrides.size = std::make_pair(320, 200);
+  overrides.theme = Theme::Dark;
+  overrides.rotation.specs = {*parseRotationSpec("axis=0,0,1;angle=90", "test")};
+  const ResolvedScene over = resolved(file, overrides);
+  EXPECT_EQ(over.render.width, 320);
+  EXPECT_EQ(over.render.height, 200);
+  EXPECT_EQ(over.figure.theme, Theme::Dark);
+  EXPECT_EQ(over.rotation.composition.steps.size(), 1u);
+  EXPECT_FALSE(over.rotation.isComposition);
+  EXPECT_EQ(over.render.samples, 9);                 // not overridden: the file's
+  EXPECT_EQ(over.render.camera.azimuthDeg, -100.0);  // likewise
+  EXPECT_NEAR(over.render.fontScale, 1.2, 1e-15);    // likewise
+  // A background given wins over the theme's and the file's.
+  overrides.background = Color{0.0f, 0.0f, 0.0f, 0.0f};
+  EXPECT_EQ(resolved(file, overrides).render.background.a, 0.0f);
+}
+
+TEST(Resolve, ErrorsNameTheOverrideOrTheFile) {
+  Overrides overrides;
+  overrides.mesh = "/nonexistent/body.obj";
+  Result<ResolvedScene> scene = resolveScene(nullptr, overrides);
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(scene.error().message.rfind("--mesh: ", 0), 0u) << scene.error().message;
+  overrides.showMesh = false;
+  scene = resolveScene(nullptr, overrides);
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(scene.error().message, "--mesh: conflicts with --no-mesh");
+
+  const SceneFile file = sceneOf(R"({"mesh": "absent.obj"})", fs::temp_directory_path());
+  scene = resolveScene(&file, Overrides{});
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(scene.error().message.rfind("--scene: fig.json: mesh: ", 0), 0u)
+      << scene.error().message;
+}
+
+TEST(Resolve, PanelsInheritWhatTheyDoNotGive) {
+  const ResolvedScene grid = resolved(sceneOf(kGrid));
+  const Result<ResolvedScene> first = resolvePanel(grid, 0);
+  const Result<ResolvedScene> second = resolvePanel(grid, 1);
+  ASSERT_TRUE(first.ok() && second.ok());
+  EXPECT_EQ(first->figure.vector, Eigen::Vector3d(1, -1, 1));  // the top level's
+  EXPECT_EQ(first->figure.theme, Theme::Print);
+  EXPECT_EQ(first->render.camera.azimuthDeg, -120.0);          // the default view
+  EXPECT_EQ(second->figure.vector, Eigen::Vector3d(0, 1, 0));  // its own
+  EXPECT_EQ(second->figure.theme, Theme::Document);
+  EXPECT_EQ(second->render.camera.azimuthDeg, -60.0);
+  for (const ResolvedScene* p : {&*first, &*second}) {  // the whole figure's, always
+    EXPECT_EQ(p->render.samples, 2);
+    EXPECT_NEAR(p->render.background.b, 0x30 / 255.0, 1e-6);
+  }
+  // An override of the whole figure's theme reaches the panels that do not give their own.
+  Overrides dark;
+  dark.theme = Theme::Dark;
+  const ResolvedScene darkGrid = resolved(sceneOf(kGrid), dark);
+  EXPECT_EQ(resolvePanel(darkGrid, 0)->figure.theme, Theme::Dark);
+  EXPECT_EQ(resolvePanel(darkGrid, 1)->figure.theme, Theme::Document);
+}
+
+// The printed scene is a scene file: read and resolved again, it prints the same text.
+TEST(PrintScene, LoadsAgainToTheSameScene) {
+  for (const char* text : {kFigure, kGrid, R"({"title": "A quarter turn",
+                                             "rotation": "axis=0,0,1;angle=90"})",
+                           "{}"}) {
+    const ResolvedScene scene = resolved(sceneOf(text));
+    const Result<std::string> printed = printScene(scene, scene.scene->animation);
+    ASSERT_TRUE(printed.ok()) << printed.error().message;
+    const ResolvedScene again = resolved(sceneOf(*printed));
+    const Result<std::string> reprinted = printScene(again, again.scene->animation);
+    ASSERT_TRUE(reprinted.ok());
+    EXPECT_EQ(*reprinted, *printed) << text;
+    EXPECT_EQ(inputsHash(again).value(), inputsHash(scene).value()) << text;
+  }
+  const ResolvedScene grid = resolved(sceneOf(kGrid));
+  const json printed = json::parse(printScene(grid, {}).value());
+  ASSERT_EQ(printed["panels"].size(), 2u);
+  EXPECT_EQ(printed["panels"][0]["title"], "T_2T_1");
+  EXPECT_FALSE(printed["panels"][1].contains("title"));
+  EXPECT_EQ(printed["title"], "T_2T_1 \u2260 T_1T_2");
+}
+
+// Every value that decides the picture is in the fingerprint, and nothing else: the animation's
+// values are not (a frame adds its own), and a mesh counts by its content, not its path.
+TEST(InputsHash, ChangesWithThePictureOnly) {
+  const SceneFile file = sceneOf(kFigure);
+  const std::string base = inputsHash(resolved(file)).value();
+  EXPECT_EQ(base.size(), 16u);
+  Overrides view;
+  view.view = Eigen::Vector2d(-100, 21);
+  EXPECT_NE(inputsHash(resolved(file, view)).value(), base);
+  Overrides labels;
+  labels.showLabels = false;
+  EXPECT_NE(inputsHash(resolved(file, labels)).value(), base);
+  SceneFile longer = file;
+  longer.animation.frames = 90;
+  EXPECT_EQ(inputsHash(resolved(longer)).value(), base);
+
+  const fs::path folder = fs::temp_directory_path() / ("rotviz-hash-" + std::to_string(::getpid()));
+  fs::create_directories(folder / "elsewhere");
+  const fs::path box = fs::path(ROTVIZ_TEST_DATA_DIR) / "meshes" / "box.obj";
+  fs::copy_file(box, folder / "box.obj", fs::copy_options::overwrite_existing);
+  fs::copy_file(box, folder / "elsewhere" / "other.obj", fs::copy_options::overwrite_existing);
+  Overrides here;
+  here.mesh = (folder / "box.obj").string();
+  Overrides there;
+  there.mesh = (folder / "elsewhere" / "other.obj").string();
+  const std::string meshHash = inputsHash(resolved(file, here)).value();
+  EXPECT_EQ(inputsHash(resolved(file, there)).value(), meshHash);
+  EXPECT_NE(meshHash, base);
+  fs::remove_all(folder);
+}
+
+TEST(PanelGrid, CellsAreEvenlySpacedUnderTheTitles) {
+  const ResolvedScene two = resolved(sceneOf(R"({
+    "image": {"size": [640, 300]},
+    "panels": [{"title": "a"}, {"title": "b"}], "layout": {"columns": 2, "spacing": 10}})"));
+  const Result<PanelGrid> grid = panelGrid(two);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  // 10 px around and between two cells of (640 - 30) / 2 = 305 px.
+  EXPECT_EQ(grid->figureBox(0)[0], 10);
+  EXPECT_EQ(grid->figureBox(1)[0], 325);
+  EXPECT_EQ(grid->figureBox(0)[2], 305);
+  EXPECT_EQ(grid->titleH, titleBandHeight(grid->cellH));
+  EXPECT_EQ(grid->figureBox(0)[1], 10 + grid->titleH);  // below its title band
+  EXPECT_EQ(grid->headH, 0);                            // no figure title
+  const Result<std::vector<ResolvedScene>> panels = resolvePanels(two, *grid);
+  ASSERT_TRUE(panels.ok());
+  EXPECT_EQ((*panels)[1].render.width, 305);
+  EXPECT_EQ((*panels)[1].render.height, grid->figureBox(1)[3]);
+
+  const ResolvedScene titled = resolved(sceneOf(kGrid));
+  const Result<PanelGrid> withHead = panelGrid(titled);
+  ASSERT_TRUE(withHead.ok());
+  EXPECT_GT(withHead->headH, 0);
+  EXPECT_GT(withHead->figureBox(0)[1], withHead->headY + withHead->headH);
+  EXPECT_GT(withHead->figureBox(1)[1], withHead->headY + withHead->headH);
+
+  const Result<PanelGrid> tight = panelGrid(
+      resolved(sceneOf(R"({"image": {"size": [100, 100]}, "panels": [{}, {}, {}, {}]})")));
+  ASSERT_FALSE(tight.ok());
+  EXPECT_NE(tight.error().message.find("do not fit"), std::string::npos) << tight.error().message;
+}
+
+TEST(Frames, PatternsNameEachFrame) {
+  EXPECT_EQ(FramePattern::parse("f%04d.png", 10)->name(7), "f0007.png");
+  EXPECT_EQ(FramePattern::parse("f####.png", 10)->name(12), "f0012.png");
+  EXPECT_EQ(FramePattern::parse("f%d.png", 10)->name(3), "f3.png");
+  EXPECT_EQ(FramePattern::parse("f####.png", 10)->ffmpegPattern(), "f%04d.png");
+  EXPECT_EQ(FramePattern::parse("one.png", 1)->name(0), "one.png");
+  EXPECT_FALSE(FramePattern::parse("one.png", 2).ok());  // every frame would overwrite the last
+}
+
+TEST(Frames, RangesAndShardsSelectFrames) {
+  const auto none = [](const char*) -> const char* { return nullptr; };
+  const Result<FrameSelection> range = selectFrames(10, "2:5", "", none);
+  ASSERT_TRUE(range.ok()) << range.error().message;
+  EXPECT_EQ(range->frames, (std::vector<int>{2, 3, 4}));
+  EXPECT_FALSE(range->whole);
+  // Two shards of one count cover every frame once.
+  std::vector<int> covered;
+  for (const char* shard : {"0/2", "1/2"}) {
+    const Result<FrameSelection> part = selectFrames(7, "", shard, none);
+    ASSERT_TRUE(part.ok()) << part.error().message;
+    covered.insert(covered.end(), part->frames.begin(), part->frames.end());
+  }
+  std::sort(covered.begin(), covered.end());
+  EXPECT_EQ(covered, (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
+  EXPECT_FALSE(selectFrames(10, "5:2", "", none).ok());
+  EXPECT_FALSE(selectFrames(10, "", "2/2", none).ok());
+}
+
+TEST(Outputs, CheckedBeforeAnythingRenders) {
+  const fs::path folder = fs::temp_directory_path() / ("rotviz-out-" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  const std::string missing = (folder / "absent" / "a.png").string();
+  const Result<bool> absent = checkOutputFolder("-o", missing);
+  ASSERT_FALSE(absent.ok());
+  EXPECT_NE(absent.error().message.find("does not exist"), std::string::npos);
+  EXPECT_FALSE(checkOutputFolder("-o", folder.string()).ok());  // a folder, not a file name
+  EXPECT_TRUE(checkOutputFolder("-o", (folder / "a.png").string()).ok());
+  EXPECT_FALSE(checkImageOutput("-o", (folder / "a.jpg").string()).ok());
+  std::ofstream(folder / "scene.json") << "{}";
+  fs::create_symlink(folder / "scene.json", folder / "link.json");
+  EXPECT_TRUE(sameFile((folder / "link.json").string(), (folder / "scene.json").string()));
+  const Result<bool> same = checkNotSame("-o", (folder / "link.json").string(), "--scene",
+                                         (folder / "scene.json").string());
+  ASSERT_FALSE(same.ok());
+  EXPECT_NE(same.error().message.find("would be overwritten"), std::string::npos);
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace rotviz
