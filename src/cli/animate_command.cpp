@@ -1,44 +1,27 @@
 #include "animate_command.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cmath>
-#include <condition_variable>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <deque>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <mutex>
-#include <numbers>
-#include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "figure_flags.hpp"
-#include "render_command.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/image/temporaries.hpp"
 #include "rotviz/pipeline/frames.hpp"
-#include "rotviz/pipeline/json_writer.hpp"
-#include "rotviz/pipeline/panels.hpp"
-#include "rotviz/render/renderer.hpp"
+#include "rotviz/pipeline/sequence.hpp"
+#include "rotviz/pipeline/video.hpp"
 #include "rotviz/scene/animation.hpp"
-#include "rotviz/scene/options.hpp"
-#include "rotviz/scene/values.hpp"
 #include "terminal.hpp"
-
-extern char** environ;  // NOLINT(readability-redundant-declaration): POSIX, for posix_spawn
 
 namespace rotviz::cli {
 namespace {
@@ -67,128 +50,11 @@ struct AnimateFlags {
   CLI::Option* orbitOption = nullptr;
 };
 
-// The animation's values: a flag given, else the scene file's, else the default.
-struct AnimationValues {
-  Timeline timeline;
-  double fps = 30.0;
-  double orbitDeg = 0.0;
-};
-
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
-
-// Frames rendered on this thread are encoded and written on worker threads while the next one
-// renders. Image buffers go round between the two (fresh pages are slow to touch): at most
-// `buffers` frames are in flight. The first write error stops the run.
-class FrameWriter {
- public:
-  FrameWriter(int workers, int buffers, image::PngCompression compression)
-      : compression_(compression) {
-    for (int k = 0; k < buffers; ++k) {
-      free_.push_back(std::make_unique<render::RenderedImage>());
-    }
-    for (int k = 0; k < workers; ++k) {
-      threads_.emplace_back([this] { work(); });
-    }
-  }
-  FrameWriter(const FrameWriter&) = delete;
-  FrameWriter& operator=(const FrameWriter&) = delete;
-  ~FrameWriter() { finish(); }
-
-  // A buffer to render into; waits while all are in flight.
-  std::unique_ptr<render::RenderedImage> take() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [this] { return !free_.empty(); });
-    std::unique_ptr<render::RenderedImage> buffer = std::move(free_.back());
-    free_.pop_back();
-    return buffer;
-  }
-
-  void write(int index, std::unique_ptr<render::RenderedImage> frame, std::string path) {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      jobs_.push_back(Job{index, std::move(frame), std::move(path)});
-    }
-    changed_.notify_all();
-  }
-
-  // Waits for the frames queued so far to be written, then stops the workers.
-  void finish() {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      stopping_ = true;
-    }
-    changed_.notify_all();
-    for (std::thread& t : threads_) {
-      if (t.joinable()) {
-        t.join();
-      }
-    }
-  }
-
-  [[nodiscard]] int written() {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    return written_;
-  }
-  [[nodiscard]] std::string error() {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    return error_;
-  }
-
- private:
-  struct Job {
-    int index = 0;
-    std::unique_ptr<render::RenderedImage> frame;
-    std::string path;
-  };
-
-  void work() {
-    for (;;) {
-      Job job;
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        changed_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
-        if (jobs_.empty()) {
-          return;
-        }
-        job = std::move(jobs_.front());
-        jobs_.pop_front();
-        if (!error_.empty() && job.index > errorIndex_) {
-          free_.push_back(std::move(job.frame));  // after a failure, nothing more is written
-          changed_.notify_all();
-          continue;
-        }
-      }
-      const image::Status status = image::writePng(job.frame->image, job.path, compression_);
-      {
-        const std::lock_guard<std::mutex> lock(mutex_);
-        // The first frame in order that failed (workers finish out of order).
-        if (!status && (error_.empty() || job.index < errorIndex_)) {
-          error_ = "frame " + std::to_string(job.index) + ": " + status.error;
-          errorIndex_ = job.index;
-        } else if (status) {
-          ++written_;
-        }
-        free_.push_back(std::move(job.frame));
-      }
-      changed_.notify_all();
-    }
-  }
-
-  image::PngCompression compression_;
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::vector<std::unique_ptr<render::RenderedImage>> free_;
-  std::deque<Job> jobs_;
-  std::vector<std::thread> threads_;
-  bool stopping_ = false;
-  int written_ = 0;
-  std::string error_;
-  int errorIndex_ = 0;
-};
 
 // The progress line on a terminal: frames done/total, frames per second, time left.
 class Progress {
@@ -226,297 +92,6 @@ class Progress {
   bool shown_ = false;
 };
 
-// The ffmpeg executable on PATH, or empty.
-std::string findOnPath(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  std::string list = path != nullptr ? path : "/usr/bin:/bin";
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    const std::size_t colon = std::min(list.find(':', start), list.size());
-    const std::string folder = list.substr(start, colon - start);
-    std::string candidate = (folder.empty() ? "." : folder) + "/" + program;
-    if (::access(candidate.c_str(), X_OK) == 0) {
-      return candidate;
-    }
-    start = colon + 1;
-  }
-  return {};
-}
-
-struct VideoFormat {
-  std::string muxer;
-  std::vector<std::string> codec;
-};
-
-Result<VideoFormat> videoFormat(const std::string& file) {
-  const std::string ext = std::filesystem::path(file).extension().string();
-  // yuv420p (what ordinary players open) needs even sides: pad by one pixel when odd.
-  const std::string even = "pad=ceil(iw/2)*2:ceil(ih/2)*2";
-  if (ext == ".mp4") {
-    return VideoFormat{"mp4",
-                       {"-vf", even, "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "18",
-                        "-movflags", "+faststart"}};
-  }
-  if (ext == ".webm") {
-    return VideoFormat{
-        "webm",
-        {"-vf", even, "-c:v", "libvpx-vp9", "-pix_fmt", "yuv420p", "-b:v", "0", "-crf", "30"}};
-  }
-  if (ext == ".gif") {
-    return VideoFormat{"gif", {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse"}};
-  }
-  return Error{"--video: " + file + ": expected a .mp4, .webm or .gif file"};
-}
-
-// Runs ffmpeg on the written frames into a temporary file beside `file`, renamed when complete.
-Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& pattern, double fps,
-                           const std::string& file) {
-  Result<VideoFormat> format = videoFormat(file);
-  if (!format) {
-    return format.error();
-  }
-  // Beside the video, its name cut short where it would pass the 255-byte limit of a name.
-  const std::filesystem::path target = file;
-  const std::string suffix = ".tmp-" + std::to_string(::getpid());
-  const std::string name = target.filename().string();
-  const std::string temporary =
-      (target.parent_path() / (name.substr(0, std::min(name.size(), 255 - suffix.size())) + suffix))
-          .string();
-  char fpsText[32];
-  std::snprintf(fpsText, sizeof fpsText, "%.17g", fps);
-  std::vector<std::string> args = {
-      ffmpeg,       "-hide_banner", "-loglevel",     "error", "-nostdin", "-y",
-      "-framerate", fpsText,        "-start_number", "0",     "-i",       pattern.ffmpegPattern()};
-  args.insert(args.end(), format->codec.begin(), format->codec.end());
-  args.insert(args.end(), {"-f", format->muxer, temporary});
-  std::vector<char*> argv;
-  argv.reserve(args.size() + 1);
-  for (std::string& a : args) {
-    argv.push_back(a.data());
-  }
-  argv.push_back(nullptr);
-  // ffmpeg's messages come through a pipe: at -loglevel error any message is an error (a full
-  // disk is reported, yet ffmpeg may exit 0 and leave a broken file).
-  int pipeFds[2];
-  if (::pipe2(pipeFds, O_CLOEXEC) != 0) {
-    return Error{"--video: cannot run " + ffmpeg + ": " + std::strerror(errno)};
-  }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, pipeFds[1], STDERR_FILENO);
-  // ffmpeg gets the signals rotviz's threads block (its signal thread takes them).
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attributes, &none);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
-  image::addTemporary(temporary);
-  pid_t pid = 0;
-  const int spawned =
-      posix_spawn(&pid, ffmpeg.c_str(), &actions, &attributes, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attributes);
-  ::close(pipeFds[1]);
-  if (spawned != 0) {
-    ::close(pipeFds[0]);
-    image::dropTemporary(temporary);
-    return Error{"--video: cannot run " + ffmpeg};
-  }
-  image::addChild(pid);
-  std::string said;
-  char buffer[4096];
-  for (;;) {
-    const ssize_t got = ::read(pipeFds[0], buffer, sizeof buffer);
-    if (got < 0 && errno == EINTR) {
-      continue;
-    }
-    if (got <= 0) {
-      break;
-    }
-    if (said.size() < 65536) {
-      said.append(buffer, static_cast<std::size_t>(got));
-    }
-  }
-  ::close(pipeFds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  image::dropChild(pid);
-  std::error_code sized;
-  const bool written = std::filesystem::file_size(temporary, sized) > 0 && !sized;
-  const bool exited = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  if (!exited || !said.empty() || !written) {
-    std::filesystem::remove(temporary, sized);
-    image::dropTemporary(temporary);
-    const std::string first = said.substr(0, said.find('\n'));
-    const std::string why =
-        !first.empty() ? "ffmpeg: " + std::string(leadingCharacters(first, 200))
-        : !exited
-            ? "ffmpeg failed (" +
-                  (WIFSIGNALED(status) ? std::string(strsignal(WTERMSIG(status)))
-                                       : "exit status " + std::to_string(WEXITSTATUS(status))) +
-                  ")"
-            : "ffmpeg wrote no video";
-    return Error{"--video: " + file + ": " + why + "; no video was written"};
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, file, error);
-  if (error) {
-    std::filesystem::remove(temporary, sized);
-  }
-  image::dropTemporary(temporary);
-  if (error) {
-    return Error{"--video: " + file +
-                 ": cannot rename the finished file into place: " + error.message()};
-  }
-  return true;
-}
-
-// One figure of a frame: the whole frame, or a panel of a multi-panel scene.
-struct FramePart {
-  ResolvedScene in;     // sized to `box`
-  Eigen::Vector4i box;  // where it goes in the frame: x, y, w, h
-  std::optional<render::SequencePlan> plan;
-};
-
-// How the frames are put together: one part filling the frame (drawn straight into it), or
-// parts pasted into a backdrop that holds the background and the titles (a titled scene: the
-// title's band over the figure, as `rotviz render` draws it; a multi-panel scene: its grid).
-struct FrameLayout {
-  std::vector<FramePart> parts;
-  image::Image backdrop;          // empty: one part fills the frame
-  int titleHeight = 0;            // a titled single figure's band
-  std::optional<PanelGrid> grid;  // a multi-panel scene's (none for one figure)
-};
-
-struct ManifestPart {
-  Eigen::Matrix4d view;
-  Eigen::Matrix4d projection;
-  std::map<std::string, render::Anchor> anchors;  // in the whole frame's pixels
-};
-
-struct ManifestFrame {
-  int index;
-  double t;
-  std::string file;
-  std::vector<ManifestPart> parts;
-};
-
-std::string manifestJson(const AnimateFlags& flags, const ResolvedScene& in,
-                         const AnimationValues& values, const FrameLayout& layout,
-                         const std::vector<ManifestFrame>& frames) {
-  const Timeline& timeline = values.timeline;
-  JsonWriter json;
-  json.beginObject();
-  json.key("pattern").string(flags.output);
-  json.key("width").integer(in.render.width);
-  json.key("height").integer(in.render.height);
-  json.key("fps").number(values.fps);
-  json.key("frame_count").integer(timeline.totalFrames());
-  json.key("motion_frames").integer(timeline.motionFrames);
-  json.key("hold_start").integer(timeline.holdStart);
-  json.key("hold_end").integer(timeline.holdEnd);
-  json.key("easing").string(timeline.easing == Easing::Smooth ? "smooth" : "linear");
-  json.key("loop").boolean(timeline.loop);
-  json.key("orbit_deg").number(values.orbitDeg);
-  if (layout.grid) {
-    writeGridTitle(json, in, *layout.grid);
-    json.key("panels").beginArray();
-    for (std::size_t i = 0; i < layout.parts.size(); ++i) {
-      json.beginObject();
-      json.key("index").integer(static_cast<long long>(i));
-      json.key("title").string(in.scene->panels[i].title);
-      json.key("box").vector(layout.parts[i].box.cast<double>());
-      json.endObject();
-    }
-    json.endArray();
-  } else {
-    if (layout.titleHeight > 0) {
-      // view and projection map onto the figure's box; anchors are in the whole frame's pixels.
-      json.key("title").string(in.scene->title);
-      json.key("title_box").vector(Eigen::Vector4d(0, 0, in.render.width, layout.titleHeight));
-      json.key("figure_box").vector(layout.parts.front().box.cast<double>());
-    }
-    // The first frame's camera (every frame's, unless the camera orbits).
-    json.key("view").matrixRows(frames.front().parts.front().view);
-    json.key("projection").matrixRows(frames.front().parts.front().projection);
-  }
-  json.key("frames").beginArray();
-  for (const ManifestFrame& f : frames) {
-    json.beginObject();
-    json.key("index").integer(f.index);
-    json.key("t").number(f.t);
-    json.key("file").string(f.file);
-    const auto writePart = [&json](const ManifestPart& part) {
-      json.key("view").matrixRows(part.view);
-      json.key("projection").matrixRows(part.projection);
-      json.key("anchors");
-      writeAnchors(json, part.anchors);
-    };
-    if (layout.grid) {
-      json.key("panels").beginArray();
-      for (std::size_t i = 0; i < f.parts.size(); ++i) {
-        json.beginObject();
-        json.key("index").integer(static_cast<long long>(i));
-        writePart(f.parts[i]);
-        json.endObject();
-      }
-      json.endArray();
-    } else {
-      writePart(f.parts.front());
-    }
-    json.endObject();
-  }
-  json.endArray();
-  json.endObject();
-  return json.str() + "\n";
-}
-
-// The parts of the frames and the backdrop they go into (see FrameLayout).
-Result<FrameLayout> frameLayout(const ResolvedScene& in, render::Renderer& renderer) {
-  FrameLayout layout;
-  const int width = in.render.width;
-  const int height = in.render.height;
-  if (in.scene && !in.scene->panels.empty()) {
-    Result<PanelFigure> prepared = preparePanels(in, renderer);
-    if (!prepared) {
-      return prepared.error();
-    }
-    PanelFigure figure = std::move(prepared).value();
-    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
-      layout.parts.push_back(
-          FramePart{std::move(figure.panels[i]), figure.grid.figureBox(static_cast<int>(i)), {}});
-    }
-    layout.backdrop = std::move(figure.backdrop);
-    layout.grid = figure.grid;
-    return layout;
-  }
-  FramePart whole{in, {0, 0, width, height}, {}};
-  if (in.scene && !in.scene->title.empty()) {
-    const int band = titleBandHeight(height);
-    if (height - band < 32) {
-      return Error{"--size: " + std::to_string(width) + "x" + std::to_string(height) +
-                   " leaves no room for the figure under its title (it needs at least " +
-                   std::to_string(band + 32) + " rows)"};
-    }
-    Result<image::Image> text =
-        renderer.renderText(in.scene->title, width, band, 0.6 * band,
-                            paletteFor(in.figure.theme).arc, in.render.background);
-    if (!text) {
-      return Error{"--scene: " + in.scene->name + ": title: " + text.error().message};
-    }
-    // The band over the figure's box; the box is drawn over in every frame.
-    layout.backdrop = image::Image(width, height);
-    paste(layout.backdrop, *text, 0, 0);
-    layout.titleHeight = band;
-    whole.box = {0, band, width, height - band};
-    whole.in.render.height = height - band;
-  }
-  layout.parts.push_back(std::move(whole));
-  return layout;
-}
-
 const char* getEnvironment(const char* name) {
   return std::getenv(name);
 }
@@ -531,55 +106,34 @@ int runAnimate(const AnimateFlags& flags) {
   if (!in.compressionGiven) {
     in.compression = image::PngCompression::Fast;  // encoding competes with rendering
   }
-  const SceneFile::Animation fromFile = in.scene ? in.scene->animation : SceneFile::Animation{};
   const auto given = [](const CLI::Option* option) { return option->count() > 0; };
-  AnimationValues values;
-  Timeline& timeline = values.timeline;
-  timeline.motionFrames =
-      given(flags.framesOption) ? flags.frames : fromFile.frames.value_or(flags.frames);
-  timeline.holdStart =
-      given(flags.holdStartOption) ? flags.holdStart : fromFile.holdStart.value_or(flags.holdStart);
-  timeline.holdEnd =
-      given(flags.holdEndOption) ? flags.holdEnd : fromFile.holdEnd.value_or(flags.holdEnd);
-  timeline.loop = given(flags.loopOption) ? flags.loop : fromFile.loop.value_or(flags.loop);
-  values.fps = given(flags.fpsOption) ? flags.fps : fromFile.fps.value_or(flags.fps);
-  values.orbitDeg =
-      given(flags.orbitOption) ? flags.orbitDeg : fromFile.orbitDeg.value_or(flags.orbitDeg);
-  for (const auto& [option, value] : {std::pair{option::kFrames, timeline.motionFrames},
-                                      std::pair{option::kHoldStart, timeline.holdStart},
-                                      std::pair{option::kHoldEnd, timeline.holdEnd}}) {
-    if (Result<double> ok = checkRange(option, value); !ok) {
-      return fail(std::string(option.flag) + ": " + ok.error().message);
+  AnimationOverrides overrides;
+  const auto set = [&](auto& target, const CLI::Option* option, const auto& value) {
+    if (given(option)) {
+      target = value;
     }
-  }
-  if (Result<bool> ok = timeline.validate(); !ok) {
-    return fail("--frames: " + ok.error().message);
-  }
-  if (given(flags.easingOption) || !fromFile.easing) {
+  };
+  set(overrides.frames, flags.framesOption, flags.frames);
+  set(overrides.holdStart, flags.holdStartOption, flags.holdStart);
+  set(overrides.holdEnd, flags.holdEndOption, flags.holdEnd);
+  set(overrides.loop, flags.loopOption, flags.loop);
+  set(overrides.fps, flags.fpsOption, flags.fps);
+  set(overrides.orbitDeg, flags.orbitOption, flags.orbitDeg);
+  if (given(flags.easingOption)) {
     Result<Easing> easing = parseEasing(flags.easing);
     if (!easing) {
       return fail("--easing: " + easing.error().message);
     }
-    timeline.easing = *easing;
-  } else {
-    timeline.easing = *fromFile.easing;
+    overrides.easing = *easing;
   }
-  for (const auto& [option, value] :
-       {std::pair{option::kFps, values.fps}, std::pair{option::kOrbit, values.orbitDeg}}) {
-    if (Result<double> ok = checkRange(option, value); !ok) {
-      return fail(std::string(option.flag) + ": " + ok.error().message);
-    }
+  Result<AnimationValues> animation =
+      resolveAnimation(in.scene ? in.scene->animation : SceneFile::Animation{}, overrides);
+  if (!animation) {
+    return fail(animation.error().message);
   }
+  const AnimationValues& values = *animation;
   if (flags.figure.printScene) {
-    SceneFile::Animation printed;
-    printed.frames = timeline.motionFrames;
-    printed.fps = values.fps;
-    printed.holdStart = timeline.holdStart;
-    printed.holdEnd = timeline.holdEnd;
-    printed.easing = timeline.easing;
-    printed.loop = timeline.loop;
-    printed.orbitDeg = values.orbitDeg;
-    Result<std::string> text = printScene(in, printed);
+    Result<std::string> text = printScene(in, animationOf(values));
     if (!text) {
       return fail(text.error().message);
     }
@@ -589,7 +143,7 @@ int runAnimate(const AnimateFlags& flags) {
   if (flags.output.empty()) {
     return fail("-o: a frame file pattern is required, e.g. -o 'out/frame_%04d.png'");
   }
-  const int total = timeline.totalFrames();
+  const int total = values.timeline.totalFrames();
   Result<FramePattern> pattern = FramePattern::parse(flags.output, total);
   if (!pattern) {
     return fail("-o: " + pattern.error().message);
@@ -601,32 +155,7 @@ int runAnimate(const AnimateFlags& flags) {
   if (!selection) {
     return fail(selection.error().message);
   }
-  // Outputs never overwrite inputs or frames (17.12): the manifest and the video are neither a
-  // frame of the sequence, nor the scene or the mesh, nor each other.
-  const auto normal = [](const std::string& path) {
-    return std::filesystem::absolute(path).lexically_normal();
-  };
-  for (const auto& [flag, output] :
-       {std::pair<std::string, std::string>{"--manifest", in.manifest}, {"--video", flags.video}}) {
-    if (output.empty()) {
-      continue;
-    }
-    const std::filesystem::path target = normal(output);
-    for (int k = 0; k < total; ++k) {
-      if (normal(pattern->name(k)) == target || sameFile(output, pattern->name(k))) {
-        return fail(flag + ": " + output + " is frame " + std::to_string(k) +
-                    " of -o: it would be overwritten; give another name");
-      }
-    }
-    for (const auto& [inFlag, input] :
-         {std::pair<std::string, std::string>{"--scene", in.scene ? in.scene->name : ""},
-          {"--mesh", in.figure.mesh ? in.figure.mesh->source : ""}}) {
-      if (Result<bool> ok = checkNotSame(flag, output, inFlag, input); !ok) {
-        return fail(ok.error().message);
-      }
-    }
-  }
-  if (Result<bool> ok = checkNotSame("--video", flags.video, "--manifest", in.manifest); !ok) {
+  if (Result<bool> ok = checkSequenceOutputs(in, *pattern, total, flags.video); !ok) {
     return fail(ok.error().message);
   }
   std::string ffmpeg;
@@ -670,52 +199,19 @@ int runAnimate(const AnimateFlags& flags) {
     return fail(framed.error().message);
   }
   FrameLayout layout = std::move(framed).value();
-  // What a frame's PNG says of how it was made: the stack, the inputs, the frame.
-  const auto fingerprintOf = [&](int k) {
-    char extra[160];
-    std::snprintf(extra, sizeof extra, "frame %d of %d, t %.17g, orbit %.17g", k, total,
-                  timeline.parameter(k), values.orbitDeg);
-    return stackFingerprint(context, *inputs, extra);
-  };
+  const auto fingerprintOf = [&](int k) { return frameFingerprint(context, *inputs, values, k); };
   std::vector<int> frames = selection->frames;
   if (flags.resume) {
-    const int width = layout.backdrop.rgba.empty() ? in.render.width : layout.backdrop.width;
-    const int height = layout.backdrop.rgba.empty() ? in.render.height : layout.backdrop.height;
     std::erase_if(frames, [&](int k) {
       image::Image done;
-      return image::readPng(pattern->name(k), &done).ok() && done.width == width &&
-             done.height == height && done.text == fingerprintOf(k);
+      return image::readPng(pattern->name(k), &done).ok() && done.width == layout.width(in) &&
+             done.height == layout.height(in) && done.text == fingerprintOf(k);
     });
   }
-
-  // Each part's figures and cameras: each depends only on the frame's index and the inputs.
-  const auto figureAt = [&](const FramePart& part, int k) {
-    return sceneFrame(part.in, timeline.parameter(k));
-  };
-  const auto cameraAt = [&](const FramePart& part, int k) {
-    render::Camera camera = part.in.render.camera;
-    const double orbit = values.orbitDeg * timeline.progress(k);
-    camera.azimuthDeg += orbit;
-    if (camera.eye) {
-      // An explicit camera orbits about the vertical through its target.
-      const Eigen::Vector3d offset = *camera.eye - camera.target;
-      camera.eye =
-          camera.target +
-          Eigen::AngleAxisd(orbit * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()) * offset;
-    }
-    return camera;
-  };
-  for (std::size_t i = 0; i < layout.parts.size(); ++i) {
-    FramePart& part = layout.parts[i];
-    Result<render::SequencePlan> plan = renderer.plan(
-        total, [&](int k) { return figureAt(part, k); }, [&](int k) { return cameraAt(part, k); },
-        part.in.render, frames.empty() ? selection->frames : frames);
-    if (!plan) {
-      return fail(layout.grid ? "--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
-                                    "]: " + plan.error().message
-                              : plan.error().message);
-    }
-    part.plan = std::move(plan).value();
+  if (Result<bool> ok =
+          planParts(layout, in, values, renderer, frames.empty() ? selection->frames : frames);
+      !ok) {
+    return fail(ok.error().message);
   }
   const double planned = secondsSince(start);
   for (const FramePart& part : layout.parts) {
@@ -728,67 +224,19 @@ int runAnimate(const AnimateFlags& flags) {
   }
 
   const int count = static_cast<int>(frames.size());
-  const int workers = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1,
-                                 std::max(1, std::min(8, count)));
-  FrameWriter writer(workers, workers + 2, in.compression);
   Progress progress(!flags.quiet && ::isatty(STDERR_FILENO) != 0, count);
-  std::vector<ManifestFrame> manifest;
-  std::string error;
-  render::RenderedImage drawn;  // a part's picture, before it is pasted into the frame
-  for (const int k : frames) {
-    if (std::string failed = writer.error(); !failed.empty()) {
-      break;
-    }
-    std::unique_ptr<render::RenderedImage> frame = writer.take();
-    const double t = timeline.parameter(k);
-    ManifestFrame entry{k, t, pattern->name(k), {}};
-    if (!layout.backdrop.rgba.empty()) {
-      frame->image.width = layout.backdrop.width;
-      frame->image.height = layout.backdrop.height;
-      frame->image.rgba = layout.backdrop.rgba;  // reuses the buffer's memory once it is sized
-    }
-    for (std::size_t i = 0; i < layout.parts.size(); ++i) {
-      const FramePart& part = layout.parts[i];
-      render::RenderedImage& target = layout.backdrop.rgba.empty() ? *frame : drawn;
-      if (Result<bool> ok = renderer.renderFrame(*part.plan, k, figureAt(part, k), target); !ok) {
-        error = "frame " + std::to_string(k) +
-                (layout.grid ? ", panel " + std::to_string(i) : std::string()) + ": " +
-                ok.error().message;
-        break;
-      }
-      if (&target == &drawn) {
-        paste(frame->image, drawn.image, part.box[0], part.box[1]);
-      }
-      if (!in.manifest.empty()) {
-        entry.parts.push_back(ManifestPart{target.view, target.projection,
-                                           movedAnchors(target.anchors, part.box[0], part.box[1])});
-      }
-    }
-    if (!error.empty()) {
-      break;
-    }
-    frame->image.text = fingerprintOf(k);
-    if (!in.manifest.empty()) {
-      manifest.push_back(std::move(entry));
-    }
-    writer.write(k, std::move(frame), pattern->name(k));
-    progress.update(writer.written());
-  }
-  writer.finish();
-  progress.update(writer.written());
+  const DrawnFrames drawn =
+      drawFrames(layout, in, values, renderer, frames, *pattern, fingerprintOf,
+                 !in.manifest.empty(), [&progress](int written) { progress.update(written); });
   progress.end();
-  if (error.empty()) {
-    error = writer.error();
-  }
-  if (!error.empty()) {
-    const int written = writer.written();
-    return fail("-o: " + error +
-                (written == 0 ? std::string(" (no frame was written)")
-                              : " (the " + std::to_string(written) +
-                                    " frames written before it are complete)"));
+  if (!drawn.error.empty()) {
+    return fail("-o: " + drawn.error +
+                (drawn.written == 0 ? std::string(" (no frame was written)")
+                                    : " (the " + std::to_string(drawn.written) +
+                                          " frames written before it are complete)"));
   }
   if (!in.manifest.empty()) {
-    const std::string json = manifestJson(flags, in, values, layout, manifest);
+    const std::string json = sequenceManifest(flags.output, in, values, layout, drawn.manifest);
     if (const image::Status status =
             image::writeFileAtomically(in.manifest, json.data(), json.size());
         !status) {

@@ -1,0 +1,118 @@
+// An animation as it is drawn: its values (a scene's, with overrides), how its frames are put
+// together (one figure, a titled figure under its band, or a grid of panels), each part planned
+// over the sequence, and the frames drawn, fingerprinted and written as PNGs on worker threads,
+// with the manifest of what was drawn. `rotviz animate` draws through it.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/frames.hpp"
+#include "rotviz/pipeline/panels.hpp"
+#include "rotviz/pipeline/resolved_scene.hpp"
+#include "rotviz/render/context.hpp"
+#include "rotviz/render/renderer.hpp"
+#include "rotviz/scene/animation.hpp"
+
+namespace rotviz {
+
+// The animation's values, each an override's, else the scene file's, else the default.
+struct AnimationValues {
+  Timeline timeline;
+  double fps = 30.0;
+  double orbitDeg = 0.0;
+};
+struct AnimationOverrides {
+  std::optional<int> frames;
+  std::optional<int> holdStart;
+  std::optional<int> holdEnd;
+  std::optional<Easing> easing;
+  std::optional<bool> loop;
+  std::optional<double> fps;
+  std::optional<double> orbitDeg;
+};
+// Errors name the option's flag (--frames, --fps).
+Result<AnimationValues> resolveAnimation(const SceneFile::Animation& file,
+                                         const AnimationOverrides& overrides);
+// The values as a scene file's animation, for printScene.
+SceneFile::Animation animationOf(const AnimationValues& values);
+
+// Outputs never overwrite inputs or frames: the manifest (in.manifest) and `video` are neither
+// a frame of the sequence (of `total`), nor the scene or the mesh, nor each other. Errors name both
+// files.
+Result<bool> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& pattern, int total,
+                                  const std::string& video);
+
+// The camera of frame `k`: turned by the orbit so far about the vertical (an explicit camera
+// about the vertical through its target).
+render::Camera cameraAt(const render::Camera& camera, const AnimationValues& values, int k);
+
+// One figure of a frame: the whole frame, or a panel of a multi-panel scene.
+struct FramePart {
+  ResolvedScene in;     // sized to `box`
+  Eigen::Vector4i box;  // where it goes in the frame: x, y, w, h
+  std::optional<render::SequencePlan> plan;
+};
+
+// How the frames are put together: one part filling the frame (drawn straight into it), or
+// parts pasted into a backdrop that holds the background and the titles (a titled scene: the
+// title's band over the figure, as a still draws it; a multi-panel scene: its grid).
+struct FrameLayout {
+  std::vector<FramePart> parts;
+  image::Image backdrop;          // empty: one part fills the frame
+  int titleHeight = 0;            // a titled single figure's band
+  std::optional<PanelGrid> grid;  // a multi-panel scene's (none for one figure)
+
+  [[nodiscard]] int width(const ResolvedScene& in) const;  // of a whole frame
+  [[nodiscard]] int height(const ResolvedScene& in) const;
+};
+Result<FrameLayout> frameLayout(const ResolvedScene& in, render::Renderer& renderer);
+
+// Plans every part over the sequence of `total` frames, framed to fit `frames` (the ones this
+// run draws).
+Result<bool> planParts(FrameLayout& layout, const ResolvedScene& in, const AnimationValues& values,
+                       render::Renderer& renderer, const std::vector<int>& frames);
+
+// What a frame's PNG says of how it was made: the stack, the inputs, the frame.
+std::vector<std::pair<std::string, std::string>> frameFingerprint(const render::GlContext& context,
+                                                                  const std::string& inputs,
+                                                                  const AnimationValues& values,
+                                                                  int k);
+
+// A frame's cameras and anchors, for the manifest (anchors in the whole frame's pixels).
+struct ManifestPart {
+  Eigen::Matrix4d view;
+  Eigen::Matrix4d projection;
+  std::map<std::string, render::Anchor> anchors;
+};
+struct ManifestFrame {
+  int index;
+  double t;
+  std::string file;
+  std::vector<ManifestPart> parts;
+};
+std::string sequenceManifest(const std::string& pattern, const ResolvedScene& in,
+                             const AnimationValues& values, const FrameLayout& layout,
+                             const std::vector<ManifestFrame>& frames);
+
+// Draws `frames` of the planned layout and writes each as pattern.name(k), encoded on
+// `workers` threads while the next renders; `progress` is told how many are written. On the
+// first failure the frames before it are complete and nothing after it is written.
+struct DrawnFrames {
+  int written = 0;
+  std::string error;                    // empty: all written
+  std::vector<ManifestFrame> manifest;  // when asked for
+};
+DrawnFrames drawFrames(
+    const FrameLayout& layout, const ResolvedScene& in, const AnimationValues& values,
+    render::Renderer& renderer, const std::vector<int>& frames, const FramePattern& pattern,
+    const std::function<std::vector<std::pair<std::string, std::string>>(int)>& fingerprint,
+    bool withManifest, const std::function<void(int)>& progress);
+
+}  // namespace rotviz

@@ -1,0 +1,427 @@
+#include "rotviz/pipeline/sequence.hpp"
+
+#include <algorithm>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <numbers>
+#include <thread>
+
+#include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/pipeline/outputs.hpp"
+#include "rotviz/pipeline/render_scene.hpp"
+#include "rotviz/scene/options.hpp"
+
+namespace rotviz {
+namespace {
+
+// Frames rendered on this thread are encoded and written on worker threads while the next one
+// renders. Image buffers go round between the two (fresh pages are slow to touch): at most
+// `buffers` frames are in flight. The first write error stops the run.
+class FrameWriter {
+ public:
+  FrameWriter(int workers, int buffers, image::PngCompression compression)
+      : compression_(compression) {
+    for (int k = 0; k < buffers; ++k) {
+      free_.push_back(std::make_unique<render::RenderedImage>());
+    }
+    for (int k = 0; k < workers; ++k) {
+      threads_.emplace_back([this] { work(); });
+    }
+  }
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+  ~FrameWriter() { finish(); }
+
+  // A buffer to render into; waits while all are in flight.
+  std::unique_ptr<render::RenderedImage> take() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return !free_.empty(); });
+    std::unique_ptr<render::RenderedImage> buffer = std::move(free_.back());
+    free_.pop_back();
+    return buffer;
+  }
+
+  void write(int index, std::unique_ptr<render::RenderedImage> frame, std::string path) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      jobs_.push_back(Job{index, std::move(frame), std::move(path)});
+    }
+    changed_.notify_all();
+  }
+
+  // Waits for the frames queued so far to be written, then stops the workers.
+  void finish() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    changed_.notify_all();
+    for (std::thread& t : threads_) {
+      if (t.joinable()) {
+        t.join();
+      }
+    }
+  }
+
+  [[nodiscard]] int written() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return written_;
+  }
+  [[nodiscard]] std::string error() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return error_;
+  }
+
+ private:
+  struct Job {
+    int index = 0;
+    std::unique_ptr<render::RenderedImage> frame;
+    std::string path;
+  };
+
+  void work() {
+    for (;;) {
+      Job job;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        changed_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
+        if (jobs_.empty()) {
+          return;
+        }
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+        if (!error_.empty() && job.index > errorIndex_) {
+          free_.push_back(std::move(job.frame));  // after a failure, nothing more is written
+          changed_.notify_all();
+          continue;
+        }
+      }
+      const image::Status status = image::writePng(job.frame->image, job.path, compression_);
+      {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        // The first frame in order that failed (workers finish out of order).
+        if (!status && (error_.empty() || job.index < errorIndex_)) {
+          error_ = "frame " + std::to_string(job.index) + ": " + status.error;
+          errorIndex_ = job.index;
+        } else if (status) {
+          ++written_;
+        }
+        free_.push_back(std::move(job.frame));
+      }
+      changed_.notify_all();
+    }
+  }
+
+  image::PngCompression compression_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<std::unique_ptr<render::RenderedImage>> free_;
+  std::deque<Job> jobs_;
+  std::vector<std::thread> threads_;
+  bool stopping_ = false;
+  int written_ = 0;
+  std::string error_;
+  int errorIndex_ = 0;
+};
+
+}  // namespace
+
+Result<AnimationValues> resolveAnimation(const SceneFile::Animation& file,
+                                         const AnimationOverrides& overrides) {
+  AnimationValues values;
+  Timeline& timeline = values.timeline;
+  timeline.motionFrames = overrides.frames.value_or(file.frames.value_or(60));
+  timeline.holdStart = overrides.holdStart.value_or(file.holdStart.value_or(0));
+  timeline.holdEnd = overrides.holdEnd.value_or(file.holdEnd.value_or(0));
+  timeline.loop = overrides.loop.value_or(file.loop.value_or(false));
+  timeline.easing = overrides.easing.value_or(file.easing.value_or(Easing::Linear));
+  values.fps = overrides.fps.value_or(file.fps.value_or(30.0));
+  values.orbitDeg = overrides.orbitDeg.value_or(file.orbitDeg.value_or(0.0));
+  for (const auto& [option, value] : {std::pair{option::kFrames, timeline.motionFrames},
+                                      std::pair{option::kHoldStart, timeline.holdStart},
+                                      std::pair{option::kHoldEnd, timeline.holdEnd}}) {
+    if (Result<double> ok = checkRange(option, value); !ok) {
+      return Error{std::string(option.flag) + ": " + ok.error().message};
+    }
+  }
+  if (Result<bool> ok = timeline.validate(); !ok) {
+    return Error{"--frames: " + ok.error().message};
+  }
+  for (const auto& [option, value] :
+       {std::pair{option::kFps, values.fps}, std::pair{option::kOrbit, values.orbitDeg}}) {
+    if (Result<double> ok = checkRange(option, value); !ok) {
+      return Error{std::string(option.flag) + ": " + ok.error().message};
+    }
+  }
+  return values;
+}
+
+SceneFile::Animation animationOf(const AnimationValues& values) {
+  SceneFile::Animation printed;
+  printed.frames = values.timeline.motionFrames;
+  printed.fps = values.fps;
+  printed.holdStart = values.timeline.holdStart;
+  printed.holdEnd = values.timeline.holdEnd;
+  printed.easing = values.timeline.easing;
+  printed.loop = values.timeline.loop;
+  printed.orbitDeg = values.orbitDeg;
+  return printed;
+}
+
+Result<bool> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& pattern, int total,
+                                  const std::string& video) {
+  const auto normal = [](const std::string& path) {
+    return std::filesystem::absolute(path).lexically_normal();
+  };
+  for (const auto& [flag, output] :
+       {std::pair<std::string, std::string>{"--manifest", in.manifest}, {"--video", video}}) {
+    if (output.empty()) {
+      continue;
+    }
+    const std::filesystem::path target = normal(output);
+    for (int k = 0; k < total; ++k) {
+      if (normal(pattern.name(k)) == target || sameFile(output, pattern.name(k))) {
+        return Error{flag + ": " + output + " is frame " + std::to_string(k) +
+                     " of -o: it would be overwritten; give another name"};
+      }
+    }
+    for (const auto& [inFlag, input] :
+         {std::pair<std::string, std::string>{"--scene", in.scene ? in.scene->name : ""},
+          {"--mesh", in.figure.mesh ? in.figure.mesh->source : ""}}) {
+      if (Result<bool> ok = checkNotSame(flag, output, inFlag, input); !ok) {
+        return ok;
+      }
+    }
+  }
+  return checkNotSame("--video", video, "--manifest", in.manifest);
+}
+
+render::Camera cameraAt(const render::Camera& start, const AnimationValues& values, int k) {
+  render::Camera camera = start;
+  const double orbit = values.orbitDeg * values.timeline.progress(k);
+  camera.azimuthDeg += orbit;
+  if (camera.eye) {
+    // An explicit camera orbits about the vertical through its target.
+    const Eigen::Vector3d offset = *camera.eye - camera.target;
+    camera.eye =
+        camera.target +
+        Eigen::AngleAxisd(orbit * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()) * offset;
+  }
+  return camera;
+}
+
+int FrameLayout::width(const ResolvedScene& in) const {
+  return backdrop.rgba.empty() ? in.render.width : backdrop.width;
+}
+
+int FrameLayout::height(const ResolvedScene& in) const {
+  return backdrop.rgba.empty() ? in.render.height : backdrop.height;
+}
+
+// The parts of the frames and the backdrop they go into (see FrameLayout).
+Result<FrameLayout> frameLayout(const ResolvedScene& in, render::Renderer& renderer) {
+  FrameLayout layout;
+  const int width = in.render.width;
+  const int height = in.render.height;
+  if (in.scene && !in.scene->panels.empty()) {
+    Result<PanelFigure> prepared = preparePanels(in, renderer);
+    if (!prepared) {
+      return prepared.error();
+    }
+    PanelFigure figure = std::move(prepared).value();
+    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
+      layout.parts.push_back(
+          FramePart{std::move(figure.panels[i]), figure.grid.figureBox(static_cast<int>(i)), {}});
+    }
+    layout.backdrop = std::move(figure.backdrop);
+    layout.grid = figure.grid;
+    return layout;
+  }
+  FramePart whole{in, {0, 0, width, height}, {}};
+  if (in.scene && !in.scene->title.empty()) {
+    const int band = titleBandHeight(height);
+    if (height - band < 32) {
+      return Error{"--size: " + std::to_string(width) + "x" + std::to_string(height) +
+                   " leaves no room for the figure under its title (it needs at least " +
+                   std::to_string(band + 32) + " rows)"};
+    }
+    Result<image::Image> text =
+        renderer.renderText(in.scene->title, width, band, 0.6 * band,
+                            paletteFor(in.figure.theme).arc, in.render.background);
+    if (!text) {
+      return Error{"--scene: " + in.scene->name + ": title: " + text.error().message};
+    }
+    // The band over the figure's box; the box is drawn over in every frame.
+    layout.backdrop = image::Image(width, height);
+    paste(layout.backdrop, *text, 0, 0);
+    layout.titleHeight = band;
+    whole.box = {0, band, width, height - band};
+    whole.in.render.height = height - band;
+  }
+  layout.parts.push_back(std::move(whole));
+  return layout;
+}
+
+Result<bool> planParts(FrameLayout& layout, const ResolvedScene& in, const AnimationValues& values,
+                       render::Renderer& renderer, const std::vector<int>& frames) {
+  const int total = values.timeline.totalFrames();
+  for (std::size_t i = 0; i < layout.parts.size(); ++i) {
+    FramePart& part = layout.parts[i];
+    Result<render::SequencePlan> plan = renderer.plan(
+        total, [&](int k) { return sceneFrame(part.in, values.timeline.parameter(k)); },
+        [&](int k) { return cameraAt(part.in.render.camera, values, k); }, part.in.render, frames);
+    if (!plan) {
+      return Error{layout.grid ? "--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
+                                     "]: " + plan.error().message
+                               : plan.error().message};
+    }
+    part.plan = std::move(plan).value();
+  }
+  return true;
+}
+
+std::vector<std::pair<std::string, std::string>> frameFingerprint(const render::GlContext& context,
+                                                                  const std::string& inputs,
+                                                                  const AnimationValues& values,
+                                                                  int k) {
+  char extra[160];
+  std::snprintf(extra, sizeof extra, "frame %d of %d, t %.17g, orbit %.17g", k,
+                values.timeline.totalFrames(), values.timeline.parameter(k), values.orbitDeg);
+  return stackFingerprint(context, inputs, extra);
+}
+
+std::string sequenceManifest(const std::string& pattern, const ResolvedScene& in,
+                             const AnimationValues& values, const FrameLayout& layout,
+                             const std::vector<ManifestFrame>& frames) {
+  const Timeline& timeline = values.timeline;
+  JsonWriter json;
+  json.beginObject();
+  json.key("pattern").string(pattern);
+  json.key("width").integer(in.render.width);
+  json.key("height").integer(in.render.height);
+  json.key("fps").number(values.fps);
+  json.key("frame_count").integer(timeline.totalFrames());
+  json.key("motion_frames").integer(timeline.motionFrames);
+  json.key("hold_start").integer(timeline.holdStart);
+  json.key("hold_end").integer(timeline.holdEnd);
+  json.key("easing").string(timeline.easing == Easing::Smooth ? "smooth" : "linear");
+  json.key("loop").boolean(timeline.loop);
+  json.key("orbit_deg").number(values.orbitDeg);
+  if (layout.grid) {
+    writeGridTitle(json, in, *layout.grid);
+    json.key("panels").beginArray();
+    for (std::size_t i = 0; i < layout.parts.size(); ++i) {
+      json.beginObject();
+      json.key("index").integer(static_cast<long long>(i));
+      json.key("title").string(in.scene->panels[i].title);
+      json.key("box").vector(layout.parts[i].box.cast<double>());
+      json.endObject();
+    }
+    json.endArray();
+  } else {
+    if (layout.titleHeight > 0) {
+      // view and projection map onto the figure's box; anchors are in the whole frame's pixels.
+      json.key("title").string(in.scene->title);
+      json.key("title_box").vector(Eigen::Vector4d(0, 0, in.render.width, layout.titleHeight));
+      json.key("figure_box").vector(layout.parts.front().box.cast<double>());
+    }
+    // The first frame's camera (every frame's, unless the camera orbits).
+    json.key("view").matrixRows(frames.front().parts.front().view);
+    json.key("projection").matrixRows(frames.front().parts.front().projection);
+  }
+  json.key("frames").beginArray();
+  for (const ManifestFrame& f : frames) {
+    json.beginObject();
+    json.key("index").integer(f.index);
+    json.key("t").number(f.t);
+    json.key("file").string(f.file);
+    const auto writePart = [&json](const ManifestPart& part) {
+      json.key("view").matrixRows(part.view);
+      json.key("projection").matrixRows(part.projection);
+      json.key("anchors");
+      writeAnchors(json, part.anchors);
+    };
+    if (layout.grid) {
+      json.key("panels").beginArray();
+      for (std::size_t i = 0; i < f.parts.size(); ++i) {
+        json.beginObject();
+        json.key("index").integer(static_cast<long long>(i));
+        writePart(f.parts[i]);
+        json.endObject();
+      }
+      json.endArray();
+    } else {
+      writePart(f.parts.front());
+    }
+    json.endObject();
+  }
+  json.endArray();
+  json.endObject();
+  return json.str() + "\n";
+}
+
+DrawnFrames drawFrames(
+    const FrameLayout& layout, const ResolvedScene& in, const AnimationValues& values,
+    render::Renderer& renderer, const std::vector<int>& frames, const FramePattern& pattern,
+    const std::function<std::vector<std::pair<std::string, std::string>>(int)>& fingerprint,
+    bool withManifest, const std::function<void(int)>& progress) {
+  const int count = static_cast<int>(frames.size());
+  const int workers = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1,
+                                 std::max(1, std::min(8, count)));
+  FrameWriter writer(workers, workers + 2, in.compression);
+  DrawnFrames out;
+  render::RenderedImage drawn;  // a part's picture, before it is pasted into the frame
+  for (const int k : frames) {
+    if (std::string failed = writer.error(); !failed.empty()) {
+      break;
+    }
+    std::unique_ptr<render::RenderedImage> frame = writer.take();
+    const double t = values.timeline.parameter(k);
+    ManifestFrame entry{k, t, pattern.name(k), {}};
+    if (!layout.backdrop.rgba.empty()) {
+      frame->image.width = layout.backdrop.width;
+      frame->image.height = layout.backdrop.height;
+      frame->image.rgba = layout.backdrop.rgba;  // reuses the buffer's memory once it is sized
+    }
+    for (std::size_t i = 0; i < layout.parts.size(); ++i) {
+      const FramePart& part = layout.parts[i];
+      render::RenderedImage& target = layout.backdrop.rgba.empty() ? *frame : drawn;
+      if (Result<bool> ok = renderer.renderFrame(*part.plan, k, sceneFrame(part.in, t), target);
+          !ok) {
+        out.error = "frame " + std::to_string(k) +
+                    (layout.grid ? ", panel " + std::to_string(i) : std::string()) + ": " +
+                    ok.error().message;
+        break;
+      }
+      if (&target == &drawn) {
+        paste(frame->image, drawn.image, part.box[0], part.box[1]);
+      }
+      if (withManifest) {
+        entry.parts.push_back(ManifestPart{target.view, target.projection,
+                                           movedAnchors(target.anchors, part.box[0], part.box[1])});
+      }
+    }
+    if (!out.error.empty()) {
+      break;
+    }
+    frame->image.text = fingerprint(k);
+    if (withManifest) {
+      out.manifest.push_back(std::move(entry));
+    }
+    writer.write(k, std::move(frame), pattern.name(k));
+    progress(writer.written());
+  }
+  writer.finish();
+  out.written = writer.written();
+  progress(out.written);
+  if (out.error.empty()) {
+    out.error = writer.error();
+  }
+  return out;
+}
+
+}  // namespace rotviz
