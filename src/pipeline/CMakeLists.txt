@@ -4,13 +4,14 @@
 # library's entry point. Flags and exit codes stay in the CLI; GL stays in rotviz::render.
 add_library(rotviz_pipeline json_writer.cpp resolved_scene.cpp outputs.cpp panels.cpp frames.cpp
                             render_scene.cpp
-                            sequence.cpp video.cpp)
+                            sequence.cpp video.cpp batch.cpp)
 add_library(rotviz::pipeline ALIAS rotviz_pipeline)
 set_target_properties(rotviz_pipeline PROPERTIES EXPORT_NAME pipeline OUTPUT_NAME rotviz_pipeline)
 target_include_directories(rotviz_pipeline PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rotviz_pipeline PUBLIC rotviz::render rotviz::scene rotviz::image rotviz::core
-                                      PRIVATE $<BUILD_INTERFACE:rotviz_warnings>)
+                                      PRIVATE nlohmann_json::nlohmann_json
+                                              $<BUILD_INTERFACE:rotviz_warnings>)
 install(TARGETS rotviz_pipeline EXPORT rotvizTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

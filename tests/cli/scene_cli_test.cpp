@@ -165,40 +165,6 @@ TEST_F(SceneCli, BatchOfTheGalleryEqualsRenderOfEachScene) {
   EXPECT_TRUE(fs::exists(folder_ / "t.png"));
 }
 
-// Regression (issue 12.2): an output of a format rotviz does not write is refused by line, the
-// other entries still render, and nothing is written under the foreign name.
-TEST_F(SceneCli, BatchRefusesOutputsOfOtherFormats) {
-  std::ofstream(folder_ / "list.jsonl")
-      << R"({"scene": {"image": {"size": [64, 48]}}, "output": "fig.pdf"})"
-         "\n"
-      << R"({"scene": {"image": {"size": [64, 48]}}, "output": "fig.png"})"
-         "\n";
-  const ProcessResult run = rotvizIn(folder_, {"batch", "list.jsonl"});
-  EXPECT_EQ(run.exitCode, 2);
-  EXPECT_NE(run.err.find("list.jsonl:1: output: fig.pdf: is a .pdf file"), std::string::npos)
-      << run.err;
-  EXPECT_FALSE(fs::exists(folder_ / "fig.pdf"));
-  EXPECT_TRUE(fs::exists(folder_ / "fig.png"));
-}
-
-// Regression (issue 17.12): two entries with one output, the last silently winning. The later
-// is refused by its line and the first renders.
-TEST_F(SceneCli, BatchRefusesTwoEntriesWithOneOutput) {
-  std::ofstream(folder_ / "list.jsonl")
-      << R"({"scene": {"image": {"size": [64, 48]}}, "output": "same.png"})"
-         "\n"
-      << R"({"scene": {"image": {"size": [80, 60]}}, "output": "./same.png"})"
-         "\n";
-  const ProcessResult run = rotvizIn(folder_, {"batch", "list.jsonl"});
-  EXPECT_EQ(run.exitCode, 2);
-  EXPECT_NE(run.err.find("list.jsonl:2: output: ./same.png is also the output of list.jsonl:1"),
-            std::string::npos)
-      << run.err;
-  rotviz::image::Image image;
-  ASSERT_TRUE(rotviz::image::readPng((folder_ / "same.png").string(), &image).ok());
-  EXPECT_EQ(image.width, 64);
-}
-
 // Issue 17.1/17.2: a list from elsewhere writes only .png files inside --out-dir (or its own
 // folder), reads scenes only from its folder and meshes only from each scene's folder; each
 // attempt is refused by its line before anything renders, and nothing is written outside.

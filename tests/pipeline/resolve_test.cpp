@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "rotviz/pipeline/batch.hpp"
 #include "rotviz/pipeline/frames.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/panels.hpp"
@@ -265,6 +266,81 @@ TEST(Outputs, CheckedBeforeAnythingRenders) {
   ASSERT_FALSE(same.ok());
   EXPECT_NE(same.error().message.find("would be overwritten"), std::string::npos);
   fs::remove_all(folder);
+}
+
+// A list's entries are each checked before anything renders: an output of another format, an
+// output two entries share, one outside where outputs go, a scene or a mesh outside its folder.
+// Each fails alone, by its line; the others stay good.
+TEST(Batch, EntriesAreCheckedBeforeAnythingRenders) {
+  const fs::path root = fs::temp_directory_path() / ("rotviz-batch-" + std::to_string(::getpid()));
+  const fs::path list = root / "list";
+  const fs::path out = root / "out";
+  const fs::path elsewhere = root / "elsewhere";
+  for (const fs::path& f : {list, elsewhere}) {
+    fs::create_directories(f);
+  }
+  std::ofstream(elsewhere / "secret.json") << R"({"image": {"size": [64, 48]}})";
+  std::ofstream(elsewhere / "body.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  fs::create_symlink(elsewhere / "body.obj", list / "body.obj");
+  std::ofstream(list / "ok.json") << R"({"image": {"size": [64, 48]}})";
+  std::ofstream(list / "linked.json") << R"({"mesh": "body.obj"})";
+  std::ofstream(list / "list.jsonl") << R"({"scene": "ok.json", "output": "fig.pdf"}
+{"scene": "ok.json", "output": "same.png"}
+{"scene": {"image": {"size": [80, 60]}}, "output": "./same.png"}
+{"scene": "ok.json", "output": "/tmp/rotviz-absolute.png"}
+{"scene": "ok.json", "output": "../up.png"}
+{"scene": "../elsewhere/secret.json", "output": "s.png"}
+{"scene": "linked.json", "output": "m.png"}
+{"scene": {"mesh": "../elsewhere/body.obj"}, "output": "i.png"}
+not json
+
+{"scene": "ok.json"}
+)";
+  BatchOptions options;
+  options.input = (list / "list.jsonl").string();
+  options.outDir = out.string();
+  EXPECT_FALSE(fs::exists(out));
+  const Result<std::vector<BatchEntry>> entries = readBatch(options);
+  ASSERT_TRUE(entries.ok()) << entries.error().message;
+  EXPECT_TRUE(fs::is_directory(out));  // made, once the list was read
+  ASSERT_EQ(entries->size(), 10u);     // the blank line is no entry
+  const std::vector<std::string> said = {
+      "list.jsonl:1: output: fig.pdf: is a .pdf file",
+      "",
+      "list.jsonl:3: output: " + (out / "./same.png").string() + " is also the output of " +
+          options.input + ":2",
+      "list.jsonl:4: output: /tmp/rotviz-absolute.png is an absolute path",
+      "list.jsonl:5: output: ../up.png goes up with \"..\"",
+      "secret.json: outside the folder",
+      "linked.json: mesh: ",
+      "list.jsonl:8: scene: mesh: ",
+      "list.jsonl:9: not a JSON object",
+      "list.jsonl:11: expected {\"scene\": FILE or {...}, \"output\": \"FILE.png\"}"};
+  for (std::size_t i = 0; i < said.size(); ++i) {
+    const BatchEntry& entry = (*entries)[i];
+    if (said[i].empty()) {
+      EXPECT_TRUE(entry.scene.ok()) << i << ": " << entry.scene.error().message;
+      EXPECT_EQ(entry.output, (out / "same.png").string());
+      continue;
+    }
+    ASSERT_FALSE(entry.scene.ok()) << "entry " << i;
+    EXPECT_NE(entry.scene.error().message.find(said[i]), std::string::npos)
+        << said[i] << "\n"
+        << entry.scene.error().message;
+  }
+  // --allow-outside lifts the rule for outputs, --confine widens where scenes and meshes may be.
+  options.allowOutside = true;
+  options.confine = root.string();
+  const Result<std::vector<BatchEntry>> wide = readBatch(options);
+  ASSERT_TRUE(wide.ok());
+  for (const std::size_t i : {3u, 4u, 5u, 6u}) {
+    EXPECT_TRUE((*wide)[i].scene.ok()) << i << ": " << (*wide)[i].scene.error().message;
+  }
+  options.input = (root / "absent.jsonl").string();
+  const Result<std::vector<BatchEntry>> absent = readBatch(options);
+  ASSERT_FALSE(absent.ok());
+  EXPECT_NE(absent.error().message.find("absent.jsonl: cannot open"), std::string::npos);
+  fs::remove_all(root);
 }
 
 }  // namespace

@@ -1,0 +1,202 @@
+#include "rotviz/pipeline/batch.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/outputs.hpp"
+#include "rotviz/scene/values.hpp"
+
+namespace rotviz {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The folder a scene's files must lie in: --confine, else `own` (the scene's own folder).
+std::string confinedTo(const BatchOptions& flags, const std::string& own) {
+  const std::string folder = flags.confine.empty() ? own : flags.confine;
+  return folder.empty() ? "." : folder;
+}
+
+// Where a list's output goes: relative to --out-dir, or else to the list's folder; a .png name
+// that, without --allow-outside, is relative, has no "..", and stays inside that folder once the
+// symbolic links of existing folders are followed (checked again once --out-dir exists).
+Result<std::string> outputOf(const BatchOptions& flags, const std::string& where,
+                             const std::string& output, const std::string& listFolder) {
+  const std::string flag = where + ": output";
+  if (const image::Status name = image::checkImageFileName(output); !name) {
+    return Error{flag + ": " + name.error};
+  }
+  const fs::path given = output;
+  const fs::path root = flags.outDir.empty() ? fs::path(listFolder) : fs::path(flags.outDir);
+  if (flags.allowOutside) {
+    return given.is_absolute() ? output : (root / given).string();
+  }
+  const std::string rootName =
+      flags.outDir.empty()
+          ? "the list's folder " + (root.empty() ? std::string(".") : root.string())
+          : "--out-dir " + root.string();
+  if (given.is_absolute()) {
+    return Error{flag + ": " + output + " is an absolute path: outputs are relative to " +
+                 rootName + " (--allow-outside lets a list write anywhere)"};
+  }
+  for (const fs::path& part : given) {
+    if (part == "..") {
+      return Error{flag + ": " + output + " goes up with \"..\": outputs stay inside " + rootName +
+                   " (--allow-outside lets a list write anywhere)"};
+    }
+  }
+  return (root / given).string();
+}
+
+Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
+  std::vector<BatchEntry> entries;
+  std::error_code error;
+  if (fs::is_directory(flags.input, error)) {
+    std::vector<fs::path> scenes;
+    for (const auto& item : fs::directory_iterator(flags.input, error)) {
+      if (item.path().extension() == ".json") {
+        scenes.push_back(item.path());
+      }
+    }
+    std::sort(scenes.begin(), scenes.end());
+    if (scenes.empty()) {
+      return Error{flags.input + ": no .json scene files in the folder"};
+    }
+    for (const fs::path& path : scenes) {
+      const fs::path folder = flags.outDir.empty() ? path.parent_path() : fs::path(flags.outDir);
+      entries.push_back(BatchEntry{path.string(),
+                                   loadSceneFile(path.string(), confinedTo(flags, flags.input)),
+                                   (folder / path.stem()).string() + ".png"});
+    }
+    return entries;
+  }
+  std::ifstream file(flags.input);
+  if (!file) {
+    return Error{flags.input + ": cannot open (a .jsonl file or a folder of scenes)"};
+  }
+  const fs::path base = fs::path(flags.input).parent_path();
+  const std::string baseFolder = base.empty() ? "." : base.string();
+  std::string line;
+  int number = 0;
+  while (std::getline(file, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) {
+      continue;
+    }
+    if (entries.size() >= kMaxBatchEntries) {
+      return Error{flags.input + ": more than " + std::to_string(kMaxBatchEntries) +
+                   " entries, the limit"};
+    }
+    const std::string where = flags.input + ":" + std::to_string(number);
+    BatchEntry entry{where, Error{""}, ""};
+    nlohmann::json value;
+    try {
+      value = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::exception&) {
+      entry.scene = Error{where + ": not a JSON object"};
+      entries.push_back(std::move(entry));
+      continue;
+    }
+    if (!value.is_object() || !value.contains("scene") || !value.contains("output") ||
+        !value["output"].is_string() || value.size() != 2) {
+      entry.scene =
+          Error{where + ": expected {\"scene\": FILE or {...}, \"output\": \"FILE.png\"}"};
+      entries.push_back(std::move(entry));
+      continue;
+    }
+    const std::string output = value["output"].get<std::string>();
+    Result<std::string> placed = outputOf(flags, where, output, base.string());
+    if (!placed) {
+      entry.scene = placed.error();
+      entries.push_back(std::move(entry));
+      continue;
+    }
+    entry.output = *placed;
+    if (value["scene"].is_string()) {
+      const fs::path scene = value["scene"].get<std::string>();
+      const std::string path = scene.is_absolute() ? scene.string() : (base / scene).string();
+      // Inside the list's folder, and its files inside its own folder (or both in --confine).
+      Result<bool> inside = checkInside(path, confinedTo(flags, baseFolder));
+      entry.scene =
+          inside ? loadSceneFile(path, confinedTo(flags, fs::path(path).parent_path().string()))
+                 : Result<SceneFile>(inside.error());
+      if (!entry.scene) {
+        entry.scene = Error{where + ": " + entry.scene.error().message};
+      }
+    } else {
+      entry.scene = parseScene(value["scene"].dump(), where + ": scene", base.string(),
+                               confinedTo(flags, baseFolder));
+    }
+    entries.push_back(std::move(entry));
+  }
+  if (entries.empty()) {
+    return Error{flags.input + ": no entries"};
+  }
+  return entries;
+}
+
+}  // namespace
+
+Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
+  std::error_code ignored;
+  if (!options.outDir.empty() && fs::exists(options.outDir, ignored) &&
+      !fs::is_directory(options.outDir, ignored)) {
+    return Error{"--out-dir: " + options.outDir + ": not a folder"};
+  }
+  if (!options.confine.empty() && !fs::is_directory(options.confine, ignored)) {
+    return Error{"--confine: " + options.confine + ": not a folder"};
+  }
+  Result<std::vector<BatchEntry>> read = readEntries(options);
+  if (!read) {
+    return read.error();
+  }
+  std::vector<BatchEntry> entries = std::move(read).value();
+  if (!options.outDir.empty()) {
+    // Made when missing, as other tools make their output folders; after the input was read,
+    // so that a wrong input leaves no empty folder behind.
+    std::error_code error;
+    fs::create_directories(options.outDir, error);
+    if (!fs::is_directory(options.outDir)) {
+      return Error{"--out-dir: " + options.outDir + ": cannot make the folder: " + error.message()};
+    }
+  }
+  // Two entries with one output: the later would silently win (issue 17.12). Each later one is
+  // refused by its line, before anything renders; so is an output whose folder is missing, not
+  // writable, or (through a symbolic link) outside where the outputs go.
+  const bool list = !fs::is_directory(options.input, ignored);
+  const std::string listFolder = fs::path(options.input).parent_path().string();
+  const std::string root = !options.outDir.empty() ? options.outDir
+                           : listFolder.empty()    ? std::string(".")
+                                                   : listFolder;
+  std::map<std::string, std::string> outputs;  // normal absolute path -> the entry that has it
+  for (BatchEntry& entry : entries) {
+    if (!entry.scene || entry.output.empty()) {
+      continue;
+    }
+    if (Result<bool> ok = checkImageOutput(entry.where + ": output", entry.output); !ok) {
+      entry.scene = ok.error();
+      continue;
+    }
+    if (list && !options.allowOutside) {
+      if (Result<bool> inside = checkInside(entry.output, root); !inside) {
+        entry.scene = Error{entry.where + ": output: " + inside.error().message +
+                            " (--allow-outside lets a list write anywhere)"};
+        continue;
+      }
+    }
+    std::error_code error;
+    const std::string key = fs::weakly_canonical(fs::absolute(entry.output), error).string();
+    const auto [at, fresh] = outputs.emplace(key, entry.where);
+    if (!fresh) {
+      entry.scene =
+          Error{entry.where + ": output: " + entry.output + " is also the output of " + at->second};
+    }
+  }
+  return entries;
+}
+
+}  // namespace rotviz

@@ -1,0 +1,38 @@
+// Many figures in one process: a .jsonl list of {"scene": FILE or {...}, "output": "FILE.png"}
+// lines, or a folder of scene files. Reading a list confines what it names: its scenes to the
+// list's folder and each scene's files to the scene's own (or all to `confine`), its outputs to
+// `outDir` or the list's folder (unless `allowOutside`), symbolic links followed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rotviz/core/result.hpp"
+#include "rotviz/scene/scene_file.hpp"
+
+namespace rotviz {
+
+inline constexpr std::size_t kMaxBatchEntries = 100000;
+
+struct BatchOptions {
+  std::string input;    // the .jsonl file or the folder of scenes
+  std::string outDir;   // where outputs go (made when missing); empty: as described above
+  std::string confine;  // where scenes and their files must lie; empty: as described above
+  bool allowOutside = false;
+};
+
+// One figure to make: the scene (read and validated, or why not: the error names the line) and
+// where it goes.
+struct BatchEntry {
+  std::string where;  // "list.jsonl:3" or the scene file, for messages
+  Result<SceneFile> scene = Error{""};
+  std::string output;
+};
+
+// Every entry, each checked before anything renders: its scene read, its output a writable
+// .png inside where outputs go and no other entry's. An entry that fails carries its error; the
+// whole fails only when the input cannot be read at all (the error names the option or input).
+// Makes outDir when it is missing, once the input was read.
+Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options);
+
+}  // namespace rotviz
