@@ -19,9 +19,9 @@
 #include "rotviz/image/temporaries.hpp"
 #include "rotviz/pipeline/frames.hpp"
 #include "rotviz/pipeline/sequence.hpp"
+#include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/pipeline/video.hpp"
 #include "rotviz/scene/animation.hpp"
-#include "terminal.hpp"
 
 namespace rotviz::cli {
 namespace {

@@ -10,7 +10,7 @@
 #include "figure_flags.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/batch.hpp"
-#include "terminal.hpp"
+#include "rotviz/pipeline/terminal.hpp"
 
 namespace rotviz::cli {
 namespace {

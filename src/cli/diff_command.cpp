@@ -1,25 +1,18 @@
 #include "diff_command.hpp"
 
-#include <unistd.h>
-
-#include <algorithm>
-#include <cerrno>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
 #include "figure_flags.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/comparison.hpp"
 #include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/scene/values.hpp"
-#include "terminal.hpp"
 
 namespace rotviz::cli {
 namespace {
@@ -44,200 +37,16 @@ struct DiffFlags {
   CLI::Option* maxRatioOption = nullptr;
 };
 
-struct Failure {
-  std::string message;  // one line naming the input
-};
-
-// Equal within the tolerance: at most N differing pixels and/or at most the ratio; with neither
-// given, none at all.
-bool withinTolerance(const image::DiffReport& report, const DiffFlags& flags) {
-  if (report.sizeMismatch) {
-    return false;
+// The tolerance the flags give.
+Tolerance toleranceOf(const DiffFlags& flags) {
+  Tolerance tolerance;
+  if (flags.maxPixelsOption->count() > 0) {
+    tolerance.maxDiffPixels = flags.maxDiffPixels;
   }
-  const bool byCount = flags.maxPixelsOption->count() > 0;
-  const bool byRatio = flags.maxRatioOption->count() > 0;
-  if (!byCount && !byRatio) {
-    return report.diffPixels == 0;
+  if (flags.maxRatioOption->count() > 0) {
+    tolerance.maxDiffRatio = flags.maxDiffRatio;
   }
-  return (!byCount || report.diffPixels <= flags.maxDiffPixels) &&
-         (!byRatio || report.diffRatio <= flags.maxDiffRatio);
-}
-
-// rotviz's fingerprint in a PNG's text chunks, or none for other PNGs.
-struct Fingerprint {
-  std::string software;
-  std::string stack;
-  std::string inputs;
-};
-std::optional<Fingerprint> fingerprintOf(const image::Image& image) {
-  Fingerprint f;
-  for (const auto& [key, value] : image.text) {
-    if (key == "Software") {
-      f.software = value;
-    } else if (key == "rotviz-stack") {
-      f.stack = value;
-    } else if (key == "rotviz-inputs") {
-      f.inputs = value;
-    }
-  }
-  if (f.stack.empty() && f.inputs.empty()) {
-    return std::nullopt;
-  }
-  return f;
-}
-
-void writeFingerprint(JsonWriter& json, const std::optional<Fingerprint>& f) {
-  if (!f) {
-    json.null();
-    return;
-  }
-  json.beginObject();
-  json.key("software").string(f->software);
-  json.key("stack").string(f->stack);
-  json.key("inputs").string(f->inputs);
-  json.endObject();
-}
-
-void writeReportJson(JsonWriter& json, const image::DiffReport& report, bool equal,
-                     const image::Image& a, const image::Image& b) {
-  json.key("equal").boolean(equal);
-  json.key("width").integer(report.width);
-  json.key("height").integer(report.height);
-  if (report.sizeMismatch) {
-    json.key("size_mismatch").boolean(true);
-  }
-  json.key("diff_pixels").integer(report.diffPixels);
-  json.key("diff_ratio").number(report.diffRatio);
-  json.key("aa_pixels").integer(report.aaPixels);
-  json.key("max_delta").integer(report.maxDelta);
-  json.key("mae").number(report.mae);
-  json.key("rmse").number(report.rmse);
-  json.key("psnr");
-  if (report.psnr) {
-    json.number(*report.psnr);
-  } else {
-    json.null();  // identical: infinite
-  }
-  if (report.ssim) {
-    json.key("ssim").number(*report.ssim);
-  }
-  // The stack fingerprints from rotviz's tEXt chunks (null for PNGs from elsewhere).
-  json.key("fingerprints").beginObject();
-  json.key("a");
-  writeFingerprint(json, fingerprintOf(a));
-  json.key("b");
-  writeFingerprint(json, fingerprintOf(b));
-  json.endObject();
-}
-
-std::string summary(const image::DiffReport& report, const image::Image& a, const image::Image& b,
-                    bool equal, double threshold) {
-  char line[320];
-  if (report.sizeMismatch) {
-    std::snprintf(line, sizeof line, "different: sizes differ, %dx%d and %dx%d", a.width, a.height,
-                  b.width, b.height);
-    return line;
-  }
-
-  char psnr[32] = "inf";
-  if (report.psnr) {
-    std::snprintf(psnr, sizeof psnr, "%.2f", *report.psnr);
-  }
-  std::snprintf(line, sizeof line,
-                "%s: %lld differing pixels (%.4f%%) at threshold %g, %lld anti-aliased; max delta "
-                "%d, MAE %.4f, RMSE %.4f, PSNR %s dB",
-                equal ? "equal" : "different", report.diffPixels, report.diffRatio * 100.0,
-                threshold, report.aaPixels, report.maxDelta, report.mae, report.rmse, psnr);
-  std::string text = line;
-  if (report.ssim) {
-    std::snprintf(line, sizeof line, ", SSIM %.5f", *report.ssim);
-    text += line;
-  }
-  // When they differ, say whether the scene or the stack changed.
-  const auto fa = fingerprintOf(a);
-  const auto fb = fingerprintOf(b);
-  if (!equal && fa && fb) {
-    // The chunks' text is the file's: made safe before it joins the report's own lines.
-    text += "\n  A: " + terminalSafe(fa->stack) + "; inputs " + terminalSafe(fa->inputs) +
-            "\n  B: " + terminalSafe(fb->stack) + "; inputs " + terminalSafe(fb->inputs) +
-            (fa->inputs != fb->inputs ? "\n  the inputs differ"
-             : fa->stack != fb->stack ? "\n  same inputs, another stack"
-                                      : "\n  same inputs and stack");
-  }
-  return text;
-}
-
-struct FileOutcome {
-  image::DiffReport report;
-  image::Image a;
-  image::Image b;
-  bool equal = false;
-};
-
-// Reads and compares one pair; writes the diff image when asked.
-std::optional<Failure> compareFiles(const std::string& pathA, const std::string& pathB,
-                                    const image::DiffOptions& options, const DiffFlags& flags,
-                                    const std::string& diffOut, FileOutcome* out) {
-  if (const image::Status s = image::readPng(pathA, &out->a); !s) {
-    return Failure{s.error};
-  }
-  if (const image::Status s = image::readPng(pathB, &out->b); !s) {
-    return Failure{s.error};
-  }
-  // A mask is made for the images it masks: another size is a mistake, not a partial mask.
-  if (const image::Image* mask = options.mask;
-      mask != nullptr && out->a.width == out->b.width && out->a.height == out->b.height &&
-      (mask->width != out->a.width || mask->height != out->a.height)) {
-    return Failure{"--mask: " + flags.mask + " is " + std::to_string(mask->width) + "x" +
-                   std::to_string(mask->height) + ", the images are " +
-                   std::to_string(out->a.width) + "x" + std::to_string(out->a.height) +
-                   ": a mask must have the images' size"};
-  }
-  image::DiffOptions withImage = options;
-  withImage.makeDiffImage = !diffOut.empty();
-  out->report = image::compareImages(out->a, out->b, withImage);
-  out->equal = withinTolerance(out->report, flags);
-  if (!diffOut.empty() && !out->report.sizeMismatch) {
-    if (const image::Status s = image::writePng(out->report.diffImage, diffOut); !s) {
-      return Failure{"--diff-out: " + s.error};
-    }
-  }
-  return std::nullopt;
-}
-
-// The PNGs under `root` by relative path. Symbolic links into the folder are followed, links
-// out of it are not (a folder from elsewhere must not compare /etc's files); a subfolder that
-// cannot be read is an error naming it.
-Result<std::set<std::string>> pngsUnder(const fs::path& root) {
-  std::set<std::string> files;
-  std::error_code error;
-  fs::recursive_directory_iterator it(root, error);
-  const auto cannotRead = [&](const fs::path& folder) {
-    return Error{folder.string() + ": cannot read the folder: " + error.message()};
-  };
-  if (error) {
-    return cannotRead(root);
-  }
-  for (; it != fs::recursive_directory_iterator(); it.increment(error)) {
-    const fs::directory_entry& entry = *it;
-    if (entry.is_directory(error) && ::access(entry.path().c_str(), R_OK | X_OK) != 0) {
-      error = std::error_code(errno, std::generic_category());
-      return cannotRead(entry.path());
-    }
-    if (entry.is_symlink(error) && !checkInside(entry.path().string(), root.string())) {
-      if (entry.is_directory(error)) {
-        it.disable_recursion_pending();
-      }
-      continue;
-    }
-    if (entry.is_regular_file(error) && entry.path().extension() == ".png") {
-      files.insert(entry.path().lexically_relative(root).generic_string());
-    }
-  }
-  if (error) {
-    return cannotRead(root);
-  }
-  return files;
+  return tolerance;
 }
 
 int runDiff(const DiffFlags& flags) {
@@ -299,90 +108,57 @@ int runDiff(const DiffFlags& flags) {
         }
       }
     }
-    FileOutcome outcome;
-    if (const auto failure =
-            compareFiles(flags.a, flags.b, options, flags, flags.diffOut, &outcome)) {
-      return fail(failure->message);
+    Result<Comparison> outcome =
+        compareFiles(flags.a, flags.b, options, toleranceOf(flags), flags.mask, flags.diffOut);
+    if (!outcome) {
+      return fail(outcome.error().message);
     }
     if (flags.json) {
       JsonWriter json;
       json.beginObject();
-      writeReportJson(json, outcome.report, outcome.equal, outcome.a, outcome.b);
+      writeComparisonJson(json, *outcome);
       json.endObject();
       std::cout << json.str() << "\n";
     } else {
-      std::cout << summary(outcome.report, outcome.a, outcome.b, outcome.equal, flags.threshold)
-                << "\n";
+      std::cout << comparisonSummary(*outcome, flags.threshold) << "\n";
     }
-    return outcome.equal ? 0 : 1;
+    return outcome->equal ? 0 : 1;
   }
 
   // Two folders, file by file by relative path.
-  Result<std::set<std::string>> listedA = pngsUnder(flags.a);
-  if (!listedA) {
-    return fail(listedA.error().message);
+  Result<FolderComparison> folders =
+      compareFolders(flags.a, flags.b, options, toleranceOf(flags), flags.mask, flags.diffOut);
+  if (!folders) {
+    return fail(folders.error().message);
   }
-  Result<std::set<std::string>> listedB = pngsUnder(flags.b);
-  if (!listedB) {
-    return fail(listedB.error().message);
-  }
-  const std::set<std::string>& inA = *listedA;
-  const std::set<std::string>& inB = *listedB;
-  std::vector<std::string> missing;
-  std::vector<std::string> extra;
-  std::set_difference(inA.begin(), inA.end(), inB.begin(), inB.end(), std::back_inserter(missing));
-  std::set_difference(inB.begin(), inB.end(), inA.begin(), inA.end(), std::back_inserter(extra));
-  if (!flags.diffOut.empty() && !fs::is_directory(flags.diffOut, error)) {
-    return fail("--diff-out: " + flags.diffOut +
-                " must be an existing folder when comparing folders");
-  }
-  bool allEqual = missing.empty() && extra.empty();
   JsonWriter json;
   json.beginObject();
   json.key("files").beginArray();
   std::string text;
-  for (const std::string& path : inA) {
-    if (inB.count(path) == 0) {
-      continue;
-    }
-    std::string diffPath;
-    if (!flags.diffOut.empty()) {
-      // Under its relative path, so that a/x.png and b/x.png keep a diff each (issue 17.13).
-      diffPath = (fs::path(flags.diffOut) / path).string();
-      diffPath = diffPath.substr(0, diffPath.size() - 4) + ".diff.png";
-      std::error_code made;
-      fs::create_directories(fs::path(diffPath).parent_path(), made);
-    }
-    FileOutcome outcome;
-    if (const auto failure =
-            compareFiles((fs::path(flags.a) / path).string(), (fs::path(flags.b) / path).string(),
-                         options, flags, diffPath, &outcome)) {
-      return fail(failure->message);
-    }
-    allEqual = allEqual && outcome.equal;
+  for (const auto& [path, outcome] : folders->files) {
     json.beginObject().key("path").string(path);
-    writeReportJson(json, outcome.report, outcome.equal, outcome.a, outcome.b);
+    writeComparisonJson(json, outcome);
     json.endObject();
-    text += terminalSafe(path) + ": " +
-            summary(outcome.report, outcome.a, outcome.b, outcome.equal, flags.threshold) + "\n";
+    text += terminalSafe(path) + ": " + comparisonSummary(outcome, flags.threshold) + "\n";
   }
   json.endArray();
   json.key("missing").beginArray();
-  for (const std::string& path : missing) {
+  for (const std::string& path : folders->missing) {
     json.string(path);
     text += terminalSafe(path) + ": missing from " + terminalSafe(flags.b) + "\n";
   }
   json.endArray();
   json.key("extra").beginArray();
-  for (const std::string& path : extra) {
+  for (const std::string& path : folders->extra) {
     json.string(path);
     text += terminalSafe(path) + ": only in " + terminalSafe(flags.b) + "\n";
   }
   json.endArray();
-  json.key("equal").boolean(allEqual);
+  json.key("equal").boolean(folders->equal);
   json.endObject();
-  std::cout << (flags.json ? json.str() + "\n" : text + (allEqual ? "equal\n" : "different\n"));
-  return allEqual ? 0 : 1;
+  std::cout << (flags.json ? json.str() + "\n"
+                           : text + (folders->equal ? "equal\n" : "different\n"));
+  return folders->equal ? 0 : 1;
 }
 
 }  // namespace

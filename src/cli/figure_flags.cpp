@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/values.hpp"
-#include "terminal.hpp"
 
 namespace rotviz::cli {
 

@@ -24,10 +24,10 @@
 #include "diff_command.hpp"
 #include "render_command.hpp"
 #include "rotviz/image/temporaries.hpp"
+#include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/scene/rotation_spec.hpp"
 #include "rotviz/scene/values.hpp"
 #include "solve_command.hpp"
-#include "terminal.hpp"
 
 namespace {
 
@@ -165,7 +165,7 @@ int run(int argc, char** argv) {
     }
     if (!known) {
       std::cerr
-          << "rotviz: unknown command \"" << rotviz::cli::terminalSafe(argv[1])
+          << "rotviz: unknown command \"" << rotviz::terminalSafe(argv[1])
           << "\" (expected solve, render, animate, batch or diff; rotviz --help lists them)\n";
       return 2;
     }
@@ -182,13 +182,13 @@ int run(int argc, char** argv) {
     std::cout << version.what() << "\n";
     return 0;
   } catch (const CLI::ParseError& error) {
-    std::cerr << "rotviz: " << rotviz::cli::terminalSafe(error.what()) << "\n";
+    std::cerr << "rotviz: " << rotviz::terminalSafe(error.what()) << "\n";
     return 2;
   }
   for (const CLI::App* sub : app.get_subcommands()) {
     if (const std::vector<std::string> extras = sub->remaining(); !extras.empty()) {
       std::cerr << "rotviz: "
-                << rotviz::cli::terminalSafe(unexpectedArguments(
+                << rotviz::terminalSafe(unexpectedArguments(
                        *sub, extras, std::vector<std::string>(argv, argv + argc)))
                 << "\n";
       return 2;
@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const std::exception& error) {
-    std::cerr << "rotviz: " << rotviz::cli::terminalSafe(error.what()) << "\n";
+    std::cerr << "rotviz: " << rotviz::terminalSafe(error.what()) << "\n";
   } catch (...) {
     std::cerr << "rotviz: unknown failure\n";
   }

@@ -11,9 +11,9 @@
 
 #include "figure_flags.hpp"
 #include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/figure.hpp"
-#include "terminal.hpp"
 
 namespace rotviz::cli {
 namespace {

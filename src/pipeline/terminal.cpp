@@ -1,8 +1,8 @@
-#include "terminal.hpp"
+#include "rotviz/pipeline/terminal.hpp"
 
 #include <cstdio>
 
-namespace rotviz::cli {
+namespace rotviz {
 
 std::string terminalSafe(std::string_view text) {
   std::string out;
@@ -48,4 +48,4 @@ std::string terminalSafe(std::string_view text) {
   return out;
 }
 
-}  // namespace rotviz::cli
+}  // namespace rotviz

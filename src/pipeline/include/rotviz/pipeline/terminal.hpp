@@ -8,11 +8,11 @@
 #include <string>
 #include <string_view>
 
-namespace rotviz::cli {
+namespace rotviz {
 
 // Control characters (C0, DEL and the C1 range U+0080–U+009F, whose 8-bit forms terminals also
 // obey) written as visible escapes: \n, \r, \t, \e, \a, or \xNN. Other bytes, UTF-8 included,
 // stay as they are.
 std::string terminalSafe(std::string_view text);
 
-}  // namespace rotviz::cli
+}  // namespace rotviz

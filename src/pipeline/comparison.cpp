@@ -1,0 +1,251 @@
+#include "rotviz/pipeline/comparison.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <iterator>
+
+#include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/terminal.hpp"
+#include "rotviz/scene/values.hpp"
+
+namespace rotviz {
+namespace {
+
+namespace fs = std::filesystem;
+
+void writeFingerprint(JsonWriter& json, const std::optional<PngFingerprint>& f) {
+  if (!f) {
+    json.null();
+    return;
+  }
+  json.beginObject();
+  json.key("software").string(f->software);
+  json.key("stack").string(f->stack);
+  json.key("inputs").string(f->inputs);
+  json.endObject();
+}
+
+}  // namespace
+
+bool withinTolerance(const image::DiffReport& report, const Tolerance& tolerance) {
+  if (report.sizeMismatch) {
+    return false;
+  }
+  if (!tolerance.maxDiffPixels && !tolerance.maxDiffRatio) {
+    return report.diffPixels == 0;
+  }
+  return (!tolerance.maxDiffPixels || report.diffPixels <= *tolerance.maxDiffPixels) &&
+         (!tolerance.maxDiffRatio || report.diffRatio <= *tolerance.maxDiffRatio);
+}
+
+std::optional<PngFingerprint> fingerprintOf(const image::Image& image) {
+  PngFingerprint f;
+  for (const auto& [key, value] : image.text) {
+    if (key == "Software") {
+      f.software = value;
+    } else if (key == "rotviz-stack") {
+      f.stack = value;
+    } else if (key == "rotviz-inputs") {
+      f.inputs = value;
+    }
+  }
+  if (f.stack.empty() && f.inputs.empty()) {
+    return std::nullopt;
+  }
+  return f;
+}
+
+Result<Comparison> compareFiles(const std::string& pathA, const std::string& pathB,
+                                const image::DiffOptions& options, const Tolerance& tolerance,
+                                const std::string& maskName, const std::string& diffOut) {
+  image::Image a;
+  image::Image b;
+  if (const image::Status s = image::readPng(pathA, &a); !s) {
+    return Error{s.error};
+  }
+  if (const image::Status s = image::readPng(pathB, &b); !s) {
+    return Error{s.error};
+  }
+  // A mask is made for the images it masks: another size is a mistake, not a partial mask.
+  if (const image::Image* mask = options.mask;
+      mask != nullptr && a.width == b.width && a.height == b.height &&
+      (mask->width != a.width || mask->height != a.height)) {
+    return Error{"--mask: " + maskName + " is " + std::to_string(mask->width) + "x" +
+                 std::to_string(mask->height) + ", the images are " + std::to_string(a.width) +
+                 "x" + std::to_string(a.height) + ": a mask must have the images' size"};
+  }
+  image::DiffOptions withImage = options;
+  withImage.makeDiffImage = !diffOut.empty();
+  Comparison out;
+  out.report = image::compareImages(a, b, withImage);
+  out.equal = withinTolerance(out.report, tolerance);
+  out.widthA = a.width;
+  out.heightA = a.height;
+  out.widthB = b.width;
+  out.heightB = b.height;
+  out.fingerprintA = fingerprintOf(a);
+  out.fingerprintB = fingerprintOf(b);
+  if (!diffOut.empty() && !out.report.sizeMismatch) {
+    if (const image::Status s = image::writePng(out.report.diffImage, diffOut); !s) {
+      return Error{"--diff-out: " + s.error};
+    }
+  }
+  out.report.diffImage = image::Image{};  // written; a folder's pairs do not keep theirs
+  return out;
+}
+
+Result<std::set<std::string>> pngsUnder(const std::string& rootName) {
+  const fs::path root = rootName;
+  std::set<std::string> files;
+  std::error_code error;
+  fs::recursive_directory_iterator it(root, error);
+  const auto cannotRead = [&](const fs::path& folder) {
+    return Error{folder.string() + ": cannot read the folder: " + error.message()};
+  };
+  if (error) {
+    return cannotRead(root);
+  }
+  for (; it != fs::recursive_directory_iterator(); it.increment(error)) {
+    const fs::directory_entry& entry = *it;
+    if (entry.is_directory(error) && ::access(entry.path().c_str(), R_OK | X_OK) != 0) {
+      error = std::error_code(errno, std::generic_category());
+      return cannotRead(entry.path());
+    }
+    if (entry.is_symlink(error) && !checkInside(entry.path().string(), root.string())) {
+      if (entry.is_directory(error)) {
+        it.disable_recursion_pending();
+      }
+      continue;
+    }
+    if (entry.is_regular_file(error) && entry.path().extension() == ".png") {
+      files.insert(entry.path().lexically_relative(root).generic_string());
+    }
+  }
+  if (error) {
+    return cannotRead(root);
+  }
+  return files;
+}
+
+Result<FolderComparison> compareFolders(const std::string& a, const std::string& b,
+                                        const image::DiffOptions& options,
+                                        const Tolerance& tolerance, const std::string& maskName,
+                                        const std::string& diffOut) {
+  Result<std::set<std::string>> listedA = pngsUnder(a);
+  if (!listedA) {
+    return listedA.error();
+  }
+  Result<std::set<std::string>> listedB = pngsUnder(b);
+  if (!listedB) {
+    return listedB.error();
+  }
+  const std::set<std::string>& inA = *listedA;
+  const std::set<std::string>& inB = *listedB;
+  FolderComparison out;
+  std::set_difference(inA.begin(), inA.end(), inB.begin(), inB.end(),
+                      std::back_inserter(out.missing));
+  std::set_difference(inB.begin(), inB.end(), inA.begin(), inA.end(),
+                      std::back_inserter(out.extra));
+  std::error_code error;
+  if (!diffOut.empty() && !fs::is_directory(diffOut, error)) {
+    return Error{"--diff-out: " + diffOut + " must be an existing folder when comparing folders"};
+  }
+  out.equal = out.missing.empty() && out.extra.empty();
+  for (const std::string& path : inA) {
+    if (inB.count(path) == 0) {
+      continue;
+    }
+    std::string diffPath;
+    if (!diffOut.empty()) {
+      // Under its relative path, so that a/x.png and b/x.png keep a diff each.
+      diffPath = (fs::path(diffOut) / path).string();
+      diffPath = diffPath.substr(0, diffPath.size() - 4) + ".diff.png";
+      std::error_code made;
+      fs::create_directories(fs::path(diffPath).parent_path(), made);
+    }
+    Result<Comparison> pair =
+        compareFiles((fs::path(a) / path).string(), (fs::path(b) / path).string(), options,
+                     tolerance, maskName, diffPath);
+    if (!pair) {
+      return pair.error();
+    }
+    out.equal = out.equal && pair->equal;
+    out.files.emplace_back(path, std::move(pair).value());
+  }
+  return out;
+}
+
+void writeComparisonJson(JsonWriter& json, const Comparison& comparison) {
+  const image::DiffReport& report = comparison.report;
+  json.key("equal").boolean(comparison.equal);
+  json.key("width").integer(report.width);
+  json.key("height").integer(report.height);
+  if (report.sizeMismatch) {
+    json.key("size_mismatch").boolean(true);
+  }
+  json.key("diff_pixels").integer(report.diffPixels);
+  json.key("diff_ratio").number(report.diffRatio);
+  json.key("aa_pixels").integer(report.aaPixels);
+  json.key("max_delta").integer(report.maxDelta);
+  json.key("mae").number(report.mae);
+  json.key("rmse").number(report.rmse);
+  json.key("psnr");
+  if (report.psnr) {
+    json.number(*report.psnr);
+  } else {
+    json.null();  // identical: infinite
+  }
+  if (report.ssim) {
+    json.key("ssim").number(*report.ssim);
+  }
+  // The stack fingerprints from rotviz's tEXt chunks (null for PNGs from elsewhere).
+  json.key("fingerprints").beginObject();
+  json.key("a");
+  writeFingerprint(json, comparison.fingerprintA);
+  json.key("b");
+  writeFingerprint(json, comparison.fingerprintB);
+  json.endObject();
+}
+
+std::string comparisonSummary(const Comparison& comparison, double threshold) {
+  const image::DiffReport& report = comparison.report;
+  char line[320];
+  if (report.sizeMismatch) {
+    std::snprintf(line, sizeof line, "different: sizes differ, %dx%d and %dx%d", comparison.widthA,
+                  comparison.heightA, comparison.widthB, comparison.heightB);
+    return line;
+  }
+  char psnr[32] = "inf";
+  if (report.psnr) {
+    std::snprintf(psnr, sizeof psnr, "%.2f", *report.psnr);
+  }
+  std::snprintf(line, sizeof line,
+                "%s: %lld differing pixels (%.4f%%) at threshold %g, %lld anti-aliased; max delta "
+                "%d, MAE %.4f, RMSE %.4f, PSNR %s dB",
+                comparison.equal ? "equal" : "different", report.diffPixels,
+                report.diffRatio * 100.0, threshold, report.aaPixels, report.maxDelta, report.mae,
+                report.rmse, psnr);
+  std::string text = line;
+  if (report.ssim) {
+    std::snprintf(line, sizeof line, ", SSIM %.5f", *report.ssim);
+    text += line;
+  }
+  // When they differ, say whether the scene or the stack changed.
+  const std::optional<PngFingerprint>& fa = comparison.fingerprintA;
+  const std::optional<PngFingerprint>& fb = comparison.fingerprintB;
+  if (!comparison.equal && fa && fb) {
+    // The chunks' text is the file's: made safe before it joins the report's own lines.
+    text += "\n  A: " + terminalSafe(fa->stack) + "; inputs " + terminalSafe(fa->inputs) +
+            "\n  B: " + terminalSafe(fb->stack) + "; inputs " + terminalSafe(fb->inputs) +
+            (fa->inputs != fb->inputs ? "\n  the inputs differ"
+             : fa->stack != fb->stack ? "\n  same inputs, another stack"
+                                      : "\n  same inputs and stack");
+  }
+  return text;
+}
+
+}  // namespace rotviz

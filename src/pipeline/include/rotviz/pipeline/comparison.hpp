@@ -1,0 +1,77 @@
+// Image comparisons as `rotviz diff` reports them: two PNG files (or two folders, file by file
+// by relative path) compared within a tolerance, each pair's report with the rotviz
+// fingerprints of both files (so that a changed scene can be told from a changed Mesa), as one
+// summary line or as JSON.
+#pragma once
+
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rotviz/core/result.hpp"
+#include "rotviz/image/diff.hpp"
+#include "rotviz/pipeline/json_writer.hpp"
+
+namespace rotviz {
+
+// At most N differing pixels and/or at most the ratio; with neither given, none at all.
+struct Tolerance {
+  std::optional<long long> maxDiffPixels;
+  std::optional<double> maxDiffRatio;
+};
+bool withinTolerance(const image::DiffReport& report, const Tolerance& tolerance);
+
+// rotviz's fingerprint in a PNG's text chunks (none for other PNGs).
+struct PngFingerprint {
+  std::string software;
+  std::string stack;
+  std::string inputs;
+};
+std::optional<PngFingerprint> fingerprintOf(const image::Image& image);
+
+// One pair compared (the images themselves are not kept; the diff image is written, not kept).
+struct Comparison {
+  image::DiffReport report;
+  bool equal = false;
+  int widthA = 0;
+  int heightA = 0;
+  int widthB = 0;
+  int heightB = 0;
+  std::optional<PngFingerprint> fingerprintA;
+  std::optional<PngFingerprint> fingerprintB;
+};
+
+// Reads and compares two PNGs; writes the diff image to `diffOut` unless it is empty. A mask
+// (options.mask, named `maskName` in messages) must have the images' size.
+Result<Comparison> compareFiles(const std::string& pathA, const std::string& pathB,
+                                const image::DiffOptions& options, const Tolerance& tolerance,
+                                const std::string& maskName, const std::string& diffOut);
+
+// The PNGs under `root` by relative path. Symbolic links into the folder are followed, links out
+// of it are not (a folder from elsewhere must not compare /etc's files); a subfolder that cannot
+// be read is an error naming it.
+Result<std::set<std::string>> pngsUnder(const std::string& root);
+
+// Two folders, file by file: the pairs (by relative path), what is missing from `b` and what is
+// only in it. With `diffOut` (an existing folder) each pair's diff image goes under its relative
+// path, as NAME.diff.png.
+struct FolderComparison {
+  std::vector<std::pair<std::string, Comparison>> files;
+  std::vector<std::string> missing;
+  std::vector<std::string> extra;
+  bool equal = false;
+};
+Result<FolderComparison> compareFolders(const std::string& a, const std::string& b,
+                                        const image::DiffOptions& options,
+                                        const Tolerance& tolerance, const std::string& maskName,
+                                        const std::string& diffOut);
+
+// The report's keys (equal, sizes, diff_pixels … fingerprints) into the object being written.
+void writeComparisonJson(JsonWriter& json, const Comparison& comparison);
+// "equal: N differing pixels (…) at threshold T, …", and when they differ and both carry a
+// fingerprint, whether the inputs or the stack changed. Text from the files made terminalSafe.
+std::string comparisonSummary(const Comparison& comparison, double threshold);
+
+}  // namespace rotviz
