@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include "draw_list.hpp"
 #include "framing.hpp"
 #include "geometry.hpp"
 #include "gl_objects.hpp"
@@ -22,7 +23,6 @@
 namespace rotviz::render {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 // Feature edges: faces meeting at more than this angle get an outline.
 constexpr double kCreaseDeg = 30.0;
 constexpr Color kOutline{0.12f, 0.12f, 0.14f, 1.0f};
@@ -34,24 +34,6 @@ const void* bufferOffset(std::size_t bytes) {
 
 Eigen::Matrix4f toFloat(const Eigen::Matrix4d& m) {
   return m.cast<float>();
-}
-
-Eigen::Matrix4d placed(const Eigen::Vector3d& origin, const Eigen::Matrix3d& linear) {
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.block<3, 3>(0, 0) = linear;
-  m.block<3, 1>(0, 3) = origin;
-  return m;
-}
-
-struct HeadSize {
-  double length;
-  double radius;
-};
-
-// Arrow heads scale with the shaft, within limits set by the arrow's length.
-HeadSize headFor(double shaftRadius, double length) {
-  const double headLength = std::clamp(9.0 * shaftRadius, 0.06 * length, 0.3 * length);
-  return HeadSize{headLength, std::max(3.0 * shaftRadius, 0.28 * headLength)};
 }
 
 struct GpuMesh {
@@ -168,19 +150,6 @@ void drawGlyphs(const LaidOutLabel& layout, float ox, float oy, float scale, con
   gl::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size() / 4));
 }
 
-// One surface to draw.
-struct DrawItem {
-  const GpuMesh* mesh;
-  Eigen::Matrix4d model;
-  Color color;
-  float specular;
-  bool outline;
-  bool xray = false;   // hidden parts are shown faintly (vectors, arcs: what the figure is about)
-  bool moves = false;  // drawn every frame (else in the static layer, when opaque)
-  const Arc* arc = nullptr;  // the arc whose tube `mesh` is (made afresh for each frame)
-  double depth = 0.0;        // view-space distance of its centre, for sorting translucent items
-};
-
 }  // namespace
 
 struct Renderer::State {
@@ -209,8 +178,8 @@ struct Renderer::State {
     Framebuffer framebuffer;
     Renderbuffer color;
     Renderbuffer depth;
-    std::vector<double> key;  // what it holds
-    image::Image reference;   // its frame without labels, read back (or empty)
+    StaticLayerKey key;      // what it holds
+    image::Image reference;  // its frame without labels, read back (or empty)
     std::size_t bytes = 0;
   };
   static constexpr std::size_t kStaticLayerBytes = std::size_t{256} << 20;
@@ -253,7 +222,7 @@ struct Renderer::State {
 
   // The static layer that holds `key` (*drawn true), or a new one for it (*drawn false, to be
   // drawn): kept beside the others while they fit the budget together, else in place of them.
-  StaticLayer& staticLayerFor(const std::vector<double>& key, int width, int height, int samples,
+  StaticLayer& staticLayerFor(const StaticLayerKey& key, int width, int height, int samples,
                               bool* drawn) {
     for (StaticLayer& layer : staticLayers) {
       if (layer.key == key) {
@@ -368,10 +337,10 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context) {
   s.text.viewport = gl::GetUniformLocation(t, "uViewportPx");
   s.text.atlas = gl::GetUniformLocation(t, "uAtlas");
   s.text.color = gl::GetUniformLocation(t, "uColor");
-  s.cylinder = upload(unitCylinder(40));
-  s.cone = upload(unitCone(40));
-  s.disc = upload(unitDisc(96));
-  s.sphere = upload(unitSphere(16, 32));
+  s.cylinder = upload(unitShape(Shape::Cylinder));
+  s.cone = upload(unitShape(Shape::Cone));
+  s.disc = upload(unitShape(Shape::Disc));
+  s.sphere = upload(unitShape(Shape::Sphere));
   s.textVao = makeVertexArray();
   s.textVertices = makeBuffer();
   gl::BindVertexArray(s.textVao.id());
@@ -388,29 +357,6 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context) {
   }
   return std::unique_ptr<Renderer>(new Renderer(std::move(state)));
 }
-
-namespace {
-
-// The pixels (x right, y down) an item can touch: its projected bounding box, grown by
-// `margin`; everything when part of it is behind the camera.
-Eigen::AlignedBox2d pixelBox(const DrawItem& item, const Framing& framing, int width, int height,
-                             double margin) {
-  Eigen::AlignedBox2d box;
-  for (int corner = 0; corner < 8; ++corner) {
-    const Eigen::Vector3d local =
-        item.mesh->bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
-    const Eigen::Vector4d clip =
-        framing.projection * framing.view * item.model * local.homogeneous();
-    if (clip.w() <= 0.0) {
-      return {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(width, height)};
-    }
-    box.extend(toPixel(clip.head<3>() / clip.w(), width, height));
-  }
-  return {box.min() - Eigen::Vector2d::Constant(margin),
-          box.max() + Eigen::Vector2d::Constant(margin)};
-}
-
-}  // namespace
 
 Result<SequencePlan> Renderer::plan(int frameCount, const std::function<Figure(int)>& figureAt,
                                     const std::function<Camera(int)>& cameraAt,
@@ -505,84 +451,42 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
   const int height = options.height;
   const int supersample = plan.supersample;
   const int msaa = plan.msaa;
-  const double fontPx = labelPixels(options);
-  const Framing& framing = plan.framing(index);
+  const DrawList list = buildDrawList(figure, plan, index);
+  const Framing& framing = *list.framing;
+  const std::vector<DrawItem>& items = list.items;
+  const std::vector<PlacedLabel>& labels = list.labels;
   out.samples = plan.samples();
-  std::vector<LaidOutLabel> layouts;
-  for (const Label& label : figure.labels) {
-    layouts.push_back(layoutInPixels(*plan.atlas, label.text, supersample));
+  // Each item's surface on the GPU: the unit shapes and meshes kept, the arcs' tubes made afresh.
+  std::vector<GpuMesh> tubes;
+  tubes.reserve(items.size());
+  std::vector<const GpuMesh*> surfaces;
+  surfaces.reserve(items.size());
+  for (const DrawItem& item : items) {
+    switch (item.shape) {
+      case Shape::Cylinder:
+        surfaces.push_back(&s.cylinder);
+        break;
+      case Shape::Cone:
+        surfaces.push_back(&s.cone);
+        break;
+      case Shape::Disc:
+        surfaces.push_back(&s.disc);
+        break;
+      case Shape::Sphere:
+        surfaces.push_back(&s.sphere);
+        break;
+      case Shape::Tube:
+        tubes.push_back(upload(*item.tube));
+        surfaces.push_back(&tubes.back());
+        break;
+      case Shape::Mesh:
+        surfaces.push_back(&s.gpuMesh(item.mesh));
+        break;
+    }
   }
-  const std::vector<PlacedLabel> labels =
-      placeLabels(figure, layouts, framing, fontPx, width, height);
-  // What to draw.
-  std::vector<DrawItem> items;
-  std::vector<GpuMesh> arcMeshes;
-  arcMeshes.reserve(figure.arcs.size());
-  const auto addArrow = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to, double r,
-                            bool head, const Color& color, bool moves) {
-    const Eigen::Vector3d d = to - from;
-    const double length = d.norm();
-    if (length <= 0.0) {
-      return;
-    }
-    const Eigen::Matrix3d rotation = alignZ(d / length);
-    const HeadSize size = headFor(r, length);
-    const double shaft = head ? length - 0.9 * size.length : length;
-    items.push_back({&s.cylinder,
-                     placed(from, rotation * Eigen::Vector3d(r, r, shaft).asDiagonal()), color,
-                     0.25f, false, true, moves});
-    if (head) {
-      items.push_back(
-          {&s.cone,
-           placed(from + d / length * (length - size.length),
-                  rotation * Eigen::Vector3d(size.radius, size.radius, size.length).asDiagonal()),
-           color, 0.25f, false, true, moves});
-    }
+  const auto gpu = [&](const DrawItem& item) {
+    return surfaces[static_cast<std::size_t>(&item - items.data())];
   };
-  for (const Arrow& a : figure.arrows) {
-    addArrow(a.from, a.to, a.shaftRadius, a.head, a.color, a.moves);
-  }
-  for (const Arc& arc : figure.arcs) {
-    const double arcRadius = (arc.start - arc.center).norm();
-    const HeadSize size = headFor(arc.tubeRadius, arc.angleRad * arcRadius);
-    const double stopAngle = arc.head ? arc.angleRad - size.length / arcRadius : arc.angleRad;
-    const int samples = std::max(8, static_cast<int>(std::ceil(stopAngle / kPi * 128.0)));
-    std::vector<Eigen::Vector3d> path;
-    for (int k = 0; k <= samples; ++k) {
-      path.emplace_back(arc.center +
-                        rodrigues(1, arc.axis, stopAngle * k / samples) * (arc.start - arc.center));
-    }
-    arcMeshes.push_back(upload(tube(path, arc.tubeRadius, 16)));
-    items.push_back({&arcMeshes.back(), Eigen::Matrix4d::Identity(), arc.color, 0.2f, false, true,
-                     arc.moves, &arc});
-    if (arc.head) {
-      const Eigen::Vector3d end =
-          arc.center + rodrigues(1, arc.axis, arc.angleRad) * (arc.start - arc.center);
-      const Eigen::Vector3d base = path.back();
-      const Eigen::Vector3d d = (end - base).normalized();
-      items.push_back(
-          {&s.cone,
-           placed(base,
-                  alignZ(d) *
-                      Eigen::Vector3d(size.radius, size.radius, (end - base).norm()).asDiagonal()),
-           arc.color, 0.2f, false, true, arc.moves});
-    }
-  }
-  for (const MeshInstance& m : figure.meshes) {
-    items.push_back(
-        {&s.gpuMesh(m.mesh), m.transform.matrix(), m.color, 0.35f, m.outline, false, m.moves});
-  }
-  for (const Point& p : figure.points) {
-    items.push_back({&s.sphere, placed(p.center, Eigen::Matrix3d::Identity() * p.radius), p.color,
-                     0.3f, false, false, p.moves});
-  }
-  for (const Disc& d : figure.discs) {
-    items.push_back({&s.disc, placed(d.center, alignZ(d.normal) * d.radius), d.color, 0.0f, false,
-                     false, d.moves});
-  }
-  for (DrawItem& item : items) {
-    item.depth = -(framing.view * item.model.col(3)).z();
-  }
 
   // Draw.
   const int fboWidth = width * supersample;
@@ -599,7 +503,7 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
   gl::BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
   const Eigen::Matrix4f projection = toFloat(framing.projection);
-  const auto drawSurface = [&](const DrawItem& item) {
+  const auto drawSurface = [&](const DrawItem& item, const Color& color, float specular) {
     const Eigen::Matrix4d modelView = framing.view * item.model;
     // The cofactor matrix: the inverse transpose times the determinant, which the shader's
     // normalisation divides out; defined also for the singular pose half-way along a mirror
@@ -613,15 +517,15 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     const Eigen::Matrix4f mv = toFloat(modelView);
     gl::UniformMatrix4fv(s.mesh.modelView, 1, GL_FALSE, mv.data());
     gl::UniformMatrix3fv(s.mesh.normalMatrix, 1, GL_FALSE, normalMatrix.data());
-    setColor(s.mesh.color, item.color);
-    gl::Uniform1f(s.mesh.specular, item.specular);
+    setColor(s.mesh.color, color);
+    gl::Uniform1f(s.mesh.specular, specular);
     // A mirrored model matrix reverses the winding: keep front faces front.
     gl::FrontFace(item.model.block<3, 3>(0, 0).determinant() < 0.0 ? GL_CW : GL_CCW);
-    gl::BindVertexArray(item.mesh->vao.id());
-    gl::DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+    gl::BindVertexArray(gpu(item)->vao.id());
+    gl::DrawElements(GL_TRIANGLES, gpu(item)->indexCount, GL_UNSIGNED_INT, nullptr);
   };
   const auto drawEdges = [&](const DrawItem& item) {
-    if (!item.outline || item.mesh->edgeCount == 0) {
+    if (!item.outline || gpu(item)->edgeCount == 0) {
       return;
     }
     const Eigen::Matrix4f mv = toFloat(framing.view * item.model);
@@ -629,8 +533,8 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     Color ink = kOutline;
     ink.a = item.color.a < 1.0f ? 0.45f : 1.0f;
     setColor(s.edge.color, ink);
-    gl::BindVertexArray(item.mesh->edgeVao.id());
-    gl::DrawElements(GL_LINES, item.mesh->edgeCount, GL_UNSIGNED_INT, nullptr);
+    gl::BindVertexArray(gpu(item)->edgeVao.id());
+    gl::DrawElements(GL_LINES, gpu(item)->edgeCount, GL_UNSIGNED_INT, nullptr);
   };
   std::vector<const DrawItem*> opaque;
   std::vector<const DrawItem*> translucent;
@@ -661,7 +565,7 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
     for (const DrawItem* item : opaque) {
       if (item->moves == moving) {
-        drawSurface(*item);
+        drawSurface(*item, item->color, item->specular);
       }
     }
     gl::Disable(GL_POLYGON_OFFSET_FILL);
@@ -694,27 +598,7 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
   // reference. Both give the same bytes as drawing and reading everything (the passes below
   // affect a pixel only where something covers it), and every frame takes the same path, so a
   // frame's pixels do not depend on the frames drawn before it.
-  std::vector<double> staticKey = {double(fboWidth),     double(fboHeight),    double(msaa),
-                                   options.background.r, options.background.g, options.background.b,
-                                   options.background.a, options.outlinePx};
-  staticKey.insert(staticKey.end(), framing.view.data(), framing.view.data() + 16);
-  staticKey.insert(staticKey.end(), framing.projection.data(), framing.projection.data() + 16);
-  for (const DrawItem& item : items) {
-    if (item.moves) {
-      continue;
-    }
-    if (item.arc != nullptr) {
-      const Arc& a = *item.arc;
-      staticKey.insert(staticKey.end(), {a.center.x(), a.center.y(), a.center.z(), a.axis.x(),
-                                         a.axis.y(), a.axis.z(), a.start.x(), a.start.y(),
-                                         a.start.z(), a.angleRad, a.tubeRadius, double(a.head)});
-    } else {
-      staticKey.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(item.mesh)));
-    }
-    staticKey.insert(staticKey.end(), item.model.data(), item.model.data() + 16);
-    staticKey.insert(staticKey.end(), {item.color.r, item.color.g, item.color.b, item.color.a,
-                                       item.specular, double(item.outline), double(item.xray)});
-  }
+  const StaticLayerKey staticKey = list.staticKey(options, fboWidth, fboHeight, msaa);
   bool layerDrawn = false;
   State::StaticLayer& layer = s.staticLayerFor(staticKey, fboWidth, fboHeight, msaa, &layerDrawn);
   if (!layerDrawn) {
@@ -746,10 +630,9 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
     for (const DrawItem* item : opaque) {
       if (item->xray && (moving || !item->moves)) {
-        DrawItem ghost = *item;
-        ghost.color.a = 0.28f;
-        ghost.specular = 0.0f;
-        drawSurface(ghost);
+        Color ghost = item->color;
+        ghost.a = 0.28f;
+        drawSurface(*item, ghost, 0.0f);
       }
     }
     gl::DepthFunc(GL_LEQUAL);
@@ -761,9 +644,9 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     for (const DrawItem* item : translucent) {
       if (moving || !item->moves) {
         gl::CullFace(GL_FRONT);
-        drawSurface(*item);
+        drawSurface(*item, item->color, item->specular);
         gl::CullFace(GL_BACK);
-        drawSurface(*item);
+        drawSurface(*item, item->color, item->specular);
       }
     }
     gl::Disable(GL_CULL_FACE);
@@ -819,24 +702,7 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     std::memcpy(out.image.rgba.data(), layer.reference.rgba.data(), layer.reference.rgba.size());
     // What can differ from the reference: the moving items' boxes (their outlines, hidden
     // lines and anti-aliasing within a margin) and the labels' boxes.
-    std::vector<Eigen::AlignedBox2d> dirty;
-    const double margin = 3.0 + options.outlinePx * height / 1200.0;
-    for (const DrawItem& item : items) {
-      if (item.moves) {
-        dirty.push_back(pixelBox(item, framing, width, height, margin));
-      }
-    }
-    for (const PlacedLabel& placedLabel : labels) {
-      Eigen::AlignedBox2d box(placedLabel.box.head<2>(),
-                              placedLabel.box.head<2>() + placedLabel.box.tail<2>());
-      for (const GlyphQuad& q : placedLabel.layout.quads) {
-        box.extend(placedLabel.origin + Eigen::Vector2d(q.x0, q.y0));
-        box.extend(placedLabel.origin + Eigen::Vector2d(q.x1, q.y1));
-      }
-      dirty.emplace_back(box.min() - Eigen::Vector2d::Constant(3.0),
-                         box.max() + Eigen::Vector2d::Constant(3.0));
-    }
-    for (const Eigen::AlignedBox2i& rect : mergeRects(dirty, width, height)) {
+    for (const Eigen::AlignedBox2i& rect : mergeRects(list.dirtyBoxes(options), width, height)) {
       resolveInto(rect, out.image);
     }
   } else {
@@ -849,23 +715,7 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
 
   out.view = framing.view;
   out.projection = framing.projection;
-  out.anchors.clear();
-  const auto anchorAt = [&](const Eigen::Vector3d& world) {
-    double w = 0.0;
-    const Eigen::Vector3d ndc = projectNdc(framing, world, &w);
-    const Eigen::Vector2d pixel = toPixel(ndc, width, height);
-    const bool visible = w > 0.0 && pixel.x() >= 0.0 && pixel.x() <= width && pixel.y() >= 0.0 &&
-                         pixel.y() <= height;
-    return Anchor{world, pixel, visible, std::nullopt};
-  };
-  for (const auto& [name, world] : figure.anchors) {
-    out.anchors[name] = anchorAt(world);
-  }
-  for (const PlacedLabel& placedLabel : labels) {
-    Anchor anchor = anchorAt(placedLabel.label->anchor);
-    anchor.textBox = placedLabel.box;
-    out.anchors[placedLabel.label->name] = anchor;
-  }
+  out.anchors = list.anchors(figure, width, height);
   return true;
 }
 

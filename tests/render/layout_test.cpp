@@ -1,15 +1,19 @@
-// Framing and label layout without a GL context (they are GL-free): the camera fit fills the
-// image less its margin and centres the figure, points are kept once each, and labels stay
-// inside the image, clear of one another, each where it prefers when that place is free.
+// Framing, label layout and draw lists without a GL context (they are GL-free): the camera fit
+// fills the image less its margin and centres the figure, points are kept once each, labels stay
+// inside the image, clear of one another, each where it prefers when that place is free; a
+// figure's draw list puts every arrow's and arc's head at its tip, and says what a frame redraws.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include "draw_list.hpp"     // private to rotviz::render
 #include "framing.hpp"       // private to rotviz::render
 #include "label_layout.hpp"  // private to rotviz::render
 #include "plan.hpp"          // private to rotviz::render
+#include "rotviz/core/orthogonal.hpp"
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/figure.hpp"
 #include "rotviz/scene/rotation_spec.hpp"
@@ -134,6 +138,108 @@ TEST(Plan, FollowsTheContextsLimitsWithoutAContext) {
   EXPECT_NE(wide.error().message.find("outside 1..4096 per side (the test context's limit)"),
             std::string::npos)
       << wide.error().message;
+}
+
+// A plan of `frames` frames of the default example's motion at 640x480, on a test context.
+SequencePlan motionPlan(const Composition& rotation, int frames, RenderOptions options = {}) {
+  options.width = 640;
+  options.height = 480;
+  const auto figureAt = [&](int k) {
+    return buildAnimationFrame(rotation, FigureOptions{}, k / double(frames - 1));
+  };
+  const auto camera = [&](int) { return options.camera; };
+  return *planSequence(ContextLimits{4096, 4, "test"}, frames, figureAt, camera, options, {});
+}
+
+Eigen::Vector3d apexOf(const DrawItem& item) {  // the unit shapes' z = 1 end
+  return (item.model * Eigen::Vector4d(0, 0, 1, 1)).head<3>();
+}
+
+// Each arrow is a shaft from its tail and a head whose apex is its tip; each arc a tube and a
+// head whose apex is the arc's end, T(θ) applied to its start about its axis.
+TEST(DrawList, HeadsEndAtTheTips) {
+  const Composition rotation = *resolveComposition({defaultExampleSpec()});
+  const Figure figure = buildRotationFigure(rotation, FigureOptions{});
+  const DrawList list = buildDrawList(figure, motionPlan(rotation, 2), 1);
+  std::size_t expected = figure.meshes.size() + figure.points.size() + figure.discs.size();
+  for (const Arrow& a : figure.arrows) {
+    expected += a.head ? 2 : 1;
+  }
+  for (const Arc& a : figure.arcs) {
+    expected += a.head ? 2 : 1;
+  }
+  ASSERT_EQ(list.items.size(), expected);
+  std::size_t at = 0;
+  for (const Arrow& a : figure.arrows) {
+    const DrawItem& shaft = list.items[at++];
+    EXPECT_EQ(shaft.shape, Shape::Cylinder);
+    EXPECT_LT((shaft.model.col(3).head<3>() - a.from).norm(), 1e-12);
+    if (a.head) {
+      const DrawItem& head = list.items[at++];
+      EXPECT_EQ(head.shape, Shape::Cone);
+      EXPECT_LT((apexOf(head) - a.to).norm(), 1e-12);
+      // The shaft ends inside the head, so no gap shows between them.
+      EXPECT_GT((apexOf(shaft) - a.from).norm(), (head.model.col(3).head<3>() - a.from).norm());
+    }
+  }
+  ASSERT_FALSE(figure.arcs.empty());
+  for (const Arc& a : figure.arcs) {
+    const DrawItem& tube = list.items[at++];
+    EXPECT_EQ(tube.shape, Shape::Tube);
+    EXPECT_EQ(tube.arc, &a);
+    ASSERT_NE(tube.tube, nullptr);
+    EXPECT_GT(tube.tube->indices.size(), 0u);
+    if (a.head) {
+      const Eigen::Vector3d end =
+          a.center + rodrigues(1, a.axis, a.angleRad) * (a.start - a.center);
+      EXPECT_LT((apexOf(list.items[at++]) - end).norm(), 1e-9);
+    }
+  }
+}
+
+// Between two frames of one camera, only what moves differs: the static layer's key is the same,
+// and it changes with the background; every moving item and label is inside a dirty box.
+TEST(DrawList, FramesShareTheirStaticLayerAndRedrawWhatMoves) {
+  const Composition rotation = *resolveComposition({defaultExampleSpec()});
+  const SequencePlan plan = motionPlan(rotation, 5);
+  const auto frame = [&](int k) { return buildAnimationFrame(rotation, FigureOptions{}, k / 4.0); };
+  const Figure first = frame(1);
+  const Figure second = frame(3);
+  const DrawList a = buildDrawList(first, plan, 1);
+  const DrawList b = buildDrawList(second, plan, 3);
+  EXPECT_TRUE(a.staticKey(plan.options, 1280, 960, 4) == b.staticKey(plan.options, 1280, 960, 4));
+  RenderOptions dark = plan.options;
+  dark.background = Color{0.0f, 0.0f, 0.0f, 1.0f};
+  EXPECT_FALSE(a.staticKey(plan.options, 1280, 960, 4) == a.staticKey(dark, 1280, 960, 4));
+  EXPECT_FALSE(a.staticKey(plan.options, 1280, 960, 4) == a.staticKey(plan.options, 640, 480, 4));
+
+  const std::vector<Eigen::AlignedBox2d> dirty = b.dirtyBoxes(plan.options);
+  const auto covered = [&](const Eigen::Vector2d& pixel) {
+    return std::any_of(dirty.begin(), dirty.end(),
+                       [&](const Eigen::AlignedBox2d& box) { return box.contains(pixel); });
+  };
+  int moving = 0;
+  for (const DrawItem& item : b.items) {
+    if (item.moves && item.shape != Shape::Tube) {
+      ++moving;
+      EXPECT_TRUE(covered(toPixel(projectNdc(*b.framing, apexOf(item)), 640, 480)));
+    }
+  }
+  EXPECT_GT(moving, 0);
+  for (const PlacedLabel& label : b.labels) {
+    EXPECT_TRUE(covered(label.box.head<2>() + 0.5 * label.box.tail<2>())) << label.label->text;
+  }
+  // The anchors: the figure's named points and each label, at their projections.
+  const std::map<std::string, Anchor> anchors = b.anchors(second, 640, 480);
+  for (const auto& [name, world] : second.anchors) {
+    ASSERT_EQ(anchors.count(name), 1u) << name;
+    EXPECT_LT((anchors.at(name).pixel - toPixel(projectNdc(*b.framing, world), 640, 480)).norm(),
+              1e-9);
+  }
+  for (const PlacedLabel& label : b.labels) {
+    ASSERT_EQ(anchors.count(label.label->name), 1u);
+    EXPECT_TRUE(anchors.at(label.label->name).textBox.has_value());
+  }
 }
 
 }  // namespace

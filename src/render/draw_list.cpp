@@ -1,0 +1,287 @@
+#include "draw_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+#include "rotviz/core/orthogonal.hpp"
+
+namespace rotviz::render {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Eigen::Matrix4d placed(const Eigen::Vector3d& origin, const Eigen::Matrix3d& linear) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<3, 3>(0, 0) = linear;
+  m.block<3, 1>(0, 3) = origin;
+  return m;
+}
+
+struct HeadSize {
+  double length;
+  double radius;
+};
+
+// Arrow heads scale with the shaft, within limits set by the arrow's length.
+HeadSize headFor(double shaftRadius, double length) {
+  const double headLength = std::clamp(9.0 * shaftRadius, 0.06 * length, 0.3 * length);
+  return HeadSize{headLength, std::max(3.0 * shaftRadius, 0.28 * headLength)};
+}
+
+Eigen::AlignedBox3d boundsOf(const SurfaceMesh& mesh) {
+  Eigen::AlignedBox3d box;
+  for (std::size_t i = 0; i + 2 < mesh.vertices.size(); i += 6) {
+    box.extend(Eigen::Vector3f(mesh.vertices[i], mesh.vertices[i + 1], mesh.vertices[i + 2])
+                   .cast<double>());
+  }
+  return box;
+}
+
+Eigen::AlignedBox3d boundsOf(const MeshData& mesh) {
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3f& p : mesh.positions) {
+    box.extend(p.cast<double>());
+  }
+  return box;
+}
+
+DrawItem unitItem(Shape shape, const Eigen::Matrix4d& model, const Color& color, float specular,
+                  bool xray, bool moves) {
+  static const Eigen::AlignedBox3d bounds[4] = {
+      boundsOf(unitShape(Shape::Cylinder)), boundsOf(unitShape(Shape::Cone)),
+      boundsOf(unitShape(Shape::Disc)), boundsOf(unitShape(Shape::Sphere))};
+  DrawItem item;
+  item.shape = shape;
+  item.bounds = bounds[static_cast<int>(shape)];
+  item.model = model;
+  item.color = color;
+  item.specular = specular;
+  item.xray = xray;
+  item.moves = moves;
+  return item;
+}
+
+void addArrow(std::vector<DrawItem>& items, const Arrow& a) {
+  const Eigen::Vector3d d = a.to - a.from;
+  const double length = d.norm();
+  if (length <= 0.0) {
+    return;
+  }
+  const double r = a.shaftRadius;
+  const Eigen::Matrix3d rotation = alignZ(d / length);
+  const HeadSize size = headFor(r, length);
+  const double shaft = a.head ? length - 0.9 * size.length : length;
+  items.push_back(unitItem(Shape::Cylinder,
+                           placed(a.from, rotation * Eigen::Vector3d(r, r, shaft).asDiagonal()),
+                           a.color, 0.25f, true, a.moves));
+  if (a.head) {
+    items.push_back(unitItem(
+        Shape::Cone,
+        placed(a.from + d / length * (length - size.length),
+               rotation * Eigen::Vector3d(size.radius, size.radius, size.length).asDiagonal()),
+        a.color, 0.25f, true, a.moves));
+  }
+}
+
+void addArc(std::vector<DrawItem>& items, const Arc& arc) {
+  const double arcRadius = (arc.start - arc.center).norm();
+  const HeadSize size = headFor(arc.tubeRadius, arc.angleRad * arcRadius);
+  const double stopAngle = arc.head ? arc.angleRad - size.length / arcRadius : arc.angleRad;
+  const int samples = std::max(8, static_cast<int>(std::ceil(stopAngle / kPi * 128.0)));
+  std::vector<Eigen::Vector3d> path;
+  for (int k = 0; k <= samples; ++k) {
+    path.emplace_back(arc.center +
+                      rodrigues(1, arc.axis, stopAngle * k / samples) * (arc.start - arc.center));
+  }
+  DrawItem tubeItem;
+  tubeItem.shape = Shape::Tube;
+  tubeItem.tube = std::make_shared<const SurfaceMesh>(tube(path, arc.tubeRadius, 16));
+  tubeItem.bounds = boundsOf(*tubeItem.tube);
+  tubeItem.color = arc.color;
+  tubeItem.specular = 0.2f;
+  tubeItem.xray = true;
+  tubeItem.moves = arc.moves;
+  tubeItem.arc = &arc;
+  items.push_back(std::move(tubeItem));
+  if (arc.head) {
+    const Eigen::Vector3d end =
+        arc.center + rodrigues(1, arc.axis, arc.angleRad) * (arc.start - arc.center);
+    const Eigen::Vector3d base = path.back();
+    const Eigen::Vector3d d = (end - base).normalized();
+    items.push_back(unitItem(
+        Shape::Cone,
+        placed(base,
+               alignZ(d) *
+                   Eigen::Vector3d(size.radius, size.radius, (end - base).norm()).asDiagonal()),
+        arc.color, 0.2f, true, arc.moves));
+  }
+}
+
+}  // namespace
+
+const SurfaceMesh& unitShape(Shape shape) {
+  static const SurfaceMesh cylinder = unitCylinder(40);
+  static const SurfaceMesh cone = unitCone(40);
+  static const SurfaceMesh disc = unitDisc(96);
+  static const SurfaceMesh sphere = unitSphere(16, 32);
+  switch (shape) {
+    case Shape::Cone:
+      return cone;
+    case Shape::Disc:
+      return disc;
+    case Shape::Sphere:
+      return sphere;
+    default:
+      return cylinder;
+  }
+}
+
+bool StaticLayerKey::operator==(const StaticLayerKey& other) const {
+  return width == other.width && height == other.height && samples == other.samples &&
+         background.r == other.background.r && background.g == other.background.g &&
+         background.b == other.background.b && background.a == other.background.a &&
+         outlinePx == other.outlinePx && view == other.view && projection == other.projection &&
+         items == other.items;
+}
+
+DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index) {
+  DrawList list;
+  const RenderOptions& options = plan.options;
+  const Framing& framing = plan.framing(index);
+  list.framing = &framing;
+  std::vector<LaidOutLabel> layouts;
+  for (const Label& label : figure.labels) {
+    layouts.push_back(layoutInPixels(*plan.atlas, label.text, plan.supersample));
+  }
+  list.labels =
+      placeLabels(figure, layouts, framing, labelPixels(options), options.width, options.height);
+  std::vector<DrawItem>& items = list.items;
+  for (const Arrow& a : figure.arrows) {
+    addArrow(items, a);
+  }
+  for (const Arc& arc : figure.arcs) {
+    addArc(items, arc);
+  }
+  for (const MeshInstance& m : figure.meshes) {
+    DrawItem item;
+    item.shape = Shape::Mesh;
+    item.mesh = m.mesh;
+    if (m.moves) {
+      item.bounds = boundsOf(*m.mesh);  // for its dirty box; static bodies need none
+    }
+    item.model = m.transform.matrix();
+    item.color = m.color;
+    item.specular = 0.35f;
+    item.outline = m.outline;
+    item.moves = m.moves;
+    items.push_back(std::move(item));
+  }
+  for (const Point& p : figure.points) {
+    items.push_back(unitItem(Shape::Sphere,
+                             placed(p.center, Eigen::Matrix3d::Identity() * p.radius), p.color,
+                             0.3f, false, p.moves));
+  }
+  for (const Disc& d : figure.discs) {
+    items.push_back(unitItem(Shape::Disc, placed(d.center, alignZ(d.normal) * d.radius), d.color,
+                             0.0f, false, d.moves));
+  }
+  for (DrawItem& item : items) {
+    item.depth = -(framing.view * item.model.col(3)).z();
+  }
+  return list;
+}
+
+StaticLayerKey DrawList::staticKey(const RenderOptions& options, int width, int height,
+                                   int samples) const {
+  StaticLayerKey key;
+  key.width = width;
+  key.height = height;
+  key.samples = samples;
+  key.background = options.background;
+  key.outlinePx = options.outlinePx;
+  key.view = framing->view;
+  key.projection = framing->projection;
+  for (const DrawItem& item : items) {
+    if (item.moves) {
+      continue;
+    }
+    if (item.arc != nullptr) {
+      const Arc& a = *item.arc;
+      key.items.insert(key.items.end(), {a.center.x(), a.center.y(), a.center.z(), a.axis.x(),
+                                         a.axis.y(), a.axis.z(), a.start.x(), a.start.y(),
+                                         a.start.z(), a.angleRad, a.tubeRadius, double(a.head)});
+    } else {
+      key.items.push_back(static_cast<double>(item.shape));
+      key.items.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(item.mesh.get())));
+    }
+    key.items.insert(key.items.end(), item.model.data(), item.model.data() + 16);
+    key.items.insert(key.items.end(), {item.color.r, item.color.g, item.color.b, item.color.a,
+                                       item.specular, double(item.outline), double(item.xray)});
+  }
+  return key;
+}
+
+std::vector<Eigen::AlignedBox2d> DrawList::dirtyBoxes(const RenderOptions& options) const {
+  const int width = options.width;
+  const int height = options.height;
+  std::vector<Eigen::AlignedBox2d> dirty;
+  const double margin = 3.0 + options.outlinePx * height / 1200.0;
+  for (const DrawItem& item : items) {
+    if (item.moves) {
+      dirty.push_back(pixelBox(item, *framing, width, height, margin));
+    }
+  }
+  for (const PlacedLabel& placedLabel : labels) {
+    Eigen::AlignedBox2d box(placedLabel.box.head<2>(),
+                            placedLabel.box.head<2>() + placedLabel.box.tail<2>());
+    for (const GlyphQuad& q : placedLabel.layout.quads) {
+      box.extend(placedLabel.origin + Eigen::Vector2d(q.x0, q.y0));
+      box.extend(placedLabel.origin + Eigen::Vector2d(q.x1, q.y1));
+    }
+    dirty.emplace_back(box.min() - Eigen::Vector2d::Constant(3.0),
+                       box.max() + Eigen::Vector2d::Constant(3.0));
+  }
+  return dirty;
+}
+
+std::map<std::string, Anchor> DrawList::anchors(const Figure& figure, int width, int height) const {
+  std::map<std::string, Anchor> out;
+  const auto anchorAt = [&](const Eigen::Vector3d& world) {
+    double w = 0.0;
+    const Eigen::Vector3d ndc = projectNdc(*framing, world, &w);
+    const Eigen::Vector2d pixel = toPixel(ndc, width, height);
+    const bool visible = w > 0.0 && pixel.x() >= 0.0 && pixel.x() <= width && pixel.y() >= 0.0 &&
+                         pixel.y() <= height;
+    return Anchor{world, pixel, visible, std::nullopt};
+  };
+  for (const auto& [name, world] : figure.anchors) {
+    out[name] = anchorAt(world);
+  }
+  for (const PlacedLabel& placedLabel : labels) {
+    Anchor anchor = anchorAt(placedLabel.label->anchor);
+    anchor.textBox = placedLabel.box;
+    out[placedLabel.label->name] = anchor;
+  }
+  return out;
+}
+
+Eigen::AlignedBox2d pixelBox(const DrawItem& item, const Framing& framing, int width, int height,
+                             double margin) {
+  Eigen::AlignedBox2d box;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d local =
+        item.bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
+    const Eigen::Vector4d clip =
+        framing.projection * framing.view * item.model * local.homogeneous();
+    if (clip.w() <= 0.0) {
+      return {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(width, height)};
+    }
+    box.extend(toPixel(clip.head<3>() / clip.w(), width, height));
+  }
+  return {box.min() - Eigen::Vector2d::Constant(margin),
+          box.max() + Eigen::Vector2d::Constant(margin)};
+}
+
+}  // namespace rotviz::render

@@ -1,0 +1,80 @@
+// A figure turned into what a backend draws, GL-free: each arrow a shaft and a head, each arc a
+// tube along its path and a head, each body, point and disc a placed surface, every one with its
+// material and whether it moves; the labels placed in pixels; and what a frame must redraw.
+// Everything that decides where things go is computed here; the GL renderer only executes it.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "framing.hpp"
+#include "geometry.hpp"
+#include "label_layout.hpp"
+#include "rotviz/render/renderer.hpp"
+#include "rotviz/scene/figure.hpp"
+
+namespace rotviz::render {
+
+// The surfaces a draw item can be: the unit shapes (unitShape), a tube made for one arc, a mesh.
+enum class Shape { Cylinder, Cone, Disc, Sphere, Tube, Mesh };
+
+// The generated unit shapes, made once: radius 1, cylinder and cone from z = 0 to 1.
+const SurfaceMesh& unitShape(Shape shape);
+
+// One surface to draw.
+struct DrawItem {
+  Shape shape = Shape::Cylinder;
+  std::shared_ptr<const MeshData> mesh;     // Shape::Mesh
+  std::shared_ptr<const SurfaceMesh> tube;  // Shape::Tube, in world coordinates
+  Eigen::AlignedBox3d bounds;               // of the surface in its own coordinates
+  Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
+  Color color;
+  float specular = 0.0f;
+  bool outline = false;
+  bool xray = false;   // hidden parts are shown faintly (vectors, arcs: what the figure is about)
+  bool moves = false;  // drawn every frame (else in the static layer, when opaque)
+  const Arc* arc = nullptr;  // the arc whose tube this is
+  double depth = 0.0;        // view-space distance of its origin, for sorting translucent items
+};
+
+// What does not move in a frame, as the static layer that holds it is found by: the buffer's
+// size and samples, the background and line width, the camera, and each static item.
+struct StaticLayerKey {
+  int width = 0;
+  int height = 0;
+  int samples = 0;
+  Color background;
+  double outlinePx = 0.0;
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d projection = Eigen::Matrix4d::Identity();
+  std::vector<double> items;  // each static item's shape or mesh, pose and material
+  bool operator==(const StaticLayerKey& other) const;
+};
+
+// Frame `index` of a plan: its framing, its items (depths from the frame's camera), the labels
+// placed in the output image's pixels.
+struct DrawList {
+  const Framing* framing = nullptr;  // the plan's
+  std::vector<DrawItem> items;
+  std::vector<PlacedLabel> labels;
+
+  // The static layer this frame draws on, for a buffer of width×height with `samples`.
+  [[nodiscard]] StaticLayerKey staticKey(const RenderOptions& options, int width, int height,
+                                         int samples) const;
+  // The output pixels (x right, y down) that can differ from the frame without its moving items
+  // and labels: their boxes, grown by what outlines and anti-aliasing add.
+  [[nodiscard]] std::vector<Eigen::AlignedBox2d> dirtyBoxes(const RenderOptions& options) const;
+  // The manifest's anchors: the figure's named points and each label's anchor with its box.
+  [[nodiscard]] std::map<std::string, Anchor> anchors(const Figure& figure, int width,
+                                                      int height) const;
+};
+DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index);
+
+// The pixels (x right, y down) an item can touch: its projected bounding box, grown by
+// `margin`; everything when part of it is behind the camera.
+Eigen::AlignedBox2d pixelBox(const DrawItem& item, const Framing& framing, int width, int height,
+                             double margin);
+
+}  // namespace rotviz::render
