@@ -30,8 +30,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   rotviz::GlStack gl = std::move(stack).value();
+  rotviz::MeshStore meshes;  // reads the meshes the scene names (and keeps them for the next)
   rotviz::Result<rotviz::RenderedScene> rendered =
-      rotviz::renderSceneFile(argv[1], overrides, gl, argv[2]);
+      rotviz::renderSceneFile(argv[1], overrides, gl, meshes, argv[2]);
   if (!rendered) {
     std::fprintf(stderr, "render_scene: %s\n", rendered.error().message.c_str());
     return 2;

@@ -98,7 +98,8 @@ const char* getEnvironment(const char* name) {
 
 int runAnimate(const AnimateFlags& flags) {
   const auto start = Clock::now();
-  Result<ResolvedScene> resolved = flags.figure.resolve();
+  MeshStore meshes;
+  Result<ResolvedScene> resolved = flags.figure.resolve(meshes);
   if (!resolved) {
     return fail(resolved.error().message);
   }

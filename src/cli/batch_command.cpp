@@ -35,6 +35,7 @@ int runBatch(const BatchFlags& flags) {
   if (!gl) {
     return fail(gl.error().message);
   }
+  MeshStore meshes;  // a mesh that many entries name is read once
   int failed = 0;
   for (const BatchEntry& entry : entries) {
     const auto problem = [&](const std::string& message) {
@@ -45,9 +46,11 @@ int runBatch(const BatchFlags& flags) {
       problem(entry.scene.error().message);
       continue;
     }
-    Result<ResolvedScene> resolved = resolveScene(&*entry.scene, Overrides{});
+    Result<ResolvedScene> resolved = resolveScene(&*entry.scene, Overrides{}, meshes);
     if (!resolved) {
-      problem(entry.where + ": " + resolved.error().message);
+      // A scene given in the line is named by the line already.
+      const std::string& said = resolved.error().message;
+      problem(said.rfind(entry.where, 0) == 0 ? said : entry.where + ": " + said);
       continue;
     }
     Result<RenderedScene> rendered =

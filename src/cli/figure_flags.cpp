@@ -159,9 +159,9 @@ Result<Overrides> FigureFlags::overrides() const {
   return out;
 }
 
-Result<ResolvedScene> FigureFlags::resolve(const SceneFile* preloaded) const {
+Result<ResolvedScene> FigureFlags::resolve(MeshStore& meshes) const {
   std::optional<SceneFile> scene;
-  if (preloaded == nullptr && sceneOption_->count() > 0) {
+  if (sceneOption_->count() > 0) {
     if (!confine_.empty() && !std::filesystem::is_directory(confine_)) {
       return Error{"--confine: " + confine_ + ": not a folder"};
     }
@@ -175,7 +175,12 @@ Result<ResolvedScene> FigureFlags::resolve(const SceneFile* preloaded) const {
   if (!given) {
     return given.error();
   }
-  return resolveScene(preloaded != nullptr ? preloaded : scene ? &*scene : nullptr, *given);
+  Result<ResolvedScene> resolved = resolveScene(scene ? &*scene : nullptr, *given, meshes);
+  // What is wrong in the file is said of --scene (its messages begin with the file's name).
+  if (!resolved && scene && resolved.error().message.rfind(scene->name + ": ", 0) == 0) {
+    return Error{"--scene: " + resolved.error().message};
+  }
+  return resolved;
 }
 
 int fail(const std::string& message) {

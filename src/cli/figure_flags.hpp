@@ -19,9 +19,9 @@ class FigureFlags {
   // Registers the flags; `defaultSize` is the --size default ("1600x1200" for render).
   void addTo(CLI::App& app, const std::string& defaultSize);
 
-  // Every value checked; the error names the flag.
-  // `preloaded` stands for --scene (a panel of a scene, an entry of a batch).
-  [[nodiscard]] Result<ResolvedScene> resolve(const SceneFile* preloaded = nullptr) const;
+  // The scene of --scene (or none) with the flags over it, its meshes read through `meshes`.
+  // Every value checked; the error names the flag, or --scene and the file's key.
+  [[nodiscard]] Result<ResolvedScene> resolve(MeshStore& meshes) const;
   // The flags given, as overrides of a scene; the error names the flag.
   [[nodiscard]] Result<Overrides> overrides() const;
 

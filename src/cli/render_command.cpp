@@ -24,7 +24,8 @@ struct RenderFlags {
 };
 
 int runRender(const RenderFlags& flags) {
-  Result<ResolvedScene> resolved = flags.figure.resolve();
+  MeshStore meshes;
+  Result<ResolvedScene> resolved = flags.figure.resolve(meshes);
   if (!resolved) {
     return fail(resolved.error().message);
   }

@@ -63,11 +63,7 @@ Result<PanelGrid> panelGrid(const ResolvedScene& in) {
 Result<std::vector<ResolvedScene>> resolvePanels(const ResolvedScene& in, const PanelGrid& grid) {
   std::vector<ResolvedScene> panels;
   for (std::size_t i = 0; i < in.scene->panels.size(); ++i) {
-    Result<ResolvedScene> panel = resolvePanel(in, i);
-    if (!panel) {
-      return panel.error();
-    }
-    ResolvedScene p = std::move(panel).value();
+    ResolvedScene p = in.panels[i];
     const Eigen::Vector4i box = grid.figureBox(static_cast<int>(i));
     p.render.width = box[2];
     p.render.height = box[3];

@@ -82,6 +82,10 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
     scene.panels = {panel};
     scene.columns = 1;
     scene.spacingPx = 0.0;
+    // The panel is the figure itself, with what overrides it (as animate draws a titled scene).
+    ResolvedScene figure = in;
+    figure.scene = panel;
+    single.panels = {std::move(figure)};
     return renderScene(single, renderer, context, file);
   }
   if (in.scene && !in.scene->panels.empty()) {
@@ -159,13 +163,13 @@ void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>&
 }
 
 Result<RenderedScene> renderSceneFile(const std::string& path, const Overrides& overrides,
-                                      GlStack& gl, const std::string& file,
+                                      GlStack& gl, MeshStore& meshes, const std::string& file,
                                       const std::string& confine) {
   Result<SceneFile> scene = loadSceneFile(path, confine);
   if (!scene) {
     return scene.error();
   }
-  Result<ResolvedScene> resolved = resolveScene(&*scene, overrides);
+  Result<ResolvedScene> resolved = resolveScene(&*scene, overrides, meshes);
   if (!resolved) {
     return resolved.error();
   }

@@ -125,7 +125,39 @@ Result<RotationChoice> resolveRotation(const RotationOverrides& given,
   return resolved;
 }
 
-Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& overrides) {
+namespace {
+
+// Panel `index` of in.scene resolved: panelScene's keys, the whole figure's samples and
+// background, its theme and font scale unless the panel gives its own.
+Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index, MeshStore& meshes) {
+  const SceneFile& scene = *in.scene;
+  const SceneFile& own = scene.panels[index];
+  const SceneFile panel = panelScene(scene, index);
+  Overrides none;
+  none.defaultSize = {64, 64};  // each panel is sized to its cell when it is drawn
+  Result<ResolvedScene> resolved = resolveScene(&panel, none, meshes);
+  if (!resolved) {
+    return Error{scene.name + ": panels[" + std::to_string(index) +
+                 "]: " + resolved.error().message};
+  }
+  ResolvedScene p = std::move(resolved).value();
+  p.render.samples = in.render.samples;
+  p.render.background = in.render.background;
+  // The whole figure's theme and font size (an override's, else the top level's) unless the
+  // panel gives its own.
+  if (!own.style.theme) {
+    p.figure.theme = in.figure.theme;
+  }
+  if (!own.style.fontScale) {
+    p.render.fontScale = in.render.fontScale;
+  }
+  return p;
+}
+
+}  // namespace
+
+Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& overrides,
+                                   MeshStore& meshes) {
   ResolvedScene out;
   if (given != nullptr) {
     out.scene = *given;
@@ -140,8 +172,8 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
     options.width = *file.image.width;
     options.height = *file.image.height;
     if (static_cast<long long>(options.width) * options.height > render::kMaxImagePixels) {
-      return Error{"--scene: " + file.name + ": image.size: " + std::to_string(options.width) +
-                   "x" + std::to_string(options.height) + " is more than the limit of " +
+      return Error{file.name + ": image.size: " + std::to_string(options.width) + "x" +
+                   std::to_string(options.height) + " is more than the limit of " +
                    std::to_string(render::kMaxImagePixels) + " pixels (64 Mpixel)"};
     }
   }
@@ -178,7 +210,7 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
   } else if (file.image.compression) {
     Result<image::PngCompression> compression = parseCompression(*file.image.compression);
     if (!compression) {
-      return Error{"--scene: " + file.name + ": image.compression: " + compression.error().message};
+      return Error{file.name + ": image.compression: " + compression.error().message};
     }
     out.compression = *compression;
   }
@@ -195,12 +227,16 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
   }
   if (out.figure.showMesh && (overrides.mesh || file.meshFile)) {
     const std::string path = overrides.mesh ? *overrides.mesh : *file.meshFile;
-    Result<std::shared_ptr<const MeshData>> mesh = loadMesh(path);
+    Result<std::shared_ptr<const MeshData>> mesh = meshes.load(path);
     if (!mesh) {
-      return Error{(overrides.mesh ? "--mesh: " : "--scene: " + file.name + ": mesh: ") +
-                   mesh.error().message};
+      return Error{(overrides.mesh ? "--mesh: " : file.name + ": mesh: ") + mesh.error().message};
     }
     out.figure.mesh = *mesh;
+  }
+  if (out.scene) {
+    if (Result<bool> ok = loadSceneMeshes(*out.scene, meshes); !ok) {
+      return ok.error();
+    }
   }
   Result<RotationChoice> rotation = resolveRotation(overrides.rotation, file.rotations);
   if (!rotation) {
@@ -208,32 +244,16 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
   }
   out.rotation = std::move(rotation).value();
   out.manifest = overrides.manifest;
+  if (out.scene) {
+    for (std::size_t i = 0; i < out.scene->panels.size(); ++i) {
+      Result<ResolvedScene> panel = resolvePanel(out, i, meshes);
+      if (!panel) {
+        return panel.error();
+      }
+      out.panels.push_back(std::move(panel).value());
+    }
+  }
   return out;
-}
-
-Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index) {
-  const SceneFile& scene = *in.scene;
-  const SceneFile& own = scene.panels[index];
-  const SceneFile panel = panelScene(scene, index);
-  Overrides none;
-  none.defaultSize = {64, 64};  // each panel is sized to its cell
-  Result<ResolvedScene> resolved = resolveScene(&panel, none);
-  if (!resolved) {
-    return Error{"--scene: " + scene.name + ": panels[" + std::to_string(index) +
-                 "]: " + resolved.error().message};
-  }
-  ResolvedScene p = std::move(resolved).value();
-  p.render.samples = in.render.samples;
-  p.render.background = in.render.background;
-  // The whole figure's theme and font size (an override's, else the top level's) unless the
-  // panel gives its own.
-  if (!own.style.theme) {
-    p.figure.theme = in.figure.theme;
-  }
-  if (!own.style.fontScale) {
-    p.render.fontScale = in.render.fontScale;
-  }
-  return p;
 }
 
 namespace {
@@ -443,14 +463,11 @@ Result<std::string> printScene(const ResolvedScene& in, const SceneFile::Animati
     json.endObject();
     json.key("panels").beginArray();
     for (std::size_t i = 0; i < scene.panels.size(); ++i) {
-      Result<ResolvedScene> panel = resolvePanel(in, i);
-      if (!panel) {
-        return panel.error();
-      }
+      const ResolvedScene& panel = in.panels[i];
       json.beginObject();
-      writeFigureKeys(json, *panel, meshNames);
-      writeCamera(json, *panel);
-      writeStyle(json, *panel);
+      writeFigureKeys(json, panel, meshNames);
+      writeCamera(json, panel);
+      writeStyle(json, panel);
       if (!scene.panels[i].title.empty()) {
         json.key("title").string(scene.panels[i].title);
       }

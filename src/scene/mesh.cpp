@@ -191,50 +191,6 @@ MeshResult runImport(const std::function<MeshResult()>& import, const std::strin
                                                 : importInChildProcess(import, name, limits);
 }
 
-// Meshes this process has loaded from files, so that a batch naming one mesh in every entry
-// reads it once: a child-process import of an OBJ costs tens of milliseconds (assimp's 16 MiB
-// read buffer is faulted in afresh each time). Keyed by the path, the file's size and time of
-// modification, and the triangle limit; the last kKept are kept. (A change to a file the mesh
-// refers to, an OBJ's .mtl say, is not seen; those carry no geometry rotviz uses.)
-class LoadedMeshes {
- public:
-  struct Key {
-    std::string path;
-    std::uintmax_t size = 0;
-    std::filesystem::file_time_type modified;
-    std::size_t maxTriangles = 0;
-    bool operator==(const Key&) const = default;
-  };
-
-  std::shared_ptr<const MeshData> find(const Key& key) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    for (const auto& [entryKey, mesh] : entries_) {
-      if (entryKey == key) {
-        return mesh;
-      }
-    }
-    return nullptr;
-  }
-
-  void add(Key key, std::shared_ptr<const MeshData> mesh) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (entries_.size() == kKept) {
-      entries_.pop_front();
-    }
-    entries_.emplace_back(std::move(key), std::move(mesh));
-  }
-
- private:
-  static constexpr std::size_t kKept = 8;
-  std::mutex mutex_;
-  std::deque<std::pair<Key, std::shared_ptr<const MeshData>>> entries_;
-};
-
-LoadedMeshes& loadedMeshes() {
-  static LoadedMeshes meshes;
-  return meshes;
-}
-
 }  // namespace
 
 Eigen::AlignedBox3f MeshData::bounds() const {
@@ -263,15 +219,7 @@ Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path, const 
   }
   MeshLimits limits = given;
   limits.maxImportMemoryBytes = importMemoryFor(*size, given);
-  std::error_code error;
-  LoadedMeshes::Key key{path, *size, std::filesystem::last_write_time(path, error),
-                        limits.maxTriangles};
-  if (!error) {
-    if (std::shared_ptr<const MeshData> loaded = loadedMeshes().find(key)) {
-      return loaded;
-    }
-  }
-  MeshResult mesh = runImport(
+  return runImport(
       [&path, &limits] {
         Assimp::Importer importer;
         configure(importer);
@@ -282,8 +230,31 @@ Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path, const 
         return scene == nullptr ? MeshResult(Error{failure}) : convert(scene, path, limits);
       },
       path, limits);
-  if (mesh.ok() && !error) {
-    loadedMeshes().add(std::move(key), *mesh);
+}
+
+MeshStore::MeshStore(MeshLimits limits) : limits_(limits) {}
+
+Result<std::shared_ptr<const MeshData>> MeshStore::load(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  Key key{path, error ? 0 : size, std::filesystem::last_write_time(path, error),
+          limits_.maxTriangles};
+  const bool cacheable = !error;
+  if (cacheable) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [entryKey, mesh] : entries_) {
+      if (entryKey == key) {
+        return mesh;
+      }
+    }
+  }
+  Result<std::shared_ptr<const MeshData>> mesh = loadMesh(path, limits_);
+  if (mesh.ok() && cacheable) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (entries_.size() == kKept) {
+      entries_.pop_front();
+    }
+    entries_.emplace_back(std::move(key), *mesh);
   }
   return mesh;
 }

@@ -412,11 +412,8 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
       if (!path) {
         return path.error();
       }
-      Result<std::shared_ptr<const MeshData>> mesh = loadMesh(*path);
-      if (!mesh) {
-        return r.error(field, mesh.error().message);
-      }
-      object.mesh = *mesh;
+      object.file = *path;  // read when the scene is resolved (a MeshStore)
+      object.fileKey = field.path;
     } else if (key == "opacity") {
       Result<double> v = r.numberIn(field, 0.0, 1.0);
       if (!v) {
@@ -443,7 +440,7 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
   if (object.kind == SceneObject::Kind::Label && object.label.empty()) {
     return r.error(node, "a label needs \"label\": its text");
   }
-  if (object.kind == SceneObject::Kind::Mesh && !object.mesh) {
+  if (object.kind == SceneObject::Kind::Mesh && object.file.empty()) {
     return r.error(node, "a mesh needs \"file\"");
   }
   return object;

@@ -83,6 +83,9 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
         break;
       }
       case SceneObject::Kind::Mesh: {
+        if (!o.mesh) {
+          break;
+        }
         Color color = o.color.value_or(o.transformed ? palette.bodyAfter : palette.bodyBefore);
         color.a = static_cast<float>(o.opacity);
         Eigen::Affine3d transform = Eigen::Affine3d::Identity();
@@ -94,6 +97,24 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
       }
     }
   }
+}
+
+Result<bool> loadSceneMeshes(SceneFile& scene, MeshStore& meshes) {
+  for (SceneObject& o : scene.objects) {
+    if (o.kind == SceneObject::Kind::Mesh && !o.mesh) {
+      Result<std::shared_ptr<const MeshData>> mesh = meshes.load(o.file);
+      if (!mesh) {
+        return Error{scene.name + ": " + o.fileKey + ": " + mesh.error().message};
+      }
+      o.mesh = *mesh;
+    }
+  }
+  for (SceneFile& panel : scene.panels) {
+    if (Result<bool> ok = loadSceneMeshes(panel, meshes); !ok) {
+      return ok;
+    }
+  }
+  return true;
 }
 
 }  // namespace rotviz

@@ -20,7 +20,8 @@ using render::test::glEnvironment;
 ResolvedScene resolvedText(const std::string& text) {
   Result<SceneFile> file = parseScene(text, "fig.json", "/scenes");
   EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message);
-  Result<ResolvedScene> scene = resolveScene(file.ok() ? &*file : nullptr, Overrides{});
+  static MeshStore meshes;
+  Result<ResolvedScene> scene = resolveScene(file.ok() ? &*file : nullptr, Overrides{}, meshes);
   EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
   return scene.ok() ? std::move(scene).value() : ResolvedScene{};
 }
@@ -116,6 +117,20 @@ TEST(RenderScene, TitledFigureDrawsItsTitleBand) {
     }
   }
   EXPECT_GT(ink, 20) << "no title drawn in the top " << band << " rows";
+  // What overrides the scene reaches its titled figure (a --view beside a titled scene was lost).
+  const char* const titled = R"({"title": "A quarter turn", "image": {"size": [240, 180]}})";
+  Result<SceneFile> file = parseScene(titled, "fig.json", "/scenes");
+  ASSERT_TRUE(file.ok());
+  Overrides view;
+  view.view = Eigen::Vector2d(-60, 30);
+  MeshStore meshes;
+  const Result<ResolvedScene> turned = resolveScene(&*file, view, meshes);
+  ASSERT_TRUE(turned.ok());
+  const Result<RenderedScene> seen = draw(*turned);
+  const Result<RenderedScene> plain = draw(resolvedText(titled));
+  ASSERT_TRUE(seen.ok() && plain.ok());
+  EXPECT_NE(json::parse(seen->manifest)["panels"][0]["view"],
+            json::parse(plain->manifest)["panels"][0]["view"]);
 }
 
 }  // namespace

@@ -22,6 +22,11 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+MeshStore& meshStore() {
+  static MeshStore store;
+  return store;
+}
+
 SceneFile sceneOf(const std::string& text, const std::string& folder = "/scenes") {
   Result<SceneFile> scene = parseScene(text, "fig.json", folder);
   EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
@@ -29,7 +34,7 @@ SceneFile sceneOf(const std::string& text, const std::string& folder = "/scenes"
 }
 
 ResolvedScene resolved(const SceneFile& file, const Overrides& overrides = {}) {
-  Result<ResolvedScene> scene = resolveScene(&file, overrides);
+  Result<ResolvedScene> scene = resolveScene(&file, overrides, meshStore());
   EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
   return scene.ok() ? std::move(scene).value() : ResolvedScene{};
 }
@@ -56,7 +61,7 @@ const char* const kGrid = R"({
 })";
 
 TEST(Resolve, NoFileIsTheDefaultExample) {
-  const Result<ResolvedScene> scene = resolveScene(nullptr, Overrides{});
+  const Result<ResolvedScene> scene = resolveScene(nullptr, Overrides{}, meshStore());
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   EXPECT_TRUE(scene->rotation.isDefaultExample);
   EXPECT_EQ(scene->render.width, 1600);
@@ -98,33 +103,57 @@ TEST(Resolve, OverridesWinAndTheRestComesFromTheFile) {
 TEST(Resolve, ErrorsNameTheOverrideOrTheFile) {
   Overrides overrides;
   overrides.mesh = "/nonexistent/body.obj";
-  Result<ResolvedScene> scene = resolveScene(nullptr, overrides);
+  Result<ResolvedScene> scene = resolveScene(nullptr, overrides, meshStore());
   ASSERT_FALSE(scene.ok());
   EXPECT_EQ(scene.error().message.rfind("--mesh: ", 0), 0u) << scene.error().message;
   overrides.showMesh = false;
-  scene = resolveScene(nullptr, overrides);
+  scene = resolveScene(nullptr, overrides, meshStore());
   ASSERT_FALSE(scene.ok());
   EXPECT_EQ(scene.error().message, "--mesh: conflicts with --no-mesh");
 
   const SceneFile file = sceneOf(R"({"mesh": "absent.obj"})", fs::temp_directory_path());
-  scene = resolveScene(&file, Overrides{});
+  scene = resolveScene(&file, Overrides{}, meshStore());
   ASSERT_FALSE(scene.ok());
-  EXPECT_EQ(scene.error().message.rfind("--scene: fig.json: mesh: ", 0), 0u)
+  EXPECT_EQ(scene.error().message.rfind("fig.json: mesh: ", 0), 0u) << scene.error().message;
+  const SceneFile objects =
+      sceneOf(R"({"panels": [{}, {"objects": [{"type": "mesh", "file": "absent.obj"}]}]})",
+              fs::temp_directory_path());
+  scene = resolveScene(&objects, Overrides{}, meshStore());
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(scene.error().message.rfind("fig.json: panels[1].objects[0].file: ", 0), 0u)
       << scene.error().message;
+}
+
+// Parsing records the paths of meshes; resolving reads them through the MeshStore it is given,
+// once for all that name the same file.
+TEST(Resolve, MeshesAreReadThroughTheStore) {
+  const std::string data = std::string(ROTVIZ_TEST_DATA_DIR) + "/meshes";
+  const SceneFile file = sceneOf(R"({"mesh": "box.obj", "objects": [
+      {"type": "mesh", "file": "box.obj"}, {"type": "mesh", "file": "box.obj", "scale": 2}]})",
+                                 data);
+  ASSERT_EQ(file.objects.size(), 2u);
+  EXPECT_EQ(file.objects[0].mesh, nullptr);  // not read yet
+  MeshStore store;
+  const Result<ResolvedScene> scene = resolveScene(&file, Overrides{}, store);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_NE(scene->scene->objects[0].mesh, nullptr);
+  EXPECT_EQ(scene->scene->objects[0].mesh.get(), scene->scene->objects[1].mesh.get());
+  EXPECT_EQ(scene->figure.mesh.get(), scene->scene->objects[0].mesh.get());
+  EXPECT_EQ(sceneFigure(*scene).meshes.size(), 4u);  // the body before and after, two objects
 }
 
 TEST(Resolve, PanelsInheritWhatTheyDoNotGive) {
   const ResolvedScene grid = resolved(sceneOf(kGrid));
-  const Result<ResolvedScene> first = resolvePanel(grid, 0);
-  const Result<ResolvedScene> second = resolvePanel(grid, 1);
-  ASSERT_TRUE(first.ok() && second.ok());
+  ASSERT_EQ(grid.panels.size(), 2u);
+  const ResolvedScene* first = &grid.panels[0];
+  const ResolvedScene* second = &grid.panels[1];
   EXPECT_EQ(first->figure.vector, Eigen::Vector3d(1, -1, 1));  // the top level's
   EXPECT_EQ(first->figure.theme, Theme::Print);
   EXPECT_EQ(first->render.camera.azimuthDeg, -120.0);          // the default view
   EXPECT_EQ(second->figure.vector, Eigen::Vector3d(0, 1, 0));  // its own
   EXPECT_EQ(second->figure.theme, Theme::Document);
   EXPECT_EQ(second->render.camera.azimuthDeg, -60.0);
-  for (const ResolvedScene* p : {&*first, &*second}) {  // the whole figure's, always
+  for (const ResolvedScene* p : {first, second}) {  // the whole figure's, always
     EXPECT_EQ(p->render.samples, 2);
     EXPECT_NEAR(p->render.background.b, 0x30 / 255.0, 1e-6);
   }
@@ -132,8 +161,8 @@ TEST(Resolve, PanelsInheritWhatTheyDoNotGive) {
   Overrides dark;
   dark.theme = Theme::Dark;
   const ResolvedScene darkGrid = resolved(sceneOf(kGrid), dark);
-  EXPECT_EQ(resolvePanel(darkGrid, 0)->figure.theme, Theme::Dark);
-  EXPECT_EQ(resolvePanel(darkGrid, 1)->figure.theme, Theme::Document);
+  EXPECT_EQ(darkGrid.panels[0].figure.theme, Theme::Dark);
+  EXPECT_EQ(darkGrid.panels[1].figure.theme, Theme::Document);
 }
 
 // The printed scene is a scene file: read and resolved again, it prints the same text.

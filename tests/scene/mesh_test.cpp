@@ -281,23 +281,29 @@ TEST(MeshImport, ChildWithoutReplyIsAnError) {
       << failed.error().message;
 }
 
-// A file loaded again, unchanged, is the same mesh (not read again); changed, it is read again.
+// Through a MeshStore, a file loaded again, unchanged, is the same mesh (not read again);
+// changed, it is read again; another store reads it afresh.
 TEST(MeshImport, FileLoadedTwiceIsReadOnce) {
   const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) /
                                      ("twice-" + std::to_string(::getpid()) + ".obj");
   { std::ofstream(path) << kTwoTriangles; }
-  const MeshResult first = loadMesh(path.string());
-  const MeshResult second = loadMesh(path.string());
+  MeshStore store;
+  const MeshResult first = store.load(path.string());
+  const MeshResult second = store.load(path.string());
   ASSERT_TRUE(first.ok()) << first.error().message;
   ASSERT_TRUE(second.ok()) << second.error().message;
   EXPECT_EQ(first->get(), second->get());
+  MeshStore other;
+  const MeshResult elsewhere = other.load(path.string());
+  ASSERT_TRUE(elsewhere.ok());
+  EXPECT_NE(elsewhere->get(), first->get());
   { std::ofstream(path) << kTwoTriangles << "v 2 2 0\nf 2 5 4\n"; }
-  const MeshResult changed = loadMesh(path.string());
+  const MeshResult changed = store.load(path.string());
   ASSERT_TRUE(changed.ok()) << changed.error().message;
   EXPECT_EQ((*changed)->triangleCount(), 3u);
   MeshLimits two;
   two.maxTriangles = 2;
-  EXPECT_FALSE(loadMesh(path.string(), two).ok());
+  EXPECT_FALSE(MeshStore(two).load(path.string()).ok());
   std::filesystem::remove(path);
 }
 

@@ -41,7 +41,7 @@ struct PanelGrid {
 // than 32x32 pixels.
 Result<PanelGrid> panelGrid(const ResolvedScene& in);
 
-// Every panel resolved (resolvePanel), sized to its figure box.
+// Every panel as resolved (ResolvedScene::panels), sized to its figure box.
 Result<std::vector<ResolvedScene>> resolvePanels(const ResolvedScene& in, const PanelGrid& grid);
 
 // The whole image before the panels' figures go in: the background, the figure's title and

@@ -35,9 +35,9 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
                                   const render::GlContext& context, const std::string& file);
 
 // The same from a scene file, read (its files confined to `confine` when not empty) and
-// resolved with `overrides`.
+// resolved with `overrides`, its meshes read through `meshes`.
 Result<RenderedScene> renderSceneFile(const std::string& path, const Overrides& overrides,
-                                      GlStack& gl, const std::string& file,
+                                      GlStack& gl, MeshStore& meshes, const std::string& file,
                                       const std::string& confine = "");
 
 // A warning when fewer samples per pixel were drawn than asked (the context's MSAA and the

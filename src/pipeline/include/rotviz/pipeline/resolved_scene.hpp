@@ -74,15 +74,16 @@ struct ResolvedScene {
   std::optional<SceneFile> scene;  // the file it was read from, if any
   std::string backgroundText;      // as given, for printing
   double lineWidth = 1.0;          // style.line_width
+  // Each panel of a multi-panel scene as it is drawn: panelScene's keys, the whole figure's
+  // samples and background, its theme and font scale unless the panel gives its own.
+  std::vector<ResolvedScene> panels;
 };
 
-// The scene (`file` may be null: the default figure) with `overrides` over it. Errors name the
-// override's flag (--mesh, --size) or the file and its key.
-Result<ResolvedScene> resolveScene(const SceneFile* file, const Overrides& overrides);
-
-// Panel `index` of in.scene as it is drawn: panelScene's keys, the whole figure's samples and
-// background, its theme and font scale unless the panel gives its own. Errors name the panel.
-Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index);
+// The scene (`file` may be null: the default figure) with `overrides` over it, its meshes (the
+// body, the objects', the panels') read through `meshes`. Errors name the override's flag
+// (--mesh: …) or the file and its key ("fig.json: panels[1]: mesh: …").
+Result<ResolvedScene> resolveScene(const SceneFile* file, const Overrides& overrides,
+                                   MeshStore& meshes);
 
 // The still figure: the rotation's (unless the scene says "figure": "none") with the scene's
 // objects, those with "transform": "T" carried by T.

@@ -5,9 +5,13 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <deque>
+#include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "rotviz/core/result.hpp"
@@ -74,6 +78,31 @@ std::string importerMessage(std::string_view message, std::string_view file);
 
 Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path,
                                                  const MeshLimits& limits = {});
+
+// Loads meshes and keeps the last kKept it loaded, so that a batch or the panels that name one
+// mesh read it once: a child-process import of an OBJ costs tens of milliseconds (assimp's 16 MiB
+// read buffer is faulted in afresh each time). Keyed by the path, the file's size and time of
+// modification, and the triangle limit. (A change to a file the mesh refers to, an OBJ's .mtl
+// say, is not seen; those carry no geometry rotviz uses.) Passed explicitly to what loads
+// meshes, like the GL context to what draws; safe to share between threads.
+class MeshStore {
+ public:
+  explicit MeshStore(MeshLimits limits = {});
+  Result<std::shared_ptr<const MeshData>> load(const std::string& path);
+
+ private:
+  struct Key {
+    std::string path;
+    std::uintmax_t size = 0;
+    std::filesystem::file_time_type modified;
+    std::size_t maxTriangles = 0;
+    bool operator==(const Key&) const = default;
+  };
+  static constexpr std::size_t kKept = 8;
+  MeshLimits limits_;
+  std::mutex mutex_;
+  std::deque<std::pair<Key, std::shared_ptr<const MeshData>>> entries_;
+};
 
 // The same from bytes in memory; `formatHint` is the file extension ("obj").
 Result<std::shared_ptr<const MeshData>> loadMeshFromMemory(std::string_view bytes,

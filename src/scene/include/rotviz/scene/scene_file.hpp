@@ -42,7 +42,9 @@ struct SceneObject {
   std::optional<Color> color;
   std::string label;  // vector, arc, triad: a label; label: its text
   bool transformed = false;
-  std::shared_ptr<const MeshData> mesh;  // mesh
+  std::string file;                      // mesh: the path, from the scene's folder
+  std::string fileKey;                   // mesh: where the scene gives it ("objects[2].file")
+  std::shared_ptr<const MeshData> mesh;  // mesh: loaded when the scene is resolved
   double opacity = 1.0;                  // mesh
   double scale = 1.0;                    // mesh
   double lineWidth = 1.0;                // vector, arc, triad: a factor on the line's thickness
@@ -114,9 +116,14 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
 // and "figure" are its own.
 SceneFile panelScene(const SceneFile& scene, std::size_t index);
 
+// Reads the meshes the scene's objects name (its panels' too) through `meshes`; errors name the
+// scene and the key ("fig.json: objects[2].file: …").
+Result<bool> loadSceneMeshes(SceneFile& scene, MeshStore& meshes);
+
 // Adds a scene's objects to a figure. `pose` is what `"transform": "T"` objects are carried by
 // (T for a still, P(t) in an animation, where they are then marked as moving); `unit` sets the
-// thickness of what is drawn (the length of v_i in the rotation figure, 1 without it).
+// thickness of what is drawn (the length of v_i in the rotation figure, 1 without it). A mesh
+// object whose mesh was not loaded (loadSceneMeshes) is left out.
 void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
                      const Eigen::Matrix3d& pose, const FigureOptions& options, double unit,
                      bool poseMoves);
