@@ -22,6 +22,7 @@
 #include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/pipeline/video.hpp"
 #include "rotviz/scene/animation.hpp"
+#include "rotviz/scene/options.hpp"
 
 namespace rotviz::cli {
 namespace {
@@ -313,28 +314,18 @@ std::function<int()> addAnimateCommand(CLI::App& app) {
                    "frame file pattern: %04d (printf) or #### (Blender) for the frame number "
                    "(without it, --video alone makes the video from frames in a temporary folder)")
       ->type_name("PATTERN");
-  flags->framesOption =
-      animate->add_option("--frames", flags->frames, "frames of the motion (default 60)")
-          ->type_name("N");
-  flags->fpsOption =
-      animate
-          ->add_option("--fps", flags->fps,
-                       "frames per second, for the manifest and --video (default 30)")
-          ->type_name("FPS");
-  flags->holdStartOption =
-      animate
-          ->add_option("--hold-start", flags->holdStart, "extra frames of the identity pose first")
-          ->type_name("K");
-  flags->holdEndOption =
-      animate->add_option("--hold-end", flags->holdEnd, "extra frames of the final pose last")
-          ->type_name("K");
+  const auto numeric = [&](const NumericOption& option, auto& value, const char* type) {
+    return animate->add_option(std::string(option.flag), value, flagHelp(option))->type_name(type);
+  };
+  flags->framesOption = numeric(option::kFrames, flags->frames, "N");
+  flags->fpsOption = numeric(option::kFps, flags->fps, "FPS");
+  flags->holdStartOption = numeric(option::kHoldStart, flags->holdStart, "K");
+  flags->holdEndOption = numeric(option::kHoldEnd, flags->holdEnd, "K");
   flags->easingOption =
       animate->add_option("--easing", flags->easing, "linear (default) or smooth")->type_name("E");
   flags->loopOption = animate->add_flag(
       "--loop", flags->loop, "leave out the last pose, which repeats the first in a full turn");
-  flags->orbitOption =
-      animate->add_option("--orbit", flags->orbitDeg, "the camera turns by DEG over the sequence")
-          ->type_name("DEG");
+  flags->orbitOption = numeric(option::kOrbit, flags->orbitDeg, "DEG");
   animate->add_option("--range", flags->range, "render only frames A..B-1")->type_name("A:B");
   animate
       ->add_option("--shard", flags->shard,

@@ -30,9 +30,7 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                                    std::to_string(render::kMaxImagePixels) + " pixels = 64 Mpixel)")
                     ->type_name("WxH");
   samplesOption_ =
-      app.add_option("--samples", samples_,
-                     "anti-aliasing samples per pixel (default 4: 4x MSAA; more supersamples)")
-          ->type_name("N");
+      app.add_option("--samples", samples_, flagHelp(option::kSamples))->type_name("N");
   backgroundOption_ =
       app.add_option("--background", background_,
                      "the theme's (white by default), transparent, a colour name or #RRGGBB")
@@ -62,7 +60,7 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                                    "the world and pixel positions of the anchors")
                         ->type_name("FILE.json");
   fontScaleOption_ =
-      app.add_option("--font-scale", fontScale_, "label size factor (default 1)")->type_name("F");
+      app.add_option("--font-scale", fontScale_, flagHelp(option::kFontScale))->type_name("F");
   compressionOption_ =
       app.add_option("--compression", compression_,
                      "PNG deflate effort: fast, default or small (same pixels, other sizes)")

@@ -177,7 +177,8 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
                    std::to_string(render::kMaxImagePixels) + " pixels (64 Mpixel)"};
     }
   }
-  options.samples = overrides.samples.value_or(file.image.samples.value_or(4));
+  options.samples = overrides.samples.value_or(
+      file.image.samples.value_or(static_cast<int>(option::kSamples.fallback)));
   out.figure.theme = overrides.theme.value_or(file.style.theme.value_or(Theme::Document));
   options.background = paletteFor(out.figure.theme).background;
   if (overrides.background) {
@@ -195,16 +196,17 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
   }
   options.camera.orthographic =
       overrides.orthographic.value_or(file.camera.orthographic.value_or(false));
-  options.margin = file.camera.margin.value_or(options.margin);
+  options.margin = file.camera.margin.value_or(option::kMargin.fallback);
   if (file.camera.eye && !overrides.view) {
     options.camera.eye = file.camera.eye;
     options.camera.target = file.camera.target.value_or(Eigen::Vector3d::Zero());
     options.camera.up = file.camera.up.value_or(Eigen::Vector3d::UnitZ());
   }
-  out.lineWidth = file.style.lineWidth.value_or(1.0);
+  out.lineWidth = file.style.lineWidth.value_or(option::kLineWidth.fallback);
   options.outlinePx *= out.lineWidth;
-  options.camera.fovYDeg = file.camera.fovDeg.value_or(options.camera.fovYDeg);
-  options.fontScale = overrides.fontScale.value_or(file.style.fontScale.value_or(1.0));
+  options.camera.fovYDeg = file.camera.fovDeg.value_or(option::kFov.fallback);
+  options.fontScale =
+      overrides.fontScale.value_or(file.style.fontScale.value_or(option::kFontScale.fallback));
   if (overrides.compression) {
     out.compression = *overrides.compression;
   } else if (file.image.compression) {
@@ -432,14 +434,15 @@ void writeStyle(JsonWriter& json, const ResolvedScene& in) {
 
 void writeAnimation(JsonWriter& json, const SceneFile::Animation& animation) {
   json.key("animation").beginObject();
-  json.key("frames").integer(animation.frames.value_or(60));
-  json.key("fps").number(animation.fps.value_or(30.0));
-  json.key("hold_start").integer(animation.holdStart.value_or(0));
-  json.key("hold_end").integer(animation.holdEnd.value_or(0));
+  const auto whole = [](const NumericOption& option) { return static_cast<int>(option.fallback); };
+  json.key("frames").integer(animation.frames.value_or(whole(option::kFrames)));
+  json.key("fps").number(animation.fps.value_or(option::kFps.fallback));
+  json.key("hold_start").integer(animation.holdStart.value_or(whole(option::kHoldStart)));
+  json.key("hold_end").integer(animation.holdEnd.value_or(whole(option::kHoldEnd)));
   json.key("easing").string(animation.easing.value_or(Easing::Linear) == Easing::Smooth ? "smooth"
                                                                                         : "linear");
   json.key("loop").boolean(animation.loop.value_or(false));
-  json.key("orbit").number(animation.orbitDeg.value_or(0.0));
+  json.key("orbit").number(animation.orbitDeg.value_or(option::kOrbit.fallback));
   json.endObject();
 }
 

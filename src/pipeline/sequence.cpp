@@ -134,13 +134,15 @@ Result<AnimationValues> resolveAnimation(const SceneFile::Animation& file,
                                          const AnimationOverrides& overrides) {
   AnimationValues values;
   Timeline& timeline = values.timeline;
-  timeline.motionFrames = overrides.frames.value_or(file.frames.value_or(60));
-  timeline.holdStart = overrides.holdStart.value_or(file.holdStart.value_or(0));
-  timeline.holdEnd = overrides.holdEnd.value_or(file.holdEnd.value_or(0));
+  const auto whole = [](const NumericOption& option) { return static_cast<int>(option.fallback); };
+  timeline.motionFrames = overrides.frames.value_or(file.frames.value_or(whole(option::kFrames)));
+  timeline.holdStart =
+      overrides.holdStart.value_or(file.holdStart.value_or(whole(option::kHoldStart)));
+  timeline.holdEnd = overrides.holdEnd.value_or(file.holdEnd.value_or(whole(option::kHoldEnd)));
   timeline.loop = overrides.loop.value_or(file.loop.value_or(false));
   timeline.easing = overrides.easing.value_or(file.easing.value_or(Easing::Linear));
-  values.fps = overrides.fps.value_or(file.fps.value_or(30.0));
-  values.orbitDeg = overrides.orbitDeg.value_or(file.orbitDeg.value_or(0.0));
+  values.fps = overrides.fps.value_or(file.fps.value_or(option::kFps.fallback));
+  values.orbitDeg = overrides.orbitDeg.value_or(file.orbitDeg.value_or(option::kOrbit.fallback));
   for (const auto& [option, value] : {std::pair{option::kFrames, timeline.motionFrames},
                                       std::pair{option::kHoldStart, timeline.holdStart},
                                       std::pair{option::kHoldEnd, timeline.holdEnd}}) {

@@ -9,6 +9,9 @@ namespace rotviz {
 
 static_assert(option::kFrames.high == kMaxFrames && option::kHoldStart.high == kMaxFrames &&
               option::kHoldEnd.high == kMaxFrames);
+static_assert(option::kFrames.fallback == Timeline{}.motionFrames &&
+              option::kHoldStart.fallback == Timeline{}.holdStart &&
+              option::kHoldEnd.fallback == Timeline{}.holdEnd);
 
 const std::vector<NumericOption>& numericOptions() {
   static const std::vector<NumericOption> all = {
@@ -27,6 +30,13 @@ Result<double> checkRange(const NumericOption& option, double value) {
   std::snprintf(text, sizeof text, "must be %sbetween %g and %g, got %g",
                 option.integer ? "a whole number " : "", option.low, option.high, value);
   return Error{text};
+}
+
+std::string flagHelp(const NumericOption& option) {
+  char text[64];
+  std::snprintf(text, sizeof text, " (default %g, %g..%g)", option.fallback, option.low,
+                option.high);
+  return std::string(option.help) + text;
 }
 
 }  // namespace rotviz

@@ -15,6 +15,7 @@
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
+#include "rotviz/scene/options.hpp"
 
 namespace rotviz {
 namespace {
@@ -68,6 +69,13 @@ TEST(Resolve, NoFileIsTheDefaultExample) {
   EXPECT_EQ(scene->render.height, 1200);
   EXPECT_EQ(scene->render.samples, 4);
   EXPECT_EQ(scene->figure.theme, Theme::Document);
+  // The defaults are the options table's, and the renderer's own RenderOptions{} agree with it.
+  const render::RenderOptions bare;
+  EXPECT_EQ(bare.samples, option::kSamples.fallback);
+  EXPECT_EQ(bare.margin, option::kMargin.fallback);
+  EXPECT_EQ(bare.camera.fovYDeg, option::kFov.fallback);
+  EXPECT_EQ(bare.fontScale, option::kFontScale.fallback);
+  EXPECT_EQ(scene->render.margin, option::kMargin.fallback);
   // Tseng's example: θ = 125.26°.
   EXPECT_NEAR(scene->rotation.composition.result.angleRad() * 180.0 / M_PI, 125.26, 0.005);
 }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -31,6 +32,13 @@ std::string readText(const fs::path& path) {
   std::ostringstream text;
   text << file.rdbuf();
   return text.str();
+}
+
+// The docs' table row of a key: "| `image.samples` | … | `4` |".
+std::string docsRow(const std::string& key) {
+  static const std::string doc = readText(fs::path(ROTVIZ_SOURCE_DIR) / "docs/scene-format.md");
+  const std::size_t at = doc.find("| `" + key + "` |");
+  return at == std::string::npos ? std::string() : doc.substr(at, doc.find('\n', at) - at);
 }
 
 const json& schema() {
@@ -129,6 +137,22 @@ TEST(SceneSchema, NumericRangesAreTheSchemas) {
     EXPECT_EQ(node->at("minimum").get<double>(), option.low) << key;
     EXPECT_EQ(node->at("maximum").get<double>(), option.high) << key;
     EXPECT_EQ(node->at("type"), option.integer ? "integer" : "number") << key;
+    // The default: the schema's, and the docs' table's last column, are the table's.
+    if (std::isnan(option.fallback)) {
+      EXPECT_FALSE(node->contains("default")) << key;
+    } else {
+      ASSERT_TRUE(node->contains("default")) << key;
+      EXPECT_EQ(node->at("default").get<double>(), option.fallback) << key;
+      char fallback[32];
+      std::snprintf(fallback, sizeof fallback, "`%g` |", option.fallback);
+      const std::string row = docsRow(key);
+      EXPECT_NE(row.find(fallback), std::string::npos) << key << ": " << row;
+      char range[48];
+      std::snprintf(range, sizeof range, "%g..%g", option.low, option.high);
+      if (option.high < 100000) {  // the docs leave out the frame counts' far limit
+        EXPECT_NE(row.find(range), std::string::npos) << key << ": " << row;
+      }
+    }
     const std::string section = key.substr(0, key.find('.'));
     const std::string leaf = key.substr(key.find('.') + 1);
     const auto sceneWith = [&](double value) {

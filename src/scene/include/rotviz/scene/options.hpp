@@ -1,8 +1,10 @@
-// The numeric options of a figure, each defined once: its key in a scene file, its flag, and
-// its range. The scene reader and the flags check values against it (one message for both), and
-// a test holds schemas/scene.schema.json to it, so the three cannot drift apart.
+// The numeric options of a figure, each defined once: its key in a scene file, its flag, its
+// range, its default and the flag's help. The scene reader and the flags check values against
+// it (one message for both), resolving takes its defaults, the flags' help is made from it, and
+// tests hold schemas/scene.schema.json and docs/scene-format.md to it, so none can drift apart.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,22 +19,53 @@ struct NumericOption {
   double low;             // the range, both ends included
   double high;
   bool integer;
+  double fallback;        // the default, when neither a flag nor the scene gives one (NaN: none)
+  std::string_view help;  // the flag's help, without the default and the range
 };
 
 namespace option {
-inline constexpr NumericOption kSamples{"image.samples", "--samples", 1, 64, true};
-inline constexpr NumericOption kMargin{"camera.margin", "", 0.0, 0.45, false};
-inline constexpr NumericOption kFov{"camera.fov", "", 5.0, 120.0, false};
-inline constexpr NumericOption kLineWidth{"style.line_width", "", 0.1, 10.0, false};
-inline constexpr NumericOption kFontScale{"style.font_scale", "--font-scale", 0.05, 10.0, false};
-inline constexpr NumericOption kColumns{"layout.columns", "", 1, 64, true};
-inline constexpr NumericOption kSpacing{"layout.spacing", "", 0.0, 1000.0, false};
-inline constexpr NumericOption kFrames{"animation.frames", "--frames", 1, 100000, true};
-inline constexpr NumericOption kHoldStart{"animation.hold_start", "--hold-start", 0, 100000, true};
-inline constexpr NumericOption kHoldEnd{"animation.hold_end", "--hold-end", 0, 100000, true};
+inline constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+inline constexpr NumericOption kSamples{
+    "image.samples",
+    "--samples",
+    1,
+    64,
+    true,
+    4,
+    "anti-aliasing samples per pixel (4: 4x MSAA; more supersamples)"};
+inline constexpr NumericOption kMargin{"camera.margin", "", 0.0, 0.45, false, 0.05, ""};
+inline constexpr NumericOption kFov{"camera.fov", "", 5.0, 120.0, false, 28.0, ""};
+inline constexpr NumericOption kLineWidth{"style.line_width", "", 0.1, 10.0, false, 1.0, ""};
+inline constexpr NumericOption kFontScale{
+    "style.font_scale", "--font-scale", 0.05, 10.0, false, 1.0, "label size factor"};
+inline constexpr NumericOption kColumns{"layout.columns", "", 1, 64, true, kNone, ""};  // all
+inline constexpr NumericOption kSpacing{"layout.spacing", "", 0.0, 1000.0, false, 16.0, ""};
+inline constexpr NumericOption kFrames{"animation.frames",    "--frames", 1, 100000, true, 60,
+                                       "frames of the motion"};
+inline constexpr NumericOption kHoldStart{"animation.hold_start",
+                                          "--hold-start",
+                                          0,
+                                          100000,
+                                          true,
+                                          0,
+                                          "extra frames of the identity pose first"};
+inline constexpr NumericOption kHoldEnd{
+    "animation.hold_end", "--hold-end", 0, 100000, true, 0, "extra frames of the final pose last"};
 // ffmpeg's time base fails below a thousandth of a frame per second.
-inline constexpr NumericOption kFps{"animation.fps", "--fps", 0.001, 1000.0, false};
-inline constexpr NumericOption kOrbit{"animation.orbit", "--orbit", -36000.0, 36000.0, false};
+inline constexpr NumericOption kFps{"animation.fps",
+                                    "--fps",
+                                    0.001,
+                                    1000.0,
+                                    false,
+                                    30.0,
+                                    "frames per second, for the manifest and --video"};
+inline constexpr NumericOption kOrbit{"animation.orbit",
+                                      "--orbit",
+                                      -36000.0,
+                                      36000.0,
+                                      false,
+                                      0.0,
+                                      "the camera turns by DEG over the sequence"};
 }  // namespace option
 
 // Every option above, for the schema's test and the docs.
@@ -42,5 +75,8 @@ const std::vector<NumericOption>& numericOptions();
 // (or not finite, or not whole for an integer option); without the flag's or key's name, which
 // the caller puts first.
 Result<double> checkRange(const NumericOption& option, double value);
+
+// The flag's help: "HELP (default D, LOW..HIGH)".
+std::string flagHelp(const NumericOption& option);
 
 }  // namespace rotviz

@@ -17,6 +17,7 @@
 #include "rotviz/core/result.hpp"
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/figure.hpp"
+#include "rotviz/scene/options.hpp"
 #include "rotviz/scene/rotation_spec.hpp"
 
 namespace rotviz {
@@ -86,9 +87,9 @@ struct SceneFile {
   // A multi-panel figure: panels side by side or in a grid, each with its own rotation,
   // objects, camera and title; image and style are the whole figure's.
   std::vector<SceneFile> panels;
-  std::string title;        // a panel's
-  int columns = 0;          // layout.columns; 0: all panels in one row
-  double spacingPx = 16.0;  // layout.spacing, between panels and around them
+  std::string title;                             // a panel's
+  int columns = 0;                               // layout.columns; 0: all panels in one row
+  double spacingPx = option::kSpacing.fallback;  // layout.spacing, between panels and around them
 
   struct Animation {
     std::optional<int> frames;
