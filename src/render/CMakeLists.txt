@@ -7,7 +7,7 @@ find_library(ROTVIZ_OSMESA OSMesa REQUIRED)
 find_path(ROTVIZ_GL_INCLUDE GL/glcorearb.h REQUIRED)
 include(${PROJECT_SOURCE_DIR}/cmake/RotvizEmbed.cmake)
 add_library(rotviz_render osmesa_context.cpp gl_functions.cpp shader.cpp geometry.cpp text.cpp framing.cpp
-            label_layout.cpp plan.cpp readback.cpp draw_list.cpp renderer.cpp)
+            label_layout.cpp plan.cpp readback.cpp draw_list.cpp gpu_mesh.cpp renderer.cpp)
 add_library(rotviz::render ALIAS rotviz_render)
 set(shaders ${PROJECT_SOURCE_DIR}/shaders)
 set(assets ${PROJECT_SOURCE_DIR}/assets)

@@ -1,0 +1,275 @@
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "scene_reader.hpp"
+
+namespace rotviz::scene_reader {
+namespace {
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) {
+    out += (out.empty() ? "" : ", ") + w;
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<Color> colour(const Reader& r, const Node& node, bool transparent) {
+  if (node.value.is_array() && (node.value.size() == 3 || node.value.size() == 4)) {
+    float channels[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    for (std::size_t i = 0; i < node.value.size(); ++i) {
+      Result<double> v = r.numberIn(Reader::item(node, i), 0.0, 1.0);
+      if (!v) {
+        return v.error();
+      }
+      channels[i] = static_cast<float>(*v);
+    }
+    return Color{channels[0], channels[1], channels[2], channels[3]};
+  }
+  const std::string what = transparent ? "a colour name or \"#RRGGBB\" (or \"transparent\")"
+                                       : "a colour name or \"#RRGGBB\"";
+  if (!node.value.is_string()) {
+    return r.expected(node, what);
+  }
+  const std::string text = node.value.get<std::string>();
+  if (transparent && text == "transparent") {
+    return Color{1.0f, 1.0f, 1.0f, 0.0f};
+  }
+  Result<Color> c = parseColor(text);
+  if (!c) {
+    return r.expected(node, what);
+  }
+  return c;
+}
+
+Result<RotationSpec> rotationSpec(const Reader& r, const Node& node) {
+  if (node.value.is_string()) {
+    Result<RotationSpec> spec = parseRotationSpec(node.value.get<std::string>(), node.path);
+    if (!spec) {
+      return Error{r.name() + ": " + spec.error().message};
+    }
+    return spec;
+  }
+  if (Result<bool> ok = r.keysOf(node, kRotationKeys); !ok) {
+    return ok.error();
+  }
+  std::vector<SpecField> fields;
+  for (const auto& [key, value] : node.value.items()) {
+    const Node field = Reader::child(node, key);
+    const std::string label = r.name() + ": " + field.path;
+    std::string text;
+    if (key == "improper") {
+      Result<bool> b = r.boolean(field);
+      if (!b) {
+        return b.error();
+      }
+      if (*b) {
+        fields.push_back(SpecField{"improper", "", label});
+      }
+      continue;
+    }
+    if (key == "angle") {
+      if (value.is_number()) {
+        Result<double> v = r.number(field);
+        if (!v) {
+          return v.error();
+        }
+        text = Reader::text(*v);  // degrees, as on the command line
+      } else {
+        Result<std::string> s = r.string(field);
+        if (!s) {
+          return r.expected(field, "an angle: a number of degrees or a string such as \"0.5rad\"");
+        }
+        text = *s;
+      }
+    } else if (key == "sigma") {
+      Result<int> v = r.integerIn(field, -1, 1);
+      if (!v || *v == 0) {
+        return r.expected(field, "1 or -1");
+      }
+      text = std::to_string(*v);
+    } else if (key == "euler") {
+      Result<std::string> s = r.string(field);
+      if (!s) {
+        return r.expected(field, "a string such as \"ZYX:30,20,10\"");
+      }
+      text = *s;
+    } else if (key == "matrix") {
+      // Nine numbers, row-major, or three rows of three.
+      json rows = value;
+      if (value.is_array() && value.size() == 3 && value[0].is_array()) {
+        rows = json::array();
+        for (std::size_t i = 0; i < 3; ++i) {
+          const Node row = Reader::item(field, i);
+          if (!row.value.is_array() || row.value.size() != 3) {
+            return r.expected(row, "a row of 3 numbers");
+          }
+          for (const json& x : row.value) {
+            rows.push_back(x);
+          }
+        }
+      }
+      Result<std::string> t = r.numbersText(Node{rows, field.path}, 9);
+      if (!t) {
+        return r.expected(field, "9 numbers (row-major) or 3 rows of 3");
+      }
+      text = *t;
+    } else {
+      const std::size_t count = key == "quat" ? 4 : 3;
+      Result<std::string> t = r.numbersText(field, count);
+      if (!t) {
+        return t.error();
+      }
+      text = *t;
+    }
+    fields.push_back(SpecField{key == "half_turn_axis" ? "half-turn-axis" : key, text, label});
+  }
+  Result<RotationSpec> spec = specFromFields(fields, r.name() + ": " + node.path);
+  return spec;
+}
+
+Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::string& folder) {
+  if (Result<bool> ok = r.keysOf(node, kObjectKeys); !ok) {
+    return ok.error();
+  }
+  if (!node.value.contains("type")) {
+    return r.error(node, "needs a \"type\": vector, point, label, disc, arc, triad or mesh");
+  }
+  const Node typeNode = Reader::child(node, "type");
+  Result<std::string> type = r.string(typeNode);
+  struct Kind {
+    const char* name;
+    SceneObject::Kind kind;
+    std::vector<std::string> keys;  // besides type, color, transform
+  };
+  static const std::vector<Kind> kinds = {
+      {"vector", SceneObject::Kind::Vector, {"from", "to", "label", "line_width"}},
+      {"point", SceneObject::Kind::Point, {"at", "size", "label"}},
+      {"label", SceneObject::Kind::Label, {"at", "label"}},
+      {"disc", SceneObject::Kind::Disc, {"at", "normal", "size"}},
+      {"arc", SceneObject::Kind::Arc, {"at", "normal", "start", "angle", "label", "line_width"}},
+      {"triad", SceneObject::Kind::Triad, {"at", "size", "label", "line_width"}},
+      {"mesh", SceneObject::Kind::Mesh, {"file", "opacity", "scale"}},
+  };
+  const auto kind = std::find_if(kinds.begin(), kinds.end(),
+                                 [&](const Kind& k) { return type && *type == k.name; });
+  if (kind == kinds.end()) {
+    return r.expected(typeNode, "vector, point, label, disc, arc, triad or mesh");
+  }
+  SceneObject object;
+  object.kind = kind->kind;
+  for (const auto& [key, value] : node.value.items()) {
+    const Node field = Reader::child(node, key);
+    if (key == "type") {
+      continue;
+    }
+    if (key != "color" && key != "transform" &&
+        std::find(kind->keys.begin(), kind->keys.end(), key) == kind->keys.end()) {
+      return r.error(field, std::string("not a key of a ") + kind->name + " (it takes " +
+                                joined(kind->keys) + ", color, transform)");
+    }
+    if (key == "from" || key == "to" || key == "at" || key == "normal" || key == "start") {
+      Result<Eigen::Vector3d> v = r.vector3(field);
+      if (!v) {
+        return v.error();
+      }
+      if (key == "normal" && v->norm() == 0.0) {
+        return r.error(field, "the zero vector has no direction");
+      }
+      Eigen::Vector3d& target = key == "from"     ? object.from
+                                : key == "to"     ? object.to
+                                : key == "at"     ? object.at
+                                : key == "normal" ? object.normal
+                                                  : object.start;
+      target = *v;
+    } else if (key == "angle") {
+      if (value.is_number()) {
+        Result<double> v = r.number(field);
+        if (!v) {
+          return v.error();
+        }
+        object.angleRad = *v * std::numbers::pi / 180.0;
+      } else {
+        Result<std::string> t = r.string(field);
+        Result<double> a = t ? parseAngleRad(*t) : Result<double>(Error{""});
+        if (!a) {
+          return r.expected(field, "an angle: a number of degrees or a string such as \"0.5rad\"");
+        }
+        object.angleRad = *a;
+      }
+    } else if (key == "size") {
+      Result<double> v = r.numberIn(field, 1e-6, 1e6);
+      if (!v) {
+        return v.error();
+      }
+      object.size = *v;
+    } else if (key == "color") {
+      Result<Color> c = colour(r, field, false);
+      if (!c) {
+        return c.error();
+      }
+      object.color = *c;
+    } else if (key == "label") {
+      Result<std::string> t = r.string(field);
+      if (!t) {
+        return t.error();
+      }
+      if (characterCount(*t) > kMaxLabelLength) {
+        return r.error(
+            field, "longer than the limit of " + std::to_string(kMaxLabelLength) + " characters");
+      }
+      object.label = *t;
+    } else if (key == "transform") {
+      Result<std::string> t = r.string(field);
+      if (!t || (*t != "none" && *t != "T")) {
+        return r.expected(field, "\"none\" or \"T\" (drawn as the scene's rotation carries it)");
+      }
+      object.transformed = *t == "T";
+    } else if (key == "file") {
+      Result<std::string> t = r.string(field);
+      if (!t || t->empty()) {
+        return r.expected(field, "a mesh file name");
+      }
+      Result<std::string> path = r.file(field, folder);
+      if (!path) {
+        return path.error();
+      }
+      object.file = *path;  // read when the scene is resolved (a MeshStore)
+      object.fileKey = field.path;
+    } else if (key == "opacity") {
+      Result<double> v = r.numberIn(field, 0.0, 1.0);
+      if (!v) {
+        return v.error();
+      }
+      object.opacity = *v;
+    } else if (key == "scale") {
+      Result<double> v = r.numberIn(field, 1e-6, 1e6);
+      if (!v) {
+        return v.error();
+      }
+      object.scale = *v;
+    } else if (key == "line_width") {
+      Result<double> v = r.numberIn(field, 0.1, 10.0);
+      if (!v) {
+        return v.error();
+      }
+      object.lineWidth = *v;
+    }
+  }
+  if (object.kind == SceneObject::Kind::Vector && (object.to - object.from).norm() == 0.0) {
+    return r.error(node, "a vector needs \"to\" away from \"from\"");
+  }
+  if (object.kind == SceneObject::Kind::Label && object.label.empty()) {
+    return r.error(node, "a label needs \"label\": its text");
+  }
+  if (object.kind == SceneObject::Kind::Mesh && object.file.empty()) {
+    return r.error(node, "a mesh needs \"file\"");
+  }
+  return object;
+}
+
+}  // namespace rotviz::scene_reader
