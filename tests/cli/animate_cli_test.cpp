@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "../support/cli_fixture.hpp"
+#include "../support/manifest.hpp"
 #include "rotviz/image/image.hpp"
 
 namespace {
@@ -44,8 +45,7 @@ std::vector<std::string> with(std::vector<std::string> args, const std::vector<s
 using AnimateCli = rotviz::test::CliTest;
 
 Eigen::Vector3d world(const json& anchor) {
-  return {anchor["world"][0].get<double>(), anchor["world"][1].get<double>(),
-          anchor["world"][2].get<double>()};
+  return rotviz::test::worldOf(anchor);
 }
 
 TEST_F(AnimateCli, FromTheIdentityToT) {
@@ -109,19 +109,11 @@ TEST_F(AnimateCli, TitledSceneDrawsItsTitleOverEveryFrame) {
   // pixel = figure box origin + ((ndc.x + 1)/2 · w, (1 − ndc.y)/2 · h).
   const json& last = m["frames"][2];
   const Eigen::Vector3d tip = world(last["anchors"]["v_tip"]);
-  Eigen::Matrix4d view;
-  Eigen::Matrix4d projection;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) {
-      view(r, c) = last["view"][r][c].get<double>();
-      projection(r, c) = last["projection"][r][c].get<double>();
-    }
-  }
-  const Eigen::Vector4d clip = projection * view * tip.homogeneous();
-  const double x = (clip.x() / clip.w() + 1.0) / 2.0 * 320.0;
-  const double y = 24.0 + (1.0 - clip.y() / clip.w()) / 2.0 * 216.0;
-  EXPECT_NEAR(last["anchors"]["v_tip"]["pixel"][0].get<double>(), x, 1e-6);
-  EXPECT_NEAR(last["anchors"]["v_tip"]["pixel"][1].get<double>(), y, 1e-6);
+  const Eigen::Vector2d pixel = rotviz::test::pixelOf(
+      rotviz::test::matrixOf(last["view"]), rotviz::test::matrixOf(last["projection"]), tip, 320.0,
+      216.0, Eigen::Vector2d(0.0, 24.0));
+  EXPECT_NEAR(last["anchors"]["v_tip"]["pixel"][0].get<double>(), pixel.x(), 1e-6);
+  EXPECT_NEAR(last["anchors"]["v_tip"]["pixel"][1].get<double>(), pixel.y(), 1e-6);
 }
 
 // A multi-panel scene animates every panel at once, in the grid `rotviz render` draws: the

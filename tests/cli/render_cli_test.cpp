@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../support/cli_fixture.hpp"
+#include "../support/manifest.hpp"
 #include "rotviz/image/image.hpp"
 
 namespace {
@@ -181,22 +182,11 @@ TEST_F(RenderCli, ManifestContract) {
     EXPECT_EQ(a["world"].size(), 3u);
     EXPECT_EQ(a["pixel"].size(), 2u);
     EXPECT_TRUE(a["visible"].is_boolean());
-    // pixel = ((ndc.x + 1)/2 · width, (1 − ndc.y)/2 · height) of projection · view · world.
-    double clip[4] = {0, 0, 0, 0};
-    for (int row = 0; row < 4; ++row) {
-      for (int k = 0; k < 4; ++k) {
-        double viewed = 0.0;
-        for (int j = 0; j < 4; ++j) {
-          const double w = j < 3 ? a["world"][j].get<double>() : 1.0;
-          viewed += m["view"][k][j].get<double>() * w;
-        }
-        clip[row] += m["projection"][row][k].get<double>() * viewed;
-      }
-    }
-    const double px = (clip[0] / clip[3] + 1.0) / 2.0 * 400.0;
-    const double py = (1.0 - clip[1] / clip[3]) / 2.0 * 300.0;
-    EXPECT_NEAR(a["pixel"][0].get<double>(), px, 1e-6) << name;
-    EXPECT_NEAR(a["pixel"][1].get<double>(), py, 1e-6) << name;
+    const Eigen::Vector2d pixel = rotviz::test::pixelOf(rotviz::test::matrixOf(m["view"]),
+                                                        rotviz::test::matrixOf(m["projection"]),
+                                                        rotviz::test::worldOf(a), 400.0, 300.0);
+    EXPECT_NEAR(a["pixel"][0].get<double>(), pixel.x(), 1e-6) << name;
+    EXPECT_NEAR(a["pixel"][1].get<double>(), pixel.y(), 1e-6) << name;
   }
   EXPECT_NEAR(m["anchors"]["vf_tip"]["world"][2].get<double>(), -1.0, 1e-15);
 }

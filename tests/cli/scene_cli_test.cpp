@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../support/cli_fixture.hpp"
+#include "../support/manifest.hpp"
 #include "rotviz/image/image.hpp"
 
 namespace {
@@ -229,15 +230,9 @@ TEST_F(SceneCli, ExplicitCameraIsUsedAsGiven) {
       rotvizIn(folder_, {"render", "--scene", "eye.json", "-o", "e.png", "--manifest", "e.json"});
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const json m = json::parse(readFile(folder_ / "e.json"));
+  const Eigen::Matrix4d view = rotviz::test::matrixOf(m["view"]);
   const auto apply = [&](const Eigen::Vector3d& p) {
-    Eigen::Vector3d out;
-    for (int r = 0; r < 3; ++r) {
-      out[r] = m["view"][r][3].get<double>();
-      for (int c = 0; c < 3; ++c) {
-        out[r] += m["view"][r][c].get<double>() * p[c];
-      }
-    }
-    return out;
+    return Eigen::Vector3d((view * p.homogeneous()).head<3>());
   };
   EXPECT_LT(apply(Eigen::Vector3d(3, -4, 2)).norm(), 1e-12);
   const Eigen::Vector3d target = apply(Eigen::Vector3d(0, 0, 0.5));

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "../render/gl_environment.hpp"
+#include "../support/manifest.hpp"
 
 namespace rotviz {
 namespace {
@@ -29,11 +30,6 @@ ResolvedScene resolvedText(const std::string& text) {
 Result<RenderedScene> draw(const ResolvedScene& scene) {
   render::test::GlEnvironment& gl = glEnvironment();
   return renderScene(scene, *gl.renderer, *gl.context, "fig.png");
-}
-
-Eigen::Vector3d worldOf(const json& anchor) {
-  return {anchor["world"][0].get<double>(), anchor["world"][1].get<double>(),
-          anchor["world"][2].get<double>()};
 }
 
 // Dubeau 6.3.1 as two panels: the same body under T_2T_1 and under T_1T_2 ends in different
@@ -61,8 +57,8 @@ TEST(RenderScene, PanelsShowNonCommutativity) {
   EXPECT_EQ(a["box"][0], 10);
   EXPECT_EQ(b["box"][0], 325);
   // T_2T_1 v_i = (1, 1, -1)... and T_1T_2 v_i differ: the two panels' final vectors differ.
-  const Eigen::Vector3d tipA = worldOf(a["anchors"]["vf_tip"]);
-  const Eigen::Vector3d tipB = worldOf(b["anchors"]["vf_tip"]);
+  const Eigen::Vector3d tipA = rotviz::test::worldOf(a["anchors"]["vf_tip"]);
+  const Eigen::Vector3d tipB = rotviz::test::worldOf(b["anchors"]["vf_tip"]);
   const Eigen::Vector3d v(1, -1, 1);
   const Eigen::Matrix3d rx = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).matrix();
   const Eigen::Matrix3d rz = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).matrix();

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "../support/manifest.hpp"
 #include "gl_environment.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/animation.hpp"
@@ -47,10 +48,7 @@ class RenderTest : public ::testing::Test {
 };
 
 Eigen::Vector2d project(const RenderedImage& r, const Eigen::Vector3d& world) {
-  const Eigen::Vector4d clip = r.projection * r.view * world.homogeneous();
-  const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
-  return Eigen::Vector2d((ndc.x() + 1.0) / 2.0 * r.image.width,
-                         (1.0 - ndc.y()) / 2.0 * r.image.height);
+  return rotviz::test::pixelOf(r.view, r.projection, world, r.image.width, r.image.height);
 }
 
 // The pixel nearest to the projection of a world point, as floats in [0, 1].
