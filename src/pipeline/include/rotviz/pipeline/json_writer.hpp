@@ -1,5 +1,5 @@
-// A small JSON writer for the CLI's reports: keys in the order written, numbers with 17
-// significant digits so that every double round-trips, and never NaN or Inf (asserted; a
+// A small JSON writer for manifests, printed scenes and reports: keys in the order written, numbers
+// with 17 significant digits so that every double round-trips, and never NaN or Inf (asserted; a
 // non-finite value would be a bug upstream, and is written as null rather than as invalid JSON).
 #pragma once
 
