@@ -595,6 +595,9 @@ TEST_F(AnimateCli, OneRunAtATimeWritesAPatternsFrames) {
                                          "400",    "-o",      "f%03d.png"};
   const pid_t first = startAnimate(folder_, many, "f000.png");
   ASSERT_GT(first, 0);
+  // Stopped, it holds its lock for as long as the checks take, however loaded the machine is
+  // (a run that finished its frames first made this test fail under ASan on a busy machine).
+  kill(first, SIGSTOP);
   const ProcessResult second =
       rotvizIn(folder_, with(kSmall, {"--frames", "400", "--range", "390:400", "-o", "f%03d.png"}));
   EXPECT_EQ(second.exitCode, 2);
@@ -631,6 +634,8 @@ TEST_F(AnimateCli, OneRunAtATimeWritesAPatternsFrames) {
   const std::vector<std::string> shard0 = {"--size", "320x240",   "--quiet", "--frames", "400",
                                            "-o",     "s%03d.png", "--shard", "0/2"};
   const pid_t even = startAnimate(folder_, shard0, "s000.png");
+  ASSERT_GT(even, 0);
+  kill(even, SIGSTOP);
   const ProcessResult odd = rotvizIn(folder_, with(kSmall, {"--frames", "400", "-o", "s%03d.png",
                                                             "--shard", "1/2", "--range", "0:20"}));
   EXPECT_EQ(odd.exitCode, 0) << odd.err;
