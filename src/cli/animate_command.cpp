@@ -30,13 +30,14 @@ namespace {
 struct AnimateFlags {
   FigureFlags figure;
   std::string output;
-  int frames = 60;
-  double fps = 30.0;
-  int holdStart = 0;
-  int holdEnd = 0;
+  // Read only when given; the defaults are the options table's.
+  int frames = static_cast<int>(option::kFrames.fallback);
+  double fps = option::kFps.fallback;
+  int holdStart = static_cast<int>(option::kHoldStart.fallback);
+  int holdEnd = static_cast<int>(option::kHoldEnd.fallback);
   std::string easing = "linear";
   bool loop = false;
-  double orbitDeg = 0.0;
+  double orbitDeg = option::kOrbit.fallback;
   std::string range;
   std::string shard;
   std::string video;

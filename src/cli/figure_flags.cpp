@@ -99,7 +99,6 @@ Result<Overrides> FigureFlags::overrides() const {
       return Error{"--background: " + background.error().message};
     }
     out.background = *background;
-    out.backgroundText = background_;
   }
   if (given(viewOption_)) {
     Result<Eigen::Vector2d> view = parseView(view_);

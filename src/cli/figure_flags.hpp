@@ -11,6 +11,7 @@
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
+#include "rotviz/scene/options.hpp"
 
 namespace rotviz::cli {
 
@@ -31,7 +32,7 @@ class FigureFlags {
  private:
   RotationOptions rotation_;
   std::string size_;
-  int samples_ = 4;
+  int samples_ = static_cast<int>(option::kSamples.fallback);
   std::string background_ = "white";
   std::string view_;
   bool ortho_ = false;
@@ -40,7 +41,7 @@ class FigureFlags {
   bool noLabels_ = false;
   std::string vector_;
   std::string manifest_;
-  double fontScale_ = 1.0;
+  double fontScale_ = option::kFontScale.fallback;
   std::string compression_ = "default";
   std::string scene_;
   std::string confine_;  // --confine: where the scene's files must lie

@@ -183,7 +183,6 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
   options.background = paletteFor(out.figure.theme).background;
   if (overrides.background) {
     options.background = *overrides.background;
-    out.backgroundText = overrides.backgroundText;
   } else if (file.image.background) {
     options.background = *file.image.background;
   }

@@ -52,7 +52,6 @@ struct Overrides {
   std::optional<int> samples;
   std::optional<Theme> theme;
   std::optional<Color> background;
-  std::string backgroundText;           // as given, for printing
   std::optional<Eigen::Vector2d> view;  // azimuth, elevation in degrees
   std::optional<bool> orthographic;
   std::optional<std::string> mesh;  // a file to load
@@ -72,7 +71,6 @@ struct ResolvedScene {
   bool compressionGiven = false;   // by an override or the scene
   std::string manifest;            // empty: none
   std::optional<SceneFile> scene;  // the file it was read from, if any
-  std::string backgroundText;      // as given, for printing
   double lineWidth = 1.0;          // style.line_width
   // Each panel of a multi-panel scene as it is drawn: panelScene's keys, the whole figure's
   // samples and background, its theme and font scale unless the panel gives its own.

@@ -19,14 +19,15 @@
 #include "rotviz/render/context.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/animation.hpp"
+#include "rotviz/scene/options.hpp"
 
 namespace rotviz {
 
 // The animation's values, each an override's, else the scene file's, else the default.
 struct AnimationValues {
   Timeline timeline;
-  double fps = 30.0;
-  double orbitDeg = 0.0;
+  double fps = option::kFps.fallback;
+  double orbitDeg = option::kOrbit.fallback;
 };
 struct AnimationOverrides {
   std::optional<int> frames;
