@@ -6,33 +6,72 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libcli11-dev nlohmann-json3-dev
-  libosmesa6-dev libassimp-dev libstb-dev libdeflate-dev zlib1g-dev
+  libgl-dev libegl-dev libassimp-dev libstb-dev libdeflate-dev zlib1g-dev
   libgtest-dev libbenchmark-dev
   python3-jsonschema valgrind
+  # What rotviz draws through, loaded at run time: EGL with Mesa's drivers (llvmpipe)...
+  libegl1 libegl-mesa0 libgl1-mesa-dri
 )
+# ...and OSMesa, the default where the release has it (Mesa removed it in 25.1: Debian 14 has
+# none, and rotviz draws through EGL there).
+optional=(libosmesa6)
+
+installed() {
+  dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"
+}
+# Whether apt knows a version of the package to install (from the lists apt-get update keeps).
+available() {
+  apt-cache policy "$1" 2>/dev/null | grep -q 'Candidate: [^(]'
+}
+have_lists() {
+  compgen -G '/var/lib/apt/lists/*_Packages' >/dev/null
+}
 
 # --list: print the packages, one a line, and install nothing (scripts/check-deps.sh reads them).
 if [ "${1:-}" = "--list" ]; then
   printf '%s\n' "${packages[@]}"
+  for package in "${optional[@]}"; do
+    if installed "$package" || available "$package"; then
+      echo "$package"
+    fi
+  done
   exit 0
 fi
 
 missing=()
 for package in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$package")
+  installed "$package" || missing+=("$package")
+done
+# An optional package is missing where the release has it; with no package lists yet, that is
+# known only after apt-get update.
+unknown=()
+for package in "${optional[@]}"; do
+  if ! installed "$package"; then
+    if ! have_lists; then
+      unknown+=("$package")
+    elif available "$package"; then
+      missing+=("$package")
+    fi
   fi
 done
 
-if [ "${#missing[@]}" -eq 0 ]; then
+if [ "${#missing[@]}" -eq 0 ] && [ "${#unknown[@]}" -eq 0 ]; then
   exit 0
 fi
 
-echo "rotviz setup: installing ${missing[*]}" >&2
 sudo=()
 if [ "$(id -u)" -ne 0 ]; then
   sudo=(sudo)
 fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update -qq
+for package in "${unknown[@]}"; do
+  if available "$package"; then
+    missing+=("$package")
+  fi
+done
+if [ "${#missing[@]}" -eq 0 ]; then
+  exit 0
+fi
+echo "rotviz setup: installing ${missing[*]}" >&2
 "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

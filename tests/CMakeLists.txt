@@ -45,12 +45,16 @@ target_compile_definitions(cli_tests PRIVATE ROTVIZ_EXE="$<TARGET_FILE:rotviz>"
 add_dependencies(cli_tests rotviz)
 gtest_discover_tests(cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
 
-# The renderer on a real OSMesa context.
+# The renderer on a real GL context: the backend auto chooses (OSMesa where it loads), and
+# again on EGL (egl.* tests, ROTVIZ_BACKEND=egl; they never rewrite goldens).
+set(egl_environment "ROTVIZ_BACKEND=egl;ROTVIZ_UPDATE_GOLDENS=0")
 add_executable(render_tests render/render_test.cpp render/text_test.cpp)
 target_link_libraries(render_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
 # text_test reads the renderer's private markup parser.
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 gtest_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(render_tests TEST_PREFIX "egl.render." PROPERTIES LABELS "gl-egl"
+                     ENVIRONMENT "${egl_environment}" DISCOVERY_TIMEOUT 60)
 
 # Framing and label layout, GL-free: no context needed.
 add_executable(layout_tests render/layout_test.cpp)
@@ -74,6 +78,8 @@ target_link_libraries(pipeline_gl_tests PRIVATE rotviz::pipeline GTest::gtest_ma
                                                 nlohmann_json::nlohmann_json rotviz_warnings)
 gtest_discover_tests(pipeline_gl_tests TEST_PREFIX "pipeline." PROPERTIES LABELS "gl"
                      DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(pipeline_gl_tests TEST_PREFIX "egl.pipeline." PROPERTIES LABELS "gl-egl"
+                     ENVIRONMENT "${egl_environment}" DISCOVERY_TIMEOUT 60)
 
 # The layers of docs/architecture.md, on the includes.
 add_test(NAME layers.includes COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
@@ -90,6 +96,8 @@ target_compile_definitions(golden_tests PRIVATE
   ROTVIZ_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 gtest_discover_tests(golden_tests TEST_PREFIX "golden." PROPERTIES LABELS "gl-golden"
                      DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(golden_tests TEST_PREFIX "egl.golden." PROPERTIES LABELS "gl-golden-egl"
+                     ENVIRONMENT "${egl_environment}" DISCOVERY_TIMEOUT 60)
 
 add_executable(render_cli_tests cli/render_cli_test.cpp cli/animate_cli_test.cpp
                                 cli/bad_inputs_test.cpp cli/scene_cli_test.cpp)
@@ -140,7 +148,13 @@ rotviz_add_image_test(NAME golden.cli_wrong_golden_fails
                       OUTPUT output/cli_wrong.png GOLDEN golden/default.png
                       MAX_DIFF_PIXELS 432 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+rotviz_add_image_test(NAME egl.golden.cli_default
+                      COMMAND rotviz::rotviz render --size 480x360 --backend egl -o cli_default_egl.png
+                      OUTPUT output/cli_default_egl.png GOLDEN golden/default.png
+                      MAX_DIFF_PIXELS 432 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 set_tests_properties(golden.cli_default golden.cli_wrong_golden_fails PROPERTIES LABELS gl-golden)
+set_tests_properties(egl.golden.cli_default PROPERTIES LABELS gl-golden-egl
+                     ENVIRONMENT "${egl_environment}")
 # It must fail for the right reason: the comparison, with the diff image's path printed; and it
 # must never rewrite the golden it is compared with (ROTVIZ_UPDATE_GOLDENS=1 ctest once copied
 # this wrong figure over golden/default.png).
@@ -161,23 +175,40 @@ endif()
 # frame — and compared with its golden through rotviz_add_image_test, at the renderer goldens'
 # tolerance (0.25% = 432 pixels).
 file(GLOB gallery_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/gallery/*.json)
-file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output/gallery)
-foreach(scene IN LISTS gallery_scenes)
-  get_filename_component(name ${scene} NAME_WE)
-  if(name MATCHES "^animation_")
-    rotviz_add_image_test(NAME gallery.${name}
-                          COMMAND rotviz::rotviz animate --scene ${scene} --size 480x360
-                                  --range 15:16 --quiet -o ${name}_%d.png
-                          OUTPUT output/gallery/${name}_15.png GOLDEN golden/gallery/${name}.png
-                          MAX_DIFF_PIXELS 432
-                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output/gallery)
+# Each scene twice: on the backend auto chooses (gallery.*) and on EGL (egl.gallery.*).
+foreach(backend auto egl)
+  if(backend STREQUAL "auto")
+    set(prefix "")
+    set(folder gallery)
+    set(backend_flag "")  # ROTVIZ_BACKEND, if set, still chooses
   else()
-    rotviz_add_image_test(NAME gallery.${name}
-                          COMMAND rotviz::rotviz render --scene ${scene} --size 480x360
-                                  -o ${name}.png
-                          OUTPUT output/gallery/${name}.png GOLDEN golden/gallery/${name}.png
-                          MAX_DIFF_PIXELS 432
-                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output/gallery)
+    set(prefix "${backend}.")
+    set(folder gallery-${backend})
+    set(backend_flag --backend ${backend})
   endif()
-  set_tests_properties(gallery.${name} PROPERTIES LABELS gl-golden)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output/${folder})
+  foreach(scene IN LISTS gallery_scenes)
+    get_filename_component(name ${scene} NAME_WE)
+    if(name MATCHES "^animation_")
+      rotviz_add_image_test(NAME ${prefix}gallery.${name}
+                            COMMAND rotviz::rotviz animate --scene ${scene} --size 480x360
+                                    --range 15:16 --quiet ${backend_flag} -o ${name}_%d.png
+                            OUTPUT output/${folder}/${name}_15.png
+                            GOLDEN golden/gallery/${name}.png MAX_DIFF_PIXELS 432
+                            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output/${folder})
+    else()
+      rotviz_add_image_test(NAME ${prefix}gallery.${name}
+                            COMMAND rotviz::rotviz render --scene ${scene} --size 480x360
+                                    ${backend_flag} -o ${name}.png
+                            OUTPUT output/${folder}/${name}.png GOLDEN golden/gallery/${name}.png
+                            MAX_DIFF_PIXELS 432
+                            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output/${folder})
+    endif()
+    if(backend STREQUAL "auto")
+      set_tests_properties(gallery.${name} PROPERTIES LABELS gl-golden)
+    else()
+      set_tests_properties(${prefix}gallery.${name} PROPERTIES LABELS gl-golden-egl
+                           ENVIRONMENT "${egl_environment}")
+    endif()
+  endforeach()
 endforeach()

@@ -24,7 +24,13 @@ int main(int argc, char** argv) {
     }
     overrides.size = *size;
   }
-  rotviz::Result<rotviz::GlStack> stack = rotviz::createGlStack();
+  // ROTVIZ_BACKEND=osmesa|egl chooses the GL backend, as it does for the rotviz program.
+  rotviz::Result<rotviz::render::Backend> backend = rotviz::chooseBackend("");
+  if (!backend) {
+    std::fprintf(stderr, "render_scene: %s\n", backend.error().message.c_str());
+    return 2;
+  }
+  rotviz::Result<rotviz::GlStack> stack = rotviz::createGlStack(*backend);
   if (!stack) {
     std::fprintf(stderr, "render_scene: %s\n", stack.error().message.c_str());
     return 2;

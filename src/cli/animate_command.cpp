@@ -191,9 +191,16 @@ int runAnimate(const AnimateFlags& flags) {
   if (!inputs) {
     return fail(inputs.error().message);
   }
-  Result<GlStack> gl = createGlStack();
+  Result<render::Backend> backend = chooseBackend(flags.figure.backend);
+  if (!backend) {
+    return fail(backend.error().message);
+  }
+  Result<GlStack> gl = createGlStack(*backend);
   if (!gl) {
     return fail(gl.error().message);
+  }
+  if (flags.figure.verbose) {
+    std::fprintf(stderr, "rotviz: %s\n", terminalSafe(describeContext(*gl->context)).c_str());
   }
   render::GlContext& context = *gl->context;
   render::Renderer& renderer = *gl->renderer;

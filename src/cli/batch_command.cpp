@@ -21,6 +21,7 @@ struct BatchFlags {
   std::string confine;  // where scenes and their files must lie (default: each scene's folder)
   bool allowOutside = false;  // outputs anywhere
   bool quiet = false;
+  std::string backend;  // --backend
 };
 
 int runBatch(const BatchFlags& flags) {
@@ -31,7 +32,11 @@ int runBatch(const BatchFlags& flags) {
     return fail(read.error().message);
   }
   const std::vector<BatchEntry> entries = std::move(read).value();
-  Result<GlStack> gl = createGlStack();
+  Result<render::Backend> backend = chooseBackend(flags.backend);
+  if (!backend) {
+    return fail(backend.error().message);
+  }
+  Result<GlStack> gl = createGlStack(*backend);
   if (!gl) {
     return fail(gl.error().message);
   }
@@ -108,6 +113,7 @@ std::function<int()> addBatchCommand(CLI::App& app) {
                   "let a list's outputs be absolute, contain .. or leave --out-dir (or the "
                   "list's folder)");
   batch->add_flag("--quiet", flags->quiet, "no summary line unless something failed");
+  addBackendFlag(*batch, flags->backend);
   return [flags, batch]() -> int {
     if (!batch->parsed()) {
       return -1;

@@ -66,6 +66,14 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                      "PNG deflate effort: fast, default or small (same pixels, other sizes)")
           ->type_name("MODE");
   app.add_flag("--verbose", verbose, "print the GL backend, renderer and version, and timings");
+  addBackendFlag(app, backend);
+}
+
+void addBackendFlag(CLI::App& app, std::string& backend) {
+  app.add_option("--backend", backend,
+                 "the GL context: auto (OSMesa where it loads, else EGL), osmesa or egl "
+                 "(default $ROTVIZ_BACKEND, else auto)")
+      ->type_name("B");
 }
 
 Result<Overrides> FigureFlags::overrides() const {

@@ -28,6 +28,7 @@ class FigureFlags {
 
   bool verbose = false;
   bool printScene = false;
+  std::string backend;  // --backend, empty when not given
 
  private:
   RotationOptions rotation_;
@@ -61,6 +62,9 @@ class FigureFlags {
   CLI::Option* sceneOption_ = nullptr;
   CLI::Option* themeOption_ = nullptr;
 };
+
+// --backend, on every command that draws.
+void addBackendFlag(CLI::App& app, std::string& backend);
 
 // "rotviz: MESSAGE" on stderr, made terminalSafe; returns exit status 2.
 int fail(const std::string& message);

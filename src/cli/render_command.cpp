@@ -67,17 +67,17 @@ int runRender(const RenderFlags& flags) {
         " ms";
     lap = now;
   };
-  Result<std::unique_ptr<render::GlContext>> context = render::createContext();
+  Result<render::Backend> backend = chooseBackend(flags.figure.backend);
+  if (!backend) {
+    return fail(backend.error().message);
+  }
+  Result<std::unique_ptr<render::GlContext>> context = render::createContext(*backend);
   stage("context");
   if (!context) {
     return fail(context.error().message);
   }
   if (flags.figure.verbose) {
-    std::cerr << "rotviz: "
-              << terminalSafe((*context)->backend() + ": GL_RENDERER " + (*context)->renderer() +
-                              ", GL_VERSION " + (*context)->version())
-              << ", max samples " << (*context)->maxSamples() << ", max size "
-              << (*context)->maxImageSize() << "\n";
+    std::cerr << "rotviz: " << terminalSafe(describeContext(**context)) << "\n";
   }
   Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(**context);
   if (!renderer) {

@@ -126,8 +126,18 @@ std::string samplesWarning(int asked, int drawn, int width, int height) {
          std::to_string(render::kMaxImagePixels >> 20) + "-Mpixel limit)";
 }
 
-Result<GlStack> createGlStack() {
-  Result<std::unique_ptr<render::GlContext>> context = render::createContext();
+Result<render::Backend> chooseBackend(const std::string& flag) {
+  return flag.empty() ? render::backendFromEnvironment() : render::parseBackend(flag, "--backend");
+}
+
+std::string describeContext(const render::GlContext& context) {
+  return context.description() + ": GL_RENDERER " + context.renderer() + ", GL_VERSION " +
+         context.version() + ", max samples " + std::to_string(context.maxSamples()) +
+         ", max size " + std::to_string(context.maxImageSize());
+}
+
+Result<GlStack> createGlStack(render::Backend backend) {
+  Result<std::unique_ptr<render::GlContext>> context = render::createContext(backend);
   if (!context) {
     return context.error();
   }
@@ -141,10 +151,10 @@ Result<GlStack> createGlStack() {
 std::vector<std::pair<std::string, std::string>> stackFingerprint(const render::GlContext& context,
                                                                   const std::string& inputs,
                                                                   const std::string& extra) {
-  return {
-      {"Software", "rotviz 0.1.0"},
-      {"rotviz-stack", context.backend() + "; " + context.renderer() + "; " + context.version()},
-      {"rotviz-inputs", extra.empty() ? inputs : fingerprintHash(inputs + extra)}};
+  return {{"Software", "rotviz 0.1.0"},
+          {"rotviz-stack",
+           context.description() + "; " + context.renderer() + "; " + context.version()},
+          {"rotviz-inputs", extra.empty() ? inputs : fingerprintHash(inputs + extra)}};
 }
 
 void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>& anchors) {

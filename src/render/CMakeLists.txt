@@ -1,12 +1,12 @@
-# rotviz::render — the headless renderer: GL context (OSMesa), RAII GL objects, shaders
+# rotviz::render — the headless renderer: GL context (OSMesa or EGL), RAII GL objects, shaders
 # (embedded from shaders/), generated geometry, stb_truetype labels; (figure, options) → image.
 # The only library that includes a GL header.
-# libOSMesa is opened at run time (dlopen), not linked; the build only checks that it and the
-# core-profile header are installed.
-find_library(ROTVIZ_OSMESA OSMesa REQUIRED)
+# libOSMesa and libEGL are opened at run time (dlopen), not linked, and neither is needed to
+# build: only the core-profile header (libgl-dev) and EGL's headers (libegl-dev) are.
 find_path(ROTVIZ_GL_INCLUDE GL/glcorearb.h REQUIRED)
+find_path(ROTVIZ_EGL_INCLUDE EGL/egl.h REQUIRED)
 include(${PROJECT_SOURCE_DIR}/cmake/RotvizEmbed.cmake)
-add_library(rotviz_render osmesa_context.cpp gl_functions.cpp shader.cpp geometry.cpp text.cpp framing.cpp
+add_library(rotviz_render context.cpp osmesa_context.cpp egl_context.cpp gl_functions.cpp shader.cpp geometry.cpp text.cpp framing.cpp
             label_layout.cpp plan.cpp readback.cpp draw_list.cpp gpu_mesh.cpp renderer.cpp)
 add_library(rotviz::render ALIAS rotviz_render)
 set(shaders ${PROJECT_SOURCE_DIR}/shaders)
@@ -20,7 +20,8 @@ set_target_properties(rotviz_render PROPERTIES EXPORT_NAME render OUTPUT_NAME ro
 target_include_directories(rotviz_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(rotviz_render SYSTEM PRIVATE ${ROTVIZ_GL_INCLUDE} ${ROTVIZ_STB_INCLUDE})
+target_include_directories(rotviz_render SYSTEM PRIVATE ${ROTVIZ_GL_INCLUDE} ${ROTVIZ_EGL_INCLUDE}
+                                                  ${ROTVIZ_STB_INCLUDE})
 target_link_libraries(rotviz_render PUBLIC rotviz::scene rotviz::image
                                     PRIVATE ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:rotviz_warnings>)
 install(TARGETS rotviz_render EXPORT rotvizTargets)

@@ -3,13 +3,11 @@
 // subcommands that draw nothing (solve, --help, the first process of a re-exec) should not pay.
 #include <dlfcn.h>
 
-#include <algorithm>
-#include <array>
 #include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "backends.hpp"
 #include "gl.hpp"
 #include "rotviz/render/context.hpp"
 #include "rotviz/scene/values.hpp"
@@ -41,15 +39,18 @@ struct OsmesaLibrary {
 const OsmesaLibrary& osmesa() {
   static const OsmesaLibrary library = [] {
     OsmesaLibrary lib;
-    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}) {
-      lib.handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    // ROTVIZ_OSMESA_LIBRARY names another file (a Mesa built elsewhere).
+    const std::vector<std::string> names =
+        libraryNames("ROTVIZ_OSMESA_LIBRARY", {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"});
+    for (const std::string& name : names) {
+      lib.handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
       if (lib.handle != nullptr) {
         break;
       }
     }
     if (lib.handle == nullptr) {
-      lib.error = std::string("OSMesa: cannot load libOSMesa.so.8 (apt-get install libosmesa6): ") +
-                  dlerror();
+      lib.error =
+          "OSMesa: cannot load " + names.front() + " (apt-get install libosmesa6): " + dlerror();
       return lib;
     }
     const auto symbol = [&](const char* name) {
@@ -80,7 +81,7 @@ class OsmesaContext final : public GlContext {
     osmesa().destroyContext(context_);
   }
 
-  bool makeCurrent() {
+  bool makeCurrent() override {
     // Rendering goes to framebuffer objects; the window-system buffer is a single pixel.
     return osmesa().makeCurrent(context_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
   }
@@ -92,68 +93,8 @@ class OsmesaContext final : public GlContext {
   std::vector<unsigned char> pixel_;
 };
 
-std::string glString(GLenum name) {
-  const GLubyte* text = gl::GetString(name);
-  return text == nullptr ? std::string("unknown")
-                         : std::string(reinterpret_cast<const char*>(text));
-}
-
 void* osmesaProcAddress(const char* name) {
   return osmesa().getProcAddress(name);
-}
-
-}  // namespace
-
-void GlContext::readCapabilities() {
-  renderer_ = glString(GL_RENDERER);
-  version_ = glString(GL_VERSION);
-  GLint samples = 1;
-  gl::GetIntegerv(GL_MAX_SAMPLES, &samples);
-  maxSamples_ = samples > 0 ? samples : 1;
-  GLint renderbuffer = 0;
-  GLint texture = 0;
-  std::array<GLint, 2> viewport{};
-  gl::GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
-  gl::GetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
-  gl::GetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport.data());
-  maxImageSize_ = std::min({renderbuffer, texture, viewport[0], viewport[1]});
-}
-
-namespace {
-
-// Mesa's debugging overrides that take from the OpenGL rotviz needs (3.3 core: extensions
-// removed, a lower GL or GLSL version) make Mesa 22.3 crash inside context creation or at the
-// first draw (-GL_ARB_uniform_buffer_object, MESA_GLSL_VERSION_OVERRIDE=110): refused first.
-Result<bool> checkMesaOverrides() {
-  if (const char* list = std::getenv("MESA_EXTENSION_OVERRIDE"); list != nullptr) {
-    std::istringstream words(list);
-    for (std::string word; words >> word;) {
-      if (word.starts_with("-")) {
-        return Error{"MESA_EXTENSION_OVERRIDE: " + excerpt(word) +
-                     ": removing OpenGL extensions makes Mesa crash; unset "
-                     "MESA_EXTENSION_OVERRIDE (or only add extensions with +)"};
-      }
-    }
-  }
-  const auto below = [](const char* name, double least) -> Result<bool> {
-    const char* value = std::getenv(name);
-    if (value == nullptr || *value == '\0') {
-      return true;
-    }
-    char* end = nullptr;
-    const double version = std::strtod(value, &end);
-    if (end == value || version < least) {
-      return Error{std::string(name) + "=" + excerpt(value) +
-                   ": rotviz needs OpenGL 3.3 and GLSL 330, and Mesa crashes when told less; "
-                   "unset " +
-                   name};
-    }
-    return true;
-  };
-  if (Result<bool> ok = below("MESA_GL_VERSION_OVERRIDE", 3.3); !ok) {
-    return ok;
-  }
-  return below("MESA_GLSL_VERSION_OVERRIDE", 330.0);
 }
 
 }  // namespace
@@ -212,8 +153,8 @@ Result<std::unique_ptr<GlContext>> createOsmesaContext() {
   return std::unique_ptr<GlContext>(std::move(owned));
 }
 
-Result<std::unique_ptr<GlContext>> createContext() {
-  return createOsmesaContext();
+std::string osmesaLoadError() {
+  return osmesa().error;
 }
 
 }  // namespace rotviz::render

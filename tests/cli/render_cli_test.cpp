@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/backend.hpp"
 #include "../support/cli_fixture.hpp"
 #include "../support/manifest.hpp"
 #include "rotviz/image/image.hpp"
@@ -63,7 +64,7 @@ TEST_F(RenderCli, FingerprintInTextChunks) {
   const std::string a = readFile(folder_ / "a.png");
   EXPECT_EQ(a, readFile(folder_ / "b.png"));
   EXPECT_NE(a.find("tEXtrotviz-stack"), std::string::npos);
-  EXPECT_NE(a.find("OSMesa"), std::string::npos);
+  EXPECT_NE(a.find(rotviz::test::expectedBackend()), std::string::npos);
   const ProcessResult diff = rotvizIn(folder_, {"diff", "a.png", "c.png"});
   EXPECT_EQ(diff.exitCode, 1);
   EXPECT_NE(diff.out.find("the inputs differ"), std::string::npos) << diff.out;
@@ -160,9 +161,144 @@ TEST_F(RenderCli, InputsHashChangesWithEveryKey) {
 TEST_F(RenderCli, VerbosePrintsTheBackend) {
   const ProcessResult run = rotvizIn(folder_, {"render", "--verbose", "--size", "64x48"});
   ASSERT_EQ(run.exitCode, 0) << run.err;
-  EXPECT_NE(run.err.find("OSMesa"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("rotviz: " + rotviz::test::expectedBackend()), std::string::npos)
+      << run.err;
   EXPECT_NE(run.err.find("GL_RENDERER"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("GL_VERSION"), std::string::npos) << run.err;
+}
+
+// --- The GL backend: --backend and ROTVIZ_BACKEND choose it, on every command that draws. ---
+
+// rotviz with environment variables set (VAR=value…), through env(1).
+ProcessResult rotvizWith(const fs::path& folder, const std::vector<std::string>& variables,
+                         const std::vector<std::string>& args) {
+  std::vector<std::string> all = variables;
+  all.emplace_back(ROTVIZ_EXE);
+  all.insert(all.end(), args.begin(), args.end());
+  return rotviz::test::runIn(folder, "/usr/bin/env", all);
+}
+
+std::string stackOf(const fs::path& png) {
+  rotviz::image::Image image;
+  EXPECT_TRUE(rotviz::image::readPng(png.string(), &image).ok()) << png;
+  for (const auto& [key, value] : image.text) {
+    if (key == "rotviz-stack") {
+      return value;
+    }
+  }
+  return {};
+}
+
+// Both backends draw the default figure alike (on llvmpipe the same pixels; at most the
+// goldens' 0.25 % where EGL found a GPU), and the PNG's stack names each.
+TEST_F(RenderCli, BothBackendsDrawTheSameFigure) {
+  if (!rotviz::test::osmesaLoads() || !rotviz::test::eglLoads()) {
+    GTEST_SKIP() << "needs both libOSMesa.so.8 and libEGL.so.1";
+  }
+  const ProcessResult osmesa =
+      rotvizIn(folder_, {"render", "--backend", "osmesa", "--size", "320x240", "-o", "o.png"});
+  ASSERT_EQ(osmesa.exitCode, 0) << osmesa.err;
+  const ProcessResult egl = rotvizWith(folder_, {"ROTVIZ_BACKEND=osmesa"},
+                                       {"render", "--backend", "egl", "--size", "320x240", "-o",
+                                        "e.png"});  // the flag wins over the variable
+  ASSERT_EQ(egl.exitCode, 0) << egl.err;
+  EXPECT_EQ(stackOf(folder_ / "o.png").rfind("OSMesa; ", 0), 0U) << stackOf(folder_ / "o.png");
+  EXPECT_EQ(stackOf(folder_ / "e.png").rfind("EGL ", 0), 0U) << stackOf(folder_ / "e.png");
+  const ProcessResult diff =
+      rotvizIn(folder_, {"diff", "o.png", "e.png", "--max-diff-ratio", "0.0025", "--json"});
+  EXPECT_EQ(diff.exitCode, 0) << diff.out << diff.err;
+}
+
+// auto: OSMesa where it loads, EGL where it does not; neither is one line naming both
+// libraries and the packages, and writes nothing.
+TEST_F(RenderCli, AutoFallsBackToEglAndNeitherIsOneLine) {
+  if (!rotviz::test::eglLoads()) {
+    GTEST_SKIP() << "needs libEGL.so.1";
+  }
+  const std::string noOsmesa = "ROTVIZ_OSMESA_LIBRARY=" + (folder_ / "libOSMesa.so.8").string();
+  const ProcessResult fallback = rotvizWith(folder_, {noOsmesa, "ROTVIZ_BACKEND="},
+                                            {"render", "--verbose", "--size", "64x48"});
+  ASSERT_EQ(fallback.exitCode, 0) << fallback.err;
+  EXPECT_EQ(fallback.err.rfind("rotviz: EGL ", 0), 0U) << fallback.err;
+  const ProcessResult asked = rotvizWith(folder_, {noOsmesa}, {"render", "--backend", "osmesa"});
+  EXPECT_EQ(asked.exitCode, 2);
+  EXPECT_NE(asked.err.find("OSMesa: cannot load"), std::string::npos) << asked.err;
+  EXPECT_NE(asked.err.find("apt-get install libosmesa6"), std::string::npos) << asked.err;
+  const ProcessResult neither =
+      rotvizWith(folder_, {noOsmesa, "ROTVIZ_EGL_LIBRARY=" + (folder_ / "libEGL.so.1").string()},
+                 {"render", "-o", "none.png"});
+  EXPECT_EQ(neither.exitCode, 2);
+  EXPECT_EQ(std::count(neither.err.begin(), neither.err.end(), '\n'), 1) << neither.err;
+  for (const char* part : {"no OpenGL backend", "libOSMesa.so.8", "libEGL.so.1", "libosmesa6",
+                           "libegl1", "libegl-mesa0"}) {
+    EXPECT_NE(neither.err.find(part), std::string::npos) << part << ": " << neither.err;
+  }
+  EXPECT_FALSE(fs::exists(folder_ / "none.png"));
+}
+
+TEST_F(RenderCli, WrongBackendsAreRefusedByEveryCommandThatDraws) {
+  std::ofstream(folder_ / "list.jsonl") << R"({"scene": {}, "output": "b.png"})"
+                                        << "\n";
+  const std::vector<std::vector<std::string>> commands = {
+      {"render", "-o", "r.png"},
+      {"animate", "--frames", "2", "-o", "a_%d.png"},
+      {"batch", "list.jsonl"}};
+  for (const std::vector<std::string>& command : commands) {
+    std::vector<std::string> flagged = command;
+    flagged.insert(flagged.begin() + 1, {"--backend", "vulkan"});
+    const ProcessResult flag = rotvizIn(folder_, flagged);
+    EXPECT_EQ(flag.exitCode, 2) << command[0];
+    EXPECT_EQ(flag.err, "rotviz: --backend: vulkan: not a backend (auto, osmesa or egl)\n")
+        << command[0];
+    const ProcessResult variable = rotvizWith(folder_, {"ROTVIZ_BACKEND=vulkan"}, command);
+    EXPECT_EQ(variable.exitCode, 2) << command[0];
+    EXPECT_EQ(variable.err, "rotviz: ROTVIZ_BACKEND=vulkan: not a backend (auto, osmesa or egl)\n")
+        << command[0];
+  }
+  EXPECT_EQ(files(), std::vector<std::string>{"list.jsonl"});
+  // And each takes a good one.
+  for (const std::vector<std::string>& command : commands) {
+    std::vector<std::string> flagged = command;
+    flagged.insert(flagged.begin() + 1, {"--backend", "auto"});
+    const ProcessResult run = rotvizIn(folder_, flagged);
+    EXPECT_EQ(run.exitCode, 0) << command[0] << ": " << run.err;
+  }
+}
+
+TEST_F(RenderCli, EglDeviceChoice) {
+  if (!rotviz::test::eglLoads()) {
+    GTEST_SKIP() << "needs libEGL.so.1";
+  }
+  const ProcessResult wrong =
+      rotvizWith(folder_, {"ROTVIZ_EGL_DEVICE=x"}, {"render", "--backend", "egl", "-o", "w.png"});
+  EXPECT_EQ(wrong.exitCode, 2);
+  EXPECT_NE(wrong.err.find("ROTVIZ_EGL_DEVICE=x: not \"surfaceless\" nor the number of an EGL "
+                           "device (devices: "),
+            std::string::npos)
+      << wrong.err;
+  EXPECT_FALSE(fs::exists(folder_ / "w.png"));
+  const ProcessResult surfaceless =
+      rotvizWith(folder_, {"ROTVIZ_EGL_DEVICE=surfaceless"},
+                 {"render", "--backend", "egl", "--verbose", "--size", "64x48", "-o", "s.png"});
+  ASSERT_EQ(surfaceless.exitCode, 0) << surfaceless.err;
+  EXPECT_EQ(surfaceless.err.rfind("rotviz: EGL surfaceless: GL_RENDERER ", 0), 0U)
+      << surfaceless.err;
+}
+
+// solve draws nothing and loads no GL library (LD_DEBUG lists what the loader opens); render
+// loads the one it draws through.
+TEST_F(RenderCli, SolveLoadsNoGlLibrary) {
+  const ProcessResult solve = rotvizWith(folder_, {"LD_DEBUG=files"}, {"solve"});
+  ASSERT_EQ(solve.exitCode, 0) << solve.err;
+  EXPECT_NE(solve.err.find("file="), std::string::npos) << "LD_DEBUG printed nothing";
+  EXPECT_EQ(solve.err.find("libOSMesa"), std::string::npos);
+  EXPECT_EQ(solve.err.find("libEGL"), std::string::npos);
+  EXPECT_EQ(solve.err.find("libLLVM"), std::string::npos);
+  const ProcessResult render =
+      rotvizWith(folder_, {"LD_DEBUG=files"}, {"render", "--size", "64x48", "-o", "r.png"});
+  ASSERT_EQ(render.exitCode, 0);
+  EXPECT_NE(render.err.find(rotviz::test::expectedBackend() == "EGL" ? "libEGL" : "libOSMesa"),
+            std::string::npos);
 }
 
 TEST_F(RenderCli, ManifestContract) {

@@ -1,4 +1,5 @@
-// One OSMesa context and renderer for the whole test binary, created on first use.
+// One GL context and renderer for the whole test binary, created on first use, on the backend
+// ROTVIZ_BACKEND names (CTest runs the GL tests once per backend).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -17,7 +18,12 @@ struct GlEnvironment {
 inline GlEnvironment& glEnvironment() {
   static GlEnvironment environment = [] {
     GlEnvironment e;
-    Result<std::unique_ptr<GlContext>> context = createContext();
+    Result<Backend> backend = backendFromEnvironment();
+    if (!backend) {
+      ADD_FAILURE() << backend.error().message;
+      return e;
+    }
+    Result<std::unique_ptr<GlContext>> context = createContext(*backend);
     if (!context) {
       ADD_FAILURE() << context.error().message;
       return e;

@@ -104,7 +104,11 @@ class GoldenTest : public ::testing::Test {
     Comparison c = compare(actual, expected);
     if (expectEqual && c.ratio > kImageTolerance) {
       std::filesystem::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
-      const std::string base = std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/" + name;
+      // Each backend's run its own files (CTest runs both at once).
+      const char* backend = std::getenv("ROTVIZ_BACKEND");
+      const std::string base =
+          std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/" +
+          (backend != nullptr && *backend != '\0' ? std::string(backend) + "-" : "") + name;
       (void)image::writePng(actual, base + ".actual.png");
       (void)image::writePng(c.diff, base + ".diff.png");
       ADD_FAILURE() << name << ": " << c.differing << " pixels (" << c.ratio * 100

@@ -9,7 +9,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "../support/backend.hpp"
 #include "../support/manifest.hpp"
+#include "backends.hpp"
 #include "gl_environment.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/animation.hpp"
@@ -60,8 +62,62 @@ Eigen::Vector4d colorAt(const RenderedImage& r, const Eigen::Vector3d& world) {
   return Eigen::Vector4d(q[0], q[1], q[2], q[3]) / 255.0;
 }
 
+TEST(Backends, NamesAndTheEnvironment) {
+  EXPECT_EQ(*parseBackend("auto", "--backend"), Backend::Auto);
+  EXPECT_EQ(*parseBackend("osmesa", "--backend"), Backend::Osmesa);
+  EXPECT_EQ(*parseBackend("egl", "--backend"), Backend::Egl);
+  for (const char* wrong : {"", "EGL", "vulkan", "egl "}) {
+    const Result<Backend> backend = parseBackend(wrong, "--backend");
+    ASSERT_FALSE(backend) << wrong;
+    EXPECT_EQ(backend.error().message.rfind("--backend: ", 0), 0U) << backend.error().message;
+    EXPECT_NE(backend.error().message.find("auto, osmesa or egl"), std::string::npos);
+  }
+}
+
+TEST(Backends, LibraryNamesFollowTheirVariable) {
+  ::unsetenv("ROTVIZ_TEST_LIBRARY");
+  EXPECT_EQ(libraryNames("ROTVIZ_TEST_LIBRARY", {"a.so.1", "a.so"}),
+            (std::vector<std::string>{"a.so.1", "a.so"}));
+  ::setenv("ROTVIZ_TEST_LIBRARY", "", 1);
+  EXPECT_EQ(libraryNames("ROTVIZ_TEST_LIBRARY", {"a.so.1"}), std::vector<std::string>{"a.so.1"});
+  ::setenv("ROTVIZ_TEST_LIBRARY", "/opt/mesa/b.so", 1);
+  EXPECT_EQ(libraryNames("ROTVIZ_TEST_LIBRARY", {"a.so.1"}),
+            std::vector<std::string>{"/opt/mesa/b.so"});
+  ::unsetenv("ROTVIZ_TEST_LIBRARY");
+}
+
+// The GL functions are loaded once for the process's backend: a second context on the same
+// backend works (Auto takes it), one on the other is refused rather than drawing through the
+// wrong library's functions.
+TEST_F(RenderTest, OneBackendAProcess) {
+  const Backend other = context_->backend() == "EGL" ? Backend::Osmesa : Backend::Egl;
+  {
+    Result<std::unique_ptr<GlContext>> again = createContext(Backend::Auto);
+    ASSERT_TRUE(again) << again.error().message;
+    EXPECT_EQ((*again)->backend(), context_->backend());
+    EXPECT_EQ((*again)->renderer(), context_->renderer());
+  }
+  ASSERT_TRUE(context_->makeCurrent());  // the second one was current until it went
+  Result<std::unique_ptr<GlContext>> refused = createContext(other);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("already draws through " + context_->backend()),
+            std::string::npos)
+      << refused.error().message;
+  // And the first still draws.
+  const RenderedImage image = draw(buildRotationFigure(rotationOf({}), {}), small());
+  EXPECT_EQ(image.image.width, 640);
+}
+
 TEST_F(RenderTest, ContextReportsItself) {
-  EXPECT_EQ(context_->backend(), "OSMesa");
+  // The backend ROTVIZ_BACKEND names, or auto's choice: OSMesa where it loads.
+  const char* chosen = std::getenv("ROTVIZ_BACKEND");
+  const std::string asked = chosen == nullptr ? "" : chosen;
+  EXPECT_EQ(context_->backend(), asked == "egl"                                   ? "EGL"
+                                 : asked == "osmesa" || osmesaLoadError().empty() ? "OSMesa"
+                                                                                  : "EGL");
+  // EGL names where it draws (surfaceless, or a device); OSMesa has one way only.
+  EXPECT_EQ(context_->device().empty(), context_->backend() == "OSMesa") << context_->device();
+  EXPECT_EQ(context_->description().rfind(context_->backend(), 0), 0U);
   EXPECT_FALSE(context_->renderer().empty());
   EXPECT_NE(context_->version().find("4."), std::string::npos) << context_->version();
   EXPECT_GE(context_->maxSamples(), 4);

@@ -22,7 +22,13 @@ struct GlStack {
   std::unique_ptr<render::GlContext> context;
   std::unique_ptr<render::Renderer> renderer;
 };
-Result<GlStack> createGlStack();
+Result<GlStack> createGlStack(render::Backend backend = render::Backend::Auto);
+
+// The backend `--backend` names, or ROTVIZ_BACKEND's when the flag is empty (Auto when both
+// are); the error names whichever was wrong.
+Result<render::Backend> chooseBackend(const std::string& flag);
+// One line for --verbose: the backend and its device, GL_RENDERER, GL_VERSION and limits.
+std::string describeContext(const render::GlContext& context);
 
 // The still of a scene (its panels, if it has them), with its PNG fingerprint, and the
 // manifest's JSON naming `file` (the name the image will be written under).

@@ -1,6 +1,8 @@
 // The GL context rotviz renders with: created once per process (or test fixture), owned by one
-// object and passed down — no global context. OSMesa (software, no display, no GPU) is the
-// backend today; the interface leaves room for an EGL one beside it.
+// object and passed down — no global context. Two backends, both without a display and both
+// loaded at run time (dlopen), so that one binary runs where either library is installed:
+// OSMesa (Mesa's off-screen library, software: llvmpipe) and EGL (Mesa's surfaceless platform,
+// or an EGL device: a GPU's driver, NVIDIA's included, or Mesa's software device).
 #pragma once
 
 #include <memory>
@@ -10,6 +12,17 @@
 
 namespace rotviz::render {
 
+enum class Backend {
+  Auto,    // OSMesa where libOSMesa loads, EGL otherwise
+  Osmesa,  // libOSMesa.so.8
+  Egl,     // libEGL.so.1
+};
+
+// "auto", "osmesa", "egl". Anything else is an error naming `source` ("--backend").
+Result<Backend> parseBackend(const std::string& name, const std::string& source);
+// ROTVIZ_BACKEND (an error names it when it holds anything else), or Auto when unset or empty.
+Result<Backend> backendFromEnvironment();
+
 class GlContext {
  public:
   GlContext() = default;
@@ -17,7 +30,18 @@ class GlContext {
   GlContext& operator=(const GlContext&) = delete;
   virtual ~GlContext() = default;
 
-  [[nodiscard]] virtual std::string backend() const = 0;  // "OSMesa"
+  [[nodiscard]] virtual std::string backend() const = 0;  // "OSMesa", "EGL"
+  // Makes this context current on the calling thread (it is when created); false on failure.
+  [[nodiscard]] virtual bool makeCurrent() = 0;
+  // Where it draws, for EGL: "surfaceless" or "device 1 (/dev/dri/renderD128)"; for OSMesa
+  // empty (it has one way only).
+  [[nodiscard]] virtual std::string device() const { return {}; }
+  // The backend and its device: "OSMesa", "EGL surfaceless" (`--verbose`, the PNG's
+  // rotviz-stack chunk).
+  [[nodiscard]] std::string description() const {
+    const std::string where = device();
+    return where.empty() ? backend() : backend() + " " + where;
+  }
   // GL_RENDERER and GL_VERSION, for diagnostics (`rotviz render --verbose`).
   [[nodiscard]] const std::string& renderer() const { return renderer_; }
   [[nodiscard]] const std::string& version() const { return version_; }
@@ -36,11 +60,18 @@ class GlContext {
   int maxImageSize_ = 0;
 };
 
-// An OpenGL core-profile context on OSMesa (4.5, or 3.3 at least), current on this thread.
-// Errors say which backend failed and why.
-Result<std::unique_ptr<GlContext>> createOsmesaContext();
-
-// The default backend.
-Result<std::unique_ptr<GlContext>> createContext();
+// An OpenGL core-profile context (4.5, or 3.3 at least), current on this thread, on the
+// backend asked for; errors say which backend failed and why.
+// - Auto tries OSMesa, then EGL; when neither library loads it says so in one line naming
+//   both and the Debian packages that bring them.
+// - EGL draws, unless ROTVIZ_EGL_DEVICE says otherwise, on the first EGL device that is not a
+//   software one (a GPU), else on Mesa's surfaceless platform (llvmpipe), else on Mesa's
+//   software device. ROTVIZ_EGL_DEVICE=N takes device N of eglQueryDevicesEXT's list,
+//   =surfaceless the surfaceless platform.
+// - A process draws through one backend, its first context's: Auto then takes that one too,
+//   and asking for the other is an error.
+// - ROTVIZ_OSMESA_LIBRARY and ROTVIZ_EGL_LIBRARY name other files to load than
+//   libOSMesa.so.8 and libEGL.so.1.
+Result<std::unique_ptr<GlContext>> createContext(Backend backend = Backend::Auto);
 
 }  // namespace rotviz::render

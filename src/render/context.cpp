@@ -1,0 +1,158 @@
+// Choosing the GL backend, and what every backend's context reads from the driver.
+#include "rotviz/render/context.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "backends.hpp"
+#include "gl.hpp"
+#include "rotviz/scene/values.hpp"
+
+namespace rotviz::render {
+namespace {
+
+std::string glString(GLenum name) {
+  const GLubyte* text = gl::GetString(name);
+  return text == nullptr ? std::string("unknown")
+                         : std::string(reinterpret_cast<const char*>(text));
+}
+
+}  // namespace
+
+Result<Backend> parseBackend(const std::string& name, const std::string& source) {
+  if (name == "auto") {
+    return Backend::Auto;
+  }
+  if (name == "osmesa") {
+    return Backend::Osmesa;
+  }
+  if (name == "egl") {
+    return Backend::Egl;
+  }
+  return Error{source + ": " + excerpt(name) + ": not a backend (auto, osmesa or egl)"};
+}
+
+Result<Backend> backendFromEnvironment() {
+  const char* value = std::getenv("ROTVIZ_BACKEND");
+  if (value == nullptr || *value == '\0') {
+    return Backend::Auto;
+  }
+  Result<Backend> backend = parseBackend(value, "ROTVIZ_BACKEND");
+  if (!backend) {
+    return Error{"ROTVIZ_BACKEND=" + excerpt(value) + ": not a backend (auto, osmesa or egl)"};
+  }
+  return backend;
+}
+
+std::vector<std::string> libraryNames(const char* variable, std::vector<std::string> names) {
+  if (const char* file = std::getenv(variable); file != nullptr && *file != '\0') {
+    return {file};
+  }
+  return names;
+}
+
+void GlContext::readCapabilities() {
+  renderer_ = glString(GL_RENDERER);
+  version_ = glString(GL_VERSION);
+  GLint samples = 1;
+  gl::GetIntegerv(GL_MAX_SAMPLES, &samples);
+  maxSamples_ = samples > 0 ? samples : 1;
+  GLint renderbuffer = 0;
+  GLint texture = 0;
+  std::array<GLint, 2> viewport{};
+  gl::GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+  gl::GetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
+  gl::GetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport.data());
+  maxImageSize_ = std::min({renderbuffer, texture, viewport[0], viewport[1]});
+}
+
+// Mesa's debugging overrides that take from the OpenGL rotviz needs (3.3 core: extensions
+// removed, a lower GL or GLSL version) make Mesa 22.3 crash inside context creation or at the
+// first draw (-GL_ARB_uniform_buffer_object, MESA_GLSL_VERSION_OVERRIDE=110): refused first.
+Result<bool> checkMesaOverrides() {
+  if (const char* list = std::getenv("MESA_EXTENSION_OVERRIDE"); list != nullptr) {
+    std::istringstream words(list);
+    for (std::string word; words >> word;) {
+      if (word.starts_with("-")) {
+        return Error{"MESA_EXTENSION_OVERRIDE: " + excerpt(word) +
+                     ": removing OpenGL extensions makes Mesa crash; unset "
+                     "MESA_EXTENSION_OVERRIDE (or only add extensions with +)"};
+      }
+    }
+  }
+  const auto below = [](const char* name, double least) -> Result<bool> {
+    const char* value = std::getenv(name);
+    if (value == nullptr || *value == '\0') {
+      return true;
+    }
+    char* end = nullptr;
+    const double version = std::strtod(value, &end);
+    if (end == value || version < least) {
+      return Error{std::string(name) + "=" + excerpt(value) +
+                   ": rotviz needs OpenGL 3.3 and GLSL 330, and Mesa crashes when told less; "
+                   "unset " +
+                   name};
+    }
+    return true;
+  };
+  if (Result<bool> ok = below("MESA_GL_VERSION_OVERRIDE", 3.3); !ok) {
+    return ok;
+  }
+  return below("MESA_GLSL_VERSION_OVERRIDE", 330.0);
+}
+
+namespace {
+
+// The GL functions are process-wide pointers (gl.hpp) loaded from one backend's library, so a
+// process draws through the backend of its first context only.
+std::optional<Backend>& processBackend() {
+  static std::optional<Backend> backend;
+  return backend;
+}
+
+std::string nameOf(Backend backend) {
+  return backend == Backend::Osmesa ? "OSMesa" : "EGL";
+}
+
+Result<std::unique_ptr<GlContext>> createOn(Backend backend) {
+  if (processBackend() && *processBackend() != backend) {
+    return Error{"this process already draws through " + nameOf(*processBackend()) +
+                 " and cannot also draw through " + nameOf(backend) +
+                 " (one backend a process: the OpenGL functions are loaded from one library)"};
+  }
+  Result<std::unique_ptr<GlContext>> context =
+      backend == Backend::Osmesa ? createOsmesaContext() : createEglContext();
+  if (context) {
+    processBackend() = backend;
+  }
+  return context;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<GlContext>> createContext(Backend backend) {
+  if (backend != Backend::Auto) {
+    return createOn(backend);
+  }
+  if (processBackend()) {
+    return createOn(*processBackend());
+  }
+  if (osmesaLoadError().empty()) {
+    return createOn(Backend::Osmesa);
+  }
+  if (eglLoadError().empty()) {
+    return createOn(Backend::Egl);
+  }
+  const std::string osmesa = libraryNames("ROTVIZ_OSMESA_LIBRARY", {"libOSMesa.so.8"}).front();
+  const std::string egl = libraryNames("ROTVIZ_EGL_LIBRARY", {"libEGL.so.1"}).front();
+  return Error{"no OpenGL backend: neither " + osmesa + " (OSMesa) nor " + egl +
+               " (EGL) loads; install one of them (Debian: apt-get install libosmesa6, or "
+               "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)"};
+}
+
+}  // namespace rotviz::render
