@@ -47,6 +47,11 @@ if [ "$fresh" -eq 1 ] || [ ! -x "$target/usr/bin/apt-get" ] || [ ! -f "$target/.
   touch "$target/.rotviz-ready"
 fi
 cp /etc/resolv.conf "$target/etc/resolv.conf"
+# sid's Release file is valid for a week; a mirror or snapshot that lags behind serves one that
+# has expired, which apt then refuses. The check is of rotviz, not of the mirror's age.
+if [ "$suite" = "sid" ]; then
+  echo 'Acquire::Check-Valid-Until "false";' >"$target/etc/apt/apt.conf.d/99rotviz-check-release"
+fi
 mount -t proc proc "$target/proc"
 mount -t sysfs sys "$target/sys"
 mount --bind /dev "$target/dev"
