@@ -43,7 +43,12 @@ if(ROTVIZ_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Eigen 3.4 or later. Eigen's version file accepts only its own major version (3.4 refuses a
+# request for 5, Eigen 5 on Debian 14 one for 3.4), so the least version is checked here.
+find_package(Eigen3 REQUIRED NO_MODULE)
+if(Eigen3_VERSION VERSION_LESS 3.4)
+  message(FATAL_ERROR "rotviz needs Eigen 3.4 or later; found ${Eigen3_VERSION}")
+endif()
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
