@@ -26,16 +26,16 @@ struct BatchFlags {
 
 int runBatch(const BatchFlags& flags) {
   const auto start = std::chrono::steady_clock::now();
+  Result<render::Backend> backend = chooseBackend(flags.backend);
+  if (!backend) {
+    return fail(backend.error().message);
+  }
   Result<std::vector<BatchEntry>> read =
       readBatch(BatchOptions{flags.input, flags.outDir, flags.confine, flags.allowOutside});
   if (!read) {
     return fail(read.error().message);
   }
   const std::vector<BatchEntry> entries = std::move(read).value();
-  Result<render::Backend> backend = chooseBackend(flags.backend);
-  if (!backend) {
-    return fail(backend.error().message);
-  }
   Result<GlStack> gl = createGlStack(*backend);
   if (!gl) {
     return fail(gl.error().message);

@@ -4,7 +4,9 @@
 // that one binary runs where either library is installed and `solve` loads neither; the GL
 // functions come from eglGetProcAddress (EGL 1.5 returns core functions too).
 #include <dlfcn.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <optional>
@@ -384,16 +386,77 @@ Result<std::unique_ptr<GlContext>> open(const EglLibrary& lib, const Candidate& 
   return std::unique_ptr<GlContext>(std::move(owned));
 }
 
-}  // namespace
+// What Mesa prints on stderr while EGL looks for a driver: warnings for each display it tries
+// and gives up on (`MESA-EGL: warning: egl: failed to create dri2 screen`), a driver's own
+// errors. Held back, so that a failure is one line (with Mesa's first line in it), and given
+// back on stderr when a context was made.
+class StderrCapture {
+ public:
+  StderrCapture() {
+    std::fflush(stderr);
+    file_ = std::tmpfile();
+    if (file_ != nullptr) {
+      saved_ = ::dup(STDERR_FILENO);
+      if (saved_ < 0 || ::dup2(::fileno(file_), STDERR_FILENO) < 0) {
+        restore();
+      }
+    }
+  }
+  ~StderrCapture() { restore(); }
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
 
-std::string eglLoadError() {
-  return egl().error;
+  // Stops capturing; returns what was written meanwhile.
+  std::string finish() {
+    std::string text;
+    if (saved_ >= 0) {
+      std::fflush(stderr);
+      ::dup2(saved_, STDERR_FILENO);
+      std::rewind(file_);
+      char buffer[4096];
+      for (std::size_t n = 0; (n = std::fread(buffer, 1, sizeof buffer, file_)) > 0;) {
+        text.append(buffer, n);
+      }
+    }
+    restore();
+    return text;
+  }
+
+ private:
+  void restore() {
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+      saved_ = -1;
+    }
+    if (file_ != nullptr) {
+      std::fclose(file_);
+      file_ = nullptr;
+    }
+  }
+
+  std::FILE* file_ = nullptr;
+  int saved_ = -1;
+};
+
+// The first line Mesa printed that is not empty, shortened: for the one-line error.
+std::string firstLine(const std::string& text) {
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) {
+      end = text.size();
+    }
+    if (end > start) {
+      std::string line = text.substr(start, end - start);
+      return line.size() > 160 ? line.substr(0, 160) + "…" : line;
+    }
+    start = end + 1;
+  }
+  return {};
 }
 
-Result<std::unique_ptr<GlContext>> createEglContext() {
-  if (Result<bool> ok = checkMesaOverrides(); !ok) {
-    return ok.error();
-  }
+Result<std::unique_ptr<GlContext>> createOnSomeDisplay() {
   const EglLibrary& lib = egl();
   if (!lib.error.empty()) {
     return Error{lib.error};
@@ -414,6 +477,32 @@ Result<std::unique_ptr<GlContext>> createEglContext() {
     }
   }
   return *first;
+}
+
+}  // namespace
+
+std::string eglLoadError() {
+  return egl().error;
+}
+
+Result<std::unique_ptr<GlContext>> createEglContext() {
+  if (Result<bool> ok = checkMesaOverrides(); !ok) {
+    return ok.error();
+  }
+  StderrCapture capture;
+  Result<std::unique_ptr<GlContext>> context = createOnSomeDisplay();
+  const std::string printed = capture.finish();
+  if (context) {
+    if (!printed.empty()) {
+      std::fwrite(printed.data(), 1, printed.size(), stderr);
+    }
+    return context;
+  }
+  const std::string mesa = firstLine(printed);
+  if (mesa.empty()) {
+    return context;
+  }
+  return Error{context.error().message + " (the driver printed: " + mesa + ")"};
 }
 
 }  // namespace rotviz::render

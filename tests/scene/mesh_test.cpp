@@ -259,7 +259,10 @@ TEST(MeshImport, RunawayAllocationIsStoppedAtTheMemoryLimit) {
   const MeshResult greedy = importInChildProcess(
       []() -> MeshResult {
         std::vector<char> block(std::size_t{1} << 30, 'x');
-        return Error{std::string(1, block.back())};
+        // The block's address escapes, so the compiler may not elide the allocation (GCC 15
+        // did, and the child then returned "x" under any limit).
+        char* volatile escaped = block.data();
+        return Error{std::string(1, escaped[block.size() - 1])};
       },
       "greedy.obj", limits);
   ASSERT_FALSE(greedy.ok());
