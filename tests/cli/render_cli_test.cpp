@@ -285,6 +285,40 @@ TEST_F(RenderCli, EglDeviceChoice) {
       << surfaceless.err;
 }
 
+// Within a backend the same inputs give the same bytes, and shards put together equal a full
+// run: on EGL as on OSMesa (whose runs the animate tests check).
+TEST_F(RenderCli, EglRerunsAndShardsAreByteIdentical) {
+  if (!rotviz::test::eglLoads()) {
+    GTEST_SKIP() << "needs libEGL.so.1";
+  }
+  const std::vector<std::string> egl = {"ROTVIZ_BACKEND=egl"};
+  for (const char* name : {"a.png", "b.png"}) {
+    ASSERT_EQ(rotvizWith(folder_, egl, {"render", "--size", "160x120", "-o", name}).exitCode, 0);
+  }
+  EXPECT_EQ(readFile(folder_ / "a.png"), readFile(folder_ / "b.png"));
+  EXPECT_EQ(stackOf(folder_ / "a.png").rfind("EGL ", 0), 0U);
+  const std::vector<std::string> animate = {"animate", "--frames", "6",
+                                            "--size",  "120x90",   "--quiet"};
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> all = animate;
+    all.insert(all.end(), extra.begin(), extra.end());
+    return all;
+  };
+  fs::create_directories(folder_ / "full");
+  fs::create_directories(folder_ / "shards");
+  ASSERT_EQ(rotvizWith(folder_, egl, with({"-o", "full/f%d.png"})).exitCode, 0);
+  for (const char* shard : {"0/2", "1/2"}) {
+    ASSERT_EQ(rotvizWith(folder_, egl, with({"-o", "shards/f%d.png", "--shard", shard})).exitCode,
+              0)
+        << shard;
+  }
+  EXPECT_EQ(files("full").size(), 6U);
+  ASSERT_EQ(files("shards"), files("full"));
+  for (const std::string& name : files("full")) {
+    EXPECT_EQ(readFile(folder_ / "shards" / name), readFile(folder_ / "full" / name)) << name;
+  }
+}
+
 // solve draws nothing and loads no GL library (LD_DEBUG lists what the loader opens); render
 // loads the one it draws through.
 TEST_F(RenderCli, SolveLoadsNoGlLibrary) {
