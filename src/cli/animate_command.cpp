@@ -224,6 +224,9 @@ int runAnimate(const AnimateFlags& flags) {
     return fail(ok.error().message);
   }
   const double planned = secondsSince(start);
+  for (const std::string& warning : sceneWarnings(in)) {
+    std::cerr << "rotviz: warning: " << terminalSafe(warning) << "\n";
+  }
   for (const FramePart& part : layout.parts) {
     if (const std::string warning = samplesWarning(part.in.render.samples, part.plan->samples(),
                                                    part.in.render.width, part.in.render.height);

@@ -64,6 +64,10 @@ int runBatch(const BatchFlags& flags) {
       problem(entry.where + ": " + rendered.error().message);
       continue;
     }
+    for (const std::string& warning : sceneWarnings(*resolved)) {
+      std::cerr << terminalSafe(entry.where) << ": rotviz: warning: " << terminalSafe(warning)
+                << "\n";
+    }
     if (const std::string warning = samplesWarning(resolved->render.samples, rendered->samples,
                                                    resolved->render.width, resolved->render.height);
         !warning.empty()) {

@@ -48,7 +48,8 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                                "default the wedge)")
                     ->type_name("FILE");
   noMeshOption_ = app.add_flag("--no-mesh", noMesh_, "draw no body");
-  noLabelsOption_ = app.add_flag("--no-labels", noLabels_, "draw no labels");
+  noLabelsOption_ = app.add_flag("--no-labels", noLabels_,
+                                 "draw none of the built-in labels (a scene's own labels stay)");
   vectorOption_ =
       app.add_option(
              "--vector", vector_,

@@ -89,6 +89,9 @@ int runRender(const RenderFlags& flags) {
     return fail(rendered.error().message);
   }
   stage("render");
+  for (const std::string& warning : sceneWarnings(in)) {
+    std::cerr << "rotviz: warning: " << terminalSafe(warning) << "\n";
+  }
   if (const std::string warning =
           samplesWarning(in.render.samples, rendered->samples, in.render.width, in.render.height);
       !warning.empty()) {

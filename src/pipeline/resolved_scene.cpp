@@ -291,6 +291,24 @@ Figure sceneFigure(const ResolvedScene& in) {
   return figure;
 }
 
+std::vector<std::string> sceneWarnings(const ResolvedScene& in) {
+  std::vector<std::string> warnings;
+  if (!in.panels.empty()) {
+    for (std::size_t i = 0; i < in.panels.size(); ++i) {
+      for (const std::string& warning : sceneWarnings(in.panels[i])) {
+        warnings.push_back("panels[" + std::to_string(i) + "]: " + warning);
+      }
+    }
+    return warnings;
+  }
+  if (!in.scene || in.scene->rotationFigure) {
+    if (std::string warning = figureWarning(in.rotation.composition, in.figure); !warning.empty()) {
+      warnings.push_back(std::move(warning));
+    }
+  }
+  return warnings;
+}
+
 Figure sceneFrame(const ResolvedScene& in, double t) {
   const bool rotationFigure = !in.scene || in.scene->rotationFigure;
   Figure figure =

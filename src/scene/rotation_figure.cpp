@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "figure_parts.hpp"
 #include "rotviz/scene/figure.hpp"
@@ -36,6 +37,30 @@ Eigen::Vector3d figureVector(const Composition& rotation,
     return perpendicularTo(*axis);
   }
   return v;
+}
+
+std::string figureWarning(const Composition& rotation, const FigureOptions& options) {
+  const Orthogonal& t = rotation.result;
+  const Eigen::Vector3d vi = figureVector(rotation, options.vector);
+  const double length = vi.norm();
+  const std::string advice =
+      "; give a vector off the axis (--vector X,Y,Z, or the scene's \"vector\") to show the "
+      "turn";
+  if ((t.apply(vi) - vi).norm() <= 1e-9 * length) {
+    if (!t.axis()) {
+      return "the rotation is the identity, so v_f = v_i and nothing turns in the figure";
+    }
+    return "v_i lies along the rotation axis, so T leaves it in place (v_f = v_i) and the figure "
+           "has no arc" +
+           advice;
+  }
+  if (const auto& axis = t.axis(); axis && !t.isProper()) {
+    if ((vi - vi.dot(*axis) * *axis).norm() <= 1e-6 * length) {
+      return "v_i lies along the axis n, so the figure has no arc: T only mirrors it (v_f = -v_i)" +
+             advice;
+    }
+  }
+  return {};
 }
 
 Figure buildRotationFigure(const Composition& rotation, const FigureOptions& options) {

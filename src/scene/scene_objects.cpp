@@ -19,8 +19,10 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
     const double det = m.determinant();
     const auto label = [&](const std::string& text, const Eigen::Vector3d& anchor,
                            const Eigen::Vector3d& away, const Color& color) {
+      // The scene's own labels stay with `"labels": false`, which turns off the built-in
+      // ones (v_i, v_f, the axis, θ, the coordinate axes): a user who wrote a label wants it.
       if (!text.empty()) {
-        figure_parts::addLabel(figure, options, name, text, anchor, away, color);
+        figure.labels.push_back(Label{"label:" + name, text, anchor, away, color});
       }
     };
     switch (o.kind) {

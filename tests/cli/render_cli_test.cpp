@@ -167,6 +167,17 @@ TEST_F(RenderCli, VerbosePrintsTheBackend) {
   EXPECT_NE(run.err.find("GL_VERSION"), std::string::npos) << run.err;
 }
 
+// The warning reaches the user, and the figure is still written.
+TEST_F(RenderCli, AFigureThatShowsNoTurnSaysSo) {
+  const ProcessResult run =
+      rotvizIn(folder_, {"render", "--axis", "0,0,1", "--angle", "90", "--vector", "0,0,1",
+                         "--size", "64x48", "-o", "along.png"});
+  EXPECT_EQ(run.exitCode, 0);
+  EXPECT_EQ(run.err.rfind("rotviz: warning: v_i lies along the rotation axis", 0), 0u) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_TRUE(fs::exists(folder_ / "along.png"));
+}
+
 // --- The GL backend: --backend and ROTVIZ_BACKEND choose it, on every command that draws. ---
 
 // rotviz with environment variables set (VAR=value…), through env(1).

@@ -195,6 +195,60 @@ TEST(PrintScene, LoadsAgainToTheSameScene) {
   EXPECT_EQ(printed["title"], "T_2T_1 \u2260 T_1T_2");
 }
 
+// "labels": false (or --no-labels) turns off the built-in labels only: the scene's own label
+// objects and the labels it gives its objects stay.
+TEST(SceneFigure, LabelsOffKeepsTheScenesOwnLabels) {
+  const char* const text = R"({
+    "labels": false,
+    "objects": [{"type": "label", "at": [0, 0, 1], "label": "note"},
+                {"type": "vector", "to": [1, 0, 0], "label": "a"}]})";
+  const Figure off = sceneFigure(resolved(sceneOf(text)));
+  std::vector<std::string> texts;
+  for (const Label& label : off.labels) {
+    texts.push_back(label.text);
+  }
+  EXPECT_EQ(texts, (std::vector<std::string>{"note", "a"}));
+  // With labels on, the built-in ones join them.
+  Overrides on;
+  on.showLabels = true;
+  const Figure all = sceneFigure(resolved(sceneOf(text), on));
+  EXPECT_GT(all.labels.size(), off.labels.size() + 4) << "v_i, v_f, p, theta and the axes";
+  Overrides flag;
+  flag.showLabels = false;
+  EXPECT_EQ(sceneFigure(resolved(sceneOf(text), flag)).labels.size(), 2u);
+}
+
+// A figure that cannot show its turn says so: v_i along the axis, the identity, v_i along an
+// improper rotation's axis; the default figure and a vector off the axis say nothing.
+TEST(SceneWarnings, SayWhatTheFigureCannotShow) {
+  EXPECT_TRUE(sceneWarnings(resolved(SceneFile{})).empty());
+  const auto warnings = [](const std::string& text) {
+    return sceneWarnings(resolved(sceneOf(text)));
+  };
+  EXPECT_TRUE(warnings(R"({"rotation": "axis=0,0,1;angle=90", "vector": [1, 0, 1]})").empty());
+  const std::vector<std::string> along =
+      warnings(R"({"rotation": "axis=0,0,1;angle=90", "vector": [0, 0, 2]})");
+  ASSERT_EQ(along.size(), 1u);
+  EXPECT_EQ(along[0].rfind("v_i lies along the rotation axis, so T leaves it in place", 0), 0u)
+      << along[0];
+  EXPECT_NE(along[0].find("--vector X,Y,Z"), std::string::npos);
+  const std::vector<std::string> identity = warnings(R"({"rotation": "axis=0,0,1;angle=0"})");
+  ASSERT_EQ(identity.size(), 1u);
+  EXPECT_EQ(identity[0].rfind("the rotation is the identity", 0), 0u) << identity[0];
+  const std::vector<std::string> mirrored =
+      warnings(R"({"rotation": "axis=0,0,1;angle=90;improper", "vector": [0, 0, 1]})");
+  ASSERT_EQ(mirrored.size(), 1u);
+  EXPECT_NE(mirrored[0].find("T only mirrors it"), std::string::npos) << mirrored[0];
+  // Without the rotation's figure there is nothing to warn about.
+  EXPECT_TRUE(warnings(R"({"rotation": "axis=0,0,1;angle=0", "figure": "none"})").empty());
+  // Panels by their index: T_1T_2 of Dubeau 6.3.1 has (1, -1, 1) for its axis.
+  const std::vector<std::string> panels = warnings(R"({"vector": [1, -1, 1], "panels": [
+      {"rotation": [{"axis": [1, 0, 0], "angle": 90}, {"axis": [0, 0, 1], "angle": 90}]},
+      {"rotation": [{"axis": [0, 0, 1], "angle": 90}, {"axis": [1, 0, 0], "angle": 90}]}]})");
+  ASSERT_EQ(panels.size(), 1u);
+  EXPECT_EQ(panels[0].rfind("panels[1]: v_i lies along the rotation axis", 0), 0u) << panels[0];
+}
+
 // Every value that decides the picture is in the fingerprint, and nothing else: the animation's
 // values are not (a frame adds its own), and a mesh counts by its content, not its path.
 TEST(InputsHash, ChangesWithThePictureOnly) {

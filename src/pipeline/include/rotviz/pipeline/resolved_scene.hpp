@@ -88,6 +88,9 @@ Result<ResolvedScene> resolveScene(const SceneFile* file, const Overrides& overr
 Figure sceneFigure(const ResolvedScene& in);
 // Frame t of the animation: the rotation's frame and the objects, "T" ones at the pose P(t).
 Figure sceneFrame(const ResolvedScene& in, double t);
+// What the scene's rotation figures cannot show (figureWarning), each prefixed with its panel
+// ("panels[1]: …") in a multi-panel scene; empty when they show their turns.
+std::vector<std::string> sceneWarnings(const ResolvedScene& in);
 
 // How a printed scene names its meshes: by absolute path (a file that loads again), or by a
 // hash of their vertices and triangles (the inputs fingerprint: the same picture gets the same

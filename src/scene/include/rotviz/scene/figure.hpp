@@ -149,4 +149,10 @@ Figure buildRotationFigure(const Composition& rotation, const FigureOptions& opt
 Eigen::Vector3d figureVector(const Composition& rotation,
                              const std::optional<Eigen::Vector3d>& requested);
 
+// What the rotation's figure cannot show, said in words: T leaves v_i in place (the identity,
+// or v_i along a proper rotation's axis: v_f = v_i, no arc, the labels on top of each other),
+// or v_i lies along an improper rotation's axis (no arc: T only mirrors it). Empty when the
+// figure shows the turn.
+std::string figureWarning(const Composition& rotation, const FigureOptions& options);
+
 }  // namespace rotviz
