@@ -218,6 +218,7 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
   out.compressionGiven = overrides.compression.has_value() || file.image.compression.has_value();
   out.figure.showMesh = overrides.showMesh.value_or(file.showMesh.value_or(true));
   out.figure.showLabels = overrides.showLabels.value_or(file.showLabels.value_or(true));
+  out.figure.labels = file.labels.value_or(BuiltInLabels{});
   if (overrides.vector) {
     out.figure.vector = overrides.vector;
   } else if (file.vector) {
@@ -357,7 +358,32 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
   } else if (!in.figure.showMesh) {
     json.key("mesh").boolean(false);
   }
-  json.key("labels").boolean(in.figure.showLabels);
+  if (const BuiltInLabels& labels = in.figure.labels;
+      in.figure.showLabels && !(labels == BuiltInLabels{})) {
+    // The keys that differ from the defaults; false for a label switched off.
+    json.key("labels").beginObject();
+    for (const auto& [key, text] :
+         {std::pair{"v_i", &labels.vi}, std::pair{"v_f", &labels.vf},
+          std::pair{"axis", &labels.axis}, std::pair{"angle", &labels.angle}}) {
+      if (*text) {
+        json.key(key);
+        (*text)->empty() ? json.boolean(false) : json.string(**text);
+      }
+    }
+    static const char* const kFormats[] = {"degrees", "radians", "pi", "none"};
+    if (labels.angleFormat != AngleFormat::Degrees) {
+      json.key("angle_format").string(kFormats[static_cast<int>(labels.angleFormat)]);
+    }
+    if (labels.angleDecimals != BuiltInLabels{}.angleDecimals) {
+      json.key("angle_decimals").integer(labels.angleDecimals);
+    }
+    if (!labels.axes) {
+      json.key("axes").boolean(false);
+    }
+    json.endObject();
+  } else {
+    json.key("labels").boolean(in.figure.showLabels);
+  }
   json.key("figure").string(!in.scene || in.scene->rotationFigure ? "rotation" : "none");
   json.key("objects").beginArray();
   for (const SceneObject& o : in.scene ? in.scene->objects : std::vector<SceneObject>{}) {

@@ -109,7 +109,7 @@ Figure buildAnimationFrame(const Composition& rotation, const FigureOptions& opt
   // What stays.
   addCoordinateAxes(figure, options, length);
   figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vi, palette.vi, 0.012 * length});
-  label("v_i", "v_i", vi, Eigen::Vector3d::Zero(), palette.vi);
+  label("v_i", labelText(options.labels.vi, "v_i"), vi, Eigen::Vector3d::Zero(), palette.vi);
   figure.anchors["origin"] = Eigen::Vector3d::Zero();
   figure.anchors["vi_tip"] = vi;
   figure.anchors["vf_tip"] = result.apply(vi);
@@ -118,7 +118,8 @@ Figure buildAnimationFrame(const Composition& rotation, const FigureOptions& opt
     const Eigen::Vector3d tip = 1.25 * length * *result.axis();
     figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), tip, palette.axis, 0.014 * length});
     figure.anchors["axis_tip"] = tip;
-    label("axis", result.isProper() ? "p" : "n", tip, Eigen::Vector3d::Zero(), palette.axis);
+    label("axis", labelText(options.labels.axis, result.isProper() ? "p" : "n"), tip,
+          Eigen::Vector3d::Zero(), palette.axis);
   }
   for (std::size_t i = 0; i < rotation.steps.size(); ++i) {
     const Orthogonal& step = rotation.steps[i].transform;
@@ -169,8 +170,12 @@ Figure buildAnimationFrame(const Composition& rotation, const FigureOptions& opt
           figure.anchors["arc_mid"] = middle;
         }
         const std::string name = composite ? "theta_" + std::to_string(i + 1) : "theta";
-        label(name, formatAngle(swept, composite ? "\\theta_" + std::to_string(i + 1) : "\\theta"),
-              middle, center, palette.arc);
+        // A composition's factors are θ₁, θ₂, …; the angle text the options give is a single
+        // rotation's.
+        const std::string text =
+            composite ? formatAngle(swept, options, "\\theta_" + std::to_string(i + 1))
+                      : labelText(options.labels.angle, formatAngle(swept, options));
+        label(name, text, middle, center, palette.arc);
       }
       if (!step.isProper()) {
         const Eigen::Vector3d turned = rodrigues(1, n, swept) * start;
@@ -188,7 +193,8 @@ Figure buildAnimationFrame(const Composition& rotation, const FigureOptions& opt
   Arrow moving{Eigen::Vector3d::Zero(), v, palette.vf, 0.012 * length};
   moving.moves = true;
   figure.arrows.push_back(moving);
-  label("v", t >= 1.0 ? "v_f" : "v", v, Eigen::Vector3d::Zero(), palette.vf);
+  label("v", t >= 1.0 ? labelText(options.labels.vf, "v_f") : "v", v, Eigen::Vector3d::Zero(),
+        palette.vf);
   figure.anchors["v_tip"] = v;
   if (body) {
     Eigen::Affine3d moved = Eigen::Affine3d::Identity();

@@ -1,15 +1,64 @@
 #include "figure_parts.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
+namespace rotviz {
+namespace {
+
+// p\pi/q for the smallest q ≤ 12 that gives `radians` within 1e-12, or empty.
+std::string piFraction(double radians) {
+  constexpr double kPi = std::numbers::pi;
+  for (int q = 1; q <= 12; ++q) {
+    const double p = std::round(radians * q / kPi);
+    if (std::abs(radians - p * kPi / q) <= 1e-12) {
+      if (p == 0.0) {
+        return "0";
+      }
+      const std::string numerator =
+          (p == 1.0 ? std::string() : std::to_string(static_cast<long long>(p))) + "\\pi";
+      return q == 1 ? numerator : numerator + "/" + std::to_string(q);
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string angleLabelText(double radians, const std::string& name, AngleFormat format,
+                           int decimals) {
+  char buffer[64];
+  const int digits = std::clamp(decimals, 0, 10);
+  switch (format) {
+    case AngleFormat::None:
+      return name;
+    case AngleFormat::Radians:
+      std::snprintf(buffer, sizeof buffer, " = %.*f rad", digits, radians);
+      return name + buffer;
+    case AngleFormat::Pi:
+      if (const std::string fraction = piFraction(radians); !fraction.empty()) {
+        return name + " = " + fraction;
+      }
+      break;
+    case AngleFormat::Degrees:
+      break;
+  }
+  std::snprintf(buffer, sizeof buffer, " = %.*f\\deg", digits, radians * 180.0 / std::numbers::pi);
+  return name + buffer;
+}
+
+}  // namespace rotviz
+
 namespace rotviz::figure_parts {
 
-std::string formatAngle(double radians, const std::string& name) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, " = %.2f\\deg", radians * 180.0 / std::numbers::pi);
-  return name + buffer;
+std::string formatAngle(double radians, const FigureOptions& options, const std::string& name) {
+  return angleLabelText(radians, name, options.labels.angleFormat, options.labels.angleDecimals);
+}
+
+std::string labelText(const std::optional<std::string>& given, const std::string& fallback) {
+  return given.value_or(fallback);
 }
 
 Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v) {
@@ -28,7 +77,7 @@ Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v) {
 void addLabel(Figure& figure, const FigureOptions& options, const std::string& name,
               const std::string& text, const Eigen::Vector3d& anchor,
               const Eigen::Vector3d& awayFrom, Color color) {
-  if (options.showLabels) {
+  if (options.showLabels && !text.empty()) {
     figure.labels.push_back(Label{"label:" + name, text, anchor, awayFrom, color});
   }
 }
@@ -40,7 +89,9 @@ void addCoordinateAxes(Figure& figure, const FigureOptions& options, double leng
     const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
     const Color& gray = paletteOf(options).coordinateAxes;
     figure.arrows.push_back(Arrow{-0.3 * axisLength * e, axisLength * e, gray, 0.004 * length});
-    addLabel(figure, options, names[k], names[k], axisLength * e, Eigen::Vector3d::Zero(), gray);
+    if (options.labels.axes) {
+      addLabel(figure, options, names[k], names[k], axisLength * e, Eigen::Vector3d::Zero(), gray);
+    }
   }
 }
 

@@ -11,8 +11,13 @@
 
 namespace rotviz::figure_parts {
 
-// `\theta = 125.26\deg`, or with a subscript name such as `\theta_1`.
-std::string formatAngle(double radians, const std::string& name = "\\theta");
+// `\theta = 125.26\deg` (as the options' labels format it), or with a subscript name such as
+// `\theta_1`.
+std::string formatAngle(double radians, const FigureOptions& options,
+                        const std::string& name = "\\theta");
+
+// A built-in label's text: the one the options give, else the default.
+std::string labelText(const std::optional<std::string>& given, const std::string& fallback);
 
 // Places a mesh as the wedge is placed: its box normalised onto the unit cube
 // [0,1]×[−1,0]×[0,1] (the wedge's own), then turned so that the cube's diagonal (1,−1,1)

@@ -80,8 +80,8 @@ Figure buildRotationFigure(const Composition& rotation, const FigureOptions& opt
 
   figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vi, palette.vi, 0.012 * length});
   figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vf, palette.vf, 0.012 * length});
-  label("v_i", "v_i", vi, Eigen::Vector3d::Zero(), palette.vi);
-  label("v_f", "v_f", vf, Eigen::Vector3d::Zero(), palette.vf);
+  label("v_i", labelText(options.labels.vi, "v_i"), vi, Eigen::Vector3d::Zero(), palette.vi);
+  label("v_f", labelText(options.labels.vf, "v_f"), vf, Eigen::Vector3d::Zero(), palette.vf);
 
   // Each factor's axis of a composition, faint.
   if (rotation.steps.size() > 1) {
@@ -107,7 +107,8 @@ Figure buildRotationFigure(const Composition& rotation, const FigureOptions& opt
     figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), tip, palette.axis, 0.014 * length});
     figure.anchors["axis_tip"] = tip;
     // Tseng calls the unit axial rotational vector p; Dubeau's improper T(σ, n, θ) uses n.
-    label("axis", t.isProper() ? "p" : "n", tip, Eigen::Vector3d::Zero(), palette.axis);
+    label("axis", labelText(options.labels.axis, t.isProper() ? "p" : "n"), tip,
+          Eigen::Vector3d::Zero(), palette.axis);
 
     // The path of v_i's tip about the axis: the arc of the rotation part R(n, θ).
     const Eigen::Vector3d center = vi.dot(n) * n;
@@ -116,7 +117,8 @@ Figure buildRotationFigure(const Composition& rotation, const FigureOptions& opt
       figure.arcs.push_back(Arc{center, n, vi, t.angleRad(), palette.arc, 0.006 * length});
       const Eigen::Vector3d middle = center + rodrigues(1, n, 0.5 * t.angleRad()) * (vi - center);
       figure.anchors["arc_mid"] = middle;
-      label("theta", formatAngle(t.angleRad()), middle, center, palette.arc);
+      label("theta", labelText(options.labels.angle, formatAngle(t.angleRad(), options)), middle,
+            center, palette.arc);
     }
     if (!t.isProper()) {
       // The mirror half of T: from R v_i straight through the plane ⟂ n to T v_i.

@@ -22,6 +22,73 @@ using namespace scene_reader;  // NOLINT(google-build-using-namespace): the read
 Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& name,
                            const std::string& folder, bool panel);
 
+// "labels": {...}: each built-in label renamed (a text) or off (false), and θ's format.
+Result<BuiltInLabels> builtInLabels(const Reader& r, const Node& node) {
+  if (Result<bool> ok = r.keysOf(node, kLabelKeys); !ok) {
+    return ok.error();
+  }
+  BuiltInLabels labels;
+  const auto has = [](const Node& at, const char* key) { return at.value.contains(key); };
+  const auto text = [&](const char* key, std::optional<std::string>& out) -> Result<bool> {
+    if (!has(node, key)) {
+      return true;
+    }
+    const Node value = Reader::child(node, key);
+    if (value.value.is_boolean()) {
+      if (!value.value.get<bool>()) {
+        out = std::string();  // drawn without this label
+      }
+      return true;
+    }
+    if (!value.value.is_string() || value.value.get<std::string>().empty()) {
+      return r.expected(value, "the label's text, or false for none");
+    }
+    if (characterCount(value.value.get<std::string>()) > kMaxLabelLength) {
+      return r.error(value,
+                     "longer than the limit of " + std::to_string(kMaxLabelLength) + " characters");
+    }
+    out = value.value.get<std::string>();
+    return true;
+  };
+  for (const auto& [key, out] :
+       {std::pair{"v_i", &labels.vi}, std::pair{"v_f", &labels.vf}, std::pair{"axis", &labels.axis},
+        std::pair{"angle", &labels.angle}}) {
+    if (Result<bool> ok = text(key, *out); !ok) {
+      return ok.error();
+    }
+  }
+  if (has(node, "angle_format")) {
+    const Node format = Reader::child(node, "angle_format");
+    const std::string value = format.value.is_string() ? format.value.get<std::string>() : "";
+    if (value == "degrees") {
+      labels.angleFormat = AngleFormat::Degrees;
+    } else if (value == "radians") {
+      labels.angleFormat = AngleFormat::Radians;
+    } else if (value == "pi") {
+      labels.angleFormat = AngleFormat::Pi;
+    } else if (value == "none") {
+      labels.angleFormat = AngleFormat::None;
+    } else {
+      return r.expected(format, "\"degrees\", \"radians\", \"pi\" or \"none\"");
+    }
+  }
+  if (has(node, "angle_decimals")) {
+    Result<int> decimals = r.integerIn(Reader::child(node, "angle_decimals"), 0, 10);
+    if (!decimals) {
+      return decimals.error();
+    }
+    labels.angleDecimals = *decimals;
+  }
+  if (has(node, "axes")) {
+    Result<bool> axes = r.boolean(Reader::child(node, "axes"));
+    if (!axes) {
+      return axes.error();
+    }
+    labels.axes = *axes;
+  }
+  return labels;
+}
+
 Result<SceneFile> readScene(const json& root, const std::string& name, const std::string& folder,
                             const std::string& confine) {
   const Reader r(name, confine);
@@ -163,11 +230,19 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
     }
   }
   if (has(top, "labels")) {
-    Result<bool> b = r.boolean(Reader::child(top, "labels"));
-    if (!b) {
-      return b.error();
+    const Node labels = Reader::child(top, "labels");
+    if (labels.value.is_object()) {
+      Result<BuiltInLabels> given = builtInLabels(r, labels);
+      if (!given) {
+        return given.error();
+      }
+      scene.showLabels = true;
+      scene.labels = *given;
+    } else if (labels.value.is_boolean()) {
+      scene.showLabels = labels.value.get<bool>();
+    } else {
+      return r.expected(labels, "true, false or an object naming the built-in labels");
     }
-    scene.showLabels = *b;
   }
   if (has(top, "image")) {
     const Node image = Reader::child(top, "image");
@@ -476,6 +551,7 @@ SceneFile panelScene(const SceneFile& scene, std::size_t index) {
   }
   if (!panel.showLabels) {
     panel.showLabels = scene.showLabels;
+    panel.labels = scene.labels;
   }
   if (!anyCameraKey(panel.camera)) {
     panel.camera = scene.camera;
@@ -504,6 +580,7 @@ const std::vector<std::string>& sceneKeys() {
     add("objects", kObjectKeys);
     add("panels", kPanelKeys);
     add("layout", kLayoutKeys);
+    add("labels", kLabelKeys);
     add("image", kImageKeys);
     add("camera", kCameraKeys);
     add("style", kStyleKeys);

@@ -170,6 +170,8 @@ inline const std::vector<std::string> kTopKeys = {
 inline const std::vector<std::string> kPanelKeys = {
     "rotation", "vector", "mesh", "labels", "figure", "objects", "camera", "style", "title"};
 inline const std::vector<std::string> kLayoutKeys = {"columns", "spacing"};
+inline const std::vector<std::string> kLabelKeys = {
+    "v_i", "v_f", "axis", "angle", "angle_format", "angle_decimals", "axes"};
 inline const std::vector<std::string> kObjectKeys = {
     "type",  "from",  "to",        "at",   "normal",  "start", "angle",     "size",
     "color", "label", "transform", "file", "opacity", "scale", "line_width"};

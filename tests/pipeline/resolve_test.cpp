@@ -218,6 +218,40 @@ TEST(SceneFigure, LabelsOffKeepsTheScenesOwnLabels) {
   EXPECT_EQ(sceneFigure(resolved(sceneOf(text), flag)).labels.size(), 2u);
 }
 
+// Renamed built-in labels reach the still and the animation's frames, and print back.
+TEST(SceneFigure, BuiltInLabelsRenamedOrOff) {
+  const char* const text = R"({"rotation": "axis=0,0,1;angle=120", "vector": [1, 0, 0.5],
+    "labels": {"v_i": "a", "v_f": "Ta", "axis": false, "angle_format": "pi", "axes": false}})";
+  const ResolvedScene scene = resolved(sceneOf(text));
+  const auto texts = [](const Figure& figure) {
+    std::map<std::string, std::string> out;  // name -> text
+    for (const Label& label : figure.labels) {
+      out[label.name] = label.text;
+    }
+    return out;
+  };
+  EXPECT_EQ(texts(sceneFigure(scene)),
+            (std::map<std::string, std::string>{
+                {"label:v_i", "a"}, {"label:v_f", "Ta"}, {"label:theta", "\\theta = 2\\pi/3"}}));
+  const std::map<std::string, std::string> last = texts(sceneFrame(scene, 1.0));
+  EXPECT_EQ(last.at("label:v"), "Ta");
+  EXPECT_EQ(last.at("label:v_i"), "a");
+  EXPECT_EQ(last.count("label:axis"), 0u);
+  EXPECT_EQ(last.count("label:x"), 0u);
+  // Half-way, the angle swept so far in the same format.
+  EXPECT_EQ(texts(sceneFrame(scene, 0.5)).at("label:theta"), "\\theta = \\pi/3");
+  // The printed scene gives them back; the default prints as true.
+  const std::string printed = printScene(scene, {}).value();
+  const ResolvedScene again = resolved(sceneOf(printed));
+  EXPECT_EQ(again.figure.labels, scene.figure.labels);
+  EXPECT_EQ(json::parse(printed)["labels"]["axis"], false);
+  EXPECT_EQ(json::parse(printScene(resolved(SceneFile{}), {}).value())["labels"], true);
+  // A text for the angle replaces the built-in one rather than standing beside it.
+  const Figure replaced = sceneFigure(
+      resolved(sceneOf(R"({"rotation": "axis=0,0,1;angle=90", "labels": {"angle": "\\phi"}})")));
+  EXPECT_EQ(texts(replaced).at("label:theta"), "\\phi");
+}
+
 // A figure that cannot show its turn says so: v_i along the axis, the identity, v_i along an
 // improper rotation's axis; the default figure and a vector off the axis say nothing.
 TEST(SceneWarnings, SayWhatTheFigureCannotShow) {

@@ -267,6 +267,65 @@ TEST(SceneFile, Limits) {
   EXPECT_NE(title.find("longer than the limit of 200 characters"), std::string::npos) << title;
 }
 
+// "labels" as an object: each built-in label renamed or off, θ's format; bad values named.
+TEST(SceneFile, BuiltInLabelsByName) {
+  const Result<SceneFile> scene = parse(R"({"labels": {
+      "v_i": "a", "v_f": false, "axis": "\\hat{n}", "angle_format": "pi",
+      "angle_decimals": 0, "axes": false}})");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(scene->showLabels, true);
+  ASSERT_TRUE(scene->labels);
+  EXPECT_EQ(scene->labels->vi, "a");
+  EXPECT_EQ(scene->labels->vf, "");  // off
+  EXPECT_EQ(scene->labels->axis, "\\hat{n}");
+  EXPECT_FALSE(scene->labels->angle);  // the default
+  EXPECT_EQ(scene->labels->angleFormat, AngleFormat::Pi);
+  EXPECT_EQ(scene->labels->angleDecimals, 0);
+  EXPECT_FALSE(scene->labels->axes);
+  EXPECT_EQ(errorOf(R"({"labels": {"v_j": "a"}})"),
+            "fig.json: labels.v_j: unknown key (did you mean \"v_i\"?)");
+  EXPECT_EQ(errorOf(R"({"labels": {"angle_format": "grad"}})"),
+            "fig.json: labels.angle_format: expected \"degrees\", \"radians\", \"pi\" or "
+            "\"none\", got \"grad\"");
+  EXPECT_EQ(errorOf(R"({"labels": {"angle_decimals": 11}})"),
+            "fig.json: labels.angle_decimals: expected a whole number within 0..10, got 11");
+  EXPECT_EQ(errorOf(R"({"labels": {"v_i": ""}})"),
+            "fig.json: labels.v_i: expected the label's text, or false for none, got \"\"");
+  EXPECT_EQ(errorOf(R"({"labels": "no"})"),
+            "fig.json: labels: expected true, false or an object naming the built-in labels, "
+            "got \"no\"");
+  EXPECT_NE(errorOf("{\"labels\": {\"angle\": \"" + std::string(201, 'x') + "\"}}")
+                .find("labels.angle: longer than the limit of 200 characters"),
+            std::string::npos);
+  // A panel without labels takes the figure's, object and all; one with its own keeps it.
+  const Result<SceneFile> panels =
+      parse(R"({"labels": {"v_i": "a"}, "panels": [{}, {"labels": false}]})");
+  ASSERT_TRUE(panels.ok()) << panels.error().message;
+  EXPECT_EQ(panelScene(*panels, 0).labels->vi, "a");
+  EXPECT_EQ(panelScene(*panels, 1).showLabels, false);
+}
+
+// θ's value as the label gives it: degrees with its decimals, radians, a fraction of π when θ is
+// one (within 1e-12, denominators up to 12), or the name alone.
+TEST(AngleLabel, Formats) {
+  constexpr double kPi = std::numbers::pi;
+  const std::string theta = "\\theta";
+  EXPECT_EQ(angleLabelText(kPi / 2, theta, AngleFormat::Degrees, 2), "\\theta = 90.00\\deg");
+  EXPECT_EQ(angleLabelText(2.186276035465284, theta, AngleFormat::Degrees, 0),
+            "\\theta = 125\\deg");
+  EXPECT_EQ(angleLabelText(2.186276035465284, theta, AngleFormat::Radians, 4),
+            "\\theta = 2.1863 rad");
+  EXPECT_EQ(angleLabelText(2 * kPi / 3, theta, AngleFormat::Pi, 2), "\\theta = 2\\pi/3");
+  EXPECT_EQ(angleLabelText(kPi, theta, AngleFormat::Pi, 2), "\\theta = \\pi");
+  EXPECT_EQ(angleLabelText(kPi / 12, theta, AngleFormat::Pi, 2), "\\theta = \\pi/12");
+  EXPECT_EQ(angleLabelText(5 * kPi / 6, theta, AngleFormat::Pi, 2), "\\theta = 5\\pi/6");
+  EXPECT_EQ(angleLabelText(0.0, theta, AngleFormat::Pi, 2), "\\theta = 0");
+  // Not a fraction of π with q <= 12 (π/13, or 2π/3 off by 1e-9): degrees.
+  EXPECT_EQ(angleLabelText(kPi / 13, theta, AngleFormat::Pi, 2), "\\theta = 13.85\\deg");
+  EXPECT_EQ(angleLabelText(2 * kPi / 3 + 1e-9, theta, AngleFormat::Pi, 2), "\\theta = 120.00\\deg");
+  EXPECT_EQ(angleLabelText(1.0, "\\theta_1", AngleFormat::None, 2), "\\theta_1");
+}
+
 TEST(SceneFile, KeysListEveryLevel) {
   const std::vector<std::string>& keys = sceneKeys();
   for (const char* key : {"rotation", "rotation.axis", "image.size", "camera.view", "style.theme",

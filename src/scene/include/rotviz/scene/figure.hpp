@@ -130,12 +130,36 @@ struct Palette {
 };
 const Palette& paletteFor(Theme theme);
 
+// How the built-in angle label gives θ's value: `θ = 125.26°`, `θ = 2.1863`, `θ = 2π/3` (a
+// rational multiple of π within 1e-12, with a denominator up to 12; other angles in degrees),
+// or `θ` alone.
+enum class AngleFormat { Degrees, Radians, Pi, None };
+
+// The built-in labels of the rotation's figure, each renamed or switched off alone. A text is
+// label markup (`\mathbf{a}`, `v_i`, …); an empty text draws no label. Unset texts are the
+// defaults: v_i, v_f, p (proper) or n (improper), and θ with its value.
+struct BuiltInLabels {
+  std::optional<std::string> vi;
+  std::optional<std::string> vf;
+  std::optional<std::string> axis;
+  std::optional<std::string> angle;  // replaces the whole `θ = …` label
+  AngleFormat angleFormat = AngleFormat::Degrees;
+  int angleDecimals = 2;  // 0..10
+  bool axes = true;       // the coordinate axes' x, y, z
+  bool operator==(const BuiltInLabels&) const = default;
+};
+
+// `name = value` for the angle label, as `format` and `decimals` say (`name` alone for None).
+std::string angleLabelText(double radians, const std::string& name, AngleFormat format,
+                           int decimals);
+
 struct FigureOptions {
   Theme theme = Theme::Document;
   std::optional<Eigen::Vector3d> vector;  // v_i when the rotation is not from/to
   std::shared_ptr<const MeshData> mesh;   // the body; null with `showMesh` = no body
   bool showMesh = true;
-  bool showLabels = true;
+  bool showLabels = true;  // false: none of the built-in labels (the scene's own stay)
+  BuiltInLabels labels;
 };
 
 // The figure of DESIGN.md for a rotation (a composition draws its result, each factor's axis

@@ -61,6 +61,7 @@ struct SceneFile {
   std::optional<std::string> meshFile;  // relative paths taken from the scene file's folder
   std::optional<bool> showMesh;
   std::optional<bool> showLabels;
+  std::optional<BuiltInLabels> labels;  // "labels": {...}; a panel without "labels" takes both
 
   struct Image {
     std::optional<int> width;
