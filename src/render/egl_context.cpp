@@ -8,9 +8,7 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -41,7 +39,6 @@ struct EglLibrary {
   PFNEGLGETERRORPROC getError = nullptr;
   PFNEGLQUERYSTRINGPROC queryString = nullptr;
   PFNEGLINITIALIZEPROC initialize = nullptr;
-  PFNEGLTERMINATEPROC terminate = nullptr;
   PFNEGLBINDAPIPROC bindApi = nullptr;
   PFNEGLCHOOSECONFIGPROC chooseConfig = nullptr;
   PFNEGLCREATECONTEXTPROC createContext = nullptr;
@@ -105,7 +102,6 @@ const EglLibrary& egl() {
     bind(lib.getError, "eglGetError");
     bind(lib.queryString, "eglQueryString");
     bind(lib.initialize, "eglInitialize");
-    bind(lib.terminate, "eglTerminate");
     bind(lib.bindApi, "eglBindAPI");
     bind(lib.chooseConfig, "eglChooseConfig");
     bind(lib.createContext, "eglCreateContext");
@@ -274,49 +270,15 @@ Result<std::vector<Candidate>> candidates(const EglLibrary& lib) {
   return order;
 }
 
-// EGL does not count initialisations (one eglTerminate ends them all, and the platform gives
-// the same display to every caller), so rotviz counts the contexts on each display, and the
-// last one to go terminates it: a process that is done drawing leaves nothing behind.
-class DisplayUse {
- public:
-  explicit DisplayUse(EGLDisplay display) : display_(display) {
-    const std::scoped_lock lock(mutex());
-    ++users()[display_];
-  }
-  ~DisplayUse() {
-    const std::scoped_lock lock(mutex());
-    const auto it = users().find(display_);
-    if (it != users().end() && --it->second == 0) {
-      users().erase(it);
-      egl().terminate(display_);
-    }
-  }
-  DisplayUse(const DisplayUse&) = delete;
-  DisplayUse& operator=(const DisplayUse&) = delete;
-
- private:
-  static std::map<EGLDisplay, int>& users() {
-    static std::map<EGLDisplay, int> count;
-    return count;
-  }
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  EGLDisplay display_;
-};
-
 class EglContext final : public GlContext {
  public:
-  EglContext(std::unique_ptr<DisplayUse> use, EGLDisplay display, EGLContext context,
-             EGLSurface surface, std::string device)
-      : use_(std::move(use)),
-        display_(display),
-        context_(context),
-        surface_(surface),
-        device_(std::move(device)) {}
+  EglContext(EGLDisplay display, EGLContext context, EGLSurface surface, std::string device)
+      : display_(display), context_(context), surface_(surface), device_(std::move(device)) {}
   ~EglContext() override {
-    // Then use_ goes: the display is terminated when no other context is on it.
+    // The display stays initialised for the process, as the library stays loaded: EGL gives the
+    // same display to every caller and does not count initialisations, and Mesa unloads its
+    // driver on eglTerminate, after which what the driver keeps for the process can no longer
+    // be told apart from a leak of rotviz's own (LeakSanitizer names it "<unknown module>").
     egl().makeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (surface_ != EGL_NO_SURFACE) {
       egl().destroySurface(display_, surface_);
@@ -334,7 +296,6 @@ class EglContext final : public GlContext {
   [[nodiscard]] std::string device() const override { return device_; }
 
  private:
-  std::unique_ptr<DisplayUse> use_;
   EGLDisplay display_;
   EGLContext context_;
   EGLSurface surface_;
@@ -362,9 +323,6 @@ Result<std::unique_ptr<GlContext>> open(const EglLibrary& lib, const Candidate& 
     }
     return Error{where + ": cannot initialise (" + eglErrorName(lib.getError()) + ")" + hint};
   }
-  // Held from here on: a failure below terminates the display again (unless another context
-  // is on it).
-  auto use = std::make_unique<DisplayUse>(display);
   if (lib.bindApi(EGL_OPENGL_API) != EGL_TRUE) {
     return Error{where + ": has no desktop OpenGL, only OpenGL ES"};
   }
@@ -418,8 +376,7 @@ Result<std::unique_ptr<GlContext>> open(const EglLibrary& lib, const Candidate& 
       return Error{where + ": cannot create a pbuffer (" + eglErrorName(lib.getError()) + ")"};
     }
   }
-  auto owned =
-      std::make_unique<EglContext>(std::move(use), display, context, surface, candidate.name);
+  auto owned = std::make_unique<EglContext>(display, context, surface, candidate.name);
   if (!owned->makeCurrent()) {
     return Error{where + ": cannot make the context current (" + eglErrorName(lib.getError()) +
                  ")"};

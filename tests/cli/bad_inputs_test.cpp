@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -43,6 +44,13 @@ TEST(BadInputs, EveryCaseFailsCleanly) {
       for (const auto& [key, value] : c["env"].items()) {
         args.push_back(key + "=" + value.get<std::string>());
       }
+    }
+    // "mesa_unloads_its_driver": the case makes Mesa's EGL fail to initialise, and Mesa 22.3
+    // then unloads the driver it tried, whose allocations LeakSanitizer can no longer name (so
+    // no suppression matches them): under the sanitizers that case runs without leak checking.
+    if (const char* asan = std::getenv("ASAN_OPTIONS");
+        asan != nullptr && c.value("mesa_unloads_its_driver", false)) {
+      args.push_back(std::string("ASAN_OPTIONS=") + asan + ":detect_leaks=0");
     }
     args.emplace_back(ROTVIZ_EXE);
     for (const json& a : c["args"]) {
