@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -481,6 +482,21 @@ Result<std::unique_ptr<GlContext>> createOnSomeDisplay() {
   return *first;
 }
 
+// Whether a Vulkan driver is installed (a loader manifest in one of the standard folders).
+bool anyVulkanDriver() {
+  for (const char* folder :
+       {"/usr/share/vulkan/icd.d", "/etc/vulkan/icd.d", "/usr/local/share/vulkan/icd.d"}) {
+    std::error_code error;
+    for (std::filesystem::directory_iterator it(folder, error), end; !error && it != end;
+         it.increment(error)) {
+      if (it->path().extension() == ".json") {
+        return true;
+      }
+    }
+  }
+  return std::getenv("VK_ICD_FILENAMES") != nullptr || std::getenv("VK_DRIVER_FILES") != nullptr;
+}
+
 }  // namespace
 
 std::string eglLoadError() {
@@ -490,6 +506,15 @@ std::string eglLoadError() {
 Result<std::unique_ptr<GlContext>> createEglContext() {
   if (Result<bool> ok = checkMesaOverrides(); !ok) {
     return ok.error();
+  }
+  // Mesa 25.0's eglInitialize hangs (rather than fail) with GALLIUM_DRIVER=zink when there is
+  // no Vulkan driver for zink to run on (Debian 13 without mesa-vulkan-drivers): refused first.
+  if (const char* driver = std::getenv("GALLIUM_DRIVER");
+      driver != nullptr && std::string(driver) == "zink" && !anyVulkanDriver()) {
+    return Error{
+        "GALLIUM_DRIVER=zink: zink draws through a Vulkan driver and none is installed (no "
+        "/usr/share/vulkan/icd.d/*.json; apt-get install mesa-vulkan-drivers), and Mesa hangs "
+        "rather than fail without one; unset GALLIUM_DRIVER or set it to llvmpipe"};
   }
   StderrCapture capture;
   Result<std::unique_ptr<GlContext>> context = createOnSomeDisplay();
