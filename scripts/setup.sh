@@ -7,8 +7,11 @@ packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libcli11-dev nlohmann-json3-dev
   libgl-dev libegl-dev libassimp-dev libstb-dev libdeflate-dev zlib1g-dev
+  libcairo2-dev libfreetype-dev
   libgtest-dev libbenchmark-dev
   python3-jsonschema valgrind
+  # The tests rasterise the PDF and SVG figures to compare them with the PNGs.
+  poppler-utils librsvg2-bin
   # What rotviz draws through, loaded at run time: EGL with Mesa's drivers (llvmpipe)...
   libegl1 libegl-mesa0 libgl1-mesa-dri
 )

@@ -1,9 +1,11 @@
 #include "batch_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,7 @@
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/batch.hpp"
 #include "rotviz/pipeline/terminal.hpp"
+#include "rotviz/render/vector.hpp"
 
 namespace rotviz::cli {
 namespace {
@@ -36,7 +39,11 @@ int runBatch(const BatchFlags& flags) {
     return fail(read.error().message);
   }
   const std::vector<BatchEntry> entries = std::move(read).value();
-  Result<GlStack> gl = createGlStack(*backend);
+  // PDF and SVG figures are drawn without GL: a list of only those needs no context.
+  const bool anyPng = std::any_of(entries.begin(), entries.end(), [](const BatchEntry& entry) {
+    return !render::vectorFormatOf(entry.output);
+  });
+  Result<GlStack> gl = anyPng ? createGlStack(*backend) : Result<GlStack>(GlStack{});
   if (!gl) {
     return fail(gl.error().message);
   }
@@ -58,15 +65,28 @@ int runBatch(const BatchFlags& flags) {
       problem(said.rfind(entry.where, 0) == 0 ? said : entry.where + ": " + said);
       continue;
     }
+    for (const std::string& warning : sceneWarnings(*resolved)) {
+      std::cerr << terminalSafe(entry.where) << ": rotviz: warning: " << terminalSafe(warning)
+                << "\n";
+    }
+    if (const std::optional<render::VectorFormat> format = render::vectorFormatOf(entry.output)) {
+      Result<RenderedVector> drawn = renderSceneVector(*resolved, entry.output, *format);
+      if (!drawn) {
+        problem(entry.where + ": " + drawn.error().message);
+        continue;
+      }
+      if (const image::Status status =
+              image::writeFileAtomically(entry.output, drawn->bytes.data(), drawn->bytes.size());
+          !status) {
+        problem(entry.where + ": " + status.error);
+      }
+      continue;
+    }
     Result<RenderedScene> rendered =
         renderScene(*resolved, *gl->renderer, *gl->context, entry.output);
     if (!rendered) {
       problem(entry.where + ": " + rendered.error().message);
       continue;
-    }
-    for (const std::string& warning : sceneWarnings(*resolved)) {
-      std::cerr << terminalSafe(entry.where) << ": rotviz: warning: " << terminalSafe(warning)
-                << "\n";
     }
     if (const std::string warning = samplesWarning(resolved->render.samples, rendered->samples,
                                                    resolved->render.width, resolved->render.height);
@@ -97,7 +117,8 @@ std::function<int()> addBatchCommand(CLI::App& app) {
   CLI::App* batch = app.add_subcommand(
       "batch",
       "Render many figures in one process: a .jsonl file of {\"scene\": FILE or {...}, "
-      "\"output\": \"FILE.png\"} lines (outputs relative to --out-dir or the list's folder), "
+      "\"output\": \"FILE.png|.pdf|.svg\"} lines (outputs relative to --out-dir or the list's "
+      "folder), "
       "or a folder of scene files");
   batch->add_option("input", flags->input, "the .jsonl file or the folder of scenes")
       ->required()

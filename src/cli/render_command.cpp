@@ -7,12 +7,14 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "figure_flags.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/render/renderer.hpp"
+#include "rotviz/render/vector.hpp"
 #include "rotviz/scene/figure.hpp"
 
 namespace rotviz::cli {
@@ -22,6 +24,38 @@ struct RenderFlags {
   FigureFlags figure;
   std::string output = "rotviz.png";
 };
+
+// A PDF or SVG: drawn through Cairo, with no GL context.
+int writeVector(const ResolvedScene& in, const RenderFlags& flags, render::VectorFormat format) {
+  const auto start = std::chrono::steady_clock::now();
+  Result<RenderedVector> drawn = renderSceneVector(in, flags.output, format);
+  if (!drawn) {
+    return fail(drawn.error().message);
+  }
+  for (const std::string& warning : sceneWarnings(in)) {
+    std::cerr << "rotviz: warning: " << terminalSafe(warning) << "\n";
+  }
+  std::vector<image::FileBytes> files = {
+      {flags.output, reinterpret_cast<const std::uint8_t*>(drawn->bytes.data()),
+       drawn->bytes.size()}};
+  if (!in.manifest.empty()) {
+    files.push_back({in.manifest, reinterpret_cast<const std::uint8_t*>(drawn->manifest.data()),
+                     drawn->manifest.size()});
+  }
+  if (const image::Status status = image::writeFilesAtomically(files); !status) {
+    const bool manifestFailed = !in.manifest.empty() && status.error.rfind(in.manifest, 0) == 0;
+    return fail((manifestFailed ? "--manifest: " : "-o: ") + status.error +
+                (in.manifest.empty() ? "" : " (neither file was written)"));
+  }
+  if (flags.figure.verbose) {
+    std::cerr << "rotviz: wrote " << terminalSafe(flags.output) << " (" << drawn->bytes.size()
+              << " bytes, " << drawn->polygons << " polygons and strokes): "
+              << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count()
+              << " ms\n";
+  }
+  return 0;
+}
 
 int runRender(const RenderFlags& flags) {
   MeshStore meshes;
@@ -39,7 +73,7 @@ int runRender(const RenderFlags& flags) {
     std::cout << *printed;
     return 0;
   }
-  if (Result<bool> ok = checkImageOutput("-o", flags.output); !ok) {
+  if (Result<bool> ok = checkFigureOutput("-o", flags.output); !ok) {
     return fail(ok.error().message);
   }
   for (const auto& [flag, other] :
@@ -56,6 +90,9 @@ int runRender(const RenderFlags& flags) {
     return fail(ok.error().message);
   }
 
+  if (const std::optional<render::VectorFormat> format = render::vectorFormatOf(flags.output)) {
+    return writeVector(in, flags, *format);
+  }
   const auto start = std::chrono::steady_clock::now();
   auto lap = start;
   std::string timings;
@@ -124,8 +161,11 @@ std::function<int()> addRenderCommand(CLI::App& app) {
       "render",
       "Draw the figure of a rotation into a PNG (default: Tseng's v_i -> v_f example, "
       "to rotviz.png)");
-  render->add_option("-o,--output", flags->output, "the PNG to write (default rotviz.png)")
-      ->type_name("FILE.png");
+  render
+      ->add_option("-o,--output", flags->output,
+                   "the figure to write: a PNG, or a PDF or SVG drawn as vectors (default "
+                   "rotviz.png)")
+      ->type_name("FILE.png|.pdf|.svg");
   flags->figure.addTo(*render, "1600x1200");
   return [flags, render]() -> int {
     if (!render->parsed()) {

@@ -21,14 +21,14 @@ std::string confinedTo(const BatchOptions& flags, const std::string& own) {
   return folder.empty() ? "." : folder;
 }
 
-// Where a list's output goes: relative to --out-dir, or else to the list's folder; a .png name
+// Where a list's output goes: relative to --out-dir, or else to the list's folder; a figure's name
 // that, without --allow-outside, is relative, has no "..", and stays inside that folder once the
 // symbolic links of existing folders are followed (checked again once --out-dir exists).
 Result<std::string> outputOf(const BatchOptions& flags, const std::string& where,
                              const std::string& output, const std::string& listFolder) {
   const std::string flag = where + ": output";
-  if (const image::Status name = image::checkImageFileName(output); !name) {
-    return Error{flag + ": " + name.error};
+  if (Result<bool> name = checkFigureName(flag, output); !name) {
+    return name.error();
   }
   const fs::path given = output;
   const fs::path root = flags.outDir.empty() ? fs::path(listFolder) : fs::path(flags.outDir);
@@ -177,7 +177,7 @@ Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
     if (!entry.scene || entry.output.empty()) {
       continue;
     }
-    if (Result<bool> ok = checkImageOutput(entry.where + ": output", entry.output); !ok) {
+    if (Result<bool> ok = checkFigureOutput(entry.where + ": output", entry.output); !ok) {
       entry.scene = ok.error();
       continue;
     }

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "rotviz/image/image.hpp"
+#include "rotviz/render/vector.hpp"
 
 namespace rotviz {
 
@@ -53,6 +54,23 @@ Result<bool> checkNotSame(const std::string& outputFlag, const std::string& outp
 Result<bool> checkImageOutput(const std::string& flag, const std::string& path) {
   if (const image::Status name = image::checkImageFileName(path); !name) {
     return Error{flag + ": " + name.error};
+  }
+  return checkOutputFolder(flag, path);
+}
+
+Result<bool> checkFigureName(const std::string& flag, const std::string& path) {
+  if (!render::vectorFormatOf(path)) {
+    if (const image::Status name = image::checkImageFileName(path); !name) {
+      return Error{flag + ": " + name.error.substr(0, name.error.rfind(" (")) +
+                   " (it writes .png, .pdf and .svg figures)"};
+    }
+  }
+  return true;
+}
+
+Result<bool> checkFigureOutput(const std::string& flag, const std::string& path) {
+  if (Result<bool> name = checkFigureName(flag, path); !name) {
+    return name;
   }
   return checkOutputFolder(flag, path);
 }

@@ -94,6 +94,28 @@ void paste(image::Image& out, const image::Image& part, int x0, int y0) {
   }
 }
 
+std::vector<GridTitle> gridTitles(const ResolvedScene& in, const PanelGrid& grid,
+                                  const std::vector<ResolvedScene>& panels) {
+  const SceneFile& scene = *in.scene;
+  std::vector<GridTitle> titles;
+  if (grid.headH > 0) {
+    titles.push_back({{scene.title, Eigen::Vector4i(0, grid.headY, grid.width, grid.headH),
+                       0.6 * grid.headH, paletteFor(in.figure.theme).arc},
+                      "title"});
+  }
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const std::string& text = scene.panels[i].title;
+    if (text.empty()) {
+      continue;
+    }
+    const Eigen::Vector2i corner = grid.cell(static_cast<int>(i));
+    titles.push_back({{text, Eigen::Vector4i(corner.x(), corner.y(), grid.cellW, grid.titleH),
+                       0.6 * grid.titleH, paletteFor(panels[i].figure.theme).arc},
+                      "panels[" + std::to_string(i) + "]: title"});
+  }
+  return titles;
+}
+
 Result<image::Image> panelBackdrop(const ResolvedScene& in, const PanelGrid& grid,
                                    const std::vector<ResolvedScene>& panels,
                                    render::Renderer& renderer) {
@@ -106,29 +128,14 @@ Result<image::Image> panelBackdrop(const ResolvedScene& in, const PanelGrid& gri
       out.rgba[k + c] = static_cast<std::uint8_t>(std::lround(channels[c] * 255.0f));
     }
   }
-  if (grid.headH > 0) {
-    Result<image::Image> head =
-        renderer.renderText(scene.title, grid.width, grid.headH, 0.6 * grid.headH,
-                            paletteFor(in.figure.theme).arc, in.render.background);
-    if (!head) {
-      return Error{"--scene: " + scene.name + ": title: " + head.error().message};
+  for (const GridTitle& t : gridTitles(in, grid, panels)) {
+    Result<image::Image> drawn =
+        renderer.renderText(t.title.text, t.title.box[2], t.title.box[3], t.title.fontPx,
+                            t.title.color, in.render.background);
+    if (!drawn) {
+      return Error{"--scene: " + scene.name + ": " + t.where + ": " + drawn.error().message};
     }
-    paste(out, *head, 0, grid.headY);
-  }
-  for (std::size_t i = 0; i < panels.size(); ++i) {
-    const std::string& text = scene.panels[i].title;
-    if (text.empty()) {
-      continue;
-    }
-    Result<image::Image> title =
-        renderer.renderText(text, grid.cellW, grid.titleH, 0.6 * grid.titleH,
-                            paletteFor(panels[i].figure.theme).arc, in.render.background);
-    if (!title) {
-      return Error{"--scene: " + scene.name + ": panels[" + std::to_string(i) +
-                   "]: title: " + title.error().message};
-    }
-    const Eigen::Vector2i corner = grid.cell(static_cast<int>(i));
-    paste(out, *title, corner.x(), corner.y());
+    paste(out, *drawn, t.title.box[0], t.title.box[1]);
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #include "rotviz/pipeline/render_scene.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <limits>
 
 #include "rotviz/pipeline/panels.hpp"
@@ -9,18 +10,53 @@
 namespace rotviz {
 namespace {
 
-std::string manifestJson(const render::RenderedImage& rendered, const std::string& file) {
+std::string manifestJson(const std::string& file, int width, int height,
+                         const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection,
+                         const std::map<std::string, render::Anchor>& anchors) {
   JsonWriter json;
   json.beginObject();
   json.key("file").string(file);
-  json.key("width").integer(rendered.image.width);
-  json.key("height").integer(rendered.image.height);
-  json.key("view").matrixRows(rendered.view);
-  json.key("projection").matrixRows(rendered.projection);
+  json.key("width").integer(width);
+  json.key("height").integer(height);
+  json.key("view").matrixRows(view);
+  json.key("projection").matrixRows(projection);
   json.key("anchors");
-  writeAnchors(json, rendered.anchors);
+  writeAnchors(json, anchors);
   json.endObject();
   return json.str() + "\n";
+}
+
+// A titled figure is a figure of one panel, filling the image.
+ResolvedScene asOnePanel(const ResolvedScene& in) {
+  ResolvedScene single = in;
+  SceneFile& scene = *single.scene;
+  SceneFile panel = scene;
+  panel.title = scene.title;
+  scene.title.clear();  // drawn as the panel's
+  scene.panels = {panel};
+  scene.columns = 1;
+  scene.spacingPx = 0.0;
+  // The panel is the figure itself, with what overrides it (as animate draws a titled scene).
+  ResolvedScene figure = in;
+  figure.scene = panel;
+  single.panels = {std::move(figure)};
+  return single;
+}
+
+// A panel's entry in the manifest's "panels".
+void writePanel(JsonWriter& json, std::size_t index, const std::string& title,
+                const Eigen::Vector4i& box, const Eigen::Matrix4d& view,
+                const Eigen::Matrix4d& projection,
+                const std::map<std::string, render::Anchor>& anchors) {
+  json.beginObject();
+  json.key("index").integer(static_cast<long long>(index));
+  json.key("title").string(title);
+  json.key("box").vector(box.cast<double>());
+  json.key("view").matrixRows(view);
+  json.key("projection").matrixRows(projection);
+  json.key("anchors");
+  writeAnchors(json, movedAnchors(anchors, box[0], box[1]));
+  json.endObject();
 }
 
 // A scene with panels: each panel rendered into its cell of the grid (its own rotation, objects,
@@ -53,15 +89,8 @@ Result<RenderedScene> renderPanels(const ResolvedScene& in, render::Renderer& re
     const Eigen::Vector4i box = grid.figureBox(static_cast<int>(i));
     samples = std::min(samples, rendered->samples);
     paste(image, rendered->image, box[0], box[1]);
-    json.beginObject();
-    json.key("index").integer(static_cast<long long>(i));
-    json.key("title").string(in.scene->panels[i].title);
-    json.key("box").vector(box.cast<double>());
-    json.key("view").matrixRows(rendered->view);
-    json.key("projection").matrixRows(rendered->projection);
-    json.key("anchors");
-    writeAnchors(json, movedAnchors(rendered->anchors, box[0], box[1]));
-    json.endObject();
+    writePanel(json, i, in.scene->panels[i].title, box, rendered->view, rendered->projection,
+               rendered->anchors);
   }
   json.endArray();
   json.endObject();
@@ -73,20 +102,7 @@ Result<RenderedScene> renderPanels(const ResolvedScene& in, render::Renderer& re
 Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& renderer,
                                   const render::GlContext& context, const std::string& file) {
   if (in.scene && in.scene->panels.empty() && !in.scene->title.empty()) {
-    // A titled figure is a figure of one panel, filling the image.
-    ResolvedScene single = in;
-    SceneFile& scene = *single.scene;
-    SceneFile panel = scene;
-    panel.title = scene.title;
-    scene.title.clear();  // drawn as the panel's
-    scene.panels = {panel};
-    scene.columns = 1;
-    scene.spacingPx = 0.0;
-    // The panel is the figure itself, with what overrides it (as animate draws a titled scene).
-    ResolvedScene figure = in;
-    figure.scene = panel;
-    single.panels = {std::move(figure)};
-    return renderScene(single, renderer, context, file);
+    return renderScene(asOnePanel(in), renderer, context, file);
   }
   if (in.scene && !in.scene->panels.empty()) {
     Result<RenderedScene> panels = renderPanels(in, renderer, file);
@@ -109,10 +125,69 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
   if (!rendered) {
     return rendered.error();
   }
-  std::string manifest = manifestJson(*rendered, file);
+  std::string manifest = manifestJson(file, rendered->image.width, rendered->image.height,
+                                      rendered->view, rendered->projection, rendered->anchors);
   render::RenderedImage result = std::move(rendered).value();
   result.image.text = stackFingerprint(context, *inputs);
   return RenderedScene{std::move(result.image), std::move(manifest), result.samples};
+}
+
+Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::string& file,
+                                         render::VectorFormat format) {
+  if (in.scene && in.scene->panels.empty() && !in.scene->title.empty()) {
+    return renderSceneVector(asOnePanel(in), file, format);
+  }
+  const std::string title =
+      in.scene ? std::filesystem::path(in.scene->name).stem().string() : std::string("rotviz");
+  if (!in.scene || in.scene->panels.empty()) {
+    Result<render::VectorImage> drawn =
+        render::renderVector(sceneFigure(in), in.render, format, title);
+    if (!drawn) {
+      return drawn.error();
+    }
+    std::string manifest = manifestJson(file, drawn->width, drawn->height, drawn->view,
+                                        drawn->projection, drawn->anchors);
+    return RenderedVector{std::move(drawn->bytes), std::move(manifest), drawn->polygons};
+  }
+  Result<PanelGrid> grid = panelGrid(in);
+  if (!grid) {
+    return grid.error();
+  }
+  Result<std::vector<ResolvedScene>> panels = resolvePanels(in, *grid);
+  if (!panels) {
+    return panels.error();
+  }
+  std::vector<render::VectorPanel> drawnPanels;
+  for (std::size_t i = 0; i < panels->size(); ++i) {
+    const ResolvedScene& p = (*panels)[i];
+    const Eigen::Vector4i box = grid->figureBox(static_cast<int>(i));
+    drawnPanels.push_back({sceneFigure(p), p.render, box.head<2>().cast<double>()});
+  }
+  std::vector<render::VectorTitle> titles;
+  for (const GridTitle& t : gridTitles(in, *grid, *panels)) {
+    titles.push_back(t.title);
+  }
+  Result<render::VectorPage> page =
+      render::renderVectorPage(grid->width, grid->height, in.render.background, drawnPanels, titles,
+                               format, in.scene->title.empty() ? title : in.scene->title);
+  if (!page) {
+    return Error{"--scene: " + in.scene->name + ": " + page.error().message};
+  }
+  JsonWriter json;
+  json.beginObject();
+  json.key("file").string(file);
+  json.key("width").integer(grid->width);
+  json.key("height").integer(grid->height);
+  writeGridTitle(json, in, *grid);
+  json.key("panels").beginArray();
+  for (std::size_t i = 0; i < page->figures.size(); ++i) {
+    const render::VectorFigure& f = page->figures[i];
+    writePanel(json, i, in.scene->panels[i].title, grid->figureBox(static_cast<int>(i)), f.view,
+               f.projection, f.anchors);
+  }
+  json.endArray();
+  json.endObject();
+  return RenderedVector{std::move(page->bytes), json.str() + "\n", page->polygons};
 }
 
 std::string samplesWarning(int asked, int drawn, int width, int height) {

@@ -5,9 +5,13 @@
 # build: only the core-profile header (libgl-dev) and EGL's headers (libegl-dev) are.
 find_path(ROTVIZ_GL_INCLUDE GL/glcorearb.h REQUIRED)
 find_path(ROTVIZ_EGL_INCLUDE EGL/egl.h REQUIRED)
+# Vector output (PDF, SVG) through Cairo, its labels in the embedded fonts through FreeType.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ROTVIZ_CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg cairo-ft freetype2)
 include(${PROJECT_SOURCE_DIR}/cmake/RotvizEmbed.cmake)
 add_library(rotviz_render context.cpp osmesa_context.cpp egl_context.cpp gl_functions.cpp shader.cpp geometry.cpp text.cpp framing.cpp
-            label_layout.cpp plan.cpp readback.cpp draw_list.cpp gpu_mesh.cpp renderer.cpp)
+            label_layout.cpp plan.cpp readback.cpp draw_list.cpp gpu_mesh.cpp renderer.cpp
+            hidden_surface.cpp vector_figure.cpp)
 add_library(rotviz::render ALIAS rotviz_render)
 set(shaders ${PROJECT_SOURCE_DIR}/shaders)
 set(assets ${PROJECT_SOURCE_DIR}/assets)
@@ -23,6 +27,7 @@ target_include_directories(rotviz_render PUBLIC
 target_include_directories(rotviz_render SYSTEM PRIVATE ${ROTVIZ_GL_INCLUDE} ${ROTVIZ_EGL_INCLUDE}
                                                   ${ROTVIZ_STB_INCLUDE})
 target_link_libraries(rotviz_render PUBLIC rotviz::scene rotviz::image
-                                    PRIVATE ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:rotviz_warnings>)
+                                    PRIVATE ${CMAKE_DL_LIBS} PkgConfig::ROTVIZ_CAIRO
+                                            $<BUILD_INTERFACE:rotviz_warnings>)
 install(TARGETS rotviz_render EXPORT rotvizTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

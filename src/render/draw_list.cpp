@@ -138,6 +138,10 @@ const SurfaceMesh& unitShape(Shape shape) {
   }
 }
 
+Color outlineInk(const DrawItem& item) {
+  return Color{0.12f, 0.12f, 0.14f, item.color.a < 1.0f ? 0.45f : 1.0f};
+}
+
 bool StaticLayerKey::operator==(const StaticLayerKey& other) const {
   return width == other.width && height == other.height && samples == other.samples &&
          background.r == other.background.r && background.g == other.background.g &&

@@ -20,6 +20,9 @@ namespace rotviz::render {
 // The surfaces a draw item can be: the unit shapes (unitShape), a tube made for one arc, a mesh.
 enum class Shape { Cylinder, Cone, Disc, Sphere, Tube, Mesh };
 
+// The parts of vectors and arcs hidden behind opaque bodies are drawn over them with this alpha.
+inline constexpr float kHiddenAlpha = 0.28f;
+
 // The generated unit shapes, made once: radius 1, cylinder and cone from z = 0 to 1.
 const SurfaceMesh& unitShape(Shape shape);
 
@@ -38,6 +41,9 @@ struct DrawItem {
   const Arc* arc = nullptr;  // the arc whose tube this is
   double depth = 0.0;        // view-space distance of its origin, for sorting translucent items
 };
+
+// The ink of an item's outline: dark, and fainter on a translucent body.
+Color outlineInk(const DrawItem& item);
 
 // What does not move in a frame, as the static layer that holds it is found by: the buffer's
 // size and samples, the background and line width, the camera, and each static item.

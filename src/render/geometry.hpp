@@ -36,5 +36,7 @@ SurfaceMesh tube(const std::vector<Eigen::Vector3d>& path, double radius, int se
 // Index pairs into mesh.positions: the edges where the faces meet at more than `creaseDeg`
 // degrees, and the boundary edges. Vertices at the same position count as one.
 std::vector<std::uint32_t> featureEdges(const MeshData& mesh, double creaseDeg);
+// Faces of a mesh meeting at more than this angle get an outline.
+inline constexpr double kOutlineCreaseDeg = 30.0;
 
 }  // namespace rotviz::render

@@ -1,12 +1,6 @@
 #include "gpu_mesh.hpp"
 
 namespace rotviz::render {
-namespace {
-
-// Feature edges: faces meeting at more than this angle get an outline.
-constexpr double kCreaseDeg = 30.0;
-
-}  // namespace
 
 GpuMesh upload(const std::vector<float>& interleaved, const std::vector<std::uint32_t>& indices,
                const std::vector<std::uint32_t>& edges) {
@@ -57,7 +51,7 @@ GpuMesh upload(const MeshData& data) {
     const Eigen::Vector3f& n = data.normals[i];
     interleaved.insert(interleaved.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
   }
-  return upload(interleaved, data.indices, featureEdges(data, kCreaseDeg));
+  return upload(interleaved, data.indices, featureEdges(data, kOutlineCreaseDeg));
 }
 
 }  // namespace rotviz::render

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "rotviz/core/orthogonal.hpp"
+#include "rotviz/scene/values.hpp"
 
 namespace rotviz::render {
 namespace {
@@ -175,6 +176,32 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
   return placed;
 }
 
+Result<CentredText> centredText(const std::string& text, int width, int height, double fontPx) {
+  if (characterCount(text) > kMaxLabelLength) {
+    return Error{"the title is " + std::to_string(characterCount(text)) +
+                 " characters long, more than the limit of " + std::to_string(kMaxLabelLength)};
+  }
+  Result<TextAtlas> atlas = TextAtlas::build({text}, static_cast<float>(fontPx));
+  if (!atlas) {
+    return atlas.error();
+  }
+  LaidOutLabel layout = atlas->layout(text);
+  const double textWidth = layout.right - layout.left;
+  if (textWidth > 0.94 * width) {
+    const double fitted = fontPx * 0.94 * width / textWidth;
+    atlas = TextAtlas::build({text}, static_cast<float>(fitted));
+    if (!atlas) {
+      return atlas.error();
+    }
+    layout = atlas->layout(text);
+  }
+  const float ox =
+      std::round(0.5f * (static_cast<float>(width) - (layout.right - layout.left)) - layout.left);
+  const float oy =
+      std::round(0.5f * (static_cast<float>(height) - (layout.bottom - layout.top)) - layout.top);
+  return CentredText{std::move(atlas).value(), std::move(layout), ox, oy};
+}
+
 LaidOutLabel layoutInPixels(const TextAtlas& atlas, const std::string& text, int supersample) {
   LaidOutLabel layout = atlas.layout(text);
   const auto scale = static_cast<float>(1.0 / supersample);
@@ -187,6 +214,11 @@ LaidOutLabel layoutInPixels(const TextAtlas& atlas, const std::string& text, int
     q.x1 *= scale;
     q.y0 *= scale;
     q.y1 *= scale;
+  }
+  for (PlacedGlyph& g : layout.glyphs) {
+    g.x *= scale;
+    g.y *= scale;
+    g.emPx *= scale;
   }
   return layout;
 }

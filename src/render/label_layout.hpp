@@ -33,6 +33,17 @@ PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
 // the fewest points of the drawn lines (arrows, arcs); ties go to the earliest candidate.
 std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<LaidOutLabel>& layouts,
                                      const Framing& f, double fontPx, int width, int height);
+// A line of text centred in a width×height band (a title): its glyphs at fontPx, or smaller to
+// fit within 94% of the width, and the origin that puts its box's middle at the band's, on the
+// pixel grid.
+struct CentredText {
+  TextAtlas atlas;
+  LaidOutLabel layout;
+  float originX = 0;
+  float originY = 0;
+};
+Result<CentredText> centredText(const std::string& text, int width, int height, double fontPx);
+
 // A label's glyphs and box in output pixels (the atlas was packed at the supersampled size).
 LaidOutLabel layoutInPixels(const TextAtlas& atlas, const std::string& text, int supersample);
 

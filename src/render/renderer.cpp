@@ -24,8 +24,6 @@
 namespace rotviz::render {
 namespace {
 
-constexpr Color kOutline{0.12f, 0.12f, 0.14f, 1.0f};
-
 Eigen::Matrix4f toFloat(const Eigen::Matrix4d& m) {
   return m.cast<float>();
 }
@@ -303,24 +301,9 @@ Result<image::Image> Renderer::renderText(const std::string& text, int width, in
     return Error{"text image size " + std::to_string(width) + "x" + std::to_string(height) +
                  " is out of range"};
   }
-  if (characterCount(text) > kMaxLabelLength) {
-    return Error{"the title is " + std::to_string(characterCount(text)) +
-                 " characters long, more than the limit of " + std::to_string(kMaxLabelLength)};
-  }
-  Result<TextAtlas> atlas = TextAtlas::build({text}, static_cast<float>(fontPx));
-  if (!atlas) {
-    return atlas.error();
-  }
-  LaidOutLabel layout = atlas->layout(text);
-  // Too wide for the image: set smaller, to fit within 94% of the width.
-  const double textWidth = layout.right - layout.left;
-  if (textWidth > 0.94 * width) {
-    const double fitted = fontPx * 0.94 * width / textWidth;
-    atlas = TextAtlas::build({text}, static_cast<float>(fitted));
-    if (!atlas) {
-      return atlas.error();
-    }
-    layout = atlas->layout(text);
+  Result<CentredText> centred = centredText(text, width, height, fontPx);
+  if (!centred) {
+    return centred.error();
   }
   const int msaa = std::min(4, s.context.maxSamples());
   s.ensureFramebuffers(width, height, msaa);
@@ -333,13 +316,8 @@ Result<image::Image> Renderer::renderText(const std::string& text, int width, in
   gl::Disable(GL_CULL_FACE);
   gl::Enable(GL_BLEND);
   gl::BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  s.useTextAtlas(*atlas, nullptr, width, height);
-  // Centred on the pixel grid: the box's middle at the image's.
-  const float ox =
-      std::round(0.5f * (static_cast<float>(width) - (layout.right - layout.left)) - layout.left);
-  const float oy =
-      std::round(0.5f * (static_cast<float>(height) - (layout.bottom - layout.top)) - layout.top);
-  drawGlyphs(layout, ox, oy, 1.0f, color, s.text.color);
+  s.useTextAtlas(centred->atlas, nullptr, width, height);
+  drawGlyphs(centred->layout, centred->originX, centred->originY, 1.0f, color, s.text.color);
   gl::BindVertexArray(0);
   gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa.id());
   gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolved.id());
@@ -457,8 +435,7 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     }
     const Eigen::Matrix4f mv = toFloat(framing.view * item.model);
     gl::UniformMatrix4fv(s.edge.modelView, 1, GL_FALSE, mv.data());
-    Color ink = kOutline;
-    ink.a = item.color.a < 1.0f ? 0.45f : 1.0f;
+    const Color ink = outlineInk(item);
     setColor(s.edge.color, ink);
     gl::BindVertexArray(gpu(item)->edgeVao.id());
     gl::DrawElements(GL_LINES, gpu(item)->edgeCount, GL_UNSIGNED_INT, nullptr);
@@ -558,7 +535,7 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     for (const DrawItem* item : opaque) {
       if (item->xray && (moving || !item->moves)) {
         Color ghost = item->color;
-        ghost.a = 0.28f;
+        ghost.a = kHiddenAlpha;
         drawSurface(*item, ghost, 0.0f);
       }
     }

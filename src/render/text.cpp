@@ -143,10 +143,16 @@ std::vector<StyledChar> parseMarkup(const std::string& text) {
   return chars;
 }
 
+std::string_view labelFontFile(bool italic) {
+  return italic ? embedded::dejavuSansOblique() : embedded::dejavuSans();
+}
+
 struct TextAtlas::Face {
   bool italic = false;
   bool script = false;
   float size = 0;
+  float emPx = 0;
+  std::vector<int> glyphs;  // the glyph index of each codepoint
   std::vector<int> codepoints;
   std::vector<stbtt_packedchar> packed;
   float ascent = 0;
@@ -161,7 +167,7 @@ TextAtlas& TextAtlas::operator=(TextAtlas&&) noexcept = default;
 Result<TextAtlas> TextAtlas::build(const std::vector<std::string>& texts, float pixelHeight) {
   TextAtlas atlas;
   atlas.pixelHeight_ = pixelHeight;
-  const std::string_view fonts[2] = {embedded::dejavuSans(), embedded::dejavuSansOblique()};
+  const std::string_view fonts[2] = {labelFontFile(false), labelFontFile(true)};
   std::set<int> wanted[2][2];  // [italic][script]
   for (const std::string& text : texts) {
     for (const StyledChar& c : parseMarkup(text)) {
@@ -191,6 +197,10 @@ Result<TextAtlas> TextAtlas::build(const std::vector<std::string>& texts, float 
       const float scale = stbtt_ScaleForPixelHeight(&info, face.size);
       face.ascent = static_cast<float>(ascent) * scale;
       face.descent = static_cast<float>(descent) * scale;
+      face.emPx = scale / stbtt_ScaleForMappingEmToPixels(&info, 1.0f);
+      for (const int codepoint : face.codepoints) {
+        face.glyphs.push_back(stbtt_FindGlyphIndex(&info, codepoint));
+      }
       atlas.faces_.push_back(std::move(face));
     }
   }
@@ -242,6 +252,8 @@ LaidOutLabel TextAtlas::layout(const std::string& text) const {
                            : c.level > 0 ? -kSuperscriptRise * pixelHeight_
                                          : 0.0f;
     float y = baseline;
+    out.glyphs.push_back(PlacedGlyph{face.glyphs[static_cast<std::size_t>(index)], face.italic, x,
+                                     baseline, face.emPx});
     stbtt_aligned_quad quad;
     stbtt_GetPackedQuad(face.packed.data(), width_, height_, index, &x, &y, &quad, 0);
     if (quad.x1 > quad.x0) {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rotviz/core/result.hpp"
@@ -18,8 +19,18 @@ struct GlyphQuad {
   float s0, t0, s1, t1;
 };
 
+// One glyph as an outline font draws it (vector output): which face and glyph, its pen position
+// on the baseline relative to the label's origin, and the font's em size, all in pixels.
+struct PlacedGlyph {
+  int glyph = 0;  // the glyph index in the font file
+  bool italic = false;
+  float x = 0, y = 0;
+  float emPx = 0;
+};
+
 struct LaidOutLabel {
   std::vector<GlyphQuad> quads;
+  std::vector<PlacedGlyph> glyphs;
   // The box the label occupies, relative to its origin: from the font's ascent to its descent
   // (so labels of one size have one height), and from 0 to the advance.
   float left = 0, top = 0, right = 0, bottom = 0;
@@ -36,6 +47,9 @@ struct StyledChar {
 // Greek) are italic, as variables; words, digits and signs upright, and so are "a", "A" and "I"
 // before a word (prose).
 std::vector<StyledChar> parseMarkup(const std::string& text);
+
+// The label fonts' files (DejaVu Sans, DejaVu Sans Oblique), embedded in the library.
+std::string_view labelFontFile(bool italic);
 
 class TextAtlas {
  public:

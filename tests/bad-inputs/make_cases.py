@@ -70,8 +70,8 @@ cases = [
  ("mesh: malformed OFF (fuzzer find: assimp asserted in triangulation)", ["render","--mesh","bad-primitive-types.off","-o","out.png"], "bad-primitive-types.off"),
  ("mesh: a folder", ["render","--mesh","a-folder","-o","out.png"], "a-folder"),
  # output names of a format rotviz does not write (issue 12.2): never PNG bytes under them
- ("render: PDF output", ["render","-o","fig.pdf"], "-o: fig.pdf: is a .pdf file"),
- ("render: SVG output, upper case", ["render","-o","FIG.SVG"], ".svg"),
+ ("render: EPS output", ["render","-o","fig.eps"], "-o: fig.eps: is a .eps file"),
+ ("render: PostScript output, upper case", ["render","-o","FIG.PS"], ".ps"),
  ("render: JPEG output", ["render","-o","fig.jpg"], ".jpg"),
  ("render: output without extension", ["render","-o","figure"], "figure: has no extension"),
  ("animate: frames of SVG", ["animate","--frames","2","-o","f%d.svg"], ".svg"),
@@ -161,6 +161,30 @@ out.append({"name": "render: MESA_GLSL_VERSION_OVERRIDE below 330", "env": {"MES
             "args": ["render", "-o", "out.png"], "mention": "MESA_GLSL_VERSION_OVERRIDE=110"})
 out.append({"name": "security: a long GALLIUM_DRIVER is quoted in part", "env": {"GALLIUM_DRIVER": "zink" + "-secret-0123456789" * 5},
             "args": ["render", "-o", "out.png"], "mention": "GALLIUM_DRIVER=zink", "absent": ["0123456789"]})
+# Backends (issue 16): a bad name in the flag or the variable, a device EGL does not have, and
+# drivers Mesa's EGL cannot load (Mesa unloads that driver on the failure, so the sanitizer
+# builds run these without leak checks: mesa_unloads_its_driver).
+out.append({"name": "render: --backend names no backend",
+            "args": ["render", "--backend", "vulkan", "-o", "out.png"], "mention": "--backend: vulkan"})
+out.append({"name": "batch: ROTVIZ_BACKEND names no backend", "env": {"ROTVIZ_BACKEND": "gpu"},
+            "args": ["batch", "missing.jsonl"], "mention": "ROTVIZ_BACKEND=gpu"})
+out.append({"name": "render: ROTVIZ_EGL_DEVICE is not a device", "env": {"ROTVIZ_EGL_DEVICE": "99"},
+            "args": ["render", "--backend", "egl", "-o", "out.png"], "mention": "ROTVIZ_EGL_DEVICE=99"})
+out.append({"name": "render on EGL: GALLIUM_DRIVER names a driver there is none for", "env": {"GALLIUM_DRIVER": "zink"},
+            "args": ["render", "--backend", "egl", "-o", "out.png"], "mention": "GALLIUM_DRIVER=zink",
+            "mesa_unloads_its_driver": True})
+out.append({"name": "animate on EGL: GALLIUM_DRIVER misspelt", "env": {"GALLIUM_DRIVER": "llvmpip"},
+            "args": ["animate", "--backend", "egl", "--frames", "3", "-o", "f%d.png"], "mention": "GALLIUM_DRIVER=llvmpip",
+            "mesa_unloads_its_driver": True})
+out.append({"name": "security: a long GALLIUM_DRIVER on EGL is quoted in part", "env": {"GALLIUM_DRIVER": "zink" + "-secret-0123456789" * 5},
+            "args": ["render", "--backend", "egl", "-o", "out.png"], "mention": "GALLIUM_DRIVER=zink", "absent": ["0123456789"],
+            "mesa_unloads_its_driver": True})
+# Vector output (issue 14): the same checks before anything is drawn, and nothing half-written.
+out.append({"name": "render: PDF into a missing folder", "args": ["render", "-o", "missing/fig.pdf"], "mention": "missing"})
+out.append({"name": "render: SVG with a broken scene", "args": ["render", "--scene", "scene-bad-rotation.json", "-o", "fig.svg"],
+            "mention": "scene-bad-rotation.json"})
+out.append({"name": "render: PDF manifest over the PDF", "args": ["render", "-o", "fig.pdf", "--manifest", "fig.pdf"],
+            "mention": "--manifest: fig.pdf is the file of -o"})
 print(len(out))
 import os
 json.dump(out, open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "cases.json"), "w"), indent=1)

@@ -409,7 +409,7 @@ TEST(Batch, EntriesAreCheckedBeforeAnythingRenders) {
   fs::create_symlink(elsewhere / "body.obj", list / "body.obj");
   std::ofstream(list / "ok.json") << R"({"image": {"size": [64, 48]}})";
   std::ofstream(list / "linked.json") << R"({"mesh": "body.obj"})";
-  std::ofstream(list / "list.jsonl") << R"({"scene": "ok.json", "output": "fig.pdf"}
+  std::ofstream(list / "list.jsonl") << R"({"scene": "ok.json", "output": "fig.eps"}
 {"scene": "ok.json", "output": "same.png"}
 {"scene": {"image": {"size": [80, 60]}}, "output": "./same.png"}
 {"scene": "ok.json", "output": "/tmp/rotviz-absolute.png"}
@@ -430,7 +430,7 @@ not json
   EXPECT_TRUE(fs::is_directory(out));  // made, once the list was read
   ASSERT_EQ(entries->size(), 10u);     // the blank line is no entry
   const std::vector<std::string> said = {
-      "list.jsonl:1: output: fig.pdf: is a .pdf file",
+      "list.jsonl:1: output: fig.eps: is a .eps file",
       "",
       "list.jsonl:3: output: " + (out / "./same.png").string() + " is also the output of " +
           options.input + ":2",

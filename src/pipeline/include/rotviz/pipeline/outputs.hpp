@@ -23,5 +23,9 @@ Result<bool> checkNotSame(const std::string& outputFlag, const std::string& outp
 // The same as checkOutputFolder for an image: also its name must be of a format rotviz writes
 // (image::checkImageFileName).
 Result<bool> checkImageOutput(const std::string& flag, const std::string& path);
+// A figure's name must be a .png image's, or a .pdf or .svg vector file's.
+Result<bool> checkFigureName(const std::string& flag, const std::string& path);
+// checkOutputFolder for a figure: also its name must pass checkFigureName.
+Result<bool> checkFigureOutput(const std::string& flag, const std::string& path);
 
 }  // namespace rotviz

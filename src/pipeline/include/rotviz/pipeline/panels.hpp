@@ -12,6 +12,7 @@
 #include "rotviz/pipeline/json_writer.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
 #include "rotviz/render/renderer.hpp"
+#include "rotviz/render/vector.hpp"
 
 namespace rotviz {
 
@@ -43,6 +44,15 @@ Result<PanelGrid> panelGrid(const ResolvedScene& in);
 
 // Every panel as resolved (ResolvedScene::panels), sized to its figure box.
 Result<std::vector<ResolvedScene>> resolvePanels(const ResolvedScene& in, const PanelGrid& grid);
+
+// The figure's title and each panel's: text, band, size and colour, and where it comes from
+// in the scene (for messages).
+struct GridTitle {
+  render::VectorTitle title;
+  std::string where;  // "title", "panels[2]: title"
+};
+std::vector<GridTitle> gridTitles(const ResolvedScene& in, const PanelGrid& grid,
+                                  const std::vector<ResolvedScene>& panels);
 
 // The whole image before the panels' figures go in: the background, the figure's title and
 // each panel's title (in its theme's colour).

@@ -14,6 +14,7 @@
 #include "rotviz/pipeline/resolved_scene.hpp"
 #include "rotviz/render/context.hpp"
 #include "rotviz/render/renderer.hpp"
+#include "rotviz/render/vector.hpp"
 
 namespace rotviz {
 
@@ -39,6 +40,17 @@ struct RenderedScene {
 };
 Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& renderer,
                                   const render::GlContext& context, const std::string& file);
+
+// The still of a scene as a PDF or SVG file (render::renderVector), with the manifest that the
+// PNG of the same scene has (pixels of an image of its --size); panels and titles as the PNG
+// lays them out.
+struct RenderedVector {
+  std::string bytes;
+  std::string manifest;
+  std::size_t polygons = 0;
+};
+Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::string& file,
+                                         render::VectorFormat format);
 
 // The same from a scene file, read (its files confined to `confine` when not empty) and
 // resolved with `overrides`, its meshes read through `meshes`.

@@ -1,0 +1,36 @@
+// Exact hiding for vector output (private to rotviz::render; GL-free): the figure's flat
+// polygons and line segments in view space, ordered back to front by a BSP tree over the
+// polygons' planes, each polygon and segment split where another polygon's plane crosses it, so
+// that painting them in that order leaves every point showing what is nearest to the eye
+// (Fuchs, Kedem and Naylor, "On visible surface generation by a priori tree structures", 1980).
+// Translucent polygons come out in the order alpha blending needs.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "rotviz/scene/figure.hpp"
+
+namespace rotviz::render {
+
+// A convex planar polygon (at least three points, in order) or a segment (two points), in view
+// space: the eye at the origin looking along −z (perspective), or from +z far away
+// (orthographic).
+struct ViewPrimitive {
+  std::vector<Eigen::Vector3d> points;
+  Color color;     // straight alpha
+  int source = 0;  // the caller's index of what it came from (kept by the pieces)
+  bool segment = false;
+  // For segments: whether each end is an end of the original segment (not a cut).
+  bool startIsEnd = true;
+  bool endIsEnd = true;
+};
+
+// The primitives in painting order, back to front, polygons and segments split where needed.
+// A segment lying on a polygon's plane is painted after that polygon. Deterministic: the same
+// input gives the same output. `scale` is the size of the scene (for the tolerance on planes).
+std::vector<ViewPrimitive> paintersOrder(std::vector<ViewPrimitive> primitives, bool orthographic,
+                                         double scale);
+
+}  // namespace rotviz::render

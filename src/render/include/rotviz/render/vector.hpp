@@ -1,0 +1,69 @@
+// rotviz::render::renderVector — (figure, camera, options) → a PDF or SVG file, through Cairo,
+// with no GL context. The figure is framed and its labels placed exactly as Renderer::render
+// frames and places them in an image of options.width × options.height pixels; one pixel is
+// 0.75 pt (96 per inch). Every surface is drawn as flat-shaded polygons, lit as the PNG is,
+// with exact hiding (a BSP tree orders them and splits them where they cross); outlines are
+// strokes cut where bodies cover them; the parts of vectors hidden by bodies show faintly over
+// them as in the PNG; labels are text in the embedded DejaVu fonts, so that a PDF viewer can
+// search and copy them.
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rotviz/core/result.hpp"
+#include "rotviz/render/renderer.hpp"
+#include "rotviz/scene/figure.hpp"
+
+namespace rotviz::render {
+
+enum class VectorFormat { Pdf, Svg };
+
+// The format a file name asks for (.pdf, .svg, any case); nullopt for another.
+std::optional<VectorFormat> vectorFormatOf(const std::string& path);
+
+struct VectorImage {
+  std::string bytes;  // the file
+  int width = 0;      // pixels, as the manifest gives them (the page is 0.75 pt a pixel)
+  int height = 0;
+  Eigen::Matrix4d view;
+  Eigen::Matrix4d projection;
+  std::map<std::string, Anchor> anchors;
+  std::size_t polygons = 0;  // drawn, after hiding split them
+};
+
+// `title` goes into the PDF's metadata (not SVG's: Cairo writes none there).
+Result<VectorImage> renderVector(const Figure& figure, const RenderOptions& options,
+                                 VectorFormat format, const std::string& title = "");
+
+// A page of several figures (a scene's panels) and lines of text (titles).
+struct VectorPanel {
+  Figure figure;
+  RenderOptions options;                             // its size is its box's
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // its box's top left corner, in pixels
+};
+struct VectorTitle {
+  std::string text;  // label markup, centred in the box (smaller when it does not fit)
+  Eigen::Vector4i box;
+  double fontPx = 0.0;
+  Color color;
+};
+struct VectorFigure {
+  Eigen::Matrix4d view;
+  Eigen::Matrix4d projection;
+  std::map<std::string, Anchor> anchors;  // in the panel's own pixels
+};
+struct VectorPage {
+  std::string bytes;
+  std::vector<VectorFigure> figures;  // one for each panel
+  std::size_t polygons = 0;
+};
+Result<VectorPage> renderVectorPage(int width, int height, const Color& background,
+                                    const std::vector<VectorPanel>& panels,
+                                    const std::vector<VectorTitle>& titles, VectorFormat format,
+                                    const std::string& title = "");
+
+}  // namespace rotviz::render

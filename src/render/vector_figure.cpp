@@ -1,0 +1,557 @@
+// The vector backend: a DrawList (the same as the GL renderer executes) drawn through Cairo as a
+// PDF or SVG. Each surface becomes flat polygons in view space, lit once at their centres with
+// mesh.frag's lighting; hidden_surface orders and splits them; the passes follow renderer.cpp's
+// (surfaces and outlines with hiding, then the hidden parts of vectors faintly over the bodies
+// that hide them, then the labels).
+#include <cairo-ft.h>
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <ft2build.h>
+
+#include "rotviz/render/vector.hpp"
+#include FT_FREETYPE_H
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <utility>
+
+#include "draw_list.hpp"
+#include "framing.hpp"
+#include "geometry.hpp"
+#include "hidden_surface.hpp"
+#include "label_layout.hpp"
+#include "plan.hpp"
+#include "text.hpp"
+
+namespace rotviz::render {
+namespace {
+
+constexpr double kPointsPerPixel = 0.75;  // 96 pixels to the inch
+// Opaque polygons are stroked in their own colour this wide (pixels), so that the edges shared by
+// neighbours do not show the background through a PDF viewer's anti-aliasing.
+constexpr double kSeamPx = 0.5;
+// The hidden parts of vectors: GL draws both the front and the back faces of a vector's surface
+// there, each with kHiddenAlpha; here only the front faces are drawn, with the alpha of both.
+const float kHiddenFrontAlpha = 1.0f - (1.0f - kHiddenAlpha) * (1.0f - kHiddenAlpha);
+
+// mesh.frag's lighting, once for a polygon: its normal and the direction to the eye at its centre.
+Color shade(const Color& color, Eigen::Vector3d n, const Eigen::Vector3d& toEye, float specular) {
+  static const Eigen::Vector3d key = Eigen::Vector3d(-0.3, 0.4, 0.9).normalized();
+  static const Eigen::Vector3d fill = Eigen::Vector3d(0.6, -0.55, 0.6).normalized();
+  if (n.dot(toEye) < 0.0) {
+    n = -n;
+  }
+  const double diffuse = 0.32 * std::max(n.dot(key), 0.0) + 0.14 * std::max(n.dot(fill), 0.0);
+  const double highlight =
+      specular * std::pow(std::max(n.dot((key + toEye).normalized()), 0.0), 48.0);
+  const auto channel = [&](float c) {
+    return static_cast<float>(std::min(c * (0.60 + diffuse) + highlight, 1.0));
+  };
+  return Color{channel(color.r), channel(color.g), channel(color.b), color.a};
+}
+
+// The triangles of an item's surface: positions and normals in its own coordinates, and the
+// vertex indices (shared vertices share an index).
+struct Triangles {
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Eigen::Vector3d> normals;
+  const std::vector<std::uint32_t>* indices = nullptr;
+};
+
+Triangles trianglesOf(const DrawItem& item) {
+  Triangles out;
+  if (item.shape == Shape::Mesh) {
+    for (std::size_t i = 0; i < item.mesh->positions.size(); ++i) {
+      out.positions.push_back(item.mesh->positions[i].cast<double>());
+      out.normals.push_back(i < item.mesh->normals.size()
+                                ? Eigen::Vector3d(item.mesh->normals[i].cast<double>())
+                                : Eigen::Vector3d::Zero());
+    }
+    out.indices = &item.mesh->indices;
+    return out;
+  }
+  const SurfaceMesh& mesh = item.shape == Shape::Tube ? *item.tube : unitShape(item.shape);
+  for (std::size_t i = 0; i + 5 < mesh.vertices.size(); i += 6) {
+    const float* v = &mesh.vertices[i];
+    out.positions.emplace_back(v[0], v[1], v[2]);
+    out.normals.emplace_back(v[3], v[4], v[5]);
+  }
+  out.indices = &mesh.indices;
+  return out;
+}
+
+// Closed surfaces, whose faces turned away from the eye are always hidden by their front faces.
+bool isClosed(Shape shape) {
+  return shape == Shape::Cylinder || shape == Shape::Cone || shape == Shape::Sphere ||
+         shape == Shape::Tube;
+}
+
+// A polygon of an item in view space, with the mean of its vertices' normals.
+struct FlatPolygon {
+  std::vector<Eigen::Vector3d> points;
+  Eigen::Vector3d normal;
+};
+
+// The item's triangles in view space, each pair of neighbours that lie in one plane and make a
+// convex quadrilateral merged (the faces of a wedge, the facets of a cylinder).
+std::vector<FlatPolygon> viewPolygons(const DrawItem& item, const Eigen::Matrix4d& view) {
+  const Triangles t = trianglesOf(item);
+  const Eigen::Matrix4d modelView = view * item.model;
+  const Eigen::Matrix3d linear = modelView.block<3, 3>(0, 0);
+  Eigen::Matrix3d cofactor;  // normals, as renderer.cpp transforms them
+  cofactor.col(0) = linear.col(1).cross(linear.col(2));
+  cofactor.col(1) = linear.col(2).cross(linear.col(0));
+  cofactor.col(2) = linear.col(0).cross(linear.col(1));
+  std::vector<Eigen::Vector3d> p(t.positions.size());
+  std::vector<Eigen::Vector3d> n(t.normals.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p[i] = (modelView * t.positions[i].homogeneous()).head<3>();
+    n[i] = cofactor * t.normals[i];
+    const double length = n[i].norm();
+    n[i] = length > 0.0 ? Eigen::Vector3d(n[i] / length) : n[i];
+  }
+  const std::vector<std::uint32_t>& index = *t.indices;
+  const std::size_t count = index.size() / 3;
+  std::vector<Eigen::Vector3d> faceNormal(count, Eigen::Vector3d::Zero());
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> edges;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::Vector3d& a = p[index[3 * k]];
+    const Eigen::Vector3d& b = p[index[3 * k + 1]];
+    const Eigen::Vector3d& c = p[index[3 * k + 2]];
+    const Eigen::Vector3d cross = (b - a).cross(c - a);
+    if (cross.norm() > 0.0) {
+      faceNormal[k] = cross.normalized();
+    }
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t u = index[3 * k + e];
+      const std::uint32_t v = index[3 * k + (e + 1) % 3];
+      edges[{std::min(u, v), std::max(u, v)}].push_back(k);
+    }
+  }
+  std::vector<bool> used(count, false);
+  std::vector<FlatPolygon> out;
+  out.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    if (used[k] || faceNormal[k].isZero()) {
+      continue;
+    }
+    used[k] = true;
+    const std::array<std::uint32_t, 3> tri = {index[3 * k], index[3 * k + 1], index[3 * k + 2]};
+    std::vector<std::uint32_t> polygon(tri.begin(), tri.end());
+    for (int e = 0; e < 3 && polygon.size() == 3; ++e) {
+      const std::uint32_t a = tri[e];
+      const std::uint32_t b = tri[(e + 1) % 3];
+      const std::uint32_t c = tri[(e + 2) % 3];
+      for (const std::size_t other : edges[{std::min(a, b), std::max(a, b)}]) {
+        if (other == k || used[other]) {
+          continue;
+        }
+        std::uint32_t d = 0;
+        for (int j = 0; j < 3; ++j) {
+          const std::uint32_t v = index[3 * other + j];
+          d = v != a && v != b ? v : d;
+        }
+        // In one plane, to the rounding of the coordinates (hiding takes polygons as flat).
+        if (std::abs(faceNormal[k].dot(p[d] - p[a])) > 1e-12 * (1.0 + p[a].norm())) {
+          continue;
+        }
+        // a, d, b, c: convex when every corner turns the same way about the normal.
+        const std::array<std::uint32_t, 4> quad = {a, d, b, c};
+        bool convex = true;
+        for (int j = 0; j < 4; ++j) {
+          const Eigen::Vector3d& q0 = p[quad[j]];
+          const Eigen::Vector3d& q1 = p[quad[(j + 1) % 4]];
+          const Eigen::Vector3d& q2 = p[quad[(j + 2) % 4]];
+          convex = convex && (q1 - q0).cross(q2 - q1).dot(faceNormal[k]) > 0.0;
+        }
+        if (convex) {
+          polygon.assign(quad.begin(), quad.end());
+          used[other] = true;
+          break;
+        }
+      }
+    }
+    FlatPolygon flat;
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    for (const std::uint32_t v : polygon) {
+      flat.points.push_back(p[v]);
+      normal += n[v];
+    }
+    flat.normal = normal.norm() > 1e-12 ? Eigen::Vector3d(normal.normalized()) : faceNormal[k];
+    out.push_back(std::move(flat));
+  }
+  return out;
+}
+
+Eigen::Vector3d centreOf(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& q : points) {
+    c += q;
+  }
+  return c / static_cast<double>(points.size());
+}
+
+// The label fonts as FreeType faces that Cairo draws with, made once for the process.
+struct LabelFonts {
+  FT_Library library = nullptr;
+  std::array<FT_Face, 2> faces{};
+  std::array<cairo_font_face_t*, 2> cairoFaces{};
+  std::string error;
+};
+
+const LabelFonts& labelFonts() {
+  static const LabelFonts* fonts = [] {
+    auto* f = new LabelFonts();  // kept for the process: Cairo's font caches refer to it
+    if (FT_Init_FreeType(&f->library) != 0) {
+      f->error = "FreeType cannot start";
+      return f;
+    }
+    for (int italic = 0; italic < 2; ++italic) {
+      const std::string_view file = labelFontFile(italic == 1);
+      if (FT_New_Memory_Face(f->library, reinterpret_cast<const FT_Byte*>(file.data()),
+                             static_cast<FT_Long>(file.size()), 0, &f->faces[italic]) != 0) {
+        f->error = "FreeType cannot read the embedded label font";
+        return f;
+      }
+      f->cairoFaces[italic] = cairo_ft_font_face_create_for_ft_face(f->faces[italic], 0);
+    }
+    return f;
+  }();
+  return *fonts;
+}
+
+cairo_status_t appendTo(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+void setColor(cairo_t* cr, const Color& c) {
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a);
+}
+
+}  // namespace
+
+std::optional<VectorFormat> vectorFormatOf(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == ".pdf") {
+    return VectorFormat::Pdf;
+  }
+  if (extension == ".svg") {
+    return VectorFormat::Svg;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// Glyphs at the pen positions of a layout, in runs of one face and size.
+void showGlyphs(cairo_t* cr, const std::vector<PlacedGlyph>& glyphs, double x, double y) {
+  const LabelFonts& fonts = labelFonts();
+  for (std::size_t start = 0; start < glyphs.size();) {
+    std::size_t end = start;
+    std::vector<cairo_glyph_t> run;
+    while (end < glyphs.size() && glyphs[end].italic == glyphs[start].italic &&
+           glyphs[end].emPx == glyphs[start].emPx) {
+      run.push_back(cairo_glyph_t{static_cast<unsigned long>(glyphs[end].glyph), x + glyphs[end].x,
+                                  y + glyphs[end].y});
+      ++end;
+    }
+    cairo_set_font_face(cr, fonts.cairoFaces[glyphs[start].italic ? 1 : 0]);
+    cairo_set_font_size(cr, glyphs[start].emPx);
+    cairo_show_glyphs(cr, run.data(), static_cast<int>(run.size()));
+    start = end;
+  }
+}
+
+// One figure drawn in its own pixels (the caller has moved the origin to its box), over the
+// background the caller painted.
+Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderOptions& options,
+                                std::size_t& polygons) {
+  // Framed and labelled as the GL renderer does at one sample a pixel with its multisampling:
+  // the glyph atlas at the image's own size gives the same label boxes as the PNG's.
+  const ContextLimits limits{16384, kMaxSamples, "vector"};
+  Result<SequencePlan> plan = planSequence(
+      limits, 1, [&](int) { return figure; }, [&](int) { return options.camera; }, options, {});
+  if (!plan) {
+    return plan.error();
+  }
+  const DrawList list = buildDrawList(figure, *plan, 0);
+  const Framing& framing = *list.framing;
+  const bool orthographic = framing.projection(3, 3) != 0.0;
+  const int width = options.width;
+  const int height = options.height;
+  const Eigen::Matrix4d& projection = framing.projection;
+  const auto toScreen = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector4d clip = projection * p.homogeneous();
+    return toPixel(clip.head<3>() / clip.w(), width, height);
+  };
+  const auto toEyeAt = [&](const Eigen::Vector3d& p) {
+    return orthographic ? Eigen::Vector3d(Eigen::Vector3d::UnitZ())
+                        : Eigen::Vector3d(-p.normalized());
+  };
+
+  // The scene's size, for the tolerances of hiding and the lift of outlines off their faces.
+  double scale = 0.0;
+  std::vector<ViewPrimitive> primitives;
+  std::vector<ViewPrimitive> hidden;  // the faces of vectors that show through bodies
+  struct Occluder {
+    Eigen::AlignedBox2d box;
+    double nearest;  // the largest view z
+  };
+  std::vector<Occluder> occluders;
+  const double outlinePx = options.outlinePx * height / 1200.0;
+  for (std::size_t i = 0; i < list.items.size(); ++i) {
+    const DrawItem& item = list.items[i];
+    const bool opaque = item.color.a >= 1.0f;
+    for (FlatPolygon& polygon : viewPolygons(item, framing.view)) {
+      const Eigen::Vector3d centre = centreOf(polygon.points);
+      const Eigen::Vector3d toEye = toEyeAt(centre);
+      scale = std::max(scale, centre.norm());
+      const bool front = polygon.normal.dot(toEye) >= 0.0;
+      if (item.xray && opaque && front) {
+        ViewPrimitive ghost{polygon.points, shade(item.color, polygon.normal, toEye, 0.0f),
+                            static_cast<int>(i)};
+        ghost.color.a = kHiddenFrontAlpha;
+        hidden.push_back(std::move(ghost));
+      }
+      if (opaque && !front && isClosed(item.shape)) {
+        continue;
+      }
+      if (opaque && !item.xray) {
+        Occluder o{Eigen::AlignedBox2d(), -std::numeric_limits<double>::infinity()};
+        for (const Eigen::Vector3d& q : polygon.points) {
+          o.box.extend(toScreen(q));
+          o.nearest = std::max(o.nearest, q.z());
+        }
+        occluders.push_back(o);
+      }
+      primitives.push_back(ViewPrimitive{std::move(polygon.points),
+                                         shade(item.color, polygon.normal, toEye, item.specular),
+                                         static_cast<int>(i)});
+    }
+  }
+  // Outlines, lifted towards the eye so that they are drawn over the faces they border (as the
+  // GL renderer pushes the faces back).
+  const double lift = 2e-4 * std::max(scale, 1.0);
+  for (std::size_t i = 0; i < list.items.size(); ++i) {
+    const DrawItem& item = list.items[i];
+    if (!item.outline || item.shape != Shape::Mesh) {
+      continue;
+    }
+    const Eigen::Matrix4d modelView = framing.view * item.model;
+    const std::vector<std::uint32_t> edges = featureEdges(*item.mesh, kOutlineCreaseDeg);
+    for (std::size_t e = 0; e + 1 < edges.size(); e += 2) {
+      ViewPrimitive segment;
+      segment.segment = true;
+      segment.color = outlineInk(item);
+      segment.source = static_cast<int>(i);
+      for (const std::uint32_t v : {edges[e], edges[e + 1]}) {
+        const Eigen::Vector3d q =
+            (modelView * item.mesh->positions[v].cast<double>().homogeneous()).head<3>();
+        segment.points.push_back(orthographic ? Eigen::Vector3d(q + Eigen::Vector3d(0, 0, lift))
+                                              : Eigen::Vector3d(q * (1.0 - lift / q.norm())));
+      }
+      primitives.push_back(std::move(segment));
+    }
+  }
+  const std::vector<ViewPrimitive> painted =
+      paintersOrder(std::move(primitives), orthographic, std::max(scale, 1.0));
+  // A vector's face shows through only where a body nearer to the eye may cover it.
+  std::vector<const ViewPrimitive*> ghosts;
+  for (const ViewPrimitive& g : hidden) {
+    Eigen::AlignedBox2d box;
+    double farthest = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& q : g.points) {
+      box.extend(toScreen(q));
+      farthest = std::min(farthest, q.z());
+    }
+    const bool covered = std::any_of(occluders.begin(), occluders.end(), [&](const Occluder& o) {
+      return o.nearest > farthest && o.box.intersects(box);
+    });
+    if (covered) {
+      ghosts.push_back(&g);
+    }
+  }
+  std::stable_sort(ghosts.begin(), ghosts.end(),
+                   [](const ViewPrimitive* a, const ViewPrimitive* b) {
+                     return centreOf(a->points).z() < centreOf(b->points).z();
+                   });
+
+  VectorFigure out{framing.view, framing.projection, list.anchors(figure, width, height)};
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  const auto polygonPath = [&](const ViewPrimitive& p) {
+    cairo_new_path(cr);
+    double area = 0.0;
+    Eigen::Vector2d previous = toScreen(p.points.back());
+    for (const Eigen::Vector3d& q : p.points) {
+      const Eigen::Vector2d s = toScreen(q);
+      cairo_line_to(cr, s.x(), s.y());
+      area += previous.x() * s.y() - s.x() * previous.y();
+      previous = s;
+    }
+    cairo_close_path(cr);
+    return std::abs(area) / 2.0;
+  };
+  for (const ViewPrimitive& p : painted) {
+    setColor(cr, p.color);
+    if (p.segment) {
+      Eigen::Vector2d a = toScreen(p.points[0]);
+      Eigen::Vector2d b = toScreen(p.points[1]);
+      const Eigen::Vector2d along = b - a;
+      if (along.norm() > 1e-9) {
+        // The GL outline reaches half its width past each end, so that corners close.
+        const Eigen::Vector2d half = along.normalized() * (outlinePx / 2.0);
+        a -= p.startIsEnd ? half : Eigen::Vector2d::Zero();
+        b += p.endIsEnd ? half : Eigen::Vector2d::Zero();
+      }
+      cairo_new_path(cr);
+      cairo_move_to(cr, a.x(), a.y());
+      cairo_line_to(cr, b.x(), b.y());
+      cairo_set_line_width(cr, outlinePx);
+      cairo_stroke(cr);
+      ++polygons;
+      continue;
+    }
+    if (polygonPath(p) < 1e-4) {
+      continue;  // seen edge on
+    }
+    ++polygons;
+    if (p.color.a >= 1.0f) {
+      cairo_set_line_width(cr, kSeamPx);
+      cairo_fill_preserve(cr);
+      cairo_stroke(cr);
+    } else {
+      cairo_fill(cr);
+    }
+  }
+  for (const ViewPrimitive* g : ghosts) {
+    setColor(cr, g->color);
+    if (polygonPath(*g) >= 1e-4) {
+      cairo_fill(cr);
+      ++polygons;
+    }
+  }
+  // Labels, as the PNG's layout sets them.
+  for (const PlacedLabel& placed : list.labels) {
+    setColor(cr, placed.label->color);
+    showGlyphs(cr, placed.layout.glyphs, placed.origin.x(), placed.origin.y());
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<VectorPage> renderVectorPage(int width, int height, const Color& background,
+                                    const std::vector<VectorPanel>& panels,
+                                    const std::vector<VectorTitle>& titles, VectorFormat format,
+                                    const std::string& title) {
+  if (const LabelFonts& fonts = labelFonts(); !fonts.error.empty()) {
+    return Error{fonts.error};
+  }
+  VectorPage page;
+  const double pageWidth = width * kPointsPerPixel;
+  const double pageHeight = height * kPointsPerPixel;
+  cairo_surface_t* surface =
+      format == VectorFormat::Pdf
+          ? cairo_pdf_surface_create_for_stream(appendTo, &page.bytes, pageWidth, pageHeight)
+          : cairo_svg_surface_create_for_stream(appendTo, &page.bytes, pageWidth, pageHeight);
+  if (format == VectorFormat::Pdf) {
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "rotviz 0.1.0");
+    if (!title.empty()) {
+      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
+    }
+    // Reproducible files where the build asks for them (reproducible-builds.org).
+    if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch != nullptr) {
+      char* end = nullptr;
+      const long long seconds = std::strtoll(epoch, &end, 10);
+      std::tm utc{};
+      const auto time = static_cast<std::time_t>(seconds);
+      if (end != epoch && *end == '\0' && gmtime_r(&time, &utc) != nullptr) {
+        char date[32];
+        std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+        cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
+      }
+    }
+  }
+  cairo_t* cr = cairo_create(surface);
+  cairo_scale(cr, kPointsPerPixel, kPointsPerPixel);
+  if (background.a > 0.0f) {
+    setColor(cr, background);
+    cairo_paint(cr);
+  }
+  std::optional<Error> failed;
+  for (const VectorTitle& t : titles) {
+    Result<CentredText> centred = centredText(t.text, t.box[2], t.box[3], t.fontPx);
+    if (!centred) {
+      failed = centred.error();
+      break;
+    }
+    setColor(cr, t.color);
+    showGlyphs(cr, centred->layout.glyphs, t.box[0] + static_cast<double>(centred->originX),
+               t.box[1] + static_cast<double>(centred->originY));
+  }
+  for (std::size_t i = 0; i < panels.size() && !failed; ++i) {
+    const VectorPanel& panel = panels[i];
+    cairo_save(cr);
+    cairo_translate(cr, panel.offset.x(), panel.offset.y());
+    cairo_rectangle(cr, 0, 0, panel.options.width, panel.options.height);
+    cairo_clip(cr);
+    const Color& own = panel.options.background;
+    if (own.a > 0.0f && (own.r != background.r || own.g != background.g || own.b != background.b ||
+                         own.a != background.a)) {
+      setColor(cr, own);
+      cairo_paint(cr);
+    }
+    Result<VectorFigure> drawn = drawFigure(cr, panel.figure, panel.options, page.polygons);
+    cairo_restore(cr);
+    if (!drawn) {
+      failed = drawn.error();
+      break;
+    }
+    page.figures.push_back(std::move(drawn).value());
+  }
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t status = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  if (failed) {
+    return *failed;
+  }
+  if (status != CAIRO_STATUS_SUCCESS) {
+    return Error{std::string("Cairo could not write the ") +
+                 (format == VectorFormat::Pdf ? "PDF" : "SVG") + ": " +
+                 cairo_status_to_string(status)};
+  }
+  return page;
+}
+
+Result<VectorImage> renderVector(const Figure& figure, const RenderOptions& options,
+                                 VectorFormat format, const std::string& title) {
+  Result<VectorPage> page =
+      renderVectorPage(options.width, options.height, options.background,
+                       {VectorPanel{figure, options, {0.0, 0.0}}}, {}, format, title);
+  if (!page) {
+    return page.error();
+  }
+  VectorPage whole = std::move(page).value();
+  VectorFigure& drawn = whole.figures.front();
+  return VectorImage{
+      std::move(whole.bytes),   options.width, options.height, drawn.view, drawn.projection,
+      std::move(drawn.anchors), whole.polygons};
+}
+
+}  // namespace rotviz::render

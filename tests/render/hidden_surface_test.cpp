@@ -1,0 +1,182 @@
+// Exact hiding for vector output: the painting order of polygons and segments, checked by
+// painting them into a coarse grid of rays from the eye and comparing each ray's last painted
+// primitive with the nearest one the ray hits.
+#include "hidden_surface.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+#include <random>
+
+namespace rotviz::render {
+namespace {
+
+ViewPrimitive polygon(std::vector<Eigen::Vector3d> points, int source) {
+  ViewPrimitive p;
+  p.points = std::move(points);
+  p.source = source;
+  return p;
+}
+
+// Where the ray from the eye (origin) through (x, y, −1) meets the convex polygon, as the
+// distance along the ray; nullopt when it misses.
+std::optional<double> hit(const ViewPrimitive& p, double x, double y) {
+  const Eigen::Vector3d d(x, y, -1.0);
+  const Eigen::Vector3d n = (p.points[1] - p.points[0]).cross(p.points[2] - p.points[0]);
+  const double denominator = n.dot(d);
+  if (std::abs(denominator) < 1e-12) {
+    return std::nullopt;
+  }
+  const double t = n.dot(p.points[0]) / denominator;
+  const Eigen::Vector3d q = t * d;
+  double sign = 0.0;
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    const Eigen::Vector3d& a = p.points[i];
+    const Eigen::Vector3d& b = p.points[(i + 1) % p.points.size()];
+    const double s = (b - a).cross(q - a).dot(n);
+    if (sign == 0.0) {
+      sign = s;
+    } else if (s * sign < 0.0) {
+      return std::nullopt;
+    }
+  }
+  return t;
+}
+
+// Every ray of a grid shows the nearest polygon once the painted order is applied.
+void expectExactHiding(const std::vector<ViewPrimitive>& input) {
+  const std::vector<ViewPrimitive> painted = paintersOrder(input, false, 1.0);
+  int rays = 0;
+  for (int i = 0; i <= 60; ++i) {
+    for (int j = 0; j <= 60; ++j) {
+      const double x = -0.3 + 0.6 * i / 60.0 + 1e-4;
+      const double y = -0.3 + 0.6 * j / 60.0 + 2e-4;
+      std::optional<int> nearest;
+      double best = 1e300;
+      for (const ViewPrimitive& p : input) {
+        if (const std::optional<double> t = hit(p, x, y); t && *t < best) {
+          best = *t;
+          nearest = p.source;
+        }
+      }
+      std::optional<int> last;
+      for (const ViewPrimitive& p : painted) {
+        if (!p.segment && hit(p, x, y)) {
+          last = p.source;
+        }
+      }
+      EXPECT_EQ(last, nearest) << "ray through (" << x << ", " << y << ")";
+      rays += nearest ? 1 : 0;
+    }
+  }
+  EXPECT_GT(rays, 100);  // the test sees something
+}
+
+TEST(HiddenSurface, TwoPolygonsThatCrossAreSplitWhereTheyCross) {
+  // A cyclic overlap no sort by depth can order: each polygon is nearer than the other over
+  // part of its area.
+  const std::vector<ViewPrimitive> input = {
+      polygon({{-1, -0.5, -5}, {1, -0.5, -3}, {1, 0.5, -3}, {-1, 0.5, -5}}, 0),
+      polygon({{-1, -0.5, -3}, {1, -0.5, -5}, {1, 0.5, -5}, {-1, 0.5, -3}}, 1)};
+  const std::vector<ViewPrimitive> painted = paintersOrder(input, false, 1.0);
+  EXPECT_EQ(painted.size(), 3U);  // one of them cut in two
+  expectExactHiding(input);
+}
+
+TEST(HiddenSurface, ThreePolygonsInACycleAreOrdered) {
+  // Three strips that overlap in a cycle (A over B over C over A), each tilted.
+  std::vector<ViewPrimitive> input;
+  for (int k = 0; k < 3; ++k) {
+    const double angle = 2.0 * 3.14159265358979 * k / 3.0;
+    const Eigen::Vector2d along(std::cos(angle), std::sin(angle));
+    const Eigen::Vector2d across(-along.y(), along.x());
+    const auto at = [&](double s, double w, double z) {
+      const Eigen::Vector2d q = s * along + w * across + 0.1 * across;
+      return Eigen::Vector3d(q.x(), q.y(), z);
+    };
+    input.push_back(polygon(
+        {at(-1.2, -0.1, -4.0), at(1.2, -0.1, -6.0), at(1.2, 0.1, -6.0), at(-1.2, 0.1, -4.0)}, k));
+  }
+  expectExactHiding(input);
+}
+
+TEST(HiddenSurface, RandomTrianglesGiveTheNearestEverywhere) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  std::vector<ViewPrimitive> input;
+  for (int k = 0; k < 60; ++k) {
+    const Eigen::Vector3d centre(0.8 * coordinate(random), 0.8 * coordinate(random),
+                                 -5.0 + coordinate(random));
+    std::vector<Eigen::Vector3d> points;
+    for (int v = 0; v < 3; ++v) {
+      points.push_back(centre + 0.5 * Eigen::Vector3d(coordinate(random), coordinate(random),
+                                                      coordinate(random)));
+    }
+    input.push_back(polygon(points, k));
+  }
+  expectExactHiding(input);
+}
+
+TEST(HiddenSurface, ASegmentBehindAPolygonIsPaintedBeforeItAndOneInFrontAfter) {
+  std::vector<ViewPrimitive> input = {
+      polygon({{-1, -1, -5}, {1, -1, -5}, {1, 1, -5}, {-1, 1, -5}}, 0)};
+  ViewPrimitive behind;
+  behind.segment = true;
+  behind.points = {{-2, 0, -6}, {2, 0, -6}};
+  behind.source = 1;
+  ViewPrimitive crossing = behind;
+  crossing.points = {{0, -2, -6}, {0, 2, -4}};  // through the polygon at y = 0
+  crossing.source = 2;
+  input.push_back(behind);
+  input.push_back(crossing);
+  const std::vector<ViewPrimitive> painted = paintersOrder(input, false, 1.0);
+  std::vector<int> order;
+  for (const ViewPrimitive& p : painted) {
+    order.push_back(p.source);
+  }
+  // The segment behind before the polygon; the crossing one cut at the plane, its far half
+  // before and its near half after.
+  ASSERT_EQ(painted.size(), 4U);
+  const auto position = [&](int source, bool nearHalf) {
+    for (std::size_t i = 0; i < painted.size(); ++i) {
+      const ViewPrimitive& p = painted[i];
+      if (p.source == source && (source != 2 || (p.points[1].z() > -5.0 + 1e-9) == nearHalf)) {
+        return static_cast<int>(i);
+      }
+    }
+    return -1;
+  };
+  EXPECT_LT(position(1, false), position(0, false));
+  EXPECT_LT(position(2, false), position(0, false));
+  EXPECT_GT(position(2, true), position(0, false));
+  for (const ViewPrimitive& p : painted) {
+    if (p.source == 2) {
+      EXPECT_NE(p.startIsEnd, p.endIsEnd);  // each half has one original end and one cut
+    }
+  }
+}
+
+TEST(HiddenSurface, OrthographicViewsPaintFromFarZ) {
+  const std::vector<ViewPrimitive> input = {
+      polygon({{-1, -1, -3}, {1, -1, -3}, {1, 1, -3}, {-1, 1, -3}}, 0),
+      polygon({{-1, -1, -7}, {1, -1, -7}, {1, 1, -7}, {-1, 1, -7}}, 1)};
+  for (const bool orthographic : {false, true}) {
+    const std::vector<ViewPrimitive> painted = paintersOrder(input, orthographic, 1.0);
+    ASSERT_EQ(painted.size(), 2U);
+    EXPECT_EQ(painted[0].source, 1);
+    EXPECT_EQ(painted[1].source, 0);
+  }
+}
+
+TEST(HiddenSurface, DegenerateInputIsDropped) {
+  std::vector<ViewPrimitive> input = {polygon({{0, 0, -5}, {1, 0, -5}, {2, 0, -5}}, 0)};
+  ViewPrimitive dot;
+  dot.segment = true;
+  dot.points = {{0, 0, -5}, {0, 0, -5}};
+  input.push_back(dot);
+  EXPECT_TRUE(paintersOrder(input, false, 1.0).empty());
+}
+
+}  // namespace
+}  // namespace rotviz::render
