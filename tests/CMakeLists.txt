@@ -78,6 +78,16 @@ target_link_libraries(pipeline_gl_tests PRIVATE rotviz::pipeline GTest::gtest_ma
                                                 nlohmann_json::nlohmann_json rotviz_warnings)
 gtest_discover_tests(pipeline_gl_tests TEST_PREFIX "pipeline." PROPERTIES LABELS "gl"
                      DISCOVERY_TIMEOUT 60)
+# PDF and SVG figures rasterised by Poppler and librsvg (scripts/setup.sh installs
+# poppler-utils and librsvg2-bin) and compared with the PNGs the GL renderer draws.
+add_executable(vector_tests pipeline/vector_test.cpp)
+target_link_libraries(vector_tests PRIVATE rotviz::pipeline GTest::gtest_main
+                                           nlohmann_json::nlohmann_json rotviz_warnings)
+target_compile_definitions(vector_tests PRIVATE
+  ROTVIZ_GALLERY_DIR="${PROJECT_SOURCE_DIR}/examples/gallery"
+  ROTVIZ_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+gtest_discover_tests(vector_tests TEST_PREFIX "vector." PROPERTIES LABELS "vector"
+                     DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(pipeline_gl_tests TEST_PREFIX "egl.pipeline." PROPERTIES LABELS "gl-egl"
                      ENVIRONMENT "${egl_environment}" DISCOVERY_TIMEOUT 60)
 

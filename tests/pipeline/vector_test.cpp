@@ -1,0 +1,211 @@
+// PDF and SVG figures against the PNG of the same scene: each vector file is rasterised at the
+// PNG's size by Poppler (pdftocairo) and librsvg (rsvg-convert), the programs a reader's viewer
+// is built on, and compared with the PNG the GL renderer draws: at most 1% of the pixels may
+// differ (pixelmatch's threshold 0.1) outside the labels' text boxes, where the two font
+// rasterisers differ. The default figure's PDF is also checked as a document would use it: its
+// labels are text (pdftotext finds them), it holds no raster image, and it is small.
+#include "rotviz/render/vector.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "../render/gl_environment.hpp"
+#include "rotviz/image/diff.hpp"
+#include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/render_scene.hpp"
+
+namespace rotviz {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr double kMaxDifferingRatio = 0.01;
+
+fs::path workFolder() {
+  static const fs::path folder = [] {
+    fs::path p = fs::temp_directory_path() / ("rotviz-vector-test-" + std::to_string(getpid()));
+    fs::create_directories(p);
+    return p;
+  }();
+  return folder;
+}
+
+// Runs a command line, returning its standard output; fails the test on a non-zero exit.
+std::string run(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) {
+    ADD_FAILURE() << "cannot run " << command;
+    return out;
+  }
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) {
+    out.append(buffer, n);
+  }
+  const int status = pclose(pipe);
+  EXPECT_EQ(status, 0) << command << ":\n" << out;
+  return out;
+}
+
+void writeFile(const fs::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+ResolvedScene resolved(const std::string& sceneText, const std::string& folder = "/scenes") {
+  static MeshStore meshes;
+  if (sceneText.empty()) {
+    Result<ResolvedScene> scene = resolveScene(nullptr, Overrides{}, meshes);
+    EXPECT_TRUE(scene.ok());
+    return scene.ok() ? std::move(scene).value() : ResolvedScene{};
+  }
+  Result<SceneFile> file = parseScene(sceneText, "fig.json", folder);
+  EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message);
+  Result<ResolvedScene> scene = resolveScene(file.ok() ? &*file : nullptr, Overrides{}, meshes);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+  return scene.ok() ? std::move(scene).value() : ResolvedScene{};
+}
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Every label's text box and title band of a manifest, grown by 3 pixels.
+void collectTextBoxes(const json& node, std::vector<image::Region>& out) {
+  if (node.is_object()) {
+    for (const auto& [key, value] : node.items()) {
+      if ((key == "text_box" || key == "title_box") && value.is_array() && value.size() == 4) {
+        const double x = value[0];
+        const double y = value[1];
+        const double w = value[2];
+        const double h = value[3];
+        out.push_back({static_cast<int>(x) - 3, static_cast<int>(y) - 3, static_cast<int>(w) + 7,
+                       static_cast<int>(h) + 7});
+      } else {
+        collectTextBoxes(value, out);
+      }
+    }
+  } else if (node.is_array()) {
+    for (const json& value : node) {
+      collectTextBoxes(value, out);
+    }
+  }
+}
+
+struct Case {
+  const char* name;
+  std::string scene;  // scene text; empty: the default figure
+};
+
+class VectorMatchesPng : public ::testing::TestWithParam<Case> {};
+
+TEST_P(VectorMatchesPng, WithinOnePercentOutsideTheLabels) {
+  const Case& c = GetParam();
+  const ResolvedScene scene = resolved(c.scene, ROTVIZ_GALLERY_DIR);
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  ASSERT_NE(gl.renderer, nullptr);
+  Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
+  ASSERT_TRUE(png.ok()) << png.error().message;
+  std::vector<image::Region> labels;
+  collectTextBoxes(json::parse(png->manifest), labels);
+  const int width = png->image.width;
+  const int height = png->image.height;
+  for (const render::VectorFormat format : {render::VectorFormat::Pdf, render::VectorFormat::Svg}) {
+    const bool pdf = format == render::VectorFormat::Pdf;
+    Result<RenderedVector> vector = renderSceneVector(scene, "fig", format);
+    ASSERT_TRUE(vector.ok()) << vector.error().message;
+    // The same framing and labels: the manifests agree.
+    EXPECT_EQ(vector->manifest, png->manifest);
+    const fs::path base = workFolder() / (std::string(c.name) + (pdf ? "-pdf" : "-svg"));
+    const fs::path file = base.string() + (pdf ? ".pdf" : ".svg");
+    const fs::path raster = base.string() + ".png";
+    writeFile(file, vector->bytes);
+    if (pdf) {
+      run("pdftocairo -png -r 96 -singlefile -transp '" + file.string() + "' '" + base.string() +
+          "'");
+    } else {
+      run("rsvg-convert -w " + std::to_string(width) + " -h " + std::to_string(height) + " '" +
+          file.string() + "' -o '" + raster.string() + "'");
+    }
+    image::Image drawn;
+    const image::Status read = image::readPng(raster.string(), &drawn);
+    ASSERT_TRUE(read.ok()) << read.error;
+    image::DiffOptions options;
+    options.ignore = labels;
+    options.makeDiffImage = true;
+    const image::DiffReport report = image::compareImages(png->image, drawn, options);
+    ASSERT_FALSE(report.sizeMismatch) << drawn.width << "x" << drawn.height;
+    EXPECT_LE(report.diffRatio, kMaxDifferingRatio)
+        << c.name << (pdf ? " PDF" : " SVG") << ": " << report.diffPixels << " pixels differ";
+    if (report.diffRatio > kMaxDifferingRatio) {
+      fs::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
+      const std::string out =
+          std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/vector-" + c.name + (pdf ? "-pdf" : "-svg");
+      (void)image::writePng(png->image, out + ".expected.png");
+      (void)image::writePng(drawn, out + ".actual.png");
+      (void)image::writePng(report.diffImage, out + ".diff.png");
+      ADD_FAILURE() << "images in " << out << ".*.png";
+    }
+  }
+}
+
+std::string gallery(const std::string& name) {
+  return readText(fs::path(ROTVIZ_GALLERY_DIR) / (name + ".json"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Figures, VectorMatchesPng,
+    ::testing::Values(
+        Case{"default", ""},
+        Case{"improper", R"({"rotation": {"axis": [1, 2, 3], "angle": 140, "improper": true}})"},
+        Case{
+            "composition",
+            R"({"rotation": [{"axis": [0, 0, 1], "angle": 90}, {"axis": [1, 0, 0], "angle": 60}]})"},
+        Case{"transparent", R"({"image": {"background": "transparent"}})"},
+        Case{"orthographic", R"({"camera": {"projection": "orthographic", "view": [-60, 30]}})"},
+        Case{"dubeau_6_3_1", gallery("dubeau_6_3_1")}, Case{"tseng_sec5", gallery("tseng_sec5")}),
+    [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
+
+TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {
+  const ResolvedScene scene = resolved("");
+  Result<RenderedVector> pdf = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  EXPECT_LT(pdf->bytes.size(), 150u * 1024u);
+  const fs::path file = workFolder() / "default-text.pdf";
+  writeFile(file, pdf->bytes);
+  const std::string text = run("pdftotext '" + file.string() + "' -");
+  EXPECT_NE(text.find("θ = 125.26°"), std::string::npos) << text;
+  // The axes' labels and the vectors' (v with its subscript after it).
+  for (const char* label : {"x", "y", "z", "p", "vi", "vf"}) {
+    EXPECT_NE(text.find(label), std::string::npos) << label << " in " << text;
+  }
+  // pdfimages lists a header of two lines and then one line an image.
+  const std::string images = run("pdfimages -list '" + file.string() + "'");
+  EXPECT_EQ(std::count(images.begin(), images.end(), '\n'), 2) << images;
+  const std::string fonts = run("pdffonts '" + file.string() + "'");
+  EXPECT_NE(fonts.find("DejaVuSans"), std::string::npos) << fonts;
+}
+
+TEST(VectorPdf, SourceDateEpochMakesTheFileReproducible) {
+  const ResolvedScene scene = resolved("");
+  setenv("SOURCE_DATE_EPOCH", "1765843200", 1);
+  Result<RenderedVector> a = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);
+  Result<RenderedVector> b = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);
+  unsetenv("SOURCE_DATE_EPOCH");
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->bytes, b->bytes);
+  EXPECT_NE(a->bytes.find("20251216000000"), std::string::npos);  // the date of the epoch
+}
+
+}  // namespace
+}  // namespace rotviz
