@@ -37,8 +37,17 @@ bool planeOf(const std::vector<Eigen::Vector3d>& points, Plane* plane) {
 
 struct Entry {
   ViewPrimitive primitive;
-  Plane plane;  // polygons
+  Plane plane;        // polygons
+  double area = 0.0;  // polygons
 };
+
+double areaOf(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+    sum += (points[i] - points[0]).cross(points[i + 1] - points[0]);
+  }
+  return sum.norm() / 2.0;
+}
 
 struct Node {
   bool leaf = true;
@@ -66,6 +75,7 @@ class Tree {
         }
       } else if (entry.primitive.points.size() >= 3 &&
                  planeOf(entry.primitive.points, &entry.plane)) {
+        entry.area = areaOf(entry.primitive.points);
         polygons.push_back(add(std::move(entry)));
       }
     }
@@ -155,15 +165,27 @@ class Tree {
     keep(std::move(b), back);
   }
 
-  // Of a few candidates spread over the list, the plane that cuts the fewest polygons and
-  // divides the rest most evenly.
+  // Of a few candidates — the largest polygon (big faces cut into many pieces otherwise) and
+  // some spread over the list (of polygons that may split) — the plane that cuts the fewest
+  // polygons and divides the rest most evenly.
   int chooseSplitter(const std::vector<int>& polygons) const {
     const std::size_t count = polygons.size();
-    const std::size_t candidates = std::min<std::size_t>(count, 5);
+    const std::size_t spread = std::min<std::size_t>(count, 5);
+    std::vector<int> candidates;
+    int largest = polygons[0];
+    for (int p : polygons) {
+      if (entries_[static_cast<std::size_t>(p)].area >
+          entries_[static_cast<std::size_t>(largest)].area) {
+        largest = p;
+      }
+    }
+    candidates.push_back(largest);
+    for (std::size_t c = 0; c < spread; ++c) {
+      candidates.push_back(polygons[c * count / spread]);
+    }
     int best = polygons[0];
     long long bestScore = -1;
-    for (std::size_t c = 0; c < candidates; ++c) {
-      const int candidate = polygons[c * count / candidates];
+    for (const int candidate : candidates) {
       const Plane& plane = entries_[static_cast<std::size_t>(candidate)].plane;
       long long front = 0;
       long long back = 0;
@@ -202,7 +224,33 @@ class Tree {
       if (polygons.empty()) {
         continue;  // a leaf: an empty cell
       }
-      const int splitter = chooseSplitter(polygons);
+      std::vector<int> candidates;
+      for (int p : polygons) {
+        if (entries_[static_cast<std::size_t>(p)].primitive.splits) {
+          candidates.push_back(p);
+        }
+      }
+      if (candidates.empty()) {
+        // A leaf of polygons that split nothing: painted from the farthest to the nearest.
+        std::vector<std::pair<double, int>> byDistance;
+        for (int p : polygons) {
+          const std::vector<Eigen::Vector3d>& points =
+              entries_[static_cast<std::size_t>(p)].primitive.points;
+          Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+          for (const Eigen::Vector3d& q : points) {
+            centre += q;
+          }
+          centre /= static_cast<double>(points.size());
+          byDistance.emplace_back(orthographic_ ? centre.z() : -centre.norm(), p);
+        }
+        std::stable_sort(byDistance.begin(), byDistance.end());
+        Node& leaf = nodes_[static_cast<std::size_t>(k)];
+        for (const auto& [distance, p] : byDistance) {
+          leaf.polygons.push_back(p);
+        }
+        continue;
+      }
+      const int splitter = chooseSplitter(candidates);
       const Plane plane = entries_[static_cast<std::size_t>(splitter)].plane;
 
       // The splitter lies on its plane even when it is not quite flat.

@@ -22,6 +22,9 @@ struct ViewPrimitive {
   Color color;     // straight alpha
   int source = 0;  // the caller's index of what it came from (kept by the pieces)
   bool segment = false;
+  // Whether its plane may split others (else it is only split, and ordered by depth among the
+  // others that do not split in its cell: for faint copies, whose order matters little).
+  bool splits = true;
   // For segments: whether each end is an end of the original segment (not a cut).
   bool startIsEnd = true;
   bool endIsEnd = true;

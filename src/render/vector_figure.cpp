@@ -236,9 +236,20 @@ cairo_status_t appendTo(void* closure, const unsigned char* data, unsigned int l
   return CAIRO_STATUS_SUCCESS;
 }
 
+// Colours to the PNG's 8 bits a channel: as exact as the image, and shorter in the file.
 void setColor(cairo_t* cr, const Color& c) {
-  cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a);
+  const auto byte = [](float v) { return std::round(std::clamp(v, 0.0f, 1.0f) * 255.0f) / 255.0; };
+  cairo_set_source_rgba(cr, byte(c.r), byte(c.g), byte(c.b), byte(c.a));
 }
+
+// Pixels of a figure (or of the page) to the page's points. Cairo is given points with an
+// identity matrix, so that it writes each stroke without a matrix of its own.
+struct PageMapping {
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // of the figure's box, in pixels
+  [[nodiscard]] Eigen::Vector2d operator()(const Eigen::Vector2d& px) const {
+    return (px + offset) * kPointsPerPixel;
+  }
+};
 
 }  // namespace
 
@@ -258,19 +269,20 @@ std::optional<VectorFormat> vectorFormatOf(const std::string& path) {
 namespace {
 
 // Glyphs at the pen positions of a layout, in runs of one face and size.
-void showGlyphs(cairo_t* cr, const std::vector<PlacedGlyph>& glyphs, double x, double y) {
+void showGlyphs(cairo_t* cr, const std::vector<PlacedGlyph>& glyphs, const Eigen::Vector2d& origin,
+                const PageMapping& page) {
   const LabelFonts& fonts = labelFonts();
   for (std::size_t start = 0; start < glyphs.size();) {
     std::size_t end = start;
     std::vector<cairo_glyph_t> run;
     while (end < glyphs.size() && glyphs[end].italic == glyphs[start].italic &&
            glyphs[end].emPx == glyphs[start].emPx) {
-      run.push_back(cairo_glyph_t{static_cast<unsigned long>(glyphs[end].glyph), x + glyphs[end].x,
-                                  y + glyphs[end].y});
+      const Eigen::Vector2d at = page(origin + Eigen::Vector2d(glyphs[end].x, glyphs[end].y));
+      run.push_back(cairo_glyph_t{static_cast<unsigned long>(glyphs[end].glyph), at.x(), at.y()});
       ++end;
     }
     cairo_set_font_face(cr, fonts.cairoFaces[glyphs[start].italic ? 1 : 0]);
-    cairo_set_font_size(cr, glyphs[start].emPx);
+    cairo_set_font_size(cr, glyphs[start].emPx * kPointsPerPixel);
     cairo_show_glyphs(cr, run.data(), static_cast<int>(run.size()));
     start = end;
   }
@@ -279,7 +291,7 @@ void showGlyphs(cairo_t* cr, const std::vector<PlacedGlyph>& glyphs, double x, d
 // One figure drawn in its own pixels (the caller has moved the origin to its box), over the
 // background the caller painted.
 Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderOptions& options,
-                                std::size_t& polygons) {
+                                const PageMapping& page, std::size_t& polygons) {
   // Framed and labelled as the GL renderer does at one sample a pixel with its multisampling:
   // the glyph atlas at the image's own size gives the same label boxes as the PNG's.
   const ContextLimits limits{16384, kMaxSamples, "vector"};
@@ -367,61 +379,71 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
       primitives.push_back(std::move(segment));
     }
   }
-  const std::vector<ViewPrimitive> painted =
-      paintersOrder(std::move(primitives), orthographic, std::max(scale, 1.0));
-  // A vector's face shows through only where a body nearer to the eye may cover it.
-  std::vector<const ViewPrimitive*> ghosts;
-  for (const ViewPrimitive& g : hidden) {
+  // The faces of vectors hidden by bodies show faintly over them, as the PNG draws them over
+  // what is nearer after the opaque surfaces and before the translucent ones: each face behind
+  // a body that may cover it is copied just in front of that body (moved along the lines of
+  // sight, so that it projects where it was) and painted there in the order of hiding.
+  for (ViewPrimitive& ghost : hidden) {
     Eigen::AlignedBox2d box;
     double farthest = std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector3d& q : g.points) {
+    for (const Eigen::Vector3d& q : ghost.points) {
       box.extend(toScreen(q));
       farthest = std::min(farthest, q.z());
     }
-    const bool covered = std::any_of(occluders.begin(), occluders.end(), [&](const Occluder& o) {
-      return o.nearest > farthest && o.box.intersects(box);
-    });
-    if (covered) {
-      ghosts.push_back(&g);
+    double front = -std::numeric_limits<double>::infinity();
+    for (const Occluder& o : occluders) {
+      if (o.nearest > farthest && o.box.intersects(box)) {
+        front = std::max(front, o.nearest);
+      }
     }
+    if (front == -std::numeric_limits<double>::infinity()) {
+      continue;
+    }
+    const double target = front + lift;
+    for (Eigen::Vector3d& q : ghost.points) {
+      if (orthographic) {
+        q.z() += target - farthest;
+      } else if (target < 0.0) {
+        q *= target / farthest;
+      }
+    }
+    ghost.splits = false;
+    primitives.push_back(std::move(ghost));
   }
-  std::stable_sort(ghosts.begin(), ghosts.end(),
-                   [](const ViewPrimitive* a, const ViewPrimitive* b) {
-                     return centreOf(a->points).z() < centreOf(b->points).z();
-                   });
-
+  const std::vector<ViewPrimitive> painted =
+      paintersOrder(std::move(primitives), orthographic, std::max(scale, 1.0));
   VectorFigure out{framing.view, framing.projection, list.anchors(figure, width, height)};
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
   const auto polygonPath = [&](const ViewPrimitive& p) {
     cairo_new_path(cr);
     double area = 0.0;
-    Eigen::Vector2d previous = toScreen(p.points.back());
+    Eigen::Vector2d previous = page(toScreen(p.points.back()));
     for (const Eigen::Vector3d& q : p.points) {
-      const Eigen::Vector2d s = toScreen(q);
+      const Eigen::Vector2d s = page(toScreen(q));
       cairo_line_to(cr, s.x(), s.y());
       area += previous.x() * s.y() - s.x() * previous.y();
       previous = s;
     }
     cairo_close_path(cr);
-    return std::abs(area) / 2.0;
+    return std::abs(area) / 2.0 / (kPointsPerPixel * kPointsPerPixel);  // in pixels
   };
   for (const ViewPrimitive& p : painted) {
     setColor(cr, p.color);
     if (p.segment) {
-      Eigen::Vector2d a = toScreen(p.points[0]);
-      Eigen::Vector2d b = toScreen(p.points[1]);
+      Eigen::Vector2d a = page(toScreen(p.points[0]));
+      Eigen::Vector2d b = page(toScreen(p.points[1]));
       const Eigen::Vector2d along = b - a;
       if (along.norm() > 1e-9) {
         // The GL outline reaches half its width past each end, so that corners close.
-        const Eigen::Vector2d half = along.normalized() * (outlinePx / 2.0);
+        const Eigen::Vector2d half = along.normalized() * (outlinePx * kPointsPerPixel / 2.0);
         a -= p.startIsEnd ? half : Eigen::Vector2d::Zero();
         b += p.endIsEnd ? half : Eigen::Vector2d::Zero();
       }
       cairo_new_path(cr);
       cairo_move_to(cr, a.x(), a.y());
       cairo_line_to(cr, b.x(), b.y());
-      cairo_set_line_width(cr, outlinePx);
+      cairo_set_line_width(cr, outlinePx * kPointsPerPixel);
       cairo_stroke(cr);
       ++polygons;
       continue;
@@ -431,24 +453,17 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
     }
     ++polygons;
     if (p.color.a >= 1.0f) {
-      cairo_set_line_width(cr, kSeamPx);
+      cairo_set_line_width(cr, kSeamPx * kPointsPerPixel);
       cairo_fill_preserve(cr);
       cairo_stroke(cr);
     } else {
       cairo_fill(cr);
     }
   }
-  for (const ViewPrimitive* g : ghosts) {
-    setColor(cr, g->color);
-    if (polygonPath(*g) >= 1e-4) {
-      cairo_fill(cr);
-      ++polygons;
-    }
-  }
   // Labels, as the PNG's layout sets them.
   for (const PlacedLabel& placed : list.labels) {
     setColor(cr, placed.label->color);
-    showGlyphs(cr, placed.layout.glyphs, placed.origin.x(), placed.origin.y());
+    showGlyphs(cr, placed.layout.glyphs, placed.origin, page);
   }
   return out;
 }
@@ -488,7 +503,6 @@ Result<VectorPage> renderVectorPage(int width, int height, const Color& backgrou
     }
   }
   cairo_t* cr = cairo_create(surface);
-  cairo_scale(cr, kPointsPerPixel, kPointsPerPixel);
   if (background.a > 0.0f) {
     setColor(cr, background);
     cairo_paint(cr);
@@ -501,14 +515,18 @@ Result<VectorPage> renderVectorPage(int width, int height, const Color& backgrou
       break;
     }
     setColor(cr, t.color);
-    showGlyphs(cr, centred->layout.glyphs, t.box[0] + static_cast<double>(centred->originX),
-               t.box[1] + static_cast<double>(centred->originY));
+    showGlyphs(cr, centred->layout.glyphs,
+               Eigen::Vector2d(t.box[0] + static_cast<double>(centred->originX),
+                               t.box[1] + static_cast<double>(centred->originY)),
+               PageMapping{});
   }
   for (std::size_t i = 0; i < panels.size() && !failed; ++i) {
     const VectorPanel& panel = panels[i];
+    const PageMapping mapping{panel.offset};
+    const Eigen::Vector2d corner = mapping(Eigen::Vector2d::Zero());
     cairo_save(cr);
-    cairo_translate(cr, panel.offset.x(), panel.offset.y());
-    cairo_rectangle(cr, 0, 0, panel.options.width, panel.options.height);
+    cairo_rectangle(cr, corner.x(), corner.y(), panel.options.width * kPointsPerPixel,
+                    panel.options.height * kPointsPerPixel);
     cairo_clip(cr);
     const Color& own = panel.options.background;
     if (own.a > 0.0f && (own.r != background.r || own.g != background.g || own.b != background.b ||
@@ -516,7 +534,8 @@ Result<VectorPage> renderVectorPage(int width, int height, const Color& backgrou
       setColor(cr, own);
       cairo_paint(cr);
     }
-    Result<VectorFigure> drawn = drawFigure(cr, panel.figure, panel.options, page.polygons);
+    Result<VectorFigure> drawn =
+        drawFigure(cr, panel.figure, panel.options, mapping, page.polygons);
     cairo_restore(cr);
     if (!drawn) {
       failed = drawn.error();
