@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <tuple>
 
 #include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/scene/options.hpp"
@@ -29,6 +30,22 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                                    std::to_string(kMaxImageSide) + ", at most " +
                                    std::to_string(render::kMaxImagePixels) + " pixels = 64 Mpixel)")
                     ->type_name("WxH");
+  widthOption_ = app.add_option("--width", width_,
+                                "the width in a document's units instead of --size: 3.3in, "
+                                "8.5cm, 85mm, 240pt; the pixels are this at --dpi, and the "
+                                "labels 9pt unless --font-size")
+                     ->type_name("LEN")
+                     ->excludes(sizeOption_);
+  heightOption_ = app.add_option("--height", height_,
+                                 "the height with --width (default: the width's share of the "
+                                 "default size)")
+                      ->type_name("LEN")
+                      ->needs(widthOption_);
+  dpiOption_ = app.add_option("--dpi", dpi_, flagHelp(option::kDpi))->type_name("N");
+  fontSizeOption_ = app.add_option("--font-size", fontSize_,
+                                   "the labels' size in a document's units, such as 9pt, at "
+                                   "--dpi (default with --width 9pt, else a share of the height)")
+                        ->type_name("LEN");
   samplesOption_ =
       app.add_option("--samples", samples_, flagHelp(option::kSamples))->type_name("N");
   backgroundOption_ =
@@ -88,6 +105,31 @@ Result<Overrides> FigureFlags::overrides() const {
     out.size = *size;
   } else {
     out.defaultSize = *size;
+  }
+  for (const auto& [option, text, into] :
+       {std::tuple{widthOption_, &width_, &out.widthInches},
+        std::tuple{heightOption_, &height_, &out.heightInches}}) {
+    if (given(option)) {
+      Result<double> inches = parseLength(*text);
+      if (!inches) {
+        return Error{option->get_name() + ": " + *text + ": " + inches.error().message};
+      }
+      *into = *inches;
+    }
+  }
+  if (given(dpiOption_)) {
+    if (Result<double> ok = checkRange(option::kDpi, dpi_); !ok) {
+      return Error{"--dpi: " + ok.error().message};
+    }
+    out.dpi = dpi_;
+  }
+  if (given(fontSizeOption_)) {
+    Result<double> pt = parseLengthPoints(fontSize_);
+    if (!pt || *pt < option::kMinFontSizePt || *pt > option::kMaxFontSizePt) {
+      return Error{"--font-size: " + fontSize_ + ": " +
+                   (pt ? "expected a font size of 1pt to 500pt" : pt.error().message)};
+    }
+    out.fontSizePt = *pt;
   }
   if (given(samplesOption_)) {
     if (Result<double> ok = checkRange(option::kSamples, samples_); !ok) {

@@ -33,6 +33,14 @@ class FigureFlags {
  private:
   RotationOptions rotation_;
   std::string size_;
+  std::string width_;   // --width, a length
+  std::string height_;  // --height
+  double dpi_ = option::kDpi.fallback;
+  std::string fontSize_;  // --font-size, a length
+  CLI::Option* widthOption_ = nullptr;
+  CLI::Option* heightOption_ = nullptr;
+  CLI::Option* dpiOption_ = nullptr;
+  CLI::Option* fontSizeOption_ = nullptr;
   int samples_ = static_cast<int>(option::kSamples.fallback);
   std::string background_ = "white";
   std::string view_;

@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cerrno>
 #include <climits>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -93,8 +94,31 @@ std::vector<std::uint8_t> textChunk(const std::string& key, const std::string& v
   return chunk;
 }
 
-// The tEXt chunks of a PNG file's bytes (the pixels are stb_image's business).
-std::vector<std::pair<std::string, std::string>> textChunks(const std::vector<std::uint8_t>& png) {
+// A pHYs chunk: the pixels per metre on both axes (from `dpi`, pixels per inch), unit metre.
+std::vector<std::uint8_t> physicalChunk(double dpi) {
+  const auto perMetre = static_cast<std::uint32_t>(std::lround(dpi / 0.0254));
+  std::array<std::uint8_t, 4 + 4 + 13 + 4> chunk{};  // length, type, data, CRC
+  chunk[3] = 9;
+  const char type[] = "pHYs";
+  std::copy(type, type + 4, chunk.begin() + 4);
+  for (int axis = 0; axis < 2; ++axis) {
+    for (int b = 0; b < 4; ++b) {
+      chunk[static_cast<std::size_t>(8 + 4 * axis + b)] =
+          static_cast<std::uint8_t>(perMetre >> (24 - 8 * b));
+    }
+  }
+  chunk[16] = 1;  // the unit is the metre
+  const std::uint32_t crc = libdeflate_crc32(0, chunk.data() + 4, 13);
+  for (int b = 0; b < 4; ++b) {
+    chunk[static_cast<std::size_t>(17 + b)] = static_cast<std::uint8_t>(crc >> (24 - 8 * b));
+  }
+  return {chunk.begin(), chunk.begin() + 21};
+}
+
+// The tEXt chunks of a PNG file's bytes (the pixels are stb_image's business), and its pHYs
+// chunk's pixels per inch into `dpi` when it has one in metres.
+std::vector<std::pair<std::string, std::string>> textChunks(const std::vector<std::uint8_t>& png,
+                                                            double* dpi) {
   std::vector<std::pair<std::string, std::string>> text;
   std::size_t at = 8;  // after the signature
   while (at + 12 <= png.size()) {
@@ -110,6 +134,8 @@ std::vector<std::pair<std::string, std::string>> textChunks(const std::vector<st
       if (nul != end) {
         text.emplace_back(std::string(begin, nul), std::string(nul + 1, end));
       }
+    } else if (type == "pHYs" && length == 9 && png[at + 16] == 1) {
+      *dpi = std::round(bigEndian32(png.data() + at + 8) * 0.0254 * 1000.0) / 1000.0;
     } else if (type == "IDAT" || type == "IEND") {
       break;  // rotviz writes its text before the pixels
     }
@@ -200,9 +226,13 @@ std::vector<std::uint8_t> encodePng(const Image& image, PngCompression compressi
   if (bytes == nullptr) {
     return png;
   }
-  // Signature (8) and IHDR (25) first, then the text, then the rest.
+  // Signature (8) and IHDR (25) first, then the physical size and the text, then the rest.
   constexpr int kAfterHeader = 33;
   png.assign(bytes, bytes + std::min(length, kAfterHeader));
+  if (image.dpi > 0.0) {
+    const std::vector<std::uint8_t> chunk = physicalChunk(image.dpi);
+    png.insert(png.end(), chunk.begin(), chunk.end());
+  }
   for (const auto& [key, value] : image.text) {
     const std::vector<std::uint8_t> chunk = textChunk(key, value);
     png.insert(png.end(), chunk.begin(), chunk.end());
@@ -385,7 +415,7 @@ Status decodePng(const std::vector<std::uint8_t>& input, const std::string& path
   std::vector<std::uint8_t> safePalette;
   switch (decodeCommonPng(bytes, maxPixels, out, &problem, &safePalette)) {
     case FastDecode::Decoded:
-      out->text = textChunks(bytes);
+      out->text = textChunks(bytes, &out->dpi);
       return Status{};
     case FastDecode::Refused:
       return Status{path + ": " + problem};
@@ -412,7 +442,7 @@ Status decodePng(const std::vector<std::uint8_t>& input, const std::string& path
   out->height = height;
   out->rgba.assign(pixels, pixels + static_cast<std::size_t>(width) * height * 4);
   stb::release(pixels);
-  out->text = textChunks(bytes);
+  out->text = textChunks(bytes, &out->dpi);
   return Status{};
 }
 

@@ -115,6 +115,7 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
     }
     RenderedScene composed = std::move(panels).value();
     composed.image.text = stackFingerprint(context, *inputs);
+    composed.image.dpi = in.render.dpi;
     return composed;
   }
   Result<std::string> inputs = inputsHash(in);
@@ -129,6 +130,7 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
                                       rendered->view, rendered->projection, rendered->anchors);
   render::RenderedImage result = std::move(rendered).value();
   result.image.text = stackFingerprint(context, *inputs);
+  result.image.dpi = in.render.dpi;
   return RenderedScene{std::move(result.image), std::move(manifest), result.samples};
 }
 
@@ -167,9 +169,9 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
   for (const GridTitle& t : gridTitles(in, *grid, *panels)) {
     titles.push_back(t.title);
   }
-  Result<render::VectorPage> page =
-      render::renderVectorPage(grid->width, grid->height, in.render.background, drawnPanels, titles,
-                               format, in.scene->title.empty() ? title : in.scene->title);
+  Result<render::VectorPage> page = render::renderVectorPage(
+      grid->width, grid->height, in.render.dpi, in.render.background, drawnPanels, titles, format,
+      in.scene->title.empty() ? title : in.scene->title);
   if (!page) {
     return Error{"--scene: " + in.scene->name + ": " + page.error().message};
   }

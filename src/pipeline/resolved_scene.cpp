@@ -1,5 +1,6 @@
 #include "rotviz/pipeline/resolved_scene.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -143,6 +144,10 @@ Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index, M
   ResolvedScene p = std::move(resolved).value();
   p.render.samples = in.render.samples;
   p.render.background = in.render.background;
+  p.render.dpi = in.render.dpi;
+  if (!own.style.fontSizePt) {
+    p.render.fontSizePt = in.render.fontSizePt;
+  }
   // The whole figure's theme and font size (an override's, else the top level's) unless the
   // panel gives its own.
   if (!own.style.theme) {
@@ -166,16 +171,46 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
   const SceneFile& file = out.scene ? *out.scene : empty;
 
   render::RenderOptions& options = out.render;
-  if (overrides.size || !file.image.width) {
+  // A physical width (a flag's, else the file's unless a pixel size is given) sets the pixels
+  // at the dpi; the labels are then 9 pt unless a font size is given.
+  const std::optional<double> widthInches =
+      overrides.widthInches ? overrides.widthInches
+                            : (overrides.size ? std::nullopt : file.image.widthInches);
+  const std::optional<double> heightInches =
+      overrides.widthInches ? overrides.heightInches
+                            : (overrides.size ? std::nullopt : file.image.heightInches);
+  const std::optional<double> fontSizePt =
+      overrides.fontSizePt ? overrides.fontSizePt : file.style.fontSizePt;
+  const bool physical = widthInches || fontSizePt || overrides.dpi || file.image.dpi;
+  options.dpi =
+      physical ? overrides.dpi.value_or(file.image.dpi.value_or(option::kDpi.fallback)) : 0.0;
+  options.fontSizePt = fontSizePt.value_or(widthInches ? option::kDocumentFontSizePt : 0.0);
+  if (widthInches) {
+    const std::string where = overrides.widthInches ? "--width" : file.name + ": image.width";
+    const double w = std::round(*widthInches * options.dpi);
+    const double h =
+        heightInches ? std::round(*heightInches * options.dpi)
+                     : std::round(w * overrides.defaultSize.second / overrides.defaultSize.first);
+    if (w < 1 || h < 1 || w > 16384 || h > 16384) {
+      return Error{where + ": " + std::to_string(static_cast<long long>(w)) + "x" +
+                   std::to_string(static_cast<long long>(h)) + " pixels at " +
+                   std::to_string(static_cast<int>(options.dpi)) +
+                   " dpi, outside 1..16384 a side (a smaller --dpi gives fewer)"};
+    }
+    options.width = static_cast<int>(w);
+    options.height = static_cast<int>(h);
+  } else if (overrides.size || !file.image.width) {
     std::tie(options.width, options.height) = overrides.size.value_or(overrides.defaultSize);
   } else {
     options.width = *file.image.width;
     options.height = *file.image.height;
-    if (static_cast<long long>(options.width) * options.height > render::kMaxImagePixels) {
-      return Error{file.name + ": image.size: " + std::to_string(options.width) + "x" +
-                   std::to_string(options.height) + " is more than the limit of " +
-                   std::to_string(render::kMaxImagePixels) + " pixels (64 Mpixel)"};
-    }
+  }
+  if (static_cast<long long>(options.width) * options.height > render::kMaxImagePixels) {
+    return Error{(widthInches ? (overrides.widthInches ? "--width" : file.name + ": image.width")
+                              : file.name + ": image.size") +
+                 ": " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+                 " is more than the limit of " + std::to_string(render::kMaxImagePixels) +
+                 " pixels (64 Mpixel)"};
   }
   options.samples = overrides.samples.value_or(
       file.image.samples.value_or(static_cast<int>(option::kSamples.fallback)));
@@ -259,6 +294,13 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
 }
 
 namespace {
+
+// The shortest text that reads back as `value`.
+std::string lengthText(double value) {
+  char buffer[64];
+  const std::to_chars_result written = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, written.ptr);
+}
 
 double figureUnit(const ResolvedScene& in) {
   const bool rotationFigure = !in.scene || in.scene->rotationFigure;
@@ -440,6 +482,9 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
 void writeImage(JsonWriter& json, const ResolvedScene& in) {
   json.key("image").beginObject();
   json.key("size").string(std::to_string(in.render.width) + "x" + std::to_string(in.render.height));
+  if (in.render.dpi > 0.0) {
+    json.key("dpi").number(in.render.dpi);
+  }
   json.key("samples").integer(in.render.samples);
   const Color& bg = in.render.background;
   json.key("background")
@@ -471,6 +516,9 @@ void writeStyle(JsonWriter& json, const ResolvedScene& in) {
   json.key("style").beginObject();
   json.key("theme").string(themeName(in.figure.theme));
   json.key("font_scale").number(in.render.fontScale);
+  if (in.render.fontSizePt > 0.0) {
+    json.key("font_size").string(lengthText(in.render.fontSizePt) + "pt");
+  }
   json.key("line_width").number(in.lineWidth);
   json.endObject();
 }

@@ -411,6 +411,7 @@ DrawnFrames drawFrames(
       break;
     }
     frame->image.text = fingerprint(k);
+    frame->image.dpi = in.render.dpi;
     if (withManifest) {
       out.manifest.push_back(std::move(entry));
     }

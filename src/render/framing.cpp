@@ -208,6 +208,10 @@ CameraFit fitCamera(const Scene3d& scene, const RenderOptions& options, const Ca
 }
 
 double labelPixels(const RenderOptions& options) {
+  if (options.fontSizePt > 0.0) {
+    const double emPx = options.fontSizePt / 72.27 * (options.dpi > 0.0 ? options.dpi : 96.0);
+    return emPx * labelHeightPerEm() * options.fontScale;
+  }
   return kFontFraction * options.height * options.fontScale;
 }
 

@@ -143,6 +143,19 @@ std::vector<StyledChar> parseMarkup(const std::string& text) {
   return chars;
 }
 
+double labelHeightPerEm() {
+  static const double ratio = [] {
+    stbtt_fontinfo info;
+    const auto* data = reinterpret_cast<const unsigned char*>(labelFontFile(false).data());
+    if (stbtt_InitFont(&info, data, stbtt_GetFontOffsetForIndex(data, 0)) == 0) {
+      return 1.0;
+    }
+    return static_cast<double>(stbtt_ScaleForMappingEmToPixels(&info, 1.0f) /
+                               stbtt_ScaleForPixelHeight(&info, 1.0f));
+  }();
+  return ratio;
+}
+
 std::string_view labelFontFile(bool italic) {
   return italic ? embedded::dejavuSansOblique() : embedded::dejavuSans();
 }

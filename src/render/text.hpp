@@ -48,6 +48,10 @@ struct StyledChar {
 // before a word (prose).
 std::vector<StyledChar> parseMarkup(const std::string& text);
 
+// The label font's line height (ascent to descent, the size the atlas is packed at) for an em
+// of 1: a font size in points times this is the size labelPixels means.
+double labelHeightPerEm();
+
 // The label fonts' files (DejaVu Sans, DejaVu Sans Oblique), embedded in the library.
 std::string_view labelFontFile(bool italic);
 

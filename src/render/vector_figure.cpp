@@ -37,7 +37,7 @@
 namespace rotviz::render {
 namespace {
 
-constexpr double kPointsPerPixel = 0.75;  // 96 pixels to the inch
+constexpr double kDefaultDpi = 96.0;  // a page's pixels to the inch when no dpi is given
 // Opaque polygons are stroked in their own colour this wide (pixels), so that the edges shared by
 // neighbours do not show the background through a PDF viewer's anti-aliasing.
 constexpr double kSeamPx = 0.5;
@@ -245,9 +245,10 @@ void setColor(cairo_t* cr, const Color& c) {
 // Pixels of a figure (or of the page) to the page's points. Cairo is given points with an
 // identity matrix, so that it writes each stroke without a matrix of its own.
 struct PageMapping {
+  double scale = 72.0 / kDefaultDpi;                 // points a pixel
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // of the figure's box, in pixels
   [[nodiscard]] Eigen::Vector2d operator()(const Eigen::Vector2d& px) const {
-    return (px + offset) * kPointsPerPixel;
+    return (px + offset) * scale;
   }
 };
 
@@ -282,7 +283,7 @@ void showGlyphs(cairo_t* cr, const std::vector<PlacedGlyph>& glyphs, const Eigen
       ++end;
     }
     cairo_set_font_face(cr, fonts.cairoFaces[glyphs[start].italic ? 1 : 0]);
-    cairo_set_font_size(cr, glyphs[start].emPx * kPointsPerPixel);
+    cairo_set_font_size(cr, glyphs[start].emPx * page.scale);
     cairo_show_glyphs(cr, run.data(), static_cast<int>(run.size()));
     start = end;
   }
@@ -426,7 +427,7 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
       previous = s;
     }
     cairo_close_path(cr);
-    return std::abs(area) / 2.0 / (kPointsPerPixel * kPointsPerPixel);  // in pixels
+    return std::abs(area) / 2.0 / (page.scale * page.scale);  // in pixels
   };
   for (const ViewPrimitive& p : painted) {
     setColor(cr, p.color);
@@ -436,14 +437,14 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
       const Eigen::Vector2d along = b - a;
       if (along.norm() > 1e-9) {
         // The GL outline reaches half its width past each end, so that corners close.
-        const Eigen::Vector2d half = along.normalized() * (outlinePx * kPointsPerPixel / 2.0);
+        const Eigen::Vector2d half = along.normalized() * (outlinePx * page.scale / 2.0);
         a -= p.startIsEnd ? half : Eigen::Vector2d::Zero();
         b += p.endIsEnd ? half : Eigen::Vector2d::Zero();
       }
       cairo_new_path(cr);
       cairo_move_to(cr, a.x(), a.y());
       cairo_line_to(cr, b.x(), b.y());
-      cairo_set_line_width(cr, outlinePx * kPointsPerPixel);
+      cairo_set_line_width(cr, outlinePx * page.scale);
       cairo_stroke(cr);
       ++polygons;
       continue;
@@ -453,7 +454,7 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
     }
     ++polygons;
     if (p.color.a >= 1.0f) {
-      cairo_set_line_width(cr, kSeamPx * kPointsPerPixel);
+      cairo_set_line_width(cr, kSeamPx * page.scale);
       cairo_fill_preserve(cr);
       cairo_stroke(cr);
     } else {
@@ -470,7 +471,7 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
 
 }  // namespace
 
-Result<VectorPage> renderVectorPage(int width, int height, const Color& background,
+Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Color& background,
                                     const std::vector<VectorPanel>& panels,
                                     const std::vector<VectorTitle>& titles, VectorFormat format,
                                     const std::string& title) {
@@ -478,8 +479,9 @@ Result<VectorPage> renderVectorPage(int width, int height, const Color& backgrou
     return Error{fonts.error};
   }
   VectorPage page;
-  const double pageWidth = width * kPointsPerPixel;
-  const double pageHeight = height * kPointsPerPixel;
+  const double scale = 72.0 / (dpi > 0.0 ? dpi : kDefaultDpi);
+  const double pageWidth = width * scale;
+  const double pageHeight = height * scale;
   cairo_surface_t* surface =
       format == VectorFormat::Pdf
           ? cairo_pdf_surface_create_for_stream(appendTo, &page.bytes, pageWidth, pageHeight)
@@ -518,15 +520,15 @@ Result<VectorPage> renderVectorPage(int width, int height, const Color& backgrou
     showGlyphs(cr, centred->layout.glyphs,
                Eigen::Vector2d(t.box[0] + static_cast<double>(centred->originX),
                                t.box[1] + static_cast<double>(centred->originY)),
-               PageMapping{});
+               PageMapping{scale});
   }
   for (std::size_t i = 0; i < panels.size() && !failed; ++i) {
     const VectorPanel& panel = panels[i];
-    const PageMapping mapping{panel.offset};
+    const PageMapping mapping{scale, panel.offset};
     const Eigen::Vector2d corner = mapping(Eigen::Vector2d::Zero());
     cairo_save(cr);
-    cairo_rectangle(cr, corner.x(), corner.y(), panel.options.width * kPointsPerPixel,
-                    panel.options.height * kPointsPerPixel);
+    cairo_rectangle(cr, corner.x(), corner.y(), panel.options.width * scale,
+                    panel.options.height * scale);
     cairo_clip(cr);
     const Color& own = panel.options.background;
     if (own.a > 0.0f && (own.r != background.r || own.g != background.g || own.b != background.b ||
@@ -561,7 +563,7 @@ Result<VectorPage> renderVectorPage(int width, int height, const Color& backgrou
 Result<VectorImage> renderVector(const Figure& figure, const RenderOptions& options,
                                  VectorFormat format, const std::string& title) {
   Result<VectorPage> page =
-      renderVectorPage(options.width, options.height, options.background,
+      renderVectorPage(options.width, options.height, options.dpi, options.background,
                        {VectorPanel{figure, options, {0.0, 0.0}}}, {}, format, title);
   if (!page) {
     return page.error();

@@ -15,9 +15,9 @@ static_assert(option::kFrames.fallback == Timeline{}.motionFrames &&
 
 const std::vector<NumericOption>& numericOptions() {
   static const std::vector<NumericOption> all = {
-      option::kSamples,   option::kMargin,  option::kFov,     option::kLineWidth,
-      option::kFontScale, option::kColumns, option::kSpacing, option::kFrames,
-      option::kHoldStart, option::kHoldEnd, option::kFps,     option::kOrbit};
+      option::kSamples, option::kMargin,  option::kFov,     option::kLineWidth, option::kFontScale,
+      option::kDpi,     option::kColumns, option::kSpacing, option::kFrames,    option::kHoldStart,
+      option::kHoldEnd, option::kFps,     option::kOrbit};
   return all;
 }
 

@@ -278,6 +278,31 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       scene.image.width = w;
       scene.image.height = h;
     }
+    for (const char* key : {"width", "height"}) {
+      if (!has(image, key)) {
+        continue;
+      }
+      const Node node = Reader::child(image, key);
+      Result<double> inches = length(r, node);
+      if (!inches) {
+        return inches.error();
+      }
+      (std::string(key) == "width" ? scene.image.widthInches : scene.image.heightInches) = *inches;
+    }
+    if (scene.image.widthInches && scene.image.width) {
+      return r.expected(Reader::child(image, "width"),
+                        "either \"size\" (pixels) or \"width\" (a length), not both");
+    }
+    if (scene.image.heightInches && !scene.image.widthInches) {
+      return r.expected(Reader::child(image, "height"), "a \"width\" beside it");
+    }
+    if (has(image, "dpi")) {
+      Result<double> v = r.numberIn(Reader::child(image, "dpi"), option::kDpi);
+      if (!v) {
+        return v.error();
+      }
+      scene.image.dpi = *v;
+    }
     if (has(image, "samples")) {
       Result<int> v = r.integerIn(Reader::child(image, "samples"), option::kSamples);
       if (!v) {
@@ -391,6 +416,18 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
         return v.error();
       }
       scene.style.lineWidth = *v;
+    }
+    if (has(style, "font_size")) {
+      const Node node = Reader::child(style, "font_size");
+      Result<double> inches = length(r, node);
+      if (!inches) {
+        return inches.error();
+      }
+      const double pt = *parseLengthPoints(node.value.get<std::string>());
+      if (pt < option::kMinFontSizePt || pt > option::kMaxFontSizePt) {
+        return r.expected(node, "a font size of 1pt to 500pt");
+      }
+      scene.style.fontSizePt = pt;
     }
     if (has(style, "font_scale")) {
       Result<double> v = r.numberIn(Reader::child(style, "font_scale"), option::kFontScale);

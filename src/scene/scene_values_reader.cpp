@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "rotviz/scene/values.hpp"
 #include "scene_reader.hpp"
 
 namespace rotviz::scene_reader {
@@ -17,6 +18,18 @@ std::string joined(const std::vector<std::string>& words) {
 }
 
 }  // namespace
+
+Result<double> length(const Reader& r, const Node& node) {
+  if (!node.value.is_string()) {
+    return r.expected(node, "a length with its unit, such as \"3.3in\", \"85mm\" or \"9pt\"");
+  }
+  Result<double> inches = parseLength(node.value.get<std::string>());
+  if (!inches) {
+    const std::string& message = inches.error().message;
+    return r.expected(node, message.rfind("expected ", 0) == 0 ? message.substr(9) : message);
+  }
+  return inches;
+}
 
 Result<Color> colour(const Reader& r, const Node& node, bool transparent) {
   if (node.value.is_array() && (node.value.size() == 3 || node.value.size() == 4)) {

@@ -4,9 +4,12 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <numbers>
 #include <system_error>
+
+#include "rotviz/scene/options.hpp"
 
 namespace rotviz {
 namespace {
@@ -21,6 +24,48 @@ std::string_view trimmed(std::string_view text) {
 }
 
 }  // namespace
+
+Result<double> parseLength(std::string_view text) {
+  const std::string given(text);
+  const Error expected{"expected a length with its unit, such as 3.3in, 8.5cm, 85mm or 240pt"};
+  char* end = nullptr;
+  const double number = std::strtod(given.c_str(), &end);
+  if (end == given.c_str() || !std::isfinite(number)) {
+    return expected;
+  }
+  const std::string unit(end);
+  double perInch = 0.0;
+  if (unit == "in") {
+    perInch = 1.0;
+  } else if (unit == "cm") {
+    perInch = 2.54;
+  } else if (unit == "mm") {
+    perInch = 25.4;
+  } else if (unit == "pt") {
+    perInch = option::kTexPointsPerInch;
+  } else if (unit == "bp") {
+    perInch = 72.0;
+  } else {
+    return expected;
+  }
+  const double inches = number / perInch;
+  if (!(inches > 0.0) || inches > option::kMaxLengthInches) {
+    return Error{"expected a positive length of at most " +
+                 std::to_string(static_cast<int>(option::kMaxLengthInches)) + "in"};
+  }
+  return inches;
+}
+
+Result<double> parseLengthPoints(std::string_view text) {
+  Result<double> inches = parseLength(text);
+  if (!inches) {
+    return inches;
+  }
+  if (text.size() > 2 && text.substr(text.size() - 2) == "pt") {
+    return std::strtod(std::string(text.substr(0, text.size() - 2)).c_str(), nullptr);
+  }
+  return *inches * option::kTexPointsPerInch;
+}
 
 std::size_t characterCount(std::string_view text) {
   return static_cast<std::size_t>(std::count_if(text.begin(), text.end(), [](char c) {

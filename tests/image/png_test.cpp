@@ -207,6 +207,35 @@ TEST_F(PngTest, WritesOnlyUnderPngNames) {
   EXPECT_TRUE(fs::is_empty(folder_));
 }
 
+// A dpi is written as a pHYs chunk in pixels per metre (300 dpi: 11811), before the pixels and
+// checked by its CRC (stb_image and libpng read the file), and read back.
+TEST_F(PngTest, DpiIsWrittenAsPhys) {
+  Image image = testImage(8, 8);
+  image.dpi = 300.0;
+  const std::string path = (folder_ / "dpi.png").string();
+  ASSERT_TRUE(writePng(image, path).ok());
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = bytes.find("pHYs");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_LT(at, bytes.find("IDAT"));
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(bytes[k]); };
+  const std::uint32_t perMetre = (std::uint32_t(byte(at + 4)) << 24) |
+                                 (std::uint32_t(byte(at + 5)) << 16) |
+                                 (std::uint32_t(byte(at + 6)) << 8) | byte(at + 7);
+  EXPECT_EQ(perMetre, 11811u);
+  EXPECT_EQ(byte(at + 12), 1);  // metres
+  Image back;
+  ASSERT_TRUE(readPng(path, &back).ok());
+  EXPECT_NEAR(back.dpi, 300.0, 0.01);
+  EXPECT_EQ(back.rgba, image.rgba);
+  // None without a dpi.
+  ASSERT_TRUE(writePng(testImage(8, 8), path).ok());
+  std::ifstream again(path, std::ios::binary);
+  const std::string plain((std::istreambuf_iterator<char>(again)), {});
+  EXPECT_EQ(plain.find("pHYs"), std::string::npos);
+}
+
 TEST_F(PngTest, RefusesBadFiles) {
   const std::string good = (folder_ / "good.png").string();
   ASSERT_TRUE(writePng(testImage(64, 64), good).ok());

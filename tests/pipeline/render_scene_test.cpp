@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -92,6 +93,35 @@ TEST(RenderScene, PrintedSceneDrawsTheSamePixels) {
   EXPECT_TRUE(first->image.rgba == second->image.rgba);
   EXPECT_EQ(first->image.text, second->image.text);
   EXPECT_EQ(first->manifest, second->manifest);
+}
+
+// A figure for a two-column paper (issue 14): at --width 3.3in --dpi 600 the labels are 9 pt,
+// so the cap height of an "H" measured in the pixels is what 9 pt gives, DejaVu Sans's cap
+// height (1493 of its 2048 units to the em) of 9/72.27 in at 600 dpi: 54.5 pixels, within 5%.
+// The PNG says its dpi.
+TEST(RenderScene, LabelsAtAPhysicalSizeHaveThatSize) {
+  const ResolvedScene scene = resolvedText(
+      R"({"figure": "none", "labels": false, "image": {"width": "3.3in", "dpi": 600},
+          "objects": [{"type": "label", "at": [0, 0, 0], "label": "H", "color": "black"}]})");
+  const Result<RenderedScene> rendered = draw(scene);
+  ASSERT_TRUE(rendered.ok()) << rendered.error().message;
+  const image::Image& image = rendered->image;
+  EXPECT_EQ(image.width, 1980);
+  EXPECT_EQ(image.dpi, 600.0);
+  int top = image.height;
+  int bottom = -1;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (image.pixel(x, y)[0] < 128) {
+        top = std::min(top, y);
+        bottom = std::max(bottom, y);
+      }
+    }
+  }
+  ASSERT_GE(bottom, top) << "no ink";
+  const double capHeight = bottom - top + 1;
+  const double expected = 1493.0 / 2048.0 * 9.0 / 72.27 * 600.0;
+  EXPECT_NEAR(capHeight, expected, 0.05 * expected);
 }
 
 // A titled figure is drawn under its title: the band's rows hold ink, and the manifest places it.

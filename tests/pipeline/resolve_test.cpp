@@ -108,6 +108,51 @@ TEST(Resolve, OverridesWinAndTheRestComesFromTheFile) {
   EXPECT_EQ(resolved(file, overrides).render.background.a, 0.0f);
 }
 
+// Sizes in a document's units (issue 14): a width at a dpi gives the pixels, the height follows
+// the default aspect unless given, and the labels are 9 pt unless a font size is given.
+TEST(Resolve, PhysicalSizesGiveThePixelsAndTheFontSize) {
+  Overrides overrides;
+  overrides.widthInches = 3.3;
+  overrides.dpi = 600.0;
+  const ResolvedScene column = resolved(sceneOf("{}"), overrides);
+  EXPECT_EQ(column.render.width, 1980);
+  EXPECT_EQ(column.render.height, 1485);
+  EXPECT_EQ(column.render.dpi, 600.0);
+  EXPECT_EQ(column.render.fontSizePt, 9.0);
+  const ResolvedScene file = resolved(
+      sceneOf(R"({"image": {"width": "8cm", "height": "5cm"}, "style": {"font_size": "10pt"}})"));
+  EXPECT_EQ(file.render.dpi, 300.0);  // the default
+  EXPECT_EQ(file.render.width, 945);  // 8 cm at 300 dpi
+  EXPECT_EQ(file.render.height, 591);
+  EXPECT_EQ(file.render.fontSizePt, 10.0);
+  // A pixel size given wins over the file's width; no dpi anywhere: no physical size at all.
+  Overrides pixels;
+  pixels.size = std::make_pair(400, 300);
+  EXPECT_EQ(resolved(sceneOf(R"({"image": {"width": "8cm"}})"), pixels).render.width, 400);
+  const ResolvedScene plain = resolved(sceneOf("{}"));
+  EXPECT_EQ(plain.render.dpi, 0.0);
+  EXPECT_EQ(plain.render.fontSizePt, 0.0);
+  // Too many pixels: the message names the flag and says what helps.
+  Overrides huge;
+  huge.widthInches = 100.0;
+  huge.dpi = 600.0;
+  const Result<ResolvedScene> refused = resolveScene(nullptr, huge, meshStore());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("--width"), std::string::npos) << refused.error().message;
+  EXPECT_NE(refused.error().message.find("--dpi"), std::string::npos) << refused.error().message;
+  // The file's errors name the key.
+  for (const auto& [text, key] :
+       {std::pair<const char*, const char*>{R"({"image": {"width": "3"}})", "image.width"},
+        {R"({"image": {"width": "3in", "size": [10, 10]}})", "image.width"},
+        {R"({"image": {"height": "3in"}})", "image.height"},
+        {R"({"image": {"dpi": 5}})", "image.dpi"},
+        {R"({"style": {"font_size": "900pt"}})", "style.font_size"}}) {
+    const Result<SceneFile> bad = parseScene(text, "fig.json", "/scenes");
+    ASSERT_FALSE(bad.ok()) << text;
+    EXPECT_NE(bad.error().message.find(key), std::string::npos) << bad.error().message;
+  }
+}
+
 TEST(Resolve, ErrorsNameTheOverrideOrTheFile) {
   Overrides overrides;
   overrides.mesh = "/nonexistent/body.obj";

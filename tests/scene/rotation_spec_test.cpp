@@ -52,6 +52,22 @@ TEST(Values, AnglesWithUnits) {
   EXPECT_FALSE(parseAngleRad("1e400rad").ok());
 }
 
+// Lengths in a document's units (issue 14): inches, centimetres, millimetres, TeX points
+// (72.27 to the inch) and PostScript's big points (72).
+TEST(Values, LengthsWithUnits) {
+  EXPECT_EQ(*parseLength("3.3in"), 3.3);
+  EXPECT_NEAR(*parseLength("8.5cm"), 8.5 / 2.54, 1e-15);
+  EXPECT_NEAR(*parseLength("85mm"), 85 / 25.4, 1e-15);
+  EXPECT_NEAR(*parseLength("72.27pt"), 1.0, 1e-15);
+  EXPECT_NEAR(*parseLength("72bp"), 1.0, 1e-15);
+  EXPECT_EQ(*parseLengthPoints("9pt"), 9.0);  // exactly as given
+  EXPECT_NEAR(*parseLengthPoints("1in"), 72.27, 1e-12);
+  for (const char* bad : {"3", "3.3px", "in", "-1in", "0mm", "500in", "nanin", "3.3 in"}) {
+    EXPECT_FALSE(parseLength(bad).ok()) << bad;
+  }
+  EXPECT_TRUE(contains(parseLength("3").error().message, "3.3in")) << "the message shows how";
+}
+
 // Regression (issue 12.9): what mathematicians type. The grammar: [number] [pi | π] [/N]
 // [deg | ° | rad]; a multiple of π is in radians, a bare number in degrees.
 TEST(Values, AnglesAsMathematiciansWriteThem) {

@@ -18,6 +18,9 @@ struct Image {
   // PNG tEXt chunks (key, value): rotviz writes its fingerprint there (Software, the GL
   // stack, a hash of the inputs), so that a diff can tell a changed scene from a changed stack.
   std::vector<std::pair<std::string, std::string>> text;
+  // Pixels per inch, written as the PNG's pHYs chunk (so that a document places the image at
+  // its intended size); 0: none.
+  double dpi = 0.0;
 
   Image() = default;
   Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 0) {}

@@ -49,6 +49,12 @@ struct Overrides {
   RotationOverrides rotation;
   std::optional<std::pair<int, int>> size;
   std::pair<int, int> defaultSize{1600, 1200};  // when neither gives one
+  // A physical size instead of `size` (inches; the height follows the default aspect when not
+  // given), its pixels per inch, and the labels' size in TeX points.
+  std::optional<double> widthInches;
+  std::optional<double> heightInches;
+  std::optional<double> dpi;
+  std::optional<double> fontSizePt;
   std::optional<int> samples;
   std::optional<Theme> theme;
   std::optional<Color> background;

@@ -53,6 +53,12 @@ struct RenderOptions {
   Camera camera;
   double margin = 0.05;    // of the half-extent of the image, on each side
   double fontScale = 1.0;  // labels are 3.4% of the image height at 1
+  // The labels' font size (em) in TeX points at `dpi`, times fontScale, instead of the share of
+  // the height; 0: the share.
+  double fontSizePt = 0.0;
+  // Pixels per inch: the PNG's pHYs chunk and the PDF's or SVG's page size (0: no pHYs, and
+  // 96 to the inch for vector pages).
+  double dpi = 0.0;
   double outlinePx = 1.6;  // outline width at 1200 px image height (scaled with the height)
   // Read back only what differs from the static part (same bytes; off to check that it is).
   bool reuseStaticLayer = true;

@@ -1,11 +1,11 @@
 // rotviz::render::renderVector — (figure, camera, options) → a PDF or SVG file, through Cairo,
 // with no GL context. The figure is framed and its labels placed exactly as Renderer::render
-// frames and places them in an image of options.width × options.height pixels; one pixel is
-// 0.75 pt (96 per inch). Every surface is drawn as flat-shaded polygons, lit as the PNG is,
-// with exact hiding (a BSP tree orders them and splits them where they cross); outlines are
-// strokes cut where bodies cover them; the parts of vectors hidden by bodies show faintly over
-// them as in the PNG; labels are text in the embedded DejaVu fonts, so that a PDF viewer can
-// search and copy them.
+// frames and places them in an image of options.width × options.height pixels; the page is
+// that many pixels at options.dpi (96 to the inch when it is 0). Every surface is drawn as
+// flat-shaded polygons, lit as the PNG is, with exact hiding (a BSP tree orders them and splits
+// them where they cross); outlines are strokes cut where bodies cover them; the parts of vectors
+// hidden by bodies show faintly over them as in the PNG; labels are text in the embedded DejaVu
+// fonts, so that a PDF viewer can search and copy them.
 #pragma once
 
 #include <Eigen/Core>
@@ -27,7 +27,7 @@ std::optional<VectorFormat> vectorFormatOf(const std::string& path);
 
 struct VectorImage {
   std::string bytes;  // the file
-  int width = 0;      // pixels, as the manifest gives them (the page is 0.75 pt a pixel)
+  int width = 0;      // pixels, as the manifest gives them (the page: at options.dpi)
   int height = 0;
   Eigen::Matrix4d view;
   Eigen::Matrix4d projection;
@@ -61,7 +61,8 @@ struct VectorPage {
   std::vector<VectorFigure> figures;  // one for each panel
   std::size_t polygons = 0;
 };
-Result<VectorPage> renderVectorPage(int width, int height, const Color& background,
+// `dpi` sets the page's size: width / dpi inches (96 to the inch when 0).
+Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Color& background,
                                     const std::vector<VectorPanel>& panels,
                                     const std::vector<VectorTitle>& titles, VectorFormat format,
                                     const std::string& title = "");

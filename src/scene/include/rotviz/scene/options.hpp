@@ -33,6 +33,14 @@ inline constexpr NumericOption kSamples{
     true,
     4,
     "anti-aliasing samples per pixel (4: 4x MSAA; more supersamples)"};
+inline constexpr NumericOption kDpi{
+    "image.dpi",
+    "--dpi",
+    10,
+    9600,
+    false,
+    300,
+    "pixels per inch: the PNG's pHYs and the PDF's page size; the pixel size with --width"};
 inline constexpr NumericOption kMargin{"camera.margin", "", 0.0, 0.45, false, 0.05, ""};
 inline constexpr NumericOption kFov{"camera.fov", "", 5.0, 120.0, false, 28.0, ""};
 inline constexpr NumericOption kLineWidth{"style.line_width", "", 0.1, 10.0, false, 1.0, ""};
@@ -66,6 +74,17 @@ inline constexpr NumericOption kOrbit{"animation.orbit",
                                       false,
                                       0.0,
                                       "the camera turns by DEG over the sequence"};
+}  // namespace option
+
+namespace option {
+// Lengths (image.width, image.height, style.font_size; --width, --height, --font-size): a
+// number and its unit, in (inch), cm, mm, pt (TeX's, 1/72.27 in) or bp (PostScript's, 1/72 in).
+inline constexpr double kMaxLengthInches = 200.0;
+inline constexpr double kMinFontSizePt = 1.0;
+inline constexpr double kMaxFontSizePt = 500.0;
+inline constexpr double kTexPointsPerInch = 72.27;
+// The labels' size when a physical width is given and no font size.
+inline constexpr double kDocumentFontSizePt = 9.0;
 }  // namespace option
 
 // Every option above, for the schema's test and the docs.

@@ -64,8 +64,11 @@ struct SceneFile {
   std::optional<BuiltInLabels> labels;  // "labels": {...}; a panel without "labels" takes both
 
   struct Image {
-    std::optional<int> width;
+    std::optional<int> width;  // pixels ("size")
     std::optional<int> height;
+    std::optional<double> widthInches;  // "width": a length (instead of "size")
+    std::optional<double> heightInches;
+    std::optional<double> dpi;
     std::optional<int> samples;
     std::optional<Color> background;
     std::optional<std::string> compression;  // fast, default, small
@@ -83,7 +86,8 @@ struct SceneFile {
   struct Style {
     std::optional<Theme> theme;
     std::optional<double> fontScale;
-    std::optional<double> lineWidth;  // a factor on every line's thickness
+    std::optional<double> fontSizePt;  // "font_size": a length, in TeX points
+    std::optional<double> lineWidth;   // a factor on every line's thickness
   } style;
   // A multi-panel figure: panels side by side or in a grid, each with its own rotation,
   // objects, camera and title; image and style are the whole figure's.

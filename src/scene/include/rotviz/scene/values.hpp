@@ -34,6 +34,12 @@ Result<double> parseAngleRad(std::string_view text);
 // suggestions; empty when none is that near.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
 
+// A length with its unit ("3.3in", "8.5cm", "85mm", "240pt", "238.5bp"), in inches: positive,
+// at most option::kMaxLengthInches. The error says what was expected, without the value's name.
+Result<double> parseLength(std::string_view text);
+// The same in TeX points, exactly the number given when its unit is pt.
+Result<double> parseLengthPoints(std::string_view text);
+
 // The number of characters (UTF-8 code points; continuation bytes are not counted) of `text`.
 std::size_t characterCount(std::string_view text);
 
