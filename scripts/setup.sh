@@ -10,8 +10,9 @@ packages=(
   libcairo2-dev libfreetype-dev
   libgtest-dev libbenchmark-dev
   python3-jsonschema valgrind
-  # The tests rasterise the PDF and SVG figures to compare them with the PNGs.
-  poppler-utils librsvg2-bin
+  # The tests rasterise the PDF and SVG figures to compare them with the PNGs, and build a paper
+  # that typesets a figure's labels (--latex) with pdflatex.
+  poppler-utils librsvg2-bin texlive-latex-base
   # What rotviz draws through, loaded at run time: EGL with Mesa's drivers (llvmpipe)...
   libegl1 libegl-mesa0 libgl1-mesa-dri
 )

@@ -23,12 +23,13 @@ namespace {
 struct RenderFlags {
   FigureFlags figure;
   std::string output = "rotviz.png";
+  bool latex = false;  // --latex: the labels as LaTeX, in OUTPUT_tex
 };
 
 // A PDF or SVG: drawn through Cairo, with no GL context.
 int writeVector(const ResolvedScene& in, const RenderFlags& flags, render::VectorFormat format) {
   const auto start = std::chrono::steady_clock::now();
-  Result<RenderedVector> drawn = renderSceneVector(in, flags.output, format);
+  Result<RenderedVector> drawn = renderSceneVector(in, flags.output, format, flags.latex);
   if (!drawn) {
     return fail(drawn.error().message);
   }
@@ -38,6 +39,11 @@ int writeVector(const ResolvedScene& in, const RenderFlags& flags, render::Vecto
   std::vector<image::FileBytes> files = {
       {flags.output, reinterpret_cast<const std::uint8_t*>(drawn->bytes.data()),
        drawn->bytes.size()}};
+  const std::string tex = flags.output + "_tex";
+  if (flags.latex) {
+    files.push_back(
+        {tex, reinterpret_cast<const std::uint8_t*>(drawn->tex.data()), drawn->tex.size()});
+  }
   if (!in.manifest.empty()) {
     files.push_back({in.manifest, reinterpret_cast<const std::uint8_t*>(drawn->manifest.data()),
                      drawn->manifest.size()});
@@ -45,7 +51,7 @@ int writeVector(const ResolvedScene& in, const RenderFlags& flags, render::Vecto
   if (const image::Status status = image::writeFilesAtomically(files); !status) {
     const bool manifestFailed = !in.manifest.empty() && status.error.rfind(in.manifest, 0) == 0;
     return fail((manifestFailed ? "--manifest: " : "-o: ") + status.error +
-                (in.manifest.empty() ? "" : " (neither file was written)"));
+                (files.size() == 1 ? "" : " (none of the files was written)"));
   }
   if (flags.figure.verbose) {
     std::cerr << "rotviz: wrote " << terminalSafe(flags.output) << " (" << drawn->bytes.size()
@@ -75,6 +81,10 @@ int runRender(const RenderFlags& flags) {
   }
   if (Result<bool> ok = checkFigureOutput("-o", flags.output); !ok) {
     return fail(ok.error().message);
+  }
+  if (flags.latex && render::vectorFormatOf(flags.output) != render::VectorFormat::Pdf) {
+    return fail("--latex: writes the labels as LaTeX beside a PDF: -o must name a .pdf file, not " +
+                flags.output);
   }
   for (const auto& [flag, other] :
        {std::pair<std::string, std::string>{"--scene", in.scene ? in.scene->name : ""},
@@ -166,6 +176,9 @@ std::function<int()> addRenderCommand(CLI::App& app) {
                    "the figure to write: a PNG, or a PDF or SVG drawn as vectors (default "
                    "rotviz.png)")
       ->type_name("FILE.png|.pdf|.svg");
+  render->add_flag("--latex", flags->latex,
+                   "with -o FIG.pdf: leave the labels out of the PDF and write FIG.pdf_tex, which "
+                   "puts them back as LaTeX (\\input{FIG.pdf_tex}; Inkscape's PDF+LaTeX)");
   flags->figure.addTo(*render, "1600x1200");
   return [flags, render]() -> int {
     if (!render->parsed()) {

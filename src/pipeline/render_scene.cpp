@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <limits>
+#include <optional>
 
+#include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/scene/figure.hpp"
 
@@ -135,61 +137,92 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
 }
 
 Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::string& file,
-                                         render::VectorFormat format) {
+                                         render::VectorFormat format, bool latex) {
   if (in.scene && in.scene->panels.empty() && !in.scene->title.empty()) {
-    return renderSceneVector(asOnePanel(in), file, format);
+    return renderSceneVector(asOnePanel(in), file, format, latex);
   }
-  const std::string title =
+  const std::string name =
       in.scene ? std::filesystem::path(in.scene->name).stem().string() : std::string("rotviz");
-  if (!in.scene || in.scene->panels.empty()) {
-    Result<render::VectorImage> drawn =
-        render::renderVector(sceneFigure(in), in.render, format, title);
-    if (!drawn) {
-      return drawn.error();
-    }
-    std::string manifest = manifestJson(file, drawn->width, drawn->height, drawn->view,
-                                        drawn->projection, drawn->anchors);
-    return RenderedVector{std::move(drawn->bytes), std::move(manifest), drawn->polygons};
-  }
-  Result<PanelGrid> grid = panelGrid(in);
-  if (!grid) {
-    return grid.error();
-  }
-  Result<std::vector<ResolvedScene>> panels = resolvePanels(in, *grid);
-  if (!panels) {
-    return panels.error();
-  }
-  std::vector<render::VectorPanel> drawnPanels;
-  for (std::size_t i = 0; i < panels->size(); ++i) {
-    const ResolvedScene& p = (*panels)[i];
-    const Eigen::Vector4i box = grid->figureBox(static_cast<int>(i));
-    drawnPanels.push_back({sceneFigure(p), p.render, box.head<2>().cast<double>()});
-  }
+  const bool grid = in.scene && !in.scene->panels.empty();
+  // What is drawn: the figure, or the panels in their grid under their titles.
+  std::vector<render::VectorPanel> panels;
   std::vector<render::VectorTitle> titles;
-  for (const GridTitle& t : gridTitles(in, *grid, *panels)) {
-    titles.push_back(t.title);
+  std::vector<Eigen::Vector4i> boxes;
+  int width = in.render.width;
+  int height = in.render.height;
+  std::optional<PanelGrid> layout;
+  if (grid) {
+    Result<PanelGrid> cells = panelGrid(in);
+    if (!cells) {
+      return cells.error();
+    }
+    Result<std::vector<ResolvedScene>> resolved = resolvePanels(in, *cells);
+    if (!resolved) {
+      return resolved.error();
+    }
+    for (std::size_t i = 0; i < resolved->size(); ++i) {
+      const ResolvedScene& p = (*resolved)[i];
+      boxes.push_back(cells->figureBox(static_cast<int>(i)));
+      panels.push_back({sceneFigure(p), p.render, boxes.back().head<2>().cast<double>(), !latex});
+    }
+    for (const GridTitle& t : gridTitles(in, *cells, *resolved)) {
+      titles.push_back(t.title);
+    }
+    width = cells->width;
+    height = cells->height;
+    layout = *cells;
+  } else {
+    boxes.emplace_back(0, 0, width, height);
+    panels.push_back({sceneFigure(in), in.render, Eigen::Vector2d::Zero(), !latex});
   }
   Result<render::VectorPage> page = render::renderVectorPage(
-      grid->width, grid->height, in.render.dpi, in.render.background, drawnPanels, titles, format,
-      in.scene->title.empty() ? title : in.scene->title);
+      width, height, in.render.dpi, in.render.background, panels, titles, format,
+      in.scene && !in.scene->title.empty() ? in.scene->title : name);
   if (!page) {
-    return Error{"--scene: " + in.scene->name + ": " + page.error().message};
+    return grid ? Error{"--scene: " + in.scene->name + ": " + page.error().message} : page.error();
   }
-  JsonWriter json;
-  json.beginObject();
-  json.key("file").string(file);
-  json.key("width").integer(grid->width);
-  json.key("height").integer(grid->height);
-  writeGridTitle(json, in, *grid);
-  json.key("panels").beginArray();
-  for (std::size_t i = 0; i < page->figures.size(); ++i) {
-    const render::VectorFigure& f = page->figures[i];
-    writePanel(json, i, in.scene->panels[i].title, grid->figureBox(static_cast<int>(i)), f.view,
-               f.projection, f.anchors);
+  RenderedVector out;
+  out.bytes = std::move(page->bytes);
+  out.polygons = page->polygons;
+  if (!grid) {
+    const render::VectorFigure& f = page->figures.front();
+    out.manifest = manifestJson(file, width, height, f.view, f.projection, f.anchors);
+  } else {
+    JsonWriter json;
+    json.beginObject();
+    json.key("file").string(file);
+    json.key("width").integer(width);
+    json.key("height").integer(height);
+    writeGridTitle(json, in, *layout);
+    json.key("panels").beginArray();
+    for (std::size_t i = 0; i < page->figures.size(); ++i) {
+      const render::VectorFigure& f = page->figures[i];
+      writePanel(json, i, in.scene->panels[i].title, boxes[i], f.view, f.projection, f.anchors);
+    }
+    json.endArray();
+    json.endObject();
+    out.manifest = json.str() + "\n";
   }
-  json.endArray();
-  json.endObject();
-  return RenderedVector{std::move(page->bytes), json.str() + "\n", page->polygons};
+  if (latex) {
+    std::vector<TexLabel> labels;
+    for (std::size_t i = 0; i < panels.size(); ++i) {
+      const Eigen::Vector2d offset = boxes[i].head<2>().cast<double>();
+      for (const Label& label : panels[i].figure.labels) {
+        const auto at = page->figures[i].anchors.find(label.name);
+        if (at == page->figures[i].anchors.end() || !at->second.textBox) {
+          continue;
+        }
+        Eigen::Vector4d box = *at->second.textBox;
+        box.head<2>() += offset;
+        labels.push_back(
+            {render::labelTex(label.text), at->second.pixel + offset, box, label.color});
+      }
+    }
+    const double scale = 72.0 / (in.render.dpi > 0.0 ? in.render.dpi : 96.0);
+    out.tex = pdfTexPicture(std::filesystem::path(file).filename().string(), width, height,
+                            width * scale, labels);
+  }
+  return out;
 }
 
 std::string samplesWarning(int asked, int drawn, int width, int height) {

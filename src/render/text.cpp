@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "rotviz/render/vector.hpp"
 #include "rotviz_render_embedded.hpp"
 
 #define STB_RECT_PACK_IMPLEMENTATION
@@ -141,6 +142,92 @@ std::vector<StyledChar> parseMarkup(const std::string& text) {
     }
   }
   return chars;
+}
+
+std::string labelTex(const std::string& markup) {
+  static const std::map<std::uint32_t, std::string> commands = {
+      {0x3B8, "\\theta"}, {0x3C3, "\\sigma"}, {0x3BB, "\\lambda"}, {0x3C0, "\\pi"},
+      {0x3B1, "\\alpha"}, {0x3B2, "\\beta"},  {0x3B3, "\\gamma"},  {0x3C6, "\\phi"},
+      {0x3C8, "\\psi"},   {0x3C9, "\\omega"}, {0xB0, "^{\\circ}"}, {0xB7, "\\cdot "},
+      {0xD7, "\\times "}, {0x2212, "-"},      {0x221A, "\\surd "}};
+  const std::vector<StyledChar> chars = parseMarkup(markup);
+  const auto utf8 = [](std::uint32_t c) {
+    std::string out;
+    if (c < 0x80) {
+      out += static_cast<char>(c);
+    } else if (c < 0x800) {
+      out += static_cast<char>(0xC0 | (c >> 6));
+      out += static_cast<char>(0x80 | (c & 0x3F));
+    } else if (c < 0x10000) {
+      out += static_cast<char>(0xE0 | (c >> 12));
+      out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (c & 0x3F));
+    } else {
+      out += static_cast<char>(0xF0 | (c >> 18));
+      out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+      out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (c & 0x3F));
+    }
+    return out;
+  };
+  const auto one = [&](const StyledChar& c) -> std::string {
+    if (const auto it = commands.find(c.codepoint); it != commands.end()) {
+      return it->second;
+    }
+    switch (c.codepoint) {
+      case '#':
+      case '$':
+      case '%':
+      case '&':
+      case '_':
+      case '{':
+      case '}':
+        return std::string("\\") + static_cast<char>(c.codepoint);
+      case '\\':
+        return "\\backslash ";
+      case '^':
+        return "\\hat{}";
+      case '~':
+        return "\\sim ";
+      case ' ':
+        return "\\ ";
+      default:
+        break;
+    }
+    return utf8(c.codepoint);
+  };
+  std::string out = "$";
+  for (std::size_t k = 0; k < chars.size();) {
+    const int level = chars[k].level;
+    std::string run;
+    // Upright words in \mathrm, italic letters and signs as they are.
+    while (k < chars.size() && chars[k].level == level) {
+      const bool word = isLetter(chars[k].codepoint) && !chars[k].italic;
+      if (word) {
+        std::string letters;
+        while (k < chars.size() && chars[k].level == level && isLetter(chars[k].codepoint) &&
+               !chars[k].italic) {
+          letters += one(chars[k]);
+          ++k;
+        }
+        run += "\\mathrm{" + letters + "}";
+        continue;
+      }
+      // Spaces around signs are TeX's to set; a space between words stays.
+      if (chars[k].codepoint == ' ') {
+        const bool wordBefore = k > 0 && isLetter(chars[k - 1].codepoint) && !chars[k - 1].italic;
+        const bool wordAfter =
+            k + 1 < chars.size() && isLetter(chars[k + 1].codepoint) && !chars[k + 1].italic;
+        run += wordBefore && wordAfter ? "\\ " : "";
+        ++k;
+        continue;
+      }
+      run += one(chars[k]);
+      ++k;
+    }
+    out += level < 0 ? "_{" + run + "}" : level > 0 ? "^{" + run + "}" : run;
+  }
+  return out + "$";
 }
 
 double labelHeightPerEm() {

@@ -292,7 +292,7 @@ void showGlyphs(cairo_t* cr, const std::vector<PlacedGlyph>& glyphs, const Eigen
 // One figure drawn in its own pixels (the caller has moved the origin to its box), over the
 // background the caller painted.
 Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderOptions& options,
-                                const PageMapping& page, std::size_t& polygons) {
+                                const PageMapping& page, bool labels, std::size_t& polygons) {
   // Framed and labelled as the GL renderer does at one sample a pixel with its multisampling:
   // the glyph atlas at the image's own size gives the same label boxes as the PNG's.
   const ContextLimits limits{16384, kMaxSamples, "vector"};
@@ -462,7 +462,7 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
     }
   }
   // Labels, as the PNG's layout sets them.
-  for (const PlacedLabel& placed : list.labels) {
+  for (const PlacedLabel& placed : labels ? list.labels : std::vector<PlacedLabel>{}) {
     setColor(cr, placed.label->color);
     showGlyphs(cr, placed.layout.glyphs, placed.origin, page);
   }
@@ -537,7 +537,7 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
       cairo_paint(cr);
     }
     Result<VectorFigure> drawn =
-        drawFigure(cr, panel.figure, panel.options, mapping, page.polygons);
+        drawFigure(cr, panel.figure, panel.options, mapping, panel.labels, page.polygons);
     cairo_restore(cr);
     if (!drawn) {
       failed = drawn.error();

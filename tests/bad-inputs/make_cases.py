@@ -185,6 +185,8 @@ out.append({"name": "render: SVG with a broken scene", "args": ["render", "--sce
             "mention": "scene-bad-rotation.json"})
 out.append({"name": "render: PDF manifest over the PDF", "args": ["render", "-o", "fig.pdf", "--manifest", "fig.pdf"],
             "mention": "--manifest: fig.pdf is the file of -o"})
+out.append({"name": "render: --latex with a PNG", "args": ["render", "--latex", "-o", "fig.png"],
+            "mention": "--latex"})
 print(len(out))
 import os
 json.dump(out, open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "cases.json"), "w"), indent=1)

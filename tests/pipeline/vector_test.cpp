@@ -207,5 +207,62 @@ TEST(VectorPdf, SourceDateEpochMakesTheFileReproducible) {
   EXPECT_NE(a->bytes.find("20251216000000"), std::string::npos);  // the date of the epoch
 }
 
+// --latex (issue 14): the PDF without its labels and a .pdf_tex picture that puts them back as
+// TeX; a two-column paper that inputs it at \columnwidth builds with pdflatex, and its text has
+// the labels, typeset by TeX, while the figure's own PDF has none.
+TEST(VectorLatex, APaperTypesetsTheLabels) {
+  Overrides column;
+  column.widthInches = 3.3;
+  static MeshStore meshes;
+  Result<ResolvedScene> scene = resolveScene(nullptr, column, meshes);
+  ASSERT_TRUE(scene.ok());
+  Result<RenderedVector> pdf =
+      renderSceneVector(*scene, "fig.pdf", render::VectorFormat::Pdf, true);
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  const fs::path folder = workFolder() / "latex";
+  fs::create_directories(folder);
+  writeFile(folder / "fig.pdf", pdf->bytes);
+  writeFile(folder / "fig.pdf_tex", pdf->tex);
+  EXPECT_EQ(run("pdftotext '" + (folder / "fig.pdf").string() + "' -").find("125.26"),
+            std::string::npos)
+      << "the labels are left out of the PDF";
+  // One label a \put, beside the picture's \includegraphics of the PDF.
+  std::size_t puts = 0;
+  for (std::size_t at = pdf->tex.find("\\put("); at != std::string::npos;
+       at = pdf->tex.find("\\put(", at + 1)) {
+    ++puts;
+  }
+  EXPECT_EQ(puts, 1 + 7) << pdf->tex;  // the picture, x, y, z, v_i, v_f, p, θ
+  EXPECT_NE(pdf->tex.find("\\includegraphics[width=\\unitlength]{fig.pdf}"), std::string::npos);
+  EXPECT_NE(pdf->tex.find("$\\theta=125.26^{\\circ}$"), std::string::npos);
+  writeFile(folder / "paper.tex", R"(\documentclass[twocolumn]{article}
+\usepackage{graphicx}
+\usepackage{color}
+\begin{document}
+\begin{figure}
+  \centering
+  \def\svgwidth{\columnwidth}\input{fig.pdf_tex}
+  \caption{The rotation taking $v_i$ to $v_f$.}
+\end{figure}
+Body text.
+\end{document}
+)");
+  run("cd '" + folder.string() +
+      "' && pdflatex -interaction=nonstopmode -halt-on-error paper.tex > /dev/null");
+  const std::string text = run("pdftotext '" + (folder / "paper.pdf").string() + "' -");
+  EXPECT_NE(text.find("125.26"), std::string::npos) << text;
+  EXPECT_NE(text.find("Figure 1"), std::string::npos) << text;
+  // The page rasterises, with the figure's ink on it.
+  run("pdftocairo -png -r 50 -singlefile '" + (folder / "paper.pdf").string() + "' '" +
+      (folder / "paper").string() + "'");
+  image::Image page;
+  ASSERT_TRUE(image::readPng((folder / "paper.png").string(), &page).ok());
+  long long ink = 0;
+  for (std::size_t k = 0; k < page.rgba.size(); k += 4) {
+    ink += page.rgba[k] < 200 ? 1 : 0;
+  }
+  EXPECT_GT(ink, 1000);
+}
+
 }  // namespace
 }  // namespace rotviz

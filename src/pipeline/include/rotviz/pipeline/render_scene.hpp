@@ -44,13 +44,16 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
 // The still of a scene as a PDF or SVG file (render::renderVector), with the manifest that the
 // PNG of the same scene has (pixels of an image of its --size); panels and titles as the PNG
 // lays them out.
+// With `latex`, the labels are left out of the file (their places stay as they are) and `tex`
+// is the .pdf_tex picture that puts them back as TeX (pipeline/latex.hpp).
 struct RenderedVector {
   std::string bytes;
   std::string manifest;
+  std::string tex;
   std::size_t polygons = 0;
 };
 Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::string& file,
-                                         render::VectorFormat format);
+                                         render::VectorFormat format, bool latex = false);
 
 // The same from a scene file, read (its files confined to `confine` when not empty) and
 // resolved with `overrides`, its meshes read through `meshes`.

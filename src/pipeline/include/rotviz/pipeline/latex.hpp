@@ -1,0 +1,30 @@
+// A figure's labels typeset by the document: the PDF+LaTeX convention of Inkscape's export. The
+// PDF holds the figure without its labels; `fig.pdf_tex` is a LaTeX picture that includes it and
+// puts each label, as TeX, where rotviz placed it, so that `\def\svgwidth{\columnwidth}
+// \input{fig.pdf_tex}` sets the labels in the document's own font and size.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "rotviz/scene/figure.hpp"
+
+namespace rotviz {
+
+struct TexLabel {
+  std::string tex;         // TeX (render::labelTex of the label's markup)
+  Eigen::Vector2d anchor;  // pixels (x right, y down) of the whole figure
+  Eigen::Vector4d box;     // the box rotviz placed the label in: x, y, w, h in pixels
+  Color color;
+};
+
+// The picture for a figure of widthPx × heightPx pixels whose PDF is `pdfName` (as the
+// document finds it: the file's name, beside the .pdf_tex) and is `widthBp` big points wide
+// (its natural width, when \svgwidth is not defined). Each label goes at the side of its box
+// that faces its anchor (left-aligned when the box is to the right of the anchor, right-aligned
+// when to its left, centred otherwise), vertically centred in the box.
+std::string pdfTexPicture(const std::string& pdfName, int widthPx, int heightPx, double widthBp,
+                          const std::vector<TexLabel>& labels);
+
+}  // namespace rotviz
