@@ -101,16 +101,15 @@ std::vector<std::uint8_t> physicalChunk(double dpi) {
   chunk[3] = 9;
   const char type[] = "pHYs";
   std::copy(type, type + 4, chunk.begin() + 4);
-  for (int axis = 0; axis < 2; ++axis) {
-    for (int b = 0; b < 4; ++b) {
-      chunk[static_cast<std::size_t>(8 + 4 * axis + b)] =
-          static_cast<std::uint8_t>(perMetre >> (24 - 8 * b));
+  for (std::size_t axis = 0; axis < 2; ++axis) {
+    for (std::size_t b = 0; b < 4; ++b) {
+      chunk[8 + 4 * axis + b] = static_cast<std::uint8_t>(perMetre >> (24 - 8 * b));
     }
   }
   chunk[16] = 1;  // the unit is the metre
   const std::uint32_t crc = libdeflate_crc32(0, chunk.data() + 4, 13);
-  for (int b = 0; b < 4; ++b) {
-    chunk[static_cast<std::size_t>(17 + b)] = static_cast<std::uint8_t>(crc >> (24 - 8 * b));
+  for (std::size_t b = 0; b < 4; ++b) {
+    chunk[17 + b] = static_cast<std::uint8_t>(crc >> (24 - 8 * b));
   }
   return {chunk.begin(), chunk.begin() + 21};
 }

@@ -181,11 +181,12 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
   if (!page) {
     return grid ? Error{"--scene: " + in.scene->name + ": " + page.error().message} : page.error();
   }
+  render::VectorPage drawn = std::move(page).value();
   RenderedVector out;
-  out.bytes = std::move(page->bytes);
-  out.polygons = page->polygons;
+  out.bytes = std::move(drawn.bytes);
+  out.polygons = drawn.polygons;
   if (!grid) {
-    const render::VectorFigure& f = page->figures.front();
+    const render::VectorFigure& f = drawn.figures.front();
     out.manifest = manifestJson(file, width, height, f.view, f.projection, f.anchors);
   } else {
     JsonWriter json;
@@ -195,8 +196,8 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
     json.key("height").integer(height);
     writeGridTitle(json, in, *layout);
     json.key("panels").beginArray();
-    for (std::size_t i = 0; i < page->figures.size(); ++i) {
-      const render::VectorFigure& f = page->figures[i];
+    for (std::size_t i = 0; i < drawn.figures.size(); ++i) {
+      const render::VectorFigure& f = drawn.figures[i];
       writePanel(json, i, in.scene->panels[i].title, boxes[i], f.view, f.projection, f.anchors);
     }
     json.endArray();
@@ -208,8 +209,8 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
     for (std::size_t i = 0; i < panels.size(); ++i) {
       const Eigen::Vector2d offset = boxes[i].head<2>().cast<double>();
       for (const Label& label : panels[i].figure.labels) {
-        const auto at = page->figures[i].anchors.find(label.name);
-        if (at == page->figures[i].anchors.end() || !at->second.textBox) {
+        const auto at = drawn.figures[i].anchors.find(label.name);
+        if (at == drawn.figures[i].anchors.end() || !at->second.textBox) {
           continue;
         }
         Eigen::Vector4d box = *at->second.textBox;

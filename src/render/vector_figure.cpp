@@ -73,7 +73,7 @@ Triangles trianglesOf(const DrawItem& item) {
   Triangles out;
   if (item.shape == Shape::Mesh) {
     for (std::size_t i = 0; i < item.mesh->positions.size(); ++i) {
-      out.positions.push_back(item.mesh->positions[i].cast<double>());
+      out.positions.emplace_back(item.mesh->positions[i].cast<double>());
       out.normals.push_back(i < item.mesh->normals.size()
                                 ? Eigen::Vector3d(item.mesh->normals[i].cast<double>())
                                 : Eigen::Vector3d::Zero());
