@@ -204,7 +204,12 @@ TEST(VectorPdf, SourceDateEpochMakesTheFileReproducible) {
   unsetenv("SOURCE_DATE_EPOCH");
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(a->bytes, b->bytes);
-  EXPECT_NE(a->bytes.find("20251216000000"), std::string::npos);  // the date of the epoch
+  // The date of the epoch (Cairo 1.18 keeps the document's dictionary in a compressed object
+  // stream, so it is read back by Poppler rather than looked for in the bytes).
+  const fs::path file = workFolder() / "epoch.pdf";
+  writeFile(file, a->bytes);
+  const std::string info = run("pdfinfo -isodates '" + file.string() + "'");
+  EXPECT_NE(info.find("2025-12-16T00:00:00"), std::string::npos) << info;
 }
 
 // --latex (issue 14): the PDF without its labels and a .pdf_tex picture that puts them back as
