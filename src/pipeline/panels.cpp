@@ -72,7 +72,7 @@ Result<std::vector<ResolvedScene>> resolvePanels(const ResolvedScene& in, const 
   return panels;
 }
 
-Result<PanelFigure> preparePanels(const ResolvedScene& in, render::Renderer& renderer) {
+Result<PanelLayout> layoutPanels(const ResolvedScene& in) {
   Result<PanelGrid> grid = panelGrid(in);
   if (!grid) {
     return grid.error();
@@ -81,11 +81,20 @@ Result<PanelFigure> preparePanels(const ResolvedScene& in, render::Renderer& ren
   if (!panels) {
     return panels.error();
   }
-  Result<image::Image> backdrop = panelBackdrop(in, *grid, *panels, renderer);
+  return PanelLayout{*grid, std::move(panels).value()};
+}
+
+Result<PanelFigure> preparePanels(const ResolvedScene& in, render::Renderer& renderer) {
+  Result<PanelLayout> layout = layoutPanels(in);
+  if (!layout) {
+    return layout.error();
+  }
+  Result<image::Image> backdrop = panelBackdrop(in, layout->grid, layout->panels, renderer);
   if (!backdrop) {
     return backdrop.error();
   }
-  return PanelFigure{*grid, std::move(panels).value(), std::move(backdrop).value()};
+  PanelLayout laid = std::move(layout).value();
+  return PanelFigure{laid.grid, std::move(laid.panels), std::move(backdrop).value()};
 }
 
 void paste(image::Image& out, const image::Image& part, int x0, int y0) {

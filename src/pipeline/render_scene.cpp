@@ -152,25 +152,21 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
   int height = in.render.height;
   std::optional<PanelGrid> layout;
   if (grid) {
-    Result<PanelGrid> cells = panelGrid(in);
+    Result<PanelLayout> cells = layoutPanels(in);
     if (!cells) {
       return cells.error();
     }
-    Result<std::vector<ResolvedScene>> resolved = resolvePanels(in, *cells);
-    if (!resolved) {
-      return resolved.error();
-    }
-    for (std::size_t i = 0; i < resolved->size(); ++i) {
-      const ResolvedScene& p = (*resolved)[i];
-      boxes.push_back(cells->figureBox(static_cast<int>(i)));
+    for (std::size_t i = 0; i < cells->panels.size(); ++i) {
+      const ResolvedScene& p = cells->panels[i];
+      boxes.push_back(cells->grid.figureBox(static_cast<int>(i)));
       panels.push_back({sceneFigure(p), p.render, boxes.back().head<2>().cast<double>(), !latex});
     }
-    for (const GridTitle& t : gridTitles(in, *cells, *resolved)) {
+    for (const GridTitle& t : gridTitles(in, cells->grid, cells->panels)) {
       titles.push_back(t.title);
     }
-    width = cells->width;
-    height = cells->height;
-    layout = *cells;
+    width = cells->grid.width;
+    height = cells->grid.height;
+    layout = cells->grid;
   } else {
     boxes.emplace_back(0, 0, width, height);
     panels.push_back({sceneFigure(in), in.render, Eigen::Vector2d::Zero(), !latex});
@@ -219,9 +215,8 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
             {render::labelTex(label.text), at->second.pixel + offset, box, label.color});
       }
     }
-    const double scale = 72.0 / (in.render.dpi > 0.0 ? in.render.dpi : 96.0);
     out.tex = pdfTexPicture(std::filesystem::path(file).filename().string(), width, height,
-                            width * scale, labels);
+                            drawn.widthPt, labels);
   }
   return out;
 }

@@ -10,6 +10,7 @@
 
 #include "label_layout.hpp"
 #include "rotviz/core/orthogonal.hpp"
+#include "rotviz/scene/options.hpp"
 
 namespace rotviz::render {
 namespace {
@@ -209,7 +210,8 @@ CameraFit fitCamera(const Scene3d& scene, const RenderOptions& options, const Ca
 
 double labelPixels(const RenderOptions& options) {
   if (options.fontSizePt > 0.0) {
-    const double emPx = options.fontSizePt / 72.27 * (options.dpi > 0.0 ? options.dpi : 96.0);
+    const double emPx = options.fontSizePt / option::kTexPointsPerInch *
+                        (options.dpi > 0.0 ? options.dpi : kDefaultDpi);
     return emPx * labelHeightPerEm() * options.fontScale;
   }
   return kFontFraction * options.height * options.fontScale;

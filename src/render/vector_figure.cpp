@@ -37,7 +37,6 @@
 namespace rotviz::render {
 namespace {
 
-constexpr double kDefaultDpi = 96.0;  // a page's pixels to the inch when no dpi is given
 // Opaque polygons are stroked in their own colour this wide (pixels), so that the edges shared by
 // neighbours do not show the background through a PDF viewer's anti-aliasing.
 constexpr double kSeamPx = 0.5;
@@ -482,6 +481,7 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
   const double scale = 72.0 / (dpi > 0.0 ? dpi : kDefaultDpi);
   const double pageWidth = width * scale;
   const double pageHeight = height * scale;
+  page.widthPt = pageWidth;
   cairo_surface_t* surface =
       format == VectorFormat::Pdf
           ? cairo_pdf_surface_create_for_stream(appendTo, &page.bytes, pageWidth, pageHeight)
@@ -558,21 +558,6 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
                  cairo_status_to_string(status)};
   }
   return page;
-}
-
-Result<VectorImage> renderVector(const Figure& figure, const RenderOptions& options,
-                                 VectorFormat format, const std::string& title) {
-  Result<VectorPage> page =
-      renderVectorPage(options.width, options.height, options.dpi, options.background,
-                       {VectorPanel{figure, options, {0.0, 0.0}}}, {}, format, title);
-  if (!page) {
-    return page.error();
-  }
-  VectorPage whole = std::move(page).value();
-  VectorFigure& drawn = whole.figures.front();
-  return VectorImage{
-      std::move(whole.bytes),   options.width, options.height, drawn.view, drawn.projection,
-      std::move(drawn.anchors), whole.polygons};
 }
 
 }  // namespace rotviz::render

@@ -60,6 +60,14 @@ Result<image::Image> panelBackdrop(const ResolvedScene& in, const PanelGrid& gri
                                    const std::vector<ResolvedScene>& panels,
                                    render::Renderer& renderer);
 
+// The grid and its panels resolved and sized, GL-free: what the PNG's preparePanels and the
+// vector pages both start from.
+struct PanelLayout {
+  PanelGrid grid;
+  std::vector<ResolvedScene> panels;
+};
+Result<PanelLayout> layoutPanels(const ResolvedScene& in);
+
 // What a multi-panel figure is drawn from: its grid, its panels resolved and sized, and the
 // backdrop with the titles.
 struct PanelFigure {

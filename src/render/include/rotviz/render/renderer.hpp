@@ -31,6 +31,9 @@ inline constexpr int kMaxSamples = 64;
 inline constexpr std::size_t kMaxFigureLabels = 10000;
 inline constexpr std::size_t kMaxFigureTriangles = 2 * kMaxMeshTriangles;
 
+// Pixels per inch where RenderOptions::dpi gives none: a vector page's, and a font size's.
+inline constexpr double kDefaultDpi = 96.0;
+
 struct Camera {
   // The default view shows Tseng's example best: v_i and v_f nearly full length, the slanted
   // faces of both wedges (with the vectors on their diagonals) towards the camera, the arc open.
@@ -57,7 +60,7 @@ struct RenderOptions {
   // the height; 0: the share.
   double fontSizePt = 0.0;
   // Pixels per inch: the PNG's pHYs chunk and the PDF's or SVG's page size (0: no pHYs, and
-  // 96 to the inch for vector pages).
+  // kDefaultDpi for vector pages and font sizes).
   double dpi = 0.0;
   double outlinePx = 1.6;  // outline width at 1200 px image height (scaled with the height)
   // Read back only what differs from the static part (same bytes; off to check that it is).

@@ -1,7 +1,7 @@
-// rotviz::render::renderVector — (figure, camera, options) → a PDF or SVG file, through Cairo,
-// with no GL context. The figure is framed and its labels placed exactly as Renderer::render
-// frames and places them in an image of options.width × options.height pixels; the page is
-// that many pixels at options.dpi (96 to the inch when it is 0). Every surface is drawn as
+// rotviz::render::renderVectorPage — figures (camera, options) → a PDF or SVG page, through
+// Cairo, with no GL context. Each figure is framed and its labels placed exactly as
+// Renderer::render frames and places them in an image of options.width × options.height
+// pixels; the page is its pixels at a dpi (kDefaultDpi when it is 0). Every surface is drawn as
 // flat-shaded polygons, lit as the PNG is, with exact hiding (a BSP tree orders them and splits
 // them where they cross); outlines are strokes cut where bodies cover them; the parts of vectors
 // hidden by bodies show faintly over them as in the PNG; labels are text in the embedded DejaVu
@@ -24,20 +24,6 @@ enum class VectorFormat { Pdf, Svg };
 
 // The format a file name asks for (.pdf, .svg, any case); nullopt for another.
 std::optional<VectorFormat> vectorFormatOf(const std::string& path);
-
-struct VectorImage {
-  std::string bytes;  // the file
-  int width = 0;      // pixels, as the manifest gives them (the page: at options.dpi)
-  int height = 0;
-  Eigen::Matrix4d view;
-  Eigen::Matrix4d projection;
-  std::map<std::string, Anchor> anchors;
-  std::size_t polygons = 0;  // drawn, after hiding split them
-};
-
-// `title` goes into the PDF's metadata (not SVG's: Cairo writes none there).
-Result<VectorImage> renderVector(const Figure& figure, const RenderOptions& options,
-                                 VectorFormat format, const std::string& title = "");
 
 // A page of several figures (a scene's panels) and lines of text (titles).
 struct VectorPanel {
@@ -66,9 +52,11 @@ struct VectorFigure {
 struct VectorPage {
   std::string bytes;
   std::vector<VectorFigure> figures;  // one for each panel
-  std::size_t polygons = 0;
+  std::size_t polygons = 0;           // drawn, after hiding split them
+  double widthPt = 0.0;               // the page's width in PostScript points
 };
-// `dpi` sets the page's size: width / dpi inches (96 to the inch when 0).
+// `dpi` sets the page's size: width / dpi inches (kDefaultDpi when 0). `title` goes into the
+// PDF's metadata (not SVG's: Cairo writes none there).
 Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Color& background,
                                     const std::vector<VectorPanel>& panels,
                                     const std::vector<VectorTitle>& titles, VectorFormat format,
