@@ -17,7 +17,7 @@ gtest_discover_tests(core_tests TEST_PREFIX "core." PROPERTIES LABELS "core" DIS
 # Rotation specs and value parsing.
 add_executable(scene_tests scene/rotation_spec_test.cpp scene/animation_test.cpp
                            scene/mesh_test.cpp scene/scene_file_test.cpp
-                           scene/scene_schema_test.cpp)
+                           scene/scene_schema_test.cpp scene/markup_test.cpp)
 target_link_libraries(scene_tests PRIVATE rotviz::scene GTest::gtest_main
                                           nlohmann_json::nlohmann_json rotviz_warnings)
 target_compile_definitions(scene_tests PRIVATE ROTVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -48,9 +48,9 @@ gtest_discover_tests(cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli" DISCOV
 # The renderer on a real GL context: the backend auto chooses (OSMesa where it loads), and
 # again on EGL (egl.* tests, ROTVIZ_BACKEND=egl; they never rewrite goldens).
 set(egl_environment "ROTVIZ_BACKEND=egl;ROTVIZ_UPDATE_GOLDENS=0")
-add_executable(render_tests render/render_test.cpp render/text_test.cpp)
+add_executable(render_tests render/render_test.cpp)
 target_link_libraries(render_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
-# text_test reads the renderer's private markup parser.
+# render_test reaches the GL contexts' private factory (backends.hpp).
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 gtest_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(render_tests TEST_PREFIX "egl.render." PROPERTIES LABELS "gl-egl"
@@ -58,7 +58,7 @@ gtest_discover_tests(render_tests TEST_PREFIX "egl.render." PROPERTIES LABELS "g
 
 # Framing and label layout, GL-free: no context needed.
 add_executable(layout_tests render/layout_test.cpp render/hidden_surface_test.cpp
-                            render/tex_test.cpp)
+                            render/text_layout_test.cpp)
 target_link_libraries(layout_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
 target_include_directories(layout_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 gtest_discover_tests(layout_tests TEST_PREFIX "layout." PROPERTIES LABELS "layout"

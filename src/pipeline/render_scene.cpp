@@ -8,6 +8,7 @@
 #include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/scene/figure.hpp"
+#include "rotviz/scene/markup.hpp"
 
 namespace rotviz {
 namespace {
@@ -211,8 +212,8 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
         }
         Eigen::Vector4d box = *at->second.textBox;
         box.head<2>() += offset;
-        labels.push_back(
-            {render::labelTex(label.text), at->second.pixel + offset, box, label.color});
+        labels.push_back({label.tex.empty() ? labelTex(label.text) : "$" + label.tex + "$",
+                          at->second.pixel + offset, box, label.color});
       }
     }
     out.tex = pdfTexPicture(std::filesystem::path(file).filename().string(), width, height,

@@ -470,6 +470,9 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
     if (!o.label.empty()) {
       json.key("label").string(o.label);
     }
+    if (!o.tex.empty()) {
+      json.key("tex").string(o.tex);
+    }
     if (o.lineWidth != 1.0) {
       json.key("line_width").number(o.lineWidth);
     }

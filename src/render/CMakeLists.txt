@@ -19,7 +19,8 @@ rotviz_embed(rotviz_render rotviz::render::embedded
   meshVert=${shaders}/mesh.vert meshFrag=${shaders}/mesh.frag
   edgeVert=${shaders}/edge.vert edgeGeom=${shaders}/edge.geom edgeFrag=${shaders}/edge.frag
   textVert=${shaders}/text.vert textFrag=${shaders}/text.frag
-  dejavuSans=${assets}/DejaVuSans.ttf dejavuSansOblique=${assets}/DejaVuSans-Oblique.ttf)
+  dejavuSans=${assets}/DejaVuSans.ttf dejavuSansOblique=${assets}/DejaVuSans-Oblique.ttf
+  dejavuSansBold=${assets}/DejaVuSans-Bold.ttf)
 set_target_properties(rotviz_render PROPERTIES EXPORT_NAME render OUTPUT_NAME rotviz_render)
 target_include_directories(rotviz_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -209,11 +209,13 @@ LaidOutLabel layoutInPixels(const TextAtlas& atlas, const std::string& text, int
   layout.right *= scale;
   layout.top *= scale;
   layout.bottom *= scale;
-  for (GlyphQuad& q : layout.quads) {
-    q.x0 *= scale;
-    q.x1 *= scale;
-    q.y0 *= scale;
-    q.y1 *= scale;
+  for (std::vector<GlyphQuad>* quads : {&layout.quads, &layout.rules}) {
+    for (GlyphQuad& q : *quads) {
+      q.x0 *= scale;
+      q.x1 *= scale;
+      q.y0 *= scale;
+      q.y1 *= scale;
+    }
   }
   for (PlacedGlyph& g : layout.glyphs) {
     g.x *= scale;

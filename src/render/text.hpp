@@ -1,4 +1,4 @@
-// Label text with stb_truetype: a small markup (subscripts, superscripts, Greek letters), a
+// Label text with stb_truetype: the labels' markup (rotviz/scene/markup.hpp) drawn from a
 // glyph atlas packed for the labels at hand, and the layout of each label in pixels. Private
 // to rotviz::render.
 #pragma once
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rotviz/core/result.hpp"
+#include "rotviz/scene/markup.hpp"
 
 namespace rotviz::render {
 
@@ -23,37 +24,26 @@ struct GlyphQuad {
 // on the baseline relative to the label's origin, and the font's em size, all in pixels.
 struct PlacedGlyph {
   int glyph = 0;  // the glyph index in the font file
-  bool italic = false;
+  FontStyle style = FontStyle::Regular;
   float x = 0, y = 0;
   float emPx = 0;
 };
 
 struct LaidOutLabel {
-  std::vector<GlyphQuad> quads;
+  std::vector<GlyphQuad> quads;  // the glyphs, accents and radicals' bars
   std::vector<PlacedGlyph> glyphs;
+  std::vector<GlyphQuad> rules;  // the radicals' bars alone (x0, y0, x1, y1), for outline output
   // The box the label occupies, relative to its origin: from the font's ascent to its descent
   // (so labels of one size have one height), and from 0 to the advance.
   float left = 0, top = 0, right = 0, bottom = 0;
 };
 
-// A character of parsed markup.
-struct StyledChar {
-  std::uint32_t codepoint;
-  bool italic;
-  int level;  // 0 baseline, −1 subscript, +1 superscript
-};
-
-// `v_i`, `v_{ab}`, `x^2`, `\theta`, `\deg`, … (see rotviz::Label). Single letters (Latin or
-// Greek) are italic, as variables; words, digits and signs upright, and so are "a", "A" and "I"
-// before a word (prose).
-std::vector<StyledChar> parseMarkup(const std::string& text);
-
 // The label font's line height (ascent to descent, the size the atlas is packed at) for an em
 // of 1: a font size in points times this is the size labelPixels means.
 double labelHeightPerEm();
 
-// The label fonts' files (DejaVu Sans, DejaVu Sans Oblique), embedded in the library.
-std::string_view labelFontFile(bool italic);
+// The label fonts' files (DejaVu Sans, Oblique and Bold), embedded in the library.
+std::string_view labelFontFile(FontStyle style);
 
 class TextAtlas {
  public:

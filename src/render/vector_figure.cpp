@@ -204,8 +204,8 @@ Eigen::Vector3d centreOf(const std::vector<Eigen::Vector3d>& points) {
 // The label fonts as FreeType faces that Cairo draws with, made once for the process.
 struct LabelFonts {
   FT_Library library = nullptr;
-  std::array<FT_Face, 2> faces{};
-  std::array<cairo_font_face_t*, 2> cairoFaces{};
+  std::array<FT_Face, 3> faces{};  // by FontStyle
+  std::array<cairo_font_face_t*, 3> cairoFaces{};
   std::string error;
 };
 
@@ -216,14 +216,14 @@ const LabelFonts& labelFonts() {
       f->error = "FreeType cannot start";
       return f;
     }
-    for (int italic = 0; italic < 2; ++italic) {
-      const std::string_view file = labelFontFile(italic == 1);
+    for (std::size_t style = 0; style < f->faces.size(); ++style) {
+      const std::string_view file = labelFontFile(static_cast<FontStyle>(style));
       if (FT_New_Memory_Face(f->library, reinterpret_cast<const FT_Byte*>(file.data()),
-                             static_cast<FT_Long>(file.size()), 0, &f->faces[italic]) != 0) {
+                             static_cast<FT_Long>(file.size()), 0, &f->faces[style]) != 0) {
         f->error = "FreeType cannot read the embedded label font";
         return f;
       }
-      f->cairoFaces[italic] = cairo_ft_font_face_create_for_ft_face(f->faces[italic], 0);
+      f->cairoFaces[style] = cairo_ft_font_face_create_for_ft_face(f->faces[style], 0);
     }
     return f;
   }();
@@ -268,23 +268,31 @@ std::optional<VectorFormat> vectorFormatOf(const std::string& path) {
 
 namespace {
 
-// Glyphs at the pen positions of a layout, in runs of one face and size.
-void showGlyphs(cairo_t* cr, const std::vector<PlacedGlyph>& glyphs, const Eigen::Vector2d& origin,
-                const PageMapping& page) {
+// A label's glyphs at the pen positions of its layout, in runs of one face and size, and its
+// radicals' bars.
+void showLabel(cairo_t* cr, const LaidOutLabel& layout, const Eigen::Vector2d& origin,
+               const PageMapping& page) {
   const LabelFonts& fonts = labelFonts();
+  const std::vector<PlacedGlyph>& glyphs = layout.glyphs;
   for (std::size_t start = 0; start < glyphs.size();) {
     std::size_t end = start;
     std::vector<cairo_glyph_t> run;
-    while (end < glyphs.size() && glyphs[end].italic == glyphs[start].italic &&
+    while (end < glyphs.size() && glyphs[end].style == glyphs[start].style &&
            glyphs[end].emPx == glyphs[start].emPx) {
       const Eigen::Vector2d at = page(origin + Eigen::Vector2d(glyphs[end].x, glyphs[end].y));
       run.push_back(cairo_glyph_t{static_cast<unsigned long>(glyphs[end].glyph), at.x(), at.y()});
       ++end;
     }
-    cairo_set_font_face(cr, fonts.cairoFaces[glyphs[start].italic ? 1 : 0]);
+    cairo_set_font_face(cr, fonts.cairoFaces[static_cast<std::size_t>(glyphs[start].style)]);
     cairo_set_font_size(cr, glyphs[start].emPx * page.scale);
     cairo_show_glyphs(cr, run.data(), static_cast<int>(run.size()));
     start = end;
+  }
+  for (const GlyphQuad& r : layout.rules) {
+    const Eigen::Vector2d a = page(origin + Eigen::Vector2d(r.x0, r.y0));
+    const Eigen::Vector2d b = page(origin + Eigen::Vector2d(r.x1, r.y1));
+    cairo_rectangle(cr, a.x(), a.y(), b.x() - a.x(), b.y() - a.y());
+    cairo_fill(cr);
   }
 }
 
@@ -463,7 +471,7 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
   // Labels, as the PNG's layout sets them.
   for (const PlacedLabel& placed : labels ? list.labels : std::vector<PlacedLabel>{}) {
     setColor(cr, placed.label->color);
-    showGlyphs(cr, placed.layout.glyphs, placed.origin, page);
+    showLabel(cr, placed.layout, placed.origin, page);
   }
   return out;
 }
@@ -517,10 +525,10 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
       break;
     }
     setColor(cr, t.color);
-    showGlyphs(cr, centred->layout.glyphs,
-               Eigen::Vector2d(t.box[0] + static_cast<double>(centred->originX),
-                               t.box[1] + static_cast<double>(centred->originY)),
-               PageMapping{scale});
+    showLabel(cr, centred->layout,
+              Eigen::Vector2d(t.box[0] + static_cast<double>(centred->originX),
+                              t.box[1] + static_cast<double>(centred->originY)),
+              PageMapping{scale});
   }
   for (std::size_t i = 0; i < panels.size() && !failed; ++i) {
     const VectorPanel& panel = panels[i];

@@ -43,11 +43,11 @@ Result<BuiltInLabels> builtInLabels(const Reader& r, const Node& node) {
     if (!value.value.is_string() || value.value.get<std::string>().empty()) {
       return r.expected(value, "the label's text, or false for none");
     }
-    if (characterCount(value.value.get<std::string>()) > kMaxLabelLength) {
-      return r.error(value,
-                     "longer than the limit of " + std::to_string(kMaxLabelLength) + " characters");
+    Result<std::string> given = r.labelText(value);
+    if (!given) {
+      return given.error();
     }
-    out = value.value.get<std::string>();
+    out = *given;
     return true;
   };
   for (const auto& [key, out] :
@@ -165,13 +165,9 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
     }
   }
   if (has(top, "title")) {
-    Result<std::string> t = r.string(Reader::child(top, "title"));
+    Result<std::string> t = r.labelText(Reader::child(top, "title"));
     if (!t) {
       return t.error();
-    }
-    if (characterCount(*t) > kMaxLabelLength) {
-      return r.error(Reader::child(top, "title"),
-                     "longer than the limit of " + std::to_string(kMaxLabelLength) + " characters");
     }
     scene.title = *t;
   }

@@ -22,7 +22,7 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
       // The scene's own labels stay with `"labels": false`, which turns off the built-in
       // ones (v_i, v_f, the axis, θ, the coordinate axes): a user who wrote a label wants it.
       if (!text.empty()) {
-        figure.labels.push_back(Label{"label:" + name, text, anchor, away, color});
+        figure.labels.push_back(Label{"label:" + name, text, anchor, away, color, o.tex});
       }
     };
     switch (o.kind) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "rotviz/scene/markup.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/scene_file.hpp"
 #include "rotviz/scene/values.hpp"
@@ -78,6 +79,32 @@ class Reader {
   }
   [[nodiscard]] static Node item(const Node& node, std::size_t index) {
     return Node{node.value.at(index), node.path + "[" + std::to_string(index) + "]"};
+  }
+
+  // A label's or a title's text: a string of at most kMaxLabelLength characters, in the labels'
+  // markup unless `tex` (TeX for --latex, kept as it is but for its braces, which must match).
+  [[nodiscard]] Result<std::string> labelText(const Node& node, bool tex = false) const {
+    if (!node.value.is_string() || node.value.get<std::string>().empty()) {
+      return expected(node, tex ? "the label's TeX, a string" : "the label's text, a string");
+    }
+    const std::string text = node.value.get<std::string>();
+    if (characterCount(text) > kMaxLabelLength) {
+      return error(node,
+                   "longer than the limit of " + std::to_string(kMaxLabelLength) + " characters");
+    }
+    if (tex) {
+      long depth = 0;
+      for (std::size_t i = 0; i < text.size() && depth >= 0; ++i) {
+        depth += text[i] == '{' ? 1 : text[i] == '}' ? -1 : 0;
+        i += text[i] == '\\' ? 1 : 0;
+      }
+      if (depth != 0) {
+        return error(node, "its braces do not match");
+      }
+    } else if (Result<Markup> markup = parseMarkup(text); !markup) {
+      return error(node, markup.error().message);
+    }
+    return text;
   }
 
   [[nodiscard]] Result<double> number(const Node& node) const {
@@ -173,8 +200,8 @@ inline const std::vector<std::string> kLayoutKeys = {"columns", "spacing"};
 inline const std::vector<std::string> kLabelKeys = {
     "v_i", "v_f", "axis", "angle", "angle_format", "angle_decimals", "axes"};
 inline const std::vector<std::string> kObjectKeys = {
-    "type",  "from",  "to",        "at",   "normal",  "start", "angle",     "size",
-    "color", "label", "transform", "file", "opacity", "scale", "line_width"};
+    "type",  "from",  "to",  "at",        "normal", "start",   "angle", "size",
+    "color", "label", "tex", "transform", "file",   "opacity", "scale", "line_width"};
 inline const std::vector<std::string> kRotationKeys = {
     "axis", "angle",          "sigma",  "improper", "from",
     "to",   "half_turn_axis", "matrix", "quat",     "euler"};

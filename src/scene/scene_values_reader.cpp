@@ -160,12 +160,14 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
     std::vector<std::string> keys;  // besides type, color, transform
   };
   static const std::vector<Kind> kinds = {
-      {"vector", SceneObject::Kind::Vector, {"from", "to", "label", "line_width"}},
-      {"point", SceneObject::Kind::Point, {"at", "size", "label"}},
-      {"label", SceneObject::Kind::Label, {"at", "label"}},
+      {"vector", SceneObject::Kind::Vector, {"from", "to", "label", "tex", "line_width"}},
+      {"point", SceneObject::Kind::Point, {"at", "size", "label", "tex"}},
+      {"label", SceneObject::Kind::Label, {"at", "label", "tex"}},
       {"disc", SceneObject::Kind::Disc, {"at", "normal", "size"}},
-      {"arc", SceneObject::Kind::Arc, {"at", "normal", "start", "angle", "label", "line_width"}},
-      {"triad", SceneObject::Kind::Triad, {"at", "size", "label", "line_width"}},
+      {"arc",
+       SceneObject::Kind::Arc,
+       {"at", "normal", "start", "angle", "label", "tex", "line_width"}},
+      {"triad", SceneObject::Kind::Triad, {"at", "size", "label", "tex", "line_width"}},
       {"mesh", SceneObject::Kind::Mesh, {"file", "opacity", "scale"}},
   };
   const auto kind = std::find_if(kinds.begin(), kinds.end(),
@@ -226,16 +228,12 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
         return c.error();
       }
       object.color = *c;
-    } else if (key == "label") {
-      Result<std::string> t = r.string(field);
+    } else if (key == "label" || key == "tex") {
+      Result<std::string> t = r.labelText(field, key == "tex");
       if (!t) {
         return t.error();
       }
-      if (characterCount(*t) > kMaxLabelLength) {
-        return r.error(
-            field, "longer than the limit of " + std::to_string(kMaxLabelLength) + " characters");
-      }
-      object.label = *t;
+      (key == "tex" ? object.tex : object.label) = *t;
     } else if (key == "transform") {
       Result<std::string> t = r.string(field);
       if (!t || (*t != "none" && *t != "T")) {
@@ -275,6 +273,15 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
   }
   if (object.kind == SceneObject::Kind::Vector && (object.to - object.from).norm() == 0.0) {
     return r.error(node, "a vector needs \"to\" away from \"from\"");
+  }
+  if (!object.tex.empty() && object.label.empty()) {
+    // The image draws the TeX itself where the markup can.
+    if (Result<Markup> markup = parseMarkup(object.tex); !markup) {
+      return r.error(Reader::child(node, "tex"),
+                     markup.error().message +
+                         " in the image's labels: give the image's text as \"label\" beside it");
+    }
+    object.label = object.tex;
   }
   if (object.kind == SceneObject::Kind::Label && object.label.empty()) {
     return r.error(node, "a label needs \"label\": its text");

@@ -95,6 +95,8 @@ cases = [
  ("scene: unknown key", ["render","--scene","scene-unknown-key.json","-o","out.png"], "camera.veiw"),
  ("scene: not JSON", ["render","--scene","scene-not-json.json","-o","out.png"], "line 1"),
  ("scene: not an object", ["render","--scene","scene-array.json","-o","out.png"], "scene-array.json"),
+ ("scene: label markup unknown command", ["render","--scene","scene-label-unknown-command.json","-o","out.pdf"], "objects[0].label: unknown command \\frac"),
+ ("scene: title with an open brace", ["render","--scene","scene-title-open-brace.json","-o","out.png"], "title: a { without its }"),
  ("scene: nested too deep", ["render","--scene","scene-deep.json","-o","out.png"], "nested more than 32"),
  ("scene: zero axis", ["render","--scene","scene-bad-rotation.json","-o","out.png"], "rotation[0].axis"),
  ("scene: broken mesh", ["render","--scene","scene-bad-mesh.json","-o","out.png"], "garbage.ply"),

@@ -40,6 +40,9 @@ write("empty.png", b"")
 write("scene-ok.json", b'{"image": {"size": [64, 48]}}')
 # A scene whose unknown key holds terminal escapes (ESC [2J clears the screen).
 write("scene-escape-key.json", b'{"\\u001b[2Jcamera": {}}')
+# A label with a command the markup does not know, and a title whose brace is not closed.
+write("scene-label-unknown-command.json", b'{"objects": [{"type": "label", "label": "\\\\frac{1}{2}"}]}')
+write("scene-title-open-brace.json", b'{"title": "v_{i"}')
 # An 8x6 RGB header whose data inflates to 4 MiB (a decompression bomb).
 write("bomb.png", png(8, 6, rows=bytes(4 << 20)))
 

@@ -130,7 +130,7 @@ TEST(SceneFile, ObjectsAndTheirLineWidths) {
 
   EXPECT_EQ(errorOf(R"({"objects": [{"type": "point", "line_width": 2}]})"),
             "fig.json: objects[0].line_width: not a key of a point (it takes at, size, label, "
-            "color, transform)");
+            "tex, color, transform)");
   EXPECT_EQ(errorOf(R"({"objects": [{"type": "vector", "to": [1, 0, 0], "line_width": 20}]})"),
             "fig.json: objects[0].line_width: expected a number within 0.1..10, got 20");
 }
@@ -332,6 +332,35 @@ TEST(SceneFile, KeysListEveryLevel) {
                           "animation.orbit"}) {
     EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
   }
+}
+
+// A label's TeX for --latex beside its text; TeX alone is drawn in the image too where the
+// markup can; markup the image cannot draw is an error naming the key.
+TEST(SceneFile, LabelsTakeTexBesideTheirText) {
+  const Result<SceneFile> scene = parse(R"({"objects": [
+    {"type": "vector", "to": [1, 0, 0], "label": "v", "tex": "\\mathbf{v}"},
+    {"type": "label", "at": [0, 1, 0], "tex": "\\hat{\\mathbf{n}}"}]})");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_EQ(scene->objects.size(), 2u);
+  EXPECT_EQ(scene->objects[0].label, "v");
+  EXPECT_EQ(scene->objects[0].tex, "\\mathbf{v}");
+  EXPECT_EQ(scene->objects[1].label, "\\hat{\\mathbf{n}}");
+
+  EXPECT_EQ(errorOf(R"({"objects": [{"type": "label", "tex": "\\frac{1}{2}"}]})"),
+            "fig.json: objects[0].tex: unknown command \\frac (labels know Greek letters, "
+            "\\mathbf, \\mathrm, \\text, \\hat, \\vec, \\bar, \\sqrt, \\deg, \\cdot, "
+            "\\times and a few signs) in the image's labels: give the image's text as \"label\" "
+            "beside it");
+  // With a text of its own the TeX may be any TeX, as long as its braces match.
+  EXPECT_TRUE(
+      parse(R"({"objects": [{"type": "label", "label": "1/2", "tex": "\\frac{1}{2}"}]})").ok());
+  EXPECT_EQ(errorOf(R"({"objects": [{"type": "label", "label": "x", "tex": "\\frac{1}{2"}]})"),
+            "fig.json: objects[0].tex: its braces do not match");
+  EXPECT_EQ(errorOf(R"({"objects": [{"type": "point", "label": "\\aspin"}]})").substr(0, 53),
+            "fig.json: objects[0].label: unknown command \\aspin (l");
+  EXPECT_EQ(errorOf(R"({"title": "v_{i"})"), "fig.json: title: a { without its }");
+  EXPECT_EQ(errorOf(R"({"labels": {"v_i": "v_"}})"),
+            "fig.json: labels.v_i: _ with nothing after it");
 }
 
 }  // namespace

@@ -33,11 +33,6 @@ struct VectorPanel {
   bool labels = true;  // false: placed as usual (the anchors say where) but not drawn
 };
 
-// A label's markup (v_i, \theta = 125.26\deg, x^2) as TeX math for a document to typeset:
-// "$v_{i}$", "$\theta = 125.26^{\circ}$"; words upright (\mathrm), Greek letters and signs as
-// TeX's commands.
-std::string labelTex(const std::string& markup);
-
 struct VectorTitle {
   std::string text;  // label markup, centred in the box (smaller when it does not fit)
   Eigen::Vector4i box;

@@ -85,12 +85,13 @@ inline constexpr std::size_t kMaxLabelLength = 200;
 // and Greek ones are set in italic, as mathematical variables.
 struct Label {
   std::string name;  // the anchor name in the manifest ("label:v_i")
-  std::string text;
+  std::string text;  // in the labels' markup (rotviz/scene/markup.hpp)
   Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
   // The label is placed beside the anchor, on the side away from this point (the arrow's tail,
   // the arc's centre) as seen on screen, so that it does not cover what it names.
   Eigen::Vector3d awayFrom = Eigen::Vector3d::Zero();
   Color color{0.1f, 0.1f, 0.1f, 1.0f};
+  std::string tex{};  // TeX math for --latex, as it is; empty: the text's (labelTex)
 };
 
 // The frames of an animation are figures too. What is marked `moves` differs from frame to

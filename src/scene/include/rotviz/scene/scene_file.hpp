@@ -42,6 +42,7 @@ struct SceneObject {
   double angleRad = 0.0;  // arc
   std::optional<Color> color;
   std::string label;  // vector, arc, triad: a label; label: its text
+  std::string tex;    // beside the label: its TeX for --latex (empty: the label's own)
   bool transformed = false;
   std::string file;                      // mesh: the path, from the scene's folder
   std::string fileKey;                   // mesh: where the scene gives it ("objects[2].file")

@@ -1,0 +1,70 @@
+// The labels' glyphs laid out from the atlas (GL-free): accents over their letters, radicals'
+// bars over their argument, bold from the bold face, and markup errors refused.
+#include <gtest/gtest.h>
+
+#include "text.hpp"
+
+namespace rotviz::render {
+namespace {
+
+constexpr float kPx = 40.0f;
+
+LaidOutLabel laidOut(const std::string& text) {
+  Result<TextAtlas> atlas = TextAtlas::build({text}, kPx);
+  EXPECT_TRUE(atlas) << atlas.error().message;
+  return atlas ? atlas->layout(text) : LaidOutLabel{};
+}
+
+TEST(TextLayout, AnAccentSitsCentredJustAboveItsLetter) {
+  for (const char* text : {"\\hat{n}", "\\vec{v}", "\\hat{\\mathbf{n}}", "\\bar{x}"}) {
+    SCOPED_TRACE(text);
+    const LaidOutLabel l = laidOut(text);
+    ASSERT_EQ(l.quads.size(), 2u);
+    ASSERT_EQ(l.glyphs.size(), 2u);
+    const GlyphQuad& letter = l.quads[0];
+    const GlyphQuad& accent = l.quads[1];
+    EXPECT_LE(accent.y1, letter.y0);               // above the letter
+    EXPECT_GE(accent.y1, letter.y0 - 0.2f * kPx);  // and near it
+    const float letterMid = 0.5f * (letter.x0 + letter.x1);
+    const float accentMid = 0.5f * (accent.x0 + accent.x1);
+    EXPECT_NEAR(accentMid, letterMid, 0.12f * kPx);  // over it (leaning with italic)
+    EXPECT_LE(l.top, accent.y0);                     // inside the label's box
+    EXPECT_EQ(l.glyphs[1].style, FontStyle::Regular);
+  }
+}
+
+TEST(TextLayout, ARadicalsBarCoversItsArgument) {
+  const LaidOutLabel l = laidOut("\\sqrt{2}");
+  ASSERT_EQ(l.rules.size(), 1u);
+  ASSERT_EQ(l.quads.size(), 3u);  // √, 2 and the bar
+  const GlyphQuad& sign = l.quads[0];
+  const GlyphQuad& two = l.quads[1];
+  const GlyphQuad& bar = l.rules[0];
+  EXPECT_LE(bar.x0, sign.x1);  // joined to the sign
+  EXPECT_GE(bar.x1, two.x1);   // over the whole argument
+  EXPECT_LE(bar.y1, two.y0 + 1.0f);
+  EXPECT_GE(bar.y1 - bar.y0, 1.0f);
+  // Drawn from the atlas's solid rows: its texture coordinates are one point.
+  EXPECT_EQ(l.quads[2].s0, l.quads[2].s1);
+  EXPECT_EQ(l.quads[2].t0, l.quads[2].t1);
+  EXPECT_GT(l.quads[2].t0, 0.99f);
+}
+
+TEST(TextLayout, BoldLettersComeFromTheBoldFace) {
+  const LaidOutLabel bold = laidOut("\\mathbf{v}_i");
+  ASSERT_EQ(bold.glyphs.size(), 2u);
+  EXPECT_EQ(bold.glyphs[0].style, FontStyle::Bold);
+  EXPECT_EQ(bold.glyphs[1].style, FontStyle::Italic);
+  const LaidOutLabel plain = laidOut("v_i");
+  EXPECT_GT(bold.quads[0].x1 - bold.quads[0].x0, plain.quads[0].x1 - plain.quads[0].x0);
+}
+
+TEST(TextLayout, MarkupErrorsAreRefusedNamingTheLabel) {
+  const Result<TextAtlas> atlas = TextAtlas::build({"v_i", "\\frac{1}{2}"}, kPx);
+  ASSERT_FALSE(atlas);
+  EXPECT_NE(atlas.error().message.find("\\frac{1}{2}"), std::string::npos);
+  EXPECT_NE(atlas.error().message.find("unknown command \\frac"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rotviz::render
