@@ -65,8 +65,10 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                                "default the wedge)")
                     ->type_name("FILE");
   noMeshOption_ = app.add_flag("--no-mesh", noMesh_, "draw no body");
-  noLabelsOption_ = app.add_flag("--no-labels", noLabels_,
-                                 "draw none of the built-in labels (a scene's own labels stay)");
+  noLabelsOption_ =
+      app.add_flag("--no-labels", noLabels_,
+                   "draw none of the built-in labels (a scene's own labels stay); their places "
+                   "are kept and the manifest reports them");
   vectorOption_ =
       app.add_option(
              "--vector", vector_,

@@ -8,7 +8,6 @@
 #include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/scene/figure.hpp"
-#include "rotviz/scene/markup.hpp"
 
 namespace rotviz {
 namespace {
@@ -207,13 +206,12 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
       const Eigen::Vector2d offset = boxes[i].head<2>().cast<double>();
       for (const Label& label : panels[i].figure.labels) {
         const auto at = drawn.figures[i].anchors.find(label.name);
-        if (at == drawn.figures[i].anchors.end() || !at->second.textBox) {
+        if (at == drawn.figures[i].anchors.end() || !at->second.textBox || !label.drawn) {
           continue;
         }
         Eigen::Vector4d box = *at->second.textBox;
         box.head<2>() += offset;
-        labels.push_back({label.tex.empty() ? labelTex(label.text) : "$" + label.tex + "$",
-                          at->second.pixel + offset, box, label.color});
+        labels.push_back({at->second.tex, at->second.pixel + offset, box, label.color});
       }
     }
     out.tex = pdfTexPicture(std::filesystem::path(file).filename().string(), width, height,
@@ -273,6 +271,11 @@ void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>&
     json.key("visible").boolean(anchor.visible);
     if (anchor.textBox) {
       json.key("text_box").vector(*anchor.textBox);
+      json.key("text").string(anchor.text);
+      json.key("tex").string(anchor.tex);
+      if (!anchor.drawn) {
+        json.key("drawn").boolean(false);
+      }
     }
     json.endObject();
   }

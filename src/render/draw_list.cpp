@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "rotviz/core/orthogonal.hpp"
+#include "rotviz/scene/markup.hpp"
 
 namespace rotviz::render {
 namespace {
@@ -266,6 +267,10 @@ std::map<std::string, Anchor> DrawList::anchors(const Figure& figure, int width,
   for (const PlacedLabel& placedLabel : labels) {
     Anchor anchor = anchorAt(placedLabel.label->anchor);
     anchor.textBox = placedLabel.box;
+    anchor.text = placedLabel.label->text;
+    anchor.tex = placedLabel.label->tex.empty() ? labelTex(placedLabel.label->text)
+                                                : "$" + placedLabel.label->tex + "$";
+    anchor.drawn = placedLabel.label->drawn;
     out[placedLabel.label->name] = anchor;
   }
   return out;

@@ -486,6 +486,9 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     if (!labels.empty()) {
       s.useTextAtlas(*plan.atlas, plan.atlas, fboWidth, fboHeight);
       for (const PlacedLabel& placedLabel : labels) {
+        if (!placedLabel.label->drawn) {
+          continue;
+        }
         const auto ss = static_cast<float>(supersample);
         // Snap the origin to the pixel grid of the supersampled buffer: crisp, repeatable glyphs.
         const float ox = std::round(static_cast<float>(placedLabel.origin.x()) * ss);

@@ -470,6 +470,9 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
   }
   // Labels, as the PNG's layout sets them.
   for (const PlacedLabel& placed : labels ? list.labels : std::vector<PlacedLabel>{}) {
+    if (!placed.label->drawn) {
+      continue;
+    }
     setColor(cr, placed.label->color);
     showLabel(cr, placed.layout, placed.origin, page);
   }

@@ -77,8 +77,9 @@ Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v) {
 void addLabel(Figure& figure, const FigureOptions& options, const std::string& name,
               const std::string& text, const Eigen::Vector3d& anchor,
               const Eigen::Vector3d& awayFrom, Color color) {
-  if (options.showLabels && !text.empty()) {
-    figure.labels.push_back(Label{"label:" + name, text, anchor, awayFrom, color});
+  if (!text.empty()) {
+    figure.labels.push_back(
+        Label{"label:" + name, text, anchor, awayFrom, color, {}, options.showLabels});
   }
 }
 

@@ -124,6 +124,53 @@ TEST(RenderScene, LabelsAtAPhysicalSizeHaveThatSize) {
   EXPECT_NEAR(capHeight, expected, 0.05 * expected);
 }
 
+// --no-labels ("labels": false) for an author's own overlay: the built-in labels are laid out
+// as ever, their anchors and text boxes (with their TeX) in the manifest, but not drawn. The
+// framing is the labelled figure's, so the two images differ only inside the labels' boxes.
+TEST(RenderScene, LabelsOffKeepTheirPlacesAndAnchors) {
+  const std::string size = R"("image": {"size": [480, 360]})";
+  const Result<RenderedScene> on = draw(resolvedText("{" + size + "}"));
+  const Result<RenderedScene> off = draw(resolvedText("{" + size + R"(, "labels": false})"));
+  ASSERT_TRUE(on.ok()) << on.error().message;
+  ASSERT_TRUE(off.ok()) << off.error().message;
+  const json a = json::parse(on->manifest)["anchors"];
+  const json b = json::parse(off->manifest)["anchors"];
+  for (const char* name : {"label:v_i", "label:v_f", "label:axis", "label:theta", "label:x"}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(b.contains(name));
+    EXPECT_EQ(b[name]["text_box"], a[name]["text_box"]);
+    EXPECT_EQ(b[name]["drawn"], false);
+    EXPECT_FALSE(a[name].contains("drawn"));
+  }
+  EXPECT_EQ(b["label:v_i"]["tex"], "$v_{i}$");
+  EXPECT_EQ(b["label:theta"]["text"], "\\theta = 125.26\\deg");
+  const image::Image& with = on->image;
+  const image::Image& without = off->image;
+  const auto inLabel = [&](int x, int y) {
+    for (const auto& [name, anchor] : a.items()) {
+      if (anchor.contains("text_box")) {
+        const json& box = anchor["text_box"];
+        if (x >= box[0].get<double>() - 2 && y >= box[1].get<double>() - 2 &&
+            x <= box[0].get<double>() + box[2].get<double>() + 2 &&
+            y <= box[1].get<double>() + box[3].get<double>() + 2) {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  int outside = 0;
+  int inside = 0;
+  for (int y = 0; y < with.height; ++y) {
+    for (int x = 0; x < with.width; ++x) {
+      const bool same = std::equal(with.pixel(x, y), with.pixel(x, y) + 4, without.pixel(x, y));
+      (inLabel(x, y) ? inside : outside) += same ? 0 : 1;
+    }
+  }
+  EXPECT_EQ(outside, 0) << "the framing is the labelled figure's";
+  EXPECT_GT(inside, 500) << "the labels are not drawn";
+}
+
 // A titled figure is drawn under its title: the band's rows hold ink, and the manifest places it.
 TEST(RenderScene, TitledFigureDrawsItsTitleBand) {
   const ResolvedScene scene = resolvedText(

@@ -240,27 +240,35 @@ TEST(PrintScene, LoadsAgainToTheSameScene) {
   EXPECT_EQ(printed["title"], "T_2T_1 \u2260 T_1T_2");
 }
 
-// "labels": false (or --no-labels) turns off the built-in labels only: the scene's own label
-// objects and the labels it gives its objects stay.
+// "labels": false (or --no-labels) turns off the drawing of the built-in labels only: they are
+// still laid out, their places kept and reported in the manifest, but not drawn. The scene's
+// own label objects and the labels it gives its objects are drawn.
 TEST(SceneFigure, LabelsOffKeepsTheScenesOwnLabels) {
   const char* const text = R"({
     "labels": false,
     "objects": [{"type": "label", "at": [0, 0, 1], "label": "note"},
                 {"type": "vector", "to": [1, 0, 0], "label": "a"}]})";
+  const auto drawnTexts = [](const Figure& figure) {
+    std::vector<std::string> texts;
+    for (const Label& label : figure.labels) {
+      if (label.drawn) {
+        texts.push_back(label.text);
+      }
+    }
+    return texts;
+  };
   const Figure off = sceneFigure(resolved(sceneOf(text)));
-  std::vector<std::string> texts;
-  for (const Label& label : off.labels) {
-    texts.push_back(label.text);
-  }
-  EXPECT_EQ(texts, (std::vector<std::string>{"note", "a"}));
-  // With labels on, the built-in ones join them.
+  EXPECT_EQ(drawnTexts(off), (std::vector<std::string>{"note", "a"}));
+  EXPECT_GT(off.labels.size(), 2u + 4u) << "v_i, v_f, p, theta and the axes, kept undrawn";
+  // With labels on, the built-in ones are drawn too.
   Overrides on;
   on.showLabels = true;
   const Figure all = sceneFigure(resolved(sceneOf(text), on));
-  EXPECT_GT(all.labels.size(), off.labels.size() + 4) << "v_i, v_f, p, theta and the axes";
+  EXPECT_EQ(all.labels.size(), off.labels.size());
+  EXPECT_GT(drawnTexts(all).size(), 2u + 4u);
   Overrides flag;
   flag.showLabels = false;
-  EXPECT_EQ(sceneFigure(resolved(sceneOf(text), flag)).labels.size(), 2u);
+  EXPECT_EQ(drawnTexts(sceneFigure(resolved(sceneOf(text), flag))).size(), 2u);
 }
 
 // Renamed built-in labels reach the still and the animation's frames, and print back.

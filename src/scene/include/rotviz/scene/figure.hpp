@@ -92,6 +92,9 @@ struct Label {
   Eigen::Vector3d awayFrom = Eigen::Vector3d::Zero();
   Color color{0.1f, 0.1f, 0.1f, 1.0f};
   std::string tex{};  // TeX math for --latex, as it is; empty: the text's (labelTex)
+  // false: laid out and reported (the manifest's anchor and text box) but not drawn, its place
+  // kept free: the built-in labels under --no-labels, for an author's own overlay.
+  bool drawn = true;
 };
 
 // The frames of an animation are figures too. What is marked `moves` differs from frame to
