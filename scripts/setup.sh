@@ -11,8 +11,9 @@ packages=(
   libgtest-dev libbenchmark-dev
   python3-jsonschema valgrind
   # The tests rasterise the PDF and SVG figures to compare them with the PNGs, and build a paper
-  # that typesets a figure's labels (--latex) with pdflatex.
-  poppler-utils librsvg2-bin texlive-latex-base
+  # (examples/latex/) that typesets the figures' labels (--latex, and --overlay's TikZ picture)
+  # with pdflatex.
+  poppler-utils librsvg2-bin texlive-latex-base texlive-pictures
   # What rotviz draws through, loaded at run time: EGL with Mesa's drivers (llvmpipe)...
   libegl1 libegl-mesa0 libgl1-mesa-dri
 )

@@ -66,7 +66,7 @@ gtest_discover_tests(layout_tests TEST_PREFIX "layout." PROPERTIES LABELS "layou
 
 # The pipeline without a context: resolving scenes and overrides, panels, printing, fingerprints,
 # frame names, output checks.
-add_executable(pipeline_tests pipeline/resolve_test.cpp)
+add_executable(pipeline_tests pipeline/resolve_test.cpp pipeline/latex_test.cpp)
 target_link_libraries(pipeline_tests PRIVATE rotviz::pipeline GTest::gtest_main
                                              nlohmann_json::nlohmann_json rotviz_warnings)
 target_compile_definitions(pipeline_tests PRIVATE
@@ -91,6 +91,14 @@ gtest_discover_tests(vector_tests TEST_PREFIX "vector." PROPERTIES LABELS "vecto
                      DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(pipeline_gl_tests TEST_PREFIX "egl.pipeline." PROPERTIES LABELS "gl-egl"
                      ENVIRONMENT "${egl_environment}" DISCOVERY_TIMEOUT 60)
+
+# examples/latex/: a short paper with a .pdf_tex figure, a PNG under a TikZ overlay and a gallery
+# figure, built with pdflatex (texlive-latex-base, texlive-pictures; scripts/setup.sh installs
+# them) by the rotviz under test, as a user runs it.
+add_test(NAME latex.paper_builds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/latex_paper_test.sh $<TARGET_FILE:rotviz>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/latex-paper)
+set_tests_properties(latex.paper_builds PROPERTIES LABELS vector)
 
 # The layers of docs/architecture.md, on the includes.
 add_test(NAME layers.includes COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -12,6 +13,8 @@
 
 #include "figure_flags.hpp"
 #include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/latex.hpp"
+#include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/render/vector.hpp"
@@ -23,7 +26,8 @@ namespace {
 struct RenderFlags {
   FigureFlags figure;
   std::string output = "rotviz.png";
-  bool latex = false;  // --latex: the labels as LaTeX, in OUTPUT_tex
+  bool latex = false;   // --latex: the labels as LaTeX, in OUTPUT_tex
+  std::string overlay;  // --overlay FILE.tikz: a PNG's labels as TeX in a TikZ picture
 };
 
 // A PDF or SVG: drawn through Cairo, with no GL context.
@@ -86,17 +90,33 @@ int runRender(const RenderFlags& flags) {
     return fail("--latex: writes the labels as LaTeX beside a PDF: -o must name a .pdf file, not " +
                 flags.output);
   }
+  if (!flags.overlay.empty()) {
+    if (render::vectorFormatOf(flags.output)) {
+      return fail("--overlay: puts TeX labels over a PNG: -o names " + flags.output +
+                  " (for a PDF, --latex writes its labels as LaTeX)");
+    }
+    if (Result<bool> ok = checkTexOutput("--overlay", flags.overlay, ".tikz"); !ok) {
+      return fail(ok.error().message);
+    }
+  }
   for (const auto& [flag, other] :
        {std::pair<std::string, std::string>{"--scene", in.scene ? in.scene->name : ""},
         {"--mesh", in.figure.mesh ? in.figure.mesh->source : ""}}) {
-    for (const auto& [outFlag, output] :
-         {std::pair<std::string, std::string>{"-o", flags.output}, {"--manifest", in.manifest}}) {
+    for (const auto& [outFlag, output] : {std::pair<std::string, std::string>{"-o", flags.output},
+                                          {"--manifest", in.manifest},
+                                          {"--overlay", flags.overlay}}) {
       if (Result<bool> ok = checkNotSame(outFlag, output, flag, other); !ok) {
         return fail(ok.error().message);
       }
     }
   }
-  if (Result<bool> ok = checkNotSame("--manifest", in.manifest, "-o", flags.output); !ok) {
+  for (const auto& [a, b] : {std::pair<const char*, const std::string*>{"--manifest", &in.manifest},
+                             {"--overlay", &flags.overlay}}) {
+    if (Result<bool> ok = checkNotSame(a, *b, "-o", flags.output); !ok) {
+      return fail(ok.error().message);
+    }
+  }
+  if (Result<bool> ok = checkNotSame("--overlay", flags.overlay, "--manifest", in.manifest); !ok) {
     return fail(ok.error().message);
   }
 
@@ -131,7 +151,8 @@ int runRender(const RenderFlags& flags) {
     return fail(renderer.error().message);
   }
   stage("shaders");
-  Result<RenderedScene> rendered = renderScene(in, **renderer, **context, flags.output);
+  Result<RenderedScene> rendered =
+      renderScene(in, **renderer, **context, flags.output, !flags.overlay.empty());
   if (!rendered) {
     return fail(rendered.error().message);
   }
@@ -144,16 +165,32 @@ int runRender(const RenderFlags& flags) {
       !warning.empty()) {
     std::cerr << warning << "\n";
   }
-  // The PNG and the manifest: both or neither.
-  const image::FileBytes manifest{in.manifest,
-                                  reinterpret_cast<const std::uint8_t*>(rendered->manifest.data()),
-                                  rendered->manifest.size()};
-  if (const image::Status status = image::writePngAndFile(
-          rendered->image, flags.output, in.compression, in.manifest.empty() ? nullptr : &manifest);
-      !status) {
-    const bool manifestFailed = !in.manifest.empty() && status.error.rfind(in.manifest, 0) == 0;
-    return fail((manifestFailed ? "--manifest: " : "-o: ") + status.error +
-                (in.manifest.empty() ? "" : " (neither file was written)"));
+  // The PNG, the manifest and the overlay: all or none.
+  const std::vector<std::uint8_t> png = image::encodePng(rendered->image, in.compression);
+  std::vector<image::FileBytes> files = {{flags.output, png.data(), png.size()}};
+  if (!in.manifest.empty()) {
+    files.push_back({in.manifest, reinterpret_cast<const std::uint8_t*>(rendered->manifest.data()),
+                     rendered->manifest.size()});
+  }
+  std::string tikz;
+  if (!flags.overlay.empty()) {
+    const double dpi = in.render.dpi > 0 ? in.render.dpi : render::kDefaultDpi;
+    tikz = tikzPicture(std::filesystem::path(flags.output).filename().string(),
+                       std::filesystem::path(flags.overlay).filename().string(),
+                       rendered->image.width, rendered->image.height,
+                       rendered->image.width * 72.0 / dpi, rendered->texLabels);
+    files.push_back(
+        {flags.overlay, reinterpret_cast<const std::uint8_t*>(tikz.data()), tikz.size()});
+  }
+  if (const image::Status status = image::writeFilesAtomically(files); !status) {
+    std::string flag = "-o: ";
+    for (const auto& [name, path] :
+         {std::pair<const char*, const std::string*>{"--manifest: ", &in.manifest},
+          {"--overlay: ", &flags.overlay}}) {
+      flag = !path->empty() && status.error.rfind(*path, 0) == 0 ? name : flag;
+    }
+    return fail(flag + status.error +
+                (files.size() == 1 ? "" : " (none of the files was written)"));
   }
   stage("png");
   if (flags.figure.verbose) {
@@ -176,6 +213,12 @@ std::function<int()> addRenderCommand(CLI::App& app) {
                    "the figure to write: a PNG, or a PDF or SVG drawn as vectors (default "
                    "rotviz.png)")
       ->type_name("FILE.png|.pdf|.svg");
+  render
+      ->add_option("--overlay", flags->overlay,
+                   "with a PNG: leave its labels out (their places kept) and write FILE.tikz, a "
+                   "TikZ picture of the image with the labels as TeX at their anchors "
+                   "(\\input{FILE.tikz})")
+      ->type_name("FILE.tikz");
   render->add_flag("--latex", flags->latex,
                    "with -o FIG.pdf: leave the labels out of the PDF and write FIG.pdf_tex, which "
                    "puts them back as LaTeX (\\input{FIG.pdf_tex}; Inkscape's PDF+LaTeX)");

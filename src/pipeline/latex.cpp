@@ -11,11 +11,38 @@ std::string number(double value) {
   return buffer;
 }
 
+// Where a label's TeX goes, in units of the figure's width from its bottom-left corner: the side
+// of its box that faces its anchor (l: left-aligned, r: right-aligned, c: centred), at the box's
+// middle height.
+struct Placement {
+  double x = 0;
+  double y = 0;
+  char align = 'c';
+};
+
+Placement placement(const TexLabel& label, int widthPx, int heightPx) {
+  const double w = widthPx;
+  const double left = label.box[0];
+  const double right = label.box[0] + label.box[2];
+  const double middle = label.box[1] + label.box[3] / 2.0;
+  Placement out{(left + right) / 2.0 / w, (heightPx - middle) / w, 'c'};
+  if (left >= label.anchor.x() - 1.0) {
+    out = {left / w, out.y, 'l'};
+  } else if (right <= label.anchor.x() + 1.0) {
+    out = {right / w, out.y, 'r'};
+  }
+  return out;
+}
+
+std::string colored(const TexLabel& label) {
+  return "\\color[rgb]{" + number(label.color.r) + "," + number(label.color.g) + "," +
+         number(label.color.b) + "}" + label.tex;
+}
+
 }  // namespace
 
 std::string pdfTexPicture(const std::string& pdfName, int widthPx, int heightPx, double widthBp,
                           const std::vector<TexLabel>& labels) {
-  const double w = widthPx;
   std::string out;
   out += "%% Created by rotviz 0.1.0: the figure " + pdfName + " and its labels as LaTeX.\n";
   out += "%% Use: \\def\\svgwidth{\\columnwidth}\\input{" + pdfName + "_tex} (needs graphicx;\n";
@@ -34,28 +61,40 @@ std::string pdfTexPicture(const std::string& pdfName, int widthPx, int heightPx,
   out += "  \\global\\let\\svgwidth\\undefined%\n";
   out += "  \\global\\let\\svgscale\\undefined%\n";
   out += "  \\makeatother%\n";
-  out += "  \\begin{picture}(1," + number(heightPx / w) + ")%\n";
+  out += "  \\begin{picture}(1," + number(static_cast<double>(heightPx) / widthPx) + ")%\n";
   out += "    \\put(0,0){\\includegraphics[width=\\unitlength]{" + pdfName + "}}%\n";
   for (const TexLabel& label : labels) {
-    const double left = label.box[0];
-    const double right = label.box[0] + label.box[2];
-    const double middle = label.box[1] + label.box[3] / 2.0;
-    char align = 'c';
-    double x = (left + right) / 2.0;
-    if (left >= label.anchor.x() - 1.0) {
-      align = 'l';
-      x = left;
-    } else if (right <= label.anchor.x() + 1.0) {
-      align = 'r';
-      x = right;
-    }
-    out += "    \\put(" + number(x / w) + "," + number((heightPx - middle) / w) +
-           "){\\color[rgb]{" + number(label.color.r) + "," + number(label.color.g) + "," +
-           number(label.color.b) + "}\\makebox(0,0)" +
-           (align == 'c' ? std::string() : std::string("[") + align + "]") + "{" + label.tex +
-           "}}%\n";
+    const Placement at = placement(label, widthPx, heightPx);
+    out += "    \\put(" + number(at.x) + "," + number(at.y) + "){" + "\\makebox(0,0)" +
+           (at.align == 'c' ? std::string() : std::string("[") + at.align + "]") + "{" +
+           colored(label) + "}}%\n";
   }
   out += "  \\end{picture}%\n";
+  out += "\\endgroup%\n";
+  return out;
+}
+
+std::string tikzPicture(const std::string& imageName, const std::string& tikzName, int widthPx,
+                        int heightPx, double widthBp, const std::vector<TexLabel>& labels) {
+  std::string out;
+  out += "%% Created by rotviz 0.1.0: the image " + imageName + " and its labels as TikZ.\n";
+  out += "%% Use: \\def\\svgwidth{\\columnwidth}\\input{" + tikzName + "} (needs tikz; without\n";
+  out += "%% \\svgwidth the image's own width, " + number(widthBp) + "bp).\n";
+  out += "\\begingroup%\n";
+  out += "  \\ifx\\svgwidth\\undefined\\def\\svgwidth{" + number(widthBp) + "bp}\\fi%\n";
+  out += "  \\begin{tikzpicture}[x=\\svgwidth,y=\\svgwidth,inner sep=0pt,outer sep=0pt]%\n";
+  out += "    \\path[use as bounding box] (0,0) rectangle (1," +
+         number(static_cast<double>(heightPx) / widthPx) + ");%\n";
+  out += "    \\node[anchor=south west] at (0,0) {\\includegraphics[width=\\svgwidth]{" +
+         imageName + "}};%\n";
+  for (const TexLabel& label : labels) {
+    const Placement at = placement(label, widthPx, heightPx);
+    const char* anchor = at.align == 'l' ? "west" : at.align == 'r' ? "east" : "center";
+    out += "    \\node[anchor=" + std::string(anchor) + "] at (" + number(at.x) + "," +
+           number(at.y) + ") {" + colored(label) + "};%\n";
+  }
+  out += "  \\end{tikzpicture}%\n";
+  out += "  \\global\\let\\svgwidth\\undefined%\n";
   out += "\\endgroup%\n";
   return out;
 }

@@ -75,4 +75,12 @@ Result<bool> checkFigureOutput(const std::string& flag, const std::string& path)
   return checkOutputFolder(flag, path);
 }
 
+Result<bool> checkTexOutput(const std::string& flag, const std::string& path,
+                            const std::string& extension) {
+  if (std::filesystem::path(path).extension() != extension) {
+    return Error{flag + ": " + path + ": the name must end in " + extension};
+  }
+  return checkOutputFolder(flag, path);
+}
+
 }  // namespace rotviz

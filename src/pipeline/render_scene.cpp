@@ -61,11 +61,35 @@ void writePanel(JsonWriter& json, std::size_t index, const std::string& title,
   json.endObject();
 }
 
+// The labels of a figure drawn with `anchors`, as TeX for --latex or --overlay, in the pixels of
+// the whole image (the figure's box at `offset`). Labels --no-labels keeps undrawn stay out.
+void addTexLabels(std::vector<TexLabel>& out, const Figure& figure,
+                  const std::map<std::string, render::Anchor>& anchors,
+                  const Eigen::Vector2d& offset) {
+  for (const Label& label : figure.labels) {
+    const auto at = anchors.find(label.name);
+    if (at == anchors.end() || !at->second.textBox || !label.drawn) {
+      continue;
+    }
+    Eigen::Vector4d box = *at->second.textBox;
+    box.head<2>() += offset;
+    out.push_back({at->second.tex, at->second.pixel + offset, box, label.color});
+  }
+}
+
+// The figure with its labels laid out but not drawn (their TeX is drawn by the document).
+Figure withoutDrawnLabels(Figure figure) {
+  for (Label& label : figure.labels) {
+    label.drawn = false;
+  }
+  return figure;
+}
+
 // A scene with panels: each panel rendered into its cell of the grid (its own rotation, objects,
 // camera and title; the image and style are the figure's), the cells evenly spaced, under the
 // scene's title when it has one.
 Result<RenderedScene> renderPanels(const ResolvedScene& in, render::Renderer& renderer,
-                                   const std::string& file) {
+                                   const std::string& file, bool texLabels) {
   Result<PanelFigure> prepared = preparePanels(in, renderer);
   if (!prepared) {
     return prepared.error();
@@ -81,9 +105,12 @@ Result<RenderedScene> renderPanels(const ResolvedScene& in, render::Renderer& re
   json.key("height").integer(grid.height);
   writeGridTitle(json, in, grid);
   json.key("panels").beginArray();
+  std::vector<TexLabel> tex;
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const ResolvedScene& p = panels[i];
-    Result<render::RenderedImage> rendered = renderer.render(sceneFigure(p), p.render);
+    const Figure figure = sceneFigure(p);
+    Result<render::RenderedImage> rendered =
+        renderer.render(texLabels ? withoutDrawnLabels(figure) : figure, p.render);
     if (!rendered) {
       return Error{"--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
                    "]: " + rendered.error().message};
@@ -93,21 +120,25 @@ Result<RenderedScene> renderPanels(const ResolvedScene& in, render::Renderer& re
     paste(image, rendered->image, box[0], box[1]);
     writePanel(json, i, in.scene->panels[i].title, box, rendered->view, rendered->projection,
                rendered->anchors);
+    if (texLabels) {
+      addTexLabels(tex, figure, rendered->anchors, box.head<2>().cast<double>());
+    }
   }
   json.endArray();
   json.endObject();
-  return RenderedScene{std::move(image), json.str() + "\n", samples};
+  return RenderedScene{std::move(image), json.str() + "\n", samples, std::move(tex)};
 }
 
 }  // namespace
 
 Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& renderer,
-                                  const render::GlContext& context, const std::string& file) {
+                                  const render::GlContext& context, const std::string& file,
+                                  bool texLabels) {
   if (in.scene && in.scene->panels.empty() && !in.scene->title.empty()) {
-    return renderScene(asOnePanel(in), renderer, context, file);
+    return renderScene(asOnePanel(in), renderer, context, file, texLabels);
   }
   if (in.scene && !in.scene->panels.empty()) {
-    Result<RenderedScene> panels = renderPanels(in, renderer, file);
+    Result<RenderedScene> panels = renderPanels(in, renderer, file, texLabels);
     if (!panels) {
       return panels.error();
     }
@@ -124,16 +155,23 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
   if (!inputs) {
     return inputs.error();
   }
-  Result<render::RenderedImage> rendered = renderer.render(sceneFigure(in), in.render);
+  const Figure figure = sceneFigure(in);
+  Result<render::RenderedImage> rendered =
+      renderer.render(texLabels ? withoutDrawnLabels(figure) : figure, in.render);
   if (!rendered) {
     return rendered.error();
   }
   std::string manifest = manifestJson(file, rendered->image.width, rendered->image.height,
                                       rendered->view, rendered->projection, rendered->anchors);
+  std::vector<TexLabel> tex;
+  if (texLabels) {
+    addTexLabels(tex, figure, rendered->anchors, Eigen::Vector2d::Zero());
+  }
   render::RenderedImage result = std::move(rendered).value();
   result.image.text = stackFingerprint(context, *inputs);
   result.image.dpi = in.render.dpi;
-  return RenderedScene{std::move(result.image), std::move(manifest), result.samples};
+  return RenderedScene{std::move(result.image), std::move(manifest), result.samples,
+                       std::move(tex)};
 }
 
 Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::string& file,
@@ -203,16 +241,8 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
   if (latex) {
     std::vector<TexLabel> labels;
     for (std::size_t i = 0; i < panels.size(); ++i) {
-      const Eigen::Vector2d offset = boxes[i].head<2>().cast<double>();
-      for (const Label& label : panels[i].figure.labels) {
-        const auto at = drawn.figures[i].anchors.find(label.name);
-        if (at == drawn.figures[i].anchors.end() || !at->second.textBox || !label.drawn) {
-          continue;
-        }
-        Eigen::Vector4d box = *at->second.textBox;
-        box.head<2>() += offset;
-        labels.push_back({at->second.tex, at->second.pixel + offset, box, label.color});
-      }
+      addTexLabels(labels, panels[i].figure, drawn.figures[i].anchors,
+                   boxes[i].head<2>().cast<double>());
     }
     out.tex = pdfTexPicture(std::filesystem::path(file).filename().string(), width, height,
                             drawn.widthPt, labels);

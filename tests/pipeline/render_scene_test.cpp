@@ -169,6 +169,24 @@ TEST(RenderScene, LabelsOffKeepTheirPlacesAndAnchors) {
   }
   EXPECT_EQ(outside, 0) << "the framing is the labelled figure's";
   EXPECT_GT(inside, 500) << "the labels are not drawn";
+
+  // --overlay: the image is the one without labels, and the labels come back as TeX, in the
+  // boxes the manifest gives.
+  render::test::GlEnvironment& gl = glEnvironment();
+  const Result<RenderedScene> overlay =
+      renderScene(resolvedText("{" + size + "}"), *gl.renderer, *gl.context, "fig.png", true);
+  ASSERT_TRUE(overlay.ok()) << overlay.error().message;
+  EXPECT_TRUE(overlay->image.rgba == without.rgba);
+  ASSERT_EQ(overlay->texLabels.size(), 7u) << "x, y, z, v_i, v_f, p and theta";
+  bool found = false;
+  for (const TexLabel& label : overlay->texLabels) {
+    if (label.tex == "$v_{i}$") {
+      found = true;
+      EXPECT_EQ(label.box[0], a["label:v_i"]["text_box"][0].get<double>());
+      EXPECT_EQ(label.anchor.x(), a["label:v_i"]["pixel"][0].get<double>());
+    }
+  }
+  EXPECT_TRUE(found);
 }
 
 // A titled figure is drawn under its title: the band's rows hold ink, and the manifest places it.

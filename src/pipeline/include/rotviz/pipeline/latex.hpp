@@ -1,7 +1,8 @@
-// A figure's labels typeset by the document: the PDF+LaTeX convention of Inkscape's export. The
-// PDF holds the figure without its labels; `fig.pdf_tex` is a LaTeX picture that includes it and
-// puts each label, as TeX, where rotviz placed it, so that `\def\svgwidth{\columnwidth}
-// \input{fig.pdf_tex}` sets the labels in the document's own font and size.
+// A figure's labels typeset by the document: the PDF+LaTeX convention of Inkscape's export, and
+// a TikZ overlay for a PNG. The PDF (or PNG) holds the figure without its labels; `fig.pdf_tex`
+// (`fig.tikz`) includes it and puts each label, as TeX, where rotviz placed it, so that
+// `\def\svgwidth{\columnwidth}\input{fig.pdf_tex}` sets the labels in the document's own font
+// and size.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,7 +14,7 @@
 namespace rotviz {
 
 struct TexLabel {
-  std::string tex;         // TeX (render::labelTex of the label's markup)
+  std::string tex;         // TeX math (labelTex of the label's markup, or the label's own tex)
   Eigen::Vector2d anchor;  // pixels (x right, y down) of the whole figure
   Eigen::Vector4d box;     // the box rotviz placed the label in: x, y, w, h in pixels
   Color color;
@@ -26,5 +27,12 @@ struct TexLabel {
 // when to its left, centred otherwise), vertically centred in the box.
 std::string pdfTexPicture(const std::string& pdfName, int widthPx, int heightPx, double widthBp,
                           const std::vector<TexLabel>& labels);
+
+// The same for a PNG (--overlay): a TikZ picture, `\def\svgwidth{\columnwidth}\input{fig.tikz}`,
+// that includes the image `imageName` and puts each label on it as a node, anchored as above.
+// `tikzName` is the picture's own file name, for its usage line; without \svgwidth the picture
+// is `widthBp` wide (the image's pixels at its dpi).
+std::string tikzPicture(const std::string& imageName, const std::string& tikzName, int widthPx,
+                        int heightPx, double widthBp, const std::vector<TexLabel>& labels);
 
 }  // namespace rotviz

@@ -27,5 +27,8 @@ Result<bool> checkImageOutput(const std::string& flag, const std::string& path);
 Result<bool> checkFigureName(const std::string& flag, const std::string& path);
 // checkOutputFolder for a figure: also its name must pass checkFigureName.
 Result<bool> checkFigureOutput(const std::string& flag, const std::string& path);
+// checkOutputFolder for a TeX file: also its name must end in `extension` (".tikz").
+Result<bool> checkTexOutput(const std::string& flag, const std::string& path,
+                            const std::string& extension);
 
 }  // namespace rotviz

@@ -11,6 +11,7 @@
 
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
 #include "rotviz/render/context.hpp"
 #include "rotviz/render/renderer.hpp"
@@ -33,13 +34,17 @@ std::string describeContext(const render::GlContext& context);
 
 // The still of a scene (its panels, if it has them), with its PNG fingerprint, and the
 // manifest's JSON naming `file` (the name the image will be written under).
+// With `texLabels` (--overlay), the labels are left out of the image (their places stay as they
+// are) and come back as TeX in `texLabels`, for tikzPicture (pipeline/latex.hpp).
 struct RenderedScene {
   image::Image image;
   std::string manifest;
   int samples = 1;  // samples per pixel as drawn (the fewest of the panels)
+  std::vector<TexLabel> texLabels{};
 };
 Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& renderer,
-                                  const render::GlContext& context, const std::string& file);
+                                  const render::GlContext& context, const std::string& file,
+                                  bool texLabels = false);
 
 // The still of a scene as a PDF or SVG file (render::renderVector), with the manifest that the
 // PNG of the same scene has (pixels of an image of its --size); panels and titles as the PNG
