@@ -46,6 +46,13 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                                    "the labels' size in a document's units, such as 9pt, at "
                                    "--dpi (default with --width 9pt, else a share of the height)")
                         ->type_name("LEN");
+  cropOption_ = app.add_flag("--crop,!--no-crop", crop_,
+                             "a PDF or SVG page cropped to what it draws, with --margin round it "
+                             "(default; --no-crop: the whole --size)");
+  cropMarginOption_ = app.add_option("--margin", cropMargin_,
+                                     "round the cropped page, a length such as 4pt, 2mm or 0pt "
+                                     "(default 4bp)")
+                          ->type_name("LEN");
   samplesOption_ =
       app.add_option("--samples", samples_, flagHelp(option::kSamples))->type_name("N");
   backgroundOption_ =
@@ -96,6 +103,16 @@ void addBackendFlag(CLI::App& app, std::string& backend) {
       ->type_name("B");
 }
 
+std::string FigureFlags::cropFlag() const {
+  if (cropMarginOption_ != nullptr && cropMarginOption_->count() > 0) {
+    return "--margin";
+  }
+  if (cropOption_ != nullptr && cropOption_->count() > 0) {
+    return crop_ ? "--crop" : "--no-crop";
+  }
+  return {};
+}
+
 Result<Overrides> FigureFlags::overrides() const {
   Overrides out;
   const auto given = [](const CLI::Option* option) { return option->count() > 0; };
@@ -124,6 +141,17 @@ Result<Overrides> FigureFlags::overrides() const {
       return Error{"--dpi: " + ok.error().message};
     }
     out.dpi = dpi_;
+  }
+  if (given(cropOption_)) {
+    out.crop = crop_;
+  }
+  if (given(cropMarginOption_)) {
+    Result<double> inches = parseLength(cropMargin_, true);
+    if (!inches || *inches * 72.0 > option::kMaxCropMarginBp) {
+      return Error{"--margin: " + cropMargin_ + ": " +
+                   (inches ? "expected a margin of at most 10in" : inches.error().message)};
+    }
+    out.cropMarginPt = *inches * 72.0;
   }
   if (given(fontSizeOption_)) {
     Result<double> pt = parseLengthPoints(fontSize_);

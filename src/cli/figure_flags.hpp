@@ -25,6 +25,8 @@ class FigureFlags {
   [[nodiscard]] Result<ResolvedScene> resolve(MeshStore& meshes) const;
   // The flags given, as overrides of a scene; the error names the flag.
   [[nodiscard]] Result<Overrides> overrides() const;
+  // The flag of a vector page's crop given (--crop, --no-crop or --margin), or empty.
+  [[nodiscard]] std::string cropFlag() const;
 
   bool verbose = false;
   bool printScene = false;
@@ -41,6 +43,10 @@ class FigureFlags {
   CLI::Option* heightOption_ = nullptr;
   CLI::Option* dpiOption_ = nullptr;
   CLI::Option* fontSizeOption_ = nullptr;
+  bool crop_ = true;
+  std::string cropMargin_;  // --margin, a length
+  CLI::Option* cropOption_ = nullptr;
+  CLI::Option* cropMarginOption_ = nullptr;
   int samples_ = static_cast<int>(option::kSamples.fallback);
   std::string background_ = "white";
   std::string view_;

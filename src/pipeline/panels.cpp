@@ -161,10 +161,12 @@ std::map<std::string, render::Anchor> movedAnchors(std::map<std::string, render:
   return anchors;
 }
 
-void writeGridTitle(JsonWriter& json, const ResolvedScene& in, const PanelGrid& grid) {
+void writeGridTitle(JsonWriter& json, const ResolvedScene& in, const PanelGrid& grid,
+                    const Eigen::Vector2i& offset) {
   if (grid.headH > 0) {
     json.key("title").string(in.scene->title);
-    json.key("title_box").vector(Eigen::Vector4d(0, grid.headY, grid.width, grid.headH));
+    json.key("title_box")
+        .vector(Eigen::Vector4d(offset.x(), grid.headY + offset.y(), grid.width, grid.headH));
   }
 }
 

@@ -28,6 +28,22 @@ std::string manifestJson(const std::string& file, int width, int height,
   return json.str() + "\n";
 }
 
+// A projection for the pixels of the crop (x, y, w, h) of a W × H image: the same points at the
+// same pixels less the crop's corner, by the manifest's pixel = ((ndc.x + 1)/2 · w,
+// (1 − ndc.y)/2 · h).
+Eigen::Matrix4d croppedProjection(const Eigen::Matrix4d& projection, int fullWidth, int fullHeight,
+                                  const Eigen::Vector2i& corner, int width, int height) {
+  if (width == fullWidth && height == fullHeight && corner.isZero()) {
+    return projection;
+  }
+  Eigen::Matrix4d clip = Eigen::Matrix4d::Identity();
+  clip(0, 0) = static_cast<double>(fullWidth) / width;
+  clip(0, 3) = static_cast<double>(fullWidth - 2 * corner.x()) / width - 1.0;
+  clip(1, 1) = static_cast<double>(fullHeight) / height;
+  clip(1, 3) = 1.0 - static_cast<double>(fullHeight - 2 * corner.y()) / height;
+  return clip * projection;
+}
+
 // A titled figure is a figure of one panel, filling the image.
 ResolvedScene asOnePanel(const ResolvedScene& in) {
   ResolvedScene single = in;
@@ -174,11 +190,12 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
                        std::move(tex)};
 }
 
-Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::string& file,
-                                         render::VectorFormat format, bool latex) {
-  if (in.scene && in.scene->panels.empty() && !in.scene->title.empty()) {
-    return renderSceneVector(asOnePanel(in), file, format, latex);
-  }
+namespace {
+
+// The page of renderSceneVector, cropped (unless in.crop is false) and widened to `cropWidth`.
+Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string& file,
+                                      render::VectorFormat format, bool latex,
+                                      std::optional<int> cropWidth) {
   const std::string name =
       in.scene ? std::filesystem::path(in.scene->name).stem().string() : std::string("rotviz");
   const bool grid = in.scene && !in.scene->panels.empty();
@@ -211,7 +228,8 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
   }
   Result<render::VectorPage> page = render::renderVectorPage(
       width, height, in.render.dpi, in.render.background, panels, titles, format,
-      in.scene && !in.scene->title.empty() ? in.scene->title : name);
+      in.scene && !in.scene->title.empty() ? in.scene->title : name,
+      in.crop.value_or(true) ? std::optional<double>(in.cropMarginPt) : std::nullopt, cropWidth);
   if (!page) {
     return grid ? Error{"--scene: " + in.scene->name + ": " + page.error().message} : page.error();
   }
@@ -219,16 +237,32 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
   RenderedVector out;
   out.bytes = std::move(drawn.bytes);
   out.polygons = drawn.polygons;
+  // The manifest and the labels in the page's own pixels: those of the crop, whole pixels of
+  // the figure's.
+  const Eigen::Vector2i shift(-static_cast<int>(std::lround(drawn.cropPx[0])),
+                              -static_cast<int>(std::lround(drawn.cropPx[1])));
+  const int fullWidth = width;
+  const int fullHeight = height;
+  width = static_cast<int>(std::lround(drawn.cropPx[2]));
+  height = static_cast<int>(std::lround(drawn.cropPx[3]));
+  for (Eigen::Vector4i& box : boxes) {
+    box.head<2>() += shift;
+  }
+  out.crop = Eigen::Vector4i(-shift.x(), -shift.y(), width, height);
+  out.content = drawn.contentPx.cast<int>();
   if (!grid) {
     const render::VectorFigure& f = drawn.figures.front();
-    out.manifest = manifestJson(file, width, height, f.view, f.projection, f.anchors);
+    out.manifest =
+        manifestJson(file, width, height, f.view,
+                     croppedProjection(f.projection, fullWidth, fullHeight, -shift, width, height),
+                     movedAnchors(f.anchors, shift.x(), shift.y()));
   } else {
     JsonWriter json;
     json.beginObject();
     json.key("file").string(file);
     json.key("width").integer(width);
     json.key("height").integer(height);
-    writeGridTitle(json, in, *layout);
+    writeGridTitle(json, in, *layout, shift);
     json.key("panels").beginArray();
     for (std::size_t i = 0; i < drawn.figures.size(); ++i) {
       const render::VectorFigure& f = drawn.figures[i];
@@ -248,6 +282,45 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
                             drawn.widthPt, labels);
   }
   return out;
+}
+
+}  // namespace
+
+Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::string& file,
+                                         render::VectorFormat format, bool latex) {
+  if (in.scene && in.scene->panels.empty() && !in.scene->title.empty()) {
+    return renderSceneVector(asOnePanel(in), file, format, latex);
+  }
+  if (!in.crop.value_or(true) || !in.physicalWidth) {
+    return drawVectorPage(in, file, format, latex, std::nullopt);
+  }
+  // A cropped page keeps the width asked for (--width 3.3in): the figure is drawn larger, its
+  // labels at their size in points, until what it draws is that wide, and the crop is widened
+  // to the exact width. What it draws grows with the figure's width but for the labels, so
+  // after a first proportional step the next are secant steps on that straight line.
+  const int wanted = in.render.width;
+  ResolvedScene larger = in;
+  Result<RenderedVector> drawn = drawVectorPage(larger, file, format, latex, wanted);
+  double lastWidth = 0.0;
+  double lastContent = 0.0;
+  for (int pass = 0; pass < 3 && drawn && std::abs(drawn->content[2] - wanted) > 1; ++pass) {
+    const double width = larger.render.width;
+    const double content = drawn->content[2];
+    const double slope = pass > 0 && width != lastWidth
+                             ? (content - lastContent) / (width - lastWidth)
+                             : content / width;
+    lastWidth = width;
+    lastContent = content;
+    const double next = width + (wanted - content) / std::max(slope, 0.05);
+    const double grow = next / width;
+    larger.render.width = static_cast<int>(std::lround(next));
+    larger.render.height = static_cast<int>(std::lround(larger.render.height * grow));
+    if (larger.render.width > 16384 || larger.render.height > 16384) {
+      break;
+    }
+    drawn = drawVectorPage(larger, file, format, latex, wanted);
+  }
+  return drawn;
 }
 
 std::string samplesWarning(int asked, int drawn, int width, int height) {

@@ -199,6 +199,7 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
     }
     options.width = static_cast<int>(w);
     options.height = static_cast<int>(h);
+    out.physicalWidth = true;
   } else if (overrides.size || !file.image.width) {
     std::tie(options.width, options.height) = overrides.size.value_or(overrides.defaultSize);
   } else {
@@ -251,6 +252,10 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
     out.compression = *compression;
   }
   out.compressionGiven = overrides.compression.has_value() || file.image.compression.has_value();
+  out.crop = overrides.crop ? overrides.crop : file.image.crop;
+  out.cropMarginGiven = overrides.cropMarginPt || file.image.cropMarginPt;
+  out.cropMarginPt =
+      overrides.cropMarginPt.value_or(file.image.cropMarginPt.value_or(option::kCropMarginBp));
   out.figure.showMesh = overrides.showMesh.value_or(file.showMesh.value_or(true));
   out.figure.showLabels = overrides.showLabels.value_or(file.showLabels.value_or(true));
   out.figure.labels = file.labels.value_or(BuiltInLabels{});
@@ -484,7 +489,13 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
 
 void writeImage(JsonWriter& json, const ResolvedScene& in) {
   json.key("image").beginObject();
-  json.key("size").string(std::to_string(in.render.width) + "x" + std::to_string(in.render.height));
+  if (in.physicalWidth) {  // a length, so that a cropped page keeps it
+    json.key("width").string(lengthText(in.render.width / in.render.dpi) + "in");
+    json.key("height").string(lengthText(in.render.height / in.render.dpi) + "in");
+  } else {
+    json.key("size").string(std::to_string(in.render.width) + "x" +
+                            std::to_string(in.render.height));
+  }
   if (in.render.dpi > 0.0) {
     json.key("dpi").number(in.render.dpi);
   }
@@ -496,6 +507,12 @@ void writeImage(JsonWriter& json, const ResolvedScene& in) {
       .string(in.compression == image::PngCompression::Fast    ? "fast"
               : in.compression == image::PngCompression::Small ? "small"
                                                                : "default");
+  if (in.crop) {
+    json.key("crop").boolean(*in.crop);
+  }
+  if (in.cropMarginGiven) {
+    json.key("margin").string(lengthText(in.cropMarginPt) + "bp");
+  }
   json.endObject();
 }
 

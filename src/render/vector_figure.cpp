@@ -484,7 +484,8 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
 Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Color& background,
                                     const std::vector<VectorPanel>& panels,
                                     const std::vector<VectorTitle>& titles, VectorFormat format,
-                                    const std::string& title) {
+                                    const std::string& title, std::optional<double> cropMarginPt,
+                                    std::optional<int> cropWidthPx) {
   if (const LabelFonts& fonts = labelFonts(); !fonts.error.empty()) {
     return Error{fonts.error};
   }
@@ -492,34 +493,11 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
   const double scale = 72.0 / (dpi > 0.0 ? dpi : kDefaultDpi);
   const double pageWidth = width * scale;
   const double pageHeight = height * scale;
-  page.widthPt = pageWidth;
-  cairo_surface_t* surface =
-      format == VectorFormat::Pdf
-          ? cairo_pdf_surface_create_for_stream(appendTo, &page.bytes, pageWidth, pageHeight)
-          : cairo_svg_surface_create_for_stream(appendTo, &page.bytes, pageWidth, pageHeight);
-  if (format == VectorFormat::Pdf) {
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "rotviz 0.1.0");
-    if (!title.empty()) {
-      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
-    }
-    // Reproducible files where the build asks for them (reproducible-builds.org).
-    if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch != nullptr) {
-      char* end = nullptr;
-      const long long seconds = std::strtoll(epoch, &end, 10);
-      std::tm utc{};
-      const auto time = static_cast<std::time_t>(seconds);
-      if (end != epoch && *end == '\0' && gmtime_r(&time, &utc) != nullptr) {
-        char date[32];
-        std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
-        cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
-      }
-    }
-  }
-  cairo_t* cr = cairo_create(surface);
-  if (background.a > 0.0f) {
-    setColor(cr, background);
-    cairo_paint(cr);
-  }
+  // Everything is drawn once, in the page's points, into a recording; the file is that
+  // recording, whole or cropped to what it draws.
+  const cairo_rectangle_t whole{0.0, 0.0, pageWidth, pageHeight};
+  cairo_surface_t* recording = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &whole);
+  cairo_t* cr = cairo_create(recording);
   std::optional<Error> failed;
   for (const VectorTitle& t : titles) {
     Result<CentredText> centred = centredText(t.text, t.box[2], t.box[3], t.fontPx);
@@ -557,12 +535,90 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
     page.figures.push_back(std::move(drawn).value());
   }
   cairo_destroy(cr);
+  if (failed) {
+    cairo_surface_destroy(recording);
+    return *failed;
+  }
+  // The crop: the ink, and every label's place (drawn or left to LaTeX), with the margin round
+  // them, within the page.
+  Eigen::AlignedBox2d box(Eigen::Vector2d::Zero(), Eigen::Vector2d(pageWidth, pageHeight));
+  if (cropMarginPt) {
+    Eigen::AlignedBox2d content;
+    double x = 0.0;
+    double y = 0.0;
+    double w = 0.0;
+    double h = 0.0;
+    cairo_recording_surface_ink_extents(recording, &x, &y, &w, &h);
+    if (w > 0.0 && h > 0.0) {
+      content.extend(Eigen::Vector2d(x, y)).extend(Eigen::Vector2d(x + w, y + h));
+    }
+    for (std::size_t i = 0; i < page.figures.size(); ++i) {
+      for (const auto& [name, anchor] : page.figures[i].anchors) {
+        if (anchor.textBox) {
+          const Eigen::Vector4d& b = *anchor.textBox;
+          content.extend((b.head<2>() + panels[i].offset) * scale)
+              .extend((b.head<2>() + b.tail<2>() + panels[i].offset) * scale);
+        }
+      }
+    }
+    if (!content.isEmpty()) {
+      // Whole pixels of the figure's grid, so that the manifest's and the labels' pixels stay
+      // on it.
+      const Eigen::Vector2d margin = Eigen::Vector2d::Constant(*cropMarginPt);
+      const Eigen::Vector2d low = ((content.min() - margin) / scale).array().floor() * scale;
+      const Eigen::Vector2d high = ((content.max() + margin) / scale).array().ceil() * scale;
+      box = box.intersection(Eigen::AlignedBox2d(low, high));
+    }
+  }
+  page.contentPx = Eigen::Vector4d(box.min().x() / scale, box.min().y() / scale,
+                                   box.sizes().x() / scale, box.sizes().y() / scale);
+  if (cropMarginPt && cropWidthPx && box.sizes().x() < *cropWidthPx * scale) {
+    // Whole pixels each side, half of them left where the page has room, the rest right.
+    const double extra = *cropWidthPx * scale - box.sizes().x();
+    double left = std::min(box.min().x(), std::round(0.5 * extra / scale) * scale);
+    const double right = std::min(pageWidth - box.max().x(), extra - left);
+    left = std::min(box.min().x(), extra - right);
+    box.min().x() -= left;
+    box.max().x() += right;
+  }
+  const Eigen::Vector2d size = box.sizes();
+  page.widthPt = size.x();
+  page.cropPx = Eigen::Vector4d(box.min().x() / scale, box.min().y() / scale, size.x() / scale,
+                                size.y() / scale);
+  cairo_surface_t* surface =
+      format == VectorFormat::Pdf
+          ? cairo_pdf_surface_create_for_stream(appendTo, &page.bytes, size.x(), size.y())
+          : cairo_svg_surface_create_for_stream(appendTo, &page.bytes, size.x(), size.y());
+  if (format == VectorFormat::Pdf) {
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "rotviz 0.1.0");
+    if (!title.empty()) {
+      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
+    }
+    // Reproducible files where the build asks for them (reproducible-builds.org).
+    if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch != nullptr) {
+      char* end = nullptr;
+      const long long seconds = std::strtoll(epoch, &end, 10);
+      std::tm utc{};
+      const auto time = static_cast<std::time_t>(seconds);
+      if (end != epoch && *end == '\0' && gmtime_r(&time, &utc) != nullptr) {
+        char date[32];
+        std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+        cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
+      }
+    }
+  }
+  cr = cairo_create(surface);
+  if (background.a > 0.0f) {
+    setColor(cr, background);
+    cairo_paint(cr);
+  }
+  cairo_set_source_surface(cr, recording, -box.min().x(), -box.min().y());
+  cairo_paint(cr);
+  cairo_destroy(cr);
+  cairo_surface_destroy(recording);
   cairo_surface_finish(surface);
   const cairo_status_t status = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
-  if (failed) {
-    return *failed;
-  }
   if (status != CAIRO_STATUS_SUCCESS) {
     return Error{std::string("Cairo could not write the ") +
                  (format == VectorFormat::Pdf ? "PDF" : "SVG") + ": " +

@@ -321,6 +321,24 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       }
       scene.image.compression = *s;
     }
+    if (has(image, "crop")) {
+      const Node node = Reader::child(image, "crop");
+      if (!node.value.is_boolean()) {
+        return r.expected(node, "true or false");
+      }
+      scene.image.crop = node.value.get<bool>();
+    }
+    if (has(image, "margin")) {
+      const Node node = Reader::child(image, "margin");
+      Result<double> inches = length(r, node, true);
+      if (!inches) {
+        return inches.error();
+      }
+      if (*inches * 72.0 > option::kMaxCropMarginBp) {
+        return r.expected(node, "a margin of at most 10in");
+      }
+      scene.image.cropMarginPt = *inches * 72.0;
+    }
   }
   if (has(top, "camera")) {
     const Node camera = Reader::child(top, "camera");

@@ -205,8 +205,8 @@ inline const std::vector<std::string> kObjectKeys = {
 inline const std::vector<std::string> kRotationKeys = {
     "axis", "angle",          "sigma",  "improper", "from",
     "to",   "half_turn_axis", "matrix", "quat",     "euler"};
-inline const std::vector<std::string> kImageKeys = {"size",    "width",      "height",     "dpi",
-                                                    "samples", "background", "compression"};
+inline const std::vector<std::string> kImageKeys = {
+    "size", "width", "height", "dpi", "samples", "background", "compression", "crop", "margin"};
 inline const std::vector<std::string> kCameraKeys = {"view", "projection", "margin", "fov",
                                                      "eye",  "target",     "up"};
 inline const std::vector<std::string> kStyleKeys = {"theme", "font_scale", "font_size",
@@ -218,7 +218,7 @@ inline const std::vector<std::string> kAnimationKeys = {"frames", "fps",  "hold_
 // exactly); "transparent" too where `transparent` allows it.
 Result<Color> colour(const Reader& r, const Node& node, bool transparent);
 // A length string ("3.3in", "9pt"), in inches.
-Result<double> length(const Reader& r, const Node& node);
+Result<double> length(const Reader& r, const Node& node, bool zero = false);
 // A rotation: an object of spec keys, or a spec string.
 Result<RotationSpec> rotationSpec(const Reader& r, const Node& node);
 // An object of "objects"; files it names are taken from `folder`.

@@ -19,11 +19,11 @@ std::string joined(const std::vector<std::string>& words) {
 
 }  // namespace
 
-Result<double> length(const Reader& r, const Node& node) {
+Result<double> length(const Reader& r, const Node& node, bool zero) {
   if (!node.value.is_string()) {
     return r.expected(node, "a length with its unit, such as \"3.3in\", \"85mm\" or \"9pt\"");
   }
-  Result<double> inches = parseLength(node.value.get<std::string>());
+  Result<double> inches = parseLength(node.value.get<std::string>(), zero);
   if (!inches) {
     const std::string& message = inches.error().message;
     return r.expected(node, message.rfind("expected ", 0) == 0 ? message.substr(9) : message);

@@ -25,7 +25,7 @@ std::string_view trimmed(std::string_view text) {
 
 }  // namespace
 
-Result<double> parseLength(std::string_view text) {
+Result<double> parseLength(std::string_view text, bool zero) {
   const std::string given(text);
   const Error expected{"expected a length with its unit, such as 3.3in, 8.5cm, 85mm or 240pt"};
   char* end = nullptr;
@@ -49,8 +49,9 @@ Result<double> parseLength(std::string_view text) {
     return expected;
   }
   const double inches = number / perInch;
-  if (!(inches > 0.0) || inches > option::kMaxLengthInches) {
-    return Error{"expected a positive length of at most " +
+  if (!(inches > 0.0 || (zero && inches == 0.0)) || inches > option::kMaxLengthInches) {
+    return Error{std::string(zero ? "expected a length of at most "
+                                  : "expected a positive length of at most ") +
                  std::to_string(static_cast<int>(option::kMaxLengthInches)) + "in"};
   }
   return inches;

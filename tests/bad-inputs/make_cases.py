@@ -95,6 +95,8 @@ cases = [
  ("scene: unknown key", ["render","--scene","scene-unknown-key.json","-o","out.png"], "camera.veiw"),
  ("scene: not JSON", ["render","--scene","scene-not-json.json","-o","out.png"], "line 1"),
  ("scene: not an object", ["render","--scene","scene-array.json","-o","out.png"], "scene-array.json"),
+ ("render: crop a PNG", ["render","--crop","-o","out.png"], "--crop: crops a PDF or SVG page"),
+ ("render: margin without a unit", ["render","--margin","5","-o","out.pdf"], "--margin: 5"),
  ("render: overlay over a PDF", ["render","-o","out.pdf","--overlay","out.tikz"], "--overlay: puts TeX labels over a PNG"),
  ("render: overlay not a .tikz", ["render","-o","out.png","--overlay","out.tex"], "--overlay: out.tex: the name must end in .tikz"),
  ("render: overlay onto the manifest", ["render","-o","out.png","--manifest","out.tikz","--overlay","out.tikz"], "--overlay"),

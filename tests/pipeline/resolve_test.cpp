@@ -16,6 +16,7 @@
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
 #include "rotviz/scene/options.hpp"
+#include "rotviz/scene/values.hpp"
 
 namespace rotviz {
 namespace {
@@ -222,6 +223,8 @@ TEST(Resolve, PanelsInheritWhatTheyDoNotGive) {
 TEST(PrintScene, LoadsAgainToTheSameScene) {
   for (const char* text : {kFigure, kGrid, R"({"title": "A quarter turn",
                                              "rotation": "axis=0,0,1;angle=90"})",
+                           R"({"image": {"width": "3.3in", "dpi": 600, "crop": false,
+                                         "margin": "2mm"}})",
                            "{}"}) {
     const ResolvedScene scene = resolved(sceneOf(text));
     const Result<std::string> printed = printScene(scene, scene.scene->animation);
@@ -238,6 +241,14 @@ TEST(PrintScene, LoadsAgainToTheSameScene) {
   EXPECT_EQ(printed["panels"][0]["title"], "T_2T_1");
   EXPECT_FALSE(printed["panels"][1].contains("title"));
   EXPECT_EQ(printed["title"], "T_2T_1 \u2260 T_1T_2");
+  // A physical width prints as one, with the crop and its margin.
+  const ResolvedScene paper =
+      resolved(sceneOf(R"({"image": {"width": "3.3in", "crop": true, "margin": "2mm"}})"));
+  const json image = json::parse(printScene(paper, {}).value())["image"];
+  EXPECT_EQ(image["width"], "3.3in");
+  EXPECT_EQ(image["crop"], true);
+  EXPECT_NEAR(*parseLength(image["margin"].get<std::string>()), 2.0 / 25.4, 1e-12);
+  EXPECT_TRUE(resolved(sceneOf(printScene(paper, {}).value())).physicalWidth);
 }
 
 // "labels": false (or --no-labels) turns off the drawing of the built-in labels only: they are

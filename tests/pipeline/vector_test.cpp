@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "../render/gl_environment.hpp"
+#include "../support/manifest.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
@@ -109,6 +110,49 @@ struct Case {
 
 class VectorMatchesPng : public ::testing::TestWithParam<Case> {};
 
+// The PNG's manifest as the cropped page's: every pixel position less the crop's corner.
+json shifted(json node, double dx, double dy) {
+  if (node.is_object()) {
+    for (auto& [key, value] : node.items()) {
+      if ((key == "pixel" || key == "text_box" || key == "box" || key == "title_box") &&
+          value.is_array()) {
+        value[0] = value[0].get<double>() - dx;
+        value[1] = value[1].get<double>() - dy;
+      } else if (key == "anchors" || key == "panels" || value.is_object() || value.is_array()) {
+        value = shifted(value, dx, dy);
+      }
+    }
+  } else if (node.is_array()) {
+    for (json& value : node) {
+      value = shifted(value, dx, dy);
+    }
+  }
+  return node;
+}
+
+// Two manifests alike: the same keys and strings, numbers within 1e-9 pixels.
+void expectSameManifest(const json& got, const json& expected, const std::string& path = "") {
+  if (got.is_number() && expected.is_number()) {
+    EXPECT_NEAR(got.get<double>(), expected.get<double>(), 1e-9) << path;
+  } else if (got.is_object() && expected.is_object()) {
+    EXPECT_EQ(got.size(), expected.size()) << path;
+    for (const auto& [key, value] : expected.items()) {
+      ASSERT_TRUE(got.contains(key)) << path << "." << key;
+      expectSameManifest(got[key], value, path + "." + key);
+    }
+  } else if (got.is_array() && expected.is_array()) {
+    ASSERT_EQ(got.size(), expected.size()) << path;
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      expectSameManifest(got[i], expected[i], path + "[" + std::to_string(i) + "]");
+    }
+  } else {
+    EXPECT_EQ(got, expected) << path;
+  }
+}
+
+// The figure as a PDF and an SVG, cropped to what it draws (the default), rasterised: it is the
+// PNG's crop, but for at most 1% of the pixels outside the labels' boxes. The manifest is the
+// PNG's moved by the crop's corner, and its projection puts the anchors at their pixels.
 TEST_P(VectorMatchesPng, WithinOnePercentOutsideTheLabels) {
   const Case& c = GetParam();
   const ResolvedScene scene = resolved(c.scene, ROTVIZ_GALLERY_DIR);
@@ -116,16 +160,40 @@ TEST_P(VectorMatchesPng, WithinOnePercentOutsideTheLabels) {
   ASSERT_NE(gl.renderer, nullptr);
   Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
   ASSERT_TRUE(png.ok()) << png.error().message;
-  std::vector<image::Region> labels;
-  collectTextBoxes(json::parse(png->manifest), labels);
-  const int width = png->image.width;
-  const int height = png->image.height;
   for (const render::VectorFormat format : {render::VectorFormat::Pdf, render::VectorFormat::Svg}) {
     const bool pdf = format == render::VectorFormat::Pdf;
     Result<RenderedVector> vector = renderSceneVector(scene, "fig", format);
     ASSERT_TRUE(vector.ok()) << vector.error().message;
-    // The same framing and labels: the manifests agree.
-    EXPECT_EQ(vector->manifest, png->manifest);
+    const Eigen::Vector4i crop = vector->crop;
+    EXPECT_GE(crop[0], 0);
+    EXPECT_GE(crop[1], 0);
+    EXPECT_LE(crop[0] + crop[2], png->image.width);
+    EXPECT_LE(crop[1] + crop[3], png->image.height);
+    // The same framing and labels, in the page's pixels.
+    json expected = shifted(json::parse(png->manifest), crop[0], crop[1]);
+    expected["width"] = crop[2];
+    expected["height"] = crop[3];
+    json got = json::parse(vector->manifest);
+    if (got.contains("projection")) {
+      const Eigen::Vector3d world = rotviz::test::worldOf(got["anchors"]["vf_tip"]);
+      const Eigen::Vector2d pixel = rotviz::test::pixelOf(
+          rotviz::test::matrixOf(got["view"]), rotviz::test::matrixOf(got["projection"]), world,
+          got["width"].get<double>(), got["height"].get<double>());
+      EXPECT_NEAR(pixel.x(), got["anchors"]["vf_tip"]["pixel"][0].get<double>(), 1e-6);
+      EXPECT_NEAR(pixel.y(), got["anchors"]["vf_tip"]["pixel"][1].get<double>(), 1e-6);
+      got.erase("projection");
+      expected.erase("projection");
+    }
+    expectSameManifest(got, expected);
+    std::vector<image::Region> labels;
+    collectTextBoxes(got, labels);
+    image::Image part;
+    part.width = crop[2];
+    part.height = crop[3];
+    part.rgba.resize(static_cast<std::size_t>(part.width) * part.height * 4);
+    for (int y = 0; y < part.height; ++y) {
+      std::copy_n(png->image.pixel(crop[0], crop[1] + y), 4 * part.width, part.pixel(0, y));
+    }
     const fs::path base = workFolder() / (std::string(c.name) + (pdf ? "-pdf" : "-svg"));
     const fs::path file = base.string() + (pdf ? ".pdf" : ".svg");
     const fs::path raster = base.string() + ".png";
@@ -134,8 +202,8 @@ TEST_P(VectorMatchesPng, WithinOnePercentOutsideTheLabels) {
       run("pdftocairo -png -r 96 -singlefile -transp '" + file.string() + "' '" + base.string() +
           "'");
     } else {
-      run("rsvg-convert -w " + std::to_string(width) + " -h " + std::to_string(height) + " '" +
-          file.string() + "' -o '" + raster.string() + "'");
+      run("rsvg-convert -w " + std::to_string(part.width) + " -h " + std::to_string(part.height) +
+          " '" + file.string() + "' -o '" + raster.string() + "'");
     }
     image::Image drawn;
     const image::Status read = image::readPng(raster.string(), &drawn);
@@ -143,7 +211,7 @@ TEST_P(VectorMatchesPng, WithinOnePercentOutsideTheLabels) {
     image::DiffOptions options;
     options.ignore = labels;
     options.makeDiffImage = true;
-    const image::DiffReport report = image::compareImages(png->image, drawn, options);
+    const image::DiffReport report = image::compareImages(part, drawn, options);
     ASSERT_FALSE(report.sizeMismatch) << drawn.width << "x" << drawn.height;
     EXPECT_LE(report.diffRatio, kMaxDifferingRatio)
         << c.name << (pdf ? " PDF" : " SVG") << ": " << report.diffPixels << " pixels differ";
@@ -151,11 +219,48 @@ TEST_P(VectorMatchesPng, WithinOnePercentOutsideTheLabels) {
       fs::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
       const std::string out =
           std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/vector-" + c.name + (pdf ? "-pdf" : "-svg");
-      (void)image::writePng(png->image, out + ".expected.png");
+      (void)image::writePng(part, out + ".expected.png");
       (void)image::writePng(drawn, out + ".actual.png");
       (void)image::writePng(report.diffImage, out + ".diff.png");
       ADD_FAILURE() << "images in " << out << ".*.png";
     }
+  }
+}
+
+// --no-crop: the page is the whole --size, and the manifest is the PNG's to the byte.
+TEST(VectorPdf, UncroppedThePageIsTheImage) {
+  ResolvedScene scene = resolved("");
+  scene.crop = false;
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
+  ASSERT_TRUE(png.ok()) << png.error().message;
+  Result<RenderedVector> pdf = renderSceneVector(scene, "fig", render::VectorFormat::Pdf);
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  EXPECT_EQ(pdf->manifest, png->manifest);
+  EXPECT_EQ(pdf->crop, Eigen::Vector4i(0, 0, png->image.width, png->image.height));
+  // Cropped, the default figure loses most of the blank round it.
+  Result<RenderedVector> cropped =
+      renderSceneVector(resolved(""), "fig", render::VectorFormat::Pdf);
+  ASSERT_TRUE(cropped.ok());
+  EXPECT_LT(cropped->crop[2] * cropped->crop[3], 0.8 * png->image.width * png->image.height);
+}
+
+// A cropped page keeps the width asked for: --width 3.3in at 300 dpi is 990 pixels (237.6 bp)
+// wide whatever the crop takes away, the figure drawn larger to fill it, its labels at 9 pt.
+TEST(VectorPdf, ACroppedPageKeepsItsPhysicalWidth) {
+  for (const char* text : {R"({"image": {"width": "3.3in"}})",
+                           R"({"image": {"width": "8cm", "dpi": 150}, "camera": {"view": [-60, 30]},
+                               "rotation": {"axis": [1, 2, 3], "angle": 140, "improper": true}})"}) {
+    SCOPED_TRACE(text);
+    const ResolvedScene scene = resolved(text);
+    Result<RenderedVector> pdf = renderSceneVector(scene, "fig", render::VectorFormat::Pdf);
+    ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+    EXPECT_NEAR(pdf->crop[2], scene.render.width, 2);
+    EXPECT_LE(pdf->content[2], pdf->crop[2]);
+    EXPECT_GE(pdf->content[2], pdf->crop[2] - 4) << "the content fills the width";
+    const json m = json::parse(pdf->manifest);
+    EXPECT_EQ(m["width"], pdf->crop[2]);
+    EXPECT_EQ(m["height"], pdf->crop[3]);
   }
 }
 

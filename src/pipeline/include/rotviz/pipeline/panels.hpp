@@ -85,6 +85,7 @@ std::map<std::string, render::Anchor> movedAnchors(std::map<std::string, render:
                                                    int dx, int dy);
 
 // The grid's part of a manifest: "title" and "title_box" when the figure has a title.
-void writeGridTitle(JsonWriter& json, const ResolvedScene& in, const PanelGrid& grid);
+void writeGridTitle(JsonWriter& json, const ResolvedScene& in, const PanelGrid& grid,
+                    const Eigen::Vector2i& offset = Eigen::Vector2i::Zero());
 
 }  // namespace rotviz

@@ -51,11 +51,16 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
 // lays them out.
 // With `latex`, the labels are left out of the file (their places stay as they are) and `tex`
 // is the .pdf_tex picture that puts them back as TeX (pipeline/latex.hpp).
+// The page is cropped to what it draws unless in.crop is false (ResolvedScene::crop); `crop` is
+// the page in the pixels of the uncropped figure (x, y, w, h), and the manifest and `tex` are in
+// the page's own pixels.
 struct RenderedVector {
   std::string bytes;
   std::string manifest;
   std::string tex;
   std::size_t polygons = 0;
+  Eigen::Vector4i crop = Eigen::Vector4i::Zero();
+  Eigen::Vector4i content = Eigen::Vector4i::Zero();  // what it draws, in the same pixels
 };
 Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::string& file,
                                          render::VectorFormat format, bool latex = false);

@@ -14,6 +14,7 @@
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/figure.hpp"
+#include "rotviz/scene/options.hpp"
 #include "rotviz/scene/rotation_spec.hpp"
 #include "rotviz/scene/scene_file.hpp"
 
@@ -66,7 +67,9 @@ struct Overrides {
   std::optional<Eigen::Vector3d> vector;
   std::optional<double> fontScale;
   std::optional<image::PngCompression> compression;
-  std::string manifest;  // where to write the manifest; empty: none
+  std::optional<bool> crop;
+  std::optional<double> cropMarginPt;  // big points
+  std::string manifest;                // where to write the manifest; empty: none
 };
 
 struct ResolvedScene {
@@ -74,7 +77,13 @@ struct ResolvedScene {
   render::RenderOptions render;
   FigureOptions figure;
   image::PngCompression compression = image::PngCompression::Default;
-  bool compressionGiven = false;   // by an override or the scene
+  bool compressionGiven = false;  // by an override or the scene
+  // A PDF or SVG page cropped to what it draws, with this margin (big points) round it;
+  // `crop` unset: cropped (a PNG keeps its size).
+  std::optional<bool> crop;
+  double cropMarginPt = option::kCropMarginBp;
+  bool cropMarginGiven = false;
+  bool physicalWidth = false;      // --width or image.width: a cropped page keeps that width
   std::string manifest;            // empty: none
   std::optional<SceneFile> scene;  // the file it was read from, if any
   double lineWidth = 1.0;          // style.line_width

@@ -85,6 +85,9 @@ inline constexpr double kMaxFontSizePt = 500.0;
 inline constexpr double kTexPointsPerInch = 72.27;
 // The labels' size when a physical width is given and no font size.
 inline constexpr double kDocumentFontSizePt = 9.0;
+// The margin round a cropped page (image.margin, --margin), in big points (1/72 in).
+inline constexpr double kCropMarginBp = 4.0;
+inline constexpr double kMaxCropMarginBp = 720.0;
 }  // namespace option
 
 // Every option above, for the schema's test and the docs.

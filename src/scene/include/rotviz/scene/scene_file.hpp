@@ -73,6 +73,8 @@ struct SceneFile {
     std::optional<int> samples;
     std::optional<Color> background;
     std::optional<std::string> compression;  // fast, default, small
+    std::optional<bool> crop;                // a PDF or SVG page cropped to what it draws
+    std::optional<double> cropMarginPt;      // "margin": round the crop, in big points
   } image;
   struct Camera {
     std::optional<double> azimuthDeg;

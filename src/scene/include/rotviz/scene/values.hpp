@@ -34,9 +34,10 @@ Result<double> parseAngleRad(std::string_view text);
 // suggestions; empty when none is that near.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
 
-// A length with its unit ("3.3in", "8.5cm", "85mm", "240pt", "238.5bp"), in inches: positive,
-// at most option::kMaxLengthInches. The error says what was expected, without the value's name.
-Result<double> parseLength(std::string_view text);
+// A length with its unit ("3.3in", "8.5cm", "85mm", "240pt", "238.5bp"), in inches: positive
+// (or zero, with `zero`), at most option::kMaxLengthInches. The error says what was expected,
+// without the value's name.
+Result<double> parseLength(std::string_view text, bool zero = false);
 // The same in TeX points, exactly the number given when its unit is pt.
 Result<double> parseLengthPoints(std::string_view text);
 
