@@ -497,43 +497,49 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
   // recording, whole or cropped to what it draws.
   const cairo_rectangle_t whole{0.0, 0.0, pageWidth, pageHeight};
   cairo_surface_t* recording = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &whole);
+  // The titles and the panels, moved by `shift` pixels, their figures kept when `figures` is
+  // given.
+  const auto drawPage = [&](cairo_t* cr, std::vector<VectorFigure>* figures, std::size_t& polygons,
+                            const Eigen::Vector2d& shift) -> std::optional<Error> {
+    for (const VectorTitle& t : titles) {
+      Result<CentredText> centred = centredText(t.text, t.box[2], t.box[3], t.fontPx);
+      if (!centred) {
+        return centred.error();
+      }
+      setColor(cr, t.color);
+      showLabel(cr, centred->layout,
+                Eigen::Vector2d(t.box[0] + static_cast<double>(centred->originX),
+                                t.box[1] + static_cast<double>(centred->originY)),
+                PageMapping{scale, shift});
+    }
+    for (const VectorPanel& panel : panels) {
+      const PageMapping mapping{scale, panel.offset + shift};
+      const Eigen::Vector2d corner = mapping(Eigen::Vector2d::Zero());
+      cairo_save(cr);
+      cairo_rectangle(cr, corner.x(), corner.y(), panel.options.width * scale,
+                      panel.options.height * scale);
+      cairo_clip(cr);
+      const Color& own = panel.options.background;
+      if (own.a > 0.0f && (own.r != background.r || own.g != background.g ||
+                           own.b != background.b || own.a != background.a)) {
+        setColor(cr, own);
+        cairo_paint(cr);
+      }
+      Result<VectorFigure> drawn =
+          drawFigure(cr, panel.figure, panel.options, mapping, panel.labels, polygons);
+      cairo_restore(cr);
+      if (!drawn) {
+        return drawn.error();
+      }
+      if (figures != nullptr) {
+        figures->push_back(std::move(drawn).value());
+      }
+    }
+    return std::nullopt;
+  };
   cairo_t* cr = cairo_create(recording);
-  std::optional<Error> failed;
-  for (const VectorTitle& t : titles) {
-    Result<CentredText> centred = centredText(t.text, t.box[2], t.box[3], t.fontPx);
-    if (!centred) {
-      failed = centred.error();
-      break;
-    }
-    setColor(cr, t.color);
-    showLabel(cr, centred->layout,
-              Eigen::Vector2d(t.box[0] + static_cast<double>(centred->originX),
-                              t.box[1] + static_cast<double>(centred->originY)),
-              PageMapping{scale});
-  }
-  for (std::size_t i = 0; i < panels.size() && !failed; ++i) {
-    const VectorPanel& panel = panels[i];
-    const PageMapping mapping{scale, panel.offset};
-    const Eigen::Vector2d corner = mapping(Eigen::Vector2d::Zero());
-    cairo_save(cr);
-    cairo_rectangle(cr, corner.x(), corner.y(), panel.options.width * scale,
-                    panel.options.height * scale);
-    cairo_clip(cr);
-    const Color& own = panel.options.background;
-    if (own.a > 0.0f && (own.r != background.r || own.g != background.g || own.b != background.b ||
-                         own.a != background.a)) {
-      setColor(cr, own);
-      cairo_paint(cr);
-    }
-    Result<VectorFigure> drawn =
-        drawFigure(cr, panel.figure, panel.options, mapping, panel.labels, page.polygons);
-    cairo_restore(cr);
-    if (!drawn) {
-      failed = drawn.error();
-      break;
-    }
-    page.figures.push_back(std::move(drawn).value());
-  }
+  const std::optional<Error> failed =
+      drawPage(cr, &page.figures, page.polygons, Eigen::Vector2d::Zero());
   cairo_destroy(cr);
   if (failed) {
     cairo_surface_destroy(recording);
@@ -612,13 +618,25 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
     setColor(cr, background);
     cairo_paint(cr);
   }
-  cairo_set_source_surface(cr, recording, -box.min().x(), -box.min().y());
-  cairo_paint(cr);
+  std::optional<Error> again;
+  if (format == VectorFormat::Pdf) {
+    cairo_set_source_surface(cr, recording, -box.min().x(), -box.min().y());
+    cairo_paint(cr);
+  } else {
+    // Cairo's SVG surface leaks a little of every recording it is given to paint (1.16), so
+    // the page is drawn onto it afresh, moved by the crop (in its coordinates, not by a
+    // transformation, which Cairo would write on every element).
+    std::size_t polygons = 0;
+    again = drawPage(cr, nullptr, polygons, -box.min() / scale);
+  }
   cairo_destroy(cr);
   cairo_surface_destroy(recording);
   cairo_surface_finish(surface);
   const cairo_status_t status = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
+  if (again) {
+    return *again;
+  }
   if (status != CAIRO_STATUS_SUCCESS) {
     return Error{std::string("Cairo could not write the ") +
                  (format == VectorFormat::Pdf ? "PDF" : "SVG") + ": " +
