@@ -48,7 +48,8 @@ int faceIndex(FontStyle style, int level) {
 double labelHeightPerEm() {
   static const double ratio = [] {
     stbtt_fontinfo info;
-    const auto* data = reinterpret_cast<const unsigned char*>(labelFontFile(FontStyle::Regular).data());
+    const auto* data =
+        reinterpret_cast<const unsigned char*>(labelFontFile(FontStyle::Regular).data());
     if (stbtt_InitFont(&info, data, stbtt_GetFontOffsetForIndex(data, 0)) == 0) {
       return 1.0;
     }
