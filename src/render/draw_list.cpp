@@ -259,7 +259,9 @@ std::map<std::string, Anchor> DrawList::anchors(const Figure& figure, int width,
     const Eigen::Vector2d pixel = toPixel(ndc, width, height);
     const bool visible = w > 0.0 && pixel.x() >= 0.0 && pixel.x() <= width && pixel.y() >= 0.0 &&
                          pixel.y() <= height;
-    return Anchor{world, pixel, visible, std::nullopt};
+    Anchor anchor{world, pixel};
+    anchor.visible = visible;
+    return anchor;
   };
   for (const auto& [name, world] : figure.anchors) {
     out[name] = anchorAt(world);

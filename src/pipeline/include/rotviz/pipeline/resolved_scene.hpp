@@ -56,6 +56,7 @@ struct Overrides {
   std::optional<double> heightInches;
   std::optional<double> dpi;
   std::optional<double> fontSizePt;
+  std::optional<double> cropMarginPt;  // big points, round a cropped page
   std::optional<int> samples;
   std::optional<Theme> theme;
   std::optional<Color> background;
@@ -64,12 +65,11 @@ struct Overrides {
   std::optional<std::string> mesh;  // a file to load
   std::optional<bool> showMesh;
   std::optional<bool> showLabels;
+  std::optional<bool> crop;  // a PDF or SVG page cropped to what it draws
   std::optional<Eigen::Vector3d> vector;
   std::optional<double> fontScale;
   std::optional<image::PngCompression> compression;
-  std::optional<bool> crop;
-  std::optional<double> cropMarginPt;  // big points
-  std::string manifest;                // where to write the manifest; empty: none
+  std::string manifest;  // where to write the manifest; empty: none
 };
 
 struct ResolvedScene {

@@ -70,12 +70,12 @@ struct RenderOptions {
 struct Anchor {
   Eigen::Vector3d world;
   Eigen::Vector2d pixel;  // x right, y down, origin top-left
-  bool visible;           // in front of the camera and inside the image
   // For labels: the box of the text in pixels (x, y, width, height), the text (markup), its
   // TeX, and whether it was drawn (false: --no-labels, its place kept).
-  std::optional<Eigen::Vector4d> textBox;
+  std::optional<Eigen::Vector4d> textBox{};
   std::string text{};
   std::string tex{};
+  bool visible = false;  // in front of the camera and inside the image
   bool drawn = true;
 };
 
