@@ -76,6 +76,12 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
       app.add_flag("--no-labels", noLabels_,
                    "draw none of the built-in labels (a scene's own labels stay); their places "
                    "are kept and the manifest reports them");
+  stepsOption_ =
+      app.add_option("--steps", steps_,
+                     "how a composition is drawn: factors (step by step: v_i, T1 v_i, ..., each "
+                     "factor's arc and angle), net (the product's axis and angle), both, or auto "
+                     "(default: both for two factors, factors for more)")
+          ->type_name("MODE");
   vectorOption_ =
       app.add_option(
              "--vector", vector_,
@@ -209,6 +215,13 @@ Result<Overrides> FigureFlags::overrides() const {
   }
   if (given(noLabelsOption_)) {
     out.showLabels = !noLabels_;
+  }
+  if (given(stepsOption_)) {
+    Result<StepsMode> steps = parseSteps(steps_);
+    if (!steps) {
+      return Error{"--steps: " + steps.error().message};
+    }
+    out.steps = *steps;
   }
   if (given(vectorOption_)) {
     Result<Eigen::Vector3d> v = parseVector3(vector_);

@@ -54,6 +54,7 @@ class FigureFlags {
   std::string mesh_;
   bool noMesh_ = false;
   bool noLabels_ = false;
+  std::string steps_;
   std::string vector_;
   std::string manifest_;
   double fontScale_ = option::kFontScale.fallback;
@@ -72,6 +73,7 @@ class FigureFlags {
   CLI::Option* orthoOption_ = nullptr;
   CLI::Option* noMeshOption_ = nullptr;
   CLI::Option* noLabelsOption_ = nullptr;
+  CLI::Option* stepsOption_ = nullptr;
   CLI::Option* fontScaleOption_ = nullptr;
   CLI::Option* sceneOption_ = nullptr;
   CLI::Option* themeOption_ = nullptr;

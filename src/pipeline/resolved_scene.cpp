@@ -156,6 +156,9 @@ Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index, M
   if (!own.style.fontScale) {
     p.render.fontScale = in.render.fontScale;
   }
+  if (!own.steps) {
+    p.figure.steps = in.figure.steps;
+  }
   return p;
 }
 
@@ -259,6 +262,7 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
   out.figure.showMesh = overrides.showMesh.value_or(file.showMesh.value_or(true));
   out.figure.showLabels = overrides.showLabels.value_or(file.showLabels.value_or(true));
   out.figure.labels = file.labels.value_or(BuiltInLabels{});
+  out.figure.steps = overrides.steps.value_or(file.steps.value_or(StepsMode::Auto));
   if (overrides.vector) {
     out.figure.vector = overrides.vector;
   } else if (file.vector) {
@@ -362,8 +366,9 @@ Figure sceneFrame(const ResolvedScene& in, double t) {
   Figure figure =
       rotationFigure ? buildAnimationFrame(in.rotation.composition, in.figure, t) : Figure{};
   if (in.scene) {
-    addSceneObjects(figure, in.scene->objects, poseAt(in.rotation.composition, t).matrix, in.figure,
-                    figureUnit(in), true);
+    addSceneObjects(figure, in.scene->objects,
+                    poseAt(playedMotion(in.rotation.composition, in.figure.steps), t).matrix,
+                    in.figure, figureUnit(in), true);
   }
   scaleLines(figure, in.lineWidth);
   return figure;
@@ -431,7 +436,15 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
   } else {
     json.key("labels").boolean(in.figure.showLabels);
   }
-  json.key("figure").string(!in.scene || in.scene->rotationFigure ? "rotation" : "none");
+  if (in.scene && !in.scene->rotationFigure) {
+    json.key("figure").string("none");
+  } else if (in.rotation.composition.steps.size() > 1) {
+    json.key("figure").beginObject();
+    json.key("steps").string(stepsName(effectiveSteps(in.rotation.composition, in.figure.steps)));
+    json.endObject();
+  } else {
+    json.key("figure").string("rotation");
+  }
   json.key("objects").beginArray();
   for (const SceneObject& o : in.scene ? in.scene->objects : std::vector<SceneObject>{}) {
     static const char* const kinds[] = {"vector", "point", "label", "disc", "arc", "triad", "mesh"};

@@ -1,9 +1,11 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
 
 #include "figure_parts.hpp"
+#include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/figure.hpp"
 
 namespace rotviz {
@@ -46,6 +48,17 @@ std::string figureWarning(const Composition& rotation, const FigureOptions& opti
   const std::string advice =
       "; give a vector off the axis (--vector X,Y,Z, or the scene's \"vector\") to show the "
       "turn";
+  if (effectiveSteps(rotation, options.steps) != StepsMode::Net) {
+    // Drawn step by step, the figure shows a turn when any factor moves v on its way.
+    Eigen::Vector3d v = vi;
+    for (const ResolvedRotation& step : rotation.steps) {
+      const Eigen::Vector3d next = step.transform.apply(v);
+      if ((next - v).norm() > 1e-9 * length) {
+        return {};
+      }
+      v = next;
+    }
+  }
   if ((t.apply(vi) - vi).norm() <= 1e-9 * length) {
     if (!t.axis()) {
       return "the rotation is the identity, so v_f = v_i and nothing turns in the figure";
@@ -63,31 +76,135 @@ std::string figureWarning(const Composition& rotation, const FigureOptions& opti
   return {};
 }
 
-Figure buildRotationFigure(const Composition& rotation, const FigureOptions& options) {
+Result<StepsMode> parseSteps(std::string_view text) {
+  for (const StepsMode mode :
+       {StepsMode::Auto, StepsMode::Factors, StepsMode::Net, StepsMode::Both}) {
+    if (text == stepsName(mode)) {
+      return mode;
+    }
+  }
+  return Error{"expected auto, factors, net or both, got \"" + std::string(text) + "\""};
+}
+
+const char* stepsName(StepsMode mode) {
+  switch (mode) {
+    case StepsMode::Factors:
+      return "factors";
+    case StepsMode::Net:
+      return "net";
+    case StepsMode::Both:
+      return "both";
+    default:
+      return "auto";
+  }
+}
+
+StepsMode effectiveSteps(const Composition& rotation, StepsMode mode) {
+  if (rotation.steps.size() <= 1) {
+    return StepsMode::Net;
+  }
+  if (mode == StepsMode::Auto) {
+    return rotation.steps.size() == 2 ? StepsMode::Both : StepsMode::Factors;
+  }
+  return mode;
+}
+
+Composition playedMotion(const Composition& rotation, StepsMode mode) {
+  if (rotation.steps.size() <= 1 || effectiveSteps(rotation, mode) != StepsMode::Net) {
+    return rotation;
+  }
+  Composition net;
+  ResolvedRotation product;
+  product.transform = rotation.result;
+  product.lambda = rotation.lambda;
+  net.steps.push_back(std::move(product));
+  net.result = rotation.result;
+  net.lambda = rotation.lambda;
+  return net;
+}
+
+namespace {
+
+// The order in which a still's labels are placed, each taking the best place left: the
+// vectors the figure is about first, then the axes, then the angles. (A frame places what
+// stays before what moves, as it builds them, so that what stays keeps its place from frame
+// to frame.)
+int stillRank(const std::string& name) {
+  if (name == "label:v_i") {
+    return 1;
+  }
+  if (name == "label:v_f") {
+    return 2;
+  }
+  if (name.starts_with("label:n_")) {
+    return 3;
+  }
+  if (name == "label:axis") {
+    return 4;
+  }
+  if (name.starts_with("label:step:")) {
+    return 5;
+  }
+  if (name.starts_with("label:theta")) {
+    return 6;
+  }
+  return 0;  // the coordinate axes, built first
+}
+
+// Halfway between two colours.
+Color between(const Color& a, const Color& b) {
+  return Color{0.5f * (a.r + b.r), 0.5f * (a.g + b.g), 0.5f * (a.b + b.b), 0.5f * (a.a + b.a)};
+}
+
+// "T_2T_1v_i": the markup of the tip of step K (1-based) of a composition.
+std::string stepLabel(std::size_t k) {
+  std::string text;
+  for (std::size_t i = k; i >= 1; --i) {
+    text += "T_" + std::to_string(i);
+  }
+  return text + "v_i";
+}
+
+}  // namespace
+
+Figure buildFigure(const Composition& rotation, const FigureOptions& options, double t,
+                   FigureKind kind) {
   Figure figure;
   const Palette& palette = paletteOf(options);
-  const Orthogonal& t = rotation.result;
+  const bool frame = kind == FigureKind::Frame;
+  const Orthogonal& result = rotation.result;
+  const StepsMode mode = effectiveSteps(rotation, options.steps);
+  const Composition played = playedMotion(rotation, options.steps);
+  const bool composite = rotation.steps.size() > 1;
+  const bool byFactors = played.steps.size() > 1;
   const Eigen::Vector3d vi = figureVector(rotation, options.vector);
-  const Eigen::Vector3d vf = t.apply(vi);
   const double length = vi.norm();
+  const Pose pose = poseAt(played, t);
   const auto label = [&](const std::string& name, const std::string& text,
                          const Eigen::Vector3d& anchor, const Eigen::Vector3d& awayFrom,
                          Color color) {
     addLabel(figure, options, name, text, anchor, awayFrom, color);
   };
 
+  // What stays.
   addCoordinateAxes(figure, options, length);
-
   figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vi, palette.vi, 0.012 * length});
-  figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vf, palette.vf, 0.012 * length});
   label("v_i", labelText(options.labels.vi, "v_i"), vi, Eigen::Vector3d::Zero(), palette.vi);
-  label("v_f", labelText(options.labels.vf, "v_f"), vf, Eigen::Vector3d::Zero(), palette.vf);
-
-  // Each factor's axis of a composition, faint.
-  if (rotation.steps.size() > 1) {
+  figure.anchors["origin"] = Eigen::Vector3d::Zero();
+  figure.anchors["vi_tip"] = vi;
+  figure.anchors["vf_tip"] = result.apply(vi);
+  figure.anchors["axis_tip"] = Eigen::Vector3d::Zero();
+  if (result.axis() && mode != StepsMode::Factors) {
+    const Eigen::Vector3d tip = 1.25 * length * *result.axis();
+    figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), tip, palette.axis, 0.014 * length});
+    figure.anchors["axis_tip"] = tip;
+    // Tseng calls the unit axial rotational vector p; Dubeau's improper T(σ, n, θ) uses n.
+    label("axis", labelText(options.labels.axis, result.isProper() ? "p" : "n"), tip,
+          Eigen::Vector3d::Zero(), palette.axis);
+  }
+  if (composite) {
     for (std::size_t i = 0; i < rotation.steps.size(); ++i) {
-      const auto& axis = rotation.steps[i].transform.axis();
-      if (axis) {
+      if (const auto& axis = rotation.steps[i].transform.axis()) {
         const Eigen::Vector3d tip = 1.1 * length * *axis;
         figure.arrows.push_back(
             Arrow{Eigen::Vector3d::Zero(), tip, palette.faintAxis, 0.006 * length});
@@ -96,56 +213,131 @@ Figure buildRotationFigure(const Composition& rotation, const FigureOptions& opt
       }
     }
   }
-
-  figure.anchors["origin"] = Eigen::Vector3d::Zero();
-  figure.anchors["vi_tip"] = vi;
-  figure.anchors["vf_tip"] = vf;
-  figure.anchors["axis_tip"] = Eigen::Vector3d::Zero();
-  if (t.axis()) {
-    const Eigen::Vector3d& n = *t.axis();
-    const Eigen::Vector3d tip = 1.25 * length * n;
-    figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), tip, palette.axis, 0.014 * length});
-    figure.anchors["axis_tip"] = tip;
-    // Tseng calls the unit axial rotational vector p; Dubeau's improper T(σ, n, θ) uses n.
-    label("axis", labelText(options.labels.axis, t.isProper() ? "p" : "n"), tip,
-          Eigen::Vector3d::Zero(), palette.axis);
-
-    // The path of v_i's tip about the axis: the arc of the rotation part R(n, θ).
-    const Eigen::Vector3d center = vi.dot(n) * n;
-    const double radius = (vi - center).norm();
-    if (radius > 1e-6 * length && t.angleRad() > 1e-9) {
-      figure.arcs.push_back(Arc{center, n, vi, t.angleRad(), palette.arc, 0.006 * length});
-      const Eigen::Vector3d middle = center + rodrigues(1, n, 0.5 * t.angleRad()) * (vi - center);
-      figure.anchors["arc_mid"] = middle;
-      label("theta", labelText(options.labels.angle, formatAngle(t.angleRad(), options)), middle,
-            center, palette.arc);
-    }
-    if (!t.isProper()) {
-      // The mirror half of T: from R v_i straight through the plane ⟂ n to T v_i.
-      const Eigen::Vector3d turned = rodrigues(1, n, t.angleRad()) * vi;
-      if ((turned - vf).norm() > 1e-6 * length) {
-        figure.arrows.push_back(Arrow{turned, vf, palette.arc, 0.004 * length});
-      }
-      figure.discs.push_back(Disc{Eigen::Vector3d::Zero(), n, 1.15 * length, palette.mirror});
+  for (const ResolvedRotation& step : played.steps) {
+    if (step.transform.axis() && !step.transform.isProper()) {
+      figure.discs.push_back(
+          Disc{Eigen::Vector3d::Zero(), *step.transform.axis(), 1.15 * length, palette.mirror});
     }
   }
-
-  // The body before (translucent) and after (solid): the wedge, or the user's mesh.
   const std::shared_ptr<const MeshData> body =
       options.showMesh ? (options.mesh ? options.mesh : wedgeMesh()) : nullptr;
   const Eigen::Affine3d placement = bodyPlacement(body ? *body : *wedgeMesh(), vi);
-  Eigen::Affine3d moved = Eigen::Affine3d::Identity();
-  moved.linear() = t.matrix();
   if (body) {
     figure.meshes.push_back(MeshInstance{body, placement, palette.bodyBefore, true});
-    figure.meshes.push_back(MeshInstance{body, moved * placement, palette.bodyAfter, true});
   }
-  // A right-handed frame on the body: under an improper T it comes out left-handed.
-  if (!t.isProper()) {
+  const bool improper = std::any_of(played.steps.begin(), played.steps.end(),
+                                    [](const auto& s) { return !s.transform.isProper(); });
+  if (improper) {
     addBodyTriad(figure, palette, placement, Eigen::Matrix3d::Identity(), length, false);
-    addBodyTriad(figure, palette, placement, t.matrix(), length, false);
+  }
+
+  // What moves. The path of v's tip under one factor (or the product): the arc of its rotation
+  // part about its axis from `from`, and for σ = −1 the drop through the mirror plane.
+  const auto addTurn = [&](const Orthogonal& step, const Eigen::Vector3d& from, double fraction,
+                           const std::string& name, const std::string& text, Color color,
+                           double tube) {
+    const double swept = fraction * step.angleRad();
+    if (!step.axis() || fraction <= 0.0) {
+      return;
+    }
+    const Eigen::Vector3d& n = *step.axis();
+    const Eigen::Vector3d center = from.dot(n) * n;
+    const double radius = (from - center).norm();
+    if (radius > 1e-6 * length && swept > 1e-9) {
+      Arc arc{center, n, from, swept, color, tube * length};
+      arc.moves = true;
+      figure.arcs.push_back(arc);
+      const Eigen::Vector3d middle = center + rodrigues(1, n, 0.5 * swept) * (from - center);
+      figure.anchors["arc_mid"] = middle;
+      label(name, text, middle, center, color);
+    }
+    if (!step.isProper()) {
+      const Eigen::Vector3d turned = rodrigues(1, n, swept) * from;
+      const Eigen::Vector3d now =
+          (fraction >= 1.0 ? step.matrix() : interpolate(step, fraction)) * from;
+      if ((turned - now).norm() > 1e-6 * length) {
+        Arrow drop{turned, now, color, 0.004 * length};
+        drop.moves = true;
+        figure.arrows.push_back(drop);
+      }
+    }
+  };
+  Eigen::Vector3d start = vi;  // v where the factor begins
+  const std::size_t count = played.steps.size();
+  for (std::size_t i = 0; i <= pose.step && i < count; ++i) {
+    const Orthogonal& step = played.steps[i].transform;
+    const double fraction = i < pose.step ? 1.0 : pose.stepFraction;
+    // A composition's factors are θ₁, θ₂, …; the angle text the options give is the net
+    // rotation's.
+    const std::string name = byFactors ? "theta_" + std::to_string(i + 1) : "theta";
+    const std::string text =
+        byFactors
+            ? formatAngle(fraction * step.angleRad(), options, "\\theta_" + std::to_string(i + 1))
+            : labelText(options.labels.angle, formatAngle(fraction * step.angleRad(), options));
+    addTurn(step, start, fraction, name, text, palette.arc, 0.006);
+    start = step.apply(start);
+    // The tip of each finished step but the last, which is v_f.
+    if (i + 1 < count && (i < pose.step || fraction >= 1.0)) {
+      const std::string key = "step:" + std::to_string(i + 1);
+      const Color color = between(palette.vi, palette.vf);
+      Arrow tip{Eigen::Vector3d::Zero(), start, color, 0.010 * length};
+      tip.moves = true;
+      figure.arrows.push_back(tip);
+      figure.anchors[key] = start;
+      label(key, stepLabel(i + 1), start, Eigen::Vector3d::Zero(), color);
+    }
+  }
+  if (mode == StepsMode::Both && t >= 1.0) {
+    addTurn(result, vi, 1.0, "theta",
+            labelText(options.labels.angle, formatAngle(result.angleRad(), options)), palette.axis,
+            0.005);
+  }
+  const Eigen::Vector3d v = pose.matrix * vi;
+  Arrow moving{Eigen::Vector3d::Zero(), v, palette.vf, 0.012 * length};
+  moving.moves = true;
+  figure.arrows.push_back(moving);
+  if (frame) {
+    label("v", t >= 1.0 ? labelText(options.labels.vf, "v_f") : "v", v, Eigen::Vector3d::Zero(),
+          palette.vf);
+    figure.anchors["v_tip"] = v;
+  } else {
+    label("v_f", labelText(options.labels.vf, "v_f"), v, Eigen::Vector3d::Zero(), palette.vf);
+  }
+  if (body) {
+    Eigen::Affine3d moved = Eigen::Affine3d::Identity();
+    moved.linear() = pose.matrix;
+    MeshInstance after{body, moved * placement, palette.bodyAfter, true};
+    after.moves = true;
+    figure.meshes.push_back(after);
+  }
+  if (improper) {
+    addBodyTriad(figure, palette, placement, pose.matrix, length, true);
+  }
+
+  if (!frame) {
+    // A still has nothing that moves, and places its labels by importance.
+    for (Arrow& a : figure.arrows) {
+      a.moves = false;
+    }
+    for (Arc& a : figure.arcs) {
+      a.moves = false;
+    }
+    for (MeshInstance& m : figure.meshes) {
+      m.moves = false;
+    }
+    std::stable_sort(
+        figure.labels.begin(), figure.labels.end(),
+        [](const Label& a, const Label& b) { return stillRank(a.name) < stillRank(b.name); });
   }
   return figure;
+}
+
+Figure buildRotationFigure(const Composition& rotation, const FigureOptions& options) {
+  return buildFigure(rotation, options, 1.0, FigureKind::Still);
+}
+
+Figure buildAnimationFrame(const Composition& rotation, const FigureOptions& options, double t) {
+  return buildFigure(rotation, options, t, FigureKind::Frame);
 }
 
 Result<Theme> parseTheme(std::string_view text) {

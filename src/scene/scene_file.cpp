@@ -206,11 +206,29 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
   }
   if (has(top, "figure")) {
     const Node node = Reader::child(top, "figure");
-    Result<std::string> f = r.string(node);
-    if (!f || (*f != "rotation" && *f != "none")) {
-      return r.expected(node, "\"rotation\" (the rotation's figure) or \"none\" (objects only)");
+    if (node.value.is_object()) {
+      // The rotation's figure, drawn as its keys say.
+      if (Result<bool> ok = r.keysOf(node, kFigureKeys); !ok) {
+        return ok.error();
+      }
+      if (has(node, "steps")) {
+        const Node steps = Reader::child(node, "steps");
+        Result<std::string> text = r.string(steps);
+        Result<StepsMode> mode = text ? parseSteps(*text) : Result<StepsMode>(text.error());
+        if (!mode) {
+          return r.expected(steps, "\"auto\", \"factors\", \"net\" or \"both\"");
+        }
+        scene.steps = *mode;
+      }
+    } else {
+      Result<std::string> f = r.string(node);
+      if (!f || (*f != "rotation" && *f != "none")) {
+        return r.expected(node,
+                          "\"rotation\" (the rotation's figure), \"none\" (objects only) or an "
+                          "object of the rotation's figure's keys (steps)");
+      }
+      scene.rotationFigure = *f == "rotation";
     }
-    scene.rotationFigure = *f == "rotation";
   }
   if (has(top, "objects")) {
     const Node objects = Reader::child(top, "objects");
@@ -631,6 +649,7 @@ const std::vector<std::string>& sceneKeys() {
     add("objects", kObjectKeys);
     add("panels", kPanelKeys);
     add("layout", kLayoutKeys);
+    add("figure", kFigureKeys);
     add("labels", kLabelKeys);
     add("image", kImageKeys);
     add("camera", kCameraKeys);

@@ -225,6 +225,8 @@ TEST(PrintScene, LoadsAgainToTheSameScene) {
                                              "rotation": "axis=0,0,1;angle=90"})",
                            R"({"image": {"width": "3.3in", "dpi": 600, "crop": false,
                                          "margin": "2mm"}})",
+                           R"({"rotation": ["axis=1,0,0;angle=90", "axis=0,0,1;angle=90"],
+                               "figure": {"steps": "net"}})",
                            "{}"}) {
     const ResolvedScene scene = resolved(sceneOf(text));
     const Result<std::string> printed = printScene(scene, scene.scene->animation);
@@ -235,6 +237,17 @@ TEST(PrintScene, LoadsAgainToTheSameScene) {
     EXPECT_EQ(*reprinted, *printed) << text;
     EXPECT_EQ(inputsHash(again).value(), inputsHash(scene).value()) << text;
   }
+  // A composition prints the way it is drawn (auto: both for two factors); a single rotation
+  // has one way.
+  const ResolvedScene two =
+      resolved(sceneOf(R"({"rotation": ["axis=1,0,0;angle=90", "axis=0,0,1;angle=90"]})"));
+  EXPECT_EQ(json::parse(printScene(two, {}).value())["figure"], json({{"steps", "both"}}));
+  Overrides factors;
+  factors.steps = StepsMode::Factors;
+  const ResolvedScene flagged =
+      resolved(sceneOf(R"({"rotation": ["axis=1,0,0;angle=90", "axis=0,0,1;angle=90"]})"), factors);
+  EXPECT_EQ(json::parse(printScene(flagged, {}).value())["figure"], json({{"steps", "factors"}}));
+  EXPECT_EQ(json::parse(printScene(resolved(sceneOf("{}")), {}).value())["figure"], "rotation");
   const ResolvedScene grid = resolved(sceneOf(kGrid));
   const json printed = json::parse(printScene(grid, {}).value());
   ASSERT_EQ(printed["panels"].size(), 2u);
@@ -339,10 +352,19 @@ TEST(SceneWarnings, SayWhatTheFigureCannotShow) {
   EXPECT_NE(mirrored[0].find("T only mirrors it"), std::string::npos) << mirrored[0];
   // Without the rotation's figure there is nothing to warn about.
   EXPECT_TRUE(warnings(R"({"rotation": "axis=0,0,1;angle=0", "figure": "none"})").empty());
-  // Panels by their index: T_1T_2 of Dubeau 6.3.1 has (1, -1, 1) for its axis.
-  const std::vector<std::string> panels = warnings(R"({"vector": [1, -1, 1], "panels": [
+  // Panels by their index: T_1T_2 of Dubeau 6.3.1 has (1, -1, 1) for its axis. Drawn step by
+  // step (the default) the figure shows each factor turning v; drawn as the product alone, it
+  // shows nothing turn.
+  const char* const dubeau = R"({"vector": [1, -1, 1], "figure": {"steps": "STEPS"}, "panels": [
       {"rotation": [{"axis": [1, 0, 0], "angle": 90}, {"axis": [0, 0, 1], "angle": 90}]},
-      {"rotation": [{"axis": [0, 0, 1], "angle": 90}, {"axis": [1, 0, 0], "angle": 90}]}]})");
+      {"rotation": [{"axis": [0, 0, 1], "angle": 90}, {"axis": [1, 0, 0], "angle": 90}]}]})";
+  const auto withSteps = [&](const std::string& mode) {
+    std::string text = dubeau;
+    text.replace(text.find("STEPS"), 5, mode);
+    return warnings(text);
+  };
+  EXPECT_TRUE(withSteps("auto").empty());
+  const std::vector<std::string> panels = withSteps("net");
   ASSERT_EQ(panels.size(), 1u);
   EXPECT_EQ(panels[0].rfind("panels[1]: v_i lies along the rotation axis", 0), 0u) << panels[0];
 }

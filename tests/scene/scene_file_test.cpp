@@ -142,6 +142,22 @@ TEST(SceneFile, EmptyObjectMeansDefaults) {
   EXPECT_FALSE(scene->image.width.has_value());
 }
 
+TEST(SceneFile, FigureStepsSayHowACompositionIsDrawn) {
+  EXPECT_FALSE(parse("{}")->steps.has_value());
+  EXPECT_EQ(parse(R"({"figure": {"steps": "factors"}})")->steps, StepsMode::Factors);
+  EXPECT_TRUE(parse(R"({"figure": {}})")->rotationFigure);
+  const Result<SceneFile> panels =
+      parse(R"({"panels": [{"figure": {"steps": "net"}}, {"figure": "none"}]})");
+  ASSERT_TRUE(panels.ok());
+  EXPECT_EQ(panels->panels[0].steps, StepsMode::Net);
+  EXPECT_FALSE(panels->panels[1].rotationFigure);
+  EXPECT_EQ(errorOf(R"({"figure": {"steps": "all"}})"),
+            "fig.json: figure.steps: expected \"auto\", \"factors\", \"net\" or \"both\", got "
+            "\"all\"");
+  EXPECT_EQ(errorOf(R"({"figure": {"step": "net"}})"),
+            "fig.json: figure.step: unknown key (did you mean \"steps\"?)");
+}
+
 TEST(SceneFile, ErrorsNameFilePathAndExpectation) {
   EXPECT_EQ(errorOf(R"({"image": {"background": "blu"}})"),
             "fig.json: image.background: expected a colour name or \"#RRGGBB\" (or "

@@ -65,6 +65,7 @@ struct Overrides {
   std::optional<std::string> mesh;  // a file to load
   std::optional<bool> showMesh;
   std::optional<bool> showLabels;
+  std::optional<StepsMode> steps;  // how a composition is drawn
   std::optional<bool> crop;  // a PDF or SVG page cropped to what it draws
   std::optional<Eigen::Vector3d> vector;
   std::optional<double> fontScale;

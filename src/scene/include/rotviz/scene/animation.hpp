@@ -55,10 +55,8 @@ struct Pose {
 };
 Pose poseAt(const Composition& rotation, double t);
 
-// The figure of frame t: what stays (the coordinate axes, v_i, the axis, each factor's axis
-// and mirror plane, the body before) and what moves (the body and the vector at P(t), the
-// arc swept so far with its angle, for σ = −1 the drop through the mirror). Anchors as in the
-// still figure (vf_tip is T v_i, the end) plus v_tip = P(t) v_i, the moving vector's tip.
+// The figure of frame t: buildFigure(rotation, options, t, FigureKind::Frame). Anchors as in
+// the still figure (vf_tip is T v_i, the end) plus v_tip = P(t) v_i, the moving vector's tip.
 Figure buildAnimationFrame(const Composition& rotation, const FigureOptions& options, double t);
 
 }  // namespace rotviz

@@ -157,6 +157,25 @@ struct BuiltInLabels {
 std::string angleLabelText(double radians, const std::string& name, AngleFormat format,
                            int decimals);
 
+// How a composition's figure shows it. `Factors`: step by step, v_i, T₁v_i, T₂T₁v_i, …, each
+// factor's arc about its own axis from where the last one left v, with its angle θ_k; `Net`: the
+// product alone (its axis, its arc and θ; the factors' axes faint), and an animation turns
+// about the product's axis in one motion; `Both`: the steps, and at the end the net axis and
+// arc. `Auto` is `Both` for two factors and `Factors` for more. A single rotation's figure is the
+// same in every mode.
+enum class StepsMode { Auto, Factors, Net, Both };
+
+// Result<StepsMode> of "auto", "factors", "net" or "both".
+Result<StepsMode> parseSteps(std::string_view text);
+const char* stepsName(StepsMode mode);
+
+// The mode a composition is drawn in: never Auto, and Net for a single rotation.
+StepsMode effectiveSteps(const Composition& rotation, StepsMode mode);
+
+// What the figure plays: the composition's factors, or for Net (and a single rotation) one
+// step, the product T itself.
+Composition playedMotion(const Composition& rotation, StepsMode mode);
+
 struct FigureOptions {
   Theme theme = Theme::Document;
   std::optional<Eigen::Vector3d> vector;  // v_i when the rotation is not from/to
@@ -164,12 +183,26 @@ struct FigureOptions {
   bool showMesh = true;
   bool showLabels = true;  // false: none of the built-in labels (the scene's own stay)
   BuiltInLabels labels;
+  StepsMode steps = StepsMode::Auto;
 };
 
-// The figure of DESIGN.md for a rotation (a composition draws its result, each factor's axis
-// faint): coordinate axes, v_i and v_f = T v_i, the axis n (p), the swept arc with its angle
-// label, the body before (translucent) and after (solid); for σ = −1 the mirror plane and a
-// frame triad on the body, whose handedness shows the mirror.
+// A still figure, or a frame of an animation (what changes from frame to frame marked `moves`,
+// the moving vector's label `v` until it ends as v_f, its tip the anchor v_tip).
+enum class FigureKind { Still, Frame };
+
+// The one figure builder: the rotation's figure at t of its motion (0: the identity, 1: T),
+// as options.steps plays it. What stays: the coordinate axes, v_i, the net axis n (p) unless
+// the steps are the factors alone, each factor's axis faint (a composition), each played
+// factor's mirror plane (σ = −1), the body before (translucent). What moves: each played
+// factor's arc swept so far (the path of its rotation part, from where the last factor left v)
+// with its angle label, for σ = −1 its drop through the mirror, the tip of each finished step
+// (anchor `step:K`, T_K⋯T_1 v_i, with its label), the vector and the body at P(t), for σ = −1
+// a frame triad on the body whose handedness shows the mirror; with `Both`, at t = 1 the net
+// arc and angle. The still is this at t = 1: DESIGN.md's figure of a rotation.
+Figure buildFigure(const Composition& rotation, const FigureOptions& options, double t,
+                   FigureKind kind);
+
+// The still figure: buildFigure at t = 1.
 Figure buildRotationFigure(const Composition& rotation, const FigureOptions& options);
 
 // v_i for a rotation not given by --from/--to: `requested`, else (1, −1, 1)/√3, or a unit
@@ -180,7 +213,7 @@ Eigen::Vector3d figureVector(const Composition& rotation,
 // What the rotation's figure cannot show, said in words: T leaves v_i in place (the identity,
 // or v_i along a proper rotation's axis: v_f = v_i, no arc, the labels on top of each other),
 // or v_i lies along an improper rotation's axis (no arc: T only mirrors it). Empty when the
-// figure shows the turn.
+// figure shows the turn, as a composition drawn step by step does when any factor moves v.
 std::string figureWarning(const Composition& rotation, const FigureOptions& options);
 
 }  // namespace rotviz

@@ -56,6 +56,7 @@ struct SceneFile {
   std::string name;  // the file, as given: messages start with it
 
   bool rotationFigure = true;  // "figure": "rotation" (the default figure) or "none"
+  std::optional<StepsMode> steps;  // "figure": {"steps": …}; a panel without it takes the top's
   std::vector<SceneObject> objects;
   std::vector<RotationSpec> rotations;  // empty: not given (the default example)
   std::optional<Eigen::Vector3d> vector;
