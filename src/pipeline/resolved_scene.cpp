@@ -138,8 +138,16 @@ Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index, M
   none.defaultSize = {64, 64};  // each panel is sized to its cell when it is drawn
   Result<ResolvedScene> resolved = resolveScene(&panel, none, meshes);
   if (!resolved) {
-    return Error{scene.name + ": panels[" + std::to_string(index) +
-                 "]: " + resolved.error().message};
+    // Named once: the file, then the panel (unless the message's key already is the panel's).
+    const std::string file = scene.name + ": ";
+    std::string message = resolved.error().message;
+    if (message.starts_with(file + "panels[")) {
+      return Error{message};
+    }
+    if (message.starts_with(file)) {
+      message.erase(0, file.size());
+    }
+    return Error{file + "panels[" + std::to_string(index) + "]: " + message};
   }
   ResolvedScene p = std::move(resolved).value();
   p.render.samples = in.render.samples;
@@ -289,6 +297,11 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
     return rotation.error();
   }
   out.rotation = std::move(rotation).value();
+  if (out.scene) {
+    if (Result<bool> ok = checkObjectFactors(*out.scene, out.rotation.composition); !ok) {
+      return ok.error();
+    }
+  }
   out.manifest = overrides.manifest;
   if (out.scene) {
     for (std::size_t i = 0; i < out.scene->panels.size(); ++i) {
@@ -336,8 +349,8 @@ Figure sceneFigure(const ResolvedScene& in) {
   Figure figure =
       rotationFigure ? buildRotationFigure(in.rotation.composition, in.figure) : Figure{};
   if (in.scene) {
-    addSceneObjects(figure, in.scene->objects, in.rotation.composition.result.matrix(), in.figure,
-                    figureUnit(in), false);
+    addSceneObjects(figure, in.scene->objects, in.rotation.composition, in.figure, figureUnit(in),
+                    1.0, FigureKind::Still);
   }
   scaleLines(figure, in.lineWidth);
   return figure;
@@ -366,9 +379,8 @@ Figure sceneFrame(const ResolvedScene& in, double t) {
   Figure figure =
       rotationFigure ? buildAnimationFrame(in.rotation.composition, in.figure, t) : Figure{};
   if (in.scene) {
-    addSceneObjects(figure, in.scene->objects,
-                    poseAt(playedMotion(in.rotation.composition, in.figure.steps), t).matrix,
-                    in.figure, figureUnit(in), true);
+    addSceneObjects(figure, in.scene->objects, in.rotation.composition, in.figure, figureUnit(in),
+                    t, FigureKind::Frame);
   }
   scaleLines(figure, in.lineWidth);
   return figure;
@@ -494,7 +506,7 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
     if (o.lineWidth != 1.0) {
       json.key("line_width").number(o.lineWidth);
     }
-    json.key("transform").string(o.transformed ? "T" : "none");
+    json.key("transform").string(o.transformed ? productName(o.factors) : "none");
     json.endObject();
   }
   json.endArray();

@@ -3,19 +3,83 @@
 #include <cmath>
 
 #include "figure_parts.hpp"
+#include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/scene_file.hpp"
 
 namespace rotviz {
 
+std::string productName(const std::vector<int>& factors) {
+  if (factors.empty()) {
+    return "T";
+  }
+  std::string name;
+  for (const int k : factors) {
+    name += (name.empty() ? "T" : " T") + std::to_string(k);
+  }
+  return name;
+}
+
+Result<bool> checkObjectFactors(const SceneFile& scene, const Composition& rotation) {
+  const std::size_t count = rotation.steps.size();
+  for (const SceneObject& o : scene.objects) {
+    for (const int k : o.factors) {
+      if (static_cast<std::size_t>(k) > count) {
+        return Error{scene.name + ": " + o.transformKey + ": \"" + productName(o.factors) +
+                     "\" names T" + std::to_string(k) + ", but the rotation has " +
+                     std::to_string(count) + (count == 1 ? " factor" : " factors")};
+      }
+    }
+  }
+  return true;
+}
+
+Eigen::Matrix3d objectPose(const SceneObject& o, const Composition& rotation,
+                           const FigureOptions& options, double t, FigureKind kind) {
+  if (!o.transformed) {
+    return Eigen::Matrix3d::Identity();
+  }
+  const std::size_t count = rotation.steps.size();
+  // The product as written, the rightmost factor acting first.
+  Eigen::Matrix3d product = Eigen::Matrix3d::Identity();
+  for (const int k : o.factors) {
+    product = product * rotation.steps.at(static_cast<std::size_t>(k - 1)).transform.matrix();
+  }
+  if (o.factors.empty()) {
+    product = rotation.result.matrix();
+  }
+  if (kind == FigureKind::Still || t >= 1.0) {
+    return product;
+  }
+  const Composition played = playedMotion(rotation, options.steps);
+  if (o.factors.empty()) {
+    return poseAt(played, t).matrix;
+  }
+  // T_K⋯T_1: the first K factors, in order.
+  bool prefix = played.steps.size() == count;
+  for (std::size_t i = 0; prefix && i < o.factors.size(); ++i) {
+    prefix = o.factors[i] == static_cast<int>(o.factors.size() - i);
+  }
+  if (prefix) {
+    const double reached = static_cast<double>(o.factors.size()) / static_cast<double>(count);
+    return t >= reached ? product : poseAt(played, t).matrix;
+  }
+  Composition own;
+  for (auto k = o.factors.rbegin(); k != o.factors.rend(); ++k) {
+    own.steps.push_back(rotation.steps.at(static_cast<std::size_t>(*k - 1)));
+  }
+  own.result = Orthogonal::fromTrustedMatrix(product);
+  return poseAt(own, t).matrix;
+}
+
 void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
-                     const Eigen::Matrix3d& pose, const FigureOptions& options, double unit,
-                     bool poseMoves) {
+                     const Composition& rotation, const FigureOptions& options, double unit,
+                     double t, FigureKind kind) {
   const Palette& palette = paletteFor(options.theme);
   int index = 0;
   for (const SceneObject& o : objects) {
     const std::string name = "object" + std::to_string(index++);
-    const Eigen::Matrix3d m = o.transformed ? pose : Eigen::Matrix3d::Identity();
-    const bool moves = o.transformed && poseMoves;
+    const Eigen::Matrix3d m = objectPose(o, rotation, options, t, kind);
+    const bool moves = o.transformed && kind == FigureKind::Frame;
     const double det = m.determinant();
     const auto label = [&](const std::string& text, const Eigen::Vector3d& anchor,
                            const Eigen::Vector3d& away, const Color& color) {

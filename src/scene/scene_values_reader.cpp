@@ -145,6 +145,48 @@ Result<RotationSpec> rotationSpec(const Reader& r, const Node& node) {
   return spec;
 }
 
+namespace {
+
+// "T" (all of T: no factors), or a product of factors "T2 T1", "T_2T_1", "T3": the factors'
+// numbers as written (1..kMaxProductFactor); nullopt for anything else.
+constexpr int kMaxProductFactor = 1000;
+std::optional<std::vector<int>> parseProduct(const std::string& text) {
+  if (text == "T") {
+    return std::vector<int>{};
+  }
+  std::vector<int> factors;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (text[i] == ' ') {
+      ++i;
+      continue;
+    }
+    if (text[i] != 'T') {
+      return std::nullopt;
+    }
+    ++i;
+    if (i < text.size() && text[i] == '_') {
+      ++i;
+    }
+    int k = 0;
+    const std::size_t digits = i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9' && k <= kMaxProductFactor) {
+      k = 10 * k + (text[i] - '0');
+      ++i;
+    }
+    if (i == digits || k < 1 || k > kMaxProductFactor) {
+      return std::nullopt;
+    }
+    factors.push_back(k);
+  }
+  if (factors.empty()) {
+    return std::nullopt;
+  }
+  return factors;
+}
+
+}  // namespace
+
 Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::string& folder) {
   if (Result<bool> ok = r.keysOf(node, kObjectKeys); !ok) {
     return ok.error();
@@ -236,10 +278,18 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
       (key == "tex" ? object.tex : object.label) = *t;
     } else if (key == "transform") {
       Result<std::string> t = r.string(field);
-      if (!t || (*t != "none" && *t != "T")) {
-        return r.expected(field, "\"none\" or \"T\" (drawn as the scene's rotation carries it)");
+      std::optional<std::vector<int>> factors;
+      if (t && *t != "none") {
+        factors = parseProduct(*t);
       }
-      object.transformed = *t == "T";
+      if (!t || (*t != "none" && !factors)) {
+        return r.expected(field,
+                          "\"none\", \"T\" (drawn as the scene's rotation carries it) or a "
+                          "product of its factors (\"T1\", \"T2 T1\")");
+      }
+      object.transformed = factors.has_value();
+      object.factors = factors.value_or(std::vector<int>{});
+      object.transformKey = field.path;
     } else if (key == "file") {
       Result<std::string> t = r.string(field);
       if (!t || t->empty()) {

@@ -219,6 +219,59 @@ TEST(Resolve, PanelsInheritWhatTheyDoNotGive) {
   EXPECT_EQ(darkGrid.panels[1].figure.theme, Theme::Document);
 }
 
+// Objects carried by partial products of a composition ("transform": "T1", "T2 T1", "T1 T2"):
+// a quarter turn about x, then one about z, carrying a = (1, 1, 0). By hand: T₁a = (1, 0, 1),
+// T₂T₁a = (0, 1, 1), T₂a = (−1, 1, 0), T₁T₂a = (−1, 0, 1).
+TEST(SceneFigure, ObjectsAreCarriedByPartialProducts) {
+  const std::string text = R"({
+    "rotation": ["axis=1,0,0;angle=90", "axis=0,0,1;angle=90"],
+    "objects": [
+      {"type": "vector", "to": [1, 1, 0], "transform": "T1"},
+      {"type": "vector", "to": [1, 1, 0], "transform": "T2 T1"},
+      {"type": "vector", "to": [1, 1, 0], "transform": "T_2"},
+      {"type": "vector", "to": [1, 1, 0], "transform": "T1T2"},
+      {"type": "vector", "to": [1, 1, 0], "transform": "T"}]})";
+  const ResolvedScene scene = resolved(sceneOf(text));
+  const Figure still = sceneFigure(scene);
+  const Eigen::Vector3d expected[] = {{1, 0, 1}, {0, 1, 1}, {-1, 1, 0}, {-1, 0, 1}, {0, 1, 1}};
+  for (int i = 0; i < 5; ++i) {
+    const std::string tip = "object" + std::to_string(i) + "_tip";
+    EXPECT_LT((still.anchors.at(tip) - expected[i]).norm(), 1e-15) << tip;
+  }
+  // In frames: T₁ moves with the pose while T₁ plays, then stays at T₁a; T moves all along;
+  // T₁T₂ plays its own factors, T₂ first, over the whole motion.
+  const double s = std::sqrt(0.5);
+  const Figure quarter = sceneFrame(scene, 0.25);  // T₁ half played: a turned 45° about x
+  EXPECT_LT((quarter.anchors.at("object0_tip") - Eigen::Vector3d(1, s, s)).norm(), 1e-12);
+  const Figure threeQuarters = sceneFrame(scene, 0.75);  // T₂ half played
+  EXPECT_LT((threeQuarters.anchors.at("object0_tip") - Eigen::Vector3d(1, 0, 1)).norm(), 1e-15);
+  EXPECT_LT((threeQuarters.anchors.at("object4_tip") - Eigen::Vector3d(s, s, 1)).norm(), 1e-12);
+  const Figure half = sceneFrame(scene, 0.5);  // T₁T₂ half-way: T₂ done, T₁ not begun
+  EXPECT_LT((half.anchors.at("object3_tip") - Eigen::Vector3d(-1, 1, 0)).norm(), 1e-12);
+  EXPECT_LT((sceneFrame(scene, 1.0).anchors.at("object3_tip") - expected[3]).norm(), 1e-15);
+
+  // The printed scene names the products as they are written, and reads back.
+  const json printed = json::parse(printScene(scene, {}).value());
+  EXPECT_EQ(printed["objects"][1]["transform"], "T2 T1");
+  EXPECT_EQ(printed["objects"][2]["transform"], "T2");
+  EXPECT_EQ(printed["objects"][4]["transform"], "T");
+
+  // A factor the rotation does not have, and a transform that is no product.
+  const Result<ResolvedScene> three = resolveScene(&static_cast<const SceneFile&>(sceneOf(R"({
+        "rotation": ["axis=1,0,0;angle=90", "axis=0,0,1;angle=90"],
+        "objects": [{"type": "point", "at": [1, 0, 0], "transform": "T3 T1"}]})")),
+                                                   {}, meshStore());
+  ASSERT_FALSE(three.ok());
+  EXPECT_EQ(three.error().message,
+            "fig.json: objects[0].transform: \"T3 T1\" names T3, but the rotation has 2 factors");
+  const Result<SceneFile> bad =
+      parseScene(R"({"objects": [{"type": "point", "transform": "R1"}]})", "fig.json", "/");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message,
+            "fig.json: objects[0].transform: expected \"none\", \"T\" (drawn as the scene's "
+            "rotation carries it) or a product of its factors (\"T1\", \"T2 T1\"), got \"R1\"");
+}
+
 // The printed scene is a scene file: read and resolved again, it prints the same text.
 TEST(PrintScene, LoadsAgainToTheSameScene) {
   for (const char* text : {kFigure, kGrid, R"({"title": "A quarter turn",

@@ -117,8 +117,10 @@ TEST(SceneFile, ObjectsAndTheirLineWidths) {
   for (SceneObject& o : unstyled) {
     o.lineWidth = 1.0;
   }
-  addSceneObjects(plain, unstyled, Eigen::Matrix3d::Identity(), {}, 1.0, false);
-  addSceneObjects(styled, scene->objects, Eigen::Matrix3d::Identity(), {}, 1.0, false);
+  Composition identity;
+  identity.result = Orthogonal::fromTrustedMatrix(Eigen::Matrix3d::Identity());
+  addSceneObjects(plain, unstyled, identity, {}, 1.0, 1.0, FigureKind::Still);
+  addSceneObjects(styled, scene->objects, identity, {}, 1.0, 1.0, FigureKind::Still);
   ASSERT_EQ(plain.arrows.size(), 4u);  // the vector and the triad's three
   ASSERT_EQ(styled.arrows.size(), 4u);
   EXPECT_DOUBLE_EQ(styled.arrows[0].shaftRadius, 2.0 * plain.arrows[0].shaftRadius);

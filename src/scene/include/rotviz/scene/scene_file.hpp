@@ -29,7 +29,8 @@ inline constexpr int kMaxSceneDepth = 32;
 inline constexpr std::size_t kMaxSceneObjects = 10000;
 
 // An object a scene adds to its figure. With `transformed`, it is drawn as T (the scene's
-// rotation) carries it; in an animation it moves with the pose.
+// rotation) carries it, or the product of some of T's factors ("transform": "T2 T1"); in an
+// animation it moves with the pose.
 struct SceneObject {
   enum class Kind { Vector, Point, Label, Disc, Arc, Triad, Mesh };
   Kind kind = Kind::Vector;
@@ -44,8 +45,12 @@ struct SceneObject {
   std::string label;  // vector, arc, triad: a label; label: its text
   std::string tex;    // beside the label: its TeX for --latex (empty: the label's own)
   bool transformed = false;
-  std::string file;                      // mesh: the path, from the scene's folder
-  std::string fileKey;                   // mesh: where the scene gives it ("objects[2].file")
+  // With `transformed`: the factors whose product carries it, as written ("T2 T1": {2, 1}, the
+  // rightmost acting first); empty: all of T.
+  std::vector<int> factors;
+  std::string transformKey;  // where the scene gives the transform ("objects[2].transform")
+  std::string file;          // mesh: the path, from the scene's folder
+  std::string fileKey;       // mesh: where the scene gives it ("objects[2].file")
   std::shared_ptr<const MeshData> mesh;  // mesh: loaded when the scene is resolved
   double opacity = 1.0;                  // mesh
   double scale = 1.0;                    // mesh
@@ -55,7 +60,7 @@ struct SceneObject {
 struct SceneFile {
   std::string name;  // the file, as given: messages start with it
 
-  bool rotationFigure = true;  // "figure": "rotation" (the default figure) or "none"
+  bool rotationFigure = true;      // "figure": "rotation" (the default figure) or "none"
   std::optional<StepsMode> steps;  // "figure": {"steps": …}; a panel without it takes the top's
   std::vector<SceneObject> objects;
   std::vector<RotationSpec> rotations;  // empty: not given (the default example)
@@ -130,13 +135,29 @@ SceneFile panelScene(const SceneFile& scene, std::size_t index);
 // scene and the key ("fig.json: objects[2].file: …").
 Result<bool> loadSceneMeshes(SceneFile& scene, MeshStore& meshes);
 
-// Adds a scene's objects to a figure. `pose` is what `"transform": "T"` objects are carried by
-// (T for a still, P(t) in an animation, where they are then marked as moving); `unit` sets the
-// thickness of what is drawn (the length of v_i in the rotation figure, 1 without it). A mesh
-// object whose mesh was not loaded (loadSceneMeshes) is left out.
+// "T2 T1" for the factors {2, 1}, "T" for none (all of T): how a transform is written.
+std::string productName(const std::vector<int>& factors);
+
+// Checks that every factor the objects' transforms name is one of the rotation's; the error
+// names the scene and the key ("fig.json: objects[1].transform: T3 …").
+Result<bool> checkObjectFactors(const SceneFile& scene, const Composition& rotation);
+
+// The matrix that carries object `o` at t of the rotation's motion (as options.steps plays it):
+// the identity without a transform; in a still (t = 1) T, or the product of its factors. In a
+// frame, T moves with the pose P(t); a product T_K⋯T_1 of the first K factors, while the
+// factors are played one by one, moves with the pose until the K-th is done and then stays;
+// any other product (or any product while the net rotation is played) plays its own factors
+// one after the other over the whole motion.
+Eigen::Matrix3d objectPose(const SceneObject& o, const Composition& rotation,
+                           const FigureOptions& options, double t, FigureKind kind);
+
+// Adds a scene's objects to a figure, each carried as objectPose says (in a frame, what is
+// carried is marked as moving); `unit` sets the thickness of what is drawn (the length of v_i
+// in the rotation figure, 1 without it). A mesh object whose mesh was not loaded
+// (loadSceneMeshes) is left out.
 void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
-                     const Eigen::Matrix3d& pose, const FigureOptions& options, double unit,
-                     bool poseMoves);
+                     const Composition& rotation, const FigureOptions& options, double unit,
+                     double t, FigureKind kind);
 
 // The keys of the format, as "image.size", "camera.view", …: what docs and schema must name.
 const std::vector<std::string>& sceneKeys();
