@@ -80,6 +80,15 @@ target_link_libraries(pipeline_gl_tests PRIVATE rotviz::pipeline GTest::gtest_ma
                                                 nlohmann_json::nlohmann_json rotviz_warnings)
 gtest_discover_tests(pipeline_gl_tests TEST_PREFIX "pipeline." PROPERTIES LABELS "gl"
                      DISCOVERY_TIMEOUT 60)
+# Labels clear of one another, of the arrowheads and of the edges, on the gallery at three
+# sizes (once, on the backend auto chooses: the layout does not depend on it).
+add_executable(label_tests pipeline/label_collision_test.cpp)
+target_link_libraries(label_tests PRIVATE rotviz::pipeline GTest::gtest_main
+                                          nlohmann_json::nlohmann_json rotviz_warnings)
+target_compile_definitions(label_tests PRIVATE
+  ROTVIZ_GALLERY_DIR="${PROJECT_SOURCE_DIR}/examples/gallery")
+gtest_discover_tests(label_tests TEST_PREFIX "pipeline." PROPERTIES LABELS "gl"
+                     DISCOVERY_TIMEOUT 60)
 # PDF and SVG figures rasterised by Poppler and librsvg (scripts/setup.sh installs
 # poppler-utils and librsvg2-bin) and compared with the PNGs the GL renderer draws.
 add_executable(vector_tests pipeline/vector_test.cpp)

@@ -153,9 +153,11 @@ std::map<std::string, render::Anchor> movedAnchors(std::map<std::string, render:
                                                    int dx, int dy) {
   for (auto& [name, anchor] : anchors) {
     anchor.pixel += Eigen::Vector2d(dx, dy);
-    if (anchor.textBox) {
-      (*anchor.textBox)[0] += dx;
-      (*anchor.textBox)[1] += dy;
+    for (std::optional<Eigen::Vector4d>* box : {&anchor.textBox, &anchor.headBox}) {
+      if (*box) {
+        (**box)[0] += dx;
+        (**box)[1] += dy;
+      }
     }
   }
   return anchors;

@@ -372,6 +372,9 @@ void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>&
     json.key("world").vector(anchor.world);
     json.key("pixel").vector(anchor.pixel);
     json.key("visible").boolean(anchor.visible);
+    if (anchor.headBox) {
+      json.key("head_box").vector(*anchor.headBox);
+    }
     if (anchor.textBox) {
       json.key("text_box").vector(*anchor.textBox);
       json.key("text").string(anchor.text);

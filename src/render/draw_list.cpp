@@ -156,12 +156,6 @@ DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index
   const RenderOptions& options = plan.options;
   const Framing& framing = plan.framing(index);
   list.framing = &framing;
-  std::vector<LaidOutLabel> layouts;
-  for (const Label& label : figure.labels) {
-    layouts.push_back(layoutInPixels(*plan.atlas, label.text, plan.supersample));
-  }
-  list.labels =
-      placeLabels(figure, layouts, framing, labelPixels(options), options.width, options.height);
   std::vector<DrawItem>& items = list.items;
   for (const Arrow& a : figure.arrows) {
     addArrow(items, a);
@@ -195,6 +189,21 @@ DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index
   for (DrawItem& item : items) {
     item.depth = -(framing.view * item.model.col(3)).z();
   }
+  // The labels last, clear of the arrowheads.
+  for (const DrawItem& item : items) {
+    if (item.shape == Shape::Cone) {
+      const Eigen::AlignedBox2d box = coneBox(item, framing, options.width, options.height);
+      if (!box.isEmpty()) {
+        list.heads.push_back(HeadBox{(item.model * Eigen::Vector4d(0, 0, 1, 1)).head<3>(), box});
+      }
+    }
+  }
+  std::vector<LaidOutLabel> layouts;
+  for (const Label& label : figure.labels) {
+    layouts.push_back(layoutInPixels(*plan.atlas, label.text, plan.supersample));
+  }
+  list.labels = placeLabels(figure, layouts, framing, labelPixels(options), options.width,
+                            options.height, list.heads);
   return list;
 }
 
@@ -266,6 +275,17 @@ std::map<std::string, Anchor> DrawList::anchors(const Figure& figure, int width,
   for (const auto& [name, world] : figure.anchors) {
     out[name] = anchorAt(world);
   }
+  // The first head at the anchor: an arrow's before an arc's that ends there.
+  const auto withHead = [&](Anchor& anchor) {
+    for (const HeadBox& head : heads) {
+      if ((head.tip - anchor.world).norm() <= 1e-12 * std::max(1.0, anchor.world.norm())) {
+        const Eigen::Vector2d size = head.box.sizes();
+        anchor.headBox =
+            Eigen::Vector4d(head.box.min().x(), head.box.min().y(), size.x(), size.y());
+        return;
+      }
+    }
+  };
   for (const PlacedLabel& placedLabel : labels) {
     Anchor anchor = anchorAt(placedLabel.label->anchor);
     anchor.textBox = placedLabel.box;
@@ -275,7 +295,27 @@ std::map<std::string, Anchor> DrawList::anchors(const Figure& figure, int width,
     anchor.drawn = placedLabel.label->drawn;
     out[placedLabel.label->name] = anchor;
   }
+  for (auto& [name, anchor] : out) {
+    withHead(anchor);
+  }
   return out;
+}
+
+Eigen::AlignedBox2d coneBox(const DrawItem& cone, const Framing& framing, int width, int height) {
+  Eigen::AlignedBox2d box;
+  const Eigen::Matrix4d m = framing.projection * framing.view * cone.model;
+  constexpr int kSides = 24;
+  for (int k = 0; k <= kSides; ++k) {
+    const double a = 2.0 * kPi * k / kSides;
+    const Eigen::Vector4d local =
+        k == kSides ? Eigen::Vector4d(0, 0, 1, 1) : Eigen::Vector4d(std::cos(a), std::sin(a), 0, 1);
+    const Eigen::Vector4d clip = m * local;
+    if (clip.w() <= 0.0) {
+      return {};
+    }
+    box.extend(toPixel(clip.head<3>() / clip.w(), width, height));
+  }
+  return box;
 }
 
 Eigen::AlignedBox2d pixelBox(const DrawItem& item, const Framing& framing, int width, int height,

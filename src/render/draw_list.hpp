@@ -65,6 +65,7 @@ struct DrawList {
   const Framing* framing = nullptr;  // the plan's
   std::vector<DrawItem> items;
   std::vector<PlacedLabel> labels;
+  std::vector<HeadBox> heads;  // of the heads in front of the camera
 
   // The static layer this frame draws on, for a buffer of width×height with `samples`.
   [[nodiscard]] StaticLayerKey staticKey(const RenderOptions& options, int width, int height,
@@ -72,11 +73,16 @@ struct DrawList {
   // The output pixels (x right, y down) that can differ from the frame without its moving items
   // and labels: their boxes, grown by what outlines and anti-aliasing add.
   [[nodiscard]] std::vector<Eigen::AlignedBox2d> dirtyBoxes(const RenderOptions& options) const;
-  // The manifest's anchors: the figure's named points and each label's anchor with its box.
+  // The manifest's anchors: the figure's named points and each label's anchor with its box; an
+  // anchor at the tip of an arrowhead has the head's box.
   [[nodiscard]] std::map<std::string, Anchor> anchors(const Figure& figure, int width,
                                                       int height) const;
 };
 DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index);
+
+// The pixel box of a cone item (an arrowhead): its apex and base circle projected; empty when
+// part of it is behind the camera.
+Eigen::AlignedBox2d coneBox(const DrawItem& cone, const Framing& framing, int width, int height);
 
 // The pixels (x right, y down) an item can touch: its projected bounding box, grown by
 // `margin`; everything when part of it is behind the camera.

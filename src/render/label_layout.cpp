@@ -52,22 +52,28 @@ class CellGrid {
 
 Eigen::Vector4d labelBox(const LaidOutLabel& layout, const Eigen::Vector2d& anchor,
                          const Eigen::Vector2d& away, double fontPx, double extraGap,
-                         double turnRad) {
+                         double turnRad, bool corner) {
   Eigen::Vector2d u = anchor - away;
   u = u.norm() < 1.0 ? Eigen::Vector2d(1.0, -1.0).normalized() : Eigen::Vector2d(u.normalized());
   u = Eigen::Rotation2Dd(turnRad) * u;
   const double w = layout.right - layout.left;
   const double h = layout.bottom - layout.top;
   const double gap = 0.35 * fontPx + extraGap;
+  // Corner-aligned: the box's side moves over smoothly from centred (along an axis) to its
+  // corner (beyond 24° from it).
+  const auto side = [](double c) { return std::clamp(c / 0.4, -1.0, 1.0); };
   const Eigen::Vector2d center =
-      anchor + u * (gap + 0.5 * (std::abs(u.x()) * w + std::abs(u.y()) * h));
+      corner
+          ? Eigen::Vector2d(anchor + u * gap +
+                            0.5 * Eigen::Vector2d(w * side(u.x()), h * side(u.y())))
+          : Eigen::Vector2d(anchor + u * (gap + 0.5 * (std::abs(u.x()) * w + std::abs(u.y()) * h)));
   return Eigen::Vector4d(center.x() - 0.5 * w, center.y() - 0.5 * h, w, h);
 }
 
 PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
                        const Eigen::Vector2d& anchor, const Eigen::Vector2d& away, double fontPx,
-                       double width, double height, double extraGap, double turnRad) {
-  Eigen::Vector4d box = labelBox(layout, anchor, away, fontPx, extraGap, turnRad);
+                       double width, double height, double extraGap, double turnRad, bool corner) {
+  Eigen::Vector4d box = labelBox(layout, anchor, away, fontPx, extraGap, turnRad, corner);
   const double pad = 0.25 * fontPx;
   box[0] = std::clamp(box[0], pad, std::max(pad, width - pad - box[2]));
   box[1] = std::clamp(box[1], pad, std::max(pad, height - pad - box[3]));
@@ -76,7 +82,8 @@ PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
 }
 
 std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<LaidOutLabel>& layouts,
-                                     const Framing& f, double fontPx, int width, int height) {
+                                     const Framing& f, double fontPx, int width, int height,
+                                     const std::vector<HeadBox>& heads) {
   std::vector<Eigen::Vector2d> ink;  // points along every arrow and arc, every ~4 px
   const auto addSegment = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     const Eigen::Vector2d pa = toPixel(projectNdc(f, a), width, height);
@@ -104,6 +111,14 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
   // only at what is near it (the answers are those of looking at everything).
   const CellGrid grid(width, height, std::max(8.0, 2.0 * fontPx));
   std::vector<std::vector<std::size_t>> boxesIn(grid.cells());
+  std::vector<std::vector<std::size_t>> headsIn(grid.cells());
+  for (std::size_t k = 0; k < heads.size(); ++k) {
+    const Eigen::AlignedBox2d& h = heads[k].box;
+    if (h.min().allFinite() && h.max().allFinite()) {
+      grid.forCells(h.min().x(), h.min().y(), h.max().x(), h.max().y(),
+                    [&](std::size_t cell) { headsIn[cell].push_back(k); });
+    }
+  }
   std::vector<std::vector<Eigen::Vector2d>> inkIn(grid.cells());
   for (const Eigen::Vector2d& p : ink) {
     if (std::isfinite(p.x()) && std::isfinite(p.y())) {
@@ -123,6 +138,30 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
       }
     });
     return found;
+  };
+  // How many arrowheads the box covers (each once).
+  std::vector<std::size_t> seen;
+  const auto headsCovered = [&](const Eigen::Vector4d& box) {
+    seen.clear();
+    if (!box.allFinite()) {
+      return 0;
+    }
+    grid.forCells(box[0], box[1], box[0] + box[2], box[1] + box[3], [&](std::size_t cell) {
+      for (const std::size_t k : headsIn[cell]) {
+        const Eigen::AlignedBox2d& h = heads[k].box;
+        if (box[0] < h.max().x() && h.min().x() < box[0] + box[2] && box[1] < h.max().y() &&
+            h.min().y() < box[1] + box[3] && std::find(seen.begin(), seen.end(), k) == seen.end()) {
+          seen.push_back(k);
+        }
+      }
+    });
+    return static_cast<int>(seen.size());
+  };
+  // The distance from the anchor to the box's nearest point.
+  const auto distance = [](const Eigen::Vector2d& p, const Eigen::Vector4d& box) {
+    const double dx = std::max({box[0] - p.x(), 0.0, p.x() - box[0] - box[2]});
+    const double dy = std::max({box[1] - p.y(), 0.0, p.y() - box[1] - box[3]});
+    return std::hypot(dx, dy);
   };
   const auto covered = [&](const Eigen::Vector4d& box) {
     int count = 0;
@@ -149,26 +188,51 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
                     [&](std::size_t cell) { boxesIn[cell].push_back(placed.size() - 1); });
     }
   };
+  // The places a label may take, cheapest first (stable: among equals, the order written): its
+  // own direction, turned either way, further out step by step, the box beyond the anchor or
+  // with its corner there.
+  struct Candidate {
+    double turnDeg;
+    int step;
+    bool corner;
+    long long cost;
+  };
+  std::vector<Candidate> candidates;
+  for (const double turnDeg :
+       {0.0, 35.0, -35.0, 70.0, -70.0, 90.0, -90.0, 110.0, -110.0, 145.0, -145.0, 180.0}) {
+    for (int step = 0; step <= 6; ++step) {
+      for (const bool corner : {false, true}) {
+        candidates.push_back(
+            Candidate{turnDeg, step, corner,
+                      step + static_cast<long long>(std::abs(turnDeg) / 10.0) + (corner ? 1 : 0)});
+      }
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
   for (std::size_t i = 0; i < figure.labels.size(); ++i) {
     const Label& label = figure.labels[i];
     const Eigen::Vector2d anchor = toPixel(projectNdc(f, label.anchor), width, height);
     const Eigen::Vector2d away = toPixel(projectNdc(f, label.awayFrom), width, height);
     PlacedLabel best = placeLabel(label, layouts[i], anchor, away, fontPx, width, height);
     long long bestScore = std::numeric_limits<long long>::max();
-    for (const double turnDeg : {0.0, 35.0, -35.0, 70.0, -70.0, 110.0, -110.0, 180.0}) {
-      for (int step = 0; step <= 6; ++step) {
-        const PlacedLabel candidate =
-            placeLabel(label, layouts[i], anchor, away, fontPx, width, height, 0.35 * fontPx * step,
-                       turnDeg * kPi / 180.0);
-        // Overlapping a label is worst; then each covered point; then distance from the
-        // preferred place (a covered point outweighs every move).
-        const long long score = (overlaps(candidate.box) ? 1'000'000'000LL : 0) +
-                                1000LL * covered(candidate.box) + step +
-                                static_cast<long long>(std::abs(turnDeg) / 10.0);
-        if (score < bestScore) {
-          bestScore = score;
-          best = candidate;
-        }
+    for (const Candidate& c : candidates) {
+      const PlacedLabel candidate =
+          placeLabel(label, layouts[i], anchor, away, fontPx, width, height, 0.35 * fontPx * c.step,
+                     c.turnDeg * kPi / 180.0, c.corner);
+      // Overlapping a label or an arrowhead is worst; then lying far from the anchor; then each
+      // covered point; then distance from the preferred place (a covered point outweighs
+      // every move).
+      const bool far = distance(anchor, candidate.box) > kMaxLabelDistance * candidate.box[3];
+      const long long score = (overlaps(candidate.box) ? 1'000'000'000LL : 0) +
+                              100'000'000LL * headsCovered(candidate.box) +
+                              (far ? 1'000'000LL : 0) + 1000LL * covered(candidate.box) + c.cost;
+      if (score < bestScore) {
+        bestScore = score;
+        best = candidate;
+      }
+      if (score == c.cost) {
+        break;  // free and clear: no later candidate costs less
       }
     }
     keep(best);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,13 @@
 
 namespace rotviz::render {
 
+// An arrowhead (an arrow's or an arc's) as the image shows it: the world point of its tip and
+// the pixel box (x right, y down) of its projected cone, which labels keep clear of.
+struct HeadBox {
+  Eigen::Vector3d tip;
+  Eigen::AlignedBox2d box;
+};
+
 struct PlacedLabel {
   const Label* label;
   LaidOutLabel layout;
@@ -19,20 +27,29 @@ struct PlacedLabel {
   Eigen::Vector4d box;     // x, y, w, h
 };
 
+// How far a label's box may lie from its anchor (the nearest point of the box), in heights of
+// the box: placeLabels keeps within it where it can.
+inline constexpr double kMaxLabelDistance = 2.0;
+
 // The box (x, y, w, h) beside the anchor on the side away from `away` (turned by turnRad),
-// before it is kept inside the image.
+// before it is kept inside the image: wholly beyond the anchor along that direction, or with
+// `corner`, with its nearest corner (or side, near the axes) there, which keeps a wide label
+// close to its anchor on a diagonal.
 Eigen::Vector4d labelBox(const LaidOutLabel& layout, const Eigen::Vector2d& anchor,
                          const Eigen::Vector2d& away, double fontPx, double extraGap = 0.0,
-                         double turnRad = 0.0);
+                         double turnRad = 0.0, bool corner = false);
 // The label's box and origin there, kept inside the image.
 PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
                        const Eigen::Vector2d& anchor, const Eigen::Vector2d& away, double fontPx,
-                       double width, double height, double extraGap = 0.0, double turnRad = 0.0);
+                       double width, double height, double extraGap = 0.0, double turnRad = 0.0,
+                       bool corner = false);
 // Labels in order. Each takes, among its own direction and directions turned away from it,
-// each further out step by step, the first place that overlaps no earlier label and covers
-// the fewest points of the drawn lines (arrows, arcs); ties go to the earliest candidate.
+// each further out step by step, the first place that overlaps no earlier label and no
+// arrowhead (`heads`), lies within kMaxLabelDistance of its anchor, and covers the fewest points
+// of the drawn lines (arrows, arcs); ties go to the earliest candidate.
 std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<LaidOutLabel>& layouts,
-                                     const Framing& f, double fontPx, int width, int height);
+                                     const Framing& f, double fontPx, int width, int height,
+                                     const std::vector<HeadBox>& heads = {});
 // A line of text centred in a width×height band (a title): its glyphs at fontPx, or smaller to
 // fit within 94% of the width, and the origin that puts its box's middle at the band's, on the
 // pixel grid.

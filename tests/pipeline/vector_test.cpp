@@ -114,7 +114,8 @@ class VectorMatchesPng : public ::testing::TestWithParam<Case> {};
 json shifted(json node, double dx, double dy) {
   if (node.is_object()) {
     for (auto& [key, value] : node.items()) {
-      if ((key == "pixel" || key == "text_box" || key == "box" || key == "title_box") &&
+      if ((key == "pixel" || key == "text_box" || key == "head_box" || key == "box" ||
+           key == "title_box") &&
           value.is_array()) {
         value[0] = value[0].get<double>() - dx;
         value[1] = value[1].get<double>() - dy;

@@ -82,6 +82,42 @@ TEST(LabelLayout, FreeLabelTakesItsPreferredPlace) {
             placeLabel(figure.labels[0], layouts[0], anchor, away, 20.0, 800, 600).box);
 }
 
+// An arrowhead where the label would go: the label takes the nearest place clear of it, within
+// twice its height of its anchor; a wide label on a diagonal keeps its corner by the anchor.
+TEST(LabelLayout, KeepsClearOfArrowheadsAndNearItsAnchor) {
+  Framing f{Eigen::Matrix4d::Identity(), Eigen::Matrix4d::Identity()};
+  Figure figure;
+  figure.labels.push_back(Label{"label:a", "a", {0.2, 0.1, 0}, {0, 0, 0}});
+  const std::vector<LaidOutLabel> layouts = {box(30, 20)};
+  const Eigen::Vector2d anchor = toPixel(projectNdc(f, figure.labels[0].anchor), 800, 600);
+  const Eigen::Vector2d away = toPixel(projectNdc(f, figure.labels[0].awayFrom), 800, 600);
+  const Eigen::Vector4d free =
+      placeLabel(figure.labels[0], layouts[0], anchor, away, 20.0, 800, 600).box;
+  // A head over the middle of the preferred place.
+  const Eigen::Vector2d middle = free.head<2>() + 0.5 * free.tail<2>();
+  const std::vector<HeadBox> heads = {HeadBox{
+      Eigen::Vector3d::Zero(),
+      Eigen::AlignedBox2d(middle - Eigen::Vector2d(12, 8), middle + Eigen::Vector2d(12, 8))}};
+  const std::vector<PlacedLabel> placed = placeLabels(figure, layouts, f, 20.0, 800, 600, heads);
+  ASSERT_EQ(placed.size(), 1u);
+  const Eigen::Vector4d& b = placed[0].box;
+  const Eigen::AlignedBox2d labelBox(b.head<2>(), b.head<2>() + b.tail<2>());
+  EXPECT_FALSE(labelBox.intersects(heads[0].box)) << b.transpose();
+  EXPECT_LE(labelBox.exteriorDistance(anchor), kMaxLabelDistance * b[3]);
+
+  // A label 400 px wide up and to the right of its anchor: beyond it along the diagonal its box
+  // would lie ~140 px away; corner-aligned, within two heights.
+  Figure wide;
+  wide.labels.push_back(Label{"label:w", "w", {0.2, 0.2, 0}, {0, 0, 0}});
+  const std::vector<LaidOutLabel> wideLayout = {box(400, 20)};
+  const std::vector<PlacedLabel> wideLabel = placeLabels(wide, wideLayout, f, 20.0, 1600, 1200);
+  const Eigen::Vector4d& w = wideLabel.at(0).box;
+  const Eigen::Vector2d wideAnchor = toPixel(projectNdc(f, wide.labels[0].anchor), 1600, 1200);
+  EXPECT_LE(
+      Eigen::AlignedBox2d(w.head<2>(), w.head<2>() + w.tail<2>()).exteriorDistance(wideAnchor),
+      kMaxLabelDistance * w[3]);
+}
+
 // Many labels at nearby anchors (the near-linear placement looks only at nearby boxes): none
 // overlaps another, and every one stays inside the image.
 TEST(LabelLayout, CrowdedLabelsStayApartAndInside) {

@@ -73,6 +73,8 @@ struct Anchor {
   // For labels: the box of the text in pixels (x, y, width, height), the text (markup), its
   // TeX, and whether it was drawn (false: --no-labels, its place kept).
   std::optional<Eigen::Vector4d> textBox{};
+  // At the tip of an arrowhead (an arrow's or an arc's): the head's box in pixels.
+  std::optional<Eigen::Vector4d> headBox{};
   std::string text{};
   std::string tex{};
   bool visible = false;  // in front of the camera and inside the image

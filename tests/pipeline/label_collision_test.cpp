@@ -1,0 +1,123 @@
+// Labels that never collide, measured from the manifest as a reader of the figure would see it:
+// on the default figure and every gallery scene at three sizes, no label's text box overlaps
+// another's, an arrowhead's (every arrow's and arc's head; head_box at the anchors of the
+// arrows' tips), or the edge of its panel, and each lies within kMaxLabelDistance (2) of its own
+// heights from its anchor. bench/label_overlaps.py counts the same from the command line.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "../render/gl_environment.hpp"
+#include "rotviz/pipeline/render_scene.hpp"
+
+namespace rotviz {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+struct Box {
+  double x, y, w, h;
+};
+
+Box boxOf(const json& b) {
+  return {b.at(0).get<double>(), b.at(1).get<double>(), b.at(2).get<double>(),
+          b.at(3).get<double>()};
+}
+
+bool overlap(const Box& a, const Box& b) {
+  return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+}
+
+// What one panel's labels collide with, one line each.
+std::vector<std::string> collisions(const json& anchors, const Box& edge) {
+  std::vector<std::string> found;
+  std::vector<std::pair<std::string, const json*>> labels;
+  std::vector<std::pair<std::string, Box>> heads;
+  for (const auto& [name, a] : anchors.items()) {
+    if (a.contains("text_box")) {
+      labels.emplace_back(name, &a);
+    }
+    if (a.contains("head_box")) {
+      heads.emplace_back(name, boxOf(a["head_box"]));
+    }
+  }
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const Box box = boxOf((*labels[i].second)["text_box"]);
+    for (std::size_t j = i + 1; j < labels.size(); ++j) {
+      if (overlap(box, boxOf((*labels[j].second)["text_box"]))) {
+        found.push_back(labels[i].first + " over " + labels[j].first);
+      }
+    }
+    for (const auto& [name, head] : heads) {
+      if (overlap(box, head)) {
+        found.push_back(labels[i].first + " over the arrowhead at " + name);
+      }
+    }
+    if (box.x < edge.x || box.y < edge.y || box.x + box.w > edge.x + edge.w ||
+        box.y + box.h > edge.y + edge.h) {
+      found.push_back(labels[i].first + " past the edge");
+    }
+    const json& pixel = (*labels[i].second)["pixel"];
+    const double px = pixel[0].get<double>();
+    const double py = pixel[1].get<double>();
+    const double dx = std::max({box.x - px, 0.0, px - box.x - box.w});
+    const double dy = std::max({box.y - py, 0.0, py - box.y - box.h});
+    if ((*labels[i].second)["visible"].get<bool>() && std::hypot(dx, dy) > 2.0 * box.h) {
+      found.push_back(labels[i].first + " " + std::to_string(std::hypot(dx, dy)) +
+                      " px from its anchor");
+    }
+  }
+  return found;
+}
+
+TEST(LabelCollisions, NoneOnTheGalleryAtThreeSizes) {
+  std::vector<std::string> scenes = {""};  // the default figure
+  for (const fs::directory_entry& entry : fs::directory_iterator(ROTVIZ_GALLERY_DIR)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() == ".json" && name != "contact_sheet.json") {
+      scenes.push_back(entry.path().string());
+    }
+  }
+  std::sort(scenes.begin(), scenes.end());
+  ASSERT_GE(scenes.size(), 15u);
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  MeshStore meshes;
+  int figures = 0;
+  for (const std::string& path : scenes) {
+    Result<SceneFile> file = path.empty() ? Result<SceneFile>(SceneFile{}) : loadSceneFile(path);
+    ASSERT_TRUE(file.ok()) << path;
+    for (const std::pair<int, int>& size : {std::pair{480, 360}, {960, 720}, {1600, 1200}}) {
+      Overrides overrides;
+      overrides.size = size;
+      overrides.samples = 1;  // the layout does not depend on it
+      Result<ResolvedScene> scene =
+          resolveScene(path.empty() ? nullptr : &*file, overrides, meshes);
+      ASSERT_TRUE(scene.ok()) << path << ": " << scene.error().message;
+      const Result<RenderedScene> drawn = renderScene(*scene, *gl.renderer, *gl.context, "fig.png");
+      ASSERT_TRUE(drawn.ok()) << path << ": " << drawn.error().message;
+      const json m = json::parse(drawn->manifest);
+      const json panels =
+          m.contains("panels")
+              ? m["panels"]
+              : json::array({{{"anchors", m["anchors"]},
+                              {"box", {0, 0, m["width"].get<int>(), m["height"].get<int>()}}}});
+      for (const json& panel : panels) {
+        ++figures;
+        for (const std::string& c : collisions(panel["anchors"], boxOf(panel["box"]))) {
+          ADD_FAILURE() << (path.empty() ? "the default figure" : path) << " at " << size.first
+                        << "x" << size.second << ": " << c;
+        }
+      }
+    }
+  }
+  EXPECT_GE(figures, 48);
+}
+
+}  // namespace
+}  // namespace rotviz
