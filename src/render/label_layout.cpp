@@ -163,8 +163,9 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
     const double dy = std::max({box[1] - p.y(), 0.0, p.y() - box[1] - box[3]});
     return std::hypot(dx, dy);
   };
-  const auto covered = [&](const Eigen::Vector4d& box) {
-    int count = 0;
+  // The points of the drawn lines the box covers, counted up to `enough`.
+  const auto covered = [&](const Eigen::Vector4d& box, long long enough) {
+    long long count = 0;
     if (!box.allFinite()) {
       return count;
     }
@@ -172,6 +173,9 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
     grid.forCells(box[0] - margin, box[1] - margin, box[0] + box[2] + margin,
                   box[1] + box[3] + margin, [&](std::size_t cell) {
                     for (const Eigen::Vector2d& p : inkIn[cell]) {
+                      if (count >= enough) {
+                        return;
+                      }
                       count += p.x() > box[0] - margin && p.x() < box[0] + box[2] + margin &&
                                        p.y() > box[1] - margin && p.y() < box[1] + box[3] + margin
                                    ? 1
@@ -217,16 +221,26 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
     PlacedLabel best = placeLabel(label, layouts[i], anchor, away, fontPx, width, height);
     long long bestScore = std::numeric_limits<long long>::max();
     for (const Candidate& c : candidates) {
+      if (c.cost >= bestScore) {
+        break;  // sorted by cost: no later candidate can score less
+      }
       const PlacedLabel candidate =
           placeLabel(label, layouts[i], anchor, away, fontPx, width, height, 0.35 * fontPx * c.step,
                      c.turnDeg * kPi / 180.0, c.corner);
       // Overlapping a label or an arrowhead is worst; then lying far from the anchor; then each
       // covered point; then distance from the preferred place (a covered point outweighs
-      // every move).
-      const bool far = distance(anchor, candidate.box) > kMaxLabelDistance * candidate.box[3];
-      const long long score = (overlaps(candidate.box) ? 1'000'000'000LL : 0) +
-                              100'000'000LL * headsCovered(candidate.box) +
-                              (far ? 1'000'000LL : 0) + 1000LL * covered(candidate.box) + c.cost;
+      // every move). Each part is added while the candidate can still score less than the best.
+      long long score = c.cost + (overlaps(candidate.box) ? 1'000'000'000LL : 0);
+      if (score < bestScore) {
+        score += 100'000'000LL * headsCovered(candidate.box);
+      }
+      if (score < bestScore &&
+          distance(anchor, candidate.box) > kMaxLabelDistance * candidate.box[3]) {
+        score += 1'000'000LL;
+      }
+      if (score < bestScore) {
+        score += 1000LL * covered(candidate.box, (bestScore - score) / 1000 + 1);
+      }
       if (score < bestScore) {
         bestScore = score;
         best = candidate;
