@@ -1,12 +1,42 @@
 // A scene's own objects (vectors, points, labels, discs, arcs, triads, meshes) as figure
 // primitives, in the theme's colours unless given.
+#include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include "figure_parts.hpp"
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/scene_file.hpp"
 
 namespace rotviz {
+
+namespace {
+
+// The symbol a label names: its markup up to the first space or `=` ("\theta_1" of
+// "\theta_1 = 90\deg").
+std::string_view namedSymbol(std::string_view text) {
+  return text.substr(0, std::min(text.find(' '), text.find('=')));
+}
+
+// A scene's own label for an angle (`\theta`, `\theta_2 = …`) stands instead of the built-in
+// label for the same angle, not beside it.
+void replaceBuiltInAngles(Figure& figure) {
+  std::vector<std::string> own;  // copies: erasing moves the labels' strings
+  for (const Label& label : figure.labels) {
+    if (label.name.starts_with("label:object") && label.text.starts_with("\\theta")) {
+      own.emplace_back(namedSymbol(label.text));
+    }
+  }
+  if (own.empty()) {
+    return;
+  }
+  std::erase_if(figure.labels, [&](const Label& label) {
+    return label.name.starts_with("label:theta") &&
+           std::find(own.begin(), own.end(), namedSymbol(label.text)) != own.end();
+  });
+}
+
+}  // namespace
 
 std::string productName(const std::vector<int>& factors) {
   if (factors.empty()) {
@@ -163,6 +193,7 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
       }
     }
   }
+  replaceBuiltInAngles(figure);
 }
 
 Result<bool> loadSceneMeshes(SceneFile& scene, MeshStore& meshes) {

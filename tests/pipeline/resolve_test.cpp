@@ -272,6 +272,33 @@ TEST(SceneFigure, ObjectsAreCarriedByPartialProducts) {
             "rotation carries it) or a product of its factors (\"T1\", \"T2 T1\"), got \"R1\"");
 }
 
+// A scene's own label for an angle stands instead of the built-in one: "\theta = …" replaces
+// θ's label, "\theta_1" a composition's θ₁ (θ₂ and the net θ stay).
+TEST(SceneFigure, AnOwnAngleLabelReplacesTheBuiltInOne) {
+  const auto names = [](const Figure& figure) {
+    std::vector<std::string> out;
+    for (const Label& label : figure.labels) {
+      out.push_back(label.name);
+    }
+    return out;
+  };
+  const auto has = [](const std::vector<std::string>& list, const std::string& name) {
+    return std::find(list.begin(), list.end(), name) != list.end();
+  };
+  const std::vector<std::string> plain = names(sceneFigure(resolved(sceneOf("{}"))));
+  EXPECT_TRUE(has(plain, "label:theta"));
+  const std::vector<std::string> own = names(sceneFigure(resolved(sceneOf(
+      R"({"objects": [{"type": "label", "at": [0.5, 0.5, 0], "label": "\\theta = 2.19 rad"}]})"))));
+  EXPECT_FALSE(has(own, "label:theta"));
+  EXPECT_TRUE(has(own, "label:object0"));
+  const std::vector<std::string> steps = names(sceneFigure(resolved(sceneOf(R"({
+    "rotation": ["axis=1,0,0;angle=90", "axis=0,0,1;angle=90"],
+    "objects": [{"type": "label", "at": [1, 0, 0], "label": "\\theta_1"}]})"))));
+  EXPECT_FALSE(has(steps, "label:theta_1"));
+  EXPECT_TRUE(has(steps, "label:theta_2"));
+  EXPECT_TRUE(has(steps, "label:theta"));
+}
+
 // The printed scene is a scene file: read and resolved again, it prints the same text.
 TEST(PrintScene, LoadsAgainToTheSameScene) {
   for (const char* text : {kFigure, kGrid, R"({"title": "A quarter turn",
