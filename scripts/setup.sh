@@ -18,8 +18,10 @@ packages=(
   libegl1 libegl-mesa0 libgl1-mesa-dri
 )
 # ...and OSMesa, the default where the release has it (Mesa removed it in 25.1: Debian 14 has
-# none, and rotviz draws through EGL there).
-optional=(libosmesa6)
+# none, and rotviz draws through EGL there); real models of many formats (OBJ, PLY, COLLADA,
+# glTF, STL, 3DS) for the meshes' tests, where the release packages them (the test says when
+# it skips).
+optional=(libosmesa6 assimp-testmodels)
 
 installed() {
   dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"

@@ -72,6 +72,18 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                                "default the wedge)")
                     ->type_name("FILE");
   noMeshOption_ = app.add_flag("--no-mesh", noMesh_, "draw no body");
+  meshFitOption_ =
+      app.add_option("--mesh-fit", meshFit_,
+                     "how the body is fitted: uniform (default: its box evenly onto the unit "
+                     "cube, turned onto v_i), stretch (each side onto the cube's) or none (as "
+                     "the file has it, times --mesh-scale)")
+          ->type_name("FIT");
+  meshUpOption_ = app.add_option("--mesh-up", meshUp_,
+                                 "the mesh file's up axis, turned to +z: x, y or z (default the "
+                                 "format's: y for glTF and COLLADA, z for the others)")
+                      ->type_name("AXIS");
+  meshScaleOption_ =
+      app.add_option("--mesh-scale", meshScale_, flagHelp(option::kMeshScale))->type_name("F");
   noLabelsOption_ =
       app.add_flag("--no-labels", noLabels_,
                    "draw none of the built-in labels (a scene's own labels stay); their places "
@@ -215,6 +227,26 @@ Result<Overrides> FigureFlags::overrides() const {
   }
   if (given(noLabelsOption_)) {
     out.showLabels = !noLabels_;
+  }
+  if (given(meshFitOption_)) {
+    Result<MeshFit> fit = parseMeshFit(meshFit_);
+    if (!fit) {
+      return Error{"--mesh-fit: " + fit.error().message};
+    }
+    out.meshFit = *fit;
+  }
+  if (given(meshUpOption_)) {
+    Result<char> up = parseUpAxis(meshUp_);
+    if (!up) {
+      return Error{"--mesh-up: " + up.error().message};
+    }
+    out.meshUp = *up;
+  }
+  if (given(meshScaleOption_)) {
+    if (Result<double> ok = checkRange(option::kMeshScale, meshScale_); !ok) {
+      return Error{"--mesh-scale: " + ok.error().message};
+    }
+    out.meshScale = meshScale_;
   }
   if (given(stepsOption_)) {
     Result<StepsMode> steps = parseSteps(steps_);

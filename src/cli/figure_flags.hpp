@@ -55,6 +55,12 @@ class FigureFlags {
   bool noMesh_ = false;
   bool noLabels_ = false;
   std::string steps_;
+  std::string meshFit_;
+  std::string meshUp_;
+  double meshScale_ = option::kMeshScale.fallback;
+  CLI::Option* meshFitOption_ = nullptr;
+  CLI::Option* meshUpOption_ = nullptr;
+  CLI::Option* meshScaleOption_ = nullptr;
   std::string vector_;
   std::string manifest_;
   double fontScale_ = option::kFontScale.fallback;

@@ -271,6 +271,16 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
   out.figure.showLabels = overrides.showLabels.value_or(file.showLabels.value_or(true));
   out.figure.labels = file.labels.value_or(BuiltInLabels{});
   out.figure.steps = overrides.steps.value_or(file.steps.value_or(StepsMode::Auto));
+  out.figure.body = file.bodyFit.value_or(BodyFit{});
+  if (overrides.meshFit) {
+    out.figure.body.fit = *overrides.meshFit;
+  }
+  if (overrides.meshUp) {
+    out.figure.body.up = *overrides.meshUp;
+  }
+  if (overrides.meshScale) {
+    out.figure.body.scale = *overrides.meshScale;
+  }
   if (overrides.vector) {
     out.figure.vector = overrides.vector;
   } else if (file.vector) {
@@ -371,6 +381,30 @@ std::vector<std::string> sceneWarnings(const ResolvedScene& in) {
       warnings.push_back(std::move(warning));
     }
   }
+  // A mesh scaled so small that it cannot show: across less than about a pixel of the image
+  // (the figure spans some 3 |v_i| of the image's height).
+  const double pixel = 3.0 * figureUnit(in) / std::max(1, in.render.height);
+  const auto tooSmall = [&](const std::string& what, const MeshData& mesh, double scale) {
+    const double across = scale * static_cast<double>(mesh.bounds().sizes().norm());
+    if (across < pixel) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "%s is %.3g across at scale %g, under a pixel of the %dx%d image: it will "
+                    "not show",
+                    what.c_str(), across, scale, in.render.width, in.render.height);
+      warnings.emplace_back(text);
+    }
+  };
+  if (in.figure.showMesh && in.figure.body.fit == MeshFit::None) {
+    tooSmall("mesh: the body", in.figure.mesh ? *in.figure.mesh : *wedgeMesh(),
+             in.figure.body.scale);
+  }
+  for (std::size_t i = 0; in.scene && i < in.scene->objects.size(); ++i) {
+    const SceneObject& o = in.scene->objects[i];
+    if (o.kind == SceneObject::Kind::Mesh && o.mesh) {
+      tooSmall("objects[" + std::to_string(i) + "]: the mesh", *o.mesh, o.scale);
+    }
+  }
   return warnings;
 }
 
@@ -417,10 +451,24 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
   }
   json.endArray();
   json.key("vector").vector(figureVector(in.rotation.composition, in.figure.vector));
-  if (in.figure.showMesh && in.figure.mesh) {
-    json.key("mesh").string(meshName(*in.figure.mesh));
-  } else if (!in.figure.showMesh) {
+  if (!in.figure.showMesh) {
     json.key("mesh").boolean(false);
+  } else if (!(in.figure.body == BodyFit{})) {
+    const BodyFit& body = in.figure.body;
+    json.key("mesh").beginObject();
+    if (in.figure.mesh) {
+      json.key("file").string(meshName(*in.figure.mesh));
+    }
+    json.key("fit").string(meshFitName(body.fit));
+    if (body.up != 0) {
+      json.key("up").string(std::string(1, body.up));
+    }
+    if (body.scale != 1.0) {
+      json.key("scale").number(body.scale);
+    }
+    json.endObject();
+  } else if (in.figure.mesh) {
+    json.key("mesh").string(meshName(*in.figure.mesh));
   }
   if (const BuiltInLabels& labels = in.figure.labels;
       in.figure.showLabels && !(labels == BuiltInLabels{})) {
@@ -481,11 +529,27 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
         json.key("at").vector(o.at);
         json.key("normal").vector(o.normal);
         break;
-      case SceneObject::Kind::Mesh:
+      case SceneObject::Kind::Mesh: {
         json.key("file").string(meshName(*o.mesh));
         json.key("opacity").number(o.opacity);
         json.key("scale").number(o.scale);
+        if (o.up != 0) {
+          json.key("up").string(std::string(1, o.up));
+        }
+        if (!o.rotate.isIdentity(0.0)) {
+          Eigen::VectorXd flat(9);
+          for (int k = 0; k < 9; ++k) {
+            flat[k] = o.rotate(k / 3, k % 3);
+          }
+          json.key("rotate").beginObject();
+          json.key("matrix").vector(flat);
+          json.endObject();
+        }
+        if (!o.translate.isZero(0.0)) {
+          json.key("translate").vector(o.translate);
+        }
         break;
+      }
       default:
         json.key("at").vector(o.at);
         break;

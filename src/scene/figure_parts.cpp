@@ -61,12 +61,31 @@ std::string labelText(const std::optional<std::string>& given, const std::string
   return given.value_or(fallback);
 }
 
-Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v) {
-  const Eigen::AlignedBox3f box = mesh.bounds();
-  const double extent = box.sizes().maxCoeff();
+Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v, const BodyFit& fit) {
+  Eigen::Affine3d upright = Eigen::Affine3d::Identity();
+  upright.linear() = upConversion(fit.up != 0 ? fit.up : defaultUpAxis(mesh.source));
+  if (fit.fit == MeshFit::None) {
+    Eigen::Affine3d scaled = Eigen::Affine3d::Identity();
+    scaled.linear() *= fit.scale;
+    return scaled * upright;
+  }
+  // The box of the upright mesh: its corners turned (a quarter turn keeps a box a box).
+  const Eigen::AlignedBox3f original = mesh.bounds();
+  Eigen::AlignedBox3d box;
+  for (int corner = 0; corner < 8; ++corner) {
+    box.extend(
+        upright *
+        original.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner)).cast<double>());
+  }
+  const Eigen::Vector3d sizes = box.sizes().cwiseMax(1e-300);
   Eigen::Affine3d normalise = Eigen::Affine3d::Identity();
-  normalise.scale(1.0 / extent);
+  if (fit.fit == MeshFit::Stretch) {
+    normalise.scale(sizes.cwiseInverse());
+  } else {
+    normalise.scale(1.0 / sizes.maxCoeff());
+  }
   normalise.translate(-Eigen::Vector3d(box.min().x(), box.max().y(), box.min().z()));
+  normalise = normalise * upright;
   const Eigen::Vector3d diagonal(1.0, -1.0, 1.0);
   const Orthogonal align = Orthogonal::fromVectors(diagonal, v)->rotation;
   Eigen::Affine3d placement = Eigen::Affine3d::Identity();

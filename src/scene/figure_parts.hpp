@@ -19,10 +19,10 @@ std::string formatAngle(double radians, const FigureOptions& options,
 // A built-in label's text: the one the options give, else the default.
 std::string labelText(const std::optional<std::string>& given, const std::string& fallback);
 
-// Places a mesh as the wedge is placed: its box normalised onto the unit cube
-// [0,1]×[−1,0]×[0,1] (the wedge's own), then turned so that the cube's diagonal (1,−1,1)
-// lies along v and scaled to |v|.
-Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v);
+// Places a mesh as `fit` says (BodyFit, MeshFit): turned so that its up axis is +z, then fitted
+// onto the wedge's unit cube [0,1]×[−1,0]×[0,1], turned so that the cube's diagonal (1,−1,1)
+// lies along v and scaled to |v|; or as the file has it, times the fit's scale.
+Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v, const BodyFit& fit);
 
 // Adds a label to the figure unless labels are off.
 void addLabel(Figure& figure, const FigureOptions& options, const std::string& name,

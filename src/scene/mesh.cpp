@@ -4,7 +4,9 @@
 #include <assimp/scene.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <deque>
 #include <filesystem>
@@ -199,6 +201,13 @@ Eigen::AlignedBox3f MeshData::bounds() const {
     box.extend(p);
   }
   return box;
+}
+
+char defaultUpAxis(const std::string& source) {
+  std::string ext = std::filesystem::path(source).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".gltf" || ext == ".glb" || ext == ".dae" || ext == ".zae" ? 'y' : 'z';
 }
 
 std::uint64_t importMemoryFor(std::uintmax_t fileBytes, const MeshLimits& limits) {

@@ -76,6 +76,43 @@ std::string figureWarning(const Composition& rotation, const FigureOptions& opti
   return {};
 }
 
+Result<MeshFit> parseMeshFit(std::string_view text) {
+  for (const MeshFit fit : {MeshFit::Uniform, MeshFit::Stretch, MeshFit::None}) {
+    if (text == meshFitName(fit)) {
+      return fit;
+    }
+  }
+  return Error{"expected uniform, stretch or none, got \"" + std::string(text) + "\""};
+}
+
+const char* meshFitName(MeshFit fit) {
+  switch (fit) {
+    case MeshFit::Stretch:
+      return "stretch";
+    case MeshFit::None:
+      return "none";
+    default:
+      return "uniform";
+  }
+}
+
+Result<char> parseUpAxis(std::string_view text) {
+  if (text == "x" || text == "y" || text == "z") {
+    return text.front();
+  }
+  return Error{"expected x, y or z, got \"" + std::string(text) + "\""};
+}
+
+Eigen::Matrix3d upConversion(char up) {
+  Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
+  if (up == 'y') {
+    m << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // a quarter turn about x: y → z, z → −y
+  } else if (up == 'x') {
+    m << 0, 0, -1, 0, 1, 0, 1, 0, 0;  // a quarter turn about y: x → z, z → −x
+  }
+  return m;
+}
+
 Result<StepsMode> parseSteps(std::string_view text) {
   for (const StepsMode mode :
        {StepsMode::Auto, StepsMode::Factors, StepsMode::Net, StepsMode::Both}) {
@@ -221,7 +258,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
   }
   const std::shared_ptr<const MeshData> body =
       options.showMesh ? (options.mesh ? options.mesh : wedgeMesh()) : nullptr;
-  const Eigen::Affine3d placement = bodyPlacement(body ? *body : *wedgeMesh(), vi);
+  const Eigen::Affine3d placement = bodyPlacement(body ? *body : *wedgeMesh(), vi, options.body);
   if (body) {
     figure.meshes.push_back(MeshInstance{body, placement, palette.bodyBefore, true});
   }

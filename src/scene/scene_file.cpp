@@ -160,8 +160,54 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
         return path.error();
       }
       scene.meshFile = *path;
+    } else if (mesh.value.is_object()) {
+      // {"file", "fit", "up", "scale"}: the body (the wedge without a file) and how it is fitted.
+      if (Result<bool> ok = r.keysOf(mesh, kMeshKeys); !ok) {
+        return ok.error();
+      }
+      BodyFit fit;
+      if (has(mesh, "file")) {
+        const Node file = Reader::child(mesh, "file");
+        Result<std::string> text = r.string(file);
+        if (!text || text->empty()) {
+          return r.expected(file, "a mesh file name");
+        }
+        Result<std::string> path = r.file(file, folder);
+        if (!path) {
+          return path.error();
+        }
+        scene.meshFile = *path;
+      }
+      if (has(mesh, "fit")) {
+        const Node node = Reader::child(mesh, "fit");
+        Result<std::string> text = r.string(node);
+        Result<MeshFit> f = text ? parseMeshFit(*text) : Result<MeshFit>(text.error());
+        if (!f) {
+          return r.expected(node, "\"uniform\", \"stretch\" or \"none\"");
+        }
+        fit.fit = *f;
+      }
+      if (has(mesh, "up")) {
+        const Node node = Reader::child(mesh, "up");
+        Result<std::string> text = r.string(node);
+        Result<char> up = text ? parseUpAxis(*text) : Result<char>(text.error());
+        if (!up) {
+          return r.expected(node, "\"x\", \"y\" or \"z\"");
+        }
+        fit.up = *up;
+      }
+      if (has(mesh, "scale")) {
+        Result<double> v = r.numberIn(Reader::child(mesh, "scale"), option::kMeshScale);
+        if (!v) {
+          return v.error();
+        }
+        fit.scale = *v;
+      }
+      scene.bodyFit = fit;
     } else {
-      return r.expected(mesh, "a mesh file name, or false for no body");
+      return r.expected(mesh,
+                        "a mesh file name, false for no body, or an object of the body's "
+                        "keys (file, fit, up, scale)");
     }
   }
   if (has(top, "title")) {
@@ -614,9 +660,10 @@ SceneFile panelScene(const SceneFile& scene, std::size_t index) {
   if (!panel.vector) {
     panel.vector = scene.vector;
   }
-  if (!panel.meshFile && !panel.showMesh) {
+  if (!panel.meshFile && !panel.showMesh && !panel.bodyFit) {
     panel.meshFile = scene.meshFile;
     panel.showMesh = scene.showMesh;
+    panel.bodyFit = scene.bodyFit;
   }
   if (!panel.showLabels) {
     panel.showLabels = scene.showLabels;
@@ -650,6 +697,7 @@ const std::vector<std::string>& sceneKeys() {
     add("panels", kPanelKeys);
     add("layout", kLayoutKeys);
     add("figure", kFigureKeys);
+    add("mesh", kMeshKeys);
     add("labels", kLabelKeys);
     add("image", kImageKeys);
     add("camera", kCameraKeys);

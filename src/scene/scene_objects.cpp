@@ -184,9 +184,14 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
         }
         Color color = o.color.value_or(o.transformed ? palette.bodyAfter : palette.bodyBefore);
         color.a = static_cast<float>(o.opacity);
-        Eigen::Affine3d transform = Eigen::Affine3d::Identity();
-        transform.linear() = m * o.scale;
-        MeshInstance mesh{o.mesh, transform, color, true};
+        // Posed (turned upright, scaled, turned, moved), then carried.
+        Eigen::Affine3d pose = Eigen::Affine3d::Identity();
+        pose.translate(o.translate);
+        pose.linear() =
+            o.rotate * o.scale * upConversion(o.up != 0 ? o.up : defaultUpAxis(o.mesh->source));
+        Eigen::Affine3d carried = Eigen::Affine3d::Identity();
+        carried.linear() = m;
+        MeshInstance mesh{o.mesh, carried * pose, color, true};
         mesh.moves = moves;
         figure.meshes.push_back(mesh);
         break;

@@ -210,7 +210,7 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
        SceneObject::Kind::Arc,
        {"at", "normal", "start", "angle", "label", "tex", "line_width"}},
       {"triad", SceneObject::Kind::Triad, {"at", "size", "label", "tex", "line_width"}},
-      {"mesh", SceneObject::Kind::Mesh, {"file", "opacity", "scale"}},
+      {"mesh", SceneObject::Kind::Mesh, {"file", "opacity", "scale", "up", "rotate", "translate"}},
   };
   const auto kind = std::find_if(kinds.begin(), kinds.end(),
                                  [&](const Kind& k) { return type && *type == k.name; });
@@ -308,11 +308,35 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
       }
       object.opacity = *v;
     } else if (key == "scale") {
-      Result<double> v = r.numberIn(field, 1e-6, 1e6);
+      Result<double> v = r.numberIn(field, option::kMeshScale);
       if (!v) {
         return v.error();
       }
       object.scale = *v;
+    } else if (key == "up") {
+      Result<std::string> text = r.string(field);
+      Result<char> up = text ? parseUpAxis(*text) : Result<char>(text.error());
+      if (!up) {
+        return r.expected(field, "\"x\", \"y\" or \"z\"");
+      }
+      object.up = *up;
+    } else if (key == "translate") {
+      Result<Eigen::Vector3d> v = r.vector3(field);
+      if (!v) {
+        return v.error();
+      }
+      object.translate = *v;
+    } else if (key == "rotate") {
+      // Any rotation a scene's "rotation" takes, one of them (proper or improper).
+      Result<RotationSpec> spec = rotationSpec(r, field);
+      if (!spec) {
+        return spec.error();
+      }
+      Result<Composition> turned = resolveComposition({*spec});
+      if (!turned) {
+        return r.error(field, turned.error().message);
+      }
+      object.rotate = turned->result.matrix();
     } else if (key == "line_width") {
       Result<double> v = r.numberIn(field, 0.1, 10.0);
       if (!v) {

@@ -109,6 +109,9 @@ cases = [
  ("scene: binary garbage", ["render","--scene","scene-binary.json","-o","out.png"], "scene-binary.json"),
  ("scene: a folder", ["render","--scene","a-folder","-o","out.png"], "a-folder"),
  ("render: unknown theme", ["render","--theme","neon","-o","out.png"], "--theme"),
+ ("render: unknown mesh fit", ["render","--mesh-fit","squash","-o","out.png"], "--mesh-fit: expected uniform, stretch or none, got \"squash\""),
+ ("render: unknown mesh up axis", ["render","--mesh-up","w","-o","out.png"], "--mesh-up: expected x, y or z, got \"w\""),
+ ("render: mesh scale zero", ["render","--mesh-scale","0","-o","out.png"], "--mesh-scale"),
  ("render: unknown steps mode", ["render","--steps","all","--rotation","axis=1,0,0;angle=90","--rotation","axis=0,0,1;angle=90","-o","out.png"], "--steps: expected auto, factors, net or both, got \"all\""),
  # batch
  ("batch: missing list", ["batch","missing.jsonl"], "missing.jsonl"),

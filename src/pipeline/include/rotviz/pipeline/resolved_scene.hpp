@@ -64,9 +64,13 @@ struct Overrides {
   std::optional<bool> orthographic;
   std::optional<std::string> mesh;  // a file to load
   std::optional<bool> showMesh;
+  // How the body is fitted (BodyFit), each over the scene's "mesh" keys.
+  std::optional<MeshFit> meshFit;
+  std::optional<char> meshUp;
+  std::optional<double> meshScale;
   std::optional<bool> showLabels;
   std::optional<StepsMode> steps;  // how a composition is drawn
-  std::optional<bool> crop;  // a PDF or SVG page cropped to what it draws
+  std::optional<bool> crop;        // a PDF or SVG page cropped to what it draws
   std::optional<Eigen::Vector3d> vector;
   std::optional<double> fontScale;
   std::optional<image::PngCompression> compression;

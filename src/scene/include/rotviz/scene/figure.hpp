@@ -176,6 +176,26 @@ StepsMode effectiveSteps(const Composition& rotation, StepsMode mode);
 // step, the product T itself.
 Composition playedMotion(const Composition& rotation, StepsMode mode);
 
+// How the body (the wedge, or the user's mesh) is fitted into the figure. Uniform: its box scaled
+// evenly, its longest side to 1, onto the wedge's unit cube [0,1]×[−1,0]×[0,1], then turned so
+// that the cube's diagonal (1,−1,1) lies along v_i and scaled to |v_i| (the aspect kept);
+// Stretch: each side of the box onto the cube's (the wedge's own fit); None: as the file has it,
+// times `scale`, not turned.
+enum class MeshFit { Uniform, Stretch, None };
+Result<MeshFit> parseMeshFit(std::string_view text);
+const char* meshFitName(MeshFit fit);
+// An up axis, "x", "y" or "z": the file's axis that is to point up (+z, the figure's up).
+Result<char> parseUpAxis(std::string_view text);
+// The rotation that takes the axis `up` ('x', 'y' or 'z') onto +z (a quarter turn, or none).
+Eigen::Matrix3d upConversion(char up);
+
+struct BodyFit {
+  MeshFit fit = MeshFit::Uniform;
+  char up = 0;         // 'x', 'y', 'z'; 0: the file format's (defaultUpAxis)
+  double scale = 1.0;  // with None: a factor on the file's coordinates
+  bool operator==(const BodyFit&) const = default;
+};
+
 struct FigureOptions {
   Theme theme = Theme::Document;
   std::optional<Eigen::Vector3d> vector;  // v_i when the rotation is not from/to
@@ -184,6 +204,7 @@ struct FigureOptions {
   bool showLabels = true;  // false: none of the built-in labels (the scene's own stay)
   BuiltInLabels labels;
   StepsMode steps = StepsMode::Auto;
+  BodyFit body{};
 };
 
 // A still figure, or a frame of an animation (what changes from frame to frame marked `moves`,

@@ -64,6 +64,11 @@ struct MeshData {
   [[nodiscard]] Eigen::AlignedBox3f bounds() const;
 };
 
+// The axis that is up in a mesh file of this name, by its format: 'y' for glTF (.gltf, .glb, Y-up
+// by its specification) and COLLADA (.dae, .zae, which assimp turns Y-up), 'z' for the others
+// (OBJ, PLY, STL, 3DS, … as rotviz has always read them, the wedge's own).
+char defaultUpAxis(const std::string& source);
+
 // Loads every mesh of the file into one MeshData. Errors name the file and give assimp's
 // message: missing, unreadable, not a mesh, empty, non-finite vertices, over the limits, the
 // importer crashed or ran out of time or memory.

@@ -46,6 +46,14 @@ inline constexpr NumericOption kFov{"camera.fov", "", 5.0, 120.0, false, 28.0, "
 inline constexpr NumericOption kLineWidth{"style.line_width", "", 0.1, 10.0, false, 1.0, ""};
 inline constexpr NumericOption kFontScale{
     "style.font_scale", "--font-scale", 0.05, 10.0, false, 1.0, "label size factor"};
+inline constexpr NumericOption kMeshScale{
+    "mesh.scale",
+    "--mesh-scale",
+    1e-6,
+    1e6,
+    false,
+    1.0,
+    "with --mesh-fit none: a factor on the mesh file's coordinates"};
 inline constexpr NumericOption kColumns{"layout.columns", "", 1, 64, true, kNone, ""};  // all
 inline constexpr NumericOption kSpacing{"layout.spacing", "", 0.0, 1000.0, false, 16.0, ""};
 inline constexpr NumericOption kFrames{"animation.frames",    "--frames", 1, 100000, true, 60,

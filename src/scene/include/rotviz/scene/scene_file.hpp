@@ -54,7 +54,11 @@ struct SceneObject {
   std::shared_ptr<const MeshData> mesh;  // mesh: loaded when the scene is resolved
   double opacity = 1.0;                  // mesh
   double scale = 1.0;                    // mesh
-  double lineWidth = 1.0;                // vector, arc, triad: a factor on the line's thickness
+  // mesh: its pose before the rotation, p ↦ translate + rotate · scale · (up turned to +z) p.
+  Eigen::Matrix3d rotate = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translate = Eigen::Vector3d::Zero();
+  char up = 0;             // 'x', 'y', 'z'; 0: the file format's
+  double lineWidth = 1.0;  // vector, arc, triad: a factor on the line's thickness
 };
 
 struct SceneFile {
@@ -67,6 +71,7 @@ struct SceneFile {
   std::optional<Eigen::Vector3d> vector;
   std::optional<std::string> meshFile;  // relative paths taken from the scene file's folder
   std::optional<bool> showMesh;
+  std::optional<BodyFit> bodyFit;  // "mesh": {"fit", "up", "scale"}; inherited with the mesh
   std::optional<bool> showLabels;
   std::optional<BuiltInLabels> labels;  // "labels": {...}; a panel without "labels" takes both
 
