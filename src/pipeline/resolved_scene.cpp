@@ -312,6 +312,15 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
       return ok.error();
     }
   }
+  // A view nobody gave keeps what the figure is about off the line of sight.
+  if (!overrides.view && !file.camera.azimuthDeg && !file.camera.eye &&
+      (!out.scene || out.scene->rotationFigure)) {
+    const Eigen::Vector2d view =
+        figureView(out.rotation.composition, out.figure,
+                   Eigen::Vector2d(options.camera.azimuthDeg, options.camera.elevationDeg));
+    options.camera.azimuthDeg = view.x();
+    options.camera.elevationDeg = view.y();
+  }
   out.manifest = overrides.manifest;
   if (out.scene) {
     for (std::size_t i = 0; i < out.scene->panels.size(); ++i) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "figure_parts.hpp"
 #include "rotviz/scene/animation.hpp"
@@ -39,6 +40,49 @@ Eigen::Vector3d figureVector(const Composition& rotation,
     return perpendicularTo(*axis);
   }
   return v;
+}
+
+Eigen::Vector2d figureView(const Composition& rotation, const FigureOptions& options,
+                           const Eigen::Vector2d& preferred) {
+  // The directions the figure is about: v_i, v_f and the net axis as drawn, each step's tip.
+  const Eigen::Vector3d vi = figureVector(rotation, options.vector);
+  std::vector<Eigen::Vector3d> directions = {vi, rotation.result.apply(vi)};
+  const StepsMode mode = effectiveSteps(rotation, options.steps);
+  if (const auto& axis = rotation.result.axis(); axis && mode != StepsMode::Factors) {
+    directions.push_back(*axis);
+  }
+  if (mode != StepsMode::Net) {
+    Eigen::Vector3d v = vi;
+    for (std::size_t i = 0; i + 1 < rotation.steps.size(); ++i) {
+      v = rotation.steps[i].transform.apply(v);
+      directions.push_back(v);
+    }
+  }
+  const double limit = std::cos(kMinSightAngleDeg * kPi / 180.0);
+  const auto clear = [&](double azimuthDeg, double elevationDeg) {
+    const double az = azimuthDeg * kPi / 180.0;
+    const double el = elevationDeg * kPi / 180.0;
+    const Eigen::Vector3d sight(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                std::sin(el));
+    return std::all_of(directions.begin(), directions.end(), [&](const Eigen::Vector3d& d) {
+      const double n = d.norm();
+      return n == 0.0 || std::abs(sight.dot(d)) / n < limit;
+    });
+  };
+  if (clear(preferred.x(), preferred.y())) {
+    return preferred;
+  }
+  for (int step = 1; step <= 12; ++step) {
+    for (const double elevation : {25.0, 15.0, 35.0, 10.0, 40.0}) {
+      for (const int sign : {1, -1}) {
+        const double azimuth = preferred.x() + sign * 15.0 * step;
+        if (clear(azimuth, elevation)) {
+          return {azimuth, elevation};
+        }
+      }
+    }
+  }
+  return preferred;
 }
 
 std::string figureWarning(const Composition& rotation, const FigureOptions& options) {

@@ -226,6 +226,18 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
 // The still figure: buildFigure at t = 1.
 Figure buildRotationFigure(const Composition& rotation, const FigureOptions& options);
 
+// How far from the line of sight the directions a figure is about must stay (an arrow nearer
+// it reads as a blob), in degrees.
+inline constexpr double kMinSightAngleDeg = 15.0;
+
+// The view (azimuth, elevation in degrees; the camera looks from (cos el cos az, cos el sin az,
+// sin el) at the figure) for a figure whose view was not given: `preferred`, unless it puts v_i,
+// v_f, the net axis (when drawn) or a step's tip within kMinSightAngleDeg of the line of sight;
+// then the nearest view that puts none there (the azimuth in 15° steps either way, the
+// elevation at 25°, 15°, 35°, 10° or 40°), or `preferred` when none does.
+Eigen::Vector2d figureView(const Composition& rotation, const FigureOptions& options,
+                           const Eigen::Vector2d& preferred);
+
 // v_i for a rotation not given by --from/--to: `requested`, else (1, −1, 1)/√3, or a unit
 // vector perpendicular to the axis when that one lies within 10° of it.
 Eigen::Vector3d figureVector(const Composition& rotation,
