@@ -23,15 +23,23 @@ packages=(
 # it skips).
 optional=(libosmesa6 assimp-testmodels)
 
+# The commands' output is taken whole before grep reads it: under pipefail, `apt-cache policy
+# | grep -q` fails when grep stops at its match and apt-cache dies of SIGPIPE writing the rest
+# (libosmesa6's long version table), and OSMesa was then never installed.
 installed() {
-  dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"
+  local status
+  status="$(dpkg-query -W -f='${Status}' "$1" 2>/dev/null)" || true
+  [[ "$status" == *"install ok installed"* ]]
 }
 # Whether apt knows a version of the package to install (from the lists apt-get update keeps).
 available() {
-  apt-cache policy "$1" 2>/dev/null | grep -q 'Candidate: [^(]'
+  local policy
+  policy="$(apt-cache policy "$1" 2>/dev/null)" || true
+  grep -q 'Candidate: [^(]' <<<"$policy"
 }
+# Package lists, plain or compressed (Packages.lz4 where apt is set to keep them so).
 have_lists() {
-  compgen -G '/var/lib/apt/lists/*_Packages' >/dev/null
+  compgen -G '/var/lib/apt/lists/*_Packages*' >/dev/null
 }
 
 # --list: print the packages, one a line, and install nothing (scripts/check-deps.sh reads them).
@@ -72,8 +80,11 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update -qq
-for package in "${unknown[@]}"; do
-  if available "$package"; then
+# After the update, every optional package not installed, not only those the lists did not know
+# before: lists older than the archive may lack one (a fresh machine's did, and OSMesa was left
+# out while the rest was installed).
+for package in "${optional[@]}"; do
+  if ! installed "$package" && available "$package" && [[ " ${missing[*]} " != *" $package "* ]]; then
     missing+=("$package")
   fi
 done

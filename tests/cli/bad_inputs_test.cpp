@@ -1,5 +1,6 @@
 // The bad-input corpus (tests/bad-inputs/): every case exits 2 with one line naming the input,
 // prints nothing on stdout, leaves no file behind and finishes within a few seconds.
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -33,6 +34,9 @@ TEST(BadInputs, EveryCaseFailsCleanly) {
   ASSERT_GE(cases.size(), 60u);
   const fs::path folder =
       fs::path(::testing::TempDir()) / ("rotviz_bad_inputs_" + std::to_string(getpid()));
+  // Whether OSMesa loads here, as the auto backend tries it (kept loaded: unloaded, what its
+  // libraries allocated could no longer be named by the leak checker's suppressions).
+  const bool haveOsMesa = dlopen("libOSMesa.so.8", RTLD_LAZY | RTLD_LOCAL) != nullptr;
   for (const json& c : cases) {
     const std::string name = c["name"];
     fs::remove_all(folder);
@@ -48,8 +52,11 @@ TEST(BadInputs, EveryCaseFailsCleanly) {
     // "mesa_unloads_its_driver": the case makes Mesa's EGL fail to initialise, and Mesa 22.3
     // then unloads the driver it tried, whose allocations LeakSanitizer can no longer name (so
     // no suppression matches them): under the sanitizers that case runs without leak checking.
-    if (const char* asan = std::getenv("ASAN_OPTIONS");
-        asan != nullptr && c.value("mesa_unloads_its_driver", false)) {
+    // So does a case that sets GALLIUM_DRIVER where there is no OSMesa: auto then draws through
+    // EGL (Debian 14 has no OSMesa).
+    const bool eglFails = c.value("mesa_unloads_its_driver", false) ||
+                          (!haveOsMesa && c.contains("env") && c["env"].contains("GALLIUM_DRIVER"));
+    if (const char* asan = std::getenv("ASAN_OPTIONS"); asan != nullptr && eglFails) {
       args.push_back(std::string("ASAN_OPTIONS=") + asan + ":detect_leaks=0");
     }
     args.emplace_back(ROTVIZ_EXE);
