@@ -151,63 +151,8 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
     scene.vector = *v;
   }
   if (has(top, "mesh")) {
-    const Node mesh = Reader::child(top, "mesh");
-    if (mesh.value.is_boolean() && !mesh.value.get<bool>()) {
-      scene.showMesh = false;
-    } else if (mesh.value.is_string() && !mesh.value.get<std::string>().empty()) {
-      Result<std::string> path = r.file(mesh, folder);
-      if (!path) {
-        return path.error();
-      }
-      scene.meshFile = *path;
-    } else if (mesh.value.is_object()) {
-      // {"file", "fit", "up", "scale"}: the body (the wedge without a file) and how it is fitted.
-      if (Result<bool> ok = r.keysOf(mesh, kMeshKeys); !ok) {
-        return ok.error();
-      }
-      BodyFit fit;
-      if (has(mesh, "file")) {
-        const Node file = Reader::child(mesh, "file");
-        Result<std::string> text = r.string(file);
-        if (!text || text->empty()) {
-          return r.expected(file, "a mesh file name");
-        }
-        Result<std::string> path = r.file(file, folder);
-        if (!path) {
-          return path.error();
-        }
-        scene.meshFile = *path;
-      }
-      if (has(mesh, "fit")) {
-        const Node node = Reader::child(mesh, "fit");
-        Result<std::string> text = r.string(node);
-        Result<MeshFit> f = text ? parseMeshFit(*text) : Result<MeshFit>(text.error());
-        if (!f) {
-          return r.expected(node, "\"uniform\", \"stretch\" or \"none\"");
-        }
-        fit.fit = *f;
-      }
-      if (has(mesh, "up")) {
-        const Node node = Reader::child(mesh, "up");
-        Result<std::string> text = r.string(node);
-        Result<char> up = text ? parseUpAxis(*text) : Result<char>(text.error());
-        if (!up) {
-          return r.expected(node, "\"x\", \"y\" or \"z\"");
-        }
-        fit.up = *up;
-      }
-      if (has(mesh, "scale")) {
-        Result<double> v = r.numberIn(Reader::child(mesh, "scale"), option::kMeshScale);
-        if (!v) {
-          return v.error();
-        }
-        fit.scale = *v;
-      }
-      scene.bodyFit = fit;
-    } else {
-      return r.expected(mesh,
-                        "a mesh file name, false for no body, or an object of the body's "
-                        "keys (file, fit, up, scale)");
+    if (Result<bool> ok = bodyMesh(r, Reader::child(top, "mesh"), folder, scene); !ok) {
+      return ok.error();
     }
   }
   if (has(top, "title")) {

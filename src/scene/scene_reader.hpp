@@ -224,6 +224,9 @@ Result<Color> colour(const Reader& r, const Node& node, bool transparent);
 Result<double> length(const Reader& r, const Node& node, bool zero = false);
 // A rotation: an object of spec keys, or a spec string.
 Result<RotationSpec> rotationSpec(const Reader& r, const Node& node);
+// The top level's or a panel's "mesh": a file, false, or {file, fit, up, scale}, into `scene`.
+Result<bool> bodyMesh(const Reader& r, const Node& mesh, const std::string& folder,
+                      SceneFile& scene);
 // An object of "objects"; files it names are taken from `folder`.
 Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::string& folder);
 

@@ -187,6 +187,69 @@ std::optional<std::vector<int>> parseProduct(const std::string& text) {
 
 }  // namespace
 
+Result<bool> bodyMesh(const Reader& r, const Node& mesh, const std::string& folder,
+                      SceneFile& scene) {
+  const auto has = [](const Node& node, const char* key) { return node.value.contains(key); };
+  if (mesh.value.is_boolean() && !mesh.value.get<bool>()) {
+    scene.showMesh = false;
+  } else if (mesh.value.is_string() && !mesh.value.get<std::string>().empty()) {
+    Result<std::string> path = r.file(mesh, folder);
+    if (!path) {
+      return path.error();
+    }
+    scene.meshFile = *path;
+  } else if (mesh.value.is_object()) {
+    // {"file", "fit", "up", "scale"}: the body (the wedge without a file) and how it is fitted.
+    if (Result<bool> ok = r.keysOf(mesh, kMeshKeys); !ok) {
+      return ok.error();
+    }
+    BodyFit fit;
+    if (has(mesh, "file")) {
+      const Node file = Reader::child(mesh, "file");
+      Result<std::string> text = r.string(file);
+      if (!text || text->empty()) {
+        return r.expected(file, "a mesh file name");
+      }
+      Result<std::string> path = r.file(file, folder);
+      if (!path) {
+        return path.error();
+      }
+      scene.meshFile = *path;
+    }
+    if (has(mesh, "fit")) {
+      const Node node = Reader::child(mesh, "fit");
+      Result<std::string> text = r.string(node);
+      Result<MeshFit> f = text ? parseMeshFit(*text) : Result<MeshFit>(text.error());
+      if (!f) {
+        return r.expected(node, "\"uniform\", \"stretch\" or \"none\"");
+      }
+      fit.fit = *f;
+    }
+    if (has(mesh, "up")) {
+      const Node node = Reader::child(mesh, "up");
+      Result<std::string> text = r.string(node);
+      Result<char> up = text ? parseUpAxis(*text) : Result<char>(text.error());
+      if (!up) {
+        return r.expected(node, "\"x\", \"y\" or \"z\"");
+      }
+      fit.up = *up;
+    }
+    if (has(mesh, "scale")) {
+      Result<double> v = r.numberIn(Reader::child(mesh, "scale"), option::kMeshScale);
+      if (!v) {
+        return v.error();
+      }
+      fit.scale = *v;
+    }
+    scene.bodyFit = fit;
+  } else {
+    return r.expected(mesh,
+                      "a mesh file name, false for no body, or an object of the body's "
+                      "keys (file, fit, up, scale)");
+  }
+  return true;
+}
+
 Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::string& folder) {
   if (Result<bool> ok = r.keysOf(node, kObjectKeys); !ok) {
     return ok.error();

@@ -1,0 +1,334 @@
+// The printed scene (--print-scene: a scene file with every default filled in, which loads
+// again to the same picture) and the inputs fingerprint, the hash of the printed scene with
+// meshes by their content.
+#include <charconv>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+
+#include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/pipeline/resolved_scene.hpp"
+#include "rotviz/scene/animation.hpp"
+#include "rotviz/scene/options.hpp"
+
+namespace rotviz {
+
+namespace {
+
+// FNV-1a, 64 bits.
+std::uint64_t fnv1a(const void* data, std::size_t size,
+                    std::uint64_t hash = 14695981039346656037ull) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < size; ++k) {
+    hash = (hash ^ bytes[k]) * 1099511628211ull;
+  }
+  return hash;
+}
+
+std::string hex(std::uint64_t hash) {
+  char buffer[20];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
+  return buffer;
+}
+
+// A mesh as the fingerprint names it: by what is drawn, not by where the file lies.
+std::string meshContent(const MeshData& mesh) {
+  std::uint64_t hash = fnv1a(mesh.positions.data(), mesh.positions.size() * sizeof(float) * 3);
+  hash = fnv1a(mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t), hash);
+  return "mesh " + hex(hash) + ", " + std::to_string(mesh.triangleCount()) + " triangles";
+}
+
+}  // namespace
+
+std::string fingerprintHash(const std::string& text) {
+  return hex(fnv1a(text.data(), text.size()));
+}
+
+namespace {
+
+// The shortest text that reads back as `value`.
+std::string lengthText(double value) {
+  char buffer[64];
+  const std::to_chars_result written = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, written.ptr);
+}
+
+// What a figure or a panel is drawn from: the rotation, v_i, the body, labels, the figure and
+// the objects.
+void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNames) {
+  const auto meshName = [meshNames](const MeshData& mesh) {
+    return meshNames == MeshNames::Content ? meshContent(mesh)
+                                           : std::filesystem::absolute(mesh.source).string();
+  };
+  json.key("rotation").beginArray();
+  for (const ResolvedRotation& step : in.rotation.composition.steps) {
+    const Orthogonal& t = step.transform;
+    json.beginObject();
+    if (t.axis()) {
+      // Normalised as a read axis is, so that the printed scene prints the same again.
+      json.key("axis").vector(t.axis()->normalized());
+      char angle[64];
+      std::snprintf(angle, sizeof angle, "%.17grad", t.angleRad());
+      json.key("angle").string(angle);
+      json.key("sigma").integer(t.sigma());
+    } else {
+      Eigen::VectorXd flat(9);
+      for (int k = 0; k < 9; ++k) {
+        flat[k] = t.matrix()(k / 3, k % 3);
+      }
+      json.key("matrix").vector(flat);
+    }
+    json.endObject();
+  }
+  json.endArray();
+  json.key("vector").vector(figureVector(in.rotation.composition, in.figure.vector));
+  if (!in.figure.showMesh) {
+    json.key("mesh").boolean(false);
+  } else if (!(in.figure.body == BodyFit{})) {
+    const BodyFit& body = in.figure.body;
+    json.key("mesh").beginObject();
+    if (in.figure.mesh) {
+      json.key("file").string(meshName(*in.figure.mesh));
+    }
+    json.key("fit").string(meshFitName(body.fit));
+    if (body.up != 0) {
+      json.key("up").string(std::string(1, body.up));
+    }
+    if (body.scale != 1.0) {
+      json.key("scale").number(body.scale);
+    }
+    json.endObject();
+  } else if (in.figure.mesh) {
+    json.key("mesh").string(meshName(*in.figure.mesh));
+  }
+  if (const BuiltInLabels& labels = in.figure.labels;
+      in.figure.showLabels && !(labels == BuiltInLabels{})) {
+    // The keys that differ from the defaults; false for a label switched off.
+    json.key("labels").beginObject();
+    for (const auto& [key, text] :
+         {std::pair{"v_i", &labels.vi}, std::pair{"v_f", &labels.vf},
+          std::pair{"axis", &labels.axis}, std::pair{"angle", &labels.angle}}) {
+      if (*text) {
+        json.key(key);
+        (*text)->empty() ? json.boolean(false) : json.string(**text);
+      }
+    }
+    static const char* const kFormats[] = {"degrees", "radians", "pi", "none"};
+    if (labels.angleFormat != AngleFormat::Degrees) {
+      json.key("angle_format").string(kFormats[static_cast<int>(labels.angleFormat)]);
+    }
+    if (labels.angleDecimals != BuiltInLabels{}.angleDecimals) {
+      json.key("angle_decimals").integer(labels.angleDecimals);
+    }
+    if (!labels.axes) {
+      json.key("axes").boolean(false);
+    }
+    json.endObject();
+  } else {
+    json.key("labels").boolean(in.figure.showLabels);
+  }
+  if (in.scene && !in.scene->rotationFigure) {
+    json.key("figure").string("none");
+  } else if (in.rotation.composition.steps.size() > 1) {
+    json.key("figure").beginObject();
+    json.key("steps").string(stepsName(effectiveSteps(in.rotation.composition, in.figure.steps)));
+    json.endObject();
+  } else {
+    json.key("figure").string("rotation");
+  }
+  json.key("objects").beginArray();
+  for (const SceneObject& o : in.scene ? in.scene->objects : std::vector<SceneObject>{}) {
+    static const char* const kinds[] = {"vector", "point", "label", "disc", "arc", "triad", "mesh"};
+    const auto kind = static_cast<int>(o.kind);
+    json.beginObject();
+    json.key("type").string(kinds[kind]);
+    switch (o.kind) {
+      case SceneObject::Kind::Vector:
+        json.key("from").vector(o.from);
+        json.key("to").vector(o.to);
+        break;
+      case SceneObject::Kind::Arc: {
+        json.key("at").vector(o.at);
+        json.key("normal").vector(o.normal);
+        json.key("start").vector(o.start);
+        char angle[64];
+        std::snprintf(angle, sizeof angle, "%.17grad", o.angleRad);
+        json.key("angle").string(angle);
+        break;
+      }
+      case SceneObject::Kind::Disc:
+        json.key("at").vector(o.at);
+        json.key("normal").vector(o.normal);
+        break;
+      case SceneObject::Kind::Mesh: {
+        json.key("file").string(meshName(*o.mesh));
+        json.key("opacity").number(o.opacity);
+        json.key("scale").number(o.scale);
+        if (o.up != 0) {
+          json.key("up").string(std::string(1, o.up));
+        }
+        if (!o.rotate.isIdentity(0.0)) {
+          Eigen::VectorXd flat(9);
+          for (int k = 0; k < 9; ++k) {
+            flat[k] = o.rotate(k / 3, k % 3);
+          }
+          json.key("rotate").beginObject();
+          json.key("matrix").vector(flat);
+          json.endObject();
+        }
+        if (!o.translate.isZero(0.0)) {
+          json.key("translate").vector(o.translate);
+        }
+        break;
+      }
+      default:
+        json.key("at").vector(o.at);
+        break;
+    }
+    if (o.size > 0.0) {
+      json.key("size").number(o.size);
+    }
+    if (o.color) {
+      json.key("color").vector(Eigen::Vector4d(double(o.color->r), double(o.color->g),
+                                               double(o.color->b), double(o.color->a)));
+    }
+    if (!o.label.empty()) {
+      json.key("label").string(o.label);
+    }
+    if (!o.tex.empty()) {
+      json.key("tex").string(o.tex);
+    }
+    if (o.lineWidth != 1.0) {
+      json.key("line_width").number(o.lineWidth);
+    }
+    json.key("transform").string(o.transformed ? productName(o.factors) : "none");
+    json.endObject();
+  }
+  json.endArray();
+}
+
+void writeImage(JsonWriter& json, const ResolvedScene& in) {
+  json.key("image").beginObject();
+  if (in.physicalWidth) {  // a length, so that a cropped page keeps it
+    json.key("width").string(lengthText(in.render.width / in.render.dpi) + "in");
+    json.key("height").string(lengthText(in.render.height / in.render.dpi) + "in");
+  } else {
+    json.key("size").string(std::to_string(in.render.width) + "x" +
+                            std::to_string(in.render.height));
+  }
+  if (in.render.dpi > 0.0) {
+    json.key("dpi").number(in.render.dpi);
+  }
+  json.key("samples").integer(in.render.samples);
+  const Color& bg = in.render.background;
+  json.key("background")
+      .vector(Eigen::Vector4d(double(bg.r), double(bg.g), double(bg.b), double(bg.a)));
+  json.key("compression")
+      .string(in.compression == image::PngCompression::Fast    ? "fast"
+              : in.compression == image::PngCompression::Small ? "small"
+                                                               : "default");
+  if (in.crop) {
+    json.key("crop").boolean(*in.crop);
+  }
+  if (in.cropMarginGiven) {
+    json.key("margin").string(lengthText(in.cropMarginPt) + "bp");
+  }
+  json.endObject();
+}
+
+void writeCamera(JsonWriter& json, const ResolvedScene& in) {
+  json.key("camera").beginObject();
+  if (in.render.camera.eye) {
+    json.key("eye").vector(*in.render.camera.eye);
+    json.key("target").vector(in.render.camera.target);
+    json.key("up").vector(in.render.camera.up);
+  } else {
+    json.key("view").vector(
+        Eigen::Vector2d(in.render.camera.azimuthDeg, in.render.camera.elevationDeg));
+  }
+  json.key("projection").string(in.render.camera.orthographic ? "orthographic" : "perspective");
+  json.key("margin").number(in.render.margin);
+  json.key("fov").number(in.render.camera.fovYDeg);
+  json.endObject();
+}
+
+void writeStyle(JsonWriter& json, const ResolvedScene& in) {
+  json.key("style").beginObject();
+  json.key("theme").string(themeName(in.figure.theme));
+  json.key("font_scale").number(in.render.fontScale);
+  if (in.render.fontSizePt > 0.0) {
+    json.key("font_size").string(lengthText(in.render.fontSizePt) + "pt");
+  }
+  json.key("line_width").number(in.lineWidth);
+  json.endObject();
+}
+
+void writeAnimation(JsonWriter& json, const SceneFile::Animation& animation) {
+  json.key("animation").beginObject();
+  const auto whole = [](const NumericOption& option) { return static_cast<int>(option.fallback); };
+  json.key("frames").integer(animation.frames.value_or(whole(option::kFrames)));
+  json.key("fps").number(animation.fps.value_or(option::kFps.fallback));
+  json.key("hold_start").integer(animation.holdStart.value_or(whole(option::kHoldStart)));
+  json.key("hold_end").integer(animation.holdEnd.value_or(whole(option::kHoldEnd)));
+  json.key("easing").string(animation.easing.value_or(Easing::Linear) == Easing::Smooth ? "smooth"
+                                                                                        : "linear");
+  json.key("loop").boolean(animation.loop.value_or(false));
+  json.key("orbit").number(animation.orbitDeg.value_or(option::kOrbit.fallback));
+  json.endObject();
+}
+
+}  // namespace
+
+Result<std::string> printScene(const ResolvedScene& in, const SceneFile::Animation& animation,
+                               MeshNames meshNames) {
+  JsonWriter json;
+  json.beginObject();
+  if (in.scene && !in.scene->panels.empty()) {
+    const SceneFile& scene = *in.scene;
+    if (!scene.title.empty()) {
+      json.key("title").string(scene.title);
+    }
+    writeImage(json, in);
+    writeStyle(json, in);
+    json.key("layout").beginObject();
+    json.key("columns").integer(scene.columns > 0 ? scene.columns
+                                                  : static_cast<int>(scene.panels.size()));
+    json.key("spacing").number(scene.spacingPx);
+    json.endObject();
+    json.key("panels").beginArray();
+    for (std::size_t i = 0; i < scene.panels.size(); ++i) {
+      const ResolvedScene& panel = in.panels[i];
+      json.beginObject();
+      writeFigureKeys(json, panel, meshNames);
+      writeCamera(json, panel);
+      writeStyle(json, panel);
+      if (!scene.panels[i].title.empty()) {
+        json.key("title").string(scene.panels[i].title);
+      }
+      json.endObject();
+    }
+    json.endArray();
+    writeAnimation(json, animation);
+    json.endObject();
+    return json.str() + "\n";
+  }
+  writeFigureKeys(json, in, meshNames);
+  if (in.scene && !in.scene->title.empty()) {
+    json.key("title").string(in.scene->title);
+  }
+  writeImage(json, in);
+  writeCamera(json, in);
+  writeStyle(json, in);
+  writeAnimation(json, animation);
+  json.endObject();
+  return json.str() + "\n";
+}
+
+Result<std::string> inputsHash(const ResolvedScene& in) {
+  Result<std::string> printed = printScene(in, SceneFile::Animation{}, MeshNames::Content);
+  if (!printed) {
+    return printed.error();
+  }
+  return hex(fnv1a(printed->data(), printed->size()));
+}
+}  // namespace rotviz
