@@ -187,6 +187,29 @@ std::optional<std::vector<int>> parseProduct(const std::string& text) {
 
 }  // namespace
 
+namespace {
+
+// A mesh file's name, taken from `folder`.
+Result<std::string> meshPath(const Reader& r, const Node& node, const std::string& folder) {
+  Result<std::string> text = r.string(node);
+  if (!text || text->empty()) {
+    return r.expected(node, "a mesh file name");
+  }
+  return r.file(node, folder);
+}
+
+// An up axis: "x", "y" or "z".
+Result<char> upAxis(const Reader& r, const Node& node) {
+  Result<std::string> text = r.string(node);
+  Result<char> up = text ? parseUpAxis(*text) : Result<char>(text.error());
+  if (!up) {
+    return r.expected(node, "\"x\", \"y\" or \"z\"");
+  }
+  return up;
+}
+
+}  // namespace
+
 Result<bool> bodyMesh(const Reader& r, const Node& mesh, const std::string& folder,
                       SceneFile& scene) {
   const auto has = [](const Node& node, const char* key) { return node.value.contains(key); };
@@ -205,12 +228,7 @@ Result<bool> bodyMesh(const Reader& r, const Node& mesh, const std::string& fold
     }
     BodyFit fit;
     if (has(mesh, "file")) {
-      const Node file = Reader::child(mesh, "file");
-      Result<std::string> text = r.string(file);
-      if (!text || text->empty()) {
-        return r.expected(file, "a mesh file name");
-      }
-      Result<std::string> path = r.file(file, folder);
+      Result<std::string> path = meshPath(r, Reader::child(mesh, "file"), folder);
       if (!path) {
         return path.error();
       }
@@ -226,11 +244,9 @@ Result<bool> bodyMesh(const Reader& r, const Node& mesh, const std::string& fold
       fit.fit = *f;
     }
     if (has(mesh, "up")) {
-      const Node node = Reader::child(mesh, "up");
-      Result<std::string> text = r.string(node);
-      Result<char> up = text ? parseUpAxis(*text) : Result<char>(text.error());
+      Result<char> up = upAxis(r, Reader::child(mesh, "up"));
       if (!up) {
-        return r.expected(node, "\"x\", \"y\" or \"z\"");
+        return up.error();
       }
       fit.up = *up;
     }
@@ -354,11 +370,7 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
       object.factors = factors.value_or(std::vector<int>{});
       object.transformKey = field.path;
     } else if (key == "file") {
-      Result<std::string> t = r.string(field);
-      if (!t || t->empty()) {
-        return r.expected(field, "a mesh file name");
-      }
-      Result<std::string> path = r.file(field, folder);
+      Result<std::string> path = meshPath(r, field, folder);
       if (!path) {
         return path.error();
       }
@@ -377,10 +389,9 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
       }
       object.scale = *v;
     } else if (key == "up") {
-      Result<std::string> text = r.string(field);
-      Result<char> up = text ? parseUpAxis(*text) : Result<char>(text.error());
+      Result<char> up = upAxis(r, field);
       if (!up) {
-        return r.expected(field, "\"x\", \"y\" or \"z\"");
+        return up.error();
       }
       object.up = *up;
     } else if (key == "translate") {
