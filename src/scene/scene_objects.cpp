@@ -63,8 +63,11 @@ Result<bool> checkObjectFactors(const SceneFile& scene, const Composition& rotat
   return true;
 }
 
-Eigen::Matrix3d objectPose(const SceneObject& o, const Composition& rotation,
-                           const FigureOptions& options, double t, FigureKind kind) {
+namespace {
+
+// objectPose with the motion the figure plays (playedMotion) made once for all the objects.
+Eigen::Matrix3d poseOf(const SceneObject& o, const Composition& rotation, const Composition& played,
+                       double t, FigureKind kind) {
   if (!o.transformed) {
     return Eigen::Matrix3d::Identity();
   }
@@ -80,7 +83,6 @@ Eigen::Matrix3d objectPose(const SceneObject& o, const Composition& rotation,
   if (kind == FigureKind::Still || t >= 1.0) {
     return product;
   }
-  const Composition played = playedMotion(rotation, options.steps);
   if (o.factors.empty()) {
     return poseAt(played, t).matrix;
   }
@@ -101,14 +103,22 @@ Eigen::Matrix3d objectPose(const SceneObject& o, const Composition& rotation,
   return poseAt(own, t).matrix;
 }
 
+}  // namespace
+
+Eigen::Matrix3d objectPose(const SceneObject& o, const Composition& rotation,
+                           const FigureOptions& options, double t, FigureKind kind) {
+  return poseOf(o, rotation, playedMotion(rotation, options.steps), t, kind);
+}
+
 void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
                      const Composition& rotation, const FigureOptions& options, double unit,
                      double t, FigureKind kind) {
   const Palette& palette = paletteFor(options.theme);
+  const Composition played = playedMotion(rotation, options.steps);
   int index = 0;
   for (const SceneObject& o : objects) {
     const std::string name = "object" + std::to_string(index++);
-    const Eigen::Matrix3d m = objectPose(o, rotation, options, t, kind);
+    const Eigen::Matrix3d m = poseOf(o, rotation, played, t, kind);
     const bool moves = o.transformed && kind == FigureKind::Frame;
     const double det = m.determinant();
     const auto label = [&](const std::string& text, const Eigen::Vector3d& anchor,
