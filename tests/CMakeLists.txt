@@ -90,6 +90,14 @@ target_compile_definitions(label_tests PRIVATE
   ROTVIZ_GALLERY_DIR="${PROJECT_SOURCE_DIR}/examples/gallery")
 gtest_discover_tests(label_tests TEST_PREFIX "pipeline." PROPERTIES LABELS "gl"
                      DISCOVERY_TIMEOUT 60)
+# Contrast of every label and vector against what lies behind it, from the pixels of the
+# gallery in each theme (WCAG ratios).
+add_executable(contrast_tests pipeline/contrast_test.cpp)
+target_link_libraries(contrast_tests PRIVATE rotviz::pipeline GTest::gtest_main rotviz_warnings)
+target_compile_definitions(contrast_tests PRIVATE
+  ROTVIZ_GALLERY_DIR="${PROJECT_SOURCE_DIR}/examples/gallery")
+gtest_discover_tests(contrast_tests TEST_PREFIX "pipeline." PROPERTIES LABELS "gl"
+                     DISCOVERY_TIMEOUT 60)
 # PDF and SVG figures rasterised by Poppler and librsvg (scripts/setup.sh installs
 # poppler-utils and librsvg2-bin) and compared with the PNGs the GL renderer draws.
 add_executable(vector_tests pipeline/vector_test.cpp)

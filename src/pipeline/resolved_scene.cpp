@@ -335,6 +335,7 @@ Figure sceneFigure(const ResolvedScene& in) {
                     1.0, FigureKind::Still);
   }
   scaleLines(figure, in.lineWidth);
+  makeLegible(figure, in.figure.theme);
   return figure;
 }
 
@@ -389,6 +390,7 @@ Figure sceneFrame(const ResolvedScene& in, double t) {
                     t, FigureKind::Frame);
   }
   scaleLines(figure, in.lineWidth);
+  makeLegible(figure, in.figure.theme);
   return figure;
 }
 

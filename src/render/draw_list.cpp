@@ -64,16 +64,45 @@ DrawItem unitItem(Shape shape, const Eigen::Matrix4d& model, const Color& color,
   return item;
 }
 
-void addArrow(std::vector<DrawItem>& items, const Arrow& a) {
+// The casing of the arrowhead `cone` (a unit cone placed), grown by `rim` all round: its base
+// moved back and its apex forward, the slope kept.
+Eigen::Matrix4d grownCone(const Eigen::Matrix4d& cone, double rim) {
+  const Eigen::Vector3d base = cone.block<3, 1>(0, 3);
+  const Eigen::Vector3d along = cone.block<3, 1>(0, 2);  // base to apex
+  const double length = along.norm();
+  const double radius = cone.block<3, 1>(0, 0).norm();
+  const double slant = std::hypot(length, radius);
+  const double grownLength = length + rim + rim * slant / radius;
+  const double grownRadius = radius * grownLength / length;
+  Eigen::Matrix4d m = cone;
+  m.block<3, 1>(0, 0) *= grownRadius / radius;
+  m.block<3, 1>(0, 1) *= grownRadius / radius;
+  m.block<3, 1>(0, 2) *= grownLength / length;
+  m.block<3, 1>(0, 3) = base - along / length * rim;
+  return m;
+}
+
+DrawItem casingOf(const DrawItem& item, const Color& casing) {
+  DrawItem c = item;
+  c.color = casing;
+  c.specular = 0.0f;
+  c.casing = true;
+  c.xray = item.emphasised;
+  return c;
+}
+
+// `r`: its shaft's radius as drawn; `rim`: the casing's width (0: none); in world units.
+void addArrow(std::vector<DrawItem>& items, const Arrow& a, const Color& casing, double r,
+              double rim) {
   const Eigen::Vector3d d = a.to - a.from;
   const double length = d.norm();
   if (length <= 0.0) {
     return;
   }
-  const double r = a.shaftRadius;
   const Eigen::Matrix3d rotation = alignZ(d / length);
-  const HeadSize size = headFor(r, length);
+  const HeadSize size = headFor(a.shaftRadius, length);
   const double shaft = a.head ? length - 0.9 * size.length : length;
+  const std::size_t first = items.size();
   items.push_back(unitItem(Shape::Cylinder,
                            placed(a.from, rotation * Eigen::Vector3d(r, r, shaft).asDiagonal()),
                            a.color, 0.25f, true, a.moves));
@@ -84,9 +113,28 @@ void addArrow(std::vector<DrawItem>& items, const Arrow& a) {
                rotation * Eigen::Vector3d(size.radius, size.radius, size.length).asDiagonal()),
         a.color, 0.25f, true, a.moves));
   }
+  for (std::size_t k = first; k < items.size(); ++k) {
+    items[k].emphasised = a.emphasised;
+  }
+  if (rim > 0.0) {
+    const std::size_t last = items.size();
+    for (std::size_t k = first; k < last; ++k) {
+      DrawItem c = casingOf(items[k], casing);
+      c.rims = static_cast<std::ptrdiff_t>(k);
+      if (c.shape == Shape::Cone) {
+        c.model = grownCone(c.model, rim);
+      } else {
+        c.model = placed(a.from - d / length * rim,
+                         rotation * Eigen::Vector3d(r + rim, r + rim, shaft + rim).asDiagonal());
+      }
+      items.push_back(std::move(c));
+    }
+  }
 }
 
-void addArc(std::vector<DrawItem>& items, const Arc& arc) {
+// `r`: its tube's radius as drawn; `rim`: the casing's width (0: none); in world units.
+void addArc(std::vector<DrawItem>& items, const Arc& arc, const Color& casing, double r,
+            double rim) {
   const double arcRadius = (arc.start - arc.center).norm();
   const HeadSize size = headFor(arc.tubeRadius, arc.angleRad * arcRadius);
   const double stopAngle = arc.head ? arc.angleRad - size.length / arcRadius : arc.angleRad;
@@ -98,13 +146,20 @@ void addArc(std::vector<DrawItem>& items, const Arc& arc) {
   }
   DrawItem tubeItem;
   tubeItem.shape = Shape::Tube;
-  tubeItem.tube = std::make_shared<const SurfaceMesh>(tube(path, arc.tubeRadius, 16));
+  tubeItem.tube = std::make_shared<const SurfaceMesh>(tube(path, r, 16));
   tubeItem.bounds = boundsOf(*tubeItem.tube);
   tubeItem.color = arc.color;
   tubeItem.specular = 0.2f;
   tubeItem.xray = true;
   tubeItem.moves = arc.moves;
   tubeItem.arc = &arc;
+  if (rim > 0.0) {
+    DrawItem c = casingOf(tubeItem, casing);
+    c.rims = static_cast<std::ptrdiff_t>(items.size() + 1);  // the tube, next
+    c.tube = std::make_shared<const SurfaceMesh>(tube(path, r + rim, 16));
+    c.bounds = boundsOf(*c.tube);
+    items.push_back(std::move(c));
+  }
   items.push_back(std::move(tubeItem));
   if (arc.head) {
     const Eigen::Vector3d end =
@@ -117,7 +172,43 @@ void addArc(std::vector<DrawItem>& items, const Arc& arc) {
                alignZ(d) *
                    Eigen::Vector3d(size.radius, size.radius, (end - base).norm()).asDiagonal()),
         arc.color, 0.2f, true, arc.moves));
+    if (rim > 0.0) {
+      DrawItem c = casingOf(items.back(), casing);
+      c.rims = static_cast<std::ptrdiff_t>(items.size() - 1);
+      c.model = grownCone(c.model, rim);
+      items.push_back(std::move(c));
+    }
   }
+}
+
+// The world's length of a pixel about `at`.
+double pixelAt(const Eigen::Vector3d& at, const Framing& framing, const RenderOptions& options) {
+  const double scale = framing.projection(1, 1) * options.height / 2.0;  // pixels per unit
+  const bool orthographic = framing.projection(3, 3) != 0.0;
+  const double depth = orthographic ? 1.0 : std::max(1e-9, -(framing.view * at.homogeneous()).z());
+  return depth / scale;
+}
+
+// How wide a stroke (an arrow's shaft, an arc's tube) is drawn about `at`, in world units: its
+// radius, at least kMinStrokePx; and its casing's width (0: none: the figure has no casing, the
+// stroke is not `cased`, or it is translucent).
+struct StrokeWidth {
+  double radius;
+  double rim;
+};
+StrokeWidth strokeWidth(const Figure& figure, double radius, bool cased, float alpha,
+                        const Eigen::Vector3d& at, const Framing& framing,
+                        const RenderOptions& options) {
+  const double pixel = pixelAt(at, framing, options);
+  const bool rim = figure.casing.a > 0.0f && cased && alpha >= 1.0f;
+  // The floors shrink with images under kFullFloorsHeight pixels high (a contact sheet's
+  // panels), where hairlines are what a figure that small can show.
+  const double floors = std::min(1.0, options.height / kFullFloorsHeight);
+  const double r = std::max(radius, kMinStrokePx * floors * pixel);
+  // A thin stroke's casing is no wider than the stroke, so that the stroke keeps its colour.
+  const double casing =
+      std::max(kMinCasingPx * floors, kCasingPx * options.height / 1200.0) * pixel;
+  return {r, rim ? std::min(casing, r) : 0.0};
 }
 
 }  // namespace
@@ -139,6 +230,10 @@ const SurfaceMesh& unitShape(Shape shape) {
   }
 }
 
+double haloPx(int height) {
+  return std::max(kMinHaloPx, kHaloPx * height / 1200.0);
+}
+
 Color outlineInk(const DrawItem& item) {
   return Color{0.12f, 0.12f, 0.14f, item.color.a < 1.0f ? 0.45f : 1.0f};
 }
@@ -158,10 +253,14 @@ DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index
   list.framing = &framing;
   std::vector<DrawItem>& items = list.items;
   for (const Arrow& a : figure.arrows) {
-    addArrow(items, a);
+    const StrokeWidth w = strokeWidth(figure, a.shaftRadius, a.cased, a.color.a,
+                                      0.5 * (a.from + a.to), framing, options);
+    addArrow(items, a, figure.casing, w.radius, w.rim);
   }
   for (const Arc& arc : figure.arcs) {
-    addArc(items, arc);
+    const StrokeWidth w =
+        strokeWidth(figure, arc.tubeRadius, arc.cased, arc.color.a, arc.start, framing, options);
+    addArc(items, arc, figure.casing, w.radius, w.rim);
   }
   for (const MeshInstance& m : figure.meshes) {
     DrawItem item;
@@ -191,7 +290,7 @@ DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index
   }
   // The labels last, clear of the arrowheads.
   for (const DrawItem& item : items) {
-    if (item.shape == Shape::Cone) {
+    if (item.shape == Shape::Cone && !item.casing) {
       const Eigen::AlignedBox2d box = coneBox(item, framing, options.width, options.height);
       if (!box.isEmpty()) {
         list.heads.push_back(HeadBox{(item.model * Eigen::Vector4d(0, 0, 1, 1)).head<3>(), box});
@@ -232,7 +331,8 @@ StaticLayerKey DrawList::staticKey(const RenderOptions& options, int width, int 
     }
     key.items.insert(key.items.end(), item.model.data(), item.model.data() + 16);
     key.items.insert(key.items.end(), {item.color.r, item.color.g, item.color.b, item.color.a,
-                                       item.specular, double(item.outline), double(item.xray)});
+                                       item.specular, double(item.outline), double(item.xray),
+                                       double(item.casing), double(item.emphasised)});
   }
   return key;
 }

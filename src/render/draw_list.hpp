@@ -20,8 +20,34 @@ namespace rotviz::render {
 // The surfaces a draw item can be: the unit shapes (unitShape), a tube made for one arc, a mesh.
 enum class Shape { Cylinder, Cone, Disc, Sphere, Tube, Mesh };
 
-// The parts of vectors and arcs hidden behind opaque bodies are drawn over them with this alpha.
+// The parts of vectors and arcs hidden behind opaque bodies are drawn over them with this alpha;
+// those of an emphasised vector (Arrow::emphasised) with kEmphasisedAlpha, its casing too.
 inline constexpr float kHiddenAlpha = 0.28f;
+inline constexpr float kEmphasisedAlpha = 0.9f;
+// Vectors and arcs are drawn again over the translucent surfaces in front of them with this
+// alpha (an emphasised vector with the second), so that a film tints them but does not wash
+// them out.
+inline constexpr float kOverFilmAlpha = 0.9f;
+inline constexpr float kEmphasisedOverFilmAlpha = 1.0f;
+// The width of a figure's casing (Figure::casing) around each arrow and arc, in pixels of a
+// 1200-pixel-high image (scaled with the image), and the least it is at any size.
+inline constexpr double kCasingPx = 1.6;
+inline constexpr double kMinCasingPx = 1.0;
+// The least radius of an arrow's shaft or an arc's tube, in pixels: a thin stroke far from the
+// camera or in a small image still shows its own colour.
+inline constexpr double kMinStrokePx = 1.25;
+// Images at least this high have the full floors kMinStrokePx and kMinCasingPx; smaller ones
+// (a contact sheet's panels) have them in proportion.
+inline constexpr double kFullFloorsHeight = 480.0;
+// The width of a label's halo (Label::halo) in pixels of a 1200-pixel-high image (scaled with
+// the image), and the least it is at any size.
+inline constexpr double kHaloPx = 1.8;
+inline constexpr double kMinHaloPx = 1.0;
+double haloPx(int height);
+
+// The depth offset (glPolygonOffset's factor and units) that draws a casing nearer than a body
+// face through its vector.
+inline constexpr float kCasingOffset = 1.0f;
 
 // The generated unit shapes, made once: radius 1, cylinder and cone from z = 0 to 1.
 const SurfaceMesh& unitShape(Shape shape);
@@ -38,6 +64,12 @@ struct DrawItem {
   bool outline = false;
   bool xray = false;   // hidden parts are shown faintly (vectors, arcs: what the figure is about)
   bool moves = false;  // drawn every frame (else in the static layer, when opaque)
+  // The rim around an arrow's or an arc's surface: the same shape grown by the casing's width,
+  // of which only the faces turned away from the eye are drawn (an inverted hull), so that it
+  // shows as a band around the surface and behind it.
+  bool casing = false;
+  std::ptrdiff_t rims = -1;  // a casing's: the index of the item it is the rim of
+  bool emphasised = false;   // Arrow::emphasised: its hidden part drawn strong
   const Arc* arc = nullptr;  // the arc whose tube this is
   double depth = 0.0;        // view-space distance of its origin, for sorting translucent items
 };

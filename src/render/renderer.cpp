@@ -469,7 +469,17 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
     for (const DrawItem* item : opaque) {
       if (item->moves == moving) {
+        // A casing shows only its faces turned away from the eye: a rim around its surface.
+        // Its band lies about as deep as the vector's axis, where a body's face through the
+        // vector (v_f on the body after) lies too: drawn a little nearer, it wins there.
+        if (item->casing) {
+          gl::Enable(GL_CULL_FACE);
+          gl::CullFace(GL_FRONT);
+          gl::PolygonOffset(-kCasingOffset, -kCasingOffset);
+        }
         drawSurface(*item, item->color, item->specular);
+        gl::Disable(GL_CULL_FACE);
+        gl::PolygonOffset(1.0f, 1.0f);
       }
     }
     gl::Disable(GL_POLYGON_OFFSET_FILL);
@@ -493,6 +503,18 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
         // Snap the origin to the pixel grid of the supersampled buffer: crisp, repeatable glyphs.
         const float ox = std::round(static_cast<float>(placedLabel.origin.x()) * ss);
         const float oy = std::round(static_cast<float>(placedLabel.origin.y()) * ss);
+        const Color& halo = placedLabel.label->halo;
+        if (halo.a > 0.0f) {
+          // The halo: the glyphs in its colour where they are and moved by its width to eight
+          // sides.
+          const float h = static_cast<float>(haloPx(height)) * ss;
+          drawGlyphs(placedLabel.layout, ox, oy, ss, halo, s.text.color);
+          for (int k = 0; k < 8; ++k) {
+            const float a = static_cast<float>(k) * 0.785398163f;
+            drawGlyphs(placedLabel.layout, ox + h * std::cos(a), oy + h * std::sin(a), ss, halo,
+                       s.text.color);
+          }
+        }
         drawGlyphs(placedLabel.layout, ox, oy, ss, placedLabel.label->color, s.text.color);
       }
     }
@@ -536,12 +558,33 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     gl::UseProgram(s.mesh.program.id());
     gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
     for (const DrawItem* item : opaque) {
-      if (item->xray && (moving || !item->moves)) {
+      if (item->xray && !item->emphasised && (moving || !item->moves)) {
         Color ghost = item->color;
         ghost.a = kHiddenAlpha;
         drawSurface(*item, ghost, 0.0f);
       }
     }
+    // An emphasised vector's hidden part strong, over its casing's. The casing's faces both
+    // ways, so that its rim shows also where a body's face through the vector covers its back
+    // half; that darkens the vector where it shows too, which pass 3b draws again at full
+    // strength. The vector's faces towards the eye, at its own depth, which the pushed-back
+    // fill keeps behind what is stored where it shows.
+    for (const bool casing : {true, false}) {
+      if (casing) {
+        gl::Disable(GL_CULL_FACE);
+      } else {
+        gl::Enable(GL_CULL_FACE);
+        gl::CullFace(GL_BACK);
+      }
+      for (const DrawItem* item : opaque) {
+        if (item->emphasised && item->casing == casing && (moving || !item->moves)) {
+          Color ghost = item->color;
+          ghost.a = kEmphasisedAlpha;
+          drawSurface(*item, ghost, item->specular);
+        }
+      }
+    }
+    gl::Disable(GL_CULL_FACE);
     gl::DepthFunc(GL_LEQUAL);
     // Pass 3: translucent surfaces back to front, without writing depth; each body's back
     // faces before its front faces.
@@ -564,6 +607,28 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
         drawEdges(*item);
       }
     }
+    // Pass 3b: the vectors and arcs again over the translucent surfaces in front of them,
+    // casings first, each where it shows, at the depth (and offset) it was drawn at: a body's
+    // film tints them (kOverFilmAlpha) but does not wash them out.
+    gl::UseProgram(s.mesh.program.id());
+    gl::UniformMatrix4fv(s.mesh.projection, 1, GL_FALSE, projection.data());
+    gl::Enable(GL_CULL_FACE);
+    gl::Enable(GL_POLYGON_OFFSET_FILL);
+    for (const bool casing : {true, false}) {
+      gl::CullFace(casing ? GL_FRONT : GL_BACK);
+      const float offset = casing ? -kCasingOffset : 1.0f;
+      gl::PolygonOffset(offset, offset);
+      for (const DrawItem* item : opaque) {
+        if ((item->xray || item->casing) && item->casing == casing && (moving || !item->moves)) {
+          Color over = item->color;
+          over.a = item->emphasised ? kEmphasisedOverFilmAlpha : kOverFilmAlpha;
+          drawSurface(*item, over, item->specular);
+        }
+      }
+    }
+    gl::Disable(GL_POLYGON_OFFSET_FILL);
+    gl::Disable(GL_CULL_FACE);
+    gl::FrontFace(GL_CCW);
     if (moving) {
       drawLabels();
     }

@@ -23,6 +23,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <numbers>
 #include <optional>
 #include <utility>
 
@@ -33,6 +34,7 @@
 #include "label_layout.hpp"
 #include "plan.hpp"
 #include "text.hpp"
+#include "vector_polygons.hpp"
 
 namespace rotviz::render {
 namespace {
@@ -58,147 +60,6 @@ Color shade(const Color& color, Eigen::Vector3d n, const Eigen::Vector3d& toEye,
     return static_cast<float>(std::min(c * (0.60 + diffuse) + highlight, 1.0));
   };
   return Color{channel(color.r), channel(color.g), channel(color.b), color.a};
-}
-
-// The triangles of an item's surface: positions and normals in its own coordinates, and the
-// vertex indices (shared vertices share an index).
-struct Triangles {
-  std::vector<Eigen::Vector3d> positions;
-  std::vector<Eigen::Vector3d> normals;
-  const std::vector<std::uint32_t>* indices = nullptr;
-};
-
-Triangles trianglesOf(const DrawItem& item) {
-  Triangles out;
-  if (item.shape == Shape::Mesh) {
-    for (std::size_t i = 0; i < item.mesh->positions.size(); ++i) {
-      out.positions.emplace_back(item.mesh->positions[i].cast<double>());
-      out.normals.push_back(i < item.mesh->normals.size()
-                                ? Eigen::Vector3d(item.mesh->normals[i].cast<double>())
-                                : Eigen::Vector3d::Zero());
-    }
-    out.indices = &item.mesh->indices;
-    return out;
-  }
-  const SurfaceMesh& mesh = item.shape == Shape::Tube ? *item.tube : unitShape(item.shape);
-  for (std::size_t i = 0; i + 5 < mesh.vertices.size(); i += 6) {
-    const float* v = &mesh.vertices[i];
-    out.positions.emplace_back(v[0], v[1], v[2]);
-    out.normals.emplace_back(v[3], v[4], v[5]);
-  }
-  out.indices = &mesh.indices;
-  return out;
-}
-
-// Closed surfaces, whose faces turned away from the eye are always hidden by their front faces.
-bool isClosed(Shape shape) {
-  return shape == Shape::Cylinder || shape == Shape::Cone || shape == Shape::Sphere ||
-         shape == Shape::Tube;
-}
-
-// A polygon of an item in view space, with the mean of its vertices' normals.
-struct FlatPolygon {
-  std::vector<Eigen::Vector3d> points;
-  Eigen::Vector3d normal;
-};
-
-// The item's triangles in view space, each pair of neighbours that lie in one plane and make a
-// convex quadrilateral merged (the faces of a wedge, the facets of a cylinder).
-std::vector<FlatPolygon> viewPolygons(const DrawItem& item, const Eigen::Matrix4d& view) {
-  const Triangles t = trianglesOf(item);
-  const Eigen::Matrix4d modelView = view * item.model;
-  const Eigen::Matrix3d linear = modelView.block<3, 3>(0, 0);
-  Eigen::Matrix3d cofactor;  // normals, as renderer.cpp transforms them
-  cofactor.col(0) = linear.col(1).cross(linear.col(2));
-  cofactor.col(1) = linear.col(2).cross(linear.col(0));
-  cofactor.col(2) = linear.col(0).cross(linear.col(1));
-  std::vector<Eigen::Vector3d> p(t.positions.size());
-  std::vector<Eigen::Vector3d> n(t.normals.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p[i] = (modelView * t.positions[i].homogeneous()).head<3>();
-    n[i] = cofactor * t.normals[i];
-    const double length = n[i].norm();
-    n[i] = length > 0.0 ? Eigen::Vector3d(n[i] / length) : n[i];
-  }
-  const std::vector<std::uint32_t>& index = *t.indices;
-  const std::size_t count = index.size() / 3;
-  std::vector<Eigen::Vector3d> faceNormal(count, Eigen::Vector3d::Zero());
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> edges;
-  for (std::size_t k = 0; k < count; ++k) {
-    const Eigen::Vector3d& a = p[index[3 * k]];
-    const Eigen::Vector3d& b = p[index[3 * k + 1]];
-    const Eigen::Vector3d& c = p[index[3 * k + 2]];
-    const Eigen::Vector3d cross = (b - a).cross(c - a);
-    if (cross.norm() > 0.0) {
-      faceNormal[k] = cross.normalized();
-    }
-    for (int e = 0; e < 3; ++e) {
-      const std::uint32_t u = index[3 * k + e];
-      const std::uint32_t v = index[3 * k + (e + 1) % 3];
-      edges[{std::min(u, v), std::max(u, v)}].push_back(k);
-    }
-  }
-  std::vector<bool> used(count, false);
-  std::vector<FlatPolygon> out;
-  out.reserve(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    if (used[k] || faceNormal[k].isZero()) {
-      continue;
-    }
-    used[k] = true;
-    const std::array<std::uint32_t, 3> tri = {index[3 * k], index[3 * k + 1], index[3 * k + 2]};
-    std::vector<std::uint32_t> polygon(tri.begin(), tri.end());
-    for (int e = 0; e < 3 && polygon.size() == 3; ++e) {
-      const std::uint32_t a = tri[e];
-      const std::uint32_t b = tri[(e + 1) % 3];
-      const std::uint32_t c = tri[(e + 2) % 3];
-      for (const std::size_t other : edges[{std::min(a, b), std::max(a, b)}]) {
-        if (other == k || used[other]) {
-          continue;
-        }
-        std::uint32_t d = 0;
-        for (int j = 0; j < 3; ++j) {
-          const std::uint32_t v = index[3 * other + j];
-          d = v != a && v != b ? v : d;
-        }
-        // In one plane, to the rounding of the coordinates (hiding takes polygons as flat).
-        if (std::abs(faceNormal[k].dot(p[d] - p[a])) > 1e-12 * (1.0 + p[a].norm())) {
-          continue;
-        }
-        // a, d, b, c: convex when every corner turns the same way about the normal.
-        const std::array<std::uint32_t, 4> quad = {a, d, b, c};
-        bool convex = true;
-        for (int j = 0; j < 4; ++j) {
-          const Eigen::Vector3d& q0 = p[quad[j]];
-          const Eigen::Vector3d& q1 = p[quad[(j + 1) % 4]];
-          const Eigen::Vector3d& q2 = p[quad[(j + 2) % 4]];
-          convex = convex && (q1 - q0).cross(q2 - q1).dot(faceNormal[k]) > 0.0;
-        }
-        if (convex) {
-          polygon.assign(quad.begin(), quad.end());
-          used[other] = true;
-          break;
-        }
-      }
-    }
-    FlatPolygon flat;
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-    for (const std::uint32_t v : polygon) {
-      flat.points.push_back(p[v]);
-      normal += n[v];
-    }
-    flat.normal = normal.norm() > 1e-12 ? Eigen::Vector3d(normal.normalized()) : faceNormal[k];
-    out.push_back(std::move(flat));
-  }
-  return out;
-}
-
-Eigen::Vector3d centreOf(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& q : points) {
-    c += q;
-  }
-  return c / static_cast<double>(points.size());
 }
 
 // The label fonts as FreeType faces that Cairo draws with, made once for the process.
@@ -270,8 +131,10 @@ namespace {
 
 // A label's glyphs at the pen positions of its layout, in runs of one face and size, and its
 // radicals' bars.
+// With `haloWidth` (in the page's units), the label's outline stroked that wide in the current
+// colour instead of its glyphs filled: its halo.
 void showLabel(cairo_t* cr, const LaidOutLabel& layout, const Eigen::Vector2d& origin,
-               const PageMapping& page) {
+               const PageMapping& page, double haloWidth = 0.0) {
   const LabelFonts& fonts = labelFonts();
   const std::vector<PlacedGlyph>& glyphs = layout.glyphs;
   for (std::size_t start = 0; start < glyphs.size();) {
@@ -285,14 +148,26 @@ void showLabel(cairo_t* cr, const LaidOutLabel& layout, const Eigen::Vector2d& o
     }
     cairo_set_font_face(cr, fonts.cairoFaces[static_cast<std::size_t>(glyphs[start].style)]);
     cairo_set_font_size(cr, glyphs[start].emPx * page.scale);
-    cairo_show_glyphs(cr, run.data(), static_cast<int>(run.size()));
+    if (haloWidth > 0.0) {
+      cairo_new_path(cr);
+      cairo_glyph_path(cr, run.data(), static_cast<int>(run.size()));
+      cairo_set_line_width(cr, haloWidth);
+      cairo_stroke(cr);
+    } else {
+      cairo_show_glyphs(cr, run.data(), static_cast<int>(run.size()));
+    }
     start = end;
   }
   for (const GlyphQuad& r : layout.rules) {
     const Eigen::Vector2d a = page(origin + Eigen::Vector2d(r.x0, r.y0));
     const Eigen::Vector2d b = page(origin + Eigen::Vector2d(r.x1, r.y1));
     cairo_rectangle(cr, a.x(), a.y(), b.x() - a.x(), b.y() - a.y());
-    cairo_fill(cr);
+    if (haloWidth > 0.0) {
+      cairo_set_line_width(cr, haloWidth);
+      cairo_stroke(cr);
+    } else {
+      cairo_fill(cr);
+    }
   }
 }
 
@@ -326,26 +201,63 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
   // The scene's size, for the tolerances of hiding and the lift of outlines off their faces.
   double scale = 0.0;
   std::vector<ViewPrimitive> primitives;
-  std::vector<ViewPrimitive> hidden;  // the faces of vectors that show through bodies
+  std::vector<ViewPrimitive> hidden;    // the faces of vectors that show through bodies
+  std::vector<ViewPrimitive> overFilm;  // and over the translucent surfaces in front of them
+  std::vector<std::vector<ViewPrimitive>> rims(list.items.size());  // by the item they rim
   struct Occluder {
     Eigen::AlignedBox2d box;
     double nearest;  // the largest view z
   };
   std::vector<Occluder> occluders;
+  std::vector<Occluder> films;  // the translucent polygons
   const double outlinePx = options.outlinePx * height / 1200.0;
   for (std::size_t i = 0; i < list.items.size(); ++i) {
     const DrawItem& item = list.items[i];
     const bool opaque = item.color.a >= 1.0f;
+    if (item.casing) {
+      // A rim, as the band it shows.
+      for (FlatPolygon& polygon : item.shape == Shape::Tube
+                                      ? casingRibbon(item, framing.view, orthographic)
+                                      : casingOutline(item, framing.view, orthographic)) {
+        const Eigen::Vector3d centre = centreOf(polygon.points);
+        scale = std::max(scale, centre.norm());
+        ViewPrimitive p{std::move(polygon.points),
+                        shade(item.color, polygon.normal, toEyeAt(centre), 0.0f),
+                        static_cast<int>(i)};
+        // Neither drawn again over the films in front of it, as GL's pass 3b does, nor (for an
+        // emphasised vector) over the bodies that hide it, as its pass 2b does: one polygon for
+        // the whole rim would cover the parts of the vector that no film or body covers.
+        // Not through the hiding, which would cut it up on every plane it crosses: painted
+        // just before the first piece of what it rims, over what lies behind that.
+        rims[static_cast<std::size_t>(item.rims)].push_back(std::move(p));
+      }
+      continue;
+    }
     for (FlatPolygon& polygon : viewPolygons(item, framing.view)) {
       const Eigen::Vector3d centre = centreOf(polygon.points);
       const Eigen::Vector3d toEye = toEyeAt(centre);
       scale = std::max(scale, centre.norm());
       const bool front = polygon.normal.dot(toEye) >= 0.0;
+      // A copy of the polygon with alpha `a`, lit as the GL pass that draws it lights it.
+      const auto copy = [&](float a, float specular) {
+        ViewPrimitive c{polygon.points, shade(item.color, polygon.normal, toEye, specular),
+                        static_cast<int>(i)};
+        c.color.a = a;
+        return c;
+      };
+      const float overAlpha = item.emphasised ? kEmphasisedOverFilmAlpha : kOverFilmAlpha;
       if (item.xray && opaque && front) {
-        ViewPrimitive ghost{polygon.points, shade(item.color, polygon.normal, toEye, 0.0f),
-                            static_cast<int>(i)};
-        ghost.color.a = kHiddenFrontAlpha;
-        hidden.push_back(std::move(ghost));
+        hidden.push_back(item.emphasised ? copy(kEmphasisedAlpha, item.specular)
+                                         : copy(kHiddenFrontAlpha, 0.0f));
+        overFilm.push_back(copy(overAlpha, item.specular));
+      }
+      if (!opaque) {
+        Occluder o{Eigen::AlignedBox2d(), -std::numeric_limits<double>::infinity()};
+        for (const Eigen::Vector3d& q : polygon.points) {
+          o.box.extend(toScreen(q));
+          o.nearest = std::max(o.nearest, q.z());
+        }
+        films.push_back(o);
       }
       if (opaque && !front && isClosed(item.shape)) {
         continue;
@@ -391,6 +303,8 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
   // what is nearer after the opaque surfaces and before the translucent ones: each face behind
   // a body that may cover it is copied just in front of that body (moved along the lines of
   // sight, so that it projects where it was) and painted there in the order of hiding.
+  // An emphasised vector's faces are lifted twice as far as its casing's, to be painted over
+  // them.
   for (ViewPrimitive& ghost : hidden) {
     Eigen::AlignedBox2d box;
     double farthest = std::numeric_limits<double>::infinity();
@@ -407,7 +321,8 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
     if (front == -std::numeric_limits<double>::infinity()) {
       continue;
     }
-    const double target = front + lift;
+    const bool casing = list.items[static_cast<std::size_t>(ghost.source)].casing;
+    const double target = front + (casing ? 1.0 : 2.0) * lift;
     for (Eigen::Vector3d& q : ghost.points) {
       if (orthographic) {
         q.z() += target - farthest;
@@ -418,6 +333,31 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
     ghost.splits = false;
     primitives.push_back(std::move(ghost));
   }
+  // The faces of vectors that a translucent polygon covers, drawn again over everything as
+  // renderer.cpp's pass 3b draws them after the translucent surfaces, far to near; but not
+  // where a body in front of them covers them.
+  std::vector<std::pair<double, ViewPrimitive*>> overs;
+  for (ViewPrimitive& over : overFilm) {
+    Eigen::AlignedBox2d box;
+    double farthest = std::numeric_limits<double>::infinity();
+    double nearest = -std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& q : over.points) {
+      box.extend(toScreen(q));
+      farthest = std::min(farthest, q.z());
+      nearest = std::max(nearest, q.z());
+    }
+    const Eigen::Vector2d centre = toScreen(centreOf(over.points));
+    if (std::any_of(
+            films.begin(), films.end(),
+            [&](const Occluder& o) { return o.nearest > farthest && o.box.intersects(box); }) &&
+        std::none_of(occluders.begin(), occluders.end(), [&](const Occluder& o) {
+          return o.nearest > nearest && o.box.contains(centre);
+        })) {
+      overs.emplace_back(nearest, &over);
+    }
+  }
+  std::stable_sort(overs.begin(), overs.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   const std::vector<ViewPrimitive> painted =
       paintersOrder(std::move(primitives), orthographic, std::max(scale, 1.0));
   VectorFigure out{framing.view, framing.projection, list.anchors(figure, width, height)};
@@ -436,7 +376,20 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
     cairo_close_path(cr);
     return std::abs(area) / 2.0 / (page.scale * page.scale);  // in pixels
   };
+  std::vector<bool> rimmed(list.items.size(), false);
   for (const ViewPrimitive& p : painted) {
+    const auto source = static_cast<std::size_t>(p.source);
+    if (!p.segment && !rimmed[source]) {
+      rimmed[source] = true;
+      for (const ViewPrimitive& rim : rims[source]) {
+        setColor(cr, rim.color);
+        polygonPath(rim);
+        cairo_set_line_width(cr, kSeamPx * page.scale);
+        cairo_fill_preserve(cr);
+        cairo_stroke(cr);
+        ++polygons;
+      }
+    }
     setColor(cr, p.color);
     if (p.segment) {
       Eigen::Vector2d a = page(toScreen(p.points[0]));
@@ -468,10 +421,28 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
       cairo_fill(cr);
     }
   }
+  for (const auto& [depth, over] : overs) {
+    if (polygonPath(*over) < 1e-4) {
+      continue;
+    }
+    ++polygons;
+    setColor(cr, over->color);
+    if (over->color.a >= 1.0f) {
+      cairo_set_line_width(cr, kSeamPx * page.scale);
+      cairo_fill_preserve(cr);
+      cairo_stroke(cr);
+    } else {
+      cairo_fill(cr);
+    }
+  }
   // Labels, as the PNG's layout sets them.
   for (const PlacedLabel& placed : labels ? list.labels : std::vector<PlacedLabel>{}) {
     if (!placed.label->drawn) {
       continue;
+    }
+    if (placed.label->halo.a > 0.0f) {
+      setColor(cr, placed.label->halo);
+      showLabel(cr, placed.layout, placed.origin, page, 2.0 * haloPx(height) * page.scale);
     }
     setColor(cr, placed.label->color);
     showLabel(cr, placed.layout, placed.origin, page);

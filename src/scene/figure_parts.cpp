@@ -108,7 +108,9 @@ void addCoordinateAxes(Figure& figure, const FigureOptions& options, double leng
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
     const Color& gray = paletteOf(options).coordinateAxes;
-    figure.arrows.push_back(Arrow{-0.3 * axisLength * e, axisLength * e, gray, 0.004 * length});
+    Arrow axis{-0.3 * axisLength * e, axisLength * e, gray, 0.004 * length};
+    axis.cased = false;
+    figure.arrows.push_back(axis);
     if (options.labels.axes) {
       addLabel(figure, options, names[k], names[k], axisLength * e, Eigen::Vector3d::Zero(), gray);
     }

@@ -376,6 +376,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
   const Eigen::Vector3d v = pose.matrix * vi;
   Arrow moving{Eigen::Vector3d::Zero(), v, palette.vf, 0.012 * length};
   moving.moves = true;
+  moving.emphasised = true;
   figure.arrows.push_back(moving);
   if (frame) {
     label("v", t >= 1.0 ? labelText(options.labels.vf, "v_f") : "v", v, Eigen::Vector3d::Zero(),
@@ -410,6 +411,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
         figure.labels.begin(), figure.labels.end(),
         [](const Label& a, const Label& b) { return stillRank(a.name) < stillRank(b.name); });
   }
+  makeLegible(figure, options.theme);
   return figure;
 }
 
@@ -446,7 +448,7 @@ const Palette& paletteFor(Theme theme) {
   // so that the eye reads before → after; the axis red as in Tseng's figure.
   static const Palette document{
       {1.0f, 1.0f, 1.0f, 1.0f},
-      {0.45f, 0.45f, 0.47f, 1.0f},
+      {0.27f, 0.27f, 0.29f, 1.0f},
       {0.12f, 0.31f, 0.61f, 1.0f},
       {0.90f, 0.38f, 0.0f, 1.0f},
       {0.78f, 0.06f, 0.18f, 1.0f},
@@ -455,24 +457,26 @@ const Palette& paletteFor(Theme theme) {
       {0.62f, 0.72f, 0.86f, 0.42f},
       {0.99f, 0.79f, 0.50f, 1.0f},
       {0.55f, 0.52f, 0.78f, 0.22f},
-      {{0.85f, 0.1f, 0.1f, 1.0f}, {0.1f, 0.6f, 0.15f, 1.0f}, {0.1f, 0.25f, 0.85f, 1.0f}}};
+      {{0.85f, 0.1f, 0.1f, 1.0f}, {0.1f, 0.6f, 0.15f, 1.0f}, {0.1f, 0.25f, 0.85f, 1.0f}},
+      {0.12f, 0.12f, 0.14f, 1.0f}};
   // Dark: the same hues, lighter, on a near-black slate.
   static const Palette dark{
       {0.11f, 0.12f, 0.14f, 1.0f},
-      {0.62f, 0.63f, 0.66f, 1.0f},
-      {0.40f, 0.62f, 0.95f, 1.0f},
+      {0.74f, 0.75f, 0.78f, 1.0f},
+      {0.60f, 0.78f, 1.0f, 1.0f},
       {1.0f, 0.60f, 0.22f, 1.0f},
-      {1.0f, 0.33f, 0.40f, 1.0f},
-      {1.0f, 0.33f, 0.40f, 0.40f},
+      {1.0f, 0.56f, 0.60f, 1.0f},
+      {1.0f, 0.56f, 0.60f, 0.40f},
       {0.85f, 0.85f, 0.88f, 1.0f},
-      {0.45f, 0.60f, 0.85f, 0.40f},
+      {0.36f, 0.50f, 0.76f, 0.32f},
       {0.98f, 0.72f, 0.40f, 1.0f},
       {0.60f, 0.56f, 0.90f, 0.25f},
-      {{1.0f, 0.35f, 0.35f, 1.0f}, {0.35f, 0.85f, 0.40f, 1.0f}, {0.45f, 0.60f, 1.0f, 1.0f}}};
+      {{1.0f, 0.74f, 0.74f, 1.0f}, {0.55f, 0.95f, 0.60f, 1.0f}, {0.70f, 0.80f, 1.0f, 1.0f}},
+      {0.0f, 0.0f, 0.0f, 1.0f}};
   // Print: what must stay apart differs in lightness (v_i dark, v_f light, the axis black).
   static const Palette print{
       {1.0f, 1.0f, 1.0f, 1.0f},
-      {0.50f, 0.50f, 0.50f, 1.0f},
+      {0.22f, 0.22f, 0.22f, 1.0f},
       {0.10f, 0.20f, 0.45f, 1.0f},
       {0.95f, 0.55f, 0.10f, 1.0f},
       {0.05f, 0.05f, 0.05f, 1.0f},
@@ -481,7 +485,8 @@ const Palette& paletteFor(Theme theme) {
       {0.80f, 0.84f, 0.90f, 0.45f},
       {0.99f, 0.88f, 0.65f, 1.0f},
       {0.70f, 0.70f, 0.70f, 0.25f},
-      {{0.15f, 0.15f, 0.15f, 1.0f}, {0.45f, 0.45f, 0.45f, 1.0f}, {0.75f, 0.75f, 0.75f, 1.0f}}};
+      {{0.15f, 0.15f, 0.15f, 1.0f}, {0.45f, 0.45f, 0.45f, 1.0f}, {0.75f, 0.75f, 0.75f, 1.0f}},
+      {0.0f, 0.0f, 0.0f, 1.0f}};
   switch (theme) {
     case Theme::Dark:
       return dark;
@@ -489,6 +494,61 @@ const Palette& paletteFor(Theme theme) {
       return print;
     default:
       return document;
+  }
+}
+
+namespace {
+
+double linearChannel(double c) {
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+double luminanceOf(const Color& c, bool greyscale) {
+  if (greyscale) {
+    return linearChannel(0.299 * c.r + 0.587 * c.g + 0.114 * c.b);
+  }
+  return 0.2126 * linearChannel(c.r) + 0.7152 * linearChannel(c.g) + 0.0722 * linearChannel(c.b);
+}
+
+}  // namespace
+
+double contrastRatio(const Color& a, const Color& b, bool greyscale) {
+  const double la = luminanceOf(a, greyscale);
+  const double lb = luminanceOf(b, greyscale);
+  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
+Color legibleOn(const Color& color, const Color& background, double ratio, bool greyscale) {
+  const auto stands = [&](const Color& c) {
+    return contrastRatio(c, background, greyscale) >= ratio &&
+           (!greyscale || contrastRatio(c, background, false) >= ratio);
+  };
+  if (stands(color)) {
+    return color;
+  }
+  // Towards black on a light background, towards white on a dark one, by bisection on the mix.
+  const bool light = luminanceOf(background, false) > 0.18;
+  const float target = light ? 0.0f : 1.0f;
+  const auto mix = [&](double f) {
+    const auto channel = [&](float c) { return static_cast<float>(c + (target - c) * f); };
+    return Color{channel(color.r), channel(color.g), channel(color.b), color.a};
+  };
+  double lo = 0.0;
+  double hi = 1.0;
+  for (int k = 0; k < 30; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (stands(mix(mid)) ? hi : lo) = mid;
+  }
+  return mix(hi);
+}
+
+void makeLegible(Figure& figure, Theme theme) {
+  const Palette& palette = paletteFor(theme);
+  figure.casing = palette.casing;
+  const bool greyscale = theme == Theme::Print;
+  for (Label& label : figure.labels) {
+    label.color = legibleOn(label.color, palette.background, kLabelContrast, greyscale);
+    label.halo = palette.background;
   }
 }
 

@@ -204,14 +204,32 @@ TEST(DrawList, HeadsEndAtTheTips) {
   for (const Arc& a : figure.arcs) {
     expected += a.head ? 2 : 1;
   }
-  ASSERT_EQ(list.items.size(), expected);
+  // The casings (the rims around the cased arrows and arcs) aside: each of the same shape as
+  // the item it rims, in the figure's casing colour.
+  std::vector<DrawItem> items;
+  std::size_t casings = 0;
+  for (const DrawItem& item : list.items) {
+    if (!item.casing) {
+      items.push_back(item);
+      continue;
+    }
+    ++casings;
+    ASSERT_GE(item.rims, 0);
+    const DrawItem& core = list.items.at(static_cast<std::size_t>(item.rims));
+    EXPECT_FALSE(core.casing);
+    EXPECT_EQ(core.shape, item.shape);
+    EXPECT_EQ(item.color.r, figure.casing.r);
+    EXPECT_EQ(item.color.a, 1.0f);
+  }
+  EXPECT_GT(casings, 0u);
+  ASSERT_EQ(items.size(), expected);
   std::size_t at = 0;
   for (const Arrow& a : figure.arrows) {
-    const DrawItem& shaft = list.items[at++];
+    const DrawItem& shaft = items[at++];
     EXPECT_EQ(shaft.shape, Shape::Cylinder);
     EXPECT_LT((shaft.model.col(3).head<3>() - a.from).norm(), 1e-12);
     if (a.head) {
-      const DrawItem& head = list.items[at++];
+      const DrawItem& head = items[at++];
       EXPECT_EQ(head.shape, Shape::Cone);
       EXPECT_LT((apexOf(head) - a.to).norm(), 1e-12);
       // The shaft ends inside the head, so no gap shows between them.
@@ -220,7 +238,7 @@ TEST(DrawList, HeadsEndAtTheTips) {
   }
   ASSERT_FALSE(figure.arcs.empty());
   for (const Arc& a : figure.arcs) {
-    const DrawItem& tube = list.items[at++];
+    const DrawItem& tube = items[at++];
     EXPECT_EQ(tube.shape, Shape::Tube);
     EXPECT_EQ(tube.arc, &a);
     ASSERT_NE(tube.tube, nullptr);
@@ -228,7 +246,7 @@ TEST(DrawList, HeadsEndAtTheTips) {
     if (a.head) {
       const Eigen::Vector3d end =
           a.center + rodrigues(1, a.axis, a.angleRad) * (a.start - a.center);
-      EXPECT_LT((apexOf(list.items[at++]) - end).norm(), 1e-9);
+      EXPECT_LT((apexOf(items[at++]) - end).norm(), 1e-9);
     }
   }
 }

@@ -37,6 +37,11 @@ struct Arrow {
   double shaftRadius = 0.012;
   bool head = true;
   bool moves = false;  // see Figure: false for what stays the same in every frame
+  // false: drawn without the figure's casing (the coordinate axes, thin reference lines).
+  bool cased = true;
+  // The vector the figure is about (v_f, the moving v): where a body hides it, it is drawn at
+  // full strength with its casing, not faintly.
+  bool emphasised = false;
 };
 
 // The arc of a point's path about an axis: from `start` (a point) by angleRad about the unit
@@ -50,6 +55,7 @@ struct Arc {
   double tubeRadius = 0.008;
   bool head = true;
   bool moves = false;
+  bool cased = true;  // as Arrow::cased
 };
 
 struct MeshInstance {
@@ -95,6 +101,9 @@ struct Label {
   // false: laid out and reported (the manifest's anchor and text box) but not drawn, its place
   // kept free: the built-in labels under --no-labels, for an author's own overlay.
   bool drawn = true;
+  // A thin rim around the glyphs in this colour (alpha 0: none), the background's, so that a
+  // label reads over a body or a line as it does over the background.
+  Color halo{0.0f, 0.0f, 0.0f, 0.0f};
 };
 
 // The frames of an animation are figures too. What is marked `moves` differs from frame to
@@ -110,6 +119,10 @@ struct Figure {
   std::vector<Label> labels;
   // World positions the manifest reports: origin, vi_tip, vf_tip, axis_tip, …
   std::map<std::string, Eigen::Vector3d> anchors;
+  // The rim drawn around every opaque arrow and arc that is `cased` (alpha 0: none), a pixel or
+  // so wide, in a tone that stands apart from the bodies and the background: a vector lying on
+  // a body of its own hue (v_f on the body after) still reads against it.
+  Color casing{0.0f, 0.0f, 0.0f, 0.0f};
 };
 
 // The colours of a figure. `document` on white (the default), `dark` for slides on a dark
@@ -131,8 +144,29 @@ struct Palette {
   Color bodyAfter;
   Color mirror;
   Color triad[3];
+  Color casing;  // Figure::casing
 };
 const Palette& paletteFor(Theme theme);
+
+// The WCAG contrast ratio (L1 + 0.05) / (L2 + 0.05) of two opaque colours' relative
+// luminances; with `greyscale`, of the grey levels a greyscale conversion gives them (Rec. 601
+// luma of the sRGB values).
+double contrastRatio(const Color& a, const Color& b, bool greyscale = false);
+// `color` darkened (on a light background) or lightened (on a dark one), its hue kept, just
+// enough to stand `ratio`:1 against `background` (in greyscale too when `greyscale`); as it is
+// when it already does.
+Color legibleOn(const Color& color, const Color& background, double ratio, bool greyscale);
+
+// The contrast every label's colour stands against the background: WCAG's level AA for text
+// (4.5:1) with room for the anti-aliasing of small glyphs, whose cores come out a little
+// lighter than their colour.
+inline constexpr double kLabelContrast = 6.0;
+
+// What makes a figure read in its theme: the theme's casing, each label's colour made to stand
+// kLabelContrast:1 against the background (in greyscale for `print` too), and its halo in the
+// background's colour. Done by the figure builders;
+// again after adding objects to a figure is harmless.
+void makeLegible(Figure& figure, Theme theme);
 
 // How the built-in angle label gives θ's value: `θ = 125.26°`, `θ = 2.1863`, `θ = 2π/3` (a
 // rational multiple of π within 1e-12, with a denominator up to 12; other angles in degrees),
