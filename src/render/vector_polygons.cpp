@@ -171,7 +171,7 @@ std::vector<FlatPolygon> casingRibbon(const DrawItem& item, const Eigen::Matrix4
     c /= static_cast<double>(kRing - 1);
     const float* p0 = &v[r * kRing * 6];
     radius = (Eigen::Vector3d(p0[0], p0[1], p0[2]) - c).norm();
-    centres.push_back((view * c.homogeneous()).head<3>());
+    centres.emplace_back((view * c.homogeneous()).head<3>());
     if (r + 1 == rings) {
       break;
     }
@@ -228,9 +228,9 @@ std::vector<FlatPolygon> casingOutline(const DrawItem& item, const Eigen::Matrix
   for (int k = 0; k < kSides; ++k) {
     const double a = 2.0 * std::numbers::pi * k / kSides;
     const Eigen::Vector4d local(std::cos(a), std::sin(a), 0.0, 1.0);
-    rim.push_back((m * local).head<3>());
+    rim.emplace_back((m * local).head<3>());
     if (item.shape == Shape::Cylinder) {
-      rim.push_back((m * (local + Eigen::Vector4d(0, 0, 1, 0))).head<3>());
+      rim.emplace_back((m * (local + Eigen::Vector4d(0, 0, 1, 0))).head<3>());
     }
   }
   if (item.shape == Shape::Cone) {
@@ -239,7 +239,7 @@ std::vector<FlatPolygon> casingOutline(const DrawItem& item, const Eigen::Matrix
   std::vector<Eigen::Vector3d> lifted;
   for (const Eigen::Vector3d& q : rim) {
     if (orthographic) {
-      lifted.push_back(q - normal * normal.dot(q - base));
+      lifted.emplace_back(q - normal * normal.dot(q - base));
     } else {
       const double along = normal.dot(q);
       lifted.push_back(std::abs(along) > 1e-12 ? Eigen::Vector3d(q * normal.dot(base) / along) : q);
