@@ -56,18 +56,22 @@ void setColor(GLint location, const Color& c) {
 }
 
 // Draws a laid-out label with the text program (bound, with its atlas and text buffer): its
-// quads scaled by `scale` from the origin (ox, oy), in `color`.
+// quads scaled by `scale` from the origin (ox, oy) moved by each of `shifts` (one buffer, one
+// draw), in `color`.
 void drawGlyphs(const LaidOutLabel& layout, float ox, float oy, float scale, const Color& color,
-                GLint colorLocation) {
+                GLint colorLocation,
+                const std::vector<Eigen::Vector2f>& shifts = {Eigen::Vector2f::Zero()}) {
   std::vector<float> vertices;
-  vertices.reserve(layout.quads.size() * 24);
-  for (const GlyphQuad& q : layout.quads) {
-    const float x0 = ox + q.x0 * scale;
-    const float x1 = ox + q.x1 * scale;
-    const float y0 = oy + q.y0 * scale;
-    const float y1 = oy + q.y1 * scale;
-    vertices.insert(vertices.end(), {x0, y0, q.s0, q.t0, x1, y0, q.s1, q.t0, x1, y1, q.s1, q.t1,
-                                     x0, y0, q.s0, q.t0, x1, y1, q.s1, q.t1, x0, y1, q.s0, q.t1});
+  vertices.reserve(layout.quads.size() * 24 * shifts.size());
+  for (const Eigen::Vector2f& shift : shifts) {
+    for (const GlyphQuad& q : layout.quads) {
+      const float x0 = ox + shift.x() + q.x0 * scale;
+      const float x1 = ox + shift.x() + q.x1 * scale;
+      const float y0 = oy + shift.y() + q.y0 * scale;
+      const float y1 = oy + shift.y() + q.y1 * scale;
+      vertices.insert(vertices.end(), {x0, y0, q.s0, q.t0, x1, y0, q.s1, q.t0, x1, y1, q.s1, q.t1,
+                                       x0, y0, q.s0, q.t0, x1, y1, q.s1, q.t1, x0, y1, q.s0, q.t1});
+    }
   }
   gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
                  vertices.data(), GL_STREAM_DRAW);
@@ -508,12 +512,12 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
           // The halo: the glyphs in its colour where they are and moved by its width to eight
           // sides.
           const float h = static_cast<float>(haloPx(height)) * ss;
-          drawGlyphs(placedLabel.layout, ox, oy, ss, halo, s.text.color);
+          std::vector<Eigen::Vector2f> shifts = {Eigen::Vector2f::Zero()};
           for (int k = 0; k < 8; ++k) {
             const float a = static_cast<float>(k) * 0.785398163f;
-            drawGlyphs(placedLabel.layout, ox + h * std::cos(a), oy + h * std::sin(a), ss, halo,
-                       s.text.color);
+            shifts.emplace_back(h * std::cos(a), h * std::sin(a));
           }
+          drawGlyphs(placedLabel.layout, ox, oy, ss, halo, s.text.color, shifts);
         }
         drawGlyphs(placedLabel.layout, ox, oy, ss, placedLabel.label->color, s.text.color);
       }
