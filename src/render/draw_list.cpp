@@ -87,7 +87,7 @@ DrawItem casingOf(const DrawItem& item, const Color& casing) {
   c.color = casing;
   c.specular = 0.0f;
   c.casing = true;
-  c.xray = item.emphasised;
+  c.xray = false;  // an emphasised vector's rim shows through bodies by `emphasised` (pass 2b)
   return c;
 }
 
