@@ -27,6 +27,8 @@
 #include <vector>
 
 #include "../render/gl_environment.hpp"
+#include "../support/gallery.hpp"
+#include "../support/manifest.hpp"
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 
@@ -64,9 +66,7 @@ bool differs(const image::Image& a, const image::Image& b, std::size_t i) {
 }
 
 Eigen::Vector2d project(const render::RenderedImage& r, const Eigen::Vector3d& p) {
-  const Eigen::Vector4d clip = r.projection * r.view * p.homogeneous();
-  const Eigen::Vector2d ndc = clip.head<2>() / clip.w();
-  return {(ndc.x() + 1.0) / 2.0 * r.image.width, (1.0 - ndc.y()) / 2.0 * r.image.height};
+  return test::pixelOf(r.view, r.projection, p, r.image.width, r.image.height);
 }
 
 // The least distance between the segments pq and ab, and the parameter along pq where it is.
@@ -269,22 +269,10 @@ void measureFigure(const Figure& figure, const render::RenderOptions& options, b
   }
 }
 
-std::vector<std::string> galleryScenes() {
-  std::vector<std::string> scenes = {""};  // the default figure
-  for (const fs::directory_entry& entry : fs::directory_iterator(ROTVIZ_GALLERY_DIR)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.path().extension() == ".json" && name != "contact_sheet.json") {
-      scenes.push_back(entry.path().string());
-    }
-  }
-  std::sort(scenes.begin(), scenes.end());
-  return scenes;
-}
-
 Report measureGallery(Theme theme, bool greyscale) {
   Report report;
   MeshStore meshes;
-  for (const std::string& path : galleryScenes()) {
+  for (const std::string& path : test::galleryScenes(ROTVIZ_GALLERY_DIR)) {
     Result<SceneFile> file = path.empty() ? Result<SceneFile>(SceneFile{}) : loadSceneFile(path);
     EXPECT_TRUE(file.ok()) << path;
     if (!file.ok()) {

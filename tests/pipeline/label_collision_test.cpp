@@ -7,19 +7,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "../render/gl_environment.hpp"
+#include "../support/gallery.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 
 namespace rotviz {
 namespace {
 
 using nlohmann::json;
-namespace fs = std::filesystem;
 
 struct Box {
   double x, y, w, h;
@@ -77,14 +76,7 @@ std::vector<std::string> collisions(const json& anchors, const Box& edge) {
 }
 
 TEST(LabelCollisions, NoneOnTheGalleryAtThreeSizes) {
-  std::vector<std::string> scenes = {""};  // the default figure
-  for (const fs::directory_entry& entry : fs::directory_iterator(ROTVIZ_GALLERY_DIR)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.path().extension() == ".json" && name != "contact_sheet.json") {
-      scenes.push_back(entry.path().string());
-    }
-  }
-  std::sort(scenes.begin(), scenes.end());
+  const std::vector<std::string> scenes = test::galleryScenes(ROTVIZ_GALLERY_DIR);
   ASSERT_GE(scenes.size(), 15u);
   render::test::GlEnvironment& gl = render::test::glEnvironment();
   MeshStore meshes;
