@@ -211,6 +211,127 @@ StrokeWidth strokeWidth(const Figure& figure, double radius, bool cased, float a
   return {r, rim ? std::min(casing, r) : 0.0};
 }
 
+// The least the ring of a sight marker is, in pixels of a 1200-pixel-high image.
+constexpr double kMinSightRingPx = 9.0;
+
+// An arrow nearly along the line of sight shows little but its head. Such an arrow (its head
+// seen within kSightMarkerCone of its cone's half-angle, or the arrow within kMinSightAngleDeg of
+// the eye's ray through its middle and drawn shorter than kSightMarkerHeads head lengths) is
+// marked the way engineering drawings mark a vector normal to the page: a ring round it in the
+// plane facing the eye, with a dot on its tip when it points at the eye (⊙), or a cross on its
+// head's base when it points away (⊗). The ring is the arrow's colour and cased; the dot and the
+// cross are the casing's ink, or the background where that stands out more on the arrow's colour.
+// Returns the marker as a head box at the arrow's tip (an empty box: the arrow needs none).
+HeadBox addSightMarker(std::vector<DrawItem>& items, const Arrow& a, const Color& casing, double r,
+                       double rim, const Framing& framing, const RenderOptions& options) {
+  const Eigen::Vector3d d = a.to - a.from;
+  const double length = d.norm();
+  if (!a.head || length <= 0.0) {
+    return {};
+  }
+  const Eigen::Vector3d along = d / length;
+  const Eigen::Matrix4d world = framing.view.inverse();  // the camera's frame in the world
+  const bool orthographic = framing.projection(3, 3) != 0.0;
+  const Eigen::Vector3d eye = world.block<3, 1>(0, 3);
+  const auto toEyeFrom = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    return orthographic ? Eigen::Vector3d(world.block<3, 1>(0, 2)) : (eye - p).normalized();
+  };
+  const HeadSize size = headFor(a.shaftRadius, length);
+  const double pixel = pixelAt(a.to, framing, options);
+  const double cosine = along.dot(toEyeFrom(0.5 * (a.from + a.to)));
+  const double sightDeg = std::acos(std::min(1.0, std::abs(cosine))) * 180.0 / kPi;
+  const double headSightDeg =
+      std::acos(std::min(1.0, std::abs(along.dot(toEyeFrom(a.to - along * 0.5 * size.length))))) *
+      180.0 / kPi;
+  double wFrom = 0.0;
+  double wTo = 0.0;
+  const Eigen::Vector2d from =
+      toPixel(projectNdc(framing, a.from, &wFrom), options.width, options.height);
+  const Eigen::Vector2d to =
+      toPixel(projectNdc(framing, a.to, &wTo), options.width, options.height);
+  if (wFrom <= 0.0 || wTo <= 0.0) {
+    return {};
+  }
+  // The head seen within its cone's half-angle shows as a disc, with no point to tell which way.
+  const double halfAngleDeg = std::atan(size.radius / size.length) * 180.0 / kPi;
+  const bool disc = headSightDeg < kSightMarkerCone * halfAngleDeg;
+  const bool stub =
+      sightDeg < kMinSightAngleDeg && (to - from).norm() < kSightMarkerHeads * size.length / pixel;
+  if (!disc && !stub) {
+    return {};
+  }
+  const bool towards = cosine > 0.0;
+  const Eigen::Vector3d centre = towards ? a.to : Eigen::Vector3d(a.to - along * size.length);
+  const Eigen::Vector3d normal = toEyeFrom(centre);
+  Eigen::Vector3d right = world.block<3, 1>(0, 0);
+  right = (right - right.dot(normal) * normal).normalized();
+  const Eigen::Vector3d up = normal.cross(right);
+  const double floors = std::min(1.0, options.height / kFullFloorsHeight);
+  const double ringRadius =
+      std::max(1.5 * size.radius, kMinSightRingPx * floors * options.height / 1200.0 * pixel) + r;
+  constexpr int kRingSamples = 64;  // a multiple of casingRibbon's step
+  std::vector<Eigen::Vector3d> path;
+  Eigen::AlignedBox2d box;
+  for (int k = 0; k <= kRingSamples; ++k) {
+    const double angle = 2.0 * kPi * (k % kRingSamples) / kRingSamples;
+    path.emplace_back(centre + ringRadius * (std::cos(angle) * right + std::sin(angle) * up));
+    box.extend(toPixel(projectNdc(framing, path.back()), options.width, options.height));
+  }
+  const double grow = (r + rim) / pixel;
+  HeadBox marker{a.to,
+                 Eigen::AlignedBox2d(box.min() - Eigen::Vector2d::Constant(grow),
+                                     box.max() + Eigen::Vector2d::Constant(grow)),
+                 box.center(), 0.5 * box.sizes().maxCoeff() + grow};
+
+  DrawItem ring;
+  ring.shape = Shape::Tube;
+  ring.tube = std::make_shared<const SurfaceMesh>(tube(path, r, 16));
+  ring.bounds = boundsOf(*ring.tube);
+  ring.color = a.color;
+  ring.specular = 0.2f;
+  ring.xray = true;
+  ring.moves = a.moves;
+  ring.emphasised = a.emphasised;
+  if (rim > 0.0) {
+    DrawItem c = casingOf(ring, casing);
+    c.rims = static_cast<std::ptrdiff_t>(items.size() + 1);  // the ring, next
+    c.tube = std::make_shared<const SurfaceMesh>(tube(path, r + rim, 16));
+    c.bounds = boundsOf(*c.tube);
+    items.push_back(std::move(c));
+  }
+  items.push_back(std::move(ring));
+
+  const Color dark = casing.a > 0.0f ? Color{casing.r, casing.g, casing.b, 1.0f}
+                                     : Color{0.12f, 0.12f, 0.14f, 1.0f};
+  const Color light =
+      options.background.a > 0.0f
+          ? Color{options.background.r, options.background.g, options.background.b, 1.0f}
+          : Color{1.0f, 1.0f, 1.0f, 1.0f};
+  const Color ink = contrastRatio(dark, a.color) >= contrastRatio(light, a.color) ? dark : light;
+  const auto mark = [&](DrawItem item) {
+    item.emphasised = a.emphasised;
+    items.push_back(std::move(item));
+  };
+  if (towards) {
+    mark(unitItem(Shape::Sphere, placed(centre, Eigen::Matrix3d::Identity() * 0.4 * size.radius),
+                  ink, 0.0f, true, a.moves));
+  } else {
+    // On the base that faces the eye, a little in front of it.
+    const Eigen::Vector3d on = centre + normal * (0.5 * r + rim);
+    const double arm = 0.8 * size.radius;
+    const double thickness = std::max(0.6 * r, 0.5 * pixel);
+    for (const Eigen::Vector3d& e :
+         {Eigen::Vector3d((right + up).normalized()), Eigen::Vector3d((right - up).normalized())}) {
+      mark(unitItem(
+          Shape::Cylinder,
+          placed(on - arm * e,
+                 alignZ(e) * Eigen::Vector3d(thickness, thickness, 2.0 * arm).asDiagonal()),
+          ink, 0.0f, true, a.moves));
+    }
+  }
+  return marker;
+}
+
 }  // namespace
 
 const SurfaceMesh& unitShape(Shape shape) {
@@ -252,10 +373,15 @@ DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index
   const Framing& framing = plan.framing(index);
   list.framing = &framing;
   std::vector<DrawItem>& items = list.items;
+  std::vector<HeadBox> markers;  // the sight markers' boxes, by the tip of their arrow
   for (const Arrow& a : figure.arrows) {
     const StrokeWidth w = strokeWidth(figure, a.shaftRadius, a.cased, a.color.a,
                                       0.5 * (a.from + a.to), framing, options);
     addArrow(items, a, figure.casing, w.radius, w.rim);
+    HeadBox marker = addSightMarker(items, a, figure.casing, w.radius, w.rim, framing, options);
+    if (!marker.box.isEmpty()) {
+      markers.push_back(std::move(marker));
+    }
   }
   for (const Arc& arc : figure.arcs) {
     const StrokeWidth w =
@@ -297,6 +423,20 @@ DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index
       }
     }
   }
+  // A marker is part of its arrow's head: labels keep clear of it, the manifest's head_box holds
+  // it.
+  for (const HeadBox& marker : markers) {
+    const auto head = std::find_if(list.heads.begin(), list.heads.end(), [&](const HeadBox& h) {
+      return (h.tip - marker.tip).norm() <= 1e-12 * std::max(1.0, marker.tip.norm());
+    });
+    if (head != list.heads.end()) {
+      head->box.extend(marker.box);
+      head->ringCentre = marker.ringCentre;
+      head->ringRadius = marker.ringRadius;
+    } else {
+      list.heads.push_back(marker);
+    }
+  }
   std::vector<LaidOutLabel> layouts;
   for (const Label& label : figure.labels) {
     layouts.push_back(layoutInPixels(*plan.atlas, label.text, plan.supersample));
@@ -320,7 +460,12 @@ StaticLayerKey DrawList::staticKey(const RenderOptions& options, int width, int 
     if (item.moves) {
       continue;
     }
-    if (item.arc != nullptr) {
+    if (item.shape == Shape::Tube && item.arc == nullptr) {  // a sight marker's ring
+      const Eigen::Vector3d lo = item.bounds.min();
+      const Eigen::Vector3d hi = item.bounds.max();
+      key.items.insert(key.items.end(), {-1.0, lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z(),
+                                         double(item.tube->vertices.size())});
+    } else if (item.arc != nullptr) {
       const Arc& a = *item.arc;
       key.items.insert(key.items.end(), {a.center.x(), a.center.y(), a.center.z(), a.axis.x(),
                                          a.axis.y(), a.axis.z(), a.start.x(), a.start.y(),

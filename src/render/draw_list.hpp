@@ -45,6 +45,13 @@ inline constexpr double kHaloPx = 1.8;
 inline constexpr double kMinHaloPx = 1.0;
 double haloPx(int height);
 
+// An arrow gets a sight marker (⊙ or ⊗) at its head when its head is seen within this many of
+// its cone's half-angle of its axis (the head then shows as a disc), or when it lies within
+// kMinSightAngleDeg of the line of sight and is drawn shorter than kSightMarkerHeads of its
+// head's lengths.
+inline constexpr double kSightMarkerCone = 1.15;
+inline constexpr double kSightMarkerHeads = 2.5;
+
 // The depth offset (glPolygonOffset's factor and units) that draws a casing nearer than a body
 // face through its vector.
 inline constexpr float kCasingOffset = 1.0f;

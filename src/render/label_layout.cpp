@@ -139,9 +139,16 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
     });
     return found;
   };
+  // The distance from a point (the anchor) to the box's nearest point.
+  const auto distance = [](const Eigen::Vector2d& p, const Eigen::Vector4d& box) {
+    const double dx = std::max({box[0] - p.x(), 0.0, p.x() - box[0] - box[2]});
+    const double dy = std::max({box[1] - p.y(), 0.0, p.y() - box[1] - box[3]});
+    return std::hypot(dx, dy);
+  };
   // How many arrowheads the box covers (each once).
   std::vector<std::size_t> seen;
-  const auto headsCovered = [&](const Eigen::Vector4d& box) {
+  // The label's own sight marker (`own`) counts only where the box meets its ring.
+  const auto headsCovered = [&](const Eigen::Vector4d& box, const HeadBox* own) {
     seen.clear();
     if (!box.allFinite()) {
       return 0;
@@ -151,17 +158,14 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
         const Eigen::AlignedBox2d& h = heads[k].box;
         if (box[0] < h.max().x() && h.min().x() < box[0] + box[2] && box[1] < h.max().y() &&
             h.min().y() < box[1] + box[3] && std::find(seen.begin(), seen.end(), k) == seen.end()) {
+          if (&heads[k] == own && distance(own->ringCentre, box) >= own->ringRadius) {
+            continue;
+          }
           seen.push_back(k);
         }
       }
     });
     return static_cast<int>(seen.size());
-  };
-  // The distance from the anchor to the box's nearest point.
-  const auto distance = [](const Eigen::Vector2d& p, const Eigen::Vector4d& box) {
-    const double dx = std::max({box[0] - p.x(), 0.0, p.x() - box[0] - box[2]});
-    const double dy = std::max({box[1] - p.y(), 0.0, p.y() - box[1] - box[3]});
-    return std::hypot(dx, dy);
   };
   // The points of the drawn lines the box covers, counted up to `enough`.
   const auto covered = [&](const Eigen::Vector4d& box, long long enough) {
@@ -218,24 +222,34 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
     const Label& label = figure.labels[i];
     const Eigen::Vector2d anchor = toPixel(projectNdc(f, label.anchor), width, height);
     const Eigen::Vector2d away = toPixel(projectNdc(f, label.awayFrom), width, height);
-    PlacedLabel best = placeLabel(label, layouts[i], anchor, away, fontPx, width, height);
+    // A sight marker round the anchor: the label goes beyond its ring.
+    const HeadBox* own = nullptr;
+    for (const HeadBox& h : heads) {
+      if (h.ringRadius > 0.0 &&
+          (h.tip - label.anchor).norm() <= 1e-12 * std::max(1.0, label.anchor.norm())) {
+        own = &h;
+      }
+    }
+    const double clearance = own ? (own->ringCentre - anchor).norm() + own->ringRadius : 0.0;
+    PlacedLabel best =
+        placeLabel(label, layouts[i], anchor, away, fontPx, width, height, clearance);
     long long bestScore = std::numeric_limits<long long>::max();
     for (const Candidate& c : candidates) {
       if (c.cost >= bestScore) {
         break;  // sorted by cost: no later candidate can score less
       }
       const PlacedLabel candidate =
-          placeLabel(label, layouts[i], anchor, away, fontPx, width, height, 0.35 * fontPx * c.step,
-                     c.turnDeg * kPi / 180.0, c.corner);
+          placeLabel(label, layouts[i], anchor, away, fontPx, width, height,
+                     clearance + 0.35 * fontPx * c.step, c.turnDeg * kPi / 180.0, c.corner);
       // Overlapping a label or an arrowhead is worst; then lying far from the anchor; then each
       // covered point; then distance from the preferred place (a covered point outweighs
       // every move). Each part is added while the candidate can still score less than the best.
       long long score = c.cost + (overlaps(candidate.box) ? 1'000'000'000LL : 0);
       if (score < bestScore) {
-        score += 100'000'000LL * headsCovered(candidate.box);
+        score += 100'000'000LL * headsCovered(candidate.box, own);
       }
       if (score < bestScore &&
-          distance(anchor, candidate.box) > kMaxLabelDistance * candidate.box[3]) {
+          distance(anchor, candidate.box) - clearance > kMaxLabelDistance * candidate.box[3]) {
         score += 1'000'000LL;
       }
       if (score < bestScore) {

@@ -14,10 +14,14 @@
 namespace rotviz::render {
 
 // An arrowhead (an arrow's or an arc's) as the image shows it: the world point of its tip and
-// the pixel box (x right, y down) of its projected cone, which labels keep clear of.
+// the pixel box (x right, y down) of its projected cone, which labels keep clear of. An arrow
+// along the line of sight has a sight marker there too: its ring (pixel centre and radius, 0 for
+// none) is in the box, and a label anchored at the tip is placed beyond the ring.
 struct HeadBox {
   Eigen::Vector3d tip;
   Eigen::AlignedBox2d box;
+  Eigen::Vector2d ringCentre = Eigen::Vector2d::Zero();
+  double ringRadius = 0.0;
 };
 
 struct PlacedLabel {

@@ -1,8 +1,9 @@
 // Labels that never collide, measured from the manifest as a reader of the figure would see it:
 // on the default figure and every gallery scene at three sizes, no label's text box overlaps
 // another's, an arrowhead's (every arrow's and arc's head; head_box at the anchors of the
-// arrows' tips), or the edge of its panel, and each lies within kMaxLabelDistance (2) of its own
-// heights from its anchor. bench/label_overlaps.py counts the same from the command line.
+// arrows' tips, a sight marker included), or the edge of its panel, and each lies within
+// kMaxLabelDistance (2) of its own heights from its anchor or the head there.
+// bench/label_overlaps.py counts the same from the command line.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -65,11 +66,22 @@ std::vector<std::string> collisions(const json& anchors, const Box& edge) {
     const json& pixel = (*labels[i].second)["pixel"];
     const double px = pixel[0].get<double>();
     const double py = pixel[1].get<double>();
-    const double dx = std::max({box.x - px, 0.0, px - box.x - box.w});
-    const double dy = std::max({box.y - py, 0.0, py - box.y - box.h});
+    double dx = std::max({box.x - px, 0.0, px - box.x - box.w});
+    double dy = std::max({box.y - py, 0.0, py - box.y - box.h});
+    // A label at an arrow's tip names the head drawn there (with its sight marker, when the
+    // arrow lies along the line of sight): measured from the nearer of the two.
+    if (labels[i].second->contains("head_box")) {
+      const Box head = boxOf((*labels[i].second)["head_box"]);
+      const double hx = std::max({box.x - head.x - head.w, 0.0, head.x - box.x - box.w});
+      const double hy = std::max({box.y - head.y - head.h, 0.0, head.y - box.y - box.h});
+      if (std::hypot(hx, hy) < std::hypot(dx, dy)) {
+        dx = hx;
+        dy = hy;
+      }
+    }
     if ((*labels[i].second)["visible"].get<bool>() && std::hypot(dx, dy) > 2.0 * box.h) {
       found.push_back(labels[i].first + " " + std::to_string(std::hypot(dx, dy)) +
-                      " px from its anchor");
+                      " px from its anchor or its head");
     }
   }
   return found;

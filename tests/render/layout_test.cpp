@@ -1,7 +1,8 @@
 // Framing, label layout and draw lists without a GL context (they are GL-free): the camera fit
 // fills the image less its margin and centres the figure, points are kept once each, labels stay
 // inside the image, clear of one another, each where it prefers when that place is free; a
-// figure's draw list puts every arrow's and arc's head at its tip, and says what a frame redraws.
+// figure's draw list puts every arrow's and arc's head at its tip, marks an arrow along the line
+// of sight, and says what a frame redraws.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -293,6 +294,122 @@ TEST(DrawList, FramesShareTheirStaticLayerAndRedrawWhatMoves) {
   for (const PlacedLabel& label : b.labels) {
     ASSERT_EQ(anchors.count(label.label->name), 1u);
     EXPECT_TRUE(anchors.at(label.label->name).textBox.has_value());
+  }
+}
+
+// The still figure's plan at 640x480 from azimuth and elevation `view`, on a test context.
+SequencePlan stillPlan(const Figure& figure, double azimuthDeg, double elevationDeg) {
+  RenderOptions options;
+  options.width = 640;
+  options.height = 480;
+  options.camera.azimuthDeg = azimuthDeg;
+  options.camera.elevationDeg = elevationDeg;
+  const auto figureAt = [&](int) { return figure; };
+  const auto camera = [&](int) { return options.camera; };
+  return *planSequence(ContextLimits{4096, 4, "test"}, 1, figureAt, camera, options, {});
+}
+
+// An arrow along the line of sight is marked as drawings mark a vector normal to the page: v_f
+// = (0, 0, -1) seen from below points at the eye (a ring round its tip facing the eye, and a dot
+// on the tip: ⊙), seen from above away from it (the ring round its head's base and a cross on
+// it: ⊗). The ring is in its head box, and v_f's label lies outside the ring. The default view
+// marks nothing.
+TEST(DrawList, ArrowsAlongTheLineOfSightAreMarked) {
+  const Composition rotation = *resolveComposition({defaultExampleSpec()});
+  const Figure figure = buildRotationFigure(rotation, FigureOptions{});
+  const Eigen::Vector3d tip = figure.anchors.at("vf_tip");
+  ASSERT_LT((tip - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
+  const auto rings = [](const DrawList& list) {
+    std::vector<const DrawItem*> out;
+    for (const DrawItem& item : list.items) {
+      if (item.shape == Shape::Tube && item.arc == nullptr && !item.casing) {
+        out.push_back(&item);
+      }
+    }
+    return out;
+  };
+  const DrawList plain = buildDrawList(figure, stillPlan(figure, -120.0, 25.0), 0);
+  EXPECT_TRUE(rings(plain).empty());
+
+  for (const double elevation : {-84.0, 84.0}) {
+    SCOPED_TRACE(elevation);
+    const bool towards = elevation < 0.0;
+    const SequencePlan plan = stillPlan(figure, -120.0, elevation);
+    const DrawList list = buildDrawList(figure, plan, 0);
+    const std::vector<const DrawItem*> marked = rings(list);
+    ASSERT_GE(marked.size(), 1u);  // v_f's (the z axis, nearly along the sight too, has one)
+    // v_f's ring: the one whose centre lies on v_f's line, at the tip or the head's base.
+    const Eigen::Vector3d eye = plan.framing(0).view.inverse().block<3, 1>(0, 3);
+    const DrawItem* ring = nullptr;
+    Eigen::Vector3d centre;
+    for (const DrawItem* r : marked) {
+      const Eigen::Vector3d c = r->bounds.center();
+      if (c.head<2>().norm() < 0.01 && c.z() < -0.5) {
+        ring = r;
+        centre = c;
+      }
+    }
+    ASSERT_NE(ring, nullptr);
+    const auto vf = std::find_if(figure.arrows.begin(), figure.arrows.end(),
+                                 [&](const Arrow& a) { return (a.to - tip).norm() < 1e-12; });
+    ASSERT_NE(vf, figure.arrows.end());
+    EXPECT_EQ(ring->color.r, vf->color.r);  // the arrow's colour
+    EXPECT_EQ(ring->color.g, vf->color.g);
+    if (towards) {
+      EXPECT_LT((centre - tip).norm(), 0.01);  // of its box, sampled
+    } else {
+      EXPECT_GT(centre.z(), tip.z() + 0.01);  // the head's base, nearer the eye than the tip
+    }
+    // The ring faces the eye: its vertices lie at one distance from the centre, in the plane
+    // through it normal to the eye's ray.
+    const Eigen::Vector3d normal = (eye - centre).normalized();
+    const std::vector<float>& v = ring->tube->vertices;
+    double lo = 1e9;
+    double hi = 0.0;
+    for (std::size_t k = 0; k + 5 < v.size(); k += 6) {
+      const Eigen::Vector3d q(v[k], v[k + 1], v[k + 2]);
+      const Eigen::Vector3d inPlane = (q - centre) - (q - centre).dot(normal) * normal;
+      lo = std::min(lo, inPlane.norm());
+      hi = std::max(hi, inPlane.norm());
+      EXPECT_LT(std::abs((q - centre).dot(normal)), 0.05);
+    }
+    EXPECT_GT(lo, 0.0);
+    EXPECT_LT(hi - lo, 0.06);  // the tube's own width
+    // ⊙: a dot (a sphere) on the tip; ⊗: two bars across each other at the ring's centre,
+    // facing the eye.
+    int dots = 0;
+    int bars = 0;
+    for (const DrawItem& item : list.items) {
+      const Eigen::Vector3d origin = item.model.col(3).head<3>();
+      if (item.shape == Shape::Sphere && (origin - tip).norm() < 1e-9) {
+        ++dots;
+      }
+      if (item.shape == Shape::Cylinder && !item.casing) {
+        const Eigen::Vector3d middle = 0.5 * (origin + apexOf(item));
+        const Eigen::Vector3d along = (apexOf(item) - origin).normalized();
+        bars += (middle - centre).norm() < 0.05 && std::abs(along.dot(normal)) < 0.01 ? 1 : 0;
+      }
+    }
+    EXPECT_EQ(dots, towards ? 1 : 0);
+    EXPECT_EQ(bars, towards ? 0 : 2);
+    // v_f's head box holds the ring, and its label lies outside the ring.
+    const auto head = std::find_if(list.heads.begin(), list.heads.end(),
+                                   [&](const HeadBox& h) { return (h.tip - tip).norm() < 1e-12; });
+    ASSERT_NE(head, list.heads.end());
+    EXPECT_GT(head->ringRadius, 0.0);
+    const Eigen::Vector2d ringPixel = toPixel(projectNdc(*list.framing, centre), 640, 480);
+    EXPECT_TRUE(head->box.contains(ringPixel));
+    for (const PlacedLabel& label : list.labels) {
+      if (label.label->name != "label:v_f") {
+        continue;
+      }
+      const Eigen::Vector4d& b = label.box;
+      const double dx =
+          std::max({b[0] - head->ringCentre.x(), 0.0, head->ringCentre.x() - b[0] - b[2]});
+      const double dy =
+          std::max({b[1] - head->ringCentre.y(), 0.0, head->ringCentre.y() - b[1] - b[3]});
+      EXPECT_GE(std::hypot(dx, dy), head->ringRadius);
+    }
   }
 }
 
