@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "rotviz/pipeline/sequence.hpp"
 #include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/pipeline/video.hpp"
+#include "rotviz/render/vector.hpp"
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/options.hpp"
 
@@ -151,8 +153,18 @@ int runAnimate(const AnimateFlags& flags) {
   if (!pattern) {
     return fail("-o: " + pattern.error().message);
   }
-  if (Result<bool> ok = checkImageOutput("-o", pattern->name(0)); !ok) {
+  // PDF or SVG frames: vector pages, each the whole frame.
+  const std::optional<render::VectorFormat> vector = render::vectorFormatOf(pattern->name(0));
+  if (Result<bool> ok = checkFigureOutput("-o", pattern->name(0)); !ok) {
     return fail(ok.error().message);
+  }
+  if (vector && !flags.video.empty()) {
+    return fail("--video: needs PNG frames, and -o names " + pattern->name(0) +
+                "; make the video from a run with PNG frames");
+  }
+  if (vector && flags.resume) {
+    return fail("--resume: PNG frames only (it reads each frame's fingerprint), and -o names " +
+                pattern->name(0));
   }
   Result<FrameSelection> selection = selectFrames(total, flags.range, flags.shard, getEnvironment);
   if (!selection) {
@@ -238,9 +250,11 @@ int runAnimate(const AnimateFlags& flags) {
 
   const int count = static_cast<int>(frames.size());
   Progress progress(!flags.quiet && ::isatty(STDERR_FILENO) != 0, count);
-  const DrawnFrames drawn =
-      drawFrames(layout, in, values, renderer, frames, *pattern, fingerprintOf,
-                 !in.manifest.empty(), [&progress](int written) { progress.update(written); });
+  const auto shown = [&progress](int written) { progress.update(written); };
+  const DrawnFrames drawn = vector ? drawVectorFrames(layout, in, values, frames, *pattern, *vector,
+                                                      !in.manifest.empty(), shown)
+                                   : drawFrames(layout, in, values, renderer, frames, *pattern,
+                                                fingerprintOf, !in.manifest.empty(), shown);
   progress.end();
   if (!drawn.error.empty()) {
     return fail("-o: " + drawn.error +
@@ -319,11 +333,13 @@ std::function<int()> addAnimateCommand(CLI::App& app) {
   auto flags = std::make_shared<AnimateFlags>();
   CLI::App* animate = app.add_subcommand(
       "animate",
-      "Write the motion from the identity to the rotation as a PNG sequence (and a video)");
+      "Write the motion from the identity to the rotation as a PNG sequence (and a video), or "
+      "as PDF or SVG pages");
   animate
       ->add_option("-o,--output", flags->output,
-                   "frame file pattern: %04d (printf) or #### (Blender) for the frame number "
-                   "(without it, --video alone makes the video from frames in a temporary folder)")
+                   "frame file pattern: %04d (printf) or #### (Blender) for the frame number; "
+                   ".png, or .pdf/.svg for vector pages (without it, --video alone makes the "
+                   "video from frames in a temporary folder)")
       ->type_name("PATTERN");
   const auto numeric = [&](const NumericOption& option, auto& value, const char* type) {
     return animate->add_option(std::string(option.flag), value, flagHelp(option))->type_name(type);

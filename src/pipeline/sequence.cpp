@@ -1,6 +1,7 @@
 #include "rotviz/pipeline/sequence.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -8,6 +9,7 @@
 #include <memory>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <thread>
 
 #include "rotviz/pipeline/json_writer.hpp"
@@ -423,6 +425,105 @@ DrawnFrames drawFrames(
   progress(out.written);
   if (out.error.empty()) {
     out.error = writer.error();
+  }
+  return out;
+}
+
+DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
+                             const AnimationValues& values, const std::vector<int>& frames,
+                             const FramePattern& pattern, render::VectorFormat format,
+                             bool withManifest, const std::function<void(int)>& progress) {
+  DrawnFrames out;
+  const int width = layout.width(in);
+  const int height = layout.height(in);
+  // The titles the PNG frames' backdrop holds, as text.
+  std::vector<render::VectorTitle> titles;
+  if (layout.grid) {
+    std::vector<ResolvedScene> panels;
+    for (const FramePart& part : layout.parts) {
+      panels.push_back(part.in);
+    }
+    for (const GridTitle& t : gridTitles(in, *layout.grid, panels)) {
+      titles.push_back(t.title);
+    }
+  } else if (layout.titleHeight > 0) {
+    titles.push_back({in.scene->title, Eigen::Vector4i(0, 0, width, layout.titleHeight),
+                      0.6 * layout.titleHeight, paletteFor(in.figure.theme).arc});
+  }
+  const std::string name =
+      in.scene ? std::filesystem::path(in.scene->name).stem().string() : std::string("rotviz");
+  // Frames are drawn on worker threads, each taking the next frame not yet taken.
+  const int count = static_cast<int>(frames.size());
+  std::vector<std::optional<ManifestFrame>> entries(frames.size());
+  std::atomic<int> next{0};
+  std::mutex mutex;  // guards the rest
+  int failedAt = count;
+  const auto work = [&] {
+    for (int i = next.fetch_add(1); i < count; i = next.fetch_add(1)) {
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (i > failedAt) {
+          return;
+        }
+      }
+      const int k = frames[static_cast<std::size_t>(i)];
+      const double t = values.timeline.parameter(k);
+      std::vector<render::VectorPanel> panels;
+      for (const FramePart& part : layout.parts) {
+        render::RenderOptions options = part.in.render;
+        options.camera = cameraAt(part.in.render.camera, values, k);
+        panels.push_back({sceneFrame(part.in, t), options, part.box.head<2>().cast<double>(), true,
+                          part.plan->framing(k)});
+      }
+      Result<render::VectorPage> page = render::renderVectorPage(
+          width, height, in.render.dpi, in.render.background, panels, titles, format,
+          (in.scene && !in.scene->title.empty() ? in.scene->title : name) + ", frame " +
+              std::to_string(k));
+      const std::string file = pattern.name(k);
+      std::string error;
+      if (!page) {
+        error = "frame " + std::to_string(k) + ": " + page.error().message;
+      } else if (const image::Status status =
+                     image::writeFileAtomically(file, page->bytes.data(), page->bytes.size());
+                 !status) {
+        error = status.error;
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (!error.empty()) {
+        if (i < failedAt) {
+          failedAt = i;
+          out.error = error;
+        }
+        return;
+      }
+      ++out.written;
+      if (withManifest) {
+        ManifestFrame entry{k, t, file, {}};
+        for (std::size_t p = 0; p < panels.size(); ++p) {
+          const render::VectorFigure& f = page->figures[p];
+          entry.parts.push_back(ManifestPart{
+              f.view, f.projection,
+              movedAnchors(f.anchors, layout.parts[p].box[0], layout.parts[p].box[1])});
+        }
+        entries[static_cast<std::size_t>(i)] = std::move(entry);
+      }
+      progress(out.written);
+    }
+  };
+  const int workers = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1,
+                                 std::max(1, std::min(8, count)));
+  std::vector<std::thread> threads;
+  for (int w = 1; w < workers; ++w) {
+    threads.emplace_back(work);
+  }
+  work();
+  for (std::thread& thread : threads) {
+    thread.join();
+  }
+  for (std::optional<ManifestFrame>& entry : entries) {
+    if (entry) {
+      out.manifest.push_back(std::move(*entry));
+    }
   }
   return out;
 }

@@ -174,7 +174,8 @@ void showLabel(cairo_t* cr, const LaidOutLabel& layout, const Eigen::Vector2d& o
 // One figure drawn in its own pixels (the caller has moved the origin to its box), over the
 // background the caller painted.
 Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderOptions& options,
-                                const PageMapping& page, bool labels, std::size_t& polygons) {
+                                const std::optional<Framing>& framed, const PageMapping& page,
+                                bool labels, std::size_t& polygons) {
   // Framed and labelled as the GL renderer does at one sample a pixel with its multisampling:
   // the glyph atlas at the image's own size gives the same label boxes as the PNG's.
   const ContextLimits limits{16384, kMaxSamples, "vector"};
@@ -183,7 +184,12 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
   if (!plan) {
     return plan.error();
   }
-  const DrawList list = buildDrawList(figure, *plan, 0);
+  SequencePlan planned = std::move(plan).value();
+  if (framed) {
+    planned.framings = {*framed};
+    planned.frames.clear();
+  }
+  const DrawList list = buildDrawList(figure, planned, 0);
   const Framing& framing = *list.framing;
   const bool orthographic = framing.projection(3, 3) != 0.0;
   const int width = options.width;
@@ -496,8 +502,8 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
         setColor(cr, own);
         cairo_paint(cr);
       }
-      Result<VectorFigure> drawn =
-          drawFigure(cr, panel.figure, panel.options, mapping, panel.labels, polygons);
+      Result<VectorFigure> drawn = drawFigure(cr, panel.figure, panel.options, panel.framing,
+                                              mapping, panel.labels, polygons);
       cairo_restore(cr);
       if (!drawn) {
         return drawn.error();

@@ -74,7 +74,7 @@ cases = [
  ("render: PostScript output, upper case", ["render","-o","FIG.PS"], ".ps"),
  ("render: JPEG output", ["render","-o","fig.jpg"], ".jpg"),
  ("render: output without extension", ["render","-o","figure"], "figure: has no extension"),
- ("animate: frames of SVG", ["animate","--frames","2","-o","f%d.svg"], ".svg"),
+ ("animate: frames of EPS", ["animate","--frames","2","-o","f%d.eps"], ".eps"),
  ("diff: JPEG diff image", ["diff","ok.png","ok-other.png","--diff-out","d.jpg"], "--diff-out: d.jpg"),
  # animate
  ("animate: zero frames", ["animate","--frames","0","-o","f%d.png"], "--frames"),

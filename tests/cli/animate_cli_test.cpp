@@ -77,6 +77,28 @@ TEST_F(AnimateCli, FromTheIdentityToT) {
   }
 }
 
+// PDF and SVG frames: one page per frame, each the whole frame at the dpi (every page one size),
+// its labels text; the manifest names the pages and gives each frame's camera as for PNGs.
+TEST_F(AnimateCli, PdfAndSvgFramesArePagesOfOneSize) {
+  const ProcessResult run =
+      rotvizIn(folder_, with(kSmall, {"-o", "f_%d.pdf", "--frames", "3", "--manifest", "m.json"}));
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_EQ(files(), (std::vector<std::string>{"f_0.pdf", "f_1.pdf", "f_2.pdf", "m.json"}));
+  for (const char* page : {"f_0.pdf", "f_2.pdf"}) {
+    const std::string bytes = readFile(folder_ / page);
+    EXPECT_EQ(bytes.rfind("%PDF-", 0), 0u) << page;
+    // 160x120 pixels at 96 dpi: 120 x 90 points.
+    EXPECT_NE(bytes.find("/MediaBox [ 0 0 120 90 ]"), std::string::npos) << page;
+  }
+  const json m = json::parse(readFile(folder_ / "m.json"));
+  ASSERT_EQ(m["frames"].size(), 3u);
+  EXPECT_EQ(m["frames"][1]["file"], "f_1.pdf");
+  EXPECT_LT((world(m["frames"][2]["anchors"]["v_tip"]) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-15);
+  const ProcessResult svg = rotvizIn(folder_, with(kSmall, {"-o", "s_%d.svg", "--frames", "2"}));
+  ASSERT_EQ(svg.exitCode, 0) << svg.err;
+  EXPECT_NE(readFile(folder_ / "s_1.svg").find("<svg"), std::string::npos);
+}
+
 // A titled scene: every frame has the title band `rotviz render` draws over the still (the same
 // pixels), the figure below it; the manifest's anchors are in the whole frame's pixels, the
 // camera maps onto the figure's box.
@@ -384,6 +406,9 @@ TEST_F(AnimateCli, BadInputExitsTwoNamingItAndWritesNothing) {
        "--frames: must be a whole number between 1 and 100000"},
       {{"--frames", "3", "-o", "f%d.png", "--size", "0x10"}, "--size"},
       {{"--frames", "3", "-o", "f%d.png", "--axis", "0,0,0", "--angle", "3"}, "axis"},
+      {{"--frames", "3", "-o", "f%d.eps"}, ".png, .pdf and .svg"},
+      {{"--frames", "3", "-o", "f%d.pdf", "--video", "a.mp4"}, "--video: needs PNG frames"},
+      {{"--frames", "3", "-o", "f%d.svg", "--resume"}, "--resume: PNG frames only"},
   };
   for (const BadAnimate& c : cases) {
     const ProcessResult run = rotvizIn(folder_, with({"animate", "--quiet"}, c.args));

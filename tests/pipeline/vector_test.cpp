@@ -3,7 +3,8 @@
 // is built on, and compared with the PNG the GL renderer draws: at most 1% of the pixels may
 // differ (pixelmatch's threshold 0.1) outside the labels' text boxes, where the two font
 // rasterisers differ. The default figure's PDF is also checked as a document would use it: its
-// labels are text (pdftotext finds them), it holds no raster image, and it is small.
+// labels are text (pdftotext finds them), it holds no raster image, and it is small. An
+// animation's PDF frames are compared with its PNG frames the same way.
 #include "rotviz/render/vector.hpp"
 
 #include <gtest/gtest.h>
@@ -22,7 +23,9 @@
 #include "../support/manifest.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/panels.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
+#include "rotviz/pipeline/sequence.hpp"
 
 namespace rotviz {
 namespace {
@@ -281,6 +284,92 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"orthographic", R"({"camera": {"projection": "orthographic", "view": [-60, 30]}})"},
         Case{"dubeau_6_3_1", gallery("dubeau_6_3_1")}, Case{"tseng_sec5", gallery("tseng_sec5")}),
     [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
+
+// An animation's PDF frames are its PNG frames as pages: each page is the whole frame, framed
+// as the PNG frame is (the manifest's view, projection and label boxes are the same), and
+// rasterised it differs from the PNG in at most 1% of the pixels outside the labels and titles.
+// A titled figure and a grid of two panels, orbiting, at its first, middle and last frame.
+TEST(VectorFrames, EachPageIsItsPngFrame) {
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  ASSERT_NE(gl.renderer, nullptr);
+  for (const std::string name : {"animation_composition", "dubeau_6_3_1"}) {
+    SCOPED_TRACE(name);
+    const ResolvedScene scene = resolved(gallery(name), ROTVIZ_GALLERY_DIR);
+    AnimationOverrides overrides;
+    overrides.frames = 5;
+    overrides.orbitDeg = 40.0;
+    Result<AnimationValues> values = resolveAnimation(scene.scene->animation, overrides);
+    ASSERT_TRUE(values.ok()) << values.error().message;
+    Result<FrameLayout> laid = frameLayout(scene, *gl.renderer);
+    ASSERT_TRUE(laid.ok()) << laid.error().message;
+    FrameLayout made = std::move(laid).value();
+    const FrameLayout* layout = &made;
+    const std::vector<int> frames{0, 2, 4};
+    ASSERT_TRUE(planParts(made, scene, *values, *gl.renderer, frames).ok());
+    const fs::path folder = workFolder() / ("frames-" + name);
+    fs::create_directories(folder);
+    Result<FramePattern> png = FramePattern::parse((folder / "f_%d.png").string(), 5);
+    Result<FramePattern> pdf = FramePattern::parse((folder / "f_%d.pdf").string(), 5);
+    ASSERT_TRUE(png.ok() && pdf.ok());
+    const DrawnFrames pngs = drawFrames(
+        *layout, scene, *values, *gl.renderer, frames, *png,
+        [](int) { return std::vector<std::pair<std::string, std::string>>{}; }, true, [](int) {});
+    const DrawnFrames pages = drawVectorFrames(*layout, scene, *values, frames, *pdf,
+                                               render::VectorFormat::Pdf, true, [](int) {});
+    ASSERT_EQ(pngs.error, "");
+    ASSERT_EQ(pages.error, "");
+    ASSERT_EQ(pages.written, 3);
+    ASSERT_EQ(pages.manifest.size(), 3u);
+    // What the raster and the page may draw differently: the text.
+    std::vector<image::Region> text;
+    if (layout->grid) {
+      std::vector<ResolvedScene> panels;
+      for (const FramePart& part : layout->parts) {
+        panels.push_back(part.in);
+      }
+      for (const GridTitle& t : gridTitles(scene, *layout->grid, panels)) {
+        text.push_back({t.title.box[0], t.title.box[1], t.title.box[2], t.title.box[3]});
+      }
+    } else {
+      text.push_back({0, 0, layout->width(scene), layout->titleHeight});
+    }
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      const ManifestFrame& a = pngs.manifest[f];
+      const ManifestFrame& b = pages.manifest[f];
+      ASSERT_EQ(a.parts.size(), b.parts.size());
+      std::vector<image::Region> ignore = text;
+      for (std::size_t i = 0; i < a.parts.size(); ++i) {
+        EXPECT_LT((a.parts[i].view - b.parts[i].view).norm(), 1e-9);
+        EXPECT_LT((a.parts[i].projection - b.parts[i].projection).norm(), 1e-9);
+        for (const auto& [key, anchor] : a.parts[i].anchors) {
+          ASSERT_EQ(b.parts[i].anchors.count(key), 1u) << key;
+          const render::Anchor& other = b.parts[i].anchors.at(key);
+          EXPECT_LT((anchor.pixel - other.pixel).norm(), 1e-6) << key;
+          ASSERT_EQ(anchor.textBox.has_value(), other.textBox.has_value()) << key;
+          if (anchor.textBox) {
+            EXPECT_LT((*anchor.textBox - *other.textBox).norm(), 1e-6) << key;
+            const Eigen::Vector4d& box = *anchor.textBox;
+            ignore.push_back({static_cast<int>(box[0]) - 3, static_cast<int>(box[1]) - 3,
+                              static_cast<int>(box[2]) + 7, static_cast<int>(box[3]) + 7});
+          }
+        }
+      }
+      const std::string page = pdf->name(frames[f]);
+      const std::string raster = folder / ("page-" + std::to_string(frames[f]));
+      run("pdftocairo -png -r 96 -singlefile '" + page + "' '" + raster + "'");
+      image::Image expected;
+      image::Image drawn;
+      ASSERT_TRUE(image::readPng(png->name(frames[f]), &expected).ok());
+      ASSERT_TRUE(image::readPng(raster + ".png", &drawn).ok());
+      image::DiffOptions options;
+      options.ignore = ignore;
+      const image::DiffReport report = image::compareImages(expected, drawn, options);
+      ASSERT_FALSE(report.sizeMismatch) << drawn.width << "x" << drawn.height;
+      EXPECT_LE(report.diffRatio, kMaxDifferingRatio)
+          << page << ": " << report.diffPixels << " pixels differ";
+    }
+  }
+}
 
 TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {
   const ResolvedScene scene = resolved("");

@@ -18,6 +18,7 @@
 #include "rotviz/pipeline/resolved_scene.hpp"
 #include "rotviz/render/context.hpp"
 #include "rotviz/render/renderer.hpp"
+#include "rotviz/render/vector.hpp"
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/options.hpp"
 
@@ -115,5 +116,15 @@ DrawnFrames drawFrames(
     render::Renderer& renderer, const std::vector<int>& frames, const FramePattern& pattern,
     const std::function<std::vector<std::pair<std::string, std::string>>(int)>& fingerprint,
     bool withManifest, const std::function<void(int)>& progress);
+
+// The same frames as PDF or SVG pages (`format`), each the whole frame (not cropped, so that
+// every page has one size), framed by the parts' plans exactly as the PNG frames are, with the
+// titles as text; written as pattern.name(k), each atomically, on worker threads. A failure
+// stops the run: the frames written are complete (`written` of them), and the error is the
+// earliest frame's that failed.
+DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
+                             const AnimationValues& values, const std::vector<int>& frames,
+                             const FramePattern& pattern, render::VectorFormat format,
+                             bool withManifest, const std::function<void(int)>& progress);
 
 }  // namespace rotviz

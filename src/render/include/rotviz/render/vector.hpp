@@ -31,6 +31,9 @@ struct VectorPanel {
   RenderOptions options;                             // its size is its box's
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // its box's top left corner, in pixels
   bool labels = true;  // false: placed as usual (the anchors say where) but not drawn
+  // The camera as a sequence's plan framed it (an animation's frame, framed to fit every frame,
+  // as its PNG is); without it the figure is framed on its own.
+  std::optional<Framing> framing{};
 };
 
 struct VectorTitle {
