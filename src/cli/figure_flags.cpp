@@ -37,8 +37,9 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                      ->type_name("LEN")
                      ->excludes(sizeOption_);
   heightOption_ = app.add_option("--height", height_,
-                                 "the height with --width (default: the width's share of the "
-                                 "default size)")
+                                 "the height with --width (default: the figure's, as high as "
+                                 "it needs to fill the width; an animation's: the width's share "
+                                 "of the default size)")
                       ->type_name("LEN")
                       ->needs(widthOption_);
   dpiOption_ = app.add_option("--dpi", dpi_, flagHelp(option::kDpi))->type_name("N");
@@ -47,8 +48,9 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                                    "--dpi (default with --width 9pt, else a share of the height)")
                         ->type_name("LEN");
   cropOption_ = app.add_flag("--crop,!--no-crop", crop_,
-                             "a PDF or SVG page cropped to what it draws, with --margin round it "
-                             "(default; --no-crop: the whole --size)");
+                             "a PDF or SVG page cropped to what it draws, with --margin round it, "
+                             "and a PNG at --width as high as its figure (default; --no-crop: the "
+                             "whole --size, or the width's share of it)");
   cropMarginOption_ = app.add_option("--margin", cropMargin_,
                                      "round the cropped page, a length such as 4pt, 2mm or 0pt "
                                      "(default 4bp)")

@@ -90,10 +90,11 @@ int runRender(const RenderFlags& flags) {
     return fail("--latex: writes the labels as LaTeX beside a PDF: -o must name a .pdf file, not " +
                 flags.output);
   }
-  if (const std::string crop = flags.figure.cropFlag();
-      !crop.empty() && !render::vectorFormatOf(flags.output)) {
-    return fail(crop + ": crops a PDF or SVG page; a PNG keeps its --size (-o names " +
-                flags.output + ")");
+  if (const std::string crop = flags.figure.cropFlag(); !crop.empty() &&
+                                                        !render::vectorFormatOf(flags.output) &&
+                                                        (crop == "--margin" || !in.heightFollows)) {
+    return fail(crop + ": crops a PDF or SVG page; a PNG keeps its --size, or with --width and " +
+                "no --height is as high as its figure (-o names " + flags.output + ")");
   }
   if (!flags.overlay.empty()) {
     if (render::vectorFormatOf(flags.output)) {

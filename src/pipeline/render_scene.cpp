@@ -147,9 +147,89 @@ Result<RenderedScene> renderPanels(const ResolvedScene& in, render::Renderer& re
 
 }  // namespace
 
+namespace {
+
+// How much wider than high a grid of panels (or a titled figure, as one) is for what it draws,
+// GL-free: over the panels, the mean empty share of a figure's box across less that down (each
+// share the larger side's); 1 when the panels do not fit. It falls as the grid gets higher: a
+// panel's figure grows while its height bounds it, and its box gets higher once its width does.
+double gridExcess(const ResolvedScene& in) {
+  Result<PanelLayout> cells = layoutPanels(in);
+  if (!cells || cells->panels.empty()) {
+    return 1.0;
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < cells->panels.size(); ++i) {
+    const ResolvedScene& p = cells->panels[i];
+    const Eigen::AlignedBox2d c = render::contentBox(sceneFigure(p), p.render);
+    if (c.isEmpty()) {
+      continue;
+    }
+    const double w = p.render.width;
+    const double h = p.render.height;
+    const double across = std::max(c.min().x(), w - c.max().x()) / w;
+    const double down = std::max(c.min().y(), h - c.max().y()) / h;
+    sum += across - down;
+  }
+  return sum / static_cast<double>(cells->panels.size());
+}
+
+}  // namespace
+
+int followedHeight(const ResolvedScene& in) {
+  const int width = in.render.width;
+  const double most =
+      std::min<double>(kMaxImageSide, static_cast<double>(render::kMaxImagePixels) / width);
+  if (in.scene && (!in.scene->panels.empty() || !in.scene->title.empty())) {
+    // A grid: the height at which its panels are as empty across as down, found by halving.
+    const ResolvedScene grid = in.scene->panels.empty() ? asOnePanel(in) : in;
+    const auto excess = [&](int height) {
+      ResolvedScene sized = grid;
+      sized.render.height = height;
+      return gridExcess(sized);
+    };
+    int low = std::max(16, width / 6);
+    int high = static_cast<int>(std::min(most, 3.0 * width));
+    if (excess(low) <= 0.0) {
+      return low;
+    }
+    if (excess(high) >= 0.0) {
+      return high;
+    }
+    while (high - low > 1) {
+      const int middle = low + (high - low) / 2;
+      (excess(middle) > 0.0 ? low : high) = middle;
+    }
+    return high;
+  }
+  const Figure figure = sceneFigure(in);
+  render::RenderOptions options = in.render;
+  // The content keeps its shape as the height changes (but for the labels, of a fixed size,
+  // and the perspective), so a few steps find the height at which it fills both ways.
+  for (int pass = 0; pass < 4; ++pass) {
+    const Eigen::AlignedBox2d box = render::contentBox(figure, options);
+    if (box.isEmpty() || box.sizes().x() <= 0.0) {
+      break;
+    }
+    const int next = static_cast<int>(
+        std::clamp(std::round(box.sizes().y() * width / box.sizes().x()), 16.0, most));
+    if (next == options.height) {
+      break;
+    }
+    options.height = next;
+  }
+  return options.height;
+}
+
 Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& renderer,
                                   const render::GlContext& context, const std::string& file,
                                   bool texLabels) {
+  if (in.heightFollows && in.crop.value_or(true)) {
+    ResolvedScene fitted = in;
+    fitted.heightFollows = false;
+    fitted.render.height = followedHeight(in);
+    return renderScene(fitted, renderer, context, file, texLabels);
+  }
   if (in.scene && in.scene->panels.empty() && !in.scene->title.empty()) {
     return renderScene(asOnePanel(in), renderer, context, file, texLabels);
   }

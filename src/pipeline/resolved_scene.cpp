@@ -181,6 +181,7 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
     options.width = static_cast<int>(w);
     options.height = static_cast<int>(h);
     out.physicalWidth = true;
+    out.heightFollows = !heightInches;
   } else if (overrides.size || !file.image.width) {
     std::tie(options.width, options.height) = overrides.size.value_or(overrides.defaultSize);
   } else {

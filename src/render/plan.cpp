@@ -8,6 +8,7 @@
 #include <set>
 #include <tuple>
 
+#include "draw_list.hpp"
 #include "framing.hpp"
 #include "label_layout.hpp"
 #include "rotviz/scene/values.hpp"
@@ -197,6 +198,43 @@ Result<SequencePlan> planSequence(const ContextLimits& context, int frameCount,
     plan.framings.push_back(framingFor(fit, scene, options, cameraAt(k)));
   }
   return plan;
+}
+
+Eigen::AlignedBox2d contentBox(const Figure& figure, const RenderOptions& options) {
+  const ContextLimits limits{16384, kMaxSamples, "measure"};
+  Result<SequencePlan> plan = planSequence(
+      limits, 1, [&](int) { return figure; }, [&](int) { return options.camera; }, options, {});
+  if (!plan) {
+    return {};
+  }
+  const DrawList list = buildDrawList(figure, *plan, 0);
+  const Eigen::Matrix4d clipFromWorld = list.framing->projection * list.framing->view;
+  Eigen::AlignedBox2d box;
+  const auto add = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector4d clip = clipFromWorld * p.homogeneous();
+    if (clip.w() > 0.0) {
+      box.extend(toPixel(clip.head<3>() / clip.w(), options.width, options.height));
+    }
+  };
+  std::vector<Eigen::Vector3d> points;
+  for (const MeshInstance& m : figure.meshes) {
+    // The body's own vertices, not its box's corners (every one up to 200,000, then a spread).
+    const std::size_t count = m.mesh ? m.mesh->positions.size() : 0;
+    const std::size_t step = std::max<std::size_t>(1, count / 200'000);
+    for (std::size_t k = 0; k < count; k += step) {
+      add(m.transform * m.mesh->positions[k].cast<double>());
+    }
+  }
+  Figure bare = figure;
+  bare.meshes.clear();
+  collectPoints(bare, points);
+  for (const Eigen::Vector3d& p : points) {
+    add(p);
+  }
+  for (const PlacedLabel& label : list.labels) {
+    box.extend(label.box.head<2>()).extend(label.box.head<2>() + label.box.tail<2>());
+  }
+  return box;
 }
 
 }  // namespace rotviz::render

@@ -4,16 +4,23 @@
 // arrows' tips, a sight marker included), or the edge of its panel, and each lies within
 // kMaxLabelDistance (2) of its own heights from its anchor or the head there.
 // bench/label_overlaps.py counts the same from the command line.
+//
+// And the framing of a PNG still drawn at a physical width with no height (the height follows
+// the figure): on the same scenes, at most 8% of the image is empty on each side of what it
+// draws.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "../render/gl_environment.hpp"
 #include "../support/gallery.hpp"
+#include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 
 namespace rotviz {
@@ -121,6 +128,60 @@ TEST(LabelCollisions, NoneOnTheGalleryAtThreeSizes) {
     }
   }
   EXPECT_GE(figures, 48);
+}
+
+// Each side's empty share of an image: the rows and columns, from the edge in, with no pixel
+// that differs from the background (the corner's) by more than 8 of 255 in any channel.
+Eigen::Vector4d emptySides(const image::Image& img) {
+  const std::uint8_t* corner = img.pixel(0, 0);
+  int left = img.width;
+  int right = -1;
+  int top = img.height;
+  int bottom = -1;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      const std::uint8_t* p = img.pixel(x, y);
+      bool differs = false;
+      for (int c = 0; c < 4; ++c) {
+        differs = differs || std::abs(int(p[c]) - int(corner[c])) > 8;
+      }
+      if (differs) {
+        left = std::min(left, x);
+        right = std::max(right, x);
+        top = std::min(top, y);
+        bottom = std::max(bottom, y);
+      }
+    }
+  }
+  return Eigen::Vector4d(double(left) / img.width, double(img.width - 1 - right) / img.width,
+                         double(top) / img.height, double(img.height - 1 - bottom) / img.height);
+}
+
+// --width without --height: the PNG's height follows the figure, so it fills the image with at
+// most 8% empty on each side: a single figure at a column's 3.3 in, a grid of panels at a page's
+// 7 in (two panels in 3.3 in are as wide as 9-pt labels let them be). The default 4:3 share
+// left up to 21% (the default figure 18.8% at each side).
+TEST(Fit, PngAtAPhysicalWidthLeavesAtMostEightPercentEmpty) {
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  MeshStore meshes;
+  for (const std::string& path : test::galleryScenes(ROTVIZ_GALLERY_DIR)) {
+    Result<SceneFile> file = path.empty() ? Result<SceneFile>(SceneFile{}) : loadSceneFile(path);
+    ASSERT_TRUE(file.ok()) << path;
+    Overrides overrides;
+    overrides.widthInches = file->panels.empty() ? 3.3 : 7.0;
+    overrides.dpi = 100;
+    overrides.samples = 1;
+    Result<ResolvedScene> scene = resolveScene(path.empty() ? nullptr : &*file, overrides, meshes);
+    ASSERT_TRUE(scene.ok()) << path << ": " << scene.error().message;
+    EXPECT_TRUE(scene->heightFollows);
+    const Result<RenderedScene> drawn = renderScene(*scene, *gl.renderer, *gl.context, "fig.png");
+    ASSERT_TRUE(drawn.ok()) << path << ": " << drawn.error().message;
+    EXPECT_EQ(drawn->image.width, static_cast<int>(std::lround(*overrides.widthInches * 100)));
+    const Eigen::Vector4d empty = emptySides(drawn->image);
+    EXPECT_LE(empty.maxCoeff(), 0.08)
+        << (path.empty() ? "the default figure" : path) << ": left, right, top, bottom "
+        << empty.transpose() << " of " << drawn->image.width << "x" << drawn->image.height;
+  }
 }
 
 }  // namespace

@@ -36,6 +36,12 @@ std::string describeContext(const render::GlContext& context);
 // manifest's JSON naming `file` (the name the image will be written under).
 // With `texLabels` (--overlay), the labels are left out of the image (their places stay as they
 // are) and come back as TeX in `texLabels`, for tikzPicture (pipeline/latex.hpp).
+// The height at which a scene drawn in.render.width pixels wide fills its width and its height
+// alike (a figure: the fit's margin round it on every side; a grid of panels or a titled figure:
+// as much empty across as down): what a PNG still drawn at a physical width without a height
+// (ResolvedScene::heightFollows) is drawn at. GL-free.
+int followedHeight(const ResolvedScene& in);
+
 struct RenderedScene {
   image::Image image;
   std::string manifest;

@@ -95,6 +95,9 @@ struct ResolvedScene {
   // Each panel of a multi-panel scene as it is drawn: panelScene's keys, the whole figure's
   // samples and background, its theme and font scale unless the panel gives its own.
   std::vector<ResolvedScene> panels;
+  // --width (or image.width) without a height: a PNG still's height follows the figure (see
+  // followedHeight), unless crop is false.
+  bool heightFollows = false;
 };
 
 // The scene (`file` may be null: the default figure) with `overrides` over it, its meshes (the

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <functional>
 #include <map>
 #include <memory>
@@ -123,6 +124,12 @@ struct SequencePlan {
 inline constexpr int kFramingSamples = 1024;
 // The frames whose figures the framing of a `frameCount`-frame sequence sees, ascending.
 std::vector<int> framingSamples(int frameCount);
+
+// What a figure draws in an image of options' size as the layout places it, GL-free: the box
+// (pixels, x right, y down) of its vectors, arcs, bodies' vertices, discs and points, and its
+// labels' boxes; empty when the figure cannot be planned. A PNG's height can follow the figure
+// with it before anything is drawn.
+Eigen::AlignedBox2d contentBox(const Figure& figure, const RenderOptions& options);
 
 class Renderer {
  public:
