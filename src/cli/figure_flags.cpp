@@ -133,6 +133,16 @@ std::string FigureFlags::cropFlag() const {
   return {};
 }
 
+std::vector<std::string> FigureFlags::inputFiles() const {
+  std::vector<std::string> files;
+  for (const std::string* file : {&scene_, &mesh_}) {
+    if (!file->empty()) {
+      files.push_back(*file);
+    }
+  }
+  return files;
+}
+
 Result<Overrides> FigureFlags::overrides() const {
   Overrides out;
   const auto given = [](const CLI::Option* option) { return option->count() > 0; };

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "rotation_options.hpp"
 #include "rotviz/pipeline/json_writer.hpp"
@@ -27,6 +28,8 @@ class FigureFlags {
   [[nodiscard]] Result<Overrides> overrides() const;
   // The flag of a vector page's crop given (--crop, --no-crop or --margin), or empty.
   [[nodiscard]] std::string cropFlag() const;
+  // The files the flags name to read (--scene, --mesh), for --watch.
+  [[nodiscard]] std::vector<std::string> inputFiles() const;
 
   bool verbose = false;
   bool printScene = false;

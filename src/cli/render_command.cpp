@@ -10,12 +10,14 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "figure_flags.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/terminal.hpp"
+#include "rotviz/pipeline/watch.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/render/vector.hpp"
 #include "rotviz/scene/figure.hpp"
@@ -28,6 +30,7 @@ struct RenderFlags {
   std::string output = "rotviz.png";
   bool latex = false;   // --latex: the labels as LaTeX, in OUTPUT_tex
   std::string overlay;  // --overlay FILE.tikz: a PNG's labels as TeX in a TikZ picture
+  bool watch = false;   // --watch: again whenever an input changes
 };
 
 // A PDF or SVG: drawn through Cairo, with no GL context.
@@ -67,13 +70,17 @@ int writeVector(const ResolvedScene& in, const RenderFlags& flags, render::Vecto
   return 0;
 }
 
-int runRender(const RenderFlags& flags) {
+// `inputs`, when given, is set to the files the scene was made from once it is read.
+int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullptr) {
   MeshStore meshes;
   Result<ResolvedScene> resolved = flags.figure.resolve(meshes);
   if (!resolved) {
     return fail(resolved.error().message);
   }
   const ResolvedScene& in = *resolved;
+  if (inputs != nullptr) {
+    *inputs = sceneInputs(in);
+  }
   if (flags.figure.printScene) {
     Result<std::string> printed =
         printScene(in, in.scene ? in.scene->animation : SceneFile::Animation{});
@@ -206,6 +213,44 @@ int runRender(const RenderFlags& flags) {
   return 0;
 }
 
+// --watch: renders, then renders again each time a file it was made from changes, until it is
+// stopped (Ctrl-C, SIGTERM: what is being written is removed, what was written stays whole). A
+// render that fails says why, and the next change is waited for.
+int watchRender(const RenderFlags& flags) {
+  if (flags.figure.printScene) {
+    return fail("--watch: not with --print-scene, which renders nothing");
+  }
+  if (flags.figure.inputFiles().empty()) {
+    return fail("--watch: there is nothing to watch: give --scene FILE (or --mesh FILE)");
+  }
+  Result<FileWatch> created = FileWatch::create();
+  if (!created) {
+    return fail(created.error().message);
+  }
+  FileWatch watch = std::move(created).value();
+  std::vector<std::string> watched;
+  for (;;) {
+    std::vector<std::string> files;
+    const int status = runRender(flags, &files);
+    for (const std::string& given : flags.figure.inputFiles()) {
+      if (std::find(files.begin(), files.end(), given) == files.end()) {
+        files.push_back(given);  // a scene that did not read is watched until it does
+      }
+    }
+    if (files != watched) {
+      if (Result<bool> ok = watch.watch(files); !ok) {
+        return fail(ok.error().message);
+      }
+      watched = files;
+    }
+    std::cerr << "rotviz: " << (status == 0 ? "wrote " : "did not write ")
+              << terminalSafe(flags.output) << "; watching " << files.size() << " file"
+              << (files.size() == 1 ? "" : "s") << " for changes (Ctrl-C stops)" << std::endl;
+    const std::optional<std::string> changed = watch.wait(-1);
+    std::cerr << "rotviz: " << terminalSafe(changed.value_or("a file")) << " changed" << std::endl;
+  }
+}
+
 }  // namespace
 
 std::function<int()> addRenderCommand(CLI::App& app) {
@@ -228,12 +273,15 @@ std::function<int()> addRenderCommand(CLI::App& app) {
   render->add_flag("--latex", flags->latex,
                    "with -o FIG.pdf: leave the labels out of the PDF and write FIG.pdf_tex, which "
                    "puts them back as LaTeX (\\input{FIG.pdf_tex}; Inkscape's PDF+LaTeX)");
+  render->add_flag("--watch", flags->watch,
+                   "render again whenever the scene file or a mesh it names changes, until "
+                   "stopped (Ctrl-C); errors are reported and the next change is waited for");
   flags->figure.addTo(*render, "1600x1200");
   return [flags, render]() -> int {
     if (!render->parsed()) {
       return -1;
     }
-    return runRender(*flags);
+    return flags->watch ? watchRender(*flags) : runRender(*flags);
   };
 }
 

@@ -1,9 +1,13 @@
 // `rotviz render` run as a user runs it (CTest label `gl`): the default figure from any folder,
-// the manifest contract, and bad input (exit 2, one line naming the input, nothing written).
+// the manifest contract, --watch (a process: it runs until a signal stops it), and bad input
+// (exit 2, one line naming the input, nothing written).
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -12,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "../support/backend.hpp"
@@ -42,6 +47,71 @@ std::pair<int, int> pngSize(const std::string& bytes) {
     return {0, 0};
   }
   return {be32(16), be32(20)};
+}
+
+// --watch renders, then renders again when the scene file changes (here saved by renaming a
+// new file over it, as editors do); a broken scene is reported and the output kept; SIGTERM
+// stops it, leaving the output whole and no temporary.
+TEST_F(RenderCli, WatchRendersAgainWhenTheSceneChanges) {
+  const auto writeScene = [&](const std::string& text) {
+    std::ofstream(folder_ / "scene.tmp") << text;
+    fs::rename(folder_ / "scene.tmp", folder_ / "scene.json");
+  };
+  writeScene(R"({"image": {"size": [160, 120]}})");
+  const fs::path err = folder_ / "stderr.txt";
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(folder_.c_str()) != 0 || freopen(err.c_str(), "w", stderr) == nullptr) {
+      _exit(127);
+    }
+    execl(ROTVIZ_EXE, ROTVIZ_EXE, "render", "--scene", "scene.json", "--watch", "-o", "fig.png",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  // Waits until stderr has `lines` lines (each render ends in one): false after 60 s.
+  const auto linesReach = [&](int lines) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+      const std::string text = readFile(err);
+      if (std::count(text.begin(), text.end(), '\n') >= lines) {
+        return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+  };
+  ASSERT_TRUE(linesReach(1)) << readFile(err);
+  EXPECT_EQ(pngSize(readFile(folder_ / "fig.png")), (std::pair{160, 120}));
+  writeScene(R"({"image": {"size": [200, 100]}})");
+  ASSERT_TRUE(linesReach(3)) << readFile(err);  // "changed", then the render's line
+  EXPECT_EQ(pngSize(readFile(folder_ / "fig.png")), (std::pair{200, 100}));
+  writeScene(R"({"image": {"size": [200, 100]}, "colour": 1})");
+  ASSERT_TRUE(linesReach(6)) << readFile(err);  // "changed", the error, "did not write"
+  EXPECT_EQ(pngSize(readFile(folder_ / "fig.png")), (std::pair{200, 100}));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+  const std::string log = readFile(err);
+  EXPECT_NE(log.find("rotviz: wrote fig.png; watching 1 file for changes"), std::string::npos)
+      << log;
+  EXPECT_NE(log.find("scene.json changed"), std::string::npos) << log;
+  EXPECT_NE(log.find("colour"), std::string::npos) << log;  // the error names the key
+  EXPECT_NE(log.find("did not write fig.png"), std::string::npos) << log;
+  for (const auto& entry : fs::directory_iterator(folder_)) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos)
+        << entry.path() << " was left behind";
+  }
+  // Nothing to watch, or --print-scene: exit 2 at once.
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"render", "--watch", "-o", "x.png"},
+        std::vector<std::string>{"render", "--scene", "scene.json", "--watch", "--print-scene"}}) {
+    const ProcessResult run = rotvizIn(folder_, args);
+    EXPECT_EQ(run.exitCode, 2) << run.err;
+    EXPECT_NE(run.err.find("--watch: "), std::string::npos) << run.err;
+  }
 }
 
 TEST_F(RenderCli, DefaultFigureFromAnyFolder) {
