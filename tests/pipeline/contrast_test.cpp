@@ -1,7 +1,7 @@
-// Contrast, measured from the pixels as a reader of the figure sees them: every label and every
-// vector of the default figure and of each gallery scene against what lies behind it, as the
-// WCAG contrast ratio (L1 + 0.05) / (L2 + 0.05) of relative luminances. What lies behind an item
-// is the same figure drawn without it (the item made fully transparent: the framing and the
+// Contrast, measured from the pixels as a reader of the figure sees them: every label, every
+// vector and every arc of the default figure and of each gallery scene against what lies behind it,
+// as the WCAG contrast ratio (L1 + 0.05) / (L2 + 0.05) of relative luminances. What lies behind an
+// item is the same figure drawn without it (the item made fully transparent: the framing and the
 // labels' places stay), so each pixel is compared with itself.
 //
 // - A label: the ratio of its glyphs' cores, the 90th percentile over the pixels it changes,
@@ -12,6 +12,8 @@
 //   the least over its parts but the first (at the origin, where the figure's vectors start and
 //   cover one another) and those inside another vector: the vector the figure is about is
 //   visible over its whole length, inside its own body too.
+// - An arc (an angle's, a mirror drop's): as a vector, its parts along its angle, the median
+//   over those that no body hides and no other arc runs beside (within 6 pixels).
 //
 // The bars: 4.5:1 in greyscale (Rec. 601 luma of the sRGB values, as a printer or a greyscale
 // conversion makes it) for the `print` theme, 3:1 in colour for `document` and `dark`. Faint
@@ -29,6 +31,7 @@
 #include "../render/gl_environment.hpp"
 #include "../support/gallery.hpp"
 #include "../support/manifest.hpp"
+#include "rotviz/core/orthogonal.hpp"
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 
@@ -148,6 +151,7 @@ struct Measured {
 struct Report {
   std::vector<Measured> labels;
   std::vector<Measured> vectors;
+  std::vector<Measured> arcs;
   std::vector<double> finalVector;  // v_f's ratio in each figure that has one
 };
 
@@ -267,6 +271,72 @@ void measureFigure(const Figure& figure, const render::RenderOptions& options, b
       report.finalVector.push_back(value);
     }
   }
+
+  // The arcs, one at a time, as the vectors: cut into parts along their angle, each part the
+  // ratio of its strongest pixel, the arc the median over the parts no opaque body hides.
+  for (std::size_t k = 0; k < figure.arcs.size(); ++k) {
+    const Arc& arc = figure.arcs[k];
+    Figure without = figure;
+    without.arcs[k].color.a = 0.0f;
+    const Result<render::RenderedImage> behind = renderer.render(without, options);
+    ASSERT_TRUE(behind.ok());
+    constexpr int kParts = 12;
+    std::vector<Eigen::Vector3d> along;   // the middle of each part, in the world
+    std::vector<Eigen::Vector2d> seenAt;  // and in pixels
+    for (int j = 0; j < kParts; ++j) {
+      along.push_back(arc.center + rodrigues(1, arc.axis, arc.angleRad * (j + 0.5) / kParts) *
+                                       (arc.start - arc.center));
+      seenAt.push_back(project(*drawn, along.back()));
+    }
+    std::vector<double> best(kParts, 1.0);
+    for (int y = 0; y < with.height; ++y) {
+      for (int x = 0; x < with.width; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x);
+        if (!differs(with, behind->image, i)) {
+          continue;
+        }
+        const Eigen::Vector2d p(x + 0.5, y + 0.5);
+        std::size_t nearest = 0;
+        for (std::size_t j = 1; j < seenAt.size(); ++j) {
+          if ((seenAt[j] - p).norm() < (seenAt[nearest] - p).norm()) {
+            nearest = j;
+          }
+        }
+        best[nearest] = std::max(best[nearest], ratio(luminance(with, i, greyscale),
+                                                      luminance(behind->image, i, greyscale)));
+      }
+    }
+    // Where another arc runs beside it (a composition's steps end where the next begins), what
+    // lies behind it is that arc.
+    std::vector<Eigen::Vector2d> others;
+    for (std::size_t m = 0; m < figure.arcs.size(); ++m) {
+      const Arc& other = figure.arcs[m];
+      for (int j = 0; m != k && j <= 64; ++j) {
+        others.push_back(
+            project(*drawn, other.center + rodrigues(1, other.axis, other.angleRad * j / 64.0) *
+                                               (other.start - other.center)));
+      }
+    }
+    const auto besideAnother = [&](const Eigen::Vector2d& p) {
+      return std::any_of(others.begin(), others.end(),
+                         [&](const Eigen::Vector2d& q) { return (q - p).norm() < 6.0; });
+    };
+    std::vector<double> seen;
+    for (int j = 0; j < kParts; ++j) {
+      if (!besideAnother(seenAt[static_cast<std::size_t>(j)]) &&
+          !hiddenByBody(figure, eye, along[static_cast<std::size_t>(j)], 3.0 * arc.tubeRadius,
+                        figure.arrows.size(), true)) {
+        seen.push_back(best[static_cast<std::size_t>(j)]);
+      }
+    }
+    if (!seen.empty()) {
+      char name[96];
+      std::snprintf(name, sizeof name, "arc of %.1f° about (%.2f, %.2f, %.2f)",
+                    arc.angleRad * 180.0 / 3.141592653589793, arc.axis.x(), arc.axis.y(),
+                    arc.axis.z());
+      report.arcs.push_back({where + ": " + name, percentile(seen, 0.5), arc.color.a >= 1.0f});
+    }
+  }
 }
 
 Report measureGallery(Theme theme, bool greyscale) {
@@ -304,7 +374,7 @@ Report measureGallery(Theme theme, bool greyscale) {
 
 // Reports the least and the median ratios, and fails on each item under the bar.
 void check(const Report& report, double bar, const char* theme) {
-  for (const auto* items : {&report.labels, &report.vectors}) {
+  for (const auto* items : {&report.labels, &report.vectors, &report.arcs}) {
     std::vector<double> values;
     int under = 0;
     for (const Measured& m : *items) {
@@ -318,7 +388,10 @@ void check(const Report& report, double bar, const char* theme) {
       }
     }
     std::printf("%s %s: %zu measured, least %.2f, median %.2f, %d under %.1f:1\n", theme,
-                items == &report.labels ? "labels" : "vectors", values.size(),
+                items == &report.labels    ? "labels"
+                : items == &report.vectors ? "vectors"
+                                           : "arcs",
+                values.size(),
                 values.empty() ? 0.0 : *std::min_element(values.begin(), values.end()),
                 percentile(values, 0.5), under, bar);
   }
