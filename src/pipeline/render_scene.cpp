@@ -272,6 +272,39 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
 
 namespace {
 
+// The raster layer of each panel with a body too detailed for polygons: the GL renderer's
+// picture of it without its labels, on transparent (a context made for the first such panel).
+Result<bool> addRasterLayers(std::vector<render::VectorPanel>& panels) {
+  std::optional<GlStack> gl;
+  for (render::VectorPanel& panel : panels) {
+    if (!render::needsRasterLayer(panel.figure)) {
+      continue;
+    }
+    if (!gl) {
+      Result<render::Backend> backend = chooseBackend("");
+      if (!backend) {
+        return backend.error();
+      }
+      Result<GlStack> made = createGlStack(*backend);
+      if (!made) {
+        return Error{"the raster layer of a body of more than " +
+                     std::to_string(render::kMaxVectorMeshTriangles) +
+                     " triangles needs a GL context: " + made.error().message};
+      }
+      gl = std::move(made).value();
+    }
+    render::RenderOptions options = panel.options;
+    options.background = Color{0.0f, 0.0f, 0.0f, 0.0f};
+    Result<render::RenderedImage> drawn =
+        gl->renderer->render(withoutDrawnLabels(panel.figure), options);
+    if (!drawn) {
+      return drawn.error();
+    }
+    panel.raster = std::make_shared<const image::Image>(std::move(drawn).value().image);
+  }
+  return true;
+}
+
 // The page of renderSceneVector, cropped (unless in.crop is false) and widened to `cropWidth`.
 Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string& file,
                                       render::VectorFormat format, bool latex,
@@ -305,6 +338,9 @@ Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string
   } else {
     boxes.emplace_back(0, 0, width, height);
     panels.push_back({sceneFigure(in), in.render, Eigen::Vector2d::Zero(), !latex});
+  }
+  if (Result<bool> ok = addRasterLayers(panels); !ok) {
+    return ok.error();
   }
   Result<render::VectorPage> page = render::renderVectorPage(
       width, height, in.render.dpi, in.render.background, panels, titles, format,

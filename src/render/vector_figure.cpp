@@ -35,6 +35,7 @@
 #include "plan.hpp"
 #include "text.hpp"
 #include "vector_polygons.hpp"
+#include "vector_raster.hpp"
 
 namespace rotviz::render {
 namespace {
@@ -174,8 +175,8 @@ void showLabel(cairo_t* cr, const LaidOutLabel& layout, const Eigen::Vector2d& o
 // One figure drawn in its own pixels (the caller has moved the origin to its box), over the
 // background the caller painted.
 Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderOptions& options,
-                                const std::optional<Framing>& framed, const PageMapping& page,
-                                bool labels, std::size_t& polygons) {
+                                const std::optional<Framing>& framed, const image::Image* raster,
+                                const PageMapping& page, bool labels, std::size_t& polygons) {
   // Framed and labelled as the GL renderer does at one sample a pixel with its multisampling:
   // the glyph atlas at the image's own size gives the same label boxes as the PNG's.
   const ContextLimits limits{16384, kMaxSamples, "vector"};
@@ -217,9 +218,40 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
   std::vector<Occluder> occluders;
   std::vector<Occluder> films;  // the translucent polygons
   const double outlinePx = options.outlinePx * height / 1200.0;
+  // With a raster layer: the depth of its bodies, and the items that they cover in part (whose
+  // rims would be drawn over them).
+  std::optional<DepthMap> bodies;
+  if (raster != nullptr) {
+    bodies.emplace(list, framing, width, height);
+    paintRaster(cr, *raster, page.offset, page.scale);
+  }
+  std::vector<bool> partlyCovered(list.items.size(), false);
   for (std::size_t i = 0; i < list.items.size(); ++i) {
     const DrawItem& item = list.items[i];
     const bool opaque = item.color.a >= 1.0f;
+    if (bodies && !item.casing) {
+      // Over the raster layer: the opaque parts no raster body covers. The bodies, what is
+      // translucent and what the bodies hide (faint or tinted) are the layer's.
+      if (rasterBody(item) || !opaque) {
+        continue;
+      }
+      for (const FlatPolygon& polygon : viewPolygons(item, framing.view)) {
+        const Eigen::Vector3d centre = centreOf(polygon.points);
+        const Eigen::Vector3d toEye = toEyeAt(centre);
+        if (polygon.normal.dot(toEye) < 0.0 && isClosed(item.shape)) {
+          continue;
+        }
+        bool covered = false;
+        for (FlatPolygon& part : uncoveredParts(polygon, *bodies, toScreen, covered)) {
+          scale = std::max(scale, centreOf(part.points).norm());
+          primitives.push_back(ViewPrimitive{
+              std::move(part.points), shade(item.color, polygon.normal, toEye, item.specular),
+              static_cast<int>(i)});
+        }
+        partlyCovered[i] = partlyCovered[i] || covered;
+      }
+      continue;
+    }
     if (item.casing) {
       // A rim, as the band it shows.
       for (FlatPolygon& polygon : item.shape == Shape::Tube
@@ -286,7 +318,7 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
   const double lift = 2e-4 * std::max(scale, 1.0);
   for (std::size_t i = 0; i < list.items.size(); ++i) {
     const DrawItem& item = list.items[i];
-    if (!item.outline || item.shape != Shape::Mesh) {
+    if (!item.outline || item.shape != Shape::Mesh || (bodies && rasterBody(item))) {
       continue;
     }
     const Eigen::Matrix4d modelView = framing.view * item.model;
@@ -301,6 +333,9 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
             (modelView * item.mesh->positions[v].cast<double>().homogeneous()).head<3>();
         segment.points.push_back(orthographic ? Eigen::Vector3d(q + Eigen::Vector3d(0, 0, lift))
                                               : Eigen::Vector3d(q * (1.0 - lift / q.norm())));
+      }
+      if (bodies && (bodies->covers(segment.points[0]) || bodies->covers(segment.points[1]))) {
+        continue;
       }
       primitives.push_back(std::move(segment));
     }
@@ -387,6 +422,9 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
     const auto source = static_cast<std::size_t>(p.source);
     if (!p.segment && !rimmed[source]) {
       rimmed[source] = true;
+      if (partlyCovered[source]) {
+        rims[source].clear();  // the raster layer has its rim (and where it is covered, none)
+      }
       for (const ViewPrimitive& rim : rims[source]) {
         setColor(cr, rim.color);
         polygonPath(rim);
@@ -503,7 +541,7 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
         cairo_paint(cr);
       }
       Result<VectorFigure> drawn = drawFigure(cr, panel.figure, panel.options, panel.framing,
-                                              mapping, panel.labels, polygons);
+                                              panel.raster.get(), mapping, panel.labels, polygons);
       cairo_restore(cr);
       if (!drawn) {
         return drawn.error();
@@ -572,10 +610,21 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
       format == VectorFormat::Pdf
           ? cairo_pdf_surface_create_for_stream(appendTo, &page.bytes, size.x(), size.y())
           : cairo_svg_surface_create_for_stream(appendTo, &page.bytes, size.x(), size.y());
+  // A page with a raster layer says so: in the PDF's keywords, in a comment of the SVG.
+  const bool rastered = std::any_of(panels.begin(), panels.end(),
+                                    [](const VectorPanel& p) { return p.raster != nullptr; });
+  const std::string rasterNote =
+      "rotviz raster layer: bodies of more than " + std::to_string(kMaxVectorMeshTriangles) +
+      " triangles are drawn as pixels at " +
+      std::to_string(static_cast<int>(std::lround(dpi > 0.0 ? dpi : kDefaultDpi))) +
+      " dpi, under the vectors and the text";
   if (format == VectorFormat::Pdf) {
     cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "rotviz 0.1.0");
     if (!title.empty()) {
       cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
+    }
+    if (rastered) {
+      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_KEYWORDS, rasterNote.c_str());
     }
     // Reproducible files where the build asks for them (reproducible-builds.org).
     if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch != nullptr) {
@@ -618,6 +667,10 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
     return Error{std::string("Cairo could not write the ") +
                  (format == VectorFormat::Pdf ? "PDF" : "SVG") + ": " +
                  cairo_status_to_string(status)};
+  }
+  if (rastered && format == VectorFormat::Svg) {
+    const std::size_t at = page.bytes.find("?>");
+    page.bytes.insert(at == std::string::npos ? 0 : at + 2, "\n<!-- " + rasterNote + " -->");
   }
   return page;
 }

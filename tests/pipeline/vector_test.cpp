@@ -371,6 +371,64 @@ TEST(VectorFrames, EachPageIsItsPngFrame) {
   }
 }
 
+// A wavy torus of 2·n·n triangles, as an OBJ file.
+void writeTorus(const fs::path& path, int n) {
+  std::ofstream out(path);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double u = 2.0 * M_PI * i / n;
+      const double v = 2.0 * M_PI * j / n;
+      out << "v " << (1.0 + 0.35 * std::cos(v)) * std::cos(u) << " "
+          << (1.0 + 0.35 * std::cos(v)) * std::sin(u) << " "
+          << 0.35 * std::sin(v) + 0.3 * std::sin(3.0 * u) << "\n";
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const int a = i * n + j + 1;
+      const int b = (i + 1) % n * n + j + 1;
+      const int c = (i + 1) % n * n + (j + 1) % n + 1;
+      const int d = i * n + (j + 1) % n + 1;
+      out << "f " << a << " " << b << " " << c << "\nf " << a << " " << c << " " << d << "\n";
+    }
+  }
+}
+
+// A body of more than kMaxVectorMeshTriangles triangles is a raster layer under the vectors
+// (the PDF holds one image and says so in its keywords), and the page still matches the PNG
+// within 1% outside the labels; the vectors over it are cut where the body covers them.
+TEST(VectorPdf, ADetailedBodyIsARasterLayerUnderTheVectors) {
+  const fs::path mesh = workFolder() / "torus.obj";
+  writeTorus(mesh, 110);  // 24,200 triangles
+  ResolvedScene scene = resolved(R"({"mesh": ")" + mesh.string() + R"("})");
+  scene.crop = false;
+  ASSERT_TRUE(scene.figure.mesh);
+  ASSERT_GT(scene.figure.mesh->triangleCount(), render::kMaxVectorMeshTriangles);
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
+  ASSERT_TRUE(png.ok()) << png.error().message;
+  Result<RenderedVector> pdf = renderSceneVector(scene, "fig", render::VectorFormat::Pdf);
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  const fs::path file = workFolder() / "raster-layer.pdf";
+  writeFile(file, pdf->bytes);
+  const std::string images = run("pdfimages -list '" + file.string() + "'");
+  EXPECT_NE(images.find(" image "), std::string::npos) << images;
+  EXPECT_NE(run("pdfinfo '" + file.string() + "'").find("rotviz raster layer: bodies of more"),
+            std::string::npos);
+  EXPECT_LT(pdf->bytes.size(), 2'000'000u);
+  const fs::path base = workFolder() / "raster-layer";
+  run("pdftocairo -png -r 96 -singlefile '" + file.string() + "' '" + base.string() + "'");
+  image::Image drawn;
+  ASSERT_TRUE(image::readPng(base.string() + ".png", &drawn).ok());
+  std::vector<image::Region> labels;
+  collectTextBoxes(json::parse(pdf->manifest), labels);
+  image::DiffOptions options;
+  options.ignore = labels;
+  const image::DiffReport report = image::compareImages(png->image, drawn, options);
+  ASSERT_FALSE(report.sizeMismatch) << drawn.width << "x" << drawn.height;
+  EXPECT_LE(report.diffRatio, kMaxDifferingRatio) << report.diffPixels << " pixels differ";
+}
+
 TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {
   const ResolvedScene scene = resolved("");
   Result<RenderedVector> pdf = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);

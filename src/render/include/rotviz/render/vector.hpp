@@ -10,11 +10,13 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "rotviz/core/result.hpp"
+#include "rotviz/image/image.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/figure.hpp"
 
@@ -25,6 +27,13 @@ enum class VectorFormat { Pdf, Svg };
 // The format a file name asks for (.pdf, .svg, any case); nullopt for another.
 std::optional<VectorFormat> vectorFormatOf(const std::string& path);
 
+// A body of more triangles than this is drawn in a raster layer (VectorPanel::raster): as
+// polygons it would take minutes and tens of megabytes. The wedge and the figure's own parts
+// (vectors, arcs, discs, points, labels) are always vectors.
+inline constexpr std::size_t kMaxVectorMeshTriangles = 20'000;
+// Whether the figure has such a body.
+bool needsRasterLayer(const Figure& figure);
+
 // A page of several figures (a scene's panels) and lines of text (titles).
 struct VectorPanel {
   Figure figure;
@@ -34,6 +43,10 @@ struct VectorPanel {
   // The camera as a sequence's plan framed it (an animation's frame, framed to fit every frame,
   // as its PNG is); without it the figure is framed on its own.
   std::optional<Framing> framing{};
+  // For a figure that needsRasterLayer: the GL renderer's picture of it without its labels, on
+  // transparent, of options' size and framing. It is painted under the vector parts, which are
+  // drawn over it where no raster body covers them; the bodies come from it alone.
+  std::shared_ptr<const image::Image> raster{};
 };
 
 struct VectorTitle {

@@ -1,0 +1,218 @@
+#include "vector_raster.hpp"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "rotviz/render/vector.hpp"
+
+namespace rotviz::render {
+namespace {
+
+// Parts are halved until they are at most this many pixels across.
+constexpr double kPartPx = 3.0;
+// And at most this many times (a part of 2^-12 of a polygon is under a pixel in any figure).
+constexpr int kMaxHalvings = 12;
+
+}  // namespace
+
+bool needsRasterLayer(const Figure& figure) {
+  return std::any_of(figure.meshes.begin(), figure.meshes.end(), [](const MeshInstance& m) {
+    return m.mesh && m.mesh->triangleCount() > kMaxVectorMeshTriangles;
+  });
+}
+
+bool rasterBody(const DrawItem& item) {
+  return item.shape == Shape::Mesh && item.mesh &&
+         item.mesh->triangleCount() > kMaxVectorMeshTriangles;
+}
+
+DepthMap::DepthMap(const DrawList& list, const Framing& framing, int width, int height)
+    : projection_(framing.projection),
+      width_(width),
+      height_(height),
+      nearest_(static_cast<std::size_t>(width) * height, -std::numeric_limits<float>::infinity()) {
+  double extent = 1.0;
+  for (const DrawItem& item : list.items) {
+    if (!rasterBody(item)) {
+      continue;
+    }
+    const Eigen::Matrix4d modelView = framing.view * item.model;
+    std::vector<Eigen::Vector3d> view;
+    view.reserve(item.mesh->positions.size());
+    for (const Eigen::Vector3f& p : item.mesh->positions) {
+      view.emplace_back((modelView * p.cast<double>().homogeneous()).head<3>());
+      extent = std::max(extent, view.back().norm());
+    }
+    const std::vector<std::uint32_t>& index = item.mesh->indices;
+    for (std::size_t t = 0; t + 2 < index.size(); t += 3) {
+      std::array<Eigen::Vector3d, 3> v{view[index[t]], view[index[t + 1]], view[index[t + 2]]};
+      if (projection_(3, 3) == 0.0 &&
+          std::any_of(v.begin(), v.end(), [](const Eigen::Vector3d& q) { return q.z() >= 0.0; })) {
+        continue;  // behind the eye
+      }
+      std::array<Eigen::Vector2d, 3> s{pixelOf(v[0]), pixelOf(v[1]), pixelOf(v[2])};
+      const double area =
+          (s[1] - s[0]).x() * (s[2] - s[0]).y() - (s[1] - s[0]).y() * (s[2] - s[0]).x();
+      if (std::abs(area) < 1e-12) {
+        continue;
+      }
+      const int x0 =
+          std::max(0, static_cast<int>(std::floor(std::min({s[0].x(), s[1].x(), s[2].x()}))));
+      const int x1 = std::min(
+          width - 1, static_cast<int>(std::ceil(std::max({s[0].x(), s[1].x(), s[2].x()}))));
+      const int y0 =
+          std::max(0, static_cast<int>(std::floor(std::min({s[0].y(), s[1].y(), s[2].y()}))));
+      const int y1 = std::min(
+          height - 1, static_cast<int>(std::ceil(std::max({s[0].y(), s[1].y(), s[2].y()}))));
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          const Eigen::Vector2d p(x + 0.5, y + 0.5);
+          // Barycentric weights; a pixel whose middle is within half a pixel of the triangle
+          // counts, so that the map has no cracks between neighbours.
+          const auto edge = [&](int a, int b) {
+            return ((s[b] - s[a]).x() * (p - s[a]).y() - (s[b] - s[a]).y() * (p - s[a]).x()) / area;
+          };
+          const double w0 = edge(1, 2);
+          const double w1 = edge(2, 0);
+          const double w2 = edge(0, 1);
+          const double slack = 0.75 / std::sqrt(std::abs(area));
+          if (w0 < -slack || w1 < -slack || w2 < -slack) {
+            continue;
+          }
+          const double c0 = std::max(w0, 0.0);
+          const double c1 = std::max(w1, 0.0);
+          const double c2 = std::max(w2, 0.0);
+          const double z = (c0 * v[0].z() + c1 * v[1].z() + c2 * v[2].z()) / (c0 + c1 + c2);
+          float& nearest = nearest_[static_cast<std::size_t>(y) * width + x];
+          nearest = std::max(nearest, static_cast<float>(z));
+        }
+      }
+    }
+  }
+  tolerance_ = 2e-3 * extent;
+}
+
+Eigen::Vector2d DepthMap::pixelOf(const Eigen::Vector3d& view) const {
+  const Eigen::Vector4d clip = projection_ * view.homogeneous();
+  return toPixel(clip.head<3>() / clip.w(), width_, height_);
+}
+
+bool DepthMap::covers(const Eigen::Vector3d& p) const {
+  const Eigen::Vector2d s = pixelOf(p);
+  if (!(s.x() >= 0.0 && s.y() >= 0.0 && s.x() < width_ && s.y() < height_)) {
+    return false;
+  }
+  const float nearest =
+      nearest_[static_cast<std::size_t>(s.y()) * width_ + static_cast<std::size_t>(s.x())];
+  return nearest > p.z() + tolerance_;
+}
+
+std::vector<FlatPolygon> uncoveredParts(
+    const FlatPolygon& polygon, const DepthMap& depth,
+    const std::function<Eigen::Vector2d(const Eigen::Vector3d&)>& toScreen, bool& covered) {
+  int hidden = depth.covers(centreOf(polygon.points)) ? 1 : 0;
+  for (const Eigen::Vector3d& q : polygon.points) {
+    hidden += depth.covers(q) ? 1 : 0;
+  }
+  if (hidden == 0) {
+    return {polygon};
+  }
+  covered = true;
+  if (hidden == static_cast<int>(polygon.points.size()) + 1) {
+    return {};
+  }
+  std::vector<FlatPolygon> out;
+  const auto halve = [&](const std::array<Eigen::Vector3d, 3>& t, int depthLeft,
+                         const auto& self) -> void {
+    double longest = 0.0;
+    int at = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double length = (toScreen(t[(k + 1) % 3]) - toScreen(t[k])).norm();
+      if (length > longest) {
+        longest = length;
+        at = k;
+      }
+    }
+    const Eigen::Vector3d middle = (t[0] + t[1] + t[2]) / 3.0;
+    if (longest <= kPartPx || depthLeft == 0) {
+      if (!depth.covers(middle)) {
+        out.push_back(FlatPolygon{{t.begin(), t.end()}, polygon.normal});
+      }
+      return;
+    }
+    const Eigen::Vector3d& a = t[at];
+    const Eigen::Vector3d& b = t[(at + 1) % 3];
+    const Eigen::Vector3d& c = t[(at + 2) % 3];
+    const Eigen::Vector3d m = 0.5 * (a + b);
+    // A half whose corners and middle are all on one side is kept or left whole.
+    for (const std::array<Eigen::Vector3d, 3>& half :
+         {std::array<Eigen::Vector3d, 3>{a, m, c}, std::array<Eigen::Vector3d, 3>{m, b, c}}) {
+      int in = depth.covers((half[0] + half[1] + half[2]) / 3.0) ? 1 : 0;
+      for (const Eigen::Vector3d& q : half) {
+        in += depth.covers(q) ? 1 : 0;
+      }
+      if (in == 0) {
+        out.push_back(FlatPolygon{{half.begin(), half.end()}, polygon.normal});
+      } else if (in < 4) {
+        self(half, depthLeft - 1, self);
+      }
+    }
+  };
+  for (std::size_t k = 1; k + 1 < polygon.points.size(); ++k) {
+    halve({polygon.points[0], polygon.points[k], polygon.points[k + 1]}, kMaxHalvings, halve);
+  }
+  return out;
+}
+
+void paintRaster(cairo_t* cr, const image::Image& raster, const Eigen::Vector2d& offset,
+                 double scale) {
+  int x0 = raster.width;
+  int y0 = raster.height;
+  int x1 = -1;
+  int y1 = -1;
+  for (int y = 0; y < raster.height; ++y) {
+    for (int x = 0; x < raster.width; ++x) {
+      if (raster.pixel(x, y)[3] != 0) {
+        x0 = std::min(x0, x);
+        y0 = std::min(y0, y);
+        x1 = std::max(x1, x);
+        y1 = std::max(y1, y);
+      }
+    }
+  }
+  if (x1 < x0) {
+    return;
+  }
+  const int w = x1 - x0 + 1;
+  const int h = y1 - y0 + 1;
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_surface_flush(surface);
+  unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  for (int y = 0; y < h; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t* p = raster.pixel(x0 + x, y0 + y);
+      const std::uint32_t a = p[3];
+      const auto pre = [&](std::uint8_t c) { return (c * a + 127) / 255; };
+      row[x] = (a << 24) | (pre(p[0]) << 16) | (pre(p[1]) << 8) | pre(p[2]);
+    }
+  }
+  cairo_surface_mark_dirty(surface);
+  const Eigen::Vector2d corner = (Eigen::Vector2d(x0, y0) + offset) * scale;
+  cairo_save(cr);
+  cairo_translate(cr, corner.x(), corner.y());
+  cairo_scale(cr, scale, scale);
+  cairo_set_source_surface(cr, surface, 0.0, 0.0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
+  cairo_paint(cr);
+  cairo_restore(cr);
+  cairo_surface_destroy(surface);
+}
+
+}  // namespace rotviz::render
