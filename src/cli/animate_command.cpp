@@ -252,7 +252,7 @@ int runAnimate(const AnimateFlags& flags) {
   Progress progress(!flags.quiet && ::isatty(STDERR_FILENO) != 0, count);
   const auto shown = [&progress](int written) { progress.update(written); };
   const DrawnFrames drawn = vector ? drawVectorFrames(layout, in, values, frames, *pattern, *vector,
-                                                      !in.manifest.empty(), shown)
+                                                      !in.manifest.empty(), shown, &renderer)
                                    : drawFrames(layout, in, values, renderer, frames, *pattern,
                                                 fingerprintOf, !in.manifest.empty(), shown);
   progress.end();

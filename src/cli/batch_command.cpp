@@ -70,7 +70,10 @@ int runBatch(const BatchFlags& flags) {
                 << "\n";
     }
     if (const std::optional<render::VectorFormat> format = render::vectorFormatOf(entry.output)) {
-      Result<RenderedVector> drawn = renderSceneVector(*resolved, entry.output, *format);
+      // A raster layer is drawn on the batch's context when it has one (a context made for it
+      // would leave the batch's no longer current).
+      Result<RenderedVector> drawn =
+          renderSceneVector(*resolved, entry.output, *format, false, gl->renderer.get());
       if (!drawn) {
         problem(entry.where + ": " + drawn.error().message);
         continue;

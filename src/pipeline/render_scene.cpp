@@ -272,31 +272,22 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
 
 namespace {
 
-// The raster layer of each panel with a body too detailed for polygons: the GL renderer's
-// picture of it without its labels, on transparent (a context made for the first such panel).
-Result<bool> addRasterLayers(std::vector<render::VectorPanel>& panels) {
-  std::optional<GlStack> gl;
+// The raster layer of each panel with a body too detailed for polygons: the GL picture of it
+// without its labels, on transparent, by `renderer`.
+Result<bool> addRasterLayers(std::vector<render::VectorPanel>& panels, render::Renderer* renderer) {
   for (render::VectorPanel& panel : panels) {
     if (!render::needsRasterLayer(panel.figure)) {
       continue;
     }
-    if (!gl) {
-      Result<render::Backend> backend = chooseBackend("");
-      if (!backend) {
-        return backend.error();
-      }
-      Result<GlStack> made = createGlStack(*backend);
-      if (!made) {
-        return Error{"the raster layer of a body of more than " +
-                     std::to_string(render::kMaxVectorMeshTriangles) +
-                     " triangles needs a GL context: " + made.error().message};
-      }
-      gl = std::move(made).value();
+    if (renderer == nullptr) {
+      return Error{"the raster layer of a body of more than " +
+                   std::to_string(render::kMaxVectorMeshTriangles) +
+                   " triangles needs a GL renderer"};
     }
     render::RenderOptions options = panel.options;
     options.background = Color{0.0f, 0.0f, 0.0f, 0.0f};
     Result<render::RenderedImage> drawn =
-        gl->renderer->render(withoutDrawnLabels(panel.figure), options);
+        renderer->render(withoutDrawnLabels(panel.figure), options);
     if (!drawn) {
       return drawn.error();
     }
@@ -308,7 +299,7 @@ Result<bool> addRasterLayers(std::vector<render::VectorPanel>& panels) {
 // The page of renderSceneVector, cropped (unless in.crop is false) and widened to `cropWidth`.
 Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string& file,
                                       render::VectorFormat format, bool latex,
-                                      std::optional<int> cropWidth) {
+                                      std::optional<int> cropWidth, render::Renderer* renderer) {
   const std::string name =
       in.scene ? std::filesystem::path(in.scene->name).stem().string() : std::string("rotviz");
   const bool grid = in.scene && !in.scene->panels.empty();
@@ -339,7 +330,7 @@ Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string
     boxes.emplace_back(0, 0, width, height);
     panels.push_back({sceneFigure(in), in.render, Eigen::Vector2d::Zero(), !latex});
   }
-  if (Result<bool> ok = addRasterLayers(panels); !ok) {
+  if (Result<bool> ok = addRasterLayers(panels, renderer); !ok) {
     return ok.error();
   }
   Result<render::VectorPage> page = render::renderVectorPage(
@@ -403,12 +394,34 @@ Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string
 }  // namespace
 
 Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::string& file,
-                                         render::VectorFormat format, bool latex) {
+                                         render::VectorFormat format, bool latex,
+                                         render::Renderer* renderer) {
   if (in.scene && in.scene->panels.empty() && !in.scene->title.empty()) {
-    return renderSceneVector(asOnePanel(in), file, format, latex);
+    return renderSceneVector(asOnePanel(in), file, format, latex, renderer);
+  }
+  // One context for every pass's raster layers, made when one is needed and none was given.
+  std::optional<GlStack> own;
+  if (renderer == nullptr) {
+    const bool rastered =
+        in.panels.empty()
+            ? render::needsRasterLayer(sceneFigure(in))
+            : std::any_of(in.panels.begin(), in.panels.end(), [](const ResolvedScene& p) {
+                return render::needsRasterLayer(sceneFigure(p));
+              });
+    if (rastered) {
+      Result<render::Backend> backend = chooseBackend("");
+      Result<GlStack> made = backend ? createGlStack(*backend) : Result<GlStack>(backend.error());
+      if (!made) {
+        return Error{"the raster layer of a body of more than " +
+                     std::to_string(render::kMaxVectorMeshTriangles) +
+                     " triangles needs a GL context: " + made.error().message};
+      }
+      own = std::move(made).value();
+      renderer = own->renderer.get();
+    }
   }
   if (!in.crop.value_or(true) || !in.physicalWidth) {
-    return drawVectorPage(in, file, format, latex, std::nullopt);
+    return drawVectorPage(in, file, format, latex, std::nullopt, renderer);
   }
   // A cropped page keeps the width asked for (--width 3.3in): the figure is drawn larger, its
   // labels at their size in points, until what it draws is that wide, and the crop is widened
@@ -416,7 +429,7 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
   // after a first proportional step the next are secant steps on that straight line.
   const int wanted = in.render.width;
   ResolvedScene larger = in;
-  Result<RenderedVector> drawn = drawVectorPage(larger, file, format, latex, wanted);
+  Result<RenderedVector> drawn = drawVectorPage(larger, file, format, latex, wanted, renderer);
   double lastWidth = 0.0;
   double lastContent = 0.0;
   for (int pass = 0; pass < 3 && drawn && std::abs(drawn->content[2] - wanted) > 1; ++pass) {
@@ -434,7 +447,7 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
     if (larger.render.width > 16384 || larger.render.height > 16384) {
       break;
     }
-    drawn = drawVectorPage(larger, file, format, latex, wanted);
+    drawn = drawVectorPage(larger, file, format, latex, wanted, renderer);
   }
   return drawn;
 }

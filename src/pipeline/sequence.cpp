@@ -432,7 +432,8 @@ DrawnFrames drawFrames(
 DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
                              const AnimationValues& values, const std::vector<int>& frames,
                              const FramePattern& pattern, render::VectorFormat format,
-                             bool withManifest, const std::function<void(int)>& progress) {
+                             bool withManifest, const std::function<void(int)>& progress,
+                             render::Renderer* renderer) {
   DrawnFrames out;
   const int width = layout.width(in);
   const int height = layout.height(in);
@@ -452,6 +453,25 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
   }
   const std::string name =
       in.scene ? std::filesystem::path(in.scene->name).stem().string() : std::string("rotviz");
+  // A part with a body too detailed for polygons has a raster layer in each frame, drawn by the
+  // GL renderer on this thread (its context is current here) with the plan's framing, on
+  // transparent and without labels; then the frames are drawn here one after another.
+  std::vector<std::optional<render::SequencePlan>> rasterPlans(layout.parts.size());
+  for (std::size_t p = 0; p < layout.parts.size(); ++p) {
+    const FramePart& part = layout.parts[p];
+    if (render::needsRasterLayer(sceneFrame(part.in, values.timeline.parameter(0)))) {
+      if (renderer == nullptr) {
+        out.error = "PDF and SVG frames of a body of more than " +
+                    std::to_string(render::kMaxVectorMeshTriangles) +
+                    " triangles need a GL renderer for its raster layer";
+        return out;
+      }
+      rasterPlans[p] = *part.plan;
+      rasterPlans[p]->options.background = Color{0.0f, 0.0f, 0.0f, 0.0f};
+    }
+  }
+  const bool rastered = std::any_of(rasterPlans.begin(), rasterPlans.end(),
+                                    [](const auto& plan) { return plan.has_value(); });
   // Frames are drawn on worker threads, each taking the next frame not yet taken.
   const int count = static_cast<int>(frames.size());
   std::vector<std::optional<ManifestFrame>> entries(frames.size());
@@ -469,19 +489,37 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
       const int k = frames[static_cast<std::size_t>(i)];
       const double t = values.timeline.parameter(k);
       std::vector<render::VectorPanel> panels;
-      for (const FramePart& part : layout.parts) {
+      std::string error;
+      for (std::size_t p = 0; p < layout.parts.size() && error.empty(); ++p) {
+        const FramePart& part = layout.parts[p];
         render::RenderOptions options = part.in.render;
         options.camera = cameraAt(part.in.render.camera, values, k);
         panels.push_back({sceneFrame(part.in, t), options, part.box.head<2>().cast<double>(), true,
                           part.plan->framing(k)});
+        if (rasterPlans[p]) {
+          Figure unlabelled = panels.back().figure;
+          for (Label& label : unlabelled.labels) {
+            label.drawn = false;
+          }
+          render::RenderedImage picture;
+          if (Result<bool> ok = renderer->renderFrame(*rasterPlans[p], k, unlabelled, picture);
+              !ok) {
+            error = "frame " + std::to_string(k) + ": " + ok.error().message;
+          }
+          panels.back().raster = std::make_shared<const image::Image>(std::move(picture.image));
+        }
       }
-      Result<render::VectorPage> page = render::renderVectorPage(
-          width, height, in.render.dpi, in.render.background, panels, titles, format,
-          (in.scene && !in.scene->title.empty() ? in.scene->title : name) + ", frame " +
-              std::to_string(k));
+      Result<render::VectorPage> page =
+          !error.empty()
+              ? Result<render::VectorPage>(Error{error})
+              : render::renderVectorPage(
+                    width, height, in.render.dpi, in.render.background, panels, titles, format,
+                    (in.scene && !in.scene->title.empty() ? in.scene->title : name) + ", frame " +
+                        std::to_string(k));
       const std::string file = pattern.name(k);
-      std::string error;
-      if (!page) {
+      if (!error.empty()) {
+        // the raster layer's error
+      } else if (!page) {
         error = "frame " + std::to_string(k) + ": " + page.error().message;
       } else if (const image::Status status =
                      image::writeFileAtomically(file, page->bytes.data(), page->bytes.size());
@@ -510,8 +548,9 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
       progress(out.written);
     }
   };
-  const int workers = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1,
-                                 std::max(1, std::min(8, count)));
+  const int workers = rastered ? 1
+                               : std::clamp(static_cast<int>(std::thread::hardware_concurrency()),
+                                            1, std::max(1, std::min(8, count)));
   std::vector<std::thread> threads;
   for (int w = 1; w < workers; ++w) {
     threads.emplace_back(work);

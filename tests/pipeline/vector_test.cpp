@@ -407,7 +407,8 @@ TEST(VectorPdf, ADetailedBodyIsARasterLayerUnderTheVectors) {
   render::test::GlEnvironment& gl = render::test::glEnvironment();
   Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
   ASSERT_TRUE(png.ok()) << png.error().message;
-  Result<RenderedVector> pdf = renderSceneVector(scene, "fig", render::VectorFormat::Pdf);
+  Result<RenderedVector> pdf =
+      renderSceneVector(scene, "fig", render::VectorFormat::Pdf, false, gl.renderer.get());
   ASSERT_TRUE(pdf.ok()) << pdf.error().message;
   const fs::path file = workFolder() / "raster-layer.pdf";
   writeFile(file, pdf->bytes);
@@ -427,6 +428,29 @@ TEST(VectorPdf, ADetailedBodyIsARasterLayerUnderTheVectors) {
   const image::DiffReport report = image::compareImages(png->image, drawn, options);
   ASSERT_FALSE(report.sizeMismatch) << drawn.width << "x" << drawn.height;
   EXPECT_LE(report.diffRatio, kMaxDifferingRatio) << report.diffPixels << " pixels differ";
+
+  // An animation's PDF frames of it have their raster layer too, framed by the plan.
+  AnimationOverrides three;
+  three.frames = 3;
+  Result<AnimationValues> values = resolveAnimation(SceneFile::Animation{}, three);
+  ASSERT_TRUE(values.ok());
+  Result<FrameLayout> laid = frameLayout(scene, *gl.renderer);
+  ASSERT_TRUE(laid.ok());
+  FrameLayout layout = std::move(laid).value();
+  ASSERT_TRUE(planParts(layout, scene, *values, *gl.renderer, {0, 2}).ok());
+  Result<FramePattern> pattern =
+      FramePattern::parse((workFolder() / "raster-frame-%d.pdf").string(), 3);
+  ASSERT_TRUE(pattern.ok());
+  const DrawnFrames pages = drawVectorFrames(
+      layout, scene, *values, {0, 2}, *pattern, render::VectorFormat::Pdf, false, [](int) {},
+      gl.renderer.get());
+  ASSERT_EQ(pages.error, "");
+  EXPECT_EQ(pages.written, 2);
+  EXPECT_NE(run("pdfimages -list '" + pattern->name(2) + "'").find(" image "), std::string::npos);
+  EXPECT_NE(drawVectorFrames(layout, scene, *values, {0}, *pattern, render::VectorFormat::Pdf,
+                             false, [](int) {})
+                .error.find("need a GL renderer"),
+            std::string::npos);
 }
 
 TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {

@@ -68,8 +68,12 @@ struct RenderedVector {
   Eigen::Vector4i crop = Eigen::Vector4i::Zero();
   Eigen::Vector4i content = Eigen::Vector4i::Zero();  // what it draws, in the same pixels
 };
+// A body of more than render::kMaxVectorMeshTriangles triangles is drawn in a raster layer by
+// `renderer` (its context current); when it is null, a context is made for the call, and after
+// it none is current.
 Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::string& file,
-                                         render::VectorFormat format, bool latex = false);
+                                         render::VectorFormat format, bool latex = false,
+                                         render::Renderer* renderer = nullptr);
 
 // The same from a scene file, read (its files confined to `confine` when not empty) and
 // resolved with `overrides`, its meshes read through `meshes`.

@@ -119,12 +119,15 @@ DrawnFrames drawFrames(
 
 // The same frames as PDF or SVG pages (`format`), each the whole frame (not cropped, so that
 // every page has one size), framed by the parts' plans exactly as the PNG frames are, with the
-// titles as text; written as pattern.name(k), each atomically, on worker threads. A failure
+// titles as text; written as pattern.name(k), each atomically, on worker threads (on this one,
+// with `renderer` drawing a raster layer into each, when a body is too detailed for polygons:
+// render::kMaxVectorMeshTriangles). A failure
 // stops the run: the frames written are complete (`written` of them), and the error is the
 // earliest frame's that failed.
 DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
                              const AnimationValues& values, const std::vector<int>& frames,
                              const FramePattern& pattern, render::VectorFormat format,
-                             bool withManifest, const std::function<void(int)>& progress);
+                             bool withManifest, const std::function<void(int)>& progress,
+                             render::Renderer* renderer = nullptr);
 
 }  // namespace rotviz
