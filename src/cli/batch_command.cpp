@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -73,14 +74,21 @@ int runBatch(const BatchFlags& flags) {
       // A raster layer is drawn on the batch's context when it has one (a context made for it
       // would leave the batch's no longer current).
       Result<RenderedVector> drawn =
-          renderSceneVector(*resolved, entry.output, *format, false, gl->renderer.get());
+          renderSceneVector(*resolved, entry.output, *format, entry.latex, gl->renderer.get());
       if (!drawn) {
         problem(entry.where + ": " + drawn.error().message);
         continue;
       }
-      if (const image::Status status =
-              image::writeFileAtomically(entry.output, drawn->bytes.data(), drawn->bytes.size());
-          !status) {
+      // The PDF and, with "latex", its labels' picture: both or neither.
+      std::vector<image::FileBytes> files = {
+          {entry.output, reinterpret_cast<const std::uint8_t*>(drawn->bytes.data()),
+           drawn->bytes.size()}};
+      const std::string tex = entry.output + "_tex";
+      if (entry.latex) {
+        files.push_back(
+            {tex, reinterpret_cast<const std::uint8_t*>(drawn->tex.data()), drawn->tex.size()});
+      }
+      if (const image::Status status = image::writeFilesAtomically(files); !status) {
         problem(entry.where + ": " + status.error);
       }
       continue;

@@ -8,6 +8,7 @@
 
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/outputs.hpp"
+#include "rotviz/render/vector.hpp"
 #include "rotviz/scene/values.hpp"
 
 namespace rotviz {
@@ -92,7 +93,7 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
                    " entries, the limit"};
     }
     const std::string where = flags.input + ":" + std::to_string(number);
-    BatchEntry entry{where, Error{""}, ""};
+    BatchEntry entry{where, Error{""}, "", false};
     nlohmann::json value;
     try {
       value = nlohmann::json::parse(line);
@@ -101,14 +102,33 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
       entries.push_back(std::move(entry));
       continue;
     }
+    const bool hasLatex = value.is_object() && value.contains("latex");
     if (!value.is_object() || !value.contains("scene") || !value.contains("output") ||
-        !value["output"].is_string() || value.size() != 2) {
-      entry.scene =
-          Error{where + ": expected {\"scene\": FILE or {...}, \"output\": \"FILE.png\"}"};
+        !value["output"].is_string() || value.size() != (hasLatex ? 3u : 2u)) {
+      entry.scene = Error{where +
+                          ": expected {\"scene\": FILE or {...}, \"output\": \"FILE.png\"} "
+                          "(and \"latex\": true with a .pdf)"};
       entries.push_back(std::move(entry));
       continue;
     }
     const std::string output = value["output"].get<std::string>();
+    if (hasLatex) {
+      if (!value["latex"].is_boolean()) {
+        entry.scene =
+            Error{where + ": latex: expected true or false, got " + value["latex"].dump()};
+        entries.push_back(std::move(entry));
+        continue;
+      }
+      entry.latex = value["latex"].get<bool>();
+      if (entry.latex && render::vectorFormatOf(output) != render::VectorFormat::Pdf) {
+        entry.scene = Error{where +
+                            ": latex: writes the labels as LaTeX beside a PDF: the output "
+                            "must be a .pdf file, not " +
+                            output};
+        entries.push_back(std::move(entry));
+        continue;
+      }
+    }
     Result<std::string> placed = outputOf(flags, where, output, base.string());
     if (!placed) {
       entry.scene = placed.error();

@@ -624,7 +624,8 @@ TEST(Outputs, CheckedBeforeAnythingRenders) {
 }
 
 // A list's entries are each checked before anything renders: an output of another format, an
-// output two entries share, one outside where outputs go, a scene or a mesh outside its folder.
+// output two entries share, one outside where outputs go, a scene or a mesh outside its folder,
+// "latex" that is not true or false or is given for a PNG.
 // Each fails alone, by its line; the others stay good.
 TEST(Batch, EntriesAreCheckedBeforeAnythingRenders) {
   const fs::path root = fs::temp_directory_path() / ("rotviz-batch-" + std::to_string(::getpid()));
@@ -650,6 +651,9 @@ TEST(Batch, EntriesAreCheckedBeforeAnythingRenders) {
 not json
 
 {"scene": "ok.json"}
+{"scene": "ok.json", "output": "t.pdf", "latex": true}
+{"scene": "ok.json", "output": "t.png", "latex": true}
+{"scene": "ok.json", "output": "u.pdf", "latex": "yes"}
 )";
   BatchOptions options;
   options.input = (list / "list.jsonl").string();
@@ -658,7 +662,7 @@ not json
   const Result<std::vector<BatchEntry>> entries = readBatch(options);
   ASSERT_TRUE(entries.ok()) << entries.error().message;
   EXPECT_TRUE(fs::is_directory(out));  // made, once the list was read
-  ASSERT_EQ(entries->size(), 10u);     // the blank line is no entry
+  ASSERT_EQ(entries->size(), 13u);     // the blank line is no entry
   const std::vector<std::string> said = {
       "list.jsonl:1: output: fig.eps: is a .eps file",
       "",
@@ -670,12 +674,16 @@ not json
       "linked.json: mesh: ",
       "list.jsonl:8: scene: mesh: ",
       "list.jsonl:9: not a JSON object",
-      "list.jsonl:11: expected {\"scene\": FILE or {...}, \"output\": \"FILE.png\"}"};
+      "list.jsonl:11: expected {\"scene\": FILE or {...}, \"output\": \"FILE.png\"}",
+      "",
+      "list.jsonl:13: latex: writes the labels as LaTeX beside a PDF: the output must be a .pdf",
+      "list.jsonl:14: latex: expected true or false, got \"yes\""};
   for (std::size_t i = 0; i < said.size(); ++i) {
     const BatchEntry& entry = (*entries)[i];
     if (said[i].empty()) {
       EXPECT_TRUE(entry.scene.ok()) << i << ": " << entry.scene.error().message;
-      EXPECT_EQ(entry.output, (out / "same.png").string());
+      EXPECT_EQ(entry.output, (out / (i == 1 ? "same.png" : "t.pdf")).string());
+      EXPECT_EQ(entry.latex, i != 1);  // "latex": true, for a PDF
       continue;
     }
     ASSERT_FALSE(entry.scene.ok()) << "entry " << i;

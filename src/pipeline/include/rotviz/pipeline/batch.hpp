@@ -27,6 +27,7 @@ struct BatchEntry {
   std::string where;  // "list.jsonl:3" or the scene file, for messages
   Result<SceneFile> scene = Error{""};
   std::string output;
+  bool latex = false;  // "latex": true: a PDF's labels as LaTeX, in OUTPUT_tex (render --latex)
 };
 
 // Every entry, each checked before anything renders: its scene read, its output a writable
