@@ -521,6 +521,9 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
       if (!centred) {
         return centred.error();
       }
+      if (!t.drawn) {
+        continue;
+      }
       setColor(cr, t.color);
       showLabel(cr, centred->layout,
                 Eigen::Vector2d(t.box[0] + static_cast<double>(centred->originX),
@@ -572,6 +575,17 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
     cairo_recording_surface_ink_extents(recording, &x, &y, &w, &h);
     if (w > 0.0 && h > 0.0) {
       content.extend(Eigen::Vector2d(x, y)).extend(Eigen::Vector2d(x + w, y + h));
+    }
+    for (const VectorTitle& t : titles) {
+      Result<CentredText> centred = centredText(t.text, t.box[2], t.box[3], t.fontPx);
+      if (!t.drawn && centred) {
+        const Eigen::Vector2d origin(t.box[0] + static_cast<double>(centred->originX),
+                                     t.box[1] + static_cast<double>(centred->originY));
+        content
+            .extend((origin + Eigen::Vector2d(centred->layout.left, centred->layout.top)) * scale)
+            .extend((origin + Eigen::Vector2d(centred->layout.right, centred->layout.bottom)) *
+                    scale);
+      }
     }
     for (std::size_t i = 0; i < page.figures.size(); ++i) {
       for (const auto& [name, anchor] : page.figures[i].anchors) {

@@ -408,7 +408,7 @@ std::string tex(const Node& node) {
   return {};
 }
 
-// A sequence: words in \mathrm, the spaces between words kept, other spaces TeX's to set.
+// A sequence: words in \mathrm, the spaces beside a word kept, other spaces TeX's to set.
 std::string tex(const std::vector<Node>& nodes, bool text) {
   std::string out;
   for (std::size_t k = 0; k < nodes.size();) {
@@ -425,7 +425,7 @@ std::string tex(const std::vector<Node>& nodes, bool text) {
     if (n.kind == Node::Kind::Char && n.codepoint == ' ') {
       const bool wordBefore = k > 0 && uprightLetter(nodes[k - 1]);
       const bool wordAfter = k + 1 < nodes.size() && uprightLetter(nodes[k + 1]);
-      out += text || (wordBefore && wordAfter) ? "\\ " : "";
+      out += text || wordBefore || wordAfter ? "\\ " : "";
       ++k;
       continue;
     }

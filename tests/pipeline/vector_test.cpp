@@ -453,6 +453,29 @@ TEST(VectorPdf, ADetailedBodyIsARasterLayerUnderTheVectors) {
             std::string::npos);
 }
 
+// With --latex a title is the document's to typeset too: left out of the PDF, its place kept,
+// and put in the .pdf_tex centred in its band, words upright with their spaces.
+TEST(VectorLatex, TitlesAreTypesetByLatexToo) {
+  const ResolvedScene scene = resolved(R"({"title": "Dubeau 6.1.4: T_1 then T_2"})");
+  Result<RenderedVector> pdf =
+      renderSceneVector(scene, "titled.pdf", render::VectorFormat::Pdf, true);
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  EXPECT_NE(pdf->tex.find("$\\mathrm{Dubeau}\\ 6.1.4:T_{1}\\ \\mathrm{then}\\ T_{2}$"),
+            std::string::npos)
+      << pdf->tex;
+  const fs::path file = workFolder() / "titled.pdf";
+  writeFile(file, pdf->bytes);
+  EXPECT_EQ(run("pdftotext '" + file.string() + "' -").find("Dubeau"), std::string::npos);
+  // Without --latex the title is the PDF's own text.
+  Result<RenderedVector> plain = renderSceneVector(scene, "titled.pdf", render::VectorFormat::Pdf);
+  ASSERT_TRUE(plain.ok());
+  writeFile(file, plain->bytes);
+  EXPECT_NE(run("pdftotext '" + file.string() + "' -").find("Dubeau"), std::string::npos);
+  // The title's place is kept (its line's box, a little taller than its glyphs' ink).
+  EXPECT_GE(pdf->crop[3], plain->crop[3] - 2);
+  EXPECT_LE(pdf->crop[3], plain->crop[3] + 24);
+}
+
 TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {
   const ResolvedScene scene = resolved("");
   Result<RenderedVector> pdf = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);

@@ -54,6 +54,7 @@ struct VectorTitle {
   Eigen::Vector4i box;
   double fontPx = 0.0;
   Color color;
+  bool drawn = true;  // false: laid out, its place kept in the crop, but left to LaTeX
 };
 struct VectorFigure {
   Eigen::Matrix4d view;
