@@ -132,6 +132,32 @@ void addArrow(std::vector<DrawItem>& items, const Arrow& a, const Color& casing,
   }
 }
 
+// A tube of radius `r` along `path` (Shape::Tube, in world coordinates: an arc's, a sight
+// marker's ring), shown through bodies, and before it, when `rim` > 0, its casing: the tube that
+// much wider. Returns the tube, the last item.
+DrawItem& addTube(std::vector<DrawItem>& items, const std::vector<Eigen::Vector3d>& path, double r,
+                  double rim, const Color& color, const Color& casing, bool moves,
+                  bool emphasised = false) {
+  DrawItem item;
+  item.shape = Shape::Tube;
+  item.tube = std::make_shared<const SurfaceMesh>(tube(path, r, 16));
+  item.bounds = boundsOf(*item.tube);
+  item.color = color;
+  item.specular = 0.2f;
+  item.xray = true;
+  item.moves = moves;
+  item.emphasised = emphasised;
+  if (rim > 0.0) {
+    DrawItem c = casingOf(item, casing);
+    c.rims = static_cast<std::ptrdiff_t>(items.size() + 1);  // the tube, next
+    c.tube = std::make_shared<const SurfaceMesh>(tube(path, r + rim, 16));
+    c.bounds = boundsOf(*c.tube);
+    items.push_back(std::move(c));
+  }
+  items.push_back(std::move(item));
+  return items.back();
+}
+
 // `r`: its tube's radius as drawn; `rim`: the casing's width (0: none); in world units.
 void addArc(std::vector<DrawItem>& items, const Arc& arc, const Color& casing, double r,
             double rim) {
@@ -144,23 +170,8 @@ void addArc(std::vector<DrawItem>& items, const Arc& arc, const Color& casing, d
     path.emplace_back(arc.center +
                       rodrigues(1, arc.axis, stopAngle * k / samples) * (arc.start - arc.center));
   }
-  DrawItem tubeItem;
-  tubeItem.shape = Shape::Tube;
-  tubeItem.tube = std::make_shared<const SurfaceMesh>(tube(path, r, 16));
-  tubeItem.bounds = boundsOf(*tubeItem.tube);
-  tubeItem.color = arc.color;
-  tubeItem.specular = 0.2f;
-  tubeItem.xray = true;
-  tubeItem.moves = arc.moves;
+  DrawItem& tubeItem = addTube(items, path, r, rim, arc.color, casing, arc.moves);
   tubeItem.arc = &arc;
-  if (rim > 0.0) {
-    DrawItem c = casingOf(tubeItem, casing);
-    c.rims = static_cast<std::ptrdiff_t>(items.size() + 1);  // the tube, next
-    c.tube = std::make_shared<const SurfaceMesh>(tube(path, r + rim, 16));
-    c.bounds = boundsOf(*c.tube);
-    items.push_back(std::move(c));
-  }
-  items.push_back(std::move(tubeItem));
   if (arc.head) {
     const Eigen::Vector3d end =
         arc.center + rodrigues(1, arc.axis, arc.angleRad) * (arc.start - arc.center);
@@ -283,23 +294,7 @@ HeadBox addSightMarker(std::vector<DrawItem>& items, const Arrow& a, const Color
                                      box.max() + Eigen::Vector2d::Constant(grow)),
                  box.center(), 0.5 * box.sizes().maxCoeff() + grow};
 
-  DrawItem ring;
-  ring.shape = Shape::Tube;
-  ring.tube = std::make_shared<const SurfaceMesh>(tube(path, r, 16));
-  ring.bounds = boundsOf(*ring.tube);
-  ring.color = a.color;
-  ring.specular = 0.2f;
-  ring.xray = true;
-  ring.moves = a.moves;
-  ring.emphasised = a.emphasised;
-  if (rim > 0.0) {
-    DrawItem c = casingOf(ring, casing);
-    c.rims = static_cast<std::ptrdiff_t>(items.size() + 1);  // the ring, next
-    c.tube = std::make_shared<const SurfaceMesh>(tube(path, r + rim, 16));
-    c.bounds = boundsOf(*c.tube);
-    items.push_back(std::move(c));
-  }
-  items.push_back(std::move(ring));
+  addTube(items, path, r, rim, a.color, casing, a.moves, a.emphasised);
 
   const Color dark = casing.a > 0.0f ? Color{casing.r, casing.g, casing.b, 1.0f}
                                      : Color{0.12f, 0.12f, 0.14f, 1.0f};
