@@ -163,6 +163,9 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
       case SceneObject::Kind::Mesh: {
         json.key("file").string(meshName(*o.mesh));
         json.key("opacity").number(o.opacity);
+        if (o.fit != MeshFit::None) {
+          json.key("fit").string(meshFitName(o.fit));
+        }
         json.key("scale").number(o.scale);
         if (o.up != 0) {
           json.key("up").string(std::string(1, o.up));

@@ -358,8 +358,9 @@ std::vector<std::string> sceneWarnings(const ResolvedScene& in) {
   // A mesh scaled so small that it cannot show: across less than about a pixel of the image
   // (the figure spans some 3 |v_i| of the image's height).
   const double pixel = 3.0 * figureUnit(in) / std::max(1, in.render.height);
-  const auto tooSmall = [&](const std::string& what, const MeshData& mesh, double scale) {
-    const double across = scale * static_cast<double>(mesh.bounds().sizes().norm());
+  // `unscaled`: how far across the mesh is at scale 1 (its box's diagonal; fitted, 1).
+  const auto tooSmall = [&](const std::string& what, double unscaled, double scale) {
+    const double across = scale * unscaled;
     if (across < pixel) {
       char text[200];
       std::snprintf(text, sizeof text,
@@ -370,13 +371,16 @@ std::vector<std::string> sceneWarnings(const ResolvedScene& in) {
     }
   };
   if (in.figure.showMesh && in.figure.body.fit == MeshFit::None) {
-    tooSmall("mesh: the body", in.figure.mesh ? *in.figure.mesh : *wedgeMesh(),
+    const MeshData& body = in.figure.mesh ? *in.figure.mesh : *wedgeMesh();
+    tooSmall("mesh: the body", static_cast<double>(body.bounds().sizes().norm()),
              in.figure.body.scale);
   }
   for (std::size_t i = 0; in.scene && i < in.scene->objects.size(); ++i) {
     const SceneObject& o = in.scene->objects[i];
     if (o.kind == SceneObject::Kind::Mesh && o.mesh) {
-      tooSmall("objects[" + std::to_string(i) + "]: the mesh", *o.mesh, o.scale);
+      tooSmall("objects[" + std::to_string(i) + "]: the mesh",
+               o.fit == MeshFit::None ? static_cast<double>(o.mesh->bounds().sizes().norm()) : 1.0,
+               o.scale);
     }
   }
   return warnings;

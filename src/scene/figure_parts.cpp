@@ -61,15 +61,18 @@ std::string labelText(const std::optional<std::string>& given, const std::string
   return given.value_or(fallback);
 }
 
-Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v, const BodyFit& fit) {
+namespace {
+
+// The mesh turned so that its up axis (`up`, else the format's) is +z.
+Eigen::Affine3d uprightOf(const MeshData& mesh, char up) {
   Eigen::Affine3d upright = Eigen::Affine3d::Identity();
-  upright.linear() = upConversion(fit.up != 0 ? fit.up : defaultUpAxis(mesh.source));
-  if (fit.fit == MeshFit::None) {
-    Eigen::Affine3d scaled = Eigen::Affine3d::Identity();
-    scaled.linear() *= fit.scale;
-    return scaled * upright;
-  }
-  // The box of the upright mesh: its corners turned (a quarter turn keeps a box a box).
+  upright.linear() = upConversion(up != 0 ? up : defaultUpAxis(mesh.source));
+  return upright;
+}
+
+// The box of the mesh once turned by `upright`: its corners turned (a quarter turn keeps a box a
+// box).
+Eigen::AlignedBox3d turnedBox(const MeshData& mesh, const Eigen::Affine3d& upright) {
   const Eigen::AlignedBox3f original = mesh.bounds();
   Eigen::AlignedBox3d box;
   for (int corner = 0; corner < 8; ++corner) {
@@ -77,6 +80,40 @@ Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v, co
         upright *
         original.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner)).cast<double>());
   }
+  return box;
+}
+
+Eigen::Affine3d scaledBy(double scale) {
+  Eigen::Affine3d scaled = Eigen::Affine3d::Identity();
+  scaled.linear() *= scale;
+  return scaled;
+}
+
+}  // namespace
+
+Eigen::Affine3d objectFit(const MeshData& mesh, char up, MeshFit fit, double scale) {
+  const Eigen::Affine3d upright = uprightOf(mesh, up);
+  if (fit == MeshFit::None) {
+    return scaledBy(scale) * upright;
+  }
+  const Eigen::AlignedBox3d box = turnedBox(mesh, upright);
+  const Eigen::Vector3d sizes = box.sizes().cwiseMax(1e-300);
+  Eigen::Affine3d normalise = Eigen::Affine3d::Identity();
+  if (fit == MeshFit::Stretch) {
+    normalise.scale(scale * sizes.cwiseInverse());
+  } else {
+    normalise.scale(scale / sizes.maxCoeff());
+  }
+  normalise.translate(-box.center());
+  return normalise * upright;
+}
+
+Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v, const BodyFit& fit) {
+  const Eigen::Affine3d upright = uprightOf(mesh, fit.up);
+  if (fit.fit == MeshFit::None) {
+    return scaledBy(fit.scale) * upright;
+  }
+  const Eigen::AlignedBox3d box = turnedBox(mesh, upright);
   const Eigen::Vector3d sizes = box.sizes().cwiseMax(1e-300);
   Eigen::Affine3d normalise = Eigen::Affine3d::Identity();
   if (fit.fit == MeshFit::Stretch) {

@@ -24,6 +24,11 @@ std::string labelText(const std::optional<std::string>& given, const std::string
 // lies along v and scaled to |v|; or as the file has it, times the fit's scale.
 Eigen::Affine3d bodyPlacement(const MeshData& mesh, const Eigen::Vector3d& v, const BodyFit& fit);
 
+// Places a scene object's mesh as `fit` says: turned so that its up axis (`up`, else the
+// format's) is +z; with Uniform its box centred on the origin and scaled evenly to a longest side
+// of `scale`, with Stretch each side to `scale`; with None as the file has it, times `scale`.
+Eigen::Affine3d objectFit(const MeshData& mesh, char up, MeshFit fit, double scale);
+
 // Adds a label to the figure unless labels are off.
 void addLabel(Figure& figure, const FigureOptions& options, const std::string& name,
               const std::string& text, const Eigen::Vector3d& anchor,

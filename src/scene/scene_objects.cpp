@@ -194,14 +194,15 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
         }
         Color color = o.color.value_or(o.transformed ? palette.bodyAfter : palette.bodyBefore);
         color.a = static_cast<float>(o.opacity);
-        // Posed (turned upright, scaled, turned, moved), then carried.
+        // Posed (turned upright, fitted or scaled, turned, moved), then carried.
         Eigen::Affine3d pose = Eigen::Affine3d::Identity();
         pose.translate(o.translate);
-        pose.linear() =
-            o.rotate * o.scale * upConversion(o.up != 0 ? o.up : defaultUpAxis(o.mesh->source));
+        pose.linear() = o.rotate;
         Eigen::Affine3d carried = Eigen::Affine3d::Identity();
         carried.linear() = m;
-        MeshInstance mesh{o.mesh, carried * pose, color, true};
+        MeshInstance mesh{o.mesh,
+                          carried * pose * figure_parts::objectFit(*o.mesh, o.up, o.fit, o.scale),
+                          color, true};
         mesh.moves = moves;
         figure.meshes.push_back(mesh);
         break;

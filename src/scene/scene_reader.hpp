@@ -204,7 +204,7 @@ inline const std::vector<std::string> kLabelKeys = {
 inline const std::vector<std::string> kObjectKeys = {
     "type",  "from",       "to",    "at",     "normal",    "start", "angle",
     "size",  "color",      "label", "tex",    "transform", "file",  "opacity",
-    "scale", "line_width", "up",    "rotate", "translate"};
+    "scale", "line_width", "up",    "rotate", "translate", "fit"};
 inline const std::vector<std::string> kRotationKeys = {
     "axis", "angle",          "sigma",  "improper", "from",
     "to",   "half_turn_axis", "matrix", "quat",     "euler"};

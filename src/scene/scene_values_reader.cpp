@@ -208,6 +208,16 @@ Result<char> upAxis(const Reader& r, const Node& node) {
   return up;
 }
 
+// How a mesh is fitted: "uniform", "stretch" or "none".
+Result<MeshFit> meshFit(const Reader& r, const Node& node) {
+  Result<std::string> text = r.string(node);
+  Result<MeshFit> fit = text ? parseMeshFit(*text) : Result<MeshFit>(text.error());
+  if (!fit) {
+    return r.expected(node, "\"uniform\", \"stretch\" or \"none\"");
+  }
+  return fit;
+}
+
 }  // namespace
 
 Result<bool> bodyMesh(const Reader& r, const Node& mesh, const std::string& folder,
@@ -235,11 +245,9 @@ Result<bool> bodyMesh(const Reader& r, const Node& mesh, const std::string& fold
       scene.meshFile = *path;
     }
     if (has(mesh, "fit")) {
-      const Node node = Reader::child(mesh, "fit");
-      Result<std::string> text = r.string(node);
-      Result<MeshFit> f = text ? parseMeshFit(*text) : Result<MeshFit>(text.error());
+      Result<MeshFit> f = meshFit(r, Reader::child(mesh, "fit"));
       if (!f) {
-        return r.expected(node, "\"uniform\", \"stretch\" or \"none\"");
+        return f.error();
       }
       fit.fit = *f;
     }
@@ -289,7 +297,9 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
        SceneObject::Kind::Arc,
        {"at", "normal", "start", "angle", "label", "tex", "line_width"}},
       {"triad", SceneObject::Kind::Triad, {"at", "size", "label", "tex", "line_width"}},
-      {"mesh", SceneObject::Kind::Mesh, {"file", "opacity", "scale", "up", "rotate", "translate"}},
+      {"mesh",
+       SceneObject::Kind::Mesh,
+       {"file", "opacity", "fit", "scale", "up", "rotate", "translate"}},
   };
   const auto kind = std::find_if(kinds.begin(), kinds.end(),
                                  [&](const Kind& k) { return type && *type == k.name; });
@@ -388,6 +398,12 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
         return v.error();
       }
       object.scale = *v;
+    } else if (key == "fit") {
+      Result<MeshFit> fit = meshFit(r, field);
+      if (!fit) {
+        return fit.error();
+      }
+      object.fit = *fit;
     } else if (key == "up") {
       Result<char> up = upAxis(r, field);
       if (!up) {

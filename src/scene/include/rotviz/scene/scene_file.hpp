@@ -59,6 +59,10 @@ struct SceneObject {
   Eigen::Vector3d translate = Eigen::Vector3d::Zero();
   char up = 0;             // 'x', 'y', 'z'; 0: the file format's
   double lineWidth = 1.0;  // vector, arc, triad: a factor on the line's thickness
+  // mesh: how it is fitted before `rotate` (figure_parts::objectFit): None, as the file has it
+  // times `scale`; Uniform, its box centred on the origin with a longest side of `scale`;
+  // Stretch, each side `scale`.
+  MeshFit fit = MeshFit::None;
 };
 
 struct SceneFile {
