@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "figure_flags.hpp"
-#include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/batch.hpp"
+#include "rotviz/pipeline/still.hpp"
 #include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/render/vector.hpp"
 
@@ -44,10 +44,11 @@ int runBatch(const BatchFlags& flags) {
   const bool anyPng = std::any_of(entries.begin(), entries.end(), [](const BatchEntry& entry) {
     return !render::vectorFormatOf(entry.output);
   });
-  Result<GlStack> gl = anyPng ? createGlStack(*backend) : Result<GlStack>(GlStack{});
-  if (!gl) {
-    return fail(gl.error().message);
+  Result<GlStack> made = anyPng ? createGlStack(*backend) : Result<GlStack>(GlStack{});
+  if (!made) {
+    return fail(made.error().message);
   }
+  GlStack gl = std::move(made).value();
   MeshStore meshes;  // a mesh that many entries name is read once
   int failed = 0;
   for (const BatchEntry& entry : entries) {
@@ -70,44 +71,18 @@ int runBatch(const BatchFlags& flags) {
       std::cerr << terminalSafe(entry.where) << ": rotviz: warning: " << terminalSafe(warning)
                 << "\n";
     }
-    if (const std::optional<render::VectorFormat> format = render::vectorFormatOf(entry.output)) {
-      // A raster layer is drawn on the batch's context when it has one (a context made for it
-      // would leave the batch's no longer current).
-      Result<RenderedVector> drawn =
-          renderSceneVector(*resolved, entry.output, *format, entry.latex, gl->renderer.get());
-      if (!drawn) {
-        problem(entry.where + ": " + drawn.error().message);
-        continue;
-      }
-      // The PDF and, with "latex", its labels' picture: both or neither.
-      std::vector<image::FileBytes> files = {
-          {entry.output, reinterpret_cast<const std::uint8_t*>(drawn->bytes.data()),
-           drawn->bytes.size()}};
-      const std::string tex = entry.output + "_tex";
-      if (entry.latex) {
-        files.push_back(
-            {tex, reinterpret_cast<const std::uint8_t*>(drawn->tex.data()), drawn->tex.size()});
-      }
-      if (const image::Status status = image::writeFilesAtomically(files); !status) {
-        problem(entry.where + ": " + status.error);
-      }
+    // A PDF's or SVG's raster layer is drawn on the batch's context when it has one (a context
+    // made for it would leave the batch's no longer current).
+    Result<WrittenStill> written =
+        writeStill(*resolved, StillFiles{entry.output, "", entry.latex}, &gl, false);
+    if (!written) {
+      problem(entry.where + ": " + written.error().message);
       continue;
     }
-    Result<RenderedScene> rendered =
-        renderScene(*resolved, *gl->renderer, *gl->context, entry.output);
-    if (!rendered) {
-      problem(entry.where + ": " + rendered.error().message);
-      continue;
-    }
-    if (const std::string warning = samplesWarning(resolved->render.samples, rendered->samples,
+    if (const std::string warning = samplesWarning(resolved->render.samples, written->samples,
                                                    resolved->render.width, resolved->render.height);
-        !warning.empty()) {
+        !render::vectorFormatOf(entry.output) && !warning.empty()) {
       std::cerr << terminalSafe(entry.where) << ": " << warning << "\n";
-    }
-    if (const image::Status status =
-            image::writePng(rendered->image, entry.output, resolved->compression);
-        !status) {
-      problem(entry.where + ": " + status.error);
     }
   }
   const double seconds =

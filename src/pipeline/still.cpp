@@ -1,0 +1,139 @@
+#include "rotviz/pipeline/still.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/latex.hpp"
+#include "rotviz/pipeline/outputs.hpp"
+#include "rotviz/render/vector.hpp"
+
+namespace rotviz {
+namespace {
+
+image::FileBytes bytesOf(const std::string& path, const std::string& text) {
+  return {path, reinterpret_cast<const std::uint8_t*>(text.data()), text.size()};
+}
+
+// The files written all or none; an error names the flag of the one that failed (the first
+// whose path starts the message; -o by default) and says that none was written.
+Result<bool> writeAll(const std::vector<image::FileBytes>& files,
+                      const std::vector<std::pair<std::string, std::string>>& flags,
+                      bool namesFlags) {
+  const image::Status status = image::writeFilesAtomically(files);
+  if (status) {
+    return true;
+  }
+  std::string flag = "-o: ";
+  for (const auto& [name, path] : flags) {
+    flag = !path.empty() && status.error.rfind(path, 0) == 0 ? name + ": " : flag;
+  }
+  return Error{(namesFlags ? flag : std::string()) + status.error +
+               (files.size() == 1 ? "" : " (none of the files was written)")};
+}
+
+}  // namespace
+
+Result<bool> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
+  const std::string& output = files.output;
+  if (Result<bool> ok = checkFigureOutput("-o", output); !ok) {
+    return ok;
+  }
+  const std::optional<render::VectorFormat> vector = render::vectorFormatOf(output);
+  if (files.latex && vector != render::VectorFormat::Pdf) {
+    return Error{
+        "--latex: writes the labels as LaTeX beside a PDF: -o must name a .pdf file, not " +
+        output};
+  }
+  if (!files.overlay.empty()) {
+    if (vector) {
+      return Error{"--overlay: puts TeX labels over a PNG: -o names " + output +
+                   " (for a PDF, --latex writes its labels as LaTeX)"};
+    }
+    if (Result<bool> ok = checkTexOutput("--overlay", files.overlay, ".tikz"); !ok) {
+      return ok;
+    }
+  }
+  const std::vector<std::pair<std::string, std::string>> outputs = {
+      {"-o", output}, {"--manifest", in.manifest}, {"--overlay", files.overlay}};
+  for (const auto& [flag, input] :
+       {std::pair<std::string, std::string>{"--scene", in.scene ? in.scene->name : ""},
+        {"--mesh", in.figure.mesh ? in.figure.mesh->source : ""}}) {
+    for (const auto& [outFlag, path] : outputs) {
+      if (Result<bool> ok = checkNotSame(outFlag, path, flag, input); !ok) {
+        return ok;
+      }
+    }
+  }
+  // No output over another: the manifest and the overlay are neither -o nor each other.
+  for (std::size_t a = 1; a < outputs.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      if (Result<bool> ok = checkNotSame(outputs[a].first, outputs[a].second, outputs[b].first,
+                                         outputs[b].second);
+          !ok) {
+        return ok;
+      }
+    }
+  }
+  return true;
+}
+
+Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files, GlStack* gl,
+                                bool namesFlags) {
+  const std::vector<std::pair<std::string, std::string>> flags = {{"--manifest", in.manifest},
+                                                                  {"--overlay", files.overlay}};
+  WrittenStill written;
+  if (const std::optional<render::VectorFormat> format = render::vectorFormatOf(files.output)) {
+    Result<RenderedVector> drawn = renderSceneVector(in, files.output, *format, files.latex,
+                                                     gl != nullptr ? gl->renderer.get() : nullptr);
+    if (!drawn) {
+      return drawn.error();
+    }
+    std::vector<image::FileBytes> out = {bytesOf(files.output, drawn->bytes)};
+    if (files.latex) {
+      out.push_back(bytesOf(files.output + "_tex", drawn->tex));
+    }
+    if (!in.manifest.empty()) {
+      out.push_back(bytesOf(in.manifest, drawn->manifest));
+    }
+    if (Result<bool> ok = writeAll(out, flags, namesFlags); !ok) {
+      return ok.error();
+    }
+    written.bytes = drawn->bytes.size();
+    written.polygons = drawn->polygons;
+    return written;
+  }
+  if (gl == nullptr || !gl->context || !gl->renderer) {
+    return Error{"-o: " + files.output + ": a PNG needs a GL context to be drawn on"};
+  }
+  Result<RenderedScene> rendered =
+      renderScene(in, *gl->renderer, *gl->context, files.output, !files.overlay.empty());
+  if (!rendered) {
+    return rendered.error();
+  }
+  const std::vector<std::uint8_t> png = image::encodePng(rendered->image, in.compression);
+  std::vector<image::FileBytes> out = {{files.output, png.data(), png.size()}};
+  if (!in.manifest.empty()) {
+    out.push_back(bytesOf(in.manifest, rendered->manifest));
+  }
+  std::string tikz;
+  if (!files.overlay.empty()) {
+    const double dpi = in.render.dpi > 0 ? in.render.dpi : render::kDefaultDpi;
+    tikz = tikzPicture(std::filesystem::path(files.output).filename().string(),
+                       std::filesystem::path(files.overlay).filename().string(),
+                       rendered->image.width, rendered->image.height,
+                       rendered->image.width * 72.0 / dpi, rendered->texLabels);
+    out.push_back(bytesOf(files.overlay, tikz));
+  }
+  if (Result<bool> ok = writeAll(out, flags, namesFlags); !ok) {
+    return ok.error();
+  }
+  written.bytes = png.size();
+  written.samples = rendered->samples;
+  return written;
+}
+
+}  // namespace rotviz
