@@ -3,26 +3,18 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "figure_flags.hpp"
-#include "rotviz/image/image.hpp"
-#include "rotviz/image/temporaries.hpp"
-#include "rotviz/pipeline/frames.hpp"
+#include "rotviz/pipeline/animate.hpp"
 #include "rotviz/pipeline/sequence.hpp"
 #include "rotviz/pipeline/terminal.hpp"
-#include "rotviz/pipeline/video.hpp"
-#include "rotviz/render/vector.hpp"
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/options.hpp"
 
@@ -56,28 +48,26 @@ struct AnimateFlags {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// The progress line on a terminal: frames done/total, frames per second, time left.
+// The progress line on a terminal: frames done/total, frames per second, time left, from the
+// first update (0 frames done) on.
 class Progress {
  public:
-  Progress(bool enabled, int total) : enabled_(enabled), total_(total), start_(Clock::now()) {}
+  explicit Progress(bool enabled) : enabled_(enabled) {}
 
-  void update(int done) {
-    if (!enabled_) {
+  void update(int done, int total) {
+    const auto now = Clock::now();
+    if (!enabled_ || done == 0) {
+      start_ = now;
       return;
     }
-    const auto now = Clock::now();
-    if (done < total_ && now - last_ < std::chrono::milliseconds(100)) {
+    if (done < total && now - last_ < std::chrono::milliseconds(100)) {
       return;
     }
     last_ = now;
-    const double elapsed = secondsSince(start_);
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
-    const double left = rate > 0.0 ? (total_ - done) / rate : 0.0;
-    std::fprintf(stderr, "\rrotviz: frame %d/%d  %.1f frames/s  %.1f s left   ", done, total_, rate,
+    const double left = rate > 0.0 ? (total - done) / rate : 0.0;
+    std::fprintf(stderr, "\rrotviz: frame %d/%d  %.1f frames/s  %.1f s left   ", done, total, rate,
                  left);
     std::fflush(stderr);
     shown_ = true;
@@ -86,22 +76,17 @@ class Progress {
     if (shown_) {
       std::fputc('\n', stderr);
     }
+    shown_ = false;
   }
 
  private:
   bool enabled_;
-  int total_;
-  Clock::time_point start_;
+  Clock::time_point start_ = Clock::now();
   Clock::time_point last_{};
   bool shown_ = false;
 };
 
-const char* getEnvironment(const char* name) {
-  return std::getenv(name);
-}
-
 int runAnimate(const AnimateFlags& flags) {
-  const auto start = Clock::now();
   MeshStore meshes;
   Result<ResolvedScene> resolved = flags.figure.resolve(meshes);
   if (!resolved) {
@@ -145,186 +130,44 @@ int runAnimate(const AnimateFlags& flags) {
     std::cout << *text;
     return 0;
   }
-  if (flags.output.empty()) {
-    return fail("-o: a frame file pattern is required, e.g. -o 'out/frame_%04d.png'");
-  }
-  const int total = values.timeline.totalFrames();
-  Result<FramePattern> pattern = FramePattern::parse(flags.output, total);
-  if (!pattern) {
-    return fail("-o: " + pattern.error().message);
-  }
-  // PDF or SVG frames: vector pages, each the whole frame.
-  const std::optional<render::VectorFormat> vector = render::vectorFormatOf(pattern->name(0));
-  if (Result<bool> ok = checkFigureOutput("-o", pattern->name(0)); !ok) {
-    return fail(ok.error().message);
-  }
-  if (vector && !flags.video.empty()) {
-    return fail("--video: needs PNG frames, and -o names " + pattern->name(0) +
-                "; make the video from a run with PNG frames");
-  }
-  if (vector && flags.resume) {
-    return fail("--resume: PNG frames only (it reads each frame's fingerprint), and -o names " +
-                pattern->name(0));
-  }
-  Result<FrameSelection> selection = selectFrames(total, flags.range, flags.shard, getEnvironment);
-  if (!selection) {
-    return fail(selection.error().message);
-  }
-  if (Result<bool> ok = checkSequenceOutputs(in, *pattern, total, flags.video); !ok) {
-    return fail(ok.error().message);
-  }
-  std::string ffmpeg;
-  if (!flags.video.empty()) {
-    if (!selection->whole) {
-      return fail("--video: needs the whole sequence; assemble the shards' frames afterwards");
-    }
-    if (Result<VideoFormat> format = videoFormat(flags.video); !format) {
-      return fail(format.error().message);
-    }
-    if (Result<bool> ok = checkOutputFolder("--video", flags.video); !ok) {
-      return fail(ok.error().message);
-    }
-    ffmpeg = findOnPath("ffmpeg");
-  }
-
-  if (flags.resume && !in.manifest.empty()) {
-    return fail(
-        "--resume: not with --manifest, which needs every frame drawn; make the "
-        "manifest with a run of its own");
-  }
-  // One run at a time writes these frames; what a killed run left half-written goes first.
-  Result<PatternLock> lock = PatternLock::take(*pattern, *selection);
-  if (!lock) {
-    return fail(lock.error().message);
-  }
-  removeStaleTemporaries(*pattern, *selection);
-
-  Result<std::string> inputs = inputsHash(in);
-  if (!inputs) {
-    return fail(inputs.error().message);
-  }
   Result<render::Backend> backend = chooseBackend(flags.figure.backend);
   if (!backend) {
     return fail(backend.error().message);
   }
-  Result<GlStack> gl = createGlStack(*backend);
-  if (!gl) {
-    return fail(gl.error().message);
-  }
-  if (flags.figure.verbose) {
-    std::fprintf(stderr, "rotviz: %s\n", terminalSafe(describeContext(*gl->context)).c_str());
-  }
-  render::GlContext& context = *gl->context;
-  render::Renderer& renderer = *gl->renderer;
-  Result<FrameLayout> framed = frameLayout(in, renderer);
-  if (!framed) {
-    return fail(framed.error().message);
-  }
-  FrameLayout layout = std::move(framed).value();
-  const auto fingerprintOf = [&](int k) { return frameFingerprint(context, *inputs, values, k); };
-  std::vector<int> frames = selection->frames;
-  if (flags.resume) {
-    std::erase_if(frames, [&](int k) {
-      image::Image done;
-      return image::readPng(pattern->name(k), &done).ok() && done.width == layout.width(in) &&
-             done.height == layout.height(in) && done.text == fingerprintOf(k);
-    });
-  }
-  if (Result<bool> ok =
-          planParts(layout, in, values, renderer, frames.empty() ? selection->frames : frames);
-      !ok) {
-    return fail(ok.error().message);
-  }
-  const double planned = secondsSince(start);
-  for (const std::string& warning : sceneWarnings(in)) {
-    std::cerr << "rotviz: warning: " << terminalSafe(warning) << "\n";
-  }
-  for (const FramePart& part : layout.parts) {
-    if (const std::string warning = samplesWarning(part.in.render.samples, part.plan->samples(),
-                                                   part.in.render.width, part.in.render.height);
-        !warning.empty()) {
-      std::cerr << warning << "\n";
-      break;
+  AnimationFiles files{flags.output, flags.range, flags.shard, flags.video, flags.resume, *backend};
+  Progress progress(!flags.quiet && ::isatty(STDERR_FILENO) != 0);
+  AnimationHooks hooks;
+  hooks.context = [&](const std::string& context) {
+    if (flags.figure.verbose) {
+      std::fprintf(stderr, "rotviz: %s\n", terminalSafe(context).c_str());
     }
-  }
-
-  const int count = static_cast<int>(frames.size());
-  Progress progress(!flags.quiet && ::isatty(STDERR_FILENO) != 0, count);
-  const auto shown = [&progress](int written) { progress.update(written); };
-  const DrawnFrames drawn = vector ? drawVectorFrames(layout, in, values, frames, *pattern, *vector,
-                                                      !in.manifest.empty(), shown, &renderer)
-                                   : drawFrames(layout, in, values, renderer, frames, *pattern,
-                                                fingerprintOf, !in.manifest.empty(), shown);
-  progress.end();
-  if (!drawn.error.empty()) {
-    return fail("-o: " + drawn.error +
-                (drawn.written == 0 ? std::string(" (no frame was written)")
-                                    : " (the " + std::to_string(drawn.written) +
-                                          " frames written before it are complete)"));
-  }
-  if (!in.manifest.empty()) {
-    const std::string json = sequenceManifest(flags.output, in, values, layout, drawn.manifest);
-    if (const image::Status status =
-            image::writeFileAtomically(in.manifest, json.data(), json.size());
-        !status) {
-      return fail("--manifest: " + status.error);
-    }
-  }
-  const double seconds = secondsSince(start);
-  if (!flags.quiet) {
-    const int kept = static_cast<int>(selection->frames.size()) - count;
-    std::fprintf(stderr, "rotviz: wrote %d frame%s (%dx%d) to %s in %.2f s (%.1f frames/s)%s\n",
-                 count, count == 1 ? "" : "s", in.render.width, in.render.height,
-                 terminalSafe(flags.output).c_str(), seconds,
-                 count / std::max(seconds - planned, 1e-9),
-                 kept > 0 ? (", " + std::to_string(kept) + " already written").c_str() : "");
-  }
-  if (flags.figure.verbose) {
-    std::fprintf(stderr, "rotviz: context, shaders and plan %.1f ms, frames %.1f ms\n",
-                 planned * 1e3, (seconds - planned) * 1e3);
-  }
-  if (!flags.video.empty()) {
-    if (ffmpeg.empty()) {
-      return fail("--video: ffmpeg is not on PATH, so " + flags.video +
-                  " was not made (the PNG frames were written); install it, e.g. "
-                  "`sudo apt-get install ffmpeg` on Debian, and run again");
-    }
-    if (Result<bool> ok = assembleVideo(ffmpeg, *pattern, values.fps, flags.video); !ok) {
-      return fail(ok.error().message);
-    }
+  };
+  hooks.warning = [](const std::string& line) { std::cerr << terminalSafe(line) << "\n"; };
+  hooks.progress = [&](int written, int count) { progress.update(written, count); };
+  hooks.framesWritten = [&](const AnimationReport& report) {
+    progress.end();
     if (!flags.quiet) {
-      std::fprintf(stderr, "rotviz: wrote %s\n", terminalSafe(flags.video).c_str());
+      const double drawing = std::max(report.seconds - report.plannedSeconds, 1e-9);
+      std::fprintf(
+          stderr, "rotviz: wrote %d frame%s (%dx%d) to %s in %.2f s (%.1f frames/s)%s\n",
+          report.written, report.written == 1 ? "" : "s", report.width, report.height,
+          terminalSafe(report.output).c_str(), report.seconds, report.written / drawing,
+          report.kept > 0 ? (", " + std::to_string(report.kept) + " already written").c_str() : "");
     }
+    if (flags.figure.verbose) {
+      std::fprintf(stderr, "rotviz: context, shaders and plan %.1f ms, frames %.1f ms\n",
+                   report.plannedSeconds * 1e3, (report.seconds - report.plannedSeconds) * 1e3);
+    }
+  };
+  Result<AnimationReport> report = writeAnimation(std::move(in), values, files, hooks);
+  progress.end();
+  if (!report) {
+    return fail(report.error().message);
+  }
+  if (!flags.video.empty() && !flags.quiet) {
+    std::fprintf(stderr, "rotviz: wrote %s\n", terminalSafe(flags.video).c_str());
   }
   return 0;
-}
-
-// --video without -o: the frames go to a private folder beside nothing of the user's (under
-// TMPDIR), removed once the video is made or the run fails; without ffmpeg nothing is rendered.
-int runAnimateOrVideo(const AnimateFlags& flags) {
-  if (!flags.output.empty() || flags.video.empty() || flags.figure.printScene) {
-    return runAnimate(flags);
-  }
-  if (findOnPath("ffmpeg").empty()) {
-    return fail("--video: ffmpeg is not on PATH, so " + flags.video +
-                " cannot be made; install it, e.g. `sudo apt-get install ffmpeg` on Debian (or "
-                "give -o to write the PNG frames alone)");
-  }
-  const char* tmp = std::getenv("TMPDIR");
-  std::string folder =
-      std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/rotviz-frames-XXXXXX";
-  if (::mkdtemp(folder.data()) == nullptr) {
-    return fail("--video: cannot make a temporary folder for the frames in " +
-                std::filesystem::path(folder).parent_path().string() + ": " + std::strerror(errno));
-  }
-  image::addTemporary(folder);  // removed on SIGTERM and SIGINT too
-  AnimateFlags withFrames = flags;
-  withFrames.output = folder + "/frame_%06d.png";
-  const int status = runAnimate(withFrames);
-  std::error_code ignored;
-  std::filesystem::remove_all(folder, ignored);
-  image::dropTemporary(folder);
-  return status;
 }
 
 }  // namespace
@@ -370,7 +213,7 @@ std::function<int()> addAnimateCommand(CLI::App& app) {
     if (!animate->parsed()) {
       return -1;
     }
-    return runAnimateOrVideo(*flags);
+    return runAnimate(*flags);
   };
 }
 

@@ -1,0 +1,216 @@
+#include "rotviz/pipeline/animate.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "rotviz/image/image.hpp"
+#include "rotviz/image/temporaries.hpp"
+#include "rotviz/pipeline/frames.hpp"
+#include "rotviz/pipeline/outputs.hpp"
+#include "rotviz/pipeline/render_scene.hpp"
+#include "rotviz/pipeline/video.hpp"
+#include "rotviz/render/vector.hpp"
+
+namespace rotviz {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+template <typename F, typename... Args>
+void tell(const F& hook, Args&&... args) {
+  if (hook) {
+    hook(std::forward<Args>(args)...);
+  }
+}
+
+// The frames to `files.output`, then the video.
+Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& values,
+                                    const AnimationFiles& files, const AnimationHooks& hooks) {
+  const auto start = Clock::now();
+  if (!in.compressionGiven) {
+    in.compression = image::PngCompression::Fast;
+  }
+  if (files.output.empty()) {
+    return Error{"-o: a frame file pattern is required, e.g. -o 'out/frame_%04d.png'"};
+  }
+  const int total = values.timeline.totalFrames();
+  Result<FramePattern> pattern = FramePattern::parse(files.output, total);
+  if (!pattern) {
+    return withContext("-o", pattern.error());
+  }
+  // PDF or SVG frames: vector pages, each the whole frame.
+  const std::optional<render::VectorFormat> vector = render::vectorFormatOf(pattern->name(0));
+  if (Result<bool> ok = checkFigureOutput("-o", pattern->name(0)); !ok) {
+    return ok.error();
+  }
+  if (vector && !files.video.empty()) {
+    return Error{"--video: needs PNG frames, and -o names " + pattern->name(0) +
+                 "; make the video from a run with PNG frames"};
+  }
+  if (vector && files.resume) {
+    return Error{"--resume: PNG frames only (it reads each frame's fingerprint), and -o names " +
+                 pattern->name(0)};
+  }
+  Result<FrameSelection> selection =
+      selectFrames(total, files.range, files.shard, files.environment);
+  if (!selection) {
+    return selection.error();
+  }
+  if (Result<bool> ok = checkSequenceOutputs(in, *pattern, total, files.video); !ok) {
+    return ok.error();
+  }
+  std::string ffmpeg;
+  if (!files.video.empty()) {
+    if (!selection->whole) {
+      return Error{"--video: needs the whole sequence; assemble the shards' frames afterwards"};
+    }
+    if (Result<VideoFormat> format = videoFormat(files.video); !format) {
+      return format.error();
+    }
+    if (Result<bool> ok = checkOutputFolder("--video", files.video); !ok) {
+      return ok.error();
+    }
+    ffmpeg = findOnPath("ffmpeg");
+  }
+  if (files.resume && !in.manifest.empty()) {
+    return Error{
+        "--resume: not with --manifest, which needs every frame drawn; make the manifest with a "
+        "run of its own"};
+  }
+  // One run at a time writes these frames; what a killed run left half-written goes first.
+  Result<PatternLock> lock = PatternLock::take(*pattern, *selection);
+  if (!lock) {
+    return lock.error();
+  }
+  removeStaleTemporaries(*pattern, *selection);
+
+  Result<std::string> inputs = inputsHash(in);
+  if (!inputs) {
+    return inputs.error();
+  }
+  Result<GlStack> gl = createGlStack(files.backend);
+  if (!gl) {
+    return gl.error();
+  }
+  tell(hooks.context, describeContext(*gl->context));
+  render::GlContext& context = *gl->context;
+  render::Renderer& renderer = *gl->renderer;
+  Result<FrameLayout> framed = frameLayout(in, renderer);
+  if (!framed) {
+    return framed.error();
+  }
+  FrameLayout layout = std::move(framed).value();
+  const auto fingerprintOf = [&](int k) { return frameFingerprint(context, *inputs, values, k); };
+  std::vector<int> frames = selection->frames;
+  if (files.resume) {
+    std::erase_if(frames, [&](int k) {
+      image::Image done;
+      return image::readPng(pattern->name(k), &done).ok() && done.width == layout.width(in) &&
+             done.height == layout.height(in) && done.text == fingerprintOf(k);
+    });
+  }
+  if (Result<bool> ok =
+          planParts(layout, in, values, renderer, frames.empty() ? selection->frames : frames);
+      !ok) {
+    return ok.error();
+  }
+  AnimationReport report;
+  report.output = files.output;
+  report.plannedSeconds = secondsSince(start);
+  for (const std::string& warning : sceneWarnings(in)) {
+    tell(hooks.warning, "rotviz: warning: " + warning);
+  }
+  for (const FramePart& part : layout.parts) {
+    if (std::string warning = samplesWarning(part.in.render.samples, part.plan->samples(),
+                                             part.in.render.width, part.in.render.height);
+        !warning.empty()) {
+      tell(hooks.warning, warning);
+      break;
+    }
+  }
+
+  const int count = static_cast<int>(frames.size());
+  tell(hooks.progress, 0, count);
+  const auto shown = [&](int written) { tell(hooks.progress, written, count); };
+  const DrawnFrames drawn = vector ? drawVectorFrames(layout, in, values, frames, *pattern, *vector,
+                                                      !in.manifest.empty(), shown, &renderer)
+                                   : drawFrames(layout, in, values, renderer, frames, *pattern,
+                                                fingerprintOf, !in.manifest.empty(), shown);
+  if (!drawn.error.empty()) {
+    return Error{"-o: " + drawn.error +
+                 (drawn.written == 0 ? std::string(" (no frame was written)")
+                                     : " (the " + std::to_string(drawn.written) +
+                                           " frames written before it are complete)")};
+  }
+  if (!in.manifest.empty()) {
+    const std::string json = sequenceManifest(files.output, in, values, layout, drawn.manifest);
+    if (const image::Status status =
+            image::writeFileAtomically(in.manifest, json.data(), json.size());
+        !status) {
+      return Error{"--manifest: " + status.error};
+    }
+  }
+  report.written = count;
+  report.kept = static_cast<int>(selection->frames.size()) - count;
+  report.width = in.render.width;
+  report.height = in.render.height;
+  report.seconds = secondsSince(start);
+  tell(hooks.framesWritten, report);
+  if (!files.video.empty()) {
+    if (ffmpeg.empty()) {
+      return Error{"--video: ffmpeg is not on PATH, so " + files.video +
+                   " was not made (the PNG frames were written); install it, e.g. "
+                   "`sudo apt-get install ffmpeg` on Debian, and run again"};
+    }
+    if (Result<bool> ok = assembleVideo(ffmpeg, *pattern, values.fps, files.video); !ok) {
+      return ok.error();
+    }
+  }
+  return report;
+}
+
+}  // namespace
+
+Result<AnimationReport> writeAnimation(ResolvedScene in, const AnimationValues& values,
+                                       const AnimationFiles& files, const AnimationHooks& hooks) {
+  if (!files.output.empty() || files.video.empty()) {
+    return writeFrames(std::move(in), values, files, hooks);
+  }
+  // A video alone: its frames in a private folder beside nothing of the user's; without ffmpeg
+  // nothing is drawn.
+  if (findOnPath("ffmpeg").empty()) {
+    return Error{"--video: ffmpeg is not on PATH, so " + files.video +
+                 " cannot be made; install it, e.g. `sudo apt-get install ffmpeg` on Debian (or "
+                 "give -o to write the PNG frames alone)"};
+  }
+  const char* tmp = std::getenv("TMPDIR");
+  std::string folder =
+      std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/rotviz-frames-XXXXXX";
+  if (::mkdtemp(folder.data()) == nullptr) {
+    return Error{"--video: cannot make a temporary folder for the frames in " +
+                 std::filesystem::path(folder).parent_path().string() + ": " +
+                 std::strerror(errno)};
+  }
+  image::addTemporary(folder);  // removed on SIGTERM and SIGINT too
+  AnimationFiles withFrames = files;
+  withFrames.output = folder + "/frame_%06d.png";
+  Result<AnimationReport> report = writeFrames(std::move(in), values, withFrames, hooks);
+  std::error_code ignored;
+  std::filesystem::remove_all(folder, ignored);
+  image::dropTemporary(folder);
+  return report;
+}
+
+}  // namespace rotviz
