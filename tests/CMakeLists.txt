@@ -68,7 +68,7 @@ gtest_discover_tests(layout_tests TEST_PREFIX "layout." PROPERTIES LABELS "layou
 
 # The pipeline without a context: resolving scenes and overrides, panels, printing, fingerprints,
 # frame names, output checks, watching files.
-add_executable(pipeline_tests pipeline/resolve_test.cpp pipeline/mesh_objects_test.cpp pipeline/latex_test.cpp
+add_executable(pipeline_tests pipeline/resolve_test.cpp pipeline/mesh_objects_test.cpp pipeline/override_flags_test.cpp pipeline/latex_test.cpp
                               pipeline/watch_test.cpp)
 target_link_libraries(pipeline_tests PRIVATE rotviz::pipeline GTest::gtest_main
                                              nlohmann_json::nlohmann_json rotviz_warnings)

@@ -4,7 +4,10 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <map>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "rotation_options.hpp"
@@ -36,56 +39,20 @@ class FigureFlags {
   std::string backend;  // --backend, empty when not given
 
  private:
+  // The option of a flag of the pipeline's table (overrideFlags), or null.
+  [[nodiscard]] CLI::Option* option(std::string_view name) const;
+
   RotationOptions rotation_;
   std::string size_;
-  std::string width_;   // --width, a length
-  std::string height_;  // --height
-  double dpi_ = option::kDpi.fallback;
-  std::string fontSize_;  // --font-size, a length
-  CLI::Option* widthOption_ = nullptr;
-  CLI::Option* heightOption_ = nullptr;
-  CLI::Option* dpiOption_ = nullptr;
-  CLI::Option* fontSizeOption_ = nullptr;
+  CLI::Option* sizeOption_ = nullptr;
   bool crop_ = true;
-  std::string cropMargin_;  // --margin, a length
   CLI::Option* cropOption_ = nullptr;
-  CLI::Option* cropMarginOption_ = nullptr;
-  int samples_ = static_cast<int>(option::kSamples.fallback);
-  std::string background_ = "white";
-  std::string view_;
-  bool ortho_ = false;
-  std::string mesh_;
-  bool noMesh_ = false;
-  bool noLabels_ = false;
-  std::string steps_;
-  std::string meshFit_;
-  std::string meshUp_;
-  double meshScale_ = option::kMeshScale.fallback;
-  CLI::Option* meshFitOption_ = nullptr;
-  CLI::Option* meshUpOption_ = nullptr;
-  CLI::Option* meshScaleOption_ = nullptr;
-  std::string vector_;
-  std::string manifest_;
-  double fontScale_ = option::kFontScale.fallback;
-  std::string compression_ = "default";
+  // The table's flags: each one's value as given (a switch has none), and its option.
+  std::map<std::string, std::string> texts_;
+  std::vector<std::pair<std::string, CLI::Option*>> options_;
   std::string scene_;
   std::string confine_;  // --confine: where the scene's files must lie
-  std::string theme_;
-  CLI::Option* meshOption_ = nullptr;
-  CLI::Option* vectorOption_ = nullptr;
-  CLI::Option* viewOption_ = nullptr;
-  CLI::Option* manifestOption_ = nullptr;
-  CLI::Option* compressionOption_ = nullptr;
-  CLI::Option* sizeOption_ = nullptr;
-  CLI::Option* samplesOption_ = nullptr;
-  CLI::Option* backgroundOption_ = nullptr;
-  CLI::Option* orthoOption_ = nullptr;
-  CLI::Option* noMeshOption_ = nullptr;
-  CLI::Option* noLabelsOption_ = nullptr;
-  CLI::Option* stepsOption_ = nullptr;
-  CLI::Option* fontScaleOption_ = nullptr;
   CLI::Option* sceneOption_ = nullptr;
-  CLI::Option* themeOption_ = nullptr;
 };
 
 // --backend, on every command that draws.

@@ -1,0 +1,177 @@
+#include "rotviz/pipeline/override_flags.hpp"
+
+#include <algorithm>
+
+#include "rotviz/pipeline/outputs.hpp"
+#include "rotviz/render/renderer.hpp"
+#include "rotviz/scene/options.hpp"
+#include "rotviz/scene/values.hpp"
+
+namespace rotviz {
+namespace {
+
+// A number within the option's range (a whole one where the option takes whole numbers).
+Result<double> numberFor(const NumericOption& option, const std::string& text) {
+  Result<double> value = parseNumber(text);
+  if (!value) {
+    return value;
+  }
+  return checkRange(option, *value);
+}
+
+// `into` set from `parsed`, or the error.
+template <typename T, typename U>
+Result<bool> setFrom(std::optional<T>& into, const Result<U>& parsed) {
+  if (!parsed) {
+    return parsed.error();
+  }
+  into = static_cast<T>(*parsed);
+  return true;
+}
+
+// A length (3.3in, 8.5cm, 85mm, 240pt) in inches.
+Result<bool> lengthInto(std::optional<double>& into, const std::string& text) {
+  Result<double> inches = parseLength(text);
+  if (!inches) {
+    return Error{text + ": " + inches.error().message};
+  }
+  into = *inches;
+  return true;
+}
+
+std::vector<OverrideFlag> makeFlags() {
+  using O = Overrides;
+  using S = const std::string&;
+  return {
+      {"--width", "LEN",
+       "the width in a document's units instead of --size: 3.3in, 8.5cm, 85mm, 240pt; the pixels "
+       "are this at --dpi, and the labels 9pt unless --font-size",
+       [](O& o, S t) { return lengthInto(o.widthInches, t); }},
+      {"--height", "LEN",
+       "the height with --width (default: the figure's, as high as it needs to fill the width; an "
+       "animation's: the width's share of the default size)",
+       [](O& o, S t) { return lengthInto(o.heightInches, t); }},
+      {"--dpi", "N", flagHelp(option::kDpi),
+       [](O& o, S t) { return setFrom(o.dpi, numberFor(option::kDpi, t)); }},
+      {"--font-size", "LEN",
+       "the labels' size in a document's units, such as 9pt, at --dpi (default with --width 9pt, "
+       "else a share of the height)",
+       [](O& o, S t) -> Result<bool> {
+         Result<double> pt = parseLengthPoints(t);
+         if (!pt || *pt < option::kMinFontSizePt || *pt > option::kMaxFontSizePt) {
+           return Error{t + ": " +
+                        (pt ? "expected a font size of 1pt to 500pt" : pt.error().message)};
+         }
+         o.fontSizePt = *pt;
+         return true;
+       }},
+      {"--margin", "LEN", "round the cropped page, a length such as 4pt, 2mm or 0pt (default 4bp)",
+       [](O& o, S t) -> Result<bool> {
+         Result<double> inches = parseLength(t, true);
+         if (!inches || *inches * 72.0 > option::kMaxCropMarginBp) {
+           return Error{t + ": " +
+                        (inches ? "expected a margin of at most 10in" : inches.error().message)};
+         }
+         o.cropMarginPt = *inches * 72.0;
+         return true;
+       }},
+      {"--samples", "N", flagHelp(option::kSamples),
+       [](O& o, S t) { return setFrom(o.samples, numberFor(option::kSamples, t)); }},
+      {"--background", "COLOUR",
+       "the theme's (white by default), transparent, a colour name or #RRGGBB",
+       [](O& o, S t) { return setFrom(o.background, parseBackground(t)); }},
+      {"--theme", "THEME", "colours: document (default, on white), dark, print (greyscale-safe)",
+       [](O& o, S t) { return setFrom(o.theme, parseTheme(t)); }},
+      {"--view", "AZ,EL", "camera azimuth,elevation in degrees (default -120,25)",
+       [](O& o, S t) { return setFrom(o.view, parseView(t)); }},
+      {"--ortho", nullptr, "orthographic projection (default perspective)",
+       [](O& o, S) -> Result<bool> {
+         o.orthographic = true;
+         return true;
+       }},
+      {"--mesh", "FILE",
+       "the body to draw before and after (any format assimp reads; default the wedge)",
+       [](O& o, S t) -> Result<bool> {
+         o.mesh = t;
+         return true;
+       }},
+      {"--no-mesh", nullptr, "draw no body",
+       [](O& o, S) -> Result<bool> {
+         o.showMesh = false;
+         return true;
+       }},
+      {"--mesh-fit", "FIT",
+       "how the body is fitted: uniform (default: its box evenly onto the unit cube, turned onto "
+       "v_i), stretch (each side onto the cube's) or none (as the file has it, times "
+       "--mesh-scale)",
+       [](O& o, S t) { return setFrom(o.meshFit, parseMeshFit(t)); }},
+      {"--mesh-up", "AXIS",
+       "the mesh file's up axis, turned to +z: x, y or z (default the format's: y for glTF and "
+       "COLLADA, z for the others)",
+       [](O& o, S t) { return setFrom(o.meshUp, parseUpAxis(t)); }},
+      {"--mesh-scale", "F", flagHelp(option::kMeshScale),
+       [](O& o, S t) { return setFrom(o.meshScale, numberFor(option::kMeshScale, t)); }},
+      {"--no-labels", nullptr,
+       "draw none of the built-in labels (a scene's own labels stay); their places are kept and "
+       "the manifest reports them",
+       [](O& o, S) -> Result<bool> {
+         o.showLabels = false;
+         return true;
+       }},
+      {"--steps", "MODE",
+       "how a composition is drawn: factors (step by step: v_i, T1 v_i, ..., each factor's arc "
+       "and angle), net (the product's axis and angle), both, or auto (default: both for two "
+       "factors, factors for more)",
+       [](O& o, S t) { return setFrom(o.steps, parseSteps(t)); }},
+      {"--vector", "X,Y,Z",
+       "the vector drawn as v_i when the rotation is not given by --from/--to (default "
+       "(1,-1,1)/sqrt(3), or one perpendicular to the axis when that lies near it)",
+       [](O& o, S t) -> Result<bool> {
+         Result<Eigen::Vector3d> v = parseVector3(t);
+         if (v && v->cwiseAbs().maxCoeff() == 0.0) {
+           return Error{"the zero vector cannot be drawn as v_i"};
+         }
+         return setFrom(o.vector, v);
+       }},
+      {"--manifest", "FILE.json",
+       "also write a JSON manifest: view and projection matrices and the world and pixel "
+       "positions of the anchors",
+       [](O& o, S t) -> Result<bool> {
+         if (Result<bool> ok = checkOutputFolder("--manifest", t); !ok) {
+           return ok;
+         }
+         o.manifest = t;
+         return true;
+       }},
+      {"--font-scale", "F", flagHelp(option::kFontScale),
+       [](O& o, S t) { return setFrom(o.fontScale, numberFor(option::kFontScale, t)); }},
+      {"--compression", "MODE",
+       "PNG deflate effort: fast, default or small (same pixels, other sizes)",
+       [](O& o, S t) { return setFrom(o.compression, parseCompression(t)); }},
+  };
+}
+
+}  // namespace
+
+const std::vector<OverrideFlag>& overrideFlags() {
+  static const std::vector<OverrideFlag> flags = makeFlags();
+  return flags;
+}
+
+Result<bool> applyOverrideFlag(Overrides& out, std::string_view name, const std::string& text) {
+  const std::vector<OverrideFlag>& flags = overrideFlags();
+  const auto flag = std::find_if(flags.begin(), flags.end(),
+                                 [&](const OverrideFlag& f) { return name == f.name; });
+  if (flag == flags.end()) {
+    return Error{std::string(name) + ": not a flag of a figure"};
+  }
+  Result<bool> ok = flag->apply(out, text);
+  if (!ok) {
+    // --manifest's check names its flag already.
+    const std::string& said = ok.error().message;
+    return said.rfind(std::string(name) + ": ", 0) == 0 ? ok : withContext(flag->name, ok.error());
+  }
+  return true;
+}
+
+}  // namespace rotviz
