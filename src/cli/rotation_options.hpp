@@ -24,8 +24,6 @@ class RotationOptions {
       const std::vector<RotationSpec>& fallback = {}) const;
 
  private:
-  Result<std::vector<RotationSpec>> specs() const;
-
   struct Flag {
     const char* key;   // the spec key it fills
     const char* name;  // "--axis"
@@ -36,7 +34,6 @@ class RotationOptions {
   bool improper_ = false;
   CLI::Option* improperOption_ = nullptr;
   std::vector<std::string> rotations_;
-  CLI::Option* rotationOption_ = nullptr;
   std::string tol_;
   CLI::Option* tolOption_ = nullptr;
   bool orthonormalize_ = false;

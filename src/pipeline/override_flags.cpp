@@ -174,4 +174,69 @@ Result<bool> applyOverrideFlag(Overrides& out, std::string_view name, const std:
   return true;
 }
 
+const std::vector<RotationFlag>& rotationFlags() {
+  static const std::vector<RotationFlag> flags = {
+      {"axis", "--axis", "X,Y,Z", "rotation axis X,Y,Z (any nonzero length), with --angle"},
+      {"angle", "--angle", "ANGLE", "rotation angle: 30deg, 0.5rad, or a bare number in degrees"},
+      {"sigma", "--sigma", "1|-1", "1 (proper, default) or -1 (improper) for --axis/--angle"},
+      {"from", "--from", "X,Y,Z", "initial vector v_i X,Y,Z, with --to"},
+      {"to", "--to", "X,Y,Z",
+       "final vector v_f X,Y,Z: the rotation takes v_i's direction to v_f's"},
+      {"half-turn-axis", "--half-turn-axis", "X,Y,Z",
+       "axis X,Y,Z (perpendicular to v_i) used when --from and --to are antiparallel"},
+      {"matrix", "--matrix", "A11,...,A33",
+       "a11,a12,a13,a21,...,a33 row-major; orthogonal within --tol"},
+      {"quat", "--quat", "W,X,Y,Z", "quaternion W,X,Y,Z (normalised; zero is an error)"},
+      {"euler", "--euler", "SEQ:A,B,C",
+       "SEQ:A,B,C Euler angles; ZYX upper case intrinsic, xyz lower case extrinsic"},
+  };
+  return flags;
+}
+
+Result<RotationOverrides> rotationOverrides(const RotationFlagValues& given) {
+  RotationOverrides out;
+  out.matrix.orthonormalize = given.orthonormalize;
+  if (given.tol) {
+    Result<double> tol = parseNumber(*given.tol);
+    if (!tol) {
+      return withContext("--tol", tol.error());
+    }
+    if (*tol < 0.0) {
+      return Error{"--tol: must not be negative, got " + rotviz::quoted(*given.tol)};
+    }
+    out.matrix.tol = *tol;
+  }
+  out.composition = !given.rotations.empty();
+  if (!given.rotations.empty()) {
+    if (!given.fields.empty()) {
+      return Error{"conflicting options " + given.fields.front().label +
+                   " and --rotation: give the rotation either as flags or as --rotation specs"};
+    }
+    for (std::size_t i = 0; i < given.rotations.size(); ++i) {
+      Result<RotationSpec> spec =
+          parseRotationSpec(given.rotations[i], "--rotation " + std::to_string(i + 1) + " " +
+                                                    rotviz::quoted(given.rotations[i]));
+      if (!spec) {
+        return spec.error();
+      }
+      out.specs.push_back(std::move(spec).value());
+    }
+    return out;
+  }
+  if (given.fields.empty()) {
+    return out;  // the caller's default
+  }
+  // The spec named by its flags, so that "--matrix: matrix is not orthogonal …" says which.
+  std::string label;
+  for (const SpecField& field : given.fields) {
+    label += (label.empty() ? "" : "/") + field.label;
+  }
+  Result<RotationSpec> spec = specFromFields(given.fields, label);
+  if (!spec) {
+    return spec.error();
+  }
+  out.specs.push_back(std::move(spec).value());
+  return out;
+}
+
 }  // namespace rotviz

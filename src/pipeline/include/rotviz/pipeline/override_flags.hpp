@@ -5,11 +5,13 @@
 // the flags that choose files to read stay with the CLI.)
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "rotviz/pipeline/resolved_scene.hpp"
+#include "rotviz/scene/rotation_spec.hpp"
 
 namespace rotviz {
 
@@ -28,5 +30,28 @@ const std::vector<OverrideFlag>& overrideFlags();
 // Sets `out` from the text of the flag `name` (a switch: "true"); errors name the flag
 // ("--theme: …"), as does one for a name the table does not hold.
 Result<bool> applyOverrideFlag(Overrides& out, std::string_view name, const std::string& text);
+
+// The rotation's flags of solve, render and animate that give one rotation by its keys
+// (--axis with --angle, --from with --to, --matrix, …): each one's spec key, flag, value type and
+// help. --improper, --rotation, --tol and --orthonormalize are besides them (rotationOverrides).
+struct RotationFlag {
+  const char* key;   // the spec key it fills ("half-turn-axis")
+  const char* name;  // "--half-turn-axis"
+  const char* value;
+  const char* help;
+};
+const std::vector<RotationFlag>& rotationFlags();
+
+// The rotation flags as given: the key flags and --improper as fields of one spec (key, text,
+// flag), or the --rotation specs of a composition (first given acts first), not both; --tol's
+// text, if given; --orthonormalize. Nothing given: no specs (the caller's default).
+struct RotationFlagValues {
+  std::vector<SpecField> fields;
+  std::vector<std::string> rotations;
+  std::optional<std::string> tol;
+  bool orthonormalize = false;
+};
+// Errors name the flags ("--matrix: …", "--rotation 2 \"…\": …").
+Result<RotationOverrides> rotationOverrides(const RotationFlagValues& given);
 
 }  // namespace rotviz
