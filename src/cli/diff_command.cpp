@@ -10,8 +10,6 @@
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/comparison.hpp"
-#include "rotviz/pipeline/json_writer.hpp"
-#include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/scene/values.hpp"
 
 namespace rotviz::cli {
@@ -113,15 +111,7 @@ int runDiff(const DiffFlags& flags) {
     if (!outcome) {
       return fail(outcome.error().message);
     }
-    if (flags.json) {
-      JsonWriter json;
-      json.beginObject();
-      writeComparisonJson(json, *outcome);
-      json.endObject();
-      std::cout << json.str() << "\n";
-    } else {
-      std::cout << comparisonSummary(*outcome, flags.threshold) << "\n";
-    }
+    std::cout << comparisonReport(*outcome, flags.threshold, flags.json);
     return outcome->equal ? 0 : 1;
   }
 
@@ -131,33 +121,7 @@ int runDiff(const DiffFlags& flags) {
   if (!folders) {
     return fail(folders.error().message);
   }
-  JsonWriter json;
-  json.beginObject();
-  json.key("files").beginArray();
-  std::string text;
-  for (const auto& [path, outcome] : folders->files) {
-    json.beginObject().key("path").string(path);
-    writeComparisonJson(json, outcome);
-    json.endObject();
-    text += terminalSafe(path) + ": " + comparisonSummary(outcome, flags.threshold) + "\n";
-  }
-  json.endArray();
-  json.key("missing").beginArray();
-  for (const std::string& path : folders->missing) {
-    json.string(path);
-    text += terminalSafe(path) + ": missing from " + terminalSafe(flags.b) + "\n";
-  }
-  json.endArray();
-  json.key("extra").beginArray();
-  for (const std::string& path : folders->extra) {
-    json.string(path);
-    text += terminalSafe(path) + ": only in " + terminalSafe(flags.b) + "\n";
-  }
-  json.endArray();
-  json.key("equal").boolean(folders->equal);
-  json.endObject();
-  std::cout << (flags.json ? json.str() + "\n"
-                           : text + (folders->equal ? "equal\n" : "different\n"));
+  std::cout << folderReport(*folders, flags.b, flags.threshold, flags.json);
   return folders->equal ? 0 : 1;
 }
 

@@ -248,4 +248,45 @@ std::string comparisonSummary(const Comparison& comparison, double threshold) {
   return text;
 }
 
+std::string comparisonReport(const Comparison& comparison, double threshold, bool json) {
+  if (!json) {
+    return comparisonSummary(comparison, threshold) + "\n";
+  }
+  JsonWriter writer;
+  writer.beginObject();
+  writeComparisonJson(writer, comparison);
+  writer.endObject();
+  return writer.str() + "\n";
+}
+
+std::string folderReport(const FolderComparison& folders, const std::string& b, double threshold,
+                         bool json) {
+  JsonWriter writer;
+  writer.beginObject();
+  writer.key("files").beginArray();
+  std::string text;
+  for (const auto& [path, outcome] : folders.files) {
+    writer.beginObject().key("path").string(path);
+    writeComparisonJson(writer, outcome);
+    writer.endObject();
+    text += terminalSafe(path) + ": " + comparisonSummary(outcome, threshold) + "\n";
+  }
+  writer.endArray();
+  writer.key("missing").beginArray();
+  for (const std::string& path : folders.missing) {
+    writer.string(path);
+    text += terminalSafe(path) + ": missing from " + terminalSafe(b) + "\n";
+  }
+  writer.endArray();
+  writer.key("extra").beginArray();
+  for (const std::string& path : folders.extra) {
+    writer.string(path);
+    text += terminalSafe(path) + ": only in " + terminalSafe(b) + "\n";
+  }
+  writer.endArray();
+  writer.key("equal").boolean(folders.equal);
+  writer.endObject();
+  return json ? writer.str() + "\n" : text + (folders.equal ? "equal\n" : "different\n");
+}
+
 }  // namespace rotviz

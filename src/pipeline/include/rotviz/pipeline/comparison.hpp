@@ -74,4 +74,12 @@ void writeComparisonJson(JsonWriter& json, const Comparison& comparison);
 // fingerprint, whether the inputs or the stack changed. Text from the files made terminalSafe.
 std::string comparisonSummary(const Comparison& comparison, double threshold);
 
+// What `rotviz diff` prints, each line ending in a newline: for two files, one JSON object
+// (writeComparisonJson's keys) or the summary line; for two folders, one JSON object of "files"
+// (each with its "path"), "missing", "extra" and "equal", or a line per file, per file missing
+// from `b` and per file only in it, then "equal" or "different".
+std::string comparisonReport(const Comparison& comparison, double threshold, bool json);
+std::string folderReport(const FolderComparison& folders, const std::string& b, double threshold,
+                         bool json);
+
 }  // namespace rotviz
