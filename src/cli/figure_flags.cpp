@@ -107,7 +107,7 @@ Result<Overrides> FigureFlags::overrides() const {
   for (const auto& [flag, option] : options_) {
     if (option->count() > 0) {
       const auto text = texts_.find(flag);
-      if (Result<bool> ok =
+      if (Result<void> ok =
               applyOverrideFlag(out, flag, text != texts_.end() ? text->second : "true");
           !ok) {
         return ok.error();

@@ -49,7 +49,7 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
     return 0;
   }
   const StillFiles files{flags.output, flags.overlay, flags.latex};
-  if (Result<bool> ok = checkStillFiles(in, files); !ok) {
+  if (Result<void> ok = checkStillFiles(in, files); !ok) {
     return fail(ok.error().message);
   }
   const bool vector = render::vectorFormatOf(flags.output).has_value();
@@ -143,7 +143,7 @@ int watchRender(const RenderFlags& flags) {
       }
     }
     if (files != watched) {
-      if (Result<bool> ok = watch.watch(files); !ok) {
+      if (Result<void> ok = watch.watch(files); !ok) {
         return fail(ok.error().message);
       }
       watched = files;

@@ -52,7 +52,7 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   }
   // PDF or SVG frames: vector pages, each the whole frame.
   const std::optional<render::VectorFormat> vector = render::vectorFormatOf(pattern->name(0));
-  if (Result<bool> ok = checkFigureOutput("-o", pattern->name(0)); !ok) {
+  if (Result<void> ok = checkFigureOutput("-o", pattern->name(0)); !ok) {
     return ok.error();
   }
   if (vector && !files.video.empty()) {
@@ -68,7 +68,7 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   if (!selection) {
     return selection.error();
   }
-  if (Result<bool> ok = checkSequenceOutputs(in, *pattern, total, files.video); !ok) {
+  if (Result<void> ok = checkSequenceOutputs(in, *pattern, total, files.video); !ok) {
     return ok.error();
   }
   std::string ffmpeg;
@@ -79,7 +79,7 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
     if (Result<VideoFormat> format = videoFormat(files.video); !format) {
       return format.error();
     }
-    if (Result<bool> ok = checkOutputFolder("--video", files.video); !ok) {
+    if (Result<void> ok = checkOutputFolder("--video", files.video); !ok) {
       return ok.error();
     }
     ffmpeg = findOnPath("ffmpeg");
@@ -121,7 +121,7 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
              done.height == layout.height(in) && done.text == fingerprintOf(k);
     });
   }
-  if (Result<bool> ok =
+  if (Result<void> ok =
           planParts(layout, in, values, renderer, frames.empty() ? selection->frames : frames);
       !ok) {
     return ok.error();
@@ -174,7 +174,7 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
                    " was not made (the PNG frames were written); install it, e.g. "
                    "`sudo apt-get install ffmpeg` on Debian, and run again"};
     }
-    if (Result<bool> ok = assembleVideo(ffmpeg, *pattern, values.fps, files.video); !ok) {
+    if (Result<void> ok = assembleVideo(ffmpeg, *pattern, values.fps, files.video); !ok) {
       return ok.error();
     }
   }

@@ -28,7 +28,7 @@ std::string confinedTo(const BatchOptions& flags, const std::string& own) {
 Result<std::string> outputOf(const BatchOptions& flags, const std::string& where,
                              const std::string& output, const std::string& listFolder) {
   const std::string flag = where + ": output";
-  if (Result<bool> name = checkFigureName(flag, output); !name) {
+  if (Result<void> name = checkFigureName(flag, output); !name) {
     return name.error();
   }
   const fs::path given = output;
@@ -140,7 +140,7 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
       const fs::path scene = value["scene"].get<std::string>();
       const std::string path = scene.is_absolute() ? scene.string() : (base / scene).string();
       // Inside the list's folder, and its files inside its own folder (or both in --confine).
-      Result<bool> inside = checkInside(path, confinedTo(flags, baseFolder));
+      Result<void> inside = checkInside(path, confinedTo(flags, baseFolder));
       entry.scene =
           inside ? loadSceneFile(path, confinedTo(flags, fs::path(path).parent_path().string()))
                  : Result<SceneFile>(inside.error());
@@ -197,12 +197,12 @@ Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
     if (!entry.scene || entry.output.empty()) {
       continue;
     }
-    if (Result<bool> ok = checkFigureOutput(entry.where + ": output", entry.output); !ok) {
+    if (Result<void> ok = checkFigureOutput(entry.where + ": output", entry.output); !ok) {
       entry.scene = ok.error();
       continue;
     }
     if (list && !options.allowOutside) {
-      if (Result<bool> inside = checkInside(entry.output, root); !inside) {
+      if (Result<void> inside = checkInside(entry.output, root); !inside) {
         entry.scene = Error{entry.where + ": output: " + inside.error().message +
                             " (--allow-outside lets a list write anywhere)"};
         continue;

@@ -12,7 +12,7 @@
 
 namespace rotviz {
 
-Result<bool> checkOutputFolder(const std::string& flag, const std::string& path) {
+Result<void> checkOutputFolder(const std::string& flag, const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   const std::filesystem::path folder = parent.empty() ? std::filesystem::path(".") : parent;
   std::error_code error;
@@ -27,7 +27,7 @@ Result<bool> checkOutputFolder(const std::string& flag, const std::string& path)
     return Error{flag + ": " + path + ": the folder " + folder.string() +
                  " is not writable: " + std::strerror(errno)};
   }
-  return true;
+  return {};
 }
 
 bool sameFile(const std::string& a, const std::string& b) {
@@ -42,40 +42,40 @@ bool sameFile(const std::string& a, const std::string& b) {
   return !error && pa == pb;
 }
 
-Result<bool> checkNotSame(const std::string& outputFlag, const std::string& output,
+Result<void> checkNotSame(const std::string& outputFlag, const std::string& output,
                           const std::string& otherFlag, const std::string& other) {
   if (!output.empty() && !other.empty() && sameFile(output, other)) {
     return Error{outputFlag + ": " + output + " is the file of " + otherFlag + " (" + other +
                  "): it would be overwritten; give another name"};
   }
-  return true;
+  return {};
 }
 
-Result<bool> checkImageOutput(const std::string& flag, const std::string& path) {
+Result<void> checkImageOutput(const std::string& flag, const std::string& path) {
   if (const image::Status name = image::checkImageFileName(path); !name) {
     return Error{flag + ": " + name.error};
   }
   return checkOutputFolder(flag, path);
 }
 
-Result<bool> checkFigureName(const std::string& flag, const std::string& path) {
+Result<void> checkFigureName(const std::string& flag, const std::string& path) {
   if (!render::vectorFormatOf(path)) {
     if (const image::Status name = image::checkImageFileName(path); !name) {
       return Error{flag + ": " + name.error.substr(0, name.error.rfind(" (")) +
                    " (it writes .png, .pdf and .svg figures)"};
     }
   }
-  return true;
+  return {};
 }
 
-Result<bool> checkFigureOutput(const std::string& flag, const std::string& path) {
-  if (Result<bool> name = checkFigureName(flag, path); !name) {
+Result<void> checkFigureOutput(const std::string& flag, const std::string& path) {
+  if (Result<void> name = checkFigureName(flag, path); !name) {
     return name;
   }
   return checkOutputFolder(flag, path);
 }
 
-Result<bool> checkTexOutput(const std::string& flag, const std::string& path,
+Result<void> checkTexOutput(const std::string& flag, const std::string& path,
                             const std::string& extension) {
   if (std::filesystem::path(path).extension() != extension) {
     return Error{flag + ": " + path + ": the name must end in " + extension};

@@ -21,22 +21,22 @@ Result<double> numberFor(const NumericOption& option, const std::string& text) {
 
 // `into` set from `parsed`, or the error.
 template <typename T, typename U>
-Result<bool> setFrom(std::optional<T>& into, const Result<U>& parsed) {
+Result<void> setFrom(std::optional<T>& into, const Result<U>& parsed) {
   if (!parsed) {
     return parsed.error();
   }
   into = static_cast<T>(*parsed);
-  return true;
+  return {};
 }
 
 // A length (3.3in, 8.5cm, 85mm, 240pt) in inches.
-Result<bool> lengthInto(std::optional<double>& into, const std::string& text) {
+Result<void> lengthInto(std::optional<double>& into, const std::string& text) {
   Result<double> inches = parseLength(text);
   if (!inches) {
     return Error{text + ": " + inches.error().message};
   }
   into = *inches;
-  return true;
+  return {};
 }
 
 std::vector<OverrideFlag> makeFlags() {
@@ -56,24 +56,24 @@ std::vector<OverrideFlag> makeFlags() {
       {"--font-size", "LEN",
        "the labels' size in a document's units, such as 9pt, at --dpi (default with --width 9pt, "
        "else a share of the height)",
-       [](O& o, S t) -> Result<bool> {
+       [](O& o, S t) -> Result<void> {
          Result<double> pt = parseLengthPoints(t);
          if (!pt || *pt < option::kMinFontSizePt || *pt > option::kMaxFontSizePt) {
            return Error{t + ": " +
                         (pt ? "expected a font size of 1pt to 500pt" : pt.error().message)};
          }
          o.fontSizePt = *pt;
-         return true;
+         return {};
        }},
       {"--margin", "LEN", "round the cropped page, a length such as 4pt, 2mm or 0pt (default 4bp)",
-       [](O& o, S t) -> Result<bool> {
+       [](O& o, S t) -> Result<void> {
          Result<double> inches = parseLength(t, true);
          if (!inches || *inches * 72.0 > option::kMaxCropMarginBp) {
            return Error{t + ": " +
                         (inches ? "expected a margin of at most 10in" : inches.error().message)};
          }
          o.cropMarginPt = *inches * 72.0;
-         return true;
+         return {};
        }},
       {"--samples", "N", flagHelp(option::kSamples),
        [](O& o, S t) { return setFrom(o.samples, numberFor(option::kSamples, t)); }},
@@ -85,20 +85,20 @@ std::vector<OverrideFlag> makeFlags() {
       {"--view", "AZ,EL", "camera azimuth,elevation in degrees (default -120,25)",
        [](O& o, S t) { return setFrom(o.view, parseView(t)); }},
       {"--ortho", nullptr, "orthographic projection (default perspective)",
-       [](O& o, S) -> Result<bool> {
+       [](O& o, S) -> Result<void> {
          o.orthographic = true;
-         return true;
+         return {};
        }},
       {"--mesh", "FILE",
        "the body to draw before and after (any format assimp reads; default the wedge)",
-       [](O& o, S t) -> Result<bool> {
+       [](O& o, S t) -> Result<void> {
          o.mesh = t;
-         return true;
+         return {};
        }},
       {"--no-mesh", nullptr, "draw no body",
-       [](O& o, S) -> Result<bool> {
+       [](O& o, S) -> Result<void> {
          o.showMesh = false;
-         return true;
+         return {};
        }},
       {"--mesh-fit", "FIT",
        "how the body is fitted: uniform (default: its box evenly onto the unit cube, turned onto "
@@ -114,9 +114,9 @@ std::vector<OverrideFlag> makeFlags() {
       {"--no-labels", nullptr,
        "draw none of the built-in labels (a scene's own labels stay); their places are kept and "
        "the manifest reports them",
-       [](O& o, S) -> Result<bool> {
+       [](O& o, S) -> Result<void> {
          o.showLabels = false;
-         return true;
+         return {};
        }},
       {"--steps", "MODE",
        "how a composition is drawn: factors (step by step: v_i, T1 v_i, ..., each factor's arc "
@@ -126,7 +126,7 @@ std::vector<OverrideFlag> makeFlags() {
       {"--vector", "X,Y,Z",
        "the vector drawn as v_i when the rotation is not given by --from/--to (default "
        "(1,-1,1)/sqrt(3), or one perpendicular to the axis when that lies near it)",
-       [](O& o, S t) -> Result<bool> {
+       [](O& o, S t) -> Result<void> {
          Result<Eigen::Vector3d> v = parseVector3(t);
          if (v && v->cwiseAbs().maxCoeff() == 0.0) {
            return Error{"the zero vector cannot be drawn as v_i"};
@@ -136,12 +136,12 @@ std::vector<OverrideFlag> makeFlags() {
       {"--manifest", "FILE.json",
        "also write a JSON manifest: view and projection matrices and the world and pixel "
        "positions of the anchors",
-       [](O& o, S t) -> Result<bool> {
-         if (Result<bool> ok = checkOutputFolder("--manifest", t); !ok) {
+       [](O& o, S t) -> Result<void> {
+         if (Result<void> ok = checkOutputFolder("--manifest", t); !ok) {
            return ok;
          }
          o.manifest = t;
-         return true;
+         return {};
        }},
       {"--font-scale", "F", flagHelp(option::kFontScale),
        [](O& o, S t) { return setFrom(o.fontScale, numberFor(option::kFontScale, t)); }},
@@ -158,20 +158,20 @@ const std::vector<OverrideFlag>& overrideFlags() {
   return flags;
 }
 
-Result<bool> applyOverrideFlag(Overrides& out, std::string_view name, const std::string& text) {
+Result<void> applyOverrideFlag(Overrides& out, std::string_view name, const std::string& text) {
   const std::vector<OverrideFlag>& flags = overrideFlags();
   const auto flag = std::find_if(flags.begin(), flags.end(),
                                  [&](const OverrideFlag& f) { return name == f.name; });
   if (flag == flags.end()) {
     return Error{std::string(name) + ": not a flag of a figure"};
   }
-  Result<bool> ok = flag->apply(out, text);
+  Result<void> ok = flag->apply(out, text);
   if (!ok) {
     // --manifest's check names its flag already.
     const std::string& said = ok.error().message;
     return said.rfind(std::string(name) + ": ", 0) == 0 ? ok : withContext(flag->name, ok.error());
   }
-  return true;
+  return {};
 }
 
 const std::vector<RotationFlag>& rotationFlags() {

@@ -275,7 +275,7 @@ namespace {
 
 // The raster layer of each panel with a body too detailed for polygons: the GL picture of it
 // without its labels, on transparent, by `renderer`.
-Result<bool> addRasterLayers(std::vector<render::VectorPanel>& panels, render::Renderer* renderer) {
+Result<void> addRasterLayers(std::vector<render::VectorPanel>& panels, render::Renderer* renderer) {
   for (render::VectorPanel& panel : panels) {
     if (!render::needsRasterLayer(panel.figure)) {
       continue;
@@ -294,7 +294,7 @@ Result<bool> addRasterLayers(std::vector<render::VectorPanel>& panels, render::R
     }
     panel.raster = std::make_shared<const image::Image>(std::move(drawn).value().image);
   }
-  return true;
+  return {};
 }
 
 // The page of renderSceneVector, cropped (unless in.crop is false) and widened to `cropWidth`.
@@ -332,7 +332,7 @@ Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string
     boxes.emplace_back(0, 0, width, height);
     panels.push_back({sceneFigure(in), in.render, Eigen::Vector2d::Zero(), !latex});
   }
-  if (Result<bool> ok = addRasterLayers(panels, renderer); !ok) {
+  if (Result<void> ok = addRasterLayers(panels, renderer); !ok) {
     return ok.error();
   }
   Result<render::VectorPage> page = render::renderVectorPage(

@@ -269,7 +269,7 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
     out.figure.mesh = *mesh;
   }
   if (out.scene) {
-    if (Result<bool> ok = loadSceneMeshes(*out.scene, meshes); !ok) {
+    if (Result<void> ok = loadSceneMeshes(*out.scene, meshes); !ok) {
       return ok.error();
     }
   }
@@ -279,7 +279,7 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
   }
   out.rotation = std::move(rotation).value();
   if (out.scene) {
-    if (Result<bool> ok = checkObjectFactors(*out.scene, out.rotation.composition); !ok) {
+    if (Result<void> ok = checkObjectFactors(*out.scene, out.rotation.composition); !ok) {
       return ok.error();
     }
   }

@@ -152,7 +152,7 @@ Result<AnimationValues> resolveAnimation(const SceneFile::Animation& file,
       return Error{std::string(option.flag) + ": " + ok.error().message};
     }
   }
-  if (Result<bool> ok = timeline.validate(); !ok) {
+  if (Result<void> ok = timeline.validate(); !ok) {
     return Error{"--frames: " + ok.error().message};
   }
   for (const auto& [option, value] :
@@ -176,7 +176,7 @@ SceneFile::Animation animationOf(const AnimationValues& values) {
   return printed;
 }
 
-Result<bool> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& pattern, int total,
+Result<void> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& pattern, int total,
                                   const std::string& video) {
   const auto normal = [](const std::string& path) {
     return std::filesystem::absolute(path).lexically_normal();
@@ -196,7 +196,7 @@ Result<bool> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& p
     for (const auto& [inFlag, input] :
          {std::pair<std::string, std::string>{"--scene", in.scene ? in.scene->name : ""},
           {"--mesh", in.figure.mesh ? in.figure.mesh->source : ""}}) {
-      if (Result<bool> ok = checkNotSame(flag, output, inFlag, input); !ok) {
+      if (Result<void> ok = checkNotSame(flag, output, inFlag, input); !ok) {
         return ok;
       }
     }
@@ -270,7 +270,7 @@ Result<FrameLayout> frameLayout(const ResolvedScene& in, render::Renderer& rende
   return layout;
 }
 
-Result<bool> planParts(FrameLayout& layout, const ResolvedScene& in, const AnimationValues& values,
+Result<void> planParts(FrameLayout& layout, const ResolvedScene& in, const AnimationValues& values,
                        render::Renderer& renderer, const std::vector<int>& frames) {
   const int total = values.timeline.totalFrames();
   for (std::size_t i = 0; i < layout.parts.size(); ++i) {
@@ -285,7 +285,7 @@ Result<bool> planParts(FrameLayout& layout, const ResolvedScene& in, const Anima
     }
     part.plan = std::move(plan).value();
   }
-  return true;
+  return {};
 }
 
 std::vector<std::pair<std::string, std::string>> frameFingerprint(const render::GlContext& context,
@@ -394,7 +394,7 @@ DrawnFrames drawFrames(
     for (std::size_t i = 0; i < layout.parts.size(); ++i) {
       const FramePart& part = layout.parts[i];
       render::RenderedImage& target = layout.backdrop.rgba.empty() ? *frame : drawn;
-      if (Result<bool> ok = renderer.renderFrame(*part.plan, k, sceneFrame(part.in, t), target);
+      if (Result<void> ok = renderer.renderFrame(*part.plan, k, sceneFrame(part.in, t), target);
           !ok) {
         out.error = "frame " + std::to_string(k) +
                     (layout.grid ? ", panel " + std::to_string(i) : std::string()) + ": " +
@@ -502,7 +502,7 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
             label.drawn = false;
           }
           render::RenderedImage picture;
-          if (Result<bool> ok = renderer->renderFrame(*rasterPlans[p], k, unlabelled, picture);
+          if (Result<void> ok = renderer->renderFrame(*rasterPlans[p], k, unlabelled, picture);
               !ok) {
             error = "frame " + std::to_string(k) + ": " + ok.error().message;
           }

@@ -20,12 +20,12 @@ image::FileBytes bytesOf(const std::string& path, const std::string& text) {
 
 // The files written all or none; an error names the flag of the one that failed (the first
 // whose path starts the message; -o by default) and says that none was written.
-Result<bool> writeAll(const std::vector<image::FileBytes>& files,
+Result<void> writeAll(const std::vector<image::FileBytes>& files,
                       const std::vector<std::pair<std::string, std::string>>& flags,
                       bool namesFlags) {
   const image::Status status = image::writeFilesAtomically(files);
   if (status) {
-    return true;
+    return {};
   }
   std::string flag = "-o: ";
   for (const auto& [name, path] : flags) {
@@ -37,9 +37,9 @@ Result<bool> writeAll(const std::vector<image::FileBytes>& files,
 
 }  // namespace
 
-Result<bool> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
+Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
   const std::string& output = files.output;
-  if (Result<bool> ok = checkFigureOutput("-o", output); !ok) {
+  if (Result<void> ok = checkFigureOutput("-o", output); !ok) {
     return ok;
   }
   const std::optional<render::VectorFormat> vector = render::vectorFormatOf(output);
@@ -53,7 +53,7 @@ Result<bool> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
       return Error{"--overlay: puts TeX labels over a PNG: -o names " + output +
                    " (for a PDF, --latex writes its labels as LaTeX)"};
     }
-    if (Result<bool> ok = checkTexOutput("--overlay", files.overlay, ".tikz"); !ok) {
+    if (Result<void> ok = checkTexOutput("--overlay", files.overlay, ".tikz"); !ok) {
       return ok;
     }
   }
@@ -63,7 +63,7 @@ Result<bool> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
        {std::pair<std::string, std::string>{"--scene", in.scene ? in.scene->name : ""},
         {"--mesh", in.figure.mesh ? in.figure.mesh->source : ""}}) {
     for (const auto& [outFlag, path] : outputs) {
-      if (Result<bool> ok = checkNotSame(outFlag, path, flag, input); !ok) {
+      if (Result<void> ok = checkNotSame(outFlag, path, flag, input); !ok) {
         return ok;
       }
     }
@@ -71,14 +71,14 @@ Result<bool> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
   // No output over another: the manifest and the overlay are neither -o nor each other.
   for (std::size_t a = 1; a < outputs.size(); ++a) {
     for (std::size_t b = 0; b < a; ++b) {
-      if (Result<bool> ok = checkNotSame(outputs[a].first, outputs[a].second, outputs[b].first,
+      if (Result<void> ok = checkNotSame(outputs[a].first, outputs[a].second, outputs[b].first,
                                          outputs[b].second);
           !ok) {
         return ok;
       }
     }
   }
-  return true;
+  return {};
 }
 
 Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files, GlStack* gl,
@@ -99,7 +99,7 @@ Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files
     if (!in.manifest.empty()) {
       out.push_back(bytesOf(in.manifest, drawn->manifest));
     }
-    if (Result<bool> ok = writeAll(out, flags, namesFlags); !ok) {
+    if (Result<void> ok = writeAll(out, flags, namesFlags); !ok) {
       return ok.error();
     }
     written.bytes = drawn->bytes.size();
@@ -128,7 +128,7 @@ Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files
                        rendered->image.width * 72.0 / dpi, rendered->texLabels);
     out.push_back(bytesOf(files.overlay, tikz));
   }
-  if (Result<bool> ok = writeAll(out, flags, namesFlags); !ok) {
+  if (Result<void> ok = writeAll(out, flags, namesFlags); !ok) {
     return ok.error();
   }
   written.bytes = png.size();

@@ -56,7 +56,7 @@ Result<VideoFormat> videoFormat(const std::string& file) {
   return Error{"--video: " + file + ": expected a .mp4, .webm or .gif file"};
 }
 
-Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& pattern, double fps,
+Result<void> assembleVideo(const std::string& ffmpeg, const FramePattern& pattern, double fps,
                            const std::string& file) {
   Result<VideoFormat> format = videoFormat(file);
   if (!format) {
@@ -157,7 +157,7 @@ Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
     return Error{"--video: " + file +
                  ": cannot rename the finished file into place: " + error.message()};
   }
-  return true;
+  return {};
 }
 
 }  // namespace rotviz

@@ -52,7 +52,7 @@ Result<FileWatch> FileWatch::create() {
   return FileWatch(fd);
 }
 
-Result<bool> FileWatch::watch(const std::vector<std::string>& files) {
+Result<void> FileWatch::watch(const std::vector<std::string>& files) {
   for (const auto& [descriptor, folder] : folders_) {
     ::inotify_rm_watch(fd_, descriptor);
   }
@@ -73,7 +73,7 @@ Result<bool> FileWatch::watch(const std::vector<std::string>& files) {
     }
     files_.emplace(std::pair{folder, path.filename().string()}, file);
   }
-  return true;
+  return {};
 }
 
 std::optional<std::string> FileWatch::wait(int timeoutMs, int settleMs) {

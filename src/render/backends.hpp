@@ -18,7 +18,7 @@ Result<std::unique_ptr<GlContext>> createEglContext();
 
 // Refuses Mesa's debugging overrides that take from the OpenGL rotviz needs, which make Mesa
 // crash rather than fail (either backend: both load the same driver).
-Result<bool> checkMesaOverrides();
+Result<void> checkMesaOverrides();
 
 // The file names to dlopen: the one `variable` names when it is set and not empty, else
 // `names`.

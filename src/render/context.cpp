@@ -74,7 +74,7 @@ void GlContext::readCapabilities() {
 // Mesa's debugging overrides that take from the OpenGL rotviz needs (3.3 core: extensions
 // removed, a lower GL or GLSL version) make Mesa 22.3 crash inside context creation or at the
 // first draw (-GL_ARB_uniform_buffer_object, MESA_GLSL_VERSION_OVERRIDE=110): refused first.
-Result<bool> checkMesaOverrides() {
+Result<void> checkMesaOverrides() {
   if (const char* list = std::getenv("MESA_EXTENSION_OVERRIDE"); list != nullptr) {
     std::istringstream words(list);
     for (std::string word; words >> word;) {
@@ -85,10 +85,10 @@ Result<bool> checkMesaOverrides() {
       }
     }
   }
-  const auto below = [](const char* name, double least) -> Result<bool> {
+  const auto below = [](const char* name, double least) -> Result<void> {
     const char* value = std::getenv(name);
     if (value == nullptr || *value == '\0') {
-      return true;
+      return {};
     }
     char* end = nullptr;
     const double version = std::strtod(value, &end);
@@ -98,9 +98,9 @@ Result<bool> checkMesaOverrides() {
                    "unset " +
                    name};
     }
-    return true;
+    return {};
   };
-  if (Result<bool> ok = below("MESA_GL_VERSION_OVERRIDE", 3.3); !ok) {
+  if (Result<void> ok = below("MESA_GL_VERSION_OVERRIDE", 3.3); !ok) {
     return ok;
   }
   return below("MESA_GLSL_VERSION_OVERRIDE", 330.0);

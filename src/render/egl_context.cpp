@@ -504,7 +504,7 @@ std::string eglLoadError() {
 }
 
 Result<std::unique_ptr<GlContext>> createEglContext() {
-  if (Result<bool> ok = checkMesaOverrides(); !ok) {
+  if (Result<void> ok = checkMesaOverrides(); !ok) {
     return ok.error();
   }
   // Mesa 25.0's eglInitialize hangs (rather than fail) with GALLIUM_DRIVER=zink when there is

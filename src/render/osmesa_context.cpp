@@ -110,7 +110,7 @@ Result<std::unique_ptr<GlContext>> createOsmesaContext() {
                    "it to one of those"};
     }
   }
-  if (Result<bool> ok = checkMesaOverrides(); !ok) {
+  if (Result<void> ok = checkMesaOverrides(); !ok) {
     return ok.error();
   }
   const OsmesaLibrary& lib = osmesa();

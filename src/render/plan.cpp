@@ -18,7 +18,7 @@ namespace rotviz::render {
 namespace {
 
 // The limits on what one figure may draw, checked before anything is built for it.
-Result<bool> checkFigureLimits(const Figure& figure) {
+Result<void> checkFigureLimits(const Figure& figure) {
   if (figure.labels.size() > kMaxFigureLabels) {
     return Error{"the figure has " + std::to_string(figure.labels.size()) +
                  " labels, more than the limit of " + std::to_string(kMaxFigureLabels)};
@@ -32,7 +32,7 @@ Result<bool> checkFigureLimits(const Figure& figure) {
                  std::to_string(figure.meshes.size()) +
                  " mesh instances), more than the limit of " + std::to_string(kMaxFigureTriangles)};
   }
-  return true;
+  return {};
 }
 
 Error labelTooLong(const std::string& name, const std::string& text) {
@@ -108,7 +108,7 @@ Result<SequencePlan> planSequence(const ContextLimits& context, int frameCount,
     const Figure figure = figureAt(k);
     const bool sampled = nextSample < samples.size() && samples[nextSample] == k;
     nextSample += sampled ? 1 : 0;
-    if (Result<bool> ok = checkFigureLimits(figure); !ok) {
+    if (Result<void> ok = checkFigureLimits(figure); !ok) {
       return ok.error();
     }
     for (const Label& l : figure.labels) {

@@ -346,13 +346,13 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
     return single.error();
   }
   RenderedImage out;
-  if (Result<bool> drawn = renderFrame(*single, 0, figure, out); !drawn) {
+  if (Result<void> drawn = renderFrame(*single, 0, figure, out); !drawn) {
     return drawn.error();
   }
   return out;
 }
 
-Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Figure& figure,
+Result<void> Renderer::renderFrame(const SequencePlan& plan, int index, const Figure& figure,
                                    RenderedImage& out) {
   State& s = *state_;
   const RenderOptions& options = plan.options;
@@ -692,7 +692,7 @@ Result<bool> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
   out.view = framing.view;
   out.projection = framing.projection;
   out.anchors = list.anchors(figure, width, height);
-  return true;
+  return {};
 }
 
 }  // namespace rotviz::render

@@ -23,7 +23,7 @@ Result<Easing> parseEasing(const std::string& text) {
   return Error{"expected linear or smooth, got \"" + text + "\""};
 }
 
-Result<bool> Timeline::validate() const {
+Result<void> Timeline::validate() const {
   if (motionFrames < 1) {
     return Error{"the number of frames must be at least 1, got " + std::to_string(motionFrames)};
   }
@@ -35,7 +35,7 @@ Result<bool> Timeline::validate() const {
     return Error{"a sequence of " + std::to_string(total) + " frames exceeds the limit of " +
                  std::to_string(kMaxFrames) + " frames"};
   }
-  return true;
+  return {};
 }
 
 double Timeline::parameter(int index) const {

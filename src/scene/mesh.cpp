@@ -78,7 +78,7 @@ std::string importerMessage(std::string_view message, std::string_view file) {
 namespace {
 
 // Error when a vertex of the file as read is NaN or infinite.
-Result<bool> checkFinite(const aiScene* scene, const std::string& name) {
+Result<void> checkFinite(const aiScene* scene, const std::string& name) {
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* part = scene->mMeshes[m];
     for (unsigned v = 0; v < part->mNumVertices; ++v) {
@@ -88,7 +88,7 @@ Result<bool> checkFinite(const aiScene* scene, const std::string& name) {
       }
     }
   }
-  return true;
+  return {};
 }
 
 // Reads with kReadFlags, checks, then applies kProcessFlags. `file` gives the bytes the importer
@@ -99,7 +99,7 @@ const aiScene* process(Assimp::Importer& importer, const aiScene* scene, const s
     *error = name + ": cannot load mesh: " + importerMessage(importer.GetErrorString(), file());
     return nullptr;
   }
-  if (Result<bool> finite = checkFinite(scene, name); !finite) {
+  if (Result<void> finite = checkFinite(scene, name); !finite) {
     *error = finite.error().message;
     return nullptr;
   }

@@ -24,21 +24,21 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
 
 // "labels": {...}: each built-in label renamed (a text) or off (false), and θ's format.
 Result<BuiltInLabels> builtInLabels(const Reader& r, const Node& node) {
-  if (Result<bool> ok = r.keysOf(node, kLabelKeys); !ok) {
+  if (Result<void> ok = r.keysOf(node, kLabelKeys); !ok) {
     return ok.error();
   }
   BuiltInLabels labels;
   const auto has = [](const Node& at, const char* key) { return at.value.contains(key); };
-  const auto text = [&](const char* key, std::optional<std::string>& out) -> Result<bool> {
+  const auto text = [&](const char* key, std::optional<std::string>& out) -> Result<void> {
     if (!has(node, key)) {
-      return true;
+      return {};
     }
     const Node value = Reader::child(node, key);
     if (value.value.is_boolean()) {
       if (!value.value.get<bool>()) {
         out = std::string();  // drawn without this label
       }
-      return true;
+      return {};
     }
     if (!value.value.is_string() || value.value.get<std::string>().empty()) {
       return r.expected(value, "the label's text, or false for none");
@@ -48,12 +48,12 @@ Result<BuiltInLabels> builtInLabels(const Reader& r, const Node& node) {
       return given.error();
     }
     out = *given;
-    return true;
+    return {};
   };
   for (const auto& [key, out] :
        {std::pair{"v_i", &labels.vi}, std::pair{"v_f", &labels.vf}, std::pair{"axis", &labels.axis},
         std::pair{"angle", &labels.angle}}) {
-    if (Result<bool> ok = text(key, *out); !ok) {
+    if (Result<void> ok = text(key, *out); !ok) {
       return ok.error();
     }
   }
@@ -113,7 +113,7 @@ Result<SceneFile> readScene(const json& root, const std::string& name, const std
 
 Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& name,
                            const std::string& folder, bool panel) {
-  if (Result<bool> ok = r.keysOf(top, panel ? kPanelKeys : kTopKeys); !ok) {
+  if (Result<void> ok = r.keysOf(top, panel ? kPanelKeys : kTopKeys); !ok) {
     return ok.error();
   }
   SceneFile scene;
@@ -151,7 +151,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
     scene.vector = *v;
   }
   if (has(top, "mesh")) {
-    if (Result<bool> ok = bodyMesh(r, Reader::child(top, "mesh"), folder, scene); !ok) {
+    if (Result<void> ok = bodyMesh(r, Reader::child(top, "mesh"), folder, scene); !ok) {
       return ok.error();
     }
   }
@@ -177,7 +177,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
   }
   if (has(top, "layout")) {
     const Node layout = Reader::child(top, "layout");
-    if (Result<bool> ok = r.keysOf(layout, kLayoutKeys); !ok) {
+    if (Result<void> ok = r.keysOf(layout, kLayoutKeys); !ok) {
       return ok.error();
     }
     if (has(layout, "columns")) {
@@ -199,7 +199,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
     const Node node = Reader::child(top, "figure");
     if (node.value.is_object()) {
       // The rotation's figure, drawn as its keys say.
-      if (Result<bool> ok = r.keysOf(node, kFigureKeys); !ok) {
+      if (Result<void> ok = r.keysOf(node, kFigureKeys); !ok) {
         return ok.error();
       }
       if (has(node, "steps")) {
@@ -251,7 +251,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
   }
   if (has(top, "image")) {
     const Node image = Reader::child(top, "image");
-    if (Result<bool> ok = r.keysOf(image, kImageKeys); !ok) {
+    if (Result<void> ok = r.keysOf(image, kImageKeys); !ok) {
       return ok.error();
     }
     if (has(image, "size")) {
@@ -351,7 +351,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
   }
   if (has(top, "camera")) {
     const Node camera = Reader::child(top, "camera");
-    if (Result<bool> ok = r.keysOf(camera, kCameraKeys); !ok) {
+    if (Result<void> ok = r.keysOf(camera, kCameraKeys); !ok) {
       return ok.error();
     }
     if (has(camera, "view")) {
@@ -421,7 +421,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
   }
   if (has(top, "style")) {
     const Node style = Reader::child(top, "style");
-    if (Result<bool> ok = r.keysOf(style, kStyleKeys); !ok) {
+    if (Result<void> ok = r.keysOf(style, kStyleKeys); !ok) {
       return ok.error();
     }
     if (has(style, "theme")) {
@@ -462,11 +462,11 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
   }
   if (has(top, "animation")) {
     const Node animation = Reader::child(top, "animation");
-    if (Result<bool> ok = r.keysOf(animation, kAnimationKeys); !ok) {
+    if (Result<void> ok = r.keysOf(animation, kAnimationKeys); !ok) {
       return ok.error();
     }
     const auto count = [&](const char* key, const NumericOption& option,
-                           std::optional<int>& out) -> Result<bool> {
+                           std::optional<int>& out) -> Result<void> {
       if (has(animation, key)) {
         Result<int> v = r.integerIn(Reader::child(animation, key), option);
         if (!v) {
@@ -474,14 +474,14 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
         }
         out = *v;
       }
-      return true;
+      return {};
     };
     for (const auto& [key, option, field] :
          {std::tuple<const char*, NumericOption, std::optional<int>*>{"frames", option::kFrames,
                                                                       &scene.animation.frames},
           {"hold_start", option::kHoldStart, &scene.animation.holdStart},
           {"hold_end", option::kHoldEnd, &scene.animation.holdEnd}}) {
-      if (Result<bool> ok = count(key, option, *field); !ok) {
+      if (Result<void> ok = count(key, option, *field); !ok) {
         return ok.error();
       }
     }
@@ -572,7 +572,7 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
 
 Result<SceneFile> loadSceneFile(const std::string& path, const std::string& confine) {
   if (!confine.empty()) {
-    if (Result<bool> inside = checkInside(path, confine); !inside) {
+    if (Result<void> inside = checkInside(path, confine); !inside) {
       return inside.error();
     }
   }

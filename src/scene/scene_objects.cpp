@@ -49,7 +49,7 @@ std::string productName(const std::vector<int>& factors) {
   return name;
 }
 
-Result<bool> checkObjectFactors(const SceneFile& scene, const Composition& rotation) {
+Result<void> checkObjectFactors(const SceneFile& scene, const Composition& rotation) {
   const std::size_t count = rotation.steps.size();
   for (const SceneObject& o : scene.objects) {
     for (const int k : o.factors) {
@@ -60,7 +60,7 @@ Result<bool> checkObjectFactors(const SceneFile& scene, const Composition& rotat
       }
     }
   }
-  return true;
+  return {};
 }
 
 namespace {
@@ -212,7 +212,7 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
   replaceBuiltInAngles(figure);
 }
 
-Result<bool> loadSceneMeshes(SceneFile& scene, MeshStore& meshes) {
+Result<void> loadSceneMeshes(SceneFile& scene, MeshStore& meshes) {
   for (SceneObject& o : scene.objects) {
     if (o.kind == SceneObject::Kind::Mesh && !o.mesh) {
       Result<std::shared_ptr<const MeshData>> mesh = meshes.load(o.file);
@@ -223,11 +223,11 @@ Result<bool> loadSceneMeshes(SceneFile& scene, MeshStore& meshes) {
     }
   }
   for (SceneFile& panel : scene.panels) {
-    if (Result<bool> ok = loadSceneMeshes(panel, meshes); !ok) {
+    if (Result<void> ok = loadSceneMeshes(panel, meshes); !ok) {
       return ok;
     }
   }
-  return true;
+  return {};
 }
 
 }  // namespace rotviz

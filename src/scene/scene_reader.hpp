@@ -44,7 +44,7 @@ class Reader {
     const std::string path =
         file.is_absolute() || folder.empty() ? file.string() : (folder / file).string();
     if (!confine_.empty()) {
-      if (Result<bool> inside = checkInside(path, confine_); !inside) {
+      if (Result<void> inside = checkInside(path, confine_); !inside) {
         return error(node, inside.error().message);
       }
     }
@@ -59,7 +59,7 @@ class Reader {
   }
 
   // Every key of the object must be one of `keys`.
-  [[nodiscard]] Result<bool> keysOf(const Node& node, const std::vector<std::string>& keys) const {
+  [[nodiscard]] Result<void> keysOf(const Node& node, const std::vector<std::string>& keys) const {
     if (!node.value.is_object()) {
       return expected(node, "an object");
     }
@@ -71,7 +71,7 @@ class Reader {
             "unknown key" + (near.empty() ? std::string() : " (did you mean \"" + near + "\"?)"));
       }
     }
-    return true;
+    return {};
   }
 
   [[nodiscard]] static Node child(const Node& node, const std::string& key) {
@@ -225,7 +225,7 @@ Result<double> length(const Reader& r, const Node& node, bool zero = false);
 // A rotation: an object of spec keys, or a spec string.
 Result<RotationSpec> rotationSpec(const Reader& r, const Node& node);
 // The top level's or a panel's "mesh": a file, false, or {file, fit, up, scale}, into `scene`.
-Result<bool> bodyMesh(const Reader& r, const Node& mesh, const std::string& folder,
+Result<void> bodyMesh(const Reader& r, const Node& mesh, const std::string& folder,
                       SceneFile& scene);
 // An object of "objects"; files it names are taken from `folder`.
 Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::string& folder);

@@ -67,7 +67,7 @@ Result<RotationSpec> rotationSpec(const Reader& r, const Node& node) {
     }
     return spec;
   }
-  if (Result<bool> ok = r.keysOf(node, kRotationKeys); !ok) {
+  if (Result<void> ok = r.keysOf(node, kRotationKeys); !ok) {
     return ok.error();
   }
   std::vector<SpecField> fields;
@@ -220,7 +220,7 @@ Result<MeshFit> meshFit(const Reader& r, const Node& node) {
 
 }  // namespace
 
-Result<bool> bodyMesh(const Reader& r, const Node& mesh, const std::string& folder,
+Result<void> bodyMesh(const Reader& r, const Node& mesh, const std::string& folder,
                       SceneFile& scene) {
   const auto has = [](const Node& node, const char* key) { return node.value.contains(key); };
   if (mesh.value.is_boolean() && !mesh.value.get<bool>()) {
@@ -233,7 +233,7 @@ Result<bool> bodyMesh(const Reader& r, const Node& mesh, const std::string& fold
     scene.meshFile = *path;
   } else if (mesh.value.is_object()) {
     // {"file", "fit", "up", "scale"}: the body (the wedge without a file) and how it is fitted.
-    if (Result<bool> ok = r.keysOf(mesh, kMeshKeys); !ok) {
+    if (Result<void> ok = r.keysOf(mesh, kMeshKeys); !ok) {
       return ok.error();
     }
     BodyFit fit;
@@ -271,11 +271,11 @@ Result<bool> bodyMesh(const Reader& r, const Node& mesh, const std::string& fold
                       "a mesh file name, false for no body, or an object of the body's "
                       "keys (file, fit, up, scale)");
   }
-  return true;
+  return {};
 }
 
 Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::string& folder) {
-  if (Result<bool> ok = r.keysOf(node, kObjectKeys); !ok) {
+  if (Result<void> ok = r.keysOf(node, kObjectKeys); !ok) {
     return ok.error();
   }
   if (!node.value.contains("type")) {

@@ -261,7 +261,7 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
   return best;
 }
 
-Result<bool> checkInside(const std::string& path, const std::string& root) {
+Result<void> checkInside(const std::string& path, const std::string& root) {
   namespace fs = std::filesystem;
   const auto resolved = [](const std::string& p) -> Result<fs::path> {
     std::error_code error;
@@ -287,7 +287,7 @@ Result<bool> checkInside(const std::string& path, const std::string& root) {
   if (inBase != base->end()) {
     return Error{path + ": outside the folder " + root + " (symbolic links followed)"};
   }
-  return true;
+  return {};
 }
 
 Result<std::uintmax_t> checkInputFile(const std::string& path, std::uintmax_t maxBytes,

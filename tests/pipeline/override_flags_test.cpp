@@ -26,7 +26,7 @@ TEST(OverrideFlags, EachFlagSetsItsOverride) {
     names.insert(flag.name);
     EXPECT_FALSE(flag.help.empty()) << flag.name;
     ASSERT_TRUE(given.count(flag.name)) << flag.name << " is not tried here";
-    const Result<bool> ok = applyOverrideFlag(out, flag.name, given.at(flag.name));
+    const Result<void> ok = applyOverrideFlag(out, flag.name, given.at(flag.name));
     EXPECT_TRUE(ok.ok()) << flag.name << ": " << (ok ? "" : ok.error().message);
   }
   EXPECT_EQ(names.size(), given.size());
@@ -55,7 +55,7 @@ TEST(OverrideFlags, EachFlagSetsItsOverride) {
 TEST(OverrideFlags, ErrorsNameTheFlag) {
   const auto error = [](const std::string& flag, const std::string& text) {
     Overrides out;
-    const Result<bool> ok = applyOverrideFlag(out, flag, text);
+    const Result<void> ok = applyOverrideFlag(out, flag, text);
     return ok ? std::string() : ok.error().message;
   };
   EXPECT_EQ(error("--samples", "abc"), "--samples: \"abc\" is not a number");

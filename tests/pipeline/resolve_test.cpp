@@ -513,7 +513,7 @@ TEST(Outputs, CheckedBeforeAnythingRenders) {
   const fs::path folder = fs::temp_directory_path() / ("rotviz-out-" + std::to_string(::getpid()));
   fs::create_directories(folder);
   const std::string missing = (folder / "absent" / "a.png").string();
-  const Result<bool> absent = checkOutputFolder("-o", missing);
+  const Result<void> absent = checkOutputFolder("-o", missing);
   ASSERT_FALSE(absent.ok());
   EXPECT_NE(absent.error().message.find("does not exist"), std::string::npos);
   EXPECT_FALSE(checkOutputFolder("-o", folder.string()).ok());  // a folder, not a file name
@@ -522,7 +522,7 @@ TEST(Outputs, CheckedBeforeAnythingRenders) {
   std::ofstream(folder / "scene.json") << "{}";
   fs::create_symlink(folder / "scene.json", folder / "link.json");
   EXPECT_TRUE(sameFile((folder / "link.json").string(), (folder / "scene.json").string()));
-  const Result<bool> same = checkNotSame("-o", (folder / "link.json").string(), "--scene",
+  const Result<void> same = checkNotSame("-o", (folder / "link.json").string(), "--scene",
                                          (folder / "scene.json").string());
   ASSERT_FALSE(same.ok());
   EXPECT_NE(same.error().message.find("would be overwritten"), std::string::npos);

@@ -64,7 +64,7 @@ TEST_F(Watch, AFolderThatIsNotThereIsAnError) {
   ASSERT_TRUE(watch.ok());
   const std::string missing = (folder_ / "missing" / "scene.json").string();
   FileWatch w = std::move(watch).value();
-  const Result<bool> ok = w.watch({missing});
+  const Result<void> ok = w.watch({missing});
   ASSERT_FALSE(ok.ok());
   EXPECT_NE(ok.error().message.find(missing), std::string::npos) << ok.error().message;
 }

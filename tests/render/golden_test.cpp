@@ -173,7 +173,7 @@ void checkSequence(const std::string& name, const std::vector<std::string>& spec
   ASSERT_TRUE(plan.ok()) << plan.error().message;
   for (int k = 0; k < frames; ++k) {
     RenderedImage frame;
-    Result<bool> drawn = renderer.renderFrame(*plan, k, figureAt(k), frame);
+    Result<void> drawn = renderer.renderFrame(*plan, k, figureAt(k), frame);
     ASSERT_TRUE(drawn.ok()) << drawn.error().message;
     GoldenTest::check(name + "_" + std::to_string(k), frame.image);
   }

@@ -85,7 +85,7 @@ TEST(Timeline, Limits) {
   t.holdEnd = -1;
   EXPECT_FALSE(t.validate().ok());
   t.holdEnd = kMaxFrames;
-  const Result<bool> tooMany = t.validate();
+  const Result<void> tooMany = t.validate();
   ASSERT_FALSE(tooMany.ok());
   EXPECT_NE(tooMany.error().message.find(std::to_string(kMaxFrames)), std::string::npos);
   EXPECT_FALSE(parseEasing("bouncy").ok());

@@ -202,7 +202,7 @@ TEST(SceneFile, ConfinementFollowsLinks) {
   EXPECT_TRUE(checkInside(scenes + "/sub/../x.obj", scenes).ok());
   for (const std::string& outside :
        {scenes + "/../private/key.obj", scenes + "/key.obj", std::string("/etc/passwd")}) {
-    const Result<bool> inside = checkInside(outside, scenes);
+    const Result<void> inside = checkInside(outside, scenes);
     ASSERT_FALSE(inside.ok()) << outside;
     EXPECT_NE(inside.error().message.find(": outside the folder " + scenes), std::string::npos)
         << inside.error().message;

@@ -46,6 +46,27 @@ class [[nodiscard]] Result {
   std::variant<T, Error> state_;
 };
 
+// An operation that gives nothing back but can fail: `return {};` on success, an Error else.
+template <>
+class [[nodiscard]] Result<void> {
+ public:
+  Result() = default;
+  Result(Error error)  // NOLINT(google-explicit-constructor)
+      : error_(std::move(error)), failed_(true) {}
+
+  [[nodiscard]] bool ok() const { return !failed_; }
+  explicit operator bool() const { return ok(); }
+
+  [[nodiscard]] const Error& error() const {
+    assert(failed_ && "Result::error() called on a success");
+    return error_;
+  }
+
+ private:
+  Error error_;
+  bool failed_ = false;
+};
+
 // Prefixes an error message with where the input came from: "--matrix: " + message.
 inline Error withContext(const std::string& context, const Error& error) {
   return Error{context + ": " + error.message};

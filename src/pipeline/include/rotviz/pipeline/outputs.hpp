@@ -10,25 +10,25 @@
 namespace rotviz {
 
 // The folder of an output path must exist and be writable, and the path must not be a folder.
-Result<bool> checkOutputFolder(const std::string& flag, const std::string& path);
+Result<void> checkOutputFolder(const std::string& flag, const std::string& path);
 
 // Whether two paths name one file: the same device and inode when both exist, else the same
 // path once made absolute and normal (symlinks of existing folders followed).
 bool sameFile(const std::string& a, const std::string& b);
 
 // An output must not overwrite an input or another output: the error names both.
-Result<bool> checkNotSame(const std::string& outputFlag, const std::string& output,
+Result<void> checkNotSame(const std::string& outputFlag, const std::string& output,
                           const std::string& otherFlag, const std::string& other);
 
 // The same as checkOutputFolder for an image: also its name must be of a format rotviz writes
 // (image::checkImageFileName).
-Result<bool> checkImageOutput(const std::string& flag, const std::string& path);
+Result<void> checkImageOutput(const std::string& flag, const std::string& path);
 // A figure's name must be a .png image's, or a .pdf or .svg vector file's.
-Result<bool> checkFigureName(const std::string& flag, const std::string& path);
+Result<void> checkFigureName(const std::string& flag, const std::string& path);
 // checkOutputFolder for a figure: also its name must pass checkFigureName.
-Result<bool> checkFigureOutput(const std::string& flag, const std::string& path);
+Result<void> checkFigureOutput(const std::string& flag, const std::string& path);
 // checkOutputFolder for a TeX file: also its name must end in `extension` (".tikz").
-Result<bool> checkTexOutput(const std::string& flag, const std::string& path,
+Result<void> checkTexOutput(const std::string& flag, const std::string& path,
                             const std::string& extension);
 
 }  // namespace rotviz

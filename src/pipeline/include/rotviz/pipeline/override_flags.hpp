@@ -21,7 +21,7 @@ struct OverrideFlag {
   std::string help;
   // Sets the overrides from the flag's text (a switch's is "true"). The error does not name the
   // flag: applyOverrideFlag prefixes it.
-  Result<bool> (*apply)(Overrides& out, const std::string& text);
+  Result<void> (*apply)(Overrides& out, const std::string& text);
 };
 
 // The flags, in the order --help lists them.
@@ -29,7 +29,7 @@ const std::vector<OverrideFlag>& overrideFlags();
 
 // Sets `out` from the text of the flag `name` (a switch: "true"); errors name the flag
 // ("--theme: …"), as does one for a name the table does not hold.
-Result<bool> applyOverrideFlag(Overrides& out, std::string_view name, const std::string& text);
+Result<void> applyOverrideFlag(Overrides& out, std::string_view name, const std::string& text);
 
 // The rotation's flags of solve, render and animate that give one rotation by its keys
 // (--axis with --angle, --from with --to, --matrix, …): each one's spec key, flag, value type and

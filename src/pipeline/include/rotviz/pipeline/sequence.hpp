@@ -48,7 +48,7 @@ SceneFile::Animation animationOf(const AnimationValues& values);
 // Outputs never overwrite inputs or frames: the manifest (in.manifest) and `video` are neither
 // a frame of the sequence (of `total`), nor the scene or the mesh, nor each other. Errors name both
 // files.
-Result<bool> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& pattern, int total,
+Result<void> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& pattern, int total,
                                   const std::string& video);
 
 // The camera of frame `k`: turned by the orbit so far about the vertical (an explicit camera
@@ -78,7 +78,7 @@ Result<FrameLayout> frameLayout(const ResolvedScene& in, render::Renderer& rende
 
 // Plans every part over the sequence of `total` frames, framed to fit `frames` (the ones this
 // run draws).
-Result<bool> planParts(FrameLayout& layout, const ResolvedScene& in, const AnimationValues& values,
+Result<void> planParts(FrameLayout& layout, const ResolvedScene& in, const AnimationValues& values,
                        render::Renderer& renderer, const std::vector<int>& frames);
 
 // What a frame's PNG says of how it was made: the stack, the inputs, the frame.

@@ -22,7 +22,7 @@ struct StillFiles {
 // The checks made before drawing, each error naming the flag of what is wrong (-o, --latex,
 // --overlay, --manifest, --scene, --mesh): the figure's name and folder, --latex with a PDF,
 // --overlay a .tikz beside a PNG, and no output over an input or another output.
-Result<bool> checkStillFiles(const ResolvedScene& in, const StillFiles& files);
+Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files);
 
 struct WrittenStill {
   std::size_t bytes = 0;     // the figure's file

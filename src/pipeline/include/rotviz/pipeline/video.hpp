@@ -22,7 +22,7 @@ struct VideoFormat {
 Result<VideoFormat> videoFormat(const std::string& file);
 
 // Runs `ffmpeg` on the frames of `pattern` at `fps` into `file`. Errors begin "--video: FILE".
-Result<bool> assembleVideo(const std::string& ffmpeg, const FramePattern& pattern, double fps,
+Result<void> assembleVideo(const std::string& ffmpeg, const FramePattern& pattern, double fps,
                            const std::string& file);
 
 }  // namespace rotviz

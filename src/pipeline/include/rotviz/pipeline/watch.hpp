@@ -25,7 +25,7 @@ class FileWatch {
 
   // Watches exactly these files from now on (what was watched before is dropped). A file need
   // not exist: its folder must.
-  Result<bool> watch(const std::vector<std::string>& files);
+  Result<void> watch(const std::vector<std::string>& files);
   // Waits until a watched file is written, created, moved in or removed, and then until
   // `settleMs` pass with no more of that (an editor saves in steps). The path of the first file
   // that changed, as given to watch; nullopt when `timeoutMs` (negative: none) passed first.

@@ -158,7 +158,7 @@ class Renderer {
   // Draws frame `index` of a plan (its figure is figureAt(index)) into `out`, reusing out's
   // pixel buffer when it has the size. What is not marked `moves` is drawn once for all the
   // frames that share a camera.
-  Result<bool> renderFrame(const SequencePlan& plan, int index, const Figure& figure,
+  Result<void> renderFrame(const SequencePlan& plan, int index, const Figure& figure,
                            RenderedImage& out);
 
  private:

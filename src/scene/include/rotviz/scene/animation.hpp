@@ -35,7 +35,7 @@ struct Timeline {
   bool loop = false;
 
   // Checks the counts (motionFrames ≥ 1, holds ≥ 0, total within kMaxFrames).
-  [[nodiscard]] Result<bool> validate() const;
+  [[nodiscard]] Result<void> validate() const;
   [[nodiscard]] int totalFrames() const { return holdStart + motionFrames + holdEnd; }
   // t of frame `index` ∈ [0, totalFrames()), eased. A single motion frame shows T (t = 1),
   // or the identity with `loop`.

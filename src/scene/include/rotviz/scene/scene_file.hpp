@@ -142,14 +142,14 @@ SceneFile panelScene(const SceneFile& scene, std::size_t index);
 
 // Reads the meshes the scene's objects name (its panels' too) through `meshes`; errors name the
 // scene and the key ("fig.json: objects[2].file: …").
-Result<bool> loadSceneMeshes(SceneFile& scene, MeshStore& meshes);
+Result<void> loadSceneMeshes(SceneFile& scene, MeshStore& meshes);
 
 // "T2 T1" for the factors {2, 1}, "T" for none (all of T): how a transform is written.
 std::string productName(const std::vector<int>& factors);
 
 // Checks that every factor the objects' transforms name is one of the rotation's; the error
 // names the scene and the key ("fig.json: objects[1].transform: T3 …").
-Result<bool> checkObjectFactors(const SceneFile& scene, const Composition& rotation);
+Result<void> checkObjectFactors(const SceneFile& scene, const Composition& rotation);
 
 // The matrix that carries object `o` at t of the rotation's motion (as options.steps plays it):
 // the identity without a transform; in a still (t = 1) T, or the product of its factors. In a

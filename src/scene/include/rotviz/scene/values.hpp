@@ -60,7 +60,7 @@ std::string quoted(std::string_view text);
 
 // Ok when `path`, its symbolic links followed as far as it exists, lies inside the folder
 // `root` (resolved the same way); the error names the path and the folder.
-Result<bool> checkInside(const std::string& path, const std::string& root);
+Result<void> checkInside(const std::string& path, const std::string& root);
 
 // The size of the file at `path`, once it is known to be a regular file of at most `maxBytes`;
 // errors name the file, and the limit as the limit of a `kind` ("mesh file", "scene file").
