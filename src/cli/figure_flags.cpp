@@ -130,7 +130,7 @@ Result<ResolvedScene> FigureFlags::resolve(MeshStore& meshes) const {
     }
     Result<SceneFile> loaded = loadSceneFile(scene_, confine_);
     if (!loaded) {
-      return Error{"--scene: " + loaded.error().message};
+      return withContext("--scene", loaded.error());
     }
     scene = std::move(loaded).value();
   }
@@ -141,7 +141,7 @@ Result<ResolvedScene> FigureFlags::resolve(MeshStore& meshes) const {
   Result<ResolvedScene> resolved = resolveScene(scene ? &*scene : nullptr, *given, meshes);
   // What is wrong in the file is said of --scene (its messages begin with the file's name).
   if (!resolved && scene && resolved.error().message.rfind(scene->name + ": ", 0) == 0) {
-    return Error{"--scene: " + resolved.error().message};
+    return withContext("--scene", resolved.error());
   }
   return resolved;
 }

@@ -110,14 +110,18 @@ Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index, M
   if (!resolved) {
     // Named once: the file, then the panel (unless the message's key already is the panel's).
     const std::string file = scene.name + ": ";
-    std::string message = resolved.error().message;
-    if (message.starts_with(file + "panels[")) {
-      return Error{message};
+    const std::string at = "panels[" + std::to_string(index) + "]";
+    Error error = resolved.error();
+    if (error.message.starts_with(file + "panels[")) {
+      return error;
     }
-    if (message.starts_with(file)) {
-      message.erase(0, file.size());
+    if (error.message.starts_with(file)) {
+      error.message.erase(0, file.size());
     }
-    return Error{file + "panels[" + std::to_string(index) + "]: " + message};
+    error.message = file + at + ": " + error.message;
+    error.file = scene.name;
+    error.key = error.key.empty() ? at : at + "." + error.key;
+    return error;
   }
   ResolvedScene p = std::move(resolved).value();
   p.render.samples = in.render.samples;
@@ -229,7 +233,7 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
   } else if (file.image.compression) {
     Result<image::PngCompression> compression = parseCompression(*file.image.compression);
     if (!compression) {
-      return Error{file.name + ": image.compression: " + compression.error().message};
+      return errorAt(file.name, "image.compression", compression.error().message);
     }
     out.compression = *compression;
   }

@@ -524,8 +524,9 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
 Result<SceneFile> parseScene(std::string_view text, const std::string& name,
                              const std::string& folder, const std::string& confine) {
   if (text.size() > kMaxSceneFileBytes) {
-    return Error{name + ": " + std::to_string(text.size()) +
-                 " bytes, more than the scene file limit of " + std::to_string(kMaxSceneFileBytes)};
+    return errorAt(name, "",
+                   std::to_string(text.size()) + " bytes, more than the scene file limit of " +
+                       std::to_string(kMaxSceneFileBytes));
   }
   bool tooDeep = false;
   const json::parser_callback_t limitDepth = [&](int depth, json::parse_event_t, json&) {
@@ -537,8 +538,9 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
     root = json::parse(text.begin(), text.end(), limitDepth);
   } catch (const json::parse_error& e) {
     if (tooDeep) {
-      return Error{name + ": nested more than " + std::to_string(kMaxSceneDepth) +
-                   " levels deep, the limit"};
+      return errorAt(
+          name, "",
+          "nested more than " + std::to_string(kMaxSceneDepth) + " levels deep, the limit");
     }
     // The line and column of the byte where parsing stopped.
     const std::size_t at = std::min(e.byte == 0 ? 0 : e.byte - 1, text.size());
@@ -554,8 +556,12 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
     what = what.substr(0, what.find("; last read"));
     const std::size_t colon = what.rfind(": ");
     what = colon == std::string::npos ? what : what.substr(colon + 2);
-    return Error{name + ": line " + std::to_string(line) + ", column " + std::to_string(column) +
-                 ": not valid JSON: " + what};
+    Error error = errorAt(name, "",
+                          "line " + std::to_string(line) + ", column " + std::to_string(column) +
+                              ": not valid JSON: " + what);
+    error.line = static_cast<int>(line);
+    error.column = static_cast<int>(column);
+    return error;
   } catch (const json::exception& e) {
     // A number beyond the range of double (found by fuzz/scene_fuzz), and the like.
     std::string what = e.what();

@@ -54,9 +54,10 @@ Result<void> checkObjectFactors(const SceneFile& scene, const Composition& rotat
   for (const SceneObject& o : scene.objects) {
     for (const int k : o.factors) {
       if (static_cast<std::size_t>(k) > count) {
-        return Error{scene.name + ": " + o.transformKey + ": \"" + productName(o.factors) +
-                     "\" names T" + std::to_string(k) + ", but the rotation has " +
-                     std::to_string(count) + (count == 1 ? " factor" : " factors")};
+        return errorAt(scene.name, o.transformKey,
+                       "\"" + productName(o.factors) + "\" names T" + std::to_string(k) +
+                           ", but the rotation has " + std::to_string(count) +
+                           (count == 1 ? " factor" : " factors"));
       }
     }
   }
@@ -217,7 +218,7 @@ Result<void> loadSceneMeshes(SceneFile& scene, MeshStore& meshes) {
     if (o.kind == SceneObject::Kind::Mesh && !o.mesh) {
       Result<std::shared_ptr<const MeshData>> mesh = meshes.load(o.file);
       if (!mesh) {
-        return Error{scene.name + ": " + o.fileKey + ": " + mesh.error().message};
+        return errorAt(scene.name, o.fileKey, mesh.error().message);
       }
       o.mesh = *mesh;
     }

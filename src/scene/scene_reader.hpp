@@ -52,7 +52,9 @@ class Reader {
   }
 
   [[nodiscard]] Error error(const Node& node, const std::string& what) const {
-    return Error{name_ + ": " + (node.path.empty() ? "the scene" : node.path) + ": " + what};
+    Error error = errorAt(name_, node.path.empty() ? "the scene" : node.path, what);
+    error.key = node.path;
+    return error;
   }
   [[nodiscard]] Error expected(const Node& node, const std::string& what) const {
     return error(node, "expected " + what + ", got " + describe(node.value));

@@ -140,5 +140,19 @@ TEST(Resolve, MeshObjectsFitAboutTheOrigin) {
       "fig.json: objects[0].fit: expected \"uniform\", \"stretch\" or \"none\", got \"fill\"");
 }
 
+// A panel's mesh that cannot be read: the error names the file and the key under the panel,
+// in its message and in its location.
+TEST(Resolve, APanelsErrorCarriesItsKey) {
+  const SceneFile file =
+      sceneOf(R"({"panels": [{}, {"objects": [{"type": "mesh", "file": "missing.obj"}]}]})",
+              std::string(ROTVIZ_TEST_DATA_DIR) + "/meshes");
+  const Result<ResolvedScene> scene = resolveScene(&file, Overrides{}, test::meshStore());
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(scene.error().file, "fig.json");
+  EXPECT_EQ(scene.error().key, "panels[1].objects[0].file") << scene.error().message;
+  EXPECT_EQ(scene.error().message.rfind("fig.json: panels[1].objects[0].file: ", 0), 0u)
+      << scene.error().message;
+}
+
 }  // namespace
 }  // namespace rotviz

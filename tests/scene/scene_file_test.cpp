@@ -185,6 +185,31 @@ TEST(SceneFile, ErrorsNameFilePathAndExpectation) {
             std::string::npos);
 }
 
+// An error carries where the input lies besides its message: the file, the value's JSON path,
+// or the line and column where the text stops being JSON; a prefix kept them.
+TEST(SceneFile, ErrorsCarryTheirLocation) {
+  const auto errorFor = [](const std::string& text) {
+    const Result<SceneFile> scene = parseScene(text, "fig.json", "/scenes");
+    return scene.ok() ? Error{} : scene.error();
+  };
+  const Error key = errorFor(R"({"objects": [{"type": "mesh", "file": "a.obj", "fit": "fill"}]})");
+  EXPECT_EQ(key.file, "fig.json");
+  EXPECT_EQ(key.key, "objects[0].fit");
+  EXPECT_EQ(key.line, 0);
+  const Error whole = errorFor("[1, 2]");
+  EXPECT_EQ(whole.file, "fig.json");
+  EXPECT_EQ(whole.key, "");
+  const Error syntax = errorFor("{\n  \"image\": {\"size\": [3, }\n}");
+  EXPECT_EQ(syntax.file, "fig.json");
+  EXPECT_EQ(syntax.line, 2);
+  EXPECT_EQ(syntax.column, 25);  // the "}" where a value was wanted
+  EXPECT_EQ(syntax.message.rfind("fig.json: line 2, column 25: not valid JSON", 0), 0u)
+      << syntax.message;
+  const Error flagged = withContext("--scene", key);
+  EXPECT_EQ(flagged.message, "--scene: " + key.message);
+  EXPECT_EQ(flagged.key, "objects[0].fit");
+}
+
 // checkInside follows symbolic links as far as the path exists; `..` and links that leave the
 // folder are outside, a loop is named as one (17.2, 17.16).
 TEST(SceneFile, ConfinementFollowsLinks) {

@@ -14,8 +14,20 @@
 namespace rotviz {
 
 struct Error {
-  std::string message;
+  std::string message;  // the whole line, what is wrong named first ("fig.json: mesh.fit: …")
+  // Where the input that is wrong lies when it is a file's: the file as given, and in it the JSON
+  // path of the value ("objects[2].fit"; empty: the file as a whole), or the line and column at
+  // which it stops being JSON (0: not known).
+  std::string file{};
+  std::string key{};
+  int line = 0;
+  int column = 0;
 };
+
+// An error in the value at `key` of `file`: "FILE: KEY: WHAT" ("FILE: WHAT" without a key).
+inline Error errorAt(const std::string& file, const std::string& key, const std::string& what) {
+  return Error{file + ": " + (key.empty() ? "" : key + ": ") + what, file, key};
+}
 
 template <typename T>
 class [[nodiscard]] Result {
@@ -69,7 +81,9 @@ class [[nodiscard]] Result<void> {
 
 // Prefixes an error message with where the input came from: "--matrix: " + message.
 inline Error withContext(const std::string& context, const Error& error) {
-  return Error{context + ": " + error.message};
+  Error out = error;
+  out.message = context + ": " + error.message;
+  return out;
 }
 
 }  // namespace rotviz
