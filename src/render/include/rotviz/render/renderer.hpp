@@ -131,6 +131,8 @@ std::vector<int> framingSamples(int frameCount);
 // with it before anything is drawn.
 Eigen::AlignedBox2d contentBox(const Figure& figure, const RenderOptions& options);
 
+struct RendererState;  // what it keeps on the context (gl_state.hpp)
+
 class Renderer {
  public:
   // Compiles the shaders and uploads the fixed geometry; the context must be current.
@@ -162,9 +164,8 @@ class Renderer {
                            RenderedImage& out);
 
  private:
-  struct State;
-  explicit Renderer(std::unique_ptr<State> state);
-  std::unique_ptr<State> state_;
+  explicit Renderer(std::unique_ptr<RendererState> state);
+  std::unique_ptr<RendererState> state_;
 };
 
 }  // namespace rotviz::render
