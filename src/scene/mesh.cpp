@@ -184,6 +184,7 @@ MeshResult convert(const aiScene* scene, const std::string& name, const MeshLimi
   if (!(area > 0.0)) {
     return Error{name + ": all its triangles are degenerate: the mesh has no surface"};
   }
+  mesh->keepBounds();
   return std::shared_ptr<const MeshData>(std::move(mesh));
 }
 
@@ -196,11 +197,19 @@ MeshResult runImport(const std::function<MeshResult()>& import, const std::strin
 }  // namespace
 
 Eigen::AlignedBox3f MeshData::bounds() const {
-  Eigen::AlignedBox3f box;
-  for (const Eigen::Vector3f& p : positions) {
-    box.extend(p);
+  if (!box.isEmpty()) {
+    return box;
   }
-  return box;
+  Eigen::AlignedBox3f worked;
+  for (const Eigen::Vector3f& p : positions) {
+    worked.extend(p);
+  }
+  return worked;
+}
+
+void MeshData::keepBounds() {
+  box.setEmpty();
+  box = bounds();
 }
 
 char defaultUpAxis(const std::string& source) {

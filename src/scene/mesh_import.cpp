@@ -307,6 +307,7 @@ MeshResult decodeMeshReply(std::string_view reply, const std::string& name,
       return corrupt("an index refers to a missing vertex");
     }
   }
+  mesh->keepBounds();
   return std::shared_ptr<const MeshData>(std::move(mesh));
 }
 

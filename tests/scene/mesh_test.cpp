@@ -123,6 +123,29 @@ TEST(MeshImport, ChildProcessGivesTheSameMeshAsInProcess) {
   EXPECT_EQ(refused.error().message, "two.obj: has 2 triangles, more than the limit of 1");
 }
 
+// A loaded mesh keeps its box (both loaders), the box of its positions; a mesh made by hand
+// has its box worked out.
+TEST(MeshImport, ALoadedMeshKeepsItsBounds) {
+  MeshLimits inProcess;
+  inProcess.import = MeshImport::InProcess;
+  for (const MeshResult& mesh : {loadMeshFromMemory(kTwoTriangles, "obj", "two.obj", inProcess),
+                                 loadMeshFromMemory(kTwoTriangles, "obj", "two.obj")}) {
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    ASSERT_FALSE((*mesh)->box.isEmpty());
+    Eigen::AlignedBox3f box;
+    for (const Eigen::Vector3f& p : (*mesh)->positions) {
+      box.extend(p);
+    }
+    EXPECT_TRUE((*mesh)->box.isApprox(box, 0.0f));
+    EXPECT_TRUE((*mesh)->bounds().isApprox(box, 0.0f));
+  }
+  MeshData byHand;
+  byHand.positions = {{1, 2, 3}, {-1, 0, 5}};
+  EXPECT_TRUE(byHand.box.isEmpty());
+  EXPECT_EQ(byHand.bounds().min(), Eigen::Vector3f(-1, 0, 3));
+  EXPECT_EQ(byHand.bounds().max(), Eigen::Vector3f(1, 2, 5));
+}
+
 TEST(MeshImport, CrashInTheChildIsAnError) {
   const MeshResult aborted =
       importInChildProcess([]() -> MeshResult { std::abort(); }, "crash.obj", {});

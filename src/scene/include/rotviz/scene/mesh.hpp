@@ -60,8 +60,13 @@ struct MeshData {
   std::string source;                    // the file it came from, for messages
 
   [[nodiscard]] std::size_t triangleCount() const { return indices.size() / 3; }
-  // The axis-aligned box of the positions.
+  // The axis-aligned box of the positions: the one keepBounds stored, else worked out.
   [[nodiscard]] Eigen::AlignedBox3f bounds() const;
+  // Stores the box of the positions as they are now, for bounds() (the loaders call it once a
+  // mesh is complete: a figure of every frame places the body by its box).
+  void keepBounds();
+
+  Eigen::AlignedBox3f box{};  // empty until keepBounds
 };
 
 // The axis that is up in a mesh file of this name, by its format: 'y' for glTF (.gltf, .glb, Y-up
