@@ -29,6 +29,13 @@ Result<void> setFrom(std::optional<T>& into, const Result<U>& parsed) {
   return {};
 }
 
+// A switch: the override `Member` set to `Value`, whatever the text.
+template <auto Member, bool Value>
+Result<void> setSwitch(Overrides& out, const std::string& /*text*/) {
+  out.*Member = Value;
+  return {};
+}
+
 // A length (3.3in, 8.5cm, 85mm, 240pt) in inches.
 Result<void> lengthInto(std::optional<double>& into, const std::string& text) {
   Result<double> inches = parseLength(text);
@@ -85,21 +92,14 @@ std::vector<OverrideFlag> makeFlags() {
       {"--view", "AZ,EL", "camera azimuth,elevation in degrees (default -120,25)",
        [](O& o, S t) { return setFrom(o.view, parseView(t)); }},
       {"--ortho", nullptr, "orthographic projection (default perspective)",
-       [](O& o, S) -> Result<void> {
-         o.orthographic = true;
-         return {};
-       }},
+       &setSwitch<&Overrides::orthographic, true>},
       {"--mesh", "FILE",
        "the body to draw before and after (any format assimp reads; default the wedge)",
        [](O& o, S t) -> Result<void> {
          o.mesh = t;
          return {};
        }},
-      {"--no-mesh", nullptr, "draw no body",
-       [](O& o, S) -> Result<void> {
-         o.showMesh = false;
-         return {};
-       }},
+      {"--no-mesh", nullptr, "draw no body", &setSwitch<&Overrides::showMesh, false>},
       {"--mesh-fit", "FIT",
        "how the body is fitted: uniform (default: its box evenly onto the unit cube, turned onto "
        "v_i), stretch (each side onto the cube's) or none (as the file has it, times "
@@ -114,10 +114,7 @@ std::vector<OverrideFlag> makeFlags() {
       {"--no-labels", nullptr,
        "draw none of the built-in labels (a scene's own labels stay); their places are kept and "
        "the manifest reports them",
-       [](O& o, S) -> Result<void> {
-         o.showLabels = false;
-         return {};
-       }},
+       &setSwitch<&Overrides::showLabels, false>},
       {"--steps", "MODE",
        "how a composition is drawn: factors (step by step: v_i, T1 v_i, ..., each factor's arc "
        "and angle), net (the product's axis and angle), both, or auto (default: both for two "

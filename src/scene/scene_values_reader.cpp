@@ -198,24 +198,26 @@ Result<std::string> meshPath(const Reader& r, const Node& node, const std::strin
   return r.file(node, folder);
 }
 
+// A string read by `parse`, or the error that names the node and what it expected.
+template <typename T>
+Result<T> parsedString(const Reader& r, const Node& node, Result<T> (*parse)(std::string_view),
+                       const char* expectation) {
+  Result<std::string> text = r.string(node);
+  Result<T> value = text ? parse(*text) : Result<T>(text.error());
+  if (!value) {
+    return r.expected(node, expectation);
+  }
+  return value;
+}
+
 // An up axis: "x", "y" or "z".
 Result<char> upAxis(const Reader& r, const Node& node) {
-  Result<std::string> text = r.string(node);
-  Result<char> up = text ? parseUpAxis(*text) : Result<char>(text.error());
-  if (!up) {
-    return r.expected(node, "\"x\", \"y\" or \"z\"");
-  }
-  return up;
+  return parsedString(r, node, parseUpAxis, "\"x\", \"y\" or \"z\"");
 }
 
 // How a mesh is fitted: "uniform", "stretch" or "none".
 Result<MeshFit> meshFit(const Reader& r, const Node& node) {
-  Result<std::string> text = r.string(node);
-  Result<MeshFit> fit = text ? parseMeshFit(*text) : Result<MeshFit>(text.error());
-  if (!fit) {
-    return r.expected(node, "\"uniform\", \"stretch\" or \"none\"");
-  }
-  return fit;
+  return parsedString(r, node, parseMeshFit, "\"uniform\", \"stretch\" or \"none\"");
 }
 
 }  // namespace
