@@ -33,6 +33,7 @@
 #include "hidden_surface.hpp"
 #include "label_layout.hpp"
 #include "plan.hpp"
+#include "svg_text.hpp"
 #include "text.hpp"
 #include "vector_polygons.hpp"
 #include "vector_raster.hpp"
@@ -685,6 +686,9 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
   if (rastered && format == VectorFormat::Svg) {
     const std::size_t at = page.bytes.find("?>");
     page.bytes.insert(at == std::string::npos ? 0 : at + 2, "\n<!-- " + rasterNote + " -->");
+  }
+  if (format == VectorFormat::Svg) {
+    addSvgText(page.bytes, svgTextRuns(panels, page.figures, titles, scale, -box.min() / scale));
   }
   return page;
 }

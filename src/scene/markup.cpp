@@ -491,4 +491,16 @@ std::string labelTex(std::string_view text) {
   return "$" + withoutSpacesAfterCommands(tex(tree->first, false)) + "$";
 }
 
+std::string labelPlainText(std::string_view text) {
+  Result<Markup> markup = parseMarkup(text);
+  if (!markup) {
+    return std::string(text);
+  }
+  std::string out;
+  for (const StyledChar& c : markup->chars) {
+    out += utf8(c.codepoint);
+  }
+  return out;
+}
+
 }  // namespace rotviz

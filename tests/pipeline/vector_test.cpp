@@ -11,11 +11,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,6 +30,7 @@
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 #include "rotviz/pipeline/sequence.hpp"
+#include "rotviz/scene/markup.hpp"
 
 namespace rotviz {
 namespace {
@@ -494,6 +499,50 @@ TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {
   EXPECT_EQ(std::count(images.begin(), images.end(), '\n'), 2) << images;
   const std::string fonts = run("pdffonts '" + file.string() + "'");
   EXPECT_NE(fonts.find("DejaVuSans"), std::string::npos) << fonts;
+}
+
+// An SVG's labels and title are glyph outlines (they look as the PNG's do anywhere) and, over
+// them, transparent <text> of their plain text, so that the figure can be searched, selected and
+// read aloud: one for each drawn label, its left end and width those of the label's text box
+// in the manifest, in the page's points.
+TEST(VectorSvg, LabelsAreTextOverTheirGlyphs) {
+  const ResolvedScene scene = resolved(R"({"title": "Tseng's example"})");
+  Result<RenderedVector> svg = renderSceneVector(scene, "fig.svg", render::VectorFormat::Svg);
+  ASSERT_TRUE(svg.ok()) << svg.error().message;
+  const json manifest = json::parse(svg->manifest);
+  std::smatch size;
+  ASSERT_TRUE(std::regex_search(svg->bytes, size, std::regex(R"(width="([0-9.]+)pt")")));
+  const double scale = std::stod(size[1]) / manifest["width"].get<double>();  // points a pixel
+  std::map<std::string, std::array<double, 2>> texts;                         // x and width of each
+  const std::regex element(
+      R"re(<text x="([-0-9.]+)" y="[-0-9.]+" font-size="[0-9.]+" textLength="([0-9.]+)"[^>]*>([^<]*)</text>)re");
+  for (auto it = std::sregex_iterator(svg->bytes.begin(), svg->bytes.end(), element);
+       it != std::sregex_iterator(); ++it) {
+    texts[(*it)[3]] = {std::stod((*it)[1]), std::stod((*it)[2])};
+  }
+  std::set<std::string> expected = {"θ = 125.26°", "vi", "vf", "p",
+                                    "x",           "y",  "z",  "Tseng's example"};
+  std::set<std::string> found;
+  for (const auto& [text, xw] : texts) {
+    found.insert(text);
+  }
+  EXPECT_EQ(found, expected);
+  EXPECT_NE(svg->bytes.find("fill-opacity=\"0\""), std::string::npos);
+  int compared = 0;
+  // A titled figure's manifest gives its figure as a panel, in the page's pixels.
+  ASSERT_TRUE(manifest.contains("panels"));
+  for (const auto& [name, anchor] : manifest["panels"][0]["anchors"].items()) {
+    if (!anchor.contains("text_box")) {
+      continue;
+    }
+    const std::string plain = labelPlainText(anchor["text"].get<std::string>());
+    ASSERT_TRUE(texts.count(plain)) << name << ": " << plain;
+    const json& box = anchor["text_box"];
+    EXPECT_NEAR(texts[plain][0], box[0].get<double>() * scale, 0.01) << name;
+    EXPECT_NEAR(texts[plain][1], box[2].get<double>() * scale, 0.01) << name;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 7);
 }
 
 TEST(VectorPdf, SourceDateEpochMakesTheFileReproducible) {

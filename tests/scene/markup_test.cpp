@@ -134,5 +134,14 @@ TEST(LabelTex, StylesAccentsAndRadicals) {
   EXPECT_EQ(labelTex("\\frac{1}2"), "$\\mathrm{\\backslash frac\\{1\\}2}$");
 }
 
+// What a search finds of a label: its characters, without styles, levels and accents.
+TEST(LabelPlainText, TheCharactersAlone) {
+  EXPECT_EQ(labelPlainText("v_i"), "vi");
+  EXPECT_EQ(labelPlainText("\\theta = 125.26\\deg"), "θ = 125.26°");
+  EXPECT_EQ(labelPlainText("\\hat{n} = (1, 0, 0)/\\sqrt{3}"), "n = (1, 0, 0)/√3");
+  EXPECT_EQ(labelPlainText("\\mathbf{T}_2 \\mathbf{T}_1 v"), "T2 T1 v");
+  EXPECT_EQ(labelPlainText("\\frac{1}2"), "\\frac{1}2");  // not markup: as it is
+}
+
 }  // namespace
 }  // namespace rotviz

@@ -53,4 +53,9 @@ Result<Markup> parseMarkup(std::string_view text);
 // \mathrm with TeX's special characters escaped.
 std::string labelTex(std::string_view text);
 
+// The markup's characters as plain UTF-8, without its styles, levels and accents ("v_i": "vi",
+// "\theta = 125.26\deg": "θ = 125.26°", "\sqrt{3}": "√3"): the text a search or a screen reader
+// finds. Text that is not valid markup is given back as it is.
+std::string labelPlainText(std::string_view text);
+
 }  // namespace rotviz
