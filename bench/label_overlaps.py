@@ -6,7 +6,9 @@ three sizes, it renders with --manifest and counts, from the anchors' boxes in p
   labels   pairs of labels whose text boxes overlap;
   heads    a label's text box over an arrowhead's box (head_box: every arrow's head at its tip);
   edge     a label's text box leaving the image;
-  far      a label whose box is farther from its anchor than twice its height.
+  far      a label whose box is farther from its anchor than twice its height (measured from
+           the nearer of the anchor and the head box there: a label kept beyond a sight
+           marker's ring stands beside the ring, as label_collision_test measures it).
 Usage: bench/label_overlaps.py ROTVIZ [--json]
 """
 import json
@@ -26,6 +28,12 @@ def overlap(a, b):
 def distance(point, box):
     dx = max(box[0] - point[0], 0.0, point[0] - (box[0] + box[2]))
     dy = max(box[1] - point[1], 0.0, point[1] - (box[1] + box[3]))
+    return (dx * dx + dy * dy) ** 0.5
+
+
+def box_distance(a, b):
+    dx = max(a[0] - (b[0] + b[2]), 0.0, b[0] - (a[0] + a[2]))
+    dy = max(a[1] - (b[1] + b[3]), 0.0, b[1] - (a[1] + a[3]))
     return (dx * dx + dy * dy) ** 0.5
 
 
@@ -55,6 +63,10 @@ def count(anchors, edge):
             out["found"].append(f"{n} past the edge")
     for n, a in labels:
         away = distance(a["pixel"], a["text_box"])
+        for m, h in anchors.items():
+            if "head_box" in h and abs(h["pixel"][0] - a["pixel"][0]) < 0.5 \
+                    and abs(h["pixel"][1] - a["pixel"][1]) < 0.5:
+                away = min(away, box_distance(h["head_box"], a["text_box"]))
         if a.get("visible") and away > 2.0 * a["text_box"][3]:
             out["far"] += 1
             out["found"].append(f"{n} {away:.0f} px away ({away / a['text_box'][3]:.1f} heights)")
