@@ -37,6 +37,7 @@ struct AnimateFlags {
   std::string video;
   bool quiet = false;
   bool resume = false;
+  bool latex = false;
   CLI::Option* framesOption = nullptr;
   CLI::Option* fpsOption = nullptr;
   CLI::Option* holdStartOption = nullptr;
@@ -135,6 +136,7 @@ int runAnimate(const AnimateFlags& flags) {
     return fail(backend.error().message);
   }
   AnimationFiles files{flags.output, flags.range, flags.shard, flags.video, flags.resume, *backend};
+  files.latex = flags.latex;
   Progress progress(!flags.quiet && ::isatty(STDERR_FILENO) != 0);
   AnimationHooks hooks;
   hooks.context = [&](const std::string& context) {
@@ -208,6 +210,9 @@ std::function<int()> addAnimateCommand(CLI::App& app) {
   animate->add_flag("--resume", flags->resume,
                     "skip the frames already written by a run of the same inputs (each must "
                     "decode and carry this run's fingerprint): a stopped run goes on");
+  animate->add_flag("--latex", flags->latex,
+                    "with .pdf frames: leave each page's labels out and write NAME.pdf_tex beside "
+                    "it, which puts them back as LaTeX (\\input{f_0001.pdf_tex})");
   flags->figure.addTo(*animate, "1280x720");
   return [flags, animate]() -> int {
     if (!animate->parsed()) {

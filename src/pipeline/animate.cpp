@@ -59,6 +59,12 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
     return Error{"--video: needs PNG frames, and -o names " + pattern->name(0) +
                  "; make the video from a run with PNG frames"};
   }
+  if (files.latex && vector != render::VectorFormat::Pdf) {
+    return Error{
+        "--latex: writes each frame's labels as LaTeX beside a PDF page: -o must name "
+        ".pdf frames, not " +
+        pattern->name(0)};
+  }
   if (vector && files.resume) {
     return Error{"--resume: PNG frames only (it reads each frame's fingerprint), and -o names " +
                  pattern->name(0)};
@@ -68,7 +74,7 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   if (!selection) {
     return selection.error();
   }
-  if (Result<void> ok = checkSequenceOutputs(in, *pattern, total, files.video); !ok) {
+  if (Result<void> ok = checkSequenceOutputs(in, *pattern, total, files.video, files.latex); !ok) {
     return ok.error();
   }
   std::string ffmpeg;
@@ -144,10 +150,11 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   const int count = static_cast<int>(frames.size());
   tell(hooks.progress, 0, count);
   const auto shown = [&](int written) { tell(hooks.progress, written, count); };
-  const DrawnFrames drawn = vector ? drawVectorFrames(layout, in, values, frames, *pattern, *vector,
-                                                      !in.manifest.empty(), shown, &renderer)
-                                   : drawFrames(layout, in, values, renderer, frames, *pattern,
-                                                fingerprintOf, !in.manifest.empty(), shown);
+  const DrawnFrames drawn =
+      vector ? drawVectorFrames(layout, in, values, frames, *pattern, *vector, !in.manifest.empty(),
+                                shown, &renderer, files.latex)
+             : drawFrames(layout, in, values, renderer, frames, *pattern, fingerprintOf,
+                          !in.manifest.empty(), shown);
   if (!drawn.error.empty()) {
     return Error{"-o: " + drawn.error +
                  (drawn.written == 0 ? std::string(" (no frame was written)")

@@ -303,7 +303,9 @@ PatternLock::~PatternLock() {
 int removeStaleTemporaries(const FramePattern& pattern, const FrameSelection& selection) {
   std::set<std::string> ours;
   for (const int k : selection.frames) {
-    ours.insert(std::filesystem::path(pattern.name(k)).filename().string());
+    const std::string name = std::filesystem::path(pattern.name(k)).filename().string();
+    ours.insert(name);
+    ours.insert(name + "_tex");  // a PDF frame's LaTeX labels (--latex)
   }
   constexpr std::string_view kTemporary = ".tmp-";
   constexpr std::size_t kSuffix = 6;  // mkstemp's XXXXXX

@@ -41,6 +41,20 @@ std::string colored(const TexLabel& label) {
 
 }  // namespace
 
+void addTexLabels(std::vector<TexLabel>& out, const Figure& figure,
+                  const std::map<std::string, render::Anchor>& anchors,
+                  const Eigen::Vector2d& offset) {
+  for (const Label& label : figure.labels) {
+    const auto at = anchors.find(label.name);
+    if (at == anchors.end() || !at->second.textBox || !label.drawn) {
+      continue;
+    }
+    Eigen::Vector4d box = *at->second.textBox;
+    box.head<2>() += offset;
+    out.push_back({at->second.tex, at->second.pixel + offset, box, label.color});
+  }
+}
+
 std::string pdfTexPicture(const std::string& pdfName, int widthPx, int heightPx, double widthBp,
                           const std::vector<TexLabel>& labels) {
   std::string out;

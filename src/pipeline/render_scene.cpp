@@ -78,22 +78,6 @@ void writePanel(JsonWriter& json, std::size_t index, const std::string& title,
   json.endObject();
 }
 
-// The labels of a figure drawn with `anchors`, as TeX for --latex or --overlay, in the pixels of
-// the whole image (the figure's box at `offset`). Labels --no-labels keeps undrawn stay out.
-void addTexLabels(std::vector<TexLabel>& out, const Figure& figure,
-                  const std::map<std::string, render::Anchor>& anchors,
-                  const Eigen::Vector2d& offset) {
-  for (const Label& label : figure.labels) {
-    const auto at = anchors.find(label.name);
-    if (at == anchors.end() || !at->second.textBox || !label.drawn) {
-      continue;
-    }
-    Eigen::Vector4d box = *at->second.textBox;
-    box.head<2>() += offset;
-    out.push_back({at->second.tex, at->second.pixel + offset, box, label.color});
-  }
-}
-
 // The figure with its labels laid out but not drawn (their TeX is drawn by the document).
 Figure withoutDrawnLabels(Figure figure) {
   for (Label& label : figure.labels) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -13,8 +14,10 @@
 #include <thread>
 
 #include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
+#include "rotviz/scene/markup.hpp"
 #include "rotviz/scene/options.hpp"
 
 namespace rotviz {
@@ -130,6 +133,30 @@ class FrameWriter {
   int errorIndex_ = 0;
 };
 
+// A frame's page, written atomically; with `latex` its NAME_tex too, the page's labels and
+// titles as LaTeX (the page is the whole frame, not cropped), both or neither.
+image::Status writePage(const std::string& file, const render::VectorPage& page,
+                        const std::vector<render::VectorPanel>& panels,
+                        const std::vector<render::VectorTitle>& titles, bool latex) {
+  if (!latex) {
+    return image::writeFileAtomically(file, page.bytes.data(), page.bytes.size());
+  }
+  std::vector<TexLabel> labels;
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    addTexLabels(labels, panels[p].figure, page.figures[p].anchors, panels[p].offset);
+  }
+  for (const render::VectorTitle& t : titles) {
+    const Eigen::Vector4d box = t.box.cast<double>();
+    labels.push_back({labelTex(t.text), box.head<2>() + 0.5 * box.tail<2>(), box, t.color});
+  }
+  const std::string tex =
+      pdfTexPicture(std::filesystem::path(file).filename().string(),
+                    static_cast<int>(std::lround(page.cropPx[2])),
+                    static_cast<int>(std::lround(page.cropPx[3])), page.widthPt, labels);
+  return image::writeFilesAtomically(
+      {image::bytesOf(file, page.bytes), image::bytesOf(file + "_tex", tex)});
+}
+
 }  // namespace
 
 Result<AnimationValues> resolveAnimation(const SceneFile::Animation& file,
@@ -177,7 +204,7 @@ SceneFile::Animation animationOf(const AnimationValues& values) {
 }
 
 Result<void> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& pattern, int total,
-                                  const std::string& video) {
+                                  const std::string& video, bool latex) {
   const auto normal = [](const std::string& path) {
     return std::filesystem::absolute(path).lexically_normal();
   };
@@ -191,6 +218,10 @@ Result<void> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& p
       if (normal(pattern.name(k)) == target || sameFile(output, pattern.name(k))) {
         return Error{flag + ": " + output + " is frame " + std::to_string(k) +
                      " of -o: it would be overwritten; give another name"};
+      }
+      if (latex && normal(pattern.name(k) + "_tex") == target) {
+        return Error{flag + ": " + output + " is the LaTeX labels of frame " + std::to_string(k) +
+                     " (--latex): it would be overwritten; give another name"};
       }
     }
     for (const auto& [inFlag, input] :
@@ -433,7 +464,7 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
                              const AnimationValues& values, const std::vector<int>& frames,
                              const FramePattern& pattern, render::VectorFormat format,
                              bool withManifest, const std::function<void(int)>& progress,
-                             render::Renderer* renderer) {
+                             render::Renderer* renderer, bool latex) {
   DrawnFrames out;
   const int width = layout.width(in);
   const int height = layout.height(in);
@@ -450,6 +481,9 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
   } else if (layout.titleHeight > 0) {
     titles.push_back({in.scene->title, Eigen::Vector4i(0, 0, width, layout.titleHeight),
                       0.6 * layout.titleHeight, paletteFor(in.figure.theme).arc});
+  }
+  for (render::VectorTitle& title : titles) {
+    title.drawn = !latex;  // with --latex, typeset by the document as the labels are
   }
   const std::string name =
       in.scene ? std::filesystem::path(in.scene->name).stem().string() : std::string("rotviz");
@@ -494,8 +528,8 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
         const FramePart& part = layout.parts[p];
         render::RenderOptions options = part.in.render;
         options.camera = cameraAt(part.in.render.camera, values, k);
-        panels.push_back({sceneFrame(part.in, t), options, part.box.head<2>().cast<double>(), true,
-                          part.plan->framing(k)});
+        panels.push_back({sceneFrame(part.in, t), options, part.box.head<2>().cast<double>(),
+                          !latex, part.plan->framing(k)});
         if (rasterPlans[p]) {
           Figure unlabelled = panels.back().figure;
           for (Label& label : unlabelled.labels) {
@@ -521,8 +555,7 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
         // the raster layer's error
       } else if (!page) {
         error = "frame " + std::to_string(k) + ": " + page.error().message;
-      } else if (const image::Status status =
-                     image::writeFileAtomically(file, page->bytes.data(), page->bytes.size());
+      } else if (const image::Status status = writePage(file, *page, panels, titles, latex);
                  !status) {
         error = status.error;
       }

@@ -14,10 +14,6 @@
 namespace rotviz {
 namespace {
 
-image::FileBytes bytesOf(const std::string& path, const std::string& text) {
-  return {path, reinterpret_cast<const std::uint8_t*>(text.data()), text.size()};
-}
-
 // The files written all or none; an error names the flag of the one that failed (the first
 // whose path starts the message; -o by default) and says that none was written.
 Result<void> writeAll(const std::vector<image::FileBytes>& files,
@@ -92,12 +88,12 @@ Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files
     if (!drawn) {
       return drawn.error();
     }
-    std::vector<image::FileBytes> out = {bytesOf(files.output, drawn->bytes)};
+    std::vector<image::FileBytes> out = {image::bytesOf(files.output, drawn->bytes)};
     if (files.latex) {
-      out.push_back(bytesOf(files.output + "_tex", drawn->tex));
+      out.push_back(image::bytesOf(files.output + "_tex", drawn->tex));
     }
     if (!in.manifest.empty()) {
-      out.push_back(bytesOf(in.manifest, drawn->manifest));
+      out.push_back(image::bytesOf(in.manifest, drawn->manifest));
     }
     if (Result<void> ok = writeAll(out, flags, namesFlags); !ok) {
       return ok.error();
@@ -117,7 +113,7 @@ Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files
   const std::vector<std::uint8_t> png = image::encodePng(rendered->image, in.compression);
   std::vector<image::FileBytes> out = {{files.output, png.data(), png.size()}};
   if (!in.manifest.empty()) {
-    out.push_back(bytesOf(in.manifest, rendered->manifest));
+    out.push_back(image::bytesOf(in.manifest, rendered->manifest));
   }
   std::string tikz;
   if (!files.overlay.empty()) {
@@ -126,7 +122,7 @@ Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files
                        std::filesystem::path(files.overlay).filename().string(),
                        rendered->image.width, rendered->image.height,
                        rendered->image.width * 72.0 / dpi, rendered->texLabels);
-    out.push_back(bytesOf(files.overlay, tikz));
+    out.push_back(image::bytesOf(files.overlay, tikz));
   }
   if (Result<void> ok = writeAll(out, flags, namesFlags); !ok) {
     return ok.error();

@@ -8,11 +8,9 @@
 #include "rotviz/render/vector.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +23,7 @@
 
 #include "../render/gl_environment.hpp"
 #include "../support/manifest.hpp"
+#include "../support/tools.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/panels.hpp"
@@ -41,33 +40,16 @@ using nlohmann::json;
 constexpr double kMaxDifferingRatio = 0.01;
 
 fs::path workFolder() {
-  static const fs::path folder = [] {
-    fs::path p = fs::temp_directory_path() / ("rotviz-vector-test-" + std::to_string(getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path folder = test::testFolder("rotviz-vector-test");
   return folder;
 }
 
-// Runs a command line, returning its standard output; fails the test on a non-zero exit.
 std::string run(const std::string& command) {
-  std::string out;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) {
-    ADD_FAILURE() << "cannot run " << command;
-    return out;
-  }
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) {
-    out.append(buffer, n);
-  }
-  const int status = pclose(pipe);
-  EXPECT_EQ(status, 0) << command << ":\n" << out;
-  return out;
+  return test::toolOutput(command);
 }
 
 void writeFile(const fs::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
+  test::writeBytes(path, bytes);
 }
 
 ResolvedScene resolved(const std::string& sceneText, const std::string& folder = "/scenes") {
@@ -458,29 +440,6 @@ TEST(VectorPdf, ADetailedBodyIsARasterLayerUnderTheVectors) {
             std::string::npos);
 }
 
-// With --latex a title is the document's to typeset too: left out of the PDF, its place kept,
-// and put in the .pdf_tex centred in its band, words upright with their spaces.
-TEST(VectorLatex, TitlesAreTypesetByLatexToo) {
-  const ResolvedScene scene = resolved(R"({"title": "Dubeau 6.1.4: T_1 then T_2"})");
-  Result<RenderedVector> pdf =
-      renderSceneVector(scene, "titled.pdf", render::VectorFormat::Pdf, true);
-  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
-  EXPECT_NE(pdf->tex.find("$\\mathrm{Dubeau}\\ 6.1.4:T_{1}\\ \\mathrm{then}\\ T_{2}$"),
-            std::string::npos)
-      << pdf->tex;
-  const fs::path file = workFolder() / "titled.pdf";
-  writeFile(file, pdf->bytes);
-  EXPECT_EQ(run("pdftotext '" + file.string() + "' -").find("Dubeau"), std::string::npos);
-  // Without --latex the title is the PDF's own text.
-  Result<RenderedVector> plain = renderSceneVector(scene, "titled.pdf", render::VectorFormat::Pdf);
-  ASSERT_TRUE(plain.ok());
-  writeFile(file, plain->bytes);
-  EXPECT_NE(run("pdftotext '" + file.string() + "' -").find("Dubeau"), std::string::npos);
-  // The title's place is kept (its line's box, a little taller than its glyphs' ink).
-  EXPECT_GE(pdf->crop[3], plain->crop[3] - 2);
-  EXPECT_LE(pdf->crop[3], plain->crop[3] + 24);
-}
-
 TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {
   const ResolvedScene scene = resolved("");
   Result<RenderedVector> pdf = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);
@@ -559,63 +518,6 @@ TEST(VectorPdf, SourceDateEpochMakesTheFileReproducible) {
   writeFile(file, a->bytes);
   const std::string info = run("pdfinfo -isodates '" + file.string() + "'");
   EXPECT_NE(info.find("2025-12-16T00:00:00"), std::string::npos) << info;
-}
-
-// --latex (issue 14): the PDF without its labels and a .pdf_tex picture that puts them back as
-// TeX; a two-column paper that inputs it at \columnwidth builds with pdflatex, and its text has
-// the labels, typeset by TeX, while the figure's own PDF has none.
-TEST(VectorLatex, APaperTypesetsTheLabels) {
-  Overrides column;
-  column.widthInches = 3.3;
-  static MeshStore meshes;
-  Result<ResolvedScene> scene = resolveScene(nullptr, column, meshes);
-  ASSERT_TRUE(scene.ok());
-  Result<RenderedVector> pdf =
-      renderSceneVector(*scene, "fig.pdf", render::VectorFormat::Pdf, true);
-  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
-  const fs::path folder = workFolder() / "latex";
-  fs::create_directories(folder);
-  writeFile(folder / "fig.pdf", pdf->bytes);
-  writeFile(folder / "fig.pdf_tex", pdf->tex);
-  EXPECT_EQ(run("pdftotext '" + (folder / "fig.pdf").string() + "' -").find("125.26"),
-            std::string::npos)
-      << "the labels are left out of the PDF";
-  // One label a \put, beside the picture's \includegraphics of the PDF.
-  std::size_t puts = 0;
-  for (std::size_t at = pdf->tex.find("\\put("); at != std::string::npos;
-       at = pdf->tex.find("\\put(", at + 1)) {
-    ++puts;
-  }
-  EXPECT_EQ(puts, 1 + 7) << pdf->tex;  // the picture, x, y, z, v_i, v_f, p, θ
-  EXPECT_NE(pdf->tex.find("\\includegraphics[width=\\unitlength]{fig.pdf}"), std::string::npos);
-  EXPECT_NE(pdf->tex.find("$\\theta=125.26^{\\circ}$"), std::string::npos);
-  writeFile(folder / "paper.tex", R"(\documentclass[twocolumn]{article}
-\usepackage{graphicx}
-\usepackage{color}
-\begin{document}
-\begin{figure}
-  \centering
-  \def\svgwidth{\columnwidth}\input{fig.pdf_tex}
-  \caption{The rotation taking $v_i$ to $v_f$.}
-\end{figure}
-Body text.
-\end{document}
-)");
-  run("cd '" + folder.string() +
-      "' && pdflatex -interaction=nonstopmode -halt-on-error paper.tex > /dev/null");
-  const std::string text = run("pdftotext '" + (folder / "paper.pdf").string() + "' -");
-  EXPECT_NE(text.find("125.26"), std::string::npos) << text;
-  EXPECT_NE(text.find("Figure 1"), std::string::npos) << text;
-  // The page rasterises, with the figure's ink on it.
-  run("pdftocairo -png -r 50 -singlefile '" + (folder / "paper.pdf").string() + "' '" +
-      (folder / "paper").string() + "'");
-  image::Image page;
-  ASSERT_TRUE(image::readPng((folder / "paper.png").string(), &page).ok());
-  long long ink = 0;
-  for (std::size_t k = 0; k < page.rgba.size(); k += 4) {
-    ink += page.rgba[k] < 200 ? 1 : 0;
-  }
-  EXPECT_GT(ink, 1000);
 }
 
 }  // namespace

@@ -72,6 +72,10 @@ struct FileBytes {
   const std::uint8_t* data = nullptr;
   std::size_t size = 0;
 };
+// `text`'s bytes, to write to `path` (kept by `text`, which must outlive them).
+inline FileBytes bytesOf(const std::string& path, const std::string& text) {
+  return {path, reinterpret_cast<const std::uint8_t*>(text.data()), text.size()};
+}
 // Writes every file to a temporary beside it, and renames them into place only once all are
 // written: all or none (a manifest that cannot be written leaves no PNG either).
 Status writeFilesAtomically(const std::vector<FileBytes>& files);

@@ -2,7 +2,7 @@
 // (--range, --shard, --resume), each a PNG or a PDF or SVG page, on worker threads, the
 // manifest of the sequence, and the video assembled by ffmpeg. The checks are made before
 // anything is drawn, and their errors name the flag of what is wrong (-o, --video, --resume,
-// --manifest, --range, --shard).
+// --manifest, --range, --shard, --latex).
 #pragma once
 
 #include <cstdlib>
@@ -30,6 +30,7 @@ struct AnimationFiles {
   bool resume = false;  // skip the PNG frames a run of the same inputs has written
   render::Backend backend = render::Backend::Auto;
   const char* (*environment)(const char*) = processEnvironment;  // for --shard auto
+  bool latex = false;  // PDF frames: each one's labels as LaTeX, in NAME_tex beside it
 };
 
 struct AnimationReport {

@@ -6,9 +6,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/figure.hpp"
 
 namespace rotviz {
@@ -19,6 +21,13 @@ struct TexLabel {
   Eigen::Vector4d box;     // the box rotviz placed the label in: x, y, w, h in pixels
   Color color;
 };
+
+// Appends the labels of `figure`, drawn with `anchors`, as TeX for --latex or --overlay, in the
+// pixels of the whole image (the figure's box at `offset`). Labels --no-labels keeps undrawn stay
+// out.
+void addTexLabels(std::vector<TexLabel>& out, const Figure& figure,
+                  const std::map<std::string, render::Anchor>& anchors,
+                  const Eigen::Vector2d& offset);
 
 // The picture for a figure of widthPx × heightPx pixels whose PDF is `pdfName` (as the
 // document finds it: the file's name, beside the .pdf_tex) and is `widthBp` big points wide

@@ -46,10 +46,10 @@ Result<AnimationValues> resolveAnimation(const SceneFile::Animation& file,
 SceneFile::Animation animationOf(const AnimationValues& values);
 
 // Outputs never overwrite inputs or frames: the manifest (in.manifest) and `video` are neither
-// a frame of the sequence (of `total`), nor the scene or the mesh, nor each other. Errors name both
-// files.
+// a frame of the sequence (of `total`) or, with `latex`, a frame's NAME_tex, nor the scene or the
+// mesh, nor each other. Errors name both files.
 Result<void> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& pattern, int total,
-                                  const std::string& video);
+                                  const std::string& video, bool latex = false);
 
 // The camera of frame `k`: turned by the orbit so far about the vertical (an explicit camera
 // about the vertical through its target).
@@ -121,13 +121,15 @@ DrawnFrames drawFrames(
 // every page has one size), framed by the parts' plans exactly as the PNG frames are, with the
 // titles as text; written as pattern.name(k), each atomically, on worker threads (on this one,
 // with `renderer` drawing a raster layer into each, when a body is too detailed for polygons:
-// render::kMaxVectorMeshTriangles). A failure
-// stops the run: the frames written are complete (`written` of them), and the error is the
-// earliest frame's that failed.
+// render::kMaxVectorMeshTriangles). With `latex` (PDF pages) each page leaves its labels and
+// titles out, and NAME_tex beside it (f_0001.pdf_tex) puts them back as LaTeX, as render's
+// --latex does; the two are written together, both or neither. A failure stops the run: the
+// frames written are complete (`written` of them), and the error is the earliest frame's that
+// failed.
 DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
                              const AnimationValues& values, const std::vector<int>& frames,
                              const FramePattern& pattern, render::VectorFormat format,
                              bool withManifest, const std::function<void(int)>& progress,
-                             render::Renderer* renderer = nullptr);
+                             render::Renderer* renderer = nullptr, bool latex = false);
 
 }  // namespace rotviz
