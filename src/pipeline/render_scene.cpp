@@ -159,6 +159,30 @@ double gridExcess(const ResolvedScene& in) {
   return sum / static_cast<double>(cells->panels.size());
 }
 
+// How wide what a page of `in` draws is, in its pixels, estimated without drawing: its
+// figure's content box (render::contentBox), or the span of its panels' in their cells.
+double estimatedContentWidth(const ResolvedScene& in) {
+  if (!in.scene || in.scene->panels.empty()) {
+    const Eigen::AlignedBox2d box = render::contentBox(sceneFigure(in), in.render);
+    return box.isEmpty() ? 0.0 : box.sizes().x();
+  }
+  Result<PanelLayout> cells = layoutPanels(in);
+  if (!cells) {
+    return 0.0;
+  }
+  Eigen::AlignedBox1d span;
+  for (std::size_t i = 0; i < cells->panels.size(); ++i) {
+    const ResolvedScene& p = cells->panels[i];
+    const Eigen::AlignedBox2d c = render::contentBox(sceneFigure(p), p.render);
+    if (!c.isEmpty()) {
+      const double x = cells->grid.figureBox(static_cast<int>(i))[0];
+      span.extend(Eigen::Matrix<double, 1, 1>(x + c.min().x()))
+          .extend(Eigen::Matrix<double, 1, 1>(x + c.max().x()));
+    }
+  }
+  return span.isEmpty() ? 0.0 : span.sizes()[0];
+}
+
 }  // namespace
 
 int followedHeight(const ResolvedScene& in) {
@@ -281,10 +305,12 @@ Result<void> addRasterLayers(std::vector<render::VectorPanel>& panels, render::R
   return {};
 }
 
-// The page of renderSceneVector, cropped (unless in.crop is false) and widened to `cropWidth`.
+// The page of renderSceneVector, cropped (unless in.crop is false) and made `cropWidth` wide;
+// `measureOnly`: its crop and content alone, the page not written.
 Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string& file,
                                       render::VectorFormat format, bool latex,
-                                      std::optional<int> cropWidth, render::Renderer* renderer) {
+                                      std::optional<int> cropWidth, render::Renderer* renderer,
+                                      bool measureOnly = false) {
   const std::string name =
       in.scene ? std::filesystem::path(in.scene->name).stem().string() : std::string("rotviz");
   const bool grid = in.scene && !in.scene->panels.empty();
@@ -322,7 +348,8 @@ Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string
   Result<render::VectorPage> page = render::renderVectorPage(
       width, height, in.render.dpi, in.render.background, panels, titles, format,
       in.scene && !in.scene->title.empty() ? in.scene->title : name,
-      in.crop.value_or(true) ? std::optional<double>(in.cropMarginPt) : std::nullopt, cropWidth);
+      in.crop.value_or(true) ? std::optional<double>(in.cropMarginPt) : std::nullopt, cropWidth,
+      measureOnly);
   if (!page) {
     return grid ? Error{"--scene: " + in.scene->name + ": " + page.error().message} : page.error();
   }
@@ -343,6 +370,9 @@ Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string
   }
   out.crop = Eigen::Vector4i(-shift.x(), -shift.y(), width, height);
   out.content = drawn.contentPx.cast<int>();
+  if (measureOnly) {
+    return out;
+  }
   if (!grid) {
     const render::VectorFigure& f = drawn.figures.front();
     out.manifest =
@@ -415,32 +445,74 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
     return drawVectorPage(in, file, format, latex, std::nullopt, renderer);
   }
   // A cropped page keeps the width asked for (--width 3.3in): the figure is drawn larger, its
-  // labels at their size in points, until what it draws is that wide, and the crop is widened
-  // to the exact width. What it draws grows with the figure's width but for the labels, so
-  // after a first proportional step the next are secant steps on that straight line.
+  // labels at their size in points, until what it draws is that wide, and the crop is made the
+  // exact width. The pages drawn to find that width are measured, not written (writing takes
+  // most of a page's time); the page is written once, at the width found. What a page draws is
+  // whole pixels each side, so its width moves in steps of up to two as the figure grows: the
+  // width is aimed at one pixel less than wanted, and a page within two of it is widened to it.
   const int wanted = in.render.width;
-  ResolvedScene larger = in;
-  Result<RenderedVector> drawn = drawVectorPage(larger, file, format, latex, wanted, renderer);
-  double lastWidth = 0.0;
-  double lastContent = 0.0;
-  for (int pass = 0; pass < 3 && drawn && std::abs(drawn->content[2] - wanted) > 1; ++pass) {
-    const double width = larger.render.width;
-    const double content = drawn->content[2];
-    const double slope = pass > 0 && width != lastWidth
+  const double aim = wanted - 1.0;
+  const auto fits = [&](const RenderedVector& page) {
+    return page.content[2] <= wanted && page.content[2] >= wanted - 2;
+  };
+  const auto at = [&](double width) {
+    ResolvedScene sized = in;
+    sized.render.width = static_cast<int>(std::lround(width));
+    sized.render.height = static_cast<int>(std::lround(in.render.height * width / wanted));
+    return sized;
+  };
+  // What a page draws grows with the figure's width but for the labels: a proportional first
+  // step, then secant steps on that straight line.
+  const auto step = [&](double width, double content, double lastWidth, double lastContent) {
+    const double slope = lastWidth > 0.0 && width != lastWidth
                              ? (content - lastContent) / (width - lastWidth)
                              : content / width;
+    return std::min(width + (aim - content) / std::max(slope, 0.05), 16384.0);
+  };
+  ResolvedScene larger = in;
+  Result<RenderedVector> measured =
+      drawVectorPage(larger, file, format, latex, wanted, renderer, true);
+  double lastWidth = 0.0;
+  double lastContent = 0.0;
+  for (int pass = 0; pass < 4 && measured && !fits(*measured); ++pass) {
+    const double width = larger.render.width;
+    const double content = measured->content[2];
+    double next = 0.0;
+    if (pass == 0) {
+      // The first step on the estimate of what a page draws (estimatedContentWidth, GL-free and
+      // drawing nothing), corrected by what this page drew beyond it: the margin, the strokes'
+      // widths, the arrowheads.
+      const double beyond = content - estimatedContentWidth(larger);
+      double w = width;
+      double c = content;
+      double lw = 0.0;
+      double lc = 0.0;
+      for (int k = 0; k < 8 && std::abs(c - aim) > 0.25; ++k) {
+        const double n = step(w, c, lw, lc);
+        lw = w;
+        lc = c;
+        w = n;
+        c = estimatedContentWidth(at(w)) + beyond;
+      }
+      next = w;
+    } else {
+      next = step(width, content, lastWidth, lastContent);
+    }
     lastWidth = width;
     lastContent = content;
-    const double next = width + (wanted - content) / std::max(slope, 0.05);
-    const double grow = next / width;
-    larger.render.width = static_cast<int>(std::lround(next));
-    larger.render.height = static_cast<int>(std::lround(larger.render.height * grow));
+    if (std::lround(next) == larger.render.width) {
+      break;
+    }
+    larger = at(next);
     if (larger.render.width > 16384 || larger.render.height > 16384) {
       break;
     }
-    drawn = drawVectorPage(larger, file, format, latex, wanted, renderer);
+    measured = drawVectorPage(larger, file, format, latex, wanted, renderer, true);
   }
-  return drawn;
+  if (!measured) {
+    return measured.error();
+  }
+  return drawVectorPage(larger, file, format, latex, wanted, renderer);
 }
 
 std::string samplesWarning(int asked, int drawn, int width, int height) {

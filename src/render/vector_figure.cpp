@@ -32,6 +32,7 @@
 #include "geometry.hpp"
 #include "hidden_surface.hpp"
 #include "label_layout.hpp"
+#include "page_crop.hpp"
 #include "plan.hpp"
 #include "svg_text.hpp"
 #include "text.hpp"
@@ -501,7 +502,7 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
                                     const std::vector<VectorPanel>& panels,
                                     const std::vector<VectorTitle>& titles, VectorFormat format,
                                     const std::string& title, std::optional<double> cropMarginPt,
-                                    std::optional<int> cropWidthPx) {
+                                    std::optional<int> cropWidthPx, bool measureOnly) {
   if (const LabelFonts& fonts = labelFonts(); !fonts.error.empty()) {
     return Error{fonts.error};
   }
@@ -567,6 +568,7 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
   // The crop: the ink, and every label's place (drawn or left to LaTeX), with the margin round
   // them, within the page.
   Eigen::AlignedBox2d box(Eigen::Vector2d::Zero(), Eigen::Vector2d(pageWidth, pageHeight));
+  Eigen::AlignedBox2d contentBox = box;
   if (cropMarginPt) {
     Eigen::AlignedBox2d content;
     double x = 0.0;
@@ -597,30 +599,20 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
         }
       }
     }
-    if (!content.isEmpty()) {
-      // Whole pixels of the figure's grid, so that the manifest's and the labels' pixels stay
-      // on it.
-      const Eigen::Vector2d margin = Eigen::Vector2d::Constant(*cropMarginPt);
-      const Eigen::Vector2d low = ((content.min() - margin) / scale).array().floor() * scale;
-      const Eigen::Vector2d high = ((content.max() + margin) / scale).array().ceil() * scale;
-      box = box.intersection(Eigen::AlignedBox2d(low, high));
-    }
+    const PageCrop crop = cropPage(content, box.sizes(), scale, *cropMarginPt, cropWidthPx);
+    box = crop.page;
+    contentBox = crop.content;
   }
-  page.contentPx = Eigen::Vector4d(box.min().x() / scale, box.min().y() / scale,
-                                   box.sizes().x() / scale, box.sizes().y() / scale);
-  if (cropMarginPt && cropWidthPx && box.sizes().x() < *cropWidthPx * scale) {
-    // Whole pixels each side, half of them left where the page has room, the rest right.
-    const double extra = *cropWidthPx * scale - box.sizes().x();
-    double left = std::min(box.min().x(), std::round(0.5 * extra / scale) * scale);
-    const double right = std::min(pageWidth - box.max().x(), extra - left);
-    left = std::min(box.min().x(), extra - right);
-    box.min().x() -= left;
-    box.max().x() += right;
-  }
+  page.contentPx = Eigen::Vector4d(contentBox.min().x() / scale, contentBox.min().y() / scale,
+                                   contentBox.sizes().x() / scale, contentBox.sizes().y() / scale);
   const Eigen::Vector2d size = box.sizes();
   page.widthPt = size.x();
   page.cropPx = Eigen::Vector4d(box.min().x() / scale, box.min().y() / scale, size.x() / scale,
                                 size.y() / scale);
+  if (measureOnly) {
+    cairo_surface_destroy(recording);
+    return page;
+  }
   cairo_surface_t* surface =
       format == VectorFormat::Pdf
           ? cairo_pdf_surface_create_for_stream(appendTo, &page.bytes, size.x(), size.y())

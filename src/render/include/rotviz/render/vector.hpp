@@ -67,20 +67,24 @@ struct VectorPage {
   std::size_t polygons = 0;           // drawn, after hiding split them
   double widthPt = 0.0;               // the page's width in PostScript points
   // The page in the pixels of the whole figure (x, y, w, h): all of it, or the crop; and what
-  // it draws (with the margin), which the crop is wider than when it was asked to be.
+  // it draws (with the margin, less what a narrowed crop took off it), which the crop is wider
+  // than when it was asked to be.
   Eigen::Vector4d cropPx = Eigen::Vector4d::Zero();
   Eigen::Vector4d contentPx = Eigen::Vector4d::Zero();
 };
 // `dpi` sets the page's size: width / dpi inches (kDefaultDpi when 0). `title` goes into the
 // PDF's metadata (not SVG's: Cairo writes none there). With `cropMarginPt`, the page is cropped
 // to what is drawn (and the places of the labels, drawn or not) with that margin round it, in
-// whole pixels of the figure, within the figure; and widened about its centre to
-// `cropWidthPx` when it is narrower.
+// whole pixels of the figure, within the figure; and made `cropWidthPx` wide when given, widened
+// about its centre when narrower or narrowed by its margin when wider (page_crop.hpp).
+// `measureOnly`: the page is laid out, drawn and cropped but not written (no bytes), for what
+// the rest says; writing it takes most of the time.
 Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Color& background,
                                     const std::vector<VectorPanel>& panels,
                                     const std::vector<VectorTitle>& titles, VectorFormat format,
                                     const std::string& title = "",
                                     std::optional<double> cropMarginPt = std::nullopt,
-                                    std::optional<int> cropWidthPx = std::nullopt);
+                                    std::optional<int> cropWidthPx = std::nullopt,
+                                    bool measureOnly = false);
 
 }  // namespace rotviz::render
