@@ -34,6 +34,7 @@
 #include "label_layout.hpp"
 #include "page_crop.hpp"
 #include "plan.hpp"
+#include "svg_compact.hpp"
 #include "svg_text.hpp"
 #include "text.hpp"
 #include "vector_polygons.hpp"
@@ -680,6 +681,7 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
     page.bytes.insert(at == std::string::npos ? 0 : at + 2, "\n<!-- " + rasterNote + " -->");
   }
   if (format == VectorFormat::Svg) {
+    compactSvg(page.bytes);
     addSvgText(page.bytes, svgTextRuns(panels, page.figures, titles, scale, -box.min() / scale));
   }
   return page;

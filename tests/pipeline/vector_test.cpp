@@ -458,6 +458,12 @@ TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {
   EXPECT_EQ(std::count(images.begin(), images.end(), '\n'), 2) << images;
   const std::string fonts = run("pdffonts '" + file.string() + "'");
   EXPECT_NE(fonts.find("DejaVuSans"), std::string::npos) << fonts;
+  // Its SVG: each polygon's style a class of one sheet, its coordinates to 1/100 point (Cairo's
+  // own is 1.7 MB); VectorMatchesPng holds it to the PNG.
+  Result<RenderedVector> svg = renderSceneVector(scene, "fig.svg", render::VectorFormat::Svg);
+  ASSERT_TRUE(svg.ok()) << svg.error().message;
+  EXPECT_LT(svg->bytes.size(), 600u * 1024u);
+  EXPECT_EQ(svg->bytes.find("<path style=\"fill"), std::string::npos);
 }
 
 // An SVG's labels and title are glyph outlines (they look as the PNG's do anywhere) and, over
