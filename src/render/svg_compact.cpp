@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <unordered_map>
 #include <vector>
 
@@ -17,17 +17,22 @@ bool isNumberChar(char c) {
 
 // A number to two decimals, as short as it goes: "12.5", "-0.07", "3".
 void appendNumber(std::string& out, std::string_view text) {
-  char* end = nullptr;
-  const std::string copy(text);
-  const double value = std::strtod(copy.c_str(), &end);
-  if (end == copy.c_str() || *end != '\0' || !std::isfinite(value)) {
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (*first == '+') {
+    ++first;  // from_chars reads no plus sign
+  }
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (error != std::errc() || end != last || !std::isfinite(value)) {
     out += text;  // not a plain number: as it was
     return;
   }
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.2f", value);
-  std::string_view rounded(buffer);
-  if (const std::size_t dot = rounded.find('.'); dot != std::string_view::npos) {
+  const auto written =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, 2);
+  std::string_view rounded(buffer, written.ptr == nullptr ? 0 : written.ptr - buffer);
+  if (rounded.find('.') != std::string_view::npos) {
     while (rounded.back() == '0') {
       rounded.remove_suffix(1);
     }
