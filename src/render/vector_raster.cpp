@@ -18,6 +18,48 @@ constexpr double kPartPx = 3.0;
 // And at most this many times (a part of 2^-12 of a polygon is under a pixel in any figure).
 constexpr int kMaxHalvings = 12;
 
+// Calls `at(x, y, z)` for each pixel of a width×height image whose middle is within half a
+// pixel of the screen triangle `s` (so that neighbours leave no cracks), with the view depth
+// `z` of its corners interpolated there; stops when `at` returns true.
+template <typename F>
+void forEachPixel(const std::array<Eigen::Vector2d, 3>& s, const std::array<double, 3>& z,
+                  int width, int height, const F& at) {
+  const double area = (s[1] - s[0]).x() * (s[2] - s[0]).y() - (s[1] - s[0]).y() * (s[2] - s[0]).x();
+  if (std::abs(area) < 1e-12) {
+    return;
+  }
+  const int x0 =
+      std::max(0, static_cast<int>(std::floor(std::min({s[0].x(), s[1].x(), s[2].x()}))));
+  const int x1 =
+      std::min(width - 1, static_cast<int>(std::ceil(std::max({s[0].x(), s[1].x(), s[2].x()}))));
+  const int y0 =
+      std::max(0, static_cast<int>(std::floor(std::min({s[0].y(), s[1].y(), s[2].y()}))));
+  const int y1 =
+      std::min(height - 1, static_cast<int>(std::ceil(std::max({s[0].y(), s[1].y(), s[2].y()}))));
+  const double slack = 0.75 / std::sqrt(std::abs(area));
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const Eigen::Vector2d p(x + 0.5, y + 0.5);
+      // Barycentric weights.
+      const auto edge = [&](int a, int b) {
+        return ((s[b] - s[a]).x() * (p - s[a]).y() - (s[b] - s[a]).y() * (p - s[a]).x()) / area;
+      };
+      const double w0 = edge(1, 2);
+      const double w1 = edge(2, 0);
+      const double w2 = edge(0, 1);
+      if (w0 < -slack || w1 < -slack || w2 < -slack) {
+        continue;
+      }
+      const double c0 = std::max(w0, 0.0);
+      const double c1 = std::max(w1, 0.0);
+      const double c2 = std::max(w2, 0.0);
+      if (at(x, y, (c0 * z[0] + c1 * z[1] + c2 * z[2]) / (c0 + c1 + c2))) {
+        return;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool needsRasterLayer(const Figure& figure) {
@@ -55,43 +97,13 @@ DepthMap::DepthMap(const DrawList& list, const Framing& framing, int width, int 
           std::any_of(v.begin(), v.end(), [](const Eigen::Vector3d& q) { return q.z() >= 0.0; })) {
         continue;  // behind the eye
       }
-      std::array<Eigen::Vector2d, 3> s{pixelOf(v[0]), pixelOf(v[1]), pixelOf(v[2])};
-      const double area =
-          (s[1] - s[0]).x() * (s[2] - s[0]).y() - (s[1] - s[0]).y() * (s[2] - s[0]).x();
-      if (std::abs(area) < 1e-12) {
-        continue;
-      }
-      const int x0 =
-          std::max(0, static_cast<int>(std::floor(std::min({s[0].x(), s[1].x(), s[2].x()}))));
-      const int x1 = std::min(
-          width - 1, static_cast<int>(std::ceil(std::max({s[0].x(), s[1].x(), s[2].x()}))));
-      const int y0 =
-          std::max(0, static_cast<int>(std::floor(std::min({s[0].y(), s[1].y(), s[2].y()}))));
-      const int y1 = std::min(
-          height - 1, static_cast<int>(std::ceil(std::max({s[0].y(), s[1].y(), s[2].y()}))));
-      for (int y = y0; y <= y1; ++y) {
-        for (int x = x0; x <= x1; ++x) {
-          const Eigen::Vector2d p(x + 0.5, y + 0.5);
-          // Barycentric weights; a pixel whose middle is within half a pixel of the triangle
-          // counts, so that the map has no cracks between neighbours.
-          const auto edge = [&](int a, int b) {
-            return ((s[b] - s[a]).x() * (p - s[a]).y() - (s[b] - s[a]).y() * (p - s[a]).x()) / area;
-          };
-          const double w0 = edge(1, 2);
-          const double w1 = edge(2, 0);
-          const double w2 = edge(0, 1);
-          const double slack = 0.75 / std::sqrt(std::abs(area));
-          if (w0 < -slack || w1 < -slack || w2 < -slack) {
-            continue;
-          }
-          const double c0 = std::max(w0, 0.0);
-          const double c1 = std::max(w1, 0.0);
-          const double c2 = std::max(w2, 0.0);
-          const double z = (c0 * v[0].z() + c1 * v[1].z() + c2 * v[2].z()) / (c0 + c1 + c2);
-          float& nearest = nearest_[static_cast<std::size_t>(y) * width + x];
-          nearest = std::max(nearest, static_cast<float>(z));
-        }
-      }
+      forEachPixel({pixelOf(v[0]), pixelOf(v[1]), pixelOf(v[2])}, {v[0].z(), v[1].z(), v[2].z()},
+                   width, height, [&](int x, int y, double z) {
+                     float& nearest = nearest_[static_cast<std::size_t>(y) * width + x];
+                     nearest = std::max(nearest, static_cast<float>(z));
+                     drawn_.extend(Eigen::Vector2d(x, y)).extend(Eigen::Vector2d(x + 1, y + 1));
+                     return false;
+                   });
     }
   }
   tolerance_ = 2e-3 * extent;
@@ -112,6 +124,27 @@ bool DepthMap::covers(const Eigen::Vector3d& p) const {
   return nearest > p.z() + tolerance_;
 }
 
+bool DepthMap::coversSome(const std::array<Eigen::Vector3d, 3>& t) const {
+  if (projection_(3, 3) == 0.0 &&
+      std::any_of(t.begin(), t.end(), [](const Eigen::Vector3d& q) { return q.z() >= 0.0; })) {
+    return false;
+  }
+  const std::array<Eigen::Vector2d, 3> s{pixelOf(t[0]), pixelOf(t[1]), pixelOf(t[2])};
+  Eigen::AlignedBox2d box;
+  for (const Eigen::Vector2d& q : s) {
+    box.extend(q);
+  }
+  if (!box.intersects(drawn_)) {
+    return false;
+  }
+  bool some = false;
+  forEachPixel(s, {t[0].z(), t[1].z(), t[2].z()}, width_, height_, [&](int x, int y, double z) {
+    some = nearest_[static_cast<std::size_t>(y) * width_ + x] > z + tolerance_;
+    return some;
+  });
+  return some;
+}
+
 std::vector<FlatPolygon> uncoveredParts(
     const FlatPolygon& polygon, const DepthMap& depth,
     const std::function<Eigen::Vector2d(const Eigen::Vector3d&)>& toScreen, bool& covered) {
@@ -119,7 +152,17 @@ std::vector<FlatPolygon> uncoveredParts(
   for (const Eigen::Vector3d& q : polygon.points) {
     hidden += depth.covers(q) ? 1 : 0;
   }
-  if (hidden == 0) {
+  // No corner nor its middle covered: whole unless a body covers some pixel of it between them
+  // (a long shaft that passes behind a body).
+  const auto someOf = [&](const std::vector<Eigen::Vector3d>& points) {
+    for (std::size_t k = 1; k + 1 < points.size(); ++k) {
+      if (depth.coversSome({points[0], points[k], points[k + 1]})) {
+        return true;
+      }
+    }
+    return false;
+  };
+  if (hidden == 0 && !someOf(polygon.points)) {
     return {polygon};
   }
   covered = true;
@@ -156,7 +199,7 @@ std::vector<FlatPolygon> uncoveredParts(
       for (const Eigen::Vector3d& q : half) {
         in += depth.covers(q) ? 1 : 0;
       }
-      if (in == 0) {
+      if (in == 0 && !depth.coversSome(half)) {
         out.push_back(FlatPolygon{{half.begin(), half.end()}, polygon.normal});
       } else if (in < 4) {
         self(half, depthLeft - 1, self);

@@ -7,6 +7,8 @@
 #include <cairo.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -26,6 +28,8 @@ class DepthMap {
   DepthMap(const DrawList& list, const Framing& framing, int width, int height);
   // Whether a raster body lies in front of the view-space point `p` (by more than a hair).
   [[nodiscard]] bool covers(const Eigen::Vector3d& p) const;
+  // Whether a raster body lies in front of the view-space triangle `t` at any pixel of it.
+  [[nodiscard]] bool coversSome(const std::array<Eigen::Vector3d, 3>& t) const;
 
  private:
   [[nodiscard]] Eigen::Vector2d pixelOf(const Eigen::Vector3d& view) const;
@@ -34,12 +38,13 @@ class DepthMap {
   int height_;
   double tolerance_ = 0.0;
   std::vector<float> nearest_;  // -inf: no body there
+  Eigen::AlignedBox2d drawn_;   // the pixels with a body
 };
 
-// The parts of `polygon` (view space) that no raster body covers: the polygon itself when none
-// of its corners and middle is covered, none when all are, else its triangles halved along their
-// longest side until they are a few pixels across, each kept by its middle. `covered` is set when
-// any part is left out.
+// The parts of `polygon` (view space) that no raster body covers: the polygon itself when no
+// pixel of it is covered, none when all its corners and middle are, else its triangles halved
+// along their longest side until they are a few pixels across, each kept by its middle. `covered`
+// is set when any part is left out.
 std::vector<FlatPolygon> uncoveredParts(
     const FlatPolygon& polygon, const DepthMap& depth,
     const std::function<Eigen::Vector2d(const Eigen::Vector3d&)>& toScreen, bool& covered);

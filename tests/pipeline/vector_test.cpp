@@ -440,6 +440,92 @@ TEST(VectorPdf, ADetailedBodyIsARasterLayerUnderTheVectors) {
             std::string::npos);
 }
 
+// A sphere of radius 0.5 about the origin: 2·rings·segments triangles.
+void writeSphere(const fs::path& path, int rings, int segments) {
+  std::ofstream out(path);
+  for (int i = 0; i <= rings; ++i) {
+    for (int j = 0; j < segments; ++j) {
+      const double polar = M_PI * i / rings;
+      const double around = 2.0 * M_PI * j / segments;
+      out << "v " << 0.5 * std::sin(polar) * std::cos(around) << " "
+          << 0.5 * std::sin(polar) * std::sin(around) << " " << 0.5 * std::cos(polar) << "\n";
+    }
+  }
+  for (int i = 0; i < rings; ++i) {
+    for (int j = 0; j < segments; ++j) {
+      const int a = i * segments + j + 1;
+      const int b = i * segments + (j + 1) % segments + 1;
+      const int c = (i + 1) * segments + j + 1;
+      const int d = (i + 1) * segments + (j + 1) % segments + 1;
+      out << "f " << a << " " << c << " " << b << "\nf " << b << " " << c << " " << d << "\n";
+    }
+  }
+}
+
+// A raster body in front of the middle of a long shaft: the shaft's ends and middle are clear
+// of it, yet the body covers a stretch between them, which the page leaves to the raster layer
+// (the shaft faint through it, as the PNG draws it), not drawn over the body. Within the body's
+// box the page differs from the PNG in under 1% of the pixels (drawn over it, 3.4%).
+TEST(VectorPdf, ARasterBodyHidesTheMiddleOfAShaft) {
+  const fs::path mesh = workFolder() / "sphere.obj";
+  writeSphere(mesh, 120, 130);  // 31,200 triangles
+  const Eigen::Vector3d centre(-0.35, -0.6, 1.05);
+  const double radius = 0.175;
+  ResolvedScene scene = resolved(R"({"mesh": false, "image": {"size": [800, 600]},
+      "objects": [{"type": "mesh", "file": ")" +
+                                 mesh.string() + R"(", "fit": "uniform",
+                   "scale": 0.35, "translate": [-0.35, -0.6, 1.05]}]})");
+  scene.crop = false;
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
+  ASSERT_TRUE(png.ok()) << png.error().message;
+  Result<RenderedVector> pdf =
+      renderSceneVector(scene, "fig", render::VectorFormat::Pdf, false, gl.renderer.get());
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  const fs::path file = workFolder() / "shaft.pdf";
+  writeFile(file, pdf->bytes);
+  const fs::path base = workFolder() / "shaft";
+  run("pdftocairo -png -r 96 -singlefile '" + file.string() + "' '" + base.string() + "'");
+  image::Image drawn;
+  ASSERT_TRUE(image::readPng(base.string() + ".png", &drawn).ok());
+  ASSERT_EQ(drawn.width, png->image.width);
+  ASSERT_EQ(drawn.height, png->image.height);
+  // The body's box in pixels: its bounding cube's corners through the manifest's camera.
+  const json m = json::parse(png->manifest);
+  Eigen::Matrix4d camera;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      camera(r, c) = 0.0;
+      for (int k = 0; k < 4; ++k) {
+        camera(r, c) += m["projection"][r][k].get<double>() * m["view"][k][c].get<double>();
+      }
+    }
+  }
+  Eigen::AlignedBox2d box;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d q =
+        centre +
+        radius * Eigen::Vector3d(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
+    const Eigen::Vector4d clip = camera * q.homogeneous();
+    const Eigen::Vector2d ndc = clip.head<2>() / clip.w();
+    box.extend(
+        Eigen::Vector2d((ndc.x() + 1.0) / 2.0 * drawn.width, (1.0 - ndc.y()) / 2.0 * drawn.height));
+  }
+  const int x0 = static_cast<int>(box.min().x());
+  const int y0 = static_cast<int>(box.min().y());
+  const int x1 = static_cast<int>(std::ceil(box.max().x()));
+  const int y1 = static_cast<int>(std::ceil(box.max().y()));
+  ASSERT_GT(x1 - x0, 40);
+  image::DiffOptions options;
+  options.ignore = {{0, 0, drawn.width, y0},
+                    {0, y1, drawn.width, drawn.height - y1},
+                    {0, y0, x0, y1 - y0},
+                    {x1, y0, drawn.width - x1, y1 - y0}};
+  const image::DiffReport report = image::compareImages(png->image, drawn, options);
+  EXPECT_LT(static_cast<double>(report.diffPixels) / ((x1 - x0) * (y1 - y0)), 0.01)
+      << report.diffPixels << " pixels differ in " << x1 - x0 << "x" << y1 - y0;
+}
+
 TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {
   const ResolvedScene scene = resolved("");
   Result<RenderedVector> pdf = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);
