@@ -108,7 +108,15 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
     for (const auto& [key, text] :
          {std::pair{"v_i", &labels.vi}, std::pair{"v_f", &labels.vf},
           std::pair{"axis", &labels.axis}, std::pair{"angle", &labels.angle}}) {
-      if (*text) {
+      const auto tex = labels.tex.find(key);
+      if (tex != labels.tex.end() && !(*text && (*text)->empty())) {
+        json.key(key).beginObject();
+        if (*text) {
+          json.key("text").string(**text);
+        }
+        json.key("tex").string(tex->second);
+        json.endObject();
+      } else if (*text) {
         json.key(key);
         (*text)->empty() ? json.boolean(false) : json.string(**text);
       }

@@ -49,6 +49,27 @@ std::string angleLabelText(double radians, const std::string& name, AngleFormat 
   return name + buffer;
 }
 
+void applyBuiltInTex(Figure& figure, const BuiltInLabels& labels) {
+  if (labels.tex.empty()) {
+    return;
+  }
+  const std::string vf = figure_parts::labelText(labels.vf, "v_f");
+  for (Label& label : figure.labels) {
+    const char* key = label.name == "label:v_i"     ? "v_i"
+                      : label.name == "label:v_f"   ? "v_f"
+                      : label.name == "label:v"     ? (label.text == vf ? "v_f" : nullptr)
+                      : label.name == "label:axis"  ? "axis"
+                      : label.name == "label:theta" ? "angle"
+                                                    : nullptr;
+    if (key == nullptr) {
+      continue;
+    }
+    if (const auto at = labels.tex.find(key); at != labels.tex.end()) {
+      label.tex = at->second;
+    }
+  }
+}
+
 }  // namespace rotviz
 
 namespace rotviz::figure_parts {

@@ -411,6 +411,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
         figure.labels.begin(), figure.labels.end(),
         [](const Label& a, const Label& b) { return stillRank(a.name) < stillRank(b.name); });
   }
+  applyBuiltInTex(figure, options.labels);
   makeLegible(figure, options.theme);
   return figure;
 }

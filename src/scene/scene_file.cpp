@@ -40,8 +40,32 @@ Result<BuiltInLabels> builtInLabels(const Reader& r, const Node& node) {
       }
       return {};
     }
+    if (value.value.is_object()) {
+      // {"text": …, "tex": …}: its text (the default's when left out) and its own TeX.
+      if (Result<void> ok = r.keysOf(value, {"text", "tex"}); !ok) {
+        return ok;
+      }
+      if (!has(value, "text") && !has(value, "tex")) {
+        return r.expected(value, "an object with \"text\" (label markup) and \"tex\" (TeX)");
+      }
+      if (has(value, "text")) {
+        Result<std::string> given = r.labelText(Reader::child(value, "text"));
+        if (!given) {
+          return given.error();
+        }
+        out = *given;
+      }
+      if (has(value, "tex")) {
+        Result<std::string> tex = r.labelText(Reader::child(value, "tex"), true);
+        if (!tex) {
+          return tex.error();
+        }
+        labels.tex[key] = *tex;
+      }
+      return {};
+    }
     if (!value.value.is_string() || value.value.get<std::string>().empty()) {
-      return r.expected(value, "the label's text, or false for none");
+      return r.expected(value, "the label's text, {\"text\": …, \"tex\": …}, or false for none");
     }
     Result<std::string> given = r.labelText(value);
     if (!given) {

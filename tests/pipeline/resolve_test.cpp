@@ -379,6 +379,51 @@ TEST(SceneFigure, BuiltInLabelsRenamedOrOff) {
   EXPECT_EQ(texts(replaced).at("label:theta"), "\\phi");
 }
 
+// A built-in label can have TeX of its own for --latex and --overlay: {"text", "tex"}, its text
+// the default's when left out; the figure's label carries it (the drawn text stays the
+// markup), an animation's moving v takes v_f's once it is v_f, and the printed scene gives it
+// back. A label without one keeps its text's TeX (Label::tex empty).
+TEST(Resolve, BuiltInLabelsTakeTheirOwnTex) {
+  const char* const text = R"({"labels": {"v_i": {"tex": "\\boldsymbol{v}_i"},
+      "v_f": {"text": "w", "tex": "\\vec{w}"}, "angle": {"text": "\\theta", "tex": "\\vartheta"}}})";
+  const ResolvedScene scene = resolved(sceneOf(text));
+  std::map<std::string, std::pair<std::string, std::string>> labels;  // name -> text, tex
+  for (const Label& label : sceneFigure(scene).labels) {
+    labels[label.name] = {label.text, label.tex};
+  }
+  EXPECT_EQ(labels.at("label:v_i"),
+            (std::pair<std::string, std::string>{"v_i", "\\boldsymbol{v}_i"}));
+  EXPECT_EQ(labels.at("label:v_f"), (std::pair<std::string, std::string>{"w", "\\vec{w}"}));
+  EXPECT_EQ(labels.at("label:theta"),
+            (std::pair<std::string, std::string>{"\\theta", "\\vartheta"}));
+  EXPECT_EQ(labels.at("label:axis").second, "");
+  EXPECT_EQ(labels.at("label:x").second, "");
+  for (const Label& label : sceneFrame(scene, 0.5).labels) {
+    EXPECT_TRUE(label.name != "label:v" || label.tex.empty()) << label.text;
+  }
+  bool finished = false;
+  for (const Label& label : sceneFrame(scene, 1.0).labels) {
+    if (label.name == "label:v") {
+      EXPECT_EQ(label.tex, "\\vec{w}");
+      finished = true;
+    }
+  }
+  EXPECT_TRUE(finished);
+  const std::string printed = printScene(scene, {}).value();
+  EXPECT_EQ(json::parse(printed)["labels"]["v_i"], json::parse(R"({"tex": "\\boldsymbol{v}_i"})"));
+  EXPECT_EQ(resolved(sceneOf(printed)).figure.labels, scene.figure.labels);
+  // What is wrong is named.
+  for (const auto& [bad, says] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"labels": {"v_i": {}}})", "labels.v_i: expected an object with \"text\""},
+           {R"({"labels": {"axis": {"tex": 3}}})", "labels.axis.tex: expected the label's TeX"},
+           {R"({"labels": {"angle": {"tex": "\\frac{1}{2"}}})", "labels.angle.tex"},
+           {R"({"labels": {"v_f": {"txt": "w"}}})", "txt"}}) {
+    Result<SceneFile> file = parseScene(bad, "fig.json", "/scenes");
+    ASSERT_FALSE(file.ok()) << bad;
+    EXPECT_NE(file.error().message.find(says), std::string::npos) << file.error().message;
+  }
+}
+
 // A figure that cannot show its turn says so: v_i along the axis, the identity, v_i along an
 // improper rotation's axis; the default figure and a vector off the axis say nothing.
 TEST(SceneWarnings, SayWhatTheFigureCannotShow) {

@@ -333,7 +333,8 @@ TEST(SceneFile, BuiltInLabelsByName) {
   EXPECT_EQ(errorOf(R"({"labels": {"angle_decimals": 11}})"),
             "fig.json: labels.angle_decimals: expected a whole number within 0..10, got 11");
   EXPECT_EQ(errorOf(R"({"labels": {"v_i": ""}})"),
-            "fig.json: labels.v_i: expected the label's text, or false for none, got \"\"");
+            "fig.json: labels.v_i: expected the label's text, {\"text\": …, \"tex\": …}, or "
+            "false for none, got \"\"");
   EXPECT_EQ(errorOf(R"({"labels": "no"})"),
             "fig.json: labels: expected true, false or an object naming the built-in labels, "
             "got \"no\"");

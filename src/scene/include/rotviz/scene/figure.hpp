@@ -184,8 +184,15 @@ struct BuiltInLabels {
   AngleFormat angleFormat = AngleFormat::Degrees;
   int angleDecimals = 2;  // 0..10
   bool axes = true;       // the coordinate axes' x, y, z
+  // Their TeX for --latex and --overlay, each as it is, by key ("v_i", "v_f", "axis", "angle");
+  // a label without one is its text's (labelTex). The angle's replaces the whole `θ = …`.
+  std::map<std::string, std::string> tex{};
   bool operator==(const BuiltInLabels&) const = default;
 };
+
+// Gives the built-in labels of `figure` the TeX `labels` has for them: v_i, v_f (and an
+// animation's moving v once it is v_f), the axis, and the single rotation's angle.
+void applyBuiltInTex(Figure& figure, const BuiltInLabels& labels);
 
 // `name = value` for the angle label, as `format` and `decimals` say (`name` alone for None).
 std::string angleLabelText(double radians, const std::string& name, AngleFormat format,
