@@ -295,12 +295,20 @@ Result<void> addRasterLayers(std::vector<render::VectorPanel>& panels, render::R
     }
     render::RenderOptions options = panel.options;
     options.background = Color{0.0f, 0.0f, 0.0f, 0.0f};
-    Result<render::RenderedImage> drawn =
-        renderer->render(withoutDrawnLabels(panel.figure), options);
-    if (!drawn) {
-      return drawn.error();
+    // Framed as the whole figure is, though the layer leaves its translucent parts to the page.
+    const Figure whole = withoutDrawnLabels(panel.figure);
+    Result<render::SequencePlan> plan = renderer->plan(
+        1, [&](int) { return whole; }, [&](int) { return options.camera; }, options);
+    if (!plan) {
+      return plan.error();
     }
-    panel.raster = std::make_shared<const image::Image>(std::move(drawn).value().image);
+    render::RenderedImage drawn;
+    if (Result<void> ok =
+            renderer->renderFrame(*plan, 0, render::rasterLayerFigure(panel.figure), drawn);
+        !ok) {
+      return ok.error();
+    }
+    panel.raster = std::make_shared<const image::Image>(std::move(drawn.image));
   }
   return {};
 }

@@ -531,12 +531,9 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
         panels.push_back({sceneFrame(part.in, t), options, part.box.head<2>().cast<double>(),
                           !latex, part.plan->framing(k)});
         if (rasterPlans[p]) {
-          Figure unlabelled = panels.back().figure;
-          for (Label& label : unlabelled.labels) {
-            label.drawn = false;
-          }
           render::RenderedImage picture;
-          if (Result<void> ok = renderer->renderFrame(*rasterPlans[p], k, unlabelled, picture);
+          if (Result<void> ok = renderer->renderFrame(
+                  *rasterPlans[p], k, render::rasterLayerFigure(panels.back().figure), picture);
               !ok) {
             error = "frame " + std::to_string(k) + ": " + ok.error().message;
           }

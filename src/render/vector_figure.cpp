@@ -229,31 +229,12 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
     paintRaster(cr, *raster, page.offset, page.scale);
   }
   std::vector<bool> partlyCovered(list.items.size(), false);
+  const bool translucentVectors = translucentPartsAreVectors(figure);
   for (std::size_t i = 0; i < list.items.size(); ++i) {
     const DrawItem& item = list.items[i];
     const bool opaque = item.color.a >= 1.0f;
-    if (bodies && !item.casing) {
-      // Over the raster layer: the opaque parts no raster body covers. The bodies, what is
-      // translucent and what the bodies hide (faint or tinted) are the layer's.
-      if (rasterBody(item) || !opaque) {
-        continue;
-      }
-      for (const FlatPolygon& polygon : viewPolygons(item, framing.view)) {
-        const Eigen::Vector3d centre = centreOf(polygon.points);
-        const Eigen::Vector3d toEye = toEyeAt(centre);
-        if (polygon.normal.dot(toEye) < 0.0 && isClosed(item.shape)) {
-          continue;
-        }
-        bool covered = false;
-        for (FlatPolygon& part : uncoveredParts(polygon, *bodies, toScreen, covered)) {
-          scale = std::max(scale, centreOf(part.points).norm());
-          primitives.push_back(ViewPrimitive{
-              std::move(part.points), shade(item.color, polygon.normal, toEye, item.specular),
-              static_cast<int>(i)});
-        }
-        partlyCovered[i] = partlyCovered[i] || covered;
-      }
-      continue;
+    if (bodies && !item.casing && (rasterBody(item) || (!opaque && !translucentVectors))) {
+      continue;  // the layer's: the bodies, and what is translucent where a body is too
     }
     if (item.casing) {
       // A rim, as the band it shows.
@@ -274,46 +255,57 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
       }
       continue;
     }
-    for (FlatPolygon& polygon : viewPolygons(item, framing.view)) {
-      const Eigen::Vector3d centre = centreOf(polygon.points);
-      const Eigen::Vector3d toEye = toEyeAt(centre);
-      scale = std::max(scale, centre.norm());
-      const bool front = polygon.normal.dot(toEye) >= 0.0;
-      // A copy of the polygon with alpha `a`, lit as the GL pass that draws it lights it.
-      const auto copy = [&](float a, float specular) {
-        ViewPrimitive c{polygon.points, shade(item.color, polygon.normal, toEye, specular),
-                        static_cast<int>(i)};
-        c.color.a = a;
-        return c;
-      };
-      const float overAlpha = item.emphasised ? kEmphasisedOverFilmAlpha : kOverFilmAlpha;
-      if (item.xray && opaque && front) {
-        hidden.push_back(item.emphasised ? copy(kEmphasisedAlpha, item.specular)
-                                         : copy(kHiddenFrontAlpha, 0.0f));
-        overFilm.push_back(copy(overAlpha, item.specular));
-      }
-      if (!opaque) {
-        Occluder o{Eigen::AlignedBox2d(), -std::numeric_limits<double>::infinity()};
-        for (const Eigen::Vector3d& q : polygon.points) {
-          o.box.extend(toScreen(q));
-          o.nearest = std::max(o.nearest, q.z());
-        }
-        films.push_back(o);
-      }
+    for (FlatPolygon& whole : viewPolygons(item, framing.view)) {
+      const Eigen::Vector3d toEye = toEyeAt(centreOf(whole.points));
+      const bool front = whole.normal.dot(toEye) >= 0.0;
       if (opaque && !front && isClosed(item.shape)) {
         continue;
       }
-      if (opaque && !item.xray) {
-        Occluder o{Eigen::AlignedBox2d(), -std::numeric_limits<double>::infinity()};
-        for (const Eigen::Vector3d& q : polygon.points) {
-          o.box.extend(toScreen(q));
-          o.nearest = std::max(o.nearest, q.z());
-        }
-        occluders.push_back(o);
+      // Over a raster layer, the parts no raster body covers (the layer has the rest, faint or
+      // tinted as it draws them), each lit as the whole polygon is.
+      std::vector<FlatPolygon> parts;
+      if (bodies) {
+        bool covered = false;
+        parts = uncoveredParts(whole, *bodies, toScreen, covered);
+        partlyCovered[i] = partlyCovered[i] || covered;
+      } else {
+        parts.push_back(std::move(whole));
       }
-      primitives.push_back(ViewPrimitive{std::move(polygon.points),
-                                         shade(item.color, polygon.normal, toEye, item.specular),
-                                         static_cast<int>(i)});
+      for (FlatPolygon& polygon : parts) {
+        scale = std::max(scale, centreOf(polygon.points).norm());
+        // A copy of the polygon with alpha `a`, lit as the GL pass that draws it lights it.
+        const auto copy = [&](float a, float specular) {
+          ViewPrimitive c{polygon.points, shade(item.color, polygon.normal, toEye, specular),
+                          static_cast<int>(i)};
+          c.color.a = a;
+          return c;
+        };
+        const float overAlpha = item.emphasised ? kEmphasisedOverFilmAlpha : kOverFilmAlpha;
+        if (item.xray && opaque && front) {
+          hidden.push_back(item.emphasised ? copy(kEmphasisedAlpha, item.specular)
+                                           : copy(kHiddenFrontAlpha, 0.0f));
+          overFilm.push_back(copy(overAlpha, item.specular));
+        }
+        if (!opaque) {
+          Occluder o{Eigen::AlignedBox2d(), -std::numeric_limits<double>::infinity()};
+          for (const Eigen::Vector3d& q : polygon.points) {
+            o.box.extend(toScreen(q));
+            o.nearest = std::max(o.nearest, q.z());
+          }
+          films.push_back(o);
+        }
+        if (opaque && !item.xray) {
+          Occluder o{Eigen::AlignedBox2d(), -std::numeric_limits<double>::infinity()};
+          for (const Eigen::Vector3d& q : polygon.points) {
+            o.box.extend(toScreen(q));
+            o.nearest = std::max(o.nearest, q.z());
+          }
+          occluders.push_back(o);
+        }
+        primitives.push_back(ViewPrimitive{std::move(polygon.points),
+                                           shade(item.color, polygon.normal, toEye, item.specular),
+                                           static_cast<int>(i)});
+      }
     }
   }
   // Outlines, lifted towards the eye so that they are drawn over the faces they border (as the

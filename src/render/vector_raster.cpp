@@ -68,6 +68,29 @@ bool needsRasterLayer(const Figure& figure) {
   });
 }
 
+bool translucentPartsAreVectors(const Figure& figure) {
+  return std::none_of(figure.meshes.begin(), figure.meshes.end(), [](const MeshInstance& m) {
+    return m.mesh && m.mesh->triangleCount() > kMaxVectorMeshTriangles && m.color.a < 1.0f;
+  });
+}
+
+Figure rasterLayerFigure(const Figure& figure) {
+  Figure layer = figure;
+  for (Label& label : layer.labels) {
+    label.drawn = false;
+  }
+  if (translucentPartsAreVectors(figure)) {
+    std::erase_if(layer.meshes, [](const MeshInstance& m) {
+      return m.color.a < 1.0f && !(m.mesh && m.mesh->triangleCount() > kMaxVectorMeshTriangles);
+    });
+    std::erase_if(layer.discs, [](const Disc& d) { return d.color.a < 1.0f; });
+    std::erase_if(layer.arrows, [](const Arrow& a) { return a.color.a < 1.0f; });
+    std::erase_if(layer.arcs, [](const Arc& a) { return a.color.a < 1.0f; });
+    std::erase_if(layer.points, [](const Point& p) { return p.color.a < 1.0f; });
+  }
+  return layer;
+}
+
 bool rasterBody(const DrawItem& item) {
   return item.shape == Shape::Mesh && item.mesh &&
          item.mesh->triangleCount() > kMaxVectorMeshTriangles;

@@ -462,6 +462,65 @@ void writeSphere(const fs::path& path, int rings, int segments) {
   }
 }
 
+// The wedge before, the mirror plane and the other translucent parts stay vectors over a raster
+// layer: the layer is drawn without them (but framed as the whole figure), and the page draws
+// them over it, cut where a raster body is in front; when a detailed body is translucent itself
+// they stay in the layer, which shows them through it. Either way the page matches the PNG.
+TEST(VectorPdf, TranslucentPartsStayVectorsOverARasterLayer) {
+  const fs::path mesh = workFolder() / "ball.obj";
+  writeSphere(mesh, 120, 130);
+  const std::string object = R"({"type": "mesh", "file": ")" + mesh.string() +
+                             R"(", "fit": "uniform", "scale": 0.3, "translate": [-0.6, 0.6, 0.9])";
+  ResolvedScene scene = resolved(R"({"image": {"size": [800, 600]}, "rotation": {"axis": [1, 2, 3],
+      "angle": 140, "improper": true}, "objects": [)" +
+                                 object + "}]}");
+  scene.crop = false;
+  const Figure figure = sceneFigure(scene);
+  ASSERT_TRUE(render::needsRasterLayer(figure));
+  ASSERT_TRUE(render::translucentPartsAreVectors(figure));
+  const Figure layer = render::rasterLayerFigure(figure);
+  const auto translucent = [](const Figure& f) {
+    std::size_t n = 0;
+    for (const MeshInstance& m : f.meshes) {
+      n += m.color.a < 1.0f ? 1 : 0;
+    }
+    for (const Disc& d : f.discs) {
+      n += d.color.a < 1.0f ? 1 : 0;
+    }
+    return n;
+  };
+  EXPECT_GE(translucent(figure), 2u) << "the wedge before and the mirror plane";
+  EXPECT_EQ(translucent(layer), 0u);
+  EXPECT_EQ(layer.meshes.size() + 1, figure.meshes.size());
+  EXPECT_TRUE(std::none_of(layer.labels.begin(), layer.labels.end(),
+                           [](const Label& l) { return l.drawn; }));
+  // A translucent detailed body keeps them in its layer.
+  const Figure seeThrough =
+      sceneFigure(resolved(R"({"objects": [)" + object + R"(, "opacity": 0.5}]})"));
+  EXPECT_FALSE(render::translucentPartsAreVectors(seeThrough));
+  EXPECT_EQ(render::rasterLayerFigure(seeThrough).meshes.size(), seeThrough.meshes.size());
+
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
+  ASSERT_TRUE(png.ok()) << png.error().message;
+  Result<RenderedVector> pdf =
+      renderSceneVector(scene, "fig", render::VectorFormat::Pdf, false, gl.renderer.get());
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  const fs::path file = workFolder() / "translucent-over-raster.pdf";
+  writeFile(file, pdf->bytes);
+  const fs::path base = workFolder() / "translucent-over-raster";
+  run("pdftocairo -png -r 96 -singlefile '" + file.string() + "' '" + base.string() + "'");
+  image::Image drawn;
+  ASSERT_TRUE(image::readPng(base.string() + ".png", &drawn).ok());
+  std::vector<image::Region> labels;
+  collectTextBoxes(json::parse(pdf->manifest), labels);
+  image::DiffOptions options;
+  options.ignore = labels;
+  const image::DiffReport report = image::compareImages(png->image, drawn, options);
+  ASSERT_FALSE(report.sizeMismatch);
+  EXPECT_LE(report.diffRatio, kMaxDifferingRatio) << report.diffPixels << " pixels differ";
+}
+
 // A raster body in front of the middle of a long shaft: the shaft's ends and middle are clear
 // of it, yet the body covers a stretch between them, which the page leaves to the raster layer
 // (the shaft faint through it, as the PNG draws it), not drawn over the body. Within the body's

@@ -33,6 +33,14 @@ std::optional<VectorFormat> vectorFormatOf(const std::string& path);
 inline constexpr std::size_t kMaxVectorMeshTriangles = 20'000;
 // Whether the figure has such a body.
 bool needsRasterLayer(const Figure& figure);
+// What the GL renderer draws as the raster layer of such a figure (VectorPanel::raster): the
+// figure without its labels, and without its translucent parts other than those bodies (the
+// wedge before, the mirror plane), which the page draws as vectors over it, but where a
+// translucent detailed body could show them through it: then they stay in the layer.
+Figure rasterLayerFigure(const Figure& figure);
+// Whether a figure's translucent parts are vectors over its raster layer (no detailed body of
+// it is translucent), as rasterLayerFigure leaves them out.
+bool translucentPartsAreVectors(const Figure& figure);
 
 // A page of several figures (a scene's panels) and lines of text (titles).
 struct VectorPanel {
@@ -43,8 +51,8 @@ struct VectorPanel {
   // The camera as a sequence's plan framed it (an animation's frame, framed to fit every frame,
   // as its PNG is); without it the figure is framed on its own.
   std::optional<Framing> framing{};
-  // For a figure that needsRasterLayer: the GL renderer's picture of it without its labels, on
-  // transparent, of options' size and framing. It is painted under the vector parts, which are
+  // For a figure that needsRasterLayer: the GL renderer's picture of rasterLayerFigure(figure)
+  // on transparent, of options' size and the whole figure's framing. It is painted under the vector parts, which are
   // drawn over it where no raster body covers them; the bodies come from it alone.
   std::shared_ptr<const image::Image> raster{};
 };
