@@ -296,7 +296,7 @@ Result<void> addRasterLayers(std::vector<render::VectorPanel>& panels, render::R
     render::RenderOptions options = panel.options;
     options.background = Color{0.0f, 0.0f, 0.0f, 0.0f};
     // Framed as the whole figure is, though the layer leaves its translucent parts to the page.
-    const Figure whole = withoutDrawnLabels(panel.figure);
+    Figure whole = withoutDrawnLabels(panel.figure);
     Result<render::SequencePlan> plan = renderer->plan(
         1, [&](int) { return whole; }, [&](int) { return options.camera; }, options);
     if (!plan) {
