@@ -16,6 +16,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <regex>
 #include <set>
 #include <string>
@@ -381,6 +382,34 @@ void writeTorus(const fs::path& path, int n) {
   }
 }
 
+// A scene drawn as a PNG and as a PDF (its raster layer by the shared GL renderer), and the
+// PDF written to NAME.pdf in the work folder and rasterised by Poppler at the PNG's 96 dpi.
+struct PngAndPdf {
+  RenderedScene png;
+  RenderedVector pdf;
+  fs::path file;
+  image::Image drawn;
+};
+std::optional<PngAndPdf> pngAndPdf(const ResolvedScene& scene, const std::string& name) {
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
+  Result<RenderedVector> pdf =
+      renderSceneVector(scene, "fig", render::VectorFormat::Pdf, false, gl.renderer.get());
+  if (!png || !pdf) {
+    ADD_FAILURE() << (png ? pdf.error().message : png.error().message);
+    return std::nullopt;
+  }
+  PngAndPdf out{std::move(png).value(), std::move(pdf).value(), workFolder() / (name + ".pdf"), {}};
+  writeFile(out.file, out.pdf.bytes);
+  const fs::path base = workFolder() / name;
+  run("pdftocairo -png -r 96 -singlefile '" + out.file.string() + "' '" + base.string() + "'");
+  if (!image::readPng(base.string() + ".png", &out.drawn).ok()) {
+    ADD_FAILURE() << "cannot read " << base.string() << ".png";
+    return std::nullopt;
+  }
+  return out;
+}
+
 // A body of more than kMaxVectorMeshTriangles triangles is a raster layer under the vectors
 // (the PDF holds one image and says so in its keywords), and the page still matches the PNG
 // within 1% outside the labels; the vectors over it are cut where the body covers them.
@@ -391,23 +420,17 @@ TEST(VectorPdf, ADetailedBodyIsARasterLayerUnderTheVectors) {
   scene.crop = false;
   ASSERT_TRUE(scene.figure.mesh);
   ASSERT_GT(scene.figure.mesh->triangleCount(), render::kMaxVectorMeshTriangles);
-  render::test::GlEnvironment& gl = render::test::glEnvironment();
-  Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
-  ASSERT_TRUE(png.ok()) << png.error().message;
-  Result<RenderedVector> pdf =
-      renderSceneVector(scene, "fig", render::VectorFormat::Pdf, false, gl.renderer.get());
-  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
-  const fs::path file = workFolder() / "raster-layer.pdf";
-  writeFile(file, pdf->bytes);
+  std::optional<PngAndPdf> both = pngAndPdf(scene, "raster-layer");
+  ASSERT_TRUE(both);
+  const RenderedScene* png = &both->png;
+  const RenderedVector* pdf = &both->pdf;
+  const fs::path& file = both->file;
+  const image::Image& drawn = both->drawn;
   const std::string images = run("pdfimages -list '" + file.string() + "'");
   EXPECT_NE(images.find(" image "), std::string::npos) << images;
   EXPECT_NE(run("pdfinfo '" + file.string() + "'").find("rotviz raster layer: bodies of more"),
             std::string::npos);
   EXPECT_LT(pdf->bytes.size(), 2'000'000u);
-  const fs::path base = workFolder() / "raster-layer";
-  run("pdftocairo -png -r 96 -singlefile '" + file.string() + "' '" + base.string() + "'");
-  image::Image drawn;
-  ASSERT_TRUE(image::readPng(base.string() + ".png", &drawn).ok());
   std::vector<image::Region> labels;
   collectTextBoxes(json::parse(pdf->manifest), labels);
   image::DiffOptions options;
@@ -417,6 +440,7 @@ TEST(VectorPdf, ADetailedBodyIsARasterLayerUnderTheVectors) {
   EXPECT_LE(report.diffRatio, kMaxDifferingRatio) << report.diffPixels << " pixels differ";
 
   // An animation's PDF frames of it have their raster layer too, framed by the plan.
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
   AnimationOverrides three;
   three.frames = 3;
   Result<AnimationValues> values = resolveAnimation(SceneFile::Animation{}, three);
@@ -500,23 +524,13 @@ TEST(VectorPdf, TranslucentPartsStayVectorsOverARasterLayer) {
   EXPECT_FALSE(render::translucentPartsAreVectors(seeThrough));
   EXPECT_EQ(render::rasterLayerFigure(seeThrough).meshes.size(), seeThrough.meshes.size());
 
-  render::test::GlEnvironment& gl = render::test::glEnvironment();
-  Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
-  ASSERT_TRUE(png.ok()) << png.error().message;
-  Result<RenderedVector> pdf =
-      renderSceneVector(scene, "fig", render::VectorFormat::Pdf, false, gl.renderer.get());
-  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
-  const fs::path file = workFolder() / "translucent-over-raster.pdf";
-  writeFile(file, pdf->bytes);
-  const fs::path base = workFolder() / "translucent-over-raster";
-  run("pdftocairo -png -r 96 -singlefile '" + file.string() + "' '" + base.string() + "'");
-  image::Image drawn;
-  ASSERT_TRUE(image::readPng(base.string() + ".png", &drawn).ok());
+  std::optional<PngAndPdf> both = pngAndPdf(scene, "translucent-over-raster");
+  ASSERT_TRUE(both);
   std::vector<image::Region> labels;
-  collectTextBoxes(json::parse(pdf->manifest), labels);
+  collectTextBoxes(json::parse(both->pdf.manifest), labels);
   image::DiffOptions options;
   options.ignore = labels;
-  const image::DiffReport report = image::compareImages(png->image, drawn, options);
+  const image::DiffReport report = image::compareImages(both->png.image, both->drawn, options);
   ASSERT_FALSE(report.sizeMismatch);
   EXPECT_LE(report.diffRatio, kMaxDifferingRatio) << report.diffPixels << " pixels differ";
 }
@@ -535,18 +549,10 @@ TEST(VectorPdf, ARasterBodyHidesTheMiddleOfAShaft) {
                                  mesh.string() + R"(", "fit": "uniform",
                    "scale": 0.35, "translate": [-0.35, -0.6, 1.05]}]})");
   scene.crop = false;
-  render::test::GlEnvironment& gl = render::test::glEnvironment();
-  Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
-  ASSERT_TRUE(png.ok()) << png.error().message;
-  Result<RenderedVector> pdf =
-      renderSceneVector(scene, "fig", render::VectorFormat::Pdf, false, gl.renderer.get());
-  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
-  const fs::path file = workFolder() / "shaft.pdf";
-  writeFile(file, pdf->bytes);
-  const fs::path base = workFolder() / "shaft";
-  run("pdftocairo -png -r 96 -singlefile '" + file.string() + "' '" + base.string() + "'");
-  image::Image drawn;
-  ASSERT_TRUE(image::readPng(base.string() + ".png", &drawn).ok());
+  std::optional<PngAndPdf> both = pngAndPdf(scene, "shaft");
+  ASSERT_TRUE(both);
+  const RenderedScene* png = &both->png;
+  const image::Image& drawn = both->drawn;
   ASSERT_EQ(drawn.width, png->image.width);
   ASSERT_EQ(drawn.height, png->image.height);
   // The body's box in pixels: its bounding cube's corners through the manifest's camera.

@@ -52,8 +52,8 @@ struct VectorPanel {
   // as its PNG is); without it the figure is framed on its own.
   std::optional<Framing> framing{};
   // For a figure that needsRasterLayer: the GL renderer's picture of rasterLayerFigure(figure)
-  // on transparent, of options' size and the whole figure's framing. It is painted under the vector parts, which are
-  // drawn over it where no raster body covers them; the bodies come from it alone.
+  // on transparent, of options' size and the whole figure's framing. It is painted under the vector
+  // parts, which are drawn over it where no raster body covers them; the bodies come from it alone.
   std::shared_ptr<const image::Image> raster{};
 };
 
