@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "rotviz/scene/markup.hpp"
+
 namespace rotviz {
 namespace {
 
@@ -53,6 +55,21 @@ void addTexLabels(std::vector<TexLabel>& out, const Figure& figure,
     box.head<2>() += offset;
     out.push_back({at->second.tex, at->second.pixel + offset, box, label.color});
   }
+}
+
+std::vector<TexLabel> pageTexLabels(const std::vector<render::VectorPanel>& panels,
+                                    const std::vector<render::VectorFigure>& figures,
+                                    const std::vector<render::VectorTitle>& titles,
+                                    const Eigen::Vector2d& shift) {
+  std::vector<TexLabel> labels;
+  for (std::size_t i = 0; i < panels.size() && i < figures.size(); ++i) {
+    addTexLabels(labels, panels[i].figure, figures[i].anchors, panels[i].offset + shift);
+  }
+  for (const render::VectorTitle& t : titles) {
+    const Eigen::Vector4d box(t.box[0] + shift.x(), t.box[1] + shift.y(), t.box[2], t.box[3]);
+    labels.push_back({labelTex(t.text), box.head<2>() + 0.5 * box.tail<2>(), box, t.color});
+  }
+  return labels;
 }
 
 std::string pdfTexPicture(const std::string& pdfName, int widthPx, int heightPx, double widthBp,

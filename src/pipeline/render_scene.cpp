@@ -8,7 +8,6 @@
 #include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/scene/figure.hpp"
-#include "rotviz/scene/markup.hpp"
 
 namespace rotviz {
 namespace {
@@ -404,18 +403,9 @@ Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string
     out.manifest = json.str() + "\n";
   }
   if (latex) {
-    std::vector<TexLabel> labels;
-    for (std::size_t i = 0; i < panels.size(); ++i) {
-      addTexLabels(labels, panels[i].figure, drawn.figures[i].anchors,
-                   boxes[i].head<2>().cast<double>());
-    }
-    // Each title centred in its band (moved by the crop as the panels' boxes are).
-    for (const render::VectorTitle& t : titles) {
-      const Eigen::Vector4d box(t.box[0] + shift.x(), t.box[1] + shift.y(), t.box[2], t.box[3]);
-      labels.push_back({labelTex(t.text), box.head<2>() + 0.5 * box.tail<2>(), box, t.color});
-    }
-    out.tex = pdfTexPicture(std::filesystem::path(file).filename().string(), width, height,
-                            drawn.widthPt, labels);
+    out.tex =
+        pdfTexPicture(std::filesystem::path(file).filename().string(), width, height, drawn.widthPt,
+                      pageTexLabels(panels, drawn.figures, titles, shift.cast<double>()));
   }
   return out;
 }

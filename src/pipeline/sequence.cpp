@@ -17,7 +17,6 @@
 #include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
-#include "rotviz/scene/markup.hpp"
 #include "rotviz/scene/options.hpp"
 
 namespace rotviz {
@@ -141,18 +140,10 @@ image::Status writePage(const std::string& file, const render::VectorPage& page,
   if (!latex) {
     return image::writeFileAtomically(file, page.bytes.data(), page.bytes.size());
   }
-  std::vector<TexLabel> labels;
-  for (std::size_t p = 0; p < panels.size(); ++p) {
-    addTexLabels(labels, panels[p].figure, page.figures[p].anchors, panels[p].offset);
-  }
-  for (const render::VectorTitle& t : titles) {
-    const Eigen::Vector4d box = t.box.cast<double>();
-    labels.push_back({labelTex(t.text), box.head<2>() + 0.5 * box.tail<2>(), box, t.color});
-  }
-  const std::string tex =
-      pdfTexPicture(std::filesystem::path(file).filename().string(),
-                    static_cast<int>(std::lround(page.cropPx[2])),
-                    static_cast<int>(std::lround(page.cropPx[3])), page.widthPt, labels);
+  const std::string tex = pdfTexPicture(
+      std::filesystem::path(file).filename().string(),
+      static_cast<int>(std::lround(page.cropPx[2])), static_cast<int>(std::lround(page.cropPx[3])),
+      page.widthPt, pageTexLabels(panels, page.figures, titles, Eigen::Vector2d::Zero()));
   return image::writeFilesAtomically(
       {image::bytesOf(file, page.bytes), image::bytesOf(file + "_tex", tex)});
 }

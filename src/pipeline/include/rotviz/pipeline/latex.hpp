@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rotviz/render/renderer.hpp"
+#include "rotviz/render/vector.hpp"
 #include "rotviz/scene/figure.hpp"
 
 namespace rotviz {
@@ -28,6 +29,13 @@ struct TexLabel {
 void addTexLabels(std::vector<TexLabel>& out, const Figure& figure,
                   const std::map<std::string, render::Anchor>& anchors,
                   const Eigen::Vector2d& offset);
+
+// The labels of a vector page's panels (drawn as `figures` say) and its titles, each title
+// centred in its band, in the page's pixels: the figure's moved by `shift` (a crop's).
+std::vector<TexLabel> pageTexLabels(const std::vector<render::VectorPanel>& panels,
+                                    const std::vector<render::VectorFigure>& figures,
+                                    const std::vector<render::VectorTitle>& titles,
+                                    const Eigen::Vector2d& shift);
 
 // The picture for a figure of widthPx × heightPx pixels whose PDF is `pdfName` (as the
 // document finds it: the file's name, beside the .pdf_tex) and is `widthBp` big points wide
