@@ -23,6 +23,11 @@ void FigureFlags::addTo(CLI::App& app, const std::string& defaultSize) {
                  "followed): for scenes from elsewhere")
       ->type_name("DIR")
       ->needs(sceneOption_);
+  app.add_flag("--raw-tex", rawTex_,
+               "hand the scene's TeX (a label's \"tex\") to --latex and --overlay unchecked, not "
+               "held to the math subset of docs/scene-format.md: for your own scenes only")
+      ->needs(sceneOption_)
+      ->excludes("--confine");
   app.add_flag("--print-scene", printScene,
                "print the scene as resolved (defaults filled, rotations decomposed) as JSON, "
                "and render nothing");
@@ -128,7 +133,7 @@ Result<ResolvedScene> FigureFlags::resolve(MeshStore& meshes) const {
     if (!confine_.empty() && !std::filesystem::is_directory(confine_)) {
       return Error{"--confine: " + confine_ + ": not a folder"};
     }
-    Result<SceneFile> loaded = loadSceneFile(scene_, confine_);
+    Result<SceneFile> loaded = loadSceneFile(scene_, SceneTrust{confine_, rawTex_});
     if (!loaded) {
       return withContext("--scene", loaded.error());
     }

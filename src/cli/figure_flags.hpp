@@ -52,6 +52,7 @@ class FigureFlags {
   std::vector<std::pair<std::string, CLI::Option*>> options_;
   std::string scene_;
   std::string confine_;  // --confine: where the scene's files must lie
+  bool rawTex_ = false;  // --raw-tex: the scene's TeX unchecked (not with --confine)
   CLI::Option* sceneOption_ = nullptr;
 };
 

@@ -14,6 +14,7 @@
 #include "rotviz/image/image.hpp"
 #include "rotviz/image/temporaries.hpp"
 #include "rotviz/pipeline/frames.hpp"
+#include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 #include "rotviz/pipeline/video.hpp"
@@ -64,6 +65,11 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
         "--latex: writes each frame's labels as LaTeX beside a PDF page: -o must name "
         ".pdf frames, not " +
         pattern->name(0)};
+  }
+  if (files.latex) {
+    if (Result<void> ok = checkTexFileName("-o", pattern->name(0)); !ok) {
+      return ok.error();
+    }
   }
   if (vector && files.resume) {
     return Error{"--resume: PNG frames only (it reads each frame's fingerprint), and -o names " +

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/render/vector.hpp"
 #include "rotviz/scene/values.hpp"
@@ -70,7 +71,7 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
     for (const fs::path& path : scenes) {
       const fs::path folder = flags.outDir.empty() ? path.parent_path() : fs::path(flags.outDir);
       entries.push_back(BatchEntry{path.string(),
-                                   loadSceneFile(path.string(), confinedTo(flags, flags.input)),
+                                   loadSceneFile(path.string(), {confinedTo(flags, flags.input)}),
                                    (folder / path.stem()).string() + ".png"});
     }
     return entries;
@@ -128,6 +129,11 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
         entries.push_back(std::move(entry));
         continue;
       }
+      if (Result<void> ok = checkTexFileName(where + ": output", output); entry.latex && !ok) {
+        entry.scene = ok.error();
+        entries.push_back(std::move(entry));
+        continue;
+      }
     }
     Result<std::string> placed = outputOf(flags, where, output, base.string());
     if (!placed) {
@@ -142,14 +148,14 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
       // Inside the list's folder, and its files inside its own folder (or both in --confine).
       Result<void> inside = checkInside(path, confinedTo(flags, baseFolder));
       entry.scene =
-          inside ? loadSceneFile(path, confinedTo(flags, fs::path(path).parent_path().string()))
+          inside ? loadSceneFile(path, {confinedTo(flags, fs::path(path).parent_path().string())})
                  : Result<SceneFile>(inside.error());
       if (!entry.scene) {
         entry.scene = Error{where + ": " + entry.scene.error().message};
       }
     } else {
       entry.scene = parseScene(value["scene"].dump(), where + ": scene", base.string(),
-                               confinedTo(flags, baseFolder));
+                               {confinedTo(flags, baseFolder)});
     }
     entries.push_back(std::move(entry));
   }

@@ -1,8 +1,13 @@
 #include "rotviz/pipeline/latex.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
+#include <string_view>
 
 #include "rotviz/scene/markup.hpp"
+#include "rotviz/scene/values.hpp"
 
 namespace rotviz {
 namespace {
@@ -36,6 +41,12 @@ Placement placement(const TexLabel& label, int widthPx, int heightPx) {
   return out;
 }
 
+// What a label's TeX may use beyond LaTeX's kernel (tex_subset.hpp): amsmath's \\text and
+// \\boldsymbol, given plain meanings where the document has not loaded amsmath.
+constexpr const char* kTexFallbacks =
+    "  \\providecommand\\text[1]{\\mbox{#1}}%\n"
+    "  \\providecommand\\boldsymbol[1]{\\mathbf{#1}}%\n";
+
 std::string colored(const TexLabel& label) {
   return "\\color[rgb]{" + number(label.color.r) + "," + number(label.color.g) + "," +
          number(label.color.b) + "}" + label.tex;
@@ -55,6 +66,20 @@ void addTexLabels(std::vector<TexLabel>& out, const Figure& figure,
     box.head<2>() += offset;
     out.push_back({at->second.tex, at->second.pixel + offset, box, label.color});
   }
+}
+
+Result<void> checkTexFileName(const std::string& flag, const std::string& path) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  const auto bad = std::find_if(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) == 0 &&
+           std::string_view("._-+").find(c) == std::string_view::npos;
+  });
+  if (bad != name.end()) {
+    return Error{flag + ": " + excerpt(path) +
+                 ": LaTeX reads this file's name, so it must be of letters, digits, '.', '_', "
+                 "'-' and '+' only"};
+  }
+  return {};
 }
 
 std::vector<TexLabel> pageTexLabels(const std::vector<render::VectorPanel>& panels,
@@ -81,6 +106,7 @@ std::string pdfTexPicture(const std::string& pdfName, int widthPx, int heightPx,
   out += "\\begingroup%\n";
   out += "  \\makeatletter%\n";
   out += "  \\providecommand\\color[2][]{}%\n";
+  out += kTexFallbacks;
   out += "  \\ifx\\svgwidth\\undefined%\n";
   out += "    \\setlength{\\unitlength}{" + number(widthBp) + "bp}%\n";
   out += "    \\ifx\\svgscale\\undefined\\relax\\else%\n";
@@ -113,6 +139,7 @@ std::string tikzPicture(const std::string& imageName, const std::string& tikzNam
   out += "%% \\svgwidth the image's own width, " + number(widthBp) + "bp).\n";
   out += "\\begingroup%\n";
   out += "  \\ifx\\svgwidth\\undefined\\def\\svgwidth{" + number(widthBp) + "bp}\\fi%\n";
+  out += kTexFallbacks;
   out += "  \\begin{tikzpicture}[x=\\svgwidth,y=\\svgwidth,inner sep=0pt,outer sep=0pt]%\n";
   out += "    \\path[use as bounding box] (0,0) rectangle (1," +
          number(static_cast<double>(heightPx) / widthPx) + ");%\n";

@@ -580,8 +580,8 @@ void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>&
 
 Result<RenderedScene> renderSceneFile(const std::string& path, const Overrides& overrides,
                                       GlStack& gl, MeshStore& meshes, const std::string& file,
-                                      const std::string& confine) {
-  Result<SceneFile> scene = loadSceneFile(path, confine);
+                                      const SceneTrust& trust) {
+  Result<SceneFile> scene = loadSceneFile(path, trust);
   if (!scene) {
     return scene.error();
   }

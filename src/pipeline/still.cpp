@@ -44,6 +44,11 @@ Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
         "--latex: writes the labels as LaTeX beside a PDF: -o must name a .pdf file, not " +
         output};
   }
+  if (files.latex) {
+    if (Result<void> ok = checkTexFileName("-o", output); !ok) {
+      return ok;
+    }
+  }
   if (!files.overlay.empty()) {
     if (vector) {
       return Error{"--overlay: puts TeX labels over a PNG: -o names " + output +
@@ -52,9 +57,18 @@ Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
     if (Result<void> ok = checkTexOutput("--overlay", files.overlay, ".tikz"); !ok) {
       return ok;
     }
+    for (const auto& [flag, path] : {std::pair<std::string, std::string>{"-o", output},
+                                     {"--overlay", files.overlay}}) {
+      if (Result<void> ok = checkTexFileName(flag, path); !ok) {
+        return ok;
+      }
+    }
   }
   const std::vector<std::pair<std::string, std::string>> outputs = {
-      {"-o", output}, {"--manifest", in.manifest}, {"--overlay", files.overlay}};
+      {"-o", output},
+      {"--manifest", in.manifest},
+      {"--overlay", files.overlay},
+      {"--latex", files.latex ? output + "_tex" : std::string()}};
   for (const auto& [flag, input] :
        {std::pair<std::string, std::string>{"--scene", in.scene ? in.scene->name : ""},
         {"--mesh", in.figure.mesh ? in.figure.mesh->source : ""}}) {

@@ -39,7 +39,11 @@ std::string escaped(const std::string& text) {
         out += "&quot;";
         break;
       default:
-        out += c;
+        // XML 1.0 carries no control character but tab, line feed and carriage return: a byte
+        // below 0x20 is left out rather than making the file one no XML reader accepts.
+        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n' || c == '\r') {
+          out += c;
+        }
     }
   }
   return out;

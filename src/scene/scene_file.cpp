@@ -114,8 +114,8 @@ Result<BuiltInLabels> builtInLabels(const Reader& r, const Node& node) {
 }
 
 Result<SceneFile> readScene(const json& root, const std::string& name, const std::string& folder,
-                            const std::string& confine) {
-  const Reader r(name, confine);
+                            const SceneTrust& trust) {
+  const Reader r(name, trust.confine, trust.rawTex);
   // The objects of the scene and of all its panels, counted before any is read.
   const auto objectsOf = [](const json& node) -> std::size_t {
     const auto at = node.is_object() ? node.find("objects") : node.end();
@@ -546,7 +546,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
 }  // namespace
 
 Result<SceneFile> parseScene(std::string_view text, const std::string& name,
-                             const std::string& folder, const std::string& confine) {
+                             const std::string& folder, const SceneTrust& trust) {
   if (text.size() > kMaxSceneFileBytes) {
     return errorAt(name, "",
                    std::to_string(text.size()) + " bytes, more than the scene file limit of " +
@@ -597,12 +597,12 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
     return Error{name + ": nested more than " + std::to_string(kMaxSceneDepth) +
                  " levels deep, the limit"};
   }
-  return readScene(root, name, folder, confine);
+  return readScene(root, name, folder, trust);
 }
 
-Result<SceneFile> loadSceneFile(const std::string& path, const std::string& confine) {
-  if (!confine.empty()) {
-    if (Result<void> inside = checkInside(path, confine); !inside) {
+Result<SceneFile> loadSceneFile(const std::string& path, const SceneTrust& trust) {
+  if (!trust.confine.empty()) {
+    if (Result<void> inside = checkInside(path, trust.confine); !inside) {
       return inside.error();
     }
   }
@@ -615,7 +615,7 @@ Result<SceneFile> loadSceneFile(const std::string& path, const std::string& conf
   }
   std::ostringstream text;
   text << file.rdbuf();
-  return parseScene(text.str(), path, std::filesystem::path(path).parent_path().string(), confine);
+  return parseScene(text.str(), path, std::filesystem::path(path).parent_path().string(), trust);
 }
 
 namespace {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rotviz/scene/markup.hpp"
+#include "rotviz/scene/tex_subset.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/scene_file.hpp"
 #include "rotviz/scene/values.hpp"
@@ -34,8 +35,8 @@ inline std::string describe(const json& value) {
 
 class Reader {
  public:
-  Reader(std::string name, std::string confine)
-      : name_(std::move(name)), confine_(std::move(confine)) {}
+  Reader(std::string name, std::string confine, bool rawTex = false)
+      : name_(std::move(name)), confine_(std::move(confine)), rawTex_(rawTex) {}
 
   // The file a scene names at `node`: relative to the scene's folder, and inside the folder
   // the scene is confined to, if any.
@@ -84,7 +85,8 @@ class Reader {
   }
 
   // A label's or a title's text: a string of at most kMaxLabelLength characters, in the labels'
-  // markup unless `tex` (TeX for --latex, kept as it is but for its braces, which must match).
+  // markup unless `tex` (TeX for --latex: in the subset of tex_subset.hpp, or with raw TeX
+  // trusted, anything whose braces match).
   [[nodiscard]] Result<std::string> labelText(const Node& node, bool tex = false) const {
     if (!node.value.is_string() || node.value.get<std::string>().empty()) {
       return expected(node, tex ? "the label's TeX, a string" : "the label's text, a string");
@@ -94,7 +96,15 @@ class Reader {
       return error(node,
                    "longer than the limit of " + std::to_string(kMaxLabelLength) + " characters");
     }
-    if (tex) {
+    if (const std::optional<std::string> control = controlCharacter(text)) {
+      return error(node, "holds the control character " + *control +
+                             ", which neither a figure nor a document can carry");
+    }
+    if (tex && !rawTex_) {
+      if (Result<void> ok = checkTexSubset(text); !ok) {
+        return error(node, ok.error().message);
+      }
+    } else if (tex) {
       long depth = 0;
       for (std::size_t i = 0; i < text.size() && depth >= 0; ++i) {
         depth += text[i] == '{' ? 1 : text[i] == '}' ? -1 : 0;
@@ -190,6 +200,7 @@ class Reader {
  private:
   std::string name_;
   std::string confine_;
+  bool rawTex_ = false;
 };
 
 inline const std::vector<std::string> kTopKeys = {

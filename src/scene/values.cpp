@@ -74,6 +74,27 @@ std::size_t characterCount(std::string_view text) {
   }));
 }
 
+std::optional<std::string> controlCharacter(std::string_view text) {
+  static constexpr std::string_view kHex = "0123456789ABCDEF";
+  const auto named = [&](unsigned code) {
+    return std::string("U+00") + kHex[code >> 4U] + kHex[code & 0xFU];
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7F) {
+      return named(c);
+    }
+    // C1 controls, U+0080..U+009F: 0xC2 then 0x80..0x9F in UTF-8.
+    if (c == 0xC2 && i + 1 < text.size()) {
+      const auto next = static_cast<unsigned char>(text[i + 1]);
+      if (next >= 0x80 && next <= 0x9F) {
+        return named(next);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 std::string excerpt(std::string_view text) {
   const std::size_t characters = characterCount(text);
   if (characters <= kMaxQuotedCharacters) {

@@ -240,7 +240,7 @@ TEST(SceneFile, ConfinementFollowsLinks) {
 
   // A confined scene names no file outside, by path or by link; unconfined, it may.
   const auto confined = [&](const std::string& text) {
-    return parseScene(text, "fig.json", scenes, scenes);
+    return parseScene(text, "fig.json", scenes, {scenes});
   };
   for (const char* text : {R"({"mesh": "../private/key.obj"})", R"({"mesh": "key.obj"})",
                            R"({"objects": [{"type": "mesh", "file": "/etc/passwd"}]})"}) {
@@ -395,11 +395,12 @@ TEST(SceneFile, LabelsTakeTexBesideTheirText) {
             "\\mathbf, \\mathrm, \\text, \\hat, \\vec, \\bar, \\sqrt, \\deg, \\cdot, "
             "\\times and a few signs) in the image's labels: give the image's text as \"label\" "
             "beside it");
-  // With a text of its own the TeX may be any TeX, as long as its braces match.
+  // With a text of its own the TeX may be any of the subset's (tex_subset_test.cpp), braces
+  // matched.
   EXPECT_TRUE(
       parse(R"({"objects": [{"type": "label", "label": "1/2", "tex": "\\frac{1}{2}"}]})").ok());
   EXPECT_EQ(errorOf(R"({"objects": [{"type": "label", "label": "x", "tex": "\\frac{1}{2"}]})"),
-            "fig.json: objects[0].tex: its braces do not match");
+            "fig.json: objects[0].tex: a { without its }");
   EXPECT_EQ(errorOf(R"({"objects": [{"type": "point", "label": "\\aspin"}]})").substr(0, 53),
             "fig.json: objects[0].label: unknown command \\aspin (l");
   EXPECT_EQ(errorOf(R"({"title": "v_{i"})"), "fig.json: title: a { without its }");

@@ -37,6 +37,11 @@ std::vector<TexLabel> pageTexLabels(const std::vector<render::VectorPanel>& pane
                                     const std::vector<render::VectorTitle>& titles,
                                     const Eigen::Vector2d& shift);
 
+// The name of a file that a .pdf_tex or a TikZ picture names (\includegraphics{NAME}, and the
+// comment that says how to \input it) must be one TeX reads as a name and nothing more: letters,
+// digits, '.', '_', '-' and '+'. `flag` names the output in the message.
+Result<void> checkTexFileName(const std::string& flag, const std::string& path);
+
 // The picture for a figure of widthPx × heightPx pixels whose PDF is `pdfName` (as the
 // document finds it: the file's name, beside the .pdf_tex) and is `widthBp` big points wide
 // (its natural width, when \svgwidth is not defined). Each label goes at the side of its box

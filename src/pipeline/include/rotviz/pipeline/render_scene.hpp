@@ -75,11 +75,11 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
                                          render::VectorFormat format, bool latex = false,
                                          render::Renderer* renderer = nullptr);
 
-// The same from a scene file, read (its files confined to `confine` when not empty) and
-// resolved with `overrides`, its meshes read through `meshes`.
+// The same from a scene file, read (trusted as `trust` says) and resolved with `overrides`, its
+// meshes read through `meshes`.
 Result<RenderedScene> renderSceneFile(const std::string& path, const Overrides& overrides,
                                       GlStack& gl, MeshStore& meshes, const std::string& file,
-                                      const std::string& confine = "");
+                                      const SceneTrust& trust = {});
 
 // A warning when fewer samples per pixel were drawn than asked (the context's MSAA and the
 // pixel limit on supersampling cap them); empty when as asked.

@@ -125,14 +125,21 @@ struct SceneFile {
   } animation;
 };
 
-// Reads and validates a scene file (size and nesting limits first). With `confine` (a folder),
-// the scene file and every file it names must resolve inside it, symbolic links followed: a
-// scene from elsewhere reads nothing outside (batch confines each scene to its own folder).
-Result<SceneFile> loadSceneFile(const std::string& path, const std::string& confine = {});
+// How far a scene is trusted. With `confine` (a folder), the scene file and every file it names
+// must resolve inside it, symbolic links followed: a scene from elsewhere reads nothing outside
+// (batch confines each scene to its own folder). Its TeX (a label's "tex") must lie in the
+// subset of tex_subset.hpp unless `rawTex` (an author's own scene, --raw-tex).
+struct SceneTrust {
+  std::string confine;
+  bool rawTex = false;
+};
+
+// Reads and validates a scene file (size and nesting limits first), trusted as `trust` says.
+Result<SceneFile> loadSceneFile(const std::string& path, const SceneTrust& trust = {});
 
 // The same from text; `name` starts messages, `folder` resolves relative mesh paths.
 Result<SceneFile> parseScene(std::string_view text, const std::string& name,
-                             const std::string& folder, const std::string& confine = {});
+                             const std::string& folder, const SceneTrust& trust = {});
 
 // Panel `index` of a multi-panel scene as it is drawn: what the panel does not give comes from
 // the scene's top level — the rotation, the vector, the mesh, labels, the camera (as a whole:

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,6 +44,9 @@ Result<double> parseLengthPoints(std::string_view text);
 
 // The number of characters (UTF-8 code points; continuation bytes are not counted) of `text`.
 std::size_t characterCount(std::string_view text);
+
+// The first control character of `text` (C0, DEL or C1), named as "U+0001"; nullopt when none.
+std::optional<std::string> controlCharacter(std::string_view text);
 
 // The most characters of a value that a message quotes: a scene's strings may hold what was
 // not meant for a terminal or a CI log (a scene from elsewhere can name any file).
