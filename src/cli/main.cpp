@@ -77,6 +77,7 @@ void removeTemporariesOnSignals() {
     int caught = 0;
     while (sigwait(&signals, &caught) != 0) {
     }
+    rotviz::image::markStopping();
     rotviz::image::removeTemporaries();
     std::signal(caught, SIG_DFL);
     sigset_t only;
@@ -214,7 +215,13 @@ int main(int argc, char** argv) {
   // Libraries report bad input as results; an exception here is a failure (out of memory, a
   // stream error), still reported as one line and exit 2.
   try {
-    return run(argc, argv);
+    const int code = run(argc, argv);
+    // Stopped while it ran: the signal thread is removing what was being written and then dies
+    // of the signal; wait for it rather than end with a status that says all was done.
+    while (rotviz::image::stopping()) {
+      pause();
+    }
+    return code;
   } catch (const std::exception& error) {
     std::cerr << "rotviz: " << rotviz::terminalSafe(error.what()) << "\n";
   } catch (...) {

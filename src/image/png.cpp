@@ -309,18 +309,53 @@ Status writeFilesAtomically(const std::vector<FileBytes>& files) {
     }
     temporaries.push_back(temporary);
   }
+  // The files a set replaces are kept (a hard link beside each) until the whole set is in
+  // place: when one rename fails, those renamed before are put back as they were, so that a
+  // failed run leaves the previous set, not a mixed one nor none.
+  if (!beginCommit()) {
+    removeAll();
+    return Status{files.front().path + ": not written: the run is being stopped"};
+  }
+  std::vector<std::string> kept(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    struct stat existing {};
+    if (::lstat(files[i].path.c_str(), &existing) == 0 && S_ISREG(existing.st_mode)) {
+      std::string backup = temporaries[i] + ".old";
+      if (::link(files[i].path.c_str(), backup.c_str()) == 0) {
+        addTemporary(backup);
+        kept[i] = std::move(backup);
+      }
+    }
+  }
+  const auto dropKept = [&] {
+    for (const std::string& k : kept) {
+      if (!k.empty()) {
+        ::unlink(k.c_str());
+        dropTemporary(k);
+      }
+    }
+  };
   for (std::size_t i = 0; i < files.size(); ++i) {
     if (std::rename(temporaries[i].c_str(), files[i].path.c_str()) != 0) {
       const std::string reason = errnoText();
       for (std::size_t j = 0; j < i; ++j) {
-        ::unlink(files[j].path.c_str());  // neither: the files renamed before go too
+        if (kept[j].empty() || std::rename(kept[j].c_str(), files[j].path.c_str()) != 0) {
+          ::unlink(files[j].path.c_str());  // it was not there before
+        } else {
+          dropTemporary(kept[j]);
+          kept[j].clear();
+        }
       }
       temporaries.erase(temporaries.begin(), temporaries.begin() + static_cast<long>(i));
       removeAll();
+      dropKept();
+      endCommit();
       return Status{files[i].path + ": cannot rename the finished file into place: " + reason};
     }
     dropTemporary(temporaries[i]);
   }
+  dropKept();
+  endCommit();
   return Status{};
 }
 

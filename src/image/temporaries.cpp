@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -14,6 +15,8 @@ namespace rotviz::image {
 namespace {
 
 struct Registry {
+  std::mutex commit;  // held by a commit, and by removeTemporaries before `mutex`
+  std::atomic<bool> stopping{false};
   std::mutex mutex;
   std::set<std::string> paths;
   std::set<pid_t> children;
@@ -85,8 +88,30 @@ void dropCleanup(std::uint64_t id) {
   r.cleanups.erase(id);
 }
 
+bool beginCommit() {
+  Registry& r = registry();
+  r.commit.lock();
+  bool closed = false;
+  {
+    const std::lock_guard<std::mutex> lock(r.mutex);
+    closed = r.closed;
+  }
+  if (closed) {
+    r.commit.unlock();
+    return false;
+  }
+  return true;
+}
+
+void endCommit() { registry().commit.unlock(); }
+
+void markStopping() { registry().stopping = true; }
+
+bool stopping() { return registry().stopping; }
+
 void removeTemporaries() {
   Registry& r = registry();
+  const std::lock_guard<std::mutex> committed(r.commit);
   const std::lock_guard<std::mutex> lock(r.mutex);
   r.closed = true;
   for (const pid_t child : r.children) {

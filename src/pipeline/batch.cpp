@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
+#include <istream>
 #include <nlohmann/json.hpp>
 
 #include "rotviz/image/image.hpp"
@@ -54,6 +56,31 @@ Result<std::string> outputOf(const BatchOptions& flags, const std::string& where
   return (root / given).string();
 }
 
+// The next line of `in`, without its end, read a byte at a time so that no line costs more than
+// `limit` bytes of memory: nullopt at the end of the input; `tooLong` when the line was longer
+// (the rest of it is read past).
+std::optional<std::string> nextLine(std::istream& in, std::size_t limit, bool& tooLong) {
+  std::string line;
+  tooLong = false;
+  std::streambuf& buffer = *in.rdbuf();
+  for (int c = buffer.sbumpc();; c = buffer.sbumpc()) {
+    if (c == std::char_traits<char>::eof()) {
+      return line.empty() && !tooLong ? std::nullopt : std::optional<std::string>(line);
+    }
+    if (c == '\n') {
+      return line;
+    }
+    if (line.size() < limit) {
+      line.push_back(static_cast<char>(c));
+    } else {
+      tooLong = true;
+      line.clear();
+      line.shrink_to_fit();
+      limit = 0;
+    }
+  }
+}
+
 Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
   std::vector<BatchEntry> entries;
   std::error_code error;
@@ -70,22 +97,38 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
     }
     for (const fs::path& path : scenes) {
       const fs::path folder = flags.outDir.empty() ? path.parent_path() : fs::path(flags.outDir);
-      entries.push_back(BatchEntry{path.string(),
-                                   loadSceneFile(path.string(), {confinedTo(flags, flags.input)}),
-                                   (folder / path.stem()).string() + ".png"});
+      BatchEntry entry{path.string(),
+                       loadSceneFile(path.string(), {confinedTo(flags, flags.input)}),
+                       (folder / path.stem()).string() + ".png"};
+      entry.inputs = {{path.string(), "the scene " + path.string()}};
+      entries.push_back(std::move(entry));
     }
     return entries;
   }
-  std::ifstream file(flags.input);
+  // A regular file of bounded size: a FIFO or a device would block or never end.
+  if (Result<std::uintmax_t> size = checkInputFile(flags.input, kMaxBatchListBytes, "batch list");
+      !size) {
+    return size.error();
+  }
+  std::ifstream file(flags.input, std::ios::binary);
   if (!file) {
     return Error{flags.input + ": cannot open (a .jsonl file or a folder of scenes)"};
   }
   const fs::path base = fs::path(flags.input).parent_path();
   const std::string baseFolder = base.empty() ? "." : base.string();
-  std::string line;
   int number = 0;
-  while (std::getline(file, line)) {
+  bool tooLong = false;
+  for (std::optional<std::string> next; (next = nextLine(file, kMaxBatchLineBytes, tooLong));) {
+    const std::string& line = *next;
     ++number;
+    if (tooLong) {
+      entries.push_back(BatchEntry{flags.input + ":" + std::to_string(number),
+                                   Error{flags.input + ":" + std::to_string(number) +
+                                         ": longer than the limit of " +
+                                         std::to_string(kMaxBatchLineBytes) + " bytes"},
+                                   "", false});
+      continue;
+    }
     if (line.find_first_not_of(" \t\r") == std::string::npos) {
       continue;
     }
@@ -95,6 +138,14 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
     }
     const std::string where = flags.input + ":" + std::to_string(number);
     BatchEntry entry{where, Error{""}, "", false};
+    // The scene's own depth and the line's object around it, before the parser and the
+    // serialiser walk it (a line 100,000 deep overflowed the serialiser's stack).
+    if (jsonNestingDepth(line) > kMaxSceneDepth + 1) {
+      entry.scene = Error{where + ": nested more than " + std::to_string(kMaxSceneDepth) +
+                          " levels deep in its scene, the limit"};
+      entries.push_back(std::move(entry));
+      continue;
+    }
     nlohmann::json value;
     try {
       value = nlohmann::json::parse(line);
@@ -153,9 +204,15 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
       if (!entry.scene) {
         entry.scene = Error{where + ": " + entry.scene.error().message};
       }
+      entry.inputs.emplace_back(path, "the scene of " + where);
     } else {
       entry.scene = parseScene(value["scene"].dump(), where + ": scene", base.string(),
                                {confinedTo(flags, baseFolder)});
+    }
+    if (entry.scene) {
+      for (const std::string& named : filesNamed(*entry.scene)) {
+        entry.inputs.emplace_back(named, "a file the scene of " + where + " reads");
+      }
     }
     entries.push_back(std::move(entry));
   }
@@ -198,6 +255,16 @@ Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
   const std::string root = !options.outDir.empty() ? options.outDir
                            : listFolder.empty()    ? std::string(".")
                                                    : listFolder;
+  // No output over an input of the command: the list, or any line's scene file or its files.
+  FileSet inputs;
+  if (list) {
+    inputs.add(options.input, "the list");
+  }
+  for (const BatchEntry& entry : entries) {
+    for (const auto& [input, what] : entry.inputs) {
+      inputs.add(input, what);
+    }
+  }
   std::map<std::string, std::string> outputs;  // normal absolute path -> the entry that has it
   for (BatchEntry& entry : entries) {
     if (!entry.scene || entry.output.empty()) {
@@ -214,12 +281,24 @@ Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
         continue;
       }
     }
-    std::error_code error;
-    const std::string key = fs::weakly_canonical(fs::absolute(entry.output), error).string();
-    const auto [at, fresh] = outputs.emplace(key, entry.where);
-    if (!fresh) {
-      entry.scene =
-          Error{entry.where + ": output: " + entry.output + " is also the output of " + at->second};
+    std::vector<std::string> written = {entry.output};
+    if (entry.latex) {
+      written.push_back(entry.output + "_tex");
+    }
+    for (const std::string& file : written) {
+      if (const std::string* input = inputs.find(file)) {
+        entry.scene = Error{entry.where + ": output: " + file + " is " + *input +
+                            ": it would be overwritten; give another name"};
+        break;
+      }
+      std::error_code error;
+      const std::string key = fs::weakly_canonical(fs::absolute(file), error).string();
+      const auto [at, fresh] = outputs.emplace(key, entry.where);
+      if (!fresh) {
+        entry.scene =
+            Error{entry.where + ": output: " + file + " is also the output of " + at->second};
+        break;
+      }
     }
   }
   return entries;

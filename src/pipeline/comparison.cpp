@@ -150,9 +150,27 @@ Result<FolderComparison> compareFolders(const std::string& a, const std::string&
                       std::back_inserter(out.missing));
   std::set_difference(inB.begin(), inB.end(), inA.begin(), inA.end(),
                       std::back_inserter(out.extra));
-  std::error_code error;
-  if (!diffOut.empty() && !fs::is_directory(diffOut, error)) {
-    return Error{"--diff-out: " + diffOut + " must be an existing folder when comparing folders"};
+  if (!diffOut.empty()) {
+    // The diff images never land among what is compared: in A or B, a diff named as a compared
+    // file would overwrite it, and the next run would compare the diffs.
+    const auto within = [](const fs::path& path, const fs::path& folder) {
+      std::error_code failed;
+      const fs::path p = fs::weakly_canonical(fs::absolute(path), failed);
+      const fs::path f = fs::weakly_canonical(fs::absolute(folder), failed);
+      const auto [end, rest] = std::mismatch(f.begin(), f.end(), p.begin(), p.end());
+      return end == f.end() || (std::next(end) == f.end() && end->empty());
+    };
+    for (const auto& [name, folder] : {std::pair<const char*, std::string>{"A", a}, {"B", b}}) {
+      if (within(diffOut, folder)) {
+        return Error{"--diff-out: " + diffOut + " is inside " + name + " (" + folder +
+                     "), which is compared: give a folder outside both"};
+      }
+    }
+    std::error_code made;
+    fs::create_directories(diffOut, made);
+    if (!fs::is_directory(diffOut, made)) {
+      return Error{"--diff-out: " + diffOut + " is not a folder and cannot be made one"};
+    }
   }
   out.equal = out.missing.empty() && out.extra.empty();
   for (const std::string& path : inA) {

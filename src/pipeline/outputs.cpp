@@ -42,6 +42,37 @@ bool sameFile(const std::string& a, const std::string& b) {
   return !error && pa == pb;
 }
 
+namespace {
+
+std::string normalPath(const std::string& path) {
+  std::error_code error;
+  const std::filesystem::path absolute = std::filesystem::absolute(path, error);
+  const std::filesystem::path normal = std::filesystem::weakly_canonical(absolute, error);
+  return (error ? absolute.lexically_normal() : normal).string();
+}
+
+}  // namespace
+
+void FileSet::add(const std::string& path, const std::string& what) {
+  struct stat s {};
+  if (::stat(path.c_str(), &s) == 0) {
+    byInode_.emplace(std::pair<std::uintmax_t, std::uintmax_t>(s.st_dev, s.st_ino), what);
+  }
+  byPath_.emplace(normalPath(path), what);
+}
+
+const std::string* FileSet::find(const std::string& path) const {
+  struct stat s {};
+  if (::stat(path.c_str(), &s) == 0) {
+    const auto at = byInode_.find({s.st_dev, s.st_ino});
+    if (at != byInode_.end()) {
+      return &at->second;
+    }
+  }
+  const auto at = byPath_.find(normalPath(path));
+  return at == byPath_.end() ? nullptr : &at->second;
+}
+
 Result<void> checkNotSame(const std::string& outputFlag, const std::string& output,
                           const std::string& otherFlag, const std::string& other) {
   if (!output.empty() && !other.empty() && sameFile(output, other)) {

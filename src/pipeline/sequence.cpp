@@ -199,6 +199,26 @@ Result<void> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& p
   const auto normal = [](const std::string& path) {
     return std::filesystem::absolute(path).lexically_normal();
   };
+  // No frame (nor its .pdf_tex) over the scene or a file it reads.
+  FileSet inputs;
+  if (in.scene) {
+    inputs.add(in.scene->name, "the file of --scene");
+    for (const std::string& file : filesNamed(*in.scene)) {
+      inputs.add(file, "a file the scene reads");
+    }
+  }
+  if (in.figure.mesh) {
+    inputs.add(in.figure.mesh->source, "the file of --mesh");
+  }
+  for (int k = 0; k < total; ++k) {
+    for (const std::string& frame :
+         {pattern.name(k), latex ? pattern.name(k) + "_tex" : std::string()}) {
+      if (const std::string* input = frame.empty() ? nullptr : inputs.find(frame)) {
+        return Error{"-o: frame " + std::to_string(k) + ", " + frame + ", is " + *input +
+                     ": it would be overwritten; give another name"};
+      }
+    }
+  }
   for (const auto& [flag, output] :
        {std::pair<std::string, std::string>{"--manifest", in.manifest}, {"--video", video}}) {
     if (output.empty()) {

@@ -48,6 +48,9 @@ Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
     if (Result<void> ok = checkTexFileName("-o", output); !ok) {
       return ok;
     }
+    if (Result<void> ok = checkOutputFolder("--latex", output + "_tex"); !ok) {
+      return ok;
+    }
   }
   if (!files.overlay.empty()) {
     if (vector) {

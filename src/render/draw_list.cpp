@@ -1,6 +1,7 @@
 #include "draw_list.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -29,6 +30,25 @@ struct HeadSize {
 HeadSize headFor(double shaftRadius, double length) {
   const double headLength = std::clamp(9.0 * shaftRadius, 0.06 * length, 0.3 * length);
   return HeadSize{headLength, std::max(3.0 * shaftRadius, 0.28 * headLength)};
+}
+
+// An arc's head: an arrow's (headFor) where the arc is long enough to carry one of the full
+// length, 9 tube radii, in 0.3 of it. A shorter arc's head takes up to 0.6 of it, never longer
+// than the full length and scaled down from the full cone, its slope kept; under half the full
+// length there is none (an arc under 7.5 tube radii: a rotation of a few degrees or less). A
+// head that kept its width as the arc shrank covered v_f's tip, and its casing grew as 1/θ: at
+// 0.01° it darkened most of the figure.
+std::optional<HeadSize> arcHeadFor(double tubeRadius, double arcLength) {
+  const double fullLength = 9.0 * tubeRadius;
+  if (0.3 * arcLength >= fullLength) {
+    return headFor(tubeRadius, arcLength);
+  }
+  const double length = std::min(fullLength, 0.6 * arcLength);
+  if (length < 0.5 * fullLength) {
+    return std::nullopt;
+  }
+  const HeadSize full = headFor(tubeRadius, fullLength / 0.3);
+  return HeadSize{length, full.radius * length / fullLength};
 }
 
 Eigen::AlignedBox3d boundsOf(const SurfaceMesh& mesh) {
@@ -162,8 +182,9 @@ DrawItem& addTube(std::vector<DrawItem>& items, const std::vector<Eigen::Vector3
 void addArc(std::vector<DrawItem>& items, const Arc& arc, const Color& casing, double r,
             double rim) {
   const double arcRadius = (arc.start - arc.center).norm();
-  const HeadSize size = headFor(arc.tubeRadius, arc.angleRad * arcRadius);
-  const double stopAngle = arc.head ? arc.angleRad - size.length / arcRadius : arc.angleRad;
+  const std::optional<HeadSize> head =
+      arc.head ? arcHeadFor(arc.tubeRadius, arc.angleRad * arcRadius) : std::nullopt;
+  const double stopAngle = head ? arc.angleRad - head->length / arcRadius : arc.angleRad;
   const int samples = std::max(8, static_cast<int>(std::ceil(stopAngle / kPi * 128.0)));
   std::vector<Eigen::Vector3d> path;
   for (int k = 0; k <= samples; ++k) {
@@ -172,7 +193,8 @@ void addArc(std::vector<DrawItem>& items, const Arc& arc, const Color& casing, d
   }
   DrawItem& tubeItem = addTube(items, path, r, rim, arc.color, casing, arc.moves);
   tubeItem.arc = &arc;
-  if (arc.head) {
+  if (head) {
+    const HeadSize size = *head;
     const Eigen::Vector3d end =
         arc.center + rodrigues(1, arc.axis, arc.angleRad) * (arc.start - arc.center);
     const Eigen::Vector3d base = path.back();

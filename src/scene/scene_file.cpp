@@ -552,20 +552,17 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
                    std::to_string(text.size()) + " bytes, more than the scene file limit of " +
                        std::to_string(kMaxSceneFileBytes));
   }
-  bool tooDeep = false;
-  const json::parser_callback_t limitDepth = [&](int depth, json::parse_event_t, json&) {
-    tooDeep = tooDeep || depth > kMaxSceneDepth;
-    return !tooDeep;
-  };
+  // The depth first, in one pass: nlohmann's parser with a depth callback takes time quadratic
+  // in the values (300,000 empty objects: 55 s), and a value too deep overflows the stack of
+  // whatever walks it.
+  if (jsonNestingDepth(text) > kMaxSceneDepth) {
+    return errorAt(name, "",
+                   "nested more than " + std::to_string(kMaxSceneDepth) + " levels deep, the limit");
+  }
   json root;
   try {
-    root = json::parse(text.begin(), text.end(), limitDepth);
+    root = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
-    if (tooDeep) {
-      return errorAt(
-          name, "",
-          "nested more than " + std::to_string(kMaxSceneDepth) + " levels deep, the limit");
-    }
     // The line and column of the byte where parsing stopped.
     const std::size_t at = std::min(e.byte == 0 ? 0 : e.byte - 1, text.size());
     std::size_t line = 1;
@@ -593,11 +590,24 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
     what = bracket == std::string::npos ? what : what.substr(bracket + 2);
     return Error{name + ": not valid JSON: " + what};
   }
-  if (tooDeep) {
-    return Error{name + ": nested more than " + std::to_string(kMaxSceneDepth) +
-                 " levels deep, the limit"};
-  }
   return readScene(root, name, folder, trust);
+}
+
+std::vector<std::string> filesNamed(const SceneFile& scene) {
+  std::vector<std::string> files;
+  if (scene.meshFile) {
+    files.push_back(*scene.meshFile);
+  }
+  for (const SceneObject& object : scene.objects) {
+    if (!object.file.empty()) {
+      files.push_back(object.file);
+    }
+  }
+  for (const SceneFile& panel : scene.panels) {
+    const std::vector<std::string> more = filesNamed(panel);
+    files.insert(files.end(), more.begin(), more.end());
+  }
+  return files;
 }
 
 Result<SceneFile> loadSceneFile(const std::string& path, const SceneTrust& trust) {

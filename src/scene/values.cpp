@@ -74,6 +74,26 @@ std::size_t characterCount(std::string_view text) {
   }));
 }
 
+int jsonNestingDepth(std::string_view text) {
+  int depth = 0;
+  int deepest = 0;
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      i += c == '\\' ? 1 : 0;
+      inString = c != '"';
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
 std::optional<std::string> controlCharacter(std::string_view text) {
   static constexpr std::string_view kHex = "0123456789ABCDEF";
   const auto named = [&](unsigned code) {

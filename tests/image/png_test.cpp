@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <csignal>
 #include <filesystem>
@@ -190,6 +191,39 @@ TEST_F(PngTest, FilesWrittenTogetherLandAllOrNone) {
   EXPECT_EQ(names, std::vector<std::string>{"fig.png"});
   ASSERT_TRUE(writePngAndFile(testImage(8, 8), png, PngCompression::Default, &manifest).ok());
   EXPECT_EQ(fs::file_size(json), big.size());
+}
+
+// A set whose last file cannot be renamed into place (a folder holds its name) leaves the set
+// that was there before, byte for byte: the files renamed before it are put back, not removed
+// (a .pdf_tex that could not be written deleted the previous good PDF).
+TEST_F(PngTest, AFailedSetLeavesThePreviousSet) {
+  const std::string first = (folder_ / "fig.pdf").string();
+  const std::string second = (folder_ / "fig.pdf_tex").string();
+  const std::string old = "the previous figure";
+  std::ofstream(first, std::ios::binary) << old;
+  fs::create_directories(second);
+  const std::string a = "new figure";
+  const std::string b = "new labels";
+  const Status failed = writeFilesAtomically(
+      {FileBytes{first, reinterpret_cast<const std::uint8_t*>(a.data()), a.size()},
+       FileBytes{second, reinterpret_cast<const std::uint8_t*>(b.data()), b.size()}});
+  ASSERT_FALSE(failed.ok());
+  EXPECT_NE(failed.error.find("fig.pdf_tex: cannot rename"), std::string::npos) << failed.error;
+  std::ifstream after(first, std::ios::binary);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after)), {}), old);
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder_)) {
+    names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"fig.pdf", "fig.pdf_tex"}));
+  // Without a previous file the one renamed before goes: neither is left.
+  fs::remove(first);
+  ASSERT_FALSE(writeFilesAtomically(
+                   {FileBytes{first, reinterpret_cast<const std::uint8_t*>(a.data()), a.size()},
+                    FileBytes{second, reinterpret_cast<const std::uint8_t*>(b.data()), b.size()}})
+                   .ok());
+  EXPECT_FALSE(fs::exists(first));
 }
 
 // Regression (issue 12.2): PNG bytes were written under any name ("fig.pdf"). Only .png names

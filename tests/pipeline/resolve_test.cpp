@@ -2,6 +2,7 @@
 // panels inherit), the printed scene loading again to the same resolved scene, the inputs
 // fingerprint, panel grids, frame names and selections, and the checks on outputs.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -9,9 +10,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 
 #include "../support/scenes.hpp"
+#include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/batch.hpp"
+#include "rotviz/pipeline/comparison.hpp"
+#include "rotviz/pipeline/sequence.hpp"
 #include "rotviz/pipeline/frames.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/panels.hpp"
@@ -653,7 +658,152 @@ not json
   options.input = (root / "absent.jsonl").string();
   const Result<std::vector<BatchEntry>> absent = readBatch(options);
   ASSERT_FALSE(absent.ok());
-  EXPECT_NE(absent.error().message.find("absent.jsonl: cannot open"), std::string::npos);
+  EXPECT_NE(absent.error().message.find("absent.jsonl: no such file"), std::string::npos);
+  fs::remove_all(root);
+}
+
+// No output of a list over an input of the command, whatever name reaches it: the list itself,
+// a line's scene file (its own line's or another's), a mesh a scene reads (through a hard link
+// too), nor a line's .pdf_tex over one. Before, each was overwritten with exit 0.
+TEST(Batch, AnOutputIsNeverAnInput) {
+  const fs::path root =
+      fs::temp_directory_path() / ("rotviz-batch-inputs-" + std::to_string(::getpid()));
+  fs::create_directories(root);
+  std::ofstream(root / "s.png") << "{}";
+  std::ofstream(root / "other.json") << "{}";
+  std::ofstream(root / "a.pdf_tex") << "{}";
+  std::ofstream(root / "t.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  fs::create_hard_link(root / "t.obj", root / "t2.png");
+  std::ofstream(root / "l.png") << R"({"scene": "s.png", "output": "s.png"}
+{"scene": {}, "output": "l.png"}
+{"scene": {"mesh": "t2.png"}, "output": "t2.png"}
+{"scene": {"mesh": "t.obj"}, "output": "./t2.png"}
+{"scene": {}, "output": "a.pdf", "latex": true}
+{"scene": "a.pdf_tex", "output": "b.png"}
+{"scene": "other.json", "output": "fine.png"}
+)";
+  BatchOptions options;
+  options.input = (root / "l.png").string();
+  const Result<std::vector<BatchEntry>> entries = readBatch(options);
+  ASSERT_TRUE(entries.ok()) << entries.error().message;
+  ASSERT_EQ(entries->size(), 7u);
+  const std::vector<std::string> said = {"s.png is the scene of " + options.input + ":1",
+                                         "l.png is the list",
+                                         "t2.png is a file the scene of " + options.input + ":3",
+                                         "t2.png is a file the scene of " + options.input + ":3",
+                                         "a.pdf_tex is the scene of " + options.input + ":6",
+                                         "",
+                                         ""};
+  for (std::size_t i = 0; i < said.size(); ++i) {
+    const BatchEntry& entry = (*entries)[i];
+    if (said[i].empty()) {
+      EXPECT_TRUE(entry.scene.ok()) << i << ": " << entry.scene.error().message;
+      continue;
+    }
+    ASSERT_FALSE(entry.scene.ok()) << "entry " << i;
+    EXPECT_NE(entry.scene.error().message.find(said[i]), std::string::npos)
+        << said[i] << "\n"
+        << entry.scene.error().message;
+  }
+  fs::remove_all(root);
+}
+
+// No frame of an animation over its scene or a file the scene reads: `animate --scene s.svg -o
+// s.svg`, or s%d.svg over s2.svg, overwrote the scene with exit 0.
+TEST(Outputs, NoFrameIsTheSceneOrItsFiles) {
+  const fs::path root =
+      fs::temp_directory_path() / ("rotviz-frames-inputs-" + std::to_string(::getpid()));
+  fs::create_directories(root);
+  std::ofstream(root / "t.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(root / "s2.svg") << R"({"objects": [{"type": "mesh", "file": "t.obj"}]})";
+  Result<SceneFile> file = loadSceneFile((root / "s2.svg").string());
+  ASSERT_TRUE(file.ok()) << file.error().message;
+  const ResolvedScene scene = resolved(*file);
+  for (const auto& [pattern, count, said] :
+       {std::tuple<std::string, int, std::string>{"s%d.svg", 3, "frame 2, "},
+        {"s2.svg", 1, "frame 0, "},
+        {"f%d.svg", 3, ""}}) {
+    Result<FramePattern> frames = FramePattern::parse((root / pattern).string(), count);
+    ASSERT_TRUE(frames.ok()) << frames.error().message;
+    const Result<void> ok = checkSequenceOutputs(scene, *frames, count, "", false);
+    if (said.empty()) {
+      EXPECT_TRUE(ok.ok()) << pattern << ": " << ok.error().message;
+      continue;
+    }
+    ASSERT_FALSE(ok.ok()) << pattern;
+    EXPECT_NE(
+        ok.error().message.find(said + (root / "s2.svg").string() + ", is the file of --scene"),
+        std::string::npos)
+        << ok.error().message;
+  }
+  fs::remove_all(root);
+}
+
+// diff of two folders writes its diff images outside both: inside A a diff named as a compared
+// file overwrote it. A folder that is missing is made.
+TEST(Outputs, FolderDiffsLandOutsideWhatIsCompared) {
+  const fs::path root =
+      fs::temp_directory_path() / ("rotviz-diff-out-" + std::to_string(::getpid()));
+  for (const char* folder : {"GA", "GB"}) {
+    fs::create_directories(root / folder);
+    image::Image pixel(1, 1);
+    ASSERT_TRUE(image::writePng(pixel, (root / folder / "a.png").string()).ok());
+  }
+  for (const char* inside : {"GA", "GA/sub", "GB/."}) {
+    const Result<FolderComparison> refused = compareFolders(
+        (root / "GA").string(), (root / "GB").string(), {}, {}, "", (root / inside).string());
+    ASSERT_FALSE(refused.ok()) << inside;
+    EXPECT_NE(refused.error().message.find("which is compared: give a folder outside both"),
+              std::string::npos)
+        << refused.error().message;
+  }
+  const Result<FolderComparison> made = compareFolders(
+      (root / "GA").string(), (root / "GB").string(), {}, {}, "", (root / "out/d").string());
+  ASSERT_TRUE(made.ok()) << made.error().message;
+  EXPECT_TRUE(fs::exists(root / "out/d/a.diff.png"));
+  fs::remove_all(root);
+}
+
+// A list is read a line at a time, each bounded: a line nested too deep for the parser's and the
+// serialiser's stacks is refused by its line (100,000 deep crashed the batch), and so is a line
+// past the limit (a 500 MB line was read whole); a list that is no regular file (a FIFO, a
+// device) is refused before it is opened, not read for ever.
+TEST(Batch, ListsAreReadInBoundedLines) {
+  const fs::path root =
+      fs::temp_directory_path() / ("rotviz-batch-bounds-" + std::to_string(::getpid()));
+  fs::create_directories(root);
+  const std::string deep(100000, '[');
+  const std::string close(100000, ']');
+  {
+    std::ofstream list(root / "list.jsonl", std::ios::binary);
+    list << R"({"scene": )" << deep << close << R"(, "output": "a.png"})" << "\n";
+    list << R"({"scene": {"title": ")" << std::string(kMaxBatchLineBytes, 'x')
+         << R"("}, "output": "b.png"})" << "\n";
+    list << R"({"scene": {}, "output": "c.png"})";  // the last line without its end
+  }
+  BatchOptions options;
+  options.input = (root / "list.jsonl").string();
+  const Result<std::vector<BatchEntry>> entries = readBatch(options);
+  ASSERT_TRUE(entries.ok()) << entries.error().message;
+  ASSERT_EQ(entries->size(), 3u);
+  ASSERT_FALSE((*entries)[0].scene.ok());
+  EXPECT_NE((*entries)[0].scene.error().message.find(":1: nested more than 32 levels deep"),
+            std::string::npos)
+      << (*entries)[0].scene.error().message;
+  ASSERT_FALSE((*entries)[1].scene.ok());
+  EXPECT_NE((*entries)[1].scene.error().message.find(":2: longer than the limit of"),
+            std::string::npos)
+      << (*entries)[1].scene.error().message;
+  EXPECT_TRUE((*entries)[2].scene.ok());
+  EXPECT_EQ((*entries)[2].output, (root / "c.png").string());
+  ASSERT_EQ(::mkfifo((root / "fifo.jsonl").c_str(), 0600), 0);
+  for (const std::string& special : {(root / "fifo.jsonl").string(), std::string("/dev/zero")}) {
+    options.input = special;
+    const Result<std::vector<BatchEntry>> refused = readBatch(options);
+    ASSERT_FALSE(refused.ok()) << special;
+    EXPECT_NE(refused.error().message.find("not a regular file"), std::string::npos)
+        << refused.error().message;
+  }
   fs::remove_all(root);
 }
 

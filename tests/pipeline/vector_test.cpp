@@ -591,6 +591,63 @@ TEST(VectorPdf, ARasterBodyHidesTheMiddleOfAShaft) {
       << report.diffPixels << " pixels differ in " << x1 - x0 << "x" << y1 - y0;
 }
 
+// The pixels of `image` within `radius` of `centre` that are dark (every channel under 60): the
+// arc's casing and the arrowheads' rims, on a white page.
+long long darkPixelsNear(const image::Image& image, const Eigen::Vector2d& centre, double radius) {
+  long long dark = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      if ((Eigen::Vector2d(x + 0.5, y + 0.5) - centre).norm() <= radius && p[0] < 60 &&
+          p[1] < 60 && p[2] < 60) {
+        ++dark;
+      }
+    }
+  }
+  return dark;
+}
+
+// A small rotation draws the figure of v_i ≈ v_f with its angle's label and no dark disc: the
+// arc's head never grows past its normal size and goes where the arc is too short to carry it.
+// Before, the head's casing grew as 1/θ (at 0.5° a black disc over v_f's tip, at 0.01° 90% of
+// the figure dark, in the PDF a line across the page). Within 30 px of v_f's tip each small
+// angle's PNG and PDF have at most twice the dark pixels of 5°'s (its head there; the disc was
+// over a thousand at 0.5°), and over the whole figure at most twice as many (two coincident
+// wedges outline their edges twice; at 0.01° over 100,000 were dark).
+TEST(VectorPdf, SmallAnglesDrawNoGrownHead) {
+  struct Dark {
+    long long tip;
+    long long all;
+  };
+  const auto dark = [](const image::Image& image, const json& manifest) {
+    const json& tip = manifest["anchors"]["vf_tip"]["pixel"];
+    const Eigen::Vector2d at(tip[0].get<double>(), tip[1].get<double>());
+    return Dark{darkPixelsNear(image, at, 30.0), darkPixelsNear(image, at, 1e9)};
+  };
+  std::optional<Dark> png5;
+  std::optional<Dark> pdf5;
+  for (const char* angle : {"5deg", "1e-6rad", "0.01deg", "0.1deg", "0.5deg", "1deg"}) {
+    ResolvedScene scene = resolved(R"({"rotation": "axis=0,0,1;angle=)" + std::string(angle) +
+                                   R"(", "image": {"size": "400x300"}})");
+    scene.crop = false;
+    std::optional<PngAndPdf> both = pngAndPdf(scene, std::string("small-") + angle);
+    ASSERT_TRUE(both);
+    const json manifest = json::parse(both->pdf.manifest);
+    EXPECT_TRUE(manifest["anchors"].contains("label:theta")) << angle;
+    const Dark png = dark(both->png.image, manifest);
+    const Dark pdf = dark(both->drawn, manifest);
+    if (!png5) {
+      png5 = png;
+      pdf5 = pdf;
+      continue;
+    }
+    EXPECT_LE(png.tip, 2 * png5->tip) << angle << ": PNG";
+    EXPECT_LE(pdf.tip, 2 * pdf5->tip) << angle << ": PDF";
+    EXPECT_LE(png.all, 2 * png5->all) << angle << ": PNG";
+    EXPECT_LE(pdf.all, 2 * pdf5->all) << angle << ": PDF";
+  }
+}
+
 TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {
   const ResolvedScene scene = resolved("");
   Result<RenderedVector> pdf = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -274,6 +275,33 @@ TEST(SceneFuzzRegressions, HugeNumberIsAnError) {
   const std::string message = errorOf("3333333e33888");
   EXPECT_NE(message.find("fig.json: not valid JSON"), std::string::npos) << message;
   EXPECT_NE(errorOf(R"({"camera": {"fov": 1e999}})").find("fig.json"), std::string::npos);
+}
+
+// The depth is found in one pass over the text, strings skipped, before any parser walks it.
+TEST(SceneFile, NestingDepthIsCountedOutsideStrings) {
+  EXPECT_EQ(jsonNestingDepth("3"), 0);
+  EXPECT_EQ(jsonNestingDepth("{}"), 1);
+  EXPECT_EQ(jsonNestingDepth(R"({"a": [[1], {"b": []}]})"), 4);
+  EXPECT_EQ(jsonNestingDepth(R"({"a": "[[[{{{\"[[["})"), 1);
+  EXPECT_EQ(jsonNestingDepth("[[[[ not json"), 4);
+}
+
+// Refusing 300,000 empty objects took 14 to 27 s (nlohmann's parser with a depth callback is
+// quadratic in the values; 55 s here): it is one pass now. Bounded by CPU time, 60 times the
+// time it takes, so that only the old behaviour fails.
+TEST(SceneFile, ManyValuesAreRefusedInLinearTime) {
+  std::string objects = "{\"objects\": [";
+  for (int i = 0; i < 300000; ++i) {
+    objects += i == 0 ? "{}" : ",{}";
+  }
+  objects += "]}";
+  const std::clock_t start = std::clock();
+  const std::string message = errorOf(objects);
+  const double seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+  EXPECT_NE(message.find("300000 objects (panels included), more than the limit of 10000"),
+            std::string::npos)
+      << message;
+  EXPECT_LT(seconds, 5.0);
 }
 
 TEST(SceneFile, Limits) {

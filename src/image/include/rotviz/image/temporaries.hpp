@@ -27,6 +27,17 @@ void dropChild(pid_t child);
 std::uint64_t addCleanup(std::function<void()> cleanup);
 void dropCleanup(std::uint64_t id);
 
+// A set of finished files is renamed into place inside a commit: removeTemporaries waits until
+// it ends, so that a stop leaves the whole set or none of it. beginCommit is false (and holds
+// nothing) when the run is being stopped: nothing more may land then.
+[[nodiscard]] bool beginCommit();
+void endCommit();
+
+// The signal thread says so the moment a stop signal arrives; the CLI checks it before it exits,
+// so that a run stopped while it wrote never ends with status 0.
+void markStopping();
+[[nodiscard]] bool stopping();
+
 // Kills the registered children, then removes every registered path (a folder with what it
 // holds). A createTemporary that comes later fails (ECANCELED): the run is being stopped.
 void removeTemporaries();

@@ -4,7 +4,9 @@
 // `outDir` or the list's folder (unless `allowOutside`), symbolic links followed.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rotviz/core/result.hpp"
@@ -13,6 +15,10 @@
 namespace rotviz {
 
 inline constexpr std::size_t kMaxBatchEntries = 100000;
+// A list is a regular file of at most kMaxBatchListBytes, each line at most kMaxBatchLineBytes
+// (a scene file's limit and room for its output's name), read a line at a time.
+inline constexpr std::uintmax_t kMaxBatchListBytes = 256u << 20;
+inline constexpr std::size_t kMaxBatchLineBytes = kMaxSceneFileBytes + (64u << 10);
 
 struct BatchOptions {
   std::string input;    // the .jsonl file or the folder of scenes
@@ -28,10 +34,14 @@ struct BatchEntry {
   Result<SceneFile> scene = Error{""};
   std::string output;
   bool latex = false;  // "latex": true: a PDF's labels as LaTeX, in OUTPUT_tex (render --latex)
+  // The files it reads, each with what it is to the entry: its scene's file (when it is one)
+  // and the files the scene names.
+  std::vector<std::pair<std::string, std::string>> inputs{};
 };
 
 // Every entry, each checked before anything renders: its scene read, its output a writable
-// .png inside where outputs go and no other entry's. An entry that fails carries its error; the
+// .png inside where outputs go, no other entry's output and none of the command's inputs (the
+// list, any entry's scene file or the files it names). An entry that fails carries its error; the
 // whole fails only when the input cannot be read at all (the error names the option or input).
 // Makes outDir when it is missing, once the input was read.
 Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options);

@@ -55,8 +55,8 @@ Result<Comparison> compareFiles(const std::string& pathA, const std::string& pat
 Result<std::set<std::string>> pngsUnder(const std::string& root);
 
 // Two folders, file by file: the pairs (by relative path), what is missing from `b` and what is
-// only in it. With `diffOut` (an existing folder) each pair's diff image goes under its relative
-// path, as NAME.diff.png.
+// only in it. With `diffOut` (a folder outside both, made when missing) each pair's diff image
+// goes under its relative path, as NAME.diff.png.
 struct FolderComparison {
   std::vector<std::pair<std::string, Comparison>> files;
   std::vector<std::string> missing;

@@ -3,7 +3,10 @@
 // the output in the message ("-o", "--manifest", a batch line).
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <string>
+#include <utility>
 
 #include "rotviz/core/result.hpp"
 
@@ -15,6 +18,20 @@ Result<void> checkOutputFolder(const std::string& flag, const std::string& path)
 // Whether two paths name one file: the same device and inode when both exist, else the same
 // path once made absolute and normal (symlinks of existing folders followed).
 bool sameFile(const std::string& a, const std::string& b);
+
+// Files by identity, each with what it is ("list.jsonl:3: scene"): found again under another
+// name, through a symbolic or a hard link. An existing file is its device and inode; one not yet
+// made, its normal absolute path (symbolic links of existing folders followed).
+class FileSet {
+ public:
+  void add(const std::string& path, const std::string& what);
+  // What the file `path` was added as; nullptr when it was not.
+  [[nodiscard]] const std::string* find(const std::string& path) const;
+
+ private:
+  std::map<std::pair<std::uintmax_t, std::uintmax_t>, std::string> byInode_;
+  std::map<std::string, std::string> byPath_;
+};
 
 // An output must not overwrite an input or another output: the error names both.
 Result<void> checkNotSame(const std::string& outputFlag, const std::string& output,

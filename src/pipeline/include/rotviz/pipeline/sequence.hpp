@@ -47,7 +47,8 @@ SceneFile::Animation animationOf(const AnimationValues& values);
 
 // Outputs never overwrite inputs or frames: the manifest (in.manifest) and `video` are neither
 // a frame of the sequence (of `total`) or, with `latex`, a frame's NAME_tex, nor the scene or the
-// mesh, nor each other. Errors name both files.
+// mesh, nor each other; no frame (nor its NAME_tex) is the scene or a file the scene reads.
+// Errors name both files.
 Result<void> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& pattern, int total,
                                   const std::string& video, bool latex = false);
 

@@ -137,6 +137,11 @@ struct SceneTrust {
 // Reads and validates a scene file (size and nesting limits first), trusted as `trust` says.
 Result<SceneFile> loadSceneFile(const std::string& path, const SceneTrust& trust = {});
 
+// The files a scene reads when it is resolved, as it names them (relative to the working
+// folder): its mesh, its mesh objects', and its panels'. With the scene file itself, what no
+// output of the command may overwrite.
+std::vector<std::string> filesNamed(const SceneFile& scene);
+
 // The same from text; `name` starts messages, `folder` resolves relative mesh paths.
 Result<SceneFile> parseScene(std::string_view text, const std::string& name,
                              const std::string& folder, const SceneTrust& trust = {});

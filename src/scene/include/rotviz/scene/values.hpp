@@ -45,6 +45,12 @@ Result<double> parseLengthPoints(std::string_view text);
 // The number of characters (UTF-8 code points; continuation bytes are not counted) of `text`.
 std::size_t characterCount(std::string_view text);
 
+// How deep the arrays and objects of JSON text nest (0: a bare value), by one pass over its
+// bytes that skips strings; text that is not JSON gets the depth its brackets reach. Checked
+// before a parser or a serialiser walks the value, as both do so recursively (or, with a
+// callback, in time quadratic in the values).
+int jsonNestingDepth(std::string_view text);
+
 // The first control character of `text` (C0, DEL or C1), named as "U+0001"; nullopt when none.
 std::optional<std::string> controlCharacter(std::string_view text);
 
