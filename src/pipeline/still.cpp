@@ -103,7 +103,7 @@ Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files
     Result<RenderedVector> drawn = renderSceneVector(in, files.output, *format, files.latex,
                                                      gl != nullptr ? gl->renderer.get() : nullptr);
     if (!drawn) {
-      return drawn.error();
+      return withContext("-o: " + files.output, drawn.error());
     }
     std::vector<image::FileBytes> out = {image::bytesOf(files.output, drawn->bytes)};
     if (files.latex) {

@@ -62,8 +62,9 @@ enum class Side { On, Front, Back, Spanning };
 
 class Tree {
  public:
-  Tree(std::vector<ViewPrimitive> primitives, bool orthographic, double scale)
-      : orthographic_(orthographic), eps_(1e-9 * std::max(scale, 1e-6)) {
+  Tree(std::vector<ViewPrimitive> primitives, bool orthographic, double scale,
+       const HidingBudget& budget)
+      : orthographic_(orthographic), eps_(1e-9 * std::max(scale, 1e-6)), budget_(budget) {
     std::vector<int> polygons;
     std::vector<int> segments;
     for (ViewPrimitive& p : primitives) {
@@ -80,9 +81,14 @@ class Tree {
       }
     }
     build(std::move(polygons));
-    for (int s : segments) {
-      insertSegment(s);
+    for (std::size_t i = 0; i < segments.size() && !overBudget(); ++i) {
+      insertSegment(segments[i]);
     }
+  }
+
+  // Whether the work passed the budget (the tree is then incomplete and not to be painted).
+  [[nodiscard]] bool overBudget() const {
+    return entries_.size() > budget_.pieces || tests_ > budget_.tests;
   }
 
   std::vector<ViewPrimitive> paint() {
@@ -218,12 +224,14 @@ class Tree {
     nodes_.emplace_back();
     std::vector<std::pair<int, std::vector<int>>> work;
     work.emplace_back(0, std::move(all));
-    while (!work.empty()) {
+    while (!work.empty() && !overBudget()) {
       auto [k, polygons] = std::move(work.back());
       work.pop_back();
       if (polygons.empty()) {
         continue;  // a leaf: an empty cell
       }
+      // The candidates' scans and the split below: each polygon tested against up to 7 planes.
+      tests_ += 7 * polygons.size();
       std::vector<int> candidates;
       for (int p : polygons) {
         if (entries_[static_cast<std::size_t>(p)].primitive.splits) {
@@ -293,9 +301,10 @@ class Tree {
 
   void insertSegment(int segment) {
     std::vector<std::pair<int, int>> work{{0, segment}};  // node, segment
-    while (!work.empty()) {
+    while (!work.empty() && !overBudget()) {
       const auto [k, s] = work.back();
       work.pop_back();
+      ++tests_;
       Node& node = nodes_[static_cast<std::size_t>(k)];
       if (node.leaf) {
         node.segments.push_back(s);
@@ -341,18 +350,30 @@ class Tree {
 
   bool orthographic_;
   double eps_;
+  HidingBudget budget_;
+  std::uint64_t tests_ = 0;
   std::vector<Entry> entries_;
   std::vector<Node> nodes_;
 };
 
 }  // namespace
 
-std::vector<ViewPrimitive> paintersOrder(std::vector<ViewPrimitive> primitives, bool orthographic,
-                                         double scale) {
+Result<std::vector<ViewPrimitive>> paintersOrder(std::vector<ViewPrimitive> primitives,
+                                                 bool orthographic, double scale,
+                                                 const HidingBudget& budget) {
   if (primitives.empty()) {
-    return {};
+    return std::vector<ViewPrimitive>{};
   }
-  Tree tree(std::move(primitives), orthographic, scale);
+  const std::size_t given = primitives.size();
+  Tree tree(std::move(primitives), orthographic, scale, budget);
+  if (tree.overBudget()) {
+    return Error{"the exact hiding of the vector output would cut the figure's " +
+                 std::to_string(given) + " polygons and lines into more than " +
+                 std::to_string(budget.pieces) + " pieces or take more than " +
+                 std::to_string(budget.tests / 1'000'000) +
+                 " million plane tests, its budget (too many crossing objects): draw it as a "
+                 "PNG, or with fewer objects"};
+  }
   return tree.paint();
 }
 

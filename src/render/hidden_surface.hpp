@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "rotviz/core/result.hpp"
 #include "rotviz/scene/figure.hpp"
 
 namespace rotviz::render {
@@ -30,10 +31,22 @@ struct ViewPrimitive {
   bool endIsEnd = true;
 };
 
+// What the exact hiding may cost before it gives up: the pieces it may cut the primitives into
+// (each about 250 bytes), and the tests of a polygon against a plane (the time: about 10⁸ a
+// second). Crossing objects multiply the pieces (n discs that all cross cut one another into
+// about n² pieces, and each piece is tested at each level of the tree), so without a bound
+// 400 crossing discs ran out of memory and 2000 vectors took 24 GB.
+struct HidingBudget {
+  std::size_t pieces = 1'000'000;
+  std::uint64_t tests = 400'000'000;
+};
+
 // The primitives in painting order, back to front, polygons and segments split where needed.
 // A segment lying on a polygon's plane is painted after that polygon. Deterministic: the same
 // input gives the same output. `scale` is the size of the scene (for the tolerance on planes).
-std::vector<ViewPrimitive> paintersOrder(std::vector<ViewPrimitive> primitives, bool orthographic,
-                                         double scale);
+// An error, naming the budget, when the work would pass it.
+Result<std::vector<ViewPrimitive>> paintersOrder(std::vector<ViewPrimitive> primitives,
+                                                 bool orthographic, double scale,
+                                                 const HidingBudget& budget = {});
 
 }  // namespace rotviz::render

@@ -394,8 +394,12 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
   }
   std::stable_sort(overs.begin(), overs.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
-  const std::vector<ViewPrimitive> painted =
+  Result<std::vector<ViewPrimitive>> ordered =
       paintersOrder(std::move(primitives), orthographic, std::max(scale, 1.0));
+  if (!ordered) {
+    return ordered.error();
+  }
+  const std::vector<ViewPrimitive>& painted = *ordered;
   VectorFigure out{framing.view, framing.projection, list.anchors(figure, width, height)};
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
@@ -551,9 +555,18 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
     return std::nullopt;
   };
   cairo_t* cr = cairo_create(recording);
-  const std::optional<Error> failed =
-      drawPage(cr, &page.figures, page.polygons, Eigen::Vector2d::Zero());
+  std::optional<Error> failed = drawPage(cr, &page.figures, page.polygons, Eigen::Vector2d::Zero());
+  // A context in error ignores what comes after (out of memory, a coordinate that is not a
+  // number): the page would be blank or cut short, so it is an error, not a file.
+  if (const cairo_status_t drawn = cairo_status(cr); !failed && drawn != CAIRO_STATUS_SUCCESS) {
+    failed = Error{std::string("Cairo could not draw the page: ") + cairo_status_to_string(drawn)};
+  }
   cairo_destroy(cr);
+  if (const cairo_status_t recorded = cairo_surface_status(recording);
+      !failed && recorded != CAIRO_STATUS_SUCCESS) {
+    failed =
+        Error{std::string("Cairo could not record the page: ") + cairo_status_to_string(recorded)};
+  }
   if (failed) {
     cairo_surface_destroy(recording);
     return *failed;
@@ -639,6 +652,14 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
       }
     }
   }
+  if (const cairo_status_t opened = cairo_surface_status(surface);
+      opened != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(surface);
+    cairo_surface_destroy(recording);
+    return Error{std::string("Cairo could not start the ") +
+                 (format == VectorFormat::Pdf ? "PDF" : "SVG") + ": " +
+                 cairo_status_to_string(opened)};
+  }
   cr = cairo_create(surface);
   if (background.a > 0.0f) {
     setColor(cr, background);
@@ -655,6 +676,9 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
     std::size_t polygons = 0;
     again = drawPage(cr, nullptr, polygons, -box.min() / scale);
   }
+  if (const cairo_status_t painted = cairo_status(cr); !again && painted != CAIRO_STATUS_SUCCESS) {
+    again = Error{std::string("Cairo could not draw the page: ") + cairo_status_to_string(painted)};
+  }
   cairo_destroy(cr);
   cairo_surface_destroy(recording);
   cairo_surface_finish(surface);
@@ -667,6 +691,10 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
     return Error{std::string("Cairo could not write the ") +
                  (format == VectorFormat::Pdf ? "PDF" : "SVG") + ": " +
                  cairo_status_to_string(status)};
+  }
+  if (page.bytes.empty()) {
+    return Error{std::string("Cairo wrote an empty ") +
+                 (format == VectorFormat::Pdf ? "PDF" : "SVG")};
   }
   if (rastered && format == VectorFormat::Svg) {
     const std::size_t at = page.bytes.find("?>");

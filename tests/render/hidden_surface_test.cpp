@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <random>
 
@@ -46,7 +47,7 @@ std::optional<double> hit(const ViewPrimitive& p, double x, double y) {
 
 // Every ray of a grid shows the nearest polygon once the painted order is applied.
 void expectExactHiding(const std::vector<ViewPrimitive>& input) {
-  const std::vector<ViewPrimitive> painted = paintersOrder(input, false, 1.0);
+  const std::vector<ViewPrimitive> painted = paintersOrder(input, false, 1.0).value();
   int rays = 0;
   for (int i = 0; i <= 60; ++i) {
     for (int j = 0; j <= 60; ++j) {
@@ -79,7 +80,7 @@ TEST(HiddenSurface, TwoPolygonsThatCrossAreSplitWhereTheyCross) {
   const std::vector<ViewPrimitive> input = {
       polygon({{-1, -0.5, -5}, {1, -0.5, -3}, {1, 0.5, -3}, {-1, 0.5, -5}}, 0),
       polygon({{-1, -0.5, -3}, {1, -0.5, -5}, {1, 0.5, -5}, {-1, 0.5, -3}}, 1)};
-  const std::vector<ViewPrimitive> painted = paintersOrder(input, false, 1.0);
+  const std::vector<ViewPrimitive> painted = paintersOrder(input, false, 1.0).value();
   EXPECT_EQ(painted.size(), 3U);  // one of them cut in two
   expectExactHiding(input);
 }
@@ -130,7 +131,7 @@ TEST(HiddenSurface, ASegmentBehindAPolygonIsPaintedBeforeItAndOneInFrontAfter) {
   crossing.source = 2;
   input.push_back(behind);
   input.push_back(crossing);
-  const std::vector<ViewPrimitive> painted = paintersOrder(input, false, 1.0);
+  const std::vector<ViewPrimitive> painted = paintersOrder(input, false, 1.0).value();
   std::vector<int> order;
   for (const ViewPrimitive& p : painted) {
     order.push_back(p.source);
@@ -162,7 +163,7 @@ TEST(HiddenSurface, OrthographicViewsPaintFromFarZ) {
       polygon({{-1, -1, -3}, {1, -1, -3}, {1, 1, -3}, {-1, 1, -3}}, 0),
       polygon({{-1, -1, -7}, {1, -1, -7}, {1, 1, -7}, {-1, 1, -7}}, 1)};
   for (const bool orthographic : {false, true}) {
-    const std::vector<ViewPrimitive> painted = paintersOrder(input, orthographic, 1.0);
+    const std::vector<ViewPrimitive> painted = paintersOrder(input, orthographic, 1.0).value();
     ASSERT_EQ(painted.size(), 2U);
     EXPECT_EQ(painted[0].source, 1);
     EXPECT_EQ(painted[1].source, 0);
@@ -175,7 +176,41 @@ TEST(HiddenSurface, DegenerateInputIsDropped) {
   dot.segment = true;
   dot.points = {{0, 0, -5}, {0, 0, -5}};
   input.push_back(dot);
-  EXPECT_TRUE(paintersOrder(input, false, 1.0).empty());
+  EXPECT_TRUE(paintersOrder(input, false, 1.0).value().empty());
+}
+
+// Large triangles at random (seeded) in one box, most of them crossing one another, so that the
+// exact hiding cuts them into many more pieces than there are.
+std::vector<ViewPrimitive> crossingTriangles(int n) {
+  std::mt19937 random(34);
+  std::uniform_real_distribution<double> at(-1.0, 1.0);
+  std::vector<ViewPrimitive> out;
+  for (int i = 0; i < n; ++i) {
+    std::vector<Eigen::Vector3d> points;
+    for (int k = 0; k < 3; ++k) {
+      points.emplace_back(at(random), at(random), -5.0 + at(random));
+    }
+    out.push_back(polygon(std::move(points), i));
+  }
+  return out;
+}
+
+// The work has a bound that is checked as it grows: past it the order is refused with one line
+// naming the budget (2000 random vectors took 24 GB; 400 crossing discs ran out of memory).
+TEST(HiddenSurface, TheWorkIsBounded) {
+  const std::vector<ViewPrimitive> fan = crossingTriangles(60);
+  const Result<std::vector<ViewPrimitive>> fits = paintersOrder(fan, false, 1.0);
+  ASSERT_TRUE(fits.ok()) << fits.error().message;
+  EXPECT_GT(fits->size(), 300u);  // they do cross
+  HidingBudget small;
+  small.pieces = 300;
+  const Result<std::vector<ViewPrimitive>> over = paintersOrder(fan, false, 1.0, small);
+  ASSERT_FALSE(over.ok());
+  EXPECT_NE(over.error().message.find("into more than 300 pieces"), std::string::npos)
+      << over.error().message;
+  HidingBudget quick;
+  quick.tests = 1000;
+  EXPECT_FALSE(paintersOrder(fan, false, 1.0, quick).ok());
 }
 
 }  // namespace
