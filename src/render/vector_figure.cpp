@@ -3,14 +3,10 @@
 // mesh.frag's lighting; hidden_surface orders and splits them; the passes follow renderer.cpp's
 // (surfaces and outlines with hiding, then the hidden parts of vectors faintly over the bodies
 // that hide them, then the labels).
-#include <cairo-ft.h>
 #include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <cairo.h>
-#include <ft2build.h>
 
 #include "rotviz/render/vector.hpp"
-#include FT_FREETYPE_H
 
 #include <algorithm>
 #include <array>
@@ -34,9 +30,9 @@
 #include "label_layout.hpp"
 #include "page_crop.hpp"
 #include "plan.hpp"
-#include "svg_compact.hpp"
 #include "svg_text.hpp"
 #include "text.hpp"
+#include "vector_canvas.hpp"
 #include "vector_polygons.hpp"
 #include "vector_raster.hpp"
 
@@ -66,44 +62,9 @@ Color shade(const Color& color, Eigen::Vector3d n, const Eigen::Vector3d& toEye,
   return Color{channel(color.r), channel(color.g), channel(color.b), color.a};
 }
 
-// The label fonts as FreeType faces that Cairo draws with, made once for the process.
-struct LabelFonts {
-  FT_Library library = nullptr;
-  std::array<FT_Face, 3> faces{};  // by FontStyle
-  std::array<cairo_font_face_t*, 3> cairoFaces{};
-  std::string error;
-};
-
-const LabelFonts& labelFonts() {
-  static const LabelFonts* fonts = [] {
-    auto* f = new LabelFonts();  // kept for the process: Cairo's font caches refer to it
-    if (FT_Init_FreeType(&f->library) != 0) {
-      f->error = "FreeType cannot start";
-      return f;
-    }
-    for (std::size_t style = 0; style < f->faces.size(); ++style) {
-      const std::string_view file = labelFontFile(static_cast<FontStyle>(style));
-      if (FT_New_Memory_Face(f->library, reinterpret_cast<const FT_Byte*>(file.data()),
-                             static_cast<FT_Long>(file.size()), 0, &f->faces[style]) != 0) {
-        f->error = "FreeType cannot read the embedded label font";
-        return f;
-      }
-      f->cairoFaces[style] = cairo_ft_font_face_create_for_ft_face(f->faces[style], 0);
-    }
-    return f;
-  }();
-  return *fonts;
-}
-
 cairo_status_t appendTo(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
-}
-
-// Colours to the PNG's 8 bits a channel: as exact as the image, and shorter in the file.
-void setColor(cairo_t* cr, const Color& c) {
-  const auto byte = [](float v) { return std::round(std::clamp(v, 0.0f, 1.0f) * 255.0f) / 255.0; };
-  cairo_set_source_rgba(cr, byte(c.r), byte(c.g), byte(c.b), byte(c.a));
 }
 
 // Pixels of a figure (or of the page) to the page's points. Cairo is given points with an
@@ -134,50 +95,34 @@ std::optional<VectorFormat> vectorFormatOf(const std::string& path) {
 namespace {
 
 // A label's glyphs at the pen positions of its layout, in runs of one face and size, and its
-// radicals' bars.
-// With `haloWidth` (in the page's units), the label's outline stroked that wide in the current
-// colour instead of its glyphs filled: its halo.
-void showLabel(cairo_t* cr, const LaidOutLabel& layout, const Eigen::Vector2d& origin,
-               const PageMapping& page, double haloWidth = 0.0) {
-  const LabelFonts& fonts = labelFonts();
+// radicals' bars, in `color`. With `haloWidth` (in the page's units), the label's outline
+// stroked that wide instead of its glyphs filled: its halo.
+void showLabel(VectorCanvas& canvas, const LaidOutLabel& layout, const Eigen::Vector2d& origin,
+               const PageMapping& page, const Color& color, double haloWidth = 0.0) {
   const std::vector<PlacedGlyph>& glyphs = layout.glyphs;
   for (std::size_t start = 0; start < glyphs.size();) {
     std::size_t end = start;
-    std::vector<cairo_glyph_t> run;
+    std::vector<CanvasGlyph> run;
     while (end < glyphs.size() && glyphs[end].style == glyphs[start].style &&
            glyphs[end].emPx == glyphs[start].emPx) {
-      const Eigen::Vector2d at = page(origin + Eigen::Vector2d(glyphs[end].x, glyphs[end].y));
-      run.push_back(cairo_glyph_t{static_cast<unsigned long>(glyphs[end].glyph), at.x(), at.y()});
+      run.push_back(CanvasGlyph{static_cast<unsigned>(glyphs[end].glyph),
+                                page(origin + Eigen::Vector2d(glyphs[end].x, glyphs[end].y))});
       ++end;
     }
-    cairo_set_font_face(cr, fonts.cairoFaces[static_cast<std::size_t>(glyphs[start].style)]);
-    cairo_set_font_size(cr, glyphs[start].emPx * page.scale);
-    if (haloWidth > 0.0) {
-      cairo_new_path(cr);
-      cairo_glyph_path(cr, run.data(), static_cast<int>(run.size()));
-      cairo_set_line_width(cr, haloWidth);
-      cairo_stroke(cr);
-    } else {
-      cairo_show_glyphs(cr, run.data(), static_cast<int>(run.size()));
-    }
+    canvas.glyphs(glyphs[start].style, glyphs[start].emPx * page.scale, run, color, haloWidth);
     start = end;
   }
   for (const GlyphQuad& r : layout.rules) {
     const Eigen::Vector2d a = page(origin + Eigen::Vector2d(r.x0, r.y0));
     const Eigen::Vector2d b = page(origin + Eigen::Vector2d(r.x1, r.y1));
-    cairo_rectangle(cr, a.x(), a.y(), b.x() - a.x(), b.y() - a.y());
-    if (haloWidth > 0.0) {
-      cairo_set_line_width(cr, haloWidth);
-      cairo_stroke(cr);
-    } else {
-      cairo_fill(cr);
-    }
+    canvas.rectangle(a, b - a, color, haloWidth);
   }
 }
 
 // One figure drawn in its own pixels (the caller has moved the origin to its box), over the
 // background the caller painted.
-Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderOptions& options,
+Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
+                                const RenderOptions& options,
                                 const std::optional<Framing>& framed, const image::Image* raster,
                                 const PageMapping& page, bool labels, std::size_t& polygons) {
   // Framed and labelled as the GL renderer does at one sample a pixel with its multisampling:
@@ -226,7 +171,7 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
   std::optional<DepthMap> bodies;
   if (raster != nullptr) {
     bodies.emplace(list, framing, width, height);
-    paintRaster(cr, *raster, page.offset, page.scale);
+    paintRaster(canvas, *raster, page.offset, page.scale);
   }
   std::vector<bool> partlyCovered(list.items.size(), false);
   const bool translucentVectors = translucentPartsAreVectors(figure);
@@ -401,21 +346,21 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
   }
   const std::vector<ViewPrimitive>& painted = *ordered;
   VectorFigure out{framing.view, framing.projection, list.anchors(figure, width, height)};
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  // A polygon's corners on the page, and its area there in pixels.
+  std::vector<Eigen::Vector2d> corners;
   const auto polygonPath = [&](const ViewPrimitive& p) {
-    cairo_new_path(cr);
+    corners.clear();
     double area = 0.0;
     Eigen::Vector2d previous = page(toScreen(p.points.back()));
     for (const Eigen::Vector3d& q : p.points) {
       const Eigen::Vector2d s = page(toScreen(q));
-      cairo_line_to(cr, s.x(), s.y());
+      corners.push_back(s);
       area += previous.x() * s.y() - s.x() * previous.y();
       previous = s;
     }
-    cairo_close_path(cr);
-    return std::abs(area) / 2.0 / (page.scale * page.scale);  // in pixels
+    return std::abs(area) / 2.0 / (page.scale * page.scale);
   };
+  const double seam = kSeamPx * page.scale;
   std::vector<bool> rimmed(list.items.size(), false);
   for (const ViewPrimitive& p : painted) {
     const auto source = static_cast<std::size_t>(p.source);
@@ -425,15 +370,11 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
         rims[source].clear();  // the raster layer has its rim (and where it is covered, none)
       }
       for (const ViewPrimitive& rim : rims[source]) {
-        setColor(cr, rim.color);
         polygonPath(rim);
-        cairo_set_line_width(cr, kSeamPx * page.scale);
-        cairo_fill_preserve(cr);
-        cairo_stroke(cr);
+        canvas.polygon(corners, rim.color, seam);
         ++polygons;
       }
     }
-    setColor(cr, p.color);
     if (p.segment) {
       Eigen::Vector2d a = page(toScreen(p.points[0]));
       Eigen::Vector2d b = page(toScreen(p.points[1]));
@@ -444,11 +385,7 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
         a -= p.startIsEnd ? half : Eigen::Vector2d::Zero();
         b += p.endIsEnd ? half : Eigen::Vector2d::Zero();
       }
-      cairo_new_path(cr);
-      cairo_move_to(cr, a.x(), a.y());
-      cairo_line_to(cr, b.x(), b.y());
-      cairo_set_line_width(cr, outlinePx * page.scale);
-      cairo_stroke(cr);
+      canvas.line(a, b, outlinePx * page.scale, p.color);
       ++polygons;
       continue;
     }
@@ -456,27 +393,14 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
       continue;  // seen edge on
     }
     ++polygons;
-    if (p.color.a >= 1.0f) {
-      cairo_set_line_width(cr, kSeamPx * page.scale);
-      cairo_fill_preserve(cr);
-      cairo_stroke(cr);
-    } else {
-      cairo_fill(cr);
-    }
+    canvas.polygon(corners, p.color, p.color.a >= 1.0f ? seam : 0.0);
   }
   for (const auto& [depth, over] : overs) {
     if (polygonPath(*over) < 1e-4) {
       continue;
     }
     ++polygons;
-    setColor(cr, over->color);
-    if (over->color.a >= 1.0f) {
-      cairo_set_line_width(cr, kSeamPx * page.scale);
-      cairo_fill_preserve(cr);
-      cairo_stroke(cr);
-    } else {
-      cairo_fill(cr);
-    }
+    canvas.polygon(corners, over->color, over->color.a >= 1.0f ? seam : 0.0);
   }
   // Labels, as the PNG's layout sets them.
   for (const PlacedLabel& placed : labels ? list.labels : std::vector<PlacedLabel>{}) {
@@ -484,11 +408,10 @@ Result<VectorFigure> drawFigure(cairo_t* cr, const Figure& figure, const RenderO
       continue;
     }
     if (placed.label->halo.a > 0.0f) {
-      setColor(cr, placed.label->halo);
-      showLabel(cr, placed.layout, placed.origin, page, 2.0 * haloPx(height) * page.scale);
+      showLabel(canvas, placed.layout, placed.origin, page, placed.label->halo,
+                2.0 * haloPx(height) * page.scale);
     }
-    setColor(cr, placed.label->color);
-    showLabel(cr, placed.layout, placed.origin, page);
+    showLabel(canvas, placed.layout, placed.origin, page, placed.label->color);
   }
   return out;
 }
@@ -500,8 +423,8 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
                                     const std::vector<VectorTitle>& titles, VectorFormat format,
                                     const std::string& title, std::optional<double> cropMarginPt,
                                     std::optional<int> cropWidthPx, bool measureOnly) {
-  if (const LabelFonts& fonts = labelFonts(); !fonts.error.empty()) {
-    return Error{fonts.error};
+  if (const std::string fonts = labelFontsError(); !fonts.empty()) {
+    return Error{fonts};
   }
   VectorPage page;
   const double scale = 72.0 / (dpi > 0.0 ? dpi : kDefaultDpi);
@@ -513,7 +436,8 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
   cairo_surface_t* recording = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &whole);
   // The titles and the panels, moved by `shift` pixels, their figures kept when `figures` is
   // given.
-  const auto drawPage = [&](cairo_t* cr, std::vector<VectorFigure>* figures, std::size_t& polygons,
+  const auto drawPage = [&](VectorCanvas& canvas, std::vector<VectorFigure>* figures,
+                            std::size_t& polygons,
                             const Eigen::Vector2d& shift) -> std::optional<Error> {
     for (const VectorTitle& t : titles) {
       Result<CentredText> centred = centredText(t.text, t.box[2], t.box[3], t.fontPx);
@@ -523,28 +447,25 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
       if (!t.drawn) {
         continue;
       }
-      setColor(cr, t.color);
-      showLabel(cr, centred->layout,
+      showLabel(canvas, centred->layout,
                 Eigen::Vector2d(t.box[0] + static_cast<double>(centred->originX),
                                 t.box[1] + static_cast<double>(centred->originY)),
-                PageMapping{scale, shift});
+                PageMapping{scale, shift}, t.color);
     }
     for (const VectorPanel& panel : panels) {
       const PageMapping mapping{scale, panel.offset + shift};
       const Eigen::Vector2d corner = mapping(Eigen::Vector2d::Zero());
-      cairo_save(cr);
-      cairo_rectangle(cr, corner.x(), corner.y(), panel.options.width * scale,
-                      panel.options.height * scale);
-      cairo_clip(cr);
+      const Eigen::Vector2d size(panel.options.width * scale, panel.options.height * scale);
+      canvas.pushClip(corner, size);
       const Color& own = panel.options.background;
       if (own.a > 0.0f && (own.r != background.r || own.g != background.g ||
                            own.b != background.b || own.a != background.a)) {
-        setColor(cr, own);
-        cairo_paint(cr);
+        canvas.rectangle(corner, size, own, 0.0);
       }
-      Result<VectorFigure> drawn = drawFigure(cr, panel.figure, panel.options, panel.framing,
-                                              panel.raster.get(), mapping, panel.labels, polygons);
-      cairo_restore(cr);
+      Result<VectorFigure> drawn =
+          drawFigure(canvas, panel.figure, panel.options, panel.framing, panel.raster.get(),
+                     mapping, panel.labels, polygons);
+      canvas.popClip();
       if (!drawn) {
         return drawn.error();
       }
@@ -555,7 +476,8 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
     return std::nullopt;
   };
   cairo_t* cr = cairo_create(recording);
-  std::optional<Error> failed = drawPage(cr, &page.figures, page.polygons, Eigen::Vector2d::Zero());
+  std::optional<Error> failed =
+      drawPage(*cairoCanvas(cr), &page.figures, page.polygons, Eigen::Vector2d::Zero());
   // A context in error ignores what comes after (out of memory, a coordinate that is not a
   // number): the page would be blank or cut short, so it is an error, not a file.
   if (const cairo_status_t drawn = cairo_status(cr); !failed && drawn != CAIRO_STATUS_SUCCESS) {
@@ -619,10 +541,6 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
     cairo_surface_destroy(recording);
     return page;
   }
-  cairo_surface_t* surface =
-      format == VectorFormat::Pdf
-          ? cairo_pdf_surface_create_for_stream(appendTo, &page.bytes, size.x(), size.y())
-          : cairo_svg_surface_create_for_stream(appendTo, &page.bytes, size.x(), size.y());
   // A page with a raster layer says so: in the PDF's keywords, in a comment of the SVG.
   const bool rastered = std::any_of(panels.begin(), panels.end(),
                                     [](const VectorPanel& p) { return p.raster != nullptr; });
@@ -631,78 +549,68 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
       " triangles are drawn as pixels at " +
       std::to_string(static_cast<int>(std::lround(dpi > 0.0 ? dpi : kDefaultDpi))) +
       " dpi, under the vectors and the text";
-  if (format == VectorFormat::Pdf) {
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "rotviz 0.1.0");
-    if (!title.empty()) {
-      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
+  if (format == VectorFormat::Svg) {
+    // Written by rotviz itself from the same calls, moved by the crop: Cairo's SVG differs from
+    // one version to the next (units, text, structure), and leaks a little of every recording it
+    // is given to paint (1.16).
+    cairo_surface_destroy(recording);
+    SvgCanvas svg(size.x(), size.y());
+    if (background.a > 0.0f) {
+      svg.rectangle(Eigen::Vector2d::Zero(), size, background, 0.0);
     }
-    if (rastered) {
-      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_KEYWORDS, rasterNote.c_str());
+    std::size_t polygons = 0;
+    if (std::optional<Error> again = drawPage(svg, nullptr, polygons, -box.min() / scale)) {
+      return *again;
     }
-    // Reproducible files where the build asks for them (reproducible-builds.org).
-    if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch != nullptr) {
-      char* end = nullptr;
-      const long long seconds = std::strtoll(epoch, &end, 10);
-      std::tm utc{};
-      const auto time = static_cast<std::time_t>(seconds);
-      if (end != epoch && *end == '\0' && gmtime_r(&time, &utc) != nullptr) {
-        char date[32];
-        std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
-        cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
-      }
+    page.bytes = svg.finish(rastered ? rasterNote : std::string());
+    addSvgText(page.bytes, svgTextRuns(panels, page.figures, titles, scale, -box.min() / scale));
+    return page;
+  }
+  cairo_surface_t* surface =
+      cairo_pdf_surface_create_for_stream(appendTo, &page.bytes, size.x(), size.y());
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "rotviz 0.1.0");
+  if (!title.empty()) {
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
+  }
+  if (rastered) {
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_KEYWORDS, rasterNote.c_str());
+  }
+  // Reproducible files where the build asks for them (reproducible-builds.org).
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch != nullptr) {
+    char* end = nullptr;
+    const long long seconds = std::strtoll(epoch, &end, 10);
+    std::tm utc{};
+    const auto time = static_cast<std::time_t>(seconds);
+    if (end != epoch && *end == '\0' && gmtime_r(&time, &utc) != nullptr) {
+      char date[32];
+      std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
     }
   }
   if (const cairo_status_t opened = cairo_surface_status(surface);
       opened != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(surface);
     cairo_surface_destroy(recording);
-    return Error{std::string("Cairo could not start the ") +
-                 (format == VectorFormat::Pdf ? "PDF" : "SVG") + ": " +
-                 cairo_status_to_string(opened)};
+    return Error{std::string("Cairo could not start the PDF: ") + cairo_status_to_string(opened)};
   }
   cr = cairo_create(surface);
   if (background.a > 0.0f) {
-    setColor(cr, background);
-    cairo_paint(cr);
+    cairoCanvas(cr)->rectangle(Eigen::Vector2d::Zero(), size, background, 0.0);
   }
-  std::optional<Error> again;
-  if (format == VectorFormat::Pdf) {
-    cairo_set_source_surface(cr, recording, -box.min().x(), -box.min().y());
-    cairo_paint(cr);
-  } else {
-    // Cairo's SVG surface leaks a little of every recording it is given to paint (1.16), so
-    // the page is drawn onto it afresh, moved by the crop (in its coordinates, not by a
-    // transformation, which Cairo would write on every element).
-    std::size_t polygons = 0;
-    again = drawPage(cr, nullptr, polygons, -box.min() / scale);
-  }
-  if (const cairo_status_t painted = cairo_status(cr); !again && painted != CAIRO_STATUS_SUCCESS) {
-    again = Error{std::string("Cairo could not draw the page: ") + cairo_status_to_string(painted)};
-  }
+  cairo_set_source_surface(cr, recording, -box.min().x(), -box.min().y());
+  cairo_paint(cr);
+  const cairo_status_t painted = cairo_status(cr);
   cairo_destroy(cr);
   cairo_surface_destroy(recording);
   cairo_surface_finish(surface);
   const cairo_status_t status = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
-  if (again) {
-    return *again;
-  }
-  if (status != CAIRO_STATUS_SUCCESS) {
-    return Error{std::string("Cairo could not write the ") +
-                 (format == VectorFormat::Pdf ? "PDF" : "SVG") + ": " +
-                 cairo_status_to_string(status)};
+  if (painted != CAIRO_STATUS_SUCCESS || status != CAIRO_STATUS_SUCCESS) {
+    return Error{std::string("Cairo could not write the PDF: ") +
+                 cairo_status_to_string(painted != CAIRO_STATUS_SUCCESS ? painted : status)};
   }
   if (page.bytes.empty()) {
-    return Error{std::string("Cairo wrote an empty ") +
-                 (format == VectorFormat::Pdf ? "PDF" : "SVG")};
-  }
-  if (rastered && format == VectorFormat::Svg) {
-    const std::size_t at = page.bytes.find("?>");
-    page.bytes.insert(at == std::string::npos ? 0 : at + 2, "\n<!-- " + rasterNote + " -->");
-  }
-  if (format == VectorFormat::Svg) {
-    compactSvg(page.bytes);
-    addSvgText(page.bytes, svgTextRuns(panels, page.figures, titles, scale, -box.min() / scale));
+    return Error{"Cairo wrote an empty PDF"};
   }
   return page;
 }

@@ -1,6 +1,7 @@
 #include "vector_raster.hpp"
 
-#include <cairo.h>
+#include "vector_canvas.hpp"
+
 
 #include <algorithm>
 #include <array>
@@ -235,7 +236,7 @@ std::vector<FlatPolygon> uncoveredParts(
   return out;
 }
 
-void paintRaster(cairo_t* cr, const image::Image& raster, const Eigen::Vector2d& offset,
+void paintRaster(VectorCanvas& canvas, const image::Image& raster, const Eigen::Vector2d& offset,
                  double scale) {
   int x0 = raster.width;
   int y0 = raster.height;
@@ -254,31 +255,14 @@ void paintRaster(cairo_t* cr, const image::Image& raster, const Eigen::Vector2d&
   if (x1 < x0) {
     return;
   }
+  // The picture cut to its ink, so that a cropped page's ink is the figure's.
   const int w = x1 - x0 + 1;
   const int h = y1 - y0 + 1;
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-  cairo_surface_flush(surface);
-  unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
+  image::Image cut(w, h);
   for (int y = 0; y < h; ++y) {
-    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
-    for (int x = 0; x < w; ++x) {
-      const std::uint8_t* p = raster.pixel(x0 + x, y0 + y);
-      const std::uint32_t a = p[3];
-      const auto pre = [&](std::uint8_t c) { return (c * a + 127) / 255; };
-      row[x] = (a << 24) | (pre(p[0]) << 16) | (pre(p[1]) << 8) | pre(p[2]);
-    }
+    std::copy_n(raster.pixel(x0, y0 + y), static_cast<std::size_t>(w) * 4, cut.pixel(0, y));
   }
-  cairo_surface_mark_dirty(surface);
-  const Eigen::Vector2d corner = (Eigen::Vector2d(x0, y0) + offset) * scale;
-  cairo_save(cr);
-  cairo_translate(cr, corner.x(), corner.y());
-  cairo_scale(cr, scale, scale);
-  cairo_set_source_surface(cr, surface, 0.0, 0.0);
-  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
-  cairo_paint(cr);
-  cairo_restore(cr);
-  cairo_surface_destroy(surface);
+  canvas.image(cut, (Eigen::Vector2d(x0, y0) + offset) * scale, scale);
 }
 
 }  // namespace rotviz::render

@@ -4,8 +4,6 @@
 // detailed bodies do not cover, found against the depth of their nearest surfaces.
 #pragma once
 
-#include <cairo.h>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
@@ -17,6 +15,8 @@
 #include "vector_polygons.hpp"
 
 namespace rotviz::render {
+
+class VectorCanvas;
 
 // Whether the item is a body drawn in the raster layer.
 bool rasterBody(const DrawItem& item);
@@ -52,7 +52,7 @@ std::vector<FlatPolygon> uncoveredParts(
 // Paints the raster layer's picture with its top left corner at `offset` (pixels of the page)
 // and a pixel `scale` points wide, cut to what is not transparent in it (so that a cropped
 // page's ink is the figure's, not the picture's box).
-void paintRaster(cairo_t* cr, const image::Image& raster, const Eigen::Vector2d& offset,
+void paintRaster(VectorCanvas& canvas, const image::Image& raster, const Eigen::Vector2d& offset,
                  double scale);
 
 }  // namespace rotviz::render

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +24,7 @@
 
 #include "../support/cli_fixture.hpp"
 #include "../support/manifest.hpp"
+#include "../support/tools.hpp"
 #include "rotviz/image/image.hpp"
 
 namespace {
@@ -87,8 +89,16 @@ TEST_F(AnimateCli, PdfAndSvgFramesArePagesOfOneSize) {
   for (const char* page : {"f_0.pdf", "f_2.pdf"}) {
     const std::string bytes = readFile(folder_ / page);
     EXPECT_EQ(bytes.rfind("%PDF-", 0), 0u) << page;
-    // 160x120 pixels at 96 dpi: 120 x 90 points.
-    EXPECT_NE(bytes.find("/MediaBox [ 0 0 120 90 ]"), std::string::npos) << page;
+    // 160x120 pixels at 96 dpi: 120 x 90 points, as a PDF reader reads the page (Cairo writes
+    // its MediaBox differently from one version to the next).
+    const std::string info = rotviz::test::toolOutput("pdfinfo '" + (folder_ / page).string() + "'");
+    const std::size_t at = info.find("Page size:");
+    ASSERT_NE(at, std::string::npos) << info;
+    double width = 0.0;
+    double height = 0.0;
+    ASSERT_EQ(std::sscanf(info.c_str() + at, "Page size: %lf x %lf pts", &width, &height), 2) << info;
+    EXPECT_DOUBLE_EQ(width, 120.0) << page;
+    EXPECT_DOUBLE_EQ(height, 90.0) << page;
   }
   const json m = json::parse(readFile(folder_ / "m.json"));
   ASSERT_EQ(m["frames"].size(), 3u);

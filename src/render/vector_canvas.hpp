@@ -1,0 +1,92 @@
+// What a vector page is drawn on (private to rotviz::render): filled polygons, stroked lines,
+// label glyphs, rectangles, clips and images, in the page's points (x right, y down). Two
+// canvases draw them: Cairo's (the PDF, and the recording a page is measured and cropped by),
+// and rotviz's own SVG writer, which writes each call as an SVG element itself (the glyphs as
+// outlines from FreeType, one <defs> entry a glyph) rather than rewriting the text that some
+// version of Cairo wrote.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rotviz/core/result.hpp"
+#include "rotviz/image/image.hpp"
+#include "rotviz/scene/figure.hpp"
+#include "rotviz/scene/markup.hpp"
+
+using cairo_t = struct _cairo;
+
+namespace rotviz::render {
+
+// A glyph of the label fonts at its pen position on the baseline, in points.
+struct CanvasGlyph {
+  unsigned glyph = 0;
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();
+};
+
+class VectorCanvas {
+ public:
+  VectorCanvas() = default;
+  VectorCanvas(const VectorCanvas&) = delete;
+  VectorCanvas& operator=(const VectorCanvas&) = delete;
+  virtual ~VectorCanvas() = default;
+
+  // A closed polygon filled with `color`; with `seamPt` > 0 also stroked that wide in it (round
+  // joins), so that neighbours' shared edges show no background through a viewer's smoothing.
+  virtual void polygon(const std::vector<Eigen::Vector2d>& points, const Color& color,
+                       double seamPt) = 0;
+  // A segment stroked `widthPt` wide, its ends cut square at its points.
+  virtual void line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double widthPt,
+                    const Color& color) = 0;
+  // Glyphs of the label font of `style` at `sizePt` (its em): filled, or with `haloPt` > 0 their
+  // outlines stroked that wide.
+  virtual void glyphs(FontStyle style, double sizePt, const std::vector<CanvasGlyph>& run,
+                      const Color& color, double haloPt) = 0;
+  // An axis-aligned rectangle: filled, or with `haloPt` > 0 stroked that wide.
+  virtual void rectangle(const Eigen::Vector2d& corner, const Eigen::Vector2d& size,
+                         const Color& color, double haloPt) = 0;
+  // What is drawn until the matching popClip is cut to the rectangle (clips nest).
+  virtual void pushClip(const Eigen::Vector2d& corner, const Eigen::Vector2d& size) = 0;
+  virtual void popClip() = 0;
+  // A picture whose pixels are `scale` points wide, its top left corner at `corner`.
+  virtual void image(const image::Image& picture, const Eigen::Vector2d& corner,
+                     double scale) = 0;
+};
+
+// The label fonts could not be read (FreeType): the error; empty when they can.
+std::string labelFontsError();
+
+// Draws through a Cairo context the caller owns.
+std::unique_ptr<VectorCanvas> cairoCanvas(cairo_t* cr);
+
+// Writes an SVG page of `widthPt` × `heightPt` points (its width and height in pt, its viewBox
+// in points): each polygon and line a <path> whose style is a class of one style sheet,
+// coordinates to 1/100 point, each glyph once in <defs> in font units and then <use>d.
+class SvgCanvas final : public VectorCanvas {
+ public:
+  SvgCanvas(double widthPt, double heightPt);
+  ~SvgCanvas() override;
+
+  void polygon(const std::vector<Eigen::Vector2d>& points, const Color& color,
+               double seamPt) override;
+  void line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double widthPt,
+            const Color& color) override;
+  void glyphs(FontStyle style, double sizePt, const std::vector<CanvasGlyph>& run,
+              const Color& color, double haloPt) override;
+  void rectangle(const Eigen::Vector2d& corner, const Eigen::Vector2d& size, const Color& color,
+                 double haloPt) override;
+  void pushClip(const Eigen::Vector2d& corner, const Eigen::Vector2d& size) override;
+  void popClip() override;
+  void image(const image::Image& picture, const Eigen::Vector2d& corner, double scale) override;
+
+  // The whole document, `comment` (when not empty) as an XML comment after its declaration.
+  [[nodiscard]] std::string finish(const std::string& comment) const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace rotviz::render
