@@ -120,6 +120,16 @@ add_test(NAME latex.paper_builds
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/latex-paper)
 set_tests_properties(latex.paper_builds PROPERTIES LABELS vector)
 
+# Every command of README.md and docs/ run as written, and every LaTeX snippet typeset
+# (tests/docs/run_docs.py says what it leaves out and why). In the release build only: its
+# figures are full size, and the sanitised build runs the same code in the other suites.
+if(NOT ROTVIZ_SANITIZE)
+  add_test(NAME docs.commands_run_as_written
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_docs.py
+                   $<TARGET_FILE:rotviz> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs-run)
+  set_tests_properties(docs.commands_run_as_written PROPERTIES LABELS gl-docs TIMEOUT 900)
+endif()
+
 # The layers of docs/architecture.md, on the includes.
 add_test(NAME layers.includes COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
 set_tests_properties(layers.includes PROPERTIES LABELS docs)

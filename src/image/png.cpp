@@ -293,7 +293,26 @@ Status writeTemporary(const FileBytes& file, std::string* temporary) {
 
 }  // namespace
 
+Status makeFolderOf(const std::string& path) {
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  std::error_code error;
+  if (folder.empty() || std::filesystem::is_directory(folder, error)) {
+    return Status{};
+  }
+  std::filesystem::create_directories(folder, error);
+  if (!std::filesystem::is_directory(folder)) {
+    return Status{path + ": cannot make the folder " + folder.string() + ": " +
+                  (error ? error.message() : std::string("a file of that name is in the way"))};
+  }
+  return Status{};
+}
+
 Status writeFilesAtomically(const std::vector<FileBytes>& files) {
+  for (const FileBytes& file : files) {
+    if (Status made = makeFolderOf(file.path); !made) {
+      return made;
+    }
+  }
   std::vector<std::string> temporaries;
   const auto removeAll = [&] {
     for (const std::string& t : temporaries) {

@@ -14,10 +14,19 @@ namespace rotviz {
 
 Result<void> checkOutputFolder(const std::string& flag, const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  const std::filesystem::path folder = parent.empty() ? std::filesystem::path(".") : parent;
+  std::filesystem::path folder = parent.empty() ? std::filesystem::path(".") : parent;
   std::error_code error;
+  // A folder that is missing is made when the files are written: here, the nearest folder above
+  // it that exists must be one, and writable.
+  while (!folder.empty() && !std::filesystem::exists(folder, error)) {
+    folder = folder.parent_path();
+  }
+  if (folder.empty()) {
+    folder = ".";
+  }
   if (!std::filesystem::is_directory(folder, error)) {
-    return Error{flag + ": " + path + ": the folder " + folder.string() + " does not exist"};
+    return Error{flag + ": " + path + ": " + folder.string() +
+                 " is not a folder, so the file cannot be made in it"};
   }
   if (std::filesystem::is_directory(path, error)) {
     return Error{flag + ": " + path + " is a folder, not a file name"};

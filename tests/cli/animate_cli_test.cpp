@@ -112,6 +112,17 @@ TEST_F(AnimateCli, PdfAndSvgFramesArePagesOfOneSize) {
 // A titled scene: every frame has the title band `rotviz render` draws over the still (the same
 // pixels), the figure below it; the manifest's anchors are in the whole frame's pixels, the
 // camera maps onto the figure's box.
+// The folders an output names are made, as docs/documents.md's recipe needs
+// (animate -o 'anim/f_%d.pdf' exited 2: "the folder anim does not exist").
+TEST_F(AnimateCli, MakesTheFoldersItsFramesName) {
+  const ProcessResult run =
+      rotvizIn(folder_, with(kSmall, {"-o", "anim/deeper/f_%d.pdf", "--frames", "2",
+                                      "--manifest", "meta/m.json"}));
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_TRUE(fs::exists(folder_ / "anim/deeper/f_1.pdf"));
+  EXPECT_TRUE(fs::exists(folder_ / "meta/m.json"));
+}
+
 TEST_F(AnimateCli, TitledSceneDrawsItsTitleOverEveryFrame) {
   std::ofstream(folder_ / "t.json") << R"({"title": "A quarter turn", "rotation":
       "axis=0,0,1;angle=90", "image": {"size": [320, 240]}, "animation": {"frames": 3}})";
@@ -404,7 +415,7 @@ TEST_F(AnimateCli, BadInputExitsTwoNamingItAndWritesNothing) {
       {{"--frames", "3", "-o", "f%d.png", "--range", "a:b"}, "--range"},
       {{"--frames", "3", "-o", "f%d.png", "--shard", "3/3"}, "--shard"},
       {{"--frames", "3", "-o", "f%d.png", "--shard", "1"}, "--shard"},
-      {{"--frames", "3", "-o", "missing/f%d.png"}, "does not exist"},
+      {{"--frames", "3", "-o", "/proc/version/f%d.png"}, "is not a folder"},
       {{"--frames", "3", "-o", "f%d.png", "--easing", "bouncy"}, "--easing"},
       {{"--frames", "3", "-o", "f%d.png", "--hold-end", "-1"}, "--hold-end"},
       {{"--frames", "3", "-o", "f%d.png", "--fps", "0"}, "--fps"},

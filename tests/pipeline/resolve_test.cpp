@@ -562,10 +562,13 @@ TEST(Frames, RangesAndShardsSelectFrames) {
 TEST(Outputs, CheckedBeforeAnythingRenders) {
   const fs::path folder = fs::temp_directory_path() / ("rotviz-out-" + std::to_string(::getpid()));
   fs::create_directories(folder);
-  const std::string missing = (folder / "absent" / "a.png").string();
-  const Result<void> absent = checkOutputFolder("-o", missing);
-  ASSERT_FALSE(absent.ok());
-  EXPECT_NE(absent.error().message.find("does not exist"), std::string::npos);
+  // A missing folder is made when the file is written; a file in the way of one is refused.
+  EXPECT_TRUE(checkOutputFolder("-o", (folder / "absent" / "deeper" / "a.png").string()).ok());
+  std::ofstream(folder / "file.txt") << "x";
+  const Result<void> blocked = checkOutputFolder("-o", (folder / "file.txt" / "a.png").string());
+  ASSERT_FALSE(blocked.ok());
+  EXPECT_NE(blocked.error().message.find("file.txt is not a folder"), std::string::npos)
+      << blocked.error().message;
   EXPECT_FALSE(checkOutputFolder("-o", folder.string()).ok());  // a folder, not a file name
   EXPECT_TRUE(checkOutputFolder("-o", (folder / "a.png").string()).ok());
   EXPECT_FALSE(checkImageOutput("-o", (folder / "a.jpg").string()).ok());

@@ -63,6 +63,11 @@ Status checkImageFileName(const std::string& path);
 Status writePng(const Image& image, const std::string& path,
                 PngCompression compression = PngCompression::Default);
 
+// Makes the folder `path` lies in, and the folders above it, where they are missing (as other
+// tools make their outputs' folders); nothing when it exists. The files of one set are written
+// only once the set is finished, so a run that fails before then leaves no empty folder.
+Status makeFolderOf(const std::string& path);
+
 // Writes bytes to `path` the same way (temporary file in the folder, then rename).
 Status writeFileAtomically(const std::string& path, const void* data, std::size_t size);
 
