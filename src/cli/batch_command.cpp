@@ -49,6 +49,9 @@ int runBatch(const BatchFlags& flags) {
     return fail(made.error().message);
   }
   GlStack gl = std::move(made).value();
+  if (gl.context && !gl.context->fallback().empty()) {
+    std::cerr << "rotviz: warning: " << terminalSafe(gl.context->fallback()) << "\n";
+  }
   MeshStore meshes;  // a mesh that many entries name is read once
   int failed = 0;
   for (const BatchEntry& entry : entries) {

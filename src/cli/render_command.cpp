@@ -53,10 +53,12 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
     return fail(ok.error().message);
   }
   const bool vector = render::vectorFormatOf(flags.output).has_value();
-  if (const std::string crop = flags.figure.cropFlag();
-      !crop.empty() && !vector && (crop == "--margin" || !in.heightFollows)) {
-    return fail(crop + ": crops a PDF or SVG page; a PNG keeps its --size, or with --width and " +
-                "no --height is as high as its figure (-o names " + flags.output + ")");
+  // --crop and --no-crop say what a PNG does at --width without --height (and are no-ops
+  // otherwise); a margin is a cropped page's alone.
+  if (const std::string crop = flags.figure.cropFlag(); crop == "--margin" && !vector) {
+    return fail(crop + ": is the margin round a cropped PDF or SVG page; a PNG keeps its --size, " +
+                "or with --width and no --height is as high as its figure (-o names " +
+                flags.output + ")");
   }
   const auto start = std::chrono::steady_clock::now();
   auto lap = start;
@@ -84,6 +86,9 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
     }
     if (flags.figure.verbose) {
       std::cerr << "rotviz: " << terminalSafe(describeContext(**context)) << "\n";
+    }
+    if (!(*context)->fallback().empty()) {
+      std::cerr << "rotviz: warning: " << terminalSafe((*context)->fallback()) << "\n";
     }
     Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(**context);
     if (!renderer) {
@@ -162,8 +167,8 @@ std::function<int()> addRenderCommand(CLI::App& app) {
   auto flags = std::make_shared<RenderFlags>();
   CLI::App* render = app.add_subcommand(
       "render",
-      "Draw the figure of a rotation into a PNG (default: Tseng's v_i -> v_f example, "
-      "to rotviz.png)");
+      "Draw the figure of a rotation into a PNG, PDF or SVG file, chosen by -o's extension "
+      "(default: Tseng's v_i -> v_f example, to rotviz.png)");
   render
       ->add_option("-o,--output", flags->output,
                    "the figure to write: a PNG, or a PDF or SVG drawn as vectors (default "

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <new>
 
 #include "png_decode.hpp"
 #include "rotviz/image/image.hpp"
@@ -452,8 +453,43 @@ Status readPng(const std::string& path, Image* out, long long maxPixels) {
   return decodePng(bytes, path, out, maxPixels);
 }
 
+namespace {
+
+Status decodeWithin(const std::vector<std::uint8_t>& input, const std::string& path, Image* out,
+                    long long maxPixels);
+
+}  // namespace
+
+// What decoding allocates (the inflated rows, the pixels) is found only as it goes: out of
+// memory names the image and what it needed, not std::bad_alloc.
 Status decodePng(const std::vector<std::uint8_t>& input, const std::string& path, Image* out,
                  long long maxPixels) {
+  try {
+    return decodeWithin(input, path, out, maxPixels);
+  } catch (const std::bad_alloc&) {
+    constexpr std::size_t kHeaderEnd = 24;  // signature, IHDR's length and type, width, height
+    std::string size = "its pixels";
+    long long bytes = 0;
+    if (input.size() >= kHeaderEnd) {
+      const auto at = [&](std::size_t k) {
+        return (static_cast<std::uint32_t>(input[k]) << 24) | (input[k + 1] << 16) |
+               (input[k + 2] << 8) | input[k + 3];
+      };
+      const long long w = at(16);
+      const long long h = at(20);
+      size = "its " + std::to_string(w) + "x" + std::to_string(h) + " pixels";
+      bytes = 2 * w * h * 4;  // the inflated rows and the RGBA pixels
+    }
+    *out = Image{};
+    return Status{path + ": not enough memory to decode " + size +
+                  (bytes > 0 ? " (about " + std::to_string(bytes >> 20) + " MiB)" : std::string())};
+  }
+}
+
+namespace {
+
+Status decodeWithin(const std::vector<std::uint8_t>& input, const std::string& path, Image* out,
+                    long long maxPixels) {
   // Empty IDAT chunks are legal, but stb_image copies a first empty one to a null buffer
   // (undefined behaviour, found by fuzz/png_fuzz): leave them out, they hold no data.
   std::vector<std::uint8_t> stripped;
@@ -498,5 +534,7 @@ Status decodePng(const std::vector<std::uint8_t>& input, const std::string& path
   out->text = textChunks(bytes, &out->dpi);
   return Status{};
 }
+
+}  // namespace
 
 }  // namespace rotviz::image

@@ -94,7 +94,13 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
     if (Result<void> ok = checkOutputFolder("--video", files.video); !ok) {
       return ok.error();
     }
+    // Before any frame is drawn: a missing ffmpeg found after the last cost the whole run.
     ffmpeg = findOnPath("ffmpeg");
+    if (ffmpeg.empty()) {
+      return Error{"--video: ffmpeg is not on PATH, so " + files.video +
+                   " cannot be made; install it, e.g. `sudo apt-get install ffmpeg` on Debian (or "
+                   "leave out --video)"};
+    }
   }
   if (files.resume && !in.manifest.empty()) {
     return Error{
@@ -117,6 +123,9 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
     return gl.error();
   }
   tell(hooks.context, describeContext(*gl->context));
+  if (!gl->context->fallback().empty()) {
+    tell(hooks.warning, "rotviz: warning: " + gl->context->fallback());
+  }
   render::GlContext& context = *gl->context;
   render::Renderer& renderer = *gl->renderer;
   Result<FrameLayout> framed = frameLayout(in, renderer);
@@ -182,11 +191,6 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   report.seconds = secondsSince(start);
   tell(hooks.framesWritten, report);
   if (!files.video.empty()) {
-    if (ffmpeg.empty()) {
-      return Error{"--video: ffmpeg is not on PATH, so " + files.video +
-                   " was not made (the PNG frames were written); install it, e.g. "
-                   "`sudo apt-get install ffmpeg` on Debian, and run again"};
-    }
     if (Result<void> ok = assembleVideo(ffmpeg, *pattern, values.fps, files.video); !ok) {
       return ok.error();
     }

@@ -146,6 +146,11 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
       entries.push_back(std::move(entry));
       continue;
     }
+    if (const std::optional<std::string> twice = duplicateJsonKey(line)) {
+      entry.scene = Error{where + ": " + *twice + ": given twice (a JSON object takes each key once)"};
+      entries.push_back(std::move(entry));
+      continue;
+    }
     nlohmann::json value;
     try {
       value = nlohmann::json::parse(line);

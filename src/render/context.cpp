@@ -1,6 +1,9 @@
 // Choosing the GL backend, and what every backend's context reads from the driver.
 #include "rotviz/render/context.hpp"
 
+#include <dlfcn.h>
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdlib>
@@ -54,6 +57,22 @@ std::vector<std::string> libraryNames(const char* variable, std::vector<std::str
     return {file};
   }
   return names;
+}
+
+void* openLibrary(const std::string& name, std::string& error) {
+  if (name.find('/') != std::string::npos) {
+    struct stat info {};
+    if (::stat(name.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) {
+      error = name + ": not a regular file";
+      return nullptr;
+    }
+  }
+  void* handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char* why = dlerror();
+    error = why != nullptr ? why : name + ": cannot be loaded";
+  }
+  return handle;
 }
 
 void GlContext::readCapabilities() {
@@ -146,7 +165,13 @@ Result<std::unique_ptr<GlContext>> createContext(Backend backend) {
     return createOn(Backend::Osmesa);
   }
   if (eglLoadError().empty()) {
-    return createOn(Backend::Egl);
+    Result<std::unique_ptr<GlContext>> egl = createOn(Backend::Egl);
+    // A library the user named that does not load is said, not passed over.
+    if (const char* named = std::getenv("ROTVIZ_OSMESA_LIBRARY");
+        egl && named != nullptr && *named != '\0') {
+      (*egl)->setFallback(osmesaLoadError() + "; drawing through EGL instead");
+    }
+    return egl;
   }
   const std::string osmesa = libraryNames("ROTVIZ_OSMESA_LIBRARY", {"libOSMesa.so.8"}).front();
   const std::string egl = libraryNames("ROTVIZ_EGL_LIBRARY", {"libEGL.so.1"}).front();

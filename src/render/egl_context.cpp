@@ -78,15 +78,16 @@ const EglLibrary& egl() {
     // ROTVIZ_EGL_LIBRARY names another file.
     const std::vector<std::string> names =
         libraryNames("ROTVIZ_EGL_LIBRARY", {"libEGL.so.1", "libEGL.so"});
+    std::string why;
     for (const std::string& name : names) {
-      lib.handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
+      lib.handle = openLibrary(name, why);
       if (lib.handle != nullptr) {
         break;
       }
     }
     if (lib.handle == nullptr) {
       lib.error = "EGL: cannot load " + names.front() +
-                  " (apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri): " + dlerror();
+                  " (apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri): " + why;
       return lib;
     }
     const auto symbol = [&](const char* name) {

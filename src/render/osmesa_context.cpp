@@ -42,15 +42,15 @@ const OsmesaLibrary& osmesa() {
     // ROTVIZ_OSMESA_LIBRARY names another file (a Mesa built elsewhere).
     const std::vector<std::string> names =
         libraryNames("ROTVIZ_OSMESA_LIBRARY", {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"});
+    std::string why;
     for (const std::string& name : names) {
-      lib.handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
+      lib.handle = openLibrary(name, why);
       if (lib.handle != nullptr) {
         break;
       }
     }
     if (lib.handle == nullptr) {
-      lib.error =
-          "OSMesa: cannot load " + names.front() + " (apt-get install libosmesa6): " + dlerror();
+      lib.error = "OSMesa: cannot load " + names.front() + " (apt-get install libosmesa6): " + why;
       return lib;
     }
     const auto symbol = [&](const char* name) {

@@ -559,6 +559,9 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
     return errorAt(name, "",
                    "nested more than " + std::to_string(kMaxSceneDepth) + " levels deep, the limit");
   }
+  if (const std::optional<std::string> twice = duplicateJsonKey(text)) {
+    return errorAt(name, *twice, "given twice (a JSON object takes each key once)");
+  }
   json root;
   try {
     root = json::parse(text.begin(), text.end());

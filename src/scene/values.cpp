@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <numbers>
+#include <set>
 #include <system_error>
 
 #include "rotviz/scene/options.hpp"
@@ -72,6 +74,89 @@ std::size_t characterCount(std::string_view text) {
   return static_cast<std::size_t>(std::count_if(text.begin(), text.end(), [](char c) {
     return (static_cast<unsigned char>(c) & 0xC0U) != 0x80U;
   }));
+}
+
+namespace {
+
+// Walks JSON text as it is parsed (no value is built), keeping each open object's keys.
+class DuplicateKeys final : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  std::optional<std::string> found;
+
+  bool null() override { return value(); }
+  bool boolean(bool /*unused*/) override { return value(); }
+  bool number_integer(number_integer_t /*unused*/) override { return value(); }
+  bool number_unsigned(number_unsigned_t /*unused*/) override { return value(); }
+  bool number_float(number_float_t /*unused*/, const string_t& /*unused*/) override {
+    return value();
+  }
+  bool string(string_t& /*unused*/) override { return value(); }
+  bool binary(binary_t& /*unused*/) override { return value(); }
+  bool start_object(std::size_t /*unused*/) override {
+    open_.push_back(Level{true, {}, {}, 0});
+    return true;
+  }
+  bool key(string_t& key) override {
+    Level& level = open_.back();
+    if (!level.keys.insert(key).second) {
+      level.at = key;
+      found = path();
+      return false;
+    }
+    level.at = key;
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t /*unused*/) override {
+    open_.push_back(Level{false, {}, {}, 0});
+    return true;
+  }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t /*unused*/, const std::string& /*unused*/,
+                   const nlohmann::detail::exception& /*unused*/) override {
+    return false;
+  }
+
+ private:
+  struct Level {
+    bool object;
+    std::set<std::string> keys;
+    std::string at;  // the key being read (objects)
+    std::size_t index;  // the item being read (arrays)
+  };
+
+  bool value() {
+    if (!open_.empty() && !open_.back().object) {
+      ++open_.back().index;
+    }
+    return true;
+  }
+  bool close() {
+    open_.pop_back();
+    return value();
+  }
+  [[nodiscard]] std::string path() const {
+    std::string out;
+    for (const Level& level : open_) {
+      out += level.object ? (out.empty() ? "" : ".") + level.at
+                          : "[" + std::to_string(level.index) + "]";
+    }
+    return out;
+  }
+
+  std::vector<Level> open_;
+};
+
+}  // namespace
+
+std::optional<std::string> duplicateJsonKey(std::string_view text) {
+  DuplicateKeys walker;
+  try {
+    nlohmann::json::sax_parse(text.begin(), text.end(), &walker);
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;  // not JSON: the parser's own message says so
+  }
+  return walker.found;
 }
 
 int jsonNestingDepth(std::string_view text) {

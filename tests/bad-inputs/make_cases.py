@@ -51,8 +51,8 @@ cases = [
  ("render: zero vector", ["render","--vector","0,0,0","-o","out.png"], "--vector"),
  ("render: zero font scale", ["render","--font-scale","0","-o","out.png"], "--font-scale"),
  ("render: unknown compression", ["render","--compression","turbo","-o","out.png"], "--compression"),
- ("render: output folder missing", ["render","-o","missing/out.png"], "missing"),
- ("render: manifest folder missing", ["render","-o","out.png","--manifest","missing/m.json"], "missing"),
+ ("render: output folder is a file", ["render","-o","ok.png/out.png"], "ok.png is not a folder"),
+ ("render: manifest folder is a file", ["render","-o","out.png","--manifest","ok.png/m.json"], "ok.png is not a folder"),
  ("render: output is a folder", ["render","-o","a-folder"], "a-folder"),
  ("render: mesh and no mesh", ["render","--mesh","points-only.obj","--no-mesh","-o","out.png"], "--no-mesh"),
  # meshes
@@ -88,14 +88,14 @@ cases = [
  ("animate: frames beyond the limit", ["animate","--frames","200000","-o","f%d.png"], "100000"),
  ("animate: negative fps", ["animate","--frames","3","--fps","-1","-o","f%d.png"], "--fps"),
  ("animate: orbit nan", ["animate","--frames","3","--orbit","nan","-o","f%d.png"], "--orbit"),
- ("animate: output folder missing", ["animate","--frames","3","-o","missing/f%d.png"], "missing"),
+ ("animate: output folder is a file", ["animate","--frames","3","-o","ok.png/f%d.png"], "ok.png is not a folder"),
  # scene files
  ("scene: missing file", ["render","--scene","missing.json","-o","out.png"], "missing.json"),
  ("scene: bad colour", ["render","--scene","scene-bad-colour.json","-o","out.png"], "image.background"),
  ("scene: unknown key", ["render","--scene","scene-unknown-key.json","-o","out.png"], "camera.veiw"),
  ("scene: not JSON", ["render","--scene","scene-not-json.json","-o","out.png"], "line 1"),
  ("scene: not an object", ["render","--scene","scene-array.json","-o","out.png"], "scene-array.json"),
- ("render: crop a PNG", ["render","--crop","-o","out.png"], "--crop: crops a PDF or SVG page"),
+ ("render: a margin round a PNG", ["render","--margin","4pt","-o","out.png"], "--margin: is the margin round a cropped PDF or SVG page"),
  ("render: margin without a unit", ["render","--margin","5","-o","out.pdf"], "--margin: 5"),
  ("render: overlay over a PDF", ["render","-o","out.pdf","--overlay","out.tikz"], "--overlay: puts TeX labels over a PNG"),
  ("render: overlay not a .tikz", ["render","-o","out.png","--overlay","out.tex"], "--overlay: out.tex: the name must end in .tikz"),
@@ -153,7 +153,7 @@ cases = [
  ("diff: mask of another size", ["diff","--mask","small-mask.png","ok.png","ok-other.png"], "--mask: small-mask.png is 4x3, the images are 8x6"),
  ("diff: ignore with three numbers", ["diff","--ignore","1,2,3","ok.png","ok-other.png"], "--ignore"),
  ("diff: folder against file", ["diff","a-folder","ok.png"], "a-folder"),
- ("diff: diff image folder missing", ["diff","--diff-out","missing/d.png","ok.png","ok-other.png"], "missing"),
+ ("diff: diff image folder is a file", ["diff","--diff-out","ok.png/d.png","ok.png","ok-other.png"], "ok.png"),
 ]
 out = [{"name": n, "args": a, "mention": m} for n, a, m in cases]
 # What no message may hold: the secret's parts.
@@ -191,7 +191,7 @@ out.append({"name": "security: a long GALLIUM_DRIVER on EGL is quoted in part", 
             "args": ["render", "--backend", "egl", "-o", "out.png"], "mention": "GALLIUM_DRIVER=zink", "absent": ["0123456789"],
             "mesa_unloads_its_driver": True})
 # Vector output (issue 14): the same checks before anything is drawn, and nothing half-written.
-out.append({"name": "render: PDF into a missing folder", "args": ["render", "-o", "missing/fig.pdf"], "mention": "missing"})
+out.append({"name": "render: PDF into a folder that is a file", "args": ["render", "-o", "ok.png/fig.pdf"], "mention": "ok.png is not a folder"})
 out.append({"name": "render: SVG with a broken scene", "args": ["render", "--scene", "scene-bad-rotation.json", "-o", "fig.svg"],
             "mention": "scene-bad-rotation.json"})
 out.append({"name": "render: PDF manifest over the PDF", "args": ["render", "-o", "fig.pdf", "--manifest", "fig.pdf"],

@@ -316,13 +316,14 @@ TEST_F(AnimateCli, VideoWithFfmpegOrAClearMessage) {
   if (haveFfmpeg) {
     ASSERT_EQ(run.exitCode, 0) << run.err;
     EXPECT_GT(fs::file_size(folder_ / "a.mp4"), 0u);
+    for (const char* name : {"f0.png", "f1.png", "f2.png", "f3.png"}) {
+      EXPECT_TRUE(fs::exists(folder_ / name)) << name;
+    }
   } else {
+    // Said before any frame is drawn (it was said after the last).
     EXPECT_EQ(run.exitCode, 2);
     EXPECT_NE(run.err.find("apt-get install ffmpeg"), std::string::npos) << run.err;
-  }
-  // The frames are there either way.
-  for (const char* name : {"f0.png", "f1.png", "f2.png", "f3.png"}) {
-    EXPECT_TRUE(fs::exists(folder_ / name)) << name;
+    EXPECT_FALSE(fs::exists(folder_ / "f0.png"));
   }
 }
 

@@ -2,6 +2,7 @@
 // the manifest contract, --watch (a process: it runs until a signal stops it), and bad input
 // (exit 2, one line naming the input, nothing written).
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -301,6 +302,19 @@ TEST_F(RenderCli, AutoFallsBackToEglAndNeitherIsOneLine) {
                                             {"render", "--verbose", "--size", "64x48"});
   ASSERT_EQ(fallback.exitCode, 0) << fallback.err;
   EXPECT_EQ(fallback.err.rfind("rotviz: EGL ", 0), 0U) << fallback.err;
+  // The library the user named is said not to load (it was passed over silently).
+  EXPECT_NE(fallback.err.find("rotviz: warning: OSMesa: cannot load " +
+                              (folder_ / "libOSMesa.so.8").string()),
+            std::string::npos)
+      << fallback.err;
+  EXPECT_NE(fallback.err.find("; drawing through EGL instead"), std::string::npos) << fallback.err;
+  // A FIFO named as the library is refused, not opened (dlopen blocked on it).
+  ASSERT_EQ(::mkfifo((folder_ / "fifo.so").c_str(), 0600), 0);
+  const ProcessResult fifo =
+      rotvizWith(folder_, {"ROTVIZ_OSMESA_LIBRARY=" + (folder_ / "fifo.so").string()},
+                 {"render", "--backend", "osmesa", "-o", "f.png"});
+  EXPECT_EQ(fifo.exitCode, 2);
+  EXPECT_NE(fifo.err.find("fifo.so: not a regular file"), std::string::npos) << fifo.err;
   const ProcessResult asked = rotvizWith(folder_, {noOsmesa}, {"render", "--backend", "osmesa"});
   EXPECT_EQ(asked.exitCode, 2);
   EXPECT_NE(asked.err.find("OSMesa: cannot load"), std::string::npos) << asked.err;
@@ -477,8 +491,8 @@ TEST_F(RenderCli, BadInputWritesNothing) {
       {{"--mesh", "empty.stl"}, "empty.stl"},
       {{"--mesh", "nan.stl"}, "non-finite"},
       {{"--mesh", "points.obj"}, "points.obj"},
-      {{"-o", "no/such/folder/fig.png"}, "no/such/folder"},
-      {{"--manifest", "no/such/folder/fig.json"}, "no/such/folder"},
+      {{"-o", "/proc/version/fig.png"}, "/proc/version is not a folder"},
+      {{"--manifest", "/proc/version/fig.json"}, "/proc/version is not a folder"},
       {{"--axis", "0,0,1"}, "--axis"},
   };
   const auto before = files();

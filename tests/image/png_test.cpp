@@ -193,6 +193,35 @@ TEST_F(PngTest, FilesWrittenTogetherLandAllOrNone) {
   EXPECT_EQ(fs::file_size(json), big.size());
 }
 
+// Out of memory while decoding names the file and its size (it said only std::bad_alloc): the
+// process's address space held to a little more than it uses, then a 4096x4096 PNG decoded.
+TEST(PngInput, OutOfMemoryNamesTheImage) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than any limit allows";
+#else
+  const std::vector<std::uint8_t> png = encodePng(Image(4096, 4096), PngCompression::Fast);
+  long long usedKb = 0;
+  {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);) {
+      if (line.rfind("VmSize:", 0) == 0) {
+        usedKb = std::stoll(line.substr(7));
+      }
+    }
+  }
+  ASSERT_GT(usedKb, 0);
+  rlimit saved{};
+  ::getrlimit(RLIMIT_AS, &saved);
+  const rlimit tight{static_cast<rlim_t>(usedKb + 48 * 1024) * 1024, saved.rlim_max};
+  ASSERT_EQ(::setrlimit(RLIMIT_AS, &tight), 0);
+  Image out;
+  const Status status = decodePng(png, "big.png", &out);
+  ::setrlimit(RLIMIT_AS, &saved);
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.error, "big.png: not enough memory to decode its 4096x4096 pixels (about 128 MiB)");
+#endif
+}
+
 // A set whose last file cannot be renamed into place (a folder holds its name) leaves the set
 // that was there before, byte for byte: the files renamed before it are put back, not removed
 // (a .pdf_tex that could not be written deleted the previous good PDF).

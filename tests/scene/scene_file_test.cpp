@@ -277,6 +277,18 @@ TEST(SceneFuzzRegressions, HugeNumberIsAnError) {
   EXPECT_NE(errorOf(R"({"camera": {"fov": 1e999}})").find("fig.json"), std::string::npos);
 }
 
+// A key given twice in one object is refused at its path; the parser kept the last silently.
+TEST(SceneFile, DuplicateKeysAreRefused) {
+  EXPECT_EQ(errorOf(R"({"vector": "1,0,0", "vector": "0,1,0"})"),
+            "fig.json: vector: given twice (a JSON object takes each key once)");
+  EXPECT_EQ(errorOf(R"({"camera": {"fov": 30, "view": [1, 2], "fov": 40}})"),
+            "fig.json: camera.fov: given twice (a JSON object takes each key once)");
+  EXPECT_EQ(
+      errorOf(R"({"objects": [{"type": "point"}, {"type": "point", "at": [0, 0, 0], "at": [1, 0, 0]}]})"),
+      "fig.json: objects[1].at: given twice (a JSON object takes each key once)");
+  EXPECT_FALSE(duplicateJsonKey(R"({"a": {"b": 1}, "c": {"b": 2}, "b": [{"b": 3}]})"));
+}
+
 // The depth is found in one pass over the text, strings skipped, before any parser walks it.
 TEST(SceneFile, NestingDepthIsCountedOutsideStrings) {
   EXPECT_EQ(jsonNestingDepth("3"), 0);

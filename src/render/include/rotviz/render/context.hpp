@@ -48,6 +48,10 @@ class GlContext {
   // The largest MSAA sample count and image side the context supports.
   [[nodiscard]] int maxSamples() const { return maxSamples_; }
   [[nodiscard]] int maxImageSize() const { return maxImageSize_; }
+  // Why the context is not of the backend the user named (ROTVIZ_OSMESA_LIBRARY did not load,
+  // and Auto drew through EGL instead); empty when it is. The caller says it as a warning.
+  [[nodiscard]] const std::string& fallback() const { return fallback_; }
+  void setFallback(std::string why) { fallback_ = std::move(why); }
 
  protected:
   // Reads renderer, version and limits from the current context.
@@ -58,6 +62,7 @@ class GlContext {
   std::string version_;
   int maxSamples_ = 1;
   int maxImageSize_ = 0;
+  std::string fallback_;
 };
 
 // An OpenGL core-profile context (4.5, or 3.3 at least), current on this thread, on the

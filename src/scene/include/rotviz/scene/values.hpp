@@ -51,6 +51,11 @@ std::size_t characterCount(std::string_view text);
 // callback, in time quadratic in the values).
 int jsonNestingDepth(std::string_view text);
 
+// The JSON path ("objects[2].color") of the first key that an object of `text` gives twice;
+// nullopt when none does, or when the text is not JSON (the parser says so then). A JSON parser
+// keeps the last of the two silently, so that a scene's typo or merge goes unseen.
+std::optional<std::string> duplicateJsonKey(std::string_view text);
+
 // The first control character of `text` (C0, DEL or C1), named as "U+0001"; nullopt when none.
 std::optional<std::string> controlCharacter(std::string_view text);
 
