@@ -116,7 +116,7 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
     if (vector) {
       std::cerr << written->bytes << " bytes, " << written->polygons << " polygons and strokes";
     } else {
-      std::cerr << in.render.width << "x" << in.render.height;
+      std::cerr << written->width << "x" << written->height;
     }
     std::cerr << "): " << timings << "\n";
   }

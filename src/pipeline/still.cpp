@@ -146,6 +146,8 @@ Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files
   }
   written.bytes = png.size();
   written.samples = rendered->samples;
+  written.width = rendered->image.width;
+  written.height = rendered->image.height;
   return written;
 }
 

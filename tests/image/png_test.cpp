@@ -143,9 +143,12 @@ TEST_F(PngTest, WritesAtomicallyAndLeavesNoTemporary) {
     names.push_back(entry.path().filename().string());
   }
   EXPECT_EQ(names, std::vector<std::string>{"a.png"});
-  const Status missing = writePng(testImage(4, 4), (folder_ / "no/such/dir/b.png").string());
-  ASSERT_FALSE(missing.ok());
-  EXPECT_NE(missing.error.find("no/such/dir/b.png"), std::string::npos) << missing.error;
+  // A missing folder is made; one that a file stands in for is an error naming the file.
+  ASSERT_TRUE(writePng(testImage(4, 4), (folder_ / "new/dir/b.png").string()).ok());
+  EXPECT_TRUE(fs::exists(folder_ / "new/dir/b.png"));
+  const Status blocked = writePng(testImage(4, 4), (folder_ / "a.png/b.png").string());
+  ASSERT_FALSE(blocked.ok());
+  EXPECT_NE(blocked.error.find("a.png/b.png"), std::string::npos) << blocked.error;
 }
 
 // Issue 17.16: a legal 254-byte name failed, its temporary's name passing 255 bytes.
@@ -195,7 +198,8 @@ TEST_F(PngTest, FilesWrittenTogetherLandAllOrNone) {
 
 // Out of memory while decoding names the file and its size (it said only std::bad_alloc): the
 // process's address space held to a little more than it uses, then a 4096x4096 PNG decoded.
-TEST(PngInput, OutOfMemoryNamesTheImage) {
+// (Not a Png* test: image.png_under_valgrind runs those, and valgrind needs more room.)
+TEST(DecodingMemory, OutOfMemoryNamesTheImage) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer reserves more address space than any limit allows";
 #else

@@ -28,6 +28,8 @@ struct WrittenStill {
   std::size_t bytes = 0;     // the figure's file
   std::size_t polygons = 0;  // a PDF or SVG: its polygons and strokes
   int samples = 1;           // a PNG: samples per pixel as drawn
+  int width = 0;             // a PNG: its pixels as written (after a crop to its figure)
+  int height = 0;
 };
 // Draws the still and writes its files atomically, all or none. A PNG is drawn on `gl`, which
 // must then have a context; a PDF or SVG draws a detailed body's raster layer on it when it has
