@@ -1,7 +1,7 @@
 // The exact hiding of the vector output (Google Benchmark) on n large triangles at random in one
 // box, most crossing one another: its time and the pieces it cuts them into (the counter
-// "pieces"), for n from 25 to 800, so that the growth can be read off (see docs/architecture.md,
-// "Vector output"). Past the budget the order is refused; the counter "refused" says when.
+// "pieces"), for n from 25 to 800, so that the growth can be read off. Past the budget
+// (HidingBudget) the order is refused; the counter "refused" says when.
 #include <benchmark/benchmark.h>
 
 #include <random>

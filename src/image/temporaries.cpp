@@ -103,11 +103,17 @@ bool beginCommit() {
   return true;
 }
 
-void endCommit() { registry().commit.unlock(); }
+void endCommit() {
+  registry().commit.unlock();
+}
 
-void markStopping() { registry().stopping = true; }
+void markStopping() {
+  registry().stopping = true;
+}
 
-bool stopping() { return registry().stopping; }
+bool stopping() {
+  return registry().stopping;
+}
 
 void removeTemporaries() {
   Registry& r = registry();

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <optional>
 #include <istream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/latex.hpp"
@@ -122,11 +122,11 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
     const std::string& line = *next;
     ++number;
     if (tooLong) {
-      entries.push_back(BatchEntry{flags.input + ":" + std::to_string(number),
-                                   Error{flags.input + ":" + std::to_string(number) +
-                                         ": longer than the limit of " +
-                                         std::to_string(kMaxBatchLineBytes) + " bytes"},
-                                   "", false});
+      entries.push_back(BatchEntry{
+          flags.input + ":" + std::to_string(number),
+          Error{flags.input + ":" + std::to_string(number) + ": longer than the limit of " +
+                std::to_string(kMaxBatchLineBytes) + " bytes"},
+          "", false});
       continue;
     }
     if (line.find_first_not_of(" \t\r") == std::string::npos) {
@@ -147,7 +147,8 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
       continue;
     }
     if (const std::optional<std::string> twice = duplicateJsonKey(line)) {
-      entry.scene = Error{where + ": " + *twice + ": given twice (a JSON object takes each key once)"};
+      entry.scene =
+          Error{where + ": " + *twice + ": given twice (a JSON object takes each key once)"};
       entries.push_back(std::move(entry));
       continue;
     }

@@ -60,8 +60,8 @@ Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
     if (Result<void> ok = checkTexOutput("--overlay", files.overlay, ".tikz"); !ok) {
       return ok;
     }
-    for (const auto& [flag, path] : {std::pair<std::string, std::string>{"-o", output},
-                                     {"--overlay", files.overlay}}) {
+    for (const auto& [flag, path] :
+         {std::pair<std::string, std::string>{"-o", output}, {"--overlay", files.overlay}}) {
       if (Result<void> ok = checkTexFileName(flag, path); !ok) {
         return ok;
       }

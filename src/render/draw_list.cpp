@@ -1,10 +1,10 @@
 #include "draw_list.hpp"
 
 #include <algorithm>
-#include <optional>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <optional>
 
 #include "rotviz/core/orthogonal.hpp"
 #include "rotviz/scene/markup.hpp"

@@ -194,7 +194,8 @@ std::string hex(const Color& c) {
 // "fill-opacity:0.5" and the like for a colour that is not opaque; empty for one that is.
 std::string opacity(const char* property, const Color& c) {
   const int alpha = bytesOf(c)[3];
-  return alpha == 255 ? std::string() : std::string(";") + property + ":" + number(alpha / 255.0, 4);
+  return alpha == 255 ? std::string()
+                      : std::string(";") + property + ":" + number(alpha / 255.0, 4);
 }
 
 std::string base64(const std::vector<std::uint8_t>& bytes) {
@@ -216,8 +217,7 @@ std::string base64(const std::vector<std::uint8_t>& bytes) {
 
 // A glyph's outline in font units (y up), as SVG path data.
 std::string glyphPath(FT_Face face, unsigned glyph) {
-  if (FT_Load_Glyph(face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP) !=
-          0 ||
+  if (FT_Load_Glyph(face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP) != 0 ||
       face->glyph->format != FT_GLYPH_FORMAT_OUTLINE) {
     return {};
   }
@@ -271,16 +271,20 @@ std::string glyphPath(FT_Face face, unsigned glyph) {
 
 }  // namespace
 
-std::string labelFontsError() { return labelFonts().error; }
+std::string labelFontsError() {
+  return labelFonts().error;
+}
 
-std::unique_ptr<VectorCanvas> cairoCanvas(cairo_t* cr) { return std::make_unique<CairoCanvas>(cr); }
+std::unique_ptr<VectorCanvas> cairoCanvas(cairo_t* cr) {
+  return std::make_unique<CairoCanvas>(cr);
+}
 
 struct SvgCanvas::State {
   double width = 0.0;
   double height = 0.0;
   std::string body;
   std::string defs;
-  std::map<std::string, std::string> classes;  // style -> class name
+  std::map<std::string, std::string> classes;                // style -> class name
   std::map<std::pair<int, unsigned>, std::string> glyphIds;  // (style, glyph) -> id
   int clips = 0;
 
@@ -335,18 +339,17 @@ void SvgCanvas::glyphs(FontStyle style, double sizePt, const std::vector<CanvasG
     return;
   }
   const double k = sizePt / face->units_per_EM;  // points a font unit
-  std::string look = haloPt > 0.0 ? "fill:none;stroke:" + hex(color) +
-                                        opacity("stroke-opacity", color) +
-                                        ";stroke-width:" + number(haloPt / k, 1) +
-                                        ";stroke-linejoin:round"
-                                  : "fill:" + hex(color) + opacity("fill-opacity", color);
+  std::string look = haloPt > 0.0
+                         ? "fill:none;stroke:" + hex(color) + opacity("stroke-opacity", color) +
+                               ";stroke-width:" + number(haloPt / k, 1) + ";stroke-linejoin:round"
+                         : "fill:" + hex(color) + opacity("fill-opacity", color);
   std::string uses;
   for (const CanvasGlyph& g : run) {
     const auto key = std::make_pair(static_cast<int>(style), g.glyph);
     auto at = state_->glyphIds.find(key);
     if (at == state_->glyphIds.end()) {
-      const std::string id = "g" + std::to_string(static_cast<int>(style)) + "-" +
-                             std::to_string(g.glyph);
+      const std::string id =
+          "g" + std::to_string(static_cast<int>(style)) + "-" + std::to_string(g.glyph);
       state_->defs += "<path id=\"" + id + "\" d=\"" + glyphPath(face, g.glyph) + "\"/>\n";
       at = state_->glyphIds.emplace(key, id).first;
     }
@@ -375,16 +378,17 @@ void SvgCanvas::pushClip(const Eigen::Vector2d& corner, const Eigen::Vector2d& s
   state_->body += "<g clip-path=\"url(#" + id + ")\">\n";
 }
 
-void SvgCanvas::popClip() { state_->body += "</g>\n"; }
+void SvgCanvas::popClip() {
+  state_->body += "</g>\n";
+}
 
 void SvgCanvas::image(const image::Image& picture, const Eigen::Vector2d& corner, double scale) {
   const std::vector<std::uint8_t> png = image::encodePng(picture, image::PngCompression::Default);
   state_->body += "<image x=\"0\" y=\"0\" width=\"" + std::to_string(picture.width) +
                   "\" height=\"" + std::to_string(picture.height) +
                   "\" preserveAspectRatio=\"none\" transform=\"matrix(" + number(scale, 6) +
-                  " 0 0 " + number(scale, 6) + " " + number(corner.x()) + " " +
-                  number(corner.y()) + ")\" xlink:href=\"data:image/png;base64," + base64(png) +
-                  "\"/>\n";
+                  " 0 0 " + number(scale, 6) + " " + number(corner.x()) + " " + number(corner.y()) +
+                  ")\" xlink:href=\"data:image/png;base64," + base64(png) + "\"/>\n";
 }
 
 std::string SvgCanvas::finish(const std::string& comment) const {
@@ -392,10 +396,11 @@ std::string SvgCanvas::finish(const std::string& comment) const {
   if (!comment.empty()) {
     out += "<!-- " + comment + " -->\n";
   }
-  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
-         "width=\"" +
-         number(state_->width) + "pt\" height=\"" + number(state_->height) +
-         "pt\" viewBox=\"0 0 " + number(state_->width) + " " + number(state_->height) + "\">\n";
+  out +=
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
+      "width=\"" +
+      number(state_->width) + "pt\" height=\"" + number(state_->height) + "pt\" viewBox=\"0 0 " +
+      number(state_->width) + " " + number(state_->height) + "\">\n";
   std::vector<std::pair<std::string, std::string>> sheet(state_->classes.begin(),
                                                          state_->classes.end());
   if (!sheet.empty()) {

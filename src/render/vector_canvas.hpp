@@ -51,8 +51,7 @@ class VectorCanvas {
   virtual void pushClip(const Eigen::Vector2d& corner, const Eigen::Vector2d& size) = 0;
   virtual void popClip() = 0;
   // A picture whose pixels are `scale` points wide, its top left corner at `corner`.
-  virtual void image(const image::Image& picture, const Eigen::Vector2d& corner,
-                     double scale) = 0;
+  virtual void image(const image::Image& picture, const Eigen::Vector2d& corner, double scale) = 0;
 };
 
 // The label fonts could not be read (FreeType): the error; empty when they can.

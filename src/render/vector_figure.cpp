@@ -6,8 +6,6 @@
 #include <cairo-pdf.h>
 #include <cairo.h>
 
-#include "rotviz/render/vector.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -30,6 +28,7 @@
 #include "label_layout.hpp"
 #include "page_crop.hpp"
 #include "plan.hpp"
+#include "rotviz/render/vector.hpp"
 #include "svg_text.hpp"
 #include "text.hpp"
 #include "vector_canvas.hpp"
@@ -122,9 +121,9 @@ void showLabel(VectorCanvas& canvas, const LaidOutLabel& layout, const Eigen::Ve
 // One figure drawn in its own pixels (the caller has moved the origin to its box), over the
 // background the caller painted.
 Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
-                                const RenderOptions& options,
-                                const std::optional<Framing>& framed, const image::Image* raster,
-                                const PageMapping& page, bool labels, std::size_t& polygons) {
+                                const RenderOptions& options, const std::optional<Framing>& framed,
+                                const image::Image* raster, const PageMapping& page, bool labels,
+                                std::size_t& polygons) {
   // Framed and labelled as the GL renderer does at one sample a pixel with its multisampling:
   // the glyph atlas at the image's own size gives the same label boxes as the PNG's.
   const ContextLimits limits{16384, kMaxSamples, "vector"};
@@ -462,9 +461,8 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
                            own.b != background.b || own.a != background.a)) {
         canvas.rectangle(corner, size, own, 0.0);
       }
-      Result<VectorFigure> drawn =
-          drawFigure(canvas, panel.figure, panel.options, panel.framing, panel.raster.get(),
-                     mapping, panel.labels, polygons);
+      Result<VectorFigure> drawn = drawFigure(canvas, panel.figure, panel.options, panel.framing,
+                                              panel.raster.get(), mapping, panel.labels, polygons);
       canvas.popClip();
       if (!drawn) {
         return drawn.error();
@@ -587,8 +585,7 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
       cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
     }
   }
-  if (const cairo_status_t opened = cairo_surface_status(surface);
-      opened != CAIRO_STATUS_SUCCESS) {
+  if (const cairo_status_t opened = cairo_surface_status(surface); opened != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(surface);
     cairo_surface_destroy(recording);
     return Error{std::string("Cairo could not start the PDF: ") + cairo_status_to_string(opened)};

@@ -1,8 +1,5 @@
 #include "vector_raster.hpp"
 
-#include "vector_canvas.hpp"
-
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,6 +7,7 @@
 #include <limits>
 
 #include "rotviz/render/vector.hpp"
+#include "vector_canvas.hpp"
 
 namespace rotviz::render {
 namespace {

@@ -556,8 +556,8 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
   // in the values (300,000 empty objects: 55 s), and a value too deep overflows the stack of
   // whatever walks it.
   if (jsonNestingDepth(text) > kMaxSceneDepth) {
-    return errorAt(name, "",
-                   "nested more than " + std::to_string(kMaxSceneDepth) + " levels deep, the limit");
+    return errorAt(
+        name, "", "nested more than " + std::to_string(kMaxSceneDepth) + " levels deep, the limit");
   }
   if (const std::optional<std::string> twice = duplicateJsonKey(text)) {
     return errorAt(name, *twice, "given twice (a JSON object takes each key once)");

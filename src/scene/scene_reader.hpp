@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "rotviz/scene/markup.hpp"
-#include "rotviz/scene/tex_subset.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/scene_file.hpp"
+#include "rotviz/scene/tex_subset.hpp"
 #include "rotviz/scene/values.hpp"
 
 namespace rotviz::scene_reader {

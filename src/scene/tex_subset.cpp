@@ -20,7 +20,9 @@ struct TexCommand {
 
 // A command TeX makes one math character of (Greek, \\prime, \\infty, …): it may be an argument
 // bare.
-constexpr TexCommand mathCharacter(std::string_view name) { return TexCommand{name, 0, false, true}; }
+constexpr TexCommand mathCharacter(std::string_view name) {
+  return TexCommand{name, 0, false, true};
+}
 
 constexpr std::array kTexCommands = {
     // Greek, lower and upper case, and the var forms.
@@ -57,16 +59,16 @@ constexpr std::array kTexCommands = {
     TexCommand{"subset", 0}, TexCommand{"subseteq", 0}, TexCommand{"to", 0},
     TexCommand{"rightarrow", 0}, TexCommand{"leftarrow", 0}, TexCommand{"Rightarrow", 0},
     TexCommand{"mapsto", 0}, mathCharacter("infty"), mathCharacter("partial"),
-    mathCharacter("nabla"), mathCharacter("prime"), TexCommand{"ldots", 0},
-    TexCommand{"cdots", 0}, TexCommand{"hbar", 0}, TexCommand{"ell", 0}, TexCommand{"forall", 0},
-    TexCommand{"exists", 0}, TexCommand{"emptyset", 0}, TexCommand{"backslash", 0},
-    TexCommand{"langle", 0}, TexCommand{"rangle", 0},
+    mathCharacter("nabla"), mathCharacter("prime"), TexCommand{"ldots", 0}, TexCommand{"cdots", 0},
+    TexCommand{"hbar", 0}, TexCommand{"ell", 0}, TexCommand{"forall", 0}, TexCommand{"exists", 0},
+    TexCommand{"emptyset", 0}, TexCommand{"backslash", 0}, TexCommand{"langle", 0},
+    TexCommand{"rangle", 0},
     // Functions set upright.
     TexCommand{"sin", 0}, TexCommand{"cos", 0}, TexCommand{"tan", 0}, TexCommand{"arcsin", 0},
-    TexCommand{"arccos", 0}, TexCommand{"arctan", 0}, TexCommand{"sinh", 0},
-    TexCommand{"cosh", 0}, TexCommand{"tanh", 0}, TexCommand{"exp", 0}, TexCommand{"log", 0},
-    TexCommand{"ln", 0}, TexCommand{"det", 0}, TexCommand{"max", 0}, TexCommand{"min", 0},
-    TexCommand{"arg", 0}, TexCommand{"lim", 0},
+    TexCommand{"arccos", 0}, TexCommand{"arctan", 0}, TexCommand{"sinh", 0}, TexCommand{"cosh", 0},
+    TexCommand{"tanh", 0}, TexCommand{"exp", 0}, TexCommand{"log", 0}, TexCommand{"ln", 0},
+    TexCommand{"det", 0}, TexCommand{"max", 0}, TexCommand{"min", 0}, TexCommand{"arg", 0},
+    TexCommand{"lim", 0},
     // Spaces.
     TexCommand{"quad", 0}, TexCommand{"qquad", 0}};
 
@@ -79,8 +81,12 @@ constexpr std::string_view kSubsetNote =
     " is not in the TeX a scene may give (docs/scene-format.md, \"TeX from a scene\"; "
     "--raw-tex lets your own scene's TeX through)";
 
-bool isLetter(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; }
-bool isDigit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+bool isLetter(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) != 0;
+}
+bool isDigit(char c) {
+  return std::isdigit(static_cast<unsigned char>(c)) != 0;
+}
 
 // How a character looks in a message: itself when printable, else its code.
 std::string shown(char c) {
@@ -215,9 +221,10 @@ class SubsetReader {
         return Error{std::string("\\") + c + " as an argument needs braces around it"};
       }
       if (kTexSymbols.find(c) == std::string_view::npos) {
-        return Error{"\\" + (static_cast<unsigned char>(c) >= 0x20 && c != 0x7F
-                                 ? std::string(1, c)
-                                 : " followed by " + shown(c)) +
+        return Error{"\\" +
+                     (static_cast<unsigned char>(c) >= 0x20 && c != 0x7F
+                          ? std::string(1, c)
+                          : " followed by " + shown(c)) +
                      std::string(kSubsetNote)};
       }
       ++at_;
@@ -312,6 +319,8 @@ class SubsetReader {
 
 }  // namespace
 
-Result<void> checkTexSubset(std::string_view tex) { return SubsetReader(tex).read(); }
+Result<void> checkTexSubset(std::string_view tex) {
+  return SubsetReader(tex).read();
+}
 
 }  // namespace rotviz

@@ -121,7 +121,7 @@ class DuplicateKeys final : public nlohmann::json_sax<nlohmann::json> {
   struct Level {
     bool object;
     std::set<std::string> keys;
-    std::string at;  // the key being read (objects)
+    std::string at;     // the key being read (objects)
     std::size_t index;  // the item being read (arrays)
   };
 

@@ -11,8 +11,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -91,12 +91,14 @@ TEST_F(AnimateCli, PdfAndSvgFramesArePagesOfOneSize) {
     EXPECT_EQ(bytes.rfind("%PDF-", 0), 0u) << page;
     // 160x120 pixels at 96 dpi: 120 x 90 points, as a PDF reader reads the page (Cairo writes
     // its MediaBox differently from one version to the next).
-    const std::string info = rotviz::test::toolOutput("pdfinfo '" + (folder_ / page).string() + "'");
+    const std::string info =
+        rotviz::test::toolOutput("pdfinfo '" + (folder_ / page).string() + "'");
     const std::size_t at = info.find("Page size:");
     ASSERT_NE(at, std::string::npos) << info;
     double width = 0.0;
     double height = 0.0;
-    ASSERT_EQ(std::sscanf(info.c_str() + at, "Page size: %lf x %lf pts", &width, &height), 2) << info;
+    ASSERT_EQ(std::sscanf(info.c_str() + at, "Page size: %lf x %lf pts", &width, &height), 2)
+        << info;
     EXPECT_DOUBLE_EQ(width, 120.0) << page;
     EXPECT_DOUBLE_EQ(height, 90.0) << page;
   }
@@ -115,9 +117,9 @@ TEST_F(AnimateCli, PdfAndSvgFramesArePagesOfOneSize) {
 // The folders an output names are made, as docs/documents.md's recipe needs
 // (animate -o 'anim/f_%d.pdf' exited 2: "the folder anim does not exist").
 TEST_F(AnimateCli, MakesTheFoldersItsFramesName) {
-  const ProcessResult run =
-      rotvizIn(folder_, with(kSmall, {"-o", "anim/deeper/f_%d.pdf", "--frames", "2",
-                                      "--manifest", "meta/m.json"}));
+  const ProcessResult run = rotvizIn(
+      folder_,
+      with(kSmall, {"-o", "anim/deeper/f_%d.pdf", "--frames", "2", "--manifest", "meta/m.json"}));
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_TRUE(fs::exists(folder_ / "anim/deeper/f_1.pdf"));
   EXPECT_TRUE(fs::exists(folder_ / "meta/m.json"));

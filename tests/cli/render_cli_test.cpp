@@ -2,8 +2,8 @@
 // the manifest contract, --watch (a process: it runs until a signal stops it), and bad input
 // (exit 2, one line naming the input, nothing written).
 #include <gtest/gtest.h>
-#include <sys/stat.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 

@@ -222,7 +222,8 @@ TEST(DecodingMemory, OutOfMemoryNamesTheImage) {
   const Status status = decodePng(png, "big.png", &out);
   ::setrlimit(RLIMIT_AS, &saved);
   ASSERT_FALSE(status.ok());
-  EXPECT_EQ(status.error, "big.png: not enough memory to decode its 4096x4096 pixels (about 128 MiB)");
+  EXPECT_EQ(status.error,
+            "big.png: not enough memory to decode its 4096x4096 pixels (about 128 MiB)");
 #endif
 }
 

@@ -66,8 +66,8 @@ TEST(OverrideFlags, ErrorsNameTheFlag) {
   EXPECT_EQ(error("--font-size", "900pt"),
             "--font-size: 900pt: expected a font size of 1pt to 500pt");
   EXPECT_EQ(error("--margin", "20in"), "--margin: 20in: expected a margin of at most 10in");
-  EXPECT_EQ(error("--manifest", "/proc/version/m.json").rfind("--manifest: /proc/version/m.json", 0),
-            0u);
+  EXPECT_EQ(
+      error("--manifest", "/proc/version/m.json").rfind("--manifest: /proc/version/m.json", 0), 0u);
   EXPECT_EQ(error("--theme", "neon"), "--theme: expected document, dark or print, got \"neon\"");
   EXPECT_EQ(error("--width", "3x").rfind("--width: 3x: expected a length", 0), 0u);
   EXPECT_EQ(error("--colour", "red"), "--colour: not a flag of a figure");

@@ -16,11 +16,11 @@
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/batch.hpp"
 #include "rotviz/pipeline/comparison.hpp"
-#include "rotviz/pipeline/sequence.hpp"
 #include "rotviz/pipeline/frames.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
+#include "rotviz/pipeline/sequence.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/values.hpp"
 
@@ -779,9 +779,11 @@ TEST(Batch, ListsAreReadInBoundedLines) {
   const std::string close(100000, ']');
   {
     std::ofstream list(root / "list.jsonl", std::ios::binary);
-    list << R"({"scene": )" << deep << close << R"(, "output": "a.png"})" << "\n";
+    list << R"({"scene": )" << deep << close << R"(, "output": "a.png"})"
+         << "\n";
     list << R"({"scene": {"title": ")" << std::string(kMaxBatchLineBytes, 'x')
-         << R"("}, "output": "b.png"})" << "\n";
+         << R"("}, "output": "b.png"})"
+         << "\n";
     list << R"({"scene": {}, "output": "c.png"})";  // the last line without its end
   }
   BatchOptions options;

@@ -598,8 +598,8 @@ long long darkPixelsNear(const image::Image& image, const Eigen::Vector2d& centr
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       const std::uint8_t* p = image.pixel(x, y);
-      if ((Eigen::Vector2d(x + 0.5, y + 0.5) - centre).norm() <= radius && p[0] < 60 &&
-          p[1] < 60 && p[2] < 60) {
+      if ((Eigen::Vector2d(x + 0.5, y + 0.5) - centre).norm() <= radius && p[0] < 60 && p[1] < 60 &&
+          p[2] < 60) {
         ++dark;
       }
     }

@@ -284,7 +284,8 @@ TEST(SceneFile, DuplicateKeysAreRefused) {
   EXPECT_EQ(errorOf(R"({"camera": {"fov": 30, "view": [1, 2], "fov": 40}})"),
             "fig.json: camera.fov: given twice (a JSON object takes each key once)");
   EXPECT_EQ(
-      errorOf(R"({"objects": [{"type": "point"}, {"type": "point", "at": [0, 0, 0], "at": [1, 0, 0]}]})"),
+      errorOf(
+          R"({"objects": [{"type": "point"}, {"type": "point", "at": [0, 0, 0], "at": [1, 0, 0]}]})"),
       "fig.json: objects[1].at: given twice (a JSON object takes each key once)");
   EXPECT_FALSE(duplicateJsonKey(R"({"a": {"b": 1}, "c": {"b": 2}, "b": [{"b": 3}]})"));
 }

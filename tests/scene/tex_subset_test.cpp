@@ -21,15 +21,42 @@ std::string refusal(const std::string& tex) {
 }
 
 TEST(TexSubset, TheMathAuthorsWritePasses) {
-  for (const char* tex : {"v_i", "\\mathbf{v}_i", "\\boldsymbol{v}_{i}", "\\hat{\\mathbf{n}}",
-                          "\\theta = 125.26^{\\circ}", "\\vartheta", "\\frac{1}{2}", "\\frac12",
-                          "\\sqrt{2}", "\\sqrt[3]{x}", "T_2 T_1", "T_{2} \\cdot T_{1}",
-                          "a \\times b", "v_{i}^{(0)}", "x'", "x''^2", "x_a'", "\\{a\\}",
-                          "a\\,b\\;c\\:d\\!e\\ f", "\\text{after } T", "\\text{Größe}",
-                          "\\bar{x} \\tilde{y} \\vec{z} \\dot{q}", "\\|v\\| \\leq 1",
-                          "\\sin\\theta", "R(\\mathbf{n}, \\theta)", "[0, \\pi]", "-\\infty < x",
-                          "\\mathrm{d}t", "\\_\\#\\$\\%\\&", "{}", "x^\\prime", "e^{i\\pi} + 1 = 0",
-                          "x^\\alpha", "x^{\\sum}", "\\hat{\\,}", "\\text{Øre, café}"}) {
+  for (const char* tex : {"v_i",
+                          "\\mathbf{v}_i",
+                          "\\boldsymbol{v}_{i}",
+                          "\\hat{\\mathbf{n}}",
+                          "\\theta = 125.26^{\\circ}",
+                          "\\vartheta",
+                          "\\frac{1}{2}",
+                          "\\frac12",
+                          "\\sqrt{2}",
+                          "\\sqrt[3]{x}",
+                          "T_2 T_1",
+                          "T_{2} \\cdot T_{1}",
+                          "a \\times b",
+                          "v_{i}^{(0)}",
+                          "x'",
+                          "x''^2",
+                          "x_a'",
+                          "\\{a\\}",
+                          "a\\,b\\;c\\:d\\!e\\ f",
+                          "\\text{after } T",
+                          "\\text{Größe}",
+                          "\\bar{x} \\tilde{y} \\vec{z} \\dot{q}",
+                          "\\|v\\| \\leq 1",
+                          "\\sin\\theta",
+                          "R(\\mathbf{n}, \\theta)",
+                          "[0, \\pi]",
+                          "-\\infty < x",
+                          "\\mathrm{d}t",
+                          "\\_\\#\\$\\%\\&",
+                          "{}",
+                          "x^\\prime",
+                          "e^{i\\pi} + 1 = 0",
+                          "x^\\alpha",
+                          "x^{\\sum}",
+                          "\\hat{\\,}",
+                          "\\text{Øre, café}"}) {
     const Result<void> ok = checkTexSubset(tex);
     EXPECT_TRUE(ok.ok()) << tex << ": " << (ok.ok() ? "" : ok.error().message);
   }
@@ -107,9 +134,9 @@ TEST(TexSubset, ASceneIsRefusedAtItsKeyUnlessItsTexIsTrusted) {
   ASSERT_FALSE(builtIn.ok());
   EXPECT_NE(builtIn.error().message.find("labels.v_i.tex: \\immediate"), std::string::npos)
       << builtIn.error().message;
-  EXPECT_FALSE(parseScene(text.substr(0, text.size() - 4) + "}\"}]}", "fig.json", "/scenes",
-                          {"", true})
-                   .ok());
+  EXPECT_FALSE(
+      parseScene(text.substr(0, text.size() - 4) + "}\"}]}", "fig.json", "/scenes", {"", true})
+          .ok());
 }
 
 // Control characters reach neither a figure nor a document: a label's text, its TeX and a title
