@@ -6,6 +6,8 @@
 // version of Cairo wrote.
 #pragma once
 
+#include <cairo.h>
+
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -15,8 +17,6 @@
 #include "rotviz/image/image.hpp"
 #include "rotviz/scene/figure.hpp"
 #include "rotviz/scene/markup.hpp"
-
-using cairo_t = struct _cairo;
 
 namespace rotviz::render {
 
