@@ -115,8 +115,21 @@ void collectPoints(const Figure& figure, std::vector<Eigen::Vector3d>& points) {
 
 Eigen::Vector3d viewDirection(const Camera& camera) {
   const double az = camera.azimuthDeg * kPi / 180.0;
-  const double el = std::clamp(camera.elevationDeg, -89.9, 89.9) * kPi / 180.0;
+  const double el = std::clamp(camera.elevationDeg, -90.0, 90.0) * kPi / 180.0;
   return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+}
+
+Eigen::Vector3d viewUp(const Camera& camera) {
+  // Near the poles +z is (nearly) the line of sight: there the screen's up is the horizontal
+  // direction that +z's projection tends to as the elevation reaches ±90°, away from the eye
+  // above and towards it below, so that the view turns smoothly into the pole and is drawn at
+  // the elevation asked (it was drawn at ±89.9° while --print-scene said 90).
+  if (std::abs(camera.elevationDeg) < 89.0) {
+    return Eigen::Vector3d::UnitZ();
+  }
+  const double az = camera.azimuthDeg * kPi / 180.0;
+  const Eigen::Vector3d horizontal(std::cos(az), std::sin(az), 0.0);
+  return camera.elevationDeg > 0.0 ? Eigen::Vector3d(-horizontal) : horizontal;
 }
 
 Scene3d sceneBounds(std::vector<Eigen::Vector3d> points, std::vector<LabelExtent> labels) {
@@ -150,8 +163,7 @@ Framing framingFor(const CameraFit& fit, const Scene3d& scene, const RenderOptio
                    const Camera& camera) {
   const double aspect = static_cast<double>(options.width) / options.height;
   Framing f;
-  f.view = lookAt(fit.target + fit.distance * viewDirection(camera), fit.target,
-                  Eigen::Vector3d::UnitZ());
+  f.view = lookAt(fit.target + fit.distance * viewDirection(camera), fit.target, viewUp(camera));
   const auto [nearest, farthest] = depthRange(f.view, scene.points);
   const double near = std::max(1e-3 * fit.distance, 0.5 * nearest);
   const double far = std::max(farthest * 1.5, near * 2.0) + scene.radius;

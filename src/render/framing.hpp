@@ -49,7 +49,10 @@ struct CameraFit {
   double halfHeight;
 };
 
+// From the target towards the eye, at the camera's azimuth and elevation (degrees, ±90 at the
+// poles), and the up its view is drawn with: +z, or at a pole the horizontal it tends to.
 Eigen::Vector3d viewDirection(const Camera& camera);
+Eigen::Vector3d viewUp(const Camera& camera);
 
 struct Scene3d {
   std::vector<Eigen::Vector3d> points;

@@ -58,6 +58,40 @@ TEST(Framing, FitFillsTheImageLessTheMarginAndCentres) {
   }
 }
 
+// A camera at elevation ±90 looks straight down (up) the z axis, as --print-scene says, and its
+// picture is the limit of the elevations below: the same as at 89.99°, within the difference
+// of 0.01° (it was clamped to 89.9°, so 90 drew 89.9).
+TEST(Framing, ThePolesAreDrawnAtThemAndTurnSmoothlyIntoThem) {
+  RenderOptions options;
+  options.width = 400;
+  options.height = 300;
+  const Scene3d scene = sceneBounds({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, -1, -1}}, {});
+  for (const double pole : {90.0, -90.0}) {
+    Camera camera;
+    camera.azimuthDeg = -120.0;
+    camera.elevationDeg = pole;
+    EXPECT_NEAR((viewDirection(camera) - Eigen::Vector3d(0, 0, pole > 0 ? 1 : -1)).norm(), 0.0,
+                1e-12);
+    const CameraFit fit = fitCamera(scene, options, camera, labelPixels(options));
+    const Framing at = framingFor(fit, scene, options, camera);
+    camera.elevationDeg = pole > 0 ? 89.99 : -89.99;
+    const auto furthestFrom = [&](const Framing& other) {
+      double furthest = 0.0;
+      for (const Eigen::Vector3d& p : scene.points) {
+        furthest = std::max(furthest, (toPixel(projectNdc(at, p), 400, 300) -
+                                       toPixel(projectNdc(other, p), 400, 300))
+                                          .norm());
+      }
+      return furthest;
+    };
+    const double near = furthestFrom(framingFor(fit, scene, options, camera));
+    EXPECT_LT(near, 0.05) << pole;
+    // And not the 89.9° it was clamped to, ten times as far.
+    camera.elevationDeg = pole > 0 ? 89.9 : -89.9;
+    EXPECT_GT(furthestFrom(framingFor(fit, scene, options, camera)), 5.0 * near) << pole;
+  }
+}
+
 TEST(Framing, PointSetKeepsEachPointOnceInTheOrderFirstSeen) {
   PointSet set;
   set.add({{1, 0, 0}, {0, 1, 0}, {1, 0, 0}});
