@@ -70,7 +70,12 @@ int runBatch(const BatchFlags& flags) {
       problem(said.rfind(entry.where, 0) == 0 ? said : entry.where + ": " + said);
       continue;
     }
-    for (const std::string& warning : sceneWarnings(*resolved)) {
+    std::vector<std::string> warnings = sceneWarnings(*resolved);
+    if (std::string stale = staleTexWarning(StillFiles{entry.output, "", entry.latex});
+        !stale.empty()) {
+      warnings.push_back(std::move(stale));
+    }
+    for (const std::string& warning : warnings) {
       std::cerr << terminalSafe(entry.where) << ": rotviz: warning: " << terminalSafe(warning)
                 << "\n";
     }

@@ -106,6 +106,9 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
   for (const std::string& warning : sceneWarnings(in)) {
     std::cerr << "rotviz: warning: " << terminalSafe(warning) << "\n";
   }
+  if (const std::string stale = staleTexWarning(files); !stale.empty()) {
+    std::cerr << "rotviz: warning: " << terminalSafe(stale) << "\n";
+  }
   if (const std::string warning =
           samplesWarning(in.render.samples, written->samples, in.render.width, in.render.height);
       !vector && !warning.empty()) {

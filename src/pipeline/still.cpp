@@ -94,6 +94,17 @@ Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
   return {};
 }
 
+std::string staleTexWarning(const StillFiles& files) {
+  std::error_code ignored;
+  if (files.latex || render::vectorFormatOf(files.output) != render::VectorFormat::Pdf ||
+      !std::filesystem::exists(files.output + "_tex", ignored)) {
+    return {};
+  }
+  return files.output +
+         "_tex is left from an earlier --latex run: a document that inputs it "
+         "sets its labels over those this PDF now draws (render with --latex, or remove it)";
+}
+
 Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files, GlStack* gl,
                                 bool namesFlags) {
   const std::vector<std::pair<std::string, std::string>> flags = {{"--manifest", in.manifest},

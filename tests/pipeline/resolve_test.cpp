@@ -21,6 +21,7 @@
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
 #include "rotviz/pipeline/sequence.hpp"
+#include "rotviz/pipeline/still.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/values.hpp"
 
@@ -739,6 +740,21 @@ TEST(Outputs, NoFrameIsTheSceneOrItsFiles) {
         std::string::npos)
         << ok.error().message;
   }
+  fs::remove_all(root);
+}
+
+// A PDF written without --latex beside an earlier run's .pdf_tex is warned of (the document's
+// LaTeX labels fell over the PDF's own); nothing is said where the picture matches.
+TEST(Outputs, AStalePdfTexIsSaid) {
+  const fs::path root = fs::temp_directory_path() / ("rotviz-stale-" + std::to_string(::getpid()));
+  fs::create_directories(root);
+  const std::string pdf = (root / "fig.pdf").string();
+  EXPECT_EQ(staleTexWarning(StillFiles{pdf, "", false}), "");
+  std::ofstream(pdf + "_tex") << "% an earlier run's";
+  EXPECT_NE(staleTexWarning(StillFiles{pdf, "", false}).find("fig.pdf_tex is left from an earlier"),
+            std::string::npos);
+  EXPECT_EQ(staleTexWarning(StillFiles{pdf, "", true}), "");  // --latex writes it anew
+  EXPECT_EQ(staleTexWarning(StillFiles{(root / "fig.svg").string(), "", false}), "");
   fs::remove_all(root);
 }
 

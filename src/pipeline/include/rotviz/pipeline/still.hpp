@@ -24,6 +24,11 @@ struct StillFiles {
 // --overlay a .tikz beside a PNG, and no output over an input or another output.
 Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files);
 
+// A PDF written without --latex beside the OUTPUT_tex of an earlier --latex run: LaTeX would
+// set that picture's labels over the PDF's own. The warning's text, else empty (the file is the
+// user's to remove or remake; nothing is deleted).
+std::string staleTexWarning(const StillFiles& files);
+
 struct WrittenStill {
   std::size_t bytes = 0;     // the figure's file
   std::size_t polygons = 0;  // a PDF or SVG: its polygons and strokes
