@@ -150,6 +150,16 @@ int watchRender(const RenderFlags& flags) {
         files.push_back(given);  // a scene that did not read is watched until it does
       }
     }
+    // A render that failed read less than the last (a mesh saved broken stops the scene's
+    // resolution before its meshes are listed): what was watched stays watched, so that the
+    // repair is seen.
+    if (status != 0) {
+      for (const std::string& before : watched) {
+        if (std::find(files.begin(), files.end(), before) == files.end()) {
+          files.push_back(before);
+        }
+      }
+    }
     if (files != watched) {
       if (Result<void> ok = watch.watch(files); !ok) {
         return fail(ok.error().message);

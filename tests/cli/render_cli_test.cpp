@@ -50,6 +50,59 @@ std::pair<int, int> pngSize(const std::string& bytes) {
   return {be32(16), be32(20)};
 }
 
+// A mesh saved broken fails the render, and the repaired mesh is still watched and renders again
+// (the broken save stopped the watch on the mesh, so the repair was never seen).
+TEST_F(RenderCli, WatchSeesAMeshRepairedAfterABadSave) {
+  const auto writeMesh = [&](const std::string& text) {
+    std::ofstream(folder_ / "body.tmp") << text;
+    fs::rename(folder_ / "body.tmp", folder_ / "body.obj");
+  };
+  const std::string good = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\n";
+  writeMesh(good);
+  std::ofstream(folder_ / "scene.json") << R"({"mesh": "body.obj", "image": {"size": [160, 120]}})";
+  const fs::path err = folder_ / "stderr.txt";
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(folder_.c_str()) != 0 || freopen(err.c_str(), "w", stderr) == nullptr) {
+      _exit(127);
+    }
+    execl(ROTVIZ_EXE, ROTVIZ_EXE, "render", "--scene", "scene.json", "--watch", "-o", "fig.png",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  // Stopped however the test ends, so that a failure leaves no watcher running.
+  struct Stop {
+    pid_t pid;
+    ~Stop() {
+      kill(pid, SIGTERM);
+      int status = 0;
+      waitpid(pid, &status, 0);
+    }
+  } stop{pid};
+  const auto says = [&](const std::string& text, int times) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+      const std::string log = readFile(err);
+      int found = 0;
+      for (std::size_t at = log.find(text); at != std::string::npos; at = log.find(text, at + 1)) {
+        ++found;
+      }
+      if (found >= times) {
+        return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+  };
+  ASSERT_TRUE(says("rotviz: wrote fig.png; watching 2 files", 1)) << readFile(err);
+  writeMesh("v 0 0 0\nf 1 2 3\n");  // an index past the vertices: refused
+  ASSERT_TRUE(says("did not write fig.png; watching 2 files", 1)) << readFile(err);
+  writeMesh(good);
+  EXPECT_TRUE(says("rotviz: wrote fig.png; watching 2 files", 2)) << readFile(err);
+}
+
 // --watch renders, then renders again when the scene file changes (here saved by renaming a
 // new file over it, as editors do); a broken scene is reported and the output kept; SIGTERM
 // stops it, leaving the output whole and no temporary.
