@@ -18,6 +18,7 @@ import os
 import re
 import shlex
 import shutil
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -103,15 +104,22 @@ def run(command, folder, env, results):
         return
     words = shlex.split(command, comments=True)
     watching = "--watch" in words
+    # In a process group of its own, so that a timeout stops the whole command (bash and what it
+    # started), and nothing is left holding the pipes.
+    process = subprocess.Popen(["bash", "-c", command], cwd=folder, env=env, text=True,
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               start_new_session=True)
     try:
-        done = subprocess.run(["bash", "-c", command], cwd=folder, env=env, capture_output=True,
-                              text=True, timeout=4 if watching else 300)
+        out, err = process.communicate(timeout=4 if watching else 300)
     except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signal.SIGTERM)
+        process.communicate()
         if watching:
             results.append(("passed", command, "still watching after 4 s"))
         else:
             results.append(("failed", command, "did not finish in 300 s"))
         return
+    done = subprocess.CompletedProcess(process.args, process.returncode, out, err)
     allowed = {0, 1} if words[:2] == ["rotviz", "diff"] else {0}
     if watching:
         results.append(("failed", command, "stopped watching: " + done.stderr.strip()))
