@@ -50,6 +50,22 @@ std::pair<int, int> pngSize(const std::string& bytes) {
   return {be32(16), be32(20)};
 }
 
+// `rotviz render --scene scene.json --watch -o fig.png` started in `folder`, its stderr to `err`:
+// the process, which runs until a signal stops it.
+pid_t startWatching(const fs::path& folder, const fs::path& err) {
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(folder.c_str()) != 0 || freopen(err.c_str(), "w", stderr) == nullptr) {
+      _exit(127);
+    }
+    execl(ROTVIZ_EXE, ROTVIZ_EXE, "render", "--scene", "scene.json", "--watch", "-o", "fig.png",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
 // A mesh saved broken fails the render, and the repaired mesh is still watched and renders again
 // (the broken save stopped the watch on the mesh, so the repair was never seen).
 TEST_F(RenderCli, WatchSeesAMeshRepairedAfterABadSave) {
@@ -61,16 +77,7 @@ TEST_F(RenderCli, WatchSeesAMeshRepairedAfterABadSave) {
   writeMesh(good);
   std::ofstream(folder_ / "scene.json") << R"({"mesh": "body.obj", "image": {"size": [160, 120]}})";
   const fs::path err = folder_ / "stderr.txt";
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (chdir(folder_.c_str()) != 0 || freopen(err.c_str(), "w", stderr) == nullptr) {
-      _exit(127);
-    }
-    execl(ROTVIZ_EXE, ROTVIZ_EXE, "render", "--scene", "scene.json", "--watch", "-o", "fig.png",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t pid = startWatching(folder_, err);
   ASSERT_GT(pid, 0);
   // Stopped however the test ends, so that a failure leaves no watcher running.
   struct Stop {
@@ -113,16 +120,7 @@ TEST_F(RenderCli, WatchRendersAgainWhenTheSceneChanges) {
   };
   writeScene(R"({"image": {"size": [160, 120]}})");
   const fs::path err = folder_ / "stderr.txt";
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (chdir(folder_.c_str()) != 0 || freopen(err.c_str(), "w", stderr) == nullptr) {
-      _exit(127);
-    }
-    execl(ROTVIZ_EXE, ROTVIZ_EXE, "render", "--scene", "scene.json", "--watch", "-o", "fig.png",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t pid = startWatching(folder_, err);
   ASSERT_GT(pid, 0);
   // Waits until stderr has `lines` lines (each render ends in one): false after 60 s.
   const auto linesReach = [&](int lines) {
