@@ -8,6 +8,7 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <mutex>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include "rotviz/scene/mesh_import.hpp"
 #include "rotviz/scene/values.hpp"
@@ -26,8 +28,14 @@ namespace {
 // Read as the file has it (only triangulated), so that the vertices can be checked before
 // later steps merge or drop the non-finite ones; then the rest of the processing.
 constexpr unsigned kReadFlags = aiProcess_ValidateDataStructure | aiProcess_Triangulate;
-constexpr unsigned kProcessFlags = aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
-                                   aiProcess_SortByPType | aiProcess_PreTransformVertices;
+// Normals that a file lacks are made by creaseNormals below, not by assimp: its
+// GenSmoothNormals gives each shared corner one normal, so the faces of a cube read from PLY or
+// OFF (corners shared, as such files have them) would be shaded as if round.
+constexpr unsigned kProcessFlags =
+    aiProcess_JoinIdenticalVertices | aiProcess_SortByPType | aiProcess_PreTransformVertices;
+
+// The smoothing limit: faces meeting at less than this share their corners' normals.
+constexpr float kSmoothingDeg = 30.0f;
 
 // How much of a file importerMessage compares against.
 constexpr std::size_t kMessageCheckBytes = 64u << 20;
@@ -110,10 +118,68 @@ const aiScene* process(Assimp::Importer& importer, const aiScene* scene, const s
   return processed;
 }
 
+// Normals for a part that has none: each corner of a triangle gets the area-weighted mean of
+// the normals of the triangles round that corner's vertex that lie within kSmoothingDeg of its
+// own, so that a cube's faces are flat and a sphere's facets smooth; a vertex whose triangles
+// fall into several such groups is split into one vertex each. `positions` and `indices` are
+// the part's (indices into positions) and are replaced by the split ones.
+void creaseNormals(std::vector<Eigen::Vector3f>& positions, std::vector<std::uint32_t>& indices,
+                   std::vector<Eigen::Vector3f>& normals) {
+  const std::size_t faces = indices.size() / 3;
+  std::vector<Eigen::Vector3f> weighted(faces);  // twice the area, along the normal
+  std::vector<Eigen::Vector3f> unit(faces);
+  std::vector<std::vector<std::uint32_t>> around(positions.size());
+  for (std::size_t f = 0; f < faces; ++f) {
+    const Eigen::Vector3f& a = positions[indices[3 * f]];
+    weighted[f] = (positions[indices[3 * f + 1]] - a).cross(positions[indices[3 * f + 2]] - a);
+    const float length = weighted[f].norm();
+    unit[f] = length > 0.0f ? Eigen::Vector3f(weighted[f] / length) : Eigen::Vector3f::Zero();
+    for (int k = 0; k < 3; ++k) {
+      around[indices[3 * f + k]].push_back(static_cast<std::uint32_t>(f));
+    }
+  }
+  const float limit = std::cos(kSmoothingDeg * 3.14159265f / 180.0f);
+  std::vector<Eigen::Vector3f> outPositions;
+  std::vector<Eigen::Vector3f> outNormals;
+  std::vector<std::uint32_t> outIndices(indices.size());
+  // For each vertex, the split copies made so far: their normal and their new index.
+  std::vector<std::vector<std::pair<Eigen::Vector3f, std::uint32_t>>> copies(positions.size());
+  for (std::size_t f = 0; f < faces; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = indices[3 * f + k];
+      Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+      for (const std::uint32_t g : around[v]) {
+        if (unit[g].dot(unit[f]) >= limit) {
+          sum += weighted[g];
+        }
+      }
+      const float length = sum.norm();
+      const Eigen::Vector3f normal =
+          length > 0.0f ? Eigen::Vector3f(sum / length) : Eigen::Vector3f::Zero();
+      std::uint32_t index = 0;
+      bool found = false;
+      for (const auto& [n, i] : copies[v]) {
+        if ((n - normal).squaredNorm() < 1e-10f) {
+          index = i;
+          found = true;
+          break;
+        }
+      }
+      if (!found) {
+        index = static_cast<std::uint32_t>(outPositions.size());
+        outPositions.push_back(positions[v]);
+        outNormals.push_back(normal);
+        copies[v].emplace_back(normal, index);
+      }
+      outIndices[3 * f + k] = index;
+    }
+  }
+  positions = std::move(outPositions);
+  normals = std::move(outNormals);
+  indices = std::move(outIndices);
+}
+
 void configure(Assimp::Importer& importer) {
-  // Smooth normals across edges below 30°, so that a prism stays faceted and a scanned
-  // surface looks smooth.
-  importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 30.0f);
   // Points and lines carry no surface: drop them.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -143,20 +209,22 @@ MeshResult convert(const aiScene* scene, const std::string& name, const MeshLimi
       return Error{name + ": has more than " + std::to_string(3 * limits.maxTriangles) +
                    " vertices, three times the triangle limit"};
     }
-    const auto base = static_cast<std::uint32_t>(mesh->positions.size());
+    std::vector<Eigen::Vector3f> positions;
+    std::vector<Eigen::Vector3f> normals;
+    std::vector<std::uint32_t> indices;
     for (unsigned v = 0; v < part->mNumVertices; ++v) {
       const aiVector3D& p = part->mVertices[v];
       const Eigen::Vector3f position(p.x, p.y, p.z);
       if (!position.allFinite()) {
         return Error{name + ": vertex " + std::to_string(v) + " has a non-finite coordinate"};
       }
-      mesh->positions.push_back(position);
+      positions.push_back(position);
       Eigen::Vector3f normal = Eigen::Vector3f::Zero();
       if (part->HasNormals()) {
         const aiVector3D& n = part->mNormals[v];
         normal = Eigen::Vector3f(n.x, n.y, n.z);
       }
-      mesh->normals.push_back(normal.allFinite() ? normal : Eigen::Vector3f::Zero());
+      normals.push_back(normal.allFinite() ? normal : Eigen::Vector3f::Zero());
     }
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
       const aiFace& face = part->mFaces[f];
@@ -167,8 +235,17 @@ MeshResult convert(const aiScene* scene, const std::string& name, const MeshLimi
         if (face.mIndices[k] >= part->mNumVertices) {
           return Error{name + ": face " + std::to_string(f) + " refers to a missing vertex"};
         }
-        mesh->indices.push_back(base + face.mIndices[k]);
+        indices.push_back(face.mIndices[k]);
       }
+    }
+    if (!part->HasNormals()) {
+      creaseNormals(positions, indices, normals);
+    }
+    const auto base = static_cast<std::uint32_t>(mesh->positions.size());
+    mesh->positions.insert(mesh->positions.end(), positions.begin(), positions.end());
+    mesh->normals.insert(mesh->normals.end(), normals.begin(), normals.end());
+    for (const std::uint32_t i : indices) {
+      mesh->indices.push_back(base + i);
     }
   }
   if (mesh->indices.empty()) {

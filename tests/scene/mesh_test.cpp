@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "rotviz/scene/mesh_import.hpp"
@@ -404,6 +406,71 @@ TEST(MeshReply, BrokenPromisesAreRefused) {
   std::string wrongMagic = encodeMeshReply(shared(twoTriangles()));
   wrongMagic[0] = 'X';
   EXPECT_FALSE(decodeMeshReply(wrongMagic, "w.obj", {}).ok());
+}
+
+// A file without normals is shaded by normals made with a 30° crease: a cube read from PLY and
+// from OFF (its corners shared by three faces, as such files have them) has flat faces, each
+// corner of a triangle carrying its face's normal (assimp's own smoothing gave each shared
+// corner the mean of its three faces, so the faces looked round with a bright crease); an
+// octahedron's faces meet at 109.5°, so they stay flat too; a fan of faces 10° apart shares
+// its normals (smooth), and an OBJ's own normals are kept as the file gives them.
+TEST(MeshNormals, MadeFlatAcrossCreasesAndSmoothWithin) {
+  MeshLimits inProcess;
+  inProcess.import = MeshImport::InProcess;
+  const std::string corners = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n";
+  const std::string quads = "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 6\nproperty list uchar int vertex_indices\nend_header\n" +
+      corners + quads;
+  const std::string off = "OFF\n8 6 0\n" + corners + quads;
+  const std::string octahedron =
+      "v 1 0 0\nv -1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n"
+      "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n";
+  const auto faceNormal = [](const MeshData& m, std::size_t t) {
+    const Eigen::Vector3f& a = m.positions[m.indices[t]];
+    return Eigen::Vector3f(
+        (m.positions[m.indices[t + 1]] - a).cross(m.positions[m.indices[t + 2]] - a).normalized());
+  };
+  for (const auto& [bytes, format] :
+       {std::pair{ply, "ply"}, std::pair{off, "off"}, std::pair{octahedron, "obj"}}) {
+    SCOPED_TRACE(format);
+    const MeshResult mesh =
+        loadMeshFromMemory(bytes, format, std::string("m.") + format, inProcess);
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    const MeshData& m = **mesh;
+    ASSERT_EQ(m.normals.size(), m.positions.size());
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+      const Eigen::Vector3f face = faceNormal(m, t);
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3f& n = m.normals[m.indices[t + k]];
+        EXPECT_NEAR(n.norm(), 1.0f, 1e-5f);
+        EXPECT_GT(std::abs(n.dot(face)), 1.0f - 1e-5f) << "triangle " << t / 3 << " corner " << k;
+      }
+    }
+  }
+  // Five faces round the apex of a shallow cone, 10° from one another: one normal at the apex.
+  std::string fan = "v 0 0 1\n";
+  for (int k = 0; k < 6; ++k) {
+    const double a = 0.15 * k;
+    fan += "v " + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0.9\n";
+  }
+  for (int k = 0; k < 5; ++k) {
+    fan += "f 1 " + std::to_string(k + 2) + " " + std::to_string(k + 3) + "\n";
+  }
+  const MeshResult smooth = loadMeshFromMemory(fan, "obj", "fan.obj", inProcess);
+  ASSERT_TRUE(smooth.ok()) << smooth.error().message;
+  int apexCopies = 0;
+  for (const Eigen::Vector3f& p : (*smooth)->positions) {
+    apexCopies += p.isApprox(Eigen::Vector3f(0, 0, 1)) ? 1 : 0;
+  }
+  EXPECT_EQ(apexCopies, 1);
+  const MeshResult given = loadMeshFromMemory(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0.6 0 0.8\nf 1//1 2//1 3//1\n", "obj", "n.obj", inProcess);
+  ASSERT_TRUE(given.ok()) << given.error().message;
+  for (const Eigen::Vector3f& n : (*given)->normals) {
+    EXPECT_TRUE(n.isApprox(Eigen::Vector3f(0.6f, 0.0f, 0.8f), 1e-5f)) << n.transpose();
+  }
 }
 
 }  // namespace
