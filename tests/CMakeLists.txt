@@ -101,7 +101,8 @@ gtest_discover_tests(contrast_tests TEST_PREFIX "pipeline." PROPERTIES LABELS "g
                      DISCOVERY_TIMEOUT 60)
 # PDF and SVG figures rasterised by Poppler and librsvg (scripts/setup.sh installs
 # poppler-utils and librsvg2-bin) and compared with the PNGs the GL renderer draws.
-add_executable(vector_tests pipeline/vector_test.cpp pipeline/vector_latex_test.cpp)
+add_executable(vector_tests pipeline/vector_test.cpp pipeline/vector_latex_test.cpp
+                            pipeline/vector_random_test.cpp)
 target_link_libraries(vector_tests PRIVATE rotviz::pipeline GTest::gtest_main
                                            nlohmann_json::nlohmann_json rotviz_warnings)
 target_compile_definitions(vector_tests PRIVATE

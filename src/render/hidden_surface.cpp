@@ -141,34 +141,46 @@ class Tree {
                     std::vector<int>& back) {
     const Entry source = entries_[static_cast<std::size_t>(index)];
     const std::vector<Eigen::Vector3d>& points = source.primitive.points;
+    const std::vector<std::uint8_t>& inner = source.primitive.inner;
     std::vector<Eigen::Vector3d> f;
     std::vector<Eigen::Vector3d> b;
+    // Each piece's edges as in `inner`: the part of an edge of the polygon keeps its mark, the
+    // cut is inner.
+    std::vector<std::uint8_t> fInner;
+    std::vector<std::uint8_t> bInner;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const Eigen::Vector3d& p = points[i];
       const Eigen::Vector3d& q = points[(i + 1) % points.size()];
       const double dp = plane.distance(p);
       const double dq = plane.distance(q);
+      const std::uint8_t mark = inner.empty() ? 1 : inner[i];
       if (dp >= -eps_) {
         f.push_back(p);
+        fInner.push_back(dq >= -eps_ || dp > eps_ ? mark : 1);
       }
       if (dp <= eps_) {
         b.push_back(p);
+        bInner.push_back(dq <= eps_ || dp < -eps_ ? mark : 1);
       }
       if ((dp > eps_ && dq < -eps_) || (dp < -eps_ && dq > eps_)) {
         const Eigen::Vector3d x = p + (q - p) * (dp / (dp - dq));
         f.push_back(x);
+        fInner.push_back(dq > eps_ ? mark : 1);
         b.push_back(x);
+        bInner.push_back(dq < -eps_ ? mark : 1);
       }
     }
-    const auto keep = [&](std::vector<Eigen::Vector3d> piece, std::vector<int>& into) {
+    const auto keep = [&](std::vector<Eigen::Vector3d> piece, std::vector<std::uint8_t> marks,
+                          std::vector<int>& into) {
       if (piece.size() >= 3) {
         Entry entry = source;
         entry.primitive.points = std::move(piece);
+        entry.primitive.inner = inner.empty() ? std::vector<std::uint8_t>{} : std::move(marks);
         into.push_back(add(std::move(entry)));
       }
     };
-    keep(std::move(f), front);
-    keep(std::move(b), back);
+    keep(std::move(f), std::move(fInner), front);
+    keep(std::move(b), std::move(bInner), back);
   }
 
   // Of a few candidates — the largest polygon (big faces cut into many pieces otherwise) and
@@ -242,8 +254,12 @@ class Tree {
         // A leaf of polygons that split nothing: painted from the farthest to the nearest.
         std::vector<std::pair<double, int>> byDistance;
         for (int p : polygons) {
-          const std::vector<Eigen::Vector3d>& points =
-              entries_[static_cast<std::size_t>(p)].primitive.points;
+          const ViewPrimitive& primitive = entries_[static_cast<std::size_t>(p)].primitive;
+          if (!std::isnan(primitive.sortDepth)) {
+            byDistance.emplace_back(primitive.sortDepth, p);
+            continue;
+          }
+          const std::vector<Eigen::Vector3d>& points = primitive.points;
           Eigen::Vector3d centre = Eigen::Vector3d::Zero();
           for (const Eigen::Vector3d& q : points) {
             centre += q;
@@ -284,6 +300,16 @@ class Tree {
             break;
         }
       }
+      // What lies in one plane is painted as the GL renderer's depth test draws it there: the
+      // opaque polygons in the order of their sources (a later one wins at an equal depth), then
+      // the translucent ones over them (drawn after the opaque ones) — a disc on a face shows.
+      std::stable_sort(on.begin(), on.end(), [&](int a, int b) {
+        const ViewPrimitive& pa = entries_[static_cast<std::size_t>(a)].primitive;
+        const ViewPrimitive& pb = entries_[static_cast<std::size_t>(b)].primitive;
+        const bool ta = pa.color.a < 1.0f;
+        const bool tb = pb.color.a < 1.0f;
+        return ta != tb ? tb : pa.source < pb.source;
+      });
       const int frontNode = static_cast<int>(nodes_.size());
       nodes_.emplace_back();
       const int backNode = static_cast<int>(nodes_.size());

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "rotviz/core/result.hpp"
@@ -26,6 +27,18 @@ struct ViewPrimitive {
   // Whether its plane may split others (else it is only split, and ordered by depth among the
   // others that do not split in its cell: for faint copies, whose order matters little).
   bool splits = true;
+  // For those that do not split: the depth to order them by in their cell (the larger the
+  // nearer: view z in orthographic views, minus the distance from the eye in perspective ones);
+  // NaN: their centre's.
+  double sortDepth = std::numeric_limits<double>::quiet_NaN();
+  // For polygons: which edges (edge k from points[k] to the next) a neighbour of the same surface
+  // shares, so that the seam stroke that hides the background between the two (VectorCanvas::
+  // polygon) goes along them and not along the surface's outline, which it would thicken;
+  // empty: all of them. A cut made by the hiding is such an edge.
+  std::vector<std::uint8_t> inner = {};
+  // The seam's width in pixels when it must be narrower than the usual (a thin surface's
+  // facets, whose seams would otherwise reach past its outline and thicken it); < 0: the usual.
+  double seamPx = -1.0;
   // For segments: whether each end is an end of the original segment (not a cut).
   bool startIsEnd = true;
   bool endIsEnd = true;

@@ -55,6 +55,17 @@ std::array<int, 4> bytesOf(const Color& c) {
   return {byte(c.r), byte(c.g), byte(c.b), byte(c.a)};
 }
 
+// Twice the signed area of a polygon (its turn: positive one way, negative the other).
+double signedArea(const std::vector<Eigen::Vector2d>& points) {
+  double area = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d& a = points[i];
+    const Eigen::Vector2d& b = points[(i + 1) % points.size()];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  return area;
+}
+
 class CairoCanvas final : public VectorCanvas {
  public:
   explicit CairoCanvas(cairo_t* cr) : cr_(cr) {
@@ -62,31 +73,28 @@ class CairoCanvas final : public VectorCanvas {
     cairo_set_line_cap(cr_, CAIRO_LINE_CAP_BUTT);
   }
 
-  void polygon(const std::vector<Eigen::Vector2d>& points, const Color& color,
-               double seamPt) override {
+  void polygons(const std::vector<std::vector<Eigen::Vector2d>>& paths,
+                const Color& color) override {
     setColor(color);
     cairo_new_path(cr_);
-    for (const Eigen::Vector2d& p : points) {
-      cairo_line_to(cr_, p.x(), p.y());
+    for (const std::vector<Eigen::Vector2d>& points : paths) {
+      if (points.size() < 3) {
+        continue;
+      }
+      const bool turn = signedArea(points) < 0.0;
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        // To 1/100 pt, as the SVG's: Cairo writes what it is given to 1/1000.
+        const Eigen::Vector2d p =
+            (points[turn ? points.size() - 1 - k : k] * 100.0).array().round() / 100.0;
+        if (k == 0) {
+          cairo_move_to(cr_, p.x(), p.y());
+        } else {
+          cairo_line_to(cr_, p.x(), p.y());
+        }
+      }
     }
-    cairo_close_path(cr_);
-    if (seamPt > 0.0) {
-      cairo_set_line_width(cr_, seamPt);
-      cairo_fill_preserve(cr_);
-      cairo_stroke(cr_);
-    } else {
-      cairo_fill(cr_);
-    }
-  }
-
-  void line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double widthPt,
-            const Color& color) override {
-    setColor(color);
-    cairo_new_path(cr_);
-    cairo_move_to(cr_, a.x(), a.y());
-    cairo_line_to(cr_, b.x(), b.y());
-    cairo_set_line_width(cr_, widthPt);
-    cairo_stroke(cr_);
+    cairo_set_fill_rule(cr_, CAIRO_FILL_RULE_WINDING);
+    cairo_fill(cr_);
   }
 
   void glyphs(FontStyle style, double sizePt, const std::vector<CanvasGlyph>& run,
@@ -307,29 +315,24 @@ SvgCanvas::SvgCanvas(double widthPt, double heightPt) : state_(std::make_unique<
 
 SvgCanvas::~SvgCanvas() = default;
 
-void SvgCanvas::polygon(const std::vector<Eigen::Vector2d>& points, const Color& color,
-                        double seamPt) {
-  if (points.size() < 3) {
+void SvgCanvas::polygons(const std::vector<std::vector<Eigen::Vector2d>>& paths,
+                         const Color& color) {
+  std::string d;
+  for (const std::vector<Eigen::Vector2d>& points : paths) {
+    if (points.size() < 3) {
+      continue;
+    }
+    const bool turn = signedArea(points) < 0.0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      d += (k == 0 ? "M" : "L") + State::point(points[turn ? points.size() - 1 - k : k]);
+    }
+    d += "Z";
+  }
+  if (d.empty()) {
     return;
   }
-  std::string style = "fill:" + hex(color) + opacity("fill-opacity", color);
-  if (seamPt > 0.0) {
-    style += ";stroke:" + hex(color) + opacity("stroke-opacity", color) +
-             ";stroke-width:" + number(seamPt, 3) + ";stroke-linejoin:round";
-  }
-  std::string d = "M" + State::point(points[0]);
-  for (std::size_t i = 1; i < points.size(); ++i) {
-    d += "L" + State::point(points[i]);
-  }
-  state_->body += "<path class=\"" + state_->classOf(style) + "\" d=\"" + d + "Z\"/>\n";
-}
-
-void SvgCanvas::line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double widthPt,
-                     const Color& color) {
-  const std::string style = "fill:none;stroke:" + hex(color) + opacity("stroke-opacity", color) +
-                            ";stroke-width:" + number(widthPt, 3);
-  state_->body += "<path class=\"" + state_->classOf(style) + "\" d=\"M" + State::point(a) + "L" +
-                  State::point(b) + "\"/>\n";
+  const std::string style = "fill:" + hex(color) + opacity("fill-opacity", color);
+  state_->body += "<path class=\"" + state_->classOf(style) + "\" d=\"" + d + "\"/>\n";
 }
 
 void SvgCanvas::glyphs(FontStyle style, double sizePt, const std::vector<CanvasGlyph>& run,

@@ -1,4 +1,4 @@
-// What a vector page is drawn on (private to rotviz::render): filled polygons, stroked lines,
+// What a vector page is drawn on (private to rotviz::render): filled polygons (the lines too),
 // label glyphs, rectangles, clips and images, in the page's points (x right, y down). Two
 // canvases draw them: Cairo's (the PDF, and the recording a page is measured and cropped by),
 // and rotviz's own SVG writer, which writes each call as an SVG element itself (the glyphs as
@@ -33,13 +33,12 @@ class VectorCanvas {
   VectorCanvas& operator=(const VectorCanvas&) = delete;
   virtual ~VectorCanvas() = default;
 
-  // A closed polygon filled with `color`; with `seamPt` > 0 also stroked that wide in it (round
-  // joins), so that neighbours' shared edges show no background through a viewer's smoothing.
-  virtual void polygon(const std::vector<Eigen::Vector2d>& points, const Color& color,
-                       double seamPt) = 0;
-  // A segment stroked `widthPt` wide, its ends cut square at its points.
-  virtual void line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double widthPt,
-                    const Color& color) = 0;
+  // Polygons filled in `color` as one shape (non-zero winding, each turned the same way, so that
+  // where they overlap they are filled once): neighbours of one colour without seams between
+  // them. Nothing of a figure is stroked: PDF viewers draw a stroke thinner than a pixel a pixel
+  // wide, which would thicken thin lines and seams; the caller fills the shapes it wants.
+  virtual void polygons(const std::vector<std::vector<Eigen::Vector2d>>& paths,
+                        const Color& color) = 0;
   // Glyphs of the label font of `style` at `sizePt` (its em): filled, or with `haloPt` > 0 their
   // outlines stroked that wide.
   virtual void glyphs(FontStyle style, double sizePt, const std::vector<CanvasGlyph>& run,
@@ -61,17 +60,15 @@ std::string labelFontsError();
 std::unique_ptr<VectorCanvas> cairoCanvas(cairo_t* cr);
 
 // Writes an SVG page of `widthPt` × `heightPt` points (its width and height in pt, its viewBox
-// in points): each polygon and line a <path> whose style is a class of one style sheet,
-// coordinates to 1/100 point, each glyph once in <defs> in font units and then <use>d.
+// in points): each run of polygons of one colour a <path> whose style is a class of one style
+// sheet, coordinates to 1/100 point, each glyph once in <defs> in font units and then <use>d.
 class SvgCanvas final : public VectorCanvas {
  public:
   SvgCanvas(double widthPt, double heightPt);
   ~SvgCanvas() override;
 
-  void polygon(const std::vector<Eigen::Vector2d>& points, const Color& color,
-               double seamPt) override;
-  void line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double widthPt,
-            const Color& color) override;
+  void polygons(const std::vector<std::vector<Eigen::Vector2d>>& paths,
+                const Color& color) override;
   void glyphs(FontStyle style, double sizePt, const std::vector<CanvasGlyph>& run,
               const Color& color, double haloPt) override;
   void rectangle(const Eigen::Vector2d& corner, const Eigen::Vector2d& size, const Color& color,

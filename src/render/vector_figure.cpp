@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -34,6 +35,7 @@
 #include "vector_canvas.hpp"
 #include "vector_polygons.hpp"
 #include "vector_raster.hpp"
+#include "vector_visibility.hpp"
 
 namespace rotviz::render {
 namespace {
@@ -59,6 +61,121 @@ Color shade(const Color& color, Eigen::Vector3d n, const Eigen::Vector3d& toEye,
     return static_cast<float>(std::min(c * (0.60 + diffuse) + highlight, 1.0));
   };
   return Color{channel(color.r), channel(color.g), channel(color.b), color.a};
+}
+
+// How far a casing reaches from its axis: a shaft's or a head's base radius, a tube's.
+double casingRadius(const DrawItem& item) {
+  if (item.shape == Shape::Tube) {
+    const std::vector<float>& v = item.tube->vertices;
+    if (v.size() < 6 * 17) {
+      return 0.0;
+    }
+    // The first ring of tube(path, r, 16): 17 vertices of 6 floats round the path's start.
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < 16; ++k) {
+      centre += Eigen::Vector3d(v[k * 6], v[k * 6 + 1], v[k * 6 + 2]);
+    }
+    centre /= 16.0;
+    return (Eigen::Vector3d(v[0], v[1], v[2]) - centre).norm();
+  }
+  return item.model.block<3, 1>(0, 0).norm();
+}
+
+// The polygon `corners` with each edge that `inner` marks (all when it is empty) moved `by`
+// outwards, the others kept: a polygon that covers the seams it shares with its neighbours,
+// where a viewer's smoothing would show the background between the two. A corner moves at most
+// four times `by`.
+std::vector<Eigen::Vector2d> grownAcross(const std::vector<Eigen::Vector2d>& corners,
+                                         const std::vector<std::uint8_t>& inner, double by) {
+  const std::size_t n = corners.size();
+  double area = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = corners[i];
+    const Eigen::Vector2d& b = corners[(i + 1) % n];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  if (n < 3 || area == 0.0) {
+    return corners;
+  }
+  const auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& w) {
+    return u.x() * w.y() - u.y() * w.x();
+  };
+  // Each edge's direction and its shift outwards.
+  std::vector<Eigen::Vector2d> along(n);
+  std::vector<Eigen::Vector2d> shift(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    along[i] = corners[(i + 1) % n] - corners[i];
+    const double length = along[i].norm();
+    const bool moved = (inner.size() != n || inner[i] != 0) && length > 0.0;
+    shift[i] = moved ? Eigen::Vector2d(Eigen::Vector2d(along[i].y(), -along[i].x()) *
+                                       ((area > 0.0 ? by : -by) / length))
+                     : Eigen::Vector2d::Zero();
+  }
+  std::vector<Eigen::Vector2d> out(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t i = (j + n - 1) % n;  // the edge that ends at corner j
+    const Eigen::Vector2d& p = shift[i];
+    const Eigen::Vector2d& q = shift[j];
+    Eigen::Vector2d move = Eigen::Vector2d::Zero();
+    const double den = cross(along[i], along[j]);
+    if (std::abs(den) > 1e-9 * along[i].norm() * along[j].norm()) {
+      move = p + along[i] * (cross(q - p, along[j]) / den);
+    } else {
+      move = p.squaredNorm() >= q.squaredNorm() ? p : q;  // in line: as far as the further
+    }
+    if (move.norm() > 4.0 * by) {
+      move *= 4.0 * by / move.norm();
+    }
+    out[j] = corners[j] + move;
+  }
+  return out;
+}
+
+// Marks each edge of primitives[first..] that another of them shares (ViewPrimitive::inner):
+// the neighbours of one surface, whose seams are stroked, and not its outline. Each seam is at
+// most as wide as the polygon and the neighbours it shares edges with are across (in pixels, by
+// `toScreen`), so that it stays inside the surface where facets are thin (a thin shaft's, the
+// facets next to its outline).
+void markInnerEdges(std::vector<ViewPrimitive>& primitives, std::size_t first,
+                    const std::function<Eigen::Vector2d(const Eigen::Vector3d&)>& toScreen) {
+  using Key = std::array<double, 6>;
+  const auto keyOf = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const Key ab{a.x(), a.y(), a.z(), b.x(), b.y(), b.z()};
+    const Key ba{b.x(), b.y(), b.z(), a.x(), a.y(), a.z()};
+    return std::min(ab, ba);
+  };
+  std::map<Key, std::vector<std::size_t>> uses;
+  std::vector<double> across(primitives.size(), 0.0);
+  for (std::size_t k = first; k < primitives.size(); ++k) {
+    const std::vector<Eigen::Vector3d>& p = primitives[k].points;
+    double area = 0.0;
+    double longest = 0.0;
+    Eigen::Vector2d previous = toScreen(p.back());
+    for (std::size_t e = 0; e < p.size(); ++e) {
+      uses[keyOf(p[e], p[(e + 1) % p.size()])].push_back(k);
+      const Eigen::Vector2d s = toScreen(p[e]);
+      area += previous.x() * s.y() - s.x() * previous.y();
+      longest = std::max(longest, (s - previous).norm());
+      previous = s;
+    }
+    across[k] = longest > 0.0 ? std::abs(area) / longest : 0.0;
+  }
+  for (std::size_t k = first; k < primitives.size(); ++k) {
+    const std::vector<Eigen::Vector3d>& p = primitives[k].points;
+    std::vector<std::uint8_t>& inner = primitives[k].inner;
+    inner.assign(p.size(), 0);
+    double width = std::min(kSeamPx, across[k]);
+    for (std::size_t e = 0; e < p.size(); ++e) {
+      const std::vector<std::size_t>& sharing = uses[keyOf(p[e], p[(e + 1) % p.size()])];
+      inner[e] = sharing.size() > 1 ? 1 : 0;
+      for (const std::size_t other : sharing) {
+        width = std::min(width, across[other]);
+      }
+    }
+    if (width < kSeamPx) {
+      primitives[k].seamPx = width;
+    }
+  }
 }
 
 cairo_status_t appendTo(void* closure, const unsigned char* data, unsigned int length) {
@@ -162,8 +279,15 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
     Eigen::AlignedBox2d box;
     double nearest;  // the largest view z
   };
-  std::vector<Occluder> occluders;
   std::vector<Occluder> films;  // the translucent polygons
+  // The opaque polygons but the casings, for what they hide of the vectors and their rims.
+  OcclusionIndex occlusion(orthographic, toScreen);
+  struct RimPart {
+    ViewPrimitive band;
+    std::size_t rimmed;  // the item it rims
+    double radius;       // the casing's, round its axis
+  };
+  std::vector<RimPart> rimParts;
   const double outlinePx = options.outlinePx * height / 1200.0;
   // With a raster layer: the depth of its bodies, and the items that they cover in part (whose
   // rims would be drawn over them).
@@ -182,23 +306,27 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
     }
     if (item.casing) {
       // A rim, as the band it shows.
+      std::vector<ViewPrimitive> bands;
       for (FlatPolygon& polygon : item.shape == Shape::Tube
                                       ? casingRibbon(item, framing.view, orthographic)
                                       : casingOutline(item, framing.view, orthographic)) {
         const Eigen::Vector3d centre = centreOf(polygon.points);
         scale = std::max(scale, centre.norm());
-        ViewPrimitive p{std::move(polygon.points),
-                        shade(item.color, polygon.normal, toEyeAt(centre), 0.0f),
-                        static_cast<int>(i)};
-        // Neither drawn again over the films in front of it, as GL's pass 3b does, nor (for an
-        // emphasised vector) over the bodies that hide it, as its pass 2b does: one polygon for
-        // the whole rim would cover the parts of the vector that no film or body covers.
-        // Not through the hiding, which would cut it up on every plane it crosses: painted
-        // just before the first piece of what it rims, over what lies behind that.
-        rims[static_cast<std::size_t>(item.rims)].push_back(std::move(p));
+        bands.push_back(ViewPrimitive{std::move(polygon.points),
+                                      shade(item.color, polygon.normal, toEyeAt(centre), 0.0f),
+                                      static_cast<int>(i)});
+      }
+      markInnerEdges(bands, 0, toScreen);
+      for (ViewPrimitive& p : bands) {
+        // Not drawn again over the films in front of it, as GL's pass 3b does: one polygon for
+        // the whole rim would cover the parts of the vector that no film covers. Cut where
+        // bodies hide it, once all of them are known (below).
+        rimParts.push_back(
+            RimPart{std::move(p), static_cast<std::size_t>(item.rims), casingRadius(item)});
       }
       continue;
     }
+    const std::size_t firstOfItem = primitives.size();
     for (FlatPolygon& whole : viewPolygons(item, framing.view)) {
       const Eigen::Vector3d toEye = toEyeAt(centreOf(whole.points));
       const bool front = whole.normal.dot(toEye) >= 0.0;
@@ -238,23 +366,22 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
           }
           films.push_back(o);
         }
-        if (opaque && !item.xray) {
-          Occluder o{Eigen::AlignedBox2d(), -std::numeric_limits<double>::infinity()};
-          for (const Eigen::Vector3d& q : polygon.points) {
-            o.box.extend(toScreen(q));
-            o.nearest = std::max(o.nearest, q.z());
-          }
-          occluders.push_back(o);
+        if (opaque) {
+          occlusion.add(polygon.points, static_cast<int>(i), !item.xray);
         }
         primitives.push_back(ViewPrimitive{std::move(polygon.points),
                                            shade(item.color, polygon.normal, toEye, item.specular),
                                            static_cast<int>(i)});
       }
     }
+    if (opaque) {
+      markInnerEdges(primitives, firstOfItem, toScreen);
+    }
   }
   // Outlines, lifted towards the eye so that they are drawn over the faces they border (as the
   // GL renderer pushes the faces back).
   const double lift = 2e-4 * std::max(scale, 1.0);
+  occlusion.setEps(1e-9 * std::max(scale, 1e-6));
   for (std::size_t i = 0; i < list.items.size(); ++i) {
     const DrawItem& item = list.items[i];
     if (!item.outline || item.shape != Shape::Mesh || (bodies && rasterBody(item))) {
@@ -280,64 +407,124 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
     }
   }
   // The faces of vectors hidden by bodies show faintly over them, as the PNG draws them over
-  // what is nearer after the opaque surfaces and before the translucent ones: each face behind
-  // a body that may cover it is copied just in front of that body (moved along the lines of
-  // sight, so that it projects where it was) and painted there in the order of hiding.
-  // An emphasised vector's faces are lifted twice as far as its casing's, to be painted over
-  // them.
+  // what is nearer after the opaque surfaces and before the translucent ones: each part of a
+  // face that a body's polygon hides is moved along the lines of sight onto that polygon, just
+  // in front of it, and painted there in the order of hiding. An emphasised vector's faces are
+  // lifted twice as far as its casing's, to be painted over them.
+  std::vector<OcclusionIndex::Hidden> behind;
+  std::vector<std::vector<Eigen::Vector3d>> seen;
   for (ViewPrimitive& ghost : hidden) {
-    Eigen::AlignedBox2d box;
-    double farthest = std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector3d& q : ghost.points) {
-      box.extend(toScreen(q));
-      farthest = std::min(farthest, q.z());
-    }
-    double front = -std::numeric_limits<double>::infinity();
-    for (const Occluder& o : occluders) {
-      if (o.nearest > farthest && o.box.intersects(box)) {
-        front = std::max(front, o.nearest);
-      }
-    }
-    if (front == -std::numeric_limits<double>::infinity()) {
-      continue;
-    }
+    behind.clear();
+    seen.clear();
+    occlusion.cut(ghost.points, ghost.source, true, 0.0, &behind, &seen);
     const bool casing = list.items[static_cast<std::size_t>(ghost.source)].casing;
-    const double target = front + (casing ? 1.0 : 2.0) * lift;
-    for (Eigen::Vector3d& q : ghost.points) {
-      if (orthographic) {
-        q.z() += target - farthest;
-      } else if (target < 0.0) {
-        q *= target / farthest;
-      }
+    for (OcclusionIndex::Hidden& part : behind) {
+      ViewPrimitive piece{std::move(part.points), ghost.color, ghost.source};
+      piece.sortDepth = occlusion.liftOnto(piece.points, part.by, (casing ? 1.0 : 2.0) * lift);
+      piece.splits = false;
+      primitives.push_back(std::move(piece));
     }
-    ghost.splits = false;
-    primitives.push_back(std::move(ghost));
   }
-  // The faces of vectors that a translucent polygon covers, drawn again over everything as
-  // renderer.cpp's pass 3b draws them after the translucent surfaces, far to near; but not
-  // where a body in front of them covers them.
-  std::vector<std::pair<double, ViewPrimitive*>> overs;
-  for (ViewPrimitive& over : overFilm) {
+  // A rim shows where its casing does in the PNG: not where a body hides it by more than the
+  // casing's radius (but an emphasised vector's); where a body's face passes within that of its
+  // axis (v_f on the body after), over the face, as GL's offset draws it; elsewhere painted just
+  // before the first piece of what it rims, over what lies behind that. The parts of the rims that
+  // show, drawn again over the films in front of them as pass 3b draws the casings (then the faces
+  // of the vector that they cover over them, as it draws the vectors).
+  std::vector<std::pair<double, ViewPrimitive>> rimOvers;
+  // By item: the boxes of its rim's copies, under which its own faces are drawn again.
+  std::vector<std::vector<Eigen::AlignedBox2d>> rimOverBoxes(list.items.size());
+  const auto overFilmOf = [&](const ViewPrimitive& piece, std::size_t rimmed) {
     Eigen::AlignedBox2d box;
     double farthest = std::numeric_limits<double>::infinity();
     double nearest = -std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector3d& q : over.points) {
+    for (const Eigen::Vector3d& q : piece.points) {
       box.extend(toScreen(q));
       farthest = std::min(farthest, q.z());
       nearest = std::max(nearest, q.z());
     }
-    const Eigen::Vector2d centre = toScreen(centreOf(over.points));
-    if (std::any_of(
-            films.begin(), films.end(),
-            [&](const Occluder& o) { return o.nearest > farthest && o.box.intersects(box); }) &&
-        std::none_of(occluders.begin(), occluders.end(), [&](const Occluder& o) {
-          return o.nearest > nearest && o.box.contains(centre);
+    if (std::any_of(films.begin(), films.end(), [&](const Occluder& o) {
+          return o.nearest > farthest && o.box.intersects(box);
         })) {
-      overs.emplace_back(nearest, &over);
+      ViewPrimitive copy = piece;
+      copy.color.a = list.items[rimmed].emphasised ? kEmphasisedOverFilmAlpha : kOverFilmAlpha;
+      rimOvers.emplace_back(nearest, std::move(copy));
+      rimOverBoxes[rimmed].push_back(box);
+    }
+  };
+  for (RimPart& rim : rimParts) {
+    behind.clear();
+    seen.clear();
+    occlusion.cut(rim.band.points, -1, true, rim.radius, &behind, &seen);
+    // An emphasised vector's rim shows strongly through the bodies, as GL's pass 2b draws its
+    // casing both ways: under the vector's own faces there.
+    if (list.items[rim.rimmed].emphasised) {
+      for (OcclusionIndex::Hidden& part : behind) {
+        ViewPrimitive piece{std::move(part.points), rim.band.color, rim.band.source};
+        piece.color.a = 1.0f - (1.0f - kEmphasisedAlpha) * (1.0f - kEmphasisedAlpha);
+        piece.sortDepth = occlusion.liftOnto(piece.points, part.by, lift);
+        piece.splits = false;
+        primitives.push_back(std::move(piece));
+      }
+    }
+    const bool whole = behind.empty() && seen.size() == 1;
+    for (std::vector<Eigen::Vector3d>& near : seen) {
+      std::vector<OcclusionIndex::Hidden> close;
+      std::vector<std::vector<Eigen::Vector3d>> free;
+      occlusion.cut(near, -1, true, 0.0, &close, &free);
+      if (whole && close.empty() && free.size() == 1) {
+        rims[rim.rimmed].push_back(std::move(rim.band));
+        rims[rim.rimmed].back().points = std::move(free.front());
+        overFilmOf(rims[rim.rimmed].back(), rim.rimmed);
+        continue;
+      }
+      for (OcclusionIndex::Hidden& part : close) {
+        ViewPrimitive piece{std::move(part.points), rim.band.color, rim.band.source};
+        piece.sortDepth = occlusion.liftOnto(piece.points, part.by, 0.5 * lift);
+        piece.splits = false;
+        overFilmOf(piece, rim.rimmed);
+        primitives.push_back(std::move(piece));
+      }
+      for (std::vector<Eigen::Vector3d>& part : free) {
+        rims[rim.rimmed].push_back(ViewPrimitive{std::move(part), rim.band.color, rim.band.source});
+        overFilmOf(rims[rim.rimmed].back(), rim.rimmed);
+      }
+    }
+  }
+  // The faces of vectors that a translucent polygon covers, drawn again over everything as
+  // renderer.cpp's pass 3b draws them after the translucent surfaces, far to near: the parts of
+  // them that nothing opaque hides.
+  std::vector<std::pair<double, ViewPrimitive>> overs;
+  for (ViewPrimitive& over : overFilm) {
+    behind.clear();
+    seen.clear();
+    occlusion.cut(over.points, over.source, false, 0.0, &behind, &seen);
+    for (std::vector<Eigen::Vector3d>& part : seen) {
+      Eigen::AlignedBox2d box;
+      double farthest = std::numeric_limits<double>::infinity();
+      double nearest = -std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3d& q : part) {
+        box.extend(toScreen(q));
+        farthest = std::min(farthest, q.z());
+        nearest = std::max(nearest, q.z());
+      }
+      const std::vector<Eigen::AlignedBox2d>& under =
+          rimOverBoxes[static_cast<std::size_t>(over.source)];
+      if (std::any_of(under.begin(), under.end(),
+                      [&](const Eigen::AlignedBox2d& b) { return b.intersects(box); }) ||
+          std::any_of(films.begin(), films.end(), [&](const Occluder& o) {
+            return o.nearest > farthest && o.box.intersects(box);
+          })) {
+        overs.emplace_back(nearest, ViewPrimitive{std::move(part), over.color, over.source});
+      }
     }
   }
   std::stable_sort(overs.begin(), overs.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(rimOvers.begin(), rimOvers.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  overs.insert(overs.begin(), std::make_move_iterator(rimOvers.begin()),
+               std::make_move_iterator(rimOvers.end()));
   Result<std::vector<ViewPrimitive>> ordered =
       paintersOrder(std::move(primitives), orthographic, std::max(scale, 1.0));
   if (!ordered) {
@@ -359,7 +546,35 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
     }
     return std::abs(area) / 2.0 / (page.scale * page.scale);
   };
-  const double seam = kSeamPx * page.scale;
+  // An opaque polygon is filled grown across its seams (half the seam's width; none for a
+  // translucent one, whose overlaps would show).
+  // Consecutive polygons of one colour (to the 8 bits a channel of the PNG has) are filled as
+  // one shape: no seam between them, a translucent disc's triangles as one film, and a smaller
+  // file.
+  std::vector<std::vector<Eigen::Vector2d>> pending;
+  Color pendingColor;
+  const auto flush = [&]() {
+    if (!pending.empty()) {
+      canvas.polygons(pending, pendingColor);
+      pending.clear();
+    }
+  };
+  const auto add = [&](std::vector<Eigen::Vector2d> points, const Color& color) {
+    const auto byte = [](float c) {
+      return std::round(std::clamp(c, 0.0f, 1.0f) * 255.0f) / 255.0f;
+    };
+    const Color c{byte(color.r), byte(color.g), byte(color.b), byte(color.a)};
+    if (!pending.empty() && (c.r != pendingColor.r || c.g != pendingColor.g ||
+                             c.b != pendingColor.b || c.a != pendingColor.a)) {
+      flush();
+    }
+    pendingColor = c;
+    pending.push_back(std::move(points));
+  };
+  const auto fill = [&](const ViewPrimitive& p) {
+    const double half = p.color.a < 1.0f ? 0.0 : (p.seamPx >= 0.0 ? p.seamPx : kSeamPx) / 2.0;
+    add(half > 0.0 ? grownAcross(corners, p.inner, half * page.scale) : corners, p.color);
+  };
   std::vector<bool> rimmed(list.items.size(), false);
   for (const ViewPrimitive& p : painted) {
     const auto source = static_cast<std::size_t>(p.source);
@@ -370,7 +585,7 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
       }
       for (const ViewPrimitive& rim : rims[source]) {
         polygonPath(rim);
-        canvas.polygon(corners, rim.color, seam);
+        fill(rim);
         ++polygons;
       }
     }
@@ -379,12 +594,14 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
       Eigen::Vector2d b = page(toScreen(p.points[1]));
       const Eigen::Vector2d along = b - a;
       if (along.norm() > 1e-9) {
-        // The GL outline reaches half its width past each end, so that corners close.
+        // The GL outline reaches half its width past each end, so that corners close: a
+        // quadrilateral as wide as the outline, as GL draws it.
         const Eigen::Vector2d half = along.normalized() * (outlinePx * page.scale / 2.0);
         a -= p.startIsEnd ? half : Eigen::Vector2d::Zero();
         b += p.endIsEnd ? half : Eigen::Vector2d::Zero();
+        const Eigen::Vector2d side(-half.y(), half.x());
+        add({a + side, b + side, b - side, a - side}, p.color);
       }
-      canvas.line(a, b, outlinePx * page.scale, p.color);
       ++polygons;
       continue;
     }
@@ -392,15 +609,16 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
       continue;  // seen edge on
     }
     ++polygons;
-    canvas.polygon(corners, p.color, p.color.a >= 1.0f ? seam : 0.0);
+    fill(p);
   }
   for (const auto& [depth, over] : overs) {
-    if (polygonPath(*over) < 1e-4) {
+    if (polygonPath(over) < 1e-4) {
       continue;
     }
     ++polygons;
-    canvas.polygon(corners, over->color, over->color.a >= 1.0f ? seam : 0.0);
+    fill(over);
   }
+  flush();
   // Labels, as the PNG's layout sets them.
   for (const PlacedLabel& placed : labels ? list.labels : std::vector<PlacedLabel>{}) {
     if (!placed.label->drawn) {
