@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <string_view>
 
 namespace rotviz::image {
 namespace {
@@ -135,6 +136,46 @@ void removeTemporaries() {
     cleanup();
   }
   r.cleanups.clear();
+}
+
+int removeLeftTemporaries(const std::vector<std::string>& paths, std::chrono::seconds age) {
+  namespace fs = std::filesystem;
+  // NAME.tmp-XXXXXX, NAME cut short to keep the whole within 255 bytes, as png.cpp makes it.
+  constexpr std::size_t kMaxName = 255;
+  constexpr std::string_view kSuffix = ".tmp-XXXXXX";
+  static std::mutex mutex;
+  static std::set<std::string> read;  // the folders already cleaned
+  std::map<std::string, std::set<std::string>> byFolder;
+  for (const std::string& path : paths) {
+    const fs::path p(path);
+    const std::string name = p.filename().string();
+    byFolder[p.parent_path().empty() ? std::string(".") : p.parent_path().string()].insert(
+        name.substr(0, std::min(name.size(), kMaxName - kSuffix.size())) + ".tmp-");
+  }
+  const auto oldest = fs::file_time_type::clock::now() - age;
+  int removed = 0;
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (const auto& [folder, prefixes] : byFolder) {
+    std::error_code error;
+    const std::string key = fs::weakly_canonical(fs::absolute(folder, error), error).string();
+    if (!read.insert(key).second) {
+      continue;
+    }
+    for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+      const std::string name = it->path().filename().string();
+      if (name.size() < kSuffix.size() + 1) {
+        continue;
+      }
+      const std::string prefix = name.substr(0, name.size() - (kSuffix.size() - 5));
+      std::error_code ignored;
+      if (prefixes.contains(prefix) &&
+          it->symlink_status(ignored).type() == fs::file_type::regular &&
+          it->last_write_time(ignored) < oldest && fs::remove(it->path(), ignored)) {
+        ++removed;
+      }
+    }
+  }
+  return removed;
 }
 
 }  // namespace rotviz::image

@@ -3,10 +3,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "rotviz/image/image.hpp"
+#include "rotviz/image/temporaries.hpp"
 #include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/render/vector.hpp"
@@ -19,6 +21,12 @@ namespace {
 Result<void> writeAll(const std::vector<image::FileBytes>& files,
                       const std::vector<std::pair<std::string, std::string>>& flags,
                       bool namesFlags) {
+  // What a run killed while it wrote these (SIGKILL) left beside them goes first.
+  std::vector<std::string> paths;
+  for (const image::FileBytes& file : files) {
+    paths.push_back(file.path);
+  }
+  image::removeLeftTemporaries(paths);
   const image::Status status = image::writeFilesAtomically(files);
   if (status) {
     return {};

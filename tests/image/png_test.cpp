@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 
 #include "png_decode.hpp"  // private to rotviz::image: the fast path against stb_image
 #include "rotviz/image/image.hpp"
+#include "rotviz/image/temporaries.hpp"
 #include "stb_backend.hpp"  // private to rotviz::image: the filters are checked one by one
 
 namespace rotviz::image {
@@ -162,6 +164,45 @@ TEST_F(PngTest, WritesUnderTheLongestNames) {
     names.push_back(entry.path().filename().string());
   }
   EXPECT_EQ(names, std::vector<std::string>{name});
+}
+
+// After SIGKILL a still's temporary stayed beside its file, and the next run left it there
+// (animate cleaned up its frames, render did not). Before a still is written, what a killed
+// writer left of each of its files goes: its own temporaries (the long name cut short as
+// createTemporary cuts it) once older than the age given; a fresh one (a live writer's), one of
+// another file, and a folder of that name stay. Each folder is read once a process.
+TEST_F(PngTest, LeftTemporariesOfTheFilesAboutToBeWrittenAreRemoved) {
+  const fs::path folder = folder_ / "left";
+  fs::create_directories(folder);
+  const std::string longName = std::string(250, 'n') + ".png";
+  const auto make = [&](const std::string& name, bool old) {
+    std::ofstream(folder / name) << "partial";
+    if (old) {
+      fs::last_write_time(folder / name, fs::file_time_type::clock::now() - std::chrono::hours(1));
+    }
+  };
+  make("fig.pdf.tmp-a1b2c3", true);
+  make(longName.substr(0, 244) + ".tmp-Zz09Aa", true);
+  make("fig.pdf.tmp-d4e5f6", false);
+  make("fig.pdf_tex.tmp-g7h8i9", true);
+  make("other.pdf.tmp-j0k1l2", true);
+  fs::create_directory(folder / "fig.pdf.tmp-folder");
+  fs::last_write_time(folder / "fig.pdf.tmp-folder",
+                      fs::file_time_type::clock::now() - std::chrono::hours(1));
+  EXPECT_EQ(removeLeftTemporaries({(folder / "fig.pdf").string(), (folder / "fig.pdf_tex").string(),
+                                   (folder / longName).string()},
+                                  std::chrono::minutes(10)),
+            3);
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    left.push_back(entry.path().filename().string());
+  }
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"fig.pdf.tmp-d4e5f6", "fig.pdf.tmp-folder",
+                                            "other.pdf.tmp-j0k1l2"}));
+  make("fig.pdf.tmp-m3n4o5", true);
+  EXPECT_EQ(removeLeftTemporaries({(folder / "fig.pdf").string()}, std::chrono::minutes(10)), 0)
+      << "the folder is read once";
 }
 
 // Issue 17.15: a manifest that could not be written left the PNG in place. Files written

@@ -1,13 +1,16 @@
 // The files and folders a run is writing, so that a run stopped by SIGTERM or SIGINT removes
 // them before it dies (the CLI's signal thread calls removeTemporaries). After SIGKILL nothing
-// runs: `rotviz animate` removes the stale temporaries of its own frames when it starts again.
+// runs: `rotviz animate` removes the stale temporaries of its own frames when it starts again
+// (under its lock), and a still's writer those of its files (removeLeftTemporaries).
 #pragma once
 
 #include <sys/types.h>
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace rotviz::image {
 
@@ -37,6 +40,13 @@ void endCommit();
 // so that a run stopped while it wrote never ends with status 0.
 void markStopping();
 [[nodiscard]] bool stopping();
+
+// Removes what a run killed while it wrote (SIGKILL) left beside `paths`: each PATH.tmp-XXXXXX
+// (createTemporary's name for PATH, cut short as it cuts it) that is a regular file last written
+// more than `age` ago, so that no live writer's temporary goes (they are written in one go). Each
+// folder is read once a process. Returns how many were removed.
+int removeLeftTemporaries(const std::vector<std::string>& paths,
+                          std::chrono::seconds age = std::chrono::minutes(10));
 
 // Kills the registered children, then removes every registered path (a folder with what it
 // holds). A createTemporary that comes later fails (ECANCELED): the run is being stopped.
