@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 
 #include "figure_flags.hpp"
 #include "rotviz/pipeline/batch.hpp"
+#include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/still.hpp"
 #include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/render/vector.hpp"
@@ -79,12 +81,29 @@ int runBatch(const BatchFlags& flags) {
       std::cerr << terminalSafe(entry.where) << ": rotviz: warning: " << terminalSafe(warning)
                 << "\n";
     }
+    // An output that must stay inside where outputs go is written through its folder opened
+    // now, one folder at a time without following a symbolic link: a folder swapped for a link
+    // while earlier lines rendered cannot take the write elsewhere.
+    std::string output = entry.output;
+    std::optional<HeldFolder> held;
+    if (!entry.contained.empty()) {
+      const std::filesystem::path relative(entry.contained);
+      Result<HeldFolder> opened =
+          HeldFolder::open(entry.where + ": output", entry.root, relative.parent_path().string());
+      if (!opened) {
+        problem(opened.error().message);
+        continue;
+      }
+      held.emplace(std::move(opened).value());
+      output = held->path() + "/" + relative.filename().string();
+    }
     // A PDF's or SVG's raster layer is drawn on the batch's context when it has one (a context
     // made for it would leave the batch's no longer current).
     Result<WrittenStill> written =
-        writeStill(*resolved, StillFiles{entry.output, "", entry.latex}, &gl, false);
+        writeStill(*resolved, StillFiles{output, "", entry.latex}, &gl, false);
     if (!written) {
-      problem(entry.where + ": " + written.error().message);
+      const std::string& said = written.error().message;
+      problem(entry.where + ": " + (held ? held->shown(said) : said));
       continue;
     }
     if (const std::string warning = samplesWarning(resolved->render.samples, written->samples,

@@ -286,6 +286,8 @@ Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
                             " (--allow-outside lets a list write anywhere)"};
         continue;
       }
+      entry.root = root;
+      entry.contained = fs::path(entry.output).lexically_relative(root).string();
     }
     std::vector<std::string> written = {entry.output};
     if (entry.latex) {

@@ -1,11 +1,14 @@
 #include "rotviz/pipeline/outputs.hpp"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/vector.hpp"
@@ -37,6 +40,93 @@ Result<void> checkOutputFolder(const std::string& flag, const std::string& path)
                  " is not writable: " + std::strerror(errno)};
   }
   return {};
+}
+
+Result<HeldFolder> HeldFolder::open(const std::string& flag, const std::string& root,
+                                    const std::string& folder) {
+  const std::filesystem::path shown =
+      folder.empty() ? std::filesystem::path(root) : std::filesystem::path(root) / folder;
+  // The root as given (a symbolic link there is the user's own choice), then each folder below
+  // it without following one.
+  int fd = ::open(root.empty() ? "." : root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) {
+    return Error{flag + ": " + root + ": cannot open the folder: " + std::strerror(errno)};
+  }
+  std::filesystem::path walked = root;
+  for (const std::filesystem::path& part : std::filesystem::path(folder)) {
+    const std::string name = part.string();
+    if (name.empty() || name == ".") {
+      continue;
+    }
+    walked /= part;
+    if (name == "..") {
+      ::close(fd);
+      return Error{flag + ": " + shown.string() + " goes up with \"..\""};
+    }
+    int next = ::openat(fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (next < 0 && errno == ENOENT) {
+      if (::mkdirat(fd, name.c_str(), 0777) != 0 && errno != EEXIST) {
+        const std::string reason = std::strerror(errno);
+        ::close(fd);
+        return Error{flag + ": cannot make the folder " + walked.string() + ": " + reason};
+      }
+      next = ::openat(fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    }
+    if (next < 0) {
+      const int why = errno;
+      ::close(fd);
+      if (why == ELOOP || why == ENOTDIR) {
+        return Error{flag + ": " + walked.string() +
+                     " is not a folder (a symbolic link, or a file) now: outputs stay inside " +
+                     root + " (--allow-outside lets a list write anywhere)"};
+      }
+      return Error{flag + ": cannot open the folder " + walked.string() + ": " +
+                   std::strerror(why)};
+    }
+    ::close(fd);
+    fd = next;
+  }
+  return HeldFolder(fd, shown.string());
+}
+
+HeldFolder::HeldFolder(HeldFolder&& other) noexcept
+    : fd_(std::exchange(other.fd_, -1)), shown_(std::move(other.shown_)) {}
+
+HeldFolder& HeldFolder::operator=(HeldFolder&& other) noexcept {
+  if (this != &other) {
+    if (fd_ >= 0) {
+      ::close(fd_);
+    }
+    fd_ = std::exchange(other.fd_, -1);
+    shown_ = std::move(other.shown_);
+  }
+  return *this;
+}
+
+HeldFolder::~HeldFolder() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+  }
+}
+
+std::string HeldFolder::path() const {
+  return "/proc/self/fd/" + std::to_string(fd_);
+}
+
+std::string HeldFolder::shown(std::string message) const {
+  const std::string held = path();
+  std::size_t at = message.find(held);
+  while (at != std::string::npos) {
+    // Only the whole name: /proc/self/fd/5 in /proc/self/fd/57 is another folder.
+    const std::size_t end = at + held.size();
+    if (end < message.size() && std::isdigit(static_cast<unsigned char>(message[end])) != 0) {
+      at = message.find(held, end);
+      continue;
+    }
+    message.replace(at, held.size(), shown_);
+    at = message.find(held, at + shown_.size());
+  }
+  return message;
 }
 
 bool sameFile(const std::string& a, const std::string& b) {

@@ -1,14 +1,17 @@
 // Scene files through the command line: --print-scene loads again to the same image (byte for
 // byte), flags given beside --scene win, animate takes the scene's animation values.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <Eigen/Core>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "../support/cli_fixture.hpp"
@@ -169,6 +172,55 @@ TEST_F(SceneCli, BatchOfTheGalleryEqualsRenderOfEachScene) {
 // Issue 17.1/17.2: a list from elsewhere writes only .png files inside --out-dir (or its own
 // folder), reads scenes only from its folder and meshes only from each scene's folder; each
 // attempt is refused by its line before anything renders, and nothing is written outside.
+// A batch checked that each output stays inside where outputs go once, before rendering: a
+// folder swapped for a symbolic link while an earlier line rendered took the later line's write
+// out (to victim/evil.png). The write goes through the output's folder opened from there one
+// folder at a time, so the swapped link is refused by the line, nothing lands where it points,
+// and folders that did not exist are made (new/deeper/x.svg).
+TEST_F(SceneCli, BatchWritesThroughTheFolderItOpensNotAPathSwappedLater) {
+  const fs::path out = folder_ / "race";
+  fs::create_directories(out / "sub");
+  fs::create_directories(out / "victim");
+  std::ofstream(out / "list.jsonl")
+      << R"({"scene": {"image": {"size": [64, 48]}}, "output": "first.png"}
+{"scene": {"image": {"size": [2000, 1500], "samples": 16}}, "output": "slow.png"}
+{"scene": {"image": {"size": [64, 48]}}, "output": "sub/evil.png"}
+{"scene": {"image": {"size": [64, 48]}}, "output": "new/deeper/x.svg"}
+)";
+  const fs::path err = folder_ / "race-stderr.txt";
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(out.c_str()) != 0 || freopen(err.c_str(), "w", stderr) == nullptr) {
+      _exit(127);
+    }
+    execl(ROTVIZ_EXE, ROTVIZ_EXE, "batch", "list.jsonl", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  // Once the first line is written, every line has been checked: swap sub while slow renders.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(out / "first.png") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  fs::rename(out / "sub", out / "sub-moved");
+  fs::create_directory_symlink("victim", out / "sub");
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string said = readFile(err);
+  EXPECT_NE(said.find("list.jsonl:3: output: ./sub is not a folder (a symbolic link, or a file) "
+                      "now: outputs stay inside ."),
+            std::string::npos)
+      << said;
+  EXPECT_TRUE(fs::is_empty(out / "victim"));
+  EXPECT_TRUE(fs::is_empty(out / "sub-moved"));
+  EXPECT_TRUE(fs::exists(out / "slow.png"));
+  EXPECT_TRUE(fs::exists(out / "new" / "deeper" / "x.svg"));
+  EXPECT_NE(said.find("3 of 4 figures rendered"), std::string::npos) << said;
+}
+
 TEST_F(SceneCli, BatchListsStayInsideTheirFolders) {
   const fs::path list = folder_ / "list";
   const fs::path out = folder_ / "out";

@@ -758,6 +758,37 @@ TEST(Outputs, AStalePdfTexIsSaid) {
   fs::remove_all(root);
 }
 
+// A held output folder is the folder as it was opened: a file written through path() after the
+// folder was swapped for a symbolic link lands in the folder moved aside, not where the link
+// points; a link on the way is refused when opening, naming the folder as the user knows it;
+// missing folders are made; messages name root/folder, not /proc/self/fd/N.
+TEST(Outputs, AHeldFolderIsTheFolderItOpened) {
+  const fs::path root = fs::temp_directory_path() / ("rotviz-held-" + std::to_string(::getpid()));
+  fs::create_directories(root / "sub");
+  fs::create_directories(root / "victim");
+  Result<HeldFolder> held = HeldFolder::open("l.jsonl:1: output", root.string(), "sub");
+  ASSERT_TRUE(held.ok()) << held.error().message;
+  fs::rename(root / "sub", root / "moved");
+  fs::create_directory_symlink("victim", root / "sub");
+  std::ofstream(held->path() + "/evil.png") << "x";
+  EXPECT_TRUE(fs::exists(root / "moved" / "evil.png"));
+  EXPECT_TRUE(fs::is_empty(root / "victim"));
+  EXPECT_EQ(held->shown("cannot write " + held->path() + "/evil.png"),
+            "cannot write " + (root / "sub").string() + "/evil.png");
+  Result<HeldFolder> through = HeldFolder::open("l.jsonl:2: output", root.string(), "sub/deeper");
+  ASSERT_FALSE(through.ok());
+  EXPECT_EQ(through.error().message,
+            "l.jsonl:2: output: " + (root / "sub").string() +
+                " is not a folder (a symbolic link, or a file) now: outputs stay inside " +
+                root.string() + " (--allow-outside lets a list write anywhere)");
+  EXPECT_FALSE(fs::exists(root / "victim" / "deeper"));
+  Result<HeldFolder> made = HeldFolder::open("l.jsonl:3: output", root.string(), "new/deeper");
+  ASSERT_TRUE(made.ok()) << made.error().message;
+  EXPECT_TRUE(fs::is_directory(root / "new" / "deeper"));
+  EXPECT_EQ(made->shownAs(), (root / "new/deeper").string());
+  fs::remove_all(root);
+}
+
 // diff of two folders writes its diff images outside both: inside A a diff named as a compared
 // file overwrote it. A folder that is missing is made.
 TEST(Outputs, FolderDiffsLandOutsideWhatIsCompared) {

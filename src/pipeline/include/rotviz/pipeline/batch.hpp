@@ -37,6 +37,11 @@ struct BatchEntry {
   // The files it reads, each with what it is to the entry: its scene's file (when it is one)
   // and the files the scene names.
   std::vector<std::pair<std::string, std::string>> inputs{};
+  // When the output must stay inside where outputs go (a list without --allow-outside): that
+  // folder, and the output relative to it, for HeldFolder (the write goes through the folder
+  // opened then, not through the path checked before anything rendered).
+  std::string root{};
+  std::string contained{};
 };
 
 // Every entry, each checked before anything renders: its scene read, its output a writable

@@ -33,6 +33,34 @@ class FileSet {
   std::map<std::string, std::string> byPath_;
 };
 
+// An output's folder inside `root`, opened from root one folder at a time without following a
+// symbolic link (made where missing), and held open while its files are written: path() names
+// the open folder itself (/proc/self/fd/N), so that a folder swapped for a symbolic link after
+// the checks cannot redirect the write out of root. Move-only; closes the folder when it goes.
+class HeldFolder {
+ public:
+  // `folder`: relative to root, without ".." (the caller checked); empty: root itself. Errors
+  // name `flag` and the folder as root/folder.
+  static Result<HeldFolder> open(const std::string& flag, const std::string& root,
+                                 const std::string& folder);
+  HeldFolder(HeldFolder&& other) noexcept;
+  HeldFolder& operator=(HeldFolder&& other) noexcept;
+  HeldFolder(const HeldFolder&) = delete;
+  HeldFolder& operator=(const HeldFolder&) = delete;
+  ~HeldFolder();
+
+  // The open folder as a path to write in, and the name the user knows it by.
+  [[nodiscard]] std::string path() const;
+  [[nodiscard]] const std::string& shownAs() const { return shown_; }
+  // `message` with path() put back as shownAs().
+  [[nodiscard]] std::string shown(std::string message) const;
+
+ private:
+  HeldFolder(int fd, std::string shown) : fd_(fd), shown_(std::move(shown)) {}
+  int fd_ = -1;
+  std::string shown_;
+};
+
 // An output must not overwrite an input or another output: the error names both.
 Result<void> checkNotSame(const std::string& outputFlag, const std::string& output,
                           const std::string& otherFlag, const std::string& other);
