@@ -548,8 +548,14 @@ void makeLegible(Figure& figure, Theme theme) {
   figure.casing = palette.casing;
   const bool greyscale = theme == Theme::Print;
   for (Label& label : figure.labels) {
-    label.color = legibleOn(label.color, palette.background, kLabelContrast, greyscale);
-    label.halo = palette.background;
+    // Text is drawn solid: a faint colour (a composition's factor axes) as it shows on the
+    // background, then darkened (lightened) to stand out from it like the others.
+    const Color& b = palette.background;
+    const float a = std::clamp(label.color.a, 0.0f, 1.0f);
+    const Color seen{label.color.r * a + b.r * (1.0f - a), label.color.g * a + b.g * (1.0f - a),
+                     label.color.b * a + b.b * (1.0f - a), 1.0f};
+    label.color = legibleOn(seen, b, kLabelContrast, greyscale);
+    label.halo = b;
   }
 }
 

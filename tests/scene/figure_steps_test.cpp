@@ -119,6 +119,31 @@ TEST(Steps, TheStillShowsEachStepAndTheNetTurn) {
   EXPECT_LT(at("label:axis"), at("label:theta_1"));
 }
 
+// A composition's factor axes are drawn faint, and their labels n₁, n₂ took that colour with
+// its alpha: (235,171,182) on white, 1.9:1, where every label is promised 6:1. A label is solid
+// text: its colour as the faint one shows on the background, made to stand 6:1 like the others,
+// in each theme (and in greyscale for print).
+TEST(Steps, FactorAxisLabelsStandLikeTheOthers) {
+  for (const Theme theme : {Theme::Document, Theme::Dark, Theme::Print}) {
+    FigureOptions options = withVector(StepsMode::Both);
+    options.theme = theme;
+    const Figure figure = buildRotationFigure(quarterTurns(), options);
+    const Color& background = paletteFor(theme).background;
+    for (const char* name : {"label:n_1", "label:n_2"}) {
+      const Label& label = labelNamed(figure, name);
+      EXPECT_EQ(label.color.a, 1.0f) << name;
+      EXPECT_GE(contrastRatio(label.color, background), kLabelContrast - 1e-6) << name;
+      if (theme == Theme::Print) {
+        EXPECT_GE(contrastRatio(label.color, background, true), kLabelContrast - 1e-6) << name;
+      }
+    }
+    for (const Label& label : figure.labels) {
+      EXPECT_EQ(label.color.a, 1.0f) << label.name;
+      EXPECT_GE(contrastRatio(label.color, background), kLabelContrast - 1e-6) << label.name;
+    }
+  }
+}
+
 TEST(Steps, FactorsAloneAndNetAlone) {
   const Composition c = quarterTurns();
   const Figure factors = buildRotationFigure(c, withVector(StepsMode::Factors));
