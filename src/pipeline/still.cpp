@@ -23,6 +23,7 @@ Result<void> writeAll(const std::vector<image::FileBytes>& files,
                       bool namesFlags) {
   // What a run killed while it wrote these (SIGKILL) left beside them goes first.
   std::vector<std::string> paths;
+  paths.reserve(files.size());
   for (const image::FileBytes& file : files) {
     paths.push_back(file.path);
   }

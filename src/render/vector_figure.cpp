@@ -67,7 +67,7 @@ Color shade(const Color& color, Eigen::Vector3d n, const Eigen::Vector3d& toEye,
 double casingRadius(const DrawItem& item) {
   if (item.shape == Shape::Tube) {
     const std::vector<float>& v = item.tube->vertices;
-    if (v.size() < 6 * 17) {
+    if (v.size() < std::size_t{6} * 17) {
       return 0.0;
     }
     // The first ring of tube(path, r, 16): 17 vertices of 6 floats round the path's start.
