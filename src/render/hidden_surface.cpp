@@ -15,15 +15,11 @@ struct Plane {
   [[nodiscard]] double distance(const Eigen::Vector3d& p) const { return n.dot(p) + d; }
 };
 
-// Newell's normal: the plane of a polygon even when some of its points nearly coincide.
+// The plane of a polygon by Newell's normal, even when some of its points nearly coincide.
 bool planeOf(const std::vector<Eigen::Vector3d>& points, Plane* plane) {
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d normal = newellNormal(points);
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector3d& a = points[i];
-    const Eigen::Vector3d& b = points[(i + 1) % points.size()];
-    normal += Eigen::Vector3d((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
-                              (a.x() - b.x()) * (a.y() + b.y()));
+  for (const Eigen::Vector3d& a : points) {
     centre += a;
   }
   const double length = normal.norm();
@@ -383,6 +379,17 @@ class Tree {
 };
 
 }  // namespace
+
+Eigen::Vector3d newellNormal(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d& a = points[i];
+    const Eigen::Vector3d& b = points[(i + 1) % points.size()];
+    normal += Eigen::Vector3d((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
+                              (a.x() - b.x()) * (a.y() + b.y()));
+  }
+  return normal;
+}
 
 Result<std::vector<ViewPrimitive>> paintersOrder(std::vector<ViewPrimitive> primitives,
                                                  bool orthographic, double scale,

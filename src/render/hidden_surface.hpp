@@ -54,6 +54,10 @@ struct HidingBudget {
   std::uint64_t tests = 400'000'000;
 };
 
+// Newell's normal of a polygon (not normalised; zero for one without area): its plane's normal
+// even when some of its points nearly coincide.
+Eigen::Vector3d newellNormal(const std::vector<Eigen::Vector3d>& points);
+
 // The primitives in painting order, back to front, polygons and segments split where needed.
 // A segment lying on a polygon's plane is painted after that polygon. Deterministic: the same
 // input gives the same output. `scale` is the size of the scene (for the tolerance on planes).

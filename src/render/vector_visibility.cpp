@@ -5,6 +5,8 @@
 #include <limits>
 #include <utility>
 
+#include "hidden_surface.hpp"
+
 namespace rotviz::render {
 namespace {
 
@@ -89,13 +91,7 @@ void OcclusionIndex::add(const std::vector<Eigen::Vector3d>& points, int source,
     return;
   }
   // Newell's normal, turned to the eye.
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector3d& a = points[i];
-    const Eigen::Vector3d& b = points[(i + 1) % points.size()];
-    normal += Eigen::Vector3d((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
-                              (a.x() - b.x()) * (a.y() + b.y()));
-  }
+  Eigen::Vector3d normal = newellNormal(points);
   if (!(normal.norm() > 0.0)) {
     return;
   }

@@ -352,6 +352,74 @@ void collectTextBoxes(const json& node, std::vector<image::Region>& out) {
   }
 }
 
+// The scene `text` (in the work folder) as a PNG and as a PDF and an SVG rasterised at its size;
+// for each vector format, the share of the pixels outside the text boxes that differ from the
+// PNG. With `bound`, a share over it leaves the images and the scene in the output folder,
+// named `name`. Empty when the scene does not render (the failure says why).
+std::vector<double> vectorAgainstPng(const std::string& text, const std::string& name,
+                                     double bound) {
+  std::vector<double> ratios;
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  EXPECT_NE(gl.renderer, nullptr);
+  static MeshStore meshes;
+  Result<SceneFile> file = parseScene(text, "random.json", workFolder().string());
+  EXPECT_TRUE(file.ok()) << file.error().message;
+  Result<ResolvedScene> resolved =
+      file.ok() ? resolveScene(&*file, Overrides{}, meshes) : Result<ResolvedScene>(file.error());
+  EXPECT_TRUE(resolved.ok()) << resolved.error().message;
+  Result<RenderedScene> png = resolved.ok() && gl.renderer != nullptr
+                                  ? renderScene(*resolved, *gl.renderer, *gl.context, "fig")
+                                  : Result<RenderedScene>(Error{"no scene or no GL"});
+  EXPECT_TRUE(png.ok()) << png.error().message;
+  if (!png.ok()) {
+    return ratios;
+  }
+  const int width = png->image.width;
+  const int height = png->image.height;
+  std::vector<image::Region> boxes;
+  collectTextBoxes(json::parse(png->manifest), boxes);
+  for (const render::VectorFormat format : {render::VectorFormat::Pdf, render::VectorFormat::Svg}) {
+    const bool pdf = format == render::VectorFormat::Pdf;
+    Result<RenderedVector> vector = renderSceneVector(*resolved, "fig", format);
+    EXPECT_TRUE(vector.ok()) << vector.error().message;
+    if (!vector.ok()) {
+      return {};
+    }
+    const std::string named = name + (pdf ? "-pdf" : "-svg");
+    const fs::path base = workFolder() / named;
+    const fs::path path = base.string() + (pdf ? ".pdf" : ".svg");
+    const fs::path raster = base.string() + ".png";
+    test::writeBytes(path, vector->bytes);
+    test::toolOutput(
+        pdf ? "pdftocairo -png -r 96 -singlefile '" + path.string() + "' '" + base.string() + "'"
+            : "rsvg-convert -w " + std::to_string(width) + " -h " + std::to_string(height) + " '" +
+                  path.string() + "' -o '" + raster.string() + "'");
+    image::Image drawn;
+    const image::Status read = image::readPng(raster.string(), &drawn);
+    EXPECT_TRUE(read.ok()) << read.error;
+    image::DiffOptions options;
+    options.ignore = boxes;
+    options.makeDiffImage = true;
+    const image::DiffReport report = image::compareImages(png->image, drawn, options);
+    EXPECT_FALSE(report.sizeMismatch) << drawn.width << "x" << drawn.height;
+    if (!read.ok() || report.sizeMismatch) {
+      return {};
+    }
+    ratios.push_back(report.diffRatio);
+    if (report.diffRatio > bound) {
+      fs::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
+      const std::string out = std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/random-" + named;
+      (void)image::writePng(png->image, out + ".expected.png");
+      (void)image::writePng(drawn, out + ".actual.png");
+      (void)image::writePng(report.diffImage, out + ".diff.png");
+      test::writeBytes(out + ".json", text);
+      ADD_FAILURE() << named << ": " << report.diffPixels << " pixels differ; images in " << out
+                    << ".*.png";
+    }
+  }
+  return ratios;
+}
+
 class RandomScene : public ::testing::TestWithParam<int> {
  protected:
   static void SetUpTestSuite() { writeMeshes(workFolder()); }
@@ -361,58 +429,12 @@ TEST_P(RandomScene, VectorWithinOnePercentOfThePng) {
   const int seed = GetParam();
   json scene = sceneOf(seed);
   SCOPED_TRACE(scene.dump());
-  render::test::GlEnvironment& gl = render::test::glEnvironment();
-  ASSERT_NE(gl.renderer, nullptr);
   for (const auto& [width, height] : {std::pair{1600, 1200}, std::pair{800, 600}}) {
     scene["image"] = {{"size", json::array({width, height})}, {"crop", false}};
-    static MeshStore meshes;
-    Result<SceneFile> file = parseScene(scene.dump(), "random.json", workFolder().string());
-    ASSERT_TRUE(file.ok()) << file.error().message;
-    Result<ResolvedScene> resolved = resolveScene(&*file, Overrides{}, meshes);
-    ASSERT_TRUE(resolved.ok()) << resolved.error().message;
-    Result<RenderedScene> png = renderScene(*resolved, *gl.renderer, *gl.context, "fig");
-    ASSERT_TRUE(png.ok()) << png.error().message;
-    std::vector<image::Region> text;
-    collectTextBoxes(json::parse(png->manifest), text);
-    for (const render::VectorFormat format :
-         {render::VectorFormat::Pdf, render::VectorFormat::Svg}) {
-      const bool pdf = format == render::VectorFormat::Pdf;
-      Result<RenderedVector> vector = renderSceneVector(*resolved, "fig", format);
-      ASSERT_TRUE(vector.ok()) << vector.error().message;
-      const std::string name =
-          "scene" + std::to_string(seed) + "-" + std::to_string(width) + (pdf ? "-pdf" : "-svg");
-      const fs::path base = workFolder() / name;
-      const fs::path path = base.string() + (pdf ? ".pdf" : ".svg");
-      const fs::path raster = base.string() + ".png";
-      test::writeBytes(path, vector->bytes);
-      if (pdf) {
-        test::toolOutput("pdftocairo -png -r 96 -singlefile '" + path.string() + "' '" +
-                         base.string() + "'");
-      } else {
-        test::toolOutput("rsvg-convert -w " + std::to_string(width) + " -h " +
-                         std::to_string(height) + " '" + path.string() + "' -o '" +
-                         raster.string() + "'");
-      }
-      image::Image drawn;
-      const image::Status read = image::readPng(raster.string(), &drawn);
-      ASSERT_TRUE(read.ok()) << read.error;
-      image::DiffOptions options;
-      options.ignore = text;
-      options.makeDiffImage = true;
-      const image::DiffReport report = image::compareImages(png->image, drawn, options);
-      ASSERT_FALSE(report.sizeMismatch) << drawn.width << "x" << drawn.height;
-      EXPECT_LE(report.diffRatio, kMaxDifferingRatio)
-          << name << ": " << report.diffPixels << " pixels differ";
-      if (report.diffRatio > kMaxDifferingRatio) {
-        fs::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
-        const std::string out = std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/random-" + name;
-        (void)image::writePng(png->image, out + ".expected.png");
-        (void)image::writePng(drawn, out + ".actual.png");
-        (void)image::writePng(report.diffImage, out + ".diff.png");
-        test::writeBytes(out + ".json", scene.dump(2));
-        ADD_FAILURE() << "images in " << out << ".*.png";
-      }
-    }
+    const std::vector<double> ratios =
+        vectorAgainstPng(scene.dump(), "scene" + std::to_string(seed) + "-" + std::to_string(width),
+                         kMaxDifferingRatio);
+    EXPECT_EQ(ratios.size(), 2u);
   }
 }
 
@@ -424,37 +446,9 @@ INSTANTIATE_TEST_SUITE_P(Seeded, RandomScene, ::testing::Range(0, kScenes));
 // with the z axis's hidden part across it: 0.35% of the PDF's pixels differed, against 0.08%
 // now. At most 0.2% of the pixels outside the labels, PDF and SVG.
 TEST(DefaultFigure, VectorAgreesWithThePngWithinATenthOfOnePercentOrSo) {
-  render::test::GlEnvironment& gl = render::test::glEnvironment();
-  ASSERT_NE(gl.renderer, nullptr);
-  static MeshStore meshes;
-  Result<SceneFile> file = parseScene(R"({"image": {"crop": false}})", "default.json", "/");
-  ASSERT_TRUE(file.ok()) << file.error().message;
-  Result<ResolvedScene> resolved = resolveScene(&*file, Overrides{}, meshes);
-  ASSERT_TRUE(resolved.ok()) << resolved.error().message;
-  Result<RenderedScene> png = renderScene(*resolved, *gl.renderer, *gl.context, "fig");
-  ASSERT_TRUE(png.ok()) << png.error().message;
-  std::vector<image::Region> text;
-  collectTextBoxes(json::parse(png->manifest), text);
-  for (const render::VectorFormat format : {render::VectorFormat::Pdf, render::VectorFormat::Svg}) {
-    const bool pdf = format == render::VectorFormat::Pdf;
-    Result<RenderedVector> vector = renderSceneVector(*resolved, "fig", format);
-    ASSERT_TRUE(vector.ok()) << vector.error().message;
-    const fs::path base = workFolder() / (pdf ? "default-pdf" : "default-svg");
-    const fs::path path = base.string() + (pdf ? ".pdf" : ".svg");
-    const fs::path raster = base.string() + ".png";
-    test::writeBytes(path, vector->bytes);
-    test::toolOutput(pdf ? "pdftocairo -png -r 96 -singlefile '" + path.string() + "' '" +
-                               base.string() + "'"
-                         : "rsvg-convert -w " + std::to_string(png->image.width) + " -h " +
-                               std::to_string(png->image.height) + " '" + path.string() + "' -o '" +
-                               raster.string() + "'");
-    image::Image drawn;
-    ASSERT_TRUE(image::readPng(raster.string(), &drawn).ok());
-    image::DiffOptions options;
-    options.ignore = text;
-    const image::DiffReport report = image::compareImages(png->image, drawn, options);
-    EXPECT_LE(report.diffRatio, 0.002) << (pdf ? "PDF" : "SVG") << ": " << report.diffPixels;
-  }
+  const std::vector<double> ratios =
+      vectorAgainstPng(R"({"image": {"crop": false}})", "default", 0.002);
+  EXPECT_EQ(ratios.size(), 2u);
 }
 
 // What lies in a face's plane shows on it, as it does where GL's depth test lets the later or the
