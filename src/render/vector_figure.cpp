@@ -166,7 +166,8 @@ void markInnerEdges(std::vector<ViewPrimitive>& primitives, std::size_t first,
     inner.assign(p.size(), 0);
     double width = std::min(kSeamPx, across[k]);
     for (std::size_t e = 0; e < p.size(); ++e) {
-      const std::vector<std::size_t>& sharing = uses[keyOf(p[e], p[(e + 1) % p.size()])];
+      const Key key = keyOf(p[e], p[(e + 1) % p.size()]);
+      const std::vector<std::size_t>& sharing = uses[key];
       inner[e] = sharing.size() > 1 ? 1 : 0;
       for (const std::size_t other : sharing) {
         width = std::min(width, across[other]);

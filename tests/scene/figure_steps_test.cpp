@@ -130,7 +130,8 @@ TEST(Steps, FactorAxisLabelsStandLikeTheOthers) {
     const Figure figure = buildRotationFigure(quarterTurns(), options);
     const Color& background = paletteFor(theme).background;
     for (const char* name : {"label:n_1", "label:n_2"}) {
-      const Label& label = labelNamed(figure, name);
+      // A copy: newer GCCs take the name's temporary string for one a reference may hold.
+      const Label label = labelNamed(figure, name);
       EXPECT_EQ(label.color.a, 1.0f) << name;
       EXPECT_GE(contrastRatio(label.color, background), kLabelContrast - 1e-6) << name;
       if (theme == Theme::Print) {
