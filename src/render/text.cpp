@@ -218,12 +218,33 @@ LaidOutLabel TextAtlas::layout(const std::string& text) const {
     return std::pair{quad, x};
   };
   float x = 0.0f;
+  // A subscript followed at once by a superscript (or the other way round) is set as TeX sets
+  // v_{i}^{(0)}: the second above (below) the first, from where the first began, and what
+  // comes next after the longer of the two.
+  int runLevel = 0;
+  float runStart = 0.0f;
+  float firstEnd = 0.0f;
+  bool stacked = false;
   for (std::size_t k = 0; k < markup.chars.size(); ++k) {
     const StyledChar& c = markup.chars[k];
     const Face& face = faces_[static_cast<std::size_t>(faceIndex(c.style, c.level))];
     const int index = face.find(c.codepoint);
     if (index < 0) {
       continue;
+    }
+    if (c.level != runLevel) {
+      if (runLevel != 0 && c.level != 0 && !stacked) {
+        firstEnd = x;
+        x = runStart;
+        stacked = true;
+      } else {
+        if (stacked) {
+          x = std::max(x, firstEnd);
+        }
+        stacked = false;
+        runStart = x;
+      }
+      runLevel = c.level;
     }
     const float baseline = baselineOf(c.level);
     Ink& ink = inks[k];

@@ -66,5 +66,26 @@ TEST(TextLayout, MarkupErrorsAreRefusedNamingTheLabel) {
   EXPECT_NE(atlas.error().message.find("unknown command \\frac"), std::string::npos);
 }
 
+// v_{i}^{(0)}: the superscript stacked over the subscript, as TeX sets it, from where the
+// subscript begins (it came after it: v_i⁽⁰⁾ read as v_i followed by a power), and what follows
+// after the longer of the two; a script after a letter between them is not stacked.
+TEST(TextLayout, ASuperscriptRightAfterASubscriptStandsAboveIt) {
+  const LaidOutLabel both = laidOut("v_{i}^{(0)}w");
+  ASSERT_EQ(both.glyphs.size(), 6u);  // v i ( 0 ) w
+  const PlacedGlyph& i = both.glyphs[1];
+  const PlacedGlyph& open = both.glyphs[2];
+  EXPECT_FLOAT_EQ(open.x, i.x);
+  EXPECT_LT(open.y, i.y);  // above
+  const PlacedGlyph& w = both.glyphs[5];
+  EXPECT_GE(w.x, both.glyphs[4].x);  // after the superscript, the longer
+  const LaidOutLabel apart = laidOut("v_{i}x^{(0)}");
+  ASSERT_EQ(apart.glyphs.size(), 6u);
+  EXPECT_GT(apart.glyphs[3].x, apart.glyphs[1].x);
+  // The other way round too.
+  const LaidOutLabel down = laidOut("x^{2}_{k}");
+  ASSERT_EQ(down.glyphs.size(), 3u);
+  EXPECT_FLOAT_EQ(down.glyphs[2].x, down.glyphs[1].x);
+}
+
 }  // namespace
 }  // namespace rotviz::render
