@@ -92,7 +92,7 @@ std::vector<TexLabel> pageTexLabels(const std::vector<render::VectorPanel>& pane
   }
   for (const render::VectorTitle& t : titles) {
     const Eigen::Vector4d box(t.box[0] + shift.x(), t.box[1] + shift.y(), t.box[2], t.box[3]);
-    labels.push_back({labelTex(t.text), box.head<2>() + 0.5 * box.tail<2>(), box, t.color});
+    labels.push_back({titleTex(t.text), box.head<2>() + 0.5 * box.tail<2>(), box, t.color});
   }
   return labels;
 }

@@ -372,7 +372,7 @@ bool uprightLetter(const Node& n) {
          isLetter(n.codepoint);
 }
 
-std::string tex(const std::vector<Node>& nodes, bool text);
+std::string tex(const std::vector<Node>& nodes, bool text, bool prose = false);
 
 // What a script, a style, an accent or a radical applies to, without the group's braces.
 std::string argumentTex(const Node& node, bool text = false) {
@@ -408,9 +408,14 @@ std::string tex(const Node& node) {
   return {};
 }
 
-// A sequence: words in \mathrm, the spaces beside a word kept, other spaces TeX's to set.
-std::string tex(const std::vector<Node>& nodes, bool text) {
+// A sequence: words in \mathrm, the spaces beside a word kept, other spaces TeX's to set. In
+// `prose` (a title's top level), words and the spaces between them in \text, and a colon
+// before a space punctuation ("T_2: T_2 T_1"), not TeX's relation.
+std::string tex(const std::vector<Node>& nodes, bool text, bool prose) {
   std::string out;
+  const auto isChar = [&](std::size_t k, std::uint32_t c) {
+    return k < nodes.size() && nodes[k].kind == Node::Kind::Char && nodes[k].codepoint == c;
+  };
   for (std::size_t k = 0; k < nodes.size();) {
     const Node& n = nodes[k];
     if (uprightLetter(n)) {
@@ -418,8 +423,19 @@ std::string tex(const std::vector<Node>& nodes, bool text) {
       while (k < nodes.size() && uprightLetter(nodes[k])) {
         letters += texChar(nodes[k].codepoint);
         ++k;
+        // Words with single spaces between them are one run of text.
+        if (prose && isChar(k, ' ') && k + 1 < nodes.size() && uprightLetter(nodes[k + 1])) {
+          letters += ' ';
+          ++k;
+        }
       }
-      out += "\\mathrm{" + letters + "}";
+      out += (prose ? "\\text{" : "\\mathrm{") + letters + "}";
+      continue;
+    }
+    if (prose && isChar(k, ':') && k > 0 && !isChar(k - 1, ' ') &&
+        (k + 1 == nodes.size() || isChar(k + 1, ' '))) {
+      out += "\\mathpunct{:}";
+      ++k;
       continue;
     }
     if (n.kind == Node::Kind::Char && n.codepoint == ' ') {
@@ -489,6 +505,14 @@ std::string labelTex(std::string_view text) {
     return out + "}$";
   }
   return "$" + withoutSpacesAfterCommands(tex(tree->first, false)) + "$";
+}
+
+std::string titleTex(std::string_view text) {
+  Result<std::pair<std::vector<Node>, Markup>> tree = parseTree(text);
+  if (!tree) {
+    return labelTex(text);
+  }
+  return "$" + withoutSpacesAfterCommands(tex(tree->first, false, true)) + "$";
 }
 
 std::string labelPlainText(std::string_view text) {

@@ -47,13 +47,14 @@ std::size_t count(const std::string& text, const std::string& what) {
 }
 
 // With --latex a title is the document's to typeset too: left out of the PDF, its place kept,
-// and put in the .pdf_tex centred in its band, words upright with their spaces.
+// and put in the .pdf_tex centred in its band, its words in \text with their spaces and its
+// colon punctuation.
 TEST(VectorLatex, TitlesAreTypesetByLatexToo) {
   const ResolvedScene scene = resolved(sceneOf(R"({"title": "Dubeau 6.1.4: T_1 then T_2"})"));
   Result<RenderedVector> pdf =
       renderSceneVector(scene, "titled.pdf", render::VectorFormat::Pdf, true);
   ASSERT_TRUE(pdf.ok()) << pdf.error().message;
-  EXPECT_NE(pdf->tex.find("$\\mathrm{Dubeau}\\ 6.1.4:T_{1}\\ \\mathrm{then}\\ T_{2}$"),
+  EXPECT_NE(pdf->tex.find("$\\text{Dubeau}\\ 6.1.4\\mathpunct{:}T_{1}\\ \\text{then}\\ T_{2}$"),
             std::string::npos)
       << pdf->tex;
   const fs::path file = workFolder() / "titled.pdf";
@@ -152,7 +153,7 @@ TEST(VectorLatex, EachAnimationPageHasItsPdfTex) {
     EXPECT_NE(tex.find("\\includegraphics[width=\\unitlength]{f_" + std::to_string(k) + ".pdf}"),
               std::string::npos)
         << tex;
-    EXPECT_NE(tex.find("$\\mathrm{A}\\ \\mathrm{turn}$"), std::string::npos) << tex;
+    EXPECT_NE(tex.find("$\\text{A turn}$"), std::string::npos) << tex;
     const std::string text = run("pdftotext '" + page + "' -");
     EXPECT_EQ(text.find("turn"), std::string::npos) << text;
     EXPECT_EQ(text.find("x"), std::string::npos) << text;

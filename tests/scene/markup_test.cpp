@@ -108,6 +108,20 @@ TEST(Markup, UnknownCommandsAndUnmatchedBracesAreErrors) {
   EXPECT_EQ(errorOf("\\"), "a \\ at the end");
 }
 
+// A title is prose: its words were set in \mathrm (math roman, without the document's text font
+// or its spaces) and "T_2: T_2T_1" got TeX's relation colon, spaced as in "a : b". Its words
+// and the single spaces between them are \text now, and a colon before a space is punctuation;
+// labels keep \mathrm (units: "2.19 rad").
+TEST(LabelTex, ATitlesWordsAreTextAndItsColonPunctuation) {
+  EXPECT_EQ(titleTex("T_2: T_2T_1"), "$T_{2}\\mathpunct{:}T_{2}T_{1}$");
+  EXPECT_EQ(titleTex("Two panels"), "$\\text{Two panels}$");
+  EXPECT_EQ(titleTex("Dubeau 6.3.1: T_1 T_2 first"),
+            "$\\text{Dubeau}\\ 6.3.1\\mathpunct{:}T_{1}T_{2}\\ \\text{first}$");
+  EXPECT_EQ(titleTex("a : b"), "$a:b$");  // a ratio keeps its colon
+  EXPECT_EQ(labelTex("Two panels"), "$\\mathrm{Two}\\ \\mathrm{panels}$");
+  EXPECT_EQ(labelTex("T_2: T_2T_1"), "$T_{2}:T_{2}T_{1}$");
+}
+
 TEST(LabelTex, MarkupBecomesTexMath) {
   EXPECT_EQ(labelTex("v_i"), "$v_{i}$");
   EXPECT_EQ(labelTex("v_{ab}"), "$v_{\\mathrm{ab}}$");  // a word, upright as in the PNG

@@ -53,6 +53,11 @@ Result<Markup> parseMarkup(std::string_view text);
 // \mathrm with TeX's special characters escaped.
 std::string labelTex(std::string_view text);
 
+// A title's markup as TeX: as labelTex, but its words (and the single spaces between them) in
+// \text, the document's text font, and a colon before a space as punctuation: "T_2: T_2T_1
+// first" is "$T_{2}\mathpunct{:}\ T_{2}T_{1}\ \text{first}$".
+std::string titleTex(std::string_view text);
+
 // The markup's characters as plain UTF-8, without its styles, levels and accents ("v_i": "vi",
 // "\theta = 125.26\deg": "θ = 125.26°", "\sqrt{3}": "√3"): the text a search or a screen reader
 // finds. Text that is not valid markup is given back as it is.
