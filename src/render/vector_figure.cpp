@@ -520,6 +520,12 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
       }
     }
   }
+  if (occlusion.overBudget()) {
+    return Error{"the exact hiding of the vector output would cut the figure's " +
+                 std::to_string(primitives.size()) +
+                 " polygons against what hides them past its budget (too many crossing "
+                 "objects): draw it as a PNG, or with fewer objects"};
+  }
   std::stable_sort(overs.begin(), overs.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   std::stable_sort(rimOvers.begin(), rimOvers.end(),

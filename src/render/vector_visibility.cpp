@@ -181,7 +181,10 @@ std::vector<int> OcclusionIndex::candidates(const Eigen::AlignedBox2d& box) cons
   const Eigen::AlignedBox2i c = cellsOf(box);
   for (int y = c.min().y(); y <= c.max().y(); ++y) {
     for (int x = c.min().x(); x <= c.max().x(); ++x) {
-      for (const int k : cells_[static_cast<std::size_t>(y) * (grid_.max().x() + 1) + x]) {
+      const std::vector<int>& cell =
+          cells_[static_cast<std::size_t>(y) * (grid_.max().x() + 1) + x];
+      tests_ += cell.size();
+      for (const int k : cell) {
         if (seenStamp_[static_cast<std::size_t>(k)] != stamp_) {
           seenStamp_[static_cast<std::size_t>(k)] = stamp_;
           if (occluders_[static_cast<std::size_t>(k)].box.intersects(box)) {
@@ -197,6 +200,10 @@ std::vector<int> OcclusionIndex::candidates(const Eigen::AlignedBox2d& box) cons
 void OcclusionIndex::cut(const std::vector<Eigen::Vector3d>& polygon, int ownSource,
                          bool bodiesOnly, double tolerance, std::vector<Hidden>* hidden,
                          std::vector<std::vector<Eigen::Vector3d>>* seen) const {
+  if (overBudget()) {
+    seen->push_back(polygon);
+    return;
+  }
   Eigen::AlignedBox2d box;
   double farthest = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& p : polygon) {
@@ -220,7 +227,11 @@ void OcclusionIndex::cut(const std::vector<Eigen::Vector3d>& polygon, int ownSou
   std::vector<Eigen::Vector3d> in;
   std::vector<Eigen::Vector3d> out;
   for (const int k : near) {
+    if (overBudget()) {
+      break;
+    }
     const Occluder& o = occluders_[static_cast<std::size_t>(k)];
+    tests_ += pieces.size() * (o.outline.size() + 1);
     next.clear();
     for (std::vector<Eigen::Vector3d>& piece : pieces) {
       Eigen::AlignedBox2d pieceBox;
@@ -249,6 +260,7 @@ void OcclusionIndex::cut(const std::vector<Eigen::Vector3d>& polygon, int ownSou
         any = keepInside(o.outline[h].n, o.outline[h].d);
       }
       if (any) {
+        pieces_ += cutOff.size() + 1;
         for (std::vector<Eigen::Vector3d>& part : cutOff) {
           next.push_back(std::move(part));
         }

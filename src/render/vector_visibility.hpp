@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -38,6 +39,16 @@ class OcclusionIndex {
   void cut(const std::vector<Eigen::Vector3d>& polygon, int ownSource, bool bodiesOnly,
            double tolerance, std::vector<Hidden>* hidden,
            std::vector<std::vector<Eigen::Vector3d>>* seen) const;
+
+  // The work every cut may do together before it gives up: the polygons tested against an
+  // occluder's planes (each test a plane against a piece), and the pieces made. Crossing
+  // objects multiply both as they do the hiding's (HidingBudget). Past it, cut hides nothing
+  // more and overBudget() says so: the page is not to be drawn.
+  void setBudget(std::uint64_t tests, std::size_t pieces) {
+    testBudget_ = tests;
+    pieceBudget_ = pieces;
+  }
+  [[nodiscard]] bool overBudget() const { return tests_ > testBudget_ || pieces_ > pieceBudget_; }
 
   // Moves `points` along the lines of sight onto occluder `by`'s plane, then `lift` towards the
   // eye: where it projects, just in front of the occluder. Returns the depth to paint it at
@@ -74,6 +85,10 @@ class OcclusionIndex {
   mutable bool indexed_ = false;
   mutable std::vector<unsigned> seenStamp_;
   mutable unsigned stamp_ = 0;
+  mutable std::uint64_t tests_ = 0;
+  mutable std::size_t pieces_ = 0;
+  std::uint64_t testBudget_ = 2'000'000'000;
+  std::size_t pieceBudget_ = 2'000'000;
   void index() const;
   [[nodiscard]] Eigen::AlignedBox2i cellsOf(const Eigen::AlignedBox2d& box) const;
 };

@@ -505,5 +505,40 @@ TEST(VectorPdf, WhatLiesInAFacesPlaneShowsOnIt) {
       << "; the face: " << int(face[0]) << "," << int(face[1]) << "," << int(face[2]);
 }
 
+// 2000 seeded random vectors from the origin, every one crossing every other there, with the
+// default bodies: the cutting of what the bodies and the vectors hide of one another has a
+// budget of its own before the hiding's, and past it the page is refused with one line that
+// says so (it ran for over five minutes before it had one). 50 such vectors still draw.
+TEST(VectorPdf, CrowdedScenesAreRefusedByTheBudgetNotDrawnForever) {
+  Random r(2000);
+  json objects = json::array();
+  for (int k = 0; k < 2000; ++k) {
+    objects.push_back({{"type", "vector"}, {"to", r.direction()}});
+  }
+  static MeshStore meshes;
+  for (const int count : {2000, 50}) {
+    json few = json::array();
+    for (int k = 0; k < count; ++k) {
+      few.push_back(objects[static_cast<std::size_t>(k)]);
+    }
+    Result<SceneFile> file =
+        parseScene(json{{"objects", few}}.dump(), "crowd.json", workFolder().string());
+    ASSERT_TRUE(file.ok()) << file.error().message;
+    Result<ResolvedScene> resolved = resolveScene(&*file, Overrides{}, meshes);
+    ASSERT_TRUE(resolved.ok()) << resolved.error().message;
+    Result<RenderedVector> pdf =
+        renderSceneVector(*resolved, "crowd.pdf", render::VectorFormat::Pdf);
+    if (count == 2000) {
+      ASSERT_FALSE(pdf.ok());
+      EXPECT_NE(pdf.error().message.find("past its budget (too many crossing objects)"),
+                std::string::npos)
+          << pdf.error().message;
+      EXPECT_EQ(pdf.error().message.find('\n'), std::string::npos);
+    } else {
+      EXPECT_TRUE(pdf.ok()) << pdf.error().message;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rotviz
