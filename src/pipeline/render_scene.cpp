@@ -158,12 +158,13 @@ double gridExcess(const ResolvedScene& in) {
   return sum / static_cast<double>(cells->panels.size());
 }
 
-// How wide what a page of `in` draws is, in its pixels, estimated without drawing: its
-// figure's content box (render::contentBox), or the span of its panels' in their cells.
-double estimatedContentWidth(const ResolvedScene& in) {
+// How wide (side 0) or high (side 1) what a page of `in` draws is, in its pixels, estimated
+// without drawing: its figure's content box (render::contentBox), or the span of its panels'
+// in their cells.
+double estimatedContent(const ResolvedScene& in, int side) {
   if (!in.scene || in.scene->panels.empty()) {
     const Eigen::AlignedBox2d box = render::contentBox(sceneFigure(in), in.render);
-    return box.isEmpty() ? 0.0 : box.sizes().x();
+    return box.isEmpty() ? 0.0 : box.sizes()[side];
   }
   Result<PanelLayout> cells = layoutPanels(in);
   if (!cells) {
@@ -174,9 +175,9 @@ double estimatedContentWidth(const ResolvedScene& in) {
     const ResolvedScene& p = cells->panels[i];
     const Eigen::AlignedBox2d c = render::contentBox(sceneFigure(p), p.render);
     if (!c.isEmpty()) {
-      const double x = cells->grid.figureBox(static_cast<int>(i))[0];
-      span.extend(Eigen::Matrix<double, 1, 1>(x + c.min().x()))
-          .extend(Eigen::Matrix<double, 1, 1>(x + c.max().x()));
+      const double at = cells->grid.figureBox(static_cast<int>(i))[side];
+      span.extend(Eigen::Matrix<double, 1, 1>(at + c.min()[side]))
+          .extend(Eigen::Matrix<double, 1, 1>(at + c.max()[side]));
     }
   }
   return span.isEmpty() ? 0.0 : span.sizes()[0];
@@ -316,7 +317,7 @@ Result<void> addRasterLayers(std::vector<render::VectorPanel>& panels, render::R
 // `measureOnly`: its crop and content alone, the page not written.
 Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string& file,
                                       render::VectorFormat format, bool latex,
-                                      std::optional<int> cropWidth, render::Renderer* renderer,
+                                      const render::CropSize& cropSize, render::Renderer* renderer,
                                       bool measureOnly = false) {
   const std::string name =
       in.scene ? std::filesystem::path(in.scene->name).stem().string() : std::string("rotviz");
@@ -355,7 +356,7 @@ Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string
   Result<render::VectorPage> page = render::renderVectorPage(
       width, height, in.render.dpi, in.render.background, panels, titles, format,
       in.scene && !in.scene->title.empty() ? in.scene->title : name,
-      in.crop.value_or(true) ? std::optional<double>(in.cropMarginPt) : std::nullopt, cropWidth,
+      in.crop.value_or(true) ? std::optional<double>(in.cropMarginPt) : std::nullopt, cropSize,
       measureOnly);
   if (!page) {
     return grid ? Error{"--scene: " + in.scene->name + ": " + page.error().message} : page.error();
@@ -440,28 +441,38 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
     }
   }
   if (!in.crop.value_or(true) || !in.physicalWidth) {
-    return drawVectorPage(in, file, format, latex, std::nullopt, renderer);
+    return drawVectorPage(in, file, format, latex, {}, renderer);
   }
-  // A cropped page keeps the width asked for (--width 3.3in): the figure is drawn larger, its
-  // labels at their size in points, until what it draws is that wide, and the crop is made the
-  // exact width. The pages drawn to find that width are measured, not written (writing takes
-  // most of a page's time); the page is written once, at the width found. What a page draws is
-  // whole pixels each side, so its width moves in steps of up to two as the figure grows: the
-  // width is aimed at one pixel less than wanted, and a page within two of it is widened to it.
-  const int wanted = in.render.width;
-  const double aim = wanted - 1.0;
+  // A cropped page keeps the width asked for (--width 3.3in), and the height when one is asked
+  // for too (--height 2.5in): the figure is drawn larger, its labels at their size in points,
+  // until what it draws is that wide (or that high, where the height is what it reaches first),
+  // and the crop is made the exact size. The pages drawn to find it are measured, not written
+  // (writing takes most of a page's time); the page is written once, at the size found. What a
+  // page draws is whole pixels each side, so its size moves in steps of up to two as the figure
+  // grows: it is aimed at one pixel less than wanted, and a page within two of it is widened.
+  const Eigen::Vector2d wanted(in.render.width, in.render.height);
+  const render::CropSize size{in.render.width, in.heightFollows ? std::nullopt
+                                                                : std::optional<int>(in.render.height)};
+  // The side that governs: the width, or the height where the content reaches it first.
+  const auto governing = [&](const RenderedVector& page) {
+    return !in.heightFollows && page.content[3] * wanted.x() > page.content[2] * wanted.y() ? 1
+                                                                                             : 0;
+  };
   const auto fits = [&](const RenderedVector& page) {
-    return page.content[2] <= wanted && page.content[2] >= wanted - 2;
+    const int side = governing(page);
+    return page.content[2 + side] <= wanted[side] && page.content[2 + side] >= wanted[side] - 2 &&
+           page.content[3 - side] <= wanted[1 - side];
   };
   const auto at = [&](double width) {
     ResolvedScene sized = in;
     sized.render.width = static_cast<int>(std::lround(width));
-    sized.render.height = static_cast<int>(std::lround(in.render.height * width / wanted));
+    sized.render.height = static_cast<int>(std::lround(in.render.height * width / wanted.x()));
     return sized;
   };
   // What a page draws grows with the figure's width but for the labels: a proportional first
   // step, then secant steps on that straight line.
-  const auto step = [&](double width, double content, double lastWidth, double lastContent) {
+  const auto step = [&](double aim, double width, double content, double lastWidth,
+                        double lastContent) {
     const double slope = lastWidth > 0.0 && width != lastWidth
                              ? (content - lastContent) / (width - lastWidth)
                              : content / width;
@@ -469,35 +480,39 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
   };
   ResolvedScene larger = in;
   Result<RenderedVector> measured =
-      drawVectorPage(larger, file, format, latex, wanted, renderer, true);
+      drawVectorPage(larger, file, format, latex, size, renderer, true);
   double lastWidth = 0.0;
   double lastContent = 0.0;
-  for (int pass = 0; pass < 4 && measured && !fits(*measured); ++pass) {
+  int lastSide = -1;
+  for (int pass = 0; pass < 5 && measured && !fits(*measured); ++pass) {
+    const int side = governing(*measured);
+    const double aim = wanted[side] - 1.0;
     const double width = larger.render.width;
-    const double content = measured->content[2];
+    const double content = measured->content[2 + side];
     double next = 0.0;
-    if (pass == 0) {
-      // The first step on the estimate of what a page draws (estimatedContentWidth, GL-free and
+    if (side != lastSide) {
+      // The first step on the estimate of what a page draws (estimatedContent, GL-free and
       // drawing nothing), corrected by what this page drew beyond it: the margin, the strokes'
-      // widths, the arrowheads.
-      const double beyond = content - estimatedContentWidth(larger);
+      // widths, the arrowheads, the titles.
+      const double beyond = content - estimatedContent(larger, side);
       double w = width;
       double c = content;
       double lw = 0.0;
       double lc = 0.0;
       for (int k = 0; k < 8 && std::abs(c - aim) > 0.25; ++k) {
-        const double n = step(w, c, lw, lc);
+        const double n = step(aim, w, c, lw, lc);
         lw = w;
         lc = c;
         w = n;
-        c = estimatedContentWidth(at(w)) + beyond;
+        c = estimatedContent(at(w), side) + beyond;
       }
       next = w;
     } else {
-      next = step(width, content, lastWidth, lastContent);
+      next = step(aim, width, content, lastWidth, lastContent);
     }
     lastWidth = width;
     lastContent = content;
+    lastSide = side;
     if (std::lround(next) == larger.render.width) {
       break;
     }
@@ -505,12 +520,12 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
     if (larger.render.width > 16384 || larger.render.height > 16384) {
       break;
     }
-    measured = drawVectorPage(larger, file, format, latex, wanted, renderer, true);
+    measured = drawVectorPage(larger, file, format, latex, size, renderer, true);
   }
   if (!measured) {
     return measured.error();
   }
-  return drawVectorPage(larger, file, format, latex, wanted, renderer);
+  return drawVectorPage(larger, file, format, latex, size, renderer);
 }
 
 std::string samplesWarning(int asked, int drawn, int width, int height) {

@@ -646,7 +646,7 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
                                     const std::vector<VectorPanel>& panels,
                                     const std::vector<VectorTitle>& titles, VectorFormat format,
                                     const std::string& title, std::optional<double> cropMarginPt,
-                                    std::optional<int> cropWidthPx, bool measureOnly) {
+                                    const CropSize& cropSize, bool measureOnly) {
   if (const std::string fonts = labelFontsError(); !fonts.empty()) {
     return Error{fonts};
   }
@@ -750,7 +750,7 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
         }
       }
     }
-    const PageCrop crop = cropPage(content, box.sizes(), scale, *cropMarginPt, cropWidthPx);
+    const PageCrop crop = cropPage(content, box.sizes(), scale, *cropMarginPt, cropSize.width, cropSize.height);
     box = crop.page;
     contentBox = crop.content;
   }

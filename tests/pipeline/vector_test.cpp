@@ -256,6 +256,36 @@ TEST(VectorPdf, ACroppedPageKeepsItsPhysicalWidth) {
   }
 }
 
+// With --height as well, a cropped page is that size: the figure drawn as large as fits both,
+// filling the side it reaches first, centred along the other (the PNG is W x H too). At 3.3 x
+// 2.5 in and 3.3 x 1.5 in the height governs (the page was 4.2 in high whatever the height
+// asked), at 3.3 x 8 in the width does; PDF and SVG alike.
+TEST(VectorPdf, ACroppedPageKeepsItsPhysicalHeightToo) {
+  for (const char* text : {R"({"image": {"width": "3.3in", "height": "2.5in"}})",
+                           R"({"image": {"width": "3.3in", "height": "1.5in"}})",
+                           R"({"image": {"width": "3.3in", "height": "8in"}})"}) {
+    for (const render::VectorFormat format : {render::VectorFormat::Pdf, render::VectorFormat::Svg}) {
+      SCOPED_TRACE(std::string(text) + (format == render::VectorFormat::Pdf ? " pdf" : " svg"));
+      const ResolvedScene scene = resolved(text);
+      Result<RenderedVector> page = renderSceneVector(scene, "fig", format);
+      ASSERT_TRUE(page.ok()) << page.error().message;
+      EXPECT_NEAR(page->crop[2], scene.render.width, 2);
+      EXPECT_NEAR(page->crop[3], scene.render.height, 2);
+      EXPECT_LE(page->content[2], page->crop[2]);
+      EXPECT_LE(page->content[3], page->crop[3]);
+      const bool heightGoverns = scene.render.height < 2 * scene.render.width;
+      const int side = heightGoverns ? 3 : 2;
+      EXPECT_GE(page->content[side], page->crop[side] - 4) << "the content fills that side";
+      // Centred along the other: as much room before it as after, within 1% of that side.
+      const int other = heightGoverns ? 0 : 1;
+      const double before = page->content[other] - page->crop[other];
+      const double after = page->crop[other] + page->crop[other + 2] - page->content[other] -
+                           page->content[other + 2];
+      EXPECT_NEAR(before, after, 0.01 * page->crop[other + 2]);
+    }
+  }
+}
+
 std::string gallery(const std::string& name) {
   return readText(fs::path(ROTVIZ_GALLERY_DIR) / (name + ".json"));
 }

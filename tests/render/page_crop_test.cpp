@@ -66,5 +66,17 @@ TEST(PageCrop, AWiderContentLosesMarginNotInk) {
   EXPECT_GT(over.page.sizes().x() / kScale, 450.0);
 }
 
+TEST(PageCrop, AHeightIsMadeAsAWidthIs) {
+  // 520 x 370 pixels of content made 600 x 450: 40 across each side, 40 down each side; and
+  // made 520 x 360: 5 pixels of margin off the top and the bottom, nothing across.
+  const PageCrop taller =
+      cropPage(pixels(100.0, 50.0, 600.0, 400.0), kPage, kScale, 10 * kScale, 600, 450);
+  expectPixels(taller.page, 50, 0, 650, 450);
+  const PageCrop lower =
+      cropPage(pixels(100.0, 50.0, 600.0, 400.0), kPage, kScale, 10 * kScale, std::nullopt, 360);
+  expectPixels(lower.page, 90, 45, 610, 405);
+  expectPixels(lower.content, 90, 45, 610, 405);
+}
+
 }  // namespace
 }  // namespace rotviz::render

@@ -80,11 +80,19 @@ struct VectorPage {
   Eigen::Vector4d cropPx = Eigen::Vector4d::Zero();
   Eigen::Vector4d contentPx = Eigen::Vector4d::Zero();
 };
+// The size in pixels of the figure that a cropped page is made, side by side: a side not given
+// is what the page draws with its margin.
+struct CropSize {
+  std::optional<int> width;
+  std::optional<int> height;
+};
+
 // `dpi` sets the page's size: width / dpi inches (kDefaultDpi when 0). `title` goes into the
 // PDF's metadata (not SVG's: Cairo writes none there). With `cropMarginPt`, the page is cropped
 // to what is drawn (and the places of the labels, drawn or not) with that margin round it, in
-// whole pixels of the figure, within the figure; and made `cropWidthPx` wide when given, widened
-// about its centre when narrower or narrowed by its margin when wider (page_crop.hpp).
+// whole pixels of the figure, within the figure; and made `cropSize` wide and high where it
+// gives a side, widened about its centre when narrower or narrowed by its margin when wider
+// (page_crop.hpp).
 // `measureOnly`: the page is laid out, drawn and cropped but not written (no bytes), for what
 // the rest says; writing it takes most of the time.
 Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Color& background,
@@ -92,7 +100,6 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
                                     const std::vector<VectorTitle>& titles, VectorFormat format,
                                     const std::string& title = "",
                                     std::optional<double> cropMarginPt = std::nullopt,
-                                    std::optional<int> cropWidthPx = std::nullopt,
-                                    bool measureOnly = false);
+                                    const CropSize& cropSize = {}, bool measureOnly = false);
 
 }  // namespace rotviz::render
