@@ -3,11 +3,13 @@
 // resolution-independent framing, orthographic views, meshes from OBJ and PLY files, improper
 // rotations and compositions.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 #include "../support/backend.hpp"
 #include "../support/manifest.hpp"
@@ -258,7 +260,9 @@ void writeFile(const std::string& path, const std::string& text) {
 }
 
 TEST_F(RenderTest, MeshesFromObjAndPly) {
-  const std::string folder = ::testing::TempDir();
+  // Named for this process: the GL and EGL runs of this test go side by side in one folder.
+  const std::string folder = ::testing::TempDir() + "/rotviz_meshes_" + std::to_string(::getpid());
+  std::filesystem::create_directories(folder);
   const std::string obj = folder + "/rotviz_box.obj";
   writeFile(obj,
             "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nv 0 0 1\nv 2 0 1\nv 2 1 1\nv 0 1 1\n"
@@ -283,8 +287,7 @@ TEST_F(RenderTest, MeshesFromObjAndPly) {
     const RenderedImage r = draw(figure, small());
     EXPECT_NE(r.image.rgba, reference.image.rgba) << path;
   }
-  std::filesystem::remove(obj);
-  std::filesystem::remove(ply);
+  std::filesystem::remove_all(folder);
 }
 
 TEST_F(RenderTest, ImproperRotationShowsMirrorAndTriad) {
