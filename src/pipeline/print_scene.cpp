@@ -125,8 +125,8 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
     if (labels.angleFormat != AngleFormat::Degrees) {
       json.key("angle_format").string(kFormats[static_cast<int>(labels.angleFormat)]);
     }
-    if (labels.angleDecimals != BuiltInLabels{}.angleDecimals) {
-      json.key("angle_decimals").integer(labels.angleDecimals);
+    if (labels.angleDecimals) {
+      json.key("angle_decimals").integer(*labels.angleDecimals);
     }
     if (!labels.axes) {
       json.key("axes").boolean(false);

@@ -135,7 +135,9 @@ namespace {
 
 // How much wider than high a grid of panels (or a titled figure, as one) is for what it draws,
 // GL-free: over the panels, the mean empty share of a figure's box across less that down (each
-// share the larger side's); 1 when the panels do not fit. It falls as the grid gets higher: a
+// share the mean of its two sides': a figure set off-centre by its labels would otherwise be
+// made higher until it is as empty down as on its emptier side across); 1 when the panels do
+// not fit. It falls as the grid gets higher: a
 // panel's figure grows while its height bounds it, and its box gets higher once its width does.
 double gridExcess(const ResolvedScene& in) {
   Result<PanelLayout> cells = layoutPanels(in);
@@ -151,8 +153,8 @@ double gridExcess(const ResolvedScene& in) {
     }
     const double w = p.render.width;
     const double h = p.render.height;
-    const double across = std::max(c.min().x(), w - c.max().x()) / w;
-    const double down = std::max(c.min().y(), h - c.max().y()) / h;
+    const double across = (c.min().x() + w - c.max().x()) / (2.0 * w);
+    const double down = (c.min().y() + h - c.max().y()) / (2.0 * h);
     sum += across - down;
   }
   return sum / static_cast<double>(cells->panels.size());
@@ -451,12 +453,11 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
   // page draws is whole pixels each side, so its size moves in steps of up to two as the figure
   // grows: it is aimed at one pixel less than wanted, and a page within two of it is widened.
   const Eigen::Vector2d wanted(in.render.width, in.render.height);
-  const render::CropSize size{in.render.width, in.heightFollows ? std::nullopt
-                                                                : std::optional<int>(in.render.height)};
+  const render::CropSize size{
+      in.render.width, in.heightFollows ? std::nullopt : std::optional<int>(in.render.height)};
   // The side that governs: the width, or the height where the content reaches it first.
   const auto governing = [&](const RenderedVector& page) {
-    return !in.heightFollows && page.content[3] * wanted.x() > page.content[2] * wanted.y() ? 1
-                                                                                             : 0;
+    return !in.heightFollows && page.content[3] * wanted.x() > page.content[2] * wanted.y() ? 1 : 0;
   };
   const auto fits = [&](const RenderedVector& page) {
     const int side = governing(page);

@@ -49,6 +49,19 @@ std::string angleLabelText(double radians, const std::string& name, AngleFormat 
   return name + buffer;
 }
 
+int angleDecimalsFor(double wholeRadians, const BuiltInLabels& labels) {
+  constexpr int kDecimals = 2;
+  if (labels.angleDecimals) {
+    return *labels.angleDecimals;
+  }
+  const double value = labels.angleFormat == AngleFormat::Radians
+                           ? wholeRadians
+                           : wholeRadians * 180.0 / std::numbers::pi;
+  // Round at the decimals printed: what would print as N.00.
+  const double scaled = std::round(std::abs(value) * 100.0);
+  return std::fmod(scaled, 100.0) == 0.0 ? 0 : kDecimals;
+}
+
 void applyBuiltInTex(Figure& figure, const BuiltInLabels& labels) {
   if (labels.tex.empty()) {
     return;
@@ -74,8 +87,10 @@ void applyBuiltInTex(Figure& figure, const BuiltInLabels& labels) {
 
 namespace rotviz::figure_parts {
 
-std::string formatAngle(double radians, const FigureOptions& options, const std::string& name) {
-  return angleLabelText(radians, name, options.labels.angleFormat, options.labels.angleDecimals);
+std::string formatAngle(double radians, double wholeRadians, const FigureOptions& options,
+                        const std::string& name) {
+  return angleLabelText(radians, name, options.labels.angleFormat,
+                        angleDecimalsFor(wholeRadians, options.labels));
 }
 
 std::string labelText(const std::optional<std::string>& given, const std::string& fallback) {

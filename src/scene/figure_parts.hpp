@@ -12,8 +12,9 @@
 namespace rotviz::figure_parts {
 
 // `\theta = 125.26\deg` (as the options' labels format it), or with a subscript name such as
-// `\theta_1`.
-std::string formatAngle(double radians, const FigureOptions& options,
+// `\theta_1`; its decimals those of a rotation by `wholeRadians` (angleDecimalsFor), so that the
+// moments of one rotation print alike.
+std::string formatAngle(double radians, double wholeRadians, const FigureOptions& options,
                         const std::string& name = "\\theta");
 
 // A built-in label's text: the one the options give, else the default.

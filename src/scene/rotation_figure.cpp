@@ -352,9 +352,10 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
     // rotation's.
     const std::string name = byFactors ? "theta_" + std::to_string(i + 1) : "theta";
     const std::string text =
-        byFactors
-            ? formatAngle(fraction * step.angleRad(), options, "\\theta_" + std::to_string(i + 1))
-            : labelText(options.labels.angle, formatAngle(fraction * step.angleRad(), options));
+        byFactors ? formatAngle(fraction * step.angleRad(), step.angleRad(), options,
+                                "\\theta_" + std::to_string(i + 1))
+                  : labelText(options.labels.angle,
+                              formatAngle(fraction * step.angleRad(), step.angleRad(), options));
     addTurn(step, start, fraction, name, text, palette.arc, 0.006);
     start = step.apply(start);
     // The tip of each finished step but the last, which is v_f.
@@ -369,9 +370,10 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
     }
   }
   if (mode == StepsMode::Both && t >= 1.0) {
-    addTurn(result, vi, 1.0, "theta",
-            labelText(options.labels.angle, formatAngle(result.angleRad(), options)), palette.axis,
-            0.005);
+    addTurn(
+        result, vi, 1.0, "theta",
+        labelText(options.labels.angle, formatAngle(result.angleRad(), result.angleRad(), options)),
+        palette.axis, 0.005);
   }
   const Eigen::Vector3d v = pose.matrix * vi;
   Arrow moving{Eigen::Vector3d::Zero(), v, palette.vf, 0.012 * length};

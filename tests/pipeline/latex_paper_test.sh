@@ -15,12 +15,16 @@ pdftoppm -r 40 -png "$out/paper.pdf" "$out/page"
 rasterised=$(ls "$out"/page-*.png | wc -l)
 [ "$rasterised" -eq "$pages" ] || { echo "$rasterised of $pages pages rasterised" >&2; exit 1; }
 text=$(pdftotext "$out/paper.pdf" -)
-for label in "θ = 125.26" "θ = 140.00" "T2 then T1" "θ = 120.00°"; do
+for label in "θ = 125.26" "θ = 140" "T2 then T1" "θ = 120°"; do
   case $text in
     *"$label"*) ;;
     *) echo "paper.pdf's text lacks \"$label\"" >&2; exit 1 ;;
   esac
 done
+# Round angles without decimals (LaTeX's degree sign comes out as one character or another).
+case $text in
+  *"θ = 140.00"*) echo "paper.pdf's text has \"θ = 140.00\": a round angle with decimals" >&2; exit 1 ;;
+esac
 # The labels of the two LaTeX figures are LaTeX's, in its fonts, not the figures' DejaVu.
 fonts=$(pdffonts "$out/paper.pdf")
 case $fonts in *CMMI*) ;; *) echo "no Computer Modern math italic in paper.pdf" >&2; exit 1 ;; esac

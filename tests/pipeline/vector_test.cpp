@@ -264,7 +264,8 @@ TEST(VectorPdf, ACroppedPageKeepsItsPhysicalHeightToo) {
   for (const char* text : {R"({"image": {"width": "3.3in", "height": "2.5in"}})",
                            R"({"image": {"width": "3.3in", "height": "1.5in"}})",
                            R"({"image": {"width": "3.3in", "height": "8in"}})"}) {
-    for (const render::VectorFormat format : {render::VectorFormat::Pdf, render::VectorFormat::Svg}) {
+    for (const render::VectorFormat format :
+         {render::VectorFormat::Pdf, render::VectorFormat::Svg}) {
       SCOPED_TRACE(std::string(text) + (format == render::VectorFormat::Pdf ? " pdf" : " svg"));
       const ResolvedScene scene = resolved(text);
       Result<RenderedVector> page = renderSceneVector(scene, "fig", format);

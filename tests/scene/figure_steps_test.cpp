@@ -100,9 +100,9 @@ TEST(Steps, TheStillShowsEachStepAndTheNetTurn) {
   EXPECT_NEAR(figure.arcs[2].angleRad, 2.0 * kPi / 3.0, 1e-12);  // about (1,1,1)/√3
   EXPECT_LT((arcEnd(figure.arcs[2]) - Eigen::Vector3d(1, 1, -1)).norm(), 1e-12);
   EXPECT_EQ(labelNamed(figure, "label:step:1").text, "T_1v_i");
-  EXPECT_EQ(labelNamed(figure, "label:theta_1").text, "\\theta_1 = 90.00\\deg");
-  EXPECT_EQ(labelNamed(figure, "label:theta_2").text, "\\theta_2 = 90.00\\deg");
-  EXPECT_EQ(labelNamed(figure, "label:theta").text, "\\theta = 120.00\\deg");
+  EXPECT_EQ(labelNamed(figure, "label:theta_1").text, "\\theta_1 = 90\\deg");
+  EXPECT_EQ(labelNamed(figure, "label:theta_2").text, "\\theta_2 = 90\\deg");
+  EXPECT_EQ(labelNamed(figure, "label:theta").text, "\\theta = 120\\deg");
   for (const char* name : {"label:v_i", "label:v_f", "label:axis", "label:n_1", "label:n_2"}) {
     EXPECT_TRUE(hasLabel(figure, name)) << name;
   }

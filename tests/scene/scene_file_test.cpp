@@ -411,6 +411,25 @@ TEST(AngleLabel, Formats) {
   EXPECT_EQ(angleLabelText(1.0, "\\theta_1", AngleFormat::None, 2), "\\theta_1");
 }
 
+// Round angles print without decimals unless angle_decimals asks for them: 90° (and 90.004°,
+// which prints as 90.00 at 2), not 90.01° or 125.26°; in radians 1 rad; the decimals given win.
+TEST(AngleLabel, RoundAnglesHaveNoDecimalsUnlessAskedFor) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  BuiltInLabels labels;
+  EXPECT_EQ(angleDecimalsFor(90.0 * kDeg, labels), 0);
+  EXPECT_EQ(angleDecimalsFor(-120.0 * kDeg, labels), 0);
+  EXPECT_EQ(angleDecimalsFor(90.004 * kDeg, labels), 0);
+  EXPECT_EQ(angleDecimalsFor(90.006 * kDeg, labels), 2);
+  EXPECT_EQ(angleDecimalsFor(2.186276035465284, labels), 2);
+  EXPECT_EQ(angleDecimalsFor(0.0, labels), 0);
+  labels.angleFormat = AngleFormat::Radians;
+  EXPECT_EQ(angleDecimalsFor(1.0, labels), 0);
+  EXPECT_EQ(angleDecimalsFor(90.0 * kDeg, labels), 2);
+  labels.angleFormat = AngleFormat::Degrees;
+  labels.angleDecimals = 2;
+  EXPECT_EQ(angleDecimalsFor(90.0 * kDeg, labels), 2);
+}
+
 TEST(SceneFile, KeysListEveryLevel) {
   const std::vector<std::string>& keys = sceneKeys();
   for (const char* key : {"rotation", "rotation.axis", "image.size", "camera.view", "style.theme",

@@ -182,7 +182,9 @@ struct BuiltInLabels {
   std::optional<std::string> axis;
   std::optional<std::string> angle;  // replaces the whole `θ = …` label
   AngleFormat angleFormat = AngleFormat::Degrees;
-  int angleDecimals = 2;  // 0..10
+  // 0..10; unset: 2, or none for a rotation whose angle is round at 2 (θ = 90°), so that an
+  // animation of it counts in whole degrees (angleDecimalsFor).
+  std::optional<int> angleDecimals;
   bool axes = true;       // the coordinate axes' x, y, z
   // Their TeX for --latex and --overlay, each as it is, by key ("v_i", "v_f", "axis", "angle");
   // a label without one is its text's (labelTex). The angle's replaces the whole `θ = …`.
@@ -193,6 +195,10 @@ struct BuiltInLabels {
 // Gives the built-in labels of `figure` the TeX `labels` has for them: v_i, v_f (and an
 // animation's moving v once it is v_f), the axis, and the single rotation's angle.
 void applyBuiltInTex(Figure& figure, const BuiltInLabels& labels);
+
+// The decimals of the angle labels of a rotation by `wholeRadians`: those `labels` gives, else 2,
+// or 0 where the value at 2 decimals is a whole number in `labels`' unit (90.00° is 90°).
+int angleDecimalsFor(double wholeRadians, const BuiltInLabels& labels);
 
 // `name = value` for the angle label, as `format` and `decimals` say (`name` alone for None).
 std::string angleLabelText(double radians, const std::string& name, AngleFormat format,
