@@ -32,9 +32,9 @@ check "$(find pipeline -name '*.[ch]pp')" \
   "CLI/|GL/|EGL/|[a-z_]+_command\.hpp|figure_flags\.hpp|(gl|gl_objects|shader|text|geometry)\.hpp" \
   "pipeline sees the libraries' public headers only: no GL, no CLI"
 # The units that decide where things go are GL-free (testable without a context).
-check "$(ls render/{framing,label_layout,plan,draw_list,readback,hidden_surface,vector_visibility,svg_text,page_crop}.[ch]pp)" \
+check "$(ls render/{framing,label_layout,plan,draw_list,readback,hidden_surface,vector_visibility,svg_text,page_crop,pdf_page_group}.[ch]pp)" \
   "gl\.hpp|gl_objects\.hpp|shader\.hpp|GL/|EGL/|rotviz/render/context\.hpp|cairo" \
-  "framing, label layout, planning, draw lists, read-back arithmetic, hiding, visibility and the SVG text layer are GL-free"
+  "framing, label layout, planning, draw lists, read-back arithmetic, hiding, visibility, the SVG text layer, the crop and the PDF page groups are GL-free"
 # The vector backend draws with Cairo only: no GL, no context.
 check "render/vector_figure.cpp" \
   "gl\.hpp|gl_objects\.hpp|shader\.hpp|GL/|EGL/|rotviz/render/context\.hpp" \

@@ -60,7 +60,8 @@ gtest_discover_tests(render_tests TEST_PREFIX "egl.render." PROPERTIES LABELS "g
 
 # Framing and label layout, GL-free: no context needed.
 add_executable(layout_tests render/layout_test.cpp render/hidden_surface_test.cpp
-                            render/text_layout_test.cpp render/page_crop_test.cpp)
+                            render/text_layout_test.cpp render/page_crop_test.cpp
+                            render/pdf_page_group_test.cpp)
 target_link_libraries(layout_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
 target_include_directories(layout_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 gtest_discover_tests(layout_tests TEST_PREFIX "layout." PROPERTIES LABELS "layout"

@@ -11,7 +11,7 @@ pkg_check_modules(ROTVIZ_CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-ft
 include(${PROJECT_SOURCE_DIR}/cmake/RotvizEmbed.cmake)
 add_library(rotviz_render context.cpp osmesa_context.cpp egl_context.cpp gl_functions.cpp shader.cpp geometry.cpp text.cpp framing.cpp
             label_layout.cpp plan.cpp readback.cpp draw_list.cpp gpu_mesh.cpp renderer.cpp gl_state.cpp frame_passes.cpp
-            hidden_surface.cpp page_crop.cpp vector_figure.cpp vector_polygons.cpp vector_raster.cpp svg_text.cpp vector_canvas.cpp
+            hidden_surface.cpp page_crop.cpp pdf_page_group.cpp vector_figure.cpp vector_polygons.cpp vector_raster.cpp svg_text.cpp vector_canvas.cpp
             vector_visibility.cpp)
 add_library(rotviz::render ALIAS rotviz_render)
 set(shaders ${PROJECT_SOURCE_DIR}/shaders)

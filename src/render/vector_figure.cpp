@@ -28,6 +28,7 @@
 #include "hidden_surface.hpp"
 #include "label_layout.hpp"
 #include "page_crop.hpp"
+#include "pdf_page_group.hpp"
 #include "plan.hpp"
 #include "rotviz/render/vector.hpp"
 #include "svg_text.hpp"
@@ -750,7 +751,8 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
         }
       }
     }
-    const PageCrop crop = cropPage(content, box.sizes(), scale, *cropMarginPt, cropSize.width, cropSize.height);
+    const PageCrop crop =
+        cropPage(content, box.sizes(), scale, *cropMarginPt, cropSize.width, cropSize.height);
     box = crop.page;
     contentBox = crop.content;
   }
@@ -834,6 +836,8 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
   if (page.bytes.empty()) {
     return Error{"Cairo wrote an empty PDF"};
   }
+  // Two figures on one LaTeX page would make pdfTeX warn of their page groups.
+  dropPageGroups(page.bytes);
   return page;
 }
 

@@ -122,6 +122,44 @@ Body text.
   EXPECT_GT(ink, 1000);
 }
 
+// Two rotviz figures side by side on one LaTeX page: pdfTeX keeps one included PDF's page
+// group and warned for the other ("multiple pdfs with page group included in a single page");
+// the pages carry none now, and both figures show on the page.
+TEST(VectorLatex, TwoFiguresOnOnePageMakeNoPageGroupWarning) {
+  const fs::path folder = workFolder() / "two-figures";
+  fs::create_directories(folder);
+  for (const char* name : {"a", "b"}) {
+    Overrides overrides;
+    overrides.widthInches = 2.0;
+    Result<ResolvedScene> scene = resolveScene(nullptr, overrides, meshStore());
+    ASSERT_TRUE(scene.ok());
+    Result<RenderedVector> pdf =
+        renderSceneVector(*scene, std::string(name) + ".pdf", render::VectorFormat::Pdf);
+    ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+    writeFile(folder / (std::string(name) + ".pdf"), pdf->bytes);
+  }
+  writeFile(folder / "two.tex", R"(\documentclass{article}
+\usepackage{graphicx}
+\begin{document}
+\includegraphics{a.pdf}\hfill\includegraphics{b.pdf}
+\end{document}
+)");
+  run("cd '" + folder.string() +
+      "' && pdflatex -interaction=nonstopmode -halt-on-error two.tex > /dev/null");
+  // TeX breaks its log's lines at 79 characters, within words too: joined again.
+  std::string log = test::readFile((folder / "two.log").string());
+  std::erase(log, '\n');
+  ASSERT_NE(log.find("Output written on two.pdf"), std::string::npos) << log;
+  EXPECT_EQ(log.find("page group"), std::string::npos) << log;
+  // Both figures are on the page, and it rasterises.
+  EXPECT_NE(log.find("<a.pdf"), std::string::npos) << log;
+  EXPECT_NE(log.find("<b.pdf"), std::string::npos) << log;
+  run("pdftocairo -png -r 30 -singlefile '" + (folder / "two.pdf").string() + "' '" +
+      (folder / "two").string() + "'");
+  image::Image page;
+  ASSERT_TRUE(image::readPng((folder / "two.png").string(), &page).ok());
+}
+
 // animate --latex: each PDF page leaves its labels and title out, and its NAME_tex puts them
 // back; the last frame's angle label is the rotation's whole angle, and a document that inputs
 // the first and last frames builds and has their labels in its text.
