@@ -112,6 +112,14 @@ std::vector<GridTitle> gridTitles(const ResolvedScene& in, const PanelGrid& grid
                        0.6 * grid.headH, paletteFor(in.figure.theme).arc},
                       "title"});
   }
+  // The panels' titles at one size: the least at which each fits its cell (a long one was drawn
+  // smaller than its neighbours, 12.5 pt beside 15.5 pt).
+  double fontPx = 0.6 * grid.titleH;
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    if (const std::string& text = scene.panels[i].title; !text.empty()) {
+      fontPx = std::min(fontPx, render::fittedTitlePx(text, grid.cellW, 0.6 * grid.titleH));
+    }
+  }
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const std::string& text = scene.panels[i].title;
     if (text.empty()) {
@@ -119,7 +127,7 @@ std::vector<GridTitle> gridTitles(const ResolvedScene& in, const PanelGrid& grid
     }
     const Eigen::Vector2i corner = grid.cell(static_cast<int>(i));
     titles.push_back({{text, Eigen::Vector4i(corner.x(), corner.y(), grid.cellW, grid.titleH),
-                       0.6 * grid.titleH, paletteFor(panels[i].figure.theme).arc},
+                       fontPx, paletteFor(panels[i].figure.theme).arc},
                       "panels[" + std::to_string(i) + "]: title"});
   }
   return titles;

@@ -464,10 +464,17 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
     return page.content[2 + side] <= wanted[side] && page.content[2 + side] >= wanted[side] - 2 &&
            page.content[3 - side] <= wanted[1 - side];
   };
+  // A grid whose height follows it is made as high as its panels need at each width (the
+  // labels, of a size in points, take less of a larger one): its titles stand over the panels,
+  // so the crop cannot take away what a panel leaves empty above its figure (0.64 in at 6.9 in
+  // for a grid kept at 4:3). A single figure keeps its share: the crop takes what it leaves.
+  const bool followGrid = in.heightFollows && in.scene && !in.scene->panels.empty();
   const auto at = [&](double width) {
     ResolvedScene sized = in;
     sized.render.width = static_cast<int>(std::lround(width));
-    sized.render.height = static_cast<int>(std::lround(in.render.height * width / wanted.x()));
+    sized.render.height =
+        followGrid ? followedHeight(sized)
+                   : static_cast<int>(std::lround(in.render.height * width / wanted.x()));
     return sized;
   };
   // What a page draws grows with the figure's width but for the labels: a proportional first
@@ -479,7 +486,7 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
                              : content / width;
     return std::min(width + (aim - content) / std::max(slope, 0.05), 16384.0);
   };
-  ResolvedScene larger = in;
+  ResolvedScene larger = followGrid ? at(wanted.x()) : in;
   Result<RenderedVector> measured =
       drawVectorPage(larger, file, format, latex, size, renderer, true);
   double lastWidth = 0.0;

@@ -12,6 +12,8 @@ namespace rotviz::render {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// The share of its box a title may fill across before it is drawn smaller.
+constexpr double kTitleShare = 0.94;
 
 // Square cells over a width×height image; what lies outside it falls into the border cells.
 class CellGrid {
@@ -268,6 +270,19 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
   return placed;
 }
 
+double titleFontPx(const std::string& text, int width, double fontPx) {
+  if (characterCount(text) > kMaxLabelLength) {
+    return fontPx;
+  }
+  Result<TextAtlas> atlas = TextAtlas::build({text}, static_cast<float>(fontPx));
+  if (!atlas) {
+    return fontPx;
+  }
+  const LaidOutLabel layout = atlas->layout(text);
+  const double textWidth = layout.right - layout.left;
+  return textWidth > kTitleShare * width ? fontPx * kTitleShare * width / textWidth : fontPx;
+}
+
 Result<CentredText> centredText(const std::string& text, int width, int height, double fontPx) {
   if (characterCount(text) > kMaxLabelLength) {
     return Error{"the title is " + std::to_string(characterCount(text)) +
@@ -279,8 +294,8 @@ Result<CentredText> centredText(const std::string& text, int width, int height, 
   }
   LaidOutLabel layout = atlas->layout(text);
   const double textWidth = layout.right - layout.left;
-  if (textWidth > 0.94 * width) {
-    const double fitted = fontPx * 0.94 * width / textWidth;
+  if (textWidth > kTitleShare * width) {
+    const double fitted = fontPx * kTitleShare * width / textWidth;
     atlas = TextAtlas::build({text}, static_cast<float>(fitted));
     if (!atlas) {
       return atlas.error();

@@ -64,6 +64,9 @@ struct CentredText {
   float originY = 0;
 };
 Result<CentredText> centredText(const std::string& text, int width, int height, double fontPx);
+// The size centredText draws `text` at in a band `width` wide (fontPx where it cannot be laid
+// out: centredText says why).
+double titleFontPx(const std::string& text, int width, double fontPx);
 
 // A label's glyphs and box in output pixels (the atlas was packed at the supersampled size).
 LaidOutLabel layoutInPixels(const TextAtlas& atlas, const std::string& text, int supersample);

@@ -200,6 +200,10 @@ Result<SequencePlan> planSequence(const ContextLimits& context, int frameCount,
   return plan;
 }
 
+double fittedTitlePx(const std::string& text, int width, double fontPx) {
+  return titleFontPx(text, width, fontPx);
+}
+
 Eigen::AlignedBox2d contentBox(const Figure& figure, const RenderOptions& options) {
   const ContextLimits limits{16384, kMaxSamples, "measure"};
   Result<SequencePlan> plan = planSequence(

@@ -291,6 +291,54 @@ std::string gallery(const std::string& name) {
   return readText(fs::path(ROTVIZ_GALLERY_DIR) / (name + ".json"));
 }
 
+// Dubeau 6.3.1 at a page's 6.9 in: its two panel titles are one size (12.5 and 15.5 pt, the
+// longer drawn smaller), each fitting its cell; and the grid is as high as its panels need at
+// the width the page is drawn at, so no empty band lies between the titles and the figures
+// (the topmost of each panel's anchors and labels stood 126 pixels, 0.42 in, below its box's
+// top; now under 0.2 in), and the crop takes nothing off a panel but its margin.
+TEST(VectorPdf, PanelTitlesAreOneSizeAndStandOverTheirFigures) {
+  static MeshStore meshes;
+  Result<SceneFile> file =
+      parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", ROTVIZ_GALLERY_DIR);
+  ASSERT_TRUE(file.ok()) << file.error().message;
+  Overrides page;
+  page.widthInches = 6.9;
+  Result<ResolvedScene> scene = resolveScene(&*file, page, meshes);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ResolvedScene sized = *scene;
+  sized.render.height = followedHeight(*scene);
+  Result<PanelLayout> cells = layoutPanels(sized);
+  ASSERT_TRUE(cells.ok()) << cells.error().message;
+  std::vector<double> sizes;
+  for (const GridTitle& t : gridTitles(sized, cells->grid, cells->panels)) {
+    if (t.where != "title") {
+      sizes.push_back(t.title.fontPx);
+      EXPECT_NEAR(render::fittedTitlePx(t.title.text, t.title.box[2], t.title.fontPx),
+                  t.title.fontPx, 1e-3 * t.title.fontPx)
+          << t.where << " fits its cell at that size (within a thousandth)";
+    }
+  }
+  ASSERT_EQ(sizes.size(), 2u);
+  EXPECT_EQ(sizes[0], sizes[1]);
+
+  Result<RenderedVector> pdf = renderSceneVector(*scene, "fig.pdf", render::VectorFormat::Pdf);
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  const json m = json::parse(pdf->manifest);
+  for (const json& panel : m["panels"]) {
+    double top = 1e9;
+    for (const auto& [name, anchor] : panel["anchors"].items()) {
+      if (anchor.contains("text_box")) {
+        top = std::min(top, anchor["text_box"][1].get<double>());
+      }
+      top = std::min(top, anchor["pixel"][1].get<double>());
+    }
+    const double boxTop = panel["box"][1].get<double>();
+    const double boxBottom = boxTop + panel["box"][3].get<double>();
+    EXPECT_LT(top - boxTop, 0.2 * 300) << panel.dump();
+    EXPECT_LT(boxBottom - m["height"].get<double>(), 0.2 * 300) << panel.dump();
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Figures, VectorMatchesPng,
     ::testing::Values(

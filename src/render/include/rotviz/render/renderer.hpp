@@ -131,6 +131,12 @@ std::vector<int> framingSamples(int frameCount);
 // with it before anything is drawn.
 Eigen::AlignedBox2d contentBox(const Figure& figure, const RenderOptions& options);
 
+// The font size in pixels a title (label markup) is drawn at in a box `width` pixels wide:
+// `fontPx`, or less where it would be wider than the box allows (94% of it), as every backend
+// draws titles; `fontPx` for a text that cannot be laid out. GL-free. Panels whose titles are
+// drawn at the least of theirs have titles of one size.
+double fittedTitlePx(const std::string& text, int width, double fontPx);
+
 struct RendererState;  // what it keeps on the context (gl_state.hpp)
 
 class Renderer {
