@@ -106,6 +106,11 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
   for (const std::string& warning : sceneWarnings(in)) {
     std::cerr << "rotviz: warning: " << terminalSafe(warning) << "\n";
   }
+  if (in.physicalWidth) {
+    for (const std::string& warning : crowdedLabelWarnings(in)) {
+      std::cerr << "rotviz: warning: " << terminalSafe(warning) << "\n";
+    }
+  }
   if (const std::string stale = staleTexWarning(files); !stale.empty()) {
     std::cerr << "rotviz: warning: " << terminalSafe(stale) << "\n";
   }

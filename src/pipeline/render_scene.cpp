@@ -1,6 +1,7 @@
 #include "rotviz/pipeline/render_scene.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <optional>
@@ -230,6 +231,46 @@ int followedHeight(const ResolvedScene& in) {
     options.height = next;
   }
   return options.height;
+}
+
+std::vector<std::string> crowdedLabelWarnings(const ResolvedScene& in) {
+  if (in.scene && in.scene->panels.empty() && !in.scene->title.empty()) {
+    return crowdedLabelWarnings(asOnePanel(in));
+  }
+  ResolvedScene sized = in;
+  if (in.heightFollows && in.crop.value_or(true)) {
+    sized.heightFollows = false;
+    sized.render.height = followedHeight(in);
+  }
+  const auto share = [](const ResolvedScene& s) {
+    return render::labelShare(sceneFigure(s), s.render);
+  };
+  const auto warning = [&](const std::string& where, const ResolvedScene& s, double covered) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "%sthe labels cover %.0f%% of the %s at %dx%d pixels and crowd it (a wider "
+                  "--width%s or a smaller --font-size gives them room)",
+                  where.c_str(), 100.0 * covered, where.empty() ? "figure" : "panel",
+                  s.render.width, s.render.height, where.empty() ? "" : ", fewer panels a row");
+    return std::string(text);
+  };
+  std::vector<std::string> out;
+  if (!sized.scene || sized.scene->panels.empty()) {
+    if (const double covered = share(sized); covered > kCrowdedLabelShare) {
+      out.push_back(warning("", sized, covered));
+    }
+    return out;
+  }
+  Result<PanelLayout> cells = layoutPanels(sized);
+  if (!cells) {
+    return out;
+  }
+  for (std::size_t i = 0; i < cells->panels.size(); ++i) {
+    if (const double covered = share(cells->panels[i]); covered > kCrowdedLabelShare) {
+      out.push_back(warning("panels[" + std::to_string(i) + "]: ", cells->panels[i], covered));
+    }
+  }
+  return out;
 }
 
 Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& renderer,

@@ -241,4 +241,21 @@ Eigen::AlignedBox2d contentBox(const Figure& figure, const RenderOptions& option
   return box;
 }
 
+double labelShare(const Figure& figure, const RenderOptions& options) {
+  const ContextLimits limits{16384, kMaxSamples, "measure"};
+  Result<SequencePlan> plan = planSequence(
+      limits, 1, [&](int) { return figure; }, [&](int) { return options.camera; }, options, {});
+  if (!plan || options.width <= 0 || options.height <= 0) {
+    return 0.0;
+  }
+  const DrawList list = buildDrawList(figure, *plan, 0);
+  double area = 0.0;
+  for (const PlacedLabel& label : list.labels) {
+    if (label.label->drawn && label.box.allFinite()) {
+      area += label.box[2] * label.box[3];
+    }
+  }
+  return area / (static_cast<double>(options.width) * options.height);
+}
+
 }  // namespace rotviz::render

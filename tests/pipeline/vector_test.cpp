@@ -339,6 +339,49 @@ TEST(VectorPdf, PanelTitlesAreOneSizeAndStandOverTheirFigures) {
   }
 }
 
+// Labels of a size in points crowd a figure drawn too narrow: Dubeau 6.3.1's two panels in a
+// column's 3.3 in (θ₂'s label lay on the bodies) are warned of, the same at a page's 6.9 in and
+// the default figure in a column are not. The share is the labels' boxes over the image, those
+// of the page's manifest.
+TEST(VectorPdf, CrowdedLabelsAreWarnedOf) {
+  static MeshStore meshes;
+  Result<SceneFile> file =
+      parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", ROTVIZ_GALLERY_DIR);
+  ASSERT_TRUE(file.ok()) << file.error().message;
+  for (const double inches : {3.3, 6.9}) {
+    Overrides page;
+    page.widthInches = inches;
+    Result<ResolvedScene> scene = resolveScene(&*file, page, meshes);
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    const std::vector<std::string> warnings = crowdedLabelWarnings(*scene);
+    if (inches < 5.0) {
+      ASSERT_FALSE(warnings.empty()) << inches;
+      EXPECT_EQ(warnings[0].rfind("panels[0]: the labels cover ", 0), 0u) << warnings[0];
+      EXPECT_NE(warnings[0].find("--width"), std::string::npos) << warnings[0];
+    } else {
+      EXPECT_TRUE(warnings.empty()) << warnings.front();
+    }
+  }
+  Overrides column;
+  column.widthInches = 3.3;
+  Result<ResolvedScene> plain = resolveScene(nullptr, column, meshes);
+  ASSERT_TRUE(plain.ok());
+  EXPECT_TRUE(crowdedLabelWarnings(*plain).empty());
+
+  const ResolvedScene scene = resolved("");
+  Result<RenderedVector> pdf = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  const json m = json::parse(pdf->manifest);
+  double area = 0.0;
+  for (const auto& [name, anchor] : m["anchors"].items()) {
+    if (anchor.contains("text_box")) {
+      area += anchor["text_box"][2].get<double>() * anchor["text_box"][3].get<double>();
+    }
+  }
+  EXPECT_NEAR(render::labelShare(sceneFigure(scene), scene.render),
+              area / (static_cast<double>(scene.render.width) * scene.render.height), 1e-3);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Figures, VectorMatchesPng,
     ::testing::Values(

@@ -42,6 +42,12 @@ std::string describeContext(const render::GlContext& context);
 // (ResolvedScene::heightFollows) is drawn at. GL-free.
 int followedHeight(const ResolvedScene& in);
 
+// A warning for each figure (the scene's, or each panel's) whose labels cover more of it than
+// kCrowdedLabelShare at the size it is drawn at: too narrow a --width for labels of their size
+// in points, which then land on the bodies and on one another. GL-free.
+inline constexpr double kCrowdedLabelShare = 0.16;
+std::vector<std::string> crowdedLabelWarnings(const ResolvedScene& in);
+
 struct RenderedScene {
   image::Image image;
   std::string manifest;

@@ -131,6 +131,11 @@ std::vector<int> framingSamples(int frameCount);
 // with it before anything is drawn.
 Eigen::AlignedBox2d contentBox(const Figure& figure, const RenderOptions& options);
 
+// How much of an image of options' size the figure's labels cover, as the layout places them
+// (the sum of their boxes' areas over the image's; GL-free): past about a sixth, they crowd the
+// figure and land on its bodies (two panels in 3.3 in).
+double labelShare(const Figure& figure, const RenderOptions& options);
+
 // The font size in pixels a title (label markup) is drawn at in a box `width` pixels wide:
 // `fontPx`, or less where it would be wider than the box allows (94% of it), as every backend
 // draws titles; `fontPx` for a text that cannot be laid out. GL-free. Panels whose titles are
