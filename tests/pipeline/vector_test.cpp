@@ -277,12 +277,13 @@ TEST(VectorPdf, ACroppedPageKeepsItsPhysicalHeightToo) {
       const bool heightGoverns = scene.render.height < 2 * scene.render.width;
       const int side = heightGoverns ? 3 : 2;
       EXPECT_GE(page->content[side], page->crop[side] - 4) << "the content fills that side";
-      // Centred along the other: as much room before it as after, within 1% of that side.
+      // Centred along the other: as much room before it as after, within 3% of that side (the
+      // room of the figure's frame on each side bounds it).
       const int other = heightGoverns ? 0 : 1;
       const double before = page->content[other] - page->crop[other];
       const double after = page->crop[other] + page->crop[other + 2] - page->content[other] -
                            page->content[other + 2];
-      EXPECT_NEAR(before, after, 0.01 * page->crop[other + 2]);
+      EXPECT_NEAR(before, after, 0.03 * page->crop[other + 2]);
     }
   }
 }
