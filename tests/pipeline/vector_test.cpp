@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -338,6 +339,25 @@ TEST(VectorPdf, PanelTitlesAreOneSizeAndStandOverTheirFigures) {
     EXPECT_LT(top - boxTop, 0.2 * 300) << panel.dump();
     EXPECT_LT(boxBottom - m["height"].get<double>(), 0.2 * 300) << panel.dump();
   }
+}
+
+// A label on each of a scene's 10,000 objects (its limit) fits the figure's label limit with
+// the figure's own labels beside them: 10,000 labelled vectors were refused ("10007 labels,
+// more than the limit of 10000") though the docs give their time.
+TEST(SceneLimits, ALabelOnEveryObjectFitsTheLabelLimit) {
+  json objects = json::array();
+  for (int k = 0; k < 10000; ++k) {
+    objects.push_back({{"type", "vector"},
+                       {"to", {std::cos(k * 0.01), std::sin(k * 0.01), 0.5}},
+                       {"label", "a_" + std::to_string(k)}});
+  }
+  const ResolvedScene scene = resolved(json{
+      {"rotation",
+       json::array({{{"axis", {0, 0, 1}}, {"angle", 90}}, {{"axis", {1, 0, 0}}, {"angle", 60}}})},
+      {"objects", objects}}.dump());
+  const std::size_t labels = sceneFigure(scene).labels.size();
+  EXPECT_GT(labels, 10000u);
+  EXPECT_LE(labels, render::kMaxFigureLabels);
 }
 
 // Labels of a size in points crowd a figure drawn too narrow: Dubeau 6.3.1's two panels in a

@@ -543,7 +543,7 @@ TEST_F(RenderTest, LongSequencesAreFramedFromEvenlySpreadSamples) {
   }
 }
 
-// Issue 17.16: --samples beyond what the context and the pixel limit allow was capped silently.
+// --samples beyond what the context and the pixel limit allow was capped silently.
 // The plan says how many samples it draws, and a rendered image carries that number.
 TEST_F(RenderTest, SamplesAsDrawnAreKnown) {
   const Figure figure = buildRotationFigure(rotationOf({}), FigureOptions{});
@@ -571,7 +571,7 @@ TEST_F(RenderTest, RejectsFiguresBeyondTheirLimits) {
   labelled.labels.resize(kMaxFigureLabels + 1, Label{"label:x", "x"});
   const Result<RenderedImage> labels = renderer_->render(labelled, small());
   ASSERT_FALSE(labels.ok());
-  EXPECT_NE(labels.error().message.find("10001 labels, more than the limit of 10000"),
+  EXPECT_NE(labels.error().message.find("10241 labels, more than the limit of 10240"),
             std::string::npos)
       << labels.error().message;
 

@@ -27,9 +27,11 @@ namespace rotviz::render {
 // Limits checked before any buffer is allocated.
 inline constexpr long long kMaxImagePixels = 64LL << 20;  // 64 Mpixel (8192×8192)
 inline constexpr int kMaxSamples = 64;
-// The most labels a figure may carry, and the most mesh triangles it may draw (all its mesh
-// instances together: the largest mesh before and after its rotation).
-inline constexpr std::size_t kMaxFigureLabels = 10000;
+// The most labels a figure may carry (a label on each of a scene's 10,000 objects, and room for
+// the figure's own: v_i, v_f, the axis, the angles, the coordinate axes, a composition's steps),
+// and the most mesh triangles it may draw (all its mesh instances together: the largest mesh
+// before and after its rotation).
+inline constexpr std::size_t kMaxFigureLabels = 10240;
 inline constexpr std::size_t kMaxFigureTriangles = 2 * kMaxMeshTriangles;
 
 // Pixels per inch where RenderOptions::dpi gives none: a vector page's, and a font size's.
