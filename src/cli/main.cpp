@@ -23,6 +23,7 @@
 #include "batch_command.hpp"
 #include "diff_command.hpp"
 #include "render_command.hpp"
+#include "rotviz/core/version.hpp"
 #include "rotviz/image/temporaries.hpp"
 #include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/scene/rotation_spec.hpp"
@@ -136,7 +137,7 @@ std::string unexpectedArguments(const CLI::App& command, const std::vector<std::
 }
 
 // What a command printed on stdout (solve, --print-scene, diff's report) must have reached it:
-// a full disk or a closed stdout is an error (exit 2), not a silent success (issue 17.11).
+// a full disk or a closed stdout is an error (exit 2), not a silent success.
 int finishOutput(int code) {
   std::cout.flush();
   if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
@@ -149,7 +150,7 @@ int finishOutput(int code) {
 int run(int argc, char** argv) {
   CLI::App app{"rotviz: pictures of 3D rotations (see README.md)", "rotviz"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "rotviz 0.1.0");
+  app.set_version_flag("--version", rotviz::kVersionName);
   std::vector<std::function<int()>> commands;
   commands.push_back(rotviz::cli::addSolveCommand(app));
   commands.push_back(rotviz::cli::addRenderCommand(app));

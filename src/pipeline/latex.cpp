@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string_view>
 
+#include "rotviz/core/version.hpp"
 #include "rotviz/scene/markup.hpp"
 #include "rotviz/scene/values.hpp"
 
@@ -100,7 +101,8 @@ std::vector<TexLabel> pageTexLabels(const std::vector<render::VectorPanel>& pane
 std::string pdfTexPicture(const std::string& pdfName, int widthPx, int heightPx, double widthBp,
                           const std::vector<TexLabel>& labels) {
   std::string out;
-  out += "%% Created by rotviz 0.1.0: the figure " + pdfName + " and its labels as LaTeX.\n";
+  out += std::string("%% Created by ") + kVersionName + ": the figure " + pdfName +
+         " and its labels as LaTeX.\n";
   out += "%% Use: \\def\\svgwidth{\\columnwidth}\\input{" + pdfName + "_tex} (needs graphicx;\n";
   out += "%% color or xcolor for the labels' colours).\n";
   out += "\\begingroup%\n";
@@ -134,7 +136,8 @@ std::string pdfTexPicture(const std::string& pdfName, int widthPx, int heightPx,
 std::string tikzPicture(const std::string& imageName, const std::string& tikzName, int widthPx,
                         int heightPx, double widthBp, const std::vector<TexLabel>& labels) {
   std::string out;
-  out += "%% Created by rotviz 0.1.0: the image " + imageName + " and its labels as TikZ.\n";
+  out += std::string("%% Created by ") + kVersionName + ": the image " + imageName +
+         " and its labels as TikZ.\n";
   out += "%% Use: \\def\\svgwidth{\\columnwidth}\\input{" + tikzName + "} (needs tikz; without\n";
   out += "%% \\svgwidth the image's own width, " + number(widthBp) + "bp).\n";
   out += "\\begingroup%\n";

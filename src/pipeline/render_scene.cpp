@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 
+#include "rotviz/core/version.hpp"
 #include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/scene/figure.hpp"
@@ -613,7 +614,7 @@ Result<GlStack> createGlStack(render::Backend backend) {
 std::vector<std::pair<std::string, std::string>> stackFingerprint(const render::GlContext& context,
                                                                   const std::string& inputs,
                                                                   const std::string& extra) {
-  return {{"Software", "rotviz 0.1.0"},
+  return {{"Software", kVersionName},
           {"rotviz-stack",
            context.description() + "; " + context.renderer() + "; " + context.version()},
           {"rotviz-inputs", extra.empty() ? inputs : fingerprintHash(inputs + extra)}};

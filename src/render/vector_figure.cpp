@@ -30,6 +30,7 @@
 #include "page_crop.hpp"
 #include "pdf_page_group.hpp"
 #include "plan.hpp"
+#include "rotviz/core/version.hpp"
 #include "rotviz/render/vector.hpp"
 #include "svg_text.hpp"
 #include "text.hpp"
@@ -793,7 +794,7 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
   }
   cairo_surface_t* surface =
       cairo_pdf_surface_create_for_stream(appendTo, &page.bytes, size.x(), size.y());
-  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "rotviz 0.1.0");
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, kVersionName);
   if (!title.empty()) {
     cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
   }
