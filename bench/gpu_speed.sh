@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# rotviz on a GPU through EGL, side by side with llvmpipe on the same machine (issue 16's
+# rotviz on a GPU through EGL, side by side with llvmpipe on the same machine (the
 # goals: the 120-frame 1280x720 animation in at most 0.6 s on the GPU, an 8K still with 16
 # samples in at most 1.5 s). Whole process, median of N runs (default 5), for
 #   the default still at 1920x1080,

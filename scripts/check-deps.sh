@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every header and library a build uses must come from a Debian package that scripts/setup.sh
-# installs, or that one of those pulls in (issue 12.5: zlib1g-dev was missing from setup.sh,
+# installs, or that one of those pulls in (zlib1g-dev was missing from setup.sh,
 # and a development machine had it through something else, so CI stayed green while a bare
 # Debian failed to link). Reads the build's own record: the compiler's dependency files (as
 # ninja keeps them, `ninja -t deps`) and the link lines (`ninja -t commands`), finds each

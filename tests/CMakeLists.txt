@@ -168,7 +168,7 @@ target_include_directories(image_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/image)
 target_compile_definitions(image_tests PRIVATE ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                ROTVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(image_tests TEST_PREFIX "image." PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
-# The PNG reader under valgrind's memcheck (issue 17.4: stb_image once read a palette it never
+# The PNG reader under valgrind's memcheck (stb_image once read a palette it never
 # wrote, which ASan cannot see): the PNG tests, the fuzz corpus among them. Not in sanitizer
 # builds, whose runtime valgrind cannot host.
 find_program(ROTVIZ_VALGRIND valgrind)

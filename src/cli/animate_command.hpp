@@ -1,4 +1,4 @@
-// `rotviz animate`: the figure's motion from the identity to T as a PNG sequence (DESIGN.md),
+// `rotviz animate`: the figure's motion from the identity to T as a PNG sequence (README.md),
 // shardable across processes and machines, optionally assembled into a video by ffmpeg.
 #pragma once
 

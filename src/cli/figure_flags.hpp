@@ -1,4 +1,4 @@
-// The flags `render` and `animate` share (DESIGN.md): the rotation, the image (size, samples,
+// The flags `render` and `animate` share (README.md): the rotation, the image (size, samples,
 // background, compression), the camera (view, projection), what is drawn (mesh, labels, the
 // vector) and the manifest, turned into the pipeline's Overrides of a scene.
 #pragma once

@@ -1,4 +1,4 @@
-// The rotation options shared by `solve`, `render` and `animate` (DESIGN.md): one form of
+// The rotation options shared by `solve`, `render` and `animate` (README.md): one form of
 // --axis/--angle, --from/--to, --matrix, --quat, --euler, or repeated --rotation SPECs, plus
 // --tol and --orthonormalize for matrices. Nothing given means the default example.
 #pragma once

@@ -53,8 +53,8 @@ double angleFromSinCos(double s, double c) {
   return c >= 0.0 ? std::atan(s / c) : kPi - std::atan(s / -c);
 }
 
-// What the decomposition reads off T first (MATH.md steps 3–4): a = axial((T − Tᵀ)/2) = sinθ·n
-// and c = (trace T − σ)/2 = cosθ.
+// What the decomposition reads off T first (docs/math.md, "Recovering (σ, n, θ) from a matrix"): a
+// = axial((T − Tᵀ)/2) = sinθ·n and c = (trace T − σ)/2 = cosθ.
 struct AxialParts {
   Eigen::Vector3d a;
   double c;
@@ -67,13 +67,13 @@ AxialParts axialParts(const Eigen::Matrix3d& t, int sigma) {
 }
 
 // Whether the axis is read from the symmetric part (θ near π for σ = +1, near 0 for σ = −1;
-// MATH.md step 6), where |a| is small.
+// docs/math.md, the same section), where |a| is small.
 bool usesSymmetricPart(const AxialParts& parts, int sigma) {
   return parts.a.norm() < 1.0 - sigma * parts.c;
 }
 
 // The one test of "the sign of the axis is free" for every path that makes an Orthogonal
-// (issue 12.7: axis-angle input tested π − θ and θ == 0 while matrices tested a, so a result
+// (axis-angle input tested π − θ and θ == 0 while matrices tested a, so a result
 // did not survive a round trip through its own printed matrix in the last-ulp band): on the
 // symmetric-part branch, a = sinθ·n is rounding noise along the unit axis n.
 bool axisSignIsFree(const AxialParts& parts, int sigma, const Eigen::Vector3d& unitAxis) {

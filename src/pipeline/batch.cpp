@@ -253,7 +253,7 @@ Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
       return Error{"--out-dir: " + options.outDir + ": cannot make the folder: " + error.message()};
     }
   }
-  // Two entries with one output: the later would silently win (issue 17.12). Each later one is
+  // Two entries with one output: the later would silently win. Each later one is
   // refused by its line, before anything renders; so is an output whose folder is missing, not
   // writable, or (through a symbolic link) outside where the outputs go.
   const bool list = !fs::is_directory(options.input, ignored);

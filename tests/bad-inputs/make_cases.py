@@ -36,7 +36,7 @@ cases = [
  ("render: side beyond the context", ["render","--size","20000x100","-o","out.png"], "16384"),
  ("render: pixels beyond the limit", ["render","--size","10000x10000","-o","out.png"], "--size: \"10000x10000\" is 100000000 pixels, more than the limit of 67108864"),
  ("render: 16384 squared", ["render","--size","16384x16384","-o","out.png"], "--size"),
- # what users typed (issue 12.9): a suggestion for a misspelt flag, a hint for a split spec
+ # what users typed: a suggestion for a misspelt flag, a hint for a split spec
  ("solve: misspelt flag", ["solve","--axsi","0,0,1","--angle","90"], "unknown option --axsi (did you mean --axis?)"),
  ("render: misspelt flag with a value", ["render","--sizee=10x10"], "unknown option --sizee (did you mean --size?)"),
  ("solve: rotation spec split by the shell", ["solve","--rotation","axis=0,0,1","angle=90"], "quote the whole spec, as in --rotation 'axis=0,0,1;angle=90'"),
@@ -69,7 +69,7 @@ cases = [
  ("mesh: degenerate triangle only", ["render","--mesh","degenerate.obj","-o","out.png"], "degenerate.obj"),
  ("mesh: malformed OFF (fuzzer find: assimp asserted in triangulation)", ["render","--mesh","bad-primitive-types.off","-o","out.png"], "bad-primitive-types.off"),
  ("mesh: a folder", ["render","--mesh","a-folder","-o","out.png"], "a-folder"),
- # output names of a format rotviz does not write (issue 12.2): never PNG bytes under them
+ # output names of a format rotviz does not write: never PNG bytes under them
  ("render: EPS output", ["render","-o","fig.eps"], "-o: fig.eps: is a .eps file"),
  ("render: PostScript output, upper case", ["render","-o","FIG.PS"], ".ps"),
  ("render: JPEG output", ["render","-o","fig.jpg"], ".jpg"),
@@ -119,26 +119,26 @@ cases = [
  ("batch: out-dir is a file", ["batch","--out-dir","ok.png","a-folder"], "--out-dir: ok.png"),
  # diff and PNGs
  ("diff: missing file", ["diff","missing.png","ok.png"], "missing.png"),
- # terminal escapes from input are shown escaped, never sent raw (issue 17.3); the test also
+ # terminal escapes from input are shown escaped, never sent raw; the test also
  # checks that no case's message holds a raw control character
  ("security: newline in a file name", ["render","--scene","fake\nrotviz: equal.json"], "fake\\nrotviz: equal.json"),
  ("security: escape in a spec key", ["solve","--rotation","axis=0,0,1;angle=30;\x1b[31mbogus=1"], "\\e[31mbogus"),
  ("security: escape in a scene key", ["render","--scene","scene-escape-key.json"], "\\e[2Jcamera"),
  ("security: bell in an unknown command", ["\x07spin"], "\\aspin"),
  # scenes from elsewhere read nothing outside where they are confined, and no message quotes a
- # file that is not JSON or more than 20 characters of a value (issue 17.2)
+ # file that is not JSON or more than 20 characters of a value
  ("security: confined scene names a mesh outside", ["render","--scene","scene-mesh-outside.json","--confine",".","-o","out.png"], "outside the folder ."),
  ("security: a file that is not JSON is not quoted", ["render","--scene","secret.json","-o","out.png"], "not valid JSON"),
  ("security: assimp quotes nothing of the file", ["render","--mesh","secret.q3o","-o","out.png"], "secret.q3o: cannot load mesh"),
  ("security: a long value is quoted in part", ["render","--scene","scene-long-value.json","-o","out.png"], "(28 characters)"),
- # an output never overwrites an input (issue 17.12), checked before anything renders
+ # an output never overwrites an input, checked before anything renders
  ("diff: diff image over the golden", ["diff","ok.png","ok-other.png","--diff-out","ok.png"], "--diff-out: ok.png is ok.png, an input"),
  ("diff: diff image over the other input", ["diff","ok.png","ok-other.png","--diff-out","./ok-other.png"], "an input of the comparison"),
  ("render: manifest over the image", ["render","-o","fig.png","--manifest","fig.png"], "--manifest: fig.png is the file of -o"),
  ("animate: manifest over a frame", ["animate","--frames","3","-o","f%d.png","--manifest","./f1.png"], "--manifest: ./f1.png is frame 1 of -o"),
  ("animate: manifest over the scene", ["animate","--frames","3","-o","f%d.png","--scene","scene-ok.json","--manifest","scene-ok.json"], "--manifest: scene-ok.json is the file of --scene"),
  ("render: manifest over the scene", ["render","--scene","scene-ok.json","-o","x.png","--manifest","scene-ok.json"], "--manifest: scene-ok.json is the file of --scene"),
- # untrusted inputs (issue 17.5): devices are refused before they are read
+ # untrusted inputs: devices are refused before they are read
  ("diff: the zero device", ["diff","/dev/zero","ok.png"], "/dev/zero: not a regular file"),
  ("diff: a device as mask", ["diff","ok.png","ok.png","--mask","/dev/null"], "--mask: /dev/null: not a regular file"),
  ("diff: a PNG inflating past its header", ["diff","bomb.png","ok.png"], "inflates to more than"),
@@ -165,14 +165,14 @@ out.append({"name": "render: GALLIUM_DRIVER names a driver OSMesa lacks", "env":
 out.append({"name": "animate: GALLIUM_DRIVER misspelt", "env": {"GALLIUM_DRIVER": "llvmpip"},
             "args": ["animate", "--frames", "3", "-o", "f%d.png"], "mention": "GALLIUM_DRIVER=llvmpip"})
 # Mesa's debugging overrides that take from what rotviz needs crash Mesa: refused first, and
-# the value is quoted in part (issue 17.16)
+# the value is quoted in part
 out.append({"name": "render: MESA_EXTENSION_OVERRIDE removes an extension", "env": {"MESA_EXTENSION_OVERRIDE": "-GL_ARB_uniform_buffer_object"},
             "args": ["render", "-o", "out.png"], "mention": "MESA_EXTENSION_OVERRIDE"})
 out.append({"name": "render: MESA_GLSL_VERSION_OVERRIDE below 330", "env": {"MESA_GLSL_VERSION_OVERRIDE": "110"},
             "args": ["render", "-o", "out.png"], "mention": "MESA_GLSL_VERSION_OVERRIDE=110"})
 out.append({"name": "security: a long GALLIUM_DRIVER is quoted in part", "env": {"GALLIUM_DRIVER": "zink" + "-secret-0123456789" * 5},
             "args": ["render", "-o", "out.png"], "mention": "GALLIUM_DRIVER=zink", "absent": ["0123456789"]})
-# Backends (issue 16): a bad name in the flag or the variable, a device EGL does not have, and
+# Backends: a bad name in the flag or the variable, a device EGL does not have, and
 # drivers Mesa's EGL cannot load (Mesa unloads that driver on the failure, so the sanitizer
 # builds run these without leak checks: mesa_unloads_its_driver).
 out.append({"name": "render: --backend names no backend",
@@ -190,7 +190,7 @@ out.append({"name": "animate on EGL: GALLIUM_DRIVER misspelt", "env": {"GALLIUM_
 out.append({"name": "security: a long GALLIUM_DRIVER on EGL is quoted in part", "env": {"GALLIUM_DRIVER": "zink" + "-secret-0123456789" * 5},
             "args": ["render", "--backend", "egl", "-o", "out.png"], "mention": "GALLIUM_DRIVER=zink", "absent": ["0123456789"],
             "mesa_unloads_its_driver": True})
-# Vector output (issue 14): the same checks before anything is drawn, and nothing half-written.
+# Vector output: the same checks before anything is drawn, and nothing half-written.
 out.append({"name": "render: PDF into a folder that is a file", "args": ["render", "-o", "ok.png/fig.pdf"], "mention": "ok.png is not a folder"})
 out.append({"name": "render: SVG with a broken scene", "args": ["render", "--scene", "scene-bad-rotation.json", "-o", "fig.svg"],
             "mention": "scene-bad-rotation.json"})

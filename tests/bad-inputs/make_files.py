@@ -71,12 +71,12 @@ write("scene-bad-rotation.json", b'{"rotation": [{"axis": [0, 0, 0], "angle": 30
 write("scene-bad-mesh.json", b'{"mesh": "garbage.ply"}\n')
 write("scene-zero-frames.json", b'{"animation": {"frames": 0}}\n')
 write("scene-binary.json", bytes(range(256)))
-# Untrusted scenes (issue 17.2): a "secret" that no message may quote, as a file that is not
+# Untrusted scenes: a "secret" that no message may quote, as a file that is not
 # JSON, as a mesh assimp reads as Quick3D, and as a long value; a scene naming a file outside.
 secret = b"root:x:0:0:sk-FAKE-0123456789:/root:/bin/bash\n"
 write("secret.json", secret)
 write("secret.q3o", secret)
 write("scene-long-value.json", b'{"image": {"background": "sk-FAKE-api-key-0123456789"}}\n')
 write("scene-mesh-outside.json", b'{"mesh": "../outside/body.obj"}\n')
-# A mask smaller than the images it masks (issue 17.16).
+# A mask smaller than the images it masks.
 write("small-mask.png", png(4, 3))

@@ -329,7 +329,7 @@ TEST_F(AnimateCli, VideoWithFfmpegOrAClearMessage) {
   }
 }
 
-// Regression (issue 12.9): --video without -o had no frames to assemble. The frames now go to
+// Regression: --video without -o had no frames to assemble. The frames now go to
 // a temporary folder (under TMPDIR) that is removed once the video is made; without ffmpeg
 // nothing is rendered. A stand-in ffmpeg on PATH checks the frames and writes the video.
 TEST_F(AnimateCli, VideoAloneUsesATemporaryFolder) {
@@ -369,7 +369,7 @@ TEST_F(AnimateCli, VideoAloneUsesATemporaryFolder) {
   EXPECT_TRUE(fs::is_empty(folder_ / "tmp"));
 }
 
-// Issue 17.10: on a full disk ffmpeg said "No space left on device", exited 0, and rotviz
+// On a full disk ffmpeg said "No space left on device", exited 0, and rotviz
 // renamed the broken video into place. Any message from ffmpeg (at -loglevel error), a failed
 // exit or an empty file is an error naming the video, and no file is left.
 TEST_F(AnimateCli, VideoThatFfmpegCouldNotWriteIsAnError) {
@@ -527,7 +527,7 @@ const std::vector<std::string> kFrameRun = {"--size", "320x240",   "--quiet",
 // Killed at any moment (SIGKILL: no handler runs), a run leaves only complete PNGs under their
 // final names: each one decodes in full. Each round is killed after its first frame appears
 // (plus a random delay) and before its last, so every round checks some complete frames and
-// a run cut short (issue 12.11: the test once passed with no frame written at all).
+// a run cut short (the test once passed with no frame written at all).
 TEST_F(AnimateCli, KilledRunsLeaveOnlyCompletePngs) {
   constexpr int kFrames = 400;
   std::mt19937 random(12345);
@@ -563,7 +563,7 @@ TEST_F(AnimateCli, KilledRunsLeaveOnlyCompletePngs) {
   }
 }
 
-// Issue 17.14: SIGTERM (what `timeout` sends) and SIGINT (Ctrl-C) left *.tmp-XXXXXX files; now
+// SIGTERM (what `timeout` sends) and SIGINT (Ctrl-C) left *.tmp-XXXXXX files; now
 // the run removes its temporaries and dies of the signal, leaving only complete PNGs.
 TEST_F(AnimateCli, StoppedRunsLeaveNoTemporaries) {
   for (const int signal : {SIGTERM, SIGINT, SIGTERM, SIGINT}) {
@@ -636,7 +636,7 @@ TEST_F(AnimateCli, StoppedVideoLeavesNothing) {
   }
 }
 
-// Issue 17.17: two runs writing one pattern's frames mixed them silently. A second run whose
+// Two runs writing one pattern's frames mixed them silently. A second run whose
 // frames overlap is refused while the first runs; the shards of one count run side by side;
 // after a SIGKILL, --resume removes the dead run's temporaries and renders only what is missing.
 TEST_F(AnimateCli, OneRunAtATimeWritesAPatternsFrames) {

@@ -70,7 +70,7 @@ TEST(BadInputs, EveryCaseFailsCleanly) {
     EXPECT_EQ(run.exitCode, 2) << name << ": " << run.err;
     EXPECT_TRUE(run.out.empty()) << name << ": stdout " << run.out;
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << name << ": " << run.err;
-    // No input reaches the terminal raw (issue 17.3): no control character but the final LF.
+    // No input reaches the terminal raw: no control character but the final LF.
     EXPECT_EQ(std::count_if(run.err.begin(), run.err.end() - (run.err.empty() ? 0 : 1),
                             [](char ch) {
                               const auto u = static_cast<unsigned char>(ch);

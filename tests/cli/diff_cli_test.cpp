@@ -53,7 +53,7 @@ class DiffCli : public ::testing::Test {
   fs::path folder_;
 };
 
-// Regression (issue 12.4): a render with --background transparent passed a golden test against
+// Regression: a render with --background transparent passed a golden test against
 // the opaque white one. Blended over pixelmatch 7's checkerboard it differs; --blend white
 // keeps pixelmatch 6's rule. --diff-mask draws only the differing pixels, on transparent.
 TEST_F(DiffCli, TransparentDiffersFromWhiteUnlessBlendWhite) {
@@ -83,7 +83,7 @@ TEST_F(DiffCli, TransparentDiffersFromWhiteUnlessBlendWhite) {
   EXPECT_EQ(mask.pixel(2, 1)[3], 255);
 }
 
-// Regression (issue 17.5): a FIFO blocked diff forever and a 3 GiB sparse file took a minute and
+// Regression: a FIFO blocked diff forever and a 3 GiB sparse file took a minute and
 // 4 GB. Both are refused at once, naming the file.
 TEST_F(DiffCli, FifoAndHugeFilesAreRefusedAtOnce) {
   const std::string a = write("a.png", solid(4, 4, 9));
@@ -99,7 +99,7 @@ TEST_F(DiffCli, FifoAndHugeFilesAreRefusedAtOnce) {
   }
 }
 
-// Regression (issue 17.3): a planted LF in a PNG's tEXt chunk printed a forged "rotviz: equal"
+// Regression: a planted LF in a PNG's tEXt chunk printed a forged "rotviz: equal"
 // line, and ESC sequences reached the terminal. The chunks' text is now shown escaped.
 TEST_F(DiffCli, TextChunksCannotForgeLines) {
   Image a = solid(4, 4, 9);
@@ -114,7 +114,7 @@ TEST_F(DiffCli, TextChunksCannotForgeLines) {
   EXPECT_NE(run.out.find("OSMesa\\nrotviz: equal\\e[2J"), std::string::npos) << run.out;
 }
 
-// Regression (issue 17.13): folder diffs named diff images by base name, so a/x.png and b/x.png
+// Regression: folder diffs named diff images by base name, so a/x.png and b/x.png
 // overwrote each other's. They keep their relative paths.
 TEST_F(DiffCli, FolderDiffImagesKeepTheirPaths) {
   Image changed = solid(4, 4, 9);
@@ -201,7 +201,7 @@ TEST_F(DiffCli, Folders) {
   EXPECT_EQ(diff({"golden", "actual"}).exitCode, 0);
 }
 
-// Issue 17.16: folder diff followed symbolic links out of both folders. Links inside a folder
+// Folder diff followed symbolic links out of both folders. Links inside a folder
 // are followed; links out of it (to a file or a folder) are not compared.
 TEST_F(DiffCli, FoldersDoNotFollowLinksOutOfThem) {
   write("golden/one.png", solid(4, 4, 10));

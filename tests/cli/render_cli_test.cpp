@@ -206,7 +206,7 @@ std::string inputsOf(const fs::path& png) {
   return "";
 }
 
-// Regression (issue 12.3): the hash left out the theme, objects, line widths, the camera's eye,
+// Regression: the hash left out the theme, objects, line widths, the camera's eye,
 // fov and margin, the panels and more, so images from other inputs were "same inputs". It is
 // now the hash of the printed scene: each key changed in turn gives a new hash, and the same
 // scene from another folder (its mesh copied along) the same one.

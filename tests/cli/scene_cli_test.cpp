@@ -138,7 +138,7 @@ TEST_F(SceneCli, BatchRendersEveryGoodEntry) {
   EXPECT_TRUE(fs::exists(folder_ / "scenes" / "b.png"));
 }
 
-// Regression (issue 12.1): batch crashed (exit 139) on any scene with a title or panels, and
+// Regression: batch crashed (exit 139) on any scene with a title or panels, and
 // refused an --out-dir that did not exist yet. Every gallery scene (titles, panels, animations'
 // stills) through one batch gives the bytes `render --scene` gives for it; the folder is made.
 TEST_F(SceneCli, BatchOfTheGalleryEqualsRenderOfEachScene) {
@@ -169,7 +169,7 @@ TEST_F(SceneCli, BatchOfTheGalleryEqualsRenderOfEachScene) {
   EXPECT_TRUE(fs::exists(folder_ / "t.png"));
 }
 
-// Issue 17.1/17.2: a list from elsewhere writes only .png files inside --out-dir (or its own
+// A list from elsewhere writes only .png files inside --out-dir (or its own
 // folder), reads scenes only from its folder and meshes only from each scene's folder; each
 // attempt is refused by its line before anything renders, and nothing is written outside.
 // A batch checked that each output stays inside where outputs go once, before rendering: a

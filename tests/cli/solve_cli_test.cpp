@@ -47,7 +47,7 @@ TEST(SolveCli, DefaultExampleForAPerson) {
   }
 }
 
-// Regression (issue 12.8): --euler-out was silently ignored with --json. Now `euler` holds the
+// Regression: --euler-out was silently ignored with --json. Now `euler` holds the
 // sequence, the angles in degrees and radians (17 digits) and the gimbal-lock flag, for the
 // result and each step; null for an improper transformation. At lock the third angle is 0 for
 // intrinsic and extrinsic sequences alike; the expected angles are SciPy 1.10.1's
@@ -89,7 +89,7 @@ TEST(SolveCli, JsonEulerAngles) {
   EXPECT_FALSE(json::parse(rotviz({"solve", "--json"}).out).contains("euler"));
 }
 
-// Regression (issue 12.7), the two cases reported: the axis printed is the axis that the
+// Regression, the two cases reported: the axis printed is the axis that the
 // printed matrix, given back with --matrix, decomposes to.
 TEST(SolveCli, AxisSurvivesItsPrintedMatrix) {
   const std::vector<std::vector<std::string>> cases = {
@@ -122,7 +122,7 @@ TEST(SolveCli, AxisSurvivesItsPrintedMatrix) {
             -1);
 }
 
-// Regression (issue 17.11): output that does not reach stdout (a full device, a closed stdout)
+// Regression: output that does not reach stdout (a full device, a closed stdout)
 // was a silent exit 0.
 TEST(SolveCli, UnwritableStdoutIsAnError) {
   for (const char* redirect : {">/dev/full", ">&-"}) {

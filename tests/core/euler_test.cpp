@@ -124,7 +124,7 @@ TEST(Euler, GimbalLockIsReportedAndExact) {
       }
     }
     // At exact lock the third angle is the one set to 0, intrinsic or extrinsic (SciPy's
-    // convention; issue 12.8: extrinsic sequences zeroed the first).
+    // convention; extrinsic sequences zeroed the first).
     for (const double lockAngle :
          taitBryan ? std::vector<double>{kPi / 2, -kPi / 2} : std::vector<double>{0.0, kPi}) {
       const Eigen::Matrix3d m = eulerToMatrix(sequence, Eigen::Vector3d(0.7, lockAngle, -0.3));

@@ -1,4 +1,4 @@
-// The identities MATH.md numbers (Dubeau 4.2.2–4.2.5, 6.1.1–6.1.3, 6.2.1, 6.3.1; Tseng 4-3),
+// The identities docs/math.md numbers (Dubeau 4.2.2–4.2.5, 6.1.1–6.1.3, 6.2.1, 6.3.1; Tseng 4-3),
 // each checked on random inputs of both σ.
 #include <gtest/gtest.h>
 
@@ -98,7 +98,7 @@ TEST_P(Identities, Dubeau_6_1_1_SameAxisAddsAngles) {
 }
 
 // The closed forms (half-angle / quaternion product, improper factors written as σ·T(1, n,
-// θ + π)) agree with the matrix product; MATH.md asks for ~1e-14.
+// θ + π)) agree with the matrix product; docs/math.md asks for ~1e-14.
 TEST_P(Identities, Dubeau_6_1_2_ClosedFormCompositionEqualsProduct) {
   for (int i = 0; i < kTrials; ++i) {
     const auto [sigma2, n2, theta2] = randomParams();

@@ -1,5 +1,5 @@
 // Hand-picked cases for rotviz::Orthogonal: one test aimed at each numerical branch of the
-// decomposition and at each input policy of MATH.md.
+// decomposition and at each input policy of docs/math.md.
 #include "rotviz/core/orthogonal.hpp"
 
 #include <gtest/gtest.h>
@@ -78,7 +78,7 @@ TEST(Orthogonal, NearPiAxisSign) {
   EXPECT_LT((*nearAgain.axis() - Eigen::Vector3d(-0.6, -0.8, 0.0)).norm(), 1e-9);
 }
 
-// Regression (issue 12.7): axis-angle input and matrix input decided "the sign is free" by
+// Regression: axis-angle input and matrix input decided "the sign is free" by
 // different tests in the last-ulp band, so --axis 0,0,-1 --angle 3.1415926535897922rad gave
 // +z (with the matrix about +z) although its sinθ = 1.0e-15 fixes −z, and a result did not
 // survive a round trip through its own printed matrix. Over θ = π − k ulp and k·1e-16, both σ,
@@ -241,7 +241,7 @@ TEST(Orthogonal, QuaternionInput) {
   EXPECT_LT((out.vec() - q.vec()).norm(), kTight);
 }
 
-// Tseng's example: v_i = (1, −1, 1)/√3 → v_f = (0, 0, −1), exactly as MATH.md writes it.
+// Tseng's example: v_i = (1, −1, 1)/√3 → v_f = (0, 0, −1), exactly as docs/math.md writes it.
 TEST(FromVectors, TsengExample) {
   const double r3 = 1.0 / std::sqrt(3.0);
   const Eigen::Vector3d vi(r3, -r3, r3);

@@ -11,7 +11,7 @@ namespace {
 using test::kPi;
 using test::maxAbs;
 
-// MATH.md measured ‖T(σ,n,θ) − T‖ ≤ 3e-15 for this algorithm; 1e-14 leaves a margin.
+// docs/math.md measured ‖T(σ,n,θ) − T‖ ≤ 3e-15 for this algorithm; 1e-14 leaves a margin.
 constexpr double kReconstructionTol = 1e-14;
 // The canonical parameters of an exactly given (n, θ) come back within a few ulp of π.
 constexpr double kAngleTol = 4e-15;
@@ -81,7 +81,7 @@ TEST(Properties, ComposeEqualsProduct) {
     const Orthogonal t1 = Orthogonal::fromTrustedMatrix(random.haarOrthogonal(s1));
     const Orthogonal t2 = Orthogonal::fromTrustedMatrix(random.haarOrthogonal(s2));
     // What "t1, then t2" means, independently of how then() computes it: each basis vector
-    // carried by t1, then by t2, is a column of the result (issue 12.11: the test once compared
+    // carried by t1, then by t2, is a column of the result (the test once compared
     // then() with the very product it computes, so it could not fail).
     Eigen::Matrix3d applied;
     for (int k = 0; k < 3; ++k) {

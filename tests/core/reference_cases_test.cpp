@@ -1,5 +1,5 @@
 // The public reference cases (tests/data/cases.json, 50-digit references): each case is run
-// through the core and checked with its own tolerances and the equivalences of MATH.md.
+// through the core and checked with its own tolerances and the equivalences of docs/math.md.
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -75,7 +75,7 @@ TEST(Diff, ThresholdOnThePixelmatchScale) {
 }
 
 // By default semi-transparent pixels are blended over pixelmatch 7's checkerboard, so that
-// transparent is not white (issue 12.4); Blend::White is pixelmatch 6's rule, under which
+// transparent is not white; Blend::White is pixelmatch 6's rule, under which
 // transparent black is white.
 TEST(Diff, AlphaOverCheckerboardOrWhite) {
   const Image transparent = filled(4, 4, 0, 0, 0, 0);

@@ -106,7 +106,7 @@ TEST(Pixelmatch, CheckerboardCountsAnAlphaChange) {
   EXPECT_EQ(compareImages(a, b, DiffOptions{}).diffPixels, 1);
 }
 
-// Regression (issue 12.4): a transparent image passed as equal to an opaque white one (alpha
+// Regression: a transparent image passed as equal to an opaque white one (alpha
 // was blended over white, pixelmatch 6's rule). On the checkerboard it differs everywhere.
 TEST(Pixelmatch, TransparentIsNotWhite) {
   Image transparent(8, 8);

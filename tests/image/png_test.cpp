@@ -153,7 +153,7 @@ TEST_F(PngTest, WritesAtomicallyAndLeavesNoTemporary) {
   EXPECT_NE(blocked.error.find("a.png/b.png"), std::string::npos) << blocked.error;
 }
 
-// Issue 17.16: a legal 254-byte name failed, its temporary's name passing 255 bytes.
+// A legal 254-byte name failed, its temporary's name passing 255 bytes.
 TEST_F(PngTest, WritesUnderTheLongestNames) {
   const std::string name = std::string(250, 'n') + ".png";
   ASSERT_EQ(name.size(), 254u);
@@ -205,7 +205,7 @@ TEST_F(PngTest, LeftTemporariesOfTheFilesAboutToBeWrittenAreRemoved) {
       << "the folder is read once";
 }
 
-// Issue 17.15: a manifest that could not be written left the PNG in place. Files written
+// A manifest that could not be written left the PNG in place. Files written
 // together are all renamed into place or none: here the second outgrows RLIMIT_FSIZE (as a full
 // disk would stop it), and the first keeps its old content, with no temporary left.
 TEST_F(PngTest, FilesWrittenTogetherLandAllOrNone) {
@@ -301,7 +301,7 @@ TEST_F(PngTest, AFailedSetLeavesThePreviousSet) {
   EXPECT_FALSE(fs::exists(first));
 }
 
-// Regression (issue 12.2): PNG bytes were written under any name ("fig.pdf"). Only .png names
+// Regression: PNG bytes were written under any name ("fig.pdf"). Only .png names
 // (any case) are written; others are refused with the extension named, and nothing is left.
 TEST_F(PngTest, WritesOnlyUnderPngNames) {
   for (const char* name : {"a.png", "B.PNG", "c.d.Png"}) {
@@ -533,7 +533,7 @@ std::string pngCase(const char* name) {
   return std::string(ROTVIZ_TEST_DATA_DIR) + "/png/" + name;
 }
 
-// Regression (issue 17.4): a palette index past the palette made stb_image read memory it never
+// Regression: a palette index past the palette made stb_image read memory it never
 // wrote (valgrind: 1,849 errors), and those bytes reached --diff-out and the metrics. Such an
 // index is now defined as libpng reads it, opaque black, plain and interlaced alike.
 TEST(PngSecurity, PaletteIndexPastTheEndIsOpaqueBlack) {
@@ -559,7 +559,7 @@ TEST(PngSecurity, PaletteIndexPastTheEndIsOpaqueBlack) {
   }
 }
 
-// Regression (issue 17.6): data that inflates far past what the header needs (an 8x8 image whose
+// Regression: data that inflates far past what the header needs (an 8x8 image whose
 // stream holds 16 MiB) was inflated in full. It is refused once it passes the header's size,
 // for the fast path's kinds and stb_image's alike.
 TEST(PngSecurity, DecompressionBombIsRefused) {

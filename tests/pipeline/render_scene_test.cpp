@@ -95,7 +95,7 @@ TEST(RenderScene, PrintedSceneDrawsTheSamePixels) {
   EXPECT_EQ(first->manifest, second->manifest);
 }
 
-// A figure for a two-column paper (issue 14): at --width 3.3in --dpi 600 the labels are 9 pt,
+// A figure for a two-column paper: at --width 3.3in --dpi 600 the labels are 9 pt,
 // so the cap height of an "H" measured in the pixels is what 9 pt gives, DejaVu Sans's cap
 // height (1493 of its 2048 units to the em) of 9/72.27 in at 600 dpi: 54.5 pixels, within 5%.
 // The PNG says its dpi.

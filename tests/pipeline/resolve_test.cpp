@@ -103,7 +103,7 @@ TEST(Resolve, OverridesWinAndTheRestComesFromTheFile) {
   EXPECT_EQ(resolved(file, overrides).render.background.a, 0.0f);
 }
 
-// Sizes in a document's units (issue 14): a width at a dpi gives the pixels, the height follows
+// Sizes in a document's units: a width at a dpi gives the pixels, the height follows
 // the default aspect unless given, and the labels are 9 pt unless a font size is given.
 TEST(Resolve, PhysicalSizesGiveThePixelsAndTheFontSize) {
   Overrides overrides;

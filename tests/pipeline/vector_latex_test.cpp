@@ -1,4 +1,4 @@
-// --latex (issue 14): a PDF figure without its labels, and a .pdf_tex picture that puts them
+// --latex: a PDF figure without its labels, and a .pdf_tex picture that puts them
 // back as LaTeX at the places rotviz chose, so that the document typesets them in its own font;
 // for a still (render) and for each page of an animation's PDF frames (animate). Each is built
 // by pdflatex as a document would use it, and pdftotext finds the labels in what TeX typeset.
@@ -70,7 +70,7 @@ TEST(VectorLatex, TitlesAreTypesetByLatexToo) {
   EXPECT_LE(pdf->crop[3], plain->crop[3] + 24);
 }
 
-// --latex (issue 14): the PDF without its labels and a .pdf_tex picture that puts them back as
+// --latex: the PDF without its labels and a .pdf_tex picture that puts them back as
 // TeX; a two-column paper that inputs it at \columnwidth builds with pdflatex, and its text has
 // the labels, typeset by TeX, while the figure's own PDF has none.
 TEST(VectorLatex, APaperTypesetsTheLabels) {

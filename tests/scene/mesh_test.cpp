@@ -194,7 +194,7 @@ TEST(MeshImport, HangIsStoppedAtTheTimeLimit) {
   EXPECT_EQ(kMaxMeshImportSeconds, 120.0);
 }
 
-// Issue 17.9: the child keeps to the time limit on its own (RLIMIT_CPU) and is killed when its
+// The child keeps to the time limit on its own (RLIMIT_CPU) and is killed when its
 // parent dies (PR_SET_PDEATHSIG), so a killed rotviz leaves no import running.
 TEST(MeshImport, ChildKeepsItsOwnTimeLimitAndDiesWithItsParent) {
   MeshLimits limits;
@@ -261,7 +261,7 @@ TEST(MeshImport, ChildKeepsItsOwnTimeLimitAndDiesWithItsParent) {
   EXPECT_TRUE(dead) << "the import child outlived its parent";
 }
 
-// Issue 17.9: the file's size bounds the import's memory (a small file that expands in assimp
+// The file's size bounds the import's memory (a small file that expands in assimp
 // is stopped early), up to the overall limit.
 TEST(MeshImport, MemoryLimitFollowsTheFileSize) {
   const MeshLimits limits;

@@ -52,7 +52,7 @@ TEST(Values, AnglesWithUnits) {
   EXPECT_FALSE(parseAngleRad("1e400rad").ok());
 }
 
-// Lengths in a document's units (issue 14): inches, centimetres, millimetres, TeX points
+// Lengths in a document's units: inches, centimetres, millimetres, TeX points
 // (72.27 to the inch) and PostScript's big points (72).
 TEST(Values, LengthsWithUnits) {
   EXPECT_EQ(*parseLength("3.3in"), 3.3);
@@ -68,7 +68,7 @@ TEST(Values, LengthsWithUnits) {
   EXPECT_TRUE(contains(parseLength("3").error().message, "3.3in")) << "the message shows how";
 }
 
-// Regression (issue 12.9): what mathematicians type. The grammar: [number] [pi | π] [/N]
+// Regression: what mathematicians type. The grammar: [number] [pi | π] [/N]
 // [deg | ° | rad]; a multiple of π is in radians, a bare number in degrees.
 TEST(Values, AnglesAsMathematiciansWriteThem) {
   EXPECT_EQ(*parseAngleRad("90\u00b0"), kPi / 2);
@@ -102,7 +102,7 @@ TEST(RotationSpec, ParsesEachForm) {
   EXPECT_EQ(*axisAngle.transform.axis(), Eigen::Vector3d::UnitZ());
   EXPECT_EQ(resolved("axis=0,0,1;angle=0.3rad;improper").transform.sigma(), -1);
   EXPECT_EQ(resolved("axis=0,0,1;angle=0.3rad;sigma=-1").transform.sigma(), -1);
-  // improper=true / false, as in scene files (issue 12.9).
+  // improper=true / false, as in scene files.
   EXPECT_EQ(resolved("axis=0,0,1;angle=0.3rad;improper=true").transform.sigma(), -1);
   EXPECT_EQ(resolved("axis=0,0,1;angle=0.3rad;improper=false").transform.sigma(), 1);
   EXPECT_EQ(resolved("axis=0,0,1;angle=pi/3;improper=false;sigma=-1").transform.sigma(), -1);

@@ -41,7 +41,7 @@ write("filtered-grey-alpha.png", 4, 2)
 write("filtered-rgb.png", 2, 3)
 write("filtered-rgba.png", 6, 4)
 
-# Security cases (issue 17): palette indices past the palette, plain and interlaced (2x1 and
+# Security cases: palette indices past the palette, plain and interlaced (2x1 and
 # 3x3, one red entry with alpha 128 from tRNS; every other index is out of range), and a
 # decompression bomb: an 8x8 RGBA header whose data inflates to 16 MiB.
 def write_raw(name, width, height, depth, colour, raw, interlace=0, extra=b""):

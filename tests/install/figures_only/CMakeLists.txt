@@ -1,5 +1,5 @@
 # A figures-only project: no compiler (LANGUAGES NONE), only the rotviz executable and
-# rotviz_add_image_test (issue 12.6: find_package(rotviz) failed here, in assimp's package
+# rotviz_add_image_test (find_package(rotviz) failed here, in assimp's package
 # config). Configured, built and tested by ../example_test.sh against an installed rotviz;
 # ROTVIZ_EXAMPLE_GOLDEN is examples/image-test's golden of the same figure.
 cmake_minimum_required(VERSION 3.22)

@@ -1,6 +1,6 @@
 // rotviz::Orthogonal — an orthogonal transformation of R³, proper (det +1) or improper (det −1).
 //
-// Conventions (MATH.md), used everywhere in rotviz:
+// Conventions (docs/math.md), used everywhere in rotviz:
 // - Matrices act on column vectors, v' = T v; text and JSON give them row-major.
 // - T(σ, n, θ) = σI + sinθ·N + (σ − cosθ)·M with N = [n]×, M = nnᵀ − I, n a unit vector.
 // - Canonical parameters: θ ∈ [0, π] and axial((T − Tᵀ)/2) = sinθ·n. Where sinθ = 0 but an
@@ -64,9 +64,9 @@ class Orthogonal {
                                         const MatrixOptions& options = {});
   // Any nonzero finite quaternion; it is normalised. q and −q give the same rotation.
   static Result<Orthogonal> fromQuaternion(const Eigen::Quaterniond& q);
-  // The rotation about v_i × v_f taking the direction of v_i to that of v_f (MATH.md). When
+  // The rotation about v_i × v_f taking the direction of v_i to that of v_f (docs/math.md). When
   // they are exactly antiparallel any half-turn about an axis perpendicular to v_i is right:
-  // `halfTurnAxis` picks it (it must be perpendicular to v_i), or else the one MATH.md names.
+  // `halfTurnAxis` picks it (it must be perpendicular to v_i), or else the one docs/math.md names.
   static Result<VectorRotation> fromVectors(
       const Eigen::Vector3d& vi, const Eigen::Vector3d& vf,
       const std::optional<Eigen::Vector3d>& halfTurnAxis = std::nullopt);
@@ -127,7 +127,7 @@ struct VectorRotation {
 // by the half-angle (quaternion) formulas, and σ = σ1σ2. Agrees with t1.then(t2) to ~1e-14.
 Orthogonal composeClosedForm(const Orthogonal& t1, const Orthogonal& t2);
 
-// The motion from the identity (t = 0) to T (t = 1) used for animation (MATH.md):
+// The motion from the identity (t = 0) to T (t = 1) used for animation (docs/math.md):
 // σ = +1: T(1, n, tθ); σ = −1: R(n, tθ)·(I − 2t nnᵀ), which flattens the body onto the mirror
 // plane at t = ½ and ends exactly at T. The intermediate matrices of the σ = −1 path are not
 // orthogonal: that is the point of it. For T = −I (no axis) n = e_z is used.

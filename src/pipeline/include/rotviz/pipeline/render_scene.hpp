@@ -91,7 +91,7 @@ Result<RenderedScene> renderSceneFile(const std::string& path, const Overrides& 
 // pixel limit on supersampling cap them); empty when as asked.
 std::string samplesWarning(int asked, int drawn, int width, int height);
 
-// The PNG tEXt fingerprint (DESIGN.md, determinism): the rotviz version, the GL stack and
+// The PNG tEXt fingerprint (docs/architecture.md): the rotviz version, the GL stack and
 // `inputs` (inputsHash; for a frame, hashed again with `extra`, what only the frame decides),
 // so that a diff against a golden can tell a changed scene from a changed Mesa.
 std::vector<std::pair<std::string, std::string>> stackFingerprint(const render::GlContext& context,

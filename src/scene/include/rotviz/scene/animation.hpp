@@ -1,6 +1,6 @@
 // rotviz::Timeline and the frames of an animation: from the identity (t = 0) to T (t = 1)
-// along MATH.md's paths, as one Figure per frame. No GL here: a frame can be built and tested
-// without a context.
+// along the paths of docs/math.md, as one Figure per frame. No GL here: a frame can be built and
+// tested without a context.
 #pragma once
 
 #include <Eigen/Core>

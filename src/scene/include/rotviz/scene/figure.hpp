@@ -185,7 +185,7 @@ struct BuiltInLabels {
   // 0..10; unset: 2, or none for a rotation whose angle is round at 2 (θ = 90°), so that an
   // animation of it counts in whole degrees (angleDecimalsFor).
   std::optional<int> angleDecimals;
-  bool axes = true;       // the coordinate axes' x, y, z
+  bool axes = true;  // the coordinate axes' x, y, z
   // Their TeX for --latex and --overlay, each as it is, by key ("v_i", "v_f", "axis", "angle");
   // a label without one is its text's (labelTex). The angle's replaces the whole `θ = …`.
   std::map<std::string, std::string> tex{};
@@ -266,7 +266,7 @@ enum class FigureKind { Still, Frame };
 // with its angle label, for σ = −1 its drop through the mirror, the tip of each finished step
 // (anchor `step:K`, T_K⋯T_1 v_i, with its label), the vector and the body at P(t), for σ = −1
 // a frame triad on the body whose handedness shows the mirror; with `Both`, at t = 1 the net
-// arc and angle. The still is this at t = 1: DESIGN.md's figure of a rotation.
+// arc and angle. The still is this at t = 1: buildRotationFigure.
 Figure buildFigure(const Composition& rotation, const FigureOptions& options, double t,
                    FigureKind kind);
 
