@@ -12,6 +12,18 @@ option(ROTVIZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(ROTVIZ_WERROR "Treat warnings as errors" OFF)
 option(ROTVIZ_FUZZ "Build the libFuzzer targets in fuzz/ (clang; ASan + UBSan)" OFF)
 
+option(ROTVIZ_CCACHE "Compile through ccache where it is installed (its cache outside the tree)" ON)
+
+# A compiler cache kept across builds and clones (ccache's own folder, ~/.cache/ccache): paths
+# under the source tree are hashed relative to it, so another clone of the same sources hits.
+if(ROTVIZ_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(ROTVIZ_CCACHE_PROGRAM ccache)
+  if(ROTVIZ_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+                                    CCACHE_NOHASHDIR=true ${ROTVIZ_CCACHE_PROGRAM})
+  endif()
+endif()
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

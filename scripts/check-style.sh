@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # clang-format (the repo's .clang-format) and clang-tidy (.clang-tidy) over the project's
-# sources. Needs a configured build tree for compile_commands.json (scripts/test.sh makes one).
+# sources; clang-tidy skips a unit whose result cannot have changed since a clean run. Needs a configured build tree for compile_commands.json (scripts/test.sh makes one).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -17,12 +17,10 @@ clang-format --dry-run --Werror "${sources[@]}"
 mapfile -t units < <(git ls-files --cached --others --exclude-standard 'src/*.cpp' |
                      grep -v '^src/image/stb_backend.cpp$')
 echo "== clang-tidy: ${#units[@]} translation units =="
-log="$(mktemp)"
-if ! clang-tidy -p build/release --quiet "${units[@]}" >"$log" 2>&1; then
-  grep -v -E '^[0-9]+ warnings? (and [0-9]+ errors? )?generated' "$log" || true
-  rm -f "$log"
+# In parallel, and only the units whose result can have changed since a clean run (keyed by the
+# preprocessed unit: scripts/clang-tidy-cached.py).
+if ! python3 scripts/clang-tidy-cached.py build/release "${units[@]}"; then
   echo "clang-tidy found problems" >&2
   exit 1
 fi
-rm -f "$log"
 echo "style checks passed"

@@ -10,6 +10,9 @@ packages=(
   libcairo2-dev libfreetype-dev
   libgtest-dev libbenchmark-dev
   python3-jsonschema valgrind
+  # A compiler cache across builds and fresh clones (CMakeLists.txt uses it where present), and
+  # the style checks' tools (scripts/check-style.sh).
+  ccache clang-format clang-tidy
   # The tests rasterise the PDF and SVG figures to compare them with the PNGs, and build a paper
   # (examples/latex/) that typesets the figures' labels (--latex, and --overlay's TikZ picture)
   # with pdflatex.
