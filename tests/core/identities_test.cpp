@@ -1,4 +1,4 @@
-// The identities docs/math.md numbers (Dubeau 4.2.2–4.2.5, 6.1.1–6.1.3, 6.2.1, 6.3.1; Tseng 4-3),
+// The papers' numbered identities (Dubeau 4.2.2–4.2.5, 6.1.1–6.1.3, 6.2.1, 6.3.1; Tseng 4-3),
 // each checked on random inputs of both σ.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 // Hand-picked cases for rotviz::Orthogonal: one test aimed at each numerical branch of the
-// decomposition and at each input policy of docs/math.md.
+// decomposition and at each rule of docs/math.md for the inputs (the sign rule, the half-turn
+// axis, the conventions).
 #include "rotviz/core/orthogonal.hpp"
 
 #include <gtest/gtest.h>

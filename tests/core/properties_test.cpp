@@ -11,7 +11,7 @@ namespace {
 using test::kPi;
 using test::maxAbs;
 
-// docs/math.md measured ‖T(σ,n,θ) − T‖ ≤ 3e-15 for this algorithm; 1e-14 leaves a margin.
+// ‖T(σ,n,θ) − T‖ ≤ 3e-15 was measured for this algorithm; 1e-14 leaves a margin.
 constexpr double kReconstructionTol = 1e-14;
 // The canonical parameters of an exactly given (n, θ) come back within a few ulp of π.
 constexpr double kAngleTol = 4e-15;

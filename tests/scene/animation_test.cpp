@@ -1,5 +1,5 @@
-// The animation's timeline, poses and frame figures (docs/math.md, "Animating from identity to T"):
-// each checked against what the motion must do (the identity at the start, exactly T at the
+// The animation's timeline, poses and frame figures (docs/math.md, "Animating from the identity to
+// T"): each checked against what the motion must do (the identity at the start, exactly T at the
 // end, the mirror path flat half-way), not against earlier output.
 #include "rotviz/scene/animation.hpp"
 
