@@ -526,7 +526,8 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
     const double slope = lastWidth > 0.0 && width != lastWidth
                              ? (content - lastContent) / (width - lastWidth)
                              : content / width;
-    return std::min(width + (aim - content) / std::max(slope, 0.05), 16384.0);
+    return std::min(width + (aim - content) / std::max(slope, 0.05),
+                    static_cast<double>(kMaxImageSide));
   };
   ResolvedScene larger = followGrid ? at(wanted.x()) : in;
   Result<RenderedVector> measured =
@@ -567,7 +568,7 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
       break;
     }
     larger = at(next);
-    if (larger.render.width > 16384 || larger.render.height > 16384) {
+    if (larger.render.width > kMaxImageSide || larger.render.height > kMaxImageSide) {
       break;
     }
     measured = drawVectorPage(larger, file, format, latex, size, renderer, true);

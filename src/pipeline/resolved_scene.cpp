@@ -176,11 +176,11 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
     const double h =
         heightInches ? std::round(*heightInches * options.dpi)
                      : std::round(w * overrides.defaultSize.second / overrides.defaultSize.first);
-    if (w < 1 || h < 1 || w > 16384 || h > 16384) {
+    if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide) {
       return Error{where + ": " + std::to_string(static_cast<long long>(w)) + "x" +
                    std::to_string(static_cast<long long>(h)) + " pixels at " +
-                   std::to_string(static_cast<int>(options.dpi)) +
-                   " dpi, outside 1..16384 a side (a smaller --dpi gives fewer)"};
+                   std::to_string(static_cast<int>(options.dpi)) + " dpi, outside 1.." +
+                   std::to_string(kMaxImageSide) + " a side (a smaller --dpi gives fewer)"};
     }
     options.width = static_cast<int>(w);
     options.height = static_cast<int>(h);
