@@ -794,6 +794,11 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
   }
   cairo_surface_t* surface =
       cairo_pdf_surface_create_for_stream(appendTo, &page.bytes, size.x(), size.y());
+  // PDF 1.4, which has all a page needs (transparency came with it): from 1.5 on, Cairo 1.18
+  // packs the objects into compressed object streams with a cross-reference stream, and the page
+  // group can no longer be taken out in place (dropPageGroups); Cairo 1.16 writes 1.5 without
+  // them.
+  cairo_pdf_surface_restrict_to_version(surface, CAIRO_PDF_VERSION_1_4);
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, kVersionName);
   if (!title.empty()) {
     cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
