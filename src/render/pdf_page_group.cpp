@@ -205,9 +205,9 @@ class Reader {
   // The dictionary that the object at `offset` (`N G obj <<`) starts with, if it does.
   [[nodiscard]] std::optional<std::size_t> objectDictionary(std::size_t offset) const {
     std::size_t i = skip(offset);
-    for (const bool integer : {true, true}) {
+    for (int k = 0; k < 2; ++k) {  // the object and generation numbers
       const std::string_view w = word(i);
-      if (integer != isInteger(w)) {
+      if (!isInteger(w)) {
         return std::nullopt;
       }
       i = skip(i + w.size());

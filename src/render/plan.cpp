@@ -204,14 +204,25 @@ double fittedTitlePx(const std::string& text, int width, double fontPx) {
   return titleFontPx(text, width, fontPx);
 }
 
-Eigen::AlignedBox2d contentBox(const Figure& figure, const RenderOptions& options) {
+namespace {
+
+// `use` of the figure's draw list as a still of options' size lays it out, GL-free (no context's
+// limits but the largest side any backend draws), while its plan lives (the list points into
+// it); `fallback` when the figure cannot be planned.
+template <typename T, typename Use>
+T withMeasuredDrawList(const Figure& figure, const RenderOptions& options, T fallback, Use&& use) {
   const ContextLimits limits{16384, kMaxSamples, "measure"};
   Result<SequencePlan> plan = planSequence(
       limits, 1, [&](int) { return figure; }, [&](int) { return options.camera; }, options, {});
   if (!plan) {
-    return {};
+    return fallback;
   }
-  const DrawList list = buildDrawList(figure, *plan, 0);
+  return use(buildDrawList(figure, *plan, 0));
+}
+
+// What contentBox says, of a draw list of the figure.
+Eigen::AlignedBox2d boxOf(const DrawList& list, const Figure& figure,
+                          const RenderOptions& options) {
   const Eigen::Matrix4d clipFromWorld = list.framing->projection * list.framing->view;
   Eigen::AlignedBox2d box;
   const auto add = [&](const Eigen::Vector3d& p) {
@@ -241,21 +252,26 @@ Eigen::AlignedBox2d contentBox(const Figure& figure, const RenderOptions& option
   return box;
 }
 
+}  // namespace
+
+Eigen::AlignedBox2d contentBox(const Figure& figure, const RenderOptions& options) {
+  return withMeasuredDrawList(figure, options, Eigen::AlignedBox2d(),
+                              [&](const DrawList& list) { return boxOf(list, figure, options); });
+}
+
 double labelShare(const Figure& figure, const RenderOptions& options) {
-  const ContextLimits limits{16384, kMaxSamples, "measure"};
-  Result<SequencePlan> plan = planSequence(
-      limits, 1, [&](int) { return figure; }, [&](int) { return options.camera; }, options, {});
-  if (!plan || options.width <= 0 || options.height <= 0) {
+  if (options.width <= 0 || options.height <= 0) {
     return 0.0;
   }
-  const DrawList list = buildDrawList(figure, *plan, 0);
-  double area = 0.0;
-  for (const PlacedLabel& label : list.labels) {
-    if (label.label->drawn && label.box.allFinite()) {
-      area += label.box[2] * label.box[3];
+  return withMeasuredDrawList(figure, options, 0.0, [&](const DrawList& list) {
+    double area = 0.0;
+    for (const PlacedLabel& label : list.labels) {
+      if (label.label->drawn && label.box.allFinite()) {
+        area += label.box[2] * label.box[3];
+      }
     }
-  }
-  return area / (static_cast<double>(options.width) * options.height);
+    return area / (static_cast<double>(options.width) * options.height);
+  });
 }
 
 }  // namespace rotviz::render
