@@ -12,15 +12,17 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build/release}"
 [ -f "$build/build.ninja" ] || { echo "check-deps: $build is not a built ninja tree" >&2; exit 2; }
+build="$(cd "$build" && pwd)"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
 # The files: headers from the dependency records, libraries from the link lines (-lNAME
 # resolved as the linker would, through the compiler's search path). Files of the source or
-# build tree are the project's own.
-ninja -C "$build" -t deps | sed -n 's/^    //p' >"$work/files"
-ninja -C "$build" -t commands | grep -E ' -o [^ ]+' | tr ' ' '\n' |
-  grep -E '^(-l[^ ]+|/[^ ]+\.(so|a)(\.[0-9.]+)?)$' | sort -u >"$work/libraries"
+# build tree are the project's own. A relative path is relative to the build folder (the
+# compiler cache hands the compiler paths under the source tree that way).
+ninja -C "$build" -t deps | sed -n 's/^    //p' | sed "s#^\([^/]\)#$build/\1#" >"$work/files"
+ninja -C "$build" -t commands | { grep -E ' -o [^ ]+' || true; } | tr ' ' '\n' |
+  { grep -E '^(-l[^ ]+|/[^ ]+\.(so|a)(\.[0-9.]+)?)$' || true; } | sort -u >"$work/libraries"
 while read -r item; do
   case "$item" in
     -l*) name="${item#-l}"
@@ -31,8 +33,8 @@ while read -r item; do
     *) echo "$item" ;;
   esac
 done <"$work/libraries" >>"$work/files"
-grep -v -e "^$root/" -e "^$build/" "$work/files" | sed 's#/[^/]*/\.\./#/#g' | sort -u \
-  >"$work/system"
+sed -e ':a' -e 's#/[^/]*/\.\./#/#' -e 'ta' "$work/files" | grep -v -e "^$root/" -e "^$build/" |
+  sort -u >"$work/system"
 
 # Which package owns each file, from dpkg's file lists in one pass (dpkg -S per file takes
 # minutes): each file as written and with symlinks resolved, with and without /usr (usrmerge:

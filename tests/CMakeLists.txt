@@ -132,6 +132,12 @@ if(NOT ROTVIZ_SANITIZE)
   set_tests_properties(docs.commands_run_as_written PROPERTIES LABELS gl-docs TIMEOUT 900)
 endif()
 
+# scripts/check-deps.sh (which CI runs on the builds) on two small trees of its own: the
+# project's files reached through relative paths are its own, a header no package owns fails.
+add_test(NAME scripts.check_deps
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_deps_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.check_deps PROPERTIES LABELS docs)
+
 # The layers of docs/architecture.md, on the includes.
 add_test(NAME layers.includes COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
 set_tests_properties(layers.includes PROPERTIES LABELS docs)
