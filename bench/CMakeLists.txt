@@ -9,5 +9,6 @@ add_executable(redraw_everything redraw_everything.cpp)
 target_link_libraries(redraw_everything PRIVATE rotviz::render rotviz::scene rotviz::image
                                                 rotviz_warnings)
 add_executable(hiding_bench hiding_bench.cpp)
-target_link_libraries(hiding_bench PRIVATE rotviz::render benchmark::benchmark rotviz_warnings)
-target_include_directories(hiding_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
+target_link_libraries(hiding_bench PRIVATE rotviz::render_vector benchmark::benchmark
+                                           rotviz_warnings)
+target_include_directories(hiding_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/render/vector)

@@ -53,18 +53,24 @@ set(egl_environment "ROTVIZ_BACKEND=egl;ROTVIZ_UPDATE_GOLDENS=0")
 add_executable(render_tests render/render_test.cpp)
 target_link_libraries(render_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
 # render_test reaches the GL contexts' private factory (backends.hpp).
-target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render/gl)
 gtest_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(render_tests TEST_PREFIX "egl.render." PROPERTIES LABELS "gl-egl"
                      ENVIRONMENT "${egl_environment}" DISCOVERY_TIMEOUT 60)
 
-# Framing and label layout, GL-free: no context needed.
-add_executable(layout_tests render/layout_test.cpp render/hidden_surface_test.cpp
-                            render/text_layout_test.cpp render/page_crop_test.cpp
-                            render/pdf_page_group_test.cpp)
-target_link_libraries(layout_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
-target_include_directories(layout_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
+# Framing, label layout and text, on the layout library alone: it links neither GL nor Cairo.
+add_executable(layout_tests render/layout_test.cpp render/text_layout_test.cpp)
+target_link_libraries(layout_tests PRIVATE rotviz::render_layout rotviz_render_layout_internal
+                                           GTest::gtest_main rotviz_warnings)
 gtest_discover_tests(layout_tests TEST_PREFIX "layout." PROPERTIES LABELS "layout"
+                     DISCOVERY_TIMEOUT 60)
+# The vector backend's parts that need no page: hidden surfaces, the crop, the PDF page groups.
+add_executable(vector_unit_tests render/hidden_surface_test.cpp render/page_crop_test.cpp
+                                 render/pdf_page_group_test.cpp)
+target_link_libraries(vector_unit_tests PRIVATE rotviz::render_vector GTest::gtest_main
+                                                rotviz_warnings)
+target_include_directories(vector_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render/vector)
+gtest_discover_tests(vector_unit_tests TEST_PREFIX "vector." PROPERTIES LABELS "vector"
                      DISCOVERY_TIMEOUT 60)
 
 # The pipeline without a context: resolving scenes and overrides, panels, printing, fingerprints,
@@ -141,6 +147,12 @@ set_tests_properties(scripts.check_deps PROPERTIES LABELS docs)
 # The layers of docs/architecture.md, on the includes.
 add_test(NAME layers.includes COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
 set_tests_properties(layers.includes PROPERTIES LABELS docs)
+# ...and each breach planted in a copy of src/ is caught: by the check, and by the build where
+# the unit's target cannot reach the header (each unit compiled with its own command).
+add_test(NAME layers.planted_violations
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/layers_test.py
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/compile_commands.json)
+set_tests_properties(layers.planted_violations PROPERTIES LABELS docs)
 
 # Golden images: `ROTVIZ_UPDATE_GOLDENS=1 ctest --preset release -L golden` rewrites them.
 # One label per test, read as a regular expression by ctest: "gl-golden" matches -L gl,

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "rotviz/pipeline/outputs.hpp"
-#include "rotviz/render/renderer.hpp"
+#include "rotviz/render/layout.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/values.hpp"
 

@@ -1,35 +1,29 @@
-# rotviz::render — the headless renderer: GL context (OSMesa or EGL), RAII GL objects, shaders
-# (embedded from shaders/), generated geometry, stb_truetype labels; (figure, options) → image.
-# The only library that includes a GL header.
-# libOSMesa and libEGL are opened at run time (dlopen), not linked, and neither is needed to
-# build: only the core-profile header (libgl-dev) and EGL's headers (libegl-dev) are.
-find_path(ROTVIZ_GL_INCLUDE GL/glcorearb.h REQUIRED)
-find_path(ROTVIZ_EGL_INCLUDE EGL/egl.h REQUIRED)
-# Vector output (PDF, SVG) through Cairo, its labels in the embedded fonts through FreeType.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(ROTVIZ_CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-ft freetype2)
+# rotviz::render — the renderer, in three libraries whose folders the build keeps apart
+# (docs/architecture.md):
+#   layout/  rotviz::render_layout  what goes where, GL-free and Cairo-free: framing, label
+#            layout, the plan, the draw list, text metrics, generated geometry, and the types
+#            the backends share (rotviz/render/layout.hpp);
+#   gl/      rotviz::render_gl      the GL backend: contexts (OSMesa, EGL), GL objects, shaders,
+#            the frame passes, the read-back, the Renderer;
+#   vector/  rotviz::render_vector  the vector backend: Cairo pages (PDF, SVG), hidden surfaces.
+# A unit includes another folder's private header only where its target puts that folder on
+# its include path: gl and vector see layout's private headers, layout sees neither of theirs,
+# and only gl has the GL and EGL headers' folders, only vector Cairo's.
 include(${PROJECT_SOURCE_DIR}/cmake/RotvizEmbed.cmake)
-add_library(rotviz_render context.cpp osmesa_context.cpp egl_context.cpp gl_functions.cpp shader.cpp geometry.cpp text.cpp framing.cpp
-            label_layout.cpp plan.cpp readback.cpp draw_list.cpp gpu_mesh.cpp renderer.cpp gl_state.cpp frame_passes.cpp
-            hidden_surface.cpp page_crop.cpp pdf_page_group.cpp vector_figure.cpp vector_polygons.cpp vector_raster.cpp svg_text.cpp vector_canvas.cpp
-            vector_visibility.cpp)
+
+# Layout's private headers, for the two backends only (not installed, not for the pipeline).
+add_library(rotviz_render_layout_internal INTERFACE)
+target_include_directories(rotviz_render_layout_internal INTERFACE
+                           ${CMAKE_CURRENT_SOURCE_DIR}/layout)
+
+add_subdirectory(layout)
+add_subdirectory(gl)
+add_subdirectory(vector)
+
+# All three, as one target: what the pipeline, the CLI and users' projects link.
+add_library(rotviz_render INTERFACE)
 add_library(rotviz::render ALIAS rotviz_render)
-set(shaders ${PROJECT_SOURCE_DIR}/shaders)
-set(assets ${PROJECT_SOURCE_DIR}/assets)
-rotviz_embed(rotviz_render rotviz::render::embedded
-  meshVert=${shaders}/mesh.vert meshFrag=${shaders}/mesh.frag
-  edgeVert=${shaders}/edge.vert edgeGeom=${shaders}/edge.geom edgeFrag=${shaders}/edge.frag
-  textVert=${shaders}/text.vert textFrag=${shaders}/text.frag
-  dejavuSans=${assets}/DejaVuSans.ttf dejavuSansOblique=${assets}/DejaVuSans-Oblique.ttf
-  dejavuSansBold=${assets}/DejaVuSans-Bold.ttf)
-set_target_properties(rotviz_render PROPERTIES EXPORT_NAME render OUTPUT_NAME rotviz_render)
-target_include_directories(rotviz_render PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(rotviz_render SYSTEM PRIVATE ${ROTVIZ_GL_INCLUDE} ${ROTVIZ_EGL_INCLUDE}
-                                                  ${ROTVIZ_STB_INCLUDE})
-target_link_libraries(rotviz_render PUBLIC rotviz::scene rotviz::image
-                                    PRIVATE ${CMAKE_DL_LIBS} PkgConfig::ROTVIZ_CAIRO
-                                            $<BUILD_INTERFACE:rotviz_warnings>)
+set_target_properties(rotviz_render PROPERTIES EXPORT_NAME render)
+target_link_libraries(rotviz_render INTERFACE rotviz::render_layout rotviz::render_gl
+                                              rotviz::render_vector)
 install(TARGETS rotviz_render EXPORT rotvizTargets)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/render/renderer.hpp"
+#include "rotviz/render/layout.hpp"
 #include "rotviz/render/vector.hpp"
 #include "rotviz/scene/figure.hpp"
 

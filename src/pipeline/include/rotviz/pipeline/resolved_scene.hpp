@@ -12,7 +12,7 @@
 
 #include "rotviz/core/result.hpp"
 #include "rotviz/image/image.hpp"
-#include "rotviz/render/renderer.hpp"
+#include "rotviz/render/layout.hpp"
 #include "rotviz/scene/figure.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/rotation_spec.hpp"

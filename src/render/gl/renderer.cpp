@@ -19,7 +19,7 @@
 #include "plan.hpp"
 #include "readback.hpp"
 #include "rotviz/scene/values.hpp"
-#include "rotviz_render_embedded.hpp"
+#include "rotviz_render_gl_embedded.hpp"
 #include "shader.hpp"
 #include "text.hpp"
 

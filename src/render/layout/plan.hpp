@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "rotviz/core/result.hpp"
-#include "rotviz/render/renderer.hpp"
+#include "rotviz/render/layout.hpp"
 #include "rotviz/scene/figure.hpp"
 
 namespace rotviz::render {

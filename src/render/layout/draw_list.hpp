@@ -12,7 +12,7 @@
 #include "framing.hpp"
 #include "geometry.hpp"
 #include "label_layout.hpp"
-#include "rotviz/render/renderer.hpp"
+#include "rotviz/render/layout.hpp"
 #include "rotviz/scene/figure.hpp"
 
 namespace rotviz::render {

@@ -6,7 +6,7 @@
 #include <map>
 #include <set>
 
-#include "rotviz_render_embedded.hpp"
+#include "rotviz_render_layout_embedded.hpp"
 
 #define STB_RECT_PACK_IMPLEMENTATION
 #define STB_TRUETYPE_IMPLEMENTATION

@@ -17,7 +17,7 @@
 
 #include "rotviz/core/result.hpp"
 #include "rotviz/image/image.hpp"
-#include "rotviz/render/renderer.hpp"
+#include "rotviz/render/layout.hpp"
 #include "rotviz/scene/figure.hpp"
 
 namespace rotviz::render {

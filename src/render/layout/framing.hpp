@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "rotviz/render/renderer.hpp"
+#include "rotviz/render/layout.hpp"
 #include "rotviz/scene/figure.hpp"
 #include "text.hpp"
 
