@@ -3,6 +3,7 @@
 // resolution-independent framing, orthographic views, meshes from OBJ and PLY files, improper
 // rotations and compositions.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -10,10 +11,12 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "../support/backend.hpp"
 #include "../support/manifest.hpp"
 #include "backends.hpp"
+#include "dynamic_library.hpp"
 #include "gl_environment.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/animation.hpp"
@@ -86,6 +89,43 @@ TEST(Backends, LibraryNamesFollowTheirVariable) {
   EXPECT_EQ(libraryNames("ROTVIZ_TEST_LIBRARY", {"a.so.1"}),
             std::vector<std::string>{"/opt/mesa/b.so"});
   ::unsetenv("ROTVIZ_TEST_LIBRARY");
+}
+
+// The one loader of both backends: the first name that opens, symbols bound with the first
+// missing one named, and paths that are not regular files refused before dlopen sees them.
+TEST(Backends, ADynamicLibraryOpensTheFirstNameThatLoadsAndNamesWhatItLacks) {
+  Result<DynamicLibrary> opened =
+      DynamicLibrary::open({"libnot-a-library-rotviz.so.9", "libm.so.6"}, "Maths", "apt-get x");
+  ASSERT_TRUE(opened) << opened.error().message;
+  DynamicLibrary maths = std::move(opened).value();
+  double (*cosine)(double) = nullptr;
+  maths.bind(cosine, "cos");
+  ASSERT_NE(cosine, nullptr);
+  EXPECT_EQ(cosine(0.0), 1.0);
+  EXPECT_EQ(maths.missing(), "");
+  void (*none)() = nullptr;
+  maths.bind(none, "rotviz_no_such_symbol");
+  maths.bind(none, "rotviz_nor_this_one");
+  EXPECT_EQ(none, nullptr);
+  EXPECT_EQ(maths.missing(), "Maths: libm has no rotviz_no_such_symbol");
+
+  const Result<DynamicLibrary> absent =
+      DynamicLibrary::open({"libnot-a-library-rotviz.so.9"}, "OSMesa", "apt-get install x");
+  ASSERT_FALSE(absent);
+  EXPECT_EQ(absent.error().message.rfind(
+                "OSMesa: cannot load libnot-a-library-rotviz.so.9 (apt-get install x): ", 0),
+            0U)
+      << absent.error().message;
+
+  // A FIFO would block dlopen: refused by its type, without opening it.
+  const std::string fifo = ::testing::TempDir() + "rotviz-dl-fifo-" + std::to_string(::getpid());
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const Result<DynamicLibrary> special = DynamicLibrary::open({fifo}, "EGL", "apt-get install y");
+  ::unlink(fifo.c_str());
+  ASSERT_FALSE(special);
+  EXPECT_NE(special.error().message.find(fifo + ": not a regular file"), std::string::npos)
+      << special.error().message;
 }
 
 // The GL functions are loaded once for the process's backend: a second context on the same

@@ -6,7 +6,7 @@
 find_path(ROTVIZ_GL_INCLUDE GL/glcorearb.h REQUIRED)
 find_path(ROTVIZ_EGL_INCLUDE EGL/egl.h REQUIRED)
 add_library(rotviz_render_gl context.cpp osmesa_context.cpp egl_context.cpp gl_functions.cpp
-                             shader.cpp readback.cpp gpu_mesh.cpp renderer.cpp gl_state.cpp
+                             dynamic_library.cpp shader.cpp readback.cpp gpu_mesh.cpp renderer.cpp gl_state.cpp
                              frame_passes.cpp)
 add_library(rotviz::render_gl ALIAS rotviz_render_gl)
 set(shaders ${PROJECT_SOURCE_DIR}/shaders)

@@ -20,13 +20,6 @@ Result<std::unique_ptr<GlContext>> createEglContext();
 // crash rather than fail (either backend: both load the same driver).
 Result<void> checkMesaOverrides();
 
-// The file names to dlopen: the one `variable` names when it is set and not empty, else
-// `names`.
-std::vector<std::string> libraryNames(const char* variable, std::vector<std::string> names);
-// dlopen of `name`, where a path (a name with a '/') must be a regular file: a FIFO or a device
-// named by the variable would block dlopen, or worse. Null with `error` set when it fails.
-void* openLibrary(const std::string& name, std::string& error);
-
 // Why the backend's library does not load, or empty when it does. Loads it on first call.
 std::string osmesaLoadError();
 std::string eglLoadError();

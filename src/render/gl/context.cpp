@@ -1,9 +1,6 @@
 // Choosing the GL backend, and what every backend's context reads from the driver.
 #include "rotviz/render/context.hpp"
 
-#include <dlfcn.h>
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <array>
 #include <cstdlib>
@@ -13,6 +10,7 @@
 #include <vector>
 
 #include "backends.hpp"
+#include "dynamic_library.hpp"
 #include "gl.hpp"
 #include "rotviz/scene/values.hpp"
 
@@ -50,29 +48,6 @@ Result<Backend> backendFromEnvironment() {
     return Error{"ROTVIZ_BACKEND=" + excerpt(value) + ": not a backend (auto, osmesa or egl)"};
   }
   return backend;
-}
-
-std::vector<std::string> libraryNames(const char* variable, std::vector<std::string> names) {
-  if (const char* file = std::getenv(variable); file != nullptr && *file != '\0') {
-    return {file};
-  }
-  return names;
-}
-
-void* openLibrary(const std::string& name, std::string& error) {
-  if (name.find('/') != std::string::npos) {
-    struct stat info {};
-    if (::stat(name.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) {
-      error = name + ": not a regular file";
-      return nullptr;
-    }
-  }
-  void* handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) {
-    const char* why = dlerror();
-    error = why != nullptr ? why : name + ": cannot be loaded";
-  }
-  return handle;
 }
 
 void GlContext::readCapabilities() {

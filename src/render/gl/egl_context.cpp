@@ -3,7 +3,6 @@
 // (EGL_MESA_platform_surfaceless). Like OSMesa, libEGL is opened with dlopen on first use, so
 // that one binary runs where either library is installed and `solve` loads neither; the GL
 // functions come from eglGetProcAddress (EGL 1.5 returns core functions too).
-#include <dlfcn.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -27,6 +26,7 @@
 #endif
 
 #include "backends.hpp"
+#include "dynamic_library.hpp"
 #include "gl.hpp"
 #include "rotviz/render/context.hpp"
 #include "rotviz/scene/values.hpp"
@@ -35,7 +35,6 @@ namespace rotviz::render {
 namespace {
 
 struct EglLibrary {
-  void* handle = nullptr;
   PFNEGLGETPROCADDRESSPROC getProcAddress = nullptr;
   PFNEGLGETERRORPROC getError = nullptr;
   PFNEGLQUERYSTRINGPROC queryString = nullptr;
@@ -76,30 +75,15 @@ const EglLibrary& egl() {
   static const EglLibrary library = [] {
     EglLibrary lib;
     // ROTVIZ_EGL_LIBRARY names another file.
-    const std::vector<std::string> names =
-        libraryNames("ROTVIZ_EGL_LIBRARY", {"libEGL.so.1", "libEGL.so"});
-    std::string why;
-    for (const std::string& name : names) {
-      lib.handle = openLibrary(name, why);
-      if (lib.handle != nullptr) {
-        break;
-      }
-    }
-    if (lib.handle == nullptr) {
-      lib.error = "EGL: cannot load " + names.front() +
-                  " (apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri): " + why;
+    Result<DynamicLibrary> opened =
+        DynamicLibrary::open(libraryNames("ROTVIZ_EGL_LIBRARY", {"libEGL.so.1", "libEGL.so"}),
+                             "EGL", "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri");
+    if (!opened) {
+      lib.error = opened.error().message;
       return lib;
     }
-    const auto symbol = [&](const char* name) {
-      void* address = dlsym(lib.handle, name);
-      if (address == nullptr && lib.error.empty()) {
-        lib.error = std::string("EGL: libEGL has no ") + name;
-      }
-      return address;
-    };
-    const auto bind = [&](auto& pointer, const char* name) {
-      pointer = reinterpret_cast<std::remove_reference_t<decltype(pointer)>>(symbol(name));
-    };
+    DynamicLibrary loaded = std::move(opened).value();
+    const auto bind = [&](auto& pointer, const char* name) { loaded.bind(pointer, name); };
     bind(lib.getProcAddress, "eglGetProcAddress");
     bind(lib.getError, "eglGetError");
     bind(lib.queryString, "eglQueryString");
@@ -111,7 +95,8 @@ const EglLibrary& egl() {
     bind(lib.createPbufferSurface, "eglCreatePbufferSurface");
     bind(lib.destroySurface, "eglDestroySurface");
     bind(lib.makeCurrent, "eglMakeCurrent");
-    if (!lib.error.empty()) {
+    if (!loaded.missing().empty()) {
+      lib.error = loaded.missing();
       return lib;
     }
     // EGL_EXT_client_extensions: the library's own extensions, before any display.

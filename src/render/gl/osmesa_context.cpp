@@ -1,13 +1,13 @@
 // The OSMesa backend. libOSMesa is opened with dlopen on first use rather than linked: it
 // pulls in LLVM (llvmpipe), whose loading and relocation costs ~40 ms per process, which the
 // subcommands that draw nothing (solve, --help, the first process of a re-exec) should not pay.
-#include <dlfcn.h>
 
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "backends.hpp"
+#include "dynamic_library.hpp"
 #include "gl.hpp"
 #include "rotviz/render/context.hpp"
 #include "rotviz/scene/values.hpp"
@@ -27,7 +27,6 @@ constexpr int kOsmesaContextMajorVersion = 0x36;
 constexpr int kOsmesaContextMinorVersion = 0x37;
 
 struct OsmesaLibrary {
-  void* handle = nullptr;
   OSMesaContext (*createContextAttribs)(const int*, OSMesaContext) = nullptr;
   GLboolean (*makeCurrent)(OSMesaContext, void*, GLenum, GLsizei, GLsizei) = nullptr;
   void (*destroyContext)(OSMesaContext) = nullptr;
@@ -40,33 +39,19 @@ const OsmesaLibrary& osmesa() {
   static const OsmesaLibrary library = [] {
     OsmesaLibrary lib;
     // ROTVIZ_OSMESA_LIBRARY names another file (a Mesa built elsewhere).
-    const std::vector<std::string> names =
-        libraryNames("ROTVIZ_OSMESA_LIBRARY", {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"});
-    std::string why;
-    for (const std::string& name : names) {
-      lib.handle = openLibrary(name, why);
-      if (lib.handle != nullptr) {
-        break;
-      }
-    }
-    if (lib.handle == nullptr) {
-      lib.error = "OSMesa: cannot load " + names.front() + " (apt-get install libosmesa6): " + why;
+    Result<DynamicLibrary> opened = DynamicLibrary::open(
+        libraryNames("ROTVIZ_OSMESA_LIBRARY", {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}),
+        "OSMesa", "apt-get install libosmesa6");
+    if (!opened) {
+      lib.error = opened.error().message;
       return lib;
     }
-    const auto symbol = [&](const char* name) {
-      void* address = dlsym(lib.handle, name);
-      if (address == nullptr && lib.error.empty()) {
-        lib.error = std::string("OSMesa: libOSMesa has no ") + name;
-      }
-      return address;
-    };
-    lib.createContextAttribs =
-        reinterpret_cast<decltype(lib.createContextAttribs)>(symbol("OSMesaCreateContextAttribs"));
-    lib.makeCurrent = reinterpret_cast<decltype(lib.makeCurrent)>(symbol("OSMesaMakeCurrent"));
-    lib.destroyContext =
-        reinterpret_cast<decltype(lib.destroyContext)>(symbol("OSMesaDestroyContext"));
-    lib.getProcAddress =
-        reinterpret_cast<decltype(lib.getProcAddress)>(symbol("OSMesaGetProcAddress"));
+    DynamicLibrary loaded = std::move(opened).value();
+    loaded.bind(lib.createContextAttribs, "OSMesaCreateContextAttribs");
+    loaded.bind(lib.makeCurrent, "OSMesaMakeCurrent");
+    loaded.bind(lib.destroyContext, "OSMesaDestroyContext");
+    loaded.bind(lib.getProcAddress, "OSMesaGetProcAddress");
+    lib.error = loaded.missing();
     return lib;
   }();
   return library;

@@ -1,0 +1,47 @@
+// A shared library opened at run time (dlopen) and kept for the rest of the process: OSMesa's
+// and EGL's drivers cannot be unloaded safely while LLVM's state lives. Private to
+// rotviz::render_gl; the one loader both backends use.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rotviz/core/result.hpp"
+
+namespace rotviz::render {
+
+class DynamicLibrary {
+ public:
+  // The first of `names` that opens. A name with a '/' is a path, which must be a regular file:
+  // a FIFO or a device named by a variable would block dlopen, or worse. The error names the
+  // first name, `what` the library ("OSMesa") and says how to get it (`install`), with the last
+  // name's reason.
+  static Result<DynamicLibrary> open(const std::vector<std::string>& names, std::string_view what,
+                                     std::string_view install);
+
+  DynamicLibrary() = default;
+
+  // Points `pointer` at the symbol `name` (null where the library has none, and the first such
+  // name is kept as missing()).
+  template <typename Pointer>
+  void bind(Pointer& pointer, const char* name) {
+    pointer = reinterpret_cast<Pointer>(symbol(name));
+  }
+  // "OSMesa: libOSMesa has no NAME" for the first symbol bind() did not find; empty when all
+  // were found.
+  [[nodiscard]] const std::string& missing() const { return missing_; }
+
+ private:
+  void* symbol(const char* name);
+
+  void* handle_ = nullptr;  // never closed
+  std::string what_;
+  std::string file_;
+  std::string missing_;
+};
+
+// The file names to open: the one `variable` names when it is set and not empty, else `names`.
+std::vector<std::string> libraryNames(const char* variable, std::vector<std::string> names);
+
+}  // namespace rotviz::render
