@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "environment.hpp"
 #include "figure_flags.hpp"
 #include "rotviz/pipeline/batch.hpp"
 #include "rotviz/pipeline/outputs.hpp"
@@ -35,6 +36,10 @@ int runBatch(const BatchFlags& flags) {
   Result<render::Backend> backend = chooseBackend(flags.backend);
   if (!backend) {
     return fail(backend.error().message);
+  }
+  const Result<std::optional<long long>> creationTime = creationTimeFromEnvironment();
+  if (!creationTime) {
+    return fail(creationTime.error().message);
   }
   Result<std::vector<BatchEntry>> read =
       readBatch(BatchOptions{flags.input, flags.outDir, flags.confine, flags.allowOutside});
@@ -65,13 +70,16 @@ int runBatch(const BatchFlags& flags) {
       problem(entry.scene.error().message);
       continue;
     }
-    Result<ResolvedScene> resolved = resolveScene(&*entry.scene, Overrides{}, meshes);
-    if (!resolved) {
+    Result<ResolvedScene> resolving = resolveScene(&*entry.scene, Overrides{}, meshes);
+    if (!resolving) {
       // A scene given in the line is named by the line already.
-      const std::string& said = resolved.error().message;
+      const std::string& said = resolving.error().message;
       problem(said.rfind(entry.where, 0) == 0 ? said : entry.where + ": " + said);
       continue;
     }
+    ResolvedScene scene = std::move(resolving).value();
+    scene.creationTime = *creationTime;
+    const ResolvedScene* resolved = &scene;
     std::vector<std::string> warnings = sceneWarnings(*resolved);
     if (std::string stale = staleTexWarning(StillFiles{entry.output, "", entry.latex});
         !stale.empty()) {

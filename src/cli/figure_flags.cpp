@@ -4,6 +4,7 @@
 #include <iostream>
 #include <string_view>
 
+#include "environment.hpp"
 #include "rotviz/pipeline/override_flags.hpp"
 #include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/scene/options.hpp"
@@ -143,12 +144,21 @@ Result<ResolvedScene> FigureFlags::resolve(MeshStore& meshes) const {
   if (!given) {
     return given.error();
   }
+  Result<std::optional<long long>> creationTime = creationTimeFromEnvironment();
+  if (!creationTime) {
+    return creationTime.error();
+  }
   Result<ResolvedScene> resolved = resolveScene(scene ? &*scene : nullptr, *given, meshes);
   // What is wrong in the file is said of --scene (its messages begin with the file's name).
   if (!resolved && scene && resolved.error().message.rfind(scene->name + ": ", 0) == 0) {
     return withContext("--scene", resolved.error());
   }
-  return resolved;
+  if (!resolved) {
+    return resolved;
+  }
+  ResolvedScene out = std::move(resolved).value();
+  out.creationTime = *creationTime;
+  return out;
 }
 
 int fail(const std::string& message) {

@@ -397,11 +397,20 @@ Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string
   if (Result<void> ok = addRasterLayers(panels, renderer); !ok) {
     return ok.error();
   }
-  Result<render::VectorPage> page = render::renderVectorPage(
-      width, height, in.render.dpi, in.render.background, panels, titles, format,
-      in.scene && !in.scene->title.empty() ? in.scene->title : name,
-      in.crop.value_or(true) ? std::optional<double>(in.cropMarginPt) : std::nullopt, cropSize,
-      measureOnly);
+  render::VectorPageOptions pageOptions;
+  pageOptions.width = width;
+  pageOptions.height = height;
+  pageOptions.dpi = in.render.dpi;
+  pageOptions.background = in.render.background;
+  pageOptions.format = format;
+  pageOptions.title = in.scene && !in.scene->title.empty() ? in.scene->title : name;
+  pageOptions.creationTime = in.creationTime;
+  if (in.crop.value_or(true)) {
+    pageOptions.cropMarginPt = in.cropMarginPt;
+  }
+  pageOptions.cropSize = cropSize;
+  pageOptions.measureOnly = measureOnly;
+  Result<render::VectorPage> page = render::renderVectorPage(pageOptions, panels, titles);
   if (!page) {
     return grid ? Error{"--scene: " + in.scene->name + ": " + page.error().message} : page.error();
   }

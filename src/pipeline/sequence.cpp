@@ -517,6 +517,19 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
   }
   const bool rastered = std::any_of(rasterPlans.begin(), rasterPlans.end(),
                                     [](const auto& plan) { return plan.has_value(); });
+  // Each frame's page: the sequence's size, background and creation date, its own title.
+  const auto pageOptions = [&](int k) {
+    render::VectorPageOptions page;
+    page.width = width;
+    page.height = height;
+    page.dpi = in.render.dpi;
+    page.background = in.render.background;
+    page.format = format;
+    page.title = (in.scene && !in.scene->title.empty() ? in.scene->title : name) + ", frame " +
+                 std::to_string(k);
+    page.creationTime = in.creationTime;
+    return page;
+  };
   // Frames are drawn on worker threads, each taking the next frame not yet taken.
   const int count = static_cast<int>(frames.size());
   std::vector<std::optional<ManifestFrame>> entries(frames.size());
@@ -552,12 +565,8 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
         }
       }
       Result<render::VectorPage> page =
-          !error.empty()
-              ? Result<render::VectorPage>(Error{error})
-              : render::renderVectorPage(
-                    width, height, in.render.dpi, in.render.background, panels, titles, format,
-                    (in.scene && !in.scene->title.empty() ? in.scene->title : name) + ", frame " +
-                        std::to_string(k));
+          !error.empty() ? Result<render::VectorPage>(Error{error})
+                         : render::renderVectorPage(pageOptions(k), panels, titles);
       const std::string file = pattern.name(k);
       if (!error.empty()) {
         // the raster layer's error

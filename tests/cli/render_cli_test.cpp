@@ -411,6 +411,45 @@ TEST_F(RenderCli, WrongBackendsAreRefusedByEveryCommandThatDraws) {
   }
 }
 
+// SOURCE_DATE_EPOCH is read by the program (the libraries take the date as an option): the
+// same date gives the same PDF at every run, still or frames, a later one another file, and a
+// value that is not a date is refused, naming the variable, with nothing written.
+TEST_F(RenderCli, SourceDateEpochDatesThePdfsOrIsRefused) {
+  const auto pdf = [&](const std::string& epoch, const std::vector<std::string>& args,
+                       const std::string& file) {
+    const ProcessResult run = rotvizWith(folder_, {"SOURCE_DATE_EPOCH=" + epoch}, args);
+    EXPECT_EQ(run.exitCode, 0) << run.err;
+    return readFile(folder_ / file);
+  };
+  const std::vector<std::string> still = {"render", "--size", "160x120", "-o", "d.pdf"};
+  const std::string first = pdf("1765843200", still, "d.pdf");
+  ASSERT_FALSE(first.empty());
+  EXPECT_EQ(pdf("1765843200", still, "d.pdf"), first);
+  EXPECT_NE(pdf("1765843201", still, "d.pdf"), first);
+  const std::vector<std::string> frames = {"animate", "--size", "160x120", "--frames",
+                                           "2",       "-o",     "f_%d.pdf"};
+  const std::string frame = pdf("1765843200", frames, "f_1.pdf");
+  EXPECT_EQ(pdf("1765843200", frames, "f_1.pdf"), frame);
+  EXPECT_NE(pdf("86400", frames, "f_1.pdf"), frame);
+
+  for (const std::string wrong : {"yesterday", "-1", "12.5", "99999999999999999999"}) {
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"render", "-o", "w.pdf"},
+          std::vector<std::string>{"animate", "--frames", "2", "-o", "w_%d.pdf"}}) {
+      const ProcessResult run = rotvizWith(folder_, {"SOURCE_DATE_EPOCH=" + wrong}, args);
+      EXPECT_EQ(run.exitCode, 2) << wrong;
+      EXPECT_EQ(run.err.rfind("rotviz: SOURCE_DATE_EPOCH=" + wrong +
+                                  ": not a whole number of "
+                                  "seconds since 1970",
+                              0),
+                0U)
+          << run.err;
+    }
+    EXPECT_FALSE(fs::exists(folder_ / "w.pdf")) << wrong;
+    EXPECT_FALSE(fs::exists(folder_ / "w_0.pdf")) << wrong;
+  }
+}
+
 TEST_F(RenderCli, EglDeviceChoice) {
   if (!rotviz::test::eglLoads()) {
     GTEST_SKIP() << "needs libEGL.so.1";

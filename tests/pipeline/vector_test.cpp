@@ -861,12 +861,12 @@ TEST(VectorSvg, LabelsAreTextOverTheirGlyphs) {
   EXPECT_EQ(compared, 7);
 }
 
-TEST(VectorPdf, SourceDateEpochMakesTheFileReproducible) {
-  const ResolvedScene scene = resolved("");
-  setenv("SOURCE_DATE_EPOCH", "1765843200", 1);
+// A creation date given (the CLI's SOURCE_DATE_EPOCH) makes two runs' files the same.
+TEST(VectorPdf, ACreationTimeMakesTheFileReproducible) {
+  ResolvedScene scene = resolved("");
+  scene.creationTime = 1765843200;
   Result<RenderedVector> a = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);
   Result<RenderedVector> b = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);
-  unsetenv("SOURCE_DATE_EPOCH");
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(a->bytes, b->bytes);
   // The date of the epoch (Cairo 1.18 keeps the document's dictionary in a compressed object

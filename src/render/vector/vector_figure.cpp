@@ -644,11 +644,11 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
 
 }  // namespace
 
-Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Color& background,
+Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
                                     const std::vector<VectorPanel>& panels,
-                                    const std::vector<VectorTitle>& titles, VectorFormat format,
-                                    const std::string& title, std::optional<double> cropMarginPt,
-                                    const CropSize& cropSize, bool measureOnly) {
+                                    const std::vector<VectorTitle>& titles) {
+  const auto& [width, height, dpi, background, format, title, creationTime, cropMarginPt, cropSize,
+               measureOnly] = options;
   if (const std::string fonts = labelFontsError(); !fonts.empty()) {
     return Error{fonts};
   }
@@ -806,13 +806,11 @@ Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Col
   if (rastered) {
     cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_KEYWORDS, rasterNote.c_str());
   }
-  // Reproducible files where the build asks for them (reproducible-builds.org).
-  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch != nullptr) {
-    char* end = nullptr;
-    const long long seconds = std::strtoll(epoch, &end, 10);
+  // Reproducible files where the caller asks for them (reproducible-builds.org).
+  if (creationTime) {
     std::tm utc{};
-    const auto time = static_cast<std::time_t>(seconds);
-    if (end != epoch && *end == '\0' && gmtime_r(&time, &utc) != nullptr) {
+    const auto time = static_cast<std::time_t>(*creationTime);
+    if (gmtime_r(&time, &utc) != nullptr) {
       char date[32];
       std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
       cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, date);

@@ -87,6 +87,10 @@ struct ResolvedScene {
   // `crop` unset: cropped (a PNG keeps its size).
   std::optional<bool> crop;
   double cropMarginPt = option::kCropMarginBp;
+  // A PDF's creation date (seconds since 1970, UTC) for files that are the same at every run;
+  // none: the time it is written. Not a value of the scene: the CLI sets it from
+  // SOURCE_DATE_EPOCH.
+  std::optional<long long> creationTime;
   bool cropMarginGiven = false;
   bool physicalWidth = false;      // --width or image.width: a cropped page keeps that width
   std::string manifest;            // empty: none

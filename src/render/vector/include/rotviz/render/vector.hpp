@@ -87,19 +87,31 @@ struct CropSize {
   std::optional<int> height;
 };
 
-// `dpi` sets the page's size: width / dpi inches (kDefaultDpi when 0). `title` goes into the
-// PDF's metadata (not SVG's: Cairo writes none there). With `cropMarginPt`, the page is cropped
-// to what is drawn (and the places of the labels, drawn or not) with that margin round it, in
-// whole pixels of the figure, within the figure; and made `cropSize` wide and high where it
-// gives a side, widened about its centre when narrower or narrowed by its margin when wider
-// (page_crop.hpp).
-// `measureOnly`: the page is laid out, drawn and cropped but not written (no bytes), for what
-// the rest says; writing it takes most of the time.
-Result<VectorPage> renderVectorPage(int width, int height, double dpi, const Color& background,
+// What a page is: its size, format, metadata and crop.
+struct VectorPageOptions {
+  int width = 0;  // of the whole figure, in pixels
+  int height = 0;
+  double dpi = 0.0;  // the page's size: width / dpi inches (kDefaultDpi when 0)
+  Color background{1.0f, 1.0f, 1.0f, 1.0f};
+  VectorFormat format = VectorFormat::Pdf;
+  std::string title;  // into the PDF's metadata (not SVG's: Cairo writes none there)
+  // The PDF's creation date, in seconds since 1970 (UTC), for a file that is the same at every
+  // run (reproducible-builds.org's SOURCE_DATE_EPOCH, which the CLI passes); none: the time it
+  // is written, as Cairo sets it.
+  std::optional<long long> creationTime;
+  // With a margin, the page is cropped to what is drawn (and the places of the labels, drawn or
+  // not) with that margin round it (big points), in whole pixels of the figure, within the
+  // figure; and made `cropSize` wide and high where it gives a side, widened about its centre
+  // when narrower or narrowed by its margin when wider (page_crop.hpp).
+  std::optional<double> cropMarginPt;
+  CropSize cropSize;
+  // The page is laid out, drawn and cropped but not written (no bytes), for what the rest says;
+  // writing it takes most of the time.
+  bool measureOnly = false;
+};
+
+Result<VectorPage> renderVectorPage(const VectorPageOptions& page,
                                     const std::vector<VectorPanel>& panels,
-                                    const std::vector<VectorTitle>& titles, VectorFormat format,
-                                    const std::string& title = "",
-                                    std::optional<double> cropMarginPt = std::nullopt,
-                                    const CropSize& cropSize = {}, bool measureOnly = false);
+                                    const std::vector<VectorTitle>& titles);
 
 }  // namespace rotviz::render
