@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "environment.hpp"
 #include "figure_flags.hpp"
 #include "rotviz/pipeline/animate.hpp"
 #include "rotviz/pipeline/sequence.hpp"
@@ -88,7 +89,7 @@ class Progress {
 };
 
 int runAnimate(const AnimateFlags& flags) {
-  MeshStore meshes;
+  MeshStore meshes(meshLimitsFromEnvironment());
   Result<ResolvedScene> resolved = flags.figure.resolve(meshes);
   if (!resolved) {
     return fail(resolved.error().message);

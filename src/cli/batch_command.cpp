@@ -59,7 +59,7 @@ int runBatch(const BatchFlags& flags) {
   if (gl.context && !gl.context->fallback().empty()) {
     std::cerr << "rotviz: warning: " << terminalSafe(gl.context->fallback()) << "\n";
   }
-  MeshStore meshes;  // a mesh that many entries name is read once
+  MeshStore meshes(meshLimitsFromEnvironment());  // a mesh that many entries name is read once
   int failed = 0;
   for (const BatchEntry& entry : entries) {
     const auto problem = [&](const std::string& message) {

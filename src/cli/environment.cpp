@@ -28,4 +28,10 @@ Result<std::optional<long long>> creationTimeFromEnvironment() {
   return std::optional<long long>(seconds);
 }
 
+MeshLimits meshLimitsFromEnvironment() {
+  MeshLimits limits;
+  limits.importOutput = std::getenv("ROTVIZ_MESH_IMPORT_STDERR") != nullptr;
+  return limits;
+}
+
 }  // namespace rotviz::cli

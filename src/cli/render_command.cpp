@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "environment.hpp"
 #include "figure_flags.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/still.hpp"
@@ -30,7 +31,7 @@ struct RenderFlags {
 
 // `inputs`, when given, is set to the files the scene was made from once it is read.
 int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullptr) {
-  MeshStore meshes;
+  MeshStore meshes(meshLimitsFromEnvironment());
   Result<ResolvedScene> resolved = flags.figure.resolve(meshes);
   if (!resolved) {
     return fail(resolved.error().message);

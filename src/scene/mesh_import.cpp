@@ -123,7 +123,7 @@ void limitAddressSpace(std::uint64_t extraBytes) {
   const auto cpuSeconds = static_cast<rlim_t>(std::ceil(limits.maxImportSeconds));
   const rlimit cpu{cpuSeconds, cpuSeconds + 1};  // SIGXCPU, then SIGKILL a second later
   ::setrlimit(RLIMIT_CPU, &cpu);
-  if (std::getenv("ROTVIZ_MESH_IMPORT_STDERR") == nullptr) {
+  if (!limits.importOutput) {
     const int devNull = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
     if (devNull >= 0) {
       ::dup2(devNull, STDOUT_FILENO);

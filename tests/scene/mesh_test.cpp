@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -192,6 +193,43 @@ TEST(MeshImport, HangIsStoppedAtTheTimeLimit) {
             "slow.obj: reading the mesh took longer than the limit of 0.25 s; stopped");
   EXPECT_LT(seconds, 10.0);
   EXPECT_EQ(kMaxMeshImportSeconds, 120.0);
+}
+
+// The child's stdout and stderr go to /dev/null unless the limits ask for its output (the CLI
+// asks where ROTVIZ_MESH_IMPORT_STDERR is set): the library reads no variable itself.
+TEST(MeshImport, ChildOutputGoesToDevNullUnlessAskedFor) {
+  const auto where = [](const MeshLimits& limits) {
+    const MeshResult seen = importInChildProcess(
+        []() -> MeshResult {
+          struct stat null {};
+          struct stat out {};
+          struct stat err {};
+          ::stat("/dev/null", &null);
+          ::fstat(STDOUT_FILENO, &out);
+          ::fstat(STDERR_FILENO, &err);
+          const auto isNull = [&](const struct stat& s) {
+            return S_ISCHR(s.st_mode) && s.st_rdev == null.st_rdev;
+          };
+          return Error{std::string(isNull(out) ? "null" : "kept") + " " +
+                       (isNull(err) ? "null" : "kept")};
+        },
+        "output.obj", limits);
+    return seen.ok() ? std::string("ok") : seen.error().message;
+  };
+  ::setenv("ROTVIZ_MESH_IMPORT_STDERR", "1", 1);  // ignored by the library
+  EXPECT_EQ(where(MeshLimits{}), "null null");
+  ::unsetenv("ROTVIZ_MESH_IMPORT_STDERR");
+  MeshLimits shown;
+  shown.importOutput = true;
+  // The test's own stdout and stderr are not /dev/null under ctest (pipes) nor in a terminal.
+  struct stat null {};
+  struct stat err {};
+  ::stat("/dev/null", &null);
+  ::fstat(STDERR_FILENO, &err);
+  if (S_ISCHR(err.st_mode) && err.st_rdev == null.st_rdev) {
+    GTEST_SKIP() << "this test's stderr is /dev/null";
+  }
+  EXPECT_EQ(where(shown).substr(5), "kept");
 }
 
 // The child keeps to the time limit on its own (RLIMIT_CPU) and is killed when its

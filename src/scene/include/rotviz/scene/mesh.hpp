@@ -43,6 +43,10 @@ struct MeshLimits {
   double maxImportSeconds = kMaxMeshImportSeconds;
   std::uint64_t maxImportMemoryBytes = kMaxMeshImportMemoryBytes;
   MeshImport import = MeshImport::ChildProcess;
+  // The child import's stdout and stderr (assimp's and a sanitizer's reports) go where the
+  // process's do, for debugging an import; false: to /dev/null, since they would break rotviz's
+  // one-line messages. The CLI sets it from ROTVIZ_MESH_IMPORT_STDERR.
+  bool importOutput = false;
 };
 
 // The import's address-space limit for a file of `fileBytes`: as above, at most

@@ -20,8 +20,7 @@ using MeshResult = Result<std::shared_ptr<const MeshData>>;
 // sent back. Errors name `name`: the child was killed by a signal (a crash in assimp), ran
 // past maxImportSeconds, ran out of maxImportMemoryBytes, exited without a reply, or sent a
 // reply that does not decode. The child's stdout and stderr go to /dev/null (assimp's and a
-// sanitizer's reports would break rotviz's one-line messages) unless ROTVIZ_MESH_IMPORT_STDERR
-// is set in the environment.
+// sanitizer's reports would break rotviz's one-line messages) unless limits.importOutput.
 MeshResult importInChildProcess(const std::function<MeshResult()>& import, const std::string& name,
                                 const MeshLimits& limits);
 
