@@ -28,6 +28,18 @@ Result<std::optional<long long>> creationTimeFromEnvironment() {
   return std::optional<long long>(seconds);
 }
 
+render::GlSettings glSettingsFromEnvironment() {
+  const auto variable = [](const char* name) {
+    const char* value = std::getenv(name);
+    return value == nullptr ? std::string() : std::string(value);
+  };
+  render::GlSettings settings;
+  settings.osmesaLibrary = variable("ROTVIZ_OSMESA_LIBRARY");
+  settings.eglLibrary = variable("ROTVIZ_EGL_LIBRARY");
+  settings.eglDevice = variable("ROTVIZ_EGL_DEVICE");
+  return settings;
+}
+
 MeshLimits meshLimitsFromEnvironment() {
   MeshLimits limits;
   limits.importOutput = std::getenv("ROTVIZ_MESH_IMPORT_STDERR") != nullptr;

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "rotviz/core/result.hpp"
+#include "rotviz/render/context.hpp"
 #include "rotviz/scene/mesh.hpp"
 
 namespace rotviz::cli {
@@ -13,6 +14,11 @@ namespace rotviz::cli {
 // UTC; none when the variable is unset or empty. An error names the variable and its value
 // when it is not a whole number of seconds from 0 to the year 9999.
 Result<std::optional<long long>> creationTimeFromEnvironment();
+
+// ROTVIZ_OSMESA_LIBRARY, ROTVIZ_EGL_LIBRARY and ROTVIZ_EGL_DEVICE, as the GL settings they are
+// (each empty where its variable is unset or empty); main() configures the process with them
+// before any command runs.
+render::GlSettings glSettingsFromEnvironment();
 
 // The limits of a mesh's import, with its output shown where ROTVIZ_MESH_IMPORT_STDERR is set
 // (to anything, empty too): for debugging an import that fails.

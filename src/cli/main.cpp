@@ -22,6 +22,7 @@
 #include "animate_command.hpp"
 #include "batch_command.hpp"
 #include "diff_command.hpp"
+#include "environment.hpp"
 #include "render_command.hpp"
 #include "rotviz/core/version.hpp"
 #include "rotviz/image/temporaries.hpp"
@@ -213,6 +214,8 @@ int main(int argc, char** argv) {
     reexecWithHugePages(argv);
   }
   removeTemporariesOnSignals();
+  // Before any command: nothing has opened a GL library yet, so this cannot be refused.
+  (void)rotviz::render::configureGl(rotviz::cli::glSettingsFromEnvironment());
   // Libraries report bad input as results; an exception here is a failure (out of memory, a
   // stream error), still reported as one line and exit 2.
   try {

@@ -79,16 +79,25 @@ TEST(Backends, NamesAndTheEnvironment) {
   }
 }
 
-TEST(Backends, LibraryNamesFollowTheirVariable) {
-  ::unsetenv("ROTVIZ_TEST_LIBRARY");
-  EXPECT_EQ(libraryNames("ROTVIZ_TEST_LIBRARY", {"a.so.1", "a.so"}),
-            (std::vector<std::string>{"a.so.1", "a.so"}));
-  ::setenv("ROTVIZ_TEST_LIBRARY", "", 1);
-  EXPECT_EQ(libraryNames("ROTVIZ_TEST_LIBRARY", {"a.so.1"}), std::vector<std::string>{"a.so.1"});
-  ::setenv("ROTVIZ_TEST_LIBRARY", "/opt/mesa/b.so", 1);
-  EXPECT_EQ(libraryNames("ROTVIZ_TEST_LIBRARY", {"a.so.1"}),
-            std::vector<std::string>{"/opt/mesa/b.so"});
-  ::unsetenv("ROTVIZ_TEST_LIBRARY");
+TEST(Backends, LibraryNamesFollowTheSettings) {
+  EXPECT_EQ(libraryNames("", {"a.so.1", "a.so"}), (std::vector<std::string>{"a.so.1", "a.so"}));
+  EXPECT_EQ(libraryNames("/opt/mesa/b.so", {"a.so.1"}), std::vector<std::string>{"/opt/mesa/b.so"});
+}
+
+// The libraries read no variable of rotviz's: the settings are what configureGl was given,
+// and once a context has opened the libraries, other settings are refused (the same pass).
+TEST_F(RenderTest, GlSettingsAreFixedOnceTheLibrariesAreOpen) {
+  ::setenv("ROTVIZ_EGL_DEVICE", "surfaceless", 1);
+  EXPECT_EQ(glSettings().eglDevice, "");
+  ::unsetenv("ROTVIZ_EGL_DEVICE");
+  EXPECT_TRUE(configureGl(glSettings()).ok());
+  GlSettings other = glSettings();
+  other.osmesaLibrary = "/opt/elsewhere/libOSMesa.so.8";
+  const Result<void> refused = configureGl(other);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().message,
+            "the GL libraries are open already: configureGl comes before the first context");
+  EXPECT_EQ(glSettings().osmesaLibrary, "");
 }
 
 // The one loader of both backends: the first name that opens, symbols bound with the first

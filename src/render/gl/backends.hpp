@@ -20,6 +20,10 @@ Result<std::unique_ptr<GlContext>> createEglContext();
 // crash rather than fail (either backend: both load the same driver).
 Result<void> checkMesaOverrides();
 
+// Marks the process's GL libraries as opened: configureGl refuses other settings from then on.
+// Each backend's loader calls it before it opens its library.
+void markGlLibrariesOpened();
+
 // Why the backend's library does not load, or empty when it does. Loads it on first call.
 std::string osmesaLoadError();
 std::string eglLoadError();

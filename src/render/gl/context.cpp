@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdlib>
 #include <optional>
 #include <sstream>
@@ -23,7 +24,32 @@ std::string glString(GLenum name) {
                          : std::string(reinterpret_cast<const char*>(text));
 }
 
+GlSettings& settingsStore() {
+  static GlSettings settings;
+  return settings;
+}
+std::atomic<bool>& librariesOpened() {
+  static std::atomic<bool> opened{false};
+  return opened;
+}
+
 }  // namespace
+
+Result<void> configureGl(const GlSettings& settings) {
+  if (librariesOpened().load() && !(settings == settingsStore())) {
+    return Error{"the GL libraries are open already: configureGl comes before the first context"};
+  }
+  settingsStore() = settings;
+  return {};
+}
+
+const GlSettings& glSettings() {
+  return settingsStore();
+}
+
+void markGlLibrariesOpened() {
+  librariesOpened().store(true);
+}
 
 Result<Backend> parseBackend(const std::string& name, const std::string& source) {
   if (name == "auto") {
@@ -142,14 +168,13 @@ Result<std::unique_ptr<GlContext>> createContext(Backend backend) {
   if (eglLoadError().empty()) {
     Result<std::unique_ptr<GlContext>> egl = createOn(Backend::Egl);
     // A library the user named that does not load is said, not passed over.
-    if (const char* named = std::getenv("ROTVIZ_OSMESA_LIBRARY");
-        egl && named != nullptr && *named != '\0') {
+    if (egl && !glSettings().osmesaLibrary.empty()) {
       (*egl)->setFallback(osmesaLoadError() + "; drawing through EGL instead");
     }
     return egl;
   }
-  const std::string osmesa = libraryNames("ROTVIZ_OSMESA_LIBRARY", {"libOSMesa.so.8"}).front();
-  const std::string egl = libraryNames("ROTVIZ_EGL_LIBRARY", {"libEGL.so.1"}).front();
+  const std::string osmesa = libraryNames(glSettings().osmesaLibrary, {"libOSMesa.so.8"}).front();
+  const std::string egl = libraryNames(glSettings().eglLibrary, {"libEGL.so.1"}).front();
   return Error{"no OpenGL backend: neither " + osmesa + " (OSMesa) nor " + egl +
                " (EGL) loads; install one of them (Debian: apt-get install libosmesa6, or "
                "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)"};

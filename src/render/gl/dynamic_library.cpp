@@ -3,8 +3,6 @@
 #include <dlfcn.h>
 #include <sys/stat.h>
 
-#include <cstdlib>
-
 namespace rotviz::render {
 
 Result<DynamicLibrary> DynamicLibrary::open(const std::vector<std::string>& names,
@@ -43,9 +41,9 @@ void* DynamicLibrary::symbol(const char* name) {
   return address;
 }
 
-std::vector<std::string> libraryNames(const char* variable, std::vector<std::string> names) {
-  if (const char* file = std::getenv(variable); file != nullptr && *file != '\0') {
-    return {file};
+std::vector<std::string> libraryNames(const std::string& chosen, std::vector<std::string> names) {
+  if (!chosen.empty()) {
+    return {chosen};
   }
   return names;
 }

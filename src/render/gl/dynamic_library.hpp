@@ -41,7 +41,7 @@ class DynamicLibrary {
   std::string missing_;
 };
 
-// The file names to open: the one `variable` names when it is set and not empty, else `names`.
-std::vector<std::string> libraryNames(const char* variable, std::vector<std::string> names);
+// The file names to open: `chosen` when it is not empty, else `names`.
+std::vector<std::string> libraryNames(const std::string& chosen, std::vector<std::string> names);
 
 }  // namespace rotviz::render

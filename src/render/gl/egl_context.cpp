@@ -74,9 +74,10 @@ std::string text(const char* value) {
 const EglLibrary& egl() {
   static const EglLibrary library = [] {
     EglLibrary lib;
-    // ROTVIZ_EGL_LIBRARY names another file.
+    // The settings may name another file.
+    markGlLibrariesOpened();
     Result<DynamicLibrary> opened =
-        DynamicLibrary::open(libraryNames("ROTVIZ_EGL_LIBRARY", {"libEGL.so.1", "libEGL.so"}),
+        DynamicLibrary::open(libraryNames(glSettings().eglLibrary, {"libEGL.so.1", "libEGL.so"}),
                              "EGL", "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri");
     if (!opened) {
       lib.error = opened.error().message;
@@ -197,7 +198,7 @@ std::vector<Device> devices(const EglLibrary& lib) {
   return found;
 }
 
-// The displays to try, in order: ROTVIZ_EGL_DEVICE's choice alone, or a GPU device, Mesa's
+// The displays to try, in order: GlSettings::eglDevice's choice alone, or a GPU device, Mesa's
 // surfaceless platform, then Mesa's software device.
 Result<std::vector<Candidate>> candidates(const EglLibrary& lib) {
   const std::vector<Device> listed = devices(lib);
@@ -214,9 +215,7 @@ Result<std::vector<Candidate>> candidates(const EglLibrary& lib) {
   if (names.empty()) {
     names = "none";
   }
-  const char* chosen = std::getenv("ROTVIZ_EGL_DEVICE");
-  if (chosen != nullptr && *chosen != '\0') {
-    const std::string choice = chosen;
+  if (const std::string& choice = glSettings().eglDevice; !choice.empty()) {
     if (choice == "surfaceless") {
       if (!surfaceless) {
         return Error{

@@ -38,10 +38,12 @@ struct OsmesaLibrary {
 const OsmesaLibrary& osmesa() {
   static const OsmesaLibrary library = [] {
     OsmesaLibrary lib;
-    // ROTVIZ_OSMESA_LIBRARY names another file (a Mesa built elsewhere).
-    Result<DynamicLibrary> opened = DynamicLibrary::open(
-        libraryNames("ROTVIZ_OSMESA_LIBRARY", {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}),
-        "OSMesa", "apt-get install libosmesa6");
+    // The settings may name another file (a Mesa built elsewhere).
+    markGlLibrariesOpened();
+    Result<DynamicLibrary> opened =
+        DynamicLibrary::open(libraryNames(glSettings().osmesaLibrary,
+                                          {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}),
+                             "OSMesa", "apt-get install libosmesa6");
     if (!opened) {
       lib.error = opened.error().message;
       return lib;

@@ -23,6 +23,24 @@ Result<Backend> parseBackend(const std::string& name, const std::string& source)
 // ROTVIZ_BACKEND (an error names it when it holds anything else), or Auto when unset or empty.
 Result<Backend> backendFromEnvironment();
 
+// Where the process's GL comes from. The CLI fills it from ROTVIZ_OSMESA_LIBRARY,
+// ROTVIZ_EGL_LIBRARY and ROTVIZ_EGL_DEVICE (whose names the errors give); a library user sets
+// what it needs. The libraries read none of these variables themselves.
+struct GlSettings {
+  std::string osmesaLibrary;  // a file to open instead of libOSMesa.so.8 (empty: the system's)
+  std::string eglLibrary;     // a file to open instead of libEGL.so.1 (empty: the system's)
+  // The EGL display: "surfaceless" (Mesa's surfaceless platform), or N, device N of
+  // eglQueryDevicesEXT's list; empty: as createContext says.
+  std::string eglDevice;
+  bool operator==(const GlSettings&) const = default;
+};
+// Sets the settings the process's GL libraries are opened with and its EGL displays chosen
+// by. The libraries are opened once a process, when the first context is made (or a backend is
+// first looked for): other settings after that are refused.
+Result<void> configureGl(const GlSettings& settings);
+// What configureGl set (all empty before).
+const GlSettings& glSettings();
+
 class GlContext {
  public:
   GlContext() = default;
@@ -48,8 +66,8 @@ class GlContext {
   // The largest MSAA sample count and image side the context supports.
   [[nodiscard]] int maxSamples() const { return maxSamples_; }
   [[nodiscard]] int maxImageSize() const { return maxImageSize_; }
-  // Why the context is not of the backend the user named (ROTVIZ_OSMESA_LIBRARY did not load,
-  // and Auto drew through EGL instead); empty when it is. The caller says it as a warning.
+  // Why the context is not of the backend the user named (GlSettings::osmesaLibrary did not
+  // load, and Auto drew through EGL instead); empty when it is. The caller says it as a warning.
   [[nodiscard]] const std::string& fallback() const { return fallback_; }
   void setFallback(std::string why) { fallback_ = std::move(why); }
 
@@ -69,14 +87,12 @@ class GlContext {
 // backend asked for; errors say which backend failed and why.
 // - Auto tries OSMesa, then EGL; when neither library loads it says so in one line naming
 //   both and the Debian packages that bring them.
-// - EGL draws, unless ROTVIZ_EGL_DEVICE says otherwise, on the first EGL device that is not a
-//   software one (a GPU), else on Mesa's surfaceless platform (llvmpipe), else on Mesa's
-//   software device. ROTVIZ_EGL_DEVICE=N takes device N of eglQueryDevicesEXT's list,
-//   =surfaceless the surfaceless platform.
+// - EGL draws, unless GlSettings::eglDevice says otherwise, on the first EGL device that is not
+//   a software one (a GPU), else on Mesa's surfaceless platform (llvmpipe), else on Mesa's
+//   software device.
 // - A process draws through one backend, its first context's: Auto then takes that one too,
 //   and asking for the other is an error.
-// - ROTVIZ_OSMESA_LIBRARY and ROTVIZ_EGL_LIBRARY name other files to load than
-//   libOSMesa.so.8 and libEGL.so.1.
+// - GlSettings may name other files to load than libOSMesa.so.8 and libEGL.so.1.
 Result<std::unique_ptr<GlContext>> createContext(Backend backend = Backend::Auto);
 
 }  // namespace rotviz::render
