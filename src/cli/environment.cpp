@@ -37,6 +37,7 @@ render::GlSettings glSettingsFromEnvironment() {
   settings.osmesaLibrary = variable("ROTVIZ_OSMESA_LIBRARY");
   settings.eglLibrary = variable("ROTVIZ_EGL_LIBRARY");
   settings.eglDevice = variable("ROTVIZ_EGL_DEVICE");
+  settings.backend = variable("ROTVIZ_BACKEND");
   return settings;
 }
 

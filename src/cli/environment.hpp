@@ -15,7 +15,8 @@ namespace rotviz::cli {
 // when it is not a whole number of seconds from 0 to the year 9999.
 Result<std::optional<long long>> creationTimeFromEnvironment();
 
-// ROTVIZ_OSMESA_LIBRARY, ROTVIZ_EGL_LIBRARY and ROTVIZ_EGL_DEVICE, as the GL settings they are
+// ROTVIZ_OSMESA_LIBRARY, ROTVIZ_EGL_LIBRARY, ROTVIZ_EGL_DEVICE and ROTVIZ_BACKEND, as the GL
+// settings they are
 // (each empty where its variable is unset or empty); main() configures the process with them
 // before any command runs.
 render::GlSettings glSettingsFromEnvironment();

@@ -600,7 +600,7 @@ std::string samplesWarning(int asked, int drawn, int width, int height) {
 }
 
 Result<render::Backend> chooseBackend(const std::string& flag) {
-  return flag.empty() ? render::backendFromEnvironment() : render::parseBackend(flag, "--backend");
+  return flag.empty() ? render::defaultBackend() : render::parseBackend(flag, "--backend");
 }
 
 std::string describeContext(const render::GlContext& context) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <memory>
 
 #include "rotviz/render/renderer.hpp"
@@ -18,7 +19,16 @@ struct GlEnvironment {
 inline GlEnvironment& glEnvironment() {
   static GlEnvironment environment = [] {
     GlEnvironment e;
-    Result<Backend> backend = backendFromEnvironment();
+    // The test's environment, as the CLI hands ROTVIZ_BACKEND over (the library reads none).
+    GlSettings settings = glSettings();
+    if (const char* chosen = std::getenv("ROTVIZ_BACKEND"); chosen != nullptr) {
+      settings.backend = chosen;
+    }
+    if (Result<void> set = configureGl(settings); !set) {
+      ADD_FAILURE() << set.error().message;
+      return e;
+    }
+    Result<Backend> backend = defaultBackend();
     if (!backend) {
       ADD_FAILURE() << backend.error().message;
       return e;

@@ -79,6 +79,30 @@ TEST(Backends, NamesAndTheEnvironment) {
   }
 }
 
+// The backend when none is asked for is the settings' (the CLI's ROTVIZ_BACKEND), checked
+// when asked for, and may change after the libraries opened.
+TEST_F(RenderTest, TheDefaultBackendIsTheSettingsAndNamesTheVariableWhenWrong) {
+  const GlSettings before = glSettings();
+  GlSettings settings = before;
+  for (const auto& [value, expected] :
+       std::vector<std::pair<std::string, Backend>>{{"", Backend::Auto},
+                                                    {"auto", Backend::Auto},
+                                                    {"egl", Backend::Egl},
+                                                    {"osmesa", Backend::Osmesa}}) {
+    settings.backend = value;
+    ASSERT_TRUE(configureGl(settings).ok());
+    const Result<Backend> backend = defaultBackend();
+    ASSERT_TRUE(backend.ok()) << value;
+    EXPECT_EQ(*backend, expected) << value;
+  }
+  settings.backend = "vulkan";
+  ASSERT_TRUE(configureGl(settings).ok());
+  const Result<Backend> wrong = defaultBackend();
+  ASSERT_FALSE(wrong.ok());
+  EXPECT_EQ(wrong.error().message, "ROTVIZ_BACKEND=vulkan: not a backend (auto, osmesa or egl)");
+  ASSERT_TRUE(configureGl(before).ok());
+}
+
 TEST(Backends, LibraryNamesFollowTheSettings) {
   EXPECT_EQ(libraryNames("", {"a.so.1", "a.so"}), (std::vector<std::string>{"a.so.1", "a.so"}));
   EXPECT_EQ(libraryNames("/opt/mesa/b.so", {"a.so.1"}), std::vector<std::string>{"/opt/mesa/b.so"});

@@ -36,7 +36,11 @@ std::atomic<bool>& librariesOpened() {
 }  // namespace
 
 Result<void> configureGl(const GlSettings& settings) {
-  if (librariesOpened().load() && !(settings == settingsStore())) {
+  const GlSettings& now = settingsStore();
+  // The backend asked for by default may change; what the libraries were opened with may not.
+  if (librariesOpened().load() &&
+      (settings.osmesaLibrary != now.osmesaLibrary || settings.eglLibrary != now.eglLibrary ||
+       settings.eglDevice != now.eglDevice)) {
     return Error{"the GL libraries are open already: configureGl comes before the first context"};
   }
   settingsStore() = settings;
@@ -64,9 +68,9 @@ Result<Backend> parseBackend(const std::string& name, const std::string& source)
   return Error{source + ": " + excerpt(name) + ": not a backend (auto, osmesa or egl)"};
 }
 
-Result<Backend> backendFromEnvironment() {
-  const char* value = std::getenv("ROTVIZ_BACKEND");
-  if (value == nullptr || *value == '\0') {
+Result<Backend> defaultBackend() {
+  const std::string& value = glSettings().backend;
+  if (value.empty()) {
     return Backend::Auto;
   }
   Result<Backend> backend = parseBackend(value, "ROTVIZ_BACKEND");

@@ -26,8 +26,9 @@ struct GlStack {
 };
 Result<GlStack> createGlStack(render::Backend backend = render::Backend::Auto);
 
-// The backend `--backend` names, or ROTVIZ_BACKEND's when the flag is empty (Auto when both
-// are); the error names whichever was wrong.
+// The backend `--backend` names, or the settings' (render::defaultBackend: the CLI's
+// ROTVIZ_BACKEND) when the flag is empty (Auto when both are); the error names whichever was
+// wrong.
 Result<render::Backend> chooseBackend(const std::string& flag);
 // One line for --verbose: the backend and its device, GL_RENDERER, GL_VERSION and limits.
 std::string describeContext(const render::GlContext& context);

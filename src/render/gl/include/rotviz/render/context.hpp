@@ -20,26 +20,29 @@ enum class Backend {
 
 // "auto", "osmesa", "egl". Anything else is an error naming `source` ("--backend").
 Result<Backend> parseBackend(const std::string& name, const std::string& source);
-// ROTVIZ_BACKEND (an error names it when it holds anything else), or Auto when unset or empty.
-Result<Backend> backendFromEnvironment();
 
 // Where the process's GL comes from. The CLI fills it from ROTVIZ_OSMESA_LIBRARY,
-// ROTVIZ_EGL_LIBRARY and ROTVIZ_EGL_DEVICE (whose names the errors give); a library user sets
-// what it needs. The libraries read none of these variables themselves.
+// ROTVIZ_EGL_LIBRARY, ROTVIZ_EGL_DEVICE and ROTVIZ_BACKEND (whose names the errors give); a library
+// user sets what it needs. The libraries read none of these variables themselves.
 struct GlSettings {
   std::string osmesaLibrary;  // a file to open instead of libOSMesa.so.8 (empty: the system's)
   std::string eglLibrary;     // a file to open instead of libEGL.so.1 (empty: the system's)
   // The EGL display: "surfaceless" (Mesa's surfaceless platform), or N, device N of
   // eglQueryDevicesEXT's list; empty: as createContext says.
   std::string eglDevice;
-  bool operator==(const GlSettings&) const = default;
+  // The backend to draw through when none is asked for: "auto", "osmesa" or "egl" (empty:
+  // auto); the CLI's ROTVIZ_BACKEND. Read by defaultBackend(), which checks it.
+  std::string backend;
 };
 // Sets the settings the process's GL libraries are opened with and its EGL displays chosen
 // by. The libraries are opened once a process, when the first context is made (or a backend is
-// first looked for): other settings after that are refused.
+// first looked for): other libraries or another EGL device after that are refused.
 Result<void> configureGl(const GlSettings& settings);
 // What configureGl set (all empty before).
 const GlSettings& glSettings();
+// GlSettings::backend, or Auto when it is empty; an error names ROTVIZ_BACKEND (the setting's
+// name on the command line's side) when it holds anything else.
+Result<Backend> defaultBackend();
 
 class GlContext {
  public:
