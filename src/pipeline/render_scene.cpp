@@ -397,12 +397,8 @@ Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string
   if (Result<void> ok = addRasterLayers(panels, renderer); !ok) {
     return ok.error();
   }
-  render::VectorPageOptions pageOptions;
-  pageOptions.width = width;
-  pageOptions.height = height;
-  pageOptions.dpi = in.render.dpi;
-  pageOptions.background = in.render.background;
-  pageOptions.format = format;
+  render::VectorPageOptions pageOptions =
+      render::VectorPageOptions::of(width, height, in.render, format);
   pageOptions.title = in.scene && !in.scene->title.empty() ? in.scene->title : name;
   pageOptions.creationTime = in.creationTime;
   if (in.crop.value_or(true)) {

@@ -519,12 +519,8 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
                                     [](const auto& plan) { return plan.has_value(); });
   // Each frame's page: the sequence's size, background and creation date, its own title.
   const auto pageOptions = [&](int k) {
-    render::VectorPageOptions page;
-    page.width = width;
-    page.height = height;
-    page.dpi = in.render.dpi;
-    page.background = in.render.background;
-    page.format = format;
+    render::VectorPageOptions page =
+        render::VectorPageOptions::of(width, height, in.render, format);
     page.title = (in.scene && !in.scene->title.empty() ? in.scene->title : name) + ", frame " +
                  std::to_string(k);
     page.creationTime = in.creationTime;

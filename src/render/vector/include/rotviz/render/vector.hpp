@@ -108,6 +108,18 @@ struct VectorPageOptions {
   // The page is laid out, drawn and cropped but not written (no bytes), for what the rest says;
   // writing it takes most of the time.
   bool measureOnly = false;
+  // A page of a whole figure width × height pixels, at the options' pixels per inch and on
+  // their background.
+  static VectorPageOptions of(int width, int height, const RenderOptions& options,
+                              VectorFormat format) {
+    VectorPageOptions page;
+    page.width = width;
+    page.height = height;
+    page.dpi = options.dpi;
+    page.background = options.background;
+    page.format = format;
+    return page;
+  }
 };
 
 Result<VectorPage> renderVectorPage(const VectorPageOptions& page,
