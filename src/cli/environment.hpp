@@ -16,9 +16,8 @@ namespace rotviz::cli {
 Result<std::optional<long long>> creationTimeFromEnvironment();
 
 // ROTVIZ_OSMESA_LIBRARY, ROTVIZ_EGL_LIBRARY, ROTVIZ_EGL_DEVICE and ROTVIZ_BACKEND, as the GL
-// settings they are
-// (each empty where its variable is unset or empty); main() configures the process with them
-// before any command runs.
+// settings they are (each empty where its variable is unset or empty); main() configures the
+// process with them before any command runs.
 render::GlSettings glSettingsFromEnvironment();
 
 // The limits of a mesh's import, with its output shown where ROTVIZ_MESH_IMPORT_STDERR is set

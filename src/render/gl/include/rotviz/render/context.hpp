@@ -36,7 +36,8 @@ struct GlSettings {
 };
 // Sets the settings the process's GL libraries are opened with and its EGL displays chosen
 // by. The libraries are opened once a process, when the first context is made (or a backend is
-// first looked for): other libraries or another EGL device after that are refused.
+// first looked for): other libraries or another EGL device after that are refused. Not for
+// calling while another thread makes a context or chooses a backend.
 Result<void> configureGl(const GlSettings& settings);
 // What configureGl set (all empty before).
 const GlSettings& glSettings();
