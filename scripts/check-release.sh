@@ -3,23 +3,28 @@
 # system of that release (nothing installed beyond it but git, which the user cloned with), a
 # fresh clone of this checkout's HEAD in it, and README's two commands run there from another
 # folder: scripts/demo.sh (the default figure) and scripts/test.sh (the suites). With --ci,
-# .ci/run as well (style checks and fuzz targets). Needs root, debootstrap and Debian's archive.
+# .ci/run as well (style checks and fuzz targets); with --release-only, the release build and
+# suite instead of test.sh's two (about a third of the time: for a change that touches no
+# output format). Needs root, debootstrap and Debian's archive.
 #
-# Usage: scripts/check-release.sh bookworm|trixie|sid [--ci] [--fresh]
+# Usage: scripts/check-release.sh bookworm|trixie|sid [--ci] [--release-only] [--fresh]
 #   The system is kept under ${ROTVIZ_RELEASE_ROOT:-/var/tmp/rotviz-release}/SUITE for the next
 #   run (--fresh makes it anew); the clone in it is always new. Logs: SUITE.log beside it.
 set -euo pipefail
 suite="${1:-}"
 case "$suite" in
   bookworm|trixie|sid) ;;
-  *) echo "usage: scripts/check-release.sh bookworm|trixie|sid [--ci] [--fresh]" >&2; exit 2 ;;
+  *) echo "usage: scripts/check-release.sh bookworm|trixie|sid [--ci] [--release-only] [--fresh]" >&2
+     exit 2 ;;
 esac
 shift
 ci=0
 fresh=0
+release_only=0
 for arg in "$@"; do
   case "$arg" in
     --ci) ci=1 ;;
+    --release-only) release_only=1 ;;
     --fresh) fresh=1 ;;
     *) echo "check-release: unknown argument $arg" >&2; exit 2 ;;
   esac
@@ -69,9 +74,20 @@ cd /root && mkdir -p elsewhere && cd elsewhere
 echo "== scripts/demo.sh (from another folder) =="
 /root/rotviz/scripts/demo.sh
 test -s rotviz.png
-echo "== scripts/test.sh =="
-/root/rotviz/scripts/test.sh
 '
+if [ "$release_only" -eq 1 ]; then
+  tests='echo "== the release build and suite =="
+cd /root/rotviz
+scripts/setup.sh
+cmake --preset release >/dev/null
+cmake --build --preset release
+ctest --preset release --parallel "$(nproc)"'
+else
+  tests='echo "== scripts/test.sh =="
+/root/rotviz/scripts/test.sh'
+fi
+steps="$steps$tests
+"
 if [ "$ci" -eq 1 ]; then
   steps="$steps
 echo \"== .ci/run ==\"
