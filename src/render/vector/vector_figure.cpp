@@ -647,8 +647,17 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
 Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
                                     const std::vector<VectorPanel>& panels,
                                     const std::vector<VectorTitle>& titles) {
-  const auto& [width, height, dpi, background, format, title, creationTime, cropMarginPt, cropSize,
-               measureOnly] = options;
+  // Names, not a structured binding: clang before 16 cannot capture one in the lambdas below.
+  const int width = options.width;
+  const int height = options.height;
+  const double dpi = options.dpi;
+  const Color& background = options.background;
+  const VectorFormat format = options.format;
+  const std::string& title = options.title;
+  const std::optional<long long>& creationTime = options.creationTime;
+  const std::optional<double>& cropMarginPt = options.cropMarginPt;
+  const CropSize& cropSize = options.cropSize;
+  const bool measureOnly = options.measureOnly;
   if (const std::string fonts = labelFontsError(); !fonts.empty()) {
     return Error{fonts};
   }
