@@ -79,8 +79,7 @@ int runBatch(const BatchFlags& flags) {
     }
     ResolvedScene scene = std::move(resolving).value();
     scene.creationTime = *creationTime;
-    const ResolvedScene* resolved = &scene;
-    std::vector<std::string> warnings = sceneWarnings(*resolved);
+    std::vector<std::string> warnings = sceneWarnings(scene);
     if (std::string stale = staleTexWarning(StillFiles{entry.output, "", entry.latex});
         !stale.empty()) {
       warnings.push_back(std::move(stale));
@@ -108,14 +107,14 @@ int runBatch(const BatchFlags& flags) {
     // A PDF's or SVG's raster layer is drawn on the batch's context when it has one (a context
     // made for it would leave the batch's no longer current).
     Result<WrittenStill> written =
-        writeStill(*resolved, StillFiles{output, "", entry.latex}, &gl, false);
+        writeStill(scene, StillFiles{output, "", entry.latex}, &gl, false);
     if (!written) {
       const std::string& said = written.error().message;
       problem(entry.where + ": " + (held ? held->shown(said) : said));
       continue;
     }
-    if (const std::string warning = samplesWarning(resolved->render.samples, written->samples,
-                                                   resolved->render.width, resolved->render.height);
+    if (const std::string warning = samplesWarning(scene.render.samples, written->samples,
+                                                   scene.render.width, scene.render.height);
         !render::vectorFormatOf(entry.output) && !warning.empty()) {
       std::cerr << terminalSafe(entry.where) << ": " << warning << "\n";
     }

@@ -84,18 +84,17 @@ const EglLibrary& egl() {
       return lib;
     }
     DynamicLibrary loaded = std::move(opened).value();
-    const auto bind = [&](auto& pointer, const char* name) { loaded.bind(pointer, name); };
-    bind(lib.getProcAddress, "eglGetProcAddress");
-    bind(lib.getError, "eglGetError");
-    bind(lib.queryString, "eglQueryString");
-    bind(lib.initialize, "eglInitialize");
-    bind(lib.bindApi, "eglBindAPI");
-    bind(lib.chooseConfig, "eglChooseConfig");
-    bind(lib.createContext, "eglCreateContext");
-    bind(lib.destroyContext, "eglDestroyContext");
-    bind(lib.createPbufferSurface, "eglCreatePbufferSurface");
-    bind(lib.destroySurface, "eglDestroySurface");
-    bind(lib.makeCurrent, "eglMakeCurrent");
+    loaded.bind(lib.getProcAddress, "eglGetProcAddress");
+    loaded.bind(lib.getError, "eglGetError");
+    loaded.bind(lib.queryString, "eglQueryString");
+    loaded.bind(lib.initialize, "eglInitialize");
+    loaded.bind(lib.bindApi, "eglBindAPI");
+    loaded.bind(lib.chooseConfig, "eglChooseConfig");
+    loaded.bind(lib.createContext, "eglCreateContext");
+    loaded.bind(lib.destroyContext, "eglDestroyContext");
+    loaded.bind(lib.createPbufferSurface, "eglCreatePbufferSurface");
+    loaded.bind(lib.destroySurface, "eglDestroySurface");
+    loaded.bind(lib.makeCurrent, "eglMakeCurrent");
     if (!loaded.missing().empty()) {
       lib.error = loaded.missing();
       return lib;
