@@ -2,7 +2,7 @@
 // fills the image less its margin and centres the figure, points are kept once each, labels stay
 // inside the image, clear of one another, each where it prefers when that place is free; a
 // figure's draw list puts every arrow's and arc's head at its tip, marks an arrow along the line
-// of sight, and says what a frame redraws.
+// of sight, keeps every other head pointed from any view, and says what a frame redraws.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -445,6 +445,90 @@ TEST(DrawList, ArrowsAlongTheLineOfSightAreMarked) {
       EXPECT_GE(std::hypot(dx, dy), head->ringRadius);
     }
   }
+}
+
+// How far a head's tip stands out of its base as seen, in units of the base's half-width seen
+// (both in pixels): the base circle and the apex projected, the tip's distance beyond the
+// base's outline along the line from the base's centre to the tip.
+double standOut(const DrawItem& cone, const Framing& framing, int width, int height) {
+  const auto pixel = [&](const Eigen::Vector3d& p) {
+    return toPixel(projectNdc(framing, p), width, height);
+  };
+  const Eigen::Vector3d base = cone.model.col(3).head<3>();
+  const Eigen::Vector2d centre = pixel(base);
+  const Eigen::Vector2d tip = pixel(apexOf(cone));
+  const Eigen::Vector2d u = (tip - centre).normalized();
+  double along = 0.0;
+  double across = 0.0;
+  for (int k = 0; k < 128; ++k) {
+    const double angle = 2.0 * 3.141592653589793 * k / 128;
+    const Eigen::Vector3d q = base + std::cos(angle) * cone.model.block<3, 1>(0, 0) +
+                              std::sin(angle) * cone.model.block<3, 1>(0, 1);
+    const Eigen::Vector2d e = pixel(q) - centre;
+    along = std::max(along, e.dot(u));
+    across = std::max(across, std::abs(e.x() * u.y() - e.y() * u.x()));
+  }
+  return ((tip - centre).norm() - along) / across;
+}
+
+// An arrow seen near its axis shows its head's base nearly face on; the default figure's p, 27°
+// from the eye's ray, drew as a round blob whose tip stood out of it by 0.6 of its half-width.
+// From any view, every head that has no sight marker reads as a point: its tip stands out of its
+// base by at least the base's half-width, and the head stays wider than its shaft. Seeded views
+// all round (perspective and orthographic), for the default, an improper and random rotations.
+TEST(DrawList, HeadsSeenNearTheirAxisStayPointed) {
+  std::vector<Figure> figures;
+  figures.push_back(buildRotationFigure(*resolveComposition({defaultExampleSpec()}), {}));
+  std::mt19937 random(31);
+  std::uniform_real_distribution<double> in(-1.0, 1.0);
+  for (int i = 0; i < 4; ++i) {
+    RotationSpec spec;
+    spec.form = AxisAngleForm{Eigen::Vector3d(in(random), in(random), in(random)).normalized(),
+                              0.1 + 1.5 * (1.0 + in(random)), i % 2 == 0 ? -1 : 1};
+    figures.push_back(buildRotationFigure(*resolveComposition({spec}), {}));
+  }
+  int heads = 0;
+  int narrowed = 0;
+  for (std::size_t f = 0; f < figures.size(); ++f) {
+    for (int view = 0; view < 40; ++view) {
+      const double azimuth = 180.0 * in(random);
+      const double elevation = 85.0 * in(random);
+      SCOPED_TRACE(testing::Message()
+                   << "figure " << f << " view " << azimuth << ", " << elevation);
+      SequencePlan plan = stillPlan(figures[f], azimuth, elevation);
+      const DrawList list = buildDrawList(figures[f], plan, 0);
+      const Framing& framing = *list.framing;
+      for (std::size_t k = 1; k < list.items.size(); ++k) {
+        const DrawItem& cone = list.items[k];
+        if (cone.shape != Shape::Cone || cone.casing) {
+          continue;
+        }
+        const DrawItem& shaft = list.items[k - 1];  // an arrow's shaft comes before its head
+        if (shaft.shape == Shape::Tube) {
+          continue;  // an arc's head
+        }
+        ASSERT_EQ(shaft.shape, Shape::Cylinder);
+        const Eigen::Vector3d tip = apexOf(cone);
+        // A marked head (the marker says which way it points), or one that shares its tip with
+        // a marked one (an improper figure's drop to v_f), is left out.
+        if (std::any_of(list.heads.begin(), list.heads.end(), [&](const HeadBox& h) {
+              return (h.tip - tip).norm() < 1e-12 && h.ringRadius > 0.0;
+            })) {
+          continue;
+        }
+        const double radius = cone.model.block<3, 1>(0, 0).norm();
+        const double shaftRadius = shaft.model.block<3, 1>(0, 0).norm();
+        EXPECT_GT(radius, 1.2 * shaftRadius);
+        EXPECT_GE(standOut(cone, framing, 640, 480), 1.0)
+            << "head at " << tip.transpose() << " length " << cone.model.block<3, 1>(0, 2).norm()
+            << " radius " << radius << " shaft " << shaftRadius;
+        ++heads;
+        narrowed += radius < cone.model.block<3, 1>(0, 2).norm() * 0.27 ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(heads, 1000);
+  EXPECT_GT(narrowed, 50);  // the views did reach heads seen near their axis
 }
 
 }  // namespace

@@ -111,16 +111,59 @@ DrawItem casingOf(const DrawItem& item, const Color& casing) {
   return c;
 }
 
+// The unit vector from `p` towards the eye (the view's direction in an orthographic view).
+Eigen::Vector3d towardsEye(const Framing& framing, const Eigen::Vector3d& p) {
+  const Eigen::Matrix4d world = framing.view.inverse();  // the camera's frame in the world
+  if (framing.projection(3, 3) != 0.0) {
+    return world.block<3, 1>(0, 2);
+  }
+  return (Eigen::Vector3d(world.block<3, 1>(0, 3)) - p).normalized();
+}
+
+// The angle in degrees between an arrow's direction `along` and the eye's ray through the middle
+// of its head (of length `headLength`, ending at `tip`), either way round.
+double headSightDeg(const Framing& framing, const Eigen::Vector3d& tip,
+                    const Eigen::Vector3d& along, double headLength) {
+  const double cosine = along.dot(towardsEye(framing, tip - along * 0.5 * headLength));
+  return std::acos(std::min(1.0, std::abs(cosine))) * 180.0 / kPi;
+}
+
+// The head as drawn. Seen at an angle α from its axis, a head shows its base as a near-round
+// disc, and its tip stands out of that disc by L·sin α − R·cos α. Under about 47° (for the
+// usual head, R = L/3) that is less than kHeadStandOut·R and the head reads as a round blob.
+// Such a head is drawn narrower, R = L·sin α / (kHeadStandOut + cos α), so that its tip stands
+// out by that much. It stays at least 1.5 of the shaft's drawn radius `r` wide; where that bound
+// holds it (a thin arrow drawn wider than its own radius), the head is drawn longer instead, up
+// to twice its length and half the arrow's `length`. Under the angle at which the head gets a
+// sight marker (addSightMarker) it keeps its size: the marker says which way it points.
+HeadSize headAsSeen(const HeadSize& size, double sightDeg, double r, double length) {
+  const double halfAngleDeg = std::atan(size.radius / size.length) * 180.0 / kPi;
+  if (sightDeg < kSightMarkerCone * halfAngleDeg) {
+    return size;
+  }
+  const double a = sightDeg * kPi / 180.0;
+  const double stand = kHeadStandOut + std::cos(a);
+  const double pointed = size.length * std::sin(a) / stand;
+  if (pointed >= size.radius) {
+    return size;
+  }
+  const double radius = std::max(pointed, std::min(size.radius, 1.5 * r));
+  const double longest = std::max(size.length, std::min(2.0 * size.length, 0.5 * length));
+  return HeadSize{std::clamp(radius * stand / std::sin(a), size.length, longest), radius};
+}
+
 // `r`: its shaft's radius as drawn; `rim`: the casing's width (0: none); in world units.
 void addArrow(std::vector<DrawItem>& items, const Arrow& a, const Color& casing, double r,
-              double rim) {
+              double rim, const Framing& framing) {
   const Eigen::Vector3d d = a.to - a.from;
   const double length = d.norm();
   if (length <= 0.0) {
     return;
   }
   const Eigen::Matrix3d rotation = alignZ(d / length);
-  const HeadSize size = headFor(a.shaftRadius, length);
+  const HeadSize full = headFor(a.shaftRadius, length);
+  const HeadSize size =
+      headAsSeen(full, headSightDeg(framing, a.to, d / length, full.length), r, length);
   const double shaft = a.head ? length - 0.9 * size.length : length;
   const std::size_t first = items.size();
   items.push_back(unitItem(Shape::Cylinder,
@@ -264,18 +307,10 @@ HeadBox addSightMarker(std::vector<DrawItem>& items, const Arrow& a, const Color
   }
   const Eigen::Vector3d along = d / length;
   const Eigen::Matrix4d world = framing.view.inverse();  // the camera's frame in the world
-  const bool orthographic = framing.projection(3, 3) != 0.0;
-  const Eigen::Vector3d eye = world.block<3, 1>(0, 3);
-  const auto toEyeFrom = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
-    return orthographic ? Eigen::Vector3d(world.block<3, 1>(0, 2)) : (eye - p).normalized();
-  };
   const HeadSize size = headFor(a.shaftRadius, length);
   const double pixel = pixelAt(a.to, framing, options);
-  const double cosine = along.dot(toEyeFrom(0.5 * (a.from + a.to)));
+  const double cosine = along.dot(towardsEye(framing, 0.5 * (a.from + a.to)));
   const double sightDeg = std::acos(std::min(1.0, std::abs(cosine))) * 180.0 / kPi;
-  const double headSightDeg =
-      std::acos(std::min(1.0, std::abs(along.dot(toEyeFrom(a.to - along * 0.5 * size.length))))) *
-      180.0 / kPi;
   double wFrom = 0.0;
   double wTo = 0.0;
   const Eigen::Vector2d from =
@@ -287,7 +322,8 @@ HeadBox addSightMarker(std::vector<DrawItem>& items, const Arrow& a, const Color
   }
   // The head seen within its cone's half-angle shows as a disc, with no point to tell which way.
   const double halfAngleDeg = std::atan(size.radius / size.length) * 180.0 / kPi;
-  const bool disc = headSightDeg < kSightMarkerCone * halfAngleDeg;
+  const bool disc =
+      headSightDeg(framing, a.to, along, size.length) < kSightMarkerCone * halfAngleDeg;
   const bool stub =
       sightDeg < kMinSightAngleDeg && (to - from).norm() < kSightMarkerHeads * size.length / pixel;
   if (!disc && !stub) {
@@ -295,7 +331,7 @@ HeadBox addSightMarker(std::vector<DrawItem>& items, const Arrow& a, const Color
   }
   const bool towards = cosine > 0.0;
   const Eigen::Vector3d centre = towards ? a.to : Eigen::Vector3d(a.to - along * size.length);
-  const Eigen::Vector3d normal = toEyeFrom(centre);
+  const Eigen::Vector3d normal = towardsEye(framing, centre);
   Eigen::Vector3d right = world.block<3, 1>(0, 0);
   right = (right - right.dot(normal) * normal).normalized();
   const Eigen::Vector3d up = normal.cross(right);
@@ -394,7 +430,7 @@ DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index
   for (const Arrow& a : figure.arrows) {
     const StrokeWidth w = strokeWidth(figure, a.shaftRadius, a.cased, a.color.a,
                                       0.5 * (a.from + a.to), framing, options);
-    addArrow(items, a, figure.casing, w.radius, w.rim);
+    addArrow(items, a, figure.casing, w.radius, w.rim, framing);
     HeadBox marker = addSightMarker(items, a, figure.casing, w.radius, w.rim, framing, options);
     if (!marker.box.isEmpty()) {
       markers.push_back(std::move(marker));

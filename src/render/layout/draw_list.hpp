@@ -51,6 +51,9 @@ double haloPx(int height);
 // head's lengths.
 inline constexpr double kSightMarkerCone = 1.15;
 inline constexpr double kSightMarkerHeads = 2.5;
+// A head seen near its axis is drawn narrower, so that its tip stands out of its base by at
+// least this many of its radius (the base alone, seen nearly face on, reads as a round blob).
+inline constexpr double kHeadStandOut = 1.5;
 
 // The depth offset (glPolygonOffset's factor and units) that draws a casing nearer than a body
 // face through its vector.
