@@ -66,6 +66,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 include(GNUInstallDirs)
 
+add_subdirectory(src/base)
 add_subdirectory(src/image)
 add_subdirectory(src/core)
 add_subdirectory(src/scene)

@@ -15,12 +15,12 @@ const rotviz::image::Image& input() {
   static const rotviz::image::Image image = [] {
     const char* path = std::getenv("ROTVIZ_BENCH_PNG");
     const std::string file = path != nullptr ? path : ROTVIZ_DEFAULT_BENCH_PNG;
-    rotviz::image::Image out;
-    if (const rotviz::image::Status status = rotviz::image::readPng(file, &out); !status) {
-      std::fprintf(stderr, "%s\n", status.error.c_str());
+    rotviz::Result<rotviz::image::Image> read = rotviz::image::readPng(file);
+    if (!read) {
+      std::fprintf(stderr, "%s\n", read.error().message.c_str());
       std::exit(2);
     }
-    return out;
+    return std::move(read).value();
   }();
   return image;
 }

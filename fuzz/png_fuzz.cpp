@@ -49,12 +49,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if ((data[0] & 1) != 0) {
     fixCrcs(bytes);
   }
-  rotviz::image::Image image;
   // A small pixel limit keeps each run fast; the limit's check is what matters here.
-  const rotviz::image::Status status =
-      rotviz::image::decodePng(bytes, "fuzz.png", &image, 4096LL * 4096LL);
-  if (status.ok() &&
-      image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
+  const rotviz::Result<rotviz::image::Image> image =
+      rotviz::image::decodePng(bytes, "fuzz.png", 4096LL * 4096LL);
+  if (image.ok() &&
+      image->rgba.size() != static_cast<std::size_t>(image->width) * image->height * 4) {
     std::abort();
   }
   return 0;

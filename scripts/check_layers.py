@@ -51,6 +51,7 @@ GROUPS = [
 # The layers: their folders under src/ (the first that holds a file is its layer), their
 # public include folders, their private folders, and generated headers.
 LAYERS = {
+    "base": {"dir": "base", "public": ["base/include"]},
     "core": {"dir": "core", "public": ["core/include"], "generated": ["rotviz/core/version.hpp"]},
     "image": {"dir": "image", "public": ["image/include"]},
     "scene": {"dir": "scene", "public": ["scene/include"],
@@ -68,18 +69,19 @@ LAYERS = {
 # headers ("layer") and whose private ones ("layer/private"). A layer's own private headers
 # are always allowed.
 ALLOWED = {
-    "core": ({"std", "eigen"}, {"core"}),
-    "image": ({"std", "posix", "simd", "stb", "deflate"}, {"image"}),
-    "scene": ({"std", "posix", "eigen", "assimp", "json"}, {"core", "scene"}),
-    "layout": ({"std", "eigen", "stb"}, {"core", "image", "scene", "layout"}),
+    "base": ({"std"}, {"base"}),
+    "core": ({"std", "eigen"}, {"base", "core"}),
+    "image": ({"std", "posix", "simd", "stb", "deflate"}, {"base", "image"}),
+    "scene": ({"std", "posix", "eigen", "assimp", "json"}, {"base", "core", "scene"}),
+    "layout": ({"std", "eigen", "stb"}, {"base", "core", "image", "scene", "layout"}),
     "gl": ({"std", "posix", "eigen", "gl"},
-           {"core", "image", "scene", "layout", "layout/private", "gl"}),
+           {"base", "core", "image", "scene", "layout", "layout/private", "gl"}),
     "vector": ({"std", "eigen", "cairo", "freetype"},
-               {"core", "image", "scene", "layout", "layout/private", "vector"}),
+               {"base", "core", "image", "scene", "layout", "layout/private", "vector"}),
     "pipeline": ({"std", "posix", "eigen", "json"},
-                 {"core", "image", "scene", "layout", "gl", "vector", "pipeline"}),
+                 {"base", "core", "image", "scene", "layout", "gl", "vector", "pipeline"}),
     "cli": ({"std", "posix", "eigen", "cli11", "json"},
-            {"core", "image", "scene", "layout", "gl", "vector", "pipeline", "cli"}),
+            {"base", "core", "image", "scene", "layout", "gl", "vector", "pipeline", "cli"}),
 }
 # Includes whose target is a macro: FreeType's own way (after ft2build.h).
 MACROS = {"vector": re.compile(r"^FT_[A-Z_]+_H$")}
@@ -87,8 +89,9 @@ MACROS = {"vector": re.compile(r"^FT_[A-Z_]+_H$")}
 REACHES = {"gl": ["render/layout"], "vector": ["render/layout"]}
 
 WHY = {
-    "core": "core includes only Eigen and the standard library",
-    "image": "image depends on nothing else of the project (PNG through stb and libdeflate)",
+    "base": "base is the standard library only: Result and Error, for every layer",
+    "core": "core includes only Eigen, base and the standard library",
+    "image": "image depends on nothing of the project but base (PNG through stb and libdeflate)",
     "scene": "scene includes core only (assimp and JSON inside), no rendering",
     "layout": "render/layout links neither GL nor Cairo: core, image, scene and its own",
     "gl": "render/gl is the GL backend: the layout, GL and EGL, no Cairo",

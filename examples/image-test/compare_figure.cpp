@@ -14,10 +14,12 @@ int main(int argc, char** argv) {
   rotviz::image::Image golden;
   rotviz::image::Image actual;
   for (const auto& [path, image] : {std::pair{argv[1], &golden}, std::pair{argv[2], &actual}}) {
-    if (const rotviz::image::Status status = rotviz::image::readPng(path, image); !status) {
-      std::fprintf(stderr, "%s\n", status.error.c_str());
+    rotviz::Result<rotviz::image::Image> read = rotviz::image::readPng(path);
+    if (!read) {
+      std::fprintf(stderr, "%s\n", read.error().message.c_str());
       return 2;
     }
+    *image = std::move(read).value();
   }
   rotviz::image::DiffOptions options;
   options.threshold = 0.1;

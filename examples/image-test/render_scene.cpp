@@ -43,9 +43,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "render_scene: %s\n", rendered.error().message.c_str());
     return 2;
   }
-  if (const rotviz::image::Status status = rotviz::image::writePng(rendered->image, argv[2]);
+  if (const rotviz::Result<void> status = rotviz::image::writePng(rendered->image, argv[2]);
       !status) {
-    std::fprintf(stderr, "render_scene: %s\n", status.error.c_str());
+    std::fprintf(stderr, "render_scene: %s\n", status.error().message.c_str());
     return 2;
   }
   return 0;

@@ -81,9 +81,11 @@ int runDiff(const DiffFlags& flags) {
   }
   image::Image mask;
   if (!flags.mask.empty()) {
-    if (const image::Status s = image::readPng(flags.mask, &mask); !s) {
-      return fail("--mask: " + s.error);
+    Result<image::Image> read = image::readPng(flags.mask);
+    if (!read) {
+      return fail("--mask: " + read.error().message);
     }
+    mask = std::move(read).value();
     options.mask = &mask;
   }
 
@@ -96,8 +98,8 @@ int runDiff(const DiffFlags& flags) {
   }
   if (!folderA) {
     if (!flags.diffOut.empty()) {
-      if (const image::Status name = image::checkImageFileName(flags.diffOut); !name) {
-        return fail("--diff-out: " + name.error);
+      if (const Result<void> name = image::checkImageFileName(flags.diffOut); !name) {
+        return fail("--diff-out: " + name.error().message);
       }
       for (const std::string& input : {flags.a, flags.b, flags.mask}) {
         if (!input.empty() && sameFile(flags.diffOut, input)) {

@@ -4,7 +4,7 @@
 
 #include <optional>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/render/context.hpp"
 #include "rotviz/scene/mesh.hpp"
 

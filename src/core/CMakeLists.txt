@@ -8,6 +8,6 @@ target_include_directories(rotviz_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(rotviz_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:rotviz_warnings>)
+target_link_libraries(rotviz_core PUBLIC rotviz::base Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:rotviz_warnings>)
 install(TARGETS rotviz_core EXPORT rotvizTargets)
 install(DIRECTORY include/ ${CMAKE_CURRENT_BINARY_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

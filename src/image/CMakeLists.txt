@@ -1,5 +1,5 @@
 # rotviz::image — RGBA8 images, PNG read (stb_image) and write (stb_image_write + libdeflate).
-# Depends on nothing else in the project.
+# Depends on nothing else in the project but rotviz::base.
 find_library(ROTVIZ_LIBDEFLATE deflate REQUIRED)
 find_path(ROTVIZ_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
 find_path(ROTVIZ_STB_INCLUDE stb/stb_image_write.h REQUIRED)
@@ -14,6 +14,6 @@ target_include_directories(rotviz_image PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # SYSTEM: third-party headers, not ours to lint.
 target_include_directories(rotviz_image SYSTEM PRIVATE ${ROTVIZ_LIBDEFLATE_INCLUDE} ${ROTVIZ_STB_INCLUDE})
-target_link_libraries(rotviz_image PRIVATE ${ROTVIZ_LIBDEFLATE} $<BUILD_INTERFACE:rotviz_warnings>)
+target_link_libraries(rotviz_image PUBLIC rotviz::base PRIVATE ${ROTVIZ_LIBDEFLATE} $<BUILD_INTERFACE:rotviz_warnings>)
 install(TARGETS rotviz_image EXPORT rotvizTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -247,7 +247,7 @@ std::vector<std::uint8_t> encodePng(const Image& image, PngCompression compressi
 namespace {
 
 // Writes `bytes` to a new temporary beside `path`; its name, or an error (nothing left).
-Status writeTemporary(const FileBytes& file, std::string* temporary) {
+Result<std::string> writeTemporary(const FileBytes& file) {
   const std::string& path = file.path;
   const std::size_t slash = path.find_last_of('/');
   const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash);
@@ -257,17 +257,18 @@ Status writeTemporary(const FileBytes& file, std::string* temporary) {
   constexpr std::string_view kSuffix = ".tmp-XXXXXX";
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
   const std::string kept = name.substr(0, std::min(name.size(), kMaxName - kSuffix.size()));
-  *temporary =
+  std::string temporary =
       (slash == std::string::npos ? "" : path.substr(0, slash + 1)) + kept + std::string(kSuffix);
   // mkstemp creates the temporary in the target folder, so the rename cannot cross devices.
-  const int fd = createTemporary(*temporary);
-  if (fd < 0) {
-    return Status{path + ": cannot create a file in " + folder + ": " + errnoText()};
+  const Result<int> created = createTemporary(temporary);
+  if (!created) {
+    return Error{path + ": cannot create a file in " + folder + ": " + created.error().message};
   }
+  const int fd = *created;
   const auto fail = [&](const std::string& reason) {
-    ::unlink(temporary->c_str());
-    dropTemporary(*temporary);
-    return Status{path + ": write failed: " + reason};
+    ::unlink(temporary.c_str());
+    dropTemporary(temporary);
+    return Error{path + ": write failed: " + reason};
   };
   std::size_t done = 0;
   while (done < file.size) {
@@ -289,28 +290,28 @@ Status writeTemporary(const FileBytes& file, std::string* temporary) {
   if (::close(fd) != 0) {
     return fail(errnoText());
   }
-  return Status{};
+  return temporary;
 }
 
 }  // namespace
 
-Status makeFolderOf(const std::string& path) {
+Result<void> makeFolderOf(const std::string& path) {
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   std::error_code error;
   if (folder.empty() || std::filesystem::is_directory(folder, error)) {
-    return Status{};
+    return {};
   }
   std::filesystem::create_directories(folder, error);
   if (!std::filesystem::is_directory(folder)) {
-    return Status{path + ": cannot make the folder " + folder.string() + ": " +
-                  (error ? error.message() : std::string("a file of that name is in the way"))};
+    return Error{path + ": cannot make the folder " + folder.string() + ": " +
+                 (error ? error.message() : std::string("a file of that name is in the way"))};
   }
-  return Status{};
+  return {};
 }
 
-Status writeFilesAtomically(const std::vector<FileBytes>& files) {
+Result<void> writeFilesAtomically(const std::vector<FileBytes>& files) {
   for (const FileBytes& file : files) {
-    if (Status made = makeFolderOf(file.path); !made) {
+    if (Result<void> made = makeFolderOf(file.path); !made) {
       return made;
     }
   }
@@ -322,19 +323,19 @@ Status writeFilesAtomically(const std::vector<FileBytes>& files) {
     }
   };
   for (const FileBytes& file : files) {
-    std::string temporary;
-    if (Status written = writeTemporary(file, &temporary); !written) {
+    Result<std::string> temporary = writeTemporary(file);
+    if (!temporary) {
       removeAll();
-      return written;
+      return temporary.error();
     }
-    temporaries.push_back(temporary);
+    temporaries.push_back(std::move(temporary).value());
   }
   // The files a set replaces are kept (a hard link beside each) until the whole set is in
   // place: when one rename fails, those renamed before are put back as they were, so that a
   // failed run leaves the previous set, not a mixed one nor none.
   if (!beginCommit()) {
     removeAll();
-    return Status{files.front().path + ": not written: the run is being stopped"};
+    return Error{files.front().path + ": not written: the run is being stopped"};
   }
   std::vector<std::string> kept(files.size());
   for (std::size_t i = 0; i < files.size(); ++i) {
@@ -370,50 +371,50 @@ Status writeFilesAtomically(const std::vector<FileBytes>& files) {
       removeAll();
       dropKept();
       endCommit();
-      return Status{files[i].path + ": cannot rename the finished file into place: " + reason};
+      return Error{files[i].path + ": cannot rename the finished file into place: " + reason};
     }
     dropTemporary(temporaries[i]);
   }
   dropKept();
   endCommit();
-  return Status{};
+  return {};
 }
 
-Status writeFileAtomically(const std::string& path, const void* data, std::size_t size) {
+Result<void> writeFileAtomically(const std::string& path, const void* data, std::size_t size) {
   return writeFilesAtomically({FileBytes{path, static_cast<const std::uint8_t*>(data), size}});
 }
 
-Status checkImageFileName(const std::string& path) {
+Result<void> checkImageFileName(const std::string& path) {
   const std::string name = std::filesystem::path(path).filename().string();
   const std::size_t dot = name.rfind('.');
   std::string extension = dot == std::string::npos || dot == 0 ? "" : name.substr(dot);
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (extension == ".png") {
-    return Status{};
+    return {};
   }
   const std::string what = extension.empty()
                                ? "has no extension"
                                : "is a " + extension + " file, a format rotviz does not write";
-  return Status{path + ": " + what + " (it writes .png images)"};
+  return Error{path + ": " + what + " (it writes .png images)"};
 }
 
-Status writePng(const Image& image, const std::string& path, PngCompression compression) {
+Result<void> writePng(const Image& image, const std::string& path, PngCompression compression) {
   return writePngAndFile(image, path, compression, nullptr);
 }
 
-Status writePngAndFile(const Image& image, const std::string& path, PngCompression compression,
-                       const FileBytes* also) {
-  if (Status name = checkImageFileName(path); !name) {
+Result<void> writePngAndFile(const Image& image, const std::string& path,
+                             PngCompression compression, const FileBytes* also) {
+  if (Result<void> name = checkImageFileName(path); !name) {
     return name;
   }
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
-    return Status{path + ": cannot write an empty or inconsistent image"};
+    return Error{path + ": cannot write an empty or inconsistent image"};
   }
   const std::vector<std::uint8_t> png = encodePng(image, compression);
   if (png.empty()) {
-    return Status{path + ": PNG encoding failed"};
+    return Error{path + ": PNG encoding failed"};
   }
   std::vector<FileBytes> files = {FileBytes{path, png.data(), png.size()}};
   if (also != nullptr) {
@@ -422,22 +423,22 @@ Status writePngAndFile(const Image& image, const std::string& path, PngCompressi
   return writeFilesAtomically(files);
 }
 
-Status readPng(const std::string& path, Image* out, long long maxPixels) {
+Result<Image> readPng(const std::string& path, long long maxPixels) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) {
-    return Status{path + ": cannot open: " + errnoText()};
+    return Error{path + ": cannot open: " + errnoText()};
   }
   if (!S_ISREG(info.st_mode)) {
-    return Status{path + ": not a regular file" +
-                  (S_ISDIR(info.st_mode) ? std::string(" (a folder)") : std::string())};
+    return Error{path + ": not a regular file" +
+                 (S_ISDIR(info.st_mode) ? std::string(" (a folder)") : std::string())};
   }
   if (info.st_size > kMaxPngFileBytes) {
-    return Status{path + ": " + std::to_string(info.st_size) +
-                  " bytes, more than the PNG file limit of " + std::to_string(kMaxPngFileBytes)};
+    return Error{path + ": " + std::to_string(info.st_size) +
+                 " bytes, more than the PNG file limit of " + std::to_string(kMaxPngFileBytes)};
   }
   FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) {
-    return Status{path + ": cannot open: " + errnoText()};
+    return Error{path + ": cannot open: " + errnoText()};
   }
   std::vector<std::uint8_t> bytes;
   std::uint8_t buffer[1 << 16];
@@ -448,24 +449,24 @@ Status readPng(const std::string& path, Image* out, long long maxPixels) {
   const bool readError = std::ferror(file) != 0;
   std::fclose(file);
   if (readError) {
-    return Status{path + ": read failed"};
+    return Error{path + ": read failed"};
   }
-  return decodePng(bytes, path, out, maxPixels);
+  return decodePng(bytes, path, maxPixels);
 }
 
 namespace {
 
-Status decodeWithin(const std::vector<std::uint8_t>& input, const std::string& path, Image* out,
-                    long long maxPixels);
+Result<Image> decodeWithin(const std::vector<std::uint8_t>& input, const std::string& path,
+                           long long maxPixels);
 
 }  // namespace
 
 // What decoding allocates (the inflated rows, the pixels) is found only as it goes: out of
 // memory names the image and what it needed, not std::bad_alloc.
-Status decodePng(const std::vector<std::uint8_t>& input, const std::string& path, Image* out,
-                 long long maxPixels) {
+Result<Image> decodePng(const std::vector<std::uint8_t>& input, const std::string& path,
+                        long long maxPixels) {
   try {
-    return decodeWithin(input, path, out, maxPixels);
+    return decodeWithin(input, path, maxPixels);
   } catch (const std::bad_alloc&) {
     constexpr std::size_t kHeaderEnd = 24;  // signature, IHDR's length and type, width, height
     std::string size = "its pixels";
@@ -480,36 +481,34 @@ Status decodePng(const std::vector<std::uint8_t>& input, const std::string& path
       size = "its " + std::to_string(w) + "x" + std::to_string(h) + " pixels";
       bytes = 2 * w * h * 4;  // the inflated rows and the RGBA pixels
     }
-    *out = Image{};
-    return Status{path + ": not enough memory to decode " + size +
-                  (bytes > 0 ? " (about " + std::to_string(bytes >> 20) + " MiB)" : std::string())};
+    return Error{path + ": not enough memory to decode " + size +
+                 (bytes > 0 ? " (about " + std::to_string(bytes >> 20) + " MiB)" : std::string())};
   }
 }
 
 namespace {
 
-Status decodeWithin(const std::vector<std::uint8_t>& input, const std::string& path, Image* out,
-                    long long maxPixels) {
+Result<Image> decodeWithin(const std::vector<std::uint8_t>& input, const std::string& path,
+                           long long maxPixels) {
   // Empty IDAT chunks are legal, but stb_image copies a first empty one to a null buffer
   // (undefined behaviour, found by fuzz/png_fuzz): leave them out, they hold no data.
   std::vector<std::uint8_t> stripped;
   const std::vector<std::uint8_t>& bytes = withoutEmptyIdat(input, stripped) ? stripped : input;
   if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {
-    return Status{path + ": too large for a PNG rotviz reads"};
+    return Error{path + ": too large for a PNG rotviz reads"};
   }
   if (const std::string problem = checkChunks(bytes); !problem.empty()) {
-    return Status{path + ": " + problem};
+    return Error{path + ": " + problem};
   }
-  std::string problem;
+  Image out;
   std::vector<std::uint8_t> safePalette;
-  switch (decodeCommonPng(bytes, maxPixels, out, &problem, &safePalette)) {
-    case FastDecode::Decoded:
-      out->text = textChunks(bytes, &out->dpi);
-      return Status{};
-    case FastDecode::Refused:
-      return Status{path + ": " + problem};
-    case FastDecode::NotHandled:
-      break;
+  const Result<FastDecode> fast = decodeCommonPng(bytes, maxPixels, &out, &safePalette);
+  if (!fast) {
+    return withContext(path, fast.error());
+  }
+  if (*fast == FastDecode::Decoded) {
+    out.text = textChunks(bytes, &out.dpi);
+    return out;
   }
   const std::vector<std::uint8_t>& forStb = safePalette.empty() ? bytes : safePalette;
   const auto size = static_cast<int>(forStb.size());
@@ -517,22 +516,22 @@ Status decodeWithin(const std::vector<std::uint8_t>& input, const std::string& p
   int height = 0;
   // The header first: refuse absurd dimensions before any pixel memory is allocated.
   if (stb::info(forStb.data(), size, &width, &height) == 0) {
-    return Status{path + ": not a readable PNG: " + stb::failureReason()};
+    return Error{path + ": not a readable PNG: " + stb::failureReason()};
   }
   if (width <= 0 || height <= 0 || static_cast<long long>(width) * height > maxPixels) {
-    return Status{path + ": PNG declares " + std::to_string(width) + "x" + std::to_string(height) +
-                  " pixels, more than the limit of " + std::to_string(maxPixels)};
+    return Error{path + ": PNG declares " + std::to_string(width) + "x" + std::to_string(height) +
+                 " pixels, more than the limit of " + std::to_string(maxPixels)};
   }
   unsigned char* pixels = stb::loadRgba(forStb.data(), size, &width, &height);
   if (pixels == nullptr) {
-    return Status{path + ": cannot decode PNG: " + stb::failureReason()};
+    return Error{path + ": cannot decode PNG: " + stb::failureReason()};
   }
-  out->width = width;
-  out->height = height;
-  out->rgba.assign(pixels, pixels + static_cast<std::size_t>(width) * height * 4);
+  out.width = width;
+  out.height = height;
+  out.rgba.assign(pixels, pixels + static_cast<std::size_t>(width) * height * 4);
   stb::release(pixels);
-  out->text = textChunks(bytes, &out->dpi);
-  return Status{};
+  out.text = textChunks(bytes, &out.dpi);
+  return out;
 }
 
 }  // namespace

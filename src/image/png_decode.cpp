@@ -205,8 +205,8 @@ std::vector<std::uint8_t> withFullPalette(const std::vector<std::uint8_t>& png, 
 
 }  // namespace
 
-FastDecode decodeCommonPng(const std::vector<std::uint8_t>& png, long long maxPixels, Image* out,
-                           std::string* problem, std::vector<std::uint8_t>* stbInput) {
+Result<FastDecode> decodeCommonPng(const std::vector<std::uint8_t>& png, long long maxPixels,
+                                   Image* out, std::vector<std::uint8_t>* stbInput) {
   // IHDR comes first (checkChunks has checked the chunk structure).
   if (png.size() < 33 || std::memcmp(png.data() + 12, "IHDR", 4) != 0 ||
       bigEndian32(png.data() + 8) != 13) {
@@ -222,9 +222,8 @@ FastDecode decodeCommonPng(const std::vector<std::uint8_t>& png, long long maxPi
     return FastDecode::NotHandled;
   }
   if (static_cast<long long>(width) * height > maxPixels) {
-    *problem = "PNG declares " + std::to_string(width) + "x" + std::to_string(height) +
-               " pixels, more than the limit of " + std::to_string(maxPixels);
-    return FastDecode::Refused;
+    return Error{"PNG declares " + std::to_string(width) + "x" + std::to_string(height) +
+                 " pixels, more than the limit of " + std::to_string(maxPixels)};
   }
   const int channels = colour == 0   ? 1
                        : colour == 2 ? 3
@@ -271,10 +270,9 @@ FastDecode decodeCommonPng(const std::vector<std::uint8_t>& png, long long maxPi
       decompressor.get(), compressed.data(), compressed.size(), data.get(), expected + 1, &actual);
   if (result == LIBDEFLATE_INSUFFICIENT_SPACE ||
       (result == LIBDEFLATE_SUCCESS && actual > expected)) {
-    *problem = "corrupt: the image data inflates to more than the " + std::to_string(expected) +
-               " bytes its " + std::to_string(width) + "x" + std::to_string(height) +
-               " header implies";
-    return FastDecode::Refused;
+    return Error{"corrupt: the image data inflates to more than the " + std::to_string(expected) +
+                 " bytes its " + std::to_string(width) + "x" + std::to_string(height) +
+                 " header implies"};
   }
   if (!fast || colourKey || result != LIBDEFLATE_SUCCESS || actual != expected) {
     if (stbInput != nullptr && palette != 0) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rotviz/base/result.hpp"
 #include "rotviz/image/image.hpp"
 
 namespace rotviz::image {
@@ -18,8 +19,6 @@ namespace rotviz::image {
 enum class FastDecode {
   Decoded,     // `out` holds the pixels
   NotHandled,  // not a PNG of the kind above, or its data did not inflate: use stb_image
-  Refused,     // `problem` says why: more than maxPixels pixels in the header, or image data
-               // that inflates to more than the header's size needs (a decompression bomb)
 };
 
 // `png` has passed checkChunks (signature, chunk lengths and CRCs, IEND). For every PNG, also
@@ -27,8 +26,10 @@ enum class FastDecode {
 // implies (so a bomb stops there); for those, `stbInput` may receive a copy of the bytes with
 // the palette padded to 256 entries (opaque black beyond the file's, as libpng reads an index
 // past the palette), so that no index reads memory stb_image never wrote. Empty when the
-// bytes can go to stb_image as they are.
-FastDecode decodeCommonPng(const std::vector<std::uint8_t>& png, long long maxPixels, Image* out,
-                           std::string* problem, std::vector<std::uint8_t>* stbInput = nullptr);
+// bytes can go to stb_image as they are. An error (without the file's name) refuses the PNG:
+// more than maxPixels pixels in the header, or image data that inflates to more than the
+// header's size needs (a decompression bomb).
+Result<FastDecode> decodeCommonPng(const std::vector<std::uint8_t>& png, long long maxPixels,
+                                   Image* out, std::vector<std::uint8_t>* stbInput = nullptr);
 
 }  // namespace rotviz::image

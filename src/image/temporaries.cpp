@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -33,17 +34,17 @@ Registry& registry() {
 
 }  // namespace
 
-int createTemporary(std::string& pattern) {
+Result<int> createTemporary(std::string& pattern) {
   Registry& r = registry();
   const std::lock_guard<std::mutex> lock(r.mutex);
   if (r.closed) {
-    errno = ECANCELED;  // the run is being stopped
-    return -1;
+    return Error{std::strerror(ECANCELED)};  // the run is being stopped
   }
   const int fd = ::mkstemp(pattern.data());
-  if (fd >= 0) {
-    r.paths.insert(pattern);
+  if (fd < 0) {
+    return Error{std::strerror(errno)};
   }
+  r.paths.insert(pattern);
   return fd;
 }
 

@@ -137,9 +137,9 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   std::vector<int> frames = selection->frames;
   if (files.resume) {
     std::erase_if(frames, [&](int k) {
-      image::Image done;
-      return image::readPng(pattern->name(k), &done).ok() && done.width == layout.width(in) &&
-             done.height == layout.height(in) && done.text == fingerprintOf(k);
+      const Result<image::Image> done = image::readPng(pattern->name(k));
+      return done && done->width == layout.width(in) && done->height == layout.height(in) &&
+             done->text == fingerprintOf(k);
     });
   }
   if (Result<void> ok =
@@ -170,18 +170,18 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
                                 shown, &renderer, files.latex)
              : drawFrames(layout, in, values, renderer, frames, *pattern, fingerprintOf,
                           !in.manifest.empty(), shown);
-  if (!drawn.error.empty()) {
-    return Error{"-o: " + drawn.error +
+  if (!drawn.outcome) {
+    return Error{"-o: " + drawn.outcome.error().message +
                  (drawn.written == 0 ? std::string(" (no frame was written)")
                                      : " (the " + std::to_string(drawn.written) +
                                            " frames written before it are complete)")};
   }
   if (!in.manifest.empty()) {
     const std::string json = sequenceManifest(files.output, in, values, layout, drawn.manifest);
-    if (const image::Status status =
+    if (const Result<void> status =
             image::writeFileAtomically(in.manifest, json.data(), json.size());
         !status) {
-      return Error{"--manifest: " + status.error};
+      return withContext("--manifest", status.error());
     }
   }
   report.written = count;

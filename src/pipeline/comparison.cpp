@@ -62,14 +62,16 @@ std::optional<PngFingerprint> fingerprintOf(const image::Image& image) {
 Result<Comparison> compareFiles(const std::string& pathA, const std::string& pathB,
                                 const image::DiffOptions& options, const Tolerance& tolerance,
                                 const std::string& maskName, const std::string& diffOut) {
-  image::Image a;
-  image::Image b;
-  if (const image::Status s = image::readPng(pathA, &a); !s) {
-    return Error{s.error};
+  Result<image::Image> readA = image::readPng(pathA);
+  if (!readA) {
+    return readA.error();
   }
-  if (const image::Status s = image::readPng(pathB, &b); !s) {
-    return Error{s.error};
+  Result<image::Image> readB = image::readPng(pathB);
+  if (!readB) {
+    return readB.error();
   }
+  const image::Image a = std::move(readA).value();
+  const image::Image b = std::move(readB).value();
   // A mask is made for the images it masks: another size is a mistake, not a partial mask.
   if (const image::Image* mask = options.mask;
       mask != nullptr && a.width == b.width && a.height == b.height &&
@@ -90,8 +92,8 @@ Result<Comparison> compareFiles(const std::string& pathA, const std::string& pat
   out.fingerprintA = fingerprintOf(a);
   out.fingerprintB = fingerprintOf(b);
   if (!diffOut.empty() && !out.report.sizeMismatch) {
-    if (const image::Status s = image::writePng(out.report.diffImage, diffOut); !s) {
-      return Error{"--diff-out: " + s.error};
+    if (const Result<void> s = image::writePng(out.report.diffImage, diffOut); !s) {
+      return withContext("--diff-out", s.error());
     }
   }
   out.report.diffImage = image::Image{};  // written; a folder's pairs do not keep theirs

@@ -232,8 +232,8 @@ Result<PatternLock> PatternLock::take(const FramePattern& pattern,
   constexpr std::size_t kRoom = 255 - std::string_view(". .rotviz-lock").size() + 1;
   const std::string path =
       (folder / ("." + name.substr(0, std::min(name.size(), kRoom)) + ".rotviz-lock")).string();
-  if (const image::Status made = image::makeFolderOf(path); !made) {
-    return Error{"-o: " + made.error};
+  if (const Result<void> made = image::makeFolderOf(path); !made) {
+    return withContext("-o", made.error());
   }
   for (int attempt = 0; attempt < 100; ++attempt) {
     const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);

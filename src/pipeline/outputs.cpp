@@ -182,16 +182,17 @@ Result<void> checkNotSame(const std::string& outputFlag, const std::string& outp
 }
 
 Result<void> checkImageOutput(const std::string& flag, const std::string& path) {
-  if (const image::Status name = image::checkImageFileName(path); !name) {
-    return Error{flag + ": " + name.error};
+  if (const Result<void> name = image::checkImageFileName(path); !name) {
+    return withContext(flag, name.error());
   }
   return checkOutputFolder(flag, path);
 }
 
 Result<void> checkFigureName(const std::string& flag, const std::string& path) {
   if (!render::vectorFormatOf(path)) {
-    if (const image::Status name = image::checkImageFileName(path); !name) {
-      return Error{flag + ": " + name.error.substr(0, name.error.rfind(" (")) +
+    if (const Result<void> name = image::checkImageFileName(path); !name) {
+      const std::string& what = name.error().message;
+      return Error{flag + ": " + what.substr(0, what.rfind(" (")) +
                    " (it writes .png, .pdf and .svg figures)"};
     }
   }

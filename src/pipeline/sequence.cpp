@@ -75,9 +75,13 @@ class FrameWriter {
     const std::lock_guard<std::mutex> lock(mutex_);
     return written_;
   }
-  [[nodiscard]] std::string error() {
+  // The first frame in order that failed, if one has.
+  [[nodiscard]] Result<void> outcome() {
     const std::lock_guard<std::mutex> lock(mutex_);
-    return error_;
+    if (error_.empty()) {
+      return {};
+    }
+    return Error{error_};
   }
 
  private:
@@ -104,12 +108,12 @@ class FrameWriter {
           continue;
         }
       }
-      const image::Status status = image::writePng(job.frame->image, job.path, compression_);
+      const Result<void> status = image::writePng(job.frame->image, job.path, compression_);
       {
         const std::lock_guard<std::mutex> lock(mutex_);
         // The first frame in order that failed (workers finish out of order).
         if (!status && (error_.empty() || job.index < errorIndex_)) {
-          error_ = "frame " + std::to_string(job.index) + ": " + status.error;
+          error_ = "frame " + std::to_string(job.index) + ": " + status.error().message;
           errorIndex_ = job.index;
         } else if (status) {
           ++written_;
@@ -134,9 +138,9 @@ class FrameWriter {
 
 // A frame's page, written atomically; with `latex` its NAME_tex too, the page's labels and
 // titles as LaTeX (the page is the whole frame, not cropped), both or neither.
-image::Status writePage(const std::string& file, const render::VectorPage& page,
-                        const std::vector<render::VectorPanel>& panels,
-                        const std::vector<render::VectorTitle>& titles, bool latex) {
+Result<void> writePage(const std::string& file, const render::VectorPage& page,
+                       const std::vector<render::VectorPanel>& panels,
+                       const std::vector<render::VectorTitle>& titles, bool latex) {
   if (!latex) {
     return image::writeFileAtomically(file, page.bytes.data(), page.bytes.size());
   }
@@ -422,7 +426,7 @@ DrawnFrames drawFrames(
   DrawnFrames out;
   render::RenderedImage drawn;  // a part's picture, before it is pasted into the frame
   for (const int k : frames) {
-    if (std::string failed = writer.error(); !failed.empty()) {
+    if (!writer.outcome()) {
       break;
     }
     std::unique_ptr<render::RenderedImage> frame = writer.take();
@@ -438,9 +442,9 @@ DrawnFrames drawFrames(
       render::RenderedImage& target = layout.backdrop.rgba.empty() ? *frame : drawn;
       if (Result<void> ok = renderer.renderFrame(*part.plan, k, sceneFrame(part.in, t), target);
           !ok) {
-        out.error = "frame " + std::to_string(k) +
-                    (layout.grid ? ", panel " + std::to_string(i) : std::string()) + ": " +
-                    ok.error().message;
+        out.outcome = Error{"frame " + std::to_string(k) +
+                            (layout.grid ? ", panel " + std::to_string(i) : std::string()) + ": " +
+                            ok.error().message};
         break;
       }
       if (&target == &drawn) {
@@ -451,7 +455,7 @@ DrawnFrames drawFrames(
                                            movedAnchors(target.anchors, part.box[0], part.box[1])});
       }
     }
-    if (!out.error.empty()) {
+    if (!out.outcome) {
       break;
     }
     frame->image.text = fingerprint(k);
@@ -465,8 +469,8 @@ DrawnFrames drawFrames(
   writer.finish();
   out.written = writer.written();
   progress(out.written);
-  if (out.error.empty()) {
-    out.error = writer.error();
+  if (out.outcome) {
+    out.outcome = writer.outcome();
   }
   return out;
 }
@@ -506,9 +510,9 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
     const FramePart& part = layout.parts[p];
     if (render::needsRasterLayer(sceneFrame(part.in, values.timeline.parameter(0)))) {
       if (renderer == nullptr) {
-        out.error = "PDF and SVG frames of a body of more than " +
-                    std::to_string(render::kMaxVectorMeshTriangles) +
-                    " triangles need a GL renderer for its raster layer";
+        out.outcome = Error{"PDF and SVG frames of a body of more than " +
+                            std::to_string(render::kMaxVectorMeshTriangles) +
+                            " triangles need a GL renderer for its raster layer"};
         return out;
       }
       rasterPlans[p] = *part.plan;
@@ -568,15 +572,15 @@ DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
         // the raster layer's error
       } else if (!page) {
         error = "frame " + std::to_string(k) + ": " + page.error().message;
-      } else if (const image::Status status = writePage(file, *page, panels, titles, latex);
+      } else if (const Result<void> status = writePage(file, *page, panels, titles, latex);
                  !status) {
-        error = status.error;
+        error = status.error().message;
       }
       const std::lock_guard<std::mutex> lock(mutex);
       if (!error.empty()) {
         if (i < failedAt) {
           failedAt = i;
-          out.error = error;
+          out.outcome = Error{error};
         }
         return;
       }

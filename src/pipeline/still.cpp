@@ -28,15 +28,15 @@ Result<void> writeAll(const std::vector<image::FileBytes>& files,
     paths.push_back(file.path);
   }
   image::removeLeftTemporaries(paths);
-  const image::Status status = image::writeFilesAtomically(files);
+  const Result<void> status = image::writeFilesAtomically(files);
   if (status) {
     return {};
   }
   std::string flag = "-o: ";
   for (const auto& [name, path] : flags) {
-    flag = !path.empty() && status.error.rfind(path, 0) == 0 ? name + ": " : flag;
+    flag = !path.empty() && status.error().message.rfind(path, 0) == 0 ? name + ": " : flag;
   }
-  return Error{(namesFlags ? flag : std::string()) + status.error +
+  return Error{(namesFlags ? flag : std::string()) + status.error().message +
                (files.size() == 1 ? "" : " (none of the files was written)")};
 }
 

@@ -101,19 +101,19 @@ Result<void> checkFinite(const aiScene* scene, const std::string& name) {
 
 // Reads with kReadFlags, checks, then applies kProcessFlags. `file` gives the bytes the importer
 // read, for importerMessage.
-const aiScene* process(Assimp::Importer& importer, const aiScene* scene, const std::string& name,
-                       const std::function<std::string()>& file, std::string* error) {
+Result<const aiScene*> process(Assimp::Importer& importer, const aiScene* scene,
+                               const std::string& name, const std::function<std::string()>& file) {
   if (scene == nullptr) {
-    *error = name + ": cannot load mesh: " + importerMessage(importer.GetErrorString(), file());
-    return nullptr;
+    return Error{name +
+                 ": cannot load mesh: " + importerMessage(importer.GetErrorString(), file())};
   }
   if (Result<void> finite = checkFinite(scene, name); !finite) {
-    *error = finite.error().message;
-    return nullptr;
+    return finite.error();
   }
   const aiScene* processed = importer.ApplyPostProcessing(kProcessFlags);
   if (processed == nullptr) {
-    *error = name + ": cannot process mesh: " + importerMessage(importer.GetErrorString(), file());
+    return Error{name +
+                 ": cannot process mesh: " + importerMessage(importer.GetErrorString(), file())};
   }
   return processed;
 }
@@ -318,11 +318,9 @@ Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path, const 
       [&path, &limits] {
         Assimp::Importer importer;
         configure(importer);
-        std::string failure;
-        const aiScene* scene = process(
-            importer, importer.ReadFile(path, kReadFlags), path, [&path] { return fileHead(path); },
-            &failure);
-        return scene == nullptr ? MeshResult(Error{failure}) : convert(scene, path, limits);
+        const Result<const aiScene*> scene = process(importer, importer.ReadFile(path, kReadFlags),
+                                                     path, [&path] { return fileHead(path); });
+        return scene ? convert(*scene, path, limits) : MeshResult(scene.error());
       },
       path, limits);
 }
@@ -371,12 +369,11 @@ Result<std::shared_ptr<const MeshData>> loadMeshFromMemory(std::string_view byte
       [bytes, &formatHint, &name, &limits] {
         Assimp::Importer importer;
         configure(importer);
-        std::string failure;
-        const aiScene* scene = process(
+        const Result<const aiScene*> scene = process(
             importer,
             importer.ReadFileFromMemory(bytes.data(), bytes.size(), kReadFlags, formatHint.c_str()),
-            name, [bytes] { return std::string(bytes.substr(0, kMessageCheckBytes)); }, &failure);
-        return scene == nullptr ? MeshResult(Error{failure}) : convert(scene, name, limits);
+            name, [bytes] { return std::string(bytes.substr(0, kMessageCheckBytes)); });
+        return scene ? convert(*scene, name, limits) : MeshResult(scene.error());
       },
       name, limits);
 }

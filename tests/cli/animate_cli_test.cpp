@@ -137,12 +137,16 @@ TEST_F(AnimateCli, TitledSceneDrawsItsTitleOverEveryFrame) {
   EXPECT_EQ(m["title_box"], json::parse("[0, 0, 320, 24]"));  // a tenth of the height
   EXPECT_EQ(m["figure_box"], json::parse("[0, 24, 320, 216]"));
   rotviz::image::Image still;
-  ASSERT_TRUE(rotviz::image::readPng((folder_ / "still.png").string(), &still).ok());
+  auto read140 = rotviz::image::readPng((folder_ / "still.png").string());
+  ASSERT_TRUE(read140.ok());
+  still = std::move(read140).value();
   const std::size_t band = 320u * 24u * 4u;
   std::vector<rotviz::image::Image> frames(3);
   for (int k = 0; k < 3; ++k) {
     const std::string name = "f" + std::to_string(k) + ".png";
-    ASSERT_TRUE(rotviz::image::readPng((folder_ / name).string(), &frames[k]).ok()) << name;
+    auto read145 = rotviz::image::readPng((folder_ / name).string());
+    ASSERT_TRUE(read145.ok()) << name;
+    frames[k] = std::move(read145).value();
     ASSERT_EQ(frames[k].width, 320);
     ASSERT_EQ(frames[k].height, 240);
     EXPECT_TRUE(
@@ -201,8 +205,12 @@ TEST_F(AnimateCli, PanelsAnimateSideBySide) {
   ASSERT_EQ(rotvizIn(folder_, {"render", "--scene", "p.json", "-o", "still.png"}).exitCode, 0);
   rotviz::image::Image still;
   rotviz::image::Image frame;
-  ASSERT_TRUE(rotviz::image::readPng((folder_ / "still.png").string(), &still).ok());
-  ASSERT_TRUE(rotviz::image::readPng((folder_ / "f3.png").string(), &frame).ok());
+  auto read204 = rotviz::image::readPng((folder_ / "still.png").string());
+  ASSERT_TRUE(read204.ok());
+  still = std::move(read204).value();
+  auto read205 = rotviz::image::readPng((folder_ / "f3.png").string());
+  ASSERT_TRUE(read205.ok());
+  frame = std::move(read205).value();
   const auto titleRows = static_cast<std::size_t>(m["panels"][0]["box"][1].get<int>());
   ASSERT_GT(titleRows, 0u);
   EXPECT_TRUE(
@@ -552,11 +560,11 @@ TEST_F(AnimateCli, KilledRunsLeaveOnlyCompletePngs) {
             << "only temporaries besides PNGs: " << name;
         continue;
       }
-      rotviz::image::Image image;
-      const rotviz::image::Status read = rotviz::image::readPng(entry.path().string(), &image);
-      EXPECT_TRUE(read.ok()) << read.error;
-      EXPECT_EQ(image.width, 320) << name;
-      complete += read.ok() && image.width == 320 ? 1 : 0;
+      const rotviz::Result<rotviz::image::Image> image =
+          rotviz::image::readPng(entry.path().string());
+      EXPECT_TRUE(image.ok()) << image.error().message;
+      EXPECT_EQ(image.ok() ? image->width : 0, 320) << name;
+      complete += image.ok() && image->width == 320 ? 1 : 0;
     }
     EXPECT_GE(complete, 1) << "round " << round << ": no complete frame to check";
     EXPECT_LT(complete, kFrames) << "round " << round << ": not cut short";
@@ -582,7 +590,11 @@ TEST_F(AnimateCli, StoppedRunsLeaveNoTemporaries) {
       const std::string name = entry.path().filename().string();
       EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name << " was left behind";
       rotviz::image::Image image;
-      EXPECT_TRUE(rotviz::image::readPng(entry.path().string(), &image).ok()) << name;
+      auto read585 = rotviz::image::readPng(entry.path().string());
+      EXPECT_TRUE(read585.ok()) << name;
+      if (read585.ok()) {
+        image = std::move(read585).value();
+      }
       ++frames;
     }
     EXPECT_GE(frames, 1);

@@ -74,7 +74,9 @@ TEST_F(DiffCli, TransparentDiffersFromWhiteUnlessBlendWhite) {
   const std::string one = write("one.png", changed);
   ASSERT_EQ(diff({white, one, "--diff-out", "mask.png", "--diff-mask"}).exitCode, 1);
   Image mask;
-  ASSERT_TRUE(rotviz::image::readPng((folder_ / "mask.png").string(), &mask).ok());
+  auto read77 = rotviz::image::readPng((folder_ / "mask.png").string());
+  ASSERT_TRUE(read77.ok());
+  mask = std::move(read77).value();
   int drawn = 0;
   for (std::size_t i = 0; i < mask.rgba.size(); i += 4) {
     drawn += mask.rgba[i + 3] != 0 ? 1 : 0;

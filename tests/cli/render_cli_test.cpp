@@ -194,11 +194,11 @@ TEST_F(RenderCli, FingerprintInTextChunks) {
 
 // The rotviz-inputs value of a PNG written by rotviz ("" when it has none).
 std::string inputsOf(const fs::path& png) {
-  rotviz::image::Image image;
-  if (!rotviz::image::readPng(png.string(), &image).ok()) {
+  const rotviz::Result<rotviz::image::Image> image = rotviz::image::readPng(png.string());
+  if (!image.ok()) {
     return "";
   }
-  for (const auto& [key, value] : image.text) {
+  for (const auto& [key, value] : image->text) {
     if (key == "rotviz-inputs") {
       return value;
     }
@@ -313,7 +313,11 @@ ProcessResult rotvizWith(const fs::path& folder, const std::vector<std::string>&
 
 std::string stackOf(const fs::path& png) {
   rotviz::image::Image image;
-  EXPECT_TRUE(rotviz::image::readPng(png.string(), &image).ok()) << png;
+  auto read316 = rotviz::image::readPng(png.string());
+  EXPECT_TRUE(read316.ok()) << png;
+  if (read316.ok()) {
+    image = std::move(read316).value();
+  }
   for (const auto& [key, value] : image.text) {
     if (key == "rotviz-stack") {
       return value;

@@ -14,11 +14,9 @@ namespace rotviz::image {
 namespace {
 
 Image fixture(const std::string& name) {
-  Image image;
-  const Status status =
-      readPng(std::string(ROTVIZ_TEST_DATA_DIR) + "/pixelmatch/" + name + ".png", &image);
-  EXPECT_TRUE(status.ok()) << status.error;
-  return image;
+  Result<Image> image = readPng(std::string(ROTVIZ_TEST_DATA_DIR) + "/pixelmatch/" + name + ".png");
+  EXPECT_TRUE(image.ok()) << image.error().message;
+  return image.ok() ? std::move(image).value() : Image{};
 }
 
 long long pixelsOf(const Image& image, Rgb colour) {

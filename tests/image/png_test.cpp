@@ -57,7 +57,9 @@ TEST_F(PngTest, EveryCompressionDecodesToTheSamePixels) {
     const std::string path = (folder_ / "t.png").string();
     ASSERT_TRUE(writePng(image, path, mode).ok());
     Image back;
-    ASSERT_TRUE(readPng(path, &back).ok());
+    auto read60 = readPng(path);
+    ASSERT_TRUE(read60.ok());
+    back = std::move(read60).value();
     EXPECT_EQ(back.width, 301);
     EXPECT_EQ(back.height, 97);
     EXPECT_EQ(back.rgba, image.rgba);
@@ -132,8 +134,11 @@ TEST(PngFuzzRegressions, EmptyIdatChunkDecodes) {
   }
   png.insert(png.begin() + static_cast<std::ptrdiff_t>(at), emptyIdat, emptyIdat + 12);
   Image back;
-  const Status status = decodePng(png, "empty-idat.png", &back);
-  ASSERT_TRUE(status.ok()) << status.error;
+  const Result<Image> status = decodePng(png, "empty-idat.png");
+  if (status.ok()) {
+    back = *status;
+  }
+  ASSERT_TRUE(status.ok()) << status.error().message;
   EXPECT_EQ(back.rgba, image.rgba);
 }
 
@@ -148,17 +153,18 @@ TEST_F(PngTest, WritesAtomicallyAndLeavesNoTemporary) {
   // A missing folder is made; one that a file stands in for is an error naming the file.
   ASSERT_TRUE(writePng(testImage(4, 4), (folder_ / "new/dir/b.png").string()).ok());
   EXPECT_TRUE(fs::exists(folder_ / "new/dir/b.png"));
-  const Status blocked = writePng(testImage(4, 4), (folder_ / "a.png/b.png").string());
+  const Result<void> blocked = writePng(testImage(4, 4), (folder_ / "a.png/b.png").string());
   ASSERT_FALSE(blocked.ok());
-  EXPECT_NE(blocked.error.find("a.png/b.png"), std::string::npos) << blocked.error;
+  EXPECT_NE(blocked.error().message.find("a.png/b.png"), std::string::npos)
+      << blocked.error().message;
 }
 
 // A legal 254-byte name failed, its temporary's name passing 255 bytes.
 TEST_F(PngTest, WritesUnderTheLongestNames) {
   const std::string name = std::string(250, 'n') + ".png";
   ASSERT_EQ(name.size(), 254u);
-  const Status written = writePng(testImage(4, 4), (folder_ / name).string());
-  ASSERT_TRUE(written.ok()) << written.error;
+  const Result<void> written = writePng(testImage(4, 4), (folder_ / name).string());
+  ASSERT_TRUE(written.ok()) << written.error().message;
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(folder_)) {
     names.push_back(entry.path().filename().string());
@@ -221,11 +227,13 @@ TEST_F(PngTest, FilesWrittenTogetherLandAllOrNone) {
   const auto previous = std::signal(SIGXFSZ, SIG_IGN);
   const rlimit small{16 * 1024, saved.rlim_max};
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-  const Status both = writePngAndFile(testImage(8, 8), png, PngCompression::Default, &manifest);
+  const Result<void> both =
+      writePngAndFile(testImage(8, 8), png, PngCompression::Default, &manifest);
   ::setrlimit(RLIMIT_FSIZE, &saved);
   std::signal(SIGXFSZ, previous);
   ASSERT_FALSE(both.ok());
-  EXPECT_NE(both.error.find("fig.json: write failed"), std::string::npos) << both.error;
+  EXPECT_NE(both.error().message.find("fig.json: write failed"), std::string::npos)
+      << both.error().message;
   std::ifstream after(png, std::ios::binary);
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after)), {}), old);
   std::vector<std::string> names;
@@ -259,11 +267,10 @@ TEST(DecodingMemory, OutOfMemoryNamesTheImage) {
   ::getrlimit(RLIMIT_AS, &saved);
   const rlimit tight{static_cast<rlim_t>(usedKb + 48 * 1024) * 1024, saved.rlim_max};
   ASSERT_EQ(::setrlimit(RLIMIT_AS, &tight), 0);
-  Image out;
-  const Status status = decodePng(png, "big.png", &out);
+  const Result<Image> status = decodePng(png, "big.png");
   ::setrlimit(RLIMIT_AS, &saved);
   ASSERT_FALSE(status.ok());
-  EXPECT_EQ(status.error,
+  EXPECT_EQ(status.error().message,
             "big.png: not enough memory to decode its 4096x4096 pixels (about 128 MiB)");
 #endif
 }
@@ -279,11 +286,12 @@ TEST_F(PngTest, AFailedSetLeavesThePreviousSet) {
   fs::create_directories(second);
   const std::string a = "new figure";
   const std::string b = "new labels";
-  const Status failed = writeFilesAtomically(
+  const Result<void> failed = writeFilesAtomically(
       {FileBytes{first, reinterpret_cast<const std::uint8_t*>(a.data()), a.size()},
        FileBytes{second, reinterpret_cast<const std::uint8_t*>(b.data()), b.size()}});
   ASSERT_FALSE(failed.ok());
-  EXPECT_NE(failed.error.find("fig.pdf_tex: cannot rename"), std::string::npos) << failed.error;
+  EXPECT_NE(failed.error().message.find("fig.pdf_tex: cannot rename"), std::string::npos)
+      << failed.error().message;
   std::ifstream after(first, std::ios::binary);
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after)), {}), old);
   std::vector<std::string> names;
@@ -308,11 +316,12 @@ TEST_F(PngTest, WritesOnlyUnderPngNames) {
     EXPECT_TRUE(checkImageFileName(name).ok()) << name;
   }
   for (const char* name : {"fig.pdf", "fig.svg", "fig.jpg", "figure", ".png", "dir.png/x"}) {
-    const Status status = writePng(testImage(4, 4), (folder_ / name).string());
+    const Result<void> status = writePng(testImage(4, 4), (folder_ / name).string());
     ASSERT_FALSE(status.ok()) << name;
-    EXPECT_NE(status.error.find("it writes .png"), std::string::npos) << status.error;
+    EXPECT_NE(status.error().message.find("it writes .png"), std::string::npos)
+        << status.error().message;
   }
-  EXPECT_NE(checkImageFileName("fig.pdf").error.find(".pdf"), std::string::npos);
+  EXPECT_NE(checkImageFileName("fig.pdf").error().message.find(".pdf"), std::string::npos);
   EXPECT_TRUE(fs::is_empty(folder_));
 }
 
@@ -335,7 +344,9 @@ TEST_F(PngTest, DpiIsWrittenAsPhys) {
   EXPECT_EQ(perMetre, 11811u);
   EXPECT_EQ(byte(at + 12), 1);  // metres
   Image back;
-  ASSERT_TRUE(readPng(path, &back).ok());
+  auto read338 = readPng(path);
+  ASSERT_TRUE(read338.ok());
+  back = std::move(read338).value();
   EXPECT_NEAR(back.dpi, 300.0, 0.01);
   EXPECT_EQ(back.rgba, image.rgba);
   // None without a dpi.
@@ -354,16 +365,15 @@ TEST_F(PngTest, RefusesBadFiles) {
   std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   const std::string text = (folder_ / "text.png").string();
   std::ofstream(text) << "not a png at all";
-  Image out;
   for (const std::string& path : {truncated, text, (folder_ / "missing.png").string()}) {
-    const Status status = readPng(path, &out);
+    const Result<Image> status = readPng(path);
     ASSERT_FALSE(status.ok()) << path;
-    EXPECT_NE(status.error.find(path), std::string::npos) << status.error;
+    EXPECT_NE(status.error().message.find(path), std::string::npos) << status.error().message;
   }
   // The header's size is checked before decoding.
-  const Status big = readPng(good, &out, 64 * 63);
+  const Result<Image> big = readPng(good, 64 * 63);
   ASSERT_FALSE(big.ok());
-  EXPECT_NE(big.error.find("64x64"), std::string::npos) << big.error;
+  EXPECT_NE(big.error().message.find("64x64"), std::string::npos) << big.error().message;
 }
 
 struct ExpectedPng {
@@ -426,8 +436,11 @@ TEST(PngInput, AllColourTypes) {
   };
   for (const ExpectedPng& c : cases) {
     Image image;
-    const Status status = readPng(std::string(ROTVIZ_TEST_DATA_DIR) + "/png/" + c.file, &image);
-    ASSERT_TRUE(status.ok()) << status.error;
+    const Result<Image> status = readPng(std::string(ROTVIZ_TEST_DATA_DIR) + "/png/" + c.file);
+    if (status.ok()) {
+      image = *status;
+    }
+    ASSERT_TRUE(status.ok()) << status.error().message;
     ASSERT_EQ(image.width, 3) << c.file;
     ASSERT_EQ(image.height, 2) << c.file;
     for (int i = 0; i < 6; ++i) {
@@ -479,17 +492,17 @@ TEST(PngFastPath, SameAsStbImage) {
     int h = 0;
     const std::vector<std::uint8_t> reference = stbPixels(bytes, &w, &h);
     Image image;
-    std::string problem;
-    const FastDecode how = decodeCommonPng(bytes, kDefaultMaxPixels, &image, &problem);
-    fast += how == FastDecode::Decoded ? 1 : 0;
-    if (how == FastDecode::Decoded) {
+    const Result<FastDecode> how = decodeCommonPng(bytes, kDefaultMaxPixels, &image);
+    ASSERT_TRUE(how.ok()) << name << ": " << how.error().message;
+    fast += *how == FastDecode::Decoded ? 1 : 0;
+    if (*how == FastDecode::Decoded) {
       EXPECT_EQ(image.width, w) << name;
       EXPECT_EQ(image.height, h) << name;
       EXPECT_TRUE(image.rgba == reference) << name << ": the fast path reads other pixels";
     }
-    Image read;
-    ASSERT_TRUE(decodePng(bytes, name, &read).ok()) << name;
-    EXPECT_TRUE(read.rgba == reference) << name;
+    const Result<Image> read = decodePng(bytes, name);
+    ASSERT_TRUE(read.ok()) << name;
+    EXPECT_TRUE(read->rgba == reference) << name;
   }
   EXPECT_EQ(fast, 6);  // all but the palette (2a, 7a, palette8) and 16-bit files
   // rotviz's own encoder with each of its filters.
@@ -506,8 +519,9 @@ TEST(PngFastPath, SameAsStbImage) {
     const std::vector<std::uint8_t> bytes(png, png + length);
     stb::release(png);
     Image image;
-    std::string problem;
-    ASSERT_EQ(decodeCommonPng(bytes, kDefaultMaxPixels, &image, &problem), FastDecode::Decoded);
+    const Result<FastDecode> how = decodeCommonPng(bytes, kDefaultMaxPixels, &image);
+    ASSERT_TRUE(how.ok()) << how.error().message;
+    ASSERT_EQ(*how, FastDecode::Decoded);
     EXPECT_TRUE(image.rgba == noise.rgba) << "filter " << filter;
   }
 }
@@ -518,9 +532,9 @@ TEST(PngFastPath, RefusesTooManyPixels) {
   const std::vector<std::uint8_t> bytes =
       fileBytes(std::string(ROTVIZ_TEST_DATA_DIR) + "/png/filtered-rgba.png");
   Image image;
-  std::string problem;
-  EXPECT_EQ(decodeCommonPng(bytes, 100, &image, &problem), FastDecode::Refused);
-  EXPECT_NE(problem.find("37x23"), std::string::npos) << problem;
+  const Result<FastDecode> how = decodeCommonPng(bytes, 100, &image);
+  ASSERT_FALSE(how.ok());
+  EXPECT_NE(how.error().message.find("37x23"), std::string::npos) << how.error().message;
 }
 
 }  // namespace
@@ -544,12 +558,16 @@ TEST(PngSecurity, PaletteIndexPastTheEndIsOpaqueBlack) {
     return p[0] == c[0] && p[1] == c[1] && p[2] == c[2] && p[3] == c[3];
   };
   Image plain;
-  ASSERT_TRUE(readPng(pngCase("palette-index-past-end.png"), &plain).ok());
+  auto read547 = readPng(pngCase("palette-index-past-end.png"));
+  ASSERT_TRUE(read547.ok());
+  plain = std::move(read547).value();
   ASSERT_EQ(plain.width, 2);
   EXPECT_TRUE(pixelIs(plain, 0, 0, red));
   EXPECT_TRUE(pixelIs(plain, 1, 0, black));
   Image interlaced;
-  ASSERT_TRUE(readPng(pngCase("palette-index-past-end-interlaced.png"), &interlaced).ok());
+  auto read552 = readPng(pngCase("palette-index-past-end-interlaced.png"));
+  ASSERT_TRUE(read552.ok());
+  interlaced = std::move(read552).value();
   ASSERT_EQ(interlaced.width, 3);
   const char* expected[3] = {"rbb", "rbr", "rbb"};
   for (int y = 0; y < 3; ++y) {
@@ -564,11 +582,11 @@ TEST(PngSecurity, PaletteIndexPastTheEndIsOpaqueBlack) {
 // for the fast path's kinds and stb_image's alike.
 TEST(PngSecurity, DecompressionBombIsRefused) {
   for (const char* name : {"bomb-rgba.png", "bomb-palette.png"}) {
-    Image image;
-    const Status status = readPng(pngCase(name), &image);
+    const Result<Image> status = readPng(pngCase(name));
     ASSERT_FALSE(status.ok()) << name;
-    EXPECT_NE(status.error.find("inflates to more than"), std::string::npos) << status.error;
-    EXPECT_NE(status.error.find(name), std::string::npos) << status.error;
+    EXPECT_NE(status.error().message.find("inflates to more than"), std::string::npos)
+        << status.error().message;
+    EXPECT_NE(status.error().message.find(name), std::string::npos) << status.error().message;
   }
 }
 
@@ -593,13 +611,20 @@ TEST(PngSecurity, CorpusDecodesTheSameTwice) {
       }
       Image first;
       Image second;
-      const Status a = readPng(entry.path().string(), &first);
-      const Status b = readPng(entry.path().string(), &second);
+      const Result<Image> a = readPng(entry.path().string());
+      if (a.ok()) {
+        first = *a;
+      }
+      const Result<Image> b = readPng(entry.path().string());
+      if (b.ok()) {
+        second = *b;
+      }
       EXPECT_EQ(a.ok(), b.ok()) << entry.path();
       if (a.ok()) {
         EXPECT_TRUE(first.rgba == second.rgba) << entry.path();
       } else {
-        EXPECT_NE(a.error.find(entry.path().string()), std::string::npos) << a.error;
+        EXPECT_NE(a.error().message.find(entry.path().string()), std::string::npos)
+            << a.error().message;
       }
       ++files;
     }

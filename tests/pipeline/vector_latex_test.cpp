@@ -114,7 +114,9 @@ Body text.
   run("pdftocairo -png -r 50 -singlefile '" + (folder / "paper.pdf").string() + "' '" +
       (folder / "paper").string() + "'");
   image::Image page;
-  ASSERT_TRUE(image::readPng((folder / "paper.png").string(), &page).ok());
+  auto read117 = image::readPng((folder / "paper.png").string());
+  ASSERT_TRUE(read117.ok());
+  page = std::move(read117).value();
   long long ink = 0;
   for (std::size_t k = 0; k < page.rgba.size(); k += 4) {
     ink += page.rgba[k] < 200 ? 1 : 0;
@@ -157,7 +159,9 @@ TEST(VectorLatex, TwoFiguresOnOnePageMakeNoPageGroupWarning) {
   run("pdftocairo -png -r 30 -singlefile '" + (folder / "two.pdf").string() + "' '" +
       (folder / "two").string() + "'");
   image::Image page;
-  ASSERT_TRUE(image::readPng((folder / "two.png").string(), &page).ok());
+  auto read160 = image::readPng((folder / "two.png").string());
+  ASSERT_TRUE(read160.ok());
+  page = std::move(read160).value();
 }
 
 // animate --latex: each PDF page leaves its labels and title out, and its NAME_tex puts them
@@ -182,7 +186,7 @@ TEST(VectorLatex, EachAnimationPageHasItsPdfTex) {
   const DrawnFrames pages = drawVectorFrames(
       layout, scene, *values, {0, 4}, *pattern, render::VectorFormat::Pdf, false, [](int) {},
       nullptr, true);
-  ASSERT_EQ(pages.error, "");
+  ASSERT_TRUE(pages.outcome.ok()) << pages.outcome.error().message;
   EXPECT_EQ(pages.written, 2);
   for (const int k : {0, 4}) {
     SCOPED_TRACE(k);

@@ -394,9 +394,9 @@ std::vector<double> vectorAgainstPng(const std::string& text, const std::string&
         pdf ? "pdftocairo -png -r 96 -singlefile '" + path.string() + "' '" + base.string() + "'"
             : "rsvg-convert -w " + std::to_string(width) + " -h " + std::to_string(height) + " '" +
                   path.string() + "' -o '" + raster.string() + "'");
-    image::Image drawn;
-    const image::Status read = image::readPng(raster.string(), &drawn);
-    EXPECT_TRUE(read.ok()) << read.error;
+    const Result<image::Image> read = image::readPng(raster.string());
+    const image::Image drawn = read.ok() ? *read : image::Image{};
+    EXPECT_TRUE(read.ok()) << read.error().message;
     image::DiffOptions options;
     options.ignore = boxes;
     options.makeDiffImage = true;
@@ -481,7 +481,9 @@ TEST(VectorPdf, WhatLiesInAFacesPlaneShowsOnIt) {
   test::toolOutput("pdftocairo -png -r 96 -singlefile '" + (folder / "fig.pdf").string() + "' '" +
                    (folder / "fig").string() + "'");
   image::Image drawn;
-  ASSERT_TRUE(image::readPng((folder / "fig.png").string(), &drawn).ok());
+  auto read484 = image::readPng((folder / "fig.png").string());
+  ASSERT_TRUE(read484.ok());
+  drawn = std::move(read484).value();
   const json m = json::parse(vector->manifest);
   const Eigen::Matrix4d view = test::matrixOf(m["view"]);
   const Eigen::Matrix4d projection = test::matrixOf(m["projection"]);

@@ -198,9 +198,9 @@ TEST_P(VectorMatchesPng, WithinOnePercentOutsideTheLabels) {
       run("rsvg-convert -w " + std::to_string(part.width) + " -h " + std::to_string(part.height) +
           " '" + file.string() + "' -o '" + raster.string() + "'");
     }
-    image::Image drawn;
-    const image::Status read = image::readPng(raster.string(), &drawn);
-    ASSERT_TRUE(read.ok()) << read.error;
+    const Result<image::Image> read = image::readPng(raster.string());
+    const image::Image drawn = read.ok() ? *read : image::Image{};
+    ASSERT_TRUE(read.ok()) << read.error().message;
     image::DiffOptions options;
     options.ignore = labels;
     options.makeDiffImage = true;
@@ -447,8 +447,8 @@ TEST(VectorFrames, EachPageIsItsPngFrame) {
         [](int) { return std::vector<std::pair<std::string, std::string>>{}; }, true, [](int) {});
     const DrawnFrames pages = drawVectorFrames(*layout, scene, *values, frames, *pdf,
                                                render::VectorFormat::Pdf, true, [](int) {});
-    ASSERT_EQ(pngs.error, "");
-    ASSERT_EQ(pages.error, "");
+    ASSERT_TRUE(pngs.outcome.ok()) << pngs.outcome.error().message;
+    ASSERT_TRUE(pages.outcome.ok()) << pages.outcome.error().message;
     ASSERT_EQ(pages.written, 3);
     ASSERT_EQ(pages.manifest.size(), 3u);
     // What the raster and the page may draw differently: the text.
@@ -490,8 +490,12 @@ TEST(VectorFrames, EachPageIsItsPngFrame) {
       run("pdftocairo -png -r 96 -singlefile '" + page + "' '" + raster + "'");
       image::Image expected;
       image::Image drawn;
-      ASSERT_TRUE(image::readPng(png->name(frames[f]), &expected).ok());
-      ASSERT_TRUE(image::readPng(raster + ".png", &drawn).ok());
+      auto read493 = image::readPng(png->name(frames[f]));
+      ASSERT_TRUE(read493.ok());
+      expected = std::move(read493).value();
+      auto read494 = image::readPng(raster + ".png");
+      ASSERT_TRUE(read494.ok());
+      drawn = std::move(read494).value();
       image::DiffOptions options;
       options.ignore = ignore;
       const image::DiffReport report = image::compareImages(expected, drawn, options);
@@ -546,10 +550,12 @@ std::optional<PngAndPdf> pngAndPdf(const ResolvedScene& scene, const std::string
   writeFile(out.file, out.pdf.bytes);
   const fs::path base = workFolder() / name;
   run("pdftocairo -png -r 96 -singlefile '" + out.file.string() + "' '" + base.string() + "'");
-  if (!image::readPng(base.string() + ".png", &out.drawn).ok()) {
-    ADD_FAILURE() << "cannot read " << base.string() << ".png";
+  Result<image::Image> drawn = image::readPng(base.string() + ".png");
+  if (!drawn.ok()) {
+    ADD_FAILURE() << drawn.error().message;
     return std::nullopt;
   }
+  out.drawn = std::move(drawn).value();
   return out;
 }
 
@@ -598,12 +604,13 @@ TEST(VectorPdf, ADetailedBodyIsARasterLayerUnderTheVectors) {
   const DrawnFrames pages = drawVectorFrames(
       layout, scene, *values, {0, 2}, *pattern, render::VectorFormat::Pdf, false, [](int) {},
       gl.renderer.get());
-  ASSERT_EQ(pages.error, "");
+  ASSERT_TRUE(pages.outcome.ok()) << pages.outcome.error().message;
   EXPECT_EQ(pages.written, 2);
   EXPECT_NE(run("pdfimages -list '" + pattern->name(2) + "'").find(" image "), std::string::npos);
   EXPECT_NE(drawVectorFrames(layout, scene, *values, {0}, *pattern, render::VectorFormat::Pdf,
                              false, [](int) {})
-                .error.find("need a GL renderer"),
+                .outcome.error()
+                .message.find("need a GL renderer"),
             std::string::npos);
 }
 

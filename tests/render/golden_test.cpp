@@ -90,12 +90,13 @@ class GoldenTest : public ::testing::Test {
       EXPECT_TRUE(image::writePng(actual, golden).ok());
       return {};
     }
-    image::Image expected;
-    const image::Status read = image::readPng(golden, &expected);
-    EXPECT_TRUE(read.ok()) << read.error << " (run with ROTVIZ_UPDATE_GOLDENS=1 to create it)";
+    const Result<image::Image> read = image::readPng(golden);
+    EXPECT_TRUE(read.ok()) << read.error().message
+                           << " (run with ROTVIZ_UPDATE_GOLDENS=1 to create it)";
     if (!read.ok()) {
       return {};
     }
+    const image::Image& expected = *read;
     EXPECT_EQ(actual.width, expected.width);
     EXPECT_EQ(actual.height, expected.height);
     if (actual.width != expected.width || actual.height != expected.height) {

@@ -135,12 +135,13 @@ TEST(Backends, ADynamicLibraryOpensTheFirstNameThatLoadsAndNamesWhatItLacks) {
   maths.bind(cosine, "cos");
   ASSERT_NE(cosine, nullptr);
   EXPECT_EQ(cosine(0.0), 1.0);
-  EXPECT_EQ(maths.missing(), "");
+  EXPECT_TRUE(maths.bound().ok());
   void (*none)() = nullptr;
   maths.bind(none, "rotviz_no_such_symbol");
   maths.bind(none, "rotviz_nor_this_one");
   EXPECT_EQ(none, nullptr);
-  EXPECT_EQ(maths.missing(), "Maths: libm has no rotviz_no_such_symbol");
+  ASSERT_FALSE(maths.bound().ok());
+  EXPECT_EQ(maths.bound().error().message, "Maths: libm has no rotviz_no_such_symbol");
 
   const Result<DynamicLibrary> absent =
       DynamicLibrary::open({"libnot-a-library-rotviz.so.9"}, "OSMesa", "apt-get install x");
@@ -172,7 +173,7 @@ TEST_F(RenderTest, OneBackendAProcess) {
     EXPECT_EQ((*again)->backend(), context_->backend());
     EXPECT_EQ((*again)->renderer(), context_->renderer());
   }
-  ASSERT_TRUE(context_->makeCurrent());  // the second one was current until it went
+  ASSERT_TRUE(context_->makeCurrent().ok());  // the second one was current until it went
   Result<std::unique_ptr<GlContext>> refused = createContext(other);
   ASSERT_FALSE(refused);
   EXPECT_NE(refused.error().message.find("already draws through " + context_->backend()),
@@ -187,9 +188,9 @@ TEST_F(RenderTest, ContextReportsItself) {
   // The backend ROTVIZ_BACKEND names, or auto's choice: OSMesa where it loads.
   const char* chosen = std::getenv("ROTVIZ_BACKEND");
   const std::string asked = chosen == nullptr ? "" : chosen;
-  EXPECT_EQ(context_->backend(), asked == "egl"                                   ? "EGL"
-                                 : asked == "osmesa" || osmesaLoadError().empty() ? "OSMesa"
-                                                                                  : "EGL");
+  EXPECT_EQ(context_->backend(), asked == "egl"                             ? "EGL"
+                                 : asked == "osmesa" || osmesaLoaded().ok() ? "OSMesa"
+                                                                            : "EGL");
   // EGL names where it draws (surfaceless, or a device); OSMesa has one way only.
   EXPECT_EQ(context_->device().empty(), context_->backend() == "OSMesa") << context_->device();
   EXPECT_EQ(context_->description().rfind(context_->backend(), 0), 0U);
@@ -584,7 +585,7 @@ TEST_F(RenderTest, LongSequencesAreFramedFromEvenlySpreadSamples) {
     EXPECT_EQ(all->framing(k).view, shard->framing(k).view) << "frame " << k;
     EXPECT_EQ(all->framing(k).projection, shard->framing(k).projection) << "frame " << k;
   }
-  EXPECT_THROW((void)shard->framing(8), std::out_of_range);
+  EXPECT_DEATH((void)shard->framing(8), "a frame not planned");
 
   for (const bool moving : {false, true}) {
     Result<SequencePlan> plan =

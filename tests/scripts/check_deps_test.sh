@@ -17,13 +17,14 @@ mkdir -p "$work/foreign"
 tree() {
   local build="$1" extra="$2"
   mkdir -p "$build"
-  local include
+  local include base
   include="$(realpath --relative-to="$build" "$source_dir/src/image/include")"
+  base="$(realpath --relative-to="$build" "$source_dir/src/base/include")"
   printf '#include "rotviz/image/image.hpp"\n%s\nint main() { return 0; }\n' "$extra" \
     >"$build/unit.cpp"
   cat >"$build/build.ninja" <<NINJA
 rule cxx
-  command = c++ -std=c++20 -I$include -I$work/foreign -MD -MF \$out.d -c \$in -o \$out
+  command = c++ -std=c++20 -I$include -I$base -I$work/foreign -MD -MF \$out.d -c \$in -o \$out
   depfile = \$out.d
   deps = gcc
 rule link

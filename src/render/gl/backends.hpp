@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/render/context.hpp"
 
 namespace rotviz::render {
@@ -24,8 +24,9 @@ Result<void> checkMesaOverrides();
 // Each backend's loader calls it before it opens its library.
 void markGlLibrariesOpened();
 
-// Why the backend's library does not load, or empty when it does. Loads it on first call.
-std::string osmesaLoadError();
-std::string eglLoadError();
+// Whether the backend's library loads, with all it needs; else why not. Loads it on first
+// call.
+Result<void> osmesaLoaded();
+Result<void> eglLoaded();
 
 }  // namespace rotviz::render

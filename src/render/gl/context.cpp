@@ -166,14 +166,15 @@ Result<std::unique_ptr<GlContext>> createContext(Backend backend) {
   if (processBackend()) {
     return createOn(*processBackend());
   }
-  if (osmesaLoadError().empty()) {
+  const Result<void> osmesaLoads = osmesaLoaded();
+  if (osmesaLoads) {
     return createOn(Backend::Osmesa);
   }
-  if (eglLoadError().empty()) {
+  if (eglLoaded()) {
     Result<std::unique_ptr<GlContext>> egl = createOn(Backend::Egl);
     // A library the user named that does not load is said, not passed over.
     if (egl && !glSettings().osmesaLibrary.empty()) {
-      (*egl)->setFallback(osmesaLoadError() + "; drawing through EGL instead");
+      (*egl)->setFallback(osmesaLoads.error().message + "; drawing through EGL instead");
     }
     return egl;
   }

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 
 namespace rotviz::render {
 
@@ -23,14 +23,19 @@ class DynamicLibrary {
   DynamicLibrary() = default;
 
   // Points `pointer` at the symbol `name` (null where the library has none, and the first such
-  // name is kept as missing()).
+  // name is kept for bound()).
   template <typename Pointer>
   void bind(Pointer& pointer, const char* name) {
     pointer = reinterpret_cast<Pointer>(symbol(name));
   }
-  // "OSMesa: libOSMesa has no NAME" for the first symbol bind() did not find; empty when all
-  // were found.
-  [[nodiscard]] const std::string& missing() const { return missing_; }
+  // Whether bind() found every symbol; else "OSMesa: libOSMesa has no NAME" for the first it
+  // did not.
+  [[nodiscard]] Result<void> bound() const {
+    if (missing_.empty()) {
+      return {};
+    }
+    return Error{missing_};
+  }
 
  private:
   void* symbol(const char* name);

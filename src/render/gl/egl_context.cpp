@@ -51,7 +51,7 @@ struct EglLibrary {
   PFNEGLQUERYDEVICESEXTPROC queryDevices = nullptr;
   PFNEGLQUERYDEVICESTRINGEXTPROC queryDeviceString = nullptr;
   std::string clientExtensions;
-  std::string error;
+  Result<void> loaded;  // why the library, one of its functions or an extension is missing
 };
 
 bool hasExtension(const std::string& list, const std::string& name) {
@@ -80,7 +80,7 @@ const EglLibrary& egl() {
         DynamicLibrary::open(libraryNames(glSettings().eglLibrary, {"libEGL.so.1", "libEGL.so"}),
                              "EGL", "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri");
     if (!opened) {
-      lib.error = opened.error().message;
+      lib.loaded = opened.error();
       return lib;
     }
     DynamicLibrary loaded = std::move(opened).value();
@@ -95,8 +95,7 @@ const EglLibrary& egl() {
     loaded.bind(lib.createPbufferSurface, "eglCreatePbufferSurface");
     loaded.bind(lib.destroySurface, "eglDestroySurface");
     loaded.bind(lib.makeCurrent, "eglMakeCurrent");
-    if (!loaded.missing().empty()) {
-      lib.error = loaded.missing();
+    if (lib.loaded = loaded.bound(); !lib.loaded) {
       return lib;
     }
     // EGL_EXT_client_extensions: the library's own extensions, before any display.
@@ -114,9 +113,9 @@ const EglLibrary& egl() {
       extension(lib.queryDeviceString, "eglQueryDeviceStringEXT");
     }
     if (lib.getPlatformDisplay == nullptr) {
-      lib.error =
+      lib.loaded = Error{
           "EGL: libEGL has no EGL_EXT_platform_base, so it cannot draw without a window system "
-          "(is an EGL vendor library installed? apt-get install libegl-mesa0)";
+          "(is an EGL vendor library installed? apt-get install libegl-mesa0)"};
     }
     return lib;
   }();
@@ -273,8 +272,12 @@ class EglContext final : public GlContext {
   EglContext(const EglContext&) = delete;
   EglContext& operator=(const EglContext&) = delete;
 
-  bool makeCurrent() override {
-    return egl().makeCurrent(display_, surface_, surface_, context_) == EGL_TRUE;
+  Result<void> makeCurrent() override {
+    if (egl().makeCurrent(display_, surface_, surface_, context_) != EGL_TRUE) {
+      return Error{"EGL " + device_ + ": cannot make the context current (" +
+                   eglErrorName(egl().getError()) + ")"};
+    }
+    return {};
   }
   void capabilities() { readCapabilities(); }
   [[nodiscard]] std::string backend() const override { return "EGL"; }
@@ -362,12 +365,11 @@ Result<std::unique_ptr<GlContext>> open(const EglLibrary& lib, const Candidate& 
     }
   }
   auto owned = std::make_unique<EglContext>(display, context, surface, candidate.name);
-  if (!owned->makeCurrent()) {
-    return Error{where + ": cannot make the context current (" + eglErrorName(lib.getError()) +
-                 ")"};
+  if (Result<void> current = owned->makeCurrent(); !current) {
+    return current.error();
   }
-  if (const std::string missing = gl::load(&eglProcAddress); !missing.empty()) {
-    return Error{where + ": the OpenGL function " + missing + " is not available"};
+  if (Result<void> functions = gl::load(&eglProcAddress); !functions) {
+    return withContext(where, functions.error());
   }
   owned->capabilities();
   return std::unique_ptr<GlContext>(std::move(owned));
@@ -445,8 +447,8 @@ std::string firstLine(const std::string& text) {
 
 Result<std::unique_ptr<GlContext>> createOnSomeDisplay() {
   const EglLibrary& lib = egl();
-  if (!lib.error.empty()) {
-    return Error{lib.error};
+  if (!lib.loaded) {
+    return lib.loaded.error();
   }
   Result<std::vector<Candidate>> order = candidates(lib);
   if (!order) {
@@ -483,8 +485,8 @@ bool anyVulkanDriver() {
 
 }  // namespace
 
-std::string eglLoadError() {
-  return egl().error;
+Result<void> eglLoaded() {
+  return egl().loaded;
 }
 
 Result<std::unique_ptr<GlContext>> createEglContext() {

@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "rotviz/base/result.hpp"
+
 // X(Name, NAME) for each function glName, whose pointer type is PFNGLNAMEPROC.
 #define ROTVIZ_GL_FUNCTIONS(X)                                      \
   X(ActiveTexture, ACTIVETEXTURE)                                   \
@@ -84,8 +86,8 @@ namespace rotviz::render::gl {
 ROTVIZ_GL_FUNCTIONS(ROTVIZ_GL_DECLARE)
 #undef ROTVIZ_GL_DECLARE
 
-// Resolves every function with `lookup` ("glClear" → its address). Returns the name of the
-// first one missing, or an empty string when all were found.
-std::string load(void* (*lookup)(const char* name));
+// Resolves every function with `lookup` ("glClear" → its address). The error names the first
+// one missing: "the OpenGL function glClear is not available".
+Result<void> load(void* (*lookup)(const char* name));
 
 }  // namespace rotviz::render::gl

@@ -6,7 +6,7 @@ namespace rotviz::render::gl {
 ROTVIZ_GL_FUNCTIONS(ROTVIZ_GL_DEFINE)
 #undef ROTVIZ_GL_DEFINE
 
-std::string load(void* (*lookup)(const char* name)) {
+Result<void> load(void* (*lookup)(const char* name)) {
   std::string missing;
   // `name` is an identifier pasted into declarations: it cannot take parentheses.
   // NOLINTBEGIN(bugprone-macro-parentheses)
@@ -18,7 +18,10 @@ std::string load(void* (*lookup)(const char* name)) {
   ROTVIZ_GL_FUNCTIONS(ROTVIZ_GL_LOAD)
 #undef ROTVIZ_GL_LOAD
   // NOLINTEND(bugprone-macro-parentheses)
-  return missing;
+  if (!missing.empty()) {
+    return Error{"the OpenGL function " + missing + " is not available"};
+  }
+  return {};
 }
 
 }  // namespace rotviz::render::gl

@@ -31,7 +31,7 @@ struct OsmesaLibrary {
   GLboolean (*makeCurrent)(OSMesaContext, void*, GLenum, GLsizei, GLsizei) = nullptr;
   void (*destroyContext)(OSMesaContext) = nullptr;
   void* (*getProcAddress)(const char*) = nullptr;
-  std::string error;
+  Result<void> loaded;  // why the library or one of its functions is missing
 };
 
 // Opened once per process and kept: the library cannot be unloaded while LLVM's state lives.
@@ -45,7 +45,7 @@ const OsmesaLibrary& osmesa() {
                                           {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}),
                              "OSMesa", "apt-get install libosmesa6");
     if (!opened) {
-      lib.error = opened.error().message;
+      lib.loaded = opened.error();
       return lib;
     }
     DynamicLibrary loaded = std::move(opened).value();
@@ -53,7 +53,7 @@ const OsmesaLibrary& osmesa() {
     loaded.bind(lib.makeCurrent, "OSMesaMakeCurrent");
     loaded.bind(lib.destroyContext, "OSMesaDestroyContext");
     loaded.bind(lib.getProcAddress, "OSMesaGetProcAddress");
-    lib.error = loaded.missing();
+    lib.loaded = loaded.bound();
     return lib;
   }();
   return library;
@@ -68,9 +68,12 @@ class OsmesaContext final : public GlContext {
     osmesa().destroyContext(context_);
   }
 
-  bool makeCurrent() override {
+  Result<void> makeCurrent() override {
     // Rendering goes to framebuffer objects; the window-system buffer is a single pixel.
-    return osmesa().makeCurrent(context_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
+    if (osmesa().makeCurrent(context_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1) != GL_TRUE) {
+      return Error{"OSMesa: cannot make the context current"};
+    }
+    return {};
   }
   void capabilities() { readCapabilities(); }
   [[nodiscard]] std::string backend() const override { return "OSMesa"; }
@@ -101,8 +104,8 @@ Result<std::unique_ptr<GlContext>> createOsmesaContext() {
     return ok.error();
   }
   const OsmesaLibrary& lib = osmesa();
-  if (!lib.error.empty()) {
-    return Error{lib.error};
+  if (!lib.loaded) {
+    return lib.loaded.error();
   }
   OSMesaContext context = nullptr;
   for (const auto& [major, minor] : {std::pair{4, 5}, std::pair{3, 3}}) {
@@ -130,18 +133,18 @@ Result<std::unique_ptr<GlContext>> createOsmesaContext() {
         "support the core profile?)"};
   }
   auto owned = std::make_unique<OsmesaContext>(context);
-  if (!owned->makeCurrent()) {
-    return Error{"OSMesa: cannot make the context current"};
+  if (Result<void> current = owned->makeCurrent(); !current) {
+    return current.error();
   }
-  if (const std::string missing = gl::load(&osmesaProcAddress); !missing.empty()) {
-    return Error{"OSMesa: the OpenGL function " + missing + " is not available"};
+  if (Result<void> functions = gl::load(&osmesaProcAddress); !functions) {
+    return withContext("OSMesa", functions.error());
   }
   owned->capabilities();
   return std::unique_ptr<GlContext>(std::move(owned));
 }
 
-std::string osmesaLoadError() {
-  return osmesa().error;
+Result<void> osmesaLoaded() {
+  return osmesa().loaded;
 }
 
 }  // namespace rotviz::render

@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "gl_objects.hpp"
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 
 namespace rotviz::render {
 

@@ -5,10 +5,10 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
-#include <stdexcept>
 #include <string>
 
 #include "label_layout.hpp"
+#include "rotviz/base/check.hpp"
 #include "rotviz/core/orthogonal.hpp"
 #include "rotviz/scene/options.hpp"
 
@@ -255,9 +255,9 @@ const Framing& SequencePlan::framing(int index) const {
     return framings.front();
   }
   const auto at = std::lower_bound(frames.begin(), frames.end(), index);
-  if (at == frames.end() || *at != index) {
-    throw std::out_of_range("frame " + std::to_string(index) + " was not planned");
-  }
+  // A programmer's error, kept in release builds too: a framing of another frame would be
+  // drawn without a word.
+  ROTVIZ_CHECK(at != frames.end() && *at == index, "SequencePlan::framing: a frame not planned");
   return framings[static_cast<std::size_t>(at - frames.begin())];
 }
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/render/layout.hpp"
 #include "rotviz/scene/figure.hpp"
 

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/scene/markup.hpp"
 
 namespace rotviz::render {

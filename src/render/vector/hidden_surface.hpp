@@ -11,7 +11,7 @@
 #include <limits>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/scene/figure.hpp"
 
 namespace rotviz::render {

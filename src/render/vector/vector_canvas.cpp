@@ -23,21 +23,21 @@ struct LabelFonts {
   FT_Library library = nullptr;
   std::array<FT_Face, 3> faces{};  // by FontStyle
   std::array<cairo_font_face_t*, 3> cairoFaces{};
-  std::string error;
+  Result<void> loaded;
 };
 
 const LabelFonts& labelFonts() {
   static const LabelFonts* fonts = [] {
     auto* f = new LabelFonts();  // kept for the process: Cairo's font caches refer to it
     if (FT_Init_FreeType(&f->library) != 0) {
-      f->error = "FreeType cannot start";
+      f->loaded = Error{"FreeType cannot start"};
       return f;
     }
     for (std::size_t style = 0; style < f->faces.size(); ++style) {
       const std::string_view file = labelFontFile(static_cast<FontStyle>(style));
       if (FT_New_Memory_Face(f->library, reinterpret_cast<const FT_Byte*>(file.data()),
                              static_cast<FT_Long>(file.size()), 0, &f->faces[style]) != 0) {
-        f->error = "FreeType cannot read the embedded label font";
+        f->loaded = Error{"FreeType cannot read the embedded label font"};
         return f;
       }
       f->cairoFaces[style] = cairo_ft_font_face_create_for_ft_face(f->faces[style], 0);
@@ -279,8 +279,8 @@ std::string glyphPath(FT_Face face, unsigned glyph) {
 
 }  // namespace
 
-std::string labelFontsError() {
-  return labelFonts().error;
+Result<void> labelFontsLoaded() {
+  return labelFonts().loaded;
 }
 
 std::unique_ptr<VectorCanvas> cairoCanvas(cairo_t* cr) {

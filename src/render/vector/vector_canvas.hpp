@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/scene/figure.hpp"
 #include "rotviz/scene/markup.hpp"
@@ -53,8 +53,8 @@ class VectorCanvas {
   virtual void image(const image::Image& picture, const Eigen::Vector2d& corner, double scale) = 0;
 };
 
-// The label fonts could not be read (FreeType): the error; empty when they can.
-std::string labelFontsError();
+// Whether the label fonts can be read (FreeType); else why not.
+Result<void> labelFontsLoaded();
 
 // Draws through a Cairo context the caller owns.
 std::unique_ptr<VectorCanvas> cairoCanvas(cairo_t* cr);

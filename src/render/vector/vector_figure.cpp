@@ -658,8 +658,8 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
   const std::optional<double>& cropMarginPt = options.cropMarginPt;
   const CropSize& cropSize = options.cropSize;
   const bool measureOnly = options.measureOnly;
-  if (const std::string fonts = labelFontsError(); !fonts.empty()) {
-    return Error{fonts};
+  if (Result<void> fonts = labelFontsLoaded(); !fonts) {
+    return fonts.error();
   }
   VectorPage page;
   const double scale = 72.0 / (dpi > 0.0 ? dpi : kDefaultDpi);

@@ -15,8 +15,8 @@
 #include <string>
 #include <string_view>
 
+#include "rotviz/base/result.hpp"
 #include "rotviz/core/orthogonal.hpp"
-#include "rotviz/core/result.hpp"
 
 namespace rotviz {
 

@@ -17,7 +17,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 
 namespace rotviz {
 

@@ -1,4 +1,5 @@
-// rotviz::image — RGBA8 images and their PNG files. Depends on nothing else in rotviz.
+// rotviz::image — RGBA8 images and their PNG files. Depends on nothing else in rotviz but its base
+// (Result and Error).
 //
 // Pixels are rows top-down, each pixel R, G, B, A with straight (not premultiplied) alpha.
 #pragma once
@@ -7,6 +8,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "rotviz/base/result.hpp"
 
 namespace rotviz::image {
 
@@ -33,13 +36,6 @@ struct Image {
   }
 };
 
-// The outcome of an I/O operation: empty message on success, else one line naming the file.
-struct Status {
-  std::string error;
-  [[nodiscard]] bool ok() const { return error.empty(); }
-  explicit operator bool() const { return ok(); }
-};
-
 // The filter is chosen once per image from a sample of rows (stb's own search tries five on
 // every row); the level is libdeflate's. The decoded pixels are the same in every mode.
 enum class PngCompression {
@@ -55,21 +51,21 @@ std::vector<std::uint8_t> encodePng(const Image& image, PngCompression compressi
 // The image formats rotviz writes, each chosen by a file name's extension (any case): today
 // only ".png". A name with another extension or none is refused, so that PNG bytes never land
 // under a foreign name ("fig.pdf"). The error names the extension and the formats written.
-Status checkImageFileName(const std::string& path);
+Result<void> checkImageFileName(const std::string& path);
 
 // Writes a PNG to `path` atomically: the bytes go to a temporary file in the same folder,
 // which is renamed over `path` only when complete, so a reader never sees a partial file.
 // `path` must pass checkImageFileName.
-Status writePng(const Image& image, const std::string& path,
-                PngCompression compression = PngCompression::Default);
+Result<void> writePng(const Image& image, const std::string& path,
+                      PngCompression compression = PngCompression::Default);
 
 // Makes the folder `path` lies in, and the folders above it, where they are missing (as other
 // tools make their outputs' folders); nothing when it exists. The files of one set are written
 // only once the set is finished, so a run that fails before then leaves no empty folder.
-Status makeFolderOf(const std::string& path);
+Result<void> makeFolderOf(const std::string& path);
 
 // Writes bytes to `path` the same way (temporary file in the folder, then rename).
-Status writeFileAtomically(const std::string& path, const void* data, std::size_t size);
+Result<void> writeFileAtomically(const std::string& path, const void* data, std::size_t size);
 
 // Bytes to write to a file.
 struct FileBytes {
@@ -83,10 +79,10 @@ inline FileBytes bytesOf(const std::string& path, const std::string& text) {
 }
 // Writes every file to a temporary beside it, and renames them into place only once all are
 // written: all or none (a manifest that cannot be written leaves no PNG either).
-Status writeFilesAtomically(const std::vector<FileBytes>& files);
+Result<void> writeFilesAtomically(const std::vector<FileBytes>& files);
 // writePng, and `also` (when not null) with it, all or none.
-Status writePngAndFile(const Image& image, const std::string& path, PngCompression compression,
-                       const FileBytes* also);
+Result<void> writePngAndFile(const Image& image, const std::string& path,
+                             PngCompression compression, const FileBytes* also);
 
 // Reads any PNG stb_image reads (8/16-bit, grey, grey+alpha, RGB, RGBA, palette) as RGBA8,
 // and its tEXt chunks into `text`.
@@ -95,10 +91,10 @@ Status writePngAndFile(const Image& image, const std::string& path, PngCompressi
 // checked before it is opened, so that /dev/zero or a huge sparse file is refused at once.
 inline constexpr long long kDefaultMaxPixels = 16384LL * 16384LL;
 inline constexpr long long kMaxPngFileBytes = 1LL << 30;
-Status readPng(const std::string& path, Image* out, long long maxPixels = kDefaultMaxPixels);
+Result<Image> readPng(const std::string& path, long long maxPixels = kDefaultMaxPixels);
 
 // The same from the bytes of a PNG file; `name` names it in messages.
-Status decodePng(const std::vector<std::uint8_t>& bytes, const std::string& name, Image* out,
-                 long long maxPixels = kDefaultMaxPixels);
+Result<Image> decodePng(const std::vector<std::uint8_t>& bytes, const std::string& name,
+                        long long maxPixels = kDefaultMaxPixels);
 
 }  // namespace rotviz::image

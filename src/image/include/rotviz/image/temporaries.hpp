@@ -12,11 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "rotviz/base/result.hpp"
+
 namespace rotviz::image {
 
 // mkstemp on `pattern` (ending in XXXXXX, replaced by the name made), the file registered in
-// the same step; the descriptor, or -1 with errno set.
-int createTemporary(std::string& pattern);
+// the same step: the descriptor, or why none was made (the system's reason).
+Result<int> createTemporary(std::string& pattern);
 // Registers a file or folder that is not made by createTemporary (a folder of frames, a video
 // that ffmpeg writes), and a child process to kill (SIGKILL) before the files are removed.
 void addTemporary(const std::string& path);

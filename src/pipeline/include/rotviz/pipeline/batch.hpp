@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/scene/scene_file.hpp"
 
 namespace rotviz {

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/pipeline/json_writer.hpp"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 
 namespace rotviz {
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/layout.hpp"
 #include "rotviz/scene/figure.hpp"

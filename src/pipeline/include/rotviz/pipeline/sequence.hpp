@@ -109,7 +109,7 @@ std::string sequenceManifest(const std::string& pattern, const ResolvedScene& in
 // first failure the frames before it are complete and nothing after it is written.
 struct DrawnFrames {
   int written = 0;
-  std::string error;                    // empty: all written
+  Result<void> outcome;                 // an error: the first frame in order that failed
   std::vector<ManifestFrame> manifest;  // when asked for
 };
 DrawnFrames drawFrames(

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/pipeline/frames.hpp"
 
 namespace rotviz {

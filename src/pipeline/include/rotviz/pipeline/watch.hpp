@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
 
 namespace rotviz {

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <string>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/scene/figure.hpp"
 #include "rotviz/scene/rotation_spec.hpp"
 

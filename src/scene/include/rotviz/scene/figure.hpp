@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/scene/mesh.hpp"
 #include "rotviz/scene/rotation_spec.hpp"
 

@@ -19,7 +19,7 @@
 #include <string_view>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 
 namespace rotviz {
 

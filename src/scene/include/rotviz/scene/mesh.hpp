@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 
 namespace rotviz {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/scene/mesh.hpp"
 
 namespace rotviz {

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 
 namespace rotviz {
 

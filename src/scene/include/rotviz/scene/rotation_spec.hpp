@@ -18,9 +18,9 @@
 #include <variant>
 #include <vector>
 
+#include "rotviz/base/result.hpp"
 #include "rotviz/core/euler.hpp"
 #include "rotviz/core/orthogonal.hpp"
-#include "rotviz/core/result.hpp"
 
 namespace rotviz {
 

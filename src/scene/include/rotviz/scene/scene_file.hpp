@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/figure.hpp"
 #include "rotviz/scene/options.hpp"

@@ -22,7 +22,7 @@
 
 #include <string_view>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 
 namespace rotviz {
 

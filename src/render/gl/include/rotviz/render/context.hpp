@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 
 namespace rotviz::render {
 
@@ -53,8 +53,8 @@ class GlContext {
   virtual ~GlContext() = default;
 
   [[nodiscard]] virtual std::string backend() const = 0;  // "OSMesa", "EGL"
-  // Makes this context current on the calling thread (it is when created); false on failure.
-  [[nodiscard]] virtual bool makeCurrent() = 0;
+  // Makes this context current on the calling thread (it is when created).
+  virtual Result<void> makeCurrent() = 0;
   // Where it draws, for EGL: "surfaceless" or "device 1 (/dev/dri/renderD128)"; for OSMesa
   // empty (it has one way only).
   [[nodiscard]] virtual std::string device() const { return {}; }

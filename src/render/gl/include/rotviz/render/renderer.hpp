@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/core/result.hpp"
+#include "rotviz/base/result.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/context.hpp"
 #include "rotviz/render/layout.hpp"

@@ -106,7 +106,7 @@ struct SequencePlan {
   int supersample = 1;            // on top of MSAA, per side
   std::shared_ptr<const TextAtlas> atlas;
 
-  // Throws std::out_of_range for a frame that was not planned.
+  // The framing of a frame that was planned (another is a programmer's error: ROTVIZ_CHECK).
   [[nodiscard]] const Framing& framing(int index) const;
   // Samples per pixel as drawn: options.samples, or fewer where the context's MSAA and the
   // pixel limit on supersampling allow no more.
