@@ -113,11 +113,7 @@ Result<Overrides> FigureFlags::overrides() const {
   for (const auto& [flag, option] : options_) {
     if (option->count() > 0) {
       const auto text = texts_.find(flag);
-      if (Result<void> ok =
-              applyOverrideFlag(out, flag, text != texts_.end() ? text->second : "true");
-          !ok) {
-        return ok.error();
-      }
+      ROTVIZ_TRY(applyOverrideFlag(out, flag, text != texts_.end() ? text->second : "true"));
     }
   }
   Result<RotationOverrides> rotation = rotation_.overrides();
@@ -140,15 +136,9 @@ Result<ResolvedScene> FigureFlags::resolve(MeshStore& meshes) const {
     }
     scene = std::move(loaded).value();
   }
-  Result<Overrides> given = overrides();
-  if (!given) {
-    return given.error();
-  }
-  Result<std::optional<long long>> creationTime = creationTimeFromEnvironment();
-  if (!creationTime) {
-    return creationTime.error();
-  }
-  Result<ResolvedScene> resolved = resolveScene(scene ? &*scene : nullptr, *given, meshes);
+  ROTVIZ_TRY_ASSIGN(Overrides given, overrides());
+  ROTVIZ_TRY_ASSIGN(std::optional<long long> creationTime, creationTimeFromEnvironment());
+  Result<ResolvedScene> resolved = resolveScene(scene ? &*scene : nullptr, given, meshes);
   // What is wrong in the file is said of --scene (its messages begin with the file's name).
   if (!resolved && scene && resolved.error().message.rfind(scene->name + ": ", 0) == 0) {
     return withContext("--scene", resolved.error());
@@ -157,7 +147,7 @@ Result<ResolvedScene> FigureFlags::resolve(MeshStore& meshes) const {
     return resolved;
   }
   ResolvedScene out = std::move(resolved).value();
-  out.creationTime = *creationTime;
+  out.creationTime = creationTime;
   return out;
 }
 

@@ -55,11 +55,8 @@ Result<RotationOverrides> RotationOptions::overrides() const {
 }
 
 Result<RotationChoice> RotationOptions::resolve(const std::vector<RotationSpec>& fallback) const {
-  Result<RotationOverrides> given = overrides();
-  if (!given) {
-    return given.error();
-  }
-  return resolveRotation(*given, fallback);
+  ROTVIZ_TRY_ASSIGN(RotationOverrides given, overrides());
+  return resolveRotation(given, fallback);
 }
 
 }  // namespace rotviz::cli

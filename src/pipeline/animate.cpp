@@ -53,9 +53,7 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   }
   // PDF or SVG frames: vector pages, each the whole frame.
   const std::optional<render::VectorFormat> vector = render::vectorFormatOf(pattern->name(0));
-  if (Result<void> ok = checkFigureOutput("-o", pattern->name(0)); !ok) {
-    return ok.error();
-  }
+  ROTVIZ_TRY(checkFigureOutput("-o", pattern->name(0)));
   if (vector && !files.video.empty()) {
     return Error{"--video: needs PNG frames, and -o names " + pattern->name(0) +
                  "; make the video from a run with PNG frames"};
@@ -67,33 +65,22 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
         pattern->name(0)};
   }
   if (files.latex) {
-    if (Result<void> ok = checkTexFileName("-o", pattern->name(0)); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(checkTexFileName("-o", pattern->name(0)));
   }
   if (vector && files.resume) {
     return Error{"--resume: PNG frames only (it reads each frame's fingerprint), and -o names " +
                  pattern->name(0)};
   }
-  Result<FrameSelection> selection =
-      selectFrames(total, files.range, files.shard, files.environment);
-  if (!selection) {
-    return selection.error();
-  }
-  if (Result<void> ok = checkSequenceOutputs(in, *pattern, total, files.video, files.latex); !ok) {
-    return ok.error();
-  }
+  ROTVIZ_TRY_ASSIGN(FrameSelection selection,
+                    selectFrames(total, files.range, files.shard, files.environment));
+  ROTVIZ_TRY(checkSequenceOutputs(in, *pattern, total, files.video, files.latex));
   std::string ffmpeg;
   if (!files.video.empty()) {
-    if (!selection->whole) {
+    if (!selection.whole) {
       return Error{"--video: needs the whole sequence; assemble the shards' frames afterwards"};
     }
-    if (Result<VideoFormat> format = videoFormat(files.video); !format) {
-      return format.error();
-    }
-    if (Result<void> ok = checkOutputFolder("--video", files.video); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(videoFormat(files.video));
+    ROTVIZ_TRY(checkOutputFolder("--video", files.video));
     // Before any frame is drawn: a missing ffmpeg found after the last cost the whole run.
     ffmpeg = findOnPath("ffmpeg");
     if (ffmpeg.empty()) {
@@ -107,34 +94,26 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
         "--resume: not with --manifest, which needs every frame drawn; make the manifest with a "
         "run of its own"};
   }
-  // One run at a time writes these frames; what a killed run left half-written goes first.
-  Result<PatternLock> lock = PatternLock::take(*pattern, *selection);
-  if (!lock) {
-    return lock.error();
-  }
-  removeStaleTemporaries(*pattern, *selection);
+  // One run at a time writes these frames (the lock is held to the end of this function); what
+  // a killed run left half-written goes first.
+  ROTVIZ_TRY_ASSIGN(const PatternLock lock, PatternLock::take(*pattern, selection));
+  removeStaleTemporaries(*pattern, selection);
 
-  Result<std::string> inputs = inputsHash(in);
-  if (!inputs) {
-    return inputs.error();
+  ROTVIZ_TRY_ASSIGN(std::string inputs, inputsHash(in));
+  ROTVIZ_TRY_ASSIGN(GlStack gl, createGlStack(files.backend));
+  tell(hooks.context, describeContext(*gl.context));
+  if (!gl.context->fallback().empty()) {
+    tell(hooks.warning, "rotviz: warning: " + gl.context->fallback());
   }
-  Result<GlStack> gl = createGlStack(files.backend);
-  if (!gl) {
-    return gl.error();
-  }
-  tell(hooks.context, describeContext(*gl->context));
-  if (!gl->context->fallback().empty()) {
-    tell(hooks.warning, "rotviz: warning: " + gl->context->fallback());
-  }
-  render::GlContext& context = *gl->context;
-  render::Renderer& renderer = *gl->renderer;
+  render::GlContext& context = *gl.context;
+  render::Renderer& renderer = *gl.renderer;
   Result<FrameLayout> framed = frameLayout(in, renderer);
   if (!framed) {
     return framed.error();
   }
   FrameLayout layout = std::move(framed).value();
-  const auto fingerprintOf = [&](int k) { return frameFingerprint(context, *inputs, values, k); };
-  std::vector<int> frames = selection->frames;
+  const auto fingerprintOf = [&](int k) { return frameFingerprint(context, inputs, values, k); };
+  std::vector<int> frames = selection.frames;
   if (files.resume) {
     std::erase_if(frames, [&](int k) {
       const Result<image::Image> done = image::readPng(pattern->name(k));
@@ -142,11 +121,7 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
              done->text == fingerprintOf(k);
     });
   }
-  if (Result<void> ok =
-          planParts(layout, in, values, renderer, frames.empty() ? selection->frames : frames);
-      !ok) {
-    return ok.error();
-  }
+  ROTVIZ_TRY(planParts(layout, in, values, renderer, frames.empty() ? selection.frames : frames));
   AnimationReport report;
   report.output = files.output;
   report.plannedSeconds = secondsSince(start);
@@ -185,15 +160,13 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
     }
   }
   report.written = count;
-  report.kept = static_cast<int>(selection->frames.size()) - count;
+  report.kept = static_cast<int>(selection.frames.size()) - count;
   report.width = in.render.width;
   report.height = in.render.height;
   report.seconds = secondsSince(start);
   tell(hooks.framesWritten, report);
   if (!files.video.empty()) {
-    if (Result<void> ok = assembleVideo(ffmpeg, *pattern, values.fps, files.video); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(assembleVideo(ffmpeg, *pattern, values.fps, files.video));
   }
   return report;
 }

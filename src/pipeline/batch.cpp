@@ -31,9 +31,7 @@ std::string confinedTo(const BatchOptions& flags, const std::string& own) {
 Result<std::string> outputOf(const BatchOptions& flags, const std::string& where,
                              const std::string& output, const std::string& listFolder) {
   const std::string flag = where + ": output";
-  if (Result<void> name = checkFigureName(flag, output); !name) {
-    return name.error();
-  }
+  ROTVIZ_TRY(checkFigureName(flag, output));
   const fs::path given = output;
   const fs::path root = flags.outDir.empty() ? fs::path(listFolder) : fs::path(flags.outDir);
   if (flags.allowOutside) {
@@ -106,10 +104,7 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
     return entries;
   }
   // A regular file of bounded size: a FIFO or a device would block or never end.
-  if (Result<std::uintmax_t> size = checkInputFile(flags.input, kMaxBatchListBytes, "batch list");
-      !size) {
-    return size.error();
-  }
+  ROTVIZ_TRY(checkInputFile(flags.input, kMaxBatchListBytes, "batch list"));
   std::ifstream file(flags.input, std::ios::binary);
   if (!file) {
     return Error{flags.input + ": cannot open (a .jsonl file or a folder of scenes)"};

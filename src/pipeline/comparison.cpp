@@ -137,16 +137,10 @@ Result<FolderComparison> compareFolders(const std::string& a, const std::string&
                                         const image::DiffOptions& options,
                                         const Tolerance& tolerance, const std::string& maskName,
                                         const std::string& diffOut) {
-  Result<std::set<std::string>> listedA = pngsUnder(a);
-  if (!listedA) {
-    return listedA.error();
-  }
-  Result<std::set<std::string>> listedB = pngsUnder(b);
-  if (!listedB) {
-    return listedB.error();
-  }
-  const std::set<std::string>& inA = *listedA;
-  const std::set<std::string>& inB = *listedB;
+  ROTVIZ_TRY_ASSIGN(std::set<std::string> listedA, pngsUnder(a));
+  ROTVIZ_TRY_ASSIGN(std::set<std::string> listedB, pngsUnder(b));
+  const std::set<std::string>& inA = listedA;
+  const std::set<std::string>& inB = listedB;
   FolderComparison out;
   std::set_difference(inA.begin(), inA.end(), inB.begin(), inB.end(),
                       std::back_inserter(out.missing));

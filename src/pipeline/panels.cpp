@@ -73,15 +73,12 @@ Result<std::vector<ResolvedScene>> resolvePanels(const ResolvedScene& in, const 
 }
 
 Result<PanelLayout> layoutPanels(const ResolvedScene& in) {
-  Result<PanelGrid> grid = panelGrid(in);
-  if (!grid) {
-    return grid.error();
-  }
-  Result<std::vector<ResolvedScene>> panels = resolvePanels(in, *grid);
+  ROTVIZ_TRY_ASSIGN(PanelGrid grid, panelGrid(in));
+  Result<std::vector<ResolvedScene>> panels = resolvePanels(in, grid);
   if (!panels) {
     return panels.error();
   }
-  return PanelLayout{*grid, std::move(panels).value()};
+  return PanelLayout{grid, std::move(panels).value()};
 }
 
 Result<PanelFigure> preparePanels(const ResolvedScene& in, render::Renderer& renderer) {

@@ -336,10 +336,8 @@ Result<std::string> printScene(const ResolvedScene& in, const SceneFile::Animati
 }
 
 Result<std::string> inputsHash(const ResolvedScene& in) {
-  Result<std::string> printed = printScene(in, SceneFile::Animation{}, MeshNames::Content);
-  if (!printed) {
-    return printed.error();
-  }
-  return hex(fnv1a(printed->data(), printed->size()));
+  ROTVIZ_TRY_ASSIGN(std::string printed,
+                    printScene(in, SceneFile::Animation{}, MeshNames::Content));
+  return hex(fnv1a(printed.data(), printed.size()));
 }
 }  // namespace rotviz

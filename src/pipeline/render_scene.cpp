@@ -92,13 +92,10 @@ Figure withoutDrawnLabels(Figure figure) {
 // scene's title when it has one.
 Result<RenderedScene> renderPanels(const ResolvedScene& in, render::Renderer& renderer,
                                    const std::string& file, bool texLabels) {
-  Result<PanelFigure> prepared = preparePanels(in, renderer);
-  if (!prepared) {
-    return prepared.error();
-  }
-  const PanelGrid& grid = prepared->grid;
-  const std::vector<ResolvedScene>& panels = prepared->panels;
-  image::Image image = prepared->backdrop;
+  ROTVIZ_TRY_ASSIGN(PanelFigure prepared, preparePanels(in, renderer));
+  const PanelGrid& grid = prepared.grid;
+  const std::vector<ResolvedScene>& panels = prepared.panels;
+  image::Image image = prepared.backdrop;
   int samples = std::numeric_limits<int>::max();
   JsonWriter json;
   json.beginObject();
@@ -291,19 +288,13 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
     if (!panels) {
       return panels.error();
     }
-    Result<std::string> inputs = inputsHash(in);
-    if (!inputs) {
-      return inputs.error();
-    }
+    ROTVIZ_TRY_ASSIGN(std::string inputs, inputsHash(in));
     RenderedScene composed = std::move(panels).value();
-    composed.image.text = stackFingerprint(context, *inputs);
+    composed.image.text = stackFingerprint(context, inputs);
     composed.image.dpi = in.render.dpi;
     return composed;
   }
-  Result<std::string> inputs = inputsHash(in);
-  if (!inputs) {
-    return inputs.error();
-  }
+  ROTVIZ_TRY_ASSIGN(std::string inputs, inputsHash(in));
   const Figure figure = sceneFigure(in);
   Result<render::RenderedImage> rendered =
       renderer.render(texLabels ? withoutDrawnLabels(figure) : figure, in.render);
@@ -317,7 +308,7 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
     addTexLabels(tex, figure, rendered->anchors, Eigen::Vector2d::Zero());
   }
   render::RenderedImage result = std::move(rendered).value();
-  result.image.text = stackFingerprint(context, *inputs);
+  result.image.text = stackFingerprint(context, inputs);
   result.image.dpi = in.render.dpi;
   return RenderedScene{std::move(result.image), std::move(manifest), result.samples,
                        std::move(tex)};
@@ -347,11 +338,7 @@ Result<void> addRasterLayers(std::vector<render::VectorPanel>& panels, render::R
       return plan.error();
     }
     render::RenderedImage drawn;
-    if (Result<void> ok =
-            renderer->renderFrame(*plan, 0, render::rasterLayerFigure(panel.figure), drawn);
-        !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(renderer->renderFrame(*plan, 0, render::rasterLayerFigure(panel.figure), drawn));
     panel.raster = std::make_shared<const image::Image>(std::move(drawn.image));
   }
   return {};
@@ -374,29 +361,24 @@ Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string
   int height = in.render.height;
   std::optional<PanelGrid> layout;
   if (grid) {
-    Result<PanelLayout> cells = layoutPanels(in);
-    if (!cells) {
-      return cells.error();
-    }
-    for (std::size_t i = 0; i < cells->panels.size(); ++i) {
-      const ResolvedScene& p = cells->panels[i];
-      boxes.push_back(cells->grid.figureBox(static_cast<int>(i)));
+    ROTVIZ_TRY_ASSIGN(PanelLayout cells, layoutPanels(in));
+    for (std::size_t i = 0; i < cells.panels.size(); ++i) {
+      const ResolvedScene& p = cells.panels[i];
+      boxes.push_back(cells.grid.figureBox(static_cast<int>(i)));
       panels.push_back({sceneFigure(p), p.render, boxes.back().head<2>().cast<double>(), !latex});
     }
-    for (const GridTitle& t : gridTitles(in, cells->grid, cells->panels)) {
+    for (const GridTitle& t : gridTitles(in, cells.grid, cells.panels)) {
       titles.push_back(t.title);
       titles.back().drawn = !latex;  // with --latex, typeset by the document as the labels are
     }
-    width = cells->grid.width;
-    height = cells->grid.height;
-    layout = cells->grid;
+    width = cells.grid.width;
+    height = cells.grid.height;
+    layout = cells.grid;
   } else {
     boxes.emplace_back(0, 0, width, height);
     panels.push_back({sceneFigure(in), in.render, Eigen::Vector2d::Zero(), !latex});
   }
-  if (Result<void> ok = addRasterLayers(panels, renderer); !ok) {
-    return ok.error();
-  }
+  ROTVIZ_TRY(addRasterLayers(panels, renderer));
   render::VectorPageOptions pageOptions =
       render::VectorPageOptions::of(width, height, in.render, format);
   pageOptions.title = in.scene && !in.scene->title.empty() ? in.scene->title : name;
@@ -652,15 +634,9 @@ void writeAnchors(JsonWriter& json, const std::map<std::string, render::Anchor>&
 Result<RenderedScene> renderSceneFile(const std::string& path, const Overrides& overrides,
                                       GlStack& gl, MeshStore& meshes, const std::string& file,
                                       const SceneTrust& trust) {
-  Result<SceneFile> scene = loadSceneFile(path, trust);
-  if (!scene) {
-    return scene.error();
-  }
-  Result<ResolvedScene> resolved = resolveScene(&*scene, overrides, meshes);
-  if (!resolved) {
-    return resolved.error();
-  }
-  return renderScene(*resolved, *gl.renderer, *gl.context, file);
+  ROTVIZ_TRY_ASSIGN(SceneFile scene, loadSceneFile(path, trust));
+  ROTVIZ_TRY_ASSIGN(ResolvedScene resolved, resolveScene(&scene, overrides, meshes));
+  return renderScene(resolved, *gl.renderer, *gl.context, file);
 }
 
 }  // namespace rotviz

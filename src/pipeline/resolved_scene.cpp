@@ -273,9 +273,7 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
     out.figure.mesh = *mesh;
   }
   if (out.scene) {
-    if (Result<void> ok = loadSceneMeshes(*out.scene, meshes); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(loadSceneMeshes(*out.scene, meshes));
   }
   Result<RotationChoice> rotation = resolveRotation(overrides.rotation, file.rotations);
   if (!rotation) {
@@ -283,9 +281,7 @@ Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& over
   }
   out.rotation = std::move(rotation).value();
   if (out.scene) {
-    if (Result<void> ok = checkObjectFactors(*out.scene, out.rotation.composition); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(checkObjectFactors(*out.scene, out.rotation.composition));
   }
   // A view nobody gave keeps what the figure is about off the line of sight.
   if (!overrides.view && !file.camera.azimuthDeg && !file.camera.eye &&

@@ -132,9 +132,7 @@ Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files
     if (!in.manifest.empty()) {
       out.push_back(image::bytesOf(in.manifest, drawn->manifest));
     }
-    if (Result<void> ok = writeAll(out, flags, namesFlags); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(writeAll(out, flags, namesFlags));
     written.bytes = drawn->bytes.size();
     written.polygons = drawn->polygons;
     return written;
@@ -142,32 +140,27 @@ Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files
   if (gl == nullptr || !gl->context || !gl->renderer) {
     return Error{"-o: " + files.output + ": a PNG needs a GL context to be drawn on"};
   }
-  Result<RenderedScene> rendered =
-      renderScene(in, *gl->renderer, *gl->context, files.output, !files.overlay.empty());
-  if (!rendered) {
-    return rendered.error();
-  }
-  const std::vector<std::uint8_t> png = image::encodePng(rendered->image, in.compression);
+  ROTVIZ_TRY_ASSIGN(RenderedScene rendered, renderScene(in, *gl->renderer, *gl->context,
+                                                        files.output, !files.overlay.empty()));
+  const std::vector<std::uint8_t> png = image::encodePng(rendered.image, in.compression);
   std::vector<image::FileBytes> out = {{files.output, png.data(), png.size()}};
   if (!in.manifest.empty()) {
-    out.push_back(image::bytesOf(in.manifest, rendered->manifest));
+    out.push_back(image::bytesOf(in.manifest, rendered.manifest));
   }
   std::string tikz;
   if (!files.overlay.empty()) {
     const double dpi = in.render.dpi > 0 ? in.render.dpi : render::kDefaultDpi;
-    tikz = tikzPicture(std::filesystem::path(files.output).filename().string(),
-                       std::filesystem::path(files.overlay).filename().string(),
-                       rendered->image.width, rendered->image.height,
-                       rendered->image.width * 72.0 / dpi, rendered->texLabels);
+    tikz =
+        tikzPicture(std::filesystem::path(files.output).filename().string(),
+                    std::filesystem::path(files.overlay).filename().string(), rendered.image.width,
+                    rendered.image.height, rendered.image.width * 72.0 / dpi, rendered.texLabels);
     out.push_back(image::bytesOf(files.overlay, tikz));
   }
-  if (Result<void> ok = writeAll(out, flags, namesFlags); !ok) {
-    return ok.error();
-  }
+  ROTVIZ_TRY(writeAll(out, flags, namesFlags));
   written.bytes = png.size();
-  written.samples = rendered->samples;
-  written.width = rendered->image.width;
-  written.height = rendered->image.height;
+  written.samples = rendered.samples;
+  written.width = rendered.image.width;
+  written.height = rendered.image.height;
   return written;
 }
 

@@ -58,10 +58,7 @@ Result<VideoFormat> videoFormat(const std::string& file) {
 
 Result<void> assembleVideo(const std::string& ffmpeg, const FramePattern& pattern, double fps,
                            const std::string& file) {
-  Result<VideoFormat> format = videoFormat(file);
-  if (!format) {
-    return format.error();
-  }
+  ROTVIZ_TRY_ASSIGN(VideoFormat format, videoFormat(file));
   // Beside the video, its name cut short where it would pass the 255-byte limit of a name.
   const std::filesystem::path target = file;
   const std::string suffix = ".tmp-" + std::to_string(::getpid());
@@ -74,8 +71,8 @@ Result<void> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
   std::vector<std::string> args = {
       ffmpeg,       "-hide_banner", "-loglevel",     "error", "-nostdin", "-y",
       "-framerate", fpsText,        "-start_number", "0",     "-i",       pattern.ffmpegPattern()};
-  args.insert(args.end(), format->codec.begin(), format->codec.end());
-  args.insert(args.end(), {"-f", format->muxer, temporary});
+  args.insert(args.end(), format.codec.begin(), format.codec.end());
+  args.insert(args.end(), {"-f", format.muxer, temporary});
   std::vector<char*> argv;
   argv.reserve(args.size() + 1);
   for (std::string& a : args) {

@@ -107,9 +107,7 @@ Result<const aiScene*> process(Assimp::Importer& importer, const aiScene* scene,
     return Error{name +
                  ": cannot load mesh: " + importerMessage(importer.GetErrorString(), file())};
   }
-  if (Result<void> finite = checkFinite(scene, name); !finite) {
-    return finite.error();
-  }
+  ROTVIZ_TRY(checkFinite(scene, name));
   const aiScene* processed = importer.ApplyPostProcessing(kProcessFlags);
   if (processed == nullptr) {
     return Error{name +
@@ -305,15 +303,13 @@ std::uint64_t importMemoryFor(std::uintmax_t fileBytes, const MeshLimits& limits
 }
 
 Result<std::shared_ptr<const MeshData>> loadMesh(const std::string& path, const MeshLimits& given) {
-  const Result<std::uintmax_t> size = checkInputFile(path, given.maxFileBytes, "mesh file");
-  if (!size) {
-    return size.error();
-  }
-  if (*size == 0) {
+  ROTVIZ_TRY_ASSIGN(const std::uintmax_t size,
+                    checkInputFile(path, given.maxFileBytes, "mesh file"));
+  if (size == 0) {
     return Error{path + ": the file is empty"};
   }
   MeshLimits limits = given;
-  limits.maxImportMemoryBytes = importMemoryFor(*size, given);
+  limits.maxImportMemoryBytes = importMemoryFor(size, given);
   return runImport(
       [&path, &limits] {
         Assimp::Importer importer;

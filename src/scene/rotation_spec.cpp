@@ -50,11 +50,9 @@ Result<EulerForm> parseEuler(const SpecField& field) {
     return Error{field.label + ": expected SEQ:A,B,C such as ZYX:30,20,10, got " +
                  quoted(field.value)};
   }
-  Result<EulerSequence> sequence =
-      labelled(field, parseEulerSequence(std::string_view(field.value).substr(0, colon)));
-  if (!sequence) {
-    return sequence.error();
-  }
+  ROTVIZ_TRY_ASSIGN(
+      EulerSequence sequence,
+      labelled(field, parseEulerSequence(std::string_view(field.value).substr(0, colon))));
   const std::string angles = field.value.substr(colon + 1);
   std::vector<std::string> parts;
   std::size_t start = 0;
@@ -67,7 +65,7 @@ Result<EulerForm> parseEuler(const SpecField& field) {
     start = comma + 1;
   }
   if (parts.size() != 3) {
-    return Error{field.label + ": expected three angles after " + quoted(sequence->name() + ":") +
+    return Error{field.label + ": expected three angles after " + quoted(sequence.name() + ":") +
                  ", got " + std::to_string(parts.size()) + " in " + quoted(angles)};
   }
   Eigen::Vector3d anglesRad;
@@ -78,7 +76,7 @@ Result<EulerForm> parseEuler(const SpecField& field) {
     }
     anglesRad[i] = *angle;
   }
-  return EulerForm{*sequence, anglesRad};
+  return EulerForm{sequence, anglesRad};
 }
 
 }  // namespace
@@ -149,86 +147,59 @@ Result<RotationSpec> specFromFields(const std::vector<SpecField>& fields,
       const char* missing = has("axis") ? "angle" : "axis";
       return Error{field(given).label + ": needs " + missing + " as well"};
     }
-    Result<Eigen::Vector3d> axis = nonzeroVector(field("axis"), "the axis");
-    if (!axis) {
-      return axis.error();
-    }
-    Result<double> angle = labelled(field("angle"), parseAngleRad(field("angle").value));
-    if (!angle) {
-      return angle.error();
-    }
+    ROTVIZ_TRY_ASSIGN(Eigen::Vector3d axis, nonzeroVector(field("axis"), "the axis"));
+    ROTVIZ_TRY_ASSIGN(double angle, labelled(field("angle"), parseAngleRad(field("angle").value)));
     int sigma = improper ? -1 : 1;
     if (has("sigma")) {
-      Result<double> value = labelled(field("sigma"), parseNumber(field("sigma").value));
-      if (!value) {
-        return value.error();
-      }
-      if (*value != 1.0 && *value != -1.0) {
+      ROTVIZ_TRY_ASSIGN(double value, labelled(field("sigma"), parseNumber(field("sigma").value)));
+      if (value != 1.0 && value != -1.0) {
         return Error{field("sigma").label + ": sigma must be 1 or -1, got " +
                      quoted(field("sigma").value)};
       }
-      if (improper && *value != -1.0) {
+      if (improper && value != -1.0) {
         return Error{field("sigma").label + ": sigma=" + field("sigma").value +
                      " contradicts improper"};
       }
-      sigma = *value > 0 ? 1 : -1;
+      sigma = value > 0 ? 1 : -1;
     }
-    spec.form = AxisAngleForm{*axis, *angle, sigma};
+    spec.form = AxisAngleForm{axis, angle, sigma};
   } else if (form == "from") {
     if (!has("from") || !has("to")) {
       const char* given = has("from") ? "from" : "to";
       const char* missing = has("from") ? "to" : "from";
       return Error{field(given).label + ": needs " + missing + " as well"};
     }
-    Result<Eigen::Vector3d> from = nonzeroVector(field("from"), "v_i");
-    if (!from) {
-      return from.error();
-    }
-    Result<Eigen::Vector3d> to = nonzeroVector(field("to"), "v_f");
-    if (!to) {
-      return to.error();
-    }
-    FromToForm fromTo{*from, *to, std::nullopt};
+    ROTVIZ_TRY_ASSIGN(Eigen::Vector3d from, nonzeroVector(field("from"), "v_i"));
+    ROTVIZ_TRY_ASSIGN(Eigen::Vector3d to, nonzeroVector(field("to"), "v_f"));
+    FromToForm fromTo{from, to, std::nullopt};
     if (has("half-turn-axis")) {
-      Result<Eigen::Vector3d> axis = nonzeroVector(field("half-turn-axis"), "the axis");
-      if (!axis) {
-        return axis.error();
-      }
-      fromTo.halfTurnAxis = *axis;
+      ROTVIZ_TRY_ASSIGN(Eigen::Vector3d axis, nonzeroVector(field("half-turn-axis"), "the axis"));
+      fromTo.halfTurnAxis = axis;
     }
     spec.form = fromTo;
   } else if (form == "matrix") {
-    Result<std::vector<double>> values =
-        labelled(field("matrix"), parseNumberList(field("matrix").value, 9));
-    if (!values) {
-      return values.error();
-    }
+    ROTVIZ_TRY_ASSIGN(std::vector<double> values,
+                      labelled(field("matrix"), parseNumberList(field("matrix").value, 9)));
     // Row-major in text; Eigen's default storage is column-major, so fill entry by entry.
     Eigen::Matrix3d matrix;
     for (int row = 0; row < 3; ++row) {
       for (int col = 0; col < 3; ++col) {
-        matrix(row, col) = (*values)[3 * row + col];
+        matrix(row, col) = (values)[3 * row + col];
       }
     }
     spec.form = MatrixForm{matrix};
   } else if (form == "quat") {
-    Result<std::vector<double>> values =
-        labelled(field("quat"), parseNumberList(field("quat").value, 4));
-    if (!values) {
-      return values.error();
-    }
-    const auto& q = *values;
+    ROTVIZ_TRY_ASSIGN(std::vector<double> values,
+                      labelled(field("quat"), parseNumberList(field("quat").value, 4)));
+    const auto& q = values;
     if (q[0] == 0.0 && q[1] == 0.0 && q[2] == 0.0 && q[3] == 0.0) {
       return Error{field("quat").label + ": the zero quaternion is not a rotation"};
     }
     // Text order is W,X,Y,Z, as is Eigen's Quaterniond(w, x, y, z) constructor.
     spec.form = QuaternionForm{Eigen::Quaterniond(q[0], q[1], q[2], q[3])};
   } else {
-    Result<EulerForm> euler = parseEuler(field("euler"));
-    if (!euler) {
-      return euler.error();
-    }
-    spec.form = *euler;
+    ROTVIZ_TRY_ASSIGN(EulerForm euler, parseEuler(field("euler")));
+    spec.form = euler;
   }
   return spec;
 }

@@ -24,9 +24,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
 
 // "labels": {...}: each built-in label renamed (a text) or off (false), and θ's format.
 Result<BuiltInLabels> builtInLabels(const Reader& r, const Node& node) {
-  if (Result<void> ok = r.keysOf(node, kLabelKeys); !ok) {
-    return ok.error();
-  }
+  ROTVIZ_TRY(r.keysOf(node, kLabelKeys));
   BuiltInLabels labels;
   const auto has = [](const Node& at, const char* key) { return at.value.contains(key); };
   const auto text = [&](const char* key, std::optional<std::string>& out) -> Result<void> {
@@ -49,37 +47,26 @@ Result<BuiltInLabels> builtInLabels(const Reader& r, const Node& node) {
         return r.expected(value, "an object with \"text\" (label markup) and \"tex\" (TeX)");
       }
       if (has(value, "text")) {
-        Result<std::string> given = r.labelText(Reader::child(value, "text"));
-        if (!given) {
-          return given.error();
-        }
-        out = *given;
+        ROTVIZ_TRY_ASSIGN(std::string given, r.labelText(Reader::child(value, "text")));
+        out = given;
       }
       if (has(value, "tex")) {
-        Result<std::string> tex = r.labelText(Reader::child(value, "tex"), true);
-        if (!tex) {
-          return tex.error();
-        }
-        labels.tex[key] = *tex;
+        ROTVIZ_TRY_ASSIGN(std::string tex, r.labelText(Reader::child(value, "tex"), true));
+        labels.tex[key] = tex;
       }
       return {};
     }
     if (!value.value.is_string() || value.value.get<std::string>().empty()) {
       return r.expected(value, "the label's text, {\"text\": …, \"tex\": …}, or false for none");
     }
-    Result<std::string> given = r.labelText(value);
-    if (!given) {
-      return given.error();
-    }
-    out = *given;
+    ROTVIZ_TRY_ASSIGN(std::string given, r.labelText(value));
+    out = given;
     return {};
   };
   for (const auto& [key, out] :
        {std::pair{"v_i", &labels.vi}, std::pair{"v_f", &labels.vf}, std::pair{"axis", &labels.axis},
         std::pair{"angle", &labels.angle}}) {
-    if (Result<void> ok = text(key, *out); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(text(key, *out));
   }
   if (has(node, "angle_format")) {
     const Node format = Reader::child(node, "angle_format");
@@ -97,18 +84,12 @@ Result<BuiltInLabels> builtInLabels(const Reader& r, const Node& node) {
     }
   }
   if (has(node, "angle_decimals")) {
-    Result<int> decimals = r.integerIn(Reader::child(node, "angle_decimals"), 0, 10);
-    if (!decimals) {
-      return decimals.error();
-    }
-    labels.angleDecimals = *decimals;
+    ROTVIZ_TRY_ASSIGN(int decimals, r.integerIn(Reader::child(node, "angle_decimals"), 0, 10));
+    labels.angleDecimals = decimals;
   }
   if (has(node, "axes")) {
-    Result<bool> axes = r.boolean(Reader::child(node, "axes"));
-    if (!axes) {
-      return axes.error();
-    }
-    labels.axes = *axes;
+    ROTVIZ_TRY_ASSIGN(bool axes, r.boolean(Reader::child(node, "axes")));
+    labels.axes = axes;
   }
   return labels;
 }
@@ -137,9 +118,7 @@ Result<SceneFile> readScene(const json& root, const std::string& name, const std
 
 Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& name,
                            const std::string& folder, bool panel) {
-  if (Result<void> ok = r.keysOf(top, panel ? kPanelKeys : kTopKeys); !ok) {
-    return ok.error();
-  }
+  ROTVIZ_TRY(r.keysOf(top, panel ? kPanelKeys : kTopKeys));
   SceneFile scene;
   scene.name = name;
   const auto has = [](const Node& node, const char* key) { return node.value.contains(key); };
@@ -165,26 +144,18 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
     }
   }
   if (has(top, "vector")) {
-    Result<Eigen::Vector3d> v = r.vector3(Reader::child(top, "vector"));
-    if (!v) {
-      return v.error();
-    }
-    if (v->cwiseAbs().maxCoeff() == 0.0) {
+    ROTVIZ_TRY_ASSIGN(Eigen::Vector3d v, r.vector3(Reader::child(top, "vector")));
+    if (v.cwiseAbs().maxCoeff() == 0.0) {
       return r.error(Reader::child(top, "vector"), "the zero vector cannot be drawn as v_i");
     }
-    scene.vector = *v;
+    scene.vector = v;
   }
   if (has(top, "mesh")) {
-    if (Result<void> ok = bodyMesh(r, Reader::child(top, "mesh"), folder, scene); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(bodyMesh(r, Reader::child(top, "mesh"), folder, scene));
   }
   if (has(top, "title")) {
-    Result<std::string> t = r.labelText(Reader::child(top, "title"));
-    if (!t) {
-      return t.error();
-    }
-    scene.title = *t;
+    ROTVIZ_TRY_ASSIGN(std::string t, r.labelText(Reader::child(top, "title")));
+    scene.title = t;
   }
   if (has(top, "panels")) {
     const Node panels = Reader::child(top, "panels");
@@ -201,31 +172,21 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
   }
   if (has(top, "layout")) {
     const Node layout = Reader::child(top, "layout");
-    if (Result<void> ok = r.keysOf(layout, kLayoutKeys); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(r.keysOf(layout, kLayoutKeys));
     if (has(layout, "columns")) {
-      Result<int> c = r.integerIn(Reader::child(layout, "columns"), option::kColumns);
-      if (!c) {
-        return c.error();
-      }
-      scene.columns = *c;
+      ROTVIZ_TRY_ASSIGN(int c, r.integerIn(Reader::child(layout, "columns"), option::kColumns));
+      scene.columns = c;
     }
     if (has(layout, "spacing")) {
-      Result<double> v = r.numberIn(Reader::child(layout, "spacing"), option::kSpacing);
-      if (!v) {
-        return v.error();
-      }
-      scene.spacingPx = *v;
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(layout, "spacing"), option::kSpacing));
+      scene.spacingPx = v;
     }
   }
   if (has(top, "figure")) {
     const Node node = Reader::child(top, "figure");
     if (node.value.is_object()) {
       // The rotation's figure, drawn as its keys say.
-      if (Result<void> ok = r.keysOf(node, kFigureKeys); !ok) {
-        return ok.error();
-      }
+      ROTVIZ_TRY(r.keysOf(node, kFigureKeys));
       if (has(node, "steps")) {
         const Node steps = Reader::child(node, "steps");
         Result<std::string> text = r.string(steps);
@@ -261,12 +222,9 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
   if (has(top, "labels")) {
     const Node labels = Reader::child(top, "labels");
     if (labels.value.is_object()) {
-      Result<BuiltInLabels> given = builtInLabels(r, labels);
-      if (!given) {
-        return given.error();
-      }
+      ROTVIZ_TRY_ASSIGN(BuiltInLabels given, builtInLabels(r, labels));
       scene.showLabels = true;
-      scene.labels = *given;
+      scene.labels = given;
     } else if (labels.value.is_boolean()) {
       scene.showLabels = labels.value.get<bool>();
     } else {
@@ -275,9 +233,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
   }
   if (has(top, "image")) {
     const Node image = Reader::child(top, "image");
-    if (Result<void> ok = r.keysOf(image, kImageKeys); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(r.keysOf(image, kImageKeys));
     if (has(image, "size")) {
       const Node size = Reader::child(image, "size");
       int w = 0;
@@ -312,11 +268,8 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
         continue;
       }
       const Node node = Reader::child(image, key);
-      Result<double> inches = length(r, node);
-      if (!inches) {
-        return inches.error();
-      }
-      (std::string(key) == "width" ? scene.image.widthInches : scene.image.heightInches) = *inches;
+      ROTVIZ_TRY_ASSIGN(double inches, length(r, node));
+      (std::string(key) == "width" ? scene.image.widthInches : scene.image.heightInches) = inches;
     }
     if (scene.image.widthInches && scene.image.width) {
       return r.expected(Reader::child(image, "width"),
@@ -326,25 +279,16 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       return r.expected(Reader::child(image, "height"), "a \"width\" beside it");
     }
     if (has(image, "dpi")) {
-      Result<double> v = r.numberIn(Reader::child(image, "dpi"), option::kDpi);
-      if (!v) {
-        return v.error();
-      }
-      scene.image.dpi = *v;
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(image, "dpi"), option::kDpi));
+      scene.image.dpi = v;
     }
     if (has(image, "samples")) {
-      Result<int> v = r.integerIn(Reader::child(image, "samples"), option::kSamples);
-      if (!v) {
-        return v.error();
-      }
-      scene.image.samples = *v;
+      ROTVIZ_TRY_ASSIGN(int v, r.integerIn(Reader::child(image, "samples"), option::kSamples));
+      scene.image.samples = v;
     }
     if (has(image, "background")) {
-      Result<Color> c = colour(r, Reader::child(image, "background"), true);
-      if (!c) {
-        return c.error();
-      }
-      scene.image.background = *c;
+      ROTVIZ_TRY_ASSIGN(Color c, colour(r, Reader::child(image, "background"), true));
+      scene.image.background = c;
     }
     if (has(image, "compression")) {
       const Node node = Reader::child(image, "compression");
@@ -363,21 +307,16 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
     }
     if (has(image, "margin")) {
       const Node node = Reader::child(image, "margin");
-      Result<double> inches = length(r, node, true);
-      if (!inches) {
-        return inches.error();
-      }
-      if (*inches * 72.0 > option::kMaxCropMarginBp) {
+      ROTVIZ_TRY_ASSIGN(double inches, length(r, node, true));
+      if (inches * 72.0 > option::kMaxCropMarginBp) {
         return r.expected(node, "a margin of at most 10in");
       }
-      scene.image.cropMarginPt = *inches * 72.0;
+      scene.image.cropMarginPt = inches * 72.0;
     }
   }
   if (has(top, "camera")) {
     const Node camera = Reader::child(top, "camera");
-    if (Result<void> ok = r.keysOf(camera, kCameraKeys); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(r.keysOf(camera, kCameraKeys));
     if (has(camera, "view")) {
       const Node view = Reader::child(camera, "view");
       if (!view.value.is_array() || view.value.size() != 2) {
@@ -400,22 +339,16 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       scene.camera.orthographic = *s == "orthographic";
     }
     if (has(camera, "margin")) {
-      Result<double> v = r.numberIn(Reader::child(camera, "margin"), option::kMargin);
-      if (!v) {
-        return v.error();
-      }
-      scene.camera.margin = *v;
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(camera, "margin"), option::kMargin));
+      scene.camera.margin = v;
     }
     for (const auto& [key, field] :
          {std::pair<const char*, std::optional<Eigen::Vector3d>*>{"eye", &scene.camera.eye},
           {"target", &scene.camera.target},
           {"up", &scene.camera.up}}) {
       if (has(camera, key)) {
-        Result<Eigen::Vector3d> v = r.vector3(Reader::child(camera, key));
-        if (!v) {
-          return v.error();
-        }
-        *field = *v;
+        ROTVIZ_TRY_ASSIGN(Eigen::Vector3d v, r.vector3(Reader::child(camera, key)));
+        *field = v;
       }
     }
     if ((scene.camera.target || scene.camera.up) && !scene.camera.eye) {
@@ -436,18 +369,13 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       }
     }
     if (has(camera, "fov")) {
-      Result<double> v = r.numberIn(Reader::child(camera, "fov"), option::kFov);
-      if (!v) {
-        return v.error();
-      }
-      scene.camera.fovDeg = *v;
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(camera, "fov"), option::kFov));
+      scene.camera.fovDeg = v;
     }
   }
   if (has(top, "style")) {
     const Node style = Reader::child(top, "style");
-    if (Result<void> ok = r.keysOf(style, kStyleKeys); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(r.keysOf(style, kStyleKeys));
     if (has(style, "theme")) {
       const Node node = Reader::child(style, "theme");
       Result<std::string> s = r.string(node);
@@ -458,18 +386,13 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       scene.style.theme = *theme;
     }
     if (has(style, "line_width")) {
-      Result<double> v = r.numberIn(Reader::child(style, "line_width"), option::kLineWidth);
-      if (!v) {
-        return v.error();
-      }
-      scene.style.lineWidth = *v;
+      ROTVIZ_TRY_ASSIGN(double v,
+                        r.numberIn(Reader::child(style, "line_width"), option::kLineWidth));
+      scene.style.lineWidth = v;
     }
     if (has(style, "font_size")) {
       const Node node = Reader::child(style, "font_size");
-      Result<double> inches = length(r, node);
-      if (!inches) {
-        return inches.error();
-      }
+      ROTVIZ_TRY(length(r, node));
       const double pt = *parseLengthPoints(node.value.get<std::string>());
       if (pt < option::kMinFontSizePt || pt > option::kMaxFontSizePt) {
         return r.expected(node, "a font size of 1pt to 500pt");
@@ -477,26 +400,19 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       scene.style.fontSizePt = pt;
     }
     if (has(style, "font_scale")) {
-      Result<double> v = r.numberIn(Reader::child(style, "font_scale"), option::kFontScale);
-      if (!v) {
-        return v.error();
-      }
-      scene.style.fontScale = *v;
+      ROTVIZ_TRY_ASSIGN(double v,
+                        r.numberIn(Reader::child(style, "font_scale"), option::kFontScale));
+      scene.style.fontScale = v;
     }
   }
   if (has(top, "animation")) {
     const Node animation = Reader::child(top, "animation");
-    if (Result<void> ok = r.keysOf(animation, kAnimationKeys); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(r.keysOf(animation, kAnimationKeys));
     const auto count = [&](const char* key, const NumericOption& option,
                            std::optional<int>& out) -> Result<void> {
       if (has(animation, key)) {
-        Result<int> v = r.integerIn(Reader::child(animation, key), option);
-        if (!v) {
-          return v.error();
-        }
-        out = *v;
+        ROTVIZ_TRY_ASSIGN(int v, r.integerIn(Reader::child(animation, key), option));
+        out = v;
       }
       return {};
     };
@@ -505,16 +421,11 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
                                                                       &scene.animation.frames},
           {"hold_start", option::kHoldStart, &scene.animation.holdStart},
           {"hold_end", option::kHoldEnd, &scene.animation.holdEnd}}) {
-      if (Result<void> ok = count(key, option, *field); !ok) {
-        return ok.error();
-      }
+      ROTVIZ_TRY(count(key, option, *field));
     }
     if (has(animation, "fps")) {
-      Result<double> v = r.numberIn(Reader::child(animation, "fps"), option::kFps);
-      if (!v) {
-        return v.error();
-      }
-      scene.animation.fps = *v;
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(animation, "fps"), option::kFps));
+      scene.animation.fps = v;
     }
     if (has(animation, "easing")) {
       const Node node = Reader::child(animation, "easing");
@@ -526,18 +437,12 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       scene.animation.easing = *e;
     }
     if (has(animation, "loop")) {
-      Result<bool> b = r.boolean(Reader::child(animation, "loop"));
-      if (!b) {
-        return b.error();
-      }
-      scene.animation.loop = *b;
+      ROTVIZ_TRY_ASSIGN(bool b, r.boolean(Reader::child(animation, "loop")));
+      scene.animation.loop = b;
     }
     if (has(animation, "orbit")) {
-      Result<double> v = r.numberIn(Reader::child(animation, "orbit"), option::kOrbit);
-      if (!v) {
-        return v.error();
-      }
-      scene.animation.orbitDeg = *v;
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(animation, "orbit"), option::kOrbit));
+      scene.animation.orbitDeg = v;
     }
   }
   return scene;
@@ -615,13 +520,9 @@ std::vector<std::string> filesNamed(const SceneFile& scene) {
 
 Result<SceneFile> loadSceneFile(const std::string& path, const SceneTrust& trust) {
   if (!trust.confine.empty()) {
-    if (Result<void> inside = checkInside(path, trust.confine); !inside) {
-      return inside.error();
-    }
+    ROTVIZ_TRY(checkInside(path, trust.confine));
   }
-  if (Result<std::uintmax_t> size = checkInputFile(path, kMaxSceneFileBytes, "scene file"); !size) {
-    return size.error();
-  }
+  ROTVIZ_TRY(checkInputFile(path, kMaxSceneFileBytes, "scene file"));
   std::ifstream file(path, std::ios::binary);
   if (!file) {
     return Error{path + ": cannot open"};

@@ -35,11 +35,8 @@ Result<Color> colour(const Reader& r, const Node& node, bool transparent) {
   if (node.value.is_array() && (node.value.size() == 3 || node.value.size() == 4)) {
     float channels[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     for (std::size_t i = 0; i < node.value.size(); ++i) {
-      Result<double> v = r.numberIn(Reader::item(node, i), 0.0, 1.0);
-      if (!v) {
-        return v.error();
-      }
-      channels[i] = static_cast<float>(*v);
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::item(node, i), 0.0, 1.0));
+      channels[i] = static_cast<float>(v);
     }
     return Color{channels[0], channels[1], channels[2], channels[3]};
   }
@@ -67,31 +64,23 @@ Result<RotationSpec> rotationSpec(const Reader& r, const Node& node) {
     }
     return spec;
   }
-  if (Result<void> ok = r.keysOf(node, kRotationKeys); !ok) {
-    return ok.error();
-  }
+  ROTVIZ_TRY(r.keysOf(node, kRotationKeys));
   std::vector<SpecField> fields;
   for (const auto& [key, value] : node.value.items()) {
     const Node field = Reader::child(node, key);
     const std::string label = r.name() + ": " + field.path;
     std::string text;
     if (key == "improper") {
-      Result<bool> b = r.boolean(field);
-      if (!b) {
-        return b.error();
-      }
-      if (*b) {
+      ROTVIZ_TRY_ASSIGN(bool b, r.boolean(field));
+      if (b) {
         fields.push_back(SpecField{"improper", "", label});
       }
       continue;
     }
     if (key == "angle") {
       if (value.is_number()) {
-        Result<double> v = r.number(field);
-        if (!v) {
-          return v.error();
-        }
-        text = Reader::text(*v);  // degrees, as on the command line
+        ROTVIZ_TRY_ASSIGN(double v, r.number(field));
+        text = Reader::text(v);  // degrees, as on the command line
       } else {
         Result<std::string> s = r.string(field);
         if (!s) {
@@ -133,11 +122,8 @@ Result<RotationSpec> rotationSpec(const Reader& r, const Node& node) {
       text = *t;
     } else {
       const std::size_t count = key == "quat" ? 4 : 3;
-      Result<std::string> t = r.numbersText(field, count);
-      if (!t) {
-        return t.error();
-      }
-      text = *t;
+      ROTVIZ_TRY_ASSIGN(std::string t, r.numbersText(field, count));
+      text = t;
     }
     fields.push_back(SpecField{key == "half_turn_axis" ? "half-turn-axis" : key, text, label});
   }
@@ -228,44 +214,27 @@ Result<void> bodyMesh(const Reader& r, const Node& mesh, const std::string& fold
   if (mesh.value.is_boolean() && !mesh.value.get<bool>()) {
     scene.showMesh = false;
   } else if (mesh.value.is_string() && !mesh.value.get<std::string>().empty()) {
-    Result<std::string> path = r.file(mesh, folder);
-    if (!path) {
-      return path.error();
-    }
-    scene.meshFile = *path;
+    ROTVIZ_TRY_ASSIGN(std::string path, r.file(mesh, folder));
+    scene.meshFile = path;
   } else if (mesh.value.is_object()) {
     // {"file", "fit", "up", "scale"}: the body (the wedge without a file) and how it is fitted.
-    if (Result<void> ok = r.keysOf(mesh, kMeshKeys); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(r.keysOf(mesh, kMeshKeys));
     BodyFit fit;
     if (has(mesh, "file")) {
-      Result<std::string> path = meshPath(r, Reader::child(mesh, "file"), folder);
-      if (!path) {
-        return path.error();
-      }
-      scene.meshFile = *path;
+      ROTVIZ_TRY_ASSIGN(std::string path, meshPath(r, Reader::child(mesh, "file"), folder));
+      scene.meshFile = path;
     }
     if (has(mesh, "fit")) {
-      Result<MeshFit> f = meshFit(r, Reader::child(mesh, "fit"));
-      if (!f) {
-        return f.error();
-      }
-      fit.fit = *f;
+      ROTVIZ_TRY_ASSIGN(MeshFit f, meshFit(r, Reader::child(mesh, "fit")));
+      fit.fit = f;
     }
     if (has(mesh, "up")) {
-      Result<char> up = upAxis(r, Reader::child(mesh, "up"));
-      if (!up) {
-        return up.error();
-      }
-      fit.up = *up;
+      ROTVIZ_TRY_ASSIGN(char up, upAxis(r, Reader::child(mesh, "up")));
+      fit.up = up;
     }
     if (has(mesh, "scale")) {
-      Result<double> v = r.numberIn(Reader::child(mesh, "scale"), option::kMeshScale);
-      if (!v) {
-        return v.error();
-      }
-      fit.scale = *v;
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(mesh, "scale"), option::kMeshScale));
+      fit.scale = v;
     }
     scene.bodyFit = fit;
   } else {
@@ -277,9 +246,7 @@ Result<void> bodyMesh(const Reader& r, const Node& mesh, const std::string& fold
 }
 
 Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::string& folder) {
-  if (Result<void> ok = r.keysOf(node, kObjectKeys); !ok) {
-    return ok.error();
-  }
+  ROTVIZ_TRY(r.keysOf(node, kObjectKeys));
   if (!node.value.contains("type")) {
     return r.error(node, "needs a \"type\": vector, point, label, disc, arc, triad or mesh");
   }
@@ -321,11 +288,8 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
                                 joined(kind->keys) + ", color, transform)");
     }
     if (key == "from" || key == "to" || key == "at" || key == "normal" || key == "start") {
-      Result<Eigen::Vector3d> v = r.vector3(field);
-      if (!v) {
-        return v.error();
-      }
-      if (key == "normal" && v->norm() == 0.0) {
+      ROTVIZ_TRY_ASSIGN(Eigen::Vector3d v, r.vector3(field));
+      if (key == "normal" && v.norm() == 0.0) {
         return r.error(field, "the zero vector has no direction");
       }
       Eigen::Vector3d& target = key == "from"     ? object.from
@@ -333,14 +297,11 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
                                 : key == "at"     ? object.at
                                 : key == "normal" ? object.normal
                                                   : object.start;
-      target = *v;
+      target = v;
     } else if (key == "angle") {
       if (value.is_number()) {
-        Result<double> v = r.number(field);
-        if (!v) {
-          return v.error();
-        }
-        object.angleRad = *v * std::numbers::pi / 180.0;
+        ROTVIZ_TRY_ASSIGN(double v, r.number(field));
+        object.angleRad = v * std::numbers::pi / 180.0;
       } else {
         Result<std::string> t = r.string(field);
         Result<double> a = t ? parseAngleRad(*t) : Result<double>(Error{""});
@@ -350,23 +311,14 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
         object.angleRad = *a;
       }
     } else if (key == "size") {
-      Result<double> v = r.numberIn(field, 1e-6, 1e6);
-      if (!v) {
-        return v.error();
-      }
-      object.size = *v;
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(field, 1e-6, 1e6));
+      object.size = v;
     } else if (key == "color") {
-      Result<Color> c = colour(r, field, false);
-      if (!c) {
-        return c.error();
-      }
-      object.color = *c;
+      ROTVIZ_TRY_ASSIGN(Color c, colour(r, field, false));
+      object.color = c;
     } else if (key == "label" || key == "tex") {
-      Result<std::string> t = r.labelText(field, key == "tex");
-      if (!t) {
-        return t.error();
-      }
-      (key == "tex" ? object.tex : object.label) = *t;
+      ROTVIZ_TRY_ASSIGN(std::string t, r.labelText(field, key == "tex"));
+      (key == "tex" ? object.tex : object.label) = t;
     } else if (key == "transform") {
       Result<std::string> t = r.string(field);
       std::optional<std::vector<int>> factors;
@@ -382,59 +334,35 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
       object.factors = factors.value_or(std::vector<int>{});
       object.transformKey = field.path;
     } else if (key == "file") {
-      Result<std::string> path = meshPath(r, field, folder);
-      if (!path) {
-        return path.error();
-      }
-      object.file = *path;  // read when the scene is resolved (a MeshStore)
+      ROTVIZ_TRY_ASSIGN(std::string path, meshPath(r, field, folder));
+      object.file = path;  // read when the scene is resolved (a MeshStore)
       object.fileKey = field.path;
     } else if (key == "opacity") {
-      Result<double> v = r.numberIn(field, 0.0, 1.0);
-      if (!v) {
-        return v.error();
-      }
-      object.opacity = *v;
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(field, 0.0, 1.0));
+      object.opacity = v;
     } else if (key == "scale") {
-      Result<double> v = r.numberIn(field, option::kMeshScale);
-      if (!v) {
-        return v.error();
-      }
-      object.scale = *v;
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(field, option::kMeshScale));
+      object.scale = v;
     } else if (key == "fit") {
-      Result<MeshFit> fit = meshFit(r, field);
-      if (!fit) {
-        return fit.error();
-      }
-      object.fit = *fit;
+      ROTVIZ_TRY_ASSIGN(MeshFit fit, meshFit(r, field));
+      object.fit = fit;
     } else if (key == "up") {
-      Result<char> up = upAxis(r, field);
-      if (!up) {
-        return up.error();
-      }
-      object.up = *up;
+      ROTVIZ_TRY_ASSIGN(char up, upAxis(r, field));
+      object.up = up;
     } else if (key == "translate") {
-      Result<Eigen::Vector3d> v = r.vector3(field);
-      if (!v) {
-        return v.error();
-      }
-      object.translate = *v;
+      ROTVIZ_TRY_ASSIGN(Eigen::Vector3d v, r.vector3(field));
+      object.translate = v;
     } else if (key == "rotate") {
       // Any rotation a scene's "rotation" takes, one of them (proper or improper).
-      Result<RotationSpec> spec = rotationSpec(r, field);
-      if (!spec) {
-        return spec.error();
-      }
-      Result<Composition> turned = resolveComposition({*spec});
+      ROTVIZ_TRY_ASSIGN(RotationSpec spec, rotationSpec(r, field));
+      Result<Composition> turned = resolveComposition({spec});
       if (!turned) {
         return r.error(field, turned.error().message);
       }
       object.rotate = turned->result.matrix();
     } else if (key == "line_width") {
-      Result<double> v = r.numberIn(field, 0.1, 10.0);
-      if (!v) {
-        return v.error();
-      }
-      object.lineWidth = *v;
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(field, 0.1, 10.0));
+      object.lineWidth = v;
     }
   }
   if (object.kind == SceneObject::Kind::Vector && (object.to - object.from).norm() == 0.0) {

@@ -278,11 +278,8 @@ Result<std::vector<double>> parseNumberList(std::string_view text, std::size_t c
 }
 
 Result<Eigen::Vector3d> parseVector3(std::string_view text) {
-  Result<std::vector<double>> values = parseNumberList(text, 3);
-  if (!values) {
-    return values.error();
-  }
-  return Eigen::Vector3d((*values)[0], (*values)[1], (*values)[2]);
+  ROTVIZ_TRY_ASSIGN(std::vector<double> values, parseNumberList(text, 3));
+  return Eigen::Vector3d((values)[0], (values)[1], (values)[2]);
 }
 
 Result<double> parseAngleRad(std::string_view text) {
@@ -400,17 +397,11 @@ Result<void> checkInside(const std::string& path, const std::string& root) {
     }
     return out.has_filename() || !out.has_parent_path() ? out : out.parent_path();
   };
-  const Result<fs::path> base = resolved(root);
-  if (!base) {
-    return base.error();
-  }
-  const Result<fs::path> target = resolved(path);
-  if (!target) {
-    return target.error();
-  }
+  ROTVIZ_TRY_ASSIGN(const fs::path base, resolved(root));
+  ROTVIZ_TRY_ASSIGN(const fs::path target, resolved(path));
   const auto [inBase, inTarget] =
-      std::mismatch(base->begin(), base->end(), target->begin(), target->end());
-  if (inBase != base->end()) {
+      std::mismatch(base.begin(), base.end(), target.begin(), target.end());
+  if (inBase != base.end()) {
     return Error{path + ": outside the folder " + root + " (symbolic links followed)"};
   }
   return {};

@@ -365,9 +365,7 @@ Result<std::unique_ptr<GlContext>> open(const EglLibrary& lib, const Candidate& 
     }
   }
   auto owned = std::make_unique<EglContext>(display, context, surface, candidate.name);
-  if (Result<void> current = owned->makeCurrent(); !current) {
-    return current.error();
-  }
+  ROTVIZ_TRY(owned->makeCurrent());
   if (Result<void> functions = gl::load(&eglProcAddress); !functions) {
     return withContext(where, functions.error());
   }
@@ -450,13 +448,10 @@ Result<std::unique_ptr<GlContext>> createOnSomeDisplay() {
   if (!lib.loaded) {
     return lib.loaded.error();
   }
-  Result<std::vector<Candidate>> order = candidates(lib);
-  if (!order) {
-    return order.error();
-  }
+  ROTVIZ_TRY_ASSIGN(std::vector<Candidate> order, candidates(lib));
   // The first display that gives a context; when none does, the first one's reason.
   std::optional<Error> first;
-  for (const Candidate& candidate : *order) {
+  for (const Candidate& candidate : order) {
     Result<std::unique_ptr<GlContext>> context = open(lib, candidate);
     if (context) {
       return context;
@@ -490,9 +485,7 @@ Result<void> eglLoaded() {
 }
 
 Result<std::unique_ptr<GlContext>> createEglContext() {
-  if (Result<void> ok = checkMesaOverrides(); !ok) {
-    return ok.error();
-  }
+  ROTVIZ_TRY(checkMesaOverrides());
   // Mesa 25.0's eglInitialize hangs (rather than fail) with GALLIUM_DRIVER=zink when there is
   // no Vulkan driver for zink to run on (Debian 13 without mesa-vulkan-drivers): refused first.
   if (const char* driver = std::getenv("GALLIUM_DRIVER");

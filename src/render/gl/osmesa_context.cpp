@@ -100,9 +100,7 @@ Result<std::unique_ptr<GlContext>> createOsmesaContext() {
                    "it to one of those"};
     }
   }
-  if (Result<void> ok = checkMesaOverrides(); !ok) {
-    return ok.error();
-  }
+  ROTVIZ_TRY(checkMesaOverrides());
   const OsmesaLibrary& lib = osmesa();
   if (!lib.loaded) {
     return lib.loaded.error();
@@ -133,9 +131,7 @@ Result<std::unique_ptr<GlContext>> createOsmesaContext() {
         "support the core profile?)"};
   }
   auto owned = std::make_unique<OsmesaContext>(context);
-  if (Result<void> current = owned->makeCurrent(); !current) {
-    return current.error();
-  }
+  ROTVIZ_TRY(owned->makeCurrent());
   if (Result<void> functions = gl::load(&osmesaProcAddress); !functions) {
     return withContext("OSMesa", functions.error());
   }

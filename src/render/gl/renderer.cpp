@@ -107,10 +107,7 @@ Result<image::Image> Renderer::renderText(const std::string& text, int width, in
     return Error{"text image size " + std::to_string(width) + "x" + std::to_string(height) +
                  " is out of range"};
   }
-  Result<CentredText> centred = centredText(text, width, height, fontPx);
-  if (!centred) {
-    return centred.error();
-  }
+  ROTVIZ_TRY_ASSIGN(CentredText centred, centredText(text, width, height, fontPx));
   const int msaa = std::min(4, s.context.maxSamples());
   s.ensureFramebuffers(width, height, msaa);
   gl::BindFramebuffer(GL_FRAMEBUFFER, s.msaa.id());
@@ -122,8 +119,8 @@ Result<image::Image> Renderer::renderText(const std::string& text, int width, in
   gl::Disable(GL_CULL_FACE);
   gl::Enable(GL_BLEND);
   gl::BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  s.useTextAtlas(centred->atlas, nullptr, width, height);
-  drawGlyphs(centred->layout, centred->originX, centred->originY, 1.0f, color, s.text.color);
+  s.useTextAtlas(centred.atlas, nullptr, width, height);
+  drawGlyphs(centred.layout, centred.originX, centred.originY, 1.0f, color, s.text.color);
   gl::BindVertexArray(0);
   gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa.id());
   gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolved.id());
@@ -148,9 +145,7 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
     return single.error();
   }
   RenderedImage out;
-  if (Result<void> drawn = renderFrame(*single, 0, figure, out); !drawn) {
-    return drawn.error();
-  }
+  ROTVIZ_TRY(renderFrame(*single, 0, figure, out));
   return out;
 }
 

@@ -46,10 +46,7 @@ Result<Shader> compile(GLenum stage, const ShaderSource& source) {
 
 Result<Program> buildProgram(const ShaderSource& vertex, const ShaderSource& geometry,
                              const ShaderSource& fragment) {
-  Result<Shader> vs = compile(GL_VERTEX_SHADER, vertex);
-  if (!vs) {
-    return vs.error();
-  }
+  ROTVIZ_TRY_ASSIGN(Shader vs, compile(GL_VERTEX_SHADER, vertex));
   Shader gs;
   if (!geometry.text.empty()) {
     Result<Shader> compiled = compile(GL_GEOMETRY_SHADER, geometry);
@@ -58,16 +55,13 @@ Result<Program> buildProgram(const ShaderSource& vertex, const ShaderSource& geo
     }
     gs = std::move(compiled).value();
   }
-  Result<Shader> fs = compile(GL_FRAGMENT_SHADER, fragment);
-  if (!fs) {
-    return fs.error();
-  }
+  ROTVIZ_TRY_ASSIGN(Shader fs, compile(GL_FRAGMENT_SHADER, fragment));
   Program program(gl::CreateProgram());
-  gl::AttachShader(program.id(), vs->id());
+  gl::AttachShader(program.id(), vs.id());
   if (gs) {
     gl::AttachShader(program.id(), gs.id());
   }
-  gl::AttachShader(program.id(), fs->id());
+  gl::AttachShader(program.id(), fs.id());
   gl::LinkProgram(program.id());
   GLint ok = GL_FALSE;
   gl::GetProgramiv(program.id(), GL_LINK_STATUS, &ok);

@@ -108,9 +108,7 @@ Result<SequencePlan> planSequence(const ContextLimits& context, int frameCount,
     const Figure figure = figureAt(k);
     const bool sampled = nextSample < samples.size() && samples[nextSample] == k;
     nextSample += sampled ? 1 : 0;
-    if (Result<void> ok = checkFigureLimits(figure); !ok) {
-      return ok.error();
-    }
+    ROTVIZ_TRY(checkFigureLimits(figure));
     for (const Label& l : figure.labels) {
       if (characterCount(l.text) > kMaxLabelLength) {
         return labelTooLong(l.name, l.text);

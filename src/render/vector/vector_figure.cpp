@@ -534,12 +534,9 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   overs.insert(overs.begin(), std::make_move_iterator(rimOvers.begin()),
                std::make_move_iterator(rimOvers.end()));
-  Result<std::vector<ViewPrimitive>> ordered =
-      paintersOrder(std::move(primitives), orthographic, std::max(scale, 1.0));
-  if (!ordered) {
-    return ordered.error();
-  }
-  const std::vector<ViewPrimitive>& painted = *ordered;
+  ROTVIZ_TRY_ASSIGN(std::vector<ViewPrimitive> ordered,
+                    paintersOrder(std::move(primitives), orthographic, std::max(scale, 1.0)));
+  const std::vector<ViewPrimitive>& painted = ordered;
   VectorFigure out{framing.view, framing.projection, list.anchors(figure, width, height)};
   // A polygon's corners on the page, and its area there in pixels.
   std::vector<Eigen::Vector2d> corners;
@@ -658,9 +655,7 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
   const std::optional<double>& cropMarginPt = options.cropMarginPt;
   const CropSize& cropSize = options.cropSize;
   const bool measureOnly = options.measureOnly;
-  if (Result<void> fonts = labelFontsLoaded(); !fonts) {
-    return fonts.error();
-  }
+  ROTVIZ_TRY(labelFontsLoaded());
   VectorPage page;
   const double scale = 72.0 / (dpi > 0.0 ? dpi : kDefaultDpi);
   const double pageWidth = width * scale;
@@ -675,16 +670,13 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
                             std::size_t& polygons,
                             const Eigen::Vector2d& shift) -> std::optional<Error> {
     for (const VectorTitle& t : titles) {
-      Result<CentredText> centred = centredText(t.text, t.box[2], t.box[3], t.fontPx);
-      if (!centred) {
-        return centred.error();
-      }
+      ROTVIZ_TRY_ASSIGN(CentredText centred, centredText(t.text, t.box[2], t.box[3], t.fontPx));
       if (!t.drawn) {
         continue;
       }
-      showLabel(canvas, centred->layout,
-                Eigen::Vector2d(t.box[0] + static_cast<double>(centred->originX),
-                                t.box[1] + static_cast<double>(centred->originY)),
+      showLabel(canvas, centred.layout,
+                Eigen::Vector2d(t.box[0] + static_cast<double>(centred.originX),
+                                t.box[1] + static_cast<double>(centred.originY)),
                 PageMapping{scale, shift}, t.color);
     }
     for (const VectorPanel& panel : panels) {

@@ -87,3 +87,30 @@ inline Error withContext(const std::string& context, const Error& error) {
 }
 
 }  // namespace rotviz
+
+// The propagate-on-error line. In a function that returns a Result (of any type):
+//
+//   ROTVIZ_TRY(writeManifest(path));                    // returns its Error, if it has one
+//   ROTVIZ_TRY_ASSIGN(const Mesh mesh, loadMesh(path));  // else declares the value
+//
+// ROTVIZ_TRY_ASSIGN declares its left side in the enclosing scope, from the Result's value
+// moved out; the Result itself has a name of its own, which nothing else uses.
+#define ROTVIZ_TRY(...)                                                 \
+  do {                                                                  \
+    if (auto&& rotviz_try_result = (__VA_ARGS__); !rotviz_try_result) { \
+      return rotviz_try_result.error();                                 \
+    }                                                                   \
+  } while (false)
+
+#define ROTVIZ_TRY_CONCAT_INNER(a, b) a##b
+#define ROTVIZ_TRY_CONCAT(a, b) ROTVIZ_TRY_CONCAT_INNER(a, b)
+#define ROTVIZ_TRY_ASSIGN(declaration, ...) \
+  ROTVIZ_TRY_ASSIGN_WITH(ROTVIZ_TRY_CONCAT(rotviz_try_result_, __LINE__), declaration, __VA_ARGS__)
+// NOLINTBEGIN(bugprone-macro-parentheses): `declaration` is a declaration, not an expression
+#define ROTVIZ_TRY_ASSIGN_WITH(result, declaration, ...) \
+  auto result = (__VA_ARGS__);                           \
+  if (!result) {                                         \
+    return result.error();                               \
+  }                                                      \
+  declaration = std::move(result).value()
+// NOLINTEND(bugprone-macro-parentheses)
