@@ -94,6 +94,230 @@ Result<BuiltInLabels> builtInLabels(const Reader& r, const Node& node) {
   return labels;
 }
 
+bool hasKey(const Node& node, const char* key) {
+  return node.value.contains(key);
+}
+
+// "image": the picture's size (pixels, or a length with dpi), samples, background,
+// compression, crop and margin.
+Result<void> readImage(const Reader& r, const Node& image, SceneFile::Image& out) {
+  ROTVIZ_TRY(r.keysOf(image, kImageKeys));
+  if (hasKey(image, "size")) {
+    const Node size = Reader::child(image, "size");
+    int w = 0;
+    int h = 0;
+    if (size.value.is_string()) {
+      char x = 0;
+      char rest = 0;
+      if (std::sscanf(size.value.get<std::string>().c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 ||
+          (x != 'x' && x != 'X')) {
+        return r.expected(size, "\"WxH\" or [W, H]");
+      }
+    } else if (size.value.is_array() && size.value.size() == 2) {
+      Result<int> rw = r.integerIn(Reader::item(size, 0), 1, 16384);
+      Result<int> rh = r.integerIn(Reader::item(size, 1), 1, 16384);
+      if (!rw || !rh) {
+        return rw ? rh.error() : rw.error();
+      }
+      w = *rw;
+      h = *rh;
+    } else {
+      return r.expected(size, "\"WxH\" or [W, H]");
+    }
+    if (w < 1 || h < 1 || w > 16384 || h > 16384) {
+      return r.expected(size, "a width and height within 1..16384");
+    }
+    out.width = w;
+    out.height = h;
+  }
+  for (const char* key : {"width", "height"}) {
+    if (!hasKey(image, key)) {
+      continue;
+    }
+    const Node node = Reader::child(image, key);
+    ROTVIZ_TRY_ASSIGN(double inches, length(r, node));
+    (std::string(key) == "width" ? out.widthInches : out.heightInches) = inches;
+  }
+  if (out.widthInches && out.width) {
+    return r.expected(Reader::child(image, "width"),
+                      "either \"size\" (pixels) or \"width\" (a length), not both");
+  }
+  if (out.heightInches && !out.widthInches) {
+    return r.expected(Reader::child(image, "height"), "a \"width\" beside it");
+  }
+  if (hasKey(image, "dpi")) {
+    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(image, "dpi"), option::kDpi));
+    out.dpi = v;
+  }
+  if (hasKey(image, "samples")) {
+    ROTVIZ_TRY_ASSIGN(int v, r.integerIn(Reader::child(image, "samples"), option::kSamples));
+    out.samples = v;
+  }
+  if (hasKey(image, "background")) {
+    ROTVIZ_TRY_ASSIGN(Color c, colour(r, Reader::child(image, "background"), true));
+    out.background = c;
+  }
+  if (hasKey(image, "compression")) {
+    const Node node = Reader::child(image, "compression");
+    Result<std::string> s = r.string(node);
+    if (!s || (*s != "fast" && *s != "default" && *s != "small")) {
+      return r.expected(node, "\"fast\", \"default\" or \"small\"");
+    }
+    out.compression = *s;
+  }
+  if (hasKey(image, "crop")) {
+    const Node node = Reader::child(image, "crop");
+    if (!node.value.is_boolean()) {
+      return r.expected(node, "true or false");
+    }
+    out.crop = node.value.get<bool>();
+  }
+  if (hasKey(image, "margin")) {
+    const Node node = Reader::child(image, "margin");
+    ROTVIZ_TRY_ASSIGN(double inches, length(r, node, true));
+    if (inches * 72.0 > option::kMaxCropMarginBp) {
+      return r.expected(node, "a margin of at most 10in");
+    }
+    out.cropMarginPt = inches * 72.0;
+  }
+  return {};
+}
+
+// "camera": the view, or an eye with a target and up; projection, margin and field of view.
+Result<void> readCamera(const Reader& r, const Node& camera, SceneFile::Camera& out) {
+  ROTVIZ_TRY(r.keysOf(camera, kCameraKeys));
+  if (hasKey(camera, "view")) {
+    const Node view = Reader::child(camera, "view");
+    if (!view.value.is_array() || view.value.size() != 2) {
+      return r.expected(view, "[azimuth, elevation] in degrees");
+    }
+    Result<double> az = r.number(Reader::item(view, 0));
+    Result<double> el = r.numberIn(Reader::item(view, 1), -90.0, 90.0);
+    if (!az || !el) {
+      return az ? el.error() : az.error();
+    }
+    out.azimuthDeg = *az;
+    out.elevationDeg = *el;
+  }
+  if (hasKey(camera, "projection")) {
+    const Node node = Reader::child(camera, "projection");
+    Result<std::string> s = r.string(node);
+    if (!s || (*s != "perspective" && *s != "orthographic")) {
+      return r.expected(node, "\"perspective\" or \"orthographic\"");
+    }
+    out.orthographic = *s == "orthographic";
+  }
+  if (hasKey(camera, "margin")) {
+    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(camera, "margin"), option::kMargin));
+    out.margin = v;
+  }
+  for (const auto& [key, field] :
+       {std::pair<const char*, std::optional<Eigen::Vector3d>*>{"eye", &out.eye},
+        {"target", &out.target},
+        {"up", &out.up}}) {
+    if (hasKey(camera, key)) {
+      ROTVIZ_TRY_ASSIGN(Eigen::Vector3d v, r.vector3(Reader::child(camera, key)));
+      *field = v;
+    }
+  }
+  if ((out.target || out.up) && !out.eye) {
+    return r.error(camera, "target and up go with eye (an explicit camera)");
+  }
+  if (out.eye) {
+    const Eigen::Vector3d target = out.target.value_or(Eigen::Vector3d::Zero());
+    const Eigen::Vector3d up = out.up.value_or(Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d look = target - *out.eye;
+    if (look.norm() == 0.0) {
+      return r.error(Reader::child(camera, "eye"), "the eye is at the target");
+    }
+    if (look.normalized().cross(up).norm() < 1e-6) {
+      return r.error(camera, "up is along the line of sight");
+    }
+    if (hasKey(camera, "view")) {
+      return r.error(Reader::child(camera, "view"), "conflicts with eye: give one of them");
+    }
+  }
+  if (hasKey(camera, "fov")) {
+    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(camera, "fov"), option::kFov));
+    out.fovDeg = v;
+  }
+  return {};
+}
+
+// "style": the theme, line width and font size or scale.
+Result<void> readStyle(const Reader& r, const Node& style, SceneFile::Style& out) {
+  ROTVIZ_TRY(r.keysOf(style, kStyleKeys));
+  if (hasKey(style, "theme")) {
+    const Node node = Reader::child(style, "theme");
+    Result<std::string> s = r.string(node);
+    Result<Theme> theme = s ? parseTheme(*s) : Result<Theme>(Error{""});
+    if (!theme) {
+      return r.expected(node, "\"document\", \"dark\" or \"print\"");
+    }
+    out.theme = *theme;
+  }
+  if (hasKey(style, "line_width")) {
+    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(style, "line_width"), option::kLineWidth));
+    out.lineWidth = v;
+  }
+  if (hasKey(style, "font_size")) {
+    const Node node = Reader::child(style, "font_size");
+    ROTVIZ_TRY(length(r, node));
+    const double pt = *parseLengthPoints(node.value.get<std::string>());
+    if (pt < option::kMinFontSizePt || pt > option::kMaxFontSizePt) {
+      return r.expected(node, "a font size of 1pt to 500pt");
+    }
+    out.fontSizePt = pt;
+  }
+  if (hasKey(style, "font_scale")) {
+    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(style, "font_scale"), option::kFontScale));
+    out.fontScale = v;
+  }
+  return {};
+}
+
+// "animation": frames, holds, fps, easing, loop and orbit.
+Result<void> readAnimation(const Reader& r, const Node& animation, SceneFile::Animation& out) {
+  ROTVIZ_TRY(r.keysOf(animation, kAnimationKeys));
+  const auto count = [&](const char* key, const NumericOption& option,
+                         std::optional<int>& into) -> Result<void> {
+    if (hasKey(animation, key)) {
+      ROTVIZ_TRY_ASSIGN(int v, r.integerIn(Reader::child(animation, key), option));
+      into = v;
+    }
+    return {};
+  };
+  for (const auto& [key, option, field] :
+       {std::tuple<const char*, NumericOption, std::optional<int>*>{"frames", option::kFrames,
+                                                                    &out.frames},
+        {"hold_start", option::kHoldStart, &out.holdStart},
+        {"hold_end", option::kHoldEnd, &out.holdEnd}}) {
+    ROTVIZ_TRY(count(key, option, *field));
+  }
+  if (hasKey(animation, "fps")) {
+    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(animation, "fps"), option::kFps));
+    out.fps = v;
+  }
+  if (hasKey(animation, "easing")) {
+    const Node node = Reader::child(animation, "easing");
+    Result<std::string> s = r.string(node);
+    Result<Easing> e = s ? parseEasing(*s) : Result<Easing>(Error{""});
+    if (!e) {
+      return r.expected(node, "\"linear\" or \"smooth\"");
+    }
+    out.easing = *e;
+  }
+  if (hasKey(animation, "loop")) {
+    ROTVIZ_TRY_ASSIGN(bool b, r.boolean(Reader::child(animation, "loop")));
+    out.loop = b;
+  }
+  if (hasKey(animation, "orbit")) {
+    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(animation, "orbit"), option::kOrbit));
+    out.orbitDeg = v;
+  }
+  return {};
+}
+
 Result<SceneFile> readScene(const json& root, const std::string& name, const std::string& folder,
                             const SceneTrust& trust) {
   const Reader r(name, trust.confine, trust.rawTex);
@@ -121,7 +345,7 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
   ROTVIZ_TRY(r.keysOf(top, panel ? kPanelKeys : kTopKeys));
   SceneFile scene;
   scene.name = name;
-  const auto has = [](const Node& node, const char* key) { return node.value.contains(key); };
+  const auto has = hasKey;
   if (has(top, "rotation")) {
     const Node rotation = Reader::child(top, "rotation");
     if (rotation.value.is_array()) {
@@ -129,18 +353,12 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
         return r.expected(rotation, "at least one rotation");
       }
       for (std::size_t i = 0; i < rotation.value.size(); ++i) {
-        Result<RotationSpec> spec = rotationSpec(r, Reader::item(rotation, i));
-        if (!spec) {
-          return spec.error();
-        }
-        scene.rotations.push_back(std::move(spec).value());
+        ROTVIZ_TRY_ASSIGN(RotationSpec spec, rotationSpec(r, Reader::item(rotation, i)));
+        scene.rotations.push_back(std::move(spec));
       }
     } else {
-      Result<RotationSpec> spec = rotationSpec(r, rotation);
-      if (!spec) {
-        return spec.error();
-      }
-      scene.rotations.push_back(std::move(spec).value());
+      ROTVIZ_TRY_ASSIGN(RotationSpec spec, rotationSpec(r, rotation));
+      scene.rotations.push_back(std::move(spec));
     }
   }
   if (has(top, "vector")) {
@@ -163,11 +381,8 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
       return r.expected(panels, "an array of 1 to 64 panels");
     }
     for (std::size_t i = 0; i < panels.value.size(); ++i) {
-      Result<SceneFile> p = readNode(r, Reader::item(panels, i), name, folder, true);
-      if (!p) {
-        return p.error();
-      }
-      scene.panels.push_back(std::move(p).value());
+      ROTVIZ_TRY_ASSIGN(SceneFile p, readNode(r, Reader::item(panels, i), name, folder, true));
+      scene.panels.push_back(std::move(p));
     }
   }
   if (has(top, "layout")) {
@@ -232,218 +447,16 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
     }
   }
   if (has(top, "image")) {
-    const Node image = Reader::child(top, "image");
-    ROTVIZ_TRY(r.keysOf(image, kImageKeys));
-    if (has(image, "size")) {
-      const Node size = Reader::child(image, "size");
-      int w = 0;
-      int h = 0;
-      if (size.value.is_string()) {
-        char x = 0;
-        char rest = 0;
-        if (std::sscanf(size.value.get<std::string>().c_str(), "%d%c%d%c", &w, &x, &h, &rest) !=
-                3 ||
-            (x != 'x' && x != 'X')) {
-          return r.expected(size, "\"WxH\" or [W, H]");
-        }
-      } else if (size.value.is_array() && size.value.size() == 2) {
-        Result<int> rw = r.integerIn(Reader::item(size, 0), 1, 16384);
-        Result<int> rh = r.integerIn(Reader::item(size, 1), 1, 16384);
-        if (!rw || !rh) {
-          return rw ? rh.error() : rw.error();
-        }
-        w = *rw;
-        h = *rh;
-      } else {
-        return r.expected(size, "\"WxH\" or [W, H]");
-      }
-      if (w < 1 || h < 1 || w > 16384 || h > 16384) {
-        return r.expected(size, "a width and height within 1..16384");
-      }
-      scene.image.width = w;
-      scene.image.height = h;
-    }
-    for (const char* key : {"width", "height"}) {
-      if (!has(image, key)) {
-        continue;
-      }
-      const Node node = Reader::child(image, key);
-      ROTVIZ_TRY_ASSIGN(double inches, length(r, node));
-      (std::string(key) == "width" ? scene.image.widthInches : scene.image.heightInches) = inches;
-    }
-    if (scene.image.widthInches && scene.image.width) {
-      return r.expected(Reader::child(image, "width"),
-                        "either \"size\" (pixels) or \"width\" (a length), not both");
-    }
-    if (scene.image.heightInches && !scene.image.widthInches) {
-      return r.expected(Reader::child(image, "height"), "a \"width\" beside it");
-    }
-    if (has(image, "dpi")) {
-      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(image, "dpi"), option::kDpi));
-      scene.image.dpi = v;
-    }
-    if (has(image, "samples")) {
-      ROTVIZ_TRY_ASSIGN(int v, r.integerIn(Reader::child(image, "samples"), option::kSamples));
-      scene.image.samples = v;
-    }
-    if (has(image, "background")) {
-      ROTVIZ_TRY_ASSIGN(Color c, colour(r, Reader::child(image, "background"), true));
-      scene.image.background = c;
-    }
-    if (has(image, "compression")) {
-      const Node node = Reader::child(image, "compression");
-      Result<std::string> s = r.string(node);
-      if (!s || (*s != "fast" && *s != "default" && *s != "small")) {
-        return r.expected(node, "\"fast\", \"default\" or \"small\"");
-      }
-      scene.image.compression = *s;
-    }
-    if (has(image, "crop")) {
-      const Node node = Reader::child(image, "crop");
-      if (!node.value.is_boolean()) {
-        return r.expected(node, "true or false");
-      }
-      scene.image.crop = node.value.get<bool>();
-    }
-    if (has(image, "margin")) {
-      const Node node = Reader::child(image, "margin");
-      ROTVIZ_TRY_ASSIGN(double inches, length(r, node, true));
-      if (inches * 72.0 > option::kMaxCropMarginBp) {
-        return r.expected(node, "a margin of at most 10in");
-      }
-      scene.image.cropMarginPt = inches * 72.0;
-    }
+    ROTVIZ_TRY(readImage(r, Reader::child(top, "image"), scene.image));
   }
   if (has(top, "camera")) {
-    const Node camera = Reader::child(top, "camera");
-    ROTVIZ_TRY(r.keysOf(camera, kCameraKeys));
-    if (has(camera, "view")) {
-      const Node view = Reader::child(camera, "view");
-      if (!view.value.is_array() || view.value.size() != 2) {
-        return r.expected(view, "[azimuth, elevation] in degrees");
-      }
-      Result<double> az = r.number(Reader::item(view, 0));
-      Result<double> el = r.numberIn(Reader::item(view, 1), -90.0, 90.0);
-      if (!az || !el) {
-        return az ? el.error() : az.error();
-      }
-      scene.camera.azimuthDeg = *az;
-      scene.camera.elevationDeg = *el;
-    }
-    if (has(camera, "projection")) {
-      const Node node = Reader::child(camera, "projection");
-      Result<std::string> s = r.string(node);
-      if (!s || (*s != "perspective" && *s != "orthographic")) {
-        return r.expected(node, "\"perspective\" or \"orthographic\"");
-      }
-      scene.camera.orthographic = *s == "orthographic";
-    }
-    if (has(camera, "margin")) {
-      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(camera, "margin"), option::kMargin));
-      scene.camera.margin = v;
-    }
-    for (const auto& [key, field] :
-         {std::pair<const char*, std::optional<Eigen::Vector3d>*>{"eye", &scene.camera.eye},
-          {"target", &scene.camera.target},
-          {"up", &scene.camera.up}}) {
-      if (has(camera, key)) {
-        ROTVIZ_TRY_ASSIGN(Eigen::Vector3d v, r.vector3(Reader::child(camera, key)));
-        *field = v;
-      }
-    }
-    if ((scene.camera.target || scene.camera.up) && !scene.camera.eye) {
-      return r.error(camera, "target and up go with eye (an explicit camera)");
-    }
-    if (scene.camera.eye) {
-      const Eigen::Vector3d target = scene.camera.target.value_or(Eigen::Vector3d::Zero());
-      const Eigen::Vector3d up = scene.camera.up.value_or(Eigen::Vector3d::UnitZ());
-      const Eigen::Vector3d look = target - *scene.camera.eye;
-      if (look.norm() == 0.0) {
-        return r.error(Reader::child(camera, "eye"), "the eye is at the target");
-      }
-      if (look.normalized().cross(up).norm() < 1e-6) {
-        return r.error(camera, "up is along the line of sight");
-      }
-      if (has(camera, "view")) {
-        return r.error(Reader::child(camera, "view"), "conflicts with eye: give one of them");
-      }
-    }
-    if (has(camera, "fov")) {
-      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(camera, "fov"), option::kFov));
-      scene.camera.fovDeg = v;
-    }
+    ROTVIZ_TRY(readCamera(r, Reader::child(top, "camera"), scene.camera));
   }
   if (has(top, "style")) {
-    const Node style = Reader::child(top, "style");
-    ROTVIZ_TRY(r.keysOf(style, kStyleKeys));
-    if (has(style, "theme")) {
-      const Node node = Reader::child(style, "theme");
-      Result<std::string> s = r.string(node);
-      Result<Theme> theme = s ? parseTheme(*s) : Result<Theme>(Error{""});
-      if (!theme) {
-        return r.expected(node, "\"document\", \"dark\" or \"print\"");
-      }
-      scene.style.theme = *theme;
-    }
-    if (has(style, "line_width")) {
-      ROTVIZ_TRY_ASSIGN(double v,
-                        r.numberIn(Reader::child(style, "line_width"), option::kLineWidth));
-      scene.style.lineWidth = v;
-    }
-    if (has(style, "font_size")) {
-      const Node node = Reader::child(style, "font_size");
-      ROTVIZ_TRY(length(r, node));
-      const double pt = *parseLengthPoints(node.value.get<std::string>());
-      if (pt < option::kMinFontSizePt || pt > option::kMaxFontSizePt) {
-        return r.expected(node, "a font size of 1pt to 500pt");
-      }
-      scene.style.fontSizePt = pt;
-    }
-    if (has(style, "font_scale")) {
-      ROTVIZ_TRY_ASSIGN(double v,
-                        r.numberIn(Reader::child(style, "font_scale"), option::kFontScale));
-      scene.style.fontScale = v;
-    }
+    ROTVIZ_TRY(readStyle(r, Reader::child(top, "style"), scene.style));
   }
   if (has(top, "animation")) {
-    const Node animation = Reader::child(top, "animation");
-    ROTVIZ_TRY(r.keysOf(animation, kAnimationKeys));
-    const auto count = [&](const char* key, const NumericOption& option,
-                           std::optional<int>& out) -> Result<void> {
-      if (has(animation, key)) {
-        ROTVIZ_TRY_ASSIGN(int v, r.integerIn(Reader::child(animation, key), option));
-        out = v;
-      }
-      return {};
-    };
-    for (const auto& [key, option, field] :
-         {std::tuple<const char*, NumericOption, std::optional<int>*>{"frames", option::kFrames,
-                                                                      &scene.animation.frames},
-          {"hold_start", option::kHoldStart, &scene.animation.holdStart},
-          {"hold_end", option::kHoldEnd, &scene.animation.holdEnd}}) {
-      ROTVIZ_TRY(count(key, option, *field));
-    }
-    if (has(animation, "fps")) {
-      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(animation, "fps"), option::kFps));
-      scene.animation.fps = v;
-    }
-    if (has(animation, "easing")) {
-      const Node node = Reader::child(animation, "easing");
-      Result<std::string> s = r.string(node);
-      Result<Easing> e = s ? parseEasing(*s) : Result<Easing>(Error{""});
-      if (!e) {
-        return r.expected(node, "\"linear\" or \"smooth\"");
-      }
-      scene.animation.easing = *e;
-    }
-    if (has(animation, "loop")) {
-      ROTVIZ_TRY_ASSIGN(bool b, r.boolean(Reader::child(animation, "loop")));
-      scene.animation.loop = b;
-    }
-    if (has(animation, "orbit")) {
-      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(animation, "orbit"), option::kOrbit));
-      scene.animation.orbitDeg = v;
-    }
+    ROTVIZ_TRY(readAnimation(r, Reader::child(top, "animation"), scene.animation));
   }
   return scene;
 }
