@@ -15,6 +15,7 @@
 #include "figure_flags.hpp"
 #include "rotviz/pipeline/batch.hpp"
 #include "rotviz/pipeline/outputs.hpp"
+#include "rotviz/pipeline/render_scene.hpp"
 #include "rotviz/pipeline/still.hpp"
 #include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/render/vector.hpp"
@@ -79,7 +80,7 @@ int runBatch(const BatchFlags& flags) {
     }
     ResolvedScene scene = std::move(resolving).value();
     scene.creationTime = *creationTime;
-    std::vector<std::string> warnings = sceneWarnings(scene);
+    std::vector<std::string> warnings = figureWarnings(scene);
     if (std::string stale = staleTexWarning(StillFiles{entry.output, "", entry.latex});
         !stale.empty()) {
       warnings.push_back(std::move(stale));

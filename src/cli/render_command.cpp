@@ -104,13 +104,8 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
     return fail(written.error().message);
   }
   stage(vector ? "drawn and written" : "rendered and written");
-  for (const std::string& warning : sceneWarnings(in)) {
+  for (const std::string& warning : figureWarnings(in)) {
     std::cerr << "rotviz: warning: " << terminalSafe(warning) << "\n";
-  }
-  if (in.physicalWidth) {
-    for (const std::string& warning : crowdedLabelWarnings(in)) {
-      std::cerr << "rotviz: warning: " << terminalSafe(warning) << "\n";
-    }
   }
   if (const std::string stale = staleTexWarning(files); !stale.empty()) {
     std::cerr << "rotviz: warning: " << terminalSafe(stale) << "\n";

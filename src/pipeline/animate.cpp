@@ -125,7 +125,7 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   AnimationReport report;
   report.output = files.output;
   report.plannedSeconds = secondsSince(start);
-  for (const std::string& warning : sceneWarnings(in)) {
+  for (const std::string& warning : figureWarnings(in)) {
     tell(hooks.warning, "rotviz: warning: " + warning);
   }
   for (const FramePart& part : layout.parts) {
@@ -140,11 +140,9 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   const int count = static_cast<int>(frames.size());
   tell(hooks.progress, 0, count);
   const auto shown = [&](int written) { tell(hooks.progress, written, count); };
-  const DrawnFrames drawn =
-      vector ? drawVectorFrames(layout, in, values, frames, *pattern, *vector, !in.manifest.empty(),
-                                shown, &renderer, files.latex)
-             : drawFrames(layout, in, values, renderer, frames, *pattern, fingerprintOf,
-                          !in.manifest.empty(), shown);
+  const FrameRun run{layout, in, values, frames, *pattern, !in.manifest.empty(), shown};
+  const DrawnFrames drawn = vector ? drawVectorFrames(run, *vector, &renderer, files.latex)
+                                   : drawFrames(run, renderer, fingerprintOf);
   if (!drawn.outcome) {
     return Error{"-o: " + drawn.outcome.error().message +
                  (drawn.written == 0 ? std::string(" (no frame was written)")

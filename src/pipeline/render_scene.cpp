@@ -271,6 +271,16 @@ std::vector<std::string> crowdedLabelWarnings(const ResolvedScene& in) {
   return out;
 }
 
+std::vector<std::string> figureWarnings(const ResolvedScene& in) {
+  std::vector<std::string> warnings = sceneWarnings(in);
+  if (in.physicalWidth) {
+    for (std::string& crowded : crowdedLabelWarnings(in)) {
+      warnings.push_back(std::move(crowded));
+    }
+  }
+  return warnings;
+}
+
 Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& renderer,
                                   const render::GlContext& context, const std::string& file,
                                   bool texLabels) {

@@ -414,11 +414,15 @@ std::string sequenceManifest(const std::string& pattern, const ResolvedScene& in
   return json.str() + "\n";
 }
 
-DrawnFrames drawFrames(
-    const FrameLayout& layout, const ResolvedScene& in, const AnimationValues& values,
-    render::Renderer& renderer, const std::vector<int>& frames, const FramePattern& pattern,
-    const std::function<std::vector<std::pair<std::string, std::string>>(int)>& fingerprint,
-    bool withManifest, const std::function<void(int)>& progress) {
+DrawnFrames drawFrames(const FrameRun& run, render::Renderer& renderer,
+                       const FrameFingerprint& fingerprint) {
+  const FrameLayout& layout = run.layout;
+  const ResolvedScene& in = run.in;
+  const AnimationValues& values = run.values;
+  const std::vector<int>& frames = run.frames;
+  const FramePattern& pattern = run.pattern;
+  const bool withManifest = run.withManifest;
+  const std::function<void(int)>& progress = run.progress;
   const int count = static_cast<int>(frames.size());
   const int workers = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1,
                                  std::max(1, std::min(8, count)));
@@ -475,11 +479,15 @@ DrawnFrames drawFrames(
   return out;
 }
 
-DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
-                             const AnimationValues& values, const std::vector<int>& frames,
-                             const FramePattern& pattern, render::VectorFormat format,
-                             bool withManifest, const std::function<void(int)>& progress,
+DrawnFrames drawVectorFrames(const FrameRun& run, render::VectorFormat format,
                              render::Renderer* renderer, bool latex) {
+  const FrameLayout& layout = run.layout;
+  const ResolvedScene& in = run.in;
+  const AnimationValues& values = run.values;
+  const std::vector<int>& frames = run.frames;
+  const FramePattern& pattern = run.pattern;
+  const bool withManifest = run.withManifest;
+  const std::function<void(int)>& progress = run.progress;
   DrawnFrames out;
   const int width = layout.width(in);
   const int height = layout.height(in);

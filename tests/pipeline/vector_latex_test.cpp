@@ -183,9 +183,8 @@ TEST(VectorLatex, EachAnimationPageHasItsPdfTex) {
   fs::create_directories(folder);
   Result<FramePattern> pattern = FramePattern::parse((folder / "f_%d.pdf").string(), 5);
   ASSERT_TRUE(pattern.ok());
-  const DrawnFrames pages = drawVectorFrames(
-      layout, scene, *values, {0, 4}, *pattern, render::VectorFormat::Pdf, false, [](int) {},
-      nullptr, true);
+  const DrawnFrames pages = drawVectorFrames(FrameRun{layout, scene, *values, {0, 4}, *pattern},
+                                             render::VectorFormat::Pdf, nullptr, true);
   ASSERT_TRUE(pages.outcome.ok()) << pages.outcome.error().message;
   EXPECT_EQ(pages.written, 2);
   for (const int k : {0, 4}) {

@@ -28,6 +28,7 @@
 #include "../support/tools.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/animate.hpp"
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 #include "rotviz/pipeline/sequence.hpp"
@@ -403,6 +404,41 @@ TEST(VectorPdf, CrowdedLabelsAreWarnedOf) {
               area / (static_cast<double>(scene.render.width) * scene.render.height), 1e-3);
 }
 
+// The crowded-label warning is every command's, not render's alone: animate tells it through its
+// warning hook (batch prints figureWarnings too), at a physical width and not without one.
+TEST(VectorPdf, AnimateWarnsOfCrowdedLabelsToo) {
+  static MeshStore meshes;
+  Result<SceneFile> file =
+      parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", ROTVIZ_GALLERY_DIR);
+  ASSERT_TRUE(file.ok()) << file.error().message;
+  Result<AnimationValues> values = resolveAnimation(SceneFile::Animation{}, {});
+  ASSERT_TRUE(values.ok());
+  const fs::path folder = workFolder() / "crowded-frames";
+  fs::create_directories(folder);
+  for (const bool physical : {true, false}) {
+    Overrides page;
+    if (physical) {
+      page.widthInches = 3.3;
+    }
+    Result<ResolvedScene> scene = resolveScene(&*file, page, meshes);
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    const std::vector<std::string> warnings = figureWarnings(*scene);
+    const auto crowds = [](const std::string& line) {
+      return line.find("crowd") != std::string::npos;
+    };
+    EXPECT_EQ(std::any_of(warnings.begin(), warnings.end(), crowds), physical);
+    AnimationFiles files;
+    files.output = (folder / (physical ? "narrow_%d.png" : "wide_%d.png")).string();
+    files.range = "0:1";
+    std::vector<std::string> told;
+    AnimationHooks hooks;
+    hooks.warning = [&](const std::string& line) { told.push_back(line); };
+    Result<AnimationReport> report = writeAnimation(*scene, *values, files, hooks);
+    ASSERT_TRUE(report.ok()) << report.error().message;
+    EXPECT_EQ(std::any_of(told.begin(), told.end(), crowds), physical) << physical;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Figures, VectorMatchesPng,
     ::testing::Values(
@@ -442,11 +478,11 @@ TEST(VectorFrames, EachPageIsItsPngFrame) {
     Result<FramePattern> png = FramePattern::parse((folder / "f_%d.png").string(), 5);
     Result<FramePattern> pdf = FramePattern::parse((folder / "f_%d.pdf").string(), 5);
     ASSERT_TRUE(png.ok() && pdf.ok());
-    const DrawnFrames pngs = drawFrames(
-        *layout, scene, *values, *gl.renderer, frames, *png,
-        [](int) { return std::vector<std::pair<std::string, std::string>>{}; }, true, [](int) {});
-    const DrawnFrames pages = drawVectorFrames(*layout, scene, *values, frames, *pdf,
-                                               render::VectorFormat::Pdf, true, [](int) {});
+    const DrawnFrames pngs =
+        drawFrames(FrameRun{*layout, scene, *values, frames, *png, true}, *gl.renderer,
+                   [](int) { return std::vector<std::pair<std::string, std::string>>{}; });
+    const DrawnFrames pages = drawVectorFrames(
+        FrameRun{*layout, scene, *values, frames, *pdf, true}, render::VectorFormat::Pdf);
     ASSERT_TRUE(pngs.outcome.ok()) << pngs.outcome.error().message;
     ASSERT_TRUE(pages.outcome.ok()) << pages.outcome.error().message;
     ASSERT_EQ(pages.written, 3);
@@ -601,17 +637,16 @@ TEST(VectorPdf, ADetailedBodyIsARasterLayerUnderTheVectors) {
   Result<FramePattern> pattern =
       FramePattern::parse((workFolder() / "raster-frame-%d.pdf").string(), 3);
   ASSERT_TRUE(pattern.ok());
-  const DrawnFrames pages = drawVectorFrames(
-      layout, scene, *values, {0, 2}, *pattern, render::VectorFormat::Pdf, false, [](int) {},
-      gl.renderer.get());
+  const DrawnFrames pages = drawVectorFrames(FrameRun{layout, scene, *values, {0, 2}, *pattern},
+                                             render::VectorFormat::Pdf, gl.renderer.get());
   ASSERT_TRUE(pages.outcome.ok()) << pages.outcome.error().message;
   EXPECT_EQ(pages.written, 2);
   EXPECT_NE(run("pdfimages -list '" + pattern->name(2) + "'").find(" image "), std::string::npos);
-  EXPECT_NE(drawVectorFrames(layout, scene, *values, {0}, *pattern, render::VectorFormat::Pdf,
-                             false, [](int) {})
-                .outcome.error()
-                .message.find("need a GL renderer"),
-            std::string::npos);
+  EXPECT_NE(
+      drawVectorFrames(FrameRun{layout, scene, *values, {0}, *pattern}, render::VectorFormat::Pdf)
+          .outcome.error()
+          .message.find("need a GL renderer"),
+      std::string::npos);
 }
 
 // A sphere of radius 0.5 about the origin: 2·rings·segments triangles.

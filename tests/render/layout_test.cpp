@@ -114,7 +114,7 @@ TEST(LabelLayout, FreeLabelTakesItsPreferredPlace) {
   const Eigen::Vector2d anchor = toPixel(projectNdc(f, figure.labels[0].anchor), 800, 600);
   const Eigen::Vector2d away = toPixel(projectNdc(f, figure.labels[0].awayFrom), 800, 600);
   EXPECT_EQ(placed[0].box,
-            placeLabel(figure.labels[0], layouts[0], anchor, away, 20.0, 800, 600).box);
+            placeLabel(figure.labels[0], layouts[0], LabelSpot{anchor, away}, 20.0, 800, 600).box);
 }
 
 // An arrowhead where the label would go: the label takes the nearest place clear of it, within
@@ -127,7 +127,7 @@ TEST(LabelLayout, KeepsClearOfArrowheadsAndNearItsAnchor) {
   const Eigen::Vector2d anchor = toPixel(projectNdc(f, figure.labels[0].anchor), 800, 600);
   const Eigen::Vector2d away = toPixel(projectNdc(f, figure.labels[0].awayFrom), 800, 600);
   const Eigen::Vector4d free =
-      placeLabel(figure.labels[0], layouts[0], anchor, away, 20.0, 800, 600).box;
+      placeLabel(figure.labels[0], layouts[0], LabelSpot{anchor, away}, 20.0, 800, 600).box;
   // A head over the middle of the preferred place.
   const Eigen::Vector2d middle = free.head<2>() + 0.5 * free.tail<2>();
   const std::vector<HeadBox> heads = {HeadBox{

@@ -193,8 +193,10 @@ CameraFit fitCamera(const Scene3d& scene, const RenderOptions& options, const Ca
     // Labels unclamped, so that the framing makes room for them.
     for (const LabelExtent& label : scene.labels) {
       const Eigen::Vector4d box =
-          labelBox(*label.layout, toPixel(projectNdc(clipFromWorld, label.anchor), width, height),
-                   toPixel(projectNdc(clipFromWorld, label.awayFrom), width, height), fontPx);
+          labelBox(*label.layout,
+                   LabelSpot{toPixel(projectNdc(clipFromWorld, label.anchor), width, height),
+                             toPixel(projectNdc(clipFromWorld, label.awayFrom), width, height)},
+                   fontPx);
       for (const double x : {box[0], box[0] + box[2]}) {
         for (const double y : {box[1], box[1] + box[3]}) {
           ndc.extend(Eigen::Vector2d(2.0 * x / width - 1.0, 1.0 - 2.0 * y / height));

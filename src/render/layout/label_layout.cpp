@@ -52,12 +52,13 @@ class CellGrid {
 
 }  // namespace
 
-Eigen::Vector4d labelBox(const LaidOutLabel& layout, const Eigen::Vector2d& anchor,
-                         const Eigen::Vector2d& away, double fontPx, double extraGap,
-                         double turnRad, bool corner) {
-  Eigen::Vector2d u = anchor - away;
+Eigen::Vector4d labelBox(const LaidOutLabel& layout, const LabelSpot& spot, double fontPx) {
+  const Eigen::Vector2d& anchor = spot.anchor;
+  const double extraGap = spot.extraGap;
+  const bool corner = spot.corner;
+  Eigen::Vector2d u = anchor - spot.away;
   u = u.norm() < 1.0 ? Eigen::Vector2d(1.0, -1.0).normalized() : Eigen::Vector2d(u.normalized());
-  u = Eigen::Rotation2Dd(turnRad) * u;
+  u = Eigen::Rotation2Dd(spot.turnRad) * u;
   const double w = layout.right - layout.left;
   const double h = layout.bottom - layout.top;
   const double gap = 0.35 * fontPx + extraGap;
@@ -72,10 +73,9 @@ Eigen::Vector4d labelBox(const LaidOutLabel& layout, const Eigen::Vector2d& anch
   return Eigen::Vector4d(center.x() - 0.5 * w, center.y() - 0.5 * h, w, h);
 }
 
-PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
-                       const Eigen::Vector2d& anchor, const Eigen::Vector2d& away, double fontPx,
-                       double width, double height, double extraGap, double turnRad, bool corner) {
-  Eigen::Vector4d box = labelBox(layout, anchor, away, fontPx, extraGap, turnRad, corner);
+PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout, const LabelSpot& spot,
+                       double fontPx, double width, double height) {
+  Eigen::Vector4d box = labelBox(layout, spot, fontPx);
   const double pad = 0.25 * fontPx;
   box[0] = std::clamp(box[0], pad, std::max(pad, width - pad - box[2]));
   box[1] = std::clamp(box[1], pad, std::max(pad, height - pad - box[3]));
@@ -234,15 +234,17 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
     }
     const double clearance = own ? (own->ringCentre - anchor).norm() + own->ringRadius : 0.0;
     PlacedLabel best =
-        placeLabel(label, layouts[i], anchor, away, fontPx, width, height, clearance);
+        placeLabel(label, layouts[i], LabelSpot{anchor, away, clearance}, fontPx, width, height);
     long long bestScore = std::numeric_limits<long long>::max();
     for (const Candidate& c : candidates) {
       if (c.cost >= bestScore) {
         break;  // sorted by cost: no later candidate can score less
       }
       const PlacedLabel candidate =
-          placeLabel(label, layouts[i], anchor, away, fontPx, width, height,
-                     clearance + 0.35 * fontPx * c.step, c.turnDeg * kPi / 180.0, c.corner);
+          placeLabel(label, layouts[i],
+                     LabelSpot{anchor, away, clearance + 0.35 * fontPx * c.step,
+                               c.turnDeg * kPi / 180.0, c.corner},
+                     fontPx, width, height);
       // Overlapping a label or an arrowhead is worst; then lying far from the anchor; then each
       // covered point; then distance from the preferred place (a covered point outweighs
       // every move). Each part is added while the candidate can still score less than the best.

@@ -35,18 +35,22 @@ struct PlacedLabel {
 // the box: placeLabels keeps within it where it can.
 inline constexpr double kMaxLabelDistance = 2.0;
 
-// The box (x, y, w, h) beside the anchor on the side away from `away` (turned by turnRad),
-// before it is kept inside the image: wholly beyond the anchor along that direction, or with
+// Where a label is tried, in pixels: beside `anchor` on the side away from `away`, turned by
+// turnRad, `extraGap` further out; wholly beyond the anchor along that direction, or with
 // `corner`, with its nearest corner (or side, near the axes) there, which keeps a wide label
 // close to its anchor on a diagonal.
-Eigen::Vector4d labelBox(const LaidOutLabel& layout, const Eigen::Vector2d& anchor,
-                         const Eigen::Vector2d& away, double fontPx, double extraGap = 0.0,
-                         double turnRad = 0.0, bool corner = false);
-// The label's box and origin there, kept inside the image.
-PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout,
-                       const Eigen::Vector2d& anchor, const Eigen::Vector2d& away, double fontPx,
-                       double width, double height, double extraGap = 0.0, double turnRad = 0.0,
-                       bool corner = false);
+struct LabelSpot {
+  Eigen::Vector2d anchor;
+  Eigen::Vector2d away;
+  double extraGap = 0.0;
+  double turnRad = 0.0;
+  bool corner = false;
+};
+// The box (x, y, w, h) at `spot`, before it is kept inside the image.
+Eigen::Vector4d labelBox(const LaidOutLabel& layout, const LabelSpot& spot, double fontPx);
+// The label's box and origin there, kept inside the `width` × `height` image.
+PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout, const LabelSpot& spot,
+                       double fontPx, double width, double height);
 // Labels in order. Each takes, among its own direction and directions turned away from it,
 // each further out step by step, the first place that overlaps no earlier label and no
 // arrowhead (`heads`), lies within kMaxLabelDistance of its anchor, and covers the fewest points

@@ -49,6 +49,10 @@ int followedHeight(const ResolvedScene& in);
 inline constexpr double kCrowdedLabelShare = 0.16;
 std::vector<std::string> crowdedLabelWarnings(const ResolvedScene& in);
 
+// What render, animate and batch warn of for a scene, each line without "rotviz: warning: ":
+// sceneWarnings, and at a physical width (--width, image.width) crowdedLabelWarnings.
+std::vector<std::string> figureWarnings(const ResolvedScene& in);
+
 struct RenderedScene {
   image::Image image;
   std::string manifest;

@@ -112,11 +112,22 @@ struct DrawnFrames {
   Result<void> outcome;                 // an error: the first frame in order that failed
   std::vector<ManifestFrame> manifest;  // when asked for
 };
-DrawnFrames drawFrames(
-    const FrameLayout& layout, const ResolvedScene& in, const AnimationValues& values,
-    render::Renderer& renderer, const std::vector<int>& frames, const FramePattern& pattern,
-    const std::function<std::vector<std::pair<std::string, std::string>>(int)>& fingerprint,
-    bool withManifest, const std::function<void(int)>& progress);
+// What a run of frames draws, and where: the planned layout, the scene and its timeline, the
+// frames in order and their files' pattern; the manifest's entries when asked for, and
+// `progress` told how many are written.
+struct FrameRun {
+  const FrameLayout& layout;
+  const ResolvedScene& in;
+  const AnimationValues& values;
+  const std::vector<int>& frames;
+  const FramePattern& pattern;
+  bool withManifest = false;
+  std::function<void(int)> progress = [](int) {};
+};
+// A PNG frame's text chunks: the inputs' fingerprint that --resume reads back.
+using FrameFingerprint = std::function<std::vector<std::pair<std::string, std::string>>(int)>;
+DrawnFrames drawFrames(const FrameRun& run, render::Renderer& renderer,
+                       const FrameFingerprint& fingerprint);
 
 // The same frames as PDF or SVG pages (`format`), each the whole frame (not cropped, so that
 // every page has one size), framed by the parts' plans exactly as the PNG frames are, with the
@@ -127,10 +138,7 @@ DrawnFrames drawFrames(
 // --latex does; the two are written together, both or neither. A failure stops the run: the
 // frames written are complete (`written` of them), and the error is the earliest frame's that
 // failed.
-DrawnFrames drawVectorFrames(const FrameLayout& layout, const ResolvedScene& in,
-                             const AnimationValues& values, const std::vector<int>& frames,
-                             const FramePattern& pattern, render::VectorFormat format,
-                             bool withManifest, const std::function<void(int)>& progress,
+DrawnFrames drawVectorFrames(const FrameRun& run, render::VectorFormat format,
                              render::Renderer* renderer = nullptr, bool latex = false);
 
 }  // namespace rotviz
