@@ -449,7 +449,15 @@ INSTANTIATE_TEST_SUITE_P(
             R"({"rotation": [{"axis": [0, 0, 1], "angle": 90}, {"axis": [1, 0, 0], "angle": 60}]})"},
         Case{"transparent", R"({"image": {"background": "transparent"}})"},
         Case{"orthographic", R"({"camera": {"projection": "orthographic", "view": [-60, 30]}})"},
-        Case{"dubeau_6_3_1", gallery("dubeau_6_3_1")}, Case{"tseng_sec5", gallery("tseng_sec5")}),
+        Case{"dubeau_6_3_1", gallery("dubeau_6_3_1")}, Case{"tseng_sec5", gallery("tseng_sec5")},
+        // Two opaque discs in one plane: the later one shows where they overlap, in the PNG as in
+        // the PDF (the PNG's depth test left stripes of each, the two tessellations' depths
+        // rounding either way).
+        Case{"coplanar_discs",
+             R"({"rotation": {"axis": [0, 0, 1], "angle": 90},
+                 "objects": [{"type": "disc", "normal": [0, 0, 1], "size": 1.2, "color": "#3060c0"},
+                             {"type": "disc", "normal": [0, 0, 1], "size": 0.7, "color": "#c03030"}],
+                 "camera": {"view": [-120, 35]}})"}),
     [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
 
 // An animation's PDF frames are its PNG frames as pages: each page is the whole frame, framed

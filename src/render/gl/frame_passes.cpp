@@ -106,7 +106,10 @@ void FramePasses::drawOpaque(bool moving) {
   gl::Enable(GL_POLYGON_OFFSET_FILL);
   gl::PolygonOffset(1.0f, 1.0f);
   useMeshProgram();
+  int discs = 0;  // the opaque discs before this one, static and moving alike
   for (const DrawItem* item : opaque_) {
+    const bool disc = item->shape == Shape::Disc;
+    discs += disc ? 1 : 0;
     if (item->moves == moving) {
       // A casing shows only its faces turned away from the eye: a rim around its surface.
       // Its band lies about as deep as the vector's axis, where a body's face through the
@@ -115,6 +118,13 @@ void FramePasses::drawOpaque(bool moving) {
         gl::Enable(GL_CULL_FACE);
         gl::CullFace(GL_FRONT);
         gl::PolygonOffset(-kCasingOffset, -kCasingOffset);
+      }
+      // A disc lying in the plane of a face or of an earlier disc wins there, as the later of
+      // two coplanar polygons does in the vector output: each disc a little nearer than the
+      // bodies and than the discs before it (their tessellations' depths round either way, and
+      // left stripes of both).
+      if (disc) {
+        gl::PolygonOffset(1.0f, 1.0f - kDiscOffsetStep * static_cast<float>(discs));
       }
       drawSurface(*item, item->color, item->specular);
       gl::Disable(GL_CULL_FACE);

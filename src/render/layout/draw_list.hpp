@@ -58,6 +58,9 @@ inline constexpr double kHeadStandOut = 1.5;
 // The depth offset (glPolygonOffset's factor and units) that draws a casing nearer than a body
 // face through its vector.
 inline constexpr float kCasingOffset = 1.0f;
+// The depth offset's units by which each opaque disc is drawn nearer than the one before it
+// (and the first nearer than the bodies), so that the later of two coplanar ones wins.
+inline constexpr float kDiscOffsetStep = 2.0f;
 
 // The generated unit shapes, made once: radius 1, cylinder and cone from z = 0 to 1.
 const SurfaceMesh& unitShape(Shape shape);
