@@ -239,404 +239,490 @@ void showLabel(VectorCanvas& canvas, const LaidOutLabel& layout, const Eigen::Ve
 }
 
 // One figure drawn in its own pixels (the caller has moved the origin to its box), over the
-// background the caller painted.
-Result<VectorFigure> drawFigure(VectorCanvas& canvas, const Figure& figure,
-                                const RenderOptions& options, const std::optional<Framing>& framed,
-                                const image::Image* raster, const PageMapping& page, bool labels,
-                                std::size_t& polygons) {
-  // Framed and labelled as the GL renderer does at one sample a pixel with its multisampling:
-  // the glyph atlas at the image's own size gives the same label boxes as the PNG's.
-  const ContextLimits limits{16384, kMaxSamples, "vector"};
-  Result<SequencePlan> plan = planSequence(
-      limits, 1, [&](int) { return figure; }, [&](int) { return options.camera; }, options, {});
-  if (!plan) {
-    return plan.error();
-  }
-  SequencePlan planned = std::move(plan).value();
-  if (framed) {
-    planned.framings = {*framed};
-    planned.frames.clear();
-  }
-  const DrawList list = buildDrawList(figure, planned, 0);
-  const Framing& framing = *list.framing;
-  const bool orthographic = framing.projection(3, 3) != 0.0;
-  const int width = options.width;
-  const int height = options.height;
-  const Eigen::Matrix4d& projection = framing.projection;
-  const auto toScreen = [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector4d clip = projection * p.homogeneous();
-    return toPixel(clip.head<3>() / clip.w(), width, height);
-  };
-  const auto toEyeAt = [&](const Eigen::Vector3d& p) {
-    return orthographic ? Eigen::Vector3d(Eigen::Vector3d::UnitZ())
-                        : Eigen::Vector3d(-p.normalized());
-  };
+// background the caller painted: its draw list's polygons in view space, sorted into what is
+// painted in the hiding's order, what shows faintly through the bodies and what is drawn again
+// over the translucent films, then painted in the order the PNG's passes draw them.
+class FigurePainter {
+ public:
+  FigurePainter(VectorCanvas& onto, const Figure& drawn, const RenderOptions& given,
+                SequencePlan plan, const PageMapping& mapping)
+      : canvas(onto),
+        figure(drawn),
+        options(given),
+        planned(std::move(plan)),
+        list(buildDrawList(figure, planned, 0)),
+        framing(*list.framing),
+        orthographic(framing.projection(3, 3) != 0.0),
+        width(given.width),
+        height(given.height),
+        page(mapping),
+        occlusion(orthographic, screen()),
+        rims(list.items.size()),
+        outlinePx(given.outlinePx * given.height / 1200.0),
+        partlyCovered(list.items.size(), false),
+        translucentVectors(translucentPartsAreVectors(drawn)),
+        rimOverBoxes(list.items.size()) {}
 
-  // The scene's size, for the tolerances of hiding and the lift of outlines off their faces.
-  double scale = 0.0;
-  std::vector<ViewPrimitive> primitives;
-  std::vector<ViewPrimitive> hidden;    // the faces of vectors that show through bodies
-  std::vector<ViewPrimitive> overFilm;  // and over the translucent surfaces in front of them
-  std::vector<std::vector<ViewPrimitive>> rims(list.items.size());  // by the item they rim
+  // Paints the raster layer (when there is one) and takes its bodies' depths.
+  void rasterLayer(const image::Image& raster) {
+    bodies.emplace(list, framing, width, height);
+    paintRaster(canvas, raster, page.offset, page.scale);
+  }
+
+  // The items' polygons and the casings' bands, by what they are drawn as.
+  void collect() {
+    for (std::size_t i = 0; i < list.items.size(); ++i) {
+      const DrawItem& item = list.items[i];
+      const bool opaque = item.color.a >= 1.0f;
+      if (bodies && !item.casing && (rasterBody(item) || (!opaque && !translucentVectors))) {
+        continue;  // the layer's: the bodies, and what is translucent where a body is too
+      }
+      if (item.casing) {
+        // A rim, as the band it shows.
+        std::vector<ViewPrimitive> bands;
+        for (FlatPolygon& polygon : item.shape == Shape::Tube
+                                        ? casingRibbon(item, framing.view, orthographic)
+                                        : casingOutline(item, framing.view, orthographic)) {
+          const Eigen::Vector3d centre = centreOf(polygon.points);
+          scale = std::max(scale, centre.norm());
+          bands.push_back(ViewPrimitive{std::move(polygon.points),
+                                        shade(item.color, polygon.normal, toEyeAt(centre), 0.0f),
+                                        static_cast<int>(i)});
+        }
+        markInnerEdges(bands, 0, screen());
+        for (ViewPrimitive& p : bands) {
+          // Not drawn again over the films in front of it, as GL's pass 3b does: one polygon for
+          // the whole rim would cover the parts of the vector that no film covers. Cut where
+          // bodies hide it, once all of them are known (below).
+          rimParts.push_back(
+              RimPart{std::move(p), static_cast<std::size_t>(item.rims), casingRadius(item)});
+        }
+        continue;
+      }
+      const std::size_t firstOfItem = primitives.size();
+      for (FlatPolygon& whole : viewPolygons(item, framing.view)) {
+        const Eigen::Vector3d toEye = toEyeAt(centreOf(whole.points));
+        const bool front = whole.normal.dot(toEye) >= 0.0;
+        if (opaque && !front && isClosed(item.shape)) {
+          continue;
+        }
+        // Over a raster layer, the parts no raster body covers (the layer has the rest, faint or
+        // tinted as it draws them), each lit as the whole polygon is.
+        std::vector<FlatPolygon> parts;
+        if (bodies) {
+          bool covered = false;
+          parts = uncoveredParts(whole, *bodies, screen(), covered);
+          partlyCovered[i] = partlyCovered[i] || covered;
+        } else {
+          parts.push_back(std::move(whole));
+        }
+        for (FlatPolygon& polygon : parts) {
+          scale = std::max(scale, centreOf(polygon.points).norm());
+          // A copy of the polygon with alpha `a`, lit as the GL pass that draws it lights it.
+          const auto copy = [&](float a, float specular) {
+            ViewPrimitive c{polygon.points, shade(item.color, polygon.normal, toEye, specular),
+                            static_cast<int>(i)};
+            c.color.a = a;
+            return c;
+          };
+          const float overAlpha = item.emphasised ? kEmphasisedOverFilmAlpha : kOverFilmAlpha;
+          if (item.xray && opaque && front) {
+            hidden.push_back(item.emphasised ? copy(kEmphasisedAlpha, item.specular)
+                                             : copy(kHiddenFrontAlpha, 0.0f));
+            overFilm.push_back(copy(overAlpha, item.specular));
+          }
+          if (!opaque) {
+            Occluder o{Eigen::AlignedBox2d(), -std::numeric_limits<double>::infinity()};
+            for (const Eigen::Vector3d& q : polygon.points) {
+              o.box.extend(toScreen(q));
+              o.nearest = std::max(o.nearest, q.z());
+            }
+            films.push_back(o);
+          }
+          if (opaque) {
+            occlusion.add(polygon.points, static_cast<int>(i), !item.xray);
+          }
+          primitives.push_back(ViewPrimitive{
+              std::move(polygon.points), shade(item.color, polygon.normal, toEye, item.specular),
+              static_cast<int>(i)});
+        }
+      }
+      if (opaque) {
+        markInnerEdges(primitives, firstOfItem, screen());
+      }
+    }
+  }
+
+  // The bodies' outlines, lifted towards the eye so that they are drawn over their faces.
+  void outlines() {
+    // Outlines, lifted towards the eye so that they are drawn over the faces they border (as the
+    // GL renderer pushes the faces back).
+    lift = 2e-4 * std::max(scale, 1.0);
+    occlusion.setEps(1e-9 * std::max(scale, 1e-6));
+    for (std::size_t i = 0; i < list.items.size(); ++i) {
+      const DrawItem& item = list.items[i];
+      if (!item.outline || item.shape != Shape::Mesh || (bodies && rasterBody(item))) {
+        continue;
+      }
+      const Eigen::Matrix4d modelView = framing.view * item.model;
+      const std::vector<std::uint32_t> edges = featureEdges(*item.mesh, kOutlineCreaseDeg);
+      for (std::size_t e = 0; e + 1 < edges.size(); e += 2) {
+        ViewPrimitive segment;
+        segment.segment = true;
+        segment.color = outlineInk(item);
+        segment.source = static_cast<int>(i);
+        for (const std::uint32_t v : {edges[e], edges[e + 1]}) {
+          const Eigen::Vector3d q =
+              (modelView * item.mesh->positions[v].cast<double>().homogeneous()).head<3>();
+          segment.points.push_back(orthographic ? Eigen::Vector3d(q + Eigen::Vector3d(0, 0, lift))
+                                                : Eigen::Vector3d(q * (1.0 - lift / q.norm())));
+        }
+        if (bodies && (bodies->covers(segment.points[0]) || bodies->covers(segment.points[1]))) {
+          continue;
+        }
+        primitives.push_back(std::move(segment));
+      }
+    }
+  }
+
+  // The faint copies of the vectors' faces where bodies hide them.
+  void hiddenFaces() {
+    std::vector<OcclusionIndex::Hidden> behind;
+    std::vector<std::vector<Eigen::Vector3d>> seen;
+    // The faces of vectors hidden by bodies show faintly over them, as the PNG draws them over
+    // what is nearer after the opaque surfaces and before the translucent ones: each part of a
+    // face that a body's polygon hides is moved along the lines of sight onto that polygon, just
+    // in front of it, and painted there in the order of hiding. An emphasised vector's faces are
+    // lifted twice as far as its casing's, to be painted over them.
+    for (ViewPrimitive& ghost : hidden) {
+      behind.clear();
+      seen.clear();
+      occlusion.cut(ghost.points, ghost.source, true, 0.0, &behind, &seen);
+      const bool casing = list.items[static_cast<std::size_t>(ghost.source)].casing;
+      for (OcclusionIndex::Hidden& part : behind) {
+        ViewPrimitive piece{std::move(part.points), ghost.color, ghost.source};
+        piece.sortDepth = occlusion.liftOnto(piece.points, part.by, (casing ? 1.0 : 2.0) * lift);
+        piece.splits = false;
+        primitives.push_back(std::move(piece));
+      }
+    }
+  }
+
+  // Where each rim shows, and its copies over the films.
+  void placeRims() {
+    std::vector<OcclusionIndex::Hidden> behind;
+    std::vector<std::vector<Eigen::Vector3d>> seen;
+    // A rim shows where its casing does in the PNG: not where a body hides it by more than the
+    // casing's radius (but an emphasised vector's); where a body's face passes within that of its
+    // axis (v_f on the body after), over the face, as GL's offset draws it; elsewhere painted just
+    // before the first piece of what it rims, over what lies behind that. The parts of the rims
+    // that show, drawn again over the films in front of them as pass 3b draws the casings (then the
+    // faces of the vector that they cover over them, as it draws the vectors).
+    const auto overFilmOf = [&](const ViewPrimitive& piece, std::size_t rimmed) {
+      Eigen::AlignedBox2d box;
+      double farthest = std::numeric_limits<double>::infinity();
+      double nearest = -std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3d& q : piece.points) {
+        box.extend(toScreen(q));
+        farthest = std::min(farthest, q.z());
+        nearest = std::max(nearest, q.z());
+      }
+      if (std::any_of(films.begin(), films.end(), [&](const Occluder& o) {
+            return o.nearest > farthest && o.box.intersects(box);
+          })) {
+        ViewPrimitive copy = piece;
+        copy.color.a = list.items[rimmed].emphasised ? kEmphasisedOverFilmAlpha : kOverFilmAlpha;
+        rimOvers.emplace_back(nearest, std::move(copy));
+        rimOverBoxes[rimmed].push_back(box);
+      }
+    };
+    for (RimPart& rim : rimParts) {
+      behind.clear();
+      seen.clear();
+      occlusion.cut(rim.band.points, -1, true, rim.radius, &behind, &seen);
+      // An emphasised vector's rim shows strongly through the bodies, as GL's pass 2b draws its
+      // casing both ways: under the vector's own faces there.
+      if (list.items[rim.rimmed].emphasised) {
+        for (OcclusionIndex::Hidden& part : behind) {
+          ViewPrimitive piece{std::move(part.points), rim.band.color, rim.band.source};
+          piece.color.a = 1.0f - (1.0f - kEmphasisedAlpha) * (1.0f - kEmphasisedAlpha);
+          piece.sortDepth = occlusion.liftOnto(piece.points, part.by, lift);
+          piece.splits = false;
+          primitives.push_back(std::move(piece));
+        }
+      }
+      const bool whole = behind.empty() && seen.size() == 1;
+      for (std::vector<Eigen::Vector3d>& near : seen) {
+        std::vector<OcclusionIndex::Hidden> close;
+        std::vector<std::vector<Eigen::Vector3d>> free;
+        occlusion.cut(near, -1, true, 0.0, &close, &free);
+        if (whole && close.empty() && free.size() == 1) {
+          rims[rim.rimmed].push_back(std::move(rim.band));
+          rims[rim.rimmed].back().points = std::move(free.front());
+          overFilmOf(rims[rim.rimmed].back(), rim.rimmed);
+          continue;
+        }
+        for (OcclusionIndex::Hidden& part : close) {
+          ViewPrimitive piece{std::move(part.points), rim.band.color, rim.band.source};
+          piece.sortDepth = occlusion.liftOnto(piece.points, part.by, 0.5 * lift);
+          piece.splits = false;
+          overFilmOf(piece, rim.rimmed);
+          primitives.push_back(std::move(piece));
+        }
+        for (std::vector<Eigen::Vector3d>& part : free) {
+          rims[rim.rimmed].push_back(
+              ViewPrimitive{std::move(part), rim.band.color, rim.band.source});
+          overFilmOf(rims[rim.rimmed].back(), rim.rimmed);
+        }
+      }
+    }
+  }
+
+  // The vectors' faces that a film covers, to draw again over it.
+  void overFilms() {
+    std::vector<OcclusionIndex::Hidden> behind;
+    std::vector<std::vector<Eigen::Vector3d>> seen;
+    // The faces of vectors that a translucent polygon covers, drawn again over everything as
+    // renderer.cpp's pass 3b draws them after the translucent surfaces, far to near: the parts of
+    // them that nothing opaque hides.
+    for (ViewPrimitive& over : overFilm) {
+      behind.clear();
+      seen.clear();
+      occlusion.cut(over.points, over.source, false, 0.0, &behind, &seen);
+      for (std::vector<Eigen::Vector3d>& part : seen) {
+        Eigen::AlignedBox2d box;
+        double farthest = std::numeric_limits<double>::infinity();
+        double nearest = -std::numeric_limits<double>::infinity();
+        for (const Eigen::Vector3d& q : part) {
+          box.extend(toScreen(q));
+          farthest = std::min(farthest, q.z());
+          nearest = std::max(nearest, q.z());
+        }
+        const std::vector<Eigen::AlignedBox2d>& under =
+            rimOverBoxes[static_cast<std::size_t>(over.source)];
+        if (std::any_of(under.begin(), under.end(),
+                        [&](const Eigen::AlignedBox2d& b) { return b.intersects(box); }) ||
+            std::any_of(films.begin(), films.end(), [&](const Occluder& o) {
+              return o.nearest > farthest && o.box.intersects(box);
+            })) {
+          overs.emplace_back(nearest, ViewPrimitive{std::move(part), over.color, over.source});
+        }
+      }
+    }
+  }
+
+  // Every polygon on the canvas, in the hiding's order, then what goes over the films; counted
+  // into `polygons`.
+  Result<void> paint(std::size_t& polygons) {
+    if (occlusion.overBudget()) {
+      return Error{"the exact hiding of the vector output would cut the figure's " +
+                   std::to_string(primitives.size()) +
+                   " polygons against what hides them past its budget (too many crossing "
+                   "objects): draw it as a PNG, or with fewer objects"};
+    }
+    std::stable_sort(overs.begin(), overs.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(rimOvers.begin(), rimOvers.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    overs.insert(overs.begin(), std::make_move_iterator(rimOvers.begin()),
+                 std::make_move_iterator(rimOvers.end()));
+    ROTVIZ_TRY_ASSIGN(std::vector<ViewPrimitive> ordered,
+                      paintersOrder(std::move(primitives), orthographic, std::max(scale, 1.0)));
+    const std::vector<ViewPrimitive>& painted = ordered;
+    // A polygon's corners on the page, and its area there in pixels.
+    std::vector<Eigen::Vector2d> corners;
+    const auto polygonPath = [&](const ViewPrimitive& p) {
+      corners.clear();
+      double area = 0.0;
+      Eigen::Vector2d previous = page(toScreen(p.points.back()));
+      for (const Eigen::Vector3d& q : p.points) {
+        const Eigen::Vector2d s = page(toScreen(q));
+        corners.push_back(s);
+        area += previous.x() * s.y() - s.x() * previous.y();
+        previous = s;
+      }
+      return std::abs(area) / 2.0 / (page.scale * page.scale);
+    };
+    // An opaque polygon is filled grown across its seams (half the seam's width; none for a
+    // translucent one, whose overlaps would show).
+    // Consecutive polygons of one colour (to the 8 bits a channel of the PNG has) are filled as
+    // one shape: no seam between them, a translucent disc's triangles as one film, and a smaller
+    // file.
+    std::vector<std::vector<Eigen::Vector2d>> pending;
+    Color pendingColor;
+    const auto flush = [&]() {
+      if (!pending.empty()) {
+        canvas.polygons(pending, pendingColor);
+        pending.clear();
+      }
+    };
+    const auto add = [&](std::vector<Eigen::Vector2d> points, const Color& color) {
+      const auto byte = [](float c) {
+        return std::round(std::clamp(c, 0.0f, 1.0f) * 255.0f) / 255.0f;
+      };
+      const Color c{byte(color.r), byte(color.g), byte(color.b), byte(color.a)};
+      if (!pending.empty() && (c.r != pendingColor.r || c.g != pendingColor.g ||
+                               c.b != pendingColor.b || c.a != pendingColor.a)) {
+        flush();
+      }
+      pendingColor = c;
+      pending.push_back(std::move(points));
+    };
+    const auto fill = [&](const ViewPrimitive& p) {
+      const double half = p.color.a < 1.0f ? 0.0 : (p.seamPx >= 0.0 ? p.seamPx : kSeamPx) / 2.0;
+      add(half > 0.0 ? grownAcross(corners, p.inner, half * page.scale) : corners, p.color);
+    };
+    std::vector<bool> rimmed(list.items.size(), false);
+    for (const ViewPrimitive& p : painted) {
+      const auto source = static_cast<std::size_t>(p.source);
+      if (!p.segment && !rimmed[source]) {
+        rimmed[source] = true;
+        if (partlyCovered[source]) {
+          rims[source].clear();  // the raster layer has its rim (and where it is covered, none)
+        }
+        for (const ViewPrimitive& rim : rims[source]) {
+          polygonPath(rim);
+          fill(rim);
+          ++polygons;
+        }
+      }
+      if (p.segment) {
+        Eigen::Vector2d a = page(toScreen(p.points[0]));
+        Eigen::Vector2d b = page(toScreen(p.points[1]));
+        const Eigen::Vector2d along = b - a;
+        if (along.norm() > 1e-9) {
+          // The GL outline reaches half its width past each end, so that corners close: a
+          // quadrilateral as wide as the outline, as GL draws it.
+          const Eigen::Vector2d half = along.normalized() * (outlinePx * page.scale / 2.0);
+          a -= p.startIsEnd ? half : Eigen::Vector2d::Zero();
+          b += p.endIsEnd ? half : Eigen::Vector2d::Zero();
+          const Eigen::Vector2d side(-half.y(), half.x());
+          add({a + side, b + side, b - side, a - side}, p.color);
+        }
+        ++polygons;
+        continue;
+      }
+      if (polygonPath(p) < 1e-4) {
+        continue;  // seen edge on
+      }
+      ++polygons;
+      fill(p);
+    }
+    for (const auto& [depth, over] : overs) {
+      if (polygonPath(over) < 1e-4) {
+        continue;
+      }
+      ++polygons;
+      fill(over);
+    }
+    flush();
+    return {};
+  }
+
+  // The labels, as the PNG's layout sets them.
+  void labels() {
+    for (const PlacedLabel& placed : list.labels) {
+      if (!placed.label->drawn) {
+        continue;
+      }
+      if (placed.label->halo.a > 0.0f) {
+        showLabel(canvas, placed.layout, placed.origin, page, placed.label->halo,
+                  2.0 * haloPx(height) * page.scale);
+      }
+      showLabel(canvas, placed.layout, placed.origin, page, placed.label->color);
+    }
+  }
+
+  [[nodiscard]] VectorFigure figureDrawn() const {
+    return VectorFigure{framing.view, framing.projection, list.anchors(figure, width, height)};
+  }
+
+ private:
   struct Occluder {
     Eigen::AlignedBox2d box;
     double nearest;  // the largest view z
   };
-  std::vector<Occluder> films;  // the translucent polygons
-  // The opaque polygons but the casings, for what they hide of the vectors and their rims.
-  OcclusionIndex occlusion(orthographic, toScreen);
   struct RimPart {
     ViewPrimitive band;
     std::size_t rimmed;  // the item it rims
     double radius;       // the casing's, round its axis
   };
+
+  [[nodiscard]] Eigen::Vector2d toScreen(const Eigen::Vector3d& p) const {
+    const Eigen::Vector4d clip = framing.projection * p.homogeneous();
+    return toPixel(clip.head<3>() / clip.w(), width, height);
+  }
+  // toScreen as a callable, for the functions that take one.
+  [[nodiscard]] std::function<Eigen::Vector2d(const Eigen::Vector3d&)> screen() const {
+    return [this](const Eigen::Vector3d& p) { return toScreen(p); };
+  }
+  [[nodiscard]] Eigen::Vector3d toEyeAt(const Eigen::Vector3d& p) const {
+    return orthographic ? Eigen::Vector3d(Eigen::Vector3d::UnitZ())
+                        : Eigen::Vector3d(-p.normalized());
+  }
+
+  VectorCanvas& canvas;
+  const Figure& figure;
+  const RenderOptions& options;
+  const SequencePlan planned;
+  const DrawList list;
+  const Framing& framing;
+  const bool orthographic;
+  const int width;
+  const int height;
+  const PageMapping page;
+  // The scene's size, for the tolerances of hiding and the lift of outlines off their faces.
+  double scale = 0.0;
+  double lift = 0.0;
+  std::vector<ViewPrimitive> primitives;
+  std::vector<ViewPrimitive> hidden;    // the faces of vectors that show through bodies
+  std::vector<ViewPrimitive> overFilm;  // and over the translucent surfaces in front of them
+  // The opaque polygons but the casings, for what they hide of the vectors and their rims.
+  OcclusionIndex occlusion;
+  std::vector<std::vector<ViewPrimitive>> rims;  // by the item they rim
+  std::vector<Occluder> films;                   // the translucent polygons
   std::vector<RimPart> rimParts;
-  const double outlinePx = options.outlinePx * height / 1200.0;
+  const double outlinePx;
   // With a raster layer: the depth of its bodies, and the items that they cover in part (whose
   // rims would be drawn over them).
   std::optional<DepthMap> bodies;
-  if (raster != nullptr) {
-    bodies.emplace(list, framing, width, height);
-    paintRaster(canvas, *raster, page.offset, page.scale);
-  }
-  std::vector<bool> partlyCovered(list.items.size(), false);
-  const bool translucentVectors = translucentPartsAreVectors(figure);
-  for (std::size_t i = 0; i < list.items.size(); ++i) {
-    const DrawItem& item = list.items[i];
-    const bool opaque = item.color.a >= 1.0f;
-    if (bodies && !item.casing && (rasterBody(item) || (!opaque && !translucentVectors))) {
-      continue;  // the layer's: the bodies, and what is translucent where a body is too
-    }
-    if (item.casing) {
-      // A rim, as the band it shows.
-      std::vector<ViewPrimitive> bands;
-      for (FlatPolygon& polygon : item.shape == Shape::Tube
-                                      ? casingRibbon(item, framing.view, orthographic)
-                                      : casingOutline(item, framing.view, orthographic)) {
-        const Eigen::Vector3d centre = centreOf(polygon.points);
-        scale = std::max(scale, centre.norm());
-        bands.push_back(ViewPrimitive{std::move(polygon.points),
-                                      shade(item.color, polygon.normal, toEyeAt(centre), 0.0f),
-                                      static_cast<int>(i)});
-      }
-      markInnerEdges(bands, 0, toScreen);
-      for (ViewPrimitive& p : bands) {
-        // Not drawn again over the films in front of it, as GL's pass 3b does: one polygon for
-        // the whole rim would cover the parts of the vector that no film covers. Cut where
-        // bodies hide it, once all of them are known (below).
-        rimParts.push_back(
-            RimPart{std::move(p), static_cast<std::size_t>(item.rims), casingRadius(item)});
-      }
-      continue;
-    }
-    const std::size_t firstOfItem = primitives.size();
-    for (FlatPolygon& whole : viewPolygons(item, framing.view)) {
-      const Eigen::Vector3d toEye = toEyeAt(centreOf(whole.points));
-      const bool front = whole.normal.dot(toEye) >= 0.0;
-      if (opaque && !front && isClosed(item.shape)) {
-        continue;
-      }
-      // Over a raster layer, the parts no raster body covers (the layer has the rest, faint or
-      // tinted as it draws them), each lit as the whole polygon is.
-      std::vector<FlatPolygon> parts;
-      if (bodies) {
-        bool covered = false;
-        parts = uncoveredParts(whole, *bodies, toScreen, covered);
-        partlyCovered[i] = partlyCovered[i] || covered;
-      } else {
-        parts.push_back(std::move(whole));
-      }
-      for (FlatPolygon& polygon : parts) {
-        scale = std::max(scale, centreOf(polygon.points).norm());
-        // A copy of the polygon with alpha `a`, lit as the GL pass that draws it lights it.
-        const auto copy = [&](float a, float specular) {
-          ViewPrimitive c{polygon.points, shade(item.color, polygon.normal, toEye, specular),
-                          static_cast<int>(i)};
-          c.color.a = a;
-          return c;
-        };
-        const float overAlpha = item.emphasised ? kEmphasisedOverFilmAlpha : kOverFilmAlpha;
-        if (item.xray && opaque && front) {
-          hidden.push_back(item.emphasised ? copy(kEmphasisedAlpha, item.specular)
-                                           : copy(kHiddenFrontAlpha, 0.0f));
-          overFilm.push_back(copy(overAlpha, item.specular));
-        }
-        if (!opaque) {
-          Occluder o{Eigen::AlignedBox2d(), -std::numeric_limits<double>::infinity()};
-          for (const Eigen::Vector3d& q : polygon.points) {
-            o.box.extend(toScreen(q));
-            o.nearest = std::max(o.nearest, q.z());
-          }
-          films.push_back(o);
-        }
-        if (opaque) {
-          occlusion.add(polygon.points, static_cast<int>(i), !item.xray);
-        }
-        primitives.push_back(ViewPrimitive{std::move(polygon.points),
-                                           shade(item.color, polygon.normal, toEye, item.specular),
-                                           static_cast<int>(i)});
-      }
-    }
-    if (opaque) {
-      markInnerEdges(primitives, firstOfItem, toScreen);
-    }
-  }
-  // Outlines, lifted towards the eye so that they are drawn over the faces they border (as the
-  // GL renderer pushes the faces back).
-  const double lift = 2e-4 * std::max(scale, 1.0);
-  occlusion.setEps(1e-9 * std::max(scale, 1e-6));
-  for (std::size_t i = 0; i < list.items.size(); ++i) {
-    const DrawItem& item = list.items[i];
-    if (!item.outline || item.shape != Shape::Mesh || (bodies && rasterBody(item))) {
-      continue;
-    }
-    const Eigen::Matrix4d modelView = framing.view * item.model;
-    const std::vector<std::uint32_t> edges = featureEdges(*item.mesh, kOutlineCreaseDeg);
-    for (std::size_t e = 0; e + 1 < edges.size(); e += 2) {
-      ViewPrimitive segment;
-      segment.segment = true;
-      segment.color = outlineInk(item);
-      segment.source = static_cast<int>(i);
-      for (const std::uint32_t v : {edges[e], edges[e + 1]}) {
-        const Eigen::Vector3d q =
-            (modelView * item.mesh->positions[v].cast<double>().homogeneous()).head<3>();
-        segment.points.push_back(orthographic ? Eigen::Vector3d(q + Eigen::Vector3d(0, 0, lift))
-                                              : Eigen::Vector3d(q * (1.0 - lift / q.norm())));
-      }
-      if (bodies && (bodies->covers(segment.points[0]) || bodies->covers(segment.points[1]))) {
-        continue;
-      }
-      primitives.push_back(std::move(segment));
-    }
-  }
-  // The faces of vectors hidden by bodies show faintly over them, as the PNG draws them over
-  // what is nearer after the opaque surfaces and before the translucent ones: each part of a
-  // face that a body's polygon hides is moved along the lines of sight onto that polygon, just
-  // in front of it, and painted there in the order of hiding. An emphasised vector's faces are
-  // lifted twice as far as its casing's, to be painted over them.
-  std::vector<OcclusionIndex::Hidden> behind;
-  std::vector<std::vector<Eigen::Vector3d>> seen;
-  for (ViewPrimitive& ghost : hidden) {
-    behind.clear();
-    seen.clear();
-    occlusion.cut(ghost.points, ghost.source, true, 0.0, &behind, &seen);
-    const bool casing = list.items[static_cast<std::size_t>(ghost.source)].casing;
-    for (OcclusionIndex::Hidden& part : behind) {
-      ViewPrimitive piece{std::move(part.points), ghost.color, ghost.source};
-      piece.sortDepth = occlusion.liftOnto(piece.points, part.by, (casing ? 1.0 : 2.0) * lift);
-      piece.splits = false;
-      primitives.push_back(std::move(piece));
-    }
-  }
-  // A rim shows where its casing does in the PNG: not where a body hides it by more than the
-  // casing's radius (but an emphasised vector's); where a body's face passes within that of its
-  // axis (v_f on the body after), over the face, as GL's offset draws it; elsewhere painted just
-  // before the first piece of what it rims, over what lies behind that. The parts of the rims that
-  // show, drawn again over the films in front of them as pass 3b draws the casings (then the faces
-  // of the vector that they cover over them, as it draws the vectors).
+  std::vector<bool> partlyCovered;
+  const bool translucentVectors;
+  // The rims' copies over the films, by depth; by item, the boxes of its rim's copies, under
+  // which its own faces are drawn again.
   std::vector<std::pair<double, ViewPrimitive>> rimOvers;
-  // By item: the boxes of its rim's copies, under which its own faces are drawn again.
-  std::vector<std::vector<Eigen::AlignedBox2d>> rimOverBoxes(list.items.size());
-  const auto overFilmOf = [&](const ViewPrimitive& piece, std::size_t rimmed) {
-    Eigen::AlignedBox2d box;
-    double farthest = std::numeric_limits<double>::infinity();
-    double nearest = -std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector3d& q : piece.points) {
-      box.extend(toScreen(q));
-      farthest = std::min(farthest, q.z());
-      nearest = std::max(nearest, q.z());
-    }
-    if (std::any_of(films.begin(), films.end(), [&](const Occluder& o) {
-          return o.nearest > farthest && o.box.intersects(box);
-        })) {
-      ViewPrimitive copy = piece;
-      copy.color.a = list.items[rimmed].emphasised ? kEmphasisedOverFilmAlpha : kOverFilmAlpha;
-      rimOvers.emplace_back(nearest, std::move(copy));
-      rimOverBoxes[rimmed].push_back(box);
-    }
-  };
-  for (RimPart& rim : rimParts) {
-    behind.clear();
-    seen.clear();
-    occlusion.cut(rim.band.points, -1, true, rim.radius, &behind, &seen);
-    // An emphasised vector's rim shows strongly through the bodies, as GL's pass 2b draws its
-    // casing both ways: under the vector's own faces there.
-    if (list.items[rim.rimmed].emphasised) {
-      for (OcclusionIndex::Hidden& part : behind) {
-        ViewPrimitive piece{std::move(part.points), rim.band.color, rim.band.source};
-        piece.color.a = 1.0f - (1.0f - kEmphasisedAlpha) * (1.0f - kEmphasisedAlpha);
-        piece.sortDepth = occlusion.liftOnto(piece.points, part.by, lift);
-        piece.splits = false;
-        primitives.push_back(std::move(piece));
-      }
-    }
-    const bool whole = behind.empty() && seen.size() == 1;
-    for (std::vector<Eigen::Vector3d>& near : seen) {
-      std::vector<OcclusionIndex::Hidden> close;
-      std::vector<std::vector<Eigen::Vector3d>> free;
-      occlusion.cut(near, -1, true, 0.0, &close, &free);
-      if (whole && close.empty() && free.size() == 1) {
-        rims[rim.rimmed].push_back(std::move(rim.band));
-        rims[rim.rimmed].back().points = std::move(free.front());
-        overFilmOf(rims[rim.rimmed].back(), rim.rimmed);
-        continue;
-      }
-      for (OcclusionIndex::Hidden& part : close) {
-        ViewPrimitive piece{std::move(part.points), rim.band.color, rim.band.source};
-        piece.sortDepth = occlusion.liftOnto(piece.points, part.by, 0.5 * lift);
-        piece.splits = false;
-        overFilmOf(piece, rim.rimmed);
-        primitives.push_back(std::move(piece));
-      }
-      for (std::vector<Eigen::Vector3d>& part : free) {
-        rims[rim.rimmed].push_back(ViewPrimitive{std::move(part), rim.band.color, rim.band.source});
-        overFilmOf(rims[rim.rimmed].back(), rim.rimmed);
-      }
-    }
+  std::vector<std::vector<Eigen::AlignedBox2d>> rimOverBoxes;
+  std::vector<std::pair<double, ViewPrimitive>> overs;  // what is drawn over the films, by depth
+};
+
+Result<VectorFigure> drawFigure(VectorCanvas& canvas, const VectorPanel& panel,
+                                const PageMapping& page, std::size_t& polygons) {
+  // Framed and labelled as the GL renderer does at one sample a pixel with its multisampling:
+  // the glyph atlas at the image's own size gives the same label boxes as the PNG's.
+  const ContextLimits limits{16384, kMaxSamples, "vector"};
+  const Figure& figure = panel.figure;
+  const RenderOptions& options = panel.options;
+  ROTVIZ_TRY_ASSIGN(SequencePlan planned, planSequence(
+                                              limits, 1, [&](int) { return figure; },
+                                              [&](int) { return options.camera; }, options, {}));
+  if (panel.framing) {
+    planned.framings = {*panel.framing};
+    planned.frames.clear();
   }
-  // The faces of vectors that a translucent polygon covers, drawn again over everything as
-  // renderer.cpp's pass 3b draws them after the translucent surfaces, far to near: the parts of
-  // them that nothing opaque hides.
-  std::vector<std::pair<double, ViewPrimitive>> overs;
-  for (ViewPrimitive& over : overFilm) {
-    behind.clear();
-    seen.clear();
-    occlusion.cut(over.points, over.source, false, 0.0, &behind, &seen);
-    for (std::vector<Eigen::Vector3d>& part : seen) {
-      Eigen::AlignedBox2d box;
-      double farthest = std::numeric_limits<double>::infinity();
-      double nearest = -std::numeric_limits<double>::infinity();
-      for (const Eigen::Vector3d& q : part) {
-        box.extend(toScreen(q));
-        farthest = std::min(farthest, q.z());
-        nearest = std::max(nearest, q.z());
-      }
-      const std::vector<Eigen::AlignedBox2d>& under =
-          rimOverBoxes[static_cast<std::size_t>(over.source)];
-      if (std::any_of(under.begin(), under.end(),
-                      [&](const Eigen::AlignedBox2d& b) { return b.intersects(box); }) ||
-          std::any_of(films.begin(), films.end(), [&](const Occluder& o) {
-            return o.nearest > farthest && o.box.intersects(box);
-          })) {
-        overs.emplace_back(nearest, ViewPrimitive{std::move(part), over.color, over.source});
-      }
-    }
+  FigurePainter painter(canvas, figure, options, std::move(planned), page);
+  if (panel.raster != nullptr) {
+    painter.rasterLayer(*panel.raster);
   }
-  if (occlusion.overBudget()) {
-    return Error{"the exact hiding of the vector output would cut the figure's " +
-                 std::to_string(primitives.size()) +
-                 " polygons against what hides them past its budget (too many crossing "
-                 "objects): draw it as a PNG, or with fewer objects"};
+  painter.collect();
+  painter.outlines();
+  painter.hiddenFaces();
+  painter.placeRims();
+  painter.overFilms();
+  ROTVIZ_TRY(painter.paint(polygons));
+  if (panel.labels) {
+    painter.labels();
   }
-  std::stable_sort(overs.begin(), overs.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::stable_sort(rimOvers.begin(), rimOvers.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  overs.insert(overs.begin(), std::make_move_iterator(rimOvers.begin()),
-               std::make_move_iterator(rimOvers.end()));
-  ROTVIZ_TRY_ASSIGN(std::vector<ViewPrimitive> ordered,
-                    paintersOrder(std::move(primitives), orthographic, std::max(scale, 1.0)));
-  const std::vector<ViewPrimitive>& painted = ordered;
-  VectorFigure out{framing.view, framing.projection, list.anchors(figure, width, height)};
-  // A polygon's corners on the page, and its area there in pixels.
-  std::vector<Eigen::Vector2d> corners;
-  const auto polygonPath = [&](const ViewPrimitive& p) {
-    corners.clear();
-    double area = 0.0;
-    Eigen::Vector2d previous = page(toScreen(p.points.back()));
-    for (const Eigen::Vector3d& q : p.points) {
-      const Eigen::Vector2d s = page(toScreen(q));
-      corners.push_back(s);
-      area += previous.x() * s.y() - s.x() * previous.y();
-      previous = s;
-    }
-    return std::abs(area) / 2.0 / (page.scale * page.scale);
-  };
-  // An opaque polygon is filled grown across its seams (half the seam's width; none for a
-  // translucent one, whose overlaps would show).
-  // Consecutive polygons of one colour (to the 8 bits a channel of the PNG has) are filled as
-  // one shape: no seam between them, a translucent disc's triangles as one film, and a smaller
-  // file.
-  std::vector<std::vector<Eigen::Vector2d>> pending;
-  Color pendingColor;
-  const auto flush = [&]() {
-    if (!pending.empty()) {
-      canvas.polygons(pending, pendingColor);
-      pending.clear();
-    }
-  };
-  const auto add = [&](std::vector<Eigen::Vector2d> points, const Color& color) {
-    const auto byte = [](float c) {
-      return std::round(std::clamp(c, 0.0f, 1.0f) * 255.0f) / 255.0f;
-    };
-    const Color c{byte(color.r), byte(color.g), byte(color.b), byte(color.a)};
-    if (!pending.empty() && (c.r != pendingColor.r || c.g != pendingColor.g ||
-                             c.b != pendingColor.b || c.a != pendingColor.a)) {
-      flush();
-    }
-    pendingColor = c;
-    pending.push_back(std::move(points));
-  };
-  const auto fill = [&](const ViewPrimitive& p) {
-    const double half = p.color.a < 1.0f ? 0.0 : (p.seamPx >= 0.0 ? p.seamPx : kSeamPx) / 2.0;
-    add(half > 0.0 ? grownAcross(corners, p.inner, half * page.scale) : corners, p.color);
-  };
-  std::vector<bool> rimmed(list.items.size(), false);
-  for (const ViewPrimitive& p : painted) {
-    const auto source = static_cast<std::size_t>(p.source);
-    if (!p.segment && !rimmed[source]) {
-      rimmed[source] = true;
-      if (partlyCovered[source]) {
-        rims[source].clear();  // the raster layer has its rim (and where it is covered, none)
-      }
-      for (const ViewPrimitive& rim : rims[source]) {
-        polygonPath(rim);
-        fill(rim);
-        ++polygons;
-      }
-    }
-    if (p.segment) {
-      Eigen::Vector2d a = page(toScreen(p.points[0]));
-      Eigen::Vector2d b = page(toScreen(p.points[1]));
-      const Eigen::Vector2d along = b - a;
-      if (along.norm() > 1e-9) {
-        // The GL outline reaches half its width past each end, so that corners close: a
-        // quadrilateral as wide as the outline, as GL draws it.
-        const Eigen::Vector2d half = along.normalized() * (outlinePx * page.scale / 2.0);
-        a -= p.startIsEnd ? half : Eigen::Vector2d::Zero();
-        b += p.endIsEnd ? half : Eigen::Vector2d::Zero();
-        const Eigen::Vector2d side(-half.y(), half.x());
-        add({a + side, b + side, b - side, a - side}, p.color);
-      }
-      ++polygons;
-      continue;
-    }
-    if (polygonPath(p) < 1e-4) {
-      continue;  // seen edge on
-    }
-    ++polygons;
-    fill(p);
-  }
-  for (const auto& [depth, over] : overs) {
-    if (polygonPath(over) < 1e-4) {
-      continue;
-    }
-    ++polygons;
-    fill(over);
-  }
-  flush();
-  // Labels, as the PNG's layout sets them.
-  for (const PlacedLabel& placed : labels ? list.labels : std::vector<PlacedLabel>{}) {
-    if (!placed.label->drawn) {
-      continue;
-    }
-    if (placed.label->halo.a > 0.0f) {
-      showLabel(canvas, placed.layout, placed.origin, page, placed.label->halo,
-                2.0 * haloPx(height) * page.scale);
-    }
-    showLabel(canvas, placed.layout, placed.origin, page, placed.label->color);
-  }
-  return out;
+  return painter.figureDrawn();
 }
 
 }  // namespace
@@ -689,8 +775,7 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
                            own.b != background.b || own.a != background.a)) {
         canvas.rectangle(corner, size, own, 0.0);
       }
-      Result<VectorFigure> drawn = drawFigure(canvas, panel.figure, panel.options, panel.framing,
-                                              panel.raster.get(), mapping, panel.labels, polygons);
+      Result<VectorFigure> drawn = drawFigure(canvas, panel, mapping, polygons);
       canvas.popClip();
       if (!drawn) {
         return drawn.error();
