@@ -252,16 +252,16 @@ class FigurePainter {
         planned(std::move(plan)),
         list(buildDrawList(figure, planned, 0)),
         framing(*list.framing),
-        orthographic(framing.projection(3, 3) != 0.0),
-        width(given.width),
-        height(given.height),
         page(mapping),
-        occlusion(orthographic, screen()),
+        occlusion(framing.projection(3, 3) != 0.0, screen()),  // `orthographic` comes later
         rims(list.items.size()),
         outlinePx(given.outlinePx * given.height / 1200.0),
         partlyCovered(list.items.size(), false),
-        translucentVectors(translucentPartsAreVectors(drawn)),
-        rimOverBoxes(list.items.size()) {}
+        rimOverBoxes(list.items.size()),
+        width(given.width),
+        height(given.height),
+        orthographic(framing.projection(3, 3) != 0.0),
+        translucentVectors(translucentPartsAreVectors(drawn)) {}
 
   // Paints the raster layer (when there is one) and takes its bodies' depths.
   void rasterLayer(const image::Image& raster) {
@@ -667,9 +667,6 @@ class FigurePainter {
   const SequencePlan planned;
   const DrawList list;
   const Framing& framing;
-  const bool orthographic;
-  const int width;
-  const int height;
   const PageMapping page;
   // The scene's size, for the tolerances of hiding and the lift of outlines off their faces.
   double scale = 0.0;
@@ -687,12 +684,15 @@ class FigurePainter {
   // rims would be drawn over them).
   std::optional<DepthMap> bodies;
   std::vector<bool> partlyCovered;
-  const bool translucentVectors;
   // The rims' copies over the films, by depth; by item, the boxes of its rim's copies, under
   // which its own faces are drawn again.
   std::vector<std::pair<double, ViewPrimitive>> rimOvers;
   std::vector<std::vector<Eigen::AlignedBox2d>> rimOverBoxes;
   std::vector<std::pair<double, ViewPrimitive>> overs;  // what is drawn over the films, by depth
+  const int width;
+  const int height;
+  const bool orthographic;
+  const bool translucentVectors;
 };
 
 Result<VectorFigure> drawFigure(VectorCanvas& canvas, const VectorPanel& panel,
