@@ -727,6 +727,106 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const VectorPanel& panel,
 
 }  // namespace
 
+// The page: `recording` cut to `crop` (in points), on the background, as PDF 1.4 with rotviz's
+// metadata (`rasterNote` as its keywords, when not empty).
+Result<std::string> writePdf(cairo_surface_t* recording, const Eigen::AlignedBox2d& crop,
+                             const VectorPageOptions& options, const std::string& rasterNote) {
+  const Eigen::Vector2d size = crop.sizes();
+  std::string bytes;
+  cairo_surface_t* surface =
+      cairo_pdf_surface_create_for_stream(appendTo, &bytes, size.x(), size.y());
+  // PDF 1.4, which has all a page needs (transparency came with it): from 1.5 on, Cairo 1.18
+  // packs the objects into compressed object streams with a cross-reference stream, and the page
+  // group can no longer be taken out in place (dropPageGroups); Cairo 1.16 writes 1.5 without
+  // them.
+  cairo_pdf_surface_restrict_to_version(surface, CAIRO_PDF_VERSION_1_4);
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, kVersionName);
+  if (!options.title.empty()) {
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, options.title.c_str());
+  }
+  if (!rasterNote.empty()) {
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_KEYWORDS, rasterNote.c_str());
+  }
+  // Reproducible files where the caller asks for them (reproducible-builds.org).
+  if (options.creationTime) {
+    std::tm utc{};
+    const auto time = static_cast<std::time_t>(*options.creationTime);
+    if (gmtime_r(&time, &utc) != nullptr) {
+      char date[32];
+      std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
+    }
+  }
+  if (const cairo_status_t opened = cairo_surface_status(surface); opened != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(surface);
+    return Error{std::string("Cairo could not start the PDF: ") + cairo_status_to_string(opened)};
+  }
+  cairo_t* cr = cairo_create(surface);
+  if (options.background.a > 0.0f) {
+    cairoCanvas(cr)->rectangle(Eigen::Vector2d::Zero(), size, options.background, 0.0);
+  }
+  cairo_set_source_surface(cr, recording, -crop.min().x(), -crop.min().y());
+  cairo_paint(cr);
+  const cairo_status_t painted = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t status = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  if (painted != CAIRO_STATUS_SUCCESS || status != CAIRO_STATUS_SUCCESS) {
+    return Error{std::string("Cairo could not write the PDF: ") +
+                 cairo_status_to_string(painted != CAIRO_STATUS_SUCCESS ? painted : status)};
+  }
+  if (bytes.empty()) {
+    return Error{"Cairo wrote an empty PDF"};
+  }
+  // Two figures on one LaTeX page would make pdfTeX warn of their page groups.
+  dropPageGroups(bytes);
+  return bytes;
+}
+
+// The page's crop (options.cropMarginPt) round what `recording` draws and every label's place,
+// drawn or left to LaTeX; without a crop margin, the whole page.
+PageCrop cropOf(cairo_surface_t* recording, const VectorPageOptions& options,
+                const std::vector<VectorPanel>& panels, const std::vector<VectorTitle>& titles,
+                const std::vector<VectorFigure>& figures) {
+  const double scale = 72.0 / (options.dpi > 0.0 ? options.dpi : kDefaultDpi);
+  const Eigen::AlignedBox2d whole(Eigen::Vector2d::Zero(),
+                                  Eigen::Vector2d(options.width * scale, options.height * scale));
+  if (!options.cropMarginPt) {
+    return PageCrop{whole, whole};
+  }
+  Eigen::AlignedBox2d content;
+  double x = 0.0;
+  double y = 0.0;
+  double w = 0.0;
+  double h = 0.0;
+  cairo_recording_surface_ink_extents(recording, &x, &y, &w, &h);
+  if (w > 0.0 && h > 0.0) {
+    content.extend(Eigen::Vector2d(x, y)).extend(Eigen::Vector2d(x + w, y + h));
+  }
+  for (const VectorTitle& t : titles) {
+    Result<CentredText> centred = centredText(t.text, t.box[2], t.box[3], t.fontPx);
+    if (!t.drawn && centred) {
+      const Eigen::Vector2d origin(t.box[0] + static_cast<double>(centred->originX),
+                                   t.box[1] + static_cast<double>(centred->originY));
+      content.extend((origin + Eigen::Vector2d(centred->layout.left, centred->layout.top)) * scale)
+          .extend((origin + Eigen::Vector2d(centred->layout.right, centred->layout.bottom)) *
+                  scale);
+    }
+  }
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    for (const auto& [name, anchor] : figures[i].anchors) {
+      if (anchor.textBox) {
+        const Eigen::Vector4d& b = *anchor.textBox;
+        content.extend((b.head<2>() + panels[i].offset) * scale)
+            .extend((b.head<2>() + b.tail<2>() + panels[i].offset) * scale);
+      }
+    }
+  }
+  return cropPage(content, whole.sizes(), scale, *options.cropMarginPt, options.cropSize.width,
+                  options.cropSize.height);
+}
+
 Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
                                     const std::vector<VectorPanel>& panels,
                                     const std::vector<VectorTitle>& titles) {
@@ -736,10 +836,6 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
   const double dpi = options.dpi;
   const Color& background = options.background;
   const VectorFormat format = options.format;
-  const std::string& title = options.title;
-  const std::optional<long long>& creationTime = options.creationTime;
-  const std::optional<double>& cropMarginPt = options.cropMarginPt;
-  const CropSize& cropSize = options.cropSize;
   const bool measureOnly = options.measureOnly;
   ROTVIZ_TRY(labelFontsLoaded());
   VectorPage page;
@@ -806,43 +902,9 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
   }
   // The crop: the ink, and every label's place (drawn or left to LaTeX), with the margin round
   // them, within the page.
-  Eigen::AlignedBox2d box(Eigen::Vector2d::Zero(), Eigen::Vector2d(pageWidth, pageHeight));
-  Eigen::AlignedBox2d contentBox = box;
-  if (cropMarginPt) {
-    Eigen::AlignedBox2d content;
-    double x = 0.0;
-    double y = 0.0;
-    double w = 0.0;
-    double h = 0.0;
-    cairo_recording_surface_ink_extents(recording, &x, &y, &w, &h);
-    if (w > 0.0 && h > 0.0) {
-      content.extend(Eigen::Vector2d(x, y)).extend(Eigen::Vector2d(x + w, y + h));
-    }
-    for (const VectorTitle& t : titles) {
-      Result<CentredText> centred = centredText(t.text, t.box[2], t.box[3], t.fontPx);
-      if (!t.drawn && centred) {
-        const Eigen::Vector2d origin(t.box[0] + static_cast<double>(centred->originX),
-                                     t.box[1] + static_cast<double>(centred->originY));
-        content
-            .extend((origin + Eigen::Vector2d(centred->layout.left, centred->layout.top)) * scale)
-            .extend((origin + Eigen::Vector2d(centred->layout.right, centred->layout.bottom)) *
-                    scale);
-      }
-    }
-    for (std::size_t i = 0; i < page.figures.size(); ++i) {
-      for (const auto& [name, anchor] : page.figures[i].anchors) {
-        if (anchor.textBox) {
-          const Eigen::Vector4d& b = *anchor.textBox;
-          content.extend((b.head<2>() + panels[i].offset) * scale)
-              .extend((b.head<2>() + b.tail<2>() + panels[i].offset) * scale);
-        }
-      }
-    }
-    const PageCrop crop =
-        cropPage(content, box.sizes(), scale, *cropMarginPt, cropSize.width, cropSize.height);
-    box = crop.page;
-    contentBox = crop.content;
-  }
+  const PageCrop crop = cropOf(recording, options, panels, titles, page.figures);
+  const Eigen::AlignedBox2d& box = crop.page;
+  const Eigen::AlignedBox2d& contentBox = crop.content;
   page.contentPx = Eigen::Vector4d(contentBox.min().x() / scale, contentBox.min().y() / scale,
                                    contentBox.sizes().x() / scale, contentBox.sizes().y() / scale);
   const Eigen::Vector2d size = box.sizes();
@@ -878,56 +940,12 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
     addSvgText(page.bytes, svgTextRuns(panels, page.figures, titles, scale, -box.min() / scale));
     return page;
   }
-  cairo_surface_t* surface =
-      cairo_pdf_surface_create_for_stream(appendTo, &page.bytes, size.x(), size.y());
-  // PDF 1.4, which has all a page needs (transparency came with it): from 1.5 on, Cairo 1.18
-  // packs the objects into compressed object streams with a cross-reference stream, and the page
-  // group can no longer be taken out in place (dropPageGroups); Cairo 1.16 writes 1.5 without
-  // them.
-  cairo_pdf_surface_restrict_to_version(surface, CAIRO_PDF_VERSION_1_4);
-  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, kVersionName);
-  if (!title.empty()) {
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
-  }
-  if (rastered) {
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_KEYWORDS, rasterNote.c_str());
-  }
-  // Reproducible files where the caller asks for them (reproducible-builds.org).
-  if (creationTime) {
-    std::tm utc{};
-    const auto time = static_cast<std::time_t>(*creationTime);
-    if (gmtime_r(&time, &utc) != nullptr) {
-      char date[32];
-      std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
-      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
-    }
-  }
-  if (const cairo_status_t opened = cairo_surface_status(surface); opened != CAIRO_STATUS_SUCCESS) {
-    cairo_surface_destroy(surface);
-    cairo_surface_destroy(recording);
-    return Error{std::string("Cairo could not start the PDF: ") + cairo_status_to_string(opened)};
-  }
-  cr = cairo_create(surface);
-  if (background.a > 0.0f) {
-    cairoCanvas(cr)->rectangle(Eigen::Vector2d::Zero(), size, background, 0.0);
-  }
-  cairo_set_source_surface(cr, recording, -box.min().x(), -box.min().y());
-  cairo_paint(cr);
-  const cairo_status_t painted = cairo_status(cr);
-  cairo_destroy(cr);
+  Result<std::string> pdf = writePdf(recording, box, options, rastered ? rasterNote : "");
   cairo_surface_destroy(recording);
-  cairo_surface_finish(surface);
-  const cairo_status_t status = cairo_surface_status(surface);
-  cairo_surface_destroy(surface);
-  if (painted != CAIRO_STATUS_SUCCESS || status != CAIRO_STATUS_SUCCESS) {
-    return Error{std::string("Cairo could not write the PDF: ") +
-                 cairo_status_to_string(painted != CAIRO_STATUS_SUCCESS ? painted : status)};
+  if (!pdf) {
+    return pdf.error();
   }
-  if (page.bytes.empty()) {
-    return Error{"Cairo wrote an empty PDF"};
-  }
-  // Two figures on one LaTeX page would make pdfTeX warn of their page groups.
-  dropPageGroups(page.bytes);
+  page.bytes = std::move(pdf).value();
   return page;
 }
 
