@@ -195,12 +195,20 @@ void addArrow(std::vector<DrawItem>& items, const Arrow& a, const Color& casing,
   }
 }
 
-// A tube of radius `r` along `path` (Shape::Tube, in world coordinates: an arc's, a sight
-// marker's ring), shown through bodies, and before it, when `rim` > 0, its casing: the tube that
-// much wider. Returns the tube, the last item.
-DrawItem& addTube(std::vector<DrawItem>& items, const std::vector<Eigen::Vector3d>& path, double r,
-                  double rim, const Color& color, const Color& casing, bool moves,
+// A stroke's radius and its casing's width (0: none), in world units.
+struct StrokeWidth {
+  double radius;
+  double rim;
+};
+
+// A tube of radius `w.radius` along `path` (Shape::Tube, in world coordinates: an arc's, a sight
+// marker's ring), shown through bodies, and before it, when `w.rim` > 0, its casing: the tube
+// that much wider. Returns the tube, the last item.
+DrawItem& addTube(std::vector<DrawItem>& items, const std::vector<Eigen::Vector3d>& path,
+                  StrokeWidth w, const Color& color, const Color& casing, bool moves,
                   bool emphasised = false) {
+  const double r = w.radius;
+  const double rim = w.rim;
   DrawItem item;
   item.shape = Shape::Tube;
   item.tube = std::make_shared<const SurfaceMesh>(tube(path, r, 16));
@@ -234,7 +242,7 @@ void addArc(std::vector<DrawItem>& items, const Arc& arc, const Color& casing, d
     path.emplace_back(arc.center +
                       rodrigues(1, arc.axis, stopAngle * k / samples) * (arc.start - arc.center));
   }
-  DrawItem& tubeItem = addTube(items, path, r, rim, arc.color, casing, arc.moves);
+  DrawItem& tubeItem = addTube(items, path, {r, rim}, arc.color, casing, arc.moves);
   tubeItem.arc = &arc;
   if (head) {
     const HeadSize size = *head;
@@ -268,10 +276,6 @@ double pixelAt(const Eigen::Vector3d& at, const Framing& framing, const RenderOp
 // How wide a stroke (an arrow's shaft, an arc's tube) is drawn about `at`, in world units: its
 // radius, at least kMinStrokePx; and its casing's width (0: none: the figure has no casing, the
 // stroke is not `cased`, or it is translucent).
-struct StrokeWidth {
-  double radius;
-  double rim;
-};
 StrokeWidth strokeWidth(const Figure& figure, double radius, bool cased, float alpha,
                         const Eigen::Vector3d& at, const Framing& framing,
                         const RenderOptions& options) {
@@ -352,7 +356,7 @@ HeadBox addSightMarker(std::vector<DrawItem>& items, const Arrow& a, const Color
                                      box.max() + Eigen::Vector2d::Constant(grow)),
                  box.center(), 0.5 * box.sizes().maxCoeff() + grow};
 
-  addTube(items, path, r, rim, a.color, casing, a.moves, a.emphasised);
+  addTube(items, path, {r, rim}, a.color, casing, a.moves, a.emphasised);
 
   const Color dark = casing.a > 0.0f ? Color{casing.r, casing.g, casing.b, 1.0f}
                                      : Color{0.12f, 0.12f, 0.14f, 1.0f};
