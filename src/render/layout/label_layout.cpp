@@ -83,10 +83,13 @@ PlacedLabel placeLabel(const Label& label, const LaidOutLabel& layout, const Lab
                      box};
 }
 
-std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<LaidOutLabel>& layouts,
-                                     const Framing& f, double fontPx, int width, int height,
-                                     const std::vector<HeadBox>& heads) {
-  std::vector<Eigen::Vector2d> ink;  // points along every arrow and arc, every ~4 px
+namespace {
+
+// Points along every arrow and arc of the figure, every ~4 pixels: the ink a label should not
+// cover.
+std::vector<Eigen::Vector2d> inkPoints(const Figure& figure, const Framing& f, int width,
+                                       int height) {
+  std::vector<Eigen::Vector2d> ink;
   const auto addSegment = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     const Eigen::Vector2d pa = toPixel(projectNdc(f, a), width, height);
     const Eigen::Vector2d pb = toPixel(projectNdc(f, b), width, height);
@@ -107,6 +110,47 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
       previous = next;
     }
   }
+  return ink;
+}
+
+// A place a label may take: turned from its own direction, `step` gaps further out, the box
+// beyond the anchor or with its corner there; `cost` orders them.
+struct Candidate {
+  double turnDeg;
+  int step;
+  bool corner;
+  long long cost;
+};
+
+// The places a label may take, cheapest first (stable: among equals, the order written): its own
+// direction, turned either way, further out step by step, the box beyond the anchor or with its
+// corner there. Made once.
+const std::vector<Candidate>& labelCandidates() {
+  static const std::vector<Candidate> list = [] {
+    std::vector<Candidate> candidates;
+    for (const double turnDeg :
+         {0.0, 35.0, -35.0, 70.0, -70.0, 90.0, -90.0, 110.0, -110.0, 145.0, -145.0, 180.0}) {
+      for (int step = 0; step <= 6; ++step) {
+        for (const bool corner : {false, true}) {
+          candidates.push_back(Candidate{
+              turnDeg, step, corner,
+              step + static_cast<long long>(std::abs(turnDeg) / 10.0) + (corner ? 1 : 0)});
+        }
+      }
+    }
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+    return candidates;
+  }();
+  return list;
+}
+
+}  // namespace
+
+std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<LaidOutLabel>& layouts,
+                                     const Framing& f, double fontPx, int width, int height,
+                                     const std::vector<HeadBox>& heads) {
+  const std::vector<Eigen::Vector2d> ink = inkPoints(figure, f, width, height);
   std::vector<PlacedLabel> placed;
   const double pad = 0.3 * fontPx;  // keep neighbouring labels visibly apart
   // The placed boxes and the ink in cells of a grid over the image, so that a candidate looks
@@ -198,28 +242,7 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
                     [&](std::size_t cell) { boxesIn[cell].push_back(placed.size() - 1); });
     }
   };
-  // The places a label may take, cheapest first (stable: among equals, the order written): its
-  // own direction, turned either way, further out step by step, the box beyond the anchor or
-  // with its corner there.
-  struct Candidate {
-    double turnDeg;
-    int step;
-    bool corner;
-    long long cost;
-  };
-  std::vector<Candidate> candidates;
-  for (const double turnDeg :
-       {0.0, 35.0, -35.0, 70.0, -70.0, 90.0, -90.0, 110.0, -110.0, 145.0, -145.0, 180.0}) {
-    for (int step = 0; step <= 6; ++step) {
-      for (const bool corner : {false, true}) {
-        candidates.push_back(
-            Candidate{turnDeg, step, corner,
-                      step + static_cast<long long>(std::abs(turnDeg) / 10.0) + (corner ? 1 : 0)});
-      }
-    }
-  }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+  const std::vector<Candidate>& candidates = labelCandidates();
   for (std::size_t i = 0; i < figure.labels.size(); ++i) {
     const Label& label = figure.labels[i];
     const Eigen::Vector2d anchor = toPixel(projectNdc(f, label.anchor), width, height);
