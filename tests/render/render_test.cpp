@@ -585,6 +585,8 @@ TEST_F(RenderTest, LongSequencesAreFramedFromEvenlySpreadSamples) {
     EXPECT_EQ(all->framing(k).view, shard->framing(k).view) << "frame " << k;
     EXPECT_EQ(all->framing(k).projection, shard->framing(k).projection) << "frame " << k;
   }
+  // Re-run in a child of its own: this process draws on llvmpipe's threads.
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_DEATH((void)shard->framing(8), "a frame not planned");
 
   for (const bool moving : {false, true}) {
