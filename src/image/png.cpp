@@ -71,6 +71,12 @@ std::string errnoText() {
   return std::strerror(errno);
 }
 
+// An error about the file `path`: "PATH: WHAT", with the file named for a caller that wants it
+// (which of a set of files failed).
+Error fileError(const std::string& path, const std::string& what) {
+  return Error{path + ": " + what, path};
+}
+
 void putBigEndian32(std::vector<std::uint8_t>& out, std::uint32_t value) {
   for (int shift = 24; shift >= 0; shift -= 8) {
     out.push_back(static_cast<std::uint8_t>(value >> shift));
@@ -262,13 +268,13 @@ Result<std::string> writeTemporary(const FileBytes& file) {
   // mkstemp creates the temporary in the target folder, so the rename cannot cross devices.
   const Result<int> created = createTemporary(temporary);
   if (!created) {
-    return Error{path + ": cannot create a file in " + folder + ": " + created.error().message};
+    return fileError(path, "cannot create a file in " + folder + ": " + created.error().message);
   }
   const int fd = *created;
   const auto fail = [&](const std::string& reason) {
     ::unlink(temporary.c_str());
     dropTemporary(temporary);
-    return Error{path + ": write failed: " + reason};
+    return fileError(path, "write failed: " + reason);
   };
   std::size_t done = 0;
   while (done < file.size) {
@@ -303,8 +309,9 @@ Result<void> makeFolderOf(const std::string& path) {
   }
   std::filesystem::create_directories(folder, error);
   if (!std::filesystem::is_directory(folder)) {
-    return Error{path + ": cannot make the folder " + folder.string() + ": " +
-                 (error ? error.message() : std::string("a file of that name is in the way"))};
+    return fileError(
+        path, "cannot make the folder " + folder.string() + ": " +
+                  (error ? error.message() : std::string("a file of that name is in the way")));
   }
   return {};
 }
@@ -335,7 +342,7 @@ Result<void> writeFilesAtomically(const std::vector<FileBytes>& files) {
   // failed run leaves the previous set, not a mixed one nor none.
   if (!beginCommit()) {
     removeAll();
-    return Error{files.front().path + ": not written: the run is being stopped"};
+    return fileError(files.front().path, "not written: the run is being stopped");
   }
   std::vector<std::string> kept(files.size());
   for (std::size_t i = 0; i < files.size(); ++i) {
@@ -371,7 +378,7 @@ Result<void> writeFilesAtomically(const std::vector<FileBytes>& files) {
       removeAll();
       dropKept();
       endCommit();
-      return Error{files[i].path + ": cannot rename the finished file into place: " + reason};
+      return fileError(files[i].path, "cannot rename the finished file into place: " + reason);
     }
     dropTemporary(temporaries[i]);
   }
@@ -396,7 +403,7 @@ Result<void> checkImageFileName(const std::string& path) {
   const std::string what = extension.empty()
                                ? "has no extension"
                                : "is a " + extension + " file, a format rotviz does not write";
-  return Error{path + ": " + what + " (it writes .png images)"};
+  return fileError(path, what + " (it writes .png images)");
 }
 
 Result<void> writePng(const Image& image, const std::string& path, PngCompression compression) {
@@ -410,11 +417,11 @@ Result<void> writePngAndFile(const Image& image, const std::string& path,
   }
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
-    return Error{path + ": cannot write an empty or inconsistent image"};
+    return fileError(path, "cannot write an empty or inconsistent image");
   }
   const std::vector<std::uint8_t> png = encodePng(image, compression);
   if (png.empty()) {
-    return Error{path + ": PNG encoding failed"};
+    return fileError(path, "PNG encoding failed");
   }
   std::vector<FileBytes> files = {FileBytes{path, png.data(), png.size()}};
   if (also != nullptr) {
@@ -426,19 +433,21 @@ Result<void> writePngAndFile(const Image& image, const std::string& path,
 Result<Image> readPng(const std::string& path, long long maxPixels) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) {
-    return Error{path + ": cannot open: " + errnoText()};
+    return fileError(path, "cannot open: " + errnoText());
   }
   if (!S_ISREG(info.st_mode)) {
-    return Error{path + ": not a regular file" +
-                 (S_ISDIR(info.st_mode) ? std::string(" (a folder)") : std::string())};
+    return fileError(path,
+                     "not a regular file" +
+                         (S_ISDIR(info.st_mode) ? std::string(" (a folder)") : std::string()));
   }
   if (info.st_size > kMaxPngFileBytes) {
-    return Error{path + ": " + std::to_string(info.st_size) +
-                 " bytes, more than the PNG file limit of " + std::to_string(kMaxPngFileBytes)};
+    return fileError(path, std::to_string(info.st_size) +
+                               " bytes, more than the PNG file limit of " +
+                               std::to_string(kMaxPngFileBytes));
   }
   FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) {
-    return Error{path + ": cannot open: " + errnoText()};
+    return fileError(path, "cannot open: " + errnoText());
   }
   std::vector<std::uint8_t> bytes;
   std::uint8_t buffer[1 << 16];
@@ -449,7 +458,7 @@ Result<Image> readPng(const std::string& path, long long maxPixels) {
   const bool readError = std::ferror(file) != 0;
   std::fclose(file);
   if (readError) {
-    return Error{path + ": read failed"};
+    return fileError(path, "read failed");
   }
   return decodePng(bytes, path, maxPixels);
 }
@@ -481,8 +490,9 @@ Result<Image> decodePng(const std::vector<std::uint8_t>& input, const std::strin
       size = "its " + std::to_string(w) + "x" + std::to_string(h) + " pixels";
       bytes = 2 * w * h * 4;  // the inflated rows and the RGBA pixels
     }
-    return Error{path + ": not enough memory to decode " + size +
-                 (bytes > 0 ? " (about " + std::to_string(bytes >> 20) + " MiB)" : std::string())};
+    return fileError(
+        path, "not enough memory to decode " + size +
+                  (bytes > 0 ? " (about " + std::to_string(bytes >> 20) + " MiB)" : std::string()));
   }
 }
 
@@ -495,16 +505,16 @@ Result<Image> decodeWithin(const std::vector<std::uint8_t>& input, const std::st
   std::vector<std::uint8_t> stripped;
   const std::vector<std::uint8_t>& bytes = withoutEmptyIdat(input, stripped) ? stripped : input;
   if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {
-    return Error{path + ": too large for a PNG rotviz reads"};
+    return fileError(path, "too large for a PNG rotviz reads");
   }
   if (const std::string problem = checkChunks(bytes); !problem.empty()) {
-    return Error{path + ": " + problem};
+    return fileError(path, problem);
   }
   Image out;
   std::vector<std::uint8_t> safePalette;
   const Result<FastDecode> fast = decodeCommonPng(bytes, maxPixels, &out, &safePalette);
   if (!fast) {
-    return withContext(path, fast.error());
+    return fileError(path, fast.error().message);
   }
   if (*fast == FastDecode::Decoded) {
     out.text = textChunks(bytes, &out.dpi);
@@ -516,15 +526,15 @@ Result<Image> decodeWithin(const std::vector<std::uint8_t>& input, const std::st
   int height = 0;
   // The header first: refuse absurd dimensions before any pixel memory is allocated.
   if (stb::info(forStb.data(), size, &width, &height) == 0) {
-    return Error{path + ": not a readable PNG: " + stb::failureReason()};
+    return fileError(path, std::string("not a readable PNG: ") + stb::failureReason());
   }
   if (width <= 0 || height <= 0 || static_cast<long long>(width) * height > maxPixels) {
-    return Error{path + ": PNG declares " + std::to_string(width) + "x" + std::to_string(height) +
-                 " pixels, more than the limit of " + std::to_string(maxPixels)};
+    return fileError(path, "PNG declares " + std::to_string(width) + "x" + std::to_string(height) +
+                               " pixels, more than the limit of " + std::to_string(maxPixels));
   }
   unsigned char* pixels = stb::loadRgba(forStb.data(), size, &width, &height);
   if (pixels == nullptr) {
-    return Error{path + ": cannot decode PNG: " + stb::failureReason()};
+    return fileError(path, std::string("cannot decode PNG: ") + stb::failureReason());
   }
   out.width = width;
   out.height = height;

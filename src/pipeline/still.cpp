@@ -34,7 +34,7 @@ Result<void> writeAll(const std::vector<image::FileBytes>& files,
   }
   std::string flag = "-o: ";
   for (const auto& [name, path] : flags) {
-    flag = !path.empty() && status.error().message.rfind(path, 0) == 0 ? name + ": " : flag;
+    flag = !path.empty() && status.error().file == path ? name + ": " : flag;
   }
   return Error{(namesFlags ? flag : std::string()) + status.error().message +
                (files.size() == 1 ? "" : " (none of the files was written)")};

@@ -292,6 +292,7 @@ TEST_F(PngTest, AFailedSetLeavesThePreviousSet) {
   ASSERT_FALSE(failed.ok());
   EXPECT_NE(failed.error().message.find("fig.pdf_tex: cannot rename"), std::string::npos)
       << failed.error().message;
+  EXPECT_EQ(failed.error().file, second);  // which of the set failed, for the caller to name it
   std::ifstream after(first, std::ios::binary);
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after)), {}), old);
   std::vector<std::string> names;
@@ -368,6 +369,7 @@ TEST_F(PngTest, RefusesBadFiles) {
   for (const std::string& path : {truncated, text, (folder_ / "missing.png").string()}) {
     const Result<Image> status = readPng(path);
     ASSERT_FALSE(status.ok()) << path;
+    EXPECT_EQ(status.error().file, path);
     EXPECT_NE(status.error().message.find(path), std::string::npos) << status.error().message;
   }
   // The header's size is checked before decoding.

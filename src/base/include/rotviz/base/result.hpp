@@ -17,7 +17,8 @@ struct Error {
   std::string message;  // the whole line, what is wrong named first ("fig.json: mesh.fit: …")
   // Where the input that is wrong lies when it is a file's: the file as given, and in it the JSON
   // path of the value ("objects[2].fit"; empty: the file as a whole), or the line and column at
-  // which it stops being JSON (0: not known).
+  // which it stops being JSON (0: not known). An image file that cannot be read or written is
+  // named in `file` too, so that a caller can tell which of a set of files failed.
   std::string file{};
   std::string key{};
   int line = 0;
