@@ -1,5 +1,5 @@
-# rotviz::base — what every library shares: Result<T> and its Error. Headers only, the standard
-# library only.
+# rotviz::base — what every library shares: Result<T> and its Error, ROTVIZ_TRY, ROTVIZ_CHECK.
+# Headers only, the standard library only.
 add_library(rotviz_base INTERFACE)
 add_library(rotviz::base ALIAS rotviz_base)
 set_target_properties(rotviz_base PROPERTIES EXPORT_NAME base)

@@ -1,7 +1,8 @@
 // rotviz::Result — the value of an operation that can fail on bad input.
 //
 // Recoverable failures (a non-orthogonal matrix, a zero vector, a malformed number) come back
-// as an Error carrying one readable line; programmer errors are assertions instead. The
+// as an Error carrying one readable line; programmer errors are assertions instead
+// (ROTVIZ_CHECK, rotviz/base/check.hpp, where a release build must catch them too). The
 // message says what is wrong; the caller that knows where the input came from (a flag, a
 // JSON path, a file) prefixes it, so the final line names the input.
 #pragma once
