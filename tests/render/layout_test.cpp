@@ -331,13 +331,16 @@ TEST(DrawList, FramesShareTheirStaticLayerAndRedrawWhatMoves) {
   }
 }
 
-// The still figure's plan at 640x480 from azimuth and elevation `view`, on a test context.
-SequencePlan stillPlan(const Figure& figure, double azimuthDeg, double elevationDeg) {
+// The still figure's plan at 640x480 from azimuth and elevation `view` (perspective, or
+// orthographic), on a test context.
+SequencePlan stillPlan(const Figure& figure, double azimuthDeg, double elevationDeg,
+                       bool orthographic = false) {
   RenderOptions options;
   options.width = 640;
   options.height = 480;
   options.camera.azimuthDeg = azimuthDeg;
   options.camera.elevationDeg = elevationDeg;
+  options.camera.orthographic = orthographic;
   const auto figureAt = [&](int) { return figure; };
   const auto camera = [&](int) { return options.camera; };
   return *planSequence(ContextLimits{4096, 4, "test"}, 1, figureAt, camera, options, {});
@@ -495,7 +498,7 @@ TEST(DrawList, HeadsSeenNearTheirAxisStayPointed) {
       const double elevation = 85.0 * in(random);
       SCOPED_TRACE(testing::Message()
                    << "figure " << f << " view " << azimuth << ", " << elevation);
-      SequencePlan plan = stillPlan(figures[f], azimuth, elevation);
+      SequencePlan plan = stillPlan(figures[f], azimuth, elevation, view % 4 == 3);
       const DrawList list = buildDrawList(figures[f], plan, 0);
       const Framing& framing = *list.framing;
       for (std::size_t k = 1; k < list.items.size(); ++k) {
