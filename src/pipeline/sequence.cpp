@@ -416,13 +416,7 @@ std::string sequenceManifest(const std::string& pattern, const ResolvedScene& in
 
 DrawnFrames drawFrames(const FrameRun& run, render::Renderer& renderer,
                        const FrameFingerprint& fingerprint) {
-  const FrameLayout& layout = run.layout;
-  const ResolvedScene& in = run.in;
-  const AnimationValues& values = run.values;
-  const std::vector<int>& frames = run.frames;
-  const FramePattern& pattern = run.pattern;
-  const bool withManifest = run.withManifest;
-  const std::function<void(int)>& progress = run.progress;
+  const auto& [layout, in, values, frames, pattern, withManifest, progress] = run;
   const int count = static_cast<int>(frames.size());
   const int workers = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1,
                                  std::max(1, std::min(8, count)));
@@ -481,6 +475,8 @@ DrawnFrames drawFrames(const FrameRun& run, render::Renderer& renderer,
 
 DrawnFrames drawVectorFrames(const FrameRun& run, render::VectorFormat format,
                              render::Renderer* renderer, bool latex) {
+  // Names, not a structured binding as in drawFrames: clang before 16 cannot capture one in the
+  // workers' lambdas below.
   const FrameLayout& layout = run.layout;
   const ResolvedScene& in = run.in;
   const AnimationValues& values = run.values;
