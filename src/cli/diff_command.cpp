@@ -1,5 +1,6 @@
 #include "diff_command.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -35,50 +36,27 @@ struct DiffFlags {
   CLI::Option* maxRatioOption = nullptr;
 };
 
-// The tolerance the flags give.
-Tolerance toleranceOf(const DiffFlags& flags) {
-  Tolerance tolerance;
+int runDiff(const DiffFlags& flags) {
+  DiffSettings settings;
+  settings.threshold = flags.threshold;
   if (flags.maxPixelsOption->count() > 0) {
-    tolerance.maxDiffPixels = flags.maxDiffPixels;
+    settings.maxDiffPixels = flags.maxDiffPixels;
   }
   if (flags.maxRatioOption->count() > 0) {
-    tolerance.maxDiffRatio = flags.maxDiffRatio;
+    settings.maxDiffRatio = flags.maxDiffRatio;
   }
-  return tolerance;
-}
-
-int runDiff(const DiffFlags& flags) {
-  if (!(flags.threshold >= 0.0 && flags.threshold <= 1.0)) {
-    return fail("--threshold: must be within 0..1, got " + std::to_string(flags.threshold));
+  settings.includeAntialiased = flags.includeAa;
+  settings.ssim = flags.ssim;
+  settings.diffMask = flags.diffMask;
+  settings.blend = flags.blend;
+  settings.ignore = flags.ignore;
+  Result<CheckedDiffSettings> checked = checkDiffSettings(settings);
+  if (!checked) {
+    std::string flag = "--" + checked.error().key;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    return fail(flag + ": " + checked.error().message);
   }
-  if (flags.maxDiffPixels < 0) {
-    return fail("--max-diff-pixels: must not be negative");
-  }
-  if (!(flags.maxDiffRatio >= 0.0 && flags.maxDiffRatio <= 1.0)) {
-    return fail("--max-diff-ratio: must be within 0..1");
-  }
-  image::DiffOptions options;
-  options.threshold = flags.threshold;
-  options.includeAntialiased = flags.includeAa;
-  options.computeSsim = flags.ssim;
-  options.diffMask = flags.diffMask;
-  if (flags.blend == "white") {
-    options.blend = image::Blend::White;
-  } else if (flags.blend != "checkerboard") {
-    return fail("--blend: expected checkerboard or white, got " + rotviz::quoted(flags.blend));
-  }
-  for (const std::string& text : flags.ignore) {
-    Result<std::vector<double>> values = parseNumberList(text, 4);
-    if (!values) {
-      return fail("--ignore: " + values.error().message + " (x,y,w,h in pixels)");
-    }
-    const auto& v = *values;
-    if (v[2] < 0 || v[3] < 0) {
-      return fail("--ignore: width and height must not be negative, got " + rotviz::quoted(text));
-    }
-    options.ignore.push_back({static_cast<int>(v[0]), static_cast<int>(v[1]),
-                              static_cast<int>(v[2]), static_cast<int>(v[3])});
-  }
+  auto [options, tolerance] = std::move(checked).value();
   image::Image mask;
   if (!flags.mask.empty()) {
     Result<image::Image> read = image::readPng(flags.mask);
@@ -109,7 +87,7 @@ int runDiff(const DiffFlags& flags) {
       }
     }
     Result<Comparison> outcome =
-        compareFiles(flags.a, flags.b, options, toleranceOf(flags), flags.mask, flags.diffOut);
+        compareFiles(flags.a, flags.b, options, tolerance, flags.mask, flags.diffOut);
     if (!outcome) {
       return fail(outcome.error().message);
     }
@@ -119,7 +97,7 @@ int runDiff(const DiffFlags& flags) {
 
   // Two folders, file by file by relative path.
   Result<FolderComparison> folders =
-      compareFolders(flags.a, flags.b, options, toleranceOf(flags), flags.mask, flags.diffOut);
+      compareFolders(flags.a, flags.b, options, tolerance, flags.mask, flags.diffOut);
   if (!folders) {
     return fail(folders.error().message);
   }

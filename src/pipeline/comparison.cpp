@@ -59,19 +59,47 @@ std::optional<PngFingerprint> fingerprintOf(const image::Image& image) {
   return f;
 }
 
-Result<Comparison> compareFiles(const std::string& pathA, const std::string& pathB,
-                                const image::DiffOptions& options, const Tolerance& tolerance,
-                                const std::string& maskName, const std::string& diffOut) {
-  Result<image::Image> readA = image::readPng(pathA);
-  if (!readA) {
-    return readA.error();
+Result<CheckedDiffSettings> checkDiffSettings(const DiffSettings& settings) {
+  const auto wrong = [](const char* key, const std::string& what) { return Error{what, {}, key}; };
+  if (!(settings.threshold >= 0.0 && settings.threshold <= 1.0)) {
+    return wrong("threshold", "must be within 0..1, got " + std::to_string(settings.threshold));
   }
-  Result<image::Image> readB = image::readPng(pathB);
-  if (!readB) {
-    return readB.error();
+  if (settings.maxDiffPixels && *settings.maxDiffPixels < 0) {
+    return wrong("max_diff_pixels", "must not be negative");
   }
-  const image::Image a = std::move(readA).value();
-  const image::Image b = std::move(readB).value();
+  if (settings.maxDiffRatio && !(*settings.maxDiffRatio >= 0.0 && *settings.maxDiffRatio <= 1.0)) {
+    return wrong("max_diff_ratio", "must be within 0..1");
+  }
+  CheckedDiffSettings out;
+  image::DiffOptions& options = out.options;
+  options.threshold = settings.threshold;
+  options.includeAntialiased = settings.includeAntialiased;
+  options.computeSsim = settings.ssim;
+  options.diffMask = settings.diffMask;
+  if (settings.blend == "white") {
+    options.blend = image::Blend::White;
+  } else if (settings.blend != "checkerboard") {
+    return wrong("blend", "expected checkerboard or white, got " + rotviz::quoted(settings.blend));
+  }
+  for (const std::string& text : settings.ignore) {
+    Result<std::vector<double>> values = parseNumberList(text, 4);
+    if (!values) {
+      return wrong("ignore", values.error().message + " (x,y,w,h in pixels)");
+    }
+    const auto& v = *values;
+    if (v[2] < 0 || v[3] < 0) {
+      return wrong("ignore", "width and height must not be negative, got " + rotviz::quoted(text));
+    }
+    options.ignore.push_back({static_cast<int>(v[0]), static_cast<int>(v[1]),
+                              static_cast<int>(v[2]), static_cast<int>(v[3])});
+  }
+  out.tolerance = {settings.maxDiffPixels, settings.maxDiffRatio};
+  return out;
+}
+
+Result<Comparison> compareImagePair(const image::Image& a, const image::Image& b,
+                                    const image::DiffOptions& options, const Tolerance& tolerance,
+                                    const std::string& maskName) {
   // A mask is made for the images it masks: another size is a mistake, not a partial mask.
   if (const image::Image* mask = options.mask;
       mask != nullptr && a.width == b.width && a.height == b.height &&
@@ -80,10 +108,8 @@ Result<Comparison> compareFiles(const std::string& pathA, const std::string& pat
                  std::to_string(mask->height) + ", the images are " + std::to_string(a.width) +
                  "x" + std::to_string(a.height) + ": a mask must have the images' size"};
   }
-  image::DiffOptions withImage = options;
-  withImage.makeDiffImage = !diffOut.empty();
   Comparison out;
-  out.report = image::compareImages(a, b, withImage);
+  out.report = image::compareImages(a, b, options);
   out.equal = withinTolerance(out.report, tolerance);
   out.widthA = a.width;
   out.heightA = a.height;
@@ -91,6 +117,17 @@ Result<Comparison> compareFiles(const std::string& pathA, const std::string& pat
   out.heightB = b.height;
   out.fingerprintA = fingerprintOf(a);
   out.fingerprintB = fingerprintOf(b);
+  return out;
+}
+
+Result<Comparison> compareFiles(const std::string& pathA, const std::string& pathB,
+                                const image::DiffOptions& options, const Tolerance& tolerance,
+                                const std::string& maskName, const std::string& diffOut) {
+  ROTVIZ_TRY_ASSIGN(const image::Image a, image::readPng(pathA));
+  ROTVIZ_TRY_ASSIGN(const image::Image b, image::readPng(pathB));
+  image::DiffOptions withImage = options;
+  withImage.makeDiffImage = !diffOut.empty();
+  ROTVIZ_TRY_ASSIGN(Comparison out, compareImagePair(a, b, withImage, tolerance, maskName));
   if (!diffOut.empty() && !out.report.sizeMismatch) {
     if (const Result<void> s = image::writePng(out.report.diffImage, diffOut); !s) {
       return withContext("--diff-out", s.error());

@@ -196,23 +196,24 @@ Result<RotationOverrides> rotationOverrides(const RotationFlagValues& given) {
   if (given.tol) {
     Result<double> tol = parseNumber(*given.tol);
     if (!tol) {
-      return withContext("--tol", tol.error());
+      return withContext(given.tolName, tol.error());
     }
     if (*tol < 0.0) {
-      return Error{"--tol: must not be negative, got " + rotviz::quoted(*given.tol)};
+      return Error{given.tolName + ": must not be negative, got " + rotviz::quoted(*given.tol)};
     }
     out.matrix.tol = *tol;
   }
   out.composition = !given.rotations.empty();
   if (!given.rotations.empty()) {
     if (!given.fields.empty()) {
-      return Error{"conflicting options " + given.fields.front().label +
-                   " and --rotation: give the rotation either as flags or as --rotation specs"};
+      return Error{"conflicting options " + given.fields.front().label + " and " +
+                   given.rotationName + ": give the rotation either as flags or as " +
+                   given.rotationName + " specs"};
     }
     for (std::size_t i = 0; i < given.rotations.size(); ++i) {
       Result<RotationSpec> spec =
-          parseRotationSpec(given.rotations[i], "--rotation " + std::to_string(i + 1) + " " +
-                                                    rotviz::quoted(given.rotations[i]));
+          parseRotationSpec(given.rotations[i], given.rotationName + " " + std::to_string(i + 1) +
+                                                    " " + rotviz::quoted(given.rotations[i]));
       if (!spec) {
         return spec.error();
       }

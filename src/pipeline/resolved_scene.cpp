@@ -399,4 +399,20 @@ Figure sceneFrame(const ResolvedScene& in, double t) {
   return figure;
 }
 
+Result<std::optional<long long>> parseCreationTime(std::string_view text) {
+  if (text.empty()) {
+    return std::optional<long long>();
+  }
+  long long seconds = 0;
+  const auto [end, failed] = std::from_chars(text.data(), text.data() + text.size(), seconds);
+  // 253402300799: 9999-12-31T23:59:59Z, the last date a PDF's date string can hold.
+  constexpr long long kLastSecond = 253402300799LL;
+  if (failed != std::errc() || end != text.data() + text.size() || seconds < 0 ||
+      seconds > kLastSecond) {
+    return Error{"not a whole number of seconds since 1970-01-01T00:00:00Z (at most " +
+                 std::to_string(kLastSecond) + ")"};
+  }
+  return std::optional<long long>(seconds);
+}
+
 }  // namespace rotviz

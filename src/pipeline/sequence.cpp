@@ -414,6 +414,38 @@ std::string sequenceManifest(const std::string& pattern, const ResolvedScene& in
   return json.str() + "\n";
 }
 
+Result<std::vector<ManifestPart>> drawFrame(const FrameLayout& layout, const ResolvedScene& in,
+                                            const AnimationValues& values, int k,
+                                            render::Renderer& renderer,
+                                            render::RenderedImage& frame,
+                                            render::RenderedImage& scratch) {
+  const double t = values.timeline.parameter(k);
+  if (!layout.backdrop.rgba.empty()) {
+    frame.image.width = layout.backdrop.width;
+    frame.image.height = layout.backdrop.height;
+    frame.image.rgba = layout.backdrop.rgba;  // reuses the buffer's memory once it is sized
+  }
+  std::vector<ManifestPart> parts;
+  parts.reserve(layout.parts.size());
+  for (std::size_t i = 0; i < layout.parts.size(); ++i) {
+    const FramePart& part = layout.parts[i];
+    render::RenderedImage& target = layout.backdrop.rgba.empty() ? frame : scratch;
+    if (Result<void> ok = renderer.renderFrame(*part.plan, k, sceneFrame(part.in, t), target);
+        !ok) {
+      return Error{"frame " + std::to_string(k) +
+                   (layout.grid ? ", panel " + std::to_string(i) : std::string()) + ": " +
+                   ok.error().message};
+    }
+    if (&target == &scratch) {
+      paste(frame.image, scratch.image, part.box[0], part.box[1]);
+    }
+    parts.push_back(ManifestPart{target.view, target.projection,
+                                 movedAnchors(target.anchors, part.box[0], part.box[1])});
+  }
+  frame.image.dpi = in.render.dpi;
+  return parts;
+}
+
 DrawnFrames drawFrames(const FrameRun& run, render::Renderer& renderer,
                        const FrameFingerprint& fingerprint) {
   const auto& [layout, in, values, frames, pattern, withManifest, progress] = run;
@@ -428,36 +460,17 @@ DrawnFrames drawFrames(const FrameRun& run, render::Renderer& renderer,
       break;
     }
     std::unique_ptr<render::RenderedImage> frame = writer.take();
-    const double t = values.timeline.parameter(k);
-    ManifestFrame entry{k, t, pattern.name(k), {}};
-    if (!layout.backdrop.rgba.empty()) {
-      frame->image.width = layout.backdrop.width;
-      frame->image.height = layout.backdrop.height;
-      frame->image.rgba = layout.backdrop.rgba;  // reuses the buffer's memory once it is sized
-    }
-    for (std::size_t i = 0; i < layout.parts.size(); ++i) {
-      const FramePart& part = layout.parts[i];
-      render::RenderedImage& target = layout.backdrop.rgba.empty() ? *frame : drawn;
-      if (Result<void> ok = renderer.renderFrame(*part.plan, k, sceneFrame(part.in, t), target);
-          !ok) {
-        out.outcome = Error{"frame " + std::to_string(k) +
-                            (layout.grid ? ", panel " + std::to_string(i) : std::string()) + ": " +
-                            ok.error().message};
-        break;
-      }
-      if (&target == &drawn) {
-        paste(frame->image, drawn.image, part.box[0], part.box[1]);
-      }
-      if (withManifest) {
-        entry.parts.push_back(ManifestPart{target.view, target.projection,
-                                           movedAnchors(target.anchors, part.box[0], part.box[1])});
-      }
-    }
-    if (!out.outcome) {
+    ManifestFrame entry{k, values.timeline.parameter(k), pattern.name(k), {}};
+    Result<std::vector<ManifestPart>> parts =
+        drawFrame(layout, in, values, k, renderer, *frame, drawn);
+    if (!parts) {
+      out.outcome = parts.error();
       break;
     }
+    if (withManifest) {
+      entry.parts = std::move(parts).value();
+    }
     frame->image.text = fingerprint(k);
-    frame->image.dpi = in.render.dpi;
     if (withManifest) {
       out.manifest.push_back(std::move(entry));
     }

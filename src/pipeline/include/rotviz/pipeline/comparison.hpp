@@ -23,6 +23,27 @@ struct Tolerance {
 };
 bool withinTolerance(const image::DiffReport& report, const Tolerance& tolerance);
 
+// A comparison's settings as a caller gives them (diff's flags, the Python module's keyword
+// arguments), before they are checked.
+struct DiffSettings {
+  double threshold = 0.1;
+  std::optional<long long> maxDiffPixels;
+  std::optional<double> maxDiffRatio;
+  bool includeAntialiased = false;
+  bool ssim = false;
+  bool diffMask = false;
+  std::string blend = "checkerboard";  // or "white"
+  std::vector<std::string> ignore;     // regions, each "X,Y,W,H" in pixels
+};
+// The options and tolerance the settings give; an error's `key` names the setting that is wrong
+// (threshold, max_diff_pixels, max_diff_ratio, blend, ignore) and its message does not: the
+// caller says it as its own input is named ("--max-diff-ratio: …").
+struct CheckedDiffSettings {
+  image::DiffOptions options;
+  Tolerance tolerance;
+};
+Result<CheckedDiffSettings> checkDiffSettings(const DiffSettings& settings);
+
 // rotviz's fingerprint in a PNG's text chunks (none for other PNGs).
 struct PngFingerprint {
   std::string software;
@@ -42,6 +63,13 @@ struct Comparison {
   std::optional<PngFingerprint> fingerprintA;
   std::optional<PngFingerprint> fingerprintB;
 };
+
+// Compares two images (their fingerprints read from their text chunks); the diff image is kept
+// in the report when options.makeDiffImage. A mask (options.mask, named `maskName` in messages)
+// must have the images' size.
+Result<Comparison> compareImagePair(const image::Image& a, const image::Image& b,
+                                    const image::DiffOptions& options, const Tolerance& tolerance,
+                                    const std::string& maskName);
 
 // Reads and compares two PNGs; writes the diff image to `diffOut` unless it is empty. A mask
 // (options.mask, named `maskName` in messages) must have the images' size.

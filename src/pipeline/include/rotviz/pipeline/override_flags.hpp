@@ -50,6 +50,10 @@ struct RotationFlagValues {
   std::vector<std::string> rotations;
   std::optional<std::string> tol;
   bool orthonormalize = false;
+  // How messages name the specs and the tolerance ("--rotation 2 \"…\": …", "--tol: …"): a
+  // caller whose inputs are not flags gives its own names.
+  std::string rotationName = "--rotation";
+  std::string tolName = "--tol";
 };
 // Errors name the flags ("--matrix: …", "--rotation 2 \"…\": …").
 Result<RotationOverrides> rotationOverrides(const RotationFlagValues& given);

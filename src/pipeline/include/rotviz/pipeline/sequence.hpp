@@ -104,6 +104,15 @@ std::string sequenceManifest(const std::string& pattern, const ResolvedScene& in
                              const AnimationValues& values, const FrameLayout& layout,
                              const std::vector<ManifestFrame>& frames);
 
+// Frame `k` of the planned layout drawn into `frame` (a multi-part frame's parts drawn into
+// `scratch` and pasted into the backdrop), with its pixels per inch; each part's cameras and
+// anchors, for the manifest. The frames that drawFrames writes, for a caller that keeps them.
+Result<std::vector<ManifestPart>> drawFrame(const FrameLayout& layout, const ResolvedScene& in,
+                                            const AnimationValues& values, int k,
+                                            render::Renderer& renderer,
+                                            render::RenderedImage& frame,
+                                            render::RenderedImage& scratch);
+
 // Draws `frames` of the planned layout and writes each as pattern.name(k), encoded on
 // `workers` threads while the next renders; `progress` is told how many are written. On the
 // first failure the frames before it are complete and nothing after it is written.
