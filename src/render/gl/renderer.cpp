@@ -145,8 +145,16 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
     return single.error();
   }
   RenderedImage out;
-  ROTVIZ_TRY(renderFrame(*single, 0, figure, out));
+  const Result<void> drawn = renderFrame(*single, 0, figure, out);
+  trim();
+  ROTVIZ_TRY(drawn);
   return out;
+}
+
+void Renderer::trim() {
+  RendererState& s = *state_;
+  s.staticLayers.clear();
+  std::erase_if(s.meshes, [](const auto& entry) { return entry.second.first.use_count() == 1; });
 }
 
 Result<void> Renderer::renderFrame(const SequencePlan& plan, int index, const Figure& figure,

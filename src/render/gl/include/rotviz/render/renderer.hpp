@@ -36,7 +36,8 @@ class Renderer {
   Result<image::Image> renderText(const std::string& text, int width, int height, double fontPx,
                                   const Color& color, const Color& background);
 
-  // One figure, framed on its own.
+  // One figure, framed on its own. Its static layer is let go once it is drawn (a still's
+  // cannot serve another figure), so that a process drawing many keeps none of them.
   Result<RenderedImage> render(const Figure& figure, const RenderOptions& options);
 
   // A sequence of `frameCount` frames: figureAt(k) is frame k's figure, cameraAt(k) its camera
@@ -52,6 +53,11 @@ class Renderer {
   // frames that share a camera.
   Result<void> renderFrame(const SequencePlan& plan, int index, const Figure& figure,
                            RenderedImage& out);
+
+  // Lets go of what is kept for figures no longer drawn: the sequences' static layers (a
+  // sequence drawn after it draws its layer again, to the same pixels) and the meshes uploaded
+  // for figures that nothing else holds now. The context must be current.
+  void trim();
 
  private:
   explicit Renderer(std::unique_ptr<RendererState> state);
