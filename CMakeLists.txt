@@ -11,6 +11,15 @@ option(ROTVIZ_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(ROTVIZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROTVIZ_WERROR "Treat warnings as errors" OFF)
 option(ROTVIZ_FUZZ "Build the libFuzzer targets in fuzz/ (clang; ASan + UBSan)" OFF)
+# The Python package (src/python, pybind11): not under the sanitizers, whose runtime a Python
+# interpreter does not load, nor under libFuzzer.
+if(ROTVIZ_SANITIZE OR ROTVIZ_FUZZ)
+  set(python_default OFF)
+else()
+  set(python_default ON)
+endif()
+option(ROTVIZ_BUILD_PYTHON "Build the Python package rotviz (needs pybind11 and Python 3)"
+       ${python_default})
 
 option(ROTVIZ_CCACHE "Compile through ccache where it is installed (its cache outside the tree)" ON)
 
@@ -39,6 +48,15 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 if(ROTVIZ_WERROR)
   target_compile_options(rotviz_warnings INTERFACE -Werror)
+endif()
+
+# The libraries are linked into the Python module as well as the program: position-independent,
+# with calls inside a library still inlined (no symbol interposition: -fPIC alone would forbid it).
+if(ROTVIZ_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-semantic-interposition)
+  endif()
 endif()
 
 if(ROTVIZ_SANITIZE)
@@ -73,6 +91,15 @@ add_subdirectory(src/scene)
 add_subdirectory(src/render)
 add_subdirectory(src/pipeline)
 add_subdirectory(src/cli)
+if(ROTVIZ_BUILD_PYTHON)
+  # Debian's own interpreter, whose python3-numpy and python3-pytest setup.sh installs (another
+  # python3 may come first on PATH).
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  add_subdirectory(src/python)
+endif()
 include(cmake/RotvizImageTest.cmake)
 
 if(ROTVIZ_BUILD_TESTS)

@@ -45,6 +45,7 @@ GROUPS = [
     ("json", lambda name: name.startswith("nlohmann/")),
     ("stb", lambda name: name.startswith("stb/") or name.startswith("stb_")),
     ("cli11", lambda name: name.startswith("CLI/")),
+    ("pybind11", lambda name: name.startswith("pybind11/")),
     ("deflate", lambda name: name in ("libdeflate.h", "zlib.h")),
 ]
 
@@ -63,6 +64,7 @@ LAYERS = {
     "vector": {"dir": "render/vector", "public": ["render/vector/include"]},
     "pipeline": {"dir": "pipeline", "public": ["pipeline/include"]},
     "cli": {"dir": "cli", "public": []},
+    "python": {"dir": "python", "public": []},
 }
 
 # What each layer may include: system groups, and of the project's layers, whose public
@@ -82,6 +84,8 @@ ALLOWED = {
                  {"base", "core", "image", "scene", "layout", "gl", "vector", "pipeline"}),
     "cli": ({"std", "posix", "eigen", "cli11", "json"},
             {"base", "core", "image", "scene", "layout", "gl", "vector", "pipeline", "cli"}),
+    "python": ({"std", "pybind11"},
+               {"base", "core", "image", "scene", "layout", "gl", "vector", "pipeline"}),
 }
 # Includes whose target is a macro: FreeType's own way (after ft2build.h).
 MACROS = {"vector": re.compile(r"^FT_[A-Z_]+_H$")}
@@ -98,6 +102,7 @@ WHY = {
     "vector": "render/vector is the vector backend: the layout, Cairo and FreeType, no GL",
     "pipeline": "pipeline sees the libraries' public headers only: no GL, no Cairo, no CLI",
     "cli": "cli sees the libraries' public headers only",
+    "python": "the Python module sees pybind11 and the libraries' public headers only, no CLI",
 }
 
 INCLUDE = re.compile(r"^\s*#\s*include(?![A-Za-z_])\s*(.*?)\s*(//.*|/\*.*)?$")

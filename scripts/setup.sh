@@ -10,6 +10,11 @@ packages=(
   libcairo2-dev libfreetype-dev
   libgtest-dev libbenchmark-dev
   python3-jsonschema valgrind
+  # The Python package (src/python): pybind11 and the interpreter's headers to build it, numpy
+  # for its arrays, pytest for its tests and its image-test plugin.
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  # examples/notebook.ipynb, run headless by the tests (jupyter nbconvert --execute).
+  python3-nbconvert python3-ipykernel
   # A compiler cache across builds and fresh clones (CMakeLists.txt uses it where present), and
   # the style checks' tools (scripts/check-style.sh).
   ccache clang-format clang-tidy

@@ -136,6 +136,34 @@ if(NOT ROTVIZ_SANITIZE)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_docs.py
                    $<TARGET_FILE:rotviz> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs-run)
   set_tests_properties(docs.commands_run_as_written PROPERTIES LABELS gl-docs TIMEOUT 900)
+  if(ROTVIZ_BUILD_PYTHON)
+    set_tests_properties(docs.commands_run_as_written PROPERTIES
+                         ENVIRONMENT "ROTVIZ_PYTHON_DIR=${ROTVIZ_PYTHON_DIR}")
+  endif()
+endif()
+
+# The Python package (src/python) under pytest, on Debian's interpreter: each file a test of its
+# own, so that they run in parallel, each in a temporary folder of its own. They hold the
+# package to the program under test (ROTVIZ_PROGRAM), whose numbers and pixels it must give.
+if(ROTVIZ_BUILD_PYTHON)
+  foreach(file solve scene diff plugin memory)
+    add_test(NAME python.${file}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     --basetemp=${CMAKE_CURRENT_BINARY_DIR}/python-tmp-${file}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${file}.py)
+    set_tests_properties(python.${file} PROPERTIES
+                         ENVIRONMENT "PYTHONPATH=${ROTVIZ_PYTHON_DIR};ROTVIZ_PROGRAM=$<TARGET_FILE:rotviz>"
+                         LABELS python TIMEOUT 600)
+  endforeach()
+  # examples/notebook.ipynb run headless, as Jupyter runs it (Debian's python3-nbconvert and
+  # python3-ipykernel): any error in a cell fails the test.
+  add_test(NAME python.notebook
+           COMMAND ${Python3_EXECUTABLE} -m nbconvert --to notebook --execute
+                   --output-dir ${CMAKE_CURRENT_BINARY_DIR}/python-notebook
+                   ${PROJECT_SOURCE_DIR}/examples/notebook.ipynb)
+  set_tests_properties(python.notebook PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${ROTVIZ_PYTHON_DIR};PYDEVD_DISABLE_FILE_VALIDATION=1"
+                       LABELS python TIMEOUT 300)
 endif()
 
 # scripts/check-deps.sh (which CI runs on the builds) on two small trees of its own: the

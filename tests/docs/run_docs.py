@@ -7,7 +7,8 @@ Each document's ```sh blocks run in order, in a folder of that document's own un
 through bash with `rotviz` on PATH meaning the build's program; a block with a here-document
 runs whole, any other line by line. The files a reader is assumed to have (their own scene
 fig.json, a mesh bunny.ply, goldens to compare) are made first, from the repository (FIXTURES).
-Each ```latex block, where it stands among them, is typeset by pdflatex there, wrapped in an article
+Each ```python block runs whole, where it stands among them, in Debian's interpreter with the
+built package on PYTHONPATH (ROTVIZ_PYTHON_DIR); each ```latex block is typeset by pdflatex there, wrapped in an article
 whose preamble holds its \\usepackage and \\graphicspath lines (its "..." stands for the rest of
 a document). A command fails the test when it exits other than as documented (rotviz diff may
 say 1, "different"); `--watch` must still be watching after a few seconds. Left out, each with
@@ -130,6 +131,19 @@ def run(command, folder, env, results):
                         "exit %d: %s" % (done.returncode, (done.stderr or done.stdout).strip())))
 
 
+def run_python(block, folder, env, results, name):
+    """A ```python block, run whole by Debian's interpreter with the built package importable."""
+    if "PYTHONPATH" not in env:
+        results.append(("skipped", name, "the Python package is not built (ROTVIZ_PYTHON_DIR)"))
+        return
+    done = subprocess.run(["/usr/bin/python3", "-c", block], cwd=folder, env=env,
+                          capture_output=True, text=True, timeout=300)
+    if done.returncode == 0:
+        results.append(("passed", name, ""))
+    else:
+        results.append(("failed", name, (done.stderr or done.stdout).strip()[-800:]))
+
+
 def typeset(snippet, folder, env, results, name):
     preamble = ["\\usepackage{graphicx}"]
     body = []
@@ -163,7 +177,12 @@ def main():
     bin_folder = WORK / "bin"
     bin_folder.mkdir(parents=True)
     (bin_folder / "rotviz").symlink_to(ROTVIZ)
+    # python3 is Debian's, whose numpy and pytest the package uses (another may come first on
+    # PATH), and the built package is importable (ROTVIZ_PYTHON_DIR, from the build).
+    (bin_folder / "python3").symlink_to("/usr/bin/python3")
     env = dict(os.environ, PATH=str(bin_folder) + os.pathsep + os.environ.get("PATH", ""))
+    if os.environ.get("ROTVIZ_PYTHON_DIR"):
+        env["PYTHONPATH"] = os.environ["ROTVIZ_PYTHON_DIR"]
     results = []
     for document in DOCUMENTS:
         folder = WORK / document.stem
@@ -182,8 +201,14 @@ def main():
                 shutil.copy(REPO / source, folder / name)
         text = document.read_text()
         latex = 0
+        python = 0
         # In the document's order: a snippet typesets what the commands before it made.
-        for language, block in re.findall(r"^```(sh|latex)\n(.*?)^```", text, flags=re.S | re.M):
+        for language, block in re.findall(r"^```(sh|latex|python)\n(.*?)^```", text,
+                                          flags=re.S | re.M):
+            if language == "python":
+                python += 1
+                run_python(block, folder, env, results, "%s-python-%d" % (document.stem, python))
+                continue
             if language == "latex":
                 latex += 1
                 typeset(block, folder, env, results, "%s-latex-%d" % (document.stem, latex))

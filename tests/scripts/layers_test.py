@@ -40,6 +40,9 @@ CASES = [
     ("pipeline/batch.cpp", '#include "draw_list.hpp"', True),
     ("core/euler.cpp", "#if __has_include(<assimp/scene.h>)\n#endif", False),
     ("render/layout/text.cpp", "#define HEADER <GL/glcorearb.h>\n#include HEADER", False),
+    ("python/module.cpp", '#include "figure_flags.hpp"', True),
+    ("python/module.cpp", "#include <CLI/CLI.hpp>", False),
+    ("python/module.cpp", "#include <nlohmann/json.hpp>", False),
 ]
 
 
