@@ -83,6 +83,10 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 include(GNUInstallDirs)
+# What `cmake --install` installs falls in three components, the Debian packages of
+# scripts/package.sh (cmake/Packaging.cmake): the program, the Python package, and the rest (the
+# libraries, their headers and the CMake package) for development.
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME dev)
 
 add_subdirectory(src/base)
 add_subdirectory(src/image)
@@ -126,3 +130,5 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotvizConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/rotvizConfigVersion.cmake
               cmake/RotvizImageTest.cmake cmake/RotvizImageTestRun.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotviz)
+
+include(cmake/Packaging.cmake)

@@ -5,26 +5,35 @@
 # folder: scripts/demo.sh (the default figure) and scripts/test.sh (the suites). With --ci,
 # .ci/run as well (style checks and fuzz targets); with --release-only, the release build and
 # suite instead of test.sh's two (about a third of the time: for a change that touches no
-# output format). Needs root, debootstrap and Debian's archive.
+# output format). With --packages, then the Debian packages as a user meets them:
+# scripts/package.sh builds them there, `apt-get install ./rotviz_*.deb …` installs them, and
+# from an empty folder, with the source tree moved away, rotviz render (PNG and PDF), animate and
+# diff, `import rotviz` and a CMake project on find_package(rotviz) work; `apt-get remove`
+# leaves none of their files behind. --packages-only does that without the suite.
+# Needs root, debootstrap and Debian's archive.
 #
-# Usage: scripts/check-release.sh bookworm|trixie|sid [--ci] [--release-only] [--fresh]
+# Usage: scripts/check-release.sh bookworm|trixie|sid [--ci] [--release-only]
+#          [--packages|--packages-only] [--fresh]
 #   The system is kept under ${ROTVIZ_RELEASE_ROOT:-/var/tmp/rotviz-release}/SUITE for the next
 #   run (--fresh makes it anew); the clone in it is always new. Logs: SUITE.log beside it.
 set -euo pipefail
 suite="${1:-}"
 case "$suite" in
   bookworm|trixie|sid) ;;
-  *) echo "usage: scripts/check-release.sh bookworm|trixie|sid [--ci] [--release-only] [--fresh]" >&2
+  *) echo "usage: scripts/check-release.sh bookworm|trixie|sid [--ci] [--release-only] [--packages|--packages-only] [--fresh]" >&2
      exit 2 ;;
 esac
 shift
 ci=0
 fresh=0
 release_only=0
+packages=0
 for arg in "$@"; do
   case "$arg" in
     --ci) ci=1 ;;
     --release-only) release_only=1 ;;
+    --packages) packages=1 ;;
+    --packages-only) packages=2 ;;
     --fresh) fresh=1 ;;
     *) echo "check-release: unknown argument $arg" >&2; exit 2 ;;
   esac
@@ -86,8 +95,46 @@ else
   tests='echo "== scripts/test.sh =="
 /root/rotviz/scripts/test.sh'
 fi
+if [ "$packages" -eq 2 ]; then
+  tests=""
+fi
 steps="$steps$tests
 "
+if [ "$packages" -ge 1 ]; then
+  steps="$steps
+echo \"== scripts/package.sh ==\"
+cd /root/rotviz && scripts/package.sh
+rm -rf /root/debs /root/empty /root/rotviz.away && mkdir -p /root/debs /root/empty
+cp build/packages/*.deb /root/debs/
+cp -r examples/image-test /root/empty/image-test && cp -r examples/scenes /root/empty/scenes
+mv /root/rotviz /root/rotviz.away
+cd /root/debs
+echo \"== apt-get install ./*.deb ==\"
+apt-get install -y -qq --no-install-recommends ./rotviz_*.deb ./librotviz-dev_*.deb ./python3-rotviz_*.deb
+cd /root/empty
+echo \"== the installed program, from an empty folder without the source tree ==\"
+command -v rotviz
+rotviz --version
+rotviz render --verbose && test -s rotviz.png
+rotviz render -o fig.pdf && head -c 5 fig.pdf | grep -q '%PDF-'
+rotviz animate --size 320x240 --frames 6 -o 'f_%02d.png' && test \"\$(ls f_*.png | wc -l)\" -eq 6
+rotviz render --size 320x240 -o a.png && rotviz render --size 320x240 -o b.png
+rotviz diff a.png b.png
+/usr/bin/python3 -c 'import rotviz; s = rotviz.Scene(size=(160, 120)); assert s.image().shape == (120, 160, 4); assert s.png() == s.png(); print(\"import rotviz:\", rotviz.__file__, round(rotviz.solve().angle_deg, 2))'
+echo \"== a CMake project on the installed librotviz-dev ==\"
+cmake -S image-test -B project-build -G Ninja >/dev/null && cmake --build project-build >/dev/null
+ctest --test-dir project-build --output-on-failure | tail -n 3
+echo \"== apt-get remove ==\"
+files=\"\$(for deb in /root/debs/*.deb; do dpkg-deb -c \"\$deb\" | awk '{print substr(\$6, 2)}' | grep -v '/\$'; done)\"
+apt-get remove -y -qq rotviz librotviz-dev python3-rotviz >/dev/null
+left=\"\"
+for file in \$files; do [ -e \"\$file\" ] && left=\"\$left \$file\"; done
+[ ! -e /usr/lib/python3/dist-packages/rotviz ] || left=\"\$left /usr/lib/python3/dist-packages/rotviz\"
+if [ -n \"\$left\" ]; then echo \"left behind:\$left\" >&2; exit 1; fi
+echo \"removed: nothing left behind\"
+mv /root/rotviz.away /root/rotviz
+"
+fi
 if [ "$ci" -eq 1 ]; then
   steps="$steps
 echo \"== .ci/run ==\"

@@ -15,6 +15,8 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   # examples/notebook.ipynb, run headless by the tests (jupyter nbconvert --execute).
   python3-nbconvert python3-ipykernel
+  # The Debian packages (scripts/package.sh): dpkg-shlibdeps and lintian.
+  dpkg-dev lintian
   # A compiler cache across builds and fresh clones (CMakeLists.txt uses it where present), and
   # the style checks' tools (scripts/check-style.sh).
   ccache clang-format clang-tidy

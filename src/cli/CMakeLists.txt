@@ -4,4 +4,4 @@ add_executable(rotviz main.cpp rotation_options.cpp figure_flags.cpp environment
 target_link_libraries(rotviz PRIVATE rotviz::core rotviz::scene rotviz::render rotviz::image rotviz::pipeline CLI11::CLI11
                                      nlohmann_json::nlohmann_json rotviz_warnings)
 add_executable(rotviz::rotviz ALIAS rotviz)
-install(TARGETS rotviz EXPORT rotvizTargets)
+install(TARGETS rotviz EXPORT rotvizTargets COMPONENT program)

@@ -29,8 +29,8 @@ add_dependencies(rotviz_python rotviz_python_files)
 
 set(ROTVIZ_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "where the Python package is installed, under the prefix (Debian's dist-packages)")
-install(TARGETS rotviz_python LIBRARY DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR}/rotviz)
+install(TARGETS rotviz_python LIBRARY DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR}/rotviz COMPONENT python)
 list(TRANSFORM package_files PREPEND rotviz/)
-install(FILES ${package_files} DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR}/rotviz)
+install(FILES ${package_files} DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR}/rotviz COMPONENT python)
 install(DIRECTORY ${ROTVIZ_PYTHON_DIR}/rotviz-${PROJECT_VERSION}.dist-info
-        DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR})
+        DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR} COMPONENT python)

@@ -100,6 +100,17 @@ GlStack& glStack() {
   return *gl.stack;
 }
 
+// The stack when it has been made (current on this thread), else null: a vector page needs a GL
+// context only for a detailed body's raster layer, and makes one of its own for that.
+GlStack* madeGlStack() {
+  SharedGl& gl = sharedGl();
+  if (!gl.stack) {
+    return nullptr;
+  }
+  check(gl.stack->context->makeCurrent(), Kind::Render);
+  return &*gl.stack;
+}
+
 py::array_t<std::uint8_t> arrayOf(const image::Image& image) {
   py::array_t<std::uint8_t> out({image.height, image.width, 4});
   std::memcpy(out.mutable_data(), image.rgba.data(), image.rgba.size());
@@ -259,8 +270,9 @@ class Scene {
     check(checkStillFiles(in, files), Kind::Render);
     const py::gil_scoped_release unlocked;
     const std::lock_guard<std::mutex> lock(sharedGl().mutex);
-    GlStack& gl = glStack();
-    (void)valueOr(writeStill(in, files, &gl, false), Kind::Render);
+    // A PNG is drawn on the shared stack; a PDF or SVG on it where there is one.
+    GlStack* gl = render::vectorFormatOf(path) ? madeGlStack() : &glStack();
+    (void)valueOr(writeStill(in, files, gl, false), Kind::Render);
   }
 
   [[nodiscard]] std::vector<std::string> warnings() const { return figureWarnings(in_); }

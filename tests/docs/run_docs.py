@@ -12,7 +12,8 @@ built package on PYTHONPATH (ROTVIZ_PYTHON_DIR); each ```latex block is typeset 
 whose preamble holds its \\usepackage and \\graphicspath lines (its "..." stands for the rest of
 a document). A command fails the test when it exits other than as documented (rotviz diff may
 say 1, "different"); `--watch` must still be watching after a few seconds. Left out, each with
-its reason printed: README's own two commands (CI runs them), what needs a tool that is not
+its reason printed: README's own two commands (CI runs them), building and installing the Debian
+packages (scripts/check-release.sh --packages does, on each release), what needs a tool that is not
 installed (GNU parallel, Slurm, ffmpeg for --video, a LaTeX package), nothing else.
 """
 import os
@@ -89,6 +90,12 @@ def why_left_out(command):
         return "a comment"
     if words[0] in ("scripts/demo.sh", "scripts/test.sh"):
         return "README's own command, which CI runs"
+    # Building the packages and installing them into the system: scripts/check-release.sh
+    # --packages runs these on each release's fresh system.
+    plain = words[1:] if words[0] == "sudo" else words
+    if plain[0] == "scripts/package.sh" or plain[:2] in (["apt-get", "install"],
+                                                         ["apt-get", "remove"]):
+        return "installs into the system; scripts/check-release.sh --packages runs it"
     if words[0] in ("parallel", "sbatch", "srun") and shutil.which(words[0]) is None:
         return words[0] + " is not installed"
     if "--video" in words and shutil.which("ffmpeg") is None:

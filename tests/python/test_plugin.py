@@ -20,8 +20,16 @@ def test_figure():
 """
 
 
+def user_test(pytester, name, az, ratio):
+    """The user's test file, under a name of its own for each variant: a file rewritten within
+    the same second at the same size would be imported from its stale bytecode."""
+    for old in pytester.path.glob("test_*.py"):
+        old.unlink()
+    pytester.makepyfile(**{f"test_{name}": USER_TEST.format(az=az, ratio=ratio)})
+
+
 def test_a_golden_passes_and_a_changed_figure_fails_with_three_images(pytester):
-    pytester.makepyfile(test_user=USER_TEST.format(az=-120, ratio=0.0))
+    user_test(pytester, "same_view", -120, 0.0)
     results = pytester.path / "results"
     # No golden yet: it fails, saying how to write one.
     run = pytester.runpytest("--rotviz-results", str(results))
@@ -34,15 +42,16 @@ def test_a_golden_passes_and_a_changed_figure_fails_with_three_images(pytester):
     run = pytester.runpytest("--rotviz-results", str(results))
     run.assert_outcomes(passed=1)
     # The view turned by 3°: it fails, and the three images are where the message says.
-    pytester.makepyfile(test_user=USER_TEST.format(az=-117, ratio=0.0))
+    user_test(pytester, "turned_view", -117, 0.0)
     run = pytester.runpytest("--rotviz-results", str(results))
     run.assert_outcomes(failed=1)
     run.stdout.fnmatch_lines(["*does not match its golden*pixels differ*wrote actual*"])
-    written = sorted(p.name for p in results.rglob("*.png"))
+    folder = results / "test_turned_view.py_test_figure"  # the test's own, named by its id
+    written = sorted(p.name for p in folder.glob("*.png"))
     assert written == ["actual-fig.png", "diff-fig.png", "expected-fig.png"]
-    assert next(results.rglob("expected-fig.png")).read_bytes() == golden.read_bytes()
+    assert (folder / "expected-fig.png").read_bytes() == golden.read_bytes()
     # Within a tolerance that allows the change, it passes.
-    pytester.makepyfile(test_user=USER_TEST.format(az=-117, ratio=0.5))
+    user_test(pytester, "within_tolerance", -117, 0.5)
     pytester.runpytest().assert_outcomes(passed=1)
 
 
