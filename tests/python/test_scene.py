@@ -200,3 +200,27 @@ def test_the_gil_is_released_while_drawing():
     quarter = (end - start) / 4
     middle = [t for t in beats if start + quarter <= t <= end - quarter]
     assert len(middle) >= 5, (len(middle), end - start)
+
+
+def test_threads_and_interleaved_animations_draw_what_they_draw_alone():
+    figures = [dict(axis=(0, 0, 1), angle=a, size=(120, 90)) for a in (10, 50, 90, 130)]
+    alone = [rotviz.Scene(**f).image() for f in figures]
+    drawn = [None] * len(figures)
+
+    def draw(k):
+        drawn[k] = rotviz.Scene(**figures[k]).image()
+
+    threads = [threading.Thread(target=draw, args=(k,)) for k in range(len(figures))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert all(np.array_equal(a, b) for a, b in zip(alone, drawn))
+    # Two animations and stills drawn in turn: each frame is the frame drawn alone.
+    first = rotviz.Scene(size=(120, 90)).frames(4)
+    second = rotviz.Scene(size=(120, 90), theme="dark", axis=(1, 0, 0), angle=60).frames(4)
+    expected = [list(first), list(second)]
+    for k in range(4):
+        assert np.array_equal(first[k], expected[0][k])
+        rotviz.Scene(size=(64, 48), angle=k + 1, axis=(0, 1, 0)).image()
+        assert np.array_equal(second[k], expected[1][k])
