@@ -50,20 +50,7 @@ int runSolve(const SolveOptions& options) {
     }
   }
   if (options.json) {
-    JsonWriter json;
-    json.beginObject();
-    writeTransformJson(json, composition.result, composition.lambda, euler);
-    if (resolved->isComposition) {
-      json.key("steps").beginArray();
-      for (const ResolvedRotation& step : composition.steps) {
-        json.beginObject();
-        writeTransformJson(json, step.transform, step.lambda, euler);
-        json.endObject();
-      }
-      json.endArray();
-    }
-    json.endObject();
-    std::cout << json.str() << "\n";
+    std::cout << solveJson(*resolved, euler) << "\n";
     return 0;
   }
 

@@ -35,6 +35,24 @@ std::string tuple(const Eigen::VectorXd& v) {
 
 }  // namespace
 
+std::string solveJson(const RotationChoice& rotation, const std::optional<EulerSequence>& euler) {
+  const Composition& composition = rotation.composition;
+  JsonWriter json;
+  json.beginObject();
+  writeTransformJson(json, composition.result, composition.lambda, euler);
+  if (rotation.isComposition) {
+    json.key("steps").beginArray();
+    for (const ResolvedRotation& step : composition.steps) {
+      json.beginObject();
+      writeTransformJson(json, step.transform, step.lambda, euler);
+      json.endObject();
+    }
+    json.endArray();
+  }
+  json.endObject();
+  return json.str();
+}
+
 std::string reportTuple(const Eigen::VectorXd& v) {
   return tuple(v);
 }

@@ -145,30 +145,16 @@ RotationOverrides rotationOf(const Fields& fields, const std::vector<std::string
   return valueOr(rotationOverrides(given), Kind::Scene);
 }
 
-std::string solveJson(const Fields& fields, const std::vector<std::string>& rotations,
-                      const std::optional<std::string>& tol, bool orthonormalize,
-                      const std::optional<std::string>& eulerOut) {
+std::string solveReport(const Fields& fields, const std::vector<std::string>& rotations,
+                        const std::optional<std::string>& tol, bool orthonormalize,
+                        const std::optional<std::string>& eulerOut) {
   std::optional<EulerSequence> euler;
   if (eulerOut) {
     euler = valueOr(parseEulerSequence(*eulerOut), Kind::Scene, "euler_out");
   }
   const RotationChoice resolved =
       valueOr(resolveRotation(rotationOf(fields, rotations, tol, orthonormalize)), Kind::Scene);
-  const Composition& composition = resolved.composition;
-  JsonWriter json;
-  json.beginObject();
-  writeTransformJson(json, composition.result, composition.lambda, euler);
-  if (resolved.isComposition) {
-    json.key("steps").beginArray();
-    for (const ResolvedRotation& step : composition.steps) {
-      json.beginObject();
-      writeTransformJson(json, step.transform, step.lambda, euler);
-      json.endObject();
-    }
-    json.endArray();
-  }
-  json.endObject();
-  return json.str();
+  return solveJson(resolved, euler);
 }
 
 // Where a scene comes from: nothing (the default figure), a file, or JSON text (a dict), whose
@@ -458,7 +444,7 @@ PYBIND11_MODULE(_rotviz, m) {
     }
     return out;
   });
-  m.def("solve", &solveJson, py::arg("fields"), py::arg("rotations"), py::arg("tol"),
+  m.def("solve", &solveReport, py::arg("fields"), py::arg("rotations"), py::arg("tol"),
         py::arg("orthonormalize"), py::arg("euler_out"));
 
   py::class_<Scene>(m, "Scene")

@@ -10,6 +10,7 @@
 #include "rotviz/core/euler.hpp"
 #include "rotviz/core/orthogonal.hpp"
 #include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/pipeline/resolved_scene.hpp"
 #include "rotviz/scene/rotation_spec.hpp"
 
 namespace rotviz {
@@ -17,6 +18,9 @@ namespace rotviz {
 // The transformation's keys into the object being written.
 void writeTransformJson(JsonWriter& json, const Orthogonal& t, double lambda,
                         const std::optional<EulerSequence>& euler);
+// The object `rotviz solve --json` prints: the transformation's keys, and for a composition its
+// "steps", each factor's keys.
+std::string solveJson(const RotationChoice& rotation, const std::optional<EulerSequence>& euler);
 // The transformation as lines, each begun with `indent`.
 void writeTransformText(std::ostream& out, const Orthogonal& t, double lambda,
                         const std::string& indent, const std::optional<EulerSequence>& euler);
