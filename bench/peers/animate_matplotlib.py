@@ -1,38 +1,15 @@
 # The default figure's 120-frame animation in matplotlib (Agg): the peer of `rotviz animate`
 # in bench/animate_speed.sh. Cruder: no real depth order, no lighting. Usage: FRAMES OUT_PATTERN
-import math, sys
+import os, sys
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-import numpy as np
+from mpl_default_figure import draw
 frames, out = int(sys.argv[1]), sys.argv[2]
-s = 1 / math.sqrt(3)
-vi = np.array([s, -s, s]); n = np.array([1.0, 1.0, 0.0]) / math.sqrt(2); theta = math.acos(-s)
-def rot(a):
-    K = np.array([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
-    return np.eye(3) + math.sin(a) * K + (1 - math.cos(a)) * K @ K
-wedge = np.array([[0, 0, 0], [1, 0, 0], [1, 0, 1], [0, -1, 0], [1, -1, 0], [1, -1, 1]]) * s
-faces = [[0, 2, 1], [3, 4, 5], [0, 1, 4, 3], [1, 2, 5, 4], [0, 3, 5, 2]]
 fig = plt.figure(figsize=(12.8, 7.2), dpi=100)
 ax = fig.add_subplot(projection="3d")
 for k in range(frames):
-    t = k / max(1, frames - 1); R = rot(t * theta)
     ax.cla()
-    for points, color, alpha in ((wedge, "#a6bddb", 0.4), (wedge @ R.T, "#fdc980", 1.0)):
-        ax.add_collection3d(Poly3DCollection([points[f] for f in faces], facecolor=color, alpha=alpha, edgecolor="k"))
-    for v, c, name in ((vi, "#1f4e9c", "$v_i$"), (R @ vi, "#e66100", "$v$"), (1.25 * n, "#c8102e", "$p$")):
-        ax.quiver(0, 0, 0, *v, color=c, linewidth=3, arrow_length_ratio=0.1)
-        ax.text(*(v * 1.08), name, color=c, fontsize=18)
-    center = vi.dot(n) * n
-    arc = np.array([center + rot(t * theta * j / 63) @ (vi - center) for j in range(64)])
-    ax.plot(*arc.T, color="#333")
-    ax.text(*(arc[32] * 1.1), r"$\theta = %.2f^\circ$" % math.degrees(t * theta), fontsize=18)
-    for j, name in enumerate("xyz"):
-        e = np.eye(3)[j] * 1.3
-        ax.quiver(0, 0, 0, *e, color="gray", linewidth=1, arrow_length_ratio=0.05)
-        ax.text(*(e * 1.05), name, fontsize=16)
-    ax.set_xlim(-0.45, 1.35); ax.set_ylim(-0.45, 1.35); ax.set_zlim(-1.1, 1.35)
-    ax.view_init(elev=25, azim=-120)
-    ax.set_axis_off()
+    draw(ax, k / max(1, frames - 1))
     fig.savefig(out % k)
