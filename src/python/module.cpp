@@ -206,11 +206,12 @@ class Scene {
                                "SOURCE_DATE_EPOCH=" + excerpt(creationTime));
   }
 
-  // The still as drawn on the shared GL stack (once; later calls give the same).
+  // The still as drawn on the shared GL stack (once; later calls give the same). Drawn and
+  // kept under the stack's mutex, so that threads asking at once draw it once.
   const RenderedScene& still() {
+    const py::gil_scoped_release unlocked;
+    const std::lock_guard<std::mutex> lock(sharedGl().mutex);
     if (!still_) {
-      const py::gil_scoped_release unlocked;
-      const std::lock_guard<std::mutex> lock(sharedGl().mutex);
       GlStack& gl = glStack();
       still_ = valueOr(renderScene(in_, *gl.renderer, *gl.context, ""), Kind::Render);
     }
@@ -238,11 +239,12 @@ class Scene {
     {
       const py::gil_scoped_release unlocked;
       const std::lock_guard<std::mutex> lock(sharedGl().mutex);
-      // A detailed body's raster layer is drawn on the shared stack, as a PNG is.
-      GlStack& gl = glStack();
+      // A detailed body's raster layer is drawn on the shared stack where there is one (else
+      // on a context made for it).
+      GlStack* gl = madeGlStack();
+      render::Renderer* renderer = gl != nullptr ? gl->renderer.get() : nullptr;
       bytes =
-          valueOr(renderSceneVector(in_, "", vectorFormat, false, gl.renderer.get()), Kind::Render)
-              .bytes;
+          valueOr(renderSceneVector(in_, "", vectorFormat, false, renderer), Kind::Render).bytes;
     }
     return {bytes.data(), bytes.size()};
   }
