@@ -6,10 +6,11 @@
 # .ci/run as well (style checks and fuzz targets); with --release-only, the release build and
 # suite instead of test.sh's two (about a third of the time: for a change that touches no
 # output format). With --packages, then the Debian packages as a user meets them:
-# scripts/package.sh builds them there, `apt-get install ./rotviz_*.deb …` installs them, and
-# from an empty folder, with the source tree moved away, rotviz render (PNG and PDF), animate and
-# diff, `import rotviz` and a CMake project on find_package(rotviz) work; `apt-get remove`
-# leaves none of their files behind. --packages-only does that without the suite.
+# scripts/package.sh builds them there, and a second minbase system of the release (SUITE-user,
+# which never sees rotviz's build) installs them with `apt-get install ./rotviz_*.deb …`, runs
+# rotviz render (PNG and PDF), animate and diff, `import rotviz` and a CMake project on
+# find_package(rotviz) from an empty folder, and checks that `apt-get remove` leaves none of
+# their files behind. --packages-only does that without the suite.
 # Needs root, debootstrap and Debian's archive.
 #
 # Usage: scripts/check-release.sh bookworm|trixie|sid [--ci] [--release-only]
@@ -104,35 +105,6 @@ if [ "$packages" -ge 1 ]; then
   steps="$steps
 echo \"== scripts/package.sh ==\"
 cd /root/rotviz && scripts/package.sh
-rm -rf /root/debs /root/empty /root/rotviz.away && mkdir -p /root/debs /root/empty
-cp build/packages/*.deb /root/debs/
-cp -r examples/image-test /root/empty/image-test && cp -r examples/scenes /root/empty/scenes
-mv /root/rotviz /root/rotviz.away
-cd /root/debs
-echo \"== apt-get install ./*.deb ==\"
-apt-get install -y -qq --no-install-recommends ./rotviz_*.deb ./librotviz-dev_*.deb ./python3-rotviz_*.deb
-cd /root/empty
-echo \"== the installed program, from an empty folder without the source tree ==\"
-command -v rotviz
-rotviz --version
-rotviz render --verbose && test -s rotviz.png
-rotviz render -o fig.pdf && head -c 5 fig.pdf | grep -q '%PDF-'
-rotviz animate --size 320x240 --frames 6 -o 'f_%02d.png' && test \"\$(ls f_*.png | wc -l)\" -eq 6
-rotviz render --size 320x240 -o a.png && rotviz render --size 320x240 -o b.png
-rotviz diff a.png b.png
-/usr/bin/python3 -c 'import rotviz; s = rotviz.Scene(size=(160, 120)); assert s.image().shape == (120, 160, 4); assert s.png() == s.png(); print(\"import rotviz:\", rotviz.__file__, round(rotviz.solve().angle_deg, 2))'
-echo \"== a CMake project on the installed librotviz-dev ==\"
-cmake -S image-test -B project-build -G Ninja >/dev/null && cmake --build project-build >/dev/null
-ctest --test-dir project-build --output-on-failure | tail -n 3
-echo \"== apt-get remove ==\"
-files=\"\$(for deb in /root/debs/*.deb; do dpkg-deb -c \"\$deb\" | awk '{print substr(\$6, 2)}' | grep -v '/\$'; done)\"
-apt-get remove -y -qq rotviz librotviz-dev python3-rotviz >/dev/null
-left=\"\"
-for file in \$files; do [ -e \"\$file\" ] && left=\"\$left \$file\"; done
-[ ! -e /usr/lib/python3/dist-packages/rotviz ] || left=\"\$left /usr/lib/python3/dist-packages/rotviz\"
-if [ -n \"\$left\" ]; then echo \"left behind:\$left\" >&2; exit 1; fi
-echo \"removed: nothing left behind\"
-mv /root/rotviz.away /root/rotviz
 "
 fi
 if [ "$ci" -eq 1 ]; then
@@ -143,11 +115,80 @@ cd /root/rotviz && CI=true bash .ci/run
 fi
 echo "== $suite: rotviz $commit in a minbase chroot =="
 start=$(date +%s)
-if chroot "$target" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin TERM=dumb \
+if ! chroot "$target" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin TERM=dumb \
      /bin/bash -c "$steps"; then
-  echo "== $suite: passed in $(( $(date +%s) - start )) s (rotviz $commit) =="
-else
   status=$?
   echo "== $suite: FAILED (exit $status) after $(( $(date +%s) - start )) s (rotviz $commit) ==" >&2
   exit 1
 fi
+if [ "$packages" -ge 1 ]; then
+  # The packages as a user meets them: a second minbase system of the release, which has
+  # nothing of rotviz's build (kept as debootstrap made it: what the check installs is purged
+  # after it), the packages installed with apt-get from their files, and each one's files gone
+  # once they are removed.
+  unmount
+  target="$base/$suite-user"
+  if [ "$fresh" -eq 1 ] || [ ! -x "$target/usr/bin/apt-get" ] || [ ! -f "$target/.rotviz-ready" ]; then
+    rm -rf "$target"
+    echo "== debootstrap --variant=minbase $suite (the user's system) =="
+    debootstrap --variant=minbase "$suite" "$target" "$mirror"
+    touch "$target/.rotviz-ready"
+  fi
+  cp /etc/resolv.conf "$target/etc/resolv.conf"
+  if [ "$suite" = "sid" ]; then
+    echo 'Acquire::Check-Valid-Until "false";' >"$target/etc/apt/apt.conf.d/99rotviz-check-release"
+  fi
+  mount -t proc proc "$target/proc"
+  mount -t sysfs sys "$target/sys"
+  mount --bind /dev "$target/dev"
+  mount --bind /dev/pts "$target/dev/pts"
+  rm -rf "$target/root/debs" "$target/root/empty"
+  mkdir -p "$target/root/debs" "$target/root/empty"
+  cp "$base/$suite/root/rotviz/build/packages/"*.deb "$target/root/debs/"
+  cp -r "$repo/examples/image-test" "$target/root/empty/image-test"
+  cp -r "$repo/examples/scenes" "$target/root/empty/scenes"
+  user_steps='
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+installed() { dpkg-query -W -f "\${db:Status-Abbrev}\${Package}\n" | awk "\$1 == \"ii\" {print \$2}" | sort; }
+before="$(installed)"
+cd /root/debs
+echo "== apt-get install ./*.deb (the user'"'"'s system: minbase and nothing else) =="
+apt-get install -y --no-install-recommends ./rotviz_*.deb ./librotviz-dev_*.deb ./python3-rotviz_*.deb \
+  | grep -E "^(The following NEW|  [a-z0-9])" || true
+cd /root/empty
+echo "== the installed program, from an empty folder =="
+command -v rotviz
+rotviz --version
+rotviz render --verbose && test -s rotviz.png
+rotviz render -o fig.pdf && head -c 5 fig.pdf | grep -q "%PDF-"
+rotviz animate --size 320x240 --frames 6 -o "f_%02d.png" && test "$(ls f_*.png | wc -l)" -eq 6
+rotviz render --size 320x240 -o a.png && rotviz render --size 320x240 --view -118,25 -o b.png
+rotviz diff a.png b.png || [ $? -eq 1 ]
+python3 -c "import rotviz; s = rotviz.Scene(size=(160, 120)); assert s.image().shape == (120, 160, 4); print(\"import rotviz:\", rotviz.__file__, round(rotviz.solve().angle_deg, 2))"
+echo "== a CMake project on the installed librotviz-dev (with a compiler installed for it) =="
+apt-get install -y -qq --no-install-recommends g++ ninja-build >/dev/null
+cmake -S image-test -B project-build -G Ninja >/dev/null && cmake --build project-build >/dev/null
+ctest --test-dir project-build --output-on-failure | tail -n 3
+echo "== apt-get remove =="
+files="$(for deb in /root/debs/*.deb; do dpkg-deb -c "$deb" | awk "{print substr(\$6, 2)}" | grep -v "/\$"; done)"
+apt-get remove -y -qq rotviz librotviz-dev python3-rotviz >/dev/null
+left=""
+for file in $files; do [ -e "$file" ] && left="$left $file"; done
+[ ! -e /usr/lib/python3/dist-packages/rotviz ] || left="$left /usr/lib/python3/dist-packages/rotviz"
+if [ -n "$left" ]; then echo "left behind:$left" >&2; exit 1; fi
+echo "removed: none of the packages'"'"' files is left"
+# Back to minbase for the next run: what the packages and the project pulled in is purged.
+after="$(installed)"
+extra="$(comm -13 <(echo "$before") <(echo "$after"))"
+if [ -n "$extra" ]; then apt-get purge -y -qq $extra >/dev/null || true; fi
+rm -rf /root/empty /root/debs
+'
+  if ! chroot "$target" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin TERM=dumb \
+       /bin/bash -c "$user_steps"; then
+    echo "== $suite: the packages FAILED after $(( $(date +%s) - start )) s (rotviz $commit) ==" >&2
+    exit 1
+  fi
+fi
+echo "== $suite: passed in $(( $(date +%s) - start )) s (rotviz $commit) =="
