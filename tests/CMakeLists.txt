@@ -155,6 +155,15 @@ if(ROTVIZ_BUILD_PYTHON)
                          ENVIRONMENT "PYTHONPATH=${ROTVIZ_PYTHON_DIR};ROTVIZ_PROGRAM=$<TARGET_FILE:rotviz>"
                          LABELS python TIMEOUT 600)
   endforeach()
+  # The figures again through EGL (the only backend where a release has no OSMesa; it lets a
+  # context be current on one thread at a time, which the package's threads must respect).
+  add_test(NAME egl.python.scene
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   --basetemp=${CMAKE_CURRENT_BINARY_DIR}/python-tmp-egl-scene
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_scene.py)
+  set_tests_properties(egl.python.scene PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${ROTVIZ_PYTHON_DIR};ROTVIZ_PROGRAM=$<TARGET_FILE:rotviz>;ROTVIZ_BACKEND=egl"
+                       LABELS "python;gl-egl" TIMEOUT 600)
   # examples/notebook.ipynb run headless, as Jupyter runs it (Debian's python3-nbconvert and
   # python3-ipykernel): any error in a cell fails the test.
   add_test(NAME python.notebook

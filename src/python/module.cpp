@@ -89,27 +89,42 @@ SharedGl& sharedGl() {
   static auto* gl = new SharedGl();  // never destroyed: see sceneErrorClass
   return *gl;
 }
-// Called with the mutex held.
-GlStack& glStack() {
-  SharedGl& gl = sharedGl();
-  if (!gl.stack) {
-    const render::Backend backend = valueOr(chooseBackend(""), Kind::Render);
-    gl.stack = valueOr(createGlStack(backend), Kind::Render);
-  }
-  check(gl.stack->context->makeCurrent(), Kind::Render);
-  return *gl.stack;
-}
 
-// The stack when it has been made (current on this thread), else null: a vector page needs a GL
-// context only for a detailed body's raster layer, and makes one of its own for that.
-GlStack* madeGlStack() {
-  SharedGl& gl = sharedGl();
-  if (!gl.stack) {
-    return nullptr;
+// The shared stack held by one thread while it draws, the GIL released: the mutex taken, the
+// stack made if `make` and not yet made, its context current on this thread and released
+// again at the end (EGL lets a context be current on one thread only).
+class GlTurn {
+ public:
+  explicit GlTurn(bool make = true) : lock_(sharedGl().mutex) {
+    std::optional<GlStack>& stack = sharedGl().stack;
+    if (!stack && make) {
+      const render::Backend backend = valueOr(chooseBackend(""), Kind::Render);
+      stack = valueOr(createGlStack(backend), Kind::Render);
+    }
+    if (stack) {
+      check(stack->context->makeCurrent(), Kind::Render);
+      stack_ = &*stack;
+    }
   }
-  check(gl.stack->context->makeCurrent(), Kind::Render);
-  return &*gl.stack;
-}
+  GlTurn(const GlTurn&) = delete;
+  GlTurn& operator=(const GlTurn&) = delete;
+  GlTurn(GlTurn&&) = delete;
+  GlTurn& operator=(GlTurn&&) = delete;
+  ~GlTurn() {
+    if (stack_ != nullptr) {
+      stack_->context->release();
+    }
+  }
+
+  // The stack; null when it was not made (GlTurn(false) before any figure was drawn).
+  [[nodiscard]] GlStack* stack() const { return stack_; }
+  [[nodiscard]] GlStack& operator*() const { return *stack_; }
+
+ private:
+  py::gil_scoped_release unlocked_;  // first: the GIL is let go before the mutex is waited for
+  std::lock_guard<std::mutex> lock_;
+  GlStack* stack_ = nullptr;
+};
 
 py::array_t<std::uint8_t> arrayOf(const image::Image& image) {
   py::array_t<std::uint8_t> out({image.height, image.width, 4});
@@ -209,11 +224,16 @@ class Scene {
   // The still as drawn on the shared GL stack (once; later calls give the same). Drawn and
   // kept under the stack's mutex, so that threads asking at once draw it once.
   const RenderedScene& still() {
-    const py::gil_scoped_release unlocked;
-    const std::lock_guard<std::mutex> lock(sharedGl().mutex);
-    if (!still_) {
-      GlStack& gl = glStack();
-      still_ = valueOr(renderScene(in_, *gl.renderer, *gl.context, ""), Kind::Render);
+    {
+      const py::gil_scoped_release unlocked;
+      const std::lock_guard<std::mutex> lock(sharedGl().mutex);
+      if (still_) {
+        return *still_;
+      }
+    }
+    const GlTurn gl;
+    if (!still_) {  // another thread may have drawn it while this one waited
+      still_ = valueOr(renderScene(in_, *(*gl).renderer, *(*gl).context, ""), Kind::Render);
     }
     return *still_;
   }
@@ -237,12 +257,10 @@ class Scene {
         format == "svg" ? render::VectorFormat::Svg : render::VectorFormat::Pdf;
     std::string bytes;
     {
-      const py::gil_scoped_release unlocked;
-      const std::lock_guard<std::mutex> lock(sharedGl().mutex);
       // A detailed body's raster layer is drawn on the shared stack where there is one (else
       // on a context made for it).
-      GlStack* gl = madeGlStack();
-      render::Renderer* renderer = gl != nullptr ? gl->renderer.get() : nullptr;
+      const GlTurn gl(false);
+      render::Renderer* renderer = gl.stack() != nullptr ? gl.stack()->renderer.get() : nullptr;
       bytes =
           valueOr(renderSceneVector(in_, "", vectorFormat, false, renderer), Kind::Render).bytes;
     }
@@ -256,11 +274,9 @@ class Scene {
     in.manifest = manifest;
     const StillFiles files{path, overlay, latex};
     check(checkStillFiles(in, files), Kind::Render);
-    const py::gil_scoped_release unlocked;
-    const std::lock_guard<std::mutex> lock(sharedGl().mutex);
     // A PNG is drawn on the shared stack; a PDF or SVG on it where there is one.
-    GlStack* gl = render::vectorFormatOf(path) ? madeGlStack() : &glStack();
-    (void)valueOr(writeStill(in, files, gl, false), Kind::Render);
+    const GlTurn gl(!render::vectorFormatOf(path));
+    (void)valueOr(writeStill(in, files, gl.stack(), false), Kind::Render);
   }
 
   [[nodiscard]] std::vector<std::string> warnings() const { return figureWarnings(in_); }
@@ -290,15 +306,13 @@ class Animation {
     values_ = valueOr(
         resolveAnimation(in_.scene ? in_.scene->animation : SceneFile::Animation{}, overrides),
         Kind::Scene);
-    const py::gil_scoped_release unlocked;
-    const std::lock_guard<std::mutex> lock(sharedGl().mutex);
-    GlStack& gl = glStack();
-    layout_ = valueOr(frameLayout(in_, *gl.renderer), Kind::Render);
+    const GlTurn gl;
+    layout_ = valueOr(frameLayout(in_, *(*gl).renderer), Kind::Render);
     std::vector<int> frames(static_cast<std::size_t>(count()));
     for (int k = 0; k < count(); ++k) {
       frames[static_cast<std::size_t>(k)] = k;
     }
-    check(planParts(layout_, in_, values_, *gl.renderer, frames), Kind::Render);
+    check(planParts(layout_, in_, values_, *(*gl).renderer, frames), Kind::Render);
   }
 
   Animation(const Animation&) = delete;
@@ -309,11 +323,9 @@ class Animation {
   // cannot let them go leaves them to the next trim.
   ~Animation() {
     try {
-      const py::gil_scoped_release unlocked;
-      const std::lock_guard<std::mutex> lock(sharedGl().mutex);
-      std::optional<GlStack>& stack = sharedGl().stack;
-      if (stack && stack->context->makeCurrent()) {
-        stack->renderer->trim();
+      const GlTurn gl(false);
+      if (gl.stack() != nullptr) {
+        gl.stack()->renderer->trim();
       }
     } catch (...) {  // NOLINT(bugprone-empty-catch): nothing to do
     }
@@ -329,10 +341,8 @@ class Animation {
                             std::to_string(count()));
     }
     {
-      const py::gil_scoped_release unlocked;
-      const std::lock_guard<std::mutex> lock(sharedGl().mutex);
-      GlStack& gl = glStack();
-      (void)valueOr(drawFrame(layout_, in_, values_, k, *gl.renderer, frame_, scratch_),
+      const GlTurn gl;
+      (void)valueOr(drawFrame(layout_, in_, values_, k, *(*gl).renderer, frame_, scratch_),
                     Kind::Render);
     }
     return arrayOf(frame_.image);
@@ -423,12 +433,14 @@ PYBIND11_MODULE(_rotviz, m) {
   m.def("release_gl", [] {
     const py::gil_scoped_release unlocked;
     const std::lock_guard<std::mutex> lock(sharedGl().mutex);
-    sharedGl().stack.reset();
+    if (std::optional<GlStack>& stack = sharedGl().stack; stack) {
+      (void)stack->context->makeCurrent();  // its objects are deleted on it
+      stack.reset();
+    }
   });
   m.def("gl_info", [] {
-    const py::gil_scoped_release unlocked;
-    const std::lock_guard<std::mutex> lock(sharedGl().mutex);
-    return describeContext(*glStack().context);
+    const GlTurn gl;
+    return describeContext(*(*gl).context);
   });
   m.def("override_flags", [] {
     std::vector<std::tuple<std::string, std::optional<std::string>, std::string>> out;

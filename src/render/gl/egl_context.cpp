@@ -279,6 +279,9 @@ class EglContext final : public GlContext {
     }
     return {};
   }
+  void release() override {
+    egl().makeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  }
   void capabilities() { readCapabilities(); }
   [[nodiscard]] std::string backend() const override { return "EGL"; }
   [[nodiscard]] std::string device() const override { return device_; }

@@ -75,6 +75,9 @@ class OsmesaContext final : public GlContext {
     }
     return {};
   }
+  // OSMesa makes a context current on any thread without its being released first; unbinding
+  // would only drop and remake its window-system buffer.
+  void release() override {}
   void capabilities() { readCapabilities(); }
   [[nodiscard]] std::string backend() const override { return "OSMesa"; }
 

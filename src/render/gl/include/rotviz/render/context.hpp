@@ -55,6 +55,9 @@ class GlContext {
   [[nodiscard]] virtual std::string backend() const = 0;  // "OSMesa", "EGL"
   // Makes this context current on the calling thread (it is when created).
   virtual Result<void> makeCurrent() = 0;
+  // Makes no context current on the calling thread, where this one is: another thread may then
+  // make it current (EGL refuses a context current on another thread; OSMesa does not mind).
+  virtual void release() = 0;
   // Where it draws, for EGL: "surfaceless" or "device 1 (/dev/dri/renderD128)"; for OSMesa
   // empty (it has one way only).
   [[nodiscard]] virtual std::string device() const { return {}; }
