@@ -11,9 +11,9 @@ option(ROTVIZ_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(ROTVIZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROTVIZ_WERROR "Treat warnings as errors" OFF)
 option(ROTVIZ_FUZZ "Build the libFuzzer targets in fuzz/ (clang; ASan + UBSan)" OFF)
-# The Python package (src/python, pybind11): not under the sanitizers, whose runtime a Python
-# interpreter does not load, nor under libFuzzer.
-if(ROTVIZ_SANITIZE OR ROTVIZ_FUZZ)
+# The Python package (src/python, pybind11): not under libFuzzer. Under the sanitizers its tests
+# load their runtime into the interpreter first (tests/CMakeLists.txt).
+if(ROTVIZ_FUZZ)
   set(python_default OFF)
 else()
   set(python_default ON)

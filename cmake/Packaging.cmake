@@ -51,7 +51,7 @@ set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 # The exported targets name the program (rotviz::rotviz); the libraries' own dependencies are
 # what a project that links them compiles against (rotvizConfig.cmake looks for each).
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-    "rotviz (= ${PROJECT_VERSION}-${ROTVIZ_PACKAGE_REVISION}), cmake (>= 3.22), libeigen3-dev, libassimp-dev, nlohmann-json3-dev, libcairo2-dev, libfreetype-dev, libdeflate-dev, libstb-dev, pkg-config")
+    "rotviz (= ${PROJECT_VERSION}-${ROTVIZ_PACKAGE_REVISION}), cmake (>= 3.22), libeigen3-dev, libassimp-dev, nlohmann-json3-dev, libcairo2-dev, libfreetype-dev, libdeflate-dev, libstb-dev, pkgconf | pkg-config")
 set(CPACK_DEBIAN_DEV_PACKAGE_SHLIBDEPS OFF)
 set(CPACK_COMPONENT_DEV_DESCRIPTION
     "pictures of 3D rotations: libraries and headers

@@ -146,13 +146,27 @@ endif()
 # own, so that they run in parallel, each in a temporary folder of its own. They hold the
 # package to the program under test (ROTVIZ_PROGRAM), whose numbers and pixels it must give.
 if(ROTVIZ_BUILD_PYTHON)
-  foreach(file solve scene diff plugin memory)
+  set(python_environment "PYTHONPATH=${ROTVIZ_PYTHON_DIR};ROTVIZ_PROGRAM=$<TARGET_FILE:rotviz>")
+  set(python_files solve scene diff plugin memory)
+  if(ROTVIZ_SANITIZE)
+    # The module under AddressSanitizer in an interpreter that is not: ASan's runtime loaded
+    # first, with the C++ runtime beside it (ASan finds __cxa_throw only in a library there at
+    # its start), and no leak report (the interpreter keeps what it allocates to its end). The
+    # process's growth is not measured here (ASan's quarantine holds what is freed).
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                    OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_environment "LD_PRELOAD=${asan_runtime}:${cxx_runtime}"
+         "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:intercept_tls_get_addr=0")
+    list(REMOVE_ITEM python_files memory)
+  endif()
+  foreach(file IN LISTS python_files)
     add_test(NAME python.${file}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      --basetemp=${CMAKE_CURRENT_BINARY_DIR}/python-tmp-${file}
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${file}.py)
-    set_tests_properties(python.${file} PROPERTIES
-                         ENVIRONMENT "PYTHONPATH=${ROTVIZ_PYTHON_DIR};ROTVIZ_PROGRAM=$<TARGET_FILE:rotviz>"
+    set_tests_properties(python.${file} PROPERTIES ENVIRONMENT "${python_environment}"
                          LABELS python TIMEOUT 600)
   endforeach()
   # The figures again through EGL (the only backend where a release has no OSMesa; it lets a
@@ -162,17 +176,19 @@ if(ROTVIZ_BUILD_PYTHON)
                    --basetemp=${CMAKE_CURRENT_BINARY_DIR}/python-tmp-egl-scene
                    ${CMAKE_CURRENT_SOURCE_DIR}/python/test_scene.py)
   set_tests_properties(egl.python.scene PROPERTIES
-                       ENVIRONMENT "PYTHONPATH=${ROTVIZ_PYTHON_DIR};ROTVIZ_PROGRAM=$<TARGET_FILE:rotviz>;ROTVIZ_BACKEND=egl"
+                       ENVIRONMENT "${python_environment};ROTVIZ_BACKEND=egl"
                        LABELS "python;gl-egl" TIMEOUT 600)
   # examples/notebook.ipynb run headless, as Jupyter runs it (Debian's python3-nbconvert and
   # python3-ipykernel): any error in a cell fails the test.
-  add_test(NAME python.notebook
-           COMMAND ${Python3_EXECUTABLE} -m nbconvert --to notebook --execute
-                   --output-dir ${CMAKE_CURRENT_BINARY_DIR}/python-notebook
-                   ${PROJECT_SOURCE_DIR}/examples/notebook.ipynb)
-  set_tests_properties(python.notebook PROPERTIES
-                       ENVIRONMENT "PYTHONPATH=${ROTVIZ_PYTHON_DIR};PYDEVD_DISABLE_FILE_VALIDATION=1"
-                       LABELS python TIMEOUT 300)
+  if(NOT ROTVIZ_SANITIZE)  # the same package code as the tests above; Jupyter's own is not ours
+    add_test(NAME python.notebook
+             COMMAND ${Python3_EXECUTABLE} -m nbconvert --to notebook --execute
+                     --output-dir ${CMAKE_CURRENT_BINARY_DIR}/python-notebook
+                     ${PROJECT_SOURCE_DIR}/examples/notebook.ipynb)
+    set_tests_properties(python.notebook PROPERTIES
+                         ENVIRONMENT "PYTHONPATH=${ROTVIZ_PYTHON_DIR};PYDEVD_DISABLE_FILE_VALIDATION=1"
+                         LABELS python TIMEOUT 300)
+  endif()
 endif()
 
 # scripts/check-deps.sh (which CI runs on the builds) on two small trees of its own: the
