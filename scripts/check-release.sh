@@ -54,23 +54,28 @@ unmount() {
 }
 trap unmount EXIT
 
-if [ "$fresh" -eq 1 ] || [ ! -x "$target/usr/bin/apt-get" ] || [ ! -f "$target/.rotviz-ready" ]; then
-  unmount
-  rm -rf "$target"
-  echo "== debootstrap --variant=minbase $suite =="
-  debootstrap --variant=minbase "$suite" "$target" "$mirror"
-  touch "$target/.rotviz-ready"
-fi
-cp /etc/resolv.conf "$target/etc/resolv.conf"
-# sid's Release file is valid for a week; a mirror or snapshot that lags behind serves one that
-# has expired, which apt then refuses. The check is of rotviz, not of the mirror's age.
-if [ "$suite" = "sid" ]; then
-  echo 'Acquire::Check-Valid-Until "false";' >"$target/etc/apt/apt.conf.d/99rotviz-check-release"
-fi
-mount -t proc proc "$target/proc"
-mount -t sysfs sys "$target/sys"
-mount --bind /dev "$target/dev"
-mount --bind /dev/pts "$target/dev/pts"
+# The minbase system at $target, made by debootstrap where it is missing (or with --fresh), with
+# the host's resolver and the kernel's file systems mounted; `what` names it in the log.
+prepare() {  # what
+  if [ "$fresh" -eq 1 ] || [ ! -x "$target/usr/bin/apt-get" ] || [ ! -f "$target/.rotviz-ready" ]; then
+    unmount
+    rm -rf "$target"
+    echo "== debootstrap --variant=minbase $suite$1 =="
+    debootstrap --variant=minbase "$suite" "$target" "$mirror"
+    touch "$target/.rotviz-ready"
+  fi
+  cp /etc/resolv.conf "$target/etc/resolv.conf"
+  # sid's Release file is valid for a week; a mirror or snapshot that lags behind serves one
+  # that has expired, which apt then refuses. The check is of rotviz, not of the mirror's age.
+  if [ "$suite" = "sid" ]; then
+    echo 'Acquire::Check-Valid-Until "false";' >"$target/etc/apt/apt.conf.d/99rotviz-check-release"
+  fi
+  mount -t proc proc "$target/proc"
+  mount -t sysfs sys "$target/sys"
+  mount --bind /dev "$target/dev"
+  mount --bind /dev/pts "$target/dev/pts"
+}
+prepare ""
 
 rm -rf "$target/root/rotviz" "$target/root/elsewhere"
 git clone -q "$repo" "$target/root/rotviz"
@@ -128,20 +133,7 @@ if [ "$packages" -ge 1 ]; then
   # once they are removed.
   unmount
   target="$base/$suite-user"
-  if [ "$fresh" -eq 1 ] || [ ! -x "$target/usr/bin/apt-get" ] || [ ! -f "$target/.rotviz-ready" ]; then
-    rm -rf "$target"
-    echo "== debootstrap --variant=minbase $suite (the user's system) =="
-    debootstrap --variant=minbase "$suite" "$target" "$mirror"
-    touch "$target/.rotviz-ready"
-  fi
-  cp /etc/resolv.conf "$target/etc/resolv.conf"
-  if [ "$suite" = "sid" ]; then
-    echo 'Acquire::Check-Valid-Until "false";' >"$target/etc/apt/apt.conf.d/99rotviz-check-release"
-  fi
-  mount -t proc proc "$target/proc"
-  mount -t sysfs sys "$target/sys"
-  mount --bind /dev "$target/dev"
-  mount --bind /dev/pts "$target/dev/pts"
+  prepare " (the user's system)"
   rm -rf "$target/root/debs" "$target/root/empty"
   mkdir -p "$target/root/debs" "$target/root/empty"
   cp "$base/$suite/root/rotviz/build/packages/"*.deb "$target/root/debs/"
