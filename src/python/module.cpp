@@ -273,7 +273,18 @@ class Scene {
     ResolvedScene in = in_;
     in.manifest = manifest;
     const StillFiles files{path, overlay, latex};
-    check(checkStillFiles(in, files), Kind::Render);
+    // The names checked are the files, not the program's flags: "-o: fig.jpg: …" is said as
+    // "fig.jpg: …" (a wrong name is a wrong argument, a ValueError).
+    if (Result<void> ok = checkStillFiles(in, files); !ok) {
+      Error error = ok.error();
+      for (const char* flag : {"-o: ", "--manifest: ", "--overlay: ", "--latex: "}) {
+        if (error.message.rfind(flag, 0) == 0) {
+          error.message.erase(0, std::string(flag).size());
+          break;
+        }
+      }
+      throw Failure{error, Kind::Scene};
+    }
     // A PNG is drawn on the shared stack; a PDF or SVG on it where there is one.
     const GlTurn gl(!render::vectorFormatOf(path));
     (void)valueOr(writeStill(in, files, gl.stack(), false), Kind::Render);

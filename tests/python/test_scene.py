@@ -138,7 +138,7 @@ def test_save_writes_all_or_nothing(tmp_path):
     (tmp_path / "a-file").write_text("")
     with pytest.raises(rotviz.RenderError):
         scene.save(tmp_path / "fig.png", manifest=tmp_path / "a-file" / "fig.json")
-    with pytest.raises(rotviz.Error, match="fig.jpg"):
+    with pytest.raises(rotviz.SceneError, match=r"^\S*fig\.jpg: is a \.jpg file"):
         scene.save(tmp_path / "fig.jpg")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a-file"]
 
