@@ -462,13 +462,6 @@ PYBIND11_MODULE(_rotviz, m) {
     }
     return out;
   });
-  m.def("rotation_flags", [] {
-    std::vector<std::tuple<std::string, std::string, std::string>> out;
-    for (const RotationFlag& flag : rotationFlags()) {
-      out.emplace_back(flag.key, flag.value, flag.help);
-    }
-    return out;
-  });
   m.def("solve", &solveReport, py::arg("fields"), py::arg("rotations"), py::arg("tol"),
         py::arg("orthonormalize"), py::arg("euler_out"));
 

@@ -111,12 +111,13 @@ def _number(value: Any, name: str) -> str:
     return repr(float(value)) if not isinstance(value, (int, np.integer)) else str(int(value))
 
 
-def _numbers(value: Any, count: int, name: str) -> str:
+def _numbers(value: Any, count: Optional[int], name: str) -> str:
+    """A sequence (or array) of `count` numbers (any number: None) as "X,Y,Z"; text as given."""
     if isinstance(value, str):
         return value
     flat = np.asarray(value, dtype=object).reshape(-1) if not np.isscalar(value) else None
-    if flat is None or flat.size != count:
-        raise ValueError(f"{name}: expected {count} numbers, got {value!r}")
+    if flat is None or (count is not None and flat.size != count):
+        raise ValueError(f"{name}: expected {count or 'some'} numbers, got {value!r}")
     return ",".join(_number(x, name) for x in flat)
 
 
@@ -292,7 +293,7 @@ def _flag_text(name: str, value: Any) -> str:
         raise TypeError(f"{name}: expected a value, got {value!r}")
     if np.isscalar(value):
         return _number(value, name)
-    return ",".join(_number(x, name) for x in np.asarray(value, dtype=object).reshape(-1))
+    return _numbers(value, None, name)
 
 
 def _scene_flags(given: dict[str, Any]) -> list[tuple[str, str]]:

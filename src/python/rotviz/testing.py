@@ -25,7 +25,6 @@ import tempfile
 from pathlib import Path
 from typing import Any, Optional, Union
 
-import numpy as np
 
 import rotviz
 from rotviz import _rotviz
@@ -63,11 +62,7 @@ def _png_bytes(actual: Any) -> bytes:
         return bytes(actual)
     if isinstance(actual, (str, os.PathLike)):
         return Path(actual).read_bytes()
-    array = np.asarray(actual)
-    if array.dtype != np.uint8 or array.ndim != 3 or array.shape[2] != 4:
-        raise ValueError(f"actual: expected a Scene, PNG bytes, a path or an array (H, W, 4) of "
-                         f"uint8, got {type(actual).__name__}")
-    return _rotviz.encode_png(np.ascontiguousarray(array))
+    return rotviz.to_png(actual)  # an array; anything else is refused there, naming it
 
 
 def _test_folder() -> Path:
