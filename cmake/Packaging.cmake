@@ -42,7 +42,8 @@ set(CPACK_COMPONENT_PROGRAM_DESCRIPTION
  improper: the vectors before and after, the axis, the swept angle and the
  wedge whose diagonal is the vector, with labels. It renders headless (OSMesa
  or EGL, no display) to PNG files and sequences, and through Cairo to vector
- PDF and SVG pages with exact hiding and real text; it prints the rotation's
+ PDF and SVG pages with exact hiding and real text, and to interactive web
+ pages (three.js, KaTeX) and glTF; it prints the rotation's
  decomposition (Rodrigues' formula, axis and angle, quaternion, Euler angles)
  and compares images for golden tests.")
 
@@ -51,12 +52,12 @@ set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 # The exported targets name the program (rotviz::rotviz); the libraries' own dependencies are
 # what a project that links them compiles against (rotvizConfig.cmake looks for each).
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-    "rotviz (= ${PROJECT_VERSION}-${ROTVIZ_PACKAGE_REVISION}), cmake (>= 3.22), libeigen3-dev, libassimp-dev, nlohmann-json3-dev, libcairo2-dev, libfreetype-dev, libdeflate-dev, libstb-dev, pkgconf | pkg-config")
+    "rotviz (= ${PROJECT_VERSION}-${ROTVIZ_PACKAGE_REVISION}), cmake (>= 3.22), libeigen3-dev, libassimp-dev, nlohmann-json3-dev, libtinygltf-dev, libcairo2-dev, libfreetype-dev, libdeflate-dev, libstb-dev, pkgconf | pkg-config")
 set(CPACK_DEBIAN_DEV_PACKAGE_SHLIBDEPS OFF)
 set(CPACK_COMPONENT_DEV_DESCRIPTION
     "pictures of 3D rotations: libraries and headers
  The static libraries of rotviz (the rotation core, scene files, images, the
- renderer's layout, GL and vector backends, and the pipeline), their headers,
+ renderer's layout, GL, vector and web backends, and the pipeline), their headers,
  the CMake package (find_package(rotviz)) and rotviz_add_image_test(), which
  adds golden-image tests of rotviz's figures to a project's CTest suite.")
 

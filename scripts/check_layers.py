@@ -47,6 +47,7 @@ GROUPS = [
     ("cli11", lambda name: name.startswith("CLI/")),
     ("pybind11", lambda name: name.startswith("pybind11/")),
     ("deflate", lambda name: name in ("libdeflate.h", "zlib.h")),
+    ("tinygltf", lambda name: name == "tiny_gltf.h"),
 ]
 
 # The layers: their folders under src/ (the first that holds a file is its layer), their
@@ -62,6 +63,8 @@ LAYERS = {
     "gl": {"dir": "render/gl", "public": ["render/gl/include"],
            "generated": ["rotviz_render_gl_embedded.hpp"]},
     "vector": {"dir": "render/vector", "public": ["render/vector/include"]},
+    "web": {"dir": "render/web", "public": ["render/web/include"],
+            "generated": ["rotviz_render_web_embedded.hpp"]},
     "pipeline": {"dir": "pipeline", "public": ["pipeline/include"]},
     "cli": {"dir": "cli", "public": []},
     "python": {"dir": "python", "public": []},
@@ -80,17 +83,19 @@ ALLOWED = {
            {"base", "core", "image", "scene", "layout", "layout/private", "gl"}),
     "vector": ({"std", "eigen", "cairo", "freetype"},
                {"base", "core", "image", "scene", "layout", "layout/private", "vector"}),
+    "web": ({"std", "eigen", "tinygltf"},
+            {"base", "core", "image", "scene", "layout", "layout/private", "web"}),
     "pipeline": ({"std", "posix", "eigen", "json"},
-                 {"base", "core", "image", "scene", "layout", "gl", "vector", "pipeline"}),
+                 {"base", "core", "image", "scene", "layout", "gl", "vector", "web", "pipeline"}),
     "cli": ({"std", "posix", "eigen", "cli11", "json"},
-            {"base", "core", "image", "scene", "layout", "gl", "vector", "pipeline", "cli"}),
+            {"base", "core", "image", "scene", "layout", "gl", "vector", "web", "pipeline", "cli"}),
     "python": ({"std", "pybind11"},
-               {"base", "core", "image", "scene", "layout", "gl", "vector", "pipeline"}),
+               {"base", "core", "image", "scene", "layout", "gl", "vector", "web", "pipeline"}),
 }
 # Includes whose target is a macro: FreeType's own way (after ft2build.h).
 MACROS = {"vector": re.compile(r"^FT_[A-Z_]+_H$")}
 # The private folders a layer's units reach through their include path (besides their own).
-REACHES = {"gl": ["render/layout"], "vector": ["render/layout"]}
+REACHES = {"gl": ["render/layout"], "vector": ["render/layout"], "web": ["render/layout"]}
 
 WHY = {
     "base": "base is the standard library only: Result and Error, for every layer",
@@ -100,6 +105,7 @@ WHY = {
     "layout": "render/layout links neither GL nor Cairo: core, image, scene and its own",
     "gl": "render/gl is the GL backend: the layout, GL and EGL, no Cairo",
     "vector": "render/vector is the vector backend: the layout, Cairo and FreeType, no GL",
+    "web": "render/web is the web backend: the layout and tinygltf, no GL, no Cairo",
     "pipeline": "pipeline sees the libraries' public headers only: no GL, no Cairo, no CLI",
     "cli": "cli sees the libraries' public headers only",
     "python": "the Python module sees pybind11 and the libraries' public headers only, no CLI",

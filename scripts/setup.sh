@@ -8,6 +8,9 @@ packages=(
   libeigen3-dev libcli11-dev nlohmann-json3-dev
   libgl-dev libegl-dev libassimp-dev libstb-dev libdeflate-dev zlib1g-dev
   libcairo2-dev libfreetype-dev
+  # The web page (-o fig.html) bundles Debian's three.js, KaTeX and KaTeX's fonts; glTF files
+  # (-o fig.glb) are written through tinygltf.
+  libjs-three libjs-katex fonts-katex libtinygltf-dev
   libgtest-dev libbenchmark-dev
   python3-jsonschema valgrind
   # The Python package (src/python): pybind11 and the interpreter's headers to build it, numpy
@@ -24,6 +27,8 @@ packages=(
   # (examples/latex/) that typesets the figures' labels (--latex, and --overlay's TikZ picture)
   # with pdflatex.
   poppler-utils librsvg2-bin texlive-latex-base texlive-pictures
+  # The web pages' tests open them in headless Chromium (WebGL through SwiftShader).
+  chromium
   # What rotviz draws through, loaded at run time: EGL with Mesa's drivers (llvmpipe)...
   libegl1 libegl-mesa0 libgl1-mesa-dri
 )

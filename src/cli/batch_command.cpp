@@ -48,9 +48,9 @@ int runBatch(const BatchFlags& flags) {
     return fail(read.error().message);
   }
   const std::vector<BatchEntry> entries = std::move(read).value();
-  // PDF and SVG figures are drawn without GL: a list of only those needs no context.
+  // PDF, SVG, HTML and glTF figures are drawn without GL: a list of only those needs no context.
   const bool anyPng = std::any_of(entries.begin(), entries.end(), [](const BatchEntry& entry) {
-    return !render::vectorFormatOf(entry.output);
+    return drawsWithGl(entry.output);
   });
   Result<GlStack> made = anyPng ? createGlStack(*backend) : Result<GlStack>(GlStack{});
   if (!made) {
@@ -116,7 +116,7 @@ int runBatch(const BatchFlags& flags) {
     }
     if (const std::string warning = samplesWarning(scene.render.samples, written->samples,
                                                    scene.render.width, scene.render.height);
-        !render::vectorFormatOf(entry.output) && !warning.empty()) {
+        drawsWithGl(entry.output) && !warning.empty()) {
       std::cerr << terminalSafe(entry.where) << ": " << warning << "\n";
     }
   }

@@ -75,7 +75,7 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
   // A PDF or SVG is drawn through Cairo, with no GL context (but for a detailed body's raster
   // layer, which makes its own).
   GlStack gl;
-  if (!vector) {
+  if (drawsWithGl(flags.output)) {
     Result<render::Backend> backend = chooseBackend(flags.figure.backend);
     if (!backend) {
       return fail(backend.error().message);
@@ -103,7 +103,8 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
   if (!written) {
     return fail(written.error().message);
   }
-  stage(vector ? "drawn and written" : "rendered and written");
+  const bool raster = drawsWithGl(flags.output);
+  stage(raster ? "rendered and written" : "drawn and written");
   for (const std::string& warning : figureWarnings(in)) {
     std::cerr << "rotviz: warning: " << terminalSafe(warning) << "\n";
   }
@@ -112,13 +113,15 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
   }
   if (const std::string warning =
           samplesWarning(in.render.samples, written->samples, in.render.width, in.render.height);
-      !vector && !warning.empty()) {
+      raster && !warning.empty()) {
     std::cerr << warning << "\n";
   }
   if (flags.figure.verbose) {
     std::cerr << "rotviz: wrote " << terminalSafe(flags.output) << " (";
     if (vector) {
       std::cerr << written->bytes << " bytes, " << written->polygons << " polygons and strokes";
+    } else if (!raster) {
+      std::cerr << written->bytes << " bytes";
     } else {
       std::cerr << written->width << "x" << written->height;
     }

@@ -6,7 +6,8 @@ add_library(rotviz_pipeline json_writer.cpp resolved_scene.cpp print_scene.cpp o
                             frames.cpp
                             render_scene.cpp
                             sequence.cpp video.cpp batch.cpp terminal.cpp comparison.cpp
-                            solve_report.cpp latex.cpp watch.cpp still.cpp animate.cpp override_flags.cpp)
+                            solve_report.cpp latex.cpp watch.cpp still.cpp animate.cpp override_flags.cpp
+                            web_figure.cpp)
 add_library(rotviz::pipeline ALIAS rotviz_pipeline)
 set_target_properties(rotviz_pipeline PROPERTIES EXPORT_NAME pipeline OUTPUT_NAME rotviz_pipeline)
 target_include_directories(rotviz_pipeline PUBLIC

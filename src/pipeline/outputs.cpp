@@ -12,6 +12,7 @@
 
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/vector.hpp"
+#include "rotviz/render/web.hpp"
 
 namespace rotviz {
 
@@ -189,11 +190,11 @@ Result<void> checkImageOutput(const std::string& flag, const std::string& path) 
 }
 
 Result<void> checkFigureName(const std::string& flag, const std::string& path) {
-  if (!render::vectorFormatOf(path)) {
+  if (!render::vectorFormatOf(path) && !render::webFormatOf(path)) {
     if (const Result<void> name = image::checkImageFileName(path); !name) {
       const std::string& what = name.error().message;
       return Error{flag + ": " + what.substr(0, what.rfind(" (")) +
-                   " (it writes .png, .pdf and .svg figures)"};
+                   " (it writes .png, .pdf, .svg, .html and .glb figures)"};
     }
   }
   return {};

@@ -11,7 +11,9 @@
 #include "rotviz/image/temporaries.hpp"
 #include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/outputs.hpp"
+#include "rotviz/pipeline/render_scene.hpp"
 #include "rotviz/render/vector.hpp"
+#include "rotviz/render/web.hpp"
 
 namespace rotviz {
 namespace {
@@ -59,6 +61,16 @@ Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
     }
     if (Result<void> ok = checkOutputFolder("--latex", output + "_tex"); !ok) {
       return ok;
+    }
+  }
+  if (render::webFormatOf(output)) {
+    if (!files.overlay.empty()) {
+      return Error{"--overlay: puts TeX labels over a PNG: -o names " + output +
+                   " (a web page typesets its own labels)"};
+    }
+    if (!in.manifest.empty()) {
+      return Error{"--manifest: describes a PNG, PDF or SVG figure: -o names " + output +
+                   " (a web page and a glTF file carry their anchors inside)"};
     }
   }
   if (!files.overlay.empty()) {
@@ -119,6 +131,12 @@ Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files
   const std::vector<std::pair<std::string, std::string>> flags = {{"--manifest", in.manifest},
                                                                   {"--overlay", files.overlay}};
   WrittenStill written;
+  if (const std::optional<render::WebFormat> web = render::webFormatOf(files.output)) {
+    ROTVIZ_TRY_ASSIGN(std::string bytes, renderSceneWeb(in, *web, files.output));
+    ROTVIZ_TRY(writeAll({image::bytesOf(files.output, bytes)}, flags, namesFlags));
+    written.bytes = bytes.size();
+    return written;
+  }
   if (const std::optional<render::VectorFormat> format = render::vectorFormatOf(files.output)) {
     Result<RenderedVector> drawn = renderSceneVector(in, files.output, *format, files.latex,
                                                      gl != nullptr ? gl->renderer.get() : nullptr);

@@ -22,6 +22,7 @@
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/comparison.hpp"
 #include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/override_flags.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
@@ -285,8 +286,8 @@ class Scene {
       }
       throw Failure{error, Kind::Scene};
     }
-    // A PNG is drawn on the shared stack; a PDF or SVG on it where there is one.
-    const GlTurn gl(!render::vectorFormatOf(path));
+    // A PNG is drawn on the shared stack; a PDF, SVG, HTML page or glTF on it where there is one.
+    const GlTurn gl(drawsWithGl(path));
     (void)valueOr(writeStill(in, files, gl.stack(), false), Kind::Render);
   }
 

@@ -5,7 +5,8 @@
 #            the backends share (rotviz/render/layout.hpp);
 #   gl/      rotviz::render_gl      the GL backend: contexts (OSMesa, EGL), GL objects, shaders,
 #            the frame passes, the read-back, the Renderer;
-#   vector/  rotviz::render_vector  the vector backend: Cairo pages (PDF, SVG), hidden surfaces.
+#   vector/  rotviz::render_vector  the vector backend: Cairo pages (PDF, SVG), hidden surfaces;
+#   web/     rotviz::render_web     the web backend: the HTML page (three.js, KaTeX) and glTF.
 # A unit includes another folder's private header only where its target puts that folder on
 # its include path: gl and vector see layout's private headers, layout sees neither of theirs,
 # and only gl has the GL and EGL headers' folders, only vector Cairo's.
@@ -19,11 +20,12 @@ target_include_directories(rotviz_render_layout_internal INTERFACE
 add_subdirectory(layout)
 add_subdirectory(gl)
 add_subdirectory(vector)
+add_subdirectory(web)
 
 # All three, as one target: what the pipeline, the CLI and users' projects link.
 add_library(rotviz_render INTERFACE)
 add_library(rotviz::render ALIAS rotviz_render)
 set_target_properties(rotviz_render PROPERTIES EXPORT_NAME render)
 target_link_libraries(rotviz_render INTERFACE rotviz::render_layout rotviz::render_gl
-                                              rotviz::render_vector)
+                                              rotviz::render_vector rotviz::render_web)
 install(TARGETS rotviz_render EXPORT rotvizTargets)

@@ -183,6 +183,7 @@ void addCoordinateAxes(Figure& figure, const FigureOptions& options, double leng
     const Color& gray = paletteOf(options).coordinateAxes;
     Arrow axis{-0.3 * axisLength * e, axisLength * e, gray, 0.004 * length};
     axis.cased = false;
+    axis.part = std::string("axis:") + names[k];
     figure.arrows.push_back(axis);
     if (options.labels.axes) {
       addLabel(figure, options, names[k], names[k], axisLength * e, Eigen::Vector3d::Zero(), gray);
@@ -198,6 +199,7 @@ void addBodyTriad(Figure& figure, const Palette& palette, const Eigen::Affine3d&
         corner + 0.3 * length * (placement.linear() * Eigen::Vector3d::Unit(k)).normalized();
     Arrow arrow{pose * corner, pose * tip, palette.triad[k], 0.006 * length};
     arrow.moves = moves;
+    arrow.part = std::string(moves ? "triad_after:" : "triad_before:") + "xyz"[k];
     figure.arrows.push_back(arrow);
   }
 }

@@ -270,6 +270,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
   // What stays.
   addCoordinateAxes(figure, options, length);
   figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vi, palette.vi, 0.012 * length});
+  figure.arrows.back().part = "v_i";
   label("v_i", labelText(options.labels.vi, "v_i"), vi, Eigen::Vector3d::Zero(), palette.vi);
   figure.anchors["origin"] = Eigen::Vector3d::Zero();
   figure.anchors["vi_tip"] = vi;
@@ -278,6 +279,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
   if (result.axis() && mode != StepsMode::Factors) {
     const Eigen::Vector3d tip = 1.25 * length * *result.axis();
     figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), tip, palette.axis, 0.014 * length});
+    figure.arrows.back().part = "axis";
     figure.anchors["axis_tip"] = tip;
     // Tseng calls the unit axial rotational vector p; Dubeau's improper T(σ, n, θ) uses n.
     label("axis", labelText(options.labels.axis, result.isProper() ? "p" : "n"), tip,
@@ -289,6 +291,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
         const Eigen::Vector3d tip = 1.1 * length * *axis;
         figure.arrows.push_back(
             Arrow{Eigen::Vector3d::Zero(), tip, palette.faintAxis, 0.006 * length});
+        figure.arrows.back().part = "axis:n_" + std::to_string(i + 1);
         label("n_" + std::to_string(i + 1), "n_" + std::to_string(i + 1), tip,
               Eigen::Vector3d::Zero(), palette.faintAxis);
       }
@@ -298,6 +301,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
     if (step.transform.axis() && !step.transform.isProper()) {
       figure.discs.push_back(
           Disc{Eigen::Vector3d::Zero(), *step.transform.axis(), 1.15 * length, palette.mirror});
+      figure.discs.back().part = "mirror";
     }
   }
   const std::shared_ptr<const MeshData> body =
@@ -305,6 +309,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
   const Eigen::Affine3d placement = bodyPlacement(body ? *body : *wedgeMesh(), vi, options.body);
   if (body) {
     figure.meshes.push_back(MeshInstance{body, placement, palette.bodyBefore, true});
+    figure.meshes.back().part = "body_before";
   }
   const bool improper = std::any_of(played.steps.begin(), played.steps.end(),
                                     [](const auto& s) { return !s.transform.isProper(); });
@@ -327,6 +332,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
     if (radius > 1e-6 * length && swept > 1e-9) {
       Arc arc{center, n, from, swept, color, tube * length};
       arc.moves = true;
+      arc.part = "arc:" + name;
       figure.arcs.push_back(arc);
       const Eigen::Vector3d middle = center + rodrigues(1, n, 0.5 * swept) * (from - center);
       figure.anchors["arc_mid"] = middle;
@@ -339,6 +345,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
       if ((turned - now).norm() > 1e-6 * length) {
         Arrow drop{turned, now, color, 0.004 * length};
         drop.moves = true;
+        drop.part = "drop:" + name;
         figure.arrows.push_back(drop);
       }
     }
@@ -364,6 +371,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
       const Color color = between(palette.vi, palette.vf);
       Arrow tip{Eigen::Vector3d::Zero(), start, color, 0.010 * length};
       tip.moves = true;
+      tip.part = key;
       figure.arrows.push_back(tip);
       figure.anchors[key] = start;
       label(key, stepLabel(i + 1), start, Eigen::Vector3d::Zero(), color);
@@ -379,6 +387,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
   Arrow moving{Eigen::Vector3d::Zero(), v, palette.vf, 0.012 * length};
   moving.moves = true;
   moving.emphasised = true;
+  moving.part = frame ? "v" : "v_f";
   figure.arrows.push_back(moving);
   if (frame) {
     label("v", t >= 1.0 ? labelText(options.labels.vf, "v_f") : "v", v, Eigen::Vector3d::Zero(),
@@ -392,6 +401,7 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
     moved.linear() = pose.matrix;
     MeshInstance after{body, moved * placement, palette.bodyAfter, true};
     after.moves = true;
+    after.part = "body_after";
     figure.meshes.push_back(after);
   }
   if (improper) {

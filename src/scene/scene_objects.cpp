@@ -135,6 +135,7 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
         const Color color = o.color.value_or(o.transformed ? palette.vf : palette.vi);
         Arrow arrow{m * o.from, m * o.to, color, 0.012 * unit * o.lineWidth};
         arrow.moves = moves;
+        arrow.part = name;
         figure.arrows.push_back(arrow);
         label(o.label, m * o.to, m * o.from, color);
         figure.anchors[name + "_tip"] = m * o.to;
@@ -143,6 +144,7 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
       case SceneObject::Kind::Point: {
         const Color color = o.color.value_or(palette.arc);
         figure.points.push_back(Point{m * o.at, o.size > 0.0 ? o.size : 0.03 * unit, color, moves});
+        figure.points.back().part = name;
         label(o.label, m * o.at, Eigen::Vector3d::Zero(), color);
         figure.anchors[name] = m * o.at;
         break;
@@ -154,6 +156,7 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
         Disc disc{m * o.at, (m * o.normal).normalized(), o.size > 0.0 ? o.size : unit,
                   o.color.value_or(palette.mirror)};
         disc.moves = moves;
+        disc.part = name;
         figure.discs.push_back(disc);
         break;
       }
@@ -168,6 +171,7 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
           arc.axis = -arc.axis;
         }
         arc.moves = moves;
+        arc.part = name;
         figure.arcs.push_back(arc);
         const Eigen::Vector3d middle =
             arc.center + rodrigues(1, arc.axis, 0.5 * arc.angleRad) * (arc.start - arc.center);
@@ -183,6 +187,7 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
             arrow.color = *o.color;
           }
           arrow.moves = moves;
+          arrow.part = name + ":" + "xyz"[k];
           figure.arrows.push_back(arrow);
         }
         label(o.label, m * o.at, m * (o.at + Eigen::Vector3d::Constant(length)),
@@ -205,6 +210,7 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
                           carried * pose * figure_parts::objectFit(*o.mesh, o.up, o.fit, o.scale),
                           color, true};
         mesh.moves = moves;
+        mesh.part = name;
         figure.meshes.push_back(mesh);
         break;
       }

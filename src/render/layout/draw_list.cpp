@@ -424,6 +424,17 @@ bool StaticLayerKey::operator==(const StaticLayerKey& other) const {
          items == other.items;
 }
 
+namespace {
+
+// Names the items from `first` on after the figure's part they draw.
+void named(std::vector<DrawItem>& items, std::size_t first, const std::string& part) {
+  for (std::size_t i = first; i < items.size(); ++i) {
+    items[i].part = part;
+  }
+}
+
+}  // namespace
+
 DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index) {
   DrawList list;
   const RenderOptions& options = plan.options;
@@ -434,16 +445,20 @@ DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index
   for (const Arrow& a : figure.arrows) {
     const StrokeWidth w = strokeWidth(figure, a.shaftRadius, a.cased, a.color.a,
                                       0.5 * (a.from + a.to), framing, options);
+    const std::size_t first = items.size();
     addArrow(items, a, figure.casing, w.radius, w.rim, framing);
     HeadBox marker = addSightMarker(items, a, figure.casing, w.radius, w.rim, framing, options);
     if (!marker.box.isEmpty()) {
       markers.push_back(std::move(marker));
     }
+    named(items, first, a.part);
   }
   for (const Arc& arc : figure.arcs) {
     const StrokeWidth w =
         strokeWidth(figure, arc.tubeRadius, arc.cased, arc.color.a, arc.start, framing, options);
+    const std::size_t first = items.size();
     addArc(items, arc, figure.casing, w.radius, w.rim);
+    named(items, first, arc.part);
   }
   for (const MeshInstance& m : figure.meshes) {
     DrawItem item;
@@ -457,16 +472,19 @@ DrawList buildDrawList(const Figure& figure, const SequencePlan& plan, int index
     item.specular = 0.35f;
     item.outline = m.outline;
     item.moves = m.moves;
+    item.part = m.part;
     items.push_back(std::move(item));
   }
   for (const Point& p : figure.points) {
     items.push_back(unitItem(Shape::Sphere,
                              placed(p.center, Eigen::Matrix3d::Identity() * p.radius), p.color,
                              0.3f, false, p.moves));
+    items.back().part = p.part;
   }
   for (const Disc& d : figure.discs) {
     items.push_back(unitItem(Shape::Disc, placed(d.center, alignZ(d.normal) * d.radius), d.color,
                              0.0f, false, d.moves));
+    items.back().part = d.part;
   }
   for (DrawItem& item : items) {
     item.depth = -(framing.view * item.model.col(3)).z();

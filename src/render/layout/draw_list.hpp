@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "framing.hpp"
@@ -85,6 +86,7 @@ struct DrawItem {
   bool emphasised = false;   // Arrow::emphasised: its hidden part drawn strong
   const Arc* arc = nullptr;  // the arc whose tube this is
   double depth = 0.0;        // view-space distance of its origin, for sorting translucent items
+  std::string part;          // the figure's part it draws (Arrow::part …), for named outputs
 };
 
 // The ink of an item's outline: dark, and fainter on a translucent body.

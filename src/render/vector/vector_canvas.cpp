@@ -13,6 +13,7 @@
 #include <map>
 #include <utility>
 
+#include "rotviz/base/base64.hpp"
 #include "text.hpp"
 
 namespace rotviz::render {
@@ -206,23 +207,6 @@ std::string opacity(const char* property, const Color& c) {
                       : std::string(";") + property + ":" + number(alpha / 255.0, 4);
 }
 
-std::string base64(const std::vector<std::uint8_t>& bytes) {
-  static constexpr std::string_view kDigits =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t n = (static_cast<std::uint32_t>(bytes[i]) << 16) |
-                            (i + 1 < bytes.size() ? bytes[i + 1] << 8 : 0U) |
-                            (i + 2 < bytes.size() ? bytes[i + 2] : 0U);
-    out += kDigits[(n >> 18) & 63];
-    out += kDigits[(n >> 12) & 63];
-    out += i + 1 < bytes.size() ? kDigits[(n >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? kDigits[n & 63] : '=';
-  }
-  return out;
-}
-
 // A glyph's outline in font units (y up), as SVG path data.
 std::string glyphPath(FT_Face face, unsigned glyph) {
   if (FT_Load_Glyph(face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP) != 0 ||
@@ -387,11 +371,12 @@ void SvgCanvas::popClip() {
 
 void SvgCanvas::image(const image::Image& picture, const Eigen::Vector2d& corner, double scale) {
   const std::vector<std::uint8_t> png = image::encodePng(picture, image::PngCompression::Default);
-  state_->body += "<image x=\"0\" y=\"0\" width=\"" + std::to_string(picture.width) +
-                  "\" height=\"" + std::to_string(picture.height) +
-                  "\" preserveAspectRatio=\"none\" transform=\"matrix(" + number(scale, 6) +
-                  " 0 0 " + number(scale, 6) + " " + number(corner.x()) + " " + number(corner.y()) +
-                  ")\" xlink:href=\"data:image/png;base64," + base64(png) + "\"/>\n";
+  state_->body +=
+      "<image x=\"0\" y=\"0\" width=\"" + std::to_string(picture.width) + "\" height=\"" +
+      std::to_string(picture.height) + "\" preserveAspectRatio=\"none\" transform=\"matrix(" +
+      number(scale, 6) + " 0 0 " + number(scale, 6) + " " + number(corner.x()) + " " +
+      number(corner.y()) + ")\" xlink:href=\"data:image/png;base64," +
+      base64(std::string_view(reinterpret_cast<const char*>(png.data()), png.size())) + "\"/>\n";
 }
 
 std::string SvgCanvas::finish(const std::string& comment) const {

@@ -68,7 +68,12 @@ Result<void> checkNotSame(const std::string& outputFlag, const std::string& outp
 // The same as checkOutputFolder for an image: also its name must be of a format rotviz writes
 // (image::checkImageFileName).
 Result<void> checkImageOutput(const std::string& flag, const std::string& path);
-// A figure's name must be a .png image's, or a .pdf or .svg vector file's.
+// Whether a figure written to `output` is drawn through GL (a PNG), not GL-free (PDF, SVG, HTML,
+// glTF).
+bool drawsWithGl(const std::string& output);
+
+// A figure's name must be a .png image's, a .pdf or .svg vector file's, or a .html page's or a
+// .glb glTF file's.
 Result<void> checkFigureName(const std::string& flag, const std::string& path);
 // checkOutputFolder for a figure: also its name must pass checkFigureName.
 Result<void> checkFigureOutput(const std::string& flag, const std::string& path);

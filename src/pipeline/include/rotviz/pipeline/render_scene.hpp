@@ -16,6 +16,7 @@
 #include "rotviz/render/context.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/render/vector.hpp"
+#include "rotviz/render/web.hpp"
 
 namespace rotviz {
 
@@ -85,6 +86,12 @@ struct RenderedVector {
 Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::string& file,
                                          render::VectorFormat format, bool latex = false,
                                          render::Renderer* renderer = nullptr);
+
+// The still of a scene as a web page (render::writeHtmlPage: the figure, its labels and the
+// motion of `rotviz animate` on a slider) or a glTF binary (render::writeGlb), GL-free; a scene
+// of panels is refused (the error names -o and `file`).
+Result<std::string> renderSceneWeb(const ResolvedScene& in, render::WebFormat format,
+                                   const std::string& file);
 
 // The same from a scene file, read (trusted as `trust` says) and resolved with `overrides`, its
 // meshes read through `meshes`.

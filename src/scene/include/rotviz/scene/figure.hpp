@@ -42,6 +42,9 @@ struct Arrow {
   // The vector the figure is about (v_f, the moving v): where a body hides it, it is drawn at
   // full strength with its casing, not faintly.
   bool emphasised = false;
+  // What the part is, for the outputs that name their parts (a glTF node: "v_i", "axis",
+  // "arc:theta", "body_before", …); empty: unnamed.
+  std::string part{};
 };
 
 // The arc of a point's path about an axis: from `start` (a point) by angleRad about the unit
@@ -55,7 +58,8 @@ struct Arc {
   double tubeRadius = 0.008;
   bool head = true;
   bool moves = false;
-  bool cased = true;  // as Arrow::cased
+  bool cased = true;   // as Arrow::cased
+  std::string part{};  // as Arrow::part
 };
 
 struct MeshInstance {
@@ -64,6 +68,7 @@ struct MeshInstance {
   Color color;
   bool outline = true;  // dark feature edges, technical-illustration style
   bool moves = false;
+  std::string part{};  // as Arrow::part
 };
 
 // A flat disc (the mirror plane of an improper transformation).
@@ -73,6 +78,7 @@ struct Disc {
   double radius = 1.0;
   Color color;
   bool moves = false;
+  std::string part{};  // as Arrow::part
 };
 
 // A point, drawn as a small sphere.
@@ -81,6 +87,7 @@ struct Point {
   double radius = 0.02;
   Color color;
   bool moves = false;
+  std::string part{};  // as Arrow::part
 };
 
 // The most characters (UTF-8 code points) of a label's or a title's markup.

@@ -1,0 +1,48 @@
+#include <filesystem>
+#include <string>
+
+#include "rotviz/pipeline/outputs.hpp"
+#include "rotviz/pipeline/panels.hpp"
+#include "rotviz/pipeline/render_scene.hpp"
+#include "rotviz/pipeline/sequence.hpp"
+#include "rotviz/render/web.hpp"
+
+namespace rotviz {
+
+bool drawsWithGl(const std::string& output) {
+  return !render::vectorFormatOf(output) && !render::webFormatOf(output);
+}
+
+Result<std::string> renderSceneWeb(const ResolvedScene& in, render::WebFormat format,
+                                   const std::string& file) {
+  if (!in.panels.empty()) {
+    return Error{"-o: " + file +
+                 ": a web page or glTF file draws one figure, not a scene's panels (draw those "
+                 "to a .png, .pdf or .svg)"};
+  }
+  if (format == render::WebFormat::Glb) {
+    return render::writeGlb(sceneFigure(in), in.render);
+  }
+  render::WebPage page{sceneFigure(in), in.render};
+  page.name = std::filesystem::path(file).filename().string();
+  if (in.scene && !in.scene->title.empty()) {
+    const Color ink =
+        page.still.labels.empty() ? Color{0.1f, 0.1f, 0.1f, 1.0f} : page.still.labels.front().color;
+    page.title = render::WebTitle{in.scene->title, 0.6 * titleBandHeight(in.render.height), ink};
+  }
+  ROTVIZ_TRY_ASSIGN(AnimationValues values,
+                    resolveAnimation(in.scene ? in.scene->animation : SceneFile::Animation{}, {}));
+  render::WebMotion motion;
+  for (int k = 0; k < render::kWebMotionFrames; ++k) {
+    motion.frames.push_back(
+        sceneFrame(in, static_cast<double>(k) / (render::kWebMotionFrames - 1)));
+  }
+  for (int k = 0; k < values.timeline.totalFrames(); ++k) {
+    motion.played.push_back(values.timeline.parameter(k));
+  }
+  motion.fps = values.fps;
+  page.motion = std::move(motion);
+  return render::writeHtmlPage(page);
+}
+
+}  // namespace rotviz
