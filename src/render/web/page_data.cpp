@@ -325,16 +325,23 @@ Result<std::string> webPageData(const WebPage& page) {
             kWebLimits, n, [&](int k) { return motion.frames[static_cast<std::size_t>(k)]; },
             [&](int) { return options.camera; }, options, all));
     std::string frames = "[";
+    std::string first;
+    bool moves = false;  // whether any frame differs from the first: else no slider
     for (int k = 0; k < n; ++k) {
       const Figure& figure = motion.frames[static_cast<std::size_t>(k)];
-      frames +=
-          std::string(k > 0 ? "," : "") + writer.frame(figure, buildDrawList(figure, plan, k));
+      const std::string frame = writer.frame(figure, buildDrawList(figure, plan, k));
+      first = k == 0 ? frame : first;
+      moves = moves || frame != first;
+      frames += (k > 0 ? "," : "") + frame;
     }
     frames += "]";
     const Framing& framing = plan.framing(0);
-    out += ",\"motion\":{\"view\":" + matrixJson(framing.view) +
-           ",\"projection\":" + matrixJson(framing.projection) + ",\"fps\":" + number(motion.fps) +
-           ",\"played\":" + numbers(motion.played) + ",\"frames\":" + frames + "}";
+    if (moves) {
+      out += ",\"motion\":{\"view\":" + matrixJson(framing.view) +
+             ",\"projection\":" + matrixJson(framing.projection) +
+             ",\"fps\":" + number(motion.fps) + ",\"played\":" + numbers(motion.played) +
+             ",\"frames\":" + frames + "}";
+    }
   }
   if (page.title) {
     out += ",\"title\":{\"text\":" + jsonString(page.title->text) +

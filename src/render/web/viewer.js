@@ -365,7 +365,7 @@ void main() {
       root.dataset.frame = state.frame === null ? 'still' : String(state.frame);
       root.dataset.t = state.t === null ? '' : String(state.t);
       root.dataset.drawn = String(Number(root.dataset.drawn || 0) + 1);
-      root.dataset.calls = String(renderer.info.render.calls);
+      root.dataset.requests = String(performance.getEntriesByType('resource').length);
     };
     const redraw = () => {
       if (!pending) {
@@ -553,6 +553,7 @@ void main() {
       });
       controls.appendChild(slider);
       readout = document.createElement('output');
+      readout.textContent = 't = 1';
       controls.appendChild(readout);
     }
 
@@ -564,6 +565,11 @@ void main() {
     }
 
     const fragment = new URLSearchParams(window.location.hash.slice(1));
+    if (fragment.has('view')) {  // #view=30,10: turned by 30° about z and 10° up from the start
+      const turn = fragment.get('view').split(',').map(Number);
+      state.azimuth = (turn[0] || 0) * Math.PI / 180.0;
+      state.elevation = (turn[1] || 0) * Math.PI / 180.0;
+    }
     if (data.motion && fragment.has('t')) {
       showT(Number(fragment.get('t')));
     }

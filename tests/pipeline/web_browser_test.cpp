@@ -1,0 +1,353 @@
+// The HTML page in a real browser: Debian's Chromium, headless (WebGL through SwiftShader), opens
+// each page from file:// with every host name unresolvable. Its screenshot at the start view is
+// the PNG the GL renderer draws of the same scene, but for at most 3% of the pixels outside the
+// labels' boxes (pixelmatch's threshold 0.1); the slider at t = 0.5 is `rotviz animate`'s middle
+// frame the same way; each label's box, read back from the page (the viewer writes it as a data
+// attribute), lies within 2 px of the manifest's, with its typeset text inside it. The page
+// writes nothing to the console, requests nothing, and shows a label's markup as text.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "../render/gl_environment.hpp"
+#include "../support/tools.hpp"
+#include "rotviz/image/diff.hpp"
+#include "rotviz/image/image.hpp"
+#include "rotviz/pipeline/render_scene.hpp"
+#include "rotviz/pipeline/sequence.hpp"
+
+namespace rotviz {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr double kMaxDifferingRatio = 0.03;
+constexpr double kMaxBoxDistancePx = 2.0;
+constexpr int kWidth = 640;
+constexpr int kHeight = 480;
+
+fs::path workFolder() {
+  static const fs::path folder = test::testFolder("rotviz-web-test");
+  return folder;
+}
+
+struct Browsed {
+  image::Image screenshot;
+  std::string dom;      // the page's <div class="rotviz" …> and its labels' elements
+  std::string console;  // what the page wrote to the console
+};
+
+// The page opened in Chromium at `fragment`: its screenshot at the figure's size and its DOM
+// after it drew, each from a run of its own with no name resolving.
+Browsed browse(const fs::path& page, const std::string& fragment = "") {
+  const fs::path profile = workFolder() / ("profile-" + page.stem().string());
+  const std::string common =
+      std::string(ROTVIZ_CHROMIUM) +
+      " --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader"
+      " --hide-scrollbars --disable-gpu-sandbox --no-first-run --user-data-dir='" +
+      profile.string() +
+      "' --host-resolver-rules='MAP * ~NOTFOUND' --window-size=" + std::to_string(kWidth) + "," +
+      std::to_string(kHeight) + " --virtual-time-budget=20000 --enable-logging=stderr --v=0 ";
+  const std::string url = "'file://" + page.string() + fragment + "'";
+  const fs::path shot = workFolder() / (page.stem().string() + "-shot.png");
+  Browsed out;
+  const std::string log = test::toolOutput(common + "--screenshot='" + shot.string() + "' " + url);
+  const std::string dom = test::toolOutput(common + "--dump-dom " + url);
+  const std::regex element(R"(<div class="rotviz(-label)?" [^>]*>)");
+  for (std::sregex_iterator it(dom.begin(), dom.end(), element), end; it != end; ++it) {
+    out.dom += it->str() + "\n";
+  }
+  for (const std::string* text : {&log, &dom}) {
+    std::size_t at = 0;
+    while ((at = text->find(":CONSOLE", at)) != std::string::npos) {
+      const std::size_t end = text->find('\n', at);
+      out.console += text->substr(at, end - at) + "\n";
+      at = end;
+    }
+  }
+  Result<image::Image> read = image::readPng(shot.string());
+  EXPECT_TRUE(read.ok()) << (read.ok() ? "" : read.error().message);
+  if (read.ok()) {
+    out.screenshot = std::move(read).value();
+  }
+  return out;
+}
+
+std::string attribute(const std::string& element, const std::string& name) {
+  const std::regex pattern(name + "=\"([^\"]*)\"");
+  std::smatch match;
+  return std::regex_search(element, match, pattern) ? match[1].str() : std::string();
+}
+
+std::vector<double> numbersOf(const std::string& text) {
+  std::vector<double> out;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t used = 0;
+    out.push_back(std::stod(text.substr(at), &used));
+    at += used + 1;
+  }
+  return out;
+}
+
+ResolvedScene resolved(const std::string& sceneText) {
+  static MeshStore meshes;
+  Result<SceneFile> file =
+      parseScene(sceneText.empty() ? "{}" : sceneText, "fig.json", ROTVIZ_TEST_DATA_DIR);
+  EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message);
+  Result<ResolvedScene> scene = resolveScene(file.ok() ? &*file : nullptr, Overrides{}, meshes);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+  ResolvedScene in = scene.ok() ? std::move(scene).value() : ResolvedScene{};
+  in.render.width = kWidth;
+  in.render.height = kHeight;
+  return in;
+}
+
+fs::path writePage(const ResolvedScene& in, const std::string& name) {
+  Result<std::string> html = renderSceneWeb(in, render::WebFormat::Html, name + ".html");
+  EXPECT_TRUE(html.ok()) << (html.ok() ? "" : html.error().message);
+  const fs::path page = workFolder() / (name + ".html");
+  test::writeBytes(page, html.ok() ? *html : std::string());
+  return page;
+}
+
+// Every label's box of a manifest's anchors, grown by 3 pixels.
+std::vector<image::Region> labelBoxes(const json& anchors) {
+  std::vector<image::Region> out;
+  for (const auto& [name, anchor] : anchors.items()) {
+    if (anchor.contains("text_box")) {
+      const json& b = anchor["text_box"];
+      out.push_back(
+          {static_cast<int>(b[0].get<double>()) - 3, static_cast<int>(b[1].get<double>()) - 3,
+           static_cast<int>(b[2].get<double>()) + 7, static_cast<int>(b[3].get<double>()) + 7});
+    }
+  }
+  return out;
+}
+
+void expectMatches(const image::Image& expected, const Browsed& page, const json& anchors,
+                   const std::string& name) {
+  ASSERT_EQ(page.screenshot.width, expected.width) << name;
+  ASSERT_EQ(page.screenshot.height, expected.height) << name;
+  image::DiffOptions options;
+  options.ignore = labelBoxes(anchors);
+  options.makeDiffImage = true;
+  const image::DiffReport report = image::compareImages(expected, page.screenshot, options);
+  EXPECT_LE(report.diffRatio, kMaxDifferingRatio)
+      << name << ": " << report.diffPixels << " pixels differ";
+  std::cout << name << ": " << report.diffPixels << " of " << expected.width * expected.height
+            << " pixels differ outside the labels (" << 100.0 * report.diffRatio << "%)\n";
+  if (report.diffRatio > kMaxDifferingRatio) {
+    fs::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
+    const std::string out = std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/web-" + name;
+    (void)image::writePng(expected, out + ".expected.png");
+    (void)image::writePng(page.screenshot, out + ".actual.png");
+    (void)image::writePng(report.diffImage, out + ".diff.png");
+    ADD_FAILURE() << "images in " << out << ".*.png";
+  }
+  // The labels where the manifest has them, their typeset text inside their boxes.
+  std::size_t labels = 0;
+  const std::regex label(R"(<div class="rotviz-label" [^>]*>)");
+  for (std::sregex_iterator it(page.dom.begin(), page.dom.end(), label), end; it != end; ++it) {
+    const std::string element = it->str();
+    const std::string labelName = attribute(element, "data-name");
+    ASSERT_TRUE(anchors.contains(labelName)) << labelName;
+    const json& box = anchors[labelName]["text_box"];
+    const std::vector<double> shown = numbersOf(attribute(element, "data-box"));
+    const std::vector<double> ink = numbersOf(attribute(element, "data-ink"));
+    ASSERT_EQ(shown.size(), 4U) << element;
+    ASSERT_EQ(ink.size(), 4U) << element;
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_NEAR(shown[k], box[k].get<double>(), kMaxBoxDistancePx) << name << " " << labelName;
+    }
+    EXPECT_GE(ink[0], shown[0] - kMaxBoxDistancePx) << labelName;
+    EXPECT_GE(ink[1], shown[1] - kMaxBoxDistancePx) << labelName;
+    EXPECT_LE(ink[0] + ink[2], shown[0] + shown[2] + kMaxBoxDistancePx) << labelName;
+    EXPECT_LE(ink[1] + ink[3], shown[1] + shown[3] + kMaxBoxDistancePx) << labelName;
+    EXPECT_GT(ink[2] * ink[3], 0.25 * shown[2] * shown[3]) << labelName;  // it is not empty
+    ++labels;
+  }
+  EXPECT_GE(labels, 5U) << name;
+  const std::string root = page.dom.substr(0, page.dom.find('\n'));
+  EXPECT_EQ(attribute(root, "data-errors"), "") << attribute(root, "data-error");
+  EXPECT_EQ(attribute(root, "data-requests"), "0") << name;
+  EXPECT_NE(attribute(root, "data-drawn"), "") << name;
+  EXPECT_EQ(page.console, "") << name;
+}
+
+struct Case {
+  const char* name;
+  const char* scene;
+};
+
+class PageMatchesPng : public ::testing::TestWithParam<Case> {};
+
+TEST_P(PageMatchesPng, WithinThreePercentOutsideTheLabels) {
+  const Case& c = GetParam();
+  const ResolvedScene in = resolved(c.scene);
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  ASSERT_NE(gl.renderer, nullptr);
+  Result<RenderedScene> png = renderScene(in, *gl.renderer, *gl.context, "fig");
+  ASSERT_TRUE(png.ok()) << png.error().message;
+  const Browsed page = browse(writePage(in, c.name));
+  expectMatches(png->image, page, json::parse(png->manifest)["anchors"], c.name);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Figures, PageMatchesPng,
+    ::testing::Values(
+        Case{"default", ""},
+        Case{"improper", R"({"rotation": {"axis": [1, 1, 1], "angle": 100, "improper": true}})"},
+        Case{"composition", R"({"rotation": [{"axis": [1, 0, 0], "angle": 60},
+                                              {"axis": [0, 0, 1], "angle": 90}]})"},
+        Case{"mesh", R"({"mesh": "meshes/box.obj", "rotation": {"axis": [0, 1, 1], "angle": 70},
+                          "camera": {"view": [30, 35]}})"}),
+    [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
+
+// The slider at t = 0.5 (#t=0.5) shows the middle frame of `rotviz animate --frames 61`.
+TEST(PageMotion, HalfWayIsAnimatesMiddleFrame) {
+  const ResolvedScene in = resolved("");
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  ASSERT_NE(gl.renderer, nullptr);
+  AnimationOverrides overrides;
+  overrides.frames = 61;
+  Result<AnimationValues> values = resolveAnimation(SceneFile::Animation{}, overrides);
+  ASSERT_TRUE(values.ok());
+  Result<FrameLayout> made = frameLayout(in, *gl.renderer);
+  ASSERT_TRUE(made.ok()) << made.error().message;
+  FrameLayout layout = std::move(made).value();
+  std::vector<int> all(61);
+  for (int k = 0; k < 61; ++k) {
+    all[static_cast<std::size_t>(k)] = k;
+  }
+  ASSERT_TRUE(planParts(layout, in, *values, *gl.renderer, all).ok());
+  render::RenderedImage frame;
+  render::RenderedImage scratch;
+  Result<std::vector<ManifestPart>> parts =
+      drawFrame(layout, in, *values, 30, *gl.renderer, frame, scratch);
+  ASSERT_TRUE(parts.ok()) << parts.error().message;
+  json anchors = json::object();
+  for (const auto& [name, anchor] : parts->front().anchors) {
+    if (anchor.textBox) {
+      anchors[name]["text_box"] = {(*anchor.textBox)[0], (*anchor.textBox)[1], (*anchor.textBox)[2],
+                                   (*anchor.textBox)[3]};
+    }
+  }
+  const Browsed page = browse(writePage(in, "half"), "#t=0.5");
+  EXPECT_NE(page.dom.find("data-frame=\"30\""), std::string::npos) << page.dom;
+  expectMatches(frame.image, page, anchors, "half");
+}
+
+// Turned (#view=40,15: 40° about the vertical through the figure's centre, 15° up), each label
+// keeps its place beside its anchor: its box moves as the anchor's projection does, worked out
+// here from the page's own camera and centre.
+TEST(PageTurned, LabelsFollowTheirAnchors) {
+  const ResolvedScene in = resolved("");
+  Result<std::string> data = render::webPageData(render::WebPage{sceneFigure(in), in.render});
+  ASSERT_TRUE(data.ok());
+  const json page = json::parse(*data);
+  Eigen::Matrix4d view;
+  Eigen::Matrix4d projection;
+  for (int k = 0; k < 16; ++k) {
+    view(k % 4, k / 4) = page["still"]["view"][k].get<double>();
+    projection(k % 4, k / 4) = page["still"]["projection"][k].get<double>();
+  }
+  const Eigen::Vector3d centre(page["centre"][0].get<double>(), page["centre"][1].get<double>(),
+                               page["centre"][2].get<double>());
+  const Eigen::Vector3d right = view.block<1, 3>(0, 0).transpose().normalized();
+  const double az = 40.0 * M_PI / 180.0;
+  const double el = 15.0 * M_PI / 180.0;
+  Eigen::Affine3d turn = Eigen::Translation3d(centre) * Eigen::AngleAxisd(el, right) *
+                         Eigen::AngleAxisd(az, Eigen::Vector3d::UnitZ()) *
+                         Eigen::Translation3d(-centre);
+  const Eigen::Matrix4d turned = view * turn.matrix();
+  const auto pixel = [&](const Eigen::Matrix4d& v, const json& world) {
+    const Eigen::Vector4d clip =
+        projection * v *
+        Eigen::Vector4d(world[0].get<double>(), world[1].get<double>(), world[2].get<double>(), 1);
+    return Eigen::Vector2d((clip.x() / clip.w() + 1) / 2 * kWidth,
+                           (1 - clip.y() / clip.w()) / 2 * kHeight);
+  };
+  const Browsed shown = browse(writePage(in, "turned"), "#view=40,15");
+  double moved = 0.0;
+  std::size_t labels = 0;
+  for (const json& label : page["still"]["frame"]["labels"]) {
+    const std::string name = label["name"];
+    const std::size_t at = shown.dom.find("data-name=\"" + name + "\"");
+    ASSERT_NE(at, std::string::npos) << name;
+    const std::string element = shown.dom.substr(at, shown.dom.find('\n', at) - at);
+    const std::vector<double> box = numbersOf(attribute(element, "data-box"));
+    ASSERT_EQ(box.size(), 4U);
+    const Eigen::Vector2d shift = pixel(turned, label["anchor"]) - pixel(view, label["anchor"]);
+    EXPECT_NEAR(box[0], label["box"][0].get<double>() + shift.x(), kMaxBoxDistancePx) << name;
+    EXPECT_NEAR(box[1], label["box"][1].get<double>() + shift.y(), kMaxBoxDistancePx) << name;
+    moved = std::max(moved, shift.norm());
+    ++labels;
+  }
+  EXPECT_GE(labels, 6U);
+  EXPECT_GT(moved, 20.0);  // it did turn
+}
+
+// What a label says is shown as text: markup, script and TeX that KaTeX refuses are not run.
+TEST(PageLabels, MarkupInALabelIsText) {
+  ResolvedScene in = resolved(R"({"figure": "none", "objects": [
+      {"type": "vector", "to": [1, 0, 0], "label": "a"},
+      {"type": "vector", "to": [0, 1, 0], "label": "b"},
+      {"type": "vector", "to": [0, 0, 1], "label": "c"}]})");
+  render::WebPage web{sceneFigure(in), in.render};
+  ASSERT_GE(web.still.labels.size(), 3U);
+  const std::vector<std::string> hostile = {"</script><script>document.title='x'</script>",
+                                            "<img src=x onerror=\"document.title='x'\">",
+                                            "\"'{{7*7}}"};
+  for (std::size_t i = 0; i < hostile.size(); ++i) {
+    web.still.labels[i].text = hostile[i];
+    web.still.labels[i].tex = i == 2 ? "\\href{javascript:alert(1)}{x}" : hostile[i];
+  }
+  web.name = "labels.html";
+  Result<std::string> html = render::writeHtmlPage(web);
+  ASSERT_TRUE(html.ok()) << html.error().message;
+  const fs::path file = workFolder() / "labels.html";
+  test::writeBytes(file, *html);
+  const fs::path profile = workFolder() / "profile-labels-dom";
+  const std::string dom = test::toolOutput(
+      std::string(ROTVIZ_CHROMIUM) +
+      " --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader"
+      " --user-data-dir='" +
+      profile.string() +
+      "' --host-resolver-rules='MAP * ~NOTFOUND' --virtual-time-budget=20000 --dump-dom 'file://" +
+      file.string() + "' 2>/dev/null");
+  EXPECT_NE(dom.find("<title>labels.html</title>"), std::string::npos);  // no script renamed it
+  // The labels' layer: from it to the controls under the figure.
+  const std::size_t from = dom.find("class=\"rotviz-labels\"");
+  const std::size_t to = dom.find("class=\"rotviz-controls\"");
+  ASSERT_TRUE(from != std::string::npos && to != std::string::npos && from < to);
+  const std::string layer = dom.substr(from, to - from);
+  EXPECT_EQ(layer.find("<img"), std::string::npos) << layer;
+  EXPECT_EQ(layer.find("onerror="), std::string::npos) << layer;
+  EXPECT_EQ(layer.find("<script"), std::string::npos) << layer;
+  EXPECT_EQ(layer.find("javascript:"), std::string::npos) << layer;
+  std::size_t labels = 0;
+  for (std::size_t at = layer.find("class=\"rotviz-label\""); at != std::string::npos;
+       at = layer.find("class=\"rotviz-label\"", at + 1)) {
+    ++labels;
+  }
+  EXPECT_EQ(labels, hostile.size());
+}
+
+// The capture of the console is real: a page that writes to it is seen to.
+TEST(PageConsole, TheProbeSeesAConsoleError) {
+  const fs::path probe = workFolder() / "probe.html";
+  test::writeBytes(probe, "<!DOCTYPE html><script>console.error('probe')</script>");
+  const Browsed page = browse(probe);
+  EXPECT_NE(page.console.find("probe"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rotviz
