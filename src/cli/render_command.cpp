@@ -184,13 +184,14 @@ std::function<int()> addRenderCommand(CLI::App& app) {
   auto flags = std::make_shared<RenderFlags>();
   CLI::App* render = app.add_subcommand(
       "render",
-      "Draw the figure of a rotation into a PNG, PDF or SVG file, chosen by -o's extension "
+      "Draw the figure of a rotation into a PNG, PDF, SVG, HTML or glTF file, chosen by -o's "
+      "extension "
       "(default: Tseng's v_i -> v_f example, to rotviz.png)");
   render
       ->add_option("-o,--output", flags->output,
-                   "the figure to write: a PNG, or a PDF or SVG drawn as vectors (default "
-                   "rotviz.png)")
-      ->type_name("FILE.png|.pdf|.svg");
+                   "the figure to write: a PNG, a PDF or SVG drawn as vectors, a web page the "
+                   "reader turns and plays (.html), or glTF 2.0 (.glb) (default rotviz.png)")
+      ->type_name("FILE.png|.pdf|.svg|.html|.glb");
   render
       ->add_option("--overlay", flags->overlay,
                    "with a PNG: leave its labels out (their places kept) and write FILE.tikz, a "

@@ -63,14 +63,16 @@ Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
       return ok;
     }
   }
-  if (render::webFormatOf(output)) {
+  if (const std::optional<render::WebFormat> web = render::webFormatOf(output)) {
     if (!files.overlay.empty()) {
-      return Error{"--overlay: puts TeX labels over a PNG: -o names " + output +
-                   " (a web page typesets its own labels)"};
+      return Error{"--overlay: " + files.overlay + ": TeX labels go over a PNG; " + output +
+                   (web == render::WebFormat::Html ? " typesets its own labels"
+                                                   : " carries its labels' texts inside")};
     }
     if (!in.manifest.empty()) {
-      return Error{"--manifest: describes a PNG, PDF or SVG figure: -o names " + output +
-                   " (a web page and a glTF file carry their anchors inside)"};
+      return Error{"--manifest: " + in.manifest +
+                   ": a manifest describes a PNG, PDF or SVG figure; " + output +
+                   " carries its anchors inside"};
     }
   }
   if (!files.overlay.empty()) {
