@@ -19,7 +19,6 @@
 #include "rotviz/pipeline/render_scene.hpp"
 #include "rotviz/pipeline/video.hpp"
 #include "rotviz/render/vector.hpp"
-#include "rotviz/render/web.hpp"
 
 namespace rotviz {
 namespace {
@@ -54,12 +53,7 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   }
   // PDF or SVG frames: vector pages, each the whole frame.
   const std::optional<render::VectorFormat> vector = render::vectorFormatOf(pattern->name(0));
-  ROTVIZ_TRY(checkFigureOutput("-o", pattern->name(0)));
-  if (render::webFormatOf(pattern->name(0))) {
-    return Error{"-o: " + pattern->name(0) +
-                 ": animate writes PNG, PDF or SVG frames; a web page holds the whole motion on "
-                 "its slider (rotviz render -o fig.html)"};
-  }
+  ROTVIZ_TRY(checkFigureOutput("-o", pattern->name(0), true));
   if (vector && !files.video.empty()) {
     return Error{"--video: needs PNG frames, and -o names " + pattern->name(0) +
                  "; make the video from a run with PNG frames"};

@@ -189,19 +189,25 @@ Result<void> checkImageOutput(const std::string& flag, const std::string& path) 
   return checkOutputFolder(flag, path);
 }
 
-Result<void> checkFigureName(const std::string& flag, const std::string& path) {
+Result<void> checkFigureName(const std::string& flag, const std::string& path, bool frame) {
+  if (frame && render::webFormatOf(path)) {
+    return Error{flag + ": " + path +
+                 ": animate writes PNG, PDF or SVG frames; a web page holds the whole motion on "
+                 "its slider (rotviz render -o fig.html)"};
+  }
   if (!render::vectorFormatOf(path) && !render::webFormatOf(path)) {
     if (const Result<void> name = image::checkImageFileName(path); !name) {
       const std::string& what = name.error().message;
       return Error{flag + ": " + what.substr(0, what.rfind(" (")) +
-                   " (it writes .png, .pdf, .svg, .html and .glb figures)"};
+                   (frame ? " (it writes .png, .pdf and .svg frames)"
+                          : " (it writes .png, .pdf, .svg, .html and .glb figures)")};
     }
   }
   return {};
 }
 
-Result<void> checkFigureOutput(const std::string& flag, const std::string& path) {
-  if (Result<void> name = checkFigureName(flag, path); !name) {
+Result<void> checkFigureOutput(const std::string& flag, const std::string& path, bool frame) {
+  if (Result<void> name = checkFigureName(flag, path, frame); !name) {
     return name;
   }
   return checkOutputFolder(flag, path);

@@ -7,6 +7,8 @@
 // writes nothing to the console, requests nothing, and shows a label's markup as text.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -210,6 +212,44 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"mesh", R"({"mesh": "meshes/box.obj", "rotation": {"axis": [0, 1, 1], "angle": 70},
                           "camera": {"view": [30, 35]}})"}),
     [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
+
+// Translucency from views all round, below the figure too: the improper figure (its translucent
+// body before and its mirror plane, which crosses it) as the page draws it against its SVG, whose
+// hiding is exact (a BSP tree splits what crosses), rasterised by librsvg, within the same 3%.
+class PageTranslucency : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PageTranslucency, AsTheExactVectorPageFromEveryView) {
+  const std::string view = GetParam();
+  ResolvedScene in = resolved(R"({"rotation": {"axis": [1, 1, 1], "angle": 100, "improper": true},
+                                  "camera": {"view": [)" +
+                              view + "]}}");
+  in.crop = false;
+  Result<RenderedVector> svg = renderSceneVector(in, "fig", render::VectorFormat::Svg);
+  ASSERT_TRUE(svg.ok()) << svg.error().message;
+  std::string name = "view" + view;
+  name.erase(std::remove(name.begin(), name.end(), ' '), name.end());
+  std::replace(name.begin(), name.end(), ',', '_');
+  const fs::path file = workFolder() / (name + ".svg");
+  const fs::path raster = workFolder() / (name + "-svg.png");
+  test::writeBytes(file, svg->bytes);
+  test::toolOutput("rsvg-convert -w " + std::to_string(kWidth) + " -h " + std::to_string(kHeight) +
+                   " -b white '" + file.string() + "' -o '" + raster.string() + "'");
+  Result<image::Image> expected = image::readPng(raster.string());
+  ASSERT_TRUE(expected.ok()) << expected.error().message;
+  const Browsed page = browse(writePage(in, name));
+  expectMatches(*expected, page, json::parse(svg->manifest)["anchors"], name);
+}
+
+INSTANTIATE_TEST_SUITE_P(Views, PageTranslucency,
+                         ::testing::Values("-120, 25", "30, -40", "200, 10", "-60, 60", "100, -15",
+                                           "10, 5", "-150, -70", "60, 80"),
+                         [](const ::testing::TestParamInfo<const char*>& param) {
+                           std::string name = param.param;
+                           for (char& c : name) {
+                             c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           }
+                           return name;
+                         });
 
 // The slider at t = 0.5 (#t=0.5) shows the middle frame of `rotviz animate --frames 61`.
 TEST(PageMotion, HalfWayIsAnimatesMiddleFrame) {

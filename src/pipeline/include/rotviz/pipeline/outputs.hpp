@@ -74,9 +74,12 @@ bool drawsWithGl(const std::string& output);
 
 // A figure's name must be a .png image's, a .pdf or .svg vector file's, or a .html page's or a
 // .glb glTF file's.
-Result<void> checkFigureName(const std::string& flag, const std::string& path);
+// A frame of a sequence (`frame`) must be a .png, .pdf or .svg file's: a web page holds a whole
+// motion, a glTF file a still.
+Result<void> checkFigureName(const std::string& flag, const std::string& path, bool frame = false);
 // checkOutputFolder for a figure: also its name must pass checkFigureName.
-Result<void> checkFigureOutput(const std::string& flag, const std::string& path);
+Result<void> checkFigureOutput(const std::string& flag, const std::string& path,
+                               bool frame = false);
 // checkOutputFolder for a TeX file: also its name must end in `extension` (".tikz").
 Result<void> checkTexOutput(const std::string& flag, const std::string& path,
                             const std::string& extension);
