@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "rotviz/pipeline/outputs.hpp"
@@ -23,13 +24,18 @@ Result<std::string> renderSceneWeb(const ResolvedScene& in, render::WebFormat fo
   if (format == render::WebFormat::Glb) {
     return render::writeGlb(sceneFigure(in), in.render);
   }
-  render::WebPage page{sceneFigure(in), in.render};
-  page.name = std::filesystem::path(file).filename().string();
+  // A title takes the band over the figure that it takes in the PNG (frameLayout), so the page
+  // is the PNG's size and its figure the PNG's, in the same camera.
+  render::RenderOptions options = in.render;
+  std::optional<render::WebTitle> title;
   if (in.scene && !in.scene->title.empty()) {
-    const Color ink =
-        page.still.labels.empty() ? Color{0.1f, 0.1f, 0.1f, 1.0f} : page.still.labels.front().color;
-    page.title = render::WebTitle{in.scene->title, 0.6 * titleBandHeight(in.render.height), ink};
+    const int band = titleBandHeight(in.render.height);
+    options.height -= band;
+    title = render::WebTitle{in.scene->title, band, 0.6 * band, paletteFor(in.figure.theme).arc};
   }
+  render::WebPage page{sceneFigure(in), options};
+  page.name = std::filesystem::path(file).filename().string();
+  page.title = std::move(title);
   ROTVIZ_TRY_ASSIGN(AnimationValues values,
                     resolveAnimation(in.scene ? in.scene->animation : SceneFile::Animation{}, {}));
   render::WebMotion motion;

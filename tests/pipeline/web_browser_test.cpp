@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -42,13 +43,13 @@ fs::path workFolder() {
 
 struct Browsed {
   image::Image screenshot;
-  std::string dom;      // the page's <div class="rotviz" …> and its labels' elements
+  std::string dom;      // the page's <div class="rotviz" …>, its title's and its labels' elements
   std::string console;  // what the page wrote to the console
 };
 
-// The page opened in Chromium at `fragment`: its screenshot at the figure's size and its DOM
-// after it drew, each from a run of its own with no name resolving.
-Browsed browse(const fs::path& page, const std::string& fragment = "") {
+// The page opened in Chromium at `fragment`: its screenshot (at the figure's size unless a window
+// height is given) and its DOM after it drew, each from a run of its own with no name resolving.
+Browsed browse(const fs::path& page, const std::string& fragment = "", int windowHeight = kHeight) {
   const fs::path profile = workFolder() / ("profile-" + page.stem().string());
   const std::string common =
       std::string(ROTVIZ_CHROMIUM) +
@@ -56,13 +57,13 @@ Browsed browse(const fs::path& page, const std::string& fragment = "") {
       " --hide-scrollbars --disable-gpu-sandbox --no-first-run --user-data-dir='" +
       profile.string() +
       "' --host-resolver-rules='MAP * ~NOTFOUND' --window-size=" + std::to_string(kWidth) + "," +
-      std::to_string(kHeight) + " --virtual-time-budget=20000 --enable-logging=stderr --v=0 ";
+      std::to_string(windowHeight) + " --virtual-time-budget=20000 --enable-logging=stderr --v=0 ";
   const std::string url = "'file://" + page.string() + fragment + "'";
   const fs::path shot = workFolder() / (page.stem().string() + "-shot.png");
   Browsed out;
   const std::string log = test::toolOutput(common + "--screenshot='" + shot.string() + "' " + url);
   const std::string dom = test::toolOutput(common + "--dump-dom " + url);
-  const std::regex element(R"(<div class="rotviz(-label)?" [^>]*>)");
+  const std::regex element(R"(<div class="rotviz(-label|-title)?" [^>]*>)");
   for (std::sregex_iterator it(dom.begin(), dom.end(), element), end; it != end; ++it) {
     out.dom += it->str() + "\n";
   }
@@ -134,13 +135,19 @@ std::vector<image::Region> labelBoxes(const json& anchors) {
   return out;
 }
 
+// `top`: the rows of a title's band over the figure, which are left out (KaTeX's fonts are not
+// the PNG's); the figure's labels lie that much lower in the image than in the figure.
 void expectMatches(const image::Image& expected, const Browsed& page, const json& anchors,
-                   const std::string& name) {
+                   const std::string& name, int top = 0) {
   ASSERT_EQ(page.screenshot.width, expected.width) << name;
   ASSERT_EQ(page.screenshot.height, expected.height) << name;
   image::DiffOptions options;
   options.ignore = labelBoxes(anchors);
+  if (top > 0) {
+    options.ignore.push_back({0, 0, expected.width, top});
+  }
   options.makeDiffImage = true;
+  options.blend = image::Blend::White;  // a transparent PNG as it lies on the page's white
   const image::DiffReport report = image::compareImages(expected, page.screenshot, options);
   EXPECT_LE(report.diffRatio, kMaxDifferingRatio)
       << name << ": " << report.diffPixels << " pixels differ";
@@ -167,7 +174,8 @@ void expectMatches(const image::Image& expected, const Browsed& page, const json
     ASSERT_EQ(shown.size(), 4U) << element;
     ASSERT_EQ(ink.size(), 4U) << element;
     for (int k = 0; k < 4; ++k) {
-      EXPECT_NEAR(shown[k], box[k].get<double>(), kMaxBoxDistancePx) << name << " " << labelName;
+      EXPECT_NEAR(shown[k] + (k == 1 ? top : 0), box[k].get<double>(), kMaxBoxDistancePx)
+          << name << " " << labelName;
     }
     EXPECT_GE(ink[0], shown[0] - kMaxBoxDistancePx) << labelName;
     EXPECT_GE(ink[1], shown[1] - kMaxBoxDistancePx) << labelName;
@@ -210,8 +218,35 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"composition", R"({"rotation": [{"axis": [1, 0, 0], "angle": 60},
                                               {"axis": [0, 0, 1], "angle": 90}]})"},
         Case{"mesh", R"({"mesh": "meshes/box.obj", "rotation": {"axis": [0, 1, 1], "angle": 70},
-                          "camera": {"view": [30, 35]}})"}),
+                          "camera": {"view": [30, 35]}})"},
+        // The themes' colours and a transparent background (the page's white shows through,
+        // as it does where the PNG is laid on a white page).
+        Case{"dark", R"({"style": {"theme": "dark"}})"},
+        Case{"print_transparent", R"({"style": {"theme": "print"},
+                                       "image": {"background": "transparent"},
+                                       "rotation": {"axis": [0, 1, 0], "angle": 40}})"}),
     [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
+
+// A titled figure: the title takes the band over the figure that it takes in the PNG, so the page
+// has the PNG's size and the figure under the title is the PNG's (the manifest's one panel).
+TEST(PageTitle, TheTitleTakesThePngsBandOverTheSameFigure) {
+  const ResolvedScene in = resolved(R"({"title": "Tseng: v_i to v_f"})");
+  render::test::GlEnvironment& gl = render::test::glEnvironment();
+  ASSERT_NE(gl.renderer, nullptr);
+  Result<RenderedScene> png = renderScene(in, *gl.renderer, *gl.context, "fig");
+  ASSERT_TRUE(png.ok()) << png.error().message;
+  const json panel = json::parse(png->manifest)["panels"][0];
+  const int top = panel["box"][1].get<int>();
+  ASSERT_GT(top, 0);
+  const Browsed page = browse(writePage(in, "titled"));
+  expectMatches(png->image, page, panel["anchors"], "titled", top);
+  // The title is typeset (not shown as its markup) and lies within its band.
+  const std::size_t at = page.dom.find("class=\"rotviz-title\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::string element = page.dom.substr(at, page.dom.find('>', at) - at);
+  EXPECT_NE(element.find("data-typeset=\"katex\""), std::string::npos) << element;
+  EXPECT_NE(element.find("height: " + std::to_string(top) + "px"), std::string::npos) << element;
+}
 
 // Translucency from views all round, below the figure too: the improper figure (its translucent
 // body before and its mirror plane, which crosses it) as the page draws it against its SVG, whose
@@ -333,6 +368,39 @@ TEST(PageTurned, LabelsFollowTheirAnchors) {
   }
   EXPECT_GE(labels, 6U);
   EXPECT_GT(moved, 20.0);  // it did turn
+}
+
+// A dark figure's page is dark all over: its title above the figure and its controls under it lie
+// on the figure's background, in light text, not on the browser's white.
+TEST(PageTheme, ADarkFigureIsDarkUnderItsTitleAndControlsToo) {
+  ResolvedScene in = resolved(R"({"style": {"theme": "dark"}, "title": "The turn"})");
+  const Color& c = in.render.background;
+  const struct {
+    int r, g, b;
+  } bg{int(std::lround(c.r * 255.0f)), int(std::lround(c.g * 255.0f)),
+       int(std::lround(c.b * 255.0f))};
+  const Browsed page = browse(writePage(in, "dark-page"), "", kHeight + 160);
+  const image::Image& shot = page.screenshot;
+  ASSERT_EQ(shot.height, kHeight + 160);
+  const auto isBackground = [&](int x, int y) {
+    const std::uint8_t* p = shot.pixel(x, y);
+    return std::abs(p[0] - bg.r) <= 2 && std::abs(p[1] - bg.g) <= 2 && std::abs(p[2] - bg.b) <= 2;
+  };
+  // The corners: above the title, and under the controls.
+  EXPECT_TRUE(isBackground(1, 1));
+  EXPECT_TRUE(isBackground(kWidth - 2, 1));
+  EXPECT_TRUE(isBackground(1, shot.height - 2));
+  EXPECT_TRUE(isBackground(kWidth - 2, shot.height - 2));
+  // The title's text is light on it: some pixel of the title's rows is far brighter.
+  const std::string root = page.dom.substr(0, page.dom.find('\n'));
+  EXPECT_NE(root.find("color-scheme: dark"), std::string::npos) << root;
+  int brightest = 0;
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      brightest = std::max(brightest, int(shot.pixel(x, y)[1]));
+    }
+  }
+  EXPECT_GT(brightest, bg.g + 120);
 }
 
 // What a label says is shown as text: markup, script and TeX that KaTeX refuses are not run.

@@ -24,6 +24,14 @@ namespace {
 // The segments round a tube, as addTube makes them.
 constexpr int kTubeSegments = 16;
 
+// A label's or title's TeX as KaTeX takes it: the math inside the manifest's $…$.
+std::string mathOf(const std::string& tex) {
+  if (tex.size() >= 2 && tex.front() == '$' && tex.back() == '$') {
+    return tex.substr(1, tex.size() - 2);
+  }
+  return tex;
+}
+
 std::string number(double value) {
   if (!std::isfinite(value)) {
     return "0";
@@ -121,14 +129,6 @@ class DataWriter {
   }
 
  private:
-  // A label's TeX as KaTeX takes it: the math inside the manifest's $…$.
-  static std::string mathOf(const std::string& tex) {
-    if (tex.size() >= 2 && tex.front() == '$' && tex.back() == '$') {
-      return tex.substr(1, tex.size() - 2);
-    }
-    return tex;
-  }
-
   std::size_t geometryOf(const std::vector<float>& positions, const std::vector<float>& normals,
                          const std::vector<std::uint32_t>& indices,
                          const std::vector<std::uint32_t>& edges) {
@@ -345,9 +345,9 @@ Result<std::string> webPageData(const WebPage& page) {
   }
   if (page.title) {
     out += ",\"title\":{\"text\":" + jsonString(page.title->text) +
-           ",\"tex\":" + jsonString(titleTex(page.title->text)) +
-           ",\"px\":" + number(page.title->fontPx) + ",\"color\":" + colorJson(page.title->color) +
-           "}";
+           ",\"tex\":" + jsonString(mathOf(titleTex(page.title->text))) +
+           ",\"band\":" + number(page.title->bandPx) + ",\"px\":" + number(page.title->fontPx) +
+           ",\"color\":" + colorJson(page.title->color) + "}";
   }
   return out + "," + writer.tables() + "}";
 }

@@ -557,10 +557,28 @@ void main() {
       controls.appendChild(readout);
     }
 
+    // The figure's background under its title and controls too (and under the whole page where
+    // the page is the figure's own), with the browser's dark controls on a dark one; a
+    // transparent figure lets the page it is laid on show through.
+    if (bg[3] > 0.0) {
+      root.style.background = css(bg);
+      if (document.body.classList.contains('rotviz-page')) {
+        document.body.style.background = css(bg);
+      }
+      const luma = 0.2126 * bg[0] + 0.7152 * bg[1] + 0.0722 * bg[2];
+      if (luma < 0.5) {
+        root.style.colorScheme = 'dark';
+        root.style.color = '#e8eaed';
+      }
+    }
+
     // The title, over the figure.
     if (data.title) {
       const title = root.querySelector('.rotviz-title');
       title.style.fontSize = data.title.px + 'px';
+      title.style.height = data.title.band + 'px';
+      title.style.lineHeight = data.title.band + 'px';
+      title.style.width = width + 'px';
       typeset(title, data.title.tex, data.title.text, data.title.color);
     }
 

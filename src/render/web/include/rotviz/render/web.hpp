@@ -35,6 +35,7 @@ struct WebMotion {
 
 struct WebTitle {
   std::string text;  // label markup
+  int bandPx = 0;    // the band over the figure that it is centred in
   double fontPx = 0.0;
   Color color;
 };
