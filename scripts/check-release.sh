@@ -8,9 +8,9 @@
 # output format). With --packages, then the Debian packages as a user meets them:
 # scripts/package.sh builds them there, and a second minbase system of the release (SUITE-user,
 # which never sees rotviz's build) installs them with `apt-get install ./rotviz_*.deb …`, runs
-# rotviz render (PNG and PDF), animate and diff, `import rotviz` and a CMake project on
-# find_package(rotviz) from an empty folder, and checks that `apt-get remove` leaves none of
-# their files behind. --packages-only does that without the suite.
+# rotviz render (PNG, PDF, the web page and glTF), animate and diff, `import rotviz` and a CMake
+# project on find_package(rotviz) from an empty folder, and checks that `apt-get remove` leaves
+# none of their files behind. --packages-only does that without the suite.
 # Needs root, debootstrap and Debian's archive.
 #
 # Usage: scripts/check-release.sh bookworm|trixie|sid [--ci] [--release-only]
@@ -155,6 +155,8 @@ command -v rotviz
 rotviz --version
 rotviz render --verbose && test -s rotviz.png
 rotviz render -o fig.pdf && head -c 5 fig.pdf | grep -q "%PDF-"
+rotviz render -o fig.html && grep -q "id=\"rotviz-data\"" fig.html && ! grep -q "src=\"http" fig.html
+rotviz render -o fig.glb && head -c 4 fig.glb | grep -q "glTF"
 rotviz animate --size 320x240 --frames 6 -o "f_%02d.png" && test "$(ls f_*.png | wc -l)" -eq 6
 rotviz render --size 320x240 -o a.png && rotviz render --size 320x240 --view -118,25 -o b.png
 rotviz diff a.png b.png || [ $? -eq 1 ]
