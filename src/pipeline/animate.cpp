@@ -53,6 +53,8 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   }
   // PDF or SVG frames: vector pages, each the whole frame.
   const std::optional<render::VectorFormat> vector = render::vectorFormatOf(pattern->name(0));
+  // The format is said of the pattern as given; the folder is the first frame's.
+  ROTVIZ_TRY(checkFigureName("-o", pattern->text(), true));
   ROTVIZ_TRY(checkFigureOutput("-o", pattern->name(0), true));
   if (vector && !files.video.empty()) {
     return Error{"--video: needs PNG frames, and -o names " + pattern->name(0) +

@@ -51,9 +51,8 @@ Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
   }
   const std::optional<render::VectorFormat> vector = render::vectorFormatOf(output);
   if (files.latex && vector != render::VectorFormat::Pdf) {
-    return Error{
-        "--latex: writes the labels as LaTeX beside a PDF: -o must name a .pdf file, not " +
-        output};
+    return Error{"--latex: writes the labels as LaTeX beside a PDF figure, and " + output +
+                 " is not a .pdf file"};
   }
   if (files.latex) {
     if (Result<void> ok = checkTexFileName("-o", output); !ok) {

@@ -278,11 +278,14 @@ class Scene {
     // "fig.jpg: …" (a wrong name is a wrong argument, a ValueError).
     if (Result<void> ok = checkStillFiles(in, files); !ok) {
       Error error = ok.error();
-      for (const char* flag : {"-o: ", "--manifest: ", "--overlay: ", "--latex: "}) {
+      for (const char* flag : {"-o: ", "--manifest: ", "--overlay: "}) {
         if (error.message.rfind(flag, 0) == 0) {
           error.message.erase(0, std::string(flag).size());
           break;
         }
+      }
+      if (error.message.rfind("--latex: ", 0) == 0) {
+        error.message.replace(0, 7, "latex");
       }
       throw Failure{error, Kind::Scene};
     }

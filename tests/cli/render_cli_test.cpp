@@ -550,6 +550,54 @@ TEST_F(RenderCli, ManifestContract) {
   EXPECT_NEAR(m["anchors"]["vf_tip"]["world"][2].get<double>(), -1.0, 1e-15);
 }
 
+// The web page and the glTF file as the commands write them: render draws them without loading
+// a GL library, writes the one file and nothing else; batch writes them by their extension,
+// byte for byte as render does; what they cannot carry (a manifest, panels, frames) is refused
+// with nothing written.
+TEST_F(RenderCli, WebPageAndGltfFromRenderAndBatch) {
+  const ProcessResult page =
+      rotvizWith(folder_, {"LD_DEBUG=files"}, {"render", "--size", "320x240", "-o", "fig.html"});
+  ASSERT_EQ(page.exitCode, 0) << page.err;
+  EXPECT_EQ(page.err.find("libOSMesa"), std::string::npos);
+  EXPECT_EQ(page.err.find("libEGL"), std::string::npos);
+  const ProcessResult glb = rotvizIn(folder_, {"render", "--size", "320x240", "-o", "fig.glb"});
+  ASSERT_EQ(glb.exitCode, 0) << glb.err;
+  EXPECT_EQ(files(), (std::vector<std::string>{"fig.glb", "fig.html"}));
+  const std::string html = readFile(folder_ / "fig.html");
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0U);
+  EXPECT_NE(html.find("<title>fig.html</title>"), std::string::npos);
+  EXPECT_EQ(readFile(folder_ / "fig.glb").substr(0, 4), "glTF");
+
+  fs::create_directories(folder_ / "listed");
+  std::ofstream(folder_ / "listed" / "list.jsonl")
+      << R"({"scene": {"image": {"size": "320x240"}}, "output": "fig.html"})"
+         "\n"
+      << R"({"scene": {"image": {"size": "320x240"}}, "output": "fig.glb"})"
+         "\n";
+  const ProcessResult batch = rotvizIn(folder_ / "listed", {"batch", "list.jsonl", "--quiet"});
+  ASSERT_EQ(batch.exitCode, 0) << batch.err;
+  EXPECT_EQ(readFile(folder_ / "listed" / "fig.html"), html);
+  EXPECT_EQ(readFile(folder_ / "listed" / "fig.glb"), readFile(folder_ / "fig.glb"));
+
+  std::ofstream(folder_ / "panels.json")
+      << R"({"panels": [{"rotation": "axis=0,0,1;angle=30"}, {"rotation": "axis=1,0,0;angle=30"}]})";
+  const auto before = files();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> refused = {
+      {{"render", "-o", "m.html", "--manifest", "m.json"}, "--manifest"},
+      {{"render", "-o", "m.glb", "--overlay", "m.tex"}, "--overlay"},
+      {{"render", "-o", "m.html", "--latex"}, "--latex"},
+      {{"render", "--scene", "panels.json", "-o", "m.html"}, "panels"},
+      {{"animate", "--frames", "3", "-o", "f_%d.html"}, "f_%d.html"},
+  };
+  for (const auto& [args, mustSay] : refused) {
+    const ProcessResult run = rotvizIn(folder_, args);
+    EXPECT_EQ(run.exitCode, 2) << args[2] << ": " << run.err;
+    EXPECT_NE(run.err.find(mustSay), std::string::npos) << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_EQ(files(), before) << run.err;
+  }
+}
+
 struct BadRender {
   std::vector<std::string> args;
   std::string mustSay;

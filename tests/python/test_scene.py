@@ -131,6 +131,13 @@ def test_save_writes_what_render_writes(tmp_path, program):
     scene.save(tmp_path / "fig.pdf", latex=True)
     assert (tmp_path / "fig.pdf").read_bytes().startswith(b"%PDF-")
     assert "\\begin{picture}" in (tmp_path / "fig.pdf_tex").read_text()
+    # The web page and the glTF file, byte for byte as render writes them (the page's title is
+    # its file's name, so both are named alike).
+    (tmp_path / "web").mkdir()
+    for name in ("fig.html", "fig.glb"):
+        scene.save(tmp_path / "web" / name)
+        program.run("render", "--size", "240x180", "-o", name)
+        assert (tmp_path / "web" / name).read_bytes() == (tmp_path / name).read_bytes()
 
 
 def test_save_writes_all_or_nothing(tmp_path):
@@ -140,6 +147,11 @@ def test_save_writes_all_or_nothing(tmp_path):
         scene.save(tmp_path / "fig.png", manifest=tmp_path / "a-file" / "fig.json")
     with pytest.raises(rotviz.SceneError, match=r"^\S*fig\.jpg: is a \.jpg file"):
         scene.save(tmp_path / "fig.jpg")
+    # What a web page or glTF file cannot carry beside it: the keyword named, nothing written.
+    with pytest.raises(rotviz.SceneError, match=r"^\S*fig\.json: a manifest describes"):
+        scene.save(tmp_path / "fig.html", manifest=tmp_path / "fig.json")
+    with pytest.raises(rotviz.SceneError, match=r"^latex: .*fig\.glb is not a \.pdf file"):
+        scene.save(tmp_path / "fig.glb", latex=True)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a-file"]
 
 
