@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "label_layout.hpp"
+#include "rotviz/base/xml_text.hpp"
 #include "rotviz/scene/markup.hpp"
 #include "text.hpp"
 
@@ -20,33 +21,6 @@ double ascentShare() {
            static_cast<double>(probe->layout.bottom - probe->layout.top);
   }();
   return share;
-}
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        // XML 1.0 carries no control character but tab, line feed and carriage return: a byte
-        // below 0x20 is left out rather than making the file one no XML reader accepts.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n' || c == '\r') {
-          out += c;
-        }
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -104,7 +78,7 @@ void addSvgText(std::string& svg, const std::vector<SvgTextRun>& runs) {
                   "x=\"%.3f\" y=\"%.3f\" font-size=\"%.3f\" textLength=\"%.3f\"", run.baseline.x(),
                   run.baseline.y(), run.sizePt, run.widthPt);
     group += std::string("<text ") + attributes + " lengthAdjust=\"spacingAndGlyphs\">" +
-             escaped(run.text) + "</text>\n";
+             xmlText(run.text) + "</text>\n";
   }
   group += "</g>\n";
   svg.insert(end, group);

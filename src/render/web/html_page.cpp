@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rotviz/base/base64.hpp"
+#include "rotviz/base/xml_text.hpp"
 #include "rotviz/core/version.hpp"
 #include "rotviz/render/web.hpp"
 #include "rotviz_render_web_embedded.hpp"
@@ -79,30 +80,6 @@ std::string katexStyle(const std::string& tex) {
   return out;
 }
 
-// Text for the inside of an element: &, < and > as entities.
-std::string escaped(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // Text inside a <script> element that is not JavaScript: never `</` (which could end it).
 std::string scriptText(std::string_view text) {
   std::string out;
@@ -159,7 +136,7 @@ Result<std::string> writeHtmlPage(const WebPage& page) {
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
       "<meta name=\"generator\" content=\"" +
-      std::string(kVersionName) + "\">\n<title>" + escaped(page.name) + "</title>\n<style>\n" +
+      std::string(kVersionName) + "\">\n<title>" + xmlText(page.name) + "</title>\n<style>\n" +
       katexStyle(allTex(data)) + "\n" + std::string(embedded::viewerCss()) +
       "\n</style>\n</head>\n<body class=\"rotviz-page\">\n"
       "<div class=\"rotviz\" id=\"rotviz\">\n";
