@@ -3,8 +3,10 @@
 // the PNG the GL renderer draws of the same scene, but for at most 3% of the pixels outside the
 // labels' boxes (pixelmatch's threshold 0.1); the slider at t = 0.5 is `rotviz animate`'s middle
 // frame the same way; each label's box, read back from the page (the viewer writes it as a data
-// attribute), lies within 2 px of the manifest's, with its typeset text inside it. The page
-// writes nothing to the console, requests nothing, and shows a label's markup as text.
+// attribute), lies within 2 px of the manifest's, with its typeset text inside it. Turned by a
+// drag, zoomed by the wheel and sent back by ↺ (events sent to the page's own handlers), the
+// labels follow their anchors. The page writes nothing to the console, requests nothing, and
+// shows a label's markup as text.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
@@ -320,36 +323,53 @@ TEST(PageMotion, HalfWayIsAnimatesMiddleFrame) {
   expectMatches(frame.image, page, anchors, "half");
 }
 
+// The page's start camera, worked out here from its data: where a world point lies on the page
+// with the figure turned by `az` about the vertical through its centre and `el` up, and zoomed
+// by `zoom` about the figure's middle.
+class PageCamera {
+ public:
+  explicit PageCamera(const json& page) {
+    for (int k = 0; k < 16; ++k) {
+      view_(k % 4, k / 4) = page["still"]["view"][k].get<double>();
+      projection_(k % 4, k / 4) = page["still"]["projection"][k].get<double>();
+    }
+    centre_ = Eigen::Vector3d(page["centre"][0].get<double>(), page["centre"][1].get<double>(),
+                              page["centre"][2].get<double>());
+  }
+
+  [[nodiscard]] Eigen::Vector2d pixel(const json& world, double azDeg = 0.0, double elDeg = 0.0,
+                                      double zoom = 1.0) const {
+    const Eigen::Vector3d right = view_.block<1, 3>(0, 0).transpose().normalized();
+    const Eigen::Affine3d turn = Eigen::Translation3d(centre_) *
+                                 Eigen::AngleAxisd(elDeg * M_PI / 180.0, right) *
+                                 Eigen::AngleAxisd(azDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::Translation3d(-centre_);
+    const Eigen::Vector4d clip =
+        projection_ * view_ * turn.matrix() *
+        Eigen::Vector4d(world[0].get<double>(), world[1].get<double>(), world[2].get<double>(), 1);
+    return Eigen::Vector2d((zoom * clip.x() / clip.w() + 1) / 2 * kWidth,
+                           (1 - zoom * clip.y() / clip.w()) / 2 * kHeight);
+  }
+
+ private:
+  Eigen::Matrix4d view_;
+  Eigen::Matrix4d projection_;
+  Eigen::Vector3d centre_;
+};
+
+json pageDataOf(const ResolvedScene& in) {
+  Result<std::string> data = render::webPageData(render::WebPage{sceneFigure(in), in.render});
+  EXPECT_TRUE(data.ok());
+  return json::parse(data.ok() ? *data : std::string("{}"));
+}
+
 // Turned (#view=40,15: 40° about the vertical through the figure's centre, 15° up), each label
 // keeps its place beside its anchor: its box moves as the anchor's projection does, worked out
 // here from the page's own camera and centre.
 TEST(PageTurned, LabelsFollowTheirAnchors) {
   const ResolvedScene in = resolved("");
-  Result<std::string> data = render::webPageData(render::WebPage{sceneFigure(in), in.render});
-  ASSERT_TRUE(data.ok());
-  const json page = json::parse(*data);
-  Eigen::Matrix4d view;
-  Eigen::Matrix4d projection;
-  for (int k = 0; k < 16; ++k) {
-    view(k % 4, k / 4) = page["still"]["view"][k].get<double>();
-    projection(k % 4, k / 4) = page["still"]["projection"][k].get<double>();
-  }
-  const Eigen::Vector3d centre(page["centre"][0].get<double>(), page["centre"][1].get<double>(),
-                               page["centre"][2].get<double>());
-  const Eigen::Vector3d right = view.block<1, 3>(0, 0).transpose().normalized();
-  const double az = 40.0 * M_PI / 180.0;
-  const double el = 15.0 * M_PI / 180.0;
-  Eigen::Affine3d turn = Eigen::Translation3d(centre) * Eigen::AngleAxisd(el, right) *
-                         Eigen::AngleAxisd(az, Eigen::Vector3d::UnitZ()) *
-                         Eigen::Translation3d(-centre);
-  const Eigen::Matrix4d turned = view * turn.matrix();
-  const auto pixel = [&](const Eigen::Matrix4d& v, const json& world) {
-    const Eigen::Vector4d clip =
-        projection * v *
-        Eigen::Vector4d(world[0].get<double>(), world[1].get<double>(), world[2].get<double>(), 1);
-    return Eigen::Vector2d((clip.x() / clip.w() + 1) / 2 * kWidth,
-                           (1 - clip.y() / clip.w()) / 2 * kHeight);
-  };
+  const json page = pageDataOf(in);
+  const PageCamera camera(page);
   const Browsed shown = browse(writePage(in, "turned"), "#view=40,15");
   double moved = 0.0;
   std::size_t labels = 0;
@@ -360,7 +380,8 @@ TEST(PageTurned, LabelsFollowTheirAnchors) {
     const std::string element = shown.dom.substr(at, shown.dom.find('\n', at) - at);
     const std::vector<double> box = numbersOf(attribute(element, "data-box"));
     ASSERT_EQ(box.size(), 4U);
-    const Eigen::Vector2d shift = pixel(turned, label["anchor"]) - pixel(view, label["anchor"]);
+    const Eigen::Vector2d shift =
+        camera.pixel(label["anchor"], 40.0, 15.0) - camera.pixel(label["anchor"]);
     EXPECT_NEAR(box[0], label["box"][0].get<double>() + shift.x(), kMaxBoxDistancePx) << name;
     EXPECT_NEAR(box[1], label["box"][1].get<double>() + shift.y(), kMaxBoxDistancePx) << name;
     moved = std::max(moved, shift.norm());
@@ -368,6 +389,126 @@ TEST(PageTurned, LabelsFollowTheirAnchors) {
   }
   EXPECT_GE(labels, 6U);
   EXPECT_GT(moved, 20.0);  // it did turn
+}
+
+// The mouse, through the page's own handlers: a harness page frames the figure's page and sends
+// its canvas a drag (70 px right and 26 px down: 0.70 rad about the vertical, 0.26 rad up, at
+// the viewer's 0.01 rad a pixel), then a wheel step (300 up: ×e^0.3), then clicks ↺. After each
+// draw it records every label's box. Dragged, the labels are where the anchors' turned
+// projections put them; zoomed, they moved out from the middle as the anchors did; back, they
+// are where they started.
+TEST(PageControls, DragTurnsWheelZoomsAndBackReturns) {
+  const ResolvedScene in = resolved("");
+  const json page = pageDataOf(in);
+  const PageCamera camera(page);
+  writePage(in, "controls");
+  const fs::path harness = workFolder() / "controls-harness.html";
+  test::writeBytes(harness, R"(<!DOCTYPE html>
+<html><body>
+<iframe id="f" src="controls.html" width="640" height="560" style="border: 0"></iframe>
+<div id="out"></div>
+<script>
+const f = document.getElementById('f');
+const record = (name) => {
+  const e = document.createElement('div');
+  e.className = 'record';
+  e.dataset.name = name;
+  e.dataset.boxes = Array.from(f.contentDocument.querySelectorAll('.rotviz-label'))
+    .map((l) => l.dataset.name + '=' + l.dataset.box).join(';');
+  document.getElementById('out').appendChild(e);
+};
+f.addEventListener('load', () => {
+  const d = f.contentDocument;
+  const W = f.contentWindow;
+  const root = d.querySelector('.rotviz');
+  const canvas = d.querySelector('.rotviz-figure canvas');
+  const at = (type, x, y) => canvas.dispatchEvent(new W.PointerEvent(type,
+    {clientX: x, clientY: y, pointerId: 1, isPrimary: true, bubbles: true}));
+  // Each step after the page's next draw (its data-drawn count), without timers.
+  const steps = [
+    () => {
+      record('start');
+      at('pointerdown', 100, 100);
+      at('pointermove', 135, 113);
+      at('pointermove', 170, 126);
+      at('pointerup', 170, 126);
+      at('pointermove', 400, 400);  // after the button is up: no turn
+    },
+    () => {
+      record('dragged');
+      canvas.dispatchEvent(new W.WheelEvent('wheel', {deltaY: -300, bubbles: true,
+                                                      cancelable: true}));
+    },
+    () => {
+      record('zoomed');
+      d.querySelector('.rotviz-controls button').click();
+    },
+    () => {
+      record('back');
+      document.body.dataset.done = '1';
+    },
+  ];
+  let next = 0;
+  const advance = () => {
+    if (Number(root.dataset.drawn || 0) > next && next < steps.length) {
+      steps[next++]();
+    }
+  };
+  new W.MutationObserver(advance).observe(root, {attributes: true,
+                                                 attributeFilter: ['data-drawn']});
+  advance();
+});
+</script></body></html>
+)");
+  const std::string dom = test::toolOutput(
+      std::string(ROTVIZ_CHROMIUM) +
+      " --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader"
+      " --allow-file-access-from-files --no-first-run --user-data-dir='" +
+      (workFolder() / "profile-controls").string() +
+      "' --host-resolver-rules='MAP * ~NOTFOUND' --virtual-time-budget=20000 --dump-dom 'file://" +
+      harness.string() + "' 2>/dev/null");
+  ASSERT_NE(dom.find("<body data-done=\"1\">"), std::string::npos) << dom.substr(0, 2000);
+  std::map<std::string, std::map<std::string, std::vector<double>>> records;
+  const std::regex recorded(R"re(<div class="record" data-name="(\w+)" data-boxes="([^"]*)">)re");
+  for (std::sregex_iterator it(dom.begin(), dom.end(), recorded), end; it != end; ++it) {
+    const std::string boxes = (*it)[2].str();
+    std::size_t from = 0;
+    while (from < boxes.size()) {
+      const std::size_t to = std::min(boxes.find(';', from), boxes.size());
+      const std::string one = boxes.substr(from, to - from);
+      const std::size_t eq = one.find('=');
+      records[(*it)[1].str()][one.substr(0, eq)] = numbersOf(one.substr(eq + 1));
+      from = to + 1;
+    }
+  }
+  ASSERT_EQ(records.size(), 4U);
+  const double az = 70 * 0.01 * 180.0 / M_PI;
+  const double el = 26 * 0.01 * 180.0 / M_PI;
+  const double zoom = std::exp(0.3);
+  std::size_t labels = 0;
+  for (const json& label : page["still"]["frame"]["labels"]) {
+    const std::string name = label["name"];
+    ASSERT_EQ(records["start"].count(name), 1U) << name;
+    const std::vector<double>& start = records["start"][name];
+    ASSERT_EQ(start.size(), 4U);
+    const Eigen::Vector2d from = camera.pixel(label["anchor"]);
+    for (const auto& [step, moved] :
+         {std::pair<std::string, Eigen::Vector2d>{"dragged",
+                                                  camera.pixel(label["anchor"], az, el) - from},
+          {"zoomed", camera.pixel(label["anchor"], az, el, zoom) - from},
+          {"back", Eigen::Vector2d::Zero()}}) {
+      const std::vector<double>& box = records[step][name];
+      ASSERT_EQ(box.size(), 4U) << step << " " << name;
+      EXPECT_NEAR(box[0], start[0] + moved.x(), kMaxBoxDistancePx) << step << " " << name;
+      EXPECT_NEAR(box[1], start[1] + moved.y(), kMaxBoxDistancePx) << step << " " << name;
+    }
+    EXPECT_GT((camera.pixel(label["anchor"], az, el) - from).norm() +
+                  (camera.pixel(label["anchor"], az, el, zoom) - from).norm(),
+              10.0)
+        << name;  // it did turn and zoom
+    ++labels;
+  }
+  EXPECT_GE(labels, 6U);
 }
 
 // A dark figure's page is dark all over: its title above the figure and its controls under it lie

@@ -467,7 +467,11 @@ void main() {
     let drag = null;
     canvas.addEventListener('pointerdown', (event) => {
       drag = {x: event.clientX, y: event.clientY};
-      canvas.setPointerCapture(event.pointerId);
+      try {
+        canvas.setPointerCapture(event.pointerId);  // the drag goes on outside the canvas
+      } catch (error) {
+        // a pointer the browser does not track (a synthetic event): turned all the same
+      }
     });
     canvas.addEventListener('pointermove', (event) => {
       if (drag) {
@@ -477,9 +481,11 @@ void main() {
         redraw();
       }
     });
-    canvas.addEventListener('pointerup', () => {
+    const release = () => {
       drag = null;
-    });
+    };
+    canvas.addEventListener('pointerup', release);
+    canvas.addEventListener('pointercancel', release);
     canvas.addEventListener('wheel', (event) => {
       event.preventDefault();
       state.zoom = Math.min(8.0, Math.max(0.25, state.zoom * Math.exp(-event.deltaY * 0.001)));
