@@ -121,20 +121,31 @@ gtest_discover_tests(pipeline_gl_tests TEST_PREFIX "egl.pipeline." PROPERTIES LA
                      ENVIRONMENT "${egl_environment}" DISCOVERY_TIMEOUT 60)
 
 # The web backend: the page's data and the glTF binary in-process (assimp loads it back), and the
-# pages in headless Chromium (scripts/setup.sh installs it) against the PNGs.
-find_program(ROTVIZ_CHROMIUM chromium)
-if(NOT ROTVIZ_CHROMIUM)
-  message(FATAL_ERROR "the web pages' tests need Chromium (scripts/setup.sh installs it)")
-endif()
+# pages in headless Chromium (scripts/setup.sh installs it) against the PNGs. The browser's tests
+# run in the release build only: what they add to the in-process ones is Chromium's and the
+# viewer's JavaScript, which a sanitizer does not see.
 find_package(assimp REQUIRED)
-add_executable(web_tests pipeline/web_test.cpp pipeline/web_browser_test.cpp)
+add_executable(web_tests pipeline/web_test.cpp)
 target_link_libraries(web_tests PRIVATE rotviz::pipeline assimp::assimp GTest::gtest_main
                                         nlohmann_json::nlohmann_json rotviz_warnings)
 target_compile_definitions(web_tests PRIVATE
-  ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  ROTVIZ_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
-  ROTVIZ_CHROMIUM="${ROTVIZ_CHROMIUM}")
+  ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(web_tests TEST_PREFIX "web." PROPERTIES LABELS "web" DISCOVERY_TIMEOUT 60)
+if(NOT ROTVIZ_SANITIZE)
+  find_program(ROTVIZ_CHROMIUM chromium)
+  if(NOT ROTVIZ_CHROMIUM)
+    message(FATAL_ERROR "the web pages' tests need Chromium (scripts/setup.sh installs it)")
+  endif()
+  add_executable(web_browser_tests pipeline/web_browser_test.cpp)
+  target_link_libraries(web_browser_tests PRIVATE rotviz::pipeline GTest::gtest_main
+                                                  nlohmann_json::nlohmann_json rotviz_warnings)
+  target_compile_definitions(web_browser_tests PRIVATE
+    ROTVIZ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    ROTVIZ_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
+    ROTVIZ_CHROMIUM="${ROTVIZ_CHROMIUM}")
+  gtest_discover_tests(web_browser_tests TEST_PREFIX "web." PROPERTIES LABELS "web"
+                       DISCOVERY_TIMEOUT 60)
+endif()
 
 # examples/latex/: a short paper with a .pdf_tex figure, a PNG under a TikZ overlay and a gallery
 # figure, built with pdflatex (texlive-latex-base, texlive-pictures; scripts/setup.sh installs
