@@ -289,9 +289,20 @@ INSTANTIATE_TEST_SUITE_P(Views, PageTranslucency,
                            return name;
                          });
 
-// The slider at t = 0.5 (#t=0.5) shows the middle frame of `rotviz animate --frames 61`.
-TEST(PageMotion, HalfWayIsAnimatesMiddleFrame) {
-  const ResolvedScene in = resolved("");
+// The slider shows the frames of `rotviz animate --frames 61`: #t=0.5 the middle one, and for
+// the mirror of an improper rotation and the steps of a composition (the first factor at
+// t = 0.25, the second at 0.75) the frame of that moment.
+struct Moment {
+  const char* name;
+  const char* scene;
+  int frame;  // of 61: t = frame / 60
+};
+
+class PageMotion : public ::testing::TestWithParam<Moment> {};
+
+TEST_P(PageMotion, TheSliderShowsAnimatesFrame) {
+  const Moment& m = GetParam();
+  const ResolvedScene in = resolved(m.scene);
   render::test::GlEnvironment& gl = render::test::glEnvironment();
   ASSERT_NE(gl.renderer, nullptr);
   AnimationOverrides overrides;
@@ -309,7 +320,7 @@ TEST(PageMotion, HalfWayIsAnimatesMiddleFrame) {
   render::RenderedImage frame;
   render::RenderedImage scratch;
   Result<std::vector<ManifestPart>> parts =
-      drawFrame(layout, in, *values, 30, *gl.renderer, frame, scratch);
+      drawFrame(layout, in, *values, m.frame, *gl.renderer, frame, scratch);
   ASSERT_TRUE(parts.ok()) << parts.error().message;
   json anchors = json::object();
   for (const auto& [name, anchor] : parts->front().anchors) {
@@ -318,10 +329,27 @@ TEST(PageMotion, HalfWayIsAnimatesMiddleFrame) {
                                    (*anchor.textBox)[3]};
     }
   }
-  const Browsed page = browse(writePage(in, "half"), "#t=0.5");
-  EXPECT_NE(page.dom.find("data-frame=\"30\""), std::string::npos) << page.dom;
-  expectMatches(frame.image, page, anchors, "half");
+  const std::string t = std::to_string(m.frame / 60.0);
+  const Browsed page = browse(writePage(in, m.name), "#t=" + t);
+  EXPECT_NE(page.dom.find("data-frame=\"" + std::to_string(m.frame) + "\""), std::string::npos)
+      << page.dom;
+  expectMatches(frame.image, page, anchors, m.name);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Moments, PageMotion,
+    ::testing::Values(Moment{"half", "", 30},
+                      Moment{"mirror_half",
+                             R"({"rotation": {"axis": [1, 1, 1], "angle": 100, "improper": true}})",
+                             30},
+                      Moment{"steps_quarter", R"({"rotation": [{"axis": [1, 0, 0], "angle": 60},
+                                                  {"axis": [0, 0, 1], "angle": 90}]})",
+                             15},
+                      Moment{"steps_three_quarters",
+                             R"({"rotation": [{"axis": [1, 0, 0], "angle": 60},
+                                                         {"axis": [0, 0, 1], "angle": 90}]})",
+                             45}),
+    [](const ::testing::TestParamInfo<Moment>& param) { return std::string(param.param.name); });
 
 // The page's start camera, worked out here from its data: where a world point lies on the page
 // with the figure turned by `az` about the vertical through its centre and `el` up, and zoomed

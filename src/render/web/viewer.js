@@ -44,13 +44,13 @@
 precision highp float;
 attribute vec3 position;
 attribute vec3 normal;
-uniform mat4 modelViewMatrix;
+uniform mat4 uModelView;
 uniform mat4 projectionMatrix;
 uniform mat3 uNormalMatrix;
 varying vec3 vPosition;
 varying vec3 vNormal;
 void main() {
-  vec4 p = modelViewMatrix * vec4(position, 1.0);
+  vec4 p = uModelView * vec4(position, 1.0);
   vPosition = p.xyz;
   vNormal = uNormalMatrix * normal;
   gl_Position = projectionMatrix * p;
@@ -82,13 +82,13 @@ precision highp float;
 attribute vec3 position;
 attribute vec3 other;
 attribute vec2 corner;
-uniform mat4 modelViewMatrix;
+uniform mat4 uModelView;
 uniform mat4 projectionMatrix;
 uniform vec2 uViewportPx;
 uniform float uWidthPx;
 void main() {
-  vec4 a = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-  vec4 b = projectionMatrix * modelViewMatrix * vec4(other, 1.0);
+  vec4 a = projectionMatrix * uModelView * vec4(position, 1.0);
+  vec4 b = projectionMatrix * uModelView * vec4(other, 1.0);
   vec2 sa = a.xy / a.w * uViewportPx * 0.5;
   vec2 sb = b.xy / b.w * uViewportPx * 0.5;
   vec2 direction = sb - sa;
@@ -161,7 +161,11 @@ void main() {
       return tubeGeometries.get(key);
     };
 
-    // Each item of the data as three.js can draw it: its geometry, pose and normal matrix.
+    // Each item of the data as three.js can draw it: its geometry, pose, and the model-view and
+    // normal matrices its materials share, set at each draw. The pose is not three.js's own
+    // object matrix: three.js inverts that for a normal matrix and warns where it is singular (a
+    // mirror's motion flattens the body half-way); the normal matrix here is the cofactor
+    // matrix, which a flat pose has too.
     const identity = new THREE.Matrix4();
     const items = data.items.map((item) => {
       const model = item.m ? new THREE.Matrix4().fromArray(item.m) : identity;
@@ -169,18 +173,19 @@ void main() {
         {surface: tubeOf(item.path, item.r), edges: null};
       return {
         data: item, model: model, geometry: geometry,
+        modelView: {value: new THREE.Matrix4()},
         normal: {value: new THREE.Matrix3()},
         translucent: item.c[3] < 1.0,
       };
     });
 
     const materials = new Map();
-    const meshMaterial = (key, color, specular, normal, options) => {
+    const meshMaterial = (key, item, color, specular, options) => {
       const material = new THREE.RawShaderMaterial({
         vertexShader: MESH_VERTEX, fragmentShader: MESH_FRAGMENT,
         uniforms: {
           uColor: {value: new THREE.Vector4(color[0], color[1], color[2], color[3])},
-          uSpecular: {value: specular}, uNormalMatrix: normal},
+          uSpecular: {value: specular}, uModelView: item.modelView, uNormalMatrix: item.normal},
       });
       configure(THREE, material, options);
       materials.set(key, material);
@@ -188,11 +193,12 @@ void main() {
     };
     const edgeUniforms = {uViewportPx: {value: new THREE.Vector2(width * ratio, height * ratio)},
       uWidthPx: {value: data.outlinePx * ratio}};
-    const edgeMaterial = (color, options) => {
+    const edgeMaterial = (item, color, options) => {
       const material = new THREE.RawShaderMaterial({
         vertexShader: EDGE_VERTEX, fragmentShader: EDGE_FRAGMENT,
         uniforms: {
           uColor: {value: new THREE.Vector4(color[0], color[1], color[2], color[3])},
+          uModelView: item.modelView,
           uViewportPx: edgeUniforms.uViewportPx, uWidthPx: edgeUniforms.uWidthPx},
       });
       configure(THREE, material, options);
@@ -212,16 +218,14 @@ void main() {
       const meshOf = (item, geometry, material) => {
         const mesh = new THREE.Mesh(geometry, material);
         mesh.matrixAutoUpdate = false;
-        mesh.matrix.copy(item.model);
-        mesh.matrixWorldNeedsUpdate = true;
         mesh.frustumCulled = false;
         mesh.userData.item = item;
         return mesh;
       };
       const surface = (item, color, specular, options) =>
-        meshOf(item, item.geometry.surface, meshMaterial(null, color, specular, item.normal, options));
+        meshOf(item, item.geometry.surface, meshMaterial(null, item, color, specular, options));
       const edges = (item) => item.geometry.edges && (item.data.f & OUTLINE) ?
-        meshOf(item, item.geometry.edges, edgeMaterial(outlineInk(item), {
+        meshOf(item, item.geometry.edges, edgeMaterial(item, outlineInk(item), {
           depthFunc: THREE.LessEqualDepth, depthWrite: !item.translucent,
           blend: item.translucent})) : null;
       const scene = () => {
@@ -341,7 +345,8 @@ void main() {
       camera.projectionMatrixInverse.getInverse(projection);
       const passes = passesOf(shown.key, shown.frame);
       for (const item of passes.list) {
-        cofactor(new THREE.Matrix4().multiplyMatrices(view, item.model), item.normal.value);
+        item.modelView.value.multiplyMatrices(view, item.model);
+        cofactor(item.modelView.value, item.normal.value);
       }
       const depthOf = (item) => {
         const origin = new THREE.Vector3().setFromMatrixPosition(item.model).applyMatrix4(view);
