@@ -57,9 +57,9 @@ set(CPACK_DEBIAN_DEV_PACKAGE_SHLIBDEPS OFF)
 set(CPACK_COMPONENT_DEV_DESCRIPTION
     "pictures of 3D rotations: libraries and headers
  The static libraries of rotviz (the rotation core, scene files, images, the
- renderer's layout, GL, vector and web backends, and the pipeline), their headers,
- the CMake package (find_package(rotviz)) and rotviz_add_image_test(), which
- adds golden-image tests of rotviz's figures to a project's CTest suite.")
+ renderer's layout, GL, vector and web backends, and the pipeline), their
+ headers, the CMake package (find_package(rotviz)) and rotviz_add_image_test(),
+ which adds golden-image tests of rotviz's figures to a project's CTest suite.")
 
 if(ROTVIZ_BUILD_PYTHON)
   set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-rotviz)
