@@ -419,38 +419,31 @@ TEST(PageTurned, LabelsFollowTheirAnchors) {
   EXPECT_GT(moved, 20.0);  // it did turn
 }
 
-// The mouse, through the page's own handlers: a harness page frames the figure's page and sends
-// its canvas a drag (70 px right and 26 px down: 0.70 rad about the vertical, 0.26 rad up, at
-// the viewer's 0.01 rad a pixel), then a wheel step (300 up: ×e^0.3), then clicks ↺. After each
-// draw it records every label's box. Dragged, the labels are where the anchors' turned
-// projections put them; zoomed, they moved out from the middle as the anchors did; back, they
-// are where they started.
+// The mouse, through the page's own handlers: a copy of the figure's page with a test script
+// added at its end sends its canvas a drag (70 px right and 26 px down: 0.70 rad about the
+// vertical, 0.26 rad up, at the viewer's 0.01 rad a pixel), then a wheel step (300 up:
+// ×e^0.3), then clicks ↺, each after the page's next draw, and records every label's box.
+// Dragged, the labels are where the anchors' turned projections put them; zoomed, they moved
+// out from the middle as the anchors did; back, they are where they started.
 TEST(PageControls, DragTurnsWheelZoomsAndBackReturns) {
   const ResolvedScene in = resolved("");
   const json page = pageDataOf(in);
   const PageCamera camera(page);
-  writePage(in, "controls");
-  const fs::path harness = workFolder() / "controls-harness.html";
-  test::writeBytes(harness, R"(<!DOCTYPE html>
-<html><body>
-<iframe id="f" src="controls.html" width="640" height="560" style="border: 0"></iframe>
-<div id="out"></div>
-<script>
-const f = document.getElementById('f');
-const record = (name) => {
-  const e = document.createElement('div');
-  e.className = 'record';
-  e.dataset.name = name;
-  e.dataset.boxes = Array.from(f.contentDocument.querySelectorAll('.rotviz-label'))
-    .map((l) => l.dataset.name + '=' + l.dataset.box).join(';');
-  document.getElementById('out').appendChild(e);
-};
-f.addEventListener('load', () => {
-  const d = f.contentDocument;
-  const W = f.contentWindow;
-  const root = d.querySelector('.rotviz');
-  const canvas = d.querySelector('.rotviz-figure canvas');
-  const at = (type, x, y) => canvas.dispatchEvent(new W.PointerEvent(type,
+  Result<std::string> html = renderSceneWeb(in, render::WebFormat::Html, "controls.html");
+  ASSERT_TRUE(html.ok()) << html.error().message;
+  const std::string script = R"(<script>
+(() => {
+  const root = document.querySelector('.rotviz');
+  const canvas = root.querySelector('.rotviz-figure canvas');
+  const record = (name) => {
+    const e = document.createElement('div');
+    e.className = 'record';
+    e.dataset.name = name;
+    e.dataset.boxes = Array.from(root.querySelectorAll('.rotviz-label'))
+      .map((l) => l.dataset.name + '=' + l.dataset.box).join(';');
+    document.body.appendChild(e);
+  };
+  const at = (type, x, y) => canvas.dispatchEvent(new PointerEvent(type,
     {clientX: x, clientY: y, pointerId: 1, isPrimary: true, bubbles: true}));
   // Each step after the page's next draw (its data-drawn count), without timers.
   const steps = [
@@ -464,12 +457,12 @@ f.addEventListener('load', () => {
     },
     () => {
       record('dragged');
-      canvas.dispatchEvent(new W.WheelEvent('wheel', {deltaY: -300, bubbles: true,
-                                                      cancelable: true}));
+      canvas.dispatchEvent(new WheelEvent('wheel', {deltaY: -300, bubbles: true,
+                                                    cancelable: true}));
     },
     () => {
       record('zoomed');
-      d.querySelector('.rotviz-controls button').click();
+      root.querySelector('.rotviz-controls button').click();
     },
     () => {
       record('back');
@@ -482,20 +475,36 @@ f.addEventListener('load', () => {
       steps[next++]();
     }
   };
-  new W.MutationObserver(advance).observe(root, {attributes: true,
-                                                 attributeFilter: ['data-drawn']});
+  new MutationObserver(advance).observe(root, {attributes: true,
+                                               attributeFilter: ['data-drawn']});
   advance();
-});
-</script></body></html>
-)");
-  const std::string dom = test::toolOutput(
-      std::string(ROTVIZ_CHROMIUM) +
-      " --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader"
-      " --allow-file-access-from-files --no-first-run --user-data-dir='" +
-      (workFolder() / "profile-controls").string() +
-      "' --host-resolver-rules='MAP * ~NOTFOUND' --virtual-time-budget=20000 --dump-dom 'file://" +
-      harness.string() + "' 2>/dev/null");
-  ASSERT_NE(dom.find("<body data-done=\"1\">"), std::string::npos) << dom.substr(0, 2000);
+})();
+</script>
+)";
+  std::string tested = *html;
+  const std::size_t bodyEnd = tested.rfind("</body>");
+  ASSERT_NE(bodyEnd, std::string::npos);
+  tested.insert(bodyEnd, script);
+  const fs::path file = workFolder() / "controls.html";
+  test::writeBytes(file, tested);
+  // Chromium's virtual time runs on while the page waits for a frame from its compositor, so on
+  // a loaded machine the budget could end between two of the steps' draws (once in seven runs
+  // with both cores busy). --run-all-compositor-stages-before-draw makes it wait for the frames
+  // (18 of 18 runs at a load of 8); should the budget still end early, the run is made again.
+  std::string dom;
+  for (int attempt = 0; attempt < 3 && dom.find("data-done=\"1\"") == std::string::npos;
+       ++attempt) {
+    dom = test::toolOutput(
+        std::string(ROTVIZ_CHROMIUM) +
+        " --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader"
+        " --run-all-compositor-stages-before-draw --no-first-run --user-data-dir='" +
+        (workFolder() / "profile-controls").string() +
+        "' --host-resolver-rules='MAP * ~NOTFOUND' --virtual-time-budget=20000 --dump-dom "
+        "'file://" +
+        file.string() + "' 2>/dev/null");
+  }
+  ASSERT_NE(dom.find("data-done=\"1\""), std::string::npos)
+      << dom.substr(std::min(dom.size(), dom.find("<body")), 3000);
   std::map<std::string, std::map<std::string, std::vector<double>>> records;
   const std::regex recorded(R"re(<div class="record" data-name="(\w+)" data-boxes="([^"]*)">)re");
   for (std::sregex_iterator it(dom.begin(), dom.end(), recorded), end; it != end; ++it) {
