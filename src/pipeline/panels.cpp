@@ -4,12 +4,27 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <utility>
 
 namespace rotviz {
 
 int titleBandHeight(int cellHeight) {
   return std::max(12, static_cast<int>(std::lround(0.1 * cellHeight)));
+}
+
+Result<int> stillTitleBand(const ResolvedScene& in) {
+  if (!in.scene || in.scene->title.empty()) {
+    return 0;
+  }
+  const int height = in.render.height;
+  const int band = titleBandHeight(height);
+  if (height - band < 32) {
+    return Error{"--size: " + std::to_string(in.render.width) + "x" + std::to_string(height) +
+                 " leaves no room for the figure under its title (it needs at least " +
+                 std::to_string(band + 32) + " rows)"};
+  }
+  return band;
 }
 
 Eigen::Vector2i PanelGrid::cell(int i) const {

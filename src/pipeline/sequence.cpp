@@ -292,13 +292,8 @@ Result<FrameLayout> frameLayout(const ResolvedScene& in, render::Renderer& rende
     return layout;
   }
   FramePart whole{in, {0, 0, width, height}, {}};
-  if (in.scene && !in.scene->title.empty()) {
-    const int band = titleBandHeight(height);
-    if (height - band < 32) {
-      return Error{"--size: " + std::to_string(width) + "x" + std::to_string(height) +
-                   " leaves no room for the figure under its title (it needs at least " +
-                   std::to_string(band + 32) + " rows)"};
-    }
+  ROTVIZ_TRY_ASSIGN(const int band, stillTitleBand(in));
+  if (band > 0) {
     Result<image::Image> text =
         renderer.renderText(in.scene->title, width, band, 0.6 * band,
                             paletteFor(in.figure.theme).arc, in.render.background);

@@ -28,8 +28,8 @@ Result<std::string> renderSceneWeb(const ResolvedScene& in, render::WebFormat fo
   // is the PNG's size and its figure the PNG's, in the same camera.
   render::RenderOptions options = in.render;
   std::optional<render::WebTitle> title;
-  if (in.scene && !in.scene->title.empty()) {
-    const int band = titleBandHeight(in.render.height);
+  ROTVIZ_TRY_ASSIGN(const int band, stillTitleBand(in));
+  if (band > 0) {
     options.height -= band;
     title = render::WebTitle{in.scene->title, band, 0.6 * band, paletteFor(in.figure.theme).arc};
   }

@@ -20,6 +20,10 @@ namespace rotviz {
 // at least 12 pixels. The title's text is 0.6 of the band.
 int titleBandHeight(int cellHeight);
 
+// The title band over a still figure of one panel (0 where the scene has no title), the same
+// for every backend; an error where the image leaves under it less than 32 rows for the figure.
+Result<int> stillTitleBand(const ResolvedScene& in);
+
 struct PanelGrid {
   int width = 0;  // the whole image
   int height = 0;
