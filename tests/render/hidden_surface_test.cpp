@@ -45,9 +45,10 @@ std::optional<double> hit(const ViewPrimitive& p, double x, double y) {
   return t;
 }
 
-// Every ray of a grid shows the nearest polygon once the painted order is applied.
-void expectExactHiding(const std::vector<ViewPrimitive>& input) {
-  const std::vector<ViewPrimitive> painted = paintersOrder(input, false, 1.0).value();
+// Every ray of a grid shows the nearest polygon once the painted order is applied, whether what
+// is seen apart is ordered apart (`apart` ≥ 0) or not.
+void expectExactHiding(const std::vector<ViewPrimitive>& input, double apart) {
+  const std::vector<ViewPrimitive> painted = paintersOrder(input, false, 1.0, {}, apart).value();
   int rays = 0;
   for (int i = 0; i <= 60; ++i) {
     for (int j = 0; j <= 60; ++j) {
@@ -67,11 +68,17 @@ void expectExactHiding(const std::vector<ViewPrimitive>& input) {
           last = p.source;
         }
       }
-      EXPECT_EQ(last, nearest) << "ray through (" << x << ", " << y << ")";
+      EXPECT_EQ(last, nearest) << "ray through (" << x << ", " << y << "), apart " << apart;
       rays += nearest ? 1 : 0;
     }
   }
   EXPECT_GT(rays, 100);  // the test sees something
+}
+
+void expectExactHiding(const std::vector<ViewPrimitive>& input) {
+  for (const double apart : {-1.0, 0.0, 0.002}) {
+    expectExactHiding(input, apart);
+  }
 }
 
 TEST(HiddenSurface, TwoPolygonsThatCrossAreSplitWhereTheyCross) {
@@ -211,6 +218,105 @@ TEST(HiddenSurface, TheWorkIsBounded) {
   HidingBudget quick;
   quick.tests = 1000;
   EXPECT_FALSE(paintersOrder(fan, false, 1.0, quick).ok());
+}
+
+// Pairs of polygons that cross, in a row across the view, each tilted along y, one pair a little
+// deeper than the last: each pair is cut once where its two cross, and no pair by the planes of
+// the others, which it is seen apart from (without the groups, each pair's planes cut the other
+// pairs too). Seeded random small triangles strewn over the view, many of them seen apart, give
+// the nearest everywhere either way, in fewer pieces.
+TEST(HiddenSurface, WhatIsSeenApartIsNotCutByTheOthersPlanes) {
+  std::vector<ViewPrimitive> row;
+  for (int k = 0; k < 12; ++k) {
+    const double x = 5.0 * (-0.25 + 0.5 * k / 11.0);  // seen at x/5
+    const double w = 0.05;
+    const double z = -5.0 + 0.02 * k;
+    row.push_back(polygon({{x - w, -0.5, z - 0.1},
+                           {x + w, -0.5, z - 0.1},
+                           {x + w, 0.5, z + 0.1},
+                           {x - w, 0.5, z + 0.1}},
+                          2 * k));
+    row.push_back(polygon({{x - w, -0.5, z + 0.1},
+                           {x + w, -0.5, z + 0.1},
+                           {x + w, 0.5, z - 0.1},
+                           {x - w, 0.5, z - 0.1}},
+                          2 * k + 1));
+  }
+  const std::size_t together = paintersOrder(row, false, 1.0).value().size();
+  const std::size_t apart = paintersOrder(row, false, 1.0, {}, 0.001).value().size();
+  EXPECT_EQ(apart, 3U * 12U);
+  EXPECT_GT(together, apart);
+  expectExactHiding(row);
+
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  std::vector<ViewPrimitive> strewn;
+  for (int k = 0; k < 300; ++k) {
+    const Eigen::Vector3d centre(1.4 * coordinate(random), 1.4 * coordinate(random),
+                                 -5.0 + coordinate(random));
+    std::vector<Eigen::Vector3d> points;
+    for (int v = 0; v < 3; ++v) {
+      points.push_back(centre + 0.12 * Eigen::Vector3d(coordinate(random), coordinate(random),
+                                                       coordinate(random)));
+    }
+    strewn.push_back(polygon(points, k));
+  }
+  EXPECT_LT(paintersOrder(strewn, false, 1.0, {}, 0.001).value().size(),
+            paintersOrder(strewn, false, 1.0).value().size());
+  expectExactHiding(strewn);
+}
+
+// The primitives of one unit stay in one group however far apart they are seen: two squares of
+// one unit at the left and the right, with a pair that crosses between them, are ordered with
+// the pair as the five are without the groups; without the unit, each square is ordered apart
+// from the pair. A segment goes with its group. (Four more squares far above and below make the
+// cell large enough to be looked at for groups.)
+TEST(HiddenSurface, AUnitIsNotTakenApart) {
+  std::vector<ViewPrimitive> input = {
+      polygon({{1.8, -0.2, -5}, {2.2, -0.2, -5}, {2.2, 0.2, -5}, {1.8, 0.2, -5}}, 0),
+      polygon({{-0.3, -0.5, -5.5}, {0.3, -0.5, -5.5}, {0.3, 0.5, -4.5}, {-0.3, 0.5, -4.5}}, 1),
+      polygon({{-0.3, -0.5, -4.5}, {0.3, -0.5, -4.5}, {0.3, 0.5, -5.5}, {-0.3, 0.5, -5.5}}, 2),
+      polygon({{-2.2, -0.2, -5}, {-1.8, -0.2, -5}, {-1.8, 0.2, -5}, {-2.2, 0.2, -5}}, 3)};
+  ViewPrimitive line;
+  line.segment = true;
+  line.points = {{1.9, 0.1, -4.95}, {2.1, 0.1, -5.05}};  // through square 0's plane alone
+  line.source = 4;
+  input.push_back(line);
+  const std::vector<ViewPrimitive> five = input;
+  for (int k = 0; k < 4; ++k) {
+    const double x = k % 2 == 0 ? -0.5 : 0.5;
+    const double y = k < 2 ? -3.0 : 3.0;
+    input.push_back(polygon({{x - 0.1, y - 0.1, -6},
+                             {x + 0.1, y - 0.1, -6},
+                             {x + 0.1, y + 0.1, -6},
+                             {x - 0.1, y + 0.1, -6}},
+                            10 + k));
+  }
+  // The sources in painting order, of the five alone.
+  const auto sources = [](const Result<std::vector<ViewPrimitive>>& painted) {
+    std::vector<int> out;
+    for (const ViewPrimitive& p : painted.value()) {
+      if (p.source < 10) {
+        out.push_back(p.source);
+      }
+    }
+    return out;
+  };
+  const std::vector<int> alone = sources(paintersOrder(five, false, 1.0));
+  const std::vector<int> apart = sources(paintersOrder(input, false, 1.0, {}, 0.01));
+  EXPECT_NE(apart, alone);
+  // The segment is cut by square 0's plane either way, its far half before the square, its near
+  // half after.
+  for (const std::vector<int>& order : {alone, apart}) {
+    ASSERT_EQ(std::count(order.begin(), order.end(), 4), 2);
+    const auto first = std::find(order.begin(), order.end(), 4);
+    const auto square = std::find(order.begin(), order.end(), 0);
+    EXPECT_LT(first, square);
+    EXPECT_GT(std::find(first + 1, order.end(), 4), square);
+  }
+  input[0].unit = 7;
+  input[3].unit = 7;
+  EXPECT_EQ(sources(paintersOrder(input, false, 1.0, {}, 0.01)), alone);
 }
 
 }  // namespace

@@ -42,6 +42,10 @@ struct ViewPrimitive {
   // For segments: whether each end is an end of the original segment (not a cut).
   bool startIsEnd = true;
   bool endIsEnd = true;
+  // Primitives of one unit (≥ 0) stay in one group when the hiding takes apart what is seen
+  // apart (paintersOrder's `apart`): a vector, whose rim is painted under its first face; −1:
+  // none.
+  int unit = -1;
 };
 
 // What the exact hiding may cost before it gives up: the pieces it may cut the primitives into
@@ -62,8 +66,15 @@ Eigen::Vector3d newellNormal(const std::vector<Eigen::Vector3d>& points);
 // A segment lying on a polygon's plane is painted after that polygon. Deterministic: the same
 // input gives the same output. `scale` is the size of the scene (for the tolerance on planes).
 // An error, naming the budget, when the work would pass it.
+//
+// What is seen apart needs no order: wherever the primitives of a cell fall into groups whose
+// boxes as seen (x/−z and y/−z in perspective, x and y in orthographic views) lie more than
+// `apart` from one another, each group is ordered on its own and none is cut by another's
+// planes. `apart` is to cover what painting adds round a primitive (strokes, seams, the
+// antialiasing); < 0: nothing is taken apart (every primitive is ordered against every other).
 Result<std::vector<ViewPrimitive>> paintersOrder(std::vector<ViewPrimitive> primitives,
                                                  bool orthographic, double scale,
-                                                 const HidingBudget& budget = {});
+                                                 const HidingBudget& budget = {},
+                                                 double apart = -1.0);
 
 }  // namespace rotviz::render

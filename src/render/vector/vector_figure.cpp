@@ -526,8 +526,15 @@ class FigurePainter {
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     overs.insert(overs.begin(), std::make_move_iterator(rimOvers.begin()),
                  std::make_move_iterator(rimOvers.end()));
+    // A vector's rim is painted under its first face (below), so its faces stay in one group.
+    for (ViewPrimitive& p : primitives) {
+      if (!rims[static_cast<std::size_t>(p.source)].empty()) {
+        p.unit = p.source;
+      }
+    }
     ROTVIZ_TRY_ASSIGN(std::vector<ViewPrimitive> ordered,
-                      paintersOrder(std::move(primitives), orthographic, std::max(scale, 1.0)));
+                      paintersOrder(std::move(primitives), orthographic, std::max(scale, 1.0),
+                                    HidingBudget{}, apartSeen()));
     const std::vector<ViewPrimitive>& painted = ordered;
     // A polygon's corners on the page, and its area there in pixels.
     std::vector<Eigen::Vector2d> corners;
@@ -651,6 +658,17 @@ class FigurePainter {
   [[nodiscard]] Eigen::Vector2d toScreen(const Eigen::Vector3d& p) const {
     const Eigen::Vector4d clip = framing.projection * p.homogeneous();
     return toPixel(clip.head<3>() / clip.w(), width, height);
+  }
+  // How far apart as the hiding sees (x/−z and y/−z, or x and y) two primitives must be for
+  // nothing painted round either to reach the other: their outline strokes, the seams, the
+  // rims and the antialiasing, in pixels, with room to spare.
+  [[nodiscard]] double apartSeen() const {
+    const double casingPx = std::max(kMinCasingPx, kCasingPx * height / 1200.0);
+    const double px = 4.0 + 2.0 * (outlinePx + casingPx + kSeamPx);
+    const double perUnit = std::min(std::abs(framing.projection(0, 0)) * width,
+                                    std::abs(framing.projection(1, 1)) * height) /
+                           2.0;
+    return perUnit > 0.0 && std::isfinite(perUnit) ? px / perUnit : -1.0;
   }
   // toScreen as a callable, for the functions that take one.
   [[nodiscard]] std::function<Eigen::Vector2d(const Eigen::Vector3d&)> screen() const {
