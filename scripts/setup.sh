@@ -35,8 +35,9 @@ packages=(
 # ...and OSMesa, the default where the release has it (Mesa removed it in 25.1: Debian 14 has
 # none, and rotviz draws through EGL there); real models of many formats (OBJ, PLY, COLLADA,
 # glTF, STL, 3DS) for the meshes' tests, where the release packages them (the test says when
-# it skips).
-optional=(libosmesa6 assimp-testmodels)
+# it skips); Slurm and munge, for the test that runs docs/scheduling.md's job arrays on a Slurm
+# of one node (it starts its own daemons: the packages' services are not used).
+optional=(libosmesa6 assimp-testmodels slurm-wlm munge)
 
 # The commands' output is taken whole before grep reads it: under pipefail, `apt-cache policy
 # | grep -q` fails when grep stops at its match and apt-cache dies of SIGPIPE writing the rest

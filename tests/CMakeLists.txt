@@ -169,6 +169,16 @@ if(NOT ROTVIZ_SANITIZE)
   endif()
 endif()
 
+# docs/scheduling.md's Slurm job arrays on a Slurm of one node that the test starts on this
+# machine (tests/scheduler/slurm_test.py; skipped, saying why, without slurm-wlm and munge or
+# root). In the release build only: the sanitised build runs the same sharding in cli_tests.
+if(NOT ROTVIZ_SANITIZE)
+  add_test(NAME slurm.shards
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scheduler/slurm_test.py
+                   $<TARGET_FILE:rotviz> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm-run)
+  set_tests_properties(slurm.shards PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1200)
+endif()
+
 # The Python package (src/python) under pytest, on Debian's interpreter: each file a test of its
 # own, so that they run in parallel, each in a temporary folder of its own. They hold the
 # package to the program under test (ROTVIZ_PROGRAM), whose numbers and pixels it must give.

@@ -202,9 +202,10 @@ std::function<int()> addAnimateCommand(CLI::App& app) {
   animate->add_option("--range", flags->range, "render only frames A..B-1")->type_name("A:B");
   animate
       ->add_option("--shard", flags->shard,
-                   "render only every N-th frame from I; auto: from SLURM_ARRAY_TASK_ID and "
-                   "SLURM_ARRAY_TASK_COUNT")
-      ->type_name("I/N|auto");
+                   "render only every N-th frame from I; auto: I and N from a Slurm job array "
+                   "(SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT); auto/N: I from it or from a "
+                   "Kubernetes Indexed Job (JOB_COMPLETION_INDEX)")
+      ->type_name("I/N|auto|auto/N");
   animate->add_option("--video", flags->video, "also assemble the frames with ffmpeg")
       ->type_name("FILE.mp4|.webm|.gif");
   animate->add_flag("--quiet", flags->quiet, "no progress and no summary on stderr");

@@ -13,7 +13,9 @@
 
 #include "environment.hpp"
 #include "figure_flags.hpp"
+#include "rotviz/pipeline/animate.hpp"
 #include "rotviz/pipeline/batch.hpp"
+#include "rotviz/pipeline/frames.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 #include "rotviz/pipeline/still.hpp"
@@ -30,6 +32,8 @@ struct BatchFlags {
   bool allowOutside = false;  // outputs anywhere
   bool quiet = false;
   std::string backend;  // --backend
+  std::string shard;    // --shard
+  bool resume = false;  // --resume
 };
 
 int runBatch(const BatchFlags& flags) {
@@ -42,12 +46,23 @@ int runBatch(const BatchFlags& flags) {
   if (!creationTime) {
     return fail(creationTime.error().message);
   }
+  const Result<Shard> shard = parseShard(flags.shard, processEnvironment);
+  if (!shard) {
+    return fail(shard.error().message);
+  }
   Result<std::vector<BatchEntry>> read =
       readBatch(BatchOptions{flags.input, flags.outDir, flags.confine, flags.allowOutside});
   if (!read) {
     return fail(read.error().message);
   }
-  const std::vector<BatchEntry> entries = std::move(read).value();
+  const std::size_t listed = read->size();
+  std::vector<BatchEntry> entries =
+      entriesOfShard(std::move(read).value(), shard->index, shard->count);
+  std::size_t madeAlready = 0;
+  if (flags.resume) {
+    madeAlready = static_cast<std::size_t>(std::erase_if(
+        entries, [&](const BatchEntry& entry) { return entryIsMade(entry, flags.input); }));
+  }
   // PDF, SVG, HTML and glTF figures are drawn without GL: a list of only those needs no context.
   const bool anyPng = std::any_of(entries.begin(), entries.end(), [](const BatchEntry& entry) {
     return drawsWithGl(entry.output);
@@ -124,8 +139,16 @@ int runBatch(const BatchFlags& flags) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const int total = static_cast<int>(entries.size());
   if (!flags.quiet || failed > 0) {
-    std::fprintf(stderr, "rotviz: batch: %d of %d figures rendered in %.2f s%s\n", total - failed,
-                 total, seconds,
+    std::string of;  // what the run left to others, or found made
+    if (shard->count > 1) {
+      of += " (shard " + std::to_string(shard->index) + "/" + std::to_string(shard->count) +
+            " of the " + std::to_string(listed) + " figures listed)";
+    }
+    if (flags.resume) {
+      of += ", " + std::to_string(madeAlready) + " made already";
+    }
+    std::fprintf(stderr, "rotviz: batch: %d of %d figures rendered in %.2f s%s%s\n", total - failed,
+                 total, seconds, of.c_str(),
                  failed > 0 ? (", " + std::to_string(failed) + " failed").c_str() : "");
   }
   return failed > 0 ? 2 : 0;
@@ -159,6 +182,16 @@ std::function<int()> addBatchCommand(CLI::App& app) {
                   "let a list's outputs be absolute, contain .. or leave --out-dir (or the "
                   "list's folder)");
   batch->add_flag("--quiet", flags->quiet, "no summary line unless something failed");
+  batch
+      ->add_option("--shard", flags->shard,
+                   "render only every N-th figure of the list from I (the list's k-th when k % N "
+                   "== I); auto: I and N from a Slurm job array (SLURM_ARRAY_TASK_ID, "
+                   "SLURM_ARRAY_TASK_COUNT); auto/N: I from it or from a Kubernetes Indexed Job "
+                   "(JOB_COMPLETION_INDEX)")
+      ->type_name("I/N|auto|auto/N");
+  batch->add_flag("--resume", flags->resume,
+                  "skip the figures already made: each whose output (and .pdf_tex) exists and is "
+                  "no older than the list and every file it reads (a stopped run goes on)");
   addBackendFlag(*batch, flags->backend);
   return [flags, batch]() -> int {
     if (!batch->parsed()) {

@@ -307,4 +307,45 @@ Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
   return entries;
 }
 
+std::vector<BatchEntry> entriesOfShard(std::vector<BatchEntry> entries, long long index,
+                                       long long count) {
+  std::vector<BatchEntry> out;
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    if (static_cast<long long>(k) % count == index) {
+      out.push_back(std::move(entries[k]));
+    }
+  }
+  return out;
+}
+
+bool entryIsMade(const BatchEntry& entry, const std::string& list) {
+  if (!entry.scene) {
+    return false;
+  }
+  std::error_code error;
+  const auto timeOf = [&](const std::string& path) {
+    return std::filesystem::last_write_time(path, error);
+  };
+  // The newest of what it reads.
+  std::filesystem::file_time_type newest = timeOf(list);
+  if (error) {
+    return false;
+  }
+  for (const auto& [path, what] : entry.inputs) {
+    const std::filesystem::file_time_type t = timeOf(path);
+    if (error) {
+      return false;
+    }
+    newest = std::max(newest, t);
+  }
+  std::vector<std::string> outputs = {entry.output};
+  if (entry.latex) {
+    outputs.push_back(entry.output + "_tex");
+  }
+  return std::all_of(outputs.begin(), outputs.end(), [&](const std::string& output) {
+    const std::filesystem::file_time_type t = timeOf(output);
+    return !error && std::filesystem::is_regular_file(output, error) && !error && t >= newest;
+  });
+}
+
 }  // namespace rotviz

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string_view>
 
@@ -114,6 +115,86 @@ std::string FramePattern::ffmpegPattern() const {
   return escape(prefix_) + "%0" + std::to_string(width_ == 0 ? 1 : width_) + "d" + escape(suffix_);
 }
 
+Result<Shard> parseShard(const std::string& shard, const char* (*environment)(const char*)) {
+  if (shard.empty()) {
+    return Shard{};
+  }
+  const std::size_t slash = shard.find('/');
+  const std::string first = shard.substr(0, slash);
+  if (slash == std::string::npos && first != "auto") {
+    return Error{"--shard: expected I/N (every N-th from I), auto or auto/N, got " +
+                 rotviz::quoted(shard)};
+  }
+  std::optional<long long> given;  // N, when the flag says it
+  if (slash != std::string::npos) {
+    Result<long long> n = parseCount(shard.substr(slash + 1), "the shard count N");
+    if (!n) {
+      return Error{"--shard: " + n.error().message};
+    }
+    given = *n;
+  }
+  if (first != "auto") {
+    Result<long long> i = parseCount(first, "the shard index I");
+    if (!i) {
+      return Error{"--shard: " + i.error().message};
+    }
+    if (*given < 1 || *i >= *given) {
+      return Error{"--shard: " + shard + " needs 0 <= I < N"};
+    }
+    return Shard{*i, *given};
+  }
+  // A Slurm job array's task (its index counted from the array's first, which need not be 0:
+  // --array=1-8), or a Kubernetes Indexed Job's, which says no count.
+  const char* slurm = environment("SLURM_ARRAY_TASK_ID");
+  const char* kubernetes = environment("JOB_COMPLETION_INDEX");
+  if (slurm == nullptr && kubernetes == nullptr) {
+    return Error{"--shard " + shard +
+                 ": neither SLURM_ARRAY_TASK_ID (a Slurm job array) nor JOB_COMPLETION_INDEX (a "
+                 "Kubernetes Indexed Job) is set; give --shard I/N instead"};
+  }
+  const char* name = slurm != nullptr ? "SLURM_ARRAY_TASK_ID" : "JOB_COMPLETION_INDEX";
+  Result<long long> id = parseCount(slurm != nullptr ? slurm : kubernetes, name);
+  if (!id) {
+    return Error{"--shard " + shard + ": " + id.error().message};
+  }
+  long long index = *id;
+  std::optional<long long> count = given;
+  if (slurm != nullptr) {
+    if (const char* min = environment("SLURM_ARRAY_TASK_MIN"); min != nullptr) {
+      Result<long long> m = parseCount(min, "SLURM_ARRAY_TASK_MIN");
+      if (!m) {
+        return withContext("--shard " + shard, m.error());
+      }
+      index -= *m;
+    }
+    const char* tasks = environment("SLURM_ARRAY_TASK_COUNT");
+    if (tasks == nullptr && !given) {
+      return Error{"--shard auto: SLURM_ARRAY_TASK_COUNT is not set; give --shard auto/N"};
+    }
+    if (tasks != nullptr) {
+      Result<long long> n = parseCount(tasks, "SLURM_ARRAY_TASK_COUNT");
+      if (!n) {
+        return withContext("--shard " + shard, n.error());
+      }
+      if (given && *given != *n) {
+        return Error{"--shard " + shard + ": the job array has " + std::to_string(*n) +
+                     " tasks (SLURM_ARRAY_TASK_COUNT), not " + std::to_string(*given)};
+      }
+      count = *n;
+    }
+  } else if (!given) {
+    return Error{
+        "--shard auto: a Kubernetes Indexed Job says its index (JOB_COMPLETION_INDEX) "
+        "but not how many there are; give --shard auto/N, N the Job's completions"};
+  }
+  if (*count < 1 || index < 0 || index >= *count) {
+    return Error{"--shard " + shard + ": task " + std::to_string(index) + " of " +
+                 std::to_string(*count) + " (from " + name +
+                 ") is not a shard I/N with 0 <= I < N"};
+  }
+  return Shard{index, *count};
+}
+
 Result<FrameSelection> selectFrames(int total, const std::string& range, const std::string& shard,
                                     const char* (*environment)(const char*)) {
   FrameSelection out;
@@ -137,54 +218,9 @@ Result<FrameSelection> selectFrames(int total, const std::string& range, const s
     end = *b;
     out.whole = begin == 0 && end == total;
   }
-  long long index = 0;
-  long long count = 1;
-  if (shard == "auto") {
-    const char* id = environment("SLURM_ARRAY_TASK_ID");
-    const char* tasks = environment("SLURM_ARRAY_TASK_COUNT");
-    if (id == nullptr || tasks == nullptr) {
-      return Error{std::string("--shard auto: ") +
-                   (id == nullptr ? "SLURM_ARRAY_TASK_ID" : "SLURM_ARRAY_TASK_COUNT") +
-                   " is not set (not inside a Slurm job array); give --shard I/N instead"};
-    }
-    Result<long long> i = parseCount(id, "SLURM_ARRAY_TASK_ID");
-    Result<long long> n = parseCount(tasks, "SLURM_ARRAY_TASK_COUNT");
-    if (!i || !n) {
-      return Error{"--shard auto: " + (i ? n.error() : i.error()).message};
-    }
-    // Array indices need not start at 0 (--array=1-8): count from the array's first index.
-    long long first = 0;
-    if (const char* min = environment("SLURM_ARRAY_TASK_MIN"); min != nullptr) {
-      Result<long long> m = parseCount(min, "SLURM_ARRAY_TASK_MIN");
-      if (!m) {
-        return Error{"--shard auto: " + m.error().message};
-      }
-      first = *m;
-    }
-    index = *i - first;
-    count = *n;
-    if (count < 1 || index < 0 || index >= count) {
-      return Error{"--shard auto: task " + std::string(id) + " of " + tasks +
-                   " (SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT) is not a shard I/N with "
-                   "0 <= I < N"};
-    }
-  } else if (!shard.empty()) {
-    const std::size_t slash = shard.find('/');
-    if (slash == std::string::npos) {
-      return Error{"--shard: expected I/N (every N-th frame from I) or auto, got " +
-                   rotviz::quoted(shard)};
-    }
-    Result<long long> i = parseCount(shard.substr(0, slash), "the shard index I");
-    Result<long long> n = parseCount(shard.substr(slash + 1), "the shard count N");
-    if (!i || !n) {
-      return Error{"--shard: " + (i ? n.error() : i.error()).message};
-    }
-    if (*n < 1 || *i >= *n) {
-      return Error{"--shard: " + shard + " needs 0 <= I < N"};
-    }
-    index = *i;
-    count = *n;
-  }
+  ROTVIZ_TRY_ASSIGN(const Shard part, parseShard(shard, environment));
+  const long long index = part.index;
+  const long long count = part.count;
   out.whole = out.whole && count == 1;
   // Shards count from frame 0 of the sequence, not of the range, so that a frame's shard does
   // not depend on the range.

@@ -7,8 +7,10 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -136,6 +138,117 @@ TEST_F(SceneCli, BatchRendersEveryGoodEntry) {
   EXPECT_TRUE(folder.err.empty()) << folder.err;
   EXPECT_EQ(readFile(folder_ / "scenes" / "a.png"), readFile(folder_ / "ref.png"));
   EXPECT_TRUE(fs::exists(folder_ / "scenes" / "b.png"));
+}
+
+// The files of a folder, name to bytes.
+std::map<std::string, std::string> contentsOf(const fs::path& folder) {
+  std::map<std::string, std::string> out;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    out[entry.path().filename().string()] = readFile(entry.path());
+  }
+  return out;
+}
+
+// batch --shard: the shards of one list, each given its part as I/N, by a Slurm job array's
+// variables or by a Kubernetes Indexed Job's index, make together the files one run makes, byte
+// for byte (PNG, PDF with its .pdf_tex, SVG). --resume then makes only what is missing or older
+// than what it reads; a run killed (SIGKILL) midway leaves only whole files, and --resume
+// finishes it to the same bytes.
+TEST_F(SceneCli, BatchShardsAddUpToOneRunAndResumeFinishesAStoppedOne) {
+  std::ofstream list(folder_ / "list.jsonl");
+  for (int k = 0; k < 10; ++k) {
+    const std::string output = "f" + std::to_string(k) +
+                               (k == 3   ? ".pdf"
+                                : k == 6 ? ".svg"
+                                         : ".png");
+    list << json{{"scene", k == 5
+                               ? json("fig.json")
+                               : json{{"rotation", {{"axis", {1, 2, 3}}, {"angle", 10 + 17 * k}}},
+                                      {"image", {{"size", {200, 150}}}}}},
+                 {"output", output},
+                 {"latex", k == 3}}
+                .dump()
+         << "\n";
+  }
+  list.close();
+  const auto batch = [&](const std::vector<std::string>& variables,
+                         const std::vector<std::string>& args) {
+    std::vector<std::string> all = {"SOURCE_DATE_EPOCH=1"};
+    all.insert(all.end(), variables.begin(), variables.end());
+    all.push_back(ROTVIZ_EXE);
+    all.push_back("batch");
+    all.push_back("list.jsonl");
+    all.insert(all.end(), args.begin(), args.end());
+    return rotviz::test::runIn(folder_, "env", all);
+  };
+  const ProcessResult whole = batch({}, {"--out-dir", "whole"});
+  ASSERT_EQ(whole.exitCode, 0) << whole.err;
+  const std::map<std::string, std::string> expected = contentsOf(folder_ / "whole");
+  ASSERT_EQ(expected.size(), 11u);  // ten figures and one .pdf_tex
+  const std::vector<std::pair<std::vector<std::string>, std::string>> shards = {
+      {{}, "0/4"},
+      {{"SLURM_ARRAY_TASK_ID=2", "SLURM_ARRAY_TASK_COUNT=4", "SLURM_ARRAY_TASK_MIN=1"}, "auto"},
+      {{"JOB_COMPLETION_INDEX=2"}, "auto/4"},
+      {{}, "3/4"}};
+  for (const auto& [variables, shard] : shards) {
+    const ProcessResult part = batch(variables, {"--out-dir", "sharded", "--shard", shard});
+    ASSERT_EQ(part.exitCode, 0) << shard << ": " << part.err;
+    EXPECT_NE(part.err.find("of the 10 figures listed"), std::string::npos) << part.err;
+  }
+  EXPECT_EQ(contentsOf(folder_ / "sharded"), expected);
+
+  // Two outputs gone, and a scene file made newer than its output: those three again.
+  fs::remove(folder_ / "sharded" / "f2.png");
+  fs::remove(folder_ / "sharded" / "f3.pdf_tex");
+  fs::last_write_time(folder_ / "fig.json", fs::last_write_time(folder_ / "sharded" / "f5.png") +
+                                                std::chrono::seconds(5));
+  const fs::file_time_type untouched = fs::last_write_time(folder_ / "sharded" / "f0.png");
+  const ProcessResult resumed = batch({}, {"--out-dir", "sharded", "--resume"});
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("3 of 3 figures rendered"), std::string::npos) << resumed.err;
+  EXPECT_NE(resumed.err.find("7 made already"), std::string::npos) << resumed.err;
+  EXPECT_EQ(fs::last_write_time(folder_ / "sharded" / "f0.png"), untouched);
+  EXPECT_EQ(contentsOf(folder_ / "sharded"), expected);
+
+  // Killed once its first figure is written.
+  fs::create_directories(folder_ / "killed");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (chdir(folder_.c_str()) != 0) {
+      _exit(127);
+    }
+    setenv("SOURCE_DATE_EPOCH", "1", 1);
+    execl(ROTVIZ_EXE, ROTVIZ_EXE, "batch", "list.jsonl", "--out-dir", "killed", "--quiet",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(folder_ / "killed" / "f0.png") &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+  std::size_t kept = 0;
+  for (const auto& [name, bytes] : contentsOf(folder_ / "killed")) {
+    if (name.find(".tmp-") != std::string::npos) {
+      continue;  // a temporary the kill left (the next run that writes that file removes it)
+    }
+    ASSERT_TRUE(expected.count(name)) << name;
+    EXPECT_EQ(bytes, expected.at(name)) << name << " is not whole";
+    ++kept;
+  }
+  EXPECT_GE(kept, 1u);
+  EXPECT_LT(kept, expected.size()) << "not cut short";
+  const ProcessResult finished = batch({}, {"--out-dir", "killed", "--resume"});
+  ASSERT_EQ(finished.exitCode, 0) << finished.err;
+  std::map<std::string, std::string> after = contentsOf(folder_ / "killed");
+  std::erase_if(after,
+                [](const auto& file) { return file.first.find(".tmp-") != std::string::npos; });
+  EXPECT_EQ(after, expected);
 }
 
 // Regression: batch crashed (exit 139) on any scene with a title or panels, and

@@ -14,7 +14,9 @@ a document). A command fails the test when it exits other than as documented (ro
 say 1, "different"); `--watch` must still be watching after a few seconds. Left out, each with
 its reason printed: README's own two commands (CI runs them), building and installing the Debian
 packages (scripts/check-release.sh --packages does, on each release), what needs a tool that is not
-installed (GNU parallel, Slurm, ffmpeg for --video, a LaTeX package), nothing else.
+installed (GNU parallel, ffmpeg for --video, a LaTeX package), what needs a cluster or machines
+of its own (sbatch, kubectl, parallel --sshlogin; ctest slurm.shards runs docs/scheduling.md's
+Slurm recipes on a Slurm it starts), nothing else.
 """
 import os
 import re
@@ -96,7 +98,13 @@ def why_left_out(command):
     if plain[0] == "scripts/package.sh" or plain[:2] in (["apt-get", "install"],
                                                          ["apt-get", "remove"]):
         return "installs into the system; scripts/check-release.sh --packages runs it"
-    if words[0] in ("parallel", "sbatch", "srun") and shutil.which(words[0]) is None:
+    if words[0] in ("sbatch", "srun", "scancel"):
+        return "needs a Slurm cluster: ctest slurm.shards runs docs/scheduling.md's on one it starts"
+    if words[0] == "kubectl":
+        return "needs a Kubernetes cluster"
+    if words[0] == "parallel" and ("--sshlogin" in words or "-S" in words):
+        return "needs the machines it names"
+    if words[0] == "parallel" and shutil.which(words[0]) is None:
         return words[0] + " is not installed"
     if "--video" in words and shutil.which("ffmpeg") is None:
         return "--video needs ffmpeg, which is not installed"
@@ -220,9 +228,10 @@ def main():
                 latex += 1
                 typeset(block, folder, env, results, "%s-latex-%d" % (document.stem, latex))
                 continue
-            if "#SBATCH" in block and shutil.which("sbatch") is None:
+            if "#SBATCH" in block and "<<'EOF'" not in block:
                 results.append(("skipped", block.strip().splitlines()[-1],
-                                "a Slurm batch script, and Slurm is not installed"))
+                                "a Slurm batch script: ctest slurm.shards runs "
+                                "docs/scheduling.md's on a Slurm it starts"))
                 continue
             if "<<'EOF'" in block:
                 run(block, folder, env, results)

@@ -5,9 +5,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <tuple>
@@ -560,6 +562,69 @@ TEST(Frames, RangesAndShardsSelectFrames) {
   EXPECT_FALSE(selectFrames(10, "", "2/2", none).ok());
 }
 
+// The environment a scheduler gives a task, for parseShard.
+const std::map<std::string, std::string>* schedulerVariables = nullptr;
+const char* scheduler(const char* name) {
+  const auto found = schedulerVariables->find(name);
+  return found == schedulerVariables->end() ? nullptr : found->second.c_str();
+}
+
+// --shard auto and auto/N from a Slurm job array's variables (counted from its first index) or
+// a Kubernetes Indexed Job's index; each wrong or missing value refused with one line that
+// names the variable.
+TEST(Frames, ShardsFromTheScheduler) {
+  struct Case {
+    std::map<std::string, std::string> variables;
+    std::string shard;
+    long long index;  // < 0: refused, the message naming `says`
+    long long count;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {{}, "", 0, 1, ""},
+      {{}, "3/8", 3, 8, ""},
+      {{{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_COUNT", "4"}}, "auto", 2, 4, ""},
+      {{{"SLURM_ARRAY_TASK_ID", "3"},
+        {"SLURM_ARRAY_TASK_COUNT", "8"},
+        {"SLURM_ARRAY_TASK_MIN", "1"}},
+       "auto",
+       2,
+       8,
+       ""},
+      {{{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_COUNT", "4"}}, "auto/4", 2, 4, ""},
+      {{{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_COUNT", "4"}},
+       "auto/5",
+       -1,
+       0,
+       "SLURM_ARRAY_TASK_COUNT"},
+      {{{"SLURM_ARRAY_TASK_ID", "1"}}, "auto/3", 1, 3, ""},
+      {{{"SLURM_ARRAY_TASK_ID", "1"}}, "auto", -1, 0, "SLURM_ARRAY_TASK_COUNT"},
+      {{{"JOB_COMPLETION_INDEX", "5"}}, "auto/6", 5, 6, ""},
+      {{{"JOB_COMPLETION_INDEX", "6"}}, "auto/6", -1, 0, "JOB_COMPLETION_INDEX"},
+      {{{"JOB_COMPLETION_INDEX", "5"}}, "auto", -1, 0, "auto/N"},
+      {{{"JOB_COMPLETION_INDEX", "x"}}, "auto/6", -1, 0, "JOB_COMPLETION_INDEX"},
+      {{}, "auto", -1, 0, "SLURM_ARRAY_TASK_ID"},
+      {{}, "auto/4", -1, 0, "JOB_COMPLETION_INDEX"},
+      {{}, "4/4", -1, 0, "0 <= I < N"},
+      {{}, "1", -1, 0, "I/N"},
+      {{{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_COUNT", "0"}}, "auto", -1, 0, "0 <= I"},
+  };
+  for (const Case& c : cases) {
+    schedulerVariables = &c.variables;
+    const Result<Shard> shard = parseShard(c.shard, scheduler);
+    if (c.index < 0) {
+      ASSERT_FALSE(shard.ok()) << c.shard;
+      EXPECT_NE(shard.error().message.find(c.says), std::string::npos) << shard.error().message;
+      EXPECT_EQ(shard.error().message.find('\n'), std::string::npos);
+      continue;
+    }
+    ASSERT_TRUE(shard.ok()) << c.shard << ": " << shard.error().message;
+    EXPECT_EQ(shard->index, c.index) << c.shard;
+    EXPECT_EQ(shard->count, c.count) << c.shard;
+  }
+  schedulerVariables = nullptr;
+}
+
 TEST(Outputs, CheckedBeforeAnythingRenders) {
   const fs::path folder = fs::temp_directory_path() / ("rotviz-out-" + std::to_string(::getpid()));
   fs::create_directories(folder);
@@ -669,6 +734,63 @@ not json
 // No output of a list over an input of the command, whatever name reaches it: the list itself,
 // a line's scene file (its own line's or another's), a mesh a scene reads (through a hard link
 // too), nor a line's .pdf_tex over one. Before, each was overwritten with exit 0.
+// A shard takes every count-th entry from its index, so the shards of one count take each entry
+// once; an entry is made when its outputs (a PDF's .pdf_tex too) exist and none is older than
+// the list or a file it reads.
+TEST(Batch, ShardsAndWhatIsMadeAlready) {
+  const fs::path root = fs::temp_directory_path() / ("rotviz-made-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  std::ofstream(root / "s.json") << R"({"image": {"size": [64, 48]}})";
+  std::ofstream(root / "list.jsonl") << R"({"scene": "s.json", "output": "a.png"}
+{"scene": {"image": {"size": [64, 48]}}, "output": "b.pdf", "latex": true}
+{"scene": "s.json", "output": "c.svg"}
+{"scene": "s.json", "output": "d.png"}
+{"scene": "s.json", "output": "e.png"}
+)";
+  BatchOptions options;
+  options.input = (root / "list.jsonl").string();
+  const Result<std::vector<BatchEntry>> read = readBatch(options);
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  std::vector<std::string> outputs;
+  for (long long index = 0; index < 3; ++index) {
+    for (const BatchEntry& entry : entriesOfShard(*read, index, 3)) {
+      outputs.push_back(fs::path(entry.output).filename().string());
+    }
+  }
+  EXPECT_EQ(outputs, (std::vector<std::string>{"a.png", "d.png", "b.pdf", "e.png", "c.svg"}));
+
+  const std::vector<BatchEntry>& entries = *read;
+  const auto age = [&](const std::string& name, int seconds) {
+    fs::last_write_time(root / name,
+                        fs::last_write_time(root / "list.jsonl") + std::chrono::seconds(seconds));
+  };
+  for (const BatchEntry& entry : entries) {
+    EXPECT_FALSE(entryIsMade(entry, options.input)) << entry.output;  // nothing written yet
+  }
+  for (const char* name : {"a.png", "b.pdf", "b.pdf_tex", "c.svg", "d.png"}) {
+    std::ofstream(root / name) << "x";
+    age(name, 10);
+  }
+  fs::remove(root / "b.pdf_tex");
+  age("s.json", 20);  // newer than c.svg, which is made newer again below
+  age("c.svg", 30);
+  fs::create_directories(root / "e.png");                // a folder is no output
+  EXPECT_FALSE(entryIsMade(entries[0], options.input));  // older than its scene file
+  EXPECT_FALSE(entryIsMade(entries[1], options.input));  // its .pdf_tex is missing
+  EXPECT_TRUE(entryIsMade(entries[2], options.input));
+  EXPECT_FALSE(entryIsMade(entries[3], options.input));
+  EXPECT_FALSE(entryIsMade(entries[4], options.input));
+  std::ofstream(root / "b.pdf_tex") << "x";
+  age("b.pdf_tex", 10);
+  EXPECT_TRUE(entryIsMade(entries[1], options.input));
+  age("list.jsonl", 40);  // the list itself changed: nothing is made
+  for (const BatchEntry& entry : entries) {
+    EXPECT_FALSE(entryIsMade(entry, options.input)) << entry.output;
+  }
+  fs::remove_all(root);
+}
+
 TEST(Batch, AnOutputIsNeverAnInput) {
   const fs::path root =
       fs::temp_directory_path() / ("rotviz-batch-inputs-" + std::to_string(::getpid()));

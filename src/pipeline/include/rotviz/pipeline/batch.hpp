@@ -51,4 +51,16 @@ struct BatchEntry {
 // Makes outDir when it is missing, once the input was read.
 Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options);
 
+// The entries of one shard of the list (frames.hpp's Shard): the k-th entry (from 0, in the
+// list's order, or the folder's sorted) when k % count == index. Every shard of one count reads
+// the same list, so together they render each entry once.
+std::vector<BatchEntry> entriesOfShard(std::vector<BatchEntry> entries, long long index,
+                                       long long count);
+
+// Whether an entry is made already, for batch --resume: its output (and its .pdf_tex with
+// "latex") exists and is no older than `list` and every file the entry reads. Outputs are
+// written whole (a temporary renamed over the name), so one that exists is complete; one older
+// than an input was made from other inputs.
+bool entryIsMade(const BatchEntry& entry, const std::string& list);
+
 }  // namespace rotviz

@@ -64,7 +64,21 @@ class PatternLock {
 // frames of `selection`; the number removed. Call while holding the PatternLock.
 int removeStaleTemporaries(const FramePattern& pattern, const FrameSelection& selection);
 
-// `range` "A:B" (empty: all), `shard` "I/N", "auto" or empty; `environment` looks a variable up
+// One of N shards of a run's work: the frames (or a batch list's lines) k with k % count ==
+// index.
+struct Shard {
+  long long index = 0;
+  long long count = 1;
+};
+
+// `shard` as --shard gives it: "I/N"; "auto", I and N from a Slurm job array's task
+// (SLURM_ARRAY_TASK_ID counted from SLURM_ARRAY_TASK_MIN, SLURM_ARRAY_TASK_COUNT); "auto/N", I
+// from the Slurm task or a Kubernetes Indexed Job's (JOB_COMPLETION_INDEX), which says no N;
+// empty: the one shard 0/1. `environment` looks a variable up (getenv in the program, a map in
+// tests).
+Result<Shard> parseShard(const std::string& shard, const char* (*environment)(const char*));
+
+// `range` "A:B" (empty: all), `shard` as parseShard takes it; `environment` looks a variable up
 // (getenv in the program, a map in tests).
 Result<FrameSelection> selectFrames(int total, const std::string& range, const std::string& shard,
                                     const char* (*environment)(const char*));
