@@ -224,7 +224,11 @@ class Tree {
     std::vector<std::tuple<std::size_t, std::size_t, int, bool>> work{{0, order.size(), 0, false}};
     std::vector<std::size_t> cuts;
     while (!work.empty()) {
-      const auto [begin, end, axis, otherFailed] = work.back();
+      // Not a structured binding: the sort's lambda below captures the axis (clang 15).
+      const std::size_t begin = std::get<0>(work.back());
+      const std::size_t end = std::get<1>(work.back());
+      const int axis = std::get<2>(work.back());
+      const bool otherFailed = std::get<3>(work.back());
       work.pop_back();
       const auto first = order.begin() + static_cast<std::ptrdiff_t>(begin);
       const auto last = order.begin() + static_cast<std::ptrdiff_t>(end);
