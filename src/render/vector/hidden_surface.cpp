@@ -347,6 +347,32 @@ class Tree {
     (db > 0.0 ? front : back).push_back(second);
   }
 
+  // Sorts `items` (but `splitter`) by their side of `plane` into `on` and the two sides' lists,
+  // cutting those that span it with `split`.
+  void sortBySide(const std::vector<int>& items, const Plane& plane, int splitter,
+                  std::vector<int>& on, std::vector<int>& front, std::vector<int>& back,
+                  void (Tree::*split)(int, const Plane&, std::vector<int>&, std::vector<int>&)) {
+    for (const int p : items) {
+      if (p == splitter) {
+        continue;
+      }
+      switch (side(plane, at(p).primitive.points)) {
+        case Side::On:
+          on.push_back(p);
+          break;
+        case Side::Front:
+          front.push_back(p);
+          break;
+        case Side::Back:
+          back.push_back(p);
+          break;
+        case Side::Spanning:
+          (this->*split)(p, plane, front, back);
+          break;
+      }
+    }
+  }
+
   // Of a few candidates — the largest polygon (big faces cut into many pieces otherwise) and
   // some spread over the list (of polygons that may split) — the plane that cuts the fewest
   // polygons and divides the rest most evenly.
@@ -466,42 +492,11 @@ class Tree {
       std::vector<int> on = {splitter};
       Cell front{static_cast<int>(nodes_.size()), {}, {}, cell.looked};
       Cell back{static_cast<int>(nodes_.size() + 1), {}, {}, cell.looked};
-      for (int p : cell.polygons) {
-        if (p == splitter) {
-          continue;
-        }
-        switch (side(plane, at(p).primitive.points)) {
-          case Side::On:
-            on.push_back(p);
-            break;
-          case Side::Front:
-            front.polygons.push_back(p);
-            break;
-          case Side::Back:
-            back.polygons.push_back(p);
-            break;
-          case Side::Spanning:
-            splitPolygon(p, plane, front.polygons, back.polygons);
-            break;
-        }
-      }
+      sortBySide(cell.polygons, plane, splitter, on, front.polygons, back.polygons,
+                 &Tree::splitPolygon);
       std::vector<int> onSegments;
-      for (int s : cell.segments) {
-        switch (side(plane, at(s).primitive.points)) {
-          case Side::On:
-            onSegments.push_back(s);
-            break;
-          case Side::Front:
-            front.segments.push_back(s);
-            break;
-          case Side::Back:
-            back.segments.push_back(s);
-            break;
-          case Side::Spanning:
-            splitSegment(s, plane, front.segments, back.segments);
-            break;
-        }
-      }
+      sortBySide(cell.segments, plane, -1, onSegments, front.segments, back.segments,
+                 &Tree::splitSegment);
       // What lies in one plane is painted as the GL renderer's depth test draws it there: the
       // opaque polygons in the order of their sources (a later one wins at an equal depth), then
       // the translucent ones over them (drawn after the opaque ones) — a disc on a face shows.
