@@ -11,6 +11,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "rotviz/base/limits.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/values.hpp"
 #include "scene_reader.hpp"
@@ -114,8 +115,8 @@ Result<void> readImage(const Reader& r, const Node& image, SceneFile::Image& out
         return r.expected(size, "\"WxH\" or [W, H]");
       }
     } else if (size.value.is_array() && size.value.size() == 2) {
-      Result<int> rw = r.integerIn(Reader::item(size, 0), 1, 16384);
-      Result<int> rh = r.integerIn(Reader::item(size, 1), 1, 16384);
+      Result<int> rw = r.integerIn(Reader::item(size, 0), 1, kMaxImageSide);
+      Result<int> rh = r.integerIn(Reader::item(size, 1), 1, kMaxImageSide);
       if (!rw || !rh) {
         return rw ? rh.error() : rw.error();
       }
@@ -124,8 +125,8 @@ Result<void> readImage(const Reader& r, const Node& image, SceneFile::Image& out
     } else {
       return r.expected(size, "\"WxH\" or [W, H]");
     }
-    if (w < 1 || h < 1 || w > 16384 || h > 16384) {
-      return r.expected(size, "a width and height within 1..16384");
+    if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide) {
+      return r.expected(size, "a width and height within 1.." + std::to_string(kMaxImageSide));
     }
     out.width = w;
     out.height = h;

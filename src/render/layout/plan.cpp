@@ -11,6 +11,7 @@
 #include "draw_list.hpp"
 #include "framing.hpp"
 #include "label_layout.hpp"
+#include "rotviz/base/limits.hpp"
 #include "rotviz/scene/values.hpp"
 #include "text.hpp"
 
@@ -209,7 +210,7 @@ namespace {
 // it); `fallback` when the figure cannot be planned.
 template <typename T, typename Use>
 T withMeasuredDrawList(const Figure& figure, const RenderOptions& options, T fallback, Use&& use) {
-  const ContextLimits limits{16384, kMaxSamples, "measure"};
+  const ContextLimits limits{kMaxImageSide, kMaxSamples, "measure"};
   Result<SequencePlan> plan = planSequence(
       limits, 1, [&](int) { return figure; }, [&](int) { return options.camera; }, options, {});
   if (!plan) {

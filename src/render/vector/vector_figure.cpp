@@ -30,6 +30,7 @@
 #include "page_crop.hpp"
 #include "pdf_page_group.hpp"
 #include "plan.hpp"
+#include "rotviz/base/limits.hpp"
 #include "rotviz/core/version.hpp"
 #include "rotviz/render/vector.hpp"
 #include "svg_text.hpp"
@@ -717,7 +718,7 @@ Result<VectorFigure> drawFigure(VectorCanvas& canvas, const VectorPanel& panel,
                                 const PageMapping& page, std::size_t& polygons) {
   // Framed and labelled as the GL renderer does at one sample a pixel with its multisampling:
   // the glyph atlas at the image's own size gives the same label boxes as the PNG's.
-  const ContextLimits limits{16384, kMaxSamples, "vector"};
+  const ContextLimits limits{kMaxImageSide, kMaxSamples, "vector"};
   const Figure& figure = panel.figure;
   const RenderOptions& options = panel.options;
   ROTVIZ_TRY_ASSIGN(SequencePlan planned, planSequence(

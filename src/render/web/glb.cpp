@@ -13,13 +13,14 @@
 #include "draw_list.hpp"
 #include "geometry.hpp"
 #include "plan.hpp"
+#include "rotviz/base/limits.hpp"
 #include "rotviz/core/version.hpp"
 #include "rotviz/render/web.hpp"
 
 namespace rotviz::render {
 namespace {
 
-const ContextLimits kGlbLimits{16384, kMaxSamples, "glTF"};
+const ContextLimits kGlbLimits{kMaxImageSide, kMaxSamples, "glTF"};
 
 // glTF's colours are linear; rotviz's are sRGB.
 double linear(float srgb) {

@@ -14,6 +14,7 @@
 #include "geometry.hpp"
 #include "plan.hpp"
 #include "rotviz/base/base64.hpp"
+#include "rotviz/base/limits.hpp"
 #include "rotviz/render/web.hpp"
 #include "rotviz/scene/markup.hpp"
 #include "web_page.hpp"
@@ -257,7 +258,7 @@ Eigen::Vector3d centreOf(const DrawList& list) {
   return box.isEmpty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(box.center());
 }
 
-const ContextLimits kWebLimits{16384, kMaxSamples, "web"};
+const ContextLimits kWebLimits{kMaxImageSide, kMaxSamples, "web"};
 
 }  // namespace
 

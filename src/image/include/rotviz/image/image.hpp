@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "rotviz/base/limits.hpp"
 #include "rotviz/base/result.hpp"
 
 namespace rotviz::image {
@@ -89,7 +90,8 @@ Result<void> writePngAndFile(const Image& image, const std::string& path,
 // Images whose header declares more than `maxPixels` pixels are refused before decoding. The
 // path must name a regular file (not a device, a FIFO or a folder) of at most kMaxPngFileBytes,
 // checked before it is opened, so that /dev/zero or a huge sparse file is refused at once.
-inline constexpr long long kDefaultMaxPixels = 16384LL * 16384LL;
+inline constexpr long long kDefaultMaxPixels =
+    static_cast<long long>(kMaxImageSide) * kMaxImageSide;
 inline constexpr long long kMaxPngFileBytes = 1LL << 30;
 Result<Image> readPng(const std::string& path, long long maxPixels = kDefaultMaxPixels);
 

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "rotviz/base/limits.hpp"
 #include "rotviz/base/result.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/render/layout.hpp"
@@ -20,10 +21,6 @@
 #include "rotviz/scene/scene_file.hpp"
 
 namespace rotviz {
-
-// The largest side any backend draws (OSMesa's and llvmpipe's limit); a context may report
-// less, which the renderer checks.
-inline constexpr int kMaxImageSide = 16384;
 
 // The rotation as given from outside the scene: specs (empty: none given, the scene's or the
 // default example is used) and how matrices are checked.
