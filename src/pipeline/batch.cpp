@@ -326,8 +326,12 @@ bool entryIsMade(const BatchEntry& entry, const std::string& list) {
   const auto timeOf = [&](const std::string& path) {
     return std::filesystem::last_write_time(path, error);
   };
-  // The newest of what it reads.
-  std::filesystem::file_time_type newest = timeOf(list);
+  // The newest of what it reads: a list's lines are read from it, a folder's scenes are their
+  // own files (the folder changes with every output written beside them).
+  std::filesystem::file_time_type newest = std::filesystem::file_time_type::min();
+  if (!std::filesystem::is_directory(list, error)) {
+    newest = timeOf(list);
+  }
   if (error) {
     return false;
   }

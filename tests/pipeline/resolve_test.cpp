@@ -784,6 +784,9 @@ TEST(Batch, ShardsAndWhatIsMadeAlready) {
   std::ofstream(root / "b.pdf_tex") << "x";
   age("b.pdf_tex", 10);
   EXPECT_TRUE(entryIsMade(entries[1], options.input));
+  // A folder of scenes is no input of its own, though every output written into it changes it.
+  fs::last_write_time(root, fs::last_write_time(root / "c.svg") + std::chrono::seconds(5));
+  EXPECT_TRUE(entryIsMade(entries[2], root.string()));
   age("list.jsonl", 40);  // the list itself changed: nothing is made
   for (const BatchEntry& entry : entries) {
     EXPECT_FALSE(entryIsMade(entry, options.input)) << entry.output;

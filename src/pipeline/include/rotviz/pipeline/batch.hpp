@@ -58,7 +58,8 @@ std::vector<BatchEntry> entriesOfShard(std::vector<BatchEntry> entries, long lon
                                        long long count);
 
 // Whether an entry is made already, for batch --resume: its output (and its .pdf_tex with
-// "latex") exists and is no older than `list` and every file the entry reads. Outputs are
+// "latex") exists and is no older than `list` (the input: a list, or a folder of scenes, which
+// counts for nothing) and every file the entry reads. Outputs are
 // written whole (a temporary renamed over the name), so one that exists is complete; one older
 // than an input was made from other inputs.
 bool entryIsMade(const BatchEntry& entry, const std::string& list);
