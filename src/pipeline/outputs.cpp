@@ -87,7 +87,18 @@ Result<HeldFolder> HeldFolder::open(const std::string& flag, const std::string& 
     ::close(fd);
     fd = next;
   }
-  return HeldFolder(fd, shown.string());
+  // The write goes through /proc/self/fd/N: where /proc is not mounted (a chroot, a bare
+  // container) that is a path like any other, and the outputs would land under it.
+  HeldFolder held(fd, shown.string());
+  struct stat opened {};
+  struct stat named {};
+  if (::fstat(fd, &opened) != 0 || ::stat(held.path().c_str(), &named) != 0 ||
+      opened.st_dev != named.st_dev || opened.st_ino != named.st_ino) {
+    return Error{flag + ": cannot write inside " + shown.string() +
+                 " through the folder opened for it: /proc is not mounted (mount it, or "
+                 "--allow-outside writes by the folder's name)"};
+  }
+  return held;
 }
 
 HeldFolder::HeldFolder(HeldFolder&& other) noexcept

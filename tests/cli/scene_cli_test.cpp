@@ -251,6 +251,31 @@ TEST_F(SceneCli, BatchShardsAddUpToOneRunAndResumeFinishesAStoppedOne) {
   EXPECT_EQ(after, expected);
 }
 
+// A list's outputs are written through the folder opened for them, as /proc/self/fd/N. Where
+// /proc is not mounted (a chroot) that was a plain path: batch made it and wrote the figures
+// under it, exit 0. Now each line is refused, saying why. Run with a tmpfs over /proc in a mount
+// namespace of its own (root, util-linux's unshare).
+TEST_F(SceneCli, BatchWithoutProcRefusesRatherThanWritingElsewhere) {
+  if (geteuid() != 0) {
+    GTEST_SKIP() << "needs root, to mount over /proc in a mount namespace of its own";
+  }
+  std::ofstream(folder_ / "list.jsonl") << R"({"scene": "fig.json", "output": "out/a.png"})"
+                                        << "\n";
+  const ProcessResult run = rotviz::test::runIn(
+      folder_, "unshare",
+      {"--mount", "--propagation", "private", "sh", "-c",
+       std::string("mount -t tmpfs none /proc && exec ") + ROTVIZ_EXE + " batch list.jsonl"});
+  if (run.exitCode != 2 && run.err.find("rotviz") == std::string::npos) {
+    GTEST_SKIP() << "no mount namespace here: " << run.err;
+  }
+  EXPECT_EQ(run.exitCode, 2) << run.err;
+  EXPECT_NE(run.err.find("list.jsonl:1: output: cannot write inside"), std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("/proc is not mounted"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(folder_ / "out" / "a.png"));
+  EXPECT_FALSE(fs::exists(folder_ / "proc"));
+}
+
 // Regression: batch crashed (exit 139) on any scene with a title or panels, and
 // refused an --out-dir that did not exist yet. Every gallery scene (titles, panels, animations'
 // stills) through one batch gives the bytes `render --scene` gives for it; the folder is made.

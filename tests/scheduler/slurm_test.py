@@ -97,6 +97,12 @@ class Slurm:
             "NodeName=%s NodeAddr=127.0.0.1 CPUs=%d State=UNKNOWN" % (host, os.cpu_count() or 1),
             "PartitionName=main Nodes=ALL Default=YES MaxTime=INFINITE State=UP",
             ""]))
+        # Slurm 23.02 and later start a cgroup plugin in slurmd even for proctrack/linuxproc and
+        # task/none; a system without /sys/fs/cgroup (a container, a chroot) has none to give.
+        version = subprocess.run([tool("slurmd"), "-V"], capture_output=True, text=True).stdout
+        major, minor = (int(n) for n in re.findall(r"(\d+)\.(\d+)", version)[0])
+        if (major, minor) >= (23, 2):
+            (root / "cgroup.conf").write_text("CgroupPlugin=disabled\n")
         self.env = dict(os.environ, SLURM_CONF=str(self.conf))
 
     def start(self):
