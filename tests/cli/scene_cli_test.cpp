@@ -259,6 +259,9 @@ TEST_F(SceneCli, BatchWithoutProcRefusesRatherThanWritingElsewhere) {
   if (geteuid() != 0) {
     GTEST_SKIP() << "needs root, to mount over /proc in a mount namespace of its own";
   }
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "LeakSanitizer needs /proc at exit: the release build runs this";
+#endif
   std::ofstream(folder_ / "list.jsonl") << R"({"scene": "fig.json", "output": "out/a.png"})"
                                         << "\n";
   const ProcessResult run = rotviz::test::runIn(
