@@ -198,8 +198,14 @@ def check_cancelled(slurm, script, folder, reference, task_first, join, env, cwd
             raise RuntimeError("sbatch %s: %s" % (script, submitted.stderr))
         job = submitted.stdout.strip().split(";")[0]
         deadline = time.time() + 300
+        polled = time.time()
         while not (cwd / folder / task_first).exists() and time.time() < deadline:
             time.sleep(0.005)
+            if time.time() - polled > 1:  # the job ended without writing it (it failed)
+                polled = time.time()
+                queued = slurm.run("squeue", "-h", "-j", job, "-o", "%i")
+                if queued.returncode == 0 and not queued.stdout.strip():
+                    break
         slurm.run("scancel", job + "_1")
         slurm.wait_for(job)
         left = files_of(cwd / folder)
