@@ -275,8 +275,8 @@ def main():
     expect(len(frames) == 120, "one process wrote %d frames, not 120" % len(frames))
     expect(len(figures) == 16, "one process wrote %d figures, not 16" % len(figures))
 
-    slurm.start()
     try:
+        slurm.start()  # inside: daemons that started before one failed are stopped too
         started = time.time()
         for script, folder, reference in (("frames.sbatch", "out", frames),
                                           ("figures.sbatch", "figures", figures)):
