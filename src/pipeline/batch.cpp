@@ -223,6 +223,15 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
   return entries;
 }
 
+// The files an entry writes: its output, and its .pdf_tex with "latex".
+std::vector<std::string> filesOf(const BatchEntry& entry) {
+  std::vector<std::string> files = {entry.output};
+  if (entry.latex) {
+    files.push_back(entry.output + "_tex");
+  }
+  return files;
+}
+
 }  // namespace
 
 Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
@@ -284,11 +293,7 @@ Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
       entry.root = root;
       entry.contained = fs::path(entry.output).lexically_relative(root).string();
     }
-    std::vector<std::string> written = {entry.output};
-    if (entry.latex) {
-      written.push_back(entry.output + "_tex");
-    }
-    for (const std::string& file : written) {
+    for (const std::string& file : filesOf(entry)) {
       if (const std::string* input = inputs.find(file)) {
         entry.scene = Error{entry.where + ": output: " + file + " is " + *input +
                             ": it would be overwritten; give another name"};
@@ -342,10 +347,7 @@ bool entryIsMade(const BatchEntry& entry, const std::string& list) {
     }
     newest = std::max(newest, t);
   }
-  std::vector<std::string> outputs = {entry.output};
-  if (entry.latex) {
-    outputs.push_back(entry.output + "_tex");
-  }
+  const std::vector<std::string> outputs = filesOf(entry);
   return std::all_of(outputs.begin(), outputs.end(), [&](const std::string& output) {
     const std::filesystem::file_time_type t = timeOf(output);
     return !error && std::filesystem::is_regular_file(output, error) && !error && t >= newest;
