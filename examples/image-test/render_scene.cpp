@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "rotviz/image/image.hpp"
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "render_scene: %s: %s\n", argv[3], size.error().message.c_str());
       return 2;
     }
-    overrides.size = *size;
+    std::tie(overrides.image.width, overrides.image.height) = *size;
   }
   // ROTVIZ_BACKEND=osmesa|egl chooses the GL backend, as it does for the rotviz program.
   rotviz::Result<rotviz::render::Backend> backend = rotviz::chooseBackend("");

@@ -103,12 +103,12 @@ Result<Overrides> FigureFlags::overrides() const {
     return Error{"--size: " + size.error().message};
   }
   if (sizeOption_->count() > 0) {
-    out.size = *size;
+    std::tie(out.image.width, out.image.height) = *size;
   } else {
     out.defaultSize = *size;
   }
   if (cropOption_->count() > 0) {
-    out.crop = crop_;
+    out.image.crop = crop_;
   }
   for (const auto& [flag, option] : options_) {
     if (option->count() > 0) {

@@ -53,13 +53,13 @@ std::vector<OverrideFlag> makeFlags() {
       {"--width", "LEN",
        "the width in a document's units instead of --size: 3.3in, 8.5cm, 85mm, 240pt; the pixels "
        "are this at --dpi, and the labels 9pt unless --font-size",
-       [](O& o, S t) { return lengthInto(o.widthInches, t); }},
+       [](O& o, S t) { return lengthInto(o.image.widthInches, t); }},
       {"--height", "LEN",
        "the height with --width (default: the figure's, as high as it needs to fill the width; an "
        "animation's: the width's share of the default size)",
-       [](O& o, S t) { return lengthInto(o.heightInches, t); }},
+       [](O& o, S t) { return lengthInto(o.image.heightInches, t); }},
       {"--dpi", "N", flagHelp(option::kDpi),
-       [](O& o, S t) { return setFrom(o.dpi, numberFor(option::kDpi, t)); }},
+       [](O& o, S t) { return setFrom(o.image.dpi, numberFor(option::kDpi, t)); }},
       {"--font-size", "LEN",
        "the labels' size in a document's units, such as 9pt, at --dpi (default with --width 9pt, "
        "else a share of the height)",
@@ -69,7 +69,7 @@ std::vector<OverrideFlag> makeFlags() {
            return Error{t + ": " +
                         (pt ? "expected a font size of 1pt to 500pt" : pt.error().message)};
          }
-         o.fontSizePt = *pt;
+         o.style.fontSizePt = *pt;
          return {};
        }},
       {"--margin", "LEN", "round the cropped page, a length such as 4pt, 2mm or 0pt (default 4bp)",
@@ -79,24 +79,32 @@ std::vector<OverrideFlag> makeFlags() {
            return Error{t + ": " +
                         (inches ? "expected a margin of at most 10in" : inches.error().message)};
          }
-         o.cropMarginPt = *inches * 72.0;
+         o.image.cropMarginPt = *inches * 72.0;
          return {};
        }},
       {"--samples", "N", flagHelp(option::kSamples),
-       [](O& o, S t) { return setFrom(o.samples, numberFor(option::kSamples, t)); }},
+       [](O& o, S t) { return setFrom(o.image.samples, numberFor(option::kSamples, t)); }},
       {"--background", "COLOUR",
        "the theme's (white by default), transparent, a colour name or #RRGGBB",
-       [](O& o, S t) { return setFrom(o.background, parseBackground(t)); }},
+       [](O& o, S t) { return setFrom(o.image.background, parseBackground(t)); }},
       {"--theme", "THEME", "colours: document (default, on white), dark, print (greyscale-safe)",
-       [](O& o, S t) { return setFrom(o.theme, parseTheme(t)); }},
+       [](O& o, S t) { return setFrom(o.style.theme, parseTheme(t)); }},
       {"--view", "AZ,EL", "camera azimuth,elevation in degrees (default -120,25)",
-       [](O& o, S t) { return setFrom(o.view, parseView(t)); }},
+       [](O& o, S t) -> Result<void> {
+         ROTVIZ_TRY_ASSIGN(Eigen::Vector2d view, parseView(t));
+         o.camera = {view.x(),        view.y(),       {}, {}, {}, o.camera.orthographic,
+                     o.camera.margin, o.camera.fovDeg};
+         return {};
+       }},
       {"--ortho", nullptr, "orthographic projection (default perspective)",
-       &setSwitch<&Overrides::orthographic, true>},
+       [](O& o, S /*text*/) -> Result<void> {
+         o.camera.orthographic = true;
+         return {};
+       }},
       {"--mesh", "FILE",
        "the body to draw before and after (any format assimp reads; default the wedge)",
        [](O& o, S t) -> Result<void> {
-         o.mesh = t;
+         o.meshFile = t;
          return {};
        }},
       {"--no-mesh", nullptr, "draw no body", &setSwitch<&Overrides::showMesh, false>},
@@ -141,10 +149,14 @@ std::vector<OverrideFlag> makeFlags() {
          return {};
        }},
       {"--font-scale", "F", flagHelp(option::kFontScale),
-       [](O& o, S t) { return setFrom(o.fontScale, numberFor(option::kFontScale, t)); }},
+       [](O& o, S t) { return setFrom(o.style.fontScale, numberFor(option::kFontScale, t)); }},
       {"--compression", "MODE",
        "PNG deflate effort: fast, default or small (same pixels, other sizes)",
-       [](O& o, S t) { return setFrom(o.compression, parseCompression(t)); }},
+       [](O& o, S t) -> Result<void> {
+         ROTVIZ_TRY(parseCompression(t));
+         o.image.compression = t;
+         return {};
+       }},
   };
 }
 

@@ -98,15 +98,135 @@ Result<RotationChoice> resolveRotation(const RotationOverrides& given,
 
 namespace {
 
-// Panel `index` of in.scene resolved: panelScene's keys, the whole figure's samples and
-// background, its theme and font scale unless the panel gives its own.
-Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index, MeshStore& meshes) {
+// The scene's figure drawn with `settings` (the file's with the overrides over them, or a
+// panel's): every default filled, the body and the objects' meshes read. Messages name a value's
+// flag where `overrides` gives it, else the file and its key.
+Result<ResolvedScene> resolveFigure(const SceneFile& file, const Settings& settings,
+                                    const Overrides& overrides, MeshStore& meshes) {
+  ResolvedScene out;
+  out.scene = file;
+  const Settings& s = settings;
+  const std::string imageWidth =
+      overrides.image.widthInches ? "--width" : file.name + ": image.width";
+
+  render::RenderOptions& options = out.render;
+  // A physical width sets the pixels at the dpi; the labels are then 9 pt unless a font size is
+  // given.
+  const std::optional<double>& widthInches = s.image.widthInches;
+  const bool physical = widthInches || s.style.fontSizePt || s.image.dpi;
+  options.dpi = physical ? s.image.dpi.value_or(option::kDpi.fallback) : 0.0;
+  options.fontSizePt = s.style.fontSizePt.value_or(widthInches ? option::kDocumentFontSizePt : 0.0);
+  if (widthInches) {
+    const double w = std::round(*widthInches * options.dpi);
+    const double h =
+        s.image.heightInches
+            ? std::round(*s.image.heightInches * options.dpi)
+            : std::round(w * overrides.defaultSize.second / overrides.defaultSize.first);
+    if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide) {
+      return Error{imageWidth + ": " + std::to_string(static_cast<long long>(w)) + "x" +
+                   std::to_string(static_cast<long long>(h)) + " pixels at " +
+                   std::to_string(static_cast<int>(options.dpi)) + " dpi, outside 1.." +
+                   std::to_string(kMaxImageSide) + " a side (a smaller --dpi gives fewer)"};
+    }
+    options.width = static_cast<int>(w);
+    options.height = static_cast<int>(h);
+    out.physicalWidth = true;
+    out.heightFollows = !s.image.heightInches;
+  } else if (s.image.width) {
+    options.width = *s.image.width;
+    options.height = s.image.height.value_or(*s.image.width);
+  } else {
+    std::tie(options.width, options.height) = overrides.defaultSize;
+  }
+  if (static_cast<long long>(options.width) * options.height > render::kMaxImagePixels) {
+    return Error{(widthInches ? imageWidth : file.name + ": image.size") + ": " +
+                 std::to_string(options.width) + "x" + std::to_string(options.height) +
+                 " is more than the limit of " + std::to_string(render::kMaxImagePixels) +
+                 " pixels (64 Mpixel)"};
+  }
+  options.samples = s.image.samples.value_or(static_cast<int>(option::kSamples.fallback));
+  out.figure.theme = s.style.theme.value_or(Theme::Document);
+  options.background = s.image.background.value_or(paletteFor(out.figure.theme).background);
+  const Settings::Camera& camera = s.camera;
+  if (camera.azimuthDeg) {
+    options.camera.azimuthDeg = *camera.azimuthDeg;
+    options.camera.elevationDeg = camera.elevationDeg.value_or(options.camera.elevationDeg);
+  }
+  options.camera.orthographic = camera.orthographic.value_or(false);
+  options.margin = camera.margin.value_or(option::kMargin.fallback);
+  if (camera.eye) {
+    options.camera.eye = camera.eye;
+    options.camera.target = camera.target.value_or(Eigen::Vector3d::Zero());
+    options.camera.up = camera.up.value_or(Eigen::Vector3d::UnitZ());
+  }
+  out.lineWidth = s.style.lineWidth.value_or(option::kLineWidth.fallback);
+  options.outlinePx *= out.lineWidth;
+  options.camera.fovYDeg = camera.fovDeg.value_or(option::kFov.fallback);
+  options.fontScale = s.style.fontScale.value_or(option::kFontScale.fallback);
+  if (s.image.compression) {
+    Result<image::PngCompression> compression = parseCompression(*s.image.compression);
+    if (!compression) {
+      return overrides.image.compression
+                 ? withContext("--compression", compression.error())
+                 : errorAt(file.name, "image.compression", compression.error().message);
+    }
+    out.compression = *compression;
+  }
+  out.compressionGiven = s.image.compression.has_value();
+  out.crop = s.image.crop;
+  out.cropMarginGiven = s.image.cropMarginPt.has_value();
+  out.cropMarginPt = s.image.cropMarginPt.value_or(option::kCropMarginBp);
+  out.figure.showMesh = s.showMesh.value_or(true);
+  out.figure.showLabels = s.showLabels.value_or(true);
+  out.figure.labels = s.labels.value_or(BuiltInLabels{});
+  out.figure.steps = s.steps.value_or(StepsMode::Auto);
+  const BodyFit fit;
+  out.figure.body = {s.meshFit.value_or(fit.fit), s.meshUp.value_or(fit.up),
+                     s.meshScale.value_or(fit.scale)};
+  out.figure.vector = s.vector;
+  if (overrides.meshFile && overrides.showMesh == false) {
+    return Error{"--mesh: conflicts with --no-mesh"};
+  }
+  if (out.figure.showMesh && s.meshFile && !s.meshFile->empty()) {
+    Result<std::shared_ptr<const MeshData>> mesh = meshes.load(*s.meshFile);
+    if (!mesh) {
+      return Error{(overrides.meshFile ? "--mesh: " : file.name + ": mesh: ") +
+                   mesh.error().message};
+    }
+    out.figure.mesh = *mesh;
+  }
+  ROTVIZ_TRY(loadSceneMeshes(*out.scene, meshes));
+  Result<RotationChoice> rotation = resolveRotation(overrides.rotation, file.rotations);
+  if (!rotation) {
+    return rotation.error();
+  }
+  out.rotation = std::move(rotation).value();
+  ROTVIZ_TRY(checkObjectFactors(*out.scene, out.rotation.composition));
+  // A view nobody gave keeps what the figure is about off the line of sight.
+  if (!givesEye(camera) && file.rotationFigure) {
+    const Eigen::Vector2d view =
+        figureView(out.rotation.composition, out.figure,
+                   Eigen::Vector2d(options.camera.azimuthDeg, options.camera.elevationDeg));
+    options.camera.azimuthDeg = view.x();
+    options.camera.elevationDeg = view.y();
+  }
+  out.manifest = overrides.manifest;
+  return out;
+}
+
+// Panel `index` of in.scene resolved: panelScene's settings with the overrides over them, in
+// a cell of the whole figure's image (its samples, background, dpi and font size).
+Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index,
+                                   const Overrides& overrides, MeshStore& meshes) {
   const SceneFile& scene = *in.scene;
-  const SceneFile& own = scene.panels[index];
   const SceneFile panel = panelScene(scene, index);
-  Overrides none;
-  none.defaultSize = {64, 64};  // each panel is sized to its cell when it is drawn
-  Result<ResolvedScene> resolved = resolveScene(&panel, none, meshes);
+  Settings settings = overlay(panel, overrides);
+  settings.image.width = settings.image.height = std::nullopt;  // sized to its cell when drawn
+  settings.image.widthInches = settings.image.heightInches = std::nullopt;
+  Overrides cell = overrides;
+  cell.defaultSize = {64, 64};
+  cell.manifest.clear();
+  Result<ResolvedScene> resolved = resolveFigure(panel, settings, cell, meshes);
   if (!resolved) {
     // Named once: the file, then the panel (unless the message's key already is the panel's).
     const std::string file = scene.name + ": ";
@@ -127,19 +247,8 @@ Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index, M
   p.render.samples = in.render.samples;
   p.render.background = in.render.background;
   p.render.dpi = in.render.dpi;
-  if (!own.style.fontSizePt) {
+  if (!settings.style.fontSizePt) {
     p.render.fontSizePt = in.render.fontSizePt;
-  }
-  // The whole figure's theme and font size (an override's, else the top level's) unless the
-  // panel gives its own.
-  if (!own.style.theme) {
-    p.figure.theme = in.figure.theme;
-  }
-  if (!own.style.fontScale) {
-    p.render.fontScale = in.render.fontScale;
-  }
-  if (!own.steps) {
-    p.figure.steps = in.figure.steps;
   }
   return p;
 }
@@ -148,159 +257,16 @@ Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index, M
 
 Result<ResolvedScene> resolveScene(const SceneFile* given, const Overrides& overrides,
                                    MeshStore& meshes) {
-  ResolvedScene out;
-  if (given != nullptr) {
-    out.scene = *given;
-  }
   const SceneFile empty;
-  const SceneFile& file = out.scene ? *out.scene : empty;
-
-  render::RenderOptions& options = out.render;
-  // A physical width (a flag's, else the file's unless a pixel size is given) sets the pixels
-  // at the dpi; the labels are then 9 pt unless a font size is given.
-  const std::optional<double> widthInches =
-      overrides.widthInches ? overrides.widthInches
-                            : (overrides.size ? std::nullopt : file.image.widthInches);
-  const std::optional<double> heightInches =
-      overrides.widthInches ? overrides.heightInches
-                            : (overrides.size ? std::nullopt : file.image.heightInches);
-  const std::optional<double> fontSizePt =
-      overrides.fontSizePt ? overrides.fontSizePt : file.style.fontSizePt;
-  const bool physical = widthInches || fontSizePt || overrides.dpi || file.image.dpi;
-  options.dpi =
-      physical ? overrides.dpi.value_or(file.image.dpi.value_or(option::kDpi.fallback)) : 0.0;
-  options.fontSizePt = fontSizePt.value_or(widthInches ? option::kDocumentFontSizePt : 0.0);
-  if (widthInches) {
-    const std::string where = overrides.widthInches ? "--width" : file.name + ": image.width";
-    const double w = std::round(*widthInches * options.dpi);
-    const double h =
-        heightInches ? std::round(*heightInches * options.dpi)
-                     : std::round(w * overrides.defaultSize.second / overrides.defaultSize.first);
-    if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide) {
-      return Error{where + ": " + std::to_string(static_cast<long long>(w)) + "x" +
-                   std::to_string(static_cast<long long>(h)) + " pixels at " +
-                   std::to_string(static_cast<int>(options.dpi)) + " dpi, outside 1.." +
-                   std::to_string(kMaxImageSide) + " a side (a smaller --dpi gives fewer)"};
-    }
-    options.width = static_cast<int>(w);
-    options.height = static_cast<int>(h);
-    out.physicalWidth = true;
-    out.heightFollows = !heightInches;
-  } else if (overrides.size || !file.image.width) {
-    std::tie(options.width, options.height) = overrides.size.value_or(overrides.defaultSize);
-  } else {
-    options.width = *file.image.width;
-    options.height = *file.image.height;
+  const SceneFile& file = given != nullptr ? *given : empty;
+  ROTVIZ_TRY_ASSIGN(ResolvedScene out,
+                    resolveFigure(file, overlay(file, overrides), overrides, meshes));
+  if (given == nullptr) {
+    out.scene.reset();
   }
-  if (static_cast<long long>(options.width) * options.height > render::kMaxImagePixels) {
-    return Error{(widthInches ? (overrides.widthInches ? "--width" : file.name + ": image.width")
-                              : file.name + ": image.size") +
-                 ": " + std::to_string(options.width) + "x" + std::to_string(options.height) +
-                 " is more than the limit of " + std::to_string(render::kMaxImagePixels) +
-                 " pixels (64 Mpixel)"};
-  }
-  options.samples = overrides.samples.value_or(
-      file.image.samples.value_or(static_cast<int>(option::kSamples.fallback)));
-  out.figure.theme = overrides.theme.value_or(file.style.theme.value_or(Theme::Document));
-  options.background = paletteFor(out.figure.theme).background;
-  if (overrides.background) {
-    options.background = *overrides.background;
-  } else if (file.image.background) {
-    options.background = *file.image.background;
-  }
-  if (overrides.view) {
-    options.camera.azimuthDeg = overrides.view->x();
-    options.camera.elevationDeg = overrides.view->y();
-  } else if (file.camera.azimuthDeg) {
-    options.camera.azimuthDeg = *file.camera.azimuthDeg;
-    options.camera.elevationDeg = *file.camera.elevationDeg;
-  }
-  options.camera.orthographic =
-      overrides.orthographic.value_or(file.camera.orthographic.value_or(false));
-  options.margin = file.camera.margin.value_or(option::kMargin.fallback);
-  if (file.camera.eye && !overrides.view) {
-    options.camera.eye = file.camera.eye;
-    options.camera.target = file.camera.target.value_or(Eigen::Vector3d::Zero());
-    options.camera.up = file.camera.up.value_or(Eigen::Vector3d::UnitZ());
-  }
-  out.lineWidth = file.style.lineWidth.value_or(option::kLineWidth.fallback);
-  options.outlinePx *= out.lineWidth;
-  options.camera.fovYDeg = file.camera.fovDeg.value_or(option::kFov.fallback);
-  options.fontScale =
-      overrides.fontScale.value_or(file.style.fontScale.value_or(option::kFontScale.fallback));
-  if (overrides.compression) {
-    out.compression = *overrides.compression;
-  } else if (file.image.compression) {
-    Result<image::PngCompression> compression = parseCompression(*file.image.compression);
-    if (!compression) {
-      return errorAt(file.name, "image.compression", compression.error().message);
-    }
-    out.compression = *compression;
-  }
-  out.compressionGiven = overrides.compression.has_value() || file.image.compression.has_value();
-  out.crop = overrides.crop ? overrides.crop : file.image.crop;
-  out.cropMarginGiven = overrides.cropMarginPt || file.image.cropMarginPt;
-  out.cropMarginPt =
-      overrides.cropMarginPt.value_or(file.image.cropMarginPt.value_or(option::kCropMarginBp));
-  out.figure.showMesh = overrides.showMesh.value_or(file.showMesh.value_or(true));
-  out.figure.showLabels = overrides.showLabels.value_or(file.showLabels.value_or(true));
-  out.figure.labels = file.labels.value_or(BuiltInLabels{});
-  out.figure.steps = overrides.steps.value_or(file.steps.value_or(StepsMode::Auto));
-  out.figure.body = file.bodyFit.value_or(BodyFit{});
-  if (overrides.meshFit) {
-    out.figure.body.fit = *overrides.meshFit;
-  }
-  if (overrides.meshUp) {
-    out.figure.body.up = *overrides.meshUp;
-  }
-  if (overrides.meshScale) {
-    out.figure.body.scale = *overrides.meshScale;
-  }
-  if (overrides.vector) {
-    out.figure.vector = overrides.vector;
-  } else if (file.vector) {
-    out.figure.vector = file.vector;
-  }
-  if (overrides.mesh && overrides.showMesh == false) {
-    return Error{"--mesh: conflicts with --no-mesh"};
-  }
-  if (out.figure.showMesh && (overrides.mesh || file.meshFile)) {
-    const std::string path = overrides.mesh ? *overrides.mesh : *file.meshFile;
-    Result<std::shared_ptr<const MeshData>> mesh = meshes.load(path);
-    if (!mesh) {
-      return Error{(overrides.mesh ? "--mesh: " : file.name + ": mesh: ") + mesh.error().message};
-    }
-    out.figure.mesh = *mesh;
-  }
-  if (out.scene) {
-    ROTVIZ_TRY(loadSceneMeshes(*out.scene, meshes));
-  }
-  Result<RotationChoice> rotation = resolveRotation(overrides.rotation, file.rotations);
-  if (!rotation) {
-    return rotation.error();
-  }
-  out.rotation = std::move(rotation).value();
-  if (out.scene) {
-    ROTVIZ_TRY(checkObjectFactors(*out.scene, out.rotation.composition));
-  }
-  // A view nobody gave keeps what the figure is about off the line of sight.
-  if (!overrides.view && !file.camera.azimuthDeg && !file.camera.eye &&
-      (!out.scene || out.scene->rotationFigure)) {
-    const Eigen::Vector2d view =
-        figureView(out.rotation.composition, out.figure,
-                   Eigen::Vector2d(options.camera.azimuthDeg, options.camera.elevationDeg));
-    options.camera.azimuthDeg = view.x();
-    options.camera.elevationDeg = view.y();
-  }
-  out.manifest = overrides.manifest;
-  if (out.scene) {
-    for (std::size_t i = 0; i < out.scene->panels.size(); ++i) {
-      Result<ResolvedScene> panel = resolvePanel(out, i, meshes);
-      if (!panel) {
-        return panel.error();
-      }
-      out.panels.push_back(std::move(panel).value());
-    }
+  for (std::size_t i = 0; i < file.panels.size(); ++i) {
+    ROTVIZ_TRY_ASSIGN(ResolvedScene panel, resolvePanel(out, i, overrides, meshes));
+    out.panels.push_back(std::move(panel));
   }
   return out;
 }

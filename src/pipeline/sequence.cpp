@@ -156,17 +156,21 @@ Result<void> writePage(const std::string& file, const render::VectorPage& page,
 
 Result<AnimationValues> resolveAnimation(const SceneFile::Animation& file,
                                          const AnimationOverrides& overrides) {
+  Settings scene;
+  Settings given;
+  scene.animation = file;
+  given.animation = overrides;
+  const Settings::Animation a = overlay(scene, given).animation;
   AnimationValues values;
   Timeline& timeline = values.timeline;
   const auto whole = [](const NumericOption& option) { return static_cast<int>(option.fallback); };
-  timeline.motionFrames = overrides.frames.value_or(file.frames.value_or(whole(option::kFrames)));
-  timeline.holdStart =
-      overrides.holdStart.value_or(file.holdStart.value_or(whole(option::kHoldStart)));
-  timeline.holdEnd = overrides.holdEnd.value_or(file.holdEnd.value_or(whole(option::kHoldEnd)));
-  timeline.loop = overrides.loop.value_or(file.loop.value_or(false));
-  timeline.easing = overrides.easing.value_or(file.easing.value_or(Easing::Linear));
-  values.fps = overrides.fps.value_or(file.fps.value_or(option::kFps.fallback));
-  values.orbitDeg = overrides.orbitDeg.value_or(file.orbitDeg.value_or(option::kOrbit.fallback));
+  timeline.motionFrames = a.frames.value_or(whole(option::kFrames));
+  timeline.holdStart = a.holdStart.value_or(whole(option::kHoldStart));
+  timeline.holdEnd = a.holdEnd.value_or(whole(option::kHoldEnd));
+  timeline.loop = a.loop.value_or(false);
+  timeline.easing = a.easing.value_or(Easing::Linear);
+  values.fps = a.fps.value_or(option::kFps.fallback);
+  values.orbitDeg = a.orbitDeg.value_or(option::kOrbit.fallback);
   for (const auto& [option, value] : {std::pair{option::kFrames, timeline.motionFrames},
                                       std::pair{option::kHoldStart, timeline.holdStart},
                                       std::pair{option::kHoldEnd, timeline.holdEnd}}) {

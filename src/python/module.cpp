@@ -197,9 +197,10 @@ class Scene {
     Overrides overrides;
     for (const auto& [flag, text] : flags) {
       if (flag == "--size") {
-        overrides.size = valueOr(parseImageSize(text), Kind::Scene, "size");
+        std::tie(overrides.image.width, overrides.image.height) =
+            valueOr(parseImageSize(text), Kind::Scene, "size");
       } else if (flag == "--crop") {
-        overrides.crop = text == "true";
+        overrides.image.crop = text == "true";
       } else {
         Result<void> ok = applyOverrideFlag(overrides, flag, text);
         if (!ok) {

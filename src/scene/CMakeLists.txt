@@ -4,7 +4,7 @@
 find_package(assimp REQUIRED)
 include(${PROJECT_SOURCE_DIR}/cmake/RotvizEmbed.cmake)
 add_library(rotviz_scene values.cpp options.cpp rotation_spec.cpp mesh.cpp mesh_import.cpp figure_parts.cpp rotation_figure.cpp
-                         animation.cpp scene_file.cpp scene_values_reader.cpp scene_objects.cpp
+                         animation.cpp settings.cpp scene_file.cpp scene_values_reader.cpp scene_objects.cpp
                          markup.cpp tex_subset.cpp)
 add_library(rotviz::scene ALIAS rotviz_scene)
 rotviz_embed(rotviz_scene rotviz::embedded wedgeObj=${PROJECT_SOURCE_DIR}/assets/wedge.obj)

@@ -517,7 +517,7 @@ Result<SceneFile> parseScene(std::string_view text, const std::string& name,
 
 std::vector<std::string> filesNamed(const SceneFile& scene) {
   std::vector<std::string> files;
-  if (scene.meshFile) {
+  if (scene.meshFile && !scene.meshFile->empty()) {
     files.push_back(*scene.meshFile);
   }
   for (const SceneObject& object : scene.objects) {
@@ -546,43 +546,12 @@ Result<SceneFile> loadSceneFile(const std::string& path, const SceneTrust& trust
   return parseScene(text.str(), path, std::filesystem::path(path).parent_path().string(), trust);
 }
 
-namespace {
-
-bool anyCameraKey(const SceneFile::Camera& c) {
-  return c.azimuthDeg || c.elevationDeg || c.orthographic || c.margin || c.fovDeg || c.eye ||
-         c.target || c.up;
-}
-
-}  // namespace
-
 SceneFile panelScene(const SceneFile& scene, std::size_t index) {
-  SceneFile panel = scene.panels.at(index);
+  const SceneFile& own = scene.panels.at(index);
+  SceneFile panel = own;
+  static_cast<Settings&>(panel) = overlay(scene, own);
   if (panel.rotations.empty()) {
     panel.rotations = scene.rotations;
-  }
-  if (!panel.vector) {
-    panel.vector = scene.vector;
-  }
-  if (!panel.meshFile && !panel.showMesh && !panel.bodyFit) {
-    panel.meshFile = scene.meshFile;
-    panel.showMesh = scene.showMesh;
-    panel.bodyFit = scene.bodyFit;
-  }
-  if (!panel.showLabels) {
-    panel.showLabels = scene.showLabels;
-    panel.labels = scene.labels;
-  }
-  if (!anyCameraKey(panel.camera)) {
-    panel.camera = scene.camera;
-  }
-  if (!panel.style.theme) {
-    panel.style.theme = scene.style.theme;
-  }
-  if (!panel.style.fontScale) {
-    panel.style.fontScale = scene.style.fontScale;
-  }
-  if (!panel.style.lineWidth) {
-    panel.style.lineWidth = scene.style.lineWidth;
   }
   return panel;
 }

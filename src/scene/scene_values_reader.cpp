@@ -216,27 +216,28 @@ Result<void> bodyMesh(const Reader& r, const Node& mesh, const std::string& fold
   } else if (mesh.value.is_string() && !mesh.value.get<std::string>().empty()) {
     ROTVIZ_TRY_ASSIGN(std::string path, r.file(mesh, folder));
     scene.meshFile = path;
+    scene.showMesh = true;  // over a top level's false
   } else if (mesh.value.is_object()) {
     // {"file", "fit", "up", "scale"}: the body (the wedge without a file) and how it is fitted.
     ROTVIZ_TRY(r.keysOf(mesh, kMeshKeys));
-    BodyFit fit;
+    scene.meshFile = std::string();  // the wedge, whatever the top level's body is
+    scene.showMesh = true;
     if (has(mesh, "file")) {
       ROTVIZ_TRY_ASSIGN(std::string path, meshPath(r, Reader::child(mesh, "file"), folder));
       scene.meshFile = path;
     }
     if (has(mesh, "fit")) {
       ROTVIZ_TRY_ASSIGN(MeshFit f, meshFit(r, Reader::child(mesh, "fit")));
-      fit.fit = f;
+      scene.meshFit = f;
     }
     if (has(mesh, "up")) {
       ROTVIZ_TRY_ASSIGN(char up, upAxis(r, Reader::child(mesh, "up")));
-      fit.up = up;
+      scene.meshUp = up;
     }
     if (has(mesh, "scale")) {
       ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(mesh, "scale"), option::kMeshScale));
-      fit.scale = v;
+      scene.meshScale = v;
     }
-    scene.bodyFit = fit;
   } else {
     return r.expected(mesh,
                       "a mesh file name, false for no body, or an object of the body's "

@@ -349,8 +349,9 @@ Report measureGallery(Theme theme, bool greyscale) {
       continue;
     }
     Overrides overrides;
-    overrides.size = std::pair{800, 600};
-    overrides.theme = theme;
+    overrides.image.width = 800;
+    overrides.image.height = 600;
+    overrides.style.theme = theme;
     Result<ResolvedScene> scene = resolveScene(path.empty() ? nullptr : &*file, overrides, meshes);
     EXPECT_TRUE(scene.ok()) << path << ": " << scene.error().message;
     if (!scene.ok()) {

@@ -105,8 +105,8 @@ TEST(LabelCollisions, NoneOnTheGalleryAtThreeSizes) {
     ASSERT_TRUE(file.ok()) << path;
     for (const std::pair<int, int>& size : {std::pair{480, 360}, {960, 720}, {1600, 1200}}) {
       Overrides overrides;
-      overrides.size = size;
-      overrides.samples = 1;  // the layout does not depend on it
+      std::tie(overrides.image.width, overrides.image.height) = size;
+      overrides.image.samples = 1;  // the layout does not depend on it
       Result<ResolvedScene> scene =
           resolveScene(path.empty() ? nullptr : &*file, overrides, meshes);
       ASSERT_TRUE(scene.ok()) << path << ": " << scene.error().message;
@@ -168,15 +168,16 @@ TEST(Fit, PngAtAPhysicalWidthLeavesAtMostEightPercentEmpty) {
     Result<SceneFile> file = path.empty() ? Result<SceneFile>(SceneFile{}) : loadSceneFile(path);
     ASSERT_TRUE(file.ok()) << path;
     Overrides overrides;
-    overrides.widthInches = file->panels.empty() ? 3.3 : 7.0;
-    overrides.dpi = 100;
-    overrides.samples = 1;
+    overrides.image.widthInches = file->panels.empty() ? 3.3 : 7.0;
+    overrides.image.dpi = 100;
+    overrides.image.samples = 1;
     Result<ResolvedScene> scene = resolveScene(path.empty() ? nullptr : &*file, overrides, meshes);
     ASSERT_TRUE(scene.ok()) << path << ": " << scene.error().message;
     EXPECT_TRUE(scene->heightFollows);
     const Result<RenderedScene> drawn = renderScene(*scene, *gl.renderer, *gl.context, "fig.png");
     ASSERT_TRUE(drawn.ok()) << path << ": " << drawn.error().message;
-    EXPECT_EQ(drawn->image.width, static_cast<int>(std::lround(*overrides.widthInches * 100)));
+    EXPECT_EQ(drawn->image.width,
+              static_cast<int>(std::lround(*overrides.image.widthInches * 100)));
     const Eigen::Vector4d empty = emptySides(drawn->image);
     EXPECT_LE(empty.maxCoeff(), 0.08)
         << (path.empty() ? "the default figure" : path) << ": left, right, top, bottom "

@@ -30,16 +30,17 @@ TEST(OverrideFlags, EachFlagSetsItsOverride) {
     EXPECT_TRUE(ok.ok()) << flag.name << ": " << (ok ? "" : ok.error().message);
   }
   EXPECT_EQ(names.size(), given.size());
-  EXPECT_DOUBLE_EQ(*out.widthInches, 3.3);
-  EXPECT_DOUBLE_EQ(*out.heightInches, 1.0);  // TeX points, 72.27 to the inch
-  EXPECT_EQ(*out.dpi, 600.0);
-  EXPECT_DOUBLE_EQ(*out.fontSizePt, 9.0);
-  EXPECT_NEAR(*out.cropMarginPt, 2.0 / 25.4 * 72.0, 1e-12);
-  EXPECT_EQ(*out.samples, 9);
-  EXPECT_EQ(*out.theme, Theme::Print);
-  EXPECT_EQ(*out.view, Eigen::Vector2d(-30, 10));
-  EXPECT_TRUE(*out.orthographic);
-  EXPECT_EQ(*out.mesh, "duck.dae");
+  EXPECT_DOUBLE_EQ(*out.image.widthInches, 3.3);
+  EXPECT_DOUBLE_EQ(*out.image.heightInches, 1.0);  // TeX points, 72.27 to the inch
+  EXPECT_EQ(*out.image.dpi, 600.0);
+  EXPECT_DOUBLE_EQ(*out.style.fontSizePt, 9.0);
+  EXPECT_NEAR(*out.image.cropMarginPt, 2.0 / 25.4 * 72.0, 1e-12);
+  EXPECT_EQ(*out.image.samples, 9);
+  EXPECT_EQ(*out.style.theme, Theme::Print);
+  EXPECT_EQ(*out.camera.azimuthDeg, -30);
+  EXPECT_EQ(*out.camera.elevationDeg, 10);
+  EXPECT_TRUE(*out.camera.orthographic);
+  EXPECT_EQ(*out.meshFile, "duck.dae");
   EXPECT_FALSE(*out.showMesh);
   EXPECT_EQ(*out.meshFit, MeshFit::Stretch);
   EXPECT_EQ(*out.meshUp, 'y');
@@ -48,8 +49,8 @@ TEST(OverrideFlags, EachFlagSetsItsOverride) {
   EXPECT_EQ(*out.steps, StepsMode::Factors);
   EXPECT_EQ(*out.vector, Eigen::Vector3d(0, 1, 0));
   EXPECT_EQ(out.manifest, "m.json");
-  EXPECT_EQ(*out.fontScale, 1.5);
-  EXPECT_EQ(*out.compression, image::PngCompression::Small);
+  EXPECT_EQ(*out.style.fontScale, 1.5);
+  EXPECT_EQ(*out.image.compression, "small");
 }
 
 TEST(OverrideFlags, ErrorsNameTheFlag) {

@@ -213,7 +213,8 @@ TEST(RenderScene, TitledFigureDrawsItsTitleBand) {
   Result<SceneFile> file = parseScene(titled, "fig.json", "/scenes");
   ASSERT_TRUE(file.ok());
   Overrides view;
-  view.view = Eigen::Vector2d(-60, 30);
+  view.camera.azimuthDeg = -60;
+  view.camera.elevationDeg = 30;
   MeshStore meshes;
   const Result<ResolvedScene> turned = resolveScene(&*file, view, meshes);
   ASSERT_TRUE(turned.ok());

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 #include <tuple>
 
@@ -88,8 +89,9 @@ TEST(Resolve, OverridesWinAndTheRestComesFromTheFile) {
   EXPECT_TRUE(plain.rotation.isComposition);
 
   Overrides overrides;
-  overrides.size = std::make_pair(320, 200);
-  overrides.theme = Theme::Dark;
+  overrides.image.width = 320;
+  overrides.image.height = 200;
+  overrides.style.theme = Theme::Dark;
   overrides.rotation.specs = {*parseRotationSpec("axis=0,0,1;angle=90", "test")};
   const ResolvedScene over = resolved(file, overrides);
   EXPECT_EQ(over.render.width, 320);
@@ -101,7 +103,7 @@ TEST(Resolve, OverridesWinAndTheRestComesFromTheFile) {
   EXPECT_EQ(over.render.camera.azimuthDeg, -100.0);  // likewise
   EXPECT_NEAR(over.render.fontScale, 1.2, 1e-15);    // likewise
   // A background given wins over the theme's and the file's.
-  overrides.background = Color{0.0f, 0.0f, 0.0f, 0.0f};
+  overrides.image.background = Color{0.0f, 0.0f, 0.0f, 0.0f};
   EXPECT_EQ(resolved(file, overrides).render.background.a, 0.0f);
 }
 
@@ -109,8 +111,8 @@ TEST(Resolve, OverridesWinAndTheRestComesFromTheFile) {
 // the default aspect unless given, and the labels are 9 pt unless a font size is given.
 TEST(Resolve, PhysicalSizesGiveThePixelsAndTheFontSize) {
   Overrides overrides;
-  overrides.widthInches = 3.3;
-  overrides.dpi = 600.0;
+  overrides.image.widthInches = 3.3;
+  overrides.image.dpi = 600.0;
   const ResolvedScene column = resolved(sceneOf("{}"), overrides);
   EXPECT_EQ(column.render.width, 1980);
   EXPECT_EQ(column.render.height, 1485);
@@ -124,15 +126,16 @@ TEST(Resolve, PhysicalSizesGiveThePixelsAndTheFontSize) {
   EXPECT_EQ(file.render.fontSizePt, 10.0);
   // A pixel size given wins over the file's width; no dpi anywhere: no physical size at all.
   Overrides pixels;
-  pixels.size = std::make_pair(400, 300);
+  pixels.image.width = 400;
+  pixels.image.height = 300;
   EXPECT_EQ(resolved(sceneOf(R"({"image": {"width": "8cm"}})"), pixels).render.width, 400);
   const ResolvedScene plain = resolved(sceneOf("{}"));
   EXPECT_EQ(plain.render.dpi, 0.0);
   EXPECT_EQ(plain.render.fontSizePt, 0.0);
   // Too many pixels: the message names the flag and says what helps.
   Overrides huge;
-  huge.widthInches = 100.0;
-  huge.dpi = 600.0;
+  huge.image.widthInches = 100.0;
+  huge.image.dpi = 600.0;
   const Result<ResolvedScene> refused = resolveScene(nullptr, huge, meshStore());
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.error().message.find("--width"), std::string::npos) << refused.error().message;
@@ -152,7 +155,7 @@ TEST(Resolve, PhysicalSizesGiveThePixelsAndTheFontSize) {
 
 TEST(Resolve, ErrorsNameTheOverrideOrTheFile) {
   Overrides overrides;
-  overrides.mesh = "/nonexistent/body.obj";
+  overrides.meshFile = "/nonexistent/body.obj";
   Result<ResolvedScene> scene = resolveScene(nullptr, overrides, meshStore());
   ASSERT_FALSE(scene.ok());
   EXPECT_EQ(scene.error().message.rfind("--mesh: ", 0), 0u) << scene.error().message;
@@ -189,12 +192,90 @@ TEST(Resolve, PanelsInheritWhatTheyDoNotGive) {
     EXPECT_EQ(p->render.samples, 2);
     EXPECT_NEAR(p->render.background.b, 0x30 / 255.0, 1e-6);
   }
-  // An override of the whole figure's theme reaches the panels that do not give their own.
+  // An override goes over every panel, over a panel's own value too (a flag over a panel's, a
+  // panel's over the top level's).
   Overrides dark;
-  dark.theme = Theme::Dark;
+  dark.style.theme = Theme::Dark;
   const ResolvedScene darkGrid = resolved(sceneOf(kGrid), dark);
   EXPECT_EQ(darkGrid.panels[0].figure.theme, Theme::Dark);
-  EXPECT_EQ(darkGrid.panels[1].figure.theme, Theme::Document);
+  EXPECT_EQ(darkGrid.panels[1].figure.theme, Theme::Dark);
+}
+
+// The flags reach every panel: the view, the projection, the labels, the body, the vector and
+// the rotation, each over what the panels and the top level give.
+TEST(Resolve, OverridesReachEveryPanel) {
+  const fs::path folder = fs::temp_directory_path() / "rotviz-overrides-reach-panels";
+  fs::create_directories(folder);
+  std::ofstream(folder / "box.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\n";
+  const SceneFile file = sceneOf(kGrid, folder);
+  Overrides flags;
+  flags.camera.azimuthDeg = -100;
+  flags.camera.elevationDeg = 21;
+  flags.camera.orthographic = true;
+  flags.showLabels = false;
+  flags.meshFile = (folder / "box.obj").string();
+  flags.vector = Eigen::Vector3d(0, 0, 1);
+  flags.rotation.specs = {*parseRotationSpec("axis=0,1,0;angle=40", "--rotation")};
+  const ResolvedScene grid = resolved(file, flags);
+  ASSERT_EQ(grid.panels.size(), 2u);
+  for (const ResolvedScene& p : grid.panels) {
+    EXPECT_EQ(p.render.camera.azimuthDeg, -100.0);
+    EXPECT_EQ(p.render.camera.elevationDeg, 21.0);
+    EXPECT_TRUE(p.render.camera.orthographic);
+    EXPECT_FALSE(p.figure.showLabels);
+    ASSERT_TRUE(p.figure.mesh);
+    EXPECT_EQ(p.figure.mesh->source, *flags.meshFile);
+    EXPECT_EQ(p.figure.vector, Eigen::Vector3d(0, 0, 1));
+    EXPECT_NEAR(p.rotation.composition.result.angleRad(), 40.0 * std::numbers::pi / 180.0, 1e-12);
+  }
+  fs::remove_all(folder);
+}
+
+// A panel takes each key it does not give from the top level; where the eye is (a view, or an
+// eye with its target and up) is one unit, and so are the built-in labels' object. A "mesh"
+// object without a file is the wedge, and a panel's file shows over a top level's false.
+TEST(Resolve, PanelsInheritKeyByKey) {
+  const fs::path folder = fs::temp_directory_path() / "rotviz-panels-key-by-key";
+  fs::create_directories(folder);
+  std::ofstream(folder / "box.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\n";
+  const SceneFile file = sceneOf(R"({
+    "camera": {"eye": [4, 4, 3], "projection": "orthographic", "fov": 40},
+    "mesh": {"file": "box.obj", "fit": "stretch", "scale": 2},
+    "labels": {"v_i": "a"},
+    "panels": [
+      {"camera": {"margin": 0.2}},
+      {"camera": {"view": [-30, 10]}, "mesh": {"fit": "none"}, "labels": false},
+      {"mesh": false},
+      {"mesh": "box.obj", "labels": {"v_f": "b"}}
+    ]})",
+                                 folder);
+  const ResolvedScene scene = resolved(file);
+  ASSERT_EQ(scene.panels.size(), 4u);
+  const ResolvedScene& first = scene.panels[0];
+  ASSERT_TRUE(first.render.camera.eye);  // the top level's eye, with its own margin
+  EXPECT_EQ(*first.render.camera.eye, Eigen::Vector3d(4, 4, 3));
+  EXPECT_TRUE(first.render.camera.orthographic);
+  EXPECT_EQ(first.render.camera.fovYDeg, 40.0);
+  EXPECT_EQ(first.render.margin, 0.2);
+  ASSERT_TRUE(first.figure.mesh);
+  EXPECT_EQ(first.figure.body.fit, MeshFit::Stretch);
+  EXPECT_EQ(first.figure.labels.vi, "a");
+  const ResolvedScene& second = scene.panels[1];
+  EXPECT_FALSE(second.render.camera.eye);  // its view replaces the eye
+  EXPECT_EQ(second.render.camera.azimuthDeg, -30.0);
+  EXPECT_TRUE(second.render.camera.orthographic);  // the rest key by key
+  EXPECT_EQ(second.render.camera.fovYDeg, 40.0);
+  EXPECT_FALSE(second.figure.mesh);  // the wedge: no file in its "mesh"
+  EXPECT_TRUE(second.figure.showMesh);
+  EXPECT_EQ(second.figure.body.fit, MeshFit::None);
+  EXPECT_EQ(second.figure.body.scale, 2.0);  // the top level's scale
+  EXPECT_FALSE(second.figure.showLabels);
+  EXPECT_FALSE(scene.panels[2].figure.showMesh);
+  const ResolvedScene& fourth = scene.panels[3];
+  ASSERT_TRUE(fourth.figure.mesh);
+  EXPECT_FALSE(fourth.figure.labels.vi);  // the labels' object replaced whole
+  EXPECT_EQ(fourth.figure.labels.vf, "b");
+  fs::remove_all(folder);
 }
 
 // Objects carried by partial products of a composition ("transform": "T1", "T2 T1", "T1 T2"):
@@ -479,7 +560,8 @@ TEST(InputsHash, ChangesWithThePictureOnly) {
   const std::string base = inputsHash(resolved(file)).value();
   EXPECT_EQ(base.size(), 16u);
   Overrides view;
-  view.view = Eigen::Vector2d(-100, 21);
+  view.camera.azimuthDeg = -100;
+  view.camera.elevationDeg = 21;
   EXPECT_NE(inputsHash(resolved(file, view)).value(), base);
   Overrides labels;
   labels.showLabels = false;
@@ -494,9 +576,9 @@ TEST(InputsHash, ChangesWithThePictureOnly) {
   fs::copy_file(box, folder / "box.obj", fs::copy_options::overwrite_existing);
   fs::copy_file(box, folder / "elsewhere" / "other.obj", fs::copy_options::overwrite_existing);
   Overrides here;
-  here.mesh = (folder / "box.obj").string();
+  here.meshFile = (folder / "box.obj").string();
   Overrides there;
-  there.mesh = (folder / "elsewhere" / "other.obj").string();
+  there.meshFile = (folder / "elsewhere" / "other.obj").string();
   const std::string meshHash = inputsHash(resolved(file, here)).value();
   EXPECT_EQ(inputsHash(resolved(file, there)).value(), meshHash);
   EXPECT_NE(meshHash, base);

@@ -75,7 +75,7 @@ TEST(VectorLatex, TitlesAreTypesetByLatexToo) {
 // the labels, typeset by TeX, while the figure's own PDF has none.
 TEST(VectorLatex, APaperTypesetsTheLabels) {
   Overrides column;
-  column.widthInches = 3.3;
+  column.image.widthInches = 3.3;
   Result<ResolvedScene> scene = resolveScene(nullptr, column, meshStore());
   ASSERT_TRUE(scene.ok());
   Result<RenderedVector> pdf =
@@ -132,7 +132,7 @@ TEST(VectorLatex, TwoFiguresOnOnePageMakeNoPageGroupWarning) {
   fs::create_directories(folder);
   for (const char* name : {"a", "b"}) {
     Overrides overrides;
-    overrides.widthInches = 2.0;
+    overrides.image.widthInches = 2.0;
     Result<ResolvedScene> scene = resolveScene(nullptr, overrides, meshStore());
     ASSERT_TRUE(scene.ok());
     Result<RenderedVector> pdf =

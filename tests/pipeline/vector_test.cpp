@@ -305,7 +305,7 @@ TEST(VectorPdf, PanelTitlesAreOneSizeAndStandOverTheirFigures) {
       parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", ROTVIZ_GALLERY_DIR);
   ASSERT_TRUE(file.ok()) << file.error().message;
   Overrides page;
-  page.widthInches = 6.9;
+  page.image.widthInches = 6.9;
   Result<ResolvedScene> scene = resolveScene(&*file, page, meshes);
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   ResolvedScene sized = *scene;
@@ -372,7 +372,7 @@ TEST(VectorPdf, CrowdedLabelsAreWarnedOf) {
   ASSERT_TRUE(file.ok()) << file.error().message;
   for (const double inches : {3.3, 6.9}) {
     Overrides page;
-    page.widthInches = inches;
+    page.image.widthInches = inches;
     Result<ResolvedScene> scene = resolveScene(&*file, page, meshes);
     ASSERT_TRUE(scene.ok()) << scene.error().message;
     const std::vector<std::string> warnings = crowdedLabelWarnings(*scene);
@@ -385,7 +385,7 @@ TEST(VectorPdf, CrowdedLabelsAreWarnedOf) {
     }
   }
   Overrides column;
-  column.widthInches = 3.3;
+  column.image.widthInches = 3.3;
   Result<ResolvedScene> plain = resolveScene(nullptr, column, meshes);
   ASSERT_TRUE(plain.ok());
   EXPECT_TRUE(crowdedLabelWarnings(*plain).empty());
@@ -418,7 +418,7 @@ TEST(VectorPdf, AnimateWarnsOfCrowdedLabelsToo) {
   for (const bool physical : {true, false}) {
     Overrides page;
     if (physical) {
-      page.widthInches = 3.3;
+      page.image.widthInches = 3.3;
     }
     Result<ResolvedScene> scene = resolveScene(&*file, page, meshes);
     ASSERT_TRUE(scene.ok()) << scene.error().message;

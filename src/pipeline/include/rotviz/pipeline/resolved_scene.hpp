@@ -19,6 +19,7 @@
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/rotation_spec.hpp"
 #include "rotviz/scene/scene_file.hpp"
+#include "rotviz/scene/settings.hpp"
 
 namespace rotviz {
 
@@ -41,38 +42,13 @@ struct RotationChoice {
 Result<RotationChoice> resolveRotation(const RotationOverrides& given,
                                        const std::vector<RotationSpec>& fallback = {});
 
-// What the caller sets over a scene file: each value given wins over the file's, each one not
-// given leaves the file's or the default. Values are already parsed and checked (parseImageSize
-// and the others below give the messages for text).
-struct Overrides {
-  RotationOverrides rotation;
-  std::optional<std::pair<int, int>> size;
-  std::pair<int, int> defaultSize{1600, 1200};  // when neither gives one
-  // A physical size instead of `size` (inches; the height follows the default aspect when not
-  // given), its pixels per inch, and the labels' size in TeX points.
-  std::optional<double> widthInches;
-  std::optional<double> heightInches;
-  std::optional<double> dpi;
-  std::optional<double> fontSizePt;
-  std::optional<double> cropMarginPt;  // big points, round a cropped page
-  std::optional<int> samples;
-  std::optional<Theme> theme;
-  std::optional<Color> background;
-  std::optional<Eigen::Vector2d> view;  // azimuth, elevation in degrees
-  std::optional<bool> orthographic;
-  std::optional<std::string> mesh;  // a file to load
-  std::optional<bool> showMesh;
-  // How the body is fitted (BodyFit), each over the scene's "mesh" keys.
-  std::optional<MeshFit> meshFit;
-  std::optional<char> meshUp;
-  std::optional<double> meshScale;
-  std::optional<bool> showLabels;
-  std::optional<StepsMode> steps;  // how a composition is drawn
-  std::optional<bool> crop;        // a PDF or SVG page cropped to what it draws
-  std::optional<Eigen::Vector3d> vector;
-  std::optional<double> fontScale;
-  std::optional<image::PngCompression> compression;
-  std::string manifest;  // where to write the manifest; empty: none
+// What the caller sets over a scene file: its settings go over the file's and every panel's
+// (settings.hpp), each one not given leaves the scene's or the default. Values are already
+// parsed and checked (parseImageSize and the others below give the messages for text).
+struct Overrides : Settings {
+  RotationOverrides rotation;                   // over the scene's and every panel's
+  std::pair<int, int> defaultSize{1600, 1200};  // when neither gives a size
+  std::string manifest;                         // where to write the manifest; empty: none
 };
 
 struct ResolvedScene {
@@ -94,8 +70,8 @@ struct ResolvedScene {
   std::string manifest;            // empty: none
   std::optional<SceneFile> scene;  // the file it was read from, if any
   double lineWidth = 1.0;          // style.line_width
-  // Each panel of a multi-panel scene as it is drawn: panelScene's keys, the whole figure's
-  // samples and background, its theme and font scale unless the panel gives its own.
+  // Each panel of a multi-panel scene as it is drawn: panelScene's settings with the overrides
+  // over them, and the whole figure's image (its samples, background and dpi).
   std::vector<ResolvedScene> panels;
   // --width (or image.width) without a height: a PNG still's height follows the figure (see
   // followedHeight), unless crop is false.

@@ -30,15 +30,8 @@ struct AnimationValues {
   double fps = option::kFps.fallback;
   double orbitDeg = option::kOrbit.fallback;
 };
-struct AnimationOverrides {
-  std::optional<int> frames;
-  std::optional<int> holdStart;
-  std::optional<int> holdEnd;
-  std::optional<Easing> easing;
-  std::optional<bool> loop;
-  std::optional<double> fps;
-  std::optional<double> orbitDeg;
-};
+// What the caller sets over a scene's animation (the flags --frames, --fps, …).
+using AnimationOverrides = Settings::Animation;
 // Errors name the option's flag (--frames, --fps).
 Result<AnimationValues> resolveAnimation(const SceneFile::Animation& file,
                                          const AnimationOverrides& overrides);

@@ -19,6 +19,7 @@
 #include "rotviz/scene/figure.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/rotation_spec.hpp"
+#include "rotviz/scene/settings.hpp"
 
 namespace rotviz {
 
@@ -65,64 +66,20 @@ struct SceneObject {
   MeshFit fit = MeshFit::None;
 };
 
-struct SceneFile {
+// A scene file, or one of its panels: its settings (settings.hpp: what a panel does not give it
+// takes from the top level, and the caller's overrides go over both) and what it draws.
+struct SceneFile : Settings {
   std::string name;  // the file, as given: messages start with it
 
-  bool rotationFigure = true;      // "figure": "rotation" (the default figure) or "none"
-  std::optional<StepsMode> steps;  // "figure": {"steps": …}; a panel without it takes the top's
+  bool rotationFigure = true;  // "figure": "rotation" (the default figure) or "none"
   std::vector<SceneObject> objects;
   std::vector<RotationSpec> rotations;  // empty: not given (the default example)
-  std::optional<Eigen::Vector3d> vector;
-  std::optional<std::string> meshFile;  // relative paths taken from the scene file's folder
-  std::optional<bool> showMesh;
-  std::optional<BodyFit> bodyFit;  // "mesh": {"fit", "up", "scale"}; inherited with the mesh
-  std::optional<bool> showLabels;
-  std::optional<BuiltInLabels> labels;  // "labels": {...}; a panel without "labels" takes both
-
-  struct Image {
-    std::optional<int> width;  // pixels ("size")
-    std::optional<int> height;
-    std::optional<double> widthInches;  // "width": a length (instead of "size")
-    std::optional<double> heightInches;
-    std::optional<double> dpi;
-    std::optional<int> samples;
-    std::optional<Color> background;
-    std::optional<std::string> compression;  // fast, default, small
-    std::optional<bool> crop;                // a PDF or SVG page cropped to what it draws
-    std::optional<double> cropMarginPt;      // "margin": round the crop, in big points
-  } image;
-  struct Camera {
-    std::optional<double> azimuthDeg;
-    std::optional<double> elevationDeg;
-    std::optional<bool> orthographic;
-    std::optional<double> margin;        // of the half-extent, each side
-    std::optional<double> fovDeg;        // perspective
-    std::optional<Eigen::Vector3d> eye;  // an explicit camera, with target and up
-    std::optional<Eigen::Vector3d> target;
-    std::optional<Eigen::Vector3d> up;
-  } camera;
-  struct Style {
-    std::optional<Theme> theme;
-    std::optional<double> fontScale;
-    std::optional<double> fontSizePt;  // "font_size": a length, in TeX points
-    std::optional<double> lineWidth;   // a factor on every line's thickness
-  } style;
   // A multi-panel figure: panels side by side or in a grid, each with its own rotation,
-  // objects, camera and title; image and style are the whole figure's.
+  // objects, camera and title; image and animation are the whole figure's.
   std::vector<SceneFile> panels;
   std::string title;                             // a panel's
   int columns = 0;                               // layout.columns; 0: all panels in one row
   double spacingPx = option::kSpacing.fallback;  // layout.spacing, between panels and around them
-
-  struct Animation {
-    std::optional<int> frames;
-    std::optional<double> fps;
-    std::optional<int> holdStart;
-    std::optional<int> holdEnd;
-    std::optional<Easing> easing;
-    std::optional<bool> loop;
-    std::optional<double> orbitDeg;
-  } animation;
 };
 
 // How far a scene is trusted. With `confine` (a folder), the scene file and every file it names
@@ -146,10 +103,9 @@ std::vector<std::string> filesNamed(const SceneFile& scene);
 Result<SceneFile> parseScene(std::string_view text, const std::string& name,
                              const std::string& folder, const SceneTrust& trust = {});
 
-// Panel `index` of a multi-panel scene as it is drawn: what the panel does not give comes from
-// the scene's top level — the rotation, the vector, the mesh, labels, the camera (as a whole:
-// a panel with any camera key has only its own) and each style key. Its objects, its title
-// and "figure" are its own.
+// Panel `index` of a multi-panel scene as it is drawn: its settings over the top level's
+// (overlay), and the top level's rotation unless it gives its own. Its objects, its title and
+// "figure" are its own.
 SceneFile panelScene(const SceneFile& scene, std::size_t index);
 
 // Reads the meshes the scene's objects name (its panels' too) through `meshes`; errors name the
