@@ -55,6 +55,82 @@ std::string lengthText(double value) {
 
 // What a figure or a panel is drawn from: the rotation, v_i, the body, labels, the figure and
 // the objects.
+// An object's shape keys, as the scene file gives them (`meshName` names a mesh's file).
+template <typename MeshName>
+void writeShape(JsonWriter& json, const SceneObject::Vector& v, const MeshName& /*meshName*/) {
+  json.key("from").vector(v.from);
+  json.key("to").vector(v.to);
+}
+template <typename MeshName>
+void writeShape(JsonWriter& json, const SceneObject::Arc& a, const MeshName& /*meshName*/) {
+  json.key("at").vector(a.at);
+  json.key("normal").vector(a.normal);
+  json.key("start").vector(a.start);
+  char angle[64];
+  std::snprintf(angle, sizeof angle, "%.17grad", a.angleRad);
+  json.key("angle").string(angle);
+}
+template <typename MeshName>
+void writeShape(JsonWriter& json, const SceneObject::Disc& d, const MeshName& /*meshName*/) {
+  json.key("at").vector(d.at);
+  json.key("normal").vector(d.normal);
+  if (d.size > 0.0) {
+    json.key("size").number(d.size);
+  }
+}
+template <typename MeshName>
+void writeShape(JsonWriter& json, const SceneObject::Mesh& m, const MeshName& meshName) {
+  json.key("file").string(meshName(*m.data));
+  json.key("opacity").number(m.opacity);
+  if (m.fit != MeshFit::None) {
+    json.key("fit").string(meshFitName(m.fit));
+  }
+  json.key("scale").number(m.scale);
+  if (m.up != 0) {
+    json.key("up").string(std::string(1, m.up));
+  }
+  if (!m.rotate.isIdentity(0.0)) {
+    Eigen::VectorXd flat(9);
+    for (int k = 0; k < 9; ++k) {
+      flat[k] = m.rotate(k / 3, k % 3);
+    }
+    json.key("rotate").beginObject();
+    json.key("matrix").vector(flat);
+    json.endObject();
+  }
+  if (!m.translate.isZero(0.0)) {
+    json.key("translate").vector(m.translate);
+  }
+}
+// A point, a label, a triad: where it is, and its size.
+template <typename K, typename MeshName>
+void writeShape(JsonWriter& json, const K& k, const MeshName& /*meshName*/) {
+  json.key("at").vector(k.at);
+  if constexpr (requires { k.size; }) {
+    if (k.size > 0.0) {
+      json.key("size").number(k.size);
+    }
+  }
+}
+
+// An object's label, TeX and line width, for the kinds that take them.
+template <typename K>
+void writeLetters(JsonWriter& json, const K& k) {
+  if constexpr (std::is_base_of_v<SceneObject::Lettered, K>) {
+    if (!k.label.empty()) {
+      json.key("label").string(k.label);
+    }
+    if (!k.tex.empty()) {
+      json.key("tex").string(k.tex);
+    }
+  }
+  if constexpr (std::is_base_of_v<SceneObject::Stroked, K>) {
+    if (k.lineWidth != 1.0) {
+      json.key("line_width").number(k.lineWidth);
+    }
+  }
+}
+
 void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNames) {
   const auto meshName = [meshNames](const MeshData& mesh) {
     return meshNames == MeshNames::Content ? meshContent(mesh)
@@ -146,72 +222,14 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
   }
   json.key("objects").beginArray();
   for (const SceneObject& o : in.scene ? in.scene->objects : std::vector<SceneObject>{}) {
-    static const char* const kinds[] = {"vector", "point", "label", "disc", "arc", "triad", "mesh"};
-    const auto kind = static_cast<int>(o.kind);
     json.beginObject();
-    json.key("type").string(kinds[kind]);
-    switch (o.kind) {
-      case SceneObject::Kind::Vector:
-        json.key("from").vector(o.from);
-        json.key("to").vector(o.to);
-        break;
-      case SceneObject::Kind::Arc: {
-        json.key("at").vector(o.at);
-        json.key("normal").vector(o.normal);
-        json.key("start").vector(o.start);
-        char angle[64];
-        std::snprintf(angle, sizeof angle, "%.17grad", o.angleRad);
-        json.key("angle").string(angle);
-        break;
-      }
-      case SceneObject::Kind::Disc:
-        json.key("at").vector(o.at);
-        json.key("normal").vector(o.normal);
-        break;
-      case SceneObject::Kind::Mesh: {
-        json.key("file").string(meshName(*o.mesh));
-        json.key("opacity").number(o.opacity);
-        if (o.fit != MeshFit::None) {
-          json.key("fit").string(meshFitName(o.fit));
-        }
-        json.key("scale").number(o.scale);
-        if (o.up != 0) {
-          json.key("up").string(std::string(1, o.up));
-        }
-        if (!o.rotate.isIdentity(0.0)) {
-          Eigen::VectorXd flat(9);
-          for (int k = 0; k < 9; ++k) {
-            flat[k] = o.rotate(k / 3, k % 3);
-          }
-          json.key("rotate").beginObject();
-          json.key("matrix").vector(flat);
-          json.endObject();
-        }
-        if (!o.translate.isZero(0.0)) {
-          json.key("translate").vector(o.translate);
-        }
-        break;
-      }
-      default:
-        json.key("at").vector(o.at);
-        break;
-    }
-    if (o.size > 0.0) {
-      json.key("size").number(o.size);
-    }
+    json.key("type").string(objectTypes()[o.shape.index()]);
+    std::visit([&](const auto& k) { writeShape(json, k, meshName); }, o.shape);
     if (o.color) {
       json.key("color").vector(Eigen::Vector4d(double(o.color->r), double(o.color->g),
                                                double(o.color->b), double(o.color->a)));
     }
-    if (!o.label.empty()) {
-      json.key("label").string(o.label);
-    }
-    if (!o.tex.empty()) {
-      json.key("tex").string(o.tex);
-    }
-    if (o.lineWidth != 1.0) {
-      json.key("line_width").number(o.lineWidth);
-    }
+    std::visit([&](const auto& k) { writeLetters(json, k); }, o.shape);
     json.key("transform").string(o.transformed ? productName(o.factors) : "none");
     json.endObject();
   }

@@ -342,11 +342,12 @@ std::vector<std::string> sceneWarnings(const ResolvedScene& in) {
              in.figure.body.scale);
   }
   for (std::size_t i = 0; in.scene && i < in.scene->objects.size(); ++i) {
-    const SceneObject& o = in.scene->objects[i];
-    if (o.kind == SceneObject::Kind::Mesh && o.mesh) {
-      tooSmall("objects[" + std::to_string(i) + "]: the mesh",
-               o.fit == MeshFit::None ? static_cast<double>(o.mesh->bounds().sizes().norm()) : 1.0,
-               o.scale);
+    const auto* m = std::get_if<SceneObject::Mesh>(&in.scene->objects[i].shape);
+    if (m != nullptr && m->data) {
+      tooSmall(
+          "objects[" + std::to_string(i) + "]: the mesh",
+          m->fit == MeshFit::None ? static_cast<double>(m->data->bounds().sizes().norm()) : 1.0,
+          m->scale);
     }
   }
   return warnings;

@@ -137,8 +137,8 @@ std::vector<std::string> sceneInputs(const ResolvedScene& in) {
     if (scene.scene) {
       add(scene.scene->name);
       for (const SceneObject& object : scene.scene->objects) {
-        if (object.mesh) {
-          add(object.mesh->source);
+        if (const auto* mesh = std::get_if<SceneObject::Mesh>(&object.shape); mesh && mesh->data) {
+          add(mesh->data->source);
         }
       }
     }

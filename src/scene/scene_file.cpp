@@ -521,8 +521,8 @@ std::vector<std::string> filesNamed(const SceneFile& scene) {
     files.push_back(*scene.meshFile);
   }
   for (const SceneObject& object : scene.objects) {
-    if (!object.file.empty()) {
-      files.push_back(object.file);
+    if (const auto* mesh = std::get_if<SceneObject::Mesh>(&object.shape)) {
+      files.push_back(mesh->file);
     }
   }
   for (const SceneFile& panel : scene.panels) {

@@ -2,7 +2,10 @@
 // primitives, in the theme's colours unless given.
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <variant>
 
 #include "figure_parts.hpp"
 #include "rotviz/scene/animation.hpp"
@@ -111,6 +114,124 @@ Eigen::Matrix3d objectPose(const SceneObject& o, const Composition& rotation,
   return poseOf(o, rotation, playedMotion(rotation, options.steps), t, kind);
 }
 
+namespace {
+
+// Adds one object's primitives to a figure: its shape as the pose `m` carries it, in the
+// theme's colours unless it gives its own.
+class ObjectPainter {
+ public:
+  ObjectPainter(Figure& figure, const SceneObject& o, const Palette& palette, double unit,
+                const Eigen::Matrix3d& m, bool moves, std::string name)
+      : figure_(figure),
+        o_(o),
+        palette_(palette),
+        unit_(unit),
+        m_(m),
+        moves_(moves),
+        name_(std::move(name)) {}
+
+  void operator()(const SceneObject::Vector& v) {
+    const Color color = o_.color.value_or(o_.transformed ? palette_.vf : palette_.vi);
+    Arrow arrow{m_ * v.from, m_ * v.to, color, 0.012 * unit_ * v.lineWidth};
+    arrow.moves = moves_;
+    arrow.part = name_;
+    figure_.arrows.push_back(arrow);
+    label(v, m_ * v.to, m_ * v.from, color);
+    figure_.anchors[name_ + "_tip"] = m_ * v.to;
+  }
+  void operator()(const SceneObject::Point& p) {
+    const Color color = o_.color.value_or(palette_.arc);
+    figure_.points.push_back(Point{m_ * p.at, p.size > 0.0 ? p.size : 0.03 * unit_, color, moves_});
+    figure_.points.back().part = name_;
+    label(p, m_ * p.at, Eigen::Vector3d::Zero(), color);
+    figure_.anchors[name_] = m_ * p.at;
+  }
+  void operator()(const SceneObject::Label& l) {
+    label(l, m_ * l.at, Eigen::Vector3d::Zero(), o_.color.value_or(palette_.arc));
+  }
+  void operator()(const SceneObject::Disc& d) {
+    Disc disc{m_ * d.at, (m_ * d.normal).normalized(), d.size > 0.0 ? d.size : unit_,
+              o_.color.value_or(palette_.mirror)};
+    disc.moves = moves_;
+    disc.part = name_;
+    figure_.discs.push_back(disc);
+  }
+  void operator()(const SceneObject::Arc& a) {
+    // A mirror reverses the sense of turning: the image arc turns the other way about the
+    // image axis.
+    const Eigen::Vector3d axis =
+        (m_.determinant() < 0.0 ? -1.0 : 1.0) * (m_ * a.normal).normalized();
+    const Color color = o_.color.value_or(palette_.arc);
+    Arc arc{
+        m_ * a.at, axis, m_ * a.start, std::abs(a.angleRad), color, 0.006 * unit_ * a.lineWidth};
+    if (a.angleRad < 0.0) {
+      arc.axis = -arc.axis;
+    }
+    arc.moves = moves_;
+    arc.part = name_;
+    figure_.arcs.push_back(arc);
+    const Eigen::Vector3d middle =
+        arc.center + rodrigues(1, arc.axis, 0.5 * arc.angleRad) * (arc.start - arc.center);
+    label(a, middle, arc.center, color);
+  }
+  void operator()(const SceneObject::Triad& t) {
+    const double length = t.size > 0.0 ? t.size : 0.3 * unit_;
+    for (int k = 0; k < 3; ++k) {
+      Arrow arrow{m_ * t.at, m_ * (t.at + length * Eigen::Vector3d::Unit(k)), palette_.triad[k],
+                  0.006 * unit_ * t.lineWidth};
+      if (o_.color) {
+        arrow.color = *o_.color;
+      }
+      arrow.moves = moves_;
+      arrow.part = name_ + ":" + "xyz"[k];
+      figure_.arrows.push_back(arrow);
+    }
+    label(t, m_ * t.at, m_ * (t.at + Eigen::Vector3d::Constant(length)),
+          o_.color.value_or(palette_.arc));
+  }
+  void operator()(const SceneObject::Mesh& mesh) {
+    if (!mesh.data) {
+      return;  // not loaded (loadSceneMeshes)
+    }
+    Color color = o_.color.value_or(o_.transformed ? palette_.bodyAfter : palette_.bodyBefore);
+    color.a = static_cast<float>(mesh.opacity);
+    // Posed (turned upright, fitted or scaled, turned, moved), then carried.
+    Eigen::Affine3d pose = Eigen::Affine3d::Identity();
+    pose.translate(mesh.translate);
+    pose.linear() = mesh.rotate;
+    Eigen::Affine3d carried = Eigen::Affine3d::Identity();
+    carried.linear() = m_;
+    MeshInstance instance{
+        mesh.data,
+        carried * pose * figure_parts::objectFit(*mesh.data, mesh.up, mesh.fit, mesh.scale), color,
+        true};
+    instance.moves = moves_;
+    instance.part = name_;
+    figure_.meshes.push_back(instance);
+  }
+
+ private:
+  // The scene's own labels stay with `"labels": false`, which turns off the built-in ones (v_i,
+  // v_f, the axis, θ, the coordinate axes): a user who wrote a label wants it.
+  void label(const SceneObject::Lettered& lettered, const Eigen::Vector3d& anchor,
+             const Eigen::Vector3d& away, const Color& color) {
+    if (!lettered.label.empty()) {
+      figure_.labels.push_back(
+          Label{"label:" + name_, lettered.label, anchor, away, color, lettered.tex});
+    }
+  }
+
+  Figure& figure_;
+  const SceneObject& o_;
+  const Palette& palette_;
+  double unit_;
+  Eigen::Matrix3d m_;
+  bool moves_;
+  std::string name_;
+};
+
+}  // namespace
+
 void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
                      const Composition& rotation, const FigureOptions& options, double unit,
                      double t, FigureKind kind) {
@@ -118,115 +239,22 @@ void addSceneObjects(Figure& figure, const std::vector<SceneObject>& objects,
   const Composition played = playedMotion(rotation, options.steps);
   int index = 0;
   for (const SceneObject& o : objects) {
-    const std::string name = "object" + std::to_string(index++);
-    const Eigen::Matrix3d m = poseOf(o, rotation, played, t, kind);
     const bool moves = o.transformed && kind == FigureKind::Frame;
-    const double det = m.determinant();
-    const auto label = [&](const std::string& text, const Eigen::Vector3d& anchor,
-                           const Eigen::Vector3d& away, const Color& color) {
-      // The scene's own labels stay with `"labels": false`, which turns off the built-in
-      // ones (v_i, v_f, the axis, θ, the coordinate axes): a user who wrote a label wants it.
-      if (!text.empty()) {
-        figure.labels.push_back(Label{"label:" + name, text, anchor, away, color, o.tex});
-      }
-    };
-    switch (o.kind) {
-      case SceneObject::Kind::Vector: {
-        const Color color = o.color.value_or(o.transformed ? palette.vf : palette.vi);
-        Arrow arrow{m * o.from, m * o.to, color, 0.012 * unit * o.lineWidth};
-        arrow.moves = moves;
-        arrow.part = name;
-        figure.arrows.push_back(arrow);
-        label(o.label, m * o.to, m * o.from, color);
-        figure.anchors[name + "_tip"] = m * o.to;
-        break;
-      }
-      case SceneObject::Kind::Point: {
-        const Color color = o.color.value_or(palette.arc);
-        figure.points.push_back(Point{m * o.at, o.size > 0.0 ? o.size : 0.03 * unit, color, moves});
-        figure.points.back().part = name;
-        label(o.label, m * o.at, Eigen::Vector3d::Zero(), color);
-        figure.anchors[name] = m * o.at;
-        break;
-      }
-      case SceneObject::Kind::Label:
-        label(o.label, m * o.at, Eigen::Vector3d::Zero(), o.color.value_or(palette.arc));
-        break;
-      case SceneObject::Kind::Disc: {
-        Disc disc{m * o.at, (m * o.normal).normalized(), o.size > 0.0 ? o.size : unit,
-                  o.color.value_or(palette.mirror)};
-        disc.moves = moves;
-        disc.part = name;
-        figure.discs.push_back(disc);
-        break;
-      }
-      case SceneObject::Kind::Arc: {
-        // A mirror reverses the sense of turning: the image arc turns the other way about the
-        // image axis.
-        const Eigen::Vector3d axis = (det < 0.0 ? -1.0 : 1.0) * (m * o.normal).normalized();
-        const Color color = o.color.value_or(palette.arc);
-        Arc arc{
-            m * o.at, axis, m * o.start, std::abs(o.angleRad), color, 0.006 * unit * o.lineWidth};
-        if (o.angleRad < 0.0) {
-          arc.axis = -arc.axis;
-        }
-        arc.moves = moves;
-        arc.part = name;
-        figure.arcs.push_back(arc);
-        const Eigen::Vector3d middle =
-            arc.center + rodrigues(1, arc.axis, 0.5 * arc.angleRad) * (arc.start - arc.center);
-        label(o.label, middle, arc.center, color);
-        break;
-      }
-      case SceneObject::Kind::Triad: {
-        const double length = o.size > 0.0 ? o.size : 0.3 * unit;
-        for (int k = 0; k < 3; ++k) {
-          Arrow arrow{m * o.at, m * (o.at + length * Eigen::Vector3d::Unit(k)), palette.triad[k],
-                      0.006 * unit * o.lineWidth};
-          if (o.color) {
-            arrow.color = *o.color;
-          }
-          arrow.moves = moves;
-          arrow.part = name + ":" + "xyz"[k];
-          figure.arrows.push_back(arrow);
-        }
-        label(o.label, m * o.at, m * (o.at + Eigen::Vector3d::Constant(length)),
-              o.color.value_or(palette.arc));
-        break;
-      }
-      case SceneObject::Kind::Mesh: {
-        if (!o.mesh) {
-          break;
-        }
-        Color color = o.color.value_or(o.transformed ? palette.bodyAfter : palette.bodyBefore);
-        color.a = static_cast<float>(o.opacity);
-        // Posed (turned upright, fitted or scaled, turned, moved), then carried.
-        Eigen::Affine3d pose = Eigen::Affine3d::Identity();
-        pose.translate(o.translate);
-        pose.linear() = o.rotate;
-        Eigen::Affine3d carried = Eigen::Affine3d::Identity();
-        carried.linear() = m;
-        MeshInstance mesh{o.mesh,
-                          carried * pose * figure_parts::objectFit(*o.mesh, o.up, o.fit, o.scale),
-                          color, true};
-        mesh.moves = moves;
-        mesh.part = name;
-        figure.meshes.push_back(mesh);
-        break;
-      }
-    }
+    std::visit(ObjectPainter(figure, o, palette, unit, poseOf(o, rotation, played, t, kind), moves,
+                             "object" + std::to_string(index++)),
+               o.shape);
   }
   replaceBuiltInAngles(figure);
 }
 
 Result<void> loadSceneMeshes(SceneFile& scene, MeshStore& meshes) {
   for (SceneObject& o : scene.objects) {
-    if (o.kind == SceneObject::Kind::Mesh && !o.mesh) {
-      Result<std::shared_ptr<const MeshData>> mesh = meshes.load(o.file);
+    if (auto* m = std::get_if<SceneObject::Mesh>(&o.shape); m != nullptr && !m->data) {
+      Result<std::shared_ptr<const MeshData>> mesh = meshes.load(m->file);
       if (!mesh) {
-        return errorAt(scene.name, o.fileKey, mesh.error().message);
+        return errorAt(scene.name, m->fileKey, mesh.error().message);
       }
-      o.mesh = *mesh;
+      m->data = *mesh;
     }
   }
   for (SceneFile& panel : scene.panels) {

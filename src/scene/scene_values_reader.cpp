@@ -1,6 +1,10 @@
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
+#include <type_traits>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "rotviz/scene/values.hpp"
@@ -246,6 +250,185 @@ Result<void> bodyMesh(const Reader& r, const Node& mesh, const std::string& fold
   return {};
 }
 
+namespace {
+
+// The kinds of object, in the order of SceneObject::Shape, with their keys besides type, color
+// and transform.
+struct ObjectKind {
+  const char* name;
+  std::vector<std::string> keys;
+};
+const std::vector<ObjectKind>& objectKinds() {
+  static const std::vector<ObjectKind> kinds = {
+      {"vector", {"from", "to", "label", "tex", "line_width"}},
+      {"point", {"at", "size", "label", "tex"}},
+      {"label", {"at", "label", "tex"}},
+      {"disc", {"at", "normal", "size"}},
+      {"arc", {"at", "normal", "start", "angle", "label", "tex", "line_width"}},
+      {"triad", {"at", "size", "label", "tex", "line_width"}},
+      {"mesh", {"file", "opacity", "fit", "scale", "up", "rotate", "translate"}},
+  };
+  return kinds;
+}
+
+// The shape of the kind at `index` of SceneObject::Shape, with its defaults.
+template <std::size_t... I>
+SceneObject::Shape shapeAt(std::size_t index, std::index_sequence<I...> /*kinds*/) {
+  SceneObject::Shape shape;
+  ((index == I ? (shape = std::variant_alternative_t<I, SceneObject::Shape>{}, 0) : 0), ...);
+  return shape;
+}
+
+// An angle: a number of degrees or a string such as "0.5rad".
+Result<double> angleOf(const Reader& r, const Node& field) {
+  if (field.value.is_number()) {
+    ROTVIZ_TRY_ASSIGN(double v, r.number(field));
+    return v * std::numbers::pi / 180.0;
+  }
+  Result<std::string> t = r.string(field);
+  Result<double> a = t ? parseAngleRad(*t) : Result<double>(Error{""});
+  if (!a) {
+    return r.expected(field, "an angle: a number of degrees or a string such as \"0.5rad\"");
+  }
+  return *a;
+}
+
+// A mesh object's key into `mesh`.
+Result<void> readMeshKey(const Reader& r, const Node& field, const std::string& key,
+                         const std::string& folder, SceneObject::Mesh& mesh) {
+  if (key == "file") {
+    ROTVIZ_TRY_ASSIGN(std::string path, meshPath(r, field, folder));
+    mesh.file = path;  // read when the scene is resolved (a MeshStore)
+    mesh.fileKey = field.path;
+  } else if (key == "opacity") {
+    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(field, 0.0, 1.0));
+    mesh.opacity = v;
+  } else if (key == "scale") {
+    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(field, option::kMeshScale));
+    mesh.scale = v;
+  } else if (key == "fit") {
+    ROTVIZ_TRY_ASSIGN(MeshFit fit, meshFit(r, field));
+    mesh.fit = fit;
+  } else if (key == "up") {
+    ROTVIZ_TRY_ASSIGN(char up, upAxis(r, field));
+    mesh.up = up;
+  } else if (key == "translate") {
+    ROTVIZ_TRY_ASSIGN(Eigen::Vector3d v, r.vector3(field));
+    mesh.translate = v;
+  } else if (key == "rotate") {
+    // Any rotation a scene's "rotation" takes, one of them (proper or improper).
+    ROTVIZ_TRY_ASSIGN(RotationSpec spec, rotationSpec(r, field));
+    Result<Composition> turned = resolveComposition({spec});
+    if (!turned) {
+      return r.error(field, turned.error().message);
+    }
+    mesh.rotate = turned->result.matrix();
+  }
+  return {};
+}
+
+// What an object's keys must say together: a vector's length, a label's text, a mesh's file;
+// a TeX without a label's markup is the label where the markup can draw it.
+Result<SceneObject> checkObject(const Reader& r, const Node& node, SceneObject object) {
+  if (const auto* v = std::get_if<SceneObject::Vector>(&object.shape);
+      v != nullptr && (v->to - v->from).norm() == 0.0) {
+    return r.error(node, "a vector needs \"to\" away from \"from\"");
+  }
+  Result<void> ok = std::visit(
+      [&](auto& k) -> Result<void> {
+        if constexpr (std::is_base_of_v<SceneObject::Lettered, std::decay_t<decltype(k)>>) {
+          if (!k.tex.empty() && k.label.empty()) {
+            // The image draws the TeX itself where the markup can.
+            if (Result<Markup> markup = parseMarkup(k.tex); !markup) {
+              return r.error(Reader::child(node, "tex"),
+                             markup.error().message +
+                                 " in the image's labels: give the image's text as \"label\" "
+                                 "beside it");
+            }
+            k.label = k.tex;
+          }
+        }
+        return {};
+      },
+      object.shape);
+  ROTVIZ_TRY(ok);
+  if (const auto* l = std::get_if<SceneObject::Label>(&object.shape);
+      l != nullptr && l->label.empty()) {
+    return r.error(node, "a label needs \"label\": its text");
+  }
+  if (const auto* m = std::get_if<SceneObject::Mesh>(&object.shape);
+      m != nullptr && m->file.empty()) {
+    return r.error(node, "a mesh needs \"file\"");
+  }
+  return object;
+}
+
+// Key `key` of the object (one its kind takes) into `k`, its shape.
+template <typename K>
+Result<void> readShapeKey(const Reader& r, const Node& field, const std::string& key,
+                          const std::string& folder, K& k) {
+  const auto vector = [&](Eigen::Vector3d& into) -> Result<void> {
+    ROTVIZ_TRY_ASSIGN(Eigen::Vector3d v, r.vector3(field));
+    if (key == "normal" && v.norm() == 0.0) {
+      return r.error(field, "the zero vector has no direction");
+    }
+    into = v;
+    return {};
+  };
+  if constexpr (requires { k.from; }) {
+    if (key == "from" || key == "to") {
+      return vector(key == "from" ? k.from : k.to);
+    }
+  }
+  if constexpr (requires { k.at; }) {
+    if (key == "at") {
+      return vector(k.at);
+    }
+  }
+  if constexpr (requires { k.normal; }) {
+    if (key == "normal") {
+      return vector(k.normal);
+    }
+  }
+  if constexpr (requires { k.start; }) {
+    if (key == "start") {
+      return vector(k.start);
+    }
+    if (key == "angle") {
+      ROTVIZ_TRY_ASSIGN(double v, angleOf(r, field));
+      k.angleRad = v;
+      return {};
+    }
+  }
+  if constexpr (requires { k.size; }) {
+    if (key == "size") {
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(field, 1e-6, 1e6));
+      k.size = v;
+      return {};
+    }
+  }
+  if constexpr (std::is_base_of_v<SceneObject::Lettered, K>) {
+    if (key == "label" || key == "tex") {
+      ROTVIZ_TRY_ASSIGN(std::string t, r.labelText(field, key == "tex"));
+      (key == "tex" ? k.tex : k.label) = t;
+      return {};
+    }
+  }
+  if constexpr (std::is_base_of_v<SceneObject::Stroked, K>) {
+    if (key == "line_width") {
+      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(field, 0.1, 10.0));
+      k.lineWidth = v;
+      return {};
+    }
+  }
+  if constexpr (std::is_same_v<K, SceneObject::Mesh>) {
+    return readMeshKey(r, field, key, folder, k);
+  }
+  return {};
+}
+
+}  // namespace
+
 Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::string& folder) {
   ROTVIZ_TRY(r.keysOf(node, kObjectKeys));
   if (!node.value.contains("type")) {
@@ -253,73 +436,23 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
   }
   const Node typeNode = Reader::child(node, "type");
   Result<std::string> type = r.string(typeNode);
-  struct Kind {
-    const char* name;
-    SceneObject::Kind kind;
-    std::vector<std::string> keys;  // besides type, color, transform
-  };
-  static const std::vector<Kind> kinds = {
-      {"vector", SceneObject::Kind::Vector, {"from", "to", "label", "tex", "line_width"}},
-      {"point", SceneObject::Kind::Point, {"at", "size", "label", "tex"}},
-      {"label", SceneObject::Kind::Label, {"at", "label", "tex"}},
-      {"disc", SceneObject::Kind::Disc, {"at", "normal", "size"}},
-      {"arc",
-       SceneObject::Kind::Arc,
-       {"at", "normal", "start", "angle", "label", "tex", "line_width"}},
-      {"triad", SceneObject::Kind::Triad, {"at", "size", "label", "tex", "line_width"}},
-      {"mesh",
-       SceneObject::Kind::Mesh,
-       {"file", "opacity", "fit", "scale", "up", "rotate", "translate"}},
-  };
+  const std::vector<ObjectKind>& kinds = objectKinds();
   const auto kind = std::find_if(kinds.begin(), kinds.end(),
-                                 [&](const Kind& k) { return type && *type == k.name; });
+                                 [&](const ObjectKind& k) { return type && *type == k.name; });
   if (kind == kinds.end()) {
     return r.expected(typeNode, "vector, point, label, disc, arc, triad or mesh");
   }
   SceneObject object;
-  object.kind = kind->kind;
+  object.shape = shapeAt(static_cast<std::size_t>(kind - kinds.begin()),
+                         std::make_index_sequence<std::variant_size_v<SceneObject::Shape>>());
   for (const auto& [key, value] : node.value.items()) {
     const Node field = Reader::child(node, key);
     if (key == "type") {
       continue;
     }
-    if (key != "color" && key != "transform" &&
-        std::find(kind->keys.begin(), kind->keys.end(), key) == kind->keys.end()) {
-      return r.error(field, std::string("not a key of a ") + kind->name + " (it takes " +
-                                joined(kind->keys) + ", color, transform)");
-    }
-    if (key == "from" || key == "to" || key == "at" || key == "normal" || key == "start") {
-      ROTVIZ_TRY_ASSIGN(Eigen::Vector3d v, r.vector3(field));
-      if (key == "normal" && v.norm() == 0.0) {
-        return r.error(field, "the zero vector has no direction");
-      }
-      Eigen::Vector3d& target = key == "from"     ? object.from
-                                : key == "to"     ? object.to
-                                : key == "at"     ? object.at
-                                : key == "normal" ? object.normal
-                                                  : object.start;
-      target = v;
-    } else if (key == "angle") {
-      if (value.is_number()) {
-        ROTVIZ_TRY_ASSIGN(double v, r.number(field));
-        object.angleRad = v * std::numbers::pi / 180.0;
-      } else {
-        Result<std::string> t = r.string(field);
-        Result<double> a = t ? parseAngleRad(*t) : Result<double>(Error{""});
-        if (!a) {
-          return r.expected(field, "an angle: a number of degrees or a string such as \"0.5rad\"");
-        }
-        object.angleRad = *a;
-      }
-    } else if (key == "size") {
-      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(field, 1e-6, 1e6));
-      object.size = v;
-    } else if (key == "color") {
+    if (key == "color") {
       ROTVIZ_TRY_ASSIGN(Color c, colour(r, field, false));
       object.color = c;
-    } else if (key == "label" || key == "tex") {
-      ROTVIZ_TRY_ASSIGN(std::string t, r.labelText(field, key == "tex"));
-      (key == "tex" ? object.tex : object.label) = t;
     } else if (key == "transform") {
       Result<std::string> t = r.string(field);
       std::optional<std::vector<int>> factors;
@@ -334,57 +467,30 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
       object.transformed = factors.has_value();
       object.factors = factors.value_or(std::vector<int>{});
       object.transformKey = field.path;
-    } else if (key == "file") {
-      ROTVIZ_TRY_ASSIGN(std::string path, meshPath(r, field, folder));
-      object.file = path;  // read when the scene is resolved (a MeshStore)
-      object.fileKey = field.path;
-    } else if (key == "opacity") {
-      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(field, 0.0, 1.0));
-      object.opacity = v;
-    } else if (key == "scale") {
-      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(field, option::kMeshScale));
-      object.scale = v;
-    } else if (key == "fit") {
-      ROTVIZ_TRY_ASSIGN(MeshFit fit, meshFit(r, field));
-      object.fit = fit;
-    } else if (key == "up") {
-      ROTVIZ_TRY_ASSIGN(char up, upAxis(r, field));
-      object.up = up;
-    } else if (key == "translate") {
-      ROTVIZ_TRY_ASSIGN(Eigen::Vector3d v, r.vector3(field));
-      object.translate = v;
-    } else if (key == "rotate") {
-      // Any rotation a scene's "rotation" takes, one of them (proper or improper).
-      ROTVIZ_TRY_ASSIGN(RotationSpec spec, rotationSpec(r, field));
-      Result<Composition> turned = resolveComposition({spec});
-      if (!turned) {
-        return r.error(field, turned.error().message);
-      }
-      object.rotate = turned->result.matrix();
-    } else if (key == "line_width") {
-      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(field, 0.1, 10.0));
-      object.lineWidth = v;
+    } else if (std::find(kind->keys.begin(), kind->keys.end(), key) == kind->keys.end()) {
+      return r.error(field, std::string("not a key of a ") + kind->name + " (it takes " +
+                                joined(kind->keys) + ", color, transform)");
+    } else {
+      ROTVIZ_TRY(std::visit([&](auto& k) { return readShapeKey(r, field, key, folder, k); },
+                            object.shape));
     }
   }
-  if (object.kind == SceneObject::Kind::Vector && (object.to - object.from).norm() == 0.0) {
-    return r.error(node, "a vector needs \"to\" away from \"from\"");
-  }
-  if (!object.tex.empty() && object.label.empty()) {
-    // The image draws the TeX itself where the markup can.
-    if (Result<Markup> markup = parseMarkup(object.tex); !markup) {
-      return r.error(Reader::child(node, "tex"),
-                     markup.error().message +
-                         " in the image's labels: give the image's text as \"label\" beside it");
-    }
-    object.label = object.tex;
-  }
-  if (object.kind == SceneObject::Kind::Label && object.label.empty()) {
-    return r.error(node, "a label needs \"label\": its text");
-  }
-  if (object.kind == SceneObject::Kind::Mesh && object.file.empty()) {
-    return r.error(node, "a mesh needs \"file\"");
-  }
-  return object;
+  return checkObject(r, node, std::move(object));
 }
 
 }  // namespace rotviz::scene_reader
+
+namespace rotviz {
+
+const std::vector<std::string>& objectTypes() {
+  static const std::vector<std::string> types = [] {
+    std::vector<std::string> out;
+    for (const scene_reader::ObjectKind& kind : scene_reader::objectKinds()) {
+      out.emplace_back(kind.name);
+    }
+    return out;
+  }();
+  return types;
+}
+
+}  // namespace rotviz

@@ -24,13 +24,16 @@ TEST(Resolve, MeshesAreReadThroughTheStore) {
       {"type": "mesh", "file": "box.obj"}, {"type": "mesh", "file": "box.obj", "scale": 2}]})",
                                  data);
   ASSERT_EQ(file.objects.size(), 2u);
-  EXPECT_EQ(file.objects[0].mesh, nullptr);  // not read yet
+  const auto meshOf = [](const SceneObject& o) {
+    return std::get<SceneObject::Mesh>(o.shape).data;
+  };
+  EXPECT_EQ(meshOf(file.objects[0]), nullptr);  // not read yet
   MeshStore store;
   const Result<ResolvedScene> scene = resolveScene(&file, Overrides{}, store);
   ASSERT_TRUE(scene.ok()) << scene.error().message;
-  ASSERT_NE(scene->scene->objects[0].mesh, nullptr);
-  EXPECT_EQ(scene->scene->objects[0].mesh.get(), scene->scene->objects[1].mesh.get());
-  EXPECT_EQ(scene->figure.mesh.get(), scene->scene->objects[0].mesh.get());
+  ASSERT_NE(meshOf(scene->scene->objects[0]), nullptr);
+  EXPECT_EQ(meshOf(scene->scene->objects[0]), meshOf(scene->scene->objects[1]));
+  EXPECT_EQ(scene->figure.mesh, meshOf(scene->scene->objects[0]));
   EXPECT_EQ(sceneFigure(*scene).meshes.size(), 4u);  // the body before and after, two objects
 }
 

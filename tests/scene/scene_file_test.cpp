@@ -98,16 +98,20 @@ TEST(SceneFile, ObjectsAndTheirLineWidths) {
       {"type": "point", "at": [0, 0, 1]}]})");
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   ASSERT_EQ(scene->objects.size(), 4u);
-  EXPECT_EQ(scene->objects[0].kind, SceneObject::Kind::Vector);
-  EXPECT_EQ(scene->objects[0].to, Eigen::Vector3d(0, 1, 0));
-  EXPECT_EQ(scene->objects[0].label, "a");
-  EXPECT_EQ(scene->objects[0].lineWidth, 2.0);
-  EXPECT_NEAR(scene->objects[1].angleRad, std::numbers::pi / 2, 1e-15);
+  const auto* vector = std::get_if<SceneObject::Vector>(&scene->objects[0].shape);
+  const auto* arc = std::get_if<SceneObject::Arc>(&scene->objects[1].shape);
+  const auto* triad = std::get_if<SceneObject::Triad>(&scene->objects[2].shape);
+  const auto* point = std::get_if<SceneObject::Point>(&scene->objects[3].shape);
+  ASSERT_TRUE(vector && arc && triad && point);
+  EXPECT_EQ(vector->to, Eigen::Vector3d(0, 1, 0));
+  EXPECT_EQ(vector->label, "a");
+  EXPECT_EQ(vector->lineWidth, 2.0);
+  EXPECT_NEAR(arc->angleRad, std::numbers::pi / 2, 1e-15);
   EXPECT_TRUE(scene->objects[1].transformed);
-  EXPECT_EQ(scene->objects[1].lineWidth, 0.5);
-  EXPECT_EQ(scene->objects[2].lineWidth, 3.0);
-  EXPECT_EQ(scene->objects[2].size, 0.5);
-  EXPECT_EQ(scene->objects[3].lineWidth, 1.0);
+  EXPECT_EQ(arc->lineWidth, 0.5);
+  EXPECT_EQ(triad->lineWidth, 3.0);
+  EXPECT_EQ(triad->size, 0.5);
+  EXPECT_EQ(point->at, Eigen::Vector3d(0, 0, 1));
 
   // Each line is as thick as the object says: the vector's shaft twice the default, the
   // triad's arrows three times, the arc's tube half.
@@ -115,9 +119,9 @@ TEST(SceneFile, ObjectsAndTheirLineWidths) {
   Figure styled;
   const SceneObject defaults[] = {scene->objects[0], scene->objects[1], scene->objects[2]};
   std::vector<SceneObject> unstyled(std::begin(defaults), std::end(defaults));
-  for (SceneObject& o : unstyled) {
-    o.lineWidth = 1.0;
-  }
+  std::get<SceneObject::Vector>(unstyled[0].shape).lineWidth = 1.0;
+  std::get<SceneObject::Arc>(unstyled[1].shape).lineWidth = 1.0;
+  std::get<SceneObject::Triad>(unstyled[2].shape).lineWidth = 1.0;
   Composition identity;
   identity.result = Orthogonal::fromTrustedMatrix(Eigen::Matrix3d::Identity());
   addSceneObjects(plain, unstyled, identity, {}, 1.0, 1.0, FigureKind::Still);
@@ -446,9 +450,10 @@ TEST(SceneFile, LabelsTakeTexBesideTheirText) {
     {"type": "label", "at": [0, 1, 0], "tex": "\\hat{\\mathbf{n}}"}]})");
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   ASSERT_EQ(scene->objects.size(), 2u);
-  EXPECT_EQ(scene->objects[0].label, "v");
-  EXPECT_EQ(scene->objects[0].tex, "\\mathbf{v}");
-  EXPECT_EQ(scene->objects[1].label, "\\hat{\\mathbf{n}}");
+  const auto& vector = std::get<SceneObject::Vector>(scene->objects[0].shape);
+  EXPECT_EQ(vector.label, "v");
+  EXPECT_EQ(vector.tex, "\\mathbf{v}");
+  EXPECT_EQ(std::get<SceneObject::Label>(scene->objects[1].shape).label, "\\hat{\\mathbf{n}}");
 
   EXPECT_EQ(errorOf(R"({"objects": [{"type": "label", "tex": "\\frac{1}{2}"}]})"),
             "fig.json: objects[0].tex: unknown command \\frac (labels know Greek letters, "

@@ -9,9 +9,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "rotviz/base/result.hpp"
@@ -29,42 +31,92 @@ inline constexpr int kMaxSceneDepth = 32;
 // The most objects a scene may add, over the top level and all its panels.
 inline constexpr std::size_t kMaxSceneObjects = 10000;
 
-// An object a scene adds to its figure. With `transformed`, it is drawn as T (the scene's
-// rotation) carries it, or the product of some of T's factors ("transform": "T2 T1"); in an
-// animation it moves with the pose.
+// The kinds of a scene's objects, each with its own keys (named as the scene file names them);
+// SceneObject holds one of them.
+namespace objects {
+
+// The kinds with a label beside them ("label": its markup; "tex": its TeX for --latex, empty:
+// the label's own).
+struct Lettered {
+  std::string label;
+  std::string tex;
+};
+// The kinds drawn as lines, with a factor on the line's thickness ("line_width").
+struct Stroked {
+  double lineWidth = 1.0;
+};
+struct Vector : Lettered, Stroked {
+  Eigen::Vector3d from = Eigen::Vector3d::Zero();  // its tail
+  Eigen::Vector3d to = Eigen::Vector3d::UnitX();   // its tip
+};
+struct Point : Lettered {
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();
+  double size = 0.0;  // its radius (0: the default)
+};
+struct Label : Lettered {  // `label` is the text, never empty
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();
+};
+struct Disc {
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();  // its centre
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double size = 0.0;  // its radius (0: the default)
+};
+struct Arc : Lettered, Stroked {
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();       // the centre it turns about
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // the axis it turns about
+  Eigen::Vector3d start = Eigen::Vector3d::UnitX();   // the point it starts from
+  double angleRad = 0.0;
+};
+struct Triad : Lettered, Stroked {
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();  // its origin
+  double size = 0.0;                             // its arrows' length (0: the default)
+};
+// A mesh file, posed before the rotation: p ↦ translate + rotate · scale · (up turned to +z) p.
+struct Mesh {
+  std::string file;                      // the path, from the scene's folder
+  std::string fileKey;                   // where the scene gives it ("objects[2].file")
+  std::shared_ptr<const MeshData> data;  // loaded when the scene is resolved
+  double opacity = 1.0;
+  double scale = 1.0;
+  Eigen::Matrix3d rotate = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translate = Eigen::Vector3d::Zero();
+  char up = 0;  // 'x', 'y', 'z'; 0: the file format's
+  // How it is fitted before `rotate` (figure_parts::objectFit): None, as the file has it
+  // times `scale`; Uniform, its box centred on the origin with a longest side of `scale`;
+  // Stretch, each side `scale`.
+  MeshFit fit = MeshFit::None;
+};
+
+}  // namespace objects
+
+// An object a scene adds to its figure: one of seven kinds, each with its own keys (named as
+// the scene file names them), and what every kind takes: a colour (unset: the theme's) and a
+// transform. With `transformed`, it is drawn as T (the scene's rotation) carries it, or the
+// product of some of T's factors ("transform": "T2 T1"); in an animation it moves with the pose.
 struct SceneObject {
-  enum class Kind { Vector, Point, Label, Disc, Arc, Triad, Mesh };
-  Kind kind = Kind::Vector;
-  Eigen::Vector3d from = Eigen::Vector3d::Zero();     // vector: tail
-  Eigen::Vector3d to = Eigen::Vector3d::UnitX();      // vector: tip
-  Eigen::Vector3d at = Eigen::Vector3d::Zero();       // point, label, disc centre, triad origin
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // disc normal, arc axis
-  Eigen::Vector3d start = Eigen::Vector3d::UnitX();   // arc: the point it starts from
-  double size = 0.0;      // point radius, disc radius, triad arrow length (0: the default)
-  double angleRad = 0.0;  // arc
+  using Lettered = objects::Lettered;
+  using Stroked = objects::Stroked;
+  using Vector = objects::Vector;
+  using Point = objects::Point;
+  using Label = objects::Label;
+  using Disc = objects::Disc;
+  using Arc = objects::Arc;
+  using Triad = objects::Triad;
+  using Mesh = objects::Mesh;
+  // In the order of objectTypes().
+  using Shape = std::variant<Vector, Point, Label, Disc, Arc, Triad, Mesh>;
+
+  Shape shape;
   std::optional<Color> color;
-  std::string label;  // vector, arc, triad: a label; label: its text
-  std::string tex;    // beside the label: its TeX for --latex (empty: the label's own)
   bool transformed = false;
   // With `transformed`: the factors whose product carries it, as written ("T2 T1": {2, 1}, the
   // rightmost acting first); empty: all of T.
   std::vector<int> factors;
   std::string transformKey;  // where the scene gives the transform ("objects[2].transform")
-  std::string file;          // mesh: the path, from the scene's folder
-  std::string fileKey;       // mesh: where the scene gives it ("objects[2].file")
-  std::shared_ptr<const MeshData> mesh;  // mesh: loaded when the scene is resolved
-  double opacity = 1.0;                  // mesh
-  double scale = 1.0;                    // mesh
-  // mesh: its pose before the rotation, p ↦ translate + rotate · scale · (up turned to +z) p.
-  Eigen::Matrix3d rotate = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d translate = Eigen::Vector3d::Zero();
-  char up = 0;             // 'x', 'y', 'z'; 0: the file format's
-  double lineWidth = 1.0;  // vector, arc, triad: a factor on the line's thickness
-  // mesh: how it is fitted before `rotate` (figure_parts::objectFit): None, as the file has it
-  // times `scale`; Uniform, its box centred on the origin with a longest side of `scale`;
-  // Stretch, each side `scale`.
-  MeshFit fit = MeshFit::None;
 };
+
+// The objects' "type"s, in the order of SceneObject::Shape: "vector", "point", … "mesh".
+const std::vector<std::string>& objectTypes();
 
 // A scene file, or one of its panels: its settings (settings.hpp: what a panel does not give it
 // takes from the top level, and the caller's overrides go over both) and what it draws.
