@@ -24,6 +24,7 @@ struct Color {
   float g = 0.0f;
   float b = 0.0f;
   float a = 1.0f;
+  bool operator==(const Color&) const = default;
 };
 
 // "#RRGGBB", "#RRGGBBAA", or a name (white, black, red, green, blue, gray, orange, …).

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <tuple>
 
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/figure.hpp"
@@ -31,6 +32,10 @@ struct Settings {
     std::optional<std::string> compression;  // fast, default, small (checked when read)
     std::optional<bool> crop;                // a PDF or SVG page cropped to what it draws
     std::optional<double> cropMarginPt;      // "margin": round the crop, in big points
+
+    auto size() { return std::tie(width, height, widthInches, heightInches); }
+    // The values besides the size.
+    auto values() { return std::tie(dpi, samples, background, compression, crop, cropMarginPt); }
   };
   struct Camera {
     // Where the eye is: a view (azimuth and elevation) or an explicit eye with its target and
@@ -43,12 +48,18 @@ struct Settings {
     std::optional<bool> orthographic;
     std::optional<double> margin;  // of the half-extent, each side
     std::optional<double> fovDeg;  // perspective
+
+    auto pose() { return std::tie(azimuthDeg, elevationDeg, eye, target, up); }
+    // The values besides the pose.
+    auto values() { return std::tie(orthographic, margin, fovDeg); }
   };
   struct Style {
     std::optional<Theme> theme;
     std::optional<double> fontScale;
     std::optional<double> fontSizePt;  // "font_size": a length, in TeX points
     std::optional<double> lineWidth;   // a factor on every line's thickness
+
+    auto values() { return std::tie(theme, fontScale, fontSizePt, lineWidth); }
   };
   struct Animation {
     std::optional<int> frames;
@@ -58,6 +69,8 @@ struct Settings {
     std::optional<Easing> easing;
     std::optional<bool> loop;
     std::optional<double> orbitDeg;
+
+    auto values() { return std::tie(frames, fps, holdStart, holdEnd, easing, loop, orbitDeg); }
   };
 
   Image image;
@@ -75,12 +88,18 @@ struct Settings {
   std::optional<bool> showLabels;
   std::optional<BuiltInLabels> labels;  // "labels": {...}; overlaid as a whole
   std::optional<StepsMode> steps;       // how a composition is drawn
+
+  // The values besides the groups'.
+  auto values() {
+    return std::tie(vector, meshFile, showMesh, meshFit, meshUp, meshScale, showLabels, labels,
+                    steps);
+  }
 };
 
 // `parent` with each value `child` gives put over it: key by key, but for the units above (the
 // image's size, the camera's eye and the built-in labels' object), which `child` replaces whole
 // when it gives any part of them.
-Settings overlay(const Settings& parent, const Settings& child);
+Settings overlay(Settings parent, Settings child);
 
 // Whether `camera` gives where the eye is (a view or an eye).
 bool givesEye(const Settings::Camera& camera);
