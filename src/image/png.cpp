@@ -18,20 +18,13 @@
 #include <new>
 
 #include "png_decode.hpp"
+#include "png_filter.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/image/temporaries.hpp"
 #include "stb_backend.hpp"
 
 namespace rotviz::image {
 namespace {
-
-int paeth(int a, int b, int c) {
-  const int p = a + b - c;
-  const int pa = std::abs(p - a);
-  const int pb = std::abs(p - b);
-  const int pc = std::abs(p - c);
-  return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
-}
 
 // The PNG filter (0 none, 1 sub, 2 up, 3 average, 4 Paeth) with the smallest sum of absolute
 // residuals over a sample of rows: the usual heuristic, applied once per image rather than on

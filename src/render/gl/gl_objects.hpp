@@ -71,30 +71,27 @@ using Framebuffer = GlObject<detail::deleteFramebuffer>;
 using Program = GlObject<detail::deleteProgram>;
 using Shader = GlObject<detail::deleteShader>;
 
-inline Buffer makeBuffer() {
+// A new object of `Object`'s kind, named by its glGen* function.
+template <typename Object>
+Object generated(void (*gen)(GLsizei, GLuint*)) {
   GLuint id = 0;
-  gl::GenBuffers(1, &id);
-  return Buffer(id);
+  gen(1, &id);
+  return Object(id);
+}
+inline Buffer makeBuffer() {
+  return generated<Buffer>(gl::GenBuffers);
 }
 inline VertexArray makeVertexArray() {
-  GLuint id = 0;
-  gl::GenVertexArrays(1, &id);
-  return VertexArray(id);
+  return generated<VertexArray>(gl::GenVertexArrays);
 }
 inline Texture makeTexture() {
-  GLuint id = 0;
-  gl::GenTextures(1, &id);
-  return Texture(id);
+  return generated<Texture>(gl::GenTextures);
 }
 inline Renderbuffer makeRenderbuffer() {
-  GLuint id = 0;
-  gl::GenRenderbuffers(1, &id);
-  return Renderbuffer(id);
+  return generated<Renderbuffer>(gl::GenRenderbuffers);
 }
 inline Framebuffer makeFramebuffer() {
-  GLuint id = 0;
-  gl::GenFramebuffers(1, &id);
-  return Framebuffer(id);
+  return generated<Framebuffer>(gl::GenFramebuffers);
 }
 
 }  // namespace rotviz::render

@@ -45,6 +45,38 @@ struct TextProgram {
   GLint color = -1;
 };
 
+// Each program's uniforms: where its struct keeps a location, and the name in its shaders.
+template <typename P>
+struct Uniform {
+  GLint P::*location;
+  const char* name;
+};
+inline constexpr Uniform<MeshProgram> kMeshUniforms[] = {
+    {&MeshProgram::modelView, "uModelView"},
+    {&MeshProgram::projection, "uProjection"},
+    {&MeshProgram::normalMatrix, "uNormalMatrix"},
+    {&MeshProgram::color, "uColor"},
+    {&MeshProgram::specular, "uSpecular"}};
+inline constexpr Uniform<EdgeProgram> kEdgeUniforms[] = {{&EdgeProgram::modelView, "uModelView"},
+                                                         {&EdgeProgram::projection, "uProjection"},
+                                                         {&EdgeProgram::viewport, "uViewportPx"},
+                                                         {&EdgeProgram::width, "uWidthPx"},
+                                                         {&EdgeProgram::color, "uColor"}};
+inline constexpr Uniform<TextProgram> kTextUniforms[] = {{&TextProgram::viewport, "uViewportPx"},
+                                                         {&TextProgram::atlas, "uAtlas"},
+                                                         {&TextProgram::color, "uColor"}};
+
+// `program` linked, with the locations of its `uniforms` looked up.
+template <typename P, std::size_t N>
+P locateUniforms(Program program, const Uniform<P> (&uniforms)[N]) {
+  P out;
+  out.program = std::move(program);
+  for (const Uniform<P>& u : uniforms) {
+    out.*u.location = gl::GetUniformLocation(out.program.id(), u.name);
+  }
+  return out;
+}
+
 void setColor(GLint location, const Color& c);
 
 // Draws a laid-out label with the text program (bound, with its atlas and text buffer): its

@@ -49,25 +49,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context) {
     return text.error();
   }
   RendererState& s = *state;
-  s.mesh.program = std::move(mesh).value();
-  const GLuint m = s.mesh.program.id();
-  s.mesh.modelView = gl::GetUniformLocation(m, "uModelView");
-  s.mesh.projection = gl::GetUniformLocation(m, "uProjection");
-  s.mesh.normalMatrix = gl::GetUniformLocation(m, "uNormalMatrix");
-  s.mesh.color = gl::GetUniformLocation(m, "uColor");
-  s.mesh.specular = gl::GetUniformLocation(m, "uSpecular");
-  s.edge.program = std::move(edge).value();
-  const GLuint e = s.edge.program.id();
-  s.edge.modelView = gl::GetUniformLocation(e, "uModelView");
-  s.edge.projection = gl::GetUniformLocation(e, "uProjection");
-  s.edge.viewport = gl::GetUniformLocation(e, "uViewportPx");
-  s.edge.width = gl::GetUniformLocation(e, "uWidthPx");
-  s.edge.color = gl::GetUniformLocation(e, "uColor");
-  s.text.program = std::move(text).value();
-  const GLuint t = s.text.program.id();
-  s.text.viewport = gl::GetUniformLocation(t, "uViewportPx");
-  s.text.atlas = gl::GetUniformLocation(t, "uAtlas");
-  s.text.color = gl::GetUniformLocation(t, "uColor");
+  s.mesh = locateUniforms(std::move(mesh).value(), kMeshUniforms);
+  s.edge = locateUniforms(std::move(edge).value(), kEdgeUniforms);
+  s.text = locateUniforms(std::move(text).value(), kTextUniforms);
   s.cylinder = upload(unitShape(Shape::Cylinder));
   s.cone = upload(unitShape(Shape::Cone));
   s.disc = upload(unitShape(Shape::Disc));
