@@ -83,6 +83,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 include(GNUInstallDirs)
+include(cmake/RotvizLibrary.cmake)
 # What `cmake --install` installs falls in three components, the Debian packages of
 # scripts/package.sh (cmake/Packaging.cmake): the program, the Python package, and the rest (the
 # libraries, their headers and the CMake package) for development.

@@ -3,17 +3,10 @@
 find_library(ROTVIZ_LIBDEFLATE deflate REQUIRED)
 find_path(ROTVIZ_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
 find_path(ROTVIZ_STB_INCLUDE stb/stb_image_write.h REQUIRED)
-add_library(rotviz_image png.cpp png_decode.cpp diff.cpp stb_backend.cpp temporaries.cpp)
-add_library(rotviz::image ALIAS rotviz_image)
+rotviz_library(image png.cpp png_decode.cpp diff.cpp stb_backend.cpp temporaries.cpp)
 # The comparison repeats pixelmatch's arithmetic operation by operation (its counts are the
 # contract): no fused multiply-adds, which would round differently.
 set_source_files_properties(diff.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-set_target_properties(rotviz_image PROPERTIES EXPORT_NAME image OUTPUT_NAME rotviz_image)
-target_include_directories(rotviz_image PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # SYSTEM: third-party headers, not ours to lint.
 target_include_directories(rotviz_image SYSTEM PRIVATE ${ROTVIZ_LIBDEFLATE_INCLUDE} ${ROTVIZ_STB_INCLUDE})
 target_link_libraries(rotviz_image PUBLIC rotviz::base PRIVATE ${ROTVIZ_LIBDEFLATE} $<BUILD_INTERFACE:rotviz_warnings>)
-install(TARGETS rotviz_image EXPORT rotvizTargets)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

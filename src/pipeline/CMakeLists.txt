@@ -2,19 +2,12 @@
 # their inheritance, defaults, the rotation), the figure at any time, panel grids and titles,
 # the printed scene and its fingerprint, frame names, output checks, and renderScene, the
 # library's entry point. Flags and exit codes stay in the CLI; GL stays in rotviz::render.
-add_library(rotviz_pipeline json_writer.cpp resolved_scene.cpp print_scene.cpp outputs.cpp panels.cpp
-                            frames.cpp
-                            render_scene.cpp
-                            sequence.cpp video.cpp batch.cpp terminal.cpp comparison.cpp
-                            solve_report.cpp latex.cpp watch.cpp still.cpp animate.cpp override_flags.cpp
-                            web_figure.cpp)
-add_library(rotviz::pipeline ALIAS rotviz_pipeline)
-set_target_properties(rotviz_pipeline PROPERTIES EXPORT_NAME pipeline OUTPUT_NAME rotviz_pipeline)
-target_include_directories(rotviz_pipeline PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+rotviz_library(pipeline json_writer.cpp resolved_scene.cpp print_scene.cpp outputs.cpp panels.cpp
+                        frames.cpp
+                        render_scene.cpp
+                        sequence.cpp video.cpp batch.cpp terminal.cpp comparison.cpp
+                        solve_report.cpp latex.cpp watch.cpp still.cpp animate.cpp override_flags.cpp
+                        web_figure.cpp)
 target_link_libraries(rotviz_pipeline PUBLIC rotviz::render rotviz::scene rotviz::image rotviz::core
                                       PRIVATE nlohmann_json::nlohmann_json
                                               $<BUILD_INTERFACE:rotviz_warnings>)
-install(TARGETS rotviz_pipeline EXPORT rotvizTargets)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -2,20 +2,12 @@
 # drawing: the camera's framing, the label layout, a sequence's plan, the draw list both
 # backends draw, the labels' text (stb_truetype metrics and glyphs, the embedded DejaVu fonts)
 # and the generated geometry. Links neither GL nor Cairo.
-add_library(rotviz_render_layout framing.cpp label_layout.cpp plan.cpp draw_list.cpp text.cpp
-                                 geometry.cpp)
-add_library(rotviz::render_layout ALIAS rotviz_render_layout)
+rotviz_library(render_layout framing.cpp label_layout.cpp plan.cpp draw_list.cpp text.cpp
+                             geometry.cpp)
 set(assets ${PROJECT_SOURCE_DIR}/assets)
 rotviz_embed(rotviz_render_layout rotviz::render::embedded
   dejavuSans=${assets}/DejaVuSans.ttf dejavuSansOblique=${assets}/DejaVuSans-Oblique.ttf
   dejavuSansBold=${assets}/DejaVuSans-Bold.ttf)
-set_target_properties(rotviz_render_layout PROPERTIES EXPORT_NAME render_layout
-                                                      OUTPUT_NAME rotviz_render_layout)
-target_include_directories(rotviz_render_layout PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(rotviz_render_layout SYSTEM PRIVATE ${ROTVIZ_STB_INCLUDE})
 target_link_libraries(rotviz_render_layout PUBLIC rotviz::scene rotviz::image
                                            PRIVATE $<BUILD_INTERFACE:rotviz_warnings>)
-install(TARGETS rotviz_render_layout EXPORT rotvizTargets)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

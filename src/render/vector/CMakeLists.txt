@@ -2,18 +2,10 @@
 # glyphs through FreeType, hidden surfaces resolved on the CPU (no GL context).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ROTVIZ_CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-ft freetype2)
-add_library(rotviz_render_vector hidden_surface.cpp page_crop.cpp pdf_page_group.cpp
-                                 vector_figure.cpp vector_polygons.cpp vector_raster.cpp
-                                 svg_text.cpp vector_canvas.cpp vector_visibility.cpp)
-add_library(rotviz::render_vector ALIAS rotviz_render_vector)
-set_target_properties(rotviz_render_vector PROPERTIES EXPORT_NAME render_vector
-                                                      OUTPUT_NAME rotviz_render_vector)
-target_include_directories(rotviz_render_vector PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+rotviz_library(render_vector hidden_surface.cpp page_crop.cpp pdf_page_group.cpp
+                             vector_figure.cpp vector_polygons.cpp vector_raster.cpp
+                             svg_text.cpp vector_canvas.cpp vector_visibility.cpp)
 target_link_libraries(rotviz_render_vector PUBLIC rotviz::render_layout
                                            PRIVATE PkgConfig::ROTVIZ_CAIRO
                                                    $<BUILD_INTERFACE:rotviz_render_layout_internal>
                                                    $<BUILD_INTERFACE:rotviz_warnings>)
-install(TARGETS rotviz_render_vector EXPORT rotvizTargets)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -33,8 +33,7 @@ foreach(pair "three=${ROTVIZ_THREE_JS}" "katex=${ROTVIZ_KATEX_JS}")
 endforeach()
 add_custom_target(rotviz_render_web_packed DEPENDS ${packed_files})
 
-add_library(rotviz_render_web page_data.cpp html_page.cpp glb.cpp)
-add_library(rotviz::render_web ALIAS rotviz_render_web)
+rotviz_library(render_web page_data.cpp html_page.cpp glb.cpp)
 add_dependencies(rotviz_render_web rotviz_render_web_packed)
 set(fonts ${ROTVIZ_KATEX_FONTS})
 rotviz_embed(rotviz_render_web rotviz::render::web_embedded
@@ -45,14 +44,7 @@ rotviz_embed(rotviz_render_web rotviz::render::web_embedded
   mainItalic=${fonts}/KaTeX_Main-Italic.woff2 mathItalic=${fonts}/KaTeX_Math-Italic.woff2
   mathBoldItalic=${fonts}/KaTeX_Math-BoldItalic.woff2 size1Regular=${fonts}/KaTeX_Size1-Regular.woff2
   size2Regular=${fonts}/KaTeX_Size2-Regular.woff2 amsRegular=${fonts}/KaTeX_AMS-Regular.woff2)
-set_target_properties(rotviz_render_web PROPERTIES EXPORT_NAME render_web
-                                                   OUTPUT_NAME rotviz_render_web)
-target_include_directories(rotviz_render_web PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rotviz_render_web PUBLIC rotviz::render_layout
                                         PRIVATE TinyGLTF::TinyGLTF
                                                 $<BUILD_INTERFACE:rotviz_render_layout_internal>
                                                 $<BUILD_INTERFACE:rotviz_warnings>)
-install(TARGETS rotviz_render_web EXPORT rotvizTargets)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
