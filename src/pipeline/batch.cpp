@@ -79,30 +79,118 @@ std::optional<std::string> nextLine(std::istream& in, std::size_t limit, bool& t
   }
 }
 
-Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
+// The entries of a folder of scenes: each .json file, in name order, written beside it (or
+// into --out-dir) as a PNG.
+Result<std::vector<BatchEntry>> folderEntries(const BatchOptions& flags) {
   std::vector<BatchEntry> entries;
   std::error_code error;
-  if (fs::is_directory(flags.input, error)) {
-    std::vector<fs::path> scenes;
-    for (const auto& item : fs::directory_iterator(flags.input, error)) {
-      if (item.path().extension() == ".json") {
-        scenes.push_back(item.path());
-      }
+  std::vector<fs::path> scenes;
+  for (const auto& item : fs::directory_iterator(flags.input, error)) {
+    if (item.path().extension() == ".json") {
+      scenes.push_back(item.path());
     }
-    std::sort(scenes.begin(), scenes.end());
-    if (scenes.empty()) {
-      return Error{flags.input + ": no .json scene files in the folder"};
-    }
-    for (const fs::path& path : scenes) {
-      const fs::path folder = flags.outDir.empty() ? path.parent_path() : fs::path(flags.outDir);
-      BatchEntry entry{path.string(),
-                       loadSceneFile(path.string(), {confinedTo(flags, flags.input)}),
-                       (folder / path.stem()).string() + ".png"};
-      entry.inputs = {{path.string(), "the scene " + path.string()}};
-      entries.push_back(std::move(entry));
-    }
-    return entries;
   }
+  std::sort(scenes.begin(), scenes.end());
+  if (scenes.empty()) {
+    return Error{flags.input + ": no .json scene files in the folder"};
+  }
+  for (const fs::path& path : scenes) {
+    const fs::path folder = flags.outDir.empty() ? path.parent_path() : fs::path(flags.outDir);
+    BatchEntry entry{path.string(), loadSceneFile(path.string(), {confinedTo(flags, flags.input)}),
+                     (folder / path.stem()).string() + ".png"};
+    entry.inputs = {{path.string(), "the scene " + path.string()}};
+    entries.push_back(std::move(entry));
+  }
+  return entries;
+}
+
+// The entry of a list's line `where` (not blank): its scene, read or parsed (its error
+// otherwise), and its output placed. `base` is the list's folder.
+BatchEntry lineEntry(const BatchOptions& flags, const std::string& where, const std::string& line,
+                     const fs::path& base, const std::string& baseFolder) {
+  BatchEntry entry{where, Error{""}, "", false};
+  // The scene's own depth and the line's object around it, before the parser and the
+  // serialiser walk it (a line 100,000 deep overflowed the serialiser's stack).
+  if (jsonNestingDepth(line) > kMaxSceneDepth + 1) {
+    entry.scene = Error{where + ": nested more than " + std::to_string(kMaxSceneDepth) +
+                        " levels deep in its scene, the limit"};
+    return entry;
+  }
+  if (const std::optional<std::string> twice = duplicateJsonKey(line)) {
+    entry.scene =
+        Error{where + ": " + *twice + ": given twice (a JSON object takes each key once)"};
+    return entry;
+  }
+  nlohmann::json value;
+  try {
+    value = nlohmann::json::parse(line);
+  } catch (const nlohmann::json::exception&) {
+    entry.scene = Error{where + ": not a JSON object"};
+    return entry;
+  }
+  const bool hasLatex = value.is_object() && value.contains("latex");
+  if (!value.is_object() || !value.contains("scene") || !value.contains("output") ||
+      !value["output"].is_string() || value.size() != (hasLatex ? 3u : 2u)) {
+    entry.scene = Error{where +
+                        ": expected {\"scene\": FILE or {...}, \"output\": \"FILE.png\"} "
+                        "(and \"latex\": true with a .pdf)"};
+    return entry;
+  }
+  const std::string output = value["output"].get<std::string>();
+  if (hasLatex) {
+    if (!value["latex"].is_boolean()) {
+      entry.scene = Error{where + ": latex: expected true or false, got " + value["latex"].dump()};
+      return entry;
+    }
+    entry.latex = value["latex"].get<bool>();
+    if (entry.latex && render::vectorFormatOf(output) != render::VectorFormat::Pdf) {
+      entry.scene = Error{where +
+                          ": latex: writes the labels as LaTeX beside a PDF: the output "
+                          "must be a .pdf file, not " +
+                          output};
+      return entry;
+    }
+    if (Result<void> ok = checkTexFileName(where + ": output", output); entry.latex && !ok) {
+      entry.scene = ok.error();
+      return entry;
+    }
+  }
+  Result<std::string> placed = outputOf(flags, where, output, base.string());
+  if (!placed) {
+    entry.scene = placed.error();
+    return entry;
+  }
+  entry.output = *placed;
+  if (value["scene"].is_string()) {
+    const fs::path scene = value["scene"].get<std::string>();
+    const std::string path = scene.is_absolute() ? scene.string() : (base / scene).string();
+    // Inside the list's folder, and its files inside its own folder (or both in --confine).
+    Result<void> inside = checkInside(path, confinedTo(flags, baseFolder));
+    entry.scene =
+        inside ? loadSceneFile(path, {confinedTo(flags, fs::path(path).parent_path().string())})
+               : Result<SceneFile>(inside.error());
+    if (!entry.scene) {
+      entry.scene = Error{where + ": " + entry.scene.error().message};
+    }
+    entry.inputs.emplace_back(path, "the scene of " + where);
+  } else {
+    entry.scene = parseScene(value["scene"].dump(), where + ": scene", base.string(),
+                             {confinedTo(flags, baseFolder)});
+  }
+  if (entry.scene) {
+    for (const std::string& named : filesNamed(*entry.scene)) {
+      entry.inputs.emplace_back(named, "a file the scene of " + where + " reads");
+    }
+  }
+  return entry;
+}
+
+Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
+  std::error_code error;
+  if (fs::is_directory(flags.input, error)) {
+    return folderEntries(flags);
+  }
+  std::vector<BatchEntry> entries;
   // A regular file of bounded size: a FIFO or a device would block or never end.
   ROTVIZ_TRY(checkInputFile(flags.input, kMaxBatchListBytes, "batch list"));
   std::ifstream file(flags.input, std::ios::binary);
@@ -131,91 +219,8 @@ Result<std::vector<BatchEntry>> readEntries(const BatchOptions& flags) {
       return Error{flags.input + ": more than " + std::to_string(kMaxBatchEntries) +
                    " entries, the limit"};
     }
-    const std::string where = flags.input + ":" + std::to_string(number);
-    BatchEntry entry{where, Error{""}, "", false};
-    // The scene's own depth and the line's object around it, before the parser and the
-    // serialiser walk it (a line 100,000 deep overflowed the serialiser's stack).
-    if (jsonNestingDepth(line) > kMaxSceneDepth + 1) {
-      entry.scene = Error{where + ": nested more than " + std::to_string(kMaxSceneDepth) +
-                          " levels deep in its scene, the limit"};
-      entries.push_back(std::move(entry));
-      continue;
-    }
-    if (const std::optional<std::string> twice = duplicateJsonKey(line)) {
-      entry.scene =
-          Error{where + ": " + *twice + ": given twice (a JSON object takes each key once)"};
-      entries.push_back(std::move(entry));
-      continue;
-    }
-    nlohmann::json value;
-    try {
-      value = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception&) {
-      entry.scene = Error{where + ": not a JSON object"};
-      entries.push_back(std::move(entry));
-      continue;
-    }
-    const bool hasLatex = value.is_object() && value.contains("latex");
-    if (!value.is_object() || !value.contains("scene") || !value.contains("output") ||
-        !value["output"].is_string() || value.size() != (hasLatex ? 3u : 2u)) {
-      entry.scene = Error{where +
-                          ": expected {\"scene\": FILE or {...}, \"output\": \"FILE.png\"} "
-                          "(and \"latex\": true with a .pdf)"};
-      entries.push_back(std::move(entry));
-      continue;
-    }
-    const std::string output = value["output"].get<std::string>();
-    if (hasLatex) {
-      if (!value["latex"].is_boolean()) {
-        entry.scene =
-            Error{where + ": latex: expected true or false, got " + value["latex"].dump()};
-        entries.push_back(std::move(entry));
-        continue;
-      }
-      entry.latex = value["latex"].get<bool>();
-      if (entry.latex && render::vectorFormatOf(output) != render::VectorFormat::Pdf) {
-        entry.scene = Error{where +
-                            ": latex: writes the labels as LaTeX beside a PDF: the output "
-                            "must be a .pdf file, not " +
-                            output};
-        entries.push_back(std::move(entry));
-        continue;
-      }
-      if (Result<void> ok = checkTexFileName(where + ": output", output); entry.latex && !ok) {
-        entry.scene = ok.error();
-        entries.push_back(std::move(entry));
-        continue;
-      }
-    }
-    Result<std::string> placed = outputOf(flags, where, output, base.string());
-    if (!placed) {
-      entry.scene = placed.error();
-      entries.push_back(std::move(entry));
-      continue;
-    }
-    entry.output = *placed;
-    if (value["scene"].is_string()) {
-      const fs::path scene = value["scene"].get<std::string>();
-      const std::string path = scene.is_absolute() ? scene.string() : (base / scene).string();
-      // Inside the list's folder, and its files inside its own folder (or both in --confine).
-      Result<void> inside = checkInside(path, confinedTo(flags, baseFolder));
-      entry.scene =
-          inside ? loadSceneFile(path, {confinedTo(flags, fs::path(path).parent_path().string())})
-                 : Result<SceneFile>(inside.error());
-      if (!entry.scene) {
-        entry.scene = Error{where + ": " + entry.scene.error().message};
-      }
-      entry.inputs.emplace_back(path, "the scene of " + where);
-    } else {
-      entry.scene = parseScene(value["scene"].dump(), where + ": scene", base.string(),
-                               {confinedTo(flags, baseFolder)});
-    }
-    if (entry.scene) {
-      for (const std::string& named : filesNamed(*entry.scene)) {
-        entry.inputs.emplace_back(named, "a file the scene of " + where + " reads");
-      }
-    }
-    entries.push_back(std::move(entry));
+    entries.push_back(
+        lineEntry(flags, flags.input + ":" + std::to_string(number), line, base, baseFolder));
   }
   if (entries.empty()) {
     return Error{flags.input + ": no entries"};
