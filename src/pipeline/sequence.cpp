@@ -485,6 +485,54 @@ DrawnFrames drawFrames(const FrameRun& run, render::Renderer& renderer,
   return out;
 }
 
+namespace {
+
+// The titles the PNG frames' backdrop holds, as text (with --latex, typeset by the document as
+// the labels are).
+std::vector<render::VectorTitle> vectorTitles(const FrameLayout& layout, const ResolvedScene& in,
+                                              bool latex) {
+  std::vector<render::VectorTitle> titles;
+  if (layout.grid) {
+    std::vector<ResolvedScene> panels;
+    for (const FramePart& part : layout.parts) {
+      panels.push_back(part.in);
+    }
+    for (const GridTitle& t : gridTitles(in, *layout.grid, panels)) {
+      titles.push_back(t.title);
+    }
+  } else if (layout.titleHeight > 0) {
+    titles.push_back({in.scene->title, Eigen::Vector4i(0, 0, layout.width(in), layout.titleHeight),
+                      0.6 * layout.titleHeight, paletteFor(in.figure.theme).arc});
+  }
+  for (render::VectorTitle& title : titles) {
+    title.drawn = !latex;
+  }
+  return titles;
+}
+
+// A part with a body too detailed for polygons has a raster layer in each frame, drawn by the
+// GL renderer on the calling thread (its context is current there) with the plan's framing, on
+// transparent and without labels: the plan of each such part, none for the others.
+Result<std::vector<std::optional<render::SequencePlan>>> rasterPlansOf(
+    const FrameLayout& layout, const AnimationValues& values, bool haveRenderer) {
+  std::vector<std::optional<render::SequencePlan>> plans(layout.parts.size());
+  for (std::size_t p = 0; p < layout.parts.size(); ++p) {
+    const FramePart& part = layout.parts[p];
+    if (render::needsRasterLayer(sceneFrame(part.in, values.timeline.parameter(0)))) {
+      if (!haveRenderer) {
+        return Error{"PDF and SVG frames of a body of more than " +
+                     std::to_string(render::kMaxVectorMeshTriangles) +
+                     " triangles need a GL renderer for its raster layer"};
+      }
+      plans[p] = *part.plan;
+      plans[p]->options.background = Color{0.0f, 0.0f, 0.0f, 0.0f};
+    }
+  }
+  return plans;
+}
+
+}  // namespace
+
 DrawnFrames drawVectorFrames(const FrameRun& run, render::VectorFormat format,
                              render::Renderer* renderer, bool latex) {
   // Names, not a structured binding as in drawFrames: clang before 16 cannot capture one in the
@@ -499,42 +547,16 @@ DrawnFrames drawVectorFrames(const FrameRun& run, render::VectorFormat format,
   DrawnFrames out;
   const int width = layout.width(in);
   const int height = layout.height(in);
-  // The titles the PNG frames' backdrop holds, as text.
-  std::vector<render::VectorTitle> titles;
-  if (layout.grid) {
-    std::vector<ResolvedScene> panels;
-    for (const FramePart& part : layout.parts) {
-      panels.push_back(part.in);
-    }
-    for (const GridTitle& t : gridTitles(in, *layout.grid, panels)) {
-      titles.push_back(t.title);
-    }
-  } else if (layout.titleHeight > 0) {
-    titles.push_back({in.scene->title, Eigen::Vector4i(0, 0, width, layout.titleHeight),
-                      0.6 * layout.titleHeight, paletteFor(in.figure.theme).arc});
-  }
-  for (render::VectorTitle& title : titles) {
-    title.drawn = !latex;  // with --latex, typeset by the document as the labels are
-  }
+  const std::vector<render::VectorTitle> titles = vectorTitles(layout, in, latex);
   const std::string name =
       in.scene ? std::filesystem::path(in.scene->name).stem().string() : std::string("rotviz");
-  // A part with a body too detailed for polygons has a raster layer in each frame, drawn by the
-  // GL renderer on this thread (its context is current here) with the plan's framing, on
-  // transparent and without labels; then the frames are drawn here one after another.
-  std::vector<std::optional<render::SequencePlan>> rasterPlans(layout.parts.size());
-  for (std::size_t p = 0; p < layout.parts.size(); ++p) {
-    const FramePart& part = layout.parts[p];
-    if (render::needsRasterLayer(sceneFrame(part.in, values.timeline.parameter(0)))) {
-      if (renderer == nullptr) {
-        out.outcome = Error{"PDF and SVG frames of a body of more than " +
-                            std::to_string(render::kMaxVectorMeshTriangles) +
-                            " triangles need a GL renderer for its raster layer"};
-        return out;
-      }
-      rasterPlans[p] = *part.plan;
-      rasterPlans[p]->options.background = Color{0.0f, 0.0f, 0.0f, 0.0f};
-    }
+  Result<std::vector<std::optional<render::SequencePlan>>> planned =
+      rasterPlansOf(layout, values, renderer != nullptr);
+  if (!planned) {
+    out.outcome = planned.error();
+    return out;
   }
+  const std::vector<std::optional<render::SequencePlan>>& rasterPlans = *planned;
   const bool rastered = std::any_of(rasterPlans.begin(), rasterPlans.end(),
                                     [](const auto& plan) { return plan.has_value(); });
   // Each frame's page: the sequence's size, background and creation date, its own title.
