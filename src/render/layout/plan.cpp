@@ -41,12 +41,10 @@ Error labelTooLong(const std::string& name, const std::string& text) {
                " characters long, more than the limit of " + std::to_string(kMaxLabelLength)};
 }
 
-}  // namespace
-
-Result<SequencePlan> planSequence(const ContextLimits& context, int frameCount,
-                                  const std::function<Figure(int)>& figureAt,
-                                  const std::function<Camera(int)>& cameraAt,
-                                  const RenderOptions& options, std::vector<int> drawn) {
+// The options and frames of a sequence checked against the context's limits: the frames to
+// draw (all, when `drawn` is empty) in order, each once.
+Result<std::vector<int>> checkedFrames(const ContextLimits& context, int frameCount,
+                                       const RenderOptions& options, std::vector<int> drawn) {
   const int maxSize = context.maxImageSize;
   if (options.width < 1 || options.height < 1 || options.width > maxSize ||
       options.height > maxSize) {
@@ -76,19 +74,37 @@ Result<SequencePlan> planSequence(const ContextLimits& context, int frameCount,
     return Error{"frame " + std::to_string(drawn.front() < 0 ? drawn.front() : drawn.back()) +
                  " is outside the sequence of " + std::to_string(frameCount) + " frames"};
   }
-  SequencePlan plan;
-  plan.options = options;
+  return drawn;
+}
+
+// The supersampling on top of the context's MSAA for more samples, as far as the size allows.
+int supersampleFor(const ContextLimits& context, const RenderOptions& options, int msaa) {
   const int width = options.width;
   const int height = options.height;
+  int supersample = 1;
+  while (supersample * supersample * msaa < options.samples &&
+         (supersample + 1) * std::max(width, height) <= context.maxImageSize &&
+         static_cast<long long>(width) * height * (supersample + 1) * (supersample + 1) <=
+             kMaxImagePixels) {
+    ++supersample;
+  }
+  return supersample;
+}
+
+}  // namespace
+
+Result<SequencePlan> planSequence(const ContextLimits& context, int frameCount,
+                                  const std::function<Figure(int)>& figureAt,
+                                  const std::function<Camera(int)>& cameraAt,
+                                  const RenderOptions& options, std::vector<int> drawn) {
+  ROTVIZ_TRY_ASSIGN(std::vector<int> checked,
+                    checkedFrames(context, frameCount, options, std::move(drawn)));
+  drawn = std::move(checked);
+  SequencePlan plan;
+  plan.options = options;
   // MSAA up to what the context has; supersampling on top for more samples.
   plan.msaa = std::min(options.samples, context.maxSamples);
-  plan.supersample = 1;
-  while (plan.supersample * plan.supersample * plan.msaa < options.samples &&
-         (plan.supersample + 1) * std::max(width, height) <= maxSize &&
-         static_cast<long long>(width) * height * (plan.supersample + 1) * (plan.supersample + 1) <=
-             kMaxImagePixels) {
-    ++plan.supersample;
-  }
+  plan.supersample = supersampleFor(context, options, plan.msaa);
 
   // The framing sees the points and labels of the sample frames (every frame of a sequence of
   // up to kFramingSamples), each once; the atlas has the texts of every frame.
