@@ -181,13 +181,19 @@ struct Source {
   std::string folder;
 };
 
+// The rotation as the keywords give it (rotationOf's arguments).
+struct RotationArgs {
+  const Fields& fields;
+  const std::vector<std::string>& rotations;
+  const std::optional<std::string>& tol;
+  bool orthonormalize;
+};
+
 // A scene resolved with its overrides, drawn on demand; the still is drawn once and kept.
 class Scene {
  public:
   Scene(const Source& source, const std::vector<std::pair<std::string, std::string>>& flags,
-        const Fields& fields, const std::vector<std::string>& rotations,
-        const std::optional<std::string>& tol, bool orthonormalize, const SceneTrust& trust,
-        const std::string& creationTime) {
+        const RotationArgs& rotation, const SceneTrust& trust, const std::string& creationTime) {
     std::optional<SceneFile> scene;
     if (source.kind == "path") {
       scene = valueOr(loadSceneFile(source.text, trust), Kind::Scene);
@@ -217,7 +223,8 @@ class Scene {
         }
       }
     }
-    overrides.rotation = rotationOf(fields, rotations, tol, orthonormalize);
+    overrides.rotation =
+        rotationOf(rotation.fields, rotation.rotations, rotation.tol, rotation.orthonormalize);
     in_ = valueOr(resolveScene(scene ? &*scene : nullptr, overrides, meshes_), Kind::Scene);
     in_.creationTime = valueOr(parseCreationTime(creationTime), Kind::Scene,
                                "SOURCE_DATE_EPOCH=" + excerpt(creationTime));
@@ -476,9 +483,9 @@ PYBIND11_MODULE(_rotviz, m) {
                        const Fields& fields, const std::vector<std::string>& rotations,
                        const std::optional<std::string>& tol, bool orthonormalize,
                        const std::string& confine, bool rawTex, const std::string& creationTime) {
-             return std::make_unique<Scene>(Source{kind, text, folder}, flags, fields, rotations,
-                                            tol, orthonormalize, SceneTrust{confine, rawTex},
-                                            creationTime);
+             return std::make_unique<Scene>(Source{kind, text, folder}, flags,
+                                            RotationArgs{fields, rotations, tol, orthonormalize},
+                                            SceneTrust{confine, rawTex}, creationTime);
            }),
            py::arg("kind"), py::arg("text"), py::arg("folder"), py::arg("flags"), py::arg("fields"),
            py::arg("rotations"), py::arg("tol"), py::arg("orthonormalize"), py::arg("confine"),
