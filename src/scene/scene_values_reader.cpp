@@ -471,7 +471,8 @@ Result<SceneObject> sceneObject(const Reader& r, const Node& node, const std::st
       return r.error(field, std::string("not a key of a ") + kind->name + " (it takes " +
                                 joined(kind->keys) + ", color, transform)");
     } else {
-      ROTVIZ_TRY(std::visit([&](auto& k) { return readShapeKey(r, field, key, folder, k); },
+      const std::string& name = key;  // a lambda in clang 15 cannot capture a binding
+      ROTVIZ_TRY(std::visit([&](auto& k) { return readShapeKey(r, field, name, folder, k); },
                             object.shape));
     }
   }
