@@ -91,9 +91,10 @@ std::vector<OverrideFlag> makeFlags() {
        [](O& o, S t) { return setFrom(o.style.theme, parseTheme(t)); }},
       {"--view", "AZ,EL", "camera azimuth,elevation in degrees (default -120,25)",
        [](O& o, S t) -> Result<void> {
+         // Where the eye is, as a whole: overlay drops a scene's explicit eye under it.
          ROTVIZ_TRY_ASSIGN(Eigen::Vector2d view, parseView(t));
-         o.camera = {view.x(),        view.y(),       {}, {}, {}, o.camera.orthographic,
-                     o.camera.margin, o.camera.fovDeg};
+         o.camera.azimuthDeg = view.x();
+         o.camera.elevationDeg = view.y();
          return {};
        }},
       {"--ortho", nullptr, "orthographic projection (default perspective)",

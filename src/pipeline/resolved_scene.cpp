@@ -215,7 +215,7 @@ Result<ResolvedScene> resolveFigure(const SceneFile& file, const Settings& setti
 }
 
 // Panel `index` of in.scene resolved: panelScene's settings with the overrides over them, in
-// a cell of the whole figure's image (its samples, background, dpi and font size).
+// a cell of the whole figure's image (its background, dpi and, unless given, font size).
 Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index,
                                    const Overrides& overrides, MeshStore& meshes) {
   const SceneFile& scene = *in.scene;
@@ -243,8 +243,9 @@ Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index,
     error.key = error.key.empty() ? at : at + "." + error.key;
     return error;
   }
+  // Its samples are the whole figure's already (a panel has no image keys); its background
+  // and dpi would follow its own theme and font size, so they are taken from the whole figure.
   ResolvedScene p = std::move(resolved).value();
-  p.render.samples = in.render.samples;
   p.render.background = in.render.background;
   p.render.dpi = in.render.dpi;
   if (!settings.style.fontSizePt) {

@@ -156,11 +156,7 @@ Result<void> writePage(const std::string& file, const render::VectorPage& page,
 
 Result<AnimationValues> resolveAnimation(const SceneFile::Animation& file,
                                          const AnimationOverrides& overrides) {
-  Settings scene;
-  Settings given;
-  scene.animation = file;
-  given.animation = overrides;
-  const Settings::Animation a = overlay(scene, given).animation;
+  const Settings::Animation a = overlay(file, overrides);
   AnimationValues values;
   Timeline& timeline = values.timeline;
   const auto whole = [](const NumericOption& option) { return static_cast<int>(option.fallback); };

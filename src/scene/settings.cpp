@@ -19,6 +19,11 @@ void takeGiven(std::tuple<std::optional<T>&...> out, std::tuple<std::optional<T>
 
 }  // namespace
 
+Settings::Animation overlay(Settings::Animation parent, Settings::Animation child) {
+  takeGiven(parent.values(), child.values());
+  return parent;
+}
+
 Settings overlay(Settings parent, Settings child) {
   Settings out = std::move(parent);
   // The units, whole: the image's size and where the eye is.
@@ -32,7 +37,7 @@ Settings overlay(Settings parent, Settings child) {
   takeGiven(out.image.values(), child.image.values());
   takeGiven(out.camera.values(), child.camera.values());
   takeGiven(out.style.values(), child.style.values());
-  takeGiven(out.animation.values(), child.animation.values());
+  out.animation = overlay(out.animation, child.animation);
   takeGiven(out.values(), child.values());
   return out;
 }

@@ -100,6 +100,8 @@ struct Settings {
 // image's size, the camera's eye and the built-in labels' object), which `child` replaces whole
 // when it gives any part of them.
 Settings overlay(Settings parent, Settings child);
+// The same for one group: an animation's values (the flags of animate over a scene's).
+Settings::Animation overlay(Settings::Animation parent, Settings::Animation child);
 
 // Whether `camera` gives where the eye is (a view or an eye).
 bool givesEye(const Settings::Camera& camera);
