@@ -36,13 +36,17 @@ void tell(const F& hook, Args&&... args) {
   }
 }
 
-// The frames to `files.output`, then the video.
-Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& values,
-                                    const AnimationFiles& files, const AnimationHooks& hooks) {
-  const auto start = Clock::now();
-  if (!in.compressionGiven) {
-    in.compression = image::PngCompression::Fast;
-  }
+// What the flags name to write, checked before anything is drawn: the frames' pattern and
+// format, the frames this run draws and the ffmpeg that makes the video.
+struct CheckedOutputs {
+  FramePattern pattern;
+  std::optional<render::VectorFormat> vector;  // PDF or SVG frames: vector pages
+  FrameSelection selection;
+  std::string ffmpeg;
+};
+
+Result<CheckedOutputs> checkOutputs(const ResolvedScene& in, const AnimationValues& values,
+                                    const AnimationFiles& files) {
   if (files.output.empty()) {
     return Error{"-o: a frame file pattern is required, e.g. -o 'out/frame_%04d.png'"};
   }
@@ -96,10 +100,39 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
         "--resume: not with --manifest, which needs every frame drawn; make the manifest with a "
         "run of its own"};
   }
+  return CheckedOutputs{std::move(pattern).value(), vector, std::move(selection),
+                        std::move(ffmpeg)};
+}
+
+// The warnings the figure and its parts' samples give.
+void warnAbout(const ResolvedScene& in, const FrameLayout& layout, const AnimationHooks& hooks) {
+  for (const std::string& warning : figureWarnings(in)) {
+    tell(hooks.warning, "rotviz: warning: " + warning);
+  }
+  for (const FramePart& part : layout.parts) {
+    if (std::string warning = samplesWarning(part.in.render.samples, part.plan->samples(),
+                                             part.in.render.width, part.in.render.height);
+        !warning.empty()) {
+      tell(hooks.warning, warning);
+      break;
+    }
+  }
+}
+
+// The frames to `files.output`, then the video.
+Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& values,
+                                    const AnimationFiles& files, const AnimationHooks& hooks) {
+  const auto start = Clock::now();
+  if (!in.compressionGiven) {
+    in.compression = image::PngCompression::Fast;
+  }
+  ROTVIZ_TRY_ASSIGN(CheckedOutputs checked, checkOutputs(in, values, files));
+  const FramePattern& pattern = checked.pattern;
+  const FrameSelection& selection = checked.selection;
   // One run at a time writes these frames (the lock is held to the end of this function); what
   // a killed run left half-written goes first.
-  ROTVIZ_TRY_ASSIGN(const PatternLock lock, PatternLock::take(*pattern, selection));
-  removeStaleTemporaries(*pattern, selection);
+  ROTVIZ_TRY_ASSIGN(const PatternLock lock, PatternLock::take(pattern, selection));
+  removeStaleTemporaries(pattern, selection);
 
   ROTVIZ_TRY_ASSIGN(std::string inputs, inputsHash(in));
   ROTVIZ_TRY_ASSIGN(GlStack gl, createGlStack(files.backend));
@@ -118,7 +151,7 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   std::vector<int> frames = selection.frames;
   if (files.resume) {
     std::erase_if(frames, [&](int k) {
-      const Result<image::Image> done = image::readPng(pattern->name(k));
+      const Result<image::Image> done = image::readPng(pattern.name(k));
       return done && done->width == layout.width(in) && done->height == layout.height(in) &&
              done->text == fingerprintOf(k);
     });
@@ -127,24 +160,15 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   AnimationReport report;
   report.output = files.output;
   report.plannedSeconds = secondsSince(start);
-  for (const std::string& warning : figureWarnings(in)) {
-    tell(hooks.warning, "rotviz: warning: " + warning);
-  }
-  for (const FramePart& part : layout.parts) {
-    if (std::string warning = samplesWarning(part.in.render.samples, part.plan->samples(),
-                                             part.in.render.width, part.in.render.height);
-        !warning.empty()) {
-      tell(hooks.warning, warning);
-      break;
-    }
-  }
+  warnAbout(in, layout, hooks);
 
   const int count = static_cast<int>(frames.size());
   tell(hooks.progress, 0, count);
   const auto shown = [&](int written) { tell(hooks.progress, written, count); };
-  const FrameRun run{layout, in, values, frames, *pattern, !in.manifest.empty(), shown};
-  const DrawnFrames drawn = vector ? drawVectorFrames(run, *vector, &renderer, files.latex)
-                                   : drawFrames(run, renderer, fingerprintOf);
+  const FrameRun run{layout, in, values, frames, pattern, !in.manifest.empty(), shown};
+  const DrawnFrames drawn = checked.vector
+                                ? drawVectorFrames(run, *checked.vector, &renderer, files.latex)
+                                : drawFrames(run, renderer, fingerprintOf);
   if (!drawn.outcome) {
     return Error{"-o: " + drawn.outcome.error().message +
                  (drawn.written == 0 ? std::string(" (no frame was written)")
@@ -166,7 +190,7 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
   report.seconds = secondsSince(start);
   tell(hooks.framesWritten, report);
   if (!files.video.empty()) {
-    ROTVIZ_TRY(assembleVideo(ffmpeg, *pattern, values.fps, files.video));
+    ROTVIZ_TRY(assembleVideo(checked.ffmpeg, pattern, values.fps, files.video));
   }
   return report;
 }

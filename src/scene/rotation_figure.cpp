@@ -246,82 +246,102 @@ std::string stepLabel(std::size_t k) {
   return text + "v_i";
 }
 
-}  // namespace
+// Builds one figure, part by part, in the order the parts are drawn and labelled: what stays
+// (the axes, v_i, the body before), then what moves (the turns, v, the body after).
+class FigureBuilder {
+ public:
+  FigureBuilder(const Composition& rotation, const FigureOptions& options, double t,
+                FigureKind kind)
+      : rotation_(rotation),
+        options_(options),
+        t_(t),
+        frame_(kind == FigureKind::Frame),
+        palette_(paletteOf(options)),
+        mode_(effectiveSteps(rotation, options.steps)),
+        played_(playedMotion(rotation, options.steps)),
+        vi_(figureVector(rotation, options.vector)),
+        length_(vi_.norm()),
+        pose_(poseAt(played_, t)),
+        body_(options.showMesh ? (options.mesh ? options.mesh : wedgeMesh()) : nullptr),
+        placement_(bodyPlacement(body_ ? *body_ : *wedgeMesh(), vi_, options.body)),
+        improper_(std::any_of(played_.steps.begin(), played_.steps.end(),
+                              [](const auto& s) { return !s.transform.isProper(); })) {}
 
-Figure buildFigure(const Composition& rotation, const FigureOptions& options, double t,
-                   FigureKind kind) {
-  Figure figure;
-  const Palette& palette = paletteOf(options);
-  const bool frame = kind == FigureKind::Frame;
-  const Orthogonal& result = rotation.result;
-  const StepsMode mode = effectiveSteps(rotation, options.steps);
-  const Composition played = playedMotion(rotation, options.steps);
-  const bool composite = rotation.steps.size() > 1;
-  const bool byFactors = played.steps.size() > 1;
-  const Eigen::Vector3d vi = figureVector(rotation, options.vector);
-  const double length = vi.norm();
-  const Pose pose = poseAt(played, t);
-  const auto label = [&](const std::string& name, const std::string& text,
-                         const Eigen::Vector3d& anchor, const Eigen::Vector3d& awayFrom,
-                         Color color) {
-    addLabel(figure, options, name, text, anchor, awayFrom, color);
-  };
-
-  // What stays.
-  addCoordinateAxes(figure, options, length);
-  figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), vi, palette.vi, 0.012 * length});
-  figure.arrows.back().part = "v_i";
-  label("v_i", labelText(options.labels.vi, "v_i"), vi, Eigen::Vector3d::Zero(), palette.vi);
-  figure.anchors["origin"] = Eigen::Vector3d::Zero();
-  figure.anchors["vi_tip"] = vi;
-  figure.anchors["vf_tip"] = result.apply(vi);
-  figure.anchors["axis_tip"] = Eigen::Vector3d::Zero();
-  if (result.axis() && mode != StepsMode::Factors) {
-    const Eigen::Vector3d tip = 1.25 * length * *result.axis();
-    figure.arrows.push_back(Arrow{Eigen::Vector3d::Zero(), tip, palette.axis, 0.014 * length});
-    figure.arrows.back().part = "axis";
-    figure.anchors["axis_tip"] = tip;
-    // Tseng calls the unit axial rotational vector p; Dubeau's improper T(σ, n, θ) uses n.
-    label("axis", labelText(options.labels.axis, result.isProper() ? "p" : "n"), tip,
-          Eigen::Vector3d::Zero(), palette.axis);
+  Figure build() && {
+    addStaying();
+    addTurns();
+    addMoving();
+    if (!frame_) {
+      settleStill();
+    }
+    applyBuiltInTex(figure_, options_.labels);
+    makeLegible(figure_, options_.theme);
+    return std::move(figure_);
   }
-  if (composite) {
-    for (std::size_t i = 0; i < rotation.steps.size(); ++i) {
-      if (const auto& axis = rotation.steps[i].transform.axis()) {
-        const Eigen::Vector3d tip = 1.1 * length * *axis;
-        figure.arrows.push_back(
-            Arrow{Eigen::Vector3d::Zero(), tip, palette.faintAxis, 0.006 * length});
-        figure.arrows.back().part = "axis:n_" + std::to_string(i + 1);
-        label("n_" + std::to_string(i + 1), "n_" + std::to_string(i + 1), tip,
-              Eigen::Vector3d::Zero(), palette.faintAxis);
+
+ private:
+  void label(const std::string& name, const std::string& text, const Eigen::Vector3d& anchor,
+             const Eigen::Vector3d& awayFrom, Color color) {
+    addLabel(figure_, options_, name, text, anchor, awayFrom, color);
+  }
+
+  Arrow& arrow(const Eigen::Vector3d& from, const Eigen::Vector3d& to, Color color, double radius,
+               std::string part) {
+    figure_.arrows.push_back(Arrow{from, to, color, radius});
+    figure_.arrows.back().part = std::move(part);
+    return figure_.arrows.back();
+  }
+
+  // The coordinate axes, v_i, the net axis, each factor's axis, the mirror planes and the body
+  // before.
+  void addStaying() {
+    const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    const Orthogonal& result = rotation_.result;
+    addCoordinateAxes(figure_, options_, length_);
+    arrow(origin, vi_, palette_.vi, 0.012 * length_, "v_i");
+    label("v_i", labelText(options_.labels.vi, "v_i"), vi_, origin, palette_.vi);
+    figure_.anchors["origin"] = origin;
+    figure_.anchors["vi_tip"] = vi_;
+    figure_.anchors["vf_tip"] = result.apply(vi_);
+    figure_.anchors["axis_tip"] = origin;
+    if (result.axis() && mode_ != StepsMode::Factors) {
+      const Eigen::Vector3d tip = 1.25 * length_ * *result.axis();
+      arrow(origin, tip, palette_.axis, 0.014 * length_, "axis");
+      figure_.anchors["axis_tip"] = tip;
+      // Tseng calls the unit axial rotational vector p; Dubeau's improper T(σ, n, θ) uses n.
+      label("axis", labelText(options_.labels.axis, result.isProper() ? "p" : "n"), tip, origin,
+            palette_.axis);
+    }
+    if (rotation_.steps.size() > 1) {
+      for (std::size_t i = 0; i < rotation_.steps.size(); ++i) {
+        if (const auto& axis = rotation_.steps[i].transform.axis()) {
+          const Eigen::Vector3d tip = 1.1 * length_ * *axis;
+          const std::string name = "n_" + std::to_string(i + 1);
+          arrow(origin, tip, palette_.faintAxis, 0.006 * length_, "axis:" + name);
+          label(name, name, tip, origin, palette_.faintAxis);
+        }
       }
     }
-  }
-  for (const ResolvedRotation& step : played.steps) {
-    if (step.transform.axis() && !step.transform.isProper()) {
-      figure.discs.push_back(
-          Disc{Eigen::Vector3d::Zero(), *step.transform.axis(), 1.15 * length, palette.mirror});
-      figure.discs.back().part = "mirror";
+    for (const ResolvedRotation& step : played_.steps) {
+      if (step.transform.axis() && !step.transform.isProper()) {
+        figure_.discs.push_back(
+            Disc{origin, *step.transform.axis(), 1.15 * length_, palette_.mirror});
+        figure_.discs.back().part = "mirror";
+      }
+    }
+    if (body_) {
+      figure_.meshes.push_back(MeshInstance{body_, placement_, palette_.bodyBefore, true});
+      figure_.meshes.back().part = "body_before";
+    }
+    if (improper_) {
+      addBodyTriad(figure_, palette_, placement_, Eigen::Matrix3d::Identity(), length_, false);
     }
   }
-  const std::shared_ptr<const MeshData> body =
-      options.showMesh ? (options.mesh ? options.mesh : wedgeMesh()) : nullptr;
-  const Eigen::Affine3d placement = bodyPlacement(body ? *body : *wedgeMesh(), vi, options.body);
-  if (body) {
-    figure.meshes.push_back(MeshInstance{body, placement, palette.bodyBefore, true});
-    figure.meshes.back().part = "body_before";
-  }
-  const bool improper = std::any_of(played.steps.begin(), played.steps.end(),
-                                    [](const auto& s) { return !s.transform.isProper(); });
-  if (improper) {
-    addBodyTriad(figure, palette, placement, Eigen::Matrix3d::Identity(), length, false);
-  }
 
-  // What moves. The path of v's tip under one factor (or the product): the arc of its rotation
-  // part about its axis from `from`, and for σ = −1 the drop through the mirror plane.
-  const auto addTurn = [&](const Orthogonal& step, const Eigen::Vector3d& from, double fraction,
-                           const std::string& name, const std::string& text, Color color,
-                           double tube) {
+  // The path of v's tip under one factor (or the product): the arc of its rotation part about
+  // its axis from `from`, and for σ = −1 the drop through the mirror plane.
+  void addTurn(const Orthogonal& step, const Eigen::Vector3d& from, double fraction,
+               const std::string& name, const std::string& text, Color color, double tube) {
     const double swept = fraction * step.angleRad();
     if (!step.axis() || fraction <= 0.0) {
       return;
@@ -329,103 +349,124 @@ Figure buildFigure(const Composition& rotation, const FigureOptions& options, do
     const Eigen::Vector3d& n = *step.axis();
     const Eigen::Vector3d center = from.dot(n) * n;
     const double radius = (from - center).norm();
-    if (radius > 1e-6 * length && swept > 1e-9) {
-      Arc arc{center, n, from, swept, color, tube * length};
+    if (radius > 1e-6 * length_ && swept > 1e-9) {
+      Arc arc{center, n, from, swept, color, tube * length_};
       arc.moves = true;
       arc.part = "arc:" + name;
-      figure.arcs.push_back(arc);
+      figure_.arcs.push_back(arc);
       const Eigen::Vector3d middle = center + rodrigues(1, n, 0.5 * swept) * (from - center);
-      figure.anchors["arc_mid"] = middle;
+      figure_.anchors["arc_mid"] = middle;
       label(name, text, middle, center, color);
     }
     if (!step.isProper()) {
       const Eigen::Vector3d turned = rodrigues(1, n, swept) * from;
       const Eigen::Vector3d now =
           (fraction >= 1.0 ? step.matrix() : interpolate(step, fraction)) * from;
-      if ((turned - now).norm() > 1e-6 * length) {
-        Arrow drop{turned, now, color, 0.004 * length};
-        drop.moves = true;
-        drop.part = "drop:" + name;
-        figure.arrows.push_back(drop);
+      if ((turned - now).norm() > 1e-6 * length_) {
+        arrow(turned, now, color, 0.004 * length_, "drop:" + name).moves = true;
       }
     }
-  };
-  Eigen::Vector3d start = vi;  // v where the factor begins
-  const std::size_t count = played.steps.size();
-  for (std::size_t i = 0; i <= pose.step && i < count; ++i) {
-    const Orthogonal& step = played.steps[i].transform;
-    const double fraction = i < pose.step ? 1.0 : pose.stepFraction;
-    // A composition's factors are θ₁, θ₂, …; the angle text the options give is the net
-    // rotation's.
-    const std::string name = byFactors ? "theta_" + std::to_string(i + 1) : "theta";
-    const std::string text =
-        byFactors ? formatAngle(fraction * step.angleRad(), step.angleRad(), options,
-                                "\\theta_" + std::to_string(i + 1))
-                  : labelText(options.labels.angle,
-                              formatAngle(fraction * step.angleRad(), step.angleRad(), options));
-    addTurn(step, start, fraction, name, text, palette.arc, 0.006);
-    start = step.apply(start);
-    // The tip of each finished step but the last, which is v_f.
-    if (i + 1 < count && (i < pose.step || fraction >= 1.0)) {
-      const std::string key = "step:" + std::to_string(i + 1);
-      const Color color = between(palette.vi, palette.vf);
-      Arrow tip{Eigen::Vector3d::Zero(), start, color, 0.010 * length};
-      tip.moves = true;
-      tip.part = key;
-      figure.arrows.push_back(tip);
-      figure.anchors[key] = start;
-      label(key, stepLabel(i + 1), start, Eigen::Vector3d::Zero(), color);
-    }
-  }
-  if (mode == StepsMode::Both && t >= 1.0) {
-    addTurn(
-        result, vi, 1.0, "theta",
-        labelText(options.labels.angle, formatAngle(result.angleRad(), result.angleRad(), options)),
-        palette.axis, 0.005);
-  }
-  const Eigen::Vector3d v = pose.matrix * vi;
-  Arrow moving{Eigen::Vector3d::Zero(), v, palette.vf, 0.012 * length};
-  moving.moves = true;
-  moving.emphasised = true;
-  moving.part = frame ? "v" : "v_f";
-  figure.arrows.push_back(moving);
-  if (frame) {
-    label("v", t >= 1.0 ? labelText(options.labels.vf, "v_f") : "v", v, Eigen::Vector3d::Zero(),
-          palette.vf);
-    figure.anchors["v_tip"] = v;
-  } else {
-    label("v_f", labelText(options.labels.vf, "v_f"), v, Eigen::Vector3d::Zero(), palette.vf);
-  }
-  if (body) {
-    Eigen::Affine3d moved = Eigen::Affine3d::Identity();
-    moved.linear() = pose.matrix;
-    MeshInstance after{body, moved * placement, palette.bodyAfter, true};
-    after.moves = true;
-    after.part = "body_after";
-    figure.meshes.push_back(after);
-  }
-  if (improper) {
-    addBodyTriad(figure, palette, placement, pose.matrix, length, true);
   }
 
-  if (!frame) {
-    // A still has nothing that moves, and places its labels by importance.
-    for (Arrow& a : figure.arrows) {
+  // Each factor played so far (or the product), the tip of each finished step but the last,
+  // and with both shown the product's turn once the factors are done.
+  void addTurns() {
+    const bool byFactors = played_.steps.size() > 1;
+    Eigen::Vector3d start = vi_;  // v where the factor begins
+    const std::size_t count = played_.steps.size();
+    for (std::size_t i = 0; i <= pose_.step && i < count; ++i) {
+      const Orthogonal& step = played_.steps[i].transform;
+      const double fraction = i < pose_.step ? 1.0 : pose_.stepFraction;
+      // A composition's factors are θ₁, θ₂, …; the angle text the options give is the net
+      // rotation's.
+      const std::string name = byFactors ? "theta_" + std::to_string(i + 1) : "theta";
+      const std::string text =
+          byFactors ? formatAngle(fraction * step.angleRad(), step.angleRad(), options_,
+                                  "\\theta_" + std::to_string(i + 1))
+                    : labelText(options_.labels.angle,
+                                formatAngle(fraction * step.angleRad(), step.angleRad(), options_));
+      addTurn(step, start, fraction, name, text, palette_.arc, 0.006);
+      start = step.apply(start);
+      if (i + 1 < count && (i < pose_.step || fraction >= 1.0)) {
+        const std::string key = "step:" + std::to_string(i + 1);
+        const Color color = between(palette_.vi, palette_.vf);
+        arrow(Eigen::Vector3d::Zero(), start, color, 0.010 * length_, key).moves = true;
+        figure_.anchors[key] = start;
+        label(key, stepLabel(i + 1), start, Eigen::Vector3d::Zero(), color);
+      }
+    }
+    const Orthogonal& result = rotation_.result;
+    if (mode_ == StepsMode::Both && t_ >= 1.0) {
+      addTurn(result, vi_, 1.0, "theta",
+              labelText(options_.labels.angle,
+                        formatAngle(result.angleRad(), result.angleRad(), options_)),
+              palette_.axis, 0.005);
+    }
+  }
+
+  // v (v_f in a still) and the body after.
+  void addMoving() {
+    const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    const Eigen::Vector3d v = pose_.matrix * vi_;
+    Arrow& moving = arrow(origin, v, palette_.vf, 0.012 * length_, frame_ ? "v" : "v_f");
+    moving.moves = true;
+    moving.emphasised = true;
+    if (frame_) {
+      label("v", t_ >= 1.0 ? labelText(options_.labels.vf, "v_f") : "v", v, origin, palette_.vf);
+      figure_.anchors["v_tip"] = v;
+    } else {
+      label("v_f", labelText(options_.labels.vf, "v_f"), v, origin, palette_.vf);
+    }
+    if (body_) {
+      Eigen::Affine3d moved = Eigen::Affine3d::Identity();
+      moved.linear() = pose_.matrix;
+      MeshInstance after{body_, moved * placement_, palette_.bodyAfter, true};
+      after.moves = true;
+      after.part = "body_after";
+      figure_.meshes.push_back(after);
+    }
+    if (improper_) {
+      addBodyTriad(figure_, palette_, placement_, pose_.matrix, length_, true);
+    }
+  }
+
+  // A still has nothing that moves, and places its labels by importance.
+  void settleStill() {
+    for (Arrow& a : figure_.arrows) {
       a.moves = false;
     }
-    for (Arc& a : figure.arcs) {
+    for (Arc& a : figure_.arcs) {
       a.moves = false;
     }
-    for (MeshInstance& m : figure.meshes) {
+    for (MeshInstance& m : figure_.meshes) {
       m.moves = false;
     }
     std::stable_sort(
-        figure.labels.begin(), figure.labels.end(),
+        figure_.labels.begin(), figure_.labels.end(),
         [](const Label& a, const Label& b) { return stillRank(a.name) < stillRank(b.name); });
   }
-  applyBuiltInTex(figure, options.labels);
-  makeLegible(figure, options.theme);
-  return figure;
+
+  const Composition& rotation_;
+  const FigureOptions& options_;
+  double t_;
+  bool frame_;
+  const Palette& palette_;
+  StepsMode mode_;
+  Composition played_;
+  Eigen::Vector3d vi_;
+  double length_;
+  Pose pose_;
+  std::shared_ptr<const MeshData> body_;
+  Eigen::Affine3d placement_;
+  bool improper_;
+  Figure figure_;
+};
+
+}  // namespace
+
+Figure buildFigure(const Composition& rotation, const FigureOptions& options, double t,
+                   FigureKind kind) {
+  return FigureBuilder(rotation, options, t, kind).build();
 }
 
 Figure buildRotationFigure(const Composition& rotation, const FigureOptions& options) {

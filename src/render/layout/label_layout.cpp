@@ -145,111 +145,50 @@ const std::vector<Candidate>& labelCandidates() {
   return list;
 }
 
-}  // namespace
+// The distance from a point (the anchor) to the box's nearest point.
+double distanceToBox(const Eigen::Vector2d& p, const Eigen::Vector4d& box) {
+  const double dx = std::max({box[0] - p.x(), 0.0, p.x() - box[0] - box[2]});
+  const double dy = std::max({box[1] - p.y(), 0.0, p.y() - box[1] - box[3]});
+  return std::hypot(dx, dy);
+}
 
-std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<LaidOutLabel>& layouts,
-                                     const Framing& f, double fontPx, int width, int height,
-                                     const std::vector<HeadBox>& heads) {
-  const std::vector<Eigen::Vector2d> ink = inkPoints(figure, f, width, height);
-  std::vector<PlacedLabel> placed;
-  const double pad = 0.3 * fontPx;  // keep neighbouring labels visibly apart
-  // The placed boxes and the ink in cells of a grid over the image, so that a candidate looks
-  // only at what is near it (the answers are those of looking at everything).
-  const CellGrid grid(width, height, std::max(8.0, 2.0 * fontPx));
-  std::vector<std::vector<std::size_t>> boxesIn(grid.cells());
-  std::vector<std::vector<std::size_t>> headsIn(grid.cells());
-  for (std::size_t k = 0; k < heads.size(); ++k) {
-    const Eigen::AlignedBox2d& h = heads[k].box;
-    if (h.min().allFinite() && h.max().allFinite()) {
-      grid.forCells(h.min().x(), h.min().y(), h.max().x(), h.max().y(),
-                    [&](std::size_t cell) { headsIn[cell].push_back(k); });
+// Places labels one by one, each where it overlaps least of what is drawn and placed. The
+// placed boxes, the arrowheads and the ink sit in cells of a grid over the image, so that a
+// candidate looks only at what is near it (the answers are those of looking at everything).
+class LabelPlacer {
+ public:
+  LabelPlacer(const Figure& figure, const Framing& f, double fontPx, int width, int height,
+              const std::vector<HeadBox>& heads)
+      : framing_(f),
+        fontPx_(fontPx),
+        width_(width),
+        height_(height),
+        heads_(heads),
+        grid_(width, height, std::max(8.0, 2.0 * fontPx)),
+        boxesIn_(grid_.cells()),
+        headsIn_(grid_.cells()),
+        inkIn_(grid_.cells()) {
+    for (std::size_t k = 0; k < heads.size(); ++k) {
+      const Eigen::AlignedBox2d& h = heads[k].box;
+      if (h.min().allFinite() && h.max().allFinite()) {
+        grid_.forCells(h.min().x(), h.min().y(), h.max().x(), h.max().y(),
+                       [&](std::size_t cell) { headsIn_[cell].push_back(k); });
+      }
+    }
+    for (const Eigen::Vector2d& p : inkPoints(figure, f, width, height)) {
+      if (std::isfinite(p.x()) && std::isfinite(p.y())) {
+        inkIn_[grid_.cellOf(p.x(), p.y())].push_back(p);
+      }
     }
   }
-  std::vector<std::vector<Eigen::Vector2d>> inkIn(grid.cells());
-  for (const Eigen::Vector2d& p : ink) {
-    if (std::isfinite(p.x()) && std::isfinite(p.y())) {
-      inkIn[grid.cellOf(p.x(), p.y())].push_back(p);
-    }
-  }
-  const auto overlaps = [&](const Eigen::Vector4d& box) {
-    if (!box.allFinite()) {
-      return false;  // a NaN compares false: it overlaps nothing
-    }
-    bool found = false;
-    grid.forCells(box[0], box[1], box[0] + box[2], box[1] + box[3], [&](std::size_t cell) {
-      for (const std::size_t index : boxesIn[cell]) {
-        const Eigen::Vector4d& o = placed[index].box;
-        found = found || (box[0] < o[0] + o[2] + pad && o[0] < box[0] + box[2] + pad &&
-                          box[1] < o[1] + o[3] + pad && o[1] < box[1] + box[3] + pad);
-      }
-    });
-    return found;
-  };
-  // The distance from a point (the anchor) to the box's nearest point.
-  const auto distance = [](const Eigen::Vector2d& p, const Eigen::Vector4d& box) {
-    const double dx = std::max({box[0] - p.x(), 0.0, p.x() - box[0] - box[2]});
-    const double dy = std::max({box[1] - p.y(), 0.0, p.y() - box[1] - box[3]});
-    return std::hypot(dx, dy);
-  };
-  // How many arrowheads the box covers (each once).
-  std::vector<std::size_t> seen;
-  // The label's own sight marker (`own`) counts only where the box meets its ring.
-  const auto headsCovered = [&](const Eigen::Vector4d& box, const HeadBox* own) {
-    seen.clear();
-    if (!box.allFinite()) {
-      return 0;
-    }
-    grid.forCells(box[0], box[1], box[0] + box[2], box[1] + box[3], [&](std::size_t cell) {
-      for (const std::size_t k : headsIn[cell]) {
-        const Eigen::AlignedBox2d& h = heads[k].box;
-        if (box[0] < h.max().x() && h.min().x() < box[0] + box[2] && box[1] < h.max().y() &&
-            h.min().y() < box[1] + box[3] && std::find(seen.begin(), seen.end(), k) == seen.end()) {
-          if (&heads[k] == own && distance(own->ringCentre, box) >= own->ringRadius) {
-            continue;
-          }
-          seen.push_back(k);
-        }
-      }
-    });
-    return static_cast<int>(seen.size());
-  };
-  // The points of the drawn lines the box covers, counted up to `enough`.
-  const auto covered = [&](const Eigen::Vector4d& box, long long enough) {
-    long long count = 0;
-    if (!box.allFinite()) {
-      return count;
-    }
-    const double margin = 0.15 * fontPx;
-    grid.forCells(box[0] - margin, box[1] - margin, box[0] + box[2] + margin,
-                  box[1] + box[3] + margin, [&](std::size_t cell) {
-                    for (const Eigen::Vector2d& p : inkIn[cell]) {
-                      if (count >= enough) {
-                        return;
-                      }
-                      count += p.x() > box[0] - margin && p.x() < box[0] + box[2] + margin &&
-                                       p.y() > box[1] - margin && p.y() < box[1] + box[3] + margin
-                                   ? 1
-                                   : 0;
-                    }
-                  });
-    return count;
-  };
-  const auto keep = [&](const PlacedLabel& label) {
-    placed.push_back(label);
-    const Eigen::Vector4d& o = label.box;
-    if (o.allFinite()) {
-      grid.forCells(o[0] - pad, o[1] - pad, o[0] + o[2] + pad, o[1] + o[3] + pad,
-                    [&](std::size_t cell) { boxesIn[cell].push_back(placed.size() - 1); });
-    }
-  };
-  const std::vector<Candidate>& candidates = labelCandidates();
-  for (std::size_t i = 0; i < figure.labels.size(); ++i) {
-    const Label& label = figure.labels[i];
-    const Eigen::Vector2d anchor = toPixel(projectNdc(f, label.anchor), width, height);
-    const Eigen::Vector2d away = toPixel(projectNdc(f, label.awayFrom), width, height);
+
+  // Places the label at its best candidate and keeps it there.
+  void place(const Label& label, const LaidOutLabel& layout) {
+    const Eigen::Vector2d anchor = toPixel(projectNdc(framing_, label.anchor), width_, height_);
+    const Eigen::Vector2d away = toPixel(projectNdc(framing_, label.awayFrom), width_, height_);
     // A sight marker round the anchor: the label goes beyond its ring.
     const HeadBox* own = nullptr;
-    for (const HeadBox& h : heads) {
+    for (const HeadBox& h : heads_) {
       if (h.ringRadius > 0.0 &&
           (h.tip - label.anchor).norm() <= 1e-12 * std::max(1.0, label.anchor.norm())) {
         own = &h;
@@ -257,17 +196,17 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
     }
     const double clearance = own ? (own->ringCentre - anchor).norm() + own->ringRadius : 0.0;
     PlacedLabel best =
-        placeLabel(label, layouts[i], LabelSpot{anchor, away, clearance}, fontPx, width, height);
+        placeLabel(label, layout, LabelSpot{anchor, away, clearance}, fontPx_, width_, height_);
     long long bestScore = std::numeric_limits<long long>::max();
-    for (const Candidate& c : candidates) {
+    for (const Candidate& c : labelCandidates()) {
       if (c.cost >= bestScore) {
         break;  // sorted by cost: no later candidate can score less
       }
       const PlacedLabel candidate =
-          placeLabel(label, layouts[i],
-                     LabelSpot{anchor, away, clearance + 0.35 * fontPx * c.step,
+          placeLabel(label, layout,
+                     LabelSpot{anchor, away, clearance + 0.35 * fontPx_ * c.step,
                                c.turnDeg * kPi / 180.0, c.corner},
-                     fontPx, width, height);
+                     fontPx_, width_, height_);
       // Overlapping a label or an arrowhead is worst; then lying far from the anchor; then each
       // covered point; then distance from the preferred place (a covered point outweighs
       // every move). Each part is added while the candidate can still score less than the best.
@@ -276,7 +215,7 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
         score += 100'000'000LL * headsCovered(candidate.box, own);
       }
       if (score < bestScore &&
-          distance(anchor, candidate.box) - clearance > kMaxLabelDistance * candidate.box[3]) {
+          distanceToBox(anchor, candidate.box) - clearance > kMaxLabelDistance * candidate.box[3]) {
         score += 1'000'000LL;
       }
       if (score < bestScore) {
@@ -292,7 +231,108 @@ std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<Lai
     }
     keep(best);
   }
-  return placed;
+
+  std::vector<PlacedLabel> placed() && { return std::move(placed_); }
+
+ private:
+  // Whether the box comes within the pad of a placed label.
+  [[nodiscard]] bool overlaps(const Eigen::Vector4d& box) const {
+    if (!box.allFinite()) {
+      return false;  // a NaN compares false: it overlaps nothing
+    }
+    const double pad = padding();
+    bool found = false;
+    grid_.forCells(box[0], box[1], box[0] + box[2], box[1] + box[3], [&](std::size_t cell) {
+      for (const std::size_t index : boxesIn_[cell]) {
+        const Eigen::Vector4d& o = placed_[index].box;
+        found = found || (box[0] < o[0] + o[2] + pad && o[0] < box[0] + box[2] + pad &&
+                          box[1] < o[1] + o[3] + pad && o[1] < box[1] + box[3] + pad);
+      }
+    });
+    return found;
+  }
+
+  // How many arrowheads the box covers (each once). The label's own sight marker (`own`)
+  // counts only where the box meets its ring.
+  int headsCovered(const Eigen::Vector4d& box, const HeadBox* own) {
+    seen_.clear();
+    if (!box.allFinite()) {
+      return 0;
+    }
+    grid_.forCells(box[0], box[1], box[0] + box[2], box[1] + box[3], [&](std::size_t cell) {
+      for (const std::size_t k : headsIn_[cell]) {
+        const Eigen::AlignedBox2d& h = heads_[k].box;
+        if (box[0] < h.max().x() && h.min().x() < box[0] + box[2] && box[1] < h.max().y() &&
+            h.min().y() < box[1] + box[3] &&
+            std::find(seen_.begin(), seen_.end(), k) == seen_.end()) {
+          if (&heads_[k] == own && distanceToBox(own->ringCentre, box) >= own->ringRadius) {
+            continue;
+          }
+          seen_.push_back(k);
+        }
+      }
+    });
+    return static_cast<int>(seen_.size());
+  }
+
+  // The points of the drawn lines the box covers, counted up to `enough`.
+  [[nodiscard]] long long covered(const Eigen::Vector4d& box, long long enough) const {
+    long long count = 0;
+    if (!box.allFinite()) {
+      return count;
+    }
+    const double margin = 0.15 * fontPx_;
+    const double x0 = box[0] - margin;
+    const double y0 = box[1] - margin;
+    const double x1 = box[0] + box[2] + margin;
+    const double y1 = box[1] + box[3] + margin;
+    grid_.forCells(x0, y0, x1, y1, [&](std::size_t cell) {
+      for (const Eigen::Vector2d& p : inkIn_[cell]) {
+        if (count >= enough) {
+          return;
+        }
+        count += p.x() > x0 && p.x() < x1 && p.y() > y0 && p.y() < y1 ? 1 : 0;
+      }
+    });
+    return count;
+  }
+
+  void keep(const PlacedLabel& label) {
+    placed_.push_back(label);
+    const Eigen::Vector4d& o = label.box;
+    const double pad = padding();
+    if (o.allFinite()) {
+      grid_.forCells(o[0] - pad, o[1] - pad, o[0] + o[2] + pad, o[1] + o[3] + pad,
+                     [&](std::size_t cell) { boxesIn_[cell].push_back(placed_.size() - 1); });
+    }
+  }
+
+  // What keeps neighbouring labels visibly apart.
+  [[nodiscard]] double padding() const { return 0.3 * fontPx_; }
+
+  const Framing& framing_;
+  double fontPx_;
+  int width_;
+  int height_;
+  const std::vector<HeadBox>& heads_;
+  CellGrid grid_;
+  std::vector<std::vector<std::size_t>> boxesIn_;
+  std::vector<std::vector<std::size_t>> headsIn_;
+  std::vector<std::vector<Eigen::Vector2d>> inkIn_;
+  std::vector<PlacedLabel> placed_;
+  std::vector<std::size_t> seen_;
+};
+
+}  // namespace
+
+std::vector<PlacedLabel> placeLabels(const Figure& figure, const std::vector<LaidOutLabel>& layouts,
+                                     const Framing& f, double fontPx, int width, int height,
+                                     const std::vector<HeadBox>& heads) {
+  LabelPlacer placer(figure, f, fontPx, width, height, heads);
+  for (std::size_t i = 0; i < figure.labels.size(); ++i) {
+    placer.place(figure.labels[i], layouts[i]);
+  }
+  return std::move(placer).placed();
 }
 
 double titleFontPx(const std::string& text, int width, double fontPx) {

@@ -181,42 +181,38 @@ Result<TextAtlas> TextAtlas::build(const std::vector<std::string>& texts, float 
   return Error{"the label glyphs do not fit an 8192x8192 atlas (labels too large)"};
 }
 
-LaidOutLabel TextAtlas::layout(const std::string& text) const {
-  LaidOutLabel out;
-  const Face& main = faces_[0];
-  out.top = -main.ascent;
-  out.bottom = -main.descent;
-  Result<Markup> parsed = parseMarkup(text);
-  if (!parsed) {
-    return out;  // build() has refused it
+struct TextAtlas::Ink {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // empty for a space
+  float penStart = 0, penEnd = 0;
+  bool inked = false;
+};
+
+float TextAtlas::baselineOf(int level) const {
+  return level < 0   ? kSubscriptDrop * pixelHeight_
+         : level > 0 ? -kSuperscriptRise * pixelHeight_
+                     : 0.0f;
+}
+
+TextAtlas::Ink TextAtlas::placeGlyph(const Face& face, int index, float penX, float penY,
+                                     LaidOutLabel& out) const {
+  float x = penX;
+  float y = penY;
+  out.glyphs.push_back(
+      PlacedGlyph{face.glyphs[static_cast<std::size_t>(index)], face.style, x, y, face.emPx});
+  stbtt_aligned_quad quad;
+  stbtt_GetPackedQuad(face.packed.data(), width_, height_, index, &x, &y, &quad, 0);
+  const bool inked = quad.x1 > quad.x0;
+  if (inked) {
+    out.quads.push_back({quad.x0, quad.y0, quad.x1, quad.y1, quad.s0, quad.t0, quad.s1, quad.t1});
+    out.right = std::max(out.right, quad.x1);
   }
-  const Markup& markup = *parsed;
-  // Each character's ink box (x0, y0, x1, y1; empty for a space) and pen span.
-  struct Ink {
-    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-    float penStart = 0, penEnd = 0;
-    bool inked = false;
-  };
+  out.right = std::max(out.right, x);
+  return Ink{quad.x0, quad.y0, quad.x1, quad.y1, penX, x, inked};
+}
+
+std::vector<TextAtlas::Ink> TextAtlas::setCharacters(const Markup& markup,
+                                                     LaidOutLabel& out) const {
   std::vector<Ink> inks(markup.chars.size());
-  const auto baselineOf = [&](int level) {
-    return level < 0   ? kSubscriptDrop * pixelHeight_
-           : level > 0 ? -kSuperscriptRise * pixelHeight_
-                       : 0.0f;
-  };
-  const auto place = [&](const Face& face, int index, float penX, float penY) {
-    float x = penX;
-    float y = penY;
-    out.glyphs.push_back(
-        PlacedGlyph{face.glyphs[static_cast<std::size_t>(index)], face.style, x, y, face.emPx});
-    stbtt_aligned_quad quad;
-    stbtt_GetPackedQuad(face.packed.data(), width_, height_, index, &x, &y, &quad, 0);
-    if (quad.x1 > quad.x0) {
-      out.quads.push_back({quad.x0, quad.y0, quad.x1, quad.y1, quad.s0, quad.t0, quad.s1, quad.t1});
-      out.right = std::max(out.right, quad.x1);
-    }
-    out.right = std::max(out.right, x);
-    return std::pair{quad, x};
-  };
   float x = 0.0f;
   // A subscript followed at once by a superscript (or the other way round) is set as TeX sets
   // v_{i}^{(0)}: the second above (below) the first, from where the first began, and what
@@ -247,79 +243,87 @@ LaidOutLabel TextAtlas::layout(const std::string& text) const {
       runLevel = c.level;
     }
     const float baseline = baselineOf(c.level);
-    Ink& ink = inks[k];
-    ink.penStart = x;
-    const auto [quad, advanced] = place(face, index, x, baseline);
-    x = advanced;
-    ink.penEnd = x;
-    ink.inked = quad.x1 > quad.x0;
-    ink.x0 = quad.x0;
-    ink.y0 = quad.y0;
-    ink.x1 = quad.x1;
-    ink.y1 = quad.y1;
+    inks[k] = placeGlyph(face, index, x, baseline, out);
+    x = inks[k].penEnd;
     if (c.level < 0) {
       out.bottom = std::max(out.bottom, baseline - face.descent);
     } else if (c.level > 0) {
       out.top = std::min(out.top, baseline - face.ascent);
     }
   }
-  for (const Decoration& d : markup.decorations) {
-    if (d.first >= d.last) {
-      continue;
+  return inks;
+}
+
+void TextAtlas::decorate(const Markup& markup, const Decoration& d, const std::vector<Ink>& inks,
+                         LaidOutLabel& out) const {
+  // The ink of the characters marked (their pen span where they have none).
+  float x0 = inks[d.first].penStart;
+  float x1 = inks[d.last - 1].penEnd;
+  float top = baselineOf(markup.chars[d.first].level) - 0.5f * pixelHeight_;
+  float bottom = baselineOf(markup.chars[d.first].level);
+  bool inked = false;
+  bool italic = false;
+  for (std::size_t k = d.first; k < d.last; ++k) {
+    if (inks[k].inked) {
+      x0 = inked ? std::min(x0, inks[k].x0) : inks[k].x0;
+      x1 = inked ? std::max(x1, inks[k].x1) : inks[k].x1;
+      top = inked ? std::min(top, inks[k].y0) : inks[k].y0;
+      bottom = inked ? std::max(bottom, inks[k].y1) : inks[k].y1;
+      inked = true;
     }
-    // The ink of the characters marked (their pen span where they have none).
-    float x0 = inks[d.first].penStart;
-    float x1 = inks[d.last - 1].penEnd;
-    float top = baselineOf(markup.chars[d.first].level) - 0.5f * pixelHeight_;
-    float bottom = baselineOf(markup.chars[d.first].level);
-    bool inked = false;
-    bool italic = false;
-    for (std::size_t k = d.first; k < d.last; ++k) {
-      if (inks[k].inked) {
-        x0 = inked ? std::min(x0, inks[k].x0) : inks[k].x0;
-        x1 = inked ? std::max(x1, inks[k].x1) : inks[k].x1;
-        top = inked ? std::min(top, inks[k].y0) : inks[k].y0;
-        bottom = inked ? std::max(bottom, inks[k].y1) : inks[k].y1;
-        inked = true;
-      }
-      italic = italic || markup.chars[k].style == FontStyle::Italic;
+    italic = italic || markup.chars[k].style == FontStyle::Italic;
+  }
+  const float size = pixelHeight_ * (markup.chars[d.first].level != 0 ? kScriptScale : 1.0f);
+  if (d.accent == 0) {
+    // A radical's bar: from the top of the sign on over its argument, drawn from the atlas's
+    // solid rows.
+    const Ink& sign = inks[d.first - 1];
+    const float thickness = std::max(1.0f, kRadicalBar * size);
+    const float barTop = std::min(sign.inked ? sign.y0 : top, top - kAccentGap * size);
+    const float barLeft = sign.inked ? sign.x1 - 0.5f * thickness : x0;
+    const float barRight = std::max(x1, inks[d.last - 1].penEnd);
+    const float s = 0.5f;
+    const float t = (static_cast<float>(height_) - 0.5f * kSolidRows) / static_cast<float>(height_);
+    out.quads.push_back({barLeft, barTop, barRight, barTop + thickness, s, t, s, t});
+    out.rules.push_back({barLeft, barTop, barRight, barTop + thickness, 0, 0, 0, 0});
+    out.top = std::min(out.top, barTop);
+    out.right = std::max(out.right, barRight);
+    return;
+  }
+  const Face& face =
+      faces_[static_cast<std::size_t>(faceIndex(FontStyle::Regular, markup.chars[d.first].level))];
+  const int index = face.find(d.accent);
+  if (index < 0) {
+    return;
+  }
+  // The mark's own ink at a pen at the origin, then moved: centred over the letters (leaning
+  // with italic ones) and just above them.
+  float px = 0.0f;
+  float py = 0.0f;
+  stbtt_aligned_quad mark;
+  stbtt_GetPackedQuad(face.packed.data(), width_, height_, index, &px, &py, &mark, 0);
+  const float dy = top - kAccentGap * size - mark.y1;
+  const float lean =
+      italic ? kObliqueSlant * (0.5f * (top + bottom) - (0.5f * (mark.y0 + mark.y1) + dy)) : 0.0f;
+  const float dx = 0.5f * (x0 + x1) - 0.5f * (mark.x0 + mark.x1) + lean;
+  placeGlyph(face, index, dx, dy, out);
+  out.top = std::min(out.top, mark.y0 + dy);
+}
+
+LaidOutLabel TextAtlas::layout(const std::string& text) const {
+  LaidOutLabel out;
+  const Face& main = faces_[0];
+  out.top = -main.ascent;
+  out.bottom = -main.descent;
+  Result<Markup> parsed = parseMarkup(text);
+  if (!parsed) {
+    return out;  // build() has refused it
+  }
+  const std::vector<Ink> inks = setCharacters(*parsed, out);
+  for (const Decoration& d : parsed->decorations) {
+    if (d.first < d.last) {
+      decorate(*parsed, d, inks, out);
     }
-    const float size = pixelHeight_ * (markup.chars[d.first].level != 0 ? kScriptScale : 1.0f);
-    if (d.accent == 0) {
-      // A radical's bar: from the top of the sign on over its argument, drawn from the
-      // atlas's solid rows.
-      const Ink& sign = inks[d.first - 1];
-      const float thickness = std::max(1.0f, kRadicalBar * size);
-      const float barTop = std::min(sign.inked ? sign.y0 : top, top - kAccentGap * size);
-      const float barLeft = sign.inked ? sign.x1 - 0.5f * thickness : x0;
-      const float barRight = std::max(x1, inks[d.last - 1].penEnd);
-      const float s = 0.5f;
-      const float t =
-          (static_cast<float>(height_) - 0.5f * kSolidRows) / static_cast<float>(height_);
-      out.quads.push_back({barLeft, barTop, barRight, barTop + thickness, s, t, s, t});
-      out.rules.push_back({barLeft, barTop, barRight, barTop + thickness, 0, 0, 0, 0});
-      out.top = std::min(out.top, barTop);
-      out.right = std::max(out.right, barRight);
-      continue;
-    }
-    const Face& face = faces_[static_cast<std::size_t>(
-        faceIndex(FontStyle::Regular, markup.chars[d.first].level))];
-    const int index = face.find(d.accent);
-    if (index < 0) {
-      continue;
-    }
-    // The mark's own ink at a pen at the origin, then moved: centred over the letters (leaning
-    // with italic ones) and just above them.
-    float px = 0.0f;
-    float py = 0.0f;
-    stbtt_aligned_quad mark;
-    stbtt_GetPackedQuad(face.packed.data(), width_, height_, index, &px, &py, &mark, 0);
-    const float dy = top - kAccentGap * size - mark.y1;
-    const float lean =
-        italic ? kObliqueSlant * (0.5f * (top + bottom) - (0.5f * (mark.y0 + mark.y1) + dy)) : 0.0f;
-    const float dx = 0.5f * (x0 + x1) - 0.5f * (mark.x0 + mark.x1) + lean;
-    place(face, index, dx, dy);
-    out.top = std::min(out.top, mark.y0 + dy);
   }
   return out;
 }

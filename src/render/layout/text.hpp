@@ -57,6 +57,17 @@ class TextAtlas {
 
  private:
   struct Face;  // one font at one size, with its packed glyphs
+  struct Ink;   // one set character's ink box and pen span
+
+  // Sets the glyph at a pen position into the label; what it inked and where the pen ends.
+  Ink placeGlyph(const Face& face, int index, float penX, float penY, LaidOutLabel& out) const;
+  // Sets the characters along the baseline, scripts raised and lowered; each one's ink.
+  std::vector<Ink> setCharacters(const Markup& markup, LaidOutLabel& out) const;
+  // Sets a radical's bar or an accent over the characters it marks.
+  void decorate(const Markup& markup, const Decoration& d, const std::vector<Ink>& inks,
+                LaidOutLabel& out) const;
+  [[nodiscard]] float baselineOf(int level) const;
+
   std::vector<Face> faces_;
   std::vector<std::uint8_t> pixels_;
   int width_ = 0;
