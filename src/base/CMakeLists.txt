@@ -1,5 +1,5 @@
 # rotviz::base — what every library shares: Result<T> and its Error, ROTVIZ_TRY, ROTVIZ_CHECK;
-# base64 and XML-escaped text for the files that carry them.
+# base64, XML-escaped and JSON-quoted text for the files that carry them.
 # Headers only, the standard library only.
 add_library(rotviz_base INTERFACE)
 add_library(rotviz::base ALIAS rotviz_base)

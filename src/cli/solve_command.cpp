@@ -10,7 +10,7 @@
 
 #include "rotation_options.hpp"
 #include "rotviz/core/euler.hpp"
-#include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/pipeline/solve_report.hpp"
 #include "rotviz/pipeline/terminal.hpp"
 #include "rotviz/scene/values.hpp"

@@ -2,7 +2,7 @@
 # their inheritance, defaults, the rotation), the figure at any time, panel grids and titles,
 # the printed scene and its fingerprint, frame names, output checks, and renderScene, the
 # library's entry point. Flags and exit codes stay in the CLI; GL stays in rotviz::render.
-rotviz_library(pipeline json_writer.cpp resolved_scene.cpp print_scene.cpp outputs.cpp panels.cpp
+rotviz_library(pipeline resolved_scene.cpp print_scene.cpp outputs.cpp panels.cpp
                         frames.cpp
                         render_scene.cpp
                         sequence.cpp video.cpp batch.cpp terminal.cpp comparison.cpp

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/values.hpp"

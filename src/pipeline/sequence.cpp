@@ -13,10 +13,10 @@
 #include <optional>
 #include <thread>
 
-#include "rotviz/pipeline/json_writer.hpp"
 #include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
+#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/scene/options.hpp"
 
 namespace rotviz {

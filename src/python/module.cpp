@@ -21,7 +21,7 @@
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/comparison.hpp"
-#include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/override_flags.hpp"
 #include "rotviz/pipeline/render_scene.hpp"

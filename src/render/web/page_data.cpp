@@ -14,6 +14,7 @@
 #include "geometry.hpp"
 #include "plan.hpp"
 #include "rotviz/base/base64.hpp"
+#include "rotviz/base/json_text.hpp"
 #include "rotviz/base/limits.hpp"
 #include "rotviz/render/web.hpp"
 #include "rotviz/scene/markup.hpp"
@@ -263,36 +264,7 @@ const ContextLimits kWebLimits{kMaxImageSide, kMaxSamples, "web"};
 }  // namespace
 
 std::string jsonString(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '<':  // never `</script>` or `<!--` inside the page's script element
-        out += "\\u003c";
-        break;
-      case '>':
-        out += "\\u003e";
-        break;
-      case '&':
-        out += "\\u0026";
-        break;
-      default:
-        if (u < 0x20) {
-          std::array<char, 8> escaped{};
-          std::snprintf(escaped.data(), escaped.size(), "\\u%04x", u);
-          out += escaped.data();
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
+  return jsonText(text, true);
 }
 
 Result<std::string> webPageData(const WebPage& page) {

@@ -12,7 +12,7 @@
 
 #include "rotviz/base/result.hpp"
 #include "rotviz/image/diff.hpp"
-#include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/scene/json_writer.hpp"
 
 namespace rotviz {
 

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "rotviz/image/image.hpp"
-#include "rotviz/pipeline/json_writer.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/render/vector.hpp"
+#include "rotviz/scene/json_writer.hpp"
 
 namespace rotviz {
 

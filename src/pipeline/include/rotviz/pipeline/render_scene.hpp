@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "rotviz/image/image.hpp"
-#include "rotviz/pipeline/json_writer.hpp"
 #include "rotviz/pipeline/latex.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
 #include "rotviz/render/context.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/render/vector.hpp"
 #include "rotviz/render/web.hpp"
+#include "rotviz/scene/json_writer.hpp"
 
 namespace rotviz {
 
@@ -64,7 +64,7 @@ Result<RenderedScene> renderScene(const ResolvedScene& in, render::Renderer& ren
                                   const render::GlContext& context, const std::string& file,
                                   bool texLabels = false);
 
-// The still of a scene as a PDF or SVG file (render::renderVector), with the manifest that the
+// The still of a scene as a PDF or SVG file (render::renderVectorPage), with the manifest that the
 // PNG of the same scene has (pixels of an image of its --size); panels and titles as the PNG
 // lays them out.
 // With `latex`, the labels are left out of the file (their places stay as they are) and `tex`

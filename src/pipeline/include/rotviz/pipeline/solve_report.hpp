@@ -9,8 +9,8 @@
 
 #include "rotviz/core/euler.hpp"
 #include "rotviz/core/orthogonal.hpp"
-#include "rotviz/pipeline/json_writer.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
+#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/scene/rotation_spec.hpp"
 
 namespace rotviz {

@@ -1,8 +1,10 @@
-#include "rotviz/pipeline/json_writer.hpp"
+#include "rotviz/scene/json_writer.hpp"
 
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+
+#include "rotviz/base/json_text.hpp"
 
 namespace rotviz {
 
@@ -13,25 +15,14 @@ void JsonWriter::separate() {
   needComma_ = true;
 }
 
-JsonWriter& JsonWriter::beginObject() {
+JsonWriter& JsonWriter::open(char bracket) {
   separate();
-  out_ += '{';
+  out_ += bracket;
   needComma_ = false;
   return *this;
 }
-JsonWriter& JsonWriter::endObject() {
-  out_ += '}';
-  needComma_ = true;
-  return *this;
-}
-JsonWriter& JsonWriter::beginArray() {
-  separate();
-  out_ += '[';
-  needComma_ = false;
-  return *this;
-}
-JsonWriter& JsonWriter::endArray() {
-  out_ += ']';
+JsonWriter& JsonWriter::close(char bracket) {
+  out_ += bracket;
   needComma_ = true;
   return *this;
 }
@@ -70,32 +61,7 @@ JsonWriter& JsonWriter::null() {
 }
 JsonWriter& JsonWriter::string(std::string_view value) {
   separate();
-  out_ += '"';
-  for (const char c : value) {
-    switch (c) {
-      case '"':
-        out_ += "\\\"";
-        break;
-      case '\\':
-        out_ += "\\\\";
-        break;
-      case '\n':
-        out_ += "\\n";
-        break;
-      case '\t':
-        out_ += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
-          out_ += buffer;
-        } else {
-          out_ += c;
-        }
-    }
-  }
-  out_ += '"';
+  appendJsonText(out_, value);
   return *this;
 }
 JsonWriter& JsonWriter::vector(const Eigen::VectorXd& values) {
