@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "command.hpp"
 #include "environment.hpp"
 #include "figure_flags.hpp"
 #include "rotviz/pipeline/animate.hpp"
@@ -216,12 +217,7 @@ std::function<int()> addAnimateCommand(CLI::App& app) {
                     "with .pdf frames: leave each page's labels out and write NAME.pdf_tex beside "
                     "it, which puts them back as LaTeX (\\input{f_0001.pdf_tex})");
   flags->figure.addTo(*animate, "1280x720");
-  return [flags, animate]() -> int {
-    if (!animate->parsed()) {
-      return -1;
-    }
-    return runAnimate(*flags);
-  };
+  return commandAction(animate, flags, [](const auto& given) { return runAnimate(given); });
 }
 
 }  // namespace rotviz::cli

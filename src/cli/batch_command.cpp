@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "command.hpp"
 #include "environment.hpp"
 #include "figure_flags.hpp"
 #include "rotviz/pipeline/animate.hpp"
@@ -193,12 +194,7 @@ std::function<int()> addBatchCommand(CLI::App& app) {
                   "skip the figures already made: each whose output (and .pdf_tex) exists and is "
                   "no older than the list and every file it reads (a stopped run goes on)");
   addBackendFlag(*batch, flags->backend);
-  return [flags, batch]() -> int {
-    if (!batch->parsed()) {
-      return -1;
-    }
-    return runBatch(*flags);
-  };
+  return commandAction(batch, flags, [](const auto& given) { return runBatch(given); });
 }
 
 }  // namespace rotviz::cli

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "command.hpp"
 #include "figure_flags.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
@@ -147,12 +148,7 @@ std::function<int()> addDiffCommand(CLI::App& app) {
       ->allow_extra_args(false)
       ->take_all();
   diff->add_flag("--ssim", flags->ssim, "also compute the mean SSIM of the luminance");
-  return [flags, diff]() -> int {
-    if (!diff->parsed()) {
-      return -1;
-    }
-    return runDiff(*flags);
-  };
+  return commandAction(diff, flags, [](const auto& given) { return runDiff(given); });
 }
 
 }  // namespace rotviz::cli

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "command.hpp"
 #include "environment.hpp"
 #include "figure_flags.hpp"
 #include "rotviz/pipeline/outputs.hpp"
@@ -205,12 +206,9 @@ std::function<int()> addRenderCommand(CLI::App& app) {
                    "render again whenever the scene file or a mesh it names changes, until "
                    "stopped (Ctrl-C); errors are reported and the next change is waited for");
   flags->figure.addTo(*render, "1600x1200");
-  return [flags, render]() -> int {
-    if (!render->parsed()) {
-      return -1;
-    }
-    return flags->watch ? watchRender(*flags) : runRender(*flags);
-  };
+  return commandAction(render, flags, [](const RenderFlags& given) {
+    return given.watch ? watchRender(given) : runRender(given);
+  });
 }
 
 }  // namespace rotviz::cli

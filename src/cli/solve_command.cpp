@@ -8,11 +8,12 @@
 #include <sstream>
 #include <string>
 
+#include "command.hpp"
 #include "rotation_options.hpp"
 #include "rotviz/core/euler.hpp"
-#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/pipeline/solve_report.hpp"
 #include "rotviz/pipeline/terminal.hpp"
+#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/scene/values.hpp"
 
 namespace rotviz::cli {
@@ -110,12 +111,7 @@ std::function<int()> addSolveCommand(CLI::App& app) {
           ->add_option("--euler-out", options->eulerOut,
                        "also print the Euler angles in sequence SEQ (ZYX intrinsic, xyz extrinsic)")
           ->type_name("SEQ");
-  return [options, solve]() -> int {
-    if (!solve->parsed()) {
-      return -1;
-    }
-    return runSolve(*options);
-  };
+  return commandAction(solve, options, [](const auto& given) { return runSolve(given); });
 }
 
 }  // namespace rotviz::cli

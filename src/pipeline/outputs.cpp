@@ -49,8 +49,8 @@ Result<HeldFolder> HeldFolder::open(const std::string& flag, const std::string& 
       folder.empty() ? std::filesystem::path(root) : std::filesystem::path(root) / folder;
   // The root as given (a symbolic link there is the user's own choice), then each folder below
   // it without following one.
-  int fd = ::open(root.empty() ? "." : root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) {
+  UniqueFd fd(::open(root.empty() ? "." : root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (!fd.valid()) {
     return Error{flag + ": " + root + ": cannot open the folder: " + std::strerror(errno)};
   }
   std::filesystem::path walked = root;
@@ -61,21 +61,18 @@ Result<HeldFolder> HeldFolder::open(const std::string& flag, const std::string& 
     }
     walked /= part;
     if (name == "..") {
-      ::close(fd);
       return Error{flag + ": " + shown.string() + " goes up with \"..\""};
     }
-    int next = ::openat(fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    int next = ::openat(fd.get(), name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
     if (next < 0 && errno == ENOENT) {
-      if (::mkdirat(fd, name.c_str(), 0777) != 0 && errno != EEXIST) {
+      if (::mkdirat(fd.get(), name.c_str(), 0777) != 0 && errno != EEXIST) {
         const std::string reason = std::strerror(errno);
-        ::close(fd);
         return Error{flag + ": cannot make the folder " + walked.string() + ": " + reason};
       }
-      next = ::openat(fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+      next = ::openat(fd.get(), name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
     }
     if (next < 0) {
       const int why = errno;
-      ::close(fd);
       if (why == ELOOP || why == ENOTDIR) {
         return Error{flag + ": " + walked.string() +
                      " is not a folder (a symbolic link, or a file) now: outputs stay inside " +
@@ -84,15 +81,14 @@ Result<HeldFolder> HeldFolder::open(const std::string& flag, const std::string& 
       return Error{flag + ": cannot open the folder " + walked.string() + ": " +
                    std::strerror(why)};
     }
-    ::close(fd);
-    fd = next;
+    fd.reset(next);
   }
   // The write goes through /proc/self/fd/N: where /proc is not mounted (a chroot, a bare
   // container) that is a path like any other, and the outputs would land under it.
-  HeldFolder held(fd, shown.string());
+  HeldFolder held(std::move(fd), shown.string());
   struct stat opened {};
   struct stat named {};
-  if (::fstat(fd, &opened) != 0 || ::stat(held.path().c_str(), &named) != 0 ||
+  if (::fstat(held.fd_.get(), &opened) != 0 || ::stat(held.path().c_str(), &named) != 0 ||
       opened.st_dev != named.st_dev || opened.st_ino != named.st_ino) {
     return Error{flag + ": cannot write inside " + shown.string() +
                  " through the folder opened for it: /proc is not mounted (mount it, or "
@@ -101,28 +97,8 @@ Result<HeldFolder> HeldFolder::open(const std::string& flag, const std::string& 
   return held;
 }
 
-HeldFolder::HeldFolder(HeldFolder&& other) noexcept
-    : fd_(std::exchange(other.fd_, -1)), shown_(std::move(other.shown_)) {}
-
-HeldFolder& HeldFolder::operator=(HeldFolder&& other) noexcept {
-  if (this != &other) {
-    if (fd_ >= 0) {
-      ::close(fd_);
-    }
-    fd_ = std::exchange(other.fd_, -1);
-    shown_ = std::move(other.shown_);
-  }
-  return *this;
-}
-
-HeldFolder::~HeldFolder() {
-  if (fd_ >= 0) {
-    ::close(fd_);
-  }
-}
-
 std::string HeldFolder::path() const {
-  return "/proc/self/fd/" + std::to_string(fd_);
+  return "/proc/self/fd/" + std::to_string(fd_.get());
 }
 
 std::string HeldFolder::shown(std::string message) const {

@@ -20,29 +20,6 @@ constexpr std::uint32_t kChanges =
 
 FileWatch::FileWatch(int fd) : fd_(fd) {}
 
-FileWatch::FileWatch(FileWatch&& other) noexcept
-    : fd_(std::exchange(other.fd_, -1)),
-      folders_(std::move(other.folders_)),
-      files_(std::move(other.files_)) {}
-
-FileWatch& FileWatch::operator=(FileWatch&& other) noexcept {
-  if (this != &other) {
-    if (fd_ >= 0) {
-      ::close(fd_);
-    }
-    fd_ = std::exchange(other.fd_, -1);
-    folders_ = std::move(other.folders_);
-    files_ = std::move(other.files_);
-  }
-  return *this;
-}
-
-FileWatch::~FileWatch() {
-  if (fd_ >= 0) {
-    ::close(fd_);
-  }
-}
-
 Result<FileWatch> FileWatch::create() {
   const int fd = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
   if (fd < 0) {
@@ -54,7 +31,7 @@ Result<FileWatch> FileWatch::create() {
 
 Result<void> FileWatch::watch(const std::vector<std::string>& files) {
   for (const auto& [descriptor, folder] : folders_) {
-    ::inotify_rm_watch(fd_, descriptor);
+    ::inotify_rm_watch(fd_.get(), descriptor);
   }
   folders_.clear();
   files_.clear();
@@ -63,7 +40,7 @@ Result<void> FileWatch::watch(const std::vector<std::string>& files) {
     const std::filesystem::path path = std::filesystem::absolute(file).lexically_normal();
     const std::string folder = path.parent_path().string();
     if (byFolder.count(folder) == 0) {
-      const int descriptor = ::inotify_add_watch(fd_, folder.c_str(), kChanges);
+      const int descriptor = ::inotify_add_watch(fd_.get(), folder.c_str(), kChanges);
       if (descriptor < 0) {
         return Error{"--watch: cannot watch " + file + " (" + folder + ": " + std::strerror(errno) +
                      ")"};
@@ -93,7 +70,7 @@ std::optional<std::string> FileWatch::wait(int timeoutMs, int settleMs) {
           0,
           timeoutMs - std::chrono::duration_cast<std::chrono::milliseconds>(now - start).count()));
     }
-    pollfd p{fd_, POLLIN, 0};
+    pollfd p{fd_.get(), POLLIN, 0};
     const int ready = ::poll(&p, 1, wait);
     if (ready < 0 && errno == EINTR) {
       continue;
@@ -102,7 +79,7 @@ std::optional<std::string> FileWatch::wait(int timeoutMs, int settleMs) {
       return changed;  // settled, or timed out with nothing
     }
     for (;;) {
-      const ssize_t n = ::read(fd_, buffer, sizeof buffer);
+      const ssize_t n = ::read(fd_.get(), buffer, sizeof buffer);
       if (n <= 0) {
         break;
       }

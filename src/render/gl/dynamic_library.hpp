@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "rotviz/base/result.hpp"
@@ -21,6 +22,24 @@ class DynamicLibrary {
                                      std::string_view install);
 
   DynamicLibrary() = default;
+
+  // A table of a library's functions, `Table` (which has a `Result<void> loaded`), filled by
+  // `bindAll(library, table)` from the first of `names` that opens; `loaded` says why the
+  // library or one of its functions is missing.
+  template <typename Table, typename BindAll>
+  static Table load(const std::vector<std::string>& names, std::string_view what,
+                    std::string_view install, BindAll bindAll) {
+    Table table;
+    Result<DynamicLibrary> opened = open(names, what, install);
+    if (!opened) {
+      table.loaded = opened.error();
+      return table;
+    }
+    DynamicLibrary library = std::move(opened).value();
+    bindAll(library, table);
+    table.loaded = library.bound();
+    return table;
+  }
 
   // Points `pointer` at the symbol `name` (null where the library has none, and the first such
   // name is kept for bound()).

@@ -26,6 +26,7 @@
 #endif
 
 #include "backends.hpp"
+#include "core_profile.hpp"
 #include "dynamic_library.hpp"
 #include "gl.hpp"
 #include "rotviz/render/context.hpp"
@@ -73,29 +74,25 @@ std::string text(const char* value) {
 // Opened once per process and kept, as OSMesa is: the driver cannot be unloaded safely.
 const EglLibrary& egl() {
   static const EglLibrary library = [] {
-    EglLibrary lib;
     // The settings may name another file.
     markGlLibrariesOpened();
-    Result<DynamicLibrary> opened =
-        DynamicLibrary::open(libraryNames(glSettings().eglLibrary, {"libEGL.so.1", "libEGL.so"}),
-                             "EGL", "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri");
-    if (!opened) {
-      lib.loaded = opened.error();
-      return lib;
-    }
-    DynamicLibrary loaded = std::move(opened).value();
-    loaded.bind(lib.getProcAddress, "eglGetProcAddress");
-    loaded.bind(lib.getError, "eglGetError");
-    loaded.bind(lib.queryString, "eglQueryString");
-    loaded.bind(lib.initialize, "eglInitialize");
-    loaded.bind(lib.bindApi, "eglBindAPI");
-    loaded.bind(lib.chooseConfig, "eglChooseConfig");
-    loaded.bind(lib.createContext, "eglCreateContext");
-    loaded.bind(lib.destroyContext, "eglDestroyContext");
-    loaded.bind(lib.createPbufferSurface, "eglCreatePbufferSurface");
-    loaded.bind(lib.destroySurface, "eglDestroySurface");
-    loaded.bind(lib.makeCurrent, "eglMakeCurrent");
-    if (lib.loaded = loaded.bound(); !lib.loaded) {
+    EglLibrary lib = DynamicLibrary::load<EglLibrary>(
+        libraryNames(glSettings().eglLibrary, {"libEGL.so.1", "libEGL.so"}), "EGL",
+        "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri",
+        [](DynamicLibrary& loaded, EglLibrary& table) {
+          loaded.bind(table.getProcAddress, "eglGetProcAddress");
+          loaded.bind(table.getError, "eglGetError");
+          loaded.bind(table.queryString, "eglQueryString");
+          loaded.bind(table.initialize, "eglInitialize");
+          loaded.bind(table.bindApi, "eglBindAPI");
+          loaded.bind(table.chooseConfig, "eglChooseConfig");
+          loaded.bind(table.createContext, "eglCreateContext");
+          loaded.bind(table.destroyContext, "eglDestroyContext");
+          loaded.bind(table.createPbufferSurface, "eglCreatePbufferSurface");
+          loaded.bind(table.destroySurface, "eglDestroySurface");
+          loaded.bind(table.makeCurrent, "eglMakeCurrent");
+        });
+    if (!lib.loaded) {
       return lib;
     }
     // EGL_EXT_client_extensions: the library's own extensions, before any display.
@@ -340,20 +337,18 @@ Result<std::unique_ptr<GlContext>> open(const EglLibrary& lib, const Candidate& 
       configs < 1) {
     return Error{where + ": no config for desktop OpenGL with a pbuffer"};
   }
-  EGLContext context = EGL_NO_CONTEXT;
-  for (const auto& [wantMajor, wantMinor] : {std::pair{4, 5}, std::pair{3, 3}}) {
-    const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
-                                 wantMajor,
-                                 EGL_CONTEXT_MINOR_VERSION,
-                                 wantMinor,
-                                 EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                 EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                 EGL_NONE};
-    context = lib.createContext(display, config, EGL_NO_CONTEXT, attributes);
-    if (context != EGL_NO_CONTEXT) {
-      break;
-    }
-  }
+  const EGLContext context = newestCoreContext(
+      [&](int wantMajor, int wantMinor) {
+        const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                     wantMajor,
+                                     EGL_CONTEXT_MINOR_VERSION,
+                                     wantMinor,
+                                     EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                     EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                     EGL_NONE};
+        return lib.createContext(display, config, EGL_NO_CONTEXT, attributes);
+      },
+      EGLContext{EGL_NO_CONTEXT});
   if (context == EGL_NO_CONTEXT) {
     return Error{where + ": cannot create an OpenGL 3.3+ core-profile context (" +
                  eglErrorName(lib.getError()) + ")"};

@@ -18,26 +18,13 @@ FramePasses::FramePasses(RendererState& state, const SequencePlan& plan, const D
   tubes_.reserve(items.size());
   surfaces_.reserve(items.size());
   for (const DrawItem& item : items) {
-    switch (item.shape) {
-      case Shape::Cylinder:
-        surfaces_.push_back(&s_.cylinder);
-        break;
-      case Shape::Cone:
-        surfaces_.push_back(&s_.cone);
-        break;
-      case Shape::Disc:
-        surfaces_.push_back(&s_.disc);
-        break;
-      case Shape::Sphere:
-        surfaces_.push_back(&s_.sphere);
-        break;
-      case Shape::Tube:
-        tubes_.push_back(upload(*item.tube));
-        surfaces_.push_back(&tubes_.back());
-        break;
-      case Shape::Mesh:
-        surfaces_.push_back(&s_.gpuMesh(item.mesh));
-        break;
+    if (item.shape == Shape::Tube) {
+      tubes_.push_back(upload(*item.tube));
+      surfaces_.push_back(&tubes_.back());
+    } else if (item.shape == Shape::Mesh) {
+      surfaces_.push_back(&s_.gpuMesh(item.mesh));
+    } else {
+      surfaces_.push_back(&s_.units.at(static_cast<std::size_t>(item.shape)));
     }
   }
   for (const DrawItem& item : items) {

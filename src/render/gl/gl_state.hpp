@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -91,10 +92,8 @@ struct RendererState {
   MeshProgram mesh;
   EdgeProgram edge;
   TextProgram text;
-  GpuMesh cylinder;
-  GpuMesh cone;
-  GpuMesh disc;
-  GpuMesh sphere;
+  // The unit shapes, by Shape: the cylinder, the cone, the disc and the sphere.
+  std::array<GpuMesh, 4> units;
   std::map<const MeshData*, std::pair<std::shared_ptr<const MeshData>, GpuMesh>> meshes;
   // Framebuffers, kept while the size and sample count stay the same.
   int fboWidth = 0;

@@ -2,6 +2,20 @@
 
 namespace rotviz::render {
 
+namespace {
+
+// Uploads the triangles' or edges' indices to `buffer`, bound to the bound vertex array; their
+// count.
+GLsizei uploadIndices(const Buffer& buffer, const std::vector<std::uint32_t>& indices) {
+  gl::BindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer.id());
+  gl::BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                 GL_STATIC_DRAW);
+  return static_cast<GLsizei>(indices.size());
+}
+
+}  // namespace
+
 GpuMesh upload(const std::vector<float>& interleaved, const std::vector<std::uint32_t>& indices,
                const std::vector<std::uint32_t>& edges) {
   GpuMesh mesh;
@@ -12,28 +26,14 @@ GpuMesh upload(const std::vector<float>& interleaved, const std::vector<std::uin
   gl::BindBuffer(GL_ARRAY_BUFFER, mesh.vertices.id());
   gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
                  interleaved.data(), GL_STATIC_DRAW);
-  gl::EnableVertexAttribArray(0);
-  gl::VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  gl::EnableVertexAttribArray(1);
-  gl::VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          bufferOffset(3 * sizeof(float)));
-  gl::BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.id());
-  gl::BufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
-                 GL_STATIC_DRAW);
-  mesh.indexCount = static_cast<GLsizei>(indices.size());
+  interleavedFloats(mesh.vertices, {3, 3}, 2);  // position, normal
+  mesh.indexCount = uploadIndices(mesh.indices, indices);
   if (!edges.empty()) {
     mesh.edgeVao = makeVertexArray();
     mesh.edgeIndices = makeBuffer();
     gl::BindVertexArray(mesh.edgeVao.id());
-    gl::BindBuffer(GL_ARRAY_BUFFER, mesh.vertices.id());
-    gl::EnableVertexAttribArray(0);
-    gl::VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    gl::BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.edgeIndices.id());
-    gl::BufferData(GL_ELEMENT_ARRAY_BUFFER,
-                   static_cast<GLsizeiptr>(edges.size() * sizeof(std::uint32_t)), edges.data(),
-                   GL_STATIC_DRAW);
-    mesh.edgeCount = static_cast<GLsizei>(edges.size());
+    interleavedFloats(mesh.vertices, {3, 3}, 1);  // the positions alone
+    mesh.edgeCount = uploadIndices(mesh.edgeIndices, edges);
   }
   gl::BindVertexArray(0);
   return mesh;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "geometry.hpp"
@@ -33,6 +34,28 @@ GpuMesh upload(const MeshData& data);
 // GL takes offsets into a bound buffer as pointers.
 inline const void* bufferOffset(std::size_t bytes) {
   return reinterpret_cast<const void*>(bytes);  // NOLINT(performance-no-int-to-ptr)
+}
+
+// The bound vertex array's attributes 0, 1, … read from `buffer` as interleaved floats, of
+// `sizes` components each; the first `enabled` of them are enabled.
+inline void interleavedFloats(const Buffer& buffer, std::initializer_list<GLint> sizes,
+                              std::size_t enabled) {
+  GLint stride = 0;
+  for (const GLint size : sizes) {
+    stride += size;
+  }
+  gl::BindBuffer(GL_ARRAY_BUFFER, buffer.id());
+  GLuint index = 0;
+  std::size_t offset = 0;
+  for (const GLint size : sizes) {
+    if (index < enabled) {
+      gl::EnableVertexAttribArray(index);
+      gl::VertexAttribPointer(index, size, GL_FLOAT, GL_FALSE,
+                              static_cast<GLsizei>(stride * sizeof(float)), bufferOffset(offset));
+    }
+    offset += static_cast<std::size_t>(size) * sizeof(float);
+    ++index;
+  }
 }
 
 }  // namespace rotviz::render

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "backends.hpp"
+#include "core_profile.hpp"
 #include "dynamic_library.hpp"
 #include "gl.hpp"
 #include "rotviz/render/context.hpp"
@@ -37,24 +38,17 @@ struct OsmesaLibrary {
 // Opened once per process and kept: the library cannot be unloaded while LLVM's state lives.
 const OsmesaLibrary& osmesa() {
   static const OsmesaLibrary library = [] {
-    OsmesaLibrary lib;
     // The settings may name another file (a Mesa built elsewhere).
     markGlLibrariesOpened();
-    Result<DynamicLibrary> opened =
-        DynamicLibrary::open(libraryNames(glSettings().osmesaLibrary,
-                                          {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}),
-                             "OSMesa", "apt-get install libosmesa6");
-    if (!opened) {
-      lib.loaded = opened.error();
-      return lib;
-    }
-    DynamicLibrary loaded = std::move(opened).value();
-    loaded.bind(lib.createContextAttribs, "OSMesaCreateContextAttribs");
-    loaded.bind(lib.makeCurrent, "OSMesaMakeCurrent");
-    loaded.bind(lib.destroyContext, "OSMesaDestroyContext");
-    loaded.bind(lib.getProcAddress, "OSMesaGetProcAddress");
-    lib.loaded = loaded.bound();
-    return lib;
+    return DynamicLibrary::load<OsmesaLibrary>(
+        libraryNames(glSettings().osmesaLibrary,
+                     {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}),
+        "OSMesa", "apt-get install libosmesa6", [](DynamicLibrary& loaded, OsmesaLibrary& lib) {
+          loaded.bind(lib.createContextAttribs, "OSMesaCreateContextAttribs");
+          loaded.bind(lib.makeCurrent, "OSMesaMakeCurrent");
+          loaded.bind(lib.destroyContext, "OSMesaDestroyContext");
+          loaded.bind(lib.getProcAddress, "OSMesaGetProcAddress");
+        });
   }();
   return library;
 }
@@ -108,26 +102,24 @@ Result<std::unique_ptr<GlContext>> createOsmesaContext() {
   if (!lib.loaded) {
     return lib.loaded.error();
   }
-  OSMesaContext context = nullptr;
-  for (const auto& [major, minor] : {std::pair{4, 5}, std::pair{3, 3}}) {
-    const int attributes[] = {kOsmesaFormat,
-                              kOsmesaRgba,
-                              kOsmesaDepthBits,
-                              0,
-                              kOsmesaStencilBits,
-                              0,
-                              kOsmesaProfile,
-                              kOsmesaCoreProfile,
-                              kOsmesaContextMajorVersion,
-                              major,
-                              kOsmesaContextMinorVersion,
-                              minor,
-                              0};
-    context = lib.createContextAttribs(attributes, nullptr);
-    if (context != nullptr) {
-      break;
-    }
-  }
+  const OSMesaContext context = newestCoreContext(
+      [&](int major, int minor) {
+        const int attributes[] = {kOsmesaFormat,
+                                  kOsmesaRgba,
+                                  kOsmesaDepthBits,
+                                  0,
+                                  kOsmesaStencilBits,
+                                  0,
+                                  kOsmesaProfile,
+                                  kOsmesaCoreProfile,
+                                  kOsmesaContextMajorVersion,
+                                  major,
+                                  kOsmesaContextMinorVersion,
+                                  minor,
+                                  0};
+        return lib.createContextAttribs(attributes, nullptr);
+      },
+      OSMesaContext{nullptr});
   if (context == nullptr) {
     return Error{
         "OSMesa: cannot create an OpenGL 3.3+ core-profile context (does its Mesa driver "

@@ -52,19 +52,13 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context) {
   s.mesh = locateUniforms(std::move(mesh).value(), kMeshUniforms);
   s.edge = locateUniforms(std::move(edge).value(), kEdgeUniforms);
   s.text = locateUniforms(std::move(text).value(), kTextUniforms);
-  s.cylinder = upload(unitShape(Shape::Cylinder));
-  s.cone = upload(unitShape(Shape::Cone));
-  s.disc = upload(unitShape(Shape::Disc));
-  s.sphere = upload(unitShape(Shape::Sphere));
+  for (const Shape shape : {Shape::Cylinder, Shape::Cone, Shape::Disc, Shape::Sphere}) {
+    s.units.at(static_cast<std::size_t>(shape)) = upload(unitShape(shape));
+  }
   s.textVao = makeVertexArray();
   s.textVertices = makeBuffer();
   gl::BindVertexArray(s.textVao.id());
-  gl::BindBuffer(GL_ARRAY_BUFFER, s.textVertices.id());
-  gl::EnableVertexAttribArray(0);
-  gl::VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
-  gl::EnableVertexAttribArray(1);
-  gl::VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
-                          bufferOffset(2 * sizeof(float)));
+  interleavedFloats(s.textVertices, {2, 2}, 2);  // position, atlas coordinates
   gl::BindVertexArray(0);
   const GLenum error = gl::GetError();
   if (error != GL_NO_ERROR) {

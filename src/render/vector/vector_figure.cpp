@@ -386,27 +386,64 @@ class FigurePainter {
     }
   }
 
-  // The faint copies of the vectors' faces where bodies hide them.
-  void hiddenFaces() {
+  // Where points lie on the screen, and the farthest and nearest of their depths.
+  struct Extent {
+    Eigen::AlignedBox2d box;
+    double farthest = std::numeric_limits<double>::infinity();
+    double nearest = -std::numeric_limits<double>::infinity();
+  };
+  [[nodiscard]] Extent extentOf(const std::vector<Eigen::Vector3d>& points) const {
+    Extent extent;
+    for (const Eigen::Vector3d& q : points) {
+      extent.box.extend(toScreen(q));
+      extent.farthest = std::min(extent.farthest, q.z());
+      extent.nearest = std::max(extent.nearest, q.z());
+    }
+    return extent;
+  }
+  // Whether a film lies in front of what spans `extent`, over it on the screen.
+  [[nodiscard]] bool underFilm(const Extent& extent) const {
+    return std::any_of(films.begin(), films.end(), [&](const Occluder& o) {
+      return o.nearest > extent.farthest && o.box.intersects(extent.box);
+    });
+  }
+  // The part of a primitive that `part.by` hides, lifted `by` onto it to be painted there.
+  ViewPrimitive liftedPiece(OcclusionIndex::Hidden& part, const ViewPrimitive& of, double by) {
+    ViewPrimitive piece{std::move(part.points), of.color, of.source};
+    piece.sortDepth = occlusion.liftOnto(piece.points, part.by, by);
+    piece.splits = false;
+    return piece;
+  }
+
+  // Cuts each primitive of `cut` against what hides it (the bodies alone, or every opaque
+  // surface) and hands `use` the primitive, its hidden parts and the parts that show.
+  template <typename Use>
+  void cutEach(std::vector<ViewPrimitive>& cut, bool byBodies, Use&& use) {
     std::vector<OcclusionIndex::Hidden> behind;
     std::vector<std::vector<Eigen::Vector3d>> seen;
+    for (ViewPrimitive& primitive : cut) {
+      behind.clear();
+      seen.clear();
+      occlusion.cut(primitive.points, primitive.source, byBodies, 0.0, &behind, &seen);
+      use(primitive, behind, seen);
+    }
+  }
+
+  // The faint copies of the vectors' faces where bodies hide them.
+  void hiddenFaces() {
     // The faces of vectors hidden by bodies show faintly over them, as the PNG draws them over
     // what is nearer after the opaque surfaces and before the translucent ones: each part of a
     // face that a body's polygon hides is moved along the lines of sight onto that polygon, just
     // in front of it, and painted there in the order of hiding. An emphasised vector's faces are
     // lifted twice as far as its casing's, to be painted over them.
-    for (ViewPrimitive& ghost : hidden) {
-      behind.clear();
-      seen.clear();
-      occlusion.cut(ghost.points, ghost.source, true, 0.0, &behind, &seen);
-      const bool casing = list.items[static_cast<std::size_t>(ghost.source)].casing;
-      for (OcclusionIndex::Hidden& part : behind) {
-        ViewPrimitive piece{std::move(part.points), ghost.color, ghost.source};
-        piece.sortDepth = occlusion.liftOnto(piece.points, part.by, (casing ? 1.0 : 2.0) * lift);
-        piece.splits = false;
-        primitives.push_back(std::move(piece));
-      }
-    }
+    cutEach(hidden, true,
+            [&](ViewPrimitive& ghost, std::vector<OcclusionIndex::Hidden>& behind,
+                std::vector<std::vector<Eigen::Vector3d>>& /*seen*/) {
+              const bool casing = list.items[static_cast<std::size_t>(ghost.source)].casing;
+              for (OcclusionIndex::Hidden& part : behind) {
+                primitives.push_back(liftedPiece(part, ghost, (casing ? 1.0 : 2.0) * lift));
+              }
+            });
   }
 
   // Where each rim shows, and its copies over the films.
@@ -420,21 +457,12 @@ class FigurePainter {
     // that show, drawn again over the films in front of them as pass 3b draws the casings (then the
     // faces of the vector that they cover over them, as it draws the vectors).
     const auto overFilmOf = [&](const ViewPrimitive& piece, std::size_t rimmed) {
-      Eigen::AlignedBox2d box;
-      double farthest = std::numeric_limits<double>::infinity();
-      double nearest = -std::numeric_limits<double>::infinity();
-      for (const Eigen::Vector3d& q : piece.points) {
-        box.extend(toScreen(q));
-        farthest = std::min(farthest, q.z());
-        nearest = std::max(nearest, q.z());
-      }
-      if (std::any_of(films.begin(), films.end(), [&](const Occluder& o) {
-            return o.nearest > farthest && o.box.intersects(box);
-          })) {
+      const Extent extent = extentOf(piece.points);
+      if (underFilm(extent)) {
         ViewPrimitive copy = piece;
         copy.color.a = list.items[rimmed].emphasised ? kEmphasisedOverFilmAlpha : kOverFilmAlpha;
-        rimOvers.emplace_back(nearest, std::move(copy));
-        rimOverBoxes[rimmed].push_back(box);
+        rimOvers.emplace_back(extent.nearest, std::move(copy));
+        rimOverBoxes[rimmed].push_back(extent.box);
       }
     };
     for (RimPart& rim : rimParts) {
@@ -445,10 +473,8 @@ class FigurePainter {
       // casing both ways: under the vector's own faces there.
       if (list.items[rim.rimmed].emphasised) {
         for (OcclusionIndex::Hidden& part : behind) {
-          ViewPrimitive piece{std::move(part.points), rim.band.color, rim.band.source};
+          ViewPrimitive piece = liftedPiece(part, rim.band, lift);
           piece.color.a = 1.0f - (1.0f - kEmphasisedAlpha) * (1.0f - kEmphasisedAlpha);
-          piece.sortDepth = occlusion.liftOnto(piece.points, part.by, lift);
-          piece.splits = false;
           primitives.push_back(std::move(piece));
         }
       }
@@ -464,9 +490,7 @@ class FigurePainter {
           continue;
         }
         for (OcclusionIndex::Hidden& part : close) {
-          ViewPrimitive piece{std::move(part.points), rim.band.color, rim.band.source};
-          piece.sortDepth = occlusion.liftOnto(piece.points, part.by, 0.5 * lift);
-          piece.splits = false;
+          ViewPrimitive piece = liftedPiece(part, rim.band, 0.5 * lift);
           overFilmOf(piece, rim.rimmed);
           primitives.push_back(std::move(piece));
         }
@@ -481,35 +505,25 @@ class FigurePainter {
 
   // The vectors' faces that a film covers, to draw again over it.
   void overFilms() {
-    std::vector<OcclusionIndex::Hidden> behind;
-    std::vector<std::vector<Eigen::Vector3d>> seen;
     // The faces of vectors that a translucent polygon covers, drawn again over everything as
-    // renderer.cpp's pass 3b draws them after the translucent surfaces, far to near: the parts of
-    // them that nothing opaque hides.
-    for (ViewPrimitive& over : overFilm) {
-      behind.clear();
-      seen.clear();
-      occlusion.cut(over.points, over.source, false, 0.0, &behind, &seen);
-      for (std::vector<Eigen::Vector3d>& part : seen) {
-        Eigen::AlignedBox2d box;
-        double farthest = std::numeric_limits<double>::infinity();
-        double nearest = -std::numeric_limits<double>::infinity();
-        for (const Eigen::Vector3d& q : part) {
-          box.extend(toScreen(q));
-          farthest = std::min(farthest, q.z());
-          nearest = std::max(nearest, q.z());
-        }
-        const std::vector<Eigen::AlignedBox2d>& under =
-            rimOverBoxes[static_cast<std::size_t>(over.source)];
-        if (std::any_of(under.begin(), under.end(),
-                        [&](const Eigen::AlignedBox2d& b) { return b.intersects(box); }) ||
-            std::any_of(films.begin(), films.end(), [&](const Occluder& o) {
-              return o.nearest > farthest && o.box.intersects(box);
-            })) {
-          overs.emplace_back(nearest, ViewPrimitive{std::move(part), over.color, over.source});
-        }
-      }
-    }
+    // frame_passes.cpp's pass 3b draws them after the translucent surfaces, far to near: the parts
+    // of them that nothing opaque hides.
+    cutEach(overFilm, false,
+            [&](ViewPrimitive& over, std::vector<OcclusionIndex::Hidden>& /*behind*/,
+                std::vector<std::vector<Eigen::Vector3d>>& seen) {
+              for (std::vector<Eigen::Vector3d>& part : seen) {
+                const Extent extent = extentOf(part);
+                const std::vector<Eigen::AlignedBox2d>& under =
+                    rimOverBoxes[static_cast<std::size_t>(over.source)];
+                if (std::any_of(
+                        under.begin(), under.end(),
+                        [&](const Eigen::AlignedBox2d& b) { return b.intersects(extent.box); }) ||
+                    underFilm(extent)) {
+                  overs.emplace_back(extent.nearest,
+                                     ViewPrimitive{std::move(part), over.color, over.source});
+                }
+              }
+            });
   }
 
   // Every polygon on the canvas, in the hiding's order, then what goes over the films; counted

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "rotviz/base/result.hpp"
+#include "rotviz/pipeline/unique_fd.hpp"
 
 namespace rotviz {
 
@@ -43,11 +44,6 @@ class HeldFolder {
   // name `flag` and the folder as root/folder.
   static Result<HeldFolder> open(const std::string& flag, const std::string& root,
                                  const std::string& folder);
-  HeldFolder(HeldFolder&& other) noexcept;
-  HeldFolder& operator=(HeldFolder&& other) noexcept;
-  HeldFolder(const HeldFolder&) = delete;
-  HeldFolder& operator=(const HeldFolder&) = delete;
-  ~HeldFolder();
 
   // The open folder as a path to write in, and the name the user knows it by.
   [[nodiscard]] std::string path() const;
@@ -56,8 +52,8 @@ class HeldFolder {
   [[nodiscard]] std::string shown(std::string message) const;
 
  private:
-  HeldFolder(int fd, std::string shown) : fd_(fd), shown_(std::move(shown)) {}
-  int fd_ = -1;
+  HeldFolder(UniqueFd fd, std::string shown) : fd_(std::move(fd)), shown_(std::move(shown)) {}
+  UniqueFd fd_;
   std::string shown_;
 };
 

@@ -11,17 +11,13 @@
 
 #include "rotviz/base/result.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
+#include "rotviz/pipeline/unique_fd.hpp"
 
 namespace rotviz {
 
 class FileWatch {
  public:
   static Result<FileWatch> create();
-  FileWatch(FileWatch&& other) noexcept;
-  FileWatch& operator=(FileWatch&& other) noexcept;
-  FileWatch(const FileWatch&) = delete;
-  FileWatch& operator=(const FileWatch&) = delete;
-  ~FileWatch();
 
   // Watches exactly these files from now on (what was watched before is dropped). A file need
   // not exist: its folder must.
@@ -33,7 +29,7 @@ class FileWatch {
 
  private:
   explicit FileWatch(int fd);
-  int fd_ = -1;
+  UniqueFd fd_;
   std::map<int, std::string> folders_;  // watch descriptor → folder
   // (folder, file name) → the path as given
   std::map<std::pair<std::string, std::string>, std::string> files_;
