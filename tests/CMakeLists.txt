@@ -20,7 +20,7 @@ add_executable(scene_tests scene/rotation_spec_test.cpp scene/animation_test.cpp
                            scene/scene_schema_test.cpp scene/markup_test.cpp
                            scene/figure_steps_test.cpp scene/mesh_fit_test.cpp
                            scene/figure_view_test.cpp scene/tex_subset_test.cpp
-                           scene/settings_test.cpp)
+                           scene/settings_test.cpp scene/setting_fields_test.cpp)
 target_link_libraries(scene_tests PRIVATE rotviz::scene GTest::gtest_main
                                           nlohmann_json::nlohmann_json rotviz_warnings)
 target_compile_definitions(scene_tests PRIVATE ROTVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

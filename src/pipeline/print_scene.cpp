@@ -1,15 +1,15 @@
 // The printed scene (--print-scene: a scene file with every default filled in, which loads
 // again to the same picture) and the inputs fingerprint, the hash of the printed scene with
 // meshes by their content.
-#include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 
-#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
 #include "rotviz/scene/animation.hpp"
+#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/scene/options.hpp"
+#include "rotviz/scene/settings_json.hpp"
 
 namespace rotviz {
 
@@ -45,13 +45,6 @@ std::string fingerprintHash(const std::string& text) {
 }
 
 namespace {
-
-// The shortest text that reads back as `value`.
-std::string lengthText(double value) {
-  char buffer[64];
-  const std::to_chars_result written = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, written.ptr);
-}
 
 // What a figure or a panel is drawn from: the rotation, v_i, the body, labels, the figure and
 // the objects.
@@ -236,74 +229,71 @@ void writeFigureKeys(JsonWriter& json, const ResolvedScene& in, MeshNames meshNa
   json.endArray();
 }
 
-void writeImage(JsonWriter& json, const ResolvedScene& in) {
-  json.key("image").beginObject();
+// The resolved values as the scene file's groups give them, each key that is printed set.
+Settings::Image printedImage(const ResolvedScene& in) {
+  Settings::Image image;
   if (in.physicalWidth) {  // a length, so that a cropped page keeps it
-    json.key("width").string(lengthText(in.render.width / in.render.dpi) + "in");
-    json.key("height").string(lengthText(in.render.height / in.render.dpi) + "in");
+    image.widthInches = in.render.width / in.render.dpi;
+    image.heightInches = in.render.height / in.render.dpi;
   } else {
-    json.key("size").string(std::to_string(in.render.width) + "x" +
-                            std::to_string(in.render.height));
+    image.width = in.render.width;
+    image.height = in.render.height;
   }
   if (in.render.dpi > 0.0) {
-    json.key("dpi").number(in.render.dpi);
+    image.dpi = in.render.dpi;
   }
-  json.key("samples").integer(in.render.samples);
-  const Color& bg = in.render.background;
-  json.key("background")
-      .vector(Eigen::Vector4d(double(bg.r), double(bg.g), double(bg.b), double(bg.a)));
-  json.key("compression")
-      .string(in.compression == image::PngCompression::Fast    ? "fast"
-              : in.compression == image::PngCompression::Small ? "small"
-                                                               : "default");
-  if (in.crop) {
-    json.key("crop").boolean(*in.crop);
-  }
+  image.samples = in.render.samples;
+  image.background = in.render.background;
+  image.compression = in.compression == image::PngCompression::Fast    ? "fast"
+                      : in.compression == image::PngCompression::Small ? "small"
+                                                                       : "default";
+  image.crop = in.crop;
   if (in.cropMarginGiven) {
-    json.key("margin").string(lengthText(in.cropMarginPt) + "bp");
+    image.cropMarginPt = in.cropMarginPt;
   }
-  json.endObject();
+  return image;
 }
 
-void writeCamera(JsonWriter& json, const ResolvedScene& in) {
-  json.key("camera").beginObject();
-  if (in.render.camera.eye) {
-    json.key("eye").vector(*in.render.camera.eye);
-    json.key("target").vector(in.render.camera.target);
-    json.key("up").vector(in.render.camera.up);
+Settings::Camera printedCamera(const ResolvedScene& in) {
+  Settings::Camera camera;
+  const render::Camera& c = in.render.camera;
+  if (c.eye) {
+    camera.eye = *c.eye;
+    camera.target = c.target;
+    camera.up = c.up;
   } else {
-    json.key("view").vector(
-        Eigen::Vector2d(in.render.camera.azimuthDeg, in.render.camera.elevationDeg));
+    camera.azimuthDeg = c.azimuthDeg;
+    camera.elevationDeg = c.elevationDeg;
   }
-  json.key("projection").string(in.render.camera.orthographic ? "orthographic" : "perspective");
-  json.key("margin").number(in.render.margin);
-  json.key("fov").number(in.render.camera.fovYDeg);
-  json.endObject();
+  camera.orthographic = c.orthographic;
+  camera.margin = in.render.margin;
+  camera.fovDeg = c.fovYDeg;
+  return camera;
 }
 
-void writeStyle(JsonWriter& json, const ResolvedScene& in) {
-  json.key("style").beginObject();
-  json.key("theme").string(themeName(in.figure.theme));
-  json.key("font_scale").number(in.render.fontScale);
+Settings::Style printedStyle(const ResolvedScene& in) {
+  Settings::Style style;
+  style.theme = in.figure.theme;
+  style.fontScale = in.render.fontScale;
   if (in.render.fontSizePt > 0.0) {
-    json.key("font_size").string(lengthText(in.render.fontSizePt) + "pt");
+    style.fontSizePt = in.render.fontSizePt;
   }
-  json.key("line_width").number(in.lineWidth);
-  json.endObject();
+  style.lineWidth = in.lineWidth;
+  return style;
 }
 
-void writeAnimation(JsonWriter& json, const SceneFile::Animation& animation) {
-  json.key("animation").beginObject();
+// Every value, the defaults where the animation gives none.
+Settings::Animation printedAnimation(const Settings::Animation& animation) {
   const auto whole = [](const NumericOption& option) { return static_cast<int>(option.fallback); };
-  json.key("frames").integer(animation.frames.value_or(whole(option::kFrames)));
-  json.key("fps").number(animation.fps.value_or(option::kFps.fallback));
-  json.key("hold_start").integer(animation.holdStart.value_or(whole(option::kHoldStart)));
-  json.key("hold_end").integer(animation.holdEnd.value_or(whole(option::kHoldEnd)));
-  json.key("easing").string(animation.easing.value_or(Easing::Linear) == Easing::Smooth ? "smooth"
-                                                                                        : "linear");
-  json.key("loop").boolean(animation.loop.value_or(false));
-  json.key("orbit").number(animation.orbitDeg.value_or(option::kOrbit.fallback));
-  json.endObject();
+  Settings::Animation out;
+  out.frames = animation.frames.value_or(whole(option::kFrames));
+  out.fps = animation.fps.value_or(option::kFps.fallback);
+  out.holdStart = animation.holdStart.value_or(whole(option::kHoldStart));
+  out.holdEnd = animation.holdEnd.value_or(whole(option::kHoldEnd));
+  out.easing = animation.easing.value_or(Easing::Linear);
+  out.loop = animation.loop.value_or(false);
+  out.orbitDeg = animation.orbitDeg.value_or(option::kOrbit.fallback);
+  return out;
 }
 
 }  // namespace
@@ -317,8 +307,8 @@ Result<std::string> printScene(const ResolvedScene& in, const SceneFile::Animati
     if (!scene.title.empty()) {
       json.key("title").string(scene.title);
     }
-    writeImage(json, in);
-    writeStyle(json, in);
+    writeGroup(json, printedImage(in));
+    writeGroup(json, printedStyle(in));
     json.key("layout").beginObject();
     json.key("columns").integer(scene.columns > 0 ? scene.columns
                                                   : static_cast<int>(scene.panels.size()));
@@ -329,15 +319,15 @@ Result<std::string> printScene(const ResolvedScene& in, const SceneFile::Animati
       const ResolvedScene& panel = in.panels[i];
       json.beginObject();
       writeFigureKeys(json, panel, meshNames);
-      writeCamera(json, panel);
-      writeStyle(json, panel);
+      writeGroup(json, printedCamera(panel));
+      writeGroup(json, printedStyle(panel));
       if (!scene.panels[i].title.empty()) {
         json.key("title").string(scene.panels[i].title);
       }
       json.endObject();
     }
     json.endArray();
-    writeAnimation(json, animation);
+    writeGroup(json, printedAnimation(animation));
     json.endObject();
     return json.str() + "\n";
   }
@@ -345,10 +335,10 @@ Result<std::string> printScene(const ResolvedScene& in, const SceneFile::Animati
   if (in.scene && !in.scene->title.empty()) {
     json.key("title").string(in.scene->title);
   }
-  writeImage(json, in);
-  writeCamera(json, in);
-  writeStyle(json, in);
-  writeAnimation(json, animation);
+  writeGroup(json, printedImage(in));
+  writeGroup(json, printedCamera(in));
+  writeGroup(json, printedStyle(in));
+  writeGroup(json, printedAnimation(animation));
   json.endObject();
   return json.str() + "\n";
 }

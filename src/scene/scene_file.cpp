@@ -15,6 +15,7 @@
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/values.hpp"
 #include "scene_reader.hpp"
+#include "setting_fields.hpp"
 
 namespace rotviz {
 namespace {
@@ -97,226 +98,6 @@ Result<BuiltInLabels> builtInLabels(const Reader& r, const Node& node) {
 
 bool hasKey(const Node& node, const char* key) {
   return node.value.contains(key);
-}
-
-// "image": the picture's size (pixels, or a length with dpi), samples, background,
-// compression, crop and margin.
-Result<void> readImage(const Reader& r, const Node& image, SceneFile::Image& out) {
-  ROTVIZ_TRY(r.keysOf(image, kImageKeys));
-  if (hasKey(image, "size")) {
-    const Node size = Reader::child(image, "size");
-    int w = 0;
-    int h = 0;
-    if (size.value.is_string()) {
-      char x = 0;
-      char rest = 0;
-      if (std::sscanf(size.value.get<std::string>().c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 ||
-          (x != 'x' && x != 'X')) {
-        return r.expected(size, "\"WxH\" or [W, H]");
-      }
-    } else if (size.value.is_array() && size.value.size() == 2) {
-      Result<int> rw = r.integerIn(Reader::item(size, 0), 1, kMaxImageSide);
-      Result<int> rh = r.integerIn(Reader::item(size, 1), 1, kMaxImageSide);
-      if (!rw || !rh) {
-        return rw ? rh.error() : rw.error();
-      }
-      w = *rw;
-      h = *rh;
-    } else {
-      return r.expected(size, "\"WxH\" or [W, H]");
-    }
-    if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide) {
-      return r.expected(size, "a width and height within 1.." + std::to_string(kMaxImageSide));
-    }
-    out.width = w;
-    out.height = h;
-  }
-  for (const char* key : {"width", "height"}) {
-    if (!hasKey(image, key)) {
-      continue;
-    }
-    const Node node = Reader::child(image, key);
-    ROTVIZ_TRY_ASSIGN(double inches, length(r, node));
-    (std::string(key) == "width" ? out.widthInches : out.heightInches) = inches;
-  }
-  if (out.widthInches && out.width) {
-    return r.expected(Reader::child(image, "width"),
-                      "either \"size\" (pixels) or \"width\" (a length), not both");
-  }
-  if (out.heightInches && !out.widthInches) {
-    return r.expected(Reader::child(image, "height"), "a \"width\" beside it");
-  }
-  if (hasKey(image, "dpi")) {
-    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(image, "dpi"), option::kDpi));
-    out.dpi = v;
-  }
-  if (hasKey(image, "samples")) {
-    ROTVIZ_TRY_ASSIGN(int v, r.integerIn(Reader::child(image, "samples"), option::kSamples));
-    out.samples = v;
-  }
-  if (hasKey(image, "background")) {
-    ROTVIZ_TRY_ASSIGN(Color c, colour(r, Reader::child(image, "background"), true));
-    out.background = c;
-  }
-  if (hasKey(image, "compression")) {
-    const Node node = Reader::child(image, "compression");
-    Result<std::string> s = r.string(node);
-    if (!s || (*s != "fast" && *s != "default" && *s != "small")) {
-      return r.expected(node, "\"fast\", \"default\" or \"small\"");
-    }
-    out.compression = *s;
-  }
-  if (hasKey(image, "crop")) {
-    const Node node = Reader::child(image, "crop");
-    if (!node.value.is_boolean()) {
-      return r.expected(node, "true or false");
-    }
-    out.crop = node.value.get<bool>();
-  }
-  if (hasKey(image, "margin")) {
-    const Node node = Reader::child(image, "margin");
-    ROTVIZ_TRY_ASSIGN(double inches, length(r, node, true));
-    if (inches * 72.0 > option::kMaxCropMarginBp) {
-      return r.expected(node, "a margin of at most 10in");
-    }
-    out.cropMarginPt = inches * 72.0;
-  }
-  return {};
-}
-
-// "camera": the view, or an eye with a target and up; projection, margin and field of view.
-Result<void> readCamera(const Reader& r, const Node& camera, SceneFile::Camera& out) {
-  ROTVIZ_TRY(r.keysOf(camera, kCameraKeys));
-  if (hasKey(camera, "view")) {
-    const Node view = Reader::child(camera, "view");
-    if (!view.value.is_array() || view.value.size() != 2) {
-      return r.expected(view, "[azimuth, elevation] in degrees");
-    }
-    Result<double> az = r.number(Reader::item(view, 0));
-    Result<double> el = r.numberIn(Reader::item(view, 1), -90.0, 90.0);
-    if (!az || !el) {
-      return az ? el.error() : az.error();
-    }
-    out.azimuthDeg = *az;
-    out.elevationDeg = *el;
-  }
-  if (hasKey(camera, "projection")) {
-    const Node node = Reader::child(camera, "projection");
-    Result<std::string> s = r.string(node);
-    if (!s || (*s != "perspective" && *s != "orthographic")) {
-      return r.expected(node, "\"perspective\" or \"orthographic\"");
-    }
-    out.orthographic = *s == "orthographic";
-  }
-  if (hasKey(camera, "margin")) {
-    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(camera, "margin"), option::kMargin));
-    out.margin = v;
-  }
-  for (const auto& [key, field] :
-       {std::pair<const char*, std::optional<Eigen::Vector3d>*>{"eye", &out.eye},
-        {"target", &out.target},
-        {"up", &out.up}}) {
-    if (hasKey(camera, key)) {
-      ROTVIZ_TRY_ASSIGN(Eigen::Vector3d v, r.vector3(Reader::child(camera, key)));
-      *field = v;
-    }
-  }
-  if ((out.target || out.up) && !out.eye) {
-    return r.error(camera, "target and up go with eye (an explicit camera)");
-  }
-  if (out.eye) {
-    const Eigen::Vector3d target = out.target.value_or(Eigen::Vector3d::Zero());
-    const Eigen::Vector3d up = out.up.value_or(Eigen::Vector3d::UnitZ());
-    const Eigen::Vector3d look = target - *out.eye;
-    if (look.norm() == 0.0) {
-      return r.error(Reader::child(camera, "eye"), "the eye is at the target");
-    }
-    if (look.normalized().cross(up).norm() < 1e-6) {
-      return r.error(camera, "up is along the line of sight");
-    }
-    if (hasKey(camera, "view")) {
-      return r.error(Reader::child(camera, "view"), "conflicts with eye: give one of them");
-    }
-  }
-  if (hasKey(camera, "fov")) {
-    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(camera, "fov"), option::kFov));
-    out.fovDeg = v;
-  }
-  return {};
-}
-
-// "style": the theme, line width and font size or scale.
-Result<void> readStyle(const Reader& r, const Node& style, SceneFile::Style& out) {
-  ROTVIZ_TRY(r.keysOf(style, kStyleKeys));
-  if (hasKey(style, "theme")) {
-    const Node node = Reader::child(style, "theme");
-    Result<std::string> s = r.string(node);
-    Result<Theme> theme = s ? parseTheme(*s) : Result<Theme>(Error{""});
-    if (!theme) {
-      return r.expected(node, "\"document\", \"dark\" or \"print\"");
-    }
-    out.theme = *theme;
-  }
-  if (hasKey(style, "line_width")) {
-    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(style, "line_width"), option::kLineWidth));
-    out.lineWidth = v;
-  }
-  if (hasKey(style, "font_size")) {
-    const Node node = Reader::child(style, "font_size");
-    ROTVIZ_TRY(length(r, node));
-    const double pt = *parseLengthPoints(node.value.get<std::string>());
-    if (pt < option::kMinFontSizePt || pt > option::kMaxFontSizePt) {
-      return r.expected(node, "a font size of 1pt to 500pt");
-    }
-    out.fontSizePt = pt;
-  }
-  if (hasKey(style, "font_scale")) {
-    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(style, "font_scale"), option::kFontScale));
-    out.fontScale = v;
-  }
-  return {};
-}
-
-// "animation": frames, holds, fps, easing, loop and orbit.
-Result<void> readAnimation(const Reader& r, const Node& animation, SceneFile::Animation& out) {
-  ROTVIZ_TRY(r.keysOf(animation, kAnimationKeys));
-  const auto count = [&](const char* key, const NumericOption& option,
-                         std::optional<int>& into) -> Result<void> {
-    if (hasKey(animation, key)) {
-      ROTVIZ_TRY_ASSIGN(int v, r.integerIn(Reader::child(animation, key), option));
-      into = v;
-    }
-    return {};
-  };
-  for (const auto& [key, option, field] :
-       {std::tuple<const char*, NumericOption, std::optional<int>*>{"frames", option::kFrames,
-                                                                    &out.frames},
-        {"hold_start", option::kHoldStart, &out.holdStart},
-        {"hold_end", option::kHoldEnd, &out.holdEnd}}) {
-    ROTVIZ_TRY(count(key, option, *field));
-  }
-  if (hasKey(animation, "fps")) {
-    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(animation, "fps"), option::kFps));
-    out.fps = v;
-  }
-  if (hasKey(animation, "easing")) {
-    const Node node = Reader::child(animation, "easing");
-    Result<std::string> s = r.string(node);
-    Result<Easing> e = s ? parseEasing(*s) : Result<Easing>(Error{""});
-    if (!e) {
-      return r.expected(node, "\"linear\" or \"smooth\"");
-    }
-    out.easing = *e;
-  }
-  if (hasKey(animation, "loop")) {
-    ROTVIZ_TRY_ASSIGN(bool b, r.boolean(Reader::child(animation, "loop")));
-    out.loop = b;
-  }
-  if (hasKey(animation, "orbit")) {
-    ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(animation, "orbit"), option::kOrbit));
-    out.orbitDeg = v;
-  }
-  return {};
 }
 
 Result<SceneFile> readScene(const json& root, const std::string& name, const std::string& folder,
@@ -448,16 +229,16 @@ Result<SceneFile> readNode(const Reader& r, const Node& top, const std::string& 
     }
   }
   if (has(top, "image")) {
-    ROTVIZ_TRY(readImage(r, Reader::child(top, "image"), scene.image));
+    ROTVIZ_TRY(readGroup(r, Reader::child(top, "image"), imageFields(), scene.image));
   }
   if (has(top, "camera")) {
-    ROTVIZ_TRY(readCamera(r, Reader::child(top, "camera"), scene.camera));
+    ROTVIZ_TRY(readGroup(r, Reader::child(top, "camera"), cameraFields(), scene.camera));
   }
   if (has(top, "style")) {
-    ROTVIZ_TRY(readStyle(r, Reader::child(top, "style"), scene.style));
+    ROTVIZ_TRY(readGroup(r, Reader::child(top, "style"), styleFields(), scene.style));
   }
   if (has(top, "animation")) {
-    ROTVIZ_TRY(readAnimation(r, Reader::child(top, "animation"), scene.animation));
+    ROTVIZ_TRY(readGroup(r, Reader::child(top, "animation"), animationFields(), scene.animation));
   }
   return scene;
 }
@@ -571,10 +352,10 @@ const std::vector<std::string>& sceneKeys() {
     add("figure", kFigureKeys);
     add("mesh", kMeshKeys);
     add("labels", kLabelKeys);
-    add("image", kImageKeys);
-    add("camera", kCameraKeys);
-    add("style", kStyleKeys);
-    add("animation", kAnimationKeys);
+    add("image", imageFields().keys());
+    add("camera", cameraFields().keys());
+    add("style", styleFields().keys());
+    add("animation", animationFields().keys());
     return out;
   }();
   return keys;

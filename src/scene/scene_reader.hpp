@@ -221,15 +221,6 @@ inline const std::vector<std::string> kObjectKeys = {
 inline const std::vector<std::string> kRotationKeys = {
     "axis", "angle",          "sigma",  "improper", "from",
     "to",   "half_turn_axis", "matrix", "quat",     "euler"};
-inline const std::vector<std::string> kImageKeys = {
-    "size", "width", "height", "dpi", "samples", "background", "compression", "crop", "margin"};
-inline const std::vector<std::string> kCameraKeys = {"view", "projection", "margin", "fov",
-                                                     "eye",  "target",     "up"};
-inline const std::vector<std::string> kStyleKeys = {"theme", "font_scale", "font_size",
-                                                    "line_width"};
-inline const std::vector<std::string> kAnimationKeys = {"frames", "fps",  "hold_start", "hold_end",
-                                                        "easing", "loop", "orbit"};
-
 // A colour: a name, "#RRGGBB[AA]", or [r, g, b(, a)] in 0..1 (what --print-scene writes,
 // exactly); "transparent" too where `transparent` allows it.
 Result<Color> colour(const Reader& r, const Node& node, bool transparent);

@@ -1,0 +1,357 @@
+#include "setting_fields.hpp"
+
+#include <cstdio>
+#include <type_traits>
+#include <utility>
+
+#include "rotviz/base/limits.hpp"
+#include "rotviz/scene/settings_json.hpp"
+
+namespace rotviz::scene_reader {
+namespace {
+
+using Image = Settings::Image;
+using Camera = Settings::Camera;
+using Style = Settings::Style;
+using Animation = Settings::Animation;
+
+// A row of one value: `read(r, node)` gives it (or the error), `write(json, value)` writes it
+// after its key.
+template <typename Group, typename T, typename Read, typename Write>
+Field<Group> valueField(std::string key, std::string flag, std::optional<T> Group::*member,
+                        Read read, Write write) {
+  return {key, std::move(flag),
+          [member, read](const Reader& r, const Node& node, Group& out) -> Result<void> {
+            ROTVIZ_TRY_ASSIGN(T v, read(r, node));
+            out.*member = std::move(v);
+            return {};
+          },
+          [key, member, write](JsonWriter& json, const Group& in) {
+            if (const std::optional<T>& v = in.*member) {
+              write(json.key(key), *v);
+            }
+          }};
+}
+
+// A number within `option`'s range (a whole one for an int); its flag is the option's.
+template <typename Group, typename T>
+Field<Group> rangedField(std::string key, std::optional<T> Group::*member,
+                         const NumericOption& option) {
+  constexpr bool kWhole = std::is_same_v<T, int>;
+  return valueField(
+      std::move(key), std::string(option.flag), member,
+      [&option](const Reader& r, const Node& node) -> Result<T> {
+        if constexpr (kWhole) {
+          return r.integerIn(node, option);
+        } else {
+          return r.numberIn(node, option);
+        }
+      },
+      [](JsonWriter& json, T v) {
+        if constexpr (kWhole) {
+          json.integer(v);
+        } else {
+          json.number(v);
+        }
+      });
+}
+
+template <typename Group>
+Field<Group> booleanField(std::string key, std::string flag, std::optional<bool> Group::*member) {
+  return valueField(
+      std::move(key), std::move(flag), member,
+      [](const Reader& r, const Node& node) { return r.boolean(node); },
+      [](JsonWriter& json, bool v) { json.boolean(v); });
+}
+
+template <typename Group>
+Field<Group> vectorField(std::string key, std::string flag,
+                         std::optional<Eigen::Vector3d> Group::*member) {
+  return valueField(
+      std::move(key), std::move(flag), member,
+      [](const Reader& r, const Node& node) { return r.vector3(node); },
+      [](JsonWriter& json, const Eigen::Vector3d& v) { json.vector(v); });
+}
+
+// One of the names `parse` takes (`expected` lists them) and `name` gives.
+template <typename Group, typename T>
+Field<Group> choiceField(std::string key, std::string flag, std::optional<T> Group::*member,
+                         std::function<Result<T>(std::string_view)> parse,
+                         std::function<std::string(const T&)> name, std::string expected) {
+  return valueField(
+      std::move(key), std::move(flag), member,
+      [parse, expected](const Reader& r, const Node& node) -> Result<T> {
+        Result<T> v =
+            node.value.is_string() ? parse(node.value.get<std::string>()) : Result<T>(Error{""});
+        if (!v) {
+          return r.expected(node, expected);
+        }
+        return v;
+      },
+      [name](JsonWriter& json, const T& v) { json.string(name(v)); });
+}
+
+// A length ("3.3in"; zero too where `zero`), kept in units of which an inch holds `perInch` and
+// written in `unit`; at most `high` of those units, as `range` says.
+template <typename Group>
+Field<Group> lengthField(std::string key, std::string flag, std::optional<double> Group::*member,
+                         double perInch, std::string unit, bool zero, double high,
+                         std::string range) {
+  return valueField(
+      std::move(key), std::move(flag), member,
+      [=](const Reader& r, const Node& node) -> Result<double> {
+        ROTVIZ_TRY_ASSIGN(double inches, length(r, node, zero));
+        if (inches * perInch > high) {
+          return r.expected(node, range);
+        }
+        return inches * perInch;
+      },
+      [unit](JsonWriter& json, double v) { json.string(Reader::text(v) + unit); });
+}
+
+Result<std::string> parseCompression(std::string_view text) {
+  if (text == "fast" || text == "default" || text == "small") {
+    return std::string(text);
+  }
+  return Error{""};
+}
+
+// "size": "WxH" or [W, H], in pixels.
+Field<Image> sizeField() {
+  const auto read = [](const Reader& r, const Node& size, Image& out) -> Result<void> {
+    int w = 0;
+    int h = 0;
+    if (size.value.is_string()) {
+      char x = 0;
+      char rest = 0;
+      if (std::sscanf(size.value.get<std::string>().c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 ||
+          (x != 'x' && x != 'X')) {
+        return r.expected(size, "\"WxH\" or [W, H]");
+      }
+    } else if (size.value.is_array() && size.value.size() == 2) {
+      Result<int> rw = r.integerIn(Reader::item(size, 0), 1, kMaxImageSide);
+      Result<int> rh = r.integerIn(Reader::item(size, 1), 1, kMaxImageSide);
+      if (!rw || !rh) {
+        return rw ? rh.error() : rw.error();
+      }
+      w = *rw;
+      h = *rh;
+    } else {
+      return r.expected(size, "\"WxH\" or [W, H]");
+    }
+    if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide) {
+      return r.expected(size, "a width and height within 1.." + std::to_string(kMaxImageSide));
+    }
+    out.width = w;
+    out.height = h;
+    return {};
+  };
+  const auto write = [](JsonWriter& json, const Image& in) {
+    if (in.width && in.height) {
+      json.key("size").string(std::to_string(*in.width) + "x" + std::to_string(*in.height));
+    }
+  };
+  return {"size", "--size", read, write};
+}
+
+// "background": a colour, or "transparent"; written as [r, g, b, a].
+Field<Image> backgroundField() {
+  return valueField(
+      "background", "--background", &Image::background,
+      [](const Reader& r, const Node& node) { return colour(r, node, true); },
+      [](JsonWriter& json, const Color& c) {
+        json.vector(Eigen::Vector4d(double(c.r), double(c.g), double(c.b), double(c.a)));
+      });
+}
+
+// "view": [azimuth, elevation] in degrees.
+Field<Camera> viewField() {
+  const auto read = [](const Reader& r, const Node& view, Camera& out) -> Result<void> {
+    if (!view.value.is_array() || view.value.size() != 2) {
+      return r.expected(view, "[azimuth, elevation] in degrees");
+    }
+    Result<double> az = r.number(Reader::item(view, 0));
+    Result<double> el = r.numberIn(Reader::item(view, 1), -90.0, 90.0);
+    if (!az || !el) {
+      return az ? el.error() : az.error();
+    }
+    out.azimuthDeg = *az;
+    out.elevationDeg = *el;
+    return {};
+  };
+  const auto write = [](JsonWriter& json, const Camera& in) {
+    if (in.azimuthDeg && in.elevationDeg) {
+      json.key("view").vector(Eigen::Vector2d(*in.azimuthDeg, *in.elevationDeg));
+    }
+  };
+  return {"view", "--view", read, write};
+}
+
+// "projection": "perspective" or "orthographic".
+Field<Camera> projectionField() {
+  const auto read = [](const Reader& r, const Node& node, Camera& out) -> Result<void> {
+    Result<std::string> s = r.string(node);
+    if (!s || (*s != "perspective" && *s != "orthographic")) {
+      return r.expected(node, "\"perspective\" or \"orthographic\"");
+    }
+    out.orthographic = *s == "orthographic";
+    return {};
+  };
+  const auto write = [](JsonWriter& json, const Camera& in) {
+    if (in.orthographic) {
+      json.key("projection").string(*in.orthographic ? "orthographic" : "perspective");
+    }
+  };
+  return {"projection", "--ortho", read, write};
+}
+
+// "font_size": a length, kept in TeX points, within 1pt..500pt.
+Field<Style> fontSizeField() {
+  const auto read = [](const Reader& r, const Node& node, Style& out) -> Result<void> {
+    ROTVIZ_TRY(length(r, node));
+    const double pt = *parseLengthPoints(node.value.get<std::string>());
+    if (pt < option::kMinFontSizePt || pt > option::kMaxFontSizePt) {
+      return r.expected(node, "a font size of 1pt to 500pt");
+    }
+    out.fontSizePt = pt;
+    return {};
+  };
+  const auto write = [](JsonWriter& json, const Style& in) {
+    if (in.fontSizePt) {
+      json.key("font_size").string(Reader::text(*in.fontSizePt) + "pt");
+    }
+  };
+  return {"font_size", "--font-size", read, write};
+}
+
+// A size given as a length needs its width; pixels and a length are one or the other.
+Result<void> checkImage(const Reader& r, const Node& image, const Image& out) {
+  if (out.widthInches && out.width) {
+    return r.expected(Reader::child(image, "width"),
+                      "either \"size\" (pixels) or \"width\" (a length), not both");
+  }
+  if (out.heightInches && !out.widthInches) {
+    return r.expected(Reader::child(image, "height"), "a \"width\" beside it");
+  }
+  return {};
+}
+
+// An eye with its target and up, or a view: one of them, and an eye that sees.
+Result<void> checkCamera(const Reader& r, const Node& camera, const Camera& out) {
+  if ((out.target || out.up) && !out.eye) {
+    return r.error(camera, "target and up go with eye (an explicit camera)");
+  }
+  if (out.eye) {
+    const Eigen::Vector3d target = out.target.value_or(Eigen::Vector3d::Zero());
+    const Eigen::Vector3d up = out.up.value_or(Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d look = target - *out.eye;
+    if (look.norm() == 0.0) {
+      return r.error(Reader::child(camera, "eye"), "the eye is at the target");
+    }
+    if (look.normalized().cross(up).norm() < 1e-6) {
+      return r.error(camera, "up is along the line of sight");
+    }
+    if (out.azimuthDeg) {
+      return r.error(Reader::child(camera, "view"), "conflicts with eye: give one of them");
+    }
+  }
+  return {};
+}
+
+template <typename Group>
+void writeFields(JsonWriter& json, const GroupFields<Group>& group, const Group& in) {
+  json.key(group.name).beginObject();
+  for (const Field<Group>& field : group.fields) {
+    field.write(json, in);
+  }
+  json.endObject();
+}
+
+std::string same(const std::string& text) {
+  return text;
+}
+
+}  // namespace
+
+const GroupFields<Image>& imageFields() {
+  static const GroupFields<Image> group{
+      "image",
+      {sizeField(),
+       lengthField<Image>("width", "--width", &Image::widthInches, 1.0, "in", false,
+                          option::kMaxLengthInches, "a length of at most 200in"),
+       lengthField<Image>("height", "--height", &Image::heightInches, 1.0, "in", false,
+                          option::kMaxLengthInches, "a length of at most 200in"),
+       rangedField<Image, double>("dpi", &Image::dpi, option::kDpi),
+       rangedField<Image, int>("samples", &Image::samples, option::kSamples), backgroundField(),
+       choiceField<Image, std::string>("compression", "--compression", &Image::compression,
+                                       parseCompression, same,
+                                       "\"fast\", \"default\" or \"small\""),
+       booleanField<Image>("crop", "--crop", &Image::crop),
+       lengthField<Image>("margin", "--margin", &Image::cropMarginPt, 72.0, "bp", true,
+                          option::kMaxCropMarginBp, "a margin of at most 10in")},
+      checkImage};
+  return group;
+}
+
+const GroupFields<Camera>& cameraFields() {
+  static const GroupFields<Camera> group{
+      "camera",
+      {viewField(), vectorField<Camera>("eye", "", &Camera::eye),
+       vectorField<Camera>("target", "", &Camera::target),
+       vectorField<Camera>("up", "", &Camera::up), projectionField(),
+       rangedField<Camera, double>("margin", &Camera::margin, option::kMargin),
+       rangedField<Camera, double>("fov", &Camera::fovDeg, option::kFov)},
+      checkCamera};
+  return group;
+}
+
+const GroupFields<Style>& styleFields() {
+  static const GroupFields<Style> group{
+      "style",
+      {choiceField<Style, Theme>("theme", "--theme", &Style::theme, parseTheme, themeName,
+                                 "\"document\", \"dark\" or \"print\""),
+       rangedField<Style, double>("font_scale", &Style::fontScale, option::kFontScale),
+       fontSizeField(),
+       rangedField<Style, double>("line_width", &Style::lineWidth, option::kLineWidth)},
+      {}};
+  return group;
+}
+
+const GroupFields<Animation>& animationFields() {
+  static const GroupFields<Animation> group{
+      "animation",
+      {rangedField<Animation, int>("frames", &Animation::frames, option::kFrames),
+       rangedField<Animation, double>("fps", &Animation::fps, option::kFps),
+       rangedField<Animation, int>("hold_start", &Animation::holdStart, option::kHoldStart),
+       rangedField<Animation, int>("hold_end", &Animation::holdEnd, option::kHoldEnd),
+       choiceField<Animation, Easing>(
+           "easing", "--easing", &Animation::easing,
+           [](std::string_view text) { return parseEasing(std::string(text)); },
+           [](const Easing& e) { return std::string(e == Easing::Smooth ? "smooth" : "linear"); },
+           "\"linear\" or \"smooth\""),
+       booleanField<Animation>("loop", "--loop", &Animation::loop),
+       rangedField<Animation, double>("orbit", &Animation::orbitDeg, option::kOrbit)},
+      {}};
+  return group;
+}
+
+}  // namespace rotviz::scene_reader
+
+namespace rotviz {
+
+using scene_reader::writeFields;
+
+void writeGroup(JsonWriter& json, const Settings::Image& image) {
+  writeFields(json, scene_reader::imageFields(), image);
+}
+void writeGroup(JsonWriter& json, const Settings::Camera& camera) {
+  writeFields(json, scene_reader::cameraFields(), camera);
+}
+void writeGroup(JsonWriter& json, const Settings::Style& style) {
+  writeFields(json, scene_reader::styleFields(), style);
+}
+void writeGroup(JsonWriter& json, const Settings::Animation& animation) {
+  writeFields(json, scene_reader::animationFields(), animation);
+}
+
+}  // namespace rotviz
