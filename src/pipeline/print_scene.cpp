@@ -279,6 +279,9 @@ Settings::Style printedStyle(const ResolvedScene& in) {
     style.fontSizePt = in.render.fontSizePt;
   }
   style.lineWidth = in.lineWidth;
+  if (!in.casing) {
+    style.casing = false;
+  }
   return style;
 }
 

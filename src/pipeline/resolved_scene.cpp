@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/scene/animation.hpp"
+#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/values.hpp"
 
@@ -160,6 +160,7 @@ Result<ResolvedScene> resolveFigure(const SceneFile& file, const Settings& setti
     options.camera.up = camera.up.value_or(Eigen::Vector3d::UnitZ());
   }
   out.lineWidth = s.style.lineWidth.value_or(option::kLineWidth.fallback);
+  out.casing = s.style.casing.value_or(true);
   options.outlinePx *= out.lineWidth;
   options.camera.fovYDeg = camera.fovDeg.value_or(option::kFov.fallback);
   options.fontScale = s.style.fontScale.value_or(option::kFontScale.fallback);
@@ -304,6 +305,9 @@ Figure sceneFigure(const ResolvedScene& in) {
   }
   scaleLines(figure, in.lineWidth);
   makeLegible(figure, in.figure.theme);
+  if (!in.casing) {
+    figure.casing = Color{0.0f, 0.0f, 0.0f, 0.0f};  // none
+  }
   return figure;
 }
 
@@ -364,6 +368,9 @@ Figure sceneFrame(const ResolvedScene& in, double t) {
   }
   scaleLines(figure, in.lineWidth);
   makeLegible(figure, in.figure.theme);
+  if (!in.casing) {
+    figure.casing = Color{0.0f, 0.0f, 0.0f, 0.0f};  // none
+  }
   return figure;
 }
 

@@ -312,7 +312,8 @@ const GroupFields<Style>& styleFields() {
                                  "\"document\", \"dark\" or \"print\""),
        rangedField<Style, double>("font_scale", &Style::fontScale, option::kFontScale),
        fontSizeField(),
-       rangedField<Style, double>("line_width", &Style::lineWidth, option::kLineWidth)},
+       rangedField<Style, double>("line_width", &Style::lineWidth, option::kLineWidth),
+       booleanField<Style>("casing", "", &Style::casing)},
       {}};
   return group;
 }

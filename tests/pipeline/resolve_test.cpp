@@ -231,6 +231,25 @@ TEST(Resolve, OverridesReachEveryPanel) {
   fs::remove_all(folder);
 }
 
+// style.casing: false draws the arrows and arcs without their rim, in a panel too, and a panel
+// may turn it back on; the printed scene says it only where it is off.
+TEST(Resolve, CasingOffDrawsNoRim) {
+  EXPECT_GT(sceneFigure(resolved(sceneOf("{}"))).casing.a, 0.0f);
+  const ResolvedScene scene = resolved(
+      sceneOf(R"({"style": {"casing": false}, "panels": [{}, {"style": {"casing": true}}]})"));
+  ASSERT_EQ(scene.panels.size(), 2u);
+  EXPECT_EQ(sceneFigure(scene.panels[0]).casing.a, 0.0f);
+  EXPECT_GT(sceneFigure(scene.panels[1]).casing.a, 0.0f);
+  const ResolvedScene alone = resolved(sceneOf(R"({"style": {"casing": false}})"));
+  EXPECT_EQ(sceneFigure(alone).casing.a, 0.0f);
+  Result<std::string> printed = printScene(alone, {});
+  ASSERT_TRUE(printed);
+  EXPECT_NE(printed->find("\"casing\": false"), std::string::npos);
+  Result<std::string> plain = printScene(resolved(sceneOf("{}")), {});
+  ASSERT_TRUE(plain);
+  EXPECT_EQ(plain->find("casing"), std::string::npos);
+}
+
 // A panel takes each key it does not give from the top level; where the eye is (a view, or an
 // eye with its target and up) is one unit, and so are the built-in labels' object. A "mesh"
 // object without a file is the wedge, and a panel's file shows over a top level's false.

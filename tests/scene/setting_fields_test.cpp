@@ -109,6 +109,9 @@ Settings::Style randomStyle(Rng& rng) {
   if (coin(rng)) {
     style.lineWidth = within(rng, option::kLineWidth);
   }
+  if (coin(rng)) {
+    style.casing = coin(rng);
+  }
   return style;
 }
 

@@ -70,6 +70,7 @@ struct ResolvedScene {
   std::string manifest;            // empty: none
   std::optional<SceneFile> scene;  // the file it was read from, if any
   double lineWidth = 1.0;          // style.line_width
+  bool casing = true;              // style.casing
   // Each panel of a multi-panel scene as it is drawn: panelScene's settings with the overrides
   // over them, and the whole figure's image (its samples, background and dpi).
   std::vector<ResolvedScene> panels;

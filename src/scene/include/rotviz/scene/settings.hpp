@@ -58,8 +58,9 @@ struct Settings {
     std::optional<double> fontScale;
     std::optional<double> fontSizePt;  // "font_size": a length, in TeX points
     std::optional<double> lineWidth;   // a factor on every line's thickness
+    std::optional<bool> casing;        // the dark rim round each arrow and arc
 
-    auto values() { return std::tie(theme, fontScale, fontSizePt, lineWidth); }
+    auto values() { return std::tie(theme, fontScale, fontSizePt, lineWidth, casing); }
   };
   struct Animation {
     std::optional<int> frames;
