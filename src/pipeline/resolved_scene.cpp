@@ -191,8 +191,8 @@ Result<ResolvedScene> resolveFigure(const SceneFile& file, const Settings& setti
   if (out.figure.showMesh && s.meshFile && !s.meshFile->empty()) {
     Result<std::shared_ptr<const MeshData>> mesh = meshes.load(*s.meshFile);
     if (!mesh) {
-      return Error{(overrides.meshFile ? "--mesh: " : file.name + ": mesh: ") +
-                   mesh.error().message};
+      return overrides.meshFile ? Error{"--mesh: " + mesh.error().message}
+                                : errorAt(file.name, "mesh", mesh.error().message);
     }
     out.figure.mesh = *mesh;
   }
@@ -229,20 +229,19 @@ Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index,
   cell.manifest.clear();
   Result<ResolvedScene> resolved = resolveFigure(panel, settings, cell, meshes);
   if (!resolved) {
-    // Named once: the file, then the panel (unless the message's key already is the panel's).
-    const std::string file = scene.name + ": ";
-    const std::string at = "panels[" + std::to_string(index) + "]";
-    Error error = resolved.error();
-    if (error.message.starts_with(file + "panels[")) {
+    // Named once: the file, then the panel, then the value in it (unless the error names the
+    // panel already, as a panel's object does).
+    const Error& error = resolved.error();
+    const bool inFile = error.file == scene.name && !error.what.empty();
+    if (inFile && error.key.starts_with("panels[")) {
       return error;
     }
-    if (error.message.starts_with(file)) {
-      error.message.erase(0, file.size());
-    }
-    error.message = file + at + ": " + error.message;
-    error.file = scene.name;
-    error.key = error.key.empty() ? at : at + "." + error.key;
-    return error;
+    const std::string at = "panels[" + std::to_string(index) + "]";
+    Error named =
+        errorAt(scene.name, at,
+                inFile ? (error.key.empty() ? "" : error.key + ": ") + error.what : error.message);
+    named.key = error.key.empty() ? at : at + "." + error.key;
+    return named;
   }
   // Its samples are the whole figure's already (a panel has no image keys); its background
   // and dpi would follow its own theme and font size, so they are taken from the whole figure.

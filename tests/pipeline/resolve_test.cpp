@@ -175,6 +175,16 @@ TEST(Resolve, ErrorsNameTheOverrideOrTheFile) {
   ASSERT_FALSE(scene.ok());
   EXPECT_EQ(scene.error().message.rfind("fig.json: panels[1].objects[0].file: ", 0), 0u)
       << scene.error().message;
+  // A panel's body: the file, the panel, then its key, each named once.
+  const SceneFile body =
+      sceneOf(R"({"panels": [{}, {"mesh": "absent.obj"}]})", fs::temp_directory_path());
+  scene = resolveScene(&body, Overrides{}, meshStore());
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(scene.error().message.rfind("fig.json: panels[1]: mesh: ", 0), 0u)
+      << scene.error().message;
+  EXPECT_EQ(scene.error().message.find("fig.json", 1), std::string::npos) << scene.error().message;
+  EXPECT_EQ(scene.error().file, "fig.json");
+  EXPECT_EQ(scene.error().key, "panels[1].mesh");
 }
 
 TEST(Resolve, PanelsInheritWhatTheyDoNotGive) {

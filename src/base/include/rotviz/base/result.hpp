@@ -24,11 +24,14 @@ struct Error {
   std::string key{};
   int line = 0;
   int column = 0;
+  // What is wrong without where it is, for an error of a file's value (errorAt): a caller that
+  // puts the value somewhere else (a panel of a scene) names it anew from file, key and what.
+  std::string what{};
 };
 
 // An error in the value at `key` of `file`: "FILE: KEY: WHAT" ("FILE: WHAT" without a key).
 inline Error errorAt(const std::string& file, const std::string& key, const std::string& what) {
-  return Error{file + ": " + (key.empty() ? "" : key + ": ") + what, file, key};
+  return Error{file + ": " + (key.empty() ? "" : key + ": ") + what, file, key, 0, 0, what};
 }
 
 template <typename T>
