@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "rotation_options.hpp"
-#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
+#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/scene/options.hpp"
 
 namespace rotviz::cli {

@@ -21,7 +21,6 @@
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/comparison.hpp"
-#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/pipeline/override_flags.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
@@ -31,6 +30,7 @@
 #include "rotviz/pipeline/still.hpp"
 #include "rotviz/render/context.hpp"
 #include "rotviz/render/vector.hpp"
+#include "rotviz/scene/json_writer.hpp"
 #include "rotviz/scene/values.hpp"
 
 namespace py = pybind11;

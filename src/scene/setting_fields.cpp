@@ -80,7 +80,7 @@ Field<Group> choiceField(std::string key, std::string flag, std::optional<T> Gro
                          std::function<std::string(const T&)> name, std::string expected) {
   return valueField(
       std::move(key), std::move(flag), member,
-      [parse, expected](const Reader& r, const Node& node) -> Result<T> {
+      [parse, expected = std::move(expected)](const Reader& r, const Node& node) -> Result<T> {
         Result<T> v =
             node.value.is_string() ? parse(node.value.get<std::string>()) : Result<T>(Error{""});
         if (!v) {
@@ -91,22 +91,30 @@ Field<Group> choiceField(std::string key, std::string flag, std::optional<T> Gro
       [name](JsonWriter& json, const T& v) { json.string(name(v)); });
 }
 
-// A length ("3.3in"; zero too where `zero`), kept in units of which an inch holds `perInch` and
-// written in `unit`; at most `high` of those units, as `range` says.
+// How a length is kept: in units of which an inch holds `perInch`, written with `unit`; zero
+// allowed where `zero`; at most `high` of those units, as `range` says.
+struct LengthIn {
+  double perInch;
+  std::string unit;
+  bool zero;
+  double high;
+  std::string range;
+};
+
+// A length ("3.3in").
 template <typename Group>
 Field<Group> lengthField(std::string key, std::string flag, std::optional<double> Group::*member,
-                         double perInch, std::string unit, bool zero, double high,
-                         std::string range) {
+                         const LengthIn& in) {
   return valueField(
       std::move(key), std::move(flag), member,
-      [=](const Reader& r, const Node& node) -> Result<double> {
-        ROTVIZ_TRY_ASSIGN(double inches, length(r, node, zero));
-        if (inches * perInch > high) {
-          return r.expected(node, range);
+      [in](const Reader& r, const Node& node) -> Result<double> {
+        ROTVIZ_TRY_ASSIGN(double inches, length(r, node, in.zero));
+        if (inches * in.perInch > in.high) {
+          return r.expected(node, in.range);
         }
-        return inches * perInch;
+        return inches * in.perInch;
       },
-      [unit](JsonWriter& json, double v) { json.string(Reader::text(v) + unit); });
+      [unit = in.unit](JsonWriter& json, double v) { json.string(Reader::text(v) + unit); });
 }
 
 Result<std::string> parseCompression(std::string_view text) {
@@ -274,21 +282,22 @@ std::string same(const std::string& text) {
 }  // namespace
 
 const GroupFields<Image>& imageFields() {
+  // The size in inches (length() bounds it already); the crop's margin in big points.
+  static const LengthIn kInches{1.0, "in", false, option::kMaxLengthInches,
+                                "a length of at most 200in"};
+  static const LengthIn kBigPoints{72.0, "bp", true, option::kMaxCropMarginBp,
+                                   "a margin of at most 10in"};
   static const GroupFields<Image> group{
       "image",
-      {sizeField(),
-       lengthField<Image>("width", "--width", &Image::widthInches, 1.0, "in", false,
-                          option::kMaxLengthInches, "a length of at most 200in"),
-       lengthField<Image>("height", "--height", &Image::heightInches, 1.0, "in", false,
-                          option::kMaxLengthInches, "a length of at most 200in"),
+      {sizeField(), lengthField<Image>("width", "--width", &Image::widthInches, kInches),
+       lengthField<Image>("height", "--height", &Image::heightInches, kInches),
        rangedField<Image, double>("dpi", &Image::dpi, option::kDpi),
        rangedField<Image, int>("samples", &Image::samples, option::kSamples), backgroundField(),
        choiceField<Image, std::string>("compression", "--compression", &Image::compression,
                                        parseCompression, same,
                                        "\"fast\", \"default\" or \"small\""),
        booleanField<Image>("crop", "--crop", &Image::crop),
-       lengthField<Image>("margin", "--margin", &Image::cropMarginPt, 72.0, "bp", true,
-                          option::kMaxCropMarginBp, "a margin of at most 10in")},
+       lengthField<Image>("margin", "--margin", &Image::cropMarginPt, kBigPoints)},
       checkImage};
   return group;
 }
