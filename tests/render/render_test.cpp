@@ -550,6 +550,31 @@ TEST_F(RenderTest, RejectsOverlongLabels) {
       << accented.error().message;
 }
 
+// The framing of a frame that a plan did not draw is a programmer's error, kept in release
+// builds too: the process stops, naming it.
+TEST_F(RenderTest, AFramingOfAFrameNotPlannedStopsTheProcess) {
+  const int frames = 20;
+  const Composition rotation = rotationOf({"axis=0,0,1;angle=170"});
+  const auto figureAt = [&](int k) {
+    return buildAnimationFrame(rotation, FigureOptions{}, k / (frames - 1.0));
+  };
+  RenderOptions options;
+  options.width = 160;
+  options.height = 120;
+  const auto orbit = [&](int k) {
+    Camera camera = options.camera;
+    camera.azimuthDeg += 360.0 * k / frames;
+    return camera;
+  };
+  Result<SequencePlan> shard = renderer_->plan(frames, figureAt, orbit, options, {frames - 1, 7});
+  ASSERT_TRUE(shard.ok());
+  EXPECT_NE(shard->framing(7).view, shard->framing(frames - 1).view);
+  // Re-run in a child of its own (which runs this test again up to here): this process draws
+  // on llvmpipe's threads. So the plan is short: a long one would be planned twice.
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_DEATH((void)shard->framing(8), "a frame not planned");
+}
+
 // Planning a long sequence: the framing sees at most kFramingSamples frames spread evenly (the
 // first and the last among them), a frame's framing does not depend on which frames a run
 // draws, and every point of every frame stays inside the image although only samples were seen.
@@ -585,9 +610,6 @@ TEST_F(RenderTest, LongSequencesAreFramedFromEvenlySpreadSamples) {
     EXPECT_EQ(all->framing(k).view, shard->framing(k).view) << "frame " << k;
     EXPECT_EQ(all->framing(k).projection, shard->framing(k).projection) << "frame " << k;
   }
-  // Re-run in a child of its own: this process draws on llvmpipe's threads.
-  GTEST_FLAG_SET(death_test_style, "threadsafe");
-  EXPECT_DEATH((void)shard->framing(8), "a frame not planned");
 
   for (const bool moving : {false, true}) {
     Result<SequencePlan> plan =

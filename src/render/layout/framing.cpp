@@ -19,6 +19,13 @@ constexpr double kPi = std::numbers::pi;
 // Label glyphs are this fraction of the image height at fontScale 1.
 constexpr double kFontFraction = 0.034;
 
+// Row `row` of m · (p, 1), summed in the order Eigen sums its fixed-size product (column by
+// column, the last column added last), so that it has the same bits. Written out for the
+// camera fit's loops over every point, where the template product is not inlined.
+double rowTimes(const Eigen::Matrix4d& m, int row, const Eigen::Vector3d& p) {
+  return m(row, 0) * p.x() + m(row, 1) * p.y() + m(row, 2) * p.z() + m(row, 3);
+}
+
 }  // namespace
 
 Eigen::Matrix4d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
@@ -62,8 +69,9 @@ Eigen::Matrix3d alignZ(const Eigen::Vector3d& d) {
 }
 
 Eigen::Vector3d projectNdc(const Eigen::Matrix4d& clipFromWorld, const Eigen::Vector3d& p) {
-  const Eigen::Vector4d clip = clipFromWorld * p.homogeneous();
-  return clip.head<3>() / clip.w();
+  const double w = rowTimes(clipFromWorld, 3, p);
+  return {rowTimes(clipFromWorld, 0, p) / w, rowTimes(clipFromWorld, 1, p) / w,
+          rowTimes(clipFromWorld, 2, p) / w};
 }
 
 Eigen::Vector3d projectNdc(const Framing& f, const Eigen::Vector3d& p, double* w) {
@@ -152,24 +160,46 @@ std::pair<double, double> depthRange(const Eigen::Matrix4d& view,
   double nearest = INFINITY;
   double farthest = 0.0;
   for (const Eigen::Vector3d& p : points) {
-    const double depth = -(view * p.homogeneous()).z();
+    const double depth = -rowTimes(view, 2, p);
     nearest = std::min(nearest, depth);
     farthest = std::max(farthest, depth);
   }
   return {nearest, farthest};
 }
 
+namespace {
+
+Eigen::Matrix4d viewOf(const CameraFit& fit, const Camera& camera) {
+  return lookAt(fit.target + fit.distance * viewDirection(camera), fit.target, viewUp(camera));
+}
+
+Eigen::Matrix4d projectionOf(const CameraFit& fit, const RenderOptions& options,
+                             const Camera& camera, double near, double far) {
+  const double aspect = static_cast<double>(options.width) / options.height;
+  return camera.orthographic ? orthographic(fit.halfHeight * aspect, fit.halfHeight, near, far)
+                             : perspective(camera.fovYDeg * kPi / 180.0, aspect, near, far);
+}
+
+// x and y in NDC; the depth row of clipFromWorld is not read.
+Eigen::Vector2d ndcXY(const Eigen::Matrix4d& clipFromWorld, const Eigen::Vector3d& p) {
+  const double w = rowTimes(clipFromWorld, 3, p);
+  return {rowTimes(clipFromWorld, 0, p) / w, rowTimes(clipFromWorld, 1, p) / w};
+}
+
+Eigen::Vector2d pixelOf(const Eigen::Vector2d& ndc, int width, int height) {
+  return toPixel(Eigen::Vector3d(ndc.x(), ndc.y(), 0.0), width, height);
+}
+
+}  // namespace
+
 Framing framingFor(const CameraFit& fit, const Scene3d& scene, const RenderOptions& options,
                    const Camera& camera) {
-  const double aspect = static_cast<double>(options.width) / options.height;
   Framing f;
-  f.view = lookAt(fit.target + fit.distance * viewDirection(camera), fit.target, viewUp(camera));
+  f.view = viewOf(fit, camera);
   const auto [nearest, farthest] = depthRange(f.view, scene.points);
   const double near = std::max(1e-3 * fit.distance, 0.5 * nearest);
   const double far = std::max(farthest * 1.5, near * 2.0) + scene.radius;
-  f.projection = camera.orthographic
-                     ? orthographic(fit.halfHeight * aspect, fit.halfHeight, near, far)
-                     : perspective(camera.fovYDeg * kPi / 180.0, aspect, near, far);
+  f.projection = projectionOf(fit, options, camera, near, far);
   return f;
 }
 
@@ -183,19 +213,21 @@ CameraFit fitCamera(const Scene3d& scene, const RenderOptions& options, const Ca
   CameraFit fit{scene.center, 1.3 * scene.radius / std::sin(0.5 * fovY) / std::min(1.0, aspect),
                 1.1 * scene.radius / std::min(1.0, aspect)};
   const double fill = 1.0 - options.margin;
-  Framing framing = framingFor(fit, scene, options, camera);
+  // x and y in NDC do not depend on the depth range (only the projection's depth row does), so
+  // the points' depths are left to framingFor's final call: any range frames them alike.
+  Eigen::Matrix4d view = viewOf(fit, camera);
   for (int iteration = 0; iteration < 40; ++iteration) {
     Eigen::AlignedBox2d ndc;
-    const Eigen::Matrix4d clipFromWorld = framing.projection * framing.view;
+    const Eigen::Matrix4d clipFromWorld = projectionOf(fit, options, camera, 1.0, 2.0) * view;
     for (const Eigen::Vector3d& p : scene.points) {
-      ndc.extend(projectNdc(clipFromWorld, p).head<2>());
+      ndc.extend(ndcXY(clipFromWorld, p));
     }
     // Labels unclamped, so that the framing makes room for them.
     for (const LabelExtent& label : scene.labels) {
       const Eigen::Vector4d box =
           labelBox(*label.layout,
-                   LabelSpot{toPixel(projectNdc(clipFromWorld, label.anchor), width, height),
-                             toPixel(projectNdc(clipFromWorld, label.awayFrom), width, height)},
+                   LabelSpot{pixelOf(ndcXY(clipFromWorld, label.anchor), width, height),
+                             pixelOf(ndcXY(clipFromWorld, label.awayFrom), width, height)},
                    fontPx);
       for (const double x : {box[0], box[0] + box[2]}) {
         for (const double y : {box[1], box[1] + box[3]}) {
@@ -208,7 +240,7 @@ CameraFit fitCamera(const Scene3d& scene, const RenderOptions& options, const Ca
     if (center.norm() < 1e-5 && std::abs(need - 1.0) < 1e-5) {
       break;
     }
-    const Eigen::Matrix3d axes = framing.view.block<3, 3>(0, 0);
+    const Eigen::Matrix3d axes = view.block<3, 3>(0, 0);
     const double halfH = camera.orthographic ? fit.halfHeight : fit.distance * tanHalf;
     fit.target += axes.row(0).transpose() * center.x() * halfH * aspect +
                   axes.row(1).transpose() * center.y() * halfH;
@@ -217,7 +249,7 @@ CameraFit fitCamera(const Scene3d& scene, const RenderOptions& options, const Ca
     } else {
       fit.distance = std::max(fit.distance * need, 1.05 * scene.radius + 1e-9);
     }
-    framing = framingFor(fit, scene, options, camera);
+    view = viewOf(fit, camera);
   }
   return fit;
 }

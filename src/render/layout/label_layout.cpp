@@ -58,7 +58,9 @@ Eigen::Vector4d labelBox(const LaidOutLabel& layout, const LabelSpot& spot, doub
   const bool corner = spot.corner;
   Eigen::Vector2d u = anchor - spot.away;
   u = u.norm() < 1.0 ? Eigen::Vector2d(1.0, -1.0).normalized() : Eigen::Vector2d(u.normalized());
-  u = Eigen::Rotation2Dd(spot.turnRad) * u;
+  if (spot.turnRad != 0.0) {  // the camera fit's boxes, of every label many times, turn none
+    u = Eigen::Rotation2Dd(spot.turnRad) * u;
+  }
   const double w = layout.right - layout.left;
   const double h = layout.bottom - layout.top;
   const double gap = 0.35 * fontPx + extraGap;
