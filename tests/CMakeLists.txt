@@ -66,7 +66,8 @@ target_link_libraries(layout_tests PRIVATE rotviz::render_layout rotviz_render_l
 gtest_discover_tests(layout_tests TEST_PREFIX "layout." PROPERTIES LABELS "layout"
                      DISCOVERY_TIMEOUT 60)
 # The vector backend's parts that need no page: hidden surfaces, the crop, the PDF page groups.
-add_executable(vector_unit_tests render/hidden_surface_test.cpp render/page_crop_test.cpp
+add_executable(vector_unit_tests render/hidden_surface_test.cpp render/occlusion_test.cpp
+                                 render/page_crop_test.cpp
                                  render/pdf_page_group_test.cpp)
 target_link_libraries(vector_unit_tests PRIVATE rotviz::render_vector GTest::gtest_main
                                                 rotviz_warnings)

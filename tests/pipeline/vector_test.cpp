@@ -450,6 +450,9 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"transparent", R"({"image": {"background": "transparent"}})"},
         Case{"orthographic", R"({"camera": {"projection": "orthographic", "view": [-60, 30]}})"},
         Case{"dubeau_6_3_1", gallery("dubeau_6_3_1")}, Case{"tseng_sec5", gallery("tseng_sec5")},
+        // A pure reflection: its shafts cross in front of the wedges, where slivers on the shafts'
+        // shared side planes once doubled at each facet, past the hiding's budget.
+        Case{"dubeau_5_2_2", gallery("dubeau_5_2_2")},
         // Two opaque discs in one plane: the later one shows where they overlap, in the PNG as in
         // the PDF (the PNG's depth test left stripes of each, the two tessellations' depths
         // rounding either way).

@@ -11,11 +11,25 @@ namespace rotviz::render {
 namespace {
 
 // The parts of `points` where n·x + d >= −eps (`in`) and <= eps (`out`); either may come out
-// with fewer than three points, which is none.
+// with fewer than three points, which is none. A polygon with no point more than eps beyond
+// one side is wholly on the other: one within eps of the plane is `in` only. (Split into both,
+// a sliver on a plane was copied at each occluder whose side plane it lay on, and the copies
+// doubled from one occluder to the next: millions of pieces from a few hundred.)
 void splitBy(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& n, double d,
              double eps, std::vector<Eigen::Vector3d>& in, std::vector<Eigen::Vector3d>& out) {
   in.clear();
   out.clear();
+  bool above = false;
+  bool below = false;
+  for (const Eigen::Vector3d& p : points) {
+    const double dp = n.dot(p) + d;
+    above = above || dp > eps;
+    below = below || dp < -eps;
+  }
+  if (!below || !above) {
+    (below ? out : in) = points;
+    return;
+  }
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d& p = points[i];
     const Eigen::Vector3d& q = points[(i + 1) % points.size()];
