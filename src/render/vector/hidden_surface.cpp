@@ -552,14 +552,18 @@ Result<std::vector<ViewPrimitive>> paintersOrder(std::vector<ViewPrimitive> prim
   const std::size_t given = primitives.size();
   Tree tree(std::move(primitives), orthographic, scale, budget, apart);
   if (tree.overBudget()) {
-    return Error{"the exact hiding of the vector output would cut the figure's " +
-                 std::to_string(given) + " polygons and lines into more than " +
-                 std::to_string(budget.pieces) + " pieces or take more than " +
-                 std::to_string(budget.tests / 1'000'000) +
-                 " million plane tests, its budget (too many crossing objects): draw it as a "
-                 "PNG, or with fewer objects"};
+    return overBudgetError("cut the figure's " + std::to_string(given) + " polygons and lines",
+                           budget);
   }
   return tree.paint();
+}
+
+Error overBudgetError(const std::string& what, const HidingBudget& budget) {
+  return Error{"the exact hiding of the vector output would " + what + " into more than " +
+               std::to_string(budget.pieces) + " pieces or take more than " +
+               std::to_string(budget.tests / 1'000'000) +
+               " million plane tests, past its budget (too many crossing objects): draw it as a "
+               "PNG, or with fewer objects"};
 }
 
 }  // namespace rotviz::render

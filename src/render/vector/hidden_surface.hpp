@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "rotviz/base/result.hpp"
@@ -57,6 +58,10 @@ struct HidingBudget {
   std::size_t pieces = 1'000'000;
   std::uint64_t tests = 400'000'000;
 };
+
+// The one-line error of a figure whose hiding would pass `budget`; `what` is the work it was
+// given ("cut the figure's 24437 polygons and lines").
+Error overBudgetError(const std::string& what, const HidingBudget& budget);
 
 // Newell's normal of a polygon (not normalised; zero for one without area): its plane's normal
 // even when some of its points nearly coincide.

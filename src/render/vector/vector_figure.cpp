@@ -530,10 +530,9 @@ class FigurePainter {
   // into `polygons`.
   Result<void> paint(std::size_t& polygons) {
     if (occlusion.overBudget()) {
-      return Error{"the exact hiding of the vector output would cut the figure's " +
-                   std::to_string(primitives.size()) +
-                   " polygons against what hides them past its budget (too many crossing "
-                   "objects): draw it as a PNG, or with fewer objects"};
+      return overBudgetError("cut the figure's " + std::to_string(primitives.size()) +
+                                 " polygons against what hides them",
+                             HidingBudget{});
     }
     std::stable_sort(overs.begin(), overs.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -13,6 +13,8 @@
 #include <functional>
 #include <vector>
 
+#include "hidden_surface.hpp"
+
 namespace rotviz::render {
 
 class OcclusionIndex {
@@ -40,15 +42,13 @@ class OcclusionIndex {
            double tolerance, std::vector<Hidden>* hidden,
            std::vector<std::vector<Eigen::Vector3d>>* seen) const;
 
-  // The work every cut may do together before it gives up: the polygons tested against an
-  // occluder's planes (each test a plane against a piece), and the pieces made. Crossing
-  // objects multiply both as they do the hiding's (HidingBudget). Past it, cut hides nothing
-  // more and overBudget() says so: the page is not to be drawn.
-  void setBudget(std::uint64_t tests, std::size_t pieces) {
-    testBudget_ = tests;
-    pieceBudget_ = pieces;
+  // Whether the cuts together passed the hiding's budget (HidingBudget: the pieces made, and
+  // the tests of a piece against an occluder, each candidate looked up counted as one). Crossing
+  // objects multiply both as they do the painting order's. Past it, cut hides nothing more: the
+  // page is not to be drawn, and is refused in seconds.
+  [[nodiscard]] bool overBudget() const {
+    return tests_ > budget_.tests || pieces_ > budget_.pieces;
   }
-  [[nodiscard]] bool overBudget() const { return tests_ > testBudget_ || pieces_ > pieceBudget_; }
 
   // Moves `points` along the lines of sight onto occluder `by`'s plane, then `lift` towards the
   // eye: where it projects, just in front of the occluder. Returns the depth to paint it at
@@ -87,8 +87,7 @@ class OcclusionIndex {
   mutable unsigned stamp_ = 0;
   mutable std::uint64_t tests_ = 0;
   mutable std::size_t pieces_ = 0;
-  std::uint64_t testBudget_ = 2'000'000'000;
-  std::size_t pieceBudget_ = 2'000'000;
+  HidingBudget budget_;
   void index() const;
   [[nodiscard]] Eigen::AlignedBox2i cellsOf(const Eigen::AlignedBox2d& box) const;
 };
