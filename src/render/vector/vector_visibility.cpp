@@ -236,8 +236,20 @@ void OcclusionIndex::cut(const std::vector<Eigen::Vector3d>& polygon, int ownSou
     return occluders_[static_cast<std::size_t>(a)].nearest >
            occluders_[static_cast<std::size_t>(b)].nearest;
   });
-  std::vector<std::vector<Eigen::Vector3d>> pieces{polygon};
-  std::vector<std::vector<Eigen::Vector3d>> next;
+  // Each piece with its box as seen, made once: a piece meets many occluders' boxes.
+  struct Piece {
+    std::vector<Eigen::Vector3d> points;
+    Eigen::AlignedBox2d box;
+  };
+  const auto boxed = [&](std::vector<Eigen::Vector3d> points) {
+    Piece piece{std::move(points), Eigen::AlignedBox2d()};
+    for (const Eigen::Vector3d& p : piece.points) {
+      piece.box.extend(toScreen_(p));
+    }
+    return piece;
+  };
+  std::vector<Piece> pieces{Piece{polygon, box}};
+  std::vector<Piece> next;
   std::vector<Eigen::Vector3d> in;
   std::vector<Eigen::Vector3d> out;
   for (const int k : near) {
@@ -247,19 +259,15 @@ void OcclusionIndex::cut(const std::vector<Eigen::Vector3d>& polygon, int ownSou
     const Occluder& o = occluders_[static_cast<std::size_t>(k)];
     tests_ += pieces.size() * (o.outline.size() + 1);
     next.clear();
-    for (std::vector<Eigen::Vector3d>& piece : pieces) {
-      Eigen::AlignedBox2d pieceBox;
-      for (const Eigen::Vector3d& p : piece) {
-        pieceBox.extend(toScreen_(p));
-      }
-      if (!pieceBox.intersects(o.box)) {
+    for (Piece& piece : pieces) {
+      if (!piece.box.intersects(o.box)) {
         next.push_back(std::move(piece));
         continue;
       }
       // Behind the plane, and inside each sight plane of the outline: what it hides. The
       // pieces cut off on the way stand for the piece only when something is hidden; else the
       // piece goes on whole.
-      std::vector<Eigen::Vector3d> inside = piece;
+      std::vector<Eigen::Vector3d> inside = piece.points;
       std::vector<std::vector<Eigen::Vector3d>> cutOff;
       const auto keepInside = [&](const Eigen::Vector3d& n, double d) {
         splitBy(inside, n, d, eps_, in, out);
@@ -276,7 +284,7 @@ void OcclusionIndex::cut(const std::vector<Eigen::Vector3d>& polygon, int ownSou
       if (any) {
         pieces_ += cutOff.size() + 1;
         for (std::vector<Eigen::Vector3d>& part : cutOff) {
-          next.push_back(std::move(part));
+          next.push_back(boxed(std::move(part)));
         }
         hidden->push_back(Hidden{std::move(inside), k});
       } else {
@@ -285,8 +293,8 @@ void OcclusionIndex::cut(const std::vector<Eigen::Vector3d>& polygon, int ownSou
     }
     pieces.swap(next);
   }
-  for (std::vector<Eigen::Vector3d>& piece : pieces) {
-    seen->push_back(std::move(piece));
+  for (Piece& piece : pieces) {
+    seen->push_back(std::move(piece.points));
   }
 }
 
