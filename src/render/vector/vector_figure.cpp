@@ -148,7 +148,9 @@ void markInnerEdges(std::vector<ViewPrimitive>& primitives, std::size_t first,
     return std::min(ab, ba);
   };
   std::map<Key, std::vector<std::size_t>> uses;
-  std::vector<double> across(primitives.size(), 0.0);
+  // Of primitives[first..] only: a figure's items are marked one by one, and across all of them
+  // the whole list was quadratic (2000 vectors: gigabytes zeroed).
+  std::vector<double> across(primitives.size() - first, 0.0);
   for (std::size_t k = first; k < primitives.size(); ++k) {
     const std::vector<Eigen::Vector3d>& p = primitives[k].points;
     double area = 0.0;
@@ -161,19 +163,19 @@ void markInnerEdges(std::vector<ViewPrimitive>& primitives, std::size_t first,
       longest = std::max(longest, (s - previous).norm());
       previous = s;
     }
-    across[k] = longest > 0.0 ? std::abs(area) / longest : 0.0;
+    across[k - first] = longest > 0.0 ? std::abs(area) / longest : 0.0;
   }
   for (std::size_t k = first; k < primitives.size(); ++k) {
     const std::vector<Eigen::Vector3d>& p = primitives[k].points;
     std::vector<std::uint8_t>& inner = primitives[k].inner;
     inner.assign(p.size(), 0);
-    double width = std::min(kSeamPx, across[k]);
+    double width = std::min(kSeamPx, across[k - first]);
     for (std::size_t e = 0; e < p.size(); ++e) {
       const Key key = keyOf(p[e], p[(e + 1) % p.size()]);
       const std::vector<std::size_t>& sharing = uses[key];
       inner[e] = sharing.size() > 1 ? 1 : 0;
       for (const std::size_t other : sharing) {
-        width = std::min(width, across[other]);
+        width = std::min(width, across[other - first]);
       }
     }
     if (width < kSeamPx) {
