@@ -5,6 +5,7 @@
 #include "rotviz/pipeline/outputs.hpp"
 #include "rotviz/render/layout.hpp"
 #include "rotviz/scene/options.hpp"
+#include "rotviz/scene/setting_flags.hpp"
 #include "rotviz/scene/values.hpp"
 
 namespace rotviz {
@@ -36,16 +37,6 @@ Result<void> setSwitch(Overrides& out, const std::string& /*text*/) {
   return {};
 }
 
-// A length (3.3in, 8.5cm, 85mm, 240pt) in inches.
-Result<void> lengthInto(std::optional<double>& into, const std::string& text) {
-  Result<double> inches = parseLength(text);
-  if (!inches) {
-    return Error{text + ": " + inches.error().message};
-  }
-  into = *inches;
-  return {};
-}
-
 std::vector<OverrideFlag> makeFlags() {
   using O = Overrides;
   using S = const std::string&;
@@ -53,55 +44,25 @@ std::vector<OverrideFlag> makeFlags() {
       {"--width", "LEN",
        "the width in a document's units instead of --size: 3.3in, 8.5cm, 85mm, 240pt; the pixels "
        "are this at --dpi, and the labels 9pt unless --font-size",
-       [](O& o, S t) { return lengthInto(o.image.widthInches, t); }},
+       nullptr},
       {"--height", "LEN",
        "the height with --width (default: the figure's, as high as it needs to fill the width; an "
        "animation's: the width's share of the default size)",
-       [](O& o, S t) { return lengthInto(o.image.heightInches, t); }},
-      {"--dpi", "N", flagHelp(option::kDpi),
-       [](O& o, S t) { return setFrom(o.image.dpi, numberFor(option::kDpi, t)); }},
+       nullptr},
+      {"--dpi", "N", flagHelp(option::kDpi), nullptr},
       {"--font-size", "LEN",
        "the labels' size in a document's units, such as 9pt, at --dpi (default with --width 9pt, "
        "else a share of the height)",
-       [](O& o, S t) -> Result<void> {
-         Result<double> pt = parseLengthPoints(t);
-         if (!pt || *pt < option::kMinFontSizePt || *pt > option::kMaxFontSizePt) {
-           return Error{t + ": " +
-                        (pt ? "expected a font size of 1pt to 500pt" : pt.error().message)};
-         }
-         o.style.fontSizePt = *pt;
-         return {};
-       }},
+       nullptr},
       {"--margin", "LEN", "round the cropped page, a length such as 4pt, 2mm or 0pt (default 4bp)",
-       [](O& o, S t) -> Result<void> {
-         Result<double> inches = parseLength(t, true);
-         if (!inches || *inches * 72.0 > option::kMaxCropMarginBp) {
-           return Error{t + ": " +
-                        (inches ? "expected a margin of at most 10in" : inches.error().message)};
-         }
-         o.image.cropMarginPt = *inches * 72.0;
-         return {};
-       }},
-      {"--samples", "N", flagHelp(option::kSamples),
-       [](O& o, S t) { return setFrom(o.image.samples, numberFor(option::kSamples, t)); }},
+       nullptr},
+      {"--samples", "N", flagHelp(option::kSamples), nullptr},
       {"--background", "COLOUR",
-       "the theme's (white by default), transparent, a colour name or #RRGGBB",
-       [](O& o, S t) { return setFrom(o.image.background, parseBackground(t)); }},
+       "the theme's (white by default), transparent, a colour name or #RRGGBB", nullptr},
       {"--theme", "THEME", "colours: document (default, on white), dark, print (greyscale-safe)",
-       [](O& o, S t) { return setFrom(o.style.theme, parseTheme(t)); }},
-      {"--view", "AZ,EL", "camera azimuth,elevation in degrees (default -120,25)",
-       [](O& o, S t) -> Result<void> {
-         // Where the eye is, as a whole: overlay drops a scene's explicit eye under it.
-         ROTVIZ_TRY_ASSIGN(Eigen::Vector2d view, parseView(t));
-         o.camera.azimuthDeg = view.x();
-         o.camera.elevationDeg = view.y();
-         return {};
-       }},
-      {"--ortho", nullptr, "orthographic projection (default perspective)",
-       [](O& o, S /*text*/) -> Result<void> {
-         o.camera.orthographic = true;
-         return {};
-       }},
+       nullptr},
+      {"--view", "AZ,EL", "camera azimuth,elevation in degrees (default -120,25)", nullptr},
+      {"--ortho", nullptr, "orthographic projection (default perspective)", nullptr},
       {"--mesh", "FILE",
        "the body to draw before and after (any format assimp reads; default the wedge)",
        [](O& o, S t) -> Result<void> {
@@ -149,15 +110,9 @@ std::vector<OverrideFlag> makeFlags() {
          o.manifest = t;
          return {};
        }},
-      {"--font-scale", "F", flagHelp(option::kFontScale),
-       [](O& o, S t) { return setFrom(o.style.fontScale, numberFor(option::kFontScale, t)); }},
+      {"--font-scale", "F", flagHelp(option::kFontScale), nullptr},
       {"--compression", "MODE",
-       "PNG deflate effort: fast, default or small (same pixels, other sizes)",
-       [](O& o, S t) -> Result<void> {
-         ROTVIZ_TRY(parseCompression(t));
-         o.image.compression = t;
-         return {};
-       }},
+       "PNG deflate effort: fast, default or small (same pixels, other sizes)", nullptr},
   };
 }
 
@@ -175,7 +130,13 @@ Result<void> applyOverrideFlag(Overrides& out, std::string_view name, const std:
   if (flag == flags.end()) {
     return Error{std::string(name) + ": not a flag of a figure"};
   }
-  Result<void> ok = flag->apply(out, text);
+  std::optional<Result<void>> read = flag->apply
+                                         ? std::optional<Result<void>>(flag->apply(out, text))
+                                         : readSettingFlag(flag->name, text, out);
+  if (!read) {
+    return Error{std::string(name) + ": no row of the settings tables reads it"};
+  }
+  Result<void> ok = std::move(*read);
   if (!ok) {
     // --manifest's check names its flag already.
     const std::string& said = ok.error().message;

@@ -40,17 +40,6 @@ Result<std::pair<int, int>> parseImageSize(const std::string& text) {
   return std::make_pair(static_cast<int>(*w), static_cast<int>(*h));
 }
 
-Result<Color> parseBackground(const std::string& text) {
-  if (text == "transparent") {
-    return Color{1.0f, 1.0f, 1.0f, 0.0f};
-  }
-  Result<Color> color = parseColor(text);
-  if (!color) {
-    return Error{color.error().message + " (or transparent)"};
-  }
-  return color;
-}
-
 Result<image::PngCompression> parseCompression(const std::string& text) {
   if (text == "fast") {
     return image::PngCompression::Fast;
@@ -62,17 +51,6 @@ Result<image::PngCompression> parseCompression(const std::string& text) {
     return Error{"expected fast, default or small, got " + rotviz::quoted(text)};
   }
   return image::PngCompression::Default;
-}
-
-Result<Eigen::Vector2d> parseView(const std::string& text) {
-  Result<std::vector<double>> view = parseNumberList(text, 2);
-  if (!view) {
-    return Error{view.error().message + " (azimuth,elevation in degrees)"};
-  }
-  if (std::abs((*view)[1]) > 90.0) {
-    return Error{"elevation must be within -90..90 degrees, got " + text};
-  }
-  return Eigen::Vector2d((*view)[0], (*view)[1]);
 }
 
 Result<RotationChoice> resolveRotation(const RotationOverrides& given,

@@ -660,4 +660,15 @@ Result<Color> parseColor(std::string_view text) {
                std::string(text) + "\""};
 }
 
+Result<Color> parseBackground(std::string_view text) {
+  if (text == "transparent") {
+    return Color{1.0f, 1.0f, 1.0f, 0.0f};
+  }
+  Result<Color> color = parseColor(text);
+  if (!color) {
+    return Error{color.error().message + " (or transparent)"};
+  }
+  return color;
+}
+
 }  // namespace rotviz

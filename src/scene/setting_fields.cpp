@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "rotviz/base/limits.hpp"
+#include "rotviz/scene/setting_flags.hpp"
 #include "rotviz/scene/settings_json.hpp"
 
 namespace rotviz::scene_reader {
@@ -16,10 +17,19 @@ using Style = Settings::Style;
 using Animation = Settings::Animation;
 
 // A row of one value: `read(r, node)` gives it (or the error), `write(json, value)` writes it
-// after its key.
+// after its key, and `parse(text)` gives it from the flag's text (none: no flag reads it).
 template <typename Group, typename T, typename Read, typename Write>
-Field<Group> valueField(std::string key, std::string flag, std::optional<T> Group::*member,
-                        Read read, Write write) {
+Field<Group> valueField(
+    std::string key, std::string flag, std::optional<T> Group::*member, Read read, Write write,
+    std::type_identity_t<std::function<Result<T>(const std::string&)>> parse = {}) {
+  std::function<Result<void>(const std::string&, Group&)> fromFlag;
+  if (parse) {
+    fromFlag = [member, parse](const std::string& text, Group& out) -> Result<void> {
+      ROTVIZ_TRY_ASSIGN(T v, parse(text));
+      out.*member = std::move(v);
+      return {};
+    };
+  }
   return {key, std::move(flag),
           [member, read](const Reader& r, const Node& node, Group& out) -> Result<void> {
             ROTVIZ_TRY_ASSIGN(T v, read(r, node));
@@ -30,7 +40,8 @@ Field<Group> valueField(std::string key, std::string flag, std::optional<T> Grou
             if (const std::optional<T>& v = in.*member) {
               write(json.key(key), *v);
             }
-          }};
+          },
+          fromFlag};
 }
 
 // A number within `option`'s range (a whole one for an int); its flag is the option's.
@@ -53,6 +64,11 @@ Field<Group> rangedField(std::string key, std::optional<T> Group::*member,
         } else {
           json.number(v);
         }
+      },
+      [&option](const std::string& text) -> Result<T> {
+        ROTVIZ_TRY_ASSIGN(double v, parseNumber(text));
+        ROTVIZ_TRY_ASSIGN(double checked, checkRange(option, v));
+        return static_cast<T>(checked);
       });
 }
 
@@ -88,7 +104,8 @@ Field<Group> choiceField(std::string key, std::string flag, std::optional<T> Gro
         }
         return v;
       },
-      [name](JsonWriter& json, const T& v) { json.string(name(v)); });
+      [name](JsonWriter& json, const T& v) { json.string(name(v)); },
+      [parse](const std::string& text) { return parse(text); });
 }
 
 // How a length is kept: in units of which an inch holds `perInch`, written with `unit`; zero
@@ -114,14 +131,21 @@ Field<Group> lengthField(std::string key, std::string flag, std::optional<double
         }
         return inches * in.perInch;
       },
-      [unit = in.unit](JsonWriter& json, double v) { json.string(Reader::text(v) + unit); });
+      [unit = in.unit](JsonWriter& json, double v) { json.string(Reader::text(v) + unit); },
+      [in](const std::string& text) -> Result<double> {
+        Result<double> inches = parseLength(text, in.zero);
+        if (!inches || *inches * in.perInch > in.high) {
+          return Error{text + ": " + (inches ? "expected " + in.range : inches.error().message)};
+        }
+        return *inches * in.perInch;
+      });
 }
 
 Result<std::string> parseCompression(std::string_view text) {
   if (text == "fast" || text == "default" || text == "small") {
     return std::string(text);
   }
-  return Error{""};
+  return Error{"expected fast, default or small, got " + rotviz::quoted(text)};
 }
 
 // "size": "WxH" or [W, H], in pixels.
@@ -159,7 +183,7 @@ Field<Image> sizeField() {
       json.key("size").string(std::to_string(*in.width) + "x" + std::to_string(*in.height));
     }
   };
-  return {"size", "--size", read, write};
+  return {"size", "--size", read, write, {}};  // --size: the command line's own
 }
 
 // "background": a colour, or "transparent"; written as [r, g, b, a].
@@ -169,7 +193,8 @@ Field<Image> backgroundField() {
       [](const Reader& r, const Node& node) { return colour(r, node, true); },
       [](JsonWriter& json, const Color& c) {
         json.vector(Eigen::Vector4d(double(c.r), double(c.g), double(c.b), double(c.a)));
-      });
+      },
+      [](const std::string& text) { return parseBackground(text); });
 }
 
 // "view": [azimuth, elevation] in degrees.
@@ -192,7 +217,14 @@ Field<Camera> viewField() {
       json.key("view").vector(Eigen::Vector2d(*in.azimuthDeg, *in.elevationDeg));
     }
   };
-  return {"view", "--view", read, write};
+  // "AZ,EL". Where the eye is, as a whole: overlay drops a scene's explicit eye under it.
+  const auto parse = [](const std::string& text, Camera& out) -> Result<void> {
+    ROTVIZ_TRY_ASSIGN(Eigen::Vector2d view, parseView(text));
+    out.azimuthDeg = view.x();
+    out.elevationDeg = view.y();
+    return {};
+  };
+  return {"view", "--view", read, write, parse};
 }
 
 // "projection": "perspective" or "orthographic".
@@ -210,18 +242,35 @@ Field<Camera> projectionField() {
       json.key("projection").string(*in.orthographic ? "orthographic" : "perspective");
     }
   };
-  return {"projection", "--ortho", read, write};
+  // --ortho, a switch.
+  const auto parse = [](const std::string& /*text*/, Camera& out) -> Result<void> {
+    out.orthographic = true;
+    return {};
+  };
+  return {"projection", "--ortho", read, write, parse};
 }
 
 // "font_size": a length, kept in TeX points, within 1pt..500pt.
 Field<Style> fontSizeField() {
-  const auto read = [](const Reader& r, const Node& node, Style& out) -> Result<void> {
+  static const std::string kRange = "a font size of 1pt to 500pt";
+  const auto inRange = [](double pt) {
+    return pt >= option::kMinFontSizePt && pt <= option::kMaxFontSizePt;
+  };
+  const auto read = [inRange](const Reader& r, const Node& node, Style& out) -> Result<void> {
     ROTVIZ_TRY(length(r, node));
     const double pt = *parseLengthPoints(node.value.get<std::string>());
-    if (pt < option::kMinFontSizePt || pt > option::kMaxFontSizePt) {
-      return r.expected(node, "a font size of 1pt to 500pt");
+    if (!inRange(pt)) {
+      return r.expected(node, kRange);
     }
     out.fontSizePt = pt;
+    return {};
+  };
+  const auto parse = [inRange](const std::string& text, Style& out) -> Result<void> {
+    Result<double> pt = parseLengthPoints(text);
+    if (!pt || !inRange(*pt)) {
+      return Error{text + ": " + (pt ? "expected " + kRange : pt.error().message)};
+    }
+    out.fontSizePt = *pt;
     return {};
   };
   const auto write = [](JsonWriter& json, const Style& in) {
@@ -229,7 +278,7 @@ Field<Style> fontSizeField() {
       json.key("font_size").string(Reader::text(*in.fontSizePt) + "pt");
     }
   };
-  return {"font_size", "--font-size", read, write};
+  return {"font_size", "--font-size", read, write, parse};
 }
 
 // A size given as a length needs its width; pixels and a length are one or the other.
@@ -350,6 +399,37 @@ const GroupFields<Animation>& animationFields() {
 namespace rotviz {
 
 using scene_reader::writeFields;
+
+namespace {
+
+// The row of `group` that reads `flag`, run on `text`.
+template <typename Group>
+std::optional<Result<void>> readFlagOf(const scene_reader::GroupFields<Group>& group,
+                                       std::string_view flag, const std::string& text,
+                                       Group& into) {
+  for (const scene_reader::Field<Group>& field : group.fields) {
+    if (field.parse && field.flag == flag) {
+      return field.parse(text, into);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Result<void>> readSettingFlag(std::string_view flag, const std::string& text,
+                                            Settings& into) {
+  if (auto read = readFlagOf(scene_reader::imageFields(), flag, text, into.image)) {
+    return read;
+  }
+  if (auto read = readFlagOf(scene_reader::cameraFields(), flag, text, into.camera)) {
+    return read;
+  }
+  if (auto read = readFlagOf(scene_reader::styleFields(), flag, text, into.style)) {
+    return read;
+  }
+  return readFlagOf(scene_reader::animationFields(), flag, text, into.animation);
+}
 
 void writeGroup(JsonWriter& json, const Settings::Image& image) {
   writeFields(json, scene_reader::imageFields(), image);

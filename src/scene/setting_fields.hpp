@@ -1,8 +1,10 @@
 // The settings groups' field tables (private to rotviz::scene): for each key of "image",
 // "camera", "style" and "animation", its name in the scene file, the flag that sets it, how it
-// is read into its group and how it is written out of it. One table per group drives the
-// reader (readGroup), the printed scene (writeGroup, rotviz/scene/settings_json.hpp) and the
-// key lists (sceneKeys and its suggestions, the schema test); a key is added by adding a row.
+// is read into its group (from the scene file, and from the flag's text) and how it is written
+// out of it. One table per group drives the reader (readGroup), the flags that set a group's
+// keys (readSettingFlag, rotviz/scene/setting_flags.hpp), the printed scene (writeGroup,
+// rotviz/scene/settings_json.hpp) and the key lists (sceneKeys and its suggestions, the schema
+// test); a key is added by adding a row.
 #pragma once
 
 #include <functional>
@@ -23,6 +25,10 @@ struct Field {
   std::function<Result<void>(const Reader&, const Node&, Group&)> read;
   // Writes the key and its value where the group gives it.
   std::function<void(JsonWriter&, const Group&)> write;
+  // Reads the flag's text into the group, with the key's checks; a switch's text is ignored.
+  // The error does not name the flag. Empty: the command line reads the flag itself (--size,
+  // --crop), or there is none.
+  std::function<Result<void>(const std::string&, Group&)> parse;
 };
 
 template <typename Group>

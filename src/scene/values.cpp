@@ -282,6 +282,17 @@ Result<Eigen::Vector3d> parseVector3(std::string_view text) {
   return Eigen::Vector3d((values)[0], (values)[1], (values)[2]);
 }
 
+Result<Eigen::Vector2d> parseView(std::string_view text) {
+  Result<std::vector<double>> view = parseNumberList(text, 2);
+  if (!view) {
+    return Error{view.error().message + " (azimuth,elevation in degrees)"};
+  }
+  if (std::abs((*view)[1]) > 90.0) {
+    return Error{"elevation must be within -90..90 degrees, got " + std::string(text)};
+  }
+  return Eigen::Vector2d((*view)[0], (*view)[1]);
+}
+
 Result<double> parseAngleRad(std::string_view text) {
   const std::string_view body = trimmed(text);
   const std::string shown = quoted(body);

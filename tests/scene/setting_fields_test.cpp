@@ -3,12 +3,16 @@
 // writer or reader drops its value, or writes what the reader refuses, fails it.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "rotviz/base/limits.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/scene_file.hpp"
+#include "rotviz/scene/setting_flags.hpp"
 #include "rotviz/scene/settings_json.hpp"
 
 namespace rotviz {
@@ -190,6 +194,92 @@ TEST(SettingFields, AnEmptyGroupIsWrittenEmpty) {
   writeGroup(json, Settings::Animation{});
   json.endObject();
   EXPECT_EQ(json.str(), "{\"image\": {}, \"animation\": {}}");
+}
+
+// A flag and the scene file's key it sets are read by one row: seeded random texts, in range
+// and out of it, with good and bad units and names, are taken by both or refused by both, and
+// give the same value. (--view and --ortho take other forms than their keys: "AZ,EL" and a
+// switch, so they are left to the flags' own tests.)
+TEST(SettingFields, AFlagAndItsKeyAreCheckedAlike) {
+  struct Pair {
+    std::string flag;
+    std::string group;
+    std::string key;
+    bool quoted;  // the key's value is a string (a length, a name), else a number
+    std::vector<std::string> words;  // what a text is drawn from, when not a number
+  };
+  const std::vector<std::string> units{"in", "cm", "mm", "pt", "bp", "px", "", " in"};
+  const std::vector<Pair> pairs{
+      {"--dpi", "image", "dpi", false, {}},
+      {"--samples", "image", "samples", false, {}},
+      {"--font-scale", "style", "font_scale", false, {}},
+      {"--width", "image", "width", true, {}},
+      {"--margin", "image", "margin", true, {}},
+      {"--font-size", "style", "font_size", true, {}},
+      {"--theme", "style", "theme", true, {"document", "dark", "print", "neon", "", "Dark"}},
+      {"--compression", "image", "compression", true, {"fast", "default", "small", "max", ""}},
+      {"--background",
+       "image",
+       "background",
+       true,
+       {"red", "#102030", "#10203080", "transparent", "#zzz", "nope", "#1020"}}};
+  Rng rng(1225);
+  int taken = 0;
+  int refused = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Pair& pair = pairs[static_cast<std::size_t>(trial) % pairs.size()];
+    std::string text;
+    if (!pair.words.empty()) {
+      text = pair.words[rng() % pair.words.size()];
+    } else {
+      // Whole numbers as JSON writes them (a JSON 1e1 or 10.0 is not whole, whatever its
+      // value), others with a half.
+      char number[64];
+      const double whole = std::round((coin(rng) ? 1.0 : -0.2) * std::pow(10.0, within(rng, 0, 4)));
+      if (coin(rng)) {
+        std::snprintf(number, sizeof number, "%.0f", whole);
+      } else {
+        std::snprintf(number, sizeof number, "%.1f", whole + 0.5);
+      }
+      text = number;
+      if (pair.quoted) {
+        text += units[rng() % units.size()];
+      }
+    }
+    SCOPED_TRACE(pair.flag + " " + text);
+    Settings byFlag;
+    const std::optional<Result<void>> flagged = readSettingFlag(pair.flag, text, byFlag);
+    ASSERT_TRUE(flagged.has_value()) << "no row reads " << pair.flag;
+    const std::string value = pair.quoted ? "\"" + text + "\"" : text;
+    const Result<SceneFile> byKey = parseScene(
+        "{\"" + pair.group + "\": {\"" + pair.key + "\": " + value + "}}", "key.json", "");
+    ASSERT_EQ(flagged->ok(), byKey.ok())
+        << (flagged->ok() ? byKey.error().message : flagged->error().message);
+    if (!byKey.ok()) {
+      ++refused;
+      continue;
+    }
+    ++taken;
+    SceneFile read = *byKey;
+    EXPECT_TRUE(byFlag.image.size() == read.image.size());
+    EXPECT_TRUE(byFlag.image.values() == read.image.values());
+    EXPECT_TRUE(byFlag.style.values() == read.style.values());
+  }
+  // Both kinds drawn often.
+  EXPECT_GT(taken, 600);
+  EXPECT_GT(refused, 600);
+}
+
+// --size and --crop are the command line's own (their rows read no text); a flag of no row is
+// read by none.
+TEST(SettingFields, FlagsNoRowReads) {
+  Settings into;
+  EXPECT_FALSE(readSettingFlag("--size", "10x10", into).has_value());
+  EXPECT_FALSE(readSettingFlag("--crop", "", into).has_value());
+  EXPECT_FALSE(readSettingFlag("--nope", "10", into).has_value());
+  const std::optional<Result<void>> frames = readSettingFlag("--frames", "12", into);
+  ASSERT_TRUE(frames.has_value() && frames->ok());
+  EXPECT_EQ(into.animation.frames, 12);
 }
 
 }  // namespace

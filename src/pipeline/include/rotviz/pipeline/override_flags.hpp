@@ -20,8 +20,9 @@ struct OverrideFlag {
   const char* value;  // its value's type name, "THEME"; null: a switch, given or not
   std::string help;
   // Sets the overrides from the flag's text (a switch's is "true"). The error does not name the
-  // flag: applyOverrideFlag prefixes it.
-  Result<void> (*apply)(Overrides& out, const std::string& text);
+  // flag: applyOverrideFlag prefixes it. Null: the flag sets a key of a settings group, and
+  // that key's row of the group's field table reads it (rotviz/scene/setting_flags.hpp).
+  Result<void> (*apply)(Overrides& out, const std::string& text) = nullptr;
 };
 
 // The flags, in the order --help lists them.

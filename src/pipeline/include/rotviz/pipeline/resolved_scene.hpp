@@ -116,9 +116,7 @@ std::string fingerprintHash(const std::string& text);
 // Text as flags and other callers give it, parsed and checked; the message names no input
 // (the caller prefixes it).
 Result<std::pair<int, int>> parseImageSize(const std::string& text);      // "WxH"
-Result<Color> parseBackground(const std::string& text);                   // or "transparent"
 Result<image::PngCompression> parseCompression(const std::string& text);  // fast|default|small
-Result<Eigen::Vector2d> parseView(const std::string& text);               // "AZ,EL"
 // A PDF's creation date as SOURCE_DATE_EPOCH gives it (reproducible-builds.org): whole seconds
 // since 1970-01-01T00:00:00Z, up to the year 9999; empty text: none.
 Result<std::optional<long long>> parseCreationTime(std::string_view text);

@@ -29,6 +29,8 @@ struct Color {
 
 // "#RRGGBB", "#RRGGBBAA", or a name (white, black, red, green, blue, gray, orange, …).
 Result<Color> parseColor(std::string_view text);
+// A colour, or "transparent" (white with alpha 0): an image's background.
+Result<Color> parseBackground(std::string_view text);
 
 // An arrow from `from` to `to`: a cylindrical shaft and a cone head. Radii are in world units.
 struct Arrow {

@@ -26,6 +26,9 @@ Result<std::vector<double>> parseNumberList(std::string_view text, std::size_t c
 // "X,Y,Z".
 Result<Eigen::Vector3d> parseVector3(std::string_view text);
 
+// "AZ,EL": a view's azimuth and elevation in degrees, the elevation within -90..90.
+Result<Eigen::Vector2d> parseView(std::string_view text);
+
 // An angle in radians: [number] [pi | π] [/N] [deg | ° | rad]. A bare number is in degrees
 // ("30", "30deg", "90°", "360/7deg"); "0.5rad" is in radians, and so is a multiple of π
 // ("pi/2", "2pi/3", "-π/4", "1.5pi rad"; with deg it is an error). N is a whole number above 0.
