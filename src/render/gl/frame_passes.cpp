@@ -159,10 +159,12 @@ void FramePasses::drawLabels() {
 }
 
 void FramePasses::drawPasses(const Framebuffer& layer, bool moving) {
-  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, layer.id());
-  gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s_.msaa.id());
-  gl::BlitFramebuffer(0, 0, fboWidth_, fboHeight_, 0, 0, fboWidth_, fboHeight_,
-                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  if (layer.id() != s_.msaa.id()) {
+    gl::BindFramebuffer(GL_READ_FRAMEBUFFER, layer.id());
+    gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s_.msaa.id());
+    gl::BlitFramebuffer(0, 0, fboWidth_, fboHeight_, 0, 0, fboWidth_, fboHeight_,
+                        GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  }
   gl::BindFramebuffer(GL_FRAMEBUFFER, s_.msaa.id());
   if (moving) {
     drawOpaque(true);
@@ -266,9 +268,18 @@ void FramePasses::resolveInto(const Eigen::AlignedBox2i& rect, image::Image& tar
                       GL_NEAREST);
   gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s_.resolved.id());
   gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
-  s_.readback.resize(static_cast<std::size_t>(gw) * gh * 4);
-  gl::ReadPixels(gx, gy, gw, gh, GL_RGBA, GL_UNSIGNED_BYTE, s_.readback.data());
-  toStraightAlpha(s_.readback.data(), gw, gh, supersample, target, x, y);
+  // Read back in bands of rows, top first, so that the copy is a few MiB, not a second image
+  // (4 bytes a pixel: 133 MB of an 8K still).
+  constexpr std::size_t kBandBytes = std::size_t{4} << 20;
+  const int bandRows =
+      std::max(1, static_cast<int>(kBandBytes / (static_cast<std::size_t>(gw) * 4 * supersample)));
+  s_.readback.resize(static_cast<std::size_t>(gw) * std::min(h, bandRows) * supersample * 4);
+  for (int top = 0; top < h; top += bandRows) {
+    const int rows = std::min(bandRows, h - top);
+    gl::ReadPixels(gx, gy + (h - top - rows) * supersample, gw, rows * supersample, GL_RGBA,
+                   GL_UNSIGNED_BYTE, s_.readback.data());
+    toStraightAlpha(s_.readback.data(), gw, rows * supersample, supersample, target, x, y + top);
+  }
 }
 
 }  // namespace rotviz::render

@@ -29,7 +29,8 @@ class FramePasses {
   // outlines on them win the depth test, then their outlines; into the bound framebuffer.
   void drawOpaque(bool moving);
   // The passes after the static layer (its colour and depth copied from `layer` into the
-  // multisampled framebuffer first); without `moving`, only what does not move and no labels.
+  // multisampled framebuffer first, unless `layer` is that framebuffer: a still's, drawn into
+  // it); without `moving`, only what does not move and no labels.
   void drawPasses(const Framebuffer& layer, bool moving);
   // Resolves the rectangle (x, y, w, h in output pixels, y down) and reads it into `target`.
   void resolveInto(const Eigen::AlignedBox2i& rect, image::Image& target);

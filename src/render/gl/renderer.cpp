@@ -123,7 +123,7 @@ Result<RenderedImage> Renderer::render(const Figure& figure, const RenderOptions
     return single.error();
   }
   RenderedImage out;
-  const Result<void> drawn = renderFrame(*single, 0, figure, out);
+  const Result<void> drawn = drawFrame(*single, 0, figure, out, false);
   trim();
   ROTVIZ_TRY(drawn);
   return out;
@@ -137,6 +137,11 @@ void Renderer::trim() {
 
 Result<void> Renderer::renderFrame(const SequencePlan& plan, int index, const Figure& figure,
                                    RenderedImage& out) {
+  return drawFrame(plan, index, figure, out, true);
+}
+
+Result<void> Renderer::drawFrame(const SequencePlan& plan, int index, const Figure& figure,
+                                 RenderedImage& out, bool layered) {
   RendererState& s = *state_;
   const RenderOptions& options = plan.options;
   const int width = options.width;
@@ -166,27 +171,36 @@ Result<void> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
   // reference. Both give the same bytes as drawing and reading everything (the passes below
   // affect a pixel only where something covers it), and every frame takes the same path, so a
   // frame's pixels do not depend on the frames drawn before it.
-  const StaticLayerKey staticKey = list.staticKey(options, fboWidth, fboHeight, msaa);
-  bool layerDrawn = false;
-  RendererState::StaticLayer& layer =
-      s.staticLayerFor(staticKey, fboWidth, fboHeight, msaa, &layerDrawn);
-  if (!layerDrawn) {
-    gl::BindFramebuffer(GL_FRAMEBUFFER, layer.framebuffer.id());
+  // A still draws the same passes straight into the multisampled buffer: the layer's copy is
+  // exact (the same samples), so its pixels are the same.
+  const auto clearAndDrawStatic = [&](const Framebuffer& target) {
+    gl::BindFramebuffer(GL_FRAMEBUFFER, target.id());
     const Color& bg = options.background;
     gl::ClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);  // premultiplied
     gl::ClearDepth(1.0);
     gl::DepthMask(GL_TRUE);
     gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     passes.drawOpaque(false);
-  }
-  const bool partial = options.reuseStaticLayer;
+  };
   const Eigen::AlignedBox2i whole(Eigen::Vector2i(0, 0), Eigen::Vector2i(width, height));
-  if (partial && layer.reference.width != width) {
-    passes.drawPasses(layer.framebuffer, false);
-    layer.reference = image::Image(width, height);
-    passes.resolveInto(whole, layer.reference);
+  const bool partial = layered && options.reuseStaticLayer;
+  RendererState::StaticLayer* layer = nullptr;
+  if (layered) {
+    const StaticLayerKey staticKey = list.staticKey(options, fboWidth, fboHeight, msaa);
+    bool layerDrawn = false;
+    layer = &s.staticLayerFor(staticKey, fboWidth, fboHeight, msaa, &layerDrawn);
+    if (!layerDrawn) {
+      clearAndDrawStatic(layer->framebuffer);
+    }
+    if (partial && layer->reference.width != width) {
+      passes.drawPasses(layer->framebuffer, false);
+      layer->reference = image::Image(width, height);
+      passes.resolveInto(whole, layer->reference);
+    }
+  } else {
+    clearAndDrawStatic(s.msaa);
   }
-  passes.drawPasses(layer.framebuffer, true);
+  passes.drawPasses(layered ? layer->framebuffer : s.msaa, true);
 
   // The caller's image is reused when it has the size (fresh pages are slow to touch).
   if (out.image.width != width || out.image.height != height ||
@@ -194,7 +208,7 @@ Result<void> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
     out.image = image::Image(width, height);
   }
   if (partial) {
-    std::memcpy(out.image.rgba.data(), layer.reference.rgba.data(), layer.reference.rgba.size());
+    std::memcpy(out.image.rgba.data(), layer->reference.rgba.data(), layer->reference.rgba.size());
     // What can differ from the reference: the moving items' boxes (their outlines, hidden
     // lines and anti-aliasing within a margin) and the labels' boxes.
     for (const Eigen::AlignedBox2i& rect : mergeRects(list.dirtyBoxes(options), width, height)) {

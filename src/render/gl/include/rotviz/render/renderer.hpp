@@ -61,6 +61,11 @@ class Renderer {
 
  private:
   explicit Renderer(std::unique_ptr<RendererState> state);
+  // renderFrame's work; `layered`: through the static layer (a sequence's frames), else the
+  // whole figure drawn straight into the multisampled buffer and read back whole (a still,
+  // which would only pay for a second multisampled buffer and a second pass).
+  Result<void> drawFrame(const SequencePlan& plan, int index, const Figure& figure,
+                         RenderedImage& out, bool layered);
   std::unique_ptr<RendererState> state_;
 };
 
