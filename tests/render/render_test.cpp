@@ -550,23 +550,38 @@ TEST_F(RenderTest, RejectsOverlongLabels) {
       << accented.error().message;
 }
 
+// A sequence of `frames` frames of `rotation`, its camera turning once round, in an image of
+// width × height.
+struct Orbiting {
+  Orbiting(Composition r, int n, int width, int height) : rotation(std::move(r)), frames(n) {
+    options.width = width;
+    options.height = height;
+  }
+  // Each frame's figure and camera, as plan takes them.
+  [[nodiscard]] std::pair<std::function<Figure(int)>, std::function<Camera(int)>> functions()
+      const {
+    return {[this](int k) {
+              return buildAnimationFrame(rotation, FigureOptions{}, k / (frames - 1.0));
+            },
+            [this](int k) {
+              Camera camera = options.camera;
+              camera.azimuthDeg += 360.0 * k / frames;
+              return camera;
+            }};
+  }
+  Composition rotation;
+  int frames;
+  RenderOptions options;
+};
+
 // The framing of a frame that a plan did not draw is a programmer's error, kept in release
 // builds too: the process stops, naming it.
 TEST_F(RenderTest, AFramingOfAFrameNotPlannedStopsTheProcess) {
   const int frames = 20;
-  const Composition rotation = rotationOf({"axis=0,0,1;angle=170"});
-  const auto figureAt = [&](int k) {
-    return buildAnimationFrame(rotation, FigureOptions{}, k / (frames - 1.0));
-  };
-  RenderOptions options;
-  options.width = 160;
-  options.height = 120;
-  const auto orbit = [&](int k) {
-    Camera camera = options.camera;
-    camera.azimuthDeg += 360.0 * k / frames;
-    return camera;
-  };
-  Result<SequencePlan> shard = renderer_->plan(frames, figureAt, orbit, options, {frames - 1, 7});
+  const Orbiting orbiting{rotationOf({"axis=0,0,1;angle=170"}), frames, 160, 120};
+  const auto [figureAt, orbit] = orbiting.functions();
+  Result<SequencePlan> shard =
+      renderer_->plan(frames, figureAt, orbit, orbiting.options, {frames - 1, 7});
   ASSERT_TRUE(shard.ok());
   EXPECT_NE(shard->framing(7).view, shard->framing(frames - 1).view);
   // Re-run in a child of its own (which runs this test again up to here): this process draws
@@ -591,18 +606,10 @@ TEST_F(RenderTest, LongSequencesAreFramedFromEvenlySpreadSamples) {
   }
 
   const int frames = 5 * kFramingSamples + 3;
-  const Composition rotation = rotationOf({"axis=0,0,1;angle=170", "axis=1,0,0;angle=120"});
-  const auto figureAt = [&](int k) {
-    return buildAnimationFrame(rotation, FigureOptions{}, k / (frames - 1.0));
-  };
-  RenderOptions options;
-  options.width = 320;
-  options.height = 240;
-  const auto orbit = [&](int k) {
-    Camera camera = options.camera;
-    camera.azimuthDeg += 360.0 * k / frames;
-    return camera;
-  };
+  const Orbiting orbiting{rotationOf({"axis=0,0,1;angle=170", "axis=1,0,0;angle=120"}), frames, 320,
+                          240};
+  const auto [figureAt, orbit] = orbiting.functions();
+  const RenderOptions& options = orbiting.options;
   Result<SequencePlan> all = renderer_->plan(frames, figureAt, orbit, options);
   Result<SequencePlan> shard = renderer_->plan(frames, figureAt, orbit, options, {frames - 1, 7});
   ASSERT_TRUE(all.ok() && shard.ok());
