@@ -534,7 +534,7 @@ class FigurePainter {
     if (occlusion.overBudget()) {
       return overBudgetError("cut the figure's " + std::to_string(primitives.size()) +
                                  " polygons against what hides them",
-                             HidingBudget{});
+                             occlusion.budget());
     }
     std::stable_sort(overs.begin(), overs.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });

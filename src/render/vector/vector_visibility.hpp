@@ -49,6 +49,7 @@ class OcclusionIndex {
   [[nodiscard]] bool overBudget() const {
     return tests_ > budget_.tests || pieces_ > budget_.pieces;
   }
+  [[nodiscard]] const HidingBudget& budget() const { return budget_; }
 
   // Moves `points` along the lines of sight onto occluder `by`'s plane, then `lift` towards the
   // eye: where it projects, just in front of the occluder. Returns the depth to paint it at
