@@ -55,6 +55,8 @@ add_executable(render_tests render/render_test.cpp)
 target_link_libraries(render_tests PRIVATE rotviz::render GTest::gtest_main rotviz_warnings)
 # render_test reaches the GL contexts' private factory (backends.hpp).
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render/gl)
+target_compile_definitions(render_tests PRIVATE
+  ROTVIZ_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 gtest_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(render_tests TEST_PREFIX "egl.render." PROPERTIES LABELS "gl-egl"
                      ENVIRONMENT "${egl_environment}" DISCOVERY_TIMEOUT 60)

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -18,6 +19,7 @@
 #include "backends.hpp"
 #include "dynamic_library.hpp"
 #include "gl_environment.hpp"
+#include "rotviz/image/diff.hpp"
 #include "rotviz/render/renderer.hpp"
 #include "rotviz/scene/animation.hpp"
 #include "rotviz/scene/figure.hpp"
@@ -486,6 +488,61 @@ TEST_F(RenderTest, StaticLayerChangesNoPixel) {
       ASSERT_TRUE(renderer_->renderFrame(*reuse, k, figureAt(k), a).ok());
       ASSERT_TRUE(renderer_->renderFrame(*redraw, k, allMoving(k), b).ok());
       EXPECT_EQ(a.image.rgba, b.image.rgba) << "frame " << k << ", samples " << samples;
+    }
+  }
+}
+
+// A still too large for one multisampled buffer of 32 MiB is drawn in bands of rows, each with
+// the whole frame's viewport moved down (docs/architecture.md). It shows what one whole-frame
+// buffer shows: a one-frame sequence without the static layer's reference, drawn that way. Not
+// byte for byte: a band's window coordinates are smaller numbers, which the float sums round
+// finer, so an edge sample here and there falls the other way (3 to 42 pixels of the 1.9 to 8.3
+// million in the sizes measured). A band drawn a row off, or left out, differs along every edge
+// of the figure: thousands of pixels. Seeded cases: tiny, ordinary and half-turn angles, improper
+// ones, every sample count's path (none, multisampled, supersampled), any view, transparent.
+TEST_F(RenderTest, AStillDrawnInBandsShowsTheWholeFrame) {
+  std::mt19937 random(20261225);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const std::vector<double> angles = {0.4, 77.0, 180.0, 243.0};
+  const std::vector<int> samples = {1, 4, 16, 4};
+  for (std::size_t trial = 0; trial < angles.size(); ++trial) {
+    const Eigen::Vector3d axis(unit(random), unit(random), unit(random));
+    const std::string spec = "axis=" + std::to_string(axis.x()) + "," + std::to_string(axis.y()) +
+                             "," + std::to_string(axis.z()) +
+                             ";angle=" + std::to_string(angles[trial]) +
+                             (trial % 2 == 1 ? ";improper" : "");
+    const Figure figure = buildRotationFigure(rotationOf({spec}), FigureOptions{});
+    RenderOptions options;
+    options.width = 1200 + static_cast<int>(400 * (unit(random) + 1.0));
+    options.height = 900 + static_cast<int>(300 * (unit(random) + 1.0));
+    options.samples = samples[trial];
+    options.camera.azimuthDeg = 180.0 * unit(random);
+    options.camera.elevationDeg = 80.0 * unit(random);
+    options.background = Color{1, 1, 1, trial == 2 ? 0.0f : 1.0f};
+    const RenderedImage still = draw(figure, options);
+    RenderOptions whole = options;
+    whole.reuseStaticLayer = false;
+    Result<SequencePlan> plan = renderer_->plan(
+        1, [&](int) { return figure; }, [&](int) { return options.camera; }, whole);
+    ASSERT_TRUE(plan.ok()) << plan.error().message;
+    RenderedImage frame;
+    ASSERT_TRUE(renderer_->renderFrame(*plan, 0, figure, frame).ok());
+    image::DiffOptions exact;
+    exact.threshold = 0.0;
+    exact.includeAntialiased = true;
+    exact.makeDiffImage = true;
+    const image::DiffReport report = image::compareImages(frame.image, still.image, exact);
+    const long long pixels = static_cast<long long>(options.width) * options.height;
+    if (report.diffPixels > pixels / 10000) {
+      std::filesystem::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
+      const std::string base = std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/bands-" +
+                               context_->backend() + "-" + std::to_string(trial);
+      (void)image::writePng(still.image, base + ".still.png");
+      (void)image::writePng(report.diffImage, base + ".diff.png");
+      ADD_FAILURE() << spec << " at " << options.width << "x" << options.height << ", "
+                    << options.samples << " samples: " << report.diffPixels
+                    << " pixels differ from the whole frame's, over 0.01%; diff: " << base
+                    << ".diff.png";
     }
   }
 }

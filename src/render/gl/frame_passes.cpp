@@ -259,7 +259,7 @@ void FramePasses::resolveInto(const Eigen::AlignedBox2i& rect, image::Image& tar
   const int w = rect.sizes().x();
   const int h = rect.sizes().y();
   const int gx = x * supersample;
-  const int gy = (plan_.options.height - y - h) * supersample;  // GL rows go up
+  const int gy = (plan_.options.height - y - h) * supersample - bandRow_;  // GL rows go up
   const int gw = w * supersample;
   const int gh = h * supersample;
   gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s_.msaa.id());
@@ -280,6 +280,11 @@ void FramePasses::resolveInto(const Eigen::AlignedBox2i& rect, image::Image& tar
                    GL_UNSIGNED_BYTE, s_.readback.data());
     toStraightAlpha(s_.readback.data(), gw, rows * supersample, supersample, target, x, y + top);
   }
+}
+
+void FramePasses::drawBand(int glRow) {
+  bandRow_ = glRow;
+  gl::Viewport(0, -glRow, fboWidth_, fboHeight_);
 }
 
 }  // namespace rotviz::render

@@ -33,7 +33,12 @@ class FramePasses {
   // it); without `moving`, only what does not move and no labels.
   void drawPasses(const Framebuffer& layer, bool moving);
   // Resolves the rectangle (x, y, w, h in output pixels, y down) and reads it into `target`.
+  // The rectangle lies in the band the framebuffer holds (see drawBand).
   void resolveInto(const Eigen::AlignedBox2i& rect, image::Image& target);
+  // The framebuffer holds the frame's rows from `glRow` up (GL counts rows from the bottom, in
+  // samples of the supersampled frame): the viewport stays the whole frame's, moved down by
+  // `glRow`, so that every pass draws the same pixels as into a whole-frame buffer.
+  void drawBand(int glRow);
 
  private:
   [[nodiscard]] const GpuMesh& gpu(const DrawItem& item) const;
@@ -48,6 +53,7 @@ class FramePasses {
   const DrawList& list_;
   int fboWidth_;
   int fboHeight_;
+  int bandRow_ = 0;  // the frame's GL row at the framebuffer's first row
   Eigen::Matrix4f projection_;
   std::vector<GpuMesh> tubes_;
   std::vector<const GpuMesh*> surfaces_;  // each item's, in the list's order

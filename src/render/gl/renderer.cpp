@@ -140,83 +140,131 @@ Result<void> Renderer::renderFrame(const SequencePlan& plan, int index, const Fi
   return drawFrame(plan, index, figure, out, true);
 }
 
+namespace {
+
+// A still's multisampled colour and depth hold at most this many bytes: a larger frame is drawn
+// in bands of rows, each into the same band-sized buffers (4× multisampling alone would take
+// 32 bytes a pixel of the frame, 1.06 GB at 7680×4320).
+constexpr std::size_t kStillBufferBytes = std::size_t{32} << 20;
+
+void clearAndDrawStatic(FramePasses& passes, const Framebuffer& target, const Color& bg) {
+  gl::BindFramebuffer(GL_FRAMEBUFFER, target.id());
+  gl::ClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);  // premultiplied
+  gl::ClearDepth(1.0);
+  gl::DepthMask(GL_TRUE);
+  gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  passes.drawOpaque(false);
+}
+
+Result<void> framebufferComplete(const RendererState& s, int width, int height, int msaa) {
+  if (gl::CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    return Error{"the " + s.context.backend() + " context cannot make a " + std::to_string(width) +
+                 "x" + std::to_string(height) + " framebuffer with " + std::to_string(msaa) +
+                 " samples"};
+  }
+  return {};
+}
+
+void setUpPasses(int width, int height) {
+  gl::Viewport(0, 0, width, height);
+  gl::Enable(GL_MULTISAMPLE);
+  gl::BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+// A still: every pass drawn straight into the multisampled buffer, band by band from the top.
+// Each band's viewport is the whole frame's, moved (FramePasses::drawBand), so that its pixels
+// are the whole frame's; the rows a band holds beyond its share are drawn and not read.
+Result<void> drawStill(RendererState& s, FramePasses& passes, const SequencePlan& plan,
+                       image::Image& out) {
+  const int width = plan.options.width;
+  const int height = plan.options.height;
+  const int ss = plan.supersample;
+  const std::size_t rowBytes = static_cast<std::size_t>(passes.fboWidth()) * ss *
+                               std::max(1, RendererState::storageSamples(plan.msaa)) * 8;
+  const int most = static_cast<int>(
+      std::clamp<std::size_t>(kStillBufferBytes / rowBytes, 1, static_cast<std::size_t>(height)));
+  const int bands = (height + most - 1) / most;
+  const int bandRows = (height + bands - 1) / bands;
+  s.ensureFramebuffers(passes.fboWidth(), bandRows * ss, plan.msaa);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, s.msaa.id());
+  ROTVIZ_TRY(framebufferComplete(s, passes.fboWidth(), bandRows * ss, plan.msaa));
+  setUpPasses(passes.fboWidth(), bandRows * ss);
+  for (int top = 0; top < height; top += bandRows) {
+    const int rows = std::min(bandRows, height - top);
+    passes.drawBand((height - top - rows) * ss);
+    clearAndDrawStatic(passes, s.msaa, plan.options.background);
+    passes.drawPasses(s.msaa, true);
+    passes.resolveInto(
+        Eigen::AlignedBox2i(Eigen::Vector2i(0, top), Eigen::Vector2i(width, top + rows)), out);
+  }
+  return {};
+}
+
+// A sequence's frame. What does not move is drawn once into the static layer (colour and depth)
+// and copied at the start of every frame that has the same static part and camera. With the
+// layer comes the reference image: the static part with its hidden lines and translucent
+// surfaces, but no labels, resolved and read back once; a frame then resolves and reads back
+// only the rectangles that its moving items and its labels touch, and takes the rest from the
+// reference. Both give the same bytes as drawing and reading everything (the passes below affect
+// a pixel only where something covers it), and every frame takes the same path, so a frame's
+// pixels do not depend on the frames drawn before it. The layer's copy is exact (the same
+// samples), so a still's pixels, drawn without it, are the same too.
+Result<void> drawLayered(RendererState& s, FramePasses& passes, const SequencePlan& plan,
+                         const DrawList& list, image::Image& out) {
+  const RenderOptions& options = plan.options;
+  const int fboWidth = passes.fboWidth();
+  const int fboHeight = passes.fboHeight();
+  s.ensureFramebuffers(fboWidth, fboHeight, plan.msaa);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, s.msaa.id());
+  ROTVIZ_TRY(framebufferComplete(s, fboWidth, fboHeight, plan.msaa));
+  setUpPasses(fboWidth, fboHeight);
+  const Eigen::AlignedBox2i whole(Eigen::Vector2i(0, 0),
+                                  Eigen::Vector2i(options.width, options.height));
+  const StaticLayerKey staticKey = list.staticKey(options, fboWidth, fboHeight, plan.msaa);
+  bool layerDrawn = false;
+  RendererState::StaticLayer& layer =
+      s.staticLayerFor(staticKey, fboWidth, fboHeight, plan.msaa, &layerDrawn);
+  if (!layerDrawn) {
+    clearAndDrawStatic(passes, layer.framebuffer, options.background);
+  }
+  const bool partial = options.reuseStaticLayer;
+  if (partial && layer.reference.width != options.width) {
+    passes.drawPasses(layer.framebuffer, false);
+    layer.reference = image::Image(options.width, options.height);
+    passes.resolveInto(whole, layer.reference);
+  }
+  passes.drawPasses(layer.framebuffer, true);
+  if (!partial) {
+    passes.resolveInto(whole, out);
+    return {};
+  }
+  std::memcpy(out.rgba.data(), layer.reference.rgba.data(), layer.reference.rgba.size());
+  // What can differ from the reference: the moving items' boxes (their outlines, hidden lines
+  // and anti-aliasing within a margin) and the labels' boxes.
+  for (const Eigen::AlignedBox2i& rect :
+       mergeRects(list.dirtyBoxes(options), options.width, options.height)) {
+    passes.resolveInto(rect, out);
+  }
+  return {};
+}
+
+}  // namespace
+
 Result<void> Renderer::drawFrame(const SequencePlan& plan, int index, const Figure& figure,
                                  RenderedImage& out, bool layered) {
   RendererState& s = *state_;
-  const RenderOptions& options = plan.options;
-  const int width = options.width;
-  const int height = options.height;
-  const int msaa = plan.msaa;
+  const int width = plan.options.width;
+  const int height = plan.options.height;
   const DrawList list = buildDrawList(figure, plan, index);
   out.samples = plan.samples();
   FramePasses passes(s, plan, list);
-  const int fboWidth = passes.fboWidth();
-  const int fboHeight = passes.fboHeight();
-  s.ensureFramebuffers(fboWidth, fboHeight, msaa);
-  gl::BindFramebuffer(GL_FRAMEBUFFER, s.msaa.id());
-  if (gl::CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    return Error{"the " + s.context.backend() + " context cannot make a " +
-                 std::to_string(fboWidth) + "x" + std::to_string(fboHeight) + " framebuffer with " +
-                 std::to_string(msaa) + " samples"};
-  }
-  gl::Viewport(0, 0, fboWidth, fboHeight);
-  gl::Enable(GL_MULTISAMPLE);
-  gl::BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-
-  // What does not move is drawn once into the static layer (colour and depth) and copied at
-  // the start of every frame that has the same static part and camera. With the layer comes
-  // the reference image: the static part with its hidden lines and translucent surfaces, but
-  // no labels, resolved and read back once; a frame then resolves and reads back only the
-  // rectangles that its moving items and its labels touch, and takes the rest from the
-  // reference. Both give the same bytes as drawing and reading everything (the passes below
-  // affect a pixel only where something covers it), and every frame takes the same path, so a
-  // frame's pixels do not depend on the frames drawn before it.
-  // A still draws the same passes straight into the multisampled buffer: the layer's copy is
-  // exact (the same samples), so its pixels are the same.
-  const auto clearAndDrawStatic = [&](const Framebuffer& target) {
-    gl::BindFramebuffer(GL_FRAMEBUFFER, target.id());
-    const Color& bg = options.background;
-    gl::ClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);  // premultiplied
-    gl::ClearDepth(1.0);
-    gl::DepthMask(GL_TRUE);
-    gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    passes.drawOpaque(false);
-  };
-  const Eigen::AlignedBox2i whole(Eigen::Vector2i(0, 0), Eigen::Vector2i(width, height));
-  const bool partial = layered && options.reuseStaticLayer;
-  RendererState::StaticLayer* layer = nullptr;
-  if (layered) {
-    const StaticLayerKey staticKey = list.staticKey(options, fboWidth, fboHeight, msaa);
-    bool layerDrawn = false;
-    layer = &s.staticLayerFor(staticKey, fboWidth, fboHeight, msaa, &layerDrawn);
-    if (!layerDrawn) {
-      clearAndDrawStatic(layer->framebuffer);
-    }
-    if (partial && layer->reference.width != width) {
-      passes.drawPasses(layer->framebuffer, false);
-      layer->reference = image::Image(width, height);
-      passes.resolveInto(whole, layer->reference);
-    }
-  } else {
-    clearAndDrawStatic(s.msaa);
-  }
-  passes.drawPasses(layered ? layer->framebuffer : s.msaa, true);
-
   // The caller's image is reused when it has the size (fresh pages are slow to touch).
   if (out.image.width != width || out.image.height != height ||
       out.image.rgba.size() != static_cast<std::size_t>(width) * height * 4) {
     out.image = image::Image(width, height);
   }
-  if (partial) {
-    std::memcpy(out.image.rgba.data(), layer->reference.rgba.data(), layer->reference.rgba.size());
-    // What can differ from the reference: the moving items' boxes (their outlines, hidden
-    // lines and anti-aliasing within a margin) and the labels' boxes.
-    for (const Eigen::AlignedBox2i& rect : mergeRects(list.dirtyBoxes(options), width, height)) {
-      passes.resolveInto(rect, out.image);
-    }
-  } else {
-    passes.resolveInto(whole, out.image);
-  }
+  ROTVIZ_TRY(layered ? drawLayered(s, passes, plan, list, out.image)
+                     : drawStill(s, passes, plan, out.image));
   const GLenum error = gl::GetError();
   if (error != GL_NO_ERROR) {
     return Error{"OpenGL error " + std::to_string(error) + " while rendering"};

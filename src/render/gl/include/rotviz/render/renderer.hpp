@@ -36,8 +36,9 @@ class Renderer {
   Result<image::Image> renderText(const std::string& text, int width, int height, double fontPx,
                                   const Color& color, const Color& background);
 
-  // One figure, framed on its own. Its static layer is let go once it is drawn (a still's
-  // cannot serve another figure), so that a process drawing many keeps none of them.
+  // One figure, framed on its own, drawn without a static layer (the sequences' layers are let
+  // go too, so that a process drawing many keeps none of them); a large one in bands of rows,
+  // so that its multisampled buffers stay within 32 MiB (docs/architecture.md).
   Result<RenderedImage> render(const Figure& figure, const RenderOptions& options);
 
   // A sequence of `frameCount` frames: figureAt(k) is frame k's figure, cameraAt(k) its camera
@@ -62,8 +63,9 @@ class Renderer {
  private:
   explicit Renderer(std::unique_ptr<RendererState> state);
   // renderFrame's work; `layered`: through the static layer (a sequence's frames), else the
-  // whole figure drawn straight into the multisampled buffer and read back whole (a still,
-  // which would only pay for a second multisampled buffer and a second pass).
+  // whole figure drawn straight into the multisampled buffer, in bands of rows when it would
+  // be large, and read back whole (a still, which would only pay for a second multisampled
+  // buffer and a second pass).
   Result<void> drawFrame(const SequencePlan& plan, int index, const Figure& figure,
                          RenderedImage& out, bool layered);
   std::unique_ptr<RendererState> state_;
