@@ -70,10 +70,15 @@ gtest_discover_tests(layout_tests TEST_PREFIX "layout." PROPERTIES LABELS "layou
 # The vector backend's parts that need no page: hidden surfaces, the crop, the PDF page groups.
 add_executable(vector_unit_tests render/hidden_surface_test.cpp render/occlusion_test.cpp
                                  render/page_crop_test.cpp
-                                 render/pdf_page_group_test.cpp)
+                                 render/pdf_page_group_test.cpp
+                                 render/recording_canvas_test.cpp)
 target_link_libraries(vector_unit_tests PRIVATE rotviz::render_vector GTest::gtest_main
                                                 rotviz_warnings)
 target_include_directories(vector_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render/vector)
+# recording_canvas_test reaches vector_canvas.hpp, which declares the canvas on a Cairo context.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ROTVIZ_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(vector_unit_tests PRIVATE PkgConfig::ROTVIZ_TEST_CAIRO)
 gtest_discover_tests(vector_unit_tests TEST_PREFIX "vector." PROPERTIES LABELS "vector"
                      DISCOVERY_TIMEOUT 60)
 
@@ -232,21 +237,25 @@ if(ROTVIZ_BUILD_PYTHON)
   endif()
 endif()
 
-# scripts/check-deps.sh (which CI runs on the builds) on two small trees of its own: the
-# project's files reached through relative paths are its own, a header no package owns fails.
-add_test(NAME scripts.check_deps
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_deps_test.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(scripts.check_deps PROPERTIES LABELS docs)
+# Checks of the tree, not of what it compiles to: the release build runs them, and the sanitised
+# build, whose compile commands give the same answers slower, leaves them out.
+if(NOT ROTVIZ_SANITIZE)
+  # scripts/check-deps.sh (which CI runs on the builds) on two small trees of its own: the
+  # project's files reached through relative paths are its own, a header no package owns fails.
+  add_test(NAME scripts.check_deps
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_deps_test.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scripts.check_deps PROPERTIES LABELS docs)
 
-# The layers of docs/architecture.md, on the includes.
-add_test(NAME layers.includes COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
-set_tests_properties(layers.includes PROPERTIES LABELS docs)
-# ...and each breach planted in a copy of src/ is caught: by the check, and by the build where
-# the unit's target cannot reach the header (each unit compiled with its own command).
-add_test(NAME layers.planted_violations
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/layers_test.py
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/compile_commands.json)
-set_tests_properties(layers.planted_violations PROPERTIES LABELS docs)
+  # The layers of docs/architecture.md, on the includes.
+  add_test(NAME layers.includes COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
+  set_tests_properties(layers.includes PROPERTIES LABELS docs)
+  # ...and each breach planted in a copy of src/ is caught: by the check, and by the build where
+  # the unit's target cannot reach the header (each unit compiled with its own command).
+  add_test(NAME layers.planted_violations
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/layers_test.py
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/compile_commands.json)
+  set_tests_properties(layers.planted_violations PROPERTIES LABELS docs)
+endif()
 
 # Golden images: `ROTVIZ_UPDATE_GOLDENS=1 ctest --preset release -L golden` rewrites them.
 # One label per test, read as a regular expression by ctest: "gl-golden" matches -L gl,

@@ -271,6 +271,74 @@ std::unique_ptr<VectorCanvas> cairoCanvas(cairo_t* cr) {
   return std::make_unique<CairoCanvas>(cr);
 }
 
+void RecordingCanvas::polygons(const std::vector<std::vector<Eigen::Vector2d>>& paths,
+                               const Color& color) {
+  to_.polygons(paths, color);
+  calls_.emplace_back(Polygons{paths, color});
+}
+
+void RecordingCanvas::glyphs(FontStyle style, double sizePt, const std::vector<CanvasGlyph>& run,
+                             const Color& color, double haloPt) {
+  to_.glyphs(style, sizePt, run, color, haloPt);
+  calls_.emplace_back(Glyphs{style, sizePt, run, color, haloPt});
+}
+
+void RecordingCanvas::rectangle(const Eigen::Vector2d& corner, const Eigen::Vector2d& size,
+                                const Color& color, double haloPt) {
+  to_.rectangle(corner, size, color, haloPt);
+  calls_.emplace_back(Rectangle{corner, size, color, haloPt});
+}
+
+void RecordingCanvas::pushClip(const Eigen::Vector2d& corner, const Eigen::Vector2d& size) {
+  to_.pushClip(corner, size);
+  calls_.emplace_back(PushClip{corner, size});
+}
+
+void RecordingCanvas::popClip() {
+  to_.popClip();
+  calls_.emplace_back(PopClip{});
+}
+
+void RecordingCanvas::image(const image::Image& picture, const Eigen::Vector2d& corner,
+                            double scale) {
+  to_.image(picture, corner, scale);
+  calls_.emplace_back(Picture{std::make_shared<const image::Image>(picture), corner, scale});
+}
+
+void RecordingCanvas::replay(VectorCanvas& canvas, const Eigen::Vector2d& shift) const {
+  struct Draw {
+    VectorCanvas& canvas;
+    const Eigen::Vector2d& shift;
+    void operator()(const Polygons& call) const {
+      std::vector<std::vector<Eigen::Vector2d>> paths = call.paths;
+      for (std::vector<Eigen::Vector2d>& path : paths) {
+        for (Eigen::Vector2d& point : path) {
+          point += shift;
+        }
+      }
+      canvas.polygons(paths, call.color);
+    }
+    void operator()(const Glyphs& call) const {
+      std::vector<CanvasGlyph> run = call.run;
+      for (CanvasGlyph& glyph : run) {
+        glyph.at += shift;
+      }
+      canvas.glyphs(call.style, call.sizePt, run, call.color, call.haloPt);
+    }
+    void operator()(const Rectangle& call) const {
+      canvas.rectangle(call.corner + shift, call.size, call.color, call.haloPt);
+    }
+    void operator()(const PushClip& call) const { canvas.pushClip(call.corner + shift, call.size); }
+    void operator()(const PopClip& /*call*/) const { canvas.popClip(); }
+    void operator()(const Picture& call) const {
+      canvas.image(*call.picture, call.corner + shift, call.scale);
+    }
+  };
+  for (const auto& call : calls_) {
+    std::visit(Draw{canvas, shift}, call);
+  }
+}
+
 struct SvgCanvas::State {
   double width = 0.0;
   double height = 0.0;

@@ -880,11 +880,10 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
   // recording, whole or cropped to what it draws.
   const cairo_rectangle_t whole{0.0, 0.0, pageWidth, pageHeight};
   cairo_surface_t* recording = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &whole);
-  // The titles and the panels, moved by `shift` pixels, their figures kept when `figures` is
-  // given.
-  const auto drawPage = [&](VectorCanvas& canvas, std::vector<VectorFigure>* figures,
-                            std::size_t& polygons,
-                            const Eigen::Vector2d& shift) -> std::optional<Error> {
+  // The titles and the panels, their figures kept in the page. Drawn once: for an SVG the
+  // calls are kept as they are made and drawn again, moved by the crop.
+  std::optional<RecordingCanvas> calls;
+  const auto drawPage = [&](VectorCanvas& canvas) -> std::optional<Error> {
     for (const VectorTitle& t : titles) {
       ROTVIZ_TRY_ASSIGN(CentredText centred, centredText(t.text, t.box[2], t.box[3], t.fontPx));
       if (!t.drawn) {
@@ -893,10 +892,10 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
       showLabel(canvas, centred.layout,
                 Eigen::Vector2d(t.box[0] + static_cast<double>(centred.originX),
                                 t.box[1] + static_cast<double>(centred.originY)),
-                PageMapping{scale, shift}, t.color);
+                PageMapping{scale, Eigen::Vector2d::Zero()}, t.color);
     }
     for (const VectorPanel& panel : panels) {
-      const PageMapping mapping{scale, panel.offset + shift};
+      const PageMapping mapping{scale, panel.offset};
       const Eigen::Vector2d corner = mapping(Eigen::Vector2d::Zero());
       const Eigen::Vector2d size(panel.options.width * scale, panel.options.height * scale);
       canvas.pushClip(corner, size);
@@ -905,20 +904,24 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
                            own.b != background.b || own.a != background.a)) {
         canvas.rectangle(corner, size, own, 0.0);
       }
-      Result<VectorFigure> drawn = drawFigure(canvas, panel, mapping, polygons);
+      Result<VectorFigure> drawn = drawFigure(canvas, panel, mapping, page.polygons);
       canvas.popClip();
       if (!drawn) {
         return drawn.error();
       }
-      if (figures != nullptr) {
-        figures->push_back(std::move(drawn).value());
-      }
+      page.figures.push_back(std::move(drawn).value());
     }
     return std::nullopt;
   };
   cairo_t* cr = cairo_create(recording);
-  std::optional<Error> failed =
-      drawPage(*cairoCanvas(cr), &page.figures, page.polygons, Eigen::Vector2d::Zero());
+  std::optional<Error> failed;
+  {
+    const std::unique_ptr<VectorCanvas> cairoPage = cairoCanvas(cr);
+    if (format == VectorFormat::Svg && !measureOnly) {
+      calls.emplace(*cairoPage);
+    }
+    failed = drawPage(calls ? static_cast<VectorCanvas&>(*calls) : *cairoPage);
+  }
   // A context in error ignores what comes after (out of memory, a coordinate that is not a
   // number): the page would be blank or cut short, so it is an error, not a file.
   if (const cairo_status_t drawn = cairo_status(cr); !failed && drawn != CAIRO_STATUS_SUCCESS) {
@@ -966,10 +969,7 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
     if (background.a > 0.0f) {
       svg.rectangle(Eigen::Vector2d::Zero(), size, background, 0.0);
     }
-    std::size_t polygons = 0;
-    if (std::optional<Error> again = drawPage(svg, nullptr, polygons, -box.min() / scale)) {
-      return *again;
-    }
+    calls->replay(svg, -box.min());
     page.bytes = svg.finish(rastered ? rasterNote : std::string());
     addSvgText(page.bytes, svgTextRuns(panels, page.figures, titles, scale, -box.min() / scale));
     return page;
