@@ -158,11 +158,27 @@ void FramePasses::drawLabels() {
   }
 }
 
-void FramePasses::drawPasses(const Framebuffer& layer, bool moving) {
+Eigen::Vector4i FramePasses::samplesOf(const Eigen::AlignedBox2i& rect) const {
+  const int supersample = plan_.supersample;
+  const int gy = (plan_.options.height - rect.max().y()) * supersample - bandRow_;
+  return {rect.min().x() * supersample, gy, rect.sizes().x() * supersample,
+          rect.sizes().y() * supersample};
+}
+
+void FramePasses::drawPasses(const Framebuffer& layer, bool moving,
+                             const std::optional<Eigen::AlignedBox2i>& within) {
+  Eigen::Vector4i copied(0, 0, fboWidth_, fboHeight_);
+  if (within) {
+    copied = samplesOf(*within);
+    gl::Enable(GL_SCISSOR_TEST);
+    gl::Scissor(copied[0], copied[1], copied[2], copied[3]);
+  }
   if (layer.id() != s_.msaa.id()) {
     gl::BindFramebuffer(GL_READ_FRAMEBUFFER, layer.id());
     gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s_.msaa.id());
-    gl::BlitFramebuffer(0, 0, fboWidth_, fboHeight_, 0, 0, fboWidth_, fboHeight_,
+    const int x1 = copied[0] + copied[2];
+    const int y1 = copied[1] + copied[3];
+    gl::BlitFramebuffer(copied[0], copied[1], x1, y1, copied[0], copied[1], x1, y1,
                         GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   }
   gl::BindFramebuffer(GL_FRAMEBUFFER, s_.msaa.id());
@@ -250,18 +266,19 @@ void FramePasses::drawPasses(const Framebuffer& layer, bool moving) {
     drawLabels();
   }
   gl::BindVertexArray(0);
+  gl::Disable(GL_SCISSOR_TEST);
 }
 
 void FramePasses::resolveInto(const Eigen::AlignedBox2i& rect, image::Image& target) {
   const int supersample = plan_.supersample;
   const int x = rect.min().x();
   const int y = rect.min().y();
-  const int w = rect.sizes().x();
   const int h = rect.sizes().y();
-  const int gx = x * supersample;
-  const int gy = (plan_.options.height - y - h) * supersample - bandRow_;  // GL rows go up
-  const int gw = w * supersample;
-  const int gh = h * supersample;
+  const Eigen::Vector4i samples = samplesOf(rect);
+  const int gx = samples[0];
+  const int gy = samples[1];
+  const int gw = samples[2];
+  const int gh = samples[3];
   gl::BindFramebuffer(GL_READ_FRAMEBUFFER, s_.msaa.id());
   gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, s_.resolved.id());
   gl::BlitFramebuffer(gx, gy, gx + gw, gy + gh, gx, gy, gx + gw, gy + gh, GL_COLOR_BUFFER_BIT,

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <vector>
 
 #include "draw_list.hpp"
@@ -30,8 +31,11 @@ class FramePasses {
   void drawOpaque(bool moving);
   // The passes after the static layer (its colour and depth copied from `layer` into the
   // multisampled framebuffer first, unless `layer` is that framebuffer: a still's, drawn into
-  // it); without `moving`, only what does not move and no labels.
-  void drawPasses(const Framebuffer& layer, bool moving);
+  // it); without `moving`, only what does not move and no labels. With `within` (output
+  // pixels, y down), only its pixels are copied and drawn (GL's scissor): they are the pixels
+  // the whole frame's passes draw there.
+  void drawPasses(const Framebuffer& layer, bool moving,
+                  const std::optional<Eigen::AlignedBox2i>& within = std::nullopt);
   // Resolves the rectangle (x, y, w, h in output pixels, y down) and reads it into `target`.
   // The rectangle lies in the band the framebuffer holds (see drawBand).
   void resolveInto(const Eigen::AlignedBox2i& rect, image::Image& target);
@@ -47,6 +51,9 @@ class FramePasses {
   void useMeshProgram();
   void useEdgeProgram();
   void drawLabels();
+  // A rectangle of output pixels (y down) in the framebuffer's samples (GL's x, y, w, h: rows
+  // up, from the band's first row).
+  [[nodiscard]] Eigen::Vector4i samplesOf(const Eigen::AlignedBox2i& rect) const;
 
   RendererState& s_;
   const SequencePlan& plan_;

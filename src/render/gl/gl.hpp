@@ -67,6 +67,7 @@
   X(ReadPixels, READPIXELS)                                         \
   X(RenderbufferStorage, RENDERBUFFERSTORAGE)                       \
   X(RenderbufferStorageMultisample, RENDERBUFFERSTORAGEMULTISAMPLE) \
+  X(Scissor, SCISSOR)                                               \
   X(ShaderSource, SHADERSOURCE)                                     \
   X(TexImage2D, TEXIMAGE2D)                                         \
   X(TexParameteri, TEXPARAMETERI)                                   \

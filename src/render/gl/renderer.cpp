@@ -203,10 +203,11 @@ Result<void> drawStill(RendererState& s, FramePasses& passes, const SequencePlan
 // A sequence's frame. What does not move is drawn once into the static layer (colour and depth)
 // and copied at the start of every frame that has the same static part and camera. With the
 // layer comes the reference image: the static part with its hidden lines and translucent
-// surfaces, but no labels, resolved and read back once; a frame then resolves and reads back
-// only the rectangles that its moving items and its labels touch, and takes the rest from the
-// reference. Both give the same bytes as drawing and reading everything (the passes below affect
-// a pixel only where something covers it), and every frame takes the same path, so a frame's
+// surfaces, but no labels, resolved and read back once; a frame then draws, resolves and reads
+// back only the rectangles that its moving items and its labels touch, and takes the rest from
+// the reference. Both give the same bytes as drawing and reading everything (the passes below
+// affect a pixel only where something covers it, and the scissor only leaves pixels out), and
+// every frame takes the same path, so a frame's
 // pixels do not depend on the frames drawn before it. The layer's copy is exact (the same
 // samples), so a still's pixels, drawn without it, are the same too.
 Result<void> drawLayered(RendererState& s, FramePasses& passes, const SequencePlan& plan,
@@ -233,16 +234,19 @@ Result<void> drawLayered(RendererState& s, FramePasses& passes, const SequencePl
     layer.reference = image::Image(options.width, options.height);
     passes.resolveInto(whole, layer.reference);
   }
-  passes.drawPasses(layer.framebuffer, true);
   if (!partial) {
+    passes.drawPasses(layer.framebuffer, true);
     passes.resolveInto(whole, out);
     return {};
   }
   std::memcpy(out.rgba.data(), layer.reference.rgba.data(), layer.reference.rgba.size());
   // What can differ from the reference: the moving items' boxes (their outlines, hidden lines
-  // and anti-aliasing within a margin) and the labels' boxes.
+  // and anti-aliasing within a margin) and the labels' boxes. Only they are copied from the
+  // layer, drawn (GL's scissor) and read back, each on its own: one box round them all would
+  // draw more (measured: 8 % slower on the default animation).
   for (const Eigen::AlignedBox2i& rect :
        mergeRects(list.dirtyBoxes(options), options.width, options.height)) {
+    passes.drawPasses(layer.framebuffer, true, rect);
     passes.resolveInto(rect, out);
   }
   return {};
