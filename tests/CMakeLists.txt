@@ -71,11 +71,11 @@ gtest_discover_tests(layout_tests TEST_PREFIX "layout." PROPERTIES LABELS "layou
 add_executable(vector_unit_tests render/hidden_surface_test.cpp render/occlusion_test.cpp
                                  render/page_crop_test.cpp
                                  render/pdf_page_group_test.cpp
-                                 render/recording_canvas_test.cpp)
+                                 render/recorded_calls_test.cpp)
 target_link_libraries(vector_unit_tests PRIVATE rotviz::render_vector GTest::gtest_main
                                                 rotviz_warnings)
 target_include_directories(vector_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render/vector)
-# recording_canvas_test reaches vector_canvas.hpp, which declares the canvas on a Cairo context.
+# recorded_calls_test reaches vector_canvas.hpp, which declares the canvas on a Cairo context.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ROTVIZ_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
 target_link_libraries(vector_unit_tests PRIVATE PkgConfig::ROTVIZ_TEST_CAIRO)

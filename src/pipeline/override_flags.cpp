@@ -11,15 +11,6 @@
 namespace rotviz {
 namespace {
 
-// A number within the option's range (a whole one where the option takes whole numbers).
-Result<double> numberFor(const NumericOption& option, const std::string& text) {
-  Result<double> value = parseNumber(text);
-  if (!value) {
-    return value;
-  }
-  return checkRange(option, *value);
-}
-
 // `into` set from `parsed`, or the error.
 template <typename T, typename U>
 Result<void> setFrom(std::optional<T>& into, const Result<U>& parsed) {
@@ -74,13 +65,12 @@ std::vector<OverrideFlag> makeFlags() {
        "how the body is fitted: uniform (default: its box evenly onto the unit cube, turned onto "
        "v_i), stretch (each side onto the cube's) or none (as the file has it, times "
        "--mesh-scale)",
-       [](O& o, S t) { return setFrom(o.meshFit, parseMeshFit(t)); }},
+       nullptr},
       {"--mesh-up", "AXIS",
        "the mesh file's up axis, turned to +z: x, y or z (default the format's: y for glTF and "
        "COLLADA, z for the others)",
-       [](O& o, S t) { return setFrom(o.meshUp, parseUpAxis(t)); }},
-      {"--mesh-scale", "F", flagHelp(option::kMeshScale),
-       [](O& o, S t) { return setFrom(o.meshScale, numberFor(option::kMeshScale, t)); }},
+       nullptr},
+      {"--mesh-scale", "F", flagHelp(option::kMeshScale), nullptr},
       {"--no-labels", nullptr,
        "draw none of the built-in labels (a scene's own labels stay); their places are kept and "
        "the manifest reports them",

@@ -350,7 +350,7 @@ const std::vector<std::string>& sceneKeys() {
     add("panels", kPanelKeys);
     add("layout", kLayoutKeys);
     add("figure", kFigureKeys);
-    add("mesh", kMeshKeys);
+    add("mesh", meshKeys());
     add("labels", kLabelKeys);
     add("image", imageFields().keys());
     add("camera", cameraFields().keys());

@@ -211,7 +211,6 @@ inline const std::vector<std::string> kPanelKeys = {
     "rotation", "vector", "mesh", "labels", "figure", "objects", "camera", "style", "title"};
 inline const std::vector<std::string> kLayoutKeys = {"columns", "spacing"};
 inline const std::vector<std::string> kFigureKeys = {"steps"};
-inline const std::vector<std::string> kMeshKeys = {"file", "fit", "up", "scale"};
 inline const std::vector<std::string> kLabelKeys = {
     "v_i", "v_f", "axis", "angle", "angle_format", "angle_decimals", "axes"};
 inline const std::vector<std::string> kObjectKeys = {

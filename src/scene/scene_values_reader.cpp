@@ -9,6 +9,7 @@
 
 #include "rotviz/scene/values.hpp"
 #include "scene_reader.hpp"
+#include "setting_fields.hpp"
 
 namespace rotviz::scene_reader {
 namespace {
@@ -223,24 +224,17 @@ Result<void> bodyMesh(const Reader& r, const Node& mesh, const std::string& fold
     scene.showMesh = true;  // over a top level's false
   } else if (mesh.value.is_object()) {
     // {"file", "fit", "up", "scale"}: the body (the wedge without a file) and how it is fitted.
-    ROTVIZ_TRY(r.keysOf(mesh, kMeshKeys));
+    ROTVIZ_TRY(r.keysOf(mesh, meshKeys()));
     scene.meshFile = std::string();  // the wedge, whatever the top level's body is
     scene.showMesh = true;
     if (has(mesh, "file")) {
       ROTVIZ_TRY_ASSIGN(std::string path, meshPath(r, Reader::child(mesh, "file"), folder));
       scene.meshFile = path;
     }
-    if (has(mesh, "fit")) {
-      ROTVIZ_TRY_ASSIGN(MeshFit f, meshFit(r, Reader::child(mesh, "fit")));
-      scene.meshFit = f;
-    }
-    if (has(mesh, "up")) {
-      ROTVIZ_TRY_ASSIGN(char up, upAxis(r, Reader::child(mesh, "up")));
-      scene.meshUp = up;
-    }
-    if (has(mesh, "scale")) {
-      ROTVIZ_TRY_ASSIGN(double v, r.numberIn(Reader::child(mesh, "scale"), option::kMeshScale));
-      scene.meshScale = v;
+    for (const Field<Settings>& field : bodyFields().fields) {
+      if (has(mesh, field.key.c_str())) {
+        ROTVIZ_TRY(field.read(r, Reader::child(mesh, field.key), scene));
+      }
     }
   } else {
     return r.expected(mesh,

@@ -394,6 +394,32 @@ const GroupFields<Animation>& animationFields() {
   return group;
 }
 
+const GroupFields<Settings>& bodyFields() {
+  static const GroupFields<Settings> group{
+      "mesh",
+      {choiceField<Settings, MeshFit>(
+           "fit", "--mesh-fit", &Settings::meshFit, parseMeshFit,
+           [](const MeshFit& fit) { return std::string(meshFitName(fit)); },
+           "\"uniform\", \"stretch\" or \"none\""),
+       choiceField<Settings, char>(
+           "up", "--mesh-up", &Settings::meshUp, parseUpAxis,
+           [](const char& up) { return std::string(1, up); }, "\"x\", \"y\" or \"z\""),
+       rangedField<Settings, double>("scale", &Settings::meshScale, option::kMeshScale)},
+      {}};
+  return group;
+}
+
+const std::vector<std::string>& meshKeys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> out = {"file"};
+    for (const std::string& key : bodyFields().keys()) {
+      out.push_back(key);
+    }
+    return out;
+  }();
+  return keys;
+}
+
 }  // namespace rotviz::scene_reader
 
 namespace rotviz {
@@ -426,6 +452,9 @@ std::optional<Result<void>> readSettingFlag(std::string_view flag, const std::st
     return read;
   }
   if (auto read = readFlagOf(scene_reader::styleFields(), flag, text, into.style)) {
+    return read;
+  }
+  if (auto read = readFlagOf(scene_reader::bodyFields(), flag, text, into)) {
     return read;
   }
   return readFlagOf(scene_reader::animationFields(), flag, text, into.animation);

@@ -1,10 +1,10 @@
 // The settings groups' field tables (private to rotviz::scene): for each key of "image",
-// "camera", "style" and "animation", its name in the scene file, the flag that sets it, how it
-// is read into its group (from the scene file, and from the flag's text) and how it is written
-// out of it. One table per group drives the reader (readGroup), the flags that set a group's
-// keys (readSettingFlag, rotviz/scene/setting_flags.hpp), the printed scene (writeGroup,
-// rotviz/scene/settings_json.hpp) and the key lists (sceneKeys and its suggestions, the schema
-// test); a key is added by adding a row.
+// "camera", "style", "animation" and the body's "mesh" object, its name in the scene file, the flag
+// that sets it, how it is read into its group (from the scene file, and from the flag's text) and
+// how it is written out of it. One table per group drives the reader (readGroup), the flags that
+// set a group's keys (readSettingFlag, rotviz/scene/setting_flags.hpp), the printed scene
+// (writeGroup, rotviz/scene/settings_json.hpp) and the key lists (sceneKeys and its suggestions,
+// the schema test); a key is added by adding a row.
 #pragma once
 
 #include <functional>
@@ -51,6 +51,11 @@ const GroupFields<Settings::Image>& imageFields();
 const GroupFields<Settings::Camera>& cameraFields();
 const GroupFields<Settings::Style>& styleFields();
 const GroupFields<Settings::Animation>& animationFields();
+// The body's keys in the object form of "mesh" (besides "file", which is read with the scene
+// file's folder): how it is fitted. They are top-level values of Settings.
+const GroupFields<Settings>& bodyFields();
+// Every key of the object form of "mesh": "file", then bodyFields'.
+const std::vector<std::string>& meshKeys();
 
 // The group's node read into `out`: every key must be the table's, each is read by its row.
 template <typename Group>

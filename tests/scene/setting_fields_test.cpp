@@ -198,8 +198,9 @@ TEST(SettingFields, AnEmptyGroupIsWrittenEmpty) {
 
 // A flag and the scene file's key it sets are read by one row: seeded random texts, in range
 // and out of it, with good and bad units and names, are taken by both or refused by both, and
-// give the same value. (--view and --ortho take other forms than their keys: "AZ,EL" and a
-// switch, so they are left to the flags' own tests.)
+// give the same value; the body's flags and the keys of the object form of "mesh" too. (--view
+// and --ortho take other forms than their keys: "AZ,EL" and a switch, so they are left to the
+// flags' own tests.)
 TEST(SettingFields, AFlagAndItsKeyAreCheckedAlike) {
   struct Pair {
     std::string flag;
@@ -218,6 +219,9 @@ TEST(SettingFields, AFlagAndItsKeyAreCheckedAlike) {
       {"--font-size", "style", "font_size", true, {}},
       {"--theme", "style", "theme", true, {"document", "dark", "print", "neon", "", "Dark"}},
       {"--compression", "image", "compression", true, {"fast", "default", "small", "max", ""}},
+      {"--mesh-scale", "mesh", "scale", false, {}},
+      {"--mesh-fit", "mesh", "fit", true, {"uniform", "stretch", "none", "Stretch", "", "fit"}},
+      {"--mesh-up", "mesh", "up", true, {"x", "y", "z", "w", "", "xy", "Z"}},
       {"--background",
        "image",
        "background",
@@ -264,6 +268,10 @@ TEST(SettingFields, AFlagAndItsKeyAreCheckedAlike) {
     EXPECT_TRUE(byFlag.image.size() == read.image.size());
     EXPECT_TRUE(byFlag.image.values() == read.image.values());
     EXPECT_TRUE(byFlag.style.values() == read.style.values());
+    // The body's fit (the key's object also says which body: the wedge).
+    EXPECT_EQ(byFlag.meshFit, read.meshFit);
+    EXPECT_EQ(byFlag.meshUp, read.meshUp);
+    EXPECT_EQ(byFlag.meshScale, read.meshScale);
   }
   // Both kinds drawn often.
   EXPECT_GT(taken, 600);

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <map>
 #include <utility>
+#include <variant>
 
 #include "rotviz/base/base64.hpp"
 #include "text.hpp"
@@ -271,72 +272,112 @@ std::unique_ptr<VectorCanvas> cairoCanvas(cairo_t* cr) {
   return std::make_unique<CairoCanvas>(cr);
 }
 
-void RecordingCanvas::polygons(const std::vector<std::vector<Eigen::Vector2d>>& paths,
-                               const Color& color) {
-  to_.polygons(paths, color);
-  calls_.emplace_back(Polygons{paths, color});
-}
+class RecordedCalls::Recorder final : public VectorCanvas {
+ public:
+  explicit Recorder(VectorCanvas& to) : to_(to) {}
 
-void RecordingCanvas::glyphs(FontStyle style, double sizePt, const std::vector<CanvasGlyph>& run,
-                             const Color& color, double haloPt) {
-  to_.glyphs(style, sizePt, run, color, haloPt);
-  calls_.emplace_back(Glyphs{style, sizePt, run, color, haloPt});
-}
+  void polygons(const std::vector<std::vector<Eigen::Vector2d>>& paths,
+                const Color& color) override {
+    to_.polygons(paths, color);
+    calls_.emplace_back(Polygons{paths, color});
+  }
+  void glyphs(FontStyle style, double sizePt, const std::vector<CanvasGlyph>& run,
+              const Color& color, double haloPt) override {
+    to_.glyphs(style, sizePt, run, color, haloPt);
+    calls_.emplace_back(Glyphs{style, sizePt, run, color, haloPt});
+  }
+  void rectangle(const Eigen::Vector2d& corner, const Eigen::Vector2d& size, const Color& color,
+                 double haloPt) override {
+    to_.rectangle(corner, size, color, haloPt);
+    calls_.emplace_back(Rectangle{corner, size, color, haloPt});
+  }
+  void pushClip(const Eigen::Vector2d& corner, const Eigen::Vector2d& size) override {
+    to_.pushClip(corner, size);
+    calls_.emplace_back(PushClip{corner, size});
+  }
+  void popClip() override {
+    to_.popClip();
+    calls_.emplace_back(PopClip{});
+  }
+  void image(const image::Image& picture, const Eigen::Vector2d& corner, double scale) override {
+    to_.image(picture, corner, scale);
+    // A copy: the caller's picture may be gone when the calls are drawn again.
+    calls_.emplace_back(Picture{std::make_shared<const image::Image>(picture), corner, scale});
+  }
 
-void RecordingCanvas::rectangle(const Eigen::Vector2d& corner, const Eigen::Vector2d& size,
-                                const Color& color, double haloPt) {
-  to_.rectangle(corner, size, color, haloPt);
-  calls_.emplace_back(Rectangle{corner, size, color, haloPt});
-}
-
-void RecordingCanvas::pushClip(const Eigen::Vector2d& corner, const Eigen::Vector2d& size) {
-  to_.pushClip(corner, size);
-  calls_.emplace_back(PushClip{corner, size});
-}
-
-void RecordingCanvas::popClip() {
-  to_.popClip();
-  calls_.emplace_back(PopClip{});
-}
-
-void RecordingCanvas::image(const image::Image& picture, const Eigen::Vector2d& corner,
-                            double scale) {
-  to_.image(picture, corner, scale);
-  calls_.emplace_back(Picture{std::make_shared<const image::Image>(picture), corner, scale});
-}
-
-void RecordingCanvas::replay(VectorCanvas& canvas, const Eigen::Vector2d& shift) const {
-  struct Draw {
-    VectorCanvas& canvas;
-    const Eigen::Vector2d& shift;
-    void operator()(const Polygons& call) const {
-      std::vector<std::vector<Eigen::Vector2d>> paths = call.paths;
+  void replay(VectorCanvas& canvas, const Eigen::Vector2d& shift) const {
+    const auto moved = [&shift](std::vector<std::vector<Eigen::Vector2d>> paths) {
       for (std::vector<Eigen::Vector2d>& path : paths) {
         for (Eigen::Vector2d& point : path) {
           point += shift;
         }
       }
-      canvas.polygons(paths, call.color);
-    }
-    void operator()(const Glyphs& call) const {
-      std::vector<CanvasGlyph> run = call.run;
-      for (CanvasGlyph& glyph : run) {
-        glyph.at += shift;
+      return paths;
+    };
+    for (const Call& call : calls_) {
+      if (const auto* p = std::get_if<Polygons>(&call)) {
+        canvas.polygons(moved(p->paths), p->color);
+      } else if (const auto* g = std::get_if<Glyphs>(&call)) {
+        std::vector<CanvasGlyph> run = g->run;
+        for (CanvasGlyph& glyph : run) {
+          glyph.at += shift;
+        }
+        canvas.glyphs(g->style, g->sizePt, run, g->color, g->haloPt);
+      } else if (const auto* r = std::get_if<Rectangle>(&call)) {
+        canvas.rectangle(r->corner + shift, r->size, r->color, r->haloPt);
+      } else if (const auto* c = std::get_if<PushClip>(&call)) {
+        canvas.pushClip(c->corner + shift, c->size);
+      } else if (std::holds_alternative<PopClip>(call)) {
+        canvas.popClip();
+      } else if (const auto* i = std::get_if<Picture>(&call)) {
+        canvas.image(*i->picture, i->corner + shift, i->scale);
       }
-      canvas.glyphs(call.style, call.sizePt, run, call.color, call.haloPt);
     }
-    void operator()(const Rectangle& call) const {
-      canvas.rectangle(call.corner + shift, call.size, call.color, call.haloPt);
-    }
-    void operator()(const PushClip& call) const { canvas.pushClip(call.corner + shift, call.size); }
-    void operator()(const PopClip& /*call*/) const { canvas.popClip(); }
-    void operator()(const Picture& call) const {
-      canvas.image(*call.picture, call.corner + shift, call.scale);
-    }
-  };
-  for (const auto& call : calls_) {
-    std::visit(Draw{canvas, shift}, call);
   }
+
+ private:
+  struct Polygons {
+    std::vector<std::vector<Eigen::Vector2d>> paths;
+    Color color;
+  };
+  struct Glyphs {
+    FontStyle style;
+    double sizePt;
+    std::vector<CanvasGlyph> run;
+    Color color;
+    double haloPt;
+  };
+  struct Rectangle {
+    Eigen::Vector2d corner;
+    Eigen::Vector2d size;
+    Color color;
+    double haloPt;
+  };
+  struct PushClip {
+    Eigen::Vector2d corner;
+    Eigen::Vector2d size;
+  };
+  struct PopClip {};
+  struct Picture {
+    std::shared_ptr<const image::Image> picture;
+    Eigen::Vector2d corner;
+    double scale;
+  };
+  using Call = std::variant<Polygons, Glyphs, Rectangle, PushClip, PopClip, Picture>;
+
+  VectorCanvas& to_;
+  std::vector<Call> calls_;
+};
+
+RecordedCalls::RecordedCalls(VectorCanvas& to) : recorder_(std::make_unique<Recorder>(to)) {}
+RecordedCalls::~RecordedCalls() = default;
+
+VectorCanvas& RecordedCalls::canvas() {
+  return *recorder_;
+}
+
+void RecordedCalls::replay(VectorCanvas& other, const Eigen::Vector2d& shift) const {
+  recorder_->replay(other, shift);
 }
 
 struct SvgCanvas::State {

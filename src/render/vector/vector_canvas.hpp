@@ -11,7 +11,6 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "rotviz/base/result.hpp"
@@ -60,56 +59,25 @@ Result<void> labelFontsLoaded();
 // Draws through a Cairo context the caller owns.
 std::unique_ptr<VectorCanvas> cairoCanvas(cairo_t* cr);
 
-// Passes each call on to another canvas and keeps it, so that the page can be drawn again on a
-// third, moved: the SVG is written once the crop is known, from the calls that measured it,
-// without ordering the figure's surfaces a second time.
-class RecordingCanvas final : public VectorCanvas {
+// The calls of a page, each passed on to another canvas as it is made and kept, so that the
+// page can be drawn again on a third, moved: the SVG is written once the crop is known, from
+// the calls that measured it, without ordering the figure's surfaces a second time.
+class RecordedCalls {
  public:
-  explicit RecordingCanvas(VectorCanvas& to) : to_(to) {}
+  // `to` is drawn on only while the calls are made.
+  explicit RecordedCalls(VectorCanvas& to);
+  ~RecordedCalls();
+  RecordedCalls(const RecordedCalls&) = delete;
+  RecordedCalls& operator=(const RecordedCalls&) = delete;
 
-  void polygons(const std::vector<std::vector<Eigen::Vector2d>>& paths,
-                const Color& color) override;
-  void glyphs(FontStyle style, double sizePt, const std::vector<CanvasGlyph>& run,
-              const Color& color, double haloPt) override;
-  void rectangle(const Eigen::Vector2d& corner, const Eigen::Vector2d& size, const Color& color,
-                 double haloPt) override;
-  void pushClip(const Eigen::Vector2d& corner, const Eigen::Vector2d& size) override;
-  void popClip() override;
-  void image(const image::Image& picture, const Eigen::Vector2d& corner, double scale) override;
-
-  // Every call kept, in order, on `canvas`, each point moved by `shift` points.
-  void replay(VectorCanvas& canvas, const Eigen::Vector2d& shift) const;
+  // What to draw on: each call goes to `to` and is kept.
+  VectorCanvas& canvas();
+  // Every call kept, in order, on `other`, each point moved by `shift` points.
+  void replay(VectorCanvas& other, const Eigen::Vector2d& shift) const;
 
  private:
-  struct Polygons {
-    std::vector<std::vector<Eigen::Vector2d>> paths;
-    Color color;
-  };
-  struct Glyphs {
-    FontStyle style;
-    double sizePt;
-    std::vector<CanvasGlyph> run;
-    Color color;
-    double haloPt;
-  };
-  struct Rectangle {
-    Eigen::Vector2d corner;
-    Eigen::Vector2d size;
-    Color color;
-    double haloPt;
-  };
-  struct PushClip {
-    Eigen::Vector2d corner;
-    Eigen::Vector2d size;
-  };
-  struct PopClip {};
-  struct Picture {
-    std::shared_ptr<const image::Image> picture;  // a copy: the caller's may be gone by then
-    Eigen::Vector2d corner;
-    double scale;
-  };
-  VectorCanvas& to_;
-  std::vector<std::variant<Polygons, Glyphs, Rectangle, PushClip, PopClip, Picture>> calls_;
+  class Recorder;
+  std::unique_ptr<Recorder> recorder_;
 };
 
 // Writes an SVG page of `widthPt` × `heightPt` points (its width and height in pt, its viewBox

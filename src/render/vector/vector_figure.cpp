@@ -882,7 +882,7 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
   cairo_surface_t* recording = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &whole);
   // The titles and the panels, their figures kept in the page. Drawn once: for an SVG the
   // calls are kept as they are made and drawn again, moved by the crop.
-  std::optional<RecordingCanvas> calls;
+  std::optional<RecordedCalls> calls;
   const auto drawPage = [&](VectorCanvas& canvas) -> std::optional<Error> {
     for (const VectorTitle& t : titles) {
       ROTVIZ_TRY_ASSIGN(CentredText centred, centredText(t.text, t.box[2], t.box[3], t.fontPx));
@@ -920,7 +920,7 @@ Result<VectorPage> renderVectorPage(const VectorPageOptions& options,
     if (format == VectorFormat::Svg && !measureOnly) {
       calls.emplace(*cairoPage);
     }
-    failed = drawPage(calls ? static_cast<VectorCanvas&>(*calls) : *cairoPage);
+    failed = drawPage(calls ? calls->canvas() : *cairoPage);
   }
   // A context in error ignores what comes after (out of memory, a coordinate that is not a
   // number): the page would be blank or cut short, so it is an error, not a file.

@@ -1,4 +1,4 @@
-// The canvas that keeps the calls of a vector page (vector_canvas.hpp), which an SVG is written
+// The record of the calls of a vector page (vector_canvas.hpp), which an SVG is written
 // from once its crop is known: each call passed on as it is made, and drawn again in order with
 // every point moved by the shift and nothing else changed; a picture kept as it was when drawn.
 #include <gtest/gtest.h>
@@ -59,9 +59,10 @@ class LogCanvas final : public VectorCanvas {
   }
 };
 
-TEST(RecordingCanvas, PassesEachCallOnAndDrawsThemAgainMoved) {
+TEST(RecordedCalls, PassEachCallOnAndDrawThemAgainMoved) {
   LogCanvas first;
-  RecordingCanvas calls(first);
+  RecordedCalls recorded(first);
+  VectorCanvas& calls = recorded.canvas();
   image::Image picture(2, 1);
   picture.rgba[0] = 200;
   calls.pushClip({1.0, 2.0}, {30.0, 40.0});
@@ -82,7 +83,7 @@ TEST(RecordingCanvas, PassesEachCallOnAndDrawsThemAgainMoved) {
   EXPECT_EQ(first.lines, passed);
 
   LogCanvas again;
-  calls.replay(again, {10.0, -2.0});
+  recorded.replay(again, {10.0, -2.0});
   const std::vector<std::string> moved = {
       "clip (11,0) (30,40)",
       "polygons 0.500000 | (10,-2) (14,-2) (14,1) | (11,-1) (12,-1) (12,0)",
