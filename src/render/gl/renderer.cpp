@@ -172,8 +172,10 @@ void setUpPasses(int width, int height) {
 }
 
 // A still: every pass drawn straight into the multisampled buffer, band by band from the top.
-// Each band's viewport is the whole frame's, moved (FramePasses::drawBand), so that its pixels
-// are the whole frame's; the rows a band holds beyond its share are drawn and not read.
+// Each band's viewport is the whole frame's, moved (FramePasses::drawBand), so that it draws the
+// whole frame's pixels, but for an edge sample here and there that the finer rounding of its
+// smaller window coordinates turns (docs/architecture.md); the rows a band holds beyond its
+// share are drawn and not read.
 Result<void> drawStill(RendererState& s, FramePasses& passes, const SequencePlan& plan,
                        image::Image& out) {
   const int width = plan.options.width;
@@ -207,9 +209,9 @@ Result<void> drawStill(RendererState& s, FramePasses& passes, const SequencePlan
 // back only the rectangles that its moving items and its labels touch, and takes the rest from
 // the reference. Both give the same bytes as drawing and reading everything (the passes below
 // affect a pixel only where something covers it, and the scissor only leaves pixels out), and
-// every frame takes the same path, so a frame's
-// pixels do not depend on the frames drawn before it. The layer's copy is exact (the same
-// samples), so a still's pixels, drawn without it, are the same too.
+// every frame takes the same path, so a frame's pixels do not depend on the frames drawn before
+// it. The layer's copy is exact (the same samples), so a still drawn whole, without it, has the
+// same pixels too (one drawn in bands differs at a few edge samples: see drawStill).
 Result<void> drawLayered(RendererState& s, FramePasses& passes, const SequencePlan& plan,
                          const DrawList& list, image::Image& out) {
   const RenderOptions& options = plan.options;
