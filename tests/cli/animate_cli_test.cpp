@@ -24,6 +24,7 @@
 
 #include "../support/cli_fixture.hpp"
 #include "../support/manifest.hpp"
+#include "../support/paths.hpp"
 #include "../support/tools.hpp"
 #include "rotviz/image/image.hpp"
 
@@ -296,7 +297,7 @@ TEST_F(AnimateCli, SlurmArrayShards) {
     const ProcessResult run = rotviz::test::runIn(
         folder_, "env",
         with({std::string("SLURM_ARRAY_TASK_ID=") + id, "SLURM_ARRAY_TASK_COUNT=2",
-              "SLURM_ARRAY_TASK_MIN=1", ROTVIZ_EXE},
+              "SLURM_ARRAY_TASK_MIN=1", rotviz::test::rotvizExe()},
              with(kSmall, {"--frames", "5", "--shard", "auto", "-o", "s_%d.png"})));
     ASSERT_EQ(run.exitCode, 0) << run.err;
   }
@@ -304,7 +305,7 @@ TEST_F(AnimateCli, SlurmArrayShards) {
             (std::vector<std::string>{"s_0.png", "s_1.png", "s_2.png", "s_3.png", "s_4.png"}));
   const ProcessResult missing = rotviz::test::runIn(
       folder_, "env",
-      with({"-u", "SLURM_ARRAY_TASK_ID", ROTVIZ_EXE},
+      with({"-u", "SLURM_ARRAY_TASK_ID", rotviz::test::rotvizExe()},
            with(kSmall, {"--frames", "5", "--shard", "auto", "-o", "t_%d.png"})));
   EXPECT_EQ(missing.exitCode, 2);
   EXPECT_NE(missing.err.find("SLURM_ARRAY_TASK_ID"), std::string::npos) << missing.err;
@@ -354,7 +355,7 @@ TEST_F(AnimateCli, VideoAloneUsesATemporaryFolder) {
   fs::permissions(fake, fs::perms::owner_all);
   const std::string tmp = "TMPDIR=" + (folder_ / "tmp").string();
   std::vector<std::string> args = {"PATH=" + (folder_ / "bin").string() + ":/usr/bin:/bin", tmp,
-                                   ROTVIZ_EXE};
+                                   rotviz::test::rotvizExe()};
   args = with(args, with(kSmall, {"--frames", "3", "--video", "v.mp4", "--quiet"}));
   const ProcessResult run = rotviz::test::runIn(folder_, "env", args);
   ASSERT_EQ(run.exitCode, 0) << run.err;
@@ -395,7 +396,7 @@ TEST_F(AnimateCli, VideoThatFfmpegCouldNotWriteIsAnError) {
     std::ofstream(fake) << "#!/bin/sh\n" << script;
     fs::permissions(fake, fs::perms::owner_all);
     std::vector<std::string> args = {"PATH=" + (folder_ / "bin").string() + ":/usr/bin:/bin",
-                                     ROTVIZ_EXE};
+                                     rotviz::test::rotvizExe()};
     args =
         with(args, with(kSmall, {"--frames", "3", "-o", "f%d.png", "--video", "v.mp4", "--quiet"}));
     const ProcessResult run = rotviz::test::runIn(folder_, "env", args);
@@ -478,10 +479,10 @@ TEST_F(AnimateCli, WriteFailureNamesTheFrameAndKeepsEarlierFrames) {
                                          "--frames", "5",      "-o",      "f%d.png"};
   ASSERT_EQ(rotvizIn(folder_, with(args, {"--range", "0:2"})).exitCode, 0);
   const std::string before = readFile(folder_ / "f0.png");
-  const ProcessResult run =
-      rotviz::test::runIn(folder_, "sh",
-                          with({"-c", "trap '' XFSZ; ulimit -f 4; exec \"$0\" \"$@\"", ROTVIZ_EXE},
-                               with(args, {"--range", "2:5"})));
+  const ProcessResult run = rotviz::test::runIn(
+      folder_, "sh",
+      with({"-c", "trap '' XFSZ; ulimit -f 4; exec \"$0\" \"$@\"", rotviz::test::rotvizExe()},
+           with(args, {"--range", "2:5"})));
   EXPECT_EQ(run.exitCode, 2) << run.err;
   EXPECT_NE(run.err.find("f2.png"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("File too large"), std::string::npos) << run.err;
@@ -500,14 +501,14 @@ pid_t startAnimate(const fs::path& folder, const std::vector<std::string>& args,
     if (chdir(folder.c_str()) != 0) {
       _exit(127);
     }
-    std::vector<std::string> all = {ROTVIZ_EXE, "animate"};
+    std::vector<std::string> all = {rotviz::test::rotvizExe(), "animate"};
     all.insert(all.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& a : all) {
       argv.push_back(a.data());
     }
     argv.push_back(nullptr);
-    execv(ROTVIZ_EXE, argv.data());
+    execv(rotviz::test::rotvizExe(), argv.data());
     _exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -621,8 +622,9 @@ TEST_F(AnimateCli, StoppedVideoLeavesNothing) {
     }
     const std::string path = "PATH=" + (folder_ / "bin").string() + ":/usr/bin:/bin";
     const std::string tmp = "TMPDIR=" + (folder_ / "tmp").string();
-    execl("/usr/bin/env", "env", path.c_str(), tmp.c_str(), ROTVIZ_EXE, "animate", "--size",
-          "64x48", "--frames", "3", "--video", "v.mp4", "--quiet", static_cast<char*>(nullptr));
+    execl("/usr/bin/env", "env", path.c_str(), tmp.c_str(), rotviz::test::rotvizExe(), "animate",
+          "--size", "64x48", "--frames", "3", "--video", "v.mp4", "--quiet",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/paths.hpp"
 #include "../support/process.hpp"
 
 namespace {
@@ -29,7 +30,7 @@ std::set<std::string> listing(const fs::path& folder) {
 }
 
 TEST(BadInputs, EveryCaseFailsCleanly) {
-  const fs::path corpus = ROTVIZ_BAD_INPUTS_DIR;
+  const fs::path corpus = rotviz::test::badInputsDir();
   const json cases = json::parse(rotviz::test::readFile(corpus / "cases.json"));
   ASSERT_GE(cases.size(), 60u);
   const fs::path folder =
@@ -59,7 +60,7 @@ TEST(BadInputs, EveryCaseFailsCleanly) {
     if (const char* asan = std::getenv("ASAN_OPTIONS"); asan != nullptr && eglFails) {
       args.push_back(std::string("ASAN_OPTIONS=") + asan + ":detect_leaks=0");
     }
-    args.emplace_back(ROTVIZ_EXE);
+    args.emplace_back(rotviz::test::rotvizExe());
     for (const json& a : c["args"]) {
       args.push_back(a.get<std::string>());
     }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "../support/paths.hpp"
 #include "../support/process.hpp"
 #include "rotviz/image/image.hpp"
 
@@ -47,7 +48,7 @@ class DiffCli : public ::testing::Test {
   rotviz::test::ProcessResult diff(const std::vector<std::string>& args) {
     std::vector<std::string> all = {"diff"};
     all.insert(all.end(), args.begin(), args.end());
-    return rotviz::test::runIn(folder_, ROTVIZ_EXE, all);
+    return rotviz::test::runIn(folder_, rotviz::test::rotvizExe(), all);
   }
 
   fs::path folder_;

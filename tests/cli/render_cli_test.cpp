@@ -23,6 +23,7 @@
 #include "../support/backend.hpp"
 #include "../support/cli_fixture.hpp"
 #include "../support/manifest.hpp"
+#include "../support/paths.hpp"
 #include "rotviz/image/image.hpp"
 
 namespace {
@@ -59,8 +60,8 @@ pid_t startWatching(const fs::path& folder, const fs::path& err) {
     if (chdir(folder.c_str()) != 0 || freopen(err.c_str(), "w", stderr) == nullptr) {
       _exit(127);
     }
-    execl(ROTVIZ_EXE, ROTVIZ_EXE, "render", "--scene", "scene.json", "--watch", "-o", "fig.png",
-          static_cast<char*>(nullptr));
+    execl(rotviz::test::rotvizExe(), rotviz::test::rotvizExe(), "render", "--scene", "scene.json",
+          "--watch", "-o", "fig.png", static_cast<char*>(nullptr));
     _exit(127);
   }
   return pid;
@@ -306,7 +307,7 @@ TEST_F(RenderCli, AFigureThatShowsNoTurnSaysSo) {
 ProcessResult rotvizWith(const fs::path& folder, const std::vector<std::string>& variables,
                          const std::vector<std::string>& args) {
   std::vector<std::string> all = variables;
-  all.emplace_back(ROTVIZ_EXE);
+  all.emplace_back(rotviz::test::rotvizExe());
   all.insert(all.end(), args.begin(), args.end());
   return rotviz::test::runIn(folder, "/usr/bin/env", all);
 }

@@ -18,6 +18,7 @@
 
 #include "../support/cli_fixture.hpp"
 #include "../support/manifest.hpp"
+#include "../support/paths.hpp"
 #include "rotviz/image/image.hpp"
 
 namespace {
@@ -175,7 +176,7 @@ TEST_F(SceneCli, BatchShardsAddUpToOneRunAndResumeFinishesAStoppedOne) {
                          const std::vector<std::string>& args) {
     std::vector<std::string> all = {"SOURCE_DATE_EPOCH=1"};
     all.insert(all.end(), variables.begin(), variables.end());
-    all.push_back(ROTVIZ_EXE);
+    all.push_back(rotviz::test::rotvizExe());
     all.push_back("batch");
     all.push_back("list.jsonl");
     all.insert(all.end(), args.begin(), args.end());
@@ -219,8 +220,8 @@ TEST_F(SceneCli, BatchShardsAddUpToOneRunAndResumeFinishesAStoppedOne) {
       _exit(127);
     }
     setenv("SOURCE_DATE_EPOCH", "1", 1);
-    execl(ROTVIZ_EXE, ROTVIZ_EXE, "batch", "list.jsonl", "--out-dir", "killed", "--quiet",
-          static_cast<char*>(nullptr));
+    execl(rotviz::test::rotvizExe(), rotviz::test::rotvizExe(), "batch", "list.jsonl", "--out-dir",
+          "killed", "--quiet", static_cast<char*>(nullptr));
     _exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -264,10 +265,11 @@ TEST_F(SceneCli, BatchWithoutProcRefusesRatherThanWritingElsewhere) {
 #endif
   std::ofstream(folder_ / "list.jsonl") << R"({"scene": "fig.json", "output": "out/a.png"})"
                                         << "\n";
-  const ProcessResult run = rotviz::test::runIn(
-      folder_, "unshare",
-      {"--mount", "--propagation", "private", "sh", "-c",
-       std::string("mount -t tmpfs none /proc && exec ") + ROTVIZ_EXE + " batch list.jsonl"});
+  const ProcessResult run =
+      rotviz::test::runIn(folder_, "unshare",
+                          {"--mount", "--propagation", "private", "sh", "-c",
+                           std::string("mount -t tmpfs none /proc && exec ") +
+                               rotviz::test::rotvizExe() + " batch list.jsonl"});
   if (run.exitCode != 2 && run.err.find("rotviz") == std::string::npos) {
     GTEST_SKIP() << "no mount namespace here: " << run.err;
   }
@@ -283,7 +285,7 @@ TEST_F(SceneCli, BatchWithoutProcRefusesRatherThanWritingElsewhere) {
 // refused an --out-dir that did not exist yet. Every gallery scene (titles, panels, animations'
 // stills) through one batch gives the bytes `render --scene` gives for it; the folder is made.
 TEST_F(SceneCli, BatchOfTheGalleryEqualsRenderOfEachScene) {
-  const fs::path gallery = ROTVIZ_GALLERY_DIR;
+  const fs::path gallery = rotviz::test::galleryDir();
   const ProcessResult run =
       rotvizIn(folder_, {"batch", gallery.string(), "--out-dir", "made/here", "--quiet"});
   ASSERT_EQ(run.exitCode, 0) << run.err;
@@ -335,7 +337,8 @@ TEST_F(SceneCli, BatchWritesThroughTheFolderItOpensNotAPathSwappedLater) {
     if (chdir(out.c_str()) != 0 || freopen(err.c_str(), "w", stderr) == nullptr) {
       _exit(127);
     }
-    execl(ROTVIZ_EXE, ROTVIZ_EXE, "batch", "list.jsonl", static_cast<char*>(nullptr));
+    execl(rotviz::test::rotvizExe(), rotviz::test::rotvizExe(), "batch", "list.jsonl",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   ASSERT_GT(pid, 0);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/paths.hpp"
 #include "../support/process.hpp"
 
 namespace {
@@ -22,7 +23,7 @@ using nlohmann::json;
 using rotviz::test::ProcessResult;
 
 ProcessResult rotviz(const std::vector<std::string>& args) {
-  return rotviz::test::runIn(std::filesystem::current_path(), ROTVIZ_EXE, args);
+  return rotviz::test::runIn(std::filesystem::current_path(), rotviz::test::rotvizExe(), args);
 }
 
 const std::set<std::string> kContractKeys = {"matrix",     "det",       "sigma",
@@ -128,7 +129,7 @@ TEST(SolveCli, UnwritableStdoutIsAnError) {
   for (const char* redirect : {">/dev/full", ">&-"}) {
     const ProcessResult run = rotviz::test::runIn(
         std::filesystem::current_path(), "sh",
-        {"-c", std::string("exec \"$0\" solve --json ") + redirect, ROTVIZ_EXE});
+        {"-c", std::string("exec \"$0\" solve --json ") + redirect, rotviz::test::rotvizExe()});
     EXPECT_EQ(run.exitCode, 2) << redirect;
     EXPECT_NE(run.err.find("cannot write to standard output"), std::string::npos) << run.err;
   }
@@ -319,7 +320,7 @@ TEST(SolveCli, HelpAndUsageErrors) {
 // End to end through the JSON printer: the matrix reference cases given as --matrix come back
 // with the expected parameters (the printed digits round-trip, so the tolerances still hold).
 TEST(SolveCli, MatrixReferenceCasesThroughJson) {
-  std::ifstream file(std::string(ROTVIZ_TEST_DATA_DIR) + "/cases.json");
+  std::ifstream file(std::string(rotviz::test::testDataDir()) + "/cases.json");
   const json cases = json::parse(file)["cases"];
   int checked = 0;
   for (const json& c : cases) {

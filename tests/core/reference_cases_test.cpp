@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../support/paths.hpp"
 #include "rotviz/core/orthogonal.hpp"
 #include "test_support.hpp"
 
@@ -19,8 +20,8 @@ using test::maxAbs;
 constexpr double kOrthogonalityTol = 1e-12;
 
 json loadCases() {
-  std::ifstream file(std::string(ROTVIZ_TEST_DATA_DIR) + "/cases.json");
-  EXPECT_TRUE(file.good()) << "cannot open " << ROTVIZ_TEST_DATA_DIR << "/cases.json";
+  std::ifstream file(std::string(rotviz::test::testDataDir()) + "/cases.json");
+  EXPECT_TRUE(file.good()) << "cannot open " << rotviz::test::testDataDir() << "/cases.json";
   return json::parse(file)["cases"];
 }
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "../support/paths.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
 
@@ -14,7 +15,8 @@ namespace rotviz::image {
 namespace {
 
 Image fixture(const std::string& name) {
-  Result<Image> image = readPng(std::string(ROTVIZ_TEST_DATA_DIR) + "/pixelmatch/" + name + ".png");
+  Result<Image> image =
+      readPng(std::string(rotviz::test::testDataDir()) + "/pixelmatch/" + name + ".png");
   EXPECT_TRUE(image.ok()) << image.error().message;
   return image.ok() ? std::move(image).value() : Image{};
 }

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "../support/paths.hpp"
 #include "png_decode.hpp"  // private to rotviz::image: the fast path against stb_image
 #include "rotviz/image/image.hpp"
 #include "rotviz/image/temporaries.hpp"
@@ -438,7 +439,8 @@ TEST(PngInput, AllColourTypes) {
   };
   for (const ExpectedPng& c : cases) {
     Image image;
-    const Result<Image> status = readPng(std::string(ROTVIZ_TEST_DATA_DIR) + "/png/" + c.file);
+    const Result<Image> status =
+        readPng(std::string(rotviz::test::testDataDir()) + "/png/" + c.file);
     if (status.ok()) {
       image = *status;
     }
@@ -482,7 +484,7 @@ std::vector<std::uint8_t> fileBytes(const std::string& path) {
 // colour type it takes exactly as stb_image does; the PNGs it leaves alone (palette, 16-bit)
 // still read through stb_image.
 TEST(PngFastPath, SameAsStbImage) {
-  const std::string dir = std::string(ROTVIZ_TEST_DATA_DIR) + "/";
+  const std::string dir = std::string(rotviz::test::testDataDir()) + "/";
   int fast = 0;
   for (const char* name :
        {"png/filtered-grey.png", "png/filtered-grey-alpha.png", "png/filtered-rgb.png",
@@ -532,7 +534,7 @@ TEST(PngFastPath, SameAsStbImage) {
 // on the fast path as before.
 TEST(PngFastPath, RefusesTooManyPixels) {
   const std::vector<std::uint8_t> bytes =
-      fileBytes(std::string(ROTVIZ_TEST_DATA_DIR) + "/png/filtered-rgba.png");
+      fileBytes(std::string(rotviz::test::testDataDir()) + "/png/filtered-rgba.png");
   Image image;
   const Result<FastDecode> how = decodeCommonPng(bytes, 100, &image);
   ASSERT_FALSE(how.ok());
@@ -546,7 +548,7 @@ namespace rotviz::image {
 namespace {
 
 std::string pngCase(const char* name) {
-  return std::string(ROTVIZ_TEST_DATA_DIR) + "/png/" + name;
+  return std::string(rotviz::test::testDataDir()) + "/png/" + name;
 }
 
 // Regression: a palette index past the palette made stb_image read memory it never
@@ -604,11 +606,11 @@ namespace {
 // make.
 TEST(PngSecurity, CorpusDecodesTheSameTwice) {
   int files = 0;
-  for (const char* folder :
-       {ROTVIZ_SOURCE_DIR "/tests/fuzz/corpus/png", ROTVIZ_TEST_DATA_DIR "/png"}) {
+  for (const std::string& folder :
+       {std::string(rotviz::test::sourceDir()) + "/tests/fuzz/corpus/png",
+        std::string(rotviz::test::testDataDir()) + "/png"}) {
     for (const auto& entry : fs::directory_iterator(folder)) {
-      if (entry.path().extension() != ".png" &&
-          std::string(folder).find("corpus") == std::string::npos) {
+      if (entry.path().extension() != ".png" && folder.find("corpus") == std::string::npos) {
         continue;
       }
       Image first;

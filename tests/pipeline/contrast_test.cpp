@@ -31,6 +31,7 @@
 #include "../render/gl_environment.hpp"
 #include "../support/gallery.hpp"
 #include "../support/manifest.hpp"
+#include "../support/paths.hpp"
 #include "rotviz/core/orthogonal.hpp"
 #include "rotviz/pipeline/panels.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
@@ -342,7 +343,7 @@ void measureFigure(const Figure& figure, const render::RenderOptions& options, b
 Report measureGallery(Theme theme, bool greyscale) {
   Report report;
   MeshStore meshes;
-  for (const std::string& path : test::galleryScenes(ROTVIZ_GALLERY_DIR)) {
+  for (const std::string& path : test::galleryScenes(rotviz::test::galleryDir())) {
     Result<SceneFile> file = path.empty() ? Result<SceneFile>(SceneFile{}) : loadSceneFile(path);
     EXPECT_TRUE(file.ok()) << path;
     if (!file.ok()) {

@@ -20,6 +20,7 @@
 
 #include "../render/gl_environment.hpp"
 #include "../support/gallery.hpp"
+#include "../support/paths.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 
@@ -95,7 +96,7 @@ std::vector<std::string> collisions(const json& anchors, const Box& edge) {
 }
 
 TEST(LabelCollisions, NoneOnTheGalleryAtThreeSizes) {
-  const std::vector<std::string> scenes = test::galleryScenes(ROTVIZ_GALLERY_DIR);
+  const std::vector<std::string> scenes = test::galleryScenes(rotviz::test::galleryDir());
   ASSERT_GE(scenes.size(), 15u);
   render::test::GlEnvironment& gl = render::test::glEnvironment();
   MeshStore meshes;
@@ -164,7 +165,7 @@ Eigen::Vector4d emptySides(const image::Image& img) {
 TEST(Fit, PngAtAPhysicalWidthLeavesAtMostEightPercentEmpty) {
   render::test::GlEnvironment& gl = render::test::glEnvironment();
   MeshStore meshes;
-  for (const std::string& path : test::galleryScenes(ROTVIZ_GALLERY_DIR)) {
+  for (const std::string& path : test::galleryScenes(rotviz::test::galleryDir())) {
     Result<SceneFile> file = path.empty() ? Result<SceneFile>(SceneFile{}) : loadSceneFile(path);
     ASSERT_TRUE(file.ok()) << path;
     Overrides overrides;

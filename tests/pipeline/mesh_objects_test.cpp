@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/paths.hpp"
 #include "../support/scenes.hpp"
 #include "rotviz/pipeline/resolved_scene.hpp"
 
@@ -19,7 +20,7 @@ using test::sceneOf;
 // Parsing records the paths of meshes; resolving reads them through the MeshStore it is given,
 // once for all that name the same file.
 TEST(Resolve, MeshesAreReadThroughTheStore) {
-  const std::string data = std::string(ROTVIZ_TEST_DATA_DIR) + "/meshes";
+  const std::string data = std::string(rotviz::test::testDataDir()) + "/meshes";
   const SceneFile file = sceneOf(R"({"mesh": "box.obj", "objects": [
       {"type": "mesh", "file": "box.obj"}, {"type": "mesh", "file": "box.obj", "scale": 2}]})",
                                  data);
@@ -42,7 +43,7 @@ TEST(Resolve, MeshesAreReadThroughTheStore) {
 // about z (0, 2, 0), moved (1, 4, 3); for (0, 1, 0): (0, 0, 1), (0, 0, 2), (0, 0, 2), (1, 2, 5).
 // The body's fit, and a mesh too small to show, warned of by its object.
 TEST(Resolve, MeshObjectsTakeAPoseAndTheBodyAFit) {
-  const std::string data = std::string(ROTVIZ_TEST_DATA_DIR) + "/meshes";
+  const std::string data = std::string(rotviz::test::testDataDir()) + "/meshes";
   const SceneFile file = sceneOf(R"({
       "mesh": {"file": "box.obj", "fit": "none", "scale": 3},
       "figure": "none",
@@ -106,7 +107,7 @@ TEST(Resolve, MeshObjectsTakeAPoseAndTheBodyAFit) {
 // goes to (1.5, 0.75, 0.75); stretch makes each side 3: (1.5, 1.5, 1.5); then moved by
 // translate. Fitted, a mesh is `scale` across whatever its file's units, so a tiny scale warns.
 TEST(Resolve, MeshObjectsFitAboutTheOrigin) {
-  const std::string data = std::string(ROTVIZ_TEST_DATA_DIR) + "/meshes";
+  const std::string data = std::string(rotviz::test::testDataDir()) + "/meshes";
   const ResolvedScene scene = resolved(sceneOf(R"({"figure": "none", "objects": [
       {"type": "mesh", "file": "box.obj", "fit": "uniform", "scale": 3},
       {"type": "mesh", "file": "box.obj", "fit": "stretch", "scale": 3, "translate": [0, 0, 2]},
@@ -148,7 +149,7 @@ TEST(Resolve, MeshObjectsFitAboutTheOrigin) {
 TEST(Resolve, APanelsErrorCarriesItsKey) {
   const SceneFile file =
       sceneOf(R"({"panels": [{}, {"objects": [{"type": "mesh", "file": "missing.obj"}]}]})",
-              std::string(ROTVIZ_TEST_DATA_DIR) + "/meshes");
+              std::string(rotviz::test::testDataDir()) + "/meshes");
   const Result<ResolvedScene> scene = resolveScene(&file, Overrides{}, test::meshStore());
   ASSERT_FALSE(scene.ok());
   EXPECT_EQ(scene.error().file, "fig.json");

@@ -15,6 +15,7 @@
 #include <string>
 #include <tuple>
 
+#include "../support/paths.hpp"
 #include "../support/scenes.hpp"
 #include "rotviz/image/image.hpp"
 #include "rotviz/pipeline/batch.hpp"
@@ -601,7 +602,7 @@ TEST(InputsHash, ChangesWithThePictureOnly) {
 
   const fs::path folder = fs::temp_directory_path() / ("rotviz-hash-" + std::to_string(::getpid()));
   fs::create_directories(folder / "elsewhere");
-  const fs::path box = fs::path(ROTVIZ_TEST_DATA_DIR) / "meshes" / "box.obj";
+  const fs::path box = fs::path(rotviz::test::testDataDir()) / "meshes" / "box.obj";
   fs::copy_file(box, folder / "box.obj", fs::copy_options::overwrite_existing);
   fs::copy_file(box, folder / "elsewhere" / "other.obj", fs::copy_options::overwrite_existing);
   Overrides here;

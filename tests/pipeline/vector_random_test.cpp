@@ -23,6 +23,7 @@
 
 #include "../render/gl_environment.hpp"
 #include "../support/manifest.hpp"
+#include "../support/paths.hpp"
 #include "../support/tools.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
@@ -407,8 +408,8 @@ std::vector<double> vectorAgainstPng(const std::string& text, const std::string&
     }
     ratios.push_back(report.diffRatio);
     if (report.diffRatio > bound) {
-      fs::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
-      const std::string out = std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/random-" + named;
+      fs::create_directories(rotviz::test::testOutputDir());
+      const std::string out = std::string(rotviz::test::testOutputDir()) + "/random-" + named;
       (void)image::writePng(png->image, out + ".expected.png");
       (void)image::writePng(drawn, out + ".actual.png");
       (void)image::writePng(report.diffImage, out + ".diff.png");

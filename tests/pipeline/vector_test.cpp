@@ -25,6 +25,7 @@
 
 #include "../render/gl_environment.hpp"
 #include "../support/manifest.hpp"
+#include "../support/paths.hpp"
 #include "../support/tools.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
@@ -149,7 +150,7 @@ void expectSameManifest(const json& got, const json& expected, const std::string
 // PNG's moved by the crop's corner, and its projection puts the anchors at their pixels.
 TEST_P(VectorMatchesPng, WithinOnePercentOutsideTheLabels) {
   const Case& c = GetParam();
-  const ResolvedScene scene = resolved(c.scene, ROTVIZ_GALLERY_DIR);
+  const ResolvedScene scene = resolved(c.scene, rotviz::test::galleryDir());
   render::test::GlEnvironment& gl = render::test::glEnvironment();
   ASSERT_NE(gl.renderer, nullptr);
   Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
@@ -210,9 +211,9 @@ TEST_P(VectorMatchesPng, WithinOnePercentOutsideTheLabels) {
     EXPECT_LE(report.diffRatio, kMaxDifferingRatio)
         << c.name << (pdf ? " PDF" : " SVG") << ": " << report.diffPixels << " pixels differ";
     if (report.diffRatio > kMaxDifferingRatio) {
-      fs::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
-      const std::string out =
-          std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/vector-" + c.name + (pdf ? "-pdf" : "-svg");
+      fs::create_directories(rotviz::test::testOutputDir());
+      const std::string out = std::string(rotviz::test::testOutputDir()) + "/vector-" + c.name +
+                              (pdf ? "-pdf" : "-svg");
       (void)image::writePng(part, out + ".expected.png");
       (void)image::writePng(drawn, out + ".actual.png");
       (void)image::writePng(report.diffImage, out + ".diff.png");
@@ -291,7 +292,7 @@ TEST(VectorPdf, ACroppedPageKeepsItsPhysicalHeightToo) {
 }
 
 std::string gallery(const std::string& name) {
-  return readText(fs::path(ROTVIZ_GALLERY_DIR) / (name + ".json"));
+  return readText(fs::path(rotviz::test::galleryDir()) / (name + ".json"));
 }
 
 // Dubeau 6.3.1 at a page's 6.9 in: its two panel titles are one size (12.5 and 15.5 pt, the
@@ -302,7 +303,7 @@ std::string gallery(const std::string& name) {
 TEST(VectorPdf, PanelTitlesAreOneSizeAndStandOverTheirFigures) {
   static MeshStore meshes;
   Result<SceneFile> file =
-      parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", ROTVIZ_GALLERY_DIR);
+      parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", rotviz::test::galleryDir());
   ASSERT_TRUE(file.ok()) << file.error().message;
   Overrides page;
   page.image.widthInches = 6.9;
@@ -368,7 +369,7 @@ TEST(SceneLimits, ALabelOnEveryObjectFitsTheLabelLimit) {
 TEST(VectorPdf, CrowdedLabelsAreWarnedOf) {
   static MeshStore meshes;
   Result<SceneFile> file =
-      parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", ROTVIZ_GALLERY_DIR);
+      parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", rotviz::test::galleryDir());
   ASSERT_TRUE(file.ok()) << file.error().message;
   for (const double inches : {3.3, 6.9}) {
     Overrides page;
@@ -409,7 +410,7 @@ TEST(VectorPdf, CrowdedLabelsAreWarnedOf) {
 TEST(VectorPdf, AnimateWarnsOfCrowdedLabelsToo) {
   static MeshStore meshes;
   Result<SceneFile> file =
-      parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", ROTVIZ_GALLERY_DIR);
+      parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", rotviz::test::galleryDir());
   ASSERT_TRUE(file.ok()) << file.error().message;
   Result<AnimationValues> values = resolveAnimation(SceneFile::Animation{}, {});
   ASSERT_TRUE(values.ok());
@@ -472,7 +473,7 @@ TEST(VectorFrames, EachPageIsItsPngFrame) {
   ASSERT_NE(gl.renderer, nullptr);
   for (const std::string name : {"animation_composition", "dubeau_6_3_1"}) {
     SCOPED_TRACE(name);
-    const ResolvedScene scene = resolved(gallery(name), ROTVIZ_GALLERY_DIR);
+    const ResolvedScene scene = resolved(gallery(name), rotviz::test::galleryDir());
     AnimationOverrides overrides;
     overrides.frames = 5;
     overrides.orbitDeg = 40.0;

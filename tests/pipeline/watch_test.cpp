@@ -11,6 +11,8 @@
 #include <fstream>
 #include <string>
 
+#include "../support/paths.hpp"
+
 namespace rotviz {
 namespace {
 
@@ -70,7 +72,7 @@ TEST_F(Watch, AFolderThatIsNotThereIsAnError) {
 }
 
 TEST_F(Watch, ASceneInputsAreItsFileAndItsMeshes) {
-  fs::copy_file(fs::path(ROTVIZ_TEST_DATA_DIR) / "meshes" / "box.obj", folder_ / "box.obj");
+  fs::copy_file(fs::path(rotviz::test::testDataDir()) / "meshes" / "box.obj", folder_ / "box.obj");
   write("scene.json", R"({"mesh": "box.obj",
     "objects": [{"type": "mesh", "file": "box.obj"}]})");
   Result<SceneFile> file = loadSceneFile((folder_ / "scene.json").string());

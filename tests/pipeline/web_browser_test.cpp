@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "../render/gl_environment.hpp"
+#include "../support/paths.hpp"
 #include "../support/tools.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
@@ -106,7 +107,7 @@ std::vector<double> numbersOf(const std::string& text) {
 ResolvedScene resolved(const std::string& sceneText) {
   static MeshStore meshes;
   Result<SceneFile> file =
-      parseScene(sceneText.empty() ? "{}" : sceneText, "fig.json", ROTVIZ_TEST_DATA_DIR);
+      parseScene(sceneText.empty() ? "{}" : sceneText, "fig.json", rotviz::test::testDataDir());
   EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message);
   Result<ResolvedScene> scene = resolveScene(file.ok() ? &*file : nullptr, Overrides{}, meshes);
   EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
@@ -157,8 +158,8 @@ void expectMatches(const image::Image& expected, const Browsed& page, const json
   std::cout << name << ": " << report.diffPixels << " of " << expected.width * expected.height
             << " pixels differ outside the labels (" << 100.0 * report.diffRatio << "%)\n";
   if (report.diffRatio > kMaxDifferingRatio) {
-    fs::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
-    const std::string out = std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/web-" + name;
+    fs::create_directories(rotviz::test::testOutputDir());
+    const std::string out = std::string(rotviz::test::testOutputDir()) + "/web-" + name;
     (void)image::writePng(expected, out + ".expected.png");
     (void)image::writePng(page.screenshot, out + ".actual.png");
     (void)image::writePng(report.diffImage, out + ".diff.png");

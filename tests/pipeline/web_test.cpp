@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/paths.hpp"
 #include "rotviz/pipeline/render_scene.hpp"
 #include "rotviz/scene/markup.hpp"
 
@@ -34,7 +35,7 @@ ResolvedScene resolved(const std::string& sceneText) {
     EXPECT_TRUE(scene.ok());
     return scene.ok() ? std::move(scene).value() : ResolvedScene{};
   }
-  Result<SceneFile> file = parseScene(sceneText, "fig.json", ROTVIZ_TEST_DATA_DIR);
+  Result<SceneFile> file = parseScene(sceneText, "fig.json", rotviz::test::testDataDir());
   EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message);
   Result<ResolvedScene> scene = resolveScene(file.ok() ? &*file : nullptr, Overrides{}, meshes);
   EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);

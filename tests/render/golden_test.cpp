@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <string>
 
+#include "../support/paths.hpp"
 #include "gl_environment.hpp"
 #include "rotviz/image/diff.hpp"
 #include "rotviz/image/image.hpp"
@@ -85,7 +86,7 @@ class GoldenTest : public ::testing::Test {
  public:
   static Comparison check(const std::string& name, const image::Image& actual,
                           bool expectEqual = true) {
-    const std::string golden = std::string(ROTVIZ_GOLDEN_DIR) + "/" + name + ".png";
+    const std::string golden = std::string(rotviz::test::goldenDir()) + "/" + name + ".png";
     if (expectEqual && updateGoldens()) {
       EXPECT_TRUE(image::writePng(actual, golden).ok());
       return {};
@@ -104,11 +105,11 @@ class GoldenTest : public ::testing::Test {
     }
     Comparison c = compare(actual, expected);
     if (expectEqual && c.ratio > kImageTolerance) {
-      std::filesystem::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
+      std::filesystem::create_directories(rotviz::test::testOutputDir());
       // Each backend's run its own files (CTest runs both at once).
       const char* backend = std::getenv("ROTVIZ_BACKEND");
       const std::string base =
-          std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/" +
+          std::string(rotviz::test::testOutputDir()) + "/" +
           (backend != nullptr && *backend != '\0' ? std::string(backend) + "-" : "") + name;
       (void)image::writePng(actual, base + ".actual.png");
       (void)image::writePng(c.diff, base + ".diff.png");
@@ -148,7 +149,7 @@ TEST_F(GoldenTest, OrthographicView) {
 
 TEST_F(GoldenTest, CustomMesh) {
   Result<std::shared_ptr<const MeshData>> mesh =
-      loadMesh(std::string(ROTVIZ_TEST_DATA_DIR) + "/meshes/box.obj");
+      loadMesh(std::string(rotviz::test::testDataDir()) + "/meshes/box.obj");
   ASSERT_TRUE(mesh.ok()) << mesh.error().message;
   FigureOptions options;
   options.mesh = *mesh;

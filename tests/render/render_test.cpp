@@ -16,6 +16,7 @@
 
 #include "../support/backend.hpp"
 #include "../support/manifest.hpp"
+#include "../support/paths.hpp"
 #include "backends.hpp"
 #include "dynamic_library.hpp"
 #include "gl_environment.hpp"
@@ -534,8 +535,8 @@ TEST_F(RenderTest, AStillDrawnInBandsShowsTheWholeFrame) {
     const image::DiffReport report = image::compareImages(frame.image, still.image, exact);
     const long long pixels = static_cast<long long>(options.width) * options.height;
     if (report.diffPixels > pixels / 10000) {
-      std::filesystem::create_directories(ROTVIZ_TEST_OUTPUT_DIR);
-      const std::string base = std::string(ROTVIZ_TEST_OUTPUT_DIR) + "/bands-" +
+      std::filesystem::create_directories(rotviz::test::testOutputDir());
+      const std::string base = std::string(rotviz::test::testOutputDir()) + "/bands-" +
                                context_->backend() + "-" + std::to_string(trial);
       (void)image::writePng(still.image, base + ".still.png");
       (void)image::writePng(report.diffImage, base + ".diff.png");

@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "../support/paths.hpp"
 #include "rotviz/scene/mesh_import.hpp"
 #include "rotviz/scene/values.hpp"
 
@@ -74,7 +75,7 @@ TEST(MeshFuzzRegressions, MalformedOffIsRefusedNotFatal) {
 TEST(MeshFuzzRegressions, AssimpCrashesAreContained) {
   static const char* const kFormats[] = {"obj", "ply", "stl", "off", "gltf", "glb"};
   const std::filesystem::path folder =
-      std::filesystem::path(ROTVIZ_SOURCE_DIR) / "tests/fuzz/assimp-crashes";
+      std::filesystem::path(rotviz::test::sourceDir()) / "tests/fuzz/assimp-crashes";
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(folder)) {
     std::ifstream in(entry.path(), std::ios::binary);

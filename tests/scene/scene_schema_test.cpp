@@ -18,6 +18,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/paths.hpp"
 #include "rotviz/scene/options.hpp"
 #include "rotviz/scene/scene_file.hpp"
 
@@ -36,14 +37,15 @@ std::string readText(const fs::path& path) {
 
 // The docs' table row of a key: "| `image.samples` | … | `4` |".
 std::string docsRow(const std::string& key) {
-  static const std::string doc = readText(fs::path(ROTVIZ_SOURCE_DIR) / "docs/scene-format.md");
+  static const std::string doc =
+      readText(fs::path(rotviz::test::sourceDir()) / "docs/scene-format.md");
   const std::size_t at = doc.find("| `" + key + "` |");
   return at == std::string::npos ? std::string() : doc.substr(at, doc.find('\n', at) - at);
 }
 
 const json& schema() {
   static const json s =
-      json::parse(readText(fs::path(ROTVIZ_SOURCE_DIR) / "schemas/scene.schema.json"));
+      json::parse(readText(fs::path(rotviz::test::sourceDir()) / "schemas/scene.schema.json"));
   return s;
 }
 
@@ -79,7 +81,7 @@ void collectKeys(const json& rule, const std::string& prefix, std::set<std::stri
 
 std::set<std::string> documentedKeys() {
   std::set<std::string> keys;
-  const std::string doc = readText(fs::path(ROTVIZ_SOURCE_DIR) / "docs/scene-format.md");
+  const std::string doc = readText(fs::path(rotviz::test::sourceDir()) / "docs/scene-format.md");
   const std::regex row(R"(^\| `([a-z_.]+)` \|)");
   std::istringstream lines(doc);
   for (std::string line; std::getline(lines, line);) {
@@ -102,14 +104,14 @@ TEST(SceneSchema, LoaderSchemaAndDocsNameTheSameKeys) {
 std::vector<std::pair<std::string, std::string>> exampleScenes() {
   std::vector<std::pair<std::string, std::string>> scenes;
   for (const char* folder : {"examples/scenes", "examples/gallery"}) {
-    for (const auto& entry : fs::directory_iterator(fs::path(ROTVIZ_SOURCE_DIR) / folder)) {
+    for (const auto& entry : fs::directory_iterator(fs::path(rotviz::test::sourceDir()) / folder)) {
       if (entry.path().extension() == ".json") {
         scenes.emplace_back(entry.path().string(), readText(entry.path()));
       }
     }
   }
   // The documentation's own examples (```json blocks).
-  const std::string doc = readText(fs::path(ROTVIZ_SOURCE_DIR) / "docs/scene-format.md");
+  const std::string doc = readText(fs::path(rotviz::test::sourceDir()) / "docs/scene-format.md");
   std::size_t at = 0;
   while ((at = doc.find("```json\n", at)) != std::string::npos) {
     const std::size_t end = doc.find("```", at + 8);
@@ -184,7 +186,7 @@ TEST(SceneSchema, ExamplesLoad) {
 
 TEST(SceneSchema, LoaderRefusesWhatTheSchemaRefuses) {
   const json cases =
-      json::parse(readText(fs::path(ROTVIZ_SOURCE_DIR) / "tests/scene/schema_cases.json"));
+      json::parse(readText(fs::path(rotviz::test::sourceDir()) / "tests/scene/schema_cases.json"));
   ASSERT_GE(cases["invalid"].size(), 20u);
   for (const json& bad : cases["invalid"]) {
     EXPECT_FALSE(parseScene(bad.dump(), "bad.json", "").ok()) << bad.dump();

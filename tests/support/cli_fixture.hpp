@@ -1,5 +1,5 @@
 // The CLI tests' fixture: each test runs rotviz in a fresh folder of its own (away from the
-// source tree), removed afterwards. Needs ROTVIZ_EXE, the executable's path.
+// source tree), removed afterwards. The executable is paths.hpp's rotvizExe().
 #pragma once
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "paths.hpp"
 #include "process.hpp"
 
 namespace rotviz::test {
@@ -17,7 +18,7 @@ namespace rotviz::test {
 // Runs rotviz in `folder`.
 inline ProcessResult rotvizIn(const std::filesystem::path& folder,
                               const std::vector<std::string>& args) {
-  return runIn(folder, ROTVIZ_EXE, args);
+  return runIn(folder, rotviz::test::rotvizExe(), args);
 }
 
 class CliTest : public ::testing::Test {
