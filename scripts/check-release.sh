@@ -48,7 +48,7 @@ mirror="${ROTVIZ_DEBIAN_MIRROR:-http://deb.debian.org/debian}"
 mkdir -p "$base"
 
 unmount() {
-  for point in dev/pts dev proc sys; do
+  for point in dev/pts dev proc sys/fs/cgroup sys; do
     mountpoint -q "$target/$point" && umount -l "$target/$point" || true
   done
 }
@@ -72,6 +72,10 @@ prepare() {  # what
   fi
   mount -t proc proc "$target/proc"
   mount -t sysfs sys "$target/sys"
+  # The host's cgroups, as a user's machine has them (Debian 12's slurmd will not start without).
+  if mountpoint -q /sys/fs/cgroup; then
+    mount --rbind /sys/fs/cgroup "$target/sys/fs/cgroup"
+  fi
   mount --bind /dev "$target/dev"
   mount --bind /dev/pts "$target/dev/pts"
 }

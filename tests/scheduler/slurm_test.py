@@ -14,7 +14,8 @@ with the document's own block, then:
 - the same for the list of figures (`rotviz batch --shard auto`), a cancelled task completed by
   `rotviz batch ... --resume`.
 Exits 77 (ctest: skipped) with the reason when Slurm or munge is not installed
-(slurm-wlm, munge) or the test does not run as root (slurmd needs it).
+(slurm-wlm, munge), the test does not run as root (slurmd needs it), or a Slurm before 23.02
+(Debian 12's) finds no cgroup file system mounted (a chroot or container without one).
 """
 import os
 import re
@@ -37,6 +38,17 @@ def tool(name):
 def skip(reason):
     print("SKIPPED: " + reason)
     sys.exit(77)
+
+
+def slurm_version():
+    text = subprocess.run([tool("slurmd"), "-V"], capture_output=True, text=True).stdout
+    return tuple(int(n) for n in re.findall(r"(\d+)\.(\d+)", text)[0])
+
+
+def cgroups_mounted():
+    with open("/proc/self/mounts") as mounts:
+        return any(line.split()[1].startswith("/sys/fs/cgroup") and
+                   line.split()[2] in ("cgroup", "cgroup2") for line in mounts)
 
 
 def free_port():
@@ -99,9 +111,7 @@ class Slurm:
             ""]))
         # Slurm 23.02 and later start a cgroup plugin in slurmd even for proctrack/linuxproc and
         # task/none; a system without /sys/fs/cgroup (a container, a chroot) has none to give.
-        version = subprocess.run([tool("slurmd"), "-V"], capture_output=True, text=True).stdout
-        major, minor = (int(n) for n in re.findall(r"(\d+)\.(\d+)", version)[0])
-        if (major, minor) >= (23, 2):
+        if slurm_version() >= (23, 2):
             (root / "cgroup.conf").write_text("CgroupPlugin=disabled\n")
         self.env = dict(os.environ, SLURM_CONF=str(self.conf))
 
@@ -232,6 +242,10 @@ def main():
              "munge)" % ", ".join(missing))
     if os.geteuid() != 0:
         skip("slurmd runs jobs as their users and needs root; run as root")
+    if slurm_version() < (23, 2) and not cgroups_mounted():
+        skip("slurmd %d.%02d needs a cgroup file system under /sys/fs/cgroup and this system "
+             "has none mounted (a chroot or container; 23.02 and later run without one)"
+             % slurm_version())
     shutil.rmtree(WORK, ignore_errors=True)
     cwd = WORK / "jobs"
     cwd.mkdir(parents=True)
