@@ -17,7 +17,7 @@ const rotviz::image::Image& input() {
     const std::string file = path != nullptr ? path : ROTVIZ_DEFAULT_BENCH_PNG;
     rotviz::Result<rotviz::image::Image> read = rotviz::image::readPng(file);
     if (!read) {
-      std::fprintf(stderr, "%s\n", read.error().message.c_str());
+      std::fprintf(stderr, "%s\n", read.error().message().c_str());
       std::exit(2);
     }
     return std::move(read).value();

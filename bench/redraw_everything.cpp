@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   rotviz::Result<std::unique_ptr<rotviz::render::Renderer>> renderer =
       rotviz::render::Renderer::create(**context);
   if (!renderer) {
-    std::fprintf(stderr, "redraw_everything: %s\n", renderer.error().message.c_str());
+    std::fprintf(stderr, "redraw_everything: %s\n", renderer.error().message().c_str());
     return 2;
   }
   rotviz::Timeline timeline;
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
   rotviz::Result<rotviz::render::SequencePlan> plan = (*renderer)->plan(
       frames, figureAt, [&](int) { return options.camera; }, options);
   if (!plan) {
-    std::fprintf(stderr, "redraw_everything: %s\n", plan.error().message.c_str());
+    std::fprintf(stderr, "redraw_everything: %s\n", plan.error().message().c_str());
     return 2;
   }
 

@@ -22,6 +22,11 @@ const char* rotvizExe() { return R\"($<TARGET_FILE:rotviz>)\"; }
 add_library(rotviz_test_paths STATIC "${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp")
 target_include_directories(rotviz_test_paths PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
+# The base every library shares: Result and its Error.
+add_executable(base_tests base/result_test.cpp)
+target_link_libraries(base_tests PRIVATE rotviz::base GTest::gtest_main rotviz_warnings)
+gtest_discover_tests(base_tests TEST_PREFIX "base." PROPERTIES LABELS "base" DISCOVERY_TIMEOUT 60)
+
 # Unit tests of the core (Eigen only).
 add_executable(core_tests
   core/orthogonal_test.cpp

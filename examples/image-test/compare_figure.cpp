@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   for (const auto& [path, image] : {std::pair{argv[1], &golden}, std::pair{argv[2], &actual}}) {
     rotviz::Result<rotviz::image::Image> read = rotviz::image::readPng(path);
     if (!read) {
-      std::fprintf(stderr, "%s\n", read.error().message.c_str());
+      std::fprintf(stderr, "%s\n", read.error().message().c_str());
       return 2;
     }
     *image = std::move(read).value();

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   if (argc == 4) {
     rotviz::Result<std::pair<int, int>> size = rotviz::parseImageSize(argv[3]);
     if (!size) {
-      std::fprintf(stderr, "render_scene: %s: %s\n", argv[3], size.error().message.c_str());
+      std::fprintf(stderr, "render_scene: %s: %s\n", argv[3], size.error().message().c_str());
       return 2;
     }
     std::tie(overrides.image.width, overrides.image.height) = *size;
@@ -28,12 +28,12 @@ int main(int argc, char** argv) {
   // ROTVIZ_BACKEND=osmesa|egl chooses the GL backend, as it does for the rotviz program.
   rotviz::Result<rotviz::render::Backend> backend = rotviz::chooseBackend("");
   if (!backend) {
-    std::fprintf(stderr, "render_scene: %s\n", backend.error().message.c_str());
+    std::fprintf(stderr, "render_scene: %s\n", backend.error().message().c_str());
     return 2;
   }
   rotviz::Result<rotviz::GlStack> stack = rotviz::createGlStack(*backend);
   if (!stack) {
-    std::fprintf(stderr, "render_scene: %s\n", stack.error().message.c_str());
+    std::fprintf(stderr, "render_scene: %s\n", stack.error().message().c_str());
     return 2;
   }
   rotviz::GlStack gl = std::move(stack).value();
@@ -41,12 +41,12 @@ int main(int argc, char** argv) {
   rotviz::Result<rotviz::RenderedScene> rendered =
       rotviz::renderSceneFile(argv[1], overrides, gl, meshes, argv[2]);
   if (!rendered) {
-    std::fprintf(stderr, "render_scene: %s\n", rendered.error().message.c_str());
+    std::fprintf(stderr, "render_scene: %s\n", rendered.error().message().c_str());
     return 2;
   }
   if (const rotviz::Result<void> status = rotviz::image::writePng(rendered->image, argv[2]);
       !status) {
-    std::fprintf(stderr, "render_scene: %s\n", status.error().message.c_str());
+    std::fprintf(stderr, "render_scene: %s\n", status.error().message().c_str());
     return 2;
   }
   return 0;

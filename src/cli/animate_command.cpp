@@ -93,7 +93,7 @@ int runAnimate(const AnimateFlags& flags) {
   MeshStore meshes(meshLimitsFromEnvironment());
   Result<ResolvedScene> resolved = flags.figure.resolve(meshes);
   if (!resolved) {
-    return fail(resolved.error().message);
+    return fail(resolved.error());
   }
   ResolvedScene in = std::move(resolved).value();
   if (!in.compressionGiven) {
@@ -115,27 +115,27 @@ int runAnimate(const AnimateFlags& flags) {
   if (given(flags.easingOption)) {
     Result<Easing> easing = parseEasing(flags.easing);
     if (!easing) {
-      return fail("--easing: " + easing.error().message);
+      return fail(withContext("--easing", easing.error()));
     }
     overrides.easing = *easing;
   }
   Result<AnimationValues> animation =
       resolveAnimation(in.scene ? in.scene->animation : SceneFile::Animation{}, overrides);
   if (!animation) {
-    return fail(animation.error().message);
+    return fail(animation.error());
   }
   const AnimationValues& values = *animation;
   if (flags.figure.printScene) {
     Result<std::string> text = printScene(in, animationOf(values));
     if (!text) {
-      return fail(text.error().message);
+      return fail(text.error());
     }
     std::cout << *text;
     return 0;
   }
   Result<render::Backend> backend = chooseBackend(flags.figure.backend);
   if (!backend) {
-    return fail(backend.error().message);
+    return fail(backend.error());
   }
   AnimationFiles files{flags.output, flags.range, flags.shard, flags.video, flags.resume, *backend};
   files.latex = flags.latex;
@@ -166,7 +166,7 @@ int runAnimate(const AnimateFlags& flags) {
   Result<AnimationReport> report = writeAnimation(std::move(in), values, files, hooks);
   progress.end();
   if (!report) {
-    return fail(report.error().message);
+    return fail(report.error());
   }
   if (!flags.video.empty() && !flags.quiet) {
     std::fprintf(stderr, "rotviz: wrote %s\n", terminalSafe(flags.video).c_str());

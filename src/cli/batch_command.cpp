@@ -41,20 +41,20 @@ int runBatch(const BatchFlags& flags) {
   const auto start = std::chrono::steady_clock::now();
   Result<render::Backend> backend = chooseBackend(flags.backend);
   if (!backend) {
-    return fail(backend.error().message);
+    return fail(backend.error());
   }
   const Result<std::optional<long long>> creationTime = creationTimeFromEnvironment();
   if (!creationTime) {
-    return fail(creationTime.error().message);
+    return fail(creationTime.error());
   }
   const Result<Shard> shard = parseShard(flags.shard, processEnvironment);
   if (!shard) {
-    return fail(shard.error().message);
+    return fail(shard.error());
   }
   Result<std::vector<BatchEntry>> read =
       readBatch(BatchOptions{flags.input, flags.outDir, flags.confine, flags.allowOutside});
   if (!read) {
-    return fail(read.error().message);
+    return fail(read.error());
   }
   const std::size_t listed = read->size();
   std::vector<BatchEntry> entries =
@@ -70,7 +70,7 @@ int runBatch(const BatchFlags& flags) {
   });
   Result<GlStack> made = anyPng ? createGlStack(*backend) : Result<GlStack>(GlStack{});
   if (!made) {
-    return fail(made.error().message);
+    return fail(made.error());
   }
   GlStack gl = std::move(made).value();
   if (gl.context && !gl.context->fallback().empty()) {
@@ -79,19 +79,18 @@ int runBatch(const BatchFlags& flags) {
   MeshStore meshes(meshLimitsFromEnvironment());  // a mesh that many entries name is read once
   int failed = 0;
   for (const BatchEntry& entry : entries) {
-    const auto problem = [&](const std::string& message) {
-      std::cerr << "rotviz: " << terminalSafe(message) << "\n";
+    const auto problem = [&](const Error& error) {
+      std::cerr << "rotviz: " << terminalSafe(error.message()) << "\n";
       ++failed;
     };
     if (!entry.scene) {
-      problem(entry.scene.error().message);
+      problem(entry.scene.error());
       continue;
     }
     Result<ResolvedScene> resolving = resolveScene(&*entry.scene, Overrides{}, meshes);
     if (!resolving) {
-      // A scene given in the line is named by the line already.
-      const std::string& said = resolving.error().message;
-      problem(said.rfind(entry.where, 0) == 0 ? said : entry.where + ": " + said);
+      // A scene given in the line is named by the line already (withContext names it once).
+      problem(withContext(entry.where, resolving.error()));
       continue;
     }
     ResolvedScene scene = std::move(resolving).value();
@@ -115,7 +114,7 @@ int runBatch(const BatchFlags& flags) {
       Result<HeldFolder> opened =
           HeldFolder::open(entry.where + ": output", entry.root, relative.parent_path().string());
       if (!opened) {
-        problem(opened.error().message);
+        problem(opened.error());
         continue;
       }
       held.emplace(std::move(opened).value());
@@ -126,8 +125,7 @@ int runBatch(const BatchFlags& flags) {
     Result<WrittenStill> written =
         writeStill(scene, StillFiles{output, "", entry.latex}, &gl, false);
     if (!written) {
-      const std::string& said = written.error().message;
-      problem(entry.where + ": " + (held ? held->shown(said) : said));
+      problem(withContext(entry.where, held ? held->shown(written.error()) : written.error()));
       continue;
     }
     if (const std::string warning = samplesWarning(scene.render.samples, written->samples,

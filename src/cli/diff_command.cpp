@@ -53,16 +53,19 @@ int runDiff(const DiffFlags& flags) {
   settings.ignore = flags.ignore;
   Result<CheckedDiffSettings> checked = checkDiffSettings(settings);
   if (!checked) {
-    std::string flag = "--" + checked.error().key;
+    // The setting is named as its flag ("max_diff_pixels": --max-diff-pixels).
+    Error error = checked.error();
+    std::string flag = "--" + error.key;
     std::replace(flag.begin(), flag.end(), '_', '-');
-    return fail(flag + ": " + checked.error().message);
+    error.key.clear();
+    return fail(withContext(flag, error));
   }
   auto [options, tolerance] = std::move(checked).value();
   image::Image mask;
   if (!flags.mask.empty()) {
     Result<image::Image> read = image::readPng(flags.mask);
     if (!read) {
-      return fail("--mask: " + read.error().message);
+      return fail(withContext("--mask", read.error()));
     }
     mask = std::move(read).value();
     options.mask = &mask;
@@ -78,7 +81,7 @@ int runDiff(const DiffFlags& flags) {
   if (!folderA) {
     if (!flags.diffOut.empty()) {
       if (const Result<void> name = image::checkImageFileName(flags.diffOut); !name) {
-        return fail("--diff-out: " + name.error().message);
+        return fail(withContext("--diff-out", name.error()));
       }
       for (const std::string& input : {flags.a, flags.b, flags.mask}) {
         if (!input.empty() && sameFile(flags.diffOut, input)) {
@@ -90,7 +93,7 @@ int runDiff(const DiffFlags& flags) {
     Result<Comparison> outcome =
         compareFiles(flags.a, flags.b, options, tolerance, flags.mask, flags.diffOut);
     if (!outcome) {
-      return fail(outcome.error().message);
+      return fail(outcome.error());
     }
     std::cout << comparisonReport(*outcome, flags.threshold, flags.json);
     return outcome->equal ? 0 : 1;
@@ -100,7 +103,7 @@ int runDiff(const DiffFlags& flags) {
   Result<FolderComparison> folders =
       compareFolders(flags.a, flags.b, options, tolerance, flags.mask, flags.diffOut);
   if (!folders) {
-    return fail(folders.error().message);
+    return fail(folders.error());
   }
   std::cout << folderReport(*folders, flags.b, flags.threshold, flags.json);
   return folders->equal ? 0 : 1;

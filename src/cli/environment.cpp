@@ -15,7 +15,7 @@ Result<std::optional<long long>> creationTimeFromEnvironment() {
   }
   Result<std::optional<long long>> seconds = parseCreationTime(value);
   if (!seconds) {
-    return Error{"SOURCE_DATE_EPOCH=" + excerpt(value) + ": " + seconds.error().message};
+    return withContext("SOURCE_DATE_EPOCH=" + excerpt(value), seconds.error());
   }
   return seconds;
 }

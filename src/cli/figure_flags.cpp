@@ -100,7 +100,7 @@ Result<Overrides> FigureFlags::overrides() const {
   Overrides out;
   Result<std::pair<int, int>> size = parseImageSize(size_);  // the default when not given
   if (!size) {
-    return Error{"--size: " + size.error().message};
+    return withContext("--size", size.error());
   }
   if (sizeOption_->count() > 0) {
     std::tie(out.image.width, out.image.height) = *size;
@@ -128,7 +128,7 @@ Result<ResolvedScene> FigureFlags::resolve(MeshStore& meshes) const {
   std::optional<SceneFile> scene;
   if (sceneOption_->count() > 0) {
     if (!confine_.empty() && !std::filesystem::is_directory(confine_)) {
-      return Error{"--confine: " + confine_ + ": not a folder"};
+      return withContext("--confine", Error{confine_ + ": not a folder"});
     }
     Result<SceneFile> loaded = loadSceneFile(scene_, SceneTrust{confine_, rawTex_});
     if (!loaded) {
@@ -140,7 +140,7 @@ Result<ResolvedScene> FigureFlags::resolve(MeshStore& meshes) const {
   ROTVIZ_TRY_ASSIGN(std::optional<long long> creationTime, creationTimeFromEnvironment());
   Result<ResolvedScene> resolved = resolveScene(scene ? &*scene : nullptr, given, meshes);
   // What is wrong in the file is said of --scene (its messages begin with the file's name).
-  if (!resolved && scene && resolved.error().message.rfind(scene->name + ": ", 0) == 0) {
+  if (!resolved && scene && resolved.error().outermost() == scene->name) {
     return withContext("--scene", resolved.error());
   }
   if (!resolved) {
@@ -149,11 +149,6 @@ Result<ResolvedScene> FigureFlags::resolve(MeshStore& meshes) const {
   ResolvedScene out = std::move(resolved).value();
   out.creationTime = creationTime;
   return out;
-}
-
-int fail(const std::string& message) {
-  std::cerr << "rotviz: " << terminalSafe(message) << "\n";
-  return 2;
 }
 
 }  // namespace rotviz::cli

@@ -59,7 +59,4 @@ class FigureFlags {
 // --backend, on every command that draws.
 void addBackendFlag(CLI::App& app, std::string& backend);
 
-// "rotviz: MESSAGE" on stderr, made terminalSafe; returns exit status 2.
-int fail(const std::string& message);
-
 }  // namespace rotviz::cli

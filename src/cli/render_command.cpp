@@ -35,7 +35,7 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
   MeshStore meshes(meshLimitsFromEnvironment());
   Result<ResolvedScene> resolved = flags.figure.resolve(meshes);
   if (!resolved) {
-    return fail(resolved.error().message);
+    return fail(resolved.error());
   }
   const ResolvedScene& in = *resolved;
   if (inputs != nullptr) {
@@ -45,14 +45,14 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
     Result<std::string> printed =
         printScene(in, in.scene ? in.scene->animation : SceneFile::Animation{});
     if (!printed) {
-      return fail(printed.error().message);
+      return fail(printed.error());
     }
     std::cout << *printed;
     return 0;
   }
   const StillFiles files{flags.output, flags.overlay, flags.latex};
   if (Result<void> ok = checkStillFiles(in, files); !ok) {
-    return fail(ok.error().message);
+    return fail(ok.error());
   }
   const bool vector = render::vectorFormatOf(flags.output).has_value();
   // --crop and --no-crop say what a PNG does at --width without --height (and are no-ops
@@ -79,12 +79,12 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
   if (drawsWithGl(flags.output)) {
     Result<render::Backend> backend = chooseBackend(flags.figure.backend);
     if (!backend) {
-      return fail(backend.error().message);
+      return fail(backend.error());
     }
     Result<std::unique_ptr<render::GlContext>> context = render::createContext(*backend);
     stage("context");
     if (!context) {
-      return fail(context.error().message);
+      return fail(context.error());
     }
     if (flags.figure.verbose) {
       std::cerr << "rotviz: " << terminalSafe(describeContext(**context)) << "\n";
@@ -94,7 +94,7 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
     }
     Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(**context);
     if (!renderer) {
-      return fail(renderer.error().message);
+      return fail(renderer.error());
     }
     stage("shaders");
     gl.context = std::move(context).value();
@@ -102,7 +102,7 @@ int runRender(const RenderFlags& flags, std::vector<std::string>* inputs = nullp
   }
   Result<WrittenStill> written = writeStill(in, files, &gl);
   if (!written) {
-    return fail(written.error().message);
+    return fail(written.error());
   }
   const bool raster = drawsWithGl(flags.output);
   stage(raster ? "rendered and written" : "drawn and written");
@@ -143,7 +143,7 @@ int watchRender(const RenderFlags& flags) {
   }
   Result<FileWatch> created = FileWatch::create();
   if (!created) {
-    return fail(created.error().message);
+    return fail(created.error());
   }
   FileWatch watch = std::move(created).value();
   std::vector<std::string> watched;
@@ -167,7 +167,7 @@ int watchRender(const RenderFlags& flags) {
     }
     if (files != watched) {
       if (Result<void> ok = watch.watch(files); !ok) {
-        return fail(ok.error().message);
+        return fail(ok.error());
       }
       watched = files;
     }

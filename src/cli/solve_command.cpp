@@ -31,15 +31,13 @@ int runSolve(const SolveOptions& options) {
   if (options.eulerOutOption->count() > 0) {
     Result<EulerSequence> sequence = parseEulerSequence(options.eulerOut);
     if (!sequence) {
-      std::cerr << "rotviz: --euler-out: " << terminalSafe(sequence.error().message) << "\n";
-      return 2;
+      return fail(withContext("--euler-out", sequence.error()));
     }
     euler = *sequence;
   }
   Result<RotationChoice> resolved = options.rotation.resolve();
   if (!resolved) {
-    std::cerr << "rotviz: " << terminalSafe(resolved.error().message) << "\n";
-    return 2;
+    return fail(resolved.error());
   }
   const Composition& composition = resolved->composition;
   for (const ResolvedRotation& step : composition.steps) {

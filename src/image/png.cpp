@@ -67,7 +67,9 @@ std::string errnoText() {
 // An error about the file `path`: "PATH: WHAT", with the file named for a caller that wants it
 // (which of a set of files failed).
 Error fileError(const std::string& path, const std::string& what) {
-  return Error{path + ": " + what, path};
+  Error error(what);
+  error.file = path;
+  return error;
 }
 
 void putBigEndian32(std::vector<std::uint8_t>& out, std::uint32_t value) {
@@ -261,7 +263,7 @@ Result<std::string> writeTemporary(const FileBytes& file) {
   // mkstemp creates the temporary in the target folder, so the rename cannot cross devices.
   const Result<int> created = createTemporary(temporary);
   if (!created) {
-    return fileError(path, "cannot create a file in " + folder + ": " + created.error().message);
+    return fileError(path, "cannot create a file in " + folder + ": " + created.error().message());
   }
   const int fd = *created;
   const auto fail = [&](const std::string& reason) {
@@ -507,7 +509,7 @@ Result<Image> decodeWithin(const std::vector<std::uint8_t>& input, const std::st
   std::vector<std::uint8_t> safePalette;
   const Result<FastDecode> fast = decodeCommonPng(bytes, maxPixels, &out, &safePalette);
   if (!fast) {
-    return fileError(path, fast.error().message);
+    return fileError(path, fast.error().message());
   }
   if (*fast == FastDecode::Decoded) {
     out.text = textChunks(bytes, &out.dpi);

@@ -48,7 +48,8 @@ struct CheckedOutputs {
 Result<CheckedOutputs> checkOutputs(const ResolvedScene& in, const AnimationValues& values,
                                     const AnimationFiles& files) {
   if (files.output.empty()) {
-    return Error{"-o: a frame file pattern is required, e.g. -o 'out/frame_%04d.png'"};
+    return withContext("-o",
+                       Error{"a frame file pattern is required, e.g. -o 'out/frame_%04d.png'"});
   }
   const int total = values.timeline.totalFrames();
   Result<FramePattern> pattern = FramePattern::parse(files.output, total);
@@ -61,8 +62,8 @@ Result<CheckedOutputs> checkOutputs(const ResolvedScene& in, const AnimationValu
   ROTVIZ_TRY(checkFigureName("-o", pattern->text(), true));
   ROTVIZ_TRY(checkFigureOutput("-o", pattern->name(0), true));
   if (vector && !files.video.empty()) {
-    return Error{"--video: needs PNG frames, and -o names " + pattern->name(0) +
-                 "; make the video from a run with PNG frames"};
+    return withContext("--video", Error{"needs PNG frames, and -o names " + pattern->name(0) +
+                                        "; make the video from a run with PNG frames"});
   }
   if (files.latex && vector != render::VectorFormat::Pdf) {
     return Error{
@@ -74,8 +75,9 @@ Result<CheckedOutputs> checkOutputs(const ResolvedScene& in, const AnimationValu
     ROTVIZ_TRY(checkTexFileName("-o", pattern->name(0)));
   }
   if (vector && files.resume) {
-    return Error{"--resume: PNG frames only (it reads each frame's fingerprint), and -o names " +
-                 pattern->name(0)};
+    return withContext("--resume",
+                       Error{"PNG frames only (it reads each frame's fingerprint), and -o names " +
+                             pattern->name(0)});
   }
   ROTVIZ_TRY_ASSIGN(FrameSelection selection,
                     selectFrames(total, files.range, files.shard, files.environment));
@@ -83,16 +85,19 @@ Result<CheckedOutputs> checkOutputs(const ResolvedScene& in, const AnimationValu
   std::string ffmpeg;
   if (!files.video.empty()) {
     if (!selection.whole) {
-      return Error{"--video: needs the whole sequence; assemble the shards' frames afterwards"};
+      return withContext("--video",
+                         Error{"needs the whole sequence; assemble the shards' frames afterwards"});
     }
     ROTVIZ_TRY(videoFormat(files.video));
     ROTVIZ_TRY(checkOutputFolder("--video", files.video));
     // Before any frame is drawn: a missing ffmpeg found after the last cost the whole run.
     ffmpeg = findOnPath("ffmpeg");
     if (ffmpeg.empty()) {
-      return Error{"--video: ffmpeg is not on PATH, so " + files.video +
-                   " cannot be made; install it, e.g. `sudo apt-get install ffmpeg` on Debian (or "
-                   "leave out --video)"};
+      return withContext(
+          "--video",
+          Error{"ffmpeg is not on PATH, so " + files.video +
+                " cannot be made; install it, e.g. `sudo apt-get install ffmpeg` on Debian (or "
+                "leave out --video)"});
     }
   }
   if (files.resume && !in.manifest.empty()) {
@@ -170,10 +175,11 @@ Result<AnimationReport> writeFrames(ResolvedScene in, const AnimationValues& val
                                 ? drawVectorFrames(run, *checked.vector, &renderer, files.latex)
                                 : drawFrames(run, renderer, fingerprintOf);
   if (!drawn.outcome) {
-    return Error{"-o: " + drawn.outcome.error().message +
-                 (drawn.written == 0 ? std::string(" (no frame was written)")
+    Error error = withContext("-o", drawn.outcome.error());
+    error.what += drawn.written == 0 ? std::string(" (no frame was written)")
                                      : " (the " + std::to_string(drawn.written) +
-                                           " frames written before it are complete)")};
+                                           " frames written before it are complete)";
+    return error;
   }
   if (!in.manifest.empty()) {
     const std::string json = sequenceManifest(files.output, in, values, layout, drawn.manifest);
@@ -205,17 +211,19 @@ Result<AnimationReport> writeAnimation(ResolvedScene in, const AnimationValues& 
   // A video alone: its frames in a private folder beside nothing of the user's; without ffmpeg
   // nothing is drawn.
   if (findOnPath("ffmpeg").empty()) {
-    return Error{"--video: ffmpeg is not on PATH, so " + files.video +
-                 " cannot be made; install it, e.g. `sudo apt-get install ffmpeg` on Debian (or "
-                 "give -o to write the PNG frames alone)"};
+    return withContext(
+        "--video",
+        Error{"ffmpeg is not on PATH, so " + files.video +
+              " cannot be made; install it, e.g. `sudo apt-get install ffmpeg` on Debian (or "
+              "give -o to write the PNG frames alone)"});
   }
   const char* tmp = std::getenv("TMPDIR");
   std::string folder =
       std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/rotviz-frames-XXXXXX";
   if (::mkdtemp(folder.data()) == nullptr) {
-    return Error{"--video: cannot make a temporary folder for the frames in " +
-                 std::filesystem::path(folder).parent_path().string() + ": " +
-                 std::strerror(errno)};
+    return withContext("--video", Error{"cannot make a temporary folder for the frames in " +
+                                        std::filesystem::path(folder).parent_path().string() +
+                                        ": " + std::strerror(errno)});
   }
   image::addTemporary(folder);  // removed on SIGTERM and SIGINT too
   AnimationFiles withFrames = files;

@@ -42,13 +42,13 @@ Result<std::string> outputOf(const BatchOptions& flags, const std::string& where
           ? "the list's folder " + (root.empty() ? std::string(".") : root.string())
           : "--out-dir " + root.string();
   if (given.is_absolute()) {
-    return Error{flag + ": " + output + " is an absolute path: outputs are relative to " +
-                 rootName + " (--allow-outside lets a list write anywhere)"};
+    return withContext(flag, Error{output + " is an absolute path: outputs are relative to " +
+                                   rootName + " (--allow-outside lets a list write anywhere)"});
   }
   for (const fs::path& part : given) {
     if (part == "..") {
-      return Error{flag + ": " + output + " goes up with \"..\": outputs stay inside " + rootName +
-                   " (--allow-outside lets a list write anywhere)"};
+      return withContext(flag, Error{output + " goes up with \"..\": outputs stay inside " +
+                                     rootName + " (--allow-outside lets a list write anywhere)"});
     }
   }
   return (root / given).string();
@@ -118,7 +118,7 @@ BatchEntry lineEntry(const BatchOptions& flags, const std::string& where, const 
   }
   if (const std::optional<std::string> twice = duplicateJsonKey(line)) {
     entry.scene =
-        Error{where + ": " + *twice + ": given twice (a JSON object takes each key once)"};
+        withContext(where, Error{*twice + ": given twice (a JSON object takes each key once)"});
     return entry;
   }
   nlohmann::json value;
@@ -170,7 +170,7 @@ BatchEntry lineEntry(const BatchOptions& flags, const std::string& where, const 
         inside ? loadSceneFile(path, {confinedTo(flags, fs::path(path).parent_path().string())})
                : Result<SceneFile>(inside.error());
     if (!entry.scene) {
-      entry.scene = Error{where + ": " + entry.scene.error().message};
+      entry.scene = withContext(where, entry.scene.error());
     }
     entry.inputs.emplace_back(path, "the scene of " + where);
   } else {
@@ -243,10 +243,10 @@ Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
   std::error_code ignored;
   if (!options.outDir.empty() && fs::exists(options.outDir, ignored) &&
       !fs::is_directory(options.outDir, ignored)) {
-    return Error{"--out-dir: " + options.outDir + ": not a folder"};
+    return withContext("--out-dir", Error{options.outDir + ": not a folder"});
   }
   if (!options.confine.empty() && !fs::is_directory(options.confine, ignored)) {
-    return Error{"--confine: " + options.confine + ": not a folder"};
+    return withContext("--confine", Error{options.confine + ": not a folder"});
   }
   Result<std::vector<BatchEntry>> read = readEntries(options);
   if (!read) {
@@ -259,7 +259,8 @@ Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
     std::error_code error;
     fs::create_directories(options.outDir, error);
     if (!fs::is_directory(options.outDir)) {
-      return Error{"--out-dir: " + options.outDir + ": cannot make the folder: " + error.message()};
+      return withContext("--out-dir",
+                         Error{options.outDir + ": cannot make the folder: " + error.message()});
     }
   }
   // Two entries with one output: the later would silently win. Each later one is
@@ -291,8 +292,9 @@ Result<std::vector<BatchEntry>> readBatch(const BatchOptions& options) {
     }
     if (list && !options.allowOutside) {
       if (Result<void> inside = checkInside(entry.output, root); !inside) {
-        entry.scene = Error{entry.where + ": output: " + inside.error().message +
-                            " (--allow-outside lets a list write anywhere)"};
+        Error error = withContext(entry.where, withContext("output", inside.error()));
+        error.what += " (--allow-outside lets a list write anywhere)";
+        entry.scene = error;
         continue;
       }
       entry.root = root;

@@ -60,7 +60,12 @@ std::optional<PngFingerprint> fingerprintOf(const image::Image& image) {
 }
 
 Result<CheckedDiffSettings> checkDiffSettings(const DiffSettings& settings) {
-  const auto wrong = [](const char* key, const std::string& what) { return Error{what, {}, key}; };
+  // The setting's name is the error's key: a caller says it as its flag or keyword.
+  const auto wrong = [](const char* key, const std::string& what) {
+    Error error(what);
+    error.key = key;
+    return error;
+  };
   if (!(settings.threshold >= 0.0 && settings.threshold <= 1.0)) {
     return wrong("threshold", "must be within 0..1, got " + std::to_string(settings.threshold));
   }
@@ -84,7 +89,7 @@ Result<CheckedDiffSettings> checkDiffSettings(const DiffSettings& settings) {
   for (const std::string& text : settings.ignore) {
     Result<std::vector<double>> values = parseNumberList(text, 4);
     if (!values) {
-      return wrong("ignore", values.error().message + " (x,y,w,h in pixels)");
+      return wrong("ignore", values.error().message() + " (x,y,w,h in pixels)");
     }
     const auto& v = *values;
     if (v[2] < 0 || v[3] < 0) {
@@ -104,9 +109,10 @@ Result<Comparison> compareImagePair(const image::Image& a, const image::Image& b
   if (const image::Image* mask = options.mask;
       mask != nullptr && a.width == b.width && a.height == b.height &&
       (mask->width != a.width || mask->height != a.height)) {
-    return Error{"--mask: " + maskName + " is " + std::to_string(mask->width) + "x" +
-                 std::to_string(mask->height) + ", the images are " + std::to_string(a.width) +
-                 "x" + std::to_string(a.height) + ": a mask must have the images' size"};
+    return withContext("--mask", Error{maskName + " is " + std::to_string(mask->width) + "x" +
+                                       std::to_string(mask->height) + ", the images are " +
+                                       std::to_string(a.width) + "x" + std::to_string(a.height) +
+                                       ": a mask must have the images' size"});
   }
   Comparison out;
   out.report = image::compareImages(a, b, options);
@@ -195,14 +201,14 @@ Result<FolderComparison> compareFolders(const std::string& a, const std::string&
     };
     for (const auto& [name, folder] : {std::pair<const char*, std::string>{"A", a}, {"B", b}}) {
       if (within(diffOut, folder)) {
-        return Error{"--diff-out: " + diffOut + " is inside " + name + " (" + folder +
-                     "), which is compared: give a folder outside both"};
+        return withContext("--diff-out", Error{diffOut + " is inside " + name + " (" + folder +
+                                               "), which is compared: give a folder outside both"});
       }
     }
     std::error_code made;
     fs::create_directories(diffOut, made);
     if (!fs::is_directory(diffOut, made)) {
-      return Error{"--diff-out: " + diffOut + " is not a folder and cannot be made one"};
+      return withContext("--diff-out", Error{diffOut + " is not a folder and cannot be made one"});
     }
   }
   out.equal = out.missing.empty() && out.extra.empty();

@@ -122,24 +122,24 @@ Result<Shard> parseShard(const std::string& shard, const char* (*environment)(co
   const std::size_t slash = shard.find('/');
   const std::string first = shard.substr(0, slash);
   if (slash == std::string::npos && first != "auto") {
-    return Error{"--shard: expected I/N (every N-th from I), auto or auto/N, got " +
-                 rotviz::quoted(shard)};
+    return withContext("--shard", Error{"expected I/N (every N-th from I), auto or auto/N, got " +
+                                        rotviz::quoted(shard)});
   }
   std::optional<long long> given;  // N, when the flag says it
   if (slash != std::string::npos) {
     Result<long long> n = parseCount(shard.substr(slash + 1), "the shard count N");
     if (!n) {
-      return Error{"--shard: " + n.error().message};
+      return withContext("--shard", n.error());
     }
     given = *n;
   }
   if (first != "auto") {
     Result<long long> i = parseCount(first, "the shard index I");
     if (!i) {
-      return Error{"--shard: " + i.error().message};
+      return withContext("--shard", i.error());
     }
     if (*given < 1 || *i >= *given) {
-      return Error{"--shard: " + shard + " needs 0 <= I < N"};
+      return withContext("--shard", Error{shard + " needs 0 <= I < N"});
     }
     return Shard{*i, *given};
   }
@@ -155,7 +155,7 @@ Result<Shard> parseShard(const std::string& shard, const char* (*environment)(co
   const char* name = slurm != nullptr ? "SLURM_ARRAY_TASK_ID" : "JOB_COMPLETION_INDEX";
   Result<long long> id = parseCount(slurm != nullptr ? slurm : kubernetes, name);
   if (!id) {
-    return Error{"--shard " + shard + ": " + id.error().message};
+    return withContext("--shard " + shard, id.error());
   }
   long long index = *id;
   std::optional<long long> count = given;
@@ -203,16 +203,18 @@ Result<FrameSelection> selectFrames(int total, const std::string& range, const s
   if (!range.empty()) {
     const std::size_t colon = range.find(':');
     if (colon == std::string::npos) {
-      return Error{"--range: expected A:B (frames A to B-1), got " + rotviz::quoted(range)};
+      return withContext("--range",
+                         Error{"expected A:B (frames A to B-1), got " + rotviz::quoted(range)});
     }
     Result<long long> a = parseCount(range.substr(0, colon), "the first frame");
     Result<long long> b = parseCount(range.substr(colon + 1), "the end frame");
     if (!a || !b) {
-      return Error{"--range: " + (a ? b.error() : a.error()).message};
+      return withContext("--range", a ? b.error() : a.error());
     }
     if (*a >= *b || *b > total) {
-      return Error{"--range: " + range + " is not within the sequence's frames 0:" +
-                   std::to_string(total) + " (A < B <= " + std::to_string(total) + ")"};
+      return withContext(
+          "--range", Error{range + " is not within the sequence's frames 0:" +
+                           std::to_string(total) + " (A < B <= " + std::to_string(total) + ")"});
     }
     begin = *a;
     end = *b;
@@ -274,8 +276,8 @@ Result<PatternLock> PatternLock::take(const FramePattern& pattern,
   for (int attempt = 0; attempt < 100; ++attempt) {
     const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
     if (fd < 0) {
-      return Error{"-o: " + pattern.text() + ": cannot make the lock file " + path + ": " +
-                   std::strerror(errno)};
+      return withContext("-o", Error{pattern.text() + ": cannot make the lock file " + path + ": " +
+                                     std::strerror(errno)});
     }
     const off_t begin = selection.begin;
     const off_t length = selection.end - selection.begin;
@@ -292,11 +294,12 @@ Result<PatternLock> PatternLock::take(const FramePattern& pattern,
       const int error = errno;
       ::close(fd);
       if (error == EAGAIN || error == EACCES) {
-        return Error{"-o: " + pattern.text() +
-                     ": another rotviz animate is writing these frames now (" + path +
-                     " is locked); wait for it to finish, or give another pattern"};
+        return withContext(
+            "-o", Error{pattern.text() + ": another rotviz animate is writing these frames now (" +
+                        path + " is locked); wait for it to finish, or give another pattern"});
       }
-      return Error{"-o: " + pattern.text() + ": cannot lock " + path + ": " + std::strerror(error)};
+      return withContext(
+          "-o", Error{pattern.text() + ": cannot lock " + path + ": " + std::strerror(error)});
     }
     // The last holder of the file before us may have removed it meanwhile: then lock anew.
     struct stat held {};
@@ -307,7 +310,7 @@ Result<PatternLock> PatternLock::take(const FramePattern& pattern,
     }
     ::close(fd);
   }
-  return Error{"-o: " + pattern.text() + ": cannot hold the lock file " + path};
+  return withContext("-o", Error{pattern.text() + ": cannot hold the lock file " + path});
 }
 
 namespace {

@@ -76,9 +76,10 @@ Result<void> checkTexFileName(const std::string& flag, const std::string& path) 
            std::string_view("._-+").find(c) == std::string_view::npos;
   });
   if (bad != name.end()) {
-    return Error{flag + ": " + excerpt(path) +
-                 ": LaTeX reads this file's name, so it must be of letters, digits, '.', '_', "
-                 "'-' and '+' only"};
+    return withContext(
+        flag, Error{excerpt(path) +
+                    ": LaTeX reads this file's name, so it must be of letters, digits, '.', '_', "
+                    "'-' and '+' only"});
   }
   return {};
 }

@@ -29,16 +29,16 @@ Result<void> checkOutputFolder(const std::string& flag, const std::string& path)
     folder = ".";
   }
   if (!std::filesystem::is_directory(folder, error)) {
-    return Error{flag + ": " + path + ": " + folder.string() +
-                 " is not a folder, so the file cannot be made in it"};
+    return withContext(flag, Error{path + ": " + folder.string() +
+                                   " is not a folder, so the file cannot be made in it"});
   }
   if (std::filesystem::is_directory(path, error)) {
-    return Error{flag + ": " + path + " is a folder, not a file name"};
+    return withContext(flag, Error{path + " is a folder, not a file name"});
   }
   // Found before anything renders (a batch rendered every figure, then failed each).
   if (::access(folder.c_str(), W_OK | X_OK) != 0) {
-    return Error{flag + ": " + path + ": the folder " + folder.string() +
-                 " is not writable: " + std::strerror(errno)};
+    return withContext(flag, Error{path + ": the folder " + folder.string() +
+                                   " is not writable: " + std::strerror(errno)});
   }
   return {};
 }
@@ -51,7 +51,7 @@ Result<HeldFolder> HeldFolder::open(const std::string& flag, const std::string& 
   // it without following one.
   UniqueFd fd(::open(root.empty() ? "." : root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
   if (!fd.valid()) {
-    return Error{flag + ": " + root + ": cannot open the folder: " + std::strerror(errno)};
+    return withContext(flag, Error{root + ": cannot open the folder: " + std::strerror(errno)});
   }
   std::filesystem::path walked = root;
   for (const std::filesystem::path& part : std::filesystem::path(folder)) {
@@ -61,7 +61,7 @@ Result<HeldFolder> HeldFolder::open(const std::string& flag, const std::string& 
     }
     walked /= part;
     if (name == "..") {
-      return Error{flag + ": " + shown.string() + " goes up with \"..\""};
+      return withContext(flag, Error{shown.string() + " goes up with \"..\""});
     }
     int next = ::openat(fd.get(), name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
     if (next < 0 && errno == ENOENT) {
@@ -74,9 +74,10 @@ Result<HeldFolder> HeldFolder::open(const std::string& flag, const std::string& 
     if (next < 0) {
       const int why = errno;
       if (why == ELOOP || why == ENOTDIR) {
-        return Error{flag + ": " + walked.string() +
-                     " is not a folder (a symbolic link, or a file) now: outputs stay inside " +
-                     root + " (--allow-outside lets a list write anywhere)"};
+        return withContext(
+            flag, Error{walked.string() +
+                        " is not a folder (a symbolic link, or a file) now: outputs stay inside " +
+                        root + " (--allow-outside lets a list write anywhere)"});
       }
       return Error{flag + ": cannot open the folder " + walked.string() + ": " +
                    std::strerror(why)};
@@ -115,6 +116,15 @@ std::string HeldFolder::shown(std::string message) const {
     at = message.find(held, at + shown_.size());
   }
   return message;
+}
+
+Error HeldFolder::shown(Error error) const {
+  for (std::string& part : error.where) {
+    part = shown(std::move(part));
+  }
+  error.file = shown(std::move(error.file));
+  error.what = shown(std::move(error.what));
+  return error;
 }
 
 bool sameFile(const std::string& a, const std::string& b) {
@@ -163,8 +173,8 @@ const std::string* FileSet::find(const std::string& path) const {
 Result<void> checkNotSame(const std::string& outputFlag, const std::string& output,
                           const std::string& otherFlag, const std::string& other) {
   if (!output.empty() && !other.empty() && sameFile(output, other)) {
-    return Error{outputFlag + ": " + output + " is the file of " + otherFlag + " (" + other +
-                 "): it would be overwritten; give another name"};
+    return withContext(outputFlag, Error{output + " is the file of " + otherFlag + " (" + other +
+                                         "): it would be overwritten; give another name"});
   }
   return {};
 }
@@ -178,16 +188,19 @@ Result<void> checkImageOutput(const std::string& flag, const std::string& path) 
 
 Result<void> checkFigureName(const std::string& flag, const std::string& path, bool frame) {
   if (frame && render::webFormatOf(path)) {
-    return Error{flag + ": " + path +
-                 ": animate writes PNG, PDF or SVG frames; a web page holds the whole motion on "
-                 "its slider (rotviz render -o fig.html)"};
+    return withContext(
+        flag, Error{path +
+                    ": animate writes PNG, PDF or SVG frames; a web page holds the whole motion on "
+                    "its slider (rotviz render -o fig.html)"});
   }
   if (!render::vectorFormatOf(path) && !render::webFormatOf(path)) {
     if (const Result<void> name = image::checkImageFileName(path); !name) {
-      const std::string& what = name.error().message;
-      return Error{flag + ": " + what.substr(0, what.rfind(" (")) +
+      // Its note of what a PNG file is named said of what this command writes.
+      Error error = name.error();
+      error.what = error.what.substr(0, error.what.rfind(" (")) +
                    (frame ? " (it writes .png, .pdf and .svg frames)"
-                          : " (it writes .png, .pdf, .svg, .html and .glb figures)")};
+                          : " (it writes .png, .pdf, .svg, .html and .glb figures)");
+      return withContext(flag, error);
     }
   }
   return {};
@@ -203,7 +216,7 @@ Result<void> checkFigureOutput(const std::string& flag, const std::string& path,
 Result<void> checkTexOutput(const std::string& flag, const std::string& path,
                             const std::string& extension) {
   if (std::filesystem::path(path).extension() != extension) {
-    return Error{flag + ": " + path + ": the name must end in " + extension};
+    return withContext(flag, Error{path + ": the name must end in " + extension});
   }
   return checkOutputFolder(flag, path);
 }

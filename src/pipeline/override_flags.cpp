@@ -128,9 +128,8 @@ Result<void> applyOverrideFlag(Overrides& out, std::string_view name, const std:
   }
   Result<void> ok = std::move(*read);
   if (!ok) {
-    // --manifest's check names its flag already.
-    const std::string& said = ok.error().message;
-    return said.rfind(std::string(name) + ": ", 0) == 0 ? ok : withContext(flag->name, ok.error());
+    // --manifest's check names its flag already (withContext names it once).
+    return withContext(flag->name, ok.error());
   }
   return {};
 }

@@ -20,9 +20,10 @@ Result<int> stillTitleBand(const ResolvedScene& in) {
   const int height = in.render.height;
   const int band = titleBandHeight(height);
   if (height - band < 32) {
-    return Error{"--size: " + std::to_string(in.render.width) + "x" + std::to_string(height) +
-                 " leaves no room for the figure under its title (it needs at least " +
-                 std::to_string(band + 32) + " rows)"};
+    return withContext("--size",
+                       Error{std::to_string(in.render.width) + "x" + std::to_string(height) +
+                             " leaves no room for the figure under its title (it needs at least " +
+                             std::to_string(band + 32) + " rows)"});
   }
   return band;
 }
@@ -66,10 +67,11 @@ Result<PanelGrid> panelGrid(const ResolvedScene& in) {
   grid.cellW = static_cast<int>((grid.width - (grid.columns + 1) * grid.spacing) / grid.columns);
   grid.cellH = cellHeight(grid.headH);
   if (grid.cellW < 32 || grid.cellH < 32) {
-    return Error{"--scene: " + scene.name + ": " + std::to_string(count) + " panels in " +
-                 std::to_string(grid.columns) + " columns do not fit " +
-                 std::to_string(grid.width) + "x" + std::to_string(grid.height) +
-                 " (each needs at least 32x32 pixels)"};
+    return withContext(
+        "--scene",
+        Error{scene.name + ": " + std::to_string(count) + " panels in " +
+              std::to_string(grid.columns) + " columns do not fit " + std::to_string(grid.width) +
+              "x" + std::to_string(grid.height) + " (each needs at least 32x32 pixels)"});
   }
   grid.titleH = panelTitleHeight(grid.cellH);
   return grid;
@@ -145,10 +147,16 @@ std::vector<GridTitle> gridTitles(const ResolvedScene& in, const PanelGrid& grid
   return titles;
 }
 
+Error ofScenePart(const ResolvedScene& in, const std::string& part, Error error) {
+  if (!part.empty()) {
+    error = withContext(part, std::move(error));
+  }
+  return withContext("--scene", withContext(in.scene->name, std::move(error)));
+}
+
 Result<image::Image> panelBackdrop(const ResolvedScene& in, const PanelGrid& grid,
                                    const std::vector<ResolvedScene>& panels,
                                    render::Renderer& renderer) {
-  const SceneFile& scene = *in.scene;
   image::Image out(grid.width, grid.height);
   const Color& bg = in.render.background;
   const float channels[4] = {bg.r, bg.g, bg.b, bg.a};
@@ -162,7 +170,7 @@ Result<image::Image> panelBackdrop(const ResolvedScene& in, const PanelGrid& gri
         renderer.renderText(t.title.text, t.title.box[2], t.title.box[3], t.title.fontPx,
                             t.title.color, in.render.background);
     if (!drawn) {
-      return Error{"--scene: " + scene.name + ": " + t.where + ": " + drawn.error().message};
+      return ofScenePart(in, t.where, drawn.error());
     }
     paste(out, *drawn, t.title.box[0], t.title.box[1]);
   }

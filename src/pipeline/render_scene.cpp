@@ -111,8 +111,7 @@ Result<RenderedScene> renderPanels(const ResolvedScene& in, render::Renderer& re
     Result<render::RenderedImage> rendered =
         renderer.render(texLabels ? withoutDrawnLabels(figure) : figure, p.render);
     if (!rendered) {
-      return Error{"--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
-                   "]: " + rendered.error().message};
+      return ofScenePart(in, "panels[" + std::to_string(i) + "]", rendered.error());
     }
     const Eigen::Vector4i box = grid.figureBox(static_cast<int>(i));
     samples = std::min(samples, rendered->samples);
@@ -400,7 +399,7 @@ Result<RenderedVector> drawVectorPage(const ResolvedScene& in, const std::string
   pageOptions.measureOnly = measureOnly;
   Result<render::VectorPage> page = render::renderVectorPage(pageOptions, panels, titles);
   if (!page) {
-    return grid ? Error{"--scene: " + in.scene->name + ": " + page.error().message} : page.error();
+    return grid ? ofScenePart(in, "", page.error()) : page.error();
   }
   render::VectorPage drawn = std::move(page).value();
   RenderedVector out;
@@ -475,7 +474,7 @@ Result<RenderedVector> renderSceneVector(const ResolvedScene& in, const std::str
       if (!made) {
         return Error{"the raster layer of a body of more than " +
                      std::to_string(render::kMaxVectorMeshTriangles) +
-                     " triangles needs a GL context: " + made.error().message};
+                     " triangles needs a GL context: " + made.error().message()};
       }
       own = std::move(made).value();
       renderer = own->renderer.get();

@@ -147,7 +147,7 @@ Result<ResolvedScene> resolveFigure(const SceneFile& file, const Settings& setti
     if (!compression) {
       return overrides.image.compression
                  ? withContext("--compression", compression.error())
-                 : errorAt(file.name, "image.compression", compression.error().message);
+                 : errorAt(file.name, "image.compression", compression.error().message());
     }
     out.compression = *compression;
   }
@@ -164,13 +164,13 @@ Result<ResolvedScene> resolveFigure(const SceneFile& file, const Settings& setti
                      s.meshScale.value_or(fit.scale)};
   out.figure.vector = s.vector;
   if (overrides.meshFile && overrides.showMesh == false) {
-    return Error{"--mesh: conflicts with --no-mesh"};
+    return withContext("--mesh", Error{"conflicts with --no-mesh"});
   }
   if (out.figure.showMesh && s.meshFile && !s.meshFile->empty()) {
     Result<std::shared_ptr<const MeshData>> mesh = meshes.load(*s.meshFile);
     if (!mesh) {
-      return overrides.meshFile ? Error{"--mesh: " + mesh.error().message}
-                                : errorAt(file.name, "mesh", mesh.error().message);
+      return overrides.meshFile ? withContext("--mesh", mesh.error())
+                                : errorAt(file.name, "mesh", mesh.error().message());
     }
     out.figure.mesh = *mesh;
   }
@@ -210,14 +210,15 @@ Result<ResolvedScene> resolvePanel(const ResolvedScene& in, std::size_t index,
     // Named once: the file, then the panel, then the value in it (unless the error names the
     // panel already, as a panel's object does).
     const Error& error = resolved.error();
-    const bool inFile = error.file == scene.name && !error.what.empty();
+    const bool inFile = error.file == scene.name && error.where.empty();
     if (inFile && error.key.starts_with("panels[")) {
       return error;
     }
     const std::string at = "panels[" + std::to_string(index) + "]";
-    Error named =
-        errorAt(scene.name, at,
-                inFile ? (error.key.empty() ? "" : error.key + ": ") + error.what : error.message);
+    if (!inFile) {
+      return errorAt(scene.name, at, error.message());
+    }
+    Error named = error;
     named.key = error.key.empty() ? at : at + "." + error.key;
     return named;
   }

@@ -78,10 +78,10 @@ class FrameWriter {
   // The first frame in order that failed, if one has.
   [[nodiscard]] Result<void> outcome() {
     const std::lock_guard<std::mutex> lock(mutex_);
-    if (error_.empty()) {
+    if (!error_) {
       return {};
     }
-    return Error{error_};
+    return *error_;
   }
 
  private:
@@ -102,7 +102,7 @@ class FrameWriter {
         }
         job = std::move(jobs_.front());
         jobs_.pop_front();
-        if (!error_.empty() && job.index > errorIndex_) {
+        if (error_ && job.index > errorIndex_) {
           free_.push_back(std::move(job.frame));  // after a failure, nothing more is written
           changed_.notify_all();
           continue;
@@ -112,8 +112,8 @@ class FrameWriter {
       {
         const std::lock_guard<std::mutex> lock(mutex_);
         // The first frame in order that failed (workers finish out of order).
-        if (!status && (error_.empty() || job.index < errorIndex_)) {
-          error_ = "frame " + std::to_string(job.index) + ": " + status.error().message;
+        if (!status && (!error_ || job.index < errorIndex_)) {
+          error_ = withContext("frame " + std::to_string(job.index), status.error());
           errorIndex_ = job.index;
         } else if (status) {
           ++written_;
@@ -132,7 +132,7 @@ class FrameWriter {
   std::vector<std::thread> threads_;
   bool stopping_ = false;
   int written_ = 0;
-  std::string error_;
+  std::optional<Error> error_;
   int errorIndex_ = 0;
 };
 
@@ -171,16 +171,16 @@ Result<AnimationValues> resolveAnimation(const SceneFile::Animation& file,
                                       std::pair{option::kHoldStart, timeline.holdStart},
                                       std::pair{option::kHoldEnd, timeline.holdEnd}}) {
     if (Result<double> ok = checkRange(option, value); !ok) {
-      return Error{std::string(option.flag) + ": " + ok.error().message};
+      return withContext(std::string(option.flag), ok.error());
     }
   }
   if (Result<void> ok = timeline.validate(); !ok) {
-    return Error{"--frames: " + ok.error().message};
+    return withContext("--frames", ok.error());
   }
   for (const auto& [option, value] :
        {std::pair{option::kFps, values.fps}, std::pair{option::kOrbit, values.orbitDeg}}) {
     if (Result<double> ok = checkRange(option, value); !ok) {
-      return Error{std::string(option.flag) + ": " + ok.error().message};
+      return withContext(std::string(option.flag), ok.error());
     }
   }
   return values;
@@ -218,8 +218,8 @@ Result<void> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& p
     for (const std::string& frame :
          {pattern.name(k), latex ? pattern.name(k) + "_tex" : std::string()}) {
       if (const std::string* input = frame.empty() ? nullptr : inputs.find(frame)) {
-        return Error{"-o: frame " + std::to_string(k) + ", " + frame + ", is " + *input +
-                     ": it would be overwritten; give another name"};
+        return withContext("-o", Error{"frame " + std::to_string(k) + ", " + frame + ", is " +
+                                       *input + ": it would be overwritten; give another name"});
       }
     }
   }
@@ -231,12 +231,13 @@ Result<void> checkSequenceOutputs(const ResolvedScene& in, const FramePattern& p
     const std::filesystem::path target = normal(output);
     for (int k = 0; k < total; ++k) {
       if (normal(pattern.name(k)) == target || sameFile(output, pattern.name(k))) {
-        return Error{flag + ": " + output + " is frame " + std::to_string(k) +
-                     " of -o: it would be overwritten; give another name"};
+        return withContext(flag, Error{output + " is frame " + std::to_string(k) +
+                                       " of -o: it would be overwritten; give another name"});
       }
       if (latex && normal(pattern.name(k) + "_tex") == target) {
-        return Error{flag + ": " + output + " is the LaTeX labels of frame " + std::to_string(k) +
-                     " (--latex): it would be overwritten; give another name"};
+        return withContext(flag,
+                           Error{output + " is the LaTeX labels of frame " + std::to_string(k) +
+                                 " (--latex): it would be overwritten; give another name"});
       }
     }
     for (const auto& [inFlag, input] :
@@ -298,7 +299,7 @@ Result<FrameLayout> frameLayout(const ResolvedScene& in, render::Renderer& rende
         renderer.renderText(in.scene->title, width, band, 0.6 * band,
                             paletteFor(in.figure.theme).arc, in.render.background);
     if (!text) {
-      return Error{"--scene: " + in.scene->name + ": title: " + text.error().message};
+      return ofScenePart(in, "title", text.error());
     }
     // The band over the figure's box; the box is drawn over in every frame.
     layout.backdrop = image::Image(width, height);
@@ -320,9 +321,8 @@ Result<void> planParts(FrameLayout& layout, const ResolvedScene& in, const Anima
         total, [&](int k) { return sceneFrame(part.in, values.timeline.parameter(k)); },
         [&](int k) { return cameraAt(part.in.render.camera, values, k); }, part.in.render, frames);
     if (!plan) {
-      return Error{layout.grid ? "--scene: " + in.scene->name + ": panels[" + std::to_string(i) +
-                                     "]: " + plan.error().message
-                               : plan.error().message};
+      return layout.grid ? ofScenePart(in, "panels[" + std::to_string(i) + "]", plan.error())
+                         : plan.error();
     }
     part.plan = std::move(plan).value();
   }
@@ -427,9 +427,9 @@ Result<std::vector<ManifestPart>> drawFrame(const FrameLayout& layout, const Res
     render::RenderedImage& target = layout.backdrop.rgba.empty() ? frame : scratch;
     if (Result<void> ok = renderer.renderFrame(*part.plan, k, sceneFrame(part.in, t), target);
         !ok) {
-      return Error{"frame " + std::to_string(k) +
-                   (layout.grid ? ", panel " + std::to_string(i) : std::string()) + ": " +
-                   ok.error().message};
+      return withContext("frame " + std::to_string(k) +
+                             (layout.grid ? ", panel " + std::to_string(i) : std::string()),
+                         ok.error());
     }
     if (&target == &scratch) {
       paste(frame.image, scratch.image, part.box[0], part.box[1]);
@@ -581,8 +581,8 @@ DrawnFrames drawVectorFrames(const FrameRun& run, render::VectorFormat format,
       const int k = frames[static_cast<std::size_t>(i)];
       const double t = values.timeline.parameter(k);
       std::vector<render::VectorPanel> panels;
-      std::string error;
-      for (std::size_t p = 0; p < layout.parts.size() && error.empty(); ++p) {
+      std::optional<Error> error;
+      for (std::size_t p = 0; p < layout.parts.size() && !error; ++p) {
         const FramePart& part = layout.parts[p];
         render::RenderOptions options = part.in.render;
         options.camera = cameraAt(part.in.render.camera, values, k);
@@ -593,28 +593,28 @@ DrawnFrames drawVectorFrames(const FrameRun& run, render::VectorFormat format,
           if (Result<void> ok = renderer->renderFrame(
                   *rasterPlans[p], k, render::rasterLayerFigure(panels.back().figure), picture);
               !ok) {
-            error = "frame " + std::to_string(k) + ": " + ok.error().message;
+            error = withContext("frame " + std::to_string(k), ok.error());
           }
           panels.back().raster = std::make_shared<const image::Image>(std::move(picture.image));
         }
       }
       Result<render::VectorPage> page =
-          !error.empty() ? Result<render::VectorPage>(Error{error})
-                         : render::renderVectorPage(pageOptions(k), panels, titles);
+          error ? Result<render::VectorPage>(*error)
+                : render::renderVectorPage(pageOptions(k), panels, titles);
       const std::string file = pattern.name(k);
-      if (!error.empty()) {
+      if (error) {
         // the raster layer's error
       } else if (!page) {
-        error = "frame " + std::to_string(k) + ": " + page.error().message;
+        error = withContext("frame " + std::to_string(k), page.error());
       } else if (const Result<void> status = writePage(file, *page, panels, titles, latex);
                  !status) {
-        error = status.error().message;
+        error = status.error();
       }
       const std::lock_guard<std::mutex> lock(mutex);
-      if (!error.empty()) {
+      if (error) {
         if (i < failedAt) {
           failedAt = i;
-          out.outcome = Error{error};
+          out.outcome = *error;
         }
         return;
       }

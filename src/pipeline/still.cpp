@@ -34,12 +34,13 @@ Result<void> writeAll(const std::vector<image::FileBytes>& files,
   if (status) {
     return {};
   }
-  std::string flag = "-o: ";
+  std::string flag = "-o";
   for (const auto& [name, path] : flags) {
-    flag = !path.empty() && status.error().file == path ? name + ": " : flag;
+    flag = !path.empty() && status.error().file == path ? name : flag;
   }
-  return Error{(namesFlags ? flag : std::string()) + status.error().message +
-               (files.size() == 1 ? "" : " (none of the files was written)")};
+  Error error = namesFlags ? withContext(flag, status.error()) : status.error();
+  error.what += files.size() == 1 ? "" : " (none of the files was written)";
+  return error;
 }
 
 }  // namespace
@@ -51,8 +52,8 @@ Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
   }
   const std::optional<render::VectorFormat> vector = render::vectorFormatOf(output);
   if (files.latex && vector != render::VectorFormat::Pdf) {
-    return Error{"--latex: writes the labels as LaTeX beside a PDF figure, and " + output +
-                 " is not a .pdf file"};
+    return withContext("--latex", Error{"writes the labels as LaTeX beside a PDF figure, and " +
+                                        output + " is not a .pdf file"});
   }
   if (files.latex) {
     if (Result<void> ok = checkTexFileName("-o", output); !ok) {
@@ -64,20 +65,22 @@ Result<void> checkStillFiles(const ResolvedScene& in, const StillFiles& files) {
   }
   if (const std::optional<render::WebFormat> web = render::webFormatOf(output)) {
     if (!files.overlay.empty()) {
-      return Error{"--overlay: " + files.overlay + ": TeX labels go over a PNG; " + output +
-                   (web == render::WebFormat::Html ? " typesets its own labels"
-                                                   : " carries its labels' texts inside")};
+      return withContext(
+          "--overlay",
+          Error{files.overlay + ": TeX labels go over a PNG; " + output +
+                (web == render::WebFormat::Html ? " typesets its own labels"
+                                                : " carries its labels' texts inside")});
     }
     if (!in.manifest.empty()) {
-      return Error{"--manifest: " + in.manifest +
-                   ": a manifest describes a PNG, PDF or SVG figure; " + output +
-                   " carries its anchors inside"};
+      return withContext("--manifest",
+                         Error{in.manifest + ": a manifest describes a PNG, PDF or SVG figure; " +
+                               output + " carries its anchors inside"});
     }
   }
   if (!files.overlay.empty()) {
     if (vector) {
-      return Error{"--overlay: puts TeX labels over a PNG: -o names " + output +
-                   " (for a PDF, --latex writes its labels as LaTeX)"};
+      return withContext("--overlay", Error{"puts TeX labels over a PNG: -o names " + output +
+                                            " (for a PDF, --latex writes its labels as LaTeX)"});
     }
     if (Result<void> ok = checkTexOutput("--overlay", files.overlay, ".tikz"); !ok) {
       return ok;
@@ -157,7 +160,7 @@ Result<WrittenStill> writeStill(const ResolvedScene& in, const StillFiles& files
     return written;
   }
   if (gl == nullptr || !gl->context || !gl->renderer) {
-    return Error{"-o: " + files.output + ": a PNG needs a GL context to be drawn on"};
+    return withContext("-o", Error{files.output + ": a PNG needs a GL context to be drawn on"});
   }
   ROTVIZ_TRY_ASSIGN(RenderedScene rendered, renderScene(in, *gl->renderer, *gl->context,
                                                         files.output, !files.overlay.empty()));

@@ -53,7 +53,7 @@ Result<VideoFormat> videoFormat(const std::string& file) {
   if (ext == ".gif") {
     return VideoFormat{"gif", {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse"}};
   }
-  return Error{"--video: " + file + ": expected a .mp4, .webm or .gif file"};
+  return withContext("--video", Error{file + ": expected a .mp4, .webm or .gif file"});
 }
 
 Result<void> assembleVideo(const std::string& ffmpeg, const FramePattern& pattern, double fps,
@@ -83,7 +83,7 @@ Result<void> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
   // disk is reported, yet ffmpeg may exit 0 and leave a broken file).
   int pipeFds[2];
   if (::pipe2(pipeFds, O_CLOEXEC) != 0) {
-    return Error{"--video: cannot run " + ffmpeg + ": " + std::strerror(errno)};
+    return withContext("--video", Error{"cannot run " + ffmpeg + ": " + std::strerror(errno)});
   }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -105,7 +105,7 @@ Result<void> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
   if (spawned != 0) {
     ::close(pipeFds[0]);
     image::dropTemporary(temporary);
-    return Error{"--video: cannot run " + ffmpeg};
+    return withContext("--video", Error{"cannot run " + ffmpeg});
   }
   image::addChild(pid);
   std::string said;
@@ -142,7 +142,7 @@ Result<void> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
                                        : "exit status " + std::to_string(WEXITSTATUS(status))) +
                   ")"
             : "ffmpeg wrote no video";
-    return Error{"--video: " + file + ": " + why + "; no video was written"};
+    return withContext("--video", Error{file + ": " + why + "; no video was written"});
   }
   std::error_code error;
   std::filesystem::rename(temporary, file, error);
@@ -151,8 +151,9 @@ Result<void> assembleVideo(const std::string& ffmpeg, const FramePattern& patter
   }
   image::dropTemporary(temporary);
   if (error) {
-    return Error{"--video: " + file +
-                 ": cannot rename the finished file into place: " + error.message()};
+    return withContext(
+        "--video",
+        Error{file + ": cannot rename the finished file into place: " + error.message()});
   }
   return {};
 }

@@ -42,8 +42,8 @@ Result<void> FileWatch::watch(const std::vector<std::string>& files) {
     if (byFolder.count(folder) == 0) {
       const int descriptor = ::inotify_add_watch(fd_.get(), folder.c_str(), kChanges);
       if (descriptor < 0) {
-        return Error{"--watch: cannot watch " + file + " (" + folder + ": " + std::strerror(errno) +
-                     ")"};
+        return withContext("--watch", Error{"cannot watch " + file + " (" + folder + ": " +
+                                            std::strerror(errno) + ")"});
       }
       byFolder[folder] = descriptor;
       folders_[descriptor] = folder;

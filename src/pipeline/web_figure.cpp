@@ -17,9 +17,10 @@ bool drawsWithGl(const std::string& output) {
 Result<std::string> renderSceneWeb(const ResolvedScene& in, render::WebFormat format,
                                    const std::string& file) {
   if (!in.panels.empty()) {
-    return Error{"-o: " + file +
-                 ": a web page or glTF file draws one figure, not a scene's panels (draw those "
-                 "to a .png, .pdf or .svg)"};
+    return withContext(
+        "-o",
+        Error{file + ": a web page or glTF file draws one figure, not a scene's panels (draw those "
+                     "to a .png, .pdf or .svg)"});
   }
   if (format == render::WebFormat::Glb) {
     return render::writeGlb(sceneFigure(in), in.render);

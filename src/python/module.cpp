@@ -68,12 +68,12 @@ void check(const Result<void>& result, Kind kind, const std::string& context = "
 void raise(const Failure& failure) {
   PyObject* cls = failure.kind == Kind::Scene ? sceneErrorClass : renderErrorClass;
   if (cls == nullptr) {
-    PyErr_SetString(PyExc_RuntimeError, failure.error.message.c_str());
+    PyErr_SetString(PyExc_RuntimeError, failure.error.message().c_str());
     return;
   }
   const Error& e = failure.error;
   py::object error = py::reinterpret_borrow<py::object>(cls)(
-      e.message, e.file.empty() ? py::object(py::none()) : py::str(e.file),
+      e.message(), e.file.empty() ? py::object(py::none()) : py::str(e.file),
       e.key.empty() ? py::object(py::none()) : py::str(e.key),
       e.line > 0 ? py::object(py::int_(e.line)) : py::object(py::none()),
       e.column > 0 ? py::object(py::int_(e.column)) : py::object(py::none()));
@@ -211,15 +211,15 @@ class Scene {
         Result<void> ok = applyOverrideFlag(overrides, flag, text);
         if (!ok) {
           // "--font-size: …" said as the keyword that gave it ("font_size: …").
-          std::string message = ok.error().message;
-          if (message.rfind(flag + ": ", 0) == 0) {
+          Error error = ok.error();
+          if (!error.where.empty() && error.where.front() == flag) {
             std::string name = flag.substr(2);
             for (char& c : name) {
               c = c == '-' ? '_' : c;
             }
-            message = name + message.substr(flag.size());
+            error.where.front() = name;
           }
-          throw Failure{Error{message, {}, flag.substr(2)}, Kind::Scene};
+          throw Failure{error, Kind::Scene};
         }
       }
     }
@@ -286,14 +286,13 @@ class Scene {
     // "fig.jpg: …" (a wrong name is a wrong argument, a ValueError).
     if (Result<void> ok = checkStillFiles(in, files); !ok) {
       Error error = ok.error();
-      for (const char* flag : {"-o: ", "--manifest: ", "--overlay: "}) {
-        if (error.message.rfind(flag, 0) == 0) {
-          error.message.erase(0, std::string(flag).size());
-          break;
+      if (!error.where.empty()) {
+        const std::string& flag = error.where.front();
+        if (flag == "-o" || flag == "--manifest" || flag == "--overlay") {
+          error.where.erase(error.where.begin());
+        } else if (flag == "--latex") {
+          error.where.front() = "latex";
         }
-      }
-      if (error.message.rfind("--latex: ", 0) == 0) {
-        error.message.replace(0, 7, "latex");
       }
       throw Failure{error, Kind::Scene};
     }
@@ -393,7 +392,7 @@ std::string diffJson(const ImageInput& a, const ImageInput& b, const DiffSetting
                      const std::optional<ImageInput>& mask, const std::string& diffOut) {
   Result<CheckedDiffSettings> checked = checkDiffSettings(settings);
   if (!checked) {
-    throw py::value_error(checked.error().key + ": " + checked.error().message);
+    throw py::value_error(checked.error().message());  // "threshold: must be within 0..1, …"
   }
   auto [options, tolerance] = std::move(checked).value();
   const image::Image imageA = imageFrom(a);

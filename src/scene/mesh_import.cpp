@@ -221,7 +221,7 @@ bool writeMeshReply(const MeshResult& result,
     return false;
   }
   if (!result.ok()) {
-    const std::string& message = result.error().message;
+    const std::string message = result.error().message();
     const auto length =
         static_cast<std::uint32_t>(std::min<std::size_t>(message.size(), kMaxReplyMessage));
     return sink(&kErrorReply, 1) && sink(&length, sizeof length) && sink(message.data(), length);

@@ -666,7 +666,7 @@ Result<Color> parseBackground(std::string_view text) {
   }
   Result<Color> color = parseColor(text);
   if (!color) {
-    return Error{color.error().message + " (or transparent)"};
+    return Error{color.error().message() + " (or transparent)"};
   }
   return color;
 }

@@ -72,7 +72,8 @@ Result<EulerForm> parseEuler(const SpecField& field) {
   for (int i = 0; i < 3; ++i) {
     Result<double> angle = parseAngleRad(parts[i]);
     if (!angle) {
-      return Error{field.label + ": angle " + std::to_string(i + 1) + ": " + angle.error().message};
+      return Error{field.label + ": angle " + std::to_string(i + 1) + ": " +
+                   angle.error().message()};
     }
     anglesRad[i] = *angle;
   }

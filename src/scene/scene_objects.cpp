@@ -252,7 +252,7 @@ Result<void> loadSceneMeshes(SceneFile& scene, MeshStore& meshes) {
     if (auto* m = std::get_if<SceneObject::Mesh>(&o.shape); m != nullptr && !m->data) {
       Result<std::shared_ptr<const MeshData>> mesh = meshes.load(m->file);
       if (!mesh) {
-        return errorAt(scene.name, m->fileKey, mesh.error().message);
+        return errorAt(scene.name, m->fileKey, mesh.error().message());
       }
       m->data = *mesh;
     }

@@ -46,16 +46,15 @@ class Reader {
         file.is_absolute() || folder.empty() ? file.string() : (folder / file).string();
     if (!confine_.empty()) {
       if (Result<void> inside = checkInside(path, confine_); !inside) {
-        return error(node, inside.error().message);
+        return error(node, inside.error().message());
       }
     }
     return path;
   }
 
   [[nodiscard]] Error error(const Node& node, const std::string& what) const {
-    Error error = errorAt(name_, node.path.empty() ? "the scene" : node.path, what);
-    error.key = node.path;
-    return error;
+    // The scene as a whole is named so in the line, and has no key.
+    return errorAt(name_, node.path, node.path.empty() ? "the scene: " + what : what);
   }
   [[nodiscard]] Error expected(const Node& node, const std::string& what) const {
     return error(node, "expected " + what + ", got " + describe(node.value));
@@ -102,7 +101,7 @@ class Reader {
     }
     if (tex && !rawTex_) {
       if (Result<void> ok = checkTexSubset(text); !ok) {
-        return error(node, ok.error().message);
+        return error(node, ok.error().message());
       }
     } else if (tex) {
       long depth = 0;
@@ -114,7 +113,7 @@ class Reader {
         return error(node, "its braces do not match");
       }
     } else if (Result<Markup> markup = parseMarkup(text); !markup) {
-      return error(node, markup.error().message);
+      return error(node, markup.error().message());
     }
     return text;
   }
@@ -183,7 +182,7 @@ class Reader {
     }
     Result<Eigen::Vector3d> v = parseVector3(*t);
     if (!v) {
-      return error(node, v.error().message);
+      return error(node, v.error().message());
     }
     return v;
   }

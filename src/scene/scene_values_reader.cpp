@@ -30,7 +30,7 @@ Result<double> length(const Reader& r, const Node& node, bool zero) {
   }
   Result<double> inches = parseLength(node.value.get<std::string>(), zero);
   if (!inches) {
-    const std::string& message = inches.error().message;
+    const std::string message = inches.error().message();
     return r.expected(node, message.rfind("expected ", 0) == 0 ? message.substr(9) : message);
   }
   return inches;
@@ -65,7 +65,7 @@ Result<RotationSpec> rotationSpec(const Reader& r, const Node& node) {
   if (node.value.is_string()) {
     Result<RotationSpec> spec = parseRotationSpec(node.value.get<std::string>(), node.path);
     if (!spec) {
-      return Error{r.name() + ": " + spec.error().message};
+      return Error{r.name() + ": " + spec.error().message()};
     }
     return spec;
   }
@@ -314,7 +314,7 @@ Result<void> readMeshKey(const Reader& r, const Node& field, const std::string& 
     ROTVIZ_TRY_ASSIGN(RotationSpec spec, rotationSpec(r, field));
     Result<Composition> turned = resolveComposition({spec});
     if (!turned) {
-      return r.error(field, turned.error().message);
+      return r.error(field, turned.error().message());
     }
     mesh.rotate = turned->result.matrix();
   }
@@ -335,7 +335,7 @@ Result<SceneObject> checkObject(const Reader& r, const Node& node, SceneObject o
             // The image draws the TeX itself where the markup can.
             if (Result<Markup> markup = parseMarkup(k.tex); !markup) {
               return r.error(Reader::child(node, "tex"),
-                             markup.error().message +
+                             markup.error().message() +
                                  " in the image's labels: give the image's text as \"label\" "
                                  "beside it");
             }

@@ -135,7 +135,7 @@ Field<Group> lengthField(std::string key, std::string flag, std::optional<double
       [in](const std::string& text) -> Result<double> {
         Result<double> inches = parseLength(text, in.zero);
         if (!inches || *inches * in.perInch > in.high) {
-          return Error{text + ": " + (inches ? "expected " + in.range : inches.error().message)};
+          return Error{text + ": " + (inches ? "expected " + in.range : inches.error().message())};
         }
         return *inches * in.perInch;
       });
@@ -268,7 +268,7 @@ Field<Style> fontSizeField() {
   const auto parse = [inRange](const std::string& text, Style& out) -> Result<void> {
     Result<double> pt = parseLengthPoints(text);
     if (!pt || !inRange(*pt)) {
-      return Error{text + ": " + (pt ? "expected " + kRange : pt.error().message)};
+      return Error{text + ": " + (pt ? "expected " + kRange : pt.error().message())};
     }
     out.fontSizePt = *pt;
     return {};

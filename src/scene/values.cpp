@@ -261,7 +261,7 @@ Result<std::vector<double>> parseNumberList(std::string_view text, std::size_t c
     if (given <= count) {
       Result<double> number = parseNumber(part);
       if (!number) {
-        return Error{"component " + std::to_string(given) + ": " + number.error().message};
+        return Error{"component " + std::to_string(given) + ": " + number.error().message()};
       }
       values.push_back(*number);
     }
@@ -285,7 +285,7 @@ Result<Eigen::Vector3d> parseVector3(std::string_view text) {
 Result<Eigen::Vector2d> parseView(std::string_view text) {
   Result<std::vector<double>> view = parseNumberList(text, 2);
   if (!view) {
-    return Error{view.error().message + " (azimuth,elevation in degrees)"};
+    return Error{view.error().message() + " (azimuth,elevation in degrees)"};
   }
   if (std::abs((*view)[1]) > 90.0) {
     return Error{"elevation must be within -90..90 degrees, got " + std::string(text)};
@@ -352,7 +352,7 @@ Result<double> parseAngleRad(std::string_view text) {
   } else {
     Result<double> value = parseNumber(rest);
     if (!value) {
-      return Error{"angle " + shown + ": " + value.error().message};
+      return Error{"angle " + shown + ": " + value.error().message()};
     }
     factor = *value;
   }

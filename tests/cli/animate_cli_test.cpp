@@ -563,7 +563,7 @@ TEST_F(AnimateCli, KilledRunsLeaveOnlyCompletePngs) {
       }
       const rotviz::Result<rotviz::image::Image> image =
           rotviz::image::readPng(entry.path().string());
-      EXPECT_TRUE(image.ok()) << image.error().message;
+      EXPECT_TRUE(image.ok()) << image.error().message();
       EXPECT_EQ(image.ok() ? image->width : 0, 320) << name;
       complete += image.ok() && image->width == 320 ? 1 : 0;
     }

@@ -25,7 +25,7 @@ constexpr double kTight = 1e-14;
 
 Orthogonal decomposed(const Eigen::Matrix3d& m) {
   Result<MatrixInput> input = Orthogonal::fromMatrix(m);
-  EXPECT_TRUE(input.ok()) << (input.ok() ? "" : input.error().message);
+  EXPECT_TRUE(input.ok()) << (input.ok() ? "" : input.error().message());
   return input->transform;
 }
 
@@ -175,8 +175,8 @@ TEST(Orthogonal, RejectsNonOrthogonalWithMeasuredError) {
   m(0, 1) = 1e-6;
   const Result<MatrixInput> input = Orthogonal::fromMatrix(m);
   ASSERT_FALSE(input.ok());
-  EXPECT_NE(input.error().message.find("1e-06"), std::string::npos) << input.error().message;
-  EXPECT_NE(input.error().message.find("1e-09"), std::string::npos) << input.error().message;
+  EXPECT_NE(input.error().message().find("1e-06"), std::string::npos) << input.error().message();
+  EXPECT_NE(input.error().message().find("1e-09"), std::string::npos) << input.error().message();
   // A looser tolerance accepts it.
   EXPECT_TRUE(Orthogonal::fromMatrix(m, MatrixOptions{1e-5, false}).ok());
 }
@@ -197,7 +197,7 @@ TEST(Orthogonal, OrthonormalizeTakesThePolarFactor) {
   const Result<MatrixInput> singular =
       Orthogonal::fromMatrix(Eigen::Matrix3d::Zero(), MatrixOptions{1e-9, true});
   ASSERT_FALSE(singular.ok());
-  EXPECT_NE(singular.error().message.find("singular"), std::string::npos);
+  EXPECT_NE(singular.error().message().find("singular"), std::string::npos);
 }
 
 TEST(Orthogonal, RejectsNonFiniteInput) {
@@ -214,7 +214,7 @@ TEST(Orthogonal, AxisAnglePolicy) {
   EXPECT_FALSE(Orthogonal::fromAxisAngle(Eigen::Vector3d::Zero(), 1.0).ok());
   const Result<Orthogonal> badSigma = Orthogonal::fromAxisAngle(Eigen::Vector3d::UnitZ(), 1.0, 0);
   ASSERT_FALSE(badSigma.ok());
-  EXPECT_NE(badSigma.error().message.find("sigma"), std::string::npos);
+  EXPECT_NE(badSigma.error().message().find("sigma"), std::string::npos);
   // Any length of axis; any angle, reduced to [0, π] with the axis flipped as needed.
   const Result<Orthogonal> t =
       Orthogonal::fromAxisAngle(Eigen::Vector3d(0.0, 0.0, 1e-300), 2.0 * kPi - 0.5);
@@ -283,7 +283,7 @@ TEST(FromVectors, AntiparallelHonoursGivenAxis) {
   const Result<VectorRotation> skew =
       Orthogonal::fromVectors(v, -v, Eigen::Vector3d(1.0, 1.0, 0.0));
   ASSERT_FALSE(skew.ok());
-  EXPECT_NE(skew.error().message.find("perpendicular"), std::string::npos);
+  EXPECT_NE(skew.error().message().find("perpendicular"), std::string::npos);
 }
 
 // Within 1e-15 rad of antiparallel, plain â × b̂ is off by 0.1; re-orthogonalising the axis

@@ -49,7 +49,7 @@ Outcome fromAxisAngleSpec(const json& spec) {
   const Result<Orthogonal> t =
       Orthogonal::fromAxisAngle(vec3(spec["axis"]), spec["angle_rad"], spec["sigma"].get<int>());
   if (!t) {
-    return {std::nullopt, std::nullopt, t.error().message};
+    return {std::nullopt, std::nullopt, t.error().message()};
   }
   return {*t, std::nullopt, {}};
 }
@@ -58,7 +58,7 @@ Outcome run(const json& input) {
   if (input.contains("matrix")) {
     const Result<MatrixInput> r = Orthogonal::fromMatrix(matrix9(input["matrix"]));
     if (!r) {
-      return {std::nullopt, std::nullopt, r.error().message};
+      return {std::nullopt, std::nullopt, r.error().message()};
     }
     return {r->transform, std::nullopt, {}};
   }
@@ -66,7 +66,7 @@ Outcome run(const json& input) {
     const Result<VectorRotation> r =
         Orthogonal::fromVectors(vec3(input["from"]), vec3(input["to"]));
     if (!r) {
-      return {std::nullopt, std::nullopt, r.error().message};
+      return {std::nullopt, std::nullopt, r.error().message()};
     }
     return {r->rotation, r->lambda, {}};
   }

@@ -17,7 +17,7 @@ namespace {
 Image fixture(const std::string& name) {
   Result<Image> image =
       readPng(std::string(rotviz::test::testDataDir()) + "/pixelmatch/" + name + ".png");
-  EXPECT_TRUE(image.ok()) << image.error().message;
+  EXPECT_TRUE(image.ok()) << image.error().message();
   return image.ok() ? std::move(image).value() : Image{};
 }
 

@@ -139,7 +139,7 @@ TEST(PngFuzzRegressions, EmptyIdatChunkDecodes) {
   if (status.ok()) {
     back = *status;
   }
-  ASSERT_TRUE(status.ok()) << status.error().message;
+  ASSERT_TRUE(status.ok()) << status.error().message();
   EXPECT_EQ(back.rgba, image.rgba);
 }
 
@@ -156,8 +156,8 @@ TEST_F(PngTest, WritesAtomicallyAndLeavesNoTemporary) {
   EXPECT_TRUE(fs::exists(folder_ / "new/dir/b.png"));
   const Result<void> blocked = writePng(testImage(4, 4), (folder_ / "a.png/b.png").string());
   ASSERT_FALSE(blocked.ok());
-  EXPECT_NE(blocked.error().message.find("a.png/b.png"), std::string::npos)
-      << blocked.error().message;
+  EXPECT_NE(blocked.error().message().find("a.png/b.png"), std::string::npos)
+      << blocked.error().message();
 }
 
 // A legal 254-byte name failed, its temporary's name passing 255 bytes.
@@ -165,7 +165,7 @@ TEST_F(PngTest, WritesUnderTheLongestNames) {
   const std::string name = std::string(250, 'n') + ".png";
   ASSERT_EQ(name.size(), 254u);
   const Result<void> written = writePng(testImage(4, 4), (folder_ / name).string());
-  ASSERT_TRUE(written.ok()) << written.error().message;
+  ASSERT_TRUE(written.ok()) << written.error().message();
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(folder_)) {
     names.push_back(entry.path().filename().string());
@@ -233,8 +233,8 @@ TEST_F(PngTest, FilesWrittenTogetherLandAllOrNone) {
   ::setrlimit(RLIMIT_FSIZE, &saved);
   std::signal(SIGXFSZ, previous);
   ASSERT_FALSE(both.ok());
-  EXPECT_NE(both.error().message.find("fig.json: write failed"), std::string::npos)
-      << both.error().message;
+  EXPECT_NE(both.error().message().find("fig.json: write failed"), std::string::npos)
+      << both.error().message();
   std::ifstream after(png, std::ios::binary);
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after)), {}), old);
   std::vector<std::string> names;
@@ -271,7 +271,7 @@ TEST(DecodingMemory, OutOfMemoryNamesTheImage) {
   const Result<Image> status = decodePng(png, "big.png");
   ::setrlimit(RLIMIT_AS, &saved);
   ASSERT_FALSE(status.ok());
-  EXPECT_EQ(status.error().message,
+  EXPECT_EQ(status.error().message(),
             "big.png: not enough memory to decode its 4096x4096 pixels (about 128 MiB)");
 #endif
 }
@@ -291,8 +291,8 @@ TEST_F(PngTest, AFailedSetLeavesThePreviousSet) {
       {FileBytes{first, reinterpret_cast<const std::uint8_t*>(a.data()), a.size()},
        FileBytes{second, reinterpret_cast<const std::uint8_t*>(b.data()), b.size()}});
   ASSERT_FALSE(failed.ok());
-  EXPECT_NE(failed.error().message.find("fig.pdf_tex: cannot rename"), std::string::npos)
-      << failed.error().message;
+  EXPECT_NE(failed.error().message().find("fig.pdf_tex: cannot rename"), std::string::npos)
+      << failed.error().message();
   EXPECT_EQ(failed.error().file, second);  // which of the set failed, for the caller to name it
   std::ifstream after(first, std::ios::binary);
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after)), {}), old);
@@ -320,10 +320,10 @@ TEST_F(PngTest, WritesOnlyUnderPngNames) {
   for (const char* name : {"fig.pdf", "fig.svg", "fig.jpg", "figure", ".png", "dir.png/x"}) {
     const Result<void> status = writePng(testImage(4, 4), (folder_ / name).string());
     ASSERT_FALSE(status.ok()) << name;
-    EXPECT_NE(status.error().message.find("it writes .png"), std::string::npos)
-        << status.error().message;
+    EXPECT_NE(status.error().message().find("it writes .png"), std::string::npos)
+        << status.error().message();
   }
-  EXPECT_NE(checkImageFileName("fig.pdf").error().message.find(".pdf"), std::string::npos);
+  EXPECT_NE(checkImageFileName("fig.pdf").error().message().find(".pdf"), std::string::npos);
   EXPECT_TRUE(fs::is_empty(folder_));
 }
 
@@ -371,12 +371,12 @@ TEST_F(PngTest, RefusesBadFiles) {
     const Result<Image> status = readPng(path);
     ASSERT_FALSE(status.ok()) << path;
     EXPECT_EQ(status.error().file, path);
-    EXPECT_NE(status.error().message.find(path), std::string::npos) << status.error().message;
+    EXPECT_NE(status.error().message().find(path), std::string::npos) << status.error().message();
   }
   // The header's size is checked before decoding.
   const Result<Image> big = readPng(good, 64 * 63);
   ASSERT_FALSE(big.ok());
-  EXPECT_NE(big.error().message.find("64x64"), std::string::npos) << big.error().message;
+  EXPECT_NE(big.error().message().find("64x64"), std::string::npos) << big.error().message();
 }
 
 struct ExpectedPng {
@@ -444,7 +444,7 @@ TEST(PngInput, AllColourTypes) {
     if (status.ok()) {
       image = *status;
     }
-    ASSERT_TRUE(status.ok()) << status.error().message;
+    ASSERT_TRUE(status.ok()) << status.error().message();
     ASSERT_EQ(image.width, 3) << c.file;
     ASSERT_EQ(image.height, 2) << c.file;
     for (int i = 0; i < 6; ++i) {
@@ -497,7 +497,7 @@ TEST(PngFastPath, SameAsStbImage) {
     const std::vector<std::uint8_t> reference = stbPixels(bytes, &w, &h);
     Image image;
     const Result<FastDecode> how = decodeCommonPng(bytes, kDefaultMaxPixels, &image);
-    ASSERT_TRUE(how.ok()) << name << ": " << how.error().message;
+    ASSERT_TRUE(how.ok()) << name << ": " << how.error().message();
     fast += *how == FastDecode::Decoded ? 1 : 0;
     if (*how == FastDecode::Decoded) {
       EXPECT_EQ(image.width, w) << name;
@@ -524,7 +524,7 @@ TEST(PngFastPath, SameAsStbImage) {
     stb::release(png);
     Image image;
     const Result<FastDecode> how = decodeCommonPng(bytes, kDefaultMaxPixels, &image);
-    ASSERT_TRUE(how.ok()) << how.error().message;
+    ASSERT_TRUE(how.ok()) << how.error().message();
     ASSERT_EQ(*how, FastDecode::Decoded);
     EXPECT_TRUE(image.rgba == noise.rgba) << "filter " << filter;
   }
@@ -538,7 +538,7 @@ TEST(PngFastPath, RefusesTooManyPixels) {
   Image image;
   const Result<FastDecode> how = decodeCommonPng(bytes, 100, &image);
   ASSERT_FALSE(how.ok());
-  EXPECT_NE(how.error().message.find("37x23"), std::string::npos) << how.error().message;
+  EXPECT_NE(how.error().message().find("37x23"), std::string::npos) << how.error().message();
 }
 
 }  // namespace
@@ -588,9 +588,9 @@ TEST(PngSecurity, DecompressionBombIsRefused) {
   for (const char* name : {"bomb-rgba.png", "bomb-palette.png"}) {
     const Result<Image> status = readPng(pngCase(name));
     ASSERT_FALSE(status.ok()) << name;
-    EXPECT_NE(status.error().message.find("inflates to more than"), std::string::npos)
-        << status.error().message;
-    EXPECT_NE(status.error().message.find(name), std::string::npos) << status.error().message;
+    EXPECT_NE(status.error().message().find("inflates to more than"), std::string::npos)
+        << status.error().message();
+    EXPECT_NE(status.error().message().find(name), std::string::npos) << status.error().message();
   }
 }
 
@@ -627,8 +627,8 @@ TEST(PngSecurity, CorpusDecodesTheSameTwice) {
       if (a.ok()) {
         EXPECT_TRUE(first.rgba == second.rgba) << entry.path();
       } else {
-        EXPECT_NE(a.error().message.find(entry.path().string()), std::string::npos)
-            << a.error().message;
+        EXPECT_NE(a.error().message().find(entry.path().string()), std::string::npos)
+            << a.error().message();
       }
       ++files;
     }

@@ -169,7 +169,7 @@ void measureFigure(const Figure& figure, const render::RenderOptions& options, b
                    const std::string& where, Report& report) {
   render::Renderer& renderer = *render::test::glEnvironment().renderer;
   const Result<render::RenderedImage> drawn = renderer.render(figure, options);
-  ASSERT_TRUE(drawn.ok()) << where << ": " << drawn.error().message;
+  ASSERT_TRUE(drawn.ok()) << where << ": " << drawn.error().message();
   const image::Image& with = drawn->image;
   const auto width = static_cast<std::size_t>(with.width);
 
@@ -354,7 +354,7 @@ Report measureGallery(Theme theme, bool greyscale) {
     overrides.image.height = 600;
     overrides.style.theme = theme;
     Result<ResolvedScene> scene = resolveScene(path.empty() ? nullptr : &*file, overrides, meshes);
-    EXPECT_TRUE(scene.ok()) << path << ": " << scene.error().message;
+    EXPECT_TRUE(scene.ok()) << path << ": " << scene.error().message();
     if (!scene.ok()) {
       continue;
     }

@@ -110,9 +110,9 @@ TEST(LabelCollisions, NoneOnTheGalleryAtThreeSizes) {
       overrides.image.samples = 1;  // the layout does not depend on it
       Result<ResolvedScene> scene =
           resolveScene(path.empty() ? nullptr : &*file, overrides, meshes);
-      ASSERT_TRUE(scene.ok()) << path << ": " << scene.error().message;
+      ASSERT_TRUE(scene.ok()) << path << ": " << scene.error().message();
       const Result<RenderedScene> drawn = renderScene(*scene, *gl.renderer, *gl.context, "fig.png");
-      ASSERT_TRUE(drawn.ok()) << path << ": " << drawn.error().message;
+      ASSERT_TRUE(drawn.ok()) << path << ": " << drawn.error().message();
       const json m = json::parse(drawn->manifest);
       const json panels =
           m.contains("panels")
@@ -173,10 +173,10 @@ TEST(Fit, PngAtAPhysicalWidthLeavesAtMostEightPercentEmpty) {
     overrides.image.dpi = 100;
     overrides.image.samples = 1;
     Result<ResolvedScene> scene = resolveScene(path.empty() ? nullptr : &*file, overrides, meshes);
-    ASSERT_TRUE(scene.ok()) << path << ": " << scene.error().message;
+    ASSERT_TRUE(scene.ok()) << path << ": " << scene.error().message();
     EXPECT_TRUE(scene->heightFollows);
     const Result<RenderedScene> drawn = renderScene(*scene, *gl.renderer, *gl.context, "fig.png");
-    ASSERT_TRUE(drawn.ok()) << path << ": " << drawn.error().message;
+    ASSERT_TRUE(drawn.ok()) << path << ": " << drawn.error().message();
     EXPECT_EQ(drawn->image.width,
               static_cast<int>(std::lround(*overrides.image.widthInches * 100)));
     const Eigen::Vector4d empty = emptySides(drawn->image);

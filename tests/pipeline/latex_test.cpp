@@ -58,7 +58,7 @@ TEST(TexPictures, AFileNameIsOnlyAName) {
   for (const char* name : {"a}\\input{secret}{.pdf", "a b.pdf", "a%.pdf", "a\nb.pdf", "a$.pdf"}) {
     const Result<void> ok = checkTexFileName("-o", name);
     ASSERT_FALSE(ok.ok()) << name;
-    EXPECT_NE(ok.error().message.find("LaTeX reads this file's name"), std::string::npos);
+    EXPECT_NE(ok.error().message().find("LaTeX reads this file's name"), std::string::npos);
   }
 }
 

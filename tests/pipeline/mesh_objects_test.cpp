@@ -31,7 +31,7 @@ TEST(Resolve, MeshesAreReadThroughTheStore) {
   EXPECT_EQ(meshOf(file.objects[0]), nullptr);  // not read yet
   MeshStore store;
   const Result<ResolvedScene> scene = resolveScene(&file, Overrides{}, store);
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_TRUE(scene.ok()) << scene.error().message();
   ASSERT_NE(meshOf(scene->scene->objects[0]), nullptr);
   EXPECT_EQ(meshOf(scene->scene->objects[0]), meshOf(scene->scene->objects[1]));
   EXPECT_EQ(scene->figure.mesh, meshOf(scene->scene->objects[0]));
@@ -88,7 +88,7 @@ TEST(Resolve, MeshObjectsTakeAPoseAndTheBodyAFit) {
   // Errors name the key.
   const auto error = [&](const std::string& text) {
     const Result<SceneFile> bad = parseScene(text, "fig.json", data);
-    return bad.ok() ? std::string() : bad.error().message;
+    return bad.ok() ? std::string() : bad.error().message();
   };
   EXPECT_EQ(error(R"({"mesh": {"fit": "squash"}})"),
             "fig.json: mesh.fit: expected \"uniform\", \"stretch\" or \"none\", got \"squash\"");
@@ -140,7 +140,7 @@ TEST(Resolve, MeshObjectsFitAboutTheOrigin) {
       R"({"objects": [{"type": "mesh", "file": "box.obj", "fit": "fill"}]})", "fig.json", data);
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(
-      bad.error().message,
+      bad.error().message(),
       "fig.json: objects[0].fit: expected \"uniform\", \"stretch\" or \"none\", got \"fill\"");
 }
 
@@ -153,9 +153,9 @@ TEST(Resolve, APanelsErrorCarriesItsKey) {
   const Result<ResolvedScene> scene = resolveScene(&file, Overrides{}, test::meshStore());
   ASSERT_FALSE(scene.ok());
   EXPECT_EQ(scene.error().file, "fig.json");
-  EXPECT_EQ(scene.error().key, "panels[1].objects[0].file") << scene.error().message;
-  EXPECT_EQ(scene.error().message.rfind("fig.json: panels[1].objects[0].file: ", 0), 0u)
-      << scene.error().message;
+  EXPECT_EQ(scene.error().key, "panels[1].objects[0].file") << scene.error().message();
+  EXPECT_EQ(scene.error().message().rfind("fig.json: panels[1].objects[0].file: ", 0), 0u)
+      << scene.error().message();
 }
 
 }  // namespace

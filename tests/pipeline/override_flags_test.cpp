@@ -27,7 +27,7 @@ TEST(OverrideFlags, EachFlagSetsItsOverride) {
     EXPECT_FALSE(flag.help.empty()) << flag.name;
     ASSERT_TRUE(given.count(flag.name)) << flag.name << " is not tried here";
     const Result<void> ok = applyOverrideFlag(out, flag.name, given.at(flag.name));
-    EXPECT_TRUE(ok.ok()) << flag.name << ": " << (ok ? "" : ok.error().message);
+    EXPECT_TRUE(ok.ok()) << flag.name << ": " << (ok ? "" : ok.error().message());
   }
   EXPECT_EQ(names.size(), given.size());
   EXPECT_DOUBLE_EQ(*out.image.widthInches, 3.3);
@@ -57,7 +57,7 @@ TEST(OverrideFlags, ErrorsNameTheFlag) {
   const auto error = [](const std::string& flag, const std::string& text) {
     Overrides out;
     const Result<void> ok = applyOverrideFlag(out, flag, text);
-    return ok ? std::string() : ok.error().message;
+    return ok ? std::string() : ok.error().message();
   };
   EXPECT_EQ(error("--samples", "abc"), "--samples: \"abc\" is not a number");
   EXPECT_EQ(error("--samples", "4.5"),

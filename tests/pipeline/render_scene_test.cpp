@@ -21,10 +21,10 @@ using render::test::glEnvironment;
 
 ResolvedScene resolvedText(const std::string& text) {
   Result<SceneFile> file = parseScene(text, "fig.json", "/scenes");
-  EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message);
+  EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message());
   static MeshStore meshes;
   Result<ResolvedScene> scene = resolveScene(file.ok() ? &*file : nullptr, Overrides{}, meshes);
-  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message());
   return scene.ok() ? std::move(scene).value() : ResolvedScene{};
 }
 
@@ -47,7 +47,7 @@ TEST(RenderScene, PanelsShowNonCommutativity) {
     "layout": {"columns": 2, "spacing": 10}
   })");
   const Result<RenderedScene> rendered = draw(scene);
-  ASSERT_TRUE(rendered.ok()) << rendered.error().message;
+  ASSERT_TRUE(rendered.ok()) << rendered.error().message();
   EXPECT_EQ(rendered->image.width, 640);
   EXPECT_EQ(rendered->image.height, 300);
   const json m = json::parse(rendered->manifest);
@@ -86,10 +86,10 @@ TEST(RenderScene, PrintedSceneDrawsTheSamePixels) {
     "rotation": [{"axis": [1, 2, 3], "angle": 140, "improper": true}, "axis=0,0,1;angle=40"],
     "camera": {"view": [-100, 20]}, "style": {"theme": "print", "font_scale": 1.2}})");
   const Result<RenderedScene> first = draw(scene);
-  ASSERT_TRUE(first.ok()) << first.error().message;
+  ASSERT_TRUE(first.ok()) << first.error().message();
   const ResolvedScene again = resolvedText(printScene(scene, {}).value());
   const Result<RenderedScene> second = draw(again);
-  ASSERT_TRUE(second.ok()) << second.error().message;
+  ASSERT_TRUE(second.ok()) << second.error().message();
   EXPECT_TRUE(first->image.rgba == second->image.rgba);
   EXPECT_EQ(first->image.text, second->image.text);
   EXPECT_EQ(first->manifest, second->manifest);
@@ -104,7 +104,7 @@ TEST(RenderScene, LabelsAtAPhysicalSizeHaveThatSize) {
       R"({"figure": "none", "labels": false, "image": {"width": "3.3in", "dpi": 600},
           "objects": [{"type": "label", "at": [0, 0, 0], "label": "H", "color": "black"}]})");
   const Result<RenderedScene> rendered = draw(scene);
-  ASSERT_TRUE(rendered.ok()) << rendered.error().message;
+  ASSERT_TRUE(rendered.ok()) << rendered.error().message();
   const image::Image& image = rendered->image;
   EXPECT_EQ(image.width, 1980);
   EXPECT_EQ(image.dpi, 600.0);
@@ -131,8 +131,8 @@ TEST(RenderScene, LabelsOffKeepTheirPlacesAndAnchors) {
   const std::string size = R"("image": {"size": [480, 360]})";
   const Result<RenderedScene> on = draw(resolvedText("{" + size + "}"));
   const Result<RenderedScene> off = draw(resolvedText("{" + size + R"(, "labels": false})"));
-  ASSERT_TRUE(on.ok()) << on.error().message;
-  ASSERT_TRUE(off.ok()) << off.error().message;
+  ASSERT_TRUE(on.ok()) << on.error().message();
+  ASSERT_TRUE(off.ok()) << off.error().message();
   const json a = json::parse(on->manifest)["anchors"];
   const json b = json::parse(off->manifest)["anchors"];
   for (const char* name : {"label:v_i", "label:v_f", "label:axis", "label:theta", "label:x"}) {
@@ -175,7 +175,7 @@ TEST(RenderScene, LabelsOffKeepTheirPlacesAndAnchors) {
   render::test::GlEnvironment& gl = glEnvironment();
   const Result<RenderedScene> overlay =
       renderScene(resolvedText("{" + size + "}"), *gl.renderer, *gl.context, "fig.png", true);
-  ASSERT_TRUE(overlay.ok()) << overlay.error().message;
+  ASSERT_TRUE(overlay.ok()) << overlay.error().message();
   EXPECT_TRUE(overlay->image.rgba == without.rgba);
   ASSERT_EQ(overlay->texLabels.size(), 7u) << "x, y, z, v_i, v_f, p and theta";
   bool found = false;
@@ -195,7 +195,7 @@ TEST(RenderScene, TitledFigureDrawsItsTitleBand) {
       R"({"title": "A quarter turn", "rotation": "axis=0,0,1;angle=90",
           "image": {"size": [240, 180]}})");
   const Result<RenderedScene> rendered = draw(scene);
-  ASSERT_TRUE(rendered.ok()) << rendered.error().message;
+  ASSERT_TRUE(rendered.ok()) << rendered.error().message();
   const json m = json::parse(rendered->manifest);
   ASSERT_EQ(m["panels"].size(), 1u);
   EXPECT_EQ(m["panels"][0]["title"], "A quarter turn");

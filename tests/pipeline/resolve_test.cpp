@@ -62,7 +62,7 @@ const char* const kGrid = R"({
 
 TEST(Resolve, NoFileIsTheDefaultExample) {
   const Result<ResolvedScene> scene = resolveScene(nullptr, Overrides{}, meshStore());
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_TRUE(scene.ok()) << scene.error().message();
   EXPECT_TRUE(scene->rotation.isDefaultExample);
   EXPECT_EQ(scene->render.width, 1600);
   EXPECT_EQ(scene->render.height, 1200);
@@ -139,8 +139,10 @@ TEST(Resolve, PhysicalSizesGiveThePixelsAndTheFontSize) {
   huge.image.dpi = 600.0;
   const Result<ResolvedScene> refused = resolveScene(nullptr, huge, meshStore());
   ASSERT_FALSE(refused.ok());
-  EXPECT_NE(refused.error().message.find("--width"), std::string::npos) << refused.error().message;
-  EXPECT_NE(refused.error().message.find("--dpi"), std::string::npos) << refused.error().message;
+  EXPECT_NE(refused.error().message().find("--width"), std::string::npos)
+      << refused.error().message();
+  EXPECT_NE(refused.error().message().find("--dpi"), std::string::npos)
+      << refused.error().message();
   // The file's errors name the key.
   for (const auto& [text, key] :
        {std::pair<const char*, const char*>{R"({"image": {"width": "3"}})", "image.width"},
@@ -150,7 +152,7 @@ TEST(Resolve, PhysicalSizesGiveThePixelsAndTheFontSize) {
         {R"({"style": {"font_size": "900pt"}})", "style.font_size"}}) {
     const Result<SceneFile> bad = parseScene(text, "fig.json", "/scenes");
     ASSERT_FALSE(bad.ok()) << text;
-    EXPECT_NE(bad.error().message.find(key), std::string::npos) << bad.error().message;
+    EXPECT_NE(bad.error().message().find(key), std::string::npos) << bad.error().message();
   }
 }
 
@@ -159,31 +161,32 @@ TEST(Resolve, ErrorsNameTheOverrideOrTheFile) {
   overrides.meshFile = "/nonexistent/body.obj";
   Result<ResolvedScene> scene = resolveScene(nullptr, overrides, meshStore());
   ASSERT_FALSE(scene.ok());
-  EXPECT_EQ(scene.error().message.rfind("--mesh: ", 0), 0u) << scene.error().message;
+  EXPECT_EQ(scene.error().message().rfind("--mesh: ", 0), 0u) << scene.error().message();
   overrides.showMesh = false;
   scene = resolveScene(nullptr, overrides, meshStore());
   ASSERT_FALSE(scene.ok());
-  EXPECT_EQ(scene.error().message, "--mesh: conflicts with --no-mesh");
+  EXPECT_EQ(scene.error().message(), "--mesh: conflicts with --no-mesh");
 
   const SceneFile file = sceneOf(R"({"mesh": "absent.obj"})", fs::temp_directory_path());
   scene = resolveScene(&file, Overrides{}, meshStore());
   ASSERT_FALSE(scene.ok());
-  EXPECT_EQ(scene.error().message.rfind("fig.json: mesh: ", 0), 0u) << scene.error().message;
+  EXPECT_EQ(scene.error().message().rfind("fig.json: mesh: ", 0), 0u) << scene.error().message();
   const SceneFile objects =
       sceneOf(R"({"panels": [{}, {"objects": [{"type": "mesh", "file": "absent.obj"}]}]})",
               fs::temp_directory_path());
   scene = resolveScene(&objects, Overrides{}, meshStore());
   ASSERT_FALSE(scene.ok());
-  EXPECT_EQ(scene.error().message.rfind("fig.json: panels[1].objects[0].file: ", 0), 0u)
-      << scene.error().message;
-  // A panel's body: the file, the panel, then its key, each named once.
+  EXPECT_EQ(scene.error().message().rfind("fig.json: panels[1].objects[0].file: ", 0), 0u)
+      << scene.error().message();
+  // A panel's body: the file, then the key's path in it (the panel's, as its objects' are).
   const SceneFile body =
       sceneOf(R"({"panels": [{}, {"mesh": "absent.obj"}]})", fs::temp_directory_path());
   scene = resolveScene(&body, Overrides{}, meshStore());
   ASSERT_FALSE(scene.ok());
-  EXPECT_EQ(scene.error().message.rfind("fig.json: panels[1]: mesh: ", 0), 0u)
-      << scene.error().message;
-  EXPECT_EQ(scene.error().message.find("fig.json", 1), std::string::npos) << scene.error().message;
+  EXPECT_EQ(scene.error().message().rfind("fig.json: panels[1].mesh: ", 0), 0u)
+      << scene.error().message();
+  EXPECT_EQ(scene.error().message().find("fig.json", 1), std::string::npos)
+      << scene.error().message();
   EXPECT_EQ(scene.error().file, "fig.json");
   EXPECT_EQ(scene.error().key, "panels[1].mesh");
 }
@@ -351,12 +354,12 @@ TEST(SceneFigure, ObjectsAreCarriedByPartialProducts) {
         "objects": [{"type": "point", "at": [1, 0, 0], "transform": "T3 T1"}]})")),
                                                    {}, meshStore());
   ASSERT_FALSE(three.ok());
-  EXPECT_EQ(three.error().message,
+  EXPECT_EQ(three.error().message(),
             "fig.json: objects[0].transform: \"T3 T1\" names T3, but the rotation has 2 factors");
   const Result<SceneFile> bad =
       parseScene(R"({"objects": [{"type": "point", "transform": "R1"}]})", "fig.json", "/");
   ASSERT_FALSE(bad.ok());
-  EXPECT_EQ(bad.error().message,
+  EXPECT_EQ(bad.error().message(),
             "fig.json: objects[0].transform: expected \"none\", \"T\" (drawn as the scene's "
             "rotation carries it) or a product of its factors (\"T1\", \"T2 T1\"), got \"R1\"");
 }
@@ -399,7 +402,7 @@ TEST(PrintScene, LoadsAgainToTheSameScene) {
                            "{}"}) {
     const ResolvedScene scene = resolved(sceneOf(text));
     const Result<std::string> printed = printScene(scene, scene.scene->animation);
-    ASSERT_TRUE(printed.ok()) << printed.error().message;
+    ASSERT_TRUE(printed.ok()) << printed.error().message();
     const ResolvedScene again = resolved(sceneOf(*printed));
     const Result<std::string> reprinted = printScene(again, again.scene->animation);
     ASSERT_TRUE(reprinted.ok());
@@ -539,7 +542,7 @@ TEST(Resolve, BuiltInLabelsTakeTheirOwnTex) {
            {R"({"labels": {"v_f": {"txt": "w"}}})", "txt"}}) {
     Result<SceneFile> file = parseScene(bad, "fig.json", "/scenes");
     ASSERT_FALSE(file.ok()) << bad;
-    EXPECT_NE(file.error().message.find(says), std::string::npos) << file.error().message;
+    EXPECT_NE(file.error().message().find(says), std::string::npos) << file.error().message();
   }
 }
 
@@ -620,7 +623,7 @@ TEST(PanelGrid, CellsAreEvenlySpacedUnderTheTitles) {
     "image": {"size": [640, 300]},
     "panels": [{"title": "a"}, {"title": "b"}], "layout": {"columns": 2, "spacing": 10}})"));
   const Result<PanelGrid> grid = panelGrid(two);
-  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  ASSERT_TRUE(grid.ok()) << grid.error().message();
   // 10 px around and between two cells of (640 - 30) / 2 = 305 px.
   EXPECT_EQ(grid->figureBox(0)[0], 10);
   EXPECT_EQ(grid->figureBox(1)[0], 325);
@@ -643,7 +646,8 @@ TEST(PanelGrid, CellsAreEvenlySpacedUnderTheTitles) {
   const Result<PanelGrid> tight = panelGrid(
       resolved(sceneOf(R"({"image": {"size": [100, 100]}, "panels": [{}, {}, {}, {}]})")));
   ASSERT_FALSE(tight.ok());
-  EXPECT_NE(tight.error().message.find("do not fit"), std::string::npos) << tight.error().message;
+  EXPECT_NE(tight.error().message().find("do not fit"), std::string::npos)
+      << tight.error().message();
 }
 
 TEST(Frames, PatternsNameEachFrame) {
@@ -658,14 +662,14 @@ TEST(Frames, PatternsNameEachFrame) {
 TEST(Frames, RangesAndShardsSelectFrames) {
   const auto none = [](const char*) -> const char* { return nullptr; };
   const Result<FrameSelection> range = selectFrames(10, "2:5", "", none);
-  ASSERT_TRUE(range.ok()) << range.error().message;
+  ASSERT_TRUE(range.ok()) << range.error().message();
   EXPECT_EQ(range->frames, (std::vector<int>{2, 3, 4}));
   EXPECT_FALSE(range->whole);
   // Two shards of one count cover every frame once.
   std::vector<int> covered;
   for (const char* shard : {"0/2", "1/2"}) {
     const Result<FrameSelection> part = selectFrames(7, "", shard, none);
-    ASSERT_TRUE(part.ok()) << part.error().message;
+    ASSERT_TRUE(part.ok()) << part.error().message();
     covered.insert(covered.end(), part->frames.begin(), part->frames.end());
   }
   std::sort(covered.begin(), covered.end());
@@ -726,11 +730,11 @@ TEST(Frames, ShardsFromTheScheduler) {
     const Result<Shard> shard = parseShard(c.shard, scheduler);
     if (c.index < 0) {
       ASSERT_FALSE(shard.ok()) << c.shard;
-      EXPECT_NE(shard.error().message.find(c.says), std::string::npos) << shard.error().message;
-      EXPECT_EQ(shard.error().message.find('\n'), std::string::npos);
+      EXPECT_NE(shard.error().message().find(c.says), std::string::npos) << shard.error().message();
+      EXPECT_EQ(shard.error().message().find('\n'), std::string::npos);
       continue;
     }
-    ASSERT_TRUE(shard.ok()) << c.shard << ": " << shard.error().message;
+    ASSERT_TRUE(shard.ok()) << c.shard << ": " << shard.error().message();
     EXPECT_EQ(shard->index, c.index) << c.shard;
     EXPECT_EQ(shard->count, c.count) << c.shard;
   }
@@ -745,8 +749,8 @@ TEST(Outputs, CheckedBeforeAnythingRenders) {
   std::ofstream(folder / "file.txt") << "x";
   const Result<void> blocked = checkOutputFolder("-o", (folder / "file.txt" / "a.png").string());
   ASSERT_FALSE(blocked.ok());
-  EXPECT_NE(blocked.error().message.find("file.txt is not a folder"), std::string::npos)
-      << blocked.error().message;
+  EXPECT_NE(blocked.error().message().find("file.txt is not a folder"), std::string::npos)
+      << blocked.error().message();
   EXPECT_FALSE(checkOutputFolder("-o", folder.string()).ok());  // a folder, not a file name
   EXPECT_TRUE(checkOutputFolder("-o", (folder / "a.png").string()).ok());
   EXPECT_FALSE(checkImageOutput("-o", (folder / "a.jpg").string()).ok());
@@ -756,7 +760,7 @@ TEST(Outputs, CheckedBeforeAnythingRenders) {
   const Result<void> same = checkNotSame("-o", (folder / "link.json").string(), "--scene",
                                          (folder / "scene.json").string());
   ASSERT_FALSE(same.ok());
-  EXPECT_NE(same.error().message.find("would be overwritten"), std::string::npos);
+  EXPECT_NE(same.error().message().find("would be overwritten"), std::string::npos);
   fs::remove_all(folder);
 }
 
@@ -797,7 +801,7 @@ not json
   options.outDir = out.string();
   EXPECT_FALSE(fs::exists(out));
   const Result<std::vector<BatchEntry>> entries = readBatch(options);
-  ASSERT_TRUE(entries.ok()) << entries.error().message;
+  ASSERT_TRUE(entries.ok()) << entries.error().message();
   EXPECT_TRUE(fs::is_directory(out));  // made, once the list was read
   ASSERT_EQ(entries->size(), 13u);     // the blank line is no entry
   const std::vector<std::string> said = {
@@ -818,15 +822,15 @@ not json
   for (std::size_t i = 0; i < said.size(); ++i) {
     const BatchEntry& entry = (*entries)[i];
     if (said[i].empty()) {
-      EXPECT_TRUE(entry.scene.ok()) << i << ": " << entry.scene.error().message;
+      EXPECT_TRUE(entry.scene.ok()) << i << ": " << entry.scene.error().message();
       EXPECT_EQ(entry.output, (out / (i == 1 ? "same.png" : "t.pdf")).string());
       EXPECT_EQ(entry.latex, i != 1);  // "latex": true, for a PDF
       continue;
     }
     ASSERT_FALSE(entry.scene.ok()) << "entry " << i;
-    EXPECT_NE(entry.scene.error().message.find(said[i]), std::string::npos)
+    EXPECT_NE(entry.scene.error().message().find(said[i]), std::string::npos)
         << said[i] << "\n"
-        << entry.scene.error().message;
+        << entry.scene.error().message();
   }
   // --allow-outside lifts the rule for outputs, --confine widens where scenes and meshes may be.
   options.allowOutside = true;
@@ -834,12 +838,12 @@ not json
   const Result<std::vector<BatchEntry>> wide = readBatch(options);
   ASSERT_TRUE(wide.ok());
   for (const std::size_t i : {3u, 4u, 5u, 6u}) {
-    EXPECT_TRUE((*wide)[i].scene.ok()) << i << ": " << (*wide)[i].scene.error().message;
+    EXPECT_TRUE((*wide)[i].scene.ok()) << i << ": " << (*wide)[i].scene.error().message();
   }
   options.input = (root / "absent.jsonl").string();
   const Result<std::vector<BatchEntry>> absent = readBatch(options);
   ASSERT_FALSE(absent.ok());
-  EXPECT_NE(absent.error().message.find("absent.jsonl: no such file"), std::string::npos);
+  EXPECT_NE(absent.error().message().find("absent.jsonl: no such file"), std::string::npos);
   fs::remove_all(root);
 }
 
@@ -863,7 +867,7 @@ TEST(Batch, ShardsAndWhatIsMadeAlready) {
   BatchOptions options;
   options.input = (root / "list.jsonl").string();
   const Result<std::vector<BatchEntry>> read = readBatch(options);
-  ASSERT_TRUE(read.ok()) << read.error().message;
+  ASSERT_TRUE(read.ok()) << read.error().message();
   std::vector<std::string> outputs;
   for (long long index = 0; index < 3; ++index) {
     for (const BatchEntry& entry : entriesOfShard(*read, index, 3)) {
@@ -926,7 +930,7 @@ TEST(Batch, AnOutputIsNeverAnInput) {
   BatchOptions options;
   options.input = (root / "l.png").string();
   const Result<std::vector<BatchEntry>> entries = readBatch(options);
-  ASSERT_TRUE(entries.ok()) << entries.error().message;
+  ASSERT_TRUE(entries.ok()) << entries.error().message();
   ASSERT_EQ(entries->size(), 7u);
   const std::vector<std::string> said = {"s.png is the scene of " + options.input + ":1",
                                          "l.png is the list",
@@ -938,13 +942,13 @@ TEST(Batch, AnOutputIsNeverAnInput) {
   for (std::size_t i = 0; i < said.size(); ++i) {
     const BatchEntry& entry = (*entries)[i];
     if (said[i].empty()) {
-      EXPECT_TRUE(entry.scene.ok()) << i << ": " << entry.scene.error().message;
+      EXPECT_TRUE(entry.scene.ok()) << i << ": " << entry.scene.error().message();
       continue;
     }
     ASSERT_FALSE(entry.scene.ok()) << "entry " << i;
-    EXPECT_NE(entry.scene.error().message.find(said[i]), std::string::npos)
+    EXPECT_NE(entry.scene.error().message().find(said[i]), std::string::npos)
         << said[i] << "\n"
-        << entry.scene.error().message;
+        << entry.scene.error().message();
   }
   fs::remove_all(root);
 }
@@ -958,24 +962,24 @@ TEST(Outputs, NoFrameIsTheSceneOrItsFiles) {
   std::ofstream(root / "t.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   std::ofstream(root / "s2.svg") << R"({"objects": [{"type": "mesh", "file": "t.obj"}]})";
   Result<SceneFile> file = loadSceneFile((root / "s2.svg").string());
-  ASSERT_TRUE(file.ok()) << file.error().message;
+  ASSERT_TRUE(file.ok()) << file.error().message();
   const ResolvedScene scene = resolved(*file);
   for (const auto& [pattern, count, said] :
        {std::tuple<std::string, int, std::string>{"s%d.svg", 3, "frame 2, "},
         {"s2.svg", 1, "frame 0, "},
         {"f%d.svg", 3, ""}}) {
     Result<FramePattern> frames = FramePattern::parse((root / pattern).string(), count);
-    ASSERT_TRUE(frames.ok()) << frames.error().message;
+    ASSERT_TRUE(frames.ok()) << frames.error().message();
     const Result<void> ok = checkSequenceOutputs(scene, *frames, count, "", false);
     if (said.empty()) {
-      EXPECT_TRUE(ok.ok()) << pattern << ": " << ok.error().message;
+      EXPECT_TRUE(ok.ok()) << pattern << ": " << ok.error().message();
       continue;
     }
     ASSERT_FALSE(ok.ok()) << pattern;
     EXPECT_NE(
-        ok.error().message.find(said + (root / "s2.svg").string() + ", is the file of --scene"),
+        ok.error().message().find(said + (root / "s2.svg").string() + ", is the file of --scene"),
         std::string::npos)
-        << ok.error().message;
+        << ok.error().message();
   }
   fs::remove_all(root);
 }
@@ -1004,7 +1008,7 @@ TEST(Outputs, AHeldFolderIsTheFolderItOpened) {
   fs::create_directories(root / "sub");
   fs::create_directories(root / "victim");
   Result<HeldFolder> held = HeldFolder::open("l.jsonl:1: output", root.string(), "sub");
-  ASSERT_TRUE(held.ok()) << held.error().message;
+  ASSERT_TRUE(held.ok()) << held.error().message();
   fs::rename(root / "sub", root / "moved");
   fs::create_directory_symlink("victim", root / "sub");
   std::ofstream(held->path() + "/evil.png") << "x";
@@ -1014,13 +1018,13 @@ TEST(Outputs, AHeldFolderIsTheFolderItOpened) {
             "cannot write " + (root / "sub").string() + "/evil.png");
   Result<HeldFolder> through = HeldFolder::open("l.jsonl:2: output", root.string(), "sub/deeper");
   ASSERT_FALSE(through.ok());
-  EXPECT_EQ(through.error().message,
+  EXPECT_EQ(through.error().message(),
             "l.jsonl:2: output: " + (root / "sub").string() +
                 " is not a folder (a symbolic link, or a file) now: outputs stay inside " +
                 root.string() + " (--allow-outside lets a list write anywhere)");
   EXPECT_FALSE(fs::exists(root / "victim" / "deeper"));
   Result<HeldFolder> made = HeldFolder::open("l.jsonl:3: output", root.string(), "new/deeper");
-  ASSERT_TRUE(made.ok()) << made.error().message;
+  ASSERT_TRUE(made.ok()) << made.error().message();
   EXPECT_TRUE(fs::is_directory(root / "new" / "deeper"));
   EXPECT_EQ(made->shownAs(), (root / "new/deeper").string());
   fs::remove_all(root);
@@ -1040,13 +1044,13 @@ TEST(Outputs, FolderDiffsLandOutsideWhatIsCompared) {
     const Result<FolderComparison> refused = compareFolders(
         (root / "GA").string(), (root / "GB").string(), {}, {}, "", (root / inside).string());
     ASSERT_FALSE(refused.ok()) << inside;
-    EXPECT_NE(refused.error().message.find("which is compared: give a folder outside both"),
+    EXPECT_NE(refused.error().message().find("which is compared: give a folder outside both"),
               std::string::npos)
-        << refused.error().message;
+        << refused.error().message();
   }
   const Result<FolderComparison> made = compareFolders(
       (root / "GA").string(), (root / "GB").string(), {}, {}, "", (root / "out/d").string());
-  ASSERT_TRUE(made.ok()) << made.error().message;
+  ASSERT_TRUE(made.ok()) << made.error().message();
   EXPECT_TRUE(fs::exists(root / "out/d/a.diff.png"));
   fs::remove_all(root);
 }
@@ -1073,16 +1077,16 @@ TEST(Batch, ListsAreReadInBoundedLines) {
   BatchOptions options;
   options.input = (root / "list.jsonl").string();
   const Result<std::vector<BatchEntry>> entries = readBatch(options);
-  ASSERT_TRUE(entries.ok()) << entries.error().message;
+  ASSERT_TRUE(entries.ok()) << entries.error().message();
   ASSERT_EQ(entries->size(), 3u);
   ASSERT_FALSE((*entries)[0].scene.ok());
-  EXPECT_NE((*entries)[0].scene.error().message.find(":1: nested more than 32 levels deep"),
+  EXPECT_NE((*entries)[0].scene.error().message().find(":1: nested more than 32 levels deep"),
             std::string::npos)
-      << (*entries)[0].scene.error().message;
+      << (*entries)[0].scene.error().message();
   ASSERT_FALSE((*entries)[1].scene.ok());
-  EXPECT_NE((*entries)[1].scene.error().message.find(":2: longer than the limit of"),
+  EXPECT_NE((*entries)[1].scene.error().message().find(":2: longer than the limit of"),
             std::string::npos)
-      << (*entries)[1].scene.error().message;
+      << (*entries)[1].scene.error().message();
   EXPECT_TRUE((*entries)[2].scene.ok());
   EXPECT_EQ((*entries)[2].output, (root / "c.png").string());
   ASSERT_EQ(::mkfifo((root / "fifo.jsonl").c_str(), 0600), 0);
@@ -1090,8 +1094,8 @@ TEST(Batch, ListsAreReadInBoundedLines) {
     options.input = special;
     const Result<std::vector<BatchEntry>> refused = readBatch(options);
     ASSERT_FALSE(refused.ok()) << special;
-    EXPECT_NE(refused.error().message.find("not a regular file"), std::string::npos)
-        << refused.error().message;
+    EXPECT_NE(refused.error().message().find("not a regular file"), std::string::npos)
+        << refused.error().message();
   }
   fs::remove_all(root);
 }

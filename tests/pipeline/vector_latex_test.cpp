@@ -53,7 +53,7 @@ TEST(VectorLatex, TitlesAreTypesetByLatexToo) {
   const ResolvedScene scene = resolved(sceneOf(R"({"title": "Dubeau 6.1.4: T_1 then T_2"})"));
   Result<RenderedVector> pdf =
       renderSceneVector(scene, "titled.pdf", render::VectorFormat::Pdf, true);
-  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message();
   EXPECT_NE(pdf->tex.find("$\\text{Dubeau}\\ 6.1.4\\mathpunct{:}T_{1}\\ \\text{then}\\ T_{2}$"),
             std::string::npos)
       << pdf->tex;
@@ -80,7 +80,7 @@ TEST(VectorLatex, APaperTypesetsTheLabels) {
   ASSERT_TRUE(scene.ok());
   Result<RenderedVector> pdf =
       renderSceneVector(*scene, "fig.pdf", render::VectorFormat::Pdf, true);
-  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message();
   const fs::path folder = workFolder() / "latex";
   fs::create_directories(folder);
   writeFile(folder / "fig.pdf", pdf->bytes);
@@ -137,7 +137,7 @@ TEST(VectorLatex, TwoFiguresOnOnePageMakeNoPageGroupWarning) {
     ASSERT_TRUE(scene.ok());
     Result<RenderedVector> pdf =
         renderSceneVector(*scene, std::string(name) + ".pdf", render::VectorFormat::Pdf);
-    ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+    ASSERT_TRUE(pdf.ok()) << pdf.error().message();
     writeFile(folder / (std::string(name) + ".pdf"), pdf->bytes);
   }
   writeFile(folder / "two.tex", R"(\documentclass{article}
@@ -176,7 +176,7 @@ TEST(VectorLatex, EachAnimationPageHasItsPdfTex) {
   Result<AnimationValues> values = resolveAnimation(SceneFile::Animation{}, five);
   ASSERT_TRUE(values.ok());
   Result<FrameLayout> laid = frameLayout(scene, *gl.renderer);
-  ASSERT_TRUE(laid.ok()) << laid.error().message;
+  ASSERT_TRUE(laid.ok()) << laid.error().message();
   FrameLayout layout = std::move(laid).value();
   ASSERT_TRUE(planParts(layout, scene, *values, *gl.renderer, {0, 4}).ok());
   const fs::path folder = workFolder() / "frames";
@@ -185,7 +185,7 @@ TEST(VectorLatex, EachAnimationPageHasItsPdfTex) {
   ASSERT_TRUE(pattern.ok());
   const DrawnFrames pages = drawVectorFrames(FrameRun{layout, scene, *values, {0, 4}, *pattern},
                                              render::VectorFormat::Pdf, nullptr, true);
-  ASSERT_TRUE(pages.outcome.ok()) << pages.outcome.error().message;
+  ASSERT_TRUE(pages.outcome.ok()) << pages.outcome.error().message();
   EXPECT_EQ(pages.written, 2);
   for (const int k : {0, 4}) {
     SCOPED_TRACE(k);
@@ -233,16 +233,16 @@ TEST(VectorLatex, AnimateRefusesWhatItCannotWrite) {
     files.output = (folder / pattern).string();
     Result<AnimationReport> report = writeAnimation(scene, *values, files);
     ASSERT_FALSE(report.ok());
-    EXPECT_EQ(report.error().message.rfind("--latex: ", 0), 0u) << report.error().message;
+    EXPECT_EQ(report.error().message().rfind("--latex: ", 0), 0u) << report.error().message();
   }
   files.output = (folder / "f_%d.pdf").string();
   ResolvedScene withManifest = scene;
   withManifest.manifest = (folder / "f_3.pdf_tex").string();
   Result<AnimationReport> report = writeAnimation(withManifest, *values, files);
   ASSERT_FALSE(report.ok());
-  EXPECT_NE(report.error().message.find("--manifest: "), std::string::npos);
-  EXPECT_NE(report.error().message.find("LaTeX labels of frame 3"), std::string::npos)
-      << report.error().message;
+  EXPECT_NE(report.error().message().find("--manifest: "), std::string::npos);
+  EXPECT_NE(report.error().message().find("LaTeX labels of frame 3"), std::string::npos)
+      << report.error().message();
   EXPECT_TRUE(fs::is_empty(folder));
 }
 

@@ -364,14 +364,14 @@ std::vector<double> vectorAgainstPng(const std::string& text, const std::string&
   EXPECT_NE(gl.renderer, nullptr);
   static MeshStore meshes;
   Result<SceneFile> file = parseScene(text, "random.json", workFolder().string());
-  EXPECT_TRUE(file.ok()) << file.error().message;
+  EXPECT_TRUE(file.ok()) << file.error().message();
   Result<ResolvedScene> resolved =
       file.ok() ? resolveScene(&*file, Overrides{}, meshes) : Result<ResolvedScene>(file.error());
-  EXPECT_TRUE(resolved.ok()) << resolved.error().message;
+  EXPECT_TRUE(resolved.ok()) << resolved.error().message();
   Result<RenderedScene> png = resolved.ok() && gl.renderer != nullptr
                                   ? renderScene(*resolved, *gl.renderer, *gl.context, "fig")
                                   : Result<RenderedScene>(Error{"no scene or no GL"});
-  EXPECT_TRUE(png.ok()) << png.error().message;
+  EXPECT_TRUE(png.ok()) << png.error().message();
   if (!png.ok()) {
     return ratios;
   }
@@ -382,7 +382,7 @@ std::vector<double> vectorAgainstPng(const std::string& text, const std::string&
   for (const render::VectorFormat format : {render::VectorFormat::Pdf, render::VectorFormat::Svg}) {
     const bool pdf = format == render::VectorFormat::Pdf;
     Result<RenderedVector> vector = renderSceneVector(*resolved, "fig", format);
-    EXPECT_TRUE(vector.ok()) << vector.error().message;
+    EXPECT_TRUE(vector.ok()) << vector.error().message();
     if (!vector.ok()) {
       return {};
     }
@@ -397,7 +397,7 @@ std::vector<double> vectorAgainstPng(const std::string& text, const std::string&
                   path.string() + "' -o '" + raster.string() + "'");
     const Result<image::Image> read = image::readPng(raster.string());
     const image::Image drawn = read.ok() ? *read : image::Image{};
-    EXPECT_TRUE(read.ok()) << read.error().message;
+    EXPECT_TRUE(read.ok()) << read.error().message();
     image::DiffOptions options;
     options.ignore = boxes;
     options.makeDiffImage = true;
@@ -473,11 +473,11 @@ TEST(VectorPdf, WhatLiesInAFacesPlaneShowsOnIt) {
                   {"type": "mesh", "file": "square.obj", "opacity": 0.5, "color": "green"}]})";
   static MeshStore meshes;
   Result<SceneFile> file = parseScene(text, "coplanar.json", folder.string());
-  ASSERT_TRUE(file.ok()) << file.error().message;
+  ASSERT_TRUE(file.ok()) << file.error().message();
   Result<ResolvedScene> resolved = resolveScene(&*file, Overrides{}, meshes);
-  ASSERT_TRUE(resolved.ok()) << resolved.error().message;
+  ASSERT_TRUE(resolved.ok()) << resolved.error().message();
   Result<RenderedVector> vector = renderSceneVector(*resolved, "fig", render::VectorFormat::Pdf);
-  ASSERT_TRUE(vector.ok()) << vector.error().message;
+  ASSERT_TRUE(vector.ok()) << vector.error().message();
   test::writeBytes(folder / "fig.pdf", vector->bytes);
   test::toolOutput("pdftocairo -png -r 96 -singlefile '" + (folder / "fig.pdf").string() + "' '" +
                    (folder / "fig").string() + "'");
@@ -526,19 +526,19 @@ TEST(VectorPdf, CrowdedScenesAreRefusedByTheBudgetNotDrawnForever) {
     }
     Result<SceneFile> file =
         parseScene(json{{"objects", few}}.dump(), "crowd.json", workFolder().string());
-    ASSERT_TRUE(file.ok()) << file.error().message;
+    ASSERT_TRUE(file.ok()) << file.error().message();
     Result<ResolvedScene> resolved = resolveScene(&*file, Overrides{}, meshes);
-    ASSERT_TRUE(resolved.ok()) << resolved.error().message;
+    ASSERT_TRUE(resolved.ok()) << resolved.error().message();
     Result<RenderedVector> pdf =
         renderSceneVector(*resolved, "crowd.pdf", render::VectorFormat::Pdf);
     if (count == 2000) {
       ASSERT_FALSE(pdf.ok());
-      EXPECT_NE(pdf.error().message.find("past its budget (too many crossing objects)"),
+      EXPECT_NE(pdf.error().message().find("past its budget (too many crossing objects)"),
                 std::string::npos)
-          << pdf.error().message;
-      EXPECT_EQ(pdf.error().message.find('\n'), std::string::npos);
+          << pdf.error().message();
+      EXPECT_EQ(pdf.error().message().find('\n'), std::string::npos);
     } else {
-      EXPECT_TRUE(pdf.ok()) << pdf.error().message;
+      EXPECT_TRUE(pdf.ok()) << pdf.error().message();
     }
   }
 }

@@ -64,9 +64,9 @@ ResolvedScene resolved(const std::string& sceneText, const std::string& folder =
     return scene.ok() ? std::move(scene).value() : ResolvedScene{};
   }
   Result<SceneFile> file = parseScene(sceneText, "fig.json", folder);
-  EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message);
+  EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message());
   Result<ResolvedScene> scene = resolveScene(file.ok() ? &*file : nullptr, Overrides{}, meshes);
-  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message());
   return scene.ok() ? std::move(scene).value() : ResolvedScene{};
 }
 
@@ -154,11 +154,11 @@ TEST_P(VectorMatchesPng, WithinOnePercentOutsideTheLabels) {
   render::test::GlEnvironment& gl = render::test::glEnvironment();
   ASSERT_NE(gl.renderer, nullptr);
   Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
-  ASSERT_TRUE(png.ok()) << png.error().message;
+  ASSERT_TRUE(png.ok()) << png.error().message();
   for (const render::VectorFormat format : {render::VectorFormat::Pdf, render::VectorFormat::Svg}) {
     const bool pdf = format == render::VectorFormat::Pdf;
     Result<RenderedVector> vector = renderSceneVector(scene, "fig", format);
-    ASSERT_TRUE(vector.ok()) << vector.error().message;
+    ASSERT_TRUE(vector.ok()) << vector.error().message();
     const Eigen::Vector4i crop = vector->crop;
     EXPECT_GE(crop[0], 0);
     EXPECT_GE(crop[1], 0);
@@ -202,7 +202,7 @@ TEST_P(VectorMatchesPng, WithinOnePercentOutsideTheLabels) {
     }
     const Result<image::Image> read = image::readPng(raster.string());
     const image::Image drawn = read.ok() ? *read : image::Image{};
-    ASSERT_TRUE(read.ok()) << read.error().message;
+    ASSERT_TRUE(read.ok()) << read.error().message();
     image::DiffOptions options;
     options.ignore = labels;
     options.makeDiffImage = true;
@@ -228,9 +228,9 @@ TEST(VectorPdf, UncroppedThePageIsTheImage) {
   scene.crop = false;
   render::test::GlEnvironment& gl = render::test::glEnvironment();
   Result<RenderedScene> png = renderScene(scene, *gl.renderer, *gl.context, "fig");
-  ASSERT_TRUE(png.ok()) << png.error().message;
+  ASSERT_TRUE(png.ok()) << png.error().message();
   Result<RenderedVector> pdf = renderSceneVector(scene, "fig", render::VectorFormat::Pdf);
-  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message();
   EXPECT_EQ(pdf->manifest, png->manifest);
   EXPECT_EQ(pdf->crop, Eigen::Vector4i(0, 0, png->image.width, png->image.height));
   // Cropped, the default figure loses most of the blank round it.
@@ -249,7 +249,7 @@ TEST(VectorPdf, ACroppedPageKeepsItsPhysicalWidth) {
     SCOPED_TRACE(text);
     const ResolvedScene scene = resolved(text);
     Result<RenderedVector> pdf = renderSceneVector(scene, "fig", render::VectorFormat::Pdf);
-    ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+    ASSERT_TRUE(pdf.ok()) << pdf.error().message();
     EXPECT_NEAR(pdf->crop[2], scene.render.width, 2);
     EXPECT_LE(pdf->content[2], pdf->crop[2]);
     EXPECT_GE(pdf->content[2], pdf->crop[2] - 4) << "the content fills the width";
@@ -272,7 +272,7 @@ TEST(VectorPdf, ACroppedPageKeepsItsPhysicalHeightToo) {
       SCOPED_TRACE(std::string(text) + (format == render::VectorFormat::Pdf ? " pdf" : " svg"));
       const ResolvedScene scene = resolved(text);
       Result<RenderedVector> page = renderSceneVector(scene, "fig", format);
-      ASSERT_TRUE(page.ok()) << page.error().message;
+      ASSERT_TRUE(page.ok()) << page.error().message();
       EXPECT_NEAR(page->crop[2], scene.render.width, 2);
       EXPECT_NEAR(page->crop[3], scene.render.height, 2);
       EXPECT_LE(page->content[2], page->crop[2]);
@@ -304,15 +304,15 @@ TEST(VectorPdf, PanelTitlesAreOneSizeAndStandOverTheirFigures) {
   static MeshStore meshes;
   Result<SceneFile> file =
       parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", rotviz::test::galleryDir());
-  ASSERT_TRUE(file.ok()) << file.error().message;
+  ASSERT_TRUE(file.ok()) << file.error().message();
   Overrides page;
   page.image.widthInches = 6.9;
   Result<ResolvedScene> scene = resolveScene(&*file, page, meshes);
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_TRUE(scene.ok()) << scene.error().message();
   ResolvedScene sized = *scene;
   sized.render.height = followedHeight(*scene);
   Result<PanelLayout> cells = layoutPanels(sized);
-  ASSERT_TRUE(cells.ok()) << cells.error().message;
+  ASSERT_TRUE(cells.ok()) << cells.error().message();
   std::vector<double> sizes;
   for (const GridTitle& t : gridTitles(sized, cells->grid, cells->panels)) {
     if (t.where != "title") {
@@ -326,7 +326,7 @@ TEST(VectorPdf, PanelTitlesAreOneSizeAndStandOverTheirFigures) {
   EXPECT_EQ(sizes[0], sizes[1]);
 
   Result<RenderedVector> pdf = renderSceneVector(*scene, "fig.pdf", render::VectorFormat::Pdf);
-  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message();
   const json m = json::parse(pdf->manifest);
   for (const json& panel : m["panels"]) {
     double top = 1e9;
@@ -370,12 +370,12 @@ TEST(VectorPdf, CrowdedLabelsAreWarnedOf) {
   static MeshStore meshes;
   Result<SceneFile> file =
       parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", rotviz::test::galleryDir());
-  ASSERT_TRUE(file.ok()) << file.error().message;
+  ASSERT_TRUE(file.ok()) << file.error().message();
   for (const double inches : {3.3, 6.9}) {
     Overrides page;
     page.image.widthInches = inches;
     Result<ResolvedScene> scene = resolveScene(&*file, page, meshes);
-    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    ASSERT_TRUE(scene.ok()) << scene.error().message();
     const std::vector<std::string> warnings = crowdedLabelWarnings(*scene);
     if (inches < 5.0) {
       ASSERT_FALSE(warnings.empty()) << inches;
@@ -393,7 +393,7 @@ TEST(VectorPdf, CrowdedLabelsAreWarnedOf) {
 
   const ResolvedScene scene = resolved("");
   Result<RenderedVector> pdf = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);
-  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message();
   const json m = json::parse(pdf->manifest);
   double area = 0.0;
   for (const auto& [name, anchor] : m["anchors"].items()) {
@@ -411,7 +411,7 @@ TEST(VectorPdf, AnimateWarnsOfCrowdedLabelsToo) {
   static MeshStore meshes;
   Result<SceneFile> file =
       parseScene(gallery("dubeau_6_3_1"), "dubeau_6_3_1.json", rotviz::test::galleryDir());
-  ASSERT_TRUE(file.ok()) << file.error().message;
+  ASSERT_TRUE(file.ok()) << file.error().message();
   Result<AnimationValues> values = resolveAnimation(SceneFile::Animation{}, {});
   ASSERT_TRUE(values.ok());
   const fs::path folder = workFolder() / "crowded-frames";
@@ -422,7 +422,7 @@ TEST(VectorPdf, AnimateWarnsOfCrowdedLabelsToo) {
       page.image.widthInches = 3.3;
     }
     Result<ResolvedScene> scene = resolveScene(&*file, page, meshes);
-    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    ASSERT_TRUE(scene.ok()) << scene.error().message();
     const std::vector<std::string> warnings = figureWarnings(*scene);
     const auto crowds = [](const std::string& line) {
       return line.find("crowd") != std::string::npos;
@@ -435,7 +435,7 @@ TEST(VectorPdf, AnimateWarnsOfCrowdedLabelsToo) {
     AnimationHooks hooks;
     hooks.warning = [&](const std::string& line) { told.push_back(line); };
     Result<AnimationReport> report = writeAnimation(*scene, *values, files, hooks);
-    ASSERT_TRUE(report.ok()) << report.error().message;
+    ASSERT_TRUE(report.ok()) << report.error().message();
     EXPECT_EQ(std::any_of(told.begin(), told.end(), crowds), physical) << physical;
   }
 }
@@ -478,9 +478,9 @@ TEST(VectorFrames, EachPageIsItsPngFrame) {
     overrides.frames = 5;
     overrides.orbitDeg = 40.0;
     Result<AnimationValues> values = resolveAnimation(scene.scene->animation, overrides);
-    ASSERT_TRUE(values.ok()) << values.error().message;
+    ASSERT_TRUE(values.ok()) << values.error().message();
     Result<FrameLayout> laid = frameLayout(scene, *gl.renderer);
-    ASSERT_TRUE(laid.ok()) << laid.error().message;
+    ASSERT_TRUE(laid.ok()) << laid.error().message();
     FrameLayout made = std::move(laid).value();
     const FrameLayout* layout = &made;
     const std::vector<int> frames{0, 2, 4};
@@ -495,8 +495,8 @@ TEST(VectorFrames, EachPageIsItsPngFrame) {
                    [](int) { return std::vector<std::pair<std::string, std::string>>{}; });
     const DrawnFrames pages = drawVectorFrames(
         FrameRun{*layout, scene, *values, frames, *pdf, true}, render::VectorFormat::Pdf);
-    ASSERT_TRUE(pngs.outcome.ok()) << pngs.outcome.error().message;
-    ASSERT_TRUE(pages.outcome.ok()) << pages.outcome.error().message;
+    ASSERT_TRUE(pngs.outcome.ok()) << pngs.outcome.error().message();
+    ASSERT_TRUE(pages.outcome.ok()) << pages.outcome.error().message();
     ASSERT_EQ(pages.written, 3);
     ASSERT_EQ(pages.manifest.size(), 3u);
     // What the raster and the page may draw differently: the text.
@@ -591,7 +591,7 @@ std::optional<PngAndPdf> pngAndPdf(const ResolvedScene& scene, const std::string
   Result<RenderedVector> pdf =
       renderSceneVector(scene, "fig", render::VectorFormat::Pdf, false, gl.renderer.get());
   if (!png || !pdf) {
-    ADD_FAILURE() << (png ? pdf.error().message : png.error().message);
+    ADD_FAILURE() << (png ? pdf.error().message() : png.error().message());
     return std::nullopt;
   }
   PngAndPdf out{std::move(png).value(), std::move(pdf).value(), workFolder() / (name + ".pdf"), {}};
@@ -600,7 +600,7 @@ std::optional<PngAndPdf> pngAndPdf(const ResolvedScene& scene, const std::string
   run("pdftocairo -png -r 96 -singlefile '" + out.file.string() + "' '" + base.string() + "'");
   Result<image::Image> drawn = image::readPng(base.string() + ".png");
   if (!drawn.ok()) {
-    ADD_FAILURE() << drawn.error().message;
+    ADD_FAILURE() << drawn.error().message();
     return std::nullopt;
   }
   out.drawn = std::move(drawn).value();
@@ -651,13 +651,14 @@ TEST(VectorPdf, ADetailedBodyIsARasterLayerUnderTheVectors) {
   ASSERT_TRUE(pattern.ok());
   const DrawnFrames pages = drawVectorFrames(FrameRun{layout, scene, *values, {0, 2}, *pattern},
                                              render::VectorFormat::Pdf, gl.renderer.get());
-  ASSERT_TRUE(pages.outcome.ok()) << pages.outcome.error().message;
+  ASSERT_TRUE(pages.outcome.ok()) << pages.outcome.error().message();
   EXPECT_EQ(pages.written, 2);
   EXPECT_NE(run("pdfimages -list '" + pattern->name(2) + "'").find(" image "), std::string::npos);
   EXPECT_NE(
       drawVectorFrames(FrameRun{layout, scene, *values, {0}, *pattern}, render::VectorFormat::Pdf)
           .outcome.error()
-          .message.find("need a GL renderer"),
+          .message()
+          .find("need a GL renderer"),
       std::string::npos);
 }
 
@@ -848,7 +849,7 @@ TEST(VectorPdf, SmallAnglesDrawNoGrownHead) {
 TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {
   const ResolvedScene scene = resolved("");
   Result<RenderedVector> pdf = renderSceneVector(scene, "fig.pdf", render::VectorFormat::Pdf);
-  ASSERT_TRUE(pdf.ok()) << pdf.error().message;
+  ASSERT_TRUE(pdf.ok()) << pdf.error().message();
   EXPECT_LT(pdf->bytes.size(), 150u * 1024u);
   const fs::path file = workFolder() / "default-text.pdf";
   writeFile(file, pdf->bytes);
@@ -866,7 +867,7 @@ TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {
   // Its SVG: each polygon's style a class of one sheet, its coordinates to 1/100 point (Cairo's
   // own is 1.7 MB); VectorMatchesPng holds it to the PNG.
   Result<RenderedVector> svg = renderSceneVector(scene, "fig.svg", render::VectorFormat::Svg);
-  ASSERT_TRUE(svg.ok()) << svg.error().message;
+  ASSERT_TRUE(svg.ok()) << svg.error().message();
   EXPECT_LT(svg->bytes.size(), 600u * 1024u);
   EXPECT_EQ(svg->bytes.find("<path style=\"fill"), std::string::npos);
 }
@@ -878,7 +879,7 @@ TEST(VectorPdf, TheDefaultFigureIsTextAndVectorsAndSmall) {
 TEST(VectorSvg, LabelsAreTextOverTheirGlyphs) {
   const ResolvedScene scene = resolved(R"({"title": "Tseng's example"})");
   Result<RenderedVector> svg = renderSceneVector(scene, "fig.svg", render::VectorFormat::Svg);
-  ASSERT_TRUE(svg.ok()) << svg.error().message;
+  ASSERT_TRUE(svg.ok()) << svg.error().message();
   const json manifest = json::parse(svg->manifest);
   std::smatch size;
   ASSERT_TRUE(std::regex_search(svg->bytes, size, std::regex(R"(width="([0-9.]+)pt")")));

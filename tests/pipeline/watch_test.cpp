@@ -37,7 +37,7 @@ class Watch : public ::testing::Test {
 TEST_F(Watch, SeesWritesAndRenamesOfItsFilesOnly) {
   write("scene.json", "{}");
   Result<FileWatch> created = FileWatch::create();
-  ASSERT_TRUE(created.ok()) << created.error().message;
+  ASSERT_TRUE(created.ok()) << created.error().message();
   FileWatch watch = std::move(created).value();
   const std::string scene = (folder_ / "scene.json").string();
   const std::string mesh = (folder_ / "body.obj").string();  // not there yet
@@ -68,7 +68,7 @@ TEST_F(Watch, AFolderThatIsNotThereIsAnError) {
   FileWatch w = std::move(watch).value();
   const Result<void> ok = w.watch({missing});
   ASSERT_FALSE(ok.ok());
-  EXPECT_NE(ok.error().message.find(missing), std::string::npos) << ok.error().message;
+  EXPECT_NE(ok.error().message().find(missing), std::string::npos) << ok.error().message();
 }
 
 TEST_F(Watch, ASceneInputsAreItsFileAndItsMeshes) {
@@ -76,10 +76,10 @@ TEST_F(Watch, ASceneInputsAreItsFileAndItsMeshes) {
   write("scene.json", R"({"mesh": "box.obj",
     "objects": [{"type": "mesh", "file": "box.obj"}]})");
   Result<SceneFile> file = loadSceneFile((folder_ / "scene.json").string());
-  ASSERT_TRUE(file.ok()) << file.error().message;
+  ASSERT_TRUE(file.ok()) << file.error().message();
   MeshStore meshes;
   Result<ResolvedScene> scene = resolveScene(&*file, Overrides{}, meshes);
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_TRUE(scene.ok()) << scene.error().message();
   const std::vector<std::string> inputs = sceneInputs(*scene);
   ASSERT_EQ(inputs.size(), 2u);
   EXPECT_EQ(fs::path(inputs[0]), folder_ / "scene.json");

@@ -80,7 +80,7 @@ Browsed browse(const fs::path& page, const std::string& fragment = "", int windo
     }
   }
   Result<image::Image> read = image::readPng(shot.string());
-  EXPECT_TRUE(read.ok()) << (read.ok() ? "" : read.error().message);
+  EXPECT_TRUE(read.ok()) << (read.ok() ? "" : read.error().message());
   if (read.ok()) {
     out.screenshot = std::move(read).value();
   }
@@ -108,9 +108,9 @@ ResolvedScene resolved(const std::string& sceneText) {
   static MeshStore meshes;
   Result<SceneFile> file =
       parseScene(sceneText.empty() ? "{}" : sceneText, "fig.json", rotviz::test::testDataDir());
-  EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message);
+  EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message());
   Result<ResolvedScene> scene = resolveScene(file.ok() ? &*file : nullptr, Overrides{}, meshes);
-  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message());
   ResolvedScene in = scene.ok() ? std::move(scene).value() : ResolvedScene{};
   in.render.width = kWidth;
   in.render.height = kHeight;
@@ -119,7 +119,7 @@ ResolvedScene resolved(const std::string& sceneText) {
 
 fs::path writePage(const ResolvedScene& in, const std::string& name) {
   Result<std::string> html = renderSceneWeb(in, render::WebFormat::Html, name + ".html");
-  EXPECT_TRUE(html.ok()) << (html.ok() ? "" : html.error().message);
+  EXPECT_TRUE(html.ok()) << (html.ok() ? "" : html.error().message());
   const fs::path page = workFolder() / (name + ".html");
   test::writeBytes(page, html.ok() ? *html : std::string());
   return page;
@@ -209,7 +209,7 @@ TEST_P(PageMatchesPng, WithinThreePercentOutsideTheLabels) {
   render::test::GlEnvironment& gl = render::test::glEnvironment();
   ASSERT_NE(gl.renderer, nullptr);
   Result<RenderedScene> png = renderScene(in, *gl.renderer, *gl.context, "fig");
-  ASSERT_TRUE(png.ok()) << png.error().message;
+  ASSERT_TRUE(png.ok()) << png.error().message();
   const Browsed page = browse(writePage(in, c.name));
   expectMatches(png->image, page, json::parse(png->manifest)["anchors"], c.name);
 }
@@ -238,7 +238,7 @@ TEST(PageTitle, TheTitleTakesThePngsBandOverTheSameFigure) {
   render::test::GlEnvironment& gl = render::test::glEnvironment();
   ASSERT_NE(gl.renderer, nullptr);
   Result<RenderedScene> png = renderScene(in, *gl.renderer, *gl.context, "fig");
-  ASSERT_TRUE(png.ok()) << png.error().message;
+  ASSERT_TRUE(png.ok()) << png.error().message();
   const json panel = json::parse(png->manifest)["panels"][0];
   const int top = panel["box"][1].get<int>();
   ASSERT_GT(top, 0);
@@ -264,7 +264,7 @@ TEST_P(PageTranslucency, AsTheExactVectorPageFromEveryView) {
                               view + "]}}");
   in.crop = false;
   Result<RenderedVector> svg = renderSceneVector(in, "fig", render::VectorFormat::Svg);
-  ASSERT_TRUE(svg.ok()) << svg.error().message;
+  ASSERT_TRUE(svg.ok()) << svg.error().message();
   std::string name = "view" + view;
   name.erase(std::remove(name.begin(), name.end(), ' '), name.end());
   std::replace(name.begin(), name.end(), ',', '_');
@@ -274,7 +274,7 @@ TEST_P(PageTranslucency, AsTheExactVectorPageFromEveryView) {
   test::toolOutput("rsvg-convert -w " + std::to_string(kWidth) + " -h " + std::to_string(kHeight) +
                    " -b white '" + file.string() + "' -o '" + raster.string() + "'");
   Result<image::Image> expected = image::readPng(raster.string());
-  ASSERT_TRUE(expected.ok()) << expected.error().message;
+  ASSERT_TRUE(expected.ok()) << expected.error().message();
   const Browsed page = browse(writePage(in, name));
   expectMatches(*expected, page, json::parse(svg->manifest)["anchors"], name);
 }
@@ -311,7 +311,7 @@ TEST_P(PageMotion, TheSliderShowsAnimatesFrame) {
   Result<AnimationValues> values = resolveAnimation(SceneFile::Animation{}, overrides);
   ASSERT_TRUE(values.ok());
   Result<FrameLayout> made = frameLayout(in, *gl.renderer);
-  ASSERT_TRUE(made.ok()) << made.error().message;
+  ASSERT_TRUE(made.ok()) << made.error().message();
   FrameLayout layout = std::move(made).value();
   std::vector<int> all(61);
   for (int k = 0; k < 61; ++k) {
@@ -322,7 +322,7 @@ TEST_P(PageMotion, TheSliderShowsAnimatesFrame) {
   render::RenderedImage scratch;
   Result<std::vector<ManifestPart>> parts =
       drawFrame(layout, in, *values, m.frame, *gl.renderer, frame, scratch);
-  ASSERT_TRUE(parts.ok()) << parts.error().message;
+  ASSERT_TRUE(parts.ok()) << parts.error().message();
   json anchors = json::object();
   for (const auto& [name, anchor] : parts->front().anchors) {
     if (anchor.textBox) {
@@ -431,7 +431,7 @@ TEST(PageControls, DragTurnsWheelZoomsAndBackReturns) {
   const json page = pageDataOf(in);
   const PageCamera camera(page);
   Result<std::string> html = renderSceneWeb(in, render::WebFormat::Html, "controls.html");
-  ASSERT_TRUE(html.ok()) << html.error().message;
+  ASSERT_TRUE(html.ok()) << html.error().message();
   const std::string script = R"(<script>
 (() => {
   const root = document.querySelector('.rotviz');
@@ -599,7 +599,7 @@ TEST(PageLabels, MarkupInALabelIsText) {
   }
   web.name = "labels.html";
   Result<std::string> html = render::writeHtmlPage(web);
-  ASSERT_TRUE(html.ok()) << html.error().message;
+  ASSERT_TRUE(html.ok()) << html.error().message();
   const fs::path file = workFolder() / "labels.html";
   test::writeBytes(file, *html);
   const fs::path profile = workFolder() / "profile-labels-dom";

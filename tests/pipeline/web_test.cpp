@@ -36,9 +36,9 @@ ResolvedScene resolved(const std::string& sceneText) {
     return scene.ok() ? std::move(scene).value() : ResolvedScene{};
   }
   Result<SceneFile> file = parseScene(sceneText, "fig.json", rotviz::test::testDataDir());
-  EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message);
+  EXPECT_TRUE(file.ok()) << (file.ok() ? "" : file.error().message());
   Result<ResolvedScene> scene = resolveScene(file.ok() ? &*file : nullptr, Overrides{}, meshes);
-  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message());
   return scene.ok() ? std::move(scene).value() : ResolvedScene{};
 }
 
@@ -55,7 +55,7 @@ render::WebPage pageOf(const ResolvedScene& in) {
 
 json dataOf(const render::WebPage& page) {
   Result<std::string> data = render::webPageData(page);
-  EXPECT_TRUE(data.ok()) << (data.ok() ? "" : data.error().message);
+  EXPECT_TRUE(data.ok()) << (data.ok() ? "" : data.error().message());
   return data.ok() ? json::parse(*data) : json{};
 }
 
@@ -118,7 +118,7 @@ TEST(WebPage, OpensAtTheFiguresCameraWithItsLabelBoxes) {
     in.crop = false;
     const json data = dataOf(pageOf(in));
     Result<RenderedVector> page = renderSceneVector(in, "fig", render::VectorFormat::Svg);
-    ASSERT_TRUE(page.ok()) << page.error().message;
+    ASSERT_TRUE(page.ok()) << page.error().message();
     const json manifest = json::parse(page->manifest);
     expectSameMatrix(data["still"]["view"], manifest["view"]);
     expectSameMatrix(data["still"]["projection"], manifest["projection"]);
@@ -182,7 +182,7 @@ TEST(WebPage, AStillWithoutMotionHasNoSlider) {
 
 std::string pageText(const render::WebPage& page) {
   Result<std::string> html = render::writeHtmlPage(page);
-  EXPECT_TRUE(html.ok()) << (html.ok() ? "" : html.error().message);
+  EXPECT_TRUE(html.ok()) << (html.ok() ? "" : html.error().message());
   return html.ok() ? *html : std::string();
 }
 
@@ -241,7 +241,7 @@ TEST(Glb, LoadsBackThroughAssimpWithItsPartsAndBounds) {
     const ResolvedScene in = resolved(scene);
     const Figure figure = sceneFigure(in);
     Result<std::string> glb = render::writeGlb(figure, in.render);
-    ASSERT_TRUE(glb.ok()) << glb.error().message;
+    ASSERT_TRUE(glb.ok()) << glb.error().message();
     Assimp::Importer importer;
     const aiScene* loaded =
         importer.ReadFileFromMemory(glb->data(), glb->size(), aiProcess_Triangulate, "glb");

@@ -25,23 +25,23 @@ inline GlEnvironment& glEnvironment() {
       settings.backend = chosen;
     }
     if (Result<void> set = configureGl(settings); !set) {
-      ADD_FAILURE() << set.error().message;
+      ADD_FAILURE() << set.error().message();
       return e;
     }
     Result<Backend> backend = defaultBackend();
     if (!backend) {
-      ADD_FAILURE() << backend.error().message;
+      ADD_FAILURE() << backend.error().message();
       return e;
     }
     Result<std::unique_ptr<GlContext>> context = createContext(*backend);
     if (!context) {
-      ADD_FAILURE() << context.error().message;
+      ADD_FAILURE() << context.error().message();
       return e;
     }
     e.context = std::move(context).value();
     Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*e.context);
     if (!renderer) {
-      ADD_FAILURE() << renderer.error().message;
+      ADD_FAILURE() << renderer.error().message();
       return e;
     }
     e.renderer = std::move(renderer).value();

@@ -71,7 +71,7 @@ class GoldenTest : public ::testing::Test {
                              const FigureOptions& figureOptions, const RenderOptions& options) {
     const Figure figure = buildRotationFigure(test::rotationOf(specs), figureOptions);
     Result<RenderedImage> rendered = test::glEnvironment().renderer->render(figure, options);
-    EXPECT_TRUE(rendered.ok()) << rendered.error().message;
+    EXPECT_TRUE(rendered.ok()) << rendered.error().message();
     return rendered->image;
   }
 
@@ -92,7 +92,7 @@ class GoldenTest : public ::testing::Test {
       return {};
     }
     const Result<image::Image> read = image::readPng(golden);
-    EXPECT_TRUE(read.ok()) << read.error().message
+    EXPECT_TRUE(read.ok()) << read.error().message()
                            << " (run with ROTVIZ_UPDATE_GOLDENS=1 to create it)";
     if (!read.ok()) {
       return {};
@@ -150,7 +150,7 @@ TEST_F(GoldenTest, OrthographicView) {
 TEST_F(GoldenTest, CustomMesh) {
   Result<std::shared_ptr<const MeshData>> mesh =
       loadMesh(std::string(rotviz::test::testDataDir()) + "/meshes/box.obj");
-  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+  ASSERT_TRUE(mesh.ok()) << mesh.error().message();
   FigureOptions options;
   options.mesh = *mesh;
   check("custom_mesh", render({}, options, goldenSize()));
@@ -172,11 +172,11 @@ void checkSequence(const std::string& name, const std::vector<std::string>& spec
   Renderer& renderer = *test::glEnvironment().renderer;
   Result<SequencePlan> plan = renderer.plan(
       frames, figureAt, [&](int) { return options.camera; }, options);
-  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  ASSERT_TRUE(plan.ok()) << plan.error().message();
   for (int k = 0; k < frames; ++k) {
     RenderedImage frame;
     Result<void> drawn = renderer.renderFrame(*plan, k, figureAt(k), frame);
-    ASSERT_TRUE(drawn.ok()) << drawn.error().message;
+    ASSERT_TRUE(drawn.ok()) << drawn.error().message();
     GoldenTest::check(name + "_" + std::to_string(k), frame.image);
   }
 }

@@ -207,14 +207,14 @@ std::vector<ViewPrimitive> crossingTriangles(int n) {
 TEST(HiddenSurface, TheWorkIsBounded) {
   const std::vector<ViewPrimitive> fan = crossingTriangles(60);
   const Result<std::vector<ViewPrimitive>> fits = paintersOrder(fan, false, 1.0);
-  ASSERT_TRUE(fits.ok()) << fits.error().message;
+  ASSERT_TRUE(fits.ok()) << fits.error().message();
   EXPECT_GT(fits->size(), 300u);  // they do cross
   HidingBudget small;
   small.pieces = 300;
   const Result<std::vector<ViewPrimitive>> over = paintersOrder(fan, false, 1.0, small);
   ASSERT_FALSE(over.ok());
-  EXPECT_NE(over.error().message.find("into more than 300 pieces"), std::string::npos)
-      << over.error().message;
+  EXPECT_NE(over.error().message().find("into more than 300 pieces"), std::string::npos)
+      << over.error().message();
   HidingBudget quick;
   quick.tests = 1000;
   EXPECT_FALSE(paintersOrder(fan, false, 1.0, quick).ok());

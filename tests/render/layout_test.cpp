@@ -198,7 +198,7 @@ TEST(Plan, FollowsTheContextsLimitsWithoutAContext) {
   const auto camera = [&](int) { return options.camera; };
   const ContextLimits limits{4096, 4, "test"};
   Result<SequencePlan> plan = planSequence(limits, 10, figureAt, camera, options, {});
-  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  ASSERT_TRUE(plan.ok()) << plan.error().message();
   EXPECT_EQ(plan->msaa, 4);
   EXPECT_EQ(plan->supersample, 2);
   EXPECT_EQ(plan->samples(), 16);
@@ -206,9 +206,9 @@ TEST(Plan, FollowsTheContextsLimitsWithoutAContext) {
   options.width = 5000;
   const Result<SequencePlan> wide = planSequence(limits, 10, figureAt, camera, options, {});
   ASSERT_FALSE(wide.ok());
-  EXPECT_NE(wide.error().message.find("outside 1..4096 per side (the test context's limit)"),
+  EXPECT_NE(wide.error().message().find("outside 1..4096 per side (the test context's limit)"),
             std::string::npos)
-      << wide.error().message;
+      << wide.error().message();
 }
 
 // A plan of `frames` frames of the default example's motion at 640x480, on a test context.

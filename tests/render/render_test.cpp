@@ -42,7 +42,7 @@ class RenderTest : public ::testing::Test {
 
   RenderedImage draw(const Figure& figure, const RenderOptions& options) {
     Result<RenderedImage> rendered = renderer_->render(figure, options);
-    EXPECT_TRUE(rendered.ok()) << rendered.error().message;
+    EXPECT_TRUE(rendered.ok()) << rendered.error().message();
     return std::move(rendered).value();
   }
 
@@ -77,8 +77,8 @@ TEST(Backends, NamesAndTheEnvironment) {
   for (const char* wrong : {"", "EGL", "vulkan", "egl "}) {
     const Result<Backend> backend = parseBackend(wrong, "--backend");
     ASSERT_FALSE(backend) << wrong;
-    EXPECT_EQ(backend.error().message.rfind("--backend: ", 0), 0U) << backend.error().message;
-    EXPECT_NE(backend.error().message.find("auto, osmesa or egl"), std::string::npos);
+    EXPECT_EQ(backend.error().message().rfind("--backend: ", 0), 0U) << backend.error().message();
+    EXPECT_NE(backend.error().message().find("auto, osmesa or egl"), std::string::npos);
   }
 }
 
@@ -102,7 +102,7 @@ TEST_F(RenderTest, TheDefaultBackendIsTheSettingsAndNamesTheVariableWhenWrong) {
   ASSERT_TRUE(configureGl(settings).ok());
   const Result<Backend> wrong = defaultBackend();
   ASSERT_FALSE(wrong.ok());
-  EXPECT_EQ(wrong.error().message, "ROTVIZ_BACKEND=vulkan: not a backend (auto, osmesa or egl)");
+  EXPECT_EQ(wrong.error().message(), "ROTVIZ_BACKEND=vulkan: not a backend (auto, osmesa or egl)");
   ASSERT_TRUE(configureGl(before).ok());
 }
 
@@ -122,7 +122,7 @@ TEST_F(RenderTest, GlSettingsAreFixedOnceTheLibrariesAreOpen) {
   other.osmesaLibrary = "/opt/elsewhere/libOSMesa.so.8";
   const Result<void> refused = configureGl(other);
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error().message,
+  EXPECT_EQ(refused.error().message(),
             "the GL libraries are open already: configureGl comes before the first context");
   EXPECT_EQ(glSettings().osmesaLibrary, "");
 }
@@ -132,7 +132,7 @@ TEST_F(RenderTest, GlSettingsAreFixedOnceTheLibrariesAreOpen) {
 TEST(Backends, ADynamicLibraryOpensTheFirstNameThatLoadsAndNamesWhatItLacks) {
   Result<DynamicLibrary> opened =
       DynamicLibrary::open({"libnot-a-library-rotviz.so.9", "libm.so.6"}, "Maths", "apt-get x");
-  ASSERT_TRUE(opened) << opened.error().message;
+  ASSERT_TRUE(opened) << opened.error().message();
   DynamicLibrary maths = std::move(opened).value();
   double (*cosine)(double) = nullptr;
   maths.bind(cosine, "cos");
@@ -144,15 +144,15 @@ TEST(Backends, ADynamicLibraryOpensTheFirstNameThatLoadsAndNamesWhatItLacks) {
   maths.bind(none, "rotviz_nor_this_one");
   EXPECT_EQ(none, nullptr);
   ASSERT_FALSE(maths.bound().ok());
-  EXPECT_EQ(maths.bound().error().message, "Maths: libm has no rotviz_no_such_symbol");
+  EXPECT_EQ(maths.bound().error().message(), "Maths: libm has no rotviz_no_such_symbol");
 
   const Result<DynamicLibrary> absent =
       DynamicLibrary::open({"libnot-a-library-rotviz.so.9"}, "OSMesa", "apt-get install x");
   ASSERT_FALSE(absent);
-  EXPECT_EQ(absent.error().message.rfind(
+  EXPECT_EQ(absent.error().message().rfind(
                 "OSMesa: cannot load libnot-a-library-rotviz.so.9 (apt-get install x): ", 0),
             0U)
-      << absent.error().message;
+      << absent.error().message();
 
   // A FIFO would block dlopen: refused by its type, without opening it.
   const std::string fifo = ::testing::TempDir() + "rotviz-dl-fifo-" + std::to_string(::getpid());
@@ -161,8 +161,8 @@ TEST(Backends, ADynamicLibraryOpensTheFirstNameThatLoadsAndNamesWhatItLacks) {
   const Result<DynamicLibrary> special = DynamicLibrary::open({fifo}, "EGL", "apt-get install y");
   ::unlink(fifo.c_str());
   ASSERT_FALSE(special);
-  EXPECT_NE(special.error().message.find(fifo + ": not a regular file"), std::string::npos)
-      << special.error().message;
+  EXPECT_NE(special.error().message().find(fifo + ": not a regular file"), std::string::npos)
+      << special.error().message();
 }
 
 // The GL functions are loaded once for the process's backend: a second context on the same
@@ -172,16 +172,16 @@ TEST_F(RenderTest, OneBackendAProcess) {
   const Backend other = context_->backend() == "EGL" ? Backend::Osmesa : Backend::Egl;
   {
     Result<std::unique_ptr<GlContext>> again = createContext(Backend::Auto);
-    ASSERT_TRUE(again) << again.error().message;
+    ASSERT_TRUE(again) << again.error().message();
     EXPECT_EQ((*again)->backend(), context_->backend());
     EXPECT_EQ((*again)->renderer(), context_->renderer());
   }
   ASSERT_TRUE(context_->makeCurrent().ok());  // the second one was current until it went
   Result<std::unique_ptr<GlContext>> refused = createContext(other);
   ASSERT_FALSE(refused);
-  EXPECT_NE(refused.error().message.find("already draws through " + context_->backend()),
+  EXPECT_NE(refused.error().message().find("already draws through " + context_->backend()),
             std::string::npos)
-      << refused.error().message;
+      << refused.error().message();
   // And the first still draws.
   const RenderedImage image = draw(buildRotationFigure(rotationOf({}), {}), small());
   EXPECT_EQ(image.image.width, 640);
@@ -354,7 +354,7 @@ TEST_F(RenderTest, MeshesFromObjAndPly) {
   const RenderedImage reference = draw(wedge, small());
   for (const std::string& path : {obj, ply}) {
     Result<std::shared_ptr<const MeshData>> mesh = loadMesh(path);
-    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message();
     EXPECT_EQ((*mesh)->triangleCount(), path == obj ? 12u : 4u);
     FigureOptions options;
     options.mesh = *mesh;
@@ -525,7 +525,7 @@ TEST_F(RenderTest, AStillDrawnInBandsShowsTheWholeFrame) {
     whole.reuseStaticLayer = false;
     Result<SequencePlan> plan = renderer_->plan(
         1, [&](int) { return figure; }, [&](int) { return options.camera; }, whole);
-    ASSERT_TRUE(plan.ok()) << plan.error().message;
+    ASSERT_TRUE(plan.ok()) << plan.error().message();
     RenderedImage frame;
     ASSERT_TRUE(renderer_->renderFrame(*plan, 0, figure, frame).ok());
     image::DiffOptions exact;
@@ -588,10 +588,10 @@ TEST_F(RenderTest, RejectsOverlongLabels) {
   figure.labels.push_back(Label{"label:long", std::string(kMaxLabelLength + 1, 'x')});
   const Result<RenderedImage> rendered = renderer_->render(figure, small());
   ASSERT_FALSE(rendered.ok());
-  EXPECT_NE(rendered.error().message.find("label:long is 201 characters long, more than the "
-                                          "limit of 200"),
+  EXPECT_NE(rendered.error().message().find("label:long is 201 characters long, more than the "
+                                            "limit of 200"),
             std::string::npos)
-      << rendered.error().message;
+      << rendered.error().message();
   figure.labels.front().text.resize(kMaxLabelLength);
   EXPECT_TRUE(renderer_->render(figure, small()).ok());
   // Characters, not bytes: 200 × é (400 bytes) is within the limit, 201 is not.
@@ -604,8 +604,8 @@ TEST_F(RenderTest, RejectsOverlongLabels) {
   figure.labels.front().text += "\u00e9";
   const Result<RenderedImage> accented = renderer_->render(figure, small());
   ASSERT_FALSE(accented.ok());
-  EXPECT_NE(accented.error().message.find("is 201 characters long"), std::string::npos)
-      << accented.error().message;
+  EXPECT_NE(accented.error().message().find("is 201 characters long"), std::string::npos)
+      << accented.error().message();
 }
 
 // A sequence of `frames` frames of `rotation`, its camera turning once round, in an image of
@@ -734,9 +734,9 @@ TEST_F(RenderTest, RejectsFiguresBeyondTheirLimits) {
   labelled.labels.resize(kMaxFigureLabels + 1, Label{"label:x", "x"});
   const Result<RenderedImage> labels = renderer_->render(labelled, small());
   ASSERT_FALSE(labels.ok());
-  EXPECT_NE(labels.error().message.find("10241 labels, more than the limit of 10240"),
+  EXPECT_NE(labels.error().message().find("10241 labels, more than the limit of 10240"),
             std::string::npos)
-      << labels.error().message;
+      << labels.error().message();
 
   auto mesh = std::make_shared<MeshData>();
   mesh->positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
@@ -749,10 +749,11 @@ TEST_F(RenderTest, RejectsFiguresBeyondTheirLimits) {
   meshes.meshes.resize(fits + 1, MeshInstance{mesh, Eigen::Affine3d::Identity(), Color{}});
   const Result<RenderedImage> many = renderer_->render(meshes, small());
   ASSERT_FALSE(many.ok());
-  EXPECT_NE(many.error().message.find("draws 10001000 mesh triangles (10001 mesh instances), more "
-                                      "than the limit of 10000000"),
-            std::string::npos)
-      << many.error().message;
+  EXPECT_NE(
+      many.error().message().find("draws 10001000 mesh triangles (10001 mesh instances), more "
+                                  "than the limit of 10000000"),
+      std::string::npos)
+      << many.error().message();
 }
 
 TEST_F(RenderTest, RejectsBadSizes) {
@@ -763,7 +764,8 @@ TEST_F(RenderTest, RejectsBadSizes) {
   options.width = context_->maxImageSize() + 1;
   const Result<RenderedImage> huge = renderer_->render(figure, options);
   ASSERT_FALSE(huge.ok());
-  EXPECT_NE(huge.error().message.find(std::to_string(context_->maxImageSize())), std::string::npos);
+  EXPECT_NE(huge.error().message().find(std::to_string(context_->maxImageSize())),
+            std::string::npos);
   options = small();
   options.samples = 0;
   EXPECT_FALSE(renderer_->render(figure, options).ok());

@@ -11,7 +11,7 @@ constexpr float kPx = 40.0f;
 
 LaidOutLabel laidOut(const std::string& text) {
   Result<TextAtlas> atlas = TextAtlas::build({text}, kPx);
-  EXPECT_TRUE(atlas) << atlas.error().message;
+  EXPECT_TRUE(atlas) << atlas.error().message();
   return atlas ? atlas->layout(text) : LaidOutLabel{};
 }
 
@@ -62,8 +62,8 @@ TEST(TextLayout, BoldLettersComeFromTheBoldFace) {
 TEST(TextLayout, MarkupErrorsAreRefusedNamingTheLabel) {
   const Result<TextAtlas> atlas = TextAtlas::build({"v_i", "\\frac{1}{2}"}, kPx);
   ASSERT_FALSE(atlas);
-  EXPECT_NE(atlas.error().message.find("\\frac{1}{2}"), std::string::npos);
-  EXPECT_NE(atlas.error().message.find("unknown command \\frac"), std::string::npos);
+  EXPECT_NE(atlas.error().message().find("\\frac{1}{2}"), std::string::npos);
+  EXPECT_NE(atlas.error().message().find("unknown command \\frac"), std::string::npos);
 }
 
 // v_{i}^{(0)}: the superscript stacked over the subscript, as TeX sets it, from where the

@@ -87,7 +87,7 @@ TEST(Timeline, Limits) {
   t.holdEnd = kMaxFrames;
   const Result<void> tooMany = t.validate();
   ASSERT_FALSE(tooMany.ok());
-  EXPECT_NE(tooMany.error().message.find(std::to_string(kMaxFrames)), std::string::npos);
+  EXPECT_NE(tooMany.error().message().find(std::to_string(kMaxFrames)), std::string::npos);
   EXPECT_FALSE(parseEasing("bouncy").ok());
   EXPECT_EQ(*parseEasing("smooth"), Easing::Smooth);
 }

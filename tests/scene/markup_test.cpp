@@ -13,7 +13,7 @@ namespace {
 std::string slants(const std::string& text) {
   std::string out;
   const Result<Markup> markup = parseMarkup(text);
-  EXPECT_TRUE(markup) << text << ": " << markup.error().message;
+  EXPECT_TRUE(markup) << text << ": " << markup.error().message();
   for (const StyledChar& c : markup ? markup->chars : std::vector<StyledChar>{}) {
     out += c.style == FontStyle::Italic ? 'i' : c.style == FontStyle::Bold ? 'b' : '.';
   }
@@ -22,7 +22,7 @@ std::string slants(const std::string& text) {
 
 std::string errorOf(const std::string& text) {
   const Result<Markup> markup = parseMarkup(text);
-  return markup ? std::string("(no error)") : markup.error().message;
+  return markup ? std::string("(no error)") : markup.error().message();
 }
 
 TEST(Markup, SingleLettersAreVariablesWordsAreNot) {

@@ -111,7 +111,7 @@ TEST(MeshFit, RealModelsKeepTheirAspectAndStandUpright) {
   for (const char* file : files) {
     const std::string path = (models / file).string();
     const Result<std::shared_ptr<const MeshData>> mesh = store.load(path);
-    ASSERT_TRUE(mesh.ok()) << path << ": " << mesh.error().message;
+    ASSERT_TRUE(mesh.ok()) << path << ": " << mesh.error().message();
     FigureOptions options;
     options.mesh = *mesh;
     const Eigen::Vector3d placed = placedBox(**mesh, options).sizes();

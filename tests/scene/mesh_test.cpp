@@ -39,7 +39,7 @@ TEST(MeshLimits, TriangleCount) {
   const Result<std::shared_ptr<const MeshData>> mesh =
       loadMeshFromMemory(kTwoTriangles, "obj", "two.obj", limits);
   ASSERT_FALSE(mesh.ok());
-  EXPECT_EQ(mesh.error().message, "two.obj: has 2 triangles, more than the limit of 1");
+  EXPECT_EQ(mesh.error().message(), "two.obj: has 2 triangles, more than the limit of 1");
   limits.maxTriangles = 2;
   EXPECT_TRUE(loadMeshFromMemory(kTwoTriangles, "obj", "two.obj", limits).ok());
   EXPECT_EQ(kMaxMeshTriangles, 5'000'000u);
@@ -51,8 +51,8 @@ TEST(MeshLimits, FileSize) {
   const Result<std::shared_ptr<const MeshData>> mesh =
       loadMeshFromMemory(kTwoTriangles, "obj", "two.obj", limits);
   ASSERT_FALSE(mesh.ok());
-  EXPECT_NE(mesh.error().message.find("more than the mesh file limit of 16"), std::string::npos)
-      << mesh.error().message;
+  EXPECT_NE(mesh.error().message().find("more than the mesh file limit of 16"), std::string::npos)
+      << mesh.error().message();
   EXPECT_FALSE(loadMeshFromMemory("", "obj", "empty.obj").ok());
 }
 
@@ -65,7 +65,7 @@ TEST(MeshFuzzRegressions, MalformedOffIsRefusedNotFatal) {
       "0 1 0\n3 0 1 2\n");
   const Result<std::shared_ptr<const MeshData>> mesh = loadMeshFromMemory(off, "off", "bad.off");
   ASSERT_FALSE(mesh.ok());
-  EXPECT_NE(mesh.error().message.find("bad.off"), std::string::npos) << mesh.error().message;
+  EXPECT_NE(mesh.error().message().find("bad.off"), std::string::npos) << mesh.error().message();
 }
 
 // Every crash the fuzzer found inside assimp (tests/fuzz/assimp-crashes/, the first byte picks
@@ -85,7 +85,7 @@ TEST(MeshFuzzRegressions, AssimpCrashesAreContained) {
     const std::string name = entry.path().filename().string();
     const MeshResult mesh = loadMeshFromMemory(bytes.substr(1), format, name);
     ASSERT_FALSE(mesh.ok()) << name;
-    EXPECT_EQ(mesh.error().message.rfind(name + ": ", 0), 0u) << mesh.error().message;
+    EXPECT_EQ(mesh.error().message().rfind(name + ": ", 0), 0u) << mesh.error().message();
     ++files;
   }
   EXPECT_GE(files, 3);
@@ -114,8 +114,8 @@ TEST(MeshImport, ChildProcessGivesTheSameMeshAsInProcess) {
   inProcess.import = MeshImport::InProcess;
   const MeshResult direct = loadMeshFromMemory(kTwoTriangles, "obj", "two.obj", inProcess);
   const MeshResult child = loadMeshFromMemory(kTwoTriangles, "obj", "two.obj");
-  ASSERT_TRUE(direct.ok()) << direct.error().message;
-  ASSERT_TRUE(child.ok()) << child.error().message;
+  ASSERT_TRUE(direct.ok()) << direct.error().message();
+  ASSERT_TRUE(child.ok()) << child.error().message();
   expectSameMesh(**direct, **child);
   EXPECT_EQ((*child)->source, "two.obj");
   EXPECT_EQ((*child)->triangleCount(), 2u);
@@ -124,7 +124,7 @@ TEST(MeshImport, ChildProcessGivesTheSameMeshAsInProcess) {
   one.maxTriangles = 1;
   const MeshResult refused = loadMeshFromMemory(kTwoTriangles, "obj", "two.obj", one);
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error().message, "two.obj: has 2 triangles, more than the limit of 1");
+  EXPECT_EQ(refused.error().message(), "two.obj: has 2 triangles, more than the limit of 1");
 }
 
 // A loaded mesh keeps its box (both loaders), the box of its positions; a mesh made by hand
@@ -134,7 +134,7 @@ TEST(MeshImport, ALoadedMeshKeepsItsBounds) {
   inProcess.import = MeshImport::InProcess;
   for (const MeshResult& mesh : {loadMeshFromMemory(kTwoTriangles, "obj", "two.obj", inProcess),
                                  loadMeshFromMemory(kTwoTriangles, "obj", "two.obj")}) {
-    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message();
     ASSERT_FALSE((*mesh)->box.isEmpty());
     Eigen::AlignedBox3f box;
     for (const Eigen::Vector3f& p : (*mesh)->positions) {
@@ -154,7 +154,7 @@ TEST(MeshImport, CrashInTheChildIsAnError) {
   const MeshResult aborted =
       importInChildProcess([]() -> MeshResult { std::abort(); }, "crash.obj", {});
   ASSERT_FALSE(aborted.ok());
-  EXPECT_EQ(aborted.error().message,
+  EXPECT_EQ(aborted.error().message(),
             "crash.obj: the mesh importer (assimp) crashed on this file (Aborted): it is "
             "malformed or uses a feature assimp cannot read");
   const MeshResult segv = importInChildProcess(
@@ -166,15 +166,15 @@ TEST(MeshImport, CrashInTheChildIsAnError) {
       "segv.obj", {});
   ASSERT_FALSE(segv.ok());
   // A signal in a release build; ASan catches the SEGV, reports it and exits 1.
-  EXPECT_EQ(segv.error().message.rfind("segv.obj: the mesh importer (assimp) ", 0), 0u)
-      << segv.error().message;
+  EXPECT_EQ(segv.error().message().rfind("segv.obj: the mesh importer (assimp) ", 0), 0u)
+      << segv.error().message();
 }
 
 TEST(MeshImport, ExceptionInTheChildIsAnError) {
   const MeshResult thrown = importInChildProcess(
       []() -> MeshResult { throw std::runtime_error("boom"); }, "throw.obj", {});
   ASSERT_FALSE(thrown.ok());
-  EXPECT_EQ(thrown.error().message, "throw.obj: the mesh importer failed: boom");
+  EXPECT_EQ(thrown.error().message(), "throw.obj: the mesh importer failed: boom");
 }
 
 TEST(MeshImport, HangIsStoppedAtTheTimeLimit) {
@@ -190,7 +190,7 @@ TEST(MeshImport, HangIsStoppedAtTheTimeLimit) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_FALSE(hung.ok());
-  EXPECT_EQ(hung.error().message,
+  EXPECT_EQ(hung.error().message(),
             "slow.obj: reading the mesh took longer than the limit of 0.25 s; stopped");
   EXPECT_LT(seconds, 10.0);
   EXPECT_EQ(kMaxMeshImportSeconds, 120.0);
@@ -215,7 +215,7 @@ TEST(MeshImport, ChildOutputGoesToDevNullUnlessAskedFor) {
                        (isNull(err) ? "null" : "kept")};
         },
         "output.obj", limits);
-    return seen.ok() ? std::string("ok") : seen.error().message;
+    return seen.ok() ? std::string("ok") : seen.error().message();
   };
   ::setenv("ROTVIZ_MESH_IMPORT_STDERR", "1", 1);  // ignored by the library
   EXPECT_EQ(where(MeshLimits{}), "null null");
@@ -249,7 +249,7 @@ TEST(MeshImport, ChildKeepsItsOwnTimeLimitAndDiesWithItsParent) {
       },
       "limits.obj", limits);
   ASSERT_FALSE(seen.ok());
-  EXPECT_EQ(seen.error().message, "cpu 3/4, parent death " + std::to_string(SIGKILL));
+  EXPECT_EQ(seen.error().message(), "cpu 3/4, parent death " + std::to_string(SIGKILL));
 
   const std::filesystem::path pidFile =
       std::filesystem::path(::testing::TempDir()) / ("import-pid-" + std::to_string(::getpid()));
@@ -330,7 +330,7 @@ TEST(MeshImport, RunawayAllocationIsStoppedAtTheMemoryLimit) {
       },
       "greedy.obj", limits);
   ASSERT_FALSE(greedy.ok());
-  EXPECT_EQ(greedy.error().message,
+  EXPECT_EQ(greedy.error().message(),
             "greedy.obj: reading the mesh needs more memory than the limit of 64 MiB");
 }
 
@@ -338,14 +338,14 @@ TEST(MeshImport, ChildWithoutReplyIsAnError) {
   const MeshResult silent =
       importInChildProcess([]() -> MeshResult { ::_exit(0); }, "silent.obj", {});
   ASSERT_FALSE(silent.ok());
-  EXPECT_EQ(silent.error().message,
+  EXPECT_EQ(silent.error().message(),
             "silent.obj: the mesh importer's reply is corrupt: it does not start with the reply "
             "header");
   const MeshResult failed =
       importInChildProcess([]() -> MeshResult { ::_exit(7); }, "failed.obj", {});
   ASSERT_FALSE(failed.ok());
-  EXPECT_NE(failed.error().message.find("(exit status 7)"), std::string::npos)
-      << failed.error().message;
+  EXPECT_NE(failed.error().message().find("(exit status 7)"), std::string::npos)
+      << failed.error().message();
 }
 
 // Through a MeshStore, a file loaded again, unchanged, is the same mesh (not read again);
@@ -357,8 +357,8 @@ TEST(MeshImport, FileLoadedTwiceIsReadOnce) {
   MeshStore store;
   const MeshResult first = store.load(path.string());
   const MeshResult second = store.load(path.string());
-  ASSERT_TRUE(first.ok()) << first.error().message;
-  ASSERT_TRUE(second.ok()) << second.error().message;
+  ASSERT_TRUE(first.ok()) << first.error().message();
+  ASSERT_TRUE(second.ok()) << second.error().message();
   EXPECT_EQ(first->get(), second->get());
   MeshStore other;
   const MeshResult elsewhere = other.load(path.string());
@@ -366,7 +366,7 @@ TEST(MeshImport, FileLoadedTwiceIsReadOnce) {
   EXPECT_NE(elsewhere->get(), first->get());
   { std::ofstream(path) << kTwoTriangles << "v 2 2 0\nf 2 5 4\n"; }
   const MeshResult changed = store.load(path.string());
-  ASSERT_TRUE(changed.ok()) << changed.error().message;
+  ASSERT_TRUE(changed.ok()) << changed.error().message();
   EXPECT_EQ((*changed)->triangleCount(), 3u);
   MeshLimits two;
   two.maxTriangles = 2;
@@ -393,7 +393,7 @@ TEST(MeshImport, ErrorsDoNotQuoteTheFile) {
   const MeshResult loaded = loadMesh(path.string());
   std::filesystem::remove(path);
   ASSERT_FALSE(loaded.ok());
-  const std::string& message = loaded.error().message;
+  const std::string& message = loaded.error().message();
   EXPECT_NE(message.find("cannot load mesh"), std::string::npos) << message;
   for (const char* part : {"root", "sk-FAKE", "bash"}) {
     EXPECT_EQ(message.find(part), std::string::npos) << message;
@@ -403,12 +403,12 @@ TEST(MeshImport, ErrorsDoNotQuoteTheFile) {
 TEST(MeshReply, RoundTrips) {
   const MeshResult mesh = shared(twoTriangles());
   const MeshResult decoded = decodeMeshReply(encodeMeshReply(mesh), "two.obj", {});
-  ASSERT_TRUE(decoded.ok()) << decoded.error().message;
+  ASSERT_TRUE(decoded.ok()) << decoded.error().message();
   expectSameMesh(**mesh, **decoded);
   EXPECT_EQ((*decoded)->source, "two.obj");
   const MeshResult error = decodeMeshReply(encodeMeshReply(Error{"x.obj: bad"}), "x.obj", {});
   ASSERT_FALSE(error.ok());
-  EXPECT_EQ(error.error().message, "x.obj: bad");
+  EXPECT_EQ(error.error().message(), "x.obj: bad");
   EXPECT_GE(maxMeshReplyBytes({}), encodeMeshReply(mesh).size());
 }
 
@@ -417,9 +417,9 @@ TEST(MeshReply, EveryTruncationIsRefused) {
   for (std::size_t size = 0; size < reply.size(); ++size) {
     const MeshResult decoded = decodeMeshReply(reply.substr(0, size), "cut.obj", {});
     ASSERT_FALSE(decoded.ok()) << size;
-    EXPECT_EQ(decoded.error().message.rfind("cut.obj: the mesh importer's reply is corrupt: ", 0),
+    EXPECT_EQ(decoded.error().message().rfind("cut.obj: the mesh importer's reply is corrupt: ", 0),
               0u)
-        << decoded.error().message;
+        << decoded.error().message();
   }
   EXPECT_FALSE(decodeMeshReply(reply + "x", "long.obj", {}).ok());
 }
@@ -441,7 +441,7 @@ TEST(MeshReply, BrokenPromisesAreRefused) {
   one.maxTriangles = 1;
   const MeshResult many = decodeMeshReply(encodeMeshReply(shared(twoTriangles())), "m.obj", one);
   ASSERT_FALSE(many.ok());
-  EXPECT_EQ(many.error().message, "m.obj: has 2 triangles, more than the limit of 1");
+  EXPECT_EQ(many.error().message(), "m.obj: has 2 triangles, more than the limit of 1");
   std::string wrongMagic = encodeMeshReply(shared(twoTriangles()));
   wrongMagic[0] = 'X';
   EXPECT_FALSE(decodeMeshReply(wrongMagic, "w.obj", {}).ok());
@@ -476,7 +476,7 @@ TEST(MeshNormals, MadeFlatAcrossCreasesAndSmoothWithin) {
     SCOPED_TRACE(format);
     const MeshResult mesh =
         loadMeshFromMemory(bytes, format, std::string("m.") + format, inProcess);
-    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message();
     const MeshData& m = **mesh;
     ASSERT_EQ(m.normals.size(), m.positions.size());
     for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
@@ -498,7 +498,7 @@ TEST(MeshNormals, MadeFlatAcrossCreasesAndSmoothWithin) {
     fan += "f 1 " + std::to_string(k + 2) + " " + std::to_string(k + 3) + "\n";
   }
   const MeshResult smooth = loadMeshFromMemory(fan, "obj", "fan.obj", inProcess);
-  ASSERT_TRUE(smooth.ok()) << smooth.error().message;
+  ASSERT_TRUE(smooth.ok()) << smooth.error().message();
   int apexCopies = 0;
   for (const Eigen::Vector3f& p : (*smooth)->positions) {
     apexCopies += p.isApprox(Eigen::Vector3f(0, 0, 1)) ? 1 : 0;
@@ -506,7 +506,7 @@ TEST(MeshNormals, MadeFlatAcrossCreasesAndSmoothWithin) {
   EXPECT_EQ(apexCopies, 1);
   const MeshResult given = loadMeshFromMemory(
       "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0.6 0 0.8\nf 1//1 2//1 3//1\n", "obj", "n.obj", inProcess);
-  ASSERT_TRUE(given.ok()) << given.error().message;
+  ASSERT_TRUE(given.ok()) << given.error().message();
   for (const Eigen::Vector3f& n : (*given)->normals) {
     EXPECT_TRUE(n.isApprox(Eigen::Vector3f(0.6f, 0.0f, 0.8f), 1e-5f)) << n.transpose();
   }

@@ -32,8 +32,8 @@ TEST(Values, Lists) {
   EXPECT_EQ(*parseVector3("1,-2,3.5"), Eigen::Vector3d(1, -2, 3.5));
   const Result<Eigen::Vector3d> two = parseVector3("1,2");
   ASSERT_FALSE(two.ok());
-  EXPECT_TRUE(contains(two.error().message, "expected 3")) << two.error().message;
-  EXPECT_TRUE(contains(two.error().message, "got 2")) << two.error().message;
+  EXPECT_TRUE(contains(two.error().message(), "expected 3")) << two.error().message();
+  EXPECT_TRUE(contains(two.error().message(), "got 2")) << two.error().message();
   EXPECT_FALSE(parseVector3("1,2,3,4").ok());
   EXPECT_FALSE(parseVector3("1,,3").ok());
   EXPECT_FALSE(parseVector3("1,nan,3").ok());
@@ -46,7 +46,7 @@ TEST(Values, AnglesWithUnits) {
   EXPECT_NEAR(*parseAngleRad("30deg"), kPi / 6, 1e-16);
   const Result<double> unit = parseAngleRad("30grad");
   ASSERT_FALSE(unit.ok());
-  EXPECT_TRUE(contains(unit.error().message, "unknown angle unit")) << unit.error().message;
+  EXPECT_TRUE(contains(unit.error().message(), "unknown angle unit")) << unit.error().message();
   EXPECT_FALSE(parseAngleRad("deg").ok());
   EXPECT_FALSE(parseAngleRad("nan").ok());
   EXPECT_FALSE(parseAngleRad("1e400rad").ok());
@@ -65,7 +65,7 @@ TEST(Values, LengthsWithUnits) {
   for (const char* bad : {"3", "3.3px", "in", "-1in", "0mm", "500in", "nanin", "3.3 in"}) {
     EXPECT_FALSE(parseLength(bad).ok()) << bad;
   }
-  EXPECT_TRUE(contains(parseLength("3").error().message, "3.3in")) << "the message shows how";
+  EXPECT_TRUE(contains(parseLength("3").error().message(), "3.3in")) << "the message shows how";
 }
 
 // Regression: what mathematicians type. The grammar: [number] [pi | π] [/N]
@@ -86,15 +86,15 @@ TEST(Values, AnglesAsMathematiciansWriteThem) {
        {"pi/0", "pi/", "pi/2deg", "90\u00b0\u00b0", "pi/x", "pie", "2pi/-3", "/2", "pi/1.5"}) {
     EXPECT_FALSE(parseAngleRad(bad).ok()) << bad;
   }
-  EXPECT_TRUE(contains(parseAngleRad("pi/2deg").error().message, "radians")) << "pi/2deg";
+  EXPECT_TRUE(contains(parseAngleRad("pi/2deg").error().message(), "radians")) << "pi/2deg";
 }
 
 TEST(RotationSpec, ParsesEachForm) {
   const auto resolved = [](const char* text) {
     const Result<RotationSpec> spec = parseRotationSpec(text, "spec");
-    EXPECT_TRUE(spec.ok()) << text << ": " << (spec.ok() ? "" : spec.error().message);
+    EXPECT_TRUE(spec.ok()) << text << ": " << (spec.ok() ? "" : spec.error().message());
     const Result<ResolvedRotation> r = resolveRotation(*spec);
-    EXPECT_TRUE(r.ok()) << text << ": " << (r.ok() ? "" : r.error().message);
+    EXPECT_TRUE(r.ok()) << text << ": " << (r.ok() ? "" : r.error().message());
     return *r;
   };
   const ResolvedRotation axisAngle = resolved("axis=0,0,2;angle=90deg");
@@ -155,9 +155,9 @@ TEST(RotationSpec, BadSpecsNameTheKey) {
   for (const Bad& bad : cases) {
     const Result<RotationSpec> spec = parseRotationSpec(bad.text, "--rotation 1");
     ASSERT_FALSE(spec.ok()) << bad.text;
-    EXPECT_TRUE(contains(spec.error().message, bad.expect))
-        << bad.text << " -> " << spec.error().message;
-    EXPECT_TRUE(contains(spec.error().message, "--rotation 1")) << spec.error().message;
+    EXPECT_TRUE(contains(spec.error().message(), bad.expect))
+        << bad.text << " -> " << spec.error().message();
+    EXPECT_TRUE(contains(spec.error().message(), "--rotation 1")) << spec.error().message();
   }
 }
 
@@ -166,9 +166,9 @@ TEST(RotationSpec, ResolveErrorsNameTheSpec) {
   ASSERT_TRUE(spec.ok());
   const Result<ResolvedRotation> r = resolveRotation(*spec);
   ASSERT_FALSE(r.ok());
-  EXPECT_TRUE(contains(r.error().message, "--matrix: matrix is not orthogonal"))
-      << r.error().message;
-  EXPECT_TRUE(contains(r.error().message, "= 3")) << r.error().message;
+  EXPECT_TRUE(contains(r.error().message(), "--matrix: matrix is not orthogonal"))
+      << r.error().message();
+  EXPECT_TRUE(contains(r.error().message(), "= 3")) << r.error().message();
   MatrixOptions loose;
   loose.orthonormalize = true;
   const Result<ResolvedRotation> fixed = resolveRotation(*spec, loose);

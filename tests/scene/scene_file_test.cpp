@@ -26,7 +26,7 @@ Result<SceneFile> parse(const std::string& text) {
 std::string errorOf(const std::string& text) {
   const Result<SceneFile> scene = parse(text);
   EXPECT_FALSE(scene.ok()) << text;
-  return scene.ok() ? std::string() : scene.error().message;
+  return scene.ok() ? std::string() : scene.error().message();
 }
 
 TEST(SceneFile, EveryKey) {
@@ -40,7 +40,7 @@ TEST(SceneFile, EveryKey) {
     "animation": {"frames": 12, "fps": 24, "hold_start": 2, "hold_end": 3, "easing": "smooth",
                   "loop": true, "orbit": 45}
   })");
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_TRUE(scene.ok()) << scene.error().message();
   ASSERT_EQ(scene->rotations.size(), 3u);
   const Result<Composition> c = resolveComposition(scene->rotations);
   ASSERT_TRUE(c.ok());
@@ -75,7 +75,7 @@ TEST(SceneFile, ExplicitCameraAndLineWidth) {
   const Result<SceneFile> scene = parse(
       R"({"camera": {"eye": [3, -4, 2], "target": "0,0,0.5", "up": [0, 0, 1]},
           "style": {"line_width": 2.5}})");
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_TRUE(scene.ok()) << scene.error().message();
   EXPECT_EQ(*scene->camera.eye, Eigen::Vector3d(3, -4, 2));
   EXPECT_EQ(*scene->camera.target, Eigen::Vector3d(0, 0, 0.5));
   EXPECT_EQ(*scene->style.lineWidth, 2.5);
@@ -96,7 +96,7 @@ TEST(SceneFile, ObjectsAndTheirLineWidths) {
       {"type": "arc", "start": [1, 0, 0], "angle": 90, "line_width": 0.5, "transform": "T"},
       {"type": "triad", "at": [1, 1, 1], "size": 0.5, "line_width": 3, "color": "#ff0000"},
       {"type": "point", "at": [0, 0, 1]}]})");
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_TRUE(scene.ok()) << scene.error().message();
   ASSERT_EQ(scene->objects.size(), 4u);
   const auto* vector = std::get_if<SceneObject::Vector>(&scene->objects[0].shape);
   const auto* arc = std::get_if<SceneObject::Arc>(&scene->objects[1].shape);
@@ -195,7 +195,7 @@ TEST(SceneFile, ErrorsNameFilePathAndExpectation) {
 TEST(SceneFile, ErrorsCarryTheirLocation) {
   const auto errorFor = [](const std::string& text) {
     const Result<SceneFile> scene = parseScene(text, "fig.json", "/scenes");
-    return scene.ok() ? Error{} : scene.error();
+    return scene.ok() ? Error("") : scene.error();
   };
   const Error key = errorFor(R"({"objects": [{"type": "mesh", "file": "a.obj", "fit": "fill"}]})");
   EXPECT_EQ(key.file, "fig.json");
@@ -208,10 +208,10 @@ TEST(SceneFile, ErrorsCarryTheirLocation) {
   EXPECT_EQ(syntax.file, "fig.json");
   EXPECT_EQ(syntax.line, 2);
   EXPECT_EQ(syntax.column, 25);  // the "}" where a value was wanted
-  EXPECT_EQ(syntax.message.rfind("fig.json: line 2, column 25: not valid JSON", 0), 0u)
-      << syntax.message;
+  EXPECT_EQ(syntax.message().rfind("fig.json: line 2, column 25: not valid JSON", 0), 0u)
+      << syntax.message();
   const Error flagged = withContext("--scene", key);
-  EXPECT_EQ(flagged.message, "--scene: " + key.message);
+  EXPECT_EQ(flagged.message(), "--scene: " + key.message());
   EXPECT_EQ(flagged.key, "objects[0].fit");
 }
 
@@ -234,14 +234,14 @@ TEST(SceneFile, ConfinementFollowsLinks) {
        {scenes + "/../private/key.obj", scenes + "/key.obj", std::string("/etc/passwd")}) {
     const Result<void> inside = checkInside(outside, scenes);
     ASSERT_FALSE(inside.ok()) << outside;
-    EXPECT_NE(inside.error().message.find(": outside the folder " + scenes), std::string::npos)
-        << inside.error().message;
+    EXPECT_NE(inside.error().message().find(": outside the folder " + scenes), std::string::npos)
+        << inside.error().message();
   }
   EXPECT_FALSE(checkInside(scenes + "/loop-a", scenes).ok());
   const Result<std::uintmax_t> loop = checkInputFile(scenes + "/loop-a", 100, "mesh file");
   ASSERT_FALSE(loop.ok());
-  EXPECT_NE(loop.error().message.find("a loop of symbolic links"), std::string::npos)
-      << loop.error().message;
+  EXPECT_NE(loop.error().message().find("a loop of symbolic links"), std::string::npos)
+      << loop.error().message();
 
   // A confined scene names no file outside, by path or by link; unconfined, it may.
   const auto confined = [&](const std::string& text) {
@@ -251,8 +251,8 @@ TEST(SceneFile, ConfinementFollowsLinks) {
                            R"({"objects": [{"type": "mesh", "file": "/etc/passwd"}]})"}) {
     const Result<SceneFile> scene = confined(text);
     ASSERT_FALSE(scene.ok()) << text;
-    EXPECT_NE(scene.error().message.find("outside the folder"), std::string::npos)
-        << scene.error().message;
+    EXPECT_NE(scene.error().message().find("outside the folder"), std::string::npos)
+        << scene.error().message();
   }
   EXPECT_TRUE(confined(R"({"mesh": "sub/later.obj"})").ok());
   EXPECT_TRUE(parseScene(R"({"mesh": "../private/key.obj"})", "fig.json", scenes).ok());
@@ -360,7 +360,7 @@ TEST(SceneFile, BuiltInLabelsByName) {
   const Result<SceneFile> scene = parse(R"({"labels": {
       "v_i": "a", "v_f": false, "axis": "\\hat{n}", "angle_format": "pi",
       "angle_decimals": 0, "axes": false}})");
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_TRUE(scene.ok()) << scene.error().message();
   EXPECT_EQ(scene->showLabels, true);
   ASSERT_TRUE(scene->labels);
   EXPECT_EQ(scene->labels->vi, "a");
@@ -389,7 +389,7 @@ TEST(SceneFile, BuiltInLabelsByName) {
   // A panel without labels takes the figure's, object and all; one with its own keeps it.
   const Result<SceneFile> panels =
       parse(R"({"labels": {"v_i": "a"}, "panels": [{}, {"labels": false}]})");
-  ASSERT_TRUE(panels.ok()) << panels.error().message;
+  ASSERT_TRUE(panels.ok()) << panels.error().message();
   EXPECT_EQ(panelScene(*panels, 0).labels->vi, "a");
   EXPECT_EQ(panelScene(*panels, 1).showLabels, false);
 }
@@ -448,7 +448,7 @@ TEST(SceneFile, LabelsTakeTexBesideTheirText) {
   const Result<SceneFile> scene = parse(R"({"objects": [
     {"type": "vector", "to": [1, 0, 0], "label": "v", "tex": "\\mathbf{v}"},
     {"type": "label", "at": [0, 1, 0], "tex": "\\hat{\\mathbf{n}}"}]})");
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_TRUE(scene.ok()) << scene.error().message();
   ASSERT_EQ(scene->objects.size(), 2u);
   const auto& vector = std::get<SceneObject::Vector>(scene->objects[0].shape);
   EXPECT_EQ(vector.label, "v");

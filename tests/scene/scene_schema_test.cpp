@@ -180,7 +180,7 @@ TEST(SceneSchema, ExamplesLoad) {
   ASSERT_GE(scenes.size(), 6u);
   for (const auto& [name, text] : scenes) {
     const Result<SceneFile> scene = parseScene(text, name, fs::path(name).parent_path().string());
-    EXPECT_TRUE(scene.ok()) << name << ": " << (scene.ok() ? "" : scene.error().message);
+    EXPECT_TRUE(scene.ok()) << name << ": " << (scene.ok() ? "" : scene.error().message());
   }
 }
 

@@ -155,7 +155,7 @@ SceneFile writtenAndRead(const Settings& settings) {
   writeGroup(json, settings.animation);
   json.endObject();
   Result<SceneFile> read = parseScene(json.str(), "written.json", "");
-  EXPECT_TRUE(read) << (read ? "" : read.error().message) << "\n" << json.str();
+  EXPECT_TRUE(read) << (read ? "" : read.error().message()) << "\n" << json.str();
   return read ? *read : SceneFile{};
 }
 
@@ -258,7 +258,7 @@ TEST(SettingFields, AFlagAndItsKeyAreCheckedAlike) {
     const Result<SceneFile> byKey = parseScene(
         "{\"" + pair.group + "\": {\"" + pair.key + "\": " + value + "}}", "key.json", "");
     ASSERT_EQ(flagged->ok(), byKey.ok())
-        << (flagged->ok() ? byKey.error().message : flagged->error().message);
+        << (flagged->ok() ? byKey.error().message() : flagged->error().message());
     if (!byKey.ok()) {
       ++refused;
       continue;

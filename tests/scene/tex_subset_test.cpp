@@ -17,7 +17,7 @@ namespace {
 std::string refusal(const std::string& tex) {
   const Result<void> ok = checkTexSubset(tex);
   EXPECT_FALSE(ok.ok()) << tex;
-  return ok.ok() ? std::string() : ok.error().message;
+  return ok.ok() ? std::string() : ok.error().message();
 }
 
 TEST(TexSubset, TheMathAuthorsWritePasses) {
@@ -58,7 +58,7 @@ TEST(TexSubset, TheMathAuthorsWritePasses) {
                           "\\hat{\\,}",
                           "\\text{Øre, café}"}) {
     const Result<void> ok = checkTexSubset(tex);
-    EXPECT_TRUE(ok.ok()) << tex << ": " << (ok.ok() ? "" : ok.error().message);
+    EXPECT_TRUE(ok.ok()) << tex << ": " << (ok.ok() ? "" : ok.error().message());
   }
 }
 
@@ -125,15 +125,15 @@ TEST(TexSubset, ASceneIsRefusedAtItsKeyUnlessItsTexIsTrusted) {
                        "tex": "x\\input{/etc/passwd}"}]})";
   const Result<SceneFile> refused = parseScene(text, "fig.json", "/scenes");
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error().message.rfind("fig.json: objects[0].tex: \\input is not in", 0), 0u)
-      << refused.error().message;
+  EXPECT_EQ(refused.error().message().rfind("fig.json: objects[0].tex: \\input is not in", 0), 0u)
+      << refused.error().message();
   const Result<SceneFile> trusted = parseScene(text, "fig.json", "/scenes", {"", true});
-  EXPECT_TRUE(trusted.ok()) << trusted.error().message;
+  EXPECT_TRUE(trusted.ok()) << trusted.error().message();
   const Result<SceneFile> builtIn = parseScene(
       R"({"labels": {"v_i": {"tex": "\\immediate\\write18{id}"}}})", "fig.json", "/scenes");
   ASSERT_FALSE(builtIn.ok());
-  EXPECT_NE(builtIn.error().message.find("labels.v_i.tex: \\immediate"), std::string::npos)
-      << builtIn.error().message;
+  EXPECT_NE(builtIn.error().message().find("labels.v_i.tex: \\immediate"), std::string::npos)
+      << builtIn.error().message();
   EXPECT_FALSE(
       parseScene(text.substr(0, text.size() - 4) + "}\"}]}", "fig.json", "/scenes", {"", true})
           .ok());
@@ -150,8 +150,8 @@ TEST(TexSubset, ControlCharactersAreRefusedEverywhere) {
     for (const bool raw : {false, true}) {
       const Result<SceneFile> scene = parseScene(text, "fig.json", "/scenes", {"", raw});
       ASSERT_FALSE(scene.ok()) << text;
-      EXPECT_NE(scene.error().message.find("control character U+00"), std::string::npos)
-          << scene.error().message;
+      EXPECT_NE(scene.error().message().find("control character U+00"), std::string::npos)
+          << scene.error().message();
     }
   }
 }

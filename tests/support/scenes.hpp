@@ -20,13 +20,13 @@ inline MeshStore& meshStore() {
 
 inline SceneFile sceneOf(const std::string& text, const std::string& folder = "/scenes") {
   Result<SceneFile> scene = parseScene(text, "fig.json", folder);
-  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message());
   return scene.ok() ? std::move(scene).value() : SceneFile{};
 }
 
 inline ResolvedScene resolved(const SceneFile& file, const Overrides& overrides = {}) {
   Result<ResolvedScene> scene = resolveScene(&file, overrides, meshStore());
-  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message());
   return scene.ok() ? std::move(scene).value() : ResolvedScene{};
 }
 

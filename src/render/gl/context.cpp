@@ -65,7 +65,7 @@ Result<Backend> parseBackend(const std::string& name, const std::string& source)
   if (name == "egl") {
     return Backend::Egl;
   }
-  return Error{source + ": " + excerpt(name) + ": not a backend (auto, osmesa or egl)"};
+  return withContext(source, Error{excerpt(name) + ": not a backend (auto, osmesa or egl)"});
 }
 
 Result<Backend> defaultBackend() {
@@ -174,7 +174,7 @@ Result<std::unique_ptr<GlContext>> createContext(Backend backend) {
     Result<std::unique_ptr<GlContext>> egl = createOn(Backend::Egl);
     // A library the user named that does not load is said, not passed over.
     if (egl && !glSettings().osmesaLibrary.empty()) {
-      (*egl)->setFallback(osmesaLoads.error().message + "; drawing through EGL instead");
+      (*egl)->setFallback(osmesaLoads.error().message() + "; drawing through EGL instead");
     }
     return egl;
   }

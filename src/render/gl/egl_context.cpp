@@ -506,7 +506,7 @@ Result<std::unique_ptr<GlContext>> createEglContext() {
   if (mesa.empty()) {
     return context;
   }
-  return Error{context.error().message + " (the driver printed: " + mesa + ")"};
+  return Error{context.error().message() + " (the driver printed: " + mesa + ")"};
 }
 
 }  // namespace rotviz::render

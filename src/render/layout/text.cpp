@@ -104,7 +104,7 @@ Result<TextAtlas> TextAtlas::build(const std::vector<std::string>& texts, float 
   for (const std::string& text : texts) {
     Result<Markup> markup = parseMarkup(text);
     if (!markup) {
-      return Error{"the label \"" + text + "\": " + markup.error().message};
+      return Error{"the label \"" + text + "\": " + markup.error().message()};
     }
     for (const StyledChar& c : markup->chars) {
       wanted[faceIndex(c.style, c.level)].insert(static_cast<int>(c.codepoint));

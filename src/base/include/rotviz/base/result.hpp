@@ -1,37 +1,70 @@
 // rotviz::Result — the value of an operation that can fail on bad input.
 //
 // Recoverable failures (a non-orthogonal matrix, a zero vector, a malformed number) come back
-// as an Error carrying one readable line; programmer errors are assertions instead
-// (ROTVIZ_CHECK, rotviz/base/check.hpp, where a release build must catch them too). The
-// message says what is wrong; the caller that knows where the input came from (a flag, a
-// JSON path, a file) prefixes it, so the final line names the input.
+// as an Error; programmer errors are assertions instead (ROTVIZ_CHECK, rotviz/base/check.hpp,
+// where a release build must catch them too). An Error holds what is wrong and, apart from it,
+// where: the function that finds the fault says what; each caller that knows where the input
+// came from (a flag, a line of a list, a file and the JSON path in it) adds that; the edge (the
+// command line, the Python module) formats the one line, message(), once.
 #pragma once
 
 #include <cassert>
 #include <string>
 #include <utility>
 #include <variant>
+#include <vector>
 
 namespace rotviz {
 
 struct Error {
-  std::string message;  // the whole line, what is wrong named first ("fig.json: mesh.fit: …")
-  // Where the input that is wrong lies when it is a file's: the file as given, and in it the JSON
-  // path of the value ("objects[2].fit"; empty: the file as a whole), or the line and column at
-  // which it stops being JSON (0: not known). An image file that cannot be read or written is
-  // named in `file` too, so that a caller can tell which of a set of files failed.
+  explicit Error(std::string whatIsWrong) : what(std::move(whatIsWrong)) {}
+
+  // What is wrong, without where ("not a number", "not orthogonal: det = 0.5").
+  std::string what;
+  // Where the input lies, outermost first, when it is not (only) a file's value: a flag
+  // ("--scene"), a line of a list ("list.jsonl:3"), a frame ("frame 4").
+  std::vector<std::string> where{};
+  // The file the wrong input is in, as given, and in it the JSON path of the value
+  // ("objects[2].fit"; empty: the file as a whole), or the line and column at which it stops
+  // being JSON (0: not known). An image file that cannot be read or written is named here too,
+  // so that a caller can tell which of a set of files failed.
   std::string file{};
   std::string key{};
   int line = 0;
   int column = 0;
-  // What is wrong without where it is, for an error of a file's value (errorAt): a caller that
-  // puts the value somewhere else (a panel of a scene) names it anew from file, key and what.
-  std::string what{};
+
+  // The one line: each place, the file and the key, then what ("--scene: fig.json: mesh.fit:
+  // not one of …").
+  [[nodiscard]] std::string message() const {
+    std::string out;
+    for (const std::string& part : where) {
+      out += part + ": ";
+    }
+    out += file.empty() ? "" : file + ": ";
+    out += key.empty() ? "" : key + ": ";
+    return out + what;
+  }
+  // What the line names first ("" where it names nothing but what is wrong).
+  [[nodiscard]] const std::string& outermost() const {
+    return !where.empty() ? where.front() : file.empty() ? key : file;
+  }
 };
 
 // An error in the value at `key` of `file`: "FILE: KEY: WHAT" ("FILE: WHAT" without a key).
 inline Error errorAt(const std::string& file, const std::string& key, const std::string& what) {
-  return Error{file + ": " + (key.empty() ? "" : key + ": ") + what, file, key, 0, 0, what};
+  Error error(what);
+  error.file = file;
+  error.key = key;
+  return error;
+}
+
+// The error with `place` named before all it names already: "--matrix: " + its line. A place it
+// names first already is not named twice.
+inline Error withContext(const std::string& place, Error error) {
+  if (error.outermost() != place) {
+    error.where.insert(error.where.begin(), place);
+  }
+  return error;
 }
 
 template <typename T>
@@ -80,16 +113,9 @@ class [[nodiscard]] Result<void> {
   }
 
  private:
-  Error error_;
+  Error error_{""};
   bool failed_ = false;
 };
-
-// Prefixes an error message with where the input came from: "--matrix: " + message.
-inline Error withContext(const std::string& context, const Error& error) {
-  Error out = error;
-  out.message = context + ": " + error.message;
-  return out;
-}
 
 }  // namespace rotviz
 

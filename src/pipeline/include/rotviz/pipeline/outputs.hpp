@@ -48,8 +48,9 @@ class HeldFolder {
   // The open folder as a path to write in, and the name the user knows it by.
   [[nodiscard]] std::string path() const;
   [[nodiscard]] const std::string& shownAs() const { return shown_; }
-  // `message` with path() put back as shownAs().
+  // `message` with path() put back as shownAs(); an error with it put back wherever it names it.
   [[nodiscard]] std::string shown(std::string message) const;
+  [[nodiscard]] Error shown(Error error) const;
 
  private:
   HeldFolder(UniqueFd fd, std::string shown) : fd_(std::move(fd)), shown_(std::move(shown)) {}

@@ -16,6 +16,10 @@
 
 namespace rotviz {
 
+// An error in drawing `part` of the scene given by --scene ("panels[2]", "title"; empty: the
+// scene as a whole): "--scene: fig.json: panels[2]: …".
+Error ofScenePart(const ResolvedScene& in, const std::string& part, Error error);
+
 // The height of a title band over a figure or panel `cellHeight` pixels tall: a tenth of it,
 // at least 12 pixels. The title's text is 0.6 of the band.
 int titleBandHeight(int cellHeight);
