@@ -200,22 +200,22 @@ std::function<int()> addAnimateCommand(CLI::App& app) {
   flags->loopOption = animate->add_flag(
       "--loop", flags->loop, "leave out the last pose, which repeats the first in a full turn");
   flags->orbitOption = numeric(option::kOrbit, flags->orbitDeg, "DEG");
-  animate->add_option("--range", flags->range, "render only frames A..B-1")->type_name("A:B");
-  animate
-      ->add_option("--shard", flags->shard,
-                   "render only every N-th frame from I; auto: I and N from a Slurm job array "
-                   "(SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT); auto/N: I from it or from a "
-                   "Kubernetes Indexed Job (JOB_COMPLETION_INDEX)")
-      ->type_name("I/N|auto|auto/N");
-  animate->add_option("--video", flags->video, "also assemble the frames with ffmpeg")
-      ->type_name("FILE.mp4|.webm|.gif");
-  animate->add_flag("--quiet", flags->quiet, "no progress and no summary on stderr");
-  animate->add_flag("--resume", flags->resume,
-                    "skip the frames already written by a run of the same inputs (each must "
-                    "decode and carry this run's fingerprint): a stopped run goes on");
-  animate->add_flag("--latex", flags->latex,
-                    "with .pdf frames: leave each page's labels out and write NAME.pdf_tex beside "
-                    "it, which puts them back as LaTeX (\\input{f_0001.pdf_tex})");
+  addOptions(
+      *animate,
+      {{"--range", &flags->range, "render only frames A..B-1", "A:B"},
+       {"--shard", &flags->shard,
+        "render only every N-th frame from I; auto: I and N from a Slurm job array "
+        "(SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT); auto/N: I from it or from a "
+        "Kubernetes Indexed Job (JOB_COMPLETION_INDEX)",
+        "I/N|auto|auto/N"},
+       {"--video", &flags->video, "also assemble the frames with ffmpeg", "FILE.mp4|.webm|.gif"},
+       {"--quiet", &flags->quiet, "no progress and no summary on stderr"},
+       {"--resume", &flags->resume,
+        "skip the frames already written by a run of the same inputs (each must "
+        "decode and carry this run's fingerprint): a stopped run goes on"},
+       {"--latex", &flags->latex,
+        "with .pdf frames: leave each page's labels out and write NAME.pdf_tex beside "
+        "it, which puts them back as LaTeX (\\input{f_0001.pdf_tex})"}});
   flags->figure.addTo(*animate, "1280x720");
   return commandAction(animate, flags, [](const auto& given) { return runAnimate(given); });
 }

@@ -163,34 +163,33 @@ std::function<int()> addBatchCommand(CLI::App& app) {
       "\"output\": \"FILE.png|.pdf|.svg\"} lines (outputs relative to --out-dir or the list's "
       "folder), "
       "or a folder of scene files");
-  batch->add_option("input", flags->input, "the .jsonl file or the folder of scenes")
-      ->required()
-      ->type_name("FILE.jsonl|FOLDER");
-  batch
-      ->add_option("--out-dir", flags->outDir,
-                   "where the PNGs go, made if missing (default: as given, or "
-                   "beside the scenes of a folder)")
-      ->type_name("DIR");
-  batch
-      ->add_option("--confine", flags->confine,
-                   "scenes and the files they name must lie inside DIR (default: a list's "
-                   "scenes inside its folder, each scene's files inside the scene's folder; "
-                   "symbolic links followed)")
-      ->type_name("DIR");
-  batch->add_flag("--allow-outside", flags->allowOutside,
-                  "let a list's outputs be absolute, contain .. or leave --out-dir (or the "
-                  "list's folder)");
-  batch->add_flag("--quiet", flags->quiet, "no summary line unless something failed");
-  batch
-      ->add_option("--shard", flags->shard,
-                   "render only every N-th figure of the list from I (the list's k-th when k % N "
-                   "== I); auto: I and N from a Slurm job array (SLURM_ARRAY_TASK_ID, "
-                   "SLURM_ARRAY_TASK_COUNT); auto/N: I from it or from a Kubernetes Indexed Job "
-                   "(JOB_COMPLETION_INDEX)")
-      ->type_name("I/N|auto|auto/N");
-  batch->add_flag("--resume", flags->resume,
-                  "skip the figures already made: each whose output (and .pdf_tex) exists and is "
-                  "no older than the list and every file it reads (a stopped run goes on)");
+  addOptions(
+      *batch,
+      {{"input", &flags->input, "the .jsonl file or the folder of scenes", "FILE.jsonl|FOLDER"},
+       {"--out-dir", &flags->outDir,
+        "where the PNGs go, made if missing (default: as given, or "
+        "beside the scenes of a folder)",
+        "DIR"},
+       {"--confine", &flags->confine,
+        "scenes and the files they name must lie inside DIR (default: a list's "
+        "scenes inside its folder, each scene's files inside the scene's folder; "
+        "symbolic links followed)",
+        "DIR"},
+       {"--allow-outside", &flags->allowOutside,
+        "let a list's outputs be absolute, contain .. or leave --out-dir (or the "
+        "list's folder)"},
+       {"--quiet", &flags->quiet, "no summary line unless something failed"},
+       {"--shard", &flags->shard,
+        "render only every N-th figure of the list from I (the list's k-th when k % N "
+        "== I); auto: I and N from a Slurm job array (SLURM_ARRAY_TASK_ID, "
+        "SLURM_ARRAY_TASK_COUNT); auto/N: I from it or from a Kubernetes Indexed Job "
+        "(JOB_COMPLETION_INDEX)",
+        "I/N|auto|auto/N"},
+       {"--resume", &flags->resume,
+        "skip the figures already made: each whose output (and .pdf_tex) exists and is "
+        "no older than the list and every file it reads (a stopped run goes on)"}})
+      .front()
+      ->required();
   addBackendFlag(*batch, flags->backend);
   return commandAction(batch, flags, [](const auto& given) { return runBatch(given); });
 }

@@ -7,6 +7,8 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <variant>
+#include <vector>
 
 #include "rotviz/base/result.hpp"
 
@@ -16,6 +18,20 @@ namespace rotviz::cli {
 int fail(const std::string& message);
 // The error's one line (Error::message, formatted here at the edge), as above; returns 2.
 int fail(const Error& error);
+
+// One option of a command: its names ("-o,--output"), where its value goes, its help, and the
+// name of its value in --help (empty: CLI11's, such as TEXT); a bool is a flag, which takes no
+// value.
+struct OptionRow {
+  std::string names;
+  std::variant<std::string*, bool*, int*, long long*, double*, std::vector<std::string>*> value;
+  std::string help;
+  std::string typeName{};
+};
+
+// Adds the rows to `command` in their order; returns their CLI::Options in the same order (for
+// a row that needs more: required, counted).
+std::vector<CLI::Option*> addOptions(CLI::App& command, const std::vector<OptionRow>& rows);
 
 // `run(flags)` when `command` is the one parsed, else -1.
 template <typename Flags, typename Run>

@@ -117,40 +117,41 @@ std::function<int()> addDiffCommand(CLI::App& app) {
       app.add_subcommand("diff",
                          "Compare two PNG files (or two folders file by file): exit 0 equal within "
                          "tolerance, 1 different, 2 error");
-  diff->add_option("A", flags->a, "the expected image (golden), or a folder")->required();
-  diff->add_option("B", flags->b, "the actual image, or a folder")->required();
-  diff->add_option("--threshold", flags->threshold,
-                   "per-pixel colour distance threshold, 0..1, on pixelmatch's scale (default 0.1)")
-      ->type_name("T");
-  flags->maxPixelsOption = diff->add_option("--max-diff-pixels", flags->maxDiffPixels,
-                                            "pass with at most N differing pixels (default 0)")
-                               ->type_name("N");
-  flags->maxRatioOption = diff->add_option("--max-diff-ratio", flags->maxDiffRatio,
-                                           "pass with at most this fraction of differing pixels")
-                              ->type_name("R");
-  diff->add_flag("--include-aa", flags->includeAa, "count anti-aliased pixels as differences");
-  diff->add_option("--diff-out", flags->diffOut,
-                   "write the diff image (a folder of them for folders): the first image in grey, "
-                   "differing pixels red, anti-aliased ones yellow")
-      ->type_name("FILE.png");
-  diff->add_flag("--diff-mask", flags->diffMask,
-                 "with --diff-out: draw only the differing pixels, on transparent (pixelmatch's "
-                 "diffMask)");
-  diff->add_option("--blend", flags->blend,
-                   "what semi-transparent pixels are blended over before they are compared: "
-                   "checkerboard (pixelmatch 7, the default: an alpha change counts) or white "
-                   "(pixelmatch 6)")
-      ->type_name("checkerboard|white");
-  diff->add_flag("--json", flags->json, "print the report as one JSON object");
-  diff->add_option("--mask", flags->mask,
-                   "leave out the pixels where this PNG (of the images' size) is not "
-                   "transparent and not black (alpha above 0 and any colour)")
-      ->type_name("FILE.png");
-  diff->add_option("--ignore", flags->ignore, "leave out a region, repeatable")
-      ->type_name("X,Y,W,H")
-      ->allow_extra_args(false)
-      ->take_all();
-  diff->add_flag("--ssim", flags->ssim, "also compute the mean SSIM of the luminance");
+  const std::vector<CLI::Option*> added = addOptions(
+      *diff,
+      {{"A", &flags->a, "the expected image (golden), or a folder"},
+       {"B", &flags->b, "the actual image, or a folder"},
+       {"--threshold", &flags->threshold,
+        "per-pixel colour distance threshold, 0..1, on pixelmatch's scale (default 0.1)", "T"},
+       {"--max-diff-pixels", &flags->maxDiffPixels,
+        "pass with at most N differing pixels (default 0)", "N"},
+       {"--max-diff-ratio", &flags->maxDiffRatio,
+        "pass with at most this fraction of differing pixels", "R"},
+       {"--include-aa", &flags->includeAa, "count anti-aliased pixels as differences"},
+       {"--diff-out", &flags->diffOut,
+        "write the diff image (a folder of them for folders): the first image in grey, "
+        "differing pixels red, anti-aliased ones yellow",
+        "FILE.png"},
+       {"--diff-mask", &flags->diffMask,
+        "with --diff-out: draw only the differing pixels, on transparent (pixelmatch's "
+        "diffMask)"},
+       {"--blend", &flags->blend,
+        "what semi-transparent pixels are blended over before they are compared: "
+        "checkerboard (pixelmatch 7, the default: an alpha change counts) or white "
+        "(pixelmatch 6)",
+        "checkerboard|white"},
+       {"--json", &flags->json, "print the report as one JSON object"},
+       {"--mask", &flags->mask,
+        "leave out the pixels where this PNG (of the images' size) is not "
+        "transparent and not black (alpha above 0 and any colour)",
+        "FILE.png"},
+       {"--ignore", &flags->ignore, "leave out a region, repeatable", "X,Y,W,H"},
+       {"--ssim", &flags->ssim, "also compute the mean SSIM of the luminance"}});
+  added[0]->required();
+  added[1]->required();
+  flags->maxPixelsOption = added[3];
+  flags->maxRatioOption = added[4];
+  added[11]->allow_extra_args(false)->take_all();
   return commandAction(diff, flags, [](const auto& given) { return runDiff(given); });
 }
 
