@@ -117,8 +117,7 @@ BatchEntry lineEntry(const BatchOptions& flags, const std::string& where, const 
     return entry;
   }
   if (const std::optional<std::string> twice = duplicateJsonKey(line)) {
-    entry.scene =
-        withContext(where, Error{*twice + ": given twice (a JSON object takes each key once)"});
+    entry.scene = errorAt(where, *twice, "given twice (a JSON object takes each key once)");
     return entry;
   }
   nlohmann::json value;

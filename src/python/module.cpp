@@ -210,14 +210,20 @@ class Scene {
       } else {
         Result<void> ok = applyOverrideFlag(overrides, flag, text);
         if (!ok) {
-          // "--font-size: …" said as the keyword that gave it ("font_size: …").
+          // "--font-size: …" said as the keyword that gave it ("font_size: …"), which is the
+          // error's key where no file holds the value.
           Error error = ok.error();
           if (!error.where.empty() && error.where.front() == flag) {
             std::string name = flag.substr(2);
             for (char& c : name) {
               c = c == '-' ? '_' : c;
             }
-            error.where.front() = name;
+            error.where.erase(error.where.begin());
+            if (error.where.empty() && error.file.empty() && error.key.empty()) {
+              error.key = name;
+            } else {
+              error = withContext(name, error);
+            }
           }
           throw Failure{error, Kind::Scene};
         }

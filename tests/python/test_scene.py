@@ -170,8 +170,13 @@ def test_errors_carry_the_file_key_and_line(tmp_path):
     with pytest.raises(rotviz.SceneError) as raised:
         rotviz.Scene({"style": {"theme": "blue"}})
     assert raised.value.file == "<dict>" and raised.value.key == "style.theme"
-    with pytest.raises(rotviz.SceneError, match=r"^theme: "):
+    with pytest.raises(rotviz.SceneError, match=r"^theme: ") as raised:
         rotviz.Scene(theme="blue")
+    # A keyword's value is in no file: the keyword is the key.
+    assert raised.value.file is None and raised.value.key == "theme"
+    with pytest.raises(rotviz.SceneError, match=r"^font_size: ") as raised:
+        rotviz.Scene(font_size="-1")
+    assert raised.value.key == "font_size"
     with pytest.raises(rotviz.SceneError, match=r"^size: "):
         rotviz.Scene(size="0x10")
     with pytest.raises(TypeError, match="unknown keyword arguments: colour"):
