@@ -174,50 +174,53 @@ int runAnimate(const AnimateFlags& flags) {
   return 0;
 }
 
-}  // namespace
-
-std::function<int()> addAnimateCommand(CLI::App& app) {
-  auto flags = std::make_shared<AnimateFlags>();
-  CLI::App* animate = app.add_subcommand(
-      "animate",
-      "Write the motion from the identity to the rotation as a PNG sequence (and a video), or "
-      "as PDF or SVG pages");
+// animate's options, on its subcommand and into its flags.
+void addAnimateFlags(CLI::App& animate, AnimateFlags& flags) {
   animate
-      ->add_option("-o,--output", flags->output,
-                   "frame file pattern: %04d (printf) or #### (Blender) for the frame number; "
-                   ".png, or .pdf/.svg for vector pages (without it, --video alone makes the "
-                   "video from frames in a temporary folder)")
+      .add_option("-o,--output", flags.output,
+                  "frame file pattern: %04d (printf) or #### (Blender) for the frame number; "
+                  ".png, or .pdf/.svg for vector pages (without it, --video alone makes the "
+                  "video from frames in a temporary folder)")
       ->type_name("PATTERN");
   const auto numeric = [&](const NumericOption& option, auto& value, const char* type) {
-    return animate->add_option(std::string(option.flag), value, flagHelp(option))->type_name(type);
+    return animate.add_option(std::string(option.flag), value, flagHelp(option))->type_name(type);
   };
-  flags->framesOption = numeric(option::kFrames, flags->frames, "N");
-  flags->fpsOption = numeric(option::kFps, flags->fps, "FPS");
-  flags->holdStartOption = numeric(option::kHoldStart, flags->holdStart, "K");
-  flags->holdEndOption = numeric(option::kHoldEnd, flags->holdEnd, "K");
-  flags->easingOption =
-      animate->add_option("--easing", flags->easing, "linear (default) or smooth")->type_name("E");
-  flags->loopOption = animate->add_flag(
-      "--loop", flags->loop, "leave out the last pose, which repeats the first in a full turn");
-  flags->orbitOption = numeric(option::kOrbit, flags->orbitDeg, "DEG");
+  flags.framesOption = numeric(option::kFrames, flags.frames, "N");
+  flags.fpsOption = numeric(option::kFps, flags.fps, "FPS");
+  flags.holdStartOption = numeric(option::kHoldStart, flags.holdStart, "K");
+  flags.holdEndOption = numeric(option::kHoldEnd, flags.holdEnd, "K");
+  flags.easingOption =
+      animate.add_option("--easing", flags.easing, "linear (default) or smooth")->type_name("E");
+  flags.loopOption = animate.add_flag(
+      "--loop", flags.loop, "leave out the last pose, which repeats the first in a full turn");
+  flags.orbitOption = numeric(option::kOrbit, flags.orbitDeg, "DEG");
   addOptions(
-      *animate,
-      {{"--range", &flags->range, "render only frames A..B-1", "A:B"},
-       {"--shard", &flags->shard,
+      animate,
+      {{"--range", &flags.range, "render only frames A..B-1", "A:B"},
+       {"--shard", &flags.shard,
         "render only every N-th frame from I; auto: I and N from a Slurm job array "
         "(SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT); auto/N: I from it or from a "
         "Kubernetes Indexed Job (JOB_COMPLETION_INDEX)",
         "I/N|auto|auto/N"},
-       {"--video", &flags->video, "also assemble the frames with ffmpeg", "FILE.mp4|.webm|.gif"},
-       {"--quiet", &flags->quiet, "no progress and no summary on stderr"},
-       {"--resume", &flags->resume,
+       {"--video", &flags.video, "also assemble the frames with ffmpeg", "FILE.mp4|.webm|.gif"},
+       {"--quiet", &flags.quiet, "no progress and no summary on stderr"},
+       {"--resume", &flags.resume,
         "skip the frames already written by a run of the same inputs (each must "
         "decode and carry this run's fingerprint): a stopped run goes on"},
-       {"--latex", &flags->latex,
+       {"--latex", &flags.latex,
         "with .pdf frames: leave each page's labels out and write NAME.pdf_tex beside "
         "it, which puts them back as LaTeX (\\input{f_0001.pdf_tex})"}});
-  flags->figure.addTo(*animate, "1280x720");
-  return commandAction(animate, flags, [](const auto& given) { return runAnimate(given); });
+  flags.figure.addTo(animate, "1280x720");
+}
+
+}  // namespace
+
+std::function<int()> addAnimateCommand(CLI::App& app) {
+  return addCommand<AnimateFlags>(
+      app, "animate",
+      "Write the motion from the identity to the rotation as a PNG sequence (and a video), or "
+      "as PDF or SVG pages",
+      addAnimateFlags, runAnimate);
 }
 
 }  // namespace rotviz::cli

@@ -153,45 +153,48 @@ int runBatch(const BatchFlags& flags) {
   return failed > 0 ? 2 : 0;
 }
 
-}  // namespace
-
-std::function<int()> addBatchCommand(CLI::App& app) {
-  auto flags = std::make_shared<BatchFlags>();
-  CLI::App* batch = app.add_subcommand(
-      "batch",
-      "Render many figures in one process: a .jsonl file of {\"scene\": FILE or {...}, "
-      "\"output\": \"FILE.png|.pdf|.svg\"} lines (outputs relative to --out-dir or the list's "
-      "folder), "
-      "or a folder of scene files");
+// batch's options, on its subcommand and into its flags.
+void addBatchFlags(CLI::App& batch, BatchFlags& flags) {
   addOptions(
-      *batch,
-      {{"input", &flags->input, "the .jsonl file or the folder of scenes", "FILE.jsonl|FOLDER"},
-       {"--out-dir", &flags->outDir,
+      batch,
+      {{"input", &flags.input, "the .jsonl file or the folder of scenes", "FILE.jsonl|FOLDER"},
+       {"--out-dir", &flags.outDir,
         "where the PNGs go, made if missing (default: as given, or "
         "beside the scenes of a folder)",
         "DIR"},
-       {"--confine", &flags->confine,
+       {"--confine", &flags.confine,
         "scenes and the files they name must lie inside DIR (default: a list's "
         "scenes inside its folder, each scene's files inside the scene's folder; "
         "symbolic links followed)",
         "DIR"},
-       {"--allow-outside", &flags->allowOutside,
+       {"--allow-outside", &flags.allowOutside,
         "let a list's outputs be absolute, contain .. or leave --out-dir (or the "
         "list's folder)"},
-       {"--quiet", &flags->quiet, "no summary line unless something failed"},
-       {"--shard", &flags->shard,
+       {"--quiet", &flags.quiet, "no summary line unless something failed"},
+       {"--shard", &flags.shard,
         "render only every N-th figure of the list from I (the list's k-th when k % N "
         "== I); auto: I and N from a Slurm job array (SLURM_ARRAY_TASK_ID, "
         "SLURM_ARRAY_TASK_COUNT); auto/N: I from it or from a Kubernetes Indexed Job "
         "(JOB_COMPLETION_INDEX)",
         "I/N|auto|auto/N"},
-       {"--resume", &flags->resume,
+       {"--resume", &flags.resume,
         "skip the figures already made: each whose output (and .pdf_tex) exists and is "
         "no older than the list and every file it reads (a stopped run goes on)"}})
       .front()
       ->required();
-  addBackendFlag(*batch, flags->backend);
-  return commandAction(batch, flags, [](const auto& given) { return runBatch(given); });
+  addBackendFlag(batch, flags.backend);
+}
+
+}  // namespace
+
+std::function<int()> addBatchCommand(CLI::App& app) {
+  return addCommand<BatchFlags>(
+      app, "batch",
+      "Render many figures in one process: a .jsonl file of {\"scene\": FILE or {...}, "
+      "\"output\": \"FILE.png|.pdf|.svg\"} lines (outputs relative to --out-dir or the list's "
+      "folder), "
+      "or a folder of scene files",
+      addBatchFlags, runBatch);
 }
 
 }  // namespace rotviz::cli

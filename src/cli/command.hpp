@@ -41,4 +41,16 @@ std::function<int()> commandAction(const CLI::App* command, std::shared_ptr<Flag
   };
 }
 
+// The command `name` of `app`: `addFlags` puts its options on its subcommand, into a Flags made
+// for it; its action is `run(flags)` (commandAction).
+template <typename Flags, typename Run>
+std::function<int()> addCommand(CLI::App& app, const std::string& name,
+                                const std::string& description, void (*addFlags)(CLI::App&, Flags&),
+                                Run run) {
+  auto flags = std::make_shared<Flags>();
+  CLI::App* command = app.add_subcommand(name, description);
+  addFlags(*command, *flags);
+  return commandAction(command, std::move(flags), std::move(run));
+}
+
 }  // namespace rotviz::cli

@@ -109,50 +109,53 @@ int runDiff(const DiffFlags& flags) {
   return folders->equal ? 0 : 1;
 }
 
-}  // namespace
-
-std::function<int()> addDiffCommand(CLI::App& app) {
-  auto flags = std::make_shared<DiffFlags>();
-  CLI::App* diff =
-      app.add_subcommand("diff",
-                         "Compare two PNG files (or two folders file by file): exit 0 equal within "
-                         "tolerance, 1 different, 2 error");
+// diff's options, on its subcommand and into its flags.
+void addDiffFlags(CLI::App& diff, DiffFlags& flags) {
   const std::vector<CLI::Option*> added = addOptions(
-      *diff,
-      {{"A", &flags->a, "the expected image (golden), or a folder"},
-       {"B", &flags->b, "the actual image, or a folder"},
-       {"--threshold", &flags->threshold,
+      diff,
+      {{"A", &flags.a, "the expected image (golden), or a folder"},
+       {"B", &flags.b, "the actual image, or a folder"},
+       {"--threshold", &flags.threshold,
         "per-pixel colour distance threshold, 0..1, on pixelmatch's scale (default 0.1)", "T"},
-       {"--max-diff-pixels", &flags->maxDiffPixels,
+       {"--max-diff-pixels", &flags.maxDiffPixels,
         "pass with at most N differing pixels (default 0)", "N"},
-       {"--max-diff-ratio", &flags->maxDiffRatio,
+       {"--max-diff-ratio", &flags.maxDiffRatio,
         "pass with at most this fraction of differing pixels", "R"},
-       {"--include-aa", &flags->includeAa, "count anti-aliased pixels as differences"},
-       {"--diff-out", &flags->diffOut,
+       {"--include-aa", &flags.includeAa, "count anti-aliased pixels as differences"},
+       {"--diff-out", &flags.diffOut,
         "write the diff image (a folder of them for folders): the first image in grey, "
         "differing pixels red, anti-aliased ones yellow",
         "FILE.png"},
-       {"--diff-mask", &flags->diffMask,
+       {"--diff-mask", &flags.diffMask,
         "with --diff-out: draw only the differing pixels, on transparent (pixelmatch's "
         "diffMask)"},
-       {"--blend", &flags->blend,
+       {"--blend", &flags.blend,
         "what semi-transparent pixels are blended over before they are compared: "
         "checkerboard (pixelmatch 7, the default: an alpha change counts) or white "
         "(pixelmatch 6)",
         "checkerboard|white"},
-       {"--json", &flags->json, "print the report as one JSON object"},
-       {"--mask", &flags->mask,
+       {"--json", &flags.json, "print the report as one JSON object"},
+       {"--mask", &flags.mask,
         "leave out the pixels where this PNG (of the images' size) is not "
         "transparent and not black (alpha above 0 and any colour)",
         "FILE.png"},
-       {"--ignore", &flags->ignore, "leave out a region, repeatable", "X,Y,W,H"},
-       {"--ssim", &flags->ssim, "also compute the mean SSIM of the luminance"}});
+       {"--ignore", &flags.ignore, "leave out a region, repeatable", "X,Y,W,H"},
+       {"--ssim", &flags.ssim, "also compute the mean SSIM of the luminance"}});
   added[0]->required();
   added[1]->required();
-  flags->maxPixelsOption = added[3];
-  flags->maxRatioOption = added[4];
+  flags.maxPixelsOption = added[3];
+  flags.maxRatioOption = added[4];
   added[11]->allow_extra_args(false)->take_all();
-  return commandAction(diff, flags, [](const auto& given) { return runDiff(given); });
+}
+
+}  // namespace
+
+std::function<int()> addDiffCommand(CLI::App& app) {
+  return addCommand<DiffFlags>(
+      app, "diff",
+      "Compare two PNG files (or two folders file by file): exit 0 equal within "
+      "tolerance, 1 different, 2 error",
+      addDiffFlags, runDiff);
 }
 
 }  // namespace rotviz::cli

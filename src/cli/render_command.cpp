@@ -179,35 +179,37 @@ int watchRender(const RenderFlags& flags) {
   }
 }
 
-}  // namespace
-
-std::function<int()> addRenderCommand(CLI::App& app) {
-  auto flags = std::make_shared<RenderFlags>();
-  CLI::App* render = app.add_subcommand(
-      "render",
-      "Draw the figure of a rotation into a PNG, PDF, SVG, HTML or glTF file, chosen by -o's "
-      "extension "
-      "(default: Tseng's v_i -> v_f example, to rotviz.png)");
-  addOptions(*render,
-             {{"-o,--output", &flags->output,
+// render's options, on its subcommand and into its flags.
+void addRenderFlags(CLI::App& render, RenderFlags& flags) {
+  addOptions(render,
+             {{"-o,--output", &flags.output,
                "the figure to write: a PNG, a PDF or SVG drawn as vectors, a web page the "
                "reader turns and plays (.html), or glTF 2.0 (.glb) (default rotviz.png)",
                "FILE.png|.pdf|.svg|.html|.glb"},
-              {"--overlay", &flags->overlay,
+              {"--overlay", &flags.overlay,
                "with a PNG: leave its labels out (their places kept) and write FILE.tikz, a "
                "TikZ picture of the image with the labels as TeX at their anchors "
                "(\\input{FILE.tikz})",
                "FILE.tikz"},
-              {"--latex", &flags->latex,
+              {"--latex", &flags.latex,
                "with -o FIG.pdf: leave the labels out of the PDF and write FIG.pdf_tex, which "
                "puts them back as LaTeX (\\input{FIG.pdf_tex}; Inkscape's PDF+LaTeX)"},
-              {"--watch", &flags->watch,
+              {"--watch", &flags.watch,
                "render again whenever the scene file or a mesh it names changes, until "
                "stopped (Ctrl-C); errors are reported and the next change is waited for"}});
-  flags->figure.addTo(*render, "1600x1200");
-  return commandAction(render, flags, [](const RenderFlags& given) {
-    return given.watch ? watchRender(given) : runRender(given);
-  });
+  flags.figure.addTo(render, "1600x1200");
+}
+
+}  // namespace
+
+std::function<int()> addRenderCommand(CLI::App& app) {
+  return addCommand<RenderFlags>(
+      app, "render",
+      "Draw the figure of a rotation into a PNG, PDF, SVG, HTML or glTF file, chosen by -o's "
+      "extension "
+      "(default: Tseng's v_i -> v_f example, to rotviz.png)",
+      addRenderFlags,
+      [](const RenderFlags& given) { return given.watch ? watchRender(given) : runRender(given); });
 }
 
 }  // namespace rotviz::cli

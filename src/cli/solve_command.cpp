@@ -91,25 +91,28 @@ int runSolve(const SolveOptions& options) {
   return 0;
 }
 
+// solve's options, on its subcommand and into its flags.
+void addSolveFlags(CLI::App& solve, SolveOptions& options) {
+  options.rotation.addTo(solve);
+  solve.add_flag("--json", options.json,
+                 "print one JSON object: matrix, det, sigma, axis, angle_rad, angle_deg, "
+                 "quaternion, scale, orthogonality_error (and steps for --rotation; euler with "
+                 "--euler-out)");
+  options.eulerOutOption =
+      solve
+          .add_option("--euler-out", options.eulerOut,
+                      "also print the Euler angles in sequence SEQ (ZYX intrinsic, xyz extrinsic)")
+          ->type_name("SEQ");
+}
+
 }  // namespace
 
 std::function<int()> addSolveCommand(CLI::App& app) {
-  auto options = std::make_shared<SolveOptions>();
-  CLI::App* solve =
-      app.add_subcommand("solve",
-                         "Print the decomposition of a rotation: matrix, det, sigma, axis, angle, "
-                         "quaternion, lambda (default: Tseng's v_i -> v_f example)");
-  options->rotation.addTo(*solve);
-  solve->add_flag("--json", options->json,
-                  "print one JSON object: matrix, det, sigma, axis, angle_rad, angle_deg, "
-                  "quaternion, scale, orthogonality_error (and steps for --rotation; euler with "
-                  "--euler-out)");
-  options->eulerOutOption =
-      solve
-          ->add_option("--euler-out", options->eulerOut,
-                       "also print the Euler angles in sequence SEQ (ZYX intrinsic, xyz extrinsic)")
-          ->type_name("SEQ");
-  return commandAction(solve, options, [](const auto& given) { return runSolve(given); });
+  return addCommand<SolveOptions>(
+      app, "solve",
+      "Print the decomposition of a rotation: matrix, det, sigma, axis, angle, "
+      "quaternion, lambda (default: Tseng's v_i -> v_f example)",
+      addSolveFlags, runSolve);
 }
 
 }  // namespace rotviz::cli
