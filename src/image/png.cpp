@@ -67,9 +67,7 @@ std::string errnoText() {
 // An error about the file `path`: "PATH: WHAT", with the file named for a caller that wants it
 // (which of a set of files failed).
 Error fileError(const std::string& path, const std::string& what) {
-  Error error(what);
-  error.file = path;
-  return error;
+  return errorAt(path, "", what);
 }
 
 void putBigEndian32(std::vector<std::uint8_t>& out, std::uint32_t value) {
